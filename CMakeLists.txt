@@ -22,6 +22,11 @@ option(SNAPID_BUILD_TESTS "Build the test suites" ON)
 option(SNAPID_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict inside libstdc++'s std::string operator+ at -O2 and above, a known
+# false positive (GCC bug 105651, fixed in GCC 13); it would bury real warnings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 # Git revision for --version when built from a checkout.
 execute_process(COMMAND git rev-parse --short HEAD

@@ -1,1 +1,2 @@
 add_subdirectory(method)
+add_subdirectory(cell)

@@ -1,6 +1,8 @@
 set(CMAKE_AUTOMOC ON)
 find_package(Qt6 REQUIRED COMPONENTS Test)
+add_subdirectory(support)
 add_subdirectory(method)
+add_subdirectory(cell)
 if(SNAPID_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()

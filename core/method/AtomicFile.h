@@ -10,4 +10,28 @@ namespace snapid {
 /// Throws std::runtime_error naming the file when the write fails.
 void writeFileAtomically(const std::filesystem::path& file, std::string_view content);
 
+/// Creates or truncates `file`, writes `content` and flushes it to disk (fsync), without the
+/// atomic replace: for files inside a folder that is itself swapped in atomically, or files no
+/// reader looks at yet. Throws std::runtime_error naming the file.
+void writeFileAndSync(const std::filesystem::path& file, std::string_view content);
+
+/// Flushes a directory's entries to disk, so that files created or renamed in it survive a crash.
+/// Throws std::runtime_error naming the directory.
+void syncDirectory(const std::filesystem::path& directory);
+
+/// Swaps two existing paths in one step (Linux renameat2 RENAME_EXCHANGE). Returns false when the
+/// kernel or file system cannot exchange (nothing changed then); throws std::runtime_error on any
+/// other failure.
+bool exchangePaths(const std::filesystem::path& a, const std::filesystem::path& b);
+
+/// A new, unused name beside `target` for a temporary file or folder:
+/// `.<name>.snapid-tmp-<pid>-<n>-<random>` in the same directory (so a rename stays on one file
+/// system). Loaders never look at such names.
+std::filesystem::path temporarySiblingPath(const std::filesystem::path& target);
+
+/// Removes the temporaries (see temporarySiblingPath) in `directory` left by processes that are no
+/// longer running, e.g. killed in the middle of a save. Temporaries of live processes are kept.
+/// Returns how many were removed; errors are ignored (cleanup is best effort).
+int removeStaleTemporaries(const std::filesystem::path& directory);
+
 } // namespace snapid

@@ -4,6 +4,28 @@ add_library(snapid_core STATIC
   Channel.cpp
   Phase.cpp
   State.cpp
+  Sha256.cpp
+  AtomicFile.cpp
+  Dataset.cpp
+  Profile.cpp
+  BSplineBasis.cpp
+  Fpca.cpp
+  LargestEigenpairs.cpp
+  Folds.cpp
+  Svm.cpp
+  Model.cpp
+  Tree.cpp
+  TrainingSettings.cpp
+  ModelFormat.cpp
+  Parallel.cpp
+  SplitAccuracy.cpp
+  TreeBuilder.cpp
+  Trainer.cpp
+  Identifier.cpp
+  RecoveryPlanner.cpp
+  Evaluation.cpp
+  ReportJson.cpp
+  TreeDot.cpp
   # Add each source here once it compiles (several people work on this list at once).
 )
 target_include_directories(snapid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

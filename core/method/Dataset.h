@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <string_view>
+#include <unordered_set>
 #include <vector>
 
 namespace snapid {
@@ -65,6 +68,23 @@ nlohmann::json datasetJson(const Dataset& dataset);
 /// The same data gives the same digest whatever its file layout or formatting.
 std::string datasetDigest(const Dataset& dataset);
 
+/// True when `id` is a valid trial id: one or more of [A-Za-z0-9_.-].
+bool isValidTrialId(std::string_view id);
+
+/// The relative path of a trial's phase file: the trial's own entry in phaseFiles when it has one,
+/// otherwise trials/<id>_<phase>.csv.
+std::string trialPhaseFile(const Trial& trial, Phase phase);
+
+/// The relative path of a trial's optional camera snapshot: trials/<id>.jpg.
+std::string trialSnapshotFile(const std::string& trialId);
+
+namespace detail {
+/// Test hook: saveDataset calls `hook` with the name of each step it completes ("written":
+/// the temporary folder is complete on disk; "swapped": the new folder is in place; "cleaned":
+/// the old copy is gone). nullptr (the default) disables it. Crash tests kill the process there.
+void setSaveStepHookForTesting(void (*hook)(const char* step));
+} // namespace detail
+
 /// Appends trials to a dataset folder one at a time, each append atomic (the phase files first,
 /// then dataset.json, which is the commit point). Reopening an existing folder resumes it: trials
 /// already listed are kept, files of an interrupted append are overwritten.
@@ -82,6 +102,8 @@ public:
 private:
     std::filesystem::path _folder;
     Dataset _dataset;
+    std::unordered_set<std::string> _trialIds;
+    std::set<std::string> _usedFiles; ///< normalised relative paths of every listed phase file
 };
 
 } // namespace snapid

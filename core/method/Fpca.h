@@ -14,7 +14,12 @@ struct FpcaSettings {
     FpcaMethod method = FpcaMethod::BSpline;
     int components = 2;              ///< p: scores kept per component
     int basisSize = 20;              ///< B-spline basis functions over [0, t_span] (BSpline only)
-    double roughnessPenalty = 1e-6;  ///< lambda on the integrated squared 2nd derivative (BSpline only)
+    /// lambda on the integrated squared 2nd derivative (BSpline only), in the smoother
+    /// c = (Phi'Phi + lambda R)^-1 Phi' y, which sums the residuals over grid points: its effect
+    /// scales with the grid spacing (cutoff near (lambda dt)^-1/4 rad/s) and not with the units
+    /// of the curves. 1e-4 at 100 Hz: about 5 Hz, degrees of freedom 20 -> 17 for a 20-function
+    /// basis on 2 s (1e-6 changed nothing beyond the basis itself).
+    double roughnessPenalty = 1e-4;
 };
 
 /// A fitted fPCA on a uniform grid of n points with spacing dtSeconds starting at t = 0.
@@ -40,7 +45,8 @@ struct FpcaFit {
 /// grid is positive; when that integral is negligible (below 1e-8 of the function's L1 norm), so
 /// that its value of largest magnitude is positive.
 /// Throws std::invalid_argument for fewer than 2 curves, p < 1 or p > min(N-1, n), or a basis
-/// size outside [4, n].
+/// size outside [4, n]; also for p > basis size (BSpline), a negative or non-finite penalty, a
+/// grid spacing that is not > 0, or a value that is not finite.
 FpcaFit fitFpca(const Eigen::Ref<const Eigen::MatrixXd>& curves, double dtSeconds,
                 const FpcaSettings& settings);
 

@@ -57,6 +57,13 @@ struct SvmModel {
 SvmModel trainSvm(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<int>& labels,
                   double C, double gamma);
 
+/// Decision value of each row from a trainSvm(C, gamma) fitted on the rows of the other folds
+/// (`folds[i]` in 0..k-1, e.g. from stratifiedFolds). A fold whose training part has one class
+/// gives its rows that label (+1 or -1); an empty training part gives 0, as libsvm does.
+std::vector<double> outOfFoldDecisionValues(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                            const std::vector<int>& labels,
+                                            const std::vector<int>& folds, double C, double gamma);
+
 /// A node classifier: standardise, SVM, Platt sigmoid.
 struct ProbabilisticSvm {
     Standardiser standardiser;

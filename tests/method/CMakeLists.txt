@@ -1,10 +1,21 @@
 # One Qt Test executable per suite; each links only snapid_core (and Qt Test).
 function(snapid_core_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE snapid_core Qt6::Test)
+  target_link_libraries(${name} PRIVATE snapid_core snapid_test_support Qt6::Test)
   target_compile_definitions(${name} PRIVATE
     SNAPID_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
 snapid_core_test(tst_state)
+snapid_core_test(tst_folds)
+snapid_core_test(tst_svm)
+snapid_core_test(tst_sha256)
+snapid_core_test(tst_modelformat)
+snapid_core_test(tst_atomic)
+snapid_core_test(tst_profile)
+snapid_core_test(tst_fpca)
+snapid_core_test(tst_dataset)
+snapid_core_test(tst_treebuilder)
+snapid_core_test(tst_identifier)
+snapid_core_test(tst_recovery)

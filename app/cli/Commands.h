@@ -1,0 +1,15 @@
+// The snapid commands: each takes argv from its own name on and returns the exit status.
+#pragma once
+
+namespace snapid::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitDataError = 1;
+constexpr int kExitUsage = 2;
+
+int trainCommand(int argc, char** argv);
+int identifyCommand(int argc, char** argv);
+int evaluateCommand(int argc, char** argv);
+int inspectCommand(int argc, char** argv);
+
+} // namespace snapid::cli

@@ -1,0 +1,415 @@
+#include "cell/SnapFitContact.h"
+
+#include "cell/CantileverSnapFit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace snapid::cell {
+
+namespace {
+
+double rad(double deg) { return deg * std::numbers::pi / 180.0; }
+
+// Smooth sign of a sliding speed: friction fades to zero through +-vRef instead of switching,
+// which keeps the implicit compliance step smooth (a regularised Coulomb law).
+double slideSign(double v, double vRef) { return std::tanh(v / vRef); }
+
+// Self-locking faces (mu tan a -> 1) would need an infinite axial force; cap the ratio so that
+// such a contact behaves like a rigid stop instead of diverging.
+constexpr double kMaxAxialRatio = 20.0;
+constexpr double kMinDenominator = 1.0 / kMaxAxialRatio;
+
+// The part counts as seated when all four seat corners are within this of the rim.
+constexpr double kSeatTolerance_mm = 0.1;
+
+} // namespace
+
+const char* hookPhaseName(HookPhase phase) {
+    switch (phase) {
+    case HookPhase::Free: return "free";
+    case HookPhase::Entering: return "entering";
+    case HookPhase::Sliding: return "sliding";
+    case HookPhase::Releasing: return "releasing";
+    case HookPhase::Latched: return "latched";
+    case HookPhase::OnRim: return "on-rim";
+    }
+    return "?";
+}
+
+struct SnapFitContact::Accumulator {
+    Eigen::Matrix3d toPart; // female -> part frame (transpose of the placement rotation)
+    Eigen::Vector3d reference;
+    ContactResult* out;
+
+    void addForce(const Eigen::Vector3d& fFemale, const Eigen::Vector3d& xPart) {
+        const Eigen::Vector3d f = toPart * fFemale;
+        out->force_N += f;
+        out->moment_Nmm += (xPart - reference).cross(f);
+        out->anyContact = true;
+    }
+    // A contact that stiffens by k along `dirFemale` adds k d_i^2 to each translational DOF and
+    // k (l x d)_i^2 to each rotational one: the diagonal of k J^T d d^T J.
+    void addStiffness(const Eigen::Vector3d& dirFemale, double k, const Eigen::Vector3d& xPart,
+                      std::array<double, 6>& diag) {
+        if (!(k > 0.0)) return;
+        const Eigen::Vector3d d = toPart * dirFemale;
+        const Eigen::Vector3d m = (xPart - reference).cross(d);
+        for (int i = 0; i < 3; ++i) {
+            diag[i] += k * d[i] * d[i];
+            diag[3 + i] += k * m[i] * m[i];
+        }
+    }
+};
+
+SnapFitContact::SnapFitContact(const PartDescription& part, ContactVariation variation)
+    : _part(part) {
+    _mu = part.material.friction * variation.frictionScale;
+    _kArm = part.hookStiffness_N_per_mm() * variation.modulusScale;
+    // Side bending of the same arm: k_t = E h b^3 / (4 L^3) (width and thickness swap roles).
+    const double b = part.hook.width_mm, h = part.hook.thickness_mm;
+    _kTangential = _kArm * (b / h) * (b / h);
+
+    const HookGeometry& g = part.hook;
+    _leadInset = g.leadInset_mm;
+    _undercut = g.undercut_mm;
+    _entrance = rad(g.entranceAngle_deg);
+    _return = rad(g.returnAngle_deg);
+    _tanEntrance = std::tan(_entrance);
+    _tanReturn = std::tan(_return);
+    _zetaRampEnd = (_leadInset + _undercut) / _tanEntrance;
+    _zetaCrestEnd = _zetaRampEnd + g.crestLength_mm;
+    _zetaReturnEnd = _zetaCrestEnd + (_leadInset + _undercut) / _tanReturn;
+    _zetaArmEnd = g.beamLength_mm;
+
+    const FemaleFixture& f = part.female;
+    _chamfer = rad(f.chamferAngle_deg);
+    _tanChamfer = std::tan(_chamfer);
+    _latchChamfer = f.latchChamfer_mm;
+    _latchChamferHeight = f.latchChamfer_mm / _tanChamfer;
+    _zLip = _latchChamferHeight + f.latchWallHeight_mm;
+    _notchClearance = f.notchClearance_mm;
+    _notchChamfer = f.notchChamfer_mm;
+    _notchChamferHeight = f.notchChamfer_mm / _tanChamfer;
+    _openHalfX = 0.5 * part.body.length_x_mm + f.bodyClearance_mm;
+    _openHalfY = 0.5 * part.body.width_y_mm + f.bodyClearance_mm;
+    _bodyChamfer = f.bodyChamfer_mm;
+    _bodyChamferHeight = f.bodyChamfer_mm / _tanChamfer;
+    // A point counts as resting on the rim only near the rim's level: contact forces keep real
+    // penetrations far below this.
+    _rimCaptureDepth = 1.0;
+
+    for (const auto& hp : part.hooks) {
+        HookFrame hf;
+        const double a = rad(hp.normal_deg);
+        hf.normal = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+        hf.tangent = Eigen::Vector3d(-std::sin(a), std::cos(a), 0.0);
+        hf.tip_part = Eigen::Vector3d(hp.x_mm, hp.y_mm, g.tipBelowBody_mm);
+        hf.latch = Eigen::Vector2d(hp.x_mm, hp.y_mm);
+        _hooks.push_back(hf);
+    }
+}
+
+double SnapFitContact::firstContactTipDepth_mm() const {
+    // Centred: the lead face reaches the chamfer's lower edge when it has risen leadInset.
+    return _latchChamferHeight + _leadInset / _tanEntrance;
+}
+
+double SnapFitContact::lowestDepth_mm(const PartPlacement& placement) const {
+    double lowest = -1e9;
+    for (const auto& h : _hooks)
+        lowest = std::max(lowest, placement.rotation.row(2).dot(h.tip_part) + placement.translation_mm.z());
+    const double hx = 0.5 * _part.body.length_x_mm, hy = 0.5 * _part.body.width_y_mm;
+    for (int sx = -1; sx <= 1; sx += 2)
+        for (int sy = -1; sy <= 1; sy += 2)
+            lowest = std::max(lowest, placement.rotation.row(2).dot(Eigen::Vector3d(sx * hx, sy * hy, 0.0)) +
+                                          placement.translation_mm.z());
+    return lowest;
+}
+
+// Outer profile of the catch, n(zeta), in the hook's normal plane (n outward from the latch wall
+// of a centred part, zeta = height above the tip). Also returns the face there: its angle from the
+// insertion axis, whether it resists (+1) or pulls in (-1) when pressed, and dn/dzeta.
+double SnapFitContact::hookProfile(double zeta, double* angle, int* facing, double* slope) const {
+    if (zeta <= _zetaRampEnd) {
+        *angle = _entrance; *facing = +1; *slope = _tanEntrance;
+        return -_leadInset + zeta * _tanEntrance;
+    }
+    if (zeta <= _zetaCrestEnd) {
+        *angle = 0.0; *facing = +1; *slope = 0.0;
+        return _undercut;
+    }
+    if (zeta <= _zetaReturnEnd) {
+        *angle = _return; *facing = -1; *slope = -_tanReturn;
+        return _undercut - (zeta - _zetaCrestEnd) * _tanReturn;
+    }
+    *angle = 0.0; *facing = +1; *slope = 0.0;
+    return -_leadInset;
+}
+
+void SnapFitContact::evaluateHook(const HookFrame& hook, const PartPlacement& placement,
+                                  const Eigen::Vector3d& velocity, double vRef, Accumulator& acc,
+                                  HookContactState& st) const {
+    const Eigen::Vector3d tip = placement.rotation * hook.tip_part + placement.translation_mm;
+    const Eigen::Vector2d rel(tip.x() - hook.latch.x(), tip.y() - hook.latch.y());
+    const double dn = rel.x() * hook.normal.x() + rel.y() * hook.normal.y();
+    const double dt = rel.x() * hook.tangent.x() + rel.y() * hook.tangent.y();
+    const double z = tip.z();
+
+    st = HookContactState{};
+    st.tip_mm = tip;
+    st.normalOffset_mm = dn;
+    st.tangentialOffset_mm = dt;
+    st.tipDepth_mm = z;
+    st.snapped = z - _zetaCrestEnd >= _zLip;
+    if (z < 0.0) return;
+
+    const double slide = slideSign(velocity.z(), vRef);
+    const Eigen::Vector3d up(0.0, 0.0, -1.0);
+
+    // Landing on the rim: the leading edge is beyond the latch chamfer (too far out along the
+    // normal), or the hook's side is beyond the notch chamfer (too far along the wall). The contact
+    // is then flat: no face turns the push into a deflection, so the force climbs against the rim's
+    // stiffness -- the jam of physics-and-method.md §2.2.
+    if (z <= _rimCaptureDepth &&
+        (dn - _leadInset > _latchChamfer || std::abs(dt) > _notchClearance + _notchChamfer)) {
+        const double kRim = _part.female.rimStiffness_N_per_mm;
+        const double w = kRim * z;
+        Eigen::Vector3d f = -w * Eigen::Vector3d::UnitZ();
+        acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, hook.tip_part, acc.out->stiffness);
+        const Eigen::Vector2d vLat(velocity.x(), velocity.y());
+        const double speed = vLat.norm();
+        if (speed > 1e-9) {
+            const double th = std::tanh(speed / vRef);
+            f.x() -= _mu * w * th * vLat.x() / speed;
+            f.y() -= _mu * w * th * vLat.y() / speed;
+        }
+        const double cf = _mu * w / vRef;
+        acc.addStiffness(Eigen::Vector3d::UnitX(), cf, hook.tip_part, acc.out->frictionDamping);
+        acc.addStiffness(Eigen::Vector3d::UnitY(), cf, hook.tip_part, acc.out->frictionDamping);
+        acc.addForce(f, hook.tip_part);
+        acc.out->anyOnRim = true;
+        st.axialForce_N = w;
+        st.phase = HookPhase::OnRim;
+        return;
+    }
+
+    // Required deflection: the largest overlap between the catch profile and the latch profile.
+    // Both are polylines, so the maximum sits on a vertex of one of them; the face touched at that
+    // vertex decides how the push splits into P and W.
+    double best = 0.0, bestAngle = 0.0, bestSlope = 0.0;
+    int bestFacing = +1;
+    bool touching = false;
+    auto consider = [&](double pen, double angle, int facing, double slopeDz) {
+        if (pen > best) {
+            best = pen; bestAngle = angle; bestFacing = facing; bestSlope = slopeDz;
+            touching = true;
+        }
+    };
+    // (a) catch vertices against the latch faces
+    const double zetaVertices[4] = {0.0, _zetaRampEnd, _zetaCrestEnd, _zetaReturnEnd};
+    for (double zv : zetaVertices) {
+        const double depth = z - zv;
+        if (depth < 0.0 || depth > _zLip) continue;
+        double a; int fc; double s;
+        const double n = hookProfile(zv, &a, &fc, &s);
+        if (depth < _latchChamferHeight) {
+            const double wall = _latchChamfer - depth * _tanChamfer;
+            consider(n + dn - wall, _chamfer, +1, _tanChamfer);
+        } else {
+            consider(n + dn, 0.0, +1, 0.0);
+        }
+    }
+    // (b) latch vertices (chamfer top, chamfer foot, lip) against the catch faces
+    const double lipDepths[3] = {0.0, _latchChamferHeight, _zLip};
+    const double lipNormals[3] = {_latchChamfer, 0.0, 0.0};
+    for (int i = 0; i < 3; ++i) {
+        const double zeta = z - lipDepths[i];
+        if (zeta < 0.0 || zeta > _zetaArmEnd) continue;
+        double a; int fc; double s;
+        const double n = hookProfile(zeta, &a, &fc, &s);
+        consider(n + dn - lipNormals[i], a, fc, s);
+    }
+
+    double lateral = 0.0, axial = 0.0;
+    if (touching) {
+        const double delta = best;
+        const double deltaMax = _part.hook.maxDeflection_mm;
+        double kLateral = _kArm;
+        lateral = _kArm * delta;
+        if (delta > deltaMax) { // the arm bottoms out: the excess is rigid
+            lateral = _kArm * deltaMax + _part.female.rimStiffness_N_per_mm * (delta - deltaMax);
+            kLateral = _part.female.rimStiffness_N_per_mm;
+        }
+        double den = 1.0;
+        double ratio = axialForceRatio(_mu, bestAngle, bestFacing, slide, &den);
+        if (den < kMinDenominator) {
+            den = kMinDenominator;
+            ratio = std::copysign(kMaxAxialRatio, ratio);
+        }
+        axial = lateral * ratio;
+        acc.addForce(-lateral * hook.normal + axial * up, hook.tip_part);
+        acc.addStiffness(hook.normal, kLateral, hook.tip_part, acc.out->stiffness);
+        acc.addStiffness(Eigen::Vector3d::UnitZ(), std::max(0.0, kLateral * bestSlope * ratio),
+                         hook.tip_part, acc.out->stiffness);
+        // dW/dv = P mu / den^2 * dslide/dv (see axialForceRatio): friction acts as a damper.
+        const double cf = lateral * _mu / (den * den) * (1.0 - slide * slide) / vRef;
+        acc.addStiffness(Eigen::Vector3d::UnitZ(), cf, hook.tip_part, acc.out->frictionDamping);
+        st.deflection_mm = delta;
+        st.lateralForce_N = lateral;
+    }
+
+    // Notch sides: the hook must pass between them; their chamfer steers it along the wall.
+    double sideForce = 0.0;
+    const double allowed = _notchClearance +
+                           (z < _notchChamferHeight ? _notchChamfer * (1.0 - z / _notchChamferHeight) : 0.0);
+    const double over = std::abs(dt) - allowed;
+    if (over > 0.0) {
+        sideForce = _kTangential * over;
+        const bool onChamfer = z < _notchChamferHeight;
+        double den = 1.0;
+        double ratio = axialForceRatio(_mu, onChamfer ? _chamfer : 0.0, +1, slide, &den);
+        if (den < kMinDenominator) { den = kMinDenominator; ratio = std::copysign(kMaxAxialRatio, ratio); }
+        const double w = sideForce * ratio;
+        axial += w;
+        const double sign = dt > 0.0 ? 1.0 : -1.0;
+        acc.addForce(-sign * sideForce * hook.tangent + w * up, hook.tip_part);
+        acc.addStiffness(hook.tangent, _kTangential, hook.tip_part, acc.out->stiffness);
+        if (onChamfer)
+            acc.addStiffness(Eigen::Vector3d::UnitZ(), _kTangential * _tanChamfer * std::max(0.0, ratio),
+                             hook.tip_part, acc.out->stiffness);
+        acc.addStiffness(Eigen::Vector3d::UnitZ(), sideForce * _mu / (den * den) * (1.0 - slide * slide) / vRef,
+                         hook.tip_part, acc.out->frictionDamping);
+    }
+    st.axialForce_N = axial;
+    st.tangentialForce_N = sideForce;
+
+    if (st.snapped) {
+        st.phase = (touching && bestFacing < 0) ? HookPhase::Releasing : HookPhase::Latched;
+    } else if (touching) {
+        if (bestFacing < 0) st.phase = HookPhase::Releasing;
+        else st.phase = bestAngle > 1e-9 ? HookPhase::Entering : HookPhase::Sliding;
+    } else if (over > 0.0) {
+        st.phase = HookPhase::Entering;
+    }
+}
+
+// A corner of the plug (or a point of its wall at the opening's edge) against the opening: the
+// lead-in chamfer steers it (W from the wedge relation), the vertical wall only rubs (W = mu F),
+// and beyond the chamfer it rests on the rim.
+void SnapFitContact::evaluatePlugPoint(const Eigen::Vector3d& x, const Eigen::Vector3d& xPart,
+                                       const Eigen::Vector3d& velocity, double vRef,
+                                       Accumulator& acc) const {
+    const double z = x.z();
+    if (z < 0.0) return;
+    const Eigen::Vector3d up(0.0, 0.0, -1.0);
+    if (z <= _rimCaptureDepth &&
+        (std::abs(x.x()) > _openHalfX + _bodyChamfer || std::abs(x.y()) > _openHalfY + _bodyChamfer)) {
+        const double kRim = _part.female.rimStiffness_N_per_mm;
+        const double w = kRim * z;
+        Eigen::Vector3d f = w * up;
+        const Eigen::Vector2d vLat(velocity.x(), velocity.y());
+        const double speed = vLat.norm();
+        if (speed > 1e-9) {
+            const double th = std::tanh(speed / vRef);
+            f.x() -= _mu * w * th * vLat.x() / speed;
+            f.y() -= _mu * w * th * vLat.y() / speed;
+        }
+        acc.addForce(f, xPart);
+        acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, xPart, acc.out->stiffness);
+        const double cf = _mu * w / vRef;
+        acc.addStiffness(Eigen::Vector3d::UnitX(), cf, xPart, acc.out->frictionDamping);
+        acc.addStiffness(Eigen::Vector3d::UnitY(), cf, xPart, acc.out->frictionDamping);
+        acc.out->anyOnRim = true;
+        return;
+    }
+    const double slide = slideSign(velocity.z(), vRef);
+    const bool onChamfer = z < _bodyChamferHeight;
+    const double widen = onChamfer ? _bodyChamfer * (1.0 - z / _bodyChamferHeight) : 0.0;
+    const double kWall = _part.female.wallStiffness_N_per_mm;
+    for (int axis = 0; axis < 2; ++axis) {
+        const double half = (axis == 0 ? _openHalfX : _openHalfY) + widen;
+        const double over = std::abs(x[axis]) - half;
+        if (over <= 0.0) continue;
+        const double lateral = kWall * over;
+        double den = 1.0;
+        double ratio = axialForceRatio(_mu, onChamfer ? _chamfer : 0.0, +1, slide, &den);
+        if (den < kMinDenominator) { den = kMinDenominator; ratio = std::copysign(kMaxAxialRatio, ratio); }
+        Eigen::Vector3d dir = Eigen::Vector3d::Zero();
+        dir[axis] = x[axis] > 0.0 ? 1.0 : -1.0;
+        acc.addForce(-lateral * dir + lateral * ratio * up, xPart);
+        acc.addStiffness(dir, kWall, xPart, acc.out->stiffness);
+        if (onChamfer)
+            acc.addStiffness(Eigen::Vector3d::UnitZ(), kWall * _tanChamfer * std::max(0.0, ratio), xPart,
+                             acc.out->stiffness);
+        acc.addStiffness(Eigen::Vector3d::UnitZ(), lateral * _mu / (den * den) * (1.0 - slide * slide) / vRef,
+                         xPart, acc.out->frictionDamping);
+    }
+}
+
+void SnapFitContact::evaluate(const PartPlacement& placement, const Eigen::Vector3d& velocity,
+                              const Eigen::Vector3d& reference, double vRef, ContactResult& out) const {
+    out.force_N.setZero();
+    out.moment_Nmm.setZero();
+    out.stiffness.fill(0.0);
+    out.frictionDamping.fill(0.0);
+    out.anyOnRim = false;
+    out.seatContact = false;
+    out.anyContact = false;
+    out.hooks.resize(_hooks.size());
+
+    Accumulator acc{placement.rotation.transpose(), reference, &out};
+
+    bool allSnapped = true;
+    for (size_t i = 0; i < _hooks.size(); ++i) {
+        evaluateHook(_hooks[i], placement, velocity, vRef, acc, out.hooks[i]);
+        allSnapped = allSnapped && out.hooks[i].snapped;
+    }
+    out.allSnapped = allSnapped;
+
+    const double hx = 0.5 * _part.body.length_x_mm, hy = 0.5 * _part.body.width_y_mm;
+    const Eigen::Vector3d zRow = placement.rotation.row(2).transpose();
+    int seatCorners = 0;
+    for (int sx = -1; sx <= 1; sx += 2) {
+        for (int sy = -1; sy <= 1; sy += 2) {
+            const Eigen::Vector3d bottom(sx * hx, sy * hy, 0.0);
+            const Eigen::Vector3d xb = placement.rotation * bottom + placement.translation_mm;
+            if (xb.z() >= 0.0) {
+                evaluatePlugPoint(xb, bottom, velocity, vRef, acc);
+                // The same wall edge where it passes the opening's lower chamfer edge: with the
+                // plug inside, a tilt presses the wall there rather than at the bottom corner.
+                const double rise = xb.z() - _bodyChamferHeight;
+                if (rise > 0.0 && rise < _part.body.plugHeight_mm) {
+                    const Eigen::Vector3d upper(sx * hx, sy * hy, -rise);
+                    evaluatePlugPoint(placement.rotation * upper + placement.translation_mm, upper, velocity,
+                                      vRef, acc);
+                }
+            }
+            // Seat face: the part's shoulder lands on the rim.
+            const Eigen::Vector3d seat(sx * hx, sy * hy, -_part.body.seatDepth_mm);
+            const double zs = zRow.dot(seat) + placement.translation_mm.z();
+            if (zs > -kSeatTolerance_mm) ++seatCorners;
+            if (zs > 0.0) {
+                const double kSeat = _part.female.seatStiffness_N_per_mm;
+                const double w = kSeat * zs;
+                Eigen::Vector3d f(0.0, 0.0, -w);
+                const Eigen::Vector2d vLat(velocity.x(), velocity.y());
+                const double speed = vLat.norm();
+                if (speed > 1e-9) {
+                    const double th = std::tanh(speed / vRef);
+                    f.x() -= _mu * w * th * vLat.x() / speed;
+                    f.y() -= _mu * w * th * vLat.y() / speed;
+                }
+                acc.addForce(f, seat);
+                acc.addStiffness(Eigen::Vector3d::UnitZ(), kSeat, seat, out.stiffness);
+                const double cf = _mu * w / vRef;
+                acc.addStiffness(Eigen::Vector3d::UnitX(), cf, seat, out.frictionDamping);
+                acc.addStiffness(Eigen::Vector3d::UnitY(), cf, seat, out.frictionDamping);
+            }
+        }
+    }
+    out.seatContact = seatCorners == 4;
+}
+
+} // namespace snapid::cell

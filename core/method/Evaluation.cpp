@@ -1,0 +1,114 @@
+#include "method/Evaluation.h"
+
+#include "method/Parallel.h"
+#include "method/Trainer.h"
+
+#include <cmath>
+
+namespace snapid {
+
+void ConfusionMatrix::add(int trueState, int predicted) {
+    if (trueState >= 1 && trueState <= 9 && predicted >= 1 && predicted <= 9)
+        ++counts[static_cast<size_t>(trueState - 1)][static_cast<size_t>(predicted - 1)];
+}
+
+namespace {
+
+bool sameOffset(const std::optional<Offset>& a, const std::optional<Offset>& b) {
+    if (!a || !b) return !a && !b;
+    return std::abs(a->dx_mm - b->dx_mm) < 1e-9 && std::abs(a->dtheta_z_deg - b->dtheta_z_deg) < 1e-9;
+}
+
+} // namespace
+
+EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
+                               const IdentifySettings& settings, int threads) {
+    EvaluationReport report;
+    report.trials.resize(dataset.trials.size());
+    parallelFor(static_cast<int>(dataset.trials.size()), threads, [&](int i) {
+        const Trial& trial = dataset.trials[static_cast<size_t>(i)];
+        TrialResult& r = report.trials[static_cast<size_t>(i)];
+        r.id = trial.id;
+        r.trueState = trial.state;
+        r.offset = trial.offset;
+        r.decision = identifyTrial(model, trial.phases, settings, trial.id);
+    });
+    auto& rates = report.rates;
+    for (const TrialResult& r : report.trials) {
+        if (!r.trueState) continue;
+        const int truth = *r.trueState;
+        const Decision& d = r.decision;
+        ++rates.trials;
+        const bool assemblyOk = d.assemblyState == truth;
+        const bool combinedOk = d.state == truth;
+        rates.assemblyCorrect += assemblyOk;
+        rates.combinedCorrect += combinedOk;
+        if (d.probed) {
+            ++rates.probed;
+            rates.improved += !assemblyOk && combinedOk;
+            rates.deteriorated += assemblyOk && !combinedOk;
+        }
+        const bool hasProbing = d.probingState.has_value();
+        if (hasProbing) {
+            ++rates.probingTrials;
+            rates.probingOnlyCorrect += *d.probingState == truth;
+        }
+        report.assemblyConfusion.add(truth, d.assemblyState);
+        report.combinedConfusion.add(truth, d.state);
+
+        OffsetRow* row = nullptr;
+        for (auto& existing : report.perOffset)
+            if (existing.state == truth && sameOffset(existing.offset, r.offset)) row = &existing;
+        if (!row) {
+            report.perOffset.push_back({truth, r.offset, 0, 0, 0, 0, 0});
+            row = &report.perOffset.back();
+        }
+        ++row->trials;
+        row->assemblyCorrect += assemblyOk;
+        row->combinedCorrect += combinedOk;
+        if (hasProbing) {
+            ++row->probingTrials;
+            row->probingOnlyCorrect += *d.probingState == truth;
+        }
+    }
+    return report;
+}
+
+std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
+                                   const std::vector<double>& tSpans,
+                                   const TrainingSettings& settings,
+                                   const IdentifySettings& identify,
+                                   const TrainingControl& control) {
+    std::vector<SweepPoint> sweep;
+    std::optional<Model> first;
+    for (double tSpan : tSpans) {
+        TrainingSettings s = settings;
+        s.tSpanSeconds = tSpan;
+        SweepPoint point;
+        point.tSpanSeconds = tSpan;
+        if (!first) {
+            point.model = trainModel(train, s, control);
+            first = point.model;
+        } else {
+            // Only the assembly tree depends on t_span; the probing trees are shared.
+            point.model = *first;
+            point.model.settings.tSpanSeconds = tSpan;
+            const PhaseTrainingData data =
+                phaseTrainingData(train, Phase::Assembly, tSpan, s.rateHz);
+            *point.model.phase(Phase::Assembly) = trainPhase(data, tSpan, s, control);
+        }
+        point.report = evaluateModel(point.model, valid, identify, control.threads);
+        sweep.push_back(std::move(point));
+    }
+    return sweep;
+}
+
+std::optional<double> recommendTSpan(const std::vector<SweepPoint>& sweep, double target) {
+    std::optional<double> best;
+    for (const auto& p : sweep)
+        if (p.report.rates.assemblyRate() + 1e-12 >= target && (!best || p.tSpanSeconds < *best))
+            best = p.tSpanSeconds;
+    return best;
+}
+
+} // namespace snapid

@@ -1,0 +1,87 @@
+// The paper's evaluation (Tables 1-5): success rates, confusion matrices, t_span sweeps.
+#pragma once
+
+#include "method/Dataset.h"
+#include "method/Identifier.h"
+#include "method/Model.h"
+#include "method/TreeBuilder.h"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace snapid {
+
+struct TrialResult {
+    std::string id;
+    std::optional<int> trueState;
+    std::optional<Offset> offset;
+    Decision decision;
+};
+
+/// Table 2-4 counts. Probing-only counts only trials with both probing phases.
+struct SuccessRates {
+    int trials = 0;             ///< labelled trials
+    int assemblyCorrect = 0;    ///< Table 2: assembly tree alone
+    int probingTrials = 0;      ///< labelled trials with both probing results
+    int probingOnlyCorrect = 0; ///< Table 3: the policy's probing choice alone
+    int combinedCorrect = 0;    ///< Table 4: probing only after an uncertain assembly
+    int probed = 0;             ///< trials whose assembly was uncertain and were probed
+    int improved = 0;           ///< wrong by assembly, right after probing
+    int deteriorated = 0;       ///< right by assembly, wrong after probing
+
+    double assemblyRate() const { return trials ? double(assemblyCorrect) / trials : 0.0; }
+    double probingOnlyRate() const { return probingTrials ? double(probingOnlyCorrect) / probingTrials : 0.0; }
+    double combinedRate() const { return trials ? double(combinedCorrect) / trials : 0.0; }
+};
+
+/// counts[true - 1][predicted - 1].
+struct ConfusionMatrix {
+    std::array<std::array<int, 9>, 9> counts{};
+    void add(int trueState, int predicted);
+};
+
+/// Table 5: one row per (state, offset) of the validation set.
+struct OffsetRow {
+    int state = 0;
+    std::optional<Offset> offset;
+    int trials = 0;
+    int assemblyCorrect = 0;
+    int probingTrials = 0;
+    int probingOnlyCorrect = 0;
+    int combinedCorrect = 0;
+};
+
+struct EvaluationReport {
+    std::vector<TrialResult> trials;
+    SuccessRates rates;
+    ConfusionMatrix assemblyConfusion;
+    ConfusionMatrix combinedConfusion;
+    std::vector<OffsetRow> perOffset;
+};
+
+/// Identifies every trial of `dataset` (in parallel over trials; the order of results is the
+/// dataset's) and, for labelled trials, scores the decisions.
+EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
+                               const IdentifySettings& settings, int threads = 0);
+
+/// One t_span of a sweep: the model trained at that t_span and its validation report.
+struct SweepPoint {
+    double tSpanSeconds = 0.0;
+    Model model;
+    EvaluationReport report;
+};
+
+/// Trains on `train` at every t_span in `tSpans` (the probing trees, which do not depend on it,
+/// are trained once and shared) and evaluates on `valid`.
+std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
+                                   const std::vector<double>& tSpans,
+                                   const TrainingSettings& settings,
+                                   const IdentifySettings& identify,
+                                   const TrainingControl& control = {});
+
+/// The earliest t_span whose assembly-only success rate reaches `target` (0..1), if any.
+std::optional<double> recommendTSpan(const std::vector<SweepPoint>& sweep, double target);
+
+} // namespace snapid

@@ -1,0 +1,125 @@
+#include "method/Trainer.h"
+
+#include "method/Error.h"
+#include "method/State.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <set>
+
+namespace snapid {
+
+PhaseTrainingData phaseTrainingData(const Dataset& dataset, Phase phase, double tSpanSeconds,
+                                    double rateHz) {
+    PhaseTrainingData data;
+    data.phase = phase;
+    data.dtSeconds = 1.0 / rateHz;
+    std::vector<Eigen::MatrixXd> perTrial;
+    for (const Trial& trial : dataset.trials) {
+        if (!trial.state || !trial.hasPhase(phase)) continue;
+        const std::string where = "trial " + trial.id + ", phase " + std::string(phaseKey(phase));
+        perTrial.push_back(resampleProfile(trial.phase(phase), tSpanSeconds, rateHz, where));
+        data.trialIds.push_back(trial.id);
+        data.states.push_back(*trial.state);
+    }
+    const int n = gridPointCount(tSpanSeconds, rateHz);
+    for (int j = 0; j < kChannelCount; ++j) {
+        auto& m = data.curves[static_cast<size_t>(j)];
+        m.resize(static_cast<Eigen::Index>(perTrial.size()), n);
+        for (size_t i = 0; i < perTrial.size(); ++i)
+            m.row(static_cast<Eigen::Index>(i)) = perTrial[i].col(j).transpose();
+    }
+    return data;
+}
+
+double shortestPhaseSeconds(const Dataset& dataset, Phase phase) {
+    double shortest = 0.0;
+    bool any = false;
+    for (const Trial& trial : dataset.trials) {
+        if (!trial.state || !trial.hasPhase(phase)) continue;
+        const double d = trial.phase(phase).durationSeconds();
+        shortest = any ? std::min(shortest, d) : d;
+        any = true;
+    }
+    return shortest;
+}
+
+double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSettings& settings) {
+    if (phase == Phase::Assembly) return settings.tSpanSeconds;
+    if (settings.probeTSpanSeconds) return *settings.probeTSpanSeconds;
+    // The paper uses the whole probing phase: the shortest one sets the common length, floored
+    // to the resampling grid so that every trial covers it.
+    const double shortest = std::min(shortestPhaseSeconds(dataset, Phase::ProbePx),
+                                     shortestPhaseSeconds(dataset, Phase::ProbeNx));
+    return std::floor(shortest * settings.rateHz + 1e-9) / settings.rateHz;
+}
+
+PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,
+                      const TrainingSettings& settings, const TrainingControl& control) {
+    std::set<int> states(data.states.begin(), data.states.end());
+    if (states.size() < 2)
+        throw DataError("phase " + std::string(phaseKey(data.phase)) +
+                        ": the labelled trials hold " + std::to_string(states.size()) +
+                        " state(s); a tree needs at least two");
+    TreeBuilder builder(data, settings, control);
+    PhaseModel pm;
+    pm.phase = data.phase;
+    pm.tSpanSeconds = tSpanSeconds;
+    pm.rateHz = settings.rateHz;
+    pm.globalFpca = builder.globalFpca();
+    pm.tree = builder.build();
+    return pm;
+}
+
+Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
+                 const TrainingControl& control) {
+    const auto started = std::chrono::steady_clock::now();
+    Model model;
+    model.settings = settings;
+    std::vector<Phase> phases{Phase::Assembly};
+    if (shortestPhaseSeconds(dataset, Phase::ProbePx) > 0 &&
+        shortestPhaseSeconds(dataset, Phase::ProbeNx) > 0)
+        phases = {Phase::Assembly, Phase::ProbePx, Phase::ProbeNx};
+    int labelled = 0;
+    for (const Trial& t : dataset.trials)
+        if (t.state) ++labelled;
+    if (labelled < 2)
+        throw DataError("dataset '" + dataset.name + "': " + std::to_string(labelled) +
+                        " labelled trial(s); training needs labelled trials (a \"state\" per trial)");
+    for (Phase phase : phases) {
+        const double tSpan = phaseTSpanSeconds(dataset, phase, settings);
+        if (tSpan <= 0)
+            throw DataError("phase " + std::string(phaseKey(phase)) + ": t_span must be positive");
+        const PhaseTrainingData data = phaseTrainingData(dataset, phase, tSpan, settings.rateHz);
+        model.phases.push_back(trainPhase(data, tSpan, settings, control));
+    }
+    if (model.phases.size() > 1 && !model.settings.probeTSpanSeconds)
+        model.settings.probeTSpanSeconds = model.phases[1].tSpanSeconds;
+    model.metadata.datasetName = dataset.name;
+    model.metadata.datasetDigest = datasetDigest(dataset);
+    model.metadata.trialCount = labelled;
+    model.metadata.createdUtc = utcNowIso8601();
+    model.metadata.snapidVersion = snapidVersionString();
+    model.metadata.trainingSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return model;
+}
+
+std::string utcNowIso8601() {
+    const std::time_t now = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+std::string snapidVersionString() {
+    std::string v = SNAPID_VERSION;
+    const std::string rev = SNAPID_GIT_REVISION;
+    if (!rev.empty()) v += " (" + rev + ")";
+    return v;
+}
+
+} // namespace snapid

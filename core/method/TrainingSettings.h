@@ -1,0 +1,43 @@
+// Every setting of model training (method.md): t_span, fPCA form and scope, selection, SVM.
+#pragma once
+
+#include "method/Fpca.h"
+#include "method/Svm.h"
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace snapid {
+
+enum class FpcaScope {
+    Node,   ///< fPCA fitted on the curves of the node's own states (Algorithm 1 as written)
+    Global, ///< one fit per phase and component
+};
+
+enum class Selection {
+    KFold,       ///< split selection by stratified k-fold (fast)
+    LeaveOneOut, ///< split selection by leave-one-out (the paper's, slow)
+};
+
+struct TrainingSettings {
+    double tSpanSeconds = 2.0;                    ///< assembly profile cut-off
+    std::optional<double> probeTSpanSeconds;      ///< default: the shortest probing phase
+    double rateHz = 100.0;                        ///< resampling grid
+    FpcaSettings fpca;
+    FpcaScope scope = FpcaScope::Node;
+    Selection selection = Selection::KFold;
+    int folds = 5;
+    uint64_t seed = 1;                            ///< folds and Platt's sigmoid
+    SvmSettings svm;
+    int keptCandidates = 24;                      ///< ranked candidate splits stored per node
+};
+
+std::string_view fpcaMethodKey(FpcaMethod m);   ///< "bspline" | "discrete"
+std::string_view fpcaScopeKey(FpcaScope s);     ///< "node" | "global"
+std::string_view selectionKey(Selection s);     ///< "kfold" | "loo"
+std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key);
+std::optional<FpcaScope> fpcaScopeFromKey(std::string_view key);
+std::optional<Selection> selectionFromKey(std::string_view key);
+
+} // namespace snapid

@@ -1,0 +1,13 @@
+# One Qt Test executable per suite; each links only snapid_cell (and through it snapid_core).
+function(snapid_cell_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE snapid_cell Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
+    SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+
+# Not a test: prints the per-state table of the paper's grid and the campaign timing.
+add_executable(cell_grid_report cell_grid_report.cpp)
+target_link_libraries(cell_grid_report PRIVATE snapid_cell)
