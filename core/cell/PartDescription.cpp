@@ -154,6 +154,8 @@ void validatePartDescription(const PartDescription& p, const std::string& where)
     requirePositive(f.latchWallHeight_mm, where, "female.latchWallHeight_mm");
     requireNonNegative(f.notchClearance_mm, where, "female.notchClearance_mm");
     requireNonNegative(f.notchChamfer_mm, where, "female.notchChamfer_mm");
+    requireOpenRange(f.ridgeSlope_deg, 0.0, 90.0, where, "female.ridgeSlope_deg");
+    requireNonNegative(f.ridgeHeight_mm, where, "female.ridgeHeight_mm");
     requirePositive(f.rimStiffness_N_per_mm, where, "female.rimStiffness_N_per_mm");
     requirePositive(f.wallStiffness_N_per_mm, where, "female.wallStiffness_N_per_mm");
     requirePositive(f.seatStiffness_N_per_mm, where, "female.seatStiffness_N_per_mm");
@@ -225,6 +227,8 @@ PartDescription partDescriptionFromJson(const nlohmann::json& doc, const std::st
     p.female.latchWallHeight_mm = number(fem, "latchWallHeight_mm", where, "female");
     p.female.notchClearance_mm = number(fem, "notchClearance_mm", where, "female");
     p.female.notchChamfer_mm = number(fem, "notchChamfer_mm", where, "female");
+    p.female.ridgeSlope_deg = number(fem, "ridgeSlope_deg", where, "female");
+    p.female.ridgeHeight_mm = number(fem, "ridgeHeight_mm", where, "female");
     p.female.rimStiffness_N_per_mm = number(fem, "rimStiffness_N_per_mm", where, "female");
     p.female.wallStiffness_N_per_mm = number(fem, "wallStiffness_N_per_mm", where, "female");
     p.female.seatStiffness_N_per_mm = number(fem, "seatStiffness_N_per_mm", where, "female");
@@ -287,6 +291,8 @@ nlohmann::json partDescriptionJson(const PartDescription& p) {
           {"latchWallHeight_mm", p.female.latchWallHeight_mm},
           {"notchClearance_mm", p.female.notchClearance_mm},
           {"notchChamfer_mm", p.female.notchChamfer_mm},
+          {"ridgeSlope_deg", p.female.ridgeSlope_deg},
+          {"ridgeHeight_mm", p.female.ridgeHeight_mm},
           {"rimStiffness_N_per_mm", p.female.rimStiffness_N_per_mm},
           {"wallStiffness_N_per_mm", p.female.wallStiffness_N_per_mm},
           {"seatStiffness_N_per_mm", p.female.seatStiffness_N_per_mm}}},

@@ -56,6 +56,8 @@ struct FemaleFixture {
     double latchWallHeight_mm = 1.3;      ///< vertical latch wall between chamfer and window (the lip)
     double notchClearance_mm = 0.08;      ///< hook side to notch side, each side, centred
     double notchChamfer_mm = 0.2;         ///< lead-in chamfer on the notch sides
+    double ridgeSlope_deg = 55.0;         ///< outer side of the latch/notch ridges, from the insertion axis
+    double ridgeHeight_mm = 0.6;          ///< depth of the floor beyond the ridges
     double rimStiffness_N_per_mm = 400.0; ///< contact stiffness of a hook or corner on the rim
     double wallStiffness_N_per_mm = 300.0;///< contact stiffness of plug wall / notch side contacts
     double seatStiffness_N_per_mm = 600.0;///< contact stiffness of each seat corner

@@ -21,6 +21,9 @@ double slideSign(double v, double vRef) { return std::tanh(v / vRef); }
 constexpr double kMaxAxialRatio = 20.0;
 constexpr double kMinDenominator = 1.0 / kMaxAxialRatio;
 
+// A landed hook counts as pushed back over its crest only beyond this.
+constexpr double kCrestHysteresis_mm = 0.02;
+
 // The part counts as seated when all four seat corners are within this of the rim.
 constexpr double kSeatTolerance_mm = 0.1;
 
@@ -42,6 +45,14 @@ struct SnapFitContact::Accumulator {
     Eigen::Matrix3d toPart; // female -> part frame (transpose of the placement rotation)
     Eigen::Vector3d reference;
     ContactResult* out;
+    const PartPlacement* placement;
+    Eigen::Vector3d velocity;        // of the reference point, female frame
+    Eigen::Vector3d angularVelocity; // female frame
+
+    // Sliding velocity of a part point (female frame): v_ref + w x R (x - ref).
+    Eigen::Vector3d pointVelocity(const Eigen::Vector3d& xPart) const {
+        return velocity + angularVelocity.cross(placement->rotation * (xPart - reference));
+    }
 
     void addForce(const Eigen::Vector3d& fFemale, const Eigen::Vector3d& xPart) {
         const Eigen::Vector3d f = toPart * fFemale;
@@ -49,17 +60,45 @@ struct SnapFitContact::Accumulator {
         out->moment_Nmm += (xPart - reference).cross(f);
         out->anyContact = true;
     }
-    // A contact that stiffens by k along `dirFemale` adds k d_i^2 to each translational DOF and
-    // k (l x d)_i^2 to each rotational one: the diagonal of k J^T d d^T J.
-    void addStiffness(const Eigen::Vector3d& dirFemale, double k, const Eigen::Vector3d& xPart,
-                      std::array<double, 6>& diag) {
-        if (!(k > 0.0)) return;
-        const Eigen::Vector3d d = toPart * dirFemale;
-        const Eigen::Vector3d m = (xPart - reference).cross(d);
-        for (int i = 0; i < 3; ++i) {
-            diag[i] += k * d[i] * d[i];
-            diag[3 + i] += k * m[i] * m[i];
+    // Linearisation of one contact: its force changes as df = -forceDir (gradient . dx) when its
+    // point moves by dx (female frame). With dx = u + r x l = J q (l = point - reference) and
+    // J^T v = (v, l x v), that adds (J^T forceDir)(J^T gradient)^T to -dF/dq.
+    void addCoupling(const Eigen::Vector3d& forceDirFemale, const Eigen::Vector3d& gradientFemale,
+                     const Eigen::Vector3d& xPart, Eigen::Matrix<double, 6, 6>& matrix) {
+        const Eigen::Vector3d l = xPart - reference;
+        const Eigen::Vector3d a = toPart * forceDirFemale;
+        const Eigen::Vector3d b = toPart * gradientFemale;
+        Eigen::Matrix<double, 6, 1> ja, jb;
+        ja << a, l.cross(a);
+        jb << b, l.cross(b);
+        matrix.noalias() += ja * jb.transpose();
+    }
+    // Regularised Coulomb friction of a flat contact carrying `normal` N against lateral sliding:
+    // f = -mu N tanh(|v|/vRef) v/|v| in the xy plane. Its exact velocity Jacobian goes into the
+    // damping matrix (along v: mu N sech^2/vRef; across: mu N tanh/|v|), so the implicit step
+    // neither chatters at rest nor over-brakes while sliding.
+    Eigen::Vector3d lateralFriction(double mu, double normal, double vRef, const Eigen::Vector3d& xPart) {
+        const Eigen::Vector3d pv = pointVelocity(xPart);
+        const Eigen::Vector2d v(pv.x(), pv.y());
+        const double speed = v.norm();
+        const double c0 = mu * normal / vRef;
+        if (speed < 1e-6 * vRef) {
+            addStiffness(Eigen::Vector3d::UnitX(), c0, xPart, out->frictionDamping);
+            addStiffness(Eigen::Vector3d::UnitY(), c0, xPart, out->frictionDamping);
+            return Eigen::Vector3d::Zero();
         }
+        const double th = std::tanh(speed / vRef);
+        const Eigen::Vector3d along(v.x() / speed, v.y() / speed, 0.0);
+        const Eigen::Vector3d across(-along.y(), along.x(), 0.0);
+        addStiffness(along, c0 * (1.0 - th * th), xPart, out->frictionDamping);
+        addStiffness(across, mu * normal * th / speed, xPart, out->frictionDamping);
+        return -mu * normal * th * along;
+    }
+    // A contact that pushes back by k per mm along `dirFemale` (force opposite to the motion).
+    void addStiffness(const Eigen::Vector3d& dirFemale, double k, const Eigen::Vector3d& xPart,
+                      Eigen::Matrix<double, 6, 6>& matrix) {
+        if (!(k > 0.0)) return;
+        addCoupling(dirFemale, k * dirFemale, xPart, matrix);
     }
 };
 
@@ -96,9 +135,12 @@ SnapFitContact::SnapFitContact(const PartDescription& part, ContactVariation var
     _openHalfY = 0.5 * part.body.width_y_mm + f.bodyClearance_mm;
     _bodyChamfer = f.bodyChamfer_mm;
     _bodyChamferHeight = f.bodyChamfer_mm / _tanChamfer;
-    // A point counts as resting on the rim only near the rim's level: contact forces keep real
-    // penetrations far below this.
-    _rimCaptureDepth = 1.0;
+    _ridgeSlope = rad(f.ridgeSlope_deg);
+    _tanRidgeSlope = std::tan(_ridgeSlope);
+    _ridgeHeight = f.ridgeHeight_mm;
+    // A point counts as resting on the rim only near the rim's level (or the floor beside the
+    // ridges): contact forces keep real penetrations far below this margin.
+    _rimCaptureDepth = _ridgeHeight + 3.0;
 
     for (const auto& hp : part.hooks) {
         HookFrame hf;
@@ -109,6 +151,7 @@ SnapFitContact::SnapFitContact(const PartDescription& part, ContactVariation var
         hf.latch = Eigen::Vector2d(hp.x_mm, hp.y_mm);
         _hooks.push_back(hf);
     }
+    _modes.assign(_hooks.size(), HookMode::Above);
 }
 
 double SnapFitContact::firstContactTipDepth_mm() const {
@@ -148,9 +191,14 @@ double SnapFitContact::hookProfile(double zeta, double* angle, int* facing, doub
     return -_leadInset;
 }
 
-void SnapFitContact::evaluateHook(const HookFrame& hook, const PartPlacement& placement,
-                                  const Eigen::Vector3d& velocity, double vRef, Accumulator& acc,
-                                  HookContactState& st) const {
+void SnapFitContact::commit(const ContactResult& result) {
+    for (size_t i = 0; i < _modes.size() && i < result.hooks.size(); ++i) _modes[i] = result.hooks[i].mode;
+}
+
+void SnapFitContact::resetModes() { std::fill(_modes.begin(), _modes.end(), HookMode::Above); }
+
+void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const PartPlacement& placement,
+                                  double vRef, Accumulator& acc, HookContactState& st) const {
     const Eigen::Vector3d tip = placement.rotation * hook.tip_part + placement.translation_mm;
     const Eigen::Vector2d rel(tip.x() - hook.latch.x(), tip.y() - hook.latch.y());
     const double dn = rel.x() * hook.normal.x() + rel.y() * hook.normal.y();
@@ -163,35 +211,88 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, const PartPlacement& pl
     st.tangentialOffset_mm = dt;
     st.tipDepth_mm = z;
     st.snapped = z - _zetaCrestEnd >= _zLip;
-    if (z < 0.0) return;
+    if (z < 0.0) {
+        st.mode = HookMode::Above;
+        return;
+    }
 
-    const double slide = slideSign(velocity.z(), vRef);
+    const double slide = slideSign(acc.pointVelocity(hook.tip_part).z(), vRef);
     const Eigen::Vector3d up(0.0, 0.0, -1.0);
 
-    // Landing on the rim: the leading edge is beyond the latch chamfer (too far out along the
-    // normal), or the hook's side is beyond the notch chamfer (too far along the wall). The contact
-    // is then flat: no face turns the push into a deflection, so the force climbs against the rim's
-    // stiffness -- the jam of physics-and-method.md §2.2.
-    if (z <= _rimCaptureDepth &&
-        (dn - _leadInset > _latchChamfer || std::abs(dt) > _notchClearance + _notchChamfer)) {
-        const double kRim = _part.female.rimStiffness_N_per_mm;
-        const double w = kRim * z;
-        Eigen::Vector3d f = -w * Eigen::Vector3d::UnitZ();
-        acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, hook.tip_part, acc.out->stiffness);
-        const Eigen::Vector2d vLat(velocity.x(), velocity.y());
-        const double speed = vLat.norm();
-        if (speed > 1e-9) {
-            const double th = std::tanh(speed / vRef);
-            f.x() -= _mu * w * th * vLat.x() / speed;
-            f.y() -= _mu * w * th * vLat.y() / speed;
-        }
-        const double cf = _mu * w / vRef;
-        acc.addStiffness(Eigen::Vector3d::UnitX(), cf, hook.tip_part, acc.out->frictionDamping);
-        acc.addStiffness(Eigen::Vector3d::UnitY(), cf, hook.tip_part, acc.out->frictionDamping);
-        acc.addForce(f, hook.tip_part);
-        acc.out->anyOnRim = true;
-        st.axialForce_N = w;
+    // Landing on a ridge: the leading edge is beyond the crest of the latch chamfer (too far out
+    // along the normal), or the hook's side is beyond the crest of the notch chamfer (too far along
+    // the wall). Nothing then steers the hook in: it lands on the ridge's outer slope, slides
+    // outward and down it to the floor, and the force climbs against the rim's stiffness -- the jam
+    // of physics-and-method.md §2.2. While it slides, the slope pushes the part further away from
+    // alignment, which is why a jam shows the offset's sign in the lateral forces and torques.
+    const double overNormal = dn - _leadInset - _latchChamfer;
+    const double overSide = std::abs(dt) - _notchClearance - _notchChamfer;
+    const bool beyondCrest = overNormal > 0.0 || overSide > 0.0;
+    // Coming down from above the rim decides between latch and ridge; a landed hook re-enters only
+    // once pushed clearly back over the crest (hysteresis against chatter on the knife edge).
+    // (Below the rim the ridge's slope itself keeps a landed hook outside: it can only climb back
+    // over the crest, i.e. re-enter at the rim's level.)
+    if (mode == HookMode::Above) mode = beyondCrest ? HookMode::Landed : HookMode::Entered;
+    else if (mode == HookMode::Landed && z < kCrestHysteresis_mm && overNormal < -kCrestHysteresis_mm &&
+             overSide < -kCrestHysteresis_mm)
+        mode = HookMode::Entered;
+    if (mode == HookMode::Landed && z > _rimCaptureDepth) mode = HookMode::Entered;
+    st.mode = mode;
+    if (mode == HookMode::Landed) {
+        // One contact whose outward direction blends both overlaps, so that it turns continuously
+        // when the hook is beyond both crests (at the corner where latch and notch ridges meet).
+        const Eigen::Vector3d overVector = std::max(0.0, overNormal) * hook.normal +
+                                           std::max(0.0, overSide) * (dt > 0.0 ? 1.0 : -1.0) * hook.tangent;
+        const double over = overVector.norm();
         st.phase = HookPhase::OnRim;
+        acc.out->anyOnRim = true;
+        if (over <= 0.0) { // on the crest itself: flat
+            if (z > 0.0) {
+                const double kRim = _part.female.rimStiffness_N_per_mm;
+                const double w = kRim * z;
+                acc.addForce(w * up + acc.lateralFriction(_mu, w, vRef, hook.tip_part), hook.tip_part);
+                acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, hook.tip_part, acc.out->stiffness);
+                st.axialForce_N = w;
+            }
+            return;
+        }
+        const Eigen::Vector3d outward = overVector / over;
+        const double kRim = _part.female.rimStiffness_N_per_mm;
+        // The outer slope is a plane through the crest, descending outward at ridgeSlope from the
+        // insertion axis; the floor lies ridgeHeight below the rim. A penalty spring normal to each
+        // face plus regularised Coulomb friction along it (against the contact point's sliding):
+        // unlike a fixed wedge ratio this stays well-posed when the hook comes to rest on the slope.
+        // Near the foot both faces may press (a concave corner): no switching between them.
+        const double sinS = std::sin(_ridgeSlope), cosS = std::cos(_ridgeSlope);
+        const Eigen::Vector3d slopeNormal = cosS * outward - sinS * Eigen::Vector3d::UnitZ(); // out of the ridge
+        const Eigen::Vector3d slopeDown = sinS * outward + cosS * Eigen::Vector3d::UnitZ();
+        const double slopeDepth = z * sinS - over * cosS;
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        double axial = 0.0, push = 0.0;
+        if (slopeDepth > 0.0) {
+            const double n = kRim * slopeDepth;
+            const double vSlide = acc.pointVelocity(hook.tip_part).dot(slopeDown);
+            const double th = std::tanh(vSlide / vRef);
+            const Eigen::Vector3d fs = n * slopeNormal - _mu * n * th * slopeDown;
+            f += fs;
+            axial += -fs.z();
+            push += fs.dot(outward);
+            acc.addStiffness(slopeNormal, kRim, hook.tip_part, acc.out->stiffness);
+            acc.addStiffness(slopeDown, _mu * n * (1.0 - th * th) / vRef, hook.tip_part, acc.out->frictionDamping);
+        }
+        const double floorDepth = z - _ridgeHeight;
+        if (floorDepth > 0.0) {
+            const double n = kRim * floorDepth;
+            const Eigen::Vector3d ff = n * up + acc.lateralFriction(_mu, n, vRef, hook.tip_part);
+            f += ff;
+            axial += n;
+            push += ff.dot(outward);
+            acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, hook.tip_part, acc.out->stiffness);
+        }
+        if (slopeDepth > 0.0 || floorDepth > 0.0) acc.addForce(f, hook.tip_part);
+        st.axialForce_N = axial;
+        st.lateralForce_N = -push * outward.dot(hook.normal);
+        st.tangentialForce_N = std::abs(push * outward.dot(hook.tangent));
         return;
     }
 
@@ -250,9 +351,9 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, const PartPlacement& pl
         }
         axial = lateral * ratio;
         acc.addForce(-lateral * hook.normal + axial * up, hook.tip_part);
-        acc.addStiffness(hook.normal, kLateral, hook.tip_part, acc.out->stiffness);
-        acc.addStiffness(Eigen::Vector3d::UnitZ(), std::max(0.0, kLateral * bestSlope * ratio),
-                         hook.tip_part, acc.out->stiffness);
+        // f = P (-N + ratio up) with dP = k (N + slope z) . dx
+        acc.addCoupling(hook.normal - ratio * up, kLateral * (hook.normal + bestSlope * Eigen::Vector3d::UnitZ()),
+                        hook.tip_part, acc.out->stiffness);
         // dW/dv = P mu / den^2 * dslide/dv (see axialForceRatio): friction acts as a damper.
         const double cf = lateral * _mu / (den * den) * (1.0 - slide * slide) / vRef;
         acc.addStiffness(Eigen::Vector3d::UnitZ(), cf, hook.tip_part, acc.out->frictionDamping);
@@ -275,10 +376,10 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, const PartPlacement& pl
         axial += w;
         const double sign = dt > 0.0 ? 1.0 : -1.0;
         acc.addForce(-sign * sideForce * hook.tangent + w * up, hook.tip_part);
-        acc.addStiffness(hook.tangent, _kTangential, hook.tip_part, acc.out->stiffness);
-        if (onChamfer)
-            acc.addStiffness(Eigen::Vector3d::UnitZ(), _kTangential * _tanChamfer * std::max(0.0, ratio),
-                             hook.tip_part, acc.out->stiffness);
+        const Eigen::Vector3d side = sign * hook.tangent;
+        acc.addCoupling(side - ratio * up,
+                        _kTangential * (side + (onChamfer ? _tanChamfer : 0.0) * Eigen::Vector3d::UnitZ()),
+                        hook.tip_part, acc.out->stiffness);
         acc.addStiffness(Eigen::Vector3d::UnitZ(), sideForce * _mu / (den * den) * (1.0 - slide * slide) / vRef,
                          hook.tip_part, acc.out->frictionDamping);
     }
@@ -298,8 +399,7 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, const PartPlacement& pl
 // A corner of the plug (or a point of its wall at the opening's edge) against the opening: the
 // lead-in chamfer steers it (W from the wedge relation), the vertical wall only rubs (W = mu F),
 // and beyond the chamfer it rests on the rim.
-void SnapFitContact::evaluatePlugPoint(const Eigen::Vector3d& x, const Eigen::Vector3d& xPart,
-                                       const Eigen::Vector3d& velocity, double vRef,
+void SnapFitContact::evaluatePlugPoint(const Eigen::Vector3d& x, const Eigen::Vector3d& xPart, double vRef,
                                        Accumulator& acc) const {
     const double z = x.z();
     if (z < 0.0) return;
@@ -308,23 +408,13 @@ void SnapFitContact::evaluatePlugPoint(const Eigen::Vector3d& x, const Eigen::Ve
         (std::abs(x.x()) > _openHalfX + _bodyChamfer || std::abs(x.y()) > _openHalfY + _bodyChamfer)) {
         const double kRim = _part.female.rimStiffness_N_per_mm;
         const double w = kRim * z;
-        Eigen::Vector3d f = w * up;
-        const Eigen::Vector2d vLat(velocity.x(), velocity.y());
-        const double speed = vLat.norm();
-        if (speed > 1e-9) {
-            const double th = std::tanh(speed / vRef);
-            f.x() -= _mu * w * th * vLat.x() / speed;
-            f.y() -= _mu * w * th * vLat.y() / speed;
-        }
+        Eigen::Vector3d f = w * up + acc.lateralFriction(_mu, w, vRef, xPart);
         acc.addForce(f, xPart);
         acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, xPart, acc.out->stiffness);
-        const double cf = _mu * w / vRef;
-        acc.addStiffness(Eigen::Vector3d::UnitX(), cf, xPart, acc.out->frictionDamping);
-        acc.addStiffness(Eigen::Vector3d::UnitY(), cf, xPart, acc.out->frictionDamping);
         acc.out->anyOnRim = true;
         return;
     }
-    const double slide = slideSign(velocity.z(), vRef);
+    const double slide = slideSign(acc.pointVelocity(xPart).z(), vRef);
     const bool onChamfer = z < _bodyChamferHeight;
     const double widen = onChamfer ? _bodyChamfer * (1.0 - z / _bodyChamferHeight) : 0.0;
     const double kWall = _part.female.wallStiffness_N_per_mm;
@@ -339,31 +429,30 @@ void SnapFitContact::evaluatePlugPoint(const Eigen::Vector3d& x, const Eigen::Ve
         Eigen::Vector3d dir = Eigen::Vector3d::Zero();
         dir[axis] = x[axis] > 0.0 ? 1.0 : -1.0;
         acc.addForce(-lateral * dir + lateral * ratio * up, xPart);
-        acc.addStiffness(dir, kWall, xPart, acc.out->stiffness);
-        if (onChamfer)
-            acc.addStiffness(Eigen::Vector3d::UnitZ(), kWall * _tanChamfer * std::max(0.0, ratio), xPart,
-                             acc.out->stiffness);
+        acc.addCoupling(dir - ratio * up, kWall * (dir + (onChamfer ? _tanChamfer : 0.0) * Eigen::Vector3d::UnitZ()),
+                        xPart, acc.out->stiffness);
         acc.addStiffness(Eigen::Vector3d::UnitZ(), lateral * _mu / (den * den) * (1.0 - slide * slide) / vRef,
                          xPart, acc.out->frictionDamping);
     }
 }
 
 void SnapFitContact::evaluate(const PartPlacement& placement, const Eigen::Vector3d& velocity,
-                              const Eigen::Vector3d& reference, double vRef, ContactResult& out) const {
+                              const Eigen::Vector3d& angularVelocity, const Eigen::Vector3d& reference,
+                              double vRef, ContactResult& out) const {
     out.force_N.setZero();
     out.moment_Nmm.setZero();
-    out.stiffness.fill(0.0);
-    out.frictionDamping.fill(0.0);
+    out.stiffness.setZero();
+    out.frictionDamping.setZero();
     out.anyOnRim = false;
     out.seatContact = false;
     out.anyContact = false;
     out.hooks.resize(_hooks.size());
 
-    Accumulator acc{placement.rotation.transpose(), reference, &out};
+    Accumulator acc{placement.rotation.transpose(), reference, &out, &placement, velocity, angularVelocity};
 
     bool allSnapped = true;
     for (size_t i = 0; i < _hooks.size(); ++i) {
-        evaluateHook(_hooks[i], placement, velocity, vRef, acc, out.hooks[i]);
+        evaluateHook(_hooks[i], _modes[i], placement, vRef, acc, out.hooks[i]);
         allSnapped = allSnapped && out.hooks[i].snapped;
     }
     out.allSnapped = allSnapped;
@@ -376,14 +465,13 @@ void SnapFitContact::evaluate(const PartPlacement& placement, const Eigen::Vecto
             const Eigen::Vector3d bottom(sx * hx, sy * hy, 0.0);
             const Eigen::Vector3d xb = placement.rotation * bottom + placement.translation_mm;
             if (xb.z() >= 0.0) {
-                evaluatePlugPoint(xb, bottom, velocity, vRef, acc);
+                evaluatePlugPoint(xb, bottom, vRef, acc);
                 // The same wall edge where it passes the opening's lower chamfer edge: with the
                 // plug inside, a tilt presses the wall there rather than at the bottom corner.
                 const double rise = xb.z() - _bodyChamferHeight;
                 if (rise > 0.0 && rise < _part.body.plugHeight_mm) {
                     const Eigen::Vector3d upper(sx * hx, sy * hy, -rise);
-                    evaluatePlugPoint(placement.rotation * upper + placement.translation_mm, upper, velocity,
-                                      vRef, acc);
+                    evaluatePlugPoint(placement.rotation * upper + placement.translation_mm, upper, vRef, acc);
                 }
             }
             // Seat face: the part's shoulder lands on the rim.
@@ -393,19 +481,9 @@ void SnapFitContact::evaluate(const PartPlacement& placement, const Eigen::Vecto
             if (zs > 0.0) {
                 const double kSeat = _part.female.seatStiffness_N_per_mm;
                 const double w = kSeat * zs;
-                Eigen::Vector3d f(0.0, 0.0, -w);
-                const Eigen::Vector2d vLat(velocity.x(), velocity.y());
-                const double speed = vLat.norm();
-                if (speed > 1e-9) {
-                    const double th = std::tanh(speed / vRef);
-                    f.x() -= _mu * w * th * vLat.x() / speed;
-                    f.y() -= _mu * w * th * vLat.y() / speed;
-                }
+                const Eigen::Vector3d f = Eigen::Vector3d(0.0, 0.0, -w) + acc.lateralFriction(_mu, w, vRef, seat);
                 acc.addForce(f, seat);
                 acc.addStiffness(Eigen::Vector3d::UnitZ(), kSeat, seat, out.stiffness);
-                const double cf = _mu * w / vRef;
-                acc.addStiffness(Eigen::Vector3d::UnitX(), cf, seat, out.frictionDamping);
-                acc.addStiffness(Eigen::Vector3d::UnitY(), cf, seat, out.frictionDamping);
             }
         }
     }

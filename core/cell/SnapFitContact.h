@@ -22,6 +22,10 @@ enum class HookPhase {
     OnRim,     ///< landed on the rim beside the latch or notch: jammed
 };
 
+/// Where a hook is relative to its latch. A hook below the rim cannot pass through the ridge, so
+/// the mode only changes above the rim, or when a landed hook is pushed back over the crest.
+enum class HookMode { Above, Entered, Landed };
+
 /// Name of a phase for logs and the viewer: "free", "entering", ...
 const char* hookPhaseName(HookPhase phase);
 
@@ -37,6 +41,7 @@ struct HookContactState {
     double tangentialForce_N = 0.0;   ///< notch side force on the hook (magnitude)
     HookPhase phase = HookPhase::Free;
     bool snapped = false;             ///< the crest has passed the latch lip
+    HookMode mode = HookMode::Above;  ///< the mode after this evaluation (see SnapFitContact::commit)
 };
 
 /// Rigid placement of the part in the female frame: x_female = rotation * x_part + translation.
@@ -52,8 +57,11 @@ struct PartPlacement {
 struct ContactResult {
     Eigen::Vector3d force_N = Eigen::Vector3d::Zero();     ///< on the part, part frame
     Eigen::Vector3d moment_Nmm = Eigen::Vector3d::Zero();  ///< about the reference point
-    std::array<double, 6> stiffness{};       ///< diagonal estimate, N/mm and N mm/rad
-    std::array<double, 6> frictionDamping{}; ///< diagonal, N s/mm and N mm s/rad
+    /// -dF/dq for the compliance coordinates q = (u in mm, r in rad) about the reference point:
+    /// N/mm, N/rad, N mm/mm, N mm/rad blocks (not symmetric: inclined faces couple push and feed).
+    Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();
+    /// -dF/d(dq/dt) of the regularised friction, same layout (N s/mm ...).
+    Eigen::Matrix<double, 6, 6> frictionDamping = Eigen::Matrix<double, 6, 6>::Zero();
     std::vector<HookContactState> hooks;
     bool anyOnRim = false;      ///< a hook or plug corner rests on the rim
     bool seatContact = false;   ///< all four seat corners on the rim (within 0.1 mm): seated
@@ -85,11 +93,17 @@ public:
     /// skip contact evaluation while the part is clearly above the fixture.
     double lowestDepth_mm(const PartPlacement& placement) const;
 
-    /// Evaluates every contact. `velocity_mm_s` is the part's translational velocity in the female
-    /// frame (friction direction); `reference_part_mm` the point moments are taken about.
+    /// Evaluates every contact. `velocity_mm_s` (at the reference point) and `angularVelocity_rad_s`
+    /// are the part's motion in the female frame: friction opposes each contact point's own
+    /// sliding velocity. Moments are taken about `reference_part_mm`.
     void evaluate(const PartPlacement& placement, const Eigen::Vector3d& velocity_mm_s,
-                  const Eigen::Vector3d& reference_part_mm, double frictionSpeed_mm_s,
-                  ContactResult& out) const;
+                  const Eigen::Vector3d& angularVelocity_rad_s, const Eigen::Vector3d& reference_part_mm,
+                  double frictionSpeed_mm_s, ContactResult& out) const;
+
+    /// Adopts the hook modes of an evaluation as the state for the next one (the world calls this
+    /// once per physics step; evaluations for display do not).
+    void commit(const ContactResult& result);
+    void resetModes();
 
     /// Depth of the tip at which the crest passes the latch lip (hook snapped), and at which the
     /// catch has fully cleared it.
@@ -108,15 +122,15 @@ private:
     };
     struct Accumulator;
 
-    void evaluateHook(const HookFrame& hook, const PartPlacement& placement,
-                      const Eigen::Vector3d& velocity, double vRef, Accumulator& acc,
-                      HookContactState& state) const;
-    void evaluatePlugPoint(const Eigen::Vector3d& x_female, const Eigen::Vector3d& x_part,
-                           const Eigen::Vector3d& velocity, double vRef, Accumulator& acc) const;
+    void evaluateHook(const HookFrame& hook, HookMode mode, const PartPlacement& placement, double vRef,
+                      Accumulator& acc, HookContactState& state) const;
+    void evaluatePlugPoint(const Eigen::Vector3d& x_female, const Eigen::Vector3d& x_part, double vRef,
+                           Accumulator& acc) const;
     double hookProfile(double zeta, double* angle, int* facing, double* slope) const;
 
     PartDescription _part;
     std::vector<HookFrame> _hooks;
+    std::vector<HookMode> _modes;
     double _mu;
     double _kArm;
     double _kTangential;
@@ -128,6 +142,7 @@ private:
     double _notchClearance, _notchChamfer, _notchChamferHeight;
     // plug opening
     double _openHalfX, _openHalfY, _bodyChamfer, _bodyChamferHeight;
+    double _ridgeSlope, _tanRidgeSlope, _ridgeHeight;
     double _rimCaptureDepth;
 };
 

@@ -115,10 +115,15 @@ SimulatedTrial runSnapTrial(VirtualCellWorld& world, const std::string& id, cons
         result.trial.phases[snapid::Phase::ProbeNx] =
             recordMove(world, recorder, {-s.probeTravel_mm, 0.0, 0.0}, probe, s.probeRecord_s, s.recordMargin_s);
         world.moveRelative({s.probeTravel_mm, 0.0, 0.0}, probe);
-        world.moveRelative({0.0, 0.0, s.probeBackoff_mm}, probe);
 
+        double travel_mm = s.probeBackoff_mm + s.completionTravel_mm;
+        if (s.completionStart == CompletionStart::StartPose) {
+            world.moveToStartPose(offset, approach);
+            world.dwell(s.settle_s);
+            travel_mm = s.assemblyTravel_mm + s.completionTravel_mm;
+        }
         recorder.start(world.time_s());
-        const MoveResult completion = world.moveRelative({0.0, 0.0, s.completionTravel_mm}, assembly);
+        const MoveResult completion = world.moveRelative({0.0, 0.0, travel_mm}, assembly);
         world.advance(s.recordMargin_s);
         result.diagnostics.completion = recorder.stop();
         result.diagnostics.completionStoppedOnForce = completion.stoppedOnForce;

@@ -13,6 +13,16 @@
 
 namespace snapid::cell {
 
+/// Where the completing insertion after probing starts.
+enum class CompletionStart {
+    /// Back to the start pose (the part lifts off, the compliance relaxes), then the whole insertion
+    /// again: the outcome is the offset's own. Default: a part jammed on the rim is still pressed
+    /// onto it after the 1 mm back-off, and the probing moves can drag it over its latch.
+    StartPose,
+    /// Straight on from where probing left the part (down the 1 mm back-off and onwards).
+    ProbePose,
+};
+
 /// method.md "The cell and the task"; the defaults reproduce the paper's motion.
 struct TrialProcedureSettings {
     bool probing = true;                  ///< record probe_px / probe_nx before completing
@@ -30,6 +40,7 @@ struct TrialProcedureSettings {
     double probeRecord_s = 1.1;           ///< each probing phase covers at least this
     double recordMargin_s = 0.03;         ///< extra samples after each phase
     double completionTravel_mm = 3.5;     ///< the final +z move (or beyond the 6 mm without probing)
+    CompletionStart completionStart = CompletionStart::StartPose;
     double forceLimit_N = 150.0;          ///< every contact move stops when the zeroed |F| reaches it
     StateDeadZone deadZone;
 };
@@ -43,7 +54,7 @@ struct TrialDiagnostics {
     bool completionStoppedOnForce = false;
     std::optional<double> firstContact_s; ///< from the start of the assembly motion
     std::optional<double> snap_s;         ///< all hooks snapped, from the start of the assembly motion
-    snapid::Profile completion;     ///< the completing +z move, from its start (with probing)
+    snapid::Profile completion;     ///< the completing insertion, from its start (with probing)
     std::vector<HookContactState> finalHooks;
     std::uint64_t seed = 0;
 };

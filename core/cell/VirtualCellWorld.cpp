@@ -77,6 +77,9 @@ void VirtualCellWorld::resetPart(std::uint64_t trialSeed) {
                                       0.0);
     _graspYaw_rad = rad(random.normal(0.0, v.graspYaw_deg) + random.normal(0.0, v.startRepeatability_deg));
 
+    // Start the trial on the sensor's sample grid, so a trial's samples do not depend on what the
+    // world did before (the clock itself keeps running).
+    _step = (_step + _stepsPerSample - 1) / _stepsPerSample * _stepsPerSample;
     _contact = SnapFitContact(_part, variation);
     _compliance.reset();
     _move.reset();
@@ -195,7 +198,8 @@ PartPlacement VirtualCellWorld::partPlacement() const {
 
 void VirtualCellWorld::refreshContact() const {
     if (_contactFresh) return;
-    _contact.evaluate(partPlacement(), _tcp.rotation * _compliance.partVelocity_mm_s(), _compliance.centre_mm(),
+    _contact.evaluate(partPlacement(), _tcp.rotation * _compliance.partVelocity_mm_s(),
+                      _tcp.rotation * _compliance.angularRate_rad_s(), _compliance.centre_mm(),
                       _settings.frictionSpeed_mm_s, _lastContact);
     _contactFresh = true;
 }
@@ -244,14 +248,30 @@ void VirtualCellWorld::stepOnce() {
     const Eigen::Vector3d toolVelocityTool = _tcp.rotation.transpose() * toolVelocity;
     const PartPlacement placement = partPlacement();
     if (_contact.lowestDepth_mm(placement) > -kContactMargin_mm) {
-        _contact.evaluate(placement, _tcp.rotation * _compliance.partVelocity_mm_s(), _compliance.centre_mm(),
-                          _settings.frictionSpeed_mm_s, _lastContact);
-        _compliance.step(_lastContact, dt, toolVelocityTool);
+        // Friction depends on the velocity at the end of the step: evaluate, solve, and evaluate
+        // again at the velocity found (Newton on the implicit friction).
+        WristCompliance::Vector6 guess = _compliance.velocity();
+        WristCompliance::Vector6 increment;
+        const int passes = std::max(1, _settings.frictionIterations);
+        for (int pass = 0; pass < passes; ++pass) {
+            _contact.evaluate(placement, _tcp.rotation * guess.head<3>(), _tcp.rotation * guess.tail<3>(),
+                              _compliance.centre_mm(), _settings.frictionSpeed_mm_s, _lastContact);
+            increment = _compliance.solveStep(_lastContact, dt, toolVelocityTool, guess);
+            const WristCompliance::Vector6 next = _compliance.velocityAfter(increment, dt, toolVelocityTool);
+            // Friction only changes where the sliding velocity does: once the new velocity agrees
+            // with the one the friction was evaluated at, another pass would change nothing.
+            const double change = (next.head<3>() - guess.head<3>()).cwiseAbs().maxCoeff();
+            guess = next;
+            if (!_lastContact.anyContact || change < 0.05 * _settings.frictionSpeed_mm_s) break;
+        }
+        _contact.commit(_lastContact);
+        _compliance.apply(increment, dt, toolVelocityTool);
         const double now = time_s() + dt;
         if (_lastContact.anyContact && !_firstContactTime) _firstContactTime = now;
         if (_lastContact.anyOnRim) _jammedSinceReset = true;
         if (_lastContact.allSnapped && !_snapTime) _snapTime = now;
     } else {
+        _contact.resetModes();
         _compliance.relax(dt, toolVelocityTool);
     }
     _contactFresh = false;

@@ -76,7 +76,8 @@ struct VirtualCellSettings {
     JointLimits jointLimits;
     TrialVariationSettings variation;
     double physicsStep_s = 0.001;
-    double frictionSpeed_mm_s = 0.1; ///< friction is regularised over +- this sliding speed
+    double frictionSpeed_mm_s = 1.0; ///< friction is regularised over +- this sliding speed
+    int frictionIterations = 3;      ///< Newton passes on the implicit friction per step in contact
 };
 
 struct MoveOptions {

@@ -1,5 +1,7 @@
 #include "cell/WristCompliance.h"
 
+#include <Eigen/LU>
+
 #include <cmath>
 
 namespace snapid::cell {
@@ -36,23 +38,56 @@ PartPlacement WristCompliance::placement(const Eigen::Matrix3d& toolRotation,
     return p;
 }
 
-void WristCompliance::step(const ContactResult& contact, double dt, const Eigen::Vector3d& toolVelocity) {
-    const double f[6] = {contact.force_N.x(), contact.force_N.y(), contact.force_N.z(),
-                         contact.moment_Nmm.x(), contact.moment_Nmm.y(), contact.moment_Nmm.z()};
-    // Friction is linearised about the last part velocity: F(v_new) ~ F(v_old) - Cf (v_new - v_old),
-    // with v_new = tool velocity + dq/dt. Solving 0 = F - Kc dq - Cf(...) - K(q + dq) - D dq/dt per
-    // DOF gives the update below (the diagonal of a Newton step when D -> 0).
+WristCompliance::Vector6 WristCompliance::solveStep(const ContactResult& contact, double dt,
+                                                    const Eigen::Vector3d& toolVelocity,
+                                                    const Vector6& velocityGuess) const {
+    using Matrix6 = Eigen::Matrix<double, 6, 6>;
+    Vector6 f, k, d, q, vTool;
+    f << contact.force_N, contact.moment_Nmm;
     for (int i = 0; i < 6; ++i) {
-        const double cf = contact.frictionDamping[i];
-        const double vTool = i < 3 ? toolVelocity[i] : 0.0;
-        const double vOld = i < 3 ? _partVelocity[i] : _qdot[i];
-        const double rhs = dt * (f[i] - _k[i] * _q[i] - cf * (vTool - vOld));
-        const double lhs = _d[i] + cf + dt * (_k[i] + contact.stiffness[i]);
-        const double dq = rhs / lhs;
-        _q[i] += dq;
-        _qdot[i] = dq / dt;
+        k[i] = _k[i];
+        d[i] = _d[i];
+        q[i] = _q[i];
+        vTool[i] = i < 3 ? toolVelocity[i] : 0.0;
+    }
+    // Massless part: 0 = F(q, v) - K q - D dq/dt. Linearly implicit Euler with the contact's
+    // Jacobians: F(q + dq, v_new) ~ F(q, v_g) - Kc dq - Cf (v_new - v_g), v_new = v_tool + dq/dt
+    // (rotation: dq/dt alone), so
+    //   (D + Cf + dt (K + Kc)) dq = dt (F - K q - Cf (v_tool - v_g)).
+    // Stiff rim contacts and inclined faces (which couple the push and the feed) stay stable at a
+    // millisecond step; with D -> 0 this is a Newton step towards the quasi-static equilibrium.
+    // Re-linearising the friction at the new velocity (v_g) and solving again is Newton's method
+    // on the implicit friction; the world does that a few times per step.
+    const Matrix6& cf = contact.frictionDamping;
+    Matrix6 lhs = cf + dt * contact.stiffness;
+    lhs.diagonal() += d + dt * k;
+    const Vector6 rhs = dt * (f - k.cwiseProduct(q) - cf * (vTool - velocityGuess));
+    return lhs.partialPivLu().solve(rhs);
+}
+
+WristCompliance::Vector6 WristCompliance::velocityAfter(const Vector6& dq, double dt,
+                                                        const Eigen::Vector3d& toolVelocity) const {
+    Vector6 v = dq / dt;
+    v.head<3>() += toolVelocity;
+    return v;
+}
+
+WristCompliance::Vector6 WristCompliance::velocity() const {
+    Vector6 v;
+    v << _partVelocity, _qdot[3], _qdot[4], _qdot[5];
+    return v;
+}
+
+void WristCompliance::apply(const Vector6& dq, double dt, const Eigen::Vector3d& toolVelocity) {
+    for (int i = 0; i < 6; ++i) {
+        _q[i] += dq[i];
+        _qdot[i] = dq[i] / dt;
     }
     _partVelocity = toolVelocity + Eigen::Vector3d(_qdot[0], _qdot[1], _qdot[2]);
+}
+
+void WristCompliance::step(const ContactResult& contact, double dt, const Eigen::Vector3d& toolVelocity) {
+    apply(solveStep(contact, dt, toolVelocity, velocity()), dt, toolVelocity);
 }
 
 void WristCompliance::relax(double dt, const Eigen::Vector3d& toolVelocity) {

@@ -41,8 +41,21 @@ public:
     /// Where the part is for a tool pose (female frame, mm) and the current displacement.
     PartPlacement placement(const Eigen::Matrix3d& toolRotation, const Eigen::Vector3d& toolPosition_mm) const;
 
-    /// Advances by dt against `contact` (evaluated at the current displacement). `toolVelocity`
-    /// is the commanded tool velocity at the end of the step, in the tool frame (mm/s).
+    using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+    /// The displacement increment of one step against `contact` (evaluated at the current
+    /// displacement, its friction at the velocity `velocityGuess`: part translation in the tool
+    /// frame, mm/s, and rotation rate, rad/s). `toolVelocity` is the commanded tool velocity at the
+    /// end of the step (tool frame). Does not change the state.
+    Vector6 solveStep(const ContactResult& contact, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s,
+                      const Vector6& velocityGuess) const;
+    /// The part velocity (tool frame translation + rotation rate) an increment implies.
+    Vector6 velocityAfter(const Vector6& increment, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s) const;
+    /// The current part velocity in the same layout.
+    Vector6 velocity() const;
+    /// Commits an increment.
+    void apply(const Vector6& increment, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s);
+    /// solveStep at the current velocity, then apply.
     void step(const ContactResult& contact, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s);
 
     /// Relaxes with no contact (exact for a linear spring-damper).
@@ -54,6 +67,8 @@ public:
 
     /// Part translational velocity in the tool frame at the last step (tool + du/dt), mm/s.
     Eigen::Vector3d partVelocity_mm_s() const { return _partVelocity; }
+    /// Part angular velocity relative to the tool (tool frame), rad/s.
+    Eigen::Vector3d angularRate_rad_s() const { return {_qdot[3], _qdot[4], _qdot[5]}; }
 
 private:
     ComplianceSettings _settings;

@@ -64,8 +64,8 @@ fs::path directoryOf(const fs::path& file) {
     return parent.empty() ? fs::path(".") : parent;
 }
 
-/// Writes, fsyncs and closes `fd`; returns 0 or the errno of the first failure.
-int writeSyncClose(FileDescriptor& fd, std::string_view content) {
+/// Writes, fsyncs (when asked) and closes `fd`; returns 0 or the errno of the first failure.
+int writeAndClose(FileDescriptor& fd, std::string_view content, bool sync) {
     const char* data = content.data();
     size_t remaining = content.size();
     while (remaining > 0) {
@@ -77,7 +77,7 @@ int writeSyncClose(FileDescriptor& fd, std::string_view content) {
         data += written;
         remaining -= size_t(written);
     }
-    if (::fsync(fd.get()) != 0) return errno;
+    if (sync && ::fsync(fd.get()) != 0) return errno;
     if (fd.close() != 0) return errno;
     return 0;
 }
@@ -134,7 +134,20 @@ void syncDirectory(const fs::path& directory) {
 void writeFileAndSync(const fs::path& file, std::string_view content) {
     FileDescriptor fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
     if (fd.get() < 0) failWithErrno("cannot create", file, errno);
-    if (const int error = writeSyncClose(fd, content)) failWithErrno("cannot write", file, error);
+    if (const int error = writeAndClose(fd, content, true)) failWithErrno("cannot write", file, error);
+}
+
+void writeFileUnsynced(const fs::path& file, std::string_view content) {
+    FileDescriptor fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
+    if (fd.get() < 0) failWithErrno("cannot create", file, errno);
+    if (const int error = writeAndClose(fd, content, false)) failWithErrno("cannot write", file, error);
+}
+
+void syncFileSystemOf(const fs::path& path) {
+    // Since Linux 5.8 syncfs() also reports write-back errors of the files it flushes.
+    FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+    if (fd.get() < 0) failWithErrno("cannot open", path, errno);
+    if (::syncfs(fd.get()) != 0) failWithErrno("cannot flush the file system of", path, errno);
 }
 
 void writeFileAtomically(const fs::path& file, std::string_view content) {
@@ -147,7 +160,7 @@ void writeFileAtomically(const fs::path& file, std::string_view content) {
     if (::stat(file.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
         ::fchmod(fd.get(), existing.st_mode & 07777);
 
-    int error = writeSyncClose(fd, content);
+    int error = writeAndClose(fd, content, true);
     if (error == 0 && ::rename(temporary.c_str(), file.c_str()) != 0) error = errno;
     if (error != 0) {
         ::unlink(temporary.c_str());

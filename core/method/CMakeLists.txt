@@ -19,6 +19,7 @@ add_library(snapid_core STATIC
   ModelFormat.cpp
   Parallel.cpp
   SplitAccuracy.cpp
+  KernelSvmSolver.cpp
   TreeBuilder.cpp
   Trainer.cpp
   Identifier.cpp

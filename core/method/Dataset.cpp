@@ -704,7 +704,7 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
     if (!fs::create_directory(temporary, error) || error)
         throw std::runtime_error(where + ": cannot create " + temporary.string() + ": " + error.message());
     try {
-        std::set<fs::path> directories{temporary};
+        std::set<fs::path> directories{temporary}; // created so far
         const auto ensureDirectory = [&](const fs::path& directory) {
             if (directories.insert(directory).second) fs::create_directories(directory);
         };
@@ -712,7 +712,7 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
         for (const auto& [relative, profile] : files) {
             const fs::path path = temporary / relative;
             ensureDirectory(path.parent_path());
-            writeFileAndSync(path, phaseCsvText(*profile));
+            writeFileUnsynced(path, phaseCsvText(*profile));
         }
         // Carry the camera snapshots over (a hard link costs nothing; copy across devices).
         if (targetExists) {
@@ -722,14 +722,13 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
                 if (!fs::is_regular_file(from) || fs::exists(to)) continue;
                 std::error_code linkError;
                 fs::create_hard_link(from, to, linkError);
-                if (linkError) {
-                    fs::copy_file(from, to);
-                    writeFileAndSync(to, readFileText(to)); // flush the copy like every other file
-                }
+                if (linkError) fs::copy_file(from, to);
             }
         }
-        writeFileAndSync(temporary / kDatasetFile, jsonText);
-        for (const fs::path& directory : directories) syncDirectory(directory);
+        writeFileUnsynced(temporary / kDatasetFile, jsonText);
+        // One syncfs flushes every file and directory entry written above (a campaign has ~1000
+        // files; fsync-ing each costs a journal commit apiece, seconds in all).
+        syncFileSystemOf(temporary);
         reportSaveStep("written");
 
         if (!targetExists) {
@@ -851,9 +850,9 @@ void DatasetAppender::append(const Trial& trial) {
     for (const auto& [phase, profile] : trial.phases) {
         const fs::path path = _folder / trialPhaseFile(trial, phase);
         if (directories.insert(path.parent_path()).second) fs::create_directories(path.parent_path());
-        writeFileAndSync(path, phaseCsvText(profile));
+        writeFileUnsynced(path, phaseCsvText(profile));
     }
-    for (const fs::path& directory : directories) syncDirectory(directory);
+    syncFileSystemOf(_folder); // the samples are on disk before dataset.json names them
 
     Trial stored = trial;
     for (const auto& entry : stored.phases) stored.phaseFiles[entry.first] = trialPhaseFile(trial, entry.first);

@@ -23,16 +23,21 @@ bool sameOffset(const std::optional<Offset>& a, const std::optional<Offset>& b) 
 
 EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
                                const IdentifySettings& settings, int threads) {
-    EvaluationReport report;
-    report.trials.resize(dataset.trials.size());
+    std::vector<TrialResult> results(dataset.trials.size());
     parallelFor(static_cast<int>(dataset.trials.size()), threads, [&](int i) {
         const Trial& trial = dataset.trials[static_cast<size_t>(i)];
-        TrialResult& r = report.trials[static_cast<size_t>(i)];
+        TrialResult& r = results[static_cast<size_t>(i)];
         r.id = trial.id;
         r.trueState = trial.state;
         r.offset = trial.offset;
         r.decision = identifyTrial(model, trial.phases, settings, trial.id);
     });
+    return scoreTrials(std::move(results));
+}
+
+EvaluationReport scoreTrials(std::vector<TrialResult> trials) {
+    EvaluationReport report;
+    report.trials = std::move(trials);
     auto& rates = report.rates;
     for (const TrialResult& r : report.trials) {
         if (!r.trueState) continue;

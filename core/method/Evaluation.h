@@ -61,6 +61,10 @@ struct EvaluationReport {
     std::vector<OffsetRow> perOffset;
 };
 
+/// Scores decisions already made: the rates, confusion matrices and per-offset rows of the
+/// labelled trials among `trials` (which are kept in the report as given).
+EvaluationReport scoreTrials(std::vector<TrialResult> trials);
+
 /// Identifies every trial of `dataset` (in parallel over trials; the order of results is the
 /// dataset's) and, for labelled trials, scores the decisions.
 EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,

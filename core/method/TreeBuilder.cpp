@@ -3,6 +3,7 @@
 #include "method/Channel.h"
 #include "method/Error.h"
 #include "method/Folds.h"
+#include "method/KernelSvmSolver.h"
 #include "method/Parallel.h"
 #include "method/SplitAccuracy.h"
 #include "method/Svm.h"
@@ -36,6 +37,10 @@ struct FoldFeatures {
     std::vector<int> testPos;
     std::array<Eigen::MatrixXd, 6> train;
     std::array<Eigen::MatrixXd, 6> test;
+    // RBF kernels of the standardised scores, shared by every candidate split of the component:
+    // the candidates differ only in their labels.
+    std::array<Eigen::MatrixXd, 6> kernelTrain; // train x train
+    std::array<Eigen::MatrixXd, 6> kernelTest;  // test x train
 };
 
 // Bitmask of a state set, used to seed a node's folds: the same node gets the same folds however
@@ -140,6 +145,13 @@ std::vector<FoldFeatures> prepareFolds(const NodeContext& ctx, const std::vector
         const Standardiser st = Standardiser::fit(trainScores);
         f.train[static_cast<size_t>(j)] = st.applyRows(trainScores);
         f.test[static_cast<size_t>(j)] = st.applyRows(selectRows(scores, f.testPos));
+        if (!ctx.settings.svm.gridSearch) {
+            const double gamma = ctx.settings.svm.gamma;
+            f.kernelTrain[static_cast<size_t>(j)] =
+                rbfKernelMatrix(f.train[static_cast<size_t>(j)], f.train[static_cast<size_t>(j)], gamma);
+            f.kernelTest[static_cast<size_t>(j)] =
+                rbfKernelMatrix(f.test[static_cast<size_t>(j)], f.train[static_cast<size_t>(j)], gamma);
+        }
     }, ctx.control.cancel);
     return folds;
 }
@@ -158,14 +170,41 @@ Sigmoid increasingSigmoid(Sigmoid s, const std::vector<int>& labels) {
 
 // Held-out decision values of one candidate split over all folds, then Platt's sigmoid on them
 // (as libsvm calibrates on cross-validated decision values) and eq. (1) on the probabilities.
+// Alpha seeding (DeCoste & Wagstaff 2000): a fold's problem starts from the solution on all of
+// the node's rows, less the held-out ones, rebalanced so that y'a = 0 again. Leave-one-out folds
+// then converge in a handful of iterations instead of ~2n.
+std::vector<double> seededAlpha(const std::vector<double>& full, const std::vector<int>& trainPos,
+                                const std::vector<int>& y) {
+    std::vector<double> a(trainPos.size());
+    double imbalance = 0.0, positive = 0.0, negative = 0.0;
+    for (size_t k = 0; k < trainPos.size(); ++k) {
+        a[k] = full[static_cast<size_t>(trainPos[k])];
+        imbalance += y[k] * a[k];
+        (y[k] > 0 ? positive : negative) += a[k];
+    }
+    // Scale the heavier side down (stays inside the box) until the sums match.
+    if (imbalance > 0 && positive > 0) {
+        const double f = std::max(0.0, (positive - imbalance) / positive);
+        for (size_t k = 0; k < a.size(); ++k)
+            if (y[k] > 0) a[k] *= f;
+    } else if (imbalance < 0 && negative > 0) {
+        const double f = std::max(0.0, (negative + imbalance) / negative);
+        for (size_t k = 0; k < a.size(); ++k)
+            if (y[k] < 0) a[k] *= f;
+    }
+    return a;
+}
+
 SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>& folds, int j,
                         const std::vector<int>& labels, uint64_t seed,
-                        std::vector<double>* decisionsOut) {
+                        std::vector<double>* decisionsOut, int threads = 1,
+                        const std::vector<double>* fullAlpha = nullptr) {
     const int n = static_cast<int>(labels.size());
     std::vector<double> decisions(static_cast<size_t>(n), 0.0);
     const auto& svm = ctx.settings.svm;
-    for (const auto& f : folds) {
-        if (f.testPos.empty()) continue;
+    parallelFor(static_cast<int>(folds.size()), threads, [&](int k) {
+        const auto& f = folds[static_cast<size_t>(k)];
+        if (f.testPos.empty()) return;
         std::vector<int> y;
         y.reserve(f.trainPos.size());
         for (int p : f.trainPos) y.push_back(labels[static_cast<size_t>(p)]);
@@ -181,12 +220,18 @@ SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>&
                 decisions[static_cast<size_t>(f.testPos[t])] =
                     model.decisionValue(Xtest.row(static_cast<Eigen::Index>(t)).transpose());
         } else {
-            const SvmModel model = trainSvm(Xtrain, y, svm.C, svm.gamma);
-            for (size_t t = 0; t < f.testPos.size(); ++t)
-                decisions[static_cast<size_t>(f.testPos[t])] =
-                    model.decisionValue(Xtest.row(static_cast<Eigen::Index>(t)).transpose());
+            // The same dual problem libsvm solves (C-SVC, RBF, eps 1e-3), on the node's shared
+            // precomputed kernel: no kernel evaluations inside the solver.
+            thread_local KernelSvmWorkspace work;
+            thread_local std::vector<double> out;
+            std::vector<double> seedAlpha;
+            if (fullAlpha) seedAlpha = seededAlpha(*fullAlpha, f.trainPos, y);
+            const KernelSvmSolution sol = solveKernelSvm(f.kernelTrain[static_cast<size_t>(j)], y, svm.C, work,
+                                                         1e-3, fullAlpha ? &seedAlpha : nullptr);
+            kernelSvmDecisions(f.kernelTest[static_cast<size_t>(j)], y, sol, out);
+            for (size_t t = 0; t < f.testPos.size(); ++t) decisions[static_cast<size_t>(f.testPos[t])] = out[t];
         }
-    }
+    }, ctx.control.cancel);
     const Sigmoid sigmoid = increasingSigmoid(fitSigmoid(decisions, labels), labels);
     std::vector<double> prob(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) prob[static_cast<size_t>(i)] = sigmoid.probability(decisions[static_cast<size_t>(i)]);
@@ -271,18 +316,21 @@ std::vector<SplitCandidate> TreeBuilder::rankCandidates(const std::vector<int>& 
     std::vector<SplitCandidate> results(static_cast<size_t>(total));
     std::mutex progressMutex;
     int done = 0;
+    auto report = [&](int count) {
+        if (!_control.onProgress) return;
+        std::lock_guard lock(progressMutex);
+        const int before = done;
+        done += count;
+        if (done / 16 != before / 16 || done == total)
+            _control.onProgress({_data.phase, nodeId, done, total, _nodesDone});
+    };
     parallelFor(total, _control.threads, [&](int i) {
         const int j = components[static_cast<size_t>(i) / sets.size()];
         const auto& c = sets[static_cast<size_t>(i) % sets.size()];
         SplitCandidate cand = evaluate(ctx, folds, j, labelsFor(_data, rows, c), seed, nullptr);
         cand.positiveStates = c;
         results[static_cast<size_t>(i)] = std::move(cand);
-        if (_control.onProgress) {
-            std::lock_guard lock(progressMutex);
-            ++done;
-            if (done % 16 == 0 || done == total)
-                _control.onProgress({_data.phase, nodeId, done, total, _nodesDone});
-        }
+        report(1);
     }, _control.cancel);
 
     // Enumeration order (component, then bipartition) breaks ties: deterministic.
@@ -351,7 +399,18 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
         std::vector<int> foldOf(rows.size());
         std::iota(foldOf.begin(), foldOf.end(), 0);
         const auto folds = prepareFolds(ctx, foldOf, static_cast<int>(rows.size()), {j});
-        const SplitCandidate loo = evaluate(ctx, folds, j, labels, seed, nullptr);
+        std::vector<double> fullAlpha;
+        const bool twoClasses = std::count(labels.begin(), labels.end(), 1) > 0 &&
+                                std::count(labels.begin(), labels.end(), -1) > 0;
+        if (!_settings.svm.gridSearch && twoClasses) {
+            // The node's own problem on all rows, in the space of the final classifier, seeds
+            // every leave-one-out fold.
+            const Eigen::MatrixXd X = node.classifier.standardiser.applyRows(fit.scoresOfRows(nodeCurves));
+            KernelSvmWorkspace work;
+            fullAlpha = solveKernelSvm(rbfKernelMatrix(X, X, _settings.svm.gamma), labels, _settings.svm.C, work).alpha;
+        }
+        const SplitCandidate loo = evaluate(ctx, folds, j, labels, seed, nullptr, _control.threads,
+                                            fullAlpha.empty() ? nullptr : &fullAlpha);
         node.looAccuracy = loo.eq1;
         node.looBalancedAccuracy = loo.balanced;
     }

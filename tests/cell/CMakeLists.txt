@@ -7,6 +7,11 @@ function(snapid_cell_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+snapid_cell_test(tst_cell_part)
+snapid_cell_test(tst_cell_sensor)
+snapid_cell_test(tst_cell_robot)
+snapid_cell_test(tst_cell_contact)
+snapid_cell_test(tst_cell_trial)
 
 # Not a test: prints the per-state table of the paper's grid and the campaign timing.
 add_executable(cell_grid_report cell_grid_report.cpp)

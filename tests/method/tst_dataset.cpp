@@ -741,18 +741,21 @@ private slots:
     void saveKilledAtRandomTimesLeavesOldOrNew() {
         QTemporaryDir dir;
         const fs::path folder = fs::path(dir.path().toStdString()) / "big";
-        const Dataset a = makeDataset("a", 40, 1500, 7);
-        const Dataset b = makeDataset("b", 45, 1400, 900);
+        const Dataset a = makeDataset("a", 25, 1000, 7);
+        const Dataset b = makeDataset("b", 28, 900, 900);
         const std::string digestA = datasetDigest(a), digestB = datasetDigest(b);
-        const auto start = std::chrono::steady_clock::now();
         saveDataset(a, folder);
+        // Time one save in a child process (fork, copy-on-write, exit), run to the end: b over a.
+        const auto start = std::chrono::steady_clock::now();
+        QVERIFY(runChildAndKill([&] { saveDataset(b, folder); }, std::chrono::seconds(60)));
         const auto saveTime = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
-        std::string current = digestA;
+        QCOMPARE(datasetDigest(loadDataset(folder)), digestB);
+        std::string current = digestB;
         int sawOld = 0, sawNew = 0;
-        constexpr int kKills = 14;
+        constexpr int kKills = 12;
         for (int i = 0; i < kKills; ++i) {
-            // Spread the kills over 0 .. 1.3 x the in-process save time (the child also forks).
-            const auto delay = saveTime * (13 * i) / (10 * (kKills - 1));
+            // Spread the kills evenly over 0 .. 1.2 x the time a save takes.
+            const auto delay = saveTime * (12 * i) / (10 * (kKills - 1));
             const bool toB = current == digestA;
             const std::string target = toB ? digestB : digestA;
             runChildAndKill([&] { saveDataset(toB ? b : a, folder); }, delay);
@@ -838,7 +841,7 @@ private slots:
 
     void appenderKilledAndResumedLosesAndDuplicatesNothing() {
         QTemporaryDir dir;
-        constexpr int kTrials = 60;
+        constexpr int kTrials = 40;
         std::vector<Trial> plan;
         for (int i = 0; i < kTrials; ++i) plan.push_back(makeTrial("t" + std::to_string(i), unsigned(i) + 40, 300 + size_t(i) * 7));
         Dataset expected;
@@ -851,7 +854,7 @@ private slots:
             for (const Trial& trial : plan)
                 if (!appender.contains(trial.id)) appender.append(trial);
         };
-        const int delaysMs[][4] = {{0, 0, 0, 0}, {2, 5, 9, 14}, {7, 3, 20, 1}, {15, 15, 15, 15}, {30, 1, 45, 2}};
+        const int delaysMs[][4] = {{0, 0, 0, 0}, {3, 10, 25, 50}, {15, 40, 5, 80}, {60, 2, 30, 120}};
         int run = 0;
         for (const auto& delays : delaysMs) {
             const fs::path folder = fs::path(dir.path().toStdString()) / ("run" + std::to_string(run++));

@@ -1,0 +1,196 @@
+#include "method/KernelSvmSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace snapid {
+
+Eigen::MatrixXd rbfKernelMatrix(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B, double gamma) {
+    if (A.cols() != B.cols()) throw std::invalid_argument("rbfKernelMatrix: feature counts differ");
+    // Rows of B as contiguous columns, so the inner loop reads memory in order.
+    const Eigen::MatrixXd At = A.transpose();
+    const Eigen::MatrixXd Bt = B.transpose();
+    const Eigen::Index d = A.cols();
+    const bool symmetric = A.rows() == B.rows() && A.data() == B.data() && A.outerStride() == B.outerStride();
+    Eigen::MatrixXd K(A.rows(), B.rows());
+    for (Eigen::Index j = 0; j < B.rows(); ++j) {
+        const double* b = Bt.col(j).data();
+        const Eigen::Index first = symmetric ? j : 0;
+        for (Eigen::Index i = first; i < A.rows(); ++i) {
+            const double* x = At.col(i).data();
+            double d2 = 0.0;
+            for (Eigen::Index k = 0; k < d; ++k) {
+                const double diff = x[k] - b[k];
+                d2 += diff * diff;
+            }
+            K(i, j) = std::exp(-gamma * d2);
+        }
+        if (symmetric)
+            for (Eigen::Index i = 0; i < j; ++i) K(i, j) = K(j, i);
+    }
+    return K;
+}
+
+// The algorithm of libsvm's Solver (WSS 2 of Fan, Chen & Lin, JMLR 6, 2005) written for a dense,
+// fully precomputed kernel: select i maximising -y_i G_i over I_up, j minimising the second-order
+// decrease over I_low, solve the two-variable subproblem analytically, update the gradient.
+// It keeps v_t = -y_t G_t instead of G (the gradient update becomes a plain axpy, as y_t^2 = 1)
+// and the I_up / I_low memberships as byte masks updated for the two moved variables only.
+// libsvm's shrinking was tried and dropped: these problems converge in about 2n iterations,
+// before shrinking (every min(n, 1000) iterations) pays for itself.
+KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, const std::vector<int>& y,
+                                 double C, KernelSvmWorkspace& work, double eps,
+                                 const std::vector<double>* initialAlpha) {
+    const int n = static_cast<int>(y.size());
+    if (K.rows() != n || K.cols() != n) throw std::invalid_argument("solveKernelSvm: kernel and labels differ in size");
+    constexpr double kTau = 1e-12;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    KernelSvmSolution s;
+    if (initialAlpha) {
+        if (static_cast<int>(initialAlpha->size()) != n) throw std::invalid_argument("solveKernelSvm: initial alpha size");
+        s.alpha = *initialAlpha;
+    } else {
+        s.alpha.assign(static_cast<size_t>(n), 0.0);
+    }
+    double* a = s.alpha.data();
+    auto& buf = work.gradient;
+    buf.resize(static_cast<size_t>(2 * n));
+    double* v = buf.data();   // -y_t G_t
+    double* diag = v + n;     // K_tt
+    // Masks as doubles (1 or 0): measurably faster here than bytes, which alias everything.
+    auto& mask = work.masks;
+    mask.resize(static_cast<size_t>(2 * n));
+    double* up = mask.data();      // t in I_up: alpha_t can move so that y alpha grows
+    double* low = up + n;          // t in I_low: so that it falls
+    auto membership = [&](int t) {
+        const bool atUpper = a[t] >= C, atLower = a[t] <= 0;
+        if (y[static_cast<size_t>(t)] > 0) {
+            up[t] = atUpper ? 0.0 : 1.0;
+            low[t] = atLower ? 0.0 : 1.0;
+        } else {
+            up[t] = atLower ? 0.0 : 1.0;
+            low[t] = atUpper ? 0.0 : 1.0;
+        }
+    };
+    for (int t = 0; t < n; ++t) {
+        v[t] = y[static_cast<size_t>(t)]; // G = -e at alpha = 0
+        diag[t] = K(t, t);
+        membership(t);
+    }
+    if (initialAlpha) // v_t = y_t - sum_u y_u a_u K_tu
+        for (int u = 0; u < n; ++u)
+            if (a[u] != 0) {
+                const double c = y[static_cast<size_t>(u)] * a[u];
+                const double* Ku = K.col(u).data();
+                for (int t = 0; t < n; ++t) v[t] -= c * Ku[t];
+            }
+    const int maxIterations = std::max(10000000, 100 * n);
+
+    for (; s.iterations < maxIterations; ++s.iterations) {
+        double gmax = -kInf;
+        int i = -1;
+        for (int t = 0; t < n; ++t)
+            if (up[t] != 0.0 && v[t] >= gmax) { gmax = v[t]; i = t; }
+        if (i < 0) break;
+        const double* Ki = K.col(i).data();
+        const double Kii = diag[i];
+        double gmax2 = -kInf, objMin = kInf;
+        int j = -1;
+        for (int t = 0; t < n; ++t) {
+            if (low[t] == 0.0) continue;
+            gmax2 = std::max(gmax2, -v[t]);
+            const double diff = gmax - v[t];
+            if (diff > 0) {
+                const double quad = Kii + diag[t] - 2.0 * Ki[t];
+                const double obj = -(diff * diff) / (quad > 0 ? quad : kTau);
+                if (obj <= objMin) { objMin = obj; j = t; }
+            }
+        }
+        if (gmax + gmax2 < eps || j < 0) break;
+
+        const double yi = y[static_cast<size_t>(i)], yj = y[static_cast<size_t>(j)];
+        const double* Kj = K.col(j).data();
+        const double Qij = yi * yj * Ki[j];
+        const double oldAi = a[i], oldAj = a[j];
+        const double Gi = -yi * v[i], Gj = -yj * v[j];
+        if (yi != yj) {
+            double quad = Kii + diag[j] + 2.0 * Qij;
+            if (quad <= 0) quad = kTau;
+            const double delta = (-Gi - Gj) / quad;
+            const double diff = a[i] - a[j];
+            a[i] += delta;
+            a[j] += delta;
+            if (diff > 0) {
+                if (a[j] < 0) { a[j] = 0; a[i] = diff; }
+            } else {
+                if (a[i] < 0) { a[i] = 0; a[j] = -diff; }
+            }
+            if (diff > 0) {
+                if (a[i] > C) { a[i] = C; a[j] = C - diff; }
+            } else {
+                if (a[j] > C) { a[j] = C; a[i] = C + diff; }
+            }
+        } else {
+            double quad = Kii + diag[j] - 2.0 * Qij;
+            if (quad <= 0) quad = kTau;
+            const double delta = (Gi - Gj) / quad;
+            const double sum = a[i] + a[j];
+            a[i] -= delta;
+            a[j] += delta;
+            if (sum > C) {
+                if (a[i] > C) { a[i] = C; a[j] = sum - C; }
+            } else {
+                if (a[j] < 0) { a[j] = 0; a[i] = sum; }
+            }
+            if (sum > C) {
+                if (a[j] > C) { a[j] = C; a[i] = sum - C; }
+            } else {
+                if (a[i] < 0) { a[i] = 0; a[j] = sum; }
+            }
+        }
+        // G_t += y_t (y_i dA_i K_ti + y_j dA_j K_tj), so v_t = -y_t G_t loses the bracket.
+        const double ci = yi * (a[i] - oldAi);
+        const double cj = yj * (a[j] - oldAj);
+        double* __restrict vv = v;
+        const double* __restrict ki = Ki;
+        const double* __restrict kj = Kj;
+        for (int t = 0; t < n; ++t) vv[t] -= ci * ki[t] + cj * kj[t];
+        membership(i);
+        membership(j);
+    }
+
+    // rho as libsvm computes it: the mean of y_i G_i over free variables, else the midpoint of
+    // the feasible interval (y_t G_t = -v_t).
+    double ub = kInf, lb = -kInf, sumFree = 0.0;
+    int free = 0;
+    for (int t = 0; t < n; ++t) {
+        const double yG = -v[t];
+        const bool atUpper = a[t] >= C, atLower = a[t] <= 0;
+        const int yt = y[static_cast<size_t>(t)];
+        if (atUpper) {
+            if (yt == -1) ub = std::min(ub, yG); else lb = std::max(lb, yG);
+        } else if (atLower) {
+            if (yt == +1) ub = std::min(ub, yG); else lb = std::max(lb, yG);
+        } else {
+            ++free;
+            sumFree += yG;
+        }
+    }
+    s.rho = free > 0 ? sumFree / free : (ub + lb) / 2;
+    return s;
+}
+
+void kernelSvmDecisions(const Eigen::Ref<const Eigen::MatrixXd>& Ktest, const std::vector<int>& y,
+                        const KernelSvmSolution& solution, std::vector<double>& out) {
+    out.assign(static_cast<size_t>(Ktest.rows()), -solution.rho);
+    for (Eigen::Index i = 0; i < Ktest.cols(); ++i) {
+        const double c = y[static_cast<size_t>(i)] * solution.alpha[static_cast<size_t>(i)];
+        if (c == 0) continue;
+        for (Eigen::Index t = 0; t < Ktest.rows(); ++t) out[static_cast<size_t>(t)] += c * Ktest(t, i);
+    }
+}
+
+} // namespace snapid

@@ -1,0 +1,171 @@
+// snapid train / identify / evaluate / inspect as a user runs them: files, output, exit codes.
+#include "SyntheticData.h"
+
+#include "method/Dataset.h"
+#include "method/ModelFormat.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace snapid;
+using namespace snapid::testing;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Run runSnapid(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(SNAPID_CLI), args);
+    p.waitForFinished(120000);
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir _dir;
+    QString _train, _valid, _model;
+
+private slots:
+    void initTestCase() {
+        QVERIFY(_dir.isValid());
+        SyntheticSpec spec;
+        spec.trialsPerState = 6;
+        spec.amplitudeJitter = {0.4, 0.4, 1.0, 0.01, 0.015, 0.015};
+        _train = _dir.filePath("train");
+        saveDataset(syntheticDataset(spec), _train.toStdString());
+        spec.trialsPerState = 2;
+        spec.seed = 99;
+        _valid = _dir.filePath("valid");
+        Dataset valid = syntheticDataset(spec);
+        valid.trials.back().state.reset(); // one unlabelled trial
+        saveDataset(valid, _valid.toStdString());
+        _model = _dir.filePath("model.json");
+    }
+
+    void trainWritesAModelAndPrintsTheTrees() {
+        const Run r = runSnapid({"train", _train, "-o", _model, "--threads", "2"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("phase assembly: t_span 2.00 s, 54 trials"));
+        QVERIFY(r.out.contains("phase probe_px"));
+        QVERIFY(r.out.contains("LOO eq.1"));
+        QVERIFY(r.out.contains("trained on 54 trials in"));
+        QVERIFY(r.err.contains("training assembly: node 0 done"));
+        const Model m = loadModel(_model.toStdString());
+        QCOMPARE(int(m.phases.size()), 3);
+        QCOMPARE(m.metadata.trialCount, 54);
+        QCOMPARE(m.metadata.datasetDigest.size(), size_t(64));
+        QVERIFY(m.settings.probeTSpanSeconds.has_value()); // defaulted from the data
+        QCOMPARE(*m.settings.probeTSpanSeconds, 1.1);
+    }
+
+    void trainJsonIsOneDocument() {
+        const Run r = runSnapid({"train", _train, "-o", _dir.filePath("m2.json"), "--json", "--fpca", "discrete",
+                              "--fpca-scope", "global", "--components", "3"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QJsonParseError e;
+        const QJsonDocument doc = QJsonDocument::fromJson(r.out.toUtf8(), &e);
+        QCOMPARE(e.error, QJsonParseError::NoError);
+        QCOMPARE(doc.object()["trials"].toInt(), 54);
+        QCOMPARE(doc.object()["phases"].toArray().size(), 3);
+        const Model m = loadModel(_dir.filePath("m2.json").toStdString());
+        QCOMPARE(m.settings.fpca.components, 3);
+        QVERIFY(m.settings.scope == FpcaScope::Global);
+    }
+
+    void identifyPrintsDecisionsRatesAndConfusion() {
+        const Run r = runSnapid({"identify", _model, _valid});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("success rates over 17 labelled trials"));
+        QVERIFY(r.out.contains("assembly only:"));
+        QVERIFY(r.out.contains("probing after an uncertain assembly:"));
+        QVERIFY(r.out.contains("confusion matrix"));
+        const Run j = runSnapid({"identify", _model, _valid, "--json", "--policy", "weakest-node-score"});
+        QVERIFY2(j.exitCode == 0, qPrintable(j.err));
+        const QJsonObject doc = QJsonDocument::fromJson(j.out.toUtf8()).object();
+        const QJsonArray trials = doc["trials"].toArray();
+        QCOMPARE(trials.size(), 18);
+        for (const auto& t : trials) {
+            const QJsonObject o = t.toObject();
+            QVERIFY(o.contains("id") && o.contains("state") && o.contains("assembly_state") && o.contains("probed"));
+            QVERIFY(o["assembly"].toObject()["visits"].toArray().size() >= 1);
+        }
+        QVERIFY(trials.last().toObject()["true_state"].isNull());
+        QCOMPARE(doc["rates"].toObject()["trials"].toInt(), 17);
+        QCOMPARE(doc["policy"].toString(), QStringLiteral("weakest-node-score"));
+    }
+
+    void evaluatePrintsThePapersTables() {
+        const Run r = runSnapid({"evaluate", _train, _valid, "--t-span", "1.9,2.0"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        for (const char* table : {"Table 1", "Table 2", "Table 3", "Table 4", "Table 5"})
+            QVERIFY2(r.out.contains(table), table);
+        QVERIFY(r.out.contains("t_span 1.90 s"));
+        const Run s = runSnapid({"evaluate", _train, _valid, "--sweep", "1.6:2.0:0.2", "--target", "0.5", "--json"});
+        QVERIFY2(s.exitCode == 0, qPrintable(s.err));
+        const QJsonObject doc = QJsonDocument::fromJson(s.out.toUtf8()).object();
+        QCOMPARE(doc["t_spans"].toArray().size(), 3);
+        QVERIFY(doc["recommended_t_span_s"].isDouble());
+    }
+
+    void inspectSummarisesAndWritesDot() {
+        const Run r = runSnapid({"inspect", _model});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("54 labelled trials, sha256"));
+        QVERIFY(r.out.contains("phase probe_nx"));
+        const Run d = runSnapid({"inspect", _model, "--dot"});
+        QCOMPARE(d.exitCode, 0);
+        QVERIFY(d.out.startsWith("digraph snapid_model {"));
+        QVERIFY(d.out.contains("cluster_assembly"));
+        QVERIFY(d.out.contains("assembly_0 -> assembly_1"));
+    }
+
+    void badUsageExitsTwoWithOneLine() {
+        for (const QStringList& args : {QStringList{"train", _train}, QStringList{"train", _train, "-o", "x", "--folds", "one"},
+                                        QStringList{"identify", _model}, QStringList{"frobnicate"},
+                                        QStringList{"train", _train, "-o", "x", "--fpca", "wavelet"},
+                                        QStringList{"identify", _model, _valid, "--bogus"}}) {
+            const Run r = runSnapid(args);
+            QCOMPARE(r.exitCode, 2);
+            QCOMPARE(r.err.trimmed().count('\n'), 0);
+            QVERIFY(!r.err.trimmed().isEmpty());
+        }
+    }
+
+    void badDataExitsOneNamingTheFile() {
+        const Run r = runSnapid({"identify", _dir.filePath("nope.json"), _valid});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("nope.json"), qPrintable(r.err));
+        QFile f(_dir.filePath("broken.json"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": \"snapid-model\", \"schema_version\": 1,\n \"settings\": }");
+        f.close();
+        const Run b = runSnapid({"inspect", _dir.filePath("broken.json")});
+        QCOMPARE(b.exitCode, 1);
+        QVERIFY2(b.err.contains("broken.json") && b.err.contains("line 2"), qPrintable(b.err));
+        QCOMPARE(b.err.trimmed().count('\n'), 0);
+    }
+
+    void helpAndVersion() {
+        QCOMPARE(runSnapid({"--version"}).out.left(7), QStringLiteral("snapid "));
+        for (const char* cmd : {"train", "identify", "evaluate", "inspect"}) {
+            const Run r = runSnapid({cmd, "--help"});
+            QCOMPARE(r.exitCode, 0);
+            QVERIFY(r.out.startsWith(QStringLiteral("Usage: snapid ") + cmd));
+        }
+        QCOMPARE(runSnapid({"--help"}).exitCode, 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"

@@ -1,0 +1,5 @@
+# Benchmarks (Google Benchmark): speed is measured here, never asserted in unit tests.
+# Figures and the commands that produce them: docs/performance.md.
+find_package(benchmark REQUIRED)
+add_executable(bench_method bench_method.cpp)
+target_link_libraries(bench_method PRIVATE snapid_core snapid_test_support benchmark::benchmark)

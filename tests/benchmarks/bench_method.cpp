@@ -1,0 +1,70 @@
+// Speed of the identification core: training (131 and 393 trials, 9 states, both probing
+// phases, t_span 2.0 s, p = 2, 5-fold selection), identification of one trial, model load.
+#include "SyntheticData.h"
+
+#include "method/Identifier.h"
+#include "method/ModelFormat.h"
+#include "method/Trainer.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+
+using namespace snapid;
+using namespace snapid::testing;
+
+namespace {
+
+// 131 trials like the paper's training set: 9 states, 14 or 15 trials each.
+Dataset paperSized(int repeats) {
+    SyntheticSpec spec;
+    spec.trialsPerState = 15 * repeats;
+    Dataset d = syntheticDataset(spec);
+    d.trials.resize(static_cast<size_t>(131 * repeats));
+    return d;
+}
+
+const Dataset& dataset(int repeats) {
+    static std::map<int, Dataset> cache;
+    auto it = cache.find(repeats);
+    if (it == cache.end()) it = cache.emplace(repeats, paperSized(repeats)).first;
+    return it->second;
+}
+
+void BM_TrainModel(benchmark::State& state) {
+    const Dataset& d = dataset(static_cast<int>(state.range(0)));
+    TrainingSettings s;
+    TrainingControl c;
+    c.threads = static_cast<int>(state.range(1));
+    for (auto _ : state) benchmark::DoNotOptimize(trainModel(d, s, c));
+    state.counters["trials"] = static_cast<double>(d.trials.size());
+}
+BENCHMARK(BM_TrainModel)->Args({1, 2})->Args({1, 1})->Args({3, 2})->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+
+const Model& trainedModel() {
+    static const Model m = trainModel(dataset(1), TrainingSettings{});
+    return m;
+}
+
+void BM_IdentifyOneTrialAssembly(benchmark::State& state) {
+    const Model& m = trainedModel();
+    const PhaseModel& pm = *m.phase(Phase::Assembly);
+    const Profile& profile = dataset(1).trials[7].phase(Phase::Assembly);
+    for (auto _ : state) benchmark::DoNotOptimize(identifyPhase(pm, profile, "bench"));
+}
+BENCHMARK(BM_IdentifyOneTrialAssembly)->Unit(benchmark::kMicrosecond);
+
+void BM_LoadModel(benchmark::State& state) {
+    const auto file = std::filesystem::temp_directory_path() / "snapid_bench_model.json";
+    saveModel(trainedModel(), file);
+    for (auto _ : state) benchmark::DoNotOptimize(loadModel(file));
+    state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(file));
+    std::filesystem::remove(file);
+}
+BENCHMARK(BM_LoadModel)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

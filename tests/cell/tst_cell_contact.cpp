@@ -1,0 +1,181 @@
+// Snap-fit physics of the virtual cell: symmetry, sign of the lateral forces, peak force, the
+// snap-through drop, hook states, determinism.
+#include "cell/TrialProcedure.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace snapid::cell;
+using snapid::Phase;
+
+namespace {
+
+// No scatter and an ideal sensor, so that symmetry can be checked exactly.
+VirtualCellSettings quietCell() {
+    VirtualCellSettings s;
+    s.variation = TrialVariationSettings{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    s.sensor.forceNoise_N = s.sensor.torqueNoiseXY_Nm = s.sensor.torqueNoiseZ_Nm = 0.0;
+    s.sensor.biasForce_N = s.sensor.biasTorque_Nm = 0.0;
+    s.sensor.driftForce_N_per_s = s.sensor.driftTorque_Nm_per_s = 0.0;
+    s.sensor.timestampJitter_s = 0.0;
+    return s;
+}
+
+double mean(const std::vector<double>& v) {
+    double s = 0.0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+}
+
+double maxAbs(const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v) m = std::max(m, std::abs(x));
+    return m;
+}
+
+double peakBefore(const snapid::Profile& p, double t_s) {
+    double m = 0.0;
+    for (size_t i = 0; i < p.size() && p.t[i] <= t_s; ++i) m = std::max(m, p.channels[2][i]);
+    return m;
+}
+
+SimulatedTrial run(VirtualCellWorld& world, double dx, double dtheta, bool probing = true, std::uint64_t seed = 1) {
+    TrialProcedureSettings s;
+    s.probing = probing;
+    return runSnapTrial(world, "t", {dx, 0.0, 0.0, 0.0, dtheta}, seed, s);
+}
+
+const snapid::Profile& assembly(const SimulatedTrial& t) { return t.trial.phases.at(Phase::Assembly); }
+
+} // namespace
+
+class TestCellContact : public QObject {
+    Q_OBJECT
+private slots:
+    void centredPartHasNoLateralForce() {
+        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        const auto t = run(world, 0.0, 0.0);
+        const auto& a = assembly(t);
+        QVERIFY(peakBefore(a, 2.0) > 30.0);
+        QVERIFY2(maxAbs(a.channels[0]) < 0.05 && maxAbs(a.channels[1]) < 0.05, "Fx, Fy cancel in opposing hook pairs");
+        for (int c = 3; c < 6; ++c) QVERIFY(maxAbs(a.channels[c]) < 0.005);
+        QVERIFY(t.diagnostics.seated);
+    }
+    // The part is mirror-symmetric in x: mirroring dx mirrors Fx and Ty (and leaves Fz alone), both
+    // for a guided success (0.5 mm) and a jam on the ridge (1.5 mm).
+    void mirroredDxMirrorsLateralForceAndTorque() {
+        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        for (double dx : {0.5, 1.5}) {
+            const auto plus = run(world, dx, 0.0);
+            const auto minus = run(world, -dx, 0.0);
+            for (int c : {0, 4}) {
+                const double p = mean(assembly(plus).channels[c]);
+                const double m = mean(assembly(minus).channels[c]);
+                QVERIFY2(std::abs(p) > (c == 0 ? 0.2 : 0.02), qPrintable(QString("dx %1 channel %2: %3").arg(dx).arg(c).arg(p)));
+                QVERIFY2(std::abs(p + m) < 0.02 * std::abs(p), qPrintable(QString("dx %1 channel %2: %3 vs %4").arg(dx).arg(c).arg(p).arg(m)));
+            }
+            QVERIFY(std::abs(mean(assembly(plus).channels[2]) - mean(assembly(minus).channels[2])) < 0.01 * mean(assembly(plus).channels[2]));
+        }
+    }
+    void mirroredRotationMirrorsTz() {
+        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        for (double dtheta : {0.5, 1.5}) {
+            const double p = mean(assembly(run(world, 0.0, dtheta)).channels[5]);
+            const double m = mean(assembly(run(world, 0.0, -dtheta)).channels[5]);
+            QVERIFY2(std::abs(p) > 0.002, qPrintable(QString::number(p)));
+            QVERIFY(std::abs(p + m) < 0.02 * std::abs(p));
+        }
+    }
+    // Before t_span the aligned part peaks at about the design value (4 x P x 1.51 = 41 N); more
+    // rotation adds the notch chamfer's push; a jam climbs far higher.
+    void peakForceGrowsWithMisalignment() {
+        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        const double aligned = peakBefore(assembly(run(world, 0.0, 0.0, false)), 2.0);
+        QVERIFY(aligned > 30.0 && aligned < 45.0);
+        const double turned = peakBefore(assembly(run(world, 0.0, 0.75, false)), 2.0);
+        QVERIFY(turned > aligned);
+        for (double dx : {1.0, 1.5, 2.0}) {
+            const double jam = peakBefore(assembly(run(world, dx, 0.0, false)), 2.0);
+            QVERIFY2(jam > 2.0 * aligned, qPrintable(QString("dx %1: %2").arg(dx).arg(jam)));
+        }
+        QVERIFY(peakBefore(assembly(run(world, 0.0, 1.5, false)), 2.0) > 2.0 * turned);
+    }
+    // Success: the force collapses when the catches slip past the lips (a little after 2.0 s),
+    // then rises again on seating. Jam: the force only climbs (to the force limit) and holds.
+    void successShowsTheSnapThroughDropAndAJamDoesNot() {
+        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        const auto good = run(world, 0.0, 0.0, false);
+        QVERIFY(good.diagnostics.seated);
+        QVERIFY(good.diagnostics.snap_s.has_value());
+        QVERIFY2(*good.diagnostics.snap_s > 2.0 && *good.diagnostics.snap_s < 2.4,
+                 qPrintable(QString::number(*good.diagnostics.snap_s)));
+        const auto& a = assembly(good);
+        const double plateau = peakBefore(a, 2.0);
+        double lowest = 1e9;
+        for (size_t i = 0; i < a.size(); ++i)
+            if (a.t[i] > 2.0 && a.t[i] < 2.4) lowest = std::min(lowest, a.channels[2][i]);
+        QVERIFY2(lowest < 0.1 * plateau, qPrintable(QString::number(lowest)));
+
+        const auto bad = run(world, 1.5, 0.0, false);
+        QVERIFY(!bad.diagnostics.seated && bad.diagnostics.jammed && !bad.diagnostics.snap_s);
+        const auto& j = assembly(bad);
+        double runningMax = 0.0;
+        for (size_t i = 0; i < j.size(); ++i) {
+            runningMax = std::max(runningMax, j.channels[2][i]);
+            if (runningMax > 20.0) QVERIFY2(j.channels[2][i] > 0.8 * runningMax, qPrintable(QString::number(j.t[i])));
+        }
+        QVERIFY(runningMax > 0.9 * TrialProcedureSettings{}.forceLimit_N);
+    }
+    void hookStatesFollowTheInsertion() {
+        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        world.resetPart(1);
+        world.moveToStartPose({}, MoveOptions{20.0, 200.0});
+        for (const auto& h : world.hookStates()) QCOMPARE(h.phase, HookPhase::Free);
+        MoveOptions slow{3.0, 30.0};
+        world.moveRelative({0.0, 0.0, 6.0}, slow); // to the plateau, before the snap
+        for (const auto& h : world.hookStates()) {
+            QCOMPARE(h.phase, HookPhase::Sliding);
+            QVERIFY(std::abs(h.deflection_mm - world.part().hook.undercut_mm) < 0.02);
+        }
+        QVERIFY(!world.allHooksSnapped());
+        world.moveRelative({0.0, 0.0, 3.0}, slow);
+        for (const auto& h : world.hookStates()) QCOMPARE(h.phase, HookPhase::Latched);
+        QVERIFY(world.seated());
+    }
+    void probingPressesThePartAgainstTheOpening() {
+        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        const auto t = run(world, 0.0, 0.0);
+        const auto& px = t.trial.phases.at(Phase::ProbePx);
+        const auto& nx = t.trial.phases.at(Phase::ProbeNx);
+        double maxPx = 0.0, minNx = 0.0;
+        for (double v : px.channels[0]) maxPx = std::max(maxPx, v);
+        for (double v : nx.channels[0]) minNx = std::min(minNx, v);
+        QVERIFY2(maxPx > 5.0 && minNx < -5.0, qPrintable(QString("%1 %2").arg(maxPx).arg(minNx)));
+    }
+    void sameSeedSameTrialDifferentSeedDifferentNoise() {
+        VirtualCellWorld a(PartDescription::fourHookBox()), b(PartDescription::fourHookBox());
+        const auto ta = run(a, 0.5, -1.0, true, 77);
+        const auto tb = run(b, 0.5, -1.0, true, 77);
+        for (Phase p : snapid::kAllPhases) {
+            QCOMPARE(ta.trial.phases.at(p).t, tb.trial.phases.at(p).t);
+            for (int c = 0; c < 6; ++c) QCOMPARE(ta.trial.phases.at(p).channels[c], tb.trial.phases.at(p).channels[c]);
+        }
+        // After other trials the same seed gives the same trial: only the clock's rounding differs.
+        run(b, -1.0, 2.0, true, 5);
+        const auto tc = run(b, 0.5, -1.0, true, 77);
+        for (Phase p : snapid::kAllPhases) {
+            const auto& pa = ta.trial.phases.at(p);
+            const auto& pc = tc.trial.phases.at(p);
+            QCOMPARE(pa.size(), pc.size());
+            for (size_t i = 0; i < pa.size(); ++i) QVERIFY(std::abs(pa.t[i] - pc.t[i]) < 1e-9);
+            for (int c = 0; c < 6; ++c) QCOMPARE(pa.channels[c], pc.channels[c]);
+        }
+        const auto td = run(b, 0.5, -1.0, true, 78);
+        QVERIFY(td.trial.phases.at(Phase::Assembly).channels[2] != ta.trial.phases.at(Phase::Assembly).channels[2]);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCellContact)
+#include "tst_cell_contact.moc"

@@ -1,0 +1,103 @@
+// The trial procedure of the paper on the virtual cell: phases, outcomes on the grid, state labels.
+#include "cell/TrialProcedure.h"
+#include "method/State.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace snapid::cell;
+using snapid::Phase;
+
+namespace {
+void checkTimes(const snapid::Profile& p, double covers_s) {
+    QVERIFY(!p.empty());
+    QVERIFY(p.t.front() >= 0.0 && p.t.front() < 0.012);
+    for (size_t i = 1; i < p.size(); ++i) QVERIFY(p.t[i] > p.t[i - 1]);
+    QVERIFY2(p.t.back() >= covers_s, qPrintable(QString::number(p.t.back())));
+    for (const auto& c : p.channels) QCOMPARE(c.size(), p.t.size());
+}
+} // namespace
+
+class TestCellTrial : public QObject {
+    Q_OBJECT
+private slots:
+    void trialRecordsThePaperPhases() {
+        VirtualCellWorld world(PartDescription::fourHookBox());
+        const auto r = runSnapTrial(world, "p001", {0.5, 0.0, 0.0, 0.0, -0.5}, 3);
+        QCOMPARE(QString::fromStdString(r.trial.id), QStringLiteral("p001"));
+        QCOMPARE(r.trial.offset->dx_mm, 0.5);
+        QCOMPARE(r.trial.offset->dtheta_z_deg, -0.5);
+        QCOMPARE(QString::fromStdString(*r.trial.outcome), QStringLiteral("success"));
+        QCOMPARE(*r.trial.state, 1);
+        checkTimes(r.trial.phases.at(Phase::Assembly), 2.0);
+        QVERIFY(r.trial.phases.at(Phase::Assembly).t.back() < 2.2); // stopped at assemblyStop_s
+        checkTimes(r.trial.phases.at(Phase::ProbePx), 1.1);
+        checkTimes(r.trial.phases.at(Phase::ProbeNx), 1.1);
+        QVERIFY(!r.diagnostics.completion.empty());
+        // the assembly phase ends before the snap-through
+        QVERIFY(*r.diagnostics.snap_s > r.trial.phases.at(Phase::Assembly).t.back());
+    }
+    void withoutProbingTheWholeAssemblyIsRecorded() {
+        VirtualCellWorld world(PartDescription::fourHookBox());
+        TrialProcedureSettings s;
+        s.probing = false;
+        const auto r = runSnapTrial(world, "a", {}, 4, s);
+        QCOMPARE(int(r.trial.phases.size()), 1);
+        const auto& a = r.trial.phases.at(Phase::Assembly);
+        checkTimes(a, 2.5);
+        QVERIFY(r.diagnostics.seated);
+        QVERIFY(*r.diagnostics.snap_s < a.t.back());
+    }
+    // On the paper's grid (+-2 mm / +-2 deg in 0.5 steps) the inner +-0.5 offsets succeed and every
+    // other offset fails, with its state from the signs outside the dead zone.
+    void gridOutcomesAndStates() {
+        VirtualCellWorld world(PartDescription::fourHookBox());
+        TrialProcedureSettings s;
+        s.probing = false;
+        int index = 0;
+        for (int ix = -4; ix <= 4; ++ix) {
+            for (int it = -4; it <= 4; ++it) {
+                const double dx = 0.5 * ix, dtheta = 0.5 * it;
+                const auto r = runSnapTrial(world, "g", {dx, 0.0, 0.0, 0.0, dtheta}, mixSeed(9, index++), s);
+                const bool inner = std::abs(ix) <= 1 && std::abs(it) <= 1;
+                QVERIFY2(r.diagnostics.seated == inner, qPrintable(QString("dx %1 dth %2").arg(dx).arg(dtheta)));
+                const int expected = inner ? 1 : snapid::stateFromSigns(std::abs(dx) < 0.75 ? 0 : (dx > 0 ? 1 : -1),
+                                                                        std::abs(dtheta) < 0.75 ? 0 : (dtheta > 0 ? 1 : -1));
+                QCOMPARE(*r.trial.state, expected);
+            }
+        }
+    }
+    void deadZoneRule() {
+        QCOMPARE(*labelState({1.5, -2.0}, true), 1);
+        QCOMPARE(*labelState({1.0, 0.5}, false), 2);
+        QCOMPARE(*labelState({-1.0, 0.0}, false), 3);
+        QCOMPARE(*labelState({0.5, 1.0}, false), 4);
+        QCOMPARE(*labelState({-0.5, -1.5}, false), 5);
+        QCOMPARE(*labelState({1.0, 1.0}, false), 6);
+        QCOMPARE(*labelState({2.0, -0.75}, false), 7); // 0.75 is outside the dead zone (|v| < dz counts 0)
+        QCOMPARE(*labelState({-1.0, 2.0}, false), 8);
+        QCOMPARE(*labelState({-2.0, -2.0}, false), 9);
+        QCOMPARE(*labelState({0.5, -0.25}, false), 7); // both inside: the plain signs decide
+        QCOMPARE(*labelState({0.0, -0.5}, false), 5);
+        QVERIFY(!labelState({0.0, 0.0}, false).has_value());
+        QCOMPARE(*labelState({1.0, 0.5}, false, StateDeadZone{0.25, 0.25}), 6);
+    }
+    void worldStreamsAtTheSensorRate() {
+        VirtualCellWorld world(PartDescription::fourHookBox());
+        int samples = 0;
+        double last = -1.0;
+        bool increasing = true;
+        world.setSampleCallback([&](const SensorSample& s) {
+            ++samples;
+            increasing = increasing && s.t_s > last;
+            last = s.t_s;
+        });
+        world.advance(1.0);
+        QCOMPARE(samples, 100);
+        QVERIFY(increasing);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCellTrial)
+#include "tst_cell_trial.moc"

@@ -1,0 +1,80 @@
+// The paper's rates from decisions: assembly only, probing only, probing after an uncertain
+// assembly (with improved/deteriorated), confusion matrices, per-offset rows, t_span advice.
+#include "method/Evaluation.h"
+
+#include <QTest>
+
+using namespace snapid;
+
+namespace {
+
+TrialResult result(const std::string& id, int truth, int assembly, std::optional<int> probing, bool probed,
+                   Offset offset) {
+    TrialResult r;
+    r.id = id;
+    r.trueState = truth;
+    r.offset = offset;
+    r.decision.assemblyState = assembly;
+    r.decision.probingState = probing;
+    r.decision.probed = probed;
+    r.decision.uncertain = probed;
+    r.decision.state = probed && probing ? *probing : assembly;
+    return r;
+}
+
+} // namespace
+
+class TestEvaluation : public QObject {
+    Q_OBJECT
+private slots:
+    void ratesCountEachTable() {
+        std::vector<TrialResult> trials{
+            result("a", 1, 1, 1, false, {0, 0}),   // right, right
+            result("b", 1, 1, 2, false, {0, 0}),   // right, probing wrong but unused
+            result("c", 2, 3, 2, true, {2, 0}),    // improved by probing
+            result("d", 2, 2, 3, true, {2, 0}),    // deteriorated by probing
+            result("e", 7, 7, 7, true, {1.5, -1.5}), // probed, stays right
+            result("f", 7, 6, std::nullopt, false, {1.5, -1.5}), // no probing data, wrong
+        };
+        TrialResult unlabelled = result("g", 1, 1, 1, false, {0, 0});
+        unlabelled.trueState.reset();
+        trials.push_back(unlabelled);
+        const EvaluationReport r = scoreTrials(trials);
+        QCOMPARE(r.trials.size(), size_t(7));
+        QCOMPARE(r.rates.trials, 6);
+        QCOMPARE(r.rates.assemblyCorrect, 4);  // a b d e
+        QCOMPARE(r.rates.probingTrials, 5);
+        QCOMPARE(r.rates.probingOnlyCorrect, 3); // a c e
+        QCOMPARE(r.rates.combinedCorrect, 4);  // a b c e
+        QCOMPARE(r.rates.probed, 3);
+        QCOMPARE(r.rates.improved, 1);
+        QCOMPARE(r.rates.deteriorated, 1);
+        QCOMPARE(r.rates.assemblyRate(), 4.0 / 6.0);
+        QCOMPARE(r.rates.probingOnlyRate(), 3.0 / 5.0);
+        QCOMPARE(r.assemblyConfusion.counts[1][2], 1); // true 2 identified 3 (trial c)
+        QCOMPARE(r.combinedConfusion.counts[1][2], 1); // trial d after probing
+        QCOMPARE(r.combinedConfusion.counts[6][5], 1); // trial f: 7 as 6
+        QCOMPARE(r.perOffset.size(), size_t(3));
+        QCOMPARE(r.perOffset[1].state, 2);
+        QCOMPARE(r.perOffset[1].trials, 2);
+        QCOMPARE(r.perOffset[1].combinedCorrect, 1);
+        QCOMPARE(r.perOffset[2].probingTrials, 1);
+    }
+
+    void recommendsTheEarliestTSpanReachingTheTarget() {
+        std::vector<SweepPoint> sweep(3);
+        const double tSpans[] = {1.8, 1.9, 2.0};
+        const int correct[] = {70, 84, 83};
+        for (int i = 0; i < 3; ++i) {
+            sweep[static_cast<size_t>(i)].tSpanSeconds = tSpans[i];
+            sweep[static_cast<size_t>(i)].report.rates.trials = 85;
+            sweep[static_cast<size_t>(i)].report.rates.assemblyCorrect = correct[i];
+        }
+        QCOMPARE(*recommendTSpan(sweep, 0.95), 1.9); // the paper's 98.8 % at 1.9 s
+        QCOMPARE(*recommendTSpan(sweep, 0.80), 1.8);
+        QVERIFY(!recommendTSpan(sweep, 0.99).has_value());
+    }
+};
+
+QTEST_APPLESS_MAIN(TestEvaluation)
+#include "tst_evaluation.moc"
