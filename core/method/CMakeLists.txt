@@ -36,3 +36,8 @@ target_link_libraries(snapid_core
 target_compile_definitions(snapid_core PUBLIC
   SNAPID_VERSION="${PROJECT_VERSION}"
   SNAPID_GIT_REVISION="${SNAPID_GIT_REVISION}")
+
+# The SMO scans are max-reductions; GCC vectorises them only when it may ignore NaN, infinities
+# and signed zeros, which that file never produces (it uses finite sentinels).
+set_source_files_properties(KernelSvmSolver.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffinite-math-only;-fno-signed-zeros;-fno-trapping-math")

@@ -36,18 +36,25 @@ Eigen::MatrixXd rbfKernelMatrix(const Eigen::Ref<const Eigen::MatrixXd>& A,
 
 // The algorithm of libsvm's Solver (WSS 2 of Fan, Chen & Lin, JMLR 6, 2005) written for a dense,
 // fully precomputed kernel: select i maximising -y_i G_i over I_up, j minimising the second-order
-// decrease over I_low, solve the two-variable subproblem analytically, update the gradient.
-// It keeps v_t = -y_t G_t instead of G (the gradient update becomes a plain axpy, as y_t^2 = 1)
-// and the I_up / I_low memberships as byte masks updated for the two moved variables only.
-// libsvm's shrinking was tried and dropped: these problems converge in about 2n iterations,
-// before shrinking (every min(n, 1000) iterations) pays for itself.
+// decrease -(diff^2)/quad over I_low, solve the two-variable subproblem analytically, update the
+// gradient. For speed it keeps v_t = -y_t G_t (the gradient update becomes a plain axpy, as
+// y_t^2 = 1), and every scan is a branch-free reduction the compiler vectorises (this file is
+// compiled with finite-math flags, see CMakeLists.txt: no inf or NaN may appear here, hence the
+// finite sentinels), followed by a short backward search for the last index attaining the
+// extreme, which is libsvm's tie rule. AVX2 and baseline versions are built and chosen at run
+// time. libsvm's shrinking was tried and dropped: these problems converge in about 2n
+// iterations, before shrinking (every min(n, 1000) iterations) pays for itself.
+namespace {
+constexpr double kBig = 1e300;  // "minus infinity" that stays finite
+constexpr double kTau = 1e-12;  // libsvm's TAU for non-positive curvature
+} // namespace
+
+__attribute__((target_clones("avx2", "default")))
 KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, const std::vector<int>& y,
                                  double C, KernelSvmWorkspace& work, double eps,
                                  const std::vector<double>* initialAlpha) {
     const int n = static_cast<int>(y.size());
     if (K.rows() != n || K.cols() != n) throw std::invalid_argument("solveKernelSvm: kernel and labels differ in size");
-    constexpr double kTau = 1e-12;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
     KernelSvmSolution s;
     if (initialAlpha) {
         if (static_cast<int>(initialAlpha->size()) != n) throw std::invalid_argument("solveKernelSvm: initial alpha size");
@@ -57,23 +64,20 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
     }
     double* a = s.alpha.data();
     auto& buf = work.gradient;
-    buf.resize(static_cast<size_t>(2 * n));
-    double* v = buf.data();   // -y_t G_t
-    double* diag = v + n;     // K_tt
-    // Masks as doubles (1 or 0): measurably faster here than bytes, which alias everything.
-    auto& mask = work.masks;
-    mask.resize(static_cast<size_t>(2 * n));
-    double* up = mask.data();      // t in I_up: alpha_t can move so that y alpha grows
-    double* low = up + n;          // t in I_low: so that it falls
+    buf.resize(static_cast<size_t>(6 * n));
+    double* __restrict v = buf.data();          // -y_t G_t
+    double* __restrict diag = v + n;            // K_tt
+    double* __restrict upOff = v + 2 * n;       // 0 in I_up, -kBig outside
+    double* __restrict lowOff = v + 3 * n;      // 0 in I_low, -kBig outside
+    double* __restrict lowMask = v + 4 * n;     // 1 in I_low, 0 outside
+    double* __restrict score = v + 5 * n;       // second-order gain of each j candidate
     auto membership = [&](int t) {
         const bool atUpper = a[t] >= C, atLower = a[t] <= 0;
-        if (y[static_cast<size_t>(t)] > 0) {
-            up[t] = atUpper ? 0.0 : 1.0;
-            low[t] = atLower ? 0.0 : 1.0;
-        } else {
-            up[t] = atLower ? 0.0 : 1.0;
-            low[t] = atUpper ? 0.0 : 1.0;
-        }
+        const bool up = y[static_cast<size_t>(t)] > 0 ? !atUpper : !atLower;
+        const bool low = y[static_cast<size_t>(t)] > 0 ? !atLower : !atUpper;
+        upOff[t] = up ? 0.0 : -kBig;
+        lowOff[t] = low ? 0.0 : -kBig;
+        lowMask[t] = low ? 1.0 : 0.0;
     };
     for (int t = 0; t < n; ++t) {
         v[t] = y[static_cast<size_t>(t)]; // G = -e at alpha = 0
@@ -90,29 +94,28 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
     const int maxIterations = std::max(10000000, 100 * n);
 
     for (; s.iterations < maxIterations; ++s.iterations) {
-        double gmax = -kInf;
-        int i = -1;
-        for (int t = 0; t < n; ++t)
-            if (up[t] != 0.0 && v[t] >= gmax) { gmax = v[t]; i = t; }
-        if (i < 0) break;
-        const double* Ki = K.col(i).data();
+        double gmax = -kBig;
+        for (int t = 0; t < n; ++t) gmax = std::max(gmax, v[t] + upOff[t]);
+        if (gmax <= -0.5 * kBig) break; // I_up is empty
+        int i = n - 1;
+        while (v[i] + upOff[i] != gmax) --i;
+        const double* __restrict Ki = K.col(i).data();
         const double Kii = diag[i];
-        double gmax2 = -kInf, objMin = kInf;
-        int j = -1;
+        double gmax2 = -kBig, best = 0.0;
         for (int t = 0; t < n; ++t) {
-            if (low[t] == 0.0) continue;
-            gmax2 = std::max(gmax2, -v[t]);
-            const double diff = gmax - v[t];
-            if (diff > 0) {
-                const double quad = Kii + diag[t] - 2.0 * Ki[t];
-                const double obj = -(diff * diff) / (quad > 0 ? quad : kTau);
-                if (obj <= objMin) { objMin = obj; j = t; }
-            }
+            gmax2 = std::max(gmax2, lowOff[t] - v[t]);
+            const double diff = std::max(gmax - v[t], 0.0);
+            double quad = Kii + diag[t] - 2.0 * Ki[t];
+            quad = quad > 0 ? quad : kTau;
+            score[t] = lowMask[t] * (diff * diff) / quad;
+            best = std::max(best, score[t]);
         }
-        if (gmax + gmax2 < eps || j < 0) break;
+        if (gmax + gmax2 < eps || best <= 0) break;
+        int j = n - 1;
+        while (score[j] != best) --j;
 
         const double yi = y[static_cast<size_t>(i)], yj = y[static_cast<size_t>(j)];
-        const double* Kj = K.col(j).data();
+        const double* __restrict Kj = K.col(j).data();
         const double Qij = yi * yj * Ki[j];
         const double oldAi = a[i], oldAj = a[j];
         const double Gi = -yi * v[i], Gj = -yj * v[j];
@@ -154,17 +157,14 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
         // G_t += y_t (y_i dA_i K_ti + y_j dA_j K_tj), so v_t = -y_t G_t loses the bracket.
         const double ci = yi * (a[i] - oldAi);
         const double cj = yj * (a[j] - oldAj);
-        double* __restrict vv = v;
-        const double* __restrict ki = Ki;
-        const double* __restrict kj = Kj;
-        for (int t = 0; t < n; ++t) vv[t] -= ci * ki[t] + cj * kj[t];
+        for (int t = 0; t < n; ++t) v[t] -= ci * Ki[t] + cj * Kj[t];
         membership(i);
         membership(j);
     }
 
     // rho as libsvm computes it: the mean of y_i G_i over free variables, else the midpoint of
     // the feasible interval (y_t G_t = -v_t).
-    double ub = kInf, lb = -kInf, sumFree = 0.0;
+    double ub = kBig, lb = -kBig, sumFree = 0.0;
     int free = 0;
     for (int t = 0; t < n; ++t) {
         const double yG = -v[t];

@@ -22,7 +22,6 @@ struct KernelSvmSolution {
 /// Reusable work buffers, one per thread.
 struct KernelSvmWorkspace {
     std::vector<double> gradient;
-    std::vector<double> masks;
 };
 
 /// Solves min 1/2 a'Qa - e'a, 0 <= a <= C, y'a = 0 with Q_ij = y_i y_j K_ij, stopping when the
