@@ -13,6 +13,8 @@ add_library(snapid_cell STATIC
   StateRule.cpp
   VirtualCellWorld.cpp
   TrialProcedure.cpp
+  PaperCampaigns.cpp
+  BatchSimulation.cpp
 )
 target_include_directories(snapid_cell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_cell PUBLIC snapid_core)

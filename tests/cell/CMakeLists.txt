@@ -16,3 +16,7 @@ snapid_cell_test(tst_cell_trial)
 # Not a test: prints the per-state table of the paper's grid and the campaign timing.
 add_executable(cell_grid_report cell_grid_report.cpp)
 target_link_libraries(cell_grid_report PRIVATE snapid_cell)
+
+# Identification on the paper-like campaigns (a report, not a test).
+add_executable(paper_identification_report paper_identification_report.cpp)
+target_link_libraries(paper_identification_report PRIVATE snapid_cell)

@@ -1,0 +1,23 @@
+// Simulates the paper's training (131) and validation (85) campaigns on the virtual cell, trains
+// at t_span 1.8 / 1.9 / 2.0 s and prints the success rates and node accuracies: the quick check
+// that the virtual cell looks like the paper's. Usage: paper_identification_report [C gamma]
+#include "cell/BatchSimulation.h"
+#include "method/Evaluation.h"
+#include <chrono>
+#include <iostream>
+using namespace snapid; using namespace snapid::cell;
+int main(int argc, char** argv) {
+    auto t0 = std::chrono::steady_clock::now();
+    Dataset train = simulatePlan(paperTrainingPlan(), "train");
+    Dataset valid = simulatePlan(paperValidationPlan(), "valid");
+    std::cout << "simulated in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+    int labelled = 0; for (auto& t : train.trials) labelled += t.state.has_value();
+    std::cout << "train labelled " << labelled << "/" << train.trials.size() << "\n";
+    TrainingSettings s; if (argc > 1) s.svm.C = atof(argv[1]); if (argc > 2) s.svm.gamma = atof(argv[2]);
+    auto sweep = sweepTSpan(train, valid, {1.8, 1.9, 2.0}, s, IdentifySettings{});
+    for (auto& p : sweep) {
+        auto& r = p.report.rates;
+        std::cout << p.tSpanSeconds << ": assembly " << r.assemblyRate() << " probing " << r.probingOnlyRate() << " combined " << r.combinedRate() << " probed " << r.probed << " impr " << r.improved << " det " << r.deteriorated << "\n";
+        for (auto& n : p.model.phases[0].tree.nodes) if (!n.isLeaf()) std::cout << "   node " << n.id << " comp " << n.component << " acc " << n.looAccuracy << "\n";
+    }
+}
