@@ -8,6 +8,7 @@ add_executable(snapid
   IdentifyCommand.cpp
   EvaluateCommand.cpp
   InspectCommand.cpp
+  DemoCommand.cpp
 )
-target_link_libraries(snapid PRIVATE snapid_core)
+target_link_libraries(snapid PRIVATE snapid_core snapid_cell)
 install(TARGETS snapid RUNTIME DESTINATION bin)

@@ -11,5 +11,6 @@ int trainCommand(int argc, char** argv);
 int identifyCommand(int argc, char** argv);
 int evaluateCommand(int argc, char** argv);
 int inspectCommand(int argc, char** argv);
+int demoCommand(int argc, char** argv);
 
 } // namespace snapid::cli

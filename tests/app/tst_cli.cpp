@@ -156,9 +156,26 @@ private slots:
         QCOMPARE(b.err.trimmed().count('\n'), 0);
     }
 
+    void demoRunsThePapersExperimentOnTheVirtualCell() {
+        const QString out = _dir.filePath("demo");
+        const Run r = runSnapid({"demo", "--quick", "--output", out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        for (const char* table : {"Table 1", "Table 2", "Table 3", "Table 4", "Table 5"})
+            QVERIFY2(r.out.contains(table), table);
+        QVERIFY(r.out.contains("training campaign: 81 trials"));
+        QVERIFY(r.out.contains("validation campaign: 17 trials"));
+        // The paper's figures stand beside SnapID's.
+        QVERIFY(r.out.contains("97.6 %"));
+        // What it wrote is real data and a real model.
+        const Dataset valid = loadDataset((out + "/valid").toStdString());
+        QCOMPARE(int(valid.trials.size()), 17);
+        const Model m = loadModel((out + "/model-tspan-2.0.json").toStdString());
+        QVERIFY(m.hasProbing());
+    }
+
     void helpAndVersion() {
         QCOMPARE(runSnapid({"--version"}).out.left(7), QStringLiteral("snapid "));
-        for (const char* cmd : {"train", "identify", "evaluate", "inspect"}) {
+        for (const char* cmd : {"train", "identify", "evaluate", "inspect", "demo"}) {
             const Run r = runSnapid({cmd, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY(r.out.startsWith(QStringLiteral("Usage: snapid ") + cmd));
