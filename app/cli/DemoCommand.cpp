@@ -40,6 +40,13 @@ void printStateCounts(std::ostream& out, const Dataset& d) {
     out << "\n";
 }
 
+// Column of the paper's tables for a t_span (they report 1.8, 1.9 and 2.0 s).
+size_t paperColumn(double tSpan) {
+    for (size_t c = 0; c < paper::kTSpans.size(); ++c)
+        if (std::abs(paper::kTSpans[c] - tSpan) < 1e-9) return c;
+    return paper::kTSpans.size() - 1;
+}
+
 void printComparison(std::ostream& out, const std::vector<SweepPoint>& sweep) {
     char line[256];
     out << "\nTable 1: eq. (1) accuracy of the assembly tree's nodes [%], SnapID (paper)\n  node";
@@ -63,7 +70,7 @@ void printComparison(std::ostream& out, const std::vector<SweepPoint>& sweep) {
                                                return std::string(b);
                                            }()
                                          : std::string("    -   ");
-            std::snprintf(line, sizeof line, "   %s (%4.1f)          ", ours.c_str(), paper::kNodeAccuracy[k][c % 3]);
+            std::snprintf(line, sizeof line, "   %s (%4.1f)          ", ours.c_str(), paper::kNodeAccuracy[k][paperColumn(sweep[c].tSpanSeconds)]);
             out << line;
         }
         out << "\n";
@@ -72,7 +79,7 @@ void printComparison(std::ostream& out, const std::vector<SweepPoint>& sweep) {
     for (size_t c = 0; c < sweep.size(); ++c) {
         const auto& r = sweep[c].report.rates;
         std::snprintf(line, sizeof line, "  %.1f s    %2d/%-2d  %-8s   %.1f %%\n", sweep[c].tSpanSeconds, r.assemblyCorrect, r.trials,
-                      percent(r.assemblyCorrect, r.trials).c_str(), paper::kAssemblyRate[c % 3]);
+                      percent(r.assemblyCorrect, r.trials).c_str(), paper::kAssemblyRate[paperColumn(sweep[c].tSpanSeconds)]);
         out << line;
     }
     const auto& last = sweep.back().report;
@@ -86,8 +93,9 @@ void printComparison(std::ostream& out, const std::vector<SweepPoint>& sweep) {
         const auto& r = sweep[c].report.rates;
         std::snprintf(line, sizeof line, "  %.1f s    %4d    %4d      %4d          %2d/%-2d  %-8s   %d / %d, %.1f %%\n",
                       sweep[c].tSpanSeconds, r.probed, r.improved, r.deteriorated, r.combinedCorrect, r.trials,
-                      percent(r.combinedCorrect, r.trials).c_str(), paper::kImproved[c % 3],
-                      paper::kDeteriorated[c % 3], paper::kCombinedRate[c % 3]);
+                      percent(r.combinedCorrect, r.trials).c_str(), paper::kImproved[paperColumn(sweep[c].tSpanSeconds)],
+                      paper::kDeteriorated[paperColumn(sweep[c].tSpanSeconds)],
+                      paper::kCombinedRate[paperColumn(sweep[c].tSpanSeconds)]);
         out << line;
     }
     std::snprintf(line, sizeof line,

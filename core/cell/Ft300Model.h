@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cell/GaussianSource.h"
+#include "cell/SensorSample.h"
 
 #include <array>
 #include <cstdint>
@@ -25,13 +26,6 @@ struct Ft300Settings {
     double timestampJitter_s = 0.001;    ///< uniform +- jitter of the reported time
     double forceRange_N = 300.0;         ///< raw readings clip here
     double torqueRange_Nm = 30.0;
-};
-
-/// One reading: host timestamp (s), Fx Fy Fz (N) Tx Ty Tz (N m) after the software zero.
-struct SensorSample {
-    double t_s = 0.0;
-    std::array<double, 6> wrench{};
-    bool saturated = false;  ///< a raw channel hit the range limit
 };
 
 class Ft300Model {

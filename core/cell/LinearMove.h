@@ -1,6 +1,8 @@
 // Straight-line tool moves with a trapezoidal speed profile (bounded speed and acceleration).
 #pragma once
 
+#include "cell/TaskFrame.h"
+
 #include <Eigen/Core>
 
 #include <vector>
@@ -28,11 +30,6 @@ private:
     std::vector<Segment> _segments;
 };
 
-/// A pose of the tool in the task frame: rotation and position (mm).
-struct TaskPose {
-    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
-};
 
 /// Linear motion between two task poses: position along the straight line, rotation along the
 /// shortest arc, both on one trapezoidal profile so that neither the tool speed/acceleration nor

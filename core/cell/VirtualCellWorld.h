@@ -7,6 +7,7 @@
 #include "cell/LinearMove.h"
 #include "cell/PartDescription.h"
 #include "cell/SnapFitContact.h"
+#include "cell/TaskFrame.h"
 #include "cell/Ur3Kinematics.h"
 #include "cell/WristCompliance.h"
 
@@ -25,15 +26,6 @@ namespace snapid::cell {
 class MotionError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
-};
-
-/// The start-pose offset of the male part, in the task frame (the paper varies dx and dtheta_z).
-struct PoseOffset {
-    double dx_mm = 0.0;
-    double dy_mm = 0.0;
-    double dtheta_x_deg = 0.0;
-    double dtheta_y_deg = 0.0;
-    double dtheta_z_deg = 0.0;
 };
 
 /// Where things are. Task frame = female frame: origin at the centre of the opening on the rim,
