@@ -104,6 +104,9 @@ struct SnapFitContact::Accumulator {
 
 SnapFitContact::SnapFitContact(const PartDescription& part, ContactVariation variation)
     : _part(part) {
+    _part.female.rimStiffness_N_per_mm *= variation.contactStiffnessScale;
+    _part.female.wallStiffness_N_per_mm *= variation.contactStiffnessScale;
+    _part.female.seatStiffness_N_per_mm *= variation.contactStiffnessScale;
     _mu = part.material.friction * variation.frictionScale;
     _kArm = part.hookStiffness_N_per_mm() * variation.modulusScale;
     // Side bending of the same arm: k_t = E h b^3 / (4 L^3) (width and thickness swap roles).
@@ -270,14 +273,30 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Pa
         Eigen::Vector3d f = Eigen::Vector3d::Zero();
         double axial = 0.0, push = 0.0;
         if (slopeDepth > 0.0) {
-            const double n = kRim * slopeDepth;
+            // The catch rides the outer slope on its own arm: the slope's push has a horizontal
+            // part that bends the arm away from the latch (normal bending k, side bending k_t), in
+            // series with the ridge's contact stiffness. So a misaligned hook first rides down the
+            // slope much like a good hook rides the latch chamfer (force rising at the arm's rate,
+            // not the rim's) and only jams hard when the tip reaches the floor or the arm bottoms
+            // out (maxDeflection_mm; beyond it the arm is rigid).
+            const double on = outward.dot(hook.normal), ot = outward.dot(hook.tangent);
+            const double armCompliance = on * on / _kArm + ot * ot / _kTangential; // mm/N along outward
+            const double kSeries = 1.0 / (1.0 / kRim + cosS * cosS * armCompliance);
+            double n = kSeries * slopeDepth;
+            double kNormal = kSeries;
+            const double deltaMax = _part.hook.maxDeflection_mm;
+            if (n * cosS * armCompliance > deltaMax) {
+                n = kRim * (slopeDepth - cosS * deltaMax);
+                kNormal = kRim;
+            }
+            st.deflection_mm = -std::min(deltaMax, n * cosS * armCompliance);
             const double vSlide = acc.pointVelocity(hook.tip_part).dot(slopeDown);
             const double th = std::tanh(vSlide / vRef);
             const Eigen::Vector3d fs = n * slopeNormal - _mu * n * th * slopeDown;
             f += fs;
             axial += -fs.z();
             push += fs.dot(outward);
-            acc.addStiffness(slopeNormal, kRim, hook.tip_part, acc.out->stiffness);
+            acc.addStiffness(slopeNormal, kNormal, hook.tip_part, acc.out->stiffness);
             acc.addStiffness(slopeDown, _mu * n * (1.0 - th * th) / vRef, hook.tip_part, acc.out->frictionDamping);
         }
         const double floorDepth = z - _ridgeHeight;

@@ -73,6 +73,7 @@ struct ContactResult {
 struct ContactVariation {
     double frictionScale = 1.0;
     double modulusScale = 1.0;
+    double contactStiffnessScale = 1.0; ///< scales the rim, wall and seat stiffnesses
 };
 
 /// The contact model. Geometry (per hook, in its normal plane): the catch profile -- leading edge

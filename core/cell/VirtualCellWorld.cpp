@@ -70,12 +70,15 @@ void VirtualCellWorld::resetPart(std::uint64_t trialSeed) {
     ContactVariation variation;
     variation.frictionScale = std::max(0.2, 1.0 + random.normal(0.0, v.frictionRelative));
     variation.modulusScale = std::max(0.2, 1.0 + random.normal(0.0, v.modulusRelative));
-    // Where the part really sits relative to the commanded tool: grasp error plus the robot's
-    // repeatability at the start pose (both move the whole trajectory of this trial).
-    _graspOffset_mm = Eigen::Vector3d(random.normal(0.0, v.graspOffset_mm) + random.normal(0.0, v.startRepeatability_mm),
-                                      random.normal(0.0, v.graspOffset_mm) + random.normal(0.0, v.startRepeatability_mm),
-                                      0.0);
-    _graspYaw_rad = rad(random.normal(0.0, v.graspYaw_deg) + random.normal(0.0, v.startRepeatability_deg));
+    // Where the part really sits relative to the female: grasp error, the robot's repeatability at
+    // the start pose and the female's place in the vise (all three move the whole trajectory of
+    // this trial relative to the latches; the fixture's share is folded into the part's placement,
+    // which for these sub-degree yaws differs from rotating the female by far below a micrometre).
+    const double sxy = std::hypot(std::hypot(v.graspOffset_mm, v.startRepeatability_mm), v.fixtureOffset_mm);
+    const double syaw = std::hypot(std::hypot(v.graspYaw_deg, v.startRepeatability_deg), v.fixtureYaw_deg);
+    _graspOffset_mm = Eigen::Vector3d(random.normal(0.0, sxy), random.normal(0.0, sxy), 0.0);
+    _graspYaw_rad = rad(random.normal(0.0, syaw));
+    variation.contactStiffnessScale = std::max(0.2, 1.0 + random.normal(0.0, v.contactStiffnessRelative));
 
     // Start the trial on the sensor's sample grid, so a trial's samples do not depend on what the
     // world did before (the clock itself keeps running).

@@ -51,12 +51,15 @@ struct RobotMotionLimits {
 
 /// Per-trial scatter (one draw per resetPart): what makes two trials at one offset differ.
 struct TrialVariationSettings {
-    double startRepeatability_mm = 0.02;  ///< sigma of the actual start position (x, y)
-    double startRepeatability_deg = 0.02; ///< sigma of the actual start yaw
-    double graspOffset_mm = 0.03;         ///< sigma of the part's place in the gripper (x, y)
-    double graspYaw_deg = 0.05;
-    double frictionRelative = 0.05;       ///< sigma of mu / mu_nominal
-    double modulusRelative = 0.03;        ///< sigma of E / E_nominal
+    double startRepeatability_mm = 0.03;  ///< sigma of the actual start position (x, y): UR3 +-0.1 mm
+    double startRepeatability_deg = 0.03; ///< sigma of the actual start yaw
+    double graspOffset_mm = 0.15;         ///< sigma of the part's place in the gripper/helper (x, y)
+    double graspYaw_deg = 0.15;
+    double fixtureOffset_mm = 0.10;       ///< sigma of the female's place in the vise (x, y)
+    double fixtureYaw_deg = 0.10;
+    double frictionRelative = 0.10;       ///< sigma of mu / mu_nominal (part to part, surface state)
+    double modulusRelative = 0.08;        ///< sigma of E / E_nominal (moulding, humidity)
+    double contactStiffnessRelative = 0.15; ///< sigma of the rim / wall / seat contact stiffnesses
 };
 
 struct VirtualCellSettings {

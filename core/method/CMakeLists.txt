@@ -37,7 +37,8 @@ target_compile_definitions(snapid_core PUBLIC
   SNAPID_VERSION="${PROJECT_VERSION}"
   SNAPID_GIT_REVISION="${SNAPID_GIT_REVISION}")
 
-# The SMO scans are max-reductions; GCC vectorises them only when it may ignore NaN, infinities
-# and signed zeros, which that file never produces (it uses finite sentinels).
-set_source_files_properties(KernelSvmSolver.cpp PROPERTIES
-  COMPILE_OPTIONS "-ffinite-math-only;-fno-signed-zeros;-fno-trapping-math")
+# The SMO scans are max-reductions and the kernel is a column of exp: GCC vectorises them (exp
+# through glibc's libmvec) only under fast-math. That file never produces NaN, infinities or
+# signed zeros (it uses finite sentinels); results stay deterministic for one binary and machine,
+# whatever the thread count. Compile-only: the fast-math start-up object is not linked in.
+set_source_files_properties(KernelSvmSolver.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math")

@@ -10,26 +10,30 @@ namespace snapid {
 Eigen::MatrixXd rbfKernelMatrix(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                 const Eigen::Ref<const Eigen::MatrixXd>& B, double gamma) {
     if (A.cols() != B.cols()) throw std::invalid_argument("rbfKernelMatrix: feature counts differ");
-    // Rows of B as contiguous columns, so the inner loop reads memory in order.
+    // Features as contiguous columns (d x m), distances of a whole column first, then one
+    // exp loop over them that the compiler vectorises (glibc's libmvec under -ffast-math).
     const Eigen::MatrixXd At = A.transpose();
     const Eigen::MatrixXd Bt = B.transpose();
-    const Eigen::Index d = A.cols();
+    const Eigen::Index d = A.cols(), m = A.rows();
     const bool symmetric = A.rows() == B.rows() && A.data() == B.data() && A.outerStride() == B.outerStride();
-    Eigen::MatrixXd K(A.rows(), B.rows());
+    Eigen::MatrixXd K(m, B.rows());
+    std::vector<double> d2(static_cast<size_t>(m));
     for (Eigen::Index j = 0; j < B.rows(); ++j) {
         const double* b = Bt.col(j).data();
         const Eigen::Index first = symmetric ? j : 0;
-        for (Eigen::Index i = first; i < A.rows(); ++i) {
+        for (Eigen::Index i = first; i < m; ++i) {
             const double* x = At.col(i).data();
-            double d2 = 0.0;
+            double sum = 0.0;
             for (Eigen::Index k = 0; k < d; ++k) {
                 const double diff = x[k] - b[k];
-                d2 += diff * diff;
+                sum += diff * diff;
             }
-            K(i, j) = std::exp(-gamma * d2);
+            d2[static_cast<size_t>(i)] = -gamma * sum;
         }
+        double* col = K.col(j).data();
+        for (Eigen::Index i = first; i < m; ++i) col[i] = std::exp(d2[static_cast<size_t>(i)]);
         if (symmetric)
-            for (Eigen::Index i = 0; i < j; ++i) K(i, j) = K(j, i);
+            for (Eigen::Index i = 0; i < j; ++i) col[i] = K(j, i);
     }
     return K;
 }

@@ -101,15 +101,19 @@ struct NodeContext {
     int nodeId;
 };
 
+// Builds the folds in [firstFold, lastFold) (all by default); the others stay empty and are
+// skipped, so leave-one-out can stream through its n folds in batches of bounded memory.
 std::vector<FoldFeatures> prepareFolds(const NodeContext& ctx, const std::vector<int>& foldOf,
-                                       int foldCount, const std::vector<int>& components) {
+                                       int foldCount, const std::vector<int>& components,
+                                       int firstFold = 0, int lastFold = -1) {
+    if (lastFold < 0) lastFold = foldCount;
     const int n = static_cast<int>(ctx.rows.size());
     std::vector<FoldFeatures> folds(static_cast<size_t>(foldCount));
     for (int i = 0; i < n; ++i) {
-        auto& f = folds[static_cast<size_t>(foldOf[static_cast<size_t>(i)])];
-        f.testPos.push_back(i);
+        const int k = foldOf[static_cast<size_t>(i)];
+        if (k >= firstFold && k < lastFold) folds[static_cast<size_t>(k)].testPos.push_back(i);
     }
-    for (int k = 0; k < foldCount; ++k) {
+    for (int k = firstFold; k < lastFold; ++k) {
         auto& f = folds[static_cast<size_t>(k)];
         for (int i = 0; i < n; ++i)
             if (foldOf[static_cast<size_t>(i)] != k) f.trainPos.push_back(i);
@@ -123,9 +127,12 @@ std::vector<FoldFeatures> prepareFolds(const NodeContext& ctx, const std::vector
         scopeRows.resize(static_cast<size_t>(ctx.data.trialCount()));
         std::iota(scopeRows.begin(), scopeRows.end(), 0);
     }
-    const int jobs = foldCount * static_cast<int>(components.size());
+    // The node's curves per component, copied once: every fold scores all of them.
+    std::array<Eigen::MatrixXd, 6> nodeCurves;
+    for (int j : components) nodeCurves[static_cast<size_t>(j)] = selectRows(ctx.data.curves[static_cast<size_t>(j)], ctx.rows);
+    const int jobs = (lastFold - firstFold) * static_cast<int>(components.size());
     parallelFor(jobs, ctx.control.threads, [&](int job) {
-        const int k = job / static_cast<int>(components.size());
+        const int k = firstFold + job / static_cast<int>(components.size());
         const int j = components[static_cast<size_t>(job % static_cast<int>(components.size()))];
         auto& f = folds[static_cast<size_t>(k)];
         std::vector<int> heldOut;
@@ -140,7 +147,7 @@ std::vector<FoldFeatures> prepareFolds(const NodeContext& ctx, const std::vector
                             std::to_string(ctx.settings.fpca.components) +
                             " fPCA components; collect more trials of its states");
         const FpcaFit fit = fitFpca(selectRows(curves, fitRows), ctx.data.dtSeconds, ctx.settings.fpca);
-        const Eigen::MatrixXd scores = fit.scoresOfRows(selectRows(curves, ctx.rows));
+        const Eigen::MatrixXd scores = fit.scoresOfRows(nodeCurves[static_cast<size_t>(j)]);
         const Eigen::MatrixXd trainScores = selectRows(scores, f.trainPos);
         const Standardiser st = Standardiser::fit(trainScores);
         f.train[static_cast<size_t>(j)] = st.applyRows(trainScores);
@@ -195,12 +202,10 @@ std::vector<double> seededAlpha(const std::vector<double>& full, const std::vect
     return a;
 }
 
-SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>& folds, int j,
-                        const std::vector<int>& labels, uint64_t seed,
-                        std::vector<double>* decisionsOut, int threads = 1,
-                        const std::vector<double>* fullAlpha = nullptr) {
-    const int n = static_cast<int>(labels.size());
-    std::vector<double> decisions(static_cast<size_t>(n), 0.0);
+// Fills the held-out decision values of the folds' test rows (folds without test rows skipped).
+void heldOutDecisions(const NodeContext& ctx, const std::vector<FoldFeatures>& folds, int j,
+                      const std::vector<int>& labels, uint64_t seed, std::vector<double>& decisions,
+                      int threads = 1, const std::vector<double>* fullAlpha = nullptr) {
     const auto& svm = ctx.settings.svm;
     parallelFor(static_cast<int>(folds.size()), threads, [&](int k) {
         const auto& f = folds[static_cast<size_t>(k)];
@@ -232,6 +237,12 @@ SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>&
             for (size_t t = 0; t < f.testPos.size(); ++t) decisions[static_cast<size_t>(f.testPos[t])] = out[t];
         }
     }, ctx.control.cancel);
+}
+
+// eq. (1) and the balanced accuracy of held-out decision values, through Platt's sigmoid fitted
+// on them (as libsvm calibrates on cross-validated decision values).
+SplitCandidate scoreDecisions(int j, const std::vector<int>& labels, const std::vector<double>& decisions) {
+    const int n = static_cast<int>(labels.size());
     const Sigmoid sigmoid = increasingSigmoid(fitSigmoid(decisions, labels), labels);
     std::vector<double> prob(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) prob[static_cast<size_t>(i)] = sigmoid.probability(decisions[static_cast<size_t>(i)]);
@@ -240,8 +251,14 @@ SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>&
     c.component = j;
     c.eq1 = acc.eq1;
     c.balanced = acc.balanced;
-    if (decisionsOut) *decisionsOut = std::move(decisions);
     return c;
+}
+
+SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>& folds, int j,
+                        const std::vector<int>& labels, uint64_t seed) {
+    std::vector<double> decisions(labels.size(), 0.0);
+    heldOutDecisions(ctx, folds, j, labels, seed, decisions);
+    return scoreDecisions(j, labels, decisions);
 }
 
 std::vector<int> labelsFor(const PhaseTrainingData& data, const std::vector<int>& rows,
@@ -327,7 +344,7 @@ std::vector<SplitCandidate> TreeBuilder::rankCandidates(const std::vector<int>& 
     parallelFor(total, _control.threads, [&](int i) {
         const int j = components[static_cast<size_t>(i) / sets.size()];
         const auto& c = sets[static_cast<size_t>(i) % sets.size()];
-        SplitCandidate cand = evaluate(ctx, folds, j, labelsFor(_data, rows, c), seed, nullptr);
+        SplitCandidate cand = evaluate(ctx, folds, j, labelsFor(_data, rows, c), seed);
         cand.positiveStates = c;
         results[static_cast<size_t>(i)] = std::move(cand);
         report(1);
@@ -398,7 +415,6 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
         const NodeContext ctx{_data, _settings, _control, rows, node.id};
         std::vector<int> foldOf(rows.size());
         std::iota(foldOf.begin(), foldOf.end(), 0);
-        const auto folds = prepareFolds(ctx, foldOf, static_cast<int>(rows.size()), {j});
         std::vector<double> fullAlpha;
         const bool twoClasses = std::count(labels.begin(), labels.end(), 1) > 0 &&
                                 std::count(labels.begin(), labels.end(), -1) > 0;
@@ -409,8 +425,18 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
             KernelSvmWorkspace work;
             fullAlpha = solveKernelSvm(rbfKernelMatrix(X, X, _settings.svm.gamma), labels, _settings.svm.C, work).alpha;
         }
-        const SplitCandidate loo = evaluate(ctx, folds, j, labels, seed, nullptr, _control.threads,
-                                            fullAlpha.empty() ? nullptr : &fullAlpha);
+        // Stream through the n folds in batches: all of them at once would hold n kernels of
+        // (n-1)^2 doubles (hundreds of MB for a few hundred trials).
+        const int n = static_cast<int>(rows.size());
+        const int batch = 4 * resolveThreadCount(_control.threads);
+        std::vector<double> decisions(rows.size(), 0.0);
+        for (int first = 0; first < n; first += batch) {
+            const int last = std::min(n, first + batch);
+            const auto folds = prepareFolds(ctx, foldOf, n, {j}, first, last);
+            heldOutDecisions(ctx, folds, j, labels, seed, decisions, _control.threads,
+                             fullAlpha.empty() ? nullptr : &fullAlpha);
+        }
+        const SplitCandidate loo = scoreDecisions(j, labels, decisions);
         node.looAccuracy = loo.eq1;
         node.looBalancedAccuracy = loo.balanced;
     }

@@ -1,0 +1,288 @@
+#include "cell/Campaign.h"
+
+#include "cell/GaussianSource.h"
+#include "method/AtomicFile.h"
+#include "method/Error.h"
+#include "method/Trainer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace snapid::cell {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kPlanFile = "campaign.json";
+constexpr const char* kFormat = "snapid-campaign";
+constexpr int kVersion = 1;
+
+// Our own Fisher-Yates on the raw engine (std::shuffle's algorithm is not specified), so a seed
+// gives the same order on every standard library.
+template <class T>
+void shuffleSeeded(std::vector<T>& v, GaussianSource& random) {
+    for (size_t i = v.size(); i > 1; --i) {
+        const auto j = static_cast<size_t>(random.uniform() * static_cast<double>(i));
+        std::swap(v[i - 1], v[std::min(j, i - 1)]);
+    }
+}
+
+std::string trialId(size_t index) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "t%04zu", index + 1);
+    return buf;
+}
+
+// The procedure settings, every field: a resumed campaign must run exactly the stored procedure.
+#define SNAPID_PROCEDURE_NUMBERS(X)                                                              \
+    X(approachSpeed_mm_s) X(approachAccel_mm_s2) X(settle_s) X(assemblyTravel_mm)                \
+    X(assemblySpeed_mm_s) X(assemblyAccel_mm_s2) X(assemblyStop_s) X(probeBackoff_mm)            \
+    X(probeTravel_mm) X(probeSpeed_mm_s) X(probeAccel_mm_s2) X(probeRecord_s) X(recordMargin_s)  \
+    X(completionTravel_mm) X(forceLimit_N)
+
+json procedureJson(const TrialProcedureSettings& s) {
+    json j;
+    j["probing"] = s.probing;
+#define SNAPID_WRITE(f) j[#f] = s.f;
+    SNAPID_PROCEDURE_NUMBERS(SNAPID_WRITE)
+#undef SNAPID_WRITE
+    j["completionStart"] = s.completionStart == CompletionStart::StartPose ? "start-pose" : "probe-pose";
+    j["deadZone_dx_mm"] = s.deadZone.dx_mm;
+    j["deadZone_dtheta_z_deg"] = s.deadZone.dtheta_z_deg;
+    return j;
+}
+
+const json& field(const json& object, const char* key, const std::string& where) {
+    if (!object.is_object() || !object.contains(key)) throw snapid::DataError(where + ": field " + key + ": missing");
+    return object.at(key);
+}
+
+double number(const json& object, const char* key, const std::string& where) {
+    const json& v = field(object, key, where);
+    if (!v.is_number()) throw snapid::DataError(where + ": field " + key + ": expected a number");
+    return v.get<double>();
+}
+
+TrialProcedureSettings procedureFromJson(const json& j, const std::string& where) {
+    TrialProcedureSettings s;
+    const json& probing = field(j, "probing", where);
+    if (!probing.is_boolean()) throw snapid::DataError(where + ": field probing: expected true or false");
+    s.probing = probing.get<bool>();
+#define SNAPID_READ(f) s.f = number(j, #f, where);
+    SNAPID_PROCEDURE_NUMBERS(SNAPID_READ)
+#undef SNAPID_READ
+    const json& start = field(j, "completionStart", where);
+    if (start == "start-pose") s.completionStart = CompletionStart::StartPose;
+    else if (start == "probe-pose") s.completionStart = CompletionStart::ProbePose;
+    else throw snapid::DataError(where + ": field completionStart: expected \"start-pose\" or \"probe-pose\"");
+    s.deadZone.dx_mm = number(j, "deadZone_dx_mm", where);
+    s.deadZone.dtheta_z_deg = number(j, "deadZone_dtheta_z_deg", where);
+    return s;
+}
+
+double seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+} // namespace
+
+CampaignPlan makeCampaignPlan(const CampaignSettings& s, const PartDescription& part) {
+    if (s.patterns.empty()) throw std::invalid_argument("campaign: the offset plan is empty");
+    if (s.repeats < 1) throw std::invalid_argument("campaign: repeats must be at least 1");
+    if (s.totalTrials < 0) throw std::invalid_argument("campaign: the trial count must not be negative");
+    GaussianSource random(mixSeed(s.seed, 0x706c616e)); // "plan"
+
+    const size_t n = s.patterns.size();
+    std::vector<size_t> order; // pattern index per trial, round by round
+    if (s.totalTrials > 0) {
+        const size_t total = static_cast<size_t>(s.totalTrials);
+        for (size_t round = 0; round < total / n; ++round)
+            for (size_t p = 0; p < n; ++p) order.push_back(p);
+        // The remainder: distinct patterns drawn by the seed (the paper: 81 patterns, 131 trials).
+        std::vector<size_t> extra(n);
+        for (size_t p = 0; p < n; ++p) extra[p] = p;
+        shuffleSeeded(extra, random);
+        for (size_t k = 0; k < total % n; ++k) order.push_back(extra[k]);
+    } else {
+        for (int round = 0; round < s.repeats; ++round)
+            for (size_t p = 0; p < n; ++p) order.push_back(p);
+    }
+    if (s.shuffle) shuffleSeeded(order, random);
+
+    CampaignPlan plan;
+    plan.name = s.name;
+    plan.planDescription = s.planDescription;
+    plan.seed = s.seed;
+    plan.patternCount = static_cast<int>(n);
+    plan.procedure = s.procedure;
+    plan.part = partDescriptionJson(part);
+    for (size_t k = 0; k < order.size(); ++k)
+        plan.trials.push_back({trialId(k), s.patterns[order[k]], mixSeed(s.seed, k + 1)});
+    return plan;
+}
+
+json campaignPlanJson(const CampaignPlan& plan) {
+    json trials = json::array();
+    for (const auto& t : plan.trials) {
+        json o = {{"id", t.id}, {"dx_mm", t.offset.dx_mm}, {"dtheta_z_deg", t.offset.dtheta_z_deg}, {"seed", t.seed}};
+        if (t.offset.dy_mm != 0.0) o["dy_mm"] = t.offset.dy_mm;
+        if (t.offset.dtheta_x_deg != 0.0) o["dtheta_x_deg"] = t.offset.dtheta_x_deg;
+        if (t.offset.dtheta_y_deg != 0.0) o["dtheta_y_deg"] = t.offset.dtheta_y_deg;
+        trials.push_back(std::move(o));
+    }
+    return {{"format", kFormat},
+            {"version", kVersion},
+            {"name", plan.name},
+            {"plan", plan.planDescription},
+            {"seed", plan.seed},
+            {"pattern_count", plan.patternCount},
+            {"procedure", procedureJson(plan.procedure)},
+            {"part", plan.part},
+            {"trials", std::move(trials)}};
+}
+
+CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
+    if (!d.is_object()) throw snapid::DataError(where + ": expected a JSON object");
+    if (field(d, "format", where) != kFormat)
+        throw snapid::DataError(where + ": field format: expected \"" + std::string(kFormat) + "\"");
+    if (field(d, "version", where) != kVersion)
+        throw snapid::DataError(where + ": field version: only version 1 is known");
+    CampaignPlan plan;
+    const json& name = field(d, "name", where);
+    const json& description = field(d, "plan", where);
+    const json& seed = field(d, "seed", where);
+    if (!name.is_string() || !description.is_string()) throw snapid::DataError(where + ": fields name and plan: expected text");
+    if (!seed.is_number_unsigned()) throw snapid::DataError(where + ": field seed: expected an unsigned integer");
+    plan.name = name.get<std::string>();
+    plan.planDescription = description.get<std::string>();
+    plan.seed = seed.get<std::uint64_t>();
+    plan.patternCount = static_cast<int>(number(d, "pattern_count", where));
+    plan.procedure = procedureFromJson(field(d, "procedure", where), where + ": procedure");
+    plan.part = field(d, "part", where);
+    const json& trials = field(d, "trials", where);
+    if (!trials.is_array()) throw snapid::DataError(where + ": field trials: expected an array");
+    std::unordered_set<std::string> ids;
+    for (size_t i = 0; i < trials.size(); ++i) {
+        const std::string at = where + ": trials[" + std::to_string(i) + "]";
+        const json& t = trials[i];
+        PlannedTrial p;
+        const json& id = field(t, "id", at);
+        if (!id.is_string() || !snapid::isValidTrialId(id.get<std::string>()))
+            throw snapid::DataError(at + ": field id: expected a trial id ([A-Za-z0-9_.-]+)");
+        p.id = id.get<std::string>();
+        if (!ids.insert(p.id).second) throw snapid::DataError(at + ": id '" + p.id + "' appears twice");
+        p.offset.dx_mm = number(t, "dx_mm", at);
+        p.offset.dtheta_z_deg = number(t, "dtheta_z_deg", at);
+        if (t.contains("dy_mm")) p.offset.dy_mm = number(t, "dy_mm", at);
+        if (t.contains("dtheta_x_deg")) p.offset.dtheta_x_deg = number(t, "dtheta_x_deg", at);
+        if (t.contains("dtheta_y_deg")) p.offset.dtheta_y_deg = number(t, "dtheta_y_deg", at);
+        const json& s = field(t, "seed", at);
+        if (!s.is_number_unsigned()) throw snapid::DataError(at + ": field seed: expected an unsigned integer");
+        p.seed = s.get<std::uint64_t>();
+        plan.trials.push_back(std::move(p));
+    }
+    if (plan.trials.empty()) throw snapid::DataError(where + ": field trials: the plan has no trials");
+    return plan;
+}
+
+fs::path campaignPlanFile(const fs::path& datasetFolder) { return datasetFolder / kPlanFile; }
+
+CampaignPlan loadCampaignPlan(const fs::path& folder) {
+    const fs::path file = campaignPlanFile(folder);
+    std::ifstream in(file);
+    if (!in) throw snapid::DataError(file.string() + ": cannot open the campaign plan");
+    json document;
+    try {
+        document = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw snapid::DataError(file.string() + ": not valid JSON (" + e.what() + ")");
+    }
+    return campaignPlanFromJson(document, file.string());
+}
+
+CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, const CampaignPlan& plan,
+                           const CampaignControl& control) {
+    const auto started = std::chrono::steady_clock::now();
+    const fs::path planFile = campaignPlanFile(folder);
+    const json document = campaignPlanJson(plan);
+    // The plan is on disk before the first trial: whatever happens later, a resume knows every
+    // trial's id, offset and seed.
+    if (fs::exists(planFile)) {
+        if (campaignPlanJson(loadCampaignPlan(folder)) != document)
+            throw snapid::DataError(planFile.string() + ": the folder holds another campaign (resume it with its own plan)");
+    } else {
+        if (fs::exists(folder / "dataset.json"))
+            throw snapid::DataError(folder.string() + ": holds a dataset that is not a campaign (no campaign.json)");
+        const bool existed = fs::exists(folder);
+        fs::create_directories(folder);
+        if (!existed) snapid::syncDirectory(fs::absolute(folder).parent_path());
+        snapid::writeFileAtomically(planFile, document.dump(2) + "\n");
+    }
+
+    snapid::Dataset header;
+    header.name = plan.name;
+    header.created = snapid::utcNowIso8601();
+    header.sampleRateHz = 100.0;
+    header.frame = "sensor";
+    header.raw = {{"generator", "snapid campaign runner"}, {"campaign", kPlanFile}};
+    snapid::DatasetAppender appender(folder, header);
+
+    std::unordered_set<std::string> planned;
+    for (const auto& t : plan.trials) planned.insert(t.id);
+    for (const auto& t : appender.dataset().trials)
+        if (!planned.count(t.id))
+            throw snapid::DataError((folder / "dataset.json").string() + ": trial '" + t.id + "' is not in " + planFile.string());
+
+    CampaignResult result;
+    result.total = static_cast<int>(plan.trials.size());
+    result.resumed = static_cast<int>(appender.dataset().trials.size());
+    CampaignProgress progress;
+    progress.total = result.total;
+    progress.resumed = result.resumed;
+    progress.done = result.resumed;
+    if (control.onProgress) control.onProgress(progress);
+
+    for (const auto& planned : plan.trials) {
+        if (appender.contains(planned.id)) continue;
+        if (control.cancel && control.cancel->load()) {
+            result.cancelled = true;
+            break;
+        }
+        RecordedTrial recorded;
+        try {
+            recorded = runTrial(devices, planned.id, planned.offset, planned.seed, plan.procedure, control.cancel);
+        } catch (const snapid::Cancelled&) {
+            result.cancelled = true;
+            break;
+        }
+        json campaign = {{"seed", planned.seed}};
+        const PoseOffset& o = planned.offset;
+        if (o.dy_mm != 0.0 || o.dtheta_x_deg != 0.0 || o.dtheta_y_deg != 0.0)
+            campaign["pose_offset"] = {{"dx_mm", o.dx_mm}, {"dy_mm", o.dy_mm}, {"dtheta_x_deg", o.dtheta_x_deg},
+                                       {"dtheta_y_deg", o.dtheta_y_deg}, {"dtheta_z_deg", o.dtheta_z_deg}};
+        recorded.trial.raw = {{"campaign", campaign}};
+        appender.append(recorded.trial);
+        ++result.written;
+        if (control.onTrial) control.onTrial(recorded);
+
+        progress.done = result.resumed + result.written;
+        progress.elapsed_s = seconds(started);
+        progress.eta_s = progress.elapsed_s / result.written * (result.total - progress.done);
+        progress.lastTrialId = planned.id;
+        if (control.onProgress) control.onProgress(progress);
+    }
+    result.seconds = seconds(started);
+    return result;
+}
+
+CampaignResult resumeCampaign(const CellDevices& devices, const fs::path& folder, const CampaignControl& control) {
+    return runCampaign(devices, folder, loadCampaignPlan(folder), control);
+}
+
+} // namespace snapid::cell

@@ -1,0 +1,35 @@
+// The offsets a campaign visits: the paper's grid, seeded random offsets, or a user's CSV list.
+#pragma once
+
+#include "cell/TaskFrame.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace snapid::cell {
+
+/// method.md: dx and dtheta_z each in [-range, range] in steps (the paper: +-2 at 0.5, 81 patterns).
+struct GridPlanSettings {
+    double rangeX_mm = 2.0;
+    double rangeTheta_deg = 2.0;
+    double stepX_mm = 0.5;
+    double stepTheta_deg = 0.5;
+};
+
+/// The grid k*step for |k*step| <= range, dx outer, dtheta_z inner, both ascending.
+/// Throws std::invalid_argument for a step <= 0 or a negative range.
+std::vector<PoseOffset> gridOffsets(const GridPlanSettings& settings = {});
+
+/// `count` offsets uniform in [-rangeX, rangeX] x [-rangeTheta, rangeTheta], from `seed`
+/// (the same offsets on every standard library).
+std::vector<PoseOffset> randomOffsets(int count, double rangeX_mm, double rangeTheta_deg, std::uint64_t seed);
+
+/// A CSV list of offsets: a header naming the columns (dx_mm and dtheta_z_deg required; dy_mm,
+/// dtheta_x_deg, dtheta_y_deg optional), one offset per line; '#' lines and blank lines are
+/// skipped. Throws snapid::DataError "FILE:LINE: what" (or "FILE: what" when it cannot be read
+/// or lists nothing).
+std::vector<PoseOffset> loadOffsetCsv(const std::filesystem::path& file);
+
+} // namespace snapid::cell

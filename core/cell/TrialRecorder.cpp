@@ -1,0 +1,33 @@
+#include "cell/TrialRecorder.h"
+
+#include <algorithm>
+
+namespace snapid::cell {
+
+TrialRecorder::TrialRecorder(ForceSensor& sensor) : _sensor(sensor) {
+    _subscription = _sensor.subscribe([this](const SensorSample& s) { take(s); });
+}
+
+TrialRecorder::~TrialRecorder() { _sensor.unsubscribe(_subscription); }
+
+void TrialRecorder::start(double t0_s) {
+    _t0 = t0_s;
+    _profile = snapid::Profile{};
+    _active = true;
+}
+
+snapid::Profile TrialRecorder::stop() {
+    _active = false;
+    return std::move(_profile);
+}
+
+void TrialRecorder::take(const SensorSample& s) {
+    _peakFz = std::max(_peakFz, s.wrench[2]);
+    if (!_active || s.t_s < _t0) return;
+    const double t = s.t_s - _t0;
+    if (!_profile.t.empty() && t <= _profile.t.back()) return;
+    _profile.t.push_back(t);
+    for (int c = 0; c < 6; ++c) _profile.channels[c].push_back(s.wrench[c]);
+}
+
+} // namespace snapid::cell
