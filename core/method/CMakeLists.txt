@@ -26,6 +26,7 @@ add_library(snapid_core STATIC
   RecoveryPlanner.cpp
   Evaluation.cpp
   ReportJson.cpp
+  NodeScatter.cpp
   TreeDot.cpp
   # Add each source here once it compiles (several people work on this list at once).
 )

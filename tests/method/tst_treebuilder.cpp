@@ -4,6 +4,7 @@
 
 #include "method/Error.h"
 #include "method/Trainer.h"
+#include "method/NodeScatter.h"
 #include "method/TreeBuilder.h"
 
 #include <QTest>
@@ -174,6 +175,32 @@ private slots:
         QCOMPARE(rebuilt.node(2).component, 1);
         // A rebuild without edits reproduces the original tree exactly.
         compareTrees(builder.rebuildSubtree(builder.build(), 0), builder.build());
+    }
+
+    void nodeScatterGivesTheStudioItsPoints() {
+        const PhaseTrainingData data = knownData(10, 29);
+        TrainingSettings s;
+        PhaseModel pm;
+        pm.phase = Phase::Assembly;
+        pm.tSpanSeconds = 2.0;
+        TreeBuilder builder(data, s);
+        pm.tree = builder.build();
+        const TreeNode& n2 = pm.tree.node(2); // {2,3,4} split on Fx
+        const NodeScatter own = nodeScatter(pm, n2, data, n2.component, s);
+        QCOMPARE(int(own.trialIds.size()), 30);
+        QVERIFY(own.isSplitComponent && own.classifier == &n2.classifier);
+        QCOMPARE(own.scores.cols(), Eigen::Index(2));
+        // The stored classifier separates the stored scores: the side of each point matches its
+        // label for nearly all training trials.
+        int agree = 0;
+        for (size_t i = 0; i < own.labels.size(); ++i)
+            agree += (own.classifier->decisionValue(own.scores.row(static_cast<Eigen::Index>(i)).transpose()) > 0) ==
+                     (own.labels[i] > 0);
+        QVERIFY(agree >= 28);
+        const NodeScatter other = nodeScatter(pm, n2, data, 3, s);
+        QVERIFY(!other.isSplitComponent && other.classifier == nullptr);
+        QCOMPARE(other.scores.rows(), Eigen::Index(30));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, nodeScatter(pm, pm.tree.node(1), data, 0, s));
     }
 
     void cancellationStopsTraining() {
