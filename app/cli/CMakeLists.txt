@@ -9,6 +9,9 @@ add_executable(snapid
   EvaluateCommand.cpp
   InspectCommand.cpp
   DemoCommand.cpp
+  PlotCommand.cpp
+  PngPlot.cpp
 )
-target_link_libraries(snapid PRIVATE snapid_core snapid_cell)
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+target_link_libraries(snapid PRIVATE snapid_core snapid_cell Qt6::Gui)
 install(TARGETS snapid RUNTIME DESTINATION bin)

@@ -12,5 +12,6 @@ int identifyCommand(int argc, char** argv);
 int evaluateCommand(int argc, char** argv);
 int inspectCommand(int argc, char** argv);
 int demoCommand(int argc, char** argv);
+int plotCommand(int argc, char** argv);
 
 } // namespace snapid::cli

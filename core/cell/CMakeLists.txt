@@ -13,6 +13,12 @@ add_library(snapid_cell STATIC
   StateRule.cpp
   VirtualCellWorld.cpp
   TrialProcedure.cpp
+  VirtualCell.cpp
+  TrialRecorder.cpp
+  CellTrial.cpp
+  OffsetPlan.cpp
+  Campaign.cpp
+  RecoveryRunner.cpp
   PaperCampaigns.cpp
   BatchSimulation.cpp
 )

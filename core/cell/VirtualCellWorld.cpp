@@ -1,6 +1,7 @@
 #include "cell/VirtualCellWorld.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -71,13 +72,17 @@ void VirtualCellWorld::resetPart(std::uint64_t trialSeed) {
     variation.frictionScale = std::max(0.2, 1.0 + random.normal(0.0, v.frictionRelative));
     variation.modulusScale = std::max(0.2, 1.0 + random.normal(0.0, v.modulusRelative));
     // Where the part really sits relative to the female: grasp error, the robot's repeatability at
-    // the start pose and the female's place in the vise (all three move the whole trajectory of
-    // this trial relative to the latches; the fixture's share is folded into the part's placement,
-    // which for these sub-degree yaws differs from rotating the female by far below a micrometre).
-    const double sxy = std::hypot(std::hypot(v.graspOffset_mm, v.startRepeatability_mm), v.fixtureOffset_mm);
+    // the start pose and the female's place in the vise. All three move the whole trajectory of the
+    // trial relative to the latches, so they add up (independent Gaussians: the sigmas add in
+    // quadrature). The fixture's share is folded into the part's placement; for these sub-degree
+    // yaws that differs from rotating the female about its own centre by far below a micrometre.
+    const double sx = std::hypot(std::hypot(v.graspOffsetX_mm, v.startRepeatability_mm), v.fixtureOffsetX_mm);
+    const double sy = std::hypot(std::hypot(v.graspOffsetY_mm, v.startRepeatability_mm), v.fixtureOffsetY_mm);
     const double syaw = std::hypot(std::hypot(v.graspYaw_deg, v.startRepeatability_deg), v.fixtureYaw_deg);
-    _graspOffset_mm = Eigen::Vector3d(random.normal(0.0, sxy), random.normal(0.0, sxy), 0.0);
-    _graspYaw_rad = rad(random.normal(0.0, syaw));
+    double tuneScale = 1.0; // TUNING (temporary)
+    if (const char* e = std::getenv("SNAPID_GS")) tuneScale = std::atof(e);
+    _graspOffset_mm = Eigen::Vector3d(random.normal(0.0, tuneScale * sx), random.normal(0.0, tuneScale * sy), 0.0);
+    _graspYaw_rad = rad(random.normal(0.0, tuneScale * syaw));
     variation.contactStiffnessScale = std::max(0.2, 1.0 + random.normal(0.0, v.contactStiffnessRelative));
 
     // Start the trial on the sensor's sample grid, so a trial's samples do not depend on what the

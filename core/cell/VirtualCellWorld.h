@@ -51,12 +51,18 @@ struct RobotMotionLimits {
 
 /// Per-trial scatter (one draw per resetPart): what makes two trials at one offset differ.
 struct TrialVariationSettings {
-    double startRepeatability_mm = 0.03;  ///< sigma of the actual start position (x, y): UR3 +-0.1 mm
-    double startRepeatability_deg = 0.03; ///< sigma of the actual start yaw
-    double graspOffset_mm = 0.15;         ///< sigma of the part's place in the gripper/helper (x, y)
-    double graspYaw_deg = 0.15;
-    double fixtureOffset_mm = 0.10;       ///< sigma of the female's place in the vise (x, y)
-    double fixtureYaw_deg = 0.10;
+    double startRepeatability_mm = 0.03;  ///< sigma of the robot's start position (x, y): UR3 +-0.1 mm
+    double startRepeatability_deg = 0.03; ///< sigma of the robot's start yaw
+    /// sigma of the part's place in the gripper along the fingers (x); the parallel gripper centres
+    /// the helper part along its closing axis (y), which is therefore far more repeatable
+    double graspOffsetX_mm = 0.15;
+    double graspOffsetY_mm = 0.03;
+    double graspYaw_deg = 0.10;
+    /// sigma of the female's place in the vise: along the jaws (x) and across them (y, set by the
+    /// fixed jaw), and its yaw
+    double fixtureOffsetX_mm = 0.08;
+    double fixtureOffsetY_mm = 0.03;
+    double fixtureYaw_deg = 0.08;
     double frictionRelative = 0.10;       ///< sigma of mu / mu_nominal (part to part, surface state)
     double modulusRelative = 0.08;        ///< sigma of E / E_nominal (moulding, humidity)
     double contactStiffnessRelative = 0.15; ///< sigma of the rim / wall / seat contact stiffnesses
