@@ -8,6 +8,8 @@ add_executable(snapid
   IdentifyCommand.cpp
   EvaluateCommand.cpp
   InspectCommand.cpp
+  SimulateCommand.cpp
+  RunCommand.cpp
   DemoCommand.cpp
   PlotCommand.cpp
   PngPlot.cpp

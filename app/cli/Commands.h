@@ -11,6 +11,8 @@ int trainCommand(int argc, char** argv);
 int identifyCommand(int argc, char** argv);
 int evaluateCommand(int argc, char** argv);
 int inspectCommand(int argc, char** argv);
+int simulateCommand(int argc, char** argv);
+int runCommand(int argc, char** argv);
 int demoCommand(int argc, char** argv);
 int plotCommand(int argc, char** argv);
 

@@ -24,6 +24,8 @@ const CommandEntry kCommands[] = {
     {"identify", identifyCommand, "identify the state of every trial of a dataset with a model"},
     {"evaluate", evaluateCommand, "the paper's Tables 1-5 for a training and a validation dataset"},
     {"inspect", inspectCommand, "summarise a model file, or write its trees as Graphviz"},
+    {"simulate", simulateCommand, "a data-collection campaign on the virtual cell, written as a dataset (resumable)"},
+    {"run", runCommand, "one assembly with identification and recovery on the virtual cell, step by step"},
     {"plot", plotCommand, "PNG figures: profiles by state, a node's fPCA scores and decision regions"},
     {"demo", demoCommand, "the paper's experiment on the virtual cell, with the paper's figures beside"},
 };

@@ -1,5 +1,4 @@
 #include "cell/PartDescription.h"
-#include <cstdlib>
 
 #include "cell/CantileverSnapFit.h"
 #include "method/Error.h"
@@ -96,26 +95,6 @@ PartDescription PartDescription::fourHookBox() {
                {"+x-y", 20.0, -9.0, 0.0},
                {"-x+y", -20.0, 9.0, 180.0},
                {"-x-y", -20.0, -9.0, 180.0}};
-    // TUNING-BEGIN (temporary)
-    if (const char* e = std::getenv("SNAPID_TUNE")) {
-        std::string all(e);
-        size_t pos = 0;
-        while (pos < all.size()) {
-            size_t c = all.find(',', pos); if (c == std::string::npos) c = all.size();
-            std::string kv = all.substr(pos, c - pos); pos = c + 1;
-            size_t eq = kv.find('='); if (eq == std::string::npos) continue;
-            std::string k = kv.substr(0, eq); double v = std::stod(kv.substr(eq + 1));
-            if (k == "rs") p.female.ridgeSlope_deg = v;
-            else if (k == "rh") p.female.ridgeHeight_mm = v;
-            else if (k == "bc") p.female.bodyChamfer_mm = v;
-            else if (k == "bcl") p.female.bodyClearance_mm = v;
-            else if (k == "lc") p.female.latchChamfer_mm = v;
-            else if (k == "nc") p.female.notchChamfer_mm = v;
-            else if (k == "ncl") p.female.notchClearance_mm = v;
-            else if (k == "kr") p.female.rimStiffness_N_per_mm = v;
-        }
-    }
-    // TUNING-END
     return p;
 }
 

@@ -49,15 +49,15 @@ struct PartBody {
 
 /// The female part in the vise: the opening for the plug, one latch (notch + window) per hook.
 struct FemaleFixture {
-    double bodyClearance_mm = 0.3;        ///< plug wall to opening wall, each side, centred
-    double bodyChamfer_mm = 0.8;          ///< lead-in chamfer of the opening (horizontal width)
-    double latchChamfer_mm = 0.5;         ///< lead-in chamfer on the latch wall the catch rides on
+    double bodyClearance_mm = 0.8;        ///< plug wall to opening wall, each side, centred (the hooks locate)
+    double bodyChamfer_mm = 1.5;          ///< lead-in chamfer of the opening (horizontal width)
+    double latchChamfer_mm = 0.6;         ///< lead-in chamfer on the latch wall the catch rides on
     double chamferAngle_deg = 45.0;       ///< all chamfers, from the insertion axis
     double latchWallHeight_mm = 1.3;      ///< vertical latch wall between chamfer and window (the lip)
     double notchClearance_mm = 0.08;      ///< hook side to notch side, each side, centred
     double notchChamfer_mm = 0.2;         ///< lead-in chamfer on the notch sides
-    double ridgeSlope_deg = 55.0;         ///< outer side of the latch/notch ridges, from the insertion axis
-    double ridgeHeight_mm = 0.6;          ///< depth of the floor beyond the ridges
+    double ridgeSlope_deg = 25.0;         ///< outer side of the latch/notch ridges, from the insertion axis
+    double ridgeHeight_mm = 2.0;          ///< depth of the floor beyond the ridges (the hard stop of a jam)
     double rimStiffness_N_per_mm = 400.0; ///< contact stiffness of a hook or corner on the rim
     double wallStiffness_N_per_mm = 300.0;///< contact stiffness of plug wall / notch side contacts
     double seatStiffness_N_per_mm = 600.0;///< contact stiffness of each seat corner

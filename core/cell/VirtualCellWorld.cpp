@@ -1,7 +1,6 @@
 #include "cell/VirtualCellWorld.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -79,10 +78,8 @@ void VirtualCellWorld::resetPart(std::uint64_t trialSeed) {
     const double sx = std::hypot(std::hypot(v.graspOffsetX_mm, v.startRepeatability_mm), v.fixtureOffsetX_mm);
     const double sy = std::hypot(std::hypot(v.graspOffsetY_mm, v.startRepeatability_mm), v.fixtureOffsetY_mm);
     const double syaw = std::hypot(std::hypot(v.graspYaw_deg, v.startRepeatability_deg), v.fixtureYaw_deg);
-    double tuneScale = 1.0; // TUNING (temporary)
-    if (const char* e = std::getenv("SNAPID_GS")) tuneScale = std::atof(e);
-    _graspOffset_mm = Eigen::Vector3d(random.normal(0.0, tuneScale * sx), random.normal(0.0, tuneScale * sy), 0.0);
-    _graspYaw_rad = rad(random.normal(0.0, tuneScale * syaw));
+    _graspOffset_mm = Eigen::Vector3d(random.normal(0.0, sx), random.normal(0.0, sy), 0.0);
+    _graspYaw_rad = rad(random.normal(0.0, syaw));
     variation.contactStiffnessScale = std::max(0.2, 1.0 + random.normal(0.0, v.contactStiffnessRelative));
 
     // Start the trial on the sensor's sample grid, so a trial's samples do not depend on what the

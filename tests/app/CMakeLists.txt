@@ -1,6 +1,7 @@
 # End-to-end tests of the snapid command line: the real binary, real files, exit codes.
 add_executable(tst_cli tst_cli.cpp)
-target_link_libraries(tst_cli PRIVATE snapid_core snapid_test_support Qt6::Test)
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+target_link_libraries(tst_cli PRIVATE snapid_core snapid_test_support Qt6::Test Qt6::Gui)
 target_compile_definitions(tst_cli PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
 add_dependencies(tst_cli snapid)
 add_test(NAME tst_cli COMMAND tst_cli)

@@ -4,6 +4,7 @@
 #include "method/Dataset.h"
 #include "method/ModelFormat.h"
 
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -173,9 +174,33 @@ private slots:
         QVERIFY(m.hasProbing());
     }
 
+    void plotWritesFiguresWithDecisionRegions() {
+        const QString profiles = _dir.filePath("profiles.png");
+        const Run p = runSnapid({"plot", "profiles", _train, "-o", profiles, "--channels", "fz,tz", "--t-span", "2"});
+        QVERIFY2(p.exitCode == 0, qPrintable(p.err));
+        const QImage pi(profiles);
+        QCOMPARE(pi.width(), 2 * 520);
+        const QString scores = _dir.filePath("scores.png");
+        const Run s = runSnapid({"plot", "scores", _model, _train, "-o", scores, "--node", "0"});
+        QVERIFY2(s.exitCode == 0, qPrintable(s.err));
+        const QImage si(scores);
+        QVERIFY(!si.isNull());
+        // The panel of the split component is shaded on both sides of the boundary: count
+        // blue-ish (positive side) and orange-ish (negative side) pixels over the whole figure.
+        int blue = 0, orange = 0;
+        for (int y = 0; y < si.height(); y += 2)
+            for (int x = 0; x < si.width(); x += 2) {
+                const QColor c = si.pixelColor(x, y);
+                if (c.blue() > c.red() + 25 && c.blue() > 200) ++blue;
+                if (c.red() > c.blue() + 25 && c.red() > 230 && c.green() > 180) ++orange;
+            }
+        QVERIFY2(blue > 500 && orange > 500, qPrintable(QString("blue %1, orange %2").arg(blue).arg(orange)));
+        QCOMPARE(runSnapid({"plot", "scores", _model, _train, "-o", scores, "--node", "99"}).exitCode, 2);
+    }
+
     void helpAndVersion() {
         QCOMPARE(runSnapid({"--version"}).out.left(7), QStringLiteral("snapid "));
-        for (const char* cmd : {"train", "identify", "evaluate", "inspect", "demo"}) {
+        for (const char* cmd : {"train", "identify", "evaluate", "inspect", "demo", "plot"}) {
             const Run r = runSnapid({cmd, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY(r.out.startsWith(QStringLiteral("Usage: snapid ") + cmd));

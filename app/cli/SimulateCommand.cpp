@@ -1,0 +1,151 @@
+// snapid simulate: a virtual data-collection campaign written as a dataset folder, resumable.
+#include "Commands.h"
+#include "CommandLine.h"
+
+#include "cell/Campaign.h"
+#include "cell/OffsetPlan.h"
+#include "cell/VirtualCell.h"
+#include "method/Error.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace snapid::cli {
+
+namespace fs = std::filesystem;
+using namespace snapid::cell;
+
+namespace {
+
+bool holdsSomething(const fs::path& folder) {
+    return fs::exists(folder) && (!fs::is_directory(folder) || !fs::is_empty(folder));
+}
+
+const char* const kPlanOptions[] = {"plan", "range-x", "range-theta", "step-x", "step-theta", "count",
+                                    "repeats", "no-probing", "seed", "part", "name", "in-order"};
+
+CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part) {
+    CampaignSettings s;
+    const std::string kind = cl.value("plan", "grid");
+    const double rangeX = cl.number("range-x", 2.0);
+    const double rangeTheta = cl.number("range-theta", 2.0);
+    if (rangeX < 0 || rangeTheta < 0) throw UsageError("options --range-x and --range-theta must not be negative");
+    const int count = cl.integer("count", 0);
+    if (count < 0) throw UsageError("option --count: must not be negative");
+    s.repeats = cl.integer("repeats", 1);
+    if (s.repeats < 1) throw UsageError("option --repeats: must be at least 1");
+    s.seed = static_cast<std::uint64_t>(cl.integer("seed", 1));
+    if (kind == "grid") {
+        GridPlanSettings g{rangeX, rangeTheta, cl.number("step-x", 0.5), cl.number("step-theta", 0.5)};
+        if (g.stepX_mm <= 0 || g.stepTheta_deg <= 0) throw UsageError("options --step-x and --step-theta must be positive");
+        s.patterns = gridOffsets(g);
+        s.totalTrials = count;
+        char d[160];
+        std::snprintf(d, sizeof d, "grid dx +-%g mm step %g, dtheta_z +-%g deg step %g", rangeX, g.stepX_mm, rangeTheta,
+                      g.stepTheta_deg);
+        s.planDescription = d;
+    } else if (kind == "random") {
+        if (cl.has("step-x") || cl.has("step-theta")) throw UsageError("--step-x and --step-theta apply to --plan grid");
+        const int n = count > 0 ? count : 81;
+        s.patterns = randomOffsets(n, rangeX, rangeTheta, s.seed);
+        char d[160];
+        std::snprintf(d, sizeof d, "random %d offsets in dx +-%g mm, dtheta_z +-%g deg", n, rangeX, rangeTheta);
+        s.planDescription = d;
+    } else {
+        for (const char* o : {"range-x", "range-theta", "step-x", "step-theta"})
+            if (cl.has(o)) throw UsageError(std::string("--") + o + " applies to --plan grid or random, not to a CSV plan");
+        s.patterns = loadOffsetCsv(kind);
+        s.totalTrials = count;
+        s.planDescription = "offsets from " + fs::path(kind).filename().string();
+    }
+    if (s.totalTrials > 0 && cl.has("repeats")) throw UsageError("--count (total trials) and --repeats exclude each other for this plan");
+    s.shuffle = !cl.has("in-order");
+    s.procedure.probing = !cl.has("no-probing");
+    s.name = cl.value("name", "virtual campaign");
+    return makeCampaignPlan(s, part);
+}
+
+} // namespace
+
+int simulateCommand(int argc, char** argv) {
+    CommandLine cl(
+        "simulate", "-o DIR [options]",
+        "Runs a data-collection campaign on the virtual cell (fast mode) and writes it as a dataset\n"
+        "folder, trial by trial and atomically, with its plan in DIR/campaign.json. An interrupted\n"
+        "campaign (crash, kill, power loss) continues with --resume: no trial lost or duplicated,\n"
+        "and the data is the same as an uninterrupted run's. Progress and ETA go to stderr.\n"
+        "--count: for the random plan the number of offsets (default 81); for a grid or CSV plan the\n"
+        "total number of trials (every offset once, the rest seeded repeats; the paper: 131).",
+        {},
+        {{"output", "DIR", "the dataset folder to write (required; refused if it holds anything, unless --resume)"},
+         {"plan", "grid|random|FILE", "offset plan: the grid, seeded random offsets, or a CSV file with the header dx_mm,dtheta_z_deg (default grid)"},
+         {"range-x", "MM", "grid/random: dx in [-MM, MM] (default 2)"},
+         {"range-theta", "DEG", "grid/random: dtheta_z in [-DEG, DEG] (default 2)"},
+         {"step-x", "MM", "grid: dx step (default 0.5)"},
+         {"step-theta", "DEG", "grid: dtheta_z step (default 0.5)"},
+         {"count", "N", "random: number of offsets (default 81); grid/CSV: total trials (default: each once)"},
+         {"repeats", "R", "every offset R times (default 1)"},
+         {"no-probing", "", "record the assembly phase only (the insertion runs to the end)"},
+         {"in-order", "", "run the trials in plan order instead of a seeded shuffle"},
+         {"seed", "S", "seed of the random plan, the order, the repeats and every trial (default 1)"},
+         {"part", "FILE", "part description JSON (default: the four-hook box)"},
+         {"name", "NAME", "dataset name (default \"virtual campaign\")"},
+         {"resume", "", "continue the campaign stored in DIR (its plan; plan options must match it)"}});
+    if (!cl.parse(argc, argv, 2)) {
+        std::cout << cl.help();
+        return kExitOk;
+    }
+    if (!cl.has("output")) throw UsageError("-o DIR is required");
+    const fs::path folder = cl.value("output");
+    const bool resume = cl.has("resume");
+    bool planOptions = false;
+    for (const char* o : kPlanOptions) planOptions |= cl.has(o);
+
+    CampaignPlan plan;
+    const bool stored = fs::exists(campaignPlanFile(folder));
+    if (resume && stored) {
+        plan = loadCampaignPlan(folder);
+        if (planOptions) {
+            const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part"))
+                                                        : partDescriptionFromJson(plan.part, campaignPlanFile(folder).string());
+            if (campaignPlanJson(planFrom(cl, part)) != campaignPlanJson(plan))
+                throw UsageError("the plan options differ from the campaign stored in " + campaignPlanFile(folder).string() +
+                                 " (resume with the same options, or none)");
+        }
+    } else {
+        if (holdsSomething(folder))
+            throw snapid::DataError(folder.string() + (resume ? ": holds no campaign.json to resume"
+                                                              : ": already exists and is not empty (use --resume to continue a campaign, or choose another folder)"));
+        const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part")) : PartDescription::fourHookBox();
+        plan = planFrom(cl, part);
+    }
+
+    VirtualCell cell(partDescriptionFromJson(plan.part, campaignPlanFile(folder).string() + ": part"));
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    double lastPrinted = -1.0;
+    CampaignControl control;
+    control.onProgress = [&](const CampaignProgress& p) {
+        const bool finished = p.done == p.total;
+        if (!tty && !finished && p.done != p.resumed && p.elapsed_s - lastPrinted < 1.0) return;
+        lastPrinted = p.elapsed_s;
+        char line[200];
+        if (p.eta_s)
+            std::snprintf(line, sizeof line, "simulate: %d/%d trials (%d%%), %.1f s elapsed, ETA %.1f s", p.done, p.total,
+                          p.total ? 100 * p.done / p.total : 100, p.elapsed_s, *p.eta_s);
+        else
+            std::snprintf(line, sizeof line, "simulate: %d/%d trials%s", p.done, p.total,
+                          p.resumed ? " (resuming)" : "");
+        std::fprintf(stderr, tty ? "\r%s\033[K%s" : "%s%s\n", line, tty && finished ? "\n" : "");
+    };
+    const CampaignResult r = runCampaign({cell.arm(), cell.sensor(), cell.fixture()}, folder, plan, control);
+    if (tty && r.resumed + r.written < r.total) std::fputc('\n', stderr);
+    std::printf("wrote %d trials to %s in %.2f s (%d already there, %d in the plan; %s, %s)\n", r.written,
+                folder.string().c_str(), r.seconds, r.resumed, r.total, plan.planDescription.c_str(),
+                plan.procedure.probing ? "with probing" : "assembly only");
+    return kExitOk;
+}
+
+} // namespace snapid::cli
