@@ -6,6 +6,11 @@
 #include "method/Trainer.h"
 
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -248,6 +253,44 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
     progress.done = result.resumed;
     if (control.onProgress) control.onProgress(progress);
 
+    // Committing a trial waits on the disk (two flushes); simulating the next one needs the CPU.
+    // A writer thread overlaps them. At most kQueued trials are in flight: a crash loses only
+    // those, and a resume runs them again from their seeds.
+    constexpr size_t kQueued = 2;
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<RecordedTrial> queue;
+    bool finished = false;
+    std::exception_ptr writeError;
+    std::thread writer([&] {
+        for (;;) {
+            std::unique_lock<std::mutex> lock(mutex);
+            changed.wait(lock, [&] { return !queue.empty() || finished; });
+            if (queue.empty()) return;
+            RecordedTrial recorded = std::move(queue.front());
+            lock.unlock();
+            try {
+                appender.append(recorded.trial);
+            } catch (...) {
+                lock.lock();
+                writeError = std::current_exception();
+                queue.clear();
+                changed.notify_all();
+                return;
+            }
+            if (control.onTrial) control.onTrial(recorded);
+            lock.lock();
+            queue.pop_front();
+            ++result.written;
+            progress.done = result.resumed + result.written;
+            progress.elapsed_s = seconds(started);
+            progress.eta_s = progress.elapsed_s / result.written * (result.total - progress.done);
+            progress.lastTrialId = recorded.trial.id;
+            if (control.onProgress) control.onProgress(progress);
+            changed.notify_all();
+        }
+    });
+    std::exception_ptr runError;
     for (const auto& planned : plan.trials) {
         if (appender.contains(planned.id)) continue;
         if (control.cancel && control.cancel->load()) {
@@ -260,6 +303,9 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
         } catch (const snapid::Cancelled&) {
             result.cancelled = true;
             break;
+        } catch (...) {
+            runError = std::current_exception();
+            break;
         }
         json campaign = {{"seed", planned.seed}};
         const PoseOffset& o = planned.offset;
@@ -267,16 +313,20 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
             campaign["pose_offset"] = {{"dx_mm", o.dx_mm}, {"dy_mm", o.dy_mm}, {"dtheta_x_deg", o.dtheta_x_deg},
                                        {"dtheta_y_deg", o.dtheta_y_deg}, {"dtheta_z_deg", o.dtheta_z_deg}};
         recorded.trial.raw = {{"campaign", campaign}};
-        appender.append(recorded.trial);
-        ++result.written;
-        if (control.onTrial) control.onTrial(recorded);
-
-        progress.done = result.resumed + result.written;
-        progress.elapsed_s = seconds(started);
-        progress.eta_s = progress.elapsed_s / result.written * (result.total - progress.done);
-        progress.lastTrialId = planned.id;
-        if (control.onProgress) control.onProgress(progress);
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return queue.size() < kQueued || writeError; });
+        if (writeError) break;
+        queue.push_back(std::move(recorded));
+        changed.notify_all();
     }
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        finished = true;
+    }
+    changed.notify_all();
+    writer.join();
+    if (writeError) std::rethrow_exception(writeError);
+    if (runError) std::rethrow_exception(runError);
     result.seconds = seconds(started);
     return result;
 }

@@ -66,8 +66,10 @@ struct CampaignProgress {
     std::string lastTrialId;
 };
 
+/// The callbacks run on the runner's writer thread (once at the start: on the calling thread),
+/// one at a time.
 struct CampaignControl {
-    std::function<void(const CampaignProgress&)> onProgress; ///< after each written trial (and once at the start)
+    std::function<void(const CampaignProgress&)> onProgress; ///< after each committed trial (and once at the start)
     std::function<void(const RecordedTrial&)> onTrial;       ///< each trial once it is committed
     /// Checked between trials and between the motions of a trial; a cancelled trial is not
     /// written. To stop a paced cell at once, also call RobotArm::stop().
@@ -84,6 +86,7 @@ struct CampaignResult {
 
 /// Runs `plan` into the dataset folder `folder`. A new folder gets campaign.json (atomic) and
 /// dataset.json first; then each trial is appended atomically (snapid::DatasetAppender). A folder
+/// The next trial is simulated while the previous one is committed (at most two in flight). A folder
 /// that already holds this plan is resumed: the trials listed in its dataset.json are kept and
 /// the others run, in plan order. Every trial's data follows from its own seed, so the result is
 /// the same as an uninterrupted run. Throws snapid::DataError when the folder holds another plan

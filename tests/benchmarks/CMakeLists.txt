@@ -2,4 +2,4 @@
 # Figures and the commands that produce them: docs/performance.md.
 find_package(benchmark REQUIRED)
 add_executable(bench_method bench_method.cpp)
-target_link_libraries(bench_method PRIVATE snapid_core snapid_test_support benchmark::benchmark)
+target_link_libraries(bench_method PRIVATE snapid_core snapid_cell snapid_test_support benchmark::benchmark)

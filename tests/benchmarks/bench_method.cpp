@@ -2,6 +2,9 @@
 // phases, t_span 2.0 s, p = 2, 5-fold selection), identification of one trial, model load.
 #include "SyntheticData.h"
 
+#include "cell/BatchSimulation.h"
+#include "cell/PaperCampaigns.h"
+
 #include "method/Identifier.h"
 #include "method/ModelFormat.h"
 #include "method/Trainer.h"
@@ -41,6 +44,34 @@ void BM_TrainModel(benchmark::State& state) {
     state.counters["trials"] = static_cast<double>(d.trials.size());
 }
 BENCHMARK(BM_TrainModel)->Args({1, 2})->Args({1, 1})->Args({3, 2})->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+
+// The virtual cell's paper-sized campaign (131 trials with both probing phases), `repeats` times
+// with fresh seeds (3: the 393-trial set of 131 patterns x 3).
+const Dataset& virtualCampaign(int repeats) {
+    static std::map<int, Dataset> cache;
+    auto it = cache.find(repeats);
+    if (it == cache.end()) {
+        std::vector<cell::PlannedTrial> plan;
+        for (int r = 0; r < repeats; ++r) {
+            auto part = cell::paperTrainingPlan(50, 1 + static_cast<uint64_t>(r));
+            for (auto& t : part) t.id += "r" + std::to_string(r);
+            plan.insert(plan.end(), part.begin(), part.end());
+        }
+        it = cache.emplace(repeats, cell::simulatePlan(plan, "bench")).first;
+    }
+    return it->second;
+}
+
+void BM_TrainVirtualCell(benchmark::State& state) {
+    const Dataset& d = virtualCampaign(static_cast<int>(state.range(0)));
+    TrainingSettings s;
+    TrainingControl c;
+    c.threads = static_cast<int>(state.range(1));
+    for (auto _ : state) benchmark::DoNotOptimize(trainModel(d, s, c));
+    state.counters["trials"] = static_cast<double>(d.trials.size());
+}
+BENCHMARK(BM_TrainVirtualCell)->Args({1, 2})->Args({3, 2})->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 const Model& trainedModel() {

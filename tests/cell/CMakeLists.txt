@@ -13,6 +13,8 @@ snapid_cell_test(tst_cell_robot)
 snapid_cell_test(tst_cell_contact)
 snapid_cell_test(tst_cell_trial)
 snapid_cell_test(tst_cell_devices)
+snapid_cell_test(tst_cell_campaign)
+snapid_cell_test(tst_cell_recovery)
 
 # Not a test: prints the per-state table of the paper's grid and the campaign timing.
 add_executable(cell_grid_report cell_grid_report.cpp)

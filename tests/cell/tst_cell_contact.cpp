@@ -15,7 +15,12 @@ namespace {
 // No scatter and an ideal sensor, so that symmetry can be checked exactly.
 VirtualCellSettings quietCell() {
     VirtualCellSettings s;
-    s.variation = TrialVariationSettings{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    // Every field named: an aggregate with fewer values would leave newer fields at their defaults.
+    TrialVariationSettings& v = s.variation;
+    v.startRepeatability_mm = v.startRepeatability_deg = 0.0;
+    v.graspOffsetX_mm = v.graspOffsetY_mm = v.graspYaw_deg = 0.0;
+    v.fixtureOffsetX_mm = v.fixtureOffsetY_mm = v.fixtureYaw_deg = 0.0;
+    v.frictionRelative = v.modulusRelative = v.contactStiffnessRelative = 0.0;
     s.sensor.forceNoise_N = s.sensor.torqueNoiseXY_Nm = s.sensor.torqueNoiseZ_Nm = 0.0;
     s.sensor.biasForce_N = s.sensor.biasTorque_Nm = 0.0;
     s.sensor.driftForce_N_per_s = s.sensor.driftTorque_Nm_per_s = 0.0;
@@ -89,7 +94,10 @@ private slots:
         }
     }
     // Before t_span the aligned part peaks at about the design value (4 x P x 1.51 = 41 N); more
-    // rotation adds the notch chamfer's push; a jam climbs far higher.
+    // rotation adds the notch chamfer's push. A jam rides its ridge slope on the bending arm much like
+    // a good hook rides its chamfer, so it only pulls clear of the aligned peak once its tip reaches
+    // the ridge floor (near the good hook's entry into the latch, ~1.8 s): by 2.0 s it is well above
+    // the aligned peak and still climbing (the numbers changed with the ridge-ride model).
     void peakForceGrowsWithMisalignment() {
         VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
         const double aligned = peakBefore(assembly(run(world, 0.0, 0.0, false)), 2.0);
@@ -97,10 +105,12 @@ private slots:
         const double turned = peakBefore(assembly(run(world, 0.0, 0.75, false)), 2.0);
         QVERIFY(turned > aligned);
         for (double dx : {1.0, 1.5, 2.0}) {
-            const double jam = peakBefore(assembly(run(world, dx, 0.0, false)), 2.0);
-            QVERIFY2(jam > 2.0 * aligned, qPrintable(QString("dx %1: %2").arg(dx).arg(jam)));
+            const auto& a = assembly(run(world, dx, 0.0, false));
+            const double jam = peakBefore(a, 2.0);
+            QVERIFY2(jam > 1.3 * aligned, qPrintable(QString("dx %1: %2").arg(dx).arg(jam)));
+            QVERIFY2(peakBefore(a, 2.3) > jam + 10.0, qPrintable(QString("dx %1 keeps climbing").arg(dx)));
         }
-        QVERIFY(peakBefore(assembly(run(world, 0.0, 1.5, false)), 2.0) > 2.0 * turned);
+        QVERIFY(peakBefore(assembly(run(world, 0.0, 1.5, false)), 2.0) > 1.3 * turned);
     }
     // Success: the force collapses when the catches slip past the lips (a little after 2.0 s),
     // then rises again on seating. Jam: the force only climbs (to the force limit) and holds.

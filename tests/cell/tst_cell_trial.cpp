@@ -49,23 +49,42 @@ private slots:
         QVERIFY(r.diagnostics.seated);
         QVERIFY(*r.diagnostics.snap_s < a.t.back());
     }
-    // On the paper's grid (+-2 mm / +-2 deg in 0.5 steps) the inner +-0.5 offsets succeed and every
-    // other offset fails, with its state from the signs outside the dead zone.
+    // On the paper's grid (+-2 mm / +-2 deg in 0.5 steps), with the placement scatter off, the inner
+    // +-0.5 offsets succeed and every other offset fails, with its state from the signs outside the
+    // dead zone. With the default scatter (grasp, robot, vise) the +-0.5 / +-1.0 neighbours of the
+    // boundary are sometimes the other way, but most inner offsets succeed, the outer ring
+    // (|dx| or |dtheta| >= 1.5) always fails, and every state follows the dead-zone rule.
     void gridOutcomesAndStates() {
-        VirtualCellWorld world(PartDescription::fourHookBox());
-        TrialProcedureSettings s;
-        s.probing = false;
-        int index = 0;
-        for (int ix = -4; ix <= 4; ++ix) {
-            for (int it = -4; it <= 4; ++it) {
-                const double dx = 0.5 * ix, dtheta = 0.5 * it;
-                const auto r = runSnapTrial(world, "g", {dx, 0.0, 0.0, 0.0, dtheta}, mixSeed(9, index++), s);
-                const bool inner = std::abs(ix) <= 1 && std::abs(it) <= 1;
-                QVERIFY2(r.diagnostics.seated == inner, qPrintable(QString("dx %1 dth %2").arg(dx).arg(dtheta)));
-                const int expected = inner ? 1 : snapid::stateFromSigns(std::abs(dx) < 0.75 ? 0 : (dx > 0 ? 1 : -1),
-                                                                        std::abs(dtheta) < 0.75 ? 0 : (dtheta > 0 ? 1 : -1));
-                QCOMPARE(*r.trial.state, expected);
+        VirtualCellSettings exact;
+        TrialVariationSettings& v = exact.variation;
+        v.startRepeatability_mm = v.startRepeatability_deg = 0.0;
+        v.graspOffsetX_mm = v.graspOffsetY_mm = v.graspYaw_deg = 0.0;
+        v.fixtureOffsetX_mm = v.fixtureOffsetY_mm = v.fixtureYaw_deg = 0.0;
+        for (bool scatter : {false, true}) {
+            VirtualCellWorld world(PartDescription::fourHookBox(), scatter ? VirtualCellSettings{} : exact);
+            TrialProcedureSettings s;
+            s.probing = false;
+            int index = 0, innerSuccesses = 0, inners = 0;
+            for (int ix = -4; ix <= 4; ++ix) {
+                for (int it = -4; it <= 4; ++it) {
+                    const double dx = 0.5 * ix, dtheta = 0.5 * it;
+                    const auto r = runSnapTrial(world, "g", {dx, 0.0, 0.0, 0.0, dtheta}, mixSeed(9, index++), s);
+                    const bool inner = std::abs(ix) <= 1 && std::abs(it) <= 1;
+                    const bool outer = std::abs(ix) >= 3 || std::abs(it) >= 3;
+                    const QString where = QString("scatter %1 dx %2 dth %3").arg(scatter).arg(dx).arg(dtheta);
+                    if (!scatter) QVERIFY2(r.diagnostics.seated == inner, qPrintable(where));
+                    if (outer) QVERIFY2(!r.diagnostics.seated, qPrintable(where));
+                    inners += inner;
+                    innerSuccesses += inner && r.diagnostics.seated;
+                    if (dx == 0.0 && dtheta == 0.0 && !r.diagnostics.seated) {
+                        QVERIFY(!r.trial.state.has_value());
+                        continue;
+                    }
+                    QCOMPARE(r.trial.state, labelState({dx, dtheta}, r.diagnostics.seated));
+                }
             }
+            QVERIFY2(innerSuccesses >= (scatter ? 7 : 9), qPrintable(QString::number(innerSuccesses)));
+            QCOMPARE(inners, 9);
         }
     }
     void deadZoneRule() {
