@@ -16,9 +16,11 @@ namespace snapid::cli {
 
 int identifyCommand(int argc, char** argv) {
     CommandLine cl("identify", "MODEL DATASET [options]",
-                   "Identifies every trial: walks the assembly tree and, when a visited node is\n"
-                   "uncertain, the probing trees. Labelled datasets also get the paper's three\n"
-                   "success rates and confusion matrices.",
+                   "Identifies every trial: walks the assembly tree and, where the trial has probing\n"
+                   "phases, both probing trees; the probing choice replaces the assembly result only\n"
+                   "when a visited assembly node is uncertain (column 'chosen' shows the probing\n"
+                   "choice either way, for the probing-only rate). Labelled datasets also get the\n"
+                   "paper's three success rates and a confusion matrix.",
                    {"MODEL", "DATASET"},
                    std::vector<OptionSpec>{{"json", "", "print one JSON document instead of text"},
                                            {"threads", "N", "worker threads (default: all cores)"}} +

@@ -28,6 +28,11 @@ int inspectCommand(int argc, char** argv) {
     const auto& m = model.metadata;
     const auto& s = model.settings;
     char line[256];
+    std::string probeTSpan = "-";
+    if (s.probeTSpanSeconds) {
+        std::snprintf(line, sizeof line, "%.2f s", *s.probeTSpanSeconds);
+        probeTSpan = line;
+    }
     std::cout << "model " << cl.positional(0) << " (schema " << model.schemaVersion << ")\n"
               << "  trained by SnapID " << m.snapidVersion << " on " << m.createdUtc << " in ";
     std::snprintf(line, sizeof line, "%.2f s\n", m.trainingSeconds);
@@ -36,7 +41,7 @@ int inspectCommand(int argc, char** argv) {
     std::snprintf(line, sizeof line,
                   "  settings: t_span %.2f s, probe t_span %s, rate %.0f Hz, p %d, fPCA %s (basis %d, lambda %g), "
                   "scope %s, selection %s (%d folds), C %g, gamma %g%s, seed %llu\n",
-                  s.tSpanSeconds, s.probeTSpanSeconds ? std::to_string(*s.probeTSpanSeconds).substr(0, 4).c_str() : "-",
+                  s.tSpanSeconds, probeTSpan.c_str(),
                   s.rateHz, s.fpca.components, std::string(fpcaMethodKey(s.fpca.method)).c_str(), s.fpca.basisSize,
                   s.fpca.roughnessPenalty, std::string(fpcaScopeKey(s.scope)).c_str(),
                   std::string(selectionKey(s.selection)).c_str(), s.folds, s.svm.C, s.svm.gamma,

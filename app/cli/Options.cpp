@@ -20,8 +20,8 @@ std::vector<OptionSpec> trainingOptions() {
         {"gamma", "g", "RBF gamma on standardised scores (default 0.5)"},
         {"grid-search", "", "choose C and gamma by a grid search inside the training folds (slow)"},
         {"basis-size", "K", "B-spline basis functions (default 20)"},
-        {"roughness", "L", "B-spline roughness penalty lambda"},
-        {"seed", "S", "seed of the folds and Platt's sigmoid (default 1)"},
+        {"roughness", "L", "B-spline roughness penalty lambda (default 1e-4)"},
+        {"seed", "S", "seed of the folds and Platt's sigmoid, 0..1e9 (default 1)"},
         {"threads", "N", "worker threads (default: all cores; results do not depend on it)"},
     };
 }
@@ -61,7 +61,9 @@ TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan) {
     if (s.fpca.basisSize < 4) throw UsageError("option --basis-size: must be at least 4");
     s.fpca.roughnessPenalty = cl.number("roughness", s.fpca.roughnessPenalty);
     if (s.fpca.roughnessPenalty < 0) throw UsageError("option --roughness: must not be negative");
-    s.seed = static_cast<uint64_t>(cl.integer("seed", static_cast<int>(s.seed)));
+    const int seed = cl.integer("seed", static_cast<int>(s.seed));
+    if (seed < 0) throw UsageError("option --seed: must not be negative");
+    s.seed = static_cast<uint64_t>(seed);
     return s;
 }
 

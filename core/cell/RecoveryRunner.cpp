@@ -194,7 +194,7 @@ RecoveryRun Run::run(const PoseOffset& offset, std::uint64_t seed) {
         const bool uncertain = path.uncertain(_s.identify);
         {
             RecoveryStep& step = report(RecoveryStepKind::Identify,
-                                        format("assembly tree: state %.0f%s", path.state) +
+                                        format("assembly tree: state %.0f", path.state) +
                                             (uncertain ? " (uncertain)" : " (certain)"));
             step.state = path.state;
             step.uncertain = uncertain;

@@ -621,8 +621,17 @@ json datasetJson(const Dataset& dataset) {
     return root;
 }
 
+fs::path previousVersionPath(const fs::path& folder);
+
 Dataset loadDataset(const fs::path& folder) {
     const fs::path jsonPath = folder / kDatasetFile;
+    {
+        const fs::path normal = fs::absolute(folder).lexically_normal();
+        const fs::path previous = previousVersionPath(normal.filename().empty() ? normal.parent_path() : normal);
+        if (!fs::exists(normal) && fs::is_directory(previous))
+            throw DataError(folder.string() + ": missing, but an interrupted save left the previous version at " +
+                            previous.string() + "; saving again restores it, or rename it back");
+    }
     const std::string file = jsonPath.string();
     const json root = parseJsonText(readFileText(jsonPath), file);
     const JsonFields fields(file);
@@ -677,6 +686,11 @@ Dataset loadDataset(const fs::path& folder) {
     return dataset;
 }
 
+// Where the fallback swap keeps the previous version of `folder` for a moment.
+fs::path previousVersionPath(const fs::path& folder) {
+    return folder.parent_path() / (folder.filename().string() + ".snapid-previous");
+}
+
 void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
     fs::path folder = fs::absolute(requestedFolder).lexically_normal();
     if (folder.filename().empty()) folder = folder.parent_path(); // "out/" -> "out"
@@ -688,6 +702,10 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
     const std::string jsonText = datasetJsonText(dataset, where);
 
     std::error_code error;
+    // A save interrupted between the two renames of the fallback below left the previous
+    // version beside the folder: put it back before anything else.
+    const fs::path previous = previousVersionPath(folder);
+    if (!fs::exists(fs::symlink_status(folder)) && fs::is_directory(previous)) fs::rename(previous, folder);
     const bool targetExists = fs::exists(fs::symlink_status(folder));
     if (targetExists) {
         if (!fs::is_directory(folder)) throw std::runtime_error(where + ": it exists and is not a folder");
@@ -714,15 +732,24 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
             ensureDirectory(path.parent_path());
             writeFileUnsynced(path, phaseCsvText(*profile));
         }
-        // Carry the camera snapshots over (a hard link costs nothing; copy across devices).
+        // Carry the camera snapshots over, and the other files of the folder's top level (a
+        // campaign's plan, run logs): a hard link costs nothing; copy across devices.
+        const auto carryOver = [](const fs::path& from, const fs::path& to) {
+            std::error_code linkError;
+            fs::create_hard_link(from, to, linkError);
+            if (linkError) fs::copy_file(from, to);
+        };
         if (targetExists) {
+            for (const auto& entry : fs::directory_iterator(folder)) {
+                if (!entry.is_regular_file() || entry.path().filename() == kDatasetFile) continue;
+                const fs::path to = temporary / entry.path().filename();
+                if (!fs::exists(to)) carryOver(entry.path(), to);
+            }
             for (const Trial& trial : dataset.trials) {
                 const fs::path from = folder / trialSnapshotFile(trial.id);
                 const fs::path to = temporary / trialSnapshotFile(trial.id);
                 if (!fs::is_regular_file(from) || fs::exists(to)) continue;
-                std::error_code linkError;
-                fs::create_hard_link(from, to, linkError);
-                if (linkError) fs::copy_file(from, to);
+                carryOver(from, to);
             }
         }
         writeFileUnsynced(temporary / kDatasetFile, jsonText);
@@ -742,13 +769,14 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
             fs::remove_all(temporary, error); // best effort; a leftover is removed by the next save
         } else {
             // No RENAME_EXCHANGE on this file system: two renames, with a short window in which
-            // the folder is missing (the old copy survives under a temporary name until then).
-            const fs::path old = temporarySiblingPath(folder);
-            fs::rename(folder, old);
+            // the folder is missing. The old copy waits under a name that stale-temporary cleanup
+            // never touches, and the next save (or the error of a load) points back to it.
+            fs::rename(folder, previous);
+            syncDirectory(parent);
             fs::rename(temporary, folder);
             syncDirectory(parent);
             reportSaveStep("swapped");
-            fs::remove_all(old, error);
+            fs::remove_all(previous, error);
         }
         reportSaveStep("cleaned");
     } catch (const fs::filesystem_error& failure) {

@@ -3,3 +3,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_method bench_method.cpp)
 target_link_libraries(bench_method PRIVATE snapid_core snapid_cell snapid_test_support benchmark::benchmark)
+
+add_executable(bench_cell bench_cell.cpp)
+target_link_libraries(bench_cell PRIVATE snapid_cell benchmark::benchmark)

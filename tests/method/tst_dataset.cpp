@@ -646,6 +646,38 @@ private slots:
         QCOMPARE(trialSnapshotFile("p001"), std::string("trials/p001.jpg"));
     }
 
+    // A campaign keeps its plan (campaign.json) beside dataset.json: a save must not drop it.
+    void topLevelFilesAreCarriedOver() {
+        QTemporaryDir dir;
+        const fs::path folder = copyOfFixture(dir);
+        writeText(folder / "campaign.json", "{\"plan\": []}");
+        Dataset d = loadDataset(folder);
+        saveDataset(d, folder);
+        QCOMPARE(readAll(folder / "campaign.json"), std::string("{\"plan\": []}"));
+    }
+
+    // A save interrupted between the two renames of the no-exchange fallback leaves the old
+    // version at <folder>.snapid-previous: a load names it, the next save restores it first.
+    void interruptedFallbackSaveIsRecovered() {
+        QTemporaryDir dir;
+        const fs::path folder = copyOfFixture(dir);
+        const fs::path previous = folder.parent_path() / (folder.filename().string() + ".snapid-previous");
+        fs::rename(folder, previous);
+        try {
+            loadDataset(folder);
+            QFAIL("expected a DataError");
+        } catch (const DataError& e) {
+            QVERIFY2(QString(e.what()).contains(".snapid-previous"), e.what());
+        }
+        const Dataset old = loadDataset(previous);
+        Dataset edited = old;
+        edited.name = "edited";
+        saveDataset(edited, folder);
+        QVERIFY(!fs::exists(previous));
+        QCOMPARE(loadDataset(folder).name, std::string("edited"));
+        QCOMPARE(loadDataset(folder).trials.size(), old.trials.size());
+    }
+
     // --- Digest -------------------------------------------------------------------------------
 
     void digestMatchesTheIndependentReference() {
