@@ -7,6 +7,8 @@
 
 #include "cell/BatchSimulation.h"
 #include "cell/PaperCampaigns.h"
+#include "cell/RecoveryRunner.h"
+#include "cell/VirtualCell.h"
 
 #include "method/Channel.h"
 #include "method/Dataset.h"
@@ -125,6 +127,57 @@ void printComparison(std::ostream& out, const std::vector<SweepPoint>& sweep) {
     printConfusion(out, last.combinedConfusion, "confusion matrix at the last t_span, final decision");
 }
 
+// The paper's section 4.6: three cases, each recovered three times, at the paper's offsets
+// ((0.5, 0.5), (1.5, -1.5), (-1.5, -1.5)) first. A case is what the first decision of a run was;
+// when the paper's offset does not give it on the virtual cell, the next candidates are tried
+// (seeds 1..4 each) until three runs of the case are found or the candidates run out.
+struct RecoveryCase {
+    const char* name;
+    std::vector<cell::PoseOffset> candidates;
+    bool (*matches)(const Decision&);
+};
+
+void runRecoveryCases(std::ostream& out, const Model& model, int runsPerCase) {
+    const RecoveryCase cases[] = {
+        {"success, insertion continued",
+         {{0.5, 0, 0, 0, 0.5}, {0, 0, 0, 0, 0}, {0.25, 0, 0, 0, -0.25}},
+         [](const Decision& d) { return d.state == kSuccessState; }},
+        {"error identified without probing",
+         {{1.5, 0, 0, 0, -1.5}, {2, 0, 0, 0, 0}, {-2, 0, 0, 0, 0}, {0, 0, 0, 0, 2}, {0, 0, 0, 0, -2}, {1.5, 0, 0, 0, 1.5}},
+         [](const Decision& d) { return d.state != kSuccessState && !d.probed; }},
+        {"error identified after probing",
+         {{-1.5, 0, 0, 0, -1.5}, {1.5, 0, 0, 0, -1.5}, {-1.5, 0, 0, 0, 1.5}, {1.0, 0, 0, 0, -0.75}, {1.5, 0, 0, 0, 1.5},
+          {2, 0, 0, 0, 0}, {0, 0, 0, 0, 2}},
+         [](const Decision& d) { return d.state != kSuccessState && d.probed; }},
+    };
+    cell::RecoveryRunSettings settings;
+    char line[256];
+    out << "\n4. recovery on the virtual cell (the paper's section 4.6; paper: 3/3 recovered in each case)\n";
+    for (const auto& c : cases) {
+        int found = 0, seated = 0, tried = 0;
+        std::string detail;
+        for (const auto& offset : c.candidates) {
+            for (uint64_t seed = 1; seed <= 4 && found < runsPerCase; ++seed) {
+                cell::VirtualCell vc;
+                const cell::RecoveryRun run = cell::runRecovery({vc.arm(), vc.sensor(), vc.fixture()}, model, offset, seed, settings);
+                ++tried;
+                if (run.decisions.empty() || !c.matches(run.decisions.front())) continue;
+                ++found;
+                seated += run.seated;
+                std::snprintf(line, sizeof line, "     offset (%+.2f mm, %+.2f deg), seed %llu: identified %s%s, %d insertion(s), %s\n",
+                              offset.dx_mm, offset.dtheta_z_deg, static_cast<unsigned long long>(seed),
+                              stateLabel(run.decisions.front().state).c_str(),
+                              run.decisions.front().probed ? " after probing" : "", run.attempts,
+                              run.seated ? "seated" : "NOT seated");
+                detail += line;
+            }
+            if (found >= runsPerCase) break;
+        }
+        std::snprintf(line, sizeof line, "  %-34s %d/%d recovered (%d runs tried)\n", c.name, seated, found, tried);
+        out << line << detail;
+    }
+}
+
 } // namespace
 
 int demoCommand(int argc, char** argv) {
@@ -133,7 +186,8 @@ int demoCommand(int argc, char** argv) {
                    "like the paper's (the 9 x 9 grid of +-2 mm / +-2 deg in 0.5 steps plus 50 repeats,\n"
                    "131 trials, with both probing phases) and a validation campaign like the paper's\n"
                    "(45 successes at nine small offsets, 5 trials per error state), trains at t_span\n"
-                   "1.8, 1.9 and 2.0 s, and prints the paper's Tables 1-5 beside SnapID's figures.",
+                   "1.8, 1.9 and 2.0 s, prints the paper's Tables 1-5 beside SnapID's figures, and runs\n"
+                   "the paper's three recovery cases (section 4.6) three times each with the 2.0 s model.",
                    {},
                    {{"quick", "", "a small variant (81 + 17 trials, t_span 2.0 s only) for smoke tests"},
                     {"output", "DIR", "also write the two datasets and the three models into DIR"},
@@ -173,6 +227,8 @@ int demoCommand(int argc, char** argv) {
     std::snprintf(line, sizeof line, "3. trained and evaluated at %zu t_span value(s) in %.2f s\n", tSpans.size(), secondsSince(t0));
     out << line;
     printComparison(out, sweep);
+
+    runRecoveryCases(out, sweep.back().model, quick ? 1 : 3);
 
     if (auto dir = cl.optionalValue("output")) {
         std::filesystem::create_directories(*dir);
