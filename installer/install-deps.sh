@@ -5,9 +5,9 @@
 set -euo pipefail
 
 packages=(
-  cmake ninja-build g++ ccache pkg-config git
+  cmake ninja-build g++ ccache pkg-config git python3
   libeigen3-dev libsvm-dev libsvm-tools nlohmann-json3-dev
-  qt6-base-dev qt6-tools-dev qt6-l10n-tools
+  qt6-base-dev qt6-tools-dev qt6-l10n-tools fonts-dejavu-core
   libbenchmark-dev
   xvfb xauth libgl1-mesa-dri
 )
