@@ -23,3 +23,7 @@ target_link_libraries(cell_grid_report PRIVATE snapid_cell)
 # Identification on the paper-like campaigns (a report, not a test).
 add_executable(paper_identification_report paper_identification_report.cpp)
 target_link_libraries(paper_identification_report PRIVATE snapid_cell)
+
+# Numerical chatter of the contact model over the paper plans (a report, not a test).
+add_executable(contact_chatter_report contact_chatter_report.cpp)
+target_link_libraries(contact_chatter_report PRIVATE snapid_cell)
