@@ -159,7 +159,7 @@ void runRecoveryCases(std::ostream& out, const Model& model, int runsPerCase) {
         for (const auto& offset : c.candidates) {
             for (uint64_t seed = 1; seed <= 4 && found < runsPerCase; ++seed) {
                 cell::VirtualCell vc;
-                const cell::RecoveryRun run = cell::runRecovery({vc.arm(), vc.sensor(), vc.fixture()}, model, offset, seed, settings);
+                const cell::RecoveryRun run = cell::runRecovery(vc.devices(), model, offset, seed, settings);
                 ++tried;
                 if (run.decisions.empty() || !c.matches(run.decisions.front())) continue;
                 ++found;

@@ -70,7 +70,7 @@ int runCommand(int argc, char** argv) {
 
     const snapid::Model model = snapid::loadModel(cl.value("model"));
     VirtualCell cell;
-    const RecoveryRun run = runRecovery({cell.arm(), cell.sensor(), cell.fixture()}, model, offset, seed, settings,
+    const RecoveryRun run = runRecovery(cell.devices(), model, offset, seed, settings,
                                         json ? std::function<void(const RecoveryStep&)>{} : printStep);
     if (json) {
         nlohmann::json out = recoveryRunJson(run);

@@ -140,7 +140,7 @@ int simulateCommand(int argc, char** argv) {
                           p.resumed ? " (resuming)" : "");
         std::fprintf(stderr, tty ? "\r%s\033[K%s" : "%s%s\n", line, tty && finished ? "\n" : "");
     };
-    const CampaignResult r = runCampaign({cell.arm(), cell.sensor(), cell.fixture()}, folder, plan, control);
+    const CampaignResult r = runCampaign(cell.devices(), folder, plan, control);
     if (tty && r.resumed + r.written < r.total) std::fputc('\n', stderr);
     std::printf("wrote %d trials to %s in %.2f s (%d already there, %d in the plan; %s, %s)\n", r.written,
                 folder.string().c_str(), r.seconds, r.resumed, r.total, plan.planDescription.c_str(),

@@ -13,6 +13,9 @@ add_library(snapid_cell STATIC
   StateRule.cpp
   VirtualCellWorld.cpp
   TrialProcedure.cpp
+  SafetyLimits.cpp
+  SafetyEnvelope.cpp
+  SafeRobotArm.cpp
   VirtualCell.cpp
   TrialRecorder.cpp
   CellTrial.cpp
@@ -21,6 +24,16 @@ add_library(snapid_cell STATIC
   RecoveryRunner.cpp
   PaperCampaigns.cpp
   BatchSimulation.cpp
+  UrModes.cpp
+  RtdeProtocol.cpp
+  DashboardProtocol.cpp
+  UrScriptProgram.cpp
+  UrScriptSubset.cpp
+  Crc16Modbus.cpp
+  Ft300StreamParser.cpp
+  Ft300Modbus.cpp
+  Ft300Emulation.cpp
+  UrcapStreamParser.cpp
 )
 target_include_directories(snapid_cell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_cell PUBLIC snapid_core)

@@ -1,5 +1,6 @@
 #include "cell/RecoveryRunner.h"
 
+#include "cell/SafeRobotArm.h"
 #include "cell/TrialRecorder.h"
 #include "method/Error.h"
 #include "method/State.h"
@@ -138,6 +139,10 @@ snapid::Profile Run::recordProbe(double dx_mm) {
 }
 
 MoveReport Run::execute(const snapid::MotionStep& step) {
+    if (const SafetyEnvelope* envelope = safetyEnvelopeOf(_d.arm)) {
+        const SafetyVerdict v = envelope->checkRecoveryStep(step);
+        if (!v.allowed) throw ArmError(v.reason + " (recovery step refused)");
+    }
     checkWithinBounds(step, _s.recovery);
     MotionSpeed speed;
     speed.speed_mm_s = step.speed_mm_s;
@@ -150,6 +155,11 @@ MoveReport Run::execute(const snapid::MotionStep& step) {
 
 RecoveryRun Run::run(const PoseOffset& offset, std::uint64_t seed) {
     const TrialProcedureSettings& p = _s.procedure;
+    // Before any motion: a run allowed more corrections than the safety envelope is refused.
+    if (const SafetyEnvelope* envelope = safetyEnvelopeOf(_d.arm)) {
+        const SafetyVerdict v = envelope->checkRetries(_s.recovery.maxRetries);
+        if (!v.allowed) throw ArmError(v.reason + " (recovery refused)");
+    }
     const snapid::PhaseModel* assemblyModel = _model.phase(snapid::Phase::Assembly);
     if (!assemblyModel) throw snapid::DataError("recovery: the model has no assembly tree");
     const double tSpan = assemblyModel->tSpanSeconds;

@@ -155,6 +155,7 @@ SnapFitContact::SnapFitContact(const PartDescription& part, ContactVariation var
         _hooks.push_back(hf);
     }
     _modes.assign(_hooks.size(), HookMode::Above);
+    _landedOutward.assign(_hooks.size(), Eigen::Vector3d::Zero());
 }
 
 double SnapFitContact::firstContactTipDepth_mm() const {
@@ -195,13 +196,20 @@ double SnapFitContact::hookProfile(double zeta, double* angle, int* facing, doub
 }
 
 void SnapFitContact::commit(const ContactResult& result) {
-    for (size_t i = 0; i < _modes.size() && i < result.hooks.size(); ++i) _modes[i] = result.hooks[i].mode;
+    for (size_t i = 0; i < _modes.size() && i < result.hooks.size(); ++i) {
+        _modes[i] = result.hooks[i].mode;
+        _landedOutward[i] = result.hooks[i].landedOutward;
+    }
 }
 
-void SnapFitContact::resetModes() { std::fill(_modes.begin(), _modes.end(), HookMode::Above); }
+void SnapFitContact::resetModes() {
+    std::fill(_modes.begin(), _modes.end(), HookMode::Above);
+    std::fill(_landedOutward.begin(), _landedOutward.end(), Eigen::Vector3d::Zero());
+}
 
-void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const PartPlacement& placement,
-                                  double vRef, Accumulator& acc, HookContactState& st) const {
+void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Eigen::Vector3d& landedOutward,
+                                  const PartPlacement& placement, double vRef, Accumulator& acc,
+                                  HookContactState& st) const {
     const Eigen::Vector3d tip = placement.rotation * hook.tip_part + placement.translation_mm;
     const Eigen::Vector2d rel(tip.x() - hook.latch.x(), tip.y() - hook.latch.y());
     const double dn = rel.x() * hook.normal.x() + rel.y() * hook.normal.y();
@@ -246,20 +254,27 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Pa
         // when the hook is beyond both crests (at the corner where latch and notch ridges meet).
         const Eigen::Vector3d overVector = std::max(0.0, overNormal) * hook.normal +
                                            std::max(0.0, overSide) * (dt > 0.0 ? 1.0 : -1.0) * hook.tangent;
-        const double over = overVector.norm();
+        double over = overVector.norm();
+        Eigen::Vector3d outward;
+        if (over > 0.0) {
+            outward = overVector / over;
+        } else {
+            // Pushed back inside the crest while below the rim (an entered sibling hook or a probing
+            // move drags the part towards alignment): the catch cannot pass through the ridge, it
+            // still rests on the same outer slope, now higher up it. So the slope plane continues
+            // through the crest, along the direction the hook landed on, and the offset beyond the
+            // crest becomes negative (linear in the tip's position). The former flat "on the crest"
+            // contact here pressed with the rim stiffness times the whole tip depth, a jump from
+            // ~0 to >100 N at the knife edge over = 0 that made the implicit step chatter.
+            outward = landedOutward.squaredNorm() > 0.5 ? landedOutward
+                      : overNormal >= overSide          ? hook.normal
+                                                        : (dt > 0.0 ? 1.0 : -1.0) * hook.tangent;
+            const double on = outward.dot(hook.normal), ot = outward.dot(hook.tangent);
+            over = on * overNormal + ot * dt - std::abs(ot) * (_notchClearance + _notchChamfer);
+        }
+        st.landedOutward = outward;
         st.phase = HookPhase::OnRim;
         acc.out->anyOnRim = true;
-        if (over <= 0.0) { // on the crest itself: flat
-            if (z > 0.0) {
-                const double kRim = _part.female.rimStiffness_N_per_mm;
-                const double w = kRim * z;
-                acc.addForce(w * up + acc.lateralFriction(_mu, w, vRef, hook.tip_part), hook.tip_part);
-                acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, hook.tip_part, acc.out->stiffness);
-                st.axialForce_N = w;
-            }
-            return;
-        }
-        const Eigen::Vector3d outward = overVector / over;
         const double kRim = _part.female.rimStiffness_N_per_mm;
         // The outer slope is a plane through the crest, descending outward at ridgeSlope from the
         // insertion axis; the floor lies ridgeHeight below the rim. A penalty spring normal to each
@@ -471,7 +486,7 @@ void SnapFitContact::evaluate(const PartPlacement& placement, const Eigen::Vecto
 
     bool allSnapped = true;
     for (size_t i = 0; i < _hooks.size(); ++i) {
-        evaluateHook(_hooks[i], _modes[i], placement, vRef, acc, out.hooks[i]);
+        evaluateHook(_hooks[i], _modes[i], _landedOutward[i], placement, vRef, acc, out.hooks[i]);
         allSnapped = allSnapped && out.hooks[i].snapped;
     }
     out.allSnapped = allSnapped;

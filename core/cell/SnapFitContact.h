@@ -42,6 +42,9 @@ struct HookContactState {
     HookPhase phase = HookPhase::Free;
     bool snapped = false;             ///< the crest has passed the latch lip
     HookMode mode = HookMode::Above;  ///< the mode after this evaluation (see SnapFitContact::commit)
+    /// Landed: the outward direction of the ridge face it rests on (female xy, unit), kept while
+    /// the hook is pushed back inside the crest below the rim (see SnapFitContact::commit).
+    Eigen::Vector3d landedOutward = Eigen::Vector3d::Zero();
 };
 
 /// Rigid placement of the part in the female frame: x_female = rotation * x_part + translation.
@@ -123,8 +126,8 @@ private:
     };
     struct Accumulator;
 
-    void evaluateHook(const HookFrame& hook, HookMode mode, const PartPlacement& placement, double vRef,
-                      Accumulator& acc, HookContactState& state) const;
+    void evaluateHook(const HookFrame& hook, HookMode mode, const Eigen::Vector3d& landedOutward,
+                      const PartPlacement& placement, double vRef, Accumulator& acc, HookContactState& state) const;
     void evaluatePlugPoint(const Eigen::Vector3d& x_female, const Eigen::Vector3d& x_part, double vRef,
                            Accumulator& acc) const;
     double hookProfile(double zeta, double* angle, int* facing, double* slope) const;
@@ -132,6 +135,7 @@ private:
     PartDescription _part;
     std::vector<HookFrame> _hooks;
     std::vector<HookMode> _modes;
+    std::vector<Eigen::Vector3d> _landedOutward; // per hook, see HookContactState::landedOutward
     double _mu;
     double _kArm;
     double _kTangential;

@@ -62,7 +62,8 @@ std::string_view moveEndKey(MoveEnd end) {
 VirtualCell::VirtualCell(const PartDescription& part, const VirtualCellSettings& settings,
                          const VirtualCellOptions& options)
     : _pristine(part, settings), _world(_pristine), _pacing(options.pacing), _timeScale(options.timeScale),
-      _chunkSteps(std::max(1, options.chunkSteps)) {
+      _chunkSteps(std::max(1, options.chunkSteps)),
+      _safeArm(_arm, _sensor, SafetyEnvelope(options.safety, _pristine.startPose({}))) {
     if (!(options.timeScale > 0.0)) throw std::invalid_argument("virtual cell: timeScale must be > 0");
     attachCallback();
 }

@@ -3,8 +3,11 @@
 #pragma once
 
 #include "cell/CellFixture.h"
+#include "cell/CellTrial.h"
 #include "cell/ForceSensor.h"
 #include "cell/RobotArm.h"
+#include "cell/SafeRobotArm.h"
+#include "cell/SafetyLimits.h"
 #include "cell/VirtualCellWorld.h"
 
 #include <atomic>
@@ -24,6 +27,7 @@ struct VirtualCellOptions {
     Pacing pacing = Pacing::Fast;
     double timeScale = 1.0; ///< RealTime: simulated seconds per wall-clock second
     int chunkSteps = 10;    ///< RealTime: physics steps between sleeps (10 = one sensor period)
+    SafetyLimits safety = virtualCellSafetyLimits(); ///< the envelope of safeArm() and devices()
 };
 
 class VirtualCell;
@@ -69,9 +73,14 @@ public:
     VirtualCell(const VirtualCell&) = delete;
     VirtualCell& operator=(const VirtualCell&) = delete;
 
+    /// The bare virtual arm (physics tests, diagnostics): no safety envelope.
     RobotArm& arm() { return _arm; }
+    /// The arm behind the safety envelope (SafeRobotArm.h): what the runners get from devices().
+    SafeRobotArm& safeArm() { return _safeArm; }
     ForceSensor& sensor() { return _sensor; }
     CellFixture& fixture() { return *this; }
+    /// The devices for the campaign and recovery runners: every motion passes the envelope.
+    CellDevices devices() { return {_safeArm, _sensor, *this}; }
 
     /// Switches between fast and paced running (takes effect at the next chunk).
     void setPacing(Pacing pacing, double timeScale = 1.0);
@@ -112,6 +121,7 @@ private:
     std::atomic<bool> _stopRequested{false};
     StopCondition _activeStop;
     MoveEnd _moveEnd = MoveEnd::Completed;
+    SafeRobotArm _safeArm; // last: subscribes to _sensor, unsubscribes before _subscribers goes
 };
 
 } // namespace snapid::cell

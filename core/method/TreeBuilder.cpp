@@ -428,7 +428,7 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
         // Stream through the n folds in batches: all of them at once would hold n kernels of
         // (n-1)^2 doubles (hundreds of MB for a few hundred trials).
         const int n = static_cast<int>(rows.size());
-        const int batch = 4 * resolveThreadCount(_control.threads);
+        const int batch = 16 * resolveThreadCount(_control.threads);
         std::vector<double> decisions(rows.size(), 0.0);
         for (int first = 0; first < n; first += batch) {
             const int last = std::min(n, first + batch);

@@ -15,6 +15,9 @@ snapid_cell_test(tst_cell_trial)
 snapid_cell_test(tst_cell_devices)
 snapid_cell_test(tst_cell_campaign)
 snapid_cell_test(tst_cell_recovery)
+snapid_cell_test(tst_cell_safety)
+snapid_cell_test(tst_ft300_protocol)
+snapid_cell_test(tst_ur_protocol)
 
 # Not a test: prints the per-state table of the paper's grid and the campaign timing.
 add_executable(cell_grid_report cell_grid_report.cpp)

@@ -1,5 +1,6 @@
 // Snap-fit physics of the virtual cell: symmetry, sign of the lateral forces, peak force, the
-// snap-through drop, hook states, determinism.
+// snap-through drop, hook states, determinism, no numerical chatter at boundary offsets.
+#include "cell/PaperCampaigns.h"
 #include "cell/TrialProcedure.h"
 
 #include <QTest>
@@ -184,6 +185,56 @@ private slots:
         }
         const auto td = run(b, 0.5, -1.0, true, 78);
         QVERIFY(td.trial.phases.at(Phase::Assembly).channels[2] != ta.trial.phases.at(Phase::Assembly).channels[2]);
+    }
+    void landedHookForceIsContinuousAcrossTheCrest() {
+        // guards: contact chatter at boundary offsets (a landed hook pushed back inside its crest
+        // below the rim jumped from the slope contact to rim stiffness x tip depth, > 100 N).
+        const PartDescription part = PartDescription::fourHookBox();
+        SnapFitContact contact(part);
+        const double crest = part.hook.leadInset_mm + part.female.latchChamfer_mm;
+        const double tipDepth = 0.3;
+        auto placementAt = [&](double dx) {
+            PartPlacement p;
+            p.translation_mm = Eigen::Vector3d(dx, 0.0, tipDepth - part.hook.tipBelowBody_mm);
+            return p;
+        };
+        const Eigen::Vector3d zero = Eigen::Vector3d::Zero(), centre(0.0, 0.0, -50.0);
+        ContactResult outside, inside;
+        // Coming down beyond the crest: the two hooks whose normal is +x land on their ridge.
+        contact.evaluate(placementAt(crest + 0.001), zero, zero, centre, 1.0, outside);
+        int landed = 0;
+        for (const auto& h : outside.hooks) landed += h.mode == HookMode::Landed;
+        QCOMPARE(landed, 2);
+        contact.commit(outside);
+        // Dragged back inside the crest, still 0.3 mm below the rim: still landed, same force.
+        contact.evaluate(placementAt(crest - 0.001), zero, zero, centre, 1.0, inside);
+        landed = 0;
+        for (const auto& h : inside.hooks) landed += h.mode == HookMode::Landed;
+        QCOMPARE(landed, 2);
+        QVERIFY2(outside.force_N.norm() > 0.5, qPrintable(QString::number(outside.force_N.norm())));
+        QVERIFY2((inside.force_N - outside.force_N).norm() < 0.1 * outside.force_N.norm(),
+                 qPrintable(QString("%1 -> %2 N").arg(outside.force_N.z()).arg(inside.force_N.z())));
+    }
+    void boundaryOffsetAssemblyHasNoForceJumps() {
+        // guards: contact chatter at boundary offsets (t060 = (1.0 mm, 0.5 deg) of the paper plan
+        // showed Fz 130 N / Fx -200 N spikes every ~0.06 s in its assembly phase).
+        const auto plan = paperTrainingPlan(50, 1);
+        const auto it = std::find_if(plan.begin(), plan.end(), [](const PlannedTrial& p) { return p.id == "t060"; });
+        QVERIFY(it != plan.end());
+        QCOMPARE(it->offset.dx_mm, 1.0);
+        QCOMPARE(it->offset.dtheta_z_deg, 0.5);
+        VirtualCellWorld world(PartDescription::fourHookBox());
+        const auto t = runSnapTrial(world, it->id, it->offset, it->seed);
+        const auto& a = assembly(t);
+        QVERIFY(a.size() > 200);
+        double largestJump = 0.0, peak = 0.0;
+        for (size_t i = 1; i < a.size(); ++i)
+            for (int c = 0; c < 3; ++c) {
+                largestJump = std::max(largestJump, std::abs(a.channels[c][i] - a.channels[c][i - 1]));
+                peak = std::max(peak, std::abs(a.channels[c][i]));
+            }
+        QVERIFY2(largestJump < 25.0, qPrintable(QString("largest jump %1 N").arg(largestJump)));
+        QVERIFY2(peak > 10.0, qPrintable(QString("peak %1 N").arg(peak))); // it does touch
     }
 };
 

@@ -1,0 +1,69 @@
+// The URScript subset SnapID sends (and the emulator interprets): a parser to a statement list.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace snapid::cell {
+
+/// A syntax or subset error; what() reads "line N: ..." and line() gives N (1-based).
+class UrScriptSyntaxError : public std::runtime_error {
+public:
+    UrScriptSyntaxError(int line, const std::string& message);
+    int line() const { return _line; }
+
+private:
+    int _line;
+};
+
+struct UrScriptExpression {
+    enum class Kind { Number, Boolean, Variable, Call, List, Pose, Unary, Binary };
+    Kind kind = Kind::Number;
+    double number = 0.0;
+    bool boolean = false;
+    /// Variable or function name, or the operator ("-", "not", "+", "==", "and", ...).
+    std::string name;
+    /// Call arguments, list/pose elements, or the operands of an operator.
+    std::vector<UrScriptExpression> operands;
+    /// For calls: the keyword of each argument ("" when positional), parallel to operands.
+    std::vector<std::string> argumentNames;
+    int line = 0;
+};
+
+struct UrScriptStatement;
+
+struct UrScriptBranch {
+    UrScriptExpression condition;
+    std::vector<UrScriptStatement> body;
+};
+
+struct UrScriptStatement {
+    enum class Kind { Assignment, Call, While, If };
+    Kind kind = Kind::Call;
+    int line = 0;
+    std::string target;             ///< Assignment: the variable
+    UrScriptExpression expression;  ///< Assignment value, Call, or While condition
+    std::vector<UrScriptStatement> body;   ///< While body
+    std::vector<UrScriptBranch> branches;  ///< If: the if and elif branches
+    std::vector<UrScriptStatement> elseBody;
+};
+
+struct UrScriptParsedProgram {
+    std::string name;
+    std::vector<UrScriptStatement> body;
+};
+
+/// Parses one `def name():` ... `end` program of the subset: assignments, calls of movel, movej,
+/// speedl, stopl, sleep and the RTDE register functions (read_input_{integer,float,boolean}_register,
+/// write_output_{integer,float,boolean}_register), while/if/elif/else blocks closed by `end`,
+/// expressions with numbers, True/False, variables, lists, p[...] poses, unary -, not, * /, + -,
+/// comparisons, and/or; `#` comments. Indentation is not significant (blocks end with `end`), but
+/// `def` and the final `end` must start in column 1 (§2.2). Throws UrScriptSyntaxError naming the line.
+UrScriptParsedProgram parseUrScriptSubset(std::string_view text);
+
+/// True if `name` is a function of the subset.
+bool isUrScriptSubsetFunction(std::string_view name);
+
+} // namespace snapid::cell
