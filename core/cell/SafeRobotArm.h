@@ -94,7 +94,7 @@ private:
     std::optional<SafetyStopReport> _trip; // the abort seen during the running motion
     std::atomic<bool> _inMotion{false};
     std::atomic<bool> _stopRequested{false};
-    std::optional<double> _lastSample_s; // motion thread only (samples arrive on it or in order)
+    std::optional<double> _lastSample_s; // time of the previous sample in this motion (under _mutex)
 };
 
 /// The envelope of `arm` when it is a SafeRobotArm, else nullptr (the recovery runner checks its

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <memory>
 #include <optional>
 
@@ -175,7 +176,7 @@ private slots:
         MoveRequest m;
         m.from = at(0.0, 0.0, fromZ);
         m.to = at(toX, toY, toZ);
-        m.to.rotation = Eigen::AngleAxisd(toRotZ_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        m.to.rotation = Eigen::AngleAxisd(toRotZ_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         m.speed = {speed, accel, angularSpeed, angularAccel};
         const SafetyVerdict v = envelope.check(m);
         QCOMPARE(v.allowed, limit.isEmpty());
