@@ -2,6 +2,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 
+#include "method/AllocatorTuning.h"
 #include "method/Error.h"
 #include "method/Trainer.h"
 
@@ -47,6 +48,7 @@ void printUsage(std::ostream& out) {
 } // namespace
 
 int main(int argc, char** argv) {
+    snapid::tuneAllocatorForTraining();
     if (argc < 2) {
         printUsage(std::cerr);
         return kExitUsage;

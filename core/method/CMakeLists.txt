@@ -18,6 +18,7 @@ add_library(snapid_core STATIC
   TrainingSettings.cpp
   ModelFormat.cpp
   Parallel.cpp
+  AllocatorTuning.cpp
   SplitAccuracy.cpp
   KernelSvmSolver.cpp
   TreeBuilder.cpp

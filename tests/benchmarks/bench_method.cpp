@@ -5,6 +5,7 @@
 #include "cell/BatchSimulation.h"
 #include "cell/PaperCampaigns.h"
 
+#include "method/AllocatorTuning.h"
 #include "method/Identifier.h"
 #include "method/ModelFormat.h"
 #include "method/Trainer.h"
@@ -98,4 +99,12 @@ BENCHMARK(BM_LoadModel)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
-BENCHMARK_MAIN();
+// The benchmark runs as the applications do: with the allocator tuned for training.
+int main(int argc, char** argv) {
+    snapid::tuneAllocatorForTraining();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
