@@ -22,7 +22,8 @@ bool sameOffset(const std::optional<Offset>& a, const std::optional<Offset>& b) 
 } // namespace
 
 EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
-                               const IdentifySettings& settings, int threads) {
+                               const IdentifySettings& settings, int threads,
+                               const std::atomic<bool>* cancel) {
     std::vector<TrialResult> results(dataset.trials.size());
     parallelFor(static_cast<int>(dataset.trials.size()), threads, [&](int i) {
         const Trial& trial = dataset.trials[static_cast<size_t>(i)];
@@ -31,7 +32,7 @@ EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
         r.trueState = trial.state;
         r.offset = trial.offset;
         r.decision = identifyTrial(model, trial.phases, settings, trial.id);
-    });
+    }, cancel);
     return scoreTrials(std::move(results));
 }
 
@@ -102,7 +103,7 @@ std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
                 phaseTrainingData(train, Phase::Assembly, tSpan, s.rateHz);
             *point.model.phase(Phase::Assembly) = trainPhase(data, tSpan, s, control);
         }
-        point.report = evaluateModel(point.model, valid, identify, control.threads);
+        point.report = evaluateModel(point.model, valid, identify, control.threads, control.cancel);
         sweep.push_back(std::move(point));
     }
     return sweep;

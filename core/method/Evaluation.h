@@ -7,6 +7,7 @@
 #include "method/TreeBuilder.h"
 
 #include <array>
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,7 +69,8 @@ EvaluationReport scoreTrials(std::vector<TrialResult> trials);
 /// Identifies every trial of `dataset` (in parallel over trials; the order of results is the
 /// dataset's) and, for labelled trials, scores the decisions.
 EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
-                               const IdentifySettings& settings, int threads = 0);
+                               const IdentifySettings& settings, int threads = 0,
+                               const std::atomic<bool>* cancel = nullptr);
 
 /// One t_span of a sweep: the model trained at that t_span and its validation report.
 struct SweepPoint {

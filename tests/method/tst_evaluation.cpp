@@ -1,6 +1,10 @@
 // The paper's rates from decisions: assembly only, probing only, probing after an uncertain
 // assembly (with improved/deteriorated), confusion matrices, per-offset rows, t_span advice.
+#include "SyntheticData.h"
+
+#include "method/Error.h"
 #include "method/Evaluation.h"
+#include "method/Trainer.h"
 
 #include <QTest>
 
@@ -59,6 +63,19 @@ private slots:
         QCOMPARE(r.perOffset[1].trials, 2);
         QCOMPARE(r.perOffset[1].combinedCorrect, 1);
         QCOMPARE(r.perOffset[2].probingTrials, 1);
+    }
+
+    // guards: a sweep could not be cancelled while it evaluated
+    void evaluationCanBeCancelled() {
+        snapid::testing::SyntheticSpec spec;
+        spec.trialsPerState = 3;
+        spec.states = {1, 2, 3};
+        const Dataset d = snapid::testing::syntheticDataset(spec);
+        const Model m = trainModel(d, TrainingSettings{});
+        std::atomic<bool> cancel{true};
+        QVERIFY_THROWS_EXCEPTION(Cancelled, evaluateModel(m, d, IdentifySettings{}, 1, &cancel));
+        cancel = false;
+        QCOMPARE(evaluateModel(m, d, IdentifySettings{}, 1, &cancel).rates.trials, 9);
     }
 
     void recommendsTheEarliestTSpanReachingTheTarget() {
