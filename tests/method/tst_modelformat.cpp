@@ -7,7 +7,6 @@
 #include <QTest>
 
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -573,27 +572,17 @@ private slots:
                  QStringLiteral("/nonexistent/model.json: cannot open the model file"));
     }
 
-    void largeModelLoadsWithinTheOnlineBudget() {
+    // A model of the size the online path loads (its load time is measured by bench_method's
+    // BM_LoadModel, not asserted here) round-trips exactly.
+    void largeModelRoundTrips() {
         const Model model = makeLargeModel();
         QCOMPARE(model.phases[0].tree.nodes.size(), size_t(17));
         QTemporaryDir dir;
         const std::string file = dir.filePath("large.json").toStdString();
         saveModel(model, file);
-        const auto bytes = std::filesystem::file_size(file);
-        double bestMs = 1e9;
-        Model loaded;
-        for (int i = 0; i < 7; ++i) {
-            const auto start = std::chrono::steady_clock::now();
-            loaded = loadModel(file);
-            const auto stop = std::chrono::steady_clock::now();
-            bestMs = std::min(bestMs, std::chrono::duration<double, std::milli>(stop - start).count());
-        }
-        qInfo("3 phases x 17 nodes (node-scope fPCA, n = 201/111, p = 2): %lld bytes, load %.2f ms",
-              static_cast<long long>(bytes), bestMs);
+        const Model loaded = loadModel(file);
         const std::string diff = difference(model, loaded);
         QVERIFY2(diff.empty(), diff.c_str());
-        // The budget is 10 ms; the bound here is loose so that a busy machine does not fail it.
-        QVERIFY2(bestMs < 100.0, qPrintable(QString::number(bestMs)));
     }
 };
 

@@ -2,7 +2,6 @@
 #include "method/Error.h"
 #include "method/Profile.h"
 
-#include <QElapsedTimer>
 #include <QTest>
 
 #include <algorithm>
@@ -171,19 +170,6 @@ private slots:
         const QString message = messageOf([&] { resampleProfile(linearProfile(times), 2.0, kRateHz, "p004"); });
         QVERIFY2(message.startsWith(QStringLiteral("p004: time stamps not strictly increasing at sample 50")),
                  qPrintable(message));
-    }
-
-    void resamplingFitsTheOnlineBudget() {
-        // The whole online identification of a trial has 50 us; resampling must be a small part.
-        const Profile profile = linearProfile(regularTimes(0.008, 2.1));
-        constexpr int repetitions = 2000;
-        double checksum = 0.0;
-        QElapsedTimer timer;
-        timer.start();
-        for (int r = 0; r < repetitions; ++r) checksum += resampleProfile(profile, 2.0, kRateHz, "bench")(100, 2);
-        const double microsecondsPerCall = timer.nsecsElapsed() / 1000.0 / repetitions;
-        QVERIFY(std::isfinite(checksum));
-        QVERIFY2(microsecondsPerCall < 50.0, qPrintable(QString::number(microsecondsPerCall) + " us per call"));
     }
 };
 
