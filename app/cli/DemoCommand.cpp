@@ -61,17 +61,15 @@ void printComparison(std::ostream& out, const std::vector<SweepPoint>& sweep) {
         std::snprintf(line, sizeof line, "  %-4d", k + 1);
         out << line;
         for (size_t c = 0; c < sweep.size(); ++c) {
-            std::vector<const TreeNode*> internal;
-            for (const auto& n : sweep[c].model.phase(Phase::Assembly)->tree.nodes)
-                if (!n.isLeaf()) internal.push_back(&n);
-            const std::string ours = k < static_cast<int>(internal.size())
-                                         ? [&] {
-                                               char b[48];
-                                               std::snprintf(b, sizeof b, "%5.1f %-2s", 100 * internal[static_cast<size_t>(k)]->looAccuracy,
-                                                             std::string(channelInfo(internal[static_cast<size_t>(k)]->component).label).c_str());
-                                               return std::string(b);
-                                           }()
-                                         : std::string("    -   ");
+            const auto internal = sweep[c].model.phase(Phase::Assembly)->tree.internalNodes();
+            std::string ours = "    -   ";
+            if (k < static_cast<int>(internal.size())) {
+                const TreeNode& n = *internal[static_cast<size_t>(k)];
+                char b[48];
+                std::snprintf(b, sizeof b, "%5.1f %-2s", 100 * n.looAccuracy,
+                              std::string(channelInfo(n.component).label).c_str());
+                ours = b;
+            }
             std::snprintf(line, sizeof line, "   %s (%4.1f)          ", ours.c_str(), paper::kNodeAccuracy[k][paperColumn(sweep[c].tSpanSeconds)]);
             out << line;
         }

@@ -60,9 +60,7 @@ void printTables(std::ostream& out, const std::vector<SweepPoint>& sweep) {
         std::snprintf(line, sizeof line, "  %-4zu ", k + 1);
         out << line;
         for (const auto& p : sweep) {
-            std::vector<const TreeNode*> internal;
-            for (const auto& n : p.model.phase(Phase::Assembly)->tree.nodes)
-                if (!n.isLeaf()) internal.push_back(&n);
+            const auto internal = p.model.phase(Phase::Assembly)->tree.internalNodes();
             if (k < internal.size()) {
                 const TreeNode& n = *internal[k];
                 std::snprintf(line, sizeof line, "  %5.1f %-2s %-11s ", 100 * n.looAccuracy,

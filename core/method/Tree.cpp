@@ -12,6 +12,13 @@ int Tree::internalNodeCount() const {
     return n;
 }
 
+std::vector<const TreeNode*> Tree::internalNodes() const {
+    std::vector<const TreeNode*> out;
+    for (const auto& node : nodes)
+        if (!node.isLeaf()) out.push_back(&node);
+    return out;
+}
+
 void Tree::renumber() {
     if (nodes.empty()) return;
     // Algorithm 1 numbers nodes in the order it processes them (breadth-first, positive child

@@ -51,6 +51,8 @@ struct Tree {
     const TreeNode& root() const { return nodes.front(); }
     const TreeNode& node(int id) const { return nodes.at(static_cast<size_t>(id)); }
     int internalNodeCount() const;
+    /// The internal nodes in id order (the paper's Table 1 numbers them 1, 2, ... this way).
+    std::vector<const TreeNode*> internalNodes() const;
     /// Re-numbers the nodes breadth-first from the root (after an edit), keeping their order
     /// among siblings, and updates parent and child links.
     void renumber();
