@@ -768,7 +768,8 @@ std::string lineAndColumn(const std::string& text, size_t offset) {
     const size_t line = 1 + static_cast<size_t>(std::count(text.begin(),
                                                            text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
     const size_t column = lineStart == std::string::npos ? offset + 1 : offset - lineStart;
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+    // "LINE:COLUMN", as the dataset and CSV errors write positions.
+    return std::to_string(line) + ":" + std::to_string(column);
 }
 
 } // namespace
@@ -844,9 +845,8 @@ Model loadModel(const std::filesystem::path& file) {
         // nlohmann's byte is the 1-based position of the last character read.
         const std::string what = e.what();
         const auto detail = what.find("syntax error");
-        throw DataError(file.string() + ": " + lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
-                        ": invalid JSON: " +
-                        (detail == std::string::npos ? what : what.substr(detail)));
+        throw DataError(file.string() + ":" + lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
+                        ": JSON " + (detail == std::string::npos ? what : what.substr(detail)));
     } catch (const json::exception& e) {
         // Number overflow (1e999) and the like: no position in the exception, so find the token.
         const std::string what = e.what();
@@ -855,9 +855,9 @@ Model loadModel(const std::filesystem::path& file) {
         const auto close = what.rfind('\'');
         if (open != std::string::npos && close > open + 1) {
             const auto at = text.find(what.substr(open + 1, close - open - 1));
-            if (at != std::string::npos) position = lineAndColumn(text, at) + ": ";
+            if (at != std::string::npos) position = ":" + lineAndColumn(text, at);
         }
-        throw DataError(file.string() + ": " + position + "invalid JSON: " + what);
+        throw DataError(file.string() + position + ": invalid JSON: " + what);
     }
     return modelFromJson(document, file.string());
 }

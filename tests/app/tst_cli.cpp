@@ -153,7 +153,7 @@ private slots:
         f.close();
         const Run b = runSnapid({"inspect", _dir.filePath("broken.json")});
         QCOMPARE(b.exitCode, 1);
-        QVERIFY2(b.err.contains("broken.json") && b.err.contains("line 2"), qPrintable(b.err));
+        QVERIFY2(b.err.contains("broken.json:2:"), qPrintable(b.err));
         QCOMPARE(b.err.trimmed().count('\n'), 0);
     }
 

@@ -531,7 +531,7 @@ private slots:
         text.insert(text.find('{', line3) + 1, ",");
         writeText(file, text);
         const std::string message = dataErrorOf([&] { loadModel(file); });
-        QVERIFY2(message.starts_with(file + ": line 3, column 15: invalid JSON: syntax error"),
+        QVERIFY2(message.starts_with(file + ":3:15: JSON syntax error"),
                  message.c_str());
     }
 
@@ -546,7 +546,7 @@ private slots:
         text.replace(at, 7, "1e999");
         writeText(file, text);
         const std::string message = dataErrorOf([&] { loadModel(file); });
-        QVERIFY2(message.starts_with(file + ": line " + std::to_string(line) + ", "), message.c_str());
+        QVERIFY2(message.starts_with(file + ":" + std::to_string(line) + ":"), message.c_str());
         QVERIFY2(message.find("number overflow parsing '1e999'") != std::string::npos, message.c_str());
     }
 
