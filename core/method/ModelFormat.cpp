@@ -761,7 +761,7 @@ std::string readFile(const std::filesystem::path& file) {
     return text;
 }
 
-/// "line L, column C" of a 0-based byte offset.
+/// "LINE:COLUMN" of a 0-based byte offset.
 std::string lineAndColumn(const std::string& text, size_t offset) {
     offset = std::min(offset, text.size());
     const auto lineStart = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
