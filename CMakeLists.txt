@@ -45,6 +45,7 @@ set_target_properties(libsvm::libsvm PROPERTIES
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(SNAPID_BUILD_TESTS)

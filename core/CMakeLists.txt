@@ -1,2 +1,8 @@
 add_subdirectory(method)
 add_subdirectory(cell)
+# Device drivers (Qt Network/SerialPort/SerialBus) and the wire-level emulators: above snapid_cell.
+foreach(dir ur3 ft300 emulators/ur3 emulators/ft300 cells)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

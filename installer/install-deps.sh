@@ -8,8 +8,10 @@ packages=(
   cmake ninja-build g++ ccache pkg-config git python3
   libeigen3-dev libsvm-dev libsvm-tools nlohmann-json3-dev
   qt6-base-dev qt6-tools-dev qt6-l10n-tools fonts-dejavu-core
+  qt6-serialport-dev qt6-serialbus-dev libqt6opengl6-dev qt6-svg-dev
+  liburdfdom-dev libassimp-dev
   libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri
+  xvfb xauth libgl1-mesa-dri socat
 )
 
 missing=()

@@ -1,10 +1,36 @@
 set(CMAKE_AUTOMOC ON)
 find_package(Qt6 REQUIRED COMPONENTS Test)
+
+# A GUI test: runs under its own Xvfb server (xvfb-run, a distinct display per test so that
+# parallel ctest runs do not race for one), so OpenGL views get a real X server rendered by Mesa.
+# Without xvfb-run it falls back to Qt's offscreen platform (GL views then show their message).
+find_program(SNAPID_XVFB_RUN xvfb-run)
+set_property(GLOBAL PROPERTY SNAPID_GUI_TEST_DISPLAY 140)
+function(snapid_gui_test name)
+  get_property(display GLOBAL PROPERTY SNAPID_GUI_TEST_DISPLAY)
+  math(EXPR next "${display} + 1")
+  set_property(GLOBAL PROPERTY SNAPID_GUI_TEST_DISPLAY ${next})
+  if(SNAPID_XVFB_RUN)
+    add_test(NAME ${name}
+             COMMAND ${SNAPID_XVFB_RUN} -a -n ${display} -s "-screen 0 1600x1000x24"
+                     $<TARGET_FILE:${name}>)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+endfunction()
+
 add_subdirectory(support)
 add_subdirectory(method)
 add_subdirectory(app)
 add_subdirectory(docs)
 add_subdirectory(cell)
+foreach(dir ur3 ft300 cells widgets/trialbrowser widgets/partviewer widgets/ftplot
+            widgets/scorescatter widgets/treeeditor studio)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
 if(SNAPID_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()
