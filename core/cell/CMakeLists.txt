@@ -20,6 +20,7 @@ add_library(snapid_cell STATIC
   TrialRecorder.cpp
   CellTrial.cpp
   OffsetPlan.cpp
+  SettingsJson.cpp
   Campaign.cpp
   RecoveryRunner.cpp
   PaperCampaigns.cpp

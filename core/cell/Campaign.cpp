@@ -1,6 +1,7 @@
 #include "cell/Campaign.h"
 
 #include "cell/GaussianSource.h"
+#include "cell/SettingsJson.h"
 #include "method/AtomicFile.h"
 #include "method/Error.h"
 #include "method/Trainer.h"
@@ -42,53 +43,6 @@ std::string trialId(size_t index) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "t%04zu", index + 1);
     return buf;
-}
-
-// The procedure settings, every field: a resumed campaign must run exactly the stored procedure.
-#define SNAPID_PROCEDURE_NUMBERS(X)                                                              \
-    X(approachSpeed_mm_s) X(approachAccel_mm_s2) X(settle_s) X(assemblyTravel_mm)                \
-    X(assemblySpeed_mm_s) X(assemblyAccel_mm_s2) X(assemblyStop_s) X(probeBackoff_mm)            \
-    X(probeTravel_mm) X(probeSpeed_mm_s) X(probeAccel_mm_s2) X(probeRecord_s) X(recordMargin_s)  \
-    X(completionTravel_mm) X(forceLimit_N)
-
-json procedureJson(const TrialProcedureSettings& s) {
-    json j;
-    j["probing"] = s.probing;
-#define SNAPID_WRITE(f) j[#f] = s.f;
-    SNAPID_PROCEDURE_NUMBERS(SNAPID_WRITE)
-#undef SNAPID_WRITE
-    j["completionStart"] = s.completionStart == CompletionStart::StartPose ? "start-pose" : "probe-pose";
-    j["deadZone_dx_mm"] = s.deadZone.dx_mm;
-    j["deadZone_dtheta_z_deg"] = s.deadZone.dtheta_z_deg;
-    return j;
-}
-
-const json& field(const json& object, const char* key, const std::string& where) {
-    if (!object.is_object() || !object.contains(key)) throw snapid::DataError(where + ": field " + key + ": missing");
-    return object.at(key);
-}
-
-double number(const json& object, const char* key, const std::string& where) {
-    const json& v = field(object, key, where);
-    if (!v.is_number()) throw snapid::DataError(where + ": field " + key + ": expected a number");
-    return v.get<double>();
-}
-
-TrialProcedureSettings procedureFromJson(const json& j, const std::string& where) {
-    TrialProcedureSettings s;
-    const json& probing = field(j, "probing", where);
-    if (!probing.is_boolean()) throw snapid::DataError(where + ": field probing: expected true or false");
-    s.probing = probing.get<bool>();
-#define SNAPID_READ(f) s.f = number(j, #f, where);
-    SNAPID_PROCEDURE_NUMBERS(SNAPID_READ)
-#undef SNAPID_READ
-    const json& start = field(j, "completionStart", where);
-    if (start == "start-pose") s.completionStart = CompletionStart::StartPose;
-    else if (start == "probe-pose") s.completionStart = CompletionStart::ProbePose;
-    else throw snapid::DataError(where + ": field completionStart: expected \"start-pose\" or \"probe-pose\"");
-    s.deadZone.dx_mm = number(j, "deadZone_dx_mm", where);
-    s.deadZone.dtheta_z_deg = number(j, "deadZone_dtheta_z_deg", where);
-    return s;
 }
 
 double seconds(std::chrono::steady_clock::time_point since) {
@@ -147,52 +101,44 @@ json campaignPlanJson(const CampaignPlan& plan) {
             {"plan", plan.planDescription},
             {"seed", plan.seed},
             {"pattern_count", plan.patternCount},
-            {"procedure", procedureJson(plan.procedure)},
+            {"procedure", procedureSettingsJson(plan.procedure)},
             {"part", plan.part},
             {"trials", std::move(trials)}};
 }
 
 CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
-    if (!d.is_object()) throw snapid::DataError(where + ": expected a JSON object");
-    if (field(d, "format", where) != kFormat)
-        throw snapid::DataError(where + ": field format: expected \"" + std::string(kFormat) + "\"");
-    if (field(d, "version", where) != kVersion)
-        throw snapid::DataError(where + ": field version: only version 1 is known");
+    snapid::JsonFields root(d, where);
+    if (root.text("format") != kFormat) root.fail("format", "expected \"" + std::string(kFormat) + "\"");
+    if (root.integer("version") != kVersion) root.fail("version", "only version 1 is known");
     CampaignPlan plan;
-    const json& name = field(d, "name", where);
-    const json& description = field(d, "plan", where);
-    const json& seed = field(d, "seed", where);
-    if (!name.is_string() || !description.is_string()) throw snapid::DataError(where + ": fields name and plan: expected text");
-    if (!seed.is_number_unsigned()) throw snapid::DataError(where + ": field seed: expected an unsigned integer");
-    plan.name = name.get<std::string>();
-    plan.planDescription = description.get<std::string>();
+    plan.name = root.text("name");
+    plan.planDescription = root.text("plan");
+    const json& seed = root.value("seed");
+    if (!seed.is_number_unsigned()) root.fail("seed", "expected an unsigned integer");
     plan.seed = seed.get<std::uint64_t>();
-    plan.patternCount = static_cast<int>(number(d, "pattern_count", where));
-    plan.procedure = procedureFromJson(field(d, "procedure", where), where + ": procedure");
-    plan.part = field(d, "part", where);
-    const json& trials = field(d, "trials", where);
-    if (!trials.is_array()) throw snapid::DataError(where + ": field trials: expected an array");
+    plan.patternCount = root.integer("pattern_count");
+    plan.procedure = procedureSettingsFromJson(root.object("procedure"), TrialProcedureSettings{}, true);
+    plan.part = root.value("part");
+    const json& trials = root.value("trials");
+    if (!trials.is_array()) root.fail("trials", "expected an array");
     std::unordered_set<std::string> ids;
     for (size_t i = 0; i < trials.size(); ++i) {
-        const std::string at = where + ": trials[" + std::to_string(i) + "]";
-        const json& t = trials[i];
+        snapid::JsonFields t(trials[i], where, "trials[" + std::to_string(i) + "]");
         PlannedTrial p;
-        const json& id = field(t, "id", at);
-        if (!id.is_string() || !snapid::isValidTrialId(id.get<std::string>()))
-            throw snapid::DataError(at + ": field id: expected a trial id ([A-Za-z0-9_.-]+)");
-        p.id = id.get<std::string>();
-        if (!ids.insert(p.id).second) throw snapid::DataError(at + ": id '" + p.id + "' appears twice");
-        p.offset.dx_mm = number(t, "dx_mm", at);
-        p.offset.dtheta_z_deg = number(t, "dtheta_z_deg", at);
-        if (t.contains("dy_mm")) p.offset.dy_mm = number(t, "dy_mm", at);
-        if (t.contains("dtheta_x_deg")) p.offset.dtheta_x_deg = number(t, "dtheta_x_deg", at);
-        if (t.contains("dtheta_y_deg")) p.offset.dtheta_y_deg = number(t, "dtheta_y_deg", at);
-        const json& s = field(t, "seed", at);
-        if (!s.is_number_unsigned()) throw snapid::DataError(at + ": field seed: expected an unsigned integer");
+        p.id = t.text("id");
+        if (!snapid::isValidTrialId(p.id)) t.fail("id", "expected a trial id ([A-Za-z0-9_.-]+)");
+        if (!ids.insert(p.id).second) t.fail("id", "'" + p.id + "' appears twice");
+        p.offset.dx_mm = t.number("dx_mm");
+        p.offset.dtheta_z_deg = t.number("dtheta_z_deg");
+        p.offset.dy_mm = t.number("dy_mm", 0.0);
+        p.offset.dtheta_x_deg = t.number("dtheta_x_deg", 0.0);
+        p.offset.dtheta_y_deg = t.number("dtheta_y_deg", 0.0);
+        const json& s = t.value("seed");
+        if (!s.is_number_unsigned()) t.fail("seed", "expected an unsigned integer");
         p.seed = s.get<std::uint64_t>();
         plan.trials.push_back(std::move(p));
     }
-    if (plan.trials.empty()) throw snapid::DataError(where + ": field trials: the plan has no trials");
+    if (plan.trials.empty()) root.fail("trials", "the plan has no trials");
     return plan;
 }
 
@@ -200,15 +146,7 @@ fs::path campaignPlanFile(const fs::path& datasetFolder) { return datasetFolder 
 
 CampaignPlan loadCampaignPlan(const fs::path& folder) {
     const fs::path file = campaignPlanFile(folder);
-    std::ifstream in(file);
-    if (!in) throw snapid::DataError(file.string() + ": cannot open the campaign plan");
-    json document;
-    try {
-        document = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw snapid::DataError(file.string() + ": not valid JSON (" + e.what() + ")");
-    }
-    return campaignPlanFromJson(document, file.string());
+    return campaignPlanFromJson(snapid::readJsonFile(file, "the campaign plan"), file.string());
 }
 
 CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, const CampaignPlan& plan,

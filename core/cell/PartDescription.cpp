@@ -2,6 +2,7 @@
 
 #include "cell/CantileverSnapFit.h"
 #include "method/Error.h"
+#include "method/JsonFields.h"
 
 #include <cmath>
 #include <fstream>
@@ -241,16 +242,7 @@ PartDescription partDescriptionFromJson(const nlohmann::json& doc, const std::st
 }
 
 PartDescription loadPartDescription(const std::filesystem::path& file) {
-    const std::string where = file.string();
-    std::ifstream in(file);
-    if (!in) throw snapid::DataError(where + ": cannot open the part description");
-    nlohmann::json doc;
-    try {
-        doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw snapid::DataError(where + ": not valid JSON (" + e.what() + ")");
-    }
-    return partDescriptionFromJson(doc, where);
+    return partDescriptionFromJson(snapid::readJsonFile(file, "the part description"), file.string());
 }
 
 nlohmann::json partDescriptionJson(const PartDescription& p) {

@@ -6,6 +6,7 @@ add_library(snapid_core STATIC
   State.cpp
   Sha256.cpp
   AtomicFile.cpp
+  JsonFields.cpp
   Dataset.cpp
   Profile.cpp
   BSplineBasis.cpp

@@ -1,5 +1,7 @@
 #include "method/Dataset.h"
 
+#include "method/JsonFields.h"
+
 #include "method/AtomicFile.h"
 #include "method/Error.h"
 #include "method/Sha256.h"
@@ -230,9 +232,9 @@ std::string describeJson(const json& value) {
 }
 
 /// Throws DataError "FILE: FIELD: what" for a field of dataset.json.
-class JsonFields {
+class DatasetFields {
 public:
-    explicit JsonFields(std::string file) : _file(std::move(file)) {}
+    explicit DatasetFields(std::string file) : _file(std::move(file)) {}
 
     [[noreturn]] void fail(const std::string& field, const std::string& what) const {
         throw DataError(_file + ": " + (field.empty() ? std::string() : field + ": ") + what);
@@ -306,7 +308,7 @@ std::string normalisedRelativePath(const std::string& path) {
 }
 
 /// Reads one trial object of dataset.json; the phase profiles are read later.
-Trial trialFromJson(const json& object, const std::string& field, const JsonFields& fields) {
+Trial trialFromJson(const json& object, const std::string& field, const DatasetFields& fields) {
     if (!object.is_object()) fields.fail(field, "expected a trial object, got " + describeJson(object));
     Trial trial;
     trial.raw = object;
@@ -316,7 +318,7 @@ Trial trialFromJson(const json& object, const std::string& field, const JsonFiel
     if (!isValidTrialId(trial.id))
         fields.fail(idField, inQuotes(trial.id) + " is not a valid trial id (one or more of A-Z a-z 0-9 _ . -)");
 
-    if (const json* offset = JsonFields::member(object, "offset")) {
+    if (const json* offset = DatasetFields::member(object, "offset")) {
         const std::string offsetField = field + ".offset";
         if (!offset->is_object())
             fields.fail(offsetField, "expected an object {dx_mm, dtheta_z_deg}, got " + describeJson(*offset));
@@ -327,9 +329,9 @@ Trial trialFromJson(const json& object, const std::string& field, const JsonFiel
             fields.required(*offset, offsetField, "dtheta_z_deg", "a number"), offsetField + ".dtheta_z_deg");
         trial.offset = value;
     }
-    if (const json* state = JsonFields::member(object, "state"))
+    if (const json* state = DatasetFields::member(object, "state"))
         trial.state = fields.integerIn(*state, field + ".state", kMinState, kMaxState);
-    if (const json* outcome = JsonFields::member(object, "outcome")) {
+    if (const json* outcome = DatasetFields::member(object, "outcome")) {
         const std::string outcomeField = field + ".outcome";
         if (!outcome->is_string() || (*outcome != "success" && *outcome != "failure"))
             fields.fail(outcomeField, "expected \"success\" or \"failure\", got " + describeJson(*outcome));
@@ -352,30 +354,6 @@ Trial trialFromJson(const json& object, const std::string& field, const JsonFiel
     if (!trial.phaseFiles.count(Phase::Assembly))
         fields.fail(phasesField + ".assembly", "missing (every trial needs its assembly phase file)");
     return trial;
-}
-
-json parseJsonText(const std::string& text, const std::string& file) {
-    try {
-        return json::parse(text);
-    } catch (const json::parse_error& error) {
-        // nlohmann reports the byte offset; count lines and columns ourselves so the message
-        // reads FILE:LINE:COLUMN like a compiler's.
-        const size_t end = std::min<size_t>(error.byte == 0 ? 0 : error.byte - 1, text.size());
-        size_t line = 1;
-        size_t column = 1;
-        for (size_t i = 0; i < end; ++i) {
-            if (text[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        const std::string what = error.what();
-        const size_t detail = what.find("syntax error");
-        throw DataError(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                        ": JSON " + (detail == std::string::npos ? what : what.substr(detail)));
-    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -634,15 +612,15 @@ Dataset loadDataset(const fs::path& folder) {
     }
     const std::string file = jsonPath.string();
     const json root = parseJsonText(readFileText(jsonPath), file);
-    const JsonFields fields(file);
+    const DatasetFields fields(file);
     if (!root.is_object()) fields.fail("", "expected a JSON object at the top level, got " + describeJson(root));
 
-    const json* format = JsonFields::member(root, "format");
+    const json* format = DatasetFields::member(root, "format");
     if (!format) fields.fail("format", "missing; this is not a SnapID dataset (expected \"snapid-dataset\")");
     if (*format != kFormatName)
         fields.fail("format", "expected \"snapid-dataset\", got " + describeJson(*format) +
                                   "; this is not a SnapID dataset");
-    const json* version = JsonFields::member(root, "version");
+    const json* version = DatasetFields::member(root, "version");
     if (!version) fields.fail("version", "missing (expected 1)");
     if (!version->is_number_integer())
         fields.fail("version", "expected the integer 1, got " + describeJson(*version));
@@ -652,15 +630,15 @@ Dataset loadDataset(const fs::path& folder) {
 
     Dataset dataset;
     dataset.raw = root;
-    if (const json* name = JsonFields::member(root, "name")) dataset.name = fields.string(*name, "name");
-    if (const json* created = JsonFields::member(root, "created"))
+    if (const json* name = DatasetFields::member(root, "name")) dataset.name = fields.string(*name, "name");
+    if (const json* created = DatasetFields::member(root, "created"))
         dataset.created = fields.string(*created, "created");
-    if (const json* rate = JsonFields::member(root, "sample_rate_hz")) {
+    if (const json* rate = DatasetFields::member(root, "sample_rate_hz")) {
         dataset.sampleRateHz = fields.finiteNumber(*rate, "sample_rate_hz");
         if (!(dataset.sampleRateHz > 0))
             fields.fail("sample_rate_hz", "expected a positive number, got " + describeJson(*rate));
     }
-    if (const json* frame = JsonFields::member(root, "frame")) {
+    if (const json* frame = DatasetFields::member(root, "frame")) {
         if (!frame->is_string() || (*frame != "sensor" && *frame != "tool"))
             fields.fail("frame", "expected \"sensor\" or \"tool\", got " + describeJson(*frame));
         dataset.frame = frame->get<std::string>();

@@ -1,5 +1,7 @@
 #include "method/ModelFormat.h"
 
+#include "method/JsonFields.h"
+
 #include "method/AtomicFile.h"
 #include "method/Channel.h"
 #include "method/Error.h"
@@ -761,17 +763,6 @@ std::string readFile(const std::filesystem::path& file) {
     return text;
 }
 
-/// "LINE:COLUMN" of a 0-based byte offset.
-std::string lineAndColumn(const std::string& text, size_t offset) {
-    offset = std::min(offset, text.size());
-    const auto lineStart = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
-    const size_t line = 1 + static_cast<size_t>(std::count(text.begin(),
-                                                           text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-    const size_t column = lineStart == std::string::npos ? offset + 1 : offset - lineStart;
-    // "LINE:COLUMN", as the dataset and CSV errors write positions.
-    return std::to_string(line) + ":" + std::to_string(column);
-}
-
 } // namespace
 
 // ------------------------------------------------------------------------------------------------
@@ -838,28 +829,7 @@ void saveModel(const Model& model, const std::filesystem::path& file) {
 
 Model loadModel(const std::filesystem::path& file) {
     const std::string text = readFile(file);
-    json document;
-    try {
-        document = json::parse(text);
-    } catch (const json::parse_error& e) {
-        // nlohmann's byte is the 1-based position of the last character read.
-        const std::string what = e.what();
-        const auto detail = what.find("syntax error");
-        throw DataError(file.string() + ":" + lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
-                        ": JSON " + (detail == std::string::npos ? what : what.substr(detail)));
-    } catch (const json::exception& e) {
-        // Number overflow (1e999) and the like: no position in the exception, so find the token.
-        const std::string what = e.what();
-        std::string position;
-        const auto open = what.find('\'');
-        const auto close = what.rfind('\'');
-        if (open != std::string::npos && close > open + 1) {
-            const auto at = text.find(what.substr(open + 1, close - open - 1));
-            if (at != std::string::npos) position = ":" + lineAndColumn(text, at);
-        }
-        throw DataError(file.string() + position + ": invalid JSON: " + what);
-    }
-    return modelFromJson(document, file.string());
+    return modelFromJson(parseJsonText(text, file.string()), file.string());
 }
 
 } // namespace snapid

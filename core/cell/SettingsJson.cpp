@@ -1,0 +1,81 @@
+#include "cell/SettingsJson.h"
+
+namespace snapid::cell {
+
+namespace {
+
+using nlohmann::json;
+
+#define SNAPID_PROCEDURE_NUMBERS(X)                                                              \
+    X(approachSpeed_mm_s) X(approachAccel_mm_s2) X(settle_s) X(assemblyTravel_mm)                \
+    X(assemblySpeed_mm_s) X(assemblyAccel_mm_s2) X(assemblyStop_s) X(probeBackoff_mm)            \
+    X(probeTravel_mm) X(probeSpeed_mm_s) X(probeAccel_mm_s2) X(probeRecord_s) X(recordMargin_s)  \
+    X(completionTravel_mm) X(forceLimit_N)
+
+#define SNAPID_SAFETY_NUMBERS(X)                                                                  \
+    X(workspaceX_mm) X(workspaceY_mm) X(workspaceRotation_deg) X(workspaceAbove_mm)              \
+    X(workspaceBelow_mm) X(maxSpeed_mm_s) X(maxInsertionSpeed_mm_s) X(maxAccel_mm_s2)            \
+    X(maxAngularSpeed_deg_s) X(maxAngularAccel_deg_s2) X(abortForce_N) X(abortTorque_Nm)         \
+    X(backOff_mm) X(backOffSpeed_mm_s) X(maxRecoveryStepX_mm) X(maxRecoveryStepTheta_deg)        \
+    X(watchdogTimeout_ms)
+
+double readNumber(JsonFields& f, const char* key, double fallback, bool requireAll) {
+    return requireAll ? f.number(key) : f.number(key, fallback);
+}
+
+} // namespace
+
+json procedureSettingsJson(const TrialProcedureSettings& s) {
+    json j;
+    j["probing"] = s.probing;
+#define SNAPID_WRITE(f) j[#f] = s.f;
+    SNAPID_PROCEDURE_NUMBERS(SNAPID_WRITE)
+#undef SNAPID_WRITE
+    j["completionStart"] = s.completionStart == CompletionStart::StartPose ? "start-pose" : "probe-pose";
+    j["deadZone_dx_mm"] = s.deadZone.dx_mm;
+    j["deadZone_dtheta_z_deg"] = s.deadZone.dtheta_z_deg;
+    return j;
+}
+
+TrialProcedureSettings procedureSettingsFromJson(JsonFields f, const TrialProcedureSettings& defaults,
+                                                 bool requireAll) {
+    TrialProcedureSettings s = defaults;
+    s.probing = requireAll ? f.boolean("probing") : f.boolean("probing", defaults.probing);
+#define SNAPID_READ(field) s.field = readNumber(f, #field, defaults.field, requireAll);
+    SNAPID_PROCEDURE_NUMBERS(SNAPID_READ)
+#undef SNAPID_READ
+    if (requireAll || f.has("completionStart")) {
+        const std::string start = f.text("completionStart");
+        if (start == "start-pose") s.completionStart = CompletionStart::StartPose;
+        else if (start == "probe-pose") s.completionStart = CompletionStart::ProbePose;
+        else f.fail("completionStart", "must be \"start-pose\" or \"probe-pose\" (got \"" + start + "\")");
+    }
+    s.deadZone.dx_mm = readNumber(f, "deadZone_dx_mm", defaults.deadZone.dx_mm, requireAll);
+    s.deadZone.dtheta_z_deg = readNumber(f, "deadZone_dtheta_z_deg", defaults.deadZone.dtheta_z_deg, requireAll);
+    f.rejectUnknownKeys();
+    return s;
+}
+
+json safetyLimitsJson(const SafetyLimits& s) {
+    json j;
+#define SNAPID_WRITE(f) j[#f] = s.f;
+    SNAPID_SAFETY_NUMBERS(SNAPID_WRITE)
+#undef SNAPID_WRITE
+    j["maxRetries"] = s.maxRetries;
+    return j;
+}
+
+SafetyLimits safetyLimitsFromJson(JsonFields f, const SafetyLimits& defaults, bool requireAll) {
+    SafetyLimits s = defaults;
+#define SNAPID_READ(field)                                                                 \
+    s.field = readNumber(f, #field, defaults.field, requireAll);                           \
+    if (!(s.field > 0.0)) f.fail(#field, "must be > 0 (a limit cannot be switched off)");
+    SNAPID_SAFETY_NUMBERS(SNAPID_READ)
+#undef SNAPID_READ
+    s.maxRetries = requireAll ? f.integer("maxRetries") : f.integer("maxRetries", defaults.maxRetries);
+    if (s.maxRetries < 0) f.fail("maxRetries", "must be >= 0");
+    f.rejectUnknownKeys();
+    return s;
+}
+
+} // namespace snapid::cell

@@ -1,0 +1,61 @@
+// Reading one JSON object of a settings or description file field by field, with errors that name
+// the file and the field ("FILE: field robot.host: must be a string") and typo detection.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <set>
+#include <string>
+
+namespace snapid {
+
+/// Parses a JSON document; a syntax error throws DataError "FILE:LINE:COLUMN: JSON syntax error ...",
+/// like a compiler's (the format every SnapID file error uses).
+nlohmann::json parseJsonText(const std::string& text, const std::string& file);
+/// Reads and parses a whole file; `what` names it in the open error ("the model file").
+nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what);
+
+/// A reader of one JSON object. `where` names the file (and, for nested objects, the reader
+/// carries the field path). Required getters throw snapid::DataError when the key is missing or
+/// mistyped; the getters with a fallback return it when the key is absent (but still reject a
+/// mistyped value). rejectUnknownKeys() throws for every key no getter asked for, so a misspelt
+/// setting fails loudly instead of being ignored.
+class JsonFields {
+public:
+    /// Throws DataError when `object` is not a JSON object.
+    JsonFields(const nlohmann::json& object, std::string where, std::string path = {});
+
+    bool has(const std::string& key) const;
+
+    double number(const std::string& key);
+    double number(const std::string& key, double fallback);
+    int integer(const std::string& key);
+    int integer(const std::string& key, int fallback);
+    bool boolean(const std::string& key);
+    bool boolean(const std::string& key, bool fallback);
+    std::string text(const std::string& key);
+    std::string text(const std::string& key, const std::string& fallback);
+    /// The raw value of a required key (marked as read).
+    const nlohmann::json& value(const std::string& key);
+    /// A reader of the nested object `key` (required).
+    JsonFields object(const std::string& key);
+
+    /// Throws DataError naming the first key of the object that no getter read.
+    void rejectUnknownKeys() const;
+    /// Throws DataError "WHERE: field PATH.KEY: WHAT".
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+    /// "PATH.KEY" (or "KEY" at the top level).
+    std::string fieldName(const std::string& key) const;
+    const std::string& where() const { return _where; }
+
+private:
+    const nlohmann::json* find(const std::string& key);
+
+    const nlohmann::json& _object;
+    std::string _where;
+    std::string _path;
+    std::set<std::string> _read;
+};
+
+} // namespace snapid

@@ -1,0 +1,4 @@
+add_executable(tst_cell_description tst_cell_description.cpp)
+target_link_libraries(tst_cell_description PRIVATE snapid_cells Qt6::Test)
+target_compile_definitions(tst_cell_description PRIVATE SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+add_test(NAME tst_cell_description COMMAND tst_cell_description)

@@ -1,0 +1,139 @@
+// Cell description files: defaults, the shipped examples, round trip, and an error naming the
+// file and field for each kind of mistake.
+#include "cells/CellDescription.h"
+#include "method/Error.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+
+using namespace snapid::cell;
+
+namespace {
+
+std::filesystem::path writeFile(const QTemporaryDir& dir, const std::string& name, const std::string& text) {
+    const std::filesystem::path file = std::filesystem::path(dir.path().toStdString()) / name;
+    std::ofstream(file) << text;
+    return file;
+}
+
+QString loadError(const std::string& text) {
+    QTemporaryDir dir;
+    const auto file = writeFile(dir, "cell.json", text);
+    try {
+        loadCellDescription(file);
+    } catch (const snapid::DataError& e) {
+        const QString message = QString::fromStdString(e.what());
+        return message.mid(message.indexOf("cell.json"));
+    }
+    return {};
+}
+
+const std::string kHead = R"({"format": "snapid-cell", "version": 1, )";
+
+} // namespace
+
+class TestCellDescription : public QObject {
+    Q_OBJECT
+private slots:
+    void virtualIsTheDefault() {
+        const CellDescription cell = cellDescriptionFromArgument("virtual");
+        QCOMPARE(cell.kind, CellKind::Virtual);
+        QCOMPARE(cell.safety.abortForce_N, virtualCellSafetyLimits().abortForce_N);
+        QVERIFY(cell.file.empty());
+    }
+
+    void shippedExamplesLoad() {
+        const std::filesystem::path dir = SNAPID_RESOURCES_DIR "/cells";
+        QCOMPARE(loadCellDescription(dir / "virtual.json").kind, CellKind::Virtual);
+
+        const CellDescription emulated = loadCellDescription(dir / "emulated.json");
+        QCOMPARE(emulated.kind, CellKind::Ur3);
+        QCOMPARE(emulated.robot.host, std::string("127.0.0.1"));
+        QCOMPARE(emulated.sensor.link, SensorLink::Urcap);
+        QCOMPARE(emulated.safety.abortForce_N, SafetyLimits{}.abortForce_N); // real-cell limits
+
+        const CellDescription lab = loadCellDescription(dir / "ur3-ft300-serial.json");
+        QCOMPARE(lab.sensor.link, SensorLink::Serial);
+        QCOMPARE(lab.sensor.serialPort, std::string("/dev/ttyUSB0"));
+        QCOMPARE(lab.procedure.forceLimit_N, 50.0);
+        QCOMPARE(lab.procedure.probeSpeed_mm_s, TrialProcedureSettings{}.probeSpeed_mm_s); // default kept
+        QCOMPARE(lab.geometry.toolOffset_mm.z(), 200.0);
+    }
+
+    void roundTripKeepsEveryField() {
+        CellDescription cell;
+        cell.kind = CellKind::Ur3;
+        cell.name = "bench";
+        cell.robot.host = "10.0.0.2";
+        cell.robot.rtdeFrequency_Hz = 500.0;
+        cell.sensor.link = SensorLink::Urcap;
+        cell.sensor.host = "10.0.0.2";
+        cell.geometry.startTcpInBase_mm = {250.0, -120.0, 80.0};
+        cell.procedure.probeTravel_mm = 1.5;
+        cell.safety = SafetyLimits{};
+        cell.safety.maxRetries = 5;
+        const auto json = cellDescriptionJson(cell);
+        const CellDescription back = cellDescriptionFromJson(json, "memory", ".");
+        QCOMPARE(cellDescriptionJson(back).dump(), json.dump());
+        QCOMPARE(back.safety.maxRetries, 5);
+        QCOMPARE(back.geometry.startTcpInBase_mm.y(), -120.0);
+    }
+
+    void relativePartFileIsTakenBesideTheDescription() {
+        QTemporaryDir dir;
+        std::filesystem::copy_file(SNAPID_RESOURCES_DIR "/parts/four-hook-box.json",
+                                   std::filesystem::path(dir.path().toStdString()) / "box.json");
+        const auto file = writeFile(dir, "cell.json", kHead + R"("kind": "virtual", "part": "box.json"})");
+        const CellDescription cell = loadCellDescription(file);
+        QCOMPARE(cell.partFile.filename().string(), std::string("box.json"));
+        QCOMPARE(cell.part.hooks.size(), std::size_t(4));
+    }
+
+    void errorsNameFileAndField_data() {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("format") << R"({"format": "x", "version": 1, "kind": "virtual"})"
+                                << "cell.json: field format: must be \"snapid-cell\"";
+        QTest::newRow("kind") << QString::fromStdString(kHead + R"("kind": "ur5"})")
+                              << "cell.json: field kind: must be \"virtual\" or \"ur3\" (got \"ur5\")";
+        QTest::newRow("typo") << QString::fromStdString(kHead + R"("kind": "virtual", "saftey": {}})")
+                              << "cell.json: field saftey: is not a known field (misspelt?)";
+        QTest::newRow("port") << QString::fromStdString(kHead + R"("kind": "ur3", "robot": {"rtdePort": 70000},
+                                 "sensor": {"link": "urcap"}})")
+                              << "cell.json: field robot.rtdePort: must be in 1..65535 (got 70000)";
+        QTest::newRow("no sensor") << QString::fromStdString(kHead + R"("kind": "ur3", "robot": {}})")
+                                   << "cell.json: field sensor: is missing";
+        QTest::newRow("link") << QString::fromStdString(kHead + R"("kind": "ur3", "robot": {}, "sensor": {"link": "usb"}})")
+                              << "cell.json: field sensor.link: must be \"serial\" or \"urcap\" (got \"usb\")";
+        QTest::newRow("virtual robot") << QString::fromStdString(kHead + R"("kind": "virtual", "robot": {}})")
+                                       << "cell.json: field robot: a virtual cell has no robot connection (kind \"ur3\"?)";
+        QTest::newRow("limit off") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"abortForce_N": 0}})")
+                                   << "cell.json: field safety.abortForce_N: must be > 0 (a limit cannot be switched off)";
+        QTest::newRow("procedure typo") << QString::fromStdString(kHead + R"("kind": "virtual", "procedure": {"probeSped_mm_s": 1}})")
+                                        << "cell.json: field procedure.probeSped_mm_s: is not a known field (misspelt?)";
+        QTest::newRow("vector") << QString::fromStdString(kHead + R"("kind": "virtual", "geometry": {"toolOffset_mm": [0, 0]}})")
+                                << "cell.json: field geometry.toolOffset_mm: must be an array of three numbers [x, y, z]";
+        QTest::newRow("syntax") << QString::fromStdString("{\n  \"format\": \"snapid-cell\",\n  \"version\" 1\n}")
+                                << "cell.json:3:13: JSON syntax error";
+    }
+    void errorsNameFileAndField() {
+        QFETCH(QString, text);
+        QFETCH(QString, expected);
+        const QString error = loadError(text.toStdString());
+        QVERIFY2(error.startsWith(expected), qPrintable(error));
+    }
+
+    void missingFileIsNamed() {
+        try {
+            loadCellDescription("/nonexistent/cell.json");
+            QFAIL("no error");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(QString(e.what()), QString("/nonexistent/cell.json: cannot open the cell description"));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCellDescription)
+#include "tst_cell_description.moc"
