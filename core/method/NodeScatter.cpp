@@ -36,6 +36,7 @@ NodeScatter nodeScatter(const PhaseModel& pm, const TreeNode& node, const PhaseT
     }
     s.scores = fit.scoresOfRows(nodeCurves);
     s.explainedRatio = fit.explainedRatio;
+    s.fpca = std::move(fit);
     return s;
 }
 

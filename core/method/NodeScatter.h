@@ -20,6 +20,7 @@ struct NodeScatter {
     std::vector<int> labels;            ///< +1 positive side (C), -1 the rest
     Eigen::MatrixXd scores;             ///< trials x p, in the node's fPCA of this component
     Eigen::VectorXd explainedRatio;     ///< p, for the axis labels
+    FpcaFit fpca;                       ///< the fit the scores come from: scores further curves (a live trial)
     bool isSplitComponent = false;      ///< the node classifies on this component
     const ProbabilisticSvm* classifier = nullptr; ///< set when isSplitComponent
 };

@@ -1,8 +1,10 @@
-# What every view shares: the trial selection and the state colours.
-find_package(Qt6 REQUIRED COMPONENTS Core Gui)
+# What every view shares: the trial selection, the state colours, plot axes and image export.
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Svg)
 add_library(snapid_widget_common STATIC
   StateColors.cpp
   TrialSelection.cpp
+  PlotAxis.cpp
+  ViewExport.cpp
 )
 target_include_directories(snapid_widget_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_widget_common PUBLIC snapid_core Qt6::Core Qt6::Gui)
+target_link_libraries(snapid_widget_common PUBLIC snapid_core Qt6::Core Qt6::Gui Qt6::Svg)

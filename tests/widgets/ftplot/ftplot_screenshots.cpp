@@ -1,0 +1,92 @@
+// Not a test: renders the F/T plot's screenshots for the user guide from virtual-cell data.
+//   ftplot_screenshots OUTPUT_DIR   writes studio-ftplot-live.png and studio-ftplot-overlay.png
+#include "ftplot/FtPlotWidget.h"
+
+#include "common/TrialSelection.h"
+
+#include "cell/BatchSimulation.h"
+#include "cell/CellTrial.h"
+#include "cell/VirtualCell.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QSettings>
+#include <QStandardPaths>
+
+#include <cstdio>
+
+using namespace snapid;
+using namespace snapid::widgets;
+
+namespace {
+
+/// The stream time of a profile's first sample: the received sample with the same wrench.
+std::optional<double> phaseStart(const std::vector<cell::SensorSample>& stream, const Profile& profile) {
+    if (profile.empty()) return std::nullopt;
+    for (const cell::SensorSample& s : stream) {
+        bool same = true;
+        for (int c = 0; c < 6 && same; ++c) same = s.wrench[static_cast<size_t>(c)] == profile.channels[static_cast<size_t>(c)][0];
+        if (same) return s.t_s - profile.t[0];
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QStandardPaths::setTestModeEnabled(true); // leave the user's settings alone
+    QSettings().clear();                      // and start from the defaults
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: ftplot_screenshots OUTPUT_DIR\n");
+        return 2;
+    }
+    const QDir out(QString::fromLocal8Bit(argv[1]));
+
+    // Live: two trials streamed from the virtual cell, with their phase markers.
+    cell::VirtualCell virtualCell;
+    std::vector<cell::SensorSample> stream;
+    const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { stream.push_back(s); });
+    FtPlotWidget live;
+    live.resize(1000, 560);
+    live.setBufferSeconds(120);
+    live.setTimeWindowSeconds(12);
+    live.setTSpan(2.0);
+    cell::PoseOffset offset;
+    offset.dx_mm = 1.5;
+    offset.dtheta_z_deg = -1.0;
+    const cell::RecordedTrial trial = cell::runTrial(virtualCell.devices(), "live", offset, 21);
+    virtualCell.sensor().unsubscribe(subscription);
+    live.appendSamples(stream);
+    QVector<PhaseMarker> markers;
+    for (Phase p : kAllPhases)
+        if (trial.trial.hasPhase(p))
+            if (const auto start = phaseStart(stream, trial.trial.phase(p))) markers.push_back({live.buffer().plotTime_s(*start), p});
+    live.setPhaseMarkers(markers);
+    live.show();
+    app.processEvents();
+    live.grab().save(out.filePath(QStringLiteral("studio-ftplot-live.png")));
+
+    // Overlay: a reduced paper grid (every third pattern), trials of four states, Fz Fx Tx.
+    std::vector<cell::PlannedTrial> plan;
+    const auto full = cell::paperTrainingPlan(0);
+    for (size_t i = 0; i < full.size(); i += 3) plan.push_back(full[i]);
+    const Dataset dataset = cell::simulatePlan(plan, "screenshot");
+    QStringList ids;
+    for (const Trial& t : dataset.trials)
+        if (t.state && (*t.state == 1 || *t.state == 2 || *t.state == 3 || *t.state == 6)) ids << QString::fromStdString(t.id);
+    TrialSelection selection;
+    FtPlotWidget overlay;
+    overlay.resize(1000, 620);
+    overlay.setDataset(&dataset);
+    overlay.setSelection(&selection);
+    overlay.setMode(FtPlotWidget::Mode::Overlay);
+    overlay.setTSpan(2.0);
+    for (int c = 0; c < 6; ++c) overlay.setChannelVisible(c, c == 2 || c == 0 || c == 3);
+    selection.select(ids);
+    overlay.show();
+    app.processEvents();
+    overlay.grab().save(out.filePath(QStringLiteral("studio-ftplot-overlay.png")));
+    std::printf("wrote %s/studio-ftplot-{live,overlay}.png (%lld overlaid trials)\n", argv[1], static_cast<long long>(ids.size()));
+    return 0;
+}

@@ -1,0 +1,270 @@
+// The score scatter on a model trained on synthetic data: decision regions on the classifier's
+// sides, selection by click, exclusion by rubber band, the current trial's score, the exports.
+#include "scorescatter/ContourLines.h"
+#include "scorescatter/ScoreScatterWidget.h"
+
+#include "common/StateColors.h"
+#include "common/TrialSelection.h"
+
+#include "method/AllocatorTuning.h"
+#include "method/State.h"
+#include "method/Trainer.h"
+#include "SyntheticData.h"
+
+#include <QFile>
+#include <QHelpEvent>
+#include <QToolTip>
+#include <QImage>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace snapid;
+using namespace snapid::widgets;
+
+namespace {
+
+// States whose information sits in known channels: Fz tells 1 from the rest, Fx 2 from {3, 4},
+// Tz 3 from 4, so the root splits on Fz.
+std::array<double, 6> knownAmplitudes(int state) {
+    std::array<double, 6> a{0, 0, 10, 0, 0, 0};
+    if (state == 1) a[2] = 25;
+    if (state == 2) a[0] = 4;
+    if (state == 3) a[5] = 0.15;
+    if (state == 4) a[5] = -0.15;
+    return a;
+}
+
+testing::SyntheticSpec spec(uint64_t seed) {
+    testing::SyntheticSpec s;
+    s.states = {1, 2, 3, 4};
+    s.trialsPerState = 10;
+    s.probing = false;
+    s.seed = seed;
+    s.amplitudeSpread = 0.05;
+    s.amplitudeJitter = {1.2, 0.3, 5.0, 0.01, 0.01, 0.06}; // wide in Fz: the regions get room
+    return s;
+}
+
+void waitReady(ScoreScatterWidget& w) {
+    QTRY_VERIFY_WITH_TIMEOUT(!w.isComputing(), 15000);
+    QVERIFY(w.scatter(w.shownComponents().front()) != nullptr);
+}
+
+} // namespace
+
+class TestScoreScatter : public QObject {
+    Q_OBJECT
+    Dataset _training;
+    Model _model;
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("SnapID-tests"));
+        tuneAllocatorForTraining();
+        _training = testing::syntheticDataset(spec(5), knownAmplitudes);
+        TrainingSettings settings;
+        _model = trainModel(_training, settings);
+        QVERIFY(_model.phase(Phase::Assembly));
+        QVERIFY(!_model.phase(Phase::Assembly)->tree.root().isLeaf());
+    }
+    void init() { QSettings().clear(); }
+
+    void contourOfAPlaneIsAStraightLine() {
+        Eigen::MatrixXd grid(5, 7); // f = x - 0.3 on [0, 1] x [0, 1]
+        for (int r = 0; r < 5; ++r)
+            for (int c = 0; c < 7; ++c) grid(r, c) = c / 6.0 - 0.3;
+        const auto segments = contourSegments(grid, 0, 1, 0, 1, 0.0);
+        QCOMPARE(int(segments.size()), 4);
+        for (const QLineF& l : segments) {
+            QVERIFY(std::abs(l.x1() - 0.3) < 1e-12 && std::abs(l.x2() - 0.3) < 1e-12);
+        }
+    }
+
+    void regionsFollowTheClassifiersSign() {
+        ScoreScatterWidget view;
+        view.resize(800, 600);
+        view.setModel(&_model, &_training);
+        view.setNode(Phase::Assembly, 0);
+        QVERIFY(view.isComputing()); // off the GUI thread
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        waitReady(view);
+        const TreeNode& root = _model.phase(Phase::Assembly)->tree.root();
+        QCOMPARE(view.shownComponents(), QVector<int>{root.component});
+        const ComponentScatter* s = view.scatter(root.component);
+        QVERIFY(s->isSplitComponent);
+        QCOMPARE(s->pointCount(), 40);
+        QVERIFY(view.axisLabel(root.component, 0).contains(QRegularExpression(QStringLiteral("^PC1 \\(\\d+ %\\)$"))));
+        QVERIFY(std::count(s->isSupportVector.begin(), s->isSupportVector.end(), true) > 0);
+
+        const QImage image = view.grab().toImage();
+        const PlotMapping m = view.panelMapping(0);
+        int positive = 0, negative = 0, agree = 0;
+        for (double py = m.pixels().top() + 6; py < m.pixels().bottom() - 6; py += 9) {
+            for (double px = m.pixels().left() + 6; px < m.pixels().right() - 6; px += 9) {
+                bool nearPoint = false;
+                for (int i = 0; i < s->pointCount() && !nearPoint; ++i)
+                    nearPoint = QLineF(m.toPixel(s->pc1(i), s->pc2(i)), QPointF(px, py)).length() < 14;
+                if (nearPoint) continue;
+                Eigen::VectorXd x(2);
+                x << m.toDataX(px), m.toDataY(py);
+                const double f = root.classifier.decisionValue(x); // the model's own classifier
+                if (std::abs(f) < 0.25 || std::abs(std::abs(f) - 1.0) < 0.25) continue; // boundary and margin lines
+                const QColor c = image.pixelColor(QPointF(px, py).toPoint());
+                const bool looksPositive = c.blue() > c.red() + 20;
+                const bool looksNegative = c.red() > c.blue() + 20;
+                if (!looksPositive && !looksNegative) continue;
+                (f > 0 ? positive : negative)++;
+                agree += (f > 0) == looksPositive;
+            }
+        }
+        QVERIFY2(positive > 20 && negative > 20, qPrintable(QStringLiteral("%1 %2").arg(positive).arg(negative)));
+        QVERIFY2(agree >= 0.98 * (positive + negative),
+                 qPrintable(QStringLiteral("%1 of %2").arg(agree).arg(positive + negative)));
+    }
+
+    void clickSelectsAndRubberBandAsksToExclude() {
+        TrialSelection selection;
+        ScoreScatterWidget view;
+        view.resize(800, 600);
+        view.setSelection(&selection);
+        view.setModel(&_model, &_training);
+        view.setNode(Phase::Assembly, 0);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        waitReady(view);
+        const ComponentScatter* s = view.scatter(view.shownComponents().front());
+        // A point with no neighbour within the hit radius.
+        int lonely = -1;
+        for (int i = 0; i < s->pointCount() && lonely < 0; ++i) {
+            const QPointF p = *view.pointPosition(s->trialIds[i]);
+            bool alone = true;
+            for (int k = 0; k < s->pointCount() && alone; ++k)
+                alone = k == i || QLineF(p, *view.pointPosition(s->trialIds[k])).length() > 10;
+            if (alone) lonely = i;
+        }
+        QVERIFY(lonely >= 0);
+        // Hover: the tooltip names the trial and its state.
+        const QPoint at = view.pointPosition(s->trialIds[lonely])->toPoint();
+        QHelpEvent help(QEvent::ToolTip, at, view.mapToGlobal(at));
+        QCoreApplication::sendEvent(&view, &help);
+        QTRY_VERIFY(QToolTip::isVisible());
+        QVERIFY(QToolTip::text().contains(s->trialIds[lonely]));
+        QVERIFY(QToolTip::text().contains(QString::fromStdString(stateLabel(s->states[static_cast<size_t>(lonely)])).toHtmlEscaped()));
+        QToolTip::hideText();
+
+        QSignalSpy clicked(&view, &ScoreScatterWidget::trialClicked);
+        QTest::mouseClick(&view, Qt::LeftButton, {}, view.pointPosition(s->trialIds[lonely])->toPoint());
+        QCOMPARE(selection.current(), s->trialIds[lonely]);
+        QCOMPARE(selection.selected(), QStringList{s->trialIds[lonely]});
+        QCOMPARE(clicked.count(), 1);
+
+        // Rubber band over the left half of the plot.
+        const PlotMapping m = view.panelMapping(0);
+        const QPoint from = m.pixels().topLeft().toPoint() + QPoint(3, 3);
+        const QPoint to(int(m.pixels().center().x()), int(m.pixels().bottom()) - 3);
+        QStringList expected;
+        for (int i = 0; i < s->pointCount(); ++i)
+            if (QRectF(QRect(from, to)).contains(*view.pointPosition(s->trialIds[i]))) expected << s->trialIds[i];
+        QVERIFY(!expected.isEmpty());
+        QSignalSpy exclude(&view, &ScoreScatterWidget::excludeRequested);
+        QTest::mousePress(&view, Qt::LeftButton, {}, from);
+        for (int k = 1; k <= 4; ++k) {
+            const QPointF at = QPointF(from) + (QPointF(to) - QPointF(from)) * (k / 4.0);
+            QMouseEvent move(QEvent::MouseMove, at, view.mapToGlobal(at), Qt::NoButton, Qt::LeftButton, {});
+            QCoreApplication::sendEvent(&view, &move);
+        }
+        QTest::mouseRelease(&view, Qt::LeftButton, {}, to);
+        QCOMPARE(exclude.count(), 1);
+        QStringList got = exclude.front().front().toStringList();
+        got.sort();
+        expected.sort();
+        QCOMPARE(got, expected);
+
+        // Excluded trials are drawn hollow: the centre of the lonely point shows the background.
+        view.setExcludedTrials({s->trialIds[lonely]});
+        selection.clear();
+        const QImage image = view.grab().toImage();
+        const QColor centre = image.pixelColor(view.pointPosition(s->trialIds[lonely])->toPoint());
+        QVERIFY(centre != stateColor(s->states[static_cast<size_t>(lonely)]));
+    }
+
+    void currentTrialIsScoredThroughTheNodesFpca() {
+        ScoreScatterWidget view;
+        view.resize(800, 600);
+        view.setModel(&_model, &_training);
+        view.setNode(Phase::Assembly, 0);
+        waitReady(view);
+        const Dataset other = testing::syntheticDataset(spec(77), knownAmplitudes);
+        const Trial& trial = other.trials.front();
+        view.setCurrentTrial(trial);
+        const PhaseModel& pm = *_model.phase(Phase::Assembly);
+        const TreeNode& root = pm.tree.root();
+        const auto point = view.currentPoint(root.component);
+        QVERIFY(point.has_value());
+        const Eigen::MatrixXd grid = resampleProfile(trial.phase(Phase::Assembly), pm.tSpanSeconds, pm.rateHz, "test");
+        const Eigen::VectorXd expected = pm.fpcaOf(root).scores(grid.col(root.component));
+        QVERIFY((point->scores - expected).norm() < 1e-9);
+        QVERIFY(point->probability.has_value());
+        QCOMPARE(*point->probability, root.classifier.probability(expected));
+        QCOMPARE(*point->decisionValue, root.classifier.decisionValue(expected));
+        // A training trial through the shared selection lands on its own point.
+        TrialSelection selection;
+        view.setSelection(&selection);
+        const ComponentScatter* s = view.scatter(root.component);
+        selection.selectOne(s->trialIds[3]);
+        QVERIFY((view.currentPoint(root.component)->scores - s->scores.row(3).transpose()).norm() < 1e-9);
+    }
+
+    void smallMultiplesShowAllSixComponents() {
+        ScoreScatterWidget view;
+        view.resize(1100, 700);
+        view.setModel(&_model, &_training);
+        view.setNode(Phase::Assembly, 0);
+        view.setSmallMultiples(true);
+        waitReady(view);
+        QCOMPARE(view.shownComponents().size(), 6);
+        const int split = _model.phase(Phase::Assembly)->tree.root().component;
+        for (int c = 0; c < 6; ++c) {
+            QVERIFY(view.scatter(c));
+            QCOMPARE(view.scatter(c)->isSplitComponent, c == split);
+            QCOMPARE(view.scatter(c)->pointCount(), 40);
+        }
+        // The same trials in every panel, each in its own place.
+        QVERIFY(view.panelMapping(0).pixels().right() <= view.panelMapping(1).pixels().left());
+        QVERIFY(view.pointPosition(view.scatter(0)->trialIds[0], 5).has_value());
+        // A leaf has no scatter: the view says so instead of computing.
+        int leaf = -1;
+        const auto& nodes = _model.phase(Phase::Assembly)->tree.nodes;
+        for (const TreeNode& n : nodes)
+            if (n.isLeaf()) leaf = n.id;
+        view.setNode(Phase::Assembly, leaf);
+        QVERIFY(!view.isComputing());
+        QVERIFY(!view.scatter(0));
+    }
+
+    void exportsValidPngAndSvg() {
+        QTemporaryDir dir;
+        ScoreScatterWidget view;
+        view.resize(640, 480);
+        view.setModel(&_model, &_training);
+        view.setNode(Phase::Assembly, 0);
+        waitReady(view);
+        const QString png = dir.filePath(QStringLiteral("s.png")), svg = dir.filePath(QStringLiteral("s.svg"));
+        QVERIFY(view.exportImage(png));
+        QVERIFY(view.exportImage(svg));
+        QCOMPARE(QImage(png).size(), QSize(640, 480));
+        QFile f(svg);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY(text.contains("<svg") && text.contains("</svg>") && text.contains("<image"));
+    }
+};
+
+QTEST_MAIN(TestScoreScatter)
+#include "tst_widget_scorescatter.moc"

@@ -1,0 +1,208 @@
+// The live force/torque plot: six channels streaming from the cell, or the selected trials of a
+// dataset overlaid by state and aligned at phase start (the paper's profile figures).
+#pragma once
+
+#include "common/PlotAxis.h"
+#include "ftplot/SampleBuffer.h"
+
+#include "cell/SensorSample.h"
+#include "method/Phase.h"
+#include "method/Profile.h"
+
+#include <QHash>
+#include <QPointer>
+#include <QSet>
+#include <QStringList>
+#include <QTimer>
+#include <QVector>
+#include <QWidget>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <vector>
+
+class QAction;
+class QRubberBand;
+
+namespace snapid {
+struct Dataset;
+}
+
+namespace snapid::widgets {
+
+class TrialSelection;
+
+/// A vertical line on the live time axis where a phase started.
+struct PhaseMarker {
+    double t_s = 0.0;                  ///< plot time (SampleBuffer's axis)
+    snapid::Phase phase = snapid::Phase::Assembly;
+};
+
+/// QPainter plot of the six F/T channels (Fx Fy Fz in N, Tx Ty Tz in N m).
+///
+/// Live mode: appendSamples() feeds a ring buffer sized in seconds; a timer repaints at most
+/// ~30 times a second, never per sample; long buffers are drawn min/max-decimated per pixel
+/// column. Overlay mode: the trials chosen with setOverlayTrials() (or the shared
+/// TrialSelection) drawn together, one strip per channel, coloured by stateColor().
+/// Controls: wheel zooms time around the cursor (Ctrl+wheel: the value axis), left drag zooms to a
+/// rectangle, Shift+drag or middle drag pans, double-click or A autoscales, Space pauses,
+/// 1..6 toggle the channels; the context menu holds every action and the exports.
+class FtPlotWidget : public QWidget {
+    Q_OBJECT
+public:
+    enum class Mode { Live, Overlay };
+    enum class PanelLayout { ForcesAndTorques, SixStrips };
+
+    explicit FtPlotWidget(QWidget* parent = nullptr);
+    ~FtPlotWidget() override;
+
+    // --- live data -------------------------------------------------------------------------
+    /// Appends samples (GUI thread). Only marks the view dirty: the frame timer repaints.
+    void appendSamples(const std::vector<snapid::cell::SensorSample>& samples);
+    void clearSamples();
+    const SampleBuffer& buffer() const { return _buffer; }
+    void setBufferSeconds(double seconds);
+    double bufferSeconds() const { return _buffer.capacitySeconds(); }
+    /// Width of the live time window (s).
+    void setTimeWindowSeconds(double seconds);
+    double timeWindowSeconds() const { return _window_s; }
+    void setPhaseMarkers(const QVector<PhaseMarker>& markers);
+    /// Marks the start of `phase` at the newest sample's time (call when the phase starts).
+    void addPhaseMarker(snapid::Phase phase);
+    const QVector<PhaseMarker>& phaseMarkers() const { return _markers; }
+    /// The assembly cut-off: drawn t_span after each assembly marker (live) or at t_span (overlay);
+    /// 0 hides it.
+    void setTSpan(double tSpanSeconds);
+    double tSpan() const { return _tSpan_s; }
+
+    // --- overlay of recorded trials -----------------------------------------------------------
+    /// Copies the trials of `dataset` (nullptr clears) as the source of overlays.
+    void setDataset(const snapid::Dataset* dataset);
+    void setOverlayTrials(const QStringList& trialIds);
+    void setOverlayTrials(const snapid::Dataset* dataset, const QStringList& trialIds);
+    const QStringList& overlayTrials() const { return _overlayIds; }
+    void setOverlayPhase(snapid::Phase phase);
+    snapid::Phase overlayPhase() const { return _overlayPhase; }
+    /// Follows the shared selection: its selected trials are the overlay, its current one is
+    /// drawn on top, thicker.
+    void setSelection(TrialSelection* selection);
+    void setExcludedTrials(const QSet<QString>& trialIds);
+
+    // --- view ---------------------------------------------------------------------------------
+    void setMode(Mode mode);
+    Mode mode() const { return _mode; }
+    void setPanelLayout(PanelLayout layout);
+    PanelLayout panelLayout() const { return _layout; }
+    void setChannelVisible(int channel, bool visible);
+    bool isChannelVisible(int channel) const { return _visible[static_cast<size_t>(channel)]; }
+    /// Freezes the view; samples keep arriving into the buffer.
+    void setPaused(bool paused);
+    bool isPaused() const { return _paused; }
+    /// Values fitted to the visible data, time back to the live window (or the whole overlay).
+    void autoscale();
+    /// Fixed time range (pauses the live view: a zoomed view does not scroll away).
+    void setTimeRange(double t0_s, double t1_s);
+    void zoomTime(double factor, double anchor_s);
+    void panTime(double dt_s);
+    void setValueRange(int panel, double lo, double hi);
+    std::pair<double, double> visibleTimeRange() const;
+    std::pair<double, double> visibleValueRange(int panel) const;
+
+    int panelCount() const { return static_cast<int>(panels().size()); }
+    QVector<int> panelChannels(int panel) const { return panels().value(panel); }
+    /// Where `panel` maps data to pixels in a widget of `size` (default: the widget's own).
+    PlotMapping panelMapping(int panel, QSize size = {}) const;
+    static QColor channelColor(int channel);
+    int repaintIntervalMs() const { return _frameTimer.interval(); }
+
+    /// PNG or SVG by suffix, at the widget's size.
+    bool exportImage(const QString& path);
+    /// The visible data as CSV (header with units). Live: t and the visible channels; overlay:
+    /// one row per sample of each overlaid trial. Fills `error` on failure.
+    bool exportCsv(const QString& path, QString* error = nullptr) const;
+    /// Paints the whole view at `size` (the screen, the exports and the benchmark use it).
+    void render(QPainter& painter, const QSize& size) const;
+
+    QSize sizeHint() const override { return {900, 520}; }
+    QSize minimumSizeHint() const override { return {320, 200}; }
+
+signals:
+    void pausedChanged(bool paused);
+    void modeChanged(snapid::widgets::FtPlotWidget::Mode mode);
+
+public slots:
+    void retranslateUi();
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+    void changeEvent(QEvent* event) override;
+
+private:
+    struct TrialCurves {
+        std::optional<int> state;
+        std::map<snapid::Phase, snapid::Profile> phases;
+    };
+
+    QVector<QVector<int>> panels() const;
+    QRectF legendRect(const QSize& size) const;
+    std::pair<double, double> autoValueRange(const QVector<int>& channels, double t0, double t1) const;
+    int panelAt(const QPointF& pos) const;
+    void onFrameTimer();
+    void followSelection();
+    void createActions();
+    void loadSettings();
+    void saveSettings() const;
+    void exportWithDialog(const QString& suffix);
+    void drawLive(QPainter& painter, const PlotMapping& mapping, const QVector<int>& channels) const;
+    void drawOverlay(QPainter& painter, const PlotMapping& mapping, int channel) const;
+    void drawLegend(QPainter& painter, const QRectF& rect) const;
+    QString panelTitle(const QVector<int>& channels) const;
+
+    SampleBuffer _buffer;
+    double _window_s = 10.0;
+    QVector<PhaseMarker> _markers;
+    double _tSpan_s = 0.0;
+
+    QHash<QString, TrialCurves> _trials;
+    QStringList _overlayIds;
+    snapid::Phase _overlayPhase = snapid::Phase::Assembly;
+    QSet<QString> _excluded;
+    QPointer<TrialSelection> _selection;
+
+    Mode _mode = Mode::Live;
+    PanelLayout _layout = PanelLayout::ForcesAndTorques;
+    std::array<bool, 6> _visible{true, true, true, true, true, true};
+    bool _paused = false;
+    double _pausedEnd_s = 0.0;
+    std::optional<std::pair<double, double>> _timeRange;            ///< manual zoom/pan
+    QHash<int, std::pair<double, double>> _valueRanges;             ///< manual, per panel
+
+    QTimer _frameTimer;
+    bool _dirty = false;
+
+    // Mouse interaction.
+    QRubberBand* _rubberBand = nullptr;
+    QPoint _pressPos;
+    bool _panning = false;
+    std::pair<double, double> _panStartRange;
+    int _pressPanel = -1;
+
+    QAction* _pauseAction = nullptr;
+    QAction* _autoscaleAction = nullptr;
+    QAction* _overlayAction = nullptr;
+    QAction* _stripsAction = nullptr;
+    std::array<QAction*, 6> _channelActions{};
+    QAction* _exportPngAction = nullptr;
+    QAction* _exportSvgAction = nullptr;
+    QAction* _exportCsvAction = nullptr;
+};
+
+} // namespace snapid::widgets

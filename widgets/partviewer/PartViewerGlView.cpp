@@ -1,0 +1,353 @@
+#include "partviewer/PartViewerGlView.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace snapid::widgets::partviewer {
+
+namespace {
+
+const char* kMeshVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+uniform mat4 uModelView;
+uniform mat4 uProjection;
+uniform mat3 uNormalMatrix;
+out vec3 vNormal;
+out vec3 vPosition;
+void main() {
+    vec4 p = uModelView * vec4(aPosition, 1.0);
+    vPosition = p.xyz;
+    vNormal = uNormalMatrix * aNormal;
+    gl_Position = uProjection * p;
+}
+)";
+
+// Phong with a headlight and a fixed key light (view space), two-sided so open meshes look right.
+const char* kMeshFragmentShader = R"(#version 330 core
+in vec3 vNormal;
+in vec3 vPosition;
+uniform vec4 uColor;
+out vec4 fragColor;
+void main() {
+    vec3 n = normalize(vNormal);
+    vec3 v = normalize(-vPosition);
+    if (dot(n, v) < 0.0) n = -n;
+    vec3 key = normalize(vec3(-0.35, 0.75, 0.55));
+    float diffuse = 0.55 * max(dot(n, v), 0.0) + 0.35 * max(dot(n, key), 0.0);
+    vec3 r = reflect(-v, n);
+    float specular = 0.22 * pow(max(dot(r, v), 0.0), 32.0);
+    vec3 c = uColor.rgb * (0.25 + diffuse) + vec3(specular);
+    fragColor = vec4(min(c, vec3(1.0)), uColor.a);
+}
+)";
+
+const char* kLineVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+uniform mat4 uViewProjection;
+void main() { gl_Position = uViewProjection * vec4(aPosition, 1.0); }
+)";
+
+const char* kLineFragmentShader = R"(#version 330 core
+uniform vec4 uColor;
+out vec4 fragColor;
+void main() { fragColor = uColor; }
+)";
+
+const QColor kBackgroundTop(236, 239, 243);
+
+QMatrix4x4 toQt(const Eigen::Matrix4f& m) { return QMatrix4x4(m.data()).transposed(); } // Eigen is column-major
+
+QMatrix3x3 toQt3(const Eigen::Matrix3f& m) {
+    QMatrix3x3 q;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) q(r, c) = m(r, c);
+    return q;
+}
+
+QColor hookLegendColor(snapid::cell::HookPhase phase) {
+    const Eigen::Vector4f c = hookPhaseColor(phase);
+    return QColor::fromRgbF(c.x(), c.y(), c.z());
+}
+
+} // namespace
+
+PartViewerGlView::PartViewerGlView(const PartViewerScene* scene, QWidget* parent)
+    : QOpenGLWidget(parent), _scene(scene) {
+    setMinimumSize(200, 150);
+    setFocusPolicy(Qt::StrongFocus);
+}
+
+PartViewerGlView::~PartViewerGlView() {
+    // The context outlives this part of the object: its aboutToBeDestroyed must not call back.
+    disconnect(_contextConnection);
+    if (context()) {
+        makeCurrent();
+        releaseGl();
+        doneCurrent();
+    }
+}
+
+QSurfaceFormat PartViewerGlView::requestedFormat(int samples) {
+    QSurfaceFormat f;
+    f.setRenderableType(QSurfaceFormat::OpenGL);
+    f.setVersion(3, 3);
+    f.setProfile(QSurfaceFormat::CoreProfile);
+    f.setDepthBufferSize(24);
+    f.setSamples(samples);
+    return f;
+}
+
+void PartViewerGlView::releaseGl() {
+    for (auto* mesh : std::as_const(_gpuMeshes)) {
+        mesh->vertices.destroy();
+        mesh->indices.destroy();
+        delete mesh;
+    }
+    _gpuMeshes.clear();
+    _lineBuffer.destroy();
+    _lineVao.destroy();
+    _meshProgram.reset();
+    _lineProgram.reset();
+}
+
+void PartViewerGlView::initializeGL() {
+    initializeOpenGLFunctions();
+    disconnect(_contextConnection);
+    _contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeCurrent();
+        releaseGl();
+        _ready = false;
+        doneCurrent();
+    });
+    const QSurfaceFormat f = context()->format();
+    if (context()->isOpenGLES() || f.version() < qMakePair(3, 3)) {
+        emit glFailed(tr("OpenGL %1.%2 is available; the 3-D view needs 3.3 (core profile).")
+                          .arg(f.majorVersion())
+                          .arg(f.minorVersion()));
+        return;
+    }
+    _meshProgram = std::make_unique<QOpenGLShaderProgram>();
+    _lineProgram = std::make_unique<QOpenGLShaderProgram>();
+    const bool ok = _meshProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kMeshVertexShader) &&
+                    _meshProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kMeshFragmentShader) &&
+                    _meshProgram->link() && _lineProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kLineVertexShader) &&
+                    _lineProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kLineFragmentShader) && _lineProgram->link();
+    if (!ok) {
+        emit glFailed(tr("The 3-D view's shaders do not compile here: %1").arg(_meshProgram->log() + _lineProgram->log()));
+        return;
+    }
+    _lineVao.create();
+    _lineVao.bind();
+    _lineBuffer.create();
+    _lineBuffer.setUsagePattern(QOpenGLBuffer::StreamDraw);
+    _lineBuffer.bind();
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    _lineVao.release();
+    _ready = true;
+}
+
+PartViewerGlView::GpuMesh* PartViewerGlView::gpuMesh(const std::shared_ptr<const TriangleMesh>& mesh) {
+    if (!mesh || mesh->empty()) return nullptr;
+    if (auto* existing = _gpuMeshes.value(mesh.get()); existing && !existing->source.expired()) return existing;
+    if (auto* stale = _gpuMeshes.take(mesh.get())) { // the address was reused by a new mesh
+        stale->vertices.destroy();
+        stale->indices.destroy();
+        delete stale;
+    }
+    auto* g = new GpuMesh;
+    g->source = mesh;
+    g->vao = std::make_unique<QOpenGLVertexArrayObject>();
+    g->vao->create();
+    g->vao->bind();
+    std::vector<float> interleaved;
+    interleaved.reserve(mesh->positions.size() * 6);
+    for (std::size_t i = 0; i < mesh->positions.size(); ++i) {
+        const auto& p = mesh->positions[i];
+        const auto& n = mesh->normals[i];
+        interleaved.insert(interleaved.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+    }
+    g->vertices.create();
+    g->vertices.bind();
+    g->vertices.allocate(interleaved.data(), int(interleaved.size() * sizeof(float)));
+    g->indices.create();
+    g->indices.bind();
+    g->indices.allocate(mesh->indices.data(), int(mesh->indices.size() * sizeof(std::uint32_t)));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    g->vao->release();
+    g->indexCount = int(mesh->indices.size());
+    _gpuMeshes.insert(mesh.get(), g);
+    return g;
+}
+
+void PartViewerGlView::dropExpiredMeshes() {
+    for (auto it = _gpuMeshes.begin(); it != _gpuMeshes.end();) {
+        if (it.value()->source.expired()) {
+            it.value()->vertices.destroy();
+            it.value()->indices.destroy();
+            delete it.value();
+            it = _gpuMeshes.erase(it);
+        } else {
+            ++it;
+        }
+    }
+}
+
+Eigen::Matrix4d PartViewerGlView::projectionMatrix() const {
+    const Bounds b = _scene->drawnBounds();
+    const auto [nearPlane, farPlane] = _camera.clipRange(b.centre(), b.radius());
+    const double aspect = height() > 0 ? double(width()) / double(height()) : 1.0;
+    return _camera.projection(aspect, nearPlane, farPlane);
+}
+
+QPointF PartViewerGlView::project(const Eigen::Vector3d& point) const {
+    const Eigen::Vector4d clip = projectionMatrix() * _camera.view() * point.homogeneous();
+    const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+    return QPointF((ndc.x() * 0.5 + 0.5) * width(), (0.5 - ndc.y() * 0.5) * height());
+}
+
+void PartViewerGlView::drawItem(const DrawItem& item, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
+    GpuMesh* g = gpuMesh(item.mesh);
+    if (!g) return;
+    const Eigen::Matrix4f modelView = view * item.model;
+    const Eigen::Matrix3f normalMatrix = modelView.topLeftCorner<3, 3>().inverse().transpose();
+    _meshProgram->setUniformValue("uModelView", toQt(modelView));
+    _meshProgram->setUniformValue("uProjection", toQt(projection));
+    _meshProgram->setUniformValue("uNormalMatrix", toQt3(normalMatrix));
+    _meshProgram->setUniformValue("uColor", QVector4D(item.rgba.x(), item.rgba.y(), item.rgba.z(), item.rgba.w()));
+    g->vao->bind();
+    glDrawElements(GL_TRIANGLES, g->indexCount, GL_UNSIGNED_INT, nullptr);
+    g->vao->release();
+}
+
+void PartViewerGlView::drawLines(const LineBatch& lines, const Eigen::Matrix4f& viewProjection) {
+    if (lines.vertices.size() < 2) return;
+    _lineProgram->bind();
+    _lineProgram->setUniformValue("uViewProjection", toQt(viewProjection));
+    _lineProgram->setUniformValue("uColor", QVector4D(lines.rgba.x(), lines.rgba.y(), lines.rgba.z(), lines.rgba.w()));
+    _lineVao.bind();
+    _lineBuffer.bind();
+    _lineBuffer.allocate(lines.vertices.data(), int(lines.vertices.size() * sizeof(Eigen::Vector3f)));
+    glDrawArrays(lines.strip ? GL_LINE_STRIP : GL_LINES, 0, GLsizei(lines.vertices.size()));
+    _lineVao.release();
+}
+
+void PartViewerGlView::paintGL() {
+    if (!_ready) return;
+    glClearColor(kBackgroundTop.redF(), kBackgroundTop.greenF(), kBackgroundTop.blueF(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+
+    const Eigen::Matrix4d viewD = _camera.view();
+    const Eigen::Matrix4d projectionD = projectionMatrix();
+    const Eigen::Matrix4f view = viewD.cast<float>(), projection = projectionD.cast<float>();
+    const auto items = _scene->drawItems();
+
+    for (const auto& lines : _scene->lines()) drawLines(lines, projection * view);
+
+    _meshProgram->bind();
+    for (const auto& item : items)
+        if (!item.onTop && item.rgba.w() >= 1.0f) drawItem(item, view, projection);
+    // Translucent meshes over the opaque ones, without hiding each other.
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (const auto& item : items)
+        if (!item.onTop && item.rgba.w() < 1.0f) drawItem(item, view, projection);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    // On-top items (the force arrow) stay visible inside the parts: fresh depth, drawn last.
+    glClear(GL_DEPTH_BUFFER_BIT);
+    for (const auto& item : items)
+        if (item.onTop) drawItem(item, view, projection);
+    _meshProgram->release();
+    dropExpiredMeshes();
+
+    drawLabels(projectionD * viewD);
+}
+
+void PartViewerGlView::drawLabels(const Eigen::Matrix4d& viewProjection) {
+    const auto label = _scene->forceLabel();
+    const bool legend = _scene->toggles().hooks && !_scene->hookStates().empty();
+    if (!label && !legend) return;
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    QFont font = painter.font();
+    font.setBold(true);
+    painter.setFont(font);
+    if (label) {
+        const Eigen::Vector4d clip = viewProjection * label->tip_m.homogeneous();
+        if (clip.w() > 0.0) {
+            const QPointF at((clip.x() / clip.w() * 0.5 + 0.5) * width(), (0.5 - clip.y() / clip.w() * 0.5) * height());
+            const QString text = tr("|F| = %1 N").arg(label->magnitude_N, 0, 'f', 1);
+            const QRectF box = QRectF(at + QPointF(8, -10), painter.fontMetrics().size(0, text)).adjusted(-4, -2, 4, 2);
+            painter.fillRect(box, QColor(255, 255, 255, 210));
+            painter.setPen(QColor(170, 10, 15));
+            painter.drawText(box, Qt::AlignCenter, text);
+        }
+    }
+    if (legend) {
+        using snapid::cell::HookPhase;
+        const HookPhase phases[] = {HookPhase::Free,      HookPhase::Entering, HookPhase::Sliding,
+                                    HookPhase::Releasing, HookPhase::Latched,  HookPhase::OnRim};
+        font.setBold(false);
+        painter.setFont(font);
+        const int line = painter.fontMetrics().height() + 2;
+        QPointF at(10, height() - 10 - line * 6);
+        int widest = 0;
+        for (const auto phase : phases)
+            widest = std::max(widest, painter.fontMetrics().horizontalAdvance(
+                                          tr("hook %1").arg(QString::fromUtf8(snapid::cell::hookPhaseName(phase)))));
+        painter.fillRect(QRectF(at - QPointF(6, 4), QSizeF(line + widest + 14, line * 6 + 8)), QColor(255, 255, 255, 215));
+        for (const auto phase : phases) {
+            painter.fillRect(QRectF(at + QPointF(0, 3), QSizeF(line - 6, line - 6)), hookLegendColor(phase));
+            painter.setPen(QColor(40, 40, 45));
+            painter.drawText(at + QPointF(line, line - 5), tr("hook %1").arg(QString::fromUtf8(snapid::cell::hookPhaseName(phase))));
+            at.ry() += line;
+        }
+    }
+}
+
+void PartViewerGlView::mousePressEvent(QMouseEvent* event) {
+    _lastMouse = event->position().toPoint();
+    event->accept();
+}
+
+void PartViewerGlView::mouseMoveEvent(QMouseEvent* event) {
+    const QPoint now = event->position().toPoint();
+    const QPoint d = now - _lastMouse;
+    _lastMouse = now;
+    const bool pan = (event->buttons() & Qt::MiddleButton) ||
+                     ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
+    if (pan) {
+        _camera.pan(d.x(), d.y(), height());
+    } else if (event->buttons() & Qt::LeftButton) {
+        _camera.orbit(d.x(), d.y());
+    } else {
+        return;
+    }
+    emit cameraMovedByUser(pan);
+    update();
+}
+
+void PartViewerGlView::wheelEvent(QWheelEvent* event) {
+    _camera.zoom(event->angleDelta().y() / 120.0);
+    emit cameraMovedByUser(false);
+    update();
+    event->accept();
+}
+
+} // namespace snapid::widgets::partviewer

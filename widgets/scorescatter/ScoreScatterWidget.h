@@ -1,0 +1,184 @@
+// The score scatter: a tree node's training trials in fPCA scores (PC1 vs PC2) of one component,
+// coloured by state, over the node SVM's decision regions; or all six components side by side.
+#pragma once
+
+#include "scorescatter/ComponentScatter.h"
+
+#include "common/PlotAxis.h"
+
+#include "method/Dataset.h"
+#include "method/Model.h"
+#include "method/Phase.h"
+
+#include <QFutureWatcher>
+#include <QHash>
+#include <QImage>
+#include <QPointer>
+#include <QSet>
+#include <QWidget>
+
+#include <map>
+#include <memory>
+#include <optional>
+
+class QRubberBand;
+
+namespace snapid::widgets {
+
+class TrialSelection;
+
+/// QPainter view of nodeScatter() (core/method/NodeScatter.h).
+///
+/// setModel() copies the model and the training dataset; setNode() (the tree editor's selection)
+/// and setComponent() choose what is shown. The scatters are computed on a worker thread
+/// (QtConcurrent) with a "computing…" overlay, cached per node and component, and the shaded
+/// regions are an image made once per result. Hover shows a trial's id, offset and state; a
+/// click selects it in the shared TrialSelection; a rubber band asks to exclude the trials inside
+/// (excludeRequested); excluded trials are drawn hollow. The current trial (TrialSelection's, or
+/// one given with setCurrentTrial()) is drawn as a diamond with its score, decision value and
+/// probability.
+class ScoreScatterWidget : public QWidget {
+    Q_OBJECT
+public:
+    explicit ScoreScatterWidget(QWidget* parent = nullptr);
+    ~ScoreScatterWidget() override;
+
+    /// Copies `model` and `training` (the data it was trained on; nullptr clears both).
+    void setModel(const snapid::Model* model, const snapid::Dataset* training);
+    void setNode(snapid::Phase phase, int nodeId);
+    snapid::Phase phase() const { return _phase; }
+    int nodeId() const { return _nodeId; }
+    /// The component shown in single mode (0..5, Fx..Tz); defaults to the node's split component.
+    void setComponent(int component);
+    int component() const { return _component; }
+    /// All six components of the node in a 3 x 2 grid (the paper's figure of scores).
+    void setSmallMultiples(bool on);
+    bool smallMultiples() const { return _smallMultiples; }
+    void setShowRegions(bool on);
+    bool showRegions() const { return _showRegions; }
+
+    void setSelection(TrialSelection* selection);
+    void setExcludedTrials(const QSet<QString>& trialIds);
+    /// The current trial, scored through each shown component's fPCA.
+    void setCurrentTrial(const snapid::Trial& trial);
+    /// The trial `trialId` of the training dataset (empty or unknown clears the point).
+    void setCurrentTrial(const QString& trialId);
+    void clearCurrentTrial();
+
+    /// True from the start of a computation until its result is shown (or dropped).
+    bool isComputing() const { return _computing || _pendingCompute; }
+    /// The scatter of `component` when computed for the current node, else nullptr.
+    const ComponentScatter* scatter(int component) const;
+    /// The components drawn, in panel order.
+    QVector<int> shownComponents() const;
+    /// Where panel `index` (see shownComponents()) maps scores to pixels at `size` (default: own).
+    PlotMapping panelMapping(int index, QSize size = {}) const;
+    /// Pixel position of a training trial in panel `index`.
+    std::optional<QPointF> pointPosition(const QString& trialId, int index = 0) const;
+    /// "PC1 (62 %)" for `component`'s axis `axis` (0 or 1).
+    QString axisLabel(int component, int axis) const;
+
+    struct CurrentPoint {
+        QString trialId;
+        Eigen::VectorXd scores;                   ///< in the component's fPCA
+        std::optional<double> decisionValue;      ///< on the split component
+        std::optional<double> probability;        ///< P(positive side)
+    };
+    /// The current trial's point in `component`, when one is set and could be scored.
+    std::optional<CurrentPoint> currentPoint(int component) const;
+
+    static QColor positiveSideColor() { return QColor(70, 130, 220); }
+    static QColor negativeSideColor() { return QColor(235, 150, 60); }
+
+    bool exportImage(const QString& path);
+    void render(QPainter& painter, const QSize& size) const;
+    QSize sizeHint() const override { return {760, 560}; }
+    QSize minimumSizeHint() const override { return {300, 240}; }
+
+signals:
+    void excludeRequested(const QStringList& trialIds);
+    void trialClicked(const QString& trialId);
+    /// A computation finished and the view shows its result.
+    void scatterReady();
+    void componentChanged(int component);
+
+public slots:
+    void retranslateUi();
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    bool event(QEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+    void changeEvent(QEvent* event) override;
+
+private:
+    struct Computed {
+        int generation = 0;
+        snapid::Phase phase = snapid::Phase::Assembly;
+        int nodeId = 0;
+        std::shared_ptr<const snapid::PhaseTrainingData> data;
+        std::map<int, std::shared_ptr<const ComponentScatter>> scatters;
+        QString error;
+    };
+    struct TrialInfo {
+        std::optional<snapid::Offset> offset;
+        std::optional<int> state;
+    };
+    struct Hit {
+        int panel = -1;
+        int point = -1;
+    };
+
+    const snapid::TreeNode* currentNode() const;
+    void scheduleCompute();
+    void startCompute();
+    void onComputed();
+    void rescoreCurrent();
+    QImage regionImage(const ComponentScatter& s) const;
+    QRectF panelRect(int index, const QSize& size) const;
+    QRectF legendRect(const QSize& size) const;
+    Hit hitTest(const QPointF& pos) const;
+    int panelAt(const QPointF& pos) const;
+    QString nodeTitle() const;
+    void drawPanel(QPainter& painter, int index, const QSize& size) const;
+    void drawLegend(QPainter& painter, const QRectF& rect) const;
+    void loadSettings();
+    void saveSettings() const;
+    void exportWithDialog(const QString& suffix);
+
+    std::shared_ptr<const snapid::Model> _model;
+    std::shared_ptr<const snapid::Dataset> _training;
+    QHash<QString, TrialInfo> _trialInfo;
+    std::map<snapid::Phase, std::shared_ptr<const snapid::PhaseTrainingData>> _dataByPhase;
+    snapid::Phase _phase = snapid::Phase::Assembly;
+    int _nodeId = 0;
+    int _component = -1; ///< -1: the node's split component
+    bool _smallMultiples = false;
+    bool _showRegions = true;
+
+    // Results for the current node, per component, and their region images.
+    std::map<int, std::shared_ptr<const ComponentScatter>> _scatters;
+    std::map<int, QImage> _regionImages;
+    QString _error;
+    int _generation = 0;
+    bool _pendingCompute = false;
+    bool _computing = false; ///< a worker runs and its result has not been taken yet
+    QFutureWatcher<Computed> _watcher;
+
+    QPointer<TrialSelection> _selection;
+    QSet<QString> _excluded;
+    std::optional<snapid::Trial> _currentTrial;
+    std::map<int, CurrentPoint> _currentPoints;
+    QString _currentError;
+
+    QRubberBand* _rubberBand = nullptr;
+    QPoint _pressPos;
+    int _pressPanel = -1;
+    bool _dragging = false;
+};
+
+} // namespace snapid::widgets
