@@ -1,9 +1,10 @@
 #include "cell/BatchSimulation.h"
 
+#include "cell/CellTrial.h"
+#include "cell/VirtualCell.h"
+
 #include "method/Parallel.h"
 #include "method/Trainer.h"
-
-#include <memory>
 
 namespace snapid::cell {
 
@@ -17,14 +18,11 @@ snapid::Dataset simulatePlan(const std::vector<PlannedTrial>& plan, const std::s
     d.frame = "sensor";
     d.trials.resize(plan.size());
     snapid::parallelFor(static_cast<int>(plan.size()), threads, [&](int i) {
-        thread_local std::unique_ptr<VirtualCellWorld> world;
-        thread_local const PartDescription* worldPart = nullptr;
-        if (!world || worldPart != &part) {
-            world = std::make_unique<VirtualCellWorld>(part);
-            worldPart = &part;
-        }
+        // A fresh cell per trial: building one (two worlds and the envelope) costs far less than
+        // the ~11 s of simulated trial, and nothing is shared between workers.
+        VirtualCell cell(part);
         const PlannedTrial& p = plan[static_cast<size_t>(i)];
-        d.trials[static_cast<size_t>(i)] = runSnapTrial(*world, p.id, p.offset, p.seed, procedure).trial;
+        d.trials[static_cast<size_t>(i)] = runTrial(cell.devices(), p.id, p.offset, p.seed, procedure).trial;
     });
     return d;
 }

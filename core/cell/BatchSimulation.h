@@ -2,14 +2,20 @@
 #pragma once
 
 #include "cell/PaperCampaigns.h"
+#include "cell/PartDescription.h"
 #include "cell/TrialProcedure.h"
 
 #include "method/Dataset.h"
 
+#include <string>
+#include <vector>
+
 namespace snapid::cell {
 
-/// One virtual cell per worker thread; every trial follows from its own seed, so the dataset is
-/// the same for any thread count. Trials are in plan order.
+/// One VirtualCell per worker thread, each trial run by runTrial (CellTrial.h) on the cell's
+/// devices (behind the safety envelope, as a campaign). Every trial follows from its own seed
+/// (resetPart restarts the cell's clock), so the dataset is the same for any thread count and
+/// equals what runCampaign writes for the same plan. Trials are in plan order.
 snapid::Dataset simulatePlan(const std::vector<PlannedTrial>& plan, const std::string& name,
                              const TrialProcedureSettings& procedure = {},
                              const PartDescription& part = PartDescription::fourHookBox(),

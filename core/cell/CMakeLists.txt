@@ -12,7 +12,6 @@ add_library(snapid_cell STATIC
   LinearMove.cpp
   StateRule.cpp
   VirtualCellWorld.cpp
-  TrialProcedure.cpp
   SafetyLimits.cpp
   SafetyEnvelope.cpp
   SafeRobotArm.cpp

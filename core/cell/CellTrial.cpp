@@ -28,6 +28,17 @@ MotionSpeed probeSpeed(const TrialProcedureSettings& s) {
     return m;
 }
 
+double probeBackoffTravel_mm(const TrialProcedureSettings& s, const SensorSample& atStop) {
+    // The paper moves the male part 1 mm up. Through this cell's soft axial chain (40 N/mm) a 1 mm
+    // tool move leaves a jam stopped at 60 N pressed on its ridges (+20 N) and a good part's hooks
+    // in their latches (-10 N): the probe reads that residual contact, a clean success/failure
+    // label. Adding the compression lifts the part by the full 1 mm, but also lifts the jams off
+    // the ridges that carry the error's sign (docs/virtual-cell.md, "Probing"): off by default.
+    const double compression_mm =
+        s.backoffAxialStiffness_N_per_mm > 0.0 ? std::max(0.0, atStop.wrench[2]) / s.backoffAxialStiffness_N_per_mm : 0.0;
+    return s.probeBackoff_mm + std::min(compression_mm, s.maxBackoffCompensation_mm);
+}
+
 namespace {
 
 double maxFz(const snapid::Profile& p) {
@@ -113,6 +124,7 @@ RecordedTrial runTrial(const CellDevices& devices, const std::string& id, const 
         StopCondition timed = forceLimit;
         timed.maxDuration_s = s.assemblyStop_s;
         const double t0 = devices.sensor.now_s();
+        result.assemblyStart_s = t0;
         recorder.start(t0);
         const MoveReport r = motions.relative(along(0.0, s.assemblyTravel_mm), insertion, timed);
         // A move stopped by the force limit before assemblyStop_s is held until then.
@@ -121,7 +133,8 @@ RecordedTrial runTrial(const CellDevices& devices, const std::string& id, const 
         motions.hold(s.recordMargin_s);
         assembly = recorder.stop();
     } else {
-        recorder.start(devices.sensor.now_s());
+        result.assemblyStart_s = devices.sensor.now_s();
+        recorder.start(result.assemblyStart_s);
         motions.relative(along(0.0, s.assemblyTravel_mm + s.completionTravel_mm), insertion, forceLimit);
         motions.hold(s.recordMargin_s);
         assembly = recorder.stop();
@@ -131,7 +144,7 @@ RecordedTrial runTrial(const CellDevices& devices, const std::string& id, const 
 
     if (s.probing) {
         const MotionSpeed probe = probeSpeed(s);
-        motions.relative(along(0.0, -s.probeBackoff_mm), probe, forceLimit);
+        motions.relative(along(0.0, -probeBackoffTravel_mm(s, devices.sensor.lastSample())), probe, forceLimit);
         result.trial.phases[snapid::Phase::ProbePx] =
             recordMove(motions, devices.sensor, recorder, along(s.probeTravel_mm, 0.0), probe, forceLimit,
                        s.probeRecord_s, s.recordMargin_s);

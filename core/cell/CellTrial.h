@@ -30,6 +30,7 @@ struct RecordedTrial {
     bool seated = false;
     bool completionStoppedOnForce = false;
     snapid::Profile completion;      ///< the completing insertion (with probing)
+    double assemblyStart_s = 0.0;    ///< ForceSensor::now_s() at the start of the assembly motion
 };
 
 /// The speeds of a TrialProcedureSettings as MotionSpeed values.
@@ -37,12 +38,20 @@ MotionSpeed approachSpeed(const TrialProcedureSettings& s);
 MotionSpeed assemblySpeed(const TrialProcedureSettings& s);
 MotionSpeed probeSpeed(const TrialProcedureSettings& s);
 
-/// Runs one trial (the steps of runSnapTrial, TrialProcedure.h) on `devices`: resetPart(seed),
-/// start pose, settle, zero; the assembly motion (with probing stopped at assemblyStop_s, else to
-/// the end of the insertion, force limit forceLimit_N); with probing probe_px and probe_nx and
-/// the completing insertion; the outcome from CellFixture::partSeated(). On the virtual cell it
-/// gives exactly runSnapTrial's trial for the same seed. Throws snapid::Cancelled when `cancel`
-/// is set (checked between motions) or the arm reports MoveEnd::Stopped; ArmError from the arm.
+/// The tool's -z travel before probing: probeBackoff_mm (the paper's 1 mm) plus, when
+/// backoffAxialStiffness_N_per_mm > 0, the axial compression of the wrist compliance at the
+/// assembly stop (the zeroed Fz of `atStop` over that stiffness, at most maxBackoffCompensation_mm).
+/// The recovery runner backs off the same way, so online probes match the training probes.
+double probeBackoffTravel_mm(const TrialProcedureSettings& settings, const SensorSample& atStop);
+
+/// Runs one trial of the paper's procedure (docs/virtual-cell.md "Trial procedure") on `devices`:
+/// resetPart(seed), start pose, settle, zero; the assembly motion (with probing stopped at
+/// assemblyStop_s, else to the end of the insertion, force limit forceLimit_N); with probing
+/// probe_px and probe_nx and the completing insertion; the outcome from
+/// CellFixture::partSeated(). The one implementation of the procedure: campaigns, batch
+/// simulation, the physics tests and the reports all run it. Throws snapid::Cancelled when
+/// `cancel` is set (checked between motions) or the arm reports MoveEnd::Stopped; ArmError from
+/// the arm.
 RecordedTrial runTrial(const CellDevices& devices, const std::string& id, const PoseOffset& offset,
                        std::uint64_t seed, const TrialProcedureSettings& settings = {},
                        const std::atomic<bool>* cancel = nullptr);

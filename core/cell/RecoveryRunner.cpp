@@ -213,7 +213,7 @@ RecoveryRun Run::run(const PoseOffset& offset, std::uint64_t seed) {
 
         std::optional<snapid::PhasePath> px, nx;
         if (uncertain && canProbe) {
-            move(along(0.0, -p.probeBackoff_mm), probeSpeed(p), forceLimit(p));
+            move(along(0.0, -probeBackoffTravel_mm(p, _d.sensor.lastSample())), probeSpeed(p), forceLimit(p));
             const snapid::Profile pxProfile = recordProbe(p.probeTravel_mm);
             move(along(-p.probeTravel_mm, 0.0), probeSpeed(p), forceLimit(p));
             const snapid::Profile nxProfile = recordProbe(-p.probeTravel_mm);

@@ -34,6 +34,8 @@ json procedureSettingsJson(const TrialProcedureSettings& s) {
     j["completionStart"] = s.completionStart == CompletionStart::StartPose ? "start-pose" : "probe-pose";
     j["deadZone_dx_mm"] = s.deadZone.dx_mm;
     j["deadZone_dtheta_z_deg"] = s.deadZone.dtheta_z_deg;
+    j["backoffAxialStiffness_N_per_mm"] = s.backoffAxialStiffness_N_per_mm;
+    j["maxBackoffCompensation_mm"] = s.maxBackoffCompensation_mm;
     return j;
 }
 
@@ -52,6 +54,11 @@ TrialProcedureSettings procedureSettingsFromJson(JsonFields f, const TrialProced
     }
     s.deadZone.dx_mm = readNumber(f, "deadZone_dx_mm", defaults.deadZone.dx_mm, requireAll);
     s.deadZone.dtheta_z_deg = readNumber(f, "deadZone_dtheta_z_deg", defaults.deadZone.dtheta_z_deg, requireAll);
+    // Added after the first campaigns were written: optional even there (absent = off, as then).
+    s.backoffAxialStiffness_N_per_mm = f.number("backoffAxialStiffness_N_per_mm", defaults.backoffAxialStiffness_N_per_mm);
+    s.maxBackoffCompensation_mm = f.number("maxBackoffCompensation_mm", defaults.maxBackoffCompensation_mm);
+    if (s.backoffAxialStiffness_N_per_mm < 0.0) f.fail("backoffAxialStiffness_N_per_mm", "must be >= 0 (0: off)");
+    if (s.maxBackoffCompensation_mm < 0.0) f.fail("maxBackoffCompensation_mm", "must be >= 0");
     f.rejectUnknownKeys();
     return s;
 }

@@ -1,7 +1,7 @@
 // Runs the paper-sized campaign on the virtual cell (the 9 x 9 grid of +-2 mm / +-2 deg in 0.5
 // steps plus 50 repeats = 131 trials), times it and prints per-state statistics of the assembly
 // phase. `--dump DIR` writes every trial's phases as CSV (t,fx,fy,fz,tx,ty,tz) for plotting.
-#include "cell/TrialProcedure.h"
+#include "VirtualTrialRun.h"
 #include "method/State.h"
 
 #include <chrono>
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
         for (int it = -4; it <= 4; ++it) plan.push_back({0.5 * ix, 0.0, 0.0, 0.0, 0.5 * it});
     for (int k = 0; plan.size() < 131; ++k) plan.push_back(plan[(k * 37) % 81]); // 50 repeats
 
-    VirtualCellWorld world(PartDescription::fourHookBox());
+    VirtualCell cell;
     TrialProcedureSettings settings;
     settings.probing = probing;
     if (!dump.empty()) std::filesystem::create_directories(dump);
@@ -69,38 +69,41 @@ int main(int argc, char** argv) {
     std::map<int, int> successes;
     int unlabelled = 0;
     const auto start = std::chrono::steady_clock::now();
-    std::vector<SimulatedTrial> trials;
+    std::vector<VirtualTrialRun> trials;
     for (size_t i = 0; i < plan.size(); ++i) {
         char id[32];
         std::snprintf(id, sizeof id, "p%03zu", i + 1);
-        trials.push_back(runSnapTrial(world, id, plan[i], mixSeed(seed, i), settings));
+        trials.push_back(runVirtualTrial(cell, id, plan[i], mixSeed(seed, i), settings));
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    for (const auto& r : trials) {
+    for (const auto& run : trials) {
+        const RecordedTrial& r = run.recorded;
         if (!r.trial.state) { ++unlabelled; continue; }
         const int s = *r.trial.state;
         const auto& a = r.trial.phases.at(snapid::Phase::Assembly);
-        peak[s].add(r.diagnostics.assemblyPeakFz_N);
+        peak[s].add(r.assemblyPeakFz_N);
         fx[s].add(meanOf(a.channels[0]));
         ty[s].add(meanOf(a.channels[4]));
         tz[s].add(meanOf(a.channels[5]));
-        if (r.diagnostics.seated) ++successes[s];
+        if (r.seated) ++successes[s];
         if (!dump.empty()) {
             for (const auto& [phase, profile] : r.trial.phases)
                 writeCsv(std::filesystem::path(dump) / (r.trial.id + "_" + std::string(snapid::phaseKey(phase)) + ".csv"), profile);
-            if (!r.diagnostics.completion.empty())
-                writeCsv(std::filesystem::path(dump) / (r.trial.id + "_completion.csv"), r.diagnostics.completion);
+            if (!r.completion.empty())
+                writeCsv(std::filesystem::path(dump) / (r.trial.id + "_completion.csv"), r.completion);
         }
     }
     if (!dump.empty()) {
         std::ofstream index(std::filesystem::path(dump) / "trials.csv");
         index << "id,dx_mm,dtheta_z_deg,state,outcome,assembly_peak_fz,peak_fz,jammed,snap_s\n";
-        for (const auto& r : trials)
+        for (const auto& run : trials) {
+            const RecordedTrial& r = run.recorded;
             index << r.trial.id << ',' << r.offset.dx_mm << ',' << r.offset.dtheta_z_deg << ','
                   << (r.trial.state ? *r.trial.state : 0) << ',' << *r.trial.outcome << ','
-                  << r.diagnostics.assemblyPeakFz_N << ',' << r.diagnostics.peakFz_N << ','
-                  << r.diagnostics.jammed << ',' << (r.diagnostics.snap_s ? *r.diagnostics.snap_s : -1.0) << '\n';
+                  << r.assemblyPeakFz_N << ',' << r.peakFz_N << ','
+                  << run.jammed << ',' << (run.snap_s ? *run.snap_s : -1.0) << '\n';
+        }
     }
 
     std::printf("%zu trials (%s) simulated in %.2f s\n", trials.size(), probing ? "with probing" : "assembly only", seconds);

@@ -1,8 +1,9 @@
 // Scans the paper's training and validation plans for numerical chatter in the contact model:
 // phases whose force jumps by more than 25 N between consecutive 100 Hz samples more than twice.
 // Usage: contact_chatter_report [friction iterations]
-#include "cell/TrialProcedure.h"
+#include "cell/CellTrial.h"
 #include "cell/PaperCampaigns.h"
+#include "cell/VirtualCell.h"
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -12,10 +13,10 @@ int main(int argc, char** argv) {
     auto plan = paperTrainingPlan(50, 1); auto v = paperValidationPlan(5, 2); plan.insert(plan.end(), v.begin(), v.end());
     VirtualCellSettings s;
     if (argc > 1) s.frictionIterations = atoi(argv[1]);
-    VirtualCellWorld w(PartDescription::fourHookBox(), s);
+    VirtualCell cell(PartDescription::fourHookBox(), s);
     int bad = 0; auto t0 = std::chrono::steady_clock::now();
     for (const auto& p : plan) {
-        auto t = runSnapTrial(w, p.id, p.offset, p.seed);
+        auto t = runTrial(cell.devices(), p.id, p.offset, p.seed);
         for (auto& [ph, pr] : t.trial.phases) {
             int spikes = 0;
             for (size_t i = 1; i < pr.size(); ++i) for (int c = 0; c < 3; ++c) if (std::abs(pr.channels[c][i] - pr.channels[c][i-1]) > 25) ++spikes;

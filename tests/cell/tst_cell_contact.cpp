@@ -1,7 +1,7 @@
 // Snap-fit physics of the virtual cell: symmetry, sign of the lateral forces, peak force, the
 // snap-through drop, hook states, determinism, no numerical chatter at boundary offsets.
 #include "cell/PaperCampaigns.h"
-#include "cell/TrialProcedure.h"
+#include "VirtualTrialRun.h"
 
 #include <QTest>
 
@@ -47,13 +47,13 @@ double peakBefore(const snapid::Profile& p, double t_s) {
     return m;
 }
 
-SimulatedTrial run(VirtualCellWorld& world, double dx, double dtheta, bool probing = true, std::uint64_t seed = 1) {
+VirtualTrialRun run(VirtualCell& cell, double dx, double dtheta, bool probing = true, std::uint64_t seed = 1) {
     TrialProcedureSettings s;
     s.probing = probing;
-    return runSnapTrial(world, "t", {dx, 0.0, 0.0, 0.0, dtheta}, seed, s);
+    return runVirtualTrial(cell, "t", {dx, 0.0, 0.0, 0.0, dtheta}, seed, s);
 }
 
-const snapid::Profile& assembly(const SimulatedTrial& t) { return t.trial.phases.at(Phase::Assembly); }
+const snapid::Profile& assembly(const VirtualTrialRun& t) { return t.phase(Phase::Assembly); }
 
 } // namespace
 
@@ -61,21 +61,21 @@ class TestCellContact : public QObject {
     Q_OBJECT
 private slots:
     void centredPartHasNoLateralForce() {
-        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
-        const auto t = run(world, 0.0, 0.0);
+        VirtualCell cell(PartDescription::fourHookBox(), quietCell());
+        const auto t = run(cell, 0.0, 0.0);
         const auto& a = assembly(t);
         QVERIFY(peakBefore(a, 2.0) > 30.0);
         QVERIFY2(maxAbs(a.channels[0]) < 0.05 && maxAbs(a.channels[1]) < 0.05, "Fx, Fy cancel in opposing hook pairs");
         for (int c = 3; c < 6; ++c) QVERIFY(maxAbs(a.channels[c]) < 0.005);
-        QVERIFY(t.diagnostics.seated);
+        QVERIFY(t.recorded.seated);
     }
     // The part is mirror-symmetric in x: mirroring dx mirrors Fx and Ty (and leaves Fz alone), both
     // for a guided success (0.5 mm) and a jam on the ridge (1.5 mm).
     void mirroredDxMirrorsLateralForceAndTorque() {
-        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        VirtualCell cell(PartDescription::fourHookBox(), quietCell());
         for (double dx : {0.5, 1.5}) {
-            const auto plus = run(world, dx, 0.0);
-            const auto minus = run(world, -dx, 0.0);
+            const auto plus = run(cell, dx, 0.0);
+            const auto minus = run(cell, -dx, 0.0);
             for (int c : {0, 4}) {
                 const double p = mean(assembly(plus).channels[c]);
                 const double m = mean(assembly(minus).channels[c]);
@@ -86,10 +86,10 @@ private slots:
         }
     }
     void mirroredRotationMirrorsTz() {
-        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
+        VirtualCell cell(PartDescription::fourHookBox(), quietCell());
         for (double dtheta : {0.5, 1.5}) {
-            const double p = mean(assembly(run(world, 0.0, dtheta)).channels[5]);
-            const double m = mean(assembly(run(world, 0.0, -dtheta)).channels[5]);
+            const double p = mean(assembly(run(cell, 0.0, dtheta)).channels[5]);
+            const double m = mean(assembly(run(cell, 0.0, -dtheta)).channels[5]);
             QVERIFY2(std::abs(p) > 0.002, qPrintable(QString::number(p)));
             QVERIFY(std::abs(p + m) < 0.02 * std::abs(p));
         }
@@ -100,28 +100,28 @@ private slots:
     // the ridge floor (near the good hook's entry into the latch, ~1.8 s): by 2.0 s it is well above
     // the aligned peak and still climbing (the numbers changed with the ridge-ride model).
     void peakForceGrowsWithMisalignment() {
-        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
-        const double aligned = peakBefore(assembly(run(world, 0.0, 0.0, false)), 2.0);
+        VirtualCell cell(PartDescription::fourHookBox(), quietCell());
+        const double aligned = peakBefore(assembly(run(cell, 0.0, 0.0, false)), 2.0);
         QVERIFY(aligned > 30.0 && aligned < 45.0);
-        const double turned = peakBefore(assembly(run(world, 0.0, 0.75, false)), 2.0);
+        const double turned = peakBefore(assembly(run(cell, 0.0, 0.75, false)), 2.0);
         QVERIFY(turned > aligned);
         for (double dx : {1.0, 1.5, 2.0}) {
-            const auto& a = assembly(run(world, dx, 0.0, false));
+            const auto& a = assembly(run(cell, dx, 0.0, false));
             const double jam = peakBefore(a, 2.0);
             QVERIFY2(jam > 1.3 * aligned, qPrintable(QString("dx %1: %2").arg(dx).arg(jam)));
             QVERIFY2(peakBefore(a, 2.3) > jam + 10.0, qPrintable(QString("dx %1 keeps climbing").arg(dx)));
         }
-        QVERIFY(peakBefore(assembly(run(world, 0.0, 1.5, false)), 2.0) > 1.3 * turned);
+        QVERIFY(peakBefore(assembly(run(cell, 0.0, 1.5, false)), 2.0) > 1.3 * turned);
     }
     // Success: the force collapses when the catches slip past the lips (a little after 2.0 s),
     // then rises again on seating. Jam: the force only climbs (to the force limit) and holds.
     void successShowsTheSnapThroughDropAndAJamDoesNot() {
-        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
-        const auto good = run(world, 0.0, 0.0, false);
-        QVERIFY(good.diagnostics.seated);
-        QVERIFY(good.diagnostics.snap_s.has_value());
-        QVERIFY2(*good.diagnostics.snap_s > 2.0 && *good.diagnostics.snap_s < 2.4,
-                 qPrintable(QString::number(*good.diagnostics.snap_s)));
+        VirtualCell cell(PartDescription::fourHookBox(), quietCell());
+        const auto good = run(cell, 0.0, 0.0, false);
+        QVERIFY(good.recorded.seated);
+        QVERIFY(good.snap_s.has_value());
+        QVERIFY2(*good.snap_s > 2.0 && *good.snap_s < 2.4,
+                 qPrintable(QString::number(*good.snap_s)));
         const auto& a = assembly(good);
         const double plateau = peakBefore(a, 2.0);
         double lowest = 1e9;
@@ -129,8 +129,8 @@ private slots:
             if (a.t[i] > 2.0 && a.t[i] < 2.4) lowest = std::min(lowest, a.channels[2][i]);
         QVERIFY2(lowest < 0.1 * plateau, qPrintable(QString::number(lowest)));
 
-        const auto bad = run(world, 1.5, 0.0, false);
-        QVERIFY(!bad.diagnostics.seated && bad.diagnostics.jammed && !bad.diagnostics.snap_s);
+        const auto bad = run(cell, 1.5, 0.0, false);
+        QVERIFY(!bad.recorded.seated && bad.jammed && !bad.snap_s);
         const auto& j = assembly(bad);
         double runningMax = 0.0;
         for (size_t i = 0; i < j.size(); ++i) {
@@ -156,35 +156,33 @@ private slots:
         QVERIFY(world.seated());
     }
     void probingPressesThePartAgainstTheOpening() {
-        VirtualCellWorld world(PartDescription::fourHookBox(), quietCell());
-        const auto t = run(world, 0.0, 0.0);
-        const auto& px = t.trial.phases.at(Phase::ProbePx);
-        const auto& nx = t.trial.phases.at(Phase::ProbeNx);
+        VirtualCell cell(PartDescription::fourHookBox(), quietCell());
+        const auto t = run(cell, 0.0, 0.0);
+        const auto& px = t.phase(Phase::ProbePx);
+        const auto& nx = t.phase(Phase::ProbeNx);
         double maxPx = 0.0, minNx = 0.0;
         for (double v : px.channels[0]) maxPx = std::max(maxPx, v);
         for (double v : nx.channels[0]) minNx = std::min(minNx, v);
         QVERIFY2(maxPx > 5.0 && minNx < -5.0, qPrintable(QString("%1 %2").arg(maxPx).arg(minNx)));
     }
     void sameSeedSameTrialDifferentSeedDifferentNoise() {
-        VirtualCellWorld a(PartDescription::fourHookBox()), b(PartDescription::fourHookBox());
+        VirtualCell a, b;
         const auto ta = run(a, 0.5, -1.0, true, 77);
         const auto tb = run(b, 0.5, -1.0, true, 77);
         for (Phase p : snapid::kAllPhases) {
-            QCOMPARE(ta.trial.phases.at(p).t, tb.trial.phases.at(p).t);
-            for (int c = 0; c < 6; ++c) QCOMPARE(ta.trial.phases.at(p).channels[c], tb.trial.phases.at(p).channels[c]);
+            QCOMPARE(ta.phase(p).t, tb.phase(p).t);
+            for (int c = 0; c < 6; ++c) QCOMPARE(ta.phase(p).channels[c], tb.phase(p).channels[c]);
         }
-        // After other trials the same seed gives the same trial: only the clock's rounding differs.
+        // After other trials the same seed gives the same trial, bit for bit (the reset restarts
+        // the cell's clock).
         run(b, -1.0, 2.0, true, 5);
         const auto tc = run(b, 0.5, -1.0, true, 77);
         for (Phase p : snapid::kAllPhases) {
-            const auto& pa = ta.trial.phases.at(p);
-            const auto& pc = tc.trial.phases.at(p);
-            QCOMPARE(pa.size(), pc.size());
-            for (size_t i = 0; i < pa.size(); ++i) QVERIFY(std::abs(pa.t[i] - pc.t[i]) < 1e-9);
-            for (int c = 0; c < 6; ++c) QCOMPARE(pa.channels[c], pc.channels[c]);
+            QCOMPARE(ta.phase(p).t, tc.phase(p).t);
+            for (int c = 0; c < 6; ++c) QCOMPARE(ta.phase(p).channels[c], tc.phase(p).channels[c]);
         }
         const auto td = run(b, 0.5, -1.0, true, 78);
-        QVERIFY(td.trial.phases.at(Phase::Assembly).channels[2] != ta.trial.phases.at(Phase::Assembly).channels[2]);
+        QVERIFY(td.phase(Phase::Assembly).channels[2] != ta.phase(Phase::Assembly).channels[2]);
     }
     void landedHookForceIsContinuousAcrossTheCrest() {
         // guards: contact chatter at boundary offsets (a landed hook pushed back inside its crest
@@ -223,8 +221,8 @@ private slots:
         QVERIFY(it != plan.end());
         QCOMPARE(it->offset.dx_mm, 1.0);
         QCOMPARE(it->offset.dtheta_z_deg, 0.5);
-        VirtualCellWorld world(PartDescription::fourHookBox());
-        const auto t = runSnapTrial(world, it->id, it->offset, it->seed);
+        VirtualCell cell;
+        const auto t = runVirtualTrial(cell, it->id, it->offset, it->seed);
         const auto& a = assembly(t);
         QVERIFY(a.size() > 200);
         double largestJump = 0.0, peak = 0.0;

@@ -1,5 +1,6 @@
 // The virtual cell behind the RobotArm / ForceSensor / CellFixture interfaces: stop conditions,
-// pacing, and the trial procedure on the interfaces giving exactly runSnapTrial's trials.
+// pacing, the trial procedure through the safety envelope, and batch simulation.
+#include "cell/BatchSimulation.h"
 #include "cell/CellTrial.h"
 #include "cell/VirtualCell.h"
 
@@ -40,7 +41,9 @@ double wallSeconds(std::chrono::steady_clock::time_point since) {
 class TestCellDevices : public QObject {
     Q_OBJECT
 private slots:
-    void trialOnTheInterfacesEqualsRunSnapTrial_data() {
+    // The envelope only watches: a trial through devices() (what campaigns, simulatePlan and
+    // the recovery runner use) equals the one on the bare arm (what diagnostics may use).
+    void theSafetyEnvelopeDoesNotChangeATrial_data() {
         QTest::addColumn<double>("dx");
         QTest::addColumn<double>("dth");
         QTest::addColumn<bool>("probing");
@@ -52,7 +55,7 @@ private slots:
         QTest::newRow("no probing, success") << 0.0 << 0.0 << false << 0;
         QTest::newRow("no probing, jam") << 2.0 << 2.0 << false << 0;
     }
-    void trialOnTheInterfacesEqualsRunSnapTrial() {
+    void theSafetyEnvelopeDoesNotChangeATrial() {
         QFETCH(double, dx);
         QFETCH(double, dth);
         QFETCH(bool, probing);
@@ -61,21 +64,41 @@ private slots:
         s.probing = probing;
         s.completionStart = completion ? CompletionStart::ProbePose : CompletionStart::StartPose;
         const std::uint64_t seed = 17;
-        VirtualCellWorld world(PartDescription::fourHookBox());
-        const SimulatedTrial expected = runSnapTrial(world, "x1", offset(dx, dth), seed, s);
-
-        VirtualCell cell;
-        const RecordedTrial got = runTrial({cell.arm(), cell.sensor(), cell.fixture()}, "x1", offset(dx, dth), seed, s);
+        VirtualCell bare;
+        const RecordedTrial expected = runTrial({bare.arm(), bare.sensor(), bare.fixture()}, "x1", offset(dx, dth), seed, s);
+        VirtualCell guarded;
+        const RecordedTrial got = runTrial(guarded.devices(), "x1", offset(dx, dth), seed, s);
         QCOMPARE(got.trial.phases.size(), expected.trial.phases.size());
         for (const auto& [phase, profile] : expected.trial.phases)
             QVERIFY2(sameProfile(got.trial.phase(phase), profile), phaseKey(phase).data());
         QCOMPARE(*got.trial.outcome, *expected.trial.outcome);
         QCOMPARE(got.trial.state, expected.trial.state);
-        QCOMPARE(got.seated, expected.diagnostics.seated);
-        QCOMPARE(got.peakFz_N, expected.diagnostics.peakFz_N);
-        QCOMPARE(got.assemblyPeakFz_N, expected.diagnostics.assemblyPeakFz_N);
-        QCOMPARE(got.completionStoppedOnForce, expected.diagnostics.completionStoppedOnForce);
-        QVERIFY(sameProfile(got.completion, expected.diagnostics.completion));
+        QCOMPARE(got.seated, expected.seated);
+        QCOMPARE(got.peakFz_N, expected.peakFz_N);
+        QCOMPARE(got.assemblyPeakFz_N, expected.assemblyPeakFz_N);
+        QCOMPARE(got.completionStoppedOnForce, expected.completionStoppedOnForce);
+        QVERIFY(sameProfile(got.completion, expected.completion));
+    }
+
+    // simulatePlan (parallel, a cell per trial) gives the trials of runTrial run one after the
+    // other on one cell, for any thread count.
+    void batchSimulationEqualsTrialsRunOneByOne() {
+        std::vector<PlannedTrial> plan;
+        const double offsets[][2] = {{0.5, -0.5}, {1.5, 0.0}, {-0.5, 2.0}, {-2.0, -1.0}};
+        for (int k = 0; k < 4; ++k)
+            plan.push_back({"b" + std::to_string(k), offset(offsets[k][0], offsets[k][1]), mixSeed(3, k)});
+        VirtualCell cell;
+        for (int threads : {1, 2}) {
+            const snapid::Dataset d = simulatePlan(plan, "batch", {}, PartDescription::fourHookBox(), threads);
+            QCOMPARE(int(d.trials.size()), 4);
+            for (size_t k = 0; k < plan.size(); ++k) {
+                const RecordedTrial one = runTrial(cell.devices(), plan[k].id, plan[k].offset, plan[k].seed);
+                QCOMPARE(d.trials[k].id, one.trial.id);
+                QCOMPARE(d.trials[k].state, one.trial.state);
+                QCOMPARE(*d.trials[k].outcome, *one.trial.outcome);
+                for (Phase p : snapid::kAllPhases) QVERIFY(sameProfile(d.trials[k].phase(p), one.trial.phase(p)));
+            }
+        }
     }
 
     void aTrialDependsOnlyOnItsSeed() {

@@ -1,14 +1,11 @@
 // The recovery runner on the virtual cell with a model trained here on a small simulated campaign:
 // the paper's three cases of section 4.6 end seated, and every executed step keeps to the bounds.
-#include "cell/Campaign.h"
-#include "cell/OffsetPlan.h"
+#include "cell/BatchSimulation.h"
 #include "cell/RecoveryRunner.h"
 #include "cell/VirtualCell.h"
-#include "method/Dataset.h"
 #include "method/Trainer.h"
 
 #include <QTest>
-#include <QTemporaryDir>
 
 #include <cmath>
 
@@ -43,23 +40,14 @@ class TestCellRecovery : public QObject {
         VirtualCell cell;
         RecoveryRunSettings s;
         s.recovery.maxRetries = retries;
-        // 81 training trials (one per pattern) give the error-splitting nodes LOO accuracies of
-        // 0.71-0.82, so the default 0.85 would call every error uncertain; below them only the
-        // score rule (|score| <= 0.2) decides, and both error cases of section 4.6 occur.
-        s.identify.accuracyThreshold = 0.7;
         return runRecovery({cell.arm(), cell.sensor(), cell.fixture()}, _model, o, seed, s);
     }
 
 private slots:
     void initTestCase() {
-        QTemporaryDir dir;
-        const std::filesystem::path folder = std::filesystem::path(dir.path().toStdString()) / "train";
-        CampaignSettings s;
-        s.patterns = gridOffsets(); // the paper's 81 patterns, once, with probing
-        s.seed = 21;
-        VirtualCell cell;
-        runCampaign({cell.arm(), cell.sensor(), cell.fixture()}, folder, makeCampaignPlan(s, PartDescription::fourHookBox()));
-        _model = snapid::trainModel(snapid::loadDataset(folder), snapid::TrainingSettings{});
+        // The paper's campaign (131 trials), not one trial per pattern: its error nodes reach 0.67-0.94,
+        // so the default 0.85 of method.md leaves some errors certain and all three cases occur.
+        _model = snapid::trainModel(simulatePlan(paperTrainingPlan(50, 21), "train"), snapid::TrainingSettings{});
         QVERIFY(_model.hasProbing());
     }
 
@@ -76,12 +64,12 @@ private slots:
                 const Case k = caseOf(run);
                 const int state = run.decisions.front().state;
                 const bool errorOffset = std::abs(c[0]) >= 0.75 || std::abs(c[1]) >= 0.75;
-                const bool right = errorOffset ? state != 1 : state == 1;
+                const bool right = state == (errorOffset ? *labelState({c[0], c[1]}, false) : 1);
                 qInfo("offset (%+.2f, %+.2f) seed %d: acc %.3f score %.3f first state %d%s%s, %d insertion(s), %s", c[0], c[1], int(seed),
                       run.decisions.front().assembly.weakestAccuracy(), run.decisions.front().assembly.weakestAbsScore(), state, run.decisions.front().uncertain ? " uncertain" : "",
                       run.decisions.front().probed ? " probed" : "", run.attempts, run.seated ? "seated" : "NOT seated");
                 if (!right || k == Case::Other) continue;
-                // Identified right: the recovery must seat the part.
+                // Identified right (the offset's own state): the recovery must seat the part.
                 QVERIFY2(run.seated, qPrintable(QString("offset (%1, %2)").arg(c[0]).arg(c[1])));
                 found[static_cast<int>(k)] = true;
             }

@@ -1,5 +1,5 @@
 // The trial procedure of the paper on the virtual cell: phases, outcomes on the grid, state labels.
-#include "cell/TrialProcedure.h"
+#include "VirtualTrialRun.h"
 #include "method/State.h"
 
 #include <QTest>
@@ -23,31 +23,31 @@ class TestCellTrial : public QObject {
     Q_OBJECT
 private slots:
     void trialRecordsThePaperPhases() {
-        VirtualCellWorld world(PartDescription::fourHookBox());
-        const auto r = runSnapTrial(world, "p001", {0.5, 0.0, 0.0, 0.0, -0.5}, 3);
-        QCOMPARE(QString::fromStdString(r.trial.id), QStringLiteral("p001"));
-        QCOMPARE(r.trial.offset->dx_mm, 0.5);
-        QCOMPARE(r.trial.offset->dtheta_z_deg, -0.5);
-        QCOMPARE(QString::fromStdString(*r.trial.outcome), QStringLiteral("success"));
-        QCOMPARE(*r.trial.state, 1);
-        checkTimes(r.trial.phases.at(Phase::Assembly), 2.0);
-        QVERIFY(r.trial.phases.at(Phase::Assembly).t.back() < 2.2); // stopped at assemblyStop_s
-        checkTimes(r.trial.phases.at(Phase::ProbePx), 1.1);
-        checkTimes(r.trial.phases.at(Phase::ProbeNx), 1.1);
-        QVERIFY(!r.diagnostics.completion.empty());
+        VirtualCell cell;
+        const auto r = runVirtualTrial(cell, "p001", {0.5, 0.0, 0.0, 0.0, -0.5}, 3);
+        QCOMPARE(QString::fromStdString(r.trial().id), QStringLiteral("p001"));
+        QCOMPARE(r.trial().offset->dx_mm, 0.5);
+        QCOMPARE(r.trial().offset->dtheta_z_deg, -0.5);
+        QCOMPARE(QString::fromStdString(*r.trial().outcome), QStringLiteral("success"));
+        QCOMPARE(*r.trial().state, 1);
+        checkTimes(r.trial().phases.at(Phase::Assembly), 2.0);
+        QVERIFY(r.trial().phases.at(Phase::Assembly).t.back() < 2.2); // stopped at assemblyStop_s
+        checkTimes(r.trial().phases.at(Phase::ProbePx), 1.1);
+        checkTimes(r.trial().phases.at(Phase::ProbeNx), 1.1);
+        QVERIFY(!r.recorded.completion.empty());
         // the assembly phase ends before the snap-through
-        QVERIFY(*r.diagnostics.snap_s > r.trial.phases.at(Phase::Assembly).t.back());
+        QVERIFY(*r.snap_s > r.trial().phases.at(Phase::Assembly).t.back());
     }
     void withoutProbingTheWholeAssemblyIsRecorded() {
-        VirtualCellWorld world(PartDescription::fourHookBox());
+        VirtualCell cell;
         TrialProcedureSettings s;
         s.probing = false;
-        const auto r = runSnapTrial(world, "a", {}, 4, s);
-        QCOMPARE(int(r.trial.phases.size()), 1);
-        const auto& a = r.trial.phases.at(Phase::Assembly);
+        const auto r = runVirtualTrial(cell, "a", {}, 4, s);
+        QCOMPARE(int(r.trial().phases.size()), 1);
+        const auto& a = r.phase(Phase::Assembly);
         checkTimes(a, 2.5);
-        QVERIFY(r.diagnostics.seated);
-        QVERIFY(*r.diagnostics.snap_s < a.t.back());
+        QVERIFY(r.recorded.seated);
+        QVERIFY(*r.snap_s < a.t.back());
     }
     // On the paper's grid (+-2 mm / +-2 deg in 0.5 steps), with the placement scatter off, the inner
     // +-0.5 offsets succeed and every other offset fails, with its state from the signs outside the
@@ -61,26 +61,27 @@ private slots:
         v.graspOffsetX_mm = v.graspOffsetY_mm = v.graspYaw_deg = 0.0;
         v.fixtureOffsetX_mm = v.fixtureOffsetY_mm = v.fixtureYaw_deg = 0.0;
         for (bool scatter : {false, true}) {
-            VirtualCellWorld world(PartDescription::fourHookBox(), scatter ? VirtualCellSettings{} : exact);
+            VirtualCell cell(PartDescription::fourHookBox(), scatter ? VirtualCellSettings{} : exact);
             TrialProcedureSettings s;
             s.probing = false;
             int index = 0, innerSuccesses = 0, inners = 0;
             for (int ix = -4; ix <= 4; ++ix) {
                 for (int it = -4; it <= 4; ++it) {
                     const double dx = 0.5 * ix, dtheta = 0.5 * it;
-                    const auto r = runSnapTrial(world, "g", {dx, 0.0, 0.0, 0.0, dtheta}, mixSeed(9, index++), s);
+                    const auto run = runVirtualTrial(cell, "g", {dx, 0.0, 0.0, 0.0, dtheta}, mixSeed(9, index++), s);
+                    const RecordedTrial& r = run.recorded;
                     const bool inner = std::abs(ix) <= 1 && std::abs(it) <= 1;
                     const bool outer = std::abs(ix) >= 3 || std::abs(it) >= 3;
                     const QString where = QString("scatter %1 dx %2 dth %3").arg(scatter).arg(dx).arg(dtheta);
-                    if (!scatter) QVERIFY2(r.diagnostics.seated == inner, qPrintable(where));
-                    if (outer) QVERIFY2(!r.diagnostics.seated, qPrintable(where));
+                    if (!scatter) QVERIFY2(r.seated == inner, qPrintable(where));
+                    if (outer) QVERIFY2(!r.seated, qPrintable(where));
                     inners += inner;
-                    innerSuccesses += inner && r.diagnostics.seated;
-                    if (dx == 0.0 && dtheta == 0.0 && !r.diagnostics.seated) {
+                    innerSuccesses += inner && r.seated;
+                    if (dx == 0.0 && dtheta == 0.0 && !r.seated) {
                         QVERIFY(!r.trial.state.has_value());
                         continue;
                     }
-                    QCOMPARE(r.trial.state, labelState({dx, dtheta}, r.diagnostics.seated));
+                    QCOMPARE(r.trial.state, labelState({dx, dtheta}, r.seated));
                 }
             }
             QVERIFY2(innerSuccesses >= (scatter ? 7 : 9), qPrintable(QString::number(innerSuccesses)));
