@@ -1,0 +1,44 @@
+// The emulated controller's dashboard server (port 29999): the greeting, then one reply line per
+// command line, acting on the emulated controller.
+#pragma once
+
+#include <QHostAddress>
+#include <QObject>
+#include <QTcpServer>
+
+#include <string>
+
+class QTcpSocket;
+
+namespace snapid::emulators {
+
+class EmulatedUrController;
+
+struct DashboardServerSettings {
+    QHostAddress bindAddress = QHostAddress::LocalHost;
+    quint16 port = 29999; ///< 0: any free port
+    std::string robotModel = "UR3";
+    std::string polyscopeVersionReply = "URSoftware 3.15.7.106331 (Mar 03 2023)";
+    double latency_ms = 0.0; ///< added before every reply (fault injection)
+};
+
+class DashboardServer : public QObject {
+    Q_OBJECT
+public:
+    DashboardServer(EmulatedUrController& controller, const DashboardServerSettings& settings, QObject* parent = nullptr);
+
+    /// Listens; throws std::runtime_error naming the address, port and reason on failure.
+    void listen();
+    quint16 port() const { return _server.serverPort(); }
+    void dropAllConnections();
+
+private:
+    void onNewConnection();
+    std::string reply(const std::string& line, bool& close);
+
+    EmulatedUrController& _controller;
+    DashboardServerSettings _settings;
+    QTcpServer _server;
+};
+
+} // namespace snapid::emulators

@@ -1,0 +1,22 @@
+// Faults the UR3 emulator can inject, to rehearse every failure the driver must survive.
+#pragma once
+
+namespace snapid::emulators {
+
+/// Zero disables a fault. Each time-triggered fault fires once per emulator run, so a driver can
+/// reconnect or recover after it.
+struct Ur3FaultInjection {
+    /// Close every client connection (RTDE, dashboard, secondary) this long after the first RTDE
+    /// client connected (world seconds).
+    double dropConnectionAfter_s = 0.0;
+    /// Delay every RTDE package and dashboard line by this much, in both directions.
+    double latency_ms = 0.0;
+    /// Protective stop this long after the running program's first speedl (the streamed insertion).
+    double protectiveStopAfterStreaming_s = 0.0;
+    /// Protective stop when |Fz| at the sensor (noise-free) exceeds this while a program runs.
+    double protectiveStopAboveFz_N = 0.0;
+    /// RTDE data packages stop (the socket stays open) this long after a client started streaming.
+    double stallRtdeAfter_s = 0.0;
+};
+
+} // namespace snapid::emulators

@@ -1,0 +1,17 @@
+# End-to-end tests of the UR3 driver (core/ur3) against the wire-level emulator
+# (core/emulators/ur3) over loopback; every emulator binds port 0 so suites run in parallel.
+find_package(Qt6 REQUIRED COMPONENTS Test Network)
+
+function(snapid_ur3_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE snapid_ur3 snapid_ur3_emulator Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 60)
+endfunction()
+
+snapid_ur3_test(tst_ur3_rtde)
+snapid_ur3_test(tst_ur3_dashboard)
+snapid_ur3_test(tst_ur3_motion)
+snapid_ur3_test(tst_ur3_arm)
+snapid_ur3_test(tst_ur3_faults)

@@ -1,0 +1,92 @@
+// Dashboard client against the emulator's dashboard server: greeting, power on and brake release,
+// modes, model and version, program state, protective stop and its explicit unlock.
+#include "cell/DashboardProtocol.h"
+#include "emulators/ur3/Ur3Emulator.h"
+#include "ur3/DashboardClient.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+using namespace snapid;
+using cell::DashboardCommand;
+using ur3::DashboardClient;
+
+namespace {
+emulators::Ur3EmulatorSettings loopbackSettings() {
+    emulators::Ur3EmulatorSettings s;
+    s.rtdePort = s.dashboardPort = s.secondaryPort = 0;
+    return s;
+}
+} // namespace
+
+class TestUr3Dashboard : public QObject {
+    Q_OBJECT
+
+    // Sends one command and returns its reply line.
+    QString ask(DashboardClient& client, DashboardCommand command) {
+        QSignalSpy replies(&client, &DashboardClient::replyReceived);
+        const int id = client.send(command);
+        if (id == 0 || !replies.wait(3000)) return QStringLiteral("<no reply>");
+        return replies.first().at(2).toString();
+    }
+
+private slots:
+    void commandsAndReplies() {
+        emulators::Ur3Emulator emulator(loopbackSettings());
+        emulator.start();
+        DashboardClient client;
+        QSignalSpy connected(&client, &DashboardClient::connected);
+        client.connectToRobot("127.0.0.1", emulator.dashboardPort());
+        QVERIFY(connected.wait(3000));
+        QVERIFY(client.isConnected());
+
+        QCOMPARE(cell::parseRobotModelReply(ask(client, DashboardCommand::GetRobotModel).toStdString()), std::string("UR3"));
+        QCOMPARE(cell::parsePolyscopeVersionReply(ask(client, DashboardCommand::PolyscopeVersion).toStdString()),
+                 std::string("3.15.7.106331"));
+        QCOMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::PowerOff);
+        QCOMPARE(cell::parseSafetyStatusReply(ask(client, DashboardCommand::SafetyStatus).toStdString()), cell::UrSafetyMode::Normal);
+        QCOMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
+                 cell::DashboardProgramRunState::Stopped);
+
+        // Brakes cannot be released before power on.
+        QVERIFY(!cell::parseDashboardActionReply(DashboardCommand::BrakeRelease, ask(client, DashboardCommand::BrakeRelease).toStdString()).succeeded);
+        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::PowerOn, ask(client, DashboardCommand::PowerOn).toStdString()).succeeded);
+        QTRY_COMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::Idle);
+        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::BrakeRelease, ask(client, DashboardCommand::BrakeRelease).toStdString()).succeeded);
+        QTRY_COMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::Running);
+
+        // A running program shows as PLAYING; stop ends it.
+        QCOMPARE(emulator.controller().startProgram("def waiting():\n  sleep(30.0)\nend\n"), std::string());
+        QTRY_COMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
+                     cell::DashboardProgramRunState::Playing);
+        QCOMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).programName, std::string("waiting"));
+        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::Stop, ask(client, DashboardCommand::Stop).toStdString()).succeeded);
+        QTRY_COMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
+                     cell::DashboardProgramRunState::Stopped);
+
+        // A protective stop stays until the explicit unlock.
+        emulator.controller().triggerProtectiveStop("test");
+        QTRY_COMPARE(cell::parseSafetyModeReply(ask(client, DashboardCommand::SafetyMode).toStdString()), cell::UrSafetyMode::ProtectiveStop);
+        QVERIFY(!emulator.controller().startProgram("def p():\n  sleep(0.1)\nend\n").empty());
+        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::CloseSafetyPopup, ask(client, DashboardCommand::CloseSafetyPopup).toStdString()).succeeded);
+        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::UnlockProtectiveStop,
+                                                ask(client, DashboardCommand::UnlockProtectiveStop).toStdString()).succeeded);
+        QTRY_COMPARE(cell::parseSafetyModeReply(ask(client, DashboardCommand::SafetyMode).toStdString()), cell::UrSafetyMode::Normal);
+
+        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::PowerOff, ask(client, DashboardCommand::PowerOff).toStdString()).succeeded);
+        QTRY_COMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::PowerOff);
+    }
+
+    void notADashboardServerIsAClearError() {
+        emulators::Ur3Emulator emulator(loopbackSettings());
+        emulator.start();
+        DashboardClient client;
+        QSignalSpy errors(&client, &DashboardClient::errorOccurred);
+        client.connectToRobot("127.0.0.1", emulator.rtdePort(), 1.0); // RTDE sends no greeting
+        QVERIFY(errors.wait(3000));
+        QVERIFY2(errors.first().at(0).toString().contains("greeting"), qPrintable(errors.first().at(0).toString()));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestUr3Dashboard)
+#include "tst_ur3_dashboard.moc"

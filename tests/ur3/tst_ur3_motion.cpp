@@ -1,0 +1,151 @@
+// URScript over the secondary interface into the emulator's interpreter: movel and movej reach the
+// expected pose (checked with Ur3Kinematics), and the streaming program's watchdog stops the arm
+// within its bound when the host stops sending heartbeats.
+#include "cell/Ur3Kinematics.h"
+#include "cell/UrScriptProgram.h"
+#include "emulators/ur3/SecondaryServer.h"
+#include "emulators/ur3/Ur3Emulator.h"
+#include "ur3/RtdeClient.h"
+#include "ur3/Ur3CellGeometry.h"
+#include "ur3/Ur3RobotState.h"
+#include "ur3/UrScriptSender.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+using namespace snapid;
+
+namespace {
+
+emulators::Ur3EmulatorSettings runningRobot() {
+    emulators::Ur3EmulatorSettings s;
+    s.rtdePort = s.dashboardPort = s.secondaryPort = 0;
+    s.controller.poweredOnAtStart = true;
+    return s;
+}
+
+Eigen::Isometry3d flangeOf(emulators::Ur3Emulator& e) {
+    return e.world().inspect([](const cell::VirtualCellWorld& w) {
+        Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+        tool.translation() = w.settings().layout.toolOffset_m;
+        return Eigen::Isometry3d(w.tcpInBase() * tool.inverse());
+    });
+}
+
+bool moving(emulators::Ur3Emulator& e) {
+    return e.world().inspect([](const cell::VirtualCellWorld& w) { return w.isMoving(); });
+}
+
+} // namespace
+
+class TestUr3Motion : public QObject {
+    Q_OBJECT
+private slots:
+    void movelReachesThePose() {
+        emulators::Ur3Emulator emulator(runningRobot());
+        emulator.start();
+        ur3::UrScriptSender sender;
+        QSignalSpy connected(&sender, &ur3::UrScriptSender::connected);
+        sender.connectToRobot("127.0.0.1", emulator.secondaryPort());
+        QVERIFY(connected.wait(3000));
+
+        Eigen::Isometry3d target = flangeOf(emulator);
+        target.translation() += Eigen::Vector3d(0.010, -0.020, 0.015);
+        const auto p = ur3::urPoseFromIsometry(target);
+        cell::UrLinearMotion motion;
+        motion.speed_m_s = 0.1;
+        QVERIFY(sender.sendProgram(QString::fromStdString(
+            cell::makeLinearMoveProgram("to_target", "test", {{p[0], p[1], p[2], p[3], p[4], p[5]}}, motion))));
+        QTRY_VERIFY(emulator.controller().interpreter().isRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(!emulator.controller().interpreter().isRunning(), 5000);
+
+        const Eigen::Isometry3d reached = flangeOf(emulator);
+        QVERIFY((reached.translation() - target.translation()).norm() < 1e-6);
+        QVERIFY((reached.linear() - target.linear()).norm() < 1e-6);
+        // The joint angles the controller reports put the flange there by the UR3's kinematics.
+        const auto q = emulator.controller().snapshot().actualQ_rad;
+        const Eigen::Isometry3d fk = cell::Ur3Kinematics().forward({q[0], q[1], q[2], q[3], q[4], q[5]});
+        QVERIFY((fk.translation() - target.translation()).norm() < 1e-6);
+        QVERIFY((fk.linear() - target.linear()).norm() < 1e-6);
+        const auto reported = emulator.controller().snapshot().actualTcpPose;
+        QVERIFY((ur3::isometryFromUrPose(reported).translation() - target.translation()).norm() < 1e-9);
+    }
+
+    void movejReachesTheJoints() {
+        emulators::Ur3Emulator emulator(runningRobot());
+        emulator.start();
+        ur3::UrScriptSender sender;
+        QSignalSpy connected(&sender, &ur3::UrScriptSender::connected);
+        sender.connectToRobot("127.0.0.1", emulator.secondaryPort());
+        QVERIFY(connected.wait(3000));
+        QTRY_VERIFY(emulator.controller().snapshot().timestamp_s > 0.0);
+        auto q = emulator.controller().snapshot().actualQ_rad;
+        q[0] += 0.05;
+        q[2] -= 0.04;
+        q[5] += 0.1;
+        QVERIFY(sender.sendProgram(QString::fromStdString(cell::makeJointMoveProgram("to_joints", "test", {q}))));
+        QTRY_VERIFY(emulator.controller().interpreter().isRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(!emulator.controller().interpreter().isRunning(), 5000);
+        const auto reached = emulator.controller().snapshot().actualQ_rad;
+        for (int i = 0; i < 6; ++i) QVERIFY2(std::abs(reached[i] - q[i]) < 1e-6, qPrintable(QString::number(i)));
+    }
+
+    void watchdogStopsTheArmWhenHeartbeatsStop() {
+        emulators::Ur3Emulator emulator(runningRobot());
+        emulator.start();
+        cell::UrStreamingProgramSettings program; // watchdog 0.1 s, registers 24.., CB3 cycle
+        ur3::RtdeClient rtde;
+        ur3::RtdeClientSettings rs;
+        rs.outputs = ur3::ur3OutputRecipeNames({program.statusOutputIntRegister});
+        rs.inputs = cell::streamingInputRecipeNames(program);
+        QSignalSpy ready(&rtde, &ur3::RtdeClient::ready);
+        rtde.connectToRobot("127.0.0.1", emulator.rtdePort(), rs);
+        QVERIFY(ready.wait(3000));
+        ur3::UrScriptSender sender;
+        QSignalSpy connected(&sender, &ur3::UrScriptSender::connected);
+        sender.connectToRobot("127.0.0.1", emulator.secondaryPort());
+        QVERIFY(connected.wait(3000));
+
+        // The host: one heartbeat and a 10 mm/s downward twist per state package, until told to stop.
+        std::int32_t heartbeat = 0;
+        bool beating = true;
+        int statusSeen = 0;
+        connect(&rtde, &ur3::RtdeClient::dataReceived, this, [&](const std::vector<cell::RtdeValue>& v) {
+            statusSeen = ur3::decodeUr3RobotState(rtde.outputRecipe(), v).outputInt[24];
+            if (beating) rtde.sendInputs({++heartbeat, std::int32_t{0}, 0.0, 0.0, -0.01, 0.0, 0.0, 0.0});
+        });
+        QVERIFY(sender.sendProgram(QString::fromStdString(cell::makeStreamingProgram(program))));
+        QTRY_COMPARE(statusSeen, static_cast<int>(cell::UrStreamingStatus::Running));
+        QTRY_VERIFY(moving(emulator));
+        const double z0 = flangeOf(emulator).translation().z();
+        QTRY_VERIFY(flangeOf(emulator).translation().z() < z0 - 0.001); // it streams downwards
+
+        beating = false;
+        QTRY_COMPARE_WITH_TIMEOUT(statusSeen, static_cast<int>(cell::UrStreamingStatus::WatchdogStopped), 3000);
+        QTRY_VERIFY(!moving(emulator));
+        QVERIFY(!emulator.controller().interpreter().isRunning());
+        // On the controller clock: stopped within the watchdog bound after the last heartbeat.
+        const auto& reg = emulator.controller().registers();
+        const double stale_s = reg.outputIntChanged_s(24) - reg.inputIntChanged_s(24);
+        QVERIFY2(stale_s >= program.watchdog_s - program.cycle_s && stale_s <= program.watchdog_s + 3 * program.cycle_s,
+                 qPrintable(QString::number(stale_s)));
+        QVERIFY(emulator.controller().snapshot().actualTcpSpeed[2] == 0.0);
+    }
+
+    void syntaxErrorsAreReported() {
+        emulators::Ur3Emulator emulator(runningRobot());
+        emulator.start();
+        QSignalSpy received(&emulator.secondaryServer(), &emulators::SecondaryServer::programReceived);
+        ur3::UrScriptSender sender;
+        QSignalSpy connected(&sender, &ur3::UrScriptSender::connected);
+        sender.connectToRobot("127.0.0.1", emulator.secondaryPort());
+        QVERIFY(connected.wait(3000));
+        QVERIFY(sender.sendProgram("def broken():\n  movel(p[0.1, 0.2], a=1.0\nend\n"));
+        QVERIFY(received.wait(3000));
+        QVERIFY2(received.first().at(1).toString().contains("line 2"), qPrintable(received.first().at(1).toString()));
+        QVERIFY(!emulator.controller().interpreter().isRunning());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestUr3Motion)
+#include "tst_ur3_motion.moc"
