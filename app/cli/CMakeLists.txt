@@ -13,7 +13,8 @@ add_executable(snapid
   DemoCommand.cpp
   PlotCommand.cpp
   PngPlot.cpp
+  EmulateCommand.cpp
 )
-find_package(Qt6 REQUIRED COMPONENTS Gui)
-target_link_libraries(snapid PRIVATE snapid_core snapid_cell Qt6::Gui)
+find_package(Qt6 REQUIRED COMPONENTS Gui Network)
+target_link_libraries(snapid PRIVATE snapid_core snapid_cell snapid_cells snapid_cell_emulator Qt6::Gui)
 install(TARGETS snapid RUNTIME DESTINATION bin)

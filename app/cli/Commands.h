@@ -15,5 +15,6 @@ int simulateCommand(int argc, char** argv);
 int runCommand(int argc, char** argv);
 int demoCommand(int argc, char** argv);
 int plotCommand(int argc, char** argv);
+int emulateCommand(int argc, char** argv);
 
 } // namespace snapid::cli

@@ -28,6 +28,7 @@ const CommandEntry kCommands[] = {
     {"simulate", simulateCommand, "a data-collection campaign on the virtual cell, written as a dataset (resumable)"},
     {"run", runCommand, "one assembly with identification and recovery on the virtual cell, step by step"},
     {"plot", plotCommand, "PNG figures: profiles by state, a node's fPCA scores and decision regions"},
+    {"emulate", emulateCommand, "wire-level UR3 and FT300 emulators on this machine, driven by the virtual cell"},
     {"demo", demoCommand, "the paper's experiment on the virtual cell, with the paper's figures beside"},
 };
 

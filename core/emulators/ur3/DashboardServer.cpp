@@ -2,12 +2,14 @@
 
 #include "cell/DashboardProtocol.h"
 #include "emulators/ur3/EmulatedUrController.h"
+#include "emulators/ur3/EmulatedWorld.h"
 
 #include <QLoggingCategory>
 #include <QPointer>
 #include <QTcpSocket>
 #include <QTimer>
 
+#include <charconv>
 #include <stdexcept>
 
 Q_LOGGING_CATEGORY(lcDashboardServer, "snapid.emulator.ur3.dashboard")
@@ -55,6 +57,27 @@ void DashboardServer::onNewConnection() {
     }
 }
 
+// Emulator-only commands, the part supply of the virtual cell (a real controller answers "could
+// not understand"): a campaign over the wire resets the part between trials as
+// VirtualCell::resetPart does, and asks whether it seated as CellFixture::partSeated does.
+std::string DashboardServer::emulatorCommand(const std::string& command) {
+    if (command.rfind("reset-part ", 0) == 0) {
+        const std::string seedText = command.substr(11);
+        std::uint64_t seed = 0;
+        const auto [end, error] = std::from_chars(seedText.data(), seedText.data() + seedText.size(), seed);
+        if (error != std::errc() || end != seedText.data() + seedText.size())
+            return "Failed to execute: snapid reset-part needs an unsigned seed";
+        if (_controller.interpreter().isRunning()) return "Failed to execute: a program is running";
+        _controller.world().modify([seed](snapid::cell::VirtualCellWorld& w) { w.resetPart(seed); });
+        return "part reset, seed " + std::to_string(seed);
+    }
+    if (command == "part-seated") {
+        const bool seated = _controller.world().inspect([](const snapid::cell::VirtualCellWorld& w) { return w.seated(); });
+        return std::string("part seated: ") + (seated ? "true" : "false");
+    }
+    return "could not understand: 'snapid " + command + "'";
+}
+
 std::string DashboardServer::reply(const std::string& rawLine, bool& close) {
     std::string line = rawLine;
     while (!line.empty() && (line.back() == '\n' || line.back() == '\r' || line.back() == ' ')) line.pop_back();
@@ -64,6 +87,7 @@ std::string DashboardServer::reply(const std::string& rawLine, bool& close) {
         return "Disconnected";
     }
     if (line == "running") return std::string("Program running: ") + (_controller.interpreter().isRunning() ? "true" : "false");
+    if (line.rfind("snapid ", 0) == 0) return emulatorCommand(line.substr(7));
     const auto command = parseDashboardRequestLine(line);
     if (!command) return "could not understand: '" + line + "'";
     const UrControllerSnapshot s = _controller.snapshot();

@@ -35,6 +35,7 @@ public:
 private:
     void onNewConnection();
     std::string reply(const std::string& line, bool& close);
+    std::string emulatorCommand(const std::string& command);
 
     EmulatedUrController& _controller;
     DashboardServerSettings _settings;
