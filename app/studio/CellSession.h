@@ -1,0 +1,122 @@
+// The cell the Studio talks to, on its own worker thread: the virtual cell (paced to the wall
+// clock) now, the drivers' cells later. The GUI thread only takes snapshots and queues work.
+#pragma once
+
+#include "cell/CellTrial.h"
+#include "cell/SafetyLimits.h"
+#include "cell/SensorSample.h"
+#include "cell/SnapFitContact.h"
+#include "cell/TaskFrame.h"
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+#include <QThread>
+
+#include <array>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace snapid::cell {
+class VirtualCell;
+class VirtualCellWorld;
+class SafeRobotArm;
+}
+
+namespace snapid::studio {
+
+/// What the views show of the cell at one instant (taken on the GUI thread, ~30 Hz).
+struct CellSnapshot {
+    std::array<double, 6> jointAngles_rad{};
+    snapid::cell::TaskPose tcp;
+    snapid::cell::PoseOffset offset;                  ///< the offset of the running (or last) trial
+    std::array<double, 6> wrench{};                   ///< the last sample: Fx Fy Fz (N) Tx Ty Tz (N m)
+    std::vector<snapid::cell::SensorSample> samples;  ///< every sample since the previous snapshot
+    std::vector<snapid::cell::HookContactState> hookStates; ///< the virtual cell's contact per hook
+    bool busy = false;                                ///< a trial is running
+};
+
+/// How a trial run by the session ended.
+struct TrialRunResult {
+    enum class End { Completed, Stopped, Failed };
+    End end = End::Completed;
+    QString id;
+    snapid::cell::PoseOffset offset;
+    QString message;                                  ///< why it stopped or failed, for the user
+    std::optional<snapid::cell::RecordedTrial> trial; ///< the recorded trial when Completed
+};
+
+/// Owns the virtual cell and the thread its blocking motions run on. stop() is thread-safe and
+/// wins over everything: it cancels the running procedure and stops the arm's motion.
+class CellSession : public QObject {
+    Q_OBJECT
+public:
+    enum class Kind { Virtual, Emulated, Real };
+
+    explicit CellSession(QObject* parent = nullptr);
+    ~CellSession() override;
+
+    Kind kind() const { return Kind::Virtual; }
+    /// True when the robot and the sensor answer (the virtual cell always does).
+    bool robotConnected() const { return true; }
+    bool sensorConnected() const { return true; }
+    bool isBusy() const { return _busy.load(); }
+    /// "idle", "moving" (a trial runs) or "stopping".
+    QString robotMode() const;
+    /// "normal" or "stopped: REASON" while the safe arm is latched.
+    QString safetyMode() const;
+    bool needsUser() const;
+    const snapid::cell::SafetyLimits& safetyLimits() const;
+    /// Samples per second over the last snapshots (0 while the cell is idle).
+    double sensorRate_Hz() const { return _sensorRate_Hz; }
+
+    /// GUI thread: the state now and the samples since the previous call.
+    CellSnapshot takeSnapshot();
+
+    /// Runs one trial of the paper's procedure at `offset` on the worker thread; ignored (returns
+    /// false) while another runs. trialStarted, then trialFinished follow on the GUI thread.
+    bool runTrial(const QString& id, const snapid::cell::PoseOffset& offset, quint64 seed);
+
+    /// The user's acknowledgement of a latched safety stop (only on an explicit user action).
+    void acknowledgeSafetyStop();
+
+    /// For workflows and tests: the cell itself (its motions belong to the worker thread).
+    snapid::cell::VirtualCell& virtualCell() { return *_cell; }
+
+public slots:
+    /// Cancels the running trial and stops the arm's motion (MoveEnd::Stopped). Any thread.
+    void stop();
+
+signals:
+    void trialStarted(const QString& id);
+    void trialFinished(const snapid::studio::TrialRunResult& result);
+    void busyChanged(bool busy);
+
+private:
+    void finish(TrialRunResult result);
+
+    std::unique_ptr<snapid::cell::VirtualCell> _cell;
+    QThread _thread;
+    QObject* _worker = nullptr; // lives on _thread: queued calls run there
+    std::atomic<bool> _busy{false};
+    std::atomic<bool> _cancel{false};
+    std::atomic<bool> _stopping{false};
+
+    static CellSnapshot captureState(const snapid::cell::VirtualCellWorld& world);
+
+    mutable std::mutex _mutex; // guards _pending and _latest
+    std::vector<snapid::cell::SensorSample> _pending;
+    CellSnapshot _latest;      // arm, contact and offset as last captured (no samples)
+    int _samplesSinceCapture = 0; // worker thread only
+    int _subscription = 0;
+
+    double _sensorRate_Hz = 0.0;
+    qint64 _lastSnapshot_ms = -1;
+};
+
+} // namespace snapid::studio
+
+Q_DECLARE_METATYPE(snapid::studio::TrialRunResult)

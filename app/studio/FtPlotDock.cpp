@@ -1,0 +1,54 @@
+// The live F/T plot's dock (widgets/ftplot when built).
+#include "ViewDocks.h"
+
+#include "CellSession.h"
+
+#ifdef SNAPID_HAVE_FTPLOT
+#include "ftplot/FtPlotWidget.h"
+#endif
+
+#include <QLabel>
+
+namespace snapid::studio {
+
+namespace {
+class FtPlotDock final : public ViewDock {
+public:
+    FtPlotDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("ftPlot"), parent) {
+#ifdef SNAPID_HAVE_FTPLOT
+        _plot = new snapid::widgets::FtPlotWidget(this);
+        _plot->setSelection(context.selection);
+        setView(_plot, true);
+#else
+        (void)context;
+        setView(notBuiltLabel(tr("live F/T plot"), this), false);
+#endif
+        retranslateUi();
+    }
+#ifdef SNAPID_HAVE_FTPLOT
+    void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model) override {
+        _plot->setDataset(dataset);
+        if (model && !model->phases.empty()) _plot->setTSpan(model->phases.front().tSpanSeconds);
+    }
+    void setExcludedTrials(const QSet<QString>& ids) override { _plot->setExcludedTrials(ids); }
+    void showSnapshot(const CellSnapshot& snapshot) override {
+        if (!snapshot.samples.empty()) _plot->appendSamples(snapshot.samples);
+    }
+    void liveTrialStarted() override {
+        _plot->setMode(snapid::widgets::FtPlotWidget::Mode::Live);
+        _plot->clearSamples();
+    }
+    bool exportImage(const QString& path) override { return _plot->exportImage(path); }
+#endif
+    void retranslateUi() override { setWindowTitle(tr("F/T plot")); }
+
+private:
+#ifdef SNAPID_HAVE_FTPLOT
+    snapid::widgets::FtPlotWidget* _plot = nullptr;
+#endif
+};
+} // namespace
+
+ViewDock* createFtPlotDock(const ViewContext& context, QWidget* parent) { return new FtPlotDock(context, parent); }
+
+} // namespace snapid::studio

@@ -1,0 +1,570 @@
+#include "MainWindow.h"
+
+#include "MessageLog.h"
+#include "RecentProjects.h"
+#include "StudioStatusBar.h"
+#include "ViewDocks.h"
+
+#include "cell/OffsetPlan.h"
+#include "method/ModelFormat.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLoggingCategory>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QRandomGenerator>
+#include <QScreen>
+#include <QSettings>
+#include <QStandardItemModel>
+#include <QToolBar>
+#include <QToolButton>
+#include <QWindow>
+
+namespace snapid::studio {
+
+Q_LOGGING_CATEGORY(lcWindow, "snapid.studio")
+
+namespace {
+constexpr int kLayoutVersion = 1;
+constexpr int kSnapshotPeriod_ms = 33; // ~30 Hz: the live views' update rate
+const char* kGeometryKey = "window/geometry";
+const char* kStateKey = "window/state";
+
+QString cellTooltipUntilDrivers() {
+    return QCoreApplication::translate("MainWindow", "Needs the UR3 and FT300 drivers, which are not built yet");
+}
+} // namespace
+
+MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* parent)
+    : QMainWindow(parent), _options(options) {
+    if (!log) {
+        _ownLog = std::make_unique<MessageLog>();
+        log = _ownLog.get();
+    }
+    _log = log;
+    setObjectName(QStringLiteral("studioMainWindow"));
+    setDockNestingEnabled(true);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks);
+
+    _cell = new CellSession(this);
+    connect(_cell, &CellSession::trialFinished, this, &MainWindow::onTrialFinished);
+    connect(&_excluded, &ExcludedTrials::changed, this, &MainWindow::onExcludedChanged);
+
+    _statusBar = new StudioStatusBar(this);
+    setStatusBar(_statusBar);
+    _statusBar->setSafetyLimits(_cell->safetyLimits());
+    _statusBar->showCell(*_cell);
+
+    createActions();
+    createDocks();
+    createMenus();
+    createToolBar();
+    arrangeDefaultLayout();
+    _defaultState = saveState(kLayoutVersion);
+    retranslateUi();
+    restoreLayout();
+
+    _snapshotTimer.setInterval(kSnapshotPeriod_ms);
+    connect(&_snapshotTimer, &QTimer::timeout, this, &MainWindow::onSnapshotTimer);
+    _snapshotTimer.start();
+    // Measured from the first frame on: building the window is start-up, not a blocked GUI.
+    connect(this, &MainWindow::firstFrameShown, &_stallMonitor, &GuiStallMonitor::start);
+
+    if (_options.cell != QLatin1String("virtual")) {
+        if (!QFileInfo::exists(_options.cell))
+            qCWarning(lcWindow, "--cell %s: no such file; using the virtual cell", qPrintable(_options.cell));
+        else
+            qCWarning(lcWindow, "--cell %s: emulated and real cells need the drivers, not built yet; using the "
+                                "virtual cell", qPrintable(_options.cell));
+    }
+    qCInfo(lcWindow, "SnapID Studio %s started on the virtual cell", SNAPID_VERSION);
+}
+
+MainWindow::~MainWindow() {
+    _snapshotTimer.stop();
+    _stallMonitor.stop();
+    _cell->stop();
+    // The docks reference the documents: delete them before the documents go.
+    qDeleteAll(_docks);
+    _docks.clear();
+}
+
+// ---------------------------------------------------------------------------------------------
+// construction
+
+void MainWindow::createActions() {
+    _newProject = new QAction(this);
+    _newProject->setShortcut(QKeySequence::New);
+    connect(_newProject, &QAction::triggered, this, &MainWindow::chooseNewProject);
+    _openProject = new QAction(this);
+    _openProject->setShortcut(QKeySequence::Open);
+    connect(_openProject, &QAction::triggered, this, &MainWindow::chooseOpenProject);
+    _quit = new QAction(this);
+    _quit->setShortcut(QKeySequence::Quit);
+    _quit->setMenuRole(QAction::QuitRole);
+    connect(_quit, &QAction::triggered, this, &QWidget::close);
+
+    _undo = _undoStack.createUndoAction(this);
+    _undo->setShortcut(QKeySequence::Undo);
+    _redo = _undoStack.createRedoAction(this);
+    _redo->setShortcut(QKeySequence::Redo);
+
+    _runTrial = new QAction(this);
+    _runTrial->setObjectName(QStringLiteral("runTrialAction"));
+    _runTrial->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    connect(_runTrial, &QAction::triggered, this, &MainWindow::runOneTrial);
+    connect(_cell, &CellSession::busyChanged, _runTrial, [this](bool busy) { _runTrial->setEnabled(!busy); });
+
+    // Stop wins over everything: never disabled, bound to Esc wherever the focus is.
+    _stop = new QAction(this);
+    _stop->setObjectName(QStringLiteral("stopAction"));
+    _stop->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::CTRL | Qt::Key_Period)});
+    _stop->setShortcutContext(Qt::ApplicationShortcut);
+    connect(_stop, &QAction::triggered, this, &MainWindow::stopCell);
+    addAction(_stop);
+
+    _acknowledge = new QAction(this);
+    connect(_acknowledge, &QAction::triggered, this, [this] {
+        _cell->acknowledgeSafetyStop();
+        qCInfo(lcWindow, "Safety stop acknowledged by the user");
+    });
+
+    _cellGroup = new QActionGroup(this);
+    _cellVirtual = new QAction(_cellGroup);
+    _cellEmulated = new QAction(_cellGroup);
+    _cellReal = new QAction(_cellGroup);
+    for (QAction* a : {_cellVirtual, _cellEmulated, _cellReal}) a->setCheckable(true);
+    _cellVirtual->setChecked(true);
+    _cellEmulated->setEnabled(false);
+    _cellReal->setEnabled(false);
+
+    _resetLayout = new QAction(this);
+    _resetLayout->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_0));
+    connect(_resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+    _about = new QAction(this);
+    _about->setShortcut(QKeySequence::HelpContents);
+    _about->setMenuRole(QAction::AboutRole);
+    connect(_about, &QAction::triggered, this, &MainWindow::about);
+}
+
+void MainWindow::createDocks() {
+    ViewContext context;
+    context.selection = &_selection;
+    context.undoStack = &_undoStack;
+    context.urdfPath = _options.urdfFile;
+    _docks = {createTrialBrowserDock(context, this), createPartViewerDock(context, this),
+              createFtPlotDock(context, this),       createScoreScatterDock(context, this),
+              createTreeEditorDock(context, this),   createMessageLogDock(*_log, this)};
+    for (ViewDock* dock : _docks) {
+        connect(dock, &ViewDock::excludeRequested, this, &MainWindow::excludeTrials);
+        connect(dock, &ViewDock::includeRequested, this, &MainWindow::includeTrials);
+        connect(dock, &ViewDock::nodeSelected, this, [this](snapid::Phase phase, int node) {
+            for (ViewDock* d : _docks) d->setNode(phase, node);
+        });
+    }
+}
+
+void MainWindow::createMenus() {
+    _fileMenu = menuBar()->addMenu(QString());
+    _fileMenu->addAction(_newProject);
+    _fileMenu->addAction(_openProject);
+    _recentMenu = _fileMenu->addMenu(QString());
+    connect(_recentMenu, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+    _fileMenu->addSeparator();
+    _fileMenu->addAction(_quit);
+
+    _editMenu = menuBar()->addMenu(QString());
+    _editMenu->addAction(_undo);
+    _editMenu->addAction(_redo);
+
+    _viewMenu = menuBar()->addMenu(QString());
+    int key = Qt::Key_1;
+    for (ViewDock* dock : _docks) {
+        QAction* toggle = dock->toggleViewAction();
+        toggle->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(key++)));
+        _viewMenu->addAction(toggle);
+    }
+    _viewMenu->addSeparator();
+    _viewMenu->addAction(_resetLayout);
+
+    _cellMenu = menuBar()->addMenu(QString());
+    _cellMenu->setToolTipsVisible(true);
+    _cellMenu->addActions(_cellGroup->actions());
+    _cellMenu->addSeparator();
+    _cellMenu->addAction(_runTrial);
+    _cellMenu->addAction(_stop);
+    _cellMenu->addAction(_acknowledge);
+
+    _helpMenu = menuBar()->addMenu(QString());
+    _helpMenu->addAction(_about);
+}
+
+void MainWindow::createToolBar() {
+    _toolBar = addToolBar(QString());
+    _toolBar->setObjectName(QStringLiteral("mainToolBar"));
+    _toolBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    _toolBar->addAction(_stop);
+    if (auto* stopButton = qobject_cast<QToolButton*>(_toolBar->widgetForAction(_stop))) {
+        stopButton->setObjectName(QStringLiteral("stopButton"));
+        // Red and bold so it is found without looking; sizes follow the font (high-DPI clean).
+        stopButton->setStyleSheet(QStringLiteral(
+            "QToolButton { background: #d01919; color: white; font-weight: bold; padding: 0.25em 1.2em;"
+            " border: 1px solid #8a0e0e; border-radius: 3px; }"
+            "QToolButton:pressed { background: #9a1010; }"));
+    }
+    _toolBar->addSeparator();
+    _toolBar->addAction(_runTrial);
+    _toolBar->addSeparator();
+    _cellBox = new QComboBox(_toolBar);
+    _cellBox->setObjectName(QStringLiteral("cellSelector"));
+    auto* model = new QStandardItemModel(_cellBox);
+    for (int i = 0; i < 3; ++i) model->appendRow(new QStandardItem);
+    model->item(1)->setEnabled(false);
+    model->item(2)->setEnabled(false);
+    _cellBox->setModel(model);
+    _cellBox->setCurrentIndex(0);
+    _toolBar->addWidget(_cellBox);
+}
+
+void MainWindow::arrangeDefaultLayout() {
+    ViewDock* browser = dock(QStringLiteral("trialBrowser"));
+    ViewDock* viewer = dock(QStringLiteral("partViewer"));
+    ViewDock* plot = dock(QStringLiteral("ftPlot"));
+    ViewDock* scatter = dock(QStringLiteral("scoreScatter"));
+    ViewDock* tree = dock(QStringLiteral("treeEditor"));
+    ViewDock* log = dock(QStringLiteral("messageLog"));
+    for (ViewDock* d : _docks) {
+        d->setFloating(false);
+        d->show();
+    }
+    addDockWidget(Qt::LeftDockWidgetArea, browser);
+    addDockWidget(Qt::RightDockWidgetArea, viewer);
+    splitDockWidget(viewer, plot, Qt::Horizontal);
+    splitDockWidget(viewer, tree, Qt::Vertical);
+    splitDockWidget(plot, scatter, Qt::Vertical);
+    addDockWidget(Qt::BottomDockWidgetArea, log);
+    _defaultSizesPending = true;
+}
+
+void MainWindow::applyDefaultSizes() {
+    // Shares of the window's size (it follows the font and the screen), applied once it has one.
+    const int w = width(), h = height();
+    const int line = fontMetrics().height();
+    resizeDocks({dock(QStringLiteral("trialBrowser")), dock(QStringLiteral("partViewer")), dock(QStringLiteral("ftPlot"))},
+                {w * 24 / 100, w * 42 / 100, w * 34 / 100}, Qt::Horizontal);
+    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 45 / 100, h * 35 / 100},
+                Qt::Vertical);
+    resizeDocks({dock(QStringLiteral("ftPlot")), dock(QStringLiteral("scoreScatter"))}, {h * 40 / 100, h * 40 / 100},
+                Qt::Vertical);
+    resizeDocks({dock(QStringLiteral("messageLog"))}, {line * 6}, Qt::Vertical);
+    _defaultSizesPending = false;
+}
+
+void MainWindow::retranslateUi() {
+    setWindowTitle(_project ? tr("SnapID Studio — %1").arg(QString::fromStdString(_project->name()))
+                            : tr("SnapID Studio"));
+    _fileMenu->setTitle(tr("&File"));
+    _recentMenu->setTitle(tr("Open &Recent"));
+    _editMenu->setTitle(tr("&Edit"));
+    _viewMenu->setTitle(tr("&View"));
+    _cellMenu->setTitle(tr("&Cell"));
+    _helpMenu->setTitle(tr("&Help"));
+    _toolBar->setWindowTitle(tr("Main toolbar"));
+    _newProject->setText(tr("&New Project…"));
+    _openProject->setText(tr("&Open Project…"));
+    _quit->setText(tr("&Quit"));
+    _undo->setText(tr("&Undo"));
+    _redo->setText(tr("&Redo"));
+    _runTrial->setText(tr("&Run One Trial"));
+    _runTrial->setToolTip(tr("Runs one insertion on the virtual cell at a random offset of the paper's grid (%1)")
+                              .arg(_runTrial->shortcut().toString(QKeySequence::NativeText)));
+    _stop->setText(tr("&Stop"));
+    _stop->setToolTip(tr("Stops the robot now (Esc)"));
+    _acknowledge->setText(tr("&Acknowledge Safety Stop"));
+    _acknowledge->setToolTip(tr("Clears a latched safety stop so that the arm may move again"));
+    _cellVirtual->setText(tr("&Virtual Cell"));
+    _cellVirtual->setToolTip(tr("The simulated UR3 and FT300 (always available)"));
+    _cellEmulated->setText(tr("&Emulated Cell"));
+    _cellReal->setText(tr("&Real Cell"));
+    for (QAction* a : {_cellEmulated, _cellReal}) a->setToolTip(cellTooltipUntilDrivers());
+    _resetLayout->setText(tr("Reset &Layout"));
+    _about->setText(tr("&About SnapID Studio"));
+    auto* model = static_cast<QStandardItemModel*>(_cellBox->model());
+    model->item(0)->setText(tr("Virtual cell"));
+    model->item(1)->setText(tr("Emulated cell"));
+    model->item(2)->setText(tr("Real cell"));
+    for (int i = 1; i < 3; ++i) model->item(i)->setToolTip(cellTooltipUntilDrivers());
+    _cellBox->setToolTip(tr("The cell the Studio drives"));
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslateUi();
+    QMainWindow::changeEvent(event);
+}
+
+ViewDock* MainWindow::dock(const QString& objectName) const {
+    for (ViewDock* d : _docks)
+        if (d->objectName() == objectName) return d;
+    return nullptr;
+}
+
+// ---------------------------------------------------------------------------------------------
+// layout
+
+void MainWindow::saveLayout() const {
+    QSettings settings;
+    settings.setValue(kGeometryKey, saveGeometry());
+    settings.setValue(kStateKey, saveState(kLayoutVersion));
+}
+
+void MainWindow::restoreLayout() {
+    QSettings settings;
+    const QByteArray geometry = settings.value(kGeometryKey).toByteArray();
+    if (geometry.isEmpty() || !restoreGeometry(geometry)) {
+        // A first start: a size from the font, at most nine tenths of the screen.
+        const int em = fontMetrics().horizontalAdvance(QLatin1Char('M'));
+        QSize size(em * 150, fontMetrics().height() * 56);
+        if (const QScreen* screen = this->screen()) size = size.boundedTo(screen->availableSize() * 0.9);
+        resize(size);
+    }
+    const QByteArray state = settings.value(kStateKey).toByteArray();
+    if (!state.isEmpty() && restoreState(state, kLayoutVersion)) _defaultSizesPending = false;
+}
+
+void MainWindow::resetLayout() {
+    arrangeDefaultLayout();
+    restoreState(_defaultState, kLayoutVersion);
+    applyDefaultSizes();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    saveLayout();
+    _cell->stop();
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (_defaultSizesPending) applyDefaultSizes();
+    if (!_firstFrameSeen && windowHandle()) windowHandle()->installEventFilter(this);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (!_firstFrameSeen && watched == windowHandle() && event->type() == QEvent::Expose && windowHandle()->isExposed()) {
+        _firstFrameSeen = true;
+        windowHandle()->removeEventFilter(this);
+        // Queued behind the first paint: fires once the event loop is idle with the frame shown.
+        QTimer::singleShot(0, this, [this] { emit firstFrameShown(); });
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+// ---------------------------------------------------------------------------------------------
+// documents
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+    qCWarning(lcWindow, "%s: %s", qPrintable(title), qPrintable(message));
+    if (_interactive) QMessageBox::critical(this, title, message);
+}
+
+bool MainWindow::openProject(const QString& folder) {
+    std::optional<Project> project;
+    try {
+        project = Project::open(QDir(folder).absolutePath().toStdString());
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot open the project"), QString::fromStdString(e.what()));
+        return false;
+    }
+    closeProject();
+    _project = std::move(project);
+    RecentProjects::add(QString::fromStdString(_project->folder().string()));
+    if (!_project->isVirtualCell())
+        qCWarning(lcWindow, "%s: field 'cell': '%s' needs the drivers, not built yet; using the virtual cell",
+                  _project->file().string().c_str(), _project->cell().c_str());
+    qCInfo(lcWindow, "Opened project '%s' (%s)", _project->name().c_str(), _project->folder().string().c_str());
+    loadDocuments();
+    retranslateUi();
+    emit projectChanged();
+    return true;
+}
+
+bool MainWindow::newProject(const QString& folder, const QString& name) {
+    try {
+        Project::create(QDir(folder).absolutePath().toStdString(), name.toStdString());
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot create the project"), QString::fromStdString(e.what()));
+        return false;
+    }
+    return openProject(folder);
+}
+
+void MainWindow::closeProject() {
+    _selection.clear();
+    _undoStack.clear();
+    _project.reset();
+    _excluded.setIds({});
+    pushDocuments(); // the views drop their copies before the documents go
+    _dataset.reset();
+    _model.reset();
+    pushDocuments();
+    _statusBar->setModelVersion({});
+    retranslateUi();
+}
+
+void MainWindow::openStartupProject() {
+    if (!_options.projectFolder.isEmpty()) {
+        openProject(_options.projectFolder);
+        return;
+    }
+    const QString last = RecentProjects::last();
+    if (!last.isEmpty() && QFileInfo(QDir(last).filePath(QString::fromLatin1(Project::kFileName))).exists())
+        openProject(last);
+}
+
+bool MainWindow::reloadDataset() {
+    if (!_project) return false;
+    loadDocuments();
+    return _dataset != nullptr;
+}
+
+void MainWindow::loadDocuments() {
+    _dataset.reset();
+    _model.reset();
+    if (!_project->activeDataset().empty()) {
+        try {
+            _dataset = std::make_unique<snapid::Dataset>(_project->loadActiveDataset());
+        } catch (const std::exception& e) {
+            reportError(tr("Cannot read the dataset"), QString::fromStdString(e.what()));
+        }
+    }
+    if (!_project->activeModel().empty()) {
+        try {
+            _model = std::make_unique<snapid::Model>(snapid::loadModel(_project->modelFile(_project->activeModel())));
+        } catch (const std::exception& e) {
+            reportError(tr("Cannot read the model"), QString::fromStdString(e.what()));
+        }
+    }
+    QSet<QString> excluded;
+    if (_dataset)
+        for (const std::string& id : _project->excludedTrials(_project->activeDataset()))
+            excluded.insert(QString::fromStdString(id));
+    {
+        const QSignalBlocker block(&_excluded); // loading is not an edit: nothing to save
+        _excluded.setIds(excluded);
+    }
+    _undoStack.clear();
+    pushDocuments();
+    for (ViewDock* d : _docks) d->setExcludedTrials(excluded);
+    _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
+    if (_dataset)
+        qCInfo(lcWindow, "Dataset '%s': %zu trials", _project->activeDataset().c_str(), _dataset->trials.size());
+}
+
+void MainWindow::pushDocuments() {
+    for (ViewDock* d : _docks) d->setDocuments(_dataset.get(), _model.get());
+}
+
+void MainWindow::excludeTrials(const QStringList& ids) {
+    if (!ids.isEmpty()) _undoStack.push(new SetTrialsExcludedCommand(_excluded, ids, true));
+}
+
+void MainWindow::includeTrials(const QStringList& ids) {
+    if (!ids.isEmpty()) _undoStack.push(new SetTrialsExcludedCommand(_excluded, ids, false));
+}
+
+void MainWindow::onExcludedChanged(const QSet<QString>& ids) {
+    for (ViewDock* d : _docks) d->setExcludedTrials(ids);
+    if (!_project || _project->activeDataset().empty()) return;
+    std::set<std::string> set;
+    for (const QString& id : ids) set.insert(id.toStdString());
+    _project->setExcludedTrials(_project->activeDataset(), set);
+    try {
+        _project->save();
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot save the project"), QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::fillRecentMenu() {
+    _recentMenu->clear();
+    const QStringList recent = RecentProjects::list();
+    for (const QString& folder : recent)
+        _recentMenu->addAction(QDir::toNativeSeparators(folder), this, [this, folder] { openProject(folder); });
+    if (recent.isEmpty()) _recentMenu->addAction(tr("No recent projects"))->setEnabled(false);
+}
+
+void MainWindow::chooseNewProject() {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("New project: choose an empty folder"));
+    if (folder.isEmpty()) return;
+    newProject(folder, QFileInfo(folder).fileName());
+}
+
+void MainWindow::chooseOpenProject() {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Open a project folder"));
+    if (!folder.isEmpty()) openProject(folder);
+}
+
+void MainWindow::about() {
+    QMessageBox::about(this, tr("About SnapID Studio"),
+                       tr("SnapID Studio %1\nSnap-fit assembly error identification and recovery.")
+                           .arg(QStringLiteral(SNAPID_VERSION)));
+}
+
+// ---------------------------------------------------------------------------------------------
+// the cell
+
+void MainWindow::stopCell() {
+    _cell->stop();
+    qCWarning(lcWindow, "Stop: the arm was told to stop");
+}
+
+bool MainWindow::runOneTrial() {
+    static const std::vector<snapid::cell::PoseOffset> grid = snapid::cell::gridOffsets();
+    const auto& offset = grid[QRandomGenerator::global()->bounded(static_cast<int>(grid.size()))];
+    const QString id = QStringLiteral("live-%1").arg(++_liveTrialCount);
+    if (!_cell->runTrial(id, offset, QRandomGenerator::global()->generate64())) {
+        qCWarning(lcWindow, "A trial is already running");
+        return false;
+    }
+    for (ViewDock* d : _docks) d->liveTrialStarted();
+    qCInfo(lcWindow, "Trial %s started at dx %.2f mm, dθz %.2f°", qPrintable(id), offset.dx_mm, offset.dtheta_z_deg);
+    return true;
+}
+
+void MainWindow::onSnapshotTimer() {
+    _statusBar->showCell(*_cell);
+    // Idle cells do not move: the views get one more snapshot after a trial, then none.
+    if (!_cell->isBusy() && !_liveViewsNeedUpdate) return;
+    _liveViewsNeedUpdate = _cell->isBusy();
+    const CellSnapshot snapshot = _cell->takeSnapshot();
+    for (ViewDock* d : _docks) d->showSnapshot(snapshot);
+}
+
+void MainWindow::onTrialFinished(const TrialRunResult& result) {
+    _liveViewsNeedUpdate = true;
+    switch (result.end) {
+    case TrialRunResult::End::Completed: {
+        const auto& trial = result.trial->trial;
+        qCInfo(lcWindow, "Trial %s: %s, state %s", qPrintable(result.id), trial.outcome ? trial.outcome->c_str() : "?",
+               trial.state ? qPrintable(QString::number(*trial.state)) : "unlabelled");
+        break;
+    }
+    case TrialRunResult::End::Stopped:
+        qCWarning(lcWindow, "Trial %s stopped: %s", qPrintable(result.id), qPrintable(result.message));
+        break;
+    case TrialRunResult::End::Failed:
+        reportError(tr("The trial failed"), tr("Trial %1: %2").arg(result.id, result.message));
+        break;
+    }
+}
+
+} // namespace snapid::studio

@@ -1,0 +1,168 @@
+// The Studio's main window: it only wires. It owns the documents (project, dataset, model), the
+// shared trial selection, the undo stack and the cell session, and hands them to the views' docks.
+#pragma once
+
+#include "CellSession.h"
+#include "ExcludedTrials.h"
+#include "GuiStallMonitor.h"
+#include "Project.h"
+#include "StudioCommandLine.h"
+
+#include "common/TrialSelection.h"
+#include "method/Dataset.h"
+#include "method/Model.h"
+
+#include <QList>
+#include <QMainWindow>
+#include <QTimer>
+#include <QUndoStack>
+
+#include <memory>
+#include <optional>
+
+class QAction;
+class QActionGroup;
+class QComboBox;
+class QMenu;
+
+namespace snapid::studio {
+
+class MessageLog;
+class StudioStatusBar;
+class ViewDock;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    /// `log` receives the messages shown in the log dock (nullptr: the window makes its own).
+    explicit MainWindow(const StudioOptions& options = {}, MessageLog* log = nullptr, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // ---- documents ----
+    /// Opens a project folder (and its active dataset and model). Errors go to a dialog (or, when
+    /// not interactive, to the log) naming the file and the field; returns false then.
+    bool openProject(const QString& folder);
+    /// Creates a project in `folder` and opens it.
+    bool newProject(const QString& folder, const QString& name);
+    void closeProject();
+    /// --project, else the last project (QSettings), if any.
+    void openStartupProject();
+    /// Reads the active dataset again (after a workflow wrote to it).
+    bool reloadDataset();
+
+    const Project* project() const { return _project ? &*_project : nullptr; }
+    const snapid::Dataset* dataset() const { return _dataset.get(); }
+    const snapid::Model* model() const { return _model.get(); }
+
+    // ---- what the views and the workflows share ----
+    snapid::widgets::TrialSelection& selection() { return _selection; }
+    QUndoStack& undoStack() { return _undoStack; }
+    ExcludedTrials& excludedTrials() { return _excluded; }
+    CellSession& cellSession() { return *_cell; }
+    GuiStallMonitor& stallMonitor() { return _stallMonitor; }
+    StudioStatusBar* studioStatusBar() const { return _statusBar; }
+    MessageLog& messageLog() { return *_log; }
+    const QList<ViewDock*>& docks() const { return _docks; }
+    /// The dock with this objectName ("trialBrowser", "partViewer", "ftPlot", "scoreScatter",
+    /// "treeEditor", "messageLog"), or nullptr.
+    ViewDock* dock(const QString& objectName) const;
+
+    QAction* stopAction() const { return _stop; }
+    QAction* runTrialAction() const { return _runTrial; }
+
+    /// Dialogs for errors (true, the default) or only log messages (screenshots, scripts).
+    void setInteractive(bool interactive) { _interactive = interactive; }
+
+    /// Excludes / includes trials through the undo stack.
+    void excludeTrials(const QStringList& ids);
+    void includeTrials(const QStringList& ids);
+
+    void saveLayout() const;
+    void restoreLayout();
+
+public slots:
+    /// Stops the cell's arm (always enabled, Esc).
+    void stopCell();
+    /// Runs one trial on the virtual cell at a random offset of the paper's grid.
+    bool runOneTrial();
+
+signals:
+    /// The window's first frame is on screen and the event loop went idle (start-up measurement).
+    void firstFrameShown();
+    void projectChanged();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+    void changeEvent(QEvent* event) override;
+
+private:
+    void createDocks();
+    void createActions();
+    void createMenus();
+    void createToolBar();
+    void arrangeDefaultLayout();
+    void applyDefaultSizes();
+    void retranslateUi();
+    void reportError(const QString& title, const QString& message);
+    void loadDocuments();
+    void pushDocuments();
+    void onExcludedChanged(const QSet<QString>& ids);
+    void onSnapshotTimer();
+    void onTrialFinished(const TrialRunResult& result);
+    void fillRecentMenu();
+    void chooseNewProject();
+    void chooseOpenProject();
+    void resetLayout();
+    void about();
+
+    StudioOptions _options;
+    std::unique_ptr<MessageLog> _ownLog;
+    MessageLog* _log = nullptr;
+    bool _interactive = true;
+
+    snapid::widgets::TrialSelection _selection;
+    QUndoStack _undoStack;
+    ExcludedTrials _excluded;
+    CellSession* _cell = nullptr;
+    GuiStallMonitor _stallMonitor;
+    QTimer _snapshotTimer;
+    bool _liveViewsNeedUpdate = false;
+
+    std::optional<Project> _project;
+    std::unique_ptr<snapid::Dataset> _dataset;
+    std::unique_ptr<snapid::Model> _model;
+
+    QList<ViewDock*> _docks;
+    StudioStatusBar* _statusBar = nullptr;
+    QByteArray _defaultState;
+    bool _firstFrameSeen = false;
+    bool _defaultSizesPending = false;
+    int _liveTrialCount = 0;
+
+    QMenu* _fileMenu = nullptr;
+    QMenu* _recentMenu = nullptr;
+    QMenu* _editMenu = nullptr;
+    QMenu* _viewMenu = nullptr;
+    QMenu* _cellMenu = nullptr;
+    QMenu* _helpMenu = nullptr;
+    QToolBar* _toolBar = nullptr;
+    QComboBox* _cellBox = nullptr;
+    QAction* _newProject = nullptr;
+    QAction* _openProject = nullptr;
+    QAction* _quit = nullptr;
+    QAction* _undo = nullptr;
+    QAction* _redo = nullptr;
+    QAction* _runTrial = nullptr;
+    QAction* _stop = nullptr;
+    QAction* _acknowledge = nullptr;
+    QAction* _resetLayout = nullptr;
+    QAction* _about = nullptr;
+    QActionGroup* _cellGroup = nullptr;
+    QAction* _cellVirtual = nullptr;
+    QAction* _cellEmulated = nullptr;
+    QAction* _cellReal = nullptr;
+};
+
+} // namespace snapid::studio

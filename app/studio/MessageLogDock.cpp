@@ -1,0 +1,44 @@
+// The message log's dock: every message of the Studio with its time and level.
+#include "ViewDocks.h"
+
+#include "MessageLog.h"
+
+#include <QFontDatabase>
+#include <QPlainTextEdit>
+
+namespace snapid::studio {
+
+namespace {
+class MessageLogDock final : public ViewDock {
+public:
+    MessageLogDock(MessageLog& log, QWidget* parent) : ViewDock(QStringLiteral("messageLog"), parent) {
+        _text = new QPlainTextEdit(this);
+        _text->setObjectName(QStringLiteral("messageLogText"));
+        _text->setReadOnly(true);
+        _text->setMaximumBlockCount(MessageLog::kMaxEntries);
+        _text->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+        for (const LogEntry& entry : log.entries()) append(entry);
+        connect(&log, &MessageLog::entryAdded, this, [this](const LogEntry& entry) { append(entry); });
+        setView(_text, true);
+        retranslateUi();
+    }
+    void retranslateUi() override { setWindowTitle(tr("Messages")); }
+
+private:
+    void append(const LogEntry& entry) {
+        const QString line = MessageLog::format(entry).toHtmlEscaped();
+        const char* colour = entry.level == QtWarningMsg                                    ? "#a05a00"
+                             : entry.level == QtCriticalMsg || entry.level == QtFatalMsg ? "#c00000"
+                                                                                         : nullptr;
+        if (colour)
+            _text->appendHtml(QStringLiteral("<span style=\"color:%1\">%2</span>").arg(QLatin1String(colour), line));
+        else
+            _text->appendHtml(QStringLiteral("<span>%1</span>").arg(line));
+    }
+    QPlainTextEdit* _text = nullptr;
+};
+} // namespace
+
+ViewDock* createMessageLogDock(MessageLog& log, QWidget* parent) { return new MessageLogDock(log, parent); }
+
+} // namespace snapid::studio

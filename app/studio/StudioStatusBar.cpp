@@ -1,0 +1,70 @@
+#include "StudioStatusBar.h"
+
+#include "CellSession.h"
+
+#include <QFrame>
+#include <QLabel>
+
+namespace snapid::studio {
+
+namespace {
+QLabel* permanentLabel(QStatusBar* bar, const QString& name) {
+    if (!bar->findChildren<QLabel*>().isEmpty()) {
+        auto* separator = new QFrame(bar);
+        separator->setFrameShape(QFrame::VLine);
+        separator->setFrameShadow(QFrame::Sunken);
+        bar->addPermanentWidget(separator);
+    }
+    auto* label = new QLabel(bar);
+    label->setObjectName(name);
+    label->setTextFormat(Qt::PlainText);
+    bar->addPermanentWidget(label);
+    return label;
+}
+} // namespace
+
+StudioStatusBar::StudioStatusBar(QWidget* parent) : QStatusBar(parent) {
+    _connection = permanentLabel(this, QStringLiteral("statusConnection"));
+    _mode = permanentLabel(this, QStringLiteral("statusMode"));
+    _rate = permanentLabel(this, QStringLiteral("statusRate"));
+    _model = permanentLabel(this, QStringLiteral("statusModel"));
+    _limits = permanentLabel(this, QStringLiteral("statusLimits"));
+    setModelVersion({});
+}
+
+void StudioStatusBar::showCell(const CellSession& session) {
+    const QString yes = tr("connected"), no = tr("disconnected");
+    const QString kind = session.kind() == CellSession::Kind::Virtual ? tr("virtual cell") : tr("cell");
+    _connection->setText(tr("%1 · robot %2 · sensor %3")
+                             .arg(kind, session.robotConnected() ? yes : no, session.sensorConnected() ? yes : no));
+    _mode->setText(tr("Robot: %1 · Safety: %2").arg(session.robotMode(), session.safetyMode()));
+    _mode->setStyleSheet(session.needsUser() ? QStringLiteral("color: #c00000; font-weight: bold;") : QString());
+    _rate->setText(session.isBusy() ? tr("Sensor: %1 Hz").arg(session.sensorRate_Hz(), 0, 'f', 0)
+                                    : tr("Sensor: idle"));
+}
+
+void StudioStatusBar::setModelVersion(const QString& version) {
+    _model->setText(version.isEmpty() ? tr("Model: none") : tr("Model: %1").arg(version));
+}
+
+void StudioStatusBar::setSafetyLimits(const snapid::cell::SafetyLimits& limits) {
+    _limits->setText(tr("Limits: |F| %1 N · |T| %2 N m · v %3 mm/s")
+                         .arg(limits.abortForce_N, 0, 'g', 4)
+                         .arg(limits.abortTorque_Nm, 0, 'g', 4)
+                         .arg(limits.maxSpeed_mm_s, 0, 'g', 4));
+    QStringList lines{tr("Safety limits in force:")};
+    for (const auto& info : snapid::cell::safetyLimitsTable(limits))
+        lines << QStringLiteral("%1 = %2 %3 — %4")
+                     .arg(QString::fromStdString(info.key))
+                     .arg(info.value, 0, 'g', 6)
+                     .arg(QString::fromStdString(info.unit), QString::fromStdString(info.protects));
+    _limits->setToolTip(lines.join(QLatin1Char('\n')));
+}
+
+QString StudioStatusBar::connectionText() const { return _connection->text(); }
+QString StudioStatusBar::modeText() const { return _mode->text(); }
+QString StudioStatusBar::rateText() const { return _rate->text(); }
+QString StudioStatusBar::modelText() const { return _model->text(); }
+QString StudioStatusBar::limitsText() const { return _limits->text(); }
+
+} // namespace snapid::studio

@@ -1,0 +1,32 @@
+// The trial browser's dock.
+#include "ViewDocks.h"
+
+#include "trialbrowser/TrialBrowserWidget.h"
+
+namespace snapid::studio {
+
+namespace {
+class TrialBrowserDock final : public ViewDock {
+public:
+    TrialBrowserDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("trialBrowser"), parent) {
+        _browser = new snapid::widgets::TrialBrowserWidget(this);
+        _browser->setSelection(context.selection);
+        connect(_browser, &snapid::widgets::TrialBrowserWidget::excludeRequested, this, &ViewDock::excludeRequested);
+        connect(_browser, &snapid::widgets::TrialBrowserWidget::includeRequested, this, &ViewDock::includeRequested);
+        setView(_browser, true);
+        retranslateUi();
+    }
+    void setDocuments(const snapid::Dataset* dataset, const snapid::Model*) override { _browser->setDataset(dataset); }
+    void setExcludedTrials(const QSet<QString>& ids) override { _browser->setExcludedTrials(ids); }
+    void retranslateUi() override { setWindowTitle(tr("Trials")); }
+
+private:
+    snapid::widgets::TrialBrowserWidget* _browser = nullptr;
+};
+} // namespace
+
+ViewDock* createTrialBrowserDock(const ViewContext& context, QWidget* parent) {
+    return new TrialBrowserDock(context, parent);
+}
+
+} // namespace snapid::studio

@@ -1,0 +1,42 @@
+#include "ViewDock.h"
+
+#include <QEvent>
+#include <QLabel>
+
+namespace snapid::studio {
+
+ViewDock::ViewDock(const QString& objectName, QWidget* parent) : QDockWidget(parent) {
+    setObjectName(objectName);
+    setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+}
+
+void ViewDock::setDocuments(const snapid::Dataset*, const snapid::Model*) {}
+void ViewDock::setExcludedTrials(const QSet<QString>&) {}
+void ViewDock::setNode(snapid::Phase, int) {}
+void ViewDock::showSnapshot(const CellSnapshot&) {}
+void ViewDock::liveTrialStarted() {}
+
+bool ViewDock::exportImage(const QString& path) {
+    return widget() && widget()->grab().save(path);
+}
+
+void ViewDock::setView(QWidget* view, bool built) {
+    _built = built;
+    setWidget(view);
+}
+
+QLabel* ViewDock::notBuiltLabel(const QString& viewName, QWidget* parent) {
+    auto* label = new QLabel(tr("The %1 is not built in this version of SnapID Studio.").arg(viewName), parent);
+    label->setObjectName(QStringLiteral("notBuiltLabel"));
+    label->setAlignment(Qt::AlignCenter);
+    label->setWordWrap(true);
+    label->setEnabled(false); // drawn greyed: a placeholder, not content
+    return label;
+}
+
+void ViewDock::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslateUi();
+    QDockWidget::changeEvent(event);
+}
+
+} // namespace snapid::studio

@@ -1,0 +1,73 @@
+// One view of the Studio in a dock: what the main window tells every view, in one interface, so
+// the window wires views without knowing them. Each view's dock is made by one factory
+// (ViewDocks.h); a view whose library is not built shows a label saying so.
+#pragma once
+
+#include "method/Dataset.h"
+#include "method/Model.h"
+#include "method/Phase.h"
+
+#include <QDockWidget>
+#include <QSet>
+#include <QString>
+#include <QStringList>
+
+class QLabel;
+class QUndoStack;
+
+namespace snapid::widgets {
+class TrialSelection;
+}
+
+namespace snapid::studio {
+
+struct CellSnapshot;
+
+/// What a dock's factory gets from the window.
+struct ViewContext {
+    snapid::widgets::TrialSelection* selection = nullptr; ///< the one shared selection
+    QUndoStack* undoStack = nullptr;                      ///< the window's undo stack
+    QString urdfPath;                                     ///< --urdf: another robot for the viewer
+};
+
+class ViewDock : public QDockWidget {
+    Q_OBJECT
+public:
+    /// `objectName` names the dock in the saved layout and for --view.
+    ViewDock(const QString& objectName, QWidget* parent);
+
+    /// False while the view's library is not built (the dock holds a label then).
+    bool isViewBuilt() const { return _built; }
+
+    /// The open dataset and the active model (either may be null); views copy what they need.
+    virtual void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model);
+    virtual void setExcludedTrials(const QSet<QString>& ids);
+    /// The tree node the user selected (from the tree editor).
+    virtual void setNode(snapid::Phase phase, int node);
+    /// Live cell data from the window's snapshot timer (GUI thread).
+    virtual void showSnapshot(const CellSnapshot& snapshot);
+    /// A live trial starts on the cell (e.g. the plot clears its buffer).
+    virtual void liveTrialStarted();
+    /// Writes the view to an image (PNG, or SVG where the view supports it).
+    virtual bool exportImage(const QString& path);
+    /// The dock's title and texts in the current language.
+    virtual void retranslateUi() = 0;
+
+signals:
+    void excludeRequested(const QStringList& ids);
+    void includeRequested(const QStringList& ids);
+    void nodeSelected(snapid::Phase phase, int node);
+    void modelEdited(const snapid::Model& model);
+
+protected:
+    /// Puts `view` into the dock; `built` false for the not-built label.
+    void setView(QWidget* view, bool built);
+    /// A label in place of a view whose library is not built.
+    static QLabel* notBuiltLabel(const QString& viewName, QWidget* parent);
+    void changeEvent(QEvent* event) override;
+
+private:
+    bool _built = false;
+};
+
+} // namespace snapid::studio

@@ -1,0 +1,81 @@
+// snapid-studio: the desktop application (Qt 6 Widgets) on the shared core.
+#include "MainWindow.h"
+#include "MessageLog.h"
+#include "Screenshot.h"
+#include "StudioCommandLine.h"
+
+#include "method/AllocatorTuning.h"
+
+#include <QApplication>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTextStream>
+#include <QTimer>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    QElapsedTimer sinceStart;
+    sinceStart.start();
+    snapid::tuneAllocatorForTraining(); // the Studio trains models in-process
+
+    // --help and --version answer without a display (no QApplication, no platform plugin).
+    {
+        QStringList early;
+        for (int i = 0; i < argc; ++i) early << QString::fromLocal8Bit(argv[i]);
+        if (early.contains(QStringLiteral("--help")) || early.contains(QStringLiteral("-h")) ||
+            early.contains(QStringLiteral("--version"))) {
+            QCoreApplication core(argc, argv);
+            const auto command = snapid::studio::parseStudioCommandLine(core.arguments());
+            std::fputs(command.output.toLocal8Bit().constData(), command.exitCode == 0 ? stdout : stderr);
+            return command.exitCode;
+        }
+    }
+
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("SnapID"));
+    QApplication::setApplicationName(QStringLiteral("SnapID Studio"));
+    QApplication::setApplicationVersion(QStringLiteral(SNAPID_VERSION));
+
+    // After QApplication has taken its own arguments (-platform, -style, ...) out.
+    const snapid::studio::ParsedCommandLine command = snapid::studio::parseStudioCommandLine(app.arguments());
+    if (command.exitNow) {
+        std::fputs(command.output.toLocal8Bit().constData(), command.exitCode == 0 ? stdout : stderr);
+        return command.exitCode;
+    }
+    const snapid::studio::StudioOptions& options = command.options;
+    const bool scripted = !options.screenshotFile.isEmpty() || options.exitWhenReady;
+
+    snapid::studio::MessageLog log;
+    snapid::studio::MainWindow window(options, &log);
+    window.setInteractive(!scripted);
+    window.openStartupProject();
+    if (scripted && !options.projectFolder.isEmpty() && !window.project()) {
+        std::fprintf(stderr, "snapid-studio: the project %s could not be opened (see above)\n",
+                     qPrintable(options.projectFolder));
+        return 1;
+    }
+
+    int exitCode = 0;
+    QObject::connect(&window, &snapid::studio::MainWindow::firstFrameShown, &app, [&] {
+        if (options.exitWhenReady) {
+            std::printf("ready after %lld ms (process start to first frame, event loop idle)\n",
+                        static_cast<long long>(sinceStart.elapsed()));
+            std::fflush(stdout);
+            QTimer::singleShot(0, &app, [] { QApplication::exit(0); });
+            return;
+        }
+        if (options.screenshotFile.isEmpty()) return;
+        QTimer::singleShot(options.screenshotAfter_ms, &app, [&] {
+            const QString error = snapid::studio::writeScreenshot(window, options.screenshotView, options.screenshotFile);
+            if (!error.isEmpty()) {
+                std::fprintf(stderr, "snapid-studio: %s\n", qPrintable(error));
+                exitCode = 1;
+            }
+            QApplication::exit(exitCode);
+        });
+    });
+    window.show();
+    const int loopCode = app.exec();
+    return exitCode != 0 ? exitCode : loopCode;
+}

@@ -1,0 +1,26 @@
+# The Studio's tests: the project (no GUI), the window driven as a user would (under xvfb-run),
+# and the real binary's command line. The shared base intercepts modal dialogs.
+add_library(snapid_studio_test_base STATIC GuiTestBase.cpp)
+target_link_libraries(snapid_studio_test_base PUBLIC snapid_studio_lib snapid_cell Qt6::Test)
+target_include_directories(snapid_studio_test_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(tst_studio_project tst_studio_project.cpp)
+target_link_libraries(tst_studio_project PRIVATE snapid_studio_lib Qt6::Test)
+add_test(NAME tst_studio_project COMMAND tst_studio_project)
+
+add_executable(tst_studio_window tst_studio_window.cpp)
+target_link_libraries(tst_studio_window PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_window)
+
+add_executable(tst_studio_cli tst_studio_cli.cpp)
+target_link_libraries(tst_studio_cli PRIVATE snapid_studio_test_base)
+target_compile_definitions(tst_studio_cli PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")
+add_dependencies(tst_studio_cli snapid-studio)
+snapid_gui_test(tst_studio_cli)
+
+# Not a test: start-up time of the real binary and the GUI thread's worst stall during a trial.
+# Run it under a display: xvfb-run -a build/<dir>/tests/studio/bench_studio
+add_executable(bench_studio bench_studio.cpp)
+target_link_libraries(bench_studio PRIVATE snapid_studio_test_base)
+target_compile_definitions(bench_studio PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")
+add_dependencies(bench_studio snapid-studio)
