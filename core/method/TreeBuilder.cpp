@@ -371,8 +371,15 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
                                ranked.begin() + std::min<size_t>(ranked.size(),
                                                                  std::max(1, _settings.keptCandidates)));
     } else {
-        // An imposed split keeps the node's list of alternatives for the editor.
-        node.candidates = {best};
+        // An imposed split keeps the node's ranked alternatives for the editor (a node regrown
+        // from scratch has none), with the imposed split inserted in rank order when missing.
+        const auto same = [&](const SplitCandidate& c) {
+            return c.component == best.component && c.positiveStates == best.positiveStates;
+        };
+        if (std::none_of(node.candidates.begin(), node.candidates.end(), same))
+            node.candidates.insert(std::upper_bound(node.candidates.begin(), node.candidates.end(), best,
+                                                    betterCandidate),
+                                   best);
     }
     const int j = best.component;
     std::vector<int> positive = best.positiveStates;

@@ -1,0 +1,16 @@
+# The tree editor's tests (a GUI suite) and the tool that makes its documentation screenshot.
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+add_executable(tst_widget_treeeditor tst_widget_treeeditor.cpp)
+target_link_libraries(tst_widget_treeeditor PRIVATE snapid_widget_treeeditor snapid_test_support Qt6::Test)
+snapid_gui_test(tst_widget_treeeditor)
+
+# docs/images/studio-treeeditor.png from a model trained on the virtual cell; run by hand, not a test:
+#   xvfb-run -a build/<dir>/tests/widgets/treeeditor/treeeditor_screenshot docs/images/studio-treeeditor.png
+add_executable(treeeditor_screenshot treeeditor_screenshot.cpp)
+target_link_libraries(treeeditor_screenshot PRIVATE snapid_widget_treeeditor snapid_cell)
+
+if(SNAPID_BUILD_BENCHMARKS)
+  # GUI-thread time of painting, showing a model, undo/redo and the deployed diff; run by hand.
+  add_executable(bench_treeeditor ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_treeeditor.cpp)
+  target_link_libraries(bench_treeeditor PRIVATE snapid_widget_treeeditor snapid_cell Qt6::Test)
+endif()

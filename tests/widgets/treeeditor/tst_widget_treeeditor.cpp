@@ -1,0 +1,492 @@
+// The tree editor as a user drives it: a tidy layout, clicking a node, the ranked candidates,
+// undoable edits that restore the exact model, locks that survive retraining, the dirty marker
+// and diff, the decision path, and export. Models are trained on synthetic data (SyntheticData).
+#include "SyntheticData.h"
+
+#include "treeeditor/TreeCanvas.h"
+#include "treeeditor/TreeDiff.h"
+#include "treeeditor/TreeEditorWidget.h"
+#include "treeeditor/TreeLayout.h"
+#include "treeeditor/TreeNodeInspector.h"
+
+#include "method/AllocatorTuning.h"
+#include "method/Identifier.h"
+#include "method/ModelFormat.h"
+#include "method/Trainer.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QPushButton>
+#include <QFile>
+#include <QImage>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <random>
+
+using namespace snapid;
+using namespace snapid::widgets;
+
+namespace {
+
+constexpr int kRetrainTimeoutMs = 15000;
+
+std::string jsonOf(const Model& m) { return modelToJson(m).dump(); }
+
+// Every pair of drawn boxes is disjoint, and every child is below its parent.
+void checkLayout(const TreeCanvas& canvas, const Tree& tree) {
+    std::vector<std::pair<int, QRect>> boxes;
+    for (const auto& n : tree.nodes) {
+        const QRect r = canvas.nodeRect(n.id);
+        if (!r.isEmpty()) boxes.emplace_back(n.id, r);
+    }
+    QVERIFY(!boxes.empty());
+    for (size_t i = 0; i < boxes.size(); ++i)
+        for (size_t j = i + 1; j < boxes.size(); ++j)
+            QVERIFY2(!boxes[i].second.intersects(boxes[j].second),
+                     qPrintable(QStringLiteral("nodes %1 and %2 overlap").arg(boxes[i].first).arg(boxes[j].first)));
+    for (const auto& [id, r] : boxes) {
+        const TreeNode& n = tree.node(id);
+        if (n.parent < 0) continue;
+        const QRect parent = canvas.nodeRect(n.parent);
+        QVERIFY(!parent.isEmpty());
+        QVERIFY2(r.top() > parent.bottom(), qPrintable(QStringLiteral("node %1 is not below its parent").arg(id)));
+    }
+}
+
+// A random full binary tree of `leaves` leaves (layout only: no classifiers).
+Tree randomShape(int leaves, std::mt19937& rng) {
+    Tree t;
+    std::vector<int> states(static_cast<size_t>(leaves));
+    for (int i = 0; i < leaves; ++i) states[static_cast<size_t>(i)] = i + 1;
+    TreeNode root;
+    root.states = states;
+    t.nodes.push_back(root);
+    for (size_t i = 0; i < t.nodes.size(); ++i) {
+        if (t.nodes[i].states.size() < 2) continue;
+        const auto s = t.nodes[i].states;
+        std::uniform_int_distribution<size_t> cut(1, s.size() - 1);
+        const size_t k = cut(rng);
+        TreeNode a, b;
+        a.states.assign(s.begin(), s.begin() + static_cast<long>(k));
+        b.states.assign(s.begin() + static_cast<long>(k), s.end());
+        a.parent = b.parent = static_cast<int>(i);
+        t.nodes[i].positiveStates = a.states;
+        t.nodes[i].negativeStates = b.states;
+        t.nodes[i].positiveChild = static_cast<int>(t.nodes.size());
+        t.nodes[i].negativeChild = static_cast<int>(t.nodes.size()) + 1;
+        t.nodes[i].component = 0;
+        t.nodes.push_back(a);
+        t.nodes.push_back(b);
+    }
+    for (size_t i = 0; i < t.nodes.size(); ++i) t.nodes[i].id = static_cast<int>(i);
+    return t;
+}
+
+} // namespace
+
+class TestTreeEditor : public QObject {
+    Q_OBJECT
+
+    Dataset _data;
+    Model _model;
+
+    bool waitForRetrain(TreeEditorWidget& w, QSignalSpy& finished) {
+        if (!finished.wait(kRetrainTimeoutMs)) return false;
+        return !w.isRetraining() && finished.last().at(0).toBool();
+    }
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("SnapID-tests"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_widget_treeeditor"));
+        snapid::tuneAllocatorForTraining();
+        testing::SyntheticSpec spec;
+        spec.states = {1, 2, 3, 4};
+        spec.trialsPerState = 8;
+        spec.probing = true;
+        _data = testing::syntheticDataset(spec);
+        _model = trainModel(_data, TrainingSettings{});
+        QCOMPARE(int(_model.phases.size()), 3);
+        QVERIFY(_model.phase(Phase::Assembly)->tree.internalNodeCount() >= 2);
+    }
+
+    // Each test starts from default view settings (the editor restores the last phase).
+    void init() { QSettings().remove(QStringLiteral("views/treeeditor")); }
+
+    void layoutHasNoOverlapsAndChildrenBelowParents() {
+        TreeEditorWidget w;
+        w.resize(1200, 700);
+        w.setModel(_model, &_data, _model.settings);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        for (const auto& pm : _model.phases) {
+            w.setCurrentPhase(pm.phase);
+            checkLayout(*w.canvas(), pm.tree);
+        }
+        // Harder shapes than the trained trees: random trees of up to nine states, each node
+        // centred over its children.
+        std::mt19937 rng(5);
+        for (int trial = 0; trial < 40; ++trial) {
+            const Tree t = randomShape(2 + trial % 8, rng);
+            const TreeLayout l = layoutTree(t, {}, 100.0, 10.0);
+            QCOMPARE(l.nodes.size(), t.nodes.size());
+            for (size_t i = 0; i < l.nodes.size(); ++i)
+                for (size_t j = i + 1; j < l.nodes.size(); ++j)
+                    if (l.nodes[i].depth == l.nodes[j].depth)
+                        QVERIFY(std::abs(l.nodes[i].x - l.nodes[j].x) >= 110.0 - 1e-9);
+            for (const auto& n : t.nodes) {
+                if (n.isLeaf()) continue;
+                const auto* p = l.find(n.id);
+                const auto* a = l.find(n.positiveChild);
+                const auto* b = l.find(n.negativeChild);
+                QCOMPARE(a->depth, p->depth + 1);
+                QVERIFY(a->x < p->x && p->x < b->x);
+                QVERIFY(std::abs(p->x - (a->x + b->x) / 2) < 1e-9);
+            }
+        }
+        // A folded node hides its subtree.
+        const Tree t = randomShape(6, rng);
+        const TreeLayout folded = layoutTree(t, {0}, 100.0, 10.0);
+        QCOMPARE(int(folded.nodes.size()), 1);
+        QVERIFY(folded.nodes.front().folded);
+        QCOMPARE(folded.nodes.front().hiddenCount, int(t.nodes.size()) - 1);
+    }
+
+    void clickingANodeSelectsItAndListsRankedCandidates() {
+        TreeEditorWidget w;
+        w.resize(1200, 700);
+        w.setModel(_model, &_data, _model.settings);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const Tree& tree = _model.phase(Phase::Assembly)->tree;
+        const TreeNode* target = tree.internalNodes().back(); // not the root, selected by default
+        QVERIFY(target->id != 0);
+        QSignalSpy selected(&w, &TreeEditorWidget::nodeSelected);
+        const QRect r = w.canvas()->nodeRect(target->id);
+        QVERIFY(!r.isEmpty());
+        QTest::mouseClick(w.canvas(), Qt::LeftButton, {}, r.center());
+        QCOMPARE(selected.count(), 1);
+        QCOMPARE(selected.first().at(0).value<Phase>(), Phase::Assembly);
+        QCOMPARE(selected.first().at(1).toInt(), target->id);
+        QCOMPARE(w.selectedNode(), target->id);
+        const TreeNodeInspector* inspector = w.inspector();
+        QCOMPARE(inspector->candidateCount(), int(target->candidates.size()));
+        QVERIFY(inspector->candidateCount() > 1);
+        for (int row = 1; row < inspector->candidateCount(); ++row)
+            QVERIFY(inspector->candidateScore(row - 1) >= inspector->candidateScore(row));
+        QCOMPARE(inspector->currentSplitRow(), 0); // the chosen split is the best candidate
+        QVERIFY(inspector->candidateTable()->item(0, 0)->text().contains(QStringLiteral("current")));
+        // A click on empty space selects nothing new; a leaf can be selected too.
+        QTest::mouseClick(w.canvas(), Qt::LeftButton, {}, QPoint(2, w.canvas()->height() - 2));
+        QCOMPARE(selected.count(), 1);
+        const int leaf = tree.node(target->id).positiveChild;
+        QTest::mouseClick(w.canvas(), Qt::LeftButton, {}, w.canvas()->nodeRect(leaf).center());
+        QCOMPARE(selected.count(), 2);
+        QCOMPARE(inspector->candidateCount(), 0);
+    }
+
+    void everyEditUndoesToTheExactModelAndRedoes() {
+        TreeEditorWidget w;
+        w.resize(1200, 700);
+        w.setModel(_model, &_data, _model.settings);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
+        QSignalSpy edited(&w, &TreeEditorWidget::modelEdited);
+        const Tree& tree = _model.phase(Phase::Assembly)->tree;
+        const TreeNode& root = tree.root();
+
+        struct Edit {
+            const char* name;
+            std::function<bool()> start;
+            bool retrains;
+        };
+        const int moved = root.positiveStates.size() > 1 ? root.positiveStates.front() : root.negativeStates.front();
+        const std::vector<Edit> edits = {
+            {"choose candidate", [&] { return w.chooseCandidate(Phase::Assembly, 0, 1); }, true},
+            {"move state", [&] { return w.moveStateToOtherSide(Phase::Assembly, 0, moved); }, true},
+            {"lock", [&] { return w.setNodeLocked(Phase::Assembly, 0, true); }, false},
+            {"retrain subtree", [&] { return w.retrainSubtree(Phase::Assembly, 0); }, true},
+            {"collapse", [&] { return w.setSubtreeCollapsed(Phase::Assembly, 0, true); }, false},
+            {"retrain probe_px", [&] { return w.retrainSubtree(Phase::ProbePx, 0); }, true},
+        };
+        for (const Edit& e : edits) {
+            const std::string before = jsonOf(w.model());
+            const int commands = w.undoStack()->count();
+            QVERIFY2(e.start(), e.name);
+            if (e.retrains) {
+                // The work runs off the GUI thread: the call returns before the model changes.
+                QVERIFY2(w.isRetraining(), e.name);
+                QCOMPARE(w.undoStack()->count(), commands);
+                QVERIFY2(jsonOf(w.model()) == before, e.name);
+                QVERIFY2(waitForRetrain(w, finished), e.name);
+            }
+            QCOMPARE(w.undoStack()->count(), commands + 1);
+            const std::string after = jsonOf(w.model());
+            w.undoStack()->undo();
+            QVERIFY2(jsonOf(w.model()) == before, e.name);
+            w.undoStack()->redo();
+            QVERIFY2(jsonOf(w.model()) == after, e.name);
+        }
+        // The first edit really changed the root's split; undoing everything restores the model.
+        while (w.undoStack()->canUndo()) w.undoStack()->undo();
+        QVERIFY(jsonOf(w.model()) == jsonOf(_model));
+        QVERIFY(!w.isDirty());
+        QVERIFY(edited.count() > 0);
+        QVERIFY(!w.isSubtreeCollapsed(Phase::Assembly, 0));
+
+        // The usual shortcuts drive the same stack.
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        w.canvas()->setFocus();
+        QTest::keyClick(w.canvas(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QVERIFY(w.undoStack()->index() == 1);
+        const std::string chosen = jsonOf(w.model());
+        QVERIFY(chosen != jsonOf(_model));
+        QCOMPARE(w.model().phase(Phase::Assembly)->tree.root().component, root.candidates[1].component);
+        QCOMPARE(w.model().phase(Phase::Assembly)->tree.root().positiveStates, root.candidates[1].positiveStates);
+        // The forced split keeps the node's ranked alternatives for the inspector.
+        QCOMPARE(w.model().phase(Phase::Assembly)->tree.root().candidates.size(), root.candidates.size());
+        QTest::keyClick(w.canvas(), Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(jsonOf(w.model()) == jsonOf(_model));
+    }
+
+    void theInspectorsControlsDriveTheEdits() {
+        TreeEditorWidget w;
+        w.resize(1200, 700);
+        w.setModel(_model, &_data, _model.settings);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
+        const TreeNode& root = _model.phase(Phase::Assembly)->tree.root();
+        QCOMPARE(w.selectedNode(), 0);
+        TreeNodeInspector* inspector = w.inspector();
+        QPushButton* use = nullptr;
+        QCheckBox* lock = nullptr;
+        for (auto* b : inspector->findChildren<QPushButton*>())
+            if (b->text() == QStringLiteral("Use this split")) use = b;
+        for (auto* c : inspector->findChildren<QCheckBox*>())
+            if (c->text() == QStringLiteral("Lock")) lock = c;
+        QVERIFY(use && lock);
+        QVERIFY(!use->isEnabled()); // no candidate picked yet
+        inspector->candidateTable()->selectRow(2);
+        QVERIFY(use->isEnabled());
+        QTest::mouseClick(use, Qt::LeftButton);
+        QVERIFY(waitForRetrain(w, finished));
+        QCOMPARE(w.model().phase(Phase::Assembly)->tree.root().positiveStates, root.candidates[2].positiveStates);
+        QCOMPARE(inspector->currentSplitRow(), 2);
+        QTest::mouseClick(lock, Qt::LeftButton);
+        QVERIFY(w.model().phase(Phase::Assembly)->tree.root().locked);
+        QCOMPARE(w.undoStack()->count(), 2);
+        QVERIFY(w.canvas()->grab().toImage().size().isValid());
+    }
+
+    void aLockedNodeSurvivesRetraining() {
+        TreeEditorWidget w;
+        w.setModel(_model, &_data, _model.settings);
+        QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
+        const Tree& tree = _model.phase(Phase::Assembly)->tree;
+        // A node under the root with alternatives: force its second candidate, then lock it.
+        const TreeNode* node = nullptr;
+        for (const TreeNode* n : tree.internalNodes())
+            if (n->id != 0 && n->candidates.size() > 1) node = n;
+        QVERIFY(node);
+        const std::vector<int> states = node->states;
+        const SplitCandidate alternative = node->candidates[1];
+        auto find = [&](const Model& m) -> const TreeNode* {
+            for (const auto& n : m.phase(Phase::Assembly)->tree.nodes)
+                if (n.states == states) return &n;
+            return nullptr;
+        };
+        QVERIFY(w.chooseCandidate(Phase::Assembly, node->id, 1));
+        QVERIFY(waitForRetrain(w, finished));
+        QCOMPARE(find(w.model())->positiveStates, alternative.positiveStates);
+        QVERIFY(w.setNodeLocked(Phase::Assembly, find(w.model())->id, true));
+        QVERIFY(w.retrainSubtree(Phase::Assembly, 0));
+        QVERIFY(waitForRetrain(w, finished));
+        const TreeNode* kept = find(w.model());
+        QVERIFY(kept);
+        QVERIFY(kept->locked);
+        QCOMPARE(kept->component, alternative.component);
+        QCOMPARE(kept->positiveStates, alternative.positiveStates);
+        QVERIFY(kept->candidates.size() > 1); // its alternatives are still listed
+        // Without the lock, retraining goes back to the best split.
+        QVERIFY(w.setNodeLocked(Phase::Assembly, kept->id, false));
+        QVERIFY(w.retrainSubtree(Phase::Assembly, 0));
+        QVERIFY(waitForRetrain(w, finished));
+        QCOMPARE(find(w.model())->component, node->component);
+        QCOMPARE(find(w.model())->positiveStates, node->positiveStates);
+    }
+
+    void retrainingCanBeCancelled() {
+        TreeEditorWidget w;
+        w.setModel(_model, &_data, _model.settings);
+        QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
+        const std::string before = jsonOf(w.model());
+        QVERIFY(w.retrainSubtree(Phase::Assembly, 0));
+        QVERIFY(w.isRetraining());
+        QVERIFY(!w.retrainSubtree(Phase::Assembly, 0)); // one at a time
+        w.cancelRetraining();
+        QVERIFY(finished.wait(kRetrainTimeoutMs));
+        QCOMPARE(finished.last().at(0).toBool(), false);
+        QVERIFY(finished.last().at(1).toString().contains(QStringLiteral("cancelled")));
+        QCOMPARE(w.undoStack()->count(), 0);
+        QVERIFY(jsonOf(w.model()) == before);
+    }
+
+    void withoutTrainingDataOnlyLockAndCollapse() {
+        TreeEditorWidget w;
+        w.setModel(_model);
+        QVERIFY(!w.retrainUnavailableReason().isEmpty());
+        QVERIFY(!w.retrainSubtree(Phase::Assembly, 0));
+        QVERIFY(!w.chooseCandidate(Phase::Assembly, 0, 1));
+        QVERIFY(w.setNodeLocked(Phase::Assembly, 0, true));
+        QVERIFY(w.setSubtreeCollapsed(Phase::Assembly, 0, true));
+        QCOMPARE(w.undoStack()->count(), 2);
+        // Data that are not the tree's training trials are refused too.
+        testing::SyntheticSpec other;
+        other.states = {1, 2, 3, 4};
+        other.trialsPerState = 5;
+        const Dataset wrong = testing::syntheticDataset(other);
+        w.setModel(_model, &wrong, _model.settings);
+        QVERIFY(w.retrainUnavailableReason().contains(QStringLiteral("not the")));
+    }
+
+    void dirtyMarkerAndDiffAgainstTheDeployedModel() {
+        TreeEditorWidget w;
+        w.setModel(_model, &_data, _model.settings);
+        QSignalSpy dirty(&w, &TreeEditorWidget::dirtyChanged);
+        QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
+        w.setDeployedModel(_model);
+        QVERIFY(!w.isDirty());
+        QVERIFY(w.deployedDiff().isEmpty());
+        QVERIFY(w.chooseCandidate(Phase::Assembly, 0, 1));
+        QVERIFY(waitForRetrain(w, finished));
+        QVERIFY(w.isDirty());
+        QCOMPARE(dirty.count(), 1);
+        QCOMPARE(dirty.last().at(0).toBool(), true);
+        const QStringList diff = w.deployedDiff();
+        QVERIFY(!diff.isEmpty());
+        QVERIFY2(diff.first().contains(QStringLiteral("assembly #0")) && diff.first().contains(QStringLiteral("split")),
+                 qPrintable(diff.join('\n')));
+        // The structural changes name added and removed nodes (by state set) unless the new
+        // split happens to produce the same sets.
+        const auto changes = diffModels(_model, w.model());
+        QVERIFY(std::any_of(changes.begin(), changes.end(), [](const TreeNodeChange& c) {
+            return c.kind == TreeNodeChange::Kind::SplitChanged && c.nodeId == 0;
+        }));
+        // Undo: clean again, no diff.
+        w.undoStack()->undo();
+        QVERIFY(!w.isDirty());
+        QCOMPARE(dirty.last().at(0).toBool(), false);
+        QVERIFY(w.deployedDiff().isEmpty());
+        // A window that hands the edited model back (mirroring modelEdited) keeps the history.
+        QVERIFY(w.setNodeLocked(Phase::Assembly, 0, true));
+        const int commands = w.undoStack()->count();
+        w.setModel(w.model(), &_data);
+        QCOMPARE(w.undoStack()->count(), commands);
+        QVERIFY(w.isDirty());
+        w.undoStack()->undo();
+        QVERIFY(!w.isDirty());
+        // Lock is an edit too; deploying the edited model clears the marker.
+        QVERIFY(w.setNodeLocked(Phase::Assembly, 0, true));
+        QVERIFY(w.isDirty());
+        QVERIFY(w.deployedDiff().join('\n').contains(QStringLiteral("locked")));
+        w.setDeployedModel(w.model());
+        QVERIFY(!w.isDirty());
+        QVERIFY(w.deployedDiff().isEmpty());
+        // A fold is not a model edit.
+        QVERIFY(w.setSubtreeCollapsed(Phase::Assembly, 0, true));
+        QVERIFY(!w.isDirty());
+    }
+
+    void decisionPathIsHighlighted() {
+        TreeEditorWidget w;
+        w.resize(1200, 700);
+        w.setModel(_model, &_data, _model.settings);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        IdentifySettings settings;
+        settings.accuracyThreshold = 0.9;
+        const Trial& trial = _data.trials.front();
+        const Decision d = identifyTrial(_model, trial.phases, settings, trial.id);
+        QVERIFY(!d.assembly.visits.empty());
+        w.setDecision(d, settings);
+        const TreeCanvas* canvas = w.canvas();
+        const Tree& tree = _model.phase(Phase::Assembly)->tree;
+        int at = 0;
+        for (const NodeVisit& v : d.assembly.visits) {
+            QCOMPARE(v.nodeId, at);
+            QVERIFY(canvas->isOnPath(at));
+            const bool under = std::abs(v.score) <= settings.scoreThreshold || v.accuracy <= settings.accuracyThreshold;
+            QCOMPARE(canvas->isUnderThreshold(at), under);
+            QVERIFY2(canvas->pathBadge(at).contains(QString::number(v.probability, 'f', 2)), qPrintable(canvas->pathBadge(at)));
+            at = v.positiveSide ? tree.node(at).positiveChild : tree.node(at).negativeChild;
+        }
+        QVERIFY(canvas->isOnPath(at));
+        QCOMPARE(tree.node(at).leafState(), d.assembly.state);
+        // Nodes off the path are not highlighted.
+        int off = 0;
+        for (const auto& n : tree.nodes)
+            if (!canvas->isOnPath(n.id)) ++off;
+        QCOMPARE(off, int(tree.nodes.size()) - int(d.assembly.visits.size()) - 1);
+        // The highlight is drawn: the path colour (blue) at the top edge of the leaf's box.
+        const QImage image = w.canvas()->grab().toImage();
+        const QRect leafBox = canvas->nodeRect(at);
+        bool blue = false;
+        for (int y = leafBox.top() - 2; y <= leafBox.top() + 2; ++y) {
+            const QColor c = image.pixelColor(leafBox.center().x(), y);
+            blue = blue || (c.blue() > 120 && c.red() < 80);
+        }
+        QVERIFY(blue);
+        // Another phase shows its own path (or none), clearing removes it.
+        w.setCurrentPhase(Phase::ProbePx);
+        QCOMPARE(canvas->isOnPath(0), d.probePx.has_value());
+        w.clearDecision();
+        QVERIFY(!canvas->isOnPath(0));
+    }
+
+    void exportsDotSvgAndPng() {
+        TreeEditorWidget w;
+        w.setModel(_model, &_data, _model.settings);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString dot = dir.filePath(QStringLiteral("trees.dot"));
+        const QString svg = dir.filePath(QStringLiteral("tree.svg"));
+        const QString png = dir.filePath(QStringLiteral("tree.png"));
+        QString error;
+        QVERIFY2(w.exportImage(dot, &error), qPrintable(error));
+        QVERIFY2(w.exportImage(svg, &error), qPrintable(error));
+        QVERIFY2(w.exportImage(png, &error), qPrintable(error));
+        QFile dotFile(dot);
+        QVERIFY(dotFile.open(QIODevice::ReadOnly));
+        const QByteArray dotText = dotFile.readAll();
+        QVERIFY(dotText.startsWith("digraph"));
+        QVERIFY(dotText.contains("cluster_assembly") && dotText.contains("cluster_probe_nx"));
+        QFile svgFile(svg);
+        QVERIFY(svgFile.open(QIODevice::ReadOnly));
+        const QByteArray svgText = svgFile.readAll();
+        QVERIFY(svgText.contains("<svg"));
+        QVERIFY(svgText.contains("assembly tree"));
+        const QImage image(png);
+        QCOMPARE(image.size(), w.canvas()->contentSize());
+        int coloured = 0;
+        for (int y = 0; y < image.height(); y += 4)
+            for (int x = 0; x < image.width(); x += 4)
+                if (image.pixelColor(x, y) != QColor(Qt::white)) ++coloured;
+        QVERIFY(coloured > 100);
+        QVERIFY(!w.exportImage(dir.filePath(QStringLiteral("tree.xyz")), &error));
+        QVERIFY(error.contains(QStringLiteral("tree.xyz")));
+        QVERIFY(!w.exportImage(QStringLiteral("/nonexistent-dir/tree.dot"), &error));
+    }
+};
+
+QTEST_MAIN(TestTreeEditor)
+#include "tst_widget_treeeditor.moc"

@@ -1,0 +1,107 @@
+#include "treeeditor/SubtreeRetrainer.h"
+
+#include "method/Error.h"
+
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <map>
+
+namespace snapid::widgets {
+
+namespace {
+
+constexpr int kPollIntervalMs = 100;
+
+// Locked nodes regrown by rebuildSubtree come back with only their own split as candidate;
+// the alternatives they had are still valid (same node, same folds), so they are carried over.
+void keepLockedAlternatives(const Tree& before, Tree& after) {
+    std::map<std::vector<int>, const TreeNode*> old;
+    for (const auto& n : before.nodes) old[n.states] = &n;
+    for (auto& n : after.nodes) {
+        if (!n.locked || n.isLeaf() || n.candidates.size() > 1) continue;
+        const auto it = old.find(n.states);
+        if (it == old.end()) continue;
+        const TreeNode& o = *it->second;
+        if (o.component == n.component && o.positiveStates == n.positiveStates && o.candidates.size() > 1)
+            n.candidates = o.candidates;
+    }
+}
+
+} // namespace
+
+SubtreeRetrainer::SubtreeRetrainer(QObject* parent) : QObject(parent) {
+    _pollTimer.setInterval(kPollIntervalMs);
+    connect(&_pollTimer, &QTimer::timeout, this, &SubtreeRetrainer::_poll);
+    connect(&_watcher, &QFutureWatcher<RetrainResult>::finished, this, &SubtreeRetrainer::_done);
+}
+
+SubtreeRetrainer::~SubtreeRetrainer() {
+    if (_shared) _shared->cancel = true;
+    _watcher.disconnect(this);
+    _watcher.waitForFinished();
+}
+
+void SubtreeRetrainer::cancel() {
+    if (_shared) _shared->cancel = true;
+}
+
+bool SubtreeRetrainer::start(RetrainJob job) {
+    if (isRunning()) return false;
+    _busy = true;
+    _shared = std::make_shared<Shared>();
+    std::shared_ptr<Shared> shared = _shared;
+    _watcher.setFuture(QtConcurrent::run([job = std::move(job), shared]() {
+        TrainingControl control;
+        control.cancel = &shared->cancel;
+        control.threads = job.threads;
+        control.onProgress = [shared](const TrainingProgress& p) {
+            shared->candidatesDone = p.candidatesDone;
+            shared->candidatesTotal = p.candidatesTotal;
+            shared->nodeId = p.nodeId;
+            shared->nodesDone = p.nodesDone;
+        };
+        return run(job, control);
+    }));
+    _pollTimer.start();
+    return true;
+}
+
+RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl& control) {
+    RetrainResult result;
+    try {
+        if (!job.data) throw DataError("no training data for this phase");
+        Model after = job.before;
+        PhaseModel* pm = after.phase(job.phase);
+        if (!pm) throw DataError("the model has no " + std::string(phaseKey(job.phase)) + " tree");
+        TreeBuilder builder(*job.data, job.settings, control);
+        Tree tree = builder.rebuildSubtree(pm->tree, job.nodeId, job.forced);
+        keepLockedAlternatives(pm->tree, tree);
+        pm->tree = std::move(tree);
+        result.after = std::move(after);
+    } catch (const Cancelled&) {
+        result.cancelled = true;
+        result.error = QObject::tr("cancelled");
+    } catch (const std::exception& e) {
+        result.error = QString::fromStdString(e.what());
+    }
+    return result;
+}
+
+void SubtreeRetrainer::_poll() {
+    if (!_shared) return;
+    emit progressChanged(_shared->candidatesDone, _shared->candidatesTotal, _shared->nodeId, _shared->nodesDone);
+}
+
+void SubtreeRetrainer::_done() {
+    _pollTimer.stop();
+    _busy = false;
+    RetrainResult result = _watcher.result();
+    if (_shared && _shared->cancel && !result.cancelled) {
+        result = {};
+        result.cancelled = true;
+        result.error = tr("cancelled");
+    }
+    emit finished(result);
+}
+
+} // namespace snapid::widgets

@@ -1,0 +1,244 @@
+#include "treeeditor/TreeNodeInspector.h"
+
+#include "treeeditor/AccuracyScale.h"
+#include "treeeditor/TreeDiff.h"
+
+#include "method/Channel.h"
+#include "method/State.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace snapid::widgets {
+
+namespace {
+
+enum Column { RankColumn, ComponentColumn, PositiveColumn, RestColumn, Eq1Column, BalancedColumn, ColumnCount };
+
+QString channelLabel(int component) {
+    const auto label = channelInfo(component).label;
+    return QString::fromUtf8(label.data(), static_cast<qsizetype>(label.size()));
+}
+
+std::vector<int> complementOf(const std::vector<int>& all, const std::vector<int>& part) {
+    std::vector<int> rest;
+    std::set_difference(all.begin(), all.end(), part.begin(), part.end(), std::back_inserter(rest));
+    return rest;
+}
+
+} // namespace
+
+TreeNodeInspector::TreeNodeInspector(QWidget* parent) : QWidget(parent) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    _header = new QLabel(this);
+    QFont bold = _header->font();
+    bold.setBold(true);
+    bold.setPointSizeF(bold.pointSizeF() * 1.1);
+    _header->setFont(bold);
+    _details = new QLabel(this);
+    _details->setWordWrap(true);
+    _details->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(_header);
+    layout->addWidget(_details);
+
+    auto* editRow = new QHBoxLayout;
+    _lock = new QCheckBox(this);
+    _collapse = new QCheckBox(this);
+    _retrain = new QPushButton(this);
+    editRow->addWidget(_lock);
+    editRow->addWidget(_collapse);
+    editRow->addStretch();
+    editRow->addWidget(_retrain);
+    layout->addLayout(editRow);
+
+    auto* moveRow = new QHBoxLayout;
+    _moveState = new QComboBox(this);
+    _move = new QPushButton(this);
+    moveRow->addWidget(_moveState, 1);
+    moveRow->addWidget(_move);
+    layout->addLayout(moveRow);
+
+    _candidatesTitle = new QLabel(this);
+    layout->addWidget(_candidatesTitle);
+    _table = new QTableWidget(0, ColumnCount, this);
+    _table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    _table->setSelectionMode(QAbstractItemView::SingleSelection);
+    _table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    _table->verticalHeader()->setVisible(false);
+    _table->horizontalHeader()->setStretchLastSection(true);
+    _table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    layout->addWidget(_table, 1);
+    _useSplit = new QPushButton(this);
+    layout->addWidget(_useSplit, 0, Qt::AlignRight);
+    _hint = new QLabel(this);
+    _hint->setWordWrap(true);
+    _hint->setStyleSheet(QStringLiteral("color: #775500"));
+    layout->addWidget(_hint);
+
+    connect(_table, &QTableWidget::itemSelectionChanged, this, &TreeNodeInspector::_updateButtons);
+    connect(_table, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
+        if (_useSplit->isEnabled() && row != _currentRow) emit candidateChosen(row);
+    });
+    connect(_useSplit, &QPushButton::clicked, this, [this] {
+        const int row = _table->currentRow();
+        if (row >= 0) emit candidateChosen(row);
+    });
+    connect(_move, &QPushButton::clicked, this, [this] {
+        if (_moveState->currentIndex() >= 0) emit moveStateRequested(_moveState->currentData().toInt());
+    });
+    connect(_retrain, &QPushButton::clicked, this, &TreeNodeInspector::retrainRequested);
+    connect(_lock, &QCheckBox::toggled, this, &TreeNodeInspector::lockToggled);
+    connect(_collapse, &QCheckBox::toggled, this, &TreeNodeInspector::collapseToggled);
+    retranslateUi();
+    clear();
+}
+
+QSize TreeNodeInspector::sizeHint() const { return QSize(420, 520); }
+
+void TreeNodeInspector::retranslateUi() {
+    _table->setHorizontalHeaderLabels({tr("Rank"), tr("Comp."), tr("C (+)"), tr("Rest (\u2212)"), tr("eq. (1)"),
+                                       tr("Balanced")});
+    _useSplit->setText(tr("Use this split"));
+    _useSplit->setToolTip(tr("Rebuild this node's subtree with the selected candidate split"));
+    _move->setText(tr("Move to the other side"));
+    _move->setToolTip(tr("Keep the component, move the chosen state to the other child, rebuild below"));
+    _retrain->setText(tr("Retrain subtree"));
+    _retrain->setToolTip(tr("Grow this node's subtree again from the training data; locked nodes keep their split"));
+    _lock->setText(tr("Lock"));
+    _lock->setToolTip(tr("Retraining keeps this node's split"));
+    _collapse->setText(tr("Collapse"));
+    _collapse->setToolTip(tr("Hide the subtree under this node in the drawing (the model does not change)"));
+    _candidatesTitle->setText(tr("Ranked candidate splits (component \u00d7 bipartition, eq. (1) of the selection scheme)"));
+    _refresh();
+}
+
+void TreeNodeInspector::clear() {
+    _node.reset();
+    _refresh();
+}
+
+void TreeNodeInspector::showNode(Phase phase, const TreeNode& node, bool folded, bool canRetrain, bool busy) {
+    TreeNode copy = node;
+    copy.fpca.reset();
+    copy.classifier = {};
+    _node = std::move(copy);
+    _phase = phase;
+    _folded = folded;
+    _canRetrain = canRetrain;
+    _busy = busy;
+    _refresh();
+}
+
+int TreeNodeInspector::candidateCount() const { return _table->rowCount(); }
+
+double TreeNodeInspector::candidateScore(int row) const {
+    const QTableWidgetItem* item = _table->item(row, Eq1Column);
+    return item ? item->data(Qt::UserRole).toDouble() : 0.0;
+}
+
+void TreeNodeInspector::_refresh() {
+    const QSignalBlocker blockTable(_table);
+    const QSignalBlocker blockLock(_lock);
+    const QSignalBlocker blockCollapse(_collapse);
+    _table->setRowCount(0);
+    _moveState->clear();
+    _currentRow = -1;
+    if (!_node) {
+        _header->setText(tr("No node selected"));
+        _details->setText(tr("Click a node of the tree to inspect it."));
+        _lock->setChecked(false);
+        _collapse->setChecked(false);
+        _hint->clear();
+        _updateButtons();
+        return;
+    }
+    const TreeNode& n = *_node;
+    const QString phase = QString::fromLatin1(phaseKey(_phase).data(), static_cast<qsizetype>(phaseKey(_phase).size()));
+    if (n.isLeaf()) {
+        _header->setText(tr("Leaf #%1 (%2)").arg(n.id).arg(phase));
+        _details->setText(tr("State %1<br>%2 training trials reach it.")
+                              .arg(QString::fromStdString(stateLabel(n.leafState())).toHtmlEscaped())
+                              .arg(n.sampleCount()));
+    } else {
+        _header->setText(tr("Node #%1 (%2): %3").arg(n.id).arg(phase, channelLabel(n.component)));
+        const QColor c = accuracyColor(n.looAccuracy);
+        _details->setText(
+            tr("Split %1<br>LOO eq. (1) <b style=\"color:%2\">%3 %</b>, LOO balanced %4 %, selection eq. (1) %5 %<br>"
+               "%6 training trials")
+                .arg(splitText(n.component, n.positiveStates, n.negativeStates).toHtmlEscaped(), c.darker(120).name())
+                .arg(100.0 * n.looAccuracy, 0, 'f', 1)
+                .arg(100.0 * n.looBalancedAccuracy, 0, 'f', 1)
+                .arg(100.0 * n.selectionAccuracy, 0, 'f', 1)
+                .arg(n.sampleCount()));
+        _table->setRowCount(static_cast<int>(n.candidates.size()));
+        for (size_t i = 0; i < n.candidates.size(); ++i) {
+            const SplitCandidate& cand = n.candidates[i];
+            const auto rest = complementOf(n.states, cand.positiveStates);
+            const bool current = cand.component == n.component &&
+                                 (cand.positiveStates == n.positiveStates || cand.positiveStates == n.negativeStates);
+            const int row = static_cast<int>(i);
+            if (current && _currentRow < 0) _currentRow = row;
+            const QString cells[ColumnCount] = {
+                current ? tr("%1 (current)").arg(i + 1) : QString::number(i + 1),
+                channelLabel(cand.component),
+                stateSetText(cand.positiveStates),
+                stateSetText(rest),
+                QString::number(cand.eq1, 'f', 4),
+                QString::number(cand.balanced, 'f', 4),
+            };
+            for (int col = 0; col < ColumnCount; ++col) {
+                auto* item = new QTableWidgetItem(cells[col]);
+                if (col == Eq1Column) {
+                    item->setData(Qt::UserRole, cand.eq1);
+                    item->setBackground(accuracyColor(cand.eq1).lighter(150));
+                }
+                if (current) {
+                    QFont f = item->font();
+                    f.setBold(true);
+                    item->setFont(f);
+                }
+                _table->setItem(row, col, item);
+            }
+        }
+        for (int s : n.states) {
+            const bool positive = std::binary_search(n.positiveStates.begin(), n.positiveStates.end(), s);
+            // Moving the only state of a side would leave that side empty.
+            if ((positive ? n.positiveStates : n.negativeStates).size() < 2) continue;
+            _moveState->addItem(positive ? tr("state %1 (now in C, +)").arg(s) : tr("state %1 (now in the rest, \u2212)").arg(s), s);
+        }
+    }
+    _lock->setChecked(n.locked);
+    _collapse->setChecked(_folded);
+    if (!_canRetrain && !n.isLeaf())
+        _hint->setText(tr("No training data were given with this model: only lock and collapse are available."));
+    else if (_busy)
+        _hint->setText(tr("A retraining is running; edits wait until it ends."));
+    else
+        _hint->clear();
+    _updateButtons();
+}
+
+void TreeNodeInspector::_updateButtons() {
+    const bool internal = _node && !_node->isLeaf();
+    const bool edit = internal && _canRetrain && !_busy;
+    const int row = _table->currentRow();
+    _useSplit->setEnabled(edit && row >= 0 && row != _currentRow);
+    _retrain->setEnabled(edit);
+    // Moving a state must leave both sides non-empty.
+    _move->setEnabled(edit && _moveState->count() > 0);
+    _moveState->setEnabled(edit && _moveState->count() > 0);
+    _lock->setEnabled(internal && !_busy);
+    _collapse->setEnabled(internal);
+}
+
+} // namespace snapid::widgets
