@@ -16,5 +16,7 @@ int runCommand(int argc, char** argv);
 int demoCommand(int argc, char** argv);
 int plotCommand(int argc, char** argv);
 int emulateCommand(int argc, char** argv);
+int devicesCommand(int argc, char** argv);
+int collectCommand(int argc, char** argv);
 
 } // namespace snapid::cli

@@ -5,9 +5,13 @@
 
 #include "cell/RecoveryRunner.h"
 #include "cell/VirtualCell.h"
+#include "cells/CellConnection.h"
 #include "method/ModelFormat.h"
 
+#include <QCoreApplication>
+
 #include <cstdio>
+#include <string>
 #include <iostream>
 
 namespace snapid::cli {
@@ -35,7 +39,8 @@ void printStep(const RecoveryStep& s) {
 
 int runCommand(int argc, char** argv) {
     CommandLine cl("run", "--model MODEL --offset DX,DTHETA [options]",
-                   "One assembly at the start-pose offset DX (mm), DTHETA (deg about z) with online\n"
+                   "One assembly at the start-pose offset DX (mm), DTHETA (deg about z) on a cell (virtual by\n"
+                   "default, or a real or emulated one from its description) with online\n"
                    "identification and recovery: the insertion stops at the model's t_span, the assembly tree\n"
                    "identifies, both probing phases run when it is uncertain, and the recovery plan is executed\n"
                    "(state 1: continue; an error: back off, shift 1 mm / 1 deg against it, insert again), up to\n"
@@ -45,7 +50,8 @@ int runCommand(int argc, char** argv) {
                    std::vector<OptionSpec>{
                        {"model", "MODEL", "the model file (required)"},
                        {"offset", "DX,DTHETA", "start-pose offset, mm and deg (required), e.g. --offset 1.5,-0.5"},
-                       {"cell", "virtual", "the cell to run on (only the virtual cell for now; default virtual)"},
+                       {"cell", "FILE", "the cell description to run on, or virtual (default)"},
+                       {"power-on", "", "power the arm on and release its brakes first (an explicit user action)"},
                        {"retries", "N", "recovery attempts after the first insertion (default 3)"},
                        {"seed", "S", "seed of the virtual part (variation, sensor noise) (default 1)"},
                        {"no-probing", "", "decide from the assembly alone, never probe"},
@@ -58,7 +64,6 @@ int runCommand(int argc, char** argv) {
     if (!cl.has("model")) throw UsageError("--model MODEL is required");
     if (!cl.has("offset")) throw UsageError("--offset DX,DTHETA is required");
     const std::string cellKind = cl.value("cell", "virtual");
-    if (cellKind != "virtual") throw UsageError("option --cell: '" + cellKind + "' is not available (only virtual)");
     const PoseOffset offset = parseOffset(cl.value("offset"));
     RecoveryRunSettings settings;
     settings.identify = identifySettingsFrom(cl);
@@ -69,8 +74,23 @@ int runCommand(int argc, char** argv) {
     const bool json = cl.has("json");
 
     const snapid::Model model = snapid::loadModel(cl.value("model"));
-    VirtualCell cell;
-    const RecoveryRun run = runRecovery(cell.devices(), model, offset, seed, settings,
+    int qtArgc = 1;
+    QCoreApplication app(qtArgc, argv);
+    CellConnectOptions connect;
+    connect.powerOn = cl.has("power-on");
+    connect.askForNewPart = [](std::uint64_t) {
+        std::fprintf(stderr, "run: place a part in the gripper and press Enter\n");
+        std::string line;
+        if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
+    };
+    connect.askPartSeated = [] {
+        std::fprintf(stderr, "run: did the part seat? [y/n] ");
+        std::string line;
+        if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
+        return !line.empty() && (line[0] == 'y' || line[0] == 'Y');
+    };
+    const auto connection = connectCell(cellDescriptionFromArgument(cellKind), connect);
+    const RecoveryRun run = runRecovery(connection->devices(), model, offset, seed, settings,
                                         json ? std::function<void(const RecoveryStep&)>{} : printStep);
     if (json) {
         nlohmann::json out = recoveryRunJson(run);

@@ -1,17 +1,24 @@
-// snapid simulate: a virtual data-collection campaign written as a dataset folder, resumable.
+// snapid simulate / collect: a data-collection campaign (virtual cell, or a described cell) written
+// as a dataset folder, resumable.
 #include "Commands.h"
 #include "CommandLine.h"
 
 #include "cell/Campaign.h"
 #include "cell/OffsetPlan.h"
 #include "cell/VirtualCell.h"
+#include "cells/CellConnection.h"
 #include "method/Error.h"
+
+#include <QCoreApplication>
 
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
 namespace snapid::cli {
 
@@ -27,8 +34,9 @@ bool holdsSomething(const fs::path& folder) {
 const char* const kPlanOptions[] = {"plan", "range-x", "range-theta", "step-x", "step-theta", "count",
                                     "repeats", "no-probing", "seed", "part", "name", "in-order"};
 
-CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part) {
+CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part, const TrialProcedureSettings& procedure) {
     CampaignSettings s;
+    s.procedure = procedure;
     const std::string kind = cl.value("plan", "grid");
     const double rangeX = cl.number("range-x", 2.0);
     const double rangeTheta = cl.number("range-theta", 2.0);
@@ -64,23 +72,18 @@ CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part) {
     if (s.totalTrials > 0 && cl.has("repeats")) throw UsageError("--count (total trials) and --repeats exclude each other for this plan");
     s.shuffle = !cl.has("in-order");
     s.procedure.probing = !cl.has("no-probing");
-    s.name = cl.value("name", "virtual campaign");
+    s.name = cl.value("name", cl.has("cell") ? "campaign" : "virtual campaign");
     return makeCampaignPlan(s, part);
 }
 
 } // namespace
 
-int simulateCommand(int argc, char** argv) {
-    CommandLine cl(
-        "simulate", "-o DIR [options]",
-        "Runs a data-collection campaign on the virtual cell (fast mode) and writes it as a dataset\n"
-        "folder, trial by trial and atomically, with its plan in DIR/campaign.json. An interrupted\n"
-        "campaign (crash, kill, power loss) continues with --resume: no trial lost or duplicated,\n"
-        "and the data is the same as an uninterrupted run's. Progress and ETA go to stderr.\n"
-        "--count: for the random plan the number of offsets (default 81); for a grid or CSV plan the\n"
-        "total number of trials (every offset once, the rest seeded repeats; the paper: 131).",
-        {},
-        {{"output", "DIR", "the dataset folder to write (required; refused if it holds anything, unless --resume)"},
+// simulate (the virtual cell, fast) and collect (a described cell: real, emulated or virtual) share
+// one campaign command: same plan options, same dataset, same resume.
+int campaignCommand(int argc, char** argv, bool collect) {
+    const char* name = collect ? "collect" : "simulate";
+    std::vector<OptionSpec> options = {
+         {"output", "DIR", "the dataset folder to write (required; refused if it holds anything, unless --resume)"},
          {"plan", "grid|random|FILE", "offset plan: the grid, seeded random offsets, or a CSV file with the header dx_mm,dtheta_z_deg (default grid)"},
          {"range-x", "MM", "grid/random: dx in [-MM, MM] (default 2)"},
          {"range-theta", "DEG", "grid/random: dtheta_z in [-DEG, DEG] (default 2)"},
@@ -91,14 +94,40 @@ int simulateCommand(int argc, char** argv) {
          {"no-probing", "", "record the assembly phase only (the insertion runs to the end)"},
          {"in-order", "", "run the trials in plan order instead of a seeded shuffle"},
          {"seed", "S", "seed of the random plan, the order, the repeats and every trial (default 1)"},
-         {"part", "FILE", "part description JSON (default: the four-hook box)"},
          {"name", "NAME", "dataset name (default \"virtual campaign\")"},
-         {"resume", "", "continue the campaign stored in DIR (its plan; plan options must match it)"}});
+         {"resume", "", "continue the campaign stored in DIR (its plan; plan options must match it)"}};
+    if (collect) {
+        options.insert(options.begin() + 1, {"cell", "FILE", "the cell description (required; virtual for the virtual cell)"});
+        options.push_back({"power-on", "", "power the arm on and release its brakes first (an explicit user action)"});
+    } else {
+        options.insert(options.end() - 2, {"part", "FILE", "part description JSON (default: the four-hook box)"});
+    }
+    CommandLine cl(
+        name, collect ? "--cell FILE -o DIR [options]" : "-o DIR [options]",
+        collect ? "Runs the data-collection campaign of `snapid simulate` on the described cell (a UR3 with\n"
+                  "an FT300, real or emulated by `snapid emulate ur3`, or virtual) and writes it as a dataset\n"
+                  "folder, trial by trial and atomically, with its plan in DIR/campaign.json. The procedure\n"
+                  "and the safety limits are the cell description's. A safety stop, a protective stop or a\n"
+                  "lost device pauses the campaign with what was collected kept: fix the cause and continue\n"
+                  "with --resume. On a real cell the operator places each part and confirms the outcome.\n"
+                  "Progress goes to stderr."
+                : "Runs a data-collection campaign on the virtual cell (fast mode) and writes it as a dataset\n"
+                  "folder, trial by trial and atomically, with its plan in DIR/campaign.json. An interrupted\n"
+                  "campaign (crash, kill, power loss) continues with --resume: no trial lost or duplicated,\n"
+                  "and the data is the same as an uninterrupted run's. Progress and ETA go to stderr.\n"
+                  "--count: for the random plan the number of offsets (default 81); for a grid or CSV plan the\n"
+                  "total number of trials (every offset once, the rest seeded repeats; the paper: 131).",
+        {}, options);
     if (!cl.parse(argc, argv, 2)) {
         std::cout << cl.help();
         return kExitOk;
     }
     if (!cl.has("output")) throw UsageError("-o DIR is required");
+    if (collect && !cl.has("cell")) throw UsageError("--cell FILE is required (or --cell virtual)");
+    std::optional<QCoreApplication> app;
+    int qtArgc = 1;
+    if (collect) app.emplace(qtArgc, argv);
+    const CellDescription description = collect ? cellDescriptionFromArgument(cl.value("cell")) : virtualCellDescription();
     const fs::path folder = cl.value("output");
     const bool resume = cl.has("resume");
     bool planOptions = false;
@@ -111,7 +140,7 @@ int simulateCommand(int argc, char** argv) {
         if (planOptions) {
             const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part"))
                                                         : partDescriptionFromJson(plan.part, campaignPlanFile(folder).string());
-            if (campaignPlanJson(planFrom(cl, part)) != campaignPlanJson(plan))
+            if (campaignPlanJson(planFrom(cl, part, plan.procedure)) != campaignPlanJson(plan))
                 throw UsageError("the plan options differ from the campaign stored in " + campaignPlanFile(folder).string() +
                                  " (resume with the same options, or none)");
         }
@@ -119,11 +148,32 @@ int simulateCommand(int argc, char** argv) {
         if (holdsSomething(folder))
             throw snapid::DataError(folder.string() + (resume ? ": holds no campaign.json to resume"
                                                               : ": already exists and is not empty (use --resume to continue a campaign, or choose another folder)"));
-        const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part")) : PartDescription::fourHookBox();
-        plan = planFrom(cl, part);
+        const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part")) : description.part;
+        plan = planFrom(cl, part, description.procedure);
     }
 
-    VirtualCell cell(partDescriptionFromJson(plan.part, campaignPlanFile(folder).string() + ": part"));
+    std::optional<VirtualCell> virtualCell;
+    std::unique_ptr<CellConnection> connection;
+    if (collect) {
+        CellConnectOptions connect;
+        connect.powerOn = cl.has("power-on");
+        connect.askForNewPart = [](std::uint64_t seed) {
+            std::fprintf(stderr, "collect: place a new part (trial seed %llu) and press Enter\n",
+                         static_cast<unsigned long long>(seed));
+            std::string line;
+            if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
+        };
+        connect.askPartSeated = [] {
+            std::fprintf(stderr, "collect: did the part seat? [y/n] ");
+            std::string line;
+            if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
+            return !line.empty() && (line[0] == 'y' || line[0] == 'Y');
+        };
+        connection = connectCell(description, connect);
+    } else {
+        virtualCell.emplace(partDescriptionFromJson(plan.part, campaignPlanFile(folder).string() + ": part"));
+    }
+    const CellDevices devices = collect ? connection->devices() : virtualCell->devices();
     const bool tty = isatty(STDERR_FILENO) != 0;
     double lastPrinted = -1.0;
     CampaignControl control;
@@ -133,19 +183,23 @@ int simulateCommand(int argc, char** argv) {
         lastPrinted = p.elapsed_s;
         char line[200];
         if (p.eta_s)
-            std::snprintf(line, sizeof line, "simulate: %d/%d trials (%d%%), %.1f s elapsed, ETA %.1f s", p.done, p.total,
+            std::snprintf(line, sizeof line, "%s: %d/%d trials (%d%%), %.1f s elapsed, ETA %.1f s", name, p.done, p.total,
                           p.total ? 100 * p.done / p.total : 100, p.elapsed_s, *p.eta_s);
         else
-            std::snprintf(line, sizeof line, "simulate: %d/%d trials%s", p.done, p.total,
+            std::snprintf(line, sizeof line, "%s: %d/%d trials%s", name, p.done, p.total,
                           p.resumed ? " (resuming)" : "");
         std::fprintf(stderr, tty ? "\r%s\033[K%s" : "%s%s\n", line, tty && finished ? "\n" : "");
     };
-    const CampaignResult r = runCampaign(cell.devices(), folder, plan, control);
+    const CampaignResult r = runCampaign(devices, folder, plan, control);
     if (tty && r.resumed + r.written < r.total) std::fputc('\n', stderr);
     std::printf("wrote %d trials to %s in %.2f s (%d already there, %d in the plan; %s, %s)\n", r.written,
                 folder.string().c_str(), r.seconds, r.resumed, r.total, plan.planDescription.c_str(),
                 plan.procedure.probing ? "with probing" : "assembly only");
     return kExitOk;
 }
+
+int simulateCommand(int argc, char** argv) { return campaignCommand(argc, argv, false); }
+
+int collectCommand(int argc, char** argv) { return campaignCommand(argc, argv, true); }
 
 } // namespace snapid::cli

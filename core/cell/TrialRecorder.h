@@ -5,11 +5,14 @@
 #include "cell/ForceSensor.h"
 #include "method/Profile.h"
 
+#include <mutex>
+
 namespace snapid::cell {
 
 /// Subscribes to `sensor` for its lifetime. Between start(t0) and stop() it keeps the samples
 /// stamped at or after t0, with times relative to t0 and strictly increasing (a jittered stamp
-/// that does not advance is dropped). Not thread-safe: use it on the thread that runs the cell.
+/// that does not advance is dropped). Samples may arrive on the sensor's own thread (a real
+/// driver's I/O thread) while the procedure calls start()/stop() on its worker: a mutex guards both.
 class TrialRecorder {
 public:
     explicit TrialRecorder(ForceSensor& sensor);
@@ -21,15 +24,16 @@ public:
     void start(double t0_s);
     /// Ends the phase and returns its profile.
     snapid::Profile stop();
-    bool recording() const { return _active; }
+    bool recording() const;
 
     /// Largest Fz of any sample since resetPeak().
-    double peakFz_N() const { return _peakFz; }
-    void resetPeak() { _peakFz = 0.0; }
+    double peakFz_N() const;
+    void resetPeak();
 
 private:
     void take(const SensorSample& s);
 
+    mutable std::mutex _mutex;
     ForceSensor& _sensor;
     ForceSensor::Subscription _subscription = 0;
     snapid::Profile _profile;

@@ -1,7 +1,10 @@
 # snapid_cells: cell descriptions (which robot and sensor, where, procedure, safety limits) and
-# opening the devices of a described cell: the virtual cell, or a UR3 with an FT300.
+# connecting the devices of a described cell: the virtual cell, or a UR3 with an FT300.
+find_package(Qt6 REQUIRED COMPONENTS Core Network)
 add_library(snapid_cells STATIC
   CellDescription.cpp
+  EmulatedPartSupply.cpp
+  CellConnection.cpp
 )
 target_include_directories(snapid_cells PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_cells PUBLIC snapid_cell)
+target_link_libraries(snapid_cells PUBLIC snapid_cell snapid_ur3 snapid_ft300 Qt6::Core Qt6::Network)

@@ -11,7 +11,7 @@ import sys
 
 
 def help_text(snapid, command):
-    args = [snapid] + ([command] if command else []) + ["--help"]
+    args = [snapid] + (command.split() if command else []) + ["--help"]
     return subprocess.run(args, capture_output=True, text=True, check=True).stdout.rstrip("\n")
 
 
@@ -24,7 +24,7 @@ def main():
     while i < len(lines):
         line = lines[i]
         out.append(line)
-        m = re.match(r"^## `snapid (\w+)`", line)
+        m = re.match(r"^## `snapid ([\w ]+?)`", line)
         top = line.startswith("## `snapid --help`")
         if not (m or top):
             i += 1
