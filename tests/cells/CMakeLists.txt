@@ -2,3 +2,11 @@ add_executable(tst_cell_description tst_cell_description.cpp)
 target_link_libraries(tst_cell_description PRIVATE snapid_cells Qt6::Test)
 target_compile_definitions(tst_cell_description PRIVATE SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_test(NAME tst_cell_description COMMAND tst_cell_description)
+
+# End to end: the real drivers of `snapid devices/collect` against `snapid emulate ur3`.
+find_package(Qt6 REQUIRED COMPONENTS Network)
+add_executable(tst_emulated_cell tst_emulated_cell.cpp)
+target_link_libraries(tst_emulated_cell PRIVATE Qt6::Test Qt6::Network)
+target_compile_definitions(tst_emulated_cell PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
+add_dependencies(tst_emulated_cell snapid)
+add_test(NAME tst_emulated_cell COMMAND tst_emulated_cell)

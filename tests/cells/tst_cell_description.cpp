@@ -52,7 +52,8 @@ private slots:
         QCOMPARE(emulated.kind, CellKind::Ur3);
         QCOMPARE(emulated.robot.host, std::string("127.0.0.1"));
         QCOMPARE(emulated.sensor.link, SensorLink::Urcap);
-        QCOMPARE(emulated.safety.abortForce_N, SafetyLimits{}.abortForce_N); // real-cell limits
+        QCOMPARE(emulated.safety.abortForce_N, 200.0); // the virtual cell's physics: its abort limits
+        QCOMPARE(emulated.safety.maxInsertionSpeed_mm_s, SafetyLimits{}.maxInsertionSpeed_mm_s); // else real-cell ones
 
         const CellDescription lab = loadCellDescription(dir / "ur3-ft300-serial.json");
         QCOMPARE(lab.sensor.link, SensorLink::Serial);

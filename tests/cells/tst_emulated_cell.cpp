@@ -1,0 +1,183 @@
+// End to end over loopback: the real drivers (snapid devices / collect) against `snapid emulate
+// ur3`. A campaign through the emulated cell gives the in-process virtual cell's states and
+// outcomes for the same seed; killing the collecting process mid-campaign leaves the emulated arm
+// stopped (the program's heartbeat watchdog), keeps every finished trial, and --resume completes it.
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTcpSocket>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <csignal>
+
+namespace {
+
+const QString kSnapid = QStringLiteral(SNAPID_CLI);
+
+struct Emulator {
+    QProcess process;
+    QMap<QString, int> ports; // "RTDE", "secondary", "dashboard", "URCap"
+
+    bool start() {
+        process.setProgram(kSnapid);
+        process.setArguments({"emulate", "ur3", "--rtde", "0", "--secondary", "0", "--dashboard", "0", "--urcap",
+                              "0", "--powered-on", "--time-scale", "3"});
+        process.setProcessChannelMode(QProcess::SeparateChannels);
+        process.start();
+        if (!process.waitForStarted(5000)) return false;
+        QString out;
+        while (!out.contains("ready")) {
+            if (!process.waitForReadyRead(10000)) return false;
+            out += QString::fromUtf8(process.readAllStandardOutput());
+        }
+        const QRegularExpression line(R"(^\s*(?:UR3|FT300) (RTDE|secondary|dashboard|URCap)\b.*:(\d+) \(loopback only\))",
+                                      QRegularExpression::MultilineOption);
+        for (auto it = line.globalMatch(out); it.hasNext();) {
+            const auto m = it.next();
+            ports[m.captured(1)] = m.captured(2).toInt();
+        }
+        return ports.size() == 4;
+    }
+    ~Emulator() {
+        process.terminate();
+        if (!process.waitForFinished(5000)) process.kill();
+    }
+    QString dashboard(const QString& command) const {
+        QTcpSocket socket;
+        socket.connectToHost("127.0.0.1", static_cast<quint16>(ports["dashboard"]));
+        if (!socket.waitForConnected(2000)) return {};
+        auto readLine = [&] {
+            while (!socket.canReadLine())
+                if (!socket.waitForReadyRead(2000)) return QString();
+            return QString::fromUtf8(socket.readLine()).trimmed();
+        };
+        readLine();
+        socket.write((command + "\n").toUtf8());
+        return readLine();
+    }
+};
+
+QString writeCell(const QTemporaryDir& dir, const Emulator& e) {
+    // The emulated cell is the virtual cell's physics: its stiffer contact needs the virtual
+    // cell's abort limits (safety.md), as resources/cells/emulated.json documents.
+    const QJsonObject cell{{"format", "snapid-cell"},
+                           {"version", 1},
+                           {"kind", "ur3"},
+                           {"name", "emulated"},
+                           {"robot", QJsonObject{{"host", "127.0.0.1"},
+                                                 {"rtdePort", e.ports["RTDE"]},
+                                                 {"secondaryPort", e.ports["secondary"]},
+                                                 {"dashboardPort", e.ports["dashboard"]}}},
+                           {"sensor", QJsonObject{{"link", "urcap"}, {"port", e.ports["URCap"]}}},
+                           {"safety", QJsonObject{{"abortForce_N", 200}, {"abortTorque_Nm", 8}}}};
+    const QString path = dir.filePath("cell.json");
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write(QJsonDocument(cell).toJson());
+    return path;
+}
+
+struct Result {
+    int exitCode = -1;
+    QString out, err;
+};
+
+Result run(const QStringList& args, int timeout_ms = 120000) {
+    QProcess p;
+    p.start(kSnapid, args);
+    p.closeWriteChannel();
+    Result r;
+    if (!p.waitForFinished(timeout_ms)) {
+        p.kill();
+        p.waitForFinished();
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+/// id -> "state outcome" of a dataset folder.
+QMap<QString, QString> trialsOf(const QString& folder) {
+    QFile f(folder + "/dataset.json");
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    QMap<QString, QString> out;
+    for (const auto& t : QJsonDocument::fromJson(f.readAll()).object()["trials"].toArray()) {
+        const QJsonObject o = t.toObject();
+        out[o["id"].toString()] = QString::number(o["state"].toInt()) + " " + o["outcome"].toString();
+    }
+    return out;
+}
+
+const QStringList kPlan = {"--plan", "random", "--count", "3", "--seed", "5"};
+
+} // namespace
+
+class TestEmulatedCell : public QObject {
+    Q_OBJECT
+private slots:
+    void devicesReportsTheEmulatedCell() {
+        Emulator e;
+        QVERIFY(e.start());
+        QTemporaryDir dir;
+        const Result r = run({"devices", "--cell", writeCell(dir, e)});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("robot: UR3 at 127.0.0.1 (SnapID emulator)"), qPrintable(r.out));
+        QVERIFY(r.out.contains("RTDE v2 at 125 Hz"));
+        QVERIFY(r.out.contains("modes: robot RUNNING"));
+        QVERIFY(r.out.contains("zeroed wrench: Fx"));
+    }
+
+    void devicesNamesAnUnreachableRobot() {
+        QTemporaryDir dir;
+        QFile f(dir.filePath("cell.json"));
+        f.open(QIODevice::WriteOnly);
+        // Port 9 (discard) on loopback: nothing listens there.
+        f.write(R"({"format": "snapid-cell", "version": 1, "kind": "ur3",
+                    "robot": {"host": "127.0.0.1", "rtdePort": 9, "connectTimeout_ms": 500},
+                    "sensor": {"link": "urcap", "port": 9}})");
+        f.close();
+        const Result r = run({"devices", "--cell", dir.filePath("cell.json")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("127.0.0.1:9") && r.err.contains("refused"), qPrintable(r.err));
+    }
+
+    void campaignMatchesTheVirtualCellAndSurvivesAKilledApp() {
+        Emulator e;
+        QVERIFY(e.start());
+        QTemporaryDir dir;
+        const QString cell = writeCell(dir, e);
+        const QString emulated = dir.filePath("emulated");
+
+        // Kill -9 the collecting process as soon as its first trial is committed.
+        QProcess collect;
+        collect.start(kSnapid, QStringList{"collect", "--cell", cell, "-o", emulated} + kPlan);
+        QVERIFY(collect.waitForStarted());
+        QTRY_VERIFY_WITH_TIMEOUT(trialsOf(emulated).size() >= 1, 60000);
+        QTest::qWait(800); // into the next trial's motion
+        ::kill(static_cast<pid_t>(collect.processId()), SIGKILL);
+        QVERIFY(collect.waitForFinished(5000));
+        const int kept = static_cast<int>(trialsOf(emulated).size());
+        QVERIFY(kept >= 1);
+        // Nobody sends heartbeats any more: the watchdog ends the streamed motion, no program runs.
+        QTRY_COMPARE_WITH_TIMEOUT(e.dashboard("running"), QString("Program running: false"), 5000);
+
+        const Result resumed = run({"collect", "--cell", cell, "-o", emulated, "--resume"});
+        QVERIFY2(resumed.exitCode == 0, qPrintable(resumed.err));
+        QVERIFY(resumed.out.contains(QString("(%1 already there, 3 in the plan").arg(kept)));
+
+        const QString virtualCell = dir.filePath("virtual");
+        const Result simulated = run(QStringList{"simulate", "-o", virtualCell} + kPlan);
+        QVERIFY2(simulated.exitCode == 0, qPrintable(simulated.err));
+        const auto expected = trialsOf(virtualCell);
+        QCOMPARE(expected.size(), 3);
+        QCOMPARE(trialsOf(emulated), expected);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestEmulatedCell)
+#include "tst_emulated_cell.moc"
