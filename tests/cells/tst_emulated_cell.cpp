@@ -22,10 +22,13 @@ struct Emulator {
     QProcess process;
     QMap<QString, int> ports; // "RTDE", "secondary", "dashboard", "URCap"
 
-    bool start() {
+    /// `timeScale` 3 runs campaigns three times faster; the host then sees every duration shortened
+    /// (its clocks are wall clocks), which leaves states and outcomes alone but not t_span.
+    bool start(const QStringList& faults = {}, const QString& timeScale = "3") {
         process.setProgram(kSnapid);
-        process.setArguments({"emulate", "ur3", "--rtde", "0", "--secondary", "0", "--dashboard", "0", "--urcap",
-                              "0", "--powered-on", "--time-scale", "3"});
+        process.setArguments(QStringList{"emulate", "ur3", "--rtde", "0", "--secondary", "0", "--dashboard", "0",
+                                         "--urcap", "0", "--powered-on", "--time-scale", timeScale} +
+                             faults);
         process.setProcessChannelMode(QProcess::SeparateChannels);
         process.start();
         if (!process.waitForStarted(5000)) return false;
@@ -115,6 +118,15 @@ QMap<QString, QString> trialsOf(const QString& folder) {
 
 const QStringList kPlan = {"--plan", "random", "--count", "3", "--seed", "5"};
 
+/// What a recovery run did, for comparing two cells: outcome, attempts and each decision's state.
+QString recoveryOutline(const QString& json) {
+    const QJsonObject run = QJsonDocument::fromJson(json.toUtf8()).object();
+    QStringList states;
+    for (const auto& d : run["decisions"].toArray())
+        states << QString::number(d.toObject()["state"].toInt()) + (d.toObject()["probed"].toBool() ? "p" : "");
+    return run["outcome"].toString() + " after " + QString::number(run["attempts"].toInt()) + ": " + states.join(",");
+}
+
 } // namespace
 
 class TestEmulatedCell : public QObject {
@@ -176,6 +188,52 @@ private slots:
         const auto expected = trialsOf(virtualCell);
         QCOMPARE(expected.size(), 3);
         QCOMPARE(trialsOf(emulated), expected);
+    }
+
+    void recoveryRunMatchesTheVirtualCell() {
+        QTemporaryDir dir;
+        const QString training = dir.filePath("training");
+        const QString model = dir.filePath("model.json");
+        QCOMPARE(run({"simulate", "-o", training, "--count", "131"}).exitCode, 0);
+        QCOMPARE(run({"train", training, "-o", model}).exitCode, 0);
+
+        const QStringList args = {"run", "--model", model, "--offset", "1.25,0", "--seed", "3", "--json"};
+        const Result onVirtual = run(args + QStringList{"--cell", "virtual"});
+        QVERIFY2(onVirtual.exitCode == 0, qPrintable(onVirtual.err));
+        const QString expected = recoveryOutline(onVirtual.out);
+        QVERIFY2(expected.startsWith("seated after "), qPrintable(expected));
+        QVERIFY2(!expected.endsWith("after 1: 1"), "the case must need a recovery");
+
+        Emulator e;
+        QVERIFY(e.start({}, "1")); // identification needs the real t_span
+        const Result onEmulated = run(args + QStringList{"--cell", writeCell(dir, e)});
+        QVERIFY2(onEmulated.exitCode == 0, qPrintable(onEmulated.err));
+        QCOMPARE(recoveryOutline(onEmulated.out), expected);
+    }
+
+    void protectiveStopPausesTheCampaignUntilTheUserUnlocks() {
+        Emulator e;
+        QVERIFY(e.start({"--protective-stop-above", "100"})); // the first jam trips it (once per run)
+        QTemporaryDir dir;
+        const QString cell = writeCell(dir, e);
+        const QString emulated = dir.filePath("emulated");
+        const Result stopped = run(QStringList{"collect", "--cell", cell, "-o", emulated} + kPlan);
+        QCOMPARE(stopped.exitCode, 1);
+        QVERIFY2(stopped.err.contains("protective stop", Qt::CaseInsensitive), qPrintable(stopped.err));
+        const int kept = static_cast<int>(trialsOf(emulated).size());
+        QVERIFY(kept < 3);
+
+        // Motion never resumes without the user: resuming while the stop is active is refused.
+        const Result refused = run({"collect", "--cell", cell, "-o", emulated, "--resume"});
+        QCOMPARE(refused.exitCode, 1);
+        QCOMPARE(static_cast<int>(trialsOf(emulated).size()), kept);
+
+        QCOMPARE(e.dashboard("unlock protective stop"), QString("Protective stop releasing"));
+        const Result resumed = run({"collect", "--cell", cell, "-o", emulated, "--resume"});
+        QVERIFY2(resumed.exitCode == 0, qPrintable(resumed.err));
+        const QString virtualCell = dir.filePath("virtual");
+        QCOMPARE(run(QStringList{"simulate", "-o", virtualCell} + kPlan).exitCode, 0);
+        QCOMPARE(trialsOf(emulated), trialsOf(virtualCell));
     }
 };
 
