@@ -192,11 +192,12 @@ void UrcapStreamLink::_lost(const QString& what) {
 }
 
 void UrcapStreamLink::_onStalled(double silence_s) {
-    _setState(SensorLinkState::Stalled);
-    emit streamStalled(silence_s);
+    // The error text first: a receiver of streamStalled on another thread reads lastError().
     _setError(_prefix() + tr("stream stalled: no data for %1 ms (check the sensor cable on the "
                              "tool flange and the URCap)")
                               .arg(qRound(silence_s * 1000.0)));
+    _setState(SensorLinkState::Stalled);
+    emit streamStalled(silence_s);
 }
 
 } // namespace snapid::ft300

@@ -1,6 +1,7 @@
 // The serial FT300 driver against the pseudo-terminal emulator: real Modbus RTU through
 // QModbusRtuSerialClient, the binary stream through QSerialPort, faults injected at the wire.
 #include "SampleLog.h"
+#include "WrenchCompare.h"
 #include "cell/Ft300Modbus.h"
 #include "emulators/ft300/Ft300PtyEmulator.h"
 #include "ft300/Ft300SerialSensor.h"
@@ -18,7 +19,6 @@
 using namespace snapid::ft300;
 using namespace snapid::emulators;
 using snapid::cell::SensorSample;
-using Wrench = std::array<double, 6>;
 
 namespace {
 constexpr int kConnectTimeout_ms = 5000;
@@ -33,22 +33,6 @@ Ft300SerialSettings settingsFor(const QString& port) {
     return settings;
 }
 
-bool sameWrench(const Wrench& a, const Wrench& b, double tolerance = 1e-9) {
-    for (int c = 0; c < 6; ++c)
-        if (std::abs(a[c] - b[c]) > tolerance)
-            return false;
-    return true;
-}
-
-QString show(const Wrench& w) {
-    return QStringLiteral("(%1, %2, %3, %4, %5, %6)")
-        .arg(w[0])
-        .arg(w[1])
-        .arg(w[2])
-        .arg(w[3])
-        .arg(w[4])
-        .arg(w[5]);
-}
 } // namespace
 
 class TestFt300Serial : public QObject {

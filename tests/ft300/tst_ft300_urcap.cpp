@@ -1,5 +1,6 @@
 // The URCap stream driver against the TCP emulator on loopback: values, zero, faults, reconnect.
 #include "SampleLog.h"
+#include "WrenchCompare.h"
 #include "emulators/ft300/Ft300TcpEmulator.h"
 #include "ft300/UrcapStreamSensor.h"
 
@@ -13,27 +14,10 @@
 using namespace snapid::ft300;
 using namespace snapid::emulators;
 using snapid::cell::SensorSample;
-using Wrench = std::array<double, 6>;
 
 namespace {
 constexpr int kConnectTimeout_ms = 5000;
 
-bool sameWrench(const Wrench& a, const Wrench& b, double tolerance = 1e-9) {
-    for (int c = 0; c < 6; ++c)
-        if (std::abs(a[c] - b[c]) > tolerance)
-            return false;
-    return true;
-}
-
-QString show(const Wrench& w) {
-    return QStringLiteral("(%1, %2, %3, %4, %5, %6)")
-        .arg(w[0])
-        .arg(w[1])
-        .arg(w[2])
-        .arg(w[3])
-        .arg(w[4])
-        .arg(w[5]);
-}
 } // namespace
 
 class TestFt300Urcap : public QObject {
