@@ -25,12 +25,41 @@ snapid::cell::VirtualCellOptions pacedOptions() {
 
 CellSession::CellSession(QObject* parent) : QObject(parent) {
     qRegisterMetaType<snapid::studio::TrialRunResult>();
-    _cell = std::make_unique<snapid::cell::VirtualCell>(snapid::cell::PartDescription::fourHookBox(),
-                                                        snapid::cell::VirtualCellSettings{}, pacedOptions());
+    _thread.setObjectName(QStringLiteral("snapid-cell"));
+    _worker = new QObject;
+    _worker->moveToThread(&_thread);
+    connect(&_thread, &QThread::finished, _worker, &QObject::deleteLater);
+    _thread.start();
+    openVirtualCell(snapid::cell::CellDescription{});
+}
+
+CellSession::~CellSession() {
+    stop();
+    closeCell();
+    _thread.quit();
+    _thread.wait();
+    // A connection that finished after the window went: its devices' threads end here.
+    std::lock_guard<std::mutex> lock(_mutex);
+    _incoming.reset();
+}
+
+void CellSession::openVirtualCell(const snapid::cell::CellDescription& description) {
+    snapid::cell::VirtualCellSettings settings;
+    settings.layout = snapid::cell::cellLayoutFor(description);
+    snapid::cell::VirtualCellOptions options = pacedOptions();
+    options.safety = description.safety;
+    _cell = std::make_unique<snapid::cell::VirtualCell>(description.part, settings, options);
+    _kind = Kind::Virtual;
+    _description = description;
     // The GUI thread never takes the cell's lock (a busy worker could hold it for long): the
     // worker, already holding it when a sample arrives, copies what the views need.
-    _latest = captureState(_cell->world());
-    _subscription = _cell->sensor().subscribe([this](const snapid::cell::SensorSample& sample) {
+    {
+        std::lock_guard<std::mutex> lock(_mutex);
+        _latest = captureState(_cell->world());
+        _pending.clear();
+    }
+    _sensor = &_cell->sensor();
+    _subscription = _sensor->subscribe([this](const snapid::cell::SensorSample& sample) {
         const bool capture = ++_samplesSinceCapture >= kSamplesPerCapture;
         CellSnapshot state;
         if (capture) {
@@ -46,34 +75,129 @@ CellSession::CellSession(QObject* parent) : QObject(parent) {
         }
         _latest.wrench = sample.wrench;
     });
-    _thread.setObjectName(QStringLiteral("snapid-cell"));
-    _worker = new QObject;
-    _worker->moveToThread(&_thread);
-    connect(&_thread, &QThread::finished, _worker, &QObject::deleteLater);
-    _thread.start();
 }
 
-CellSession::~CellSession() {
-    stop();
-    _thread.quit();
-    _thread.wait();
-    _cell->sensor().unsubscribe(_subscription);
+void CellSession::closeCell() {
+    if (_sensor) _sensor->unsubscribe(_subscription);
+    _sensor = nullptr;
+    if (_connection) {
+        // Made on the worker thread, where its drivers' objects live: destroyed there too.
+        QMetaObject::invokeMethod(_worker, [this] { _connection.reset(); }, Qt::BlockingQueuedConnection);
+    }
+    _cell.reset();
+}
+
+bool CellSession::openCell(const snapid::cell::CellDescription& description) {
+    if (_busy || _connecting) return false;
+    closeCell();
+    _lastError.clear();
+    if (description.kind == snapid::cell::CellKind::Virtual) {
+        openVirtualCell(description);
+        emit cellOpened();
+        return true;
+    }
+    // Until connected the session shows the described cell with nothing answering.
+    _kind = Kind::Ur3;
+    _description = description;
+    {
+        std::lock_guard<std::mutex> lock(_mutex);
+        _latest = CellSnapshot{};
+        _pending.clear();
+    }
+    _connecting = true;
+    emit connectingChanged(true);
+    QMetaObject::invokeMethod(_worker, [this, description] {
+        QString error;
+        std::unique_ptr<snapid::cell::CellConnection> connection;
+        try {
+            // The operator part supply stays unset: the emulator supplies its own parts, and on a
+            // real cell "Run one trial" then fails with the reason (the operator must place parts).
+            connection = snapid::cell::connectCell(description);
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        {
+            std::lock_guard<std::mutex> lock(_mutex);
+            _incoming = std::move(connection);
+        }
+        QMetaObject::invokeMethod(this, [this, error] { connected(error); }, Qt::QueuedConnection);
+    }, Qt::QueuedConnection);
+    return true;
+}
+
+void CellSession::connected(const QString& error) {
+    {
+        std::lock_guard<std::mutex> lock(_mutex);
+        _connection = std::move(_incoming);
+    }
+    _connecting = false;
+    emit connectingChanged(false);
+    if (!_connection) {
+        _lastError = error;
+        emit cellFailed(error);
+        return;
+    }
+    // Samples arrive on the sensor driver's I/O thread: only copied under the mutex here; the arm's
+    // state is read on the GUI thread (the driver keeps it under its own lock).
+    _sensor = &_connection->devices().sensor;
+    _subscription = _sensor->subscribe([this](const snapid::cell::SensorSample& sample) {
+        std::lock_guard<std::mutex> lock(_mutex);
+        if (_pending.size() >= kMaxPendingSamples) _pending.erase(_pending.begin(), _pending.begin() + 1000);
+        _pending.push_back(sample);
+        _latest.wrench = sample.wrench;
+    });
+    emit cellOpened();
+}
+
+snapid::cell::CellDevices CellSession::devices() {
+    return _kind == Kind::Virtual ? _cell->devices() : _connection->devices();
+}
+
+snapid::cell::SafeRobotArm& CellSession::safeArm() const {
+    return _kind == Kind::Virtual ? _cell->safeArm() : _connection->safeArm();
+}
+
+QString CellSession::robotName() const {
+    if (_kind == Kind::Virtual) return tr("virtual UR3");
+    if (_connection) return QString::fromStdString(_connection->status().robot);
+    return QString::fromStdString(_description.robot.host);
+}
+
+bool CellSession::robotConnected() const {
+    if (_kind == Kind::Virtual) return true;
+    return _connection && _connection->status().connected;
+}
+
+bool CellSession::sensorConnected() const {
+    if (_kind == Kind::Virtual) return true;
+    return _connection && _sensorRate_Hz > 0.0;
 }
 
 QString CellSession::robotMode() const {
-    if (!_busy) return tr("idle");
-    return _stopping ? tr("stopping") : tr("moving");
+    QString mode = !_busy ? tr("idle") : _stopping ? tr("stopping") : tr("moving");
+    if (_kind == Kind::Ur3 && _connection) {
+        const auto s = _connection->status();
+        if (!s.robotMode.empty()) mode += QStringLiteral(" (%1)").arg(QString::fromStdString(s.robotMode));
+    }
+    return mode;
 }
 
-bool CellSession::needsUser() const { return _cell->safeArm().needsUser(); }
+bool CellSession::needsUser() const { return hasArm() && safeArm().needsUser(); }
 
 QString CellSession::safetyMode() const {
-    if (const auto stop = _cell->safeArm().safetyStop())
-        return tr("stopped: %1").arg(QString::fromStdString(stop->reason));
-    return tr("normal");
+    if (!hasArm()) return tr("not connected");
+    QString mode = tr("normal");
+    if (const auto stop = safeArm().safetyStop()) mode = tr("stopped: %1").arg(QString::fromStdString(stop->reason));
+    if (_kind == Kind::Ur3) {
+        const auto s = _connection->status();
+        if (!s.safetyMode.empty()) mode += QStringLiteral(" (%1)").arg(QString::fromStdString(s.safetyMode));
+    }
+    return mode;
 }
 
-const snapid::cell::SafetyLimits& CellSession::safetyLimits() const { return _cell->safeArm().envelope().limits(); }
+const snapid::cell::SafetyLimits& CellSession::safetyLimits() const {
+    return hasArm() ? safeArm().envelope().limits() : _description.safety;
+}
 
 CellSnapshot CellSession::captureState(const snapid::cell::VirtualCellWorld& world) {
     CellSnapshot state;
@@ -96,13 +220,19 @@ CellSnapshot CellSession::takeSnapshot() {
         snapshot.samples.swap(_pending);
     }
     snapshot.busy = _busy;
+    if (_kind == Kind::Ur3 && _connection) {
+        const auto& arm = _connection->safeArm();
+        snapshot.jointAngles_rad = arm.jointAngles();
+        snapshot.tcp = arm.tcpPose();
+    }
 
     // The rate the samples arrive at on the wall clock, smoothed over a few snapshots.
     const qint64 now_ms = QDateTime::currentMSecsSinceEpoch();
     if (_lastSnapshot_ms >= 0 && now_ms > _lastSnapshot_ms) {
         const double rate = 1000.0 * static_cast<double>(snapshot.samples.size()) /
                             static_cast<double>(now_ms - _lastSnapshot_ms);
-        _sensorRate_Hz = snapshot.busy ? 0.8 * _sensorRate_Hz + 0.2 * rate : 0.0;
+        // The virtual cell's sensor only runs with the arm; a real one streams all the time.
+        _sensorRate_Hz = snapshot.busy || _kind == Kind::Ur3 ? 0.8 * _sensorRate_Hz + 0.2 * rate : 0.0;
     }
     _lastSnapshot_ms = now_ms;
     return snapshot;
@@ -110,6 +240,7 @@ CellSnapshot CellSession::takeSnapshot() {
 
 bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& offset, quint64 seed) {
     bool expected = false;
+    if (!hasArm() || _connecting) return false;
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
     _stopping = false;
@@ -124,7 +255,7 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
         result.id = id;
         result.offset = offset;
         try {
-            result.trial = snapid::cell::runTrial(_cell->devices(), id.toStdString(), offset, seed, {}, &_cancel);
+            result.trial = snapid::cell::runTrial(devices(), id.toStdString(), offset, seed, {}, &_cancel);
             result.end = TrialRunResult::End::Completed;
         } catch (const snapid::Cancelled&) {
             result.end = TrialRunResult::End::Stopped;
@@ -148,9 +279,11 @@ void CellSession::finish(TrialRunResult result) {
 void CellSession::stop() {
     if (_busy) _stopping = true;
     _cancel = true;            // between motions: the procedure checks it
-    _cell->safeArm().stop();   // during a motion: decelerates to rest, MoveEnd::Stopped
+    if (hasArm()) safeArm().stop(); // during a motion: decelerates to rest, MoveEnd::Stopped
 }
 
-void CellSession::acknowledgeSafetyStop() { _cell->safeArm().acknowledge(); }
+void CellSession::acknowledgeSafetyStop() {
+    if (hasArm()) safeArm().acknowledge();
+}
 
 } // namespace snapid::studio

@@ -1,5 +1,6 @@
 // The cell the Studio talks to, on its own worker thread: the virtual cell (paced to the wall
-// clock) now, the drivers' cells later. The GUI thread only takes snapshots and queues work.
+// clock, the default) or a described UR3 cell (real or emulated) connected through connectCell.
+// The GUI thread only takes snapshots and queues work.
 #pragma once
 
 #include "cell/CellTrial.h"
@@ -7,6 +8,8 @@
 #include "cell/SensorSample.h"
 #include "cell/SnapFitContact.h"
 #include "cell/TaskFrame.h"
+#include "cells/CellConnection.h"
+#include "cells/CellDescription.h"
 
 #include <QMetaType>
 #include <QObject>
@@ -49,22 +52,35 @@ struct TrialRunResult {
     std::optional<snapid::cell::RecordedTrial> trial; ///< the recorded trial when Completed
 };
 
-/// Owns the virtual cell and the thread its blocking motions run on. stop() is thread-safe and
-/// wins over everything: it cancels the running procedure and stops the arm's motion.
+/// Owns the open cell (the virtual cell or a connection to a described cell) and the thread its
+/// blocking calls run on: connecting, motions. stop() wins over everything: it cancels the running
+/// procedure and stops the arm's motion.
 class CellSession : public QObject {
     Q_OBJECT
 public:
-    enum class Kind { Virtual, Emulated, Real };
+    /// Virtual: the in-process virtual cell; Ur3: a UR3 with its FT300 (real or the emulator).
+    enum class Kind { Virtual, Ur3 };
 
     explicit CellSession(QObject* parent = nullptr);
     ~CellSession() override;
 
-    Kind kind() const { return Kind::Virtual; }
+    Kind kind() const { return _kind; }
+    /// The description of the open (or opening) cell.
+    const snapid::cell::CellDescription& description() const { return _description; }
+    /// Opens the cell: the virtual cell at once, a UR3 cell on the worker thread (seconds);
+    /// connectingChanged, then cellOpened or cellFailed follow. False while a trial runs or
+    /// another cell is connecting. The previous cell is closed first.
+    bool openCell(const snapid::cell::CellDescription& description);
+    bool isConnecting() const { return _connecting.load(); }
+    /// The last connection error (one line), empty after a successful open.
+    QString lastError() const { return _lastError; }
+    /// "virtual UR3" or the robot's model, host and whether it is the emulator.
+    QString robotName() const;
     /// True when the robot and the sensor answer (the virtual cell always does).
-    bool robotConnected() const { return true; }
-    bool sensorConnected() const { return true; }
+    bool robotConnected() const;
+    bool sensorConnected() const;
     bool isBusy() const { return _busy.load(); }
-    /// "idle", "moving" (a trial runs) or "stopping".
+    /// "idle", "moving" (a trial runs) or "stopping", with the controller's robot mode on a UR3.
     QString robotMode() const;
     /// "normal" or "stopped: REASON" while the safe arm is latched.
     QString safetyMode() const;
@@ -83,7 +99,8 @@ public:
     /// The user's acknowledgement of a latched safety stop (only on an explicit user action).
     void acknowledgeSafetyStop();
 
-    /// For workflows and tests: the cell itself (its motions belong to the worker thread).
+    /// For workflows and tests: the virtual cell (only while kind() is Virtual; its motions belong
+    /// to the worker thread).
     snapid::cell::VirtualCell& virtualCell() { return *_cell; }
 
 public slots:
@@ -94,11 +111,28 @@ signals:
     void trialStarted(const QString& id);
     void trialFinished(const snapid::studio::TrialRunResult& result);
     void busyChanged(bool busy);
+    void connectingChanged(bool connecting);
+    void cellOpened();
+    /// One line for the user: which device failed and why.
+    void cellFailed(const QString& error);
 
 private:
     void finish(TrialRunResult result);
+    void closeCell();
+    void openVirtualCell(const snapid::cell::CellDescription& description);
+    void connected(const QString& error);
+    snapid::cell::CellDevices devices();
+    snapid::cell::SafeRobotArm& safeArm() const;
+    bool hasArm() const { return _kind == Kind::Virtual ? _cell != nullptr : _connection != nullptr; }
 
-    std::unique_ptr<snapid::cell::VirtualCell> _cell;
+    Kind _kind = Kind::Virtual;
+    snapid::cell::CellDescription _description;
+    std::unique_ptr<snapid::cell::VirtualCell> _cell;            // Kind::Virtual
+    std::unique_ptr<snapid::cell::CellConnection> _connection;   // Kind::Ur3; made and destroyed on the worker
+    std::unique_ptr<snapid::cell::CellConnection> _incoming;     // handed from the worker, under _mutex
+    snapid::cell::ForceSensor* _sensor = nullptr;                // the subscribed sensor
+    std::atomic<bool> _connecting{false};
+    QString _lastError;
     QThread _thread;
     QObject* _worker = nullptr; // lives on _thread: queued calls run there
     std::atomic<bool> _busy{false};

@@ -23,6 +23,7 @@
 #include <QMessageBox>
 #include <QRandomGenerator>
 #include <QScreen>
+#include <QSignalBlocker>
 #include <QSettings>
 #include <QStandardItemModel>
 #include <QToolBar>
@@ -39,8 +40,20 @@ constexpr int kSnapshotPeriod_ms = 33; // ~30 Hz: the live views' update rate
 const char* kGeometryKey = "window/geometry";
 const char* kStateKey = "window/state";
 
-QString cellTooltipUntilDrivers() {
-    return QCoreApplication::translate("MainWindow", "Needs the UR3 and FT300 drivers, which are not built yet");
+const char* kRecentCellsKey = "cells/recent";
+constexpr int kMaxRecentCells = 8;
+// The cell selector's fixed rows; the recent cell descriptions follow them.
+constexpr int kVirtualRow = 0;
+constexpr int kDescriptionRow = 1;
+
+QStringList recentCells() { return QSettings().value(kRecentCellsKey).toStringList(); }
+
+void addRecentCell(const QString& file) {
+    QStringList files = recentCells();
+    files.removeAll(file);
+    files.prepend(file);
+    while (files.size() > kMaxRecentCells) files.removeLast();
+    QSettings().setValue(kRecentCellsKey, files);
 }
 } // namespace
 
@@ -57,6 +70,19 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
 
     _cell = new CellSession(this);
     connect(_cell, &CellSession::trialFinished, this, &MainWindow::onTrialFinished);
+    connect(_cell, &CellSession::cellOpened, this, &MainWindow::onCellOpened);
+    connect(_cell, &CellSession::cellFailed, this, [this](const QString& error) {
+        reportError(tr("Cannot connect the cell"), error);
+        _statusBar->showMessage(error);
+        _statusBar->showCell(*_cell);
+        updateCellSelector();
+    });
+    connect(_cell, &CellSession::connectingChanged, this, [this](bool connecting) {
+        _runTrial->setEnabled(!connecting && !_cell->isBusy());
+        if (connecting)
+            _statusBar->showMessage(tr("Connecting to the cell '%1'…").arg(QString::fromStdString(_cell->description().name)));
+        _statusBar->showCell(*_cell);
+    });
     connect(&_excluded, &ExcludedTrials::changed, this, &MainWindow::onExcludedChanged);
 
     _statusBar = new StudioStatusBar(this);
@@ -79,14 +105,9 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
     // Measured from the first frame on: building the window is start-up, not a blocked GUI.
     connect(this, &MainWindow::firstFrameShown, &_stallMonitor, &GuiStallMonitor::start);
 
-    if (_options.cell != QLatin1String("virtual")) {
-        if (!QFileInfo::exists(_options.cell))
-            qCWarning(lcWindow, "--cell %s: no such file; using the virtual cell", qPrintable(_options.cell));
-        else
-            qCWarning(lcWindow, "--cell %s: emulated and real cells need the drivers, not built yet; using the "
-                                "virtual cell", qPrintable(_options.cell));
-    }
-    qCInfo(lcWindow, "SnapID Studio %s started on the virtual cell", SNAPID_VERSION);
+    qCInfo(lcWindow, "SnapID Studio %s started", SNAPID_VERSION);
+    if (_options.cell != QLatin1String("virtual")) openCellDescription(_options.cell);
+    else qCInfo(lcWindow, "Cell: the virtual cell");
 }
 
 MainWindow::~MainWindow() {
@@ -138,14 +159,13 @@ void MainWindow::createActions() {
         qCInfo(lcWindow, "Safety stop acknowledged by the user");
     });
 
-    _cellGroup = new QActionGroup(this);
-    _cellVirtual = new QAction(_cellGroup);
-    _cellEmulated = new QAction(_cellGroup);
-    _cellReal = new QAction(_cellGroup);
-    for (QAction* a : {_cellVirtual, _cellEmulated, _cellReal}) a->setCheckable(true);
-    _cellVirtual->setChecked(true);
-    _cellEmulated->setEnabled(false);
-    _cellReal->setEnabled(false);
+    _cellVirtual = new QAction(this);
+    _cellVirtual->setObjectName(QStringLiteral("virtualCellAction"));
+    connect(_cellVirtual, &QAction::triggered, this, [this] { openCellDescription(QStringLiteral("virtual")); });
+    _cellDescription = new QAction(this);
+    _cellDescription->setObjectName(QStringLiteral("cellDescriptionAction"));
+    _cellDescription->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
+    connect(_cellDescription, &QAction::triggered, this, &MainWindow::chooseCellDescription);
 
     _resetLayout = new QAction(this);
     _resetLayout->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_0));
@@ -198,7 +218,10 @@ void MainWindow::createMenus() {
 
     _cellMenu = menuBar()->addMenu(QString());
     _cellMenu->setToolTipsVisible(true);
-    _cellMenu->addActions(_cellGroup->actions());
+    _cellMenu->addAction(_cellVirtual);
+    _cellMenu->addAction(_cellDescription);
+    _recentCellsMenu = _cellMenu->addMenu(QString());
+    connect(_recentCellsMenu, &QMenu::aboutToShow, this, &MainWindow::fillRecentCellsMenu);
     _cellMenu->addSeparator();
     _cellMenu->addAction(_runTrial);
     _cellMenu->addAction(_stop);
@@ -226,13 +249,14 @@ void MainWindow::createToolBar() {
     _toolBar->addSeparator();
     _cellBox = new QComboBox(_toolBar);
     _cellBox->setObjectName(QStringLiteral("cellSelector"));
-    auto* model = new QStandardItemModel(_cellBox);
-    for (int i = 0; i < 3; ++i) model->appendRow(new QStandardItem);
-    model->item(1)->setEnabled(false);
-    model->item(2)->setEnabled(false);
-    _cellBox->setModel(model);
-    _cellBox->setCurrentIndex(0);
     _toolBar->addWidget(_cellBox);
+    updateCellSelector();
+    connect(_cellBox, &QComboBox::activated, this, [this](int row) {
+        if (row == kVirtualRow) openCellDescription(QStringLiteral("virtual"));
+        else if (row == kDescriptionRow) chooseCellDescription();
+        else openCellDescription(_cellBox->itemData(row).toString());
+        updateCellSelector(); // back to the open cell until the new one connects
+    });
 }
 
 void MainWindow::arrangeDefaultLayout() {
@@ -293,17 +317,14 @@ void MainWindow::retranslateUi() {
     _acknowledge->setToolTip(tr("Clears a latched safety stop so that the arm may move again"));
     _cellVirtual->setText(tr("&Virtual Cell"));
     _cellVirtual->setToolTip(tr("The simulated UR3 and FT300 (always available)"));
-    _cellEmulated->setText(tr("&Emulated Cell"));
-    _cellReal->setText(tr("&Real Cell"));
-    for (QAction* a : {_cellEmulated, _cellReal}) a->setToolTip(cellTooltipUntilDrivers());
+    _cellDescription->setText(tr("Cell &Description…"));
+    _cellDescription->setToolTip(tr("Opens a cell description: a UR3 with its FT300, real or emulated "
+                                    "(resources/cells/emulated.json for `snapid emulate ur3`)"));
+    _recentCellsMenu->setTitle(tr("Recent C&ells"));
     _resetLayout->setText(tr("Reset &Layout"));
     _about->setText(tr("&About SnapID Studio"));
-    auto* model = static_cast<QStandardItemModel*>(_cellBox->model());
-    model->item(0)->setText(tr("Virtual cell"));
-    model->item(1)->setText(tr("Emulated cell"));
-    model->item(2)->setText(tr("Real cell"));
-    for (int i = 1; i < 3; ++i) model->item(i)->setToolTip(cellTooltipUntilDrivers());
     _cellBox->setToolTip(tr("The cell the Studio drives"));
+    updateCellSelector();
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -387,9 +408,12 @@ bool MainWindow::openProject(const QString& folder) {
     closeProject();
     _project = std::move(project);
     RecentProjects::add(QString::fromStdString(_project->folder().string()));
-    if (!_project->isVirtualCell())
-        qCWarning(lcWindow, "%s: field 'cell': '%s' needs the drivers, not built yet; using the virtual cell",
-                  _project->file().string().c_str(), _project->cell().c_str());
+    if (!_project->isVirtualCell()) {
+        // The project's cell, relative to its folder, unless --cell named one.
+        const QString cell = QDir(QString::fromStdString(_project->folder().string()))
+                                 .absoluteFilePath(QString::fromStdString(_project->cell()));
+        if (_options.cell == QLatin1String("virtual")) openCellDescription(cell);
+    }
     qCInfo(lcWindow, "Opened project '%s' (%s)", _project->name().c_str(), _project->folder().string().c_str());
     loadDocuments();
     retranslateUi();
@@ -540,10 +564,85 @@ bool MainWindow::runOneTrial() {
     return true;
 }
 
+bool MainWindow::openCellDescription(const QString& fileOrVirtual) {
+    if (_cell->isBusy() || _cell->isConnecting()) {
+        reportError(tr("Cannot change the cell"), tr("A trial is running or a cell is connecting: stop it first"));
+        return false;
+    }
+    snapid::cell::CellDescription description;
+    try {
+        description = snapid::cell::cellDescriptionFromArgument(fileOrVirtual.toStdString());
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot open the cell description"), QString::fromStdString(e.what()));
+        return false;
+    }
+    if (fileOrVirtual != QLatin1String("virtual")) addRecentCell(QFileInfo(fileOrVirtual).absoluteFilePath());
+    qCInfo(lcWindow, "Cell: opening '%s' (%s)", description.name.c_str(), qPrintable(fileOrVirtual));
+    _cellFile = fileOrVirtual;
+    const bool ok = _cell->openCell(description);
+    _statusBar->setSafetyLimits(_cell->safetyLimits());
+    _statusBar->showCell(*_cell);
+    updateCellSelector();
+    return ok;
+}
+
+void MainWindow::chooseCellDescription() {
+    const QStringList recent = recentCells();
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open a Cell Description"),
+                                                      recent.isEmpty() ? QString() : QFileInfo(recent.first()).path(),
+                                                      tr("Cell descriptions (*.json);;All files (*)"));
+    if (!file.isEmpty()) openCellDescription(file);
+}
+
+void MainWindow::fillRecentCellsMenu() {
+    _recentCellsMenu->clear();
+    for (const QString& file : recentCells())
+        _recentCellsMenu->addAction(QFileInfo(file).fileName(), this, [this, file] { openCellDescription(file); })
+            ->setToolTip(file);
+    _recentCellsMenu->setToolTipsVisible(true);
+    if (_recentCellsMenu->isEmpty()) _recentCellsMenu->addAction(tr("(none)"))->setEnabled(false);
+}
+
+void MainWindow::updateCellSelector() {
+    if (!_cellBox) return;
+    const QSignalBlocker block(_cellBox);
+    _cellBox->clear();
+    _cellBox->addItem(tr("Virtual cell"), QStringLiteral("virtual"));
+    _cellBox->addItem(tr("Cell description…"));
+    _cellBox->setItemData(kDescriptionRow, tr("Opens a cell description file (a UR3 and its FT300, real or emulated)"),
+                          Qt::ToolTipRole);
+    for (const QString& file : recentCells()) {
+        _cellBox->addItem(QFileInfo(file).completeBaseName(), file);
+        _cellBox->setItemData(_cellBox->count() - 1, file, Qt::ToolTipRole);
+    }
+    const int open = _cell->kind() == CellSession::Kind::Virtual && _cellFile == QLatin1String("virtual")
+                         ? kVirtualRow
+                         : _cellBox->findData(QFileInfo(_cellFile).absoluteFilePath());
+    _cellBox->setCurrentIndex(open >= 0 ? open : kVirtualRow);
+}
+
+void MainWindow::onCellOpened() {
+    _statusBar->setSafetyLimits(_cell->safetyLimits());
+    _statusBar->showCell(*_cell);
+    _runTrial->setEnabled(!_cell->isBusy());
+    _liveViewsNeedUpdate = true;
+    if (_cell->kind() == CellSession::Kind::Virtual) {
+        qCInfo(lcWindow, "Cell: the virtual cell");
+    } else {
+        const QString line = tr("Cell '%1' connected: %2")
+                                 .arg(QString::fromStdString(_cell->description().name), _cell->robotName());
+        qCInfo(lcWindow, "%s", qPrintable(line));
+        _statusBar->showMessage(line, 10000);
+    }
+    updateCellSelector();
+}
+
 void MainWindow::onSnapshotTimer() {
     _statusBar->showCell(*_cell);
-    // Idle cells do not move: the views get one more snapshot after a trial, then none.
-    if (!_cell->isBusy() && !_liveViewsNeedUpdate) return;
+    // Idle virtual cells do not move: the views get one more snapshot after a trial, then none. A
+    // connected UR3's sensor streams all the time.
+    const bool streaming = _cell->kind() == CellSession::Kind::Ur3 && _cell->robotConnected();
+    if (!_cell->isBusy() && !_liveViewsNeedUpdate && !streaming) return;
     _liveViewsNeedUpdate = _cell->isBusy();
     const CellSnapshot snapshot = _cell->takeSnapshot();
     for (ViewDock* d : _docks) d->showSnapshot(snapshot);

@@ -83,8 +83,11 @@ public:
 public slots:
     /// Stops the cell's arm (always enabled, Esc).
     void stopCell();
-    /// Runs one trial on the virtual cell at a random offset of the paper's grid.
+    /// Runs one trial on the open cell at a random offset of the paper's grid.
     bool runOneTrial();
+    /// Opens the cell: "virtual" or a cell description file (remembered in the recent cells). A UR3
+    /// cell connects in the background; false when the file cannot be read or the cell is busy.
+    bool openCellDescription(const QString& fileOrVirtual);
 
 signals:
     /// The window's first frame is on screen and the event loop went idle (start-up measurement).
@@ -112,6 +115,10 @@ private:
     void onSnapshotTimer();
     void onTrialFinished(const TrialRunResult& result);
     void fillRecentMenu();
+    void fillRecentCellsMenu();
+    void chooseCellDescription();
+    void updateCellSelector();
+    void onCellOpened();
     void chooseNewProject();
     void chooseOpenProject();
     void resetLayout();
@@ -159,10 +166,10 @@ private:
     QAction* _acknowledge = nullptr;
     QAction* _resetLayout = nullptr;
     QAction* _about = nullptr;
-    QActionGroup* _cellGroup = nullptr;
     QAction* _cellVirtual = nullptr;
-    QAction* _cellEmulated = nullptr;
-    QAction* _cellReal = nullptr;
+    QAction* _cellDescription = nullptr;
+    QMenu* _recentCellsMenu = nullptr;
+    QString _cellFile = QStringLiteral("virtual"); // the open cell: "virtual" or its description file
 };
 
 } // namespace snapid::studio

@@ -7,7 +7,13 @@
 #include "partviewer/PartViewerWidget.h"
 #endif
 
+#include "common/TrialSelection.h"
+
+#include <QHash>
 #include <QLabel>
+#include <QPointer>
+
+#include <optional>
 
 namespace snapid::studio {
 
@@ -18,6 +24,9 @@ public:
 #ifdef SNAPID_HAVE_PARTVIEWER
         _viewer = new snapid::widgets::partviewer::PartViewerWidget(this);
         if (!context.urdfPath.isEmpty()) _viewer->loadRobot(context.urdfPath);
+        _selection = context.selection;
+        if (_selection)
+            connect(_selection, &snapid::widgets::TrialSelection::currentChanged, this, [this] { showCurrentTrial(); });
         setView(_viewer, true);
 #else
         (void)context;
@@ -26,20 +35,47 @@ public:
         retranslateUi();
     }
 #ifdef SNAPID_HAVE_PARTVIEWER
+    void setDocuments(const snapid::Dataset* dataset, const snapid::Model*) override {
+        // Copied: the dataset may be replaced while the selection still names one of its trials.
+        _offsets.clear();
+        if (dataset)
+            for (const auto& trial : dataset->trials)
+                _offsets.insert(QString::fromStdString(trial.id), trial.offset);
+        showCurrentTrial();
+    }
     void showSnapshot(const CellSnapshot& snapshot) override {
+        _viewer->setLiveTrialRunning(snapshot.busy);
         _viewer->setJointAngles(snapshot.jointAngles_rad);
         _viewer->setPartPose(snapshot.tcp);
         _viewer->setMeasuredWrench(snapshot.wrench);
         _viewer->setHookStates(snapshot.hookStates);
     }
-    void liveTrialStarted() override { _viewer->clearMeasuredWrench(); }
+    void liveTrialStarted() override {
+        _viewer->setLiveTrialRunning(true);
+        _viewer->clearMeasuredWrench();
+    }
     bool exportImage(const QString& path) override { return _viewer->exportImage(path); }
 #endif
     void retranslateUi() override { setWindowTitle(tr("3-D view")); }
 
 private:
 #ifdef SNAPID_HAVE_PARTVIEWER
+    /// The selection's current trial as the part's pose (the dataset's offsets: dx and dθz only).
+    void showCurrentTrial() {
+        const QString id = _selection ? _selection->current() : QString();
+        const auto found = _offsets.constFind(id);
+        if (id.isEmpty() || found == _offsets.constEnd()) {
+            _viewer->showSelectedTrial({}, std::nullopt);
+            return;
+        }
+        std::optional<snapid::cell::PoseOffset> offset;
+        if (*found) offset = snapid::cell::PoseOffset{.dx_mm = (*found)->dx_mm, .dtheta_z_deg = (*found)->dtheta_z_deg};
+        _viewer->showSelectedTrial(id, offset);
+    }
+
     snapid::widgets::partviewer::PartViewerWidget* _viewer = nullptr;
+    QPointer<snapid::widgets::TrialSelection> _selection;
+    QHash<QString, std::optional<snapid::Offset>> _offsets;
 #endif
 };
 } // namespace

@@ -34,13 +34,24 @@ StudioStatusBar::StudioStatusBar(QWidget* parent) : QStatusBar(parent) {
 
 void StudioStatusBar::showCell(const CellSession& session) {
     const QString yes = tr("connected"), no = tr("disconnected");
-    const QString kind = session.kind() == CellSession::Kind::Virtual ? tr("virtual cell") : tr("cell");
-    _connection->setText(tr("%1 · robot %2 · sensor %3")
-                             .arg(kind, session.robotConnected() ? yes : no, session.sensorConnected() ? yes : no));
+    const bool isVirtual = session.kind() == CellSession::Kind::Virtual;
+    const QString cell = QString::fromStdString(session.description().name);
+    if (session.isConnecting())
+        _connection->setText(tr("cell %1 · connecting…").arg(cell));
+    else if (isVirtual)
+        _connection->setText(tr("virtual cell · robot %1 · sensor %2")
+                                 .arg(session.robotConnected() ? yes : no, session.sensorConnected() ? yes : no));
+    else
+        _connection->setText(tr("cell %1 · robot %2 %3 · sensor %4")
+                                 .arg(cell, session.robotName(), session.robotConnected() ? yes : no,
+                                      session.sensorConnected() ? yes : no));
+    _connection->setToolTip(session.lastError());
     _mode->setText(tr("Robot: %1 · Safety: %2").arg(session.robotMode(), session.safetyMode()));
     _mode->setStyleSheet(session.needsUser() ? QStringLiteral("color: #c00000; font-weight: bold;") : QString());
-    _rate->setText(session.isBusy() ? tr("Sensor: %1 Hz").arg(session.sensorRate_Hz(), 0, 'f', 0)
-                                    : tr("Sensor: idle"));
+    // The virtual cell's sensor runs with the arm; a real sensor streams all the time.
+    _rate->setText(session.isBusy() || (!isVirtual && session.sensorRate_Hz() > 0.0)
+                       ? tr("Sensor: %1 Hz").arg(session.sensorRate_Hz(), 0, 'f', 0)
+                       : tr("Sensor: idle"));
 }
 
 void StudioStatusBar::setModelVersion(const QString& version) {

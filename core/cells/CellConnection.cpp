@@ -177,6 +177,17 @@ public:
     CellDevices devices() override { return {*_safeArm, *_sensor, *_fixture}; }
     SafeRobotArm& safeArm() override { return *_safeArm; }
 
+    CellConnectionStatus status() const override {
+        const snapid::ur3::Ur3Status s = _arm->status();
+        CellConnectionStatus c;
+        c.connected = s.connected;
+        c.robot = (s.robotModel.isEmpty() ? std::string("UR") : s.robotModel.toStdString()) + " at " +
+                  _description.robot.host + (_emulated ? " (SnapID emulator)" : "");
+        c.robotMode = urRobotModeName(s.robotMode);
+        c.safetyMode = urSafetyModeName(static_cast<UrSafetyMode>(s.safetyMode));
+        return c;
+    }
+
     std::vector<std::string> describe() override {
         const snapid::ur3::Ur3Status s = _arm->status();
         std::vector<std::string> lines;

@@ -26,6 +26,14 @@ struct CellConnectOptions {
     std::function<bool()> askPartSeated;
 };
 
+/// What a status bar shows of a connected cell, as plain strings (empty: not reported).
+struct CellConnectionStatus {
+    bool connected = true;
+    std::string robot;      ///< "UR3 at 10.0.0.2 (SnapID emulator)", "virtual UR3"
+    std::string robotMode;  ///< "RUNNING", "POWER_OFF", ... (the controller's names)
+    std::string safetyMode; ///< "NORMAL", "PROTECTIVE_STOP", ...
+};
+
 /// One connected cell. devices() hands the runners the arm behind the safety envelope.
 class CellConnection {
 public:
@@ -35,6 +43,8 @@ public:
     /// What `snapid devices` prints: robot model, software version, modes, sensor identity and
     /// link, the safety limits' source; one line each.
     virtual std::vector<std::string> describe() = 0;
+    /// The robot's connection, model and modes now; cheap and callable from any thread.
+    virtual CellConnectionStatus status() const { return {true, "virtual UR3", {}, {}}; }
     const CellDescription& description() const { return _description; }
 
 protected:
