@@ -24,3 +24,7 @@ add_executable(bench_studio bench_studio.cpp)
 target_link_libraries(bench_studio PRIVATE snapid_studio_test_base)
 target_compile_definitions(bench_studio PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")
 add_dependencies(bench_studio snapid-studio)
+
+add_executable(tst_studio_cell tst_studio_cell.cpp)
+target_link_libraries(tst_studio_cell PRIVATE snapid_studio_test_base snapid_cell_emulator)
+snapid_gui_test(tst_studio_cell)

@@ -9,6 +9,7 @@
 #include <QGuiApplication>
 #include <QImage>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -53,7 +54,7 @@ constexpr PartViewerWidget::Overlay kOverlays[] = {PartViewerWidget::Overlay::Gh
 
 } // namespace
 
-PartViewerWidget::PartViewerWidget(QWidget* parent) : QWidget(parent) {
+PartViewerWidget::PartViewerWidget(QWidget* parent) : QWidget(parent), _livePose(_scene.partPose()) {
     readSettings();
     _stack = new QStackedLayout(this);
     _stack->setContentsMargins(0, 0, 0, 0);
@@ -91,6 +92,11 @@ PartViewerWidget::PartViewerWidget(QWidget* parent) : QWidget(parent) {
     }
     _stack->addWidget(_message);
     _stack->setCurrentWidget(_glView ? static_cast<QWidget*>(_glView) : _message);
+    _caption = new QLabel(this);
+    _caption->setObjectName("partViewerCaption");
+    _caption->setStyleSheet("QLabel { background: rgba(255, 255, 255, 200); padding: 3px 6px; border-radius: 3px; }");
+    _caption->setAttribute(Qt::WA_TransparentForMouseEvents);
+    _caption->hide();
 
     buildActions();
     retranslateUi();
@@ -187,7 +193,8 @@ void PartViewerWidget::loadRobot(const QString& urdfPath) {
 
 void PartViewerWidget::setCell(const snapid::cell::PartDescription& part, const snapid::cell::VirtualCellSettings& settings) {
     _scene.setPlacement(CellPlacement(part, settings));
-    sceneChanged();
+    if (_selectedOffset) applyPartPose(); // the selected trial's pose depends on the placement
+    else sceneChanged();
 }
 
 void PartViewerWidget::setJointAngles(const std::array<double, 6>& q) {
@@ -200,8 +207,54 @@ void PartViewerWidget::setPartOffset(const snapid::cell::PoseOffset& offset) {
 }
 
 void PartViewerWidget::setPartPose(const snapid::cell::TaskPose& pose) {
-    _scene.setPartPose(pose);
+    _livePose = pose;
+    applyPartPose();
+}
+
+void PartViewerWidget::showSelectedTrial(const QString& trialId,
+                                         const std::optional<snapid::cell::PoseOffset>& offset) {
+    _selectedId = trialId;
+    _selectedOffset = trialId.isEmpty() ? std::nullopt : offset;
+    applyPartPose();
+    updateCaption();
+}
+
+void PartViewerWidget::setLiveTrialRunning(bool running) {
+    if (running == _liveRunning) return;
+    _liveRunning = running;
+    applyPartPose();
+    updateCaption();
+}
+
+void PartViewerWidget::applyPartPose() {
+    const bool showSelection = !_liveRunning && _selectedOffset.has_value();
+    _scene.setPartPose(showSelection ? _scene.placement().startPose(*_selectedOffset) : _livePose);
     sceneChanged();
+}
+
+QString PartViewerWidget::caption() const { return _caption->isHidden() ? QString() : _caption->text(); }
+
+void PartViewerWidget::updateCaption() {
+    QString text;
+    if (_liveRunning && !_selectedId.isEmpty())
+        text = tr("Live trial (selected: %1)").arg(_selectedId);
+    else if (!_selectedId.isEmpty() && _selectedOffset)
+        text = tr("Trial %1: dx = %2 mm, d\u03b8z = %3\u00b0")
+                   .arg(_selectedId)
+                   .arg(_selectedOffset->dx_mm, 0, 'f', 2)
+                   .arg(_selectedOffset->dtheta_z_deg, 0, 'f', 2);
+    else if (!_selectedId.isEmpty())
+        text = tr("Trial %1: offset unknown").arg(_selectedId);
+    _caption->setText(text);
+    _caption->setHidden(text.isEmpty());
+    _caption->adjustSize();
+    _caption->raise();
+}
+
+void PartViewerWidget::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    _caption->move(8, 8);
+    _caption->raise();
 }
 
 void PartViewerWidget::setRecoveryPath(const std::vector<snapid::cell::TaskPose>& path) {

@@ -17,6 +17,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QLabel;
@@ -76,6 +77,18 @@ public:
     void setHookStates(const std::vector<snapid::cell::HookContactState>& states);
     void clearHookStates();
 
+    // ---- selection ----
+    /// The trial selected in the browser, plot or scatter: while no live trial runs, the male part
+    /// stands at the start pose of the trial's `offset` (the ghost stays at the nominal start pose)
+    /// and a caption names the trial. An empty id clears it; an absent offset shows the id only.
+    void showSelectedTrial(const QString& trialId, const std::optional<snapid::cell::PoseOffset>& offset);
+    QString selectedTrialId() const { return _selectedId; }
+    /// A live trial takes precedence over the selection: its poses (setPartPose) are shown meanwhile.
+    void setLiveTrialRunning(bool running);
+    bool liveTrialRunning() const { return _liveRunning; }
+    /// The caption over the view ("Trial t012: dx = ... ", or empty).
+    QString caption() const;
+
     // ---- view ----
     bool overlay(Overlay which) const;
     void setOverlay(Overlay which, bool on);
@@ -117,6 +130,7 @@ signals:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     struct LoadResult {
@@ -130,11 +144,18 @@ private:
     void readSettings();
     void saveOverlays() const;
     void onRobotLoaded();
+    void applyPartPose();
+    void updateCaption();
 
     PartViewerScene _scene;
     QStackedLayout* _stack = nullptr;
     PartViewerGlView* _glView = nullptr;
     QLabel* _message = nullptr;
+    QLabel* _caption = nullptr; // floats over the view's top-left corner
+    snapid::cell::TaskPose _livePose; // the last pose from the cell (setPartPose)
+    QString _selectedId;
+    std::optional<snapid::cell::PoseOffset> _selectedOffset;
+    bool _liveRunning = false;
     QString _glReason;
     OrbitCamera _fallbackCamera; // the camera's state when there is no GL view
     bool _followParts = false;

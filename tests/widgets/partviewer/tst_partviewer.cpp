@@ -202,6 +202,44 @@ private slots:
         QVERIFY(named);
     }
 
+    // The browser's current trial as the male part's pose; a live trial wins while it runs.
+    void selectionSetsThePose() {
+        PartViewerWidget w;
+        w.resize(640, 480);
+        w.show();
+        const snapid::cell::PoseOffset offset{.dx_mm = 3.0, .dtheta_z_deg = -4.0};
+        const auto selectedPose = w.scene().placement().startPose(offset);
+        const auto nominal = w.scene().placement().startPose();
+        snapid::cell::TaskPose live = nominal;
+        live.position_mm.z() -= 7.0;
+        w.setPartPose(live);
+
+        w.showSelectedTrial("t007", offset);
+        QVERIFY(w.scene().partPose().position_mm.isApprox(selectedPose.position_mm));
+        QVERIFY(w.scene().partPose().rotation.isApprox(selectedPose.rotation));
+        QVERIFY(!w.scene().partPose().position_mm.isApprox(nominal.position_mm));
+        QVERIFY(w.overlay(PartViewerWidget::Overlay::Ghost)); // the nominal start pose stays as the ghost
+        QVERIFY2(w.caption().contains("t007") && w.caption().contains("3.00"), qPrintable(w.caption()));
+        auto* caption = w.findChild<QLabel*>("partViewerCaption");
+        QVERIFY(caption && caption->isVisible());
+
+        // A live pose arriving meanwhile does not move the selected part ...
+        w.setPartPose(live);
+        QVERIFY(w.scene().partPose().position_mm.isApprox(selectedPose.position_mm));
+        // ... until a live trial runs; afterwards the selection is back.
+        w.setLiveTrialRunning(true);
+        QVERIFY(w.scene().partPose().position_mm.isApprox(live.position_mm));
+        QVERIFY(w.caption().contains("Live"));
+        w.setLiveTrialRunning(false);
+        QVERIFY(w.scene().partPose().position_mm.isApprox(selectedPose.position_mm));
+
+        // Clearing the selection returns the part to the cell's pose and hides the caption.
+        w.showSelectedTrial({}, std::nullopt);
+        QVERIFY(w.scene().partPose().position_mm.isApprox(live.position_mm));
+        QVERIFY(w.caption().isEmpty());
+        QVERIFY(!caption->isVisible());
+    }
+
     void messageInsteadOfGlWhenSwitchedOff() {
         qputenv("SNAPID_NO_OPENGL", "1");
         PartViewerWidget w;
