@@ -15,6 +15,7 @@ add_executable(snapid
   PngPlot.cpp
   EmulateCommand.cpp
   DevicesCommand.cpp
+  OperatorPrompts.cpp
 )
 find_package(Qt6 REQUIRED COMPONENTS Gui Network)
 target_link_libraries(snapid PRIVATE snapid_core snapid_cell snapid_cells snapid_cell_emulator Qt6::Gui)

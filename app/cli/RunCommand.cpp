@@ -1,6 +1,7 @@
 // snapid run: one assembly on a cell with online identification and recovery, step by step.
 #include "Commands.h"
 #include "CommandLine.h"
+#include "OperatorPrompts.h"
 #include "Options.h"
 
 #include "cell/RecoveryRunner.h"
@@ -78,17 +79,7 @@ int runCommand(int argc, char** argv) {
     QCoreApplication app(qtArgc, argv);
     CellConnectOptions connect;
     connect.powerOn = cl.has("power-on");
-    connect.askForNewPart = [](std::uint64_t) {
-        std::fprintf(stderr, "run: place a part in the gripper and press Enter\n");
-        std::string line;
-        if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
-    };
-    connect.askPartSeated = [] {
-        std::fprintf(stderr, "run: did the part seat? [y/n] ");
-        std::string line;
-        if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
-        return !line.empty() && (line[0] == 'y' || line[0] == 'Y');
-    };
+    useTerminalPartSupply(connect, "run");
     const auto connection = connectCell(cellDescriptionFromArgument(cellKind), connect);
     const RecoveryRun run = runRecovery(connection->devices(), model, offset, seed, settings,
                                         json ? std::function<void(const RecoveryStep&)>{} : printStep);

@@ -2,6 +2,7 @@
 // as a dataset folder, resumable.
 #include "Commands.h"
 #include "CommandLine.h"
+#include "OperatorPrompts.h"
 
 #include "cell/Campaign.h"
 #include "cell/OffsetPlan.h"
@@ -157,18 +158,7 @@ int campaignCommand(int argc, char** argv, bool collect) {
     if (collect) {
         CellConnectOptions connect;
         connect.powerOn = cl.has("power-on");
-        connect.askForNewPart = [](std::uint64_t seed) {
-            std::fprintf(stderr, "collect: place a new part (trial seed %llu) and press Enter\n",
-                         static_cast<unsigned long long>(seed));
-            std::string line;
-            if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
-        };
-        connect.askPartSeated = [] {
-            std::fprintf(stderr, "collect: did the part seat? [y/n] ");
-            std::string line;
-            if (!std::getline(std::cin, line)) throw ArmError("no operator input (stdin closed)");
-            return !line.empty() && (line[0] == 'y' || line[0] == 'Y');
-        };
+        useTerminalPartSupply(connect, "collect");
         connection = connectCell(description, connect);
     } else {
         virtualCell.emplace(partDescriptionFromJson(plan.part, campaignPlanFile(folder).string() + ": part"));
