@@ -9,7 +9,6 @@
 #include "method/ModelFormat.h"
 
 #include <QAction>
-#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -25,7 +24,6 @@
 #include <QScreen>
 #include <QSignalBlocker>
 #include <QSettings>
-#include <QStandardItemModel>
 #include <QToolBar>
 #include <QToolButton>
 #include <QWindow>

@@ -21,7 +21,6 @@
 #include <optional>
 
 class QAction;
-class QActionGroup;
 class QComboBox;
 class QMenu;
 
