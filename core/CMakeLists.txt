@@ -1,5 +1,6 @@
 add_subdirectory(method)
 add_subdirectory(cell)
+add_subdirectory(project)
 # Device drivers (Qt Network/SerialPort/SerialBus) and the wire-level emulators: above snapid_cell.
 foreach(dir ur3 ft300 emulators/ur3 emulators/ft300 emulators/cell cells)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -25,6 +25,7 @@ add_subdirectory(method)
 add_subdirectory(app)
 add_subdirectory(docs)
 add_subdirectory(cell)
+add_subdirectory(project)
 foreach(dir ur3 ft300 cells widgets/trialbrowser widgets/partviewer widgets/ftplot
             widgets/scorescatter widgets/treeeditor studio)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -5,7 +5,6 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)
 set(CMAKE_AUTOMOC ON)
 
 add_library(snapid_studio_lib STATIC
-  Project.cpp
   RecentProjects.cpp
   StudioCommandLine.cpp
   CellSession.cpp
@@ -22,10 +21,20 @@ add_library(snapid_studio_lib STATIC
   MessageLogDock.cpp
   Screenshot.cpp
   MainWindow.cpp
+  workflows/Workflows.cpp
 )
+# The workflows: each folder under workflows/ lists its sources in its sources.cmake
+# (appending to SNAPID_WORKFLOW_SOURCES, paths relative to this folder).
+set(SNAPID_WORKFLOW_SOURCES)
+foreach(workflow collection retrain run camera)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/workflows/${workflow}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/workflows/${workflow}/sources.cmake)
+  endif()
+endforeach()
+target_sources(snapid_studio_lib PRIVATE ${SNAPID_WORKFLOW_SOURCES})
 target_include_directories(snapid_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(snapid_studio_lib PUBLIC
-  snapid_core snapid_cell snapid_cells snapid_widget_common snapid_widget_trialbrowser Qt6::Widgets)
+  snapid_core snapid_project snapid_cell snapid_cells snapid_widget_common snapid_widget_trialbrowser Qt6::Widgets)
 
 # Each view is wired when its library exists.
 foreach(view partviewer ftplot scorescatter treeeditor)

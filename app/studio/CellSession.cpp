@@ -110,9 +110,12 @@ bool CellSession::openCell(const snapid::cell::CellDescription& description) {
         QString error;
         std::unique_ptr<snapid::cell::CellConnection> connection;
         try {
-            // The operator part supply stays unset: the emulator supplies its own parts, and on a
-            // real cell "Run one trial" then fails with the reason (the operator must place parts).
-            connection = snapid::cell::connectCell(description);
+            // The emulator supplies its own parts; a real cell asks the operator, when the
+            // Studio set a part supply, and otherwise fails a trial with the reason.
+            snapid::cell::CellConnectOptions options;
+            options.askForNewPart = _askForNewPart;
+            options.askPartSeated = _askPartSeated;
+            connection = snapid::cell::connectCell(description, options);
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }
@@ -267,6 +270,45 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
         QMetaObject::invokeMethod(this, [this, result] { finish(result); }, Qt::QueuedConnection);
     }, Qt::QueuedConnection);
     return true;
+}
+
+bool CellSession::runJob(const QString& name, CellJob job) {
+    bool expected = false;
+    if (!hasArm() || _connecting || !job) return false;
+    if (!_busy.compare_exchange_strong(expected, true)) return false;
+    _cancel = false;
+    _stopping = false;
+    emit busyChanged(true);
+    QMetaObject::invokeMethod(_worker, [this, name, job = std::move(job)] {
+        bool stopped = false;
+        QString error;
+        try {
+            job(devices(), _cancel);
+        } catch (const snapid::Cancelled&) {
+            stopped = true;
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        if (!stopped && _cancel) stopped = true; // stopped between the job's motions
+        QMetaObject::invokeMethod(this, [this, name, stopped, error] {
+            _busy = false;
+            _stopping = false;
+            emit jobFinished(name, stopped, error);
+            emit busyChanged(false);
+        }, Qt::QueuedConnection);
+    }, Qt::QueuedConnection);
+    return true;
+}
+
+void CellSession::setDisplayedOffset(const snapid::cell::PoseOffset& offset) {
+    std::lock_guard<std::mutex> lock(_mutex);
+    _latest.offset = offset;
+}
+
+void CellSession::setOperatorPartSupply(std::function<void(std::uint64_t)> askForNewPart,
+                                        std::function<bool()> askPartSeated) {
+    _askForNewPart = std::move(askForNewPart);
+    _askPartSeated = std::move(askPartSeated);
 }
 
 void CellSession::finish(TrialRunResult result) {

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -96,6 +97,22 @@ public:
     /// false) while another runs. trialStarted, then trialFinished follow on the GUI thread.
     bool runTrial(const QString& id, const snapid::cell::PoseOffset& offset, quint64 seed);
 
+    /// A workflow's work on the cell (a campaign step, a recovery run): runs on the worker thread
+    /// with the cell's devices (the arm behind the safety envelope) and the session's cancel flag,
+    /// set by stop(). It may throw: snapid::Cancelled ends it as stopped, anything else as failed.
+    using CellJob = std::function<void(const snapid::cell::CellDevices& devices, const std::atomic<bool>& cancel)>;
+    /// Queues `job` on the worker thread; false (and nothing runs) while the cell is busy,
+    /// connecting or has no arm. busyChanged(true) now; jobFinished then busyChanged(false) follow
+    /// on the GUI thread. Report progress from inside the job with queued calls to GUI objects.
+    bool runJob(const QString& name, CellJob job);
+    /// The offset the views show as the running trial's (any thread).
+    void setDisplayedOffset(const snapid::cell::PoseOffset& offset);
+
+    /// The part supply of a real cell (CellConnectOptions::askForNewPart / askPartSeated): called on
+    /// the worker thread; set before openCell(). Unset: a real cell's resetPart fails with the reason.
+    void setOperatorPartSupply(std::function<void(std::uint64_t trialSeed)> askForNewPart,
+                               std::function<bool()> askPartSeated);
+
     /// The user's acknowledgement of a latched safety stop (only on an explicit user action).
     void acknowledgeSafetyStop();
 
@@ -110,6 +127,8 @@ public slots:
 signals:
     void trialStarted(const QString& id);
     void trialFinished(const snapid::studio::TrialRunResult& result);
+    /// A runJob() job ended: `error` is empty when it completed; `stopped` when it was cancelled.
+    void jobFinished(const QString& name, bool stopped, const QString& error);
     void busyChanged(bool busy);
     void connectingChanged(bool connecting);
     void cellOpened();
@@ -125,6 +144,8 @@ private:
     snapid::cell::SafeRobotArm& safeArm() const;
     bool hasArm() const { return _kind == Kind::Virtual ? _cell != nullptr : _connection != nullptr; }
 
+    std::function<void(std::uint64_t)> _askForNewPart;
+    std::function<bool()> _askPartSeated;
     Kind _kind = Kind::Virtual;
     snapid::cell::CellDescription _description;
     std::unique_ptr<snapid::cell::VirtualCell> _cell;            // Kind::Virtual

@@ -4,6 +4,7 @@
 #include "RecentProjects.h"
 #include "StudioStatusBar.h"
 #include "ViewDocks.h"
+#include "workflows/Workflows.h"
 
 #include "cell/OffsetPlan.h"
 #include "method/ModelFormat.h"
@@ -15,6 +16,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QImage>
 #include <QLabel>
 #include <QLoggingCategory>
 #include <QMenu>
@@ -92,6 +94,7 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
     createDocks();
     createMenus();
     createToolBar();
+    installWorkflows(*this);
     arrangeDefaultLayout();
     _defaultState = saveState(kLayoutVersion);
     retranslateUi();
@@ -225,6 +228,9 @@ void MainWindow::createMenus() {
     _cellMenu->addAction(_stop);
     _cellMenu->addAction(_acknowledge);
 
+    _modelMenu = menuBar()->addMenu(QString());
+    _modelMenu->setObjectName(QStringLiteral("modelMenu"));
+
     _helpMenu = menuBar()->addMenu(QString());
     _helpMenu->addAction(_about);
 }
@@ -299,6 +305,7 @@ void MainWindow::retranslateUi() {
     _editMenu->setTitle(tr("&Edit"));
     _viewMenu->setTitle(tr("&View"));
     _cellMenu->setTitle(tr("&Cell"));
+    _modelMenu->setTitle(tr("&Model"));
     _helpMenu->setTitle(tr("&Help"));
     _toolBar->setWindowTitle(tr("Main toolbar"));
     _newProject->setText(tr("&New Project…"));
@@ -489,6 +496,48 @@ void MainWindow::loadDocuments() {
     _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
     if (_dataset)
         qCInfo(lcWindow, "Dataset '%s': %zu trials", _project->activeDataset().c_str(), _dataset->trials.size());
+}
+
+bool MainWindow::saveProject() {
+    if (!_project) return false;
+    try {
+        _project->save();
+        return true;
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot save the project"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::reloadModel() {
+    if (!_project) return false;
+    std::unique_ptr<snapid::Model> model;
+    if (!_project->activeModel().empty()) {
+        try {
+            model = std::make_unique<snapid::Model>(snapid::loadModel(_project->modelFile(_project->activeModel())));
+        } catch (const std::exception& e) {
+            reportError(tr("Cannot read the model"), QString::fromStdString(e.what()));
+            return false;
+        }
+    }
+    _model = std::move(model);
+    pushDocuments();
+    _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
+    return true;
+}
+
+void MainWindow::addWorkflowDock(QDockWidget* dock, Qt::DockWidgetArea area) {
+    addDockWidget(area, dock);
+    if (_viewMenu) _viewMenu->insertAction(_viewMenu->actions().value(_docks.size()), dock->toggleViewAction());
+}
+
+QImage MainWindow::trialSnapshot() {
+    if (_snapshotSource) {
+        QImage image = _snapshotSource();
+        if (!image.isNull()) return image;
+    }
+    if (ViewDock* viewer = dock(QStringLiteral("partViewer"))) return viewer->renderImage();
+    return {};
 }
 
 void MainWindow::pushDocuments() {

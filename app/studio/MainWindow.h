@@ -5,7 +5,7 @@
 #include "CellSession.h"
 #include "ExcludedTrials.h"
 #include "GuiStallMonitor.h"
-#include "Project.h"
+#include "project/Project.h"
 #include "StudioCommandLine.h"
 
 #include "common/TrialSelection.h"
@@ -17,14 +17,19 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
 class QAction;
 class QComboBox;
+class QDockWidget;
+class QImage;
 class QMenu;
 
 namespace snapid::studio {
+
+using snapid::project::Project;
 
 class MessageLog;
 class StudioStatusBar;
@@ -50,6 +55,12 @@ public:
     bool reloadDataset();
 
     const Project* project() const { return _project ? &*_project : nullptr; }
+    /// For workflows that change the project (active dataset or model): call saveProject() after.
+    Project* project() { return _project ? &*_project : nullptr; }
+    /// Writes project.json; errors go to the log and a dialog. False on failure.
+    bool saveProject();
+    /// Reads the project's active model again (after a deploy or rollback) and hands it to the views.
+    bool reloadModel();
     const snapid::Dataset* dataset() const { return _dataset.get(); }
     const snapid::Model* model() const { return _model.get(); }
 
@@ -65,6 +76,19 @@ public:
     /// The dock with this objectName ("trialBrowser", "partViewer", "ftPlot", "scoreScatter",
     /// "treeEditor", "messageLog"), or nullptr.
     ViewDock* dock(const QString& objectName) const;
+
+    // ---- where workflows put their actions and docks (see workflows/Workflows.h) ----
+    QMenu* cellMenu() const { return _cellMenu; }
+    QMenu* modelMenu() const { return _modelMenu; }
+    QMenu* viewMenu() const { return _viewMenu; }
+    QToolBar* mainToolBar() const { return _toolBar; }
+    /// Adds a workflow's dock (objectName set) to the window and the View menu; call it while
+    /// the workflows install (before the saved layout is restored).
+    void addWorkflowDock(QDockWidget* dock, Qt::DockWidgetArea area);
+    /// The image stored with a trial (trials/<id>.jpg): the camera's frame when a camera workflow
+    /// set a source, else the 3-D viewer's render. Null when neither can give one.
+    QImage trialSnapshot();
+    void setTrialSnapshotSource(std::function<QImage()> source) { _snapshotSource = std::move(source); }
 
     QAction* stopAction() const { return _stop; }
     QAction* runTrialAction() const { return _runTrial; }
@@ -152,7 +176,9 @@ private:
     QMenu* _editMenu = nullptr;
     QMenu* _viewMenu = nullptr;
     QMenu* _cellMenu = nullptr;
+    QMenu* _modelMenu = nullptr;
     QMenu* _helpMenu = nullptr;
+    std::function<QImage()> _snapshotSource;
     QToolBar* _toolBar = nullptr;
     QComboBox* _cellBox = nullptr;
     QAction* _newProject = nullptr;

@@ -55,6 +55,7 @@ public:
         _viewer->clearMeasuredWrench();
     }
     bool exportImage(const QString& path) override { return _viewer->exportImage(path); }
+    QImage renderImage() override { return _viewer->hasGl() ? _viewer->renderImage() : QImage(); }
 #endif
     void retranslateUi() override { setWindowTitle(tr("3-D view")); }
 

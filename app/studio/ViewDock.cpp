@@ -20,6 +20,10 @@ bool ViewDock::exportImage(const QString& path) {
     return widget() && widget()->grab().save(path);
 }
 
+QImage ViewDock::renderImage() {
+    return widget() ? widget()->grab().toImage() : QImage();
+}
+
 void ViewDock::setView(QWidget* view, bool built) {
     _built = built;
     setWidget(view);

@@ -8,6 +8,7 @@
 #include "method/Phase.h"
 
 #include <QDockWidget>
+#include <QImage>
 #include <QSet>
 #include <QString>
 #include <QStringList>
@@ -50,6 +51,9 @@ public:
     virtual void liveTrialStarted();
     /// Writes the view to an image (PNG, or SVG where the view supports it).
     virtual bool exportImage(const QString& path);
+    /// The view as an image (the 3-D viewer's render; the widget grabbed otherwise); null when
+    /// the view cannot draw (no GL context).
+    virtual QImage renderImage();
     /// The dock's title and texts in the current language.
     virtual void retranslateUi() = 0;
 

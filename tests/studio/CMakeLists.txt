@@ -4,10 +4,6 @@ add_library(snapid_studio_test_base STATIC GuiTestBase.cpp)
 target_link_libraries(snapid_studio_test_base PUBLIC snapid_studio_lib snapid_cell Qt6::Test)
 target_include_directories(snapid_studio_test_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(tst_studio_project tst_studio_project.cpp)
-target_link_libraries(tst_studio_project PRIVATE snapid_studio_lib Qt6::Test)
-add_test(NAME tst_studio_project COMMAND tst_studio_project)
-
 add_executable(tst_studio_window tst_studio_window.cpp)
 target_link_libraries(tst_studio_window PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_window)

@@ -1,6 +1,6 @@
 #include "GuiTestBase.h"
 
-#include "Project.h"
+#include "project/Project.h"
 
 #include "cell/BatchSimulation.h"
 #include "cell/PaperCampaigns.h"
@@ -71,7 +71,7 @@ const snapid::Dataset& GuiTestBase::simulatedDataset() {
 }
 
 void GuiTestBase::writeProjectWithDataset(const QString& folder, const QString& name) {
-    auto project = snapid::studio::Project::create(folder.toStdString(), name.toStdString());
+    auto project = snapid::project::Project::create(folder.toStdString(), name.toStdString());
     project.saveDataset(simulatedDataset(), "train");
     project.setActiveDataset("train");
     project.save();

@@ -4,7 +4,7 @@
 #include "GuiTestBase.h"
 
 #include "MainWindow.h"
-#include "Project.h"
+#include "project/Project.h"
 #include "ViewDock.h"
 
 #include "cell/BatchSimulation.h"
@@ -43,7 +43,7 @@ private slots:
         writeProjectWithDataset(_project, QStringLiteral("CLI project"));
         // A dataset large enough to train on (every third pattern of the paper's grid) and its
         // model, active: the scatter and the tree editor then have something to draw.
-        auto project = snapid::studio::Project::open(_project.toStdString());
+        auto project = snapid::project::Project::open(_project.toStdString());
         std::vector<snapid::cell::PlannedTrial> plan;
         const auto grid = snapid::cell::paperTrainingPlan(0);
         for (std::size_t i = 0; i < grid.size(); i += 3) plan.push_back(grid[i]);

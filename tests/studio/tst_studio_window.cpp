@@ -3,7 +3,7 @@
 #include "GuiTestBase.h"
 
 #include "MainWindow.h"
-#include "Project.h"
+#include "project/Project.h"
 #include "StudioStatusBar.h"
 #include "ViewDock.h"
 
@@ -147,7 +147,7 @@ private slots:
         QTableView* table = browser->tableView();
         const QString id = table->model()->index(2, 0).data().toString();
         const auto savedExcluded = [&] {
-            return snapid::studio::Project::open(_projectFolder.toStdString()).excludedTrials("train");
+            return snapid::project::Project::open(_projectFolder.toStdString()).excludedTrials("train");
         };
 
         clickRow(table, 2);
@@ -177,7 +177,7 @@ private slots:
     }
 
     void excludedTrialsAreReadBackFromTheProject() {
-        auto project = snapid::studio::Project::open(_projectFolder.toStdString());
+        auto project = snapid::project::Project::open(_projectFolder.toStdString());
         const std::string id = simulatedDataset().trials[4].id;
         project.setExcludedTrials("train", {id});
         project.save();

@@ -1,5 +1,5 @@
 // The project folder without a window: create, open, save, and clear errors for a bad project.json.
-#include "Project.h"
+#include "project/Project.h"
 
 #include "method/Error.h"
 
@@ -8,7 +8,7 @@
 
 #include <fstream>
 
-using snapid::studio::Project;
+using snapid::project::Project;
 namespace fs = std::filesystem;
 
 namespace {
@@ -27,7 +27,7 @@ QString openError(const fs::path& folder) {
 }
 } // namespace
 
-class TestStudioProject : public QObject {
+class TestProject : public QObject {
     Q_OBJECT
 private slots:
     void createWritesTheFolderLayout() {
@@ -135,5 +135,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestStudioProject)
-#include "tst_studio_project.moc"
+QTEST_GUILESS_MAIN(TestProject)
+#include "tst_project.moc"

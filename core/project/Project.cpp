@@ -1,4 +1,4 @@
-#include "Project.h"
+#include "project/Project.h"
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace snapid::studio {
+namespace snapid::project {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -190,4 +190,4 @@ void Project::setExcludedTrials(const std::string& dataset, const std::set<std::
         _excluded[dataset] = ids;
 }
 
-} // namespace snapid::studio
+} // namespace snapid::project

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace snapid::studio {
+namespace snapid::project {
 
 /// The project folder's layout and project.json (format "snapid-project", version 1):
 /// name, cell ("virtual" or a cell description path, relative to the folder), active dataset,
@@ -90,4 +90,4 @@ private:
     nlohmann::json _raw = nlohmann::json::object(); // unknown keys survive a save
 };
 
-} // namespace snapid::studio
+} // namespace snapid::project

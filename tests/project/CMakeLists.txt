@@ -1,0 +1,4 @@
+# The project folder and its model registry (no GUI).
+add_executable(tst_project tst_project.cpp)
+target_link_libraries(tst_project PRIVATE snapid_project Qt6::Test)
+add_test(NAME tst_project COMMAND tst_project)
