@@ -29,6 +29,7 @@ add_library(snapid_core STATIC
   Evaluation.cpp
   ReportJson.cpp
   NodeScatter.cpp
+  OffsetSuggestion.cpp
   TreeDot.cpp
   # Add each source here once it compiles (several people work on this list at once).
 )

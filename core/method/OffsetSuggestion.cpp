@@ -1,0 +1,133 @@
+#include "method/OffsetSuggestion.h"
+
+#include "method/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace snapid {
+
+namespace {
+
+constexpr int kSuccessState = 1;
+constexpr double kNeighbourRadius = 3.0;  // units: beyond it a trial's weight is negligible
+constexpr double kBoundaryRadius = 1.5;   // units: trials this close decide "near the boundary"
+
+double distanceUnits(const Offset& a, const Offset& b, const OffsetSuggestionSettings& s) {
+    const double x = (a.dx_mm - b.dx_mm) / s.unitX_mm;
+    const double t = (a.dtheta_z_deg - b.dtheta_z_deg) / s.unitTheta_deg;
+    return std::sqrt(x * x + t * t);
+}
+
+std::vector<double> gridAxis(double range, double step) {
+    std::vector<double> values;
+    const int n = static_cast<int>(std::floor(range / step + 1e-9));
+    for (int k = -n; k <= n; ++k) values.push_back(k * step);
+    return values;
+}
+
+std::string formatReason(const std::vector<std::pair<double, const TrialUncertainty*>>& contributors,
+                         double boundary, double nearest_units) {
+    std::string reason;
+    char buffer[160];
+    for (std::size_t i = 0; i < contributors.size() && i < 2; ++i) {
+        const TrialUncertainty& t = *contributors[i].second;
+        if (t.value() <= 0.05) break;
+        std::snprintf(buffer, sizeof buffer, "%s%s (margin %.2f%s%s)", reason.empty() ? "unsure near " : ", ",
+                      t.id.c_str(), t.margin, t.wrong ? ", wrong" : "", t.disagree ? ", phases disagree" : "");
+        reason += buffer;
+    }
+    if (boundary > 0.0) {
+        std::snprintf(buffer, sizeof buffer, "%ssuccess boundary, nearest trial %.1f steps away",
+                      reason.empty() ? "" : "; ", nearest_units);
+        reason += buffer;
+    }
+    return reason.empty() ? std::string("sparse coverage") : reason;
+}
+
+} // namespace
+
+std::vector<TrialUncertainty> trialUncertainties(const Model& model, const Dataset& dataset,
+                                                 const IdentifySettings& settings) {
+    std::vector<TrialUncertainty> result;
+    for (const Trial& trial : dataset.trials) {
+        if (!trial.state || !trial.offset || !trial.phases.count(Phase::Assembly)) continue;
+        const Decision d = identifyTrial(model, trial.phases, settings, trial.id);
+        TrialUncertainty u;
+        u.id = trial.id;
+        u.offset = *trial.offset;
+        double leastSure = 1.0;
+        for (const NodeVisit& v : d.assembly.visits) leastSure = std::min(leastSure, v.probability);
+        u.margin = std::clamp(2.0 * (1.0 - leastSure), 0.0, 1.0);
+        u.wrong = d.state != *trial.state;
+        u.disagree = d.probed && d.probingState && *d.probingState != d.assemblyState;
+        result.push_back(u);
+    }
+    return result;
+}
+
+std::vector<SuggestedOffset> rankOffsets(const std::vector<TrialUncertainty>& trials,
+                                         const std::vector<std::pair<Offset, int>>& labelledOffsets,
+                                         const OffsetSuggestionSettings& s) {
+    if (s.count <= 0 || s.candidateStepX_mm <= 0 || s.candidateStepTheta_deg <= 0 || s.unitX_mm <= 0 ||
+        s.unitTheta_deg <= 0 || s.rangeX_mm < 0 || s.rangeTheta_deg < 0)
+        throw std::invalid_argument("offset suggestion: count, steps and units must be positive, ranges not negative");
+    if (labelledOffsets.empty()) throw DataError("offset suggestion: the dataset has no labelled trial with an offset");
+
+    std::vector<SuggestedOffset> candidates;
+    for (double dx : gridAxis(s.rangeX_mm, s.candidateStepX_mm)) {
+        for (double dth : gridAxis(s.rangeTheta_deg, s.candidateStepTheta_deg)) {
+            const Offset c{dx, dth};
+            double weight = 0.0, weighted = 0.0;
+            std::vector<std::pair<double, const TrialUncertainty*>> contributors;
+            for (const TrialUncertainty& t : trials) {
+                const double d = distanceUnits(c, t.offset, s);
+                if (d > kNeighbourRadius) continue;
+                const double w = std::exp(-0.5 * d * d);
+                weight += w;
+                weighted += w * t.value();
+                contributors.emplace_back(w * t.value(), &t);
+            }
+            double nearest = kNeighbourRadius * 10.0;
+            bool successNear = false, errorNear = false;
+            for (const auto& [offset, state] : labelledOffsets) {
+                const double d = distanceUnits(c, offset, s);
+                nearest = std::min(nearest, d);
+                if (d <= kBoundaryRadius) (state == kSuccessState ? successNear : errorNear) = true;
+            }
+            SuggestedOffset suggestion;
+            suggestion.offset = c;
+            suggestion.uncertainty = weight > 0.0 ? weighted / weight : 0.0;
+            suggestion.boundary = successNear && errorNear ? std::min(1.0, nearest) : 0.0;
+            suggestion.score = suggestion.uncertainty + s.boundaryWeight * suggestion.boundary;
+            std::sort(contributors.begin(), contributors.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+            suggestion.reason = formatReason(contributors, suggestion.boundary, nearest);
+            candidates.push_back(std::move(suggestion));
+        }
+    }
+    // Best first; ties (equal scores) in grid order, so the result is the same on every run.
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const SuggestedOffset& a, const SuggestedOffset& b) { return a.score > b.score; });
+    std::vector<SuggestedOffset> chosen;
+    for (const SuggestedOffset& c : candidates) {
+        if (static_cast<int>(chosen.size()) >= s.count || c.score <= 0.0) break;
+        const bool spread = std::all_of(chosen.begin(), chosen.end(), [&](const SuggestedOffset& p) {
+            return distanceUnits(p.offset, c.offset, s) >= s.minSeparation;
+        });
+        if (spread) chosen.push_back(c);
+    }
+    return chosen;
+}
+
+std::vector<SuggestedOffset> suggestOffsets(const Model& model, const Dataset& dataset,
+                                            const OffsetSuggestionSettings& settings) {
+    std::vector<std::pair<Offset, int>> labelled;
+    for (const Trial& trial : dataset.trials)
+        if (trial.state && trial.offset) labelled.emplace_back(*trial.offset, *trial.state);
+    return rankOffsets(trialUncertainties(model, dataset, settings.identify), labelled, settings);
+}
+
+} // namespace snapid

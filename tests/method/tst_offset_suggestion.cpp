@@ -1,0 +1,149 @@
+// "Suggest more": the ranking of candidate offsets by the model's uncertainty and the coverage
+// of the success boundary, and the whole path from a model and a dataset.
+#include "SyntheticData.h"
+
+#include "method/Error.h"
+#include "method/OffsetSuggestion.h"
+#include "method/State.h"
+#include "method/Trainer.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace snapid;
+
+namespace {
+
+TrialUncertainty trial(const std::string& id, double dx, double dth, double margin, bool wrong = false) {
+    TrialUncertainty t;
+    t.id = id;
+    t.offset = {dx, dth};
+    t.margin = margin;
+    t.wrong = wrong;
+    return t;
+}
+
+double distance(const Offset& a, const Offset& b) {
+    return std::hypot((a.dx_mm - b.dx_mm) / 0.5, (a.dtheta_z_deg - b.dtheta_z_deg) / 0.5);
+}
+
+// The paper's 9 x 9 grid, labelled by the sign rule, every trial sure of itself.
+std::vector<TrialUncertainty> sureGrid(std::vector<std::pair<Offset, int>>& labelled) {
+    std::vector<TrialUncertainty> trials;
+    for (int i = -4; i <= 4; ++i)
+        for (int j = -4; j <= 4; ++j) {
+            const Offset o{0.5 * i, 0.5 * j};
+            trials.push_back(trial("g" + std::to_string(trials.size()), o.dx_mm, o.dtheta_z_deg, 0.0));
+            labelled.emplace_back(o, stateFromSigns((i > 0) - (i < 0), (j > 0) - (j < 0)));
+        }
+    return trials;
+}
+
+} // namespace
+
+class TestOffsetSuggestion : public QObject {
+    Q_OBJECT
+private slots:
+    void anUnsureTrialDrawsTheFirstSuggestion() {
+        std::vector<std::pair<Offset, int>> labelled;
+        std::vector<TrialUncertainty> trials = sureGrid(labelled);
+        // The trial at (1.5 mm, -1.0 deg) was decided wrongly with a coin-toss margin.
+        for (TrialUncertainty& t : trials)
+            if (t.offset.dx_mm == 1.5 && t.offset.dtheta_z_deg == -1.0) {
+                t.margin = 1.0;
+                t.wrong = true;
+            }
+        OffsetSuggestionSettings settings;
+        settings.boundaryWeight = 0.0;
+        const auto suggestions = rankOffsets(trials, labelled, settings);
+        QVERIFY(!suggestions.empty());
+        QVERIFY2(distance(suggestions.front().offset, {1.5, -1.0}) < 1.0, suggestions.front().reason.c_str());
+        QVERIFY(suggestions.front().reason.find("wrong") != std::string::npos);
+        // Best first.
+        for (std::size_t i = 1; i < suggestions.size(); ++i)
+            QVERIFY(suggestions[i - 1].score >= suggestions[i].score);
+    }
+
+    void aSparseBoundaryIsProposedWhenAllTrialsAreSure() {
+        // Success at the centre, errors two steps out: the gap between them is the boundary.
+        std::vector<std::pair<Offset, int>> labelled{{{0.0, 0.0}, 1}, {{1.0, 0.0}, 2}, {{-1.0, 0.0}, 3}};
+        std::vector<TrialUncertainty> trials;
+        for (const auto& [o, s] : labelled) trials.push_back(trial("t" + std::to_string(s), o.dx_mm, o.dtheta_z_deg, 0.0));
+        OffsetSuggestionSettings settings;
+        settings.count = 2;
+        const auto suggestions = rankOffsets(trials, labelled, settings);
+        QCOMPARE(suggestions.size(), std::size_t(2));
+        for (const SuggestedOffset& s : suggestions) {
+            QVERIFY(s.boundary > 0.0);
+            QVERIFY(s.reason.find("boundary") != std::string::npos);
+            // Between the success and an error trial, not on top of one.
+            QVERIFY(std::abs(s.offset.dx_mm) > 0.0 && std::abs(s.offset.dx_mm) < 1.0);
+        }
+        // Away from every trial: where the plane is still empty.
+        for (const SuggestedOffset& s : suggestions)
+            for (const auto& [o, state] : labelled) QVERIFY(distance(s.offset, o) > 0.9);
+    }
+
+    void proposalsSpreadAndStayInRange() {
+        std::vector<std::pair<Offset, int>> labelled;
+        std::vector<TrialUncertainty> trials = sureGrid(labelled);
+        for (TrialUncertainty& t : trials) t.margin = 0.3;
+        OffsetSuggestionSettings settings;
+        settings.count = 10;
+        settings.rangeX_mm = 1.0;
+        settings.rangeTheta_deg = 1.5;
+        const auto suggestions = rankOffsets(trials, labelled, settings);
+        QCOMPARE(suggestions.size(), std::size_t(10));
+        for (std::size_t i = 0; i < suggestions.size(); ++i) {
+            QVERIFY(std::abs(suggestions[i].offset.dx_mm) <= 1.0 + 1e-9);
+            QVERIFY(std::abs(suggestions[i].offset.dtheta_z_deg) <= 1.5 + 1e-9);
+            for (std::size_t j = 0; j < i; ++j)
+                QVERIFY(distance(suggestions[i].offset, suggestions[j].offset) >= settings.minSeparation - 1e-9);
+        }
+    }
+
+    void nothingToLearnFromGivesAClearError() {
+        QVERIFY_THROWS_EXCEPTION(DataError, rankOffsets({}, {}, {}));
+        OffsetSuggestionSettings bad;
+        bad.candidateStepX_mm = 0.0;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, rankOffsets({}, {{{0, 0}, 1}}, bad));
+    }
+
+    void fromAModelAndADataset() {
+        // A synthetic dataset with offsets that follow each state's signs, and a model of it.
+        testing::SyntheticSpec spec;
+        spec.trialsPerState = 6;
+        spec.probing = false;
+        Dataset dataset = testing::syntheticDataset(spec);
+        int k = 0;
+        for (Trial& t : dataset.trials) {
+            const double step = 0.5 * (1 + k++ % 3);
+            t.offset = Offset{stateDxSign(*t.state) * step, stateDthetaSign(*t.state) * step};
+        }
+        TrainingSettings settings;
+        settings.tSpanSeconds = 2.0;
+        const Model model = trainModel(dataset, settings);
+        const auto uncertainties = trialUncertainties(model, dataset);
+        QCOMPARE(uncertainties.size(), dataset.trials.size());
+        for (const TrialUncertainty& u : uncertainties) {
+            QVERIFY(u.margin >= 0.0 && u.margin <= 1.0);
+            QVERIFY(!u.disagree); // no probing phases: nothing can disagree
+        }
+        OffsetSuggestionSettings suggest;
+        suggest.count = 8;
+        const auto suggestions = suggestOffsets(model, dataset, suggest);
+        QVERIFY(!suggestions.empty());
+        QVERIFY(suggestions.size() <= 8u);
+        // Deterministic: the same model and data give the same plan.
+        const auto again = suggestOffsets(model, dataset, suggest);
+        QCOMPARE(again.size(), suggestions.size());
+        for (std::size_t i = 0; i < again.size(); ++i) {
+            QCOMPARE(again[i].offset.dx_mm, suggestions[i].offset.dx_mm);
+            QCOMPARE(again[i].offset.dtheta_z_deg, suggestions[i].offset.dtheta_z_deg);
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestOffsetSuggestion)
+#include "tst_offset_suggestion.moc"
