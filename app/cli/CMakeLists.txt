@@ -8,6 +8,7 @@ add_executable(snapid
   IdentifyCommand.cpp
   EvaluateCommand.cpp
   InspectCommand.cpp
+  SuggestCommand.cpp
   SimulateCommand.cpp
   RunCommand.cpp
   DemoCommand.cpp
@@ -16,7 +17,7 @@ add_executable(snapid
   EmulateCommand.cpp
   DevicesCommand.cpp
   OperatorPrompts.cpp
+  ModelsCommand.cpp
 )
 find_package(Qt6 REQUIRED COMPONENTS Gui Network)
-target_link_libraries(snapid PRIVATE snapid_core snapid_cell snapid_cells snapid_cell_emulator Qt6::Gui)
-install(TARGETS snapid RUNTIME DESTINATION bin)
+target_link_libraries(snapid PRIVATE snapid_project snapid_core snapid_cell snapid_cells snapid_cell_emulator Qt6::Gui)

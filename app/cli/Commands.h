@@ -6,6 +6,7 @@ namespace snapid::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitDataError = 1;
 constexpr int kExitUsage = 2;
+constexpr int kExitRefused = 3; ///< snapid models deploy: the acceptance gate refused the model
 
 int trainCommand(int argc, char** argv);
 int identifyCommand(int argc, char** argv);
@@ -18,5 +19,7 @@ int plotCommand(int argc, char** argv);
 int emulateCommand(int argc, char** argv);
 int devicesCommand(int argc, char** argv);
 int collectCommand(int argc, char** argv);
+int modelsCommand(int argc, char** argv);
+int suggestCommand(int argc, char** argv);
 
 } // namespace snapid::cli

@@ -25,10 +25,12 @@ const CommandEntry kCommands[] = {
     {"identify", identifyCommand, "identify the state of every trial of a dataset with a model"},
     {"evaluate", evaluateCommand, "the paper's Tables 1-5 for a training and a validation dataset"},
     {"inspect", inspectCommand, "summarise a model file, or write its trees as Graphviz"},
+    {"suggest", suggestCommand, "offsets worth collecting next: where a model is least sure of a dataset"},
     {"simulate", simulateCommand, "a data-collection campaign on the virtual cell, written as a dataset (resumable)"},
     {"collect", collectCommand, "the campaign of simulate on a described cell (real or emulated UR3 + FT300)"},
     {"devices", devicesCommand, "connect to a described cell and print its robot, sensor and one zeroed wrench"},
     {"run", runCommand, "one assembly with identification and recovery on a cell, step by step"},
+    {"models", modelsCommand, "the project's model registry: list, active, deploy (validated, gated), rollback"},
     {"plot", plotCommand, "PNG figures: profiles by state, a node's fPCA scores and decision regions"},
     {"emulate", emulateCommand, "wire-level UR3 and FT300 emulators on this machine, driven by the virtual cell"},
     {"demo", demoCommand, "the paper's experiment on the virtual cell, with the paper's figures beside"},
@@ -45,7 +47,7 @@ void printUsage(std::ostream& out) {
     }
     out << "\nOptions:\n  --help      show this help and exit\n  --version   show the version and exit\n\n"
            "'snapid COMMAND --help' describes a command. Exit status: 0 success, 1 bad data,\n"
-           "2 bad usage.\n";
+           "2 bad usage, 3 refused (models deploy: the acceptance gate).\n";
 }
 
 } // namespace

@@ -2,6 +2,11 @@
 # C++ shared by the Studio and the command line.
 add_library(snapid_project STATIC
   Project.cpp
+  ModelRegistry.cpp
+  RegistryEntry.cpp
+  RegistryLock.cpp
+  ModelValidation.cpp
+  AcceptanceGate.cpp
 )
 target_include_directories(snapid_project PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_project PUBLIC snapid_core)

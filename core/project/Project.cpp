@@ -1,5 +1,7 @@
 #include "project/Project.h"
 
+#include "project/ModelRegistry.h"
+
 #include "method/AtomicFile.h"
 #include "method/Error.h"
 
@@ -131,7 +133,7 @@ json Project::toJson() const {
     doc["cell"] = _cell;
     doc["active_dataset"] = _activeDataset;
     doc["models"] = _modelsFolder;
-    doc["active_model"] = _activeModel;
+    doc["active_model"] = activeModel(); // the registry's, as a copy for readers of project.json
     json excluded = json::object();
     for (const auto& [dataset, ids] : _excluded)
         if (!ids.empty()) excluded[dataset] = json(std::vector<std::string>(ids.begin(), ids.end()));
@@ -168,14 +170,35 @@ void Project::saveDataset(const snapid::Dataset& dataset, const std::string& nam
 
 std::vector<std::string> Project::modelVersions() const {
     std::vector<std::string> versions;
+    for (int version : ModelRegistry(modelsFolder()).versions()) versions.push_back(ModelRegistry::versionName(version));
+    std::vector<std::string> legacy;
     std::error_code ec;
     for (fs::directory_iterator it(modelsFolder(), ec), end; !ec && it != end; it.increment(ec)) {
         const fs::path& path = it->path();
-        if (it->is_regular_file() && path.extension() == ".json" && path.filename().string().front() != '.')
-            versions.push_back(path.stem().string());
+        if (it->is_regular_file() && path.extension() == ".json" && path.filename().string().front() != '.' &&
+            path.filename() != ModelRegistry::kRegistryFile)
+            legacy.push_back(path.stem().string());
     }
-    std::sort(versions.begin(), versions.end());
+    std::sort(legacy.begin(), legacy.end());
+    versions.insert(versions.end(), legacy.begin(), legacy.end());
     return versions;
+}
+
+std::string Project::activeModel() const {
+    try {
+        if (const auto version = ModelRegistry(modelsFolder()).activeVersion())
+            return ModelRegistry::versionName(*version);
+    } catch (const std::exception&) {
+        // A bad registry.json: fall back to the copy in project.json; ModelRegistry names the error.
+    }
+    return _activeModel;
+}
+
+fs::path Project::modelFile(const std::string& version) const {
+    const fs::path folder = modelsFolder() / version;
+    std::error_code ec;
+    if (fs::is_directory(folder, ec)) return folder / "model.json";
+    return modelsFolder() / (version + ".json");
 }
 
 std::set<std::string> Project::excludedTrials(const std::string& dataset) const {

@@ -16,7 +16,8 @@ namespace snapid::project {
 
 /// The project folder's layout and project.json (format "snapid-project", version 1):
 /// name, cell ("virtual" or a cell description path, relative to the folder), active dataset,
-/// models folder, active model version, excluded trials per dataset and free-form settings.
+/// models folder, active model version (a copy: the model registry's registry.json is the truth),
+/// excluded trials per dataset and free-form settings.
 /// Loading checks every field; a bad one throws snapid::DataError "FILE: field 'KEY': what".
 /// Saving writes project.json atomically.
 class Project {
@@ -54,13 +55,21 @@ public:
 
     // ---- model registry ----
     std::filesystem::path modelsFolder() const { return _folder / _modelsFolder; }
-    /// The model versions in the registry (models/<version>.json), sorted.
+    /// The registry's versions ("v0001", ...; ModelRegistry) followed by the model files of
+    /// projects from before the registry (models/<name>.json), each list sorted.
     std::vector<std::string> modelVersions() const;
-    const std::string& activeModel() const { return _activeModel; }
+    /// The active model: the registry's active version ("v0002", read from models/registry.json on
+    /// every call, so a deploy by another process shows up) or, before the first deploy, the
+    /// project's own "active_model" (an old project's models/<name>.json). "" when there is none.
+    /// Never throws: an unreadable registry.json falls back to project.json's copy (ModelRegistry
+    /// reports the error).
+    std::string activeModel() const;
+    /// Sets project.json's "active_model": the model of a project without a registry. Once the
+    /// registry has an active version that one wins; switch it with ModelRegistry::activate.
     void setActiveModel(const std::string& version) { _activeModel = version; }
-    std::filesystem::path modelFile(const std::string& version) const {
-        return modelsFolder() / (version + ".json");
-    }
+    /// The model file of a version: models/<version>/model.json for a registry version,
+    /// models/<version>.json otherwise.
+    std::filesystem::path modelFile(const std::string& version) const;
 
     // ---- excluded trials (per dataset) ----
     std::set<std::string> excludedTrials(const std::string& dataset) const;

@@ -3,7 +3,9 @@
 
 #include "method/Dataset.h"
 #include "method/ModelFormat.h"
+#include "method/State.h"
 
+#include <QFile>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -196,6 +198,35 @@ private slots:
             }
         QVERIFY2(blue > 500 && orange > 500, qPrintable(QString("blue %1, orange %2").arg(blue).arg(orange)));
         QCOMPARE(runSnapid({"plot", "scores", _model, _train, "-o", scores, "--node", "99"}).exitCode, 2);
+    }
+
+    void suggestProposesOffsetsAsAPlan() {
+        // The training data with offsets that follow each state's signs.
+        Dataset withOffsets = loadDataset(_train.toStdString());
+        int k = 0;
+        for (Trial& t : withOffsets.trials) {
+            const double step = 0.5 * (1 + k++ % 3);
+            t.offset = Offset{stateDxSign(*t.state) * step, stateDthetaSign(*t.state) * step};
+        }
+        const QString folder = _dir.filePath("train-offsets");
+        saveDataset(withOffsets, folder.toStdString());
+        const QString plan = _dir.filePath("more.csv");
+        const Run r = runSnapid({"suggest", _model, folder, "--count", "5", "--output", plan});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("dx_mm  dtheta_z_deg  score  why"));
+        QFile csv(plan);
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.value(1), QStringLiteral("dx_mm,dtheta_z_deg"));
+        QVERIFY(lines.size() >= 3 && lines.size() <= 7); // comment, header, 1..5 offsets
+        QVERIFY(r.out.contains(QString("%1 offsets written to").arg(lines.size() - 2)));
+        // Without offsets there is nothing to place: exit 1, saying why.
+        for (Trial& t : withOffsets.trials) t.offset.reset();
+        const QString noOffsets = _dir.filePath("train-no-offsets");
+        saveDataset(withOffsets, noOffsets.toStdString());
+        const Run none = runSnapid({"suggest", _model, noOffsets});
+        QVERIFY2(none.exitCode == 1, qPrintable(none.out + none.err));
+        QVERIFY2(none.err.contains("no labelled trial with an offset"), qPrintable(none.err));
     }
 
     void helpAndVersion() {

@@ -1,0 +1,65 @@
+#include "project/RegistryEntry.h"
+
+#include "method/Error.h"
+#include "method/JsonFields.h"
+
+#include <algorithm>
+
+namespace snapid::project {
+
+using nlohmann::json;
+
+bool isKnownModelSource(const std::string& source) {
+    return source == "trained" || source == "edited" || source == "imported";
+}
+
+json registryEntryJson(const RegistryEntry& entry) {
+    return {{"format", kRegistryEntryFormat},
+            {"format_version", kRegistryEntryFormatVersion},
+            {"version", entry.version},
+            {"deployed_at", entry.deployedAt},
+            {"source", entry.source},
+            {"note", entry.note},
+            {"dataset_digest", entry.datasetDigest},
+            {"model_file", "model.json"},
+            {"settings", entry.settings.is_null() ? json::object() : entry.settings},
+            {"report", entry.report}};
+}
+
+RegistryEntry registryEntryFromJson(const json& document, const std::string& file) {
+    snapid::JsonFields fields(document, file);
+    if (fields.text("format") != kRegistryEntryFormat)
+        fields.fail("format", std::string("expected \"") + kRegistryEntryFormat + "\"");
+    const int formatVersion = fields.integer("format_version");
+    if (formatVersion != kRegistryEntryFormatVersion)
+        fields.fail("format_version", "version " + std::to_string(formatVersion) +
+                                          " is not supported (this SnapID reads version " +
+                                          std::to_string(kRegistryEntryFormatVersion) + ")");
+    RegistryEntry entry;
+    entry.version = fields.integer("version");
+    if (entry.version < 1) fields.fail("version", "must be 1 or more");
+    entry.deployedAt = fields.text("deployed_at");
+    entry.source = fields.text("source");
+    if (!isKnownModelSource(entry.source))
+        fields.fail("source", "\"" + entry.source + "\" is not trained, edited or imported");
+    entry.note = fields.text("note", "");
+    entry.datasetDigest = fields.text("dataset_digest", "");
+    const bool hex = std::all_of(entry.datasetDigest.begin(), entry.datasetDigest.end(),
+                                 [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+    if (!entry.datasetDigest.empty() && (entry.datasetDigest.size() != 64 || !hex))
+        fields.fail("dataset_digest", "expected a SHA-256 digest (64 lower-case hex digits) or \"\"");
+    if (fields.has("model_file") && fields.text("model_file") != "model.json")
+        fields.fail("model_file", "expected \"model.json\"");
+    entry.settings = fields.has("settings") ? fields.value("settings") : json::object();
+    if (!entry.settings.is_object()) fields.fail("settings", "must be an object");
+    entry.report = fields.has("report") ? fields.value("report") : json();
+    if (!entry.report.is_null() && !entry.report.is_object())
+        fields.fail("report", "must be an object or null");
+    return entry;
+}
+
+RegistryEntry readRegistryEntry(const std::filesystem::path& file) {
+    return registryEntryFromJson(snapid::readJsonFile(file, "the registry entry"), file.string());
+}
+
+} // namespace snapid::project
