@@ -15,6 +15,8 @@ namespace {
 constexpr std::size_t kMaxPendingSamples = 10000;
 // The arm and contact state is copied every this many samples (100 Hz / 3: the views' ~30 Hz).
 constexpr int kSamplesPerCapture = 3;
+// A UR3's status copy older than this (no samples: the sensor stream stopped) is read again.
+constexpr qint64 kStatusMaxAge_ms = 500;
 
 snapid::cell::VirtualCellOptions pacedOptions() {
     snapid::cell::VirtualCellOptions options;
@@ -140,16 +142,66 @@ void CellSession::connected(const QString& error) {
         emit cellFailed(error);
         return;
     }
-    // Samples arrive on the sensor driver's I/O thread: only copied under the mutex here; the arm's
-    // state is read on the GUI thread (the driver keeps it under its own lock).
+    // Samples arrive on the sensor driver's I/O thread. The arm's state and the controller's status
+    // are copied there too (every few samples), so the GUI thread never calls into the drivers nor
+    // waits for their locks: takeSnapshot() and the status getters read these copies.
+    refreshUr3Status();
     _sensor = &_connection->devices().sensor;
     _subscription = _sensor->subscribe([this](const snapid::cell::SensorSample& sample) {
+        const bool capture = ++_samplesSinceCapture >= kSamplesPerCapture;
+        std::optional<Ur3Capture> arm;
+        if (capture) {
+            _samplesSinceCapture = 0;
+            arm = captureUr3();
+        }
         std::lock_guard<std::mutex> lock(_mutex);
         if (_pending.size() >= kMaxPendingSamples) _pending.erase(_pending.begin(), _pending.begin() + 1000);
         _pending.push_back(sample);
         _latest.wrench = sample.wrench;
+        if (arm) storeUr3(*arm);
     });
     emit cellOpened();
+}
+
+CellSession::Ur3Capture CellSession::captureUr3() const {
+    Ur3Capture c;
+    c.status = _connection->status();
+    try {
+        c.jointAngles_rad = _connection->safeArm().jointAngles();
+        c.tcp = _connection->safeArm().tcpPose();
+    } catch (const std::exception&) {
+        // No robot state yet (or any more): the last known pose stays.
+    }
+    c.at_ms = QDateTime::currentMSecsSinceEpoch();
+    return c;
+}
+
+void CellSession::storeUr3(const Ur3Capture& c) {
+    if (c.jointAngles_rad) _latest.jointAngles_rad = *c.jointAngles_rad;
+    if (c.tcp) _latest.tcp = *c.tcp;
+    _ur3Status = c.status;
+    _ur3StatusAt_ms = c.at_ms;
+}
+
+void CellSession::refreshUr3Status() const {
+    if (!_connection) return;
+    const Ur3Capture c = captureUr3();
+    std::lock_guard<std::mutex> lock(_mutex);
+    _ur3Status = c.status;
+    _ur3StatusAt_ms = c.at_ms;
+}
+
+snapid::cell::CellConnectionStatus CellSession::ur3Status() const {
+    bool stale = false;
+    {
+        std::lock_guard<std::mutex> lock(_mutex);
+        stale = QDateTime::currentMSecsSinceEpoch() - _ur3StatusAt_ms > kStatusMaxAge_ms;
+    }
+    // The copy comes with the sensor's samples; without them (the stream stopped) read it here,
+    // a short lock in the driver, at most every kStatusMaxAge_ms.
+    if (stale) refreshUr3Status();
+    std::lock_guard<std::mutex> lock(_mutex);
+    return _ur3Status;
 }
 
 snapid::cell::CellDevices CellSession::devices() {
@@ -162,13 +214,13 @@ snapid::cell::SafeRobotArm& CellSession::safeArm() const {
 
 QString CellSession::robotName() const {
     if (_kind == Kind::Virtual) return tr("virtual UR3");
-    if (_connection) return QString::fromStdString(_connection->status().robot);
+    if (_connection) return QString::fromStdString(ur3Status().robot);
     return QString::fromStdString(_description.robot.host);
 }
 
 bool CellSession::robotConnected() const {
     if (_kind == Kind::Virtual) return true;
-    return _connection && _connection->status().connected;
+    return _connection && ur3Status().connected;
 }
 
 bool CellSession::sensorConnected() const {
@@ -179,7 +231,7 @@ bool CellSession::sensorConnected() const {
 QString CellSession::robotMode() const {
     QString mode = !_busy ? tr("idle") : _stopping ? tr("stopping") : tr("moving");
     if (_kind == Kind::Ur3 && _connection) {
-        const auto s = _connection->status();
+        const auto s = ur3Status();
         if (!s.robotMode.empty()) mode += QStringLiteral(" (%1)").arg(QString::fromStdString(s.robotMode));
     }
     return mode;
@@ -192,7 +244,7 @@ QString CellSession::safetyMode() const {
     QString mode = tr("normal");
     if (const auto stop = safeArm().safetyStop()) mode = tr("stopped: %1").arg(QString::fromStdString(stop->reason));
     if (_kind == Kind::Ur3) {
-        const auto s = _connection->status();
+        const auto s = ur3Status();
         if (!s.safetyMode.empty()) mode += QStringLiteral(" (%1)").arg(QString::fromStdString(s.safetyMode));
     }
     return mode;
@@ -223,11 +275,6 @@ CellSnapshot CellSession::takeSnapshot() {
         snapshot.samples.swap(_pending);
     }
     snapshot.busy = _busy;
-    if (_kind == Kind::Ur3 && _connection) {
-        const auto& arm = _connection->safeArm();
-        snapshot.jointAngles_rad = arm.jointAngles();
-        snapshot.tcp = arm.tcpPose();
-    }
 
     // The rate the samples arrive at on the wall clock, smoothed over a few snapshots.
     const qint64 now_ms = QDateTime::currentMSecsSinceEpoch();

@@ -162,10 +162,24 @@ private:
 
     static CellSnapshot captureState(const snapid::cell::VirtualCellWorld& world);
 
-    mutable std::mutex _mutex; // guards _pending and _latest
+    /// A UR3's arm state and status as read on the sensor's thread (never on the GUI thread).
+    struct Ur3Capture {
+        snapid::cell::CellConnectionStatus status;
+        std::optional<std::array<double, 6>> jointAngles_rad;
+        std::optional<snapid::cell::TaskPose> tcp;
+        qint64 at_ms = 0;
+    };
+    Ur3Capture captureUr3() const;
+    void storeUr3(const Ur3Capture& capture); // under _mutex
+    void refreshUr3Status() const;
+    snapid::cell::CellConnectionStatus ur3Status() const;
+
+    mutable std::mutex _mutex; // guards _pending, _latest and the UR3 status copy
     std::vector<snapid::cell::SensorSample> _pending;
     CellSnapshot _latest;      // arm, contact and offset as last captured (no samples)
-    int _samplesSinceCapture = 0; // worker thread only
+    mutable snapid::cell::CellConnectionStatus _ur3Status; // a UR3's status as last captured
+    mutable qint64 _ur3StatusAt_ms = 0;
+    int _samplesSinceCapture = 0; // the sample delivery thread only (the virtual cell's worker, a sensor driver's I/O)
     int _subscription = 0;
 
     double _sensorRate_Hz = 0.0;

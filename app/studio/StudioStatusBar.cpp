@@ -3,11 +3,18 @@
 #include "CellSession.h"
 
 #include <QFrame>
+
+#include <cmath>
 #include <QLabel>
 
 namespace snapid::studio {
 
 namespace {
+// Called ~30 times a second: a label only changes (and relays out the bar) when its text does.
+void setIfChanged(QLabel* label, const QString& text) {
+    if (label->text() != text) label->setText(text);
+}
+
 QLabel* permanentLabel(QStatusBar* bar, const QString& name) {
     if (!bar->findChildren<QLabel*>().isEmpty()) {
         auto* separator = new QFrame(bar);
@@ -37,21 +44,26 @@ void StudioStatusBar::showCell(const CellSession& session) {
     const bool isVirtual = session.kind() == CellSession::Kind::Virtual;
     const QString cell = QString::fromStdString(session.description().name);
     if (session.isConnecting())
-        _connection->setText(tr("cell %1 · connecting…").arg(cell));
+        setIfChanged(_connection, tr("cell %1 · connecting…").arg(cell));
     else if (isVirtual)
-        _connection->setText(tr("virtual cell · robot %1 · sensor %2")
-                                 .arg(session.robotConnected() ? yes : no, session.sensorConnected() ? yes : no));
+        setIfChanged(_connection, tr("virtual cell · robot %1 · sensor %2")
+                                      .arg(session.robotConnected() ? yes : no, session.sensorConnected() ? yes : no));
     else
-        _connection->setText(tr("cell %1 · robot %2 %3 · sensor %4")
-                                 .arg(cell, session.robotName(), session.robotConnected() ? yes : no,
-                                      session.sensorConnected() ? yes : no));
-    _connection->setToolTip(session.lastError());
-    _mode->setText(tr("Robot: %1 · Safety: %2").arg(session.robotMode(), session.safetyMode()));
-    _mode->setStyleSheet(session.needsUser() ? QStringLiteral("color: #c00000; font-weight: bold;") : QString());
-    // The virtual cell's sensor runs with the arm; a real sensor streams all the time.
-    _rate->setText(session.isBusy() || (!isVirtual && session.sensorRate_Hz() > 0.0)
-                       ? tr("Sensor: %1 Hz").arg(session.sensorRate_Hz(), 0, 'f', 0)
-                       : tr("Sensor: idle"));
+        setIfChanged(_connection, tr("cell %1 · robot %2 %3 · sensor %4")
+                                      .arg(cell, session.robotName(), session.robotConnected() ? yes : no,
+                                           session.sensorConnected() ? yes : no));
+    if (_connection->toolTip() != session.lastError()) _connection->setToolTip(session.lastError());
+    setIfChanged(_mode, tr("Robot: %1 · Safety: %2").arg(session.robotMode(), session.safetyMode()));
+    // A style sheet change repolishes the label: only when the latch changes.
+    const QString modeStyle = session.needsUser() ? QStringLiteral("color: #c00000; font-weight: bold;") : QString();
+    if (_mode->styleSheet() != modeStyle) _mode->setStyleSheet(modeStyle);
+    // The virtual cell's sensor runs with the arm; a real sensor streams all the time. The rate
+    // in steps of 5 Hz: the smoothed figure jitters by a few Hz, and every change relays out the bar.
+    const double measured_Hz = session.sensorRate_Hz();
+    const double rate_Hz = measured_Hz >= 20.0 ? 5.0 * std::round(measured_Hz / 5.0) : std::round(measured_Hz);
+    setIfChanged(_rate, session.isBusy() || (!isVirtual && session.sensorRate_Hz() > 0.0)
+                            ? tr("Sensor: %1 Hz").arg(rate_Hz, 0, 'f', 0)
+                            : tr("Sensor: idle"));
 }
 
 void StudioStatusBar::setModelVersion(const QString& version) {

@@ -13,6 +13,7 @@ add_library(snapid_widget_partviewer STATIC
   CellPlacement.cpp
   OrbitCamera.cpp
   PartViewerScene.cpp
+  OverlayLabels.cpp
   PartViewerGlView.cpp
   PartViewerWidget.cpp
 )
@@ -21,6 +22,8 @@ target_include_directories(snapid_widget_partviewer PRIVATE ${urdfdom_INCLUDE_DI
 target_link_libraries(snapid_widget_partviewer
   PUBLIC snapid_cell snapid_widget_common Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE ${urdfdom_LIBRARIES} assimp::assimp Qt6::Concurrent)
-# Where the shipped UR3 and part resources are found when no installed copy is (a build tree).
+# Where the shipped UR3 and part resources are found when no installed copy is: the source tree,
+# for programs run from this build tree only (an installed program never reads the source tree).
 target_compile_definitions(snapid_widget_partviewer PRIVATE
-  SNAPID_PARTVIEWER_SOURCE_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+  SNAPID_PARTVIEWER_SOURCE_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  SNAPID_PARTVIEWER_BUILD_TREE="${PROJECT_BINARY_DIR}")

@@ -1,8 +1,10 @@
 #include "partviewer/PartViewerGlView.h"
 
+#include "partviewer/OverlayLabels.h"
+
+#include <QEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QPainter>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -59,6 +61,24 @@ out vec4 fragColor;
 void main() { fragColor = uColor; }
 )";
 
+// Text overlays: a premultiplied texture on a quad given in normalised device coordinates.
+const char* kLabelVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 aCorner;
+uniform vec4 uRect; // left, top, right, bottom (NDC)
+out vec2 vUv;
+void main() {
+    vUv = aCorner;
+    gl_Position = vec4(mix(uRect.x, uRect.z, aCorner.x), mix(uRect.y, uRect.w, aCorner.y), 0.0, 1.0);
+}
+)";
+
+const char* kLabelFragmentShader = R"(#version 330 core
+in vec2 vUv;
+uniform sampler2D uTexture;
+out vec4 fragColor;
+void main() { fragColor = texture(uTexture, vUv); }
+)";
+
 const QColor kBackgroundTop(236, 239, 243);
 
 QMatrix4x4 toQt(const Eigen::Matrix4f& m) { return QMatrix4x4(m.data()).transposed(); } // Eigen is column-major
@@ -68,11 +88,6 @@ QMatrix3x3 toQt3(const Eigen::Matrix3f& m) {
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) q(r, c) = m(r, c);
     return q;
-}
-
-QColor hookLegendColor(snapid::cell::HookPhase phase) {
-    const Eigen::Vector4f c = hookPhaseColor(phase);
-    return QColor::fromRgbF(c.x(), c.y(), c.z());
 }
 
 } // namespace
@@ -112,8 +127,16 @@ void PartViewerGlView::releaseGl() {
     _gpuMeshes.clear();
     _lineBuffer.destroy();
     _lineVao.destroy();
+    for (auto* texture : {&_forceTexture, &_legendTexture}) {
+        if (texture->id) glDeleteTextures(1, &texture->id);
+        *texture = {};
+    }
+    _labelQuad.destroy();
+    _labelVao.destroy();
+    _labelsWarm = false;
     _meshProgram.reset();
     _lineProgram.reset();
+    _labelProgram.reset();
 }
 
 void PartViewerGlView::initializeGL() {
@@ -134,14 +157,29 @@ void PartViewerGlView::initializeGL() {
     }
     _meshProgram = std::make_unique<QOpenGLShaderProgram>();
     _lineProgram = std::make_unique<QOpenGLShaderProgram>();
+    _labelProgram = std::make_unique<QOpenGLShaderProgram>();
     const bool ok = _meshProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kMeshVertexShader) &&
                     _meshProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kMeshFragmentShader) &&
                     _meshProgram->link() && _lineProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kLineVertexShader) &&
-                    _lineProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kLineFragmentShader) && _lineProgram->link();
+                    _lineProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kLineFragmentShader) &&
+                    _lineProgram->link() &&
+                    _labelProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kLabelVertexShader) &&
+                    _labelProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kLabelFragmentShader) &&
+                    _labelProgram->link();
     if (!ok) {
-        emit glFailed(tr("The 3-D view's shaders do not compile here: %1").arg(_meshProgram->log() + _lineProgram->log()));
+        emit glFailed(tr("The 3-D view's shaders do not compile here: %1")
+                          .arg(_meshProgram->log() + _lineProgram->log() + _labelProgram->log()));
         return;
     }
+    const float corners[] = {0, 0, 1, 0, 0, 1, 1, 1}; // a triangle strip over the unit square
+    _labelVao.create();
+    _labelVao.bind();
+    _labelQuad.create();
+    _labelQuad.bind();
+    _labelQuad.allocate(corners, sizeof(corners));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    _labelVao.release();
     _lineVao.create();
     _lineVao.bind();
     _lineBuffer.create();
@@ -243,6 +281,7 @@ void PartViewerGlView::drawLines(const LineBatch& lines, const Eigen::Matrix4f& 
 
 void PartViewerGlView::paintGL() {
     if (!_ready) return;
+    ++_frames;
     glClearColor(kBackgroundTop.redF(), kBackgroundTop.greenF(), kBackgroundTop.blueF(), 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -279,46 +318,92 @@ void PartViewerGlView::paintGL() {
     drawLabels(projectionD * viewD);
 }
 
+// The labels are textures drawn with the raster engine only when their text changes: QPainter on
+// the GL context cost a 46-56 ms frame on llvmpipe the first time it drew them (docs/performance.md).
 void PartViewerGlView::drawLabels(const Eigen::Matrix4d& viewProjection) {
+    const qreal dpr = devicePixelRatioF();
     const auto label = _scene->forceLabel();
     const bool legend = _scene->toggles().hooks && !_scene->hookStates().empty();
-    if (!label && !legend) return;
-    QPainter painter(this);
-    painter.setRenderHint(QPainter::Antialiasing);
-    QFont font = painter.font();
-    font.setBold(true);
-    painter.setFont(font);
+    if (_legendTexture.key.isEmpty() || legend) {
+        // Prepared with the context (before any trial) and again only if the font or ratio changed.
+        const QString key = QStringLiteral("%1|%2").arg(font().toString()).arg(dpr);
+        if (key != _legendTexture.key) upload(_legendTexture, key, hookLegendImage(font(), dpr));
+    }
+    QString forceText = tr("|F| = %1 N").arg(label ? label->magnitude_N : 0.0, 0, 'f', 1);
+    if (label || _forceTexture.key.isEmpty()) {
+        const QString key = forceText + QStringLiteral("|%1|%2").arg(font().toString()).arg(dpr);
+        if (key != _forceTexture.key) upload(_forceTexture, key, forceLabelImage(forceText, font(), dpr));
+    }
+
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied images
+    _labelProgram->bind();
+    _labelProgram->setUniformValue("uTexture", 0);
+    glActiveTexture(GL_TEXTURE0);
+    _labelVao.bind();
+    if (!_labelsWarm) {
+        // The first pass of the label shader costs llvmpipe a shader compile: pay it on the first
+        // frame, off screen, not on the frame a trial first shows its force.
+        drawLabel(_forceTexture, QPointF(-10.0 * width(), -10.0 * height()));
+        _labelsWarm = true;
+    }
     if (label) {
         const Eigen::Vector4d clip = viewProjection * label->tip_m.homogeneous();
         if (clip.w() > 0.0) {
-            const QPointF at((clip.x() / clip.w() * 0.5 + 0.5) * width(), (0.5 - clip.y() / clip.w() * 0.5) * height());
-            const QString text = tr("|F| = %1 N").arg(label->magnitude_N, 0, 'f', 1);
-            const QRectF box = QRectF(at + QPointF(8, -10), painter.fontMetrics().size(0, text)).adjusted(-4, -2, 4, 2);
-            painter.fillRect(box, QColor(255, 255, 255, 210));
-            painter.setPen(QColor(170, 10, 15));
-            painter.drawText(box, Qt::AlignCenter, text);
+            const QPointF tip((clip.x() / clip.w() * 0.5 + 0.5) * width(), (0.5 - clip.y() / clip.w() * 0.5) * height());
+            drawLabel(_forceTexture, forceLabelTopLeft(tip));
         }
     }
-    if (legend) {
-        using snapid::cell::HookPhase;
-        const HookPhase phases[] = {HookPhase::Free,      HookPhase::Entering, HookPhase::Sliding,
-                                    HookPhase::Releasing, HookPhase::Latched,  HookPhase::OnRim};
-        font.setBold(false);
-        painter.setFont(font);
-        const int line = painter.fontMetrics().height() + 2;
-        QPointF at(10, height() - 10 - line * 6);
-        int widest = 0;
-        for (const auto phase : phases)
-            widest = std::max(widest, painter.fontMetrics().horizontalAdvance(
-                                          tr("hook %1").arg(QString::fromUtf8(snapid::cell::hookPhaseName(phase)))));
-        painter.fillRect(QRectF(at - QPointF(6, 4), QSizeF(line + widest + 14, line * 6 + 8)), QColor(255, 255, 255, 215));
-        for (const auto phase : phases) {
-            painter.fillRect(QRectF(at + QPointF(0, 3), QSizeF(line - 6, line - 6)), hookLegendColor(phase));
-            painter.setPen(QColor(40, 40, 45));
-            painter.drawText(at + QPointF(line, line - 5), tr("hook %1").arg(QString::fromUtf8(snapid::cell::hookPhaseName(phase))));
-            at.ry() += line;
-        }
+    if (legend) drawLabel(_legendTexture, hookLegendTopLeft(QSizeF(size()), _legendTexture.logicalSize));
+    _labelVao.release();
+    glBindTexture(GL_TEXTURE_2D, 0);
+    _labelProgram->release();
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+}
+
+void PartViewerGlView::upload(LabelTexture& texture, const QString& key, const QImage& image) {
+    if (!texture.id) glGenTextures(1, &texture.id);
+    glBindTexture(GL_TEXTURE_2D, texture.id);
+    // Drawn pixel for pixel: nearest keeps the text as crisp as the raster engine drew it.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, int(image.bytesPerLine() / 4));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.constBits());
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    texture.key = key;
+    texture.logicalSize = image.deviceIndependentSize();
+    ++_labelUploads;
+}
+
+void PartViewerGlView::drawLabel(const LabelTexture& texture, QPointF topLeft) {
+    if (!texture.id || width() <= 0 || height() <= 0) return;
+    // Whole device pixels, so each texel lands on one pixel.
+    const qreal dpr = devicePixelRatioF();
+    const QPointF device(std::round(topLeft.x() * dpr), std::round(topLeft.y() * dpr));
+    const QSizeF deviceSize = texture.logicalSize * dpr;
+    const double w = width() * dpr, h = height() * dpr;
+    const QVector4D rect(float(2.0 * device.x() / w - 1.0), float(1.0 - 2.0 * device.y() / h),
+                         float(2.0 * (device.x() + std::round(deviceSize.width())) / w - 1.0),
+                         float(1.0 - 2.0 * (device.y() + std::round(deviceSize.height())) / h));
+    _labelProgram->setUniformValue("uRect", rect);
+    glBindTexture(GL_TEXTURE_2D, texture.id);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+void PartViewerGlView::changeEvent(QEvent* event) {
+    // The legend's words and the labels' font: prepared again on the next frame.
+    if (event->type() == QEvent::LanguageChange || event->type() == QEvent::FontChange) {
+        _legendTexture.key.clear();
+        _forceTexture.key.clear();
+        update();
     }
+    QOpenGLWidget::changeEvent(event);
 }
 
 void PartViewerGlView::mousePressEvent(QMouseEvent* event) {

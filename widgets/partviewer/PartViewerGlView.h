@@ -34,6 +34,11 @@ public:
     int uploadedMeshCount() const { return static_cast<int>(_gpuMeshes.size()); }
     /// True once initializeGL ran with a usable 3.3 core context and compiled shaders.
     bool ready() const { return _ready; }
+    /// How many times a text overlay (force label, hook legend) was drawn into a texture and
+    /// uploaded: only when its text, font or pixel ratio changes, never per frame.
+    int labelUploadCount() const { return _labelUploads; }
+    /// Frames drawn so far (paintGL calls with a usable context).
+    int frameCount() const { return _frames; }
 
 signals:
     /// OpenGL turned out unusable at initialisation (old version, shader failure): the reason.
@@ -44,6 +49,7 @@ signals:
 protected:
     void initializeGL() override;
     void paintGL() override;
+    void changeEvent(QEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
@@ -56,7 +62,15 @@ private:
         QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
         int indexCount = 0;
     };
+    /// A text overlay on the GPU: re-uploaded only when `key` (its text and pixel ratio) changes.
+    struct LabelTexture {
+        GLuint id = 0;
+        QString key;
+        QSizeF logicalSize;
+    };
     GpuMesh* gpuMesh(const std::shared_ptr<const TriangleMesh>& mesh);
+    void upload(LabelTexture& texture, const QString& key, const QImage& image);
+    void drawLabel(const LabelTexture& texture, QPointF topLeft);
     void dropExpiredMeshes();
     void drawItem(const DrawItem& item, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
     void drawLines(const LineBatch& lines, const Eigen::Matrix4f& viewProjection);
@@ -69,6 +83,13 @@ private:
     // Recreated with every context (a dock floated out of the window gets a new one).
     std::unique_ptr<QOpenGLShaderProgram> _meshProgram;
     std::unique_ptr<QOpenGLShaderProgram> _lineProgram;
+    std::unique_ptr<QOpenGLShaderProgram> _labelProgram;
+    QOpenGLVertexArrayObject _labelVao;
+    QOpenGLBuffer _labelQuad{QOpenGLBuffer::VertexBuffer};
+    LabelTexture _forceTexture, _legendTexture;
+    int _labelUploads = 0;
+    int _frames = 0;
+    bool _labelsWarm = false; // the label pass ran once (llvmpipe compiles its shader variant then)
     QOpenGLVertexArrayObject _lineVao;
     QOpenGLBuffer _lineBuffer{QOpenGLBuffer::VertexBuffer};
     QHash<const TriangleMesh*, GpuMesh*> _gpuMeshes;

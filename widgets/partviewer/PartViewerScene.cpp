@@ -11,6 +11,7 @@ constexpr double kMm = 0.001;
 const Eigen::Vector4f kMaleColor{0.93f, 0.62f, 0.25f, 1.0f};
 const Eigen::Vector4f kHookColor{0.84f, 0.52f, 0.18f, 1.0f};
 const Eigen::Vector4f kGhostColor{0.45f, 0.70f, 0.98f, 0.28f};
+const Eigen::Vector4f kTargetGhostColor{0.18f, 0.82f, 0.42f, 0.34f};
 const Eigen::Vector4f kFemaleColor{0.58f, 0.61f, 0.66f, 1.0f};
 const Eigen::Vector4f kFixtureColor{0.33f, 0.35f, 0.39f, 1.0f};
 const Eigen::Vector4f kSensorColor{0.20f, 0.21f, 0.23f, 1.0f};
@@ -66,6 +67,9 @@ Bounds transformed(const Bounds& local, const Eigen::Affine3d& t) {
 }
 
 } // namespace
+
+Eigen::Vector4f nominalGhostColor() { return kGhostColor; }
+Eigen::Vector4f targetGhostColor() { return kTargetGhostColor; }
 
 Eigen::Vector4f hookPhaseColor(snapid::cell::HookPhase phase) {
     using snapid::cell::HookPhase;
@@ -135,12 +139,14 @@ Eigen::Isometry3d PartViewerScene::flangeInBase() const {
     return tool == _linkPoses.end() ? _placement.flangeInBase(_partPose) : Eigen::Isometry3d(reference * tool->second);
 }
 
-void PartViewerScene::addMale(std::vector<DrawItem>& items, const Eigen::Isometry3d& partInBase, bool ghost) const {
+void PartViewerScene::addMale(std::vector<DrawItem>& items, const Eigen::Isometry3d& partInBase,
+                              const std::optional<Eigen::Vector4f>& ghostColor) const {
     const Eigen::Vector3d mm = Eigen::Vector3d::Constant(kMm);
-    items.push_back({_maleBody, model(partInBase, mm), ghost ? kGhostColor : kMaleColor, false});
+    const bool ghost = ghostColor.has_value();
+    items.push_back({_maleBody, model(partInBase, mm), ghost ? *ghostColor : kMaleColor, false});
     for (std::size_t i = 0; i < _hookMeshes.size(); ++i) {
         const HookMesh& hook = _parts.hooks[i];
-        Eigen::Vector4f color = ghost ? kGhostColor : kHookColor;
+        Eigen::Vector4f color = ghost ? *ghostColor : kHookColor;
         Eigen::Isometry3d bend = Eigen::Isometry3d::Identity();
         if (!ghost && i < _hookStates.size()) {
             const auto& state = _hookStates[i];
@@ -220,7 +226,7 @@ std::vector<DrawItem> PartViewerScene::drawItems() const {
                          kFixtureColor, false});
     }
     const Eigen::Isometry3d part = _placement.partInBase(_partPose);
-    addMale(items, part, false);
+    addMale(items, part, std::nullopt);
 
     if (_toggles.axes) {
         const double baseLength = 0.12, baseRadius = 0.002;
@@ -240,7 +246,8 @@ std::vector<DrawItem> PartViewerScene::drawItems() const {
             items.push_back({unitSphere(), model(translation(p), Eigen::Vector3d::Constant(kWaypointRadius_m)), kPathColor, false});
         }
     // Translucent last (the renderer draws them after the opaque ones).
-    if (_toggles.ghost) addMale(items, _placement.partInBase(_placement.startPose()), true);
+    if (_toggles.ghost) addMale(items, _placement.partInBase(_placement.startPose()), kGhostColor);
+    if (_targetPose) addMale(items, _placement.partInBase(*_targetPose), kTargetGhostColor);
     if (const auto label = forceLabel())
         addArrow(items, part.translation(), label->tip_m, 0.0008, kForceColor, true);
     return items;
@@ -287,6 +294,7 @@ Bounds PartViewerScene::partsBounds() const {
     b.add(transformed(_female->bounds(), _placement.taskInBase() * toMetres));
     b.add(transformed(_maleBody->bounds(), _placement.partInBase(_partPose) * toMetres));
     if (_toggles.ghost) b.add(transformed(_maleBody->bounds(), _placement.partInBase(_placement.startPose()) * toMetres));
+    if (_targetPose) b.add(transformed(_maleBody->bounds(), _placement.partInBase(*_targetPose) * toMetres));
     if (b.radius() < kMinPartsRadius_m) {
         const Eigen::Vector3d c = b.centre();
         b.add(c + Eigen::Vector3d::Constant(kMinPartsRadius_m / std::sqrt(3.0)));

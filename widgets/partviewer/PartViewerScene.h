@@ -50,6 +50,11 @@ struct ForceLabel {
     double magnitude_N = 0.0;
 };
 
+/// The translucent colours of the two ghosts: the nominal start pose (blue) and the target offset's
+/// start pose (green, the next trial a guided collection asks for).
+Eigen::Vector4f nominalGhostColor();
+Eigen::Vector4f targetGhostColor();
+
 /// The colour of a hook's contact phase (free grey, entering yellow, sliding orange, releasing
 /// magenta, latched green, on the rim red).
 Eigen::Vector4f hookPhaseColor(snapid::cell::HookPhase phase);
@@ -71,9 +76,14 @@ public:
     /// The male part (TCP) pose in the task frame.
     void setPartPose(const snapid::cell::TaskPose& pose);
     const snapid::cell::TaskPose& partPose() const { return _partPose; }
+    /// The male part's target pose: a ghost in targetGhostColor(), shown while set whatever the ghost
+    /// toggle (whoever sets it clears it with nullopt).
+    void setTargetPose(const std::optional<snapid::cell::TaskPose>& pose) { _targetPose = pose; }
+    const std::optional<snapid::cell::TaskPose>& targetPose() const { return _targetPose; }
     void setRecoveryPath(std::vector<snapid::cell::TaskPose> path) { _path = std::move(path); }
     /// Wrench at the sensor, sensor (= tool) frame: Fx Fy Fz (N), Tx Ty Tz (N m).
     void setMeasuredWrench(const std::optional<std::array<double, 6>>& wrench) { _wrench = wrench; }
+    const std::optional<std::array<double, 6>>& measuredWrench() const { return _wrench; }
     void setHookStates(std::vector<snapid::cell::HookContactState> states) { _hookStates = std::move(states); }
     const std::vector<snapid::cell::HookContactState>& hookStates() const { return _hookStates; }
     void setToggles(const OverlayToggles& toggles) { _toggles = toggles; }
@@ -101,7 +111,9 @@ public:
 private:
     void rebuildParts();
     void followPartWithRobot();
-    void addMale(std::vector<DrawItem>& items, const Eigen::Isometry3d& partInBase, bool ghost) const;
+    /// `ghostColor`: the live part when empty, a ghost (hooks undeflected, one colour) otherwise.
+    void addMale(std::vector<DrawItem>& items, const Eigen::Isometry3d& partInBase,
+                 const std::optional<Eigen::Vector4f>& ghostColor) const;
     void addTool(std::vector<DrawItem>& items, const Eigen::Isometry3d& flange) const;
     void addArrow(std::vector<DrawItem>& items, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius_m,
                   const Eigen::Vector4f& rgba, bool onTop) const;
@@ -115,6 +127,7 @@ private:
     std::array<double, 6> _joints{};
     bool _jointsFromCell = false;
     snapid::cell::TaskPose _partPose;
+    std::optional<snapid::cell::TaskPose> _targetPose;
     std::vector<snapid::cell::TaskPose> _path;
     std::optional<std::array<double, 6>> _wrench;
     std::vector<snapid::cell::HookContactState> _hookStates;

@@ -17,6 +17,8 @@
 #include <QStackedLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <cmath>
+
 namespace snapid::widgets::partviewer {
 
 namespace {
@@ -46,6 +48,22 @@ bool& toggle(OverlayToggles& t, PartViewerWidget::Overlay o) {
     case PartViewerWidget::Overlay::Grid: return t.grid;
     }
     return t.grid;
+}
+
+// A force change below this (every component, N) would move the arrow by hundredths of a
+// millimetre and the label not at all: not worth a frame (each one costs the whole window's
+// composition on a software renderer).
+constexpr double kForceResolution_N = 0.02;
+
+bool samePose(const snapid::cell::TaskPose& a, const snapid::cell::TaskPose& b) {
+    return a.position_mm == b.position_mm && a.rotation == b.rotation;
+}
+
+bool sameHooks(const std::vector<snapid::cell::HookContactState>& a, const std::vector<snapid::cell::HookContactState>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].phase != b[i].phase || a[i].deflection_mm != b[i].deflection_mm) return false;
+    return true;
 }
 
 constexpr PartViewerWidget::Overlay kOverlays[] = {PartViewerWidget::Overlay::Ghost, PartViewerWidget::Overlay::Path,
@@ -147,15 +165,22 @@ bool PartViewerWidget::openGlAvailable(QString* why, QString* renderer) {
     return true;
 }
 
+// The installed copy (<prefix>/share/snapid/resources beside <prefix>/bin) comes first; the source
+// tree only for a program run from the build tree, so an installed one never reads it.
 QString PartViewerWidget::defaultUrdfPath() {
     const QString relative = QStringLiteral("robots/ur3/ur3.urdf");
     QStringList roots;
     if (qEnvironmentVariableIsSet("SNAPID_RESOURCES_DIR")) roots << qEnvironmentVariable("SNAPID_RESOURCES_DIR");
     const QString appDir = QCoreApplication::applicationDirPath();
-    roots << appDir + "/../share/snapid/resources" << appDir + "/resources" << QStringLiteral(SNAPID_PARTVIEWER_SOURCE_RESOURCES);
+    const QString installed = appDir + "/../share/snapid/resources";
+    roots << installed << appDir + "/resources";
+    const QString buildTree = QDir::cleanPath(QStringLiteral(SNAPID_PARTVIEWER_BUILD_TREE));
+    const bool inBuildTree = QDir::cleanPath(appDir).startsWith(buildTree + "/");
+    if (inBuildTree) roots << QStringLiteral(SNAPID_PARTVIEWER_SOURCE_RESOURCES);
     for (const auto& root : roots)
         if (QFileInfo::exists(root + "/" + relative)) return QDir::cleanPath(root + "/" + relative);
-    return QDir::cleanPath(QStringLiteral(SNAPID_PARTVIEWER_SOURCE_RESOURCES) + "/" + relative);
+    // Not found: name the place this program expected it (its load error then says so).
+    return QDir::cleanPath((inBuildTree ? QStringLiteral(SNAPID_PARTVIEWER_SOURCE_RESOURCES) : installed) + "/" + relative);
 }
 
 void PartViewerWidget::loadRobot(const QString& urdfPath) {
@@ -193,11 +218,14 @@ void PartViewerWidget::loadRobot(const QString& urdfPath) {
 
 void PartViewerWidget::setCell(const snapid::cell::PartDescription& part, const snapid::cell::VirtualCellSettings& settings) {
     _scene.setPlacement(CellPlacement(part, settings));
+    if (_targetOffset) _scene.setTargetPose(_scene.placement().startPose(*_targetOffset)); // placement-dependent
     if (_selectedOffset) applyPartPose(); // the selected trial's pose depends on the placement
     else sceneChanged();
 }
 
+// The live setters arrive ~30 times a second, also from a cell at rest: unchanged state, no frame.
 void PartViewerWidget::setJointAngles(const std::array<double, 6>& q) {
+    if (_scene.jointAnglesFromCell() && _scene.jointAngles() == q) return;
     _scene.setJointAngles(q);
     sceneChanged();
 }
@@ -206,7 +234,14 @@ void PartViewerWidget::setPartOffset(const snapid::cell::PoseOffset& offset) {
     setPartPose(_scene.placement().startPose(offset));
 }
 
+void PartViewerWidget::setTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) {
+    _targetOffset = offset;
+    _scene.setTargetPose(offset ? std::optional(_scene.placement().startPose(*offset)) : std::nullopt);
+    sceneChanged();
+}
+
 void PartViewerWidget::setPartPose(const snapid::cell::TaskPose& pose) {
+    if (samePose(pose, _livePose) && samePose(_scene.partPose(), pose)) return;
     _livePose = pose;
     applyPartPose();
 }
@@ -263,6 +298,11 @@ void PartViewerWidget::setRecoveryPath(const std::vector<snapid::cell::TaskPose>
 }
 
 void PartViewerWidget::setMeasuredWrench(const std::array<double, 6>& wrench) {
+    if (const auto& shown = _scene.measuredWrench()) {
+        bool visible = false;
+        for (int i = 0; i < 3; ++i) visible = visible || std::abs(wrench[i] - (*shown)[i]) >= kForceResolution_N;
+        if (!visible) return;
+    }
     _scene.setMeasuredWrench(wrench);
     sceneChanged();
 }
@@ -273,6 +313,7 @@ void PartViewerWidget::clearMeasuredWrench() {
 }
 
 void PartViewerWidget::setHookStates(const std::vector<snapid::cell::HookContactState>& states) {
+    if (sameHooks(states, _scene.hookStates())) return;
     _scene.setHookStates(states);
     sceneChanged();
 }

@@ -68,6 +68,11 @@ public:
     void setPartOffset(const snapid::cell::PoseOffset& offset);
     /// The male part (TCP) at any pose in the task frame (mm).
     void setPartPose(const snapid::cell::TaskPose& pose);
+    /// A ghost of the male part at the start pose of `offset` (mm, deg), green where the nominal
+    /// start's ghost is blue: the next trial's target in a guided collection. Shown while set
+    /// (independent of the ghost toggle); nullopt removes it.
+    void setTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset);
+    std::optional<snapid::cell::PoseOffset> targetOffset() const { return _targetOffset; }
     /// The planned recovery path, tool poses in the task frame.
     void setRecoveryPath(const std::vector<snapid::cell::TaskPose>& path);
     /// Fx Fy Fz (N), Tx Ty Tz (N m) at the sensor, sensor frame.
@@ -155,6 +160,7 @@ private:
     snapid::cell::TaskPose _livePose; // the last pose from the cell (setPartPose)
     QString _selectedId;
     std::optional<snapid::cell::PoseOffset> _selectedOffset;
+    std::optional<snapid::cell::PoseOffset> _targetOffset;
     bool _liveRunning = false;
     QString _glReason;
     OrbitCamera _fallbackCamera; // the camera's state when there is no GL view

@@ -1,6 +1,7 @@
 // The part viewer as a user sees it: the shipped UR3 and parts rendered where they should be (pixel
 // checks on the GL framebuffer), joints moving the robot, the close-up, a missing mesh reported, and
 // the message instead of a crash where there is no OpenGL (also run on the offscreen platform).
+#include "partviewer/OverlayLabels.h"
 #include "partviewer/PartViewerGlView.h"
 #include "partviewer/PartViewerWidget.h"
 
@@ -57,6 +58,33 @@ std::unique_ptr<PartViewerWidget> shownViewer() {
     for (auto o : {PartViewerWidget::Overlay::Grid, PartViewerWidget::Overlay::Axes, PartViewerWidget::Overlay::Ghost})
         w->setOverlay(o, false);
     return w;
+}
+
+// Pixels in `area` within 2 of `color` on every channel.
+int countColor(const QImage& image, const QRect& area, const QColor& color) {
+    int n = 0;
+    const QRect r = area.intersected(image.rect());
+    for (int y = r.top(); y <= r.bottom(); ++y)
+        for (int x = r.left(); x <= r.right(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (std::abs(c.red() - color.red()) <= 2 && std::abs(c.green() - color.green()) <= 2 &&
+                std::abs(c.blue() - color.blue()) <= 2)
+                ++n;
+        }
+    return n;
+}
+
+// The force label: its white box and dark red text in `area`.
+bool forceLabelIn(const QImage& image, const QRect& area) {
+    int box = 0, text = 0;
+    const QRect r = area.intersected(image.rect());
+    for (int y = r.top(); y <= r.bottom(); ++y)
+        for (int x = r.left(); x <= r.right(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (c.red() >= 249 && c.green() >= 249 && c.blue() >= 249) ++box;
+            if (c.red() > 120 && c.red() < 215 && c.green() < 70 && c.blue() < 70) ++text;
+        }
+    return box > 60 && text > 10;
 }
 
 } // namespace
@@ -167,6 +195,119 @@ private slots:
         QTest::mouseMove(w->glView(), QPoint(140, 120));
         QTest::mouseRelease(w->glView(), Qt::MiddleButton, {}, QPoint(140, 120));
         QVERIFY(!w->followingParts());
+    }
+
+    // The next trial's target as a green ghost beside the live part, drawn with the ghost toggle off.
+    void targetOffsetShowsAGreenGhost() {
+        auto w = shownViewer();
+        QVERIFY(w && w->hasGl());
+        w->setPartOffset({});
+        const snapid::cell::PoseOffset offset{.dx_mm = 30.0};
+        w->setTargetOffset(offset);
+        QVERIFY(w->targetOffset().has_value());
+        w->viewPartsCloseUp(); // frames the live part and the target
+        const Eigen::Vector3d targetAt =
+            w->scene().placement().partInBase(w->scene().placement().startPose(offset)) * Eigen::Vector3d(0, 0, 0.004);
+        const QImage with = w->renderImage();
+        const double scale = double(with.width()) / w->glView()->width();
+        const QPoint p = (w->projectToView(targetAt) * scale).toPoint();
+        QVERIFY(with.rect().contains(p));
+        const QColor c = with.pixelColor(p);
+        QVERIFY2(c.green() > c.red() + 30 && c.green() > c.blue() + 5,
+                 qPrintable(QString("target ghost pixel rgb(%1, %2, %3)").arg(c.red()).arg(c.green()).arg(c.blue())));
+        const OrbitCamera camera = w->camera();
+        w->setTargetOffset(std::nullopt);
+        QVERIFY(!w->targetOffset());
+        w->setCamera(camera); // the close-up re-centred on the parts: look at the same place again
+        const QColor gone = w->renderImage().pixelColor(p);
+        QVERIFY2(!(gone.green() > gone.red() + 30),
+                 qPrintable(QString("cleared, still rgb(%1, %2, %3)").arg(gone.red()).arg(gone.green()).arg(gone.blue())));
+    }
+
+    // The force label and the hook legend are drawn (pixels where they belong), from textures that
+    // are uploaded when their text changes, not every frame.
+    void forceLabelAndHookLegendShow() {
+        auto w = shownViewer();
+        QVERIFY(w && w->hasGl());
+        w->setPartOffset({});
+        w->viewIso();
+        QImage image = w->renderImage();
+        const double scale = double(image.width()) / w->glView()->width();
+        const QRect legendArea(0, int(image.height() - 200 * scale), int(200 * scale), int(200 * scale));
+        using snapid::cell::HookPhase;
+        QCOMPARE(countColor(image, legendArea, hookLegendColor(HookPhase::Latched)), 0);
+        const int prepared = w->glView()->labelUploadCount();
+        QVERIFY(prepared >= 1); // prepared with the context, before anything asks for them
+
+        w->setMeasuredWrench({3.0, 0.0, 4.0, 0.0, 0.0, 0.0});
+        std::vector<snapid::cell::HookContactState> hooks(4);
+        hooks[0].phase = HookPhase::Latched;
+        hooks[1].phase = HookPhase::Sliding;
+        w->setHookStates(hooks);
+        image = w->renderImage();
+        const int afterWrench = w->glView()->labelUploadCount();
+        const auto label = w->scene().forceLabel();
+        QVERIFY(label);
+        const QPointF topLeft = forceLabelTopLeft(w->projectToView(label->tip_m)) * scale;
+        const QRect labelArea(topLeft.toPoint(), QSize(int(110 * scale), int(24 * scale)));
+        QVERIFY2(forceLabelIn(image, labelArea), "the force label's box and text next to the arrow tip");
+        for (const auto phase : {HookPhase::Free, HookPhase::Latched, HookPhase::OnRim})
+            QVERIFY2(countColor(image, legendArea, hookLegendColor(phase)) > 20,
+                     qPrintable(QString("legend swatch of %1").arg(snapid::cell::hookPhaseName(phase))));
+
+        // The same text again: nothing uploaded; new hook phases: the legend stays as it is.
+        hooks[2].phase = HookPhase::OnRim;
+        w->setHookStates(hooks);
+        image = w->renderImage();
+        QCOMPARE(w->glView()->labelUploadCount(), afterWrench);
+        // A new magnitude: one new texture.
+        w->setMeasuredWrench({0.0, 0.0, 12.0, 0.0, 0.0, 0.0});
+        image = w->renderImage();
+        QCOMPARE(w->glView()->labelUploadCount(), afterWrench + 1);
+
+        // Both off: neither drawn.
+        w->clearMeasuredWrench();
+        w->setOverlay(PartViewerWidget::Overlay::Hooks, false);
+        image = w->renderImage();
+        QVERIFY(!forceLabelIn(image, labelArea));
+        QCOMPARE(countColor(image, legendArea, hookLegendColor(HookPhase::OnRim)), 0);
+        w->setOverlay(PartViewerWidget::Overlay::Hooks, true);
+    }
+
+    // A cell at rest sends the same state ~30 times a second: no frame for it (each one costs the
+    // whole window's composition on a software renderer); a change draws one.
+    void unchangedLiveStateDrawsNoFrame() {
+        auto w = shownViewer();
+        QVERIFY(w && w->hasGl());
+        const std::array<double, 6> q{0.1, -1.2, 1.0, -1.4, -1.5, 0.0};
+        const std::array<double, 6> wrench{1.0, 2.0, 30.0, 0.0, 0.0, 0.0};
+        std::vector<snapid::cell::HookContactState> hooks(4);
+        hooks[0].phase = snapid::cell::HookPhase::Sliding;
+        const auto pose = w->scene().placement().startPose({.dx_mm = 1.0});
+        auto sendAll = [&](const std::array<double, 6>& f) {
+            w->setJointAngles(q);
+            w->setPartPose(pose);
+            w->setMeasuredWrench(f);
+            w->setHookStates(hooks);
+        };
+        sendAll(wrench);
+        const int before = w->glView()->frameCount();
+        QTRY_VERIFY_WITH_TIMEOUT(w->glView()->frameCount() > before, 5000); // the first state is drawn
+        QCoreApplication::processEvents();
+        const int drawn = w->glView()->frameCount();
+        for (int i = 0; i < 5; ++i) {
+            auto jitter = wrench;
+            jitter[2] += (i % 2 ? 1 : -1) * 0.005; // sensor noise far below what the arrow shows
+            jitter[4] += 0.01;                      // torques are not drawn
+            sendAll(jitter);
+            QCoreApplication::processEvents();
+        }
+        QCOMPARE(w->glView()->frameCount(), drawn);
+        auto pushed = wrench;
+        pushed[2] += 1.0;
+        w->setMeasuredWrench(pushed);
+        QTRY_VERIFY_WITH_TIMEOUT(w->glView()->frameCount() > drawn, 5000);
+        QVERIFY(std::abs(w->scene().forceLabel()->magnitude_N - std::sqrt(1.0 + 4.0 + 31.0 * 31.0)) < 1e-9);
     }
 
     void overlaysToggleAndPersist() {

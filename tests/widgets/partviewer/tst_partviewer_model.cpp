@@ -235,6 +235,40 @@ private slots:
         QCOMPARE(latched, 1);
     }
 
+    // The target offset's ghost: the male body and its hooks at the target's start pose, in the
+    // target colour, whatever the ghost toggle; the close-up's bounds take it in.
+    void targetGhostAtTheTargetPose() {
+        PartViewerScene scene;
+        auto countTarget = [&] {
+            const auto items = scene.drawItems();
+            return std::count_if(items.begin(), items.end(),
+                                 [](const DrawItem& i) { return i.rgba.isApprox(targetGhostColor()); });
+        };
+        QCOMPARE(countTarget(), 0);
+        QVERIFY(!targetGhostColor().head<3>().isApprox(nominalGhostColor().head<3>()));
+        QVERIFY(targetGhostColor().w() < 1.0f); // translucent, drawn after the opaque meshes
+        const snapid::cell::PoseOffset offset{.dx_mm = 25.0, .dtheta_z_deg = 10.0};
+        const auto target = scene.placement().startPose(offset);
+        const Bounds before = scene.partsBounds();
+        scene.setTargetPose(target);
+        const auto hooks = static_cast<long>(scene.placement().part().hooks.size());
+        QCOMPARE(countTarget(), 1 + hooks);
+        OverlayToggles t = scene.toggles();
+        t.ghost = false;
+        scene.setToggles(t);
+        QCOMPARE(countTarget(), 1 + hooks);
+        // The body's model matrix puts its origin at the target part frame.
+        const auto items = scene.drawItems();
+        const auto body = std::find_if(items.begin(), items.end(),
+                                       [](const DrawItem& i) { return i.rgba.isApprox(targetGhostColor()); });
+        const Eigen::Vector3d origin = body->model.col(3).head<3>().cast<double>();
+        QVERIFY((origin - scene.placement().partInBase(target).translation()).norm() < 1e-6);
+        QVERIFY(scene.partsBounds().max.x() > before.max.x() + 0.01 || scene.partsBounds().min.x() < before.min.x() - 0.01 ||
+                scene.partsBounds().max.y() > before.max.y() + 0.01 || scene.partsBounds().min.y() < before.min.y() - 0.01);
+        scene.setTargetPose(std::nullopt);
+        QCOMPARE(countTarget(), 0);
+    }
+
     void cameraFitsAndClipsFromTheBounds() {
         OrbitCamera c;
         c.setPreset(ViewPreset::Iso);
