@@ -47,6 +47,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+include(installer/Packaging.cmake)
 
 if(SNAPID_BUILD_TESTS)
   enable_testing()

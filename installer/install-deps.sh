@@ -10,8 +10,10 @@ packages=(
   qt6-base-dev qt6-tools-dev qt6-l10n-tools fonts-dejavu-core
   qt6-serialport-dev qt6-serialbus-dev libqt6opengl6-dev qt6-svg-dev
   liburdfdom-dev libassimp-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libbenchmark-dev
   xvfb xauth libgl1-mesa-dri socat
+  dpkg-dev desktop-file-utils appstream groff-base
 )
 
 missing=()

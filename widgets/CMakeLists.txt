@@ -3,7 +3,7 @@
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 add_library(snapid_widgets INTERFACE)
-foreach(view common trialbrowser partviewer ftplot scorescatter treeeditor)
+foreach(view common trialbrowser partviewer ftplot scorescatter treeeditor camera)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${view}/CMakeLists.txt)
     add_subdirectory(${view})
     target_link_libraries(snapid_widgets INTERFACE snapid_widget_${view})

@@ -47,4 +47,3 @@ endforeach()
 
 add_executable(snapid-studio main.cpp)
 target_link_libraries(snapid-studio PRIVATE snapid_studio_lib)
-install(TARGETS snapid-studio RUNTIME DESTINATION bin)

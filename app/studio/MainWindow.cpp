@@ -8,6 +8,7 @@
 
 #include "cell/OffsetPlan.h"
 #include "method/ModelFormat.h"
+#include "method/Trainer.h"
 
 #include <QAction>
 #include <QApplication>
@@ -587,7 +588,7 @@ void MainWindow::chooseOpenProject() {
 void MainWindow::about() {
     QMessageBox::about(this, tr("About SnapID Studio"),
                        tr("SnapID Studio %1\nSnap-fit assembly error identification and recovery.")
-                           .arg(QStringLiteral(SNAPID_VERSION)));
+                           .arg(QString::fromStdString(snapid::snapidVersionString())));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -11,6 +11,7 @@
 
 #include <QHash>
 #include <QLabel>
+#include <QLoggingCategory>
 #include <QPointer>
 
 #include <optional>
@@ -18,12 +19,16 @@
 namespace snapid::studio {
 
 namespace {
+// Says which URDF the view loads: an installed Studio must read its own share/snapid/resources.
+Q_LOGGING_CATEGORY(lcPartViewerDock, "snapid.studio.partviewer")
+
 class PartViewerDock final : public ViewDock {
 public:
     PartViewerDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("partViewer"), parent) {
 #ifdef SNAPID_HAVE_PARTVIEWER
         _viewer = new snapid::widgets::partviewer::PartViewerWidget(this);
         if (!context.urdfPath.isEmpty()) _viewer->loadRobot(context.urdfPath);
+        qCInfo(lcPartViewerDock, "3-D view: robot from %s", qPrintable(_viewer->robotPath()));
         _selection = context.selection;
         if (_selection)
             connect(_selection, &snapid::widgets::TrialSelection::currentChanged, this, [this] { showCurrentTrial(); });

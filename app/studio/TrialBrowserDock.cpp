@@ -1,5 +1,6 @@
 // The trial browser's dock.
 #include "ViewDocks.h"
+#include "MainWindow.h"
 
 #include "trialbrowser/TrialBrowserWidget.h"
 
@@ -16,7 +17,15 @@ public:
         setView(_browser, true);
         retranslateUi();
     }
-    void setDocuments(const snapid::Dataset* dataset, const snapid::Model*) override { _browser->setDataset(dataset); }
+    void setDocuments(const snapid::Dataset* dataset, const snapid::Model*) override {
+        _browser->setDataset(dataset);
+        // The dataset's folder, where its trials' snapshots (trials/<id>.jpg) are.
+        const auto* window = qobject_cast<const MainWindow*>(parentWidget());
+        const Project* project = window ? window->project() : nullptr;
+        _browser->setDatasetFolder(dataset && project && !project->activeDataset().empty()
+                                       ? QString::fromStdString(project->datasetFolder(project->activeDataset()).string())
+                                       : QString());
+    }
     void setExcludedTrials(const QSet<QString>& ids) override { _browser->setExcludedTrials(ids); }
     void retranslateUi() override { setWindowTitle(tr("Trials")); }
 

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName(QStringLiteral("SnapID"));
     QApplication::setApplicationName(QStringLiteral("SnapID Studio"));
     QApplication::setApplicationVersion(QStringLiteral(SNAPID_VERSION));
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.snapid.Studio")); // installer/: icon and window grouping
 
     // After QApplication has taken its own arguments (-platform, -style, ...) out.
     const snapid::studio::ParsedCommandLine command = snapid::studio::parseStudioCommandLine(app.arguments());

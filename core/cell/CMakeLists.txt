@@ -21,7 +21,11 @@ add_library(snapid_cell STATIC
   OffsetPlan.cpp
   SettingsJson.cpp
   Campaign.cpp
+  CampaignState.cpp
+  InsertionOutcome.cpp
+  GuidedCampaign.cpp
   RecoveryRunner.cpp
+  RecoveryExecution.cpp
   PaperCampaigns.cpp
   BatchSimulation.cpp
   UrModes.cpp

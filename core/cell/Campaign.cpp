@@ -1,5 +1,6 @@
 #include "cell/Campaign.h"
 
+#include "cell/CampaignState.h"
 #include "cell/GaussianSource.h"
 #include "cell/SettingsJson.h"
 #include "method/AtomicFile.h"
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <set>
 #include <unordered_set>
 
 namespace snapid::cell {
@@ -191,6 +193,8 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
     progress.done = result.resumed;
     if (control.onProgress) control.onProgress(progress);
 
+    const std::set<std::string> skipped = loadSkippedTrials(folder); // the operator's skips (CampaignState.h)
+
     // Committing a trial waits on the disk (two flushes); simulating the next one needs the CPU.
     // A writer thread overlaps them. At most kQueued trials are in flight: a crash loses only
     // those, and a resume runs them again from their seeds.
@@ -230,7 +234,7 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
     });
     std::exception_ptr runError;
     for (const auto& planned : plan.trials) {
-        if (appender.contains(planned.id)) continue;
+        if (appender.contains(planned.id) || skipped.count(planned.id)) continue;
         if (control.cancel && control.cancel->load()) {
             result.cancelled = true;
             break;

@@ -257,11 +257,12 @@ void VirtualCellWorld::stepOnce() {
         // again at the velocity found (Newton on the implicit friction).
         WristCompliance::Vector6 guess = _compliance.velocity();
         WristCompliance::Vector6 increment;
+        double slideForce = 0.0;
         const int passes = std::max(1, _settings.frictionIterations);
         for (int pass = 0; pass < passes; ++pass) {
             _contact.evaluate(placement, _tcp.rotation * guess.head<3>(), _tcp.rotation * guess.tail<3>(),
                               _compliance.centre_mm(), _settings.frictionSpeed_mm_s, _lastContact);
-            increment = _compliance.solveStep(_lastContact, dt, toolVelocityTool, guess);
+            increment = _compliance.solveStep(_lastContact, dt, toolVelocityTool, guess, &slideForce);
             const WristCompliance::Vector6 next = _compliance.velocityAfter(increment, dt, toolVelocityTool);
             // Friction only changes where the sliding velocity does: once the new velocity agrees
             // with the one the friction was evaluated at, another pass would change nothing.
@@ -270,7 +271,7 @@ void VirtualCellWorld::stepOnce() {
             if (!_lastContact.anyContact || change < 0.05 * _settings.frictionSpeed_mm_s) break;
         }
         _contact.commit(_lastContact);
-        _compliance.apply(increment, dt, toolVelocityTool);
+        _compliance.apply(increment, dt, toolVelocityTool, slideForce);
         const double now = time_s() + dt;
         if (_lastContact.anyContact && !_firstContactTime) _firstContactTime = now;
         if (_lastContact.anyOnRim) _jammedSinceReset = true;

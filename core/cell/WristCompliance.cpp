@@ -20,6 +20,7 @@ WristCompliance::WristCompliance(const ComplianceSettings& s) : _settings(s) {
 void WristCompliance::reset() {
     _q.fill(0.0);
     _qdot.fill(0.0);
+    _slideForce_N = 0.0;
     _partVelocity.setZero();
 }
 
@@ -40,7 +41,7 @@ PartPlacement WristCompliance::placement(const Eigen::Matrix3d& toolRotation,
 
 WristCompliance::Vector6 WristCompliance::solveStep(const ContactResult& contact, double dt,
                                                     const Eigen::Vector3d& toolVelocity,
-                                                    const Vector6& velocityGuess) const {
+                                                    const Vector6& velocityGuess, double* slideForce) const {
     using Matrix6 = Eigen::Matrix<double, 6, 6>;
     Vector6 f, k, d, q, vTool;
     f << contact.force_N, contact.moment_Nmm;
@@ -62,7 +63,35 @@ WristCompliance::Vector6 WristCompliance::solveStep(const ContactResult& contact
     Matrix6 lhs = cf + dt * contact.stiffness;
     lhs.diagonal() += d + dt * k;
     const Vector6 rhs = dt * (f - k.cwiseProduct(q) - cf * (vTool - velocityGuess));
-    return lhs.partialPivLu().solve(rhs);
+    if (slideForce) *slideForce = 0.0;
+    const double friction = _settings.axialFriction_N;
+    if (!(friction > 0.0)) return lhs.partialPivLu().solve(rhs);
+    // Coulomb friction s on the axial slide: 0 = F - K q - D dq/dt + s e_z, |s| <= friction.
+    // Stuck (dq_z = 0): solve the other five rows, and the z row gives the force s the slide must
+    // hold. Within the friction it holds; beyond it the slide moves with s at the limit.
+    constexpr int z = 2;
+    constexpr int others[5] = {0, 1, 3, 4, 5};
+    Eigen::Matrix<double, 5, 5> a;
+    Eigen::Matrix<double, 5, 1> b;
+    for (int i = 0; i < 5; ++i) {
+        b[i] = rhs[others[i]];
+        for (int j = 0; j < 5; ++j) a(i, j) = lhs(others[i], others[j]);
+    }
+    const Eigen::Matrix<double, 5, 1> stuck = a.partialPivLu().solve(b);
+    double hold = -rhs[z];
+    for (int j = 0; j < 5; ++j) hold += lhs(z, others[j]) * stuck[j];
+    hold /= dt;
+    if (std::abs(hold) <= friction) {
+        Vector6 dq = Vector6::Zero();
+        for (int i = 0; i < 5; ++i) dq[others[i]] = stuck[i];
+        if (slideForce) *slideForce = hold;
+        return dq;
+    }
+    const double s = std::copysign(friction, hold);
+    Vector6 sliding = rhs;
+    sliding[z] += dt * s;
+    if (slideForce) *slideForce = s;
+    return lhs.partialPivLu().solve(sliding);
 }
 
 WristCompliance::Vector6 WristCompliance::velocityAfter(const Vector6& dq, double dt,
@@ -78,21 +107,40 @@ WristCompliance::Vector6 WristCompliance::velocity() const {
     return v;
 }
 
-void WristCompliance::apply(const Vector6& dq, double dt, const Eigen::Vector3d& toolVelocity) {
+void WristCompliance::apply(const Vector6& dq, double dt, const Eigen::Vector3d& toolVelocity, double slideForce) {
     for (int i = 0; i < 6; ++i) {
         _q[i] += dq[i];
         _qdot[i] = dq[i] / dt;
     }
+    _slideForce_N = slideForce;
     _partVelocity = toolVelocity + Eigen::Vector3d(_qdot[0], _qdot[1], _qdot[2]);
 }
 
 void WristCompliance::step(const ContactResult& contact, double dt, const Eigen::Vector3d& toolVelocity) {
-    apply(solveStep(contact, dt, toolVelocity, velocity()), dt, toolVelocity);
+    double slide = 0.0;
+    const Vector6 dq = solveStep(contact, dt, toolVelocity, velocity(), &slide);
+    apply(dq, dt, toolVelocity, slide);
 }
 
 void WristCompliance::relax(double dt, const Eigen::Vector3d& toolVelocity) {
+    if (_q[2] == 0.0 && _qdot[2] == 0.0) _slideForce_N = 0.0;
     for (int i = 0; i < 6; ++i) {
         if (_q[i] == 0.0 && _qdot[i] == 0.0) continue;
+        if (i == 2 && _settings.axialFriction_N > 0.0) {
+            // The slide relaxes only down to the compression its friction holds, then sticks.
+            const double held = _settings.axialFriction_N / _k[i];
+            if (std::abs(_q[i]) <= held) {
+                _qdot[i] = 0.0;
+            } else {
+                const double rest = std::copysign(held, _q[i]);
+                const double qNew = rest + (_q[i] - rest) * std::exp(-dt * _k[i] / _d[i]);
+                _qdot[i] = (qNew - _q[i]) / dt;
+                _q[i] = qNew;
+            }
+            // Massless part out of contact: the slide's friction balances spring and damper.
+            _slideForce_N = _k[i] * _q[i] + _d[i] * _qdot[i];
+            continue;
+        }
         // D dq/dt = -K q: q decays with time constant D/K.
         const double decay = std::exp(-dt * _k[i] / _d[i]);
         const double qNew = _q[i] * decay;
@@ -106,6 +154,7 @@ void WristCompliance::relax(double dt, const Eigen::Vector3d& toolVelocity) {
 std::array<double, 6> WristCompliance::transmittedWrench() const {
     std::array<double, 6> w{};
     for (int i = 0; i < 6; ++i) w[i] = _k[i] * _q[i] + _d[i] * _qdot[i];
+    w[2] -= _slideForce_N;
     return w;
 }
 

@@ -20,6 +20,11 @@ struct ComplianceSettings {
     double tiltDamping_Nms_per_rad = 0.5;
     double yawDamping_Nms_per_rad = 0.1;
     double centreAbovePart_mm = 50.0;          ///< compliance centre above the part's bottom face
+    /// Coulomb friction of the axial slide (its guide and seal): the slide sticks while the
+    /// contact and the spring differ by less than this, so the unit keeps its compression when
+    /// the load drops. 0 (default): a frictionless slide. 12 N with 27 N/mm axial stiffness makes
+    /// probing help at every t_span but is not the default yet (docs/virtual-cell.md, "Probing").
+    double axialFriction_N = 0.0;
 };
 
 /// Displacement q = (u_x, u_y, u_z in mm; r_x, r_y, r_z in rad) of the part relative to the
@@ -47,22 +52,26 @@ public:
     /// displacement, its friction at the velocity `velocityGuess`: part translation in the tool
     /// frame, mm/s, and rotation rate, rad/s). `toolVelocity` is the commanded tool velocity at the
     /// end of the step (tool frame). Does not change the state.
+    /// With axial friction the slide's force on the part (N, tool z) of that step goes to
+    /// `slideForce_N` (pass it on to apply()).
     Vector6 solveStep(const ContactResult& contact, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s,
-                      const Vector6& velocityGuess) const;
+                      const Vector6& velocityGuess, double* slideForce_N = nullptr) const;
     /// The part velocity (tool frame translation + rotation rate) an increment implies.
     Vector6 velocityAfter(const Vector6& increment, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s) const;
     /// The current part velocity in the same layout.
     Vector6 velocity() const;
     /// Commits an increment.
-    void apply(const Vector6& increment, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s);
+    void apply(const Vector6& increment, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s,
+               double slideForce_N = 0.0);
     /// solveStep at the current velocity, then apply.
     void step(const ContactResult& contact, double dt_s, const Eigen::Vector3d& toolVelocity_mm_s);
 
-    /// Relaxes with no contact (exact for a linear spring-damper).
+    /// Relaxes with no contact (exact for a linear spring-damper; the axial slide stops where its
+    /// friction holds the spring).
     void relax(double dt_s, const Eigen::Vector3d& toolVelocity_mm_s);
 
-    /// The wrench carried through the unit, K q + D dq/dt: force (N, tool frame) and moment
-    /// (N mm) about the compliance centre. Quasi-statically this is the contact wrench on the part.
+    /// The wrench carried through the unit, K q + D dq/dt less the slide's friction: force (N, tool
+    /// frame) and moment (N mm) about the compliance centre. Quasi-statically this is the contact wrench on the part.
     std::array<double, 6> transmittedWrench() const;
 
     /// Part translational velocity in the tool frame at the last step (tool + du/dt), mm/s.
@@ -76,6 +85,7 @@ private:
     std::array<double, 6> _d{};
     std::array<double, 6> _q{};
     std::array<double, 6> _qdot{};
+    double _slideForce_N = 0.0; ///< the axial slide's friction on the part at the last step
     Eigen::Vector3d _partVelocity = Eigen::Vector3d::Zero();
 };
 

@@ -14,7 +14,9 @@ snapid_cell_test(tst_cell_contact)
 snapid_cell_test(tst_cell_trial)
 snapid_cell_test(tst_cell_devices)
 snapid_cell_test(tst_cell_campaign)
+snapid_cell_test(tst_guided_campaign)
 snapid_cell_test(tst_cell_recovery)
+snapid_cell_test(tst_cell_recovery_execution)
 snapid_cell_test(tst_cell_safety)
 snapid_cell_test(tst_ft300_protocol)
 snapid_cell_test(tst_ur_protocol)
@@ -30,3 +32,7 @@ target_link_libraries(paper_identification_report PRIVATE snapid_cell)
 # Numerical chatter of the contact model over the paper plans (a report, not a test).
 add_executable(contact_chatter_report contact_chatter_report.cpp)
 target_link_libraries(contact_chatter_report PRIVATE snapid_cell)
+
+# What the probing phases read per state (a report, not a test).
+add_executable(probe_profile_report probe_profile_report.cpp)
+target_link_libraries(probe_profile_report PRIVATE snapid_cell)

@@ -1,6 +1,8 @@
 // Snap-fit physics of the virtual cell: symmetry, sign of the lateral forces, peak force, the
-// snap-through drop, hook states, determinism, no numerical chatter at boundary offsets.
+// snap-through drop, hook states, determinism, no numerical chatter at boundary offsets, the
+// friction of the compliance unit's axial slide.
 #include "cell/PaperCampaigns.h"
+#include "cell/WristCompliance.h"
 #include "VirtualTrialRun.h"
 
 #include <QTest>
@@ -233,6 +235,48 @@ private slots:
             }
         QVERIFY2(largestJump < 25.0, qPrintable(QString("largest jump %1 N").arg(largestJump)));
         QVERIFY2(peak > 10.0, qPrintable(QString("peak %1 N").arg(peak))); // it does touch
+    }
+    void axialSlideFrictionHoldsTheCompression() {
+        // The compliance unit's axial slide (Coulomb friction F_f, stiffness k): pushed with F it
+        // compresses to (F - F_f)/k; unloaded it keeps F_f/k; reloaded within the friction band
+        // it does not move. The transmitted force is always the contact force (massless part).
+        ComplianceSettings settings;
+        settings.axialFriction_N = 12.0; // the measured variant of docs/virtual-cell.md
+        settings.axialStiffness_N_per_mm = 27.0;
+        WristCompliance unit(settings);
+        const double k = settings.axialStiffness_N_per_mm, friction = settings.axialFriction_N;
+        const Eigen::Vector3d still = Eigen::Vector3d::Zero();
+        auto pushFor = [&](double force_N, int steps) {
+            ContactResult c;
+            c.force_N = Eigen::Vector3d(0.0, 0.0, -force_N); // the fixture pushes the part up (-z)
+            c.anyContact = true;
+            for (int i = 0; i < steps; ++i) unit.step(c, 0.001, still);
+        };
+        pushFor(30.0, 3000);
+        QVERIFY2(std::abs(unit.displacement()[2] + (30.0 - friction) / k) < 1e-3,
+                 qPrintable(QString::number(unit.displacement()[2])));
+        QVERIFY(std::abs(unit.transmittedWrench()[2] + 30.0) < 1e-6);
+        pushFor(0.0, 3000);
+        QVERIFY2(std::abs(unit.displacement()[2] + friction / k) < 1e-3,
+                 qPrintable(QString::number(unit.displacement()[2])));
+        QVERIFY(std::abs(unit.transmittedWrench()[2]) < 1e-6);
+        for (int i = 0; i < 1000; ++i) unit.relax(0.001, still);
+        QVERIFY(std::abs(unit.displacement()[2] + friction / k) < 1e-3);
+        QVERIFY(std::abs(unit.transmittedWrench()[2]) < 1e-6);
+        const double held = unit.displacement()[2];
+        pushFor(10.0, 1000);
+        QCOMPARE(unit.displacement()[2], held);
+        QVERIFY(std::abs(unit.transmittedWrench()[2] + 10.0) < 1e-6);
+        // A frictionless slide springs back.
+        settings.axialFriction_N = 0.0;
+        WristCompliance free(settings);
+        ContactResult c;
+        c.force_N = Eigen::Vector3d(0.0, 0.0, -30.0);
+        c.anyContact = true;
+        for (int i = 0; i < 3000; ++i) free.step(c, 0.001, still);
+        QVERIFY(std::abs(free.displacement()[2] + 30.0 / k) < 1e-3);
+        for (int i = 0; i < 3000; ++i) free.relax(0.001, still);
+        QVERIFY(std::abs(free.displacement()[2]) < 1e-6);
     }
 };
 

@@ -24,3 +24,10 @@ add_dependencies(bench_studio snapid-studio)
 add_executable(tst_studio_cell tst_studio_cell.cpp)
 target_link_libraries(tst_studio_cell PRIVATE snapid_studio_test_base snapid_cell_emulator)
 snapid_gui_test(tst_studio_cell)
+
+# The workflows' GUI tests: each workflow registers its suites in its own file.
+foreach(workflow collection retrain run camera)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${workflow}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${workflow}.cmake)
+  endif()
+endforeach()

@@ -174,8 +174,10 @@ QString PartViewerWidget::defaultUrdfPath() {
     const QString appDir = QCoreApplication::applicationDirPath();
     const QString installed = appDir + "/../share/snapid/resources";
     roots << installed << appDir + "/resources";
-    const QString buildTree = QDir::cleanPath(QStringLiteral(SNAPID_PARTVIEWER_BUILD_TREE));
-    const bool inBuildTree = QDir::cleanPath(appDir).startsWith(buildTree + "/");
+    // Canonical: a build tree reached through a symlink is still that build tree.
+    const QString buildTree = QFileInfo(QStringLiteral(SNAPID_PARTVIEWER_BUILD_TREE)).canonicalFilePath();
+    const QString programDir = QFileInfo(appDir).canonicalFilePath();
+    const bool inBuildTree = !buildTree.isEmpty() && (programDir == buildTree || programDir.startsWith(buildTree + "/"));
     if (inBuildTree) roots << QStringLiteral(SNAPID_PARTVIEWER_SOURCE_RESOURCES);
     for (const auto& root : roots)
         if (QFileInfo::exists(root + "/" + relative)) return QDir::cleanPath(root + "/" + relative);

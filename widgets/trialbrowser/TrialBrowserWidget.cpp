@@ -3,6 +3,7 @@
 #include "common/StateColors.h"
 #include "common/TrialSelection.h"
 #include "trialbrowser/TrialFilterProxy.h"
+#include "trialbrowser/TrialSnapshotPreview.h"
 #include "trialbrowser/TrialTableModel.h"
 
 #include <QAction>
@@ -15,6 +16,7 @@
 #include <QLineEdit>
 #include <QPixmap>
 #include <QSettings>
+#include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -87,7 +89,15 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(_filter);
     layout->addLayout(stateRow);
-    layout->addWidget(_table, 1);
+    _preview = new TrialSnapshotPreview(this);
+    auto* split = new QSplitter(Qt::Vertical, this);
+    split->setObjectName(QStringLiteral("trialBrowserSplit"));
+    split->setChildrenCollapsible(false);
+    split->addWidget(_table);
+    split->addWidget(_preview);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 1);
+    layout->addWidget(split, 1);
 
     retranslateUi();
 
@@ -102,6 +112,8 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     connect(_table->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &TrialBrowserWidget::onViewSelectionChanged);
     connect(_proxy, &QAbstractItemModel::modelReset, this, &TrialBrowserWidget::updateCount);
+    connect(_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            &TrialBrowserWidget::updateSnapshotPreview);
 
     QSettings settings;
     settings.beginGroup(kSettingsGroup);
@@ -157,6 +169,19 @@ void TrialBrowserWidget::setDataset(const snapid::Dataset* dataset) {
     }
     mirrorSelection(); // the rows are new: select what the shared selection holds
     updateCount();
+    _preview->reload(); // a reloaded dataset may have new snapshots
+    updateSnapshotPreview();
+}
+
+void TrialBrowserWidget::setDatasetFolder(const QString& folder) {
+    _preview->setDatasetFolder(folder);
+    updateSnapshotPreview();
+}
+
+QString TrialBrowserWidget::datasetFolder() const { return _preview->datasetFolder(); }
+
+void TrialBrowserWidget::updateSnapshotPreview() {
+    _preview->showTrial(_table->currentIndex().data(TrialTableModel::TrialIdRole).toString());
 }
 
 void TrialBrowserWidget::setExcludedTrials(const QSet<QString>& ids) {

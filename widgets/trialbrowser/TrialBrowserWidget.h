@@ -19,6 +19,7 @@ namespace snapid::widgets {
 
 class TrialFilterProxy;
 class TrialSelection;
+class TrialSnapshotPreview;
 class TrialTableModel;
 
 /// Views never own documents: setDataset copies the rows. Exclusion is requested by signal; the
@@ -30,6 +31,10 @@ public:
     ~TrialBrowserWidget() override;
 
     void setDataset(const snapid::Dataset* dataset);
+    /// The open dataset's folder: the current trial's camera snapshot (trials/<id>.jpg) shows
+    /// under the table. Empty (the default) hides the preview. Setting it again re-reads the files.
+    void setDatasetFolder(const QString& folder);
+    QString datasetFolder() const;
     void setExcludedTrials(const QSet<QString>& ids);
     /// The shared selection: the table mirrors it and writes the user's selection into it.
     void setSelection(TrialSelection* selection);
@@ -48,6 +53,7 @@ public:
     QComboBox* stateFilterBox() const { return _stateBox; }
     TrialTableModel* tableModel() const { return _model; }
     TrialFilterProxy* filterProxy() const { return _proxy; }
+    TrialSnapshotPreview* snapshotPreview() const { return _preview; }
     QAction* excludeAction() const { return _exclude; }
     QAction* includeAction() const { return _include; }
 
@@ -67,10 +73,12 @@ private:
     void onViewSelectionChanged();
     void updateCount();
     void updateActions();
+    void updateSnapshotPreview();
 
     TrialTableModel* _model = nullptr;
     TrialFilterProxy* _proxy = nullptr;
     QTableView* _table = nullptr;
+    TrialSnapshotPreview* _preview = nullptr;
     QLineEdit* _filter = nullptr;
     QComboBox* _stateBox = nullptr;
     QLabel* _count = nullptr;

@@ -1,0 +1,13 @@
+// The camera workflow: a "Camera" dock (device, stream or video file); while a camera is open,
+// its frame is what the window stores as a trial's snapshot (trials/<id>.jpg).
+#pragma once
+
+namespace snapid::studio {
+
+class MainWindow;
+
+/// Adds the Camera dock (objectName "camera", hidden until shown from the View or Cell menu) and
+/// makes the open camera the window's trial snapshot source.
+void installCameraWorkflow(MainWindow& window);
+
+} // namespace snapid::studio

@@ -1,0 +1,5 @@
+# The camera workflow (the Camera dock and the trial snapshot source); needs snapid_widget_camera.
+if(TARGET snapid_widget_camera)
+  list(APPEND SNAPID_WORKFLOW_SOURCES workflows/camera/CameraWorkflow.cpp)
+  target_link_libraries(snapid_studio_lib PUBLIC snapid_widget_camera)
+endif()

@@ -1,0 +1,364 @@
+#include "workflows/collection/CollectionPlanPage.h"
+
+#include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/OffsetPlaneWidget.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+
+#include "cell/OffsetPlan.h"
+#include "method/OffsetSuggestion.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <cmath>
+
+namespace snapid::studio {
+
+namespace {
+
+constexpr const char* kSettingsGroup = "workflows/collection";
+
+QDoubleSpinBox* spin(const QString& name, double min, double max, double step, double value, const QString& suffix) {
+    auto* box = new QDoubleSpinBox;
+    box->setObjectName(name);
+    box->setRange(min, max);
+    box->setSingleStep(step);
+    box->setDecimals(2);
+    box->setValue(value);
+    box->setSuffix(suffix);
+    return box;
+}
+
+// A motion of `travel` at `speed` with `accel`: the trapezoid (or triangle) profile's duration.
+double moveSeconds(double travel, double speed, double accel) {
+    travel = std::abs(travel);
+    if (travel <= 0 || speed <= 0 || accel <= 0) return 0.0;
+    const double ramp = speed * speed / accel; // the distance of accelerating and braking
+    if (travel <= ramp) return 2.0 * std::sqrt(travel / accel);
+    return travel / speed + speed / accel;
+}
+
+} // namespace
+
+double estimatedTrialSeconds(const snapid::cell::TrialProcedureSettings& s) {
+    constexpr double kResetTravel_mm = 10.0; // the reset pose above the start pose
+    double t = moveSeconds(kResetTravel_mm, s.approachSpeed_mm_s, s.approachAccel_mm_s2) + s.settle_s;
+    const double insertion = s.assemblyTravel_mm + s.completionTravel_mm;
+    if (!s.probing) return t + moveSeconds(insertion, s.assemblySpeed_mm_s, s.assemblyAccel_mm_s2) + s.recordMargin_s;
+    t += s.assemblyStop_s + s.recordMargin_s;
+    t += moveSeconds(s.probeBackoff_mm, s.probeSpeed_mm_s, s.probeAccel_mm_s2);
+    t += 4.0 * std::max(s.probeRecord_s, moveSeconds(s.probeTravel_mm, s.probeSpeed_mm_s, s.probeAccel_mm_s2));
+    t += moveSeconds(kResetTravel_mm, s.approachSpeed_mm_s, s.approachAccel_mm_s2) + s.settle_s;
+    t += moveSeconds(insertion, s.assemblySpeed_mm_s, s.assemblyAccel_mm_s2) + s.recordMargin_s;
+    return t;
+}
+
+CollectionPlanPage::CollectionPlanPage(CollectionWizard& wizard) : _wizard(wizard) {
+    setObjectName(QStringLiteral("collectionPlanPage"));
+    setTitle(tr("Plan"));
+    setSubTitle(tr("The start-pose offsets to visit, how often and in which order."));
+
+    _name = new QLineEdit;
+    _name->setObjectName(QStringLiteral("collectionDatasetName"));
+    _name->setToolTip(tr("The dataset folder in the project (datasets/NAME) the campaign writes"));
+
+    _source = new QComboBox;
+    _source->setObjectName(QStringLiteral("collectionPlanSource"));
+    _source->addItem(tr("Grid"), Grid);
+    _source->addItem(tr("Random offsets"), Random);
+    _source->addItem(tr("CSV file of offsets"), Csv);
+    _source->addItem(tr("Suggest more (from the model)"), Suggest);
+
+    // The paper's grid by default: +-2 mm / +-2 deg at 0.5 (81 patterns).
+    auto* grid = new QWidget;
+    auto* gridForm = new QFormLayout(grid);
+    _gridRangeX = spin(QStringLiteral("gridRangeX"), 0.0, 10.0, 0.5, 2.0, tr(" mm"));
+    _gridStepX = spin(QStringLiteral("gridStepX"), 0.05, 10.0, 0.25, 0.5, tr(" mm"));
+    _gridRangeTheta = spin(QStringLiteral("gridRangeTheta"), 0.0, 10.0, 0.5, 2.0, tr(" °"));
+    _gridStepTheta = spin(QStringLiteral("gridStepTheta"), 0.05, 10.0, 0.25, 0.5, tr(" °"));
+    gridForm->addRow(tr("dx range ±"), _gridRangeX);
+    gridForm->addRow(tr("dx step"), _gridStepX);
+    gridForm->addRow(tr("dθz range ±"), _gridRangeTheta);
+    gridForm->addRow(tr("dθz step"), _gridStepTheta);
+
+    auto* random = new QWidget;
+    auto* randomForm = new QFormLayout(random);
+    _randomCount = new QSpinBox;
+    _randomCount->setObjectName(QStringLiteral("randomCount"));
+    _randomCount->setRange(1, 10000);
+    _randomCount->setValue(50);
+    _randomRangeX = spin(QStringLiteral("randomRangeX"), 0.0, 10.0, 0.5, 2.0, tr(" mm"));
+    _randomRangeTheta = spin(QStringLiteral("randomRangeTheta"), 0.0, 10.0, 0.5, 2.0, tr(" °"));
+    _randomSeed = new QSpinBox;
+    _randomSeed->setObjectName(QStringLiteral("randomSeed"));
+    _randomSeed->setRange(0, 1000000);
+    _randomSeed->setValue(1);
+    randomForm->addRow(tr("Offsets"), _randomCount);
+    randomForm->addRow(tr("dx range ±"), _randomRangeX);
+    randomForm->addRow(tr("dθz range ±"), _randomRangeTheta);
+    randomForm->addRow(tr("Seed"), _randomSeed);
+
+    auto* csv = new QWidget;
+    auto* csvRow = new QHBoxLayout(csv);
+    _csvPath = new QLineEdit;
+    _csvPath->setObjectName(QStringLiteral("csvPath"));
+    _csvPath->setPlaceholderText(tr("offsets.csv (columns dx_mm, dtheta_z_deg)"));
+    auto* browse = new QPushButton(tr("Browse…"));
+    browse->setObjectName(QStringLiteral("csvBrowse"));
+    csvRow->addWidget(_csvPath, 1);
+    csvRow->addWidget(browse);
+
+    auto* suggest = new QWidget;
+    auto* suggestForm = new QFormLayout(suggest);
+    _suggestCount = new QSpinBox;
+    _suggestCount->setObjectName(QStringLiteral("suggestCount"));
+    _suggestCount->setRange(1, 200);
+    _suggestCount->setValue(12);
+    _suggestButton = new QPushButton(tr("Suggest"));
+    _suggestButton->setObjectName(QStringLiteral("suggestButton"));
+    _suggestStatus = new QLabel;
+    _suggestStatus->setObjectName(QStringLiteral("suggestStatus"));
+    _suggestStatus->setWordWrap(true);
+    suggestForm->addRow(tr("Offsets"), _suggestCount);
+    suggestForm->addRow(QString(), _suggestButton);
+    suggestForm->addRow(_suggestStatus);
+
+    _sourcePages = new QStackedWidget;
+    _sourcePages->addWidget(grid);
+    _sourcePages->addWidget(random);
+    _sourcePages->addWidget(csv);
+    _sourcePages->addWidget(suggest);
+
+    _repeats = new QSpinBox;
+    _repeats->setObjectName(QStringLiteral("collectionRepeats"));
+    _repeats->setRange(1, 100);
+    _shuffle = new QCheckBox(tr("Shuffle the order"));
+    _shuffle->setObjectName(QStringLiteral("collectionShuffle"));
+    _shuffle->setChecked(true);
+    _seed = new QSpinBox;
+    _seed->setObjectName(QStringLiteral("collectionSeed"));
+    _seed->setRange(0, 1000000);
+    _seed->setValue(1);
+    _seed->setToolTip(tr("Seeds the order and every trial's own randomness"));
+    _probing = new QCheckBox(tr("Probing (±x moves after the assembly stop)"));
+    _probing->setObjectName(QStringLiteral("collectionProbing"));
+    _probing->setChecked(true);
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Dataset"), _name);
+    form->addRow(tr("Offsets from"), _source);
+    form->addRow(_sourcePages);
+    form->addRow(tr("Repeats"), _repeats);
+    form->addRow(tr("Order seed"), _seed);
+    form->addRow(_shuffle);
+    form->addRow(_probing);
+
+    _preview = new OffsetPlaneWidget;
+    _preview->setObjectName(QStringLiteral("planPreview"));
+    _summary = new QLabel;
+    _summary->setObjectName(QStringLiteral("collectionPlanSummary"));
+    _summary->setWordWrap(true);
+    auto* right = new QVBoxLayout;
+    right->addWidget(_preview, 1);
+    right->addWidget(_summary);
+
+    auto* left = new QVBoxLayout;
+    left->addLayout(form);
+    left->addStretch(1); // the fields stay together at the top
+    auto* layout = new QHBoxLayout(this);
+    layout->addLayout(left, 0);
+    layout->addLayout(right, 1);
+
+    QSettings settings;
+    settings.beginGroup(QLatin1String(kSettingsGroup));
+    _source->setCurrentIndex(std::clamp(settings.value(QStringLiteral("source"), 0).toInt(), 0, 2));
+    _repeats->setValue(settings.value(QStringLiteral("repeats"), 1).toInt());
+    _probing->setChecked(settings.value(QStringLiteral("probing"), true).toBool());
+    _shuffle->setChecked(settings.value(QStringLiteral("shuffle"), true).toBool());
+    _csvPath->setText(settings.value(QStringLiteral("csv")).toString());
+    settings.endGroup();
+    _sourcePages->setCurrentIndex(_source->currentIndex());
+
+    connect(_source, &QComboBox::currentIndexChanged, this, [this](int index) {
+        _sourcePages->setCurrentIndex(index);
+        updatePlan();
+    });
+    for (QDoubleSpinBox* box : {_gridRangeX, _gridStepX, _gridRangeTheta, _gridStepTheta, _randomRangeX, _randomRangeTheta})
+        connect(box, &QDoubleSpinBox::valueChanged, this, &CollectionPlanPage::updatePlan);
+    for (QSpinBox* box : {_randomCount, _randomSeed, _repeats, _seed})
+        connect(box, &QSpinBox::valueChanged, this, &CollectionPlanPage::updatePlan);
+    connect(_probing, &QCheckBox::toggled, this, &CollectionPlanPage::updatePlan);
+    connect(_shuffle, &QCheckBox::toggled, this, &CollectionPlanPage::updatePlan);
+    connect(_csvPath, &QLineEdit::editingFinished, this, &CollectionPlanPage::updatePlan);
+    connect(_name, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
+    connect(browse, &QPushButton::clicked, this, &CollectionPlanPage::chooseCsv);
+    connect(_suggestButton, &QPushButton::clicked, this, &CollectionPlanPage::computeSuggestions);
+    connect(&_suggestWatcher, &QFutureWatcher<OffsetSuggestionResult>::finished, this, [this] {
+        const OffsetSuggestionResult result = _suggestWatcher.result();
+        _suggestButton->setEnabled(true);
+        _suggested = result.offsets;
+        _suggestStatus->setText(result.error.isEmpty() ? tr("%n offset(s) where the model is least sure.", nullptr,
+                                                            static_cast<int>(_suggested.size()))
+                                                      : result.error);
+        updatePlan();
+    });
+}
+
+void CollectionPlanPage::initializePage() {
+    if (_name->text().isEmpty())
+        _name->setText(QStringLiteral("campaign-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmm")));
+    MainWindow& window = _wizard.mainWindow();
+    const bool canSuggest = window.model() && window.dataset();
+    _suggestButton->setEnabled(canSuggest);
+    _suggestStatus->setText(canSuggest ? tr("Offsets where the active model is least sure of the active dataset.")
+                                       : tr("Needs a model and a dataset in the project."));
+    updatePlan();
+}
+
+snapid::cell::TrialProcedureSettings CollectionPlanPage::procedure() const {
+    snapid::cell::TrialProcedureSettings p = _wizard.mainWindow().cellSession().description().procedure;
+    p.probing = _probing->isChecked();
+    return p;
+}
+
+int CollectionPlanPage::trialCount() const { return static_cast<int>(_patterns.size()) * _repeats->value(); }
+
+void CollectionPlanPage::updatePlan() {
+    _error.clear();
+    _patterns.clear();
+    try {
+        switch (_source->currentData().toInt()) {
+        case Grid:
+            _patterns = snapid::cell::gridOffsets({_gridRangeX->value(), _gridRangeTheta->value(), _gridStepX->value(),
+                                                   _gridStepTheta->value()});
+            break;
+        case Random:
+            _patterns = snapid::cell::randomOffsets(_randomCount->value(), _randomRangeX->value(),
+                                                    _randomRangeTheta->value(), static_cast<std::uint64_t>(_randomSeed->value()));
+            break;
+        case Csv:
+            if (_csvPath->text().isEmpty()) _error = tr("Choose a CSV file of offsets.");
+            else _patterns = snapid::cell::loadOffsetCsv(_csvPath->text().toStdString());
+            break;
+        case Suggest:
+            _patterns = _suggested;
+            if (_patterns.empty()) _error = tr("Press Suggest to compute the offsets.");
+            break;
+        }
+    } catch (const std::exception& e) {
+        _error = QString::fromStdString(e.what());
+    }
+
+    std::vector<OffsetPlaneWidget::Point> points;
+    for (const auto& o : _patterns) points.push_back({o.dx_mm, o.dtheta_z_deg, OffsetPlaneWidget::Point::Kind::Planned, {}});
+    _preview->setPoints(std::move(points));
+    if (!_error.isEmpty()) {
+        _summary->setText(_error);
+    } else {
+        const double perTrial_s = estimatedTrialSeconds(procedure());
+        const double total_min = perTrial_s * trialCount() / 60.0;
+        _summary->setText(tr("%1 offsets × %2 = <b>%3 trials</b>, about %4 min (%5 s per trial, without the operator's time)")
+                              .arg(_patterns.size())
+                              .arg(_repeats->value())
+                              .arg(trialCount())
+                              .arg(total_min, 0, 'f', total_min < 10 ? 1 : 0)
+                              .arg(perTrial_s, 0, 'f', 1));
+    }
+    emit completeChanged();
+}
+
+void CollectionPlanPage::chooseCsv() {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Offsets"), _csvPath->text(), tr("CSV files (*.csv);;All files (*)"));
+    if (file.isEmpty()) return;
+    _csvPath->setText(file);
+    updatePlan();
+}
+
+void CollectionPlanPage::computeSuggestions() {
+    MainWindow& window = _wizard.mainWindow();
+    if (!window.model() || !window.dataset()) return;
+    _suggestButton->setEnabled(false);
+    _suggestStatus->setText(tr("Computing…"));
+    snapid::OffsetSuggestionSettings settings;
+    settings.count = _suggestCount->value();
+    // Copies: the window may replace its documents while this runs.
+    _suggestWatcher.setFuture(QtConcurrent::run([model = *window.model(), dataset = *window.dataset(), settings] {
+        OffsetSuggestionResult result;
+        try {
+            for (const auto& s : snapid::suggestOffsets(model, dataset, settings)) {
+                snapid::cell::PoseOffset o;
+                o.dx_mm = s.offset.dx_mm;
+                o.dtheta_z_deg = s.offset.dtheta_z_deg;
+                result.offsets.push_back(o);
+            }
+        } catch (const std::exception& e) {
+            result.error = QString::fromStdString(e.what());
+        }
+        return result;
+    }));
+}
+
+bool CollectionPlanPage::isComplete() const {
+    const QString name = _name->text().trimmed();
+    return !_patterns.empty() && snapid::isValidTrialId(name.toStdString());
+}
+
+void CollectionPlanPage::saveSettings() const {
+    QSettings settings;
+    settings.beginGroup(QLatin1String(kSettingsGroup));
+    settings.setValue(QStringLiteral("source"), std::min(_source->currentIndex(), 2));
+    settings.setValue(QStringLiteral("repeats"), _repeats->value());
+    settings.setValue(QStringLiteral("probing"), _probing->isChecked());
+    settings.setValue(QStringLiteral("shuffle"), _shuffle->isChecked());
+    settings.setValue(QStringLiteral("csv"), _csvPath->text());
+    settings.endGroup();
+}
+
+bool CollectionPlanPage::validatePage() {
+    MainWindow& window = _wizard.mainWindow();
+    if (!window.project()) {
+        _summary->setText(tr("Open or create a project first: the campaign is written into its datasets folder."));
+        return false;
+    }
+    const QString name = _name->text().trimmed();
+    const auto folder = window.project()->datasetFolder(name.toStdString());
+    if (QDir(QString::fromStdString(folder.string())).exists()) {
+        _summary->setText(tr("The project already has a dataset '%1': choose another name.").arg(name));
+        return false;
+    }
+    snapid::cell::CampaignSettings s;
+    s.name = name.toStdString();
+    const char* descriptions[] = {"grid", "random", "csv", "suggested"};
+    s.planDescription = descriptions[std::clamp(_source->currentData().toInt(), 0, 3)];
+    s.patterns = _patterns;
+    s.repeats = _repeats->value();
+    s.shuffle = _shuffle->isChecked();
+    s.seed = static_cast<std::uint64_t>(_seed->value());
+    s.procedure = procedure();
+    try {
+        _wizard.setPlan(snapid::cell::makeCampaignPlan(s, window.cellSession().description().part), name);
+    } catch (const std::exception& e) {
+        _summary->setText(QString::fromStdString(e.what()));
+        return false;
+    }
+    saveSettings();
+    return true;
+}
+
+} // namespace snapid::studio

@@ -1,0 +1,90 @@
+// Wizard page 1: the offset plan (grid, random, a CSV list, or "suggest more" from the model),
+// repeats, order, probing; a preview on the dx–dθz plane, the trial count and the time it takes.
+#pragma once
+
+#include "cell/TaskFrame.h"
+#include "cell/TrialProcedure.h"
+
+#include <QFutureWatcher>
+#include <QString>
+#include <QWizardPage>
+
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSpinBox;
+class QStackedWidget;
+
+namespace snapid::studio {
+
+class CollectionWizard;
+class OffsetPlaneWidget;
+
+/// Seconds one trial of `procedure` takes on the cell (its motions at their speeds, no operator).
+double estimatedTrialSeconds(const snapid::cell::TrialProcedureSettings& procedure);
+
+/// What "Suggest more" computed off the GUI thread.
+struct OffsetSuggestionResult {
+    std::vector<snapid::cell::PoseOffset> offsets;
+    QString error;
+};
+
+class CollectionPlanPage : public QWizardPage {
+    Q_OBJECT
+public:
+    enum Source { Grid, Random, Csv, Suggest };
+
+    explicit CollectionPlanPage(CollectionWizard& wizard);
+
+    /// The offsets of the chosen source (one per pattern, before repeats); empty with the reason
+    /// in planError() when it cannot make them.
+    std::vector<snapid::cell::PoseOffset> patterns() const { return _patterns; }
+    QString planError() const { return _error; }
+    int trialCount() const;
+
+    void initializePage() override;
+    bool isComplete() const override;
+    bool validatePage() override;
+
+private:
+    void updatePlan();
+    void chooseCsv();
+    void computeSuggestions();
+    void saveSettings() const;
+    snapid::cell::TrialProcedureSettings procedure() const;
+
+    CollectionWizard& _wizard;
+    QLineEdit* _name = nullptr;
+    QComboBox* _source = nullptr;
+    QStackedWidget* _sourcePages = nullptr;
+    QDoubleSpinBox* _gridRangeX = nullptr;
+    QDoubleSpinBox* _gridRangeTheta = nullptr;
+    QDoubleSpinBox* _gridStepX = nullptr;
+    QDoubleSpinBox* _gridStepTheta = nullptr;
+    QSpinBox* _randomCount = nullptr;
+    QDoubleSpinBox* _randomRangeX = nullptr;
+    QDoubleSpinBox* _randomRangeTheta = nullptr;
+    QSpinBox* _randomSeed = nullptr;
+    QLineEdit* _csvPath = nullptr;
+    QSpinBox* _suggestCount = nullptr;
+    QPushButton* _suggestButton = nullptr;
+    QLabel* _suggestStatus = nullptr;
+    QSpinBox* _repeats = nullptr;
+    QCheckBox* _shuffle = nullptr;
+    QSpinBox* _seed = nullptr;
+    QCheckBox* _probing = nullptr;
+    OffsetPlaneWidget* _preview = nullptr;
+    QLabel* _summary = nullptr;
+
+    std::vector<snapid::cell::PoseOffset> _patterns;
+    std::vector<snapid::cell::PoseOffset> _suggested;
+    QString _error;
+    QFutureWatcher<OffsetSuggestionResult> _suggestWatcher;
+};
+
+} // namespace snapid::studio

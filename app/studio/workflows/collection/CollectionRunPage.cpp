@@ -1,0 +1,566 @@
+#include "workflows/collection/CollectionRunPage.h"
+
+#include "workflows/collection/CollectionPlanPage.h"
+#include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/OffsetPlaneWidget.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+#include "ViewDock.h"
+
+#include "cell/CellFixture.h"
+
+#ifdef SNAPID_HAVE_PARTVIEWER
+#include "partviewer/PartViewerWidget.h"
+#endif
+
+#include <QBuffer>
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSettings>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QLoggingCategory>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <set>
+
+
+
+namespace snapid::studio {
+
+namespace {
+
+const QString kTrialJob = QStringLiteral("collection: trial");
+constexpr const char* kSettingsGroup = "workflows/collection";
+
+/// A real cell's fixture during a wizard trial: the part supply as it is (the operator's prompt),
+/// but "is it seated?" is left to the Run page, where the operator confirms the outcome with the
+/// force profile's suggestion in view (one question, not two).
+class OutcomeConfirmedLater final : public snapid::cell::CellFixture {
+public:
+    explicit OutcomeConfirmedLater(snapid::cell::CellFixture& fixture) : _fixture(fixture) {}
+    void resetPart(std::uint64_t trialSeed) override { _fixture.resetPart(trialSeed); }
+    bool partSeated() const override { return false; }
+
+private:
+    snapid::cell::CellFixture& _fixture;
+};
+
+QString offsetText(const snapid::cell::PoseOffset& o) {
+    return QObject::tr("dx %1 mm, dθz %2°").arg(o.dx_mm, 0, 'f', 2).arg(o.dtheta_z_deg, 0, 'f', 2);
+}
+
+QString durationText(double seconds) {
+    if (seconds < 90) return QObject::tr("%1 s").arg(seconds, 0, 'f', 0);
+    if (seconds < 5400) return QObject::tr("%1 min").arg(seconds / 60.0, 0, 'f', 0);
+    return QObject::tr("%1 h").arg(seconds / 3600.0, 0, 'f', 1);
+}
+
+std::string encodeJpeg(const QImage& image) {
+    if (image.isNull()) return {};
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "JPG", 90)) return {};
+    return bytes.toStdString();
+}
+
+} // namespace
+
+CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard) {
+    setObjectName(QStringLiteral("collectionRunPage"));
+    setTitle(tr("Run"));
+    setSubTitle(tr("Each trial: the move to its offset start pose, the insertion, the automatic stop, "
+                   "then your confirmation of the outcome."));
+
+    _progressText = new QLabel;
+    _progressText->setObjectName(QStringLiteral("collectionProgressText"));
+    _progress = new QProgressBar;
+    _progress->setObjectName(QStringLiteral("collectionProgress"));
+    _eta = new QLabel;
+    _eta->setObjectName(QStringLiteral("collectionEta"));
+    _target = new QLabel;
+    _target->setObjectName(QStringLiteral("collectionTarget"));
+    QFont big = _target->font();
+    big.setPointSizeF(big.pointSizeF() * 1.3);
+    big.setBold(true);
+    _target->setFont(big);
+    _statusLabel = new QLabel;
+    _statusLabel->setObjectName(QStringLiteral("collectionStatus"));
+    _statusLabel->setWordWrap(true);
+
+    QSettings settings;
+    settings.beginGroup(QLatin1String(kSettingsGroup));
+    _autoInsert = new QCheckBox(tr("Start each insertion automatically"));
+    _autoInsert->setObjectName(QStringLiteral("collectionAutoInsert"));
+    _autoInsert->setChecked(settings.value(QStringLiteral("autoInsert"), true).toBool());
+    _autoReset = new QCheckBox(tr("Reset the part automatically (virtual cell)"));
+    _autoReset->setObjectName(QStringLiteral("collectionAutoReset"));
+    _autoReset->setChecked(settings.value(QStringLiteral("autoReset"), true).toBool());
+    settings.endGroup();
+    _start = new QPushButton(tr("Insert"));
+    _start->setObjectName(QStringLiteral("collectionStartTrial"));
+
+    _prompt = new QGroupBox(tr("Operator"));
+    _prompt->setObjectName(QStringLiteral("collectionPrompt"));
+    _promptText = new QLabel;
+    _promptText->setObjectName(QStringLiteral("collectionPromptText"));
+    _promptText->setWordWrap(true);
+    _promptYes = new QPushButton(tr("Done"));
+    _promptYes->setObjectName(QStringLiteral("collectionPromptYes"));
+    _promptNo = new QPushButton(tr("No"));
+    _promptNo->setObjectName(QStringLiteral("collectionPromptNo"));
+    auto* promptLayout = new QHBoxLayout(_prompt);
+    promptLayout->addWidget(_promptText, 1);
+    promptLayout->addWidget(_promptYes);
+    promptLayout->addWidget(_promptNo);
+    _prompt->hide();
+
+    _outcome = new QGroupBox(tr("Outcome"));
+    _outcome->setObjectName(QStringLiteral("collectionOutcome"));
+    _suggestion = new QLabel;
+    _suggestion->setObjectName(QStringLiteral("collectionSuggestion"));
+    _suggestion->setWordWrap(true);
+    _success = new QRadioButton(tr("Success: seated"));
+    _success->setObjectName(QStringLiteral("collectionOutcomeSuccess"));
+    _failure = new QRadioButton(tr("Failure: not seated"));
+    _failure->setObjectName(QStringLiteral("collectionOutcomeFailure"));
+    auto* outcomes = new QButtonGroup(this);
+    outcomes->addButton(_success);
+    outcomes->addButton(_failure);
+    _note = new QLineEdit;
+    _note->setObjectName(QStringLiteral("collectionNote"));
+    _note->setPlaceholderText(tr("Note (optional), stored with the trial"));
+    _confirm = new QPushButton(tr("Confirm && next"));
+    _confirm->setObjectName(QStringLiteral("collectionConfirm"));
+    _confirm->setDefault(true);
+    auto* outcomeLayout = new QGridLayout(_outcome);
+    outcomeLayout->addWidget(_suggestion, 0, 0, 1, 3);
+    outcomeLayout->addWidget(_success, 1, 0);
+    outcomeLayout->addWidget(_failure, 1, 1);
+    outcomeLayout->addWidget(_note, 2, 0, 1, 2);
+    outcomeLayout->addWidget(_confirm, 2, 2);
+    _outcome->setEnabled(false);
+
+    _pause = new QPushButton(tr("Pause"));
+    _pause->setObjectName(QStringLiteral("collectionPause"));
+    _pause->setCheckable(true);
+    _skip = new QPushButton(tr("Skip"));
+    _skip->setObjectName(QStringLiteral("collectionSkip"));
+    _skip->setToolTip(tr("Leave this trial out (a resume does not offer it again)"));
+    _redo = new QPushButton(tr("Redo last"));
+    _redo->setObjectName(QStringLiteral("collectionRedo"));
+    _redo->setToolTip(tr("Remove the last recorded trial and run it again under its id"));
+    _abort = new QPushButton(tr("Abort"));
+    _abort->setObjectName(QStringLiteral("collectionAbort"));
+    _abort->setToolTip(tr("Stop the campaign; what is recorded is kept and it can be resumed"));
+    auto* controls = new QHBoxLayout;
+    for (QPushButton* b : {_pause, _skip, _redo, _abort}) controls->addWidget(b);
+    controls->addStretch(1);
+
+    _plane = new OffsetPlaneWidget;
+    _plane->setObjectName(QStringLiteral("runPlane"));
+
+    auto* left = new QVBoxLayout;
+    left->addWidget(_progressText);
+    left->addWidget(_progress);
+    left->addWidget(_eta);
+    left->addWidget(_target);
+    left->addWidget(_statusLabel);
+    auto* options = new QHBoxLayout;
+    options->addWidget(_autoInsert);
+    options->addWidget(_autoReset);
+    options->addStretch(1);
+    options->addWidget(_start);
+    left->addLayout(options);
+    left->addWidget(_prompt);
+    left->addWidget(_outcome);
+    left->addLayout(controls);
+    left->addStretch(1);
+    auto* layout = new QHBoxLayout(this);
+    layout->addLayout(left, 3);
+    layout->addWidget(_plane, 2);
+
+    connect(_start, &QPushButton::clicked, this, &CollectionRunPage::startInsertion);
+    connect(_confirm, &QPushButton::clicked, this, &CollectionRunPage::confirmOutcome);
+    connect(_pause, &QPushButton::toggled, this, &CollectionRunPage::setPaused);
+    connect(_skip, &QPushButton::clicked, this, &CollectionRunPage::skip);
+    connect(_redo, &QPushButton::clicked, this, &CollectionRunPage::redoLast);
+    connect(_abort, &QPushButton::clicked, this, &CollectionRunPage::abort);
+    auto remember = [this] {
+        QSettings s;
+        s.beginGroup(QLatin1String(kSettingsGroup));
+        s.setValue(QStringLiteral("autoInsert"), _autoInsert->isChecked());
+        s.setValue(QStringLiteral("autoReset"), _autoReset->isChecked());
+        s.endGroup();
+        if (_state == State::WaitingToStart || _state == State::WaitingForReset) {
+            setState(State::Idle);
+            advance();
+        }
+    };
+    connect(_autoInsert, &QCheckBox::toggled, this, remember);
+    connect(_autoReset, &QCheckBox::toggled, this, remember);
+    connect(_promptYes, &QPushButton::clicked, this, [this] {
+        if (_state == State::WaitingForReset) partIsReset();
+        else _wizard.partSupply().answer(true);
+    });
+    connect(_promptNo, &QPushButton::clicked, this, [this] { _wizard.partSupply().answer(false); });
+    connect(&_fileWork, &QFutureWatcher<QString>::finished, this, [this] {
+        const QString error = _fileWork.result();
+        auto then = std::move(_afterFileWork);
+        _afterFileWork = nullptr;
+        if (!error.isEmpty()) {
+            qCCritical(lcCollection).noquote() << (tr("Collection: %1").arg(error));
+            _paused = true;
+            _pause->setChecked(true);
+            setState(State::Paused, tr("Could not write the campaign: %1").arg(error));
+            return;
+        }
+        if (then) then();
+    });
+}
+
+bool CollectionRunPage::isVirtualCell() const {
+    return _wizard.mainWindow().cellSession().kind() == CellSession::Kind::Virtual;
+}
+
+void CollectionRunPage::initializePage() {
+    if (!_connected) {
+        _connected = true;
+        CellSession& session = _wizard.mainWindow().cellSession();
+        connect(&session, &CellSession::jobFinished, this, &CollectionRunPage::onJobFinished);
+        OperatorPartSupply& supply = _wizard.partSupply();
+        connect(&supply, &OperatorPartSupply::questionAsked, this, &CollectionRunPage::onQuestion);
+        connect(&supply, &OperatorPartSupply::questionClosed, this, &CollectionRunPage::onQuestionClosed);
+        connect(_wizard.mainWindow().stopAction(), &QAction::triggered, this, [this] {
+            // The window's Stop (Esc) stopped the cell: the campaign pauses.
+            if (_state == State::Running) {
+                _paused = true;
+                _pause->setChecked(true);
+            }
+        });
+    }
+    QString error;
+    if (!_wizard.campaign() && !_wizard.startCampaign(&error)) {
+        setState(State::Aborted, tr("Cannot start the campaign: %1").arg(error));
+        return;
+    }
+    _autoReset->setVisible(isVirtualCell());
+    qCInfo(lcCollection).noquote() << (
+        tr("Collection: campaign '%1' in %2").arg(_wizard.datasetName(), QString::fromStdString(_wizard.campaign()->folder().string())));
+    setState(State::Idle);
+    QTimer::singleShot(0, this, &CollectionRunPage::advance);
+}
+
+QString CollectionRunPage::statusText() const { return _status; }
+
+void CollectionRunPage::setState(State state, const QString& status) {
+    _state = state;
+    if (!status.isEmpty() || state == State::Idle) _status = status;
+    _statusLabel->setText(_status);
+    const bool resetPrompt = state == State::WaitingForReset;
+    if (resetPrompt) {
+        _promptText->setText(tr("Pull the assembled part apart and put a new male part in the gripper, then press Done."));
+        _promptYes->setText(tr("Done"));
+        _promptNo->hide();
+        _prompt->show();
+    } else if (!_wizard.partSupply().isAsking()) {
+        _prompt->hide();
+    }
+    _outcome->setEnabled(state == State::WaitingForOutcome);
+    if (state != State::WaitingForOutcome) _suggestion->setText(QString());
+    updateButtons();
+    updateProgress();
+    emit stateChanged(state);
+    emit completeChanged();
+}
+
+void CollectionRunPage::updateButtons() {
+    const auto campaign = _wizard.campaign();
+    const bool between = _state == State::Idle || _state == State::WaitingForReset || _state == State::WaitingToStart ||
+                         _state == State::Paused || _state == State::Finished;
+    _start->setVisible(!_autoInsert->isChecked());
+    _start->setEnabled(_state == State::WaitingToStart);
+    _skip->setEnabled(campaign && (between || _state == State::Running || _state == State::WaitingForOutcome) &&
+                      _state != State::Finished);
+    _redo->setEnabled(campaign && between && campaign->lastCommittedId().has_value());
+    _pause->setEnabled(_state != State::Finished && _state != State::Aborted);
+    _pause->setText(_pause->isChecked() ? tr("Resume") : tr("Pause"));
+    _abort->setEnabled(_state != State::Finished && _state != State::Aborted);
+}
+
+void CollectionRunPage::updateProgress() {
+    const auto campaign = _wizard.campaign();
+    if (!campaign) return;
+    const snapid::cell::GuidedCampaignStatus s = campaign->status();
+    _progress->setRange(0, std::max(1, s.total));
+    _progress->setValue(s.committed + s.skipped);
+    _progressText->setText(tr("%1 of %2 recorded · %3 skipped · %4 to go").arg(s.committed).arg(s.total).arg(s.skipped).arg(s.remaining()));
+    if (s.remaining() == 0) {
+        _eta->setText(tr("Done"));
+    } else if (_trialsThisRun > 0) {
+        const double perTrial_s = _runClock.elapsed() / 1000.0 / _trialsThisRun;
+        _eta->setText(tr("About %1 left (%2 per trial so far)").arg(durationText(perTrial_s * s.remaining()), durationText(perTrial_s)));
+    } else {
+        const double perTrial_s = estimatedTrialSeconds(campaign->plan().procedure);
+        _eta->setText(tr("About %1 left (estimated)").arg(durationText(perTrial_s * s.remaining())));
+    }
+
+    // Coverage: recorded in their state's colour, skipped crossed, the rest hollow.
+    std::vector<OffsetPlaneWidget::Point> points;
+    std::set<std::string> recorded;
+    for (const auto& t : campaign->recordedTrials()) {
+        points.push_back({t.offset.dx_mm, t.offset.dtheta_z_deg, OffsetPlaneWidget::Point::Kind::Recorded, t.state});
+        recorded.insert(t.id);
+    }
+    const std::set<std::string> skipped = campaign->skipped();
+    for (const auto& t : campaign->plan().trials) {
+        if (recorded.count(t.id)) continue;
+        const auto kind = skipped.count(t.id) ? OffsetPlaneWidget::Point::Kind::Skipped : OffsetPlaneWidget::Point::Kind::Planned;
+        points.push_back({t.offset.dx_mm, t.offset.dtheta_z_deg, kind, {}});
+    }
+    _plane->setPoints(std::move(points));
+}
+
+void CollectionRunPage::showTarget(const std::optional<snapid::cell::PlannedTrial>& trial) {
+    _plane->setCurrent(trial ? std::optional<OffsetPlaneWidget::Point>(
+                                   {trial->offset.dx_mm, trial->offset.dtheta_z_deg, OffsetPlaneWidget::Point::Kind::Planned, {}})
+                             : std::nullopt);
+    _target->setText(trial ? tr("Trial %1: %2").arg(QString::fromStdString(trial->id), offsetText(trial->offset)) : QString());
+#ifdef SNAPID_HAVE_PARTVIEWER
+    if (ViewDock* dock = _wizard.mainWindow().dock(QStringLiteral("partViewer")))
+        if (auto* viewer = dock->findChild<snapid::widgets::partviewer::PartViewerWidget*>()) {
+            viewer->setTargetOffset(trial ? std::optional<snapid::cell::PoseOffset>(trial->offset) : std::nullopt);
+            if (trial) viewer->setPartOffset(trial->offset);
+        }
+#endif
+}
+
+void CollectionRunPage::advance() {
+    if (_state == State::Running || _state == State::Busy || _state == State::WaitingForOutcome || _state == State::Aborted) return;
+    const auto campaign = _wizard.campaign();
+    if (!campaign) return;
+    _current = campaign->nextTrial();
+    showTarget(_current);
+    if (!_current) {
+        setState(State::Finished, tr("Every trial is recorded or skipped. Press Next for the summary."));
+        qCInfo(lcCollection).noquote() << (tr("Collection: campaign '%1' complete").arg(_wizard.datasetName()));
+        return;
+    }
+    if (_paused) {
+        setState(State::Paused, tr("Paused. Press Resume to continue with trial %1.").arg(QString::fromStdString(_current->id)));
+        return;
+    }
+    if (isVirtualCell() && !_autoReset->isChecked() && !_resetConfirmed) {
+        setState(State::WaitingForReset, tr("Reset the part before trial %1.").arg(QString::fromStdString(_current->id)));
+        return;
+    }
+    if (!_autoInsert->isChecked()) {
+        setState(State::WaitingToStart, tr("Press Insert to run trial %1.").arg(QString::fromStdString(_current->id)));
+        return;
+    }
+    runTrial(*_current);
+}
+
+void CollectionRunPage::partIsReset() {
+    if (_state != State::WaitingForReset) return;
+    _resetConfirmed = true;
+    setState(State::Idle);
+    advance();
+}
+
+void CollectionRunPage::startInsertion() {
+    if (_state != State::WaitingToStart || !_current) return;
+    runTrial(*_current);
+}
+
+void CollectionRunPage::runTrial(const snapid::cell::PlannedTrial& trial) {
+    CellSession& session = _wizard.mainWindow().cellSession();
+    auto campaign = _wizard.campaign();
+    auto holder = std::make_shared<std::optional<snapid::cell::RecordedTrial>>();
+    OperatorPartSupply* supply = &_wizard.partSupply();
+    CellSession* cell = &session;
+    const bool virtualCell = isVirtualCell();
+    const bool queued = session.runJob(kTrialJob, [=](const snapid::cell::CellDevices& devices, const std::atomic<bool>& cancel) {
+        supply->setJobCancelFlag(&cancel);
+        struct ClearFlag {
+            OperatorPartSupply* supply;
+            ~ClearFlag() { supply->setJobCancelFlag(nullptr); }
+        } clear{supply};
+        cell->setDisplayedOffset(trial.offset);
+        if (virtualCell) {
+            *holder = campaign->run(devices, trial, &cancel);
+        } else {
+            OutcomeConfirmedLater fixture(devices.fixture);
+            *holder = campaign->run({devices.arm, devices.sensor, fixture}, trial, &cancel);
+        }
+    });
+    if (!queued) {
+        _paused = true;
+        _pause->setChecked(true);
+        setState(State::Paused, tr("The cell is busy or not connected; press Resume to try again."));
+        return;
+    }
+    _recorded = holder;
+    if (!_runClock.isValid()) _runClock.start();
+    _resetConfirmed = false;
+    setState(State::Running, tr("Trial %1: moving to the offset start pose and inserting…").arg(QString::fromStdString(trial.id)));
+}
+
+void CollectionRunPage::onJobFinished(const QString& name, bool stopped, const QString& error) {
+    if (name != kTrialJob || _state != State::Running) return;
+    if (_abortAfterStop) {
+        _abortAfterStop = false;
+        setState(State::Aborted, tr("Aborted. The recorded trials are kept; the campaign can be resumed later."));
+        return;
+    }
+    if (_skipAfterStop && _current) {
+        _skipAfterStop = false;
+        setState(State::Idle);
+        skip();
+        return;
+    }
+    if (stopped || !error.isEmpty() || !_recorded || !*_recorded) {
+        _paused = true;
+        _pause->setChecked(true);
+        const QString why = error.isEmpty() ? tr("stopped") : error;
+        qCWarning(lcCollection).noquote() << (tr("Collection: trial %1 not recorded: %2")
+                                                     .arg(_current ? QString::fromStdString(_current->id) : QString(), why));
+        setState(State::Paused, tr("The trial was not recorded (%1). Press Resume to run it again.").arg(why));
+        return;
+    }
+    // The snapshot at the end of the insertion, while the part is still where the trial left it.
+    _snapshotJpeg = encodeJpeg(_wizard.mainWindow().trialSnapshot());
+    showOutcome();
+}
+
+void CollectionRunPage::showOutcome() {
+    const auto campaign = _wizard.campaign();
+    const snapid::cell::RecordedTrial& recorded = **_recorded;
+    const snapid::cell::InsertionOutcome suggestion = campaign->suggestOutcome(recorded, isVirtualCell());
+    _suggested = suggestion.seated;
+    const bool seated = suggestion.seated.value_or(false);
+    (seated ? _success : _failure)->setChecked(true);
+    _note->clear();
+    setState(State::WaitingForOutcome, tr("Trial %1 stopped. Confirm the outcome.").arg(QString::fromStdString(recorded.trial.id)));
+    _suggestion->setText(suggestion.seated ? tr("Suggested: <b>%1</b> (%2)").arg(seated ? tr("success") : tr("failure"),
+                                                                                  QString::fromStdString(suggestion.reason))
+                                           : tr("No suggestion: %1").arg(QString::fromStdString(suggestion.reason)));
+    _confirm->setFocus();
+}
+
+void CollectionRunPage::confirmOutcome() {
+    if (_state != State::WaitingForOutcome || !_recorded || !*_recorded) return;
+    const auto campaign = _wizard.campaign();
+    const snapid::cell::RecordedTrial recorded = **_recorded;
+    const bool seated = _success->isChecked();
+    const std::string note = _note->text().trimmed().toStdString();
+    const std::string jpeg = std::move(_snapshotJpeg);
+    const std::optional<bool> suggested = _suggested;
+    setState(State::Busy, tr("Writing trial %1…").arg(QString::fromStdString(recorded.trial.id)));
+    runFileWork([campaign, recorded, seated, note, jpeg, suggested] { campaign->commit(recorded, seated, note, jpeg, suggested); },
+                [this, id = recorded.trial.id, seated] {
+                    ++_trialsThisRun;
+                    _recorded.reset();
+                    qCInfo(lcCollection).noquote() << (
+                        tr("Collection: trial %1 recorded (%2)").arg(QString::fromStdString(id), seated ? tr("success") : tr("failure")));
+                    setState(State::Idle);
+                    advance();
+                });
+}
+
+void CollectionRunPage::runFileWork(std::function<void()> work, std::function<void()> then) {
+    _afterFileWork = std::move(then);
+    _fileWork.setFuture(QtConcurrent::run([work = std::move(work)]() -> QString {
+        try {
+            work();
+            return {};
+        } catch (const std::exception& e) {
+            return QString::fromStdString(e.what());
+        }
+    }));
+}
+
+void CollectionRunPage::setPaused(bool paused) {
+    if (_pause->isChecked() != paused) _pause->setChecked(paused); // re-enters through toggled
+    _paused = paused;
+    updateButtons();
+    if (!paused && (_state == State::Paused || _state == State::Idle)) {
+        setState(State::Idle);
+        advance();
+    } else if (paused && (_state == State::WaitingToStart || _state == State::WaitingForReset || _state == State::Idle)) {
+        advance(); // shows Paused
+    }
+}
+
+void CollectionRunPage::skip() {
+    const auto campaign = _wizard.campaign();
+    if (!campaign || !_current) return;
+    if (_state == State::Running) {
+        _skipAfterStop = true;
+        _wizard.mainWindow().cellSession().stop();
+        return;
+    }
+    if (_state == State::Busy || _state == State::Finished || _state == State::Aborted) return;
+    const std::string id = _current->id;
+    _recorded.reset(); // a trial waiting for its outcome is dropped
+    setState(State::Busy, tr("Skipping trial %1…").arg(QString::fromStdString(id)));
+    runFileWork([campaign, id] { campaign->skip(id); }, [this, id] {
+        qCInfo(lcCollection).noquote() << (tr("Collection: trial %1 skipped").arg(QString::fromStdString(id)));
+        setState(State::Idle);
+        advance();
+    });
+}
+
+void CollectionRunPage::redoLast() {
+    const auto campaign = _wizard.campaign();
+    if (!campaign || !campaign->lastCommittedId()) return;
+    if (_state == State::Running || _state == State::Busy || _state == State::WaitingForOutcome) return;
+    const QString id = QString::fromStdString(*campaign->lastCommittedId());
+    setState(State::Busy, tr("Removing trial %1 to run it again…").arg(id));
+    runFileWork([campaign] { campaign->redoLast(); }, [this, id] {
+        qCInfo(lcCollection).noquote() << (tr("Collection: trial %1 removed, to be run again").arg(id));
+        setState(State::Idle);
+        advance();
+    });
+}
+
+void CollectionRunPage::abort() {
+    if (_state == State::Finished || _state == State::Aborted) return;
+    if (_state == State::Running) {
+        _abortAfterStop = true;
+        _wizard.mainWindow().cellSession().stop();
+        _wizard.partSupply().cancel();
+        return;
+    }
+    if (_state == State::Busy) return; // a write in progress: finishes first
+    _recorded.reset();
+    showTarget(std::nullopt);
+    setState(State::Aborted, tr("Aborted. The recorded trials are kept; the campaign can be resumed later."));
+}
+
+void CollectionRunPage::onQuestion(OperatorPartSupply::Question question, const QString& text) {
+    _promptText->setText(text);
+    _promptYes->setText(question == OperatorPartSupply::Question::NewPart ? tr("Done") : tr("Yes"));
+    _promptNo->setVisible(question == OperatorPartSupply::Question::PartSeated);
+    _prompt->show();
+    _promptYes->setFocus();
+}
+
+void CollectionRunPage::onQuestionClosed() {
+    if (_state != State::WaitingForReset) _prompt->hide();
+}
+
+bool CollectionRunPage::isComplete() const { return _state == State::Finished || _state == State::Aborted; }
+
+} // namespace snapid::studio

@@ -1,0 +1,84 @@
+#include "workflows/collection/CollectionWizard.h"
+
+#include "workflows/collection/CollectionCellCheckPage.h"
+#include "workflows/collection/CollectionPlanPage.h"
+#include "workflows/collection/CollectionRunPage.h"
+#include "workflows/collection/CollectionSummaryPage.h"
+#include "workflows/collection/OperatorPartSupply.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+
+#include <QCheckBox>
+
+Q_LOGGING_CATEGORY(lcCollection, "snapid.studio.collection")
+
+namespace snapid::studio {
+
+CollectionWizard::CollectionWizard(MainWindow& window, OperatorPartSupply& supply, QWidget* parent)
+    : QWizard(parent), _window(window), _supply(supply) {
+    setObjectName(QStringLiteral("collectionWizard"));
+    setWindowTitle(tr("Collect Data"));
+    setWizardStyle(QWizard::ClassicStyle);
+    setOption(QWizard::NoBackButtonOnStartPage);
+    setOption(QWizard::HaveHelpButton, false);
+    setPage(PlanPageId, new CollectionPlanPage(*this));
+    setPage(CellCheckPageId, new CollectionCellCheckPage(*this));
+    setPage(RunPageId, new CollectionRunPage(*this));
+    setPage(SummaryPageId, new CollectionSummaryPage(*this));
+    setStartId(PlanPageId);
+    resize(960, 620);
+}
+
+void CollectionWizard::resumeCampaign(std::shared_ptr<snapid::cell::GuidedCampaign> campaign, const QString& datasetName) {
+    _campaign = std::move(campaign);
+    _plan = _campaign->plan();
+    _datasetName = datasetName;
+    setStartId(RunPageId);
+}
+
+void CollectionWizard::setPlan(snapid::cell::CampaignPlan plan, const QString& datasetName) {
+    _plan = std::move(plan);
+    _datasetName = datasetName;
+    _campaign.reset();
+}
+
+bool CollectionWizard::startCampaign(QString* error) {
+    if (!_plan || !_window.project()) {
+        if (error) *error = tr("no plan or no project");
+        return false;
+    }
+    try {
+        _campaign = std::make_shared<snapid::cell::GuidedCampaign>(_window.project()->datasetFolder(_datasetName.toStdString()), *_plan);
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    return true;
+}
+
+void CollectionWizard::activateDataset() {
+    Project* project = _window.project();
+    if (!project || _datasetName.isEmpty() || !_campaign || _campaign->status().committed == 0) return;
+    if (project->activeDataset() != _datasetName.toStdString()) {
+        project->setActiveDataset(_datasetName.toStdString());
+        _window.saveProject();
+    }
+    _window.reloadDataset();
+}
+
+void CollectionWizard::done(int result) {
+    // Closing while a trial runs stops the cell: what is recorded stays, the campaign resumes later.
+    auto* run = qobject_cast<CollectionRunPage*>(page(RunPageId));
+    if (run && run->state() == CollectionRunPage::State::Running) {
+        _window.cellSession().stop();
+        _supply.cancel();
+    }
+    if (result == QDialog::Accepted) {
+        auto* makeActive = findChild<QCheckBox*>(QStringLiteral("collectionMakeActive"));
+        if (makeActive && makeActive->isChecked()) activateDataset();
+    }
+    QWizard::done(result);
+}
+
+} // namespace snapid::studio

@@ -1,0 +1,170 @@
+#include "workflows/collection/CollectionWorkflow.h"
+
+#include "workflows/collection/CollectionRunPage.h"
+#include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/OperatorPartSupply.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+
+#include "cell/GuidedCampaign.h"
+
+#include <QAction>
+#include <QFutureWatcher>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPointer>
+#include <QPushButton>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <memory>
+
+namespace snapid::studio {
+
+namespace {
+
+/// A campaign of the project with trials still to run, opened off the GUI thread.
+struct UnfinishedCampaign {
+    QString project;   ///< the project folder it was found in
+    QString dataset;
+    std::shared_ptr<snapid::cell::GuidedCampaign> campaign;
+    int others = 0;    ///< more unfinished campaigns in the project
+};
+
+class CollectionWorkflow : public QObject {
+    Q_OBJECT
+public:
+    explicit CollectionWorkflow(MainWindow& window) : QObject(&window), _window(window), _supply(std::make_shared<OperatorPartSupply>()) {
+        setObjectName(QStringLiteral("collectionWorkflow"));
+        _action = new QAction(tr("Collect &Data…"), &window);
+        _action->setObjectName(QStringLiteral("collectDataAction"));
+        _action->setStatusTip(tr("Run a guided offset-pattern data-collection campaign on the cell"));
+        connect(_action, &QAction::triggered, this, [this] { openWizard(nullptr, {}); });
+        window.cellMenu()->addAction(_action);
+
+        // A real cell asks the operator for each new part (and, outside the wizard, whether it
+        // seated). The session calls these on its worker; the supply outlives the session's copy.
+        std::shared_ptr<OperatorPartSupply> supply = _supply;
+        window.cellSession().setOperatorPartSupply([supply](std::uint64_t seed) { supply->askForNewPart(seed); },
+                                                   [supply] { return supply->askPartSeated(); });
+        connect(window.stopAction(), &QAction::triggered, _supply.get(), &OperatorPartSupply::cancel);
+        connect(_supply.get(), &OperatorPartSupply::questionAsked, this, &CollectionWorkflow::onQuestion);
+        connect(_supply.get(), &OperatorPartSupply::questionClosed, this, [this] {
+            if (_prompt) _prompt->close();
+        });
+
+        connect(&window, &MainWindow::projectChanged, this, &CollectionWorkflow::lookForUnfinishedCampaign);
+        connect(&_scan, &QFutureWatcher<UnfinishedCampaign>::finished, this, &CollectionWorkflow::offerResume);
+    }
+
+    OperatorPartSupply* supply() const { return _supply.get(); }
+
+private:
+    void openWizard(std::shared_ptr<snapid::cell::GuidedCampaign> campaign, const QString& dataset) {
+        if (_wizard) {
+            _wizard->raise();
+            _wizard->activateWindow();
+            return;
+        }
+        _wizard = new CollectionWizard(_window, *_supply, &_window);
+        _wizard->setAttribute(Qt::WA_DeleteOnClose);
+        if (campaign) _wizard->resumeCampaign(std::move(campaign), dataset);
+        _wizard->show();
+    }
+
+    void lookForUnfinishedCampaign() {
+        const Project* project = _window.project();
+        if (!project || _scan.isRunning()) return;
+        const QString folder = QString::fromStdString(project->folder().string());
+        std::vector<std::pair<QString, std::filesystem::path>> datasets;
+        for (const std::string& name : project->datasetNames())
+            datasets.emplace_back(QString::fromStdString(name), project->datasetFolder(name));
+        // Reading the campaigns' datasets can take a while: off the GUI thread.
+        _scan.setFuture(QtConcurrent::run([folder, datasets] {
+            UnfinishedCampaign found;
+            found.project = folder;
+            for (const auto& [name, path] : datasets) {
+                if (!snapid::cell::GuidedCampaign::hasTrialsToRun(path)) continue;
+                if (found.campaign) {
+                    ++found.others;
+                    continue;
+                }
+                try {
+                    found.campaign = snapid::cell::GuidedCampaign::resume(path);
+                    found.dataset = name;
+                } catch (const std::exception&) {
+                    // A folder that cannot be resumed is not offered (the user sees it in the browser).
+                }
+            }
+            return found;
+        }));
+    }
+
+    void offerResume() {
+        UnfinishedCampaign found = _scan.result();
+        const Project* project = _window.project();
+        if (!found.campaign || _wizard || !project || QString::fromStdString(project->folder().string()) != found.project) return;
+        const auto status = found.campaign->status();
+        auto* box = new QMessageBox(QMessageBox::Question, tr("Resume the campaign?"),
+                                    tr("The campaign '%1' stopped with %2 of %3 trials recorded (%4 to run).")
+                                        .arg(found.dataset)
+                                        .arg(status.committed)
+                                        .arg(status.total)
+                                        .arg(status.remaining()),
+                                    QMessageBox::Yes | QMessageBox::No, &_window);
+        box->setObjectName(QStringLiteral("resumeCampaignQuestion"));
+        box->setInformativeText(found.others > 0 ? tr("Resume it now? (%n more unfinished campaign(s) in this project.)", nullptr, found.others)
+                                                 : tr("Resume it now? Nothing recorded is lost either way."));
+        box->setDefaultButton(QMessageBox::Yes);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        auto campaign = found.campaign;
+        const QString dataset = found.dataset;
+        connect(box, &QMessageBox::finished, this, [this, box, campaign, dataset](int) {
+            if (box->clickedButton() == box->button(QMessageBox::Yes) || box->result() == QMessageBox::Yes)
+                openWizard(campaign, dataset);
+        });
+        box->open(); // window-modal, no nested event loop
+    }
+
+    void onQuestion(OperatorPartSupply::Question question, const QString& text) {
+        // The wizard's Run page shows the question itself; otherwise a small non-modal box.
+        if (_wizard && _wizard->isVisible() && _wizard->currentId() == CollectionWizard::RunPageId) return;
+        if (_prompt) _prompt->close();
+        auto* box = new QMessageBox(QMessageBox::Information, tr("Part supply"), text, QMessageBox::NoButton, &_window);
+        box->setObjectName(QStringLiteral("partSupplyPrompt"));
+        box->setWindowModality(Qt::NonModal);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        if (question == OperatorPartSupply::Question::NewPart) {
+            box->addButton(tr("Done"), QMessageBox::AcceptRole)->setObjectName(QStringLiteral("partSupplyYes"));
+        } else {
+            box->addButton(tr("Yes"), QMessageBox::YesRole)->setObjectName(QStringLiteral("partSupplyYes"));
+            box->addButton(tr("No"), QMessageBox::NoRole)->setObjectName(QStringLiteral("partSupplyNo"));
+        }
+        std::weak_ptr<OperatorPartSupply> supply = _supply;
+        connect(box, &QMessageBox::buttonClicked, this, [supply](QAbstractButton* button) {
+            if (auto s = supply.lock()) s->answer(button->objectName() == QLatin1String("partSupplyYes"));
+        });
+        _prompt = box;
+        box->show();
+    }
+
+    MainWindow& _window;
+    std::shared_ptr<OperatorPartSupply> _supply;
+    QAction* _action = nullptr;
+    QPointer<CollectionWizard> _wizard;
+    QPointer<QMessageBox> _prompt;
+    QFutureWatcher<UnfinishedCampaign> _scan;
+};
+
+} // namespace
+
+void installCollectionWorkflow(MainWindow& window) { new CollectionWorkflow(window); }
+
+OperatorPartSupply* collectionPartSupply(MainWindow& window) {
+    auto* workflow = dynamic_cast<CollectionWorkflow*>(window.findChild<QObject*>(QStringLiteral("collectionWorkflow")));
+    return workflow ? workflow->supply() : nullptr;
+}
+
+} // namespace snapid::studio
+
+#include "CollectionWorkflow.moc"

@@ -1,0 +1,124 @@
+#include "workflows/collection/OffsetPlaneWidget.h"
+
+#include "common/StateColors.h"
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace snapid::studio {
+
+OffsetPlaneWidget::OffsetPlaneWidget(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("offsetPlane"));
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+}
+
+void OffsetPlaneWidget::setPoints(std::vector<Point> points) {
+    _points = std::move(points);
+    update();
+}
+
+void OffsetPlaneWidget::setCurrent(std::optional<Point> current) {
+    _current = current;
+    update();
+}
+
+void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(rect(), palette().base());
+
+    // The paper's +-2 mm / +-2 deg at least, whole units, symmetric about 0.
+    double rangeX = 2.0;
+    double rangeT = 2.0;
+    for (const Point& q : _points) {
+        rangeX = std::max(rangeX, std::abs(q.dx_mm));
+        rangeT = std::max(rangeT, std::abs(q.dtheta_z_deg));
+    }
+    rangeX = std::ceil(rangeX * 1.15);
+    rangeT = std::ceil(rangeT * 1.15);
+
+    const QFontMetrics fm(font());
+    const int left = fm.horizontalAdvance(QStringLiteral("-10")) + fm.height() + 8;
+    const int bottom = 2 * fm.height() + 6;
+    const QRectF plot(left, 8, std::max(10, width() - left - 10), std::max(10, height() - bottom - 8));
+    auto toScreen = [&](double dx, double dt) {
+        return QPointF(plot.left() + (dx + rangeX) / (2 * rangeX) * plot.width(),
+                       plot.bottom() - (dt + rangeT) / (2 * rangeT) * plot.height());
+    };
+
+    // Grid and ticks at whole units.
+    p.setPen(QPen(palette().mid().color(), 0.5));
+    for (int k = -static_cast<int>(rangeX); k <= static_cast<int>(rangeX); ++k) {
+        const QPointF a = toScreen(k, -rangeT);
+        p.drawLine(a, toScreen(k, rangeT));
+        p.drawText(QRectF(a.x() - 20, plot.bottom() + 2, 40, fm.height()), Qt::AlignCenter, QString::number(k));
+    }
+    for (int k = -static_cast<int>(rangeT); k <= static_cast<int>(rangeT); ++k) {
+        const QPointF a = toScreen(-rangeX, k);
+        p.drawLine(a, toScreen(rangeX, k));
+        p.drawText(QRectF(plot.left() - left + fm.height(), a.y() - fm.height() / 2.0, left - fm.height() - 4, fm.height()),
+                   Qt::AlignRight | Qt::AlignVCenter, QString::number(k));
+    }
+    p.setPen(QPen(palette().text().color(), 1.0));
+    p.drawRect(plot);
+    p.drawText(QRectF(plot.left(), plot.bottom() + fm.height() + 2, plot.width(), fm.height()), Qt::AlignCenter,
+               tr("dx (mm)"));
+    p.save();
+    p.translate(fm.height() / 2.0 + 2, plot.center().y());
+    p.rotate(-90);
+    p.drawText(QRectF(-plot.height() / 2, -fm.height() / 2.0, plot.height(), fm.height()), Qt::AlignCenter,
+               tr("dθz (°)"));
+    p.restore();
+
+    // Repeats of one offset: one marker, bigger, with the count of recorded trials inside.
+    struct Cell {
+        int planned = 0, recorded = 0, skipped = 0;
+        std::optional<int> state;
+    };
+    std::map<std::pair<long, long>, Cell> cells;
+    auto key = [](double dx, double dt) { return std::make_pair(std::lround(dx * 1000), std::lround(dt * 1000)); };
+    for (const Point& q : _points) {
+        Cell& c = cells[key(q.dx_mm, q.dtheta_z_deg)];
+        if (q.kind == Point::Kind::Planned) ++c.planned;
+        else if (q.kind == Point::Kind::Skipped) ++c.skipped;
+        else {
+            ++c.recorded;
+            c.state = q.state;
+        }
+    }
+    const double r = std::clamp(std::min(plot.width() / (8.0 * rangeX), plot.height() / (8.0 * rangeT)), 3.0, 9.0);
+    for (const auto& [k, c] : cells) {
+        const QPointF at = toScreen(k.first / 1000.0, k.second / 1000.0);
+        if (c.recorded > 0) {
+            p.setPen(QPen(palette().text().color(), 0.8));
+            p.setBrush(snapid::widgets::stateColor(c.state));
+            p.drawEllipse(at, r, r);
+            if (c.recorded > 1 && r >= 6) {
+                p.setPen(Qt::white);
+                p.drawText(QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QString::number(c.recorded));
+            }
+        } else if (c.planned > 0) {
+            p.setPen(QPen(palette().text().color(), c.planned > 1 ? 2.0 : 1.0));
+            p.setBrush(Qt::NoBrush);
+            p.drawEllipse(at, r, r);
+        }
+        if (c.skipped > 0 && c.recorded == 0) {
+            p.setPen(QPen(QColor(200, 60, 60), 1.6));
+            p.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));
+            p.drawLine(at + QPointF(-r, r), at + QPointF(r, -r));
+        }
+    }
+    if (_current) {
+        const QPointF at = toScreen(_current->dx_mm, _current->dtheta_z_deg);
+        p.setPen(QPen(palette().highlight().color(), 2.5));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(at, r + 4, r + 4);
+    }
+}
+
+} // namespace snapid::studio

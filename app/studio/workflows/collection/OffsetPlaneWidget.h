@@ -1,0 +1,42 @@
+// The dx–dθz plane of a campaign: the planned offsets (hollow), the recorded trials (filled, in
+// their state's colour), the skipped ones (crosses) and the trial running now (ringed). The Plan
+// page's preview and the Summary page's coverage.
+#pragma once
+
+#include <QWidget>
+
+#include <optional>
+#include <vector>
+
+namespace snapid::studio {
+
+class OffsetPlaneWidget : public QWidget {
+    Q_OBJECT
+public:
+    struct Point {
+        enum class Kind { Planned, Recorded, Skipped };
+        double dx_mm = 0.0;
+        double dtheta_z_deg = 0.0;
+        Kind kind = Kind::Planned;
+        std::optional<int> state; ///< Recorded: the trial's state
+    };
+
+    explicit OffsetPlaneWidget(QWidget* parent = nullptr);
+
+    void setPoints(std::vector<Point> points);
+    const std::vector<Point>& points() const { return _points; }
+    /// The offset of the running trial, ringed (nothing: none).
+    void setCurrent(std::optional<Point> current);
+
+    QSize sizeHint() const override { return {300, 260}; }
+    QSize minimumSizeHint() const override { return {160, 140}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+
+private:
+    std::vector<Point> _points;
+    std::optional<Point> _current;
+};
+
+} // namespace snapid::studio

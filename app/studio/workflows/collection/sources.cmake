@@ -1,0 +1,13 @@
+# The guided collection workflow (Cell > Collect Data...): the wizard over snapid::cell::GuidedCampaign.
+find_package(Qt6 REQUIRED COMPONENTS Concurrent)
+list(APPEND SNAPID_WORKFLOW_SOURCES
+  workflows/collection/OperatorPartSupply.cpp
+  workflows/collection/OffsetPlaneWidget.cpp
+  workflows/collection/CollectionPlanPage.cpp
+  workflows/collection/CollectionCellCheckPage.cpp
+  workflows/collection/CollectionRunPage.cpp
+  workflows/collection/CollectionSummaryPage.cpp
+  workflows/collection/CollectionWizard.cpp
+  workflows/collection/CollectionWorkflow.cpp
+)
+target_link_libraries(snapid_studio_lib PUBLIC Qt6::Concurrent)

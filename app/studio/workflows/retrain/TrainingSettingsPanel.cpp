@@ -1,0 +1,364 @@
+#include "workflows/retrain/TrainingSettingsPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace snapid::studio {
+
+namespace {
+
+QDoubleSpinBox* doubleSpin(QWidget* parent, const char* name, double min, double max, double step, int decimals,
+                           const QString& suffix = {}) {
+    auto* spin = new QDoubleSpinBox(parent);
+    spin->setObjectName(QLatin1String(name));
+    spin->setRange(min, max);
+    spin->setSingleStep(step);
+    spin->setDecimals(decimals);
+    spin->setSuffix(suffix);
+    spin->setKeyboardTracking(false); // one edit per value, not per digit typed
+    return spin;
+}
+
+QSpinBox* intSpin(QWidget* parent, const char* name, int min, int max) {
+    auto* spin = new QSpinBox(parent);
+    spin->setObjectName(QLatin1String(name));
+    spin->setRange(min, max);
+    spin->setKeyboardTracking(false);
+    return spin;
+}
+
+QComboBox* combo(QWidget* parent, const char* name, const QStringList& keys) {
+    auto* box = new QComboBox(parent);
+    box->setObjectName(QLatin1String(name));
+    for (const QString& key : keys) box->addItem(QString(), key); // texts in retranslateUi()
+    return box;
+}
+
+void selectData(QComboBox* box, const QString& key) {
+    const int row = box->findData(key);
+    if (row >= 0) box->setCurrentIndex(row);
+}
+
+} // namespace
+
+TrainingSettingsPanel::TrainingSettingsPanel(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("trainingSettingsPanel"));
+    _buildUi();
+    setSettings(defaultRetrainSettings());
+    retranslateUi();
+}
+
+void TrainingSettingsPanel::_buildUi() {
+    auto* layout = new QVBoxLayout(this);
+
+    _trainingGroup = new QGroupBox(this);
+    auto* training = new QFormLayout(_trainingGroup);
+    _tSpan = doubleSpin(this, "tSpanSpin", 0.1, 10.0, 0.05, 2, QStringLiteral(" s"));
+    _probeAuto = new QCheckBox(this);
+    _probeAuto->setObjectName(QStringLiteral("probeTSpanAuto"));
+    _probeTSpan = doubleSpin(this, "probeTSpanSpin", 0.1, 10.0, 0.05, 2, QStringLiteral(" s"));
+    auto* probeRow = new QHBoxLayout;
+    probeRow->addWidget(_probeTSpan, 1);
+    probeRow->addWidget(_probeAuto);
+    _components = intSpin(this, "componentsSpin", 1, 10);
+    _method = combo(this, "fpcaMethodCombo", {QStringLiteral("bspline"), QStringLiteral("discrete")});
+    _basisSize = intSpin(this, "basisSizeSpin", 4, 200);
+    _scope = combo(this, "fpcaScopeCombo", {QStringLiteral("node"), QStringLiteral("global")});
+    _selection = combo(this, "selectionCombo", {QStringLiteral("kfold"), QStringLiteral("loo")});
+    _folds = intSpin(this, "foldsSpin", 2, 50);
+    _c = doubleSpin(this, "svmCSpin", 0.001, 10000.0, 0.1, 3);
+    _gamma = doubleSpin(this, "svmGammaSpin", 0.0001, 1000.0, 0.05, 4);
+    _gridSearch = new QCheckBox(this);
+    _gridSearch->setObjectName(QStringLiteral("svmGridSearch"));
+    _tSpanLabel = new QLabel(this);
+    _probeLabel = new QLabel(this);
+    _componentsLabel = new QLabel(this);
+    _methodLabel = new QLabel(this);
+    _basisLabel = new QLabel(this);
+    _scopeLabel = new QLabel(this);
+    _selectionLabel = new QLabel(this);
+    _foldsLabel = new QLabel(this);
+    _cLabel = new QLabel(this);
+    _gammaLabel = new QLabel(this);
+    training->addRow(_tSpanLabel, _tSpan);
+    training->addRow(_probeLabel, probeRow);
+    training->addRow(_componentsLabel, _components);
+    training->addRow(_methodLabel, _method);
+    training->addRow(_basisLabel, _basisSize);
+    training->addRow(_scopeLabel, _scope);
+    training->addRow(_selectionLabel, _selection);
+    training->addRow(_foldsLabel, _folds);
+    training->addRow(_cLabel, _c);
+    training->addRow(_gammaLabel, _gamma);
+    training->addRow(QString(), _gridSearch);
+    layout->addWidget(_trainingGroup);
+
+    _validationGroup = new QGroupBox(this);
+    auto* validation = new QFormLayout(_validationGroup);
+    _validation = new QComboBox(this);
+    _validation->setObjectName(QStringLiteral("validationDatasetCombo"));
+    _validation->addItem(QString(), QString()); // cross-validation
+    _validationLabel = new QLabel(this);
+    validation->addRow(_validationLabel, _validation);
+    layout->addWidget(_validationGroup);
+
+    _gateGroup = new QGroupBox(this);
+    auto* gate = new QFormLayout(_gateGroup);
+    _minSuccess = doubleSpin(this, "gateMinSuccessSpin", 0.0, 200.0, 1.0, 1, QStringLiteral(" %"));
+    _nodeFloor = doubleSpin(this, "gateNodeFloorSpin", 0.0, 200.0, 1.0, 1, QStringLiteral(" %"));
+    _minSuccessLabel = new QLabel(this);
+    _nodeFloorLabel = new QLabel(this);
+    gate->addRow(_minSuccessLabel, _minSuccess);
+    gate->addRow(_nodeFloorLabel, _nodeFloor);
+    layout->addWidget(_gateGroup);
+
+    _recommendGroup = new QGroupBox(this);
+    auto* recommend = new QVBoxLayout(_recommendGroup);
+    auto* targetForm = new QFormLayout;
+    _target = doubleSpin(this, "recommendTargetSpin", 0.0, 100.0, 1.0, 1, QStringLiteral(" %"));
+    _targetLabel = new QLabel(this);
+    targetForm->addRow(_targetLabel, _target);
+    recommend->addLayout(targetForm);
+    _recommend = new QPushButton(this);
+    _recommend->setObjectName(QStringLiteral("recommendTSpanButton"));
+    recommend->addWidget(_recommend);
+    _sweepProgress = new QProgressBar(this);
+    _sweepProgress->setObjectName(QStringLiteral("sweepProgress"));
+    _sweepProgress->setVisible(false);
+    recommend->addWidget(_sweepProgress);
+    _sweepText = new QLabel(this);
+    _sweepText->setObjectName(QStringLiteral("sweepText"));
+    _sweepText->setWordWrap(true);
+    recommend->addWidget(_sweepText);
+    _sweepTable = new QTableWidget(0, 2, this);
+    _sweepTable->setObjectName(QStringLiteral("sweepTable"));
+    _sweepTable->verticalHeader()->setVisible(false);
+    _sweepTable->horizontalHeader()->setStretchLastSection(true);
+    _sweepTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    _sweepTable->setSelectionMode(QAbstractItemView::NoSelection);
+    _sweepTable->setVisible(false);
+    _sweepTable->setMinimumHeight(120);
+    recommend->addWidget(_sweepTable);
+    _applyRecommended = new QPushButton(this);
+    _applyRecommended->setObjectName(QStringLiteral("applyRecommendedTSpan"));
+    _applyRecommended->setEnabled(false);
+    recommend->addWidget(_applyRecommended);
+    layout->addWidget(_recommendGroup);
+
+    _defaults = new QPushButton(this);
+    _defaults->setObjectName(QStringLiteral("restoreTrainingDefaults"));
+    layout->addWidget(_defaults);
+    layout->addStretch(1);
+
+    for (auto* spin : {_tSpan, _probeTSpan, _c, _gamma, _minSuccess, _nodeFloor, _target})
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &TrainingSettingsPanel::_emitEdited);
+    for (auto* spin : {_components, _basisSize, _folds})
+        connect(spin, &QSpinBox::valueChanged, this, &TrainingSettingsPanel::_emitEdited);
+    for (auto* box : {_method, _scope, _selection, _validation})
+        connect(box, &QComboBox::currentIndexChanged, this, &TrainingSettingsPanel::_emitEdited);
+    for (auto* check : {_probeAuto, _gridSearch})
+        connect(check, &QCheckBox::toggled, this, &TrainingSettingsPanel::_emitEdited);
+    connect(_recommend, &QPushButton::clicked, this, [this] {
+        if (_sweepRunning) emit recommendCancelRequested();
+        else emit recommendRequested();
+    });
+    connect(_applyRecommended, &QPushButton::clicked, this, &TrainingSettingsPanel::_applyRecommendation);
+    connect(_defaults, &QPushButton::clicked, this, [this] {
+        RetrainSettings defaults = defaultRetrainSettings();
+        defaults.validationDataset = _settings.validationDataset; // a choice of data, not a setting
+        setSettings(defaults);
+        emit settingsEdited();
+    });
+}
+
+RetrainSettings TrainingSettingsPanel::settings() const {
+    RetrainSettings s = _settings;
+    TrainingSettings& t = s.training;
+    t.tSpanSeconds = _tSpan->value();
+    t.probeTSpanSeconds = _probeAuto->isChecked() ? std::nullopt : std::optional<double>(_probeTSpan->value());
+    t.fpca.components = _components->value();
+    t.fpca.method = fpcaMethodFromKey(_method->currentData().toString().toStdString()).value_or(t.fpca.method);
+    t.fpca.basisSize = _basisSize->value();
+    t.scope = fpcaScopeFromKey(_scope->currentData().toString().toStdString()).value_or(t.scope);
+    t.selection = selectionFromKey(_selection->currentData().toString().toStdString()).value_or(t.selection);
+    t.folds = _folds->value();
+    t.svm.C = _c->value();
+    t.svm.gamma = _gamma->value();
+    t.svm.gridSearch = _gridSearch->isChecked();
+    s.validationDataset = _validation->currentData().toString().toStdString();
+    s.gate.minValidationSuccess = _minSuccess->value() / 100.0;
+    s.gate.nodeFloor = _nodeFloor->value() / 100.0;
+    s.recommendTarget = _target->value() / 100.0;
+    return s;
+}
+
+void TrainingSettingsPanel::setSettings(const RetrainSettings& s) {
+    _updating = true;
+    _settings = s;
+    const TrainingSettings& t = s.training;
+    _tSpan->setValue(t.tSpanSeconds);
+    _probeAuto->setChecked(!t.probeTSpanSeconds);
+    if (t.probeTSpanSeconds) _probeTSpan->setValue(*t.probeTSpanSeconds);
+    _components->setValue(t.fpca.components);
+    selectData(_method, QString::fromUtf8(fpcaMethodKey(t.fpca.method).data()));
+    _basisSize->setValue(t.fpca.basisSize);
+    selectData(_scope, QString::fromUtf8(fpcaScopeKey(t.scope).data()));
+    selectData(_selection, QString::fromUtf8(selectionKey(t.selection).data()));
+    _folds->setValue(t.folds);
+    _c->setValue(t.svm.C);
+    _gamma->setValue(t.svm.gamma);
+    _gridSearch->setChecked(t.svm.gridSearch);
+    const QString validation = QString::fromStdString(s.validationDataset);
+    if (!validation.isEmpty() && _validation->findData(validation) < 0) _validation->addItem(validation, validation);
+    selectData(_validation, validation);
+    _minSuccess->setValue(100.0 * s.gate.minValidationSuccess);
+    _nodeFloor->setValue(100.0 * s.gate.nodeFloor);
+    _target->setValue(100.0 * s.recommendTarget);
+    _updating = false;
+    _updateEnabled();
+}
+
+void TrainingSettingsPanel::setValidationChoices(const QStringList& datasetNames) {
+    _updating = true;
+    const QString current = _validation->currentData().toString();
+    while (_validation->count() > 1) _validation->removeItem(1);
+    for (const QString& name : datasetNames) _validation->addItem(name, name);
+    if (!current.isEmpty() && _validation->findData(current) < 0) _validation->addItem(current, current);
+    selectData(_validation, current);
+    _updating = false;
+}
+
+void TrainingSettingsPanel::_emitEdited() {
+    _updateEnabled();
+    if (_updating) return;
+    _settings = settings();
+    emit settingsEdited();
+}
+
+void TrainingSettingsPanel::_updateEnabled() {
+    _probeTSpan->setEnabled(!_probeAuto->isChecked());
+    _basisSize->setEnabled(_method->currentData().toString() == QLatin1String("bspline"));
+    _folds->setEnabled(_selection->currentData().toString() == QLatin1String("kfold") ||
+                       _validation->currentData().toString().isEmpty()); // folds of the cross-validation too
+    _c->setEnabled(!_gridSearch->isChecked());
+    _gamma->setEnabled(!_gridSearch->isChecked());
+}
+
+void TrainingSettingsPanel::setSweepRunning(bool running) {
+    _sweepRunning = running;
+    _sweepProgress->setVisible(running);
+    if (running) {
+        _sweepProgress->setRange(0, 0);
+        _applyRecommended->setEnabled(false);
+    }
+    _trainingGroup->setEnabled(!running);
+    retranslateUi();
+}
+
+void TrainingSettingsPanel::setSweepProgress(const QString& text, int done, int total) {
+    _sweepText->setText(text);
+    if (total > 0) {
+        _sweepProgress->setRange(0, total);
+        _sweepProgress->setValue(done);
+    }
+}
+
+void TrainingSettingsPanel::showSweep(const std::vector<std::pair<double, double>>& points,
+                                      std::optional<double> recommended, const QString& where) {
+    _recommended = recommended;
+    _sweepTable->setRowCount(static_cast<int>(points.size()));
+    for (int row = 0; row < static_cast<int>(points.size()); ++row) {
+        auto* tSpan = new QTableWidgetItem(QString::number(points[row].first, 'f', 2));
+        auto* rate = new QTableWidgetItem(QString::number(100.0 * points[row].second, 'f', 1) + QStringLiteral(" %"));
+        if (recommended && std::abs(*recommended - points[row].first) < 1e-9) {
+            QFont bold = tSpan->font();
+            bold.setBold(true);
+            tSpan->setFont(bold);
+            rate->setFont(bold);
+        }
+        _sweepTable->setItem(row, 0, tSpan);
+        _sweepTable->setItem(row, 1, rate);
+    }
+    _sweepTable->setVisible(!points.empty());
+    if (recommended)
+        _sweepText->setText(tr("Recommended t_span: %1 s, the earliest reaching %2 % (assembly only, %3).")
+                                .arg(*recommended, 0, 'f', 2)
+                                .arg(_target->value(), 0, 'f', 1)
+                                .arg(where));
+    else
+        _sweepText->setText(tr("No t_span of the sweep reaches %1 % (assembly only, %2).")
+                                .arg(_target->value(), 0, 'f', 1)
+                                .arg(where));
+    _applyRecommended->setEnabled(recommended.has_value());
+}
+
+void TrainingSettingsPanel::showSweepMessage(const QString& text) {
+    _sweepText->setText(text);
+}
+
+void TrainingSettingsPanel::_applyRecommendation() {
+    if (_recommended) _tSpan->setValue(*_recommended); // emits settingsEdited
+}
+
+void TrainingSettingsPanel::retranslateUi() {
+    _trainingGroup->setTitle(tr("Training"));
+    _tSpanLabel->setText(tr("Assembly t_span:"));
+    _tSpan->setToolTip(tr("Where the assembly profile is cut off: the decision is made this long after contact."));
+    _probeLabel->setText(tr("Probing t_span:"));
+    _probeAuto->setText(tr("shortest probing phase"));
+    _componentsLabel->setText(tr("fPCA scores per component (p):"));
+    _methodLabel->setText(tr("fPCA form:"));
+    _method->setItemText(0, tr("B-spline (smoothed)"));
+    _method->setItemText(1, tr("discretised"));
+    _basisLabel->setText(tr("B-spline basis size:"));
+    _scopeLabel->setText(tr("fPCA scope:"));
+    _scope->setItemText(0, tr("per node (Algorithm 1)"));
+    _scope->setItemText(1, tr("global per phase"));
+    _selectionLabel->setText(tr("Split selection:"));
+    _selection->setItemText(0, tr("stratified k-fold"));
+    _selection->setItemText(1, tr("leave-one-out (slow)"));
+    _foldsLabel->setText(tr("Folds (k):"));
+    _cLabel->setText(tr("SVM C:"));
+    _gammaLabel->setText(tr("SVM gamma:"));
+    _gridSearch->setText(tr("choose C and gamma by grid search"));
+    _validationGroup->setTitle(tr("Validation"));
+    _validationLabel->setText(tr("Validate on:"));
+    _validation->setItemText(0, tr("cross-validation of the training data"));
+    _gateGroup->setTitle(tr("Acceptance gate"));
+    _minSuccessLabel->setText(tr("Minimum validation success:"));
+    _minSuccess->setToolTip(tr("Combined success (assembly, probing when uncertain) a model needs to be "
+                               "deployed without asking."));
+    _nodeFloorLabel->setText(tr("No node below:"));
+    _nodeFloor->setToolTip(tr("Every tree node's eq. (1) accuracy must reach this."));
+    _recommendGroup->setTitle(tr("Recommend t_span"));
+    _targetLabel->setText(tr("Target success (assembly only):"));
+    _recommend->setText(_sweepRunning ? tr("Cancel") : tr("Recommend t_span"));
+    _applyRecommended->setText(tr("Use the recommended t_span"));
+    _sweepTable->setHorizontalHeaderLabels({tr("t_span (s)"), tr("assembly success")});
+    _defaults->setText(tr("Restore defaults"));
+}
+
+void TrainingSettingsPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+QSize TrainingSettingsPanel::sizeHint() const {
+    return {340, 720};
+}
+
+} // namespace snapid::studio

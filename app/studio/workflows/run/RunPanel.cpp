@@ -1,0 +1,680 @@
+#include "workflows/run/RunPanel.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+#include "ViewDock.h"
+
+#include "cell/SafetyLimits.h"
+#include "cell/VirtualCell.h"
+#include "method/Error.h"
+#include "method/State.h"
+
+#ifdef SNAPID_HAVE_PARTVIEWER
+#include "partviewer/PartViewerWidget.h"
+#endif
+#ifdef SNAPID_HAVE_TREEEDITOR
+#include "treeeditor/TreeEditorWidget.h"
+#endif
+#ifdef SNAPID_HAVE_SCORESCATTER
+#include "scorescatter/ScoreScatterWidget.h"
+#endif
+
+#include <QDateTime>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QLoggingCategory>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+Q_LOGGING_CATEGORY(lcRun, "snapid.studio.run")
+
+namespace snapid::studio::run {
+
+namespace {
+
+const QString kInsertionJob = QStringLiteral("run: insertion");
+const QString kSimulateJob = QStringLiteral("run: simulate");
+const QString kExecuteJob = QStringLiteral("run: execute");
+
+/// The probability of the decision's path: the product of the Platt probabilities of the sides
+/// taken along the tree that decided (the chosen probing tree when probing decided).
+double pathProbability(const snapid::Decision& d) {
+    const snapid::PhasePath* path = &d.assembly;
+    if (d.probed && d.chosenProbe) {
+        if (*d.chosenProbe == snapid::Phase::ProbePx && d.probePx) path = &*d.probePx;
+        if (*d.chosenProbe == snapid::Phase::ProbeNx && d.probeNx) path = &*d.probeNx;
+    }
+    double p = 1.0;
+    for (const auto& v : path->visits) p *= v.probability;
+    return p;
+}
+
+QString stateWords(int state) { return QString::fromStdString(snapid::stateDescription(state)); }
+
+/// The plan's tool path in the task frame from `start` (the pose at the decision).
+std::vector<snapid::cell::TaskPose> planPath(const snapid::cell::TaskPose& start, const snapid::MotionPlan& plan) {
+    std::vector<snapid::cell::TaskPose> path{start};
+    snapid::cell::TaskPose pose = start;
+    for (const auto& s : plan.steps) {
+        pose.position_mm += Eigen::Vector3d(s.dx_mm, s.dy_mm, s.dz_mm);
+        pose.rotation = Eigen::AngleAxisd(s.dthetaZ_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                        pose.rotation;
+        path.push_back(pose);
+    }
+    return path;
+}
+
+template <class W>
+W* viewOf(MainWindow& window, const char* dockName) {
+    ViewDock* dock = window.dock(QString::fromLatin1(dockName));
+    return dock ? dock->findChild<W*>() : nullptr;
+}
+
+} // namespace
+
+RunPanel::RunPanel(MainWindow& window, QWidget* parent) : QWidget(parent), _window(window) {
+    setObjectName(QStringLiteral("runPanelContent"));
+    auto* layout = new QVBoxLayout(this);
+
+    auto* offsetBox = new QGroupBox(this);
+    offsetBox->setObjectName(QStringLiteral("runOffsetGroup"));
+    auto* form = new QFormLayout(offsetBox);
+    _cellLabel = new QLabel(offsetBox);
+    _cellLabel->setObjectName(QStringLiteral("runCellLabel"));
+    _cellLabel->setWordWrap(true);
+    form->addRow(_cellLabel);
+    _dx = new QDoubleSpinBox(offsetBox);
+    _dx->setObjectName(QStringLiteral("runDxSpin"));
+    _dx->setRange(-4.0, 4.0);
+    _dx->setSingleStep(0.25);
+    _dx->setDecimals(2);
+    _dx->setSuffix(QStringLiteral(" mm"));
+    _dtheta = new QDoubleSpinBox(offsetBox);
+    _dtheta->setObjectName(QStringLiteral("runDthetaSpin"));
+    _dtheta->setRange(-4.0, 4.0);
+    _dtheta->setSingleStep(0.25);
+    _dtheta->setDecimals(2);
+    _dtheta->setSuffix(QStringLiteral(" °"));
+    _seed = new QSpinBox(offsetBox);
+    _seed->setObjectName(QStringLiteral("runSeedSpin"));
+    _seed->setRange(1, 1000000);
+    form->addRow(QStringLiteral("dx"), _dx);
+    form->addRow(QStringLiteral("dθz"), _dtheta);
+    form->addRow(QStringLiteral("seed"), _seed);
+    layout->addWidget(offsetBox);
+
+    _run = new QPushButton(this);
+    _run->setObjectName(QStringLiteral("runInsertionButton"));
+    connect(_run, &QPushButton::clicked, this, &RunPanel::runInsertion);
+    layout->addWidget(_run);
+    _hint = new QLabel(this);
+    _hint->setObjectName(QStringLiteral("runHintLabel"));
+    _hint->setWordWrap(true);
+    layout->addWidget(_hint);
+
+    _banner = new QLabel(this);
+    _banner->setObjectName(QStringLiteral("decisionBanner"));
+    _banner->setWordWrap(true);
+    _banner->setMinimumHeight(40);
+    _banner->setAlignment(Qt::AlignCenter);
+    layout->addWidget(_banner);
+
+    _steps = new QListWidget(this);
+    _steps->setObjectName(QStringLiteral("runStepsList"));
+    _steps->setMaximumHeight(120);
+    layout->addWidget(_steps);
+
+    _plan = new QListWidget(this);
+    _plan->setObjectName(QStringLiteral("planList"));
+    _plan->setMaximumHeight(90);
+    layout->addWidget(_plan);
+
+    auto* buttons = new QHBoxLayout;
+    _simulate = new QPushButton(this);
+    _simulate->setObjectName(QStringLiteral("simulateButton"));
+    connect(_simulate, &QPushButton::clicked, this, &RunPanel::simulate);
+    _execute = new QPushButton(this);
+    _execute->setObjectName(QStringLiteral("executeButton"));
+    connect(_execute, &QPushButton::clicked, this, &RunPanel::execute);
+    buttons->addWidget(_simulate);
+    buttons->addWidget(_execute);
+    layout->addLayout(buttons);
+    _outcome = new QLabel(this);
+    _outcome->setObjectName(QStringLiteral("runOutcomeLabel"));
+    _outcome->setWordWrap(true);
+    layout->addWidget(_outcome);
+
+    _runsList = new QListWidget(this);
+    _runsList->setObjectName(QStringLiteral("runsList"));
+    layout->addWidget(_runsList, 1);
+    _add = new QPushButton(this);
+    _add->setObjectName(QStringLiteral("addToDatasetButton"));
+    connect(_add, &QPushButton::clicked, this, &RunPanel::addToDataset);
+    layout->addWidget(_add);
+
+    QSettings settings;
+    settings.beginGroup(QStringLiteral("workflows/run"));
+    _dx->setValue(settings.value(QStringLiteral("dx_mm"), 1.5).toDouble());
+    _dtheta->setValue(settings.value(QStringLiteral("dtheta_z_deg"), -1.5).toDouble());
+    _seed->setValue(settings.value(QStringLiteral("seed"), 1).toInt());
+    settings.endGroup();
+
+    CellSession& cell = _window.cellSession();
+    connect(&cell, &CellSession::jobFinished, this, &RunPanel::onJobFinished);
+    connect(&cell, &CellSession::busyChanged, this, &RunPanel::updateUi);
+    connect(&cell, &CellSession::cellOpened, this, &RunPanel::updateUi);
+    connect(&_window, &MainWindow::projectChanged, this, [this] {
+        _runs.clear();
+        clearViews();
+        refreshRunsList();
+        updateUi();
+    });
+    // The model may be deployed at any time: the Run button's state follows it.
+    _refresh.setInterval(500);
+    connect(&_refresh, &QTimer::timeout, this, &RunPanel::updateUi);
+    _refresh.start();
+    _replayTimer.setInterval(33);
+    connect(&_replayTimer, &QTimer::timeout, this, &RunPanel::onReplayTick);
+    retranslateUi();
+    refreshRunsList();
+}
+
+RunPanel::~RunPanel() {
+    _replicaCancel = true;
+    if (_replica) _replica->wait();
+    QSettings settings;
+    settings.beginGroup(QStringLiteral("workflows/run"));
+    settings.setValue(QStringLiteral("dx_mm"), _dx->value());
+    settings.setValue(QStringLiteral("dtheta_z_deg"), _dtheta->value());
+    settings.setValue(QStringLiteral("seed"), _seed->value());
+}
+
+void RunPanel::retranslateUi() {
+    static_cast<QGroupBox*>(_dx->parentWidget())->setTitle(tr("Offset"));
+    _run->setText(tr("Run insertion"));
+    _simulate->setText(tr("Simulate"));
+    _execute->setText(tr("Execute…"));
+    _add->setText(tr("Add to dataset"));
+    _simulate->setToolTip(tr("Run the recovery plan on the virtual cell and say whether it seats the part there"));
+    _execute->setToolTip(tr("Run the recovery plan on the cell through the safety envelope (asks first)"));
+    _add->setToolTip(tr("Append the run's recorded insertion to the active dataset, labelled by the offset's sign rule"));
+    if (_banner->text().isEmpty()) _banner->setText(tr("No decision yet"));
+    updateUi();
+}
+
+QString RunPanel::bannerText() const { return _banner->text(); }
+
+QString RunPanel::runBlocker() const {
+    if (!_window.project()) return tr("No project: open or create one first.");
+    if (!_window.model()) return tr("No model: train and deploy one (Model ▸ Retrain & Deploy) first.");
+    CellSession& cell = _window.cellSession();
+    if (cell.isConnecting()) return tr("The cell is connecting.");
+    if (cell.kind() == CellSession::Kind::Ur3 && !cell.robotConnected()) return tr("The cell is not connected.");
+    if (cell.isBusy() || _busyHere) return tr("The cell is busy.");
+    if (cell.needsUser()) return tr("The safety stop needs the user's acknowledgement.");
+    return {};
+}
+
+void RunPanel::updateUi() {
+    const bool virtualCell = _window.cellSession().kind() == CellSession::Kind::Virtual;
+    _cellLabel->setText(virtualCell ? tr("On the virtual cell: the commanded start-pose offset.")
+                                    : tr("On %1: the offset as fixtured (used to label the run and to simulate it).")
+                                          .arg(_window.cellSession().robotName()));
+    _seed->setEnabled(virtualCell);
+    const QString blocker = runBlocker();
+    _run->setEnabled(blocker.isEmpty());
+    _run->setToolTip(blocker.isEmpty() ? tr("Insert at the offset, stop at t_span and identify (Ctrl+Shift+I)") : blocker);
+    _hint->setText(blocker);
+    _hint->setVisible(!blocker.isEmpty() && !_busyHere && !_window.cellSession().isBusy());
+
+    const RunRecord* run = currentRun();
+    const bool idle = !_busyHere && !_window.cellSession().isBusy();
+    const bool planReady = run && run->plan && run->status == RunStatus::Identified;
+    _simulate->setEnabled(idle && planReady);
+    _execute->setEnabled(idle && planReady && !_window.cellSession().needsUser());
+    const bool addable = run && run->addedAsTrial.isEmpty() && runAsTrial(*run, "x").has_value() &&
+                         _window.project() && !_window.project()->activeDataset().empty();
+    _add->setEnabled(idle && addable);
+}
+
+bool RunPanel::runInsertion() {
+    const QString blocker = runBlocker();
+    if (!blocker.isEmpty()) {
+        _hint->setText(blocker);
+        _hint->setVisible(true);
+        return false;
+    }
+    // The model as deployed now: a deploy during the run is picked up by the next one.
+    _runModel = std::make_shared<const snapid::Model>(*_window.model());
+    CellSession& cell = _window.cellSession();
+    RunRecord run;
+    run.id = nextRunId(_window.project()->folder());
+    for (const auto& r : _runs)
+        if (r.id >= run.id) run.id = QStringLiteral("r%1").arg(r.id.mid(1).toInt() + 1, 4, 10, QLatin1Char('0'));
+    run.started = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    run.cell = cell.kind() == CellSession::Kind::Virtual ? QStringLiteral("virtual") : cell.robotName();
+    run.modelVersion = QString::fromStdString(_window.project()->activeModel());
+    run.offset.dx_mm = _dx->value();
+    run.offset.dtheta_z_deg = _dtheta->value();
+    run.seed = static_cast<std::uint64_t>(_seed->value());
+
+    const auto model = _runModel;
+    const auto settings = _settings;
+    const auto offset = cell.kind() == CellSession::Kind::Virtual ? run.offset : snapid::cell::PoseOffset{};
+    const auto seed = run.seed;
+    const QString id = run.id;
+    QPointer<RunPanel> self(this);
+    const bool started = cell.runJob(kInsertionJob, [self, id, model, settings, offset, seed](
+                                                        const snapid::cell::CellDevices& devices,
+                                                        const std::atomic<bool>& cancel) {
+        const auto onStep = [self](const snapid::cell::RecoveryStep& step) {
+            if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
+        };
+        const auto insertion = snapid::cell::identifyInsertion(devices, *model, offset, seed, settings, onStep, &cancel);
+        const auto tcp = devices.arm.tcpPose();
+        if (self)
+            QMetaObject::invokeMethod(self, [self, id, insertion, tcp] {
+                if (self) self->onIdentified(id, insertion, tcp);
+            }, Qt::QueuedConnection);
+    });
+    if (!started) {
+        _hint->setText(tr("The cell is busy."));
+        return false;
+    }
+    _busyHere = true;
+    cell.setDisplayedOffset(offset);
+    for (ViewDock* d : _window.docks()) d->liveTrialStarted();
+    _runs.push_back(run);
+    clearViews();
+    _banner->setText(tr("Inserting at dx %1 mm, dθz %2° …").arg(run.offset.dx_mm, 0, 'f', 2).arg(run.offset.dtheta_z_deg, 0, 'f', 2));
+    log(_runs.back());
+    refreshRunsList();
+    updateUi();
+    qCInfo(lcRun, "Run %s: insertion at dx %.2f mm, dtheta_z %.2f deg (model %s)", qPrintable(run.id), run.offset.dx_mm,
+           run.offset.dtheta_z_deg, qPrintable(run.modelVersion));
+    return true;
+}
+
+void RunPanel::onStep(const snapid::cell::RecoveryStep& step) {
+    _steps->addItem(QStringLiteral("%1  %2").arg(step.time_s, 6, 'f', 2).arg(QString::fromStdString(step.description)));
+    _steps->scrollToBottom();
+    if (step.kind == snapid::cell::RecoveryStepKind::Identify && step.state && step.uncertain && _runModel &&
+        _settings.probeWhenUncertain && _runModel->hasProbing())
+        _banner->setText(tr("State %1? The assembly tree is uncertain — probing …").arg(*step.state));
+}
+
+void RunPanel::onIdentified(const QString& runId, const snapid::cell::IdentifiedInsertion& insertion,
+                            const snapid::cell::TaskPose& tcp) {
+    RunRecord* run = findRun(runId);
+    if (!run) return;
+    run->insertion = insertion;
+    run->decisionPose = tcp;
+    run->status = RunStatus::Identified;
+    try {
+        run->plan = snapid::planRecovery(insertion.decision.state,
+                                         snapid::cell::plannedInsertedDepth_mm(insertion, _settings.recovery),
+                                         _settings.recovery);
+    } catch (const std::exception& e) {
+        run->status = RunStatus::Failed;
+        run->message = QString::fromStdString(e.what());
+    }
+    showDecision(*run);
+    showPlan(*run);
+    log(*run);
+    refreshRunsList();
+    emit runIdentified(runId);
+}
+
+void RunPanel::showDecision(const RunRecord& run) {
+    const snapid::Decision& d = run.insertion->decision;
+    QString text = tr("State %1: %2 — p %3").arg(d.state).arg(stateWords(d.state)).arg(pathProbability(d), 0, 'f', 2);
+    if (d.probed) text += tr(" (from probing; the assembly tree said %1)").arg(d.assemblyState);
+    else if (d.uncertain) text += tr(" (uncertain)");
+    _banner->setText(text);
+    _banner->setStyleSheet(d.state == snapid::kSuccessState ? QStringLiteral("background:#d8f0d8; font-weight:bold;")
+                                                            : QStringLiteral("background:#f6e0c8; font-weight:bold;"));
+#ifdef SNAPID_HAVE_TREEEDITOR
+    if (auto* tree = viewOf<snapid::widgets::TreeEditorWidget>(_window, "treeEditor")) tree->setDecision(d, _settings.identify);
+#endif
+#ifdef SNAPID_HAVE_SCORESCATTER
+    if (auto* scatter = viewOf<snapid::widgets::ScoreScatterWidget>(_window, "scoreScatter")) {
+        snapid::Trial trial;
+        trial.id = run.id.toStdString();
+        trial.phases = run.insertion->phases;
+        scatter->setCurrentTrial(trial);
+    }
+#endif
+}
+
+void RunPanel::showPlan(const RunRecord& run) {
+    _plan->clear();
+    if (!run.plan) return;
+    int i = 1;
+    for (const auto& s : run.plan->steps)
+        _plan->addItem(QStringLiteral("%1. %2").arg(i++).arg(QString::fromStdString(s.description)));
+#ifdef SNAPID_HAVE_PARTVIEWER
+    if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer"))
+        viewer->setRecoveryPath(planPath(run.decisionPose, *run.plan));
+#endif
+    _outcome->setText(tr("Plan for state %1: Simulate to try it on the virtual cell, Execute to run it on the cell.")
+                          .arg(run.plan->state));
+}
+
+void RunPanel::clearViews() {
+    _steps->clear();
+    _plan->clear();
+    _outcome->clear();
+    _banner->setStyleSheet({});
+    _banner->setText(tr("No decision yet"));
+#ifdef SNAPID_HAVE_TREEEDITOR
+    if (auto* tree = viewOf<snapid::widgets::TreeEditorWidget>(_window, "treeEditor")) tree->clearDecision();
+#endif
+#ifdef SNAPID_HAVE_SCORESCATTER
+    if (auto* scatter = viewOf<snapid::widgets::ScoreScatterWidget>(_window, "scoreScatter")) scatter->clearCurrentTrial();
+#endif
+#ifdef SNAPID_HAVE_PARTVIEWER
+    if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer"))
+        viewer->setRecoveryPath({});
+#endif
+}
+
+QString RunPanel::planText(const snapid::MotionPlan& plan) const {
+    QStringList lines;
+    int i = 1;
+    for (const auto& s : plan.steps) lines << QStringLiteral("%1. %2").arg(i++).arg(QString::fromStdString(s.description));
+    return lines.join(QLatin1Char('\n'));
+}
+
+QString RunPanel::limitsText() const {
+    QStringList lines;
+    for (const auto& l : snapid::cell::safetyLimitsTable(_window.cellSession().safetyLimits()))
+        lines << QStringLiteral("%1 = %2 %3").arg(QString::fromStdString(l.key)).arg(l.value).arg(QString::fromStdString(l.unit));
+    return lines.join(QLatin1Char('\n'));
+}
+
+bool RunPanel::simulate() {
+    RunRecord* run = currentRun() ? &_runs.back() : nullptr;
+    if (!run || !run->plan || run->status != RunStatus::Identified || _busyHere) return false;
+    CellSession& cell = _window.cellSession();
+    if (cell.kind() != CellSession::Kind::Virtual) return simulateOnReplica(*run);
+    // The session's cell is the virtual cell: the plan runs on it, paced, and the views follow.
+    const auto plan = *run->plan;
+    const auto origin = run->insertion->origin;
+    const auto settings = _settings;
+    const QString id = run->id;
+    QPointer<RunPanel> self(this);
+    const bool started = cell.runJob(kSimulateJob, [self, id, plan, origin, settings](
+                                                       const snapid::cell::CellDevices& devices,
+                                                       const std::atomic<bool>& cancel) {
+        const auto onStep = [self](const snapid::cell::RecoveryStep& step) {
+            if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
+        };
+        const auto done = snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, onStep, &cancel);
+        if (self)
+            QMetaObject::invokeMethod(self, [self, id, done] { if (self) self->onPlanDone(id, true, true, done); },
+                                      Qt::QueuedConnection);
+    });
+    if (!started) return false;
+    _busyHere = true;
+    _outcome->setText(tr("Simulating the plan on the virtual cell …"));
+    updateUi();
+    return true;
+}
+
+bool RunPanel::simulateOnReplica(RunRecord& run) {
+    // A real cell: the plan runs on a fast virtual cell of its own (from the offset as fixtured, or
+    // when none is given one in the identified state's direction), then is replayed in the viewer.
+    snapid::cell::PoseOffset offset = run.offset;
+    if (offset.dx_mm == 0.0 && offset.dtheta_z_deg == 0.0) {
+        offset.dx_mm = 1.5 * snapid::stateDxSign(run.plan->state);
+        offset.dtheta_z_deg = 1.5 * snapid::stateDthetaSign(run.plan->state);
+    }
+    const auto plan = *run.plan;
+    const double depth = snapid::cell::plannedInsertedDepth_mm(*run.insertion, _settings.recovery);
+    const auto settings = _settings;
+    const QString id = run.id;
+    const std::uint64_t seed = run.seed;
+    _replicaCancel = false;
+    QPointer<RunPanel> self(this);
+    _replica = QThread::create([self, this, id, plan, depth, settings, offset, seed] {
+        snapid::cell::VirtualCell replica;
+        std::vector<ReplayFrame> frames;
+        int count = 0;
+        const auto subscription = replica.sensor().subscribe([&](const snapid::cell::SensorSample& s) {
+            if (count++ % 3 != 0) return;
+            ReplayFrame f;
+            f.t_s = s.t_s;
+            replica.inspect([&](const snapid::cell::VirtualCellWorld& w) {
+                f.q = w.jointAngles();
+                f.tcp = w.tcpPose();
+                return 0;
+            });
+            frames.push_back(f);
+        });
+        snapid::cell::PlanExecution done;
+        QString error;
+        try {
+            const auto origin =
+                snapid::cell::reachInsertionDepth(replica.devices(), offset, seed, depth, settings, &_replicaCancel);
+            frames.clear();
+            done = snapid::cell::executeRecoveryPlan(replica.devices(), plan, origin, settings, {}, &_replicaCancel);
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+            done.end = snapid::cell::PlanExecution::End::Stopped;
+        }
+        replica.sensor().unsubscribe(subscription);
+        if (self)
+            QMetaObject::invokeMethod(self, [self, id, done, frames = std::move(frames), error]() mutable {
+                if (!self) return;
+                if (!error.isEmpty()) qCWarning(lcRun, "Run %s: simulation failed: %s", qPrintable(id), qPrintable(error));
+                self->startReplay(std::move(frames));
+                self->onPlanDone(id, false, true, done);
+            }, Qt::QueuedConnection);
+    });
+    connect(_replica, &QThread::finished, this, [this] {
+        _replica->deleteLater();
+        _replica = nullptr;
+    });
+    _busyHere = true;
+    _outcome->setText(tr("Simulating the plan on a virtual cell …"));
+    _replica->start();
+    updateUi();
+    return true;
+}
+
+void RunPanel::startReplay(std::vector<ReplayFrame> frames) {
+    _replay = std::move(frames);
+    _replayIndex = 0;
+    if (_replay.empty()) return;
+    _replayStart_ms = QDateTime::currentMSecsSinceEpoch();
+    _replayTimer.start();
+}
+
+void RunPanel::onReplayTick() {
+#ifdef SNAPID_HAVE_PARTVIEWER
+    auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer");
+#endif
+    const double t = _replay.empty() ? 0.0 : _replay.front().t_s + (QDateTime::currentMSecsSinceEpoch() - _replayStart_ms) / 1000.0;
+    while (_replayIndex + 1 < _replay.size() && _replay[_replayIndex + 1].t_s <= t) ++_replayIndex;
+    if (_replayIndex < _replay.size()) {
+#ifdef SNAPID_HAVE_PARTVIEWER
+        if (viewer) {
+            viewer->setLiveTrialRunning(true);
+            viewer->setJointAngles(_replay[_replayIndex].q);
+            viewer->setPartPose(_replay[_replayIndex].tcp);
+        }
+#endif
+    }
+    if (_replayIndex + 1 >= _replay.size()) {
+        _replayTimer.stop();
+#ifdef SNAPID_HAVE_PARTVIEWER
+        if (viewer) viewer->setLiveTrialRunning(false);
+#endif
+    }
+}
+
+bool RunPanel::execute() {
+    RunRecord* run = currentRun() ? &_runs.back() : nullptr;
+    if (!run || !run->plan || run->status != RunStatus::Identified || _busyHere) return false;
+    CellSession& cell = _window.cellSession();
+    QMessageBox confirm(QMessageBox::Warning, tr("Execute the recovery plan"),
+                        tr("Run the recovery plan for state %1 on %2?").arg(run->plan->state).arg(cell.robotName()),
+                        QMessageBox::Yes | QMessageBox::Cancel, this);
+    confirm.setObjectName(QStringLiteral("executeConfirmation"));
+    confirm.setInformativeText(tr("Plan:\n%1\n\nLimits in force (the safety envelope refuses any move outside them; "
+                                  "Stop or Esc halts the arm at any time):\n%2")
+                                   .arg(planText(*run->plan), limitsText()));
+    confirm.setDefaultButton(QMessageBox::Cancel);
+    confirm.setEscapeButton(QMessageBox::Cancel);
+    if (confirm.exec() != QMessageBox::Yes) {
+        _outcome->setText(tr("Execution cancelled: nothing moved."));
+        return false;
+    }
+    // The state may have changed while the dialog was open.
+    run = currentRun() ? &_runs.back() : nullptr;
+    if (!run || !run->plan || run->status != RunStatus::Identified || _busyHere) return false;
+    const auto plan = *run->plan;
+    const auto origin = run->insertion->origin;
+    const auto settings = _settings;
+    const QString id = run->id;
+    QPointer<RunPanel> self(this);
+    const bool started = cell.runJob(kExecuteJob, [self, id, plan, origin, settings](
+                                                      const snapid::cell::CellDevices& devices,
+                                                      const std::atomic<bool>& cancel) {
+        const auto onStep = [self](const snapid::cell::RecoveryStep& step) {
+            if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
+        };
+        const auto done = snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, onStep, &cancel);
+        if (self)
+            QMetaObject::invokeMethod(self, [self, id, done] { if (self) self->onPlanDone(id, true, false, done); },
+                                      Qt::QueuedConnection);
+    });
+    if (!started) {
+        _outcome->setText(tr("The cell is busy."));
+        return false;
+    }
+    _busyHere = true;
+    _outcome->setText(tr("Executing the plan on %1 … (Esc stops)").arg(cell.robotName()));
+    updateUi();
+    return true;
+}
+
+void RunPanel::onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::PlanExecution& done) {
+    RunRecord* run = findRun(runId);
+    if (!onSession) _busyHere = false;
+    if (!run) return;
+    const bool stopped = done.end == snapid::cell::PlanExecution::End::Stopped;
+    if (simulation) {
+        run->simulation = done;
+        run->simulatedOnSessionCell = onSession;
+    } else {
+        run->execution = done;
+    }
+    if (stopped) {
+        run->status = RunStatus::Stopped;
+        run->message = tr("stopped by the user");
+        _outcome->setText(simulation ? tr("Simulation stopped: the arm halted.") : tr("Execution stopped: the arm halted."));
+    } else if (simulation && !onSession) {
+        // The real cell has not moved: the plan can still be executed there.
+        _outcome->setText(done.seated ? tr("Simulation: the plan would seat the part on the virtual cell.")
+                                      : tr("Simulation: the plan would NOT seat the part on the virtual cell."));
+    } else {
+        run->status = simulation ? RunStatus::Simulated : RunStatus::Executed;
+        _outcome->setText(simulation ? (done.seated ? tr("Simulation: seated — the plan recovers the part on the virtual cell.")
+                                                    : tr("Simulation: not seated — the plan does not recover the part here."))
+                                     : (done.seated ? tr("Executed: seated.") : tr("Executed: not seated.")));
+    }
+    log(*run);
+    refreshRunsList();
+    updateUi();
+    emit runEnded(runId);
+}
+
+void RunPanel::onJobFinished(const QString& name, bool stopped, const QString& error) {
+    if (name != kInsertionJob && name != kSimulateJob && name != kExecuteJob) return;
+    _busyHere = false;
+    RunRecord* run = currentRun() ? &_runs.back() : nullptr;
+    if (run && (stopped || !error.isEmpty())) {
+        const bool recorded = (name == kSimulateJob && run->simulation) || (name == kExecuteJob && run->execution);
+        if (!recorded || !error.isEmpty()) {
+            run->status = stopped ? RunStatus::Stopped : RunStatus::Failed;
+            run->message = stopped ? tr("stopped by the user") : error;
+            _banner->setText(stopped ? tr("Run %1 stopped: the arm halted.").arg(run->id)
+                                     : tr("Run %1 failed: %2").arg(run->id, error));
+            if (!error.isEmpty()) qCWarning(lcRun, "Run %s: %s", qPrintable(run->id), qPrintable(error));
+            log(*run);
+            refreshRunsList();
+            emit runEnded(run->id);
+        }
+    }
+    updateUi();
+}
+
+bool RunPanel::addToDataset() {
+    RunRecord* run = currentRun() ? &_runs.back() : nullptr;
+    auto* project = _window.project();
+    if (!run || !project || project->activeDataset().empty()) return false;
+    try {
+        snapid::Dataset header;
+        header.name = project->activeDataset();
+        snapid::DatasetAppender appender(project->datasetFolder(project->activeDataset()), header);
+        std::string trialId = "run_" + run->id.toStdString();
+        for (int k = 2; appender.contains(trialId); ++k) trialId = "run_" + run->id.toStdString() + "_" + std::to_string(k);
+        const auto trial = runAsTrial(*run, trialId);
+        if (!trial) return false;
+        appender.append(*trial);
+        run->addedAsTrial = QString::fromStdString(trialId);
+    } catch (const std::exception& e) {
+        qCWarning(lcRun, "Run %s: cannot add to the dataset: %s", qPrintable(run->id), e.what());
+        return false;
+    }
+    log(*run);
+    _window.reloadDataset();
+    _outcome->setText(tr("Added to dataset '%1' as trial %2.")
+                          .arg(QString::fromStdString(project->activeDataset()), run->addedAsTrial));
+    refreshRunsList();
+    updateUi();
+    return true;
+}
+
+void RunPanel::log(RunRecord& run) {
+    if (!_window.project()) return;
+    try {
+        writeRunLog(_window.project()->folder(), run);
+        emit runLogged(QString::fromStdString(runLogFile(_window.project()->folder(), run).string()));
+    } catch (const std::exception& e) {
+        qCWarning(lcRun, "Run %s: cannot write its log: %s", qPrintable(run.id), e.what());
+    }
+}
+
+void RunPanel::refreshRunsList() {
+    _runsList->clear();
+    for (auto it = _runs.rbegin(); it != _runs.rend(); ++it) {
+        QString line = QStringLiteral("%1  dx %2, dθz %3").arg(it->id).arg(it->offset.dx_mm, 0, 'f', 2).arg(it->offset.dtheta_z_deg, 0, 'f', 2);
+        if (it->insertion) line += tr("  state %1").arg(it->insertion->decision.state);
+        line += QStringLiteral("  %1").arg(runStatusKey(it->status));
+        if (!it->outcome().isEmpty()) line += QStringLiteral(" (%1)").arg(it->outcome());
+        if (!it->addedAsTrial.isEmpty()) line += tr("  in dataset");
+        _runsList->addItem(line);
+    }
+}
+
+RunRecord* RunPanel::findRun(const QString& id) {
+    for (auto& r : _runs)
+        if (r.id == id) return &r;
+    return nullptr;
+}
+
+} // namespace snapid::studio::run

@@ -1,0 +1,126 @@
+// The Run dock's content: an insertion at an offset on the session's cell, its decision (banner,
+// tree path, scatter point), the recovery plan (steps, 3-D path), Simulate on the virtual cell,
+// Execute on the cell after a confirmation, every run logged in the project (runs/*.json), and a
+// run added to the active dataset as a labelled trial.
+#pragma once
+
+#include "workflows/run/RunRecord.h"
+
+#include "cell/RecoveryExecution.h"
+#include "method/Model.h"
+
+#include <QPointer>
+#include <QTimer>
+#include <QWidget>
+
+#include <array>
+#include <atomic>
+#include <memory>
+#include <vector>
+
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSpinBox;
+class QThread;
+
+namespace snapid::studio {
+class MainWindow;
+}
+
+namespace snapid::studio::run {
+
+class RunPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit RunPanel(MainWindow& window, QWidget* parent = nullptr);
+    ~RunPanel() override;
+
+    /// The runs of this session, oldest first; the last is the current one.
+    const std::vector<RunRecord>& runs() const { return _runs; }
+    const RunRecord* currentRun() const { return _runs.empty() ? nullptr : &_runs.back(); }
+    /// The decision banner's text ("State 7: dx > 0, dθz < 0 — p 0.93").
+    QString bannerText() const;
+    /// Why Run is not possible now (no project, no model, the cell busy), or empty.
+    QString runBlocker() const;
+    /// The settings every run uses (identification thresholds, recovery steps, procedure).
+    snapid::cell::RecoveryRunSettings& settings() { return _settings; }
+
+    QSize sizeHint() const override { return {360, 640}; }
+
+public slots:
+    /// Starts an insertion at the offset fields (false, with the reason shown, when it cannot).
+    bool runInsertion();
+    /// Runs the current plan on the virtual cell (the session's when virtual, else a replica).
+    bool simulate();
+    /// Asks for confirmation, then runs the current plan on the session's cell.
+    bool execute();
+    /// Appends the current run's insertion to the active dataset as a labelled trial.
+    bool addToDataset();
+    void retranslateUi();
+
+signals:
+    void runIdentified(const QString& runId);
+    /// A simulation or execution ended (or the run stopped or failed).
+    void runEnded(const QString& runId);
+    /// The current run's log was (re)written.
+    void runLogged(const QString& file);
+
+private:
+    struct ReplayFrame {
+        double t_s = 0.0;
+        std::array<double, 6> q{};
+        snapid::cell::TaskPose tcp;
+    };
+
+    void updateUi();
+    void onJobFinished(const QString& name, bool stopped, const QString& error);
+    void onIdentified(const QString& runId, const snapid::cell::IdentifiedInsertion& insertion,
+                      const snapid::cell::TaskPose& tcp);
+    void onStep(const snapid::cell::RecoveryStep& step);
+    void onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::PlanExecution& done);
+    bool simulateOnReplica(RunRecord& run);
+    void startReplay(std::vector<ReplayFrame> frames);
+    void onReplayTick();
+    void showDecision(const RunRecord& run);
+    void showPlan(const RunRecord& run);
+    void clearViews();
+    void log(RunRecord& run);
+    void refreshRunsList();
+    RunRecord* findRun(const QString& id);
+    QString planText(const snapid::MotionPlan& plan) const;
+    QString limitsText() const;
+
+    MainWindow& _window;
+    snapid::cell::RecoveryRunSettings _settings;
+    std::vector<RunRecord> _runs;
+    std::shared_ptr<const snapid::Model> _runModel; // the model of the running insertion
+    bool _busyHere = false;                         // one of our jobs (or the replica) is running
+
+    QLabel* _cellLabel = nullptr;
+    QDoubleSpinBox* _dx = nullptr;
+    QDoubleSpinBox* _dtheta = nullptr;
+    QSpinBox* _seed = nullptr;
+    QPushButton* _run = nullptr;
+    QLabel* _hint = nullptr;
+    QLabel* _banner = nullptr;
+    QListWidget* _steps = nullptr;
+    QListWidget* _plan = nullptr;
+    QPushButton* _simulate = nullptr;
+    QPushButton* _execute = nullptr;
+    QLabel* _outcome = nullptr;
+    QListWidget* _runsList = nullptr;
+    QPushButton* _add = nullptr;
+    QTimer _refresh;
+
+    // The replica of a real cell's plan: a fast virtual cell on its own thread, then replayed.
+    QThread* _replica = nullptr;
+    std::atomic<bool> _replicaCancel{false};
+    std::vector<ReplayFrame> _replay;
+    std::size_t _replayIndex = 0;
+    qint64 _replayStart_ms = 0;
+    QTimer _replayTimer;
+};
+
+} // namespace snapid::studio::run

@@ -1,0 +1,162 @@
+#include "workflows/run/RunRecord.h"
+
+#include "cell/StateRule.h"
+#include "method/AtomicFile.h"
+#include "method/Channel.h"
+#include "method/State.h"
+
+#include <QDateTime>
+#include <QRegularExpression>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace snapid::studio::run {
+
+QString runStatusKey(RunStatus status) {
+    switch (status) {
+    case RunStatus::Running: return QStringLiteral("running");
+    case RunStatus::Identified: return QStringLiteral("identified");
+    case RunStatus::Simulated: return QStringLiteral("simulated");
+    case RunStatus::Executed: return QStringLiteral("executed");
+    case RunStatus::Stopped: return QStringLiteral("stopped");
+    case RunStatus::Failed: return QStringLiteral("failed");
+    }
+    return QStringLiteral("running");
+}
+
+namespace {
+
+QString executionOutcome(const snapid::cell::PlanExecution& e) {
+    if (e.end == snapid::cell::PlanExecution::End::Stopped) return QStringLiteral("stopped");
+    return e.seated ? QStringLiteral("seated") : QStringLiteral("not seated");
+}
+
+nlohmann::json offsetJson(const snapid::cell::PoseOffset& o) {
+    return {{"dx_mm", o.dx_mm}, {"dtheta_z_deg", o.dtheta_z_deg}};
+}
+
+nlohmann::json stepsJson(const std::vector<snapid::cell::RecoveryStep>& steps) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& s : steps) out.push_back(snapid::cell::recoveryStepJson(s));
+    return out;
+}
+
+nlohmann::json executionJson(const snapid::cell::PlanExecution& e) {
+    return {{"outcome", executionOutcome(e).toStdString()},
+            {"seated", e.seated},
+            {"correction", offsetJson(e.correction)},
+            {"steps", stepsJson(e.steps)}};
+}
+
+nlohmann::json profileJson(const snapid::Profile& p) {
+    nlohmann::json j = {{"t", p.t}};
+    for (int c = 0; c < snapid::kChannelCount; ++c) j[std::string(snapid::channelInfo(c).key)] = p.channels[c];
+    return j;
+}
+
+QString compactTimestamp(const QString& iso) {
+    QString s = iso;
+    s.remove(QLatin1Char('-')).remove(QLatin1Char(':'));
+    return s;
+}
+
+} // namespace
+
+QString RunRecord::outcome() const {
+    if (status == RunStatus::Failed) return QStringLiteral("failed");
+    if (status == RunStatus::Stopped) return QStringLiteral("stopped");
+    if (execution) return executionOutcome(*execution);
+    if (simulation) return executionOutcome(*simulation);
+    return {};
+}
+
+std::filesystem::path runLogFile(const std::filesystem::path& projectFolder, const RunRecord& run) {
+    return projectFolder / "runs" / (compactTimestamp(run.started) + QLatin1Char('-') + run.id + ".json").toStdString();
+}
+
+nlohmann::json runLogJson(const RunRecord& run) {
+    nlohmann::json j = {{"format", "snapid-run"},
+                        {"version", 1},
+                        {"id", run.id.toStdString()},
+                        {"started", run.started.toStdString()},
+                        {"cell", run.cell.toStdString()},
+                        {"model", run.modelVersion.toStdString()},
+                        {"offset", offsetJson(run.offset)},
+                        {"seed", run.seed},
+                        {"status", runStatusKey(run.status).toStdString()},
+                        {"outcome", run.outcome().toStdString()}};
+    if (!run.message.isEmpty()) j["message"] = run.message.toStdString();
+    if (run.insertion) {
+        j["decision"] = snapid::cell::decisionJson(run.insertion->decision);
+        j["decision"]["words"] = snapid::stateDescription(run.insertion->decision.state);
+        j["depth_mm"] = run.insertion->depth_mm;
+        j["identification"] = stepsJson(run.insertion->steps);
+        nlohmann::json phases = nlohmann::json::object();
+        for (const auto& [phase, profile] : run.insertion->phases) phases[std::string(snapid::phaseKey(phase))] = profileJson(profile);
+        j["phases"] = phases;
+    }
+    if (run.plan) {
+        nlohmann::json steps = nlohmann::json::array();
+        for (const auto& s : run.plan->steps)
+            steps.push_back({{"kind", std::string(snapid::motionKindKey(s.kind))}, {"dx_mm", s.dx_mm}, {"dz_mm", s.dz_mm},
+                             {"dtheta_z_deg", s.dthetaZ_deg}, {"speed_mm_s", s.speed_mm_s}, {"description", s.description}});
+        j["plan"] = {{"state", run.plan->state}, {"steps", steps}};
+    }
+    if (run.simulation) {
+        j["simulation"] = executionJson(*run.simulation);
+        j["simulation"]["cell"] = run.simulatedOnSessionCell ? "the session's virtual cell" : "a virtual replica";
+    }
+    if (run.execution) j["execution"] = executionJson(*run.execution);
+    if (!run.addedAsTrial.isEmpty()) j["dataset_trial"] = run.addedAsTrial.toStdString();
+    return j;
+}
+
+void writeRunLog(const std::filesystem::path& projectFolder, const RunRecord& run) {
+    const auto file = runLogFile(projectFolder, run);
+    std::error_code ec;
+    std::filesystem::create_directories(file.parent_path(), ec);
+    if (ec) throw std::runtime_error(file.parent_path().string() + ": " + ec.message());
+    snapid::writeFileAtomically(file, runLogJson(run).dump(2) + "\n");
+}
+
+std::vector<std::string> loggedRunIds(const std::filesystem::path& projectFolder) {
+    std::vector<std::string> ids;
+    std::error_code ec;
+    const auto folder = projectFolder / "runs";
+    if (!std::filesystem::is_directory(folder, ec)) return ids;
+    static const QRegularExpression name(QStringLiteral("^[0-9TZ.]+-(r[0-9]+)\\.json$"));
+    std::vector<std::pair<std::string, std::string>> found; // file name (timestamp first), id
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        const auto match = name.match(QString::fromStdString(entry.path().filename().string()));
+        if (match.hasMatch()) found.emplace_back(entry.path().filename().string(), match.captured(1).toStdString());
+    }
+    std::sort(found.begin(), found.end());
+    for (auto& f : found) ids.push_back(std::move(f.second));
+    return ids;
+}
+
+QString nextRunId(const std::filesystem::path& projectFolder) {
+    int highest = 0;
+    for (const auto& id : loggedRunIds(projectFolder)) highest = std::max(highest, std::stoi(id.substr(1)));
+    return QStringLiteral("r%1").arg(highest + 1, 4, 10, QLatin1Char('0'));
+}
+
+std::optional<snapid::Trial> runAsTrial(const RunRecord& run, const std::string& trialId) {
+    if (!run.insertion || !run.plan) return std::nullopt;
+    const snapid::cell::PlanExecution* done = run.execution ? &*run.execution : run.simulation ? &*run.simulation : nullptr;
+    if (!done || done->end != snapid::cell::PlanExecution::End::Completed) return std::nullopt;
+    const bool success = run.plan->state == snapid::kSuccessState && done->seated;
+    const snapid::Offset offset{run.offset.dx_mm, run.offset.dtheta_z_deg};
+    const auto state = snapid::cell::labelState(offset, success);
+    if (!state) return std::nullopt;
+    snapid::Trial trial;
+    trial.id = trialId;
+    trial.offset = offset;
+    trial.state = state;
+    trial.outcome = success ? "success" : "failure";
+    trial.phases = run.insertion->phases;
+    return trial;
+}
+
+} // namespace snapid::studio::run

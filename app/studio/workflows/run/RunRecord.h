@@ -1,0 +1,62 @@
+// One run of the Run workflow (an insertion, its decision, its plan and what became of it) and its
+// log file in the project: runs/<timestamp>-<id>.json, written atomically after every change.
+#pragma once
+
+#include "cell/RecoveryExecution.h"
+#include "cell/TaskFrame.h"
+#include "method/Dataset.h"
+#include "method/RecoveryPlanner.h"
+
+#include <QString>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace snapid::studio::run {
+
+/// Where a run stands; the log's "status" key.
+enum class RunStatus { Running, Identified, Simulated, Executed, Stopped, Failed };
+QString runStatusKey(RunStatus status); ///< "running" | "identified" | "simulated" | "executed" | "stopped" | "failed"
+
+struct RunRecord {
+    QString id;                         ///< "r0003": unique in the project's runs/ folder
+    QString started;                    ///< ISO 8601 UTC
+    QString cell;                       ///< "virtual" or the cell's robot name
+    QString modelVersion;               ///< the project's active model when the run started
+    snapid::cell::PoseOffset offset;    ///< commanded (virtual cell) or as fixtured (real cell)
+    std::uint64_t seed = 1;
+    RunStatus status = RunStatus::Running;
+    QString message;                    ///< why it stopped or failed
+    std::optional<snapid::cell::IdentifiedInsertion> insertion;
+    snapid::cell::TaskPose decisionPose; ///< the TCP where the decision was taken
+    std::optional<snapid::MotionPlan> plan;
+    std::optional<snapid::cell::PlanExecution> simulation; ///< on the virtual cell
+    bool simulatedOnSessionCell = false;                    ///< the session's virtual cell, not a replica
+    std::optional<snapid::cell::PlanExecution> execution;  ///< on the session's cell
+    QString addedAsTrial;               ///< the dataset trial made of it, once added
+
+    /// "seated", "not seated", "stopped", "failed" or "" (nothing carried out yet).
+    QString outcome() const;
+};
+
+/// runs/<started, compact>-<id>.json under the project folder.
+std::filesystem::path runLogFile(const std::filesystem::path& projectFolder, const RunRecord& run);
+/// The log document: offset, seed, decision (with its paths), identification steps, plan,
+/// simulation and execution (steps with move ends), outcome, the recorded phases.
+nlohmann::json runLogJson(const RunRecord& run);
+/// Writes the log atomically. Throws std::runtime_error naming the file.
+void writeRunLog(const std::filesystem::path& projectFolder, const RunRecord& run);
+/// The ids of the runs logged in the project ("r0001" ...), oldest first.
+std::vector<std::string> loggedRunIds(const std::filesystem::path& projectFolder);
+/// The next free run id.
+QString nextRunId(const std::filesystem::path& projectFolder);
+
+/// The run's recorded insertion as a labelled trial: its phases, its offset and the state of the
+/// offset's sign rule (labelState): success when the first plan continued the insertion and the
+/// part seated, else a failure in the offset's direction. Empty when the run has no insertion or
+/// no outcome yet, or the label is undefined (a failure at zero offset).
+std::optional<snapid::Trial> runAsTrial(const RunRecord& run, const std::string& trialId);
+
+} // namespace snapid::studio::run

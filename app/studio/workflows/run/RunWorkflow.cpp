@@ -1,0 +1,33 @@
+#include "workflows/run/RunWorkflow.h"
+
+#include "MainWindow.h"
+#include "workflows/run/RunPanel.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QMenu>
+
+namespace snapid::studio {
+
+void installRunWorkflow(MainWindow& window) {
+    auto* dock = new QDockWidget(&window);
+    dock->setObjectName(QStringLiteral("runPanel"));
+    dock->setWindowTitle(QObject::tr("Run"));
+    auto* panel = new run::RunPanel(window, dock);
+    dock->setWidget(panel);
+    window.addWorkflowDock(dock, Qt::RightDockWidgetArea);
+    dock->hide(); // shown on demand; a saved layout may show it
+
+    auto* action = new QAction(QObject::tr("Run Insertion…"), &window);
+    action->setObjectName(QStringLiteral("runInsertionAction"));
+    action->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
+    action->setToolTip(QObject::tr("Show the Run dock: insert at an offset, see the decision and the recovery plan"));
+    QObject::connect(action, &QAction::triggered, dock, [dock, panel] {
+        dock->show();
+        dock->raise();
+        panel->setFocus();
+    });
+    if (window.cellMenu()) window.cellMenu()->addAction(action);
+}
+
+} // namespace snapid::studio

@@ -1,0 +1,279 @@
+#include "cell/RecoveryExecution.h"
+
+#include "cell/SafeRobotArm.h"
+#include "cell/TrialRecorder.h"
+#include "method/Error.h"
+#include "method/State.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace snapid::cell {
+
+namespace {
+
+std::string format(const char* fmt, double a = 0.0, double b = 0.0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, fmt, a, b);
+    return buf;
+}
+
+StopCondition forceLimit(const TrialProcedureSettings& p) {
+    StopCondition s;
+    s.force_N = p.forceLimit_N;
+    return s;
+}
+
+RelativeMove along(double dx_mm, double dz_mm) {
+    RelativeMove m;
+    m.dx_mm = dx_mm;
+    m.dz_mm = dz_mm;
+    return m;
+}
+
+// The same guard as the one-call runner: whatever the plan says, no step leaves the bounds.
+void checkWithinBounds(const snapid::MotionStep& step, const snapid::RecoverySettings& r) {
+    constexpr double eps = 1e-9;
+    const double fastest = std::max(r.approachSpeed_mm_s, r.insertionSpeed_mm_s);
+    if (std::abs(step.dx_mm) > std::min(r.stepX_mm, r.maxStepX_mm) + eps ||
+        std::abs(step.dthetaZ_deg) > std::min(r.stepThetaZ_deg, r.maxStepThetaZ_deg) + eps ||
+        step.dy_mm != 0.0 || std::abs(step.dz_mm) > r.insertionDepth_mm + eps || !(step.speed_mm_s > 0.0) ||
+        step.speed_mm_s > fastest + eps)
+        throw std::logic_error("recovery: the step '" + step.description + "' exceeds the recovery bounds");
+}
+
+/// The device calls of one identification or execution, with the cancel checks and step reports.
+class Steps {
+public:
+    Steps(const CellDevices& d, const RecoveryRunSettings& s, const std::function<void(const RecoveryStep&)>& onStep,
+          const std::atomic<bool>* cancel)
+        : _d(d), _s(s), _onStep(onStep), _cancel(cancel) {}
+
+    void check() const {
+        if (_cancel && _cancel->load()) throw snapid::Cancelled();
+    }
+    MoveReport move(const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop) {
+        check();
+        const MoveReport r = _d.arm.moveRelative(delta, speed, stop);
+        if (r.end == MoveEnd::Stopped) throw snapid::Cancelled();
+        return r;
+    }
+    void hold(double seconds) {
+        check();
+        _d.arm.hold(seconds);
+    }
+    double depth() const { return _d.arm.tcpPose().position_mm.z() - origin.startZ_mm; }
+    RecoveryStep& report(std::vector<RecoveryStep>& into, RecoveryStepKind kind, std::string description) {
+        RecoveryStep step;
+        step.kind = kind;
+        step.description = std::move(description);
+        step.depth_mm = depth();
+        step.time_s = _d.sensor.now_s() - origin.t0_s;
+        into.push_back(std::move(step));
+        return into.back();
+    }
+    void publish(const RecoveryStep& step) const {
+        if (_onStep) _onStep(step);
+    }
+
+    RecoveryOrigin origin;
+
+private:
+    const CellDevices& _d;
+    const RecoveryRunSettings& _s;
+    const std::function<void(const RecoveryStep&)>& _onStep;
+    const std::atomic<bool>* _cancel;
+};
+
+nlohmann::json pathJson(const snapid::PhasePath& path) {
+    nlohmann::json visits = nlohmann::json::array();
+    for (const auto& v : path.visits)
+        visits.push_back({{"node", v.nodeId}, {"component", v.component}, {"score", v.score},
+                          {"probability", v.probability}, {"accuracy", v.accuracy}});
+    return {{"phase", std::string(snapid::phaseKey(path.phase))}, {"state", path.state}, {"visits", visits}};
+}
+
+} // namespace
+
+IdentifiedInsertion identifyInsertion(const CellDevices& d, const snapid::Model& model, const PoseOffset& offset,
+                                      std::uint64_t seed, const RecoveryRunSettings& s,
+                                      const std::function<void(const RecoveryStep&)>& onStep,
+                                      const std::atomic<bool>* cancel) {
+    const TrialProcedureSettings& p = s.procedure;
+    const snapid::PhaseModel* assemblyModel = model.phase(snapid::Phase::Assembly);
+    if (!assemblyModel) throw snapid::DataError("recovery: the model has no assembly tree");
+    const double tSpan = assemblyModel->tSpanSeconds;
+    Steps steps(d, s, onStep, cancel);
+    TrialRecorder recorder(d.sensor);
+    IdentifiedInsertion result;
+    result.offset = offset;
+    result.seed = seed;
+
+    steps.check();
+    d.fixture.resetPart(seed);
+    steps.origin = {d.arm.tcpPose().position_mm.z(), d.sensor.now_s()};
+    steps.publish(steps.report(result.steps, RecoveryStepKind::Reset, "new part in the gripper"));
+    steps.check();
+    d.arm.moveToStartPose(offset, approachSpeed(p));
+    steps.origin.startZ_mm = d.arm.tcpPose().position_mm.z();
+    steps.publish(steps.report(result.steps, RecoveryStepKind::Approach,
+                               format("start pose with offset dx %+.2f mm, dtheta_z %+.2f deg", offset.dx_mm,
+                                      offset.dtheta_z_deg)));
+    steps.hold(p.settle_s);
+    d.sensor.zero();
+
+    // The insertion over the whole depth, stopped at t_span (the profile covers t_span even when
+    // the force limit stopped the move earlier).
+    StopCondition stop = forceLimit(p);
+    stop.maxDuration_s = tSpan;
+    const double tStart = d.sensor.now_s();
+    recorder.start(tStart);
+    const MoveEnd end = steps.move(along(0.0, s.recovery.insertionDepth_mm), assemblySpeed(p), stop).end;
+    const double remaining = end == MoveEnd::TimeLimit ? 0.0 : std::max(0.0, tSpan - (d.sensor.now_s() - tStart));
+    steps.hold(remaining + p.recordMargin_s);
+    result.phases[snapid::Phase::Assembly] = recorder.stop();
+    {
+        RecoveryStep& step = steps.report(result.steps, RecoveryStepKind::Assembly,
+                                          format("assembly motion stopped at t_span %.2f s, %.2f mm in", tSpan,
+                                                 steps.depth()));
+        step.moveEnd = end;
+        steps.publish(step);
+    }
+
+    const snapid::PhasePath path =
+        snapid::identifyPhase(*assemblyModel, result.phases.at(snapid::Phase::Assembly), "run assembly");
+    const bool uncertain = path.uncertain(s.identify);
+    {
+        RecoveryStep& step = steps.report(result.steps, RecoveryStepKind::Identify,
+                                          format("assembly tree: state %.0f", path.state) +
+                                              (uncertain ? " (uncertain)" : " (certain)"));
+        step.state = path.state;
+        step.uncertain = uncertain;
+        steps.publish(step);
+    }
+
+    std::optional<snapid::PhasePath> px, nx;
+    if (uncertain && s.probeWhenUncertain && model.hasProbing()) {
+        const auto probe = [&](double dx_mm) {
+            const double t0 = d.sensor.now_s();
+            recorder.start(t0);
+            steps.move(along(dx_mm, 0.0), probeSpeed(p), forceLimit(p));
+            steps.hold(std::max(0.0, p.probeRecord_s - (d.sensor.now_s() - t0)) + p.recordMargin_s);
+            return recorder.stop();
+        };
+        steps.move(along(0.0, -probeBackoffTravel_mm(p, d.sensor.lastSample())), probeSpeed(p), forceLimit(p));
+        result.phases[snapid::Phase::ProbePx] = probe(p.probeTravel_mm);
+        steps.move(along(-p.probeTravel_mm, 0.0), probeSpeed(p), forceLimit(p));
+        result.phases[snapid::Phase::ProbeNx] = probe(-p.probeTravel_mm);
+        steps.move(along(p.probeTravel_mm, 0.0), probeSpeed(p), forceLimit(p));
+        px = snapid::identifyPhase(*model.phase(snapid::Phase::ProbePx), result.phases.at(snapid::Phase::ProbePx),
+                                   "run probe_px");
+        nx = snapid::identifyPhase(*model.phase(snapid::Phase::ProbeNx), result.phases.at(snapid::Phase::ProbeNx),
+                                   "run probe_nx");
+        steps.publish(steps.report(result.steps, RecoveryStepKind::Probe,
+                                   format("probing: +x tree state %.0f, -x tree state %.0f", px->state, nx->state)));
+    }
+    result.decision = snapid::decide(path, px, nx, s.identify);
+    {
+        const std::string how =
+            result.decision.probed ? " after probing" : (uncertain ? " (uncertain, no probing model)" : "");
+        RecoveryStep& step = steps.report(result.steps, RecoveryStepKind::Decide,
+                                          format("identified state %.0f", result.decision.state) + how);
+        step.state = result.decision.state;
+        steps.publish(step);
+    }
+    result.depth_mm = steps.depth();
+    result.origin = steps.origin;
+    return result;
+}
+
+double plannedInsertedDepth_mm(const IdentifiedInsertion& insertion, const snapid::RecoverySettings& recovery) {
+    return std::clamp(insertion.depth_mm, 0.0, recovery.insertionDepth_mm);
+}
+
+RecoveryOrigin reachInsertionDepth(const CellDevices& d, const PoseOffset& offset, std::uint64_t seed,
+                                   double depth_mm, const RecoveryRunSettings& s, const std::atomic<bool>* cancel) {
+    const TrialProcedureSettings& p = s.procedure;
+    const std::function<void(const RecoveryStep&)> none;
+    Steps steps(d, s, none, cancel);
+    steps.check();
+    d.fixture.resetPart(seed);
+    RecoveryOrigin origin{0.0, d.sensor.now_s()};
+    steps.check();
+    d.arm.moveToStartPose(offset, approachSpeed(p));
+    origin.startZ_mm = d.arm.tcpPose().position_mm.z();
+    steps.hold(p.settle_s);
+    d.sensor.zero();
+    if (depth_mm > 0.0) steps.move(along(0.0, depth_mm), assemblySpeed(p), forceLimit(p));
+    return origin;
+}
+
+PlanExecution executeRecoveryPlan(const CellDevices& d, const snapid::MotionPlan& plan, const RecoveryOrigin& origin,
+                                  const RecoveryRunSettings& s, const std::function<void(const RecoveryStep&)>& onStep,
+                                  const std::atomic<bool>* cancel) {
+    Steps steps(d, s, onStep, cancel);
+    steps.origin = origin;
+    PlanExecution result;
+    for (const snapid::MotionStep& step : plan.steps) {
+        if (const SafetyEnvelope* envelope = safetyEnvelopeOf(d.arm)) {
+            const SafetyVerdict v = envelope->checkRecoveryStep(step);
+            if (!v.allowed) throw ArmError(v.reason + " (recovery step refused)");
+        }
+        checkWithinBounds(step, s.recovery);
+        MoveEnd end = MoveEnd::Stopped;
+        if (!(cancel && cancel->load())) {
+            MotionSpeed speed;
+            speed.speed_mm_s = step.speed_mm_s;
+            if (step.kind == snapid::MotionKind::Continue || step.kind == snapid::MotionKind::Insert)
+                speed.accel_mm_s2 = s.procedure.assemblyAccel_mm_s2;
+            RelativeMove delta = along(step.dx_mm, step.dz_mm);
+            delta.dtheta_z_deg = step.dthetaZ_deg;
+            end = d.arm.moveRelative(delta, speed, forceLimit(s.procedure)).end;
+        }
+        RecoveryStep& done = steps.report(result.steps, RecoveryStepKind::Motion, step.description);
+        done.motion = step;
+        done.moveEnd = end;
+        steps.publish(done);
+        if (end == MoveEnd::Stopped) {
+            result.end = PlanExecution::End::Stopped;
+            return result;
+        }
+        if (step.kind == snapid::MotionKind::Shift) {
+            result.correction.dx_mm += step.dx_mm;
+            result.correction.dtheta_z_deg += step.dthetaZ_deg;
+        }
+    }
+    if (!plan.steps.empty()) d.arm.hold(s.procedure.recordMargin_s);
+    result.seated = d.fixture.partSeated();
+    steps.publish(steps.report(result.steps, RecoveryStepKind::Outcome, result.seated ? "seated" : "not seated"));
+    return result;
+}
+
+nlohmann::json recoveryStepJson(const RecoveryStep& s) {
+    nlohmann::json j = {{"attempt", s.attempt},
+                        {"kind", std::string(recoveryStepKey(s.kind))},
+                        {"description", s.description},
+                        {"depth_mm", s.depth_mm},
+                        {"time_s", s.time_s}};
+    if (s.state) j["state"] = *s.state;
+    if (s.kind == RecoveryStepKind::Identify) j["uncertain"] = s.uncertain;
+    if (s.moveEnd) j["move_end"] = std::string(moveEndKey(*s.moveEnd));
+    if (s.motion)
+        j["motion"] = {{"kind", std::string(snapid::motionKindKey(s.motion->kind))}, {"dx_mm", s.motion->dx_mm},
+                       {"dz_mm", s.motion->dz_mm}, {"dtheta_z_deg", s.motion->dthetaZ_deg},
+                       {"speed_mm_s", s.motion->speed_mm_s}};
+    return j;
+}
+
+nlohmann::json decisionJson(const snapid::Decision& d) {
+    nlohmann::json j = {{"state", d.state}, {"assembly_state", d.assemblyState}, {"uncertain", d.uncertain},
+                        {"probed", d.probed}, {"assembly", pathJson(d.assembly)}};
+    if (d.chosenProbe) j["chosen_probe"] = std::string(snapid::phaseKey(*d.chosenProbe));
+    if (d.probePx) j["probe_px"] = pathJson(*d.probePx);
+    if (d.probeNx) j["probe_nx"] = pathJson(*d.probeNx);
+    return j;
+}
+
+} // namespace snapid::cell

@@ -1,0 +1,235 @@
+// The Run workflow driven by clicks on the virtual cell: an insertion at (1.5 mm, -1.5 deg) with a
+// model trained here shows state 7 in the banner, the plan steps and its path; Simulate seats the
+// part; the run is logged and added to the dataset; Execute asks for confirmation with the plan and
+// the limits, and Stop during its motion halts the arm and logs the run as stopped.
+#include "GuiTestBase.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+#include "workflows/run/RunPanel.h"
+
+#include "cell/BatchSimulation.h"
+#include "cell/PaperCampaigns.h"
+#include "cell/VirtualCell.h"
+#include "method/AllocatorTuning.h"
+#include "method/ModelFormat.h"
+#include "method/Trainer.h"
+#include "project/Project.h"
+
+#include <QAction>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+using snapid::studio::MainWindow;
+using snapid::studio::run::RunPanel;
+using snapid::studio::run::RunStatus;
+
+namespace {
+
+nlohmann::json readJson(const QString& file) {
+    std::ifstream in(file.toStdString());
+    return nlohmann::json::parse(in);
+}
+
+/// SNAPID_SCREENSHOT_DIR set: the window as it is, for the user guide.
+void screenshot(QWidget& window, const char* name) {
+    const QString dir = qEnvironmentVariable("SNAPID_SCREENSHOT_DIR");
+    if (dir.isEmpty()) return;
+    QTest::qWait(300); // let the views repaint
+    window.grab().save(dir + QLatin1Char('/') + QLatin1String(name));
+}
+
+QString onlyRunLog(const QString& projectFolder, const QString& runId) {
+    const QStringList files = QDir(projectFolder + QStringLiteral("/runs")).entryList({QStringLiteral("*-%1.json").arg(runId)});
+    return files.size() == 1 ? projectFolder + QStringLiteral("/runs/") + files.front() : QString();
+}
+
+Eigen::Vector3d tcpOf(MainWindow& window) {
+    return window.cellSession().virtualCell().inspect(
+        [](const snapid::cell::VirtualCellWorld& w) { return Eigen::Vector3d(w.tcpPose().position_mm); });
+}
+
+} // namespace
+
+class TestStudioRun : public snapid::test::GuiTestBase {
+    Q_OBJECT
+    QTemporaryDir _folder;
+    QString _project;
+
+    /// The dock's panel after Cell ▸ Run Insertion…, offset and seed set.
+    RunPanel* openRunPanel(MainWindow& window, double dx, double dth, int seed) {
+        auto* action = window.findChild<QAction*>(QStringLiteral("runInsertionAction"));
+        if (!action) return nullptr;
+        action->trigger();
+        auto* dock = window.findChild<QDockWidget*>(QStringLiteral("runPanel"));
+        if (!dock || !dock->isVisible()) return nullptr;
+        auto* panel = dock->findChild<RunPanel*>();
+        panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDxSpin"))->setValue(dx);
+        panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDthetaSpin"))->setValue(dth);
+        panel->findChild<QSpinBox*>(QStringLiteral("runSeedSpin"))->setValue(seed);
+        return panel;
+    }
+
+    bool runAndIdentify(RunPanel* panel) {
+        QSignalSpy identified(panel, &RunPanel::runIdentified);
+        auto* run = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
+        if (!QTest::qWaitFor([run] { return run->isEnabled(); }, 5000)) return false;
+        QTest::mouseClick(run, Qt::LeftButton);
+        return identified.wait(20000);
+    }
+
+private slots:
+    void initTestCase() {
+        setUpIsolatedSettings(QStringLiteral("tst_studio_run"));
+        snapid::tuneAllocatorForTraining();
+        QVERIFY(_folder.isValid());
+        _project = _folder.filePath(QStringLiteral("project"));
+        // The paper's 9 x 9 grid once: every state's neighbourhood, trained in a few seconds.
+        const snapid::Dataset dataset = snapid::cell::simulatePlan(snapid::cell::paperTrainingPlan(0, 3), "grid");
+        auto project = snapid::project::Project::create(_project.toStdString(), "run test");
+        project.saveDataset(dataset, "train");
+        project.setActiveDataset("train");
+        snapid::saveModel(snapid::trainModel(dataset, snapid::TrainingSettings{}), project.modelFile("v1"));
+        project.setActiveModel("v1");
+        project.save();
+    }
+
+    void withoutAModelTheRunButtonSaysWhy() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        RunPanel* panel = openRunPanel(window, 1.5, -1.5, 2);
+        QVERIFY(panel);
+        auto* run = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
+        QTRY_VERIFY(!run->isEnabled());
+        QVERIFY2(run->toolTip().contains(QStringLiteral("project")), qPrintable(run->toolTip()));
+    }
+
+    void runShowsState7AndThePlanAndSimulateSeats() {
+        MainWindow window;
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(_project));
+        QVERIFY(window.model());
+        window.cellSession().virtualCell().setPacing(snapid::cell::Pacing::RealTime, 4.0);
+        RunPanel* panel = openRunPanel(window, 1.5, -1.5, 2);
+        QVERIFY(panel);
+        QVERIFY(runAndIdentify(panel));
+        screenshot(window, "studio-run-decision.png");
+
+        // The decision: banner, plan steps, and the run's log.
+        const QString banner = panel->findChild<QLabel*>(QStringLiteral("decisionBanner"))->text();
+        QVERIFY2(banner.startsWith(QStringLiteral("State 7: dx > 0, dθz < 0 — p ")), qPrintable(banner));
+        const auto* run = panel->currentRun();
+        QCOMPARE(run->status, RunStatus::Identified);
+        QVERIFY(run->insertion->decision.probed == banner.contains(QStringLiteral("from probing")));
+        auto* plan = panel->findChild<QListWidget*>(QStringLiteral("planList"));
+        QCOMPARE(plan->count(), 3);
+        QVERIFY(plan->item(0)->text().contains(QStringLiteral("back off")));
+        QVERIFY(plan->item(1)->text().contains(QStringLiteral("-1.00 mm in x, +1.00 deg about z")));
+        QVERIFY(plan->item(2)->text().contains(QStringLiteral("insert again")));
+        const QString file = onlyRunLog(_project, run->id);
+        QVERIFY(!file.isEmpty());
+        QCOMPARE(readJson(file).at("decision").at("state").get<int>(), 7);
+        QCOMPARE(readJson(file).at("status").get<std::string>(), std::string("identified"));
+
+        // Simulate: on the session's virtual cell, to the seated part.
+        QSignalSpy ended(panel, &RunPanel::runEnded);
+        auto* simulate = panel->findChild<QPushButton*>(QStringLiteral("simulateButton"));
+        QVERIFY(simulate->isEnabled());
+        QTest::mouseClick(simulate, Qt::LeftButton);
+        QVERIFY(ended.wait(20000));
+        QCOMPARE(panel->currentRun()->status, RunStatus::Simulated);
+        QVERIFY(panel->currentRun()->simulation->seated);
+        QVERIFY(panel->findChild<QLabel*>(QStringLiteral("runOutcomeLabel"))->text().contains(QStringLiteral("seated")));
+        screenshot(window, "studio-run-simulated.png");
+        const auto log = readJson(file);
+        QCOMPARE(log.at("outcome").get<std::string>(), std::string("seated"));
+        QCOMPARE(log.at("plan").at("steps").size(), std::size_t(3));
+        QVERIFY(log.at("phases").contains("assembly"));
+        QVERIFY(!panel->findChild<QPushButton*>(QStringLiteral("executeButton"))->isEnabled());
+
+        // Add to dataset: a trial labelled 7 by the offset's sign rule, the window's dataset reloaded.
+        const std::size_t before = window.dataset()->trials.size();
+        auto* add = panel->findChild<QPushButton*>(QStringLiteral("addToDatasetButton"));
+        QTRY_VERIFY(add->isEnabled());
+        QTest::mouseClick(add, Qt::LeftButton);
+        QTRY_COMPARE(window.dataset()->trials.size(), before + 1);
+        const snapid::Trial* added = window.dataset()->findTrial("run_" + panel->currentRun()->id.toStdString());
+        QVERIFY(added);
+        QCOMPARE(*added->state, 7);
+        QVERIFY(added->hasPhase(snapid::Phase::Assembly));
+        QVERIFY(!add->isEnabled());
+        QCOMPARE(readJson(file).at("dataset_trial").get<std::string>(), added->id);
+    }
+
+    void executeAsksFirstAndStopHaltsTheArm() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(_project));
+        window.cellSession().virtualCell().setPacing(snapid::cell::Pacing::RealTime, 4.0);
+        RunPanel* panel = openRunPanel(window, 1.5, -1.5, 2);
+        QVERIFY(runAndIdentify(panel));
+        QCOMPARE(panel->currentRun()->insertion->decision.state, 7);
+        // A new run id: the first test's run is logged in the same project.
+        QCOMPARE(panel->currentRun()->id, QStringLiteral("r0002"));
+
+        // Cancel in the confirmation: nothing moves.
+        auto* execute = panel->findChild<QPushButton*>(QStringLiteral("executeButton"));
+        dialogs().clear();
+        dialogs().setAnswer(QMessageBox::Cancel);
+        const auto before = tcpOf(window);
+        QTest::mouseClick(execute, Qt::LeftButton);
+        QCOMPARE(dialogs().seen().size(), 1);
+        QCOMPARE(dialogs().seen().front().title, QStringLiteral("Execute the recovery plan"));
+        QVERIFY(dialogs().seen().front().text.contains(QStringLiteral("back off")));
+        QVERIFY(dialogs().seen().front().text.contains(QStringLiteral("abortForce_N = 200 N")));
+        QVERIFY(!window.cellSession().isBusy());
+        QVERIFY((tcpOf(window) - before).norm() < 1e-9);
+
+        // Yes: the plan runs paced (real time), and Stop (the window's action, Esc) halts the arm.
+        window.cellSession().virtualCell().setPacing(snapid::cell::Pacing::RealTime, 1.0);
+        dialogs().clear();
+        dialogs().setAnswer(QMessageBox::Yes);
+        QSignalSpy ended(panel, &RunPanel::runEnded);
+        QTest::mouseClick(execute, Qt::LeftButton);
+        QCOMPARE(dialogs().seen().size(), 1);
+        QVERIFY(window.cellSession().isBusy());
+        QTRY_VERIFY_WITH_TIMEOUT((tcpOf(window) - before).norm() > 0.3, 5000);
+        window.stopAction()->trigger();
+        QVERIFY(ended.wait(10000));
+        const auto* run = panel->currentRun();
+        QCOMPARE(run->status, RunStatus::Stopped);
+        QVERIFY(run->execution);
+        QCOMPARE(run->execution->end, snapid::cell::PlanExecution::End::Stopped);
+        QCOMPARE(*run->execution->steps.back().moveEnd, snapid::cell::MoveEnd::Stopped);
+        QTRY_VERIFY(!window.cellSession().isBusy());
+        const auto rest = tcpOf(window);
+        QTest::qWait(200);
+        QVERIFY((tcpOf(window) - rest).norm() < 1e-9);
+        QVERIFY(!window.cellSession().virtualCell().partSeated());
+        const auto log = readJson(onlyRunLog(_project, run->id));
+        QCOMPARE(log.at("status").get<std::string>(), std::string("stopped"));
+        QCOMPARE(log.at("execution").at("steps").back().at("move_end").get<std::string>(), std::string("stopped"));
+        // A stopped run is not a labelled trial.
+        QVERIFY(!panel->findChild<QPushButton*>(QStringLiteral("addToDatasetButton"))->isEnabled());
+        QCOMPARE(panel->findChild<QListWidget*>(QStringLiteral("runsList"))->count(), 1);
+    }
+};
+
+QTEST_MAIN(TestStudioRun)
+#include "tst_studio_run.moc"
