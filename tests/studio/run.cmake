@@ -2,3 +2,8 @@
 add_executable(tst_studio_run tst_studio_run.cpp)
 target_link_libraries(tst_studio_run PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_run)
+
+# The same workflow against the drivers' emulators (the emulated UR3 + FT300, in-process).
+add_executable(tst_studio_emulated_run tst_studio_emulated_run.cpp)
+target_link_libraries(tst_studio_emulated_run PRIVATE snapid_studio_test_base snapid_cell_emulator)
+snapid_gui_test(tst_studio_emulated_run)

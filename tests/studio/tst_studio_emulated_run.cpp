@@ -1,0 +1,132 @@
+// The Run workflow against the drivers' emulators: the Studio opens the emulated UR3 + FT300 from
+// a cell description, runs an insertion as fixtured through the RTDE and URCap drivers, shows the
+// decision and the plan, logs the run with the robot's name, and Simulate tries the plan on a
+// virtual cell of its own (a real cell's path) and reports its verdict, the arm has not moved,
+// and Execute stays available.
+#include "EmulatedCellThread.h"
+#include "GuiTestBase.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+#include "workflows/run/RunPanel.h"
+
+#include "cell/BatchSimulation.h"
+#include "cell/PaperCampaigns.h"
+#include "method/AllocatorTuning.h"
+#include "method/ModelFormat.h"
+#include "method/Trainer.h"
+#include "project/Project.h"
+
+#include <QAction>
+#include <QDir>
+#include <QDockWidget>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+using snapid::studio::CellSession;
+using snapid::studio::MainWindow;
+using snapid::studio::run::RunPanel;
+using snapid::studio::run::RunStatus;
+
+class TestStudioEmulatedRun : public snapid::test::GuiTestBase {
+    Q_OBJECT
+    QTemporaryDir _folder;
+    QString _project;
+
+private slots:
+    void initTestCase() {
+        setUpIsolatedSettings(QStringLiteral("tst_studio_emulated_run"));
+        snapid::tuneAllocatorForTraining();
+        QVERIFY(_folder.isValid());
+        _project = _folder.filePath(QStringLiteral("project"));
+        const snapid::Dataset dataset = snapid::cell::simulatePlan(snapid::cell::paperTrainingPlan(0, 3), "grid");
+        auto project = snapid::project::Project::create(_project.toStdString(), "emulated run test");
+        project.saveDataset(dataset, "train");
+        project.setActiveDataset("train");
+        snapid::saveModel(snapid::trainModel(dataset, snapid::TrainingSettings{}), project.modelFile("v1"));
+        project.setActiveModel("v1");
+        project.save();
+    }
+
+    void runAndSimulateOnTheEmulatedCell() {
+        snapid::test::EmulatedCellThread emulator;
+        QVERIFY2(emulator.error().isEmpty(), qPrintable(emulator.error()));
+        const QString description = emulator.writeDescription(_folder.path());
+        QVERIFY(!description.isEmpty());
+
+        snapid::studio::StudioOptions options;
+        options.cell = description;
+        MainWindow window(options);
+        window.setInteractive(false);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(_project));
+        CellSession& cell = window.cellSession();
+        QCOMPARE(cell.kind(), CellSession::Kind::Ur3);
+        QTRY_VERIFY_WITH_TIMEOUT(!cell.isConnecting(), 10000);
+        QVERIFY2(cell.lastError().isEmpty(), qPrintable(cell.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(cell.robotConnected() && cell.sensorConnected(), 5000);
+
+        auto* action = window.findChild<QAction*>(QStringLiteral("runInsertionAction"));
+        QVERIFY(action);
+        action->trigger();
+        auto* dock = window.findChild<QDockWidget*>(QStringLiteral("runPanel"));
+        QVERIFY(dock && dock->isVisible());
+        auto* panel = dock->findChild<RunPanel*>();
+        QVERIFY(panel);
+
+        // The insertion as fixtured, through the drivers.
+        QSignalSpy identified(panel, &RunPanel::runIdentified);
+        auto* run = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
+        QTRY_VERIFY_WITH_TIMEOUT(run->isEnabled(), 5000);
+        QTest::mouseClick(run, Qt::LeftButton);
+        QVERIFY(identified.wait(30000));
+        const auto* record = panel->currentRun();
+        QVERIFY(record);
+        QCOMPARE(record->status, RunStatus::Identified);
+        QVERIFY2(record->cell.contains(QStringLiteral("127.0.0.1")), qPrintable(record->cell));
+        const int state = record->insertion->decision.state;
+        const QString banner = panel->findChild<QLabel*>(QStringLiteral("decisionBanner"))->text();
+        QVERIFY2(banner.startsWith(QStringLiteral("State %1: ").arg(state)), qPrintable(banner));
+        // A centred part as fixtured seats: the emulator's contact is the virtual cell's.
+        QCOMPARE(state, 1);
+        QVERIFY(panel->findChild<QListWidget*>(QStringLiteral("planList"))->count() >= 1);
+        const QStringList logs = QDir(_project + QStringLiteral("/runs")).entryList({QStringLiteral("*.json")});
+        QCOMPARE(logs.size(), 1);
+        {
+            std::ifstream in((_project + QStringLiteral("/runs/") + logs.front()).toStdString());
+            const auto log = nlohmann::json::parse(in);
+            QCOMPARE(log.at("decision").at("state").get<int>(), state);
+        }
+
+        // Simulate on a virtual cell of its own: the real arm does not move.
+        const auto before_mm = cell.takeSnapshot().tcp.position_mm;
+        QSignalSpy ended(panel, &RunPanel::runEnded);
+        auto* simulate = panel->findChild<QPushButton*>(QStringLiteral("simulateButton"));
+        QTRY_VERIFY_WITH_TIMEOUT(simulate->isEnabled(), 5000);
+        QTest::mouseClick(simulate, Qt::LeftButton);
+        QVERIFY(ended.wait(30000));
+        // The plan ran on the replica, whose verdict the panel reports; the cell has not moved, so
+        // the plan can still be executed there. (Whether the replica seats a state-1 plan from
+        // the fixtured pose is a known open point: see issue 6's note.)
+        QVERIFY(panel->currentRun()->simulation);
+        QVERIFY(!panel->currentRun()->simulatedOnSessionCell);
+        QCOMPARE(panel->currentRun()->status, RunStatus::Identified);
+        const QString outcome = panel->findChild<QLabel*>(QStringLiteral("runOutcomeLabel"))->text();
+        QVERIFY2(outcome.contains(panel->currentRun()->simulation->seated ? QStringLiteral("would seat")
+                                                                          : QStringLiteral("would NOT seat")),
+                 qPrintable(outcome));
+        QVERIFY((cell.takeSnapshot().tcp.position_mm - before_mm).norm() < 0.5);
+        QTRY_VERIFY(panel->findChild<QPushButton*>(QStringLiteral("executeButton"))->isEnabled());
+    }
+};
+
+QTEST_MAIN(TestStudioEmulatedRun)
+#include "tst_studio_emulated_run.moc"
