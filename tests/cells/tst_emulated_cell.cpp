@@ -66,7 +66,10 @@ struct Emulator {
 
 QString writeCell(const QTemporaryDir& dir, const Emulator& e) {
     // The emulated cell is the virtual cell's physics: its stiffer contact needs the virtual
-    // cell's abort limits (safety.md), as resources/cells/emulated.json documents.
+    // cell's abort limits (safety.md), as resources/cells/emulated.json documents. The emulator
+    // and the collector are two processes sharing a loaded CI machine with other suites: the
+    // sensor watchdog gets 250 ms here (its 100 ms default is tested in tst_cell_safety and the
+    // driver suites), so a scheduling gap does not end a campaign this test is not about.
     const QJsonObject cell{{"format", "snapid-cell"},
                            {"version", 1},
                            {"kind", "ur3"},
@@ -76,7 +79,8 @@ QString writeCell(const QTemporaryDir& dir, const Emulator& e) {
                                                  {"secondaryPort", e.ports["secondary"]},
                                                  {"dashboardPort", e.ports["dashboard"]}}},
                            {"sensor", QJsonObject{{"link", "urcap"}, {"port", e.ports["URCap"]}}},
-                           {"safety", QJsonObject{{"abortForce_N", 200}, {"abortTorque_Nm", 8}}}};
+                           {"safety", QJsonObject{{"abortForce_N", 200}, {"abortTorque_Nm", 8},
+                                                  {"watchdogTimeout_ms", 250}}}};
     const QString path = dir.filePath("cell.json");
     QFile f(path);
     f.open(QIODevice::WriteOnly);

@@ -66,7 +66,10 @@ public:
                                {"name", "emulated-test"},
                                {"robot", robot},
                                {"sensor", sensor},
-                               {"safety", QJsonObject{{"abortForce_N", 200}, {"abortTorque_Nm", 8}}}};
+                               // 250 ms: a loaded CI machine must not trip the sensor
+                               // watchdog in tests that are not about it.
+                               {"safety", QJsonObject{{"abortForce_N", 200}, {"abortTorque_Nm", 8},
+                                                      {"watchdogTimeout_ms", 250}}}};
         const QString path = folder + QStringLiteral("/cell.json");
         QFile f(path);
         if (!f.open(QIODevice::WriteOnly)) return {};

@@ -1,7 +1,9 @@
 // The guided collection wizard driven by clicks and keys on the virtual cell: a 3 x 3 grid
 // campaign writes a valid dataset with snapshots; skip, redo and pause; a campaign interrupted by
 // closing the window is offered for resume and completes with nothing lost or doubled; the real
-// cell's part supply prompts (the worker waits, the GUI answers, Stop cancels).
+// cell's part supply prompts (the worker waits, the GUI answers, Stop cancels); and a campaign
+// against the drivers' emulators (the emulated UR3 + FT300).
+#include "EmulatedCellThread.h"
 #include "GuiTestBase.h"
 
 #include "CellSession.h"
@@ -341,6 +343,49 @@ private slots:
         QVERIFY(finished.wait(5000));
         QCOMPARE(finished.first().at(1).toBool(), true);
         QTRY_VERIFY(!supply->isAsking());
+    }
+
+    void campaignOnTheEmulatedCell() {
+        // The drivers' emulators: the emulated UR3 + FT300 in-process, opened from a description.
+        snapid::test::EmulatedCellThread emulator;
+        QVERIFY2(emulator.error().isEmpty(), qPrintable(emulator.error()));
+        const QString description = emulator.writeDescription(_dir.path());
+        const QString folder = makeProject("emulated");
+        snapid::studio::StudioOptions options;
+        options.projectFolder = folder;
+        options.cell = description;
+        MainWindow window(options);
+        window.setInteractive(false);
+        window.show();
+        QVERIFY(window.openProject(folder));
+        CellSession& cell = window.cellSession();
+        QCOMPARE(cell.kind(), CellSession::Kind::Ur3);
+        QTRY_VERIFY_WITH_TIMEOUT(!cell.isConnecting(), 10000);
+        QVERIFY2(cell.lastError().isEmpty(), qPrintable(cell.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(cell.robotConnected() && cell.sensorConnected(), 5000);
+
+        CollectionWizard* wizard = openWizard(window);
+        QVERIFY(wizard);
+        CollectionRunPage* run = startThreeTrialCampaign(window, *wizard, "emulated", false);
+        QVERIFY(run);
+        // Each trial runs through RTDE and the URCap stream; the outcome is suggested from the
+        // force profile (a real cell's rule) and confirmed.
+        for (int k = 0; k < 3; ++k) {
+            QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 30000);
+            click(child<QPushButton>(wizard, "collectionConfirm"));
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::Finished, 10000);
+        const fs::path dataset = fs::path(folder.toStdString()) / "datasets" / "emulated";
+        const snapid::Dataset d = snapid::loadDataset(dataset);
+        QCOMPARE(d.trials.size(), size_t(3));
+        std::set<double> dx;
+        for (const auto& t : d.trials) {
+            QVERIFY(t.hasPhase(snapid::Phase::Assembly));
+            QVERIFY(t.state.has_value());
+            QVERIFY2(fs::exists(dataset / snapid::trialSnapshotFile(t.id)), t.id.c_str());
+            dx.insert(t.offset->dx_mm);
+        }
+        QCOMPARE(dx, (std::set<double>{-1.0, 0.0, 1.0}));
     }
 
 private:
