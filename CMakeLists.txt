@@ -47,6 +47,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(translations) # the Studio's .ts files, compiled into snapid_studio_lib
 include(installer/Packaging.cmake)
 
 if(SNAPID_BUILD_TESTS)

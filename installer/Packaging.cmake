@@ -78,7 +78,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # (Debian's libqt6gui6 carries the xcb platform plugin, so the linked libraries are all it needs.)
 # The Studio's 3-D view renders through Mesa when there is no GPU driver; xvfb lets the
 # --screenshot option run on a headless machine. Neither is a library the binaries link.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, qt6-translations-l10n, fonts-noto-cjk | fonts-ipafont-gothic")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "xvfb, xauth")
 
 include(CPack)

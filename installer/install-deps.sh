@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ ccache pkg-config git python3
   libeigen3-dev libsvm-dev libsvm-tools nlohmann-json3-dev
-  qt6-base-dev qt6-tools-dev qt6-l10n-tools fonts-dejavu-core
+  qt6-base-dev qt6-tools-dev qt6-l10n-tools qt6-translations-l10n fonts-dejavu-core fonts-ipafont-gothic
   qt6-serialport-dev qt6-serialbus-dev libqt6opengl6-dev qt6-svg-dev
   liburdfdom-dev libassimp-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev

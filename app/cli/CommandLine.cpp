@@ -1,6 +1,9 @@
 #include "CommandLine.h"
 
 #include <cerrno>
+#include <charconv>
+#include <limits>
+#include <system_error>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -109,6 +112,20 @@ int CommandLine::integer(const std::string& name, int fallback) const {
     if (v != std::floor(v) || std::abs(v) > 1e9)
         throw UsageError("option --" + name + ": '" + it->second + "' is not a whole number");
     return static_cast<int>(v);
+}
+
+std::uint64_t CommandLine::unsignedInteger(const std::string& name, std::uint64_t fallback) const {
+    auto it = _values.find(name);
+    if (it == _values.end()) return fallback;
+    const std::string& text = it->second;
+    std::uint64_t v = 0;
+    const char* last = text.data() + text.size();
+    const auto [end, error] = std::from_chars(text.data(), last, v);
+    // from_chars takes no sign, so "-1" and "+1" fail here instead of wrapping around.
+    if (text.empty() || error != std::errc() || end != last)
+        throw UsageError("option --" + name + ": '" + text + "' is not a whole number in 0.." +
+                         std::to_string(std::numeric_limits<std::uint64_t>::max()));
+    return v;
 }
 
 std::string CommandLine::help() const {

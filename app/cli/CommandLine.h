@@ -1,6 +1,7 @@
 // Command-line options of one snapid command: parsing, typed values and the generated --help.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -36,6 +37,9 @@ public:
     double number(const std::string& name, double fallback) const;
     std::optional<double> optionalNumber(const std::string& name) const;
     int integer(const std::string& name, int fallback) const;
+    /// A whole number in 0..2^64-1 written in decimal digits (seeds: a model stores 64 bits);
+    /// throws UsageError naming the option and the range otherwise.
+    std::uint64_t unsignedInteger(const std::string& name, std::uint64_t fallback) const;
     const std::string& positional(size_t i) const { return _positionalValues.at(i); }
     size_t positionalCount() const { return _positionalValues.size(); }
 

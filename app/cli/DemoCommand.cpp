@@ -196,7 +196,7 @@ int demoCommand(int argc, char** argv) {
         return kExitOk;
     }
     const bool quick = cl.has("quick");
-    const auto seed = static_cast<uint64_t>(cl.integer("seed", 1));
+    const std::uint64_t seed = cl.unsignedInteger("seed", 1);
     const int threads = cl.integer("threads", 0);
     if (threads < 0) throw UsageError("option --threads: must not be negative");
     const auto started = Clock::now();

@@ -136,9 +136,7 @@ int emulateUr3(int argc, char** argv) {
     }
     s.robot.controller.poweredOnAtStart = cl.has("powered-on");
     if (cl.has("part")) s.robot.world.part = snapid::cell::loadPartDescription(cl.value("part"));
-    const int seed = cl.integer("seed", 1);
-    if (seed < 0) throw UsageError("option --seed: must not be negative");
-    s.robot.world.trialSeed = static_cast<std::uint64_t>(seed);
+    s.robot.world.trialSeed = cl.unsignedInteger("seed", 1);
     s.robot.world.timeScale = cl.number("time-scale", 1.0);
     if (!(s.robot.world.timeScale > 0.0 && s.robot.world.timeScale <= 20.0))
         throw UsageError("option --time-scale: must be in (0, 20]");
@@ -194,10 +192,9 @@ int emulateFt300(int argc, char** argv) {
         return kExitOk;
     }
     if (cl.has("pty") == cl.has("tcp")) throw UsageError("give exactly one of --pty and --tcp PORT");
-    const int seed = cl.integer("seed", 1);
-    if (seed < 0) throw UsageError("option --seed: must not be negative");
+    const std::uint64_t seed = cl.unsignedInteger("seed", 1);
     const Ft300ReadingSource source = cl.has("load") ? constantFt300Source(parseLoad(cl.value("load")))
-                                                     : restingFt300Source(static_cast<std::uint64_t>(seed));
+                                                     : restingFt300Source(seed);
     const Ft300EmulatorFaults faults = sensorFaultsFrom(cl, "");
 
     int qtArgc = 1;
@@ -206,7 +203,7 @@ int emulateFt300(int argc, char** argv) {
         Ft300PtyEmulatorSettings s;
         s.faults = faults;
         s.answerModbus = !cl.has("silent");
-        s.seed = static_cast<std::uint64_t>(seed);
+        s.seed = seed;
         Ft300PtyEmulator emulator(s);
         emulator.setSource(source);
         if (!emulator.start()) throw std::runtime_error(emulator.errorString().toStdString());
@@ -218,7 +215,7 @@ int emulateFt300(int argc, char** argv) {
     s.bindAddress = QHostAddress(bindOption(cl));
     s.port = portOption(cl, "tcp", 63351);
     s.faults = faults;
-    s.seed = static_cast<std::uint64_t>(seed);
+    s.seed = seed;
     Ft300TcpEmulator emulator(s);
     emulator.setSource(source);
     if (!emulator.start()) throw std::runtime_error(emulator.errorString().toStdString());

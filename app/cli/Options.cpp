@@ -21,7 +21,7 @@ std::vector<OptionSpec> trainingOptions() {
         {"grid-search", "", "choose C and gamma by a grid search inside the training folds (slow)"},
         {"basis-size", "K", "B-spline basis functions (default 20)"},
         {"roughness", "L", "B-spline roughness penalty lambda (default 1e-4)"},
-        {"seed", "S", "seed of the folds and Platt's sigmoid, 0..1e9 (default 1)"},
+        {"seed", "S", "seed of the folds and Platt's sigmoid, 0..2^64-1 (default 1)"},
         {"threads", "N", "worker threads (default: all cores; results do not depend on it)"},
     };
 }
@@ -61,9 +61,7 @@ TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan) {
     if (s.fpca.basisSize < 4) throw UsageError("option --basis-size: must be at least 4");
     s.fpca.roughnessPenalty = cl.number("roughness", s.fpca.roughnessPenalty);
     if (s.fpca.roughnessPenalty < 0) throw UsageError("option --roughness: must not be negative");
-    const int seed = cl.integer("seed", static_cast<int>(s.seed));
-    if (seed < 0) throw UsageError("option --seed: must not be negative");
-    s.seed = static_cast<uint64_t>(seed);
+    s.seed = cl.unsignedInteger("seed", s.seed);
     return s;
 }
 

@@ -71,7 +71,7 @@ int runCommand(int argc, char** argv) {
     settings.recovery.maxRetries = cl.integer("retries", settings.recovery.maxRetries);
     if (settings.recovery.maxRetries < 0) throw UsageError("option --retries: must not be negative");
     settings.probeWhenUncertain = !cl.has("no-probing");
-    const auto seed = static_cast<std::uint64_t>(cl.integer("seed", 1));
+    const std::uint64_t seed = cl.unsignedInteger("seed", 1);
     const bool json = cl.has("json");
 
     const snapid::Model model = snapid::loadModel(cl.value("model"));

@@ -46,7 +46,7 @@ CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part, const 
     if (count < 0) throw UsageError("option --count: must not be negative");
     s.repeats = cl.integer("repeats", 1);
     if (s.repeats < 1) throw UsageError("option --repeats: must be at least 1");
-    s.seed = static_cast<std::uint64_t>(cl.integer("seed", 1));
+    s.seed = cl.unsignedInteger("seed", 1);
     if (kind == "grid") {
         GridPlanSettings g{rangeX, rangeTheta, cl.number("step-x", 0.5), cl.number("step-theta", 0.5)};
         if (g.stepX_mm <= 0 || g.stepTheta_deg <= 0) throw UsageError("options --step-x and --step-theta must be positive");

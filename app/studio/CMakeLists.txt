@@ -7,6 +7,9 @@ set(CMAKE_AUTOMOC ON)
 add_library(snapid_studio_lib STATIC
   RecentProjects.cpp
   StudioCommandLine.cpp
+  LanguageSetting.cpp
+  StudioTranslations.cpp
+  LanguageMenu.cpp
   CellSession.cpp
   GuiStallMonitor.cpp
   MessageLog.cpp

@@ -18,9 +18,10 @@ SetTrialsExcludedCommand::SetTrialsExcludedCommand(ExcludedTrials& excluded, con
         else
             _after.remove(id);
     }
-    const QString what = ids.size() == 1 ? ids.front()
-                                         : QCoreApplication::translate("SetTrialsExcludedCommand", "%n trials", nullptr,
-                                                                       static_cast<int>(ids.size()));
+    // (The count in a variable: lupdate does not see a translate() call with a cast argument.)
+    const int count = static_cast<int>(ids.size());
+    const QString what =
+        count == 1 ? ids.front() : QCoreApplication::translate("SetTrialsExcludedCommand", "%n trials", nullptr, count);
     setText(exclude ? QCoreApplication::translate("SetTrialsExcludedCommand", "Exclude %1").arg(what)
                     : QCoreApplication::translate("SetTrialsExcludedCommand", "Include %1").arg(what));
 }

@@ -7,12 +7,16 @@
 #include "ftplot/FtPlotWidget.h"
 #endif
 
+#include <QCoreApplication>
 #include <QLabel>
 
 namespace snapid::studio {
 
 namespace {
 class FtPlotDock final : public ViewDock {
+    // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::FtPlotDock)
+
 public:
     FtPlotDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("ftPlot"), parent) {
 #ifdef SNAPID_HAVE_FTPLOT

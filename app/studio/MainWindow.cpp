@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "LanguageMenu.h"
+#include "LanguageSetting.h"
 #include "MessageLog.h"
 #include "RecentProjects.h"
 #include "StudioStatusBar.h"
@@ -12,6 +14,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QBuffer>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
@@ -30,6 +33,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QWindow>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace snapid::studio {
 
@@ -217,6 +221,7 @@ void MainWindow::createMenus() {
     }
     _viewMenu->addSeparator();
     _viewMenu->addAction(_resetLayout);
+    _viewMenu->addMenu(new LanguageMenu(_options.language.isEmpty() ? storedLanguage() : _options.language, this));
 
     _cellMenu = menuBar()->addMenu(QString());
     _cellMenu->setToolTipsVisible(true);
@@ -539,6 +544,17 @@ QImage MainWindow::trialSnapshot() {
     }
     if (ViewDock* viewer = dock(QStringLiteral("partViewer"))) return viewer->renderImage();
     return {};
+}
+
+QFuture<std::string> MainWindow::trialSnapshotJpeg() {
+    return QtConcurrent::run([image = trialSnapshot()]() -> std::string {
+        if (image.isNull()) return {};
+        QByteArray bytes;
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        if (!image.save(&buffer, "JPG", 90)) return {};
+        return bytes.toStdString();
+    });
 }
 
 void MainWindow::pushDocuments() {

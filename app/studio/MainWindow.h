@@ -12,6 +12,7 @@
 #include "method/Dataset.h"
 #include "method/Model.h"
 
+#include <QFuture>
 #include <QList>
 #include <QMainWindow>
 #include <QTimer>
@@ -20,6 +21,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 class QAction;
 class QComboBox;
@@ -88,6 +90,10 @@ public:
     /// The image stored with a trial (trials/<id>.jpg): the camera's frame when a camera workflow
     /// set a source, else the 3-D viewer's render. Null when neither can give one.
     QImage trialSnapshot();
+    /// trialSnapshot() as JPEG bytes: the image is taken now, on the GUI thread (the GL frame or the
+    /// camera's last frame: the only part that must run there), and encoded on the thread pool.
+    /// The result is empty when there is no image.
+    QFuture<std::string> trialSnapshotJpeg();
     void setTrialSnapshotSource(std::function<QImage()> source) { _snapshotSource = std::move(source); }
 
     QAction* stopAction() const { return _stop; }

@@ -3,6 +3,7 @@
 
 #include "MessageLog.h"
 
+#include <QCoreApplication>
 #include <QFontDatabase>
 #include <QPlainTextEdit>
 
@@ -10,6 +11,9 @@ namespace snapid::studio {
 
 namespace {
 class MessageLogDock final : public ViewDock {
+    // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::MessageLogDock)
+
 public:
     MessageLogDock(MessageLog& log, QWidget* parent) : ViewDock(QStringLiteral("messageLog"), parent) {
         _text = new QPlainTextEdit(this);

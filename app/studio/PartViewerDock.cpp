@@ -9,6 +9,7 @@
 
 #include "common/TrialSelection.h"
 
+#include <QCoreApplication>
 #include <QHash>
 #include <QLabel>
 #include <QLoggingCategory>
@@ -23,6 +24,9 @@ namespace {
 Q_LOGGING_CATEGORY(lcPartViewerDock, "snapid.studio.partviewer")
 
 class PartViewerDock final : public ViewDock {
+    // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::PartViewerDock)
+
 public:
     PartViewerDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("partViewer"), parent) {
 #ifdef SNAPID_HAVE_PARTVIEWER

@@ -5,12 +5,16 @@
 #include "scorescatter/ScoreScatterWidget.h"
 #endif
 
+#include <QCoreApplication>
 #include <QLabel>
 
 namespace snapid::studio {
 
 namespace {
 class ScoreScatterDock final : public ViewDock {
+    // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::ScoreScatterDock)
+
 public:
     ScoreScatterDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("scoreScatter"), parent) {
 #ifdef SNAPID_HAVE_SCORESCATTER

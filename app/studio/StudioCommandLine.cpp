@@ -1,44 +1,55 @@
 #include "StudioCommandLine.h"
 
+#include "LanguageSetting.h"
+#include "StudioTranslations.h"
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 
 namespace snapid::studio {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("StudioCommandLine", text); }
+// Free functions have no tr() of their own: this gives them one context that lupdate sees too.
+struct CommandLineText {
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::StudioCommandLine)
+};
 } // namespace
 
 ParsedCommandLine parseStudioCommandLine(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        tr("SnapID Studio: collect snap-fit insertion data, train and inspect the identification model, "
+        CommandLineText::tr("SnapID Studio: collect snap-fit insertion data, train and inspect the identification model, "
            "and watch the cell live."));
-    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, tr("Shows this help and exits."));
-    const QCommandLineOption version(QStringLiteral("version"), tr("Shows the version and exits."));
+    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, CommandLineText::tr("Shows this help and exits."));
+    const QCommandLineOption version(QStringLiteral("version"), CommandLineText::tr("Shows the version and exits."));
     const QCommandLineOption project(QStringLiteral("project"),
-                                     tr("Opens the project folder DIR (default: the last project)."), tr("DIR"));
+                                     CommandLineText::tr("Opens the project folder DIR (default: the last project)."), CommandLineText::tr("DIR"));
     const QCommandLineOption cell(QStringLiteral("cell"),
-                                  tr("The cell: 'virtual' (default) or a cell description FILE."), tr("FILE|virtual"),
+                                  CommandLineText::tr("The cell: 'virtual' (default) or a cell description FILE."), CommandLineText::tr("FILE|virtual"),
                                   QStringLiteral("virtual"));
-    const QCommandLineOption urdf(QStringLiteral("urdf"), tr("Shows the robot of the URDF FILE in the 3-D view."),
-                                  tr("FILE"));
+    const QCommandLineOption urdf(QStringLiteral("urdf"), CommandLineText::tr("Shows the robot of the URDF FILE in the 3-D view."),
+                                  CommandLineText::tr("FILE"));
     const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                        tr("Renders the window (or the view named by --view) to the PNG FILE and "
+                                        CommandLineText::tr("Renders the window (or the view named by --view) to the PNG FILE and "
                                            "exits (0 on success)."),
-                                        tr("FILE"));
+                                        CommandLineText::tr("FILE"));
     const QCommandLineOption view(QStringLiteral("view"),
-                                  tr("With --screenshot: the view to render (trialBrowser, partViewer, ftPlot, "
+                                  CommandLineText::tr("With --screenshot: the view to render (trialBrowser, partViewer, ftPlot, "
                                      "scoreScatter, treeEditor, messageLog)."),
-                                  tr("NAME"));
+                                  CommandLineText::tr("NAME"));
     const QCommandLineOption after(QStringLiteral("after"),
-                                   tr("With --screenshot: waits MS milliseconds after the window is shown (default "
+                                   CommandLineText::tr("With --screenshot: waits MS milliseconds after the window is shown (default "
                                       "500)."),
-                                   tr("MS"), QStringLiteral("500"));
+                                   CommandLineText::tr("MS"), QStringLiteral("500"));
+    const QCommandLineOption language(QStringLiteral("language"),
+                                      CommandLineText::tr("The language of this run: 'system' or one of %1 (default: the "
+                                                          "language chosen in the View menu).")
+                                          .arg(StudioTranslations::availableLanguages().join(QStringLiteral(", "))),
+                                      CommandLineText::tr("CODE"));
     QCommandLineOption exitWhenReady(QStringLiteral("exit-when-ready"),
-                                     tr("Prints the start-up time once the window is usable and exits."));
+                                     CommandLineText::tr("Prints the start-up time once the window is usable and exits."));
     exitWhenReady.setFlags(QCommandLineOption::HiddenFromHelp);
-    parser.addOptions({help, version, project, cell, urdf, screenshot, view, after, exitWhenReady});
+    parser.addOptions({help, version, project, cell, urdf, screenshot, view, after, language, exitWhenReady});
 
     ParsedCommandLine result;
     const QString program = QStringLiteral("snapid-studio");
@@ -46,7 +57,7 @@ ParsedCommandLine parseStudioCommandLine(const QStringList& arguments) {
         result.exitNow = true;
         result.exitCode = 2;
         result.output = program + QStringLiteral(": ") + parser.errorText() + QLatin1Char('\n') +
-                        tr("Try 'snapid-studio --help'.") + QLatin1Char('\n');
+                        CommandLineText::tr("Try 'snapid-studio --help'.") + QLatin1Char('\n');
         return result;
     }
     if (parser.isSet(help)) {
@@ -58,7 +69,7 @@ ParsedCommandLine parseStudioCommandLine(const QStringList& arguments) {
         result.exitNow = true;
         result.output = QStringLiteral("%1 %2 (%3)\n")
                             .arg(program, QStringLiteral(SNAPID_VERSION),
-                                 QStringLiteral(SNAPID_GIT_REVISION).isEmpty() ? tr("no git revision")
+                                 QStringLiteral(SNAPID_GIT_REVISION).isEmpty() ? CommandLineText::tr("no git revision")
                                                                                 : QStringLiteral(SNAPID_GIT_REVISION));
         return result;
     }
@@ -69,21 +80,27 @@ ParsedCommandLine parseStudioCommandLine(const QStringList& arguments) {
         return result;
     };
     if (!parser.positionalArguments().isEmpty())
-        return fail(tr("unexpected argument '%1'").arg(parser.positionalArguments().front()));
+        return fail(CommandLineText::tr("unexpected argument '%1'").arg(parser.positionalArguments().front()));
 
     StudioOptions& o = result.options;
     o.projectFolder = parser.value(project);
     o.cell = parser.value(cell);
-    if (o.cell.isEmpty()) return fail(tr("--cell needs 'virtual' or a cell description file"));
+    if (o.cell.isEmpty()) return fail(CommandLineText::tr("--cell needs 'virtual' or a cell description file"));
     o.urdfFile = parser.value(urdf);
     o.screenshotFile = parser.value(screenshot);
     o.screenshotView = parser.value(view);
-    if (!o.screenshotView.isEmpty() && o.screenshotFile.isEmpty()) return fail(tr("--view needs --screenshot FILE"));
+    if (!o.screenshotView.isEmpty() && o.screenshotFile.isEmpty()) return fail(CommandLineText::tr("--view needs --screenshot FILE"));
     bool ok = false;
     o.screenshotAfter_ms = parser.value(after).toInt(&ok);
     if (!ok || o.screenshotAfter_ms < 0)
-        return fail(tr("--after: '%1' is not a number of milliseconds").arg(parser.value(after)));
+        return fail(CommandLineText::tr("--after: '%1' is not a number of milliseconds").arg(parser.value(after)));
     o.exitWhenReady = parser.isSet(exitWhenReady);
+    if (parser.isSet(language)) {
+        o.language = parser.value(language).trimmed();
+        if (o.language != QLatin1String(kSystemLanguage) && !StudioTranslations::availableLanguages().contains(o.language))
+            return fail(CommandLineText::tr("--language: '%1' is not 'system' or one of %2")
+                            .arg(o.language, StudioTranslations::availableLanguages().join(QStringLiteral(", "))));
+    }
     return result;
 }
 

@@ -1,5 +1,5 @@
 // snapid-studio's command line: --project, --cell, --urdf, --screenshot [--view] [--after],
-// --help, --version.
+// --language, --help, --version.
 #pragma once
 
 #include <QString>
@@ -15,6 +15,7 @@ struct StudioOptions {
     QString screenshotView;       ///< --view NAME: one dock (its objectName) instead of the window
     int screenshotAfter_ms = 500; ///< --after MS: wait this long after the first frame
     bool exitWhenReady = false;   ///< --exit-when-ready (hidden): print the start-up time and exit
+    QString language;             ///< --language system|en|ja: this run only (empty: the stored ui/language)
 };
 
 struct ParsedCommandLine {

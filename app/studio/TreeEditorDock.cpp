@@ -5,12 +5,16 @@
 #include "treeeditor/TreeEditorWidget.h"
 #endif
 
+#include <QCoreApplication>
 #include <QLabel>
 
 namespace snapid::studio {
 
 namespace {
 class TreeEditorDock final : public ViewDock {
+    // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::TreeEditorDock)
+
 public:
     TreeEditorDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("treeEditor"), parent) {
         (void)context;

@@ -4,10 +4,15 @@
 
 #include "trialbrowser/TrialBrowserWidget.h"
 
+#include <QCoreApplication>
+
 namespace snapid::studio {
 
 namespace {
 class TrialBrowserDock final : public ViewDock {
+    // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::TrialBrowserDock)
+
 public:
     TrialBrowserDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("trialBrowser"), parent) {
         _browser = new snapid::widgets::TrialBrowserWidget(this);

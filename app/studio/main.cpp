@@ -1,8 +1,10 @@
 // snapid-studio: the desktop application (Qt 6 Widgets) on the shared core.
+#include "LanguageSetting.h"
 #include "MainWindow.h"
 #include "MessageLog.h"
 #include "Screenshot.h"
 #include "StudioCommandLine.h"
+#include "StudioTranslations.h"
 
 #include "method/AllocatorTuning.h"
 
@@ -45,6 +47,10 @@ int main(int argc, char** argv) {
         return command.exitCode;
     }
     const snapid::studio::StudioOptions& options = command.options;
+    // Before the window is built: its texts are set once, in the language of this run.
+    snapid::studio::StudioTranslations translations;
+    translations.install(snapid::studio::localeForLanguage(
+        options.language.isEmpty() ? snapid::studio::storedLanguage() : options.language));
     const bool scripted = !options.screenshotFile.isEmpty() || options.exitWhenReady;
 
     snapid::studio::MessageLog log;

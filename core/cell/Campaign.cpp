@@ -4,6 +4,7 @@
 #include "cell/GaussianSource.h"
 #include "cell/SettingsJson.h"
 #include "method/AtomicFile.h"
+#include "method/Dataset.h"
 #include "method/Error.h"
 #include "method/Trainer.h"
 
@@ -110,14 +111,11 @@ json campaignPlanJson(const CampaignPlan& plan) {
 
 CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
     snapid::JsonFields root(d, where);
-    if (root.text("format") != kFormat) root.fail("format", "expected \"" + std::string(kFormat) + "\"");
-    if (root.integer("version") != kVersion) root.fail("version", "only version 1 is known");
+    root.requireFormat(kFormat, kVersion);
     CampaignPlan plan;
     plan.name = root.text("name");
     plan.planDescription = root.text("plan");
-    const json& seed = root.value("seed");
-    if (!seed.is_number_unsigned()) root.fail("seed", "expected an unsigned integer");
-    plan.seed = seed.get<std::uint64_t>();
+    plan.seed = root.unsignedInteger("seed");
     plan.patternCount = root.integer("pattern_count");
     plan.procedure = procedureSettingsFromJson(root.object("procedure"), TrialProcedureSettings{}, true);
     plan.part = root.value("part");
@@ -135,9 +133,7 @@ CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
         p.offset.dy_mm = t.number("dy_mm", 0.0);
         p.offset.dtheta_x_deg = t.number("dtheta_x_deg", 0.0);
         p.offset.dtheta_y_deg = t.number("dtheta_y_deg", 0.0);
-        const json& s = t.value("seed");
-        if (!s.is_number_unsigned()) t.fail("seed", "expected an unsigned integer");
-        p.seed = s.get<std::uint64_t>();
+        p.seed = t.unsignedInteger("seed");
         plan.trials.push_back(std::move(p));
     }
     if (plan.trials.empty()) root.fail("trials", "the plan has no trials");
@@ -151,24 +147,27 @@ CampaignPlan loadCampaignPlan(const fs::path& folder) {
     return campaignPlanFromJson(snapid::readJsonFile(file, "the campaign plan"), file.string());
 }
 
-CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, const CampaignPlan& plan,
-                           const CampaignControl& control) {
-    const auto started = std::chrono::steady_clock::now();
+void placeCampaignPlan(const fs::path& folder, const CampaignPlan& plan) {
     const fs::path planFile = campaignPlanFile(folder);
     const json document = campaignPlanJson(plan);
-    // The plan is on disk before the first trial: whatever happens later, a resume knows every
-    // trial's id, offset and seed.
     if (fs::exists(planFile)) {
         if (campaignPlanJson(loadCampaignPlan(folder)) != document)
             throw snapid::DataError(planFile.string() + ": the folder holds another campaign (resume it with its own plan)");
-    } else {
-        if (fs::exists(folder / "dataset.json"))
-            throw snapid::DataError(folder.string() + ": holds a dataset that is not a campaign (no campaign.json)");
-        const bool existed = fs::exists(folder);
-        fs::create_directories(folder);
-        if (!existed) snapid::syncDirectory(fs::absolute(folder).parent_path());
-        snapid::writeFileAtomically(planFile, document.dump(2) + "\n");
+        return;
     }
+    if (fs::exists(folder / "dataset.json"))
+        throw snapid::DataError(folder.string() + ": holds a dataset that is not a campaign (no campaign.json)");
+    snapid::requireFolderForNewDataset(folder); // no plan left behind in a folder the dataset refuses
+    const bool existed = fs::exists(folder);
+    fs::create_directories(folder);
+    if (!existed) snapid::syncDirectory(fs::absolute(folder).parent_path());
+    snapid::writeFileAtomically(planFile, document.dump(2) + "\n");
+}
+
+CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, const CampaignPlan& plan,
+                           const CampaignControl& control) {
+    const auto started = std::chrono::steady_clock::now();
+    placeCampaignPlan(folder, plan);
 
     snapid::Dataset header;
     header.name = plan.name;
@@ -182,7 +181,7 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
     for (const auto& t : plan.trials) planned.insert(t.id);
     for (const auto& t : appender.dataset().trials)
         if (!planned.count(t.id))
-            throw snapid::DataError((folder / "dataset.json").string() + ": trial '" + t.id + "' is not in " + planFile.string());
+            throw snapid::DataError((folder / "dataset.json").string() + ": trial '" + t.id + "' is not in " + campaignPlanFile(folder).string());
 
     CampaignResult result;
     result.total = static_cast<int>(plan.trials.size());

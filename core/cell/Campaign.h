@@ -56,6 +56,11 @@ CampaignPlan campaignPlanFromJson(const nlohmann::json& document, const std::str
 std::filesystem::path campaignPlanFile(const std::filesystem::path& datasetFolder);
 /// Reads FOLDER/campaign.json; throws snapid::DataError naming the file.
 CampaignPlan loadCampaignPlan(const std::filesystem::path& datasetFolder);
+/// Puts `plan` in FOLDER/campaign.json before the first trial (so any resume knows every trial's
+/// id, offset and seed), or checks that the folder already holds this plan. Throws
+/// snapid::DataError when the folder holds another campaign, a dataset that is not a campaign, or
+/// anything a new dataset may not start in.
+void placeCampaignPlan(const std::filesystem::path& datasetFolder, const CampaignPlan& plan);
 
 struct CampaignProgress {
     int done = 0;            ///< trials in the dataset (including those found when resuming)

@@ -25,8 +25,7 @@ std::set<std::string> loadSkippedTrials(const fs::path& folder) {
     if (!fs::exists(file)) return skipped;
     const json document = snapid::readJsonFile(file, "the campaign state");
     snapid::JsonFields root(document, file.string());
-    if (root.text("format") != kFormat) root.fail("format", "expected \"" + std::string(kFormat) + "\"");
-    if (root.integer("version") != kVersion) root.fail("version", "only version 1 is known");
+    root.requireFormat(kFormat, kVersion);
     const json& list = root.value("skipped");
     if (!list.is_array()) root.fail("skipped", "expected an array of trial ids");
     for (size_t i = 0; i < list.size(); ++i) {

@@ -15,21 +15,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 GuidedCampaign::GuidedCampaign(fs::path folder, const CampaignPlan& plan) : _folder(std::move(folder)), _plan(plan) {
+    placeCampaignPlan(_folder, plan); // as runCampaign, so the two resume each other
     const fs::path planFile = campaignPlanFile(_folder);
-    const json document = campaignPlanJson(plan);
-    // As runCampaign: the plan is on disk before the first trial, so any resume knows every
-    // trial's id, offset and seed.
-    if (fs::exists(planFile)) {
-        if (campaignPlanJson(loadCampaignPlan(_folder)) != document)
-            throw snapid::DataError(planFile.string() + ": the folder holds another campaign (resume it with its own plan)");
-    } else {
-        if (fs::exists(_folder / "dataset.json"))
-            throw snapid::DataError(_folder.string() + ": holds a dataset that is not a campaign (no campaign.json)");
-        const bool existed = fs::exists(_folder);
-        fs::create_directories(_folder);
-        if (!existed) snapid::syncDirectory(fs::absolute(_folder).parent_path());
-        snapid::writeFileAtomically(planFile, document.dump(2) + "\n");
-    }
     reopenAppender();
     for (const auto& t : _appender->dataset().trials)
         if (!planned(t.id))

@@ -33,7 +33,7 @@ RelativeMove along(double dx_mm, double dz_mm) {
     return m;
 }
 
-// The same guard as the one-call runner: whatever the plan says, no step leaves the bounds.
+// The executor's own guard: whatever the planner returns, no step leaves the settings' bounds.
 void checkWithinBounds(const snapid::MotionStep& step, const snapid::RecoverySettings& r) {
     constexpr double eps = 1e-9;
     const double fastest = std::max(r.approachSpeed_mm_s, r.insertionSpeed_mm_s);
@@ -47,9 +47,8 @@ void checkWithinBounds(const snapid::MotionStep& step, const snapid::RecoverySet
 /// The device calls of one identification or execution, with the cancel checks and step reports.
 class Steps {
 public:
-    Steps(const CellDevices& d, const RecoveryRunSettings& s, const std::function<void(const RecoveryStep&)>& onStep,
-          const std::atomic<bool>* cancel)
-        : _d(d), _s(s), _onStep(onStep), _cancel(cancel) {}
+    Steps(const CellDevices& d, const std::function<void(const RecoveryStep&)>& onStep, const std::atomic<bool>* cancel)
+        : _d(d), _onStep(onStep), _cancel(cancel) {}
 
     void check() const {
         if (_cancel && _cancel->load()) throw snapid::Cancelled();
@@ -66,12 +65,7 @@ public:
     }
     double depth() const { return _d.arm.tcpPose().position_mm.z() - origin.startZ_mm; }
     RecoveryStep& report(std::vector<RecoveryStep>& into, RecoveryStepKind kind, std::string description) {
-        RecoveryStep step;
-        step.kind = kind;
-        step.description = std::move(description);
-        step.depth_mm = depth();
-        step.time_s = _d.sensor.now_s() - origin.t0_s;
-        into.push_back(std::move(step));
+        into.push_back(recoveryStepNow(_d, origin, kind, std::move(description)));
         return into.back();
     }
     void publish(const RecoveryStep& step) const {
@@ -82,7 +76,6 @@ public:
 
 private:
     const CellDevices& _d;
-    const RecoveryRunSettings& _s;
     const std::function<void(const RecoveryStep&)>& _onStep;
     const std::atomic<bool>* _cancel;
 };
@@ -95,55 +88,43 @@ nlohmann::json pathJson(const snapid::PhasePath& path) {
     return {{"phase", std::string(snapid::phaseKey(path.phase))}, {"state", path.state}, {"visits", visits}};
 }
 
-} // namespace
+const snapid::PhaseModel& assemblyTree(const snapid::Model& model) {
+    const snapid::PhaseModel* assembly = model.phase(snapid::Phase::Assembly);
+    if (!assembly) throw snapid::DataError("recovery: the model has no assembly tree");
+    return *assembly;
+}
 
-IdentifiedInsertion identifyInsertion(const CellDevices& d, const snapid::Model& model, const PoseOffset& offset,
-                                      std::uint64_t seed, const RecoveryRunSettings& s,
-                                      const std::function<void(const RecoveryStep&)>& onStep,
-                                      const std::atomic<bool>* cancel) {
+// One attempt from the arm's pose at steps.origin: settle, zero, the insertion over the whole
+// depth stopped at t_span (the profile covers t_span even when the force limit stopped the move
+// earlier), the assembly tree, probing when uncertain, and decide().
+void insertAndIdentify(const CellDevices& d, const snapid::Model& model, const RecoveryRunSettings& s,
+                       const MotionSpeed& insertion, const char* assemblyDescription, Steps& steps,
+                       IdentifiedInsertion& result) {
     const TrialProcedureSettings& p = s.procedure;
-    const snapid::PhaseModel* assemblyModel = model.phase(snapid::Phase::Assembly);
-    if (!assemblyModel) throw snapid::DataError("recovery: the model has no assembly tree");
-    const double tSpan = assemblyModel->tSpanSeconds;
-    Steps steps(d, s, onStep, cancel);
+    const snapid::PhaseModel& assemblyModel = assemblyTree(model);
+    const double tSpan = assemblyModel.tSpanSeconds;
+    const std::string where = "attempt " + std::to_string(steps.origin.attempt) + " ";
     TrialRecorder recorder(d.sensor);
-    IdentifiedInsertion result;
-    result.offset = offset;
-    result.seed = seed;
-
-    steps.check();
-    d.fixture.resetPart(seed);
-    steps.origin = {d.arm.tcpPose().position_mm.z(), d.sensor.now_s()};
-    steps.publish(steps.report(result.steps, RecoveryStepKind::Reset, "new part in the gripper"));
-    steps.check();
-    d.arm.moveToStartPose(offset, approachSpeed(p));
-    steps.origin.startZ_mm = d.arm.tcpPose().position_mm.z();
-    steps.publish(steps.report(result.steps, RecoveryStepKind::Approach,
-                               format("start pose with offset dx %+.2f mm, dtheta_z %+.2f deg", offset.dx_mm,
-                                      offset.dtheta_z_deg)));
     steps.hold(p.settle_s);
     d.sensor.zero();
 
-    // The insertion over the whole depth, stopped at t_span (the profile covers t_span even when
-    // the force limit stopped the move earlier).
     StopCondition stop = forceLimit(p);
     stop.maxDuration_s = tSpan;
     const double tStart = d.sensor.now_s();
     recorder.start(tStart);
-    const MoveEnd end = steps.move(along(0.0, s.recovery.insertionDepth_mm), assemblySpeed(p), stop).end;
+    const MoveEnd end = steps.move(along(0.0, s.recovery.insertionDepth_mm), insertion, stop).end;
     const double remaining = end == MoveEnd::TimeLimit ? 0.0 : std::max(0.0, tSpan - (d.sensor.now_s() - tStart));
     steps.hold(remaining + p.recordMargin_s);
     result.phases[snapid::Phase::Assembly] = recorder.stop();
     {
-        RecoveryStep& step = steps.report(result.steps, RecoveryStepKind::Assembly,
-                                          format("assembly motion stopped at t_span %.2f s, %.2f mm in", tSpan,
-                                                 steps.depth()));
+        RecoveryStep& step =
+            steps.report(result.steps, RecoveryStepKind::Assembly, format(assemblyDescription, tSpan, steps.depth()));
         step.moveEnd = end;
         steps.publish(step);
     }
 
     const snapid::PhasePath path =
-        snapid::identifyPhase(*assemblyModel, result.phases.at(snapid::Phase::Assembly), "run assembly");
+        snapid::identifyPhase(assemblyModel, result.phases.at(snapid::Phase::Assembly), where + "assembly");
     const bool uncertain = path.uncertain(s.identify);
     {
         RecoveryStep& step = steps.report(result.steps, RecoveryStepKind::Identify,
@@ -169,9 +150,9 @@ IdentifiedInsertion identifyInsertion(const CellDevices& d, const snapid::Model&
         result.phases[snapid::Phase::ProbeNx] = probe(-p.probeTravel_mm);
         steps.move(along(p.probeTravel_mm, 0.0), probeSpeed(p), forceLimit(p));
         px = snapid::identifyPhase(*model.phase(snapid::Phase::ProbePx), result.phases.at(snapid::Phase::ProbePx),
-                                   "run probe_px");
+                                   where + "probe_px");
         nx = snapid::identifyPhase(*model.phase(snapid::Phase::ProbeNx), result.phases.at(snapid::Phase::ProbeNx),
-                                   "run probe_nx");
+                                   where + "probe_nx");
         steps.publish(steps.report(result.steps, RecoveryStepKind::Probe,
                                    format("probing: +x tree state %.0f, -x tree state %.0f", px->state, nx->state)));
     }
@@ -186,6 +167,63 @@ IdentifiedInsertion identifyInsertion(const CellDevices& d, const snapid::Model&
     }
     result.depth_mm = steps.depth();
     result.origin = steps.origin;
+}
+
+} // namespace
+
+RecoveryStep recoveryStepNow(const CellDevices& d, const RecoveryOrigin& origin, RecoveryStepKind kind,
+                             std::string description) {
+    RecoveryStep step;
+    step.attempt = origin.attempt;
+    step.kind = kind;
+    step.description = std::move(description);
+    step.depth_mm = d.arm.tcpPose().position_mm.z() - origin.startZ_mm;
+    step.time_s = d.sensor.now_s() - origin.t0_s;
+    return step;
+}
+
+IdentifiedInsertion identifyInsertion(const CellDevices& d, const snapid::Model& model, const PoseOffset& offset,
+                                      std::uint64_t seed, const RecoveryRunSettings& s,
+                                      const std::function<void(const RecoveryStep&)>& onStep,
+                                      const std::atomic<bool>* cancel) {
+    const TrialProcedureSettings& p = s.procedure;
+    assemblyTree(model); // before any motion
+    Steps steps(d, onStep, cancel);
+    IdentifiedInsertion result;
+    result.offset = offset;
+    result.seed = seed;
+
+    steps.check();
+    d.fixture.resetPart(seed);
+    steps.origin = {d.arm.tcpPose().position_mm.z(), d.sensor.now_s(), 1};
+    steps.publish(steps.report(result.steps, RecoveryStepKind::Reset, "new part in the gripper"));
+    steps.check();
+    d.arm.moveToStartPose(offset, approachSpeed(p));
+    steps.origin.startZ_mm = d.arm.tcpPose().position_mm.z();
+    steps.publish(steps.report(result.steps, RecoveryStepKind::Approach,
+                               format("start pose with offset dx %+.2f mm, dtheta_z %+.2f deg", offset.dx_mm,
+                                      offset.dtheta_z_deg)));
+    insertAndIdentify(d, model, s, assemblySpeed(p), "assembly motion stopped at t_span %.2f s, %.2f mm in", steps,
+                      result);
+    return result;
+}
+
+IdentifiedInsertion identifyInsertionAgain(const CellDevices& d, const snapid::Model& model,
+                                           const IdentifiedInsertion& previous, const PoseOffset& correction,
+                                           const RecoveryRunSettings& s,
+                                           const std::function<void(const RecoveryStep&)>& onStep,
+                                           const std::atomic<bool>* cancel) {
+    Steps steps(d, onStep, cancel);
+    IdentifiedInsertion result;
+    result.offset = previous.offset;
+    result.offset.dx_mm += correction.dx_mm;
+    result.offset.dtheta_z_deg += correction.dtheta_z_deg;
+    result.seed = previous.seed;
+    steps.origin = {d.arm.tcpPose().position_mm.z(), previous.origin.t0_s, previous.origin.attempt + 1};
+    // The plan's "insert again" step, stopped at t_span for the identification.
+    MotionSpeed insertion = assemblySpeed(s.procedure);
+    insertion.speed_mm_s = s.recovery.insertionSpeed_mm_s;
+    insertAndIdentify(d, model, s, insertion, "insert again, stopped at t_span %.2f s, %.2f mm in", steps, result);
     return result;
 }
 
@@ -197,7 +235,7 @@ RecoveryOrigin reachInsertionDepth(const CellDevices& d, const PoseOffset& offse
                                    double depth_mm, const RecoveryRunSettings& s, const std::atomic<bool>* cancel) {
     const TrialProcedureSettings& p = s.procedure;
     const std::function<void(const RecoveryStep&)> none;
-    Steps steps(d, s, none, cancel);
+    Steps steps(d, none, cancel);
     steps.check();
     d.fixture.resetPart(seed);
     RecoveryOrigin origin{0.0, d.sensor.now_s()};
@@ -213,7 +251,7 @@ RecoveryOrigin reachInsertionDepth(const CellDevices& d, const PoseOffset& offse
 PlanExecution executeRecoveryPlan(const CellDevices& d, const snapid::MotionPlan& plan, const RecoveryOrigin& origin,
                                   const RecoveryRunSettings& s, const std::function<void(const RecoveryStep&)>& onStep,
                                   const std::atomic<bool>* cancel) {
-    Steps steps(d, s, onStep, cancel);
+    Steps steps(d, onStep, cancel);
     steps.origin = origin;
     PlanExecution result;
     for (const snapid::MotionStep& step : plan.steps) {
@@ -245,9 +283,14 @@ PlanExecution executeRecoveryPlan(const CellDevices& d, const snapid::MotionPlan
             result.correction.dtheta_z_deg += step.dthetaZ_deg;
         }
     }
-    if (!plan.steps.empty()) d.arm.hold(s.procedure.recordMargin_s);
+    // Only an insertion can seat the part; asking a real cell's fixture (the operator, perhaps)
+    // after a retreat and a shift would be a question without an answer.
+    const snapid::MotionKind last = plan.steps.empty() ? snapid::MotionKind::Retreat : plan.steps.back().kind;
+    if (last != snapid::MotionKind::Continue && last != snapid::MotionKind::Insert) return result;
+    d.arm.hold(s.procedure.recordMargin_s);
     result.seated = d.fixture.partSeated();
-    steps.publish(steps.report(result.steps, RecoveryStepKind::Outcome, result.seated ? "seated" : "not seated"));
+    const char* notSeated = last == snapid::MotionKind::Continue ? "not seated after continuing the insertion" : "not seated";
+    steps.publish(steps.report(result.steps, RecoveryStepKind::Outcome, result.seated ? "seated" : notSeated));
     return result;
 }
 

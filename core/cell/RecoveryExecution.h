@@ -1,8 +1,8 @@
 // Identification and recovery as two separate calls, for a person who looks at the decision and
 // the plan before any corrective motion (the Studio's Run workflow): identifyInsertion() runs the
 // insertion up to t_span and identifies (probing when uncertain); executeRecoveryPlan() later runs
-// one plan of planRecovery() from where the arm was left. runRecovery (RecoveryRunner.h) stays the
-// one-call version with retries.
+// one plan of planRecovery() from where the arm was left. runRecovery (RecoveryRunner.h), the
+// one-call version with retries, is built on these calls.
 #pragma once
 
 #include "cell/RecoveryRunner.h"
@@ -21,6 +21,7 @@ namespace snapid::cell {
 struct RecoveryOrigin {
     double startZ_mm = 0.0; ///< TCP z at the start pose (task frame)
     double t0_s = 0.0;      ///< sensor clock when the part was reset
+    int attempt = 1;        ///< the insertion the steps belong to (RecoveryStep::attempt)
 };
 
 /// One insertion stopped at the model's t_span and identified; the arm rests where the decision
@@ -44,6 +45,21 @@ IdentifiedInsertion identifyInsertion(const CellDevices& devices, const snapid::
                                       const std::function<void(const RecoveryStep&)>& onStep = {},
                                       const std::atomic<bool>* cancel = nullptr);
 
+/// The next attempt after a correction (runRecovery's retries): from where the arm is (the
+/// corrected start pose, after the plan's retreat and shift), settle, zero, the insertion at
+/// settings.recovery.insertionSpeed_mm_s stopped at t_span and identified as identifyInsertion()
+/// does. Depths are measured from the current pose, times from `previous`'s reset; the result's
+/// offset is previous.offset + `correction`, its origin.attempt previous.origin.attempt + 1.
+IdentifiedInsertion identifyInsertionAgain(const CellDevices& devices, const snapid::Model& model,
+                                           const IdentifiedInsertion& previous, const PoseOffset& correction,
+                                           const RecoveryRunSettings& settings = {},
+                                           const std::function<void(const RecoveryStep&)>& onStep = {},
+                                           const std::atomic<bool>* cancel = nullptr);
+
+/// A step as the runners report it: depth below origin.startZ_mm and time since origin.t0_s now.
+RecoveryStep recoveryStepNow(const CellDevices& devices, const RecoveryOrigin& origin, RecoveryStepKind kind,
+                             std::string description);
+
 /// The plan's depth for an identification: the TCP depth clamped to [0, insertion depth].
 double plannedInsertedDepth_mm(const IdentifiedInsertion& insertion, const snapid::RecoverySettings& recovery);
 
@@ -58,14 +74,18 @@ struct PlanExecution {
     enum class End { Completed, Stopped };
     End end = End::Completed;
     bool seated = false;             ///< Completed: CellFixture::partSeated() after the last step
-    std::vector<RecoveryStep> steps; ///< one Motion step per executed (or stopped) plan step, then Outcome
+                                     ///< (false, not read, when the plan ends without an insertion)
+    std::vector<RecoveryStep> steps; ///< one Motion step per executed (or stopped) plan step, then
+                                     ///< Outcome (when read)
     PoseOffset correction;           ///< the shifts executed (dx, dtheta_z)
 };
 
 /// Executes every step of `plan` from the arm's current pose: each step is checked against the
 /// safety envelope (ArmError when refused) and the settings' recovery bounds (std::logic_error)
 /// before it moves; a step ended by Stop (or `cancel`) is recorded with MoveEnd::Stopped and ends
-/// the execution as Stopped, nothing after it moves. Completed: the outcome from partSeated().
+/// the execution as Stopped, nothing after it moves. Completed: when the plan's last step is an
+/// insertion (Continue or Insert) the outcome from partSeated(); a plan cut before its insertion
+/// (runRecovery's retreat and shift between attempts) leaves the part out and reads no outcome.
 PlanExecution executeRecoveryPlan(const CellDevices& devices, const snapid::MotionPlan& plan,
                                   const RecoveryOrigin& origin, const RecoveryRunSettings& settings = {},
                                   const std::function<void(const RecoveryStep&)>& onStep = {},

@@ -71,7 +71,9 @@ struct RecoveryRun {
 /// gives the motions: state 1 continues the insertion and the outcome is read; an error retreats,
 /// shifts and inserts again, up to recovery.maxRetries times. Every executed step is checked
 /// against the RecoverySettings bounds (std::logic_error otherwise). `onStep` sees each step as
-/// it completes. Throws snapid::Cancelled when `cancel` is set or the arm is stopped.
+/// it completes. Throws snapid::Cancelled when `cancel` is set or the arm is stopped. One attempt
+/// is identifyInsertion() (then identifyInsertionAgain()) and executeRecoveryPlan() of
+/// RecoveryExecution.h, the same calls as the Studio's Run workflow.
 RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, const PoseOffset& offset,
                         std::uint64_t seed, const RecoveryRunSettings& settings = {},
                         const std::function<void(const RecoveryStep&)>& onStep = {},

@@ -808,12 +808,34 @@ std::string datasetDigest(const Dataset& dataset) {
 // ---------------------------------------------------------------------------------------------
 // DatasetAppender
 
+// A folder without dataset.json may become a dataset only when it holds nothing that could be
+// lost or mixed in: the files of a campaign being started (the plan is written before the first
+// trial, and the operator's skips beside it), an empty trials/ left by a crash just before the
+// first dataset.json, and our own stale temporaries (removed first).
+void requireFolderForNewDataset(const fs::path& folder) {
+    const std::string where = "cannot create the dataset " + folder.string();
+    std::error_code error;
+    if (!fs::is_directory(folder, error)) {
+        if (fs::exists(folder, error)) throw DataError(where + ": it is a file, not a folder");
+        return;
+    }
+    removeStaleTemporaries(folder);
+    for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
+        const std::string name = entry.path().filename().string();
+        if (name == "campaign.json" || name == "campaign-state.json") continue;
+        if (name == kTrialsFolder && entry.is_directory() && fs::is_empty(entry.path())) continue;
+        throw DataError(where + ": the folder is not empty and is not a dataset (no " + std::string(kDatasetFile) +
+                        "; it holds " + inQuotes(name) + "): choose a new or empty folder, or an existing dataset");
+    }
+}
+
 DatasetAppender::DatasetAppender(fs::path folder, const Dataset& header) : _folder(std::move(folder)) {
     const fs::path jsonPath = _folder / kDatasetFile;
     if (fs::exists(jsonPath)) {
         _dataset = loadDataset(_folder); // resume: the listed trials are the committed ones
     } else {
         const std::string where = "cannot create the dataset " + _folder.string();
+        requireFolderForNewDataset(_folder);
         checkHeaderForWriting(header, where);
         _dataset.name = header.name;
         _dataset.created = header.created;

@@ -88,10 +88,16 @@ void setSaveStepHookForTesting(void (*hook)(const char* step));
 /// Appends trials to a dataset folder one at a time, each append atomic (the phase files first,
 /// then dataset.json, which is the commit point). Reopening an existing folder resumes it: trials
 /// already listed are kept, files of an interrupted append are overwritten.
+/// Throws DataError naming `folder` unless a new dataset may be created there: it does not exist,
+/// or it is a folder holding nothing but a campaign being started (campaign.json,
+/// campaign-state.json, an empty trials/). Stale temporaries of dead processes are removed first.
+/// (DatasetAppender checks this; a campaign calls it before writing its plan into the folder.)
+void requireFolderForNewDataset(const std::filesystem::path& folder);
+
 class DatasetAppender {
 public:
     /// Opens `folder`, creating it with `header` (name, rate, frame; its trials are ignored)
-    /// when it has no dataset.json yet.
+    /// when it has no dataset.json yet (requireFolderForNewDataset first).
     DatasetAppender(std::filesystem::path folder, const Dataset& header);
 
     const Dataset& dataset() const { return _dataset; }

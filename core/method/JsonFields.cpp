@@ -111,6 +111,18 @@ int JsonFields::integer(const std::string& key, int fallback) {
     return has(key) ? integer(key) : fallback;
 }
 
+std::uint64_t JsonFields::unsignedInteger(const std::string& key) {
+    const nlohmann::json& v = value(key);
+    if (!v.is_number_unsigned())
+        fail(key, "must be an integer in 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()));
+    return v.get<std::uint64_t>();
+}
+
+void JsonFields::requireFormat(const std::string& format, int version) {
+    if (text("format") != format) fail("format", "expected \"" + format + "\"");
+    if (integer("version") != version) fail("version", "only version " + std::to_string(version) + " is known");
+}
+
 bool JsonFields::boolean(const std::string& key) {
     const nlohmann::json& v = value(key);
     if (!v.is_boolean()) fail(key, "must be true or false");

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -34,12 +35,18 @@ public:
     int integer(const std::string& key, int fallback);
     bool boolean(const std::string& key);
     bool boolean(const std::string& key, bool fallback);
+    /// An integer in 0..2^64-1 (seeds).
+    std::uint64_t unsignedInteger(const std::string& key);
     std::string text(const std::string& key);
     std::string text(const std::string& key, const std::string& fallback);
     /// The raw value of a required key (marked as read).
     const nlohmann::json& value(const std::string& key);
     /// A reader of the nested object `key` (required).
     JsonFields object(const std::string& key);
+
+    /// Checks the document's "format" and "version" keys: "format" must be `format` and "version"
+    /// exactly `version` (DataError naming the field otherwise).
+    void requireFormat(const std::string& format, int version);
 
     /// Throws DataError naming the first key of the object that no getter read.
     void rejectUnknownKeys() const;

@@ -141,29 +141,6 @@ json phaseJson(const PhaseModel& pm) {
             {"tree", {{"nodes", std::move(nodes)}}}};
 }
 
-json settingsJson(const TrainingSettings& s) {
-    return {{"t_span_s", s.tSpanSeconds},
-            {"probe_t_span_s", s.probeTSpanSeconds ? json(*s.probeTSpanSeconds) : json(nullptr)},
-            {"rate_hz", s.rateHz},
-            {"fpca",
-             {{"method", std::string(fpcaMethodKey(s.fpca.method))},
-              {"components", s.fpca.components},
-              {"basis_size", s.fpca.basisSize},
-              {"roughness_penalty", s.fpca.roughnessPenalty}}},
-            {"scope", std::string(fpcaScopeKey(s.scope))},
-            {"selection", std::string(selectionKey(s.selection))},
-            {"folds", s.folds},
-            {"seed", s.seed},
-            {"svm",
-             {{"C", s.svm.C},
-              {"gamma", s.svm.gamma},
-              {"grid_search", s.svm.gridSearch},
-              {"grid_C", s.svm.gridC},
-              {"grid_gamma", s.svm.gridGamma},
-              {"grid_folds", s.svm.gridFolds}}},
-            {"kept_candidates", s.keptCandidates}};
-}
-
 json metadataJson(const ModelMetadata& m) {
     return {{"dataset_name", m.datasetName},       {"dataset_digest", m.datasetDigest},
             {"trial_count", m.trialCount},         {"created_utc", m.createdUtc},
@@ -767,12 +744,39 @@ std::string readFile(const std::filesystem::path& file) {
 
 // ------------------------------------------------------------------------------------------------
 
+json trainingSettingsJson(const TrainingSettings& s) {
+    return {{"t_span_s", s.tSpanSeconds},
+            {"probe_t_span_s", s.probeTSpanSeconds ? json(*s.probeTSpanSeconds) : json(nullptr)},
+            {"rate_hz", s.rateHz},
+            {"fpca",
+             {{"method", std::string(fpcaMethodKey(s.fpca.method))},
+              {"components", s.fpca.components},
+              {"basis_size", s.fpca.basisSize},
+              {"roughness_penalty", s.fpca.roughnessPenalty}}},
+            {"scope", std::string(fpcaScopeKey(s.scope))},
+            {"selection", std::string(selectionKey(s.selection))},
+            {"folds", s.folds},
+            {"seed", s.seed},
+            {"svm",
+             {{"C", s.svm.C},
+              {"gamma", s.svm.gamma},
+              {"grid_search", s.svm.gridSearch},
+              {"grid_C", s.svm.gridC},
+              {"grid_gamma", s.svm.gridGamma},
+              {"grid_folds", s.svm.gridFolds}}},
+            {"kept_candidates", s.keptCandidates}};
+}
+
+TrainingSettings trainingSettingsFromJson(const json& settings, const std::string& where, const std::string& path) {
+    return readSettings(Field(settings, path, where));
+}
+
 json modelToJson(const Model& model) {
     json phases = json::array();
     for (const auto& pm : model.phases) phases.push_back(phaseJson(pm));
     return {{"format", std::string(kFormatName)},
             {"schema_version", kModelSchemaVersion},
-            {"settings", settingsJson(model.settings)},
+            {"settings", trainingSettingsJson(model.settings)},
             {"metadata", metadataJson(model.metadata)},
             {"phases", std::move(phases)}};
 }

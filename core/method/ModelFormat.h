@@ -10,6 +10,15 @@
 
 namespace snapid {
 
+/// A model file's "settings" object (docs/formats.md, "Model file"): the one writer of these keys,
+/// also used for the training settings a project keeps.
+nlohmann::json trainingSettingsJson(const TrainingSettings& settings);
+
+/// Reads and validates a "settings" object as modelFromJson does. Throws DataError
+/// "WHERE: PATH.folds: expected an integer >= 2, got 1" (`path` names the object, e.g. "settings").
+TrainingSettings trainingSettingsFromJson(const nlohmann::json& settings, const std::string& where,
+                                          const std::string& path = "settings");
+
 /// The JSON document of a model (schema kModelSchemaVersion).
 nlohmann::json modelToJson(const Model& model);
 

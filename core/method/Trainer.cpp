@@ -48,11 +48,18 @@ double shortestPhaseSeconds(const Dataset& dataset, Phase phase) {
 double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSettings& settings) {
     if (phase == Phase::Assembly) return settings.tSpanSeconds;
     if (settings.probeTSpanSeconds) return *settings.probeTSpanSeconds;
-    // The paper uses the whole probing phase: the shortest one sets the common length, floored
-    // to the resampling grid so that every trial covers it.
+    // The paper uses the whole probing phase (about 1.1 s): the shortest one sets the common
+    // length, on the resampling grid and one sample period inside it. The margin is for the
+    // recordings identified later: the same motion recorded again (another cell, an emulator, a
+    // loaded host) starts and stops on other sample instants and can end up to about one sample
+    // period earlier. Holding the last sample instead would feed the tree values never measured,
+    // so the model asks for one sample less than the training probes hold.
     const double shortest = std::min(shortestPhaseSeconds(dataset, Phase::ProbePx),
                                      shortestPhaseSeconds(dataset, Phase::ProbeNx));
-    return std::floor(shortest * settings.rateHz + 1e-9) / settings.rateHz;
+    const double period = 1.0 / settings.rateHz;
+    const double onGrid = std::floor(shortest * settings.rateHz + 1e-9) / settings.rateHz;
+    const double withMargin = std::floor((shortest - period) * settings.rateHz + 1e-9) / settings.rateHz;
+    return withMargin > 0.0 ? withMargin : onGrid; // a probe of under two samples keeps no margin
 }
 
 PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,

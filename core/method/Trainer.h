@@ -16,7 +16,8 @@ PhaseTrainingData phaseTrainingData(const Dataset& dataset, Phase phase, double 
 double shortestPhaseSeconds(const Dataset& dataset, Phase phase);
 
 /// The t_span used for a phase under `settings` (probe phases: the setting, else the shortest
-/// probing phase of the data, floored to the grid).
+/// probing phase of the data less one sample period, floored to the grid, so that a later
+/// recording up to a sample shorter still covers it).
 double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSettings& settings);
 
 /// Trains the assembly tree, and the probing trees where the labelled data has both probing

@@ -1,14 +1,12 @@
 # End-to-end tests of the snapid command line: the real binary, real files, exit codes.
 add_executable(tst_cli tst_cli.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Gui)
-target_link_libraries(tst_cli PRIVATE snapid_core snapid_test_support Qt6::Test Qt6::Gui)
-target_compile_definitions(tst_cli PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
+target_link_libraries(tst_cli PRIVATE snapid_core snapid_test_support snapid_test_cli Qt6::Test Qt6::Gui)
 add_dependencies(tst_cli snapid)
 add_test(NAME tst_cli COMMAND tst_cli)
 
 # snapid models: the project's model registry through the binary.
 add_executable(tst_cli_models tst_cli_models.cpp)
-target_link_libraries(tst_cli_models PRIVATE snapid_project snapid_test_support Qt6::Test)
-target_compile_definitions(tst_cli_models PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
+target_link_libraries(tst_cli_models PRIVATE snapid_project snapid_test_support snapid_test_cli Qt6::Test)
 add_dependencies(tst_cli_models snapid)
 add_test(NAME tst_cli_models COMMAND tst_cli_models)

@@ -1,4 +1,5 @@
 // snapid train / identify / evaluate / inspect as a user runs them: files, output, exit codes.
+#include "CliRun.h"
 #include "SyntheticData.h"
 
 #include "method/Dataset.h"
@@ -10,27 +11,19 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cstdint>
+#include <limits>
 
 using namespace snapid;
 using namespace snapid::testing;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Run runSnapid(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(SNAPID_CLI), args);
-    p.waitForFinished(120000);
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
+using Run = snapid::testing::CliRun;
+using snapid::testing::runSnapid;
 
 } // namespace
 
@@ -69,7 +62,7 @@ private slots:
         QCOMPARE(m.metadata.trialCount, 54);
         QCOMPARE(m.metadata.datasetDigest.size(), size_t(64));
         QVERIFY(m.settings.probeTSpanSeconds.has_value()); // defaulted from the data
-        QCOMPARE(*m.settings.probeTSpanSeconds, 1.1);
+        QCOMPARE(*m.settings.probeTSpanSeconds, 1.09); // the 1.10 s probes less one sample period
     }
 
     void trainJsonIsOneDocument() {
@@ -143,6 +136,24 @@ private slots:
             QCOMPARE(r.err.trimmed().count('\n'), 0);
             QVERIFY(!r.err.trimmed().isEmpty());
         }
+    }
+
+    // Models store 64-bit seeds; --seed once stopped at 1e9 and took -1 as a huge seed.
+    void seedAcceptsTheFullUnsigned64BitRange() {
+        const QString file = _dir.filePath("m-seed.json");
+        const Run r = runSnapid({"train", _train, "-o", file, "--seed", "18446744073709551615"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(loadModel(file.toStdString()).settings.seed, std::numeric_limits<std::uint64_t>::max());
+        for (const char* bad : {"-1", "18446744073709551616", "1.5", "1e3", "", "seven"}) {
+            const Run b = runSnapid({"train", _train, "-o", _dir.filePath("m-bad.json"), "--seed", bad});
+            QCOMPARE(b.exitCode, 2);
+            QVERIFY2(b.err.contains(QStringLiteral("option --seed: '%1' is not a whole number in 0..18446744073709551615")
+                                        .arg(QString::fromLatin1(bad))),
+                     qPrintable(b.err));
+        }
+        const Run run = runSnapid({"run", "--model", _model, "--offset", "0,0", "--seed", "-3"});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains("option --seed"), qPrintable(run.err));
     }
 
     void badDataExitsOneNamingTheFile() {

@@ -1,4 +1,5 @@
 // snapid models as a line PC's script runs it: list, active, deploy (validated, gated), rollback.
+#include "CliRun.h"
 #include "SyntheticData.h"
 
 #include "project/Project.h"
@@ -10,7 +11,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -22,18 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Run runSnapid(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(SNAPID_CLI), args);
-    p.waitForFinished(120000);
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
+using Run = snapid::testing::CliRun;
+using snapid::testing::runSnapid;
 
 testing::SyntheticSpec spec(uint64_t seed) {
     testing::SyntheticSpec s;

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     std::clock_t cpuStart = 0;
     const double measure_s = 4.0;
     const auto q0 = viewer.scene().jointAngles();
-    QObject::connect(gl, &QOpenGLWidget::frameSwapped, &app, [&] {
+    QObject::connect(gl, &PartViewerGlView::frameShown, &app, [&] {
         ++frames;
         if (frames == warmup) {
             clock.start();
@@ -64,18 +64,18 @@ int main(int argc, char** argv) {
         q[0] += 0.02 * std::sin(0.1 * frames);
         viewer.setJointAngles(q); // a live update: the next frame is drawn at once
     });
-    gl->update();
+    gl->scheduleFrame();
     QTimer::singleShot(60000, &app, &QApplication::quit);
     app.exec();
     const double seconds = clock.elapsed() / 1000.0;
     // CPU seconds of this process (all threads, llvmpipe's included) per frame: less sensitive to a
     // busy machine than the wall-clock rate (the X server's own work is not in it).
     const double cpu_s = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-    gl->makeCurrent();
-    const auto* renderer = reinterpret_cast<const char*>(gl->context()->functions()->glGetString(GL_RENDERER));
+    const QByteArray renderer = gl->rendererName().toLatin1();
     std::printf("bench_partviewer: %d frames in %.2f s = %.1f fps at %dx%d, %.1f ms CPU per frame "
                 "(GL_RENDERER: %s, %d MSAA samples)\n",
                 frames - warmup, seconds, (frames - warmup) / seconds, gl->width(), gl->height(),
-                1000.0 * cpu_s / std::max(1, frames - warmup), renderer ? renderer : "?", gl->format().samples());
+                1000.0 * cpu_s / std::max(1, frames - warmup), renderer.isEmpty() ? "?" : renderer.constData(),
+                gl->samples());
     return 0;
 }

@@ -64,6 +64,40 @@ private slots:
         for (std::size_t i = 0; i < plan.steps.size(); ++i) QCOMPARE(*done.steps[i].moveEnd, MoveEnd::Completed);
     }
 
+    // runRecovery's retry: the plan cut before its "insert again" (no outcome is read with the
+    // part out), then the next attempt identified from the corrected pose.
+    void aRetryIsIdentifiedAgainFromTheCorrectedPose() {
+        VirtualCell cell;
+        const IdentifiedInsertion first = identifyInsertion(cell.devices(), _model, offset(1.5, -1.5), kSeed, _settings);
+        QCOMPARE(first.decision.state, 7);
+        snapid::MotionPlan plan = snapid::planRecovery(7, plannedInsertedDepth_mm(first, _settings.recovery),
+                                                       _settings.recovery);
+        plan.steps.pop_back(); // the insert again
+        const PlanExecution corrected = executeRecoveryPlan(cell.devices(), plan, first.origin, _settings);
+        QCOMPARE(corrected.end, PlanExecution::End::Completed);
+        QCOMPARE(corrected.steps.size(), plan.steps.size()); // motions only, no outcome
+        QVERIFY(!corrected.seated);
+        QCOMPARE(corrected.steps.back().attempt, 1);
+
+        const IdentifiedInsertion again =
+            identifyInsertionAgain(cell.devices(), _model, first, corrected.correction, _settings);
+        QCOMPARE(again.origin.attempt, 2);
+        QCOMPARE(again.origin.t0_s, first.origin.t0_s);
+        QCOMPARE(again.offset.dx_mm, 0.5);
+        QCOMPARE(again.offset.dtheta_z_deg, -0.5);
+        QCOMPARE(again.steps.front().kind, RecoveryStepKind::Assembly); // no reset, no approach
+        for (const RecoveryStep& step : again.steps) QCOMPARE(step.attempt, 2);
+        QVERIFY(again.steps.front().time_s > corrected.steps.back().time_s);
+        QCOMPARE(again.decision.state, 1);
+        const PlanExecution done = executeRecoveryPlan(
+            cell.devices(),
+            snapid::planRecovery(1, plannedInsertedDepth_mm(again, _settings.recovery), _settings.recovery),
+            again.origin, _settings);
+        QVERIFY(done.seated);
+        QCOMPARE(done.steps.back().kind, RecoveryStepKind::Outcome);
+        QCOMPARE(done.steps.back().attempt, 2);
+    }
+
     void aReplicaReachesTheSameDepthAndTheSamePlanSeatsIt() {
         VirtualCell cell;
         const snapid::MotionPlan plan = snapid::planRecovery(7, 2.0, _settings.recovery);

@@ -63,6 +63,22 @@ snapid::Profile fzProfile(const std::vector<double>& fz) {
 class TestGuidedCampaign : public QObject {
     Q_OBJECT
 private slots:
+    // A folder of someone else's files is refused before the plan is written into it.
+    void refusesAForeignFolderAndLeavesNoPlan() {
+        QTemporaryDir dir;
+        const fs::path folder = fs::path(dir.path().toStdString()) / "notes";
+        fs::create_directories(folder);
+        std::ofstream(folder / "todo.txt") << "buy ABS parts\n";
+        try {
+            GuidedCampaign campaign(folder, gridPlan());
+            QFAIL("a folder holding todo.txt was accepted");
+        } catch (const snapid::DataError& error) {
+            QVERIFY2(std::string(error.what()).find("todo.txt") != std::string::npos, error.what());
+        }
+        QVERIFY(!fs::exists(campaignPlanFile(folder)));
+        QVERIFY(!fs::exists(folder / "dataset.json"));
+    }
+
     void commitsWithTheOperatorsOutcomeNoteAndSnapshot() {
         QTemporaryDir dir;
         const fs::path folder = fs::path(dir.path().toStdString()) / "campaign";

@@ -852,6 +852,53 @@ private slots:
         QCOMPARE(datasetDigest(resumed.dataset()), datasetDigest(expected));
     }
 
+    // A folder that is neither new, empty, a dataset nor a campaign being started is refused
+    // before anything is written into it (it would have become a dataset around foreign files).
+    void appenderRefusesAFolderThatIsNotADataset() {
+        QTemporaryDir dir;
+        const fs::path folder = fs::path(dir.path().toStdString()) / "photos";
+        fs::create_directories(folder);
+        { std::ofstream(folder / "holiday.jpg") << "not a trial"; }
+        try {
+            DatasetAppender appender(folder, Dataset{});
+            QFAIL("expected a DataError");
+        } catch (const DataError& error) {
+            const std::string what = error.what();
+            QVERIFY2(what.find(folder.string()) != std::string::npos, error.what());
+            QVERIFY2(what.find("not a dataset") != std::string::npos, error.what());
+            QVERIFY2(what.find("holiday.jpg") != std::string::npos, error.what());
+        }
+        QVERIFY(!fs::exists(folder / "dataset.json"));
+        QVERIFY(!fs::exists(folder / "trials"));
+        // A file where the folder should be is named too.
+        const fs::path file = fs::path(dir.path().toStdString()) / "file";
+        { std::ofstream(file) << "x"; }
+        QVERIFY_THROWS_EXCEPTION(DataError, DatasetAppender(file, Dataset{}));
+        QVERIFY_THROWS_EXCEPTION(DataError, requireFolderForNewDataset(folder));
+    }
+
+    void appenderAcceptsACampaignBeingStarted() {
+        QTemporaryDir dir;
+        const fs::path root = dir.path().toStdString();
+        // New, empty, and a campaign's plan and state with the empty trials/ of a crash before the
+        // first dataset.json: all may become a dataset.
+        fs::create_directories(root / "empty");
+        fs::create_directories(root / "campaign" / "trials");
+        { std::ofstream(root / "campaign" / "campaign.json") << "{}"; }
+        { std::ofstream(root / "campaign" / "campaign-state.json") << "{}"; }
+        for (const char* name : {"new", "empty", "campaign"}) {
+            requireFolderForNewDataset(root / name);
+            DatasetAppender appender(root / name, Dataset{});
+            appender.append(makeTrial("p001", 1, 50));
+            QCOMPARE(loadDataset(root / name).trials.size(), size_t(1));
+        }
+        QVERIFY(fs::exists(root / "campaign" / "campaign.json"));
+        // A trials/ that holds files is not the empty leftover: refused.
+        fs::create_directories(root / "stale" / "trials");
+        { std::ofstream(root / "stale" / "trials" / "x_assembly.csv") << "t"; }
+        QVERIFY_THROWS_EXCEPTION(DataError, DatasetAppender(root / "stale", Dataset{}));
+    }
+
     void appendingDoesNotRewriteExistingTrials() {
         QTemporaryDir dir;
         const fs::path folder = fs::path(dir.path().toStdString()) / "campaign";

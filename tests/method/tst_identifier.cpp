@@ -2,7 +2,9 @@
 // policies on constructed paths, and the walk of a trained tree.
 #include "SyntheticData.h"
 
+#include "method/Error.h"
 #include "method/Identifier.h"
+#include "method/Profile.h"
 #include "method/Trainer.h"
 
 #include <QTest>
@@ -122,6 +124,42 @@ private slots:
         } catch (const std::exception& e) {
             QVERIFY2(QString(e.what()).contains("trial x17, phase assembly"), e.what());
         }
+    }
+
+    void probeRecordingAFewMsShortStillIdentifies() {
+        // A probe recorded again (another cell, an emulator, a loaded host) can end a few ms
+        // before the training probes did. The derived probe t_span keeps one sample period
+        // inside the shortest training probe, so a probe 3 ms shorter still covers it.
+        SyntheticSpec spec;
+        spec.trialsPerState = 4;
+        spec.states = {1, 2, 3};
+        spec.seed = 41;
+        const Dataset train = syntheticDataset(spec);
+        const Model model = trainModel(train, TrainingSettings{});
+        QVERIFY(model.hasProbing());
+        const double shortest_s = std::min(shortestPhaseSeconds(train, Phase::ProbePx),
+                                           shortestPhaseSeconds(train, Phase::ProbeNx));
+        QVERIFY(model.settings.probeTSpanSeconds.has_value());
+        const double probeTSpan_s = *model.settings.probeTSpanSeconds;
+        QVERIFY2(probeTSpan_s <= shortest_s - 0.01 + 1e-9 && probeTSpan_s > shortest_s - 0.02,
+                 qPrintable(QString("probe t_span %1 s, shortest probe %2 s").arg(probeTSpan_s).arg(shortest_s)));
+        QCOMPARE(model.phase(Phase::ProbePx)->tSpanSeconds, probeTSpan_s);
+
+        Trial trial = train.trials.front();
+        const double shortened_s = 0.003;
+        for (Phase phase : {Phase::ProbePx, Phase::ProbeNx}) {
+            Profile& probe = trial.phases[phase];
+            const double scale = (shortest_s - shortened_s) / probe.t.back(); // a slightly faster clock
+            for (double& t : probe.t) t *= scale;
+            QVERIFY(probe.t.back() < shortest_s - 0.0029);
+            // Floored to the grid of the shortest probe alone (the old rule), it would be refused.
+            QVERIFY_THROWS_EXCEPTION(DataError, resampleProfile(probe, shortest_s, model.settings.rateHz, "x"));
+        }
+        IdentifySettings always;
+        always.scoreThreshold = 1e9; // every assembly is uncertain: the probes are walked
+        const Decision d = identifyTrial(model, trial.phases, always, trial.id);
+        QVERIFY(d.probed);
+        QVERIFY(d.probingState.has_value());
     }
 
     void policyKeysRoundTrip() {

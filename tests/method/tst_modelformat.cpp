@@ -341,6 +341,36 @@ private slots:
         QVERIFY(modelToJson(loaded) == modelToJson(model));
     }
 
+    // One writer and one reader of the "settings" keys, for model files and project settings.
+    void trainingSettingsRoundTripAndNameTheirPath() {
+        TrainingSettings s;
+        s.tSpanSeconds = 1.85;
+        s.probeTSpanSeconds = 1.05;
+        s.fpca.method = FpcaMethod::Discrete;
+        s.fpca.components = 3;
+        s.scope = FpcaScope::Global;
+        s.selection = Selection::LeaveOneOut;
+        s.folds = 7;
+        s.seed = std::numeric_limits<std::uint64_t>::max();
+        s.svm.C = 4.0;
+        s.svm.gridGamma = {0.1, 0.2};
+        const json j = trainingSettingsJson(s);
+        Model model;
+        model.settings = s;
+        QVERIFY(j == modelToJson(model).at("settings"));
+        const TrainingSettings back = trainingSettingsFromJson(j, "project.json", "training");
+        QVERIFY(trainingSettingsJson(back) == j);
+        QCOMPARE(back.seed, s.seed);
+        json bad = j;
+        bad["folds"] = 1;
+        try {
+            trainingSettingsFromJson(bad, "project.json", "training");
+            QFAIL("expected a DataError");
+        } catch (const DataError& e) {
+            QCOMPARE(QString::fromUtf8(e.what()), QStringLiteral("project.json: training.folds: expected an integer >= 2, got 1"));
+        }
+    }
+
     void loadedModelKeepsTheDetailsReadersUse() {
         QTemporaryDir dir;
         const std::string file = dir.filePath("m.json").toStdString();

@@ -2,3 +2,13 @@
 add_executable(tst_studio_collection tst_studio_collection.cpp)
 target_link_libraries(tst_studio_collection PRIVATE snapid_studio_test_base snapid_cell_emulator)
 snapid_gui_test(tst_studio_collection)
+
+# Resume after a real crash: the test runs itself again as a Studio process and SIGKILLs it mid-campaign.
+add_executable(tst_studio_crash_resume tst_studio_crash_resume.cpp)
+target_link_libraries(tst_studio_crash_resume PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_crash_resume)
+
+# The taught start pose of the collection wizard (Teach start pose, Reset to nominal, resume).
+add_executable(tst_studio_start_pose tst_studio_start_pose.cpp)
+target_link_libraries(tst_studio_start_pose PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_start_pose)

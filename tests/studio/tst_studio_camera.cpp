@@ -100,6 +100,14 @@ private slots:
         const qint64 first = source->latestFrameNumber();
         QTRY_VERIFY_WITH_TIMEOUT(source->latestFrameNumber() > first, 3000);
         QCOMPARE(_pattern.frameIndexOf(window.trialSnapshot()), int(source->latestFrameNumber() % kVideoFrames));
+        // The trial's JPEG: the frame taken now, encoded on the pool (the wizard's trials/<id>.jpg).
+        QFuture<std::string> jpeg = window.trialSnapshotJpeg();
+        jpeg.waitForFinished();
+        const std::string bytes = jpeg.result();
+        QCOMPARE(bytes.substr(0, 2), std::string("\xFF\xD8"));
+        const QImage decoded = QImage::fromData(QByteArray::fromStdString(bytes), "JPG");
+        QCOMPARE(decoded.size(), _pattern.size);
+        QVERIFY(snapid::test::coloursClose(decoded.pixel(_pattern.markerCentre()), TestVideoPattern::kMarker, 40));
 
         // Closed: the window falls back to the 3-D viewer's render.
         QTest::mouseClick(view->closeButton(), Qt::LeftButton);

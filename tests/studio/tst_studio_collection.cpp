@@ -3,6 +3,7 @@
 // closing the window is offered for resume and completes with nothing lost or doubled; the real
 // cell's part supply prompts (the worker waits, the GUI answers, Stop cancels); and a campaign
 // against the drivers' emulators (the emulated UR3 + FT300).
+#include "CollectionTestSupport.h"
 #include "EmulatedCellThread.h"
 #include "GuiTestBase.h"
 
@@ -48,16 +49,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-template <class T>
-T* child(QObject* parent, const char* name) {
-    return parent->findChild<T*>(QLatin1String(name));
-}
-
-void click(QAbstractButton* button) {
-    QVERIFY2(button, "button not found");
-    QVERIFY2(button->isEnabled(), qPrintable(button->objectName() + QStringLiteral(" is disabled")));
-    QTest::mouseClick(button, Qt::LeftButton);
-}
+using snapid::test::child;
+using snapid::test::click;
+using snapid::test::readAll;
 
 /// Types `value` into a spin box as a user does: select all, type, Tab.
 void typeInto(QAbstractSpinBox* box, const QString& value) {
@@ -65,11 +59,6 @@ void typeInto(QAbstractSpinBox* box, const QString& value) {
     QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
     QTest::keyClicks(box, value);
     QTest::keyClick(box, Qt::Key_Tab);
-}
-
-std::string readAll(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// With SNAPID_SCREENSHOT_DIR set, the wizard's pages are saved there for the user guide.
@@ -80,17 +69,7 @@ void screenshot(QWidget* widget, const char* name) {
     widget->grab().save(folder + QLatin1Char('/') + QLatin1String(name));
 }
 
-std::unique_ptr<MainWindow> openWindow(const QString& project) {
-    snapid::studio::StudioOptions options;
-    options.projectFolder = project;
-    auto window = std::make_unique<MainWindow>(options);
-    window->setInteractive(false);
-    // Trials as fast as the cell can compute them (the session's cell is paced to the wall clock).
-    window->cellSession().virtualCell().setPacing(snapid::cell::Pacing::Fast);
-    window->show();
-    if (!window->openProject(project)) return nullptr; // as --project: projectChanged follows
-    return window;
-}
+std::unique_ptr<MainWindow> openWindow(const QString& project) { return snapid::test::openCollectionWindow(project); }
 
 } // namespace
 
@@ -255,8 +234,8 @@ private slots:
         auto window = openWindow(folder);
         QVERIFY(dialogs().waitForDialog(10000));
         QVERIFY(dialogs().seen().first().text.contains(QStringLiteral("1 of 3")));
-        CollectionWizard* wizard = nullptr;
-        QTRY_VERIFY_WITH_TIMEOUT((wizard = window->findChild<CollectionWizard*>(QStringLiteral("collectionWizard"))) != nullptr, 5000);
+        CollectionWizard* wizard = snapid::test::findCollectionWizard(*window);
+        QVERIFY(wizard);
         QCOMPARE(wizard->currentId(), int(CollectionWizard::RunPageId));
         auto* run = child<CollectionRunPage>(wizard, "collectionRunPage");
         for (int k = 0; k < 2; ++k) {
@@ -395,32 +374,14 @@ private:
         return folder;
     }
 
-    static Eigen::Vector3d tcp(MainWindow& window) {
-        return window.cellSession().virtualCell().inspect(
-            [](const snapid::cell::VirtualCellWorld& world) { return Eigen::Vector3d(world.tcpPose().position_mm); });
-    }
-
-    static CollectionWizard* openWizard(MainWindow& window) {
-        QAction* action = window.findChild<QAction*>(QStringLiteral("collectDataAction"));
-        if (!action) return nullptr;
-        action->trigger();
-        CollectionWizard* wizard = nullptr;
-        if (!QTest::qWaitFor([&] { return (wizard = window.findChild<CollectionWizard*>(QStringLiteral("collectionWizard"))) != nullptr; }))
-            return nullptr;
-        return wizard;
-    }
+    static Eigen::Vector3d tcp(MainWindow& window) { return snapid::test::virtualTcp_mm(window); }
+    static CollectionWizard* openWizard(MainWindow& window) { return snapid::test::openCollectionWizard(window); }
 
     /// Plan dx in {-1, 0, 1} (dθz 0) in plan order, no probing; through the cell check.
     static CollectionRunPage* startThreeTrialCampaign(MainWindow& window, CollectionWizard& wizard, const char* dataset,
                                                       bool manualReset) {
         (void)window;
-        child<QLineEdit>(&wizard, "collectionDatasetName")->setText(QLatin1String(dataset));
-        child<QDoubleSpinBox>(&wizard, "gridRangeX")->setValue(1.0);
-        child<QDoubleSpinBox>(&wizard, "gridStepX")->setValue(1.0);
-        child<QDoubleSpinBox>(&wizard, "gridRangeTheta")->setValue(0.0);
-        child<QCheckBox>(&wizard, "collectionShuffle")->setChecked(false);
-        child<QCheckBox>(&wizard, "collectionProbing")->setChecked(false);
-        child<QCheckBox>(&wizard, "collectionAutoReset")->setChecked(!manualReset);
+        snapid::test::setLinePlan(wizard, dataset, 1.0, manualReset);
         wizard.next();
         if (wizard.currentId() != CollectionWizard::CellCheckPageId) return nullptr;
         QTest::mouseClick(child<QPushButton>(&wizard, "zeroSensorButton"), Qt::LeftButton);

@@ -20,6 +20,7 @@
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -82,7 +83,14 @@ private slots:
         auto* panel = dock->findChild<RunPanel*>();
         QVERIFY(panel);
 
-        // The insertion as fixtured, through the drivers.
+        // The insertion as fixtured, through the drivers. The emulator's part is centred, and the
+        // panel is told so: the offset as fixtured is what the replica simulates the plan from
+        // (the panel's default, the virtual cell's last offset of (1.5, -1.5), is not this cell's).
+        auto* dx = panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDxSpin"));
+        auto* dtheta = panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDthetaSpin"));
+        QVERIFY(dx && dtheta);
+        dx->setValue(0.0);
+        dtheta->setValue(0.0);
         QSignalSpy identified(panel, &RunPanel::runIdentified);
         auto* run = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
         QTRY_VERIFY_WITH_TIMEOUT(run->isEnabled(), 5000);
@@ -101,8 +109,13 @@ private slots:
         const QStringList logs = QDir(_project + QStringLiteral("/runs")).entryList({QStringLiteral("*.json")});
         QCOMPARE(logs.size(), 1);
         {
-            std::ifstream in((_project + QStringLiteral("/runs/") + logs.front()).toStdString());
-            const auto log = nlohmann::json::parse(in);
+            // The log is written off the GUI thread: wait for the identified run's entry.
+            nlohmann::json log;
+            QVERIFY(QTest::qWaitFor([&] {
+                std::ifstream in((_project + QStringLiteral("/runs/") + logs.front()).toStdString());
+                log = nlohmann::json::parse(in, nullptr, false);
+                return !log.is_discarded() && log.contains("decision");
+            }, 5000));
             QCOMPARE(log.at("decision").at("state").get<int>(), state);
         }
 
@@ -113,16 +126,19 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(simulate->isEnabled(), 5000);
         QTest::mouseClick(simulate, Qt::LeftButton);
         QVERIFY(ended.wait(30000));
-        // The plan ran on the replica, whose verdict the panel reports; the cell has not moved, so
-        // the plan can still be executed there. (Whether the replica seats a state-1 plan from
-        // the fixtured pose is a known open point: see issue 6's note.)
+        // The plan ran on the replica from the fixtured pose at the depth the real arm reached,
+        // and the right plan (state 1: continue) seats the part there; the panel says so. The
+        // cell has not moved, so the plan can still be executed there. (Issue 6: the replica once
+        // started from the panel's stale (1.5, -1.5) and a correct state-1 plan "would NOT seat".)
         QVERIFY(panel->currentRun()->simulation);
         QVERIFY(!panel->currentRun()->simulatedOnSessionCell);
         QCOMPARE(panel->currentRun()->status, RunStatus::Identified);
+        const auto& simulation = *panel->currentRun()->simulation;
+        QVERIFY(simulation.seated);
+        QVERIFY(!simulation.steps.empty());
+        QCOMPARE(simulation.steps.back().kind, snapid::cell::RecoveryStepKind::Outcome);
         const QString outcome = panel->findChild<QLabel*>(QStringLiteral("runOutcomeLabel"))->text();
-        QVERIFY2(outcome.contains(panel->currentRun()->simulation->seated ? QStringLiteral("would seat")
-                                                                          : QStringLiteral("would NOT seat")),
-                 qPrintable(outcome));
+        QVERIFY2(outcome.contains(QStringLiteral("would seat")), qPrintable(outcome));
         QVERIFY((cell.takeSnapshot().tcp.position_mm - before_mm).norm() < 0.5);
         QTRY_VERIFY(panel->findChild<QPushButton*>(QStringLiteral("executeButton"))->isEnabled());
     }

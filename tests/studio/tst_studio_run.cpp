@@ -1,12 +1,16 @@
 // The Run workflow driven by clicks on the virtual cell: an insertion at (1.5 mm, -1.5 deg) with a
 // model trained here shows state 7 in the banner, the plan steps and its path; Simulate seats the
 // part; the run is logged and added to the dataset; Execute asks for confirmation with the plan and
-// the limits, and Stop during its motion halts the arm and logs the run as stopped.
+// the limits, and Stop during its motion halts the arm and logs the run as stopped; the project's
+// earlier runs are listed from their logs (newest first, a broken log named in the message log) and
+// selecting one shows its decision and plan again.
 #include "GuiTestBase.h"
 
 #include "CellSession.h"
 #include "MainWindow.h"
+#include "MessageLog.h"
 #include "workflows/run/RunPanel.h"
+#include "workflows/run/RunRecord.h"
 
 #include "cell/BatchSimulation.h"
 #include "cell/PaperCampaigns.h"
@@ -30,6 +34,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 using snapid::studio::MainWindow;
@@ -49,6 +55,17 @@ void screenshot(QWidget& window, const char* name) {
     if (dir.isEmpty()) return;
     QTest::qWait(300); // let the views repaint
     window.grab().save(dir + QLatin1Char('/') + QLatin1String(name));
+}
+
+/// The run's log once it holds `status` (the panel writes its logs off the GUI thread).
+nlohmann::json logWithStatus(const QString& file, const std::string& status) {
+    nlohmann::json log;
+    (void)QTest::qWaitFor([&] { // a timeout returns the log as it is: the caller's checks say what is wrong
+        std::ifstream in(file.toStdString());
+        log = nlohmann::json::parse(in, nullptr, false);
+        return !log.is_discarded() && log.value("status", std::string()) == status;
+    }, 5000);
+    return log;
 }
 
 QString onlyRunLog(const QString& projectFolder, const QString& runId) {
@@ -141,10 +158,9 @@ private slots:
         QVERIFY(plan->item(0)->text().contains(QStringLiteral("back off")));
         QVERIFY(plan->item(1)->text().contains(QStringLiteral("-1.00 mm in x, +1.00 deg about z")));
         QVERIFY(plan->item(2)->text().contains(QStringLiteral("insert again")));
-        const QString file = onlyRunLog(_project, run->id);
-        QVERIFY(!file.isEmpty());
-        QCOMPARE(readJson(file).at("decision").at("state").get<int>(), 7);
-        QCOMPARE(readJson(file).at("status").get<std::string>(), std::string("identified"));
+        QString file;
+        QTRY_VERIFY(!(file = onlyRunLog(_project, run->id)).isEmpty());
+        QCOMPARE(logWithStatus(file, "identified").at("decision").at("state").get<int>(), 7);
 
         // Simulate: on the session's virtual cell, to the seated part.
         QSignalSpy ended(panel, &RunPanel::runEnded);
@@ -156,7 +172,7 @@ private slots:
         QVERIFY(panel->currentRun()->simulation->seated);
         QVERIFY(panel->findChild<QLabel*>(QStringLiteral("runOutcomeLabel"))->text().contains(QStringLiteral("seated")));
         screenshot(window, "studio-run-simulated.png");
-        const auto log = readJson(file);
+        const auto log = logWithStatus(file, "simulated");
         QCOMPARE(log.at("outcome").get<std::string>(), std::string("seated"));
         QCOMPARE(log.at("plan").at("steps").size(), std::size_t(3));
         QVERIFY(log.at("phases").contains("assembly"));
@@ -173,7 +189,7 @@ private slots:
         QCOMPARE(*added->state, 7);
         QVERIFY(added->hasPhase(snapid::Phase::Assembly));
         QVERIFY(!add->isEnabled());
-        QCOMPARE(readJson(file).at("dataset_trial").get<std::string>(), added->id);
+        QTRY_VERIFY(readJson(file).value("dataset_trial", std::string()) == added->id);
     }
 
     void executeAsksFirstAndStopHaltsTheArm() {
@@ -222,12 +238,93 @@ private slots:
         QTest::qWait(200);
         QVERIFY((tcpOf(window) - rest).norm() < 1e-9);
         QVERIFY(!window.cellSession().virtualCell().partSeated());
-        const auto log = readJson(onlyRunLog(_project, run->id));
+        const auto log = logWithStatus(onlyRunLog(_project, run->id), "stopped");
         QCOMPARE(log.at("status").get<std::string>(), std::string("stopped"));
         QCOMPARE(log.at("execution").at("steps").back().at("move_end").get<std::string>(), std::string("stopped"));
         // A stopped run is not a labelled trial.
         QVERIFY(!panel->findChild<QPushButton*>(QStringLiteral("addToDatasetButton"))->isEnabled());
-        QCOMPARE(panel->findChild<QListWidget*>(QStringLiteral("runsList"))->count(), 1);
+        // This session's run first, then the first test's run (an earlier session's, from its log).
+        auto* runs = panel->findChild<QListWidget*>(QStringLiteral("runsList"));
+        QTRY_COMPARE(runs->count(), 2);
+        QVERIFY(runs->item(0)->text().startsWith(QStringLiteral("r0002")));
+        QVERIFY(runs->item(1)->text().startsWith(QStringLiteral("r0001")));
+    }
+
+    void earlierRunsAreListedFromTheProjectsLogs() {
+        // A project with two run logs of earlier sessions and one broken file.
+        QTemporaryDir dir;
+        const QString folder = dir.filePath(QStringLiteral("earlier"));
+        snapid::project::Project::create(folder.toStdString(), "earlier runs");
+        const std::filesystem::path projectFolder = folder.toStdString();
+        snapid::studio::run::RunRecord simulated;
+        simulated.id = QStringLiteral("r0001");
+        simulated.started = QStringLiteral("2026-03-01T10:00:00Z");
+        simulated.cell = QStringLiteral("virtual");
+        simulated.modelVersion = QStringLiteral("v0001");
+        simulated.offset = {.dx_mm = 1.5, .dtheta_z_deg = -1.5};
+        simulated.status = RunStatus::Simulated;
+        snapid::cell::IdentifiedInsertion insertion;
+        insertion.decision.state = 7;
+        insertion.decision.assemblyState = 7;
+        insertion.decision.assembly.state = 7;
+        for (double p : {0.9, 0.8}) {
+            snapid::NodeVisit visit;
+            visit.probability = p;
+            insertion.decision.assembly.visits.push_back(visit);
+        }
+        simulated.insertion = insertion;
+        simulated.plan = snapid::planRecovery(7, 3.0, snapid::cell::RecoveryRunSettings{}.recovery);
+        snapid::cell::PlanExecution done;
+        done.seated = true;
+        simulated.simulation = done;
+        snapid::studio::run::writeRunLog(projectFolder, simulated);
+        snapid::studio::run::RunRecord stopped;
+        stopped.id = QStringLiteral("r0002");
+        stopped.started = QStringLiteral("2026-03-02T09:30:00Z");
+        stopped.status = RunStatus::Stopped;
+        stopped.message = QStringLiteral("stopped by the user");
+        snapid::studio::run::writeRunLog(projectFolder, stopped);
+        {
+            std::ofstream broken(projectFolder / "runs" / "20260303T000000Z-r0003.json");
+            broken << "{ \"format\": \"snapid-run\", ";
+        }
+
+        snapid::studio::MessageLog messages;
+        MainWindow window({}, &messages);
+        window.setInteractive(false);
+        window.show();
+        auto* panel = window.findChild<RunPanel*>();
+        QVERIFY(panel);
+        QSignalSpy loaded(panel, &RunPanel::earlierRunsLoaded);
+        QVERIFY(window.openProject(folder));
+        QVERIFY(loaded.wait(5000));
+        QCOMPARE(panel->earlierRuns().size(), std::size_t(2));
+
+        auto* runs = panel->findChild<QListWidget*>(QStringLiteral("runsList"));
+        QCOMPARE(runs->count(), 2);
+        QVERIFY2(runs->item(0)->text().startsWith(QStringLiteral("r0002")), qPrintable(runs->item(0)->text()));
+        QVERIFY(runs->item(0)->text().contains(QStringLiteral("stopped")));
+        const QString first = runs->item(1)->text();
+        QVERIFY2(first.startsWith(QStringLiteral("r0001")) && first.contains(QStringLiteral("2026-03-01")) &&
+                     first.contains(QStringLiteral("state 7")) && first.contains(QStringLiteral("simulated (seated)")),
+                 qPrintable(first));
+        // The broken file is named in the message log (and skipped).
+        QTRY_VERIFY(std::any_of(messages.entries().begin(), messages.entries().end(), [](const snapid::studio::LogEntry& e) {
+            return e.level == QtWarningMsg && e.text.contains(QStringLiteral("20260303T000000Z-r0003.json"));
+        }));
+
+        // Selecting the earlier run shows its decision and plan again; it cannot be simulated.
+        runs->setCurrentRow(1);
+        const QString banner = panel->findChild<QLabel*>(QStringLiteral("decisionBanner"))->text();
+        QVERIFY2(banner.startsWith(QStringLiteral("State 7: dx > 0, dθz < 0 — p 0.72")), qPrintable(banner));
+        auto* plan = panel->findChild<QListWidget*>(QStringLiteral("planList"));
+        QCOMPARE(plan->count(), int(simulated.plan->steps.size()));
+        QVERIFY(plan->item(0)->text().contains(QStringLiteral("back off")));
+        QVERIFY(panel->findChild<QLabel*>(QStringLiteral("runOutcomeLabel"))->text().contains(QStringLiteral("seated")));
+        QVERIFY(!panel->findChild<QPushButton*>(QStringLiteral("simulateButton"))->isEnabled());
+        runs->setCurrentRow(0);
+        QVERIFY(panel->findChild<QLabel*>(QStringLiteral("decisionBanner"))->text().contains(QStringLiteral("no decision")));
+        QCOMPARE(plan->count(), 0);
     }
 };
 

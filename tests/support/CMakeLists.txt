@@ -1,4 +1,14 @@
 # Test support shared by the suites and the benchmarks (links only snapid_core).
-add_library(snapid_test_support STATIC SyntheticData.cpp)
+add_library(snapid_test_support STATIC SyntheticData.cpp TrialFixtures.cpp)
 target_include_directories(snapid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(snapid_test_support PUBLIC snapid_core)
+
+# Running the snapid binary from a test (Qt Core's QProcess, so apart from the core-only support).
+if(TARGET snapid)
+  add_library(snapid_test_cli STATIC CliRun.cpp)
+  target_include_directories(snapid_test_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  find_package(Qt6 REQUIRED COMPONENTS Core)
+  target_link_libraries(snapid_test_cli PUBLIC Qt6::Core)
+  target_compile_definitions(snapid_test_cli PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
+  add_dependencies(snapid_test_cli snapid)
+endif()

@@ -17,7 +17,10 @@ namespace snapid::widgets {
 
 namespace {
 std::runtime_error failure(const QString& message) { return std::runtime_error(message.toStdString()); }
-QString tr(const char* text) { return QCoreApplication::translate("TrialSnapshotWriter", text); }
+// The translation context of these free functions; lupdate reads it from the macro.
+struct TrialSnapshotWriterText {
+    Q_DECLARE_TR_FUNCTIONS(snapid::widgets::TrialSnapshotWriter)
+};
 } // namespace
 
 QString trialSnapshotPath(const QString& datasetFolder, const QString& trialId) {
@@ -26,9 +29,13 @@ QString trialSnapshotPath(const QString& datasetFolder, const QString& trialId) 
 
 QString writeTrialSnapshot(const QImage& image, const QString& datasetFolder, const QString& trialId, int jpegQuality) {
     if (!snapid::isValidTrialId(trialId.toStdString()))
-        throw failure(tr("cannot store a snapshot for trial '%1': not a valid trial id ([A-Za-z0-9_.-]+)").arg(trialId));
+        throw failure(TrialSnapshotWriterText::tr(
+                          "cannot store a snapshot for trial '%1': not a valid trial id ([A-Za-z0-9_.-]+)")
+                          .arg(trialId));
     const QString path = trialSnapshotPath(datasetFolder, trialId);
-    if (image.isNull()) throw failure(tr("cannot write %1: there is no image (no frame yet)").arg(path));
+    if (image.isNull())
+        throw failure(
+            TrialSnapshotWriterText::tr("cannot write %1: there is no image (no frame yet)").arg(path));
 
     // Encoded in memory first, so that the file on disk is only ever replaced by a whole JPEG.
     QByteArray jpeg;
@@ -36,13 +43,14 @@ QString writeTrialSnapshot(const QImage& image, const QString& datasetFolder, co
     buffer.open(QIODevice::WriteOnly);
     QImageWriter writer(&buffer, "jpg");
     writer.setQuality(jpegQuality);
-    if (!writer.write(image)) throw failure(tr("cannot write %1: %2").arg(path, writer.errorString()));
+    if (!writer.write(image))
+        throw failure(TrialSnapshotWriterText::tr("cannot write %1: %2").arg(path, writer.errorString()));
 
     const std::filesystem::path file = path.toStdString();
     std::error_code error;
     std::filesystem::create_directories(file.parent_path(), error);
     if (error)
-        throw failure(tr("cannot write %1: cannot create its folder (%2)")
+        throw failure(TrialSnapshotWriterText::tr("cannot write %1: cannot create its folder (%2)")
                           .arg(path, QString::fromStdString(error.message())));
     snapid::writeFileAtomically(file, std::string_view(jpeg.constData(), size_t(jpeg.size())));
     return path;

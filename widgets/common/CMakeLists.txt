@@ -1,7 +1,10 @@
-# What every view shares: the trial selection, the state colours, plot axes and image export.
+# What every view shares: the trial selection, state colours, state and phase names, plot axes and
+# image export.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Svg)
 add_library(snapid_widget_common STATIC
   StateColors.cpp
+  StateText.cpp
+  PhaseText.cpp
   TrialSelection.cpp
   PlotAxis.cpp
   ViewExport.cpp

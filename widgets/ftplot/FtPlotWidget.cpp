@@ -5,6 +5,8 @@
 #include "common/StateColors.h"
 #include "common/TrialSelection.h"
 #include "common/ViewExport.h"
+#include "common/PhaseText.h"
+#include "common/StateText.h"
 
 #include "method/Channel.h"
 #include "method/Dataset.h"
@@ -472,7 +474,7 @@ void FtPlotWidget::drawLive(QPainter& painter, const PlotMapping& m, const QVect
             painter.setPen(color);
             drawMarkerLabel(painter, m, x, label);
         };
-        drawMarker(marker.t_s, phaseName(marker.phase), QColor(90, 90, 90));
+        drawMarker(marker.t_s, phaseLabelText(marker.phase), QColor(90, 90, 90));
         if (marker.phase == Phase::Assembly && _tSpan_s > 0)
             drawMarker(marker.t_s + _tSpan_s, tr("t_span"), QColor(190, 60, 60));
     }
@@ -539,9 +541,9 @@ void FtPlotWidget::drawLegend(QPainter& painter, const QRectF& rect) const {
             else if (!states.contains(*it->state)) states.push_back(*it->state);
         }
         std::sort(states.begin(), states.end());
-        for (int s : states) entry(stateColor(s), QString::fromStdString(stateLabel(s)));
+        for (int s : states) entry(stateColor(s), stateLabelText(s));
         if (unlabelled) entry(stateColor(std::nullopt), tr("unlabelled"));
-        status = tr("%1 · %n trial(s), aligned at phase start", nullptr, shown).arg(phaseName(_overlayPhase));
+        status = tr("%1 · %n trial(s), aligned at phase start", nullptr, shown).arg(phaseLabelText(_overlayPhase));
     }
     painter.setPen(_paused && _mode == Mode::Live ? QColor(190, 60, 60) : QColor(90, 90, 90));
     const double w = fm.horizontalAdvance(status);
@@ -692,7 +694,7 @@ void FtPlotWidget::contextMenuEvent(QContextMenuEvent* event) {
     menu.addAction(_overlayAction);
     QMenu* phases = menu.addMenu(tr("Overlay &phase"));
     for (Phase p : kAllPhases) {
-        QAction* a = phases->addAction(phaseName(p), this, [this, p] { setOverlayPhase(p); });
+        QAction* a = phases->addAction(phaseLabelText(p), this, [this, p] { setOverlayPhase(p); });
         a->setCheckable(true);
         a->setChecked(p == _overlayPhase);
     }

@@ -1,6 +1,7 @@
 # snapid_widget_partviewer: the 3-D part viewer. The URDF, mesh, part-mesh, camera and scene classes
-# need no OpenGL (tested without a display); PartViewerGlView draws them with OpenGL 3.3 core.
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent)
+# need no OpenGL (tested without a display); SceneRenderer draws them with OpenGL 3.3 core on
+# OffscreenRenderer's thread, and PartViewerGlView shows the images.
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent)
 find_package(urdfdom REQUIRED) # brings console_bridge, through which urdfdom reports parse errors
 find_package(assimp REQUIRED)
 
@@ -14,13 +15,15 @@ add_library(snapid_widget_partviewer STATIC
   OrbitCamera.cpp
   PartViewerScene.cpp
   OverlayLabels.cpp
+  SceneRenderer.cpp
+  OffscreenRenderer.cpp
   PartViewerGlView.cpp
   PartViewerWidget.cpp
 )
 target_include_directories(snapid_widget_partviewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(snapid_widget_partviewer PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(snapid_widget_partviewer
-  PUBLIC snapid_cell snapid_widget_common Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC snapid_cell snapid_widget_common Qt6::Widgets Qt6::OpenGL
   PRIVATE ${urdfdom_LIBRARIES} assimp::assimp Qt6::Concurrent)
 # Where the shipped UR3 and part resources are found when no installed copy is: the source tree,
 # for programs run from this build tree only (an installed program never reads the source tree).

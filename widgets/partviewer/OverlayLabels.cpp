@@ -26,9 +26,28 @@ QImage transparentImage(QSize logical, qreal dpr) {
     return image;
 }
 
+// The translation context of the hook phase names; lupdate reads it from the macro.
+struct OverlayLabelsText {
+    Q_DECLARE_TR_FUNCTIONS(snapid::widgets::partviewer::OverlayLabels)
+};
+
+// In English the names hookPhaseName() gives the cell's logs; translated for the legend.
+QString hookPhaseText(snapid::cell::HookPhase phase) {
+    using snapid::cell::HookPhase;
+    switch (phase) {
+    case HookPhase::Free: return OverlayLabelsText::tr("free");
+    case HookPhase::Entering: return OverlayLabelsText::tr("entering");
+    case HookPhase::Sliding: return OverlayLabelsText::tr("sliding");
+    case HookPhase::Releasing: return OverlayLabelsText::tr("releasing");
+    case HookPhase::Latched: return OverlayLabelsText::tr("latched");
+    case HookPhase::OnRim: return OverlayLabelsText::tr("on-rim");
+    }
+    return QString::fromUtf8(snapid::cell::hookPhaseName(phase));
+}
+
 QString legendLine(snapid::cell::HookPhase phase) {
     return QCoreApplication::translate("snapid::widgets::partviewer::PartViewerGlView", "hook %1")
-        .arg(QString::fromUtf8(snapid::cell::hookPhaseName(phase)));
+        .arg(hookPhaseText(phase));
 }
 
 } // namespace

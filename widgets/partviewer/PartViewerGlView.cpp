@@ -1,112 +1,36 @@
 #include "partviewer/PartViewerGlView.h"
 
+#include "partviewer/OffscreenRenderer.h"
 #include "partviewer/OverlayLabels.h"
 
 #include <QEvent>
 #include <QMouseEvent>
-#include <QOpenGLContext>
+#include <QPainter>
 #include <QWheelEvent>
-
-#include <algorithm>
-#include <cmath>
 
 namespace snapid::widgets::partviewer {
 
 namespace {
-
-const char* kMeshVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-uniform mat4 uModelView;
-uniform mat4 uProjection;
-uniform mat3 uNormalMatrix;
-out vec3 vNormal;
-out vec3 vPosition;
-void main() {
-    vec4 p = uModelView * vec4(aPosition, 1.0);
-    vPosition = p.xyz;
-    vNormal = uNormalMatrix * aNormal;
-    gl_Position = uProjection * p;
-}
-)";
-
-// Phong with a headlight and a fixed key light (view space), two-sided so open meshes look right.
-const char* kMeshFragmentShader = R"(#version 330 core
-in vec3 vNormal;
-in vec3 vPosition;
-uniform vec4 uColor;
-out vec4 fragColor;
-void main() {
-    vec3 n = normalize(vNormal);
-    vec3 v = normalize(-vPosition);
-    if (dot(n, v) < 0.0) n = -n;
-    vec3 key = normalize(vec3(-0.35, 0.75, 0.55));
-    float diffuse = 0.55 * max(dot(n, v), 0.0) + 0.35 * max(dot(n, key), 0.0);
-    vec3 r = reflect(-v, n);
-    float specular = 0.22 * pow(max(dot(r, v), 0.0), 32.0);
-    vec3 c = uColor.rgb * (0.25 + diffuse) + vec3(specular);
-    fragColor = vec4(min(c, vec3(1.0)), uColor.a);
-}
-)";
-
-const char* kLineVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-uniform mat4 uViewProjection;
-void main() { gl_Position = uViewProjection * vec4(aPosition, 1.0); }
-)";
-
-const char* kLineFragmentShader = R"(#version 330 core
-uniform vec4 uColor;
-out vec4 fragColor;
-void main() { fragColor = uColor; }
-)";
-
-// Text overlays: a premultiplied texture on a quad given in normalised device coordinates.
-const char* kLabelVertexShader = R"(#version 330 core
-layout(location = 0) in vec2 aCorner;
-uniform vec4 uRect; // left, top, right, bottom (NDC)
-out vec2 vUv;
-void main() {
-    vUv = aCorner;
-    gl_Position = vec4(mix(uRect.x, uRect.z, aCorner.x), mix(uRect.y, uRect.w, aCorner.y), 0.0, 1.0);
-}
-)";
-
-const char* kLabelFragmentShader = R"(#version 330 core
-in vec2 vUv;
-uniform sampler2D uTexture;
-out vec4 fragColor;
-void main() { fragColor = texture(uTexture, vUv); }
-)";
-
-const QColor kBackgroundTop(236, 239, 243);
-
-QMatrix4x4 toQt(const Eigen::Matrix4f& m) { return QMatrix4x4(m.data()).transposed(); } // Eigen is column-major
-
-QMatrix3x3 toQt3(const Eigen::Matrix3f& m) {
-    QMatrix3x3 q;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) q(r, c) = m(r, c);
-    return q;
-}
-
+const QColor kBackground(236, 239, 243);
 } // namespace
 
-PartViewerGlView::PartViewerGlView(const PartViewerScene* scene, QWidget* parent)
-    : QOpenGLWidget(parent), _scene(scene) {
+PartViewerGlView::PartViewerGlView(const PartViewerScene* scene, const QSurfaceFormat& format, QWidget* parent)
+    : QWidget(parent), _scene(scene), _renderer(std::make_unique<OffscreenRenderer>(format)) {
     setMinimumSize(200, 150);
     setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent); // every pixel is the frame's
+    connect(_renderer.get(), &OffscreenRenderer::failed, this, &PartViewerGlView::glFailed);
+    connect(_renderer.get(), &OffscreenRenderer::frameRendered, this, [this](const QImage& image) {
+        _frame = image;
+        _inFlight = false;
+        ++_frames;
+        update();
+        emit frameShown();
+        submitIfDirty();
+    });
 }
 
-PartViewerGlView::~PartViewerGlView() {
-    // The context outlives this part of the object: its aboutToBeDestroyed must not call back.
-    disconnect(_contextConnection);
-    if (context()) {
-        makeCurrent();
-        releaseGl();
-        doneCurrent();
-    }
-}
+PartViewerGlView::~PartViewerGlView() = default;
 
 QSurfaceFormat PartViewerGlView::requestedFormat(int samples) {
     QSurfaceFormat f;
@@ -118,127 +42,10 @@ QSurfaceFormat PartViewerGlView::requestedFormat(int samples) {
     return f;
 }
 
-void PartViewerGlView::releaseGl() {
-    for (auto* mesh : std::as_const(_gpuMeshes)) {
-        mesh->vertices.destroy();
-        mesh->indices.destroy();
-        delete mesh;
-    }
-    _gpuMeshes.clear();
-    _lineBuffer.destroy();
-    _lineVao.destroy();
-    for (auto* texture : {&_forceTexture, &_legendTexture}) {
-        if (texture->id) glDeleteTextures(1, &texture->id);
-        *texture = {};
-    }
-    _labelQuad.destroy();
-    _labelVao.destroy();
-    _labelsWarm = false;
-    _meshProgram.reset();
-    _lineProgram.reset();
-    _labelProgram.reset();
-}
-
-void PartViewerGlView::initializeGL() {
-    initializeOpenGLFunctions();
-    disconnect(_contextConnection);
-    _contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-        makeCurrent();
-        releaseGl();
-        _ready = false;
-        doneCurrent();
-    });
-    const QSurfaceFormat f = context()->format();
-    if (context()->isOpenGLES() || f.version() < qMakePair(3, 3)) {
-        emit glFailed(tr("OpenGL %1.%2 is available; the 3-D view needs 3.3 (core profile).")
-                          .arg(f.majorVersion())
-                          .arg(f.minorVersion()));
-        return;
-    }
-    _meshProgram = std::make_unique<QOpenGLShaderProgram>();
-    _lineProgram = std::make_unique<QOpenGLShaderProgram>();
-    _labelProgram = std::make_unique<QOpenGLShaderProgram>();
-    const bool ok = _meshProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kMeshVertexShader) &&
-                    _meshProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kMeshFragmentShader) &&
-                    _meshProgram->link() && _lineProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kLineVertexShader) &&
-                    _lineProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kLineFragmentShader) &&
-                    _lineProgram->link() &&
-                    _labelProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kLabelVertexShader) &&
-                    _labelProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kLabelFragmentShader) &&
-                    _labelProgram->link();
-    if (!ok) {
-        emit glFailed(tr("The 3-D view's shaders do not compile here: %1")
-                          .arg(_meshProgram->log() + _lineProgram->log() + _labelProgram->log()));
-        return;
-    }
-    const float corners[] = {0, 0, 1, 0, 0, 1, 1, 1}; // a triangle strip over the unit square
-    _labelVao.create();
-    _labelVao.bind();
-    _labelQuad.create();
-    _labelQuad.bind();
-    _labelQuad.allocate(corners, sizeof(corners));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-    _labelVao.release();
-    _lineVao.create();
-    _lineVao.bind();
-    _lineBuffer.create();
-    _lineBuffer.setUsagePattern(QOpenGLBuffer::StreamDraw);
-    _lineBuffer.bind();
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-    _lineVao.release();
-    _ready = true;
-}
-
-PartViewerGlView::GpuMesh* PartViewerGlView::gpuMesh(const std::shared_ptr<const TriangleMesh>& mesh) {
-    if (!mesh || mesh->empty()) return nullptr;
-    if (auto* existing = _gpuMeshes.value(mesh.get()); existing && !existing->source.expired()) return existing;
-    if (auto* stale = _gpuMeshes.take(mesh.get())) { // the address was reused by a new mesh
-        stale->vertices.destroy();
-        stale->indices.destroy();
-        delete stale;
-    }
-    auto* g = new GpuMesh;
-    g->source = mesh;
-    g->vao = std::make_unique<QOpenGLVertexArrayObject>();
-    g->vao->create();
-    g->vao->bind();
-    std::vector<float> interleaved;
-    interleaved.reserve(mesh->positions.size() * 6);
-    for (std::size_t i = 0; i < mesh->positions.size(); ++i) {
-        const auto& p = mesh->positions[i];
-        const auto& n = mesh->normals[i];
-        interleaved.insert(interleaved.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
-    }
-    g->vertices.create();
-    g->vertices.bind();
-    g->vertices.allocate(interleaved.data(), int(interleaved.size() * sizeof(float)));
-    g->indices.create();
-    g->indices.bind();
-    g->indices.allocate(mesh->indices.data(), int(mesh->indices.size() * sizeof(std::uint32_t)));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-    g->vao->release();
-    g->indexCount = int(mesh->indices.size());
-    _gpuMeshes.insert(mesh.get(), g);
-    return g;
-}
-
-void PartViewerGlView::dropExpiredMeshes() {
-    for (auto it = _gpuMeshes.begin(); it != _gpuMeshes.end();) {
-        if (it.value()->source.expired()) {
-            it.value()->vertices.destroy();
-            it.value()->indices.destroy();
-            delete it.value();
-            it = _gpuMeshes.erase(it);
-        } else {
-            ++it;
-        }
-    }
-}
+int PartViewerGlView::uploadedMeshCount() const { return _renderer->uploadedMeshCount(); }
+bool PartViewerGlView::ready() const { return _renderer->ready(); }
+QString PartViewerGlView::rendererName() const { return _renderer->rendererName(); }
+int PartViewerGlView::samples() const { return _renderer->samples(); }
 
 Eigen::Matrix4d PartViewerGlView::projectionMatrix() const {
     const Bounds b = _scene->drawnBounds();
@@ -253,157 +60,110 @@ QPointF PartViewerGlView::project(const Eigen::Vector3d& point) const {
     return QPointF((ndc.x() * 0.5 + 0.5) * width(), (0.5 - ndc.y() * 0.5) * height());
 }
 
-void PartViewerGlView::drawItem(const DrawItem& item, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
-    GpuMesh* g = gpuMesh(item.mesh);
-    if (!g) return;
-    const Eigen::Matrix4f modelView = view * item.model;
-    const Eigen::Matrix3f normalMatrix = modelView.topLeftCorner<3, 3>().inverse().transpose();
-    _meshProgram->setUniformValue("uModelView", toQt(modelView));
-    _meshProgram->setUniformValue("uProjection", toQt(projection));
-    _meshProgram->setUniformValue("uNormalMatrix", toQt3(normalMatrix));
-    _meshProgram->setUniformValue("uColor", QVector4D(item.rgba.x(), item.rgba.y(), item.rgba.z(), item.rgba.w()));
-    g->vao->bind();
-    glDrawElements(GL_TRIANGLES, g->indexCount, GL_UNSIGNED_INT, nullptr);
-    g->vao->release();
+void PartViewerGlView::prepareLabel(FrameLabel& label, QString& sentKey, const QString& key,
+                                    const std::function<QImage()>& draw) {
+    label.key = key;
+    if (key != sentKey) {
+        label.image = draw();
+        sentKey = key;
+        ++_labelUploads;
+    }
 }
 
-void PartViewerGlView::drawLines(const LineBatch& lines, const Eigen::Matrix4f& viewProjection) {
-    if (lines.vertices.size() < 2) return;
-    _lineProgram->bind();
-    _lineProgram->setUniformValue("uViewProjection", toQt(viewProjection));
-    _lineProgram->setUniformValue("uColor", QVector4D(lines.rgba.x(), lines.rgba.y(), lines.rgba.z(), lines.rgba.w()));
-    _lineVao.bind();
-    _lineBuffer.bind();
-    _lineBuffer.allocate(lines.vertices.data(), int(lines.vertices.size() * sizeof(Eigen::Vector3f)));
-    glDrawArrays(lines.strip ? GL_LINE_STRIP : GL_LINES, 0, GLsizei(lines.vertices.size()));
-    _lineVao.release();
-}
+SceneFrame PartViewerGlView::makeFrame() {
+    SceneFrame frame;
+    const Eigen::Matrix4d viewD = _camera.view(), projectionD = projectionMatrix();
+    frame.items = _scene->drawItems();
+    frame.lines = _scene->lines();
+    frame.view = viewD.cast<float>();
+    frame.projection = projectionD.cast<float>();
+    frame.logicalSize = size();
+    frame.devicePixelRatio = devicePixelRatioF();
+    frame.background = kBackground;
 
-void PartViewerGlView::paintGL() {
-    if (!_ready) return;
-    ++_frames;
-    glClearColor(kBackgroundTop.redF(), kBackgroundTop.greenF(), kBackgroundTop.blueF(), 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-
-    const Eigen::Matrix4d viewD = _camera.view();
-    const Eigen::Matrix4d projectionD = projectionMatrix();
-    const Eigen::Matrix4f view = viewD.cast<float>(), projection = projectionD.cast<float>();
-    const auto items = _scene->drawItems();
-
-    for (const auto& lines : _scene->lines()) drawLines(lines, projection * view);
-
-    _meshProgram->bind();
-    for (const auto& item : items)
-        if (!item.onTop && item.rgba.w() >= 1.0f) drawItem(item, view, projection);
-    // Translucent meshes over the opaque ones, without hiding each other.
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);
-    for (const auto& item : items)
-        if (!item.onTop && item.rgba.w() < 1.0f) drawItem(item, view, projection);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-    // On-top items (the force arrow) stay visible inside the parts: fresh depth, drawn last.
-    glClear(GL_DEPTH_BUFFER_BIT);
-    for (const auto& item : items)
-        if (item.onTop) drawItem(item, view, projection);
-    _meshProgram->release();
-    dropExpiredMeshes();
-
-    drawLabels(projectionD * viewD);
-}
-
-// The labels are textures drawn with the raster engine only when their text changes: QPainter on
-// the GL context cost a 46-56 ms frame on llvmpipe the first time it drew them (docs/performance.md).
-void PartViewerGlView::drawLabels(const Eigen::Matrix4d& viewProjection) {
-    const qreal dpr = devicePixelRatioF();
+    // The labels' images are drawn here, by the raster engine, only when their text changes.
+    const qreal dpr = frame.devicePixelRatio;
+    const QString style = QStringLiteral("|%1|%2").arg(font().toString()).arg(dpr);
+    prepareLabel(frame.legend, _legendKey, style, [&] {
+        QImage legend = hookLegendImage(font(), dpr);
+        _legendSize = legend.deviceIndependentSize();
+        return legend;
+    });
+    if (_scene->toggles().hooks && !_scene->hookStates().empty())
+        frame.legend.topLeft = hookLegendTopLeft(QSizeF(size()), _legendSize);
     const auto label = _scene->forceLabel();
-    const bool legend = _scene->toggles().hooks && !_scene->hookStates().empty();
-    if (_legendTexture.key.isEmpty() || legend) {
-        // Prepared with the context (before any trial) and again only if the font or ratio changed.
-        const QString key = QStringLiteral("%1|%2").arg(font().toString()).arg(dpr);
-        if (key != _legendTexture.key) upload(_legendTexture, key, hookLegendImage(font(), dpr));
-    }
-    QString forceText = tr("|F| = %1 N").arg(label ? label->magnitude_N : 0.0, 0, 'f', 1);
-    if (label || _forceTexture.key.isEmpty()) {
-        const QString key = forceText + QStringLiteral("|%1|%2").arg(font().toString()).arg(dpr);
-        if (key != _forceTexture.key) upload(_forceTexture, key, forceLabelImage(forceText, font(), dpr));
-    }
-
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied images
-    _labelProgram->bind();
-    _labelProgram->setUniformValue("uTexture", 0);
-    glActiveTexture(GL_TEXTURE0);
-    _labelVao.bind();
-    if (!_labelsWarm) {
-        // The first pass of the label shader costs llvmpipe a shader compile: pay it on the first
-        // frame, off screen, not on the frame a trial first shows its force.
-        drawLabel(_forceTexture, QPointF(-10.0 * width(), -10.0 * height()));
-        _labelsWarm = true;
-    }
+    const QString forceText = tr("|F| = %1 N").arg(label ? label->magnitude_N : 0.0, 0, 'f', 1);
+    if (label || _forceKey.isEmpty())
+        prepareLabel(frame.force, _forceKey, forceText + style, [&] { return forceLabelImage(forceText, font(), dpr); });
+    else
+        frame.force.key = _forceKey;
     if (label) {
-        const Eigen::Vector4d clip = viewProjection * label->tip_m.homogeneous();
+        const Eigen::Vector4d clip = projectionD * viewD * label->tip_m.homogeneous();
         if (clip.w() > 0.0) {
             const QPointF tip((clip.x() / clip.w() * 0.5 + 0.5) * width(), (0.5 - clip.y() / clip.w() * 0.5) * height());
-            drawLabel(_forceTexture, forceLabelTopLeft(tip));
+            frame.force.topLeft = forceLabelTopLeft(tip);
         }
     }
-    if (legend) drawLabel(_legendTexture, hookLegendTopLeft(QSizeF(size()), _legendTexture.logicalSize));
-    _labelVao.release();
-    glBindTexture(GL_TEXTURE_2D, 0);
-    _labelProgram->release();
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
+    return frame;
 }
 
-void PartViewerGlView::upload(LabelTexture& texture, const QString& key, const QImage& image) {
-    if (!texture.id) glGenTextures(1, &texture.id);
-    glBindTexture(GL_TEXTURE_2D, texture.id);
-    // Drawn pixel for pixel: nearest keeps the text as crisp as the raster engine drew it.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, int(image.bytesPerLine() / 4));
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.constBits());
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    texture.key = key;
-    texture.logicalSize = image.deviceIndependentSize();
-    ++_labelUploads;
+void PartViewerGlView::scheduleFrame() {
+    _dirty = true;
+    if (_scheduled) return;
+    _scheduled = true;
+    QMetaObject::invokeMethod(this, [this] {
+        _scheduled = false;
+        submitIfDirty();
+    }, Qt::QueuedConnection);
 }
 
-void PartViewerGlView::drawLabel(const LabelTexture& texture, QPointF topLeft) {
-    if (!texture.id || width() <= 0 || height() <= 0) return;
-    // Whole device pixels, so each texel lands on one pixel.
-    const qreal dpr = devicePixelRatioF();
-    const QPointF device(std::round(topLeft.x() * dpr), std::round(topLeft.y() * dpr));
-    const QSizeF deviceSize = texture.logicalSize * dpr;
-    const double w = width() * dpr, h = height() * dpr;
-    const QVector4D rect(float(2.0 * device.x() / w - 1.0), float(1.0 - 2.0 * device.y() / h),
-                         float(2.0 * (device.x() + std::round(deviceSize.width())) / w - 1.0),
-                         float(1.0 - 2.0 * (device.y() + std::round(deviceSize.height())) / h));
-    _labelProgram->setUniformValue("uRect", rect);
-    glBindTexture(GL_TEXTURE_2D, texture.id);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+void PartViewerGlView::submitIfDirty() {
+    // One frame in flight at a time: the view draws at the rate the renderer manages, and the GUI
+    // thread only ever makes the newest frame.
+    if (!_dirty || _inFlight || !isVisible() || size().isEmpty()) return;
+    _dirty = false;
+    _inFlight = true;
+    _renderer->submit(makeFrame());
+}
+
+QImage PartViewerGlView::renderNow() {
+    QImage image = _renderer->renderNow(makeFrame());
+    if (!image.isNull()) {
+        _frame = image;
+        update();
+    }
+    return image;
+}
+
+void PartViewerGlView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    if (_frame.isNull()) {
+        painter.fillRect(rect(), kBackground);
+        return;
+    }
+    // While a resize waits for its frame, the last one is stretched to fit.
+    if (_frame.deviceIndependentSize().toSize() == size()) painter.drawImage(QPoint(0, 0), _frame);
+    else painter.drawImage(QRectF(rect()), _frame);
+}
+
+void PartViewerGlView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    scheduleFrame();
+}
+
+void PartViewerGlView::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    scheduleFrame();
 }
 
 void PartViewerGlView::changeEvent(QEvent* event) {
-    // The legend's words and the labels' font: prepared again on the next frame.
+    // The legend's words and the labels' font: prepared again for the next frame.
     if (event->type() == QEvent::LanguageChange || event->type() == QEvent::FontChange) {
-        _legendTexture.key.clear();
-        _forceTexture.key.clear();
-        update();
+        _legendKey.clear();
+        _forceKey.clear();
+        scheduleFrame();
     }
-    QOpenGLWidget::changeEvent(event);
+    QWidget::changeEvent(event);
 }
 
 void PartViewerGlView::mousePressEvent(QMouseEvent* event) {
@@ -425,13 +185,13 @@ void PartViewerGlView::mouseMoveEvent(QMouseEvent* event) {
         return;
     }
     emit cameraMovedByUser(pan);
-    update();
+    scheduleFrame();
 }
 
 void PartViewerGlView::wheelEvent(QWheelEvent* event) {
     _camera.zoom(event->angleDelta().y() / 120.0);
     emit cameraMovedByUser(false);
-    update();
+    scheduleFrame();
     event->accept();
 }
 

@@ -1,26 +1,31 @@
-// The OpenGL 3.3 core view of a PartViewerScene: Phong-shaded meshes uploaded once, lines, labels.
+// The 3-D view of a PartViewerScene. It draws nothing with OpenGL itself: each change makes a
+// SceneFrame that OffscreenRenderer draws with OpenGL 3.3 core on its own thread, and the view
+// paints the image it gets back. So the window has no GL widget and the GUI thread never waits for
+// the rasteriser or a GL swap (docs/performance.md, "What blocks the GUI thread").
 #pragma once
 
 #include "partviewer/OrbitCamera.h"
 #include "partviewer/PartViewerScene.h"
+#include "partviewer/SceneFrame.h"
 
-#include <QHash>
-#include <QOpenGLBuffer>
-#include <QOpenGLExtraFunctions>
-#include <QOpenGLShaderProgram>
-#include <QOpenGLVertexArrayObject>
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QPoint>
+#include <QSurfaceFormat>
+#include <QWidget>
 
+#include <functional>
 #include <memory>
 
 namespace snapid::widgets::partviewer {
 
-class PartViewerGlView final : public QOpenGLWidget, protected QOpenGLExtraFunctions {
+class OffscreenRenderer;
+
+class PartViewerGlView final : public QWidget {
     Q_OBJECT
 public:
-    /// `scene` must outlive the view; the view draws it and never changes it.
-    explicit PartViewerGlView(const PartViewerScene* scene, QWidget* parent = nullptr);
+    /// `scene` must outlive the view; the view draws it and never changes it. `format`: see
+    /// requestedFormat().
+    PartViewerGlView(const PartViewerScene* scene, const QSurfaceFormat& format, QWidget* parent = nullptr);
     ~PartViewerGlView() override;
 
     /// The format the view asks for: OpenGL 3.3 core, depth 24, `samples` x MSAA.
@@ -30,14 +35,25 @@ public:
     const OrbitCamera& camera() const { return _camera; }
     /// Where a base-frame point (m) lands in widget pixels with the current camera.
     QPointF project(const Eigen::Vector3d& point) const;
+
+    /// Draws the scene again once the event loop runs (many calls in one pass make one frame;
+    /// while a frame is being drawn, the next waits for it).
+    void scheduleFrame();
+    /// Draws the current state now and returns it (waits for the render thread: for snapshots and
+    /// tests, not for the live view). Null when OpenGL is unusable.
+    QImage renderNow();
+
     /// Number of distinct meshes on the GPU (each uploaded once).
-    int uploadedMeshCount() const { return static_cast<int>(_gpuMeshes.size()); }
-    /// True once initializeGL ran with a usable 3.3 core context and compiled shaders.
-    bool ready() const { return _ready; }
-    /// How many times a text overlay (force label, hook legend) was drawn into a texture and
-    /// uploaded: only when its text, font or pixel ratio changes, never per frame.
+    int uploadedMeshCount() const;
+    /// True once the render thread has a usable 3.3 core context and compiled shaders.
+    bool ready() const;
+    /// GL_RENDERER of the render thread (empty until ready()).
+    QString rendererName() const;
+    int samples() const;
+    /// How many times a text overlay (force label, hook legend) was drawn into an image for
+    /// upload as a texture: only when its text, font or pixel ratio changes, never per frame.
     int labelUploadCount() const { return _labelUploads; }
-    /// Frames drawn so far (paintGL calls with a usable context).
+    /// Frames drawn by the render thread and shown so far.
     int frameCount() const { return _frames; }
 
 signals:
@@ -45,57 +61,37 @@ signals:
     void glFailed(const QString& reason);
     /// The user moved the camera (orbit, pan or zoom by mouse).
     void cameraMovedByUser(bool panned);
+    /// A newly drawn frame is shown.
+    void frameShown();
 
 protected:
-    void initializeGL() override;
-    void paintGL() override;
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void changeEvent(QEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
 private:
-    struct GpuMesh {
-        std::weak_ptr<const TriangleMesh> source; // an expired source frees the entry
-        std::unique_ptr<QOpenGLVertexArrayObject> vao;
-        QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
-        QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
-        int indexCount = 0;
-    };
-    /// A text overlay on the GPU: re-uploaded only when `key` (its text and pixel ratio) changes.
-    struct LabelTexture {
-        GLuint id = 0;
-        QString key;
-        QSizeF logicalSize;
-    };
-    GpuMesh* gpuMesh(const std::shared_ptr<const TriangleMesh>& mesh);
-    void upload(LabelTexture& texture, const QString& key, const QImage& image);
-    void drawLabel(const LabelTexture& texture, QPointF topLeft);
-    void dropExpiredMeshes();
-    void drawItem(const DrawItem& item, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
-    void drawLines(const LineBatch& lines, const Eigen::Matrix4f& viewProjection);
-    void drawLabels(const Eigen::Matrix4d& viewProjection);
+    SceneFrame makeFrame();
+    /// Fills `label` for this frame: a new image only when `key` differs from what was sent.
+    void prepareLabel(FrameLabel& label, QString& sentKey, const QString& key, const std::function<QImage()>& draw);
+    void submitIfDirty();
     Eigen::Matrix4d projectionMatrix() const;
-    void releaseGl();
 
     const PartViewerScene* _scene;
     OrbitCamera _camera;
-    // Recreated with every context (a dock floated out of the window gets a new one).
-    std::unique_ptr<QOpenGLShaderProgram> _meshProgram;
-    std::unique_ptr<QOpenGLShaderProgram> _lineProgram;
-    std::unique_ptr<QOpenGLShaderProgram> _labelProgram;
-    QOpenGLVertexArrayObject _labelVao;
-    QOpenGLBuffer _labelQuad{QOpenGLBuffer::VertexBuffer};
-    LabelTexture _forceTexture, _legendTexture;
+    std::unique_ptr<OffscreenRenderer> _renderer;
+    QImage _frame; // the last image the render thread drew
+    QString _forceKey, _legendKey; // the label images the renderer holds
+    QSizeF _legendSize;
+    bool _scheduled = false; // a submit is queued for this event-loop pass
+    bool _inFlight = false;  // a frame is being drawn
+    bool _dirty = false;     // the scene changed since the frame in flight was made
     int _labelUploads = 0;
     int _frames = 0;
-    bool _labelsWarm = false; // the label pass ran once (llvmpipe compiles its shader variant then)
-    QOpenGLVertexArrayObject _lineVao;
-    QOpenGLBuffer _lineBuffer{QOpenGLBuffer::VertexBuffer};
-    QHash<const TriangleMesh*, GpuMesh*> _gpuMeshes;
-    QMetaObject::Connection _contextConnection;
     QPoint _lastMouse;
-    bool _ready = false;
 };
 
 } // namespace snapid::widgets::partviewer

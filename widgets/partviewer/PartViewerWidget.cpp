@@ -94,8 +94,7 @@ PartViewerWidget::PartViewerWidget(QWidget* parent) : QWidget(parent), _livePose
     int samples = settings.value("msaaSamples", -1).toInt();
     if (samples < 0) samples = isSoftwareRenderer(renderer) ? 0 : kDefaultSamples;
     if (_glReason.isEmpty()) {
-        _glView = new PartViewerGlView(&_scene, this);
-        _glView->setFormat(PartViewerGlView::requestedFormat(samples));
+        _glView = new PartViewerGlView(&_scene, PartViewerGlView::requestedFormat(samples), this);
         _stack->addWidget(_glView);
         connect(_glView, &PartViewerGlView::glFailed, this, [this](const QString& reason) {
             _glReason = reason;
@@ -354,7 +353,7 @@ void PartViewerWidget::setCamera(const OrbitCamera& camera) {
         _glView->camera() = camera;
     else
         _fallbackCamera = camera;
-    if (_glView) _glView->update();
+    if (_glView) _glView->scheduleFrame();
 }
 
 QPointF PartViewerWidget::projectToView(const Eigen::Vector3d& point_m) const {
@@ -363,7 +362,7 @@ QPointF PartViewerWidget::projectToView(const Eigen::Vector3d& point_m) const {
 
 QImage PartViewerWidget::renderImage() {
     if (hasGl()) {
-        QImage image = _glView->grabFramebuffer();
+        QImage image = _glView->renderNow();
         if (!image.isNull()) return image;
     }
     return grab().toImage();
@@ -380,7 +379,7 @@ void PartViewerWidget::sceneChanged() {
         c.target = _scene.partsBounds().centre();
         setCamera(c);
     }
-    if (_glView) _glView->update(); // one repaint per event-loop pass, however many setters ran
+    if (_glView) _glView->scheduleFrame(); // one repaint per event-loop pass, however many setters ran
 }
 
 void PartViewerWidget::applyPreset(ViewPreset preset) {

@@ -3,6 +3,8 @@
 #include "common/StateColors.h"
 #include "common/TrialSelection.h"
 #include "common/ViewExport.h"
+#include "common/PhaseText.h"
+#include "common/StateText.h"
 
 #include "method/Channel.h"
 #include "method/Error.h"
@@ -44,11 +46,6 @@ QString stateSet(const std::vector<int>& states) {
     QStringList parts;
     for (int s : states) parts << QString::number(s);
     return QStringLiteral("{%1}").arg(parts.join(QStringLiteral(", ")));
-}
-
-QString phaseName(Phase phase) {
-    const std::string_view key = phaseKey(phase);
-    return QString::fromUtf8(key.data(), static_cast<int>(key.size()));
 }
 
 } // namespace
@@ -262,7 +259,7 @@ void ScoreScatterWidget::rescoreCurrent() {
     const PhaseModel* pm = _model->phase(_phase);
     if (!pm) return;
     if (!_currentTrial->hasPhase(_phase)) {
-        _currentError = tr("trial %1 has no %2 phase").arg(QString::fromStdString(_currentTrial->id), phaseName(_phase));
+        _currentError = tr("trial %1 has no %2 phase").arg(QString::fromStdString(_currentTrial->id), phaseLabelText(_phase));
         return;
     }
     try {
@@ -392,9 +389,9 @@ QString ScoreScatterWidget::nodeTitle() const {
     if (!node) return _model ? tr("No node selected") : tr("No model");
     if (node->isLeaf())
         return tr("%1 · node %2 is a leaf: %3")
-            .arg(phaseName(_phase)).arg(node->id).arg(QString::fromStdString(stateLabel(node->leafState())));
+            .arg(phaseLabelText(_phase)).arg(node->id).arg(stateLabelText(node->leafState()));
     return tr("%1 · node %2 · split on %3: %4 vs %5 · LOO eq. (1) %6 · %n trial(s)", nullptr, node->sampleCount())
-        .arg(phaseName(_phase)).arg(node->id).arg(channelLabel(node->component))
+        .arg(phaseLabelText(_phase)).arg(node->id).arg(channelLabel(node->component))
         .arg(stateSet(node->positiveStates), stateSet(node->negativeStates))
         .arg(node->looAccuracy, 0, 'f', 3);
 }
@@ -561,7 +558,7 @@ void ScoreScatterWidget::drawLegend(QPainter& painter, const QRectF& rect) const
         painter.setPen(QPen(c.darker(160), 0.8));
         painter.setBrush(c);
         painter.drawEllipse(QPointF(x + 6, y), kPointRadius_px, kPointRadius_px);
-        text(QString::fromStdString(stateLabel(state)));
+        text(stateLabelText(state));
     }
     y += line / 2;
     const auto swatch = [&](const QColor& c, const QString& t) {
@@ -618,7 +615,7 @@ bool ScoreScatterWidget::event(QEvent* event) {
         QString offset = tr("offset unknown");
         if (info.offset)
             offset = tr("offset dx %1 mm, dθz %2°").arg(info.offset->dx_mm, 0, 'f', 2).arg(info.offset->dtheta_z_deg, 0, 'f', 2);
-        const QString state = QString::fromStdString(stateLabel(s->states[static_cast<size_t>(hit.point)]));
+        const QString state = stateLabelText(s->states[static_cast<size_t>(hit.point)]);
         QString text = tr("<b>%1</b><br>%2<br>state %3<br>PC1 %4, PC2 %5")
                            .arg(id.toHtmlEscaped(), offset, state.toHtmlEscaped())
                            .arg(s->pc1(hit.point), 0, 'g', 4).arg(s->pc2(hit.point), 0, 'g', 4);

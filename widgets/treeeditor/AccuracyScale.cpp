@@ -4,13 +4,19 @@
 
 namespace snapid::widgets {
 
+namespace {
+// The translation context of the band labels; lupdate reads it from the macro.
+struct AccuracyScaleText {
+    Q_DECLARE_TR_FUNCTIONS(snapid::widgets::AccuracyScale)
+};
+} // namespace
+
 std::vector<AccuracyBand> accuracyBands() {
-    const auto tr = [](const char* text) { return QCoreApplication::translate("snapid::widgets::AccuracyScale", text); };
     return {
-        {0.95, QColor(0x1a, 0x98, 0x50), tr("> 95 %")},
-        {0.85, QColor(0x91, 0xcf, 0x60), tr("85-95 %")},
-        {0.70, QColor(0xfc, 0x8d, 0x59), tr("70-85 % (probes)")},
-        {-1.0, QColor(0xd7, 0x30, 0x27), tr("\u2264 70 % (probes)")},
+        {0.95, QColor(0x1a, 0x98, 0x50), AccuracyScaleText::tr("> 95 %")},
+        {0.85, QColor(0x91, 0xcf, 0x60), AccuracyScaleText::tr("85-95 %")},
+        {0.70, QColor(0xfc, 0x8d, 0x59), AccuracyScaleText::tr("70-85 % (probes)")},
+        {-1.0, QColor(0xd7, 0x30, 0x27), AccuracyScaleText::tr("\u2264 70 % (probes)")},
     };
 }
 

@@ -1,5 +1,7 @@
 #include "treeeditor/SubtreeRetrainer.h"
 
+#include "common/PhaseText.h"
+
 #include "method/Error.h"
 
 #include <QtConcurrent/QtConcurrentRun>
@@ -69,10 +71,11 @@ bool SubtreeRetrainer::start(RetrainJob job) {
 RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl& control) {
     RetrainResult result;
     try {
-        if (!job.data) throw DataError("no training data for this phase");
+        if (!job.data) throw DataError(tr("no training data for this phase").toStdString());
         Model after = job.before;
         PhaseModel* pm = after.phase(job.phase);
-        if (!pm) throw DataError("the model has no " + std::string(phaseKey(job.phase)) + " tree");
+        if (!pm)
+            throw DataError(tr("the model has no %1 tree").arg(phaseLabelText(job.phase)).toStdString());
         TreeBuilder builder(*job.data, job.settings, control);
         Tree tree = builder.rebuildSubtree(pm->tree, job.nodeId, job.forced);
         keepLockedAlternatives(pm->tree, tree);
@@ -80,7 +83,7 @@ RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl
         result.after = std::move(after);
     } catch (const Cancelled&) {
         result.cancelled = true;
-        result.error = QObject::tr("cancelled");
+        result.error = tr("cancelled");
     } catch (const std::exception& e) {
         result.error = QString::fromStdString(e.what());
     }

@@ -4,6 +4,7 @@
 #include "treeeditor/TreeDiff.h"
 
 #include "common/StateColors.h"
+#include "common/StateText.h"
 
 #include "method/Channel.h"
 #include "method/State.h"
@@ -348,7 +349,7 @@ void TreeCanvas::_drawNode(QPainter& p, const TreeNode& n, const TreeLayoutNode&
         p.drawText(QRectF(inner.left(), inner.top(), inner.width(), line), Qt::AlignRight | Qt::AlignVCenter,
                    tr("n %1").arg(n.sampleCount()));
         p.setFont(bold);
-        const QString label = QString::fromStdString(stateLabel(n.leafState()));
+        const QString label = stateLabelText(n.leafState());
         p.drawText(QRectF(inner.left(), inner.top() + line, inner.width(), 2 * line), Qt::AlignCenter,
                    QFontMetricsF(bold).elidedText(label, Qt::ElideRight, inner.width()));
     } else {

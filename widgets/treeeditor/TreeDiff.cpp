@@ -1,5 +1,7 @@
 #include "treeeditor/TreeDiff.h"
 
+#include "common/PhaseText.h"
+
 #include "method/Channel.h"
 
 #include <QCoreApplication>
@@ -11,7 +13,10 @@ namespace snapid::widgets {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("snapid::widgets::TreeDiff", text); }
+// The translation context of these free functions; lupdate reads it from the macro.
+struct TreeDiffText {
+    Q_DECLARE_TR_FUNCTIONS(snapid::widgets::TreeDiff)
+};
 
 QString percent(double v, int decimals) { return QString::number(100.0 * v, 'f', decimals) + QStringLiteral(" %"); }
 
@@ -20,7 +25,8 @@ QString nodeName(const TreeNode& n) {
 }
 
 QString nodeSplit(const TreeNode& n) {
-    return n.isLeaf() ? tr("leaf") : splitText(n.component, n.positiveStates, n.negativeStates);
+    return n.isLeaf() ? TreeDiffText::tr("leaf")
+                      : splitText(n.component, n.positiveStates, n.negativeStates);
 }
 
 } // namespace
@@ -44,19 +50,23 @@ std::vector<TreeNodeChange> diffModels(const Model& deployed, const Model& edite
     for (Phase phase : kAllPhases) {
         const PhaseModel* a = deployed.phase(phase);
         const PhaseModel* b = edited.phase(phase);
-        const QString key = QString::fromLatin1(phaseKey(phase).data(), static_cast<qsizetype>(phaseKey(phase).size()));
+        const QString key = phaseLabelText(phase);
         if (!a && !b) continue;
         if (!a) {
-            out.push_back({Kind::PhaseAdded, phase, -1, tr("%1: tree added").arg(key)});
+            out.push_back(
+                {Kind::PhaseAdded, phase, -1, TreeDiffText::tr("%1: tree added").arg(key)});
             continue;
         }
         if (!b) {
-            out.push_back({Kind::PhaseRemoved, phase, -1, tr("%1: tree removed").arg(key)});
+            out.push_back(
+                {Kind::PhaseRemoved, phase, -1, TreeDiffText::tr("%1: tree removed").arg(key)});
             continue;
         }
         if (std::abs(a->tSpanSeconds - b->tSpanSeconds) > 1e-12)
             out.push_back({Kind::TSpanChanged, phase, -1,
-                           tr("%1: t_span %2 s \u2192 %3 s").arg(key).arg(a->tSpanSeconds, 0, 'f', 2)
+                           TreeDiffText::tr("%1: t_span %2 s \u2192 %3 s")
+                               .arg(key)
+                               .arg(a->tSpanSeconds, 0, 'f', 2)
                                .arg(b->tSpanSeconds, 0, 'f', 2)});
         std::map<std::vector<int>, const TreeNode*> before;
         for (const auto& n : a->tree.nodes) before[n.states] = &n;
@@ -66,40 +76,52 @@ std::vector<TreeNodeChange> diffModels(const Model& deployed, const Model& edite
         for (const auto& n : b->tree.nodes) {
             const auto it = before.find(n.states);
             if (it == before.end()) {
-                out.push_back({Kind::NodeAdded, phase, n.id,
-                               tr("%1: added %2 (%3)").arg(key, nodeName(n), nodeSplit(n))});
+                out.push_back(
+                    {Kind::NodeAdded, phase, n.id,
+                     TreeDiffText::tr("%1: added %2 (%3)").arg(key, nodeName(n), nodeSplit(n))});
                 continue;
             }
             const TreeNode& o = *it->second;
-            const QString name = nodeName(n) + (o.id != n.id ? tr(" (was #%1)").arg(o.id) : QString());
+            const QString name =
+                nodeName(n) + (o.id != n.id ? TreeDiffText::tr(" (was #%1)").arg(o.id) : QString());
             if (n.isLeaf()) {
                 if (o.sampleCount() != n.sampleCount())
                     out.push_back({Kind::SamplesChanged, phase, n.id,
-                                   tr("%1 %2: n %3 \u2192 %4").arg(key, name).arg(o.sampleCount()).arg(n.sampleCount())});
+                                   TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
+                                       .arg(key, name)
+                                       .arg(o.sampleCount())
+                                       .arg(n.sampleCount())});
                 continue;
             }
             if (o.component != n.component || o.positiveStates != n.positiveStates)
                 out.push_back({Kind::SplitChanged, phase, n.id,
-                               tr("%1 %2: split %3 \u2192 %4").arg(key, name, nodeSplit(o), nodeSplit(n))});
+                               TreeDiffText::tr("%1 %2: split %3 \u2192 %4")
+                                   .arg(key, name, nodeSplit(o), nodeSplit(n))});
             if (std::abs(o.looAccuracy - n.looAccuracy) > 1e-9) {
                 // Enough decimals that the two numbers differ on screen.
                 int decimals = 1;
                 while (decimals < 6 && percent(o.looAccuracy, decimals) == percent(n.looAccuracy, decimals)) ++decimals;
                 out.push_back({Kind::AccuracyChanged, phase, n.id,
-                               tr("%1 %2: LOO eq. (1) %3 \u2192 %4")
-                                   .arg(key, name, percent(o.looAccuracy, decimals), percent(n.looAccuracy, decimals))});
+                               TreeDiffText::tr("%1 %2: LOO eq. (1) %3 \u2192 %4")
+                                   .arg(key, name, percent(o.looAccuracy, decimals),
+                                        percent(n.looAccuracy, decimals))});
             }
             if (o.sampleCount() != n.sampleCount())
                 out.push_back({Kind::SamplesChanged, phase, n.id,
-                               tr("%1 %2: n %3 \u2192 %4").arg(key, name).arg(o.sampleCount()).arg(n.sampleCount())});
+                               TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
+                                   .arg(key, name)
+                                   .arg(o.sampleCount())
+                                   .arg(n.sampleCount())});
             if (o.locked != n.locked)
                 out.push_back({Kind::LockChanged, phase, n.id,
-                               n.locked ? tr("%1 %2: locked").arg(key, name) : tr("%1 %2: unlocked").arg(key, name)});
+                               n.locked ? TreeDiffText::tr("%1 %2: locked").arg(key, name)
+                                        : TreeDiffText::tr("%1 %2: unlocked").arg(key, name)});
         }
         for (const auto& o : a->tree.nodes)
             if (!after.count(o.states))
-                out.push_back({Kind::NodeRemoved, phase, -1,
-                               tr("%1: removed %2 (%3)").arg(key, nodeName(o), nodeSplit(o))});
+                out.push_back(
+                    {Kind::NodeRemoved, phase, -1,
+                     TreeDiffText::tr("%1: removed %2 (%3)").arg(key, nodeName(o), nodeSplit(o))});
     }
     return out;
 }

@@ -7,6 +7,8 @@
 #include "treeeditor/TreeNodeInspector.h"
 
 #include "common/ViewExport.h"
+#include "common/PhaseText.h"
+#include "common/StateText.h"
 
 #include "method/ModelFormat.h"
 #include "method/State.h"
@@ -593,14 +595,14 @@ void TreeEditorWidget::_refreshPhaseBox() {
     const QSignalBlocker block(_phaseBox);
     _phaseBox->clear();
     if (!_hasModel) return;
-    for (const auto& pm : _model.phases) _phaseBox->addItem(phaseText(pm.phase), static_cast<int>(pm.phase));
+    for (const auto& pm : _model.phases) _phaseBox->addItem(phaseLabelText(pm.phase), static_cast<int>(pm.phase));
     _phaseBox->setCurrentIndex(_phaseBox->findData(static_cast<int>(_phase)));
 }
 
 void TreeEditorWidget::_refreshTree() {
     const PhaseModel* pm = _hasModel ? _model.phase(_phase) : nullptr;
     if (!pm) {
-        _canvas->clearTree(_hasModel ? tr("This model has no %1 tree.").arg(phaseText(_phase))
+        _canvas->clearTree(_hasModel ? tr("This model has no %1 tree.").arg(phaseLabelText(_phase))
                                      : tr("No model loaded. Train or open a model to see its trees."));
         return;
     }
@@ -610,7 +612,7 @@ void TreeEditorWidget::_refreshTree() {
             if (!n.isLeaf() && it->second.count(n.states)) folded.insert(n.id);
     _canvas->setFoldedNodes(folded);
     _canvas->setTree(pm->tree, tr("%1 tree \u00b7 t_span %2 s \u00b7 %3 nodes, %4 splits")
-                                   .arg(phaseText(_phase))
+                                   .arg(phaseLabelText(_phase))
                                    .arg(pm->tSpanSeconds, 0, 'f', 2)
                                    .arg(pm->tree.nodes.size())
                                    .arg(pm->tree.internalNodeCount()));
@@ -655,10 +657,10 @@ void TreeEditorWidget::_refreshStatus() {
         return;
     }
     if (_decision) {
-        QString d = tr("Trial: %1").arg(QString::fromStdString(stateLabel(_decision->state)));
+        QString d = tr("Trial: %1").arg(stateLabelText(_decision->state));
         if (_decision->uncertain)
             d += _decision->probed ? tr(" (assembly uncertain: probed %1, assembly said %2)")
-                                         .arg(_decision->chosenProbe ? phaseText(*_decision->chosenProbe) : QString())
+                                         .arg(_decision->chosenProbe ? phaseLabelText(*_decision->chosenProbe) : QString())
                                          .arg(_decision->assemblyState)
                                    : tr(" (assembly uncertain, no probing)");
         parts << d;
@@ -722,7 +724,7 @@ bool TreeEditorWidget::exportImage(const QString& path, QString* error) {
     if (suffix == QLatin1String("dot") || suffix == QLatin1String("gv")) return exportDot(path, error);
     return exportPicture(
         path, _canvas->contentSize(), [this](QPainter& p, const QSize&) { _canvas->paintContent(p); },
-        tr("SnapID %1 tree").arg(phaseText(_phase)), error);
+        tr("SnapID %1 tree").arg(phaseLabelText(_phase)), error);
 }
 
 void TreeEditorWidget::_exportWithDialog() {

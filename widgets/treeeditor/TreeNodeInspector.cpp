@@ -1,5 +1,8 @@
 #include "treeeditor/TreeNodeInspector.h"
 
+#include "common/PhaseText.h"
+#include "common/StateText.h"
+
 #include "treeeditor/AccuracyScale.h"
 #include "treeeditor/TreeDiff.h"
 
@@ -163,11 +166,11 @@ void TreeNodeInspector::_refresh() {
         return;
     }
     const TreeNode& n = *_node;
-    const QString phase = QString::fromLatin1(phaseKey(_phase).data(), static_cast<qsizetype>(phaseKey(_phase).size()));
+    const QString phase = phaseLabelText(_phase);
     if (n.isLeaf()) {
         _header->setText(tr("Leaf #%1 (%2)").arg(n.id).arg(phase));
         _details->setText(tr("State %1<br>%2 training trials reach it.")
-                              .arg(QString::fromStdString(stateLabel(n.leafState())).toHtmlEscaped())
+                              .arg(stateLabelText(n.leafState()).toHtmlEscaped())
                               .arg(n.sampleCount()));
     } else {
         _header->setText(tr("Node #%1 (%2): %3").arg(n.id).arg(phase, channelLabel(n.component)));

@@ -8,7 +8,7 @@ target_link_libraries(snapid_camera_test_video PUBLIC snapid_widget_camera Qt6::
 
 add_executable(tst_widget_camera tst_widget_camera.cpp)
 target_link_libraries(tst_widget_camera PRIVATE snapid_camera_test_video snapid_widget_camera
-                      snapid_widget_trialbrowser Qt6::Test)
+                      snapid_widget_trialbrowser snapid_test_support Qt6::Test)
 snapid_gui_test(tst_widget_camera)
 
 if(SNAPID_BUILD_BENCHMARKS)

@@ -3,6 +3,7 @@
 // shows the picture with its aspect kept; snapshots are stored as trials/<id>.jpg and shown by
 // the trial browser.
 #include "TestVideo.h"
+#include "TrialFixtures.h"
 
 #include "camera/CameraFrameDisplay.h"
 #include "camera/CameraSource.h"
@@ -303,14 +304,8 @@ private slots:
     void theTrialBrowserShowsTheSnapshot() {
         QTemporaryDir folder;
         snapid::widgets::writeTrialSnapshot(_pattern.frame(7), folder.path(), QStringLiteral("p001"));
-        snapid::Dataset dataset;
-        dataset.name = "camera test";
-        for (const char* id : {"p001", "p002"}) {
-            snapid::Trial trial;
-            trial.id = id;
-            trial.state = 1;
-            dataset.trials.push_back(trial);
-        }
+        snapid::Dataset dataset = snapid::testing::datasetOf(
+            "camera test", {snapid::testing::labelledTrial("p001"), snapid::testing::labelledTrial("p002")});
         snapid::widgets::TrialSelection selection;
         snapid::widgets::TrialBrowserWidget browser;
         browser.setSelection(&selection);

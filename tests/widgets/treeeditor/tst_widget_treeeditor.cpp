@@ -101,6 +101,19 @@ class TestTreeEditor : public QObject {
         return !w.isRetraining() && finished.last().at(0).toBool();
     }
 
+    // An edit that retrains off the GUI thread: started, then finished successfully.
+    bool retrainingEdit(TreeEditorWidget& w, QSignalSpy& finished, bool started) {
+        return started && waitForRetrain(w, finished);
+    }
+
+    // The editor on the trained model and its data, on screen at a size that shows every tree.
+    bool showWithModel(TreeEditorWidget& w) {
+        w.resize(1200, 700);
+        w.setModel(_model, &_data, _model.settings);
+        w.show();
+        return QTest::qWaitForWindowExposed(&w);
+    }
+
 private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
@@ -122,10 +135,7 @@ private slots:
 
     void layoutHasNoOverlapsAndChildrenBelowParents() {
         TreeEditorWidget w;
-        w.resize(1200, 700);
-        w.setModel(_model, &_data, _model.settings);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showWithModel(w));
         for (const auto& pm : _model.phases) {
             w.setCurrentPhase(pm.phase);
             checkLayout(*w.canvas(), pm.tree);
@@ -161,10 +171,7 @@ private slots:
 
     void clickingANodeSelectsItAndListsRankedCandidates() {
         TreeEditorWidget w;
-        w.resize(1200, 700);
-        w.setModel(_model, &_data, _model.settings);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showWithModel(w));
         const Tree& tree = _model.phase(Phase::Assembly)->tree;
         const TreeNode* target = tree.internalNodes().back(); // not the root, selected by default
         QVERIFY(target->id != 0);
@@ -194,10 +201,7 @@ private slots:
 
     void everyEditUndoesToTheExactModelAndRedoes() {
         TreeEditorWidget w;
-        w.resize(1200, 700);
-        w.setModel(_model, &_data, _model.settings);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showWithModel(w));
         QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
         QSignalSpy edited(&w, &TreeEditorWidget::modelEdited);
         const Tree& tree = _model.phase(Phase::Assembly)->tree;
@@ -260,10 +264,7 @@ private slots:
 
     void theInspectorsControlsDriveTheEdits() {
         TreeEditorWidget w;
-        w.resize(1200, 700);
-        w.setModel(_model, &_data, _model.settings);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showWithModel(w));
         QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
         const TreeNode& root = _model.phase(Phase::Assembly)->tree.root();
         QCOMPARE(w.selectedNode(), 0);
@@ -305,12 +306,10 @@ private slots:
                 if (n.states == states) return &n;
             return nullptr;
         };
-        QVERIFY(w.chooseCandidate(Phase::Assembly, node->id, 1));
-        QVERIFY(waitForRetrain(w, finished));
+        QVERIFY(retrainingEdit(w, finished, w.chooseCandidate(Phase::Assembly, node->id, 1)));
         QCOMPARE(find(w.model())->positiveStates, alternative.positiveStates);
         QVERIFY(w.setNodeLocked(Phase::Assembly, find(w.model())->id, true));
-        QVERIFY(w.retrainSubtree(Phase::Assembly, 0));
-        QVERIFY(waitForRetrain(w, finished));
+        QVERIFY(retrainingEdit(w, finished, w.retrainSubtree(Phase::Assembly, 0)));
         const TreeNode* kept = find(w.model());
         QVERIFY(kept);
         QVERIFY(kept->locked);
@@ -319,8 +318,7 @@ private slots:
         QVERIFY(kept->candidates.size() > 1); // its alternatives are still listed
         // Without the lock, retraining goes back to the best split.
         QVERIFY(w.setNodeLocked(Phase::Assembly, kept->id, false));
-        QVERIFY(w.retrainSubtree(Phase::Assembly, 0));
-        QVERIFY(waitForRetrain(w, finished));
+        QVERIFY(retrainingEdit(w, finished, w.retrainSubtree(Phase::Assembly, 0)));
         QCOMPARE(find(w.model())->component, node->component);
         QCOMPARE(find(w.model())->positiveStates, node->positiveStates);
     }
@@ -367,8 +365,7 @@ private slots:
         w.setDeployedModel(_model);
         QVERIFY(!w.isDirty());
         QVERIFY(w.deployedDiff().isEmpty());
-        QVERIFY(w.chooseCandidate(Phase::Assembly, 0, 1));
-        QVERIFY(waitForRetrain(w, finished));
+        QVERIFY(retrainingEdit(w, finished, w.chooseCandidate(Phase::Assembly, 0, 1)));
         QVERIFY(w.isDirty());
         QCOMPARE(dirty.count(), 1);
         QCOMPARE(dirty.last().at(0).toBool(), true);
@@ -409,10 +406,7 @@ private slots:
 
     void decisionPathIsHighlighted() {
         TreeEditorWidget w;
-        w.resize(1200, 700);
-        w.setModel(_model, &_data, _model.settings);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showWithModel(w));
         IdentifySettings settings;
         settings.accuracyThreshold = 0.9;
         const Trial& trial = _data.trials.front();

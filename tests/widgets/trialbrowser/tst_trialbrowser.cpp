@@ -1,5 +1,7 @@
 // The trial browser as a user drives it: rows of a dataset, sorting, filters, selection shared
 // with TrialSelection both ways, exclusion requested with the Delete key and shown greyed.
+#include "TrialFixtures.h"
+
 #include "common/StateColors.h"
 #include "common/TrialSelection.h"
 #include "trialbrowser/TrialBrowserWidget.h"
@@ -23,22 +25,13 @@ using snapid::widgets::TrialTableModel;
 
 namespace {
 
-snapid::Trial makeTrial(const std::string& id, double dx, double dtheta, std::optional<int> state) {
-    snapid::Trial t;
-    t.id = id;
-    t.offset = snapid::Offset{dx, dtheta};
-    t.state = state;
-    if (state) t.outcome = *state == 1 ? "success" : "failure";
-    return t;
-}
-
 snapid::Dataset smallDataset() {
-    snapid::Dataset d;
-    d.name = "browser test";
-    d.trials = {makeTrial("t01", 0.0, 0.0, 1),    makeTrial("t02", 1.5, 0.0, 2),  makeTrial("t03", -1.5, 0.0, 3),
-                makeTrial("t04", 1.5, -1.5, 7),   makeTrial("t05", -2.0, 2.0, 8), makeTrial("t10", 0.5, 0.5, 1),
-                makeTrial("x11", 0.25, -0.25, std::nullopt)};
-    return d;
+    using snapid::testing::labelledTrial;
+    return snapid::testing::datasetOf(
+        "browser test", {labelledTrial("t01", 0.0, 0.0, 1), labelledTrial("t02", 1.5, 0.0, 2),
+                         labelledTrial("t03", -1.5, 0.0, 3), labelledTrial("t04", 1.5, -1.5, 7),
+                         labelledTrial("t05", -2.0, 2.0, 8), labelledTrial("t10", 0.5, 0.5, 1),
+                         labelledTrial("x11", 0.25, -0.25, std::nullopt)});
 }
 
 QStringList columnTexts(const QTableView* view, int column) {

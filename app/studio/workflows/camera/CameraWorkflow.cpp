@@ -7,6 +7,7 @@
 #include "camera/CameraView.h"
 #include "trialbrowser/TrialBrowserWidget.h"
 
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QEvent>
 #include <QMenu>
@@ -20,6 +21,9 @@ using snapid::widgets::CameraSource;
 using snapid::widgets::CameraView;
 
 class CameraDock final : public QDockWidget {
+    // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::CameraDock)
+
 public:
     explicit CameraDock(QWidget* parent) : QDockWidget(parent) {
         setObjectName(QStringLiteral("camera"));

@@ -1,10 +1,13 @@
 #include "workflows/collection/CollectionCellCheckPage.h"
 
 #include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/StartPoseShift.h"
+#include "workflows/collection/TaughtStartArm.h"
 
 #include "CellSession.h"
 #include "MainWindow.h"
 
+#include "cell/SafeRobotArm.h"
 #include "cell/SafetyLimits.h"
 
 #include <QCheckBox>
@@ -13,6 +16,7 @@
 #include <QGroupBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPointer>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTime>
@@ -23,6 +27,8 @@ namespace snapid::studio {
 namespace {
 const QString kZeroJob = QStringLiteral("collection: zero sensor");
 const QString kJogJob = QStringLiteral("collection: jog");
+const QString kHomeJob = QStringLiteral("collection: go to the start pose");
+const QString kTeachJob = QStringLiteral("collection: teach the start pose");
 constexpr double kJogSpeed_mm_s = 5.0;
 constexpr double kJogForceStop_N = 20.0; // a jog never presses on the part
 } // namespace
@@ -30,7 +36,7 @@ constexpr double kJogForceStop_N = 20.0; // a jog never presses on the part
 CollectionCellCheckPage::CollectionCellCheckPage(CollectionWizard& wizard) : _wizard(wizard) {
     setObjectName(QStringLiteral("collectionCellCheckPage"));
     setTitle(tr("Cell check"));
-    setSubTitle(tr("Robot and sensor connected, the sensor zeroed, the start pose confirmed."));
+    setSubTitle(tr("Robot and sensor connected, the sensor zeroed, the start pose confirmed or taught."));
     setCommitPage(true);
     setButtonText(QWizard::CommitButton, tr("Start campaign"));
 
@@ -92,6 +98,19 @@ CollectionCellCheckPage::CollectionCellCheckPage(CollectionWizard& wizard) : _wi
     _poseConfirmed = new QCheckBox(tr("The part in the gripper is at the nominal start pose above the fixture"));
     _poseConfirmed->setObjectName(QStringLiteral("startPoseConfirmed"));
     jogGrid->addWidget(_poseConfirmed, 5, 0, 1, 4);
+    _startPose = new QLabel;
+    _startPose->setObjectName(QStringLiteral("taughtStartPose"));
+    _startPose->setWordWrap(true);
+    jogGrid->addWidget(_startPose, 6, 0, 1, 4);
+    _teach = new QPushButton(tr("Teach start pose"));
+    _teach->setObjectName(QStringLiteral("teachStartPose")); // its tool tip follows the state (refresh)
+    _resetPose = new QPushButton(tr("Reset to nominal"));
+    _resetPose->setObjectName(QStringLiteral("resetStartPose"));
+    _resetPose->setToolTip(tr("The trials start from the nominal start pose again"));
+    jogGrid->addWidget(_teach, 7, 0, 1, 2);
+    jogGrid->addWidget(_resetPose, 7, 2, 1, 2);
+    connect(_teach, &QPushButton::clicked, this, &CollectionCellCheckPage::teachStartPose);
+    connect(_resetPose, &QPushButton::clicked, this, &CollectionCellCheckPage::resetStartPose);
 
     _limits = new QTableWidget(0, 2);
     _limits->setObjectName(QStringLiteral("limitsTable"));
@@ -142,6 +161,13 @@ void CollectionCellCheckPage::refresh() {
     const bool idle = !session.isBusy() && robot && sensor;
     _zero->setEnabled(idle);
     for (QPushButton* b : _jogButtons) b->setEnabled(idle);
+    const StartPoseShift& shift = _wizard.startPoseShift();
+    _teach->setEnabled(idle && _fromStartPose);
+    _teach->setToolTip(_fromStartPose ? tr("The jogged pose becomes the start pose of this campaign's trials (kept in the project)")
+                                      : tr("Go to the start pose first, then jog"));
+    _resetPose->setEnabled(!session.isBusy() && !shift.isNominal());
+    _startPose->setText(tr("Start pose of the trials: %1").arg(shift.isNominal() ? tr("nominal") : tr("taught, %1").arg(startPoseShiftText(shift))) +
+                        (_teachError.isEmpty() ? QString() : QStringLiteral("\n") + tr("Not taught: %1").arg(_teachError)));
     _jogState->setText(tr("Jogged from the start pose: x %1 mm, y %2 mm, z %3 mm")
                            .arg(_jogX_mm, 0, 'f', 1)
                            .arg(_jogY_mm, 0, 'f', 1)
@@ -170,6 +196,7 @@ void CollectionCellCheckPage::jog(double dx_mm, double dy_mm, double dz_mm) {
         devices.arm.moveRelative(move, speed, stop);
     });
     if (!queued) return;
+    _teachError.clear();
     _jogX_mm += dx_mm;
     _jogY_mm += dy_mm;
     _jogZ_mm += dz_mm;
@@ -178,13 +205,64 @@ void CollectionCellCheckPage::jog(double dx_mm, double dy_mm, double dz_mm) {
 
 void CollectionCellCheckPage::goToStart() {
     CellSession& session = _wizard.mainWindow().cellSession();
-    const bool queued = session.runJob(kJogJob, [](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) {
+    const StartPoseShift shift = _wizard.startPoseShift(); // the taught start pose, when one is
+    const bool queued = session.runJob(kHomeJob, [shift](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) {
         snapid::cell::MotionSpeed speed;
         speed.speed_mm_s = kJogSpeed_mm_s * 2;
-        devices.arm.moveToStartPose({}, speed);
+        TaughtStartArm(devices.arm, shift).moveToStartPose({}, speed);
     });
     if (!queued) return;
     _jogX_mm = _jogY_mm = _jogZ_mm = 0.0;
+    _teachError.clear();
+    refresh();
+}
+
+void CollectionCellCheckPage::teachStartPose() {
+    QPointer<CollectionCellCheckPage> self(this);
+    const bool queued = _wizard.mainWindow().cellSession().runJob(
+        kTeachJob, [self](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) {
+            const snapid::cell::TaskPose tcp = devices.arm.tcpPose(); // the measured pose, not the commanded jogs
+            std::optional<snapid::cell::TaskPose> nominal;
+            if (const snapid::cell::SafetyEnvelope* envelope = snapid::cell::safetyEnvelopeOf(devices.arm))
+                nominal = envelope->nominalStart();
+            // Queued before the session's jobFinished: the pose is known when the job is reported done.
+            QMetaObject::invokeMethod(self, [self, tcp, nominal] { if (self) self->onPoseRead(tcp, nominal); },
+                                      Qt::QueuedConnection);
+        });
+    if (queued) _teachError.clear();
+    refresh();
+}
+
+void CollectionCellCheckPage::onPoseRead(const snapid::cell::TaskPose& tcp, const std::optional<snapid::cell::TaskPose>& nominalStart) {
+    if (!nominalStart) {
+        _teachError = tr("the arm has no safety envelope to teach against");
+        return;
+    }
+    const std::optional<StartPoseShift> shift = shiftOfPose(tcp, *nominalStart);
+    if (!shift) {
+        _teachError = tr("the tool is rotated from the nominal orientation; go to the start pose and jog in x, y and z only");
+        return;
+    }
+    std::vector<snapid::cell::PoseOffset> offsets;
+    if (_wizard.plan())
+        for (const auto& trial : _wizard.plan()->trials) offsets.push_back(trial.offset);
+    const snapid::cell::SafetyVerdict verdict = startPoseShiftVerdict(_wizard.mainWindow().cellSession().safetyLimits(), *shift, offsets);
+    if (!verdict.allowed) {
+        _teachError = tr("a trial's start pose would leave the safety envelope: %1").arg(QString::fromStdString(verdict.reason));
+        qCWarning(lcCollection).noquote() << tr("Collection: start pose not taught: %1").arg(_teachError);
+        return;
+    }
+    _wizard.setStartPoseShift(*shift);
+    _jogX_mm = _jogY_mm = _jogZ_mm = 0.0; // the arm is at the (new) start pose
+    qCInfo(lcCollection).noquote() << tr("Collection: start pose taught: %1").arg(startPoseShiftText(*shift));
+}
+
+void CollectionCellCheckPage::resetStartPose() {
+    if (_wizard.startPoseShift().isNominal()) return;
+    _wizard.setStartPoseShift({});
+    _fromStartPose = false; // the arm is not at the nominal start pose: go there before teaching again
+    _teachError.clear();
+    qCInfo(lcCollection).noquote() << tr("Collection: start pose reset to the nominal");
     refresh();
 }
 
@@ -193,8 +271,11 @@ void CollectionCellCheckPage::onJobFinished(const QString& name, bool stopped, c
         _zeroed = !stopped && error.isEmpty();
         _zeroState->setText(_zeroed ? tr("✔ zeroed at %1").arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")))
                                     : tr("✘ %1").arg(error.isEmpty() ? tr("stopped") : error));
-    } else if (name == kJogJob) {
+    } else if (name == kJogJob || name == kHomeJob) {
         _jogError = stopped || !error.isEmpty() ? (error.isEmpty() ? tr("stopped") : error) : QString();
+        if (name == kHomeJob) _fromStartPose = _jogError.isEmpty();
+    } else if (name == kTeachJob && (stopped || !error.isEmpty())) {
+        _teachError = error.isEmpty() ? tr("stopped") : error;
     }
     refresh();
 }

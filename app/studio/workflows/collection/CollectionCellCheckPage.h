@@ -1,9 +1,14 @@
-// Wizard page 2: the cell is ready: robot and sensor connected, the sensor zeroed, the nominal
-// start pose confirmed (jogged in small steps through the safety envelope), the limits shown.
+// Wizard page 2: the cell is ready: robot and sensor connected, the sensor zeroed, the start pose
+// confirmed or taught (jogged in small steps through the safety envelope from the start pose, then
+// "Teach start pose" makes the jogged pose the campaign's start pose), the limits shown.
 #pragma once
+
+#include "cell/TaskFrame.h"
 
 #include <QString>
 #include <QWizardPage>
+
+#include <optional>
 
 class QCheckBox;
 class QComboBox;
@@ -29,6 +34,11 @@ private:
     /// A small relative move on the worker (the session's safe arm); dz > 0 is down.
     void jog(double dx_mm, double dy_mm, double dz_mm);
     void goToStart();
+    /// Reads the arm's pose on the worker; the job's end makes it the taught start pose.
+    void teachStartPose();
+    void resetStartPose();
+    /// `nominalStart`: the safety envelope's (empty when the arm has none).
+    void onPoseRead(const snapid::cell::TaskPose& tcp, const std::optional<snapid::cell::TaskPose>& nominalStart);
     void onJobFinished(const QString& name, bool stopped, const QString& error);
     double jogStep_mm() const;
 
@@ -41,9 +51,14 @@ private:
     QComboBox* _step = nullptr;
     QList<QPushButton*> _jogButtons;
     QCheckBox* _poseConfirmed = nullptr;
+    QLabel* _startPose = nullptr;
+    QPushButton* _teach = nullptr;
+    QPushButton* _resetPose = nullptr;
+    bool _fromStartPose = false; ///< the arm went to the start pose here and only jogged since
     QTableWidget* _limits = nullptr;
     bool _zeroed = false;
-    QString _jogError; ///< why the last jog did not complete
+    QString _jogError;   ///< why the last jog did not complete
+    QString _teachError; ///< why the last teach was refused
     double _jogX_mm = 0.0, _jogY_mm = 0.0, _jogZ_mm = 0.0; ///< from the start pose, as commanded
 };
 

@@ -3,6 +3,7 @@
 #include "workflows/collection/CollectionPlanPage.h"
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
+#include "workflows/collection/TaughtStartArm.h"
 
 #include "CellSession.h"
 #include "MainWindow.h"
@@ -14,7 +15,6 @@
 #include "partviewer/PartViewerWidget.h"
 #endif
 
-#include <QBuffer>
 #include <QButtonGroup>
 #include <QCheckBox>
 #include <QGridLayout>
@@ -66,15 +66,6 @@ QString durationText(double seconds) {
     return QObject::tr("%1 h").arg(seconds / 3600.0, 0, 'f', 1);
 }
 
-std::string encodeJpeg(const QImage& image) {
-    if (image.isNull()) return {};
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!image.save(&buffer, "JPG", 90)) return {};
-    return bytes.toStdString();
-}
-
 } // namespace
 
 CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard) {
@@ -95,6 +86,8 @@ CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard)
     big.setPointSizeF(big.pointSizeF() * 1.3);
     big.setBold(true);
     _target->setFont(big);
+    _startPose = new QLabel;
+    _startPose->setObjectName(QStringLiteral("collectionStartPose"));
     _statusLabel = new QLabel;
     _statusLabel->setObjectName(QStringLiteral("collectionStatus"));
     _statusLabel->setWordWrap(true);
@@ -176,6 +169,7 @@ CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard)
     left->addWidget(_progress);
     left->addWidget(_eta);
     left->addWidget(_target);
+    left->addWidget(_startPose);
     left->addWidget(_statusLabel);
     auto* options = new QHBoxLayout;
     options->addWidget(_autoInsert);
@@ -256,6 +250,8 @@ void CollectionRunPage::initializePage() {
         return;
     }
     _autoReset->setVisible(isVirtualCell());
+    const StartPoseShift& shift = _wizard.startPoseShift();
+    _startPose->setText(tr("Start pose: %1").arg(shift.isNominal() ? tr("nominal") : tr("taught, %1").arg(startPoseShiftText(shift))));
     qCInfo(lcCollection).noquote() << (
         tr("Collection: campaign '%1' in %2").arg(_wizard.datasetName(), QString::fromStdString(_wizard.campaign()->folder().string())));
     setState(State::Idle);
@@ -391,6 +387,7 @@ void CollectionRunPage::runTrial(const snapid::cell::PlannedTrial& trial) {
     OperatorPartSupply* supply = &_wizard.partSupply();
     CellSession* cell = &session;
     const bool virtualCell = isVirtualCell();
+    const StartPoseShift shift = _wizard.startPoseShift();
     const bool queued = session.runJob(kTrialJob, [=](const snapid::cell::CellDevices& devices, const std::atomic<bool>& cancel) {
         supply->setJobCancelFlag(&cancel);
         struct ClearFlag {
@@ -398,12 +395,12 @@ void CollectionRunPage::runTrial(const snapid::cell::PlannedTrial& trial) {
             ~ClearFlag() { supply->setJobCancelFlag(nullptr); }
         } clear{supply};
         cell->setDisplayedOffset(trial.offset);
-        if (virtualCell) {
-            *holder = campaign->run(devices, trial, &cancel);
-        } else {
-            OutcomeConfirmedLater fixture(devices.fixture);
-            *holder = campaign->run({devices.arm, devices.sensor, fixture}, trial, &cancel);
-        }
+        // The trial's start pose: the taught one (when taught) displaced by the trial's offset.
+        TaughtStartArm taughtArm(devices.arm, shift);
+        snapid::cell::RobotArm& arm = shift.isNominal() ? devices.arm : taughtArm;
+        OutcomeConfirmedLater confirmedLater(devices.fixture);
+        snapid::cell::CellFixture& fixture = virtualCell ? devices.fixture : confirmedLater;
+        *holder = campaign->run({arm, devices.sensor, fixture}, trial, &cancel);
     });
     if (!queued) {
         _paused = true;
@@ -439,8 +436,9 @@ void CollectionRunPage::onJobFinished(const QString& name, bool stopped, const Q
         setState(State::Paused, tr("The trial was not recorded (%1). Press Resume to run it again.").arg(why));
         return;
     }
-    // The snapshot at the end of the insertion, while the part is still where the trial left it.
-    _snapshotJpeg = encodeJpeg(_wizard.mainWindow().trialSnapshot());
+    // The snapshot at the end of the insertion, while the part is still where the trial left it:
+    // grabbed now, encoded on the pool while the operator looks at the outcome.
+    _snapshotJpeg = _wizard.mainWindow().trialSnapshotJpeg();
     showOutcome();
 }
 
@@ -465,10 +463,14 @@ void CollectionRunPage::confirmOutcome() {
     const snapid::cell::RecordedTrial recorded = **_recorded;
     const bool seated = _success->isChecked();
     const std::string note = _note->text().trimmed().toStdString();
-    const std::string jpeg = std::move(_snapshotJpeg);
+    const QFuture<std::string> jpeg = _snapshotJpeg;
     const std::optional<bool> suggested = _suggested;
     setState(State::Busy, tr("Writing trial %1…").arg(QString::fromStdString(recorded.trial.id)));
-    runFileWork([campaign, recorded, seated, note, jpeg, suggested] { campaign->commit(recorded, seated, note, jpeg, suggested); },
+    // The commit waits for the encoding on the pool (never on the GUI thread); the page goes on
+    // only once trials/<id>.jpg and dataset.json are written.
+    runFileWork([campaign, recorded, seated, note, jpeg, suggested] {
+                    campaign->commit(recorded, seated, note, jpeg.isValid() ? jpeg.result() : std::string(), suggested);
+                },
                 [this, id = recorded.trial.id, seated] {
                     ++_trialsThisRun;
                     _recorded.reset();

@@ -11,6 +11,7 @@
 #include "workflows/collection/OperatorPartSupply.h"
 
 #include <QElapsedTimer>
+#include <QFuture>
 #include <QFutureWatcher>
 #include <QString>
 #include <QWizardPage>
@@ -95,7 +96,7 @@ private:
     std::optional<snapid::cell::PlannedTrial> _current;
     std::shared_ptr<std::optional<snapid::cell::RecordedTrial>> _recorded;
     std::optional<bool> _suggested;
-    std::string _snapshotJpeg;
+    QFuture<std::string> _snapshotJpeg; ///< the trial's snapshot, encoded off the GUI thread
 
     QElapsedTimer _runClock;      ///< since this run's first trial started
     int _trialsThisRun = 0;
@@ -107,6 +108,7 @@ private:
     QLabel* _eta = nullptr;
     QLabel* _statusLabel = nullptr;
     QLabel* _target = nullptr;
+    QLabel* _startPose = nullptr;
     QCheckBox* _autoInsert = nullptr;
     QCheckBox* _autoReset = nullptr;
     QPushButton* _start = nullptr;

@@ -27,6 +27,7 @@ CollectionWizard::CollectionWizard(MainWindow& window, OperatorPartSupply& suppl
     setPage(RunPageId, new CollectionRunPage(*this));
     setPage(SummaryPageId, new CollectionSummaryPage(*this));
     setStartId(PlanPageId);
+    if (const Project* project = window.project()) _startPoseShift = taughtStartPoseShift(*project);
     resize(960, 620);
 }
 
@@ -34,6 +35,10 @@ void CollectionWizard::resumeCampaign(std::shared_ptr<snapid::cell::GuidedCampai
     _campaign = std::move(campaign);
     _plan = _campaign->plan();
     _datasetName = datasetName;
+    // The campaign goes on from the start pose it started with (nominal when none was recorded).
+    const Project* project = _window.project();
+    _startPoseShift = project ? campaignStartPoseShift(*project, datasetName.toStdString()).value_or(StartPoseShift{})
+                              : StartPoseShift{};
     setStartId(RunPageId);
 }
 
@@ -54,7 +59,18 @@ bool CollectionWizard::startCampaign(QString* error) {
         if (error) *error = QString::fromStdString(e.what());
         return false;
     }
+    // A resume (from the Plan page or on reopening) runs the trials from the same start pose.
+    setCampaignStartPoseShift(*_window.project(), _datasetName.toStdString(), _startPoseShift);
+    _window.saveProject();
     return true;
+}
+
+void CollectionWizard::setStartPoseShift(const StartPoseShift& shift) {
+    _startPoseShift = shift;
+    if (Project* project = _window.project()) {
+        setTaughtStartPoseShift(*project, shift);
+        _window.saveProject();
+    }
 }
 
 void CollectionWizard::activateDataset() {

@@ -6,6 +6,8 @@
 #include "cell/Campaign.h"
 #include "cell/GuidedCampaign.h"
 
+#include "workflows/collection/StartPoseShift.h"
+
 #include <QLoggingCategory>
 #include <QString>
 #include <QWizard>
@@ -45,6 +47,13 @@ public:
     /// reason in `error`.
     bool startCampaign(QString* error);
 
+    /// The start pose the trials start from: the project's taught pose for a new campaign, the
+    /// campaign's own (as it started) for a resumed one.
+    const StartPoseShift& startPoseShift() const { return _startPoseShift; }
+    /// Teaches (or, nominal, resets) the start pose: kept as the project's taught pose (project.json)
+    /// and, once the campaign starts, as the campaign's.
+    void setStartPoseShift(const StartPoseShift& shift);
+
     /// Makes the campaign's dataset the project's active dataset and reloads it in the window.
     void activateDataset();
 
@@ -57,6 +66,7 @@ private:
     std::optional<snapid::cell::CampaignPlan> _plan;
     QString _datasetName;
     std::shared_ptr<snapid::cell::GuidedCampaign> _campaign;
+    StartPoseShift _startPoseShift;
 };
 
 } // namespace snapid::studio

@@ -10,9 +10,10 @@ namespace snapid::studio {
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("snapid::studio::RetrainReport", text);
-}
+// Free functions have no tr() of their own: this gives them one context that lupdate sees too.
+struct ReportText {
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::RetrainReport)
+};
 
 QString escaped(const std::string& text) {
     return QString::fromStdString(text).toHtmlEscaped();
@@ -23,9 +24,9 @@ QString confusionTable(const snapid::ConfusionMatrix& matrix, const QString& tit
     for (const auto& row : matrix.counts)
         for (int n : row) total += n;
     QString html = QStringLiteral("<h3>%1</h3>").arg(title.toHtmlEscaped());
-    if (total == 0) return html + QStringLiteral("<p>%1</p>").arg(tr("No labelled trials."));
+    if (total == 0) return html + QStringLiteral("<p>%1</p>").arg(ReportText::tr("No labelled trials."));
     html += QStringLiteral("<table border='1' cellspacing='0' cellpadding='3'><tr><th>%1</th>")
-                .arg(tr("true \\ identified"));
+                .arg(ReportText::tr("true \\ identified"));
     for (int s = 1; s <= snapid::kStateCount; ++s)
         html += QStringLiteral("<th style='background:%1'>%2</th>")
                     .arg(snapid::widgets::stateColor(s).lighter(150).name())
@@ -53,7 +54,7 @@ QString confusionTable(const snapid::ConfusionMatrix& matrix, const QString& tit
 } // namespace
 
 QString percentText(int numerator, int denominator) {
-    if (denominator == 0) return tr("n/a");
+    if (denominator == 0) return ReportText::tr("n/a");
     return QStringLiteral("%1 %").arg(100.0 * numerator / denominator, 0, 'f', 1);
 }
 
@@ -65,19 +66,19 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
                             bool hasDeployed) {
     const snapid::SuccessRates& r = check.report.rates;
     QString html = QStringLiteral("<h2>%1</h2>").arg(heading.title.toHtmlEscaped());
-    html += QStringLiteral("<p>%1 <b>%2</b></p>").arg(tr("Validated by"), escaped(check.method));
+    html += QStringLiteral("<p>%1 <b>%2</b></p>").arg(ReportText::tr("Validated by"), escaped(check.method));
     if (check.passed)
         html += QStringLiteral("<p style='color:#1a7f1a'><b>%1</b> (%2)</p>")
-                    .arg(tr("Passes the acceptance gate"), heading.gateSummary.toHtmlEscaped());
+                    .arg(ReportText::tr("Passes the acceptance gate"), heading.gateSummary.toHtmlEscaped());
     else {
         html += QStringLiteral("<p style='color:#b01010'><b>%1</b> (%2)</p><ul>")
-                    .arg(tr("Fails the acceptance gate"), heading.gateSummary.toHtmlEscaped());
+                    .arg(ReportText::tr("Fails the acceptance gate"), heading.gateSummary.toHtmlEscaped());
         for (const std::string& reason : check.reasons) html += QStringLiteral("<li>%1</li>").arg(escaped(reason));
         html += QStringLiteral("</ul>");
     }
 
-    html += QStringLiteral("<h3>%1</h3><table border='1' cellspacing='0' cellpadding='3'>").arg(tr("Success rates (Tables 2-4)"));
-    html += QStringLiteral("<tr><th></th><th>%1</th><th>%2</th></tr>").arg(tr("correct"), tr("rate"));
+    html += QStringLiteral("<h3>%1</h3><table border='1' cellspacing='0' cellpadding='3'>").arg(ReportText::tr("Success rates (Tables 2-4)"));
+    html += QStringLiteral("<tr><th></th><th>%1</th><th>%2</th></tr>").arg(ReportText::tr("correct"), ReportText::tr("rate"));
     const auto rateRow = [](const QString& name, int correct, int of) {
         return QStringLiteral("<tr><td>%1</td><td align='right'>%2 / %3</td><td align='right'>%4</td></tr>")
             .arg(name.toHtmlEscaped())
@@ -85,14 +86,14 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
             .arg(of)
             .arg(percentText(correct, of));
     };
-    html += rateRow(tr("Table 2: assembly only"), r.assemblyCorrect, r.trials);
-    html += rateRow(tr("Table 3: probing only"), r.probingOnlyCorrect, r.probingTrials);
-    html += rateRow(tr("Table 4: probing after an uncertain assembly"), r.combinedCorrect, r.trials);
+    html += rateRow(ReportText::tr("Table 2: assembly only"), r.assemblyCorrect, r.trials);
+    html += rateRow(ReportText::tr("Table 3: probing only"), r.probingOnlyCorrect, r.probingTrials);
+    html += rateRow(ReportText::tr("Table 4: probing after an uncertain assembly"), r.combinedCorrect, r.trials);
     html += QStringLiteral("</table><p>%1</p>")
-                .arg(tr("Probed %1, improved %2, deteriorated %3.").arg(r.probed).arg(r.improved).arg(r.deteriorated));
+                .arg(ReportText::tr("Probed %1, improved %2, deteriorated %3.").arg(r.probed).arg(r.improved).arg(r.deteriorated));
 
-    html += QStringLiteral("<h3>%1</h3>").arg(tr("Tree nodes, eq. (1) accuracy (Table 1)"));
-    if (check.nodeAccuracies.empty()) html += QStringLiteral("<p>%1</p>").arg(tr("No internal nodes."));
+    html += QStringLiteral("<h3>%1</h3>").arg(ReportText::tr("Tree nodes, eq. (1) accuracy (Table 1)"));
+    if (check.nodeAccuracies.empty()) html += QStringLiteral("<p>%1</p>").arg(ReportText::tr("No internal nodes."));
     else {
         html += QStringLiteral("<table border='1' cellspacing='0' cellpadding='3'>");
         for (const auto& [node, accuracy] : check.nodeAccuracies)
@@ -100,15 +101,15 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
         html += QStringLiteral("</table>");
     }
 
-    html += confusionTable(check.report.assemblyConfusion, tr("Confusion matrix: assembly only"));
-    html += confusionTable(check.report.combinedConfusion, tr("Confusion matrix: with probing"));
+    html += confusionTable(check.report.assemblyConfusion, ReportText::tr("Confusion matrix: assembly only"));
+    html += confusionTable(check.report.combinedConfusion, ReportText::tr("Confusion matrix: with probing"));
 
-    html += QStringLiteral("<h3>%1</h3>").arg(tr("Per state and offset (Table 5)"));
-    if (check.report.perOffset.empty()) html += QStringLiteral("<p>%1</p>").arg(tr("No labelled trials."));
+    html += QStringLiteral("<h3>%1</h3>").arg(ReportText::tr("Per state and offset (Table 5)"));
+    if (check.report.perOffset.empty()) html += QStringLiteral("<p>%1</p>").arg(ReportText::tr("No labelled trials."));
     else {
         html += QStringLiteral("<table border='1' cellspacing='0' cellpadding='3'><tr><th>%1</th><th>%2</th>"
                                "<th>%3</th><th>%4</th><th>%5</th><th>%6</th></tr>")
-                    .arg(tr("state"), tr("dx (mm)"), tr("dθz (°)"), tr("trials"), tr("assembly"), tr("with probing"));
+                    .arg(ReportText::tr("state"), ReportText::tr("dx (mm)"), ReportText::tr("dθz (°)"), ReportText::tr("trials"), ReportText::tr("assembly"), ReportText::tr("with probing"));
         for (const snapid::OffsetRow& row : check.report.perOffset)
             html += QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td><td align='right'>%4</td>"
                                    "<td align='right'>%5</td><td align='right'>%6</td></tr>")
@@ -121,9 +122,9 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
         html += QStringLiteral("</table>");
     }
 
-    html += QStringLiteral("<h3>%1</h3>").arg(tr("Changes against the deployed model"));
-    if (!hasDeployed) html += QStringLiteral("<p>%1</p>").arg(tr("No model is deployed yet."));
-    else if (diff.isEmpty()) html += QStringLiteral("<p>%1</p>").arg(tr("The trees are the same as the deployed model's."));
+    html += QStringLiteral("<h3>%1</h3>").arg(ReportText::tr("Changes against the deployed model"));
+    if (!hasDeployed) html += QStringLiteral("<p>%1</p>").arg(ReportText::tr("No model is deployed yet."));
+    else if (diff.isEmpty()) html += QStringLiteral("<p>%1</p>").arg(ReportText::tr("The trees are the same as the deployed model's."));
     else {
         html += QStringLiteral("<ul>");
         for (const QString& line : diff) html += QStringLiteral("<li>%1</li>").arg(line.toHtmlEscaped());

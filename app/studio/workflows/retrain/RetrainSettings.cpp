@@ -1,5 +1,7 @@
 #include "workflows/retrain/RetrainSettings.h"
 
+#include "method/ModelFormat.h"
+
 #include <functional>
 
 namespace snapid::studio {
@@ -10,7 +12,7 @@ namespace {
 
 // Reads one member of `object` into `target` when it is present and acceptable; otherwise the
 // default stays and the problem is named by its path, so a hand-edited project.json never stops
-// the Studio from opening.
+// the Studio from opening. (The training settings are read by the model file's reader instead.)
 class LenientReader {
 public:
     LenientReader(const json& object, std::string path, std::vector<std::string>* problems)
@@ -21,19 +23,6 @@ public:
         if (!v) return;
         if (v->is_number() && ok(v->get<double>())) target = v->get<double>();
         else problem(key, what);
-    }
-    void integer(const char* key, int& target, int atLeast) const {
-        const json* v = find(key);
-        if (!v) return;
-        if (v->is_number_integer() && v->get<long long>() >= atLeast && v->get<long long>() < 1000000)
-            target = v->get<int>();
-        else problem(key, "expected an integer >= " + std::to_string(atLeast));
-    }
-    void boolean(const char* key, bool& target) const {
-        const json* v = find(key);
-        if (!v) return;
-        if (v->is_boolean()) target = v->get<bool>();
-        else problem(key, "expected true or false");
     }
     void string(const char* key, std::string& target) const {
         const json* v = find(key);
@@ -62,8 +51,6 @@ private:
     std::vector<std::string>* _problems;
 };
 
-const auto positive = [](double v) { return v > 0.0; };
-const auto nonNegative = [](double v) { return v >= 0.0; };
 const auto unitInterval = [](double v) { return v >= 0.0 && v <= 1.0; };
 
 } // namespace
@@ -72,86 +59,45 @@ RetrainSettings defaultRetrainSettings() {
     return RetrainSettings{};
 }
 
-json trainingSettingsToJson(const TrainingSettings& s) {
-    return {{"t_span_s", s.tSpanSeconds},
-            {"probe_t_span_s", s.probeTSpanSeconds ? json(*s.probeTSpanSeconds) : json(nullptr)},
-            {"rate_hz", s.rateHz},
-            {"fpca",
-             {{"method", std::string(fpcaMethodKey(s.fpca.method))},
-              {"components", s.fpca.components},
-              {"basis_size", s.fpca.basisSize},
-              {"roughness_penalty", s.fpca.roughnessPenalty}}},
-            {"scope", std::string(fpcaScopeKey(s.scope))},
-            {"selection", std::string(selectionKey(s.selection))},
-            {"folds", s.folds},
-            {"seed", s.seed},
-            {"svm",
-             {{"C", s.svm.C},
-              {"gamma", s.svm.gamma},
-              {"grid_search", s.svm.gridSearch},
-              {"grid_C", s.svm.gridC},
-              {"grid_gamma", s.svm.gridGamma},
-              {"grid_folds", s.svm.gridFolds}}},
-            {"kept_candidates", s.keptCandidates}};
-}
+json trainingSettingsToJson(const TrainingSettings& s) { return snapid::trainingSettingsJson(s); }
 
 TrainingSettings trainingSettingsFromJson(const json& j, std::vector<std::string>* problems) {
-    TrainingSettings s;
-    LenientReader r(j, "training", problems);
-    r.number("t_span_s", s.tSpanSeconds, positive, "expected a number > 0");
-    if (const json* probe = r.find("probe_t_span_s"); probe && !probe->is_null()) {
-        double v = 0.0;
-        r.number("probe_t_span_s", v, positive, "expected a number > 0 or null");
-        if (v > 0.0) s.probeTSpanSeconds = v;
-    }
-    r.number("rate_hz", s.rateHz, positive, "expected a number > 0");
-
-    const LenientReader fpca = r.member("fpca");
-    std::string method(fpcaMethodKey(s.fpca.method));
-    fpca.string("method", method);
-    if (const auto m = fpcaMethodFromKey(method)) s.fpca.method = *m;
-    else fpca.problem("method", "unknown fPCA method \"" + method + "\" (expected bspline or discrete)");
-    fpca.integer("components", s.fpca.components, 1);
-    fpca.integer("basis_size", s.fpca.basisSize, 4);
-    fpca.number("roughness_penalty", s.fpca.roughnessPenalty, nonNegative, "expected a number >= 0");
-
-    std::string scope(fpcaScopeKey(s.scope));
-    r.string("scope", scope);
-    if (const auto sc = fpcaScopeFromKey(scope)) s.scope = *sc;
-    else r.problem("scope", "unknown fPCA scope \"" + scope + "\" (expected node or global)");
-    std::string selection(selectionKey(s.selection));
-    r.string("selection", selection);
-    if (const auto sel = selectionFromKey(selection)) s.selection = *sel;
-    else r.problem("selection", "unknown selection \"" + selection + "\" (expected kfold or loo)");
-    r.integer("folds", s.folds, 2);
-    if (const json* seed = r.find("seed")) {
-        if (seed->is_number_unsigned() || (seed->is_number_integer() && seed->get<long long>() >= 0))
-            s.seed = seed->get<uint64_t>();
-        else r.problem("seed", "expected an integer >= 0");
-    }
-
-    LenientReader svm = r.member("svm");
-    svm.number("C", s.svm.C, positive, "expected a number > 0");
-    svm.number("gamma", s.svm.gamma, positive, "expected a number > 0");
-    svm.boolean("grid_search", s.svm.gridSearch);
-    const auto readGrid = [&svm](const char* key, std::vector<double>& target) {
-        const json* v = svm.find(key);
-        if (!v) return;
-        std::vector<double> values;
-        bool ok = v->is_array() && !v->empty();
-        if (ok)
-            for (const json& x : *v) {
-                if (!x.is_number() || !(x.get<double>() > 0.0)) ok = false;
-                else values.push_back(x.get<double>());
-            }
-        if (ok) target = std::move(values);
-        else svm.problem(key, "expected a non-empty list of numbers > 0");
+    // One validation, the model file's: each key the project holds is laid over the defaults and
+    // kept only when the model reader accepts the result; a rejected key keeps its default and its
+    // message (without the "where: " prefix) becomes the problem.
+    const std::string where = "project settings";
+    const auto accepts = [&](const json& candidate, const std::string& key) {
+        try {
+            snapid::trainingSettingsFromJson(candidate, where, "training");
+            return true;
+        } catch (const std::exception& e) {
+            std::string message = e.what();
+            if (message.rfind(where + ": ", 0) == 0) message.erase(0, where.size() + 2);
+            if (problems) problems->push_back(message.empty() ? "training." + key + ": rejected" : message);
+            return false;
+        }
     };
-    readGrid("grid_C", s.svm.gridC);
-    readGrid("grid_gamma", s.svm.gridGamma);
-    svm.integer("grid_folds", s.svm.gridFolds, 2);
-    r.integer("kept_candidates", s.keptCandidates, 1);
-    return s;
+    json merged = snapid::trainingSettingsJson(TrainingSettings{});
+    if (!j.is_object()) {
+        if (problems && !j.is_null()) problems->push_back("training: expected an object");
+        return snapid::trainingSettingsFromJson(merged, where, "training");
+    }
+    for (const auto& [key, value] : j.items()) {
+        if (!merged.contains(key)) continue; // keys of a newer SnapID, or notes: left alone
+        if (merged[key].is_object() && value.is_object()) {
+            for (const auto& [member, memberValue] : value.items()) {
+                if (!merged[key].contains(member)) continue;
+                json candidate = merged;
+                candidate[key][member] = memberValue;
+                if (accepts(candidate, key + "." + member)) merged = std::move(candidate);
+            }
+            continue;
+        }
+        json candidate = merged;
+        candidate[key] = value;
+        if (accepts(candidate, key)) merged = std::move(candidate);
+    }
+    return snapid::trainingSettingsFromJson(merged, where, "training");
 }
 
 void storeRetrainSettings(json& projectSettings, const RetrainSettings& settings) {

@@ -29,10 +29,11 @@ struct RetrainSettings {
 /// The defaults of a new project: the core's, with the paper's t_span.
 RetrainSettings defaultRetrainSettings();
 
-/// The TrainingSettings as JSON (the keys of a model file's "settings" object).
+/// The TrainingSettings as JSON: snapid::trainingSettingsJson (a model file's "settings" object).
 nlohmann::json trainingSettingsToJson(const TrainingSettings& settings);
-/// Reads what trainingSettingsToJson wrote. Missing keys keep their defaults; a key of the wrong
-/// type or out of range is skipped and named in `problems` ("training.folds: expected an integer >= 2").
+/// Reads what trainingSettingsToJson wrote, leniently, with the model file's validation
+/// (snapid::trainingSettingsFromJson): missing keys keep their defaults; a key the model reader
+/// rejects is skipped and named in `problems` ("training.folds: expected an integer >= 2, got 1").
 TrainingSettings trainingSettingsFromJson(const nlohmann::json& json, std::vector<std::string>* problems = nullptr);
 
 /// Stores `settings` into the project's settings object (keys "training", "acceptance_gate",

@@ -20,6 +20,9 @@
 #endif
 
 #include <QDateTime>
+#include <QSet>
+#include <QSignalBlocker>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -48,20 +51,36 @@ const QString kInsertionJob = QStringLiteral("run: insertion");
 const QString kSimulateJob = QStringLiteral("run: simulate");
 const QString kExecuteJob = QStringLiteral("run: execute");
 
-/// The probability of the decision's path: the product of the Platt probabilities of the sides
-/// taken along the tree that decided (the chosen probing tree when probing decided).
-double pathProbability(const snapid::Decision& d) {
-    const snapid::PhasePath* path = &d.assembly;
-    if (d.probed && d.chosenProbe) {
-        if (*d.chosenProbe == snapid::Phase::ProbePx && d.probePx) path = &*d.probePx;
-        if (*d.chosenProbe == snapid::Phase::ProbeNx && d.probeNx) path = &*d.probeNx;
-    }
-    double p = 1.0;
-    for (const auto& v : path->visits) p *= v.probability;
-    return p;
+QString stateWords(int state) { return QString::fromStdString(snapid::stateDescription(state)); }
+
+/// The banner: "State 7: dx > 0, dθz < 0 — p 0.93", with how probing or uncertainty decided.
+QString decisionText(int state, double probability, bool probed, int assemblyState, bool uncertain) {
+    QString text = RunPanel::tr("State %1: %2 — p %3").arg(state).arg(stateWords(state)).arg(probability, 0, 'f', 2);
+    if (probed) text += RunPanel::tr(" (from probing; the assembly tree said %1)").arg(assemblyState);
+    else if (uncertain) text += RunPanel::tr(" (uncertain)");
+    return text;
 }
 
-QString stateWords(int state) { return QString::fromStdString(snapid::stateDescription(state)); }
+QString bannerStyle(int state) {
+    return state == snapid::kSuccessState ? QStringLiteral("background:#d8f0d8; font-weight:bold;")
+                                          : QStringLiteral("background:#f6e0c8; font-weight:bold;");
+}
+
+QStringList numbered(const QStringList& lines) {
+    QStringList out;
+    for (int i = 0; i < lines.size(); ++i) out << QStringLiteral("%1. %2").arg(i + 1).arg(lines[i]);
+    return out;
+}
+
+QStringList planDescriptions(const snapid::MotionPlan& plan) {
+    QStringList lines;
+    for (const auto& s : plan.steps) lines << QString::fromStdString(s.description);
+    return lines;
+}
+
+/// The list item's data: which run a row is.
+constexpr int kRunIdRole = Qt::UserRole;
+constexpr int kEarlierRole = Qt::UserRole + 1;
 
 /// The plan's tool path in the task frame from `start` (the pose at the decision).
 std::vector<snapid::cell::TaskPose> planPath(const snapid::cell::TaskPose& start, const snapid::MotionPlan& plan) {
@@ -112,7 +131,7 @@ RunPanel::RunPanel(MainWindow& window, QWidget* parent) : QWidget(parent), _wind
     _seed->setRange(1, 1000000);
     form->addRow(QStringLiteral("dx"), _dx);
     form->addRow(QStringLiteral("dθz"), _dtheta);
-    form->addRow(QStringLiteral("seed"), _seed);
+    form->addRow(tr("seed"), _seed);
     layout->addWidget(offsetBox);
 
     _run = new QPushButton(this);
@@ -158,6 +177,7 @@ RunPanel::RunPanel(MainWindow& window, QWidget* parent) : QWidget(parent), _wind
 
     _runsList = new QListWidget(this);
     _runsList->setObjectName(QStringLiteral("runsList"));
+    connect(_runsList, &QListWidget::currentRowChanged, this, &RunPanel::onRunSelected);
     layout->addWidget(_runsList, 1);
     _add = new QPushButton(this);
     _add->setObjectName(QStringLiteral("addToDatasetButton"));
@@ -175,10 +195,21 @@ RunPanel::RunPanel(MainWindow& window, QWidget* parent) : QWidget(parent), _wind
     connect(&cell, &CellSession::jobFinished, this, &RunPanel::onJobFinished);
     connect(&cell, &CellSession::busyChanged, this, &RunPanel::updateUi);
     connect(&cell, &CellSession::cellOpened, this, &RunPanel::updateUi);
+    _logWriter.setMaxThreadCount(1);
+    connect(&_earlierScan, &QFutureWatcher<LoggedRuns>::finished, this, [this] {
+        LoggedRuns found = _earlierScan.result();
+        if (!_window.project() || found.projectFolder != _window.project()->folder()) return; // another project's
+        for (const QString& error : found.errors) qCWarning(lcRun, "Run log skipped: %s", qPrintable(error));
+        _earlier = std::move(found.runs);
+        refreshRunsList();
+        emit earlierRunsLoaded();
+    });
     connect(&_window, &MainWindow::projectChanged, this, [this] {
         _runs.clear();
+        _earlier.clear();
         clearViews();
         refreshRunsList();
+        readEarlierRuns();
         updateUi();
     });
     // The model may be deployed at any time: the Run button's state follows it.
@@ -194,6 +225,8 @@ RunPanel::RunPanel(MainWindow& window, QWidget* parent) : QWidget(parent), _wind
 RunPanel::~RunPanel() {
     _replicaCancel = true;
     if (_replica) _replica->wait();
+    _logWriter.waitForDone(); // the last log lands on disk
+    _earlierScan.waitForFinished();
     QSettings settings;
     settings.beginGroup(QStringLiteral("workflows/run"));
     settings.setValue(QStringLiteral("dx_mm"), _dx->value());
@@ -239,7 +272,7 @@ void RunPanel::updateUi() {
     _hint->setText(blocker);
     _hint->setVisible(!blocker.isEmpty() && !_busyHere && !_window.cellSession().isBusy());
 
-    const RunRecord* run = currentRun();
+    const RunRecord* run = viewingOtherRun() ? nullptr : currentRun();
     const bool idle = !_busyHere && !_window.cellSession().isBusy();
     const bool planReady = run && run->plan && run->status == RunStatus::Identified;
     _simulate->setEnabled(idle && planReady);
@@ -276,12 +309,10 @@ bool RunPanel::runInsertion() {
     const auto seed = run.seed;
     const QString id = run.id;
     QPointer<RunPanel> self(this);
-    const bool started = cell.runJob(kInsertionJob, [self, id, model, settings, offset, seed](
+    const auto onStep = stepReporter();
+    const bool started = cell.runJob(kInsertionJob, [self, id, model, settings, offset, seed, onStep](
                                                         const snapid::cell::CellDevices& devices,
                                                         const std::atomic<bool>& cancel) {
-        const auto onStep = [self](const snapid::cell::RecoveryStep& step) {
-            if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
-        };
         const auto insertion = snapid::cell::identifyInsertion(devices, *model, offset, seed, settings, onStep, &cancel);
         const auto tcp = devices.arm.tcpPose();
         if (self)
@@ -297,6 +328,7 @@ bool RunPanel::runInsertion() {
     cell.setDisplayedOffset(offset);
     for (ViewDock* d : _window.docks()) d->liveTrialStarted();
     _runs.push_back(run);
+    followCurrentRun();
     clearViews();
     _banner->setText(tr("Inserting at dx %1 mm, dθz %2° …").arg(run.offset.dx_mm, 0, 'f', 2).arg(run.offset.dtheta_z_deg, 0, 'f', 2));
     log(_runs.back());
@@ -319,6 +351,7 @@ void RunPanel::onIdentified(const QString& runId, const snapid::cell::Identified
                             const snapid::cell::TaskPose& tcp) {
     RunRecord* run = findRun(runId);
     if (!run) return;
+    if (run == currentRun()) followCurrentRun(); // the live run's decision takes the views over
     run->insertion = insertion;
     run->decisionPose = tcp;
     run->status = RunStatus::Identified;
@@ -339,12 +372,8 @@ void RunPanel::onIdentified(const QString& runId, const snapid::cell::Identified
 
 void RunPanel::showDecision(const RunRecord& run) {
     const snapid::Decision& d = run.insertion->decision;
-    QString text = tr("State %1: %2 — p %3").arg(d.state).arg(stateWords(d.state)).arg(pathProbability(d), 0, 'f', 2);
-    if (d.probed) text += tr(" (from probing; the assembly tree said %1)").arg(d.assemblyState);
-    else if (d.uncertain) text += tr(" (uncertain)");
-    _banner->setText(text);
-    _banner->setStyleSheet(d.state == snapid::kSuccessState ? QStringLiteral("background:#d8f0d8; font-weight:bold;")
-                                                            : QStringLiteral("background:#f6e0c8; font-weight:bold;"));
+    _banner->setText(decisionText(d.state, decisionProbability(d), d.probed, d.assemblyState, d.uncertain));
+    _banner->setStyleSheet(bannerStyle(d.state));
 #ifdef SNAPID_HAVE_TREEEDITOR
     if (auto* tree = viewOf<snapid::widgets::TreeEditorWidget>(_window, "treeEditor")) tree->setDecision(d, _settings.identify);
 #endif
@@ -361,9 +390,7 @@ void RunPanel::showDecision(const RunRecord& run) {
 void RunPanel::showPlan(const RunRecord& run) {
     _plan->clear();
     if (!run.plan) return;
-    int i = 1;
-    for (const auto& s : run.plan->steps)
-        _plan->addItem(QStringLiteral("%1. %2").arg(i++).arg(QString::fromStdString(s.description)));
+    _plan->addItems(numbered(planDescriptions(*run.plan)));
 #ifdef SNAPID_HAVE_PARTVIEWER
     if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer"))
         viewer->setRecoveryPath(planPath(run.decisionPose, *run.plan));
@@ -390,12 +417,7 @@ void RunPanel::clearViews() {
 #endif
 }
 
-QString RunPanel::planText(const snapid::MotionPlan& plan) const {
-    QStringList lines;
-    int i = 1;
-    for (const auto& s : plan.steps) lines << QStringLiteral("%1. %2").arg(i++).arg(QString::fromStdString(s.description));
-    return lines.join(QLatin1Char('\n'));
-}
+QString RunPanel::planText(const snapid::MotionPlan& plan) const { return numbered(planDescriptions(plan)).join(QLatin1Char('\n')); }
 
 QString RunPanel::limitsText() const {
     QStringList lines;
@@ -410,27 +432,36 @@ bool RunPanel::simulate() {
     CellSession& cell = _window.cellSession();
     if (cell.kind() != CellSession::Kind::Virtual) return simulateOnReplica(*run);
     // The session's cell is the virtual cell: the plan runs on it, paced, and the views follow.
-    const auto plan = *run->plan;
-    const auto origin = run->insertion->origin;
-    const auto settings = _settings;
-    const QString id = run->id;
-    QPointer<RunPanel> self(this);
-    const bool started = cell.runJob(kSimulateJob, [self, id, plan, origin, settings](
-                                                       const snapid::cell::CellDevices& devices,
-                                                       const std::atomic<bool>& cancel) {
-        const auto onStep = [self](const snapid::cell::RecoveryStep& step) {
-            if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
-        };
-        const auto done = snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, onStep, &cancel);
-        if (self)
-            QMetaObject::invokeMethod(self, [self, id, done] { if (self) self->onPlanDone(id, true, true, done); },
-                                      Qt::QueuedConnection);
-    });
-    if (!started) return false;
-    _busyHere = true;
+    if (!startPlanJob(kSimulateJob, *run, true)) return false;
     _outcome->setText(tr("Simulating the plan on the virtual cell …"));
     updateUi();
     return true;
+}
+
+std::function<void(const snapid::cell::RecoveryStep&)> RunPanel::stepReporter() {
+    QPointer<RunPanel> self(this);
+    return [self](const snapid::cell::RecoveryStep& step) {
+        if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
+    };
+}
+
+bool RunPanel::startPlanJob(const QString& jobName, const RunRecord& run, bool simulation) {
+    const auto plan = *run.plan;
+    const auto origin = run.insertion->origin;
+    const auto settings = _settings;
+    const QString id = run.id;
+    QPointer<RunPanel> self(this);
+    const auto onStep = stepReporter();
+    const bool started = _window.cellSession().runJob(jobName, [self, id, plan, origin, settings, simulation, onStep](
+                                                                   const snapid::cell::CellDevices& devices,
+                                                                   const std::atomic<bool>& cancel) {
+        const auto done = snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, onStep, &cancel);
+        if (self)
+            QMetaObject::invokeMethod(self, [self, id, simulation, done] { if (self) self->onPlanDone(id, true, simulation, done); },
+                                      Qt::QueuedConnection);
+    });
+    if (started) _busyHere = true;
+    return started;
 }
 
 bool RunPanel::simulateOnReplica(RunRecord& run) {
@@ -545,27 +576,10 @@ bool RunPanel::execute() {
     // The state may have changed while the dialog was open.
     run = currentRun() ? &_runs.back() : nullptr;
     if (!run || !run->plan || run->status != RunStatus::Identified || _busyHere) return false;
-    const auto plan = *run->plan;
-    const auto origin = run->insertion->origin;
-    const auto settings = _settings;
-    const QString id = run->id;
-    QPointer<RunPanel> self(this);
-    const bool started = cell.runJob(kExecuteJob, [self, id, plan, origin, settings](
-                                                      const snapid::cell::CellDevices& devices,
-                                                      const std::atomic<bool>& cancel) {
-        const auto onStep = [self](const snapid::cell::RecoveryStep& step) {
-            if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
-        };
-        const auto done = snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, onStep, &cancel);
-        if (self)
-            QMetaObject::invokeMethod(self, [self, id, done] { if (self) self->onPlanDone(id, true, false, done); },
-                                      Qt::QueuedConnection);
-    });
-    if (!started) {
+    if (!startPlanJob(kExecuteJob, *run, false)) {
         _outcome->setText(tr("The cell is busy."));
         return false;
     }
-    _busyHere = true;
     _outcome->setText(tr("Executing the plan on %1 … (Esc stops)").arg(cell.robotName()));
     updateUi();
     return true;
@@ -651,24 +665,117 @@ bool RunPanel::addToDataset() {
 
 void RunPanel::log(RunRecord& run) {
     if (!_window.project()) return;
-    try {
-        writeRunLog(_window.project()->folder(), run);
-        emit runLogged(QString::fromStdString(runLogFile(_window.project()->folder(), run).string()));
-    } catch (const std::exception& e) {
-        qCWarning(lcRun, "Run %s: cannot write its log: %s", qPrintable(run.id), e.what());
-    }
+    // Written on the log writer's one thread, in order: the log holds the recorded phases, whose
+    // JSON takes longer than a frame to write.
+    const std::filesystem::path folder = _window.project()->folder();
+    _logWriter.start([this, folder, run] {
+        QString error;
+        try {
+            writeRunLog(folder, run);
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        const QString file = QString::fromStdString(runLogFile(folder, run).string());
+        // `this` outlives the writer (the destructor waits for it); the call is dropped if it goes.
+        QMetaObject::invokeMethod(this, [this, id = run.id, file, error] {
+            if (!error.isEmpty()) qCWarning(lcRun, "Run %s: cannot write its log: %s", qPrintable(id), qPrintable(error));
+            else emit runLogged(file);
+        }, Qt::QueuedConnection);
+    });
 }
 
 void RunPanel::refreshRunsList() {
+    // Rebuilt on every change of a run; the selected row stays selected.
+    const QListWidgetItem* selected = _runsList->currentItem();
+    const QString selectedId = selected ? selected->data(kRunIdRole).toString() : QString();
+    const QSignalBlocker block(_runsList);
     _runsList->clear();
+    QSet<QString> listed;
+    auto add = [this, &listed](const QString& id, const QString& line, bool earlier) {
+        auto* item = new QListWidgetItem(line, _runsList);
+        item->setData(kRunIdRole, id);
+        item->setData(kEarlierRole, earlier);
+        if (earlier) item->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
+        listed.insert(id);
+    };
+    auto describe = [](const QString& id, const QString& started, const snapid::cell::PoseOffset& offset,
+                       std::optional<int> state, const QString& status, const QString& outcome) {
+        const QDateTime time = QDateTime::fromString(started, Qt::ISODate).toLocalTime();
+        QString line = QStringLiteral("%1  %2  dx %3, dθz %4")
+                           .arg(id, time.isValid() ? time.toString(QStringLiteral("yyyy-MM-dd HH:mm")) : started)
+                           .arg(offset.dx_mm, 0, 'f', 2)
+                           .arg(offset.dtheta_z_deg, 0, 'f', 2);
+        if (state) line += tr("  state %1").arg(*state);
+        line += QStringLiteral("  %1").arg(status);
+        if (!outcome.isEmpty()) line += QStringLiteral(" (%1)").arg(outcome);
+        return line;
+    };
     for (auto it = _runs.rbegin(); it != _runs.rend(); ++it) {
-        QString line = QStringLiteral("%1  dx %2, dθz %3").arg(it->id).arg(it->offset.dx_mm, 0, 'f', 2).arg(it->offset.dtheta_z_deg, 0, 'f', 2);
-        if (it->insertion) line += tr("  state %1").arg(it->insertion->decision.state);
-        line += QStringLiteral("  %1").arg(runStatusKey(it->status));
-        if (!it->outcome().isEmpty()) line += QStringLiteral(" (%1)").arg(it->outcome());
+        QString line = describe(it->id, it->started, it->offset,
+                                it->insertion ? std::optional<int>(it->insertion->decision.state) : std::nullopt,
+                                runStatusKey(it->status), it->outcome());
         if (!it->addedAsTrial.isEmpty()) line += tr("  in dataset");
-        _runsList->addItem(line);
+        add(it->id, line, false);
     }
+    for (const LoggedRun& r : _earlier) {
+        if (listed.contains(r.id)) continue; // logged by this session
+        QString line = describe(r.id, r.started, r.offset, r.decision ? std::optional<int>(r.decision->state) : std::nullopt,
+                                r.status, r.outcome);
+        if (!r.datasetTrial.isEmpty()) line += tr("  in dataset");
+        add(r.id, line, true);
+    }
+    for (int row = 0; row < _runsList->count(); ++row)
+        if (!selectedId.isEmpty() && _runsList->item(row)->data(kRunIdRole).toString() == selectedId) _runsList->setCurrentRow(row);
+}
+
+void RunPanel::readEarlierRuns() {
+    if (!_window.project()) return;
+    const std::filesystem::path folder = _window.project()->folder();
+    _earlierScan.setFuture(QtConcurrent::run([folder] { return readRunLogs(folder); }));
+}
+
+void RunPanel::followCurrentRun() {
+    const QSignalBlocker block(_runsList);
+    _runsList->setCurrentItem(nullptr);
+}
+
+bool RunPanel::viewingOtherRun() const {
+    const QListWidgetItem* item = _runsList->currentItem();
+    if (!item) return false;
+    return item->data(kEarlierRole).toBool() || !currentRun() || item->data(kRunIdRole).toString() != currentRun()->id;
+}
+
+void RunPanel::onRunSelected() {
+    const QListWidgetItem* item = _runsList->currentItem();
+    if (!item) return;
+    const QString id = item->data(kRunIdRole).toString();
+    if (item->data(kEarlierRole).toBool()) {
+        for (const LoggedRun& r : _earlier)
+            if (r.id == id) showLoggedRun(r);
+    } else if (const RunRecord* run = findRun(id)) {
+        clearViews();
+        if (run->insertion) showDecision(*run);
+        showPlan(*run);
+        if (!run->outcome().isEmpty()) _outcome->setText(tr("Run %1: %2").arg(run->id, run->outcome()));
+    }
+    updateUi();
+}
+
+void RunPanel::showLoggedRun(const LoggedRun& run) {
+    clearViews();
+    if (run.decision) {
+        const LoggedRun::Decided& d = *run.decision;
+        _banner->setText(decisionText(d.state, d.probability, d.probed, d.assemblyState, d.uncertain));
+        _banner->setStyleSheet(bannerStyle(d.state));
+    } else {
+        _banner->setText(tr("Run %1: no decision (%2)").arg(run.id, run.status));
+    }
+    _plan->addItems(numbered(run.planSteps));
+    QString text = tr("Earlier run %1 (%2, model %3): %4")
+                       .arg(run.id, run.started, run.modelVersion.isEmpty() ? tr("none") : run.modelVersion,
+                            run.outcome.isEmpty() ? run.status : run.outcome);
+    if (!run.message.isEmpty()) text += QStringLiteral(" — %1").arg(run.message);
+    _outcome->setText(text);
 }
 
 RunRecord* RunPanel::findRun(const QString& id) {

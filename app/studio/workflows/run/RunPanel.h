@@ -1,7 +1,8 @@
 // The Run dock's content: an insertion at an offset on the session's cell, its decision (banner,
 // tree path, scatter point), the recovery plan (steps, 3-D path), Simulate on the virtual cell,
-// Execute on the cell after a confirmation, every run logged in the project (runs/*.json), and a
-// run added to the active dataset as a labelled trial.
+// Execute on the cell after a confirmation, every run logged in the project (runs/*.json, written
+// off the GUI thread), the project's earlier runs listed from those logs (newest first; selecting
+// one shows its decision and plan again), and a run added to the active dataset as a labelled trial.
 #pragma once
 
 #include "workflows/run/RunRecord.h"
@@ -9,12 +10,15 @@
 #include "cell/RecoveryExecution.h"
 #include "method/Model.h"
 
+#include <QFutureWatcher>
 #include <QPointer>
+#include <QThreadPool>
 #include <QTimer>
 #include <QWidget>
 
 #include <array>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -39,6 +43,9 @@ public:
 
     /// The runs of this session, oldest first; the last is the current one.
     const std::vector<RunRecord>& runs() const { return _runs; }
+    /// The project's runs of earlier sessions, read from runs/*.json when the project opened,
+    /// newest first (listed after this session's runs).
+    const std::vector<LoggedRun>& earlierRuns() const { return _earlier; }
     const RunRecord* currentRun() const { return _runs.empty() ? nullptr : &_runs.back(); }
     /// The decision banner's text ("State 7: dx > 0, dθz < 0 — p 0.93").
     QString bannerText() const;
@@ -64,8 +71,10 @@ signals:
     void runIdentified(const QString& runId);
     /// A simulation or execution ended (or the run stopped or failed).
     void runEnded(const QString& runId);
-    /// The current run's log was (re)written.
+    /// The current run's log was (re)written (on the log writer's thread; signalled on the GUI thread).
     void runLogged(const QString& file);
+    /// The project's earlier runs were read (earlierRuns()).
+    void earlierRunsLoaded();
 
 private:
     struct ReplayFrame {
@@ -80,6 +89,10 @@ private:
                       const snapid::cell::TaskPose& tcp);
     void onStep(const snapid::cell::RecoveryStep& step);
     void onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::PlanExecution& done);
+    /// Queues the run's plan on the session's cell (Simulate on the virtual cell, or Execute).
+    bool startPlanJob(const QString& jobName, const RunRecord& run, bool simulation);
+    /// Reports a job's identification and plan steps to onStep() on the GUI thread.
+    std::function<void(const snapid::cell::RecoveryStep&)> stepReporter();
     bool simulateOnReplica(RunRecord& run);
     void startReplay(std::vector<ReplayFrame> frames);
     void onReplayTick();
@@ -88,6 +101,14 @@ private:
     void clearViews();
     void log(RunRecord& run);
     void refreshRunsList();
+    void readEarlierRuns();
+    /// The list's selection: this session's run (its decision and plan again) or an earlier one.
+    void onRunSelected();
+    void showLoggedRun(const LoggedRun& run);
+    /// True while the list shows a run other than the current one (Simulate, Execute, Add wait).
+    bool viewingOtherRun() const;
+    /// Selects no row: the views show the current (live) run.
+    void followCurrentRun();
     RunRecord* findRun(const QString& id);
     QString planText(const snapid::MotionPlan& plan) const;
     QString limitsText() const;
@@ -95,6 +116,9 @@ private:
     MainWindow& _window;
     snapid::cell::RecoveryRunSettings _settings;
     std::vector<RunRecord> _runs;
+    std::vector<LoggedRun> _earlier;
+    QFutureWatcher<LoggedRuns> _earlierScan;
+    QThreadPool _logWriter; // one thread: a run's log writes stay in order
     std::shared_ptr<const snapid::Model> _runModel; // the model of the running insertion
     bool _busyHere = false;                         // one of our jobs (or the replica) is running
 

@@ -3,6 +3,8 @@
 #include "cell/StateRule.h"
 #include "method/AtomicFile.h"
 #include "method/Channel.h"
+#include "method/Error.h"
+#include "method/JsonFields.h"
 #include "method/State.h"
 
 #include <QDateTime>
@@ -140,6 +142,108 @@ QString nextRunId(const std::filesystem::path& projectFolder) {
     int highest = 0;
     for (const auto& id : loggedRunIds(projectFolder)) highest = std::max(highest, std::stoi(id.substr(1)));
     return QStringLiteral("r%1").arg(highest + 1, 4, 10, QLatin1Char('0'));
+}
+
+double decisionProbability(const snapid::Decision& d) {
+    const snapid::PhasePath* path = &d.assembly;
+    if (d.probed && d.chosenProbe) {
+        if (*d.chosenProbe == snapid::Phase::ProbePx && d.probePx) path = &*d.probePx;
+        if (*d.chosenProbe == snapid::Phase::ProbeNx && d.probeNx) path = &*d.probeNx;
+    }
+    double p = 1.0;
+    for (const auto& v : path->visits) p *= v.probability;
+    return p;
+}
+
+namespace {
+
+/// The product of the visits' probabilities of the path `key` of a logged decision (as
+/// decisionProbability does for a Decision).
+double loggedPathProbability(snapid::JsonFields& decision, const std::string& key) {
+    snapid::JsonFields path = decision.object(key);
+    const nlohmann::json& visits = path.value("visits");
+    if (!visits.is_array()) path.fail("visits", "must be an array");
+    double p = 1.0;
+    for (std::size_t i = 0; i < visits.size(); ++i) {
+        snapid::JsonFields visit(visits[i], decision.where(), path.fieldName("visits") + "[" + std::to_string(i) + "]");
+        p *= visit.number("probability");
+    }
+    return p;
+}
+
+QString text(snapid::JsonFields& fields, const std::string& key) { return QString::fromStdString(fields.text(key)); }
+
+} // namespace
+
+LoggedRun readRunLog(const std::filesystem::path& file) {
+    const nlohmann::json document = snapid::readJsonFile(file, "the run log");
+    snapid::JsonFields f(document, file.string());
+    if (f.text("format") != "snapid-run") f.fail("format", "must be \"snapid-run\"");
+    if (f.integer("version") != 1) f.fail("version", "must be 1");
+    LoggedRun run;
+    run.file = file;
+    run.id = text(f, "id");
+    run.started = text(f, "started");
+    run.cell = QString::fromStdString(f.text("cell", ""));
+    run.modelVersion = QString::fromStdString(f.text("model", ""));
+    snapid::JsonFields offset = f.object("offset");
+    run.offset.dx_mm = offset.number("dx_mm");
+    run.offset.dtheta_z_deg = offset.number("dtheta_z_deg");
+    run.status = text(f, "status");
+    run.outcome = QString::fromStdString(f.text("outcome", ""));
+    run.message = QString::fromStdString(f.text("message", ""));
+    run.datasetTrial = QString::fromStdString(f.text("dataset_trial", ""));
+    if (f.has("decision")) {
+        snapid::JsonFields d = f.object("decision");
+        LoggedRun::Decided decided;
+        decided.state = d.integer("state");
+        decided.assemblyState = d.integer("assembly_state");
+        decided.uncertain = d.boolean("uncertain");
+        decided.probed = d.boolean("probed");
+        const std::string chosen = d.text("chosen_probe", "");
+        decided.probability = loggedPathProbability(d, decided.probed && !chosen.empty() && d.has(chosen) ? chosen : "assembly");
+        run.decision = decided;
+    }
+    if (f.has("plan")) {
+        snapid::JsonFields plan = f.object("plan");
+        run.planState = plan.integer("state");
+        const nlohmann::json& steps = plan.value("steps");
+        if (!steps.is_array()) plan.fail("steps", "must be an array");
+        for (std::size_t i = 0; i < steps.size(); ++i) {
+            snapid::JsonFields step(steps[i], file.string(), plan.fieldName("steps") + "[" + std::to_string(i) + "]");
+            run.planSteps << QString::fromStdString(step.text("description"));
+        }
+    }
+    return run;
+}
+
+LoggedRuns readRunLogs(const std::filesystem::path& projectFolder) {
+    LoggedRuns out;
+    out.projectFolder = projectFolder;
+    const auto folder = projectFolder / "runs";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) return out;
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+        if (entry.path().extension() == ".json" && entry.is_regular_file(ec)) files.push_back(entry.path());
+    if (ec) out.errors << QStringLiteral("%1: %2").arg(QString::fromStdString(folder.string()), QString::fromStdString(ec.message()));
+    for (const auto& file : files) {
+        try {
+            out.runs.push_back(readRunLog(file));
+        } catch (const std::exception& e) {
+            // DataError names the file already; a file system error may not.
+            const QString what = QString::fromStdString(e.what());
+            const QString name = QString::fromStdString(file.string());
+            out.errors << (what.contains(name) ? what : QStringLiteral("%1: %2").arg(name, what));
+        }
+    }
+    // Newest first: by start time, then by file name (the start time and the id).
+    std::sort(out.runs.begin(), out.runs.end(), [](const LoggedRun& a, const LoggedRun& b) {
+        if (a.started != b.started) return a.started > b.started;
+        return a.file.filename() > b.file.filename();
+    });
+    std::sort(out.errors.begin(), out.errors.end());
+    return out;
 }
 
 std::optional<snapid::Trial> runAsTrial(const RunRecord& run, const std::string& trialId) {

@@ -8,6 +8,7 @@
 #include "method/RecoveryPlanner.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <filesystem>
 #include <optional>
@@ -52,6 +53,47 @@ void writeRunLog(const std::filesystem::path& projectFolder, const RunRecord& ru
 std::vector<std::string> loggedRunIds(const std::filesystem::path& projectFolder);
 /// The next free run id.
 QString nextRunId(const std::filesystem::path& projectFolder);
+
+/// A run as read back from its log: what the Run dock lists and shows of an earlier session's run.
+struct LoggedRun {
+    std::filesystem::path file;
+    QString id;
+    QString started;                 ///< ISO 8601 UTC
+    QString cell;
+    QString modelVersion;
+    snapid::cell::PoseOffset offset; ///< dx and dθz
+    QString status;                  ///< runStatusKey()
+    QString outcome;                 ///< RunRecord::outcome()
+    QString message;
+    struct Decided {
+        int state = 0;
+        int assemblyState = 0;
+        bool uncertain = false;
+        bool probed = false;
+        double probability = 1.0;    ///< of the path that decided (decisionProbability)
+    };
+    std::optional<Decided> decision;
+    std::optional<int> planState;
+    QStringList planSteps;           ///< the steps' descriptions, in order
+    QString datasetTrial;
+};
+
+/// Reads a run log (the fields LoggedRun holds; the rest is not looked at). Throws snapid::DataError
+/// naming the file and the field (a syntax error with its line and column).
+LoggedRun readRunLog(const std::filesystem::path& file);
+
+/// The project's run logs (runs/*.json), newest first; a file that cannot be read is left out and
+/// named in `errors` ("FILE: what").
+struct LoggedRuns {
+    std::filesystem::path projectFolder;
+    std::vector<LoggedRun> runs;
+    QStringList errors;
+};
+LoggedRuns readRunLogs(const std::filesystem::path& projectFolder);
+
+/// The probability of a decision's path: the product of the Platt probabilities of the sides
+/// taken along the tree that decided (the chosen probing tree when probing decided).
+double decisionProbability(const snapid::Decision& decision);
 
 /// The run's recorded insertion as a labelled trial: its phases, its offset and the state of the
 /// offset's sign rule (labelState): success when the first plan continued the insertion and the

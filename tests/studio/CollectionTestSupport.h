@@ -1,0 +1,94 @@
+// What the collection wizard's GUI suites share (tst_studio_collection, tst_studio_start_pose,
+// tst_studio_crash_resume): a window on a project with a fast virtual cell, the wizard opened from
+// its menu action, a three-trial plan, and small finders.
+#pragma once
+
+#include "CellSession.h"
+#include "MainWindow.h"
+#include "workflows/collection/CollectionWizard.h"
+
+#include "cell/VirtualCell.h"
+#include "cell/VirtualCellWorld.h"
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QTest>
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+
+namespace snapid::test {
+
+template <class T>
+T* child(QObject* parent, const char* name) {
+    return parent->findChild<T*>(QLatin1String(name));
+}
+
+/// Clicks an enabled button (the test fails where it stands otherwise).
+inline void click(QAbstractButton* button) {
+    QVERIFY2(button, "button not found");
+    QVERIFY2(button->isEnabled(), qPrintable(button->objectName() + QStringLiteral(" is disabled")));
+    QTest::mouseClick(button, Qt::LeftButton);
+}
+
+inline std::string readAll(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A window on `project` (as --project), its virtual cell as fast as it computes (the session's
+/// cell is paced to the wall clock otherwise); null when the project does not open.
+inline std::unique_ptr<snapid::studio::MainWindow> openCollectionWindow(const QString& project) {
+    snapid::studio::StudioOptions options;
+    options.projectFolder = project;
+    auto window = std::make_unique<snapid::studio::MainWindow>(options);
+    window->setInteractive(false);
+    window->cellSession().virtualCell().setPacing(snapid::cell::Pacing::Fast);
+    window->show();
+    if (!window->openProject(project)) return nullptr; // projectChanged follows, as on start-up
+    return window;
+}
+
+/// The wizard once it is open (from Cell ▸ Collect Data…, or a resume), null after `timeout_ms`.
+inline snapid::studio::CollectionWizard* findCollectionWizard(snapid::studio::MainWindow& window, int timeout_ms = 5000) {
+    snapid::studio::CollectionWizard* wizard = nullptr;
+    (void)QTest::qWaitFor([&] {
+        return (wizard = window.findChild<snapid::studio::CollectionWizard*>(QStringLiteral("collectionWizard"))) != nullptr;
+    }, timeout_ms);
+    return wizard;
+}
+
+/// Cell ▸ Collect Data…
+inline snapid::studio::CollectionWizard* openCollectionWizard(snapid::studio::MainWindow& window) {
+    QAction* action = window.findChild<QAction*>(QStringLiteral("collectDataAction"));
+    if (!action) return nullptr;
+    action->trigger();
+    return findCollectionWizard(window);
+}
+
+/// On the Plan page: dx in {-range, ..., +range} mm at 1 mm (dθz 0) in plan order, no probing.
+inline void setLinePlan(snapid::studio::CollectionWizard& wizard, const char* dataset, double range_mm, bool manualReset = false) {
+    child<QLineEdit>(&wizard, "collectionDatasetName")->setText(QLatin1String(dataset));
+    child<QDoubleSpinBox>(&wizard, "gridRangeX")->setValue(range_mm);
+    child<QDoubleSpinBox>(&wizard, "gridStepX")->setValue(1.0);
+    child<QDoubleSpinBox>(&wizard, "gridRangeTheta")->setValue(0.0);
+    child<QCheckBox>(&wizard, "collectionShuffle")->setChecked(false);
+    child<QCheckBox>(&wizard, "collectionProbing")->setChecked(false);
+    child<QCheckBox>(&wizard, "collectionAutoReset")->setChecked(!manualReset);
+}
+
+/// The virtual cell's TCP (task frame, mm).
+inline Eigen::Vector3d virtualTcp_mm(snapid::studio::MainWindow& window) {
+    return window.cellSession().virtualCell().inspect(
+        [](const snapid::cell::VirtualCellWorld& world) { return Eigen::Vector3d(world.tcpPose().position_mm); });
+}
+
+} // namespace snapid::test

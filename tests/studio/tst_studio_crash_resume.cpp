@@ -1,0 +1,191 @@
+// Resume after a real crash: a Studio process runs a wizard campaign and is killed with SIGKILL
+// mid-campaign (no destructor, no close event, no flush); reopening the project in another Studio
+// offers the resume, and the campaign completes with nothing lost or doubled.
+//
+// The Studio that crashes is this test binary run again in a child QProcess, with
+// SNAPID_CRASH_CHILD_PROJECT naming the project: it opens the project, starts the campaign through
+// the wizard and confirms every outcome until it is killed (runCampaignUntilKilled below).
+#include "CollectionTestSupport.h"
+#include "GuiTestBase.h"
+
+#include "CellSession.h"
+#include "MainWindow.h"
+#include "workflows/collection/CollectionRunPage.h"
+#include "workflows/collection/CollectionWizard.h"
+
+#include "cell/VirtualCell.h"
+#include "method/Dataset.h"
+#include "project/Project.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+using snapid::studio::CollectionRunPage;
+using snapid::studio::CollectionWizard;
+using snapid::studio::MainWindow;
+using State = snapid::studio::CollectionRunPage::State;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kChildProjectVariable = "SNAPID_CRASH_CHILD_PROJECT";
+constexpr const char* kChildSettingsVariable = "SNAPID_CRASH_CHILD_SETTINGS";
+constexpr const char* kDatasetName = "crash";
+constexpr int kPlannedTrials = 5;   // dx -2, -1, 0, 1, 2 mm
+constexpr int kTrialsBeforeKill = 2;
+
+using snapid::test::child;
+using snapid::test::readAll;
+
+/// The trial ids dataset.json lists now (the commit point of every trial), without loading samples.
+std::vector<std::string> committedIds(const fs::path& dataset) {
+    std::ifstream in(dataset / "dataset.json");
+    if (!in) return {};
+    const nlohmann::json document = nlohmann::json::parse(in, nullptr, false);
+    std::vector<std::string> ids;
+    if (document.is_discarded() || !document.contains("trials")) return ids;
+    for (const auto& trial : document.at("trials")) ids.push_back(trial.at("id").get<std::string>());
+    return ids;
+}
+
+/// Confirms every suggested outcome as soon as it is asked for.
+void confirmEveryOutcome(CollectionWizard& wizard, CollectionRunPage& run) {
+    QObject::connect(&run, &CollectionRunPage::stateChanged, &wizard, [&wizard](State state) {
+        if (state != State::WaitingForOutcome) return;
+        QTimer::singleShot(0, &wizard, [&wizard] {
+            if (auto* confirm = child<QPushButton>(&wizard, "collectionConfirm"); confirm && confirm->isEnabled()) confirm->click();
+        });
+    });
+}
+
+/// The child: a Studio that runs the campaign through the wizard until the parent kills it.
+int runCampaignUntilKilled(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, qEnvironmentVariable(kChildSettingsVariable));
+    QCoreApplication::setOrganizationName(QStringLiteral("SnapIDTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_studio_crash_resume_child"));
+    const QString project = qEnvironmentVariable(kChildProjectVariable);
+    auto window = snapid::test::openCollectionWindow(project);
+    CollectionWizard* wizard = window ? snapid::test::openCollectionWizard(*window) : nullptr;
+    if (!wizard) {
+        qCritical("crash child: cannot open the project %s or its wizard", qPrintable(project));
+        return 2;
+    }
+    snapid::test::setLinePlan(*wizard, kDatasetName, 2.0);
+    wizard->next();
+    child<QPushButton>(wizard, "zeroSensorButton")->click();
+    if (!QTest::qWaitFor([&] { return child<QLabel>(wizard, "checkZero")->text().contains(QStringLiteral("zeroed")); }, 10000)) {
+        qCritical("crash child: the sensor was not zeroed");
+        return 2;
+    }
+    child<QCheckBox>(wizard, "startPoseConfirmed")->setChecked(true);
+    if (!QTest::qWaitFor([&] { return wizard->button(QWizard::CommitButton)->isEnabled(); }, 5000)) {
+        qCritical("crash child: the cell check is not complete");
+        return 2;
+    }
+    auto* run = child<CollectionRunPage>(wizard, "collectionRunPage");
+    confirmEveryOutcome(*wizard, *run);
+    wizard->next();
+    return app.exec(); // until SIGKILL; a campaign that ends first leaves nothing to resume (the parent fails)
+}
+
+} // namespace
+
+class TestStudioCrashResume : public snapid::test::GuiTestBase {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        setUpIsolatedSettings(QStringLiteral("tst_studio_crash_resume"));
+        QVERIFY(_dir.isValid());
+    }
+
+    void killedStudioProcessIsOfferedForResumeAndCompletes() {
+        const QString folder = _dir.filePath(QStringLiteral("project"));
+        snapid::project::Project::create(folder.toStdString(), "crash");
+        const fs::path dataset = fs::path(folder.toStdString()) / "datasets" / kDatasetName;
+
+        QProcess studio;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert(QLatin1String(kChildProjectVariable), folder);
+        environment.insert(QLatin1String(kChildSettingsVariable), _dir.filePath(QStringLiteral("child-settings")));
+        studio.setProcessEnvironment(environment);
+        studio.setProcessChannelMode(QProcess::ForwardedChannels);
+        studio.start(QCoreApplication::applicationFilePath(), {});
+        QVERIFY2(studio.waitForStarted(10000), qPrintable(studio.errorString()));
+
+        // Killed as soon as k trials are committed: mid-campaign, most likely inside a trial.
+        QTRY_VERIFY_WITH_TIMEOUT(committedIds(dataset).size() >= std::size_t(kTrialsBeforeKill) ||
+                                     studio.state() == QProcess::NotRunning, 15000);
+        QCOMPARE(studio.state(), QProcess::Running);
+        studio.kill(); // SIGKILL
+        QVERIFY(studio.waitForFinished(5000));
+        QCOMPARE(studio.exitStatus(), QProcess::CrashExit);
+
+        // What the killed Studio left: every committed trial, byte for byte.
+        const snapid::Dataset before = snapid::loadDataset(dataset);
+        const std::size_t recorded = before.trials.size();
+        QVERIFY(recorded >= std::size_t(kTrialsBeforeKill));
+        QVERIFY(recorded < std::size_t(kPlannedTrials));
+        std::map<std::string, std::string> assemblyCsv;
+        for (const auto& t : before.trials) assemblyCsv[t.id] = readAll(dataset / "trials" / (t.id + "_assembly.csv"));
+
+        // Reopening the project offers the campaign; Yes opens the wizard at the Run page.
+        dialogs().setAnswer(QMessageBox::Yes);
+        auto window = snapid::test::openCollectionWindow(folder);
+        QVERIFY(window);
+        QVERIFY(dialogs().waitForDialog(10000));
+        const QString offer = dialogs().seen().first().text;
+        QVERIFY2(offer.contains(QStringLiteral("%1 of %2").arg(recorded).arg(kPlannedTrials)), qPrintable(offer));
+        CollectionWizard* wizard = snapid::test::findCollectionWizard(*window);
+        QVERIFY(wizard);
+        QCOMPARE(wizard->currentId(), int(CollectionWizard::RunPageId));
+        auto* run = child<CollectionRunPage>(wizard, "collectionRunPage");
+        for (std::size_t k = recorded; k < std::size_t(kPlannedTrials); ++k) {
+            QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
+            child<QPushButton>(wizard, "collectionConfirm")->click();
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::Finished, 10000);
+
+        // Nothing lost (the killed Studio's trials unchanged), nothing doubled (each id once).
+        const snapid::Dataset after = snapid::loadDataset(dataset);
+        QCOMPARE(after.trials.size(), std::size_t(kPlannedTrials));
+        std::set<std::string> ids;
+        for (const auto& t : after.trials) {
+            ids.insert(t.id);
+            QVERIFY2(fs::exists(dataset / snapid::trialSnapshotFile(t.id)), t.id.c_str());
+        }
+        QCOMPARE(ids, (std::set<std::string>{"t0001", "t0002", "t0003", "t0004", "t0005"}));
+        for (const auto& [id, csv] : assemblyCsv) QCOMPARE(readAll(dataset / "trials" / (id + "_assembly.csv")), csv);
+        wizard->close();
+    }
+
+private:
+    QTemporaryDir _dir;
+};
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsSet(kChildProjectVariable)) return runCampaignUntilKilled(argc, argv);
+    QApplication app(argc, argv);
+    TestStudioCrashResume test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_studio_crash_resume.moc"

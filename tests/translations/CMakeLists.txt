@@ -1,0 +1,20 @@
+# Translations: the shipped .ts files are complete (lupdate finds nothing new, nothing unfinished,
+# placeholders kept), and the Studio shows them.
+find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Fails while snapid_widgets_ja.ts is missing or behind widgets/ too: both catalogues must be complete.
+add_test(NAME translations_complete
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.py
+                 --lupdate $<TARGET_FILE:Qt6::lupdate>
+                 ${PROJECT_SOURCE_DIR}/translations/snapid_studio_ja.ts ${PROJECT_SOURCE_DIR}/app/studio
+                 ${PROJECT_SOURCE_DIR}/translations/snapid_widgets_ja.ts ${PROJECT_SOURCE_DIR}/widgets)
+
+if(TARGET snapid_studio_test_base)
+  add_executable(tst_studio_translations tst_studio_translations.cpp)
+  target_link_libraries(tst_studio_translations PRIVATE snapid_studio_test_base)
+  snapid_gui_test(tst_studio_translations)
+  # A Japanese desktop: "system" must follow it (the settings choose otherwise in some tests).
+  set_tests_properties(tst_studio_translations PROPERTIES
+    ENVIRONMENT_MODIFICATION "LANG=set:ja_JP.UTF-8;LC_ALL=unset:;LC_MESSAGES=unset:;LANGUAGE=set:ja")
+endif()

@@ -1,0 +1,2017 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ja" sourcelanguage="en">
+<context>
+    <name>QObject</name>
+    <message>
+        <source>dx %1 mm, dθz %2°</source>
+        <translation>dx %1 mm、dθz %2°</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 分</translation>
+    </message>
+    <message>
+        <source>%1 h</source>
+        <translation>%1 時間</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>実行</translation>
+    </message>
+    <message>
+        <source>Run Insertion…</source>
+        <translation>挿入を実行…</translation>
+    </message>
+    <message>
+        <source>Show the Run dock: insert at an offset, see the decision and the recovery plan</source>
+        <translation>実行ドックを表示：オフセットを指定して挿入し、判定結果と回復動作計画を確認します</translation>
+    </message>
+    <message>
+        <source>nominal</source>
+        <translation>公称位置</translation>
+    </message>
+    <message>
+        <source>x %1 mm, y %2 mm, z %3 mm from the nominal</source>
+        <translation>公称位置から x %1 mm、y %2 mm、z %3 mm</translation>
+    </message>
+</context>
+<context>
+    <name>SetTrialsExcludedCommand</name>
+    <message>
+        <source>Exclude %1</source>
+        <translation>%1 を除外</translation>
+    </message>
+    <message>
+        <source>Include %1</source>
+        <translation>%1 を含める</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n trials</source>
+        <translation>
+            <numerusform>%n 件の試行</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CameraDock</name>
+    <message>
+        <source>Camera</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <source>Shows the camera: a device, a stream or a video file</source>
+        <translation>カメラを表示：デバイス、ストリーム、または動画ファイル</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CellSession</name>
+    <message>
+        <source>virtual UR3</source>
+        <translation>仮想 UR3</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>待機中</translation>
+    </message>
+    <message>
+        <source>stopping</source>
+        <translation>停止中</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>移動中</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>未接続</translation>
+    </message>
+    <message>
+        <source>normal</source>
+        <translation>正常</translation>
+    </message>
+    <message>
+        <source>stopped: %1</source>
+        <translation>停止：%1</translation>
+    </message>
+    <message>
+        <source>stopped by the user</source>
+        <translation>ユーザーによる停止</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CollectionCellCheckPage</name>
+    <message>
+        <source>Cell check</source>
+        <translation>セルの確認</translation>
+    </message>
+    <message>
+        <source>Start campaign</source>
+        <translation>キャンペーンを開始</translation>
+    </message>
+    <message>
+        <source>Zero the sensor</source>
+        <translation>センサのゼロ点調整</translation>
+    </message>
+    <message>
+        <source>not zeroed</source>
+        <translation>ゼロ点未調整</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>ロボット</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>センサ</translation>
+    </message>
+    <message>
+        <source>Zero</source>
+        <translation>ゼロ点</translation>
+    </message>
+    <message>
+        <source>Start pose</source>
+        <translation>開始姿勢</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>ステップ</translation>
+    </message>
+    <message>
+        <source>−x</source>
+        <translation>−x</translation>
+    </message>
+    <message>
+        <source>+x</source>
+        <translation>+x</translation>
+    </message>
+    <message>
+        <source>+y</source>
+        <translation>+y</translation>
+    </message>
+    <message>
+        <source>−y</source>
+        <translation>−y</translation>
+    </message>
+    <message>
+        <source>Up (−z)</source>
+        <translation>上へ (−z)</translation>
+    </message>
+    <message>
+        <source>Down (+z)</source>
+        <translation>下へ (+z)</translation>
+    </message>
+    <message>
+        <source>Go to the start pose</source>
+        <translation>開始姿勢へ移動</translation>
+    </message>
+    <message>
+        <source>The part in the gripper is at the nominal start pose above the fixture</source>
+        <translation>グリッパの部品が治具上方の公称開始姿勢にあります</translation>
+    </message>
+    <message>
+        <source>Limit in force</source>
+        <translation>有効な制限</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>値</translation>
+    </message>
+    <message>
+        <source>✔ %1 connected</source>
+        <translation>✔ %1 接続済み</translation>
+    </message>
+    <message>
+        <source>✘ not connected</source>
+        <translation>✘ 未接続</translation>
+    </message>
+    <message>
+        <source>✔ connected</source>
+        <translation>✔ 接続済み</translation>
+    </message>
+    <message>
+        <source>Jogged from the start pose: x %1 mm, y %2 mm, z %3 mm</source>
+        <translation>開始姿勢からジョグ移動：x %1 mm、y %2 mm、z %3 mm</translation>
+    </message>
+    <message>
+        <source>The last jog did not complete: %1</source>
+        <translation>直前のジョグ移動が完了しませんでした：%1</translation>
+    </message>
+    <message>
+        <source>zeroing…</source>
+        <translation>ゼロ点調整中…</translation>
+    </message>
+    <message>
+        <source>✔ zeroed at %1</source>
+        <translation>✔ %1 にゼロ点調整済み</translation>
+    </message>
+    <message>
+        <source>✘ %1</source>
+        <translation>✘ %1</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Robot and sensor connected, the sensor zeroed, the start pose confirmed or taught.</source>
+        <translation>ロボットと力覚センサが接続され、センサのゼロ点調整が済み、開始姿勢が確認またはティーチングされていること。</translation>
+    </message>
+    <message>
+        <source>Teach start pose</source>
+        <translation>開始姿勢をティーチング</translation>
+    </message>
+    <message>
+        <source>The jogged pose becomes the start pose of this campaign&apos;s trials (kept in the project)</source>
+        <translation>ジョグ移動した姿勢をこのキャンペーンの試行の開始姿勢にします（プロジェクトに保存）</translation>
+    </message>
+    <message>
+        <source>Reset to nominal</source>
+        <translation>公称値に戻す</translation>
+    </message>
+    <message>
+        <source>The trials start from the nominal start pose again</source>
+        <translation>試行を再び公称の開始姿勢から始めます</translation>
+    </message>
+    <message>
+        <source>Go to the start pose first, then jog</source>
+        <translation>先に開始姿勢へ移動してからジョグ移動してください</translation>
+    </message>
+    <message>
+        <source>Start pose of the trials: %1</source>
+        <translation>試行の開始姿勢：%1</translation>
+    </message>
+    <message>
+        <source>nominal</source>
+        <translation>公称位置</translation>
+    </message>
+    <message>
+        <source>taught, %1</source>
+        <translation>ティーチング済み、%1</translation>
+    </message>
+    <message>
+        <source>Not taught: %1</source>
+        <translation>ティーチングされていません：%1</translation>
+    </message>
+    <message>
+        <source>the tool is rotated from the nominal orientation; go to the start pose and jog in x, y and z only</source>
+        <translation>ツールが公称の向きから回転しています：開始姿勢へ移動し、x・y・z 方向のみにジョグ移動してください</translation>
+    </message>
+    <message>
+        <source>a trial&apos;s start pose would leave the safety envelope: %1</source>
+        <translation>試行の開始姿勢が安全エンベロープの外に出ます：%1</translation>
+    </message>
+    <message>
+        <source>Collection: start pose not taught: %1</source>
+        <translation>データ収集：開始姿勢はティーチングされませんでした：%1</translation>
+    </message>
+    <message>
+        <source>Collection: start pose taught: %1</source>
+        <translation>データ収集：開始姿勢をティーチングしました：%1</translation>
+    </message>
+    <message>
+        <source>Collection: start pose reset to the nominal</source>
+        <translation>データ収集：開始姿勢を公称値に戻しました</translation>
+    </message>
+    <message>
+        <source>the arm has no safety envelope to teach against</source>
+        <translation>アームには、ティーチングの基準となる安全エンベロープがありません</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CollectionPlanPage</name>
+    <message>
+        <source>Plan</source>
+        <translation>計画</translation>
+    </message>
+    <message>
+        <source>The start-pose offsets to visit, how often and in which order.</source>
+        <translation>巡回する開始姿勢のオフセット、その回数と順序。</translation>
+    </message>
+    <message>
+        <source>The dataset folder in the project (datasets/NAME) the campaign writes</source>
+        <translation>キャンペーンが書き込むプロジェクト内のデータセットフォルダ (datasets/NAME)</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>格子</translation>
+    </message>
+    <message>
+        <source>Random offsets</source>
+        <translation>ランダムなオフセット</translation>
+    </message>
+    <message>
+        <source>CSV file of offsets</source>
+        <translation>オフセットの CSV ファイル</translation>
+    </message>
+    <message>
+        <source>Suggest more (from the model)</source>
+        <translation>追加を提案（モデルから）</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>dx range ±</source>
+        <translation>dx の範囲 ±</translation>
+    </message>
+    <message>
+        <source>dx step</source>
+        <translation>dx の刻み</translation>
+    </message>
+    <message>
+        <source>dθz range ±</source>
+        <translation>dθz の範囲 ±</translation>
+    </message>
+    <message>
+        <source>dθz step</source>
+        <translation>dθz の刻み</translation>
+    </message>
+    <message>
+        <source>Offsets</source>
+        <translation>オフセット</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>シード</translation>
+    </message>
+    <message>
+        <source>offsets.csv (columns dx_mm, dtheta_z_deg)</source>
+        <translation>offsets.csv（列 dx_mm, dtheta_z_deg）</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>参照…</translation>
+    </message>
+    <message>
+        <source>Suggest</source>
+        <translation>提案</translation>
+    </message>
+    <message>
+        <source>Shuffle the order</source>
+        <translation>順序をシャッフル</translation>
+    </message>
+    <message>
+        <source>Seeds the order and every trial&apos;s own randomness</source>
+        <translation>順序と各試行の乱数のシード</translation>
+    </message>
+    <message>
+        <source>Probing (±x moves after the assembly stop)</source>
+        <translation>探り動作（嵌合停止後の ±x 移動）</translation>
+    </message>
+    <message>
+        <source>Dataset</source>
+        <translation>データセット</translation>
+    </message>
+    <message>
+        <source>Offsets from</source>
+        <translation>オフセットの指定方法</translation>
+    </message>
+    <message>
+        <source>Repeats</source>
+        <translation>繰り返し回数</translation>
+    </message>
+    <message>
+        <source>Order seed</source>
+        <translation>順序のシード</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n offset(s) where the model is least sure.</source>
+        <translation>
+            <numerusform>モデルの確信度が最も低いオフセット %n 件。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Offsets where the active model is least sure of the active dataset.</source>
+        <translation>有効なモデルが有効なデータセットに対して最も確信の低いオフセット。</translation>
+    </message>
+    <message>
+        <source>Needs a model and a dataset in the project.</source>
+        <translation>プロジェクトにモデルとデータセットが必要です。</translation>
+    </message>
+    <message>
+        <source>Choose a CSV file of offsets.</source>
+        <translation>オフセットの CSV ファイルを選んでください。</translation>
+    </message>
+    <message>
+        <source>Press Suggest to compute the offsets.</source>
+        <translation>「提案」を押すとオフセットを計算します。</translation>
+    </message>
+    <message>
+        <source>%1 offsets × %2 = &lt;b&gt;%3 trials&lt;/b&gt;, about %4 min (%5 s per trial, without the operator&apos;s time)</source>
+        <translation>%1 オフセット × %2 = &lt;b&gt;%3 試行&lt;/b&gt;、約 %4 分（1 試行 %5 秒、オペレータの作業時間を除く）</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV ファイル (*.csv);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>計算中…</translation>
+    </message>
+    <message>
+        <source>Open or create a project first: the campaign is written into its datasets folder.</source>
+        <translation>先にプロジェクトを開くか作成してください：キャンペーンはそのデータセットフォルダに書き込まれます。</translation>
+    </message>
+    <message>
+        <source>The project already has a dataset &apos;%1&apos;: choose another name.</source>
+        <translation>プロジェクトには既にデータセット「%1」があります：別の名前を選んでください。</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CollectionRunPage</name>
+    <message>
+        <source>Run</source>
+        <translation>実行</translation>
+    </message>
+    <message>
+        <source>Each trial: the move to its offset start pose, the insertion, the automatic stop, then your confirmation of the outcome.</source>
+        <translation>各試行：オフセットした開始姿勢への移動、挿入、自動停止、そして結果の確認をオペレータが行います。</translation>
+    </message>
+    <message>
+        <source>Start each insertion automatically</source>
+        <translation>各挿入を自動で開始</translation>
+    </message>
+    <message>
+        <source>Reset the part automatically (virtual cell)</source>
+        <translation>部品を自動でリセット（仮想セル）</translation>
+    </message>
+    <message>
+        <source>Insert</source>
+        <translation>挿入</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>オペレータ</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>完了</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>いいえ</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>Success: seated</source>
+        <translation>成功：嵌合した</translation>
+    </message>
+    <message>
+        <source>Failure: not seated</source>
+        <translation>失敗：嵌合していない</translation>
+    </message>
+    <message>
+        <source>Note (optional), stored with the trial</source>
+        <translation>メモ（任意）、試行と一緒に保存されます</translation>
+    </message>
+    <message>
+        <source>Confirm &amp;&amp; next</source>
+        <translation>確定して次へ</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>一時停止</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>スキップ</translation>
+    </message>
+    <message>
+        <source>Leave this trial out (a resume does not offer it again)</source>
+        <translation>この試行を除外します（再開時にも再び提示されません）</translation>
+    </message>
+    <message>
+        <source>Redo last</source>
+        <translation>直前をやり直す</translation>
+    </message>
+    <message>
+        <source>Remove the last recorded trial and run it again under its id</source>
+        <translation>最後に記録した試行を削除し、同じ ID で再実行します</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>中止</translation>
+    </message>
+    <message>
+        <source>Stop the campaign; what is recorded is kept and it can be resumed</source>
+        <translation>キャンペーンを停止します：記録済みのデータは保持され、再開できます</translation>
+    </message>
+    <message>
+        <source>Collection: %1</source>
+        <translation>データ収集：%1</translation>
+    </message>
+    <message>
+        <source>Could not write the campaign: %1</source>
+        <translation>キャンペーンを書き込めませんでした：%1</translation>
+    </message>
+    <message>
+        <source>Cannot start the campaign: %1</source>
+        <translation>キャンペーンを開始できません：%1</translation>
+    </message>
+    <message>
+        <source>Collection: campaign &apos;%1&apos; in %2</source>
+        <translation>データ収集：キャンペーン「%1」（%2）</translation>
+    </message>
+    <message>
+        <source>Pull the assembled part apart and put a new male part in the gripper, then press Done.</source>
+        <translation>嵌合した部品を引き離し、新しいオス部品をグリッパに取り付けてから「完了」を押してください。</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>再開</translation>
+    </message>
+    <message>
+        <source>%1 of %2 recorded · %3 skipped · %4 to go</source>
+        <translation>%2 件中 %1 件記録 · %3 件スキップ · 残り %4 件</translation>
+    </message>
+    <message>
+        <source>About %1 left (%2 per trial so far)</source>
+        <translation>残り約 %1（これまで 1 試行あたり %2）</translation>
+    </message>
+    <message>
+        <source>About %1 left (estimated)</source>
+        <translation>残り約 %1（推定）</translation>
+    </message>
+    <message>
+        <source>Trial %1: %2</source>
+        <translation>試行 %1：%2</translation>
+    </message>
+    <message>
+        <source>Every trial is recorded or skipped. Press Next for the summary.</source>
+        <translation>すべての試行が記録またはスキップされました。「次へ」を押すと概要を表示します。</translation>
+    </message>
+    <message>
+        <source>Collection: campaign &apos;%1&apos; complete</source>
+        <translation>データ収集：キャンペーン「%1」完了</translation>
+    </message>
+    <message>
+        <source>Paused. Press Resume to continue with trial %1.</source>
+        <translation>一時停止中。「再開」を押すと試行 %1 から続行します。</translation>
+    </message>
+    <message>
+        <source>Reset the part before trial %1.</source>
+        <translation>試行 %1 の前に部品をリセットしてください。</translation>
+    </message>
+    <message>
+        <source>Press Insert to run trial %1.</source>
+        <translation>「挿入」を押すと試行 %1 を実行します。</translation>
+    </message>
+    <message>
+        <source>The cell is busy or not connected; press Resume to try again.</source>
+        <translation>セルが使用中か未接続です。「再開」を押して再試行してください。</translation>
+    </message>
+    <message>
+        <source>Trial %1: moving to the offset start pose and inserting…</source>
+        <translation>試行 %1：オフセットした開始姿勢へ移動して挿入中…</translation>
+    </message>
+    <message>
+        <source>Aborted. The recorded trials are kept; the campaign can be resumed later.</source>
+        <translation>中止しました。記録済みの試行は保持され、キャンペーンは後で再開できます。</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Collection: trial %1 not recorded: %2</source>
+        <translation>データ収集：試行 %1 は記録されませんでした：%2</translation>
+    </message>
+    <message>
+        <source>The trial was not recorded (%1). Press Resume to run it again.</source>
+        <translation>試行は記録されませんでした（%1）。「再開」を押すと再実行します。</translation>
+    </message>
+    <message>
+        <source>Trial %1 stopped. Confirm the outcome.</source>
+        <translation>試行 %1 が停止しました。結果を確認してください。</translation>
+    </message>
+    <message>
+        <source>Suggested: &lt;b&gt;%1&lt;/b&gt; (%2)</source>
+        <translation>推定：&lt;b&gt;%1&lt;/b&gt;（%2）</translation>
+    </message>
+    <message>
+        <source>success</source>
+        <translation>成功</translation>
+    </message>
+    <message>
+        <source>failure</source>
+        <translation>失敗</translation>
+    </message>
+    <message>
+        <source>No suggestion: %1</source>
+        <translation>推定なし：%1</translation>
+    </message>
+    <message>
+        <source>Writing trial %1…</source>
+        <translation>試行 %1 を書き込み中…</translation>
+    </message>
+    <message>
+        <source>Collection: trial %1 recorded (%2)</source>
+        <translation>データ収集：試行 %1 を記録しました（%2）</translation>
+    </message>
+    <message>
+        <source>Skipping trial %1…</source>
+        <translation>試行 %1 をスキップ中…</translation>
+    </message>
+    <message>
+        <source>Collection: trial %1 skipped</source>
+        <translation>データ収集：試行 %1 をスキップしました</translation>
+    </message>
+    <message>
+        <source>Removing trial %1 to run it again…</source>
+        <translation>再実行のため試行 %1 を削除中…</translation>
+    </message>
+    <message>
+        <source>Collection: trial %1 removed, to be run again</source>
+        <translation>データ収集：試行 %1 を削除しました（再実行予定）</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>はい</translation>
+    </message>
+    <message>
+        <source>Start pose: %1</source>
+        <translation>開始姿勢：%1</translation>
+    </message>
+    <message>
+        <source>nominal</source>
+        <translation>公称位置</translation>
+    </message>
+    <message>
+        <source>taught, %1</source>
+        <translation>ティーチング済み、%1</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CollectionSummaryPage</name>
+    <message>
+        <source>Summary</source>
+        <translation>概要</translation>
+    </message>
+    <message>
+        <source>What the campaign recorded and where on the dx–dθz plane.</source>
+        <translation>キャンペーンが記録した内容と、dx–dθz 平面上の位置。</translation>
+    </message>
+    <message>
+        <source>Make it the project&apos;s active dataset</source>
+        <translation>プロジェクトの有効なデータセットにする</translation>
+    </message>
+    <message>
+        <source>Train…</source>
+        <translation>学習…</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: %2 recorded, %3 skipped, %4 not run, of %5 planned.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;：計画 %5 件のうち %2 件記録、%3 件スキップ、%4 件未実行。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>unlabelled</source>
+        <translation>ラベルなし</translation>
+    </message>
+    <message>
+        <source>state 1 (success)</source>
+        <translation>状態 1（成功）</translation>
+    </message>
+    <message>
+        <source>state %1</source>
+        <translation>状態 %1</translation>
+    </message>
+    <message>
+        <source>Retrain &amp; deploy on the project&apos;s dataset</source>
+        <translation>プロジェクトのデータセットで再学習してデプロイ</translation>
+    </message>
+    <message>
+        <source>The retrain workflow is not installed</source>
+        <translation>再学習ワークフローがインストールされていません</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CollectionWizard</name>
+    <message>
+        <source>Collect Data</source>
+        <translation>データ収集</translation>
+    </message>
+    <message>
+        <source>no plan or no project</source>
+        <translation>計画またはプロジェクトがありません</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CollectionWorkflow</name>
+    <message>
+        <source>Collect &amp;Data…</source>
+        <translation>データ収集(&amp;D)…</translation>
+    </message>
+    <message>
+        <source>Run a guided offset-pattern data-collection campaign on the cell</source>
+        <translation>セル上でオフセットパターンによるガイド付きデータ収集キャンペーンを実行します</translation>
+    </message>
+    <message>
+        <source>Resume the campaign?</source>
+        <translation>キャンペーンを再開しますか？</translation>
+    </message>
+    <message>
+        <source>The campaign &apos;%1&apos; stopped with %2 of %3 trials recorded (%4 to run).</source>
+        <translation>キャンペーン「%1」は %3 試行中 %2 試行を記録した時点で停止しました（残り %4 試行）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Resume it now? (%n more unfinished campaign(s) in this project.)</source>
+        <translation>
+            <numerusform>今すぐ再開しますか？（このプロジェクトには未完了のキャンペーンがほかに %n 件あります。）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Resume it now? Nothing recorded is lost either way.</source>
+        <translation>今すぐ再開しますか？どちらを選んでも記録済みのデータは失われません。</translation>
+    </message>
+    <message>
+        <source>Part supply</source>
+        <translation>部品の供給</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>完了</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>はい</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>いいえ</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::FtPlotDock</name>
+    <message>
+        <source>live F/T plot</source>
+        <translation>ライブ力覚プロット</translation>
+    </message>
+    <message>
+        <source>F/T plot</source>
+        <translation>力覚プロット</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::LanguageMenu</name>
+    <message>
+        <source>Language</source>
+        <translation>言語</translation>
+    </message>
+    <message>
+        <source>SnapID Studio keeps its current language.</source>
+        <translation>SnapID Studio は現在の言語のままです。</translation>
+    </message>
+    <message>
+        <source>The new language applies the next time SnapID Studio starts.</source>
+        <translation>新しい言語は SnapID Studio の次回起動時に適用されます。</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>言語(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;System (%1)</source>
+        <translation>システム(&amp;S)（%1）</translation>
+    </message>
+    <message>
+        <source>Follows the desktop&apos;s language</source>
+        <translation>デスクトップの言語に従います</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::MainWindow</name>
+    <message>
+        <source>Cannot connect the cell</source>
+        <translation>セルに接続できません</translation>
+    </message>
+    <message>
+        <source>Connecting to the cell &apos;%1&apos;…</source>
+        <translation>セル「%1」に接続中…</translation>
+    </message>
+    <message>
+        <source>SnapID Studio — %1</source>
+        <translation>SnapID Studio — %1</translation>
+    </message>
+    <message>
+        <source>SnapID Studio</source>
+        <translation>SnapID Studio</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近使ったプロジェクト(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>編集(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Cell</source>
+        <translation>セル(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Model</source>
+        <translation>モデル(&amp;M)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Main toolbar</source>
+        <translation>メインツールバー</translation>
+    </message>
+    <message>
+        <source>&amp;New Project…</source>
+        <translation>新規プロジェクト(&amp;N)…</translation>
+    </message>
+    <message>
+        <source>&amp;Open Project…</source>
+        <translation>プロジェクトを開く(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>元に戻す(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>やり直し(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Run One Trial</source>
+        <translation>試行を 1 回実行(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Runs one insertion on the virtual cell at a random offset of the paper&apos;s grid (%1)</source>
+        <translation>論文の格子からランダムに選んだオフセットで、仮想セル上で挿入を 1 回実行します（%1）</translation>
+    </message>
+    <message>
+        <source>&amp;Stop</source>
+        <translation>停止(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Stops the robot now (Esc)</source>
+        <translation>ロボットを直ちに停止します (Esc)</translation>
+    </message>
+    <message>
+        <source>&amp;Acknowledge Safety Stop</source>
+        <translation>安全停止を解除(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Clears a latched safety stop so that the arm may move again</source>
+        <translation>ラッチされた安全停止を解除し、アームが再び動けるようにします</translation>
+    </message>
+    <message>
+        <source>&amp;Virtual Cell</source>
+        <translation>仮想セル(&amp;V)</translation>
+    </message>
+    <message>
+        <source>The simulated UR3 and FT300 (always available)</source>
+        <translation>シミュレーションの UR3 と FT300（常に利用可能）</translation>
+    </message>
+    <message>
+        <source>Cell &amp;Description…</source>
+        <translation>セル記述(&amp;D)…</translation>
+    </message>
+    <message>
+        <source>Opens a cell description: a UR3 with its FT300, real or emulated (resources/cells/emulated.json for `snapid emulate ur3`)</source>
+        <translation>セル記述を開きます：FT300 付きの UR3、実機またはエミュレータ（`snapid emulate ur3` には resources/cells/emulated.json）</translation>
+    </message>
+    <message>
+        <source>Recent C&amp;ells</source>
+        <translation>最近使ったセル(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Reset &amp;Layout</source>
+        <translation>レイアウトをリセット(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;About SnapID Studio</source>
+        <translation>SnapID Studio について(&amp;A)</translation>
+    </message>
+    <message>
+        <source>The cell the Studio drives</source>
+        <translation>Studio が操作するセル</translation>
+    </message>
+    <message>
+        <source>Cannot open the project</source>
+        <translation>プロジェクトを開けません</translation>
+    </message>
+    <message>
+        <source>Cannot create the project</source>
+        <translation>プロジェクトを作成できません</translation>
+    </message>
+    <message>
+        <source>Cannot read the dataset</source>
+        <translation>データセットを読み込めません</translation>
+    </message>
+    <message>
+        <source>Cannot read the model</source>
+        <translation>モデルを読み込めません</translation>
+    </message>
+    <message>
+        <source>Cannot save the project</source>
+        <translation>プロジェクトを保存できません</translation>
+    </message>
+    <message>
+        <source>No recent projects</source>
+        <translation>最近使ったプロジェクトはありません</translation>
+    </message>
+    <message>
+        <source>New project: choose an empty folder</source>
+        <translation>新規プロジェクト：空のフォルダを選んでください</translation>
+    </message>
+    <message>
+        <source>Open a project folder</source>
+        <translation>プロジェクトフォルダを開く</translation>
+    </message>
+    <message>
+        <source>About SnapID Studio</source>
+        <translation>SnapID Studio について</translation>
+    </message>
+    <message>
+        <source>SnapID Studio %1
+Snap-fit assembly error identification and recovery.</source>
+        <translation>SnapID Studio %1
+スナップフィット嵌合の誤差同定と回復動作。</translation>
+    </message>
+    <message>
+        <source>Cannot change the cell</source>
+        <translation>セルを変更できません</translation>
+    </message>
+    <message>
+        <source>A trial is running or a cell is connecting: stop it first</source>
+        <translation>試行の実行中またはセルの接続中です：先に停止してください</translation>
+    </message>
+    <message>
+        <source>Cannot open the cell description</source>
+        <translation>セル記述を開けません</translation>
+    </message>
+    <message>
+        <source>Open a Cell Description</source>
+        <translation>セル記述を開く</translation>
+    </message>
+    <message>
+        <source>Cell descriptions (*.json);;All files (*)</source>
+        <translation>セル記述 (*.json);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>（なし）</translation>
+    </message>
+    <message>
+        <source>Virtual cell</source>
+        <translation>仮想セル</translation>
+    </message>
+    <message>
+        <source>Cell description…</source>
+        <translation>セル記述…</translation>
+    </message>
+    <message>
+        <source>Opens a cell description file (a UR3 and its FT300, real or emulated)</source>
+        <translation>セル記述ファイルを開きます（UR3 とその FT300、実機またはエミュレータ）</translation>
+    </message>
+    <message>
+        <source>Cell &apos;%1&apos; connected: %2</source>
+        <translation>セル「%1」に接続しました：%2</translation>
+    </message>
+    <message>
+        <source>The trial failed</source>
+        <translation>試行に失敗しました</translation>
+    </message>
+    <message>
+        <source>Trial %1: %2</source>
+        <translation>試行 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::MessageLog</name>
+    <message>
+        <source>debug</source>
+        <translation>デバッグ</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>情報</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>critical</source>
+        <translation>重大</translation>
+    </message>
+    <message>
+        <source>fatal</source>
+        <translation>致命的</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::MessageLogDock</name>
+    <message>
+        <source>Messages</source>
+        <translation>メッセージ</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::ModelRegistryPanel</name>
+    <message>
+        <source>● v%1 (active)</source>
+        <translation>● v%1（有効）</translation>
+    </message>
+    <message>
+        <source>v%1</source>
+        <translation>v%1</translation>
+    </message>
+    <message>
+        <source>not validated</source>
+        <translation>未検証</translation>
+    </message>
+    <message>
+        <source>No model deployed yet: Model ▸ Retrain &amp; Deploy trains and deploys one.</source>
+        <translation>まだモデルがデプロイされていません：モデル ▸ 再学習してデプロイ で学習・デプロイできます。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n version(s).</source>
+        <translation>
+            <numerusform>%n 個のバージョン。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>バージョン</translation>
+    </message>
+    <message>
+        <source>Deployed (UTC)</source>
+        <translation>デプロイ日時 (UTC)</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>学習元</translation>
+    </message>
+    <message>
+        <source>Validation</source>
+        <translation>検証</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>メモ</translation>
+    </message>
+    <message>
+        <source>Rollback to this version</source>
+        <translation>このバージョンにロールバック</translation>
+    </message>
+    <message>
+        <source>Makes the selected version the active model again.</source>
+        <translation>選択したバージョンを再び有効なモデルにします。</translation>
+    </message>
+    <message>
+        <source>Set note…</source>
+        <translation>メモを設定…</translation>
+    </message>
+    <message>
+        <source>Deploy edited model</source>
+        <translation>編集したモデルをデプロイ</translation>
+    </message>
+    <message>
+        <source>Validates the tree editor&apos;s edited model and deploys it through the acceptance gate.</source>
+        <translation>決定木エディタで編集したモデルを検証し、受け入れ基準を通してデプロイします。</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::OffsetPlaneWidget</name>
+    <message>
+        <source>dx (mm)</source>
+        <translation>dx (mm)</translation>
+    </message>
+    <message>
+        <source>dθz (°)</source>
+        <translation>dθz (°)</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::OperatorPartSupply</name>
+    <message>
+        <source>Pull the assembled part apart, put a new male part in the gripper, then press Done.</source>
+        <translation>嵌合した部品を引き離し、新しいオス部品をグリッパに取り付けてから「完了」を押してください。</translation>
+    </message>
+    <message>
+        <source>Is the part fully snapped in and seated?</source>
+        <translation>部品は完全にスナップフィットで嵌合し、着座していますか？</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::PartViewerDock</name>
+    <message>
+        <source>3-D part viewer</source>
+        <translation>3D 部品ビューア</translation>
+    </message>
+    <message>
+        <source>3-D view</source>
+        <translation>3D ビュー</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::RetrainReport</name>
+    <message>
+        <source>No labelled trials.</source>
+        <translation>ラベル付きの試行がありません。</translation>
+    </message>
+    <message>
+        <source>true \ identified</source>
+        <translation>真値 \ 同定結果</translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <translation>該当なし</translation>
+    </message>
+    <message>
+        <source>Validated by</source>
+        <translation>検証方法</translation>
+    </message>
+    <message>
+        <source>Passes the acceptance gate</source>
+        <translation>受け入れ基準に合格</translation>
+    </message>
+    <message>
+        <source>Fails the acceptance gate</source>
+        <translation>受け入れ基準に不合格</translation>
+    </message>
+    <message>
+        <source>Success rates (Tables 2-4)</source>
+        <translation>成功率（表 2～4）</translation>
+    </message>
+    <message>
+        <source>correct</source>
+        <translation>正解</translation>
+    </message>
+    <message>
+        <source>rate</source>
+        <translation>率</translation>
+    </message>
+    <message>
+        <source>Table 2: assembly only</source>
+        <translation>表 2：嵌合のみ</translation>
+    </message>
+    <message>
+        <source>Table 3: probing only</source>
+        <translation>表 3：探り動作のみ</translation>
+    </message>
+    <message>
+        <source>Table 4: probing after an uncertain assembly</source>
+        <translation>表 4：嵌合が不確かなときに探り動作</translation>
+    </message>
+    <message>
+        <source>Probed %1, improved %2, deteriorated %3.</source>
+        <translation>探り動作 %1 件、改善 %2 件、悪化 %3 件。</translation>
+    </message>
+    <message>
+        <source>Tree nodes, eq. (1) accuracy (Table 1)</source>
+        <translation>決定木のノード、式 (1) の精度（表 1）</translation>
+    </message>
+    <message>
+        <source>No internal nodes.</source>
+        <translation>内部ノードがありません。</translation>
+    </message>
+    <message>
+        <source>Confusion matrix: assembly only</source>
+        <translation>混同行列：嵌合のみ</translation>
+    </message>
+    <message>
+        <source>Confusion matrix: with probing</source>
+        <translation>混同行列：探り動作あり</translation>
+    </message>
+    <message>
+        <source>Per state and offset (Table 5)</source>
+        <translation>状態とオフセットごと（表 5）</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>状態</translation>
+    </message>
+    <message>
+        <source>dx (mm)</source>
+        <translation>dx (mm)</translation>
+    </message>
+    <message>
+        <source>dθz (°)</source>
+        <translation>dθz (°)</translation>
+    </message>
+    <message>
+        <source>trials</source>
+        <translation>試行</translation>
+    </message>
+    <message>
+        <source>assembly</source>
+        <translation>嵌合</translation>
+    </message>
+    <message>
+        <source>with probing</source>
+        <translation>探り動作あり</translation>
+    </message>
+    <message>
+        <source>Changes against the deployed model</source>
+        <translation>デプロイ済みモデルとの差分</translation>
+    </message>
+    <message>
+        <source>No model is deployed yet.</source>
+        <translation>まだモデルがデプロイされていません。</translation>
+    </message>
+    <message>
+        <source>The trees are the same as the deployed model&apos;s.</source>
+        <translation>決定木はデプロイ済みモデルと同じです。</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::RetrainReportPanel</name>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Model ▸ Retrain &amp; Deploy trains on the active dataset, validates and deploys.</source>
+        <translation>モデル ▸ 再学習してデプロイ：有効なデータセットで学習し、検証してデプロイします。</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::RetrainWorkflow</name>
+    <message>
+        <source>Training the %1 tree: node %2 (%3 nodes done)</source>
+        <translation>%1 の決定木を学習中：ノード %2（%3 ノード完了）</translation>
+    </message>
+    <message>
+        <source>minimum %1, no node below %2</source>
+        <translation>最小 %1、どのノードも %2 以上</translation>
+    </message>
+    <message>
+        <source>Note of version %1</source>
+        <translation>バージョン %1 のメモ</translation>
+    </message>
+    <message>
+        <source>Note:</source>
+        <translation>メモ：</translation>
+    </message>
+    <message>
+        <source>Training settings</source>
+        <translation>学習設定</translation>
+    </message>
+    <message>
+        <source>Retrain &amp; Deploy</source>
+        <translation>再学習してデプロイ</translation>
+    </message>
+    <message>
+        <source>Model registry</source>
+        <translation>モデルレジストリ</translation>
+    </message>
+    <message>
+        <source>Retrain &amp;&amp; &amp;Deploy</source>
+        <translation>再学習してデプロイ(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Train on the active dataset, validate, and deploy when the model passes the acceptance gate (%1)</source>
+        <translation>有効なデータセットで学習・検証し、モデルが受け入れ基準（%1）に合格したらデプロイします</translation>
+    </message>
+    <message>
+        <source>Deploy &amp;Edited Model</source>
+        <translation>編集したモデルをデプロイ(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Cancel Training</source>
+        <translation>学習をキャンセル</translation>
+    </message>
+    <message>
+        <source>&amp;Models…</source>
+        <translation>モデル一覧(&amp;M)…</translation>
+    </message>
+    <message>
+        <source>Training &amp;Settings…</source>
+        <translation>学習設定(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>No project is open.</source>
+        <translation>プロジェクトが開かれていません。</translation>
+    </message>
+    <message>
+        <source>Open a project with an active dataset first.</source>
+        <translation>先に有効なデータセットのあるプロジェクトを開いてください。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Trained on &apos;%1&apos; (%n trial(s))</source>
+        <translation>
+            <numerusform>「%1」で学習（%n 試行）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Edited model (tree editor)</source>
+        <translation>編集したモデル（決定木エディタ）</translation>
+    </message>
+    <message>
+        <source>Reading the validation dataset</source>
+        <translation>検証用データセットを読み込み中</translation>
+    </message>
+    <message>
+        <source>Validating on &apos;%1&apos;</source>
+        <translation>「%1」で検証中</translation>
+    </message>
+    <message>
+        <source>Cross-validating</source>
+        <translation>交差検証中</translation>
+    </message>
+    <message>
+        <source>Cross-validation fold %1 of %2</source>
+        <translation>交差検証 %2 分割中 %1 番目</translation>
+    </message>
+    <message>
+        <source>Training…</source>
+        <translation>学習中…</translation>
+    </message>
+    <message>
+        <source>Validating the edited model…</source>
+        <translation>編集したモデルを検証中…</translation>
+    </message>
+    <message>
+        <source>Cancelled: nothing was deployed.</source>
+        <translation>キャンセルしました：何もデプロイされていません。</translation>
+    </message>
+    <message>
+        <source>no model came out</source>
+        <translation>モデルが得られませんでした</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>失敗：%1</translation>
+    </message>
+    <message>
+        <source>The model fails the acceptance gate.</source>
+        <translation>モデルは受け入れ基準に不合格です。</translation>
+    </message>
+    <message>
+        <source>Model below the acceptance gate</source>
+        <translation>受け入れ基準を下回るモデル</translation>
+    </message>
+    <message>
+        <source>The new model does not pass the acceptance gate (%1): validation success %2 (%3).</source>
+        <translation>新しいモデルは受け入れ基準（%1）に合格しません：検証成功率 %2（%3）。</translation>
+    </message>
+    <message>
+        <source>Deploy anyway</source>
+        <translation>それでもデプロイ</translation>
+    </message>
+    <message>
+        <source>Keep the current model</source>
+        <translation>現在のモデルを維持</translation>
+    </message>
+    <message>
+        <source>Do not deploy</source>
+        <translation>デプロイしない</translation>
+    </message>
+    <message>
+        <source>Not deployed: the current model stays active.</source>
+        <translation>デプロイしませんでした：現在のモデルが引き続き有効です。</translation>
+    </message>
+    <message>
+        <source>deployed below the acceptance gate</source>
+        <translation>受け入れ基準を下回ったままデプロイ</translation>
+    </message>
+    <message>
+        <source>Deploying failed: %1</source>
+        <translation>デプロイに失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>Deployed as version %1 (validation success %2).</source>
+        <translation>バージョン %1 としてデプロイしました（検証成功率 %2）。</translation>
+    </message>
+    <message>
+        <source>Rollback</source>
+        <translation>ロールバック</translation>
+    </message>
+    <message>
+        <source>Make model version %1 the active model again?</source>
+        <translation>モデルのバージョン %1 を再び有効なモデルにしますか？</translation>
+    </message>
+    <message>
+        <source>validated on &apos;%1&apos;</source>
+        <translation>「%1」で検証</translation>
+    </message>
+    <message>
+        <source>trained on half of the data, validated on the other half</source>
+        <translation>データの半分で学習し、残りの半分で検証</translation>
+    </message>
+    <message>
+        <source>t_span %1 s (%2 of %3)</source>
+        <translation>t_span %1 秒（%3 件中 %2 件目）</translation>
+    </message>
+    <message>
+        <source>Sweeping t_span…</source>
+        <translation>t_span を掃引中…</translation>
+    </message>
+    <message>
+        <source>Sweep cancelled.</source>
+        <translation>掃引をキャンセルしました。</translation>
+    </message>
+    <message>
+        <source>The sweep failed: %1</source>
+        <translation>掃引に失敗しました：%1</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::ScoreScatterDock</name>
+    <message>
+        <source>score scatter</source>
+        <translation>スコア散布図</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>スコア</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::Screenshot</name>
+    <message>
+        <source>--view %1: no such view (the views are %2)</source>
+        <translation>--view %1：そのようなビューはありません（ビューは %2）</translation>
+    </message>
+    <message>
+        <source>--view %1: the view is hidden in the saved layout</source>
+        <translation>--view %1：保存されたレイアウトではこのビューは非表示です</translation>
+    </message>
+    <message>
+        <source>%1: nothing was rendered</source>
+        <translation>%1：何も描画されませんでした</translation>
+    </message>
+    <message>
+        <source>the window</source>
+        <translation>ウィンドウ</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the PNG (%2)</source>
+        <translation>%1：PNG を書き込めません（%2）</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::StudioCommandLine</name>
+    <message>
+        <source>SnapID Studio: collect snap-fit insertion data, train and inspect the identification model, and watch the cell live.</source>
+        <translation>SnapID Studio：スナップフィット挿入のデータを収集し、同定モデルを学習・検査し、セルをライブで監視します。</translation>
+    </message>
+    <message>
+        <source>Shows this help and exits.</source>
+        <translation>このヘルプを表示して終了します。</translation>
+    </message>
+    <message>
+        <source>Shows the version and exits.</source>
+        <translation>バージョンを表示して終了します。</translation>
+    </message>
+    <message>
+        <source>Opens the project folder DIR (default: the last project).</source>
+        <translation>プロジェクトフォルダ DIR を開きます（既定：前回のプロジェクト）。</translation>
+    </message>
+    <message>
+        <source>DIR</source>
+        <translation>DIR</translation>
+    </message>
+    <message>
+        <source>The cell: &apos;virtual&apos; (default) or a cell description FILE.</source>
+        <translation>セル：&apos;virtual&apos;（既定）またはセル記述ファイル FILE。</translation>
+    </message>
+    <message>
+        <source>FILE|virtual</source>
+        <translation>FILE|virtual</translation>
+    </message>
+    <message>
+        <source>Shows the robot of the URDF FILE in the 3-D view.</source>
+        <translation>URDF ファイル FILE のロボットを 3D ビューに表示します。</translation>
+    </message>
+    <message>
+        <source>FILE</source>
+        <translation>FILE</translation>
+    </message>
+    <message>
+        <source>Renders the window (or the view named by --view) to the PNG FILE and exits (0 on success).</source>
+        <translation>ウィンドウ（または --view で指定したビュー）を PNG ファイル FILE に描画して終了します（成功時は 0）。</translation>
+    </message>
+    <message>
+        <source>With --screenshot: the view to render (trialBrowser, partViewer, ftPlot, scoreScatter, treeEditor, messageLog).</source>
+        <translation>--screenshot と併用：描画するビュー（trialBrowser、partViewer、ftPlot、scoreScatter、treeEditor、messageLog）。</translation>
+    </message>
+    <message>
+        <source>NAME</source>
+        <translation>NAME</translation>
+    </message>
+    <message>
+        <source>With --screenshot: waits MS milliseconds after the window is shown (default 500).</source>
+        <translation>--screenshot と併用：ウィンドウ表示後 MS ミリ秒待ちます（既定 500）。</translation>
+    </message>
+    <message>
+        <source>MS</source>
+        <translation>MS</translation>
+    </message>
+    <message>
+        <source>Prints the start-up time once the window is usable and exits.</source>
+        <translation>ウィンドウが使用可能になったら起動時間を表示して終了します。</translation>
+    </message>
+    <message>
+        <source>Try &apos;snapid-studio --help&apos;.</source>
+        <translation>&apos;snapid-studio --help&apos; を試してください。</translation>
+    </message>
+    <message>
+        <source>no git revision</source>
+        <translation>git リビジョンなし</translation>
+    </message>
+    <message>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>予期しない引数 &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--cell needs &apos;virtual&apos; or a cell description file</source>
+        <translation>--cell には &apos;virtual&apos; またはセル記述ファイルが必要です</translation>
+    </message>
+    <message>
+        <source>--view needs --screenshot FILE</source>
+        <translation>--view には --screenshot FILE が必要です</translation>
+    </message>
+    <message>
+        <source>--after: &apos;%1&apos; is not a number of milliseconds</source>
+        <translation>--after：&apos;%1&apos; はミリ秒の数値ではありません</translation>
+    </message>
+    <message>
+        <source>The language of this run: &apos;system&apos; or one of %1 (default: the language chosen in the View menu).</source>
+        <translation>今回の起動での言語：&apos;system&apos; または %1 のいずれか（既定：表示メニューで選んだ言語）。</translation>
+    </message>
+    <message>
+        <source>CODE</source>
+        <translation>CODE</translation>
+    </message>
+    <message>
+        <source>--language: &apos;%1&apos; is not &apos;system&apos; or one of %2</source>
+        <translation>--language：&apos;%1&apos; は &apos;system&apos; でも %2 のいずれでもありません</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::StudioStatusBar</name>
+    <message>
+        <source>connected</source>
+        <translation>接続済み</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>切断</translation>
+    </message>
+    <message>
+        <source>cell %1 · connecting…</source>
+        <translation>セル %1 · 接続中…</translation>
+    </message>
+    <message>
+        <source>virtual cell · robot %1 · sensor %2</source>
+        <translation>仮想セル · ロボット %1 · センサ %2</translation>
+    </message>
+    <message>
+        <source>cell %1 · robot %2 %3 · sensor %4</source>
+        <translation>セル %1 · ロボット %2 %3 · センサ %4</translation>
+    </message>
+    <message>
+        <source>Robot: %1 · Safety: %2</source>
+        <translation>ロボット：%1 · 安全：%2</translation>
+    </message>
+    <message>
+        <source>Sensor: %1 Hz</source>
+        <translation>センサ：%1 Hz</translation>
+    </message>
+    <message>
+        <source>Sensor: idle</source>
+        <translation>センサ：待機中</translation>
+    </message>
+    <message>
+        <source>Model: none</source>
+        <translation>モデル：なし</translation>
+    </message>
+    <message>
+        <source>Model: %1</source>
+        <translation>モデル：%1</translation>
+    </message>
+    <message>
+        <source>Limits: |F| %1 N · |T| %2 N m · v %3 mm/s</source>
+        <translation>制限：|F| %1 N · |T| %2 N m · v %3 mm/s</translation>
+    </message>
+    <message>
+        <source>Safety limits in force:</source>
+        <translation>有効な安全制限：</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::TrainingSettingsPanel</name>
+    <message>
+        <source>Recommended t_span: %1 s, the earliest reaching %2 % (assembly only, %3).</source>
+        <translation>推奨 t_span：%1 秒、%2 % に達する最短の値（嵌合のみ、%3）。</translation>
+    </message>
+    <message>
+        <source>No t_span of the sweep reaches %1 % (assembly only, %2).</source>
+        <translation>掃引したどの t_span も %1 % に達しません（嵌合のみ、%2）。</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>学習</translation>
+    </message>
+    <message>
+        <source>Assembly t_span:</source>
+        <translation>嵌合の t_span：</translation>
+    </message>
+    <message>
+        <source>Where the assembly profile is cut off: the decision is made this long after contact.</source>
+        <translation>嵌合プロファイルを打ち切る時刻：接触からこの時間後に判定します。</translation>
+    </message>
+    <message>
+        <source>Probing t_span:</source>
+        <translation>探り動作の t_span：</translation>
+    </message>
+    <message>
+        <source>shortest probing phase</source>
+        <translation>最短の探り動作区間</translation>
+    </message>
+    <message>
+        <source>fPCA scores per component (p):</source>
+        <translation>成分ごとの fPCA スコア数 (p)：</translation>
+    </message>
+    <message>
+        <source>fPCA form:</source>
+        <translation>fPCA の形式：</translation>
+    </message>
+    <message>
+        <source>B-spline (smoothed)</source>
+        <translation>B スプライン（平滑化）</translation>
+    </message>
+    <message>
+        <source>discretised</source>
+        <translation>離散化</translation>
+    </message>
+    <message>
+        <source>B-spline basis size:</source>
+        <translation>B スプライン基底の数：</translation>
+    </message>
+    <message>
+        <source>fPCA scope:</source>
+        <translation>fPCA の範囲：</translation>
+    </message>
+    <message>
+        <source>per node (Algorithm 1)</source>
+        <translation>ノードごと（アルゴリズム 1）</translation>
+    </message>
+    <message>
+        <source>global per phase</source>
+        <translation>フェーズごとに全体</translation>
+    </message>
+    <message>
+        <source>Split selection:</source>
+        <translation>分割の選択：</translation>
+    </message>
+    <message>
+        <source>stratified k-fold</source>
+        <translation>層化 k 分割</translation>
+    </message>
+    <message>
+        <source>leave-one-out (slow)</source>
+        <translation>一つ抜き交差検証（低速）</translation>
+    </message>
+    <message>
+        <source>Folds (k):</source>
+        <translation>分割数 (k)：</translation>
+    </message>
+    <message>
+        <source>SVM C:</source>
+        <translation>SVM の C：</translation>
+    </message>
+    <message>
+        <source>SVM gamma:</source>
+        <translation>SVM の gamma：</translation>
+    </message>
+    <message>
+        <source>choose C and gamma by grid search</source>
+        <translation>C と gamma をグリッドサーチで選ぶ</translation>
+    </message>
+    <message>
+        <source>Validation</source>
+        <translation>検証</translation>
+    </message>
+    <message>
+        <source>Validate on:</source>
+        <translation>検証方法：</translation>
+    </message>
+    <message>
+        <source>cross-validation of the training data</source>
+        <translation>学習データの交差検証</translation>
+    </message>
+    <message>
+        <source>Acceptance gate</source>
+        <translation>受け入れ基準</translation>
+    </message>
+    <message>
+        <source>Minimum validation success:</source>
+        <translation>最低検証成功率：</translation>
+    </message>
+    <message>
+        <source>Combined success (assembly, probing when uncertain) a model needs to be deployed without asking.</source>
+        <translation>確認なしでデプロイするためにモデルに必要な総合成功率（嵌合、不確かなときは探り動作）。</translation>
+    </message>
+    <message>
+        <source>No node below:</source>
+        <translation>ノードの下限：</translation>
+    </message>
+    <message>
+        <source>Every tree node&apos;s eq. (1) accuracy must reach this.</source>
+        <translation>決定木のすべてのノードの式 (1) の精度がこの値に達する必要があります。</translation>
+    </message>
+    <message>
+        <source>Recommend t_span</source>
+        <translation>t_span を推奨</translation>
+    </message>
+    <message>
+        <source>Target success (assembly only):</source>
+        <translation>目標成功率（嵌合のみ）：</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Use the recommended t_span</source>
+        <translation>推奨 t_span を使う</translation>
+    </message>
+    <message>
+        <source>t_span (s)</source>
+        <translation>t_span (秒)</translation>
+    </message>
+    <message>
+        <source>assembly success</source>
+        <translation>嵌合の成功率</translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation>既定値に戻す</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::TreeEditorDock</name>
+    <message>
+        <source>tree editor</source>
+        <translation>決定木エディタ</translation>
+    </message>
+    <message>
+        <source>Decision trees</source>
+        <translation>決定木</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::TrialBrowserDock</name>
+    <message>
+        <source>Trials</source>
+        <translation>試行</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::ViewDock</name>
+    <message>
+        <source>The %1 is not built in this version of SnapID Studio.</source>
+        <translation>この版の SnapID Studio には %1 が組み込まれていません。</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::run::RunPanel</name>
+    <message>
+        <source>Offset</source>
+        <translation>オフセット</translation>
+    </message>
+    <message>
+        <source>Run insertion</source>
+        <translation>挿入を実行</translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation>シミュレーション</translation>
+    </message>
+    <message>
+        <source>Execute…</source>
+        <translation>実行…</translation>
+    </message>
+    <message>
+        <source>Add to dataset</source>
+        <translation>データセットに追加</translation>
+    </message>
+    <message>
+        <source>Run the recovery plan on the virtual cell and say whether it seats the part there</source>
+        <translation>回復動作計画を仮想セル上で実行し、部品が嵌合するかを示します</translation>
+    </message>
+    <message>
+        <source>Run the recovery plan on the cell through the safety envelope (asks first)</source>
+        <translation>回復動作計画を安全エンベロープを通してセル上で実行します（事前に確認します）</translation>
+    </message>
+    <message>
+        <source>Append the run&apos;s recorded insertion to the active dataset, labelled by the offset&apos;s sign rule</source>
+        <translation>この実行で記録した挿入を、オフセットの符号規則でラベル付けして有効なデータセットに追加します</translation>
+    </message>
+    <message>
+        <source>No decision yet</source>
+        <translation>まだ判定がありません</translation>
+    </message>
+    <message>
+        <source>No project: open or create one first.</source>
+        <translation>プロジェクトがありません：先に開くか作成してください。</translation>
+    </message>
+    <message>
+        <source>No model: train and deploy one (Model ▸ Retrain &amp; Deploy) first.</source>
+        <translation>モデルがありません：先に学習してデプロイしてください（モデル ▸ 再学習してデプロイ）。</translation>
+    </message>
+    <message>
+        <source>The cell is connecting.</source>
+        <translation>セルに接続中です。</translation>
+    </message>
+    <message>
+        <source>The cell is not connected.</source>
+        <translation>セルが接続されていません。</translation>
+    </message>
+    <message>
+        <source>The cell is busy.</source>
+        <translation>セルは使用中です。</translation>
+    </message>
+    <message>
+        <source>The safety stop needs the user&apos;s acknowledgement.</source>
+        <translation>安全停止の解除にはユーザーの確認が必要です。</translation>
+    </message>
+    <message>
+        <source>On the virtual cell: the commanded start-pose offset.</source>
+        <translation>仮想セルの場合：指令した開始姿勢のオフセット。</translation>
+    </message>
+    <message>
+        <source>On %1: the offset as fixtured (used to label the run and to simulate it).</source>
+        <translation>%1 の場合：治具に固定したときのオフセット（実行のラベル付けとシミュレーションに使用）。</translation>
+    </message>
+    <message>
+        <source>Insert at the offset, stop at t_span and identify (Ctrl+Shift+I)</source>
+        <translation>オフセットで挿入し、t_span で停止して同定します (Ctrl+Shift+I)</translation>
+    </message>
+    <message>
+        <source>Inserting at dx %1 mm, dθz %2° …</source>
+        <translation>dx %1 mm、dθz %2° で挿入中…</translation>
+    </message>
+    <message>
+        <source>State %1? The assembly tree is uncertain — probing …</source>
+        <translation>状態 %1？嵌合の決定木が不確かです — 探り動作中…</translation>
+    </message>
+    <message>
+        <source>State %1: %2 — p %3</source>
+        <translation>状態 %1：%2 — p %3</translation>
+    </message>
+    <message>
+        <source> (from probing; the assembly tree said %1)</source>
+        <translation>（探り動作による。嵌合の決定木の判定は %1）</translation>
+    </message>
+    <message>
+        <source> (uncertain)</source>
+        <translation>（不確か）</translation>
+    </message>
+    <message>
+        <source>Plan for state %1: Simulate to try it on the virtual cell, Execute to run it on the cell.</source>
+        <translation>状態 %1 の計画：「シミュレーション」で仮想セル上で試し、「実行」でセル上で実行します。</translation>
+    </message>
+    <message>
+        <source>Simulating the plan on the virtual cell …</source>
+        <translation>仮想セル上で計画をシミュレーション中…</translation>
+    </message>
+    <message>
+        <source>Simulating the plan on a virtual cell …</source>
+        <translation>仮想セルで計画をシミュレーション中…</translation>
+    </message>
+    <message>
+        <source>Execute the recovery plan</source>
+        <translation>回復動作計画を実行</translation>
+    </message>
+    <message>
+        <source>Run the recovery plan for state %1 on %2?</source>
+        <translation>状態 %1 の回復動作計画を %2 で実行しますか？</translation>
+    </message>
+    <message>
+        <source>Plan:
+%1
+
+Limits in force (the safety envelope refuses any move outside them; Stop or Esc halts the arm at any time):
+%2</source>
+        <translation>計画：
+%1
+
+有効な制限（安全エンベロープはこれを超える移動をすべて拒否します。停止または Esc でいつでもアームを止められます）：
+%2</translation>
+    </message>
+    <message>
+        <source>Execution cancelled: nothing moved.</source>
+        <translation>実行をキャンセルしました：何も動いていません。</translation>
+    </message>
+    <message>
+        <source>Executing the plan on %1 … (Esc stops)</source>
+        <translation>%1 で計画を実行中…（Esc で停止）</translation>
+    </message>
+    <message>
+        <source>stopped by the user</source>
+        <translation>ユーザーによる停止</translation>
+    </message>
+    <message>
+        <source>Simulation stopped: the arm halted.</source>
+        <translation>シミュレーションを停止しました：アームは停止しています。</translation>
+    </message>
+    <message>
+        <source>Execution stopped: the arm halted.</source>
+        <translation>実行を停止しました：アームは停止しています。</translation>
+    </message>
+    <message>
+        <source>Simulation: the plan would seat the part on the virtual cell.</source>
+        <translation>シミュレーション：この計画で仮想セル上の部品は嵌合します。</translation>
+    </message>
+    <message>
+        <source>Simulation: the plan would NOT seat the part on the virtual cell.</source>
+        <translation>シミュレーション：この計画では仮想セル上の部品は嵌合しません。</translation>
+    </message>
+    <message>
+        <source>Simulation: seated — the plan recovers the part on the virtual cell.</source>
+        <translation>シミュレーション：嵌合 — この計画で仮想セル上の部品は回復します。</translation>
+    </message>
+    <message>
+        <source>Simulation: not seated — the plan does not recover the part here.</source>
+        <translation>シミュレーション：未嵌合 — この計画ではここで部品は回復しません。</translation>
+    </message>
+    <message>
+        <source>Executed: seated.</source>
+        <translation>実行結果：嵌合。</translation>
+    </message>
+    <message>
+        <source>Executed: not seated.</source>
+        <translation>実行結果：未嵌合。</translation>
+    </message>
+    <message>
+        <source>Run %1 stopped: the arm halted.</source>
+        <translation>実行 %1 を停止しました：アームは停止しています。</translation>
+    </message>
+    <message>
+        <source>Run %1 failed: %2</source>
+        <translation>実行 %1 に失敗しました：%2</translation>
+    </message>
+    <message>
+        <source>Added to dataset &apos;%1&apos; as trial %2.</source>
+        <translation>データセット「%1」に試行 %2 として追加しました。</translation>
+    </message>
+    <message>
+        <source>  state %1</source>
+        <translation>  状態 %1</translation>
+    </message>
+    <message>
+        <source>  in dataset</source>
+        <translation>  データセット内</translation>
+    </message>
+    <message>
+        <source>seed</source>
+        <translation>シード</translation>
+    </message>
+    <message>
+        <source>Run %1: %2</source>
+        <translation>実行 %1：%2</translation>
+    </message>
+    <message>
+        <source>Run %1: no decision (%2)</source>
+        <translation>実行 %1：判定なし（%2）</translation>
+    </message>
+    <message>
+        <source>Earlier run %1 (%2, model %3): %4</source>
+        <translation>以前の実行 %1（%2、モデル %3）：%4</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+</context>
+</TS>
