@@ -88,7 +88,9 @@ def check_package(build_dir, version, scratch):
                      f"share/metainfo/{APP_ID}.metainfo.xml",
                      f"share/icons/hicolor/scalable/apps/{APP_ID}.svg",
                      "share/man/man1/snapid.1", "share/man/man1/snapid-studio.1",
-                     "share/doc/snapid/CHANGELOG.md"):
+                     "share/doc/snapid/CHANGELOG.md",
+                     "share/snapid/translations/snapid_studio_ja.qm",
+                     "share/snapid/translations/snapid_widgets_ja.qm"):
         check(os.path.exists(os.path.join(usr, relative)), f"the package installs /usr/{relative}")
 
     # The installed programs, with a home of their own and no hint towards the source tree.
@@ -126,6 +128,17 @@ def check_package(build_dir, version, scratch):
     urdf = loaded.group(1) if loaded else "(not logged)"
     check(os.path.realpath(urdf) == os.path.realpath(os.path.join(resources, "robots", "ur3", "ur3.urdf")),
           f"installed Studio loads the URDF of the scratch root ({urdf})")
+    if code != 0 or not loaded:
+        print(out[-2000:], err[-3000:])
+
+    # In Japanese, the installed Studio reads the installed catalogues (not the built-in copies).
+    code, out, err = run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", studio, "--language", "ja",
+                          "--screenshot", os.path.join(scratch, "studio-ja.png")], env)
+    installed_qm = os.path.realpath(os.path.join(share, "snapid", "translations", "snapid_studio_ja.qm"))
+    loaded = re.search(r"Language ja\S*: (.+)", err)
+    files = [os.path.realpath(f.strip()) for f in loaded.group(1).split(",")] if loaded else []
+    check(code == 0 and installed_qm in files,
+          f"installed snapid-studio --language ja loads {installed_qm} ({loaded.group(1) if loaded else 'not logged'})")
     if code != 0 or not loaded:
         print(out[-2000:], err[-3000:])
 

@@ -8,6 +8,7 @@
 
 #include "CellSession.h"
 #include "MainWindow.h"
+#include "MessageLog.h"
 #include "workflows/run/RunPanel.h"
 
 #include "cell/BatchSimulation.h"
@@ -29,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 using snapid::studio::CellSession;
@@ -83,14 +85,14 @@ private slots:
         auto* panel = dock->findChild<RunPanel*>();
         QVERIFY(panel);
 
-        // The insertion as fixtured, through the drivers. The emulator's part is centred, and the
-        // panel is told so: the offset as fixtured is what the replica simulates the plan from
-        // (the panel's default, the virtual cell's last offset of (1.5, -1.5), is not this cell's).
+        // The insertion as fixtured, through the drivers. The emulator's part is centred, but the
+        // panel still holds the virtual cell's last offset of (1.5, -1.5), as when the operator
+        // forgets to say: the replica must not simulate the plan from an offset in another state.
         auto* dx = panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDxSpin"));
         auto* dtheta = panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDthetaSpin"));
         QVERIFY(dx && dtheta);
-        dx->setValue(0.0);
-        dtheta->setValue(0.0);
+        dx->setValue(1.5);
+        dtheta->setValue(-1.5);
         QSignalSpy identified(panel, &RunPanel::runIdentified);
         auto* run = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
         QTRY_VERIFY_WITH_TIMEOUT(run->isEnabled(), 5000);
@@ -129,9 +131,14 @@ private slots:
         // The plan ran on the replica from the fixtured pose at the depth the real arm reached,
         // and the right plan (state 1: continue) seats the part there; the panel says so. The
         // cell has not moved, so the plan can still be executed there. (Issue 6: the replica once
-        // started from the panel's stale (1.5, -1.5) and a correct state-1 plan "would NOT seat".)
+        // started from the stale (1.5, -1.5) and a correct state-1 plan "would NOT seat"; now it
+        // starts in the decided state's direction and logs why.)
         QVERIFY(panel->currentRun()->simulation);
         QVERIFY(!panel->currentRun()->simulatedOnSessionCell);
+        const auto& entries = window.messageLog().entries();
+        QVERIFY2(std::any_of(entries.begin(), entries.end(),
+                             [](const auto& e) { return e.text.contains(QStringLiteral("is not in state 1's direction")); }),
+                 "the replica's corrected start is logged");
         QCOMPARE(panel->currentRun()->status, RunStatus::Identified);
         const auto& simulation = *panel->currentRun()->simulation;
         QVERIFY(simulation.seated);

@@ -5,6 +5,7 @@
 #include "ViewDock.h"
 
 #include "cell/SafetyLimits.h"
+#include "cell/StateRule.h"
 #include "cell/VirtualCell.h"
 #include "method/Error.h"
 #include "method/State.h"
@@ -465,12 +466,20 @@ bool RunPanel::startPlanJob(const QString& jobName, const RunRecord& run, bool s
 }
 
 bool RunPanel::simulateOnReplica(RunRecord& run) {
-    // A real cell: the plan runs on a fast virtual cell of its own (from the offset as fixtured, or
-    // when none is given one in the identified state's direction), then is replayed in the viewer.
+    // A real cell: the plan runs on a fast virtual cell of its own, then is replayed in the viewer.
+    // It starts from the offset as fixtured when that lies in the identified state's direction,
+    // else from one that does: a plan cannot be judged on a replica in another state.
     snapid::cell::PoseOffset offset = run.offset;
-    if (offset.dx_mm == 0.0 && offset.dtheta_z_deg == 0.0) {
-        offset.dx_mm = 1.5 * snapid::stateDxSign(run.plan->state);
-        offset.dtheta_z_deg = 1.5 * snapid::stateDthetaSign(run.plan->state);
+    const snapid::cell::StateDeadZone dead;
+    auto direction = [](double value, double deadZone) { return std::abs(value) < deadZone ? 0 : (value > 0 ? 1 : -1); };
+    const int state = run.plan->state;
+    if (direction(offset.dx_mm, dead.dx_mm) != snapid::stateDxSign(state) ||
+        direction(offset.dtheta_z_deg, dead.dtheta_z_deg) != snapid::stateDthetaSign(state)) {
+        offset.dx_mm = 1.5 * snapid::stateDxSign(state);
+        offset.dtheta_z_deg = 1.5 * snapid::stateDthetaSign(state);
+        qCInfo(lcRun, "Run %s: the offset as fixtured (dx %.2f mm, dtheta_z %.2f deg) is not in state %d's direction; "
+                      "the replica starts at dx %.2f mm, dtheta_z %.2f deg",
+               qPrintable(run.id), run.offset.dx_mm, run.offset.dtheta_z_deg, state, offset.dx_mm, offset.dtheta_z_deg);
     }
     const auto plan = *run.plan;
     const double depth = snapid::cell::plannedInsertedDepth_mm(*run.insertion, _settings.recovery);
