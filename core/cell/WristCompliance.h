@@ -12,7 +12,7 @@ namespace snapid::cell {
 
 struct ComplianceSettings {
     double lateralStiffness_N_per_mm = 15.0;
-    double axialStiffness_N_per_mm = 40.0;
+    double axialStiffness_N_per_mm = 27.0;
     double tiltStiffness_Nm_per_rad = 100.0;   ///< about x and y
     double yawStiffness_Nm_per_rad = 15.0;     ///< about z
     double lateralDamping_Ns_per_mm = 0.1;
@@ -22,9 +22,10 @@ struct ComplianceSettings {
     double centreAbovePart_mm = 50.0;          ///< compliance centre above the part's bottom face
     /// Coulomb friction of the axial slide (its guide and seal): the slide sticks while the
     /// contact and the spring differ by less than this, so the unit keeps its compression when
-    /// the load drops. 0 (default): a frictionless slide. 12 N with 27 N/mm axial stiffness makes
-    /// probing help at every t_span but is not the default yet (docs/virtual-cell.md, "Probing").
-    double axialFriction_N = 0.0;
+    /// the load drops. With it (12 N at 27 N/mm) a good part stops pressing on the latch walls
+    /// when the insertion stops, and probing tells what the assembly could not at every t_span
+    /// (docs/virtual-cell.md, "Probing"). 0 makes the slide frictionless.
+    double axialFriction_N = 12.0;
 };
 
 /// Displacement q = (u_x, u_y, u_z in mm; r_x, r_y, r_z in rad) of the part relative to the

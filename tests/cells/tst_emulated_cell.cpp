@@ -125,9 +125,13 @@ const QStringList kPlan = {"--plan", "random", "--count", "3", "--seed", "5"};
 /// What a recovery run did, for comparing two cells: outcome, attempts and each decision's state.
 QString recoveryOutline(const QString& json) {
     const QJsonObject run = QJsonDocument::fromJson(json.toUtf8()).object();
+    // Each attempt's state, and whether the first attempt probed. Later attempts start from a
+    // retreat the streamed motion ends some 10-50 um off the virtual cell's, which can move their
+    // scores across the probing threshold; their states must still agree (docs/virtual-cell.md).
     QStringList states;
     for (const auto& d : run["decisions"].toArray())
-        states << QString::number(d.toObject()["state"].toInt()) + (d.toObject()["probed"].toBool() ? "p" : "");
+        states << QString::number(d.toObject()["state"].toInt()) +
+                      (states.isEmpty() && d.toObject()["probed"].toBool() ? "p" : "");
     return run["outcome"].toString() + " after " + QString::number(run["attempts"].toInt()) + ": " + states.join(",");
 }
 
