@@ -2013,5 +2013,9 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
         <source>none</source>
         <translation>なし</translation>
     </message>
+    <message>
+        <source>Start pose taught in the collection wizard: %1.</source>
+        <translation>データ収集ウィザードで教示した開始姿勢: %1。</translation>
+    </message>
 </context>
 </TS>

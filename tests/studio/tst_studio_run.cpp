@@ -10,6 +10,7 @@
 #include "MainWindow.h"
 #include "MessageLog.h"
 #include "workflows/run/RunPanel.h"
+#include "workflows/collection/StartPoseShift.h"
 #include "workflows/run/RunRecord.h"
 
 #include "cell/BatchSimulation.h"
@@ -325,6 +326,29 @@ private slots:
         runs->setCurrentRow(0);
         QVERIFY(panel->findChild<QLabel*>(QStringLiteral("decisionBanner"))->text().contains(QStringLiteral("no decision")));
         QCOMPARE(plan->count(), 0);
+    }
+
+    // A start pose taught in the collection wizard is where a run starts too, so a model trained
+    // on that campaign identifies from the pose its trials had.
+    void runStartsFromTheTaughtStartPose() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(_project));
+        snapid::studio::setTaughtStartPoseShift(*window.project(), {.dx_mm = 1.0});
+        window.saveProject();
+        window.cellSession().virtualCell().setPacing(snapid::cell::Pacing::RealTime, 4.0);
+        RunPanel* panel = openRunPanel(window, 0.0, 0.0, 2);
+        QVERIFY(panel);
+        QTRY_VERIFY(panel->findChild<QLabel*>(QStringLiteral("runCellLabel"))->text().contains(QStringLiteral("taught")));
+        QVERIFY(runAndIdentify(panel));
+        const auto* run = panel->currentRun();
+        QCOMPARE(run->startPoseShift.dx_mm, 1.0);
+        // The commanded offset is 0: the tool stands 1 mm out in x, where the taught pose is.
+        QVERIFY2(std::abs(run->decisionPose.position_mm.x() - 1.0) < 0.05,
+                 qPrintable(QString::number(run->decisionPose.position_mm.x())));
+        snapid::studio::setTaughtStartPoseShift(*window.project(), {});
+        window.saveProject();
     }
 };
 

@@ -3,6 +3,7 @@
 #include "CellSession.h"
 #include "MainWindow.h"
 #include "ViewDock.h"
+#include "workflows/collection/TaughtStartArm.h"
 
 #include "cell/SafetyLimits.h"
 #include "cell/StateRule.h"
@@ -263,9 +264,12 @@ QString RunPanel::runBlocker() const {
 
 void RunPanel::updateUi() {
     const bool virtualCell = _window.cellSession().kind() == CellSession::Kind::Virtual;
-    _cellLabel->setText(virtualCell ? tr("On the virtual cell: the commanded start-pose offset.")
-                                    : tr("On %1: the offset as fixtured (used to label the run and to simulate it).")
-                                          .arg(_window.cellSession().robotName()));
+    const StartPoseShift shift = _window.project() ? taughtStartPoseShift(*_window.project()) : StartPoseShift{};
+    _cellLabel->setText((virtualCell ? tr("On the virtual cell: the commanded start-pose offset.")
+                                     : tr("On %1: the offset as fixtured (used to label the run and to simulate it).")
+                                           .arg(_window.cellSession().robotName())) +
+                        (shift.isNominal() ? QString() : QLatin1Char(' ') + tr("Start pose taught in the collection wizard: %1.")
+                                                                             .arg(startPoseShiftText(shift))));
     _seed->setEnabled(virtualCell);
     const QString blocker = runBlocker();
     _run->setEnabled(blocker.isEmpty());
@@ -303,18 +307,23 @@ bool RunPanel::runInsertion() {
     run.offset.dx_mm = _dx->value();
     run.offset.dtheta_z_deg = _dtheta->value();
     run.seed = static_cast<std::uint64_t>(_seed->value());
+    // The start pose the collection wizard taught, so a run starts where the model's trials did.
+    run.startPoseShift = taughtStartPoseShift(*_window.project());
 
     const auto model = _runModel;
     const auto settings = _settings;
     const auto offset = cell.kind() == CellSession::Kind::Virtual ? run.offset : snapid::cell::PoseOffset{};
     const auto seed = run.seed;
+    const auto shift = run.startPoseShift;
     const QString id = run.id;
     QPointer<RunPanel> self(this);
     const auto onStep = stepReporter();
-    const bool started = cell.runJob(kInsertionJob, [self, id, model, settings, offset, seed, onStep](
+    const bool started = cell.runJob(kInsertionJob, [self, id, model, settings, offset, seed, shift, onStep](
                                                         const snapid::cell::CellDevices& devices,
                                                         const std::atomic<bool>& cancel) {
-        const auto insertion = snapid::cell::identifyInsertion(devices, *model, offset, seed, settings, onStep, &cancel);
+        TaughtStartArm arm(devices.arm, shift);
+        const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture};
+        const auto insertion = snapid::cell::identifyInsertion(taught, *model, offset, seed, settings, onStep, &cancel);
         const auto tcp = devices.arm.tcpPose();
         if (self)
             QMetaObject::invokeMethod(self, [self, id, insertion, tcp] {
@@ -450,13 +459,16 @@ bool RunPanel::startPlanJob(const QString& jobName, const RunRecord& run, bool s
     const auto plan = *run.plan;
     const auto origin = run.insertion->origin;
     const auto settings = _settings;
+    const auto shift = run.startPoseShift;
     const QString id = run.id;
     QPointer<RunPanel> self(this);
     const auto onStep = stepReporter();
-    const bool started = _window.cellSession().runJob(jobName, [self, id, plan, origin, settings, simulation, onStep](
+    const bool started = _window.cellSession().runJob(jobName, [self, id, plan, origin, settings, simulation, shift, onStep](
                                                                    const snapid::cell::CellDevices& devices,
                                                                    const std::atomic<bool>& cancel) {
-        const auto done = snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, onStep, &cancel);
+        TaughtStartArm arm(devices.arm, shift);
+        const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture};
+        const auto done = snapid::cell::executeRecoveryPlan(taught, plan, origin, settings, onStep, &cancel);
         if (self)
             QMetaObject::invokeMethod(self, [self, id, simulation, done] { if (self) self->onPlanDone(id, true, simulation, done); },
                                       Qt::QueuedConnection);

@@ -2,6 +2,8 @@
 // log file in the project: runs/<timestamp>-<id>.json, written atomically after every change.
 #pragma once
 
+#include "workflows/collection/StartPoseShift.h"
+
 #include "cell/RecoveryExecution.h"
 #include "cell/TaskFrame.h"
 #include "method/Dataset.h"
@@ -28,6 +30,7 @@ struct RunRecord {
     QString modelVersion;               ///< the project's active model when the run started
     snapid::cell::PoseOffset offset;    ///< commanded (virtual cell) or as fixtured (real cell)
     std::uint64_t seed = 1;
+    StartPoseShift startPoseShift;      ///< the project's taught start pose when the run started
     RunStatus status = RunStatus::Running;
     QString message;                    ///< why it stopped or failed
     std::optional<snapid::cell::IdentifiedInsertion> insertion;
