@@ -24,8 +24,8 @@ public:
             frame.swap(_owner->_pending);
         }
         if (!frame) return;
-        QImage image = draw(*frame);
-        if (!image.isNull()) emit _owner->frameRendered(image);
+        // Always answered, a null image included, so the view never waits for a frame that failed.
+        emit _owner->frameRendered(draw(*frame));
     }
 
     QImage draw(const SceneFrame& frame) {

@@ -41,7 +41,7 @@ public:
     int uploadedMeshCount() const { return _meshes.load(); }
 
 signals:
-    /// A submitted frame is drawn (queued to the GUI thread).
+    /// A submitted frame is drawn (queued to the GUI thread); null when it could not be.
     void frameRendered(const QImage& image);
     /// OpenGL turned out unusable on the render thread: the reason.
     void failed(const QString& reason);

@@ -21,11 +21,13 @@ PartViewerGlView::PartViewerGlView(const PartViewerScene* scene, const QSurfaceF
     setAttribute(Qt::WA_OpaquePaintEvent); // every pixel is the frame's
     connect(_renderer.get(), &OffscreenRenderer::failed, this, &PartViewerGlView::glFailed);
     connect(_renderer.get(), &OffscreenRenderer::frameRendered, this, [this](const QImage& image) {
-        _frame = image;
         _inFlight = false;
-        ++_frames;
-        update();
-        emit frameShown();
+        if (!image.isNull()) {
+            _frame = image;
+            ++_frames;
+            update();
+            emit frameShown();
+        }
         submitIfDirty();
     });
 }
@@ -127,6 +129,9 @@ void PartViewerGlView::submitIfDirty() {
 }
 
 QImage PartViewerGlView::renderNow() {
+    // The frame on screen already shows the current state when nothing changed since it was made:
+    // a snapshot then costs the GUI thread no wait for the render thread.
+    if (!_dirty && !_inFlight && !_frame.isNull() && _frame.deviceIndependentSize().toSize() == size()) return _frame;
     QImage image = _renderer->renderNow(makeFrame());
     if (!image.isNull()) {
         _frame = image;

@@ -39,8 +39,9 @@ public:
     /// Draws the scene again once the event loop runs (many calls in one pass make one frame;
     /// while a frame is being drawn, the next waits for it).
     void scheduleFrame();
-    /// Draws the current state now and returns it (waits for the render thread: for snapshots and
-    /// tests, not for the live view). Null when OpenGL is unusable.
+    /// The current state as an image: the frame on screen when nothing changed since, else drawn
+    /// now (waits for the render thread: for snapshots and tests, not for the live view). Null
+    /// when OpenGL is unusable.
     QImage renderNow();
 
     /// Number of distinct meshes on the GPU (each uploaded once).
