@@ -5,10 +5,13 @@
 #include "OperatorPrompts.h"
 
 #include "cell/Campaign.h"
+#include "cell/ExpectedPlanStates.h"
 #include "cell/OffsetPlan.h"
 #include "cell/VirtualCell.h"
 #include "cells/CellConnection.h"
 #include "method/Error.h"
+#include "method/PlanSizeCheck.h"
+#include "method/TrainingSettings.h"
 
 #include <QCoreApplication>
 
@@ -75,6 +78,22 @@ CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part, const 
     s.procedure.probing = !cl.has("no-probing");
     s.name = cl.value("name", cl.has("cell") ? "campaign" : "virtual campaign");
     return makeCampaignPlan(s, part);
+}
+
+// Before any trial runs: a plan too small to train with the default settings is worth a warning,
+// not a refusal (the data may be joined with other campaigns).
+void warnIfTooSmallToTrain(const CampaignPlan& plan, const char* name) {
+    std::vector<PoseOffset> offsets;
+    for (const PlannedTrial& t : plan.trials) offsets.push_back(t.offset);
+    const TrainingSettings defaults;
+    PlanSize size;
+    size.trialsPerState = expectedStateCounts(offsets, 1, plan.procedure.deadZone);
+    size.folds = defaults.folds;
+    size.components = defaults.fpca.components;
+    const PlanSizeVerdict verdict = checkPlanSize(size);
+    if (verdict.trainable) return;
+    std::fprintf(stderr, "%s: warning: this plan is too small to train a model with the default settings (%d folds, p %d): %s\n",
+                 name, size.folds, size.components, verdict.reason.c_str());
 }
 
 } // namespace
@@ -153,6 +172,7 @@ int campaignCommand(int argc, char** argv, bool collect) {
         plan = planFrom(cl, part, description.procedure);
     }
 
+    warnIfTooSmallToTrain(plan, name);
     std::optional<VirtualCell> virtualCell;
     std::unique_ptr<CellConnection> connection;
     if (collect) {

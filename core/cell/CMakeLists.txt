@@ -11,6 +11,7 @@ add_library(snapid_cell STATIC
   Ur3Kinematics.cpp
   LinearMove.cpp
   StateRule.cpp
+  ExpectedPlanStates.cpp
   VirtualCellWorld.cpp
   SafetyLimits.cpp
   SafetyEnvelope.cpp

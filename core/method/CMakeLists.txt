@@ -30,6 +30,7 @@ add_library(snapid_core STATIC
   ReportJson.cpp
   NodeScatter.cpp
   OffsetSuggestion.cpp
+  PlanSizeCheck.cpp
   TreeDot.cpp
   # Add each source here once it compiles (several people work on this list at once).
 )

@@ -10,3 +10,9 @@ add_executable(tst_cli_models tst_cli_models.cpp)
 target_link_libraries(tst_cli_models PRIVATE snapid_project snapid_test_support snapid_test_cli Qt6::Test)
 add_dependencies(tst_cli_models snapid)
 add_test(NAME tst_cli_models COMMAND tst_cli_models)
+
+# snapid simulate's warning before a plan too small to train.
+add_executable(tst_cli_plan_size tst_cli_plan_size.cpp)
+target_link_libraries(tst_cli_plan_size PRIVATE snapid_core snapid_test_cli Qt6::Test)
+add_dependencies(tst_cli_plan_size snapid)
+add_test(NAME tst_cli_plan_size COMMAND tst_cli_plan_size)

@@ -9,12 +9,14 @@
 
 #include "cell/VirtualCell.h"
 #include "cell/VirtualCellWorld.h"
+#include "project/Project.h"
 
 #include <QAbstractButton>
 #include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <Eigen/Core>
@@ -83,6 +85,13 @@ inline void setLinePlan(snapid::studio::CollectionWizard& wizard, const char* da
     child<QCheckBox>(&wizard, "collectionShuffle")->setChecked(false);
     child<QCheckBox>(&wizard, "collectionProbing")->setChecked(false);
     child<QCheckBox>(&wizard, "collectionAutoReset")->setChecked(!manualReset);
+}
+
+/// A new project folder `name` in `dir` (for a window to open).
+inline QString makeCollectionProject(const QTemporaryDir& dir, const QString& name) {
+    const QString folder = dir.filePath(name);
+    snapid::project::Project::create(folder.toStdString(), name.toStdString());
+    return folder;
 }
 
 /// The virtual cell's TCP (task frame, mm).

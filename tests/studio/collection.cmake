@@ -12,3 +12,8 @@ snapid_gui_test(tst_studio_crash_resume)
 add_executable(tst_studio_start_pose tst_studio_start_pose.cpp)
 target_link_libraries(tst_studio_start_pose PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_start_pose)
+
+# The plan page's warning before a plan too small to train.
+add_executable(tst_studio_plan_size tst_studio_plan_size.cpp)
+target_link_libraries(tst_studio_plan_size PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_plan_size)

@@ -1,5 +1,5 @@
 # Test support shared by the suites and the benchmarks (links only snapid_core).
-add_library(snapid_test_support STATIC SyntheticData.cpp TrialFixtures.cpp)
+add_library(snapid_test_support STATIC SyntheticData.cpp TrialFixtures.cpp LabelledSets.cpp)
 target_include_directories(snapid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(snapid_test_support PUBLIC snapid_core)
 
@@ -12,3 +12,7 @@ if(TARGET snapid)
   target_compile_definitions(snapid_test_cli PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
   add_dependencies(snapid_test_cli snapid)
 endif()
+
+# Not a test: writes the synthetic labelled sets as dataset folders for measurements.
+add_executable(write_labelled_sets write_labelled_sets.cpp)
+target_link_libraries(write_labelled_sets PRIVATE snapid_test_support)

@@ -6,7 +6,10 @@
 #include "CellSession.h"
 #include "MainWindow.h"
 
+#include "cell/ExpectedPlanStates.h"
 #include "cell/OffsetPlan.h"
+#include "method/PlanSizeCheck.h"
+#include "method/TrainingSettings.h"
 #include "method/OffsetSuggestion.h"
 
 #include <QCheckBox>
@@ -174,9 +177,15 @@ CollectionPlanPage::CollectionPlanPage(CollectionWizard& wizard) : _wizard(wizar
     _summary = new QLabel;
     _summary->setObjectName(QStringLiteral("collectionPlanSummary"));
     _summary->setWordWrap(true);
+    _sizeWarning = new QLabel;
+    _sizeWarning->setObjectName(QStringLiteral("collectionPlanSizeWarning"));
+    _sizeWarning->setWordWrap(true);
+    _sizeWarning->setStyleSheet(QStringLiteral("color: #b35c00;"));
+    _sizeWarning->hide();
     auto* right = new QVBoxLayout;
     right->addWidget(_preview, 1);
     right->addWidget(_summary);
+    right->addWidget(_sizeWarning);
 
     auto* left = new QVBoxLayout;
     left->addLayout(form);
@@ -280,7 +289,35 @@ void CollectionPlanPage::updatePlan() {
                               .arg(total_min, 0, 'f', total_min < 10 ? 1 : 0)
                               .arg(perTrial_s, 0, 'f', 1));
     }
+    updateSizeWarning();
     emit completeChanged();
+}
+
+// A warning, not a refusal: a small campaign may be joined with others before training.
+void CollectionPlanPage::updateSizeWarning() {
+    const snapid::TrainingSettings defaults;
+    snapid::PlanSize size;
+    size.trialsPerState = snapid::cell::expectedStateCounts(_patterns, _repeats->value(), procedure().deadZone);
+    size.folds = defaults.folds;
+    size.components = defaults.fpca.components;
+    const snapid::PlanSizeVerdict verdict = snapid::checkPlanSize(size);
+    _sizeWarning->setVisible(_error.isEmpty() && !verdict.trainable);
+    if (verdict.trainable) {
+        _sizeWarning->clear();
+    } else if (verdict.stateCount < 2) {
+        _sizeWarning->setText(tr("This plan reaches %n state(s): a model needs trials of at least two states.", nullptr,
+                                 verdict.stateCount));
+    } else {
+        _sizeWarning->setText(tr("Too small to train with the default settings (%1 folds, %2 fPCA scores): states %3 and "
+                                 "%4 get only %5 trials together, and a fold of the split selection leaves %6 of them, "
+                                 "too few to fit %2 scores. Plan more offsets or repeats for those states.")
+                                  .arg(size.folds)
+                                  .arg(size.components)
+                                  .arg(verdict.smallStateA)
+                                  .arg(verdict.smallStateB)
+                                  .arg(verdict.nodeTrials)
+                                  .arg(verdict.fitTrials));
+    }
 }
 
 void CollectionPlanPage::chooseCsv() {

@@ -53,6 +53,7 @@ public:
 
 private:
     void updatePlan();
+    void updateSizeWarning();
     void chooseCsv();
     void computeSuggestions();
     void saveSettings() const;
@@ -80,6 +81,7 @@ private:
     QCheckBox* _probing = nullptr;
     OffsetPlaneWidget* _preview = nullptr;
     QLabel* _summary = nullptr;
+    QLabel* _sizeWarning = nullptr;
 
     std::vector<snapid::cell::PoseOffset> _patterns;
     std::vector<snapid::cell::PoseOffset> _suggested;

@@ -1,0 +1,109 @@
+// Accuracy held by tests (issue 13, item 7): fixed-seed virtual-cell campaigns, trained on the
+// 81-offset grid and validated on 85 random offsets, exactly as
+//   snapid simulate --plan grid --seed S1 -o train
+//   snapid simulate --plan random --count 85 --seed S2 -o valid
+//   snapid train train -o model.json && snapid evaluate model.json valid
+// would (same plans, same trials, default settings). Each figure of each campaign has a floor:
+// the figure measured on 2026-12-24 less 2 points (docs/method.md, "Held-out measurements"):
+//
+//   seeds 11/12: assembly only 77.6 %, probing only 69.4 %, final 69.4 % (85 trials; probed 77,
+//                improved 7, made worse 14: the figures of issue 13)
+//   seeds 21/22: assembly only 75.3 %, probing only 80.0 %, final 80.0 % (85 trials; probed 79,
+//                improved 14, made worse 10)
+//
+// There is one part description (resources/parts/four-hook-box.json, the built-in part), so no
+// second part is measured here.
+//
+// The floors are raised as identification improves. A known-answer test, not a timing.
+#include "cell/BatchSimulation.h"
+#include "cell/Campaign.h"
+#include "cell/OffsetPlan.h"
+#include "method/Evaluation.h"
+#include "method/Trainer.h"
+
+#include <QTest>
+
+#include <map>
+
+using namespace snapid;
+using namespace snapid::cell;
+
+namespace {
+
+Dataset campaign(std::vector<PoseOffset> offsets, std::uint64_t seed, const char* name) {
+    CampaignSettings s;
+    s.name = name;
+    s.patterns = std::move(offsets);
+    s.seed = seed;
+    const CampaignPlan plan = makeCampaignPlan(s, PartDescription::fourHookBox());
+    return simulatePlan(plan.trials, name, plan.procedure, PartDescription::fourHookBox(), 2);
+}
+
+// Train on the grid campaign of `trainSeed`, evaluate on the random one of `validSeed`.
+SuccessRates measure(std::uint64_t trainSeed, std::uint64_t validSeed) {
+    const Dataset train = campaign(gridOffsets(), trainSeed, "train");
+    const Dataset valid = campaign(randomOffsets(85, 2.0, 2.0, validSeed), validSeed, "valid");
+    TrainingControl control;
+    control.threads = 2;
+    const Model model = trainModel(train, TrainingSettings{}, control);
+    return evaluateModel(model, valid, IdentifySettings{}, 2).rates;
+}
+
+} // namespace
+
+class TestCellAccuracy : public QObject {
+    Q_OBJECT
+    std::map<QString, SuccessRates> _measured; // one campaign pair per row, reused by every test
+
+    const SuccessRates& rates(const QString& row) {
+        auto it = _measured.find(row);
+        if (it == _measured.end()) {
+            const auto seeds = row == "seeds 11/12" ? std::pair{11, 12} : std::pair{21, 22};
+            it = _measured.emplace(row, measure(seeds.first, seeds.second)).first;
+            const SuccessRates& r = it->second;
+            qInfo("%s: assembly only %.1f %%, probing only %.1f %%, final %.1f %% (%d trials; probed %d, improved %d, "
+                  "made worse %d)",
+                  qPrintable(row), 100 * r.assemblyRate(), 100 * r.probingOnlyRate(), 100 * r.combinedRate(), r.trials,
+                  r.probed, r.improved, r.deteriorated);
+        }
+        return it->second;
+    }
+
+    static void addCampaignRows() {
+        QTest::addColumn<double>("assemblyFloor");
+        QTest::addColumn<double>("probingOnlyFloor");
+        QTest::addColumn<double>("finalFloor");
+        QTest::newRow("seeds 11/12") << 0.756 << 0.674 << 0.674;
+        QTest::newRow("seeds 21/22") << 0.733 << 0.780 << 0.780;
+    }
+
+private slots:
+    void floorsHold_data() { addCampaignRows(); }
+    void floorsHold() {
+        QFETCH(double, assemblyFloor);
+        QFETCH(double, probingOnlyFloor);
+        QFETCH(double, finalFloor);
+        const SuccessRates& r = rates(QTest::currentDataTag());
+        QCOMPARE(r.trials, 85);
+        QCOMPARE(r.probingTrials, 85);
+        QVERIFY2(r.assemblyRate() >= assemblyFloor, qPrintable(QString::number(r.assemblyRate())));
+        QVERIFY2(r.probingOnlyRate() >= probingOnlyFloor, qPrintable(QString::number(r.probingOnlyRate())));
+        QVERIFY2(r.combinedRate() >= finalFloor, qPrintable(QString::number(r.combinedRate())));
+    }
+
+    // The decision handed to the robot must never be worse than the assembly alone on held-out
+    // data (issue 13, item 3).
+    void finalAtLeastAssemblyOnly_data() { addCampaignRows(); }
+    void finalAtLeastAssemblyOnly() {
+        const SuccessRates& r = rates(QTest::currentDataTag());
+        // Today probing after an uncertain assembly replaces its result and loses 7 trials on
+        // seeds 11/12; the fused decision (ident-fusion, ident-search) is to fix it.
+        QEXPECT_FAIL("seeds 11/12", "issue 13: the final decision is worse than the assembly alone (59 < 66 of 85)",
+                     Continue);
+        QVERIFY2(r.combinedCorrect >= r.assemblyCorrect,
+                 qPrintable(QString("final %1 < assembly only %2 of %3").arg(r.combinedCorrect).arg(r.assemblyCorrect).arg(r.trials)));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCellAccuracy)
+#include "tst_cell_accuracy.moc"
