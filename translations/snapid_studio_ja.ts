@@ -430,6 +430,16 @@
         <source>The project already has a dataset &apos;%1&apos;: choose another name.</source>
         <translation>プロジェクトには既にデータセット「%1」があります：別の名前を選んでください。</translation>
     </message>
+    <message numerus="yes">
+        <source>This plan reaches %n state(s): a model needs trials of at least two states.</source>
+        <translation>
+            <numerusform>この計画で得られる状態は %n 個です：モデルには少なくとも 2 つの状態の試行が必要です。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Too small to train with the default settings (%1 folds, %2 fPCA scores): states %3 and %4 get only %5 trials together, and a fold of the split selection leaves %6 of them, too few to fit %2 scores. Plan more offsets or repeats for those states.</source>
+        <translation>既定の設定（%1 分割、fPCA スコア %2 個）で学習するには小さすぎます：状態 %3 と %4 の試行は合わせて %5 件しかなく、分割選択の 1 分割を除くと %6 件しか残らず、%2 個のスコアを求めるには足りません。これらの状態のオフセットか繰り返しを増やしてください。</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CollectionRunPage</name>

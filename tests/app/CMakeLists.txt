@@ -16,3 +16,9 @@ add_executable(tst_cli_plan_size tst_cli_plan_size.cpp)
 target_link_libraries(tst_cli_plan_size PRIVATE snapid_core snapid_test_cli Qt6::Test)
 add_dependencies(tst_cli_plan_size snapid)
 add_test(NAME tst_cli_plan_size COMMAND tst_cli_plan_size)
+
+# Labelled data of another shape (2-9 states, short profiles, no offsets or probes) through the binary.
+add_executable(tst_cli_labelled_data tst_cli_labelled_data.cpp)
+target_link_libraries(tst_cli_labelled_data PRIVATE snapid_core snapid_test_support snapid_test_cli Qt6::Test)
+add_dependencies(tst_cli_labelled_data snapid)
+add_test(NAME tst_cli_labelled_data COMMAND tst_cli_labelled_data)

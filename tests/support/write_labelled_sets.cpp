@@ -1,8 +1,8 @@
 // Writes the synthetic labelled sets of LabelledSets.h as dataset folders (train and held-out
 // pairs), for measurements outside the test suites (sklearn_reference.py, docs/method.md):
 //   write_labelled_sets OUTDIR
-// OUTDIR/<set>/train and OUTDIR/<set>/valid, and OUTDIR/<set>/settings.txt with the training
-// options that fit the shape (--t-span, --rate, --basis-size).
+// OUTDIR/<set>/train and OUTDIR/<set>/valid, and OUTDIR/<set>/settings.txt with the option the
+// command line needs for the shape (--t-span: the whole profile; the 100 Hz grid interpolates it).
 #include "LabelledSets.h"
 
 #include <cstdio>
@@ -23,9 +23,7 @@ void writePair(const fs::path& root, const char* name, LabelledSetShape shape, i
     valid.trialsPerState = validPerState;
     valid.seed = shape.seed + 1;
     saveDataset(make(valid), folder / "valid");
-    const TrainingSettings s = settingsForShape(shape);
-    std::ofstream(folder / "settings.txt") << "--t-span " << s.tSpanSeconds << " --rate " << s.rateHz << " --basis-size "
-                                           << s.fpca.basisSize << "\n";
+    std::ofstream(folder / "settings.txt") << "--t-span " << shapeDurationSeconds(shape) << "\n";
     std::printf("%s: %zu states, %d samples, %d + %d trials per state\n", folder.c_str(), shape.states.size(),
                 shape.samples, shape.trialsPerState, validPerState);
 }
