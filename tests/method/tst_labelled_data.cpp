@@ -121,9 +121,10 @@ private slots:
     }
 
     // A harder set with a known optimum: 3 states on an Fz amplitude ladder, neighbours 2.5
-    // standard deviations apart, so no classifier can expect more than 85.9 % (Bayes). SnapID
-    // measured 84.3 % on these 600 held-out trials (train seed 21, held-out seed 22);
-    // the floor is that less 2 points, the ceiling the Bayes rate plus 3 binomial standard errors.
+    // standard deviations apart, so no classifier can expect more than 85.9 % (Bayes; the Bayes
+    // rule itself gets 86.0 % of these 600 held-out trials). SnapID measured 84.3 % (train seed
+    // 21, held-out seed 22); the floor is that less 2 points, the ceiling the Bayes rate plus 3
+    // binomial standard errors.
     void ladderNearBayesRate() {
         const double separation = 2.5;
         const LabelledSetShape shape{{1, 3, 8}, 40, 20, 50.0, 21};
@@ -132,11 +133,21 @@ private slots:
         heldOutShape.seed = 22;
         const double bayes = ladderBayesRate(3, separation);
         QVERIFY(std::abs(bayes - 0.8592) < 5e-4);
+        const Dataset heldOut = ladderSet(heldOutShape, separation);
+        const double standardError = std::sqrt(bayes * (1 - bayes) / double(heldOut.trials.size()));
+        // The generator keeps its promise: the Bayes rule itself reaches the Bayes rate.
+        int bayesCorrect = 0;
+        for (const Trial& t : heldOut.trials)
+            bayesCorrect += ladderBayesState(heldOutShape, separation, t.phase(Phase::Assembly)) == *t.state;
+        const double bayesMeasured = double(bayesCorrect) / double(heldOut.trials.size());
+        QVERIFY2(std::abs(bayesMeasured - bayes) <= 3.0 * standardError, qPrintable(QString::number(bayesMeasured)));
+
         const Model model = trainModel(ladderSet(shape, separation), settingsForShape(shape), twoThreads());
-        const EvaluationReport report = evaluateModel(model, ladderSet(heldOutShape, separation), {}, 2);
+        const EvaluationReport report = evaluateModel(model, heldOut, {}, 2);
         const double rate = report.rates.assemblyRate();
-        const double ceiling = bayes + 3.0 * std::sqrt(bayes * (1 - bayes) / report.rates.trials);
-        qInfo("ladder: SnapID %.1f %% held out, Bayes-optimal %.1f %%", 100 * rate, 100 * bayes);
+        const double ceiling = bayes + 3.0 * standardError;
+        qInfo("ladder: SnapID %.1f %% held out, the Bayes rule %.1f %%, Bayes-optimal %.1f %%", 100 * rate,
+              100 * bayesMeasured, 100 * bayes);
         QVERIFY2(rate <= ceiling, qPrintable(QString::number(rate)));
         QVERIFY2(rate >= 0.823, qPrintable(QString::number(rate)));
     }

@@ -113,18 +113,38 @@ Dataset separableSet(const LabelledSetShape& shape) {
     });
 }
 
-Dataset ladderSet(const LabelledSetShape& shape, double separation) {
-    // The sufficient statistic of the Fz amplitude is its least-squares estimate on the bump;
-    // its standard deviation joins the trial's amplitude noise and the samples' noise.
+// The ladder's Fz amplitude of rung i is kLadderBase + separation * sigma * i, sigma the standard
+// deviation of the sufficient statistic: the least-squares amplitude estimate on the bump, which
+// joins the trial's amplitude noise and the samples' noise projected on the bump.
+constexpr double kLadderBase = 10.0;
+
+double bumpNorm2(const LabelledSetShape& shape) {
+    double sum = 0.0;
+    for (int k = 0; k < shape.samples; ++k) sum += std::pow(bump(k / shape.rateHz, shapeDurationSeconds(shape)), 2);
+    return sum;
+}
+
+double ladderSigma(const LabelledSetShape& shape) {
     const Noise noise;
-    double bumpNorm2 = 0.0;
-    for (int k = 0; k < shape.samples; ++k) bumpNorm2 += std::pow(bump(k / shape.rateHz, shapeDurationSeconds(shape)), 2);
-    const double sigma = std::sqrt(std::pow(noise.amplitude[kFz], 2) + std::pow(noise.sample[kFz], 2) / bumpNorm2);
-    return makeSet(shape, "ladder", noise, [&](int i) {
+    return std::sqrt(std::pow(noise.amplitude[kFz], 2) + std::pow(noise.sample[kFz], 2) / bumpNorm2(shape));
+}
+
+Dataset ladderSet(const LabelledSetShape& shape, double separation) {
+    const double sigma = ladderSigma(shape);
+    return makeSet(shape, "ladder", Noise{}, [&](int i) {
         std::array<double, 6> mean{};
-        mean[kFz] = 10.0 + separation * sigma * i;
+        mean[kFz] = kLadderBase + separation * sigma * i;
         return mean;
     });
+}
+
+int ladderBayesState(const LabelledSetShape& shape, double separation, const Profile& profile) {
+    double projection = 0.0;
+    for (size_t k = 0; k < profile.size(); ++k)
+        projection += profile.channels[kFz][k] * bump(profile.t[k], shapeDurationSeconds(shape));
+    const double rung = (projection / bumpNorm2(shape) - kLadderBase) / (separation * ladderSigma(shape));
+    const long nearest = std::clamp(std::lround(rung), 0L, static_cast<long>(shape.states.size()) - 1);
+    return shape.states[static_cast<size_t>(nearest)];
 }
 
 double ladderBayesRate(int classCount, double separation) {

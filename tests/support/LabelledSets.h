@@ -38,6 +38,10 @@ Dataset separableSet(const LabelledSetShape& shape);
 /// noise alone. Its Bayes-optimal success rate is ladderBayesRate(states, separation).
 Dataset ladderSet(const LabelledSetShape& shape, double separation);
 
+/// The Bayes-optimal decision for one profile of ladderSet(shape, separation): the state whose
+/// amplitude is nearest the least-squares Fz amplitude of the profile on the bump.
+int ladderBayesState(const LabelledSetShape& shape, double separation, const Profile& profile);
+
 /// Bayes-optimal success rate (equal priors) of K classes on a line, neighbours `separation`
 /// standard deviations apart: 1 - 2 (K - 1) / K * Q(separation / 2), Q the normal tail.
 double ladderBayesRate(int classCount, double separation);
