@@ -97,7 +97,8 @@ private slots:
     void finalAtLeastAssemblyOnly() {
         const SuccessRates& r = rates(QTest::currentDataTag());
         // Today probing after an uncertain assembly replaces its result and loses 7 trials on
-        // seeds 11/12; the fused decision (ident-fusion, ident-search) is to fix it.
+        // seeds 11/12; the fused decision (ident-fusion, ident-search) is to fix it. When it
+        // does, this XFAIL turns into an XPASS, which fails: remove the line then.
         QEXPECT_FAIL("seeds 11/12", "issue 13: the final decision is worse than the assembly alone (59 < 66 of 85)",
                      Continue);
         QVERIFY2(r.combinedCorrect >= r.assemblyCorrect,
