@@ -1,6 +1,7 @@
 #include "partviewer/MeshLoader.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -47,6 +48,9 @@ MeshLoadResult MeshLoader::load(const std::filesystem::path& file) {
         return result;
     }
     Assimp::Importer importer;
+    // A ROS mesh's coordinates are its link's frame whatever <up_axis> says (RViz drops assimp's
+    // Y-up conversion too); assimp's root transform then holds only the COLLADA <unit> scale.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     const aiScene* scene = importer.ReadFile(
         file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
                            aiProcess_SortByPType);

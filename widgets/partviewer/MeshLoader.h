@@ -17,9 +17,10 @@ struct MeshLoadResult {
 
 class MeshLoader {
 public:
-    /// Loads every mesh of the file's node tree, each with its node transform applied, triangulated,
+    /// Loads every mesh of the file's node tree, each with its node transforms applied, triangulated,
     /// with smooth normals where the file has none. Units are the file's (a COLLADA <unit> is
-    /// applied, as ROS does); the caller applies the URDF scale.
+    /// applied); a COLLADA <up_axis> is ignored, as RViz does: a URDF mesh's coordinates are its
+    /// link's frame. The caller applies the URDF scale.
     static MeshLoadResult load(const std::filesystem::path& file);
 };
 

@@ -8,6 +8,11 @@ target_link_libraries(tst_partviewer_model PRIVATE snapid_widget_partviewer Qt6:
 target_compile_definitions(tst_partviewer_model PRIVATE SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_test(NAME tst_partviewer_model COMMAND tst_partviewer_model)
 
+# COLLADA placement against the same geometry as STL (up_axis, unit, nested node transforms).
+add_executable(tst_partviewer_collada tst_partviewer_collada.cpp)
+target_link_libraries(tst_partviewer_collada PRIVATE snapid_widget_partviewer Qt6::Test)
+add_test(NAME tst_partviewer_collada COMMAND tst_partviewer_collada)
+
 add_executable(tst_partviewer tst_partviewer.cpp)
 target_link_libraries(tst_partviewer PRIVATE snapid_widget_partviewer Qt6::Test)
 snapid_gui_test(tst_partviewer)
