@@ -1,6 +1,9 @@
 #include "CommandLine.h"
 
+#include "method/NumberText.h"
+
 #include <cerrno>
+#include <clocale>
 #include <charconv>
 #include <limits>
 #include <system_error>
@@ -85,13 +88,12 @@ std::optional<std::string> CommandLine::optionalValue(const std::string& name) c
     return it->second;
 }
 
+void keepCNumericLocale() { std::setlocale(LC_NUMERIC, "C"); }
+
 double parseNumber(const std::string& text, const std::string& option) {
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-        throw UsageError("option --" + option + ": '" + text + "' is not a number");
-    return v;
+    const auto v = parseNumberText(text); // '.' whatever the locale a QCoreApplication set
+    if (!v) throw UsageError("option --" + option + ": '" + text + "' is not a number");
+    return *v;
 }
 
 double CommandLine::number(const std::string& name, double fallback) const {

@@ -57,6 +57,11 @@ private:
     std::vector<std::string> _positionalValues;
 };
 
+/// Call right after constructing a Q(Core|Gui)Application, which sets the user's locale (a
+/// comma-decimal one turns printf's "1.83" into "1,83"): the command's output keeps '.' (the
+/// POSIX advice of Qt's QCoreApplication documentation).
+void keepCNumericLocale();
+
 /// Parses a number; throws UsageError naming the option when it is not a finite number.
 double parseNumber(const std::string& text, const std::string& option);
 

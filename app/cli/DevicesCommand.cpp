@@ -26,6 +26,7 @@ int devicesCommand(int argc, char** argv) {
     }
     int qtArgc = 1;
     QCoreApplication app(qtArgc, argv);
+    keepCNumericLocale();
     const snapid::cell::CellDescription cell = snapid::cell::cellDescriptionFromArgument(cl.value("cell", "virtual"));
     snapid::cell::CellConnectOptions options;
     options.powerOn = cl.has("power-on");

@@ -149,6 +149,7 @@ int emulateUr3(int argc, char** argv) {
 
     int qtArgc = 1;
     QCoreApplication app(qtArgc, argv);
+    keepCNumericLocale();
     EmulatedCell cell(s);
     cell.start();
     std::cout << "snapid emulate ur3: UR3 " << (cl.has("e-series") ? "e-Series" : "CB3") << " controller "
@@ -199,6 +200,7 @@ int emulateFt300(int argc, char** argv) {
 
     int qtArgc = 1;
     QCoreApplication app(qtArgc, argv);
+    keepCNumericLocale();
     if (cl.has("pty")) {
         Ft300PtyEmulatorSettings s;
         s.faults = faults;

@@ -171,6 +171,7 @@ int plotCommand(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     int qtArgc = 1;
     QGuiApplication app(qtArgc, argv);
+    keepCNumericLocale();
     const std::string what = cl.positional(0);
     if (what == "profiles") {
         if (cl.positionalCount() != 2) throw UsageError("'snapid plot profiles' takes DATASET");

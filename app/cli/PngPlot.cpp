@@ -1,6 +1,7 @@
 #include "PngPlot.h"
 
 #include "method/State.h"
+#include "method/StatePalette.h"
 
 #include <QPainter>
 #include <QPainterPath>
@@ -11,10 +12,8 @@
 namespace snapid::cli {
 
 QColor stateColor(int state) {
-    static const QColor colors[] = {QColor(0, 0, 0),       QColor(31, 119, 180), QColor(255, 127, 14),
-                                    QColor(44, 160, 44),   QColor(214, 39, 40),  QColor(148, 103, 189),
-                                    QColor(140, 86, 75),   QColor(227, 119, 194), QColor(23, 190, 207)};
-    return state >= 1 && state <= 9 ? colors[state - 1] : QColor(128, 128, 128);
+    const Rgb c = stateRgb(state);
+    return QColor(c.r, c.g, c.b);
 }
 
 PngPlot::PngPlot(QImage& canvas, QRectF area, QString title, QString xLabel, QString yLabel)

@@ -11,7 +11,7 @@
 
 namespace snapid::cli {
 
-/// The colour of a state 1..9, shared by every figure.
+/// The colour of a state 1..9 (snapid::stateRgb: the Studio's colours too), shared by every figure.
 QColor stateColor(int state);
 
 class PngPlot {

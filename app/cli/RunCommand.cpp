@@ -77,6 +77,7 @@ int runCommand(int argc, char** argv) {
     const snapid::Model model = snapid::loadModel(cl.value("model"));
     int qtArgc = 1;
     QCoreApplication app(qtArgc, argv);
+    keepCNumericLocale();
     CellConnectOptions connect;
     connect.powerOn = cl.has("power-on");
     useTerminalPartSupply(connect, "run");

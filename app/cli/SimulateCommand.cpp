@@ -127,7 +127,10 @@ int campaignCommand(int argc, char** argv, bool collect) {
     if (collect && !cl.has("cell")) throw UsageError("--cell FILE is required (or --cell virtual)");
     std::optional<QCoreApplication> app;
     int qtArgc = 1;
-    if (collect) app.emplace(qtArgc, argv);
+    if (collect) {
+        app.emplace(qtArgc, argv);
+        keepCNumericLocale();
+    }
     const CellDescription description = collect ? cellDescriptionFromArgument(cl.value("cell")) : virtualCellDescription();
     const fs::path folder = cl.value("output");
     const bool resume = cl.has("resume");

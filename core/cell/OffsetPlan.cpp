@@ -2,6 +2,7 @@
 
 #include "cell/GaussianSource.h"
 #include "method/Error.h"
+#include "method/NumberText.h"
 
 #include <cerrno>
 #include <cmath>
@@ -105,13 +106,9 @@ std::vector<PoseOffset> loadOffsetCsv(const std::filesystem::path& file) {
                                     std::to_string(cells.size()));
         double values[5] = {0, 0, 0, 0, 0};
         for (size_t i = 0; i < cells.size(); ++i) {
-            const char* begin = cells[i].c_str();
-            char* end = nullptr;
-            errno = 0;
-            const double v = std::strtod(begin, &end);
-            if (cells[i].empty() || end != begin + cells[i].size() || errno == ERANGE || !std::isfinite(v))
-                throw snapid::DataError(where + known[column[i]] + ": '" + cells[i] + "' is not a number");
-            values[column[i]] = v;
+            const auto v = snapid::parseNumberText(cells[i]); // '.' whatever the locale
+            if (!v) throw snapid::DataError(where + known[column[i]] + ": '" + cells[i] + "' is not a number");
+            values[column[i]] = *v;
         }
         PoseOffset o;
         o.dx_mm = values[0];

@@ -4,6 +4,8 @@ add_library(snapid_core STATIC
   Channel.cpp
   Phase.cpp
   State.cpp
+  StatePalette.cpp
+  NumberText.cpp
   Sha256.cpp
   AtomicFile.cpp
   JsonFields.cpp

@@ -1,6 +1,7 @@
 #include "method/TreeDot.h"
 
 #include "method/Channel.h"
+#include "method/NumberText.h"
 #include "method/State.h"
 
 #include <cstdio>
@@ -32,8 +33,7 @@ std::string modelToDot(const Model& model) {
     out << "digraph snapid_model {\n  node [shape=box, fontname=\"Helvetica\"];\n";
     for (const auto& pm : model.phases) {
         const std::string prefix = std::string(phaseKey(pm.phase));
-        char title[96];
-        std::snprintf(title, sizeof title, "%s (t_span %.2f s)", prefix.c_str(), pm.tSpanSeconds);
+        const std::string title = prefix + " (t_span " + fixedNumberText(pm.tSpanSeconds, 2) + " s)";
         out << "  subgraph cluster_" << prefix << " {\n    label=\"" << title << "\";\n";
         for (const auto& n : pm.tree.nodes) {
             out << "    " << prefix << "_" << n.id << " [label=\"";
@@ -41,8 +41,7 @@ std::string modelToDot(const Model& model) {
                 out << "node " << n.id << "\\n" << escape(stateLabel(n.leafState())) << "\\nn=" << n.sampleCount()
                     << "\", style=rounded";
             } else {
-                char acc[32];
-                std::snprintf(acc, sizeof acc, "%.1f %%", 100.0 * n.looAccuracy);
+                const std::string acc = fixedNumberText(100.0 * n.looAccuracy, 1) + " %";
                 out << "node " << n.id << ": " << channelInfo(n.component).label << "\\n"
                     << setText(n.positiveStates) << " | " << setText(n.negativeStates) << "\\nLOO eq.(1) "
                     << acc << ", n=" << n.sampleCount() << "\"";

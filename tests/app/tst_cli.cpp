@@ -5,6 +5,7 @@
 #include "method/Dataset.h"
 #include "method/ModelFormat.h"
 #include "method/State.h"
+#include "method/StatePalette.h"
 
 #include <QFile>
 #include <QImage>
@@ -15,6 +16,7 @@
 #include <QTest>
 
 #include <cstdint>
+#include <map>
 #include <limits>
 
 using namespace snapid;
@@ -193,6 +195,22 @@ private slots:
         QVERIFY2(p.exitCode == 0, qPrintable(p.err));
         const QImage pi(profiles);
         QCOMPARE(pi.width(), 2 * 520);
+        // The states in the palette the Studio uses (snapid::stateRgb): each state's colour is
+        // drawn (curves, legend discs) and nothing is pure black (no state is).
+        std::map<int, int> pixelsOfState;
+        int black = 0;
+        for (int y = 0; y < pi.height(); ++y)
+            for (int x = 0; x < pi.width(); ++x) {
+                const QColor c = pi.pixelColor(x, y);
+                black += c.red() == 0 && c.green() == 0 && c.blue() == 0;
+                for (int st = 1; st <= kStateCount; ++st) {
+                    const Rgb rgb = stateRgb(st);
+                    pixelsOfState[st] += c.red() == rgb.r && c.green() == rgb.g && c.blue() == rgb.b;
+                }
+            }
+        for (int st = 1; st <= kStateCount; ++st)
+            QVERIFY2(pixelsOfState[st] > 20, qPrintable(QString("state %1: %2 pixels").arg(st).arg(pixelsOfState[st])));
+        QCOMPARE(black, 0);
         const QString scores = _dir.filePath("scores.png");
         const Run s = runSnapid({"plot", "scores", _model, _train, "-o", scores, "--node", "0"});
         QVERIFY2(s.exitCode == 0, qPrintable(s.err));

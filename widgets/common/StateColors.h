@@ -7,7 +7,8 @@
 
 namespace snapid::widgets {
 
-/// The colour of state 1..9 (a qualitative palette readable on white); grey when unlabelled or invalid.
+/// The colour of state 1..9 (snapid::stateRgb, the palette `snapid plot` uses too); grey when
+/// unlabelled or invalid.
 QColor stateColor(std::optional<int> state);
 
 } // namespace snapid::widgets

@@ -2,6 +2,8 @@
 // tuple with MSG_DONTWAIT; we write into the socket's buffer at the frame rate.
 #include "emulators/ft300/Ft300TcpEmulator.h"
 
+#include "method/NumberText.h"
+
 #include <QTcpServer>
 #include <QTcpSocket>
 
@@ -109,10 +111,11 @@ QByteArray Ft300TcpEmulator::tupleText(const std::array<double, 6>& wrench,
         const double step = force ? kForceStep_N : kTorqueStep_Nm;
         v[c] = std::round(std::clamp(wrench[c], -limit, limit) / step) * step;
     }
-    char text[160];
-    const int n = std::snprintf(text, sizeof text, "( %f , %f , %f , %f , %f , %f )", v[0], v[1],
-                                v[2], v[3], v[4], v[5]);
-    return QByteArray(text, n);
+    // printf's "( %f , ... )" in the C locale, whatever the process's (a URCap client reads '.').
+    std::string text = "(";
+    for (int c = 0; c < 6; ++c) text += (c ? " , " : " ") + snapid::fixedNumberText(v[c], 6);
+    text += " )";
+    return QByteArray(text.data(), qsizetype(text.size()));
 }
 
 QByteArray Ft300TcpEmulator::_garbage(int bytes) {

@@ -1,0 +1,18 @@
+// Numbers in files and streams, whatever the process locale (a Qt program runs under the user's,
+// where printf and strtod write and read "1,83"): std::to_chars / std::from_chars.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace snapid {
+
+/// `value` with `decimals` digits after a '.', as printf("%.*f") does in the C locale.
+std::string fixedNumberText(double value, int decimals);
+
+/// The finite number that is the whole of `text` (an optional leading '+' allowed, as people and
+/// spreadsheets write it); nothing for anything else, "1,5" included.
+std::optional<double> parseNumberText(std::string_view text);
+
+} // namespace snapid
