@@ -3,6 +3,7 @@
 #include "camera/CameraFrameDisplay.h"
 #include "camera/TrialSnapshotWriter.h"
 #include "common/TrialSelection.h"
+#include "common/ViewExport.h"
 
 #include <QCheckBox>
 #include <QEvent>
@@ -206,7 +207,7 @@ void CameraView::onSnapshotClicked() {
     const QString file = QFileDialog::getSaveFileName(this, tr("Save the camera picture"), QString(),
                                                       tr("Images (*.jpg *.png)"));
     if (file.isEmpty()) return;
-    if (_source->latestFrame().save(file)) {
+    if (exportImageFile(file, _source->latestFrame())) {
         _message = tr("Picture saved: %1").arg(file);
         updateStatus();
     } else {
@@ -214,7 +215,7 @@ void CameraView::onSnapshotClicked() {
     }
 }
 
-bool CameraView::exportImage(const QString& path) { return grab().save(path); }
+bool CameraView::exportImage(const QString& path) { return exportImageFile(path, grab().toImage()); }
 
 void CameraView::showError(const QString& message) {
     _message = message;

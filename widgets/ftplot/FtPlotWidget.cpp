@@ -15,7 +15,6 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QContextMenuEvent>
-#include <QFile>
 #include <QFileDialog>
 #include <QFontMetricsF>
 #include <QMenu>
@@ -746,11 +745,13 @@ bool FtPlotWidget::exportImage(const QString& path) {
 }
 
 bool FtPlotWidget::exportCsv(const QString& path, QString* error) const {
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
-        if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
+    QString reason;
+    if (writeFileAtomically(path, [this](QIODevice& file, QString&) { return writeCsv(file); }, &reason)) return true;
+    if (error) *error = tr("%1: cannot write: %2").arg(path, reason);
+    return false;
+}
+
+bool FtPlotWidget::writeCsv(QIODevice& file) const {
     QTextStream out(&file);
     QVector<int> channels;
     for (int c = 0; c < kChannelCount; ++c)
@@ -784,11 +785,7 @@ bool FtPlotWidget::exportCsv(const QString& path, QString* error) const {
         }
     }
     out.flush();
-    if (file.error() != QFileDevice::NoError) {
-        if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+    return out.status() == QTextStream::Ok;
 }
 
 void FtPlotWidget::exportWithDialog(const QString& suffix) {

@@ -119,7 +119,8 @@ public:
     /// PNG or SVG by suffix, at the widget's size.
     bool exportImage(const QString& path);
     /// The visible data as CSV (header with units). Live: t and the visible channels; overlay:
-    /// one row per sample of each overlaid trial. Fills `error` on failure.
+    /// one row per sample of each overlaid trial, written atomically (an existing file is
+    /// replaced whole or kept). Fills `error` on failure.
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     /// Paints the whole view at `size` (the screen, the exports and the benchmark use it).
     void render(QPainter& painter, const QSize& size) const;
@@ -146,6 +147,7 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    bool writeCsv(QIODevice& file) const;
     struct TrialCurves {
         std::optional<int> state;
         std::map<snapid::Phase, snapid::Profile> phases;

@@ -1,5 +1,7 @@
 #include "partviewer/PartViewerWidget.h"
 
+#include "common/ViewExport.h"
+
 #include "partviewer/PartViewerGlView.h"
 
 #include <QCoreApplication>
@@ -370,7 +372,7 @@ QImage PartViewerWidget::renderImage() {
 
 bool PartViewerWidget::exportImage(const QString& path) {
     const QImage image = renderImage();
-    return !image.isNull() && image.save(path);
+    return !image.isNull() && exportImageFile(path, image);
 }
 
 void PartViewerWidget::sceneChanged() {

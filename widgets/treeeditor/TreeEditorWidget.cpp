@@ -18,7 +18,6 @@
 #include <QAction>
 #include <QComboBox>
 #include <QEvent>
-#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -706,17 +705,13 @@ bool TreeEditorWidget::exportDot(const QString& path, QString* error) {
         if (error) *error = tr("%1: no model to export").arg(path);
         return false;
     }
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-        if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
-        return false;
-    }
     const std::string dot = modelToDot(_model);
-    if (file.write(dot.data(), static_cast<qint64>(dot.size())) != static_cast<qint64>(dot.size())) {
-        if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+    QString reason;
+    const bool written = writeFileAtomically(
+        path, [&](QIODevice& file, QString&) { return file.write(dot.data(), qint64(dot.size())) == qint64(dot.size()); },
+        &reason);
+    if (!written && error) *error = QStringLiteral("%1: %2").arg(path, reason);
+    return written;
 }
 
 bool TreeEditorWidget::exportImage(const QString& path, QString* error) {

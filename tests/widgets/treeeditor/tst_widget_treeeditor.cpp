@@ -18,6 +18,7 @@
 #include <QCheckBox>
 #include <QPushButton>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QSettings>
 #include <QSignalSpy>
@@ -479,6 +480,19 @@ private slots:
         QVERIFY(!w.exportImage(dir.filePath(QStringLiteral("tree.xyz")), &error));
         QVERIFY(error.contains(QStringLiteral("tree.xyz")));
         QVERIFY(!w.exportImage(QStringLiteral("/nonexistent-dir/tree.dot"), &error));
+
+        // Each export replaces the file whole (QSaveFile): a reader of the old file keeps all of it.
+        for (const QString& path : {dot, svg, png}) {
+            QFile old(path);
+            QVERIFY(old.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            old.write("the previous export\n");
+            old.close();
+            QFile reader(path);
+            QVERIFY(reader.open(QIODevice::ReadOnly));
+            QVERIFY2(w.exportImage(path, &error), qPrintable(error));
+            QCOMPARE(reader.readAll(), QByteArray("the previous export\n"));
+            QVERIFY(QFileInfo(path).size() > 100);
+        }
     }
 };
 
