@@ -18,6 +18,7 @@ add_executable(snapid
   DevicesCommand.cpp
   OperatorPrompts.cpp
   ModelsCommand.cpp
+  ProjectCommand.cpp
 )
 find_package(Qt6 REQUIRED COMPONENTS Gui Network)
 target_link_libraries(snapid PRIVATE snapid_project snapid_core snapid_cell snapid_cells snapid_cell_emulator Qt6::Gui)

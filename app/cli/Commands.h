@@ -20,6 +20,7 @@ int emulateCommand(int argc, char** argv);
 int devicesCommand(int argc, char** argv);
 int collectCommand(int argc, char** argv);
 int modelsCommand(int argc, char** argv);
+int projectCommand(int argc, char** argv);
 int suggestCommand(int argc, char** argv);
 
 } // namespace snapid::cli

@@ -30,6 +30,7 @@ const CommandEntry kCommands[] = {
     {"collect", collectCommand, "the campaign of simulate on a described cell (real or emulated UR3 + FT300)"},
     {"devices", devicesCommand, "connect to a described cell and print its robot, sensor and one zeroed wrench"},
     {"run", runCommand, "one assembly with identification and recovery on a cell, step by step"},
+    {"project", projectCommand, "make a project folder (init) or describe one (info), for models and the Studio"},
     {"models", modelsCommand, "the project's model registry: list, active, deploy (validated, gated), rollback"},
     {"plot", plotCommand, "PNG figures: profiles by state, a node's fPCA scores and decision regions"},
     {"emulate", emulateCommand, "wire-level UR3 and FT300 emulators on this machine, driven by the virtual cell"},

@@ -10,3 +10,20 @@ add_executable(tst_cli_models tst_cli_models.cpp)
 target_link_libraries(tst_cli_models PRIVATE snapid_project snapid_test_support snapid_test_cli Qt6::Test)
 add_dependencies(tst_cli_models snapid)
 add_test(NAME tst_cli_models COMMAND tst_cli_models)
+
+# Numbers in files and streams under a comma-decimal locale (de_DE.UTF-8, compiled by the test).
+add_executable(tst_comma_locale tst_comma_locale.cpp)
+find_package(Qt6 REQUIRED COMPONENTS Network)
+target_link_libraries(tst_comma_locale PRIVATE snapid_ft300_emulator snapid_cell snapid_core snapid_test_support
+                      Qt6::Network Qt6::Test)
+target_compile_definitions(tst_comma_locale PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
+add_dependencies(tst_comma_locale snapid)
+add_test(NAME tst_comma_locale COMMAND tst_comma_locale)
+set_tests_properties(tst_comma_locale PROPERTIES TIMEOUT 120)
+
+# snapid project init / info.
+add_executable(tst_cli_project tst_cli_project.cpp)
+target_link_libraries(tst_cli_project PRIVATE snapid_project snapid_test_support snapid_test_cli Qt6::Test)
+target_compile_definitions(tst_cli_project PRIVATE SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+add_dependencies(tst_cli_project snapid)
+add_test(NAME tst_cli_project COMMAND tst_cli_project)
