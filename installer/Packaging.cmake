@@ -7,8 +7,8 @@
 #   share/applications/            org.snapid.Studio.desktop
 #   share/metainfo/                org.snapid.Studio.metainfo.xml
 #   share/icons/hicolor/scalable/apps/org.snapid.Studio.svg
-#   share/man/man1/                snapid.1, snapid-studio.1
-#   share/doc/snapid/              README.md, CHANGELOG.md
+#   share/man/man1/                snapid.1.gz, snapid-studio.1.gz
+#   share/doc/snapid/              README.md, CHANGELOG.md, changelog.gz (Debian), copyright
 # The programs find share/snapid/resources relative to their own location (../share/snapid/...),
 # so the package is relocatable (dpkg -x into any folder works).
 include(GNUInstallDirs)
@@ -46,23 +46,48 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/${SNAPID_APP_ID}.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 
 # --- documentation -------------------------------------------------------------------------
-install(FILES ${CMAKE_CURRENT_LIST_DIR}/snapid.1 ${CMAKE_CURRENT_LIST_DIR}/snapid-studio.1
-        DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Who answers for the package (the .deb's Maintainer and the Debian changelog's signer); a
+# distributor sets their own.
+set(SNAPID_PACKAGE_MAINTAINER "SnapID maintainers <maintainers@snapid.org>" CACHE STRING
+    "Maintainer of the Debian package: \"Name <address>\"")
+include(${CMAKE_CURRENT_LIST_DIR}/DebianChangelog.cmake)
+set(_doc_build_dir ${PROJECT_BINARY_DIR}/installer/doc)
+snapid_write_debian_changelog(${_changelog} snapid "${SNAPID_PACKAGE_MAINTAINER}" ${_doc_build_dir}/changelog)
+# Man pages and the Debian changelog compressed as Debian policy asks (gzip -9n: no name, no time).
+find_program(SNAPID_GZIP gzip REQUIRED)
+set(_compressed "")
+foreach(_source IN ITEMS ${CMAKE_CURRENT_LIST_DIR}/snapid.1 ${CMAKE_CURRENT_LIST_DIR}/snapid-studio.1
+                         ${_doc_build_dir}/changelog)
+  get_filename_component(_name ${_source} NAME)
+  add_custom_command(OUTPUT ${_doc_build_dir}/${_name}.gz
+    COMMAND ${CMAKE_COMMAND} -E copy ${_source} ${_doc_build_dir}/gz/${_name}
+    COMMAND ${SNAPID_GZIP} -9nf ${_doc_build_dir}/gz/${_name}
+    COMMAND ${CMAKE_COMMAND} -E rename ${_doc_build_dir}/gz/${_name}.gz ${_doc_build_dir}/${_name}.gz
+    DEPENDS ${_source} VERBATIM)
+  list(APPEND _compressed ${_doc_build_dir}/${_name}.gz)
+endforeach()
+add_custom_target(snapid_compressed_docs ALL DEPENDS ${_compressed})
+install(FILES ${_doc_build_dir}/snapid.1.gz ${_doc_build_dir}/snapid-studio.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 # share/doc/<package name> (Debian policy), not GNUInstallDirs' share/doc/SnapID.
-install(FILES ${PROJECT_SOURCE_DIR}/README.md ${_changelog} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/snapid)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${_changelog} ${_doc_build_dir}/changelog.gz
+              ${CMAKE_CURRENT_LIST_DIR}/copyright
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/snapid)
 
 # --- packages ------------------------------------------------------------------------------
 # `cmake --build build/release --target package` (or `cpack -G DEB` in the build folder) writes
 # build/release/snapid_<version>_<arch>.deb and snapid-<version>-Linux.tar.gz.
 set(CPACK_PACKAGE_NAME snapid)
 set(CPACK_PACKAGE_VENDOR "SnapID")
-set(CPACK_PACKAGE_CONTACT "SnapID maintainers <snapid@localhost>")
+set(CPACK_PACKAGE_CONTACT "${SNAPID_PACKAGE_MAINTAINER}")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# Lines of at most 80 columns (Debian's extended description).
 set(CPACK_PACKAGE_DESCRIPTION
-    "SnapID predicts, from the force/torque profile of a snap-fit insertion cut off before the error happens, "
-    "whether the insertion will succeed or which of eight offset errors it is in, and plans the recovery. "
-    "This package holds the snapid command-line tool and the SnapID Studio desktop application, with the "
-    "UR3 model, part and cell descriptions they use.")
+    "SnapID predicts, from the force/torque profile of a snap-fit insertion cut off\n"
+    "before the error happens, whether the insertion will succeed or which of eight\n"
+    "offset errors it is in, and plans the recovery. This package holds the snapid\n"
+    "command-line tool and the SnapID Studio desktop application, with the UR3\n"
+    "model, part and cell descriptions they use.")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_GENERATOR DEB TGZ)
 set(CPACK_SOURCE_GENERATOR "") # no source package: the source is the git repository

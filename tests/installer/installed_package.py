@@ -6,6 +6,7 @@ Usage: installed_package.py BUILD_DIR VERSION SNAPID STUDIO
 (SNAPID and STUDIO are the built programs; they must exist, the package is made from them).
 Exits non-zero with every failed check listed.
 """
+import gzip
 import os
 import re
 import shutil
@@ -70,6 +71,15 @@ def check_package(build_dir, version, scratch):
     for library in ("libqt6widgets6", "libqt6opengl6", "libassimp5", "liburdfdom-model", "libsvm3", "libc6"):
         check(library in depends, f"Depends (shlibdeps) names {library}")
 
+    # lintian, as a distribution would run it: no error (maintainer address, changelog,
+    # copyright, compressed man pages ...); its warnings and notes are printed, not failed.
+    code, out, err = run(["lintian", "--fail-on", "error", "--tag-display-limit", "0", deb], timeout=300)
+    errors = [line for line in out.splitlines() if line.startswith("E: ")]
+    print(out.strip() or "lintian: no tags")
+    check(code == 0 and not errors, f"lintian reports no error ({len(errors)} errors, exit {code})")
+    if code != 0 and not errors:
+        print(err)
+
     root = os.path.join(scratch, "root")
     code, _, err = run(["dpkg", "-x", deb, root])
     if not check(code == 0, "dpkg -x unpacks the package"):
@@ -87,8 +97,9 @@ def check_package(build_dir, version, scratch):
                      f"share/applications/{APP_ID}.desktop",
                      f"share/metainfo/{APP_ID}.metainfo.xml",
                      f"share/icons/hicolor/scalable/apps/{APP_ID}.svg",
-                     "share/man/man1/snapid.1", "share/man/man1/snapid-studio.1",
-                     "share/doc/snapid/CHANGELOG.md",
+                     "share/man/man1/snapid.1.gz", "share/man/man1/snapid-studio.1.gz",
+                     "share/doc/snapid/CHANGELOG.md", "share/doc/snapid/changelog.gz",
+                     "share/doc/snapid/copyright",
                      "share/snapid/translations/snapid_studio_ja.qm",
                      "share/snapid/translations/snapid_widgets_ja.qm"):
         check(os.path.exists(os.path.join(usr, relative)), f"the package installs /usr/{relative}")
@@ -152,17 +163,29 @@ def check_package(build_dir, version, scratch):
     if code != 0:
         print(out, err)
     with open(metainfo, encoding="utf-8") as f:
-        check(f'<release version="{version}"' in f.read(), f"the metainfo's release is {version}")
+        text = f.read()
+        check(f'<release version="{version}"' in text, f"the metainfo's release is {version}")
+        check("<project_license>Apache-2.0</project_license>" in text, "the metainfo's project_license is Apache-2.0")
+    with open(os.path.join(share, "doc", "snapid", "copyright"), encoding="utf-8") as f:
+        check("License: Apache-2.0" in f.read(), "the copyright file licenses the package under Apache-2.0")
+    with gzip.open(os.path.join(share, "doc", "snapid", "changelog.gz"), "rt", encoding="utf-8") as f:
+        check(f.readline().startswith(f"snapid ({version}) "), f"the Debian changelog's first entry is {version}")
 
-    # The man pages are current with the installed programs' --help, render cleanly, and name
-    # every command and option the --help texts show.
+    # The man pages (installed gzipped, unpacked here) are current with the installed programs'
+    # --help, render cleanly, and name every command and option the --help texts show.
+    man_dir = os.path.join(scratch, "man1")
+    os.makedirs(man_dir)
+    for page in ("snapid.1", "snapid-studio.1"):
+        with gzip.open(os.path.join(share, "man", "man1", page + ".gz"), "rb") as packed, \
+                open(os.path.join(man_dir, page), "wb") as unpacked:
+            shutil.copyfileobj(packed, unpacked)
     man_pages = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "installer", "man_pages.py")
-    code, out, err = run([sys.executable, man_pages, snapid, studio, os.path.join(share, "man", "man1"), "--check"], env)
+    code, out, err = run([sys.executable, man_pages, snapid, studio, man_dir, "--check"], env)
     check(code == 0, "the installed man pages are what installer/man_pages.py makes of the programs' --help")
     if code != 0:
         print(out, err)
     for page, program in (("snapid.1", snapid), ("snapid-studio.1", studio)):
-        path = os.path.join(share, "man", "man1", page)
+        path = os.path.join(man_dir, page)
         code, rendered, warnings = run(["groff", "-man", "-Tutf8", "-ww", "-z", path])
         check(code == 0 and not warnings.strip(), f"{page} renders without groff warnings {warnings.strip()!r}")
         with open(path, encoding="utf-8") as f:
