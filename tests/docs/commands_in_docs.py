@@ -13,7 +13,8 @@ The convention (also in docs/README.md, "Commands in the docs"):
   preparers in PREPARERS (`mkdir`, `echo ... > FILE` ...); other programs (cmake, sudo, g++ ...)
   are the reader's and are not run. `cd DIR` on its own changes the directory of
   the following commands of the same file. A command ending in "&" starts in the background
-  (the test waits until it prints "ready") and is stopped at the end of its file.
+  (the test waits until it prints "ready") and is stopped at the end of its file; an emulator
+  whose port (its default or the one its options name) is taken fails at once, naming the port.
 - Trailing markers: `# needs hardware` (a real UR3 / FT300 / serial device): only checked for
   parsing, i.e. the subcommand and every option exist in its --help; `# long`: run with the quick
   variant in quick_variant() below; `# not run`: skipped. An HTML comment right before a block,
@@ -30,6 +31,7 @@ import os
 import re
 import shlex
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -167,6 +169,37 @@ def check_parses(command, words, programs):
     return None
 
 
+# The TCP ports a background emulator listens on unless its options say otherwise (`snapid
+# emulate ur3 --help`, `snapid emulate ft300 --help`); option 0 means any free port.
+EMULATOR_PORTS = {"ur3": {"rtde": 30004, "secondary": 30002, "dashboard": 29999, "urcap": 63351},
+                  "ft300": {"tcp": None}}
+
+
+def emulator_ports(words):
+    """(option, port) pairs the background command `words` will listen on."""
+    if len(words) < 3 or os.path.basename(words[0]) != "snapid" or words[1] != "emulate":
+        return []
+    ports = dict(EMULATOR_PORTS.get(words[2], {}))
+    for i, word in enumerate(words[3:-1], start=3):
+        name = word[2:] if word.startswith("--") else None
+        if name in ports and words[i + 1].isdigit():
+            ports[name] = int(words[i + 1])
+    return [(name, port) for name, port in ports.items() if port]
+
+
+def taken_ports(words):
+    """The ports of `words` another program on this machine already listens on (loopback)."""
+    taken = []
+    for name, port in emulator_ports(words):
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+            probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            try:
+                probe.bind(("127.0.0.1", port))
+            except OSError:
+                taken.append(f"{port} (--{name})")
+    return taken
+
+
 def wait_until_ready(process, log_path, timeout_s=20):
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
@@ -262,6 +295,13 @@ def run_doc(repo, doc_name, programs, tools, bin_dir, verbose):
             if verbose:
                 print(f"{command.where()}: {text}", flush=True)
             if text.endswith("&"):
+                # The docs show the emulators on their default ports (what a user types); when
+                # something else holds one, say which instead of failing obscurely later.
+                taken = taken_ports(shlex.split(text.rstrip("&")))
+                if taken:
+                    failures.append(f"{command.where()}: {text}\n  port {', '.join(taken)} is taken by another "
+                                    "program on this machine; stop it (or run this page when it is free)")
+                    continue
                 log_path = os.path.join(folder, f".background-{command.line}.log")
                 log = open(log_path, "w")
                 process = subprocess.Popen(["bash", "-c", "exec " + text.rstrip("&").strip()], cwd=cwd,
