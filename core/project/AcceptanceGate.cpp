@@ -1,16 +1,13 @@
 #include "project/AcceptanceGate.h"
 
-#include <cstdio>
+#include "method/NumberText.h"
 
 namespace snapid::project {
 
 namespace {
 
-std::string percent(double fraction) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
-    return text;
-}
+// The reasons are kept in the registry's entry.json: '.' whatever the Studio's locale.
+std::string percent(double fraction) { return fixedNumberText(100.0 * fraction, 1) + " %"; }
 
 } // namespace
 
