@@ -1,4 +1,5 @@
 #include "cell/InsertionOutcome.h"
+#include "method/NumberText.h"
 
 #include "method/Channel.h"
 
@@ -9,11 +10,8 @@ namespace snapid::cell {
 
 namespace {
 
-std::string format(const char* pattern, double a, double b) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, pattern, a, b);
-    return buf;
-}
+// Outcome texts are shown, logged and stored: '.' whatever the locale.
+std::string format(const char* pattern, double a, double b) { return snapid::formatNumbers(pattern, a, b); }
 
 } // namespace
 

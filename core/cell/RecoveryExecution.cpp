@@ -1,4 +1,5 @@
 #include "cell/RecoveryExecution.h"
+#include "method/NumberText.h"
 
 #include "cell/SafeRobotArm.h"
 #include "cell/TrialRecorder.h"
@@ -14,11 +15,8 @@ namespace snapid::cell {
 
 namespace {
 
-std::string format(const char* fmt, double a = 0.0, double b = 0.0) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, fmt, a, b);
-    return buf;
-}
+// Step texts are shown, logged and stored in run records: '.' whatever the locale.
+std::string format(const char* fmt, double a = 0.0, double b = 0.0) { return snapid::formatNumbers(fmt, a, b); }
 
 StopCondition forceLimit(const TrialProcedureSettings& p) {
     StopCondition s;

@@ -1,4 +1,5 @@
 #include "cell/SafeRobotArm.h"
+#include "method/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +14,8 @@ double norm3(const std::array<double, 6>& w, int first) {
     return std::sqrt(w[first] * w[first] + w[first + 1] * w[first + 1] + w[first + 2] * w[first + 2]);
 }
 
-std::string number(double v, const char* format = "%.1f") {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
+// Safety-stop reports are shown, logged and stored: '.' whatever the locale.
+std::string number(double v, const char* format = "%.1f") { return snapid::formatNumbers(format, v); }
 
 // The stricter of the caller's limit (0 = none) and the envelope's.
 double stricter(double requested, double envelope) { return requested > 0.0 ? std::min(requested, envelope) : envelope; }

@@ -1,4 +1,5 @@
 #include "cell/SafetyEnvelope.h"
+#include "method/NumberText.h"
 
 #include <Eigen/Geometry>
 
@@ -24,11 +25,8 @@ Eigen::Matrix3d rotationZyx(double x_deg, double y_deg, double z_deg) {
         .toRotationMatrix();
 }
 
-std::string number(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    return buf;
-}
+// Refusals are shown, logged and stored: '.' whatever the locale.
+std::string number(double v) { return snapid::fixedNumberText(v, 3); }
 
 SafetyVerdict refuse(const std::string& limit, const std::string& what) {
     return {false, "safety envelope: " + limit + ": " + what};

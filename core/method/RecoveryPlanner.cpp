@@ -1,4 +1,5 @@
 #include "method/RecoveryPlanner.h"
+#include "method/NumberText.h"
 
 #include "method/State.h"
 
@@ -19,11 +20,8 @@ std::string_view motionKindKey(MotionKind k) {
 
 namespace {
 
-std::string format(const char* fmt, double a, double b = 0.0) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, fmt, a, b);
-    return buf;
-}
+// Plan steps are shown, logged and stored in run records: '.' whatever the locale.
+std::string format(const char* fmt, double a, double b = 0.0) { return formatNumbers(fmt, a, b); }
 
 void check(bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("recovery settings: " + what);

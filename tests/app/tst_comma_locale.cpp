@@ -56,6 +56,28 @@ private slots:
         QVERIFY(!parseNumberText(""));
     }
 
+    // The plan, step, outcome and safety texts' formatter: printf's text in the C locale, for
+    // every pattern they use, under the comma locale.
+    void formatNumbersIsCLocalePrintf() {
+        const char* patterns[] = {"back off %.2f mm in -z", "%+.2f mm in x", "state %.0f", "%.1f %%", "%f",
+                                  "dx %+.2f mm, dtheta_z %+.2f deg", "peak %.1f N, below %.0f N"};
+        const double values[] = {0.0, -0.0, 1.005, -2.675, 4.85, 123456.789, -0.004, 0.5, 1.5, 2.5};
+        std::vector<std::string> expected, got;
+        for (const char* pattern : patterns)
+            for (double a : values)
+                for (double b : {0.25, -7.5}) got.push_back(formatNumbers(pattern, a, b));
+        std::setlocale(LC_ALL, "C");
+        for (const char* pattern : patterns)
+            for (double a : values)
+                for (double b : {0.25, -7.5}) {
+                    char text[128];
+                    std::snprintf(text, sizeof text, pattern, a, b);
+                    expected.push_back(text);
+                }
+        QVERIFY(std::setlocale(LC_ALL, "de_DE.UTF-8"));
+        for (std::size_t i = 0; i < got.size(); ++i) QCOMPARE(QByteArray(got[i].c_str()), QByteArray(expected[i].c_str()));
+    }
+
     void urcapStreamTextUsesPoints() {
         const QByteArray text = emulators::Ft300TcpEmulator::tupleText({1.83, 5.41, -12.5, 0.125, -0.031, 0.002}, {});
         QCOMPARE(text, QByteArray("( 1.830000 , 5.410000 , -12.500000 , 0.125000 , -0.031000 , 0.002000 )"));
