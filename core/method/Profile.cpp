@@ -1,4 +1,5 @@
 #include "method/Profile.h"
+#include "method/NumberText.h"
 
 #include "method/Error.h"
 
@@ -13,11 +14,7 @@ namespace {
 // A profile that ends a hair before t_span (clock rounding of the recorder) still covers the grid.
 constexpr double kEndToleranceSeconds = 1e-9;
 
-std::string formatSeconds(double seconds, int decimals) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, seconds);
-    return buffer;
-}
+std::string formatSeconds(double seconds, int decimals) { return fixedNumberText(seconds, decimals); }
 
 // "ends at 1.73 s, shorter than t_span 2.00 s"; more decimals when two decimals would print the
 // same number for both (a profile that misses t_span by a millisecond).
