@@ -102,6 +102,18 @@
         <source>stopped by the user</source>
         <translation>ユーザーによる停止</translation>
     </message>
+    <message>
+        <source>the virtual FT300</source>
+        <translation>仮想 FT300</translation>
+    </message>
+    <message>
+        <source>FT300 (URCap stream %1:%2)</source>
+        <translation>FT300（URCap ストリーム %1:%2）</translation>
+    </message>
+    <message>
+        <source>FT300 (serial %1)</source>
+        <translation>FT300（シリアル %1）</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CollectionCellCheckPage</name>
@@ -1011,6 +1023,30 @@ Snap-fit assembly error identification and recovery.</source>
         <source>Trial %1: %2</source>
         <translation>試行 %1：%2</translation>
     </message>
+    <message>
+        <source>Quit during a motion</source>
+        <translation>動作中の終了</translation>
+    </message>
+    <message>
+        <source>The arm of %1 is moving. Stop it and quit?</source>
+        <translation>%1 のアームが動作中です。停止して終了しますか？</translation>
+    </message>
+    <message>
+        <source>The arm stops now; the run log records the run as stopped with what was done, and the collection keeps every trial already recorded (the campaign resumes later).</source>
+        <translation>アームは直ちに停止します。実行ログには実行済みの内容とともに「停止」と記録され、データ収集では記録済みの試行はすべて保持されます（キャンペーンは後で再開できます）。</translation>
+    </message>
+    <message>
+        <source>Stop the Arm and Quit</source>
+        <translation>アームを停止して終了</translation>
+    </message>
+    <message>
+        <source>The stopped job is still ending: acknowledge once the arm is at rest</source>
+        <translation>停止したジョブはまだ終了処理中です。アームが静止してから確認してください</translation>
+    </message>
+    <message>
+        <source>A safety stop is latched: acknowledge it (status bar) before the arm moves again</source>
+        <translation>安全停止がラッチされています。アームを再び動かす前に（ステータスバーで）確認してください</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::MessageLog</name>
@@ -1441,6 +1477,53 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>The sweep failed: %1</source>
         <translation>掃引に失敗しました：%1</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::SafetyStopBar</name>
+    <message>
+        <source>Stop pressed</source>
+        <translation>停止ボタン</translation>
+    </message>
+    <message>
+        <source>force limit</source>
+        <translation>力の上限</translation>
+    </message>
+    <message>
+        <source>torque limit</source>
+        <translation>トルクの上限</translation>
+    </message>
+    <message>
+        <source>arm fault</source>
+        <translation>アームの故障</translation>
+    </message>
+    <message>
+        <source>the arm stopped by itself</source>
+        <translation>アームが自ら停止</translation>
+    </message>
+    <message>
+        <source>sensor stalled</source>
+        <translation>センサ停止</translation>
+    </message>
+    <message>
+        <source>fault reported</source>
+        <translation>故障の報告</translation>
+    </message>
+    <message>
+        <source>Safety stop (%1, %2): %3</source>
+        <translation>安全停止（%1、%2）：%3</translation>
+    </message>
+    <message>
+        <source>Safety stop (%1): %2</source>
+        <translation>安全停止（%1）：%2</translation>
+    </message>
+    <message>
+        <source>Acknowledge: %1</source>
+        <translation>確認：%1</translation>
+    </message>
+    <message>
+        <source>The arm stays stopped until you acknowledge: look at the cell first, then press to let it move again</source>
+        <translation>確認するまでアームは停止したままです。まずセルを確認し、押すと再び動かせるようになります</translation>
     </message>
 </context>
 <context>
@@ -2016,6 +2099,54 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
     <message>
         <source>Start pose taught in the collection wizard: %1.</source>
         <translation>データ収集ウィザードで教示した開始姿勢: %1。</translation>
+    </message>
+    <message>
+        <source>Refused, nothing moved: the arm is %1 mm and %2° from where run %3 was identified (tolerance %4 mm, %5°), so its plan would not start where it was made. Run a new insertion.</source>
+        <translation>拒否しました（何も動いていません）：アームは実行 %3 を識別した位置から %1 mm、%2° 離れています（許容 %4 mm、%5°）。計画は作成された位置から始まりません。新しい挿入を実行してください。</translation>
+    </message>
+    <message>
+        <source>Run One Trial</source>
+        <translation>試行を 1 回実行</translation>
+    </message>
+    <message>
+        <source>a new insertion</source>
+        <translation>新しい挿入</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>中断</translation>
+    </message>
+    <message>
+        <source>the cell was opened again</source>
+        <translation>セルが開き直されました</translation>
+    </message>
+    <message>
+        <source>the arm moved (%1)</source>
+        <translation>アームが動きました（%1）</translation>
+    </message>
+    <message>
+        <source>No plan: run an insertion first.</source>
+        <translation>計画がありません。まず挿入を実行してください。</translation>
+    </message>
+    <message>
+        <source>Run %1&apos;s plan has been carried out (%2).</source>
+        <translation>実行 %1 の計画は実施済みです（%2）。</translation>
+    </message>
+    <message>
+        <source>Run %1&apos;s plan was discarded: %2 after the decision, so the plan would not start where it was made. Run a new insertion.</source>
+        <translation>実行 %1 の計画は破棄されました：判定の後に %2。計画は作成された位置から始まりません。新しい挿入を実行してください。</translation>
+    </message>
+    <message>
+        <source>Stopped: the arm halted. %1</source>
+        <translation>停止：アームは停止しました。%1</translation>
+    </message>
+    <message>
+        <source>Failed, the arm stopped: %1</source>
+        <translation>失敗、アームは停止しました：%1</translation>
+    </message>
+    <message>
+        <source>the Studio ended during this run; its log has no outcome</source>
+        <translation>この実行中に Studio が終了しました。ログに結果はありません</translation>
     </message>
 </context>
 </TS>

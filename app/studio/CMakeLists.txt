@@ -15,6 +15,8 @@ add_library(snapid_studio_lib STATIC
   MessageLog.cpp
   ExcludedTrials.cpp
   StudioStatusBar.cpp
+  SafetyStopBar.cpp
+  TerminationSignals.cpp
   ViewDock.cpp
   TrialBrowserDock.cpp
   PartViewerDock.cpp

@@ -299,6 +299,7 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
         _latest.offset = offset;
     }
     emit busyChanged(true);
+    emit motionStarted(QStringLiteral("trial"));
     emit trialStarted(id);
     QMetaObject::invokeMethod(_worker, [this, id, offset, seed] {
         TrialRunResult result;
@@ -311,7 +312,8 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
             result.end = TrialRunResult::End::Stopped;
             result.message = tr("stopped by the user");
         } catch (const std::exception& e) {
-            result.end = TrialRunResult::End::Failed;
+            // After a Stop the next motion is refused by the latch: still the user's stop.
+            result.end = _cancel ? TrialRunResult::End::Stopped : TrialRunResult::End::Failed;
             result.message = QString::fromStdString(e.what());
         }
         QMetaObject::invokeMethod(this, [this, result] { finish(result); }, Qt::QueuedConnection);
@@ -319,13 +321,14 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
     return true;
 }
 
-bool CellSession::runJob(const QString& name, CellJob job) {
+bool CellSession::runJob(const QString& name, CellJob job, bool movesArm) {
     bool expected = false;
     if (!hasArm() || _connecting || !job) return false;
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
     _stopping = false;
     emit busyChanged(true);
+    if (movesArm) emit motionStarted(name);
     QMetaObject::invokeMethod(_worker, [this, name, job = std::move(job)] {
         bool stopped = false;
         QString error;
@@ -365,14 +368,46 @@ void CellSession::finish(TrialRunResult result) {
     emit busyChanged(false);
 }
 
-void CellSession::stop() {
+void CellSession::stop() { stopFor(kStopReason); }
+
+void CellSession::stopFor(const std::string& reason) {
+    const bool busy = _busy;
+    endJob();
+    // Latched after the stop, so the motion under way ends as stopped (not as a fault) and any
+    // motion after it is refused until the user acknowledges.
+    if (!busy || !hasArm()) return;
+    if (!safeArm().needsUser()) _stopReason = reason;
+    safeArm().reportFault(snapid::cell::SafetyStopCause::Reported, reason);
+}
+
+void CellSession::endJob() {
     if (_busy) _stopping = true;
-    _cancel = true;            // between motions: the procedure checks it
+    _cancel = true;                 // between motions: the procedure checks it
     if (hasArm()) safeArm().stop(); // during a motion: decelerates to rest, MoveEnd::Stopped
 }
 
-void CellSession::acknowledgeSafetyStop() {
-    if (hasArm()) safeArm().acknowledge();
+bool CellSession::acknowledgeSafetyStop() {
+    if (!hasArm() || _busy) return false;
+    safeArm().acknowledge();
+    return true;
+}
+
+std::optional<snapid::cell::SafetyStopReport> CellSession::safetyStop() const {
+    return hasArm() ? safeArm().safetyStop() : std::nullopt;
+}
+
+bool CellSession::isStudioStop(const snapid::cell::SafetyStopReport& stop) const {
+    return stop.cause == snapid::cell::SafetyStopCause::Reported && stop.reason.find(_stopReason) != std::string::npos;
+}
+
+QString CellSession::sensorName() const {
+    if (_kind == Kind::Virtual) return tr("the virtual FT300");
+    const auto& sensor = _description.sensor;
+    if (sensor.link == snapid::cell::SensorLink::Urcap)
+        return tr("FT300 (URCap stream %1:%2)")
+            .arg(QString::fromStdString(sensor.host.empty() ? _description.robot.host : sensor.host))
+            .arg(sensor.port);
+    return tr("FT300 (serial %1)").arg(QString::fromStdString(sensor.serialPort));
 }
 
 } // namespace snapid::studio

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "cell/CellTrial.h"
+#include "cell/SafeRobotArm.h"
 #include "cell/SafetyLimits.h"
 #include "cell/SensorSample.h"
 #include "cell/SnapFitContact.h"
@@ -27,7 +28,6 @@
 namespace snapid::cell {
 class VirtualCell;
 class VirtualCellWorld;
-class SafeRobotArm;
 }
 
 namespace snapid::studio {
@@ -55,7 +55,7 @@ struct TrialRunResult {
 
 /// Owns the open cell (the virtual cell or a connection to a described cell) and the thread its
 /// blocking calls run on: connecting, motions. stop() wins over everything: it cancels the running
-/// procedure and stops the arm's motion.
+/// procedure, stops the arm's motion and latches a safety stop the user acknowledges.
 class CellSession : public QObject {
     Q_OBJECT
 public:
@@ -86,6 +86,13 @@ public:
     /// "normal" or "stopped: REASON" while the safe arm is latched.
     QString safetyMode() const;
     bool needsUser() const;
+    /// The latched safety stop, if any (the user's Stop, an abort, a stalled sensor, a fault).
+    std::optional<snapid::cell::SafetyStopReport> safetyStop() const;
+    /// True when `stop` is the latch of this session's Stop (stop() or stopFor()).
+    bool isStudioStop(const snapid::cell::SafetyStopReport& stop) const;
+    /// The cell's force sensor for the user: "the virtual FT300", "FT300 (URCap stream HOST:PORT)",
+    /// "FT300 (serial PORT)".
+    QString sensorName() const;
     const snapid::cell::SafetyLimits& safetyLimits() const;
     /// Samples per second over the last snapshots (0 while the cell is idle).
     double sensorRate_Hz() const { return _sensorRate_Hz; }
@@ -99,12 +106,14 @@ public:
 
     /// A workflow's work on the cell (a campaign step, a recovery run): runs on the worker thread
     /// with the cell's devices (the arm behind the safety envelope) and the session's cancel flag,
-    /// set by stop(). It may throw: snapid::Cancelled ends it as stopped, anything else as failed.
+    /// set by stop() and endJob(). It may throw: snapid::Cancelled ends it as stopped, anything else
+    /// as failed (and stopped too when the cancel flag is set).
     using CellJob = std::function<void(const snapid::cell::CellDevices& devices, const std::atomic<bool>& cancel)>;
     /// Queues `job` on the worker thread; false (and nothing runs) while the cell is busy,
     /// connecting or has no arm. busyChanged(true) now; jobFinished then busyChanged(false) follow
     /// on the GUI thread. Report progress from inside the job with queued calls to GUI objects.
-    bool runJob(const QString& name, CellJob job);
+    /// `movesArm` false: the job only reads or zeroes (no motionStarted).
+    bool runJob(const QString& name, CellJob job, bool movesArm = true);
     /// The offset the views show as the running trial's (any thread).
     void setDisplayedOffset(const snapid::cell::PoseOffset& offset);
 
@@ -113,16 +122,28 @@ public:
     void setOperatorPartSupply(std::function<void(std::uint64_t trialSeed)> askForNewPart,
                                std::function<bool()> askPartSeated);
 
-    /// The user's acknowledgement of a latched safety stop (only on an explicit user action).
-    void acknowledgeSafetyStop();
+    /// The user's acknowledgement of a latched safety stop (only on an explicit user action). False
+    /// (nothing cleared) while a job or trial is still running down.
+    bool acknowledgeSafetyStop();
 
     /// For workflows and tests: the virtual cell (only while kind() is Virtual; its motions belong
     /// to the worker thread).
     snapid::cell::VirtualCell& virtualCell() { return *_cell; }
 
+    /// The reason the Studio's Stop latches with (SafeRobotArm::reportFault).
+    static constexpr const char* kStopReason = "Stop pressed in the Studio";
+    /// stop() with another reason ("the Studio was closed during a motion").
+    void stopFor(const std::string& reason);
+
 public slots:
-    /// Cancels the running trial and stops the arm's motion (MoveEnd::Stopped). Any thread.
+    /// The Stop: cancels the running trial or job, stops the arm's motion (MoveEnd::Stopped) and,
+    /// when one runs, latches the safe arm (SafetyStopCause::Reported), so that a Stop that comes
+    /// between two motions is not lost: the next motion is refused until the user acknowledges.
+    /// Any thread.
     void stop();
+    /// Ends the running trial or job without a latch (a workflow's Skip or Abort): cancels it and
+    /// stops the arm's motion.
+    void endJob();
 
 signals:
     void trialStarted(const QString& id);
@@ -130,6 +151,9 @@ signals:
     /// A runJob() job ended: `error` is empty when it completed; `stopped` when it was cancelled.
     void jobFinished(const QString& name, bool stopped, const QString& error);
     void busyChanged(bool busy);
+    /// A trial or a job that moves the arm was started (`name`: the job's, or "trial"): a plan made
+    /// from the arm's pose before it no longer starts where the arm is.
+    void motionStarted(const QString& name);
     void connectingChanged(bool connecting);
     void cellOpened();
     /// One line for the user: which device failed and why.
@@ -159,6 +183,7 @@ private:
     std::atomic<bool> _busy{false};
     std::atomic<bool> _cancel{false};
     std::atomic<bool> _stopping{false};
+    std::string _stopReason = kStopReason; // the last stop's (GUI thread)
 
     static CellSnapshot captureState(const snapid::cell::VirtualCellWorld& world);
 

@@ -4,6 +4,7 @@
 #include "LanguageSetting.h"
 #include "MessageLog.h"
 #include "RecentProjects.h"
+#include "SafetyStopBar.h"
 #include "StudioStatusBar.h"
 #include "ViewDocks.h"
 #include "workflows/Workflows.h"
@@ -26,6 +27,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QRandomGenerator>
 #include <QScreen>
 #include <QSignalBlocker>
@@ -42,6 +44,9 @@ Q_LOGGING_CATEGORY(lcWindow, "snapid.studio")
 namespace {
 constexpr int kLayoutVersion = 1;
 constexpr int kSnapshotPeriod_ms = 33; // ~30 Hz: the live views' update rate
+// How long a close waits for the stopped job to end (a stop takes a controller cycle or two, the
+// back-off of an abort a second) before the window closes anyway.
+constexpr int kStopBeforeClose_ms = 10000;
 const char* kGeometryKey = "window/geometry";
 const char* kStateKey = "window/state";
 
@@ -160,10 +165,9 @@ void MainWindow::createActions() {
     addAction(_stop);
 
     _acknowledge = new QAction(this);
-    connect(_acknowledge, &QAction::triggered, this, [this] {
-        _cell->acknowledgeSafetyStop();
-        qCInfo(lcWindow, "Safety stop acknowledged by the user");
-    });
+    _acknowledge->setObjectName(QStringLiteral("acknowledgeSafetyStopAction"));
+    connect(_acknowledge, &QAction::triggered, this, &MainWindow::acknowledgeSafetyStop);
+    connect(_statusBar->safetyStopBar(), &SafetyStopBar::acknowledgeRequested, this, &MainWindow::acknowledgeSafetyStop);
 
     _cellVirtual = new QAction(this);
     _cellVirtual->setObjectName(QStringLiteral("virtualCellAction"));
@@ -379,9 +383,66 @@ void MainWindow::resetLayout() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (_cell->isBusy() && !_closeWhenStopped) {
+        // A motion (or a job between motions) is under way: ask, then stop it and let its job end,
+        // so the run log and the campaign record what was done before the window goes.
+        event->ignore();
+        if (_quitWithoutAsking) stopThenClose("the Studio got SIGTERM during a motion");
+        else if (confirmCloseDuringMotion())
+            stopThenClose(_quitWithoutAsking ? "the Studio got SIGTERM during a motion" : "the Studio was closed during a motion");
+        return;
+    }
     saveLayout();
     _cell->stop();
     QMainWindow::closeEvent(event);
+    if (event->isAccepted() && _quitWithoutAsking) QTimer::singleShot(0, qApp, &QCoreApplication::quit);
+}
+
+bool MainWindow::confirmCloseDuringMotion() {
+    if (!_interactive) return true;
+    QMessageBox box(QMessageBox::Warning, tr("Quit during a motion"),
+                    tr("The arm of %1 is moving. Stop it and quit?").arg(_cell->robotName()), QMessageBox::Yes | QMessageBox::Cancel,
+                    this);
+    box.setObjectName(QStringLiteral("closeDuringMotionQuestion"));
+    box.setInformativeText(tr("The arm stops now; the run log records the run as stopped with what was done, and the "
+                              "collection keeps every trial already recorded (the campaign resumes later)."));
+    box.button(QMessageBox::Yes)->setText(tr("Stop the Arm and Quit"));
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.setEscapeButton(QMessageBox::Cancel);
+    _closeQuestion = &box;
+    const int answer = box.exec();
+    _closeQuestion = nullptr;
+    return answer == QMessageBox::Yes || _quitWithoutAsking;
+}
+
+void MainWindow::stopThenClose(const std::string& reason) {
+    if (_closeWhenStopped) return;
+    _closeWhenStopped = true;
+    qCWarning(lcWindow, "Closing: %s; the arm is stopped first", reason.c_str());
+    _cell->stopFor(reason);
+    auto closeOnce = [this] { QTimer::singleShot(0, this, &QWidget::close); };
+    connect(_cell, &CellSession::busyChanged, this, [closeOnce](bool busy) { if (!busy) closeOnce(); }, Qt::SingleShotConnection);
+    if (!_cell->isBusy()) closeOnce();
+    // A job that does not end (a driver that hangs) does not keep the window open for ever.
+    QTimer::singleShot(kStopBeforeClose_ms, this, &QWidget::close);
+}
+
+void MainWindow::quitWithoutAsking() {
+    _quitWithoutAsking = true;
+    if (_closeQuestion) _closeQuestion->reject(); // the question's answer no longer matters
+    else close();
+}
+
+bool MainWindow::acknowledgeSafetyStop() {
+    const auto stop = _cell->safetyStop();
+    if (!stop) return false;
+    if (!_cell->acknowledgeSafetyStop()) {
+        _statusBar->showMessage(tr("The stopped job is still ending: acknowledge once the arm is at rest"), 5000);
+        return false;
+    }
+    qCInfo(lcWindow, "Safety stop acknowledged by the user: %s", stop->reason.c_str());
+    _statusBar->showCell(*_cell);
+    return true;
 }
 
 void MainWindow::showEvent(QShowEvent* event) {
@@ -616,6 +677,10 @@ void MainWindow::stopCell() {
 }
 
 bool MainWindow::runOneTrial() {
+    if (_cell->needsUser()) {
+        _statusBar->showMessage(tr("A safety stop is latched: acknowledge it (status bar) before the arm moves again"), 5000);
+        return false;
+    }
     static const std::vector<snapid::cell::PoseOffset> grid = snapid::cell::gridOffsets();
     const auto& offset = grid[QRandomGenerator::global()->bounded(static_cast<int>(grid.size()))];
     const QString id = QStringLiteral("live-%1").arg(++_liveTrialCount);

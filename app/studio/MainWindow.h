@@ -28,6 +28,7 @@ class QComboBox;
 class QDockWidget;
 class QImage;
 class QMenu;
+class QMessageBox;
 
 namespace snapid::studio {
 
@@ -117,6 +118,10 @@ public slots:
     /// Opens the cell: "virtual" or a cell description file (remembered in the recent cells). A UR3
     /// cell connects in the background; false when the file cannot be read or the cell is busy.
     bool openCellDescription(const QString& fileOrVirtual);
+    /// The user's acknowledgement of a latched safety stop (the status bar's button, Cell menu).
+    bool acknowledgeSafetyStop();
+    /// Quits without asking (SIGTERM): a motion under way is stopped and its job ends first.
+    void quitWithoutAsking();
 
 signals:
     /// The window's first frame is on screen and the event loop went idle (start-up measurement).
@@ -150,6 +155,10 @@ private:
     void onCellOpened();
     void chooseNewProject();
     void chooseOpenProject();
+    /// Closing during a motion: true when the user chose to stop the arm and quit.
+    bool confirmCloseDuringMotion();
+    /// Stops the motion under way, then closes once its job has ended (or after a timeout).
+    void stopThenClose(const std::string& reason);
     void resetLayout();
     void about();
 
@@ -201,6 +210,9 @@ private:
     QAction* _cellDescription = nullptr;
     QMenu* _recentCellsMenu = nullptr;
     QString _cellFile = QStringLiteral("virtual"); // the open cell: "virtual" or its description file
+    bool _closeWhenStopped = false;    // a close waits for the stopped job to end
+    bool _quitWithoutAsking = false;   // SIGTERM: close and quit, no question
+    QMessageBox* _closeQuestion = nullptr; // open while the user is asked
 };
 
 } // namespace snapid::studio

@@ -1,6 +1,7 @@
 #include "StudioStatusBar.h"
 
 #include "CellSession.h"
+#include "SafetyStopBar.h"
 
 #include <QFrame>
 
@@ -31,6 +32,9 @@ QLabel* permanentLabel(QStatusBar* bar, const QString& name) {
 } // namespace
 
 StudioStatusBar::StudioStatusBar(QWidget* parent) : QStatusBar(parent) {
+    // First and permanent: a message in the bar never hides it.
+    _stop = new SafetyStopBar(this);
+    addPermanentWidget(_stop);
     _connection = permanentLabel(this, QStringLiteral("statusConnection"));
     _mode = permanentLabel(this, QStringLiteral("statusMode"));
     _rate = permanentLabel(this, QStringLiteral("statusRate"));
@@ -40,6 +44,7 @@ StudioStatusBar::StudioStatusBar(QWidget* parent) : QStatusBar(parent) {
 }
 
 void StudioStatusBar::showCell(const CellSession& session) {
+    _stop->showSession(session);
     const QString yes = tr("connected"), no = tr("disconnected");
     const bool isVirtual = session.kind() == CellSession::Kind::Virtual;
     const QString cell = QString::fromStdString(session.description().name);

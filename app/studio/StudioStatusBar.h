@@ -1,5 +1,5 @@
-// The status bar: robot and sensor connection, robot and safety mode, sensor rate, the active
-// model version and the safety limits in force.
+// The status bar: a latched safety stop with its Acknowledge button, robot and sensor connection,
+// robot and safety mode, sensor rate, the active model version and the safety limits in force.
 #pragma once
 
 #include "cell/SafetyLimits.h"
@@ -11,6 +11,7 @@ class QLabel;
 namespace snapid::studio {
 
 class CellSession;
+class SafetyStopBar;
 
 class StudioStatusBar : public QStatusBar {
     Q_OBJECT
@@ -29,8 +30,10 @@ public:
     QString rateText() const;
     QString modelText() const;
     QString limitsText() const;
+    SafetyStopBar* safetyStopBar() const { return _stop; }
 
 private:
+    SafetyStopBar* _stop = nullptr;
     QLabel* _connection = nullptr;
     QLabel* _mode = nullptr;
     QLabel* _rate = nullptr;

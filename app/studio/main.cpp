@@ -5,6 +5,7 @@
 #include "Screenshot.h"
 #include "StudioCommandLine.h"
 #include "StudioTranslations.h"
+#include "TerminationSignals.h"
 
 #include "method/AllocatorTuning.h"
 
@@ -56,6 +57,10 @@ int main(int argc, char** argv) {
     snapid::studio::MessageLog log;
     snapid::studio::MainWindow window(options, &log);
     window.setInteractive(!scripted);
+    // SIGTERM (a session logging out, systemd, kill): the arm stops and the Studio quits in order.
+    snapid::studio::TerminationSignals termination;
+    QObject::connect(&termination, &snapid::studio::TerminationSignals::terminationRequested, &window,
+                     &snapid::studio::MainWindow::quitWithoutAsking);
     window.openStartupProject();
     if (scripted && !options.projectFolder.isEmpty() && !window.project()) {
         std::fprintf(stderr, "snapid-studio: the project %s could not be opened (see above)\n",

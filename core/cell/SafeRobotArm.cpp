@@ -1,5 +1,7 @@
 #include "cell/SafeRobotArm.h"
 
+#include "cell/RobotArmDecorator.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -225,8 +227,12 @@ TaskPose SafeRobotArm::tcpPose() const { return _arm.tcpPose(); }
 std::array<double, 6> SafeRobotArm::jointAngles() const { return _arm.jointAngles(); }
 
 const SafetyEnvelope* safetyEnvelopeOf(const RobotArm& arm) {
-    const auto* safe = dynamic_cast<const SafeRobotArm*>(&arm);
-    return safe ? &safe->envelope() : nullptr;
+    for (const RobotArm* a = &arm; a;) {
+        if (const auto* safe = dynamic_cast<const SafeRobotArm*>(a)) return &safe->envelope();
+        const auto* decorator = dynamic_cast<const RobotArmDecorator*>(a);
+        a = decorator ? &decorator->decorated() : nullptr;
+    }
+    return nullptr;
 }
 
 } // namespace snapid::cell

@@ -97,8 +97,8 @@ private:
     std::optional<double> _lastSample_s; // time of the previous sample in this motion (under _mutex)
 };
 
-/// The envelope of `arm` when it is a SafeRobotArm, else nullptr (the recovery runner checks its
-/// steps and retries against it).
+/// The envelope of `arm` when it is a SafeRobotArm or a RobotArmDecorator over one, else nullptr
+/// (the recovery runner checks its steps and retries against it).
 const SafetyEnvelope* safetyEnvelopeOf(const RobotArm& arm);
 
 } // namespace snapid::cell

@@ -21,6 +21,12 @@ target_link_libraries(bench_studio PRIVATE snapid_studio_test_base)
 target_compile_definitions(bench_studio PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")
 add_dependencies(bench_studio snapid-studio)
 
+# The safety chain in the Studio (issue 14): the Stop's latch, the envelope on every motion, stale
+# plans refused, closing and SIGTERM during a run (the test runs itself again as a Studio process).
+add_executable(tst_studio_safety tst_studio_safety.cpp)
+target_link_libraries(tst_studio_safety PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_safety)
+
 add_executable(tst_studio_cell tst_studio_cell.cpp)
 target_link_libraries(tst_studio_cell PRIVATE snapid_studio_test_base snapid_cell_emulator)
 snapid_gui_test(tst_studio_cell)

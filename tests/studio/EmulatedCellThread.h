@@ -3,6 +3,7 @@
 #pragma once
 
 #include "emulators/cell/EmulatedCell.h"
+#include "emulators/ft300/Ft300TcpEmulator.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -47,6 +48,13 @@ public:
     EmulatedCellThread& operator=(const EmulatedCellThread&) = delete;
 
     QString error() const { return _error; }
+
+    /// The URCap's sensor stream goes silent (true) or streams again: a stalled sensor, now.
+    void setSensorStalled(bool stalled) {
+        QMetaObject::invokeMethod(_context, [this, stalled] {
+            if (auto* stream = _cell->urcapStream()) stream->setStalled(stalled);
+        }, Qt::BlockingQueuedConnection);
+    }
 
     /// A cell description naming this emulator's ports, with the virtual cell's abort limits (its
     /// contact is the virtual cell's, stiffer than a real part: see resources/cells/emulated.json).

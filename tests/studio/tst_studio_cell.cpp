@@ -105,6 +105,9 @@ private slots:
         QVERIFY(finished.wait(10000));
         result = finished.takeFirst().front().value<TrialRunResult>();
         QCOMPARE(result.end, TrialRunResult::End::Stopped);
+        // The Stop latched: acknowledged, the cell is usable again.
+        QVERIFY(cell.needsUser());
+        QTRY_VERIFY(window.acknowledgeSafetyStop());
         QVERIFY(!cell.needsUser());
         QTRY_VERIFY(window.runTrialAction()->isEnabled());
     }

@@ -2,13 +2,16 @@
 // a cell description, runs an insertion as fixtured through the RTDE and URCap drivers, shows the
 // decision and the plan, logs the run with the robot's name, and Simulate tries the plan on a
 // virtual cell of its own (a real cell's path) and reports its verdict, the arm has not moved,
-// and Execute stays available.
+// and Execute stays available. A sensor stream that stalls mid-insertion stops the arm, and the
+// status bar shows a line naming the sensor and the Acknowledge button (issue 14).
 #include "EmulatedCellThread.h"
 #include "GuiTestBase.h"
 
 #include "CellSession.h"
 #include "MainWindow.h"
 #include "MessageLog.h"
+#include "SafetyStopBar.h"
+#include "StudioStatusBar.h"
 #include "workflows/run/RunPanel.h"
 
 #include "cell/BatchSimulation.h"
@@ -148,6 +151,60 @@ private slots:
         QVERIFY2(outcome.contains(QStringLiteral("would seat")), qPrintable(outcome));
         QVERIFY((cell.takeSnapshot().tcp.position_mm - before_mm).norm() < 0.5);
         QTRY_VERIFY(panel->findChild<QPushButton*>(QStringLiteral("executeButton"))->isEnabled());
+    }
+
+    void aSensorStallMidInsertionStopsTheArmAndNamesTheSensor() {
+        snapid::test::EmulatedCellThread emulator;
+        QVERIFY2(emulator.error().isEmpty(), qPrintable(emulator.error()));
+        snapid::studio::StudioOptions options;
+        options.cell = emulator.writeDescription(_folder.path());
+        MainWindow window(options);
+        window.setInteractive(false);
+        window.show();
+        QVERIFY(window.openProject(_project));
+        CellSession& cell = window.cellSession();
+        QTRY_VERIFY_WITH_TIMEOUT(!cell.isConnecting(), 10000);
+        QVERIFY2(cell.lastError().isEmpty(), qPrintable(cell.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(cell.robotConnected() && cell.sensorConnected(), 5000);
+        window.findChild<QAction*>(QStringLiteral("runInsertionAction"))->trigger();
+        auto* panel = window.findChild<RunPanel*>();
+        QVERIFY(panel);
+        QSignalSpy jobs(&cell, &CellSession::jobFinished);
+        QTRY_VERIFY_WITH_TIMEOUT(panel->runBlocker().isEmpty(), 5000);
+        QVERIFY(panel->runInsertion());
+
+        // Mid-insertion: at the start pose, then on the way down into the part.
+        auto* steps = panel->findChild<QListWidget*>(QStringLiteral("runStepsList"));
+        QTRY_VERIFY_WITH_TIMEOUT(!steps->findItems(QStringLiteral("start pose"), Qt::MatchContains).isEmpty(), 20000);
+        const double startZ_mm = cell.takeSnapshot().tcp.position_mm.z();
+        QTRY_VERIFY_WITH_TIMEOUT(cell.takeSnapshot().tcp.position_mm.z() > startZ_mm + 0.3, 10000);
+        emulator.setSensorStalled(true);
+
+        // The arm stops and the run ends with the latched stop; the line names the sensor.
+        QVERIFY(jobs.wait(20000));
+        const QString error = jobs.front().at(2).toString();
+        QVERIFY2(error.contains(QStringLiteral("safety stop")), qPrintable(error));
+        QVERIFY(cell.needsUser());
+        auto* bar = window.studioStatusBar()->safetyStopBar();
+        QTRY_VERIFY(bar->isVisible());
+        const QString line = bar->text();
+        QVERIFY2(line.contains(cell.sensorName()) && line.contains(QStringLiteral("FT300 (URCap stream 127.0.0.1:")),
+                 qPrintable(line));
+        QVERIFY2(line.contains(QStringLiteral("sensor")), qPrintable(line));
+        QCOMPARE(panel->currentRun()->status, RunStatus::Failed);
+
+        // The sensor back (the arm's pose comes with its samples): the arm is at rest, and the
+        // user acknowledges with the button.
+        emulator.setSensorStalled(false);
+        QTest::qWait(500);
+        const auto stopped_mm = cell.takeSnapshot().tcp.position_mm;
+        QTest::qWait(300);
+        QVERIFY((cell.takeSnapshot().tcp.position_mm - stopped_mm).norm() < 0.05);
+        auto* acknowledge = bar->findChild<QPushButton*>(QStringLiteral("acknowledgeSafetyStopButton"));
+        QTRY_VERIFY(acknowledge->isEnabled());
+        QTest::mouseClick(acknowledge, Qt::LeftButton);
+        QVERIFY(!cell.needsUser());
+        QTRY_VERIFY(!bar->isVisible());
     }
 };
 

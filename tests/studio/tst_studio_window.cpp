@@ -3,6 +3,7 @@
 #include "GuiTestBase.h"
 
 #include "MainWindow.h"
+#include "SafetyStopBar.h"
 #include "project/Project.h"
 #include "StudioStatusBar.h"
 #include "ViewDock.h"
@@ -22,6 +23,7 @@
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QTableView>
+#include <QPushButton>
 #include <QtTest>
 
 #include <fstream>
@@ -243,7 +245,24 @@ private slots:
         QVERIFY(!armMoving(window));
         QVERIFY(window.stopAction()->isEnabled());
         QTRY_VERIFY(window.runTrialAction()->isEnabled());
-        QVERIFY(!window.cellSession().needsUser()); // a user's stop is not a safety latch
+        // The Stop latches: the status bar names it and offers the acknowledgement; no motion
+        // starts until the user gives it.
+        QVERIFY(window.cellSession().needsUser());
+        auto* bar = window.studioStatusBar()->safetyStopBar();
+        QTRY_VERIFY(bar->isVisible());
+        QVERIFY2(bar->text().contains(QStringLiteral("Stop pressed")), qPrintable(bar->text()));
+        auto* acknowledge = bar->findChild<QPushButton*>(QStringLiteral("acknowledgeSafetyStopButton"));
+        QVERIFY(acknowledge);
+        QVERIFY2(acknowledge->text().contains(QStringLiteral("Stop pressed")), qPrintable(acknowledge->text()));
+        QVERIFY(!window.runOneTrial());
+        QVERIFY(!window.cellSession().isBusy());
+        QTRY_VERIFY(acknowledge->isEnabled());
+        QTest::mouseClick(acknowledge, Qt::LeftButton);
+        QVERIFY(!window.cellSession().needsUser());
+        QTRY_VERIFY(!bar->isVisible());
+        QVERIFY(window.runOneTrial());
+        QTest::keyClick(&window, Qt::Key_Escape);
+        QTRY_VERIFY(!window.cellSession().isBusy());
         QVERIFY(dialogs().seen().isEmpty());
     }
 

@@ -178,7 +178,8 @@ void CollectionCellCheckPage::refresh() {
 
 void CollectionCellCheckPage::zeroSensor() {
     CellSession& session = _wizard.mainWindow().cellSession();
-    if (session.runJob(kZeroJob, [](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) { devices.sensor.zero(); }))
+    if (session.runJob(kZeroJob, [](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) { devices.sensor.zero(); },
+                       false))
         _zeroState->setText(tr("zeroing…"));
 }
 
@@ -228,7 +229,8 @@ void CollectionCellCheckPage::teachStartPose() {
             // Queued before the session's jobFinished: the pose is known when the job is reported done.
             QMetaObject::invokeMethod(self, [self, tcp, nominal] { if (self) self->onPoseRead(tcp, nominal); },
                                       Qt::QueuedConnection);
-        });
+        },
+        false);
     if (queued) _teachError.clear();
     refresh();
 }

@@ -510,7 +510,7 @@ void CollectionRunPage::skip() {
     if (!campaign || !_current) return;
     if (_state == State::Running) {
         _skipAfterStop = true;
-        _wizard.mainWindow().cellSession().stop();
+        _wizard.mainWindow().cellSession().endJob();
         return;
     }
     if (_state == State::Busy || _state == State::Finished || _state == State::Aborted) return;
@@ -541,7 +541,7 @@ void CollectionRunPage::abort() {
     if (_state == State::Finished || _state == State::Aborted) return;
     if (_state == State::Running) {
         _abortAfterStop = true;
-        _wizard.mainWindow().cellSession().stop();
+        _wizard.mainWindow().cellSession().endJob();
         _wizard.partSupply().cancel();
         return;
     }

@@ -87,7 +87,7 @@ void CollectionWizard::done(int result) {
     // Closing while a trial runs stops the cell: what is recorded stays, the campaign resumes later.
     auto* run = qobject_cast<CollectionRunPage*>(page(RunPageId));
     if (run && run->state() == CollectionRunPage::State::Running) {
-        _window.cellSession().stop();
+        _window.cellSession().endJob();
         _supply.cancel();
     }
     if (result == QDialog::Accepted) {

@@ -1,16 +1,17 @@
 // The arm a campaign trial runs on once a start pose is taught: every move to a start pose goes to
 // the taught pose displaced by the trial's offset (x and y added to the offset, then the height
 // by a slow straight move); everything else passes through. It wraps the session's safe arm, so
-// the envelope judges the shifted targets.
+// the envelope judges the shifted targets, and it is a RobotArmDecorator, so the runners find that
+// envelope through it (safetyEnvelopeOf) and check their recovery steps against the cell's limits.
 #pragma once
 
 #include "workflows/collection/StartPoseShift.h"
 
-#include "cell/RobotArm.h"
+#include "cell/RobotArmDecorator.h"
 
 namespace snapid::studio {
 
-class TaughtStartArm final : public snapid::cell::RobotArm {
+class TaughtStartArm final : public snapid::cell::RobotArmDecorator {
 public:
     /// The height change's speed: a move below the start height is a contact move for the envelope.
     static constexpr double kHeightSpeed_mm_s = 5.0;
@@ -27,6 +28,7 @@ public:
     void stop() override { _arm.stop(); }
     snapid::cell::TaskPose tcpPose() const override { return _arm.tcpPose(); }
     std::array<double, 6> jointAngles() const override { return _arm.jointAngles(); }
+    const snapid::cell::RobotArm& decorated() const override { return _arm; }
 
 private:
     snapid::cell::RobotArm& _arm;

@@ -52,6 +52,34 @@ namespace {
 const QString kInsertionJob = QStringLiteral("run: insertion");
 const QString kSimulateJob = QStringLiteral("run: simulate");
 const QString kExecuteJob = QStringLiteral("run: execute");
+// How far the arm may be from the pose a plan was made at when the plan starts: a plan is a
+// sequence of relative moves, so from anywhere else it goes somewhere else.
+constexpr double kPlanPoseTolerance_mm = 0.5;
+constexpr double kPlanPoseTolerance_deg = 0.5;
+
+/// Empty when `now` is within the tolerance of `decision`, else why the plan is refused.
+QString planPoseRefusal(const QString& runId, const snapid::cell::TaskPose& decision, const snapid::cell::TaskPose& now) {
+    const double distance_mm = (now.position_mm - decision.position_mm).norm();
+    const double angle_deg = Eigen::AngleAxisd(now.rotation * decision.rotation.transpose()).angle() * 180.0 / M_PI;
+    if (distance_mm <= kPlanPoseTolerance_mm && angle_deg <= kPlanPoseTolerance_deg) return {};
+    return RunPanel::tr("Refused, nothing moved: the arm is %1 mm and %2° from where run %3 was identified (tolerance %4 mm, "
+                        "%5°), so its plan would not start where it was made. Run a new insertion.")
+        .arg(distance_mm, 0, 'f', 2)
+        .arg(angle_deg, 0, 'f', 2)
+        .arg(runId)
+        .arg(kPlanPoseTolerance_mm)
+        .arg(kPlanPoseTolerance_deg);
+}
+
+/// A motion's job name as the user knows the command.
+QString motionName(const QString& job) {
+    if (job == QLatin1String("trial")) return RunPanel::tr("Run One Trial");
+    if (job == kInsertionJob) return RunPanel::tr("a new insertion");
+    return job;
+}
+
+/// An earlier session's run status for the list: a run logged as running was interrupted.
+QString loggedStatusText(const LoggedRun& run) { return run.interrupted() ? RunPanel::tr("interrupted") : run.status; }
 
 QString stateWords(int state) { return QString::fromStdString(snapid::stateDescription(state)); }
 
@@ -196,7 +224,13 @@ RunPanel::RunPanel(MainWindow& window, QWidget* parent) : QWidget(parent), _wind
     CellSession& cell = _window.cellSession();
     connect(&cell, &CellSession::jobFinished, this, &RunPanel::onJobFinished);
     connect(&cell, &CellSession::busyChanged, this, &RunPanel::updateUi);
-    connect(&cell, &CellSession::cellOpened, this, &RunPanel::updateUi);
+    connect(&cell, &CellSession::cellOpened, this, [this] {
+        discardPendingPlans(tr("the cell was opened again"));
+        updateUi();
+    });
+    connect(&cell, &CellSession::motionStarted, this, [this](const QString& job) {
+        if (job != kSimulateJob && job != kExecuteJob) discardPendingPlans(tr("the arm moved (%1)").arg(motionName(job)));
+    });
     _logWriter.setMaxThreadCount(1);
     connect(&_earlierScan, &QFutureWatcher<LoggedRuns>::finished, this, [this] {
         LoggedRuns found = _earlierScan.result();
@@ -279,9 +313,12 @@ void RunPanel::updateUi() {
 
     const RunRecord* run = viewingOtherRun() ? nullptr : currentRun();
     const bool idle = !_busyHere && !_window.cellSession().isBusy();
-    const bool planReady = run && run->plan && run->status == RunStatus::Identified;
+    const QString planWhyNot = planBlocker();
+    const bool planReady = run && planWhyNot.isEmpty();
     _simulate->setEnabled(idle && planReady);
     _execute->setEnabled(idle && planReady && !_window.cellSession().needsUser());
+    _simulate->setToolTip(planWhyNot);
+    _execute->setToolTip(planWhyNot);
     const bool addable = run && run->addedAsTrial.isEmpty() && runAsTrial(*run, "x").has_value() &&
                          _window.project() && !_window.project()->activeDataset().empty();
     _add->setEnabled(idle && addable);
@@ -317,7 +354,7 @@ bool RunPanel::runInsertion() {
     const auto shift = run.startPoseShift;
     const QString id = run.id;
     QPointer<RunPanel> self(this);
-    const auto onStep = stepReporter();
+    const auto onStep = stepReporter(id);
     const bool started = cell.runJob(kInsertionJob, [self, id, model, settings, offset, seed, shift, onStep](
                                                         const snapid::cell::CellDevices& devices,
                                                         const std::atomic<bool>& cancel) {
@@ -349,7 +386,10 @@ bool RunPanel::runInsertion() {
     return true;
 }
 
-void RunPanel::onStep(const snapid::cell::RecoveryStep& step) {
+void RunPanel::onStep(const QString& runId, const snapid::cell::RecoveryStep& step) {
+    RunRecord* run = findRun(runId);
+    if (run) run->progress.push_back(step);
+    if (run != currentRun() || viewingOtherRun()) return;
     _steps->addItem(QStringLiteral("%1  %2").arg(step.time_s, 6, 'f', 2).arg(QString::fromStdString(step.description)));
     _steps->scrollToBottom();
     if (step.kind == snapid::cell::RecoveryStepKind::Identify && step.state && step.uncertain && _runModel &&
@@ -436,8 +476,49 @@ QString RunPanel::limitsText() const {
     return lines.join(QLatin1Char('\n'));
 }
 
+QString RunPanel::stopMessage() const {
+    // The Studio's Stop latches with its reason ("Stop pressed", "closed during a motion", SIGTERM).
+    const auto stop = _window.cellSession().safetyStop();
+    return stop ? QString::fromStdString(stop->reason) : tr("stopped by the user");
+}
+
+QString RunPanel::planBlocker() const {
+    const RunRecord* run = currentRun();
+    if (!run || !run->plan) return tr("No plan: run an insertion first.");
+    if (run->status == RunStatus::Discarded) return run->message;
+    if (run->status != RunStatus::Identified) return tr("Run %1's plan has been carried out (%2).").arg(run->id, runStatusKey(run->status));
+    return {};
+}
+
+void RunPanel::discardPendingPlans(const QString& why) {
+    for (RunRecord& run : _runs) {
+        if (run.status != RunStatus::Identified || !run.plan) continue;
+        run.status = RunStatus::Discarded;
+        run.message = tr("Run %1's plan was discarded: %2 after the decision, so the plan would not start where it was "
+                         "made. Run a new insertion.").arg(run.id, why);
+        qCInfo(lcRun, "%s", qPrintable(run.message));
+        if (&run == currentRun()) _outcome->setText(run.message);
+        log(run);
+    }
+    refreshRunsList();
+    updateUi();
+}
+
+void RunPanel::onPlanRefused(const QString& runId, const QString& reason) {
+    RunRecord* run = findRun(runId);
+    if (!run) return;
+    run->status = RunStatus::Discarded;
+    run->message = reason;
+    qCWarning(lcRun, "Run %s: %s", qPrintable(runId), qPrintable(reason));
+    _outcome->setText(reason);
+    log(*run);
+    refreshRunsList();
+    updateUi();
+}
+
 bool RunPanel::simulate() {
     RunRecord* run = currentRun() ? &_runs.back() : nullptr;
+    if (run && run->status == RunStatus::Discarded) _outcome->setText(run->message);
     if (!run || !run->plan || run->status != RunStatus::Identified || _busyHere) return false;
     CellSession& cell = _window.cellSession();
     if (cell.kind() != CellSession::Kind::Virtual) return simulateOnReplica(*run);
@@ -448,10 +529,10 @@ bool RunPanel::simulate() {
     return true;
 }
 
-std::function<void(const snapid::cell::RecoveryStep&)> RunPanel::stepReporter() {
+std::function<void(const snapid::cell::RecoveryStep&)> RunPanel::stepReporter(const QString& runId) {
     QPointer<RunPanel> self(this);
-    return [self](const snapid::cell::RecoveryStep& step) {
-        if (self) QMetaObject::invokeMethod(self, [self, step] { if (self) self->onStep(step); }, Qt::QueuedConnection);
+    return [self, runId](const snapid::cell::RecoveryStep& step) {
+        if (self) QMetaObject::invokeMethod(self, [self, runId, step] { if (self) self->onStep(runId, step); }, Qt::QueuedConnection);
     };
 }
 
@@ -460,12 +541,20 @@ bool RunPanel::startPlanJob(const QString& jobName, const RunRecord& run, bool s
     const auto origin = run.insertion->origin;
     const auto settings = _settings;
     const auto shift = run.startPoseShift;
+    const auto decisionPose = run.decisionPose;
     const QString id = run.id;
     QPointer<RunPanel> self(this);
-    const auto onStep = stepReporter();
-    const bool started = _window.cellSession().runJob(jobName, [self, id, plan, origin, settings, simulation, shift, onStep](
-                                                                   const snapid::cell::CellDevices& devices,
-                                                                   const std::atomic<bool>& cancel) {
+    const auto onStep = stepReporter(id);
+    const bool started = _window.cellSession().runJob(jobName, [self, id, plan, origin, settings, simulation, shift, decisionPose,
+                                                                onStep](const snapid::cell::CellDevices& devices,
+                                                                        const std::atomic<bool>& cancel) {
+        // Where the arm is now, on the thread that moves it: nothing else can move it before the plan.
+        const QString refusal = planPoseRefusal(id, decisionPose, devices.arm.tcpPose());
+        if (!refusal.isEmpty()) {
+            if (self) QMetaObject::invokeMethod(self, [self, id, refusal] { if (self) self->onPlanRefused(id, refusal); },
+                                                Qt::QueuedConnection);
+            return;
+        }
         TaughtStartArm arm(devices.arm, shift);
         const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture};
         const auto done = snapid::cell::executeRecoveryPlan(taught, plan, origin, settings, onStep, &cancel);
@@ -579,6 +668,7 @@ void RunPanel::onReplayTick() {
 
 bool RunPanel::execute() {
     RunRecord* run = currentRun() ? &_runs.back() : nullptr;
+    if (run && run->status == RunStatus::Discarded) _outcome->setText(run->message);
     if (!run || !run->plan || run->status != RunStatus::Identified || _busyHere) return false;
     CellSession& cell = _window.cellSession();
     QMessageBox confirm(QMessageBox::Warning, tr("Execute the recovery plan"),
@@ -619,7 +709,7 @@ void RunPanel::onPlanDone(const QString& runId, bool onSession, bool simulation,
     }
     if (stopped) {
         run->status = RunStatus::Stopped;
-        run->message = tr("stopped by the user");
+        run->message = stopMessage();
         _outcome->setText(simulation ? tr("Simulation stopped: the arm halted.") : tr("Execution stopped: the arm halted."));
     } else if (simulation && !onSession) {
         // The real cell has not moved: the plan can still be executed there.
@@ -644,10 +734,14 @@ void RunPanel::onJobFinished(const QString& name, bool stopped, const QString& e
     if (run && (stopped || !error.isEmpty())) {
         const bool recorded = (name == kSimulateJob && run->simulation) || (name == kExecuteJob && run->execution);
         if (!recorded || !error.isEmpty()) {
+            // After a Stop the next motion is refused by the latch: the error is the latched stop.
             run->status = stopped ? RunStatus::Stopped : RunStatus::Failed;
-            run->message = stopped ? tr("stopped by the user") : error;
+            run->message = stopped && error.isEmpty() ? stopMessage() : error;
             _banner->setText(stopped ? tr("Run %1 stopped: the arm halted.").arg(run->id)
                                      : tr("Run %1 failed: %2").arg(run->id, error));
+            if (name != kInsertionJob) // not "Simulating …" or "Executing …" any more
+                _outcome->setText(stopped ? tr("Stopped: the arm halted. %1").arg(run->message)
+                                          : tr("Failed, the arm stopped: %1").arg(error));
             if (!error.isEmpty()) qCWarning(lcRun, "Run %s: %s", qPrintable(run->id), qPrintable(error));
             log(*run);
             refreshRunsList();
@@ -741,7 +835,7 @@ void RunPanel::refreshRunsList() {
     for (const LoggedRun& r : _earlier) {
         if (listed.contains(r.id)) continue; // logged by this session
         QString line = describe(r.id, r.started, r.offset, r.decision ? std::optional<int>(r.decision->state) : std::nullopt,
-                                r.status, r.outcome);
+                                loggedStatusText(r), r.outcome);
         if (!r.datasetTrial.isEmpty()) line += tr("  in dataset");
         add(r.id, line, true);
     }
@@ -789,13 +883,14 @@ void RunPanel::showLoggedRun(const LoggedRun& run) {
         _banner->setText(decisionText(d.state, d.probability, d.probed, d.assemblyState, d.uncertain));
         _banner->setStyleSheet(bannerStyle(d.state));
     } else {
-        _banner->setText(tr("Run %1: no decision (%2)").arg(run.id, run.status));
+        _banner->setText(tr("Run %1: no decision (%2)").arg(run.id, loggedStatusText(run)));
     }
     _plan->addItems(numbered(run.planSteps));
     QString text = tr("Earlier run %1 (%2, model %3): %4")
                        .arg(run.id, run.started, run.modelVersion.isEmpty() ? tr("none") : run.modelVersion,
-                            run.outcome.isEmpty() ? run.status : run.outcome);
+                            run.outcome.isEmpty() ? loggedStatusText(run) : run.outcome);
     if (!run.message.isEmpty()) text += QStringLiteral(" — %1").arg(run.message);
+    if (run.interrupted()) text += QStringLiteral(" — %1").arg(tr("the Studio ended during this run; its log has no outcome"));
     _outcome->setText(text);
 }
 

@@ -87,12 +87,21 @@ private:
     void onJobFinished(const QString& name, bool stopped, const QString& error);
     void onIdentified(const QString& runId, const snapid::cell::IdentifiedInsertion& insertion,
                       const snapid::cell::TaskPose& tcp);
-    void onStep(const snapid::cell::RecoveryStep& step);
+    void onStep(const QString& runId, const snapid::cell::RecoveryStep& step);
+    /// Another motion started (or the cell was opened again): pending plans no longer start where
+    /// the arm is; they are discarded, saying so.
+    void discardPendingPlans(const QString& why);
+    /// The plan job found the arm away from the decision pose: refused, nothing moved.
+    void onPlanRefused(const QString& runId, const QString& reason);
+    /// Why the current run's plan cannot be simulated or executed now, or empty.
+    QString planBlocker() const;
+    /// Why a run was stopped: the latched stop's reason, else "stopped by the user".
+    QString stopMessage() const;
     void onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::PlanExecution& done);
     /// Queues the run's plan on the session's cell (Simulate on the virtual cell, or Execute).
     bool startPlanJob(const QString& jobName, const RunRecord& run, bool simulation);
     /// Reports a job's identification and plan steps to onStep() on the GUI thread.
-    std::function<void(const snapid::cell::RecoveryStep&)> stepReporter();
+    std::function<void(const snapid::cell::RecoveryStep&)> stepReporter(const QString& runId);
     bool simulateOnReplica(RunRecord& run);
     void startReplay(std::vector<ReplayFrame> frames);
     void onReplayTick();

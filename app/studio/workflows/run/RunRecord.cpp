@@ -23,6 +23,7 @@ QString runStatusKey(RunStatus status) {
     case RunStatus::Executed: return QStringLiteral("executed");
     case RunStatus::Stopped: return QStringLiteral("stopped");
     case RunStatus::Failed: return QStringLiteral("failed");
+    case RunStatus::Discarded: return QStringLiteral("discarded");
     }
     return QStringLiteral("running");
 }
@@ -110,6 +111,9 @@ nlohmann::json runLogJson(const RunRecord& run) {
         j["simulation"]["cell"] = run.simulatedOnSessionCell ? "the session's virtual cell" : "a virtual replica";
     }
     if (run.execution) j["execution"] = executionJson(*run.execution);
+    // What was done before a stop or a failure: every step reported, the last one's move end.
+    if ((run.status == RunStatus::Stopped || run.status == RunStatus::Failed) && !run.progress.empty())
+        j["steps_done"] = stepsJson(run.progress);
     if (!run.addedAsTrial.isEmpty()) j["dataset_trial"] = run.addedAsTrial.toStdString();
     return j;
 }

@@ -19,9 +19,10 @@
 
 namespace snapid::studio::run {
 
-/// Where a run stands; the log's "status" key.
-enum class RunStatus { Running, Identified, Simulated, Executed, Stopped, Failed };
-QString runStatusKey(RunStatus status); ///< "running" | "identified" | "simulated" | "executed" | "stopped" | "failed"
+/// Where a run stands; the log's "status" key. Discarded: the arm moved after the decision, so its
+/// plan no longer starts where the arm is (message says what moved it).
+enum class RunStatus { Running, Identified, Simulated, Executed, Stopped, Failed, Discarded };
+QString runStatusKey(RunStatus status); ///< "running" | "identified" | "simulated" | "executed" | "stopped" | "failed" | "discarded"
 
 struct RunRecord {
     QString id;                         ///< "r0003": unique in the project's runs/ folder
@@ -35,6 +36,7 @@ struct RunRecord {
     QString message;                    ///< why it stopped or failed
     std::optional<snapid::cell::IdentifiedInsertion> insertion;
     snapid::cell::TaskPose decisionPose; ///< the TCP where the decision was taken
+    std::vector<snapid::cell::RecoveryStep> progress; ///< every step reported while the run's jobs ran
     std::optional<snapid::MotionPlan> plan;
     std::optional<snapid::cell::PlanExecution> simulation; ///< on the virtual cell
     bool simulatedOnSessionCell = false;                    ///< the session's virtual cell, not a replica
@@ -79,6 +81,8 @@ struct LoggedRun {
     std::optional<int> planState;
     QStringList planSteps;           ///< the steps' descriptions, in order
     QString datasetTrial;
+    /// Logged as running by an earlier session that ended during the run (closed, killed).
+    bool interrupted() const { return status == QStringLiteral("running"); }
 };
 
 /// Reads a run log (the fields LoggedRun holds; the rest is not looked at). Throws snapid::DataError
