@@ -107,7 +107,8 @@ private slots:
         QCOMPARE(result.end, TrialRunResult::End::Stopped);
         // The Stop latched: acknowledged, the cell is usable again.
         QVERIFY(cell.needsUser());
-        QTRY_VERIFY(window.acknowledgeSafetyStop());
+        QTRY_VERIFY(!cell.isBusy());
+        QVERIFY(window.acknowledgeSafetyStop());
         QVERIFY(!cell.needsUser());
         QTRY_VERIFY(window.runTrialAction()->isEnabled());
     }
