@@ -1525,6 +1525,30 @@ Snap-fit assembly error identification and recovery.</source>
         <source>The arm stays stopped until you acknowledge: look at the cell first, then press to let it move again</source>
         <translation>確認するまでアームは停止したままです。まずセルを確認し、押すと再び動かせるようになります</translation>
     </message>
+    <message>
+        <source>sensor connection lost</source>
+        <translation>センサの接続切断</translation>
+    </message>
+    <message>
+        <source>sensor saturated</source>
+        <translation>センサの飽和</translation>
+    </message>
+    <message>
+        <source>sensor frames garbled</source>
+        <translation>センサのフレーム異常</translation>
+    </message>
+    <message>
+        <source>robot connection lost</source>
+        <translation>ロボットの接続切断</translation>
+    </message>
+    <message>
+        <source>protective stop</source>
+        <translation>保護停止</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>非常停止</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::ScoreScatterDock</name>

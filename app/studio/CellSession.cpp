@@ -18,6 +18,13 @@ constexpr int kSamplesPerCapture = 3;
 // A UR3's status copy older than this (no samples: the sensor stream stopped) is read again.
 constexpr qint64 kStatusMaxAge_ms = 500;
 
+// A safe arm that keeps a stop() which came between two motions for the next motion: a job the
+// user starts must not inherit the previous job's (SafeRobotArm::clearPendingStop, where it exists).
+template <class Arm>
+void dropPendingStop(Arm& arm) {
+    if constexpr (requires { arm.clearPendingStop(); }) arm.clearPendingStop();
+}
+
 snapid::cell::VirtualCellOptions pacedOptions() {
     snapid::cell::VirtualCellOptions options;
     options.pacing = snapid::cell::Pacing::RealTime; // a person watches: motions take real time
@@ -294,6 +301,7 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
     _stopping = false;
+    dropPendingStop(safeArm());
     {
         std::lock_guard<std::mutex> lock(_mutex);
         _latest.offset = offset;
@@ -327,6 +335,7 @@ bool CellSession::runJob(const QString& name, CellJob job, bool movesArm) {
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
     _stopping = false;
+    dropPendingStop(safeArm());
     emit busyChanged(true);
     if (movesArm) emit motionStarted(name);
     QMetaObject::invokeMethod(_worker, [this, name, job = std::move(job)] {
@@ -381,7 +390,8 @@ void CellSession::stopFor(const std::string& reason) {
 }
 
 void CellSession::endJob() {
-    if (_busy) _stopping = true;
+    if (!_busy) return; // nothing runs: nothing to end (and no stop left for the next job)
+    _stopping = true;
     _cancel = true;                 // between motions: the procedure checks it
     if (hasArm()) safeArm().stop(); // during a motion: decelerates to rest, MoveEnd::Stopped
 }

@@ -28,6 +28,12 @@ QString safetyStopCauseText(const CellSession& session, const snapid::cell::Safe
     if (key == "arm-stopped") return SafetyStopBar::tr("the arm stopped by itself");
     if (key == "sensor-stalled") return SafetyStopBar::tr("sensor stalled");
     if (key == "reported") return SafetyStopBar::tr("fault reported");
+    if (key == "sensor-dropped") return SafetyStopBar::tr("sensor connection lost");
+    if (key == "sensor-saturated") return SafetyStopBar::tr("sensor saturated");
+    if (key == "sensor-bad-frames") return SafetyStopBar::tr("sensor frames garbled");
+    if (key == "robot-connection-lost") return SafetyStopBar::tr("robot connection lost");
+    if (key == "protective-stop") return SafetyStopBar::tr("protective stop");
+    if (key == "emergency-stop") return SafetyStopBar::tr("emergency stop");
     return QString::fromUtf8(key.data(), static_cast<qsizetype>(key.size())); // a cause added later: its key
 }
 

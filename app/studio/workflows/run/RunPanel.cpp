@@ -71,6 +71,41 @@ QString planPoseRefusal(const QString& runId, const snapid::cell::TaskPose& deci
         .arg(kPlanPoseTolerance_deg);
 }
 
+/// executeRecoveryPlan, where the Studio's Stop ends the plan as stopped however the safe arm
+/// reports the stopped motion (MoveEnd::Stopped, or the SafetyStop of the Stop's latch).
+snapid::cell::PlanExecution executeUntilStopped(const snapid::cell::CellDevices& devices, const snapid::MotionPlan& plan,
+                                                const snapid::cell::RecoveryOrigin& origin,
+                                                const snapid::cell::RecoveryRunSettings& settings,
+                                                const std::function<void(const snapid::cell::RecoveryStep&)>& onStep,
+                                                const std::atomic<bool>& cancel) {
+    std::vector<snapid::cell::RecoveryStep> reported;
+    const auto record = [&](const snapid::cell::RecoveryStep& step) {
+        reported.push_back(step);
+        if (onStep) onStep(step);
+    };
+    try {
+        return snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, record, &cancel);
+    } catch (const snapid::cell::SafetyStop& stop) {
+        if (!cancel) throw; // a fault, not the user's Stop
+        snapid::cell::PlanExecution stopped;
+        stopped.end = snapid::cell::PlanExecution::End::Stopped;
+        stopped.steps = reported;
+        for (const auto& step : reported)
+            if (step.motion && step.motion->kind == snapid::MotionKind::Shift) {
+                stopped.correction.dx_mm += step.motion->dx_mm;
+                stopped.correction.dtheta_z_deg += step.motion->dthetaZ_deg;
+            }
+        const std::size_t next = reported.size(); // one Motion step per plan step carried out
+        auto interrupted = snapid::cell::recoveryStepNow(devices, origin, snapid::cell::RecoveryStepKind::Motion,
+                                                         next < plan.steps.size() ? plan.steps[next].description : stop.what());
+        if (next < plan.steps.size()) interrupted.motion = plan.steps[next];
+        interrupted.moveEnd = snapid::cell::MoveEnd::Stopped;
+        stopped.steps.push_back(interrupted);
+        record(interrupted);
+        return stopped;
+    }
+}
+
 /// A motion's job name as the user knows the command.
 QString motionName(const QString& job) {
     if (job == QLatin1String("trial")) return RunPanel::tr("Run One Trial");
@@ -557,7 +592,7 @@ bool RunPanel::startPlanJob(const QString& jobName, const RunRecord& run, bool s
         }
         TaughtStartArm arm(devices.arm, shift);
         const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture};
-        const auto done = snapid::cell::executeRecoveryPlan(taught, plan, origin, settings, onStep, &cancel);
+        const auto done = executeUntilStopped(taught, plan, origin, settings, onStep, cancel);
         if (self)
             QMetaObject::invokeMethod(self, [self, id, simulation, done] { if (self) self->onPlanDone(id, true, simulation, done); },
                                       Qt::QueuedConnection);
