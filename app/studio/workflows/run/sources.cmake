@@ -2,5 +2,6 @@
 list(APPEND SNAPID_WORKFLOW_SOURCES
   workflows/run/RunRecord.cpp
   workflows/run/RunPanel.cpp
+  workflows/run/PlanGuard.cpp
   workflows/run/RunWorkflow.cpp
 )
