@@ -11,6 +11,7 @@ namespace snapid::studio {
 
 namespace {
 constexpr std::string_view kSafetyStopPrefix = "safety stop: ";
+constexpr int kMaxLineWidth_em = 90; // the line's width in the bar, in average characters
 
 QString withoutPrefix(const std::string& reason) {
     std::string_view r = reason;
@@ -68,19 +69,21 @@ void SafetyStopBar::showSession(const CellSession& session) {
     setVisible(stop.has_value());
     if (!stop) return;
     const QString line = safetyStopLine(session, *stop);
-    if (_label->text() != line) {
-        _label->setText(line);
+    if (_line != line) {
+        // Elided in the bar (a long reason must not widen the window), whole in the tool tip.
+        _line = line;
+        _label->setText(_label->fontMetrics().elidedText(line, Qt::ElideRight, kMaxLineWidth_em * fontMetrics().averageCharWidth()));
         _label->setToolTip(line);
         _button->setText(tr("Acknowledge: %1").arg(safetyStopCauseText(session, *stop)));
     }
     _button->setEnabled(!session.isBusy());
 }
 
-QString SafetyStopBar::text() const { return isHidden() ? QString() : _label->text(); }
+QString SafetyStopBar::text() const { return isHidden() ? QString() : _line; }
 
 void SafetyStopBar::retranslateUi() {
     _button->setToolTip(tr("The arm stays stopped until you acknowledge: look at the cell first, then press to let it move again"));
-    _label->clear(); // the next showSession() writes the line in the new language
+    _line.clear(); // the next showSession() writes the line in the new language
 }
 
 void SafetyStopBar::changeEvent(QEvent* event) {

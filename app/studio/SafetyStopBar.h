@@ -7,7 +7,6 @@
 
 #include <QWidget>
 
-#include <optional>
 
 class QLabel;
 class QPushButton;
@@ -30,6 +29,7 @@ public:
     /// Reads the session's latch (the status bar calls it at the snapshot rate). The button is
     /// enabled once the job that was stopped has ended.
     void showSession(const CellSession& session);
+    /// The whole line shown (empty while hidden).
     QString text() const;
 
 signals:
@@ -40,6 +40,7 @@ private:
     void retranslateUi();
     void changeEvent(QEvent* event) override;
 
+    QString _line; // the whole line (the label may show it elided)
     QLabel* _label = nullptr;
     QPushButton* _button = nullptr;
 };
