@@ -387,8 +387,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         // A motion (or a job between motions) is under way: ask, then stop it and let its job end,
         // so the run log and the campaign record what was done before the window goes.
         event->ignore();
-        if (_quitWithoutAsking) stopThenClose("the Studio got SIGTERM during a motion");
-        else if (confirmCloseDuringMotion())
+        // (A SIGTERM may also come while the question is open: it answers it.)
+        if (_quitWithoutAsking || confirmCloseDuringMotion())
             stopThenClose(_quitWithoutAsking ? "the Studio got SIGTERM during a motion" : "the Studio was closed during a motion");
         return;
     }
