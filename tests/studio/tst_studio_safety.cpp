@@ -331,6 +331,7 @@ private slots:
         QVERIFY(!expected.empty());
 
         QSignalSpy ended(panel, &RunPanel::runEnded);
+        QTRY_VERIFY(!window.cellSession().isBusy());
         QVERIFY(panel->simulate());
         QVERIFY(ended.wait(20000));
         QCOMPARE(panel->currentRun()->status, RunStatus::Failed);
@@ -340,6 +341,19 @@ private slots:
                  qPrintable(outcome));
         // The shift was not made: the tool stands at the offset's x still.
         QVERIFY2(std::abs(tcpOf(window).x() - run->decisionPose.position_mm.x()) < 0.05, "the refused shift did not move");
+
+        // Execute, confirmed: the same refusal.
+        QVERIFY(runAndIdentify(panel));
+        QTRY_VERIFY(!window.cellSession().isBusy());
+        const double x_mm = tcpOf(window).x();
+        dialogs().setAnswer(QMessageBox::Yes);
+        ended.clear();
+        QVERIFY(panel->execute());
+        QCOMPARE(seenTitled(QStringLiteral("Execute the recovery plan")), 1);
+        QVERIFY(ended.wait(20000));
+        QCOMPARE(panel->currentRun()->status, RunStatus::Failed);
+        QVERIFY2(panel->currentRun()->message.contains(QString::fromStdString(expected)), qPrintable(panel->currentRun()->message));
+        QVERIFY(std::abs(tcpOf(window).x() - x_mm) < 0.05);
     }
 
     // The r0005: identified state 7, then Run One Trial at dx -2, then Simulate and Execute
