@@ -1,6 +1,7 @@
 // Resume after a real crash: a Studio process runs a wizard campaign and is killed with SIGKILL
 // mid-campaign (no destructor, no close event, no flush); reopening the project in another Studio
-// offers the resume, and the campaign completes with nothing lost or doubled.
+// offers the resume, and the campaign completes with nothing lost or doubled. The same after a
+// SIGTERM, which the Studio answers by stopping the arm and quitting in order (exit status 0).
 //
 // The Studio that crashes is this test binary run again in a child QProcess, with
 // SNAPID_CRASH_CHILD_PROJECT naming the project: it opens the project, starts the campaign through
@@ -10,6 +11,7 @@
 
 #include "CellSession.h"
 #include "MainWindow.h"
+#include "TerminationSignals.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
 
@@ -83,7 +85,11 @@ int runCampaignUntilKilled(int argc, char** argv) {
     QCoreApplication::setOrganizationName(QStringLiteral("SnapIDTest"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_studio_crash_resume_child"));
     const QString project = qEnvironmentVariable(kChildProjectVariable);
+    snapid::studio::TerminationSignals termination; // as main.cpp: SIGTERM stops the arm and quits
     auto window = snapid::test::openCollectionWindow(project);
+    if (window)
+        QObject::connect(&termination, &snapid::studio::TerminationSignals::terminationRequested, window.get(),
+                         &MainWindow::quitWithoutAsking);
     CollectionWizard* wizard = window ? snapid::test::openCollectionWizard(*window) : nullptr;
     if (!wizard) {
         qCritical("crash child: cannot open the project %s or its wizard", qPrintable(project));
@@ -117,15 +123,22 @@ private slots:
         QVERIFY(_dir.isValid());
     }
 
-    void killedStudioProcessIsOfferedForResumeAndCompletes() {
-        const QString folder = _dir.filePath(QStringLiteral("project"));
+    void killedStudioProcessIsOfferedForResumeAndCompletes() { endMidCampaignThenResume("killed", false); }
+
+    void terminatedStudioProcessQuitsInOrderAndResumes() { endMidCampaignThenResume("terminated", true); }
+
+private:
+    /// A Studio child runs the campaign; once k trials are committed it gets SIGTERM (`terminate`)
+    /// or SIGKILL; then another Studio resumes the campaign to its end.
+    void endMidCampaignThenResume(const char* name, bool terminate) {
+        const QString folder = _dir.filePath(QLatin1String(name));
         snapid::project::Project::create(folder.toStdString(), "crash");
         const fs::path dataset = fs::path(folder.toStdString()) / "datasets" / kDatasetName;
 
         QProcess studio;
         QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
         environment.insert(QLatin1String(kChildProjectVariable), folder);
-        environment.insert(QLatin1String(kChildSettingsVariable), _dir.filePath(QStringLiteral("child-settings")));
+        environment.insert(QLatin1String(kChildSettingsVariable), _dir.filePath(QStringLiteral("child-settings-") + QLatin1String(name)));
         studio.setProcessEnvironment(environment);
         studio.setProcessChannelMode(QProcess::ForwardedChannels);
         studio.start(QCoreApplication::applicationFilePath(), {});
@@ -135,11 +148,18 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(committedIds(dataset).size() >= std::size_t(kTrialsBeforeKill) ||
                                      studio.state() == QProcess::NotRunning, 15000);
         QCOMPARE(studio.state(), QProcess::Running);
-        studio.kill(); // SIGKILL
-        QVERIFY(studio.waitForFinished(5000));
-        QCOMPARE(studio.exitStatus(), QProcess::CrashExit);
+        if (terminate) {
+            studio.terminate(); // SIGTERM: the trial under way is stopped, the Studio quits in order
+            QVERIFY(studio.waitForFinished(20000));
+            QCOMPARE(studio.exitStatus(), QProcess::NormalExit);
+            QCOMPARE(studio.exitCode(), 0);
+        } else {
+            studio.kill(); // SIGKILL
+            QVERIFY(studio.waitForFinished(5000));
+            QCOMPARE(studio.exitStatus(), QProcess::CrashExit);
+        }
 
-        // What the killed Studio left: every committed trial, byte for byte.
+        // What the ended Studio left: every committed trial, byte for byte.
         const snapid::Dataset before = snapid::loadDataset(dataset);
         const std::size_t recorded = before.trials.size();
         QVERIFY(recorded >= std::size_t(kTrialsBeforeKill));
@@ -148,6 +168,7 @@ private slots:
         for (const auto& t : before.trials) assemblyCsv[t.id] = readAll(dataset / "trials" / (t.id + "_assembly.csv"));
 
         // Reopening the project offers the campaign; Yes opens the wizard at the Run page.
+        dialogs().clear();
         dialogs().setAnswer(QMessageBox::Yes);
         auto window = snapid::test::openCollectionWindow(folder);
         QVERIFY(window);
@@ -177,7 +198,6 @@ private slots:
         wizard->close();
     }
 
-private:
     QTemporaryDir _dir;
 };
 
