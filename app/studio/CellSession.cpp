@@ -18,6 +18,13 @@ constexpr int kSamplesPerCapture = 3;
 // A UR3's status copy older than this (no samples: the sensor stream stopped) is read again.
 constexpr qint64 kStatusMaxAge_ms = 500;
 
+// A safe arm that keeps a stop() which came between two motions for the next motion: a job the
+// user starts must not inherit the previous job's (SafeRobotArm::clearPendingStop, where it exists).
+template <class Arm>
+void dropPendingStop(Arm& arm) {
+    if constexpr (requires { arm.clearPendingStop(); }) arm.clearPendingStop();
+}
+
 snapid::cell::VirtualCellOptions pacedOptions() {
     snapid::cell::VirtualCellOptions options;
     options.pacing = snapid::cell::Pacing::RealTime; // a person watches: motions take real time
@@ -294,11 +301,13 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
     _stopping = false;
+    dropPendingStop(safeArm());
     {
         std::lock_guard<std::mutex> lock(_mutex);
         _latest.offset = offset;
     }
     emit busyChanged(true);
+    emit motionStarted(QStringLiteral("trial"));
     emit trialStarted(id);
     QMetaObject::invokeMethod(_worker, [this, id, offset, seed] {
         TrialRunResult result;
@@ -311,7 +320,8 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
             result.end = TrialRunResult::End::Stopped;
             result.message = tr("stopped by the user");
         } catch (const std::exception& e) {
-            result.end = TrialRunResult::End::Failed;
+            // After a Stop the next motion is refused by the latch: still the user's stop.
+            result.end = _cancel ? TrialRunResult::End::Stopped : TrialRunResult::End::Failed;
             result.message = QString::fromStdString(e.what());
         }
         QMetaObject::invokeMethod(this, [this, result] { finish(result); }, Qt::QueuedConnection);
@@ -319,13 +329,15 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
     return true;
 }
 
-bool CellSession::runJob(const QString& name, CellJob job) {
+bool CellSession::runJob(const QString& name, CellJob job, bool movesArm) {
     bool expected = false;
     if (!hasArm() || _connecting || !job) return false;
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
     _stopping = false;
+    dropPendingStop(safeArm());
     emit busyChanged(true);
+    if (movesArm) emit motionStarted(name);
     QMetaObject::invokeMethod(_worker, [this, name, job = std::move(job)] {
         bool stopped = false;
         QString error;
@@ -365,14 +377,47 @@ void CellSession::finish(TrialRunResult result) {
     emit busyChanged(false);
 }
 
-void CellSession::stop() {
-    if (_busy) _stopping = true;
-    _cancel = true;            // between motions: the procedure checks it
+void CellSession::stop() { stopFor(kStopReason); }
+
+void CellSession::stopFor(const std::string& reason) {
+    const bool busy = _busy;
+    endJob();
+    // Latched after the stop, so the motion under way ends as stopped (not as a fault) and any
+    // motion after it is refused until the user acknowledges.
+    if (!busy || !hasArm()) return;
+    if (!safeArm().needsUser()) _stopReason = reason;
+    safeArm().reportFault(snapid::cell::SafetyStopCause::Reported, reason);
+}
+
+void CellSession::endJob() {
+    if (!_busy) return; // nothing runs: nothing to end (and no stop left for the next job)
+    _stopping = true;
+    _cancel = true;                 // between motions: the procedure checks it
     if (hasArm()) safeArm().stop(); // during a motion: decelerates to rest, MoveEnd::Stopped
 }
 
-void CellSession::acknowledgeSafetyStop() {
-    if (hasArm()) safeArm().acknowledge();
+bool CellSession::acknowledgeSafetyStop() {
+    if (!hasArm() || _busy) return false;
+    safeArm().acknowledge();
+    return true;
+}
+
+std::optional<snapid::cell::SafetyStopReport> CellSession::safetyStop() const {
+    return hasArm() ? safeArm().safetyStop() : std::nullopt;
+}
+
+bool CellSession::isStudioStop(const snapid::cell::SafetyStopReport& stop) const {
+    return stop.cause == snapid::cell::SafetyStopCause::Reported && stop.reason.find(_stopReason) != std::string::npos;
+}
+
+QString CellSession::sensorName() const {
+    if (_kind == Kind::Virtual) return tr("the virtual FT300");
+    const auto& sensor = _description.sensor;
+    if (sensor.link == snapid::cell::SensorLink::Urcap)
+        return tr("FT300 (URCap stream %1:%2)")
+            .arg(QString::fromStdString(sensor.host.empty() ? _description.robot.host : sensor.host))
+            .arg(sensor.port);
+    return tr("FT300 (serial %1)").arg(QString::fromStdString(sensor.serialPort));
 }
 
 } // namespace snapid::studio
