@@ -73,18 +73,29 @@ int threadsFrom(const CommandLine& cl) {
 
 std::vector<OptionSpec> identifyOptions() {
     return {
-        {"policy", "weakest-node-accuracy|weakest-node-score", "how to choose between the probing results (default weakest-node-accuracy)"},
-        {"score-threshold", "X", "|SVM score| at or below which a node is uncertain (default 0.2)"},
-        {"accuracy-threshold", "X", "node accuracy at or below which it is uncertain (default 0.85)"},
+        {"policy", "weakest-node-accuracy|weakest-node-score|fused",
+         "how to use the probing results (default: the model's chosen policy, else weakest-node-accuracy)"},
+        {"score-threshold", "X", "|SVM score| at or below which a node is uncertain (paper's rule: 0.2)"},
+        {"accuracy-threshold", "X", "node accuracy at or below which it is uncertain (paper's rule: 0.85)"},
+        {"probability-threshold", "P", "probe when the assembly leaf's calibrated probability is below P (0: never)"},
     };
 }
 
 IdentifySettings identifySettingsFrom(const CommandLine& cl) {
     IdentifySettings s;
+    // Any of these options replaces the model's chosen rules by the paper's, as modified here.
+    for (const char* name : {"policy", "score-threshold", "accuracy-threshold", "probability-threshold"})
+        if (cl.has(name)) s.useModelChoice = false;
     if (auto v = cl.optionalValue("policy")) {
         auto p = probePolicyFromKey(*v);
-        if (!p) throw UsageError("option --policy: '" + *v + "' is not weakest-node-accuracy or weakest-node-score");
+        if (!p)
+            throw UsageError("option --policy: '" + *v +
+                             "' is not weakest-node-accuracy, weakest-node-score or fused");
         s.policy = *p;
+    }
+    if (auto v = cl.optionalNumber("probability-threshold")) {
+        if (*v < 0) throw UsageError("option --probability-threshold: must not be negative");
+        s.probabilityThreshold = *v;
     }
     s.scoreThreshold = cl.number("score-threshold", s.scoreThreshold);
     s.accuracyThreshold = cl.number("accuracy-threshold", s.accuracyThreshold);

@@ -17,7 +17,8 @@ std::vector<OptionSpec> trainingOptions();
 TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan = true);
 int threadsFrom(const CommandLine& cl);
 
-/// --policy --score-threshold --accuracy-threshold
+/// --policy --score-threshold --accuracy-threshold --probability-threshold (any of them: the
+/// model's chosen rules are not used)
 std::vector<OptionSpec> identifyOptions();
 IdentifySettings identifySettingsFrom(const CommandLine& cl);
 

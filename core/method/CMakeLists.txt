@@ -24,7 +24,12 @@ add_library(snapid_core STATIC
   KernelSvmSolver.cpp
   TreeBuilder.cpp
   Trainer.cpp
+  IdentifySettings.cpp
   Identifier.cpp
+  TreeCalibration.cpp
+  OutOfFold.cpp
+  IdentificationSelection.cpp
+  SelfCalibration.cpp
   RecoveryPlanner.cpp
   Evaluation.cpp
   ReportJson.cpp

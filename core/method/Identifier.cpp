@@ -1,22 +1,13 @@
 #include "method/Identifier.h"
 
 #include "method/Error.h"
+#include "method/State.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace snapid {
-
-std::string_view probePolicyKey(ProbePolicy p) {
-    return p == ProbePolicy::WeakestNodeAccuracy ? "weakest-node-accuracy" : "weakest-node-score";
-}
-
-std::optional<ProbePolicy> probePolicyFromKey(std::string_view key) {
-    if (key == "weakest-node-accuracy") return ProbePolicy::WeakestNodeAccuracy;
-    if (key == "weakest-node-score") return ProbePolicy::WeakestNodeScore;
-    return std::nullopt;
-}
 
 double PhasePath::weakestAccuracy() const {
     double w = 1.0;
@@ -30,11 +21,71 @@ double PhasePath::weakestAbsScore() const {
     return w;
 }
 
-bool PhasePath::uncertain(const IdentifySettings& settings) const {
+double PhasePath::leafProbability() const {
+    return state >= 1 && state <= kStateCount ? probabilities[static_cast<size_t>(state - 1)] : 0.0;
+}
+
+IdentifySettings effectiveSettings(const PhasePath& assembly, const IdentifySettings& requested) {
+    return requested.useModelChoice && assembly.modelChoice ? *assembly.modelChoice : requested;
+}
+
+bool PhasePath::uncertain(const IdentifySettings& requested) const {
+    const IdentifySettings s = effectiveSettings(*this, requested);
+    if (s.probabilityThreshold) return leafProbability() < *s.probabilityThreshold;
     return std::any_of(visits.begin(), visits.end(), [&](const NodeVisit& v) {
-        return std::abs(v.score) <= settings.scoreThreshold || v.accuracy <= settings.accuracyThreshold;
+        return std::abs(v.score) <= s.scoreThreshold || v.accuracy <= s.accuracyThreshold;
     });
 }
+
+namespace {
+
+NodeVisit visitNode(const PhaseModel& pm, const TreeNode& node, const Eigen::Ref<const Eigen::MatrixXd>& curves) {
+    const FpcaFit& fit = pm.fpcaOf(node);
+    if (curves.rows() != fit.gridSize())
+        throw DataError("phase " + std::string(phaseKey(pm.phase)) + ": profile has " +
+                        std::to_string(curves.rows()) + " grid points, the model expects " +
+                        std::to_string(fit.gridSize()));
+    NodeVisit v;
+    v.nodeId = node.id;
+    v.component = node.component;
+    v.features = fit.scores(curves.col(node.component));
+    v.score = node.classifier.decisionValue(v.features);
+    const double pPositive = node.classifier.probability(v.features);
+    v.positiveSide = v.score > 0;
+    v.probability = v.positiveSide ? pPositive : 1.0 - pPositive;
+    v.accuracy = node.looAccuracy;
+    return v;
+}
+
+// P(state) of every leaf: the product of the probabilities of the sides leading to it. Every
+// internal node is evaluated (the visited ones are reused); children have larger ids than their
+// parent (Algorithm 1's numbering), so one pass in id order carries the products down.
+StateDistribution treeDistribution(const PhaseModel& pm, const Eigen::Ref<const Eigen::MatrixXd>& curves,
+                                   const std::vector<NodeVisit>& visits) {
+    const auto& nodes = pm.tree.nodes;
+    std::vector<double> positive(nodes.size(), 0.0);
+    std::vector<bool> known(nodes.size(), false);
+    for (const auto& v : visits) {
+        positive[static_cast<size_t>(v.nodeId)] = v.positiveSide ? v.probability : 1.0 - v.probability;
+        known[static_cast<size_t>(v.nodeId)] = true;
+    }
+    std::vector<double> reach(nodes.size(), 0.0);
+    reach[0] = 1.0;
+    StateDistribution out{};
+    for (const auto& node : nodes) {
+        const size_t i = static_cast<size_t>(node.id);
+        if (node.isLeaf()) {
+            out[static_cast<size_t>(node.leafState() - 1)] += reach[i];
+            continue;
+        }
+        if (!known[i]) positive[i] = node.classifier.probability(pm.fpcaOf(node).scores(curves.col(node.component)));
+        reach[static_cast<size_t>(node.positiveChild)] = reach[i] * positive[i];
+        reach[static_cast<size_t>(node.negativeChild)] = reach[i] * (1.0 - positive[i]);
+    }
+    return out;
+}
+
+} // namespace
 
 PhasePath walkTree(const PhaseModel& pm, const Eigen::Ref<const Eigen::MatrixXd>& curves) {
     PhasePath path;
@@ -42,24 +93,16 @@ PhasePath walkTree(const PhaseModel& pm, const Eigen::Ref<const Eigen::MatrixXd>
     if (pm.tree.nodes.empty()) return path;
     const TreeNode* node = &pm.tree.root();
     while (!node->isLeaf()) {
-        const FpcaFit& fit = pm.fpcaOf(*node);
-        if (curves.rows() != fit.gridSize())
-            throw DataError("phase " + std::string(phaseKey(pm.phase)) + ": profile has " +
-                            std::to_string(curves.rows()) + " grid points, the model expects " +
-                            std::to_string(fit.gridSize()));
-        NodeVisit v;
-        v.nodeId = node->id;
-        v.component = node->component;
-        v.features = fit.scores(curves.col(node->component));
-        v.score = node->classifier.decisionValue(v.features);
-        const double pPositive = node->classifier.probability(v.features);
-        v.positiveSide = v.score > 0;
-        v.probability = v.positiveSide ? pPositive : 1.0 - pPositive;
-        v.accuracy = node->looAccuracy;
-        path.visits.push_back(std::move(v));
+        path.visits.push_back(visitNode(pm, *node, curves));
         node = &pm.tree.node(path.visits.back().positiveSide ? node->positiveChild : node->negativeChild);
     }
     path.state = node->leafState();
+    path.probabilities = treeDistribution(pm, curves, path.visits);
+    if (pm.calibration) {
+        path.probabilities = calibrated(path.probabilities, pm.tree.root().states, pm.calibration->parameters);
+        path.calibrated = true;
+    }
+    if (pm.identification && pm.identification->applies()) path.modelChoice = pm.identification->settings;
     return path;
 }
 
@@ -69,7 +112,7 @@ PhasePath identifyPhase(const PhaseModel& pm, const Profile& profile, const std:
 }
 
 const PhasePath& chooseProbe(const PhasePath& px, const PhasePath& nx, ProbePolicy policy) {
-    if (policy == ProbePolicy::WeakestNodeAccuracy) {
+    if (policy != ProbePolicy::WeakestNodeScore) {
         const double a = px.weakestAccuracy(), b = nx.weakestAccuracy();
         if (a != b) return a > b ? px : nx;
         // Equal weakest accuracies: fall back to the margin so the choice is still informed.
@@ -78,23 +121,73 @@ const PhasePath& chooseProbe(const PhasePath& px, const PhasePath& nx, ProbePoli
     return nx.weakestAbsScore() > px.weakestAbsScore() ? nx : px;
 }
 
+StateDistribution fuseEvidence(const std::vector<const PhasePath*>& paths) {
+    // Sums of log-probabilities, relative to the best, so that the normalisation cannot underflow.
+    StateDistribution logSum{};
+    std::array<bool, kStateCount> held{};
+    for (const PhasePath* p : paths)
+        for (size_t s = 0; s < held.size(); ++s) {
+            held[s] = held[s] || p->probabilities[s] > 0.0;
+            logSum[s] += std::log(std::max(1e-12, p->probabilities[s]));
+        }
+    double best = -std::numeric_limits<double>::infinity();
+    for (size_t s = 0; s < held.size(); ++s)
+        if (held[s]) best = std::max(best, logSum[s]);
+    StateDistribution out{};
+    double total = 0.0;
+    for (size_t s = 0; s < held.size(); ++s)
+        if (held[s]) total += out[s] = std::exp(logSum[s] - best);
+    for (double& p : out) p = total > 0.0 ? p / total : 0.0;
+    return out;
+}
+
+namespace {
+
+// The most probable state; ties go to `preferred` (the assembly's), then to the lower state.
+int mostProbable(const StateDistribution& p, int preferred) {
+    int best = preferred;
+    double bestP = preferred >= 1 && preferred <= kStateCount ? p[static_cast<size_t>(preferred - 1)] : -1.0;
+    for (int s = 1; s <= kStateCount; ++s)
+        if (p[static_cast<size_t>(s - 1)] > bestP) {
+            best = s;
+            bestP = p[static_cast<size_t>(s - 1)];
+        }
+    return best;
+}
+
+} // namespace
+
 Decision decide(const PhasePath& assembly, const std::optional<PhasePath>& px,
-                const std::optional<PhasePath>& nx, const IdentifySettings& settings) {
+                const std::optional<PhasePath>& nx, const IdentifySettings& requested) {
+    const IdentifySettings settings = effectiveSettings(assembly, requested);
     Decision d;
+    d.policy = settings.policy;
     d.assembly = assembly;
     d.assemblyState = assembly.state;
     d.state = assembly.state;
+    d.probability = assembly.leafProbability();
     d.uncertain = assembly.uncertain(settings);
     d.probePx = px;
     d.probeNx = nx;
-    if (px && nx) {
-        const PhasePath& chosen = chooseProbe(*px, *nx, settings.policy);
-        d.probingState = chosen.state;
-        d.chosenProbe = chosen.phase;
+    if (!px || !nx) return d;
+    if (settings.policy == ProbePolicy::Fused) {
+        const StateDistribution probing = fuseEvidence({&*px, &*nx});
+        d.probingState = mostProbable(probing, 0);
         if (d.uncertain) {
+            const StateDistribution all = fuseEvidence({&assembly, &*px, &*nx});
             d.probed = true;
-            d.state = chosen.state;
+            d.state = mostProbable(all, assembly.state);
+            d.probability = all[static_cast<size_t>(d.state - 1)];
         }
+        return d;
+    }
+    const PhasePath& chosen = chooseProbe(*px, *nx, settings.policy);
+    d.probingState = chosen.state;
+    d.chosenProbe = chosen.phase;
+    if (d.uncertain) {
+        d.probed = true;
+        d.state = chosen.state;
+        d.probability = chosen.leafProbability();
     }
     return d;
 }

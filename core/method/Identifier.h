@@ -1,8 +1,10 @@
 // Online identification (method.md): walk the assembly tree, probe when unsure, choose a result.
 #pragma once
 
+#include "method/IdentifySettings.h"
 #include "method/Model.h"
 #include "method/Profile.h"
+#include "method/TreeCalibration.h"
 
 #include <Eigen/Core>
 
@@ -12,20 +14,6 @@
 #include <vector>
 
 namespace snapid {
-
-enum class ProbePolicy {
-    WeakestNodeAccuracy, ///< the English text: the result whose weakest visited node is most accurate
-    WeakestNodeScore,    ///< the Japanese draft: the direction whose smallest |score| is largest
-};
-
-std::string_view probePolicyKey(ProbePolicy p); ///< "weakest-node-accuracy" | "weakest-node-score"
-std::optional<ProbePolicy> probePolicyFromKey(std::string_view key);
-
-struct IdentifySettings {
-    double scoreThreshold = 0.2;     ///< |decision value| at or below it is uncertain
-    double accuracyThreshold = 0.85; ///< a visited node's LOO eq. (1) at or below it is uncertain
-    ProbePolicy policy = ProbePolicy::WeakestNodeAccuracy;
-};
 
 /// One visited internal node.
 struct NodeVisit {
@@ -43,20 +31,35 @@ struct PhasePath {
     Phase phase = Phase::Assembly;
     std::vector<NodeVisit> visits;
     int state = 0;             ///< the leaf's state
+    /// P(state) for each of the tree's states: the product of the Platt probabilities along the
+    /// state's root-to-leaf path, calibrated when the tree is (`calibrated`).
+    StateDistribution probabilities{};
+    bool calibrated = false;
+    /// The identification settings the model chose (assembly path of a self-calibrated model).
+    std::optional<IdentifySettings> modelChoice;
 
     double weakestAccuracy() const;  ///< lowest node accuracy along the path (1 without nodes)
     double weakestAbsScore() const;  ///< smallest |score| along the path
-    /// True when some visited node has |score| <= the threshold or accuracy <= the threshold.
+    double leafProbability() const;  ///< probabilities of the leaf's state
+    /// The thresholds' rule (some visited node has |score| <= the score threshold or accuracy <=
+    /// the accuracy threshold) or, when the settings give one, leafProbability() below the
+    /// probability threshold. Applies the model's choice (effectiveSettings).
     bool uncertain(const IdentifySettings& settings) const;
 };
+
+/// The settings that decide after `assembly`: the model's choice when the settings ask for it
+/// and the assembly tree carries one, else `requested` as given.
+IdentifySettings effectiveSettings(const PhasePath& assembly, const IdentifySettings& requested);
 
 struct Decision {
     int state = 0;                   ///< the final identified state
     int assemblyState = 0;           ///< what the assembly tree alone said
     bool uncertain = false;          ///< the assembly path was uncertain
     bool probed = false;             ///< probing results were used
-    std::optional<Phase> chosenProbe;
-    std::optional<int> probingState; ///< the chosen probing result (when probing ran)
+    std::optional<Phase> chosenProbe; ///< the policy's probing path (none for `fused`)
+    std::optional<int> probingState; ///< the probing-only result (when probing ran)
+    double probability = 0.0;        ///< (calibrated) probability of `state` under the rule that chose it
+    ProbePolicy policy = ProbePolicy::WeakestNodeAccuracy; ///< the policy that applied
     PhasePath assembly;
     std::optional<PhasePath> probePx;
     std::optional<PhasePath> probeNx;
@@ -69,11 +72,16 @@ PhasePath walkTree(const PhaseModel& phaseModel, const Eigen::Ref<const Eigen::M
 PhasePath identifyPhase(const PhaseModel& phaseModel, const Profile& profile,
                         const std::string& where);
 
-/// Chooses between the two probing paths by the policy (ties: +x).
+/// Chooses between the two probing paths by the policy (ties: +x). `fused` is not a choice of
+/// one path: it is treated as weakest-node-accuracy here.
 const PhasePath& chooseProbe(const PhasePath& px, const PhasePath& nx, ProbePolicy policy);
 
+/// The normalised product of the paths' state probabilities (each clamped at 1e-12), over the
+/// states any of them holds: the evidence of independent trees combined.
+StateDistribution fuseEvidence(const std::vector<const PhasePath*>& paths);
+
 /// The online rules: assembly path; when uncertain and both probing paths are given, the
-/// policy's choice replaces it.
+/// policy's choice replaces it (`fused`: the state best supported by all three paths).
 Decision decide(const PhasePath& assembly, const std::optional<PhasePath>& px,
                 const std::optional<PhasePath>& nx, const IdentifySettings& settings);
 

@@ -2,9 +2,11 @@
 #pragma once
 
 #include "method/Fpca.h"
+#include "method/IdentifySettings.h"
 #include "method/Phase.h"
 #include "method/Tree.h"
 #include "method/TrainingSettings.h"
+#include "method/TreeCalibration.h"
 
 #include <array>
 #include <optional>
@@ -24,6 +26,11 @@ struct PhaseModel {
     /// internal node holds its own.
     std::array<std::optional<FpcaFit>, 6> globalFpca;
     Tree tree;
+    /// The tree's calibration fitted on out-of-fold paths; none (models before it, `--no-search`):
+    /// the raw products of the Platt probabilities.
+    std::optional<TreeCalibrationRecord> calibration;
+    /// Assembly phase of a self-calibrated model: the identification rules chosen for it.
+    std::optional<IdentificationChoice> identification;
 
     /// The fPCA that a node uses for its component.
     const FpcaFit& fpcaOf(const TreeNode& node) const;

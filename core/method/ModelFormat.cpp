@@ -125,6 +125,38 @@ json nodeJson(const TreeNode& node) {
     return j;
 }
 
+json reliabilityJson(const Reliability& r) {
+    json bins = json::array();
+    for (const auto& b : r.bins)
+        bins.push_back({{"from", b.from}, {"to", b.to}, {"count", b.count},
+                        {"mean_predicted", b.meanPredicted}, {"observed", b.observed}});
+    return {{"trials", r.trials}, {"brier", r.brier}, {"log_loss", r.logLoss}, {"bins", std::move(bins)}};
+}
+
+json calibrationJson(const TreeCalibrationRecord& c) {
+    return {{"temperature", c.parameters.temperature}, {"floor", c.parameters.floor}, {"folds", c.folds},
+            {"before", reliabilityJson(c.before)}, {"after", reliabilityJson(c.after)}};
+}
+
+json countsJson(const HeldOutCounts& c) {
+    return {{"trials", c.trials},   {"assembly_correct", c.assemblyCorrect}, {"final_correct", c.finalCorrect},
+            {"probed", c.probed},   {"improved", c.improved},                {"deteriorated", c.deteriorated}};
+}
+
+json identificationJson(const IdentificationChoice& c) {
+    const IdentifySettings& s = c.settings;
+    return {{"policy", std::string(probePolicyKey(s.policy))},
+            {"score_threshold", s.scoreThreshold},
+            {"accuracy_threshold", s.accuracyThreshold},
+            {"probability_threshold", s.probabilityThreshold ? json(*s.probabilityThreshold) : json(nullptr)},
+            {"folds", c.folds},
+            {"candidates", c.candidates},
+            {"chosen", countsJson(c.chosen)},
+            {"paper", countsJson(c.paper)},
+            {"fold_final_rates", c.foldFinalRates},
+            {"note", c.note}};
+}
+
 json phaseJson(const PhaseModel& pm) {
     json global = nullptr;
     if (std::any_of(pm.globalFpca.begin(), pm.globalFpca.end(),
@@ -134,11 +166,15 @@ json phaseJson(const PhaseModel& pm) {
     }
     json nodes = json::array();
     for (const auto& node : pm.tree.nodes) nodes.push_back(nodeJson(node));
-    return {{"phase", std::string(phaseKey(pm.phase))},
-            {"t_span_s", pm.tSpanSeconds},
-            {"rate_hz", pm.rateHz},
-            {"global_fpca", std::move(global)},
-            {"tree", {{"nodes", std::move(nodes)}}}};
+    json j = {{"phase", std::string(phaseKey(pm.phase))},
+              {"t_span_s", pm.tSpanSeconds},
+              {"rate_hz", pm.rateHz},
+              {"global_fpca", std::move(global)},
+              {"tree", {{"nodes", std::move(nodes)}}}};
+    // Absent in models without self-calibration (older files, --no-search): they load unchanged.
+    if (pm.calibration) j["calibration"] = calibrationJson(*pm.calibration);
+    if (pm.identification) j["identification"] = identificationJson(*pm.identification);
+    return j;
 }
 
 json metadataJson(const ModelMetadata& m) {
@@ -623,6 +659,88 @@ void checkTreeLinks(const std::vector<Field>& fields, const std::vector<TreeNode
     }
 }
 
+Reliability readReliability(const Field& f) {
+    f.requireObject();
+    Reliability r;
+    r.trials = f.member("trials").integerAtLeast(0);
+    r.brier = f.member("brier").numberAtLeast(0.0);
+    r.logLoss = f.member("log_loss").numberAtLeast(0.0);
+    const Field bins = f.member("bins");
+    for (size_t i = 0; i < bins.arraySize(); ++i) {
+        const Field b = bins.element(i);
+        b.requireObject();
+        ReliabilityBin bin;
+        bin.from = b.member("from").fraction();
+        bin.to = b.member("to").fraction();
+        bin.count = b.member("count").integerAtLeast(0);
+        bin.meanPredicted = b.member("mean_predicted").fraction();
+        bin.observed = b.member("observed").fraction();
+        r.bins.push_back(bin);
+    }
+    return r;
+}
+
+TreeCalibrationRecord readCalibration(const Field& f) {
+    f.requireObject();
+    TreeCalibrationRecord c;
+    c.parameters.temperature = f.member("temperature").numberAbove(0.0);
+    const Field floor = f.member("floor");
+    c.parameters.floor = floor.fraction();
+    if (c.parameters.floor >= 1.0) floor.fail("expected a number in [0, 1), got 1");
+    c.folds = f.member("folds").integerAtLeast(2);
+    c.before = readReliability(f.member("before"));
+    c.after = readReliability(f.member("after"));
+    return c;
+}
+
+HeldOutCounts readCounts(const Field& f) {
+    f.requireObject();
+    HeldOutCounts c;
+    c.trials = f.member("trials").integerAtLeast(0);
+    const auto count = [&](std::string_view key) {
+        const Field k = f.member(key);
+        const int v = k.integerAtLeast(0);
+        if (v > c.trials) k.fail("expected at most trials = " + std::to_string(c.trials) + ", got " + std::to_string(v));
+        return v;
+    };
+    c.assemblyCorrect = count("assembly_correct");
+    c.finalCorrect = count("final_correct");
+    c.probed = count("probed");
+    c.improved = count("improved");
+    c.deteriorated = count("deteriorated");
+    return c;
+}
+
+IdentificationChoice readIdentification(const Field& f) {
+    f.requireObject();
+    IdentificationChoice c;
+    IdentifySettings& s = c.settings;
+    s.useModelChoice = false;
+    const Field policy = f.member("policy");
+    const auto p = probePolicyFromKey(policy.string());
+    if (!p)
+        policy.fail("unknown policy \"" + policy.string() +
+                    "\" (expected weakest-node-accuracy, weakest-node-score or fused)");
+    s.policy = *p;
+    s.scoreThreshold = f.member("score_threshold").numberAtLeast(0.0);
+    s.accuracyThreshold = f.member("accuracy_threshold").fraction();
+    const Field probability = f.member("probability_threshold");
+    if (!probability.isNull()) s.probabilityThreshold = probability.numberAtLeast(0.0);
+    c.folds = f.member("folds").integerAtLeast(0);
+    c.candidates = f.member("candidates").integerAtLeast(0);
+    c.chosen = readCounts(f.member("chosen"));
+    c.paper = readCounts(f.member("paper"));
+    const Field rates = f.member("fold_final_rates");
+    const Eigen::VectorXd r = rates.numbers();
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+        if (!(r[i] >= 0.0 && r[i] <= 1.0))
+            rates.failAt(static_cast<size_t>(i), "expected a number in [0, 1], got " + numberText(r[i]));
+        c.foldFinalRates.push_back(r[i]);
+    }
+    c.note = f.member("note").string();
+    return c;
+}
+
 PhaseModel readPhase(const Field& f) {
     f.requireObject();
     PhaseModel pm;
@@ -662,6 +780,13 @@ PhaseModel readPhase(const Field& f) {
         pm.tree.nodes.push_back(readNode(fields.back(), i, pm, grid));
     }
     checkTreeLinks(fields, pm.tree.nodes);
+    if (f.has("calibration") && !f.member("calibration").isNull())
+        pm.calibration = readCalibration(f.member("calibration"));
+    if (f.has("identification") && !f.member("identification").isNull()) {
+        const Field identification = f.member("identification");
+        if (pm.phase != Phase::Assembly) identification.fail("only the assembly phase carries the identification rules");
+        pm.identification = readIdentification(identification);
+    }
     return pm;
 }
 

@@ -1,6 +1,7 @@
 #include "method/Trainer.h"
 
 #include "method/Error.h"
+#include "method/SelfCalibration.h"
 #include "method/State.h"
 
 #include <chrono>
@@ -103,6 +104,8 @@ Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
     }
     if (model.phases.size() > 1 && !model.settings.probeTSpanSeconds)
         model.settings.probeTSpanSeconds = model.phases[1].tSpanSeconds;
+    // The identification half of the self-calibration: calibrated trees, chosen thresholds/policy.
+    if (settings.search) selfCalibrate(model, dataset, control);
     model.metadata.datasetName = dataset.name;
     model.metadata.datasetDigest = datasetDigest(dataset);
     model.metadata.trialCount = labelled;

@@ -156,6 +156,7 @@ private slots:
             QVERIFY_THROWS_EXCEPTION(DataError, resampleProfile(probe, shortest_s, model.settings.rateHz, "x"));
         }
         IdentifySettings always;
+        always.useModelChoice = false;
         always.scoreThreshold = 1e9; // every assembly is uncertain: the probes are walked
         const Decision d = identifyTrial(model, trial.phases, always, trial.id);
         QVERIFY(d.probed);
