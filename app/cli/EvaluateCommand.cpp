@@ -1,4 +1,5 @@
 // snapid evaluate: the paper's Tables 1-5 for a training and a validation dataset, and t_span sweeps.
+#include "CalibrationReport.h"
 #include "Commands.h"
 #include "Options.h"
 #include "TextReport.h"
@@ -140,6 +141,7 @@ int evaluateCommand(int argc, char** argv) {
     std::vector<SweepPoint> sweep;
     sweep = sweepTSpan(train, valid, tSpans, settings, identify, control);
     const auto recommended = recommendTSpan(sweep, target);
+    const std::vector<TreeReliability> reliability = treeReliability(sweep.back().model, valid, control.threads);
 
     if (cl.has("json")) {
         nlohmann::json points = nlohmann::json::array();
@@ -154,12 +156,18 @@ int evaluateCommand(int argc, char** argv) {
                               {"per_offset", r["per_offset"]}, {"confusion_final", r["confusion_final"]}});
         }
         nlohmann::json out = {{"train", cl.positional(0)}, {"valid", cl.positional(1)}, {"t_spans", points},
-                              {"target", target}};
+                              {"target", target}, {"reliability", treeReliabilityJson(reliability)},
+                              {"self_calibration", selfCalibrationJson(sweep.back().model)}};
         out["recommended_t_span_s"] = recommended ? nlohmann::json(*recommended) : nlohmann::json(nullptr);
         std::cout << out.dump(2) << "\n";
         return kExitOk;
     }
     printTables(std::cout, sweep);
+    std::cout << "\n";
+    printSelfCalibration(std::cout, sweep.back().model);
+    char title[96];
+    std::snprintf(title, sizeof title, "\nstate probabilities on VALID (held out) at t_span %.2f s:", sweep.back().tSpanSeconds);
+    printTreeReliability(std::cout, reliability, title);
     if (cl.has("sweep")) {
         std::cout << "\nt_span sweep (assembly only / after an uncertain assembly):\n";
         char line[128];

@@ -38,19 +38,26 @@ int identifyCommand(int argc, char** argv) {
         nlohmann::json out = evaluationJson(report);
         out["model"] = cl.positional(0);
         out["dataset"] = cl.positional(1);
-        out["policy"] = std::string(probePolicyKey(settings.policy));
+        out["policy"] = report.trials.empty() ? std::string(probePolicyKey(settings.policy))
+                                              : std::string(probePolicyKey(report.trials.front().decision.policy));
         std::cout << out.dump(2) << "\n";
         return kExitOk;
     }
     char line[200];
-    std::snprintf(line, sizeof line, "%-16s %-6s %-9s %-7s %-10s %-6s %s\n", "trial", "state", "assembly",
+    if (!report.trials.empty()) {
+        const PhasePath& a = report.trials.front().decision.assembly;
+        std::cout << "rule: " << identifySettingsText(effectiveSettings(a, settings))
+                  << (settings.useModelChoice && a.modelChoice ? " (chosen at training)\n" : "\n");
+    }
+    std::snprintf(line, sizeof line, "%-16s %-6s %-5s %-9s %-7s %-10s %-6s %s\n", "trial", "state", "p", "assembly",
                   "probed", "chosen", "true", "identified");
     std::cout << line;
     for (const auto& t : report.trials) {
         const Decision& d = t.decision;
-        std::snprintf(line, sizeof line, "%-16s %-6d %-9d %-7s %-10s %-6s %s\n", t.id.c_str(), d.state,
-                      d.assemblyState, d.probed ? "yes" : (d.uncertain ? "n/a" : "no"),
-                      d.chosenProbe ? std::string(phaseKey(*d.chosenProbe)).c_str() : "-",
+        const std::string chosen = d.chosenProbe ? std::string(phaseKey(*d.chosenProbe))
+                                                 : (d.policy == ProbePolicy::Fused && d.probingState ? "fused" : "-");
+        std::snprintf(line, sizeof line, "%-16s %-6d %-5.2f %-9d %-7s %-10s %-6s %s\n", t.id.c_str(), d.state,
+                      d.probability, d.assemblyState, d.probed ? "yes" : (d.uncertain ? "n/a" : "no"), chosen.c_str(),
                       t.trueState ? std::to_string(*t.trueState).c_str() : "-", stateLabel(d.state).c_str());
         std::cout << line;
     }

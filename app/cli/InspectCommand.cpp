@@ -1,4 +1,5 @@
 // snapid inspect: what a model file holds, or its trees as Graphviz DOT.
+#include "CalibrationReport.h"
 #include "CommandLine.h"
 #include "Commands.h"
 #include "TextReport.h"
@@ -48,6 +49,7 @@ int inspectCommand(int argc, char** argv) {
                   s.svm.gridSearch ? " (grid search)" : "", static_cast<unsigned long long>(s.seed));
     std::cout << line;
     if (!m.note.empty()) std::cout << "  note: " << m.note << "\n";
+    printSelfCalibration(std::cout, model);
     for (const auto& pm : model.phases) {
         std::cout << "\n";
         printTree(std::cout, pm);

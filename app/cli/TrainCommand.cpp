@@ -1,4 +1,5 @@
 // snapid train: Algorithm 1 on a dataset folder, the model written atomically.
+#include "CalibrationReport.h"
 #include "Commands.h"
 #include "Options.h"
 #include "TextReport.h"
@@ -51,10 +52,12 @@ int trainCommand(int argc, char** argv) {
                               {"trials", model.metadata.trialCount},
                               {"seconds", seconds},
                               {"training_seconds", model.metadata.trainingSeconds},
-                              {"phases", treeSummaryJson(model)}};
+                              {"phases", treeSummaryJson(model)},
+                              {"self_calibration", selfCalibrationJson(model)}};
         std::cout << out.dump(2) << "\n";
     } else {
         for (const auto& pm : model.phases) printTree(std::cout, pm);
+        printSelfCalibration(std::cout, model);
         char line[160];
         std::snprintf(line, sizeof line, "trained on %d trials in %.2f s (training %.2f s); wrote %s\n",
                       model.metadata.trialCount, seconds, model.metadata.trainingSeconds,

@@ -1,6 +1,7 @@
 #include "method/Evaluation.h"
 
 #include "method/Parallel.h"
+#include "method/SelfCalibration.h"
 #include "method/Trainer.h"
 
 #include <cmath>
@@ -34,6 +35,31 @@ EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
         r.decision = identifyTrial(model, trial.phases, settings, trial.id);
     }, cancel);
     return scoreTrials(std::move(results));
+}
+
+std::vector<TreeReliability> treeReliability(const Model& model, const Dataset& dataset, int threads,
+                                             const std::atomic<bool>* cancel) {
+    std::vector<TreeReliability> out;
+    for (const PhaseModel& pm : model.phases) {
+        PhaseModel raw = pm;
+        raw.calibration.reset();
+        std::vector<const Trial*> trials;
+        for (const Trial& t : dataset.trials)
+            if (t.state && t.hasPhase(pm.phase)) trials.push_back(&t);
+        std::vector<StateDistribution> rawP(trials.size()), calP(trials.size());
+        std::vector<int> truth(trials.size());
+        parallelFor(static_cast<int>(trials.size()), threads, [&](int i) {
+            const Trial& t = *trials[static_cast<size_t>(i)];
+            const std::string where = "trial " + t.id + ", phase " + std::string(phaseKey(pm.phase));
+            rawP[static_cast<size_t>(i)] = identifyPhase(raw, t.phase(pm.phase), where).probabilities;
+            calP[static_cast<size_t>(i)] = pm.calibration ? calibrated(rawP[static_cast<size_t>(i)], pm.tree.root().states,
+                                                                       pm.calibration->parameters)
+                                                          : rawP[static_cast<size_t>(i)];
+            truth[static_cast<size_t>(i)] = *t.state;
+        }, cancel);
+        out.push_back({pm.phase, pm.calibration.has_value(), reliabilityOf(rawP, truth), reliabilityOf(calP, truth)});
+    }
+    return out;
 }
 
 EvaluationReport scoreTrials(std::vector<TrialResult> trials) {
@@ -87,6 +113,7 @@ std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
                                    const TrainingControl& control) {
     std::vector<SweepPoint> sweep;
     std::optional<Model> first;
+    OutOfFoldPaths outOfFold; // the probing trees' out-of-fold paths, shared like the trees
     for (double tSpan : tSpans) {
         TrainingSettings s = settings;
         s.tSpanSeconds = tSpan;
@@ -102,6 +129,11 @@ std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
             const PhaseTrainingData data =
                 phaseTrainingData(train, Phase::Assembly, tSpan, s.rateHz);
             *point.model.phase(Phase::Assembly) = trainPhase(data, tSpan, s, control);
+            if (s.search) {
+                // The new assembly tree gets its own calibration and identification rules.
+                outOfFold.drop(Phase::Assembly);
+                selfCalibrate(point.model, train, control, &outOfFold);
+            }
         }
         point.report = evaluateModel(point.model, valid, identify, control.threads, control.cancel);
         sweep.push_back(std::move(point));

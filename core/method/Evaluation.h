@@ -72,6 +72,19 @@ EvaluationReport evaluateModel(const Model& model, const Dataset& dataset,
                                const IdentifySettings& settings, int threads = 0,
                                const std::atomic<bool>* cancel = nullptr);
 
+/// How well one tree's state probabilities match a labelled dataset (method.md, section 14).
+struct TreeReliability {
+    Phase phase = Phase::Assembly;
+    bool calibrated = false; ///< the tree has a calibration (else `calibratedFit` equals `raw`)
+    Reliability raw;         ///< the products of Platt probabilities
+    Reliability calibratedFit; ///< as identification uses them
+};
+
+/// The reliability of each tree of `model` on the labelled trials of `dataset` that have its
+/// phase (in parallel over trials; deterministic).
+std::vector<TreeReliability> treeReliability(const Model& model, const Dataset& dataset, int threads = 0,
+                                             const std::atomic<bool>* cancel = nullptr);
+
 /// One t_span of a sweep: the model trained at that t_span and its validation report.
 struct SweepPoint {
     double tSpanSeconds = 0.0;
@@ -80,7 +93,8 @@ struct SweepPoint {
 };
 
 /// Trains on `train` at every t_span in `tSpans` (the probing trees, which do not depend on it,
-/// are trained once and shared) and evaluates on `valid`.
+/// are trained once and shared, with their out-of-fold paths when settings.search) and
+/// evaluates on `valid`.
 std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
                                    const std::vector<double>& tSpans,
                                    const TrainingSettings& settings,

@@ -125,22 +125,9 @@ json nodeJson(const TreeNode& node) {
     return j;
 }
 
-json reliabilityJson(const Reliability& r) {
-    json bins = json::array();
-    for (const auto& b : r.bins)
-        bins.push_back({{"from", b.from}, {"to", b.to}, {"count", b.count},
-                        {"mean_predicted", b.meanPredicted}, {"observed", b.observed}});
-    return {{"trials", r.trials}, {"brier", r.brier}, {"log_loss", r.logLoss}, {"bins", std::move(bins)}};
-}
-
 json calibrationJson(const TreeCalibrationRecord& c) {
     return {{"temperature", c.parameters.temperature}, {"floor", c.parameters.floor}, {"folds", c.folds},
             {"before", reliabilityJson(c.before)}, {"after", reliabilityJson(c.after)}};
-}
-
-json countsJson(const HeldOutCounts& c) {
-    return {{"trials", c.trials},   {"assembly_correct", c.assemblyCorrect}, {"final_correct", c.finalCorrect},
-            {"probed", c.probed},   {"improved", c.improved},                {"deteriorated", c.deteriorated}};
 }
 
 json identificationJson(const IdentificationChoice& c) {
@@ -151,8 +138,8 @@ json identificationJson(const IdentificationChoice& c) {
             {"probability_threshold", s.probabilityThreshold ? json(*s.probabilityThreshold) : json(nullptr)},
             {"folds", c.folds},
             {"candidates", c.candidates},
-            {"chosen", countsJson(c.chosen)},
-            {"paper", countsJson(c.paper)},
+            {"chosen", heldOutCountsJson(c.chosen)},
+            {"paper", heldOutCountsJson(c.paper)},
             {"fold_final_rates", c.foldFinalRates},
             {"note", c.note}};
 }
@@ -868,6 +855,19 @@ std::string readFile(const std::filesystem::path& file) {
 } // namespace
 
 // ------------------------------------------------------------------------------------------------
+
+json reliabilityJson(const Reliability& r) {
+    json bins = json::array();
+    for (const auto& b : r.bins)
+        bins.push_back({{"from", b.from}, {"to", b.to}, {"count", b.count},
+                        {"mean_predicted", b.meanPredicted}, {"observed", b.observed}});
+    return {{"trials", r.trials}, {"brier", r.brier}, {"log_loss", r.logLoss}, {"bins", std::move(bins)}};
+}
+
+json heldOutCountsJson(const HeldOutCounts& c) {
+    return {{"trials", c.trials},   {"assembly_correct", c.assemblyCorrect}, {"final_correct", c.finalCorrect},
+            {"probed", c.probed},   {"improved", c.improved},                {"deteriorated", c.deteriorated}};
+}
 
 json trainingSettingsJson(const TrainingSettings& s) {
     return {{"t_span_s", s.tSpanSeconds},

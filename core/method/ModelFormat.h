@@ -19,6 +19,11 @@ nlohmann::json trainingSettingsJson(const TrainingSettings& settings);
 TrainingSettings trainingSettingsFromJson(const nlohmann::json& settings, const std::string& where,
                                           const std::string& path = "settings");
 
+/// A tree's reliability and out-of-fold decision counts as the model file writes them (also the
+/// `--json` views of them).
+nlohmann::json reliabilityJson(const Reliability& reliability);
+nlohmann::json heldOutCountsJson(const HeldOutCounts& counts);
+
 /// The JSON document of a model (schema kModelSchemaVersion).
 nlohmann::json modelToJson(const Model& model);
 

@@ -39,6 +39,11 @@ Eigen::MatrixXd trialCurves(const PhaseTrainingData& data, int row) {
 
 } // namespace
 
+void OutOfFoldPaths::drop(Phase phase) {
+    phases.erase(phase);
+    for (auto& t : trials) t.paths.erase(phase);
+}
+
 OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const TrainingSettings& settings,
                               const std::vector<Phase>& phases, const TrainingControl& control) {
     OutOfFoldPaths out;
@@ -61,6 +66,7 @@ OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const 
     for (Phase phase : phases) {
         const PhaseModel* pm = model.phase(phase);
         if (!pm) continue;
+        out.phases.insert(phase);
         const PhaseTrainingData data = phaseTrainingData(dataset, phase, pm->tSpanSeconds, pm->rateHz);
         std::vector<int> foldOfRow(static_cast<size_t>(data.trialCount()));
         for (int r = 0; r < data.trialCount(); ++r)

@@ -8,6 +8,7 @@
 #include "method/TreeBuilder.h"
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,11 @@ struct OutOfFoldTrial {
 
 struct OutOfFoldPaths {
     int folds = 0;
+    std::set<Phase> phases;             ///< the phases whose trees were retrained
     std::vector<OutOfFoldTrial> trials; ///< the labelled trials, in dataset order
+
+    /// Forgets the paths of `phase` (its tree changed).
+    void drop(Phase phase);
 };
 
 /// Assigns the labelled trials of `dataset` to `settings.folds` folds stratified by state, trains

@@ -7,22 +7,21 @@ namespace snapid {
 
 namespace {
 
-// Missing phases of `cache` (or all when it holds other trials) computed and merged in.
+// The phases of `model` that `cache` lacks, computed and merged in.
 void fillCache(OutOfFoldPaths& cache, const Model& model, const Dataset& dataset, const TrainingControl& control) {
     std::vector<Phase> missing;
-    for (const PhaseModel& pm : model.phases) {
-        bool have = !cache.trials.empty();
-        for (const auto& t : cache.trials) have = have && t.paths.count(pm.phase) > 0;
-        if (!have) missing.push_back(pm.phase);
-    }
+    for (const PhaseModel& pm : model.phases)
+        if (!cache.phases.count(pm.phase)) missing.push_back(pm.phase);
     if (missing.empty()) return;
     OutOfFoldPaths fresh = outOfFoldPaths(model, dataset, model.settings, missing, control);
-    if (cache.trials.size() != fresh.trials.size() || cache.folds != fresh.folds) {
+    if (cache.phases.empty()) {
         cache = std::move(fresh);
         return;
     }
+    // The same labelled trials and folds (the same dataset and seed): merge phase by phase.
     for (size_t i = 0; i < fresh.trials.size(); ++i)
         for (auto& [phase, path] : fresh.trials[i].paths) cache.trials[i].paths[phase] = std::move(path);
+    cache.phases.insert(fresh.phases.begin(), fresh.phases.end());
 }
 
 } // namespace
