@@ -23,3 +23,7 @@ snapid_core_test(tst_evaluation)
 snapid_core_test(tst_kernelsvm)
 snapid_core_test(tst_splitaccuracy)
 snapid_core_test(tst_offset_suggestion)
+snapid_core_test(tst_fusion)
+# Trains on virtual-cell campaigns simulated in memory (snapid_cell's batch simulation).
+snapid_core_test(tst_self_calibration)
+target_link_libraries(tst_self_calibration PRIVATE snapid_cell)
