@@ -115,8 +115,9 @@ int evaluateCommand(int argc, char** argv) {
     CommandLine cl("evaluate", "TRAIN VALID [options]",
                    "Trains on TRAIN at each t_span and identifies VALID: the paper's Tables 1-5\n"
                    "(node accuracies, the three success rates, improved/deteriorated counts, per\n"
-                   "state and offset). With --sweep, recommends the earliest t_span that reaches\n"
-                   "--target with the assembly motion alone.",
+                   "state and offset), the chosen identification rule and, per tree, the Brier score\n"
+                   "and reliability of its state probabilities on VALID. With --sweep, recommends the\n"
+                   "earliest t_span that reaches --target with the assembly motion alone.",
                    {"TRAIN", "VALID"}, options);
     if (!cl.parse(argc, argv, 2)) {
         std::cout << cl.help();

@@ -17,10 +17,12 @@ namespace snapid::cli {
 int identifyCommand(int argc, char** argv) {
     CommandLine cl("identify", "MODEL DATASET [options]",
                    "Identifies every trial: walks the assembly tree and, where the trial has probing\n"
-                   "phases, both probing trees; the probing choice replaces the assembly result only\n"
-                   "when a visited assembly node is uncertain (column 'chosen' shows the probing\n"
-                   "choice either way, for the probing-only rate). Labelled datasets also get the\n"
-                   "paper's three success rates and a confusion matrix.",
+                   "phases, both probing trees; the probing result decides only when the assembly is\n"
+                   "uncertain, under the rule the model chose at training (or the paper's, changed by\n"
+                   "the options below). Column 'p' is the decided state's (calibrated) probability,\n"
+                   "'chosen' the probing choice either way ('fused': both probes and the assembly\n"
+                   "combined), for the probing-only rate. Labelled datasets also get the paper's\n"
+                   "three success rates and a confusion matrix.",
                    {"MODEL", "DATASET"},
                    std::vector<OptionSpec>{{"json", "", "print one JSON document instead of text"},
                                            {"threads", "N", "worker threads (default: all cores)"}} +

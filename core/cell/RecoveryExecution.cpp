@@ -312,7 +312,7 @@ nlohmann::json recoveryStepJson(const RecoveryStep& s) {
 
 nlohmann::json decisionJson(const snapid::Decision& d) {
     nlohmann::json j = {{"state", d.state}, {"assembly_state", d.assemblyState}, {"uncertain", d.uncertain},
-                        {"probed", d.probed}, {"assembly", pathJson(d.assembly)}};
+                        {"probed", d.probed}, {"probability", d.probability}, {"assembly", pathJson(d.assembly)}};
     if (d.chosenProbe) j["chosen_probe"] = std::string(snapid::phaseKey(*d.chosenProbe));
     if (d.probePx) j["probe_px"] = pathJson(*d.probePx);
     if (d.probeNx) j["probe_nx"] = pathJson(*d.probeNx);

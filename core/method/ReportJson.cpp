@@ -17,8 +17,13 @@ json phasePathJson(const PhasePath& path) {
                           {"accuracy", v.accuracy},
                           {"side", v.positiveSide ? "positive" : "negative"}});
     }
+    json probabilities = json::object();
+    for (size_t s = 0; s < path.probabilities.size(); ++s)
+        if (path.probabilities[s] > 0.0) probabilities[std::to_string(s + 1)] = path.probabilities[s];
     return {{"phase", std::string(phaseKey(path.phase))},
             {"state", path.state},
+            {"probabilities", std::move(probabilities)},
+            {"calibrated", path.calibrated},
             {"weakest_accuracy", path.weakestAccuracy()},
             {"weakest_abs_score", path.visits.empty() ? 0.0 : path.weakestAbsScore()},
             {"visits", visits}};
@@ -30,6 +35,8 @@ json decisionJson(const Decision& d) {
               {"assembly_state", d.assemblyState},
               {"uncertain", d.uncertain},
               {"probed", d.probed},
+              {"probability", d.probability},
+              {"policy", std::string(probePolicyKey(d.policy))},
               {"assembly", phasePathJson(d.assembly)}};
     j["chosen_probe"] = d.chosenProbe ? json(std::string(phaseKey(*d.chosenProbe))) : json(nullptr);
     j["probing_state"] = d.probingState ? json(*d.probingState) : json(nullptr);

@@ -88,6 +88,15 @@ void BM_IdentifyOneTrialAssembly(benchmark::State& state) {
 }
 BENCHMARK(BM_IdentifyOneTrialAssembly)->Unit(benchmark::kMicrosecond);
 
+// A whole recorded trial on the virtual cell's self-calibrated model: the three trees walked with
+// their state distributions, the model's chosen rule (fused when probed).
+void BM_IdentifyOneTrialAllPhases(benchmark::State& state) {
+    static const Model m = trainModel(virtualCampaign(1), TrainingSettings{});
+    const Trial& trial = virtualCampaign(1).trials[7];
+    for (auto _ : state) benchmark::DoNotOptimize(identifyTrial(m, trial.phases, IdentifySettings{}, "bench"));
+}
+BENCHMARK(BM_IdentifyOneTrialAllPhases)->Unit(benchmark::kMicrosecond);
+
 void BM_LoadModel(benchmark::State& state) {
     const auto file = std::filesystem::temp_directory_path() / "snapid_bench_model.json";
     saveModel(trainedModel(), file);
