@@ -702,6 +702,41 @@
     </message>
 </context>
 <context>
+    <name>snapid::studio::CalibrationReport</name>
+    <message>
+        <source>predicted probability of the decided state</source>
+        <translation>決定した状態の予測確率</translation>
+    </message>
+    <message>
+        <source>observed right</source>
+        <translation>実際の正解率</translation>
+    </message>
+    <message>
+        <source>Brier %1 → %2</source>
+        <translation>Brier %1 → %2</translation>
+    </message>
+    <message>
+        <source>dashed: raw</source>
+        <translation>破線: 較正前</translation>
+    </message>
+    <message>
+        <source>Self-calibration (out-of-fold, inside the training set)</source>
+        <translation>自己較正（学習データ内のアウトオブフォールド）</translation>
+    </message>
+    <message>
+        <source>Not self-calibrated: the paper&apos;s fixed rule applies.</source>
+        <translation>自己較正なし: 論文の固定ルールを使用します。</translation>
+    </message>
+    <message>
+        <source>Chosen rule:</source>
+        <translation>選択されたルール:</translation>
+    </message>
+    <message>
+        <source>Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); the paper&apos;s rule: final %7.</source>
+        <translation>アウトオブフォールド（%1 分割）: 組付けのみ %2、最終 %3（探索 %4、改善 %5、悪化 %6）; 論文のルール: 最終 %7。</translation>
+    </message>
+</context>
+<context>
     <name>snapid::studio::CollectionWizard</name>
     <message>
         <source>Collect Data</source>

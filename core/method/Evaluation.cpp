@@ -141,6 +141,24 @@ std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
     return sweep;
 }
 
+std::vector<SweepPoint> sweepAssemblyTSpan(const Dataset& train, const Dataset& valid,
+                                           const std::vector<double>& tSpans,
+                                           const TrainingSettings& settings,
+                                           const TrainingControl& control) {
+    std::vector<SweepPoint> sweep;
+    for (double tSpan : tSpans) {
+        SweepPoint point;
+        point.tSpanSeconds = tSpan;
+        point.model.settings = settings;
+        point.model.settings.tSpanSeconds = tSpan;
+        const PhaseTrainingData data = phaseTrainingData(train, Phase::Assembly, tSpan, settings.rateHz);
+        point.model.phases.push_back(trainPhase(data, tSpan, point.model.settings, control));
+        point.report = evaluateModel(point.model, valid, IdentifySettings{}, control.threads, control.cancel);
+        sweep.push_back(std::move(point));
+    }
+    return sweep;
+}
+
 std::optional<double> recommendTSpan(const std::vector<SweepPoint>& sweep, double target) {
     std::optional<double> best;
     for (const auto& p : sweep)

@@ -101,6 +101,14 @@ std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
                                    const IdentifySettings& identify,
                                    const TrainingControl& control = {});
 
+/// The assembly tree alone at every t_span (no probing trees, no self-calibration): what a t_span
+/// recommendation by the assembly-only success needs, at a fraction of sweepTSpan's cost. The
+/// reports' final decisions are the assembly's.
+std::vector<SweepPoint> sweepAssemblyTSpan(const Dataset& train, const Dataset& valid,
+                                           const std::vector<double>& tSpans,
+                                           const TrainingSettings& settings,
+                                           const TrainingControl& control = {});
+
 /// The earliest t_span whose assembly-only success rate reaches `target` (0..1), if any.
 std::optional<double> recommendTSpan(const std::vector<SweepPoint>& sweep, double target);
 

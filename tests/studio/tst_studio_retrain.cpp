@@ -6,6 +6,7 @@
 #include "MainWindow.h"
 #include "ViewDock.h"
 #include "workflows/retrain/ModelRegistryPanel.h"
+#include "workflows/retrain/CalibrationReport.h"
 #include "workflows/retrain/RetrainReportPanel.h"
 #include "workflows/retrain/RetrainSettings.h"
 #include "workflows/retrain/RetrainWorkflow.h"
@@ -152,6 +153,18 @@ private slots:
         const QString report = workflow->reportPanel()->reportText();
         QVERIFY2(report.contains(QStringLiteral("Table 2")) && report.contains(QStringLiteral("Confusion matrix")),
                  qPrintable(report.left(300)));
+        // The self-calibration section: the chosen rule and a reliability plot of a calibrated model.
+        QVERIFY(report.contains(QStringLiteral("Self-calibration")));
+        const auto& choice = window->model()->phase(snapid::Phase::Assembly)->identification;
+        if (choice && choice->applies()) {
+            QVERIFY(report.contains(QStringLiteral("Chosen rule:")));
+            const QImage plot = snapid::studio::reliabilityPlot(*window->model());
+            QVERIFY(!plot.isNull());
+            int coloured = 0; // the trees' curves: the axes and labels are black and grey
+            for (int y = 0; y < plot.height(); ++y)
+                for (int x = 0; x < plot.width(); ++x) coloured += plot.pixelColor(x, y).saturation() > 120;
+            QVERIFY2(coloured > 200, qPrintable(QString::number(coloured)));
+        }
 #ifdef SNAPID_TEST_TREEEDITOR
         auto* editor = window->dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
         QVERIFY(editor && editor->hasModel());

@@ -273,6 +273,7 @@ private slots:
             visit.probability = p;
             insertion.decision.assembly.visits.push_back(visit);
         }
+        insertion.decision.probability = 0.9 * 0.8; // what decide() gives for an uncalibrated tree
         simulated.insertion = insertion;
         simulated.plan = snapid::planRecovery(7, 3.0, snapid::cell::RecoveryRunSettings{}.recovery);
         snapid::cell::PlanExecution done;

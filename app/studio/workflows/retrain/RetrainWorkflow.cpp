@@ -2,6 +2,7 @@
 
 #include "workflows/retrain/BackgroundJob.h"
 #include "workflows/retrain/ModelRegistryPanel.h"
+#include "workflows/retrain/CalibrationReport.h"
 #include "workflows/retrain/RetrainReport.h"
 #include "workflows/retrain/RetrainReportPanel.h"
 #include "workflows/retrain/TrainingSettingsPanel.h"
@@ -421,7 +422,8 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
     if (deployed) diff = snapid::widgets::diffText(snapid::widgets::diffModels(*deployed, *run->model));
 #endif
     _reportPanel->setReportHtml(candidateReportHtml(run->check, {run->title, gateSummary(run->settings.gate)}, diff,
-                                                    deployed != nullptr));
+                                                    deployed != nullptr) +
+                                calibrationReportHtml(*run->model));
     _reportDock->show();
 
     bool deploy = run->check.passed;
@@ -587,7 +589,7 @@ bool RetrainWorkflow::recommendTSpan() {
                                .arg(i + 1)
                                .arg(tSpans.size()),
                            static_cast<int>(i), static_cast<int>(tSpans.size()));
-            std::vector<snapid::SweepPoint> one = snapid::sweepTSpan(train, valid, {tSpans[i]}, settings.training, {}, control);
+            std::vector<snapid::SweepPoint> one = snapid::sweepAssemblyTSpan(train, valid, {tSpans[i]}, settings.training, control);
             for (auto& p : one) {
                 sweep->points.emplace_back(p.tSpanSeconds, p.report.rates.assemblyRate());
                 p.model = {}; // only the report is needed

@@ -6,6 +6,7 @@ list(APPEND SNAPID_WORKFLOW_SOURCES
   workflows/retrain/BackgroundJob.cpp
   workflows/retrain/TrainingSettingsPanel.cpp
   workflows/retrain/RetrainReport.cpp
+  workflows/retrain/CalibrationReport.cpp
   workflows/retrain/RetrainReportPanel.cpp
   workflows/retrain/ModelRegistryPanel.cpp
   workflows/retrain/RegistryAdapter.cpp

@@ -55,7 +55,8 @@ const QString kExecuteJob = QStringLiteral("run: execute");
 
 QString stateWords(int state) { return QString::fromStdString(snapid::stateDescription(state)); }
 
-/// The banner: "State 7: dx > 0, dθz < 0 — p 0.93", with how probing or uncertainty decided.
+/// The banner: "State 7: dx > 0, dθz < 0 — p 0.93" (the decision's calibrated probability when
+/// the model is self-calibrated), with how probing or uncertainty decided.
 QString decisionText(int state, double probability, bool probed, int assemblyState, bool uncertain) {
     QString text = RunPanel::tr("State %1: %2 — p %3").arg(state).arg(stateWords(state)).arg(probability, 0, 'f', 2);
     if (probed) text += RunPanel::tr(" (from probing; the assembly tree said %1)").arg(assemblyState);

@@ -144,16 +144,7 @@ QString nextRunId(const std::filesystem::path& projectFolder) {
     return QStringLiteral("r%1").arg(highest + 1, 4, 10, QLatin1Char('0'));
 }
 
-double decisionProbability(const snapid::Decision& d) {
-    const snapid::PhasePath* path = &d.assembly;
-    if (d.probed && d.chosenProbe) {
-        if (*d.chosenProbe == snapid::Phase::ProbePx && d.probePx) path = &*d.probePx;
-        if (*d.chosenProbe == snapid::Phase::ProbeNx && d.probeNx) path = &*d.probeNx;
-    }
-    double p = 1.0;
-    for (const auto& v : path->visits) p *= v.probability;
-    return p;
-}
+double decisionProbability(const snapid::Decision& d) { return d.probability; }
 
 namespace {
 
@@ -201,7 +192,9 @@ LoggedRun readRunLog(const std::filesystem::path& file) {
         decided.uncertain = d.boolean("uncertain");
         decided.probed = d.boolean("probed");
         const std::string chosen = d.text("chosen_probe", "");
-        decided.probability = loggedPathProbability(d, decided.probed && !chosen.empty() && d.has(chosen) ? chosen : "assembly");
+        // Logs since the calibration hold the decision's probability; older ones the paths only.
+        decided.probability = d.has("probability") ? d.number("probability")
+                                                   : loggedPathProbability(d, decided.probed && !chosen.empty() && d.has(chosen) ? chosen : "assembly");
         run.decision = decided;
     }
     if (f.has("plan")) {

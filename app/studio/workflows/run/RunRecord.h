@@ -73,7 +73,7 @@ struct LoggedRun {
         int assemblyState = 0;
         bool uncertain = false;
         bool probed = false;
-        double probability = 1.0;    ///< of the path that decided (decisionProbability)
+        double probability = 1.0;    ///< of the decided state (decisionProbability)
     };
     std::optional<Decided> decision;
     std::optional<int> planState;
@@ -94,8 +94,8 @@ struct LoggedRuns {
 };
 LoggedRuns readRunLogs(const std::filesystem::path& projectFolder);
 
-/// The probability of a decision's path: the product of the Platt probabilities of the sides
-/// taken along the tree that decided (the chosen probing tree when probing decided).
+/// The probability of a decision's state (Decision::probability): calibrated when the model is
+/// self-calibrated, else the product of the Platt probabilities along the tree that decided.
 double decisionProbability(const snapid::Decision& decision);
 
 /// The run's recorded insertion as a labelled trial: its phases, its offset and the state of the
