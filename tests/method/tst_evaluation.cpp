@@ -4,6 +4,7 @@
 
 #include "method/Error.h"
 #include "method/Evaluation.h"
+#include "method/ModelFormat.h"
 #include "method/Trainer.h"
 
 #include <QTest>
@@ -24,6 +25,13 @@ TrialResult result(const std::string& id, int truth, int assembly, std::optional
     r.decision.uncertain = probed;
     r.decision.state = probed && probing ? *probing : assembly;
     return r;
+}
+
+// One phase as its model-file JSON text (to compare trees).
+std::string modelToJsonText(const PhaseModel& pm) {
+    Model m;
+    m.phases = {pm};
+    return modelToJson(m)["phases"][0].dump();
 }
 
 } // namespace
@@ -90,6 +98,57 @@ private slots:
         QCOMPARE(*recommendTSpan(sweep, 0.95), 1.9); // the paper's 98.8 % at 1.9 s
         QCOMPARE(*recommendTSpan(sweep, 0.80), 1.8);
         QVERIFY(!recommendTSpan(sweep, 0.99).has_value());
+    }
+
+    void everyTSpanOfASweepGetsItsOwnCalibrationAndRule() {
+        snapid::testing::SyntheticSpec spec;
+        spec.trialsPerState = 6;
+        spec.states = {1, 2, 3};
+        spec.seed = 91;
+        const Dataset train = snapid::testing::syntheticDataset(spec);
+        spec.seed = 92;
+        const Dataset valid = snapid::testing::syntheticDataset(spec);
+        const auto sweep = sweepTSpan(train, valid, {1.2, 2.0}, TrainingSettings{}, IdentifySettings{});
+        QCOMPARE(sweep.size(), size_t(2));
+        for (const SweepPoint& p : sweep) {
+            const PhaseModel& assembly = *p.model.phase(Phase::Assembly);
+            QCOMPARE(assembly.tSpanSeconds, p.tSpanSeconds);
+            QVERIFY(assembly.calibration.has_value());
+            QVERIFY(assembly.identification && assembly.identification->applies());
+            QCOMPARE(assembly.identification->chosen.trials, 18);
+            // The decisions are the stored rule's, on the model of that t_span.
+            const EvaluationReport again = evaluateModel(p.model, valid, IdentifySettings{}, 1);
+            QCOMPARE(again.rates.combinedCorrect, p.report.rates.combinedCorrect);
+        }
+        // The probing trees (and their calibration) are shared; the assembly trees are not.
+        QCOMPARE(modelToJsonText(*sweep[0].model.phase(Phase::ProbePx)), modelToJsonText(*sweep[1].model.phase(Phase::ProbePx)));
+        QVERIFY(sweep[0].model.phase(Phase::Assembly)->tSpanSeconds != sweep[1].model.phase(Phase::Assembly)->tSpanSeconds);
+
+        // The assembly-only sweep: one tree per t_span, the same assembly trees, final = assembly.
+        const auto quick = sweepAssemblyTSpan(train, valid, {1.2, 2.0}, TrainingSettings{});
+        for (size_t i = 0; i < quick.size(); ++i) {
+            QCOMPARE(quick[i].model.phases.size(), size_t(1));
+            QCOMPARE(quick[i].report.rates.assemblyCorrect, sweep[i].report.rates.assemblyCorrect);
+            QCOMPARE(quick[i].report.rates.combinedCorrect, quick[i].report.rates.assemblyCorrect);
+        }
+    }
+
+    void reliabilityBinsCountEveryTrialOnce() {
+        snapid::testing::SyntheticSpec spec;
+        spec.trialsPerState = 6;
+        spec.states = {1, 2, 3};
+        const Dataset d = snapid::testing::syntheticDataset(spec);
+        const Model m = trainModel(d, TrainingSettings{});
+        for (const TreeReliability& t : treeReliability(m, d, 2)) {
+            int binned = 0;
+            for (const auto& b : t.calibratedFit.bins) {
+                binned += b.count;
+                QVERIFY(b.observed >= 0 && b.observed <= 1);
+                if (b.count) QVERIFY(b.meanPredicted >= b.from - 1e-12 && b.meanPredicted <= b.to + 1e-12);
+            }
+            QCOMPARE(binned, 18);
+            QVERIFY(t.raw.brier >= 0 && t.raw.brier <= 2 && t.calibratedFit.brier >= 0 && t.calibratedFit.brier <= 2);
+        }
     }
 };
 
