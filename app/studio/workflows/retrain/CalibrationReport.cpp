@@ -54,7 +54,7 @@ QImage reliabilityPlot(const snapid::Model& model, const QSize& size) {
     image.fill(Qt::white);
     QPainter p(&image);
     p.setRenderHint(QPainter::Antialiasing);
-    const QRectF area(48, 14, size.width() - 170, size.height() - 52);
+    const QRectF area(48, 14, size.width() - 230, size.height() - 52); // the legend on the right
     p.setPen(QPen(Qt::gray, 1));
     p.drawRect(area);
     p.setPen(QPen(Qt::lightGray, 1, Qt::DotLine));

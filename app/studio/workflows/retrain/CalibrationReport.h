@@ -12,7 +12,7 @@ namespace snapid::studio {
 
 /// The reliability diagram of the model's calibrated trees (out-of-fold bins, calibrated as
 /// solid lines, raw as dashed); a null image when no tree is calibrated.
-QImage reliabilityPlot(const snapid::Model& model, const QSize& size = {420, 300});
+QImage reliabilityPlot(const snapid::Model& model, const QSize& size = {560, 300});
 
 /// HTML: the chosen rule with its out-of-fold counts, Brier scores and the plot (inline PNG).
 QString calibrationReportHtml(const snapid::Model& model);
