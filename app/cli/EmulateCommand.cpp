@@ -116,6 +116,7 @@ int emulateUr3(int argc, char** argv) {
                        {"protective-stop-after", "S", "fault: protective stop S s into the streamed insertion"},
                        {"protective-stop-above", "N", "fault: protective stop when |Fz| exceeds N newtons"},
                        {"stall-rtde-after", "S", "fault: RTDE data stops S s after a client starts streaming"},
+                       {"emergency-stop-after", "S", "fault: emergency stop S s into the streamed insertion"},
                        {"for", "S", "stop after S seconds (scripts, tests)"}} +
                        sensorFaultOptions("sensor-"));
     if (!cl.parse(argc, argv, 3)) {
@@ -145,6 +146,7 @@ int emulateUr3(int argc, char** argv) {
     s.robot.faults.protectiveStopAfterStreaming_s = cl.number("protective-stop-after", 0.0);
     s.robot.faults.protectiveStopAboveFz_N = cl.number("protective-stop-above", 0.0);
     s.robot.faults.stallRtdeAfter_s = cl.number("stall-rtde-after", 0.0);
+    s.robot.faults.emergencyStopAfterStreaming_s = cl.number("emergency-stop-after", 0.0);
     s.sensorFaults = sensorFaultsFrom(cl, "sensor-");
 
     int qtArgc = 1;

@@ -46,7 +46,8 @@ int runCommand(int argc, char** argv) {
                    "identifies, both probing phases run when it is uncertain, and the recovery plan is executed\n"
                    "(state 1: continue; an error: back off, shift 1 mm / 1 deg against it, insert again), up to\n"
                    "--retries times. Prints each step, then the outcome. Exit status 0 whether or not the part\n"
-                   "seated (see the outcome); 1 for bad data.",
+                   "seated (see the outcome); 1 for bad data, and for a safety stop (a sensor or robot fault,\n"
+                   "an abort: the last line names the cause and the device).",
                    {},
                    std::vector<OptionSpec>{
                        {"model", "MODEL", "the model file (required)"},

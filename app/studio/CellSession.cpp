@@ -293,6 +293,7 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
     if (!hasArm() || _connecting) return false;
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
+    safeArm().clearPendingStop(); // a Stop of an earlier run must not end this one's first move
     _stopping = false;
     {
         std::lock_guard<std::mutex> lock(_mutex);
@@ -324,6 +325,7 @@ bool CellSession::runJob(const QString& name, CellJob job) {
     if (!hasArm() || _connecting || !job) return false;
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
+    safeArm().clearPendingStop(); // a Stop of an earlier run must not end this one's first move
     _stopping = false;
     emit busyChanged(true);
     QMetaObject::invokeMethod(_worker, [this, name, job = std::move(job)] {

@@ -5,6 +5,7 @@
 #include "cell/SensorSample.h"
 
 #include <functional>
+#include <string>
 
 namespace snapid::cell {
 
@@ -27,6 +28,8 @@ public:
     virtual double now_s() const = 0;
     /// The last sample received.
     virtual SensorSample lastSample() const = 0;
+    /// Names the device in a safety stop, e.g. "FT300 via URCap at 10.0.0.2:63351".
+    virtual std::string name() const { return "the force sensor"; }
 };
 
 } // namespace snapid::cell

@@ -5,26 +5,17 @@
 #include "cell/ForceSensor.h"
 #include "cell/RobotArm.h"
 #include "cell/SafetyEnvelope.h"
+#include "cell/SafetyStopCause.h"
 
 #include <atomic>
+#include <condition_variable>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 
 namespace snapid::cell {
-
-/// Why the safe arm latched.
-enum class SafetyStopCause {
-    ForceAbort,    ///< |F| reached SafetyLimits::abortForce_N during a motion
-    TorqueAbort,   ///< |T| reached SafetyLimits::abortTorque_Nm during a motion
-    ArmFault,      ///< the wrapped arm failed during a motion (protective stop, lost connection, ...)
-    ArmStopped,    ///< the wrapped arm stopped by itself (not asked to by stop())
-    SensorStalled, ///< the sensor stream had a gap longer than SafetyLimits::watchdogTimeout_ms
-    Reported,      ///< reportFault() from a driver or the user interface
-};
-
-std::string_view safetyStopCauseKey(SafetyStopCause cause); ///< "force-abort" | "torque-abort" | "arm-fault" | "arm-stopped" | "sensor-stalled" | "reported"
 
 /// The latched state: what happened, in one line a user understands.
 struct SafetyStopReport {
@@ -40,13 +31,18 @@ public:
 };
 
 /// Wraps any RobotArm and its ForceSensor. Each motion call (moveToStartPose, moveRelative, hold):
-/// throws SafetyStop while latched; checks the sensor stream is live; refuses (ArmError with the
-/// envelope's reason, nothing moved, not latched) a move outside the envelope; tightens the move's
-/// StopCondition to the abort limits (the stricter of the caller's and the envelope's); watches
-/// every sample during the motion: |F| >= abortForce_N or |T| >= abortTorque_Nm or a sample gap
-/// over the watchdog stops the arm, backs it off backOff_mm up (-z) and latches; an ArmError from
-/// the wrapped arm or a stop it made by itself latches too. Latched calls throw SafetyStop.
-/// stop() passes through (a user's stop, MoveEnd::Stopped, not latched). Thread-safety as RobotArm.
+/// throws SafetyStop while latched; refuses a motion when the newest sample is older than the
+/// watchdog; refuses (ArmError with the envelope's reason, nothing moved, not latched) a move
+/// outside the envelope; tightens the move's StopCondition to the abort limits. While the motion
+/// runs, a watchdog thread checks the newest sample's age every 2 ms, whether samples arrive or
+/// not, and every sample is checked: a stale sensor, |F| >= abortForce_N, |T| >= abortTorque_Nm
+/// or a saturated channel latch at once and stop the wrapped arm. A fault reported from outside
+/// (reportFault: a driver's thread or the user interface) or thrown by the wrapped arm latches
+/// through the same path. After a force, torque or saturation stop the arm backs off backOff_mm
+/// up (-z) if the envelope allows it. Latched calls throw SafetyStop until acknowledge().
+/// stop() ends the running motion (MoveEnd::Stopped, not latched); a stop() that arrives while no
+/// motion runs is kept and ends the next motion at once, so no stop is lost between two moves.
+/// Thread-safety as RobotArm.
 class SafeRobotArm final : public RobotArm {
 public:
     SafeRobotArm(RobotArm& arm, ForceSensor& sensor, const SafetyEnvelope& envelope);
@@ -75,13 +71,20 @@ public:
     /// Latches from outside (a driver's protective stop or lost connection, an emergency stop in
     /// the user interface) and stops the wrapped arm. Thread-safe.
     void reportFault(SafetyStopCause cause, const std::string& what);
+    /// Drops a stop() that no motion has consumed yet (a new run starts on the user's command).
+    void clearPendingStop() { _stopPending = false; }
 
 private:
     template <class Motion>
     MoveReport guarded(const char* what, Motion&& motion);
+    MoveReport afterMotion(const char* what, const MoveReport& report);
     void throwIfLatched() const;
-    void latch(SafetyStopCause cause, const std::string& reason);
+    bool latch(SafetyStopCause cause, const std::string& reason);
+    std::string latchedReason() const;
     void onSample(const SensorSample& sample);
+    std::optional<std::string> staleSensor(const char* when) const;
+    void watchdogLoop();
+    void startWatchdog();
     void backOff(std::string& reason);
 
     RobotArm& _arm;
@@ -89,12 +92,16 @@ private:
     SafetyEnvelope _envelope;
     ForceSensor::Subscription _subscription = 0;
 
-    mutable std::mutex _mutex; // guards _latched and _trip
+    mutable std::mutex _mutex; // guards _latched
     std::optional<SafetyStopReport> _latched;
-    std::optional<SafetyStopReport> _trip; // the abort seen during the running motion
     std::atomic<bool> _inMotion{false};
-    std::atomic<bool> _stopRequested{false};
-    std::optional<double> _lastSample_s; // time of the previous sample in this motion (under _mutex)
+    std::atomic<const char*> _motion{""}; // what the running motion is, for the messages
+    std::atomic<bool> _stopPending{false}; // a user's stop() not yet consumed by a motion
+
+    std::mutex _watchMutex; // guards _quit and the watchdog's start
+    std::condition_variable _wake;
+    bool _quit = false;
+    std::thread _watchdog; // started at the first motion
 };
 
 /// The envelope of `arm` when it is a SafeRobotArm, else nullptr (the recovery runner checks its

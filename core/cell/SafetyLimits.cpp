@@ -1,5 +1,8 @@
 #include "cell/SafetyLimits.h"
 
+#include <cstdio>
+#include <stdexcept>
+
 namespace snapid::cell {
 
 SafetyLimits virtualCellSafetyLimits() {
@@ -13,27 +16,96 @@ SafetyLimits virtualCellSafetyLimits() {
     return s;
 }
 
+namespace {
+
+// The hardware the ranges come from: the FT300's range (300 N, 30 N m, Robotiq datasheet), the
+// UR3's reach (500 mm) and tool speed (1 m/s), its slowest joints (180 deg/s; UR3 datasheet).
+// Accelerations have no datasheet figure: the bounds are SnapID's.
+using S = SafetyLimits;
+const std::vector<SafetyLimitSpec> kSpecs = {
+    {"workspaceX_mm", "mm", 0, 100, true, false, "a box well inside the UR3's 500 mm reach",
+     "target x within this of the nominal start pose: the part stays over the fixture", &S::workspaceX_mm},
+    {"workspaceY_mm", "mm", 0, 100, true, false, "a box well inside the UR3's 500 mm reach",
+     "target y within this of the nominal start pose: the part stays over the fixture", &S::workspaceY_mm},
+    {"workspaceRotation_deg", "deg", 0, 45, true, false, "a tool turn that keeps the part in the gripper's hold",
+     "tool rotation from the nominal orientation: no levering of the hooks, no cable wrap", &S::workspaceRotation_deg},
+    {"workspaceAbove_mm", "mm", 0, 100, true, false, "a box well inside the UR3's 500 mm reach",
+     "height above the start pose: the arm stays near the cell, clear of people and things above", &S::workspaceAbove_mm},
+    {"workspaceBelow_mm", "mm", 0, 100, true, false, "a box well inside the UR3's 500 mm reach",
+     "depth below the start pose: no pressing through the fixture", &S::workspaceBelow_mm},
+    {"maxSpeed_mm_s", "mm/s", 0, 1000, true, false, "the UR3's tool speed, 1 m/s",
+     "free moves (at or above the start height): a collision stays gentle", &S::maxSpeed_mm_s},
+    {"maxInsertionSpeed_mm_s", "mm/s", 0, 1000, true, false, "the UR3's tool speed, 1 m/s",
+     "contact moves (below the start height): the force limit can stop in time", &S::maxInsertionSpeed_mm_s},
+    {"maxAccel_mm_s2", "mm/s^2", 0, 2500, true, false, "SnapID's bound for a tool holding a part",
+     "linear acceleration: no jerk on the part in the gripper", &S::maxAccel_mm_s2},
+    {"maxAngularSpeed_deg_s", "deg/s", 0, 180, true, false, "the UR3's slowest joints, 180 deg/s",
+     "angular speed of the tool", &S::maxAngularSpeed_deg_s},
+    {"maxAngularAccel_deg_s2", "deg/s^2", 0, 1000, true, false, "SnapID's bound for a tool holding a part",
+     "angular acceleration of the tool", &S::maxAngularAccel_deg_s2},
+    {"abortForce_N", "N", 0, 300, true, true, "below the FT300's range, 300 N: a saturated reading cannot reach it",
+     "|F| abort: stop, back off, wait for the user (part, fixture, sensor)", &S::abortForce_N},
+    {"abortTorque_Nm", "N m", 0, 30, true, true, "below the FT300's range, 30 N m: a saturated reading cannot reach it",
+     "|T| abort: stop, back off, wait for the user (hooks, gripper)", &S::abortTorque_Nm},
+    {"backOff_mm", "mm", 0, 50, true, false, "a short move inside the workspace box",
+     "distance of the back-off move up after an abort", &S::backOff_mm},
+    {"backOffSpeed_mm_s", "mm/s", 0, 1000, true, false, "the UR3's tool speed, 1 m/s", "speed of the back-off move",
+     &S::backOffSpeed_mm_s},
+    {"maxRecoveryStepX_mm", "mm", 0, 100, true, false, "a shift inside the workspace box",
+     "one recovery shift in x: a wrong identification cannot throw the part far off", &S::maxRecoveryStepX_mm},
+    {"maxRecoveryStepTheta_deg", "deg", 0, 45, true, false, "a turn inside the workspace rotation",
+     "one recovery shift about z", &S::maxRecoveryStepTheta_deg},
+    {"maxRetries", "", 0, 20, false, false, "a bounded number of presses on one part",
+     "corrections of one assembly before giving up: no endless pressing", nullptr, &S::maxRetries},
+    {"watchdogTimeout_ms", "ms", 20, 1000, false, false,
+     "two FT300 frames (10 ms each) at least, one second at most",
+     "the newest sensor sample older than this (or the motion heartbeat) stops the arm", &S::watchdogTimeout_ms},
+};
+
+std::string shortNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+} // namespace
+
+const std::vector<SafetyLimitSpec>& safetyLimitSpecs() { return kSpecs; }
+
+double safetyLimitValue(const SafetyLimits& limits, const SafetyLimitSpec& spec) {
+    return spec.number ? limits.*spec.number : static_cast<double>(limits.*spec.count);
+}
+
+void setSafetyLimitValue(SafetyLimits& limits, const SafetyLimitSpec& spec, double value) {
+    if (spec.number) limits.*spec.number = value;
+    else limits.*spec.count = static_cast<int>(value);
+}
+
+std::string safetyLimitRange(const SafetyLimitSpec& spec) {
+    std::string r = std::string(spec.minOpen ? "(" : "[") + shortNumber(spec.min) + ", " + shortNumber(spec.max) +
+                    (spec.maxOpen ? ")" : "]");
+    return *spec.unit ? r + " " + spec.unit : r;
+}
+
+std::string safetyLimitProblem(const SafetyLimitSpec& spec, double value) {
+    const bool aboveMin = spec.minOpen ? value > spec.min : value >= spec.min;
+    const bool belowMax = spec.maxOpen ? value < spec.max : value <= spec.max;
+    if (aboveMin && belowMax) return {};
+    return "must be in " + safetyLimitRange(spec) + " (" + spec.rangeReason + "), got " + shortNumber(value);
+}
+
+void checkSafetyLimits(const SafetyLimits& limits) {
+    for (const SafetyLimitSpec& spec : kSpecs) {
+        const std::string problem = safetyLimitProblem(spec, safetyLimitValue(limits, spec));
+        if (!problem.empty()) throw std::invalid_argument(std::string(spec.key) + ": " + problem);
+    }
+}
+
 std::vector<SafetyLimitInfo> safetyLimitsTable(const SafetyLimits& s) {
-    return {
-        {"workspaceX_mm", s.workspaceX_mm, "mm", "target x within this of the nominal start pose: the part stays over the fixture"},
-        {"workspaceY_mm", s.workspaceY_mm, "mm", "target y within this of the nominal start pose: the part stays over the fixture"},
-        {"workspaceRotation_deg", s.workspaceRotation_deg, "deg", "tool rotation from the nominal orientation: no levering of the hooks, no cable wrap"},
-        {"workspaceAbove_mm", s.workspaceAbove_mm, "mm", "height above the start pose: the arm stays near the cell, clear of people and things above"},
-        {"workspaceBelow_mm", s.workspaceBelow_mm, "mm", "depth below the start pose: no pressing through the fixture"},
-        {"maxSpeed_mm_s", s.maxSpeed_mm_s, "mm/s", "free moves (at or above the start height): a collision stays gentle"},
-        {"maxInsertionSpeed_mm_s", s.maxInsertionSpeed_mm_s, "mm/s", "contact moves (below the start height): the force limit can stop in time"},
-        {"maxAccel_mm_s2", s.maxAccel_mm_s2, "mm/s^2", "linear acceleration: no jerk on the part in the gripper"},
-        {"maxAngularSpeed_deg_s", s.maxAngularSpeed_deg_s, "deg/s", "angular speed of the tool"},
-        {"maxAngularAccel_deg_s2", s.maxAngularAccel_deg_s2, "deg/s^2", "angular acceleration of the tool"},
-        {"abortForce_N", s.abortForce_N, "N", "|F| abort: stop, back off, wait for the user (part, fixture, sensor)"},
-        {"abortTorque_Nm", s.abortTorque_Nm, "N m", "|T| abort: stop, back off, wait for the user (hooks, gripper)"},
-        {"backOff_mm", s.backOff_mm, "mm", "distance of the back-off move up after an abort"},
-        {"backOffSpeed_mm_s", s.backOffSpeed_mm_s, "mm/s", "speed of the back-off move"},
-        {"maxRecoveryStepX_mm", s.maxRecoveryStepX_mm, "mm", "one recovery shift in x: a wrong identification cannot throw the part far off"},
-        {"maxRecoveryStepTheta_deg", s.maxRecoveryStepTheta_deg, "deg", "one recovery shift about z"},
-        {"maxRetries", static_cast<double>(s.maxRetries), "", "corrections of one assembly before giving up: no endless pressing"},
-        {"watchdogTimeout_ms", s.watchdogTimeout_ms, "ms", "a gap in the sensor stream (or the motion heartbeat) this long stops the arm"},
-    };
+    std::vector<SafetyLimitInfo> table;
+    for (const SafetyLimitSpec& spec : kSpecs)
+        table.push_back({spec.key, safetyLimitValue(s, spec), spec.unit, spec.protects, safetyLimitRange(spec)});
+    return table;
 }
 
 } // namespace snapid::cell

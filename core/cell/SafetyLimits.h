@@ -48,12 +48,39 @@ struct SafetyLimits {
 /// those moves first; the abort catches what it does not (an overshoot, a hold while pressed).
 SafetyLimits virtualCellSafetyLimits();
 
+/// One limit described once: its field, unit, the range tied to the hardware and what it
+/// protects. The default is the SafetyLimits initializer. Readers (cell descriptions, campaign
+/// files), the settings views and docs/safety.md use this table.
+struct SafetyLimitSpec {
+    const char* key;  ///< the SafetyLimits field name, e.g. "abortForce_N"
+    const char* unit; ///< "mm", "deg", "mm/s", "N", "N m", "ms", "" (a count)
+    double min, max;  ///< the allowed range
+    bool minOpen, maxOpen; ///< the bound itself is outside (e.g. abortForce_N < 300)
+    const char* rangeReason; ///< why the range, e.g. "below the FT300's range, 300 N"
+    const char* protects;    ///< one line: what the limit protects
+    double SafetyLimits::*number = nullptr; ///< the field (nullptr: intCount)
+    int SafetyLimits::*count = nullptr;
+};
+
+/// Every limit, in declaration order.
+const std::vector<SafetyLimitSpec>& safetyLimitSpecs();
+double safetyLimitValue(const SafetyLimits& limits, const SafetyLimitSpec& spec);
+void setSafetyLimitValue(SafetyLimits& limits, const SafetyLimitSpec& spec, double value);
+/// "(0, 300) N", "[20, 1000] ms".
+std::string safetyLimitRange(const SafetyLimitSpec& spec);
+/// Empty when `value` lies in the range, else "must be in (0, 300) N (below the FT300's range,
+/// 300 N), got 400".
+std::string safetyLimitProblem(const SafetyLimitSpec& spec, double value);
+/// Throws std::invalid_argument "abortForce_N: must be in ..." for the first limit out of range.
+void checkSafetyLimits(const SafetyLimits& limits);
+
 /// One limit as the user sees it.
 struct SafetyLimitInfo {
     std::string key;      ///< the SafetyLimits field name, e.g. "abortForce_N"
     double value = 0.0;
     std::string unit;     ///< "mm", "deg", "mm/s", "N", "N m", "ms", "" (a count)
     std::string protects; ///< one line: what the limit protects
+    std::string range;    ///< the allowed range, e.g. "(0, 300) N"
 };
 
 /// Every limit of `limits`, in declaration order, for a settings view or `--help`.

@@ -12,13 +12,6 @@ using nlohmann::json;
     X(probeTravel_mm) X(probeSpeed_mm_s) X(probeAccel_mm_s2) X(probeRecord_s) X(recordMargin_s)  \
     X(completionTravel_mm) X(forceLimit_N)
 
-#define SNAPID_SAFETY_NUMBERS(X)                                                                  \
-    X(workspaceX_mm) X(workspaceY_mm) X(workspaceRotation_deg) X(workspaceAbove_mm)              \
-    X(workspaceBelow_mm) X(maxSpeed_mm_s) X(maxInsertionSpeed_mm_s) X(maxAccel_mm_s2)            \
-    X(maxAngularSpeed_deg_s) X(maxAngularAccel_deg_s2) X(abortForce_N) X(abortTorque_Nm)         \
-    X(backOff_mm) X(backOffSpeed_mm_s) X(maxRecoveryStepX_mm) X(maxRecoveryStepTheta_deg)        \
-    X(watchdogTimeout_ms)
-
 double readNumber(JsonFields& f, const char* key, double fallback, bool requireAll) {
     return requireAll ? f.number(key) : f.number(key, fallback);
 }
@@ -65,22 +58,24 @@ TrialProcedureSettings procedureSettingsFromJson(JsonFields f, const TrialProced
 
 json safetyLimitsJson(const SafetyLimits& s) {
     json j;
-#define SNAPID_WRITE(f) j[#f] = s.f;
-    SNAPID_SAFETY_NUMBERS(SNAPID_WRITE)
-#undef SNAPID_WRITE
-    j["maxRetries"] = s.maxRetries;
+    for (const SafetyLimitSpec& spec : safetyLimitSpecs()) {
+        if (spec.number) j[spec.key] = s.*spec.number;
+        else j[spec.key] = s.*spec.count;
+    }
     return j;
 }
 
+// Each limit as safetyLimitSpecs() describes it: its key, and a value inside its range.
 SafetyLimits safetyLimitsFromJson(JsonFields f, const SafetyLimits& defaults, bool requireAll) {
     SafetyLimits s = defaults;
-#define SNAPID_READ(field)                                                                 \
-    s.field = readNumber(f, #field, defaults.field, requireAll);                           \
-    if (!(s.field > 0.0)) f.fail(#field, "must be > 0 (a limit cannot be switched off)");
-    SNAPID_SAFETY_NUMBERS(SNAPID_READ)
-#undef SNAPID_READ
-    s.maxRetries = requireAll ? f.integer("maxRetries") : f.integer("maxRetries", defaults.maxRetries);
-    if (s.maxRetries < 0) f.fail("maxRetries", "must be >= 0");
+    for (const SafetyLimitSpec& spec : safetyLimitSpecs()) {
+        const double fallback = safetyLimitValue(defaults, spec);
+        const double value = spec.number ? readNumber(f, spec.key, fallback, requireAll)
+                                         : (requireAll ? f.integer(spec.key) : f.integer(spec.key, static_cast<int>(fallback)));
+        const std::string problem = safetyLimitProblem(spec, value);
+        if (!problem.empty()) f.fail(spec.key, problem);
+        setSafetyLimitValue(s, spec, value);
+    }
     f.rejectUnknownKeys();
     return s;
 }

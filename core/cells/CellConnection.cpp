@@ -119,6 +119,7 @@ public:
             snapid::ft300::UrcapStreamSettings u;
             u.host = QString::fromStdString(s.host.empty() ? d.robot.host : s.host);
             u.port = static_cast<quint16>(s.port);
+            u.stallTimeout_ms = static_cast<int>(d.safety.watchdogTimeout_ms); // one limit for every detector
             auto sensor = std::make_unique<snapid::ft300::UrcapStreamSensor>(u);
             sensor->start();
             waitForStream(*sensor, options.sensorTimeout_s,
@@ -132,6 +133,7 @@ public:
             f.portName = QString::fromStdString(s.serialPort);
             f.baudRate = s.baudRate;
             f.slaveId = static_cast<std::uint8_t>(s.slaveId);
+            f.stallTimeout_ms = static_cast<int>(d.safety.watchdogTimeout_ms);
             auto sensor = std::make_unique<snapid::ft300::Ft300SerialSensor>(f);
             sensor->start();
             waitForStream(*sensor, options.sensorTimeout_s, "FT300 on " + s.serialPort);
@@ -148,11 +150,20 @@ public:
         c.rtdeFrequency_Hz = d.robot.rtdeFrequency_Hz;
         c.connectTimeout_s = d.robot.connectTimeout_ms / 1000.0;
         c.watchdog_s = d.safety.watchdogTimeout_ms / 1000.0;
+        c.sensorTimeout_s = d.safety.watchdogTimeout_ms / 1000.0;
         const auto geometry = snapid::ur3::Ur3CellGeometry::fromCellLayout(cellLayoutFor(d));
         _arm = std::make_unique<snapid::ur3::Ur3Arm>(c, geometry, _sensor);
         _arm->connectToRobot();
         if (options.powerOn) _arm->powerOnAndReleaseBrakes();
         _safeArm = std::make_unique<SafeRobotArm>(*_arm, *_sensor, SafetyEnvelope(d.safety, geometry.nominalStart()));
+        // Every fault a driver's own thread sees latches through the one path, at once, also
+        // between motions (the CLI's main thread runs no event loop during a run).
+        const FaultHandler latch = [arm = _safeArm.get()](SafetyStopCause cause, const std::string& what) {
+            arm->reportFault(cause, what);
+        };
+        _arm->setFaultHandler(latch);
+        if (_urcap) _urcap->setFaultHandler(latch);
+        if (_serial) _serial->setFaultHandler(latch);
 
         // The SnapID emulator supplies parts over its dashboard; a real controller does not know
         // the command, and the operator supplies them.
@@ -168,6 +179,9 @@ public:
     }
 
     ~Ur3Connection() override {
+        if (_urcap) _urcap->setFaultHandler({});
+        if (_serial) _serial->setFaultHandler({});
+        if (_arm) _arm->setFaultHandler({});
         _safeArm.reset();
         _arm.reset();
         if (_serial) _serial->stop();

@@ -411,6 +411,7 @@ void Ft300SerialLink::_openStream() {
     }
     _lastSample_s = 0.0;
     _step = Step::Streaming;
+    _badFrames.reset();
     _stall->start(steadyClockNow_s());
     if (_port->bytesAvailable() > 0)
         _onStreamBytes();
@@ -443,6 +444,12 @@ void Ft300SerialLink::_onStreamBytes() {
     }
     if (crcNow != crcBefore)
         emit crcErrorsChanged(crcNow);
+    if (crcNow != 0 && _badFrames.exceeded(crcNow, now))
+        _fanout.reportFault(snapid::cell::SafetyStopCause::SensorBadFrames,
+                            (_prefix() + tr("%1 frames with a wrong CRC in one second (at most %2 are tolerated)")
+                                             .arg(_badFrames.lastSecond())
+                                             .arg(BadFrameRate::kMaxPerSecond))
+                                .toStdString());
     if (n == 0)
         return;
     _stall->frameReceived(now);
@@ -464,6 +471,7 @@ void Ft300SerialLink::_onStalled(double silence_s) {
         _lastError = text;
     }
     _setState(SensorLinkState::Stalled);
+    _fanout.reportFault(snapid::cell::SafetyStopCause::SensorStalled, text.toStdString());
     emit streamStalled(silence_s);
     emit errorOccurred(text);
 }
@@ -480,6 +488,7 @@ void Ft300SerialLink::_onPortError(QSerialPort::SerialPortError error) {
         _fail(tr("the serial port went away (adapter unplugged?): %1").arg(_port->errorString()));
     else
         _fail(tr("serial port error: %1 (code %2)").arg(_port->errorString()).arg(int(error)));
+    _fanout.reportFault(snapid::cell::SafetyStopCause::SensorDropped, lastError().toStdString());
 }
 
 } // namespace snapid::ft300

@@ -5,6 +5,7 @@
 #include "cell/Ft300StreamParser.h"
 #include "ft300/Ft300DeviceInfo.h"
 #include "ft300/Ft300SerialSettings.h"
+#include "ft300/BadFrameRate.h"
 #include "ft300/SampleFanout.h"
 #include "ft300/SensorLinkState.h"
 
@@ -89,6 +90,7 @@ private:
     double _lastJam_s = 0.0;
     int _jamsSent = 0;
     double _lastSample_s = 0.0;
+    BadFrameRate _badFrames;
     Ft300DeviceInfo _pendingInfo;
 
     mutable std::mutex _statusMutex;

@@ -57,6 +57,12 @@ public:
     void unsubscribe(Subscription subscription) override { _fanout.unsubscribe(subscription); }
     double now_s() const override;
     snapid::cell::SensorSample lastSample() const override { return _fanout.lastSample(); }
+    std::string name() const override { return "FT300 on " + _settings.portName.toStdString(); }
+
+    /// Hears a stalled stream, a lost port and too many CRC errors, on the I/O thread at once
+    /// (SafeRobotArm::reportFault): the signals below reach this object's thread only when its
+    /// event loop runs.
+    void setFaultHandler(snapid::cell::FaultHandler handler) { _fanout.setFaultHandler(std::move(handler)); }
 
 signals:
     void stateChanged(snapid::ft300::SensorLinkState state);

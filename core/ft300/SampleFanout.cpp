@@ -71,4 +71,15 @@ bool SampleFanout::hasSample() const {
     return _hasSample;
 }
 
+void SampleFanout::setFaultHandler(snapid::cell::FaultHandler handler) {
+    std::lock_guard lock(_handlerMutex);
+    _faultHandler = std::move(handler);
+}
+
+void SampleFanout::reportFault(snapid::cell::SafetyStopCause cause, const std::string& text) {
+    std::lock_guard lock(_handlerMutex);
+    if (_faultHandler)
+        _faultHandler(cause, text);
+}
+
 } // namespace snapid::ft300

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cell/ForceSensor.h"
+#include "cell/SafetyStopCause.h"
 
 #include <array>
 #include <map>
@@ -33,12 +34,19 @@ public:
     snapid::cell::SensorSample lastSample() const;
     bool hasSample() const;
 
+    /// Who hears the link's faults (stall, drop, bad frames); called on the I/O thread.
+    void setFaultHandler(snapid::cell::FaultHandler handler);
+    void reportFault(snapid::cell::SafetyStopCause cause, const std::string& text);
+
 private:
     mutable std::mutex _stateMutex;
     snapid::cell::SensorSample _lastRaw;
     std::array<double, 6> _offset{};
     bool _hasSample = false;
     bool _zeroPending = false;
+
+    std::mutex _handlerMutex;
+    snapid::cell::FaultHandler _faultHandler;
 
     std::mutex _subscriberMutex;
     std::map<Subscription, Callback> _subscribers;

@@ -124,6 +124,7 @@ void UrcapStreamLink::_onConnected() {
         ++_connections;
     }
     _stall->start(steadyClockNow_s());
+    _badFrames.reset();
 }
 
 void UrcapStreamLink::_onBytes() {
@@ -139,14 +140,26 @@ void UrcapStreamLink::_onBytes() {
     }
     quint64 malformedBefore = 0;
     quint64 malformedNow = 0;
+    quint64 garbageBefore = 0;
+    quint64 garbageNow = 0;
     {
         std::lock_guard lock(_statusMutex);
         malformedBefore = _counters.malformed;
+        garbageBefore = _counters.garbageBytes;
         _counters = _parser.counters();
         malformedNow = _counters.malformed;
+        garbageNow = _counters.garbageBytes;
     }
     if (malformedNow != malformedBefore)
         emit malformedTuplesChanged(malformedNow);
+    // A read with line noise counts as one bad frame, as a malformed tuple does.
+    _badEvents += (malformedNow - malformedBefore) + (garbageNow != garbageBefore ? 1 : 0);
+    if (_badEvents != 0 && _badFrames.exceeded(_badEvents, now))
+        _fanout.reportFault(snapid::cell::SafetyStopCause::SensorBadFrames,
+                            (_prefix() + tr("%1 malformed tuples or bursts of line noise in one second (at most %2 are tolerated)")
+                                             .arg(_badFrames.lastSecond())
+                                             .arg(BadFrameRate::kMaxPerSecond))
+                                .toStdString());
     if (samples.empty())
         return;
     _stall->frameReceived(now);
@@ -183,10 +196,12 @@ void UrcapStreamLink::_lost(const QString& what) {
         _setState(SensorLinkState::Connecting);
         _setError(_prefix() + what +
                   tr("; reconnecting in %1 ms").arg(_settings.reconnectDelay_ms));
+        _fanout.reportFault(snapid::cell::SafetyStopCause::SensorDropped, lastError().toStdString());
     } else {
         _wanted = false;
         _setState(SensorLinkState::Failed);
         _setError(_prefix() + what);
+        _fanout.reportFault(snapid::cell::SafetyStopCause::SensorDropped, lastError().toStdString());
     }
     _socket->abort(); // may emit disconnected(): the guard above ignores it
 }
@@ -197,6 +212,7 @@ void UrcapStreamLink::_onStalled(double silence_s) {
                              "tool flange and the URCap)")
                               .arg(qRound(silence_s * 1000.0)));
     _setState(SensorLinkState::Stalled);
+    _fanout.reportFault(snapid::cell::SafetyStopCause::SensorStalled, lastError().toStdString());
     emit streamStalled(silence_s);
 }
 

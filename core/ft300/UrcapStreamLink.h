@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cell/UrcapStreamParser.h"
+#include "ft300/BadFrameRate.h"
 #include "ft300/SampleFanout.h"
 #include "ft300/SensorLinkState.h"
 #include "ft300/UrcapStreamSettings.h"
@@ -60,6 +61,8 @@ private:
     snapid::cell::UrcapStreamParser _parser;
     bool _wanted = false;
     double _lastSample_s = 0.0;
+    BadFrameRate _badFrames;
+    quint64 _badEvents = 0;
 
     mutable std::mutex _statusMutex;
     SensorLinkState _state = SensorLinkState::Disconnected;

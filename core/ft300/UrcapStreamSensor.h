@@ -46,6 +46,14 @@ public:
     void unsubscribe(Subscription subscription) override { _fanout.unsubscribe(subscription); }
     double now_s() const override;
     snapid::cell::SensorSample lastSample() const override { return _fanout.lastSample(); }
+    std::string name() const override {
+        return "FT300 via URCap at " + _settings.host.toStdString() + ":" + std::to_string(_settings.port);
+    }
+
+    /// Hears a stalled stream, a lost connection and too many malformed tuples, on the I/O thread
+    /// at once (SafeRobotArm::reportFault): the signals below reach this object's thread only
+    /// when its event loop runs.
+    void setFaultHandler(snapid::cell::FaultHandler handler) { _fanout.setFaultHandler(std::move(handler)); }
 
 signals:
     void stateChanged(snapid::ft300::SensorLinkState state);

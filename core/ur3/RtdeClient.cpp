@@ -99,6 +99,7 @@ bool RtdeClient::sendInputs(const std::vector<RtdeValue>& values) {
     if ((_state != State::Streaming && _state != State::Paused) || _input.names.empty()) return false;
     const RtdeBytes bytes = encodeDataPackage(_protocol, RtdeDataDirection::ClientToRobot, _input, values);
     _socket.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
+    _socket.flush(); // to the OS now: a "finish" (stopl) must leave even if the process ends next
     return true;
 }
 

@@ -70,12 +70,15 @@ Ur3Arm::Ur3Arm(const Ur3ConnectionSettings& settings, const Ur3CellGeometry& geo
     });
     connect(_rtde, &RtdeClient::dataReceived, _rtde, [this](const std::vector<RtdeValue>& values) {
         const Ur3RobotState s = decodeUr3RobotState(_rtde->outputRecipe(), values);
+        std::int32_t previous = 0;
         {
             std::lock_guard<std::mutex> lock(_mutex);
+            previous = _stateSeq > 0 ? _state.safetyMode : s.safetyMode;
             _state = s;
             ++_stateSeq;
         }
         _changed.notify_all();
+        watchSafetyMode(previous, s.safetyMode);
     });
     connect(_rtde, &RtdeClient::errorOccurred, _rtde, [this](const QString& m) { setFault(m); });
     connect(_rtde, &RtdeClient::textMessageReceived, _rtde, [this](const QString& m, const QString& source, int) {
@@ -111,11 +114,9 @@ Ur3Arm::Ur3Arm(const Ur3ConnectionSettings& settings, const Ur3CellGeometry& geo
     connect(_sender, &UrScriptSender::errorOccurred, _sender, [this](const QString& m) { setFault(m); });
     _io.start();
 
-    if (_sensor) _subscription = _sensor->subscribe([this](const SensorSample& s) { onSensorSample(s); });
 }
 
 Ur3Arm::~Ur3Arm() {
-    if (_sensor) _sensor->unsubscribe(_subscription);
     QMetaObject::invokeMethod(
         _rtde,
         [this] {
@@ -131,9 +132,45 @@ Ur3Arm::~Ur3Arm() {
     _io.wait();
 }
 
-void Ur3Arm::onSensorSample(const SensorSample& sample) {
-    std::lock_guard<std::mutex> lock(_sensorMutex);
-    _sensorSample = sample;
+void Ur3Arm::setFaultHandler(FaultHandler handler) {
+    std::lock_guard<std::mutex> lock(_handlerMutex);
+    _faultHandler = std::move(handler);
+}
+
+void Ur3Arm::notifyFault(SafetyStopCause cause, const QString& message) {
+    std::lock_guard<std::mutex> lock(_handlerMutex);
+    if (_faultHandler) _faultHandler(cause, message.toStdString());
+}
+
+// A protective or emergency stop between motions latches as well as one during a motion.
+void Ur3Arm::watchSafetyMode(std::int32_t previous, std::int32_t now) {
+    if (previous == now) return;
+    const auto mode = static_cast<UrSafetyMode>(now);
+    if (mode == UrSafetyMode::ProtectiveStop)
+        notifyFault(SafetyStopCause::ProtectiveStop, tr("the UR3 at %1 reports a protective stop").arg(_settings.host));
+    else if (mode == UrSafetyMode::RobotEmergencyStop || mode == UrSafetyMode::SystemEmergencyStop)
+        notifyFault(SafetyStopCause::EmergencyStop, tr("the UR3 at %1 reports an emergency stop").arg(_settings.host));
+}
+
+// The sample the force stop may read: none, or one older than sensorTimeout_s, ends the motion
+// (the caller's catch sends stopl) rather than reading as zero force.
+std::optional<SensorSample> Ur3Arm::freshSample(const char* what) const {
+    if (!_sensor) return std::nullopt;
+    // The sensor's own newest sample (thread-safe): the same one SafeRobotArm's watchdog judges.
+    const SensorSample newest = _sensor->lastSample();
+    const std::optional<SensorSample> sample = newest.t_s > 0.0 ? std::optional(newest) : std::nullopt;
+    const double age_s = sample ? _sensor->now_s() - sample->t_s : 0.0;
+    if (!sample)
+        throw DeviceFault(SafetyStopCause::SensorStalled,
+                          tr("%1: no sample yet, %2 stopped (stopl)").arg(QString::fromStdString(_sensor->name()), what).toStdString());
+    if (age_s > _settings.sensorTimeout_s)
+        throw DeviceFault(SafetyStopCause::SensorStalled,
+                          tr("watchdogTimeout_ms: %1: the newest sample is %2 ms old when the stop command (stopl) goes out, the limit is %3 ms")
+                              .arg(QString::fromStdString(_sensor->name()))
+                              .arg(age_s * 1000.0, 0, 'f', 1)
+                              .arg(std::lround(_settings.sensorTimeout_s * 1000.0))
+                              .toStdString());
+    return sample;
 }
 
 void Ur3Arm::setFault(const QString& message) {
@@ -149,6 +186,7 @@ void Ur3Arm::setFault(const QString& message) {
     _changed.notify_all();
     if (first) {
         qCWarning(lcUr3Arm).noquote() << message;
+        notifyFault(SafetyStopCause::RobotConnectionLost, message);
         emit errorOccurred(message);
         emit connectionChanged(false);
     }
@@ -327,10 +365,12 @@ void Ur3Arm::requireConnected(const char* what) const {
 void Ur3Arm::checkSafety(const Ur3RobotState& s, const char* what) const {
     const auto safety = static_cast<UrSafetyMode>(s.safetyMode);
     if (safety == UrSafetyMode::ProtectiveStop)
-        throw ArmError(tr("protective stop during %1: find the cause, then unlock it on the pendant (or with an explicit unlock)")
-                           .arg(what).toStdString());
+        throw DeviceFault(SafetyStopCause::ProtectiveStop,
+                          tr("protective stop during %1: find the cause, then unlock it on the pendant (or with an explicit unlock)")
+                              .arg(what).toStdString());
     if (safety == UrSafetyMode::RobotEmergencyStop || safety == UrSafetyMode::SystemEmergencyStop)
-        throw ArmError(tr("emergency stop during %1: release the emergency stop button, then power on again").arg(what).toStdString());
+        throw DeviceFault(SafetyStopCause::EmergencyStop,
+                          tr("emergency stop during %1: release the emergency stop button, then power on again").arg(what).toStdString());
     if (safety != UrSafetyMode::Normal && safety != UrSafetyMode::Reduced)
         throw ArmError(tr("the robot is in safety mode %1 during %2").arg(safetyName(s.safetyMode), what).toStdString());
     if (s.robotMode != static_cast<std::int32_t>(UrRobotMode::Running))
@@ -365,7 +405,8 @@ Ur3RobotState Ur3Arm::nextState(std::uint64_t& seq, const char* what) {
         std::lock_guard<std::mutex> lock(_mutex);
         fault = _fault.value_or(QString());
     }
-    throw ArmError(tr("%1 ended: %2; the robot's watchdog stops the arm").arg(what, fault).toStdString());
+    throw DeviceFault(SafetyStopCause::RobotConnectionLost,
+                      tr("%1 ended: %2; the robot's watchdog stops the arm").arg(what, fault).toStdString());
 }
 
 template <class Predicate>
@@ -465,6 +506,7 @@ MoveReport Ur3Arm::moveToStartPose(const PoseOffset& offset, const MotionSpeed& 
         for (;;) {
             const Ur3RobotState s = nextState(seq, what);
             checkSafety(s, what);
+            freshSample(what);
             const auto reg = [&](int r) { return s.outputInt[static_cast<std::size_t>(r)]; };
             if (!started_s && reg(_settings.startedOutputRegister) == sequence) started_s = s.timestamp_s;
             if (_stopRequested) {
@@ -492,6 +534,8 @@ MoveReport Ur3Arm::moveRelative(const RelativeMove& delta, const MotionSpeed& sp
     requireReady(what);
     if (!(speed.speed_mm_s > 0.0) || !(speed.accel_mm_s2 > 0.0) || !(speed.angularSpeed_deg_s > 0.0))
         throw ArmError("relative move: speeds and acceleration must be > 0");
+    if (!_sensor && (stop.force_N > 0.0 || stop.torque_Nm > 0.0))
+        throw ArmError("relative move: a force or torque stop needs a sensor, and this arm has none");
     _stopRequested = false;
     const TaskPose from = tcpPose();
     const TaskPose target = SafetyEnvelope::relativeTarget(from, delta);
@@ -573,6 +617,7 @@ MoveReport Ur3Arm::moveRelative(const RelativeMove& delta, const MotionSpeed& sp
         for (;;) {
             const Ur3RobotState s = nextState(seq, what);
             checkSafety(s, what);
+            const std::optional<SensorSample> sample = freshSample(what); // every RTDE cycle
             const auto reg = [&](int r) { return s.outputInt[static_cast<std::size_t>(r)]; };
             const bool running = reg(_settings.startedOutputRegister) == sequence &&
                                  reg(_settings.statusOutputRegister) == static_cast<int>(UrStreamingStatus::Running);
@@ -604,12 +649,7 @@ MoveReport Ur3Arm::moveRelative(const RelativeMove& delta, const MotionSpeed& sp
                 double progress = 0.0;
                 if (d_mm.norm() > 1e-6) progress = (now.position_mm - from.position_mm).dot(d_mm) / d_mm.squaredNorm();
                 else progress = Eigen::AngleAxisd(now.rotation * from.rotation.transpose()).angle() / turn.angle();
-                std::optional<SensorSample> sample;
-                {
-                    std::lock_guard<std::mutex> lock(_sensorMutex);
-                    sample = _sensorSample;
-                }
-                const auto& f = sample ? sample->wrench : std::array<double, 6>{};
+                const auto& f = sample ? sample->wrench : std::array<double, 6>{}; // no sensor: no stop asked
                 const double force_N = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
                 const double torque_Nm = std::sqrt(f[3] * f[3] + f[4] * f[4] + f[5] * f[5]);
                 if (_stopRequested) ending = MoveEnd::Stopped;
@@ -636,6 +676,19 @@ void Ur3Arm::hold(double seconds_) {
 
 void Ur3Arm::stop() {
     _stopRequested = true;
+    // A streamed move gets its "finish" (the program's stopl) now, from this thread, rather than
+    // at the motion loop's next RTDE cycle: a stop from a fault detector saves up to one cycle.
+    bool streaming = false;
+    {
+        std::lock_guard<std::mutex> lock(_mutex);
+        if (_stream.active) {
+            streaming = true;
+            ++_stream.heartbeat;
+            _stream.command = kUrStreamingCommandFinish;
+            _stream.twist = {};
+        }
+    }
+    if (streaming) pushInputs();
     _changed.notify_all();
 }
 

@@ -6,6 +6,7 @@
 #include "cell/DashboardProtocol.h"
 #include "cell/ForceSensor.h"
 #include "cell/RobotArm.h"
+#include "cell/SafetyStopCause.h"
 #include "ur3/Ur3CellGeometry.h"
 #include "ur3/Ur3ConnectionSettings.h"
 #include "ur3/Ur3RobotState.h"
@@ -43,7 +44,7 @@ struct Ur3Status {
 };
 
 /// Construct with the settings, the cell geometry and the sensor the StopCondition reads (may be
-/// nullptr: force/torque conditions then never trigger), then connectToRobot(). The sockets live on
+/// nullptr: a move with a force or torque stop is then refused), then connectToRobot(). The sockets live on
 /// the arm's own I/O thread; the blocking calls (motions, hold, connect, dashboard) run on the
 /// caller's thread (one worker, never the I/O thread) and wait on a condition variable. stop() may
 /// be called from any thread. A lost connection, a stalled RTDE stream, a protective or emergency
@@ -77,6 +78,9 @@ public:
     void unlockProtectiveStop();
     /// Sends one dashboard command and returns its reply line. Throws ArmError on no reply.
     QString dashboard(snapid::cell::DashboardCommand command);
+    /// Called on the I/O thread for a fault seen between motions too: a lost or stalled connection,
+    /// a protective or emergency stop in the robot's state stream (SafeRobotArm::reportFault).
+    void setFaultHandler(snapid::cell::FaultHandler handler);
 
     // RobotArm
     snapid::cell::MoveReport moveToStartPose(const snapid::cell::PoseOffset& offset,
@@ -117,12 +121,13 @@ private:
     std::int32_t nextProgramSequence();
     std::string withSequenceMarkers(const std::string& program, std::int32_t sequence) const;
     double controllerCycle_s() const;
-    void onSensorSample(const snapid::cell::SensorSample& sample);
+    std::optional<snapid::cell::SensorSample> freshSample(const char* what) const;
+    void notifyFault(snapid::cell::SafetyStopCause cause, const QString& message);
+    void watchSafetyMode(std::int32_t previous, std::int32_t now);
 
     Ur3ConnectionSettings _settings;
     Ur3CellGeometry _geometry;
     snapid::cell::ForceSensor* _sensor;
-    snapid::cell::ForceSensor::Subscription _subscription = 0;
 
     QThread _io;
     RtdeClient* _rtde = nullptr;
@@ -145,8 +150,8 @@ private:
     std::atomic<bool> _stopRequested{false};
     std::int32_t _programSequence = 0;
 
-    mutable std::mutex _sensorMutex;
-    std::optional<snapid::cell::SensorSample> _sensorSample;
+    mutable std::mutex _handlerMutex;
+    snapid::cell::FaultHandler _faultHandler;
 };
 
 } // namespace snapid::ur3

@@ -17,6 +17,9 @@ struct Ur3ConnectionSettings {
     double rtdeFrequency_Hz = 0.0;
     /// The streaming program stops the arm when SnapID's heartbeat is older than this.
     double watchdog_s = 0.100;
+    /// A motion ends with stopl when the newest sensor sample is older than this (checked every
+    /// RTDE cycle); the force stop never reads an older sample. The cell's watchdogTimeout_ms.
+    double sensorTimeout_s = 0.100;
     double connectTimeout_s = 3.0;      ///< TCP connect + handshake of each interface
     double replyTimeout_s = 2.0;        ///< dashboard replies and RTDE setup replies
     double stateTimeout_s = 0.250;      ///< no RTDE state for this long = stalled stream

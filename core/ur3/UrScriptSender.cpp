@@ -57,6 +57,7 @@ bool UrScriptSender::sendProgram(const QString& programText) {
     QByteArray bytes = programText.toUtf8();
     if (!bytes.endsWith('\n')) bytes += '\n';
     _socket.write(bytes);
+    _socket.flush(); // to the OS now: a stop program must leave even if the process ends next
     return true;
 }
 

@@ -14,8 +14,11 @@
 
 #include <Eigen/Geometry>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 #include <numbers>
 #include <memory>
 #include <optional>
@@ -62,12 +65,13 @@ TaskPose at(double x, double y, double zFromStart) {
 // connection) or ends Stopped without being asked (a protective stop).
 class FaultyArm final : public RobotArm {
 public:
-    enum class Fault { Throw, StopByItself };
+    enum class Fault { Throw, StopByItself, ProtectiveStop };
     FaultyArm(RobotArm& arm, int failAt, Fault fault) : _arm(arm), _failAt(failAt), _fault(fault) {}
     MoveReport moveToStartPose(const PoseOffset& o, const MotionSpeed& s) override { return _arm.moveToStartPose(o, s); }
     MoveReport moveRelative(const RelativeMove& d, const MotionSpeed& s, const StopCondition& c = {}) override {
         if (++_calls == _failAt) {
             if (_fault == Fault::Throw) throw ArmError("ur3: connection to 127.0.0.1:30002 lost");
+            if (_fault == Fault::ProtectiveStop) throw DeviceFault(SafetyStopCause::ProtectiveStop, "protective stop during the streamed move");
             return {MoveEnd::Stopped, 0.0};
         }
         return _arm.moveRelative(d, s, c);
@@ -99,6 +103,50 @@ public:
 private:
     ForceSensor& _s;
 };
+
+// A sensor that goes quiet (no more samples, the last one stays, the clock runs on) or reads
+// saturated from a moment on, while the world keeps moving: what a stalled stream or an overload
+// looks like to the safe arm.
+class FailingSensor final : public ForceSensor {
+public:
+    explicit FailingSensor(ForceSensor& s) : _s(s) {}
+    void zero() override { _s.zero(); }
+    Subscription subscribe(SampleCallback c) override {
+        return _s.subscribe([this, c](const SensorSample& sample) {
+            if (quiet) return;
+            SensorSample out = sample;
+            out.saturated = saturated.load();
+            c(out);
+        });
+    }
+    void unsubscribe(Subscription id) override { _s.unsubscribe(id); }
+    double now_s() const override { return _s.now_s(); }
+    SensorSample lastSample() const override {
+        std::lock_guard<std::mutex> lock(_frozenMutex);
+        return quiet ? _frozen : _s.lastSample();
+    }
+    std::string name() const override { return "FT300 test double"; }
+    /// Goes quiet now; returns the time of the last sample the arm will see.
+    double goQuiet() {
+        std::lock_guard<std::mutex> lock(_frozenMutex);
+        _frozen = _s.lastSample();
+        quiet = true;
+        return _frozen.t_s;
+    }
+    std::atomic<bool> quiet{false};
+    std::atomic<bool> saturated{false};
+
+private:
+    ForceSensor& _s;
+    mutable std::mutex _frozenMutex;
+    SensorSample _frozen;
+};
+
+VirtualCellOptions realTime() {
+    VirtualCellOptions o;
+    o.pacing = Pacing::RealTime; // the world unlocks between chunks: other threads see it move
+    return o;
+}
 
 CampaignPlan smallPlan() {
     CampaignSettings s;
@@ -213,6 +261,25 @@ private slots:
         QCOMPARE(safetyLimitsTable(virt).size(), size_t(18));
         QCOMPARE(safetyLimitsTable(virt)[10].key, std::string("abortForce_N"));
         QCOMPARE(safetyLimitsTable(virt)[10].value, 200.0);
+    }
+
+    void everyLimitIsDescribedOnceWithARangeItsDefaultsKeep() {
+        QCOMPARE(safetyLimitSpecs().size(), size_t(18));
+        for (const SafetyLimits& limits : {SafetyLimits{}, virtualCellSafetyLimits()}) {
+            checkSafetyLimits(limits); // the defaults are plausible
+            for (const SafetyLimitSpec& spec : safetyLimitSpecs())
+                QVERIFY2(safetyLimitProblem(spec, safetyLimitValue(limits, spec)).empty(), spec.key);
+        }
+        QCOMPARE(safetyLimitsTable(SafetyLimits{})[10].range, std::string("(0, 300) N"));
+        QCOMPARE(safetyLimitsTable(SafetyLimits{})[17].range, std::string("[20, 1000] ms"));
+        SafetyLimits l;
+        l.abortTorque_Nm = 30.0; // the FT300's full range: a saturated reading, never an abort
+        try {
+            checkSafetyLimits(l);
+            QFAIL("an abort at the sensor's range was accepted");
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(std::string(e.what()).substr(0, 38), std::string("abortTorque_Nm: must be in (0, 30) N m"));
+        }
     }
 
     void aRefusedMoveDoesNotMoveAndDoesNotLatch() {
@@ -345,7 +412,10 @@ private slots:
             arm.moveRelative(down(-1.0), linear(5.0));
             QFAIL("the stalled stream was not detected");
         } catch (const SafetyStop& e) {
-            QVERIFY2(std::string(e.what()).find("watchdogTimeout_ms: the last sensor sample is 250 ms old") != std::string::npos, e.what());
+            const std::string what = e.what(); // 250 ms minus the age of the last sample (< 10 ms)
+            QVERIFY2(what.find("watchdogTimeout_ms: the force sensor: the newest sample is 24") != std::string::npos ||
+                         what.find("the newest sample is 250.0 ms") != std::string::npos, e.what());
+            QVERIFY2(what.find("ms old, the limit is 100 ms (before a relative move)") != std::string::npos, e.what());
         }
         QVERIFY(arm.tcpPose().position_mm.isApprox(before));
         QCOMPARE(arm.safetyStop()->cause, SafetyStopCause::SensorStalled);
@@ -353,6 +423,115 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(SafetyStop, arm.moveRelative(down(-1.0), linear(5.0)));
         arm.acknowledge();
         arm.moveRelative(down(-1.0), linear(5.0));
+    }
+
+    void theWatchdogStopsAMotionWhoseSensorGoesQuiet() {
+        auto cell = std::make_unique<VirtualCell>(PartDescription::fourHookBox(), VirtualCellSettings{}, realTime());
+        FailingSensor sensor(cell->sensor());
+        SafeRobotArm arm(cell->arm(), sensor, SafetyEnvelope(virtualCellSafetyLimits(), start()));
+        arm.moveToStartPose(offset(0.0, 0.0), linear(20.0, 200.0));
+        const double z0 = arm.tcpPose().position_mm.z();
+        std::atomic<double> lastSample_s{0.0};
+        std::thread fault([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(300));
+            lastSample_s = sensor.goQuiet();
+        });
+        std::string what;
+        try {
+            arm.moveRelative(down(-10.0), linear(5.0, 200.0)); // 2 s up, no force stop: only the watchdog ends it
+            QFAIL("the quiet sensor did not stop the move");
+        } catch (const SafetyStop& e) {
+            what = e.what();
+        }
+        fault.join();
+        QVERIFY2(what.find("watchdogTimeout_ms: FT300 test double: the newest sample is") != std::string::npos, what.c_str());
+        QVERIFY2(what.find("backed off") == std::string::npos, what.c_str()); // a blind sensor: no further motion
+        QCOMPARE(arm.safetyStop()->cause, SafetyStopCause::SensorStalled);
+        // At rest 100 ms after the last sample plus the watchdog's tick and the deceleration
+        // (5 mm/s at 200 mm/s^2: 25 ms); the rest of the margin is a loaded machine's scheduling.
+        const double stopped_s = cell->sensor().now_s() - lastSample_s.load();
+        QVERIFY2(stopped_s > 0.1 && stopped_s < 0.1 + 0.025 + 0.06, qPrintable(QString::number(stopped_s)));
+        QVERIFY(z0 - arm.tcpPose().position_mm.z() < 3.0); // far from the 10 mm the move asked for
+    }
+
+    void aSaturatedSensorStopsAndBacksOff() {
+        auto cell = std::make_unique<VirtualCell>(PartDescription::fourHookBox(), VirtualCellSettings{}, realTime());
+        FailingSensor sensor(cell->sensor());
+        SafeRobotArm arm(cell->arm(), sensor, SafetyEnvelope(virtualCellSafetyLimits(), start()));
+        arm.moveToStartPose(offset(0.0, 0.0), linear(20.0, 200.0));
+        std::thread fault([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            sensor.saturated = true;
+        });
+        QVERIFY_THROWS_EXCEPTION(SafetyStop, arm.moveRelative(down(-5.0), linear(5.0, 200.0)));
+        fault.join();
+        QCOMPARE(arm.safetyStop()->cause, SafetyStopCause::SensorSaturated);
+        QVERIFY2(arm.safetyStop()->reason.find("FT300 test double: a channel reads its full range") != std::string::npos,
+                 arm.safetyStop()->reason.c_str());
+        QVERIFY2(arm.safetyStop()->reason.find("backed off 2.0 mm") != std::string::npos, arm.safetyStop()->reason.c_str());
+    }
+
+    void aFaultReportedDuringAMotionEndsItWithThatCause() {
+        auto cell = std::make_unique<VirtualCell>(PartDescription::fourHookBox(), VirtualCellSettings{}, realTime());
+        SafeRobotArm& arm = cell->safeArm();
+        arm.moveToStartPose(offset(0.0, 0.0), linear(20.0, 200.0));
+        std::thread driver([&] { // a sensor driver's I/O thread
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            arm.reportFault(SafetyStopCause::SensorDropped, "FT300 via URCap at 127.0.0.1:63351: connection closed by the robot");
+        });
+        try {
+            arm.moveRelative(down(-10.0), linear(5.0, 200.0));
+            QFAIL("the reported fault did not end the move");
+        } catch (const SafetyStop& e) {
+            QVERIFY2(std::string(e.what()).find("safety stop: FT300 via URCap at 127.0.0.1:63351: connection closed") == 0, e.what());
+        }
+        driver.join();
+        QCOMPARE(arm.safetyStop()->cause, SafetyStopCause::SensorDropped);
+        QVERIFY_THROWS_EXCEPTION(SafetyStop, arm.hold(0.05));
+    }
+
+    void aDeviceFaultLatchesWithItsCause() {
+        auto cell = std::make_unique<VirtualCell>();
+        FaultyArm faulty(cell->arm(), 1, FaultyArm::Fault::ProtectiveStop);
+        SafeRobotArm arm(faulty, cell->sensor(), SafetyEnvelope(virtualCellSafetyLimits(), start()));
+        arm.moveToStartPose(offset(0.0, 0.0), linear(20.0, 200.0));
+        QVERIFY_THROWS_EXCEPTION(SafetyStop, arm.moveRelative(down(-1.0), linear(5.0)));
+        QCOMPARE(arm.safetyStop()->cause, SafetyStopCause::ProtectiveStop);
+        QCOMPARE(safetyStopCauseKey(arm.safetyStop()->cause), std::string_view("protective-stop"));
+    }
+
+    void aStopBetweenTwoMovesIsNotLost() {
+        auto cell = std::make_unique<VirtualCell>();
+        SafeRobotArm& arm = cell->safeArm();
+        arm.moveToStartPose(offset(0.0, 0.0), linear(20.0, 200.0));
+        const Eigen::Vector3d before = arm.tcpPose().position_mm;
+        arm.stop(); // after the runner's cancel check, before its next move
+        QCOMPARE(arm.moveRelative(down(-5.0), linear(5.0)).end, MoveEnd::Stopped);
+        QVERIFY(arm.tcpPose().position_mm.isApprox(before)); // that move did not run
+        QVERIFY(!arm.needsUser());                           // a user's stop: not latched
+        QCOMPARE(arm.moveRelative(down(-1.0), linear(5.0)).end, MoveEnd::Completed); // consumed once
+        arm.stop();
+        arm.clearPendingStop(); // a new run on the user's command
+        QCOMPARE(arm.moveRelative(down(-1.0), linear(5.0)).end, MoveEnd::Completed);
+    }
+
+    void theBackOffNeverLeavesTheWorkspace() {
+        VirtualCellOptions options;
+        options.safety = virtualCellSafetyLimits();
+        options.safety.abortForce_N = 40.0;
+        options.safety.backOff_mm = 30.0; // from a few mm deep, 30 mm up is above workspaceAbove_mm (20 mm)
+        auto cell = std::make_unique<VirtualCell>(PartDescription::fourHookBox(), VirtualCellSettings{}, options);
+        SafeRobotArm& arm = cell->safeArm();
+        cell->resetPart(3);
+        arm.moveToStartPose(offset(2.0, 0.0), linear(20.0, 200.0));
+        arm.hold(0.2);
+        cell->sensor().zero();
+        StopCondition procedure;
+        procedure.force_N = 150.0;
+        QVERIFY_THROWS_EXCEPTION(SafetyStop, arm.moveRelative(down(9.5), linear(3.0), procedure));
+        const std::string reason = arm.safetyStop()->reason;
+        QVERIFY2(reason.find("no back-off: safety envelope: workspaceAbove_mm") != std::string::npos, reason.c_str());
+        QVERIFY(arm.tcpPose().position_mm.z() > start().position_mm.z()); // still below the start pose: not moved up
     }
 
     void recoveryStepsAndRetriesAboveTheirBoundsAreRefused() {

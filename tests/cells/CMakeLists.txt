@@ -10,3 +10,11 @@ target_link_libraries(tst_emulated_cell PRIVATE Qt6::Test Qt6::Network)
 target_compile_definitions(tst_emulated_cell PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
 add_dependencies(tst_emulated_cell snapid)
 add_test(NAME tst_emulated_cell COMMAND tst_emulated_cell)
+
+# End to end: every fault the emulators inject stops the CLI with its cause, on time.
+add_executable(tst_emulated_faults tst_emulated_faults.cpp)
+target_link_libraries(tst_emulated_faults PRIVATE Qt6::Test Qt6::Network)
+target_compile_definitions(tst_emulated_faults PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
+add_dependencies(tst_emulated_faults snapid)
+add_test(NAME tst_emulated_faults COMMAND tst_emulated_faults)
+set_tests_properties(tst_emulated_faults PROPERTIES TIMEOUT 1500)

@@ -111,7 +111,23 @@ private slots:
         QTest::newRow("virtual robot") << QString::fromStdString(kHead + R"("kind": "virtual", "robot": {}})")
                                        << "cell.json: field robot: a virtual cell has no robot connection (kind \"ur3\"?)";
         QTest::newRow("limit off") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"abortForce_N": 0}})")
-                                   << "cell.json: field safety.abortForce_N: must be > 0 (a limit cannot be switched off)";
+                                   << "cell.json: field safety.abortForce_N: must be in (0, 300) N (below the FT300's range";
+        // Each limit's range is tied to the hardware: an abort the sensor can never read, a
+        // watchdog of hours, a workspace of metres, a speed the UR3 cannot reach are refused.
+        QTest::newRow("abort above the FT300") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"abortForce_N": 400}})")
+                                               << "cell.json: field safety.abortForce_N: must be in (0, 300) N (below the FT300's range, 300 N: a saturated reading cannot reach it), got 400";
+        QTest::newRow("torque abort above the FT300") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"abortTorque_Nm": 30}})")
+                                                      << "cell.json: field safety.abortTorque_Nm: must be in (0, 30) N m";
+        QTest::newRow("watchdog of hours") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"watchdogTimeout_ms": 3600000}})")
+                                           << "cell.json: field safety.watchdogTimeout_ms: must be in [20, 1000] ms";
+        QTest::newRow("watchdog below two frames") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"watchdogTimeout_ms": 10}})")
+                                                   << "cell.json: field safety.watchdogTimeout_ms: must be in [20, 1000] ms";
+        QTest::newRow("workspace of metres") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"workspaceX_mm": 2000}})")
+                                             << "cell.json: field safety.workspaceX_mm: must be in (0, 100] mm (a box well inside the UR3's 500 mm reach), got 2000";
+        QTest::newRow("speed above the UR3's") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"maxSpeed_mm_s": 1500}})")
+                                               << "cell.json: field safety.maxSpeed_mm_s: must be in (0, 1000] mm/s (the UR3's tool speed, 1 m/s)";
+        QTest::newRow("retries") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"maxRetries": 500}})")
+                                 << "cell.json: field safety.maxRetries: must be in [0, 20]";
         QTest::newRow("procedure typo") << QString::fromStdString(kHead + R"("kind": "virtual", "procedure": {"probeSped_mm_s": 1}})")
                                         << "cell.json: field procedure.probeSped_mm_s: is not a known field (misspelt?)";
         QTest::newRow("vector") << QString::fromStdString(kHead + R"("kind": "virtual", "geometry": {"toolOffset_mm": [0, 0]}})")

@@ -2,6 +2,10 @@
 // cell::Ft300EmulatedSensor; this class adds the terminal, the clock, the source and the faults.
 #include "emulators/ft300/Ft300PtyEmulator.h"
 
+#include "emulators/FaultClock.h"
+
+#include <QDebug>
+
 #include <QSocketNotifier>
 
 #include <cerrno>
@@ -150,6 +154,7 @@ void Ft300PtyEmulator::_streamingChanged() {
 void Ft300PtyEmulator::_applyTimedFaults(double streamTime_s) {
     const Ft300EmulatorFaults& faults = _settings.faults;
     if (faults.dropAfter_s > 0.0 && streamTime_s >= faults.dropAfter_s) {
+        qWarning().noquote() << "injected fault: FT300 serial line hung up" << monotonicStamp();
         hangUp();
         return;
     }
@@ -157,6 +162,8 @@ void Ft300PtyEmulator::_applyTimedFaults(double streamTime_s) {
         const bool stalled =
             streamTime_s >= faults.stallAfter_s &&
             (faults.stallFor_s <= 0.0 || streamTime_s < faults.stallAfter_s + faults.stallFor_s);
+        if (stalled && !_sensor.encoder().isStalled())
+            qWarning().noquote() << "injected fault: FT300 serial stream stalled" << monotonicStamp();
         _sensor.encoder().setStalled(stalled);
     }
 }

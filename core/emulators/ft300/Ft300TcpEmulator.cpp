@@ -2,6 +2,10 @@
 // tuple with MSG_DONTWAIT; we write into the socket's buffer at the frame rate.
 #include "emulators/ft300/Ft300TcpEmulator.h"
 
+#include "emulators/FaultClock.h"
+
+#include <QDebug>
+
 #include <QTcpServer>
 #include <QTcpSocket>
 
@@ -148,6 +152,7 @@ void Ft300TcpEmulator::_tick() {
             Client& client = *it++;
             const double age_s = t_s - client.connected_s;
             if (faults.dropAfter_s > 0.0 && age_s >= faults.dropAfter_s) {
+                qWarning().noquote() << "injected fault: FT300 URCap stream dropped" << monotonicStamp();
                 QTcpSocket* socket = client.socket;
                 socket->disconnect(this);
                 socket->abort();
@@ -159,6 +164,10 @@ void Ft300TcpEmulator::_tick() {
             const bool timedStall =
                 faults.stallAfter_s > 0.0 && age_s >= faults.stallAfter_s &&
                 (faults.stallFor_s <= 0.0 || age_s < faults.stallAfter_s + faults.stallFor_s);
+            if (timedStall && !client.stallLogged) {
+                client.stallLogged = true;
+                qWarning().noquote() << "injected fault: FT300 URCap stream stalled" << monotonicStamp();
+            }
             if (_manualStall || timedStall)
                 continue;
             const std::uint64_t index = client.tuples + 1;

@@ -82,6 +82,7 @@ private:
         QTcpSocket* socket = nullptr;
         double connected_s = 0.0;
         std::uint64_t tuples = 0;
+        bool stallLogged = false;
     };
 
     void _accept();

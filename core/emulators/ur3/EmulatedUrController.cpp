@@ -140,6 +140,16 @@ void EmulatedUrController::onCycle(double t_s) {
             triggerProtectiveStop(QStringLiteral("injected fault, %1 s into the streamed motion")
                                       .arg(_faults.protectiveStopAfterStreaming_s));
         }
+        if (_faults.emergencyStopAfterStreaming_s > 0.0 && !_emergencyStopFired && _interpreter.streamingSince_s() &&
+            t_s - *_interpreter.streamingSince_s() >= _faults.emergencyStopAfterStreaming_s) {
+            _emergencyStopFired = true;
+            _interpreter.abort(QStringLiteral("emergency stop"));
+            _safetyMode = UrSafetyMode::RobotEmergencyStop;
+            const QString m = QStringLiteral("Emergency stop: injected fault, %1 s into the streamed motion")
+                                  .arg(_faults.emergencyStopAfterStreaming_s);
+            qCWarning(lcUrController).noquote() << m;
+            emit textMessage(static_cast<int>(RtdeMessageLevel::Error), m, QStringLiteral("Safety"));
+        }
         const double fz = std::abs(_world.inspect([](const VirtualCellWorld& w) { return w.trueWrench()[2]; }));
         if (_faults.protectiveStopAboveFz_N > 0.0 && !_forceStopFired && fz > _faults.protectiveStopAboveFz_N) {
             _forceStopFired = true;

@@ -87,6 +87,7 @@ private:
     std::string _lastProgramText;
     bool _streamingStopFired = false;
     bool _forceStopFired = false;
+    bool _emergencyStopFired = false;
 
     mutable std::mutex _snapshotMutex;
     UrControllerSnapshot _snapshot;

@@ -15,6 +15,8 @@ struct Ur3FaultInjection {
     double protectiveStopAfterStreaming_s = 0.0;
     /// Protective stop when |Fz| at the sensor (noise-free) exceeds this while a program runs.
     double protectiveStopAboveFz_N = 0.0;
+    /// Emergency stop (the robot's e-stop button) this long after the first speedl.
+    double emergencyStopAfterStreaming_s = 0.0;
     /// RTDE data packages stop (the socket stays open) this long after a client started streaming.
     double stallRtdeAfter_s = 0.0;
 };

@@ -1,5 +1,9 @@
 #include "emulators/ur3/UrScriptInterpreter.h"
 
+#include "emulators/FaultClock.h"
+
+#include <QDebug>
+
 #include "cell/Ur3Kinematics.h"
 #include "emulators/ur3/EmulatedWorld.h"
 #include "emulators/ur3/UrRegisterBank.h"
@@ -337,6 +341,7 @@ UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e
     }
     if (f == "stopl") {
         number(0, "a", std::nullopt);
+        qInfo().noquote() << "stopl" << monotonicStamp();
         stopWorldMotion();
         _wait = Wait::MotionDone;
         return {};
