@@ -28,6 +28,12 @@ public:
     virtual double now_s() const = 0;
     /// The last sample received.
     virtual SensorSample lastSample() const = 0;
+    /// How old the last sample is now (s), read consistently: the sample first, then the clock
+    /// (a sensor whose clock can restart, as the virtual cell's at a new part, reads both at once).
+    virtual double sampleAge_s() const {
+        const double t = lastSample().t_s;
+        return now_s() - t;
+    }
     /// Names the device in a safety stop, e.g. "FT300 via URCap at 10.0.0.2:63351".
     virtual std::string name() const { return "the force sensor"; }
 };

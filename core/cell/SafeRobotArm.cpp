@@ -109,7 +109,7 @@ void SafeRobotArm::throwIfLatched() const {
 // The newest sample's age against the watchdog; a sensor that never delivered is stale too.
 std::optional<std::string> SafeRobotArm::staleSensor(const char* when) const {
     const double limit_ms = _envelope.limits().watchdogTimeout_ms;
-    const double age_ms = (_sensor.now_s() - _sensor.lastSample().t_s) * 1000.0;
+    const double age_ms = _sensor.sampleAge_s() * 1000.0;
     if (!(age_ms > limit_ms)) return std::nullopt;
     return "watchdogTimeout_ms: " + _sensor.name() + ": the newest sample is " + number(age_ms) +
            " ms old, the limit is " + number(limit_ms, "%.0f") + " ms (" + when + " " + _motion.load() + ")";

@@ -237,6 +237,11 @@ double VirtualForceSensor::now_s() const {
     return _cell._world.time_s();
 }
 
+double VirtualForceSensor::sampleAge_s() const {
+    std::lock_guard<std::recursive_mutex> lock(_cell._mutex); // one world: its clock restarts at resetPart
+    return _cell._world.time_s() - _cell._world.lastSample().t_s;
+}
+
 SensorSample VirtualForceSensor::lastSample() const {
     std::lock_guard<std::recursive_mutex> lock(_cell._mutex);
     return _cell._world.lastSample();

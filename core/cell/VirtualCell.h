@@ -57,6 +57,7 @@ public:
     void unsubscribe(Subscription subscription) override;
     double now_s() const override;
     SensorSample lastSample() const override;
+    double sampleAge_s() const override;
     std::string name() const override { return "virtual FT300"; }
 
 private:
