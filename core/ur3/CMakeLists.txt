@@ -8,6 +8,7 @@ add_library(snapid_ur3 STATIC
   DashboardClient.cpp
   UrScriptSender.cpp
   Ur3Arm.cpp
+  Ur3ArmFaults.cpp
 )
 set_target_properties(snapid_ur3 PROPERTIES AUTOMOC ON)
 target_include_directories(snapid_ur3 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -27,15 +27,6 @@ constexpr double kAtRest_m_s = 1e-4;
 
 Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
 
-QString modeName(std::int32_t robotMode) {
-    if (const auto m = urRobotModeFromValue(robotMode)) return QString::fromUtf8(std::string(urRobotModeName(*m)).c_str());
-    return QString::number(robotMode);
-}
-QString safetyName(std::int32_t safetyMode) {
-    if (const auto m = urSafetyModeFromValue(safetyMode)) return QString::fromUtf8(std::string(urSafetyModeName(*m)).c_str());
-    return QString::number(safetyMode);
-}
-
 } // namespace
 
 Ur3Arm::Ur3Arm(const Ur3ConnectionSettings& settings, const Ur3CellGeometry& geometry, ForceSensor* sensor, QObject* parent)
@@ -130,47 +121,6 @@ Ur3Arm::~Ur3Arm() {
         Qt::BlockingQueuedConnection);
     _io.quit();
     _io.wait();
-}
-
-void Ur3Arm::setFaultHandler(FaultHandler handler) {
-    std::lock_guard<std::mutex> lock(_handlerMutex);
-    _faultHandler = std::move(handler);
-}
-
-void Ur3Arm::notifyFault(SafetyStopCause cause, const QString& message) {
-    std::lock_guard<std::mutex> lock(_handlerMutex);
-    if (_faultHandler) _faultHandler(cause, message.toStdString());
-}
-
-// A protective or emergency stop between motions latches as well as one during a motion.
-void Ur3Arm::watchSafetyMode(std::int32_t previous, std::int32_t now) {
-    if (previous == now) return;
-    const auto mode = static_cast<UrSafetyMode>(now);
-    if (mode == UrSafetyMode::ProtectiveStop)
-        notifyFault(SafetyStopCause::ProtectiveStop, tr("the UR3 at %1 reports a protective stop").arg(_settings.host));
-    else if (mode == UrSafetyMode::RobotEmergencyStop || mode == UrSafetyMode::SystemEmergencyStop)
-        notifyFault(SafetyStopCause::EmergencyStop, tr("the UR3 at %1 reports an emergency stop").arg(_settings.host));
-}
-
-// The sample the force stop may read: none, or one older than sensorTimeout_s, ends the motion
-// (the caller's catch sends stopl) rather than reading as zero force.
-std::optional<SensorSample> Ur3Arm::freshSample(const char* what) const {
-    if (!_sensor) return std::nullopt;
-    // The sensor's own newest sample (thread-safe): the same one SafeRobotArm's watchdog judges.
-    const SensorSample newest = _sensor->lastSample();
-    const std::optional<SensorSample> sample = newest.t_s > 0.0 ? std::optional(newest) : std::nullopt;
-    const double age_s = sample ? _sensor->now_s() - sample->t_s : 0.0;
-    if (!sample)
-        throw DeviceFault(SafetyStopCause::SensorStalled,
-                          tr("%1: no sample yet, %2 stopped (stopl)").arg(QString::fromStdString(_sensor->name()), what).toStdString());
-    if (age_s > _settings.sensorTimeout_s)
-        throw DeviceFault(SafetyStopCause::SensorStalled,
-                          tr("watchdogTimeout_ms: %1: the newest sample is %2 ms old when the stop command (stopl) goes out, the limit is %3 ms")
-                              .arg(QString::fromStdString(_sensor->name()))
-                              .arg(age_s * 1000.0, 0, 'f', 1)
-                              .arg(std::lround(_settings.sensorTimeout_s * 1000.0))
-                              .toStdString());
-    return sample;
 }
 
 void Ur3Arm::setFault(const QString& message) {
@@ -360,22 +310,6 @@ void Ur3Arm::requireConnected(const char* what) const {
     if (_fault) throw ArmError(tr("cannot start %1: %2 (reconnect first)").arg(what, *_fault).toStdString());
     if (!(_rtdeReady && _dashboardReady && _secondaryReady))
         throw ArmError(tr("cannot start %1: the robot is not connected").arg(what).toStdString());
-}
-
-void Ur3Arm::checkSafety(const Ur3RobotState& s, const char* what) const {
-    const auto safety = static_cast<UrSafetyMode>(s.safetyMode);
-    if (safety == UrSafetyMode::ProtectiveStop)
-        throw DeviceFault(SafetyStopCause::ProtectiveStop,
-                          tr("protective stop during %1: find the cause, then unlock it on the pendant (or with an explicit unlock)")
-                              .arg(what).toStdString());
-    if (safety == UrSafetyMode::RobotEmergencyStop || safety == UrSafetyMode::SystemEmergencyStop)
-        throw DeviceFault(SafetyStopCause::EmergencyStop,
-                          tr("emergency stop during %1: release the emergency stop button, then power on again").arg(what).toStdString());
-    if (safety != UrSafetyMode::Normal && safety != UrSafetyMode::Reduced)
-        throw ArmError(tr("the robot is in safety mode %1 during %2").arg(safetyName(s.safetyMode), what).toStdString());
-    if (s.robotMode != static_cast<std::int32_t>(UrRobotMode::Running))
-        throw ArmError(tr("the robot is not ready for %1: robot mode %2 (power it on and release the brakes)")
-                           .arg(what, modeName(s.robotMode)).toStdString());
 }
 
 void Ur3Arm::requireReady(const char* what) const {
