@@ -300,6 +300,7 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
     if (!hasArm() || _connecting) return false;
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
+    safeArm().clearPendingStop(); // a Stop of an earlier run must not end this one's first move
     _stopping = false;
     dropPendingStop(safeArm());
     {
@@ -334,6 +335,7 @@ bool CellSession::runJob(const QString& name, CellJob job, bool movesArm) {
     if (!hasArm() || _connecting || !job) return false;
     if (!_busy.compare_exchange_strong(expected, true)) return false;
     _cancel = false;
+    safeArm().clearPendingStop(); // a Stop of an earlier run must not end this one's first move
     _stopping = false;
     dropPendingStop(safeArm());
     emit busyChanged(true);

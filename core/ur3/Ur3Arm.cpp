@@ -27,15 +27,6 @@ constexpr double kAtRest_m_s = 1e-4;
 
 Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
 
-QString modeName(std::int32_t robotMode) {
-    if (const auto m = urRobotModeFromValue(robotMode)) return QString::fromUtf8(std::string(urRobotModeName(*m)).c_str());
-    return QString::number(robotMode);
-}
-QString safetyName(std::int32_t safetyMode) {
-    if (const auto m = urSafetyModeFromValue(safetyMode)) return QString::fromUtf8(std::string(urSafetyModeName(*m)).c_str());
-    return QString::number(safetyMode);
-}
-
 } // namespace
 
 Ur3Arm::Ur3Arm(const Ur3ConnectionSettings& settings, const Ur3CellGeometry& geometry, ForceSensor* sensor, QObject* parent)
@@ -70,12 +61,15 @@ Ur3Arm::Ur3Arm(const Ur3ConnectionSettings& settings, const Ur3CellGeometry& geo
     });
     connect(_rtde, &RtdeClient::dataReceived, _rtde, [this](const std::vector<RtdeValue>& values) {
         const Ur3RobotState s = decodeUr3RobotState(_rtde->outputRecipe(), values);
+        std::int32_t previous = 0;
         {
             std::lock_guard<std::mutex> lock(_mutex);
+            previous = _stateSeq > 0 ? _state.safetyMode : s.safetyMode;
             _state = s;
             ++_stateSeq;
         }
         _changed.notify_all();
+        watchSafetyMode(previous, s.safetyMode);
     });
     connect(_rtde, &RtdeClient::errorOccurred, _rtde, [this](const QString& m) { setFault(m); });
     connect(_rtde, &RtdeClient::textMessageReceived, _rtde, [this](const QString& m, const QString& source, int) {
@@ -111,11 +105,9 @@ Ur3Arm::Ur3Arm(const Ur3ConnectionSettings& settings, const Ur3CellGeometry& geo
     connect(_sender, &UrScriptSender::errorOccurred, _sender, [this](const QString& m) { setFault(m); });
     _io.start();
 
-    if (_sensor) _subscription = _sensor->subscribe([this](const SensorSample& s) { onSensorSample(s); });
 }
 
 Ur3Arm::~Ur3Arm() {
-    if (_sensor) _sensor->unsubscribe(_subscription);
     QMetaObject::invokeMethod(
         _rtde,
         [this] {
@@ -131,11 +123,6 @@ Ur3Arm::~Ur3Arm() {
     _io.wait();
 }
 
-void Ur3Arm::onSensorSample(const SensorSample& sample) {
-    std::lock_guard<std::mutex> lock(_sensorMutex);
-    _sensorSample = sample;
-}
-
 void Ur3Arm::setFault(const QString& message) {
     bool first = false;
     {
@@ -149,6 +136,7 @@ void Ur3Arm::setFault(const QString& message) {
     _changed.notify_all();
     if (first) {
         qCWarning(lcUr3Arm).noquote() << message;
+        notifyFault(SafetyStopCause::RobotConnectionLost, message);
         emit errorOccurred(message);
         emit connectionChanged(false);
     }
@@ -324,20 +312,6 @@ void Ur3Arm::requireConnected(const char* what) const {
         throw ArmError(tr("cannot start %1: the robot is not connected").arg(what).toStdString());
 }
 
-void Ur3Arm::checkSafety(const Ur3RobotState& s, const char* what) const {
-    const auto safety = static_cast<UrSafetyMode>(s.safetyMode);
-    if (safety == UrSafetyMode::ProtectiveStop)
-        throw ArmError(tr("protective stop during %1: find the cause, then unlock it on the pendant (or with an explicit unlock)")
-                           .arg(what).toStdString());
-    if (safety == UrSafetyMode::RobotEmergencyStop || safety == UrSafetyMode::SystemEmergencyStop)
-        throw ArmError(tr("emergency stop during %1: release the emergency stop button, then power on again").arg(what).toStdString());
-    if (safety != UrSafetyMode::Normal && safety != UrSafetyMode::Reduced)
-        throw ArmError(tr("the robot is in safety mode %1 during %2").arg(safetyName(s.safetyMode), what).toStdString());
-    if (s.robotMode != static_cast<std::int32_t>(UrRobotMode::Running))
-        throw ArmError(tr("the robot is not ready for %1: robot mode %2 (power it on and release the brakes)")
-                           .arg(what, modeName(s.robotMode)).toStdString());
-}
-
 void Ur3Arm::requireReady(const char* what) const {
     requireConnected(what);
     checkSafety(robotState(), what);
@@ -365,7 +339,8 @@ Ur3RobotState Ur3Arm::nextState(std::uint64_t& seq, const char* what) {
         std::lock_guard<std::mutex> lock(_mutex);
         fault = _fault.value_or(QString());
     }
-    throw ArmError(tr("%1 ended: %2; the robot's watchdog stops the arm").arg(what, fault).toStdString());
+    throw DeviceFault(SafetyStopCause::RobotConnectionLost,
+                      tr("%1 ended: %2; the robot's watchdog stops the arm").arg(what, fault).toStdString());
 }
 
 template <class Predicate>
@@ -465,6 +440,7 @@ MoveReport Ur3Arm::moveToStartPose(const PoseOffset& offset, const MotionSpeed& 
         for (;;) {
             const Ur3RobotState s = nextState(seq, what);
             checkSafety(s, what);
+            freshSample(what);
             const auto reg = [&](int r) { return s.outputInt[static_cast<std::size_t>(r)]; };
             if (!started_s && reg(_settings.startedOutputRegister) == sequence) started_s = s.timestamp_s;
             if (_stopRequested) {
@@ -492,6 +468,8 @@ MoveReport Ur3Arm::moveRelative(const RelativeMove& delta, const MotionSpeed& sp
     requireReady(what);
     if (!(speed.speed_mm_s > 0.0) || !(speed.accel_mm_s2 > 0.0) || !(speed.angularSpeed_deg_s > 0.0))
         throw ArmError("relative move: speeds and acceleration must be > 0");
+    if (!_sensor && (stop.force_N > 0.0 || stop.torque_Nm > 0.0))
+        throw ArmError("relative move: a force or torque stop needs a sensor, and this arm has none");
     _stopRequested = false;
     const TaskPose from = tcpPose();
     const TaskPose target = SafetyEnvelope::relativeTarget(from, delta);
@@ -573,6 +551,7 @@ MoveReport Ur3Arm::moveRelative(const RelativeMove& delta, const MotionSpeed& sp
         for (;;) {
             const Ur3RobotState s = nextState(seq, what);
             checkSafety(s, what);
+            const std::optional<SensorSample> sample = freshSample(what); // every RTDE cycle
             const auto reg = [&](int r) { return s.outputInt[static_cast<std::size_t>(r)]; };
             const bool running = reg(_settings.startedOutputRegister) == sequence &&
                                  reg(_settings.statusOutputRegister) == static_cast<int>(UrStreamingStatus::Running);
@@ -604,12 +583,7 @@ MoveReport Ur3Arm::moveRelative(const RelativeMove& delta, const MotionSpeed& sp
                 double progress = 0.0;
                 if (d_mm.norm() > 1e-6) progress = (now.position_mm - from.position_mm).dot(d_mm) / d_mm.squaredNorm();
                 else progress = Eigen::AngleAxisd(now.rotation * from.rotation.transpose()).angle() / turn.angle();
-                std::optional<SensorSample> sample;
-                {
-                    std::lock_guard<std::mutex> lock(_sensorMutex);
-                    sample = _sensorSample;
-                }
-                const auto& f = sample ? sample->wrench : std::array<double, 6>{};
+                const auto& f = sample ? sample->wrench : std::array<double, 6>{}; // no sensor: no stop asked
                 const double force_N = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
                 const double torque_Nm = std::sqrt(f[3] * f[3] + f[4] * f[4] + f[5] * f[5]);
                 if (_stopRequested) ending = MoveEnd::Stopped;
@@ -636,6 +610,19 @@ void Ur3Arm::hold(double seconds_) {
 
 void Ur3Arm::stop() {
     _stopRequested = true;
+    // A streamed move gets its "finish" (the program's stopl) now, from this thread, rather than
+    // at the motion loop's next RTDE cycle: a stop from a fault detector saves up to one cycle.
+    bool streaming = false;
+    {
+        std::lock_guard<std::mutex> lock(_mutex);
+        if (_stream.active) {
+            streaming = true;
+            ++_stream.heartbeat;
+            _stream.command = kUrStreamingCommandFinish;
+            _stream.twist = {};
+        }
+    }
+    if (streaming) pushInputs();
     _changed.notify_all();
 }
 
