@@ -18,13 +18,6 @@ constexpr int kSamplesPerCapture = 3;
 // A UR3's status copy older than this (no samples: the sensor stream stopped) is read again.
 constexpr qint64 kStatusMaxAge_ms = 500;
 
-// A safe arm that keeps a stop() which came between two motions for the next motion: a job the
-// user starts must not inherit the previous job's (SafeRobotArm::clearPendingStop, where it exists).
-template <class Arm>
-void dropPendingStop(Arm& arm) {
-    if constexpr (requires { arm.clearPendingStop(); }) arm.clearPendingStop();
-}
-
 snapid::cell::VirtualCellOptions pacedOptions() {
     snapid::cell::VirtualCellOptions options;
     options.pacing = snapid::cell::Pacing::RealTime; // a person watches: motions take real time
@@ -302,7 +295,6 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
     _cancel = false;
     safeArm().clearPendingStop(); // a Stop of an earlier run must not end this one's first move
     _stopping = false;
-    dropPendingStop(safeArm());
     {
         std::lock_guard<std::mutex> lock(_mutex);
         _latest.offset = offset;
@@ -337,7 +329,6 @@ bool CellSession::runJob(const QString& name, CellJob job, bool movesArm) {
     _cancel = false;
     safeArm().clearPendingStop(); // a Stop of an earlier run must not end this one's first move
     _stopping = false;
-    dropPendingStop(safeArm());
     emit busyChanged(true);
     if (movesArm) emit motionStarted(name);
     QMetaObject::invokeMethod(_worker, [this, name, job = std::move(job)] {
