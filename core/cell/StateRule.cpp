@@ -25,4 +25,8 @@ std::optional<int> labelState(const snapid::Offset& offset, bool success, const 
     return snapid::stateFromSigns(sx, st);
 }
 
+int offsetDirectionState(const snapid::Offset& offset, const StateDeadZone& deadZone) {
+    return snapid::stateFromSigns(signOutside(offset.dx_mm, deadZone.dx_mm), signOutside(offset.dtheta_z_deg, deadZone.dtheta_z_deg));
+}
+
 } // namespace snapid::cell

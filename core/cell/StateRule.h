@@ -24,4 +24,8 @@ struct StateDeadZone {
 /// - failure at exactly zero offset -> nothing (the failure has no direction to label).
 std::optional<int> labelState(const snapid::Offset& offset, bool success, const StateDeadZone& deadZone = {});
 
+/// The state whose direction the offset has: stateFromSigns of the signs outside the dead zone
+/// (both inside: the success state). Unlike labelState, no fallback to the plain signs.
+int offsetDirectionState(const snapid::Offset& offset, const StateDeadZone& deadZone = {});
+
 } // namespace snapid::cell
