@@ -1959,30 +1959,6 @@ Snap-fit assembly error identification and recovery.</source>
         <translation>まだ判定がありません</translation>
     </message>
     <message>
-        <source>No project: open or create one first.</source>
-        <translation>プロジェクトがありません：先に開くか作成してください。</translation>
-    </message>
-    <message>
-        <source>No model: train and deploy one (Model ▸ Retrain &amp; Deploy) first.</source>
-        <translation>モデルがありません：先に学習してデプロイしてください（モデル ▸ 再学習してデプロイ）。</translation>
-    </message>
-    <message>
-        <source>The cell is connecting.</source>
-        <translation>セルに接続中です。</translation>
-    </message>
-    <message>
-        <source>The cell is not connected.</source>
-        <translation>セルが接続されていません。</translation>
-    </message>
-    <message>
-        <source>The cell is busy.</source>
-        <translation>セルは使用中です。</translation>
-    </message>
-    <message>
-        <source>The safety stop needs the user&apos;s acknowledgement.</source>
-        <translation>安全停止の解除にはユーザーの確認が必要です。</translation>
-    </message>
-    <message>
         <source>On the virtual cell: the commanded start-pose offset.</source>
         <translation>仮想セルの場合：指令した開始姿勢のオフセット。</translation>
     </message>
@@ -2019,14 +1995,6 @@ Snap-fit assembly error identification and recovery.</source>
         <translation>状態 %1 の計画：「シミュレーション」で仮想セル上で試し、「実行」でセル上で実行します。</translation>
     </message>
     <message>
-        <source>Simulating the plan on the virtual cell …</source>
-        <translation>仮想セル上で計画をシミュレーション中…</translation>
-    </message>
-    <message>
-        <source>Simulating the plan on a virtual cell …</source>
-        <translation>仮想セルで計画をシミュレーション中…</translation>
-    </message>
-    <message>
         <source>Execute the recovery plan</source>
         <translation>回復動作計画を実行</translation>
     </message>
@@ -2051,56 +2019,12 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
         <translation>実行をキャンセルしました：何も動いていません。</translation>
     </message>
     <message>
-        <source>Executing the plan on %1 … (Esc stops)</source>
-        <translation>%1 で計画を実行中…（Esc で停止）</translation>
-    </message>
-    <message>
-        <source>stopped by the user</source>
-        <translation>ユーザーによる停止</translation>
-    </message>
-    <message>
-        <source>Simulation stopped: the arm halted.</source>
-        <translation>シミュレーションを停止しました：アームは停止しています。</translation>
-    </message>
-    <message>
-        <source>Execution stopped: the arm halted.</source>
-        <translation>実行を停止しました：アームは停止しています。</translation>
-    </message>
-    <message>
-        <source>Simulation: the plan would seat the part on the virtual cell.</source>
-        <translation>シミュレーション：この計画で仮想セル上の部品は嵌合します。</translation>
-    </message>
-    <message>
-        <source>Simulation: the plan would NOT seat the part on the virtual cell.</source>
-        <translation>シミュレーション：この計画では仮想セル上の部品は嵌合しません。</translation>
-    </message>
-    <message>
-        <source>Simulation: seated — the plan recovers the part on the virtual cell.</source>
-        <translation>シミュレーション：嵌合 — この計画で仮想セル上の部品は回復します。</translation>
-    </message>
-    <message>
-        <source>Simulation: not seated — the plan does not recover the part here.</source>
-        <translation>シミュレーション：未嵌合 — この計画ではここで部品は回復しません。</translation>
-    </message>
-    <message>
-        <source>Executed: seated.</source>
-        <translation>実行結果：嵌合。</translation>
-    </message>
-    <message>
-        <source>Executed: not seated.</source>
-        <translation>実行結果：未嵌合。</translation>
-    </message>
-    <message>
         <source>Run %1 stopped: the arm halted.</source>
         <translation>実行 %1 を停止しました：アームは停止しています。</translation>
     </message>
     <message>
         <source>Run %1 failed: %2</source>
         <translation>実行 %1 に失敗しました：%2</translation>
-    </message>
-    <message>
-        <source>Added to dataset &apos;%1&apos; as trial %2.</source>
-        <translation>データセット「%1」に試行 %2 として追加しました。</translation>
     </message>
     <message>
         <source>  state %1</source>
@@ -2139,36 +2063,8 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
         <translation>拒否しました（何も動いていません）：アームは実行 %3 を識別した位置から %1 mm、%2° 離れています（許容 %4 mm、%5°）。計画は作成された位置から始まりません。新しい挿入を実行してください。</translation>
     </message>
     <message>
-        <source>Run One Trial</source>
-        <translation>試行を 1 回実行</translation>
-    </message>
-    <message>
-        <source>a new insertion</source>
-        <translation>新しい挿入</translation>
-    </message>
-    <message>
         <source>interrupted</source>
         <translation>中断</translation>
-    </message>
-    <message>
-        <source>the cell was opened again</source>
-        <translation>セルが開き直されました</translation>
-    </message>
-    <message>
-        <source>the arm moved (%1)</source>
-        <translation>アームが動きました（%1）</translation>
-    </message>
-    <message>
-        <source>No plan: run an insertion first.</source>
-        <translation>計画がありません。まず挿入を実行してください。</translation>
-    </message>
-    <message>
-        <source>Run %1&apos;s plan has been carried out (%2).</source>
-        <translation>実行 %1 の計画は実施済みです（%2）。</translation>
-    </message>
-    <message>
-        <source>Run %1&apos;s plan was discarded: %2 after the decision, so the plan would not start where it was made. Run a new insertion.</source>
-        <translation>実行 %1 の計画は破棄されました：判定の後に %2。計画は作成された位置から始まりません。新しい挿入を実行してください。</translation>
     </message>
     <message>
         <source>Stopped: the arm halted. %1</source>
@@ -2181,6 +2077,113 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
     <message>
         <source>the Studio ended during this run; its log has no outcome</source>
         <translation>この実行中に Studio が終了しました。ログに結果はありません</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::run::RunSession</name>
+    <message>
+        <source>Run One Trial</source>
+        <translation>試行を 1 回実行</translation>
+    </message>
+    <message>
+        <source>a new insertion</source>
+        <translation>新しい挿入</translation>
+    </message>
+    <message>
+        <source>the cell was opened again</source>
+        <translation>セルが開き直されました</translation>
+    </message>
+    <message>
+        <source>the arm moved (%1)</source>
+        <translation>アームが動きました（%1）</translation>
+    </message>
+    <message>
+        <source>No project: open or create one first.</source>
+        <translation>プロジェクトがありません：先に開くか作成してください。</translation>
+    </message>
+    <message>
+        <source>No model: train and deploy one (Model ▸ Retrain &amp; Deploy) first.</source>
+        <translation>モデルがありません：先に学習してデプロイしてください（モデル ▸ 再学習してデプロイ）。</translation>
+    </message>
+    <message>
+        <source>The cell is connecting.</source>
+        <translation>セルに接続中です。</translation>
+    </message>
+    <message>
+        <source>The cell is not connected.</source>
+        <translation>セルが接続されていません。</translation>
+    </message>
+    <message>
+        <source>The cell is busy.</source>
+        <translation>セルは使用中です。</translation>
+    </message>
+    <message>
+        <source>The safety stop needs the user&apos;s acknowledgement.</source>
+        <translation>安全停止の解除にはユーザーの確認が必要です。</translation>
+    </message>
+    <message>
+        <source>No plan: run an insertion first.</source>
+        <translation>計画がありません。まず挿入を実行してください。</translation>
+    </message>
+    <message>
+        <source>Run %1&apos;s plan has been carried out (%2).</source>
+        <translation>実行 %1 の計画は実施済みです（%2）。</translation>
+    </message>
+    <message>
+        <source>stopped by the user</source>
+        <translation>ユーザーによる停止</translation>
+    </message>
+    <message>
+        <source>Run %1&apos;s plan was discarded: %2 after the decision, so the plan would not start where it was made. Run a new insertion.</source>
+        <translation>実行 %1 の計画は破棄されました：判定の後に %2。計画は作成された位置から始まりません。新しい挿入を実行してください。</translation>
+    </message>
+    <message>
+        <source>Simulating the plan on the virtual cell …</source>
+        <translation>仮想セル上で計画をシミュレーション中…</translation>
+    </message>
+    <message>
+        <source>Executing the plan on %1 … (Esc stops)</source>
+        <translation>%1 で計画を実行中…（Esc で停止）</translation>
+    </message>
+    <message>
+        <source>Simulating the plan on a virtual cell …</source>
+        <translation>仮想セルで計画をシミュレーション中…</translation>
+    </message>
+    <message>
+        <source>Simulation stopped: the arm halted.</source>
+        <translation>シミュレーションを停止しました：アームは停止しています。</translation>
+    </message>
+    <message>
+        <source>Execution stopped: the arm halted.</source>
+        <translation>実行を停止しました：アームは停止しています。</translation>
+    </message>
+    <message>
+        <source>Simulation: the plan would seat the part on the virtual cell.</source>
+        <translation>シミュレーション：この計画で仮想セル上の部品は嵌合します。</translation>
+    </message>
+    <message>
+        <source>Simulation: the plan would NOT seat the part on the virtual cell.</source>
+        <translation>シミュレーション：この計画では仮想セル上の部品は嵌合しません。</translation>
+    </message>
+    <message>
+        <source>Simulation: seated — the plan recovers the part on the virtual cell.</source>
+        <translation>シミュレーション：嵌合 — この計画で仮想セル上の部品は回復します。</translation>
+    </message>
+    <message>
+        <source>Simulation: not seated — the plan does not recover the part here.</source>
+        <translation>シミュレーション：未嵌合 — この計画ではここで部品は回復しません。</translation>
+    </message>
+    <message>
+        <source>Executed: seated.</source>
+        <translation>実行結果：嵌合。</translation>
+    </message>
+    <message>
+        <source>Executed: not seated.</source>
+        <translation>実行結果：未嵌合。</translation>
+    </message>
+    <message>
+        <source>Added to dataset &apos;%1&apos; as trial %2.</source>
+        <translation>データセット「%1」に試行 %2 として追加しました。</translation>
     </message>
 </context>
 </TS>

@@ -26,6 +26,8 @@ add_library(snapid_studio_lib STATIC
   MessageLogDock.cpp
   Screenshot.cpp
   MainWindow.cpp
+  MainWindowContext.cpp
+  workflows/WorkflowContext.h
   workflows/Workflows.cpp
 )
 # The workflows: each folder under workflows/ lists its sources in its sources.cmake

@@ -7,3 +7,8 @@ snapid_gui_test(tst_studio_run)
 add_executable(tst_studio_emulated_run tst_studio_emulated_run.cpp)
 target_link_libraries(tst_studio_emulated_run PRIVATE snapid_studio_test_base snapid_cell_emulator)
 snapid_gui_test(tst_studio_emulated_run)
+
+# The run session without widgets (QCoreApplication): identify, plan, simulate, discard, log, add.
+add_executable(tst_studio_run_session tst_studio_run_session.cpp)
+target_link_libraries(tst_studio_run_session PRIVATE snapid_studio_lib Qt6::Test)
+add_test(NAME tst_studio_run_session COMMAND tst_studio_run_session)

@@ -1,6 +1,7 @@
 #include "workflows/Workflows.h"
 
 #include "MainWindow.h"
+#include "MainWindowContext.h"
 #include "workflows/camera/CameraWorkflow.h"
 #include "workflows/collection/CollectionWorkflow.h"
 #include "workflows/retrain/RetrainWorkflow.h"
@@ -13,7 +14,9 @@ void installWorkflows(MainWindow& window) {
     installCameraWorkflow(window);
     installRetrainWorkflow(window);
     installCollectionWorkflow(window);
-    installRunWorkflow(window);
+    // The workflows' narrow view of the window (the run workflow so far; the others still take it).
+    auto* context = new MainWindowContext(window);
+    installRunWorkflow(window, *context);
 }
 
 } // namespace snapid::studio

@@ -1,6 +1,7 @@
 #include "workflows/run/RunWorkflow.h"
 
 #include "MainWindow.h"
+#include "MainWindowContext.h"
 #include "workflows/run/RunPanel.h"
 
 #include <QAction>
@@ -9,11 +10,11 @@
 
 namespace snapid::studio {
 
-void installRunWorkflow(MainWindow& window) {
+void installRunWorkflow(MainWindow& window, MainWindowContext& context) {
     auto* dock = new QDockWidget(&window);
     dock->setObjectName(QStringLiteral("runPanel"));
     dock->setWindowTitle(QObject::tr("Run"));
-    auto* panel = new run::RunPanel(window, dock);
+    auto* panel = new run::RunPanel(context, context, dock);
     dock->setWidget(panel);
     window.addWorkflowDock(dock, Qt::RightDockWidgetArea);
     dock->hide(); // shown on demand; a saved layout may show it

@@ -4,8 +4,10 @@
 namespace snapid::studio {
 
 class MainWindow;
+class MainWindowContext;
 
-/// Adds the "runPanel" dock and the "runInsertionAction" (Cell menu, Ctrl+Shift+I) to `window`.
-void installRunWorkflow(MainWindow& window);
+/// Adds the "runPanel" dock and the "runInsertionAction" (Cell menu, Ctrl+Shift+I) to `window`;
+/// the panel works on `context` only.
+void installRunWorkflow(MainWindow& window, MainWindowContext& context);
 
 } // namespace snapid::studio

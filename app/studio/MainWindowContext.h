@@ -1,0 +1,36 @@
+// The main window as the workflows' context: its documents, cell session and selection, and the
+// view actions on its docks (found by objectName; each does nothing while its view is not built).
+// The only place a workflow's request reaches a view's widget.
+#pragma once
+
+#include "workflows/WorkflowContext.h"
+
+namespace snapid::studio {
+
+class MainWindow;
+
+class MainWindowContext : public WorkflowContext, public WorkflowViews {
+    Q_OBJECT
+public:
+    /// A child of `window`, following its projectChanged().
+    explicit MainWindowContext(MainWindow& window);
+
+    snapid::project::Project* project() override;
+    const snapid::Model* model() const override;
+    CellSession& cellSession() override;
+    snapid::widgets::TrialSelection& selection() override;
+    bool reloadDataset() override;
+
+    void liveTrialStarted() override;
+    void showDecision(const snapid::Decision& decision, const snapid::IdentifySettings& settings) override;
+    void showCurrentTrial(const snapid::Trial& trial) override;
+    void clearDecision() override;
+    void showToolPath(const std::vector<snapid::cell::TaskPose>& path) override;
+    void showReplayPose(const std::array<double, 6>& jointAngles, const snapid::cell::TaskPose& tcp) override;
+    void endReplay() override;
+
+private:
+    MainWindow& _window;
+};
+
+} // namespace snapid::studio

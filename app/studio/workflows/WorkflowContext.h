@@ -1,0 +1,67 @@
+// What a workflow needs of the Studio, without the main window: the open project and model, the
+// cell session, the shared selection, and the few view actions the workflows drive. The window
+// implements it (MainWindowContext); a test may implement the documents part with real objects.
+#pragma once
+
+#include "project/Project.h"
+
+#include "cell/TaskFrame.h"
+#include "method/Dataset.h"
+#include "method/Model.h"
+#include "method/Identifier.h"
+
+#include <QObject>
+
+#include <array>
+#include <vector>
+
+namespace snapid::widgets {
+class TrialSelection;
+}
+
+namespace snapid::studio {
+
+class CellSession;
+
+/// The documents and the cell a workflow works on.
+class WorkflowContext : public QObject {
+    Q_OBJECT
+public:
+    using QObject::QObject;
+
+    /// The open project, or nullptr. A workflow that changes it saves it through the project.
+    virtual snapid::project::Project* project() = 0;
+    /// The project's active model as deployed, or nullptr.
+    virtual const snapid::Model* model() const = 0;
+    virtual CellSession& cellSession() = 0;
+    virtual snapid::widgets::TrialSelection& selection() = 0;
+    /// Reads the active dataset again after the workflow wrote to it.
+    virtual bool reloadDataset() = 0;
+
+signals:
+    /// Another project was opened (or the project closed).
+    void projectChanged();
+};
+
+/// What the workflows show in the other views (each call does nothing while that view is not built).
+class WorkflowViews {
+public:
+    virtual ~WorkflowViews() = default;
+
+    /// A live trial starts on the cell: every view resets its live display.
+    virtual void liveTrialStarted() = 0;
+    /// The tree editor shows a decision's paths; clearDecision() removes them.
+    virtual void showDecision(const snapid::Decision& decision, const snapid::IdentifySettings& settings) = 0;
+    /// The score scatter marks a trial that is not in the dataset (a run's insertion).
+    virtual void showCurrentTrial(const snapid::Trial& trial) = 0;
+    /// Both of the above removed.
+    virtual void clearDecision() = 0;
+    /// The 3-D viewer draws a tool path in the task frame (empty: none).
+    virtual void showToolPath(const std::vector<snapid::cell::TaskPose>& path) = 0;
+    /// The 3-D viewer shows the arm and part at a pose that is not the cell's (a replay);
+    /// endReplay() gives the view back to the cell.
+    virtual void showReplayPose(const std::array<double, 6>& jointAngles, const snapid::cell::TaskPose& tcp) = 0;
+    virtual void endReplay() = 0;
+};
+
+} // namespace snapid::studio
