@@ -31,6 +31,10 @@ struct TrainingSettings {
     uint64_t seed = 1;                            ///< folds and Platt's sigmoid
     SvmSettings svm;
     int keptCandidates = 24;                      ///< ranked candidate splits stored per node
+    /// Self-calibration (method.md, "Self-calibrating training"): choose SVM C/gamma, the
+    /// number of fPCA scores and the identification thresholds/policy by cross-validation
+    /// inside the training set. false (`--no-search`) keeps the fixed settings above exactly.
+    bool search = true;
 };
 
 std::string_view fpcaMethodKey(FpcaMethod m);   ///< "bspline" | "discrete"
