@@ -4,6 +4,7 @@ add_executable(snapid
   CommandLine.cpp
   Options.cpp
   TextReport.cpp
+  SearchReport.cpp
   TrainCommand.cpp
   IdentifyCommand.cpp
   EvaluateCommand.cpp

@@ -1,6 +1,7 @@
 // snapid inspect: what a model file holds, or its trees as Graphviz DOT.
 #include "CommandLine.h"
 #include "Commands.h"
+#include "SearchReport.h"
 #include "TextReport.h"
 
 #include "method/ModelFormat.h"
@@ -52,6 +53,8 @@ int inspectCommand(int argc, char** argv) {
         std::cout << "\n";
         printTree(std::cout, pm);
     }
+    if (s.search) std::cout << "\n";
+    printSearch(std::cout, model);
     return kExitOk;
 }
 

@@ -18,7 +18,9 @@ std::vector<OptionSpec> trainingOptions() {
         {"folds", "K", "folds of the k-fold selection (default 5)"},
         {"C", "c", "SVM cost C (default 1)"},
         {"gamma", "g", "RBF gamma on standardised scores (default 0.5)"},
-        {"grid-search", "", "choose C and gamma by a grid search inside the training folds (slow)"},
+        {"grid-search", "", "with --no-search: choose C and gamma per classifier by libsvm's grid search (slow)"},
+        {"no-search", "", "train with the fixed settings above (no self-calibration): today's models exactly"},
+        {"search-scope", "node|tree", "the search chooses p, C and gamma per node or once per tree (default tree)"},
         {"basis-size", "K", "B-spline basis functions (default 20)"},
         {"roughness", "L", "B-spline roughness penalty lambda (default 1e-4)"},
         {"seed", "S", "seed of the folds and Platt's sigmoid, 0..2^64-1 (default 1)"},
@@ -62,6 +64,12 @@ TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan) {
     s.fpca.roughnessPenalty = cl.number("roughness", s.fpca.roughnessPenalty);
     if (s.fpca.roughnessPenalty < 0) throw UsageError("option --roughness: must not be negative");
     s.seed = cl.unsignedInteger("seed", s.seed);
+    s.search = !cl.has("no-search");
+    if (auto v = cl.optionalValue("search-scope")) {
+        auto m = searchScopeFromKey(*v);
+        if (!m) throw UsageError("option --search-scope: '" + *v + "' is not node or tree");
+        s.searchScope = *m;
+    }
     return s;
 }
 

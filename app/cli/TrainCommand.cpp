@@ -1,6 +1,7 @@
 // snapid train: Algorithm 1 on a dataset folder, the model written atomically.
 #include "Commands.h"
 #include "Options.h"
+#include "SearchReport.h"
 #include "TextReport.h"
 
 #include "method/Dataset.h"
@@ -51,10 +52,12 @@ int trainCommand(int argc, char** argv) {
                               {"trials", model.metadata.trialCount},
                               {"seconds", seconds},
                               {"training_seconds", model.metadata.trainingSeconds},
-                              {"phases", treeSummaryJson(model)}};
+                              {"phases", treeSummaryJson(model)},
+                              {"search", searchSummaryJson(model)}};
         std::cout << out.dump(2) << "\n";
     } else {
         for (const auto& pm : model.phases) printTree(std::cout, pm);
+        printSearch(std::cout, model);
         char line[160];
         std::snprintf(line, sizeof line, "trained on %d trials in %.2f s (training %.2f s); wrote %s\n",
                       model.metadata.trialCount, seconds, model.metadata.trainingSeconds,

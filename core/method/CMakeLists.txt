@@ -22,8 +22,11 @@ add_library(snapid_core STATIC
   AllocatorTuning.cpp
   SplitAccuracy.cpp
   KernelSvmSolver.cpp
+  NodeFolds.cpp
+  NodeSearch.cpp
   TreeBuilder.cpp
   Trainer.cpp
+  HeldOutEstimate.cpp
   Identifier.cpp
   RecoveryPlanner.cpp
   Evaluation.cpp

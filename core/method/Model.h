@@ -15,6 +15,17 @@ namespace snapid {
 
 constexpr int kModelSchemaVersion = 1;
 
+/// What the self-calibrating search chose for a phase's tree, and its nested held-out estimate
+/// (method.md, "Self-calibrating training"). The per-node choices live in the nodes themselves
+/// (their fPCA's p, their SVM's C and gamma).
+struct PhaseSearch {
+    SearchScope scope = SearchScope::Node;
+    std::optional<ClassifierSetting> treeSetting; ///< scope tree: the tree's one p, C, gamma
+    std::vector<double> foldSuccess;  ///< per outer fold: share of held-out trials identified right
+    double success = 0.0;             ///< mean of foldSuccess
+    double spread = 0.0;              ///< standard deviation of foldSuccess (n - 1)
+};
+
 /// The tree of one phase and how its features are extracted.
 struct PhaseModel {
     Phase phase = Phase::Assembly;
@@ -24,6 +35,9 @@ struct PhaseModel {
     /// internal node holds its own.
     std::array<std::optional<FpcaFit>, 6> globalFpca;
     Tree tree;
+    // Own block of the self-calibrating search (ident-search); empty in --no-search models.
+    std::optional<PhaseSearch> search;
+    std::vector<std::string> trainingWarnings; ///< small-data fallbacks taken (TreeBuilder::warnings)
 
     /// The fPCA that a node uses for its component.
     const FpcaFit& fpcaOf(const TreeNode& node) const;

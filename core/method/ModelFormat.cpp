@@ -125,6 +125,29 @@ json nodeJson(const TreeNode& node) {
     return j;
 }
 
+// ---- Self-calibrating training (ident-search): optional keys, absent in --no-search models, so
+// those stay byte-identical to the files written before the search existed.
+
+json classifierSettingJson(const ClassifierSetting& c) {
+    return {{"components", c.components}, {"C", c.C}, {"gamma", c.gamma}};
+}
+
+void addSearchJson(const PhaseModel& pm, json& j) {
+    if (pm.search) {
+        json s = {{"scope", std::string(searchScopeKey(pm.search->scope))},
+                  {"tree_setting", pm.search->treeSetting ? classifierSettingJson(*pm.search->treeSetting)
+                                                          : json(nullptr)},
+                  {"held_out",
+                   {{"fold_success", pm.search->foldSuccess},
+                    {"success", pm.search->success},
+                    {"spread", pm.search->spread}}}};
+        j["search"] = std::move(s);
+    }
+    if (!pm.trainingWarnings.empty()) j["training_warnings"] = pm.trainingWarnings;
+}
+
+// ---- end of the search's block
+
 json phaseJson(const PhaseModel& pm) {
     json global = nullptr;
     if (std::any_of(pm.globalFpca.begin(), pm.globalFpca.end(),
@@ -134,11 +157,13 @@ json phaseJson(const PhaseModel& pm) {
     }
     json nodes = json::array();
     for (const auto& node : pm.tree.nodes) nodes.push_back(nodeJson(node));
-    return {{"phase", std::string(phaseKey(pm.phase))},
-            {"t_span_s", pm.tSpanSeconds},
-            {"rate_hz", pm.rateHz},
-            {"global_fpca", std::move(global)},
-            {"tree", {{"nodes", std::move(nodes)}}}};
+    json j = {{"phase", std::string(phaseKey(pm.phase))},
+              {"t_span_s", pm.tSpanSeconds},
+              {"rate_hz", pm.rateHz},
+              {"global_fpca", std::move(global)},
+              {"tree", {{"nodes", std::move(nodes)}}}};
+    addSearchJson(pm, j);
+    return j;
 }
 
 json metadataJson(const ModelMetadata& m) {
@@ -623,6 +648,35 @@ void checkTreeLinks(const std::vector<Field>& fields, const std::vector<TreeNode
     }
 }
 
+// The search's optional phase keys (see addSearchJson).
+void readSearch(const Field& f, PhaseModel& pm) {
+    if (f.has("search")) {
+        const Field s = f.member("search");
+        PhaseSearch search;
+        const Field scope = s.member("scope");
+        const auto sc = searchScopeFromKey(scope.string());
+        if (!sc) scope.fail("unknown search scope \"" + scope.string() + "\" (expected node or tree)");
+        search.scope = *sc;
+        const Field tree = s.member("tree_setting");
+        if (!tree.isNull())
+            search.treeSetting = ClassifierSetting{tree.member("components").integerAtLeast(1),
+                                                   tree.member("C").numberAbove(0.0),
+                                                   tree.member("gamma").numberAbove(0.0)};
+        const Field heldOut = s.member("held_out");
+        const Field folds = heldOut.member("fold_success");
+        const size_t n = folds.arraySize();
+        for (size_t i = 0; i < n; ++i) search.foldSuccess.push_back(folds.element(i).fraction());
+        search.success = heldOut.member("success").fraction();
+        search.spread = heldOut.member("spread").numberAtLeast(0.0);
+        pm.search = std::move(search);
+    }
+    if (f.has("training_warnings")) {
+        const Field w = f.member("training_warnings");
+        const size_t n = w.arraySize();
+        for (size_t i = 0; i < n; ++i) pm.trainingWarnings.push_back(w.element(i).string());
+    }
+}
+
 PhaseModel readPhase(const Field& f) {
     f.requireObject();
     PhaseModel pm;
@@ -662,7 +716,32 @@ PhaseModel readPhase(const Field& f) {
         pm.tree.nodes.push_back(readNode(fields.back(), i, pm, grid));
     }
     checkTreeLinks(fields, pm.tree.nodes);
+    readSearch(f, pm);
     return pm;
+}
+
+// "search": false or {"scope", "components", "candidates", "estimate_folds"}; a model file
+// without the key was trained with fixed settings (before the search, or with --no-search).
+void readSearchSettings(const Field& f, TrainingSettings& s) {
+    s.search = false;
+    if (!f.has("search")) return;
+    const Field search = f.member("search");
+    if (search.value().is_boolean()) {
+        if (search.boolean()) search.fail("expected false or an object");
+        return;
+    }
+    s.search = true;
+    const Field scope = search.member("scope");
+    const auto sc = searchScopeFromKey(scope.string());
+    if (!sc) scope.fail("unknown search scope \"" + scope.string() + "\" (expected node or tree)");
+    s.searchScope = *sc;
+    const Field components = search.member("components");
+    const size_t n = components.arraySize();
+    if (n == 0) components.fail("expected at least one value");
+    s.searchComponents.clear();
+    for (size_t i = 0; i < n; ++i) s.searchComponents.push_back(components.element(i).integerAtLeast(1));
+    s.searchCandidates = search.member("candidates").integerAtLeast(1);
+    s.estimateFolds = search.member("estimate_folds").integerAtLeast(2);
 }
 
 TrainingSettings readSettings(const Field& f) {
@@ -709,6 +788,7 @@ TrainingSettings readSettings(const Field& f) {
     s.svm.gridGamma = readGrid(svm.member("grid_gamma"));
     s.svm.gridFolds = svm.member("grid_folds").integerAtLeast(2);
     s.keptCandidates = f.member("kept_candidates").integerAtLeast(1);
+    readSearchSettings(f, s);
     return s;
 }
 
@@ -764,7 +844,12 @@ json trainingSettingsJson(const TrainingSettings& s) {
               {"grid_C", s.svm.gridC},
               {"grid_gamma", s.svm.gridGamma},
               {"grid_folds", s.svm.gridFolds}}},
-            {"kept_candidates", s.keptCandidates}};
+            {"kept_candidates", s.keptCandidates},
+            {"search", s.search ? json{{"scope", std::string(searchScopeKey(s.searchScope))},
+                                       {"components", s.searchComponents},
+                                       {"candidates", s.searchCandidates},
+                                       {"estimate_folds", s.estimateFolds}}
+                                : json(false)}};
 }
 
 TrainingSettings trainingSettingsFromJson(const json& settings, const std::string& where, const std::string& path) {
@@ -774,9 +859,11 @@ TrainingSettings trainingSettingsFromJson(const json& settings, const std::strin
 json modelToJson(const Model& model) {
     json phases = json::array();
     for (const auto& pm : model.phases) phases.push_back(phaseJson(pm));
+    json settings = trainingSettingsJson(model.settings);
+    if (!model.settings.search) settings.erase("search"); // as model files were before the search
     return {{"format", std::string(kFormatName)},
             {"schema_version", kModelSchemaVersion},
-            {"settings", trainingSettingsJson(model.settings)},
+            {"settings", std::move(settings)},
             {"metadata", metadataJson(model.metadata)},
             {"phases", std::move(phases)}};
 }

@@ -1,6 +1,7 @@
 #include "method/Trainer.h"
 
 #include "method/Error.h"
+#include "method/HeldOutEstimate.h"
 #include "method/State.h"
 
 #include <chrono>
@@ -62,20 +63,35 @@ double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSett
     return withMargin > 0.0 ? withMargin : onGrid; // a probe of under two samples keeps no margin
 }
 
-PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,
-                      const TrainingSettings& settings, const TrainingControl& control) {
+PhaseModel growPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
+                     const TrainingControl& control, bool nodeAccuracy) {
     std::set<int> states(data.states.begin(), data.states.end());
     if (states.size() < 2)
         throw DataError("phase " + std::string(phaseKey(data.phase)) +
                         ": the labelled trials hold " + std::to_string(states.size()) +
                         " state(s); a tree needs at least two");
-    TreeBuilder builder(data, settings, control);
     PhaseModel pm;
     pm.phase = data.phase;
     pm.tSpanSeconds = tSpanSeconds;
     pm.rateHz = settings.rateHz;
+    TreeBuilder builder(data, settings, control);
+    builder.setNodeAccuracy(nodeAccuracy);
     pm.globalFpca = builder.globalFpca();
     pm.tree = builder.build();
+    pm.trainingWarnings = builder.warnings();
+    if (settings.search) pm.search = PhaseSearch{settings.searchScope, builder.treeSetting(), {}, 0.0, 0.0};
+    return pm;
+}
+
+PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,
+                      const TrainingSettings& settings, const TrainingControl& control) {
+    PhaseModel pm = growPhase(data, tSpanSeconds, settings, control);
+    if (!settings.search) return pm;
+    const std::vector<OuterFoldTree> folds = outerFoldTrees(data, tSpanSeconds, settings, control, pm.trainingWarnings);
+    const PhaseSearch estimate = heldOutSuccess(folds, data);
+    pm.search->foldSuccess = estimate.foldSuccess;
+    pm.search->success = estimate.success;
+    pm.search->spread = estimate.spread;
     return pm;
 }
 

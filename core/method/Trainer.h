@@ -25,7 +25,14 @@ double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSett
 Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
                  const TrainingControl& control = {});
 
-/// Trains one phase of a model (the tree and its feature extraction).
+/// The tree of one phase and its feature extraction, searched as the settings say (TreeBuilder);
+/// the small-data fallbacks taken are in trainingWarnings. No held-out estimate.
+/// nodeAccuracy false skips the nodes' leave-one-out accuracy (a tree that is only walked).
+PhaseModel growPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
+                     const TrainingControl& control = {}, bool nodeAccuracy = true);
+
+/// Trains one phase of a model: growPhase, and with settings.search the nested held-out
+/// estimate of its tree (HeldOutEstimate.h) in `search`.
 PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,
                       const TrainingSettings& settings, const TrainingControl& control = {});
 

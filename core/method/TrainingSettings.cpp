@@ -8,6 +8,14 @@ std::string_view fpcaMethodKey(FpcaMethod m) {
 std::string_view fpcaScopeKey(FpcaScope s) { return s == FpcaScope::Node ? "node" : "global"; }
 std::string_view selectionKey(Selection s) { return s == Selection::KFold ? "kfold" : "loo"; }
 
+std::string_view searchScopeKey(SearchScope s) { return s == SearchScope::Node ? "node" : "tree"; }
+
+std::optional<SearchScope> searchScopeFromKey(std::string_view key) {
+    if (key == "node") return SearchScope::Node;
+    if (key == "tree") return SearchScope::Tree;
+    return std::nullopt;
+}
+
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key) {
     if (key == "bspline") return FpcaMethod::BSpline;
     if (key == "discrete") return FpcaMethod::Discrete;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace snapid {
 
@@ -18,6 +19,18 @@ enum class FpcaScope {
 enum class Selection {
     KFold,       ///< split selection by stratified k-fold (fast)
     LeaveOneOut, ///< split selection by leave-one-out (the paper's, slow)
+};
+
+enum class SearchScope {
+    Node, ///< each node chooses its own p, C and gamma
+    Tree, ///< one p, C and gamma for the whole tree of a phase
+};
+
+/// The settings of one node classifier that the search chooses.
+struct ClassifierSetting {
+    int components = 2; ///< p: fPCA scores
+    double C = 1.0;
+    double gamma = 0.5;
 };
 
 struct TrainingSettings {
@@ -35,11 +48,18 @@ struct TrainingSettings {
     /// number of fPCA scores and the identification thresholds/policy by cross-validation
     /// inside the training set. false (`--no-search`) keeps the fixed settings above exactly.
     bool search = true;
+    SearchScope searchScope = SearchScope::Tree; ///< per tree: measured better (method.md)
+    /// The search's grid of p (fPCA scores); C and gamma come from svm.gridC and svm.gridGamma.
+    std::vector<int> searchComponents{1, 2, 3};
+    int searchCandidates = 3;                     ///< best-ranked splits a node searches over
+    int estimateFolds = 5;                        ///< outer folds of the nested held-out estimate
 };
 
 std::string_view fpcaMethodKey(FpcaMethod m);   ///< "bspline" | "discrete"
 std::string_view fpcaScopeKey(FpcaScope s);     ///< "node" | "global"
 std::string_view selectionKey(Selection s);     ///< "kfold" | "loo"
+std::string_view searchScopeKey(SearchScope s); ///< "node" | "tree"
+std::optional<SearchScope> searchScopeFromKey(std::string_view key);
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key);
 std::optional<FpcaScope> fpcaScopeFromKey(std::string_view key);
 std::optional<Selection> selectionFromKey(std::string_view key);

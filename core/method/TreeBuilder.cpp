@@ -4,12 +4,15 @@
 #include "method/Error.h"
 #include "method/Folds.h"
 #include "method/KernelSvmSolver.h"
+#include "method/NodeFolds.h"
+#include "method/NodeSearch.h"
 #include "method/Parallel.h"
 #include "method/SplitAccuracy.h"
 #include "method/Svm.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -18,40 +21,7 @@
 
 namespace snapid {
 
-namespace {
-
-std::string where(Phase phase, int nodeId) {
-    return "phase " + std::string(phaseKey(phase)) + ", node " + std::to_string(nodeId);
-}
-
-Eigen::MatrixXd selectRows(const Eigen::MatrixXd& m, const std::vector<int>& rows) {
-    Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), m.cols());
-    for (size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = m.row(rows[i]);
-    return out;
-}
-
-// Held-out features of one fold of a node: the fPCA refitted without the fold's samples (so no
-// held-out curve leaks into the basis, method.md), scores standardised on the training part.
-struct FoldFeatures {
-    std::vector<int> trainPos; // positions within the node's rows
-    std::vector<int> testPos;
-    std::array<Eigen::MatrixXd, 6> train;
-    std::array<Eigen::MatrixXd, 6> test;
-    // RBF kernels of the standardised scores, shared by every candidate split of the component:
-    // the candidates differ only in their labels.
-    std::array<Eigen::MatrixXd, 6> kernelTrain; // train x train
-    std::array<Eigen::MatrixXd, 6> kernelTest;  // test x train
-};
-
-// Bitmask of a state set, used to seed a node's folds: the same node gets the same folds however
-// the tree around it was numbered or edited.
-uint64_t stateMask(const std::vector<int>& states) {
-    uint64_t m = 0;
-    for (int s : states) m |= uint64_t{1} << s;
-    return m;
-}
-
-} // namespace
+using namespace detail;
 
 TreeBuilder::TreeBuilder(const PhaseTrainingData& data, const TrainingSettings& settings,
                          const TrainingControl& control)
@@ -81,195 +51,8 @@ TreeNode TreeBuilder::makeNode(int id, int parent, const std::vector<int>& rows)
     return node;
 }
 
+
 namespace {
-
-// The training samples that reach a node are exactly those whose state is in its set:
-// Algorithm 1 routes training data by its labels.
-std::vector<int> rowsWithStates(const PhaseTrainingData& data, const std::vector<int>& states) {
-    std::vector<int> rows;
-    for (int i = 0; i < data.trialCount(); ++i)
-        if (std::binary_search(states.begin(), states.end(), data.states[static_cast<size_t>(i)]))
-            rows.push_back(i);
-    return rows;
-}
-
-struct NodeContext {
-    const PhaseTrainingData& data;
-    const TrainingSettings& settings;
-    const TrainingControl& control;
-    const std::vector<int>& rows;
-    int nodeId;
-};
-
-// Builds the folds in [firstFold, lastFold) (all by default); the others stay empty and are
-// skipped, so leave-one-out can stream through its n folds in batches of bounded memory.
-std::vector<FoldFeatures> prepareFolds(const NodeContext& ctx, const std::vector<int>& foldOf,
-                                       int foldCount, const std::vector<int>& components,
-                                       int firstFold = 0, int lastFold = -1) {
-    if (lastFold < 0) lastFold = foldCount;
-    const int n = static_cast<int>(ctx.rows.size());
-    std::vector<FoldFeatures> folds(static_cast<size_t>(foldCount));
-    for (int i = 0; i < n; ++i) {
-        const int k = foldOf[static_cast<size_t>(i)];
-        if (k >= firstFold && k < lastFold) folds[static_cast<size_t>(k)].testPos.push_back(i);
-    }
-    for (int k = firstFold; k < lastFold; ++k) {
-        auto& f = folds[static_cast<size_t>(k)];
-        for (int i = 0; i < n; ++i)
-            if (foldOf[static_cast<size_t>(i)] != k) f.trainPos.push_back(i);
-    }
-    // The rows an fPCA of this node may see: the node's own (scope node) or the whole phase
-    // (scope global), less the fold's held-out rows.
-    std::vector<int> scopeRows;
-    if (ctx.settings.scope == FpcaScope::Node) {
-        scopeRows = ctx.rows;
-    } else {
-        scopeRows.resize(static_cast<size_t>(ctx.data.trialCount()));
-        std::iota(scopeRows.begin(), scopeRows.end(), 0);
-    }
-    // The node's curves per component, copied once: every fold scores all of them.
-    std::array<Eigen::MatrixXd, 6> nodeCurves;
-    for (int j : components) nodeCurves[static_cast<size_t>(j)] = selectRows(ctx.data.curves[static_cast<size_t>(j)], ctx.rows);
-    const int jobs = (lastFold - firstFold) * static_cast<int>(components.size());
-    parallelFor(jobs, ctx.control.threads, [&](int job) {
-        const int k = firstFold + job / static_cast<int>(components.size());
-        const int j = components[static_cast<size_t>(job % static_cast<int>(components.size()))];
-        auto& f = folds[static_cast<size_t>(k)];
-        std::vector<int> heldOut;
-        for (int p : f.testPos) heldOut.push_back(ctx.rows[static_cast<size_t>(p)]);
-        std::vector<int> fitRows;
-        for (int r : scopeRows)
-            if (!std::binary_search(heldOut.begin(), heldOut.end(), r)) fitRows.push_back(r);
-        const auto& curves = ctx.data.curves[static_cast<size_t>(j)];
-        if (static_cast<int>(fitRows.size()) <= ctx.settings.fpca.components)
-            throw DataError(where(ctx.data.phase, ctx.nodeId) + ": only " +
-                            std::to_string(fitRows.size()) + " trials left to fit " +
-                            std::to_string(ctx.settings.fpca.components) +
-                            " fPCA components; collect more trials of its states");
-        const FpcaFit fit = fitFpca(selectRows(curves, fitRows), ctx.data.dtSeconds, ctx.settings.fpca);
-        const Eigen::MatrixXd scores = fit.scoresOfRows(nodeCurves[static_cast<size_t>(j)]);
-        const Eigen::MatrixXd trainScores = selectRows(scores, f.trainPos);
-        const Standardiser st = Standardiser::fit(trainScores);
-        f.train[static_cast<size_t>(j)] = st.applyRows(trainScores);
-        f.test[static_cast<size_t>(j)] = st.applyRows(selectRows(scores, f.testPos));
-        if (!ctx.settings.svm.gridSearch) {
-            const double gamma = ctx.settings.svm.gamma;
-            f.kernelTrain[static_cast<size_t>(j)] =
-                rbfKernelMatrix(f.train[static_cast<size_t>(j)], f.train[static_cast<size_t>(j)], gamma);
-            f.kernelTest[static_cast<size_t>(j)] =
-                rbfKernelMatrix(f.test[static_cast<size_t>(j)], f.train[static_cast<size_t>(j)], gamma);
-        }
-    }, ctx.control.cancel);
-    return folds;
-}
-
-// Platt's sigmoid may come out decreasing (A > 0) when held-out decision values are
-// anti-correlated with the labels, which leave-one-out produces on pure noise (removing a sample
-// shifts the class balance against it). Inverting such a classifier would score it near 1 in
-// eq. (1); a node classifier must not be trusted against its own sign, so a decreasing fit is
-// replaced by the constant prior: no information, eq. (1) = 0.5.
-Sigmoid increasingSigmoid(Sigmoid s, const std::vector<int>& labels) {
-    if (s.A <= 0) return s;
-    const double pos = static_cast<double>(std::count(labels.begin(), labels.end(), 1));
-    const double neg = static_cast<double>(labels.size()) - pos;
-    return Sigmoid{0.0, std::log((neg + 1.0) / (pos + 1.0))};
-}
-
-// Held-out decision values of one candidate split over all folds, then Platt's sigmoid on them
-// (as libsvm calibrates on cross-validated decision values) and eq. (1) on the probabilities.
-// Alpha seeding (DeCoste & Wagstaff 2000): a fold's problem starts from the solution on all of
-// the node's rows, less the held-out ones, rebalanced so that y'a = 0 again. Leave-one-out folds
-// then converge in a handful of iterations instead of ~2n.
-std::vector<double> seededAlpha(const std::vector<double>& full, const std::vector<int>& trainPos,
-                                const std::vector<int>& y) {
-    std::vector<double> a(trainPos.size());
-    double imbalance = 0.0, positive = 0.0, negative = 0.0;
-    for (size_t k = 0; k < trainPos.size(); ++k) {
-        a[k] = full[static_cast<size_t>(trainPos[k])];
-        imbalance += y[k] * a[k];
-        (y[k] > 0 ? positive : negative) += a[k];
-    }
-    // Scale the heavier side down (stays inside the box) until the sums match.
-    if (imbalance > 0 && positive > 0) {
-        const double f = std::max(0.0, (positive - imbalance) / positive);
-        for (size_t k = 0; k < a.size(); ++k)
-            if (y[k] > 0) a[k] *= f;
-    } else if (imbalance < 0 && negative > 0) {
-        const double f = std::max(0.0, (negative + imbalance) / negative);
-        for (size_t k = 0; k < a.size(); ++k)
-            if (y[k] < 0) a[k] *= f;
-    }
-    return a;
-}
-
-// Fills the held-out decision values of the folds' test rows (folds without test rows skipped).
-void heldOutDecisions(const NodeContext& ctx, const std::vector<FoldFeatures>& folds, int j,
-                      const std::vector<int>& labels, uint64_t seed, std::vector<double>& decisions,
-                      int threads = 1, const std::vector<double>* fullAlpha = nullptr) {
-    const auto& svm = ctx.settings.svm;
-    parallelFor(static_cast<int>(folds.size()), threads, [&](int k) {
-        const auto& f = folds[static_cast<size_t>(k)];
-        if (f.testPos.empty()) return;
-        std::vector<int> y;
-        y.reserve(f.trainPos.size());
-        for (int p : f.trainPos) y.push_back(labels[static_cast<size_t>(p)]);
-        const bool oneClass = std::all_of(y.begin(), y.end(), [&](int v) { return v == y.front(); });
-        const auto& Xtrain = f.train[static_cast<size_t>(j)];
-        const auto& Xtest = f.test[static_cast<size_t>(j)];
-        if (oneClass) {
-            // libsvm's rule for a fold that sees one class: its held-out values are that label.
-            for (int p : f.testPos) decisions[static_cast<size_t>(p)] = y.empty() ? 0.0 : y.front();
-        } else if (svm.gridSearch) {
-            const ProbabilisticSvm model = trainProbabilisticSvm(Xtrain, y, svm, seed);
-            for (size_t t = 0; t < f.testPos.size(); ++t)
-                decisions[static_cast<size_t>(f.testPos[t])] =
-                    model.decisionValue(Xtest.row(static_cast<Eigen::Index>(t)).transpose());
-        } else {
-            // The same dual problem libsvm solves (C-SVC, RBF, eps 1e-3), on the node's shared
-            // precomputed kernel: no kernel evaluations inside the solver.
-            thread_local KernelSvmWorkspace work;
-            thread_local std::vector<double> out;
-            std::vector<double> seedAlpha;
-            if (fullAlpha) seedAlpha = seededAlpha(*fullAlpha, f.trainPos, y);
-            const KernelSvmSolution sol = solveKernelSvm(f.kernelTrain[static_cast<size_t>(j)], y, svm.C, work,
-                                                         1e-3, fullAlpha ? &seedAlpha : nullptr);
-            kernelSvmDecisions(f.kernelTest[static_cast<size_t>(j)], y, sol, out);
-            for (size_t t = 0; t < f.testPos.size(); ++t) decisions[static_cast<size_t>(f.testPos[t])] = out[t];
-        }
-    }, ctx.control.cancel);
-}
-
-// eq. (1) and the balanced accuracy of held-out decision values, through Platt's sigmoid fitted
-// on them (as libsvm calibrates on cross-validated decision values).
-SplitCandidate scoreDecisions(int j, const std::vector<int>& labels, const std::vector<double>& decisions) {
-    const int n = static_cast<int>(labels.size());
-    const Sigmoid sigmoid = increasingSigmoid(fitSigmoid(decisions, labels), labels);
-    std::vector<double> prob(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) prob[static_cast<size_t>(i)] = sigmoid.probability(decisions[static_cast<size_t>(i)]);
-    const SplitAccuracy acc = splitAccuracy(labels, prob, decisions);
-    SplitCandidate c;
-    c.component = j;
-    c.eq1 = acc.eq1;
-    c.balanced = acc.balanced;
-    return c;
-}
-
-SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>& folds, int j,
-                        const std::vector<int>& labels, uint64_t seed) {
-    std::vector<double> decisions(labels.size(), 0.0);
-    heldOutDecisions(ctx, folds, j, labels, seed, decisions);
-    return scoreDecisions(j, labels, decisions);
-}
-
-std::vector<int> labelsFor(const PhaseTrainingData& data, const std::vector<int>& rows,
-                           const std::vector<int>& positiveStates) {
-    std::vector<int> y;
-    y.reserve(rows.size());
-    for (int r : rows)
-        y.push_back(std::binary_search(positiveStates.begin(), positiveStates.end(),
-                                       data.states[static_cast<size_t>(r)]) ? +1 : -1);
-    return y;
-}
 
 // Every bipartition of the states once: C never holds the largest state (its complement does),
 // so a node of m states has 2^(m-1) - 1 candidates per component.
@@ -293,6 +76,155 @@ bool betterCandidate(const SplitCandidate& a, const SplitCandidate& b) {
 
 } // namespace
 
+// Small-data fallbacks (method.md, "Small data"). With the settings' folds, every fold's fPCA is
+// fitted on the node's trials less the largest fold (ceil(n / k): stratifiedFolds deals evenly)
+// and needs more curves than scores; the leave-one-out accuracy needs n - 1 > p. A node whose
+// folds leave fewer than two curves uses leave-one-out; one of two trials or fewer cannot be
+// cross-validated and becomes a leaf. Data that trains with the settings as given is untouched.
+TreeBuilder::NodePlan TreeBuilder::planNode(const std::vector<int>& rows) const {
+    NodePlan plan;
+    const int n = static_cast<int>(rows.size());
+    if (n <= 2) {
+        plan.leaf = true;
+        return plan;
+    }
+    const int scopeSize = _settings.scope == FpcaScope::Node ? n : _data.trialCount();
+    plan.loo = _settings.selection == Selection::LeaveOneOut;
+    plan.folds = plan.loo ? n : std::clamp(_settings.folds, 2, n);
+    const auto fewestFitCurves = [&] { return scopeSize - (n + plan.folds - 1) / plan.folds; };
+    if (!plan.loo && fewestFitCurves() < 2) {
+        plan.loo = true;
+        plan.folds = n;
+    }
+    plan.maxComponents = std::min(fewestFitCurves() - 1, scopeSize - 2);
+    return plan;
+}
+
+TrainingSettings TreeBuilder::plannedSettings(const NodePlan& plan) const {
+    TrainingSettings s = _settings;
+    s.fpca.components = std::min(s.fpca.components, std::max(1, plan.maxComponents));
+    return s;
+}
+
+std::vector<int> TreeBuilder::foldAssignment(const std::vector<int>& rows, const NodePlan& plan,
+                                             uint64_t seed) const {
+    if (plan.loo) {
+        std::vector<int> foldOf(rows.size());
+        std::iota(foldOf.begin(), foldOf.end(), 0);
+        return foldOf;
+    }
+    std::vector<int> classes;
+    for (int r : rows) classes.push_back(_data.states[static_cast<size_t>(r)]);
+    return stratifiedFolds(classes, plan.folds, seed);
+}
+
+void TreeBuilder::warnAboutPlan(const TreeNode& node, const NodePlan& plan) {
+    const std::string at = where(_data.phase, node.id) + ": " + std::to_string(node.sampleCount()) + " trials: ";
+    if (plan.loo && _settings.selection == Selection::KFold)
+        _warnings.push_back(at + "leave-one-out instead of " + std::to_string(_settings.folds) + " folds");
+    else if (!plan.loo && plan.folds < _settings.folds)
+        _warnings.push_back(at + std::to_string(plan.folds) + " folds instead of " + std::to_string(_settings.folds));
+    if (plan.maxComponents < _settings.fpca.components)
+        _warnings.push_back(at + std::to_string(plan.maxComponents) + " fPCA score" +
+                            (plan.maxComponents == 1 ? "" : "s") + " instead of " +
+                            std::to_string(_settings.fpca.components));
+}
+
+// A node of one or two trials (and two states) becomes a leaf of its state with the most trials
+// (ties: the lower number); the other states leave this node and its ancestors (their sides and
+// candidate splits), so the tree stays consistent and never names a state it cannot reach.
+void TreeBuilder::collapseToLeaf(Tree& tree, size_t idx, const std::vector<int>& rows) {
+    TreeNode& node = tree.nodes[idx];
+    std::map<int, int> count;
+    for (int r : rows) ++count[_data.states[static_cast<size_t>(r)]];
+    int keep = node.states.front();
+    for (int s : node.states)
+        if (count[s] > count[keep]) keep = s;
+    std::vector<int> dropped;
+    for (int s : node.states)
+        if (s != keep) dropped.push_back(s);
+    const auto strip = [&](std::vector<int>& v) {
+        v.erase(std::remove_if(v.begin(), v.end(), [&](int s) {
+                    return std::find(dropped.begin(), dropped.end(), s) != dropped.end();
+                }), v.end());
+    };
+    std::string droppedText;
+    for (int s : dropped) droppedText += (droppedText.empty() ? "" : ", ") + std::to_string(s);
+    _warnings.push_back(where(_data.phase, node.id) + ": " + std::to_string(rows.size()) +
+                        " trial(s) are too few to cross-validate a split: a leaf of state " +
+                        std::to_string(keep) + "; state(s) " + droppedText +
+                        " cannot be identified by this tree");
+    node.states = {keep};
+    for (int a = node.parent; a >= 0; a = tree.nodes[static_cast<size_t>(a)].parent) {
+        TreeNode& an = tree.nodes[static_cast<size_t>(a)];
+        strip(an.states);
+        strip(an.positiveStates);
+        strip(an.negativeStates);
+        std::vector<SplitCandidate> kept;
+        for (SplitCandidate c : an.candidates) {
+            strip(c.positiveStates);
+            const bool empty = c.positiveStates.empty() || c.positiveStates.size() == an.states.size();
+            const bool repeated = std::any_of(kept.begin(), kept.end(), [&](const SplitCandidate& k) {
+                return k.component == c.component && k.positiveStates == c.positiveStates;
+            });
+            if (!empty && !repeated) kept.push_back(std::move(c));
+        }
+        an.candidates = std::move(kept);
+    }
+}
+
+// The search at a node: the pool's splits at every grid point on the node's selection folds; the
+// best one becomes `best` and the returned settings carry its p, C and gamma. With recordTable,
+// the node's best eq. (1) per point of the full grid is kept for the per-tree choice.
+TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const NodePlan& plan, int nodeId,
+                                         const std::vector<SplitCandidate>& pool, bool recordTable,
+                                         SplitCandidate& best) {
+    TrainingSettings settings = plannedSettings(plan);
+    std::vector<int> states;
+    for (int r : rows) states.push_back(_data.states[static_cast<size_t>(r)]);
+    std::sort(states.begin(), states.end());
+    states.erase(std::unique(states.begin(), states.end()), states.end());
+    const uint64_t seed = _settings.seed ^ (stateMask(states) * 0x9E3779B97F4A7C15ull);
+    const NodeContext ctx{_data, settings, _control, rows, nodeId};
+    const SearchGrid grid = searchGrid(_settings, plan.maxComponents);
+    const auto scores = scoreGrid(ctx, foldAssignment(rows, plan, seed), plan.folds, pool, grid);
+    const SearchChoice choice = bestOfGrid(scores);
+    best = scores[choice.candidate][choice.point];
+    const ClassifierSetting chosen = grid.at(choice.point);
+    settings.fpca.components = chosen.components;
+    settings.svm.C = chosen.C;
+    settings.svm.gamma = chosen.gamma;
+    settings.svm.gridSearch = false;
+    if (recordTable) {
+        // The node's scores on the full grid (a p above the node's limit counts as its limit),
+        // best over the pool, for the per-tree choice.
+        const SearchGrid full = searchGrid(_settings, std::numeric_limits<int>::max());
+        const size_t perP = full.C.size() * full.gamma.size();
+        std::vector<SplitCandidate> table(full.size());
+        for (size_t i = 0; i < full.size(); ++i) {
+            const int p = std::min(full.at(i).components, grid.components.back());
+            const size_t pi = static_cast<size_t>(std::find(grid.components.begin(), grid.components.end(), p) -
+                                                  grid.components.begin());
+            for (const auto& candidate : scores)
+                if (betterCandidate(candidate[pi * perP + i % perP], table[i])) table[i] = candidate[pi * perP + i % perP];
+        }
+        _gridTables[nodeId] = {static_cast<double>(rows.size()), std::move(table)};
+    }
+    return settings;
+}
+
+std::optional<ClassifierSetting> TreeBuilder::bestTreeSetting() const {
+    if (_gridTables.empty()) return std::nullopt;
+    const SearchGrid full = searchGrid(_settings, std::numeric_limits<int>::max());
+    std::vector<double> total(full.size(), 0.0);
+    for (const auto& [id, weighted] : _gridTables)
+        for (size_t i = 0; i < weighted.second.size(); ++i) total[i] += weighted.first * weighted.second[i].eq1;
+    size_t best = 0;
+    for (size_t i = 1; i < total.size(); ++i)
+        if (total[i] > total[best] * (1 + 1e-12)) best = i;
+    return full.at(best);
+}
+
 std::vector<SplitCandidate> TreeBuilder::rankCandidates(const std::vector<int>& rows,
                                                         const ForcedSplit& forced, int nodeId) {
     std::vector<int> states;
@@ -313,21 +245,13 @@ std::vector<SplitCandidate> TreeBuilder::rankCandidates(const std::vector<int>& 
         sets = bipartitions(states);
     }
 
-    const NodeContext ctx{_data, _settings, _control, rows, nodeId};
+    const NodePlan plan = planNode(rows);
+    if (plan.leaf) return {};
+    const TrainingSettings settings = plannedSettings(plan);
+    const NodeContext ctx{_data, settings, _control, rows, nodeId};
     const uint64_t seed = _settings.seed ^ (stateMask(states) * 0x9E3779B97F4A7C15ull);
-    std::vector<int> classes;
-    for (int r : rows) classes.push_back(_data.states[static_cast<size_t>(r)]);
-    const bool loo = _settings.selection == Selection::LeaveOneOut;
-    const int foldCount = loo ? static_cast<int>(rows.size())
-                              : std::clamp(_settings.folds, 2, static_cast<int>(rows.size()));
-    std::vector<int> foldOf;
-    if (loo) {
-        foldOf.resize(rows.size());
-        std::iota(foldOf.begin(), foldOf.end(), 0);
-    } else {
-        foldOf = stratifiedFolds(classes, foldCount, seed);
-    }
-    const auto folds = prepareFolds(ctx, foldOf, foldCount, components);
+    const std::vector<int> foldOf = foldAssignment(rows, plan, seed);
+    const auto folds = prepareFolds(ctx, foldOf, plan.folds, components);
 
     const int total = static_cast<int>(components.size() * sets.size());
     std::vector<SplitCandidate> results(static_cast<size_t>(total));
@@ -362,11 +286,28 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
         effective.component = keep->component;
         effective.positiveStates = keep->positiveStates;
     }
+    const NodePlan plan = planNode(rows);
+    if (plan.leaf)
+        throw DataError(where(_data.phase, node.id) + ": " + std::to_string(rows.size()) +
+                        " trial(s) are too few to cross-validate a split");
+    warnAboutPlan(node, plan);
     std::vector<SplitCandidate> ranked = rankCandidates(rows, effective, node.id);
     if (ranked.empty())
         throw DataError(where(_data.phase, node.id) + ": no candidate split matches the request");
     SplitCandidate best = ranked.front();
-    if (!forced.component && !forced.positiveStates && !keep) {
+    const bool free = !forced.component && !forced.positiveStates && !keep;
+    TrainingSettings ns = plannedSettings(plan); // the node's settings: planned, then searched
+    if (_settings.search && _deferClassifiers) {
+        // Per tree: the ranked split stays; its scores on the grid feed the tree's one setting,
+        // and the classifier is fitted with that setting once the tree has grown.
+        SplitCandidate searched;
+        searchNode(rows, plan, node.id, {ranked.front()}, true, searched);
+    } else if (_settings.search) {
+        const size_t pool = free ? static_cast<size_t>(std::max(1, _settings.searchCandidates)) : 1;
+        ns = searchNode(rows, plan, node.id, {ranked.begin(), ranked.begin() + std::min(pool, ranked.size())},
+                        false, best);
+    }
+    if (free) {
         node.candidates.assign(ranked.begin(),
                                ranked.begin() + std::min<size_t>(ranked.size(),
                                                                  std::max(1, _settings.keptCandidates)));
@@ -397,40 +338,47 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
     node.positiveStates = positive;
     node.negativeStates = negative;
     node.selectionAccuracy = best.eq1;
+    if (!_deferClassifiers) fitClassifier(node, rows, plan, ns, best);
+}
 
-    // The node's classifier: fPCA on the node's curves (or the phase's), SVM with Platt.
+// The node's classifier for its split: fPCA on the node's curves (or the phase's), SVM with
+// Platt, and its leave-one-out accuracy (Table 1) under the node's settings `ns`.
+void TreeBuilder::fitClassifier(TreeNode& node, const std::vector<int>& rows, const NodePlan& plan,
+                                const TrainingSettings& ns, const SplitCandidate& best) {
+    const int j = node.component;
+    const std::vector<int>& positive = node.positiveStates;
     const auto labels = labelsFor(_data, rows, positive);
     const auto& curves = _data.curves[static_cast<size_t>(j)];
     const Eigen::MatrixXd nodeCurves = selectRows(curves, rows);
     FpcaFit fit;
-    if (_settings.scope == FpcaScope::Node) {
-        fit = fitFpca(nodeCurves, _data.dtSeconds, _settings.fpca);
+    if (ns.scope == FpcaScope::Node) {
+        fit = fitFpca(nodeCurves, _data.dtSeconds, ns.fpca);
         node.fpca = fit;
     } else {
         fit = *_globalFpca[static_cast<size_t>(j)];
         node.fpca.reset();
     }
     const uint64_t seed = _settings.seed ^ (stateMask(node.states) * 0x9E3779B97F4A7C15ull);
-    node.classifier = trainProbabilisticSvm(fit.scoresOfRows(nodeCurves), labels, _settings.svm, seed);
+    node.classifier = trainProbabilisticSvm(fit.scoresOfRows(nodeCurves), labels, ns.svm, seed);
     node.classifier.sigmoid = increasingSigmoid(node.classifier.sigmoid, labels);
 
     // The node's reported accuracy is always leave-one-out (the paper's Table 1).
-    if (_settings.selection == Selection::LeaveOneOut) {
+    if (plan.loo || !_nodeAccuracy) {
         node.looAccuracy = best.eq1;
         node.looBalancedAccuracy = best.balanced;
     } else {
-        const NodeContext ctx{_data, _settings, _control, rows, node.id};
+        const NodeContext ctx{_data, ns, _control, rows, node.id};
         std::vector<int> foldOf(rows.size());
         std::iota(foldOf.begin(), foldOf.end(), 0);
         std::vector<double> fullAlpha;
         const bool twoClasses = std::count(labels.begin(), labels.end(), 1) > 0 &&
                                 std::count(labels.begin(), labels.end(), -1) > 0;
-        if (!_settings.svm.gridSearch && twoClasses) {
+        if (!ns.svm.gridSearch && twoClasses) {
             // The node's own problem on all rows, in the space of the final classifier, seeds
             // every leave-one-out fold.
             const Eigen::MatrixXd X = node.classifier.standardiser.applyRows(fit.scoresOfRows(nodeCurves));
             KernelSvmWorkspace work;
-            fullAlpha = solveKernelSvm(rbfKernelMatrix(X, X, _settings.svm.gamma), labels, _settings.svm.C, work).alpha;
+            fullAlpha = solveKernelSvm(rbfKernelMatrix(X, X, ns.svm.gamma), labels, ns.svm.C, work).alpha;
         }
         // Stream through the n folds in batches: all of them at once would hold n kernels of
         // (n-1)^2 doubles (hundreds of MB for a few hundred trials).
@@ -460,8 +408,13 @@ void TreeBuilder::growFrom(Tree& tree, size_t first, int forcedNode, const Force
         std::optional<SplitCandidate> keep;
         if (!isForced)
             if (auto it = locked.find(states); it != locked.end()) keep = it->second;
+        if (!isForced && !keep && planNode(rows).leaf) {
+            collapseToLeaf(tree, idx, rows);
+            return;
+        }
         splitNode(tree.nodes[idx], rows, isForced ? forced : ForcedSplit{}, keep);
         if (keep) tree.nodes[idx].locked = true;
+        _grown.push_back(idx);
         const int id = tree.nodes[idx].id;
         TreeNode pos = makeNode(static_cast<int>(tree.nodes.size()), id,
                                 rowsWithStates(_data, tree.nodes[idx].positiveStates));
@@ -484,8 +437,45 @@ Tree TreeBuilder::build() {
     std::iota(all.begin(), all.end(), 0);
     tree.nodes.push_back(makeNode(0, -1, all));
     _nodesDone = 0;
+    _warnings.clear();
+    _gridTables.clear();
+    _treeSetting.reset();
+    _grown.clear();
+    _deferClassifiers = _settings.search && _settings.searchScope == SearchScope::Tree;
     growFrom(tree, 0, -1, {}, {});
+    if (_deferClassifiers) {
+        _deferClassifiers = false;
+        _treeSetting = bestTreeSetting();
+        if (_treeSetting) fitTreeSetting(tree);
+    }
     return tree;
+}
+
+// Per tree: every node grown since the last reset gets its classifier fitted with the tree's one
+// setting (p limited by the node's plan), its selection accuracy the grid's at that setting.
+void TreeBuilder::fitTreeSetting(Tree& tree) {
+    const SearchGrid full = searchGrid(_settings, std::numeric_limits<int>::max());
+    size_t chosen = 0;
+    while (chosen + 1 < full.size() && !(full.at(chosen).components == _treeSetting->components &&
+                                         full.at(chosen).C == _treeSetting->C &&
+                                         full.at(chosen).gamma == _treeSetting->gamma))
+        ++chosen;
+    for (size_t idx : _grown) {
+        TreeNode& node = tree.nodes[idx];
+        if (node.isLeaf()) continue;
+        const auto rows = rowsWithStates(_data, node.states);
+        const NodePlan plan = planNode(rows);
+        TrainingSettings ns = plannedSettings(plan);
+        ns.fpca.components = std::min(_treeSetting->components, std::max(1, plan.maxComponents));
+        ns.svm.C = _treeSetting->C;
+        ns.svm.gamma = _treeSetting->gamma;
+        ns.svm.gridSearch = false;
+        SplitCandidate best;
+        if (auto it = _gridTables.find(node.id); it != _gridTables.end() && chosen < it->second.second.size())
+            best = it->second.second[chosen];
+        node.selectionAccuracy = best.eq1;
+        fitClassifier(node, rows, plan, ns, best);
+    }
 }
 
 Tree TreeBuilder::rebuildSubtree(const Tree& original, int nodeId, const ForcedSplit& forced) {
@@ -537,7 +527,22 @@ Tree TreeBuilder::rebuildSubtree(const Tree& original, int nodeId, const ForcedS
         }
     }
     _nodesDone = 0;
+    _grown.clear();
+    _gridTables.clear();
+    // Per tree: the regrown nodes take the setting the tree's classifiers already share (the
+    // root's, whose p no small-data limit lowers).
+    _deferClassifiers = _settings.search && _settings.searchScope == SearchScope::Tree &&
+                        !original.root().isLeaf();
+    if (_deferClassifiers) {
+        const TreeNode& root = original.root();
+        const int p = root.fpca ? root.fpca->componentCount() : _settings.fpca.components;
+        _treeSetting = ClassifierSetting{p, root.classifier.svm.C, root.classifier.svm.gamma};
+    }
     growFrom(tree, tree.nodes.size(), target, forced, locked);
+    if (_deferClassifiers) {
+        _deferClassifiers = false;
+        fitTreeSetting(tree);
+    }
     tree.renumber();
     return tree;
 }

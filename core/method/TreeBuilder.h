@@ -70,8 +70,42 @@ public:
     std::vector<SplitCandidate> rankCandidates(const std::vector<int>& sampleRows,
                                                const ForcedSplit& forced = {}, int nodeId = 0);
 
+    /// What the small-data fallbacks did (method.md, "Small data"), one line per node and fact,
+    /// e.g. "phase probe_px, node 5: 3 trials: 1 fPCA score instead of 2". Cleared by build().
+    const std::vector<std::string>& warnings() const { return _warnings; }
+
+    /// Whether each node's leave-one-out accuracy (Table 1) is computed (default); without it a
+    /// node reports its selection accuracy there (for trees that are only walked, e.g. the
+    /// outer folds of the held-out estimate).
+    void setNodeAccuracy(bool on) { _nodeAccuracy = on; }
+
+    /// With settings.search: the one (p, C, gamma) that maximises the held-out eq. (1) of the
+    /// last build's searched nodes, weighted by their trial counts (the per-tree search).
+    std::optional<ClassifierSetting> bestTreeSetting() const;
+
+    /// The setting the last build() chose for the whole tree (search per tree), else empty.
+    const std::optional<ClassifierSetting>& treeSetting() const { return _treeSetting; }
+
 private:
     using LockedSplits = std::map<std::vector<int>, SplitCandidate>;
+    /// How a node is cross-validated with the trials it has (small-data fallbacks).
+    struct NodePlan {
+        bool leaf = false;      ///< too few trials to cross-validate any split
+        bool loo = false;       ///< leave-one-out folds
+        int folds = 0;
+        int maxComponents = 0;  ///< the largest p every fold's fPCA (and the final one) allows
+    };
+    NodePlan planNode(const std::vector<int>& rows) const;
+    TrainingSettings plannedSettings(const NodePlan& plan) const;
+    std::vector<int> foldAssignment(const std::vector<int>& rows, const NodePlan& plan, uint64_t seed) const;
+    void warnAboutPlan(const TreeNode& node, const NodePlan& plan);
+    void collapseToLeaf(Tree& tree, size_t idx, const std::vector<int>& rows);
+    TrainingSettings searchNode(const std::vector<int>& rows, const NodePlan& plan, int nodeId,
+                                const std::vector<SplitCandidate>& pool, bool recordTable,
+                                SplitCandidate& best);
+    void fitClassifier(TreeNode& node, const std::vector<int>& rows, const NodePlan& plan,
+                       const TrainingSettings& ns, const SplitCandidate& best);
+    void fitTreeSetting(Tree& tree);
     TreeNode makeNode(int id, int parent, const std::vector<int>& rows) const;
     void splitNode(TreeNode& node, const std::vector<int>& rows, const ForcedSplit& forced,
                    const std::optional<SplitCandidate>& keep);
@@ -83,6 +117,14 @@ private:
     TrainingControl _control;
     std::array<std::optional<FpcaFit>, 6> _globalFpca;
     int _nodesDone = 0;
+    bool _nodeAccuracy = true;
+    std::vector<std::string> _warnings;
+    /// Per searched node (by id): its trial count and its best split's scores at each point of
+    /// the full grid.
+    std::map<int, std::pair<double, std::vector<SplitCandidate>>> _gridTables;
+    bool _deferClassifiers = false; ///< per-tree build: classifiers wait for the tree's setting
+    std::optional<ClassifierSetting> _treeSetting;
+    std::vector<size_t> _grown; ///< nodes split since build() or rebuildSubtree() began
 };
 
 } // namespace snapid

@@ -189,7 +189,7 @@ private slots:
         const NodeScatter own = nodeScatter(pm, n2, data, n2.component, s);
         QCOMPARE(int(own.trialIds.size()), 30);
         QVERIFY(own.isSplitComponent && own.classifier == &n2.classifier);
-        QCOMPARE(own.scores.cols(), Eigen::Index(2));
+        QCOMPARE(own.scores.cols(), Eigen::Index(n2.fpca->componentCount()));
         // The stored classifier separates the stored scores: the side of each point matches its
         // label for nearly all training trials.
         int agree = 0;
