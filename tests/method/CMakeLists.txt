@@ -23,3 +23,6 @@ snapid_core_test(tst_evaluation)
 snapid_core_test(tst_kernelsvm)
 snapid_core_test(tst_splitaccuracy)
 snapid_core_test(tst_offset_suggestion)
+# The search's tests also train on a small virtual-cell plan.
+snapid_core_test(tst_search)
+target_link_libraries(tst_search PRIVATE snapid_cell)
