@@ -64,16 +64,19 @@ const Dataset& virtualCampaign(int repeats) {
     return it->second;
 }
 
+// Args: repeats (1: 131 trials, 3: 393), threads, search (1: the default self-calibrating
+// training, 0: --no-search, the fixed settings).
 void BM_TrainVirtualCell(benchmark::State& state) {
     const Dataset& d = virtualCampaign(static_cast<int>(state.range(0)));
     TrainingSettings s;
+    s.search = state.range(2) != 0;
     TrainingControl c;
     c.threads = static_cast<int>(state.range(1));
     for (auto _ : state) benchmark::DoNotOptimize(trainModel(d, s, c));
     state.counters["trials"] = static_cast<double>(d.trials.size());
 }
-BENCHMARK(BM_TrainVirtualCell)->Args({1, 2})->Args({3, 2})->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TrainVirtualCell)->Args({1, 2, 1})->Args({3, 2, 1})->Args({1, 2, 0})->Args({3, 2, 0})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 const Model& trainedModel() {
     static const Model m = trainModel(dataset(1), TrainingSettings{});
