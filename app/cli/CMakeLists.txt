@@ -5,6 +5,7 @@ add_executable(snapid
   Options.cpp
   TextReport.cpp
   SearchReport.cpp
+  CalibrationReport.cpp
   TrainCommand.cpp
   IdentifyCommand.cpp
   EvaluateCommand.cpp

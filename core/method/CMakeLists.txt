@@ -27,7 +27,12 @@ add_library(snapid_core STATIC
   TreeBuilder.cpp
   Trainer.cpp
   HeldOutEstimate.cpp
+  IdentifySettings.cpp
   Identifier.cpp
+  TreeCalibration.cpp
+  OutOfFold.cpp
+  IdentificationSelection.cpp
+  SelfCalibration.cpp
   RecoveryPlanner.cpp
   Evaluation.cpp
   ReportJson.cpp

@@ -148,6 +148,25 @@ void addSearchJson(const PhaseModel& pm, json& j) {
 
 // ---- end of the search's block
 
+json calibrationJson(const TreeCalibrationRecord& c) {
+    return {{"temperature", c.parameters.temperature}, {"floor", c.parameters.floor}, {"folds", c.folds},
+            {"before", reliabilityJson(c.before)}, {"after", reliabilityJson(c.after)}};
+}
+
+json identificationJson(const IdentificationChoice& c) {
+    const IdentifySettings& s = c.settings;
+    return {{"policy", std::string(probePolicyKey(s.policy))},
+            {"score_threshold", s.scoreThreshold},
+            {"accuracy_threshold", s.accuracyThreshold},
+            {"probability_threshold", s.probabilityThreshold ? json(*s.probabilityThreshold) : json(nullptr)},
+            {"folds", c.folds},
+            {"candidates", c.candidates},
+            {"chosen", heldOutCountsJson(c.chosen)},
+            {"paper", heldOutCountsJson(c.paper)},
+            {"fold_final_rates", c.foldFinalRates},
+            {"note", c.note}};
+}
+
 json phaseJson(const PhaseModel& pm) {
     json global = nullptr;
     if (std::any_of(pm.globalFpca.begin(), pm.globalFpca.end(),
@@ -163,6 +182,9 @@ json phaseJson(const PhaseModel& pm) {
               {"global_fpca", std::move(global)},
               {"tree", {{"nodes", std::move(nodes)}}}};
     addSearchJson(pm, j);
+    // Absent in models without self-calibration (older files, --no-search): they load unchanged.
+    if (pm.calibration) j["calibration"] = calibrationJson(*pm.calibration);
+    if (pm.identification) j["identification"] = identificationJson(*pm.identification);
     return j;
 }
 
@@ -677,6 +699,88 @@ void readSearch(const Field& f, PhaseModel& pm) {
     }
 }
 
+Reliability readReliability(const Field& f) {
+    f.requireObject();
+    Reliability r;
+    r.trials = f.member("trials").integerAtLeast(0);
+    r.brier = f.member("brier").numberAtLeast(0.0);
+    r.logLoss = f.member("log_loss").numberAtLeast(0.0);
+    const Field bins = f.member("bins");
+    for (size_t i = 0; i < bins.arraySize(); ++i) {
+        const Field b = bins.element(i);
+        b.requireObject();
+        ReliabilityBin bin;
+        bin.from = b.member("from").fraction();
+        bin.to = b.member("to").fraction();
+        bin.count = b.member("count").integerAtLeast(0);
+        bin.meanPredicted = b.member("mean_predicted").fraction();
+        bin.observed = b.member("observed").fraction();
+        r.bins.push_back(bin);
+    }
+    return r;
+}
+
+TreeCalibrationRecord readCalibration(const Field& f) {
+    f.requireObject();
+    TreeCalibrationRecord c;
+    c.parameters.temperature = f.member("temperature").numberAbove(0.0);
+    const Field floor = f.member("floor");
+    c.parameters.floor = floor.fraction();
+    if (c.parameters.floor >= 1.0) floor.fail("expected a number in [0, 1), got 1");
+    c.folds = f.member("folds").integerAtLeast(2);
+    c.before = readReliability(f.member("before"));
+    c.after = readReliability(f.member("after"));
+    return c;
+}
+
+HeldOutCounts readCounts(const Field& f) {
+    f.requireObject();
+    HeldOutCounts c;
+    c.trials = f.member("trials").integerAtLeast(0);
+    const auto count = [&](std::string_view key) {
+        const Field k = f.member(key);
+        const int v = k.integerAtLeast(0);
+        if (v > c.trials) k.fail("expected at most trials = " + std::to_string(c.trials) + ", got " + std::to_string(v));
+        return v;
+    };
+    c.assemblyCorrect = count("assembly_correct");
+    c.finalCorrect = count("final_correct");
+    c.probed = count("probed");
+    c.improved = count("improved");
+    c.deteriorated = count("deteriorated");
+    return c;
+}
+
+IdentificationChoice readIdentification(const Field& f) {
+    f.requireObject();
+    IdentificationChoice c;
+    IdentifySettings& s = c.settings;
+    s.useModelChoice = false;
+    const Field policy = f.member("policy");
+    const auto p = probePolicyFromKey(policy.string());
+    if (!p)
+        policy.fail("unknown policy \"" + policy.string() +
+                    "\" (expected weakest-node-accuracy, weakest-node-score or fused)");
+    s.policy = *p;
+    s.scoreThreshold = f.member("score_threshold").numberAtLeast(0.0);
+    s.accuracyThreshold = f.member("accuracy_threshold").fraction();
+    const Field probability = f.member("probability_threshold");
+    if (!probability.isNull()) s.probabilityThreshold = probability.numberAtLeast(0.0);
+    c.folds = f.member("folds").integerAtLeast(0);
+    c.candidates = f.member("candidates").integerAtLeast(0);
+    c.chosen = readCounts(f.member("chosen"));
+    c.paper = readCounts(f.member("paper"));
+    const Field rates = f.member("fold_final_rates");
+    const Eigen::VectorXd r = rates.numbers();
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+        if (!(r[i] >= 0.0 && r[i] <= 1.0))
+            rates.failAt(static_cast<size_t>(i), "expected a number in [0, 1], got " + numberText(r[i]));
+        c.foldFinalRates.push_back(r[i]);
+    }
+    c.note = f.member("note").string();
+    return c;
+}
+
 PhaseModel readPhase(const Field& f) {
     f.requireObject();
     PhaseModel pm;
@@ -717,10 +821,17 @@ PhaseModel readPhase(const Field& f) {
     }
     checkTreeLinks(fields, pm.tree.nodes);
     readSearch(f, pm);
+    if (f.has("calibration") && !f.member("calibration").isNull())
+        pm.calibration = readCalibration(f.member("calibration"));
+    if (f.has("identification") && !f.member("identification").isNull()) {
+        const Field identification = f.member("identification");
+        if (pm.phase != Phase::Assembly) identification.fail("only the assembly phase carries the identification rules");
+        pm.identification = readIdentification(identification);
+    }
     return pm;
 }
 
-// "search": false or {"scope", "components", "candidates", "estimate_folds"}; a model file
+// "search": false or {"scope", "components", "candidates"}; a model file
 // without the key was trained with fixed settings (before the search, or with --no-search).
 void readSearchSettings(const Field& f, TrainingSettings& s) {
     s.search = false;
@@ -741,7 +852,6 @@ void readSearchSettings(const Field& f, TrainingSettings& s) {
     s.searchComponents.clear();
     for (size_t i = 0; i < n; ++i) s.searchComponents.push_back(components.element(i).integerAtLeast(1));
     s.searchCandidates = search.member("candidates").integerAtLeast(1);
-    s.estimateFolds = search.member("estimate_folds").integerAtLeast(2);
 }
 
 TrainingSettings readSettings(const Field& f) {
@@ -824,6 +934,19 @@ std::string readFile(const std::filesystem::path& file) {
 
 // ------------------------------------------------------------------------------------------------
 
+json reliabilityJson(const Reliability& r) {
+    json bins = json::array();
+    for (const auto& b : r.bins)
+        bins.push_back({{"from", b.from}, {"to", b.to}, {"count", b.count},
+                        {"mean_predicted", b.meanPredicted}, {"observed", b.observed}});
+    return {{"trials", r.trials}, {"brier", r.brier}, {"log_loss", r.logLoss}, {"bins", std::move(bins)}};
+}
+
+json heldOutCountsJson(const HeldOutCounts& c) {
+    return {{"trials", c.trials},   {"assembly_correct", c.assemblyCorrect}, {"final_correct", c.finalCorrect},
+            {"probed", c.probed},   {"improved", c.improved},                {"deteriorated", c.deteriorated}};
+}
+
 json trainingSettingsJson(const TrainingSettings& s) {
     return {{"t_span_s", s.tSpanSeconds},
             {"probe_t_span_s", s.probeTSpanSeconds ? json(*s.probeTSpanSeconds) : json(nullptr)},
@@ -847,8 +970,7 @@ json trainingSettingsJson(const TrainingSettings& s) {
             {"kept_candidates", s.keptCandidates},
             {"search", s.search ? json{{"scope", std::string(searchScopeKey(s.searchScope))},
                                        {"components", s.searchComponents},
-                                       {"candidates", s.searchCandidates},
-                                       {"estimate_folds", s.estimateFolds}}
+                                       {"candidates", s.searchCandidates}}
                                 : json(false)}};
 }
 

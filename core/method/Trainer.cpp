@@ -2,6 +2,7 @@
 
 #include "method/Error.h"
 #include "method/HeldOutEstimate.h"
+#include "method/SelfCalibration.h"
 #include "method/State.h"
 
 #include <chrono>
@@ -63,8 +64,8 @@ double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSett
     return withMargin > 0.0 ? withMargin : onGrid; // a probe of under two samples keeps no margin
 }
 
-PhaseModel growPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
-                     const TrainingControl& control, bool nodeAccuracy) {
+PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
+                      const TrainingControl& control, bool nodeAccuracy) {
     std::set<int> states(data.states.begin(), data.states.end());
     if (states.size() < 2)
         throw DataError("phase " + std::string(phaseKey(data.phase)) +
@@ -80,18 +81,6 @@ PhaseModel growPhase(const PhaseTrainingData& data, double tSpanSeconds, const T
     pm.tree = builder.build();
     pm.trainingWarnings = builder.warnings();
     if (settings.search) pm.search = PhaseSearch{settings.searchScope, builder.treeSetting(), {}, 0.0, 0.0};
-    return pm;
-}
-
-PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,
-                      const TrainingSettings& settings, const TrainingControl& control) {
-    PhaseModel pm = growPhase(data, tSpanSeconds, settings, control);
-    if (!settings.search) return pm;
-    const std::vector<OuterFoldTree> folds = outerFoldTrees(data, tSpanSeconds, settings, control, pm.trainingWarnings);
-    const PhaseSearch estimate = heldOutSuccess(folds, data);
-    pm.search->foldSuccess = estimate.foldSuccess;
-    pm.search->success = estimate.success;
-    pm.search->spread = estimate.spread;
     return pm;
 }
 
@@ -119,6 +108,13 @@ Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
     }
     if (model.phases.size() > 1 && !model.settings.probeTSpanSeconds)
         model.settings.probeTSpanSeconds = model.phases[1].tSpanSeconds;
+    // The identification half of the self-calibration: calibrated trees, chosen thresholds/policy;
+    // its out-of-fold trees (the search nested in each) also give each tree's held-out estimate.
+    if (settings.search) {
+        OutOfFoldPaths paths;
+        selfCalibrate(model, dataset, control, &paths);
+        addHeldOutEstimates(model, paths);
+    }
     model.metadata.datasetName = dataset.name;
     model.metadata.datasetDigest = datasetDigest(dataset);
     model.metadata.trialCount = labelled;

@@ -52,7 +52,6 @@ struct TrainingSettings {
     /// The search's grid of p (fPCA scores); C and gamma come from svm.gridC and svm.gridGamma.
     std::vector<int> searchComponents{1, 2, 3};
     int searchCandidates = 3;                     ///< best-ranked splits a node searches over
-    int estimateFolds = 5;                        ///< outer folds of the nested held-out estimate
 };
 
 std::string_view fpcaMethodKey(FpcaMethod m);   ///< "bspline" | "discrete"

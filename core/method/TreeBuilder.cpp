@@ -338,15 +338,14 @@ void TreeBuilder::splitNode(TreeNode& node, const std::vector<int>& rows, const 
     node.positiveStates = positive;
     node.negativeStates = negative;
     node.selectionAccuracy = best.eq1;
-    if (!_deferClassifiers) fitClassifier(node, rows, plan, ns, best);
+    if (!_deferClassifiers) fitClassifier(node, rows, node.positiveStates, plan, ns, best);
 }
 
 // The node's classifier for its split: fPCA on the node's curves (or the phase's), SVM with
 // Platt, and its leave-one-out accuracy (Table 1) under the node's settings `ns`.
-void TreeBuilder::fitClassifier(TreeNode& node, const std::vector<int>& rows, const NodePlan& plan,
-                                const TrainingSettings& ns, const SplitCandidate& best) {
+void TreeBuilder::fitClassifier(TreeNode& node, const std::vector<int>& rows, const std::vector<int>& positive,
+                                const NodePlan& plan, const TrainingSettings& ns, const SplitCandidate& best) {
     const int j = node.component;
-    const std::vector<int>& positive = node.positiveStates;
     const auto labels = labelsFor(_data, rows, positive);
     const auto& curves = _data.curves[static_cast<size_t>(j)];
     const Eigen::MatrixXd nodeCurves = selectRows(curves, rows);
@@ -414,7 +413,7 @@ void TreeBuilder::growFrom(Tree& tree, size_t first, int forcedNode, const Force
         }
         splitNode(tree.nodes[idx], rows, isForced ? forced : ForcedSplit{}, keep);
         if (keep) tree.nodes[idx].locked = true;
-        _grown.push_back(idx);
+        _grown.push_back({idx, rows, tree.nodes[idx].positiveStates});
         const int id = tree.nodes[idx].id;
         TreeNode pos = makeNode(static_cast<int>(tree.nodes.size()), id,
                                 rowsWithStates(_data, tree.nodes[idx].positiveStates));
@@ -460,11 +459,11 @@ void TreeBuilder::fitTreeSetting(Tree& tree) {
                                          full.at(chosen).C == _treeSetting->C &&
                                          full.at(chosen).gamma == _treeSetting->gamma))
         ++chosen;
-    for (size_t idx : _grown) {
-        TreeNode& node = tree.nodes[idx];
-        if (node.isLeaf()) continue;
-        const auto rows = rowsWithStates(_data, node.states);
-        const NodePlan plan = planNode(rows);
+    // Each node is fitted on the trials and sides it was split with: a descendant that became a
+    // leaf may since have removed a state from its sides (collapseToLeaf).
+    for (const GrownSplit& grown : _grown) {
+        TreeNode& node = tree.nodes[grown.node];
+        const NodePlan plan = planNode(grown.rows);
         TrainingSettings ns = plannedSettings(plan);
         ns.fpca.components = std::min(_treeSetting->components, std::max(1, plan.maxComponents));
         ns.svm.C = _treeSetting->C;
@@ -474,7 +473,7 @@ void TreeBuilder::fitTreeSetting(Tree& tree) {
         if (auto it = _gridTables.find(node.id); it != _gridTables.end() && chosen < it->second.second.size())
             best = it->second.second[chosen];
         node.selectionAccuracy = best.eq1;
-        fitClassifier(node, rows, plan, ns, best);
+        fitClassifier(node, grown.rows, grown.positive, plan, ns, best);
     }
 }
 

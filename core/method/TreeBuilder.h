@@ -103,8 +103,8 @@ private:
     TrainingSettings searchNode(const std::vector<int>& rows, const NodePlan& plan, int nodeId,
                                 const std::vector<SplitCandidate>& pool, bool recordTable,
                                 SplitCandidate& best);
-    void fitClassifier(TreeNode& node, const std::vector<int>& rows, const NodePlan& plan,
-                       const TrainingSettings& ns, const SplitCandidate& best);
+    void fitClassifier(TreeNode& node, const std::vector<int>& rows, const std::vector<int>& positive,
+                       const NodePlan& plan, const TrainingSettings& ns, const SplitCandidate& best);
     void fitTreeSetting(Tree& tree);
     TreeNode makeNode(int id, int parent, const std::vector<int>& rows) const;
     void splitNode(TreeNode& node, const std::vector<int>& rows, const ForcedSplit& forced,
@@ -124,7 +124,12 @@ private:
     std::map<int, std::pair<double, std::vector<SplitCandidate>>> _gridTables;
     bool _deferClassifiers = false; ///< per-tree build: classifiers wait for the tree's setting
     std::optional<ClassifierSetting> _treeSetting;
-    std::vector<size_t> _grown; ///< nodes split since build() or rebuildSubtree() began
+    struct GrownSplit {
+        size_t node;
+        std::vector<int> rows;     ///< the trials it was split with
+        std::vector<int> positive; ///< its positive side then
+    };
+    std::vector<GrownSplit> _grown; ///< nodes split since build() or rebuildSubtree() began
 };
 
 } // namespace snapid

@@ -208,6 +208,18 @@ private slots:
         modelFromJson(modelToJson(m), "m.json"); // a valid model
     }
 
+    // One trial per state: the root is cross-validated by leave-one-out with one score, its
+    // two-trial child becomes a leaf.
+    void threeStatesOfOneTrialEachTrain() {
+        try {
+            const Model m = trainModel(fixedDataset({1, 1, 1}, false), TrainingSettings{});
+            QCOMPARE(m.phases[0].tree.internalNodeCount(), 1);
+            QVERIFY(anyWarningContains(m, "too few to cross-validate a split"));
+        } catch (const std::exception& e) {
+            QFAIL(e.what());
+        }
+    }
+
     // A node deep in the tree with two trials becomes a leaf; its ancestors stop naming the
     // state it dropped, so the model stays valid.
     void aTwoTrialNodeInsideTheTreeBecomesALeaf() {

@@ -224,15 +224,18 @@ private slots:
         QCOMPARE(finished, (std::vector<int>{0, 2, 4}));
     }
 
-    void tooFewTrialsIsAClearError() {
+    // One trial per state no longer stops training (method.md 7.6): the nodes fall back to
+    // leave-one-out and fewer scores, the smallest become leaves, each said in a warning.
+    void tooFewTrialsFallBackWithWarnings() {
         const PhaseTrainingData data = knownData(1, 23);
         TrainingSettings s;
-        try {
-            TreeBuilder(data, s).build();
-            QFAIL("expected a DataError");
-        } catch (const DataError& e) {
-            QVERIFY2(QString(e.what()).contains("phase assembly, node"), e.what());
-        }
+        TreeBuilder builder(data, s);
+        const Tree tree = builder.build();
+        QVERIFY(!builder.warnings().empty());
+        for (const std::string& w : builder.warnings()) QVERIFY2(QString::fromStdString(w).contains("phase assembly, node"), w.c_str());
+        for (const TreeNode& n : tree.nodes)
+            if (!n.isLeaf()) QCOMPARE(n.states.size(), n.positiveStates.size() + n.negativeStates.size());
+        QVERIFY_THROWS_EXCEPTION(DataError, TreeBuilder(PhaseTrainingData{}, s)); // no trials at all
     }
 };
 
