@@ -77,7 +77,7 @@ OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const 
             if (std::set<int>(train.states.begin(), train.states.end()).size() < 2)
                 throw DataError("phase " + std::string(phaseKey(phase)) + ", fold " + std::to_string(fold + 1) +
                                 ": fewer than two states left to train on");
-            const PhaseModel foldModel = trainPhase(train, pm->tSpanSeconds, settings, control);
+            const PhaseModel foldModel = trainPhase(train, pm->tSpanSeconds, settings, control, false);
             for (int r = 0; r < data.trialCount(); ++r)
                 if (foldOfRow[static_cast<size_t>(r)] == fold)
                     out.trials[indexOf.at(data.trialIds[static_cast<size_t>(r)])].paths[phase] =
