@@ -2,6 +2,7 @@
 #include "CalibrationReport.h"
 #include "CommandLine.h"
 #include "Commands.h"
+#include "SearchReport.h"
 #include "TextReport.h"
 
 #include "method/ModelFormat.h"
@@ -54,6 +55,8 @@ int inspectCommand(int argc, char** argv) {
         std::cout << "\n";
         printTree(std::cout, pm);
     }
+    if (s.search) std::cout << "\n";
+    printSearch(std::cout, model);
     return kExitOk;
 }
 

@@ -2,6 +2,7 @@
 #include "CalibrationReport.h"
 #include "Commands.h"
 #include "Options.h"
+#include "SearchReport.h"
 #include "TextReport.h"
 
 #include "method/Dataset.h"
@@ -53,10 +54,12 @@ int trainCommand(int argc, char** argv) {
                               {"seconds", seconds},
                               {"training_seconds", model.metadata.trainingSeconds},
                               {"phases", treeSummaryJson(model)},
+                              {"search", searchSummaryJson(model)},
                               {"self_calibration", selfCalibrationJson(model)}};
         std::cout << out.dump(2) << "\n";
     } else {
         for (const auto& pm : model.phases) printTree(std::cout, pm);
+        printSearch(std::cout, model);
         printSelfCalibration(std::cout, model);
         char line[160];
         std::snprintf(line, sizeof line, "trained on %d trials in %.2f s (training %.2f s); wrote %s\n",

@@ -24,8 +24,11 @@ add_library(snapid_core STATIC
   AllocatorTuning.cpp
   SplitAccuracy.cpp
   KernelSvmSolver.cpp
+  NodeFolds.cpp
+  NodeSearch.cpp
   TreeBuilder.cpp
   Trainer.cpp
+  HeldOutEstimate.cpp
   IdentifySettings.cpp
   Identifier.cpp
   TreeCalibration.cpp

@@ -1,6 +1,7 @@
 #include "method/Trainer.h"
 
 #include "method/Error.h"
+#include "method/HeldOutEstimate.h"
 #include "method/SelfCalibration.h"
 #include "method/State.h"
 
@@ -63,20 +64,23 @@ double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSett
     return withMargin > 0.0 ? withMargin : onGrid; // a probe of under two samples keeps no margin
 }
 
-PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,
-                      const TrainingSettings& settings, const TrainingControl& control) {
+PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
+                      const TrainingControl& control, bool nodeAccuracy) {
     std::set<int> states(data.states.begin(), data.states.end());
     if (states.size() < 2)
         throw DataError("phase " + std::string(phaseKey(data.phase)) +
                         ": the labelled trials hold " + std::to_string(states.size()) +
                         " state(s); a tree needs at least two");
-    TreeBuilder builder(data, settings, control);
     PhaseModel pm;
     pm.phase = data.phase;
     pm.tSpanSeconds = tSpanSeconds;
     pm.rateHz = settings.rateHz;
+    TreeBuilder builder(data, settings, control);
+    builder.setNodeAccuracy(nodeAccuracy);
     pm.globalFpca = builder.globalFpca();
     pm.tree = builder.build();
+    pm.trainingWarnings = builder.warnings();
+    if (settings.search) pm.search = PhaseSearch{settings.searchScope, builder.treeSetting(), {}, 0.0, 0.0};
     return pm;
 }
 
@@ -104,8 +108,13 @@ Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
     }
     if (model.phases.size() > 1 && !model.settings.probeTSpanSeconds)
         model.settings.probeTSpanSeconds = model.phases[1].tSpanSeconds;
-    // The identification half of the self-calibration: calibrated trees, chosen thresholds/policy.
-    if (settings.search) selfCalibrate(model, dataset, control);
+    // The identification half of the self-calibration: calibrated trees, chosen thresholds/policy;
+    // its out-of-fold trees (the search nested in each) also give each tree's held-out estimate.
+    if (settings.search) {
+        OutOfFoldPaths paths;
+        selfCalibrate(model, dataset, control, &paths);
+        addHeldOutEstimates(model, paths);
+    }
     model.metadata.datasetName = dataset.name;
     model.metadata.datasetDigest = datasetDigest(dataset);
     model.metadata.trialCount = labelled;

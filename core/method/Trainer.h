@@ -25,9 +25,11 @@ double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSett
 Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
                  const TrainingControl& control = {});
 
-/// Trains one phase of a model (the tree and its feature extraction).
-PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds,
-                      const TrainingSettings& settings, const TrainingControl& control = {});
+/// Trains one phase of a model: the tree and its feature extraction, searched as the settings say
+/// (TreeBuilder); the small-data fallbacks taken are in trainingWarnings. nodeAccuracy false skips
+/// the nodes' leave-one-out accuracy (a tree that is only walked).
+PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
+                      const TrainingControl& control = {}, bool nodeAccuracy = true);
 
 /// Current UTC time as ISO 8601 ("2026-12-14T10:00:00Z").
 std::string utcNowIso8601();

@@ -25,6 +25,9 @@ snapid_core_test(tst_splitaccuracy)
 snapid_core_test(tst_offset_suggestion)
 snapid_core_test(tst_labelled_data)
 snapid_core_test(tst_plan_size)
+# The search's tests also train on a small virtual-cell plan.
+snapid_core_test(tst_search)
+target_link_libraries(tst_search PRIVATE snapid_cell)
 snapid_core_test(tst_fusion)
 # Trains on virtual-cell campaigns simulated in memory (snapid_cell's batch simulation).
 snapid_core_test(tst_self_calibration)

@@ -197,8 +197,10 @@ private slots:
 
     void aTrainingSetTooSmallForTheFoldsStillTrains() {
         SyntheticSpec spec;
-        spec.trialsPerState = 2;
-        spec.states = {1, 2};
+        // Three trials: too few for out-of-fold paths (4), while the tree itself trains (its
+        // small-data fallbacks, method.md 7.6, make 4 trials enough for folds since the search).
+        spec.trialsPerState = 1;
+        spec.states = {1, 2, 3};
         spec.probing = false;
         const Model model = trainModel(syntheticDataset(spec), TrainingSettings{});
         const auto& choice = model.phase(Phase::Assembly)->identification;
