@@ -18,6 +18,7 @@ add_library(snapid_cell STATIC
   SafeRobotArm.cpp
   VirtualCell.cpp
   TrialRecorder.cpp
+  TrialProcedure.cpp
   CellTrial.cpp
   OffsetPlan.cpp
   SettingsJson.cpp
@@ -25,6 +26,8 @@ add_library(snapid_cell STATIC
   CampaignState.cpp
   InsertionOutcome.cpp
   GuidedCampaign.cpp
+  RecoveryRunSettings.cpp
+  RecoveryStep.cpp
   RecoveryRunner.cpp
   RecoveryExecution.cpp
   PaperCampaigns.cpp

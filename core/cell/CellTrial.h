@@ -1,5 +1,6 @@
 // The paper's trial procedure on the device interfaces (approach, zero, assembly, probing,
-// completion, outcome): the same code drives the virtual cell now and the real cell later.
+// completion, outcome): the same code drives the virtual cell now and the real cell later. Its
+// motions are TrialProcedure.h's, which online identification (RecoveryExecution.h) runs too.
 #pragma once
 
 #include "cell/CellFixture.h"
@@ -32,17 +33,6 @@ struct RecordedTrial {
     snapid::Profile completion;      ///< the completing insertion (with probing)
     double assemblyStart_s = 0.0;    ///< ForceSensor::now_s() at the start of the assembly motion
 };
-
-/// The speeds of a TrialProcedureSettings as MotionSpeed values.
-MotionSpeed approachSpeed(const TrialProcedureSettings& s);
-MotionSpeed assemblySpeed(const TrialProcedureSettings& s);
-MotionSpeed probeSpeed(const TrialProcedureSettings& s);
-
-/// The tool's -z travel before probing: probeBackoff_mm (the paper's 1 mm) plus, when
-/// backoffAxialStiffness_N_per_mm > 0, the axial compression of the wrist compliance at the
-/// assembly stop (the zeroed Fz of `atStop` over that stiffness, at most maxBackoffCompensation_mm).
-/// The recovery runner backs off the same way, so online probes match the training probes.
-double probeBackoffTravel_mm(const TrialProcedureSettings& settings, const SensorSample& atStop);
 
 /// Runs one trial of the paper's procedure (docs/virtual-cell.md "Trial procedure") on `devices`:
 /// resetPart(seed), start pose, settle, zero; the assembly motion (with probing stopped at

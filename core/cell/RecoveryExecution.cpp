@@ -18,19 +18,6 @@ namespace {
 // Step texts are shown, logged and stored in run records: '.' whatever the locale.
 std::string format(const char* fmt, double a = 0.0, double b = 0.0) { return snapid::formatNumbers(fmt, a, b); }
 
-StopCondition forceLimit(const TrialProcedureSettings& p) {
-    StopCondition s;
-    s.force_N = p.forceLimit_N;
-    return s;
-}
-
-RelativeMove along(double dx_mm, double dz_mm) {
-    RelativeMove m;
-    m.dx_mm = dx_mm;
-    m.dz_mm = dz_mm;
-    return m;
-}
-
 // The executor's own guard: whatever the planner returns, no step leaves the settings' bounds.
 void checkWithinBounds(const snapid::MotionStep& step, const snapid::RecoverySettings& r) {
     constexpr double eps = 1e-9;
@@ -46,21 +33,8 @@ void checkWithinBounds(const snapid::MotionStep& step, const snapid::RecoverySet
 class Steps {
 public:
     Steps(const CellDevices& d, const std::function<void(const RecoveryStep&)>& onStep, const std::atomic<bool>* cancel)
-        : _d(d), _onStep(onStep), _cancel(cancel) {}
+        : motions(d.arm, cancel), _d(d), _onStep(onStep) {}
 
-    void check() const {
-        if (_cancel && _cancel->load()) throw snapid::Cancelled();
-    }
-    MoveReport move(const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop) {
-        check();
-        const MoveReport r = _d.arm.moveRelative(delta, speed, stop);
-        if (r.end == MoveEnd::Stopped) throw snapid::Cancelled();
-        return r;
-    }
-    void hold(double seconds) {
-        check();
-        _d.arm.hold(seconds);
-    }
     double depth() const { return _d.arm.tcpPose().position_mm.z() - origin.startZ_mm; }
     RecoveryStep& report(std::vector<RecoveryStep>& into, RecoveryStepKind kind, std::string description) {
         into.push_back(recoveryStepNow(_d, origin, kind, std::move(description)));
@@ -70,12 +44,12 @@ public:
         if (_onStep) _onStep(step);
     }
 
+    TrialMotions motions;
     RecoveryOrigin origin;
 
 private:
     const CellDevices& _d;
     const std::function<void(const RecoveryStep&)>& _onStep;
-    const std::atomic<bool>* _cancel;
 };
 
 nlohmann::json pathJson(const snapid::PhasePath& path) {
@@ -103,17 +77,15 @@ void insertAndIdentify(const CellDevices& d, const snapid::Model& model, const R
     const double tSpan = assemblyModel.tSpanSeconds;
     const std::string where = "attempt " + std::to_string(steps.origin.attempt) + " ";
     TrialRecorder recorder(d.sensor);
-    steps.hold(p.settle_s);
+    steps.motions.hold(p.settle_s);
     d.sensor.zero();
 
-    StopCondition stop = forceLimit(p);
+    StopCondition stop = forceLimitStop(p);
     stop.maxDuration_s = tSpan;
-    const double tStart = d.sensor.now_s();
-    recorder.start(tStart);
-    const MoveEnd end = steps.move(along(0.0, s.recovery.insertionDepth_mm), insertion, stop).end;
-    const double remaining = end == MoveEnd::TimeLimit ? 0.0 : std::max(0.0, tSpan - (d.sensor.now_s() - tStart));
-    steps.hold(remaining + p.recordMargin_s);
-    result.phases[snapid::Phase::Assembly] = recorder.stop();
+    RecordedMove assembly = recordMove(steps.motions, d.sensor, recorder,
+                                       moveAlongXz(0.0, s.recovery.insertionDepth_mm), insertion, stop, tSpan, p);
+    const MoveEnd end = assembly.end;
+    result.phases[snapid::Phase::Assembly] = std::move(assembly.profile);
     {
         RecoveryStep& step =
             steps.report(result.steps, RecoveryStepKind::Assembly, format(assemblyDescription, tSpan, steps.depth()));
@@ -135,18 +107,9 @@ void insertAndIdentify(const CellDevices& d, const snapid::Model& model, const R
 
     std::optional<snapid::PhasePath> px, nx;
     if (uncertain && s.probeWhenUncertain && model.hasProbing()) {
-        const auto probe = [&](double dx_mm) {
-            const double t0 = d.sensor.now_s();
-            recorder.start(t0);
-            steps.move(along(dx_mm, 0.0), probeSpeed(p), forceLimit(p));
-            steps.hold(std::max(0.0, p.probeRecord_s - (d.sensor.now_s() - t0)) + p.recordMargin_s);
-            return recorder.stop();
-        };
-        steps.move(along(0.0, -probeBackoffTravel_mm(p, d.sensor.lastSample())), probeSpeed(p), forceLimit(p));
-        result.phases[snapid::Phase::ProbePx] = probe(p.probeTravel_mm);
-        steps.move(along(-p.probeTravel_mm, 0.0), probeSpeed(p), forceLimit(p));
-        result.phases[snapid::Phase::ProbeNx] = probe(-p.probeTravel_mm);
-        steps.move(along(p.probeTravel_mm, 0.0), probeSpeed(p), forceLimit(p));
+        ProbingPhases probes = runProbing(steps.motions, d.sensor, recorder, p);
+        result.phases[snapid::Phase::ProbePx] = std::move(probes.px);
+        result.phases[snapid::Phase::ProbeNx] = std::move(probes.nx);
         px = snapid::identifyPhase(*model.phase(snapid::Phase::ProbePx), result.phases.at(snapid::Phase::ProbePx),
                                    where + "probe_px");
         nx = snapid::identifyPhase(*model.phase(snapid::Phase::ProbeNx), result.phases.at(snapid::Phase::ProbeNx),
@@ -191,11 +154,11 @@ IdentifiedInsertion identifyInsertion(const CellDevices& d, const snapid::Model&
     result.offset = offset;
     result.seed = seed;
 
-    steps.check();
+    steps.motions.check();
     d.fixture.resetPart(seed);
     steps.origin = {d.arm.tcpPose().position_mm.z(), d.sensor.now_s(), 1};
     steps.publish(steps.report(result.steps, RecoveryStepKind::Reset, "new part in the gripper"));
-    steps.check();
+    steps.motions.check();
     d.arm.moveToStartPose(offset, approachSpeed(p));
     steps.origin.startZ_mm = d.arm.tcpPose().position_mm.z();
     steps.publish(steps.report(result.steps, RecoveryStepKind::Approach,
@@ -232,17 +195,16 @@ double plannedInsertedDepth_mm(const IdentifiedInsertion& insertion, const snapi
 RecoveryOrigin reachInsertionDepth(const CellDevices& d, const PoseOffset& offset, std::uint64_t seed,
                                    double depth_mm, const RecoveryRunSettings& s, const std::atomic<bool>* cancel) {
     const TrialProcedureSettings& p = s.procedure;
-    const std::function<void(const RecoveryStep&)> none;
-    Steps steps(d, none, cancel);
-    steps.check();
+    TrialMotions motions(d.arm, cancel);
+    motions.check();
     d.fixture.resetPart(seed);
     RecoveryOrigin origin{0.0, d.sensor.now_s()};
-    steps.check();
+    motions.check();
     d.arm.moveToStartPose(offset, approachSpeed(p));
     origin.startZ_mm = d.arm.tcpPose().position_mm.z();
-    steps.hold(p.settle_s);
+    motions.hold(p.settle_s);
     d.sensor.zero();
-    if (depth_mm > 0.0) steps.move(along(0.0, depth_mm), assemblySpeed(p), forceLimit(p));
+    if (depth_mm > 0.0) motions.relative(moveAlongXz(0.0, depth_mm), assemblySpeed(p), forceLimitStop(p));
     return origin;
 }
 
@@ -264,9 +226,9 @@ PlanExecution executeRecoveryPlan(const CellDevices& d, const snapid::MotionPlan
             speed.speed_mm_s = step.speed_mm_s;
             if (step.kind == snapid::MotionKind::Continue || step.kind == snapid::MotionKind::Insert)
                 speed.accel_mm_s2 = s.procedure.assemblyAccel_mm_s2;
-            RelativeMove delta = along(step.dx_mm, step.dz_mm);
+            RelativeMove delta = moveAlongXz(step.dx_mm, step.dz_mm);
             delta.dtheta_z_deg = step.dthetaZ_deg;
-            end = d.arm.moveRelative(delta, speed, forceLimit(s.procedure)).end;
+            end = d.arm.moveRelative(delta, speed, forceLimitStop(s.procedure)).end;
         }
         RecoveryStep& done = steps.report(result.steps, RecoveryStepKind::Motion, step.description);
         done.motion = step;

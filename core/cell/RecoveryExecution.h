@@ -5,7 +5,13 @@
 // one-call version with retries, is built on these calls.
 #pragma once
 
-#include "cell/RecoveryRunner.h"
+#include "cell/CellTrial.h"
+#include "cell/RecoveryRunSettings.h"
+#include "cell/RecoveryStep.h"
+#include "method/Identifier.h"
+#include "method/Model.h"
+
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <cstdint>

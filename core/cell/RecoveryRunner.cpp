@@ -1,6 +1,5 @@
 #include "cell/RecoveryRunner.h"
 
-#include "cell/RecoveryExecution.h"
 #include "cell/SafeRobotArm.h"
 #include "method/Error.h"
 #include "method/State.h"
@@ -8,27 +7,6 @@
 #include <algorithm>
 
 namespace snapid::cell {
-
-snapid::RecoverySettings cellRecoverySettings(const TrialProcedureSettings& procedure) {
-    snapid::RecoverySettings s;
-    s.insertionDepth_mm = procedure.assemblyTravel_mm + procedure.completionTravel_mm;
-    s.insertionSpeed_mm_s = procedure.assemblySpeed_mm_s;
-    return s;
-}
-
-std::string_view recoveryStepKey(RecoveryStepKind kind) {
-    switch (kind) {
-    case RecoveryStepKind::Reset: return "reset";
-    case RecoveryStepKind::Approach: return "approach";
-    case RecoveryStepKind::Assembly: return "assembly";
-    case RecoveryStepKind::Identify: return "identify";
-    case RecoveryStepKind::Probe: return "probe";
-    case RecoveryStepKind::Decide: return "decide";
-    case RecoveryStepKind::Motion: return "motion";
-    case RecoveryStepKind::Outcome: return "outcome";
-    }
-    return "reset";
-}
 
 namespace {
 

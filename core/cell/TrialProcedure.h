@@ -1,10 +1,19 @@
-// The settings of the paper's trial procedure (approach, zero, assembly motion, optional probing,
-// completion); the procedure itself is runTrial (CellTrial.h), on the device interfaces.
+// The paper's trial procedure in the pieces that data collection (runTrial, CellTrial.h) and online
+// identification (identifyInsertion, RecoveryExecution.h) share: its settings (approach, zero,
+// assembly motion, optional probing, completion), the speeds and stops they give, and the motions
+// both run, so that the probes recorded online are the probes the model was trained on.
 #pragma once
 
+#include "cell/ForceSensor.h"
+#include "cell/RobotArm.h"
 #include "cell/StateRule.h"
+#include "method/Profile.h"
+
+#include <atomic>
 
 namespace snapid::cell {
+
+class TrialRecorder;
 
 /// Where the completing insertion after probing starts.
 enum class CompletionStart {
@@ -26,7 +35,7 @@ struct TrialProcedureSettings {
     double assemblySpeed_mm_s = 3.0;
     double assemblyAccel_mm_s2 = 30.0;
     double assemblyStop_s = 2.0;          ///< with probing: stop here (>= the largest t_span)
-    double probeBackoff_mm = 1.0;         ///< -z before probing (probeBackoffTravel_mm, CellTrial.h)
+    double probeBackoff_mm = 1.0;         ///< -z before probing (probeBackoffTravel_mm below)
     /// > 0: the back-off adds the wrist compliance's axial compression at the stop (zeroed Fz /
     /// this stiffness) so that the part, not only the tool, rises by probeBackoff_mm. Default 0:
     /// the tool moves probeBackoff_mm, as the paper's robot does (docs/virtual-cell.md, "Probing").
@@ -42,5 +51,64 @@ struct TrialProcedureSettings {
     double forceLimit_N = 150.0;          ///< every contact move stops when the zeroed |F| reaches it
     StateDeadZone deadZone;
 };
+
+/// The speeds of a TrialProcedureSettings as MotionSpeed values.
+MotionSpeed approachSpeed(const TrialProcedureSettings& s);
+MotionSpeed assemblySpeed(const TrialProcedureSettings& s);
+MotionSpeed probeSpeed(const TrialProcedureSettings& s);
+/// Every contact move's stop: the zeroed |F| reaches forceLimit_N.
+StopCondition forceLimitStop(const TrialProcedureSettings& s);
+
+/// The tool's -z travel before probing: probeBackoff_mm (the paper's 1 mm) plus, when
+/// backoffAxialStiffness_N_per_mm > 0, the axial compression of the wrist compliance at the
+/// assembly stop (the zeroed Fz of `atStop` over that stiffness, at most maxBackoffCompensation_mm).
+double probeBackoffTravel_mm(const TrialProcedureSettings& settings, const SensorSample& atStop);
+
+/// A move of dx_mm in x and dz_mm in z (task frame), nothing else.
+RelativeMove moveAlongXz(double dx_mm, double dz_mm);
+
+/// The arm's motions of a trial, each checked first against `cancel`: a stop() from outside (a
+/// cancelling GUI) or the cancel flag must not leave a trial whose phases were cut short looking
+/// like a complete one. Throws snapid::Cancelled when `cancel` is set or a move ends Stopped.
+class TrialMotions {
+public:
+    TrialMotions(RobotArm& arm, const std::atomic<bool>* cancel) : _arm(arm), _cancel(cancel) {}
+
+    MoveReport relative(const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop = {});
+    MoveReport toStart(const PoseOffset& offset, const MotionSpeed& speed);
+    void hold(double seconds);
+    void check() const;
+
+private:
+    RobotArm& _arm;
+    const std::atomic<bool>* _cancel;
+};
+
+/// A recorded motion: the profile, when it started and how the move ended.
+struct RecordedMove {
+    snapid::Profile profile;
+    double start_s = 0.0; ///< ForceSensor::now_s() at the start of the move
+    MoveEnd end = MoveEnd::Completed;
+};
+
+/// Records `delta` as one phase lasting at least `minimum_s` from its start (a move that `stop`'s
+/// force limit ends earlier is held until then; one that its time limit ends is not held), plus
+/// recordMargin_s of samples after the tool came to rest. The assembly motion stopped at
+/// assemblyStop_s or at a model's t_span, each probing phase, the completing insertion.
+RecordedMove recordMove(TrialMotions& motions, ForceSensor& sensor, TrialRecorder& recorder,
+                        const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop,
+                        double minimum_s, const TrialProcedureSettings& settings);
+
+/// The two probing phases (docs/virtual-cell.md, "Probing").
+struct ProbingPhases {
+    snapid::Profile px; ///< probe_px
+    snapid::Profile nx; ///< probe_nx
+};
+
+/// The probing from the assembly stop: back off (probeBackoffTravel_mm), +x recorded, back, -x
+/// recorded, back; each recorded phase covers at least probeRecord_s plus recordMargin_s. The
+/// arm ends backed off at the probing's centre.
+ProbingPhases runProbing(TrialMotions& motions, ForceSensor& sensor, TrialRecorder& recorder,
+                         const TrialProcedureSettings& settings);
 
 } // namespace snapid::cell

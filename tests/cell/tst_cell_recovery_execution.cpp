@@ -4,6 +4,7 @@
 #include "cell/BatchSimulation.h"
 #include "cell/PaperCampaigns.h"
 #include "cell/RecoveryExecution.h"
+#include "cell/RecoveryRunner.h"
 #include "cell/VirtualCell.h"
 #include "method/State.h"
 #include "method/Trainer.h"
