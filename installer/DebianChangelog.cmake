@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Debian changelog (usr/share/doc/snapid/changelog.gz, Debian policy 12.7) written from
 # docs/CHANGELOG.md at configure time: one entry per "## VERSION - YYYY-MM-DD" release, its
 # "- " items as "  * " entries wrapped at 80 columns, its "### Heading" lines as "  Heading:", the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Install rules and CPack packaging of SnapID (included once from the top-level CMakeLists.txt,
 # after the programs' targets exist).
 #

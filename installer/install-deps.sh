@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs every Debian package SnapID's build and tests need (Debian 12, root).
 # Idempotent: packages already present are left alone; apt is only updated when
 # something is missing.

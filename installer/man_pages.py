@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Writes the man pages snapid.1 and snapid-studio.1 from the programs' own --help, so that they
 say what the programs do; the prose around the help (files, environment, exit status) is here.
 

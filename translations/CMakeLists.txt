@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Studio's translations (qt_add_translations over translations/*.ts). One catalogue per
 # source tree, so that lupdate of one tree never drops the other's strings:
 #   snapid_studio_<lang>.ts   app/studio/**   (the window, the workflows)

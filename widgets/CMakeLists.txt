@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_widgets: one self-contained view per folder, each its own library (snapid_widget_NAME) so
 # that it is usable and testable alone; snapid_widgets links them all for the Studio.
 set(CMAKE_AUTOMOC ON)

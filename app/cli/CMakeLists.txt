@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid: the command-line tool (train, identify, evaluate, inspect, ...).
 add_executable(snapid
   main.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plain-text and JSON views of the self-calibration: the chosen identification rules with their
 // out-of-fold counts, and each tree's calibration and reliability.
 #pragma once

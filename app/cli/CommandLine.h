@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Command-line options of one snapid command: parsing, typed values and the generated --help.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The snapid commands: each takes argv from its own name on and returns the exit status.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid demo: the paper's experiment end to end on the virtual cell, with the paper's figures
 // beside SnapID's (the README's main job).
 #include "CommandLine.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid devices: connect to a described cell and say what is there (robot, software, modes,
 // sensor, one zeroed wrench), or exactly why not.
 #include "Commands.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid emulate: the wire-level UR3 and FT300 emulators, driven by the virtual cell, so that the
 // real drivers (and `snapid devices/collect/run --cell`) can be rehearsed without hardware.
 #include "Commands.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid evaluate: the paper's Tables 1-5 for a training and a validation dataset, and t_span sweeps.
 #include "CalibrationReport.h"
 #include "Commands.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid identify: the decision for every trial of a dataset, with the paper's rates when labelled.
 #include "Commands.h"
 #include "Options.h"

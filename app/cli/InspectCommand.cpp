@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid inspect: what a model file holds, or its trees as Graphviz DOT.
 #include "CalibrationReport.h"
 #include "CommandLine.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid models: the project's model registry from the command line (list, active, deploy with
 // validation and the acceptance gate, rollback), for line PCs and scripts.
 #include "CommandLine.h"

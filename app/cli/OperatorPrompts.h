@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The operator's part supply on a real cell, asked on the terminal: a new part before each trial,
 // and whether it seated (CellConnectOptions::askForNewPart / askPartSeated).
 #pragma once

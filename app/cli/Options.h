@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Option sets shared by several commands: training settings and identification settings.
 #pragma once
 

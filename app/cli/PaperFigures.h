@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The figures the paper reports (Tables 1-5), printed by `snapid demo` beside SnapID's own.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid plot: PNG figures of a dataset's profiles by state and of a node's fPCA scores with the
 // SVM's decision regions (the paper's figures; the docs are made with it).
 #include "CommandLine.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small raster plot (axes, ticks, curves, points, shaded cells, legend) drawn with QPainter
 // into a PNG: the figures of the docs and `snapid plot`.
 #pragma once

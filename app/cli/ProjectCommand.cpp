@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid project: make a project folder from the command line (init) and describe one (info), so
 // `snapid models` and the Studio share a project without the Studio making it.
 #include "CommandLine.h"

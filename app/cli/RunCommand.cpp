@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid run: one assembly on a cell with online identification and recovery, step by step.
 #include "Commands.h"
 #include "CommandLine.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the self-calibrating search chose and estimated, and the small-data fallbacks taken, as
 // `snapid train` and `snapid inspect` print them.
 #pragma once

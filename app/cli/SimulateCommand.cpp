@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid simulate / collect: a data-collection campaign (virtual cell, or a described cell) written
 // as a dataset folder, resumable.
 #include "Commands.h"

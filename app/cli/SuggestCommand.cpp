@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid suggest: after a first campaign and model, the offsets worth collecting next, as a plan
 // (a CSV that `snapid simulate --plan FILE`, `snapid collect` and the Studio's wizard read).
 #include "CommandLine.h"

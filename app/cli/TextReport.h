@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plain-text tables of the CLI: trees, success rates, confusion matrices, the paper's tables.
 #pragma once
 

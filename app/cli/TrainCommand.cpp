@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid train: Algorithm 1 on a dataset folder, the model written atomically.
 #include "CalibrationReport.h"
 #include "Commands.h"

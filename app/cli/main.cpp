@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid: the command-line twin of SnapID Studio.
 #include "CommandLine.h"
 #include "Commands.h"

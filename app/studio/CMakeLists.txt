@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid-studio: the desktop application. The window only wires: the views are the widgets/
 # libraries (each dock falls back to a "not built" label while its library is missing); the
 # project, the cell session and the window live in snapid_studio_lib so the tests can drive them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The cell the Studio talks to, on its own worker thread: the virtual cell (paced to the wall
 // clock, the default) or a described UR3 cell (real or emulated) connected through connectCell.
 // The GUI thread only takes snapshots and queues work.

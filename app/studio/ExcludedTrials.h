@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trials of the open dataset that training leaves out, and the undoable command that changes them.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The live F/T plot's dock (widgets/ftplot when built).
 #include "ViewDocks.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Measures whether the GUI thread blocks: a 10 ms timer whose lateness is the time the event
 // loop could not run. Read by the status log, the tests and the benchmarks. Each stall is logged
 // with what the GUI thread did meanwhile (its CPU time, how often it waited and how often it was

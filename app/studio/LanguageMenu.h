@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // View ▸ Language: System / English / 日本語 ... The choice is stored (LanguageSetting) and applies
 // after a restart, which a message says; the running window keeps its language.
 #pragma once

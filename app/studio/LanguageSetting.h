@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio's language choice: QSettings `ui/language`, read once at start-up (a change applies
 // after a restart). "" or "system" follows the system locale; otherwise a language code ("en", "ja").
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio's main window: it only wires. It owns the documents (project, dataset, model), the
 // shared trial selection, the undo stack and the cell session, and hands them to the views' docks.
 #pragma once

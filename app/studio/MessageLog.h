@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio's message log: every qDebug/qInfo/qWarning/qCritical of any thread, with a timestamp
 // and level, kept for the log dock (which shows them) and for tests.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The message log's dock: every message of the Studio with its time and level.
 #include "ViewDocks.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 3-D part viewer's dock (widgets/partviewer when built).
 #include "ViewDocks.h"
 

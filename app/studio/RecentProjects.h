@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The recently opened projects (QSettings "project/recent", newest first) and the last one.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A latched safety stop as the user sees it: one line with its cause (the sensor named when the
 // sensor caused it) and the button that acknowledges it. Hidden while nothing is latched. The
 // status bar holds one; the arm stays stopped until the user presses the button.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The score scatter's dock (widgets/scorescatter when built).
 #include "ViewDocks.h"
 

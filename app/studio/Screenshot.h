@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // --screenshot: the window, or one of its docks, rendered to a PNG with QWidget::grab().
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid-studio's command line: --project, --cell, --urdf, --screenshot [--view] [--after],
 // --language, --help, --version.
 #pragma once

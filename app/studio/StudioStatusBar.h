@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The status bar: a latched safety stop with its Acknowledge button, robot and sensor connection,
 // robot and safety mode, sensor rate, the active model version and the safety limits in force.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio's translators: Qt's own strings (qtbase_<lang>.qm, standard dialog buttons), the
 // views' (snapid_widgets_<lang>.qm) and the Studio's (snapid_studio_<lang>.qm), installed on the
 // application before the window is built. English is the source language and needs none.

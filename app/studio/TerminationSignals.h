@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SIGTERM, SIGINT and SIGHUP as a Qt signal on the GUI thread, so the Studio stops a motion under
 // way and quits in order (run log, campaign, settings written) instead of dying mid-move. The
 // handler only writes one byte to a socket pair; a QSocketNotifier reads it in the event loop.

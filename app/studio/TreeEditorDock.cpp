@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The tree editor's dock (widgets/treeeditor when built).
 #include "ViewDocks.h"
 

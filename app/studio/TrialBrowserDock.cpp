@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trial browser's dock.
 #include "ViewDocks.h"
 #include "MainWindow.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One view of the Studio in a dock: what the main window tells every view, in one interface, so
 // the window wires views without knowing them. Each view's dock is made by one factory
 // (ViewDocks.h); a view whose library is not built shows a label saying so.

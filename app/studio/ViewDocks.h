@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The factories of the Studio's docks: one per view, each in its own file (<View>Dock.cpp).
 #pragma once
 

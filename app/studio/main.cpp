@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid-studio: the desktop application (Qt 6 Widgets) on the shared core.
 #include "LanguageSetting.h"
 #include "MainWindow.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simulates a whole plan on the virtual cell in memory, in parallel, for batch work (demo, tests).
 #pragma once
 

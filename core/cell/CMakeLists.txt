@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_cell (physics part): the virtual cell's physical model -- the four-hook snap-fit part, its
 # contact with the female fixture, the wrist compliance, the FT300 and UR3 models, the synchronous
 # world and the trial procedure. Plain C++20: no Qt here, so batch campaigns and tests run anywhere.

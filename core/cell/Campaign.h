@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A data-collection campaign: its plan (offsets, repeats, order, seeds, procedure), stored as
 // campaign.json in the dataset folder, and the runner that writes the dataset trial by trial and
 // resumes an interrupted campaign with no trial lost or duplicated.

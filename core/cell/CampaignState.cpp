@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cell/CampaignState.h"
 
 #include "method/AtomicFile.h"

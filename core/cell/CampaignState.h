@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a campaign's operator decided besides the recorded trials: the trials skipped on purpose,
 // kept in FOLDER/campaign-state.json beside campaign.json so that a resume (the Studio's wizard
 // or `snapid collect --resume`) does not offer them again.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cantilever snap-fit design equations (Bayer/Covestro): arm stiffness, strain, mating force.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The part supply and the female fixture of the cell: what a campaign needs besides the arm and
 // the sensor (a new part between trials, whether the part seated).
 #pragma once

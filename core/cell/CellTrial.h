@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's trial procedure on the device interfaces (approach, zero, assembly, probing,
 // completion, outcome): the same code drives the virtual cell now and the real cell later. Its
 // motions are TrialProcedure.h's, which online identification (RecoveryExecution.h) runs too.

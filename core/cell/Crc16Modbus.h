@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CRC-16/Modbus, the checksum of Modbus RTU frames and of the FT300 stream frames.
 #pragma once
 

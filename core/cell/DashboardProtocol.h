@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UR dashboard server protocol (port 29999): the request lines SnapID sends and typed replies.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The states a collection plan is expected to record, from its offsets alone, for the plan-size
 // warning (method/PlanSizeCheck.h) before any trial runs.
 #pragma once

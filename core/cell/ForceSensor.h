@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The wrist force/torque sensor as the procedures use it: a device-neutral interface implemented
 // by the virtual cell now and by the FT300 driver later.
 #pragma once

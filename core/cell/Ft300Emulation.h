@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300 as an emulator plays it, without I/O: its Modbus register map and its 100 Hz frame
 // encoder with fault injection (garbage bytes, bad CRC, stall, saturation).
 #pragma once

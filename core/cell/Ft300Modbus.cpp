@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Modbus RTU framing for the FT300 (protocols.md §6.3). The RTU rules: slave id, function code,
 // payload, CRC-16/Modbus low byte first; 16-bit register values travel high byte first.
 // The Robotiq driver does not check the reply's slave id; we do, because a reply from another id

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Modbus RTU frames SnapID exchanges with the FT300: FC03 reads, FC06/FC16 writes, exceptions,
 // the FT300 register map and the stream-stop jam sequence.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cell/Ft300Model.h"
 
 #include <algorithm>

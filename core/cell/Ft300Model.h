@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Robotiq FT300 as the identification sees it: 100 Hz, int16 quantisation, noise, bias,
 // drift, timestamp jitter, saturation, software zeroing.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300's rated range, and the test every stream decoder uses to flag a saturated reading.
 #pragma once
 

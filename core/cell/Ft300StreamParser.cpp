@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FT300 stream decoding (protocols.md §6.4).
 //
 // Resynchronisation: the stream has no gaps we can see through a serial port, so the only framing

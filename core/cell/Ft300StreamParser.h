@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Decoder of the FT300's binary stream: 16-byte frames, resynchronising on the 0x20 0x4E header.
 #pragma once
 

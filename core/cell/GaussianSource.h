@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Seeded random numbers that are identical on every standard library (mt19937_64 + Box-Muller).
 #pragma once
 

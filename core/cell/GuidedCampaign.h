@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A campaign run one step at a time by an operator (the Studio's collection wizard): the next
 // trial of the plan, run it, a suggested outcome, commit it with the operator's confirmed outcome
 // and note (atomically, with its snapshot), skip a trial, redo the last one. The same folder

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The outcome a real cell's force profile suggests for an insertion: a snap-through (the force
 // rises while the hooks deflect, then drops as they latch) or a jam (the force climbs to the
 // limit and the motion stops there). The operator confirms it; the virtual cell knows the truth.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Straight-line tool moves with a trapezoidal speed profile (bounded speed and acceleration).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The offsets a campaign visits: the paper's grid, seeded random offsets, or a user's CSV list.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cell/PaperCampaigns.h"
 
 #include "cell/GaussianSource.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's two campaigns as offset plans: the training grid with repeats and the validation set.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The male snap-fit part, its hooks and the female fixture: geometry, material, sensor placement.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Identification and recovery as two separate calls, for a person who looks at the decision and
 // the plan before any corrective motion (the Studio's Run workflow): identifyInsertion() runs the
 // insertion up to t_span and identifies (probing when uncertain); executeRecoveryPlan() later runs

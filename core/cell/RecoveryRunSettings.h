@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The settings of a run with online identification and recovery on a cell: shared by the
 // separate calls (RecoveryExecution.h) and the one-call runner with retries (RecoveryRunner.h).
 #pragma once

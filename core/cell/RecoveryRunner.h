@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One assembly with online identification and recovery (method.md "Online identification",
 // "Recovery"; the paper's section 4.6) on the device interfaces, reported step by step.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One reported step of a run with online identification and recovery (reset, approach, assembly,
 // identify, probe, decide, plan motions, outcome), as the runners report and the Studio shows it.
 #pragma once

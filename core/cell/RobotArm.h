@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The robot arm as the trial, campaign and recovery procedures use it: a device-neutral interface
 // implemented by the virtual cell now and by the UR3 driver later.
 #pragma once

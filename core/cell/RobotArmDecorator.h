@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A RobotArm that changes some motions and passes every one on to another arm (the Studio's taught
 // start pose, for one). safetyEnvelopeOf() looks through it, so the runners check their recovery
 // steps and retries against the envelope of the safe arm underneath.

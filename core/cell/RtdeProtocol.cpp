@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UR RTDE wire protocol. Layouts follow protocols.md §1.1-1.4: every package is a big-endian
 // uint16 size (counting the 3 header bytes), a type letter and a payload; values are packed back
 // to back without padding.

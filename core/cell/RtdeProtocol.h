@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UR RTDE wire protocol (port 30004): package framing, typed values and every package SnapID uses.
 #pragma once
 

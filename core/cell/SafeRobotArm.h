@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one place every motion passes: a RobotArm decorator that refuses moves outside the safety
 // envelope, adds the force/torque abort to every move and latches "stopped, needs the user".
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The safety envelope's verdict on a move (workspace box, speeds, accelerations) and on recovery
 // steps and retries: allowed, or refused with a reason naming the limit and the values.
 #pragma once

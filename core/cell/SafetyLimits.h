@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The limits of the safety envelope (issue 4 "Safety envelope"): settings with safe defaults, one
 // line each on what it protects, shown to the user.
 #pragma once

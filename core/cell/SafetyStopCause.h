@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Why the safe arm latched, and the device error that carries it: every fault a driver detects
 // (sensor stall, drop, saturation, bad frames; robot connection, protective stop, e-stop) reaches
 // SafeRobotArm as one of these causes, thrown during a motion or reported from outside.

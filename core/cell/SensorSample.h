@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One reading of a 6-axis force/torque sensor, as every ForceSensor delivers it.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The JSON form of the procedure settings and the safety limits, shared by campaign.json (every
 // field written and required: a resumed campaign runs exactly the stored procedure) and the cell
 // description (any field may be left out and takes the default).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Quasi-static contact of the four-hook male part with the female fixture: hooks, plug walls, seat.
 #pragma once
 

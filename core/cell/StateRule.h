@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The success/error state label of a simulated trial: 1 on success, else the offset's sign pattern
 // with a dead zone per component.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Detects a stalled sensor stream: no frame for longer than a bound (default 50 ms, issue 4).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The task-frame vocabulary shared by the virtual cell and the device interfaces: a tool pose and
 // the start-pose offset of the male part.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cell/TrialProcedure.h"
 
 #include "cell/TrialRecorder.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's trial procedure in the pieces that data collection (runTrial, CellTrial.h) and online
 // identification (identifyInsertion, RecoveryExecution.h) share: its settings (approach, zero,
 // assembly motion, optional probing, completion), the speeds and stops they give, and the motions

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Records the phases of a trial from a ForceSensor's samples (architecture.md: ForceSensor ->
 // TrialRecorder -> Profile), with the peak Fz since the last zero.
 #pragma once

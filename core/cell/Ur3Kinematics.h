@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UR3 (CB3) kinematics: standard DH forward kinematics and the closed-form inverse (8 branches).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The UR controller's robot modes, safety modes and program states, shared by RTDE and the dashboard.
 #pragma once
 

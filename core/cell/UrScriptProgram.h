@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The URScript programs SnapID sends to the UR secondary interface: moves and the streamed,
 // watchdog-guarded insertion/probing loop.
 #pragma once

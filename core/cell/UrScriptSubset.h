@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The URScript subset SnapID sends (and the emulator interprets): a parser to a statement list.
 #pragma once
 

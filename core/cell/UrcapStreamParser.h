@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Decoder of the Robotiq URCap's TCP text stream (port 63351): "( Fx , Fy , Fz , Mx , My , Mz )"
 // tuples with no line ends, cut anywhere by TCP.
 #pragma once

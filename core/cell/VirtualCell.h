@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The virtual cell as devices: one VirtualCellWorld behind a RobotArm, a ForceSensor and a
 // CellFixture, run as fast as the CPU goes (batch) or paced to the wall clock (a GUI).
 #pragma once

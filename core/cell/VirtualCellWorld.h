@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The virtual cell as one synchronous physical world: UR3 tool motion, wrist compliance, snap-fit
 // contact, FT300 samples. Deterministic for a seed; steps at a fixed physics step.
 #pragma once

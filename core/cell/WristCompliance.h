@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The passive compliance unit between the robot flange and the sensor/gripper/part: a 6-DOF
 // spring-damper about a compliance centre, solved quasi-statically against the contact forces.
 #pragma once

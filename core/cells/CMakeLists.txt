@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_cells: cell descriptions (which robot and sensor, where, procedure, safety limits) and
 # connecting the devices of a described cell: the virtual cell, or a UR3 with an FT300.
 find_package(Qt6 REQUIRED COMPONENTS Core Network)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The devices of a described cell, connected and owned together: the virtual cell, or a UR3
 // (real or emulated) with its FT300, every motion behind the one safety envelope.
 #pragma once

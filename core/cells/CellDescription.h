@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The cell description: which robot and sensor a cell has, where they are, how a trial runs on it
 // and the safety limits in force. A JSON file (docs/hardware.md); "virtual" is the built-in default.
 #pragma once

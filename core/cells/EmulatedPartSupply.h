@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The part supply of an emulated cell: the `snapid emulate ur3` dashboard's own commands
 // ("snapid reset-part SEED", "snapid part-seated"), so a campaign over the wire gets a new virtual
 // part between trials as the in-process virtual cell does.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // When an emulator injects a fault or executes a stop, on the machine's monotonic clock (the one
 // std::chrono::steady_clock reads in every process): the fault tests measure the time from a
 // fault's onset to the stop command from these log lines.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Too many bad frames: a CRC or garbage rate that means the readings cannot be trusted.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_ft300: the real Robotiq FT300 drivers behind cell::ForceSensor -- serial (Modbus RTU
 # set-up with Qt SerialBus, the 100 Hz binary stream with Qt SerialPort) and the URCap's TCP
 # stream (Qt Network). I/O runs on a thread per sensor.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What an FT300 says about itself over Modbus (registers 500..514).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300 serial session (protocols.md §6.1-6.4). The connection sequence:
 //
 //  1. Listen.   Open the port raw with QSerialPort and listen `listenBeforeConnect_ms`: a sensor

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300 serial session on the I/O thread: Modbus RTU set-up, then the binary stream.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "ft300/Ft300SerialSensor.h"
 
 #include "ft300/Ft300SerialLink.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The real Robotiq FT300 on a serial line (Modbus RTU set-up, 100 Hz binary stream), as a
 // ForceSensor.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How to reach an FT300 on a serial line (USB/RS-485 adapter), with the protocol's defaults.
 #pragma once
 

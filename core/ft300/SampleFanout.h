@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ForceSensor side every real driver shares: subscribers, software zero, the last sample.
 #pragma once
 

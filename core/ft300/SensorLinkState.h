@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Connection state of a real F/T sensor link, as the drivers report it.
 #pragma once
 

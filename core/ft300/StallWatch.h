@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reports a stalled stream on time: cell::StreamStallDetector driven by a precise timer.
 #pragma once
 

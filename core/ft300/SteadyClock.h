@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The clock the FT300 drivers stamp samples with: steady (never jumps), seconds, process-wide.
 #pragma once
 

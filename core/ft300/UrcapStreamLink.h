@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The URCap TCP stream session on the I/O thread: connect, parse, detect stalls, reconnect.
 #pragma once
 

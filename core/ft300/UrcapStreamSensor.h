@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300 on a UR tool flange, read through the Robotiq URCap's TCP stream, as a ForceSensor.
 #pragma once
 

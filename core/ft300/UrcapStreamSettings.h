@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How to reach the Robotiq URCap's FT300 stream on a UR controller (TCP port 63351).
 #pragma once
 

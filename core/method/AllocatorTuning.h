@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Process-wide allocator settings for training: applications call this once at start-up.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Crash-safe file writes: write a temporary beside the target, flush it to disk, rename.
 #pragma once
 

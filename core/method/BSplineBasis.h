@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cubic B-spline basis with clamped uniform knots on [0, T]: values, derivatives, Gram and penalty.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_core: the identification core of the paper. No Qt: it runs in the Studio, the CLI and
 # anywhere else a C++ compiler goes.
 add_library(snapid_core STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The six force/torque channels, with units and descriptions shared by every view and export.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SnapID dataset folder (shared/spec/dataset-format.md, version 1): import, export, digest.
 #pragma once
 

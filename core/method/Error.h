@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Error types of the identification core: bad data and cancelled work.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's evaluation (Tables 1-5): success rates, confusion matrices, t_span sweeps.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Seeded, platform-independent sample orderings and stratified folds.
 #pragma once
 

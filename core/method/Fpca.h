@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Functional PCA of one force/torque component (Ramsay & Silverman), B-spline or discretised.
 #pragma once
 

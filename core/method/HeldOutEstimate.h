@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The nested held-out estimate of each tree (method.md, "Self-calibrating training"), read off
 // the out-of-fold paths of the self-calibration: on each fold the whole training, the search
 // included, saw only the other folds, and its tree walked the held-out trials.

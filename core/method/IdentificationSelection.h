@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Choosing the identification rules on out-of-fold decisions (method.md, section 14): the
 // uncertainty trigger and the probing policy that maximise the final decision's held-out success,
 // "never probe" always among them, so the choice is never worse than the assembly alone there.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Online identification (method.md): walk the assembly tree, probe when unsure, choose a result.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The online rules' settings (method.md, section 10): when an assembly is uncertain and how the
 // probing results are used; and the record of the settings training chose for a model.
 #pragma once

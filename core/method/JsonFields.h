@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading one JSON object of a settings or description file field by field, with errors that name
 // the file and the field ("FILE: field robot.host: must be a string") and typo detection.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The C-SVC dual solved on a precomputed kernel matrix: the same SMO algorithm as libsvm
 // (working-set selection by second-order information, Fan, Chen & Lin 2005), for the thousands of
 // candidate splits of a node that share one kernel matrix and differ only in their labels.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The few largest eigenpairs of a symmetric matrix, without paying for the whole spectrum's vectors.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A trained SnapID model: one tree per phase, its feature extraction, settings and metadata.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The model file: versioned JSON, validated on load with messages that name the field.
 #pragma once
 

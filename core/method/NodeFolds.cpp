@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The held-out machinery of one tree node (method.md): folds with refitted fPCA, shared kernels,
 // held-out decision values and their eq. (1) score. Shared by the split ranking and the search.
 #include "method/NodeFolds.h"

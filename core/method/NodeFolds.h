@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The held-out machinery of one tree node, shared by the split ranking (TreeBuilder) and the
 // self-calibrating search (NodeSearch). Internal to training.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the Studio's score scatter shows for a tree node: every training trial's fPCA scores for
 // one component, its state and side, and the node's classifier where it is that component's.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The self-calibrating search at one tree node (method.md, "Self-calibrating training"): the
 // held-out eq. (1) of a node's best-ranked splits at every point of a p x C x gamma grid.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Numbers in files and streams, whatever the process locale (a Qt program runs under the user's,
 // where printf and strtod write and read "1,83"): std::to_chars / std::from_chars.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // "Suggest more": after a first campaign and a first model, the start offsets worth collecting
 // next — where the model is least sure of its trials (small margins, disagreeing phases,
 // wrong decisions) and where the success boundary is sparsely covered.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Out-of-fold paths of a training set (method.md, section 14): every tree of a model retrained on
 // k stratified folds without a trial's fold, then walked with that trial.
 #pragma once

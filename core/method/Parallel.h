@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small parallel-for over indices on std::thread, with cancellation and exception transport.
 #pragma once
 

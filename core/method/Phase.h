@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The motion phases of one trial: the assembly motion and the two probing moves.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whether a collection plan holds enough trials of each state to train a model, told before the
 // trials are recorded (the CLI's `simulate`/`collect` and the Studio's collection wizard).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A 6-axis force/torque profile of one phase and its resampling onto a uniform grid.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Recovery motions from an identified state (method.md "Recovery"), bounded by settings.
 #pragma once
 

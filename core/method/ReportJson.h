@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON views of decisions, evaluation reports and tree summaries (for --json and the run log).
 #pragma once
 

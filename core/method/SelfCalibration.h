@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The identification half of self-calibrating training (method.md, section 14): out-of-fold
 // paths of every tree, each tree's calibration fitted on them, then the identification rules
 // selected on the calibrated out-of-fold decisions; all of it stored in the model.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SHA-256 digest (FIPS 180-4), for dataset digests in model metadata.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Eq. (1) of the paper, read as the probability-weighted balanced accuracy, and the hard one.
 #pragma once
 

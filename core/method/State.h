@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The nine success/error states of the paper (dataset-format.md) and their words.
 #pragma once
 

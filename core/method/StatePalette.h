@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one colour per state (1 success .. 9) that every picture uses: the Studio's views and the
 // figures of `snapid plot`. Plain RGB, so the core stays free of Qt.
 #pragma once

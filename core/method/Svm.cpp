@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Binary C-SVC with an RBF kernel on top of libsvm, with deterministic Platt probabilities.
 //
 // Why our own Platt step: libsvm's -b 1 draws its 5-fold split with C rand(), which is neither

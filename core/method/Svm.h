@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Binary C-SVC with an RBF kernel on top of libsvm, with deterministic Platt probabilities.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Trains a whole model from a dataset: features per phase, one tree per phase, metadata.
 #pragma once
 

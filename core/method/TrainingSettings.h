@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every setting of model training (method.md): t_span, fPCA form and scope, selection, SVM.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The decision tree of one phase (Algorithm 1): nodes, their splits, classifiers and accuracies.
 #pragma once
 

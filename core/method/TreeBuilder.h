@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Algorithm 1: grows the decision tree of one phase, choosing each node's component and split.
 #pragma once
 

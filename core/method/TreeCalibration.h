@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Calibrated state probabilities of one tree (method.md, section 14): each tree gives a
 // distribution over its states (the product of the Platt probabilities along each root-to-leaf
 // path), tempered and mixed with a uniform floor, both fitted on out-of-fold paths.

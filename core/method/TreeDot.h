@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Graphviz DOT text of a model's trees (snapid inspect --dot, the tree editor's export).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The acceptance gate a candidate model must pass before it is deployed.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_project: a SnapID project folder (project.json, datasets/, the model registry), plain
 # C++ shared by the Studio and the command line.
 add_library(snapid_project STATIC

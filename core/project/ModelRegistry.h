@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The project's model registry: every deployed model versioned (models/vNNNN/) with its settings,
 // dataset digest, validation report and note; one active (models/registry.json); atomic deploy
 // and rollback, safe against crashes and against two deploys at once.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How a candidate model does before it is deployed: on a validation dataset, else by k-fold
 // cross-validation over the training data (retraining per fold), plus its trees' node accuracies.
 #pragma once

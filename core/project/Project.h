@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A SnapID project: a folder with project.json, datasets/<name>/ and the model registry models/.
 // Plain C++ (no Qt): the Studio's window, the workflows and tests use it alike.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One deployed model version of the registry: what models/vNNNN/entry.json holds.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An exclusive lock on the model registry (flock on models/.registry.lock): deploys and
 // activations of every thread and process of the machine take turns.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_ur3: the real UR3 driver on Qt Network (RTDE, dashboard, URScript on the secondary
 # interface) and Ur3Arm, the RobotArm on top of them.
 find_package(Qt6 REQUIRED COMPONENTS Core Network)

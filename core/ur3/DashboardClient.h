@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Dashboard client (port 29999) on Qt Network: one command line out, one reply line back, in order.
 #pragma once
 

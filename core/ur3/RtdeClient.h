@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RTDE client (port 30004) on Qt Network: protocol v2 with v1 fallback, controller version, output
 // and input recipes, start/pause, state packages and text messages as signals.
 #pragma once

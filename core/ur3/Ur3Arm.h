@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The real UR3 behind the RobotArm interface: RTDE for state, URScript on the secondary interface
 // for motion (movel programs, and a watchdog-guarded streaming program for insertion and probing),
 // the dashboard for power, brakes and protective stops.

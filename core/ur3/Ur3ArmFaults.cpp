@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ur3Arm's faults: what ends a motion with a cause (a protective or emergency stop, a stale
 // sensor) and what reaches the fault handler between motions (SafeRobotArm::reportFault).
 #include "ur3/Ur3Arm.h"

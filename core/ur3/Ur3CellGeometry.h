@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where the cell sits in the UR3's base frame: the task frame, SnapID's tool point relative to the
 // controller's TCP, and the nominal start pose; converts task-frame poses to base-frame poses.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How SnapID reaches a UR3: host, ports, RTDE rate, watchdog and timeouts (plain values).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One RTDE state package as the driver uses it: pose, speed, joints, modes, SnapID's registers.
 #pragma once
 

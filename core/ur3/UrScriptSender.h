@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Sends URScript program text to the UR secondary interface (port 30002).
 #pragma once
 

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Regenerates the README's screenshot, docs/images/studio.png, and the user guide's window and
 # trial-browser screenshots (studio-window.png, studio-trialbrowser.png): the Studio on a project
 # with an 81-trial virtual-cell campaign and a deployed model, under Xvfb.

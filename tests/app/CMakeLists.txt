@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # End-to-end tests of the snapid command line: the real binary, real files, exit codes.
 add_executable(tst_cli tst_cli.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Gui)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid train / identify / evaluate / inspect as a user runs them: files, output, exit codes.
 #include "CliRun.h"
 #include "SyntheticData.h"

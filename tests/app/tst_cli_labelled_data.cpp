@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Labelled F/T data of another shape through the command line (issue 13, item 6): three states
 // that are not 1..3, 15 samples over 0.28 s, no offsets, no probing phases; train, identify and
 // evaluate as a user would, and the refusal of the default t_span naming the trial and phase.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid models as a line PC's script runs it: list, active, deploy (validated, gated), rollback.
 #include "CliRun.h"
 #include "SyntheticData.h"

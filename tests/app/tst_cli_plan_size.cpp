@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `snapid simulate` warns on stderr, before the first trial and without failing, when its plan is
 // too small to train a model with the default settings (issue 13, item 5).
 #include "CliRun.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // snapid project init / info: a project made on the command line is one the Studio and
 // `snapid models` open (project.json, the copied dataset, the cell), and bad input is refused
 // before anything is written.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Numbers in files and streams under a comma-decimal locale (de_DE.UTF-8, where printf writes
 // "1,83" and strtod stops at '.'): the FT300 URCap stream (the emulator's text, in process and
 // from `snapid emulate ft300 --tcp`), the offset plan CSV and a dataset's CSVs

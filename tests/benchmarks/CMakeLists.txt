@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks (Google Benchmark): speed is measured here, never asserted in unit tests.
 # Figures and the commands that produce them: docs/performance.md.
 find_package(benchmark REQUIRED)

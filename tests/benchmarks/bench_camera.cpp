@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The camera's per-frame cost at 640 x 480 (the capture thread's conversion to a QImage) and the
 // cost of a trial snapshot (JPEG encoding), both off the GUI thread in the Studio. Run by hand:
 //   build/<dir>/tests/widgets/camera/bench_camera

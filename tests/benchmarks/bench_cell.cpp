@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The virtual cell's speed: the paper-sized campaign in fast mode (target < 5 s) and the CPU use of
 // paced mode at real time (target < 5 % of one core). Figures: docs/performance.md.
 #include "cell/Campaign.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Speed of the live F/T plot (issue 5: 6 channels at 1 kHz >= 25 fps using < 20 % of one core):
 // the paint time of one frame, and the CPU share of streaming at 30 frames a second.
 #include "ftplot/FtPlotWidget.h"

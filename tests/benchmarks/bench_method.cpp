@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Speed of the identification core: training (131 and 393 trials, 9 states, both probing
 // phases, t_span 2.0 s, p = 2, 5-fold selection), identification of one trial, model load.
 #include "SyntheticData.h"

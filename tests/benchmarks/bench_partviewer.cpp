@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frames per second of the 3-D part viewer at 1280 x 800, every overlay on and the joints changing
 // each frame (as with live cell data). Not a test: run it by hand under a display, e.g.
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/release/tests/widgets/partviewer/bench_partviewer

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Speed of the score scatter (issue 5: 400 points with decision regions redrawn < 50 ms): the
 // repaint with cached regions, and the recomputation of the regions (grid, image, level lines).
 #include "scorescatter/ComponentScatter.h"

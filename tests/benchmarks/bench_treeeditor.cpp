@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GUI-thread work of the tree editor (issue 5: the GUI thread never blocks > 50 ms): painting a
 // paper-sized tree, showing a model with its training data, an undo + redo of an edit, and the
 // deployed-model comparison. Retraining itself runs on a worker and is not measured here.

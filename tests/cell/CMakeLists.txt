@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One Qt Test executable per suite; each links only snapid_cell (and through it snapid_core).
 function(snapid_cell_test name)
   add_executable(${name} ${name}.cpp)

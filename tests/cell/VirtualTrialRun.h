@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test and report helper: one trial of runTrial (CellTrial.h) on a VirtualCell, plus what only the
 // virtual world knows afterwards (snapped, jammed, contact and snap times, the hook states).
 #pragma once

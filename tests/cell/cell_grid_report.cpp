@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs the paper-sized campaign on the virtual cell (the 9 x 9 grid of +-2 mm / +-2 deg in 0.5
 // steps plus 50 repeats = 131 trials), times it and prints per-state statistics of the assembly
 // phase. `--dump DIR` writes every trial's phases as CSV (t,fx,fy,fz,tx,ty,tz) for plotting.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scans the paper's training and validation plans for numerical chatter in the contact model:
 // phases whose force jumps by more than 25 N between consecutive 100 Hz samples more than twice.
 // Usage: contact_chatter_report [friction iterations]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simulates the paper's training (131) and validation (85) campaigns on the virtual cell, trains
 // at t_span 1.8 / 1.9 / 2.0 s and prints the success rates and node accuracies: the quick check
 // that the virtual cell looks like the paper's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the probing phases read, per state, on the paper's training campaign: Fz at the start of
 // each probe, mean and peak Fz over it, Fx and Ty at its end (mean +- sd). The check that a jam and
 // a good part differ in the probe by their lateral reaction rather than by a vertical level.

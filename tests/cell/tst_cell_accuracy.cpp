@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accuracy held by tests (issue 13, item 7): fixed-seed virtual-cell campaigns, trained on the
 // 81-offset grid and validated on 85 random offsets, exactly as
 //   snapid simulate --plan grid --seed S1 -o train

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Campaigns on the virtual cell: offset plans, CSV errors, the dataset they write, determinism,
 // and resuming after SIGKILL with nothing lost or doubled.
 #include "cell/Campaign.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Snap-fit physics of the virtual cell: symmetry, sign of the lateral forces, peak force, the
 // snap-through drop, hook states, determinism, no numerical chatter at boundary offsets, the
 // friction of the compliance unit's axial slide.

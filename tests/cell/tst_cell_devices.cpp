@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The virtual cell behind the RobotArm / ForceSensor / CellFixture interfaces: stop conditions,
 // pacing, the trial procedure through the safety envelope, and batch simulation.
 #include "cell/BatchSimulation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Part description: the cantilever equations of the reference and the loader's validation.
 #include "cell/CantileverSnapFit.h"
 #include "cell/PartDescription.h"

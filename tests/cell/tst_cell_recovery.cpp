@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The recovery runner on the virtual cell with a model trained here on a small simulated campaign:
 // the paper's three cases of section 4.6 end seated, and every executed step keeps to the bounds.
 #include "cell/BatchSimulation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Identification and recovery as two calls (RecoveryExecution.h) on the virtual cell: the plan of
 // the decision executed later seats the part; a stop during a plan step halts the arm and ends the
 // execution as stopped with nothing moved after it; a cancelled execution does not move at all.

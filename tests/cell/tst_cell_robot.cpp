@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UR3 model: DH forward kinematics, the closed-form inverse, trapezoidal tool moves, the cell layout.
 #include "cell/LinearMove.h"
 #include "cell/Ur3Kinematics.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The safety envelope: every limit refuses with a message naming it, the force/torque abort backs
 // off and latches until acknowledge(), a failing or stalled device latches, recovery steps and
 // retries above their bounds are refused, and a campaign through the envelope still gives the data.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FT300 model: quantisation, saturation, noise level, zeroing, timestamps, seeded determinism.
 #include "cell/Ft300Model.h"
 #include "cell/GaussianSource.h"

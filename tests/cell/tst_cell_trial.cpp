@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trial procedure of the paper on the virtual cell: phases, outcomes on the grid, state labels.
 #include "VirtualTrialRun.h"
 #include "method/State.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FT300 wire protocol: CRC-16/Modbus, stream frames and their resynchronisation, Modbus RTU
 // requests and replies, the emulated sensor, stall detection, the URCap text stream.
 #include "cell/Crc16Modbus.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The step-by-step campaign of the Studio's collection wizard: commit with the operator's outcome,
 // note and snapshot; skip; redo the last trial; resume (also by runCampaign) with nothing lost or
 // doubled; and the real cell's outcome suggestion from the force profile.

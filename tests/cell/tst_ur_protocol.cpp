@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UR wire protocols: RTDE packages and framing, dashboard replies, generated URScript and its parser.
 #include "cell/DashboardProtocol.h"
 #include "cell/RtdeProtocol.h"

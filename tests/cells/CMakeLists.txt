@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_executable(tst_cell_description tst_cell_description.cpp)
 target_link_libraries(tst_cell_description PRIVATE snapid_cells Qt6::Test)
 target_compile_definitions(tst_cell_description PRIVATE SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")

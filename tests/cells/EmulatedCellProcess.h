@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The end-to-end suites' side of `snapid emulate ur3`: start it on free ports, write a cell
 // description for it, run snapid commands against it, read the datasets they write and the
 // emulator's log of injected faults and stops.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // End to end over loopback: the real drivers (snapid devices / collect) against `snapid emulate
 // ur3`. A campaign through the emulated cell gives the in-process virtual cell's states and
 // outcomes for the same seed; killing the collecting process mid-campaign leaves the emulated arm

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // End to end through the wire-level emulators (`snapid emulate ur3`, its URCap stream and its
 // serial pty): every fault the emulators inject stops `snapid run` / `snapid collect` with a line
 // naming the cause, exit status 1; a sensor that goes quiet or away mid-insertion or mid-probe is

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Documentation tests: what the docs show must be what the programs do.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs_cli_help

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """docs/cli.md shows every command's --help verbatim: check that it matches the binary.
 
 Each section headed "## `snapid COMMAND`" must start with a fenced block equal to

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Every `snapid` / `snapid-studio` command shown in README.md and docs/*.md runs.
 
 Usage: commands_in_docs.py REPO SNAPID SNAPID_STUDIO [--tool NAME=PATH ...] [--only FILE] [-v]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Every relative link and image in README.md and docs/*.md points to a file that exists, and a
 `#anchor` to a heading of that file.
 

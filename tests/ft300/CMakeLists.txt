@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # End-to-end tests of the real FT300 drivers (snapid_ft300) against the wire-level emulators
 # (snapid_ft300_emulator): over a pseudo-terminal and over loopback TCP.
 find_package(Qt6 REQUIRED COMPONENTS Test SerialPort SerialBus Network)

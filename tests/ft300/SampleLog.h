@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helper: collects the samples a ForceSensor delivers on its I/O thread.
 #pragma once
 

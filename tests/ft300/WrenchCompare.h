@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helper: comparing and printing 6-axis readings.
 #pragma once
 

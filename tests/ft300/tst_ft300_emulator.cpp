@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300 emulators on their own, at the byte level and without the driver: the exact frames
 // of protocols.md §6.3/6.4/6.9 (an independent check on what driver and emulator both rely on),
 // and the frame pacing.

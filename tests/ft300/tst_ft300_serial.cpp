@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The serial FT300 driver against the pseudo-terminal emulator: real Modbus RTU through
 // QModbusRtuSerialClient, the binary stream through QSerialPort, faults injected at the wire.
 #include "SampleLog.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The URCap stream driver against the TCP emulator on loopback: values, zero, faults, reconnect.
 #include "SampleLog.h"
 #include "WrenchCompare.h"

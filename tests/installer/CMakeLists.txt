@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The installer test: the .deb from cpack, unpacked into a scratch root, its programs run from there.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME installer_package

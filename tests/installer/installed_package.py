@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """The Debian package as a user gets it: cpack -G DEB on the build tree, the .deb unpacked into a
 scratch root (dpkg -x), and the programs run from there, away from the source and build trees.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One Qt Test executable per suite; each links only snapid_core (and Qt Test).
 function(snapid_core_test name)
   add_executable(${name} ${name}.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Crash-safe file writes: replace, failure cleanup, SIGKILL in the middle, stale temporaries.
 #include "method/AtomicFile.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The dataset folder format (shared/spec/dataset-format.md): every rule, lossless round trips,
 // the digest, crash-safe saves and the resumable appender.
 #include "method/AtomicFile.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's rates from decisions: assembly only, probing only, probing after an uncertain
 // assembly (with improved/deteriorated), confusion matrices, per-offset rows, t_span advice.
 #include "SyntheticData.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Seeded permutations and stratified folds: counts, determinism, clamping and a pinned order.
 #include "method/Folds.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Functional PCA, both forms, against curves built from known orthonormal functions and variances.
 #include "method/BSplineBasis.h"
 #include "method/Fpca.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fused decision and the calibrated-probability trigger on constructed paths: every single
 // tree wrong and the fused state right; the model's chosen rule applied unless overridden.
 #include "method/Identifier.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Online identification rules: uncertainty from score and accuracy thresholds, both probing
 // policies on constructed paths, and the walk of a trained tree.
 #include "SyntheticData.h"

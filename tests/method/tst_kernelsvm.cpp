@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The precomputed-kernel SMO used inside cross-validation solves the same problem as libsvm:
 // its decision values match libsvm's (trainSvm) to within the shared stopping tolerance.
 #include "method/Folds.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Any labelled F/T data (issue 13, item 6): sets with 2..9 of the nine states, short profiles
 // (15-30 samples), no offsets and no probing phases load, train, identify and evaluate; a
 // separable 3-class set is identified almost perfectly on held-out trials, and an amplitude

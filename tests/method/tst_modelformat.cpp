@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The model file: exact round trips, one refusal per validation rule, schema and syntax errors.
 #include "method/Channel.h"
 #include "method/Error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // "Suggest more": the ranking of candidate offsets by the model's uncertainty and the coverage
 // of the success boundary, and the whole path from a model and a dataset.
 #include "SyntheticData.h"

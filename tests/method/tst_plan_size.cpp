@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // checkPlanSize: a plan is too small to train when the smallest node a tree can have (the two
 // states with the fewest trials) keeps no more than p trials in some fold; the numbers behind
 // the verdict are the tree builder's own (stratified folds, k clamped to the node's trials).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Profiles: appending samples and linear resampling onto the uniform grid of [0, t_span].
 #include "method/Error.h"
 #include "method/Profile.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Recovery planner: the paper's motions per state, the signs of the corrections, the bounds.
 #include "method/RecoveryPlanner.h"
 #include "method/State.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Self-calibrating training (method.md): the search's choice and nested estimate in the model,
 // --no-search identical to the fixed-settings training of before, determinism for any thread
 // count, and the small-data fallbacks (fewer scores, fewer folds, leave-one-out, a leaf).

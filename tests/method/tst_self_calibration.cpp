@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Self-calibrating identification on real training runs: calibration lowers the Brier score on
 // a held-out virtual-cell campaign, the selection is never worse than the assembly alone on its
 // out-of-fold decisions, models without calibration decide as before, one and two threads agree.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SHA-256 against digests computed with coreutils `sha256sum` (see each vector's comment).
 #include "method/Sha256.h"
 

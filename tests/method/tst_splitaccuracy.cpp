@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Eq. (1) as SnapID reads it (probability-weighted balanced accuracy) on hand-computed cases.
 #include "method/SplitAccuracy.h"
 

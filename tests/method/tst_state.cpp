@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // States and channels: the words and signs every view and the recovery planner rely on.
 #include "method/Channel.h"
 #include "method/Phase.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libsvm wrapper and Platt probabilities: agreement with Debian's svm-train/svm-predict,
 // deterministic and thread-safe probabilities, sigmoid fitting, and the model's conventions.
 #include "method/Svm.h"

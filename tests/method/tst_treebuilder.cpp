@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Algorithm 1: the tree builder finds the tree that synthetic data was built to have, ranks
 // candidates, is deterministic for any thread count, rebuilds subtrees and honours locks.
 #include "SyntheticData.h"

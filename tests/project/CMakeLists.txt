@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The project folder and its model registry (no GUI).
 add_executable(tst_project tst_project.cpp)
 target_link_libraries(tst_project PRIVATE snapid_project Qt6::Test)

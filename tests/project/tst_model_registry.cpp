@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The model registry: versions, rollback, entries, the acceptance gate, validation, bad files,
 // crashes in the middle of a deploy and deploys at the same time.
 #include "SyntheticData.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The project folder without a window: create, open, save, and clear errors for a bad project.json.
 #include "project/Project.h"
 

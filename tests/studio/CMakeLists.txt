@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Studio's tests: the project (no GUI), the window driven as a user would (under xvfb-run),
 # and the real binary's command line. The shared base intercepts modal dialogs.
 add_library(snapid_studio_test_base STATIC GuiTestBase.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the collection wizard's GUI suites share (tst_studio_collection, tst_studio_start_pose,
 // tst_studio_crash_resume): a window on a project with a fast virtual cell, the wizard opened from
 // its menu action, a three-trial plan, and small finders.

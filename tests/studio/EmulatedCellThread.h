@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated UR3 and FT300 (in-process, on their own thread, loopback ports chosen by the
 // system) for the Studio's tests, and a cell description naming its ports.
 #pragma once

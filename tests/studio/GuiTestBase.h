@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The base of the Studio's GUI tests: settings in a temporary place, modal dialogs intercepted
 // (their text recorded, closed with a chosen button) so that GUI paths run headless, and a
 // simulated dataset in a temporary project.

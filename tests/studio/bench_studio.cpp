@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Not a test: the Studio's speed figures (docs/performance.md).
 //  1. start to a usable window: the real binary, process start to the first frame shown with the
 //     event loop idle (--exit-when-ready), wall clock measured here, 5 runs;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The camera workflow's GUI suite (included by tests/studio/CMakeLists.txt when present).
 if(TARGET snapid_widget_camera)
   add_executable(tst_studio_camera tst_studio_camera.cpp)

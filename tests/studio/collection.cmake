@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The guided collection wizard (app/studio/workflows/collection), driven on the virtual cell.
 add_executable(tst_studio_collection tst_studio_collection.cpp)
 target_link_libraries(tst_studio_collection PRIVATE snapid_studio_test_base snapid_cell_emulator)

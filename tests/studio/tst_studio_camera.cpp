@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Camera dock in the Studio: it plays a generated video, and while it is open the window's
 // trial snapshot is the camera's frame; closed (or never opened) it is the 3-D viewer's render.
 // Snapshot stores the frame as the current trial's trials/<id>.jpg and the trial browser shows it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio on a described cell: the emulated UR3 and FT300 (in-process, on their own thread,
 // loopback ports chosen by the system) opened from a cell description, as a user would with
 // `snapid emulate ur3` and resources/cells/emulated.json.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The real snapid-studio binary: --help, --version, --screenshot of the window and of every view
 // (on a project with a simulated dataset and a trained model), and the exit codes and messages of
 // the failures. Also, in process: a selection in the browser moves the 3-D viewer's part.

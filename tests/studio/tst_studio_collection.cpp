@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The guided collection wizard driven by clicks and keys on the virtual cell: a 3 x 3 grid
 // campaign writes a valid dataset with snapshots; skip, redo and pause; a campaign interrupted by
 // closing the window is offered for resume and completes with nothing lost or doubled; the real

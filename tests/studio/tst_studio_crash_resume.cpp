@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Resume after a real crash: a Studio process runs a wizard campaign and is killed with SIGKILL
 // mid-campaign (no destructor, no close event, no flush); reopening the project in another Studio
 // offers the resume, and the campaign completes with nothing lost or doubled. The same after a

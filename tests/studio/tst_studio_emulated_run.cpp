@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Run workflow against the drivers' emulators: the Studio opens the emulated UR3 + FT300 from
 // a cell description, runs an insertion as fixtured through the RTDE and URCap drivers, shows the
 // decision and the plan, logs the run with the robot's name, and Simulate tries the plan on a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The collection wizard's plan page warns, before any trial runs, when the plan is too small to
 // train a model with the default settings (issue 13, item 5): the paper's grid does not warn, a
 // 5 x 5 grid at 1 mm / 1 deg does (states 1 and 2 keep 2 trials per fold for 2 fPCA scores), and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The retrain-and-deploy workflow driven as a user would: the training settings kept in the
 // project, Retrain & Deploy giving version 1 then 2, rollback, a gate that fails (the user keeps
 // the current model), cancel, the tree editor's edited model, and a deploy during a running trial.

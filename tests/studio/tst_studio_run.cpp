@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Run workflow driven by clicks on the virtual cell: an insertion at (1.5 mm, -1.5 deg) with a
 // model trained here shows state 7 in the banner, the plan steps and its path; Simulate seats the
 // part; the run is logged and added to the dataset; Execute asks for confirmation with the plan and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Run workflow's session without any widget (QCoreApplication only): on the virtual cell with
 // a model trained here, an insertion at (1.5 mm, -1.5 deg) is identified as state 7 and planned;
 // Simulate seats the part; every change is logged in the project; another motion on the cell

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio's safety chain on the virtual cell (issue 14), driven as a user would:
 // - a Stop that comes between two motions of a job is not lost: the latch refuses the next motion;
 // - every motion the Studio commands (Run insertion, Run One Trial, jog, go to the start pose, a

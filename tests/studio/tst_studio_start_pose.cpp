@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A taught start pose in the collection wizard, on the virtual cell: jogged from the start pose
 // (+x twice) and taught, it shifts the trials' start poses (the arm's pose during a trial shows it),
 // is kept in the project, and a resume of the campaign runs from it even when the project's taught

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The main window driven as a user would: docks, the trial browser on a simulated dataset,
 // selection both ways, exclude with undo/redo, layout across a restart, Stop, a bad project.
 #include "GuiTestBase.h"

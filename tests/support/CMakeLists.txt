@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Test support shared by the suites and the benchmarks (links only snapid_core).
 add_library(snapid_test_support STATIC SyntheticData.cpp TrialFixtures.cpp LabelledSets.cpp)
 target_include_directories(snapid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Running the real `snapid` binary from a test: its exit code and both output streams.
 #pragma once
 

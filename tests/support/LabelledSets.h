@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Synthetic labelled F/T sets of the shapes other cells and robots produce: any 2..9 of the nine
 // states, short profiles (15-30 samples), no offsets, the assembly phase only. Deterministic by
 // seed on every standard library. Two kinds, each with its right answer known by construction:

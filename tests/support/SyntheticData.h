@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Synthetic labelled datasets for tests and benchmarks: profiles whose state information sits in
 // known channels, so that the right answer is known by construction.
 #pragma once

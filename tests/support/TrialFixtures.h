@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Hand-made trials and datasets for the views' tests: labelled rows without profiles, for
 // tables, filters and snapshots, where only ids, offsets and states matter.
 #pragma once

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Recovery from seeded random offsets with `snapid run` (a measurement, not run by CI).
 
 usage: recovery_runs.py SNAPID MODEL [--count 30] [--range-x 2] [--range-theta 2] [--seed 2026]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """A straightforward scikit-learn implementation of SnapID's identification, for comparison.
 
 A measurement tool (docs/method.md, "Held-out measurements"), not run by CI. It reads SnapID

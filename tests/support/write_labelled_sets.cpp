@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writes the synthetic labelled sets of LabelledSets.h as dataset folders (train and held-out
 // pairs), for measurements outside the test suites (sklearn_reference.py, docs/method.md):
 //   write_labelled_sets OUTDIR

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Translations: the shipped .ts files are complete (lupdate finds nothing new, nothing unfinished,
 # placeholders kept), and the Studio shows them.
 find_package(Qt6 REQUIRED COMPONENTS LinguistTools)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """The shipped .ts files are complete: lupdate finds no string that is not in them, and every
 entry is translated with the source's placeholders, accelerator and HTML tags.
 

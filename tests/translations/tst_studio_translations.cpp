@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio in Japanese: with `ui/language` = ja (and with the system locale Japanese, which
 // ctest sets for this suite) the main menus and the collection wizard's pages and buttons show
 // the shipped Japanese; with `en` they stay English; View ▸ Language stores the choice for the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test support: a ForceSensor reading the emulated world's raw samples, zeroed in software (what the
 // FT300 driver does with the real sensor), so Ur3Arm's StopCondition sees the emulated contact.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test support: a Ur3Emulator running on its own thread, so a test thread may block in Ur3Arm calls.
 #pragma once
 

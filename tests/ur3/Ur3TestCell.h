@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test support: an emulated UR3 on its own thread, the test-only sensor over its world, and a
 // Ur3Arm connected to it with the virtual cell's geometry.
 #pragma once

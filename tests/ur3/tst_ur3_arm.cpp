@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ur3Arm (the real driver) end to end against the emulated UR3: connection and identity, the
 // readiness checks, movel to the start pose, streamed moves with a force StopCondition read from a
 // ForceSensor over the emulated world, stop() from another thread, and SafeRobotArm over Ur3Arm.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every fault the UR3 emulator injects, through Ur3Arm: the move ends with a clear ArmError, the
 // emulated arm is stopped, and the arm reconnects or recovers where that makes sense.
 #include "Ur3TestCell.h"

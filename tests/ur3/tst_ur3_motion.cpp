@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // URScript over the secondary interface into the emulator's interpreter: movel and movej reach the
 // expected pose (checked with Ur3Kinematics), and the streaming program's watchdog stops the arm
 // within its bound when the host stops sending heartbeats.

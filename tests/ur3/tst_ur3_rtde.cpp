@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RTDE client against the emulator's RTDE server: handshake, v2 -> v1 fallback, NOT_FOUND and
 // IN_USE refusals, streaming at the configured rate, inputs into the registers.
 #include "cell/UrScriptProgram.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_widget_camera: a camera, stream or video file (OpenCV) captured on a worker thread, its
 # view, and the trial snapshots (trials/<id>.jpg) stored from it.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)

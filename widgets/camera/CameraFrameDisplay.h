@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The picture area of the camera view: the newest frame, scaled to fit with its aspect kept.
 #pragma once
 

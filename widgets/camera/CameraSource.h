@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A camera, stream or video file as a source of QImages: capture and conversion on a worker
 // thread, the newest frame delivered to the GUI thread (older ones dropped, never queued).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a camera view opens: a device index, a stream URL or a video file, read from one text field.
 #pragma once
 

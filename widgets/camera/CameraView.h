@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The camera view: a source field (device index, stream URL or video file), Open / Close, the
 // newest frame scaled to fit, a Snapshot button storing it as the current trial's trials/<id>.jpg.
 #pragma once

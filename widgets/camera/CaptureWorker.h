@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The capture thread behind CameraSource: opens the source, reads and converts frames, and keeps
 // only the newest one (a slow GUI drops frames instead of queueing them).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OpenCV frames to QImage: the one place colour order and ownership are settled.
 #pragma once
 

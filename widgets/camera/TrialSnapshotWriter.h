@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A trial's camera snapshot in a dataset folder: trials/<id>.jpg (shared/spec/dataset-format.md).
 #pragma once
 

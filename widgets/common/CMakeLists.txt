@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # What every view shares: the trial selection, state colours, state and phase names, plot axes and
 # image export.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Svg)

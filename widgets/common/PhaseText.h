@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A phase's name as the views show it: its key ("assembly", "probe_px", "probe_nx"), translated.
 #pragma once
 

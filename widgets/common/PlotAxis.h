@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Axes shared by the QPainter plots (F/T plot, score scatter): nice tick values, the mapping from
 // data to pixels and the drawing of a framed axis box with ticks, grid and labels.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One colour per state (1 success .. 9), shared by every view so a state looks the same everywhere.
 #pragma once
 

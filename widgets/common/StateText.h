@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A state's label as the views show it: core's stateLabel() with its words translated.
 #pragma once
 

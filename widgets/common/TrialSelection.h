@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trials the user has selected, shared by every view (browser, plot, scatter, viewer): one
 // object, so a click in any view selects the trial everywhere.
 #pragma once

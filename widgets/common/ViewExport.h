@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Export of a QPainter view as a PNG (QImage) or an SVG (QSvgGenerator), chosen by the file suffix;
 // every export file is written atomically (QSaveFile), so an existing file is replaced whole or kept.
 #pragma once

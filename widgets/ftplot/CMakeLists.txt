@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_widget_ftplot: the live F/T plot (QPainter, no Qt Charts) and its overlay of trials.
 find_package(Qt6 REQUIRED COMPONENTS Widgets)
 add_library(snapid_widget_ftplot STATIC

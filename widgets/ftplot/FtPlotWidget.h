@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The live force/torque plot: six channels streaming from the cell, or the selected trials of a
 // dataset overlaid by state and aligned at phase start (the paper's profile figures).
 #pragma once

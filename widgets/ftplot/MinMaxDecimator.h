@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reduces a long curve to what one pixel column can show: its first, last, min and max value.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The live F/T plot's history: the last N seconds of sensor samples, on one continuous time axis.
 #pragma once
 

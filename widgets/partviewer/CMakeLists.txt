@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_widget_partviewer: the 3-D part viewer. The URDF, mesh, part-mesh, camera and scene classes
 # need no OpenGL (tested without a display); SceneRenderer draws them with OpenGL 3.3 core on
 # OffscreenRenderer's thread, and PartViewerGlView shows the images.

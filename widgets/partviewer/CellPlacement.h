@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where the task frame, the parts and the tool sit relative to the robot base: the virtual cell's layout.
 #pragma once
 

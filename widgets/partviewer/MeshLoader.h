@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reads a mesh file (STL, DAE, OBJ, PLY, glTF, anything assimp reads) into one TriangleMesh.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Turns a URDF mesh filename (package://, file://, absolute or relative) into a file on disk.
 #pragma once
 

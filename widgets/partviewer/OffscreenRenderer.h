@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Renders SceneFrames on a thread of its own into an offscreen framebuffer and hands back images.
 // The window then holds no OpenGL widget, so Qt composes it with the raster engine and the GUI
 // thread never waits for a software rasteriser (llvmpipe) to draw or for a GL swap.

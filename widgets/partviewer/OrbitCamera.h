@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An orbit camera around a target point (z up): orbit, pan, zoom, fit, preset views, clip planes.
 #pragma once
 

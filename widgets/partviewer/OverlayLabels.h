@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The viewer's text overlays (force label, hook legend) as images drawn with the raster engine,
 // so the GL view only uploads them as textures when their text changes.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Triangle meshes of the snap-fit parts, built from their part description (always in step with it).
 #pragma once
 

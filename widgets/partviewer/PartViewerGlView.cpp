@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "partviewer/PartViewerGlView.h"
 
 #include "partviewer/OffscreenRenderer.h"

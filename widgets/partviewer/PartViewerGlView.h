@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 3-D view of a PartViewerScene. It draws nothing with OpenGL itself: each change makes a
 // SceneFrame that OffscreenRenderer draws with OpenGL 3.3 core on its own thread, and the view
 // paints the image it gets back. So the window has no GL widget and the GUI thread never waits for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the 3-D part viewer shows, as plain data: robot, tool, parts and overlays turned into
 // meshes with transforms and colours (no OpenGL here, so it is testable anywhere).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 3-D part viewer: robot, tool and parts with their overlays, or a message where OpenGL is not there.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One frame of the 3-D view as plain data: what to draw and from where, made on the GUI thread
 // and handed to the render thread (meshes are shared and immutable, so nothing is copied deeply).
 #pragma once

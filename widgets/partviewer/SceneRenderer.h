@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Draws a SceneFrame with OpenGL 3.3 core into the bound framebuffer: Phong-shaded meshes
 // uploaded once, lines, and the text overlays as textures. Used on the render thread with its
 // context current; it owns every GL object it makes and frees them in release().

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A triangle mesh on the CPU (positions, normals, indices) and the primitive shapes the viewer draws.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A robot read from a URDF (urdfdom): links, joints, visuals with their meshes, forward kinematics.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_widget_scorescatter: a tree node's fPCA scores over its SVM's decision regions (QPainter).
 find_package(Qt6 REQUIRED COMPONENTS Widgets Concurrent)
 add_library(snapid_widget_scorescatter STATIC

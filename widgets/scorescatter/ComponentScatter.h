@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the score scatter draws for one component of a node, computed off the GUI thread: the
 // training trials' scores, the view range and, on the node's own component, the SVM's regions.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Level lines of a function sampled on a regular grid (marching squares), for the SVM boundary
 // (decision value 0) and its margins (+-1) in the score scatter.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The score scatter: a tree node's training trials in fPCA scores (PC1 vs PC2) of one component,
 // coloured by state, over the node SVM's decision regions; or all six components side by side.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The colour scale of a node's LOO eq. (1) accuracy, shared by the tree drawing, its legend and
 // the inspector, so that a colour means the same everywhere in the tree editor.
 #pragma once

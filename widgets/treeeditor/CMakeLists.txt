@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The tree editor view (issue 5): tidy drawing of each phase's tree, node inspector with ranked
 # candidate splits, the current trial's path, undoable edits retrained off the GUI thread, diff.
 find_package(Qt6 REQUIRED COMPONENTS Widgets Concurrent Svg)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Regrows one subtree of a model off the GUI thread (TreeBuilder::rebuildSubtree on a worker),
 // with progress polled from the worker and cancel, for the tree editor's edits.
 #pragma once

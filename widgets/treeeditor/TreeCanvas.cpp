@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "treeeditor/TreeCanvas.h"
 
 #include "treeeditor/AccuracyScale.h"

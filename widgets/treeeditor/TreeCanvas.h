@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drawing of one phase's decision tree: node boxes in a tidy layout, the accuracy legend,
 // the selected node and the decision path of the current trial. Paints the screen and exports.
 #pragma once

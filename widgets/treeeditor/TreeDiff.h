@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What changed between two models' trees (the deployed one and the one being edited), node by
 // node, as lines of text for the tree editor's "changes" list.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The tree editor's undoable edits: a model edit stores the whole model before and after (so undo
 // and redo restore it exactly, byte for byte in its JSON), a fold only the drawing's state.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The tree editor (issue 5): the decision tree of each phase in a tidy drawing, a node inspector
 // with the ranked candidate splits, the current trial's path, undoable edits that regrow
 // subtrees off the GUI thread, a dirty marker, a diff against the deployed model, and export.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A tidy layout of a binary decision tree (Reingold-Tilford): children below their parent, the
 // parent centred over its two children, subtrees pushed apart only as far as their contours need.
 #pragma once

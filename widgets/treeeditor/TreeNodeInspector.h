@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The inspector of one tree node (TreeNode <-> TreeNodeInspector): its split and accuracies, its
 // ranked candidate splits, and the edit requests (use a candidate, move a state, retrain, lock,
 // collapse) that the tree editor turns into undoable commands.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The trial browser: the trials of the open dataset as a sortable, filterable table.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Concurrent)
 add_library(snapid_widget_trialbrowser STATIC

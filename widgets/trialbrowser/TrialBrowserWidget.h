@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trial browser: the open dataset's trials in a table (id, offset, state, outcome), coloured by
 // state, filtered by text and state, multi-select mirrored to the shared TrialSelection.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "trialbrowser/TrialFilterProxy.h"
 
 #include "trialbrowser/TrialTableModel.h"

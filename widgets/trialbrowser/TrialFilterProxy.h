@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The browser's filter: a text (trial id or outcome contains it) and a state, plus numeric sorting.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The current trial's camera snapshot (trials/<id>.jpg) under the trial table: decoded off the
 // GUI thread, a few kept in memory, shown scaled to fit with its aspect kept.
 #pragma once

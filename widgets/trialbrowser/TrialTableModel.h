@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trials of one dataset as table rows: id, dx, dθz, state, outcome; excluded trials greyed.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a workflow needs of the Studio, without the main window: the open project and model, the
 // cell session, the shared selection, and the few view actions the workflows drive. The window
 // implements it (MainWindowContext); a test may implement the documents part with real objects.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio's workflows (guided collection, retrain and deploy, run and recover, camera): each
 // installs its actions, menus and docks on the window, which only calls installWorkflows().
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_cell_emulator: the UR3 and FT300 emulators in one process, reading one EmulatedWorld.
 add_library(snapid_cell_emulator STATIC
   EmulatedCell.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "emulators/cell/EmulatedCell.h"
 
 #include "emulators/ft300/Ft300PtyEmulator.h"

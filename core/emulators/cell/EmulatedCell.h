@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The whole emulated cell in one process: the UR3 emulator and the FT300 emulators fed by the same
 // EmulatedWorld, so the sensor reads the contact forces of the motion the robot emulator makes.
 #pragma once

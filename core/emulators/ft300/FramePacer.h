@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Keeps an emulator's frame rate right on average although its timer fires late now and then.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The faults an FT300 emulator can inject, so a driver's fault handling can be rehearsed.
 #pragma once
 

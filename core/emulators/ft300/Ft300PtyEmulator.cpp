@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The serial FT300 emulator. The protocol itself (register answers, frames, jam detection) is
 // cell::Ft300EmulatedSensor; this class adds the terminal, the clock, the source and the faults.
 #include "emulators/ft300/Ft300PtyEmulator.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300 on a pseudo-terminal: Modbus RTU slave, then the 100 Hz binary stream until the jam.
 #pragma once
 

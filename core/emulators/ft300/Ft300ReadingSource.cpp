@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "emulators/ft300/Ft300ReadingSource.h"
 
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where an FT300 emulator's readings come from: a function called once per 100 Hz frame.
 #pragma once
 

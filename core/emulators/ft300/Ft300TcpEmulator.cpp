@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The URCap stream emulator. The real server runs next to the sensor on the robot and writes each
 // tuple with MSG_DONTWAIT; we write into the socket's buffer at the frame rate.
 #include "emulators/ft300/Ft300TcpEmulator.h"

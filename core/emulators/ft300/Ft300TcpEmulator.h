@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Robotiq URCap's FT300 stream server (port 63351): "( Fx , Fy , Fz , Mx , My , Mz )" text.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A pseudo-terminal pair: the emulator holds the master, a serial driver opens the slave path.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # snapid_ur3_emulator: the wire-level UR3 emulator (RTDE, dashboard, secondary/URScript) driven by
 # the virtual cell. Shares no code with the driver (core/ur3) beyond snapid_cell's protocol code.
 find_package(Qt6 REQUIRED COMPONENTS Core Network)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated controller's dashboard server (port 29999): the greeting, then one reply line per
 // command line, acting on the emulated controller.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated UR controller: robot and safety modes, power and brakes, the register bank, the
 // URScript interpreter, and the state snapshot RTDE publishes each controller cycle.
 #pragma once

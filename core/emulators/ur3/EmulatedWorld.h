@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated cell's one physical truth: a VirtualCellWorld advanced with the wall clock, moved by
 // the UR3 emulator and read by the FT300 emulator.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated controller's RTDE server (port 30004): version negotiation, recipes, start/pause,
 // output data packages at each client's frequency, input packages into the register bank.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated controller's secondary interface (port 30002): receives URScript program text and
 // starts each complete `def ... end` program in the interpreter.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "emulators/ur3/Ur3Emulator.h"
 
 #include "emulators/ur3/DashboardServer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The whole emulated UR3 on loopback: world, controller, RTDE, dashboard and secondary servers,
 // and the fault injection, built from one settings struct.
 #pragma once

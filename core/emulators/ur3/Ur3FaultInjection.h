@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Faults the UR3 emulator can inject, to rehearse every failure the driver must survive.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated controller's general-purpose RTDE registers (input and output, int/double/bool),
 // with the world time of each last change so tests can check the watchdog's bound.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs the URScript subset SnapID sends (UrScriptSubset.h) on the emulated robot: one controller
 // cycle per call, cooperatively on the emulator's event loop, never blocking.
 #pragma once

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Independent reference for snapid::datasetDigest (canonical form version 1).
 
 Usage: dataset_digest.py DATASET_FOLDER  -> prints the SHA-256 hex digest.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Regenerates the libsvm fixtures of tst_svm (see README.md). Deterministic: no random numbers,
 # the points follow additive (Kronecker) sequences and a fixed curved boundary with label noise.
 set -eu

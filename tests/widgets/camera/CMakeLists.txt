@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The camera view's tests (a GUI suite on a generated video) and its benchmark.
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 

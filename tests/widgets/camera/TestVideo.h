@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A generated test video (MJPG in .avi, written with cv::VideoWriter) whose frames say which
 // frame they are: frame k has a green square at a known place, and every frame a red marker.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The camera pipeline on a generated video: frames arrive whole, in RGB order and in sequence,
 // newest-only when the GUI is slow; end of file loops or stops; a bad source is named; the view
 // shows the picture with its aspect kept; snapshots are stored as trials/<id>.jpg and shown by

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The F/T plot's tests (a GUI suite) and its benchmark.
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 add_executable(tst_widget_ftplot tst_widget_ftplot.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Not a test: renders the F/T plot's screenshots for the user guide from virtual-cell data.
 //   ftplot_screenshots OUTPUT_DIR   writes studio-ftplot-live.png and studio-ftplot-overlay.png
 #include "ftplot/FtPlotWidget.h"

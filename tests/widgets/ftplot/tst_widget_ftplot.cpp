@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The live F/T plot: the decimator and the buffer as plain classes, live data from the virtual
 // cell, the repaint cap, pause/zoom/autoscale, the overlay's state colours and the exports.
 #include "ftplot/FtPlotWidget.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The 3-D part viewer: model tests (URDF, FK, meshes, part meshes, camera; no display needed) and GUI
 # tests (pixels of the rendered UR3 and parts under xvfb; the no-OpenGL fallback on the offscreen
 # platform). The frame-rate benchmark is built here but is not a test (run it by hand).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Not a test: writes the part viewer's documentation screenshots (docs/images/studio-partviewer*.png).
 //   xvfb-run -a -s "-screen 0 1600x1000x24" partviewer_screenshots OUTPUT_DIR
 #include "partviewer/PartViewerWidget.h"

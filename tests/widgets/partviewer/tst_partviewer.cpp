@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The part viewer as a user sees it: the shipped UR3 and parts rendered where they should be (pixel
 // checks on the GL framebuffer), joints moving the robot, the close-up, a missing mesh reported, and
 // the message instead of a crash where there is no OpenGL (also run on the offscreen platform).

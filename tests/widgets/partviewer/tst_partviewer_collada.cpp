@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // COLLADA placement: a DAE mesh lands where the same geometry as STL does, whatever its <up_axis>
 // (ignored, as RViz does), its <unit> (applied) and its nested node transforms (applied), both
 // through MeshLoader and as a URDF visual. The DAE files are written here as small XML.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The part viewer's plain classes: URDF parsing and FK against Ur3Kinematics, mesh path rules,
 // mesh loading, the part meshes, the cell placement, the camera. No display needed.
 #include "partviewer/CellPlacement.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Not a test: renders the score scatter's screenshots for the user guide from a model trained on
 // a reduced paper campaign of the virtual cell.
 //   scorescatter_screenshots OUTPUT_DIR   writes studio-scorescatter-node.png and -components.png

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The score scatter on a model trained on synthetic data: decision regions on the classifier's
 // sides, selection by click, exclusion by rubber band, the current trial's score, the exports.
 #include "scorescatter/ContourLines.h"

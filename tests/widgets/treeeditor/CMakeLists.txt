@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The tree editor's tests (a GUI suite) and the tool that makes its documentation screenshot.
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 add_executable(tst_widget_treeeditor tst_widget_treeeditor.cpp)

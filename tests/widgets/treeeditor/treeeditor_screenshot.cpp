@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Makes the tree editor's documentation screenshot: a model trained on the paper's training
 // campaign simulated on the virtual cell, one edit (a locked node, another split at a node), the
 // path of an uncertain trial, and the inspector of a node on it. Not a test.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The tree editor as a user drives it: a tidy layout, clicking a node, the ranked candidates,
 // undoable edits that restore the exact model, locks that survive retraining, the dirty marker
 // and diff, the decision path, and export. Models are trained on synthetic data (SyntheticData).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trial browser as a user drives it: rows of a dataset, sorting, filters, selection shared
 // with TrialSelection both ways, exclusion requested with the Delete key and shown greyed.
 #include "TrialFixtures.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The camera workflow: a "Camera" dock (device, stream or video file); while a camera is open,
 // its frame is what the window stores as a trial's snapshot (trials/<id>.jpg).
 #pragma once

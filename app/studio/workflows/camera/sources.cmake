@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The camera workflow (the Camera dock and the trial snapshot source); needs snapid_widget_camera.
 if(TARGET snapid_widget_camera)
   list(APPEND SNAPID_WORKFLOW_SOURCES workflows/camera/CameraWorkflow.cpp)

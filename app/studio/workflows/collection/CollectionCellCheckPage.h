@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Wizard page 2: the cell is ready: robot and sensor connected, the sensor zeroed, the start pose
 // confirmed or taught (jogged in small steps through the safety envelope from the start pose, then
 // "Teach start pose" makes the jogged pose the campaign's start pose), the limits shown.

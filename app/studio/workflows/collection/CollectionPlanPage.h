@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Wizard page 1: the offset plan (grid, random, a CSV list, or "suggest more" from the model),
 // repeats, order, probing; a preview on the dx–dθz plane, the trial count and the time it takes.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Wizard page 3: the campaign trial by trial. For each trial the target offset in the 3-D viewer,
 // the move to the offset start pose and the insertion (automatic or started by the operator) on the
 // cell's worker, the automatic stop, the suggested outcome confirmed by the operator with a note,

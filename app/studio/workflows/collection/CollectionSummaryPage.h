@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Wizard page 4: the campaign's counts per state, its coverage of the dx–dθz plane, and Train
 // (the retrain workflow's "retrainDeployAction", when it is installed).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "workflows/collection/CollectionWizard.h"
 
 #include "workflows/collection/CollectionCellCheckPage.h"

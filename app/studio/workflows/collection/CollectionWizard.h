@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The guided offset-pattern collection (Cell ▸ Collect Data…): 1 Plan, 2 Cell check, 3 Run,
 // 4 Summary, over a GuidedCampaign in one of the project's dataset folders. Non-modal: the
 // window's views (3-D viewer, F/T plot) show the running trial beside it.

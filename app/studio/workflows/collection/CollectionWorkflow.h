@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The guided collection workflow: Cell ▸ Collect Data… (the wizard), the operator part supply of
 // a real cell, and the offer to resume an unfinished campaign when a project opens.
 #pragma once

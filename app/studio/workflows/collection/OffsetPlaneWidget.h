@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The dx–dθz plane of a campaign: the planned offsets (hollow), the recorded trials (filled, in
 // their state's colour), the skipped ones (crosses) and the trial running now (ringed). The Plan
 // page's preview and the Summary page's coverage.

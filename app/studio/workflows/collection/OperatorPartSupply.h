@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A real cell's part supply through the operator: the worker thread's "put a new part in the
 // gripper" and "is the part seated?" become prompts on the GUI thread (the collection wizard's Run
 // page, else a small non-modal box), and the worker waits for the answer. The GUI thread never

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The taught start pose of a collection campaign: the translation from the nominal start pose
 // (task frame) that the operator jogged to and taught in the wizard's cell check. Stored in the
 // project's settings, once as the project's last taught pose and once per campaign (its dataset

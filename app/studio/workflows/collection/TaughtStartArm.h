@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The arm a campaign trial runs on once a start pose is taught: every move to a start pose goes to
 // the taught pose displaced by the trial's offset (x and y added to the offset, then the height
 // by a slow straight move); everything else passes through. It wraps the session's safe arm, so

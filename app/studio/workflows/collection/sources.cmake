@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The guided collection workflow (Cell > Collect Data...): the wizard over snapid::cell::GuidedCampaign.
 find_package(Qt6 REQUIRED COMPONENTS Concurrent)
 list(APPEND SNAPID_WORKFLOW_SOURCES

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One piece of long work of the retrain workflow (training, validation, a t_span sweep) on a
 // worker thread, with progress the GUI polls and a cancel flag; the GUI thread never waits on it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The retrain report's section on the self-calibration: the identification rule chosen on
 // out-of-fold decisions and each tree's reliability plot (predicted probability against the
 // observed frequency of being right, before and after calibration).

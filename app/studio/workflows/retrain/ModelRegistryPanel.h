@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The model registry of the project as a table: every deployed version with its date, source,
 // validation success and note, the active one marked; Rollback, Set note and Deploy edited model.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The retrain workflow's only door to the model registry (core/project/ModelRegistry.h): the
 // rest of the workflow uses these types, so a change of the registry's API stays in one file.
 #pragma once

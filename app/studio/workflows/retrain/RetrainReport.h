@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The retrain workflow's report of a candidate model as rich text: the gate's verdict, the
 // paper's Tables 1-5 (node accuracies, success rates, per-offset rows), both confusion matrices
 // and the changes against the deployed model.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Retrain & Deploy dock's content: what runs (progress per phase and node, Cancel) and,
 // once validated, the candidate's report with the gate's verdict and the diff.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the retrain workflow keeps in the project (project.json "settings"): the training
 // settings ("training", the same keys as a model file's "settings"), the acceptance gate
 // ("acceptance_gate") and the validation dataset ("validation_dataset").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Studio's retrain-and-deploy workflow: the training-settings panel, Retrain & Deploy (train
 // in the background, validate, report, gate, deploy through the model registry), the registry
 // dock (rollback, notes) and deploying the tree editor's edited model through the same path.

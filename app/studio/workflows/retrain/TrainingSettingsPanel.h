@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The training-settings panel of the retrain workflow: the core's TrainingSettings (t_span,
 // probe t_span, p, fPCA form and scope, split selection, folds, C, gamma), the validation
 // dataset, the acceptance gate, and "Recommend t_span" with its sweep's result.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The retrain-and-deploy workflow (paths relative to app/studio): training settings, Retrain &
 # Deploy in the background, the report, the model registry dock.
 find_package(Qt6 REQUIRED COMPONENTS Concurrent)

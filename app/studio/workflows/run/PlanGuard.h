@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Carrying out a run's plan on the cell: only from the pose it was made at, and ended as stopped
 // by the Studio's Stop, however the safe arm reports the stopped motion.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A replica's motion replayed at the wall clock's pace (~30 Hz): the frames one after another as
 // their times come, then finished().
 #pragma once

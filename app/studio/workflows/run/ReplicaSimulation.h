@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simulating a real cell's plan on a replica: a fast virtual cell of its own brought to the run's
 // decision depth, the plan carried out there, and the arm's path kept as frames to replay.
 #pragma once

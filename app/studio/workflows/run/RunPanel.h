@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Run dock's content: it shows a RunSession. The offset fields and Run insertion, the decision
 // (banner, steps; the tree path and scatter point through the workflow views), the recovery plan
 // (steps, 3-D path), Simulate, Execute after a confirmation, the list of this session's and the

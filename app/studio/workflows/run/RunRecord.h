@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One run of the Run workflow (an insertion, its decision, its plan and what became of it) and its
 // log file in the project: runs/<timestamp>-<id>.json, written atomically after every change.
 #pragma once

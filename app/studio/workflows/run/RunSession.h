@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Run workflow without its widgets: the runs of this session and their state (running,
 // identified, simulated, executed, stopped, failed, discarded) and their jobs on the session's cell:
 // identify (an insertion at an offset, stopped at t_span), plan, simulate (on the session's virtual

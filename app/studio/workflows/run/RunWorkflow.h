@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The run-and-recover workflow: the Run dock (Cell ▸ Run Insertion…).
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The run-and-recover workflow (issue 6): the run session (Qt Core), the Run dock that shows it,
 # its run records and logs.
 list(APPEND SNAPID_WORKFLOW_SOURCES
