@@ -8,18 +8,23 @@
 #include "cell/OffsetPlan.h"
 #include "cell/VirtualCell.h"
 #include "cells/CellConnection.h"
+#include "method/AtomicFile.h"
 #include "method/Error.h"
 
 #include <QCoreApplication>
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace snapid::cli {
 
@@ -34,6 +39,16 @@ bool holdsSomething(const fs::path& folder) {
 
 const char* const kPlanOptions[] = {"plan", "range-x", "range-theta", "step-x", "step-theta", "count",
                                     "repeats", "no-probing", "seed", "part", "name", "in-order"};
+
+// A grid or random plan the options make too large (or not finite) is bad usage: refused, exit 2,
+// before the folder or a device is touched.
+std::vector<PoseOffset> usageChecked(const std::function<std::vector<PoseOffset>()>& make) {
+    try {
+        return make();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+}
 
 CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part, const TrialProcedureSettings& procedure) {
     CampaignSettings s;
@@ -50,7 +65,7 @@ CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part, const 
     if (kind == "grid") {
         GridPlanSettings g{rangeX, rangeTheta, cl.number("step-x", 0.5), cl.number("step-theta", 0.5)};
         if (g.stepX_mm <= 0 || g.stepTheta_deg <= 0) throw UsageError("options --step-x and --step-theta must be positive");
-        s.patterns = gridOffsets(g);
+        s.patterns = usageChecked([&] { return gridOffsets(g); });
         s.totalTrials = count;
         char d[160];
         std::snprintf(d, sizeof d, "grid dx +-%g mm step %g, dtheta_z +-%g deg step %g", rangeX, g.stepX_mm, rangeTheta,
@@ -59,7 +74,7 @@ CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part, const 
     } else if (kind == "random") {
         if (cl.has("step-x") || cl.has("step-theta")) throw UsageError("--step-x and --step-theta apply to --plan grid");
         const int n = count > 0 ? count : 81;
-        s.patterns = randomOffsets(n, rangeX, rangeTheta, s.seed);
+        s.patterns = usageChecked([&] { return randomOffsets(n, rangeX, rangeTheta, s.seed); });
         char d[160];
         std::snprintf(d, sizeof d, "random %d offsets in dx +-%g mm, dtheta_z +-%g deg", n, rangeX, rangeTheta);
         s.planDescription = d;
@@ -71,6 +86,10 @@ CampaignPlan planFrom(const CommandLine& cl, const PartDescription& part, const 
         s.planDescription = "offsets from " + fs::path(kind).filename().string();
     }
     if (s.totalTrials > 0 && cl.has("repeats")) throw UsageError("--count (total trials) and --repeats exclude each other for this plan");
+    const double trials = s.totalTrials > 0 ? double(s.totalTrials) : double(s.patterns.size()) * s.repeats;
+    if (trials > double(kMaxPlanOffsets))
+        throw UsageError("the plan has " + std::to_string(std::llround(trials)) + " trials, more than " +
+                         std::to_string(kMaxPlanOffsets) + " (see --count, --repeats and the grid options)");
     s.shuffle = !cl.has("in-order");
     s.procedure.probing = !cl.has("no-probing");
     s.name = cl.value("name", cl.has("cell") ? "campaign" : "virtual campaign");
@@ -146,6 +165,8 @@ int campaignCommand(int argc, char** argv, bool collect) {
                                  " (resume with the same options, or none)");
         }
     } else {
+        // A start killed before its first commit leaves only a temporary: not the user's data.
+        if (fs::is_directory(folder)) removeStaleTemporaries(folder);
         if (holdsSomething(folder))
             throw snapid::DataError(folder.string() + (resume ? ": holds no campaign.json to resume"
                                                               : ": already exists and is not empty (use --resume to continue a campaign, or choose another folder)"));

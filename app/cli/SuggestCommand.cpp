@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace snapid::cli {
 
@@ -33,8 +34,6 @@ int suggestCommand(int argc, char** argv) {
         std::cout << cl.help();
         return kExitOk;
     }
-    const Model model = loadModel(cl.positional(0));
-    const Dataset dataset = loadDataset(cl.positional(1));
     OffsetSuggestionSettings settings;
     settings.count = cl.integer("count", settings.count);
     settings.rangeX_mm = cl.number("range-x", settings.rangeX_mm);
@@ -42,6 +41,13 @@ int suggestCommand(int argc, char** argv) {
     settings.identify = identifySettingsFrom(cl);
     if (settings.count < 1) throw UsageError("--count must be at least 1");
     if (settings.rangeX_mm < 0 || settings.rangeTheta_deg < 0) throw UsageError("--range-x and --range-theta must not be negative");
+    try {
+        checkSuggestionSettings(settings); // before the model and dataset load
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    const Model model = loadModel(cl.positional(0));
+    const Dataset dataset = loadDataset(cl.positional(1));
 
     const std::vector<SuggestedOffset> suggestions = suggestOffsets(model, dataset, settings);
     char line[96];

@@ -14,11 +14,20 @@ namespace snapid::cell {
 
 namespace {
 
+constexpr std::size_t kMaxCsvLineBytes = 4096;
+
 std::vector<double> axis(double range, double step, const char* what) {
-    if (!(step > 0.0)) throw std::invalid_argument(std::string("grid plan: ") + what + " step must be > 0");
-    if (!(range >= 0.0)) throw std::invalid_argument(std::string("grid plan: ") + what + " range must be >= 0");
+    if (!(step > 0.0) || !std::isfinite(step))
+        throw std::invalid_argument(std::string("grid plan: ") + what + " step must be > 0");
+    if (!(range >= 0.0) || !std::isfinite(range))
+        throw std::invalid_argument(std::string("grid plan: ") + what + " range must be finite and >= 0");
+    // Counted in double first: a huge range/step must not reach the int cast (undefined).
+    const double half = std::floor(range / step + 1e-9);
+    if (2.0 * half + 1.0 > double(kMaxPlanOffsets))
+        throw std::invalid_argument(std::string("grid plan: ") + what + " range / step gives more than " +
+                                    std::to_string(kMaxPlanOffsets) + " offsets");
     // k*step rather than accumulated sums, so 0.5-steps give exactly -2, -1.5, ... 2.
-    const auto n = static_cast<int>(std::floor(range / step + 1e-9));
+    const auto n = static_cast<int>(half);
     std::vector<double> values;
     for (int k = -n; k <= n; ++k) values.push_back(k * step);
     return values;
@@ -43,9 +52,14 @@ std::vector<std::string> splitComma(const std::string& line) {
 } // namespace
 
 std::vector<PoseOffset> gridOffsets(const GridPlanSettings& s) {
+    const std::vector<double> xs = axis(s.rangeX_mm, s.stepX_mm, "x");
+    const std::vector<double> thetas = axis(s.rangeTheta_deg, s.stepTheta_deg, "theta");
+    if (xs.size() * thetas.size() > kMaxPlanOffsets)
+        throw std::invalid_argument("grid plan: " + std::to_string(xs.size()) + " x " + std::to_string(thetas.size()) +
+                                    " offsets, more than " + std::to_string(kMaxPlanOffsets));
     std::vector<PoseOffset> offsets;
-    for (double dx : axis(s.rangeX_mm, s.stepX_mm, "x"))
-        for (double dth : axis(s.rangeTheta_deg, s.stepTheta_deg, "theta")) {
+    for (double dx : xs)
+        for (double dth : thetas) {
             PoseOffset o;
             o.dx_mm = dx;
             o.dtheta_z_deg = dth;
@@ -55,7 +69,10 @@ std::vector<PoseOffset> gridOffsets(const GridPlanSettings& s) {
 }
 
 std::vector<PoseOffset> randomOffsets(int count, double rangeX_mm, double rangeTheta_deg, std::uint64_t seed) {
-    if (count < 1) throw std::invalid_argument("random plan: count must be at least 1");
+    if (count < 1 || std::size_t(count) > kMaxPlanOffsets)
+        throw std::invalid_argument("random plan: count must be in 1.." + std::to_string(kMaxPlanOffsets));
+    if (!std::isfinite(rangeX_mm) || !std::isfinite(rangeTheta_deg))
+        throw std::invalid_argument("random plan: ranges must be finite");
     if (!(rangeX_mm >= 0.0) || !(rangeTheta_deg >= 0.0)) throw std::invalid_argument("random plan: ranges must be >= 0");
     GaussianSource random(mixSeed(seed, 0x6f666673)); // "offs"
     std::vector<PoseOffset> offsets(static_cast<size_t>(count));
@@ -78,6 +95,9 @@ std::vector<PoseOffset> loadOffsetCsv(const std::filesystem::path& file) {
     bool header = false;
     while (std::getline(in, line)) {
         ++lineNo;
+        if (line.size() > kMaxCsvLineBytes)
+            throw snapid::DataError(name + ":" + std::to_string(lineNo) + ": line longer than " +
+                                    std::to_string(kMaxCsvLineBytes) + " bytes");
         const std::string text = trim(line);
         if (text.empty() || text[0] == '#') continue;
         const std::string where = name + ":" + std::to_string(lineNo) + ": ";
@@ -113,6 +133,8 @@ std::vector<PoseOffset> loadOffsetCsv(const std::filesystem::path& file) {
                 throw snapid::DataError(where + known[column[i]] + ": '" + cells[i] + "' is not a number");
             values[column[i]] = v;
         }
+        if (offsets.size() == kMaxPlanOffsets)
+            throw snapid::DataError(where + "more than " + std::to_string(kMaxPlanOffsets) + " offsets");
         PoseOffset o;
         o.dx_mm = values[0];
         o.dy_mm = values[1];

@@ -130,6 +130,26 @@ public:
 private:
     std::vector<Token> _tokens;
     std::size_t _position = 0;
+    int _depth = 0;
+
+    // The levels a parse function adds, given back when it returns (so a chain's operators count
+    // until the chain ends: a left-deep tree is as deep as its chain).
+    class Nesting {
+    public:
+        explicit Nesting(Parser& parser) : _parser(parser), _saved(parser._depth) {}
+        ~Nesting() { _parser._depth = _saved; }
+        Nesting(const Nesting&) = delete;
+        Nesting& operator=(const Nesting&) = delete;
+        void enter(const Token& at) {
+            if (++_parser._depth > kUrScriptMaxNesting)
+                fail(at, "nested deeper than " + std::to_string(kUrScriptMaxNesting) +
+                             " levels (blocks, parentheses, lists and operators)");
+        }
+
+    private:
+        Parser& _parser;
+        int _saved;
+    };
 
     const Token& peek(std::size_t ahead = 0) const {
         return _tokens[std::min(_position + ahead, _tokens.size() - 1)];
@@ -166,6 +186,8 @@ private:
     // A missing 'end' is reported on the line of the block's opener, where the reader must look.
     std::vector<UrScriptStatement> block(std::initializer_list<std::string_view> terminators,
                                          int openerLine, const std::string& opener) {
+        Nesting nesting(*this);
+        nesting.enter(peek());
         std::vector<UrScriptStatement> statements;
         for (;;) {
             skipNewlines();
@@ -273,19 +295,27 @@ private:
         return e;
     }
 
-    UrScriptExpression expression() { return orExpression(); }
+    UrScriptExpression expression() {
+        Nesting nesting(*this);
+        nesting.enter(peek());
+        return orExpression();
+    }
 
     UrScriptExpression orExpression() {
+        Nesting nesting(*this);
         UrScriptExpression e = andExpression();
         while (isName("or")) {
+            nesting.enter(peek());
             const int line = advance().line;
             e = binary("or", std::move(e), andExpression(), line);
         }
         return e;
     }
     UrScriptExpression andExpression() {
+        Nesting nesting(*this);
         UrScriptExpression e = notExpression();
         while (isName("and")) {
+            nesting.enter(peek());
             const int line = advance().line;
             e = binary("and", std::move(e), notExpression(), line);
         }
@@ -293,6 +323,8 @@ private:
     }
     UrScriptExpression notExpression() {
         if (isName("not")) {
+            Nesting nesting(*this);
+            nesting.enter(peek());
             UrScriptExpression e;
             e.kind = UrScriptExpression::Kind::Unary;
             e.name = "not";
@@ -312,16 +344,20 @@ private:
         return e;
     }
     UrScriptExpression sum() {
+        Nesting nesting(*this);
         UrScriptExpression e = term();
         while (isSymbol("+") || isSymbol("-")) {
+            nesting.enter(peek());
             const Token& op = advance();
             e = binary(op.text, std::move(e), term(), op.line);
         }
         return e;
     }
     UrScriptExpression term() {
+        Nesting nesting(*this);
         UrScriptExpression e = unary();
         while (isSymbol("*") || isSymbol("/")) {
+            nesting.enter(peek());
             const Token& op = advance();
             e = binary(op.text, std::move(e), unary(), op.line);
         }
@@ -329,6 +365,8 @@ private:
     }
     UrScriptExpression unary() {
         if (isSymbol("-")) {
+            Nesting nesting(*this);
+            nesting.enter(peek());
             UrScriptExpression e;
             e.kind = UrScriptExpression::Kind::Unary;
             e.name = "-";
@@ -399,6 +437,9 @@ UrScriptSyntaxError::UrScriptSyntaxError(int line, const std::string& message)
 bool isUrScriptSubsetFunction(std::string_view name) { return signatureOf(name) != nullptr; }
 
 UrScriptParsedProgram parseUrScriptSubset(std::string_view text) {
+    if (text.size() > kUrScriptMaxProgramBytes)
+        throw UrScriptSyntaxError(1, "the program has " + std::to_string(text.size()) + " bytes, more than " +
+                                         std::to_string(kUrScriptMaxProgramBytes) + " allowed");
     return Parser(tokenize(text)).program();
 }
 

@@ -1,6 +1,7 @@
 // The URScript subset SnapID sends (and the emulator interprets): a parser to a statement list.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -55,11 +56,18 @@ struct UrScriptParsedProgram {
     std::vector<UrScriptStatement> body;
 };
 
+/// The deepest nesting the parser accepts: each block, parenthesis, list, unary operator and
+/// binary operator of a chain adds a level. The interpreter walks the tree recursively, so the
+/// limit bounds its stack too; SnapID's programs use fewer than 10.
+constexpr int kUrScriptMaxNesting = 100;
+/// The longest program text the emulator buffers (SnapID's programs are under 4 KiB).
+constexpr std::size_t kUrScriptMaxProgramBytes = std::size_t(1) << 20;
+
 /// Parses one `def name():` ... `end` program of the subset: assignments, calls of movel, movej,
 /// speedl, stopl, sleep and the RTDE register functions (read_input_{integer,float,boolean}_register,
 /// write_output_{integer,float,boolean}_register), while/if/elif/else blocks closed by `end`,
 /// expressions with numbers, True/False, variables, lists, p[...] poses, unary -, not, * /, + -,
-/// comparisons, and/or; `#` comments. Indentation is not significant (blocks end with `end`), but
+/// comparisons, and/or; `#` comments, nested at most kUrScriptMaxNesting levels. Indentation is not significant (blocks end with `end`), but
 /// `def` and the final `end` must start in column 1 (§2.2). Throws UrScriptSyntaxError naming the line.
 UrScriptParsedProgram parseUrScriptSubset(std::string_view text);
 

@@ -374,6 +374,14 @@ void Ft300SerialLink::_modbusRequest(const cell::ModbusRequest& request,
                          QString::fromStdString(cell::modbusExceptionName(parsed.exceptionCode))));
             return;
         }
+        if (parsed.status == cell::ModbusDecodeStatus::Incomplete) {
+            // The decoder leaves `error` empty here (it waits for more bytes); the reply is final.
+            _fail(tr("FT300 reply to %1: incomplete (%2 bytes, shorter than the function's reply; "
+                     "check the baud rate and the wiring)")
+                      .arg(QString::fromStdString(request.describe()))
+                      .arg(frame.size()));
+            return;
+        }
         if (parsed.status != cell::ModbusDecodeStatus::Ok) {
             _fail(QString::fromStdString(parsed.error));
             return;

@@ -22,9 +22,33 @@ std::string lineAndColumn(const std::string& text, size_t offset) {
     return std::to_string(line) + ":" + std::to_string(column);
 }
 
+/// Byte offset of the bracket that opens level kMaxJsonDepth + 1, or npos. Strings are skipped
+/// (a bracket inside one is text); syntax errors are left to the parser.
+size_t tooDeepAt(const std::string& text) {
+    int depth = 0;
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) return i;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::string::npos;
+}
+
 } // namespace
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
+    if (const size_t at = tooDeepAt(text); at != std::string::npos)
+        throw DataError(file + ":" + lineAndColumn(text, at) + ": JSON nesting deeper than " +
+                        std::to_string(kMaxJsonDepth) + " levels");
     try {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
@@ -50,6 +74,10 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
 nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw DataError(file.string() + ": cannot open " + what);
+    std::error_code ec;
+    if (const auto size = std::filesystem::file_size(file, ec); !ec && size > kMaxJsonFileBytes)
+        throw DataError(file.string() + ": " + what + " is " + std::to_string(size >> 20) +
+                        " MiB, more than the " + std::to_string(kMaxJsonFileBytes >> 20) + " MiB a SnapID JSON file may have");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) throw DataError(file.string() + ": cannot read " + what);
     return parseJsonText(text, file.string());

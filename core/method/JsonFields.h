@@ -11,10 +11,19 @@
 
 namespace snapid {
 
+/// The deepest nesting of arrays and objects any SnapID JSON file may have (the formats use at
+/// most 6 levels; user extras may add some). Deeper documents are refused before a value is built,
+/// because copying and comparing nlohmann values recurse once per level.
+constexpr int kMaxJsonDepth = 64;
+/// The largest JSON file readJsonFile reads (a dataset.json of 10^5 trials is about 20 MB).
+constexpr std::uintmax_t kMaxJsonFileBytes = std::uintmax_t(256) << 20;
+
 /// Parses a JSON document; a syntax error throws DataError "FILE:LINE:COLUMN: JSON syntax error ...",
-/// like a compiler's (the format every SnapID file error uses).
+/// like a compiler's (the format every SnapID file error uses), and so does nesting deeper than
+/// kMaxJsonDepth ("FILE:LINE:COLUMN: JSON nesting deeper than 64 levels").
 nlohmann::json parseJsonText(const std::string& text, const std::string& file);
-/// Reads and parses a whole file; `what` names it in the open error ("the model file").
+/// Reads and parses a whole file; `what` names it in the open error ("the model file"). A file
+/// larger than kMaxJsonFileBytes is refused before it is read.
 nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what);
 
 /// A reader of one JSON object. `where` names the file (and, for nested objects, the reader

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <tuple>
 
 namespace snapid {
 
@@ -21,9 +22,13 @@ double distanceUnits(const Offset& a, const Offset& b, const OffsetSuggestionSet
     return std::sqrt(x * x + t * t);
 }
 
+constexpr double kMaxCandidatesPerAxis = 2001;  // 1000 steps each side: the ranking is O(axis^2 trials)
+
+double halfAxis(double range, double step) { return std::floor(range / step + 1e-9); }
+
 std::vector<double> gridAxis(double range, double step) {
     std::vector<double> values;
-    const int n = static_cast<int>(std::floor(range / step + 1e-9));
+    const int n = static_cast<int>(halfAxis(range, step)); // bounded by checkSuggestionSettings
     for (int k = -n; k <= n; ++k) values.push_back(k * step);
     return values;
 }
@@ -68,12 +73,22 @@ std::vector<TrialUncertainty> trialUncertainties(const Model& model, const Datas
     return result;
 }
 
+void checkSuggestionSettings(const OffsetSuggestionSettings& s) {
+    if (!(s.count > 0 && s.candidateStepX_mm > 0 && s.candidateStepTheta_deg > 0 && s.unitX_mm > 0 &&
+          s.unitTheta_deg > 0 && s.rangeX_mm >= 0 && s.rangeTheta_deg >= 0 && std::isfinite(s.rangeX_mm) &&
+          std::isfinite(s.rangeTheta_deg)))
+        throw std::invalid_argument("offset suggestion: count, steps and units must be positive, ranges finite and not negative");
+    for (const auto& [range, step, what] : {std::tuple{s.rangeX_mm, s.candidateStepX_mm, "dx"},
+                                            std::tuple{s.rangeTheta_deg, s.candidateStepTheta_deg, "dtheta_z"}})
+        if (2.0 * halfAxis(range, step) + 1.0 > kMaxCandidatesPerAxis)
+            throw std::invalid_argument(std::string("offset suggestion: the ") + what + " range gives more than " +
+                                        std::to_string(int(kMaxCandidatesPerAxis)) + " candidates (range / step)");
+}
+
 std::vector<SuggestedOffset> rankOffsets(const std::vector<TrialUncertainty>& trials,
                                          const std::vector<std::pair<Offset, int>>& labelledOffsets,
                                          const OffsetSuggestionSettings& s) {
-    if (s.count <= 0 || s.candidateStepX_mm <= 0 || s.candidateStepTheta_deg <= 0 || s.unitX_mm <= 0 ||
-        s.unitTheta_deg <= 0 || s.rangeX_mm < 0 || s.rangeTheta_deg < 0)
-        throw std::invalid_argument("offset suggestion: count, steps and units must be positive, ranges not negative");
+    checkSuggestionSettings(s);
     if (labelledOffsets.empty()) throw DataError("offset suggestion: the dataset has no labelled trial with an offset");
 
     std::vector<SuggestedOffset> candidates;

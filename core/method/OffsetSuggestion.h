@@ -52,6 +52,10 @@ struct SuggestedOffset {
 std::vector<TrialUncertainty> trialUncertainties(const Model& model, const Dataset& dataset,
                                                  const IdentifySettings& settings = {});
 
+/// Throws std::invalid_argument for a non-positive step, unit or count, a negative or non-finite
+/// range, or a range / step giving more than 2001 candidates on an axis.
+void checkSuggestionSettings(const OffsetSuggestionSettings& settings);
+
 /// Up to settings.count offsets, best first. Throws DataError when `dataset` has no labelled
 /// trial with an offset, std::invalid_argument for a non-positive step, unit or count.
 std::vector<SuggestedOffset> suggestOffsets(const Model& model, const Dataset& dataset,

@@ -4,6 +4,7 @@
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
+#include "method/JsonFields.h"
 
 #include <algorithm>
 #include <fstream>
@@ -63,13 +64,7 @@ Project Project::open(const fs::path& folder) {
     if (!in) throw snapid::DataError(file.string() + ": cannot be read (not a SnapID project folder?)");
     std::stringstream text;
     text << in.rdbuf();
-    json document;
-    try {
-        document = json::parse(text.str());
-    } catch (const json::parse_error& e) {
-        throw snapid::DataError(file.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-    }
-    return fromJson(document, folder);
+    return fromJson(snapid::parseJsonText(text.str(), file.string()), folder); // syntax and depth checked
 }
 
 Project Project::fromJson(const json& doc, const fs::path& folder) {

@@ -73,8 +73,18 @@ int DashboardClient::send(DashboardCommand command) {
 }
 
 void DashboardClient::onReadyRead() {
+    // A dashboard line is under 200 bytes; a peer sending more without a newline is not a UR
+    // dashboard server, and buffering it would grow without bound.
+    constexpr qint64 kMaxLineBytes = 4096;
+    const auto tooLong = [this] {
+        fail(tr("dashboard: %1:%2 sent a line longer than %3 bytes (not a UR dashboard server?)")
+                 .arg(_host).arg(_port).arg(kMaxLineBytes));
+    };
+    if (!_socket.canReadLine() && _socket.bytesAvailable() > kMaxLineBytes) return tooLong();
     while (_socket.canReadLine()) {
-        const QString line = QString::fromUtf8(_socket.readLine()).trimmed();
+        const QByteArray raw = _socket.readLine(kMaxLineBytes + 1);
+        if (!raw.endsWith('\n')) return tooLong();
+        const QString line = QString::fromUtf8(raw).trimmed();
         if (!_greeted) {
             if (!snapid::cell::isDashboardGreeting(line.toStdString()))
                 return fail(tr("dashboard: %1:%2 is not a UR dashboard server (it greeted \"%3\")").arg(_host).arg(_port).arg(line));

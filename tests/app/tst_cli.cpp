@@ -11,6 +11,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QDir>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -248,6 +250,40 @@ private slots:
             QVERIFY(r.out.startsWith(QStringLiteral("Usage: snapid ") + cmd));
         }
         QCOMPARE(runSnapid({"--help"}).exitCode, 0);
+    }
+
+    // issue 17: --range-x 1e12 --step-x 0.5 cast the grid size to int (undefined; it planned 9
+    // trials at x = 1,073,741,824 mm). Oversized grids, random plans and campaigns are bad usage,
+    // refused before the folder is created or a trial runs; so is an oversized suggestion grid.
+    void oversizedPlansAreBadUsageBeforeAnythingRuns() {
+        const QString folder = _dir.filePath("huge");
+        for (const QStringList& plan : {QStringList{"--range-x", "1e12", "--step-x", "0.5"},
+                                        QStringList{"--range-theta", "1e308", "--step-theta", "1e-300"},
+                                        QStringList{"--step-x", "1e-9"},
+                                        QStringList{"--plan", "random", "--count", "2000000"},
+                                        QStringList{"--repeats", "100000"}}) {
+            const Run r = runSnapid(QStringList{"simulate", "-o", folder} + plan);
+            QVERIFY2(r.exitCode == 2, qPrintable(plan.join(' ') + ": " + r.err));
+            QVERIFY2(r.err.contains("more than 100000") || r.err.contains("must be"), qPrintable(r.err));
+            QVERIFY(!QFileInfo::exists(folder));
+        }
+        const Run s = runSnapid({"suggest", _model, _train, "--range-x", "1e12"});
+        QVERIFY2(s.exitCode == 2 && s.err.contains("more than 2001 candidates"), qPrintable(s.err));
+    }
+
+    // issue 17: a dataset.json with a key nested 1,000,000 levels deep made 'snapid train' die with
+    // SIGSEGV (exit 139); now a data error (exit 1) names the file and the position.
+    void deeplyNestedDatasetIsADataError() {
+        const QString folder = _dir.filePath("deep");
+        QVERIFY(QDir().mkpath(folder));
+        QFile file(folder + "/dataset.json");
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"format":"snapid-dataset","version":1,"x":)" + QByteArray(1000000, '[') +
+                   QByteArray(1000000, ']') + R"(,"trials":[]})");
+        file.close();
+        const Run r = runSnapid({"train", folder, "-o", _dir.filePath("deep-model.json")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("dataset.json:1:107: JSON nesting deeper than 64 levels"), qPrintable(r.err));
     }
 };
 

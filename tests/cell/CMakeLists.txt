@@ -3,7 +3,8 @@ function(snapid_cell_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE snapid_cell Qt6::Test)
   target_compile_definitions(${name} PRIVATE
-    SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+    SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+    SNAPID_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 

@@ -100,6 +100,17 @@ private slots:
         std::ofstream(file) << "{ \"format\": ";
         QVERIFY_THROWS_EXCEPTION(snapid::DataError, loadPartDescription(file));
     }
+
+    // The fuzz regression input nesting one level past the limit: refused naming file and position.
+    void deepNestingIsRefusedNamingTheFile() {
+        const std::string file = SNAPID_FUZZ_REGRESSIONS "/json/deep-65.json";
+        try {
+            loadPartDescription(file);
+            QFAIL("loaded");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), file + ":1:82: JSON nesting deeper than 64 levels");
+        }
+    }
 };
 
 QTEST_APPLESS_MAIN(TestCellPart)

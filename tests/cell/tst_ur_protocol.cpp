@@ -6,6 +6,8 @@
 
 #include <QTest>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 using namespace snapid::cell;
@@ -344,6 +346,41 @@ private slots:
         QCOMPARE(p.body[0].expression.operands[1].name, std::string("*"));
         QCOMPARE(p.body[1].expression.name, std::string("not"));
         QCOMPARE(p.body[1].expression.operands[0].name, std::string("=="));
+    }
+    // The fuzz target's regression inputs (tests/fuzz/regressions/urscript): 10,000 nested lists,
+    // parentheses, unary minus or not, 2,000 nested whiles, a 20,000-term sum. Each overflowed the
+    // stack (of the parser, the interpreter or the tree's destructor); now a syntax error names the line.
+    void deepNestingIsRefusedNamingTheLine_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("line");
+        QTest::newRow("lists") << "deep-list" << 2;
+        QTest::newRow("parentheses") << "deep-parentheses" << 2;
+        QTest::newRow("unary minus") << "deep-unary-minus" << 2;
+        QTest::newRow("not") << "deep-not" << 2;
+        QTest::newRow("while blocks") << "deep-while" << 101;
+        QTest::newRow("operator chain") << "long-chain" << 2;
+    }
+    void deepNestingIsRefusedNamingTheLine() {
+        QFETCH(QString, file);
+        QFETCH(int, line);
+        std::ifstream in(SNAPID_FUZZ_REGRESSIONS "/urscript/" + file.toStdString() + ".script", std::ios::binary);
+        QVERIFY(in);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        try {
+            parseUrScriptSubset(text);
+            QFAIL("parsed");
+        } catch (const UrScriptSyntaxError& e) {
+            QVERIFY2(std::string(e.what()).find("nested deeper than 100 levels") != std::string::npos, e.what());
+            QCOMPARE(e.line(), line);
+        }
+    }
+    void nestingUpToTheLimitParses() {
+        const int levels = kUrScriptMaxNesting - 2; // the def's block and the outer expression count too
+        const std::string list = std::string(size_t(levels), '[') + "1" + std::string(size_t(levels), ']');
+        const UrScriptParsedProgram p = parseUrScriptSubset("def a():\n  x = " + list + "\nend\n");
+        QCOMPARE(p.body.size(), size_t(1));
+        QVERIFY(!errorOf([] { parseUrScriptSubset("def a():\n  x = " + std::string(2u << 20, ' ') + "1\nend\n"); })
+                     .empty());
     }
 };
 

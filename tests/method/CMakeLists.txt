@@ -3,7 +3,8 @@ function(snapid_core_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE snapid_core snapid_test_support Qt6::Test)
   target_compile_definitions(${name} PRIVATE
-    SNAPID_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    SNAPID_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SNAPID_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 

@@ -959,6 +959,24 @@ private slots:
                 QVERIFY2(!entry.path().filename().string().starts_with("."), entry.path().c_str()); // cleaned
         }
     }
+
+    // issue 17: an unknown key nested 1,000,000 levels deep (2 MB, generated here, not committed)
+    // crashed loadDataset in nlohmann's recursive copy; the committed fuzz regression input nests
+    // just past the limit. Both are refused before a value is built, naming the file and position.
+    void deepNestingIsRefusedNamingTheFile() {
+        QTemporaryDir dir;
+        const fs::path folder = fs::path(dir.path().toStdString()) / "deep";
+        fs::create_directories(folder);
+        const std::string head = R"({"format":"snapid-dataset","version":1,"x":)";
+        writeText(folder / "dataset.json",
+                  head + std::string(1000000, '[') + std::string(1000000, ']') + R"(,"trials":[]})");
+        const std::string error = loadError(folder);
+        QCOMPARE(error, (folder / "dataset.json").string() + ":1:" + std::to_string(head.size() + 64) +
+                            ": JSON nesting deeper than 64 levels");
+        fs::copy_file(SNAPID_FUZZ_REGRESSIONS "/json/deep-65.json", folder / "dataset.json",
+                      fs::copy_options::overwrite_existing);
+        QCOMPARE(loadError(folder), (folder / "dataset.json").string() + ":1:82: JSON nesting deeper than 64 levels");
+    }
 };
 
 QTEST_APPLESS_MAIN(TestDataset)

@@ -614,6 +614,12 @@ private slots:
         const std::string diff = difference(model, loaded);
         QVERIFY2(diff.empty(), diff.c_str());
     }
+
+    // The fuzz regression input nesting one level past the limit: refused naming file and position.
+    void deepNestingIsRefusedNamingTheFile() {
+        const std::string file = SNAPID_FUZZ_REGRESSIONS "/json/deep-65.json";
+        QCOMPARE(dataErrorOf([&] { loadModel(file); }), file + ":1:82: JSON nesting deeper than 64 levels");
+    }
 };
 
 QTEST_APPLESS_MAIN(TestModelFormat)

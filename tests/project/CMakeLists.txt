@@ -5,4 +5,6 @@ add_test(NAME tst_project COMMAND tst_project)
 
 add_executable(tst_model_registry tst_model_registry.cpp)
 target_link_libraries(tst_model_registry PRIVATE snapid_project snapid_test_support Qt6::Test)
+target_compile_definitions(tst_model_registry PRIVATE
+                           SNAPID_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
 add_test(NAME tst_model_registry COMMAND tst_model_registry)

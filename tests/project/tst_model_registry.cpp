@@ -297,6 +297,10 @@ private slots:
         QVERIFY2(error.contains("field history[0].action"), qPrintable(error));
         // The project never throws for it: the Studio still opens.
         QCOMPARE(project.activeModel(), std::string());
+        // The fuzz regression input nesting past the JSON depth limit: refused naming the position.
+        fs::copy_file(SNAPID_FUZZ_REGRESSIONS "/json/deep-65.json", file, fs::copy_options::overwrite_existing);
+        error = errorOf([&] { registry.activeVersion(); });
+        QCOMPARE(error, QString::fromStdString(file.string()) + ":1:82: JSON nesting deeper than 64 levels");
     }
 
     void aCrashMidDeployLeavesThePreviousVersion() {

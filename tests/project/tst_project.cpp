@@ -94,7 +94,7 @@ private slots:
     void badProjectJsonNamesTheFileAndField_data() {
         QTest::addColumn<QString>("content");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("not json") << "{ name: " << "not valid JSON";
+        QTest::newRow("not json") << "{ name: " << "JSON syntax error";
         QTest::newRow("not an object") << "[1, 2]" << "expected a JSON object";
         QTest::newRow("no format") << R"({"version": 1, "name": "x"})" << "field 'format': missing";
         QTest::newRow("wrong format") << R"({"format": "other", "version": 1, "name": "x"})" << "field 'format'";
@@ -114,6 +114,10 @@ private slots:
         QTest::newRow("settings type") << R"({"format": "snapid-project", "version": 1, "name": "x",
                                               "settings": 5})"
                                        << "field 'settings'";
+        // Deep nesting is refused before a value is built (nlohmann copies recurse per level).
+        QTest::newRow("too deep") << R"({"format": "snapid-project", "version": 1, "name": "x", "x": )" +
+                                         QString(100000, '[') + QString(100000, ']') + "}"
+                                  << "project.json:1:125: JSON nesting deeper than 64 levels";
     }
 
     void badProjectJsonNamesTheFileAndField() {

@@ -5,6 +5,8 @@
 #include "ur3/DashboardClient.h"
 
 #include <QSignalSpy>
+#include <QTcpServer>
+#include <QTcpSocket>
 #include <QTest>
 
 using namespace snapid;
@@ -85,6 +87,26 @@ private slots:
         client.connectToRobot("127.0.0.1", emulator.rtdePort(), 1.0); // RTDE sends no greeting
         QVERIFY(errors.wait(3000));
         QVERIFY2(errors.first().at(0).toString().contains("greeting"), qPrintable(errors.first().at(0).toString()));
+    }
+
+    // A peer that greets like a dashboard server and then sends a line without end: the client
+    // refuses it at 4096 bytes instead of buffering forever.
+    void endlessReplyLineIsAClearError() {
+        QTcpServer peer;
+        QVERIFY(peer.listen(QHostAddress::LocalHost, 0));
+        DashboardClient client;
+        QSignalSpy connected(&client, &DashboardClient::connected);
+        QSignalSpy errors(&client, &DashboardClient::errorOccurred);
+        client.connectToRobot("127.0.0.1", peer.serverPort());
+        QVERIFY(peer.waitForNewConnection(3000));
+        QTcpSocket* socket = peer.nextPendingConnection();
+        socket->write("Connected: Universal Robots Dashboard Server\n");
+        QVERIFY(connected.wait(3000));
+        socket->write(QByteArray(64 * 1024, 'x'));
+        QTRY_VERIFY(!errors.isEmpty());
+        QVERIFY2(errors.first().at(0).toString().contains("a line longer than 4096 bytes"),
+                 qPrintable(errors.first().at(0).toString()));
+        QVERIFY(!client.isConnected());
     }
 };
 

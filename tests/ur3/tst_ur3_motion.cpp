@@ -10,7 +10,9 @@
 #include "ur3/Ur3RobotState.h"
 #include "ur3/UrScriptSender.h"
 
+#include <QFile>
 #include <QSignalSpy>
+#include <QTcpSocket>
 #include <QTest>
 
 using namespace snapid;
@@ -144,6 +146,41 @@ private slots:
         QVERIFY(received.wait(3000));
         QVERIFY2(received.first().at(1).toString().contains("line 2"), qPrintable(received.first().at(1).toString()));
         QVERIFY(!emulator.controller().interpreter().isRunning());
+    }
+
+    // Regression inputs of the URScript fuzz target: a 10,000-deep list killed the emulator (stack
+    // overflow in the parser); now each is refused naming the line and the emulator lives on.
+    void deepProgramsAreRefusedAndTheEmulatorLives() {
+        emulators::Ur3Emulator emulator(runningRobot());
+        emulator.start();
+        QSignalSpy received(&emulator.secondaryServer(), &emulators::SecondaryServer::programReceived);
+        QTcpSocket socket;
+        socket.connectToHost("127.0.0.1", emulator.secondaryPort());
+        QVERIFY(socket.waitForConnected(3000));
+        for (const char* name : {"deep-list", "deep-parentheses", "deep-unary-minus", "deep-while"}) {
+            QFile file(QStringLiteral(SNAPID_FUZZ_REGRESSIONS "/urscript/%1.script").arg(name));
+            QVERIFY2(file.open(QIODevice::ReadOnly), name);
+            socket.write(file.readAll());
+            QTRY_COMPARE(received.count(), 1);
+            const QString error = received.takeFirst().at(1).toString();
+            QVERIFY2(error.contains("nested deeper than 100 levels"), qPrintable(error));
+            QVERIFY2(error.startsWith("line "), qPrintable(error));
+        }
+        // A program without 'end' is refused at 1 MiB and its connection closed.
+        const QByteArray endless = "def endless():\n" + QByteArray("  sleep(1)\n").repeated(120000);
+        socket.write(endless);
+        QTRY_COMPARE_WITH_TIMEOUT(received.count(), 1, 10000);
+        QVERIFY2(received.first().at(1).toString().contains("without 'end' refused"),
+                 qPrintable(received.first().at(1).toString()));
+        QTRY_COMPARE(socket.state(), QAbstractSocket::UnconnectedState);
+        // The emulator still runs programs from a new connection.
+        received.clear();
+        QTcpSocket next;
+        next.connectToHost("127.0.0.1", emulator.secondaryPort());
+        QVERIFY(next.waitForConnected(3000));
+        next.write("def fine():\n  sleep(0.01)\nend\n");
+        QTRY_COMPARE(received.count(), 1);
+        QCOMPARE(received.first().at(1).toString(), QString());
     }
 };
 

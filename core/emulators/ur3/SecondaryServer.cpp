@@ -2,6 +2,8 @@
 
 #include "emulators/ur3/EmulatedUrController.h"
 
+#include "cell/UrScriptSubset.h"
+
 #include <QLoggingCategory>
 #include <QTcpSocket>
 
@@ -39,6 +41,7 @@ void SecondaryServer::onNewConnection() {
         connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
         connect(socket, &QTcpSocket::readyRead, this, [this, socket] {
             while (socket->canReadLine()) onLine(socket, socket->readLine());
+            if (socket->bytesAvailable() > qint64(cell::kUrScriptMaxProgramBytes)) refuseOversized(socket);
         });
     }
 }
@@ -54,6 +57,7 @@ void SecondaryServer::onLine(QTcpSocket* socket, const QByteArray& line) {
         return;
     }
     program += line;
+    if (program.size() > qsizetype(cell::kUrScriptMaxProgramBytes)) return refuseOversized(socket);
     const bool closes = line.startsWith("end") && trimmedRight == "end";
     socket->setProperty(kBufferProperty, closes ? QByteArray() : program);
     if (!closes) return;
@@ -61,6 +65,20 @@ void SecondaryServer::onLine(QTcpSocket* socket, const QByteArray& line) {
     const std::string error = _controller.startProgram(program.toStdString());
     const QByteArray header = program.left(program.indexOf('\n'));
     emit programReceived(QString::fromUtf8(header.mid(4, header.indexOf('(') - 4)), QString::fromStdString(error));
+}
+
+// A program that never ends (no `end` line, or no newline at all) would grow the buffer without
+// bound: it is refused like a bad program and the connection closed.
+void SecondaryServer::refuseOversized(QTcpSocket* socket) {
+    const QByteArray program = socket->property(kBufferProperty).toByteArray();
+    const QByteArray header = program.left(program.indexOf('\n'));
+    const QString error = QStringLiteral("program longer than %1 bytes without 'end' refused; connection closed")
+                              .arg(cell::kUrScriptMaxProgramBytes);
+    qCWarning(lcSecondaryServer).noquote() << error;
+    ++_programsReceived;
+    socket->setProperty(kBufferProperty, QByteArray());
+    socket->abort();
+    emit programReceived(QString::fromUtf8(header.mid(4, header.indexOf('(') - 4)), error);
 }
 
 } // namespace snapid::emulators

@@ -18,7 +18,8 @@ struct SecondaryServerSettings {
 };
 
 /// A program is complete at a line `end` in column 1 after a `def name():` line (protocols.md
-/// §2.2); it then replaces the running program. The real interface also publishes robot state
+/// §2.2); it then replaces the running program. A program text over kUrScriptMaxProgramBytes is
+/// refused and its connection closed. The real interface also publishes robot state
 /// messages at 10 Hz; the emulator sends none (SnapID reads state over RTDE).
 class SecondaryServer : public QObject {
     Q_OBJECT
@@ -38,6 +39,7 @@ signals:
 private:
     void onNewConnection();
     void onLine(QTcpSocket* socket, const QByteArray& line);
+    void refuseOversized(QTcpSocket* socket);
 
     EmulatedUrController& _controller;
     SecondaryServerSettings _settings;
