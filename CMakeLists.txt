@@ -44,6 +44,20 @@ set_target_properties(libsvm::libsvm PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${LIBSVM_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 
+option(SNAPID_FUZZ "Build only the parsers' libraries and the libFuzzer targets (tests/fuzz; clang: cmake --preset fuzz)" OFF)
+if(SNAPID_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SNAPID_FUZZ needs clang with libFuzzer: cmake --preset fuzz (installer/install-deps.sh installs it)")
+  endif()
+  # Every object gets coverage for libFuzzer and both sanitizers; a UB report aborts, so the fuzzer keeps it.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  add_subdirectory(tests/support)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)

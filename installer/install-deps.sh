@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev
   xvfb xauth libgl1-mesa-dri socat
   dpkg-dev desktop-file-utils appstream groff-base
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -13,6 +13,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -628,6 +630,22 @@ private slots:
         QCOMPARE(second.feed(good, 0.0).size(), std::size_t(1)); // recovers after an overlong span
         QVERIFY(!second.feed("( 350.0 , 0 , 0 , 0 , 0 , 0 )", 0.0).empty() &&
                 second.feed("( 350.0 , 0 , 0 , 0 , 0 , 0 )", 0.0)[0].saturated);
+    }
+
+    // Fuzz regression input (tests/fuzz/regressions/modbus): a CRC-valid FC03 asking for 59483
+    // registers decodes, and the emulated FT300 answers it with the IllegalDataValue exception
+    // the driver reads, as the Modbus spec asks for a count outside 1..125.
+    void oversizedReadCountGetsAnException() {
+        std::ifstream in(SNAPID_FUZZ_REGRESSIONS "/modbus/fc03-count-59483.bin", std::ios::binary);
+        QVERIFY(in);
+        const Bytes frame((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const ModbusRequestFrame request = parseModbusRequest(frame);
+        QCOMPARE(request.status, ModbusDecodeStatus::Ok);
+        QCOMPARE(int(request.request.count), 59483);
+        Ft300RegisterMap registers;
+        const ModbusReply reply = parseModbusReply(registers.answer(request.request), request.request);
+        QCOMPARE(reply.status, ModbusDecodeStatus::Exception);
+        QCOMPARE(reply.exceptionCode, std::uint8_t(ModbusException::IllegalDataValue));
     }
 };
 

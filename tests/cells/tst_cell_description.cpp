@@ -134,6 +134,17 @@ private slots:
             QCOMPARE(QString(e.what()), QString("/nonexistent/cell.json: cannot open the cell description"));
         }
     }
+
+    // The fuzz regression input nesting one level past the limit: refused naming file and position.
+    void deepNestingIsRefusedNamingTheFile() {
+        const std::string file = SNAPID_FUZZ_REGRESSIONS "/json/deep-65.json";
+        try {
+            loadCellDescription(file);
+            QFAIL("loaded");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), file + ":1:82: JSON nesting deeper than 64 levels");
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCellDescription)
