@@ -15,6 +15,7 @@ packages=(
   libbenchmark-dev
   xvfb xauth libgl1-mesa-dri socat
   dpkg-dev desktop-file-utils appstream groff-base lintian locales
+  clang libclang-rt-14-dev
 )
 
 missing=()
