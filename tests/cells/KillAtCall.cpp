@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LD_PRELOAD library of the kill-anywhere test: SNAPID_KILL_AT="rename:3" kills the process with
 // SIGKILL just before its 3rd rename() (or fsync, syncfs): the steps of an atomic save (write a
 // temporary, fsync it, rename it over the target, fsync the directory; syncfs for a trial's phase

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Kill anywhere, lose nothing (issue 17): `snapid simulate` and `snapid collect` on the emulated
 // cell are killed with SIGKILL at seeded random moments and resumed each time; the final dataset
 // must equal an uninterrupted run's, no trial lost or doubled, and after every kill the folder

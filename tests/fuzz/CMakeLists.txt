@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Fuzz targets: libFuzzer with AddressSanitizer and UndefinedBehaviorSanitizer, one per parser,
 # built by the `fuzz` preset (clang, SNAPID_FUZZ=ON; the top CMakeLists adds the flags). In the
 # normal build this file only registers the smoke run (label `fuzz`): a test that configures and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared by the fuzz targets: the input as text, a scratch folder for the file-based readers, and
 // the rule every target checks: bad input is refused with the parser's own error type; any other
 // exception (or a crash, or a sanitizer report) is a finding.

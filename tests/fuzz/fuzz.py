@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Builds and runs SnapID's fuzz targets (docs/robustness.md).
 
   fuzz.py build --source DIR                 configure and build the `fuzz` preset (build/fuzz)

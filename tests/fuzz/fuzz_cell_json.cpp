@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cell description (formats.md "Cell description"): robot, sensor, procedure and safety limits
 // from JSON. A description that loads writes a document that loads to the same description.
 #include "FuzzSupport.h"

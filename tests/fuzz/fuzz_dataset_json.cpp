@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // dataset.json (formats.md "Reading dataset.json"): loadDataset on a folder holding the input as
 // dataset.json and the phase files the seeds name (trials/t1_assembly.csv, trials/t1_probe_px.csv,
 // trials/t1_probe_nx.csv), so the trial rules behind the JSON are reached too. A dataset that loads

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FT300's binary stream (protocols.md §6.4): the parser must give the same samples and counters
 // whether the bytes come whole or cut into chunks (sizes taken from the input's first byte), and
 // every sample is finite.

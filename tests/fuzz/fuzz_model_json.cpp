@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Model JSON (formats.md "Model file"): modelFromJson on the input, and every model that loads
 // identifies a trial (all its phases), so a validation hole shows as an out-of-bounds read or a
 // sanitizer report in the identifier rather than only in the reader. Structure-aware: the custom

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The offset-plan CSV (cli.md "snapid simulate --plan FILE"): loadOffsetCsv on the input as a file.
 // A plan that loads lists finite offsets, at most kMaxPlanOffsets of them.
 #include "FuzzSupport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Part description (formats.md "Part description"): the JSON reader and every geometry rule. A
 // part that loads writes the same document back.
 #include "FuzzSupport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Phase CSV (formats.md "Reading a phase CSV"): readPhaseCsv on the input as a file. A profile that
 // loads must survive phaseCsvText and read back equal.
 #include "FuzzSupport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The project folder's JSON files (formats.md "Model registry", project.json): the first byte of
 // the input picks the file (0: project.json, 1: models/registry.json, 2: a registry entry.json),
 // the rest is its text, read by the project's own readers from a scratch project folder.

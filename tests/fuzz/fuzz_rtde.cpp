@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RTDE (protocols.md §1): a byte stream cut into packages by RtdeFrameReader (whole and in chunks:
 // the same packages), each decoded as the client decodes what the robot sends and as the
 // emulator's server decodes what a client sends. The first input byte picks the protocol version

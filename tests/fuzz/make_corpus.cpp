@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writes the seed corpora (tests/fuzz/corpus/<target>/) with the project's own encoders, so every
 // seed is a valid input the fuzzer mutates from: `fuzz_make_corpus DIR` (see docs/robustness.md).
 #include "SyntheticData.h"
