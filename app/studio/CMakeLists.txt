@@ -23,6 +23,7 @@ add_library(snapid_studio_lib STATIC
   TreeEditorDock.cpp
   MessageLogDock.cpp
   Screenshot.cpp
+  ScreenFit.cpp
   MainWindow.cpp
   workflows/Workflows.cpp
 )

@@ -4,6 +4,7 @@
 #include "LanguageSetting.h"
 #include "MessageLog.h"
 #include "RecentProjects.h"
+#include "ScreenFit.h"
 #include "StudioStatusBar.h"
 #include "ViewDocks.h"
 #include "workflows/Workflows.h"
@@ -104,6 +105,7 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
     _defaultState = saveState(kLayoutVersion);
     retranslateUi();
     restoreLayout();
+    new ScreenFitGuard(*this); // docks and restored geometries never take the window off its screen
 
     _snapshotTimer.setInterval(kSnapshotPeriod_ms);
     connect(&_snapshotTimer, &QTimer::timeout, this, &MainWindow::onSnapshotTimer);
@@ -286,6 +288,13 @@ void MainWindow::arrangeDefaultLayout() {
     splitDockWidget(viewer, tree, Qt::Vertical);
     splitDockWidget(plot, scatter, Qt::Vertical);
     addDockWidget(Qt::BottomDockWidgetArea, log);
+    // The workflows' docks open as tabs beside a view, never as another row: a row of its own would
+    // need more height than the screen has once several are open.
+    for (QDockWidget* workflowDock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
+        if (_docks.contains(static_cast<ViewDock*>(workflowDock))) continue;
+        workflowDock->setFloating(false);
+        tabifyDockWidget(dockWidgetArea(workflowDock) == Qt::BottomDockWidgetArea ? log : scatter, workflowDock);
+    }
     _defaultSizesPending = true;
 }
 
@@ -533,6 +542,7 @@ bool MainWindow::reloadModel() {
 }
 
 void MainWindow::addWorkflowDock(QDockWidget* dock, Qt::DockWidgetArea area) {
+    makeDockScrollable(*dock); // a tall panel scrolls rather than growing the window
     addDockWidget(area, dock);
     if (_viewMenu) _viewMenu->insertAction(_viewMenu->actions().value(_docks.size()), dock->toggleViewAction());
 }

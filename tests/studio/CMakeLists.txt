@@ -8,6 +8,12 @@ add_executable(tst_studio_window tst_studio_window.cpp)
 target_link_libraries(tst_studio_window PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_window)
 
+# The layout at two screen sizes: every dock open, a restored geometry larger than the screen.
+add_executable(tst_studio_layout tst_studio_layout.cpp)
+target_link_libraries(tst_studio_layout PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_layout SCREEN 1600x1000 TEST_NAME tst_studio_layout_1600x1000)
+snapid_gui_test(tst_studio_layout SCREEN 1280x800 TEST_NAME tst_studio_layout_1280x800)
+
 add_executable(tst_studio_cli tst_studio_cli.cpp)
 target_link_libraries(tst_studio_cli PRIVATE snapid_studio_test_base)
 target_compile_definitions(tst_studio_cli PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")
