@@ -946,10 +946,6 @@
         <translation>最近使ったプロジェクトはありません</translation>
     </message>
     <message>
-        <source>New project: choose an empty folder</source>
-        <translation>新規プロジェクト：空のフォルダを選んでください</translation>
-    </message>
-    <message>
         <source>Open a project folder</source>
         <translation>プロジェクトフォルダを開く</translation>
     </message>
@@ -1010,6 +1006,14 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>Trial %1: %2</source>
         <translation>試行 %1：%2</translation>
+    </message>
+    <message>
+        <source>The folder %1 is not empty. Choose an empty folder, or type the name of a new one.</source>
+        <translation>フォルダ %1 は空ではありません。空のフォルダを選ぶか、新しいフォルダの名前を入力してください。</translation>
+    </message>
+    <message>
+        <source>New project: an empty or a new folder</source>
+        <translation>新規プロジェクト：空のフォルダまたは新しいフォルダ</translation>
     </message>
 </context>
 <context>

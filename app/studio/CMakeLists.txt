@@ -24,6 +24,8 @@ add_library(snapid_studio_lib STATIC
   MessageLogDock.cpp
   Screenshot.cpp
   ScreenFit.cpp
+  DockTitleAction.cpp
+  WheelFocusGuard.cpp
   MainWindow.cpp
   workflows/Workflows.cpp
 )

@@ -16,7 +16,9 @@
 
 namespace snapid::studio {
 
-Q_LOGGING_CATEGORY(lcStall, "snapid.studio.stall")
+// A developer's diagnostic: debug messages, off unless QT_LOGGING_RULES="snapid.studio.stall.debug=true"
+// (then on stderr and in the Messages dock); the counts above are always kept.
+Q_LOGGING_CATEGORY(lcStall, "snapid.studio.stall", QtInfoMsg)
 
 namespace {
 
@@ -148,7 +150,7 @@ void GuiStallMonitor::tick() {
         }
         if (lateness_ms > kStallThreshold_ms) {
             ++_stalls;
-            qCInfo(lcStall, "GUI thread blocked for %.0f ms (its CPU time meanwhile %.0f ms, %ld waits, %ld preemptions)",
+            qCDebug(lcStall, "GUI thread blocked for %.0f ms (its CPU time meanwhile %.0f ms, %ld waits, %ld preemptions)",
                    lateness_ms, cause.cpu_ms, cause.waits, cause.preemptions);
             emit stalled(lateness_ms);
         }

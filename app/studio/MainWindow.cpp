@@ -1,10 +1,12 @@
 #include "MainWindow.h"
 
+#include "DockTitleAction.h"
 #include "LanguageMenu.h"
 #include "LanguageSetting.h"
 #include "MessageLog.h"
 #include "RecentProjects.h"
 #include "ScreenFit.h"
+#include "WheelFocusGuard.h"
 #include "StudioStatusBar.h"
 #include "ViewDocks.h"
 #include "workflows/Workflows.h"
@@ -106,6 +108,7 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
     retranslateUi();
     restoreLayout();
     new ScreenFitGuard(*this); // docks and restored geometries never take the window off its screen
+    qApp->installEventFilter(new WheelFocusGuard(this)); // scrolling a dock changes no spin box
 
     _snapshotTimer.setInterval(kSnapshotPeriod_ms);
     connect(&_snapshotTimer, &QTimer::timeout, this, &MainWindow::onSnapshotTimer);
@@ -217,6 +220,7 @@ void MainWindow::createMenus() {
     _viewMenu = menuBar()->addMenu(QString());
     int key = Qt::Key_1;
     for (ViewDock* dock : _docks) {
+        keepTitleAmpersands(*dock);
         QAction* toggle = dock->toggleViewAction();
         toggle->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(key++)));
         _viewMenu->addAction(toggle);
@@ -442,6 +446,15 @@ bool MainWindow::openProject(const QString& folder) {
 }
 
 bool MainWindow::newProject(const QString& folder, const QString& name) {
+    // A new folder is made; an existing one must be empty (a project there is named by its file).
+    const QDir dir(folder);
+    if (dir.exists() && !dir.exists(QString::fromLatin1(Project::kFileName)) &&
+        !dir.isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden)) {
+        reportError(tr("Cannot create the project"),
+                    tr("The folder %1 is not empty. Choose an empty folder, or type the name of a new one.")
+                        .arg(QDir::toNativeSeparators(dir.absolutePath())));
+        return false;
+    }
     try {
         Project::create(QDir(folder).absolutePath().toStdString(), name.toStdString());
     } catch (const std::exception& e) {
@@ -511,6 +524,7 @@ void MainWindow::loadDocuments() {
     _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
     if (_dataset)
         qCInfo(lcWindow, "Dataset '%s': %zu trials", _project->activeDataset().c_str(), _dataset->trials.size());
+    emit datasetChanged();
 }
 
 bool MainWindow::saveProject() {
@@ -543,6 +557,7 @@ bool MainWindow::reloadModel() {
 
 void MainWindow::addWorkflowDock(QDockWidget* dock, Qt::DockWidgetArea area) {
     makeDockScrollable(*dock); // a tall panel scrolls rather than growing the window
+    keepTitleAmpersands(*dock);
     addDockWidget(area, dock);
     if (_viewMenu) _viewMenu->insertAction(_viewMenu->actions().value(_docks.size()), dock->toggleViewAction());
 }
@@ -601,7 +616,9 @@ void MainWindow::fillRecentMenu() {
 }
 
 void MainWindow::chooseNewProject() {
-    const QString folder = QFileDialog::getExistingDirectory(this, tr("New project: choose an empty folder"));
+    // A save dialog: a folder that does not exist yet may be typed (it is created).
+    const QString folder = QFileDialog::getSaveFileName(this, tr("New project: an empty or a new folder"), QString(),
+                                                        QString(), nullptr, QFileDialog::ShowDirsOnly);
     if (folder.isEmpty()) return;
     newProject(folder, QFileInfo(folder).fileName());
 }

@@ -122,6 +122,8 @@ signals:
     /// The window's first frame is on screen and the event loop went idle (start-up measurement).
     void firstFrameShown();
     void projectChanged();
+    /// The active dataset was read (again): a project opened or a workflow wrote to it.
+    void datasetChanged();
 
 protected:
     void closeEvent(QCloseEvent* event) override;

@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <QFontDatabase>
 #include <QPlainTextEdit>
+#include <QScrollBar>
 
 namespace snapid::studio {
 
@@ -21,6 +22,14 @@ public:
         _text->setReadOnly(true);
         _text->setMaximumBlockCount(MessageLog::kMaxEntries);
         _text->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+        // Follows the newest line until the user scrolls up, and again once they scroll to the end;
+        // a resize (which changes the scroll range) keeps following.
+        QScrollBar* bar = _text->verticalScrollBar();
+        connect(bar, &QScrollBar::actionTriggered, this,
+                [this, bar] { _following = bar->sliderPosition() >= bar->maximum(); });
+        connect(bar, &QScrollBar::rangeChanged, this, [this, bar](int, int maximum) {
+            if (_following) bar->setValue(maximum);
+        });
         for (const LogEntry& entry : log.entries()) append(entry);
         connect(&log, &MessageLog::entryAdded, this, [this](const LogEntry& entry) { append(entry); });
         setView(_text, true);
@@ -38,8 +47,10 @@ private:
             _text->appendHtml(QStringLiteral("<span style=\"color:%1\">%2</span>").arg(QLatin1String(colour), line));
         else
             _text->appendHtml(QStringLiteral("<span>%1</span>").arg(line));
+        if (_following) _text->verticalScrollBar()->setValue(_text->verticalScrollBar()->maximum());
     }
     QPlainTextEdit* _text = nullptr;
+    bool _following = true;
 };
 } // namespace
 

@@ -5,10 +5,31 @@
 #include "trialbrowser/TrialBrowserWidget.h"
 
 #include <QCoreApplication>
+#include <QKeyEvent>
+#include <QLineEdit>
 
 namespace snapid::studio {
 
 namespace {
+// The filter field would take Ctrl+N and Ctrl+O as editing keys (a line edit's emacs bindings on
+// X11): they stay the window's New and Open Project.
+class WindowShortcutsPassThrough final : public QObject {
+public:
+    using QObject::QObject;
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() == QEvent::ShortcutOverride) {
+            const QKeySequence key(static_cast<QKeyEvent*>(event)->keyCombination());
+            if (key == QKeySequence(QKeySequence::New) || key == QKeySequence(QKeySequence::Open)) {
+                event->ignore();
+                return true;
+            }
+        }
+        return QObject::eventFilter(watched, event);
+    }
+};
+
 class TrialBrowserDock final : public ViewDock {
     // tr() in this class's own context (the one lupdate gives it; without this, the base's tr()).
     Q_DECLARE_TR_FUNCTIONS(snapid::studio::TrialBrowserDock)
@@ -19,6 +40,7 @@ public:
         _browser->setSelection(context.selection);
         connect(_browser, &snapid::widgets::TrialBrowserWidget::excludeRequested, this, &ViewDock::excludeRequested);
         connect(_browser, &snapid::widgets::TrialBrowserWidget::includeRequested, this, &ViewDock::includeRequested);
+        _browser->filterEdit()->installEventFilter(new WindowShortcutsPassThrough(_browser));
         setView(_browser, true);
         retranslateUi();
     }

@@ -14,6 +14,11 @@ target_link_libraries(tst_studio_layout PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_layout SCREEN 1600x1000 TEST_NAME tst_studio_layout_1600x1000)
 snapid_gui_test(tst_studio_layout SCREEN 1280x800 TEST_NAME tst_studio_layout_1280x800)
 
+# Input: the wheel over spin boxes, New Project's folder, Ctrl+N from the trial filter.
+add_executable(tst_studio_input tst_studio_input.cpp)
+target_link_libraries(tst_studio_input PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_input)
+
 add_executable(tst_studio_cli tst_studio_cli.cpp)
 target_link_libraries(tst_studio_cli PRIVATE snapid_studio_test_base)
 target_compile_definitions(tst_studio_cli PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")

@@ -167,6 +167,8 @@ private slots:
         // Finish made it the project's active dataset.
         QTRY_VERIFY(window->dataset() && window->dataset()->trials.size() == 9);
         QCOMPARE(window->project()->activeDataset(), std::string("grid3"));
+        // The new dataset can be trained at once: Retrain & Deploy is enabled without reopening.
+        QVERIFY(window->findChild<QAction*>(QStringLiteral("retrainDeployAction"))->isEnabled());
     }
 
     void skipRedoAndPauseBehave() {

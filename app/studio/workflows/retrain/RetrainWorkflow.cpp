@@ -94,6 +94,8 @@ RetrainWorkflow::RetrainWorkflow(MainWindow& window) : QObject(&window), _window
     });
     _createUi();
     connect(&_window, &MainWindow::projectChanged, this, &RetrainWorkflow::_onProjectChanged);
+    // A campaign that finished (or any new dataset) makes Retrain & Deploy possible at once.
+    connect(&_window, &MainWindow::datasetChanged, this, &RetrainWorkflow::_updateActions);
     // A deployed model never replaces the one a running trial uses: it waits for the cell.
     connect(&_window.cellSession(), &CellSession::busyChanged, this, [this](bool busy) {
         if (!busy && _reloadPending) _reloadWhenIdle();
