@@ -1482,6 +1482,33 @@ Snap-fit assembly error identification and recovery.</source>
     </message>
 </context>
 <context>
+    <name>snapid::studio::StartChecklist</name>
+    <message>
+        <source>&lt;b&gt;From a first start to a recovery&lt;/b&gt;, on the virtual cell or a UR3 cell:</source>
+        <translation>&lt;b&gt;初回起動から回復動作まで&lt;/b&gt;（仮想セルまたは UR3 セルで）：</translation>
+    </message>
+    <message>
+        <source>1. &lt;b&gt;Project&lt;/b&gt;: create a project in a new folder, or open one.</source>
+        <translation>1. &lt;b&gt;プロジェクト&lt;/b&gt;：新しいフォルダにプロジェクトを作成するか、既存のものを開きます。</translation>
+    </message>
+    <message>
+        <source>2. &lt;b&gt;Collect&lt;/b&gt;: a guided campaign inserts at the planned offsets and records each trial into a dataset.</source>
+        <translation>2. &lt;b&gt;データ収集&lt;/b&gt;：ガイド付きキャンペーンが計画したオフセットで挿入し、各試行をデータセットに記録します。</translation>
+    </message>
+    <message>
+        <source>3. &lt;b&gt;Train&lt;/b&gt;: Retrain &amp; Deploy trains the model on the dataset, validates it and deploys it when it passes.</source>
+        <translation>3. &lt;b&gt;学習&lt;/b&gt;：「再学習してデプロイ」がデータセットでモデルを学習・検証し、合格すればデプロイします。</translation>
+    </message>
+    <message>
+        <source>4. &lt;b&gt;Run&lt;/b&gt;: insert at an offset; the model identifies the error and the recovery follows.</source>
+        <translation>4. &lt;b&gt;実行&lt;/b&gt;：オフセットを指定して挿入します。モデルが誤差を同定し、回復動作が続きます。</translation>
+    </message>
+    <message>
+        <source>Getting started</source>
+        <translation>はじめに</translation>
+    </message>
+</context>
+<context>
     <name>snapid::studio::StudioCommandLine</name>
     <message>
         <source>SnapID Studio: collect snap-fit insertion data, train and inspect the identification model, and watch the cell live.</source>

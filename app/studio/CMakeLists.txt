@@ -24,6 +24,7 @@ add_library(snapid_studio_lib STATIC
   MessageLogDock.cpp
   Screenshot.cpp
   ScreenFit.cpp
+  StartChecklist.cpp
   DockTitleAction.cpp
   WheelFocusGuard.cpp
   MainWindow.cpp

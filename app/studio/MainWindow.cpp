@@ -135,9 +135,11 @@ MainWindow::~MainWindow() {
 
 void MainWindow::createActions() {
     _newProject = new QAction(this);
+    _newProject->setObjectName(QStringLiteral("newProjectAction"));
     _newProject->setShortcut(QKeySequence::New);
     connect(_newProject, &QAction::triggered, this, &MainWindow::chooseNewProject);
     _openProject = new QAction(this);
+    _openProject->setObjectName(QStringLiteral("openProjectAction"));
     _openProject->setShortcut(QKeySequence::Open);
     connect(_openProject, &QAction::triggered, this, &MainWindow::chooseOpenProject);
     _quit = new QAction(this);
@@ -297,7 +299,9 @@ void MainWindow::arrangeDefaultLayout() {
     for (QDockWidget* workflowDock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
         if (_docks.contains(static_cast<ViewDock*>(workflowDock))) continue;
         workflowDock->setFloating(false);
-        tabifyDockWidget(dockWidgetArea(workflowDock) == Qt::BottomDockWidgetArea ? log : scatter, workflowDock);
+        const Qt::DockWidgetArea area = dockWidgetArea(workflowDock);
+        tabifyDockWidget(area == Qt::BottomDockWidgetArea ? log : area == Qt::LeftDockWidgetArea ? browser : scatter,
+                         workflowDock);
     }
     _defaultSizesPending = true;
 }
@@ -525,6 +529,7 @@ void MainWindow::loadDocuments() {
     if (_dataset)
         qCInfo(lcWindow, "Dataset '%s': %zu trials", _project->activeDataset().c_str(), _dataset->trials.size());
     emit datasetChanged();
+    emit modelChanged();
 }
 
 bool MainWindow::saveProject() {
@@ -552,6 +557,7 @@ bool MainWindow::reloadModel() {
     _model = std::move(model);
     pushDocuments();
     _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
+    emit modelChanged();
     return true;
 }
 

@@ -124,6 +124,8 @@ signals:
     void projectChanged();
     /// The active dataset was read (again): a project opened or a workflow wrote to it.
     void datasetChanged();
+    /// The active model was read (again): a project opened, a deploy or a rollback.
+    void modelChanged();
 
 protected:
     void closeEvent(QCloseEvent* event) override;

@@ -19,6 +19,11 @@ add_executable(tst_studio_input tst_studio_input.cpp)
 target_link_libraries(tst_studio_input PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_input)
 
+# Guidance: the getting-started checklist, the workflows on the toolbar, dock titles, Messages.
+add_executable(tst_studio_guidance tst_studio_guidance.cpp)
+target_link_libraries(tst_studio_guidance PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_guidance)
+
 add_executable(tst_studio_cli tst_studio_cli.cpp)
 target_link_libraries(tst_studio_cli PRIVATE snapid_studio_test_base)
 target_compile_definitions(tst_studio_cli PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")

@@ -1,10 +1,14 @@
 #include "workflows/Workflows.h"
 
 #include "MainWindow.h"
+#include "StartChecklist.h"
 #include "workflows/camera/CameraWorkflow.h"
 #include "workflows/collection/CollectionWorkflow.h"
 #include "workflows/retrain/RetrainWorkflow.h"
 #include "workflows/run/RunWorkflow.h"
+
+#include <QAction>
+#include <QToolBar>
 
 namespace snapid::studio {
 
@@ -14,6 +18,14 @@ void installWorkflows(MainWindow& window) {
     installRetrainWorkflow(window);
     installCollectionWorkflow(window);
     installRunWorkflow(window);
+
+    // The path a new user follows, on the toolbar in its order: Collect -> Train -> Run.
+    if (QToolBar* bar = window.mainToolBar()) {
+        bar->addSeparator();
+        for (const char* name : {"collectDataAction", "retrainDeployAction", "runInsertionAction"})
+            if (auto* action = window.findChild<QAction*>(QLatin1String(name))) bar->addAction(action);
+    }
+    installStartChecklist(window);
 }
 
 } // namespace snapid::studio

@@ -32,7 +32,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QScrollArea>
-#include <QToolBar>
 
 #include <algorithm>
 #include <cmath>
@@ -166,10 +165,7 @@ void RetrainWorkflow::_createUi() {
         menu->addAction(_settingsAction);
         menu->addAction(_registryAction);
     }
-    if (QToolBar* bar = _window.mainToolBar()) {
-        bar->addSeparator();
-        bar->addAction(_retrainAction);
-    }
+    // The toolbar button is placed by installWorkflows(), with the other workflows' in their order.
 
     connect(_settingsPanel, &TrainingSettingsPanel::settingsEdited, this, &RetrainWorkflow::_onSettingsEdited);
     connect(_settingsPanel, &TrainingSettingsPanel::recommendRequested, this, &RetrainWorkflow::recommendTSpan);

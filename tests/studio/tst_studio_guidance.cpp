@@ -1,0 +1,122 @@
+// What guides a new user: the getting-started checklist at a first start, the workflows on the
+// toolbar in their order, dock names shown as written, the Messages dock following the newest line.
+#include "GuiTestBase.h"
+
+#include "MainWindow.h"
+#include "ViewDock.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QScrollBar>
+#include <QToolBar>
+#include <QToolButton>
+#include <QtTest>
+
+using snapid::studio::MainWindow;
+
+class TestStudioGuidance : public snapid::test::GuiTestBase {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        setUpIsolatedSettings(QStringLiteral("tst_studio_guidance"));
+        QVERIFY(_dir.isValid());
+        _project = _dir.filePath(QStringLiteral("grid"));
+        writeProjectWithDataset(_project, QStringLiteral("Grid"));
+    }
+    void init() { QSettings().clear(); }
+
+    void aFirstStartShowsTheChecklistAndItTicksTheSteps() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* dock = window.findChild<QDockWidget*>(QStringLiteral("startChecklist"));
+        QVERIFY(dock);
+        QTRY_VERIFY(dock->isVisible() && !dock->visibleRegion().isEmpty()); // in front
+        const auto tick = [&](int step) {
+            return dock->findChild<QLabel*>(QStringLiteral("startStepTick%1").arg(step))->text();
+        };
+        QCOMPARE(tick(1), QStringLiteral("○"));
+        // Each step's button is the window's action (New Project, Collect Data, Retrain, Run).
+        QStringList buttons;
+        for (auto* button : dock->findChildren<QToolButton*>()) buttons << button->defaultAction()->objectName();
+        for (const char* name : {"newProjectAction", "openProjectAction", "collectDataAction", "retrainDeployAction",
+                                 "runInsertionAction"})
+            QVERIFY2(buttons.contains(QLatin1String(name)), name);
+
+        QVERIFY(window.openProject(_project)); // a project with a dataset of trials, no model
+        QCOMPARE(tick(1), QStringLiteral("✔"));
+        QCOMPARE(tick(2), QStringLiteral("✔"));
+        QCOMPARE(tick(3), QStringLiteral("○"));
+    }
+
+    void aLaterStartDoesNotShowTheChecklist() {
+        {
+            MainWindow first;
+            QVERIFY(first.openProject(_project)); // now a recent project
+        }
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QTest::qWait(100);
+        QVERIFY(!window.findChild<QDockWidget*>(QStringLiteral("startChecklist"))->isVisible());
+    }
+
+    void theToolbarHoldsTheWorkflowsInTheirOrder() {
+        MainWindow window;
+        QStringList names;
+        for (QAction* action : window.mainToolBar()->actions())
+            if (!action->objectName().isEmpty()) names << action->objectName();
+        const QStringList path{QStringLiteral("collectDataAction"), QStringLiteral("retrainDeployAction"),
+                               QStringLiteral("runInsertionAction")};
+        int last = -1;
+        for (const QString& name : path) {
+            const int at = names.indexOf(name);
+            QVERIFY2(at > last, qPrintable(name + QStringLiteral(" in ") + names.join(QLatin1Char(' '))));
+            last = at;
+        }
+    }
+
+    void theViewMenuShowsDockTitlesAsWritten() {
+        MainWindow window;
+        for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
+            QString shown = dock->toggleViewAction()->text();
+            shown.replace(QStringLiteral("&&"), QStringLiteral("&"));
+            QCOMPARE(shown, dock->windowTitle());
+        }
+        auto* report = window.findChild<QDockWidget*>(QStringLiteral("retrainReport"));
+        QCOMPARE(report->toggleViewAction()->text(), QStringLiteral("Retrain && Deploy"));
+    }
+
+    void theMessagesDockFollowsTheNewestLineAfterAResize() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* text = window.dock(QStringLiteral("messageLog"))->findChild<QPlainTextEdit*>();
+        QVERIFY(text);
+        QScrollBar* bar = text->verticalScrollBar();
+        for (int i = 0; i < 100; ++i) qInfo("line %d", i);
+        QTRY_VERIFY(bar->maximum() > 0);
+        QTRY_COMPARE(bar->value(), bar->maximum());
+        window.resize(window.width() - 200, window.height() - 150); // the dock gets another size
+        QTest::qWait(100);
+        QCOMPARE(bar->value(), bar->maximum());
+        for (int i = 0; i < 20; ++i) qInfo("after %d", i);
+        QTRY_VERIFY(text->toPlainText().contains(QStringLiteral("after 19")));
+        QCOMPARE(bar->value(), bar->maximum());
+        // Scrolled up by the user: it stays where the user is.
+        bar->triggerAction(QAbstractSlider::SliderPageStepSub);
+        const int up = bar->value();
+        qInfo("one more");
+        QTRY_VERIFY(text->toPlainText().contains(QStringLiteral("one more")));
+        QCOMPARE(bar->value(), up);
+    }
+
+private:
+    QTemporaryDir _dir;
+    QString _project;
+};
+
+QTEST_MAIN(TestStudioGuidance)
+#include "tst_studio_guidance.moc"
