@@ -285,6 +285,14 @@
         <source>the arm has no safety envelope to teach against</source>
         <translation>アームには、ティーチングの基準となる安全エンベロープがありません</translation>
     </message>
+    <message>
+        <source>Zeroes the sensor where the arm is: go to the start pose first, the part free of contact</source>
+        <translation>アームの現在位置でセンサのゼロ点調整を行います：先に開始姿勢へ移動し、部品が何にも接触していない状態にしてください</translation>
+    </message>
+    <message>
+        <source>Zero at the start pose: press &lt;i&gt;Go to the start pose&lt;/i&gt; first.</source>
+        <translation>ゼロ点調整は開始姿勢で行います：先に&lt;i&gt;開始姿勢へ移動&lt;/i&gt;を押してください。</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CollectionPlanPage</name>

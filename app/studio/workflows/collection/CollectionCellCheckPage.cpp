@@ -54,9 +54,6 @@ CollectionCellCheckPage::CollectionCellCheckPage(CollectionWizard& wizard) : _wi
     status->addWidget(_robot, 0, 1, 1, 2);
     status->addWidget(new QLabel(tr("Sensor")), 1, 0);
     status->addWidget(_sensor, 1, 1, 1, 2);
-    status->addWidget(new QLabel(tr("Zero")), 2, 0);
-    status->addWidget(_zeroState, 2, 1);
-    status->addWidget(_zero, 2, 2);
 
     auto* jogBox = new QGroupBox(tr("Start pose"));
     auto* jogGrid = new QGridLayout(jogBox);
@@ -119,9 +116,17 @@ CollectionCellCheckPage::CollectionCellCheckPage(CollectionWizard& wizard) : _wi
     _limits->verticalHeader()->hide();
     _limits->setEditTriggers(QAbstractItemView::NoEditTriggers);
 
+    // Zero after the start pose: the sensor is zeroed where the trials start, the part free of contact.
+    _zero->setToolTip(tr("Zeroes the sensor where the arm is: go to the start pose first, the part free of contact"));
+    auto* zeroRow = new QGridLayout;
+    zeroRow->addWidget(new QLabel(tr("Zero")), 0, 0);
+    zeroRow->addWidget(_zeroState, 0, 1);
+    zeroRow->addWidget(_zero, 0, 2);
+    zeroRow->addWidget(new QLabel(tr("Zero at the start pose: press <i>Go to the start pose</i> first.")), 1, 0, 1, 3);
     auto* left = new QVBoxLayout;
     left->addLayout(status);
     left->addWidget(jogBox);
+    left->addLayout(zeroRow);
     left->addStretch(1);
     auto* layout = new QHBoxLayout(this);
     layout->addLayout(left, 1);
