@@ -4,6 +4,7 @@
 #include "GuiTestBase.h"
 
 #include "MainWindow.h"
+#include "ViewDock.h"
 
 #include <QDockWidget>
 #include <QMainWindow>
@@ -84,6 +85,12 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         settle();
         QVERIFY2(layoutProblems(window).isEmpty(), qPrintable(layoutProblems(window)));
+        // The tree editor's canvas has room beside its inspector, and neither can be folded away.
+        if (auto* splitter = window.dock(QStringLiteral("treeEditor"))->findChild<QSplitter*>()) {
+            QVERIFY(!splitter->childrenCollapsible());
+            const int em = splitter->fontMetrics().horizontalAdvance(QLatin1Char('M'));
+            QVERIFY2(splitter->widget(0)->width() >= 14 * em, qPrintable(QString::number(splitter->widget(0)->width())));
+        }
         // One dock after the other, as a user opens them from the View menu, then all at once.
         const QList<QDockWidget*> docks = window.findChildren<QDockWidget*>();
         QVERIFY(docks.size() >= 9);

@@ -132,6 +132,10 @@ TreeEditorWidget::TreeEditorWidget(QWidget* parent) : QWidget(parent) {
     _splitter->addWidget(_sideTabs);
     _splitter->setStretchFactor(0, 3);
     _splitter->setStretchFactor(1, 1);
+    // Neither the canvas nor the inspector can be dragged away for good, and the canvas keeps room
+    // for a tree beside the inspector's tables.
+    _splitter->setChildrenCollapsible(false);
+    _scroll->setMinimumWidth(fontMetrics().horizontalAdvance(QLatin1Char('M')) * 14);
 
     _status = new QLabel(this);
     _status->setWordWrap(true);
