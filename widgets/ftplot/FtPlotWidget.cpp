@@ -524,11 +524,18 @@ void FtPlotWidget::drawLegend(QPainter& painter, const QRectF& rect) const {
     };
     QString status;
     if (_mode == Mode::Live) {
-        for (int c = 0; c < kChannelCount; ++c)
-            if (_visible[static_cast<size_t>(c)])
-                entry(channelColor(c), tr("%1 [%2]").arg(channelLabel(c), channelUnit(c)));
         status = _paused ? tr("paused · %1 s buffered").arg(_buffer.lastTime_s() - _buffer.firstTime_s(), 0, 'f', 1)
                          : tr("live · %1 s window").arg(_window_s, 0, 'g', 3);
+        // The units are on the axes too: they are left out when the entries and the status would not fit.
+        const auto label = [&](int c, bool unit) {
+            return unit ? tr("%1 [%2]").arg(channelLabel(c), channelUnit(c)) : channelLabel(c);
+        };
+        double needed = 10 + fm.horizontalAdvance(status) + 10;
+        for (int c = 0; c < kChannelCount; ++c)
+            if (_visible[static_cast<size_t>(c)]) needed += 20 + fm.horizontalAdvance(label(c, true)) + 14;
+        const bool units = needed <= rect.width();
+        for (int c = 0; c < kChannelCount; ++c)
+            if (_visible[static_cast<size_t>(c)]) entry(channelColor(c), label(c, units));
     } else {
         QVector<int> states;
         bool unlabelled = false;
