@@ -1129,6 +1129,22 @@ Snap-fit assembly error identification and recovery.</source>
         <source>dθz (°)</source>
         <translation>dθz (°)</translation>
     </message>
+    <message>
+        <source>planned</source>
+        <translation>計画</translation>
+    </message>
+    <message>
+        <source>recorded (colour: state)</source>
+        <translation>記録済み（色：状態）</translation>
+    </message>
+    <message>
+        <source>skipped</source>
+        <translation>スキップ</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>実行中</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::OperatorPartSupply</name>

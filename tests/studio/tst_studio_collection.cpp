@@ -11,6 +11,7 @@
 #include "MainWindow.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/OffsetPlaneWidget.h"
 #include "workflows/collection/CollectionWorkflow.h"
 #include "workflows/collection/OperatorPartSupply.h"
 
@@ -147,6 +148,8 @@ private slots:
         QCOMPARE(wizard->currentId(), int(CollectionWizard::SummaryPageId));
         QVERIFY(child<QLabel>(wizard, "collectionCounts")->text().contains(QStringLiteral("9 recorded")));
         screenshot(wizard, "studio-collection-summary.png");
+        // The coverage plot explains its markers.
+        QCOMPARE(wizard->findChild<snapid::studio::OffsetPlaneWidget*>()->legendTexts().size(), 4);
         click(wizard->button(QWizard::FinishButton));
 
         const fs::path dataset = fs::path(folder.toStdString()) / "datasets" / "grid3";

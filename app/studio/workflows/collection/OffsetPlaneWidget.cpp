@@ -27,6 +27,34 @@ void OffsetPlaneWidget::setCurrent(std::optional<Point> current) {
     update();
 }
 
+QStringList OffsetPlaneWidget::legendTexts() const {
+    return {tr("planned"), tr("recorded (colour: state)"), tr("skipped"), tr("running")};
+}
+
+void OffsetPlaneWidget::drawLegend(QPainter& p, const QRectF& area) const {
+    const QFontMetricsF fm(font());
+    const QStringList texts = legendTexts();
+    const double r = 4.0, y = area.center().y();
+    double x = area.left() + 8;
+    for (int i = 0; i < texts.size(); ++i) {
+        const QPointF at(x + r, y);
+        p.setBrush(Qt::NoBrush);
+        p.setPen(QPen(palette().text().color(), 1.0));
+        if (i == 1) p.setBrush(snapid::widgets::stateColor(1));
+        if (i == 2) {
+            p.setPen(QPen(QColor(200, 60, 60), 1.6));
+            p.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));
+            p.drawLine(at + QPointF(-r, r), at + QPointF(r, -r));
+        } else {
+            if (i == 3) p.setPen(QPen(palette().highlight().color(), 2.0));
+            p.drawEllipse(at, r, r);
+        }
+        p.setPen(palette().text().color());
+        p.drawText(QPointF(x + 2 * r + 4, y + fm.ascent() / 2 - 1), texts[i]);
+        x += 2 * r + 4 + fm.horizontalAdvance(texts[i]) + 12;
+    }
+}
+
 void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
@@ -45,7 +73,9 @@ void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
     const QFontMetrics fm(font());
     const int left = fm.horizontalAdvance(QStringLiteral("-10")) + fm.height() + 8;
     const int bottom = 2 * fm.height() + 6;
-    const QRectF plot(left, 8, std::max(10, width() - left - 10), std::max(10, height() - bottom - 8));
+    const int top = fm.height() + 10; // the legend's row
+    drawLegend(p, QRectF(0, 2, width(), fm.height() + 4));
+    const QRectF plot(left, top, std::max(10, width() - left - 10), std::max(10, height() - bottom - top));
     auto toScreen = [&](double dx, double dt) {
         return QPointF(plot.left() + (dx + rangeX) / (2 * rangeX) * plot.width(),
                        plot.bottom() - (dt + rangeT) / (2 * rangeT) * plot.height());

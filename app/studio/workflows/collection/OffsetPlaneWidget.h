@@ -3,6 +3,7 @@
 // page's preview and the Summary page's coverage.
 #pragma once
 
+#include <QStringList>
 #include <QWidget>
 
 #include <optional>
@@ -28,6 +29,9 @@ public:
     /// The offset of the running trial, ringed (nothing: none).
     void setCurrent(std::optional<Point> current);
 
+    /// The legend's entries above the plane, in the current language: planned, recorded, skipped, current.
+    QStringList legendTexts() const;
+
     QSize sizeHint() const override { return {300, 260}; }
     QSize minimumSizeHint() const override { return {160, 140}; }
 
@@ -35,6 +39,9 @@ protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
+    /// One row of markers with their meaning at the top of `area`.
+    void drawLegend(QPainter& p, const QRectF& area) const;
+
     std::vector<Point> _points;
     std::optional<Point> _current;
 };
