@@ -297,6 +297,14 @@
         <source>the arm has no safety envelope to teach against</source>
         <translation>アームには、ティーチングの基準となる安全エンベロープがありません</translation>
     </message>
+    <message>
+        <source>Zeroes the sensor where the arm is: go to the start pose first, the part free of contact</source>
+        <translation>アームの現在位置でセンサのゼロ点調整を行います：先に開始姿勢へ移動し、部品が何にも接触していない状態にしてください</translation>
+    </message>
+    <message>
+        <source>Zero at the start pose: press &lt;i&gt;Go to the start pose&lt;/i&gt; first.</source>
+        <translation>ゼロ点調整は開始姿勢で行います：先に&lt;i&gt;開始姿勢へ移動&lt;/i&gt;を押してください。</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CollectionPlanPage</name>
@@ -1003,10 +1011,6 @@
         <translation>最近使ったプロジェクトはありません</translation>
     </message>
     <message>
-        <source>New project: choose an empty folder</source>
-        <translation>新規プロジェクト：空のフォルダを選んでください</translation>
-    </message>
-    <message>
         <source>Open a project folder</source>
         <translation>プロジェクトフォルダを開く</translation>
     </message>
@@ -1091,6 +1095,14 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>A safety stop is latched: acknowledge it (status bar) before the arm moves again</source>
         <translation>安全停止がラッチされています。アームを再び動かす前に（ステータスバーで）確認してください</translation>
+    </message>
+    <message>
+        <source>The folder %1 is not empty. Choose an empty folder, or type the name of a new one.</source>
+        <translation>フォルダ %1 は空ではありません。空のフォルダを選ぶか、新しいフォルダの名前を入力してください。</translation>
+    </message>
+    <message>
+        <source>New project: an empty or a new folder</source>
+        <translation>新規プロジェクト：空のフォルダまたは新しいフォルダ</translation>
     </message>
 </context>
 <context>
@@ -1197,6 +1209,22 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>dθz (°)</source>
         <translation>dθz (°)</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>計画</translation>
+    </message>
+    <message>
+        <source>recorded (colour: state)</source>
+        <translation>記録済み（色：状態）</translation>
+    </message>
+    <message>
+        <source>skipped</source>
+        <translation>スキップ</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>実行中</translation>
     </message>
 </context>
 <context>
@@ -1627,6 +1655,33 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>%1: cannot write the PNG (%2)</source>
         <translation>%1：PNG を書き込めません（%2）</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::StartChecklist</name>
+    <message>
+        <source>&lt;b&gt;From a first start to a recovery&lt;/b&gt;, on the virtual cell or a UR3 cell:</source>
+        <translation>&lt;b&gt;初回起動から回復動作まで&lt;/b&gt;（仮想セルまたは UR3 セルで）：</translation>
+    </message>
+    <message>
+        <source>1. &lt;b&gt;Project&lt;/b&gt;: create a project in a new folder, or open one.</source>
+        <translation>1. &lt;b&gt;プロジェクト&lt;/b&gt;：新しいフォルダにプロジェクトを作成するか、既存のものを開きます。</translation>
+    </message>
+    <message>
+        <source>2. &lt;b&gt;Collect&lt;/b&gt;: a guided campaign inserts at the planned offsets and records each trial into a dataset.</source>
+        <translation>2. &lt;b&gt;データ収集&lt;/b&gt;：ガイド付きキャンペーンが計画したオフセットで挿入し、各試行をデータセットに記録します。</translation>
+    </message>
+    <message>
+        <source>3. &lt;b&gt;Train&lt;/b&gt;: Retrain &amp; Deploy trains the model on the dataset, validates it and deploys it when it passes.</source>
+        <translation>3. &lt;b&gt;学習&lt;/b&gt;：「再学習してデプロイ」がデータセットでモデルを学習・検証し、合格すればデプロイします。</translation>
+    </message>
+    <message>
+        <source>4. &lt;b&gt;Run&lt;/b&gt;: insert at an offset; the model identifies the error and the recovery follows.</source>
+        <translation>4. &lt;b&gt;実行&lt;/b&gt;：オフセットを指定して挿入します。モデルが誤差を同定し、回復動作が続きます。</translation>
+    </message>
+    <message>
+        <source>Getting started</source>
+        <translation>はじめに</translation>
     </message>
 </context>
 <context>

@@ -26,6 +26,10 @@ add_library(snapid_studio_lib STATIC
   TreeEditorDock.cpp
   MessageLogDock.cpp
   Screenshot.cpp
+  ScreenFit.cpp
+  StartChecklist.cpp
+  DockTitleAction.cpp
+  WheelFocusGuard.cpp
   MainWindow.cpp
   MainWindowContext.cpp
   workflows/WorkflowContext.h

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "MainWindow.h"
 
+#include "DockTitleAction.h"
 #include "LanguageMenu.h"
 #include "LanguageSetting.h"
 #include "MessageLog.h"
 #include "RecentProjects.h"
 #include "SafetyStopBar.h"
+#include "ScreenFit.h"
+#include "WheelFocusGuard.h"
 #include "StudioStatusBar.h"
 #include "ViewDocks.h"
 #include "workflows/Workflows.h"
@@ -110,6 +113,8 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
     _defaultState = saveState(kLayoutVersion);
     retranslateUi();
     restoreLayout();
+    new ScreenFitGuard(*this); // docks and restored geometries never take the window off its screen
+    qApp->installEventFilter(new WheelFocusGuard(this)); // scrolling a dock changes no spin box
 
     _snapshotTimer.setInterval(kSnapshotPeriod_ms);
     connect(&_snapshotTimer, &QTimer::timeout, this, &MainWindow::onSnapshotTimer);
@@ -136,9 +141,11 @@ MainWindow::~MainWindow() {
 
 void MainWindow::createActions() {
     _newProject = new QAction(this);
+    _newProject->setObjectName(QStringLiteral("newProjectAction"));
     _newProject->setShortcut(QKeySequence::New);
     connect(_newProject, &QAction::triggered, this, &MainWindow::chooseNewProject);
     _openProject = new QAction(this);
+    _openProject->setObjectName(QStringLiteral("openProjectAction"));
     _openProject->setShortcut(QKeySequence::Open);
     connect(_openProject, &QAction::triggered, this, &MainWindow::chooseOpenProject);
     _quit = new QAction(this);
@@ -220,6 +227,7 @@ void MainWindow::createMenus() {
     _viewMenu = menuBar()->addMenu(QString());
     int key = Qt::Key_1;
     for (ViewDock* dock : _docks) {
+        keepTitleAmpersands(*dock);
         QAction* toggle = dock->toggleViewAction();
         toggle->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(key++)));
         _viewMenu->addAction(toggle);
@@ -291,6 +299,15 @@ void MainWindow::arrangeDefaultLayout() {
     splitDockWidget(viewer, tree, Qt::Vertical);
     splitDockWidget(plot, scatter, Qt::Vertical);
     addDockWidget(Qt::BottomDockWidgetArea, log);
+    // The workflows' docks open as tabs beside a view, never as another row: a row of its own would
+    // need more height than the screen has once several are open.
+    for (QDockWidget* workflowDock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
+        if (_docks.contains(static_cast<ViewDock*>(workflowDock))) continue;
+        workflowDock->setFloating(false);
+        const Qt::DockWidgetArea area = dockWidgetArea(workflowDock);
+        tabifyDockWidget(area == Qt::BottomDockWidgetArea ? log : area == Qt::LeftDockWidgetArea ? browser : scatter,
+                         workflowDock);
+    }
     _defaultSizesPending = true;
 }
 
@@ -495,6 +512,15 @@ bool MainWindow::openProject(const QString& folder) {
 }
 
 bool MainWindow::newProject(const QString& folder, const QString& name) {
+    // A new folder is made; an existing one must be empty (a project there is named by its file).
+    const QDir dir(folder);
+    if (dir.exists() && !dir.exists(QString::fromLatin1(Project::kFileName)) &&
+        !dir.isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden)) {
+        reportError(tr("Cannot create the project"),
+                    tr("The folder %1 is not empty. Choose an empty folder, or type the name of a new one.")
+                        .arg(QDir::toNativeSeparators(dir.absolutePath())));
+        return false;
+    }
     try {
         Project::create(QDir(folder).absolutePath().toStdString(), name.toStdString());
     } catch (const std::exception& e) {
@@ -564,6 +590,8 @@ void MainWindow::loadDocuments() {
     _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
     if (_dataset)
         qCInfo(lcWindow, "Dataset '%s': %zu trials", _project->activeDataset().c_str(), _dataset->trials.size());
+    emit datasetChanged();
+    emit modelChanged();
 }
 
 bool MainWindow::saveProject() {
@@ -591,10 +619,13 @@ bool MainWindow::reloadModel() {
     _model = std::move(model);
     pushDocuments();
     _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
+    emit modelChanged();
     return true;
 }
 
 void MainWindow::addWorkflowDock(QDockWidget* dock, Qt::DockWidgetArea area) {
+    makeDockScrollable(*dock); // a tall panel scrolls rather than growing the window
+    keepTitleAmpersands(*dock);
     addDockWidget(area, dock);
     if (_viewMenu) _viewMenu->insertAction(_viewMenu->actions().value(_docks.size()), dock->toggleViewAction());
 }
@@ -653,7 +684,9 @@ void MainWindow::fillRecentMenu() {
 }
 
 void MainWindow::chooseNewProject() {
-    const QString folder = QFileDialog::getExistingDirectory(this, tr("New project: choose an empty folder"));
+    // A save dialog: a folder that does not exist yet may be typed (it is created).
+    const QString folder = QFileDialog::getSaveFileName(this, tr("New project: an empty or a new folder"), QString(),
+                                                        QString(), nullptr, QFileDialog::ShowDirsOnly);
     if (folder.isEmpty()) return;
     newProject(folder, QFileInfo(folder).fileName());
 }

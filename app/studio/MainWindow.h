@@ -128,6 +128,10 @@ signals:
     /// The window's first frame is on screen and the event loop went idle (start-up measurement).
     void firstFrameShown();
     void projectChanged();
+    /// The active dataset was read (again): a project opened or a workflow wrote to it.
+    void datasetChanged();
+    /// The active model was read (again): a project opened, a deploy or a rollback.
+    void modelChanged();
 
 protected:
     void closeEvent(QCloseEvent* event) override;

@@ -12,6 +12,7 @@
 #include "MainWindow.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/OffsetPlaneWidget.h"
 #include "workflows/collection/CollectionWorkflow.h"
 #include "workflows/collection/OperatorPartSupply.h"
 
@@ -148,6 +149,8 @@ private slots:
         QCOMPARE(wizard->currentId(), int(CollectionWizard::SummaryPageId));
         QVERIFY(child<QLabel>(wizard, "collectionCounts")->text().contains(QStringLiteral("9 recorded")));
         screenshot(wizard, "studio-collection-summary.png");
+        // The coverage plot explains its markers.
+        QCOMPARE(wizard->findChild<snapid::studio::OffsetPlaneWidget*>()->legendTexts().size(), 4);
         click(wizard->button(QWizard::FinishButton));
 
         const fs::path dataset = fs::path(folder.toStdString()) / "datasets" / "grid3";
@@ -168,6 +171,8 @@ private slots:
         // Finish made it the project's active dataset.
         QTRY_VERIFY(window->dataset() && window->dataset()->trials.size() == 9);
         QCOMPARE(window->project()->activeDataset(), std::string("grid3"));
+        // The new dataset can be trained at once: Retrain & Deploy is enabled without reopening.
+        QVERIFY(window->findChild<QAction*>(QStringLiteral("retrainDeployAction"))->isEnabled());
     }
 
     void skipRedoAndPauseBehave() {

@@ -3,10 +3,14 @@
 
 #include "MainWindow.h"
 #include "MainWindowContext.h"
+#include "StartChecklist.h"
 #include "workflows/camera/CameraWorkflow.h"
 #include "workflows/collection/CollectionWorkflow.h"
 #include "workflows/retrain/RetrainWorkflow.h"
 #include "workflows/run/RunWorkflow.h"
+
+#include <QAction>
+#include <QToolBar>
 
 namespace snapid::studio {
 
@@ -18,6 +22,14 @@ void installWorkflows(MainWindow& window) {
     // The workflows' narrow view of the window (the run workflow so far; the others still take it).
     auto* context = new MainWindowContext(window);
     installRunWorkflow(window, *context);
+
+    // The path a new user follows, on the toolbar in its order: Collect -> Train -> Run.
+    if (QToolBar* bar = window.mainToolBar()) {
+        bar->addSeparator();
+        for (const char* name : {"collectDataAction", "retrainDeployAction", "runInsertionAction"})
+            if (auto* action = window.findChild<QAction*>(QLatin1String(name))) bar->addAction(action);
+    }
+    installStartChecklist(window);
 }
 
 } // namespace snapid::studio

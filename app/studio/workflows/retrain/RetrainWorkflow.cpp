@@ -34,7 +34,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QScrollArea>
-#include <QToolBar>
 
 #include <algorithm>
 #include <cmath>
@@ -96,6 +95,8 @@ RetrainWorkflow::RetrainWorkflow(MainWindow& window) : QObject(&window), _window
     });
     _createUi();
     connect(&_window, &MainWindow::projectChanged, this, &RetrainWorkflow::_onProjectChanged);
+    // A campaign that finished (or any new dataset) makes Retrain & Deploy possible at once.
+    connect(&_window, &MainWindow::datasetChanged, this, &RetrainWorkflow::_updateActions);
     // A deployed model never replaces the one a running trial uses: it waits for the cell.
     connect(&_window.cellSession(), &CellSession::busyChanged, this, [this](bool busy) {
         if (!busy && _reloadPending) _reloadWhenIdle();
@@ -166,10 +167,7 @@ void RetrainWorkflow::_createUi() {
         menu->addAction(_settingsAction);
         menu->addAction(_registryAction);
     }
-    if (QToolBar* bar = _window.mainToolBar()) {
-        bar->addSeparator();
-        bar->addAction(_retrainAction);
-    }
+    // The toolbar button is placed by installWorkflows(), with the other workflows' in their order.
 
     connect(_settingsPanel, &TrainingSettingsPanel::settingsEdited, this, &RetrainWorkflow::_onSettingsEdited);
     connect(_settingsPanel, &TrainingSettingsPanel::recommendRequested, this, &RetrainWorkflow::recommendTSpan);
