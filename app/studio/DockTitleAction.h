@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A dock's toggle action in the View menu shows its title as written: QDockWidget copies the title
 // into the action's text, where a '&' ("Retrain & Deploy") becomes a mnemonic and disappears.
 #pragma once

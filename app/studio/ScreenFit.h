@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Keeps the main window on its screen: a dock whose contents need more room than there is scrolls
 // instead of growing the window, and a window that grew or was restored past its screen's available
 // area is moved and shrunk back into it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Spin boxes take the mouse wheel only when they have the focus: scrolling a settings dock over
 // a spin box scrolls the dock and changes no value. Installed once on the application.
 #pragma once

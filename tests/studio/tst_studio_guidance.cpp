@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What guides a new user: the getting-started checklist at a first start, the workflows on the
 // toolbar in their order, dock names shown as written, the Messages dock following the newest line.
 #include "GuiTestBase.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Input as a user gives it: the wheel over an unfocused spin box, New Project on a new or a
 // non-empty folder, Ctrl+N from the trial filter.
 #include "GuiTestBase.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The window's layout on the screen it gets (run at 1600x1000 and 1280x800, see CMakeLists.txt):
 // every dock open at once, a restored geometry larger than the screen, and Reset Layout. The
 // window must stay within the screen and no visible dock may overlap another.
