@@ -4,13 +4,15 @@
 //   snapid simulate --plan grid --seed S1 -o train
 //   snapid simulate --plan random --count 85 --seed S2 -o valid
 //   snapid train train -o model.json && snapid evaluate model.json valid
-// would (same plans, same trials, default settings). Each figure of each campaign has a floor:
-// the figure measured on 2026-12-24 less 2 points (docs/method.md, "Held-out measurements"):
+// would (same plans, same trials, default settings: the search and the self-calibrated rule).
+// Each figure of each campaign has a floor: the figure measured on 2026-12-24 less 2 points
+// (docs/method.md, "Held-out measurements"):
 //
-//   seeds 11/12: assembly only 77.6 %, probing only 69.4 %, final 69.4 % (85 trials; probed 77,
-//                improved 7, made worse 14: the figures of issue 13)
-//   seeds 21/22: assembly only 75.3 %, probing only 80.0 %, final 80.0 % (85 trials; probed 79,
-//                improved 14, made worse 10)
+//   seeds 11/12: assembly only 77.6 %, probing only 83.5 %, final 84.7 % (85 trials; probed 58,
+//                improved 7, made worse 1). With the paper's fixed rule and settings (the figures
+//                of issue 13): 77.6 / 69.4 / 69.4 %.
+//   seeds 21/22: assembly only 75.3 %, probing only 82.4 %, final 82.4 % (85 trials; probed 37,
+//                improved 10, made worse 4). Fixed rule: 75.3 / 80.0 / 80.0 %.
 //
 // There is one part description (resources/parts/four-hook-box.json, the built-in part), so no
 // second part is measured here.
@@ -74,8 +76,8 @@ class TestCellAccuracy : public QObject {
         QTest::addColumn<double>("assemblyFloor");
         QTest::addColumn<double>("probingOnlyFloor");
         QTest::addColumn<double>("finalFloor");
-        QTest::newRow("seeds 11/12") << 0.756 << 0.674 << 0.674;
-        QTest::newRow("seeds 21/22") << 0.733 << 0.780 << 0.780;
+        QTest::newRow("seeds 11/12") << 0.756 << 0.815 << 0.827;
+        QTest::newRow("seeds 21/22") << 0.733 << 0.804 << 0.804;
     }
 
 private slots:
@@ -97,11 +99,6 @@ private slots:
     void finalAtLeastAssemblyOnly_data() { addCampaignRows(); }
     void finalAtLeastAssemblyOnly() {
         const SuccessRates& r = rates(QTest::currentDataTag());
-        // Today probing after an uncertain assembly replaces its result and loses 7 trials on
-        // seeds 11/12; the fused decision (ident-fusion, ident-search) is to fix it. When it
-        // does, this XFAIL turns into an XPASS, which fails: remove the line then.
-        QEXPECT_FAIL("seeds 11/12", "issue 13: the final decision is worse than the assembly alone (59 < 66 of 85)",
-                     Continue);
         QVERIFY2(r.combinedCorrect >= r.assemblyCorrect,
                  qPrintable(QString("final %1 < assembly only %2 of %3").arg(r.combinedCorrect).arg(r.assemblyCorrect).arg(r.trials)));
     }
