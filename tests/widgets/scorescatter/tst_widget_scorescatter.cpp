@@ -69,6 +69,9 @@ private slots:
         tuneAllocatorForTraining();
         _training = testing::syntheticDataset(spec(5), knownAmplitudes);
         TrainingSettings settings;
+        // The paper's fixed settings (p = 2 at every node): the region test samples the root's
+        // classifier on the PC1-PC2 plane; the search may choose p = 1 there.
+        settings.search = false;
         _model = trainModel(_training, settings);
         QVERIFY(_model.phase(Phase::Assembly));
         QVERIFY(!_model.phase(Phase::Assembly)->tree.root().isLeaf());
