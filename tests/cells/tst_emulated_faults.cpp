@@ -76,7 +76,10 @@ private slots:
         QVERIFY2(r.err.contains("snapid run: safety stop: ") && r.err.contains(sensorName(link, e)), qPrintable(r.err));
         const QStringList steps = r.out.split('\n', Qt::SkipEmptyParts);
         QVERIFY2(!steps.isEmpty() && steps.last().contains("] " + phase), qPrintable(r.out));
-        const auto stop_ms = e.faultToStopl_ms();
+        // The emulator logs the stopl when its controller runs it, which can be a cycle after the
+        // CLI has ended (the stop program outlives the connection, as on a real controller).
+        std::optional<double> stop_ms;
+        for (int i = 0; i < 100 && !(stop_ms = e.faultToStopl_ms()); ++i) QTest::qWait(20);
         QVERIFY2(stop_ms.has_value(), qPrintable(e.logText().right(900)));
         qInfo("%s: fault onset -> stopl %.1f ms (%s)", QTest::currentDataTag(), *stop_ms,
               qPrintable(r.err.section("snapid run: ", 1).trimmed()));
