@@ -7,7 +7,7 @@
 #include "cell/CellTrial.h"
 #include "cell/SafeRobotArm.h"
 #include "cell/SafetyLimits.h"
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 #include "cell/SnapFitContact.h"
 #include "cell/TaskFrame.h"
 #include "cells/CellConnection.h"

@@ -33,16 +33,6 @@ add_library(snapid_cell STATIC
   RecoveryExecution.cpp
   PaperCampaigns.cpp
   BatchSimulation.cpp
-  UrModes.cpp
-  RtdeProtocol.cpp
-  DashboardProtocol.cpp
-  UrScriptProgram.cpp
-  UrScriptSubset.cpp
-  Crc16Modbus.cpp
-  Ft300StreamParser.cpp
-  Ft300Modbus.cpp
-  Ft300Emulation.cpp
-  UrcapStreamParser.cpp
 )
 target_include_directories(snapid_cell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_cell PUBLIC snapid_core)
+target_link_libraries(snapid_cell PUBLIC snapid_core snapid_protocol)

@@ -3,7 +3,7 @@
 // by the virtual cell now and by the FT300 driver later.
 #pragma once
 
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 
 #include <functional>
 #include <string>

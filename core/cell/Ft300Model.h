@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cell/GaussianSource.h"
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 
 #include <array>
 #include <cstdint>

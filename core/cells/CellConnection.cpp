@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cells/CellConnection.h"
 
-#include "cell/UrModes.h"
+#include "protocol/ur/UrModes.h"
 #include "cell/VirtualCell.h"
 #include "cells/EmulatedPartSupply.h"
 #include "ft300/Ft300SerialSensor.h"

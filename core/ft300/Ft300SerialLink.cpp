@@ -23,7 +23,7 @@
 // protocols.md §6.3); QModbusRtuSerialClient adds the RTU timing, CRC and retries.
 #include "ft300/Ft300SerialLink.h"
 
-#include "cell/Crc16Modbus.h"
+#include "protocol/ft300/Crc16Modbus.h"
 #include "ft300/StallWatch.h"
 #include "ft300/SteadyClock.h"
 

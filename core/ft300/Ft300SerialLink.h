@@ -2,8 +2,8 @@
 // The FT300 serial session on the I/O thread: Modbus RTU set-up, then the binary stream.
 #pragma once
 
-#include "cell/Ft300Modbus.h"
-#include "cell/Ft300StreamParser.h"
+#include "protocol/ft300/Ft300Modbus.h"
+#include "protocol/ft300/Ft300StreamParser.h"
 #include "ft300/Ft300DeviceInfo.h"
 #include "ft300/Ft300SerialSettings.h"
 #include "ft300/BadFrameRate.h"

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cell/ForceSensor.h"
-#include "cell/Ft300StreamParser.h"
+#include "protocol/ft300/Ft300StreamParser.h"
 #include "ft300/Ft300DeviceInfo.h"
 #include "ft300/Ft300SerialSettings.h"
 #include "ft300/SampleFanout.h"

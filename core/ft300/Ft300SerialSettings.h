@@ -2,8 +2,8 @@
 // How to reach an FT300 on a serial line (USB/RS-485 adapter), with the protocol's defaults.
 #pragma once
 
-#include "cell/Ft300Modbus.h"
-#include "cell/Ft300Range.h"
+#include "protocol/ft300/Ft300Modbus.h"
+#include "protocol/ft300/Ft300Range.h"
 
 #include <QString>
 

@@ -2,7 +2,7 @@
 // Reports a stalled stream on time: cell::StreamStallDetector driven by a precise timer.
 #pragma once
 
-#include "cell/StreamStallDetector.h"
+#include "protocol/StreamStallDetector.h"
 
 #include <QObject>
 

@@ -2,7 +2,7 @@
 // The URCap TCP stream session on the I/O thread: connect, parse, detect stalls, reconnect.
 #pragma once
 
-#include "cell/UrcapStreamParser.h"
+#include "protocol/ft300/UrcapStreamParser.h"
 #include "ft300/BadFrameRate.h"
 #include "ft300/SampleFanout.h"
 #include "ft300/SensorLinkState.h"

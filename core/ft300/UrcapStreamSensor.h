@@ -3,7 +3,7 @@
 #pragma once
 
 #include "cell/ForceSensor.h"
-#include "cell/UrcapStreamParser.h"
+#include "protocol/ft300/UrcapStreamParser.h"
 #include "ft300/SampleFanout.h"
 #include "ft300/SensorLinkState.h"
 #include "ft300/UrcapStreamSettings.h"

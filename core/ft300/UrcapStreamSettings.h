@@ -2,8 +2,8 @@
 // How to reach the Robotiq URCap's FT300 stream on a UR controller (TCP port 63351).
 #pragma once
 
-#include "cell/Ft300Range.h"
-#include "cell/UrcapStreamParser.h"
+#include "protocol/ft300/Ft300Range.h"
+#include "protocol/ft300/UrcapStreamParser.h"
 
 #include <QString>
 

@@ -2,7 +2,7 @@
 // Dashboard client (port 29999) on Qt Network: one command line out, one reply line back, in order.
 #pragma once
 
-#include "cell/DashboardProtocol.h"
+#include "protocol/ur/DashboardProtocol.h"
 
 #include <QObject>
 #include <QString>

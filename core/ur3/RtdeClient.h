@@ -3,7 +3,7 @@
 // and input recipes, start/pause, state packages and text messages as signals.
 #pragma once
 
-#include "cell/RtdeProtocol.h"
+#include "protocol/ur/RtdeProtocol.h"
 
 #include <QElapsedTimer>
 #include <QObject>

@@ -2,7 +2,7 @@
 #include "ur3/Ur3Arm.h"
 
 #include "cell/SafetyEnvelope.h"
-#include "cell/UrScriptProgram.h"
+#include "protocol/ur/UrScriptProgram.h"
 #include "ur3/DashboardClient.h"
 #include "ur3/RtdeClient.h"
 #include "ur3/UrScriptSender.h"

@@ -4,7 +4,7 @@
 // the dashboard for power, brakes and protective stops.
 #pragma once
 
-#include "cell/DashboardProtocol.h"
+#include "protocol/ur/DashboardProtocol.h"
 #include "cell/ForceSensor.h"
 #include "cell/RobotArm.h"
 #include "cell/SafetyStopCause.h"

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cell/TaskFrame.h"
-#include "cell/UrScriptProgram.h"
+#include "protocol/ur/UrScriptProgram.h"
 #include "cell/VirtualCellWorld.h"
 
 #include <Eigen/Geometry>

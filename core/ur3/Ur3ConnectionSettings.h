@@ -2,7 +2,7 @@
 // How SnapID reaches a UR3: host, ports, RTDE rate, watchdog and timeouts (plain values).
 #pragma once
 
-#include "cell/UrScriptProgram.h"
+#include "protocol/ur/UrScriptProgram.h"
 
 #include <QString>
 

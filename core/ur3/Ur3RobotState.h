@@ -2,8 +2,8 @@
 // One RTDE state package as the driver uses it: pose, speed, joints, modes, SnapID's registers.
 #pragma once
 
-#include "cell/RtdeProtocol.h"
-#include "cell/UrModes.h"
+#include "protocol/ur/RtdeProtocol.h"
+#include "protocol/ur/UrModes.h"
 
 #include <array>
 #include <cstdint>

@@ -5,7 +5,7 @@
 // all stay '.'. The locale is compiled into a scratch LOCPATH with
 // localedef (the `locales` package's sources), so the test needs no system-wide locale.
 #include "cell/OffsetPlan.h"
-#include "cell/UrcapStreamParser.h"
+#include "protocol/ft300/UrcapStreamParser.h"
 #include "emulators/ft300/Ft300TcpEmulator.h"
 #include "method/Dataset.h"
 #include "method/NumberText.h"

@@ -20,8 +20,6 @@ snapid_cell_test(tst_guided_campaign)
 snapid_cell_test(tst_cell_recovery)
 snapid_cell_test(tst_cell_recovery_execution)
 snapid_cell_test(tst_cell_safety)
-snapid_cell_test(tst_ft300_protocol)
-snapid_cell_test(tst_ur_protocol)
 snapid_cell_test(tst_cell_accuracy)
 
 # Not a test: prints the per-state table of the paper's grid and the campaign timing.

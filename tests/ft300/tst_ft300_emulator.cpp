@@ -2,8 +2,8 @@
 // The FT300 emulators on their own, at the byte level and without the driver: the exact frames
 // of protocols.md §6.3/6.4/6.9 (an independent check on what driver and emulator both rely on),
 // and the frame pacing.
-#include "cell/Crc16Modbus.h"
-#include "cell/Ft300StreamParser.h"
+#include "protocol/ft300/Crc16Modbus.h"
+#include "protocol/ft300/Ft300StreamParser.h"
 #include "emulators/ft300/FramePacer.h"
 #include "emulators/ft300/Ft300PtyEmulator.h"
 #include "emulators/ft300/Ft300TcpEmulator.h"

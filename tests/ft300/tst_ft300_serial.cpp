@@ -3,7 +3,7 @@
 // QModbusRtuSerialClient, the binary stream through QSerialPort, faults injected at the wire.
 #include "SampleLog.h"
 #include "WrenchCompare.h"
-#include "cell/Ft300Modbus.h"
+#include "protocol/ft300/Ft300Modbus.h"
 #include "emulators/ft300/Ft300PtyEmulator.h"
 #include "ft300/Ft300SerialSensor.h"
 

@@ -3,7 +3,7 @@
 // request and as the client parses each command's reply. Refusals are DashboardReplyError.
 #include "FuzzSupport.h"
 
-#include "cell/DashboardProtocol.h"
+#include "protocol/ur/DashboardProtocol.h"
 
 #include <cstdlib>
 

@@ -4,7 +4,7 @@
 // every sample is finite.
 #include "FuzzSupport.h"
 
-#include "cell/Ft300StreamParser.h"
+#include "protocol/ft300/Ft300StreamParser.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -6,8 +6,8 @@
 // to each request of the FT300's connection sequence. Lengths never pass the buffer.
 #include "FuzzSupport.h"
 
-#include "cell/Ft300Emulation.h"
-#include "cell/Ft300Modbus.h"
+#include "protocol/ft300/Ft300Emulation.h"
+#include "protocol/ft300/Ft300Modbus.h"
 
 #include <cstdlib>
 #include <stdexcept>

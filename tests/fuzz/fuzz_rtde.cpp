@@ -5,7 +5,7 @@
 // (bit 0) and the chunk size; refusals are RtdeProtocolError, anything else is a finding.
 #include "FuzzSupport.h"
 
-#include "cell/RtdeProtocol.h"
+#include "protocol/ur/RtdeProtocol.h"
 
 #include <cstdlib>
 #include <optional>

@@ -3,7 +3,7 @@
 // Whole and chunked (sizes from the first byte) must give the same samples and counters.
 #include "FuzzSupport.h"
 
-#include "cell/UrcapStreamParser.h"
+#include "protocol/ft300/UrcapStreamParser.h"
 
 #include <cmath>
 #include <cstdlib>

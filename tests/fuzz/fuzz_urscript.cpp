@@ -3,7 +3,7 @@
 // receives. Refusals are UrScriptSyntaxError naming a line inside the text.
 #include "FuzzSupport.h"
 
-#include "cell/UrScriptSubset.h"
+#include "protocol/ur/UrScriptSubset.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -3,13 +3,13 @@
 // seed is a valid input the fuzzer mutates from: `fuzz_make_corpus DIR` (see docs/robustness.md).
 #include "SyntheticData.h"
 
-#include "cell/DashboardProtocol.h"
-#include "cell/Ft300Emulation.h"
-#include "cell/Ft300Modbus.h"
+#include "protocol/ur/DashboardProtocol.h"
+#include "protocol/ft300/Ft300Emulation.h"
+#include "protocol/ft300/Ft300Modbus.h"
 #include "cell/OffsetPlan.h"
 #include "cell/PartDescription.h"
-#include "cell/RtdeProtocol.h"
-#include "cell/UrScriptProgram.h"
+#include "protocol/ur/RtdeProtocol.h"
+#include "protocol/ur/UrScriptProgram.h"
 #include "cells/CellDescription.h"
 #include "method/Dataset.h"
 #include "method/ModelFormat.h"

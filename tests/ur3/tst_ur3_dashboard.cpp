@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Dashboard client against the emulator's dashboard server: greeting, power on and brake release,
 // modes, model and version, program state, protective stop and its explicit unlock.
-#include "cell/DashboardProtocol.h"
+#include "protocol/ur/DashboardProtocol.h"
 #include "emulators/ur3/Ur3Emulator.h"
 #include "ur3/DashboardClient.h"
 

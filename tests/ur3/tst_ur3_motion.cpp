@@ -3,7 +3,7 @@
 // expected pose (checked with Ur3Kinematics), and the streaming program's watchdog stops the arm
 // within its bound when the host stops sending heartbeats.
 #include "cell/Ur3Kinematics.h"
-#include "cell/UrScriptProgram.h"
+#include "protocol/ur/UrScriptProgram.h"
 #include "emulators/ur3/SecondaryServer.h"
 #include "emulators/ur3/Ur3Emulator.h"
 #include "ur3/RtdeClient.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // RTDE client against the emulator's RTDE server: handshake, v2 -> v1 fallback, NOT_FOUND and
 // IN_USE refusals, streaming at the configured rate, inputs into the registers.
-#include "cell/UrScriptProgram.h"
+#include "protocol/ur/UrScriptProgram.h"
 #include "emulators/ur3/Ur3Emulator.h"
 #include "ur3/RtdeClient.h"
 #include "ur3/Ur3RobotState.h"

@@ -6,7 +6,7 @@
 #include "common/PlotAxis.h"
 #include "ftplot/SampleBuffer.h"
 
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 #include "method/Phase.h"
 #include "method/Profile.h"
 

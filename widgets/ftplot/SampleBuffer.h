@@ -2,7 +2,7 @@
 // The live F/T plot's history: the last N seconds of sensor samples, on one continuous time axis.
 #pragma once
 
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 
 #include <array>
 #include <cstddef>

@@ -2,7 +2,7 @@
 // The FT300 on a pseudo-terminal: Modbus RTU slave, then the 100 Hz binary stream until the jam.
 #pragma once
 
-#include "cell/Ft300Emulation.h"
+#include "protocol/ft300/Ft300Emulation.h"
 #include "emulators/ft300/FramePacer.h"
 #include "emulators/ft300/Ft300EmulatorFaults.h"
 #include "emulators/ft300/Ft300ReadingSource.h"

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "cell/Ft300Model.h"
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 
 #include <cstdint>
 #include <functional>

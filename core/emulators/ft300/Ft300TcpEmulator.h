@@ -2,7 +2,7 @@
 // The Robotiq URCap's FT300 stream server (port 63351): "( Fx , Fy , Fz , Mx , My , Mz )" text.
 #pragma once
 
-#include "cell/Ft300Range.h"
+#include "protocol/ft300/Ft300Range.h"
 #include "emulators/ft300/FramePacer.h"
 #include "emulators/ft300/Ft300EmulatorFaults.h"
 #include "emulators/ft300/Ft300ReadingSource.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "emulators/ur3/DashboardServer.h"
 
-#include "cell/DashboardProtocol.h"
+#include "protocol/ur/DashboardProtocol.h"
 #include "emulators/ur3/EmulatedUrController.h"
 #include "emulators/ur3/EmulatedWorld.h"
 

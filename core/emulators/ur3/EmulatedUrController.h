@@ -3,8 +3,8 @@
 // URScript interpreter, and the state snapshot RTDE publishes each controller cycle.
 #pragma once
 
-#include "cell/RtdeProtocol.h"
-#include "cell/UrModes.h"
+#include "protocol/ur/RtdeProtocol.h"
+#include "protocol/ur/UrModes.h"
 #include "emulators/ur3/Ur3FaultInjection.h"
 #include "emulators/ur3/UrRegisterBank.h"
 #include "emulators/ur3/UrScriptInterpreter.h"

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cell/PartDescription.h"
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 #include "cell/VirtualCellWorld.h"
 
 #include <QElapsedTimer>

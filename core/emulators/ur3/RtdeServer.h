@@ -3,7 +3,7 @@
 // output data packages at each client's frequency, input packages into the register bank.
 #pragma once
 
-#include "cell/RtdeProtocol.h"
+#include "protocol/ur/RtdeProtocol.h"
 #include "emulators/ur3/Ur3FaultInjection.h"
 
 #include <QHostAddress>

@@ -3,7 +3,7 @@
 
 #include "emulators/ur3/EmulatedUrController.h"
 
-#include "cell/UrScriptSubset.h"
+#include "protocol/ur/UrScriptSubset.h"
 
 #include <QLoggingCategory>
 #include <QTcpSocket>

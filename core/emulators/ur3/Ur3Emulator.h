@@ -3,7 +3,7 @@
 // and the fault injection, built from one settings struct.
 #pragma once
 
-#include "cell/RtdeProtocol.h"
+#include "protocol/ur/RtdeProtocol.h"
 #include "emulators/ur3/EmulatedUrController.h"
 #include "emulators/ur3/EmulatedWorld.h"
 #include "emulators/ur3/Ur3FaultInjection.h"

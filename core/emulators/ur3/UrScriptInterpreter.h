@@ -3,7 +3,7 @@
 // cycle per call, cooperatively on the emulator's event loop, never blocking.
 #pragma once
 
-#include "cell/UrScriptSubset.h"
+#include "protocol/ur/UrScriptSubset.h"
 
 #include <QObject>
 #include <QString>

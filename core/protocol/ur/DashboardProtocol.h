@@ -2,7 +2,7 @@
 // UR dashboard server protocol (port 29999): the request lines SnapID sends and typed replies.
 #pragma once
 
-#include "cell/UrModes.h"
+#include "protocol/ur/UrModes.h"
 
 #include <optional>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 // CRC-16/Modbus, bitwise. Rules from protocols.md §6.3: init 0xFFFF, reflected polynomial 0xA001,
 // appended low byte first. The frames are at most a few hundred bytes at 100 Hz, so a table-driven
 // version would buy nothing measurable.
-#include "cell/Crc16Modbus.h"
+#include "protocol/ft300/Crc16Modbus.h"
 
 namespace snapid::cell {
 

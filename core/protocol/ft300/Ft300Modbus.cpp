@@ -3,9 +3,9 @@
 // payload, CRC-16/Modbus low byte first; 16-bit register values travel high byte first.
 // The Robotiq driver does not check the reply's slave id; we do, because a reply from another id
 // means the wrong device (or settings) and the user should be told so.
-#include "cell/Ft300Modbus.h"
+#include "protocol/ft300/Ft300Modbus.h"
 
-#include "cell/Crc16Modbus.h"
+#include "protocol/ft300/Crc16Modbus.h"
 
 #include <cstdio>
 #include <stdexcept>

@@ -4,9 +4,9 @@
 // - the stream stops after a run of 50 consecutive 0xFF, the length the Robotiq driver sends, so a
 //   driver that jams too briefly fails against the emulator;
 // - while streaming the sensor answers no Modbus request (manual: it stops polling-mode replies).
-#include "cell/Ft300Emulation.h"
+#include "protocol/ft300/Ft300Emulation.h"
 
-#include "cell/Crc16Modbus.h"
+#include "protocol/ft300/Crc16Modbus.h"
 
 #include <algorithm>
 #include <cmath>

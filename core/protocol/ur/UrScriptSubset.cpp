@@ -8,7 +8,7 @@
 //   cmp       := sum [('=='|'!='|'<'|'<='|'>'|'>=') sum] ; sum := term {('+'|'-') term}
 //   term      := unary {('*'|'/') unary} ; unary := '-' unary | primary
 //   primary   := NUMBER | True | False | NAME | call | '[' list ']' | 'p' '[' list ']' | '(' expr ')'
-#include "cell/UrScriptSubset.h"
+#include "protocol/ur/UrScriptSubset.h"
 
 #include <array>
 #include <cctype>

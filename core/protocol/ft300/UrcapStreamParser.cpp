@@ -3,7 +3,7 @@
 // writes tuples back to back with no newline, so framing is by '(' ... ')' only. A '(' inside an
 // open tuple means the previous one was cut (a dropped chunk or a reconnect mid-tuple): it is
 // counted malformed and the new '(' starts over, so one bad span costs at most one sample.
-#include "cell/UrcapStreamParser.h"
+#include "protocol/ft300/UrcapStreamParser.h"
 
 #include <cctype>
 #include <charconv>

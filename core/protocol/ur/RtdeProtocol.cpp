@@ -2,7 +2,7 @@
 // UR RTDE wire protocol. Layouts follow protocols.md §1.1-1.4: every package is a big-endian
 // uint16 size (counting the 3 header bytes), a type letter and a payload; values are packed back
 // to back without padding.
-#include "cell/RtdeProtocol.h"
+#include "protocol/ur/RtdeProtocol.h"
 
 #include <bit>
 

@@ -3,9 +3,9 @@
 // encoder with fault injection (garbage bytes, bad CRC, stall, saturation).
 #pragma once
 
-#include "cell/Ft300Modbus.h"
-#include "cell/Ft300Range.h"
-#include "cell/Ft300StreamParser.h"
+#include "protocol/ft300/Ft300Modbus.h"
+#include "protocol/ft300/Ft300Range.h"
+#include "protocol/ft300/Ft300StreamParser.h"
 
 #include <array>
 #include <cstdint>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // UR wire protocols: RTDE packages and framing, dashboard replies, generated URScript and its parser.
-#include "cell/DashboardProtocol.h"
-#include "cell/RtdeProtocol.h"
-#include "cell/UrScriptProgram.h"
-#include "cell/UrScriptSubset.h"
+#include "protocol/ur/DashboardProtocol.h"
+#include "protocol/ur/RtdeProtocol.h"
+#include "protocol/ur/UrScriptProgram.h"
+#include "protocol/ur/UrScriptSubset.h"
 
 #include <QTest>
 

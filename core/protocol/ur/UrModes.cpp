@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Names of the UR controller's modes as the dashboard server spells them (protocols.md §1.9, §3).
-#include "cell/UrModes.h"
+#include "protocol/ur/UrModes.h"
 
 #include <array>
 #include <utility>

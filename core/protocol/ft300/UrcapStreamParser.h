@@ -3,8 +3,8 @@
 // tuples with no line ends, cut anywhere by TCP.
 #pragma once
 
-#include "cell/Ft300Range.h"
-#include "cell/SensorSample.h"
+#include "protocol/ft300/Ft300Range.h"
+#include "protocol/SensorSample.h"
 
 #include <array>
 #include <cstddef>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // UR dashboard server protocol: one ASCII line per command and per reply (protocols.md §3).
-#include "cell/DashboardProtocol.h"
+#include "protocol/ur/DashboardProtocol.h"
 
 #include <array>
 #include <cctype>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // URScript generation (protocols.md §2.2, §4): programs start with `def name():` in column 1,
 // indent every body line and close with `end`; units are m, rad, s.
-#include "cell/UrScriptProgram.h"
+#include "protocol/ur/UrScriptProgram.h"
 
 #include <charconv>
 #include <stdexcept>

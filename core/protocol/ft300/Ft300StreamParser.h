@@ -2,8 +2,8 @@
 // Decoder of the FT300's binary stream: 16-byte frames, resynchronising on the 0x20 0x4E header.
 #pragma once
 
-#include "cell/Ft300Range.h"
-#include "cell/SensorSample.h"
+#include "protocol/ft300/Ft300Range.h"
+#include "protocol/SensorSample.h"
 
 #include <array>
 #include <cstddef>

@@ -7,9 +7,9 @@
 // byte, so a real frame starting inside the 16 rejected bytes (a header hidden in garbage, a
 // truncated frame) is still found. The Robotiq C driver instead keeps only the newest valid frame
 // per read; we deliver every frame, because the identification wants the full 100 Hz profile.
-#include "cell/Ft300StreamParser.h"
+#include "protocol/ft300/Ft300StreamParser.h"
 
-#include "cell/Crc16Modbus.h"
+#include "protocol/ft300/Crc16Modbus.h"
 
 #include <algorithm>
 

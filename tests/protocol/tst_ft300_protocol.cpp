@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // FT300 wire protocol: CRC-16/Modbus, stream frames and their resynchronisation, Modbus RTU
 // requests and replies, the emulated sensor, stall detection, the URCap text stream.
-#include "cell/Crc16Modbus.h"
-#include "cell/Ft300Emulation.h"
-#include "cell/Ft300Modbus.h"
-#include "cell/Ft300StreamParser.h"
-#include "cell/StreamStallDetector.h"
-#include "cell/UrcapStreamParser.h"
+#include "protocol/ft300/Crc16Modbus.h"
+#include "protocol/ft300/Ft300Emulation.h"
+#include "protocol/ft300/Ft300Modbus.h"
+#include "protocol/ft300/Ft300StreamParser.h"
+#include "protocol/StreamStallDetector.h"
+#include "protocol/ft300/UrcapStreamParser.h"
 
 #include <QTest>
 
