@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cells/CellConnection.h"
 
-#include "protocol/ur/UrModes.h"
+#include "protocol/ur/UrRobotMode.h"
+#include "protocol/ur/UrRuntimeState.h"
+#include "protocol/ur/UrSafetyMode.h"
 #include "cell/VirtualCell.h"
 #include "cells/EmulatedPartSupply.h"
 #include "ft300/Ft300SerialSensor.h"

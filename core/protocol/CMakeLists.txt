@@ -5,7 +5,9 @@
 # on bytes. Plain C++20 on the standard library alone: no Qt, no physics, no identification core,
 # so the drivers and the emulators share it and the fuzzers build it with sanitizers.
 add_library(snapid_protocol STATIC
-  ur/UrModes.cpp
+  ur/UrRobotMode.cpp
+  ur/UrSafetyMode.cpp
+  ur/UrRuntimeState.cpp
   ur/RtdeProtocol.cpp
   ur/DashboardProtocol.cpp
   ur/UrScriptProgram.cpp

@@ -3,7 +3,9 @@
 #pragma once
 
 #include "protocol/ur/RtdeProtocol.h"
-#include "protocol/ur/UrModes.h"
+#include "protocol/ur/UrRobotMode.h"
+#include "protocol/ur/UrRuntimeState.h"
+#include "protocol/ur/UrSafetyMode.h"
 
 #include <array>
 #include <cstdint>

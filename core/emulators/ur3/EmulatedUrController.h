@@ -4,7 +4,9 @@
 #pragma once
 
 #include "protocol/ur/RtdeProtocol.h"
-#include "protocol/ur/UrModes.h"
+#include "protocol/ur/UrRobotMode.h"
+#include "protocol/ur/UrRuntimeState.h"
+#include "protocol/ur/UrSafetyMode.h"
 #include "emulators/ur3/Ur3FaultInjection.h"
 #include "emulators/ur3/UrRegisterBank.h"
 #include "emulators/ur3/UrScriptInterpreter.h"

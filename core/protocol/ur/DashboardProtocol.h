@@ -2,7 +2,9 @@
 // UR dashboard server protocol (port 29999): the request lines SnapID sends and typed replies.
 #pragma once
 
-#include "protocol/ur/UrModes.h"
+#include "protocol/ur/UrRobotMode.h"
+#include "protocol/ur/UrRuntimeState.h"
+#include "protocol/ur/UrSafetyMode.h"
 
 #include <optional>
 #include <stdexcept>
