@@ -6,9 +6,9 @@
 #include "protocol/ur/UrSafetyMode.h"
 #include "cell/VirtualCell.h"
 #include "cells/EmulatedPartSupply.h"
-#include "ft300/Ft300SerialSensor.h"
-#include "ft300/UrcapStreamSensor.h"
-#include "ur3/Ur3Arm.h"
+#include "drivers/ft300/Ft300SerialSensor.h"
+#include "drivers/ft300/UrcapStreamSensor.h"
+#include "drivers/ur3/Ur3Arm.h"
 
 #include <chrono>
 #include <cmath>

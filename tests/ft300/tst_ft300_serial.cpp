@@ -5,7 +5,7 @@
 #include "WrenchCompare.h"
 #include "protocol/ft300/Ft300Modbus.h"
 #include "emulators/ft300/Ft300PtyEmulator.h"
-#include "ft300/Ft300SerialSensor.h"
+#include "drivers/ft300/Ft300SerialSensor.h"
 
 #include <QModbusReply>
 #include <QModbusRtuSerialClient>

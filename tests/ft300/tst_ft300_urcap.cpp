@@ -3,7 +3,7 @@
 #include "SampleLog.h"
 #include "WrenchCompare.h"
 #include "emulators/ft300/Ft300TcpEmulator.h"
-#include "ft300/UrcapStreamSensor.h"
+#include "drivers/ft300/UrcapStreamSensor.h"
 
 #include <QSignalSpy>
 #include <QTcpServer>

@@ -5,7 +5,7 @@
 
 #include "EmulatedWorldForceSensor.h"
 #include "EmulatorThread.h"
-#include "ur3/Ur3Arm.h"
+#include "drivers/ur3/Ur3Arm.h"
 
 #include <memory>
 

@@ -3,7 +3,7 @@
 // modes, model and version, program state, protective stop and its explicit unlock.
 #include "protocol/ur/DashboardProtocol.h"
 #include "emulators/ur3/Ur3Emulator.h"
-#include "ur3/DashboardClient.h"
+#include "drivers/ur3/DashboardClient.h"
 
 #include <QSignalSpy>
 #include <QTcpServer>

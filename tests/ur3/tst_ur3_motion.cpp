@@ -6,10 +6,10 @@
 #include "protocol/ur/UrScriptProgram.h"
 #include "emulators/ur3/SecondaryServer.h"
 #include "emulators/ur3/Ur3Emulator.h"
-#include "ur3/RtdeClient.h"
-#include "ur3/Ur3CellGeometry.h"
-#include "ur3/Ur3RobotState.h"
-#include "ur3/UrScriptSender.h"
+#include "drivers/ur3/RtdeClient.h"
+#include "drivers/ur3/Ur3CellGeometry.h"
+#include "drivers/ur3/Ur3RobotState.h"
+#include "drivers/ur3/UrScriptSender.h"
 
 #include <QFile>
 #include <QSignalSpy>

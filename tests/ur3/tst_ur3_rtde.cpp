@@ -3,8 +3,8 @@
 // IN_USE refusals, streaming at the configured rate, inputs into the registers.
 #include "protocol/ur/UrScriptProgram.h"
 #include "emulators/ur3/Ur3Emulator.h"
-#include "ur3/RtdeClient.h"
-#include "ur3/Ur3RobotState.h"
+#include "drivers/ur3/RtdeClient.h"
+#include "drivers/ur3/Ur3RobotState.h"
 
 #include <QElapsedTimer>
 #include <QSignalSpy>

@@ -8,9 +8,9 @@
 #include "cell/ForceSensor.h"
 #include "cell/RobotArm.h"
 #include "cell/SafetyStopCause.h"
-#include "ur3/Ur3CellGeometry.h"
-#include "ur3/Ur3ConnectionSettings.h"
-#include "ur3/Ur3RobotState.h"
+#include "drivers/ur3/Ur3CellGeometry.h"
+#include "drivers/ur3/Ur3ConnectionSettings.h"
+#include "drivers/ur3/Ur3RobotState.h"
 
 #include <QObject>
 #include <QString>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ur3/DashboardClient.h"
+#include "drivers/ur3/DashboardClient.h"
 
 #include <QLoggingCategory>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ft300/UrcapStreamSensor.h"
+#include "drivers/ft300/UrcapStreamSensor.h"
 
-#include "ft300/SteadyClock.h"
-#include "ft300/UrcapStreamLink.h"
+#include "drivers/ft300/SteadyClock.h"
+#include "drivers/ft300/UrcapStreamLink.h"
 
 namespace snapid::ft300 {
 

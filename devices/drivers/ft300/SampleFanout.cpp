@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ft300/SampleFanout.h"
+#include "drivers/ft300/SampleFanout.h"
 
 #include <cmath>
 

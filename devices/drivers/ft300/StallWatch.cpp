@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ft300/StallWatch.h"
+#include "drivers/ft300/StallWatch.h"
 
-#include "ft300/SteadyClock.h"
+#include "drivers/ft300/SteadyClock.h"
 
 #include <QTimer>
 

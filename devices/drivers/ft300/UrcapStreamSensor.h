@@ -4,9 +4,9 @@
 
 #include "cell/ForceSensor.h"
 #include "protocol/ft300/UrcapStreamParser.h"
-#include "ft300/SampleFanout.h"
-#include "ft300/SensorLinkState.h"
-#include "ft300/UrcapStreamSettings.h"
+#include "drivers/ft300/SampleFanout.h"
+#include "drivers/ft300/SensorLinkState.h"
+#include "drivers/ft300/UrcapStreamSettings.h"
 
 #include <QObject>
 #include <QThread>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ur3/Ur3Arm.h"
+#include "drivers/ur3/Ur3Arm.h"
 
 #include "cell/SafetyEnvelope.h"
 #include "protocol/ur/UrScriptProgram.h"
-#include "ur3/DashboardClient.h"
-#include "ur3/RtdeClient.h"
-#include "ur3/UrScriptSender.h"
+#include "drivers/ur3/DashboardClient.h"
+#include "drivers/ur3/RtdeClient.h"
+#include "drivers/ur3/UrScriptSender.h"
 
 #include <QDateTime>
 #include <QLoggingCategory>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Ur3Arm's faults: what ends a motion with a cause (a protective or emergency stop, a stale
 // sensor) and what reaches the fault handler between motions (SafeRobotArm::reportFault).
-#include "ur3/Ur3Arm.h"
+#include "drivers/ur3/Ur3Arm.h"
 
 #include <cmath>
 

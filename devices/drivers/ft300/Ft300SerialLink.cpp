@@ -21,11 +21,11 @@
 //
 // Requests and replies are built and checked with core/cell's Ft300Modbus (the exact frames of
 // protocols.md §6.3); QModbusRtuSerialClient adds the RTU timing, CRC and retries.
-#include "ft300/Ft300SerialLink.h"
+#include "drivers/ft300/Ft300SerialLink.h"
 
 #include "protocol/ft300/Crc16Modbus.h"
-#include "ft300/StallWatch.h"
-#include "ft300/SteadyClock.h"
+#include "drivers/ft300/StallWatch.h"
+#include "drivers/ft300/SteadyClock.h"
 
 #include <QModbusReply>
 #include <QModbusRtuSerialClient>

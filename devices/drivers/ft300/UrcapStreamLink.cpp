@@ -3,10 +3,10 @@
 // cell::UrcapStreamParser. The server writes faster than the sensor's 100 Hz and repeats values,
 // so the stall rule (no tuple for 50 ms) means the same as on the serial line: the sensor, the
 // URCap or the network has stopped.
-#include "ft300/UrcapStreamLink.h"
+#include "drivers/ft300/UrcapStreamLink.h"
 
-#include "ft300/StallWatch.h"
-#include "ft300/SteadyClock.h"
+#include "drivers/ft300/StallWatch.h"
+#include "drivers/ft300/SteadyClock.h"
 
 #include <QTcpSocket>
 #include <QTimer>

@@ -3,10 +3,10 @@
 #pragma once
 
 #include "protocol/ft300/UrcapStreamParser.h"
-#include "ft300/BadFrameRate.h"
-#include "ft300/SampleFanout.h"
-#include "ft300/SensorLinkState.h"
-#include "ft300/UrcapStreamSettings.h"
+#include "drivers/ft300/BadFrameRate.h"
+#include "drivers/ft300/SampleFanout.h"
+#include "drivers/ft300/SensorLinkState.h"
+#include "drivers/ft300/UrcapStreamSettings.h"
 
 #include <QAbstractSocket>
 #include <QObject>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ur3/Ur3CellGeometry.h"
+#include "drivers/ur3/Ur3CellGeometry.h"
 
 namespace snapid::ur3 {
 

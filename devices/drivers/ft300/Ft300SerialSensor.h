@@ -5,10 +5,10 @@
 
 #include "cell/ForceSensor.h"
 #include "protocol/ft300/Ft300StreamParser.h"
-#include "ft300/Ft300DeviceInfo.h"
-#include "ft300/Ft300SerialSettings.h"
-#include "ft300/SampleFanout.h"
-#include "ft300/SensorLinkState.h"
+#include "drivers/ft300/Ft300DeviceInfo.h"
+#include "drivers/ft300/Ft300SerialSettings.h"
+#include "drivers/ft300/SampleFanout.h"
+#include "drivers/ft300/SensorLinkState.h"
 
 #include <QObject>
 #include <QThread>

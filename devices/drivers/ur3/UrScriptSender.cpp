@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ur3/UrScriptSender.h"
+#include "drivers/ur3/UrScriptSender.h"
 
 #include <QLoggingCategory>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "ft300/Ft300SerialSensor.h"
+#include "drivers/ft300/Ft300SerialSensor.h"
 
-#include "ft300/Ft300SerialLink.h"
-#include "ft300/SteadyClock.h"
+#include "drivers/ft300/Ft300SerialLink.h"
+#include "drivers/ft300/SteadyClock.h"
 
 namespace snapid::ft300 {
 
