@@ -4,7 +4,7 @@ add_subdirectory(protocol)
 add_subdirectory(cell)
 add_subdirectory(project)
 # Device drivers (Qt Network/SerialPort/SerialBus) and the wire-level emulators: above snapid_cell.
-foreach(dir emulators/ur3 emulators/ft300 emulators/cell cells)
+foreach(dir cells)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

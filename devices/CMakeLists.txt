@@ -4,3 +4,6 @@
 # includes are rooted here ("drivers/ur3/...", "emulators/ur3/...").
 add_subdirectory(drivers/ur3)
 add_subdirectory(drivers/ft300)
+add_subdirectory(emulators/ur3)
+add_subdirectory(emulators/ft300)
+add_subdirectory(emulators/cell)

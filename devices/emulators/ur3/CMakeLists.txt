@@ -13,5 +13,5 @@ add_library(snapid_ur3_emulator STATIC
   Ur3Emulator.cpp
 )
 set_target_properties(snapid_ur3_emulator PROPERTIES AUTOMOC ON)
-target_include_directories(snapid_ur3_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_include_directories(snapid_ur3_emulator PUBLIC ${PROJECT_SOURCE_DIR}/devices)
 target_link_libraries(snapid_ur3_emulator PUBLIC snapid_cell Qt6::Core Qt6::Network)
