@@ -4,7 +4,7 @@
 #include "Commands.h"
 #include "CommandLine.h"
 
-#include "cells/CellConnection.h"
+#include "cellconfig/CellConnection.h"
 
 #include <QCoreApplication>
 

@@ -3,7 +3,7 @@
 // and whether it seated (CellConnectOptions::askForNewPart / askPartSeated).
 #pragma once
 
-#include "cells/CellConnection.h"
+#include "cellconfig/CellConnection.h"
 
 namespace snapid::cli {
 

@@ -4,7 +4,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 
-#include "cells/CellDescription.h"
+#include "cellconfig/CellDescription.h"
 #include "project/Project.h"
 
 #include "method/Dataset.h"

@@ -7,7 +7,7 @@
 
 #include "cell/RecoveryRunner.h"
 #include "cell/VirtualCell.h"
-#include "cells/CellConnection.h"
+#include "cellconfig/CellConnection.h"
 #include "method/ModelFormat.h"
 
 #include <QCoreApplication>

@@ -9,7 +9,7 @@
 #include "cell/ExpectedPlanStates.h"
 #include "cell/OffsetPlan.h"
 #include "cell/VirtualCell.h"
-#include "cells/CellConnection.h"
+#include "cellconfig/CellConnection.h"
 #include "method/AtomicFile.h"
 #include "method/Error.h"
 #include "method/PlanSizeCheck.h"

@@ -10,8 +10,8 @@
 #include "protocol/SensorSample.h"
 #include "cell/SnapFitContact.h"
 #include "cell/TaskFrame.h"
-#include "cells/CellConnection.h"
-#include "cells/CellDescription.h"
+#include "cellconfig/CellConnection.h"
+#include "cellconfig/CellDescription.h"
 
 #include <QMetaType>
 #include <QObject>

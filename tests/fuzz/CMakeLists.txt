@@ -14,12 +14,12 @@ if(SNAPID_FUZZ)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     list(APPEND fuzz_executables fuzz_${target})
   endforeach()
-  # The cell description reader without the drivers behind snapid_cells (no Qt in the fuzz build).
-  target_sources(fuzz_cell_json PRIVATE ${PROJECT_SOURCE_DIR}/core/cells/CellDescription.cpp)
-  target_include_directories(fuzz_cell_json PRIVATE ${PROJECT_SOURCE_DIR}/core)
+  # The cell description reader without the drivers behind snapid_cellconfig (no Qt in the fuzz build).
+  target_sources(fuzz_cell_json PRIVATE ${PROJECT_SOURCE_DIR}/devices/cellconfig/CellDescription.cpp)
+  target_include_directories(fuzz_cell_json PRIVATE ${PROJECT_SOURCE_DIR}/devices)
   # Writes the seed corpora with the project's encoders (not a fuzz target).
-  add_executable(fuzz_make_corpus make_corpus.cpp ${PROJECT_SOURCE_DIR}/core/cells/CellDescription.cpp)
-  target_include_directories(fuzz_make_corpus PRIVATE ${PROJECT_SOURCE_DIR}/core)
+  add_executable(fuzz_make_corpus make_corpus.cpp ${PROJECT_SOURCE_DIR}/devices/cellconfig/CellDescription.cpp)
+  target_include_directories(fuzz_make_corpus PRIVATE ${PROJECT_SOURCE_DIR}/devices)
   target_link_libraries(fuzz_make_corpus PRIVATE snapid_cell snapid_project snapid_test_support)
   add_custom_target(fuzz_targets DEPENDS ${fuzz_executables} fuzz_make_corpus)
   return()

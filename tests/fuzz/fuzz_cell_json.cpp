@@ -3,7 +3,7 @@
 // from JSON. A description that loads writes a document that loads to the same description.
 #include "FuzzSupport.h"
 
-#include "cells/CellDescription.h"
+#include "cellconfig/CellDescription.h"
 #include "method/Error.h"
 #include "method/JsonFields.h"
 

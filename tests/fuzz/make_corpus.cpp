@@ -10,7 +10,7 @@
 #include "cell/PartDescription.h"
 #include "protocol/ur/RtdeProtocol.h"
 #include "protocol/ur/UrScriptProgram.h"
-#include "cells/CellDescription.h"
+#include "cellconfig/CellDescription.h"
 #include "method/Dataset.h"
 #include "method/ModelFormat.h"
 #include "method/Trainer.h"

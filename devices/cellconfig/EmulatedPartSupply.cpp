@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "cells/EmulatedPartSupply.h"
+#include "cellconfig/EmulatedPartSupply.h"
 
 #include "cell/RobotArm.h"
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "cells/CellConnection.h"
+#include "cellconfig/CellConnection.h"
 
 #include "protocol/ur/UrRobotMode.h"
 #include "protocol/ur/UrRuntimeState.h"
 #include "protocol/ur/UrSafetyMode.h"
 #include "cell/VirtualCell.h"
-#include "cells/EmulatedPartSupply.h"
+#include "cellconfig/EmulatedPartSupply.h"
 #include "drivers/ft300/Ft300SerialSensor.h"
 #include "drivers/ft300/UrcapStreamSensor.h"
 #include "drivers/ur3/Ur3Arm.h"

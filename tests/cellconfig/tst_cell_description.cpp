@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Cell description files: defaults, the shipped examples, round trip, and an error naming the
 // file and field for each kind of mistake.
-#include "cells/CellDescription.h"
+#include "cellconfig/CellDescription.h"
 #include "method/Error.h"
 
 #include <QTemporaryDir>

@@ -6,7 +6,7 @@
 #include "cell/CellTrial.h"
 #include "cell/SafeRobotArm.h"
 #include "cell/VirtualCellWorld.h"
-#include "cells/CellDescription.h"
+#include "cellconfig/CellDescription.h"
 
 #include <functional>
 #include <memory>

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 add_executable(tst_cell_description tst_cell_description.cpp)
-target_link_libraries(tst_cell_description PRIVATE snapid_cells Qt6::Test)
+target_link_libraries(tst_cell_description PRIVATE snapid_cellconfig Qt6::Test)
 target_compile_definitions(tst_cell_description PRIVATE SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
                            SNAPID_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
 add_test(NAME tst_cell_description COMMAND tst_cell_description)

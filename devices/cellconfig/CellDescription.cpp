@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "cells/CellDescription.h"
+#include "cellconfig/CellDescription.h"
 
 #include "cell/SettingsJson.h"
 #include "method/Error.h"
