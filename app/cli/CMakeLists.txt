@@ -24,4 +24,4 @@ add_executable(snapid
   ProjectCommand.cpp
 )
 find_package(Qt6 REQUIRED COMPONENTS Gui Network)
-target_link_libraries(snapid PRIVATE snapid_project snapid_core snapid_cell snapid_cellconfig snapid_cell_emulator Qt6::Gui)
+target_link_libraries(snapid PRIVATE snapid_project snapid_method snapid_cell snapid_cellconfig snapid_cell_emulator Qt6::Gui)

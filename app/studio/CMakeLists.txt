@@ -46,7 +46,7 @@ endforeach()
 target_sources(snapid_studio_lib PRIVATE ${SNAPID_WORKFLOW_SOURCES})
 target_include_directories(snapid_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(snapid_studio_lib PUBLIC
-  snapid_core snapid_project snapid_cell snapid_cellconfig snapid_widget_common snapid_widget_trialbrowser Qt6::Widgets)
+  snapid_method snapid_project snapid_cell snapid_cellconfig snapid_widget_common snapid_widget_trialbrowser Qt6::Widgets)
 
 # Each view is wired when its library exists.
 foreach(view partviewer ftplot scorescatter treeeditor)

@@ -35,4 +35,4 @@ add_library(snapid_cell STATIC
   BatchSimulation.cpp
 )
 target_include_directories(snapid_cell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_cell PUBLIC snapid_core snapid_protocol)
+target_link_libraries(snapid_cell PUBLIC snapid_method snapid_protocol)

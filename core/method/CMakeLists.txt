@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
-# snapid_core: the identification core of the paper. No Qt: it runs in the Studio, the CLI and
+# snapid_method: the identification core of the paper. No Qt: it runs in the Studio, the CLI and
 # anywhere else a C++ compiler goes.
-add_library(snapid_core STATIC
+add_library(snapid_method STATIC
   Channel.cpp
   Phase.cpp
   State.cpp
@@ -45,11 +45,11 @@ add_library(snapid_core STATIC
   TreeDot.cpp
   # Add each source here once it compiles (several people work on this list at once).
 )
-target_include_directories(snapid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_core
+target_include_directories(snapid_method PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(snapid_method
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE libsvm::libsvm Threads::Threads)
-target_compile_definitions(snapid_core PUBLIC
+target_compile_definitions(snapid_method PUBLIC
   SNAPID_VERSION="${PROJECT_VERSION}"
   SNAPID_GIT_REVISION="${SNAPID_GIT_REVISION}")
 

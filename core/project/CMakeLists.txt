@@ -10,4 +10,4 @@ add_library(snapid_project STATIC
   AcceptanceGate.cpp
 )
 target_include_directories(snapid_project PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_project PUBLIC snapid_core)
+target_link_libraries(snapid_project PUBLIC snapid_method)

@@ -2,7 +2,7 @@
 # End-to-end tests of the snapid command line: the real binary, real files, exit codes.
 add_executable(tst_cli tst_cli.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Gui)
-target_link_libraries(tst_cli PRIVATE snapid_core snapid_test_support snapid_test_cli Qt6::Test Qt6::Gui)
+target_link_libraries(tst_cli PRIVATE snapid_method snapid_test_support snapid_test_cli Qt6::Test Qt6::Gui)
 add_dependencies(tst_cli snapid)
 add_test(NAME tst_cli COMMAND tst_cli)
 
@@ -14,20 +14,20 @@ add_test(NAME tst_cli_models COMMAND tst_cli_models)
 
 # snapid simulate's warning before a plan too small to train.
 add_executable(tst_cli_plan_size tst_cli_plan_size.cpp)
-target_link_libraries(tst_cli_plan_size PRIVATE snapid_core snapid_test_cli Qt6::Test)
+target_link_libraries(tst_cli_plan_size PRIVATE snapid_method snapid_test_cli Qt6::Test)
 add_dependencies(tst_cli_plan_size snapid)
 add_test(NAME tst_cli_plan_size COMMAND tst_cli_plan_size)
 
 # Labelled data of another shape (2-9 states, short profiles, no offsets or probes) through the binary.
 add_executable(tst_cli_labelled_data tst_cli_labelled_data.cpp)
-target_link_libraries(tst_cli_labelled_data PRIVATE snapid_core snapid_test_support snapid_test_cli Qt6::Test)
+target_link_libraries(tst_cli_labelled_data PRIVATE snapid_method snapid_test_support snapid_test_cli Qt6::Test)
 add_dependencies(tst_cli_labelled_data snapid)
 add_test(NAME tst_cli_labelled_data COMMAND tst_cli_labelled_data)
 
 # Numbers in files and streams under a comma-decimal locale (de_DE.UTF-8, compiled by the test).
 add_executable(tst_comma_locale tst_comma_locale.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Network)
-target_link_libraries(tst_comma_locale PRIVATE snapid_ft300_emulator snapid_cell snapid_core snapid_test_support
+target_link_libraries(tst_comma_locale PRIVATE snapid_ft300_emulator snapid_cell snapid_method snapid_test_support
                       Qt6::Network Qt6::Test)
 target_compile_definitions(tst_comma_locale PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>")
 add_dependencies(tst_comma_locale snapid)

@@ -3,7 +3,7 @@
 # Figures and the commands that produce them: docs/performance.md.
 find_package(benchmark REQUIRED)
 add_executable(bench_method bench_method.cpp)
-target_link_libraries(bench_method PRIVATE snapid_core snapid_cell snapid_test_support benchmark::benchmark)
+target_link_libraries(bench_method PRIVATE snapid_method snapid_cell snapid_test_support benchmark::benchmark)
 
 add_executable(bench_cell bench_cell.cpp)
 target_link_libraries(bench_cell PRIVATE snapid_cell benchmark::benchmark)

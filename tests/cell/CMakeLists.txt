@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# One Qt Test executable per suite; each links only snapid_cell (and through it snapid_core).
+# One Qt Test executable per suite; each links only snapid_cell (and through it snapid_method).
 function(snapid_cell_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE snapid_cell Qt6::Test)

@@ -25,7 +25,7 @@ set_tests_properties(tst_emulated_faults PROPERTIES TIMEOUT 1500)
 add_library(snapid_kill_at_call MODULE KillAtCall.cpp)
 target_link_libraries(snapid_kill_at_call PRIVATE ${CMAKE_DL_LIBS})
 add_executable(tst_kill_anywhere tst_kill_anywhere.cpp)
-target_link_libraries(tst_kill_anywhere PRIVATE snapid_core Qt6::Test Qt6::Network)
+target_link_libraries(tst_kill_anywhere PRIVATE snapid_method Qt6::Test Qt6::Network)
 target_compile_definitions(tst_kill_anywhere PRIVATE SNAPID_CLI="$<TARGET_FILE:snapid>"
                            SNAPID_KILL_AT_CALL="$<TARGET_FILE:snapid_kill_at_call>")
 add_dependencies(tst_kill_anywhere snapid snapid_kill_at_call)

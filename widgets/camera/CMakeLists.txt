@@ -30,4 +30,4 @@ add_library(snapid_widget_camera STATIC
   CameraView.cpp
 )
 target_include_directories(snapid_widget_camera PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_widget_camera PUBLIC snapid_widget_common snapid_core snapid_opencv Qt6::Widgets)
+target_link_libraries(snapid_widget_camera PUBLIC snapid_widget_common snapid_method snapid_opencv Qt6::Widgets)

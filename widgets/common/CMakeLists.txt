@@ -11,4 +11,4 @@ add_library(snapid_widget_common STATIC
   ViewExport.cpp
 )
 target_include_directories(snapid_widget_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_widget_common PUBLIC snapid_core Qt6::Core Qt6::Gui Qt6::Svg)
+target_link_libraries(snapid_widget_common PUBLIC snapid_method Qt6::Core Qt6::Gui Qt6::Svg)

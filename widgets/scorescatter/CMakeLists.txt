@@ -7,5 +7,5 @@ add_library(snapid_widget_scorescatter STATIC
   ScoreScatterWidget.cpp
 )
 target_include_directories(snapid_widget_scorescatter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_widget_scorescatter PUBLIC snapid_widget_common snapid_core Qt6::Widgets
+target_link_libraries(snapid_widget_scorescatter PUBLIC snapid_widget_common snapid_method Qt6::Widgets
                       PRIVATE Qt6::Concurrent)

@@ -8,4 +8,4 @@ add_library(snapid_widget_trialbrowser STATIC
   TrialBrowserWidget.cpp
 )
 target_include_directories(snapid_widget_trialbrowser PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(snapid_widget_trialbrowser PUBLIC snapid_widget_common snapid_core Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(snapid_widget_trialbrowser PUBLIC snapid_widget_common snapid_method Qt6::Widgets Qt6::Concurrent)
