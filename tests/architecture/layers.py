@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""The layer map of docs/architecture.md, checked on the sources: which project folders a file may
+include from, and where Qt may appear. Prints one line per violation (FILE:LINE: what) and fails.
+
+--selftest writes a small tree that breaks each rule once and fails unless every break is found.
+"""
+import argparse
+import os
+import re
+import sys
+import tempfile
+
+WIDGETS = ("common", "trialbrowser", "partviewer", "ftplot", "scorescatter", "treeeditor", "camera")
+DEVICES = ("drivers", "emulators", "cellconfig")
+CORE = ("method", "protocol", "cell", "project")
+
+# folder -> project include prefixes it may use ("" = any), and whether Qt is allowed.
+RULES = [
+    ("core/method", ("method",), False),
+    ("core/protocol", ("protocol",), False),
+    ("core/cell", ("method", "protocol", "cell"), False),
+    ("core/project", ("method", "project"), False),
+    ("devices/drivers", CORE + ("drivers",), True),
+    ("devices/emulators", CORE + ("emulators",), True),  # never the drivers
+    ("devices/cellconfig", CORE + DEVICES, True),
+    ("widgets", CORE + WIDGETS, True),
+]
+# core/protocol is the standard library only: an angle include there has no '/' and no '.h'.
+STANDARD_ONLY = ("core/protocol",)
+
+INCLUDE = re.compile(r'\s*#\s*include\s*([<"])([^>"]+)[>"]')
+
+
+def rule_for(rel):
+    for folder, allowed, qt in RULES:
+        if rel == folder or rel.startswith(folder + "/"):
+            return folder, allowed, qt
+    return None
+
+
+def check_source(root, rel, problems):
+    rule = rule_for(rel)
+    if rule is None:
+        return
+    folder, allowed, qt = rule
+    known = CORE + DEVICES + WIDGETS
+    with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
+        for number, line in enumerate(f, 1):
+            m = INCLUDE.match(line)
+            if not m:
+                continue
+            kind, name = m.groups()
+            where = f"{rel}:{number}"
+            if kind == "<":
+                if not qt and re.match(r"Q[A-Za-z]*(/|$)", name):
+                    problems.append(f"{where}: Qt header <{name}> in {folder} (no Qt below devices/)")
+                elif folder in STANDARD_ONLY and ("/" in name or name.endswith(".h")):
+                    problems.append(f"{where}: <{name}> in {folder}: the standard library only")
+                continue
+            top = name.split("/", 1)[0]
+            if "/" in name and top in known and top not in allowed:
+                problems.append(f"{where}: {folder} includes \"{name}\" ({top}/ is not below it)")
+
+
+def check_cmake(root, rel, problems):
+    if not rel.startswith("core/"):
+        return
+    with open(os.path.join(root, rel), encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            code = line.split("#", 1)[0]
+            if re.search(r"\bQt6?\b|Qt6::", code):
+                problems.append(f"{rel}:{number}: Qt in a core/ CMake file")
+
+
+def check(root):
+    problems = []
+    for top in ("core", "devices", "widgets"):
+        for folder, _, files in os.walk(os.path.join(root, top)):
+            for name in sorted(files):
+                rel = os.path.relpath(os.path.join(folder, name), root).replace(os.sep, "/")
+                if name.endswith((".h", ".cpp")):
+                    check_source(root, rel, problems)
+                elif name == "CMakeLists.txt" or name.endswith(".cmake"):
+                    check_cmake(root, rel, problems)
+    return problems
+
+
+def selftest():
+    breaks = {
+        "core/protocol/ur/A.h": '#include <QByteArray>\n',
+        "core/protocol/ft300/B.h": '#include "cell/SnapFitContact.h"\n',
+        "core/protocol/C.h": '#include <Eigen/Core>\n',
+        "core/method/D.cpp": '#include "protocol/ur/RtdeProtocol.h"\n',
+        "core/cell/E.cpp": '#include "drivers/ur3/Ur3Arm.h"\n',
+        "devices/emulators/ur3/F.cpp": '#include "drivers/ur3/RtdeClient.h"\n',
+        "devices/drivers/ft300/G.cpp": '#include "emulators/ft300/Ft300PtyEmulator.h"\n',
+        "widgets/ftplot/H.cpp": '#include "cellconfig/CellConnection.h"\n',
+        "core/cell/CMakeLists.txt": 'find_package(Qt6 REQUIRED COMPONENTS Core)\n',
+    }
+    fine = {
+        "core/cell/Ok.cpp": '#include "protocol/SensorSample.h"\n#include <Eigen/Core>\n',
+        "devices/drivers/ur3/Ok.cpp": '#include <QTcpSocket>\n#include "protocol/ur/RtdeProtocol.h"\n',
+    }
+    with tempfile.TemporaryDirectory() as root:
+        for rel, text in {**breaks, **fine}.items():
+            os.makedirs(os.path.dirname(os.path.join(root, rel)), exist_ok=True)
+            with open(os.path.join(root, rel), "w", encoding="utf-8") as f:
+                f.write(text)
+        problems = check(root)
+    found = {p.split(":", 1)[0] for p in problems}
+    missed = sorted(set(breaks) - found)
+    wrong = sorted(found - set(breaks))
+    for rel in missed:
+        print(f"selftest: the break in {rel} was not found")
+    for rel in wrong:
+        print(f"selftest: {rel} was reported although it follows the map")
+    return 1 if missed or wrong else 0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--source", help="the repository's root")
+    parser.add_argument("--selftest", action="store_true")
+    args = parser.parse_args()
+    if args.selftest:
+        return selftest()
+    problems = check(args.source)
+    for p in problems:
+        print(p)
+    print(f"{len(problems)} layer violation(s)")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
