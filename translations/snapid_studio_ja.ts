@@ -825,10 +825,6 @@
 <context>
     <name>snapid::studio::FtPlotDock</name>
     <message>
-        <source>live F/T plot</source>
-        <translation>ライブ力覚プロット</translation>
-    </message>
-    <message>
         <source>F/T plot</source>
         <translation>力覚プロット</translation>
     </message>
@@ -1241,10 +1237,6 @@ Snap-fit assembly error identification and recovery.</source>
 <context>
     <name>snapid::studio::PartViewerDock</name>
     <message>
-        <source>3-D part viewer</source>
-        <translation>3D 部品ビューア</translation>
-    </message>
-    <message>
         <source>3-D view</source>
         <translation>3D ビュー</translation>
     </message>
@@ -1626,10 +1618,6 @@ Snap-fit assembly error identification and recovery.</source>
 <context>
     <name>snapid::studio::ScoreScatterDock</name>
     <message>
-        <source>score scatter</source>
-        <translation>スコア散布図</translation>
-    </message>
-    <message>
         <source>Scores</source>
         <translation>スコア</translation>
     </message>
@@ -1988,10 +1976,6 @@ Snap-fit assembly error identification and recovery.</source>
 <context>
     <name>snapid::studio::TreeEditorDock</name>
     <message>
-        <source>tree editor</source>
-        <translation>決定木エディタ</translation>
-    </message>
-    <message>
         <source>Decision trees</source>
         <translation>決定木</translation>
     </message>
@@ -2001,13 +1985,6 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>Trials</source>
         <translation>試行</translation>
-    </message>
-</context>
-<context>
-    <name>snapid::studio::ViewDock</name>
-    <message>
-        <source>The %1 is not built in this version of SnapID Studio.</source>
-        <translation>この版の SnapID Studio には %1 が組み込まれていません。</translation>
     </message>
 </context>
 <context>

@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// The live F/T plot's dock (widgets/ftplot when built).
+// The live F/T plot's dock (widgets/ftplot).
 #include "ViewDocks.h"
 
 #include "CellSession.h"
 
-#ifdef SNAPID_HAVE_FTPLOT
 #include "ftplot/FtPlotWidget.h"
-#endif
 
 #include <QCoreApplication>
 #include <QLabel>
@@ -20,17 +18,11 @@ class FtPlotDock final : public ViewDock {
 
 public:
     FtPlotDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("ftPlot"), parent) {
-#ifdef SNAPID_HAVE_FTPLOT
         _plot = new snapid::widgets::FtPlotWidget(this);
         _plot->setSelection(context.selection);
-        setView(_plot, true);
-#else
-        (void)context;
-        setView(notBuiltLabel(tr("live F/T plot"), this), false);
-#endif
+        setView(_plot);
         retranslateUi();
     }
-#ifdef SNAPID_HAVE_FTPLOT
     void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model) override {
         _plot->setDataset(dataset);
         if (model && !model->phases.empty()) _plot->setTSpan(model->phases.front().tSpanSeconds);
@@ -44,13 +36,10 @@ public:
         _plot->clearSamples();
     }
     bool exportImage(const QString& path) override { return _plot->exportImage(path); }
-#endif
     void retranslateUi() override { setWindowTitle(tr("F/T plot")); }
 
 private:
-#ifdef SNAPID_HAVE_FTPLOT
     snapid::widgets::FtPlotWidget* _plot = nullptr;
-#endif
 };
 } // namespace
 

@@ -4,15 +4,9 @@
 #include "MainWindow.h"
 #include "ViewDock.h"
 
-#ifdef SNAPID_HAVE_PARTVIEWER
 #include "partviewer/PartViewerWidget.h"
-#endif
-#ifdef SNAPID_HAVE_TREEEDITOR
 #include "treeeditor/TreeEditorWidget.h"
-#endif
-#ifdef SNAPID_HAVE_SCORESCATTER
 #include "scorescatter/ScoreScatterWidget.h"
-#endif
 
 namespace snapid::studio {
 
@@ -41,56 +35,32 @@ void MainWindowContext::liveTrialStarted() {
 }
 
 void MainWindowContext::showDecision(const snapid::Decision& decision, const snapid::IdentifySettings& settings) {
-#ifdef SNAPID_HAVE_TREEEDITOR
     if (auto* tree = viewOf<snapid::widgets::TreeEditorWidget>(_window, "treeEditor")) tree->setDecision(decision, settings);
-#else
-    (void)decision;
-    (void)settings;
-#endif
 }
 
 void MainWindowContext::showCurrentTrial(const snapid::Trial& trial) {
-#ifdef SNAPID_HAVE_SCORESCATTER
     if (auto* scatter = viewOf<snapid::widgets::ScoreScatterWidget>(_window, "scoreScatter")) scatter->setCurrentTrial(trial);
-#else
-    (void)trial;
-#endif
 }
 
 void MainWindowContext::clearDecision() {
-#ifdef SNAPID_HAVE_TREEEDITOR
     if (auto* tree = viewOf<snapid::widgets::TreeEditorWidget>(_window, "treeEditor")) tree->clearDecision();
-#endif
-#ifdef SNAPID_HAVE_SCORESCATTER
     if (auto* scatter = viewOf<snapid::widgets::ScoreScatterWidget>(_window, "scoreScatter")) scatter->clearCurrentTrial();
-#endif
 }
 
 void MainWindowContext::showToolPath(const std::vector<snapid::cell::TaskPose>& path) {
-#ifdef SNAPID_HAVE_PARTVIEWER
     if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer")) viewer->setRecoveryPath(path);
-#else
-    (void)path;
-#endif
 }
 
 void MainWindowContext::showReplayPose(const std::array<double, 6>& jointAngles, const snapid::cell::TaskPose& tcp) {
-#ifdef SNAPID_HAVE_PARTVIEWER
     if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer")) {
         viewer->setLiveTrialRunning(true);
         viewer->setJointAngles(jointAngles);
         viewer->setPartPose(tcp);
     }
-#else
-    (void)jointAngles;
-    (void)tcp;
-#endif
 }
 
 void MainWindowContext::endReplay() {
-#ifdef SNAPID_HAVE_PARTVIEWER
     if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer")) viewer->setLiveTrialRunning(false);
-#endif
 }
 
 } // namespace snapid::studio

@@ -33,7 +33,7 @@ public:
         });
         for (const LogEntry& entry : log.entries()) append(entry);
         connect(&log, &MessageLog::entryAdded, this, [this](const LogEntry& entry) { append(entry); });
-        setView(_text, true);
+        setView(_text);
         retranslateUi();
     }
     void retranslateUi() override { setWindowTitle(tr("Messages")); }

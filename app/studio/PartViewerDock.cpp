@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// The 3-D part viewer's dock (widgets/partviewer when built).
+// The 3-D part viewer's dock (widgets/partviewer).
 #include "ViewDocks.h"
 
 #include "CellSession.h"
 
-#ifdef SNAPID_HAVE_PARTVIEWER
 #include "partviewer/PartViewerWidget.h"
-#endif
 
 #include "common/TrialSelection.h"
 
@@ -30,21 +28,15 @@ class PartViewerDock final : public ViewDock {
 
 public:
     PartViewerDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("partViewer"), parent) {
-#ifdef SNAPID_HAVE_PARTVIEWER
         _viewer = new snapid::widgets::partviewer::PartViewerWidget(this);
         if (!context.urdfPath.isEmpty()) _viewer->loadRobot(context.urdfPath);
         qCInfo(lcPartViewerDock, "3-D view: robot from %s", qPrintable(_viewer->robotPath()));
         _selection = context.selection;
         if (_selection)
             connect(_selection, &snapid::widgets::TrialSelection::currentChanged, this, [this] { showCurrentTrial(); });
-        setView(_viewer, true);
-#else
-        (void)context;
-        setView(notBuiltLabel(tr("3-D part viewer"), this), false);
-#endif
+        setView(_viewer);
         retranslateUi();
     }
-#ifdef SNAPID_HAVE_PARTVIEWER
     void setDocuments(const snapid::Dataset* dataset, const snapid::Model*) override {
         // Copied: the dataset may be replaced while the selection still names one of its trials.
         _offsets.clear();
@@ -66,11 +58,9 @@ public:
     }
     bool exportImage(const QString& path) override { return _viewer->exportImage(path); }
     QImage renderImage() override { return _viewer->hasGl() ? _viewer->renderImage() : QImage(); }
-#endif
     void retranslateUi() override { setWindowTitle(tr("3-D view")); }
 
 private:
-#ifdef SNAPID_HAVE_PARTVIEWER
     /// The selection's current trial as the part's pose (the dataset's offsets: dx and dθz only).
     void showCurrentTrial() {
         const QString id = _selection ? _selection->current() : QString();
@@ -87,7 +77,6 @@ private:
     snapid::widgets::partviewer::PartViewerWidget* _viewer = nullptr;
     QPointer<snapid::widgets::TrialSelection> _selection;
     QHash<QString, std::optional<snapid::Offset>> _offsets;
-#endif
 };
 } // namespace
 

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// The score scatter's dock (widgets/scorescatter when built).
+// The score scatter's dock (widgets/scorescatter).
 #include "ViewDocks.h"
 
-#ifdef SNAPID_HAVE_SCORESCATTER
 #include "scorescatter/ScoreScatterWidget.h"
-#endif
 
 #include <QCoreApplication>
 #include <QLabel>
@@ -18,31 +16,22 @@ class ScoreScatterDock final : public ViewDock {
 
 public:
     ScoreScatterDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("scoreScatter"), parent) {
-#ifdef SNAPID_HAVE_SCORESCATTER
         _scatter = new snapid::widgets::ScoreScatterWidget(this);
         _scatter->setSelection(context.selection);
         connect(_scatter, &snapid::widgets::ScoreScatterWidget::excludeRequested, this, &ViewDock::excludeRequested);
-        setView(_scatter, true);
-#else
-        (void)context;
-        setView(notBuiltLabel(tr("score scatter"), this), false);
-#endif
+        setView(_scatter);
         retranslateUi();
     }
-#ifdef SNAPID_HAVE_SCORESCATTER
     void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model) override {
         _scatter->setModel(model, dataset);
     }
     void setExcludedTrials(const QSet<QString>& ids) override { _scatter->setExcludedTrials(ids); }
     void setNode(snapid::Phase phase, int node) override { _scatter->setNode(phase, node); }
     bool exportImage(const QString& path) override { return _scatter->exportImage(path); }
-#endif
     void retranslateUi() override { setWindowTitle(tr("Scores")); }
 
 private:
-#ifdef SNAPID_HAVE_SCORESCATTER
     snapid::widgets::ScoreScatterWidget* _scatter = nullptr;
-#endif
 };
 } // namespace
 

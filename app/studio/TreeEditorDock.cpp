@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// The tree editor's dock (widgets/treeeditor when built).
+// The tree editor's dock (widgets/treeeditor).
 #include "ViewDocks.h"
 
-#ifdef SNAPID_HAVE_TREEEDITOR
 #include "treeeditor/TreeEditorWidget.h"
-#endif
 
 #include <QCoreApplication>
 #include <QLabel>
@@ -19,17 +17,12 @@ class TreeEditorDock final : public ViewDock {
 public:
     TreeEditorDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("treeEditor"), parent) {
         (void)context;
-#ifdef SNAPID_HAVE_TREEEDITOR
         _editor = new snapid::widgets::TreeEditorWidget(this);
         connect(_editor, &snapid::widgets::TreeEditorWidget::nodeSelected, this, &ViewDock::nodeSelected);
         connect(_editor, &snapid::widgets::TreeEditorWidget::modelEdited, this, &ViewDock::modelEdited);
-        setView(_editor, true);
-#else
-        setView(notBuiltLabel(tr("tree editor"), this), false);
-#endif
+        setView(_editor);
         retranslateUi();
     }
-#ifdef SNAPID_HAVE_TREEEDITOR
     void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model) override {
         if (!model) {
             _editor->clearModel();
@@ -40,13 +33,10 @@ public:
         _editor->setDeployedModel(*model); // the active model is the deployed one
     }
     bool exportImage(const QString& path) override { return _editor->exportImage(path); }
-#endif
     void retranslateUi() override { setWindowTitle(tr("Decision trees")); }
 
 private:
-#ifdef SNAPID_HAVE_TREEEDITOR
     snapid::widgets::TreeEditorWidget* _editor = nullptr;
-#endif
 };
 } // namespace
 

@@ -42,7 +42,7 @@ public:
         connect(_browser, &snapid::widgets::TrialBrowserWidget::excludeRequested, this, &ViewDock::excludeRequested);
         connect(_browser, &snapid::widgets::TrialBrowserWidget::includeRequested, this, &ViewDock::includeRequested);
         _browser->filterEdit()->installEventFilter(new WindowShortcutsPassThrough(_browser));
-        setView(_browser, true);
+        setView(_browser);
         retranslateUi();
     }
     void setDocuments(const snapid::Dataset* dataset, const snapid::Model*) override {

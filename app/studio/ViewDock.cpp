@@ -2,7 +2,6 @@
 #include "ViewDock.h"
 
 #include <QEvent>
-#include <QLabel>
 
 namespace snapid::studio {
 
@@ -25,19 +24,7 @@ QImage ViewDock::renderImage() {
     return widget() ? widget()->grab().toImage() : QImage();
 }
 
-void ViewDock::setView(QWidget* view, bool built) {
-    _built = built;
-    setWidget(view);
-}
-
-QLabel* ViewDock::notBuiltLabel(const QString& viewName, QWidget* parent) {
-    auto* label = new QLabel(tr("The %1 is not built in this version of SnapID Studio.").arg(viewName), parent);
-    label->setObjectName(QStringLiteral("notBuiltLabel"));
-    label->setAlignment(Qt::AlignCenter);
-    label->setWordWrap(true);
-    label->setEnabled(false); // drawn greyed: a placeholder, not content
-    return label;
-}
+void ViewDock::setView(QWidget* view) { setWidget(view); }
 
 void ViewDock::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) retranslateUi();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // One view of the Studio in a dock: what the main window tells every view, in one interface, so
 // the window wires views without knowing them. Each view's dock is made by one factory
-// (ViewDocks.h); a view whose library is not built shows a label saying so.
+// (ViewDocks.h).
 #pragma once
 
 #include "method/Dataset.h"
@@ -14,7 +14,6 @@
 #include <QString>
 #include <QStringList>
 
-class QLabel;
 class QUndoStack;
 
 namespace snapid::widgets {
@@ -37,9 +36,6 @@ class ViewDock : public QDockWidget {
 public:
     /// `objectName` names the dock in the saved layout and for --view.
     ViewDock(const QString& objectName, QWidget* parent);
-
-    /// False while the view's library is not built (the dock holds a label then).
-    bool isViewBuilt() const { return _built; }
 
     /// The open dataset and the active model (either may be null); views copy what they need.
     virtual void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model);
@@ -65,14 +61,9 @@ signals:
     void modelEdited(const snapid::Model& model);
 
 protected:
-    /// Puts `view` into the dock; `built` false for the not-built label.
-    void setView(QWidget* view, bool built);
-    /// A label in place of a view whose library is not built.
-    static QLabel* notBuiltLabel(const QString& viewName, QWidget* parent);
+    /// Puts `view` into the dock.
+    void setView(QWidget* view);
     void changeEvent(QEvent* event) override;
-
-private:
-    bool _built = false;
 };
 
 } // namespace snapid::studio

@@ -50,7 +50,5 @@ snapid_gui_test(tst_studio_cell)
 
 # The workflows' GUI tests: each workflow registers its suites in its own file.
 foreach(workflow collection retrain run camera)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${workflow}.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${workflow}.cmake)
-  endif()
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${workflow}.cmake)
 endforeach()

@@ -12,9 +12,7 @@
 
 #include "cell/CellFixture.h"
 
-#ifdef SNAPID_HAVE_PARTVIEWER
 #include "partviewer/PartViewerWidget.h"
-#endif
 
 #include <QButtonGroup>
 #include <QCheckBox>
@@ -334,13 +332,11 @@ void CollectionRunPage::showTarget(const std::optional<snapid::cell::PlannedTria
                                    {trial->offset.dx_mm, trial->offset.dtheta_z_deg, OffsetPlaneWidget::Point::Kind::Planned, {}})
                              : std::nullopt);
     _target->setText(trial ? tr("Trial %1: %2").arg(QString::fromStdString(trial->id), offsetText(trial->offset)) : QString());
-#ifdef SNAPID_HAVE_PARTVIEWER
     if (ViewDock* dock = _wizard.mainWindow().dock(QStringLiteral("partViewer")))
         if (auto* viewer = dock->findChild<snapid::widgets::partviewer::PartViewerWidget*>()) {
             viewer->setTargetOffset(trial ? std::optional<snapid::cell::PoseOffset>(trial->offset) : std::nullopt);
             if (trial) viewer->setPartOffset(trial->offset);
         }
-#endif
 }
 
 void CollectionRunPage::advance() {

@@ -19,10 +19,8 @@
 #include "method/Phase.h"
 #include "method/Trainer.h"
 
-#ifdef SNAPID_HAVE_TREEEDITOR
 #include "treeeditor/TreeDiff.h"
 #include "treeeditor/TreeEditorWidget.h"
-#endif
 
 #include <QAbstractButton>
 #include <QAction>
@@ -417,9 +415,7 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
 
     QStringList diff;
     const snapid::Model* deployed = _window.model();
-#ifdef SNAPID_HAVE_TREEEDITOR
     if (deployed) diff = snapid::widgets::diffText(snapid::widgets::diffModels(*deployed, *run->model));
-#endif
     _reportPanel->setReportHtml(candidateReportHtml(run->check, {run->title, gateSummary(run->settings.gate)}, diff,
                                                     deployed != nullptr) +
                                 calibrationReportHtml(*run->model));
