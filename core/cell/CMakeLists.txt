@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
-# snapid_cell (physics part): the virtual cell's physical model -- the four-hook snap-fit part, its
-# contact with the female fixture, the wrist compliance, the FT300 and UR3 models, the synchronous
-# world and the trial procedure. Plain C++20: no Qt here, so batch campaigns and tests run anywhere.
+# snapid_cell: the cell, whatever drives it -- the virtual cell's physics (the four-hook snap-fit
+# part, its contact with the female fixture, the wrist compliance, the FT300 and UR3 models, the
+# synchronous world), the device interfaces and their virtual implementation, the safety envelope,
+# and the procedures on those interfaces (trial, campaigns, recovery). Plain C++20 on
+# snapid_method and snapid_protocol: no Qt here, so batch campaigns and tests run anywhere.
 add_library(snapid_cell STATIC
   CantileverSnapFit.cpp
   PartDescription.cpp

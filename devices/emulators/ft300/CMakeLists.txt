@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # snapid_ft300_emulator: the FT300 at the wire -- Modbus RTU and the binary stream on a
-# pseudo-terminal, the URCap text stream on TCP -- with fault injection. Shares only core/cell's
+# pseudo-terminal, the URCap text stream on TCP -- with fault injection. Shares only core/protocol's
 # pure protocol code with the driver (snapid_ft300), never the driver itself.
 find_package(Qt6 REQUIRED COMPONENTS Core Network)
 

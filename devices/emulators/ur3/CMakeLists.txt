@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # snapid_ur3_emulator: the wire-level UR3 emulator (RTDE, dashboard, secondary/URScript) driven by
-# the virtual cell. Shares no code with the driver (core/ur3) beyond snapid_cell's protocol code.
+# the virtual cell. Shares no code with the driver (devices/drivers/ur3) beyond snapid_protocol.
 find_package(Qt6 REQUIRED COMPONENTS Core Network)
 add_library(snapid_ur3_emulator STATIC
   EmulatedWorld.cpp
