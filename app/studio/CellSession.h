@@ -7,11 +7,11 @@
 #include "cell/CellTrial.h"
 #include "cell/SafeRobotArm.h"
 #include "cell/SafetyLimits.h"
-#include "cell/SensorSample.h"
+#include "protocol/SensorSample.h"
 #include "cell/SnapFitContact.h"
 #include "cell/TaskFrame.h"
-#include "cells/CellConnection.h"
-#include "cells/CellDescription.h"
+#include "cellconfig/CellConnection.h"
+#include "cellconfig/CellDescription.h"
 
 #include <QMetaType>
 #include <QObject>

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# One Qt Test executable per suite; each links only snapid_cell (and through it snapid_core).
+# One Qt Test executable per suite; each links only snapid_cell (and through it snapid_method).
 function(snapid_cell_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE snapid_cell Qt6::Test)
@@ -20,8 +20,6 @@ snapid_cell_test(tst_guided_campaign)
 snapid_cell_test(tst_cell_recovery)
 snapid_cell_test(tst_cell_recovery_execution)
 snapid_cell_test(tst_cell_safety)
-snapid_cell_test(tst_ft300_protocol)
-snapid_cell_test(tst_ur_protocol)
 snapid_cell_test(tst_cell_accuracy)
 
 # Not a test: prints the per-state table of the paper's grid and the campaign timing.
