@@ -60,7 +60,6 @@ if(SNAPID_FUZZ)
 endif()
 
 add_subdirectory(core)
-add_subdirectory(devices)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(translations) # the Studio's .ts files, compiled into snapid_studio_lib

@@ -21,9 +21,9 @@ RULES = [
     ("core/protocol", ("protocol",), False),
     ("core/cell", ("method", "protocol", "cell"), False),
     ("core/project", ("method", "project"), False),
-    ("devices/drivers", CORE + ("drivers",), True),
-    ("devices/emulators", CORE + ("emulators",), True),  # never the drivers
-    ("devices/cellconfig", CORE + DEVICES, True),
+    ("app/devices/drivers", CORE + ("drivers",), True),
+    ("app/devices/emulators", CORE + ("emulators",), True),  # never the drivers
+    ("app/devices/cellconfig", CORE + DEVICES, True),
     ("widgets", CORE + WIDGETS, True),
 ]
 # core/protocol is the standard library only: an angle include there has no '/' and no '.h'.
@@ -54,7 +54,7 @@ def check_source(root, rel, problems):
             where = f"{rel}:{number}"
             if kind == "<":
                 if not qt and re.match(r"Q[A-Za-z]*(/|$)", name):
-                    problems.append(f"{where}: Qt header <{name}> in {folder} (no Qt below devices/)")
+                    problems.append(f"{where}: Qt header <{name}> in {folder} (no Qt below app/devices/)")
                 elif folder in STANDARD_ONLY and ("/" in name or name.endswith(".h")):
                     problems.append(f"{where}: <{name}> in {folder}: the standard library only")
                 continue
@@ -75,7 +75,7 @@ def check_cmake(root, rel, problems):
 
 def check(root):
     problems = []
-    for top in ("core", "devices", "widgets"):
+    for top in ("core", "app/devices", "widgets"):
         for folder, _, files in os.walk(os.path.join(root, top)):
             for name in sorted(files):
                 rel = os.path.relpath(os.path.join(folder, name), root).replace(os.sep, "/")
@@ -93,14 +93,14 @@ def selftest():
         "core/protocol/C.h": '#include <Eigen/Core>\n',
         "core/method/D.cpp": '#include "protocol/ur/RtdeProtocol.h"\n',
         "core/cell/E.cpp": '#include "drivers/ur3/Ur3Arm.h"\n',
-        "devices/emulators/ur3/F.cpp": '#include "drivers/ur3/RtdeClient.h"\n',
-        "devices/drivers/ft300/G.cpp": '#include "emulators/ft300/Ft300PtyEmulator.h"\n',
+        "app/devices/emulators/ur3/F.cpp": '#include "drivers/ur3/RtdeClient.h"\n',
+        "app/devices/drivers/ft300/G.cpp": '#include "emulators/ft300/Ft300PtyEmulator.h"\n',
         "widgets/ftplot/H.cpp": '#include "cellconfig/CellConnection.h"\n',
         "core/cell/CMakeLists.txt": 'find_package(Qt6 REQUIRED COMPONENTS Core)\n',
     }
     fine = {
         "core/cell/Ok.cpp": '#include "protocol/SensorSample.h"\n#include <Eigen/Core>\n',
-        "devices/drivers/ur3/Ok.cpp": '#include <QTcpSocket>\n#include "protocol/ur/RtdeProtocol.h"\n',
+        "app/devices/drivers/ur3/Ok.cpp": '#include <QTcpSocket>\n#include "protocol/ur/RtdeProtocol.h"\n',
     }
     with tempfile.TemporaryDirectory() as root:
         for rel, text in {**breaks, **fine}.items():

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# End-to-end tests of the UR3 driver (devices/drivers/ur3) against the wire-level emulator
-# (devices/emulators/ur3) over loopback; every emulator binds port 0 so suites run in parallel.
+# End-to-end tests of the UR3 driver (app/devices/drivers/ur3) against the wire-level emulator
+# (app/devices/emulators/ur3) over loopback; every emulator binds port 0 so suites run in parallel.
 find_package(Qt6 REQUIRED COMPONENTS Test Network)
 
 function(snapid_ur3_test name)

@@ -7,5 +7,5 @@ add_library(snapid_cellconfig STATIC
   EmulatedPartSupply.cpp
   CellConnection.cpp
 )
-target_include_directories(snapid_cellconfig PUBLIC ${PROJECT_SOURCE_DIR}/devices)
+target_include_directories(snapid_cellconfig PUBLIC ${PROJECT_SOURCE_DIR}/app/devices)
 target_link_libraries(snapid_cellconfig PUBLIC snapid_cell snapid_ur3 snapid_ft300 Qt6::Core Qt6::Network)

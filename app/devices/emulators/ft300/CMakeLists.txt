@@ -11,5 +11,5 @@ add_library(snapid_ft300_emulator STATIC
   Ft300TcpEmulator.cpp
 )
 set_target_properties(snapid_ft300_emulator PROPERTIES AUTOMOC ON)
-target_include_directories(snapid_ft300_emulator PUBLIC ${PROJECT_SOURCE_DIR}/devices)
+target_include_directories(snapid_ft300_emulator PUBLIC ${PROJECT_SOURCE_DIR}/app/devices)
 target_link_libraries(snapid_ft300_emulator PUBLIC snapid_cell Qt6::Core Qt6::Network)

@@ -12,5 +12,5 @@ add_library(snapid_ur3 STATIC
   Ur3ArmFaults.cpp
 )
 set_target_properties(snapid_ur3 PROPERTIES AUTOMOC ON)
-target_include_directories(snapid_ur3 PUBLIC ${PROJECT_SOURCE_DIR}/devices)
+target_include_directories(snapid_ur3 PUBLIC ${PROJECT_SOURCE_DIR}/app/devices)
 target_link_libraries(snapid_ur3 PUBLIC snapid_cell Qt6::Core Qt6::Network)

@@ -13,6 +13,6 @@ add_library(snapid_ft300 STATIC
   UrcapStreamSensor.cpp
 )
 set_target_properties(snapid_ft300 PROPERTIES AUTOMOC ON)
-target_include_directories(snapid_ft300 PUBLIC ${PROJECT_SOURCE_DIR}/devices)
+target_include_directories(snapid_ft300 PUBLIC ${PROJECT_SOURCE_DIR}/app/devices)
 target_link_libraries(snapid_ft300 PUBLIC snapid_cell Qt6::Core Qt6::Network Qt6::SerialPort
                                           Qt6::SerialBus)
