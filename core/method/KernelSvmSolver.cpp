@@ -52,6 +52,15 @@ Eigen::MatrixXd rbfKernelMatrix(const Eigen::Ref<const Eigen::MatrixXd>& A,
 namespace {
 constexpr double kBig = 1e300;  // "minus infinity" that stays finite
 constexpr double kTau = 1e-12;  // libsvm's TAU for non-positive curvature
+
+// The last t with x[t] == value (libsvm's tie rule; `value` occurs), four at a time from the end.
+inline int lastIndexOf(const double* x, int n, double value) {
+    int t = n;
+    while (t >= 4 && !((x[t - 1] == value) | (x[t - 2] == value) | (x[t - 3] == value) | (x[t - 4] == value)))
+        t -= 4;
+    while (x[t - 1] != value) --t;
+    return t - 1;
+}
 } // namespace
 
 __attribute__((target_clones("avx2", "default")))
@@ -69,13 +78,14 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
     }
     double* a = s.alpha.data();
     auto& buf = work.gradient;
-    buf.resize(static_cast<size_t>(6 * n));
+    buf.resize(static_cast<size_t>(7 * n));
     double* __restrict v = buf.data();          // -y_t G_t
     double* __restrict diag = v + n;            // K_tt
     double* __restrict upOff = v + 2 * n;       // 0 in I_up, -kBig outside
     double* __restrict lowOff = v + 3 * n;      // 0 in I_low, -kBig outside
     double* __restrict lowMask = v + 4 * n;     // 1 in I_low, 0 outside
     double* __restrict score = v + 5 * n;       // second-order gain of each j candidate
+    double* __restrict upValue = v + 6 * n;     // v_t in I_up, about -kBig outside
     auto membership = [&](int t) {
         const bool atUpper = a[t] >= C, atLower = a[t] <= 0;
         const bool up = y[static_cast<size_t>(t)] > 0 ? !atUpper : !atLower;
@@ -98,12 +108,15 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
             }
     const int maxIterations = std::max(10000000, 100 * n);
 
+    // The scan for i of the next iteration runs fused with each gradient update (the same sums).
+    double gmax = -kBig;
+    for (int t = 0; t < n; ++t) {
+        upValue[t] = v[t] + upOff[t];
+        gmax = std::max(gmax, upValue[t]);
+    }
     for (; s.iterations < maxIterations; ++s.iterations) {
-        double gmax = -kBig;
-        for (int t = 0; t < n; ++t) gmax = std::max(gmax, v[t] + upOff[t]);
         if (gmax <= -0.5 * kBig) break; // I_up is empty
-        int i = n - 1;
-        while (v[i] + upOff[i] != gmax) --i;
+        const int i = lastIndexOf(upValue, n, gmax);
         const double* __restrict Ki = K.col(i).data();
         const double Kii = diag[i];
         double gmax2 = -kBig, best = 0.0;
@@ -116,8 +129,7 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
             best = std::max(best, score[t]);
         }
         if (gmax + gmax2 < eps || best <= 0) break;
-        int j = n - 1;
-        while (score[j] != best) --j;
+        const int j = lastIndexOf(score, n, best);
 
         const double yi = y[static_cast<size_t>(i)], yj = y[static_cast<size_t>(j)];
         const double* __restrict Kj = K.col(j).data();
@@ -162,9 +174,14 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
         // G_t += y_t (y_i dA_i K_ti + y_j dA_j K_tj), so v_t = -y_t G_t loses the bracket.
         const double ci = yi * (a[i] - oldAi);
         const double cj = yj * (a[j] - oldAj);
-        for (int t = 0; t < n; ++t) v[t] -= ci * Ki[t] + cj * Kj[t];
         membership(i);
         membership(j);
+        gmax = -kBig;
+        for (int t = 0; t < n; ++t) {
+            v[t] -= ci * Ki[t] + cj * Kj[t];
+            upValue[t] = v[t] + upOff[t];
+            gmax = std::max(gmax, upValue[t]);
+        }
     }
 
     // rho as libsvm computes it: the mean of y_i G_i over free variables, else the midpoint of

@@ -72,12 +72,25 @@ double softplus(double u)
 // log1p(expm1(du) * logistic(u)). Near Platt's optimum a Newton step lowers F by far less than
 // one ulp of F itself (F ~ 0.5 n): summing F before and after, as libsvm does, cancels to noise,
 // its Armijo test fails and the fit stops with |g| well above 1e-5 for n in the thousands.
-double softplusChange(double u, double du)
+// `logisticU` is logistic(u), which the caller already has (see fitSigmoid).
+double softplusChange(double u, double du, double logisticU)
 {
     if (std::abs(du) > 1.0)
         return softplus(u + du) - softplus(u);
-    const double logisticU = u >= 0.0 ? 1.0 / (1.0 + std::exp(-u)) : std::exp(u) / (1.0 + std::exp(u));
     return std::log1p(std::expm1(du) * logisticU);
+}
+
+// P(+1 | z) and 1 - P(+1 | z), each computed as positiveProbabilityOfMargin(z) and (-z) would,
+// from their one shared exponential exp(-|z|).
+struct MarginProbabilities {
+    double positive, negative;
+};
+MarginProbabilities marginProbabilities(double z)
+{
+    const bool nonNegative = z >= 0.0;
+    const double e = std::exp(nonNegative ? -z : z);
+    const double small = e / (1.0 + e), large = 1.0 / (1.0 + e);
+    return nonNegative ? MarginProbabilities{small, large} : MarginProbabilities{large, small};
 }
 
 Eigen::MatrixXd selectRows(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<int>& rows)
@@ -211,12 +224,15 @@ Sigmoid fitSigmoid(const std::vector<double>& decisionValues, const std::vector<
 
     // F(A + step dA, B + step dB) - F(A, B), summed term by term (see softplusChange): the
     // Armijo test below is libsvm's "F_new < F + 1e-4 step g.d", evaluated on the change itself.
+    // logistic(-z_i) at the current point is P(+1 | z_i), kept from the gradient loop: the line
+    // search tries several steps from the same point.
+    std::vector<double> probability(n);
     const auto objectiveChange = [&](double a, double b, double stepA, double stepB) {
         double change = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             const double z = a * decisionValues[i] + b;
             const double dz = stepA * decisionValues[i] + stepB;
-            change += target[i] * dz + softplusChange(-z, -dz);
+            change += target[i] * dz + softplusChange(-z, -dz, probability[i]);
         }
         return change;
     };
@@ -230,8 +246,8 @@ Sigmoid fitSigmoid(const std::vector<double>& decisionValues, const std::vector<
         for (std::size_t i = 0; i < n; ++i) {
             const double f = decisionValues[i];
             const double z = sigmoid.A * f + sigmoid.B;
-            const double p = positiveProbabilityOfMargin(z);
-            const double q = positiveProbabilityOfMargin(-z); // 1 - p without cancellation
+            const auto [p, q] = marginProbabilities(z); // q = 1 - p without cancellation
+            probability[i] = p;
             const double curvature = p * q;
             hessianAA += f * f * curvature;
             hessianBB += curvature;
