@@ -111,9 +111,12 @@ void warnIfTooSmallToTrain(const CampaignPlan& plan, const char* name) {
     size.folds = defaults.folds;
     size.components = defaults.fpca.components;
     const PlanSizeVerdict verdict = checkPlanSize(size);
-    if (verdict.trainable) return;
-    std::fprintf(stderr, "%s: warning: this plan is too small to train a model with the default settings (%d folds, p %d): %s\n",
-                 name, size.folds, size.components, verdict.reason.c_str());
+    if (verdict.fullSettings) return;
+    if (!verdict.trainable)
+        std::fprintf(stderr, "%s: warning: this plan is too small to train a model: %s\n", name, verdict.reason.c_str());
+    else
+        std::fprintf(stderr, "%s: warning: this plan is too small for the default settings (%d folds, p %d) at every "
+                     "tree node: %s\n", name, size.folds, size.components, verdict.reason.c_str());
 }
 
 } // namespace

@@ -16,20 +16,27 @@ struct PlanSize {
 
 /// The verdict and the numbers behind it (so a GUI can word it in its own language).
 struct PlanSizeVerdict {
-    bool trainable = true;
+    bool trainable = true;       ///< false only when the plan reaches fewer than two states
+    bool fullSettings = true;    ///< every node can use the folds and scores as given
     int stateCount = 0;          ///< states the plan reaches
     int smallStateA = 0;         ///< the two states with the fewest trials (A has the fewest)
     int smallStateB = 0;
     int nodeTrials = 0;          ///< trials of a node holding just those two states
     int fitTrials = 0;           ///< of them, left to fit the fPCA when a fold is held out
-    std::string reason;          ///< why it cannot train (English); empty when trainable
+    // When !fullSettings, what training does at that node instead (method.md 7.6):
+    bool nodeLeaf = false;        ///< too few trials to cross-validate: a leaf of leafState
+    int leafState = 0;
+    bool nodeLeaveOneOut = false; ///< leave-one-out instead of the folds
+    int nodeComponents = 0;       ///< fPCA scores the node can use
+    std::string reason;           ///< what goes wrong (English); empty when fullSettings
 };
 
-/// Training needs two states, and at every node of the tree, in every fold of its split
-/// selection, more trials than fPCA scores (p) to fit. The smallest node a tree can have holds
-/// the two states with the fewest trials; the largest fold of a stratified k-fold split of its n
-/// trials holds ceil(n / k) of them, leaving n - ceil(n / k). A plan below that fails to train
-/// today ("only 2 trials left to fit 2 fPCA components").
+/// Training needs two states. Beyond that, every node of the tree, in every fold of its split
+/// selection, needs more trials than fPCA scores (p) to fit them as set. The smallest node a tree
+/// can have holds the two states with the fewest trials; the largest fold of a stratified k-fold
+/// split of its n trials holds ceil(n / k) of them, leaving n - ceil(n / k). Below that the
+/// training still runs, but that node uses fewer scores (or leave-one-out, or becomes a leaf of
+/// one state) and the tree is weaker there; `reason` says which.
 PlanSizeVerdict checkPlanSize(const PlanSize& size);
 
 } // namespace snapid

@@ -22,10 +22,11 @@ private slots:
         const QString out = _dir.filePath("grid25");
         const auto run = runSnapid({"simulate", "-o", out, "--step-x", "1", "--step-theta", "1", "--no-probing"});
         QCOMPARE(run.exitCode, 0);
-        QVERIFY2(run.err.contains("simulate: warning: this plan is too small to train a model with the default "
-                                  "settings (5 folds, p 2): states 1 and 2 get 1 and 2 trials"),
+        QVERIFY2(run.err.contains("simulate: warning: this plan is too small for the default settings (5 folds, "
+                                  "p 2) at every tree node: states 1 and 2 get 1 and 2 trials"),
                  qPrintable(run.err));
-        QVERIFY2(run.err.contains("too few to fit 2 fPCA components"), qPrintable(run.err));
+        // What training does there (it does not stop): the node's warning of `snapid train`.
+        QVERIFY2(run.err.contains("too few to fit 2 fPCA scores: the node uses 1 score instead"), qPrintable(run.err));
         // The warning comes before the trials, and the campaign is written all the same.
         QVERIFY(run.err.indexOf("warning") < run.err.indexOf("trials"));
         QCOMPARE(snapid::loadDataset(out.toStdString()).trials.size(), size_t(25));

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The collection wizard's plan page warns, before any trial runs, when the plan is too small to
-// train a model with the default settings (issue 13, item 5): the paper's grid does not warn, a
-// 5 x 5 grid at 1 mm / 1 deg does (states 1 and 2 keep 2 trials per fold for 2 fPCA scores), and
+// The collection wizard's plan page warns, before any trial runs, when the plan is too small for
+// the default settings (issue 13, item 5): the paper's grid does not warn, a 5 x 5 grid at
+// 1 mm / 1 deg does (states 1 and 2 keep 2 trials per fold for 2 fPCA scores: 1 score there), and
 // repeating it three times clears the warning. The warning never blocks the campaign.
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
@@ -43,7 +43,8 @@ private slots:
         child<QDoubleSpinBox>(wizard, "gridStepTheta")->setValue(1.0);
         QVERIFY(warning->isVisible());
         QVERIFY2(warning->text().contains(QStringLiteral("states 1 and 2 get only 3 trials together")) &&
-                     warning->text().contains(QStringLiteral("leaves 2 of them, too few to fit 2 scores")),
+                     warning->text().contains(QStringLiteral("leaves 2 of them, too few to fit 2 scores")) &&
+                     warning->text().contains(QStringLiteral("uses 1 score(s) instead")),
                  qPrintable(warning->text()));
         QVERIFY(wizard->button(QWizard::NextButton)->isEnabled()); // a warning, not a refusal
 

@@ -302,16 +302,27 @@ void CollectionPlanPage::updateSizeWarning() {
     size.folds = defaults.folds;
     size.components = defaults.fpca.components;
     const snapid::PlanSizeVerdict verdict = snapid::checkPlanSize(size);
-    _sizeWarning->setVisible(_error.isEmpty() && !verdict.trainable);
-    if (verdict.trainable) {
+    _sizeWarning->setVisible(_error.isEmpty() && !verdict.fullSettings);
+    if (verdict.fullSettings) {
         _sizeWarning->clear();
     } else if (verdict.stateCount < 2) {
         _sizeWarning->setText(tr("This plan reaches %n state(s): a model needs trials of at least two states.", nullptr,
                                  verdict.stateCount));
+    } else if (verdict.nodeLeaf) {
+        _sizeWarning->setText(tr("Small for the default settings: states %1 and %2 get only %3 trials together, too few "
+                                 "to cross-validate a split. The tree's node for them becomes a leaf, and the tree "
+                                 "cannot identify state %4. Plan more offsets or repeats for those states.")
+                                  .arg(verdict.smallStateA)
+                                  .arg(verdict.smallStateB)
+                                  .arg(verdict.nodeTrials)
+                                  .arg(verdict.leafState == verdict.smallStateA ? verdict.smallStateB
+                                                                               : verdict.smallStateA));
     } else {
-        _sizeWarning->setText(tr("Too small to train with the default settings (%1 folds, %2 fPCA scores): states %3 and "
-                                 "%4 get only %5 trials together, and a fold of the split selection leaves %6 of them, "
-                                 "too few to fit %2 scores. Plan more offsets or repeats for those states.")
+        _sizeWarning->setText(tr("Small for the default settings (%1 folds, %2 fPCA scores): states %3 and %4 get only "
+                                 "%5 trials together, and a fold of the split selection leaves %6 of them, too few to "
+                                 "fit %2 scores. The tree's node for them uses %n score(s) instead and separates them "
+                                 "less reliably. Plan more offsets or repeats for those states.",
+                                 nullptr, verdict.nodeComponents)
                                   .arg(size.folds)
                                   .arg(size.components)
                                   .arg(verdict.smallStateA)
