@@ -61,56 +61,14 @@ inline int lastIndexOf(const double* x, int n, double value) {
     while (x[t - 1] != value) --t;
     return t - 1;
 }
-
-// Gains computed through 1/quad differ from the exact quotients by a few ulps (two roundings
-// against one); kTableSlack is far wider. Below kTinyGain (subnormal range) that bound fails.
-constexpr double kTableSlack = 1e-9;
-constexpr double kTinyGain = 1e-200;
-
-// The j that the exact gains select (the last maximiser), from the approximate ones in `score`
-// whose maximum is `best`: only a gain within kTableSlack of it can be the exact maximum, and
-// nearly always there is one such; otherwise the near ones are computed exactly.
-template <typename ExactGain>
-int exactArgmax(const double* score, int n, double best, const ExactGain& exactGain) {
-    const double threshold = best * (1.0 - kTableSlack);
-    double near = 0.0;
-    for (int t = 0; t < n; ++t) near += score[t] >= threshold ? 1.0 : 0.0;
-    if (near == 1.0) return lastIndexOf(score, n, best);
-    double exactBest = -1.0;
-    int j = 0;
-    for (int t = 0; t < n; ++t)
-        if (score[t] >= threshold) {
-            const double g = exactGain(t);
-            if (g >= exactBest) {
-                exactBest = g;
-                j = t;
-            }
-        }
-    return j;
-}
 } // namespace
-
-Eigen::MatrixXd inverseCurvatures(const Eigen::Ref<const Eigen::MatrixXd>& K) {
-    const Eigen::Index n = K.rows();
-    Eigen::MatrixXd R(n, n);
-    for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index t = 0; t < n; ++t) {
-            double quad = K(i, i) + K(t, t) - 2.0 * K(t, i);
-            quad = quad > 0 ? quad : kTau;
-            R(t, i) = 1.0 / quad;
-        }
-    return R;
-}
 
 __attribute__((target_clones("avx2", "default")))
 KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, const std::vector<int>& y,
                                  double C, KernelSvmWorkspace& work, double eps,
-                                 const std::vector<double>* initialAlpha,
-                                 const Eigen::MatrixXd* inverseCurvature) {
+                                 const std::vector<double>* initialAlpha) {
     const int n = static_cast<int>(y.size());
     if (K.rows() != n || K.cols() != n) throw std::invalid_argument("solveKernelSvm: kernel and labels differ in size");
-    if (inverseCurvature && (inverseCurvature->rows() != n || inverseCurvature->cols() != n))
-        throw std::invalid_argument("solveKernelSvm: kernel and curvature table differ in size");
     KernelSvmSolution s;
     if (initialAlpha) {
         if (static_cast<int>(initialAlpha->size()) != n) throw std::invalid_argument("solveKernelSvm: initial alpha size");
@@ -161,43 +119,17 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
         const int i = lastIndexOf(upValue, n, gmax);
         const double* __restrict Ki = K.col(i).data();
         const double Kii = diag[i];
-        // The second-order gain of j = t, as libsvm computes it.
-        const auto exactGain = [&](int t) {
+        double gmax2 = -kBig, best = 0.0;
+        for (int t = 0; t < n; ++t) {
+            gmax2 = std::max(gmax2, lowOff[t] - v[t]);
             const double diff = std::max(gmax - v[t], 0.0);
             double quad = Kii + diag[t] - 2.0 * Ki[t];
             quad = quad > 0 ? quad : kTau;
-            return lowMask[t] * (diff * diff) / quad;
-        };
-        double gmax2 = -kBig, best = 0.0;
-        const bool table = inverseCurvature != nullptr;
-        if (table) {
-            // Gains through the shared table of 1/quad: multiplications, no divisions.
-            const double* __restrict Ri = inverseCurvature->col(i).data();
-            for (int t = 0; t < n; ++t) {
-                gmax2 = std::max(gmax2, lowOff[t] - v[t]);
-                const double diff = std::max(gmax - v[t], 0.0);
-                score[t] = lowMask[t] * (diff * diff) * Ri[t];
-                best = std::max(best, score[t]);
-            }
-        } else {
-            for (int t = 0; t < n; ++t) {
-                gmax2 = std::max(gmax2, lowOff[t] - v[t]);
-                score[t] = exactGain(t);
-                best = std::max(best, score[t]);
-            }
+            score[t] = lowMask[t] * (diff * diff) / quad;
+            best = std::max(best, score[t]);
         }
-        if (gmax + gmax2 < eps) break;
-        int j = 0;
-        if (table && best >= kTinyGain) {
-            j = exactArgmax(score, n, best, exactGain);
-        } else {
-            if (table) { // gains near underflow: the bound of exactArgmax does not hold there
-                best = 0.0;
-                for (int t = 0; t < n; ++t) best = std::max(best, score[t] = exactGain(t));
-            }
-            if (best <= 0) break;
-            j = lastIndexOf(score, n, best);
-        }
+        if (gmax + gmax2 < eps || best <= 0) break;
+        const int j = lastIndexOf(score, n, best);
 
         const double yi = y[static_cast<size_t>(i)], yj = y[static_cast<size_t>(j)];
         const double* __restrict Kj = K.col(j).data();

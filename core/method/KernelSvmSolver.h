@@ -28,18 +28,10 @@ struct KernelSvmWorkspace {
 /// Solves min 1/2 a'Qa - e'a, 0 <= a <= C, y'a = 0 with Q_ij = y_i y_j K_ij, stopping when the
 /// maximal KKT violation is below eps (libsvm's -e, default 1e-3). Labels are +1/-1 and both
 /// must occur. `initialAlpha` (feasible: in the box and y'a = 0) seeds the solver, e.g. with a
-/// neighbouring problem's solution (alpha seeding, DeCoste & Wagstaff 2000). `inverseCurvature`
-/// (inverseCurvatures(K)), when given, replaces the divisions of the working-set selection by
-/// multiplications; the selection, and so the solution, stays exactly the same.
+/// neighbouring problem's solution (alpha seeding, DeCoste & Wagstaff 2000).
 KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, const std::vector<int>& y,
                                  double C, KernelSvmWorkspace& work, double eps = 1e-3,
-                                 const std::vector<double>* initialAlpha = nullptr,
-                                 const Eigen::MatrixXd* inverseCurvature = nullptr);
-
-/// 1 / (K_ii + K_tt - 2 K_ti) (libsvm's TAU where that is not positive) for every pair t, i, in
-/// column i: the denominators of the second-order working-set selection, worth computing once
-/// for a kernel that many problems share (the candidate splits of a node).
-Eigen::MatrixXd inverseCurvatures(const Eigen::Ref<const Eigen::MatrixXd>& K);
+                                 const std::vector<double>* initialAlpha = nullptr);
 
 /// Decision values of the rows of a test kernel (m test x n train) under a solution.
 void kernelSvmDecisions(const Eigen::Ref<const Eigen::MatrixXd>& Ktest, const std::vector<int>& y,

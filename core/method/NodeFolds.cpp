@@ -105,8 +105,6 @@ std::vector<FoldFeatures> prepareFolds(const NodeContext& ctx, const std::vector
                 rbfKernelMatrix(f.train[static_cast<size_t>(j)], f.train[static_cast<size_t>(j)], gamma);
             f.kernelTest[static_cast<size_t>(j)] =
                 rbfKernelMatrix(f.test[static_cast<size_t>(j)], f.train[static_cast<size_t>(j)], gamma);
-            if (ctx.curvatureTables)
-                f.kernelInverseCurvature[static_cast<size_t>(j)] = inverseCurvatures(f.kernelTrain[static_cast<size_t>(j)]);
         }
     }, ctx.control.cancel);
     return folds;
@@ -180,10 +178,8 @@ void heldOutDecisions(const NodeContext& ctx, const std::vector<FoldFeatures>& f
             thread_local std::vector<double> out;
             std::vector<double> seedAlpha;
             if (fullAlpha) seedAlpha = seededAlpha(*fullAlpha, f.trainPos, y);
-            const auto& table = f.kernelInverseCurvature[static_cast<size_t>(j)];
             const KernelSvmSolution sol = solveKernelSvm(f.kernelTrain[static_cast<size_t>(j)], y, svm.C, work,
-                                                         1e-3, fullAlpha ? &seedAlpha : nullptr,
-                                                         table.size() > 0 ? &table : nullptr);
+                                                         1e-3, fullAlpha ? &seedAlpha : nullptr);
             kernelSvmDecisions(f.kernelTest[static_cast<size_t>(j)], y, sol, out);
             for (size_t t = 0; t < f.testPos.size(); ++t) decisions[static_cast<size_t>(f.testPos[t])] = out[t];
         }

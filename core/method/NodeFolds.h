@@ -28,7 +28,6 @@ struct FoldFeatures {
     // the candidates differ only in their labels.
     std::array<Eigen::MatrixXd, 6> kernelTrain; // train x train
     std::array<Eigen::MatrixXd, 6> kernelTest;  // test x train
-    std::array<Eigen::MatrixXd, 6> kernelInverseCurvature; // inverseCurvatures(kernelTrain), if asked
 };
 
 /// Bitmask of a state set, used to seed a node's folds: the same node gets the same folds however
@@ -45,7 +44,6 @@ struct NodeContext {
     const std::vector<int>& rows;
     int nodeId;
     bool sharedKernels = true; ///< build the kernels of settings.svm.gamma (the search builds its own)
-    bool curvatureTables = false; ///< with them their inverseCurvatures (many candidates share them)
 };
 
 /// Builds the folds in [firstFold, lastFold) (all by default), fPCA refitted without each fold,

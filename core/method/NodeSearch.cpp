@@ -70,14 +70,13 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
         const size_t gi = static_cast<size_t>(job) % grid.gamma.size();
         const int p = grid.components[pi];
         const double gamma = grid.gamma[gi];
-        std::vector<Eigen::MatrixXd> kTrain(folds.size()), kTest(folds.size()), curvature(folds.size());
+        std::vector<Eigen::MatrixXd> kTrain(folds.size()), kTest(folds.size());
         for (size_t k = 0; k < folds.size(); ++k) {
             const auto& f = folds[k];
             if (f.testPos.empty()) continue;
             const Eigen::MatrixXd X = f.train[static_cast<size_t>(j)].leftCols(p);
             kTrain[k] = rbfKernelMatrix(X, X, gamma);
             kTest[k] = rbfKernelMatrix(f.test[static_cast<size_t>(j)].leftCols(p), X, gamma);
-            curvature[k] = inverseCurvatures(kTrain[k]);
         }
         KernelSvmWorkspace work;
         std::vector<double> values;
@@ -96,8 +95,7 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
                         continue;
                     }
                     const KernelSvmSolution sol = solveKernelSvm(kTrain[k], y, grid.C[ci], work, 1e-3,
-                                                                 previous[k].empty() ? nullptr : &previous[k],
-                                                                 &curvature[k]);
+                                                                 previous[k].empty() ? nullptr : &previous[k]);
                     kernelSvmDecisions(kTest[k], y, sol, values);
                     for (size_t t = 0; t < f.testPos.size(); ++t)
                         decisions[static_cast<size_t>(f.testPos[t])] = values[t];

@@ -249,7 +249,7 @@ std::vector<SplitCandidate> TreeBuilder::rankCandidates(const std::vector<int>& 
     const NodePlan plan = planNode(rows);
     if (plan.leaf) return {};
     const TrainingSettings settings = plannedSettings(plan);
-    const NodeContext ctx{_data, settings, _control, rows, nodeId, true, true};
+    const NodeContext ctx{_data, settings, _control, rows, nodeId};
     const uint64_t seed = _settings.seed ^ (stateMask(states) * 0x9E3779B97F4A7C15ull);
     const std::vector<int> foldOf = foldAssignment(rows, plan, seed);
     const auto folds = prepareFolds(ctx, foldOf, plan.folds, components);

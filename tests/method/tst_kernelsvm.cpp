@@ -90,45 +90,6 @@ private slots:
         QVERIFY(std::abs(warm.rho - cold.rho) < 1e-6);
     }
 
-    // The table of 1/quad changes how the working set is found, never which one: the same
-    // iterations, alpha and rho to the bit, also with duplicated points (quad 0, libsvm's TAU),
-    // exact ties in the gains (the same point several times) and a large C (many free alphas).
-    void curvatureTableGivesTheSameSolution_data() {
-        QTest::addColumn<int>("n");
-        QTest::addColumn<double>("separation");
-        QTest::addColumn<double>("C");
-        QTest::addColumn<double>("gamma");
-        QTest::addColumn<int>("copies");
-        QTest::newRow("overlapping") << 120 << 1.0 << 1.0 << 0.5 << 1;
-        QTest::newRow("separable, C 100") << 90 << 4.0 << 100.0 << 0.5 << 1;
-        QTest::newRow("each point three times") << 40 << 1.0 << 1.0 << 0.5 << 3;
-        QTest::newRow("gamma 8, C 10") << 150 << 1.5 << 10.0 << 8.0 << 1;
-    }
-    void curvatureTableGivesTheSameSolution() {
-        QFETCH(int, n);
-        QFETCH(double, separation);
-        QFETCH(double, C);
-        QFETCH(double, gamma);
-        QFETCH(int, copies);
-        const Problem base = overlapping(n, separation, 13);
-        Problem p;
-        p.X.resize(base.X.rows() * copies, 2);
-        for (int c = 0; c < copies; ++c)
-            for (Eigen::Index i = 0; i < base.X.rows(); ++i) {
-                p.X.row(c * base.X.rows() + i) = base.X.row(i);
-                p.y.push_back(base.y[static_cast<size_t>(i)]);
-            }
-        const Eigen::MatrixXd K = rbfKernelMatrix(p.X, p.X, gamma);
-        const Eigen::MatrixXd table = inverseCurvatures(K);
-        KernelSvmWorkspace work;
-        const KernelSvmSolution plain = solveKernelSvm(K, p.y, C, work);
-        const KernelSvmSolution fast = solveKernelSvm(K, p.y, C, work, 1e-3, nullptr, &table);
-        QVERIFY(plain.iterations > 10);
-        QCOMPARE(fast.iterations, plain.iterations);
-        QVERIFY(fast.alpha == plain.alpha);
-        QVERIFY(fast.rho == plain.rho);
-    }
-
     void kernelMatrixIsTheRbf() {
         Eigen::MatrixXd A(2, 2), B(3, 2);
         A << 0, 0, 1, 2;
