@@ -3,9 +3,12 @@
 
 #include "method/Error.h"
 #include "method/Folds.h"
+#include "method/Parallel.h"
 #include "method/Trainer.h"
 
 #include <algorithm>
+#include <exception>
+#include <mutex>
 #include <set>
 #include <unordered_map>
 
@@ -38,6 +41,33 @@ Eigen::MatrixXd trialCurves(const PhaseTrainingData& data, int row) {
     return curves;
 }
 
+// One phase's training data and the out-of-fold fold of each of its rows.
+struct PhaseRows {
+    Phase phase;
+    double tSpanSeconds, rateHz;
+    PhaseTrainingData data;
+    std::vector<int> foldOfRow;
+};
+
+// The tree of `pr.phase` trained without fold `fold`, walked by that fold's trials:
+// (trial index, path) pairs, none when the phase has no trial in the fold.
+std::vector<std::pair<size_t, PhasePath>> heldOutPaths(const PhaseRows& pr, int fold, const TrainingSettings& settings,
+                                                       const TrainingControl& control,
+                                                       const std::unordered_map<std::string, size_t>& indexOf) {
+    std::vector<std::pair<size_t, PhasePath>> paths;
+    const PhaseTrainingData train = foldTrainingData(pr.data, pr.foldOfRow, fold);
+    if (train.trialCount() == pr.data.trialCount()) return paths; // nobody of this phase held out
+    if (std::set<int>(train.states.begin(), train.states.end()).size() < 2)
+        throw DataError("phase " + std::string(phaseKey(pr.phase)) + ", fold " + std::to_string(fold + 1) +
+                        ": fewer than two states left to train on");
+    const PhaseModel foldModel = trainPhase(train, pr.tSpanSeconds, settings, control, false);
+    for (int r = 0; r < pr.data.trialCount(); ++r)
+        if (pr.foldOfRow[static_cast<size_t>(r)] == fold)
+            paths.emplace_back(indexOf.at(pr.data.trialIds[static_cast<size_t>(r)]),
+                               walkTree(foldModel, trialCurves(pr.data, r)));
+    return paths;
+}
+
 } // namespace
 
 void OutOfFoldPaths::drop(Phase phase) {
@@ -64,27 +94,49 @@ OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const 
     const std::vector<int> foldOf = stratifiedFolds(states, out.folds, settings.seed ^ 0x5EEDF01DC0FFEEull);
     for (size_t i = 0; i < out.trials.size(); ++i) out.trials[i].fold = foldOf[i];
 
+    // One task per (phase, fold): whole trainings side by side, so that the serial parts of one
+    // (small nodes, the node classifiers) overlap with the others. Each task writes only its own
+    // slot, and the first error in task order is the one reported: the result and the message
+    // are those of the tasks run one after the other, for any thread count.
+    std::vector<PhaseRows> phaseRows;
     for (Phase phase : phases) {
         const PhaseModel* pm = model.phase(phase);
         if (!pm) continue;
         out.phases.insert(phase);
-        const PhaseTrainingData data = phaseTrainingData(dataset, phase, pm->tSpanSeconds, pm->rateHz);
-        std::vector<int> foldOfRow(static_cast<size_t>(data.trialCount()));
-        for (int r = 0; r < data.trialCount(); ++r)
-            foldOfRow[static_cast<size_t>(r)] = out.trials[indexOf.at(data.trialIds[static_cast<size_t>(r)])].fold;
-        for (int fold = 0; fold < out.folds; ++fold) {
-            const PhaseTrainingData train = foldTrainingData(data, foldOfRow, fold);
-            if (train.trialCount() == data.trialCount()) continue; // nobody of this phase held out
-            if (std::set<int>(train.states.begin(), train.states.end()).size() < 2)
-                throw DataError("phase " + std::string(phaseKey(phase)) + ", fold " + std::to_string(fold + 1) +
-                                ": fewer than two states left to train on");
-            const PhaseModel foldModel = trainPhase(train, pm->tSpanSeconds, settings, control, false);
-            for (int r = 0; r < data.trialCount(); ++r)
-                if (foldOfRow[static_cast<size_t>(r)] == fold)
-                    out.trials[indexOf.at(data.trialIds[static_cast<size_t>(r)])].paths[phase] =
-                        walkTree(foldModel, trialCurves(data, r));
-        }
+        PhaseRows pr{phase, pm->tSpanSeconds, pm->rateHz, phaseTrainingData(dataset, phase, pm->tSpanSeconds, pm->rateHz), {}};
+        for (int r = 0; r < pr.data.trialCount(); ++r)
+            pr.foldOfRow.push_back(out.trials[indexOf.at(pr.data.trialIds[static_cast<size_t>(r)])].fold);
+        phaseRows.push_back(std::move(pr));
     }
+    struct TaskResult {
+        std::vector<std::pair<size_t, PhasePath>> paths; // (trial index, path)
+        std::exception_ptr error;
+    };
+    const int tasks = static_cast<int>(phaseRows.size()) * out.folds;
+    std::vector<TaskResult> results(static_cast<size_t>(tasks));
+    TrainingControl inner = control;
+    inner.threads = std::max(1, resolveThreadCount(control.threads) / std::max(1, tasks));
+    std::mutex progressMutex;
+    if (control.onProgress)
+        inner.onProgress = [&](const TrainingProgress& p) {
+            std::lock_guard lock(progressMutex);
+            control.onProgress(p);
+        };
+    parallelFor(tasks, control.threads, [&](int task) {
+        const PhaseRows& pr = phaseRows[static_cast<size_t>(task / out.folds)];
+        const int fold = task % out.folds;
+        TaskResult& result = results[static_cast<size_t>(task)];
+        try {
+            result.paths = heldOutPaths(pr, fold, settings, inner, indexOf);
+        } catch (...) {
+            result.error = std::current_exception();
+        }
+    }, control.cancel);
+    for (const TaskResult& result : results)
+        if (result.error) std::rethrow_exception(result.error);
+    for (int task = 0; task < tasks; ++task)
+        for (auto& [trial, path] : results[static_cast<size_t>(task)].paths)
+            out.trials[trial].paths[phaseRows[static_cast<size_t>(task / out.folds)].phase] = std::move(path);
     return out;
 }
 
