@@ -45,8 +45,10 @@ void BM_TrainModel(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(trainModel(d, s, c));
     state.counters["trials"] = static_cast<double>(d.trials.size());
 }
+// Time is wall clock; CPU is the whole process's (every thread), the figure to compare on a shared
+// machine, where wall time depends on the other load.
 BENCHMARK(BM_TrainModel)->Args({1, 2})->Args({1, 1})->Args({3, 2})->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+    ->UseRealTime()->MeasureProcessCPUTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 // The virtual cell's paper-sized campaign (131 trials with both probing phases), `repeats` times
 // with fresh seeds (3: the 393-trial set of 131 patterns x 3).
@@ -77,7 +79,8 @@ void BM_TrainVirtualCell(benchmark::State& state) {
     state.counters["trials"] = static_cast<double>(d.trials.size());
 }
 BENCHMARK(BM_TrainVirtualCell)->Args({1, 2, 1})->Args({3, 2, 1})->Args({1, 2, 0})->Args({3, 2, 0})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(1)->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 const Model& trainedModel() {
     static const Model m = trainModel(dataset(1), TrainingSettings{});
