@@ -210,6 +210,32 @@ private slots:
         QVERIFY2(QString::fromStdString(choice->note).contains("not self-calibrated"), choice->note.c_str());
         QVERIFY(!model.phase(Phase::Assembly)->calibration.has_value());
     }
+
+    // The out-of-fold trainings run side by side (phase x fold tasks); a fold that cannot train
+    // (here in every phase) is reported as if they ran in order, the same for any thread count.
+    void aFailingFoldIsReportedTheSameForAnyThreadCount() {
+        SyntheticSpec spec;
+        spec.trialsPerState = 6;
+        spec.states = {1, 2};
+        Dataset data = syntheticDataset(spec);
+        // One trial of state 1: its fold leaves only state 2 to train on, in every phase.
+        int kept = 0;
+        std::erase_if(data.trials, [&](const Trial& t) { return t.state == 1 && kept++ > 0; });
+        QCOMPARE(data.trials.size(), size_t(7));
+        std::vector<std::string> notes;
+        for (int threads : {1, 2, 3}) {
+            TrainingControl control;
+            control.threads = threads;
+            const Model model = trainModel(data, TrainingSettings{}, control);
+            QCOMPARE(model.phases.size(), size_t(3));
+            notes.push_back(model.phase(Phase::Assembly)->identification->note);
+        }
+        QVERIFY2(notes[0].find("phase assembly, fold ") != std::string::npos &&
+                     notes[0].find("fewer than two states left to train on") != std::string::npos,
+                 notes[0].c_str());
+        QCOMPARE(notes[1], notes[0]);
+        QCOMPARE(notes[2], notes[0]);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestSelfCalibration)
