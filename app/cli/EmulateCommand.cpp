@@ -75,7 +75,8 @@ std::vector<OptionSpec> sensorFaultOptions(const std::string& prefix) {
             {prefix + "garbage-every", "N", "sensor fault: line noise before every N-th frame"},
             {prefix + "bad-crc-every", "N", "sensor fault: a wrong CRC (TCP: a bad tuple) every N-th frame"},
             {prefix + "stall-after", "S", "sensor fault: the stream goes silent after S s"},
-            {prefix + "saturate", "", "sensor fault: every channel reads its full range"}};
+            {prefix + "saturate", "", "sensor fault: every channel reads its full range"},
+            {prefix + "faults-after", "S", "sensor fault: the saturation, bad CRCs and line noise start S s into the stream"}};
 }
 
 Ft300EmulatorFaults sensorFaultsFrom(const CommandLine& cl, const std::string& prefix) {
@@ -86,7 +87,8 @@ Ft300EmulatorFaults sensorFaultsFrom(const CommandLine& cl, const std::string& p
     f.badCrcEveryFrames = cl.integer(prefix + "bad-crc-every", 0);
     f.stallAfter_s = cl.number(prefix + "stall-after", 0.0);
     f.saturated = cl.has(prefix + "saturate");
-    if (f.latency_ms < 0 || f.garbageEveryFrames < 0 || f.badCrcEveryFrames < 0)
+    f.faultsAfter_s = cl.number(prefix + "faults-after", 0.0);
+    if (f.latency_ms < 0 || f.garbageEveryFrames < 0 || f.badCrcEveryFrames < 0 || f.faultsAfter_s < 0.0)
         throw UsageError("sensor fault options must not be negative");
     return f;
 }
@@ -114,10 +116,10 @@ int emulateUr3(int argc, char** argv) {
                        {"time-scale", "X", "simulated seconds per wall-clock second (default 1)"},
                        {"drop-after", "S", "fault: close every robot connection S s after the first RTDE client"},
                        {"latency", "MS", "fault: delay every RTDE package and dashboard reply by MS ms"},
-                       {"protective-stop-after", "S", "fault: protective stop S s into the streamed insertion"},
+                       {"protective-stop-after", "S", "fault: protective stop during a streamed motion, S s after the first started"},
                        {"protective-stop-above", "N", "fault: protective stop when |Fz| exceeds N newtons"},
                        {"stall-rtde-after", "S", "fault: RTDE data stops S s after a client starts streaming"},
-                       {"emergency-stop-after", "S", "fault: emergency stop S s into the streamed insertion"},
+                       {"emergency-stop-after", "S", "fault: emergency stop during a streamed motion, S s after the first started"},
                        {"for", "S", "stop after S seconds (scripts, tests)"}} +
                        sensorFaultOptions("sensor-"));
     if (!cl.parse(argc, argv, 3)) {

@@ -125,7 +125,7 @@ void UrcapStreamLink::_onConnected() {
         ++_connections;
     }
     _stall->start(steadyClockNow_s());
-    _badFrames.reset();
+    _badFrames.reset(_badEvents);
 }
 
 void UrcapStreamLink::_onBytes() {

@@ -73,17 +73,25 @@ struct Emulator {
         QFile f(log.fileName());
         return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
     }
-    /// From the emulator's log: the first injected fault to the first stopl the controller ran
-    /// after it (ms), both on the machine's monotonic clock.
-    std::optional<double> faultToStopl_ms() const {
+    /// From the emulator's log: the `nth` line that starts with `onset` (an injected fault; a rate
+    /// detector's onset is its N-th bad frame) to the first line starting with `stop` after it
+    /// (the stopl its controller ran, or a program it refused), in ms; every such line is stamped
+    /// on the machine's monotonic clock.
+    std::optional<double> onsetToStop_ms(const QString& onset = "injected fault: ", int nth = 1,
+                                         const QString& stop = "stopl") const {
         const QString text = logText();
-        const auto fault = QRegularExpression(R"(injected fault: [^\n]*\(monotonic ([0-9.]+) s\))").match(text);
-        if (!fault.hasMatch()) return std::nullopt;
-        const double onset = fault.captured(1).toDouble();
-        for (auto it = QRegularExpression(R"(stopl \(monotonic ([0-9.]+) s\))").globalMatch(text, fault.capturedEnd());
+        const QString stamp = R"([^\n]*\(monotonic ([0-9.]+) s\))";
+        QRegularExpressionMatch fault;
+        auto faults = QRegularExpression(QRegularExpression::escape(onset) + stamp).globalMatch(text);
+        for (int i = 0; i < nth; ++i) {
+            if (!faults.hasNext()) return std::nullopt;
+            fault = faults.next();
+        }
+        const double onset_s = fault.captured(1).toDouble();
+        for (auto it = QRegularExpression(QRegularExpression::escape(stop) + stamp).globalMatch(text, fault.capturedEnd());
              it.hasNext();) {
             const double t = it.next().captured(1).toDouble();
-            if (t >= onset) return (t - onset) * 1000.0;
+            if (t >= onset_s) return (t - onset_s) * 1000.0;
         }
         return std::nullopt;
     }

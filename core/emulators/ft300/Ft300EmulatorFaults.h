@@ -23,6 +23,10 @@ struct Ft300EmulatorFaults {
     double stallFor_s = 0.0;
     /// An overloaded sensor: every channel reads its full range with the sign of the true value.
     bool saturated = false;
+    /// The saturation, the wrong CRCs / bad tuples and the line noise start this far into the
+    /// stream (0: at its start), so they can land mid-motion. Each is logged with its monotonic
+    /// time: the saturation's onset, and every bad frame (a rate detector's onset is its N-th).
+    double faultsAfter_s = 0.0;
 };
 
 } // namespace snapid::emulators

@@ -23,7 +23,7 @@ Ft300PtyEmulator::Ft300PtyEmulator(const Ft300PtyEmulatorSettings& settings, QOb
     // Half the period: the pacer sends what is due, so late firings do not lower the rate.
     _timer.setInterval(std::max(1, static_cast<int>(500.0 / settings.rate_Hz)));
     connect(&_timer, &QTimer::timeout, this, &Ft300PtyEmulator::_tick);
-    if (settings.faults.saturated)
+    if (settings.faults.saturated && settings.faults.faultsAfter_s <= 0.0)
         _sensor.encoder().setSaturated(true);
 }
 
@@ -167,6 +167,11 @@ void Ft300PtyEmulator::_applyTimedFaults(double streamTime_s) {
             qWarning().noquote() << "injected fault: FT300 serial stream stalled" << monotonicStamp();
         _sensor.encoder().setStalled(stalled);
     }
+    if (faults.saturated && streamTime_s >= faults.faultsAfter_s && !_saturationLogged) {
+        _saturationLogged = true;
+        qWarning().noquote() << "injected fault: FT300 serial stream saturated" << monotonicStamp();
+        _sensor.encoder().setSaturated(true);
+    }
 }
 
 void Ft300PtyEmulator::_tick() {
@@ -181,13 +186,17 @@ void Ft300PtyEmulator::_tick() {
     for (int i = 0; i < frames; ++i) {
         const auto reading = _source(t_s);
         const bool sending = _sensor.isStreaming() && !_sensor.encoder().isStalled();
-        if (sending && _periodicFaults) {
+        if (sending && _periodicFaults && t_s - _streamStart_s >= faults.faultsAfter_s) {
             // Faults land on the last frame of each period: the first frames of a stream are clean.
             const std::uint64_t index = _streamFrames + 1;
-            if (faults.garbageEveryFrames > 0 && index % faults.garbageEveryFrames == 0)
+            if (faults.garbageEveryFrames > 0 && index % faults.garbageEveryFrames == 0) {
+                qWarning().noquote() << "injected fault: FT300 serial line noise" << monotonicStamp();
                 injectGarbage(faults.garbageLength_bytes);
-            if (faults.badCrcEveryFrames > 0 && index % faults.badCrcEveryFrames == 0)
+            }
+            if (faults.badCrcEveryFrames > 0 && index % faults.badCrcEveryFrames == 0) {
+                qWarning().noquote() << "injected fault: FT300 serial frame with a wrong CRC" << monotonicStamp();
                 corruptNextCrcs(1);
+            }
         }
         auto bytes = _sensor.tick(reading.wrench);
         if (!bytes.empty()) {

@@ -102,6 +102,7 @@ private:
     bool _wasStreaming = false;
     bool _manualStall = false;
     bool _periodicFaults = true;
+    bool _saturationLogged = false;
     double _streamStart_s = 0.0;
     std::uint64_t _streamFrames = 0; ///< frames of the current stream (fault periods count these)
     std::uint64_t _framesSent = 0;

@@ -24,8 +24,7 @@ constexpr double kTorqueStep_Nm = 0.001;
 
 Ft300TcpEmulator::Ft300TcpEmulator(const Ft300TcpEmulatorSettings& settings, QObject* parent)
     : QObject(parent), _settings(settings), _source(restingFt300Source(settings.seed)),
-      _pacer(settings.rate_Hz), _noise(static_cast<std::mt19937::result_type>(settings.seed)),
-      _saturated(settings.faults.saturated) {
+      _pacer(settings.rate_Hz), _noise(static_cast<std::mt19937::result_type>(settings.seed)) {
     _clock.start();
     _timer.setTimerType(Qt::PreciseTimer);
     _timer.setInterval(std::max(1, static_cast<int>(500.0 / settings.rate_Hz)));
@@ -146,11 +145,12 @@ void Ft300TcpEmulator::_tick() {
     const int frames = _pacer.due(t_s);
     const Ft300EmulatorFaults& faults = _settings.faults;
     for (int i = 0; i < frames; ++i) {
-        auto wrench = _source(t_s).wrench;
-        if (_saturated)
-            for (int c = 0; c < 6; ++c)
-                wrench[c] = std::copysign(c < 3 ? _range.force_N : _range.torque_Nm, wrench[c]);
+        const auto wrench = _source(t_s).wrench;
+        auto full = wrench;
+        for (int c = 0; c < 6; ++c)
+            full[c] = std::copysign(c < 3 ? _range.force_N : _range.torque_Nm, wrench[c]);
         const QByteArray tuple = tupleText(wrench, _range);
+        const QByteArray saturatedTuple = tupleText(full, _range);
         for (auto it = _clients.begin(); it != _clients.end();) {
             Client& client = *it++;
             const double age_s = t_s - client.connected_s;
@@ -173,26 +173,36 @@ void Ft300TcpEmulator::_tick() {
             }
             if (_manualStall || timedStall)
                 continue;
+            const bool faultsDue = age_s >= faults.faultsAfter_s;
+            const bool faultsOn = _periodicFaults && faultsDue;
+            const bool saturated = _saturated || (faults.saturated && faultsDue);
+            if (saturated && faults.saturated && !client.saturationLogged) {
+                client.saturationLogged = true;
+                qWarning().noquote() << "injected fault: FT300 URCap stream saturated" << monotonicStamp();
+            }
             const std::uint64_t index = client.tuples + 1;
             QByteArray text;
-            if (_periodicFaults && faults.garbageEveryFrames > 0 &&
-                index % faults.garbageEveryFrames == 0)
+            if (faultsOn && faults.garbageEveryFrames > 0 && index % faults.garbageEveryFrames == 0) {
+                qWarning().noquote() << "injected fault: FT300 URCap line noise" << monotonicStamp();
                 text += _garbage(faults.garbageLength_bytes);
+            }
             bool corrupt = false;
             if (_corruptLeft > 0) {
                 --_corruptLeft;
                 corrupt = true;
             }
-            if (_periodicFaults && faults.badCrcEveryFrames > 0 &&
-                index % faults.badCrcEveryFrames == 0)
+            if (faultsOn && faults.badCrcEveryFrames > 0 && index % faults.badCrcEveryFrames == 0) {
+                qWarning().noquote() << "injected fault: FT300 URCap malformed tuple" << monotonicStamp();
                 corrupt = true;
+            }
+            const QByteArray& reading = saturated ? saturatedTuple : tuple;
             if (corrupt) {
-                QByteArray bad = tuple;
+                QByteArray bad = reading;
                 bad.replace(bad.indexOf(',') + 2, 1, "#"); // field 2 is no longer a number
                 text += bad;
                 ++_malformedSent;
             } else {
-                text += tuple;
+                text += reading;
                 ++_tuplesSent;
             }
             ++client.tuples;

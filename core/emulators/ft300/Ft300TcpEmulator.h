@@ -84,6 +84,7 @@ private:
         double connected_s = 0.0;
         std::uint64_t tuples = 0;
         bool stallLogged = false;
+        bool saturationLogged = false;
     };
 
     void _accept();

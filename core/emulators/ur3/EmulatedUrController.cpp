@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "emulators/ur3/EmulatedUrController.h"
 
+#include "emulators/FaultClock.h"
 #include "emulators/ur3/EmulatedWorld.h"
 
 #include <QLoggingCategory>
@@ -75,7 +76,7 @@ std::string EmulatedUrController::startProgram(const std::string& text) {
         _lastProgramText = text;
     } else {
         const QString m = QStringLiteral("program refused: %1").arg(QString::fromStdString(refusal));
-        qCWarning(lcUrController).noquote() << m;
+        qCWarning(lcUrController).noquote() << m << monotonicStamp(); // a host's stop after a safety stop
         emit textMessage(static_cast<int>(RtdeMessageLevel::Error), m, QStringLiteral("Controller"));
     }
     return refusal;
@@ -135,15 +136,20 @@ void EmulatedUrController::onCycle(double t_s) {
         _transition.reset();
     }
     if (_interpreter.isRunning()) {
-        if (_faults.protectiveStopAfterStreaming_s > 0.0 && !_streamingStopFired && _interpreter.streamingSince_s() &&
-            t_s - *_interpreter.streamingSince_s() >= _faults.protectiveStopAfterStreaming_s) {
+        // The stops fire during a streamed motion, the given time after the first one started.
+        if (_interpreter.streamingSince_s() && !_firstStreaming_s) _firstStreaming_s = *_interpreter.streamingSince_s();
+        const double streamed_s = _interpreter.streamingSince_s() ? t_s - *_firstStreaming_s : -1.0;
+        if (_faults.protectiveStopAfterStreaming_s > 0.0 && !_streamingStopFired &&
+            streamed_s >= _faults.protectiveStopAfterStreaming_s) {
             _streamingStopFired = true;
+            qCWarning(lcUrController).noquote() << "injected fault: protective stop" << monotonicStamp();
             triggerProtectiveStop(QStringLiteral("injected fault, %1 s into the streamed motion")
                                       .arg(_faults.protectiveStopAfterStreaming_s));
         }
-        if (_faults.emergencyStopAfterStreaming_s > 0.0 && !_emergencyStopFired && _interpreter.streamingSince_s() &&
-            t_s - *_interpreter.streamingSince_s() >= _faults.emergencyStopAfterStreaming_s) {
+        if (_faults.emergencyStopAfterStreaming_s > 0.0 && !_emergencyStopFired &&
+            streamed_s >= _faults.emergencyStopAfterStreaming_s) {
             _emergencyStopFired = true;
+            qCWarning(lcUrController).noquote() << "injected fault: emergency stop" << monotonicStamp();
             _interpreter.abort(QStringLiteral("emergency stop"));
             _safetyMode = UrSafetyMode::RobotEmergencyStop;
             const QString m = QStringLiteral("Emergency stop: injected fault, %1 s into the streamed motion")

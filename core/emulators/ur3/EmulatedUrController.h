@@ -87,6 +87,7 @@ private:
     std::string _lastProgram;
     std::string _lastProgramText;
     bool _streamingStopFired = false;
+    std::optional<double> _firstStreaming_s; ///< the first speedl of this emulator run
     bool _forceStopFired = false;
     bool _emergencyStopFired = false;
 

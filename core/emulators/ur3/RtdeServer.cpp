@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "emulators/ur3/RtdeServer.h"
 
+#include "emulators/FaultClock.h"
+
 #include "emulators/ur3/EmulatedUrController.h"
 #include "emulators/ur3/EmulatedWorld.h"
 
@@ -314,7 +316,7 @@ void RtdeServer::onCycle(double t_s) {
         if (_faults.stallRtdeAfter_s > 0.0 && !_stallFired && t_s - s->startedAt_s >= _faults.stallRtdeAfter_s) {
             _stallFired = true;
             s->stalled = true;
-            qCWarning(lcRtdeServer) << "injected fault: RTDE stream stalled";
+            qCWarning(lcRtdeServer).noquote() << "injected fault: RTDE stream stalled" << monotonicStamp();
             continue;
         }
         if (t_s + 1e-9 < s->nextSend_s) continue;

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
+#include "emulators/FaultClock.h"
 #include "emulators/ur3/Ur3Emulator.h"
 
 #include "emulators/ur3/DashboardServer.h"
@@ -58,7 +59,7 @@ Ur3Emulator::Ur3Emulator(const Ur3EmulatorSettings& settings, QObject* parent) :
         const double after = _settings.faults.dropConnectionAfter_s;
         if (after > 0.0 && !_dropFired && _firstClient_s && t_s - *_firstClient_s >= after) {
             _dropFired = true;
-            qCWarning(lcUr3Emulator) << "injected fault: dropping every client connection";
+            qCWarning(lcUr3Emulator).noquote() << "injected fault: dropping every client connection" << monotonicStamp();
             dropAllConnections();
         }
     });
