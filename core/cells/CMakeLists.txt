@@ -6,6 +6,7 @@ add_library(snapid_cells STATIC
   CellDescription.cpp
   EmulatedPartSupply.cpp
   CellConnection.cpp
+  WorkspaceReach.cpp
 )
 target_include_directories(snapid_cells PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_cells PUBLIC snapid_cell snapid_ur3 snapid_ft300 Qt6::Core Qt6::Network)

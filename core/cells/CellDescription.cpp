@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cells/CellDescription.h"
+#include "cells/WorkspaceReach.h"
 
 #include "cell/SettingsJson.h"
 #include "method/Error.h"
@@ -130,6 +131,7 @@ CellDescription cellDescriptionFromJson(const json& document, const std::string&
         cell.procedure = procedureSettingsFromJson(root.object("procedure"), cell.procedure, false);
     if (root.has("safety")) cell.safety = safetyLimitsFromJson(root.object("safety"), cell.safety, false);
     root.rejectUnknownKeys();
+    checkWorkspaceReach(cell, where);
     return cell;
 }
 

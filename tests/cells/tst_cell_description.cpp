@@ -143,6 +143,34 @@ private slots:
         QVERIFY2(error.startsWith(expected), qPrintable(error));
     }
 
+    // The workspace box around the start pose must stay inside the UR3's reach (its inverse
+    // kinematics): a start pose near the edge of the reach refuses a wide box, naming the field and
+    // the largest value that fits; that value loads, a bit more does not.
+    void workspaceMustStayInsideTheReach() {
+        const auto cell = [](const std::string& start, const std::string& safety) {
+            return kHead + R"("kind": "virtual", "geometry": {"startTcpInBase_mm": )" + start + R"(}, "safety": {)" + safety + "}}";
+        };
+        const std::string nearTheEdge = "[400, -100, 100]";
+        const QString error = loadError(cell(nearTheEdge, R"("workspaceX_mm": 100)"));
+        const auto m = QRegularExpression(R"(^cell\.json: field safety\.workspaceX_mm: must be in \(0, ([0-9.]+)\] mm for this start )"
+                                          R"(pose \(the workspace box around it must stay inside the UR3's reach\), got 100\.0$)")
+                           .match(error);
+        QVERIFY2(m.hasMatch(), qPrintable(error));
+        qInfo("%s", qPrintable(error));
+        const double fits_mm = m.captured(1).toDouble();
+        QVERIFY2(fits_mm > 10.0 && fits_mm < 100.0, qPrintable(error));
+        QVERIFY(loadError(cell(nearTheEdge, R"("workspaceX_mm": )" + m.captured(1).toStdString())).isEmpty());
+        QVERIFY(loadError(cell(nearTheEdge, R"("workspaceX_mm": )" + std::to_string(fits_mm + 1.0))).contains("safety.workspaceX_mm"));
+        // Tilting is part of the box: a wide rotation there is refused as well.
+        QVERIFY2(loadError(cell(nearTheEdge, R"("workspaceX_mm": 10, "workspaceRotation_deg": 45, "workspaceBelow_mm": 100)"))
+                     .contains("field safety.workspace"),
+                 "a tilted box beyond the reach");
+        // The shipped defaults fit, and a start pose out of reach is named as such.
+        QVERIFY(loadError(cell("[300, -100, 100]", R"("workspaceX_mm": 10)")).isEmpty());
+        QCOMPARE(loadError(cell("[900, 0, 100]", R"("workspaceX_mm": 10)")),
+                 QString("cell.json: field geometry.startTcpInBase_mm: the start pose is outside the UR3's reach"));
+    }
+
     void missingFileIsNamed() {
         try {
             loadCellDescription("/nonexistent/cell.json");
