@@ -28,8 +28,8 @@ constexpr double kAtOnceBound_ms = 2.0 * kCycle_ms + kLoad_ms;
 // A silent stream or robot link: the watchdog (the host's, or the program's heartbeat watchdog) first.
 constexpr double kWatchdogBound_ms = kWatchdog_ms + kAtOnceBound_ms;
 constexpr double kResumeWatchdog_ms = 500.0;
-// The runs at once: they mostly wait on sockets, and the suite would take minutes one by one.
-constexpr int kParallelRuns = 4;
+// Runs at once: they mostly wait on sockets (one by one the suite would take minutes more).
+constexpr int kParallelRuns = 3;
 
 const QStringList kPlan = {"--plan", "random", "--count", "3", "--seed", "5"};
 
@@ -77,7 +77,7 @@ QList<RunFault> runFaults() {
             {"serial bad CRC" + where, pty + rate + QStringList{"--sensor-bad-crc-every", "5"}, serial, phase, "frames with a wrong CRC", true, eleventh, stopl},
             {"protective stop" + where, {"--protective-stop-after", robotAt}, urcap, phase, "protective stop", false, 1, refused},
             {"emergency stop" + where, {"--emergency-stop-after", robotAt}, urcap, phase, "emergency stop", false, 1, refused},
-            {"RTDE stall" + where, {"--stall-rtde-after", at}, urcap, phase, "RTDE stream stalled", false, 1, stopl, kWatchdogBound_ms},
+            {"RTDE stall" + where, {"--stall-rtde-after", at}, urcap, phase, "no robot state for", false, 1, stopl, kWatchdogBound_ms},
             {"robot connections closed" + where, {"--drop-after", at}, urcap, phase, "closed the connection", false, 1, stopl, kWatchdogBound_ms},
         };
     }
@@ -199,7 +199,7 @@ private slots:
         QTest::newRow("serial bad CRC") << pty + QStringList{"--sensor-bad-crc-every", "5"} << serial << "frames with a wrong CRC";
         QTest::newRow("protective stop") << QStringList{"--protective-stop-after", "1"} << urcap << "protective stop";
         QTest::newRow("emergency stop") << QStringList{"--emergency-stop-after", "1"} << urcap << "emergency stop";
-        QTest::newRow("RTDE stall") << QStringList{"--stall-rtde-after", "4"} << urcap << "RTDE stream stalled";
+        QTest::newRow("RTDE stall") << QStringList{"--stall-rtde-after", "4"} << urcap << "no robot state for";
         QTest::newRow("robot connection drop") << QStringList{"--drop-after", "4"} << urcap << "closed the connection";
     }
     void aCampaignPausesOnEveryFaultAndResumes() {
