@@ -58,6 +58,41 @@
     </message>
 </context>
 <context>
+    <name>snapid::studio::CalibrationReport</name>
+    <message>
+        <source>predicted probability of the decided state</source>
+        <translation>決定した状態の予測確率</translation>
+    </message>
+    <message>
+        <source>observed right</source>
+        <translation>実際の正解率</translation>
+    </message>
+    <message>
+        <source>Brier %1 → %2</source>
+        <translation>Brier %1 → %2</translation>
+    </message>
+    <message>
+        <source>dashed: raw</source>
+        <translation>破線: 較正前</translation>
+    </message>
+    <message>
+        <source>Self-calibration (out-of-fold, inside the training set)</source>
+        <translation>自己較正（学習データ内のアウトオブフォールド）</translation>
+    </message>
+    <message>
+        <source>Not self-calibrated: the paper&apos;s fixed rule applies.</source>
+        <translation>自己較正なし: 論文の固定ルールを使用します。</translation>
+    </message>
+    <message>
+        <source>Chosen rule:</source>
+        <translation>選択されたルール:</translation>
+    </message>
+    <message>
+        <source>Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); the paper&apos;s rule: final %7.</source>
+        <translation>アウトオブフォールド（%1 分割）: 組付けのみ %2、最終 %3（探索 %4、改善 %5、悪化 %6）; 論文のルール: 最終 %7。</translation>
+    </message>
+</context>
+<context>
     <name>snapid::studio::CameraDock</name>
     <message>
         <source>Camera</source>
@@ -687,6 +722,14 @@
         <source>taught, %1</source>
         <translation>ティーチング済み、%1</translation>
     </message>
+    <message>
+        <source>Trial %1 awaits the confirmation of its outcome</source>
+        <translation>試行 %1 は結果の確認待ちです</translation>
+    </message>
+    <message>
+        <source>outcome %1</source>
+        <translation>結果は%1</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CollectionSummaryPage</name>
@@ -729,41 +772,6 @@
     <message>
         <source>The retrain workflow is not installed</source>
         <translation>再学習ワークフローがインストールされていません</translation>
-    </message>
-</context>
-<context>
-    <name>snapid::studio::CalibrationReport</name>
-    <message>
-        <source>predicted probability of the decided state</source>
-        <translation>決定した状態の予測確率</translation>
-    </message>
-    <message>
-        <source>observed right</source>
-        <translation>実際の正解率</translation>
-    </message>
-    <message>
-        <source>Brier %1 → %2</source>
-        <translation>Brier %1 → %2</translation>
-    </message>
-    <message>
-        <source>dashed: raw</source>
-        <translation>破線: 較正前</translation>
-    </message>
-    <message>
-        <source>Self-calibration (out-of-fold, inside the training set)</source>
-        <translation>自己較正（学習データ内のアウトオブフォールド）</translation>
-    </message>
-    <message>
-        <source>Not self-calibrated: the paper&apos;s fixed rule applies.</source>
-        <translation>自己較正なし: 論文の固定ルールを使用します。</translation>
-    </message>
-    <message>
-        <source>Chosen rule:</source>
-        <translation>選択されたルール:</translation>
-    </message>
-    <message>
-        <source>Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); the paper&apos;s rule: final %7.</source>
-        <translation>アウトオブフォールド（%1 分割）: 組付けのみ %2、最終 %3（探索 %4、改善 %5、悪化 %6）; 論文のルール: 最終 %7。</translation>
     </message>
 </context>
 <context>
@@ -1103,6 +1111,30 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>New project: an empty or a new folder</source>
         <translation>新規プロジェクト：空のフォルダまたは新しいフォルダ</translation>
+    </message>
+    <message>
+        <source>the Studio got SIGTERM before the confirmation</source>
+        <translation>確認の前に Studio が SIGTERM を受けました</translation>
+    </message>
+    <message>
+        <source>confirmed when the Studio was closed</source>
+        <translation>Studio を閉じる際に確認されました</translation>
+    </message>
+    <message>
+        <source>Quit with a trial to confirm</source>
+        <translation>確認待ちの試行がある状態で終了</translation>
+    </message>
+    <message>
+        <source>%1. Record it and quit?</source>
+        <translation>%1。記録して終了しますか?</translation>
+    </message>
+    <message>
+        <source>The trial is written to the dataset with the outcome selected in the collection wizard, its note saying it was confirmed on closing; the campaign resumes with the next trial.</source>
+        <translation>試行は収集ウィザードで選択された結果でデータセットに書き込まれ、メモには終了時に確認されたことが記されます。キャンペーンは次の試行から再開されます。</translation>
+    </message>
+    <message>
+        <source>Record the Trial and Quit</source>
+        <translation>試行を記録して終了</translation>
     </message>
 </context>
 <context>

@@ -16,6 +16,7 @@
 #include <QFuture>
 #include <QList>
 #include <QMainWindow>
+#include <QPointer>
 #include <QTimer>
 #include <QUndoStack>
 
@@ -23,6 +24,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 class QAction;
 class QComboBox;
@@ -98,6 +101,16 @@ public:
     QFuture<std::string> trialSnapshotJpeg();
     void setTrialSnapshotSource(std::function<QImage()> source) { _snapshotSource = std::move(source); }
 
+    /// Work a workflow holds that closing must not lose (a collection trial awaiting its outcome):
+    /// `what` says what it is now (empty: nothing), `save(reason, done)` writes it and then calls
+    /// `done` on the GUI thread. A close asks first, as during a motion; SIGTERM saves without
+    /// asking. Dropped when `owner` is destroyed.
+    struct UnsavedWork {
+        std::function<QString()> what;
+        std::function<void(const QString& reason, std::function<void()> done)> save;
+    };
+    void addUnsavedWork(QObject* owner, UnsavedWork work);
+
     QAction* stopAction() const { return _stop; }
     QAction* runTrialAction() const { return _runTrial; }
 
@@ -164,6 +177,10 @@ private:
     bool confirmCloseDuringMotion();
     /// Stops the motion under way, then closes once its job has ended (or after a timeout).
     void stopThenClose(const std::string& reason);
+    /// The first workflow work a close would lose, or nullptr.
+    const UnsavedWork* unsavedWork() const;
+    bool confirmCloseWithUnsavedWork(const QString& what);
+    void saveThenClose(const UnsavedWork& work, const QString& reason);
     void resetLayout();
     void about();
 
@@ -216,6 +233,8 @@ private:
     QMenu* _recentCellsMenu = nullptr;
     QString _cellFile = QStringLiteral("virtual"); // the open cell: "virtual" or its description file
     bool _closeWhenStopped = false;    // a close waits for the stopped job to end
+    bool _closeWhenSaved = false;      // a close waits for a workflow's unsaved work to be written
+    std::vector<std::pair<QPointer<QObject>, UnsavedWork>> _unsavedWork;
     bool _quitWithoutAsking = false;   // SIGTERM: close and quit, no question
     QMessageBox* _closeQuestion = nullptr; // open while the user is asked
 };

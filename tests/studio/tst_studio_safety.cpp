@@ -28,6 +28,7 @@
 #include "cell/SafetyEnvelope.h"
 #include "cell/VirtualCell.h"
 #include "method/AllocatorTuning.h"
+#include "method/Dataset.h"
 #include "method/ModelFormat.h"
 #include "method/Trainer.h"
 #include "project/Project.h"
@@ -53,9 +54,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
+namespace fs = std::filesystem;
 using snapid::studio::CellSession;
 using snapid::studio::MainWindow;
 using snapid::studio::run::RunPanel;
@@ -167,6 +170,17 @@ class TestStudioSafety : public snapid::test::GuiTestBase {
     int seenTitled(const QString& title) {
         return static_cast<int>(std::count_if(dialogs().seen().begin(), dialogs().seen().end(),
                                                [&](const auto& d) { return d.title == title; }));
+    }
+
+    /// The wizard's cell check as the operator passes it: zero, confirm the start pose, on to the run.
+    static snapid::studio::CollectionRunPage* passCellCheck(snapid::studio::CollectionWizard* wizard) {
+        click(child<QPushButton>(wizard, "zeroSensorButton"));
+        if (!QTest::qWaitFor([&] { return child<QLabel>(wizard, "checkZero")->text().contains(QStringLiteral("zeroed")); }, 5000))
+            return nullptr;
+        child<QCheckBox>(wizard, "startPoseConfirmed")->setChecked(true);
+        if (!QTest::qWaitFor([&] { return wizard->button(QWizard::CommitButton)->isEnabled(); }, 5000)) return nullptr;
+        wizard->next();
+        return child<snapid::studio::CollectionRunPage>(wizard, "collectionRunPage");
     }
 
     bool runAndIdentify(RunPanel* panel) {
@@ -302,12 +316,8 @@ private slots:
             QTRY_VERIFY2(refusedBySpeed(jogState->text()), qPrintable(jogState->text()));
             QVERIFY2(unmoved(), button);
         }
-        click(child<QPushButton>(wizard, "zeroSensorButton"));
-        QTRY_VERIFY(child<QLabel>(wizard, "checkZero")->text().contains(QStringLiteral("zeroed")));
-        child<QCheckBox>(wizard, "startPoseConfirmed")->setChecked(true);
-        QTRY_VERIFY(wizard->button(QWizard::CommitButton)->isEnabled());
-        wizard->next();
-        auto* run = child<snapid::studio::CollectionRunPage>(wizard, "collectionRunPage");
+        auto* run = passCellCheck(wizard);
+        QVERIFY(run);
         QTRY_VERIFY_WITH_TIMEOUT(run->state() == snapid::studio::CollectionRunPage::State::Paused, 10000);
         const QString status = child<QLabel>(wizard, "collectionStatus")->text();
         QVERIFY2(refusedBySpeed(status), qPrintable(status));
@@ -444,6 +454,44 @@ private slots:
         QCOMPARE(log.value("status", std::string()), std::string("stopped"));
         QVERIFY2(log.value("message", std::string()).find("closed during a motion") != std::string::npos, log.dump().c_str());
         QVERIFY(log.contains("steps_done") && !log.at("steps_done").empty());
+    }
+
+    // A collection trial that awaits its outcome is not a motion, but closing would lose it: the
+    // close asks as during a motion; Cancel keeps the window, Record writes the trial (with the
+    // outcome selected in the wizard and a note why) before the window goes.
+    void closingWhileATrialAwaitsItsOutcomeAsksAndKeepsTheTrial() {
+        const QString project = snapid::test::makeCollectionProject(_folder, QStringLiteral("pending-outcome"));
+        auto window = std::make_unique<MainWindow>();
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+        QVERIFY(window->openProject(project));
+        window->cellSession().virtualCell().setPacing(snapid::cell::Pacing::Fast);
+        snapid::studio::CollectionWizard* wizard = snapid::test::openCollectionWizard(*window);
+        QVERIFY(wizard);
+        snapid::test::setLinePlan(*wizard, "pending", 1.0);
+        wizard->next();
+        auto* run = passCellCheck(wizard);
+        QVERIFY(run);
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == snapid::studio::CollectionRunPage::State::WaitingForOutcome, 15000);
+        QVERIFY(!window->cellSession().isBusy());
+        const fs::path dataset = fs::path(project.toStdString()) / "datasets" / "pending";
+
+        dialogs().setAnswer(QMessageBox::Cancel);
+        QVERIFY(!window->close());
+        QCOMPARE(seenTitled(QStringLiteral("Quit with a trial to confirm")), 1);
+        QVERIFY(window->isVisible());
+        QCOMPARE(run->state(), snapid::studio::CollectionRunPage::State::WaitingForOutcome);
+
+        dialogs().setAnswer(QMessageBox::Yes);
+        window->close();
+        QTRY_VERIFY_WITH_TIMEOUT(!window->isVisible(), 15000);
+        QCOMPARE(seenTitled(QStringLiteral("Quit with a trial to confirm")), 2);
+        QVERIFY(!window->cellSession().isBusy()); // no next trial started
+        window.reset();
+        const snapid::Dataset d = snapid::loadDataset(dataset);
+        QCOMPARE(d.trials.size(), size_t(1));
+        const std::string note = d.trials.front().raw.value("note", std::string());
+        QVERIFY2(note.find("confirmed when the Studio was closed") != std::string::npos, note.c_str());
     }
 
     void sigtermToAStudioMidRunStopsTheArmAndLogsTheRun() {

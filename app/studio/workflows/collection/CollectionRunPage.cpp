@@ -71,6 +71,13 @@ QString durationText(double seconds) {
 
 CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard) {
     setObjectName(QStringLiteral("collectionRunPage"));
+    // Closing the window while a trial awaits its outcome asks first and keeps the trial.
+    _wizard.mainWindow().addUnsavedWork(
+        this, {[this] {
+                   if (_state != State::WaitingForOutcome || !_recorded || !*_recorded) return QString();
+                   return tr("Trial %1 awaits the confirmation of its outcome").arg(QString::fromStdString((*_recorded)->trial.id));
+               },
+               [this](const QString& reason, std::function<void()> done) { recordBeforeClose(reason, std::move(done)); }});
     setTitle(tr("Run"));
     setSubTitle(tr("Each trial: the move to its offset start pose, the insertion, the automatic stop, "
                    "then your confirmation of the outcome."));
@@ -459,11 +466,25 @@ void CollectionRunPage::showOutcome() {
 }
 
 void CollectionRunPage::confirmOutcome() {
+    commitOutcome({}, [this] { advance(); });
+}
+
+void CollectionRunPage::recordBeforeClose(const QString& reason, std::function<void()> done) {
+    // The window closes next: the trial is written, nothing further starts.
+    commitOutcome(reason, [this, done = std::move(done)] {
+        setPaused(true);
+        done();
+    });
+}
+
+void CollectionRunPage::commitOutcome(const QString& closing, std::function<void()> then) {
     if (_state != State::WaitingForOutcome || !_recorded || !*_recorded) return;
     const auto campaign = _wizard.campaign();
     const snapid::cell::RecordedTrial recorded = **_recorded;
     const bool seated = _success->isChecked();
-    const std::string note = _note->text().trimmed().toStdString();
+    QString noteText = _note->text().trimmed();
+    if (!closing.isEmpty()) noteText += (noteText.isEmpty() ? QString() : QStringLiteral("; ")) + tr("outcome %1").arg(closing);
+    const std::string note = noteText.toStdString();
     const QFuture<std::string> jpeg = _snapshotJpeg;
     const std::optional<bool> suggested = _suggested;
     setState(State::Busy, tr("Writing trial %1…").arg(QString::fromStdString(recorded.trial.id)));
@@ -472,13 +493,13 @@ void CollectionRunPage::confirmOutcome() {
     runFileWork([campaign, recorded, seated, note, jpeg, suggested] {
                     campaign->commit(recorded, seated, note, jpeg.isValid() ? jpeg.result() : std::string(), suggested);
                 },
-                [this, id = recorded.trial.id, seated] {
+                [this, id = recorded.trial.id, seated, then = std::move(then)] {
                     ++_trialsThisRun;
                     _recorded.reset();
                     qCInfo(lcCollection).noquote() << (
                         tr("Collection: trial %1 recorded (%2)").arg(QString::fromStdString(id), seated ? tr("success") : tr("failure")));
                     setState(State::Idle);
-                    advance();
+                    then();
                 });
 }
 

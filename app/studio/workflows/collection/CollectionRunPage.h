@@ -76,6 +76,11 @@ private:
     void runTrial(const snapid::cell::PlannedTrial& trial);
     void onJobFinished(const QString& name, bool stopped, const QString& error);
     void showOutcome();
+    /// Writes the trial awaiting its outcome with the selected one; `closing` (not empty) is added
+    /// to its note: why it was written without the Confirm button.
+    void commitOutcome(const QString& closing, std::function<void()> then);
+    /// The window closes: the trial awaiting its outcome is written, then `done`.
+    void recordBeforeClose(const QString& reason, std::function<void()> done);
     /// Runs `work` (file writes) off the GUI thread, then `then` on it; errors pause the campaign.
     void runFileWork(std::function<void()> work, std::function<void()> then);
     void showTarget(const std::optional<snapid::cell::PlannedTrial>& trial);
