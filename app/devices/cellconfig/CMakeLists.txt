@@ -6,6 +6,7 @@ add_library(snapid_cellconfig STATIC
   CellDescription.cpp
   EmulatedPartSupply.cpp
   CellConnection.cpp
+  WorkspaceReach.cpp
 )
 target_include_directories(snapid_cellconfig PUBLIC ${PROJECT_SOURCE_DIR}/app/devices)
 target_link_libraries(snapid_cellconfig PUBLIC snapid_cell snapid_ur3 snapid_ft300 Qt6::Core Qt6::Network)
