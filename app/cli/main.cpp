@@ -4,8 +4,8 @@
 #include "Commands.h"
 
 #include "method/AllocatorTuning.h"
+#include "method/BuildInfo.h"
 #include "method/Error.h"
-#include "method/Trainer.h"
 
 #include <cstring>
 #include <iostream>

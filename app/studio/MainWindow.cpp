@@ -15,7 +15,7 @@
 
 #include "cell/OffsetPlan.h"
 #include "method/ModelFormat.h"
-#include "method/Trainer.h"
+#include "method/BuildInfo.h"
 
 #include <QAction>
 #include <QApplication>

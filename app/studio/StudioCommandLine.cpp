@@ -3,6 +3,7 @@
 
 #include "LanguageSetting.h"
 #include "StudioTranslations.h"
+#include "method/BuildInfo.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -70,8 +71,9 @@ ParsedCommandLine parseStudioCommandLine(const QStringList& arguments) {
         result.exitNow = true;
         result.output = QStringLiteral("%1 %2 (%3)\n")
                             .arg(program, QStringLiteral(SNAPID_VERSION),
-                                 QStringLiteral(SNAPID_GIT_REVISION).isEmpty() ? CommandLineText::tr("no git revision")
-                                                                                : QStringLiteral(SNAPID_GIT_REVISION));
+                                 snapid::gitRevision().empty()
+                                     ? CommandLineText::tr("no git revision")
+                                     : QString::fromStdString(snapid::gitRevision()));
         return result;
     }
     const auto fail = [&](const QString& message) {

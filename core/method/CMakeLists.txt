@@ -29,6 +29,7 @@ add_library(snapid_method STATIC
   NodeSearch.cpp
   TreeBuilder.cpp
   Trainer.cpp
+  BuildInfo.cpp
   HeldOutEstimate.cpp
   IdentifySettings.cpp
   Identifier.cpp
@@ -49,9 +50,10 @@ target_include_directories(snapid_method PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_method
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE libsvm::libsvm Threads::Threads)
-target_compile_definitions(snapid_method PUBLIC
-  SNAPID_VERSION="${PROJECT_VERSION}"
-  SNAPID_GIT_REVISION="${SNAPID_GIT_REVISION}")
+target_compile_definitions(snapid_method PUBLIC SNAPID_VERSION="${PROJECT_VERSION}")
+# The revision changes at every configure: one file gets it (method/BuildInfo.h), not the target.
+set_source_files_properties(BuildInfo.cpp PROPERTIES
+  COMPILE_DEFINITIONS SNAPID_GIT_REVISION="${SNAPID_GIT_REVISION}")
 
 # The SMO scans are max-reductions and the kernel is a column of exp: GCC vectorises them (exp
 # through glibc's libmvec) only under fast-math. That file never produces NaN, infinities or

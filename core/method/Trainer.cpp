@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "method/Trainer.h"
 
+#include "method/BuildInfo.h"
 #include "method/Error.h"
 #include "method/HeldOutEstimate.h"
 #include "method/SelfCalibration.h"
@@ -133,13 +134,6 @@ std::string utcNowIso8601() {
     char buf[32];
     std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
     return buf;
-}
-
-std::string snapidVersionString() {
-    std::string v = SNAPID_VERSION;
-    const std::string rev = SNAPID_GIT_REVISION;
-    if (!rev.empty()) v += " (" + rev + ")";
-    return v;
 }
 
 } // namespace snapid

@@ -35,7 +35,4 @@ PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const 
 /// Current UTC time as ISO 8601 ("2026-12-14T10:00:00Z").
 std::string utcNowIso8601();
 
-/// "0.1.0" or "0.1.0 (abc1234)" when built from a git checkout.
-std::string snapidVersionString();
-
 } // namespace snapid
