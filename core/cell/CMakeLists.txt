@@ -27,6 +27,7 @@ add_library(snapid_cell STATIC
   CampaignState.cpp
   InsertionOutcome.cpp
   GuidedCampaign.cpp
+  RecoveryBelief.cpp
   RecoveryRunSettings.cpp
   RecoveryStep.cpp
   RecoveryRunner.cpp

@@ -3,6 +3,7 @@
 // separate calls (RecoveryExecution.h) and the one-call runner with retries (RecoveryRunner.h).
 #pragma once
 
+#include "cell/RecoveryBelief.h"
 #include "cell/TrialProcedure.h"
 #include "method/Identifier.h"
 #include "method/RecoveryPlanner.h"
@@ -19,6 +20,9 @@ struct RecoveryRunSettings {
     snapid::RecoverySettings recovery = cellRecoverySettings(); ///< steps, speeds, maxRetries, bounds
     TrialProcedureSettings procedure;   ///< approach, settle, probing moves, force limit, margins
     bool probeWhenUncertain = true;     ///< false: decide from the assembly alone
+    /// The retries' offsets and states (runRecovery): each retry is planned from every attempt.
+    RecoveryBeliefSettings belief;
+    bool useEveryAttempt = true;        ///< false: each attempt is planned from its own decision alone
 };
 
 } // namespace snapid::cell

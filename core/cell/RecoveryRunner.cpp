@@ -27,6 +27,28 @@ snapid::MotionPlan attemptPlan(snapid::MotionPlan plan, bool lastAttempt) {
     return plan;
 }
 
+// The state this attempt's plan corrects: its decision weighed with the earlier attempts' (each at
+// its own corrected offset). A state other than the decision's is reported as a step.
+int plannedState(RecoveryBelief& belief, const IdentifiedInsertion& insertion, const PoseOffset& current,
+                 const PoseOffset& start, const RecoveryRunSettings& settings,
+                 const std::function<void(const RecoveryStep&)>& collect, const CellDevices& devices) {
+    const snapid::Decision& d = insertion.decision;
+    if (!settings.useEveryAttempt) return d.state;
+    const snapid::Offset correction{current.dx_mm - start.dx_mm, current.dtheta_z_deg - start.dtheta_z_deg};
+    belief.observe(d.distribution, correction);
+    // Continuing ends the run, seated or not: only the attempt's own decision continues. The
+    // belief chooses which error to correct.
+    if (d.state == snapid::kSuccessState) return d.state;
+    const int state = belief.mostProbableError(correction, d.state);
+    if (state != d.state) {
+        RecoveryStep step = recoveryStepNow(devices, insertion.origin, RecoveryStepKind::Decide,
+                                            "with the earlier attempts: state " + std::to_string(state));
+        step.state = state;
+        collect(step);
+    }
+    return state;
+}
+
 } // namespace
 
 RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, const PoseOffset& offset,
@@ -46,12 +68,14 @@ RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, 
     };
     const int attempts = 1 + std::max(0, settings.recovery.maxRetries);
     IdentifiedInsertion insertion = identifyInsertion(devices, model, offset, seed, settings, collect, cancel);
+    RecoveryBelief belief(settings.belief);
     for (int attempt = 1;; ++attempt) {
         result.decisions.push_back(insertion.decision);
+        const int state = plannedState(belief, insertion, result.finalOffset, offset, settings, collect, devices);
+        result.plannedStates.push_back(state);
         const bool last = attempt == attempts;
         const snapid::MotionPlan plan = attemptPlan(
-            snapid::planRecovery(insertion.decision.state, plannedInsertedDepth_mm(insertion, settings.recovery),
-                                 settings.recovery),
+            snapid::planRecovery(state, plannedInsertedDepth_mm(insertion, settings.recovery), settings.recovery),
             last);
         const PlanExecution done = executeRecoveryPlan(devices, plan, insertion.origin, settings, collect, cancel);
         if (done.end == PlanExecution::End::Stopped) throw snapid::Cancelled();
@@ -76,7 +100,11 @@ nlohmann::json recoveryRunJson(const RecoveryRun& run) {
     nlohmann::json steps = nlohmann::json::array();
     for (const auto& s : run.steps) steps.push_back(recoveryStepJson(s));
     nlohmann::json decisions = nlohmann::json::array();
-    for (const auto& d : run.decisions) decisions.push_back(decisionJson(d));
+    for (size_t i = 0; i < run.decisions.size(); ++i) {
+        nlohmann::json d = decisionJson(run.decisions[i]);
+        if (i < run.plannedStates.size()) d["planned_state"] = run.plannedStates[i];
+        decisions.push_back(std::move(d));
+    }
     return {{"offset", offsetJson(run.offset)},
             {"final_offset", offsetJson(run.finalOffset)},
             {"seated", run.seated},

@@ -20,13 +20,15 @@ struct RecoveryRun {
     PoseOffset offset;                         ///< the commanded start offset
     PoseOffset finalOffset;                    ///< offset of the last insertion (with corrections)
     std::vector<snapid::Decision> decisions;   ///< one per attempt
+    std::vector<int> plannedStates;            ///< per attempt: the state its plan corrected (RecoveryBelief)
     std::vector<RecoveryStep> steps;
 };
 
 /// Runs one assembly at `offset` (seed for the virtual cell's part) with `model`: per attempt the
 /// insertion stops at the model's assembly t_span; the assembly tree identifies; when uncertain
 /// (and the model has probing trees) both probing phases run and decide() chooses; planRecovery()
-/// gives the motions: state 1 continues the insertion and the outcome is read; an error retreats,
+/// gives the motions for the state most probable given every attempt so far (RecoveryBelief:
+/// the first attempt's is its decision's; settings.useEveryAttempt false: each decision's): state 1 continues the insertion and the outcome is read; an error retreats,
 /// shifts and inserts again, up to recovery.maxRetries times. Every executed step is checked
 /// against the RecoverySettings bounds (std::logic_error otherwise). `onStep` sees each step as
 /// it completes. Throws snapid::Cancelled when `cancel` is set or the arm is stopped. One attempt

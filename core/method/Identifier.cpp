@@ -167,6 +167,7 @@ Decision decide(const PhasePath& assembly, const std::optional<PhasePath>& px,
     d.assemblyState = assembly.state;
     d.state = assembly.state;
     d.probability = assembly.leafProbability();
+    d.distribution = assembly.probabilities;
     d.uncertain = assembly.uncertain(settings);
     d.probePx = px;
     d.probeNx = nx;
@@ -179,6 +180,7 @@ Decision decide(const PhasePath& assembly, const std::optional<PhasePath>& px,
             d.probed = true;
             d.state = mostProbable(all, assembly.state);
             d.probability = all[static_cast<size_t>(d.state - 1)];
+            d.distribution = all;
         }
         return d;
     }
@@ -189,6 +191,7 @@ Decision decide(const PhasePath& assembly, const std::optional<PhasePath>& px,
         d.probed = true;
         d.state = chosen.state;
         d.probability = chosen.leafProbability();
+        d.distribution = chosen.probabilities;
     }
     return d;
 }

@@ -60,6 +60,7 @@ struct Decision {
     std::optional<Phase> chosenProbe; ///< the policy's probing path (none for `fused`)
     std::optional<int> probingState; ///< the probing-only result (when probing ran)
     double probability = 0.0;        ///< (calibrated) probability of `state` under the rule that chose it
+    StateDistribution distribution{}; ///< P(every state) under that rule (`probability` is one of them)
     ProbePolicy policy = ProbePolicy::WeakestNodeAccuracy; ///< the policy that applied
     PhasePath assembly;
     std::optional<PhasePath> probePx;

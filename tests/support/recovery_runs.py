@@ -38,8 +38,9 @@ def main():
         attempts.append(run["attempts"])
         first += run["seated"] and run["attempts"] == 1
         states = [d["state"] for d in run["decisions"]]
+        planned = [d.get("planned_state", d["state"]) for d in run["decisions"]]
         print(f"{i + 1:2d}  dx {dx:+.3f} mm  dtheta_z {dtheta:+.3f} deg  {run['outcome']:<10} attempts {run['attempts']}"
-              f"  decided {states}")
+              f"  decided {states}" + (f" planned {planned}" if planned != states else ""))
     print(f"seated {seated} of {args.count}; mean attempts {sum(attempts) / len(attempts):.2f}"
           f" ({first} seated at the first attempt)")
 
