@@ -86,6 +86,27 @@ StateDistribution treeDistribution(const PhaseModel& pm, const Eigen::Ref<const 
     return out;
 }
 
+// The leaves' shares of the root's training trials; even over the tree's states when a leaf
+// records none (a tree edited by hand, a model written without trial ids).
+StateDistribution treePrior(const Tree& tree) {
+    StateDistribution prior{};
+    double total = 0.0;
+    bool everyLeafCounted = true;
+    for (const TreeNode& node : tree.nodes) {
+        if (!node.isLeaf()) continue;
+        everyLeafCounted = everyLeafCounted && node.sampleCount() > 0;
+        total += prior[static_cast<size_t>(node.leafState() - 1)] += node.sampleCount();
+    }
+    if (everyLeafCounted && total > 0.0) {
+        for (double& p : prior) p /= total;
+        return prior;
+    }
+    prior = {};
+    const std::vector<int>& states = tree.root().states;
+    for (int s : states) prior[static_cast<size_t>(s - 1)] = 1.0 / static_cast<double>(states.size());
+    return prior;
+}
+
 } // namespace
 
 PhasePath walkTree(const PhaseModel& pm, const Eigen::Ref<const Eigen::MatrixXd>& curves) {
@@ -99,6 +120,7 @@ PhasePath walkTree(const PhaseModel& pm, const Eigen::Ref<const Eigen::MatrixXd>
     }
     path.state = node->leafState();
     path.probabilities = treeDistribution(pm, curves, path.visits);
+    path.prior = treePrior(pm.tree);
     if (pm.calibration) {
         path.probabilities = calibrated(path.probabilities, pm.tree.root().states, pm.calibration->parameters);
         path.calibrated = true;
@@ -124,13 +146,17 @@ const PhasePath& chooseProbe(const PhasePath& px, const PhasePath& nx, ProbePoli
 
 StateDistribution fuseEvidence(const std::vector<const PhasePath*>& paths) {
     // Sums of log-probabilities, relative to the best, so that the normalisation cannot underflow.
+    // Each tree's posterior over its prior is its likelihood ratio; the prior enters once.
     StateDistribution logSum{};
     std::array<bool, kStateCount> held{};
+    const auto clampedLog = [](double p) { return std::log(std::max(1e-12, p)); };
     for (const PhasePath* p : paths)
         for (size_t s = 0; s < held.size(); ++s) {
             held[s] = held[s] || p->probabilities[s] > 0.0;
-            logSum[s] += std::log(std::max(1e-12, p->probabilities[s]));
+            logSum[s] += clampedLog(p->probabilities[s]) - clampedLog(p->prior[s]);
         }
+    if (!paths.empty())
+        for (size_t s = 0; s < held.size(); ++s) logSum[s] += clampedLog(paths.front()->prior[s]);
     double best = -std::numeric_limits<double>::infinity();
     for (size_t s = 0; s < held.size(); ++s)
         if (held[s]) best = std::max(best, logSum[s]);

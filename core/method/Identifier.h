@@ -35,6 +35,9 @@ struct PhasePath {
     /// P(state) for each of the tree's states: the product of the Platt probabilities along the
     /// state's root-to-leaf path, calibrated when the tree is (`calibrated`).
     StateDistribution probabilities{};
+    /// The tree's training share of each of its states (its leaves' trials over the root's; even
+    /// over its states when the tree records no trials): the prior its probabilities carry.
+    StateDistribution prior{};
     bool calibrated = false;
     /// The identification settings the model chose (assembly path of a self-calibrated model).
     std::optional<IdentifySettings> modelChoice;
@@ -78,8 +81,10 @@ PhasePath identifyPhase(const PhaseModel& phaseModel, const Profile& profile,
 /// one path: it is treated as weakest-node-accuracy here.
 const PhasePath& chooseProbe(const PhasePath& px, const PhasePath& nx, ProbePolicy policy);
 
-/// The normalised product of the paths' state probabilities (each clamped at 1e-12), over the
-/// states any of them holds: the evidence of independent trees combined.
+/// The evidence of independent trees combined, counting the class prior once: P(s) proportional
+/// to prior(s) x prod_i P_i(s) / prior_i(s) (the first path's prior; each P_i and prior_i clamped
+/// at 1e-12, so a state a tree does not hold is neutral for it), normalised over the states any
+/// of them holds.
 StateDistribution fuseEvidence(const std::vector<const PhasePath*>& paths);
 
 /// The online rules: assembly path; when uncertain and both probing paths are given, the

@@ -6,26 +6,28 @@
 //   snapid train train -o model.json && snapid evaluate model.json valid
 // would (same plans, same trials, default settings: the search and the self-calibrated rule).
 // Each figure of each campaign has a floor: the figure measured on 2026-12-24 less 2 points
-// (docs/method.md, "Held-out measurements"):
+// (docs/method.md, "Held-out measurements"), with the fused decision counting the class prior once:
 //
-//   seeds 11/12: assembly only 77.6 %, probing only 83.5 %, final 84.7 % (85 trials; probed 58,
-//                improved 7, made worse 1). With the paper's fixed rule and settings (the figures
+//   seeds 11/12: assembly only 77.6 %, probing only 83.5 %, final 85.9 % (85 trials; probed 58,
+//                improved 8, made worse 1). With the paper's fixed rule and settings (the figures
 //                of issue 13): 77.6 / 69.4 / 69.4 %.
-//   seeds 21/22: assembly only 75.3 %, probing only 82.4 %, final 82.4 % (85 trials; probed 37,
-//                improved 10, made worse 4). Fixed rule: 75.3 / 80.0 / 80.0 %.
-//
-// There is one part description (resources/parts/four-hook-box.json, the built-in part), so no
-// second part is measured here.
+//   seeds 21/22: assembly only 75.3 %, probing only 87.1 %, final 88.2 % (85 trials; probed 37,
+//                improved 11, made worse 0). Fixed rule: 75.3 / 80.0 / 80.0 %.
+//   another part (resources/parts/four-hook-pp-box.json: PP, longer and thicker hooks), seeds
+//                61/62: assembly only 78.8 %, probing only 81.2 %, final 83.5 % (probed 64,
+//                improved 10, made worse 6). Fixed rule: 78.8 / 77.6 / 77.6 %.
 //
 // The floors are raised as identification improves. A known-answer test, not a timing.
 #include "cell/BatchSimulation.h"
 #include "cell/Campaign.h"
 #include "cell/OffsetPlan.h"
+#include "cell/PartDescription.h"
 #include "method/Evaluation.h"
 #include "method/Trainer.h"
 
 #include <QTest>
 
+#include <filesystem>
 #include <map>
 
 using namespace snapid;
@@ -33,19 +35,34 @@ using namespace snapid::cell;
 
 namespace {
 
-Dataset campaign(std::vector<PoseOffset> offsets, std::uint64_t seed, const char* name) {
+Dataset campaign(std::vector<PoseOffset> offsets, std::uint64_t seed, const char* name, const PartDescription& part) {
     CampaignSettings s;
     s.name = name;
     s.patterns = std::move(offsets);
     s.seed = seed;
-    const CampaignPlan plan = makeCampaignPlan(s, PartDescription::fourHookBox());
-    return simulatePlan(plan.trials, name, plan.procedure, PartDescription::fourHookBox(), 2);
+    const CampaignPlan plan = makeCampaignPlan(s, part);
+    return simulatePlan(plan.trials, name, plan.procedure, part, 2);
 }
 
-// Train on the grid campaign of `trainSeed`, evaluate on the random one of `validSeed`.
-SuccessRates measure(std::uint64_t trainSeed, std::uint64_t validSeed) {
-    const Dataset train = campaign(gridOffsets(), trainSeed, "train");
-    const Dataset valid = campaign(randomOffsets(85, 2.0, 2.0, validSeed), validSeed, "valid");
+struct CampaignPair {
+    std::uint64_t trainSeed;
+    std::uint64_t validSeed;
+    const char* partFile; ///< in resources/parts/; null: the built-in part
+};
+
+const std::map<QString, CampaignPair> kPairs = {
+    {"seeds 11/12", {11, 12, nullptr}},
+    {"seeds 21/22", {21, 22, nullptr}},
+    {"PP part, seeds 61/62", {61, 62, "four-hook-pp-box.json"}},
+};
+
+// Train on the grid campaign of the pair's training seed, evaluate on the random one of the other.
+SuccessRates measure(const CampaignPair& pair) {
+    const PartDescription part =
+        pair.partFile ? loadPartDescription(std::filesystem::path(SNAPID_RESOURCES_DIR) / "parts" / pair.partFile)
+                      : PartDescription::fourHookBox();
+    const Dataset train = campaign(gridOffsets(), pair.trainSeed, "train", part);
+    const Dataset valid = campaign(randomOffsets(85, 2.0, 2.0, pair.validSeed), pair.validSeed, "valid", part);
     TrainingControl control;
     control.threads = 2;
     const Model model = trainModel(train, TrainingSettings{}, control);
@@ -61,8 +78,7 @@ class TestCellAccuracy : public QObject {
     const SuccessRates& rates(const QString& row) {
         auto it = _measured.find(row);
         if (it == _measured.end()) {
-            const auto seeds = row == "seeds 11/12" ? std::pair{11, 12} : std::pair{21, 22};
-            it = _measured.emplace(row, measure(seeds.first, seeds.second)).first;
+            it = _measured.emplace(row, measure(kPairs.at(row))).first;
             const SuccessRates& r = it->second;
             qInfo("%s: assembly only %.1f %%, probing only %.1f %%, final %.1f %% (%d trials; probed %d, improved %d, "
                   "made worse %d)",
@@ -76,8 +92,9 @@ class TestCellAccuracy : public QObject {
         QTest::addColumn<double>("assemblyFloor");
         QTest::addColumn<double>("probingOnlyFloor");
         QTest::addColumn<double>("finalFloor");
-        QTest::newRow("seeds 11/12") << 0.756 << 0.815 << 0.827;
-        QTest::newRow("seeds 21/22") << 0.733 << 0.804 << 0.804;
+        QTest::newRow("seeds 11/12") << 0.756 << 0.815 << 0.839;
+        QTest::newRow("seeds 21/22") << 0.733 << 0.851 << 0.862;
+        QTest::newRow("PP part, seeds 61/62") << 0.768 << 0.792 << 0.815;
     }
 
 private slots:

@@ -16,6 +16,8 @@
 #include "method/Trainer.h"
 
 #include <QTemporaryDir>
+
+#include <algorithm>
 #include <QTest>
 
 using namespace snapid;
@@ -154,6 +156,50 @@ private slots:
             probed += d.probed;
         }
         QVERIFY(probed > 0);
+    }
+
+    void theFusionCountsThePriorOnce() {
+        // Trees that saw states 1 and 2 at 0.8 / 0.2 and learnt nothing (posterior = prior): the
+        // fused posterior is the prior, not its cube (0.985 / 0.015).
+        PhasePath a, px, nx;
+        for (PhasePath* p : {&a, &px, &nx}) {
+            p->prior[0] = 0.8;
+            p->prior[1] = 0.2;
+            p->probabilities = p->prior;
+        }
+        StateDistribution fused = fuseEvidence({&a, &px, &nx});
+        QVERIFY(std::abs(fused[0] - 0.8) < 1e-12 && std::abs(fused[1] - 0.2) < 1e-12);
+        // Evidence: each probe's likelihood ratio 2 : 1 for state 2 (posterior 2 x 0.2 / norm).
+        px.probabilities[0] = nx.probabilities[0] = 0.8 / 1.2;
+        px.probabilities[1] = nx.probabilities[1] = 0.4 / 1.2;
+        fused = fuseEvidence({&a, &px, &nx});
+        const double two = 0.2 * 4.0; // prior x 2 x 2
+        QVERIFY(std::abs(fused[1] - two / (0.8 + two)) < 1e-12);
+        // The trees' priors come from their leaves' training trials.
+        const Trial& t = _valid.trials.front();
+        const Decision d = identifyTrial(_model, t.phases, IdentifySettings{}, t.id);
+        const Tree& tree = _model.phase(Phase::Assembly)->tree;
+        for (const TreeNode& leaf : tree.nodes)
+            if (leaf.isLeaf())
+                QCOMPARE(d.assembly.prior[static_cast<size_t>(leaf.leafState() - 1)],
+                         double(leaf.sampleCount()) / tree.root().sampleCount());
+    }
+
+    void anEditedTreeIsMarkedStale() {
+        Model edited = _model;
+        markCalibrationStale(edited, Phase::ProbePx);
+        markCalibrationStale(edited, Phase::ProbePx);
+        const auto& warnings = edited.phase(Phase::ProbePx)->trainingWarnings;
+        QCOMPARE(std::count_if(warnings.begin(), warnings.end(),
+                               [](const std::string& w) { return w.find("edited after the self-calibration") != std::string::npos; }),
+                 std::ptrdiff_t(1));
+        QCOMPARE(edited.phase(Phase::Assembly)->trainingWarnings, _model.phase(Phase::Assembly)->trainingWarnings);
+        TrainingSettings fixed;
+        fixed.search = false;
+        Model uncalibrated = trainModel(_train, fixed);
+        const auto before = uncalibrated.phase(Phase::ProbePx)->trainingWarnings;
+        markCalibrationStale(uncalibrated, Phase::ProbePx);
+        QCOMPARE(uncalibrated.phase(Phase::ProbePx)->trainingWarnings, before);
     }
 
     void oneAndTwoThreadsTrainTheSameModel() {

@@ -4,6 +4,7 @@
 #include "common/PhaseText.h"
 
 #include "method/Error.h"
+#include "method/SelfCalibration.h"
 
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -81,6 +82,7 @@ RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl
         Tree tree = builder.rebuildSubtree(pm->tree, job.nodeId, job.forced);
         keepLockedAlternatives(pm->tree, tree);
         pm->tree = std::move(tree);
+        markCalibrationStale(after, job.phase);
         result.after = std::move(after);
     } catch (const Cancelled&) {
         result.cancelled = true;
