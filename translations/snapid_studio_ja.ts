@@ -762,6 +762,38 @@
         <translation>選択されたルール:</translation>
     </message>
     <message>
+        <source>p %1, C %2, gamma %3</source>
+        <translation>p %1、C %2、gamma %3</translation>
+    </message>
+    <message>
+        <source>per tree: %1</source>
+        <translation>木ごと: %1</translation>
+    </message>
+    <message>
+        <source>node %1: %2</source>
+        <translation>ノード %1: %2</translation>
+    </message>
+    <message>
+        <source>per node: %1</source>
+        <translation>ノードごと: %1</translation>
+    </message>
+    <message>
+        <source>no held-out estimate (no outer fold could be trained)</source>
+        <translation>ホールドアウト推定なし (外側の分割を学習できませんでした)</translation>
+    </message>
+    <message>
+        <source>held-out success %1 ± %2 over %3 nested folds</source>
+        <translation>ホールドアウト成功率 %1 ± %2 (入れ子の %3 分割)</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>警告: %1</translation>
+    </message>
+    <message>
+        <source>Search (nested cross-validation inside the training set):</source>
+        <translation>探索 (学習セット内の入れ子交差検証):</translation>
+    </message>
+    <message>
         <source>Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); the paper&apos;s rule: final %7.</source>
         <translation>アウトオブフォールド（%1 分割）: 組付けのみ %2、最終 %3（探索 %4、改善 %5、悪化 %6）; 論文のルール: 最終 %7。</translation>
     </message>

@@ -8,6 +8,7 @@
 #include "ViewDock.h"
 #include "workflows/retrain/ModelRegistryPanel.h"
 #include "workflows/retrain/CalibrationReport.h"
+#include "workflows/retrain/RetrainReport.h"
 #include "workflows/retrain/RetrainReportPanel.h"
 #include "workflows/retrain/RetrainSettings.h"
 #include "workflows/retrain/RetrainWorkflow.h"
@@ -157,6 +158,21 @@ private slots:
         // The self-calibration section: the chosen rule and a reliability plot of a calibrated model.
         QVERIFY(report.contains(QStringLiteral("Self-calibration")));
         const auto& choice = window->model()->phase(snapid::Phase::Assembly)->identification;
+        // The search's choice per tree and its nested held-out estimate (the default search is per tree).
+        int searched = 0;
+        for (const snapid::PhaseModel& pm : window->model()->phases) {
+            if (!pm.search || !pm.search->treeSetting || pm.search->foldSuccess.empty()) continue;
+            ++searched;
+            const snapid::ClassifierSetting& c = *pm.search->treeSetting;
+            const QString line = QStringLiteral("%1: per tree: p %2, C %3, gamma %4; held-out success %5 ± %6 over %7 nested folds")
+                                     .arg(QString::fromStdString(std::string(snapid::phaseKey(pm.phase))))
+                                     .arg(c.components).arg(c.C).arg(c.gamma)
+                                     .arg(snapid::studio::percentText(pm.search->success))
+                                     .arg(100 * pm.search->spread, 0, 'f', 1)
+                                     .arg(pm.search->foldSuccess.size());
+            QVERIFY2(report.contains(line), qPrintable(line));
+        }
+        QVERIFY(searched > 0);
         if (choice && choice->applies()) {
             QVERIFY(report.contains(QStringLiteral("Chosen rule:")));
             const QImage plot = snapid::studio::reliabilityPlot(*window->model());

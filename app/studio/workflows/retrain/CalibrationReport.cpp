@@ -92,8 +92,50 @@ QImage reliabilityPlot(const snapid::Model& model, const QSize& size) {
     return image;
 }
 
+namespace {
+
+QString settingText(int p, double C, double gamma) {
+    return CalibrationText::tr("p %1, C %2, gamma %3").arg(p).arg(C).arg(gamma);
+}
+
+// One line per tree: the searched settings and the nested held-out estimate, and its warnings.
+QString searchHtml(const snapid::Model& model) {
+    QString rows;
+    for (const snapid::PhaseModel& pm : model.phases) {
+        QStringList parts;
+        if (pm.search) {
+            const snapid::PhaseSearch& s = *pm.search;
+            if (s.treeSetting) {
+                parts << CalibrationText::tr("per tree: %1").arg(settingText(s.treeSetting->components, s.treeSetting->C, s.treeSetting->gamma));
+            } else {
+                QStringList nodes;
+                for (const snapid::TreeNode& n : pm.tree.nodes)
+                    if (!n.isLeaf())
+                        nodes << CalibrationText::tr("node %1: %2").arg(n.id).arg(settingText(pm.fpcaOf(n).componentCount(), n.classifier.svm.C, n.classifier.svm.gamma));
+                parts << CalibrationText::tr("per node: %1").arg(nodes.join(QStringLiteral("; ")));
+            }
+            parts << (s.foldSuccess.empty()
+                          ? CalibrationText::tr("no held-out estimate (no outer fold could be trained)")
+                          : CalibrationText::tr("held-out success %1 ± %2 over %3 nested folds")
+                                .arg(percentText(s.success))
+                                .arg(100 * s.spread, 0, 'f', 1)
+                                .arg(s.foldSuccess.size()));
+        }
+        for (const std::string& w : pm.trainingWarnings)
+            parts << CalibrationText::tr("warning: %1").arg(QString::fromStdString(w));
+        if (parts.isEmpty()) continue;
+        rows += QStringLiteral("<li><b>%1</b>: %2</li>")
+                    .arg(QString::fromUtf8(snapid::phaseKey(pm.phase).data(), qsizetype(snapid::phaseKey(pm.phase).size())), parts.join(QStringLiteral("; ")).toHtmlEscaped());
+    }
+    if (rows.isEmpty()) return {};
+    return QStringLiteral("<p>%1</p><ul>%2</ul>").arg(CalibrationText::tr("Search (nested cross-validation inside the training set):"), rows);
+}
+
+} // namespace
+
 QString calibrationReportHtml(const snapid::Model& model) {
     QString html = QStringLiteral("<h3>%1</h3>").arg(CalibrationText::tr("Self-calibration (out-of-fold, inside the training set)"));
+    html += searchHtml(model);
     const snapid::PhaseModel* assembly = model.phase(snapid::Phase::Assembly);
     if (!assembly || !assembly->identification)
         return html + QStringLiteral("<p>%1</p>").arg(CalibrationText::tr("Not self-calibrated: the paper's fixed rule applies."));
