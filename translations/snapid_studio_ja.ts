@@ -1853,10 +1853,6 @@ Snap-fit assembly error identification and recovery.</source>
         <translation>嵌合の t_span：</translation>
     </message>
     <message>
-        <source>Where the assembly profile is cut off: the decision is made this long after contact.</source>
-        <translation>嵌合プロファイルを打ち切る時刻：接触からこの時間後に判定します。</translation>
-    </message>
-    <message>
         <source>Probing t_span:</source>
         <translation>探り動作の t_span：</translation>
     </message>
@@ -1945,16 +1941,8 @@ Snap-fit assembly error identification and recovery.</source>
         <translation>最低検証成功率：</translation>
     </message>
     <message>
-        <source>Combined success (assembly, probing when uncertain) a model needs to be deployed without asking.</source>
-        <translation>確認なしでデプロイするためにモデルに必要な総合成功率（嵌合、不確かなときは探り動作）。</translation>
-    </message>
-    <message>
         <source>No node below:</source>
         <translation>ノードの下限：</translation>
-    </message>
-    <message>
-        <source>Every tree node&apos;s eq. (1) accuracy must reach this.</source>
-        <translation>決定木のすべてのノードの式 (1) の精度がこの値に達する必要があります。</translation>
     </message>
     <message>
         <source>Recommend t_span</source>

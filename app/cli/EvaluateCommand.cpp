@@ -9,6 +9,9 @@
 #include "method/Dataset.h"
 #include "method/Evaluation.h"
 #include "method/ReportJson.h"
+#include "method/TrainingSettingSpecs.h"
+
+#include "project/ProjectSettings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +29,10 @@ std::vector<double> parseList(const std::string& text, const std::string& option
     std::string item;
     while (std::getline(ss, item, ',')) values.push_back(parseNumber(item, option));
     if (values.empty()) throw UsageError("option --" + option + ": give at least one value");
+    const SettingInfo& tSpan = trainingSettingSpec("t_span_s").info;
     for (double v : values)
-        if (v <= 0) throw UsageError("option --" + option + ": values must be positive");
+        if (const std::string problem = settingProblem(tSpan, v); !problem.empty())
+            throw UsageError("option --" + option + ": " + problem);
     return values;
 }
 
@@ -45,6 +50,11 @@ std::vector<double> parseSweep(const std::string& text) {
     if (count > 200) throw UsageError("option --sweep: more than 200 t_span values");
     for (int i = 0; i < count; ++i) values.push_back(std::round((from + i * step) * 1e6) / 1e6);
     return values;
+}
+
+OptionSpec targetOption() {
+    const project::ProjectSettingSpec& spec = project::projectSettingSpec("retrain.recommend_target");
+    return {spec.info.option, "RATE", settingHelp(spec.info, spec.fallback())};
 }
 
 void printTables(std::ostream& out, const std::vector<SweepPoint>& sweep) {
@@ -108,7 +118,7 @@ int evaluateCommand(int argc, char** argv) {
     auto options = std::vector<OptionSpec>{
         {"t-span", "LIST", "comma-separated t_span values in seconds (default 1.8,1.9,2.0)"},
         {"sweep", "FROM:TO:STEP", "evaluate every t_span in the range and recommend the earliest good one"},
-        {"target", "RATE", "assembly-only success rate the recommendation must reach, 0..1 (default 0.95)"},
+        targetOption(),
         {"json", "", "print one JSON document instead of text"}};
     for (const auto& o : trainingOptions())
         if (o.name != "t-span") options.push_back(o);
@@ -127,8 +137,8 @@ int evaluateCommand(int argc, char** argv) {
     if (cl.has("sweep") && cl.has("t-span")) throw UsageError("give either --t-span or --sweep, not both");
     const std::vector<double> tSpans = cl.has("sweep") ? parseSweep(cl.value("sweep"))
                                                        : parseList(cl.value("t-span", "1.8,1.9,2.0"), "t-span");
-    const double target = cl.number("target", 0.95);
-    if (target < 0 || target > 1) throw UsageError("option --target: must lie in [0, 1]");
+    const project::ProjectSettingSpec& targetSpec = project::projectSettingSpec("retrain.recommend_target");
+    const double target = cl.has("target") ? settingOptionValue(cl, targetSpec.info) : *targetSpec.fallback();
     const TrainingSettings settings = trainingSettingsFrom(cl, false);
     const IdentifySettings identify = identifySettingsFrom(cl);
     TrainingControl control;

@@ -10,6 +10,7 @@
 #include "project/ModelRegistry.h"
 #include "project/ModelValidation.h"
 #include "project/Project.h"
+#include "project/ProjectSettings.h"
 
 #include "method/Dataset.h"
 #include "method/Error.h"
@@ -107,18 +108,30 @@ Dataset loadNamedDataset(const Project& project, const std::string& nameOrPath) 
                     project.datasetsFolder().string() + ")");
 }
 
-double fractionOption(const CommandLine& cl, const std::string& name, double fallback) {
-    const double value = cl.number(name, fallback);
-    if (value < 0.0 || value > 1.0) throw UsageError("option --" + name + ": must be a fraction in [0, 1]");
-    return value;
+/// The gate deploy applies: the project's (project.json settings.acceptance_gate, as the Studio
+/// saves it), each bound replaced by its option when given. `fromProject` tells whether the project
+/// set any bound the options did not replace.
+AcceptanceGate deployGate(const Project& project, const CommandLine& cl, bool& fromProject) {
+    std::vector<std::string> problems;
+    project::ProjectSettings settings = project::loadProjectSettings(project.settings(), &problems);
+    for (const std::string& problem : problems)
+        std::cerr << "snapid models: note: " << project.file().string() << ": " << problem << "\n";
+    const project::ProjectSettings defaults;
+    fromProject = false;
+    for (const char* key : {"acceptance_gate.min_validation_success", "acceptance_gate.node_floor"}) {
+        const project::ProjectSettingSpec& spec = project::projectSettingSpec(key);
+        if (cl.has(spec.info.option)) spec.set(settings, settingOptionValue(cl, spec.info));
+        else if (*spec.get(settings) != *spec.get(defaults)) fromProject = true;
+    }
+    return settings.gate;
 }
 
 int deployModel(const Project& project, const CommandLine& cl) {
     if (cl.positionalCount() < 2) throw UsageError("'snapid models deploy' takes MODEL (a model file)");
     const std::string modelPath = cl.positional(1);
     const Model model = loadModel(modelPath); // names the file and field of a bad model
-    const AcceptanceGate gate{fractionOption(cl, "min-success", AcceptanceGate{}.minValidationSuccess),
-                              fractionOption(cl, "node-floor", AcceptanceGate{}.nodeFloor)};
+    bool gateFromProject = false;
+    const AcceptanceGate gate = deployGate(project, cl, gateFromProject);
     const bool force = cl.has("force");
     RegistryEntry info;
     info.note = cl.value("note");
@@ -168,7 +181,9 @@ int deployModel(const Project& project, const CommandLine& cl) {
         if (!verdict.passed) {
             if (!force) {
                 const size_t more = verdict.reasons.size() - 1;
-                std::cerr << "snapid models: deploy refused: " << modelPath << " fails the acceptance gate: "
+                std::cerr << "snapid models: deploy refused: " << modelPath << " fails the acceptance gate"
+                          << (gateFromProject ? " of " + project.file().string() + " (settings.acceptance_gate)" : "")
+                          << ": "
                           << verdict.reasons.front()
                           << (more ? " (and " + std::to_string(more) + " more reason(s), above)" : std::string())
                           << "; --force deploys it anyway\n";
@@ -184,6 +199,13 @@ int deployModel(const Project& project, const CommandLine& cl) {
               << (previous ? ", was " + ModelRegistry::versionName(*previous) : std::string()) << "): "
               << registry.modelFile(version).string() << "\n";
     return kExitOk;
+}
+
+/// The option of a gate bound; the default the project's gate replaces is the core's.
+OptionSpec gateOption(const char* key, const char* argument) {
+    const project::ProjectSettingSpec& spec = project::projectSettingSpec(key);
+    return {spec.info.option, argument,
+            "deploy: " + settingHelp(spec.info, spec.fallback()) + ", unless project.json sets it"};
 }
 
 int rollback(const Project& project, const CommandLine& cl) {
@@ -222,8 +244,8 @@ int modelsCommand(int argc, char** argv) {
                        {"source", "S", "deploy: trained, edited or imported (default imported)"},
                        {"validate", "DATASET", "deploy: validate on this dataset (a folder or a project dataset name)"},
                        {"training", "DATASET", "deploy: cross-validate on this dataset (default: the active one)"},
-                       {"min-success", "X", "deploy: minimum validation success, 0..1 (default 0.8)"},
-                       {"node-floor", "Y", "deploy: minimum eq. (1) accuracy of every node, 0..1 (default 0.6)"},
+                       gateOption("acceptance_gate.min_validation_success", "X"),
+                       gateOption("acceptance_gate.node_floor", "Y"),
                        {"force", "", "deploy even when the gate fails or nothing validates the model"},
                        {"threads", "N", "worker threads (default: all cores; results do not depend on it)"},
                        {"json", "", "list, active: print JSON"}} +

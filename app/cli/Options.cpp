@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "Options.h"
 
+#include "method/TrainingSettingSpecs.h"
+
+#include <optional>
+#include <string_view>
+
 namespace snapid::cli {
 
 std::vector<OptionSpec> operator+(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b) {
@@ -8,22 +13,58 @@ std::vector<OptionSpec> operator+(std::vector<OptionSpec> a, const std::vector<O
     return a;
 }
 
+double settingOptionValue(const CommandLine& cl, const SettingInfo& info) {
+    const double value = info.integer ? cl.integer(info.option, 0) : cl.number(info.option, 0.0);
+    const std::string problem = settingProblem(info, value);
+    if (!problem.empty()) throw UsageError("option --" + std::string(info.option) + ": " + problem);
+    return value;
+}
+
+namespace {
+
+/// The option of a numeric training setting, its help line from the setting's description.
+OptionSpec settingOption(const char* key, const char* argument) {
+    const TrainingSettingSpec& spec = trainingSettingSpec(key);
+    return {spec.info.option, argument, settingHelp(spec.info, spec.fallback())};
+}
+
+/// Every numeric setting that has an option, checked against its range.
+void readSettingOptions(const CommandLine& cl, bool readTSpan, TrainingSettings& s) {
+    for (const TrainingSettingSpec& spec : trainingSettingSpecs()) {
+        const SettingInfo& info = spec.info;
+        if (!info.option || !cl.has(info.option) || (!readTSpan && info.key == std::string_view("t_span_s"))) continue;
+        spec.set(s, settingOptionValue(cl, info));
+    }
+}
+
+template <typename Key>
+Key keyOption(const CommandLine& cl, const char* name, Key fallback, std::optional<Key> (*fromKey)(std::string_view),
+              const char* choices) {
+    const auto v = cl.optionalValue(name);
+    if (!v) return fallback;
+    const auto key = fromKey(*v);
+    if (!key) throw UsageError("option --" + std::string(name) + ": '" + *v + "' is not " + choices);
+    return *key;
+}
+
+} // namespace
+
 std::vector<OptionSpec> trainingOptions() {
     return {
-        {"t-span", "S", "assembly profile cut-off in seconds (default 2.0)"},
-        {"probe-t-span", "S", "probing profile length in seconds (default: the shortest probing phase)"},
-        {"components", "P", "fPCA scores kept per component (default 2)"},
+        settingOption("t_span_s", "S"),
+        settingOption("probe_t_span_s", "S"),
+        settingOption("fpca.components", "P"),
         {"fpca", "bspline|discrete", "fPCA form (default bspline)"},
         {"fpca-scope", "node|global", "fit fPCA per node or once per phase (default node)"},
         {"selection", "kfold|loo", "split selection scheme (default kfold)"},
-        {"folds", "K", "folds of the k-fold selection (default 5)"},
-        {"C", "c", "SVM cost C (default 1)"},
-        {"gamma", "g", "RBF gamma on standardised scores (default 0.5)"},
+        settingOption("folds", "K"),
+        settingOption("svm.C", "c"),
+        settingOption("svm.gamma", "g"),
         {"grid-search", "", "with --no-search: choose C and gamma per classifier by libsvm's grid search (slow)"},
         {"no-search", "", "train with the fixed settings above (no self-calibration): today's models exactly"},
         {"search-scope", "node|tree", "the search chooses p, C and gamma per node or once per tree (default tree)"},
-        {"basis-size", "K", "B-spline basis functions (default 20)"},
-        {"roughness", "L", "B-spline roughness penalty lambda (default 1e-4)"},
+        settingOption("fpca.basis_size", "K"),
+        settingOption("fpca.roughness_penalty", "L"),
         {"seed", "S", "seed of the folds and Platt's sigmoid, 0..2^64-1 (default 1)"},
         {"threads", "N", "worker threads (default: all cores; results do not depend on it)"},
     };
@@ -31,46 +72,14 @@ std::vector<OptionSpec> trainingOptions() {
 
 TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan) {
     TrainingSettings s;
-    if (readTSpan) s.tSpanSeconds = cl.number("t-span", s.tSpanSeconds);
-    if (s.tSpanSeconds <= 0) throw UsageError("option --t-span: must be positive");
-    if (auto v = cl.optionalNumber("probe-t-span")) {
-        if (*v <= 0) throw UsageError("option --probe-t-span: must be positive");
-        s.probeTSpanSeconds = *v;
-    }
-    s.fpca.components = cl.integer("components", s.fpca.components);
-    if (s.fpca.components < 1) throw UsageError("option --components: must be at least 1");
-    if (auto v = cl.optionalValue("fpca")) {
-        auto m = fpcaMethodFromKey(*v);
-        if (!m) throw UsageError("option --fpca: '" + *v + "' is not bspline or discrete");
-        s.fpca.method = *m;
-    }
-    if (auto v = cl.optionalValue("fpca-scope")) {
-        auto m = fpcaScopeFromKey(*v);
-        if (!m) throw UsageError("option --fpca-scope: '" + *v + "' is not node or global");
-        s.scope = *m;
-    }
-    if (auto v = cl.optionalValue("selection")) {
-        auto m = selectionFromKey(*v);
-        if (!m) throw UsageError("option --selection: '" + *v + "' is not kfold or loo");
-        s.selection = *m;
-    }
-    s.folds = cl.integer("folds", s.folds);
-    if (s.folds < 2) throw UsageError("option --folds: must be at least 2");
-    s.svm.C = cl.number("C", s.svm.C);
-    s.svm.gamma = cl.number("gamma", s.svm.gamma);
-    if (s.svm.C <= 0 || s.svm.gamma <= 0) throw UsageError("options --C and --gamma must be positive");
+    readSettingOptions(cl, readTSpan, s);
+    s.fpca.method = keyOption(cl, "fpca", s.fpca.method, fpcaMethodFromKey, "bspline or discrete");
+    s.scope = keyOption(cl, "fpca-scope", s.scope, fpcaScopeFromKey, "node or global");
+    s.selection = keyOption(cl, "selection", s.selection, selectionFromKey, "kfold or loo");
     s.svm.gridSearch = cl.has("grid-search");
-    s.fpca.basisSize = cl.integer("basis-size", s.fpca.basisSize);
-    if (s.fpca.basisSize < 4) throw UsageError("option --basis-size: must be at least 4");
-    s.fpca.roughnessPenalty = cl.number("roughness", s.fpca.roughnessPenalty);
-    if (s.fpca.roughnessPenalty < 0) throw UsageError("option --roughness: must not be negative");
     s.seed = cl.unsignedInteger("seed", s.seed);
     s.search = !cl.has("no-search");
-    if (auto v = cl.optionalValue("search-scope")) {
-        auto m = searchScopeFromKey(*v);
-        if (!m) throw UsageError("option --search-scope: '" + *v + "' is not node or tree");
-        s.searchScope = *m;
-    }
+    s.searchScope = keyOption(cl, "search-scope", s.searchScope, searchScopeFromKey, "node or tree");
     return s;
 }
 

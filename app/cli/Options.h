@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 
 #include "method/Identifier.h"
+#include "method/SettingSpec.h"
 #include "method/TrainingSettings.h"
 
 #include <vector>
@@ -17,6 +18,9 @@ std::vector<OptionSpec> trainingOptions();
 /// The settings named on the command line; `readTSpan` false leaves --t-span to the caller.
 TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan = true);
 int threadsFrom(const CommandLine& cl);
+/// The value of the option of a described setting (info.option given), checked against its range:
+/// UsageError "option --min-success: expected a number in [0, 1], got 80".
+double settingOptionValue(const CommandLine& cl, const SettingInfo& info);
 
 /// --policy --score-threshold --accuracy-threshold --probability-threshold (any of them: the
 /// model's chosen rules are not used)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cell/SafetyLimits.h"
 
-#include <cstdio>
+#include "method/SettingSpec.h"
+
 #include <stdexcept>
 
 namespace snapid::cell {
@@ -63,11 +64,7 @@ const std::vector<SafetyLimitSpec> kSpecs = {
      "the newest sensor sample older than this (or the motion heartbeat) stops the arm", &S::watchdogTimeout_ms},
 };
 
-std::string shortNumber(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
+NumberRange rangeOf(const SafetyLimitSpec& spec) { return {spec.min, spec.max, spec.minOpen, spec.maxOpen}; }
 
 } // namespace
 
@@ -82,17 +79,11 @@ void setSafetyLimitValue(SafetyLimits& limits, const SafetyLimitSpec& spec, doub
     else limits.*spec.count = static_cast<int>(value);
 }
 
-std::string safetyLimitRange(const SafetyLimitSpec& spec) {
-    std::string r = std::string(spec.minOpen ? "(" : "[") + shortNumber(spec.min) + ", " + shortNumber(spec.max) +
-                    (spec.maxOpen ? ")" : "]");
-    return *spec.unit ? r + " " + spec.unit : r;
-}
+std::string safetyLimitRange(const SafetyLimitSpec& spec) { return rangeText(rangeOf(spec), spec.unit); }
 
 std::string safetyLimitProblem(const SafetyLimitSpec& spec, double value) {
-    const bool aboveMin = spec.minOpen ? value > spec.min : value >= spec.min;
-    const bool belowMax = spec.maxOpen ? value < spec.max : value <= spec.max;
-    if (aboveMin && belowMax) return {};
-    return "must be in " + safetyLimitRange(spec) + " (" + spec.rangeReason + "), got " + shortNumber(value);
+    if (rangeOf(spec).contains(value)) return {};
+    return "must be in " + safetyLimitRange(spec) + " (" + spec.rangeReason + "), got " + shortNumberText(value);
 }
 
 void checkSafetyLimits(const SafetyLimits& limits) {

@@ -10,6 +10,7 @@ add_library(snapid_core STATIC
   Sha256.cpp
   AtomicFile.cpp
   JsonFields.cpp
+  SettingSpec.cpp
   Dataset.cpp
   Profile.cpp
   BSplineBasis.cpp
@@ -20,6 +21,7 @@ add_library(snapid_core STATIC
   Model.cpp
   Tree.cpp
   TrainingSettings.cpp
+  TrainingSettingSpecs.cpp
   ModelFormat.cpp
   Parallel.cpp
   AllocatorTuning.cpp

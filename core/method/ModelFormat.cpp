@@ -2,6 +2,7 @@
 #include "method/ModelFormat.h"
 
 #include "method/JsonFields.h"
+#include "method/TrainingSettingSpecs.h"
 
 #include "method/AtomicFile.h"
 #include "method/Channel.h"
@@ -425,6 +426,25 @@ private:
     const std::string& _where;
 };
 
+/// The field `key` of a settings object ("fpca.components": member fpca, then components).
+Field settingField(const Field& settings, std::string_view key) {
+    const size_t dot = key.find('.');
+    if (dot == std::string_view::npos) return settings.member(key);
+    return settings.member(key.substr(0, dot)).member(key.substr(dot + 1));
+}
+
+/// Reads one numeric setting and checks it against its description (TrainingSettingSpecs).
+void readSetting(const Field& field, const TrainingSettingSpec& spec, TrainingSettings& s) {
+    const double v = spec.info.integer ? field.integer() : field.number();
+    const std::string problem = settingProblem(spec.info, v);
+    if (!problem.empty()) field.fail(problem);
+    spec.set(s, v);
+}
+
+void readSetting(const Field& settings, std::string_view key, TrainingSettings& s) {
+    readSetting(settingField(settings, key), trainingSettingSpec(key), s);
+}
+
 /// A list of states: integers 1..9, ascending, no repeats, at least one.
 std::vector<int> readStates(const Field& f) {
     const size_t n = f.arraySize();
@@ -790,9 +810,13 @@ PhaseModel readPhase(const Field& f) {
     const auto phase = phaseFromKey(keyText);
     if (!phase) key.fail("unknown phase \"" + keyText + "\" (expected assembly, probe_px or probe_nx)");
     pm.phase = *phase;
-    pm.tSpanSeconds = f.member("t_span_s").numberAbove(0.0);
+    // The phase's grid follows the settings' descriptions of t_span and the rate.
+    TrainingSettings phaseSettings;
+    readSetting(f, "t_span_s", phaseSettings);
+    pm.tSpanSeconds = phaseSettings.tSpanSeconds;
     const Field rate = f.member("rate_hz");
-    pm.rateHz = rate.numberAbove(0.0);
+    readSetting(f, "rate_hz", phaseSettings);
+    pm.rateHz = phaseSettings.rateHz;
     constexpr double kMaxGridPoints = 1e7;
     if (pm.tSpanSeconds * pm.rateHz > kMaxGridPoints)
         rate.fail("t_span_s * rate_hz = " + numberText(pm.tSpanSeconds * pm.rateHz) +
@@ -852,25 +876,22 @@ void readSearchSettings(const Field& f, TrainingSettings& s) {
     if (n == 0) components.fail("expected at least one value");
     s.searchComponents.clear();
     for (size_t i = 0; i < n; ++i) s.searchComponents.push_back(components.element(i).integerAtLeast(1));
-    s.searchCandidates = search.member("candidates").integerAtLeast(1);
+    readSetting(f, "search.candidates", s);
 }
 
 TrainingSettings readSettings(const Field& f) {
     f.requireObject();
     TrainingSettings s;
-    s.tSpanSeconds = f.member("t_span_s").numberAbove(0.0);
-    const Field probe = f.member("probe_t_span_s");
-    if (!probe.isNull()) s.probeTSpanSeconds = probe.numberAbove(0.0);
-    s.rateHz = f.member("rate_hz").numberAbove(0.0);
+    readSetting(f, "t_span_s", s);
+    if (!f.member("probe_t_span_s").isNull()) readSetting(f, "probe_t_span_s", s);
+    readSetting(f, "rate_hz", s);
 
     const Field fpca = f.member("fpca");
     const Field method = fpca.member("method");
     const auto m = fpcaMethodFromKey(method.string());
     if (!m) method.fail("unknown fPCA method \"" + method.string() + "\" (expected bspline or discrete)");
     s.fpca.method = *m;
-    s.fpca.components = fpca.member("components").integerAtLeast(1);
-    s.fpca.basisSize = fpca.member("basis_size").integerAtLeast(4);
-    s.fpca.roughnessPenalty = fpca.member("roughness_penalty").numberAtLeast(0.0);
+    for (const char* key : {"fpca.components", "fpca.basis_size", "fpca.roughness_penalty"}) readSetting(f, key, s);
 
     const Field scope = f.member("scope");
     const auto sc = fpcaScopeFromKey(scope.string());
@@ -880,12 +901,12 @@ TrainingSettings readSettings(const Field& f) {
     const auto sel = selectionFromKey(selection.string());
     if (!sel) selection.fail("unknown selection \"" + selection.string() + "\" (expected kfold or loo)");
     s.selection = *sel;
-    s.folds = f.member("folds").integerAtLeast(2);
+    readSetting(f, "folds", s);
     s.seed = f.member("seed").unsignedInteger();
 
     const Field svm = f.member("svm");
-    s.svm.C = svm.member("C").numberAbove(0.0);
-    s.svm.gamma = svm.member("gamma").numberAbove(0.0);
+    readSetting(f, "svm.C", s);
+    readSetting(f, "svm.gamma", s);
     s.svm.gridSearch = svm.member("grid_search").boolean();
     const auto readGrid = [](const Field& g) {
         const Eigen::VectorXd v = g.numbers();
@@ -897,8 +918,8 @@ TrainingSettings readSettings(const Field& f) {
     };
     s.svm.gridC = readGrid(svm.member("grid_C"));
     s.svm.gridGamma = readGrid(svm.member("grid_gamma"));
-    s.svm.gridFolds = svm.member("grid_folds").integerAtLeast(2);
-    s.keptCandidates = f.member("kept_candidates").integerAtLeast(1);
+    readSetting(f, "svm.grid_folds", s);
+    readSetting(f, "kept_candidates", s);
     readSearchSettings(f, s);
     return s;
 }

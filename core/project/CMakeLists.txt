@@ -8,6 +8,7 @@ add_library(snapid_project STATIC
   RegistryLock.cpp
   ModelValidation.cpp
   AcceptanceGate.cpp
+  ProjectSettings.cpp
 )
 target_include_directories(snapid_project PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_project PUBLIC snapid_core)

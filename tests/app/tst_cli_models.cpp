@@ -116,6 +116,60 @@ private slots:
         QVERIFY2(r.out.contains("deployed v0003"), qPrintable(r.out));
     }
 
+    // The gate the Studio saves in project.json (settings.acceptance_gate) is the deploy's gate:
+    // a project gate above the model's validation success refuses it, naming that gate; options
+    // still replace it.
+    void theProjectsGateDecidesTheDeploy() {
+        const QString folder = _dir.filePath("gated-project");
+        {
+            auto project = project::Project::create(folder.toStdString(), "gated");
+            project.saveDataset(testing::syntheticDataset(spec(7)), "train");
+            project.setActiveDataset("train");
+            project.save();
+        }
+        const auto deploy = [&](QStringList extra) {
+            return runSnapid(QStringList{"models", "--project", folder, "deploy", _good, "--validate", _valid} + extra);
+        };
+        Run r = deploy({"--min-success", "0", "--node-floor", "0"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        const QJsonObject entry = QJsonDocument::fromJson(
+            runSnapid({"models", "--project", folder, "list", "--json"}).out.toUtf8()).object()["versions"].toArray()[0]
+            .toObject();
+        const double success = entry["report"].toObject()["success_rate"].toDouble();
+        QVERIFY2(success > 0.5 && success < 1.0, qPrintable(QString::number(success)));
+
+        // A project gate between that success and 100 %: refused, the reason naming the project's gate.
+        const double strict = (success + 1.0) / 2.0;
+        {
+            auto project = project::Project::open(folder.toStdString());
+            project.settings()["acceptance_gate"] = {{"min_validation_success", strict}, {"node_floor", 0.0}};
+            project.save();
+        }
+        r = deploy({});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains("deploy refused") && r.err.contains("project.json (settings.acceptance_gate)") &&
+                     r.err.contains("is below the minimum " + QString::number(100.0 * strict, 'f', 1) + " %"),
+                 qPrintable(r.err));
+        QVERIFY2(r.out.contains("acceptance gate: success >= " + QString::number(100.0 * strict, 'f', 1) +
+                                " %, every node >= 0.0 %: FAILED"),
+                 qPrintable(r.out));
+        QCOMPARE(runSnapid({"models", "--project", folder, "active"}).out, QStringLiteral("v0001\n"));
+        // --min-success replaces the project's bound.
+        r = deploy({"--min-success", "0.5"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        QVERIFY2(r.out.contains("deployed v0002"), qPrintable(r.out));
+        // A project gate outside [0, 1] is named and the core's default stands.
+        {
+            auto project = project::Project::open(folder.toStdString());
+            project.settings()["acceptance_gate"]["min_validation_success"] = 1.5;
+            project.save();
+        }
+        r = deploy({"--node-floor", "0"});
+        QVERIFY2(r.err.contains("settings.acceptance_gate.min_validation_success: expected a number in [0, 1], got 1.5"),
+                 qPrintable(r.err));
+        QVERIFY2(r.out.contains("acceptance gate: success >= 80.0 %"), qPrintable(r.out));
+    }
+
     void listShowsEveryVersionAndTheActiveOne() {
         Run r = models({"list"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));

@@ -9,7 +9,7 @@
 #include "workflows/retrain/ModelRegistryPanel.h"
 #include "workflows/retrain/CalibrationReport.h"
 #include "workflows/retrain/RetrainReportPanel.h"
-#include "workflows/retrain/RetrainSettings.h"
+#include "project/ProjectSettings.h"
 #include "workflows/retrain/RetrainWorkflow.h"
 #include "workflows/retrain/TrainingSettingsPanel.h"
 
@@ -107,27 +107,27 @@ private slots:
     }
 
     void settingsJsonRoundTripsAndNamesBadFields() {
-        snapid::studio::RetrainSettings settings;
+        snapid::project::ProjectSettings settings;
         settings.training.tSpanSeconds = 1.25;
         settings.training.probeTSpanSeconds = 0.8;
         settings.training.fpca.components = 3;
         settings.training.scope = snapid::FpcaScope::Global;
         settings.training.svm.C = 4.0;
-        settings.gate.minValidationSuccess = 1.01;
+        settings.gate.minValidationSuccess = 0.97;
         settings.validationDataset = "valid";
         nlohmann::json projectSettings = {{"other", 1}};
-        snapid::studio::storeRetrainSettings(projectSettings, settings);
+        snapid::project::storeProjectSettings(projectSettings, settings);
         std::vector<std::string> problems;
-        const auto back = snapid::studio::loadRetrainSettings(projectSettings, &problems);
+        const auto back = snapid::project::loadProjectSettings(projectSettings, &problems);
         QVERIFY(problems.empty());
-        QCOMPARE(snapid::studio::trainingSettingsToJson(back.training),
-                 snapid::studio::trainingSettingsToJson(settings.training));
-        QCOMPARE(back.gate.minValidationSuccess, 1.01);
+        QCOMPARE(snapid::trainingSettingsJson(back.training),
+                 snapid::trainingSettingsJson(settings.training));
+        QCOMPARE(back.gate.minValidationSuccess, 0.97);
         QCOMPARE(back.validationDataset, std::string("valid"));
         QCOMPARE(projectSettings["other"].get<int>(), 1);
 
         projectSettings["training"]["folds"] = "five";
-        const auto lenient = snapid::studio::loadRetrainSettings(projectSettings, &problems);
+        const auto lenient = snapid::project::loadProjectSettings(projectSettings, &problems);
         QCOMPARE(lenient.training.folds, snapid::TrainingSettings{}.folds);
         QCOMPARE(problems.size(), std::size_t(1));
         QVERIFY2(QString::fromStdString(problems.front()).contains(QStringLiteral("training.folds")),
@@ -242,9 +242,11 @@ private slots:
         QCOMPARE(retrain(*window), QStringLiteral("deployed"));
         const snapid::Model* before = window->model();
 
-        // An impossible gate: 101 % validation success.
-        window->findChild<QDoubleSpinBox*>(QStringLiteral("gateMinSuccessSpin"))->setValue(101.0);
-        QCOMPARE(workflowOf(*window)->settings().gate.minValidationSuccess, 1.01);
+        // A gate this data cannot pass: 100 % validation success (the gate's range ends at 100 %).
+        auto* minSuccess = window->findChild<QDoubleSpinBox*>(QStringLiteral("gateMinSuccessSpin"));
+        QCOMPARE(minSuccess->maximum(), 100.0);
+        minSuccess->setValue(100.0);
+        QCOMPARE(workflowOf(*window)->settings().gate.minValidationSuccess, 1.0);
         dialogs().setAnswer(QMessageBox::No); // "Keep the current model"
         QCOMPARE(retrain(*window), QStringLiteral("kept"));
         QCOMPARE(dialogs().seen().size(), 1);
@@ -365,11 +367,11 @@ private:
         project.saveDataset(gridDataset(), "train");
         project.saveDataset(validationDataset(), "valid");
         project.setActiveDataset("train");
-        snapid::studio::RetrainSettings settings;
+        snapid::project::ProjectSettings settings;
         settings.validationDataset = "valid";
         settings.gate.minValidationSuccess = 0.5;
         settings.gate.nodeFloor = 0.0;
-        snapid::studio::storeRetrainSettings(project.settings(), settings);
+        snapid::project::storeProjectSettings(project.settings(), settings);
         project.save();
         return folder;
     }

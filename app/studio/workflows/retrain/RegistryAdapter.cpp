@@ -8,6 +8,7 @@
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
+#include "method/ModelFormat.h"
 
 namespace snapid::studio::registry {
 
@@ -16,13 +17,6 @@ using snapid::project::ModelRegistry;
 using snapid::project::ModelValidation;
 
 namespace {
-
-AcceptanceGate toGate(const GateSettings& gate) {
-    AcceptanceGate g;
-    g.minValidationSuccess = gate.minValidationSuccess;
-    g.nodeFloor = gate.nodeFloor;
-    return g;
-}
 
 ModelValidation toValidation(const CandidateCheck& check) {
     ModelValidation v;
@@ -37,12 +31,12 @@ ModelValidation toValidation(const CandidateCheck& check) {
 
 CandidateCheck checkCandidate(const snapid::Model& model, const snapid::Dataset& training,
                               const snapid::Dataset* validation, const TrainingSettings& settings,
-                              const GateSettings& gate, const snapid::TrainingControl& control,
+                              const snapid::project::AcceptanceGate& gate, const snapid::TrainingControl& control,
                               const std::function<void(int fold, int folds)>& onFold) {
     snapid::project::ValidationOptions options;
     options.onFold = onFold;
     ModelValidation v = snapid::project::validateModel(model, training, validation, settings, control, options);
-    const snapid::project::GateVerdict verdict = snapid::project::checkGate(v, toGate(gate));
+    const snapid::project::GateVerdict verdict = snapid::project::checkGate(v, gate);
     CandidateCheck check;
     check.method = std::move(v.method);
     check.report = std::move(v.report);
@@ -84,10 +78,10 @@ int deploy(snapid::project::Project& project, const snapid::Model& model, const 
     entry.source = info.source;
     entry.note = info.note;
     entry.datasetDigest = info.datasetDigest;
-    entry.settings = trainingSettingsToJson(info.settings);
+    entry.settings = snapid::trainingSettingsJson(info.settings);
     if (info.check) {
         const ModelValidation v = toValidation(*info.check);
-        const AcceptanceGate gate = toGate(info.gate);
+        const AcceptanceGate& gate = info.gate;
         entry.report = snapid::project::validationReportJson(v, gate, snapid::project::checkGate(v, gate));
     }
     // The registry's registry.json is the truth for the active model; Project::activeModel()

@@ -3,7 +3,7 @@
 // rest of the workflow uses these types, so a change of the registry's API stays in one file.
 #pragma once
 
-#include "workflows/retrain/RetrainSettings.h"
+#include "project/ProjectSettings.h"
 
 #include "method/Dataset.h"
 #include "method/Evaluation.h"
@@ -46,7 +46,7 @@ struct DeployInfo {
     std::string note;
     std::string datasetDigest;
     TrainingSettings settings;
-    GateSettings gate;
+    snapid::project::AcceptanceGate gate;
     const CandidateCheck* check = nullptr; ///< the validation summary, when validated
 };
 
@@ -56,7 +56,7 @@ namespace registry {
 /// gate. Worker thread; throws snapid::Cancelled when control.cancel is set.
 CandidateCheck checkCandidate(const snapid::Model& model, const snapid::Dataset& training,
                               const snapid::Dataset* validation, const TrainingSettings& settings,
-                              const GateSettings& gate, const snapid::TrainingControl& control,
+                              const snapid::project::AcceptanceGate& gate, const snapid::TrainingControl& control,
                               const std::function<void(int fold, int folds)>& onFold = {});
 
 /// Oldest first. Throws snapid::DataError naming the file when the registry cannot be read.

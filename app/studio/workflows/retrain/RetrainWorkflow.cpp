@@ -55,7 +55,7 @@ QString trainingProgressText(const snapid::TrainingProgress& p) {
         .arg(p.nodesDone);
 }
 
-QString gateSummary(const GateSettings& gate) {
+QString gateSummary(const snapid::project::AcceptanceGate& gate) {
     return QCoreApplication::translate("snapid::studio::RetrainWorkflow", "minimum %1, no node below %2")
         .arg(percentText(gate.minValidationSuccess), percentText(gate.nodeFloor));
 }
@@ -66,7 +66,7 @@ QString gateSummary(const GateSettings& gate) {
 struct RetrainWorkflow::Run {
     QString source = QStringLiteral("trained");
     QString title;
-    RetrainSettings settings;
+    snapid::project::ProjectSettings settings;
     std::shared_ptr<const snapid::Dataset> training;
     std::string validationFolder;   ///< empty: cross-validation
     std::shared_ptr<snapid::Model> model; ///< the candidate (set by the worker when trained)
@@ -205,7 +205,7 @@ bool RetrainWorkflow::isRunning() const {
     return _job->isRunning();
 }
 
-RetrainSettings RetrainWorkflow::settings() const {
+snapid::project::ProjectSettings RetrainWorkflow::settings() const {
     return _settingsPanel->settings();
 }
 
@@ -219,7 +219,7 @@ void RetrainWorkflow::_onProjectChanged() {
     _loadingSettings = true;
     if (project) {
         std::vector<std::string> problems;
-        _settingsPanel->setSettings(loadRetrainSettings(project->settings(), &problems));
+        _settingsPanel->setSettings(snapid::project::loadProjectSettings(project->settings(), &problems));
         for (const std::string& problem : problems)
             qCWarning(lcRetrain, "%s: %s", project->file().string().c_str(), problem.c_str());
         QStringList choices;
@@ -227,7 +227,7 @@ void RetrainWorkflow::_onProjectChanged() {
             if (name != project->activeDataset()) choices << QString::fromStdString(name);
         _settingsPanel->setValidationChoices(choices);
     } else {
-        _settingsPanel->setSettings(defaultRetrainSettings());
+        _settingsPanel->setSettings(snapid::project::ProjectSettings{});
         _settingsPanel->setValidationChoices({});
     }
     _loadingSettings = false;
@@ -238,7 +238,7 @@ void RetrainWorkflow::_onProjectChanged() {
 void RetrainWorkflow::_onSettingsEdited() {
     snapid::project::Project* project = _window.project();
     if (_loadingSettings || !project) return;
-    storeRetrainSettings(project->settings(), _settingsPanel->settings());
+    snapid::project::storeProjectSettings(project->settings(), _settingsPanel->settings());
     _window.saveProject();
 }
 
@@ -311,7 +311,7 @@ bool RetrainWorkflow::retrainAndDeploy() {
     if (!run->settings.validationDataset.empty())
         run->validationFolder = _window.project()->datasetFolder(run->settings.validationDataset).string();
     // The settings the run uses are the project's from now on.
-    storeRetrainSettings(_window.project()->settings(), run->settings);
+    snapid::project::storeProjectSettings(_window.project()->settings(), run->settings);
     _window.saveProject();
     return _startCheck(run);
 }
@@ -543,7 +543,7 @@ bool RetrainWorkflow::recommendTSpan() {
         _settingsPanel->showSweepMessage(why);
         return false;
     }
-    const RetrainSettings settings = _settingsPanel->settings();
+    const snapid::project::ProjectSettings settings = _settingsPanel->settings();
     auto training = std::make_shared<const snapid::Dataset>(std::move(*data));
     std::string validationFolder;
     if (!settings.validationDataset.empty())

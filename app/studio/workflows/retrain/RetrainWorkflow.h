@@ -5,7 +5,7 @@
 #pragma once
 
 #include "workflows/retrain/RegistryAdapter.h"
-#include "workflows/retrain/RetrainSettings.h"
+#include "project/ProjectSettings.h"
 
 #include "method/Model.h"
 
@@ -38,7 +38,7 @@ public:
 
     bool isRunning() const;
     /// The project's retrain settings as the panel shows them.
-    RetrainSettings settings() const;
+    snapid::project::ProjectSettings settings() const;
     /// The last validated candidate (trained or edited), if any.
     const std::optional<CandidateCheck>& lastCheck() const { return _lastCheck; }
     /// True while a deployed model waits for the cell to finish its trial.

@@ -16,6 +16,10 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "method/TrainingSettingSpecs.h"
+
+#include <QCoreApplication>
+
 #include <cmath>
 
 namespace snapid::studio {
@@ -42,6 +46,34 @@ QSpinBox* intSpin(QWidget* parent, const char* name, int min, int max) {
     return spin;
 }
 
+// The spin boxes take their ranges from the settings' descriptions in the core: an open lower
+// end starts one displayed step above it, an unbounded upper end stops at the typical largest
+// value. `scale` shows a fraction in percent.
+double spinMin(const SettingInfo& info, int decimals, double scale) {
+    return info.range.minOpen ? scale * info.range.min + std::pow(10.0, -decimals) : scale * info.range.min;
+}
+double spinMax(const SettingInfo& info, double scale) {
+    return scale * (std::isfinite(info.range.max) ? info.range.max : info.spinMax);
+}
+
+QDoubleSpinBox* settingSpin(QWidget* parent, const char* name, const SettingInfo& info, double step, int decimals,
+                            const QString& suffix = {}, double scale = 1.0) {
+    return doubleSpin(parent, name, spinMin(info, decimals, scale), spinMax(info, scale), step, decimals, suffix);
+}
+
+QSpinBox* settingIntSpin(QWidget* parent, const char* name, const SettingInfo& info) {
+    return intSpin(parent, name, static_cast<int>(spinMin(info, 0, 1.0)), static_cast<int>(spinMax(info, 1.0)));
+}
+
+const SettingInfo& trainingInfo(const char* key) { return trainingSettingSpec(key).info; }
+const SettingInfo& projectInfo(const char* key) { return project::projectSettingSpec(key).info; }
+
+/// The description's help and range ("... (> 0 s)"), the help through the translator.
+QString settingToolTip(const SettingInfo& info) {
+    return QCoreApplication::translate("snapid::SettingInfo", info.help) + QStringLiteral(" (") +
+           QString::fromStdString(rangeText(info.range, info.unit)) + QLatin1Char(')');
+}
+
 QComboBox* combo(QWidget* parent, const char* name, const QStringList& keys) {
     auto* box = new QComboBox(parent);
     box->setObjectName(QLatin1String(name));
@@ -59,7 +91,7 @@ void selectData(QComboBox* box, const QString& key) {
 TrainingSettingsPanel::TrainingSettingsPanel(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("trainingSettingsPanel"));
     _buildUi();
-    setSettings(defaultRetrainSettings());
+    setSettings(snapid::project::ProjectSettings{});
     retranslateUi();
 }
 
@@ -68,21 +100,21 @@ void TrainingSettingsPanel::_buildUi() {
 
     _trainingGroup = new QGroupBox(this);
     auto* training = new QFormLayout(_trainingGroup);
-    _tSpan = doubleSpin(this, "tSpanSpin", 0.1, 10.0, 0.05, 2, QStringLiteral(" s"));
+    _tSpan = settingSpin(this, "tSpanSpin", trainingInfo("t_span_s"), 0.05, 2, QStringLiteral(" s"));
     _probeAuto = new QCheckBox(this);
     _probeAuto->setObjectName(QStringLiteral("probeTSpanAuto"));
-    _probeTSpan = doubleSpin(this, "probeTSpanSpin", 0.1, 10.0, 0.05, 2, QStringLiteral(" s"));
+    _probeTSpan = settingSpin(this, "probeTSpanSpin", trainingInfo("probe_t_span_s"), 0.05, 2, QStringLiteral(" s"));
     auto* probeRow = new QHBoxLayout;
     probeRow->addWidget(_probeTSpan, 1);
     probeRow->addWidget(_probeAuto);
-    _components = intSpin(this, "componentsSpin", 1, 10);
+    _components = settingIntSpin(this, "componentsSpin", trainingInfo("fpca.components"));
     _method = combo(this, "fpcaMethodCombo", {QStringLiteral("bspline"), QStringLiteral("discrete")});
-    _basisSize = intSpin(this, "basisSizeSpin", 4, 200);
+    _basisSize = settingIntSpin(this, "basisSizeSpin", trainingInfo("fpca.basis_size"));
     _scope = combo(this, "fpcaScopeCombo", {QStringLiteral("node"), QStringLiteral("global")});
     _selection = combo(this, "selectionCombo", {QStringLiteral("kfold"), QStringLiteral("loo")});
-    _folds = intSpin(this, "foldsSpin", 2, 50);
-    _c = doubleSpin(this, "svmCSpin", 0.001, 10000.0, 0.1, 3);
-    _gamma = doubleSpin(this, "svmGammaSpin", 0.0001, 1000.0, 0.05, 4);
+    _folds = settingIntSpin(this, "foldsSpin", trainingInfo("folds"));
+    _c = settingSpin(this, "svmCSpin", trainingInfo("svm.C"), 0.1, 3);
+    _gamma = settingSpin(this, "svmGammaSpin", trainingInfo("svm.gamma"), 0.05, 4);
     _gridSearch = new QCheckBox(this);
     _gridSearch->setObjectName(QStringLiteral("svmGridSearch"));
     _tSpanLabel = new QLabel(this);
@@ -119,8 +151,10 @@ void TrainingSettingsPanel::_buildUi() {
 
     _gateGroup = new QGroupBox(this);
     auto* gate = new QFormLayout(_gateGroup);
-    _minSuccess = doubleSpin(this, "gateMinSuccessSpin", 0.0, 200.0, 1.0, 1, QStringLiteral(" %"));
-    _nodeFloor = doubleSpin(this, "gateNodeFloorSpin", 0.0, 200.0, 1.0, 1, QStringLiteral(" %"));
+    _minSuccess = settingSpin(this, "gateMinSuccessSpin", projectInfo("acceptance_gate.min_validation_success"), 1.0, 1,
+                              QStringLiteral(" %"), 100.0);
+    _nodeFloor = settingSpin(this, "gateNodeFloorSpin", projectInfo("acceptance_gate.node_floor"), 1.0, 1,
+                             QStringLiteral(" %"), 100.0);
     _minSuccessLabel = new QLabel(this);
     _nodeFloorLabel = new QLabel(this);
     gate->addRow(_minSuccessLabel, _minSuccess);
@@ -130,7 +164,8 @@ void TrainingSettingsPanel::_buildUi() {
     _recommendGroup = new QGroupBox(this);
     auto* recommend = new QVBoxLayout(_recommendGroup);
     auto* targetForm = new QFormLayout;
-    _target = doubleSpin(this, "recommendTargetSpin", 0.0, 100.0, 1.0, 1, QStringLiteral(" %"));
+    _target = settingSpin(this, "recommendTargetSpin", projectInfo("retrain.recommend_target"), 1.0, 1,
+                          QStringLiteral(" %"), 100.0);
     _targetLabel = new QLabel(this);
     targetForm->addRow(_targetLabel, _target);
     recommend->addLayout(targetForm);
@@ -179,15 +214,31 @@ void TrainingSettingsPanel::_buildUi() {
     });
     connect(_applyRecommended, &QPushButton::clicked, this, &TrainingSettingsPanel::_applyRecommendation);
     connect(_defaults, &QPushButton::clicked, this, [this] {
-        RetrainSettings defaults = defaultRetrainSettings();
+        snapid::project::ProjectSettings defaults;
         defaults.validationDataset = _settings.validationDataset; // a choice of data, not a setting
         setSettings(defaults);
         emit settingsEdited();
     });
 }
 
-RetrainSettings TrainingSettingsPanel::settings() const {
-    RetrainSettings s = _settings;
+// The tooltips of the described settings: the core's one-line help and range.
+void TrainingSettingsPanel::_setToolTips() {
+    const std::pair<QWidget*, const SettingInfo*> described[] = {
+        {_tSpan, &trainingInfo("t_span_s")},
+        {_probeTSpan, &trainingInfo("probe_t_span_s")},
+        {_components, &trainingInfo("fpca.components")},
+        {_basisSize, &trainingInfo("fpca.basis_size")},
+        {_folds, &trainingInfo("folds")},
+        {_c, &trainingInfo("svm.C")},
+        {_gamma, &trainingInfo("svm.gamma")},
+        {_minSuccess, &projectInfo("acceptance_gate.min_validation_success")},
+        {_nodeFloor, &projectInfo("acceptance_gate.node_floor")},
+        {_target, &projectInfo("retrain.recommend_target")}};
+    for (const auto& [widget, info] : described) widget->setToolTip(settingToolTip(*info));
+}
+
+snapid::project::ProjectSettings TrainingSettingsPanel::settings() const {
+    snapid::project::ProjectSettings s = _settings;
     TrainingSettings& t = s.training;
     t.tSpanSeconds = _tSpan->value();
     t.probeTSpanSeconds = _probeAuto->isChecked() ? std::nullopt : std::optional<double>(_probeTSpan->value());
@@ -207,7 +258,7 @@ RetrainSettings TrainingSettingsPanel::settings() const {
     return s;
 }
 
-void TrainingSettingsPanel::setSettings(const RetrainSettings& s) {
+void TrainingSettingsPanel::setSettings(const snapid::project::ProjectSettings& s) {
     _updating = true;
     _settings = s;
     const TrainingSettings& t = s.training;
@@ -318,7 +369,6 @@ void TrainingSettingsPanel::_applyRecommendation() {
 void TrainingSettingsPanel::retranslateUi() {
     _trainingGroup->setTitle(tr("Training"));
     _tSpanLabel->setText(tr("Assembly t_span:"));
-    _tSpan->setToolTip(tr("Where the assembly profile is cut off: the decision is made this long after contact."));
     _probeLabel->setText(tr("Probing t_span:"));
     _probeAuto->setText(tr("shortest probing phase"));
     _componentsLabel->setText(tr("fPCA scores per component (p):"));
@@ -341,16 +391,14 @@ void TrainingSettingsPanel::retranslateUi() {
     _validation->setItemText(0, tr("cross-validation of the training data"));
     _gateGroup->setTitle(tr("Acceptance gate"));
     _minSuccessLabel->setText(tr("Minimum validation success:"));
-    _minSuccess->setToolTip(tr("Combined success (assembly, probing when uncertain) a model needs to be "
-                               "deployed without asking."));
     _nodeFloorLabel->setText(tr("No node below:"));
-    _nodeFloor->setToolTip(tr("Every tree node's eq. (1) accuracy must reach this."));
     _recommendGroup->setTitle(tr("Recommend t_span"));
     _targetLabel->setText(tr("Target success (assembly only):"));
     _recommend->setText(_sweepRunning ? tr("Cancel") : tr("Recommend t_span"));
     _applyRecommended->setText(tr("Use the recommended t_span"));
     _sweepTable->setHorizontalHeaderLabels({tr("t_span (s)"), tr("assembly success")});
     _defaults->setText(tr("Restore defaults"));
+    _setToolTips();
 }
 
 void TrainingSettingsPanel::changeEvent(QEvent* event) {

@@ -4,7 +4,7 @@
 // dataset, the acceptance gate, and "Recommend t_span" with its sweep's result.
 #pragma once
 
-#include "workflows/retrain/RetrainSettings.h"
+#include "project/ProjectSettings.h"
 
 #include <QStringList>
 #include <QWidget>
@@ -31,9 +31,9 @@ public:
     explicit TrainingSettingsPanel(QWidget* parent = nullptr);
 
     /// The settings as shown (fields the panel does not show keep the values last set).
-    RetrainSettings settings() const;
+    snapid::project::ProjectSettings settings() const;
     /// Shows `settings`; emits nothing.
-    void setSettings(const RetrainSettings& settings);
+    void setSettings(const snapid::project::ProjectSettings& settings);
     /// The datasets the user may validate on (the project's, without the training one).
     void setValidationChoices(const QStringList& datasetNames);
 
@@ -59,11 +59,12 @@ protected:
 
 private:
     void _buildUi();
+    void _setToolTips();
     void _emitEdited();
     void _updateEnabled();
     void _applyRecommendation();
 
-    RetrainSettings _settings; // what setSettings() gave: the hidden fields survive
+    snapid::project::ProjectSettings _settings; // what setSettings() gave: the hidden fields survive
     bool _updating = false;
     bool _sweepRunning = false;
     std::optional<double> _recommended;

@@ -3,7 +3,6 @@
 # Deploy in the background, the report, the model registry dock.
 find_package(Qt6 REQUIRED COMPONENTS Concurrent)
 list(APPEND SNAPID_WORKFLOW_SOURCES
-  workflows/retrain/RetrainSettings.cpp
   workflows/retrain/BackgroundJob.cpp
   workflows/retrain/TrainingSettingsPanel.cpp
   workflows/retrain/RetrainReport.cpp
