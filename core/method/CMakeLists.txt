@@ -11,6 +11,8 @@ add_library(snapid_core STATIC
   AtomicFile.cpp
   JsonFields.cpp
   SettingSpec.cpp
+  DatasetFolder.cpp
+  DatasetRead.cpp
   Dataset.cpp
   Profile.cpp
   BSplineBasis.cpp
@@ -22,7 +24,9 @@ add_library(snapid_core STATIC
   Tree.cpp
   TrainingSettings.cpp
   TrainingSettingSpecs.cpp
-  ModelFormat.cpp
+  JsonField.cpp
+  ModelFormatWrite.cpp
+  ModelFormatRead.cpp
   Parallel.cpp
   AllocatorTuning.cpp
   SplitAccuracy.cpp

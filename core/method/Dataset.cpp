@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
+// Writing a dataset folder (Dataset.h): the same rules as reading checked first, so a saved
+// folder always loads again; saveDataset (whole folder, atomic), DatasetAppender (one trial at a
+// time), the digest. DatasetRead.cpp reads.
 #include "method/Dataset.h"
 
-#include "method/JsonFields.h"
+#include "method/DatasetFolder.h"
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
+#include "method/JsonFields.h"
 #include "method/Sha256.h"
 
 #include <algorithm>
@@ -14,6 +18,8 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -26,335 +32,16 @@ using json = nlohmann::json;
 
 namespace snapid {
 
-// The folder layout and every rule below come from shared/spec/dataset-format.md (version 1).
-// Reading checks everything before returning anything (all-or-nothing); writing checks the same
-// rules first, so a saved folder always loads again.
+// The folder layout and every rule below come from formats.md ("Dataset folder", version 1).
+
+using namespace datasetfolder;
 
 namespace {
-
-constexpr std::string_view kFormatName = "snapid-dataset";
-constexpr int kFormatVersion = 1;
-constexpr const char* kDatasetFile = "dataset.json";
-constexpr const char* kTrialsFolder = "trials";
-constexpr int kCsvColumnCount = 1 + kChannelCount;
-constexpr std::array<std::string_view, kCsvColumnCount> kCsvColumns{"t",  "fx", "fy", "fz",
-                                                                    "tx", "ty", "tz"};
-constexpr std::string_view kCsvHeader = "t,fx,fy,fz,tx,ty,tz";
-constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
-constexpr int kMinState = 1;
-constexpr int kMaxState = 9;
 
 void (*saveStepHook)(const char*) = nullptr;
 
 void reportSaveStep(const char* step) {
     if (saveStepHook) saveStepHook(step);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Text helpers
-
-std::string_view trimmed(std::string_view text) {
-    const auto isSpace = [](char c) { return c == ' ' || c == '\t'; };
-    while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);
-    while (!text.empty() && isSpace(text.back())) text.remove_suffix(1);
-    return text;
-}
-
-std::string inQuotes(std::string_view text) {
-    constexpr size_t kMaxShown = 60;
-    if (text.size() > kMaxShown) return "\"" + std::string(text.substr(0, kMaxShown)) + "...\"";
-    return "\"" + std::string(text) + "\"";
-}
-
-/// Shortest text that reads back as exactly `value` (std::to_chars without a format).
-std::string numberText(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
-
-std::string errnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
-
-std::string readFileText(const fs::path& file) {
-    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw DataError(file.string() + ": cannot open: " + errnoText(errno));
-    std::string text;
-    struct stat info {};
-    if (::fstat(fd, &info) == 0 && info.st_size > 0) text.reserve(size_t(info.st_size));
-    char chunk[1 << 16];
-    for (;;) {
-        const ssize_t got = ::read(fd, chunk, sizeof chunk);
-        if (got < 0 && errno == EINTR) continue;
-        if (got < 0) {
-            const int error = errno;
-            ::close(fd);
-            throw DataError(file.string() + ": cannot read: " + errnoText(error));
-        }
-        if (got == 0) break;
-        text.append(chunk, size_t(got));
-    }
-    ::close(fd);
-    return text;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Phase CSV
-
-enum class NumberProblem { None, Empty, NotANumber, OutOfRange, NotFinite };
-
-NumberProblem parseNumber(std::string_view field, double& value) {
-    if (field.empty()) return NumberProblem::Empty;
-    const char* first = field.data();
-    const char* last = first + field.size();
-    // from_chars refuses a leading '+', which spreadsheets sometimes write.
-    if (*first == '+' && field.size() > 1 && first[1] != '+' && first[1] != '-') ++first;
-    const auto [end, error] = std::from_chars(first, last, value);
-    if (error == std::errc::result_out_of_range) return NumberProblem::OutOfRange;
-    if (error != std::errc() || end != last) return NumberProblem::NotANumber;
-    if (!std::isfinite(value)) return NumberProblem::NotFinite;
-    return NumberProblem::None;
-}
-
-std::string describeNumberProblem(NumberProblem problem, int column, std::string_view field) {
-    const std::string where = "column " + std::string(kCsvColumns[size_t(column)]) + ": ";
-    switch (problem) {
-    case NumberProblem::Empty: return where + "empty value";
-    case NumberProblem::NotANumber: return where + inQuotes(field) + " is not a number";
-    case NumberProblem::OutOfRange: return where + inQuotes(field) + " is out of the range of a double";
-    case NumberProblem::NotFinite: return where + inQuotes(field) + ": NaN and infinity are not allowed";
-    case NumberProblem::None: break;
-    }
-    return where + "bad value";
-}
-
-bool isCsvHeader(std::string_view line) {
-    size_t start = 0;
-    for (int column = 0; column < kCsvColumnCount; ++column) {
-        size_t comma = line.find(',', start);
-        if (comma == std::string_view::npos) {
-            if (column != kCsvColumnCount - 1) return false;
-            comma = line.size();
-        }
-        if (trimmed(line.substr(start, comma - start)) != kCsvColumns[size_t(column)]) return false;
-        start = comma + 1;
-    }
-    return start == line.size() + 1;
-}
-
-/// Parses the text of a phase CSV; `file` names it in errors ("FILE:LINE: what").
-Profile parsePhaseCsv(std::string_view text, const std::string& file) {
-    const auto failure = [&file](size_t line, const std::string& what) {
-        return DataError(file + ":" + std::to_string(line) + ": " + what);
-    };
-    if (text.starts_with("\xFF\xFE") || text.starts_with("\xFE\xFF"))
-        throw failure(1, "the file is UTF-16; save it as UTF-8");
-    if (text.starts_with(kUtf8Bom)) text.remove_prefix(kUtf8Bom.size());
-
-    Profile profile;
-    const size_t lineEstimate = size_t(std::count(text.begin(), text.end(), '\n')) + 1;
-    profile.t.reserve(lineEstimate);
-    for (auto& channel : profile.channels) channel.reserve(lineEstimate);
-
-    bool headerSeen = false;
-    size_t firstBlankLine = 0; // a blank line after the header; only more blanks or comments may follow
-    size_t lineNumber = 0;
-    size_t previousLine = 0;
-    double previousT = 0.0;
-    for (size_t position = 0; position < text.size();) {
-        size_t end = text.find('\n', position);
-        if (end == std::string_view::npos) end = text.size();
-        std::string_view line = text.substr(position, end - position);
-        position = end + 1;
-        ++lineNumber;
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        const std::string_view content = trimmed(line);
-
-        if (content.empty()) {
-            if (headerSeen && firstBlankLine == 0) firstBlankLine = lineNumber;
-            continue;
-        }
-        if (content.front() == '#') continue;
-        if (firstBlankLine != 0)
-            throw failure(firstBlankLine, "blank line followed by more data on line " +
-                                              std::to_string(lineNumber) +
-                                              " (only trailing blank lines are allowed)");
-        if (!headerSeen) {
-            if (!isCsvHeader(content))
-                throw failure(lineNumber, "expected the header line \"" + std::string(kCsvHeader) +
-                                              "\", got " + inQuotes(content));
-            headerSeen = true;
-            continue;
-        }
-
-        const size_t columns = size_t(std::count(content.begin(), content.end(), ',')) + 1;
-        if (columns != size_t(kCsvColumnCount))
-            throw failure(lineNumber, "expected " + std::to_string(kCsvColumnCount) +
-                                          " columns, got " + std::to_string(columns));
-        std::array<double, kCsvColumnCount> values{};
-        size_t fieldStart = 0;
-        for (int column = 0; column < kCsvColumnCount; ++column) {
-            size_t comma = content.find(',', fieldStart);
-            if (comma == std::string_view::npos) comma = content.size();
-            const std::string_view field = trimmed(content.substr(fieldStart, comma - fieldStart));
-            fieldStart = comma + 1;
-            const NumberProblem problem = parseNumber(field, values[size_t(column)]);
-            if (problem != NumberProblem::None)
-                throw failure(lineNumber, describeNumberProblem(problem, column, field));
-        }
-        if (previousLine != 0 && !(values[0] > previousT))
-            throw failure(lineNumber, "t = " + numberText(values[0]) +
-                                          " is not greater than t = " + numberText(previousT) +
-                                          " on line " + std::to_string(previousLine) +
-                                          " (t must be strictly increasing)");
-        previousT = values[0];
-        previousLine = lineNumber;
-        profile.t.push_back(values[0]);
-        for (int c = 0; c < kChannelCount; ++c) profile.channels[size_t(c)].push_back(values[size_t(c) + 1]);
-    }
-    if (!headerSeen)
-        throw failure(std::max<size_t>(lineNumber, 1),
-                      "no header line \"" + std::string(kCsvHeader) + "\" (the file has no data)");
-    if (profile.empty()) throw failure(lineNumber, "no samples after the header line");
-    return profile;
-}
-
-// ---------------------------------------------------------------------------------------------
-// dataset.json reading
-
-std::string describeJson(const json& value) {
-    switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return inQuotes(value.get_ref<const std::string&>());
-    case json::value_t::discarded: return "nothing";
-    default: return value.dump();
-    }
-}
-
-/// Throws DataError "FILE: FIELD: what" for a field of dataset.json.
-class DatasetFields {
-public:
-    explicit DatasetFields(std::string file) : _file(std::move(file)) {}
-
-    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-        throw DataError(_file + ": " + (field.empty() ? std::string() : field + ": ") + what);
-    }
-
-    static const json* member(const json& object, const char* key) {
-        const auto it = object.find(key);
-        return it == object.end() ? nullptr : &*it;
-    }
-
-    const json& required(const json& object, const std::string& parent, const char* key,
-                         const std::string& expected) const {
-        const json* value = member(object, key);
-        if (!value) fail(join(parent, key), "missing (expected " + expected + ")");
-        return *value;
-    }
-
-    std::string string(const json& value, const std::string& field) const {
-        if (!value.is_string()) fail(field, "expected a string, got " + describeJson(value));
-        return value.get<std::string>();
-    }
-
-    double finiteNumber(const json& value, const std::string& field) const {
-        if (!value.is_number()) fail(field, "expected a number, got " + describeJson(value));
-        return value.get<double>(); // JSON has no NaN or infinity; huge integers convert finitely
-    }
-
-    /// An integer in [low, high]; 12.0 or "3" are refused.
-    int integerIn(const json& value, const std::string& field, int low, int high) const {
-        const std::string expected = "expected an integer " + std::to_string(low) + ".." +
-                                     std::to_string(high) + ", got " + describeJson(value);
-        if (value.is_number_unsigned()) {
-            const auto v = value.get<uint64_t>();
-            if (v < uint64_t(std::max(low, 0)) || v > uint64_t(high)) fail(field, expected);
-            return int(v);
-        }
-        if (value.is_number_integer()) {
-            const auto v = value.get<int64_t>();
-            if (v < low || v > high) fail(field, expected);
-            return int(v);
-        }
-        fail(field, expected);
-    }
-
-    static std::string join(const std::string& parent, const char* key) {
-        return parent.empty() ? std::string(key) : parent + "." + key;
-    }
-
-private:
-    std::string _file;
-};
-
-/// Why `path` may not be a phase file path inside the dataset folder, or empty when it may.
-std::string relativePathProblem(const std::string& path) {
-    if (path.empty()) return "empty path";
-    if (path.find('\0') != std::string::npos) return "the path contains a NUL character";
-    const fs::path p(path);
-    if (p.has_root_directory() || p.has_root_name())
-        return "absolute path " + inQuotes(path) + " (paths are relative to the dataset folder)";
-    const fs::path normal = p.lexically_normal();
-    if (!normal.empty() && *normal.begin() == "..")
-        return "path " + inQuotes(path) + " leaves the dataset folder";
-    if (!normal.has_filename() || normal == "." || normal.filename() == "..")
-        return "path " + inQuotes(path) + " does not name a file";
-    if (normal == kDatasetFile) return "path " + inQuotes(path) + " is the dataset.json file itself";
-    return {};
-}
-
-std::string normalisedRelativePath(const std::string& path) {
-    return fs::path(path).lexically_normal().generic_string();
-}
-
-/// Reads one trial object of dataset.json; the phase profiles are read later.
-Trial trialFromJson(const json& object, const std::string& field, const DatasetFields& fields) {
-    if (!object.is_object()) fields.fail(field, "expected a trial object, got " + describeJson(object));
-    Trial trial;
-    trial.raw = object;
-
-    const std::string idField = field + ".id";
-    trial.id = fields.string(fields.required(object, field, "id", "a trial id"), idField);
-    if (!isValidTrialId(trial.id))
-        fields.fail(idField, inQuotes(trial.id) + " is not a valid trial id (one or more of A-Z a-z 0-9 _ . -)");
-
-    if (const json* offset = DatasetFields::member(object, "offset")) {
-        const std::string offsetField = field + ".offset";
-        if (!offset->is_object())
-            fields.fail(offsetField, "expected an object {dx_mm, dtheta_z_deg}, got " + describeJson(*offset));
-        Offset value;
-        value.dx_mm = fields.finiteNumber(fields.required(*offset, offsetField, "dx_mm", "a number"),
-                                          offsetField + ".dx_mm");
-        value.dtheta_z_deg = fields.finiteNumber(
-            fields.required(*offset, offsetField, "dtheta_z_deg", "a number"), offsetField + ".dtheta_z_deg");
-        trial.offset = value;
-    }
-    if (const json* state = DatasetFields::member(object, "state"))
-        trial.state = fields.integerIn(*state, field + ".state", kMinState, kMaxState);
-    if (const json* outcome = DatasetFields::member(object, "outcome")) {
-        const std::string outcomeField = field + ".outcome";
-        if (!outcome->is_string() || (*outcome != "success" && *outcome != "failure"))
-            fields.fail(outcomeField, "expected \"success\" or \"failure\", got " + describeJson(*outcome));
-        trial.outcome = outcome->get<std::string>();
-    }
-
-    const std::string phasesField = field + ".phases";
-    const json& phases = fields.required(object, field, "phases", "an object of phase files");
-    if (!phases.is_object())
-        fields.fail(phasesField, "expected an object of phase files, got " + describeJson(phases));
-    for (const auto& [key, value] : phases.items()) {
-        const std::string phaseField = phasesField + "." + key;
-        const auto phase = phaseFromKey(key);
-        if (!phase) fields.fail(phaseField, "unknown phase (expected assembly, probe_px or probe_nx)");
-        const std::string path = fields.string(value, phaseField);
-        if (const std::string problem = relativePathProblem(path); !problem.empty())
-            fields.fail(phaseField, problem);
-        trial.phaseFiles[*phase] = path;
-    }
-    if (!trial.phaseFiles.count(Phase::Assembly))
-        fields.fail(phasesField + ".assembly", "missing (every trial needs its assembly phase file)");
-    return trial;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -531,8 +218,6 @@ namespace detail {
 void setSaveStepHookForTesting(void (*hook)(const char* step)) { saveStepHook = hook; }
 } // namespace detail
 
-Profile readPhaseCsv(const fs::path& file) { return parsePhaseCsv(readFileText(file), file.string()); }
-
 std::string phaseCsvText(const Profile& profile) {
     for (int c = 0; c < kChannelCount; ++c)
         if (profile.channels[size_t(c)].size() != profile.t.size())
@@ -598,76 +283,6 @@ json datasetJson(const Dataset& dataset) {
     }
     root["trials"] = std::move(trials);
     return root;
-}
-
-fs::path previousVersionPath(const fs::path& folder);
-
-Dataset loadDataset(const fs::path& folder) {
-    const fs::path jsonPath = folder / kDatasetFile;
-    {
-        const fs::path normal = fs::absolute(folder).lexically_normal();
-        const fs::path previous = previousVersionPath(normal.filename().empty() ? normal.parent_path() : normal);
-        if (!fs::exists(normal) && fs::is_directory(previous))
-            throw DataError(folder.string() + ": missing, but an interrupted save left the previous version at " +
-                            previous.string() + "; saving again restores it, or rename it back");
-    }
-    const std::string file = jsonPath.string();
-    const json root = parseJsonText(readFileText(jsonPath), file);
-    const DatasetFields fields(file);
-    if (!root.is_object()) fields.fail("", "expected a JSON object at the top level, got " + describeJson(root));
-
-    const json* format = DatasetFields::member(root, "format");
-    if (!format) fields.fail("format", "missing; this is not a SnapID dataset (expected \"snapid-dataset\")");
-    if (*format != kFormatName)
-        fields.fail("format", "expected \"snapid-dataset\", got " + describeJson(*format) +
-                                  "; this is not a SnapID dataset");
-    const json* version = DatasetFields::member(root, "version");
-    if (!version) fields.fail("version", "missing (expected 1)");
-    if (!version->is_number_integer())
-        fields.fail("version", "expected the integer 1, got " + describeJson(*version));
-    if (*version != kFormatVersion)
-        fields.fail("version", "unsupported dataset version " + version->dump() +
-                                   "; this SnapID reads version 1 only");
-
-    Dataset dataset;
-    dataset.raw = root;
-    if (const json* name = DatasetFields::member(root, "name")) dataset.name = fields.string(*name, "name");
-    if (const json* created = DatasetFields::member(root, "created"))
-        dataset.created = fields.string(*created, "created");
-    if (const json* rate = DatasetFields::member(root, "sample_rate_hz")) {
-        dataset.sampleRateHz = fields.finiteNumber(*rate, "sample_rate_hz");
-        if (!(dataset.sampleRateHz > 0))
-            fields.fail("sample_rate_hz", "expected a positive number, got " + describeJson(*rate));
-    }
-    if (const json* frame = DatasetFields::member(root, "frame")) {
-        if (!frame->is_string() || (*frame != "sensor" && *frame != "tool"))
-            fields.fail("frame", "expected \"sensor\" or \"tool\", got " + describeJson(*frame));
-        dataset.frame = frame->get<std::string>();
-    }
-
-    const json& trials = fields.required(root, "", "trials", "an array of trials");
-    if (!trials.is_array()) fields.fail("trials", "expected an array of trials, got " + describeJson(trials));
-    std::map<std::string, size_t> indexOfId;
-    dataset.trials.reserve(trials.size());
-    for (size_t i = 0; i < trials.size(); ++i) {
-        const std::string field = "trials[" + std::to_string(i) + "]";
-        Trial trial = trialFromJson(trials[i], field, fields);
-        const auto [it, inserted] = indexOfId.emplace(trial.id, i);
-        if (!inserted)
-            fields.fail(field + ".id", "duplicate id " + inQuotes(trial.id) + " (also trials[" +
-                                           std::to_string(it->second) + "])");
-        dataset.trials.push_back(std::move(trial));
-    }
-
-    // Every field is valid; now the samples (the slow part), still before returning anything.
-    for (Trial& trial : dataset.trials)
-        for (const auto& [phase, path] : trial.phaseFiles) trial.phases[phase] = readPhaseCsv(folder / path);
-    return dataset;
-}
-
-// Where the fallback swap keeps the previous version of `folder` for a moment.
-fs::path previousVersionPath(const fs::path& folder) {
-    return folder.parent_path() / (folder.filename().string() + ".snapid-previous");
 }
 
 void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {

@@ -8,8 +8,12 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace snapid {
+
+/// The "format" of every model file.
+constexpr std::string_view kModelFormatName = "snapid-model";
 
 /// A model file's "settings" object (docs/formats.md, "Model file"): the one writer of these keys,
 /// also used for the training settings a project keeps.

@@ -57,7 +57,10 @@ struct SettingSpec {
     std::optional<double> (*get)(const Settings& settings);
     void (*set)(Settings& settings, double value);
 
-    std::optional<double> fallback() const { return get(Settings{}); }
+    std::optional<double> fallback() const {
+        static const Settings defaults;
+        return get(defaults);
+    }
 };
 
 /// The spec of `key` in `specs`, or nullptr.

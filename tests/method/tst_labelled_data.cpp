@@ -185,7 +185,7 @@ private slots:
             writeText(root / "bad-state" / "dataset.json", text);
         }
         const std::string badState = messageOf([&] { loadDataset(root / "bad-state"); });
-        QVERIFY2(badState.find("dataset.json: trials[0].state: expected an integer 1..9, got 10") != std::string::npos,
+        QVERIFY2(badState.find("dataset.json: trials[0].state: expected an integer in 1..9, got 10") != std::string::npos,
                  badState.c_str());
 
         // A CSV of another tool with a missing column names the file and the line.
