@@ -229,7 +229,6 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Ei
     }
 
     const double slide = slideSign(acc.pointVelocity(hook.tip_part).z(), vRef);
-    const Eigen::Vector3d up(0.0, 0.0, -1.0);
 
     // Landing on a ridge: the leading edge is beyond the crest of the latch chamfer (too far out
     // along the normal), or the hook's side is beyond the crest of the notch chamfer (too far along
@@ -251,96 +250,119 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Ei
     if (mode == HookMode::Landed && z > _rimCaptureDepth) mode = HookMode::Entered;
     st.mode = mode;
     if (mode == HookMode::Landed) {
-        // One contact whose outward direction blends both overlaps, so that it turns continuously
-        // when the hook is beyond both crests (at the corner where latch and notch ridges meet).
-        const Eigen::Vector3d overVector = std::max(0.0, overNormal) * hook.normal +
-                                           std::max(0.0, overSide) * (dt > 0.0 ? 1.0 : -1.0) * hook.tangent;
-        double over = overVector.norm();
-        Eigen::Vector3d outward;
-        if (over > 0.0) {
-            outward = overVector / over;
-        } else {
-            // Pushed back inside the crest while below the rim (an entered sibling hook or a probing
-            // move drags the part towards alignment): the catch cannot pass through the ridge, it
-            // still rests on the same outer slope, now higher up it. So the slope plane continues
-            // through the crest, along the direction the hook landed on, and the offset beyond the
-            // crest becomes negative (linear in the tip's position). The former flat "on the crest"
-            // contact here pressed with the rim stiffness times the whole tip depth, a jump from
-            // ~0 to >100 N at the knife edge over = 0 that made the implicit step chatter.
-            outward = landedOutward.squaredNorm() > 0.5 ? landedOutward
-                      : overNormal >= overSide          ? hook.normal
-                                                        : (dt > 0.0 ? 1.0 : -1.0) * hook.tangent;
-            const double on = outward.dot(hook.normal), ot = outward.dot(hook.tangent);
-            over = on * overNormal + ot * dt - std::abs(ot) * (_notchClearance + _notchChamfer);
-        }
-        st.landedOutward = outward;
-        st.phase = HookPhase::OnRim;
-        acc.out->anyOnRim = true;
-        const double kRim = _part.female.rimStiffness_N_per_mm;
-        // The outer slope is a plane through the crest, descending outward at ridgeSlope from the
-        // insertion axis; the floor lies ridgeHeight below the rim. A penalty spring normal to each
-        // face plus regularised Coulomb friction along it (against the contact point's sliding):
-        // unlike a fixed wedge ratio this stays well-posed when the hook comes to rest on the slope.
-        // Near the foot both faces may press (a concave corner): no switching between them.
-        const double sinS = std::sin(_ridgeSlope), cosS = std::cos(_ridgeSlope);
-        const Eigen::Vector3d slopeNormal = cosS * outward - sinS * Eigen::Vector3d::UnitZ(); // out of the ridge
-        const Eigen::Vector3d slopeDown = sinS * outward + cosS * Eigen::Vector3d::UnitZ();
-        const double slopeDepth = z * sinS - over * cosS;
-        Eigen::Vector3d f = Eigen::Vector3d::Zero();
-        double axial = 0.0, push = 0.0;
-        if (slopeDepth > 0.0) {
-            // The catch rides the outer slope on its own arm: the slope's push has a horizontal
-            // part that bends the arm away from the latch (normal bending k, side bending k_t), in
-            // series with the ridge's contact stiffness. So a misaligned hook first rides down the
-            // slope much like a good hook rides the latch chamfer (force rising at the arm's rate,
-            // not the rim's) and only jams hard when the tip reaches the floor or the arm bottoms
-            // out (maxDeflection_mm; beyond it the arm is rigid).
-            const double on = outward.dot(hook.normal), ot = outward.dot(hook.tangent);
-            const double armCompliance = on * on / _kArm + ot * ot / _kTangential; // mm/N along outward
-            const double kSeries = 1.0 / (1.0 / kRim + cosS * cosS * armCompliance);
-            double n = kSeries * slopeDepth;
-            double kNormal = kSeries;
-            const double deltaMax = _part.hook.maxDeflection_mm;
-            if (n * cosS * armCompliance > deltaMax) {
-                n = kRim * (slopeDepth - cosS * deltaMax);
-                kNormal = kRim;
-            }
-            st.deflection_mm = -std::min(deltaMax, n * cosS * armCompliance);
-            const double vSlide = acc.pointVelocity(hook.tip_part).dot(slopeDown);
-            const double th = std::tanh(vSlide / vRef);
-            const Eigen::Vector3d fs = n * slopeNormal - _mu * n * th * slopeDown;
-            f += fs;
-            axial += -fs.z();
-            push += fs.dot(outward);
-            acc.addStiffness(slopeNormal, kNormal, hook.tip_part, acc.out->stiffness);
-            acc.addStiffness(slopeDown, _mu * n * (1.0 - th * th) / vRef, hook.tip_part, acc.out->frictionDamping);
-        }
-        const double floorDepth = z - _ridgeHeight;
-        if (floorDepth > 0.0) {
-            const double n = kRim * floorDepth;
-            const Eigen::Vector3d ff = n * up + acc.lateralFriction(_mu, n, vRef, hook.tip_part);
-            f += ff;
-            axial += n;
-            push += ff.dot(outward);
-            acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, hook.tip_part, acc.out->stiffness);
-        }
-        if (slopeDepth > 0.0 || floorDepth > 0.0) acc.addForce(f, hook.tip_part);
-        st.axialForce_N = axial;
-        st.lateralForce_N = -push * outward.dot(hook.normal);
-        st.tangentialForce_N = std::abs(push * outward.dot(hook.tangent));
+        double over = 0.0;
+        const Eigen::Vector3d outward = landedDirection(hook, landedOutward, overNormal, overSide, dt, over);
+        evaluateLandedHook(hook, outward, over, z, vRef, acc, st);
         return;
     }
 
+    const LatchTouch touch = latchOverlap(dn, z);
+    double axial = touch.touching ? applyLatchForce(hook, touch, slide, vRef, acc, st) : 0.0;
+    double notchOver = 0.0;
+    const double sideForce = applyNotchForce(hook, dt, z, slide, vRef, acc, axial, notchOver);
+    st.axialForce_N = axial;
+    st.tangentialForce_N = sideForce;
+    st.phase = hookPhase(st.snapped, touch, notchOver, st.phase);
+}
+
+// The outward direction of a landed hook's slope contact and its overlap beyond the crest.
+Eigen::Vector3d SnapFitContact::landedDirection(const HookFrame& hook, const Eigen::Vector3d& landedOutward,
+                                                double overNormal, double overSide, double dt, double& over) const {
+    // One contact whose outward direction blends both overlaps, so that it turns continuously
+    // when the hook is beyond both crests (at the corner where latch and notch ridges meet).
+    const Eigen::Vector3d overVector = std::max(0.0, overNormal) * hook.normal +
+                                       std::max(0.0, overSide) * (dt > 0.0 ? 1.0 : -1.0) * hook.tangent;
+    over = overVector.norm();
+    Eigen::Vector3d outward;
+    if (over > 0.0) {
+        outward = overVector / over;
+    } else {
+        // Pushed back inside the crest while below the rim (an entered sibling hook or a probing
+        // move drags the part towards alignment): the catch cannot pass through the ridge, it
+        // still rests on the same outer slope, now higher up it. So the slope plane continues
+        // through the crest, along the direction the hook landed on, and the offset beyond the
+        // crest becomes negative (linear in the tip's position). The former flat "on the crest"
+        // contact here pressed with the rim stiffness times the whole tip depth, a jump from
+        // ~0 to >100 N at the knife edge over = 0 that made the implicit step chatter.
+        outward = landedOutward.squaredNorm() > 0.5 ? landedOutward
+                  : overNormal >= overSide          ? hook.normal
+                                                    : (dt > 0.0 ? 1.0 : -1.0) * hook.tangent;
+        const double on = outward.dot(hook.normal), ot = outward.dot(hook.tangent);
+        over = on * overNormal + ot * dt - std::abs(ot) * (_notchClearance + _notchChamfer);
+    }
+    return outward;
+}
+
+// A landed hook on the ridge's outer slope and the floor below it (the jam).
+void SnapFitContact::evaluateLandedHook(const HookFrame& hook, const Eigen::Vector3d& outward, double over, double z,
+                                        double vRef, Accumulator& acc, HookContactState& st) const {
+    const Eigen::Vector3d up(0.0, 0.0, -1.0);
+    st.landedOutward = outward;
+    st.phase = HookPhase::OnRim;
+    acc.out->anyOnRim = true;
+    const double kRim = _part.female.rimStiffness_N_per_mm;
+    // The outer slope is a plane through the crest, descending outward at ridgeSlope from the
+    // insertion axis; the floor lies ridgeHeight below the rim. A penalty spring normal to each
+    // face plus regularised Coulomb friction along it (against the contact point's sliding):
+    // unlike a fixed wedge ratio this stays well-posed when the hook comes to rest on the slope.
+    // Near the foot both faces may press (a concave corner): no switching between them.
+    const double sinS = std::sin(_ridgeSlope), cosS = std::cos(_ridgeSlope);
+    const Eigen::Vector3d slopeNormal = cosS * outward - sinS * Eigen::Vector3d::UnitZ(); // out of the ridge
+    const Eigen::Vector3d slopeDown = sinS * outward + cosS * Eigen::Vector3d::UnitZ();
+    const double slopeDepth = z * sinS - over * cosS;
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    double axial = 0.0, push = 0.0;
+    if (slopeDepth > 0.0) {
+        // The catch rides the outer slope on its own arm: the slope's push has a horizontal
+        // part that bends the arm away from the latch (normal bending k, side bending k_t), in
+        // series with the ridge's contact stiffness. So a misaligned hook first rides down the
+        // slope much like a good hook rides the latch chamfer (force rising at the arm's rate,
+        // not the rim's) and only jams hard when the tip reaches the floor or the arm bottoms
+        // out (maxDeflection_mm; beyond it the arm is rigid).
+        const double on = outward.dot(hook.normal), ot = outward.dot(hook.tangent);
+        const double armCompliance = on * on / _kArm + ot * ot / _kTangential; // mm/N along outward
+        const double kSeries = 1.0 / (1.0 / kRim + cosS * cosS * armCompliance);
+        double n = kSeries * slopeDepth;
+        double kNormal = kSeries;
+        const double deltaMax = _part.hook.maxDeflection_mm;
+        if (n * cosS * armCompliance > deltaMax) {
+            n = kRim * (slopeDepth - cosS * deltaMax);
+            kNormal = kRim;
+        }
+        st.deflection_mm = -std::min(deltaMax, n * cosS * armCompliance);
+        const double vSlide = acc.pointVelocity(hook.tip_part).dot(slopeDown);
+        const double th = std::tanh(vSlide / vRef);
+        const Eigen::Vector3d fs = n * slopeNormal - _mu * n * th * slopeDown;
+        f += fs;
+        axial += -fs.z();
+        push += fs.dot(outward);
+        acc.addStiffness(slopeNormal, kNormal, hook.tip_part, acc.out->stiffness);
+        acc.addStiffness(slopeDown, _mu * n * (1.0 - th * th) / vRef, hook.tip_part, acc.out->frictionDamping);
+    }
+    const double floorDepth = z - _ridgeHeight;
+    if (floorDepth > 0.0) {
+        const double n = kRim * floorDepth;
+        const Eigen::Vector3d ff = n * up + acc.lateralFriction(_mu, n, vRef, hook.tip_part);
+        f += ff;
+        axial += n;
+        push += ff.dot(outward);
+        acc.addStiffness(Eigen::Vector3d::UnitZ(), kRim, hook.tip_part, acc.out->stiffness);
+    }
+    if (slopeDepth > 0.0 || floorDepth > 0.0) acc.addForce(f, hook.tip_part);
+    st.axialForce_N = axial;
+    st.lateralForce_N = -push * outward.dot(hook.normal);
+    st.tangentialForce_N = std::abs(push * outward.dot(hook.tangent));
+}
+
+SnapFitContact::LatchTouch SnapFitContact::latchOverlap(double dn, double z) const {
     // Required deflection: the largest overlap between the catch profile and the latch profile.
     // Both are polylines, so the maximum sits on a vertex of one of them; the face touched at that
     // vertex decides how the push splits into P and W.
-    double best = 0.0, bestAngle = 0.0, bestSlope = 0.0;
-    int bestFacing = +1;
-    bool touching = false;
+    LatchTouch t;
     auto consider = [&](double pen, double angle, int facing, double slopeDz) {
-        if (pen > best) {
-            best = pen; bestAngle = angle; bestFacing = facing; bestSlope = slopeDz;
-            touching = true;
+        if (pen > t.best) {
+            t.best = pen; t.angle = angle; t.facing = facing; t.slope = slopeDz;
+            t.touching = true;
         }
     };
     // (a) catch vertices against the latch faces
@@ -367,40 +389,49 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Ei
         const double n = hookProfile(zeta, &a, &fc, &s);
         consider(n + dn - lipNormals[i], a, fc, s);
     }
+    return t;
+}
 
-    double lateral = 0.0, axial = 0.0;
-    if (touching) {
-        const double delta = best;
-        const double deltaMax = _part.hook.maxDeflection_mm;
-        double kLateral = _kArm;
-        lateral = _kArm * delta;
-        if (delta > deltaMax) { // the arm bottoms out: the excess is rigid
-            lateral = _kArm * deltaMax + _part.female.rimStiffness_N_per_mm * (delta - deltaMax);
-            kLateral = _part.female.rimStiffness_N_per_mm;
-        }
-        double den = 1.0;
-        double ratio = axialForceRatio(_mu, bestAngle, bestFacing, slide, &den);
-        if (den < kMinDenominator) {
-            den = kMinDenominator;
-            ratio = std::copysign(kMaxAxialRatio, ratio);
-        }
-        axial = lateral * ratio;
-        acc.addForce(-lateral * hook.normal + axial * up, hook.tip_part);
-        // f = P (-N + ratio up) with dP = k (N + slope z) . dx
-        acc.addCoupling(hook.normal - ratio * up, kLateral * (hook.normal + bestSlope * Eigen::Vector3d::UnitZ()),
-                        hook.tip_part, acc.out->stiffness);
-        // dW/dv = P mu / den^2 * dslide/dv (see axialForceRatio): friction acts as a damper.
-        const double cf = lateral * _mu / (den * den) * (1.0 - slide * slide) / vRef;
-        acc.addStiffness(Eigen::Vector3d::UnitZ(), cf, hook.tip_part, acc.out->frictionDamping);
-        st.deflection_mm = delta;
-        st.lateralForce_N = lateral;
+// The push of the latch on a touching catch (P, and W from the wedge relation); returns W.
+double SnapFitContact::applyLatchForce(const HookFrame& hook, const LatchTouch& t, double slide, double vRef,
+                                       Accumulator& acc, HookContactState& st) const {
+    const Eigen::Vector3d up(0.0, 0.0, -1.0);
+    const double delta = t.best;
+    const double deltaMax = _part.hook.maxDeflection_mm;
+    double kLateral = _kArm;
+    double lateral = _kArm * delta;
+    if (delta > deltaMax) { // the arm bottoms out: the excess is rigid
+        lateral = _kArm * deltaMax + _part.female.rimStiffness_N_per_mm * (delta - deltaMax);
+        kLateral = _part.female.rimStiffness_N_per_mm;
     }
+    double den = 1.0;
+    double ratio = axialForceRatio(_mu, t.angle, t.facing, slide, &den);
+    if (den < kMinDenominator) {
+        den = kMinDenominator;
+        ratio = std::copysign(kMaxAxialRatio, ratio);
+    }
+    const double axial = lateral * ratio;
+    acc.addForce(-lateral * hook.normal + axial * up, hook.tip_part);
+    // f = P (-N + ratio up) with dP = k (N + slope z) . dx
+    acc.addCoupling(hook.normal - ratio * up, kLateral * (hook.normal + t.slope * Eigen::Vector3d::UnitZ()),
+                    hook.tip_part, acc.out->stiffness);
+    // dW/dv = P mu / den^2 * dslide/dv (see axialForceRatio): friction acts as a damper.
+    const double cf = lateral * _mu / (den * den) * (1.0 - slide * slide) / vRef;
+    acc.addStiffness(Eigen::Vector3d::UnitZ(), cf, hook.tip_part, acc.out->frictionDamping);
+    st.deflection_mm = delta;
+    st.lateralForce_N = lateral;
+    return axial;
+}
 
-    // Notch sides: the hook must pass between them; their chamfer steers it along the wall.
+// Notch sides: the hook must pass between them; their chamfer steers it along the wall. Adds the
+// sides' W to `axial`, sets `over` (how far the hook is beyond the clearance); returns the side force.
+double SnapFitContact::applyNotchForce(const HookFrame& hook, double dt, double z, double slide, double vRef,
+                                       Accumulator& acc, double& axial, double& over) const {
+    const Eigen::Vector3d up(0.0, 0.0, -1.0);
     double sideForce = 0.0;
     const double allowed = _notchClearance +
                            (z < _notchChamferHeight ? _notchChamfer * (1.0 - z / _notchChamferHeight) : 0.0);
-    const double over = std::abs(dt) - allowed;
+    over = std::abs(dt) - allowed;
     if (over > 0.0) {
         sideForce = _kTangential * over;
         const bool onChamfer = z < _notchChamferHeight;
@@ -418,17 +449,20 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Ei
         acc.addStiffness(Eigen::Vector3d::UnitZ(), sideForce * _mu / (den * den) * (1.0 - slide * slide) / vRef,
                          hook.tip_part, acc.out->frictionDamping);
     }
-    st.axialForce_N = axial;
-    st.tangentialForce_N = sideForce;
+    return sideForce;
+}
 
-    if (st.snapped) {
-        st.phase = (touching && bestFacing < 0) ? HookPhase::Releasing : HookPhase::Latched;
-    } else if (touching) {
-        if (bestFacing < 0) st.phase = HookPhase::Releasing;
-        else st.phase = bestAngle > 1e-9 ? HookPhase::Entering : HookPhase::Sliding;
+// The phase of an entered hook from its latch and notch contacts (`unchanged` when neither decides).
+HookPhase SnapFitContact::hookPhase(bool snapped, const LatchTouch& t, double over, HookPhase unchanged) {
+    if (snapped) {
+        return (t.touching && t.facing < 0) ? HookPhase::Releasing : HookPhase::Latched;
+    } else if (t.touching) {
+        if (t.facing < 0) return HookPhase::Releasing;
+        else return t.angle > 1e-9 ? HookPhase::Entering : HookPhase::Sliding;
     } else if (over > 0.0) {
-        st.phase = HookPhase::Entering;
+        return HookPhase::Entering;
     }
+    return unchanged;
 }
 
 // A corner of the plug (or a point of its wall at the opening's edge) against the opening: the

@@ -127,8 +127,25 @@ private:
     };
     struct Accumulator;
 
+    /// The deepest overlap of catch and latch profiles, and the face it touches.
+    struct LatchTouch {
+        double best = 0.0, angle = 0.0, slope = 0.0;
+        int facing = +1;
+        bool touching = false;
+    };
+
     void evaluateHook(const HookFrame& hook, HookMode mode, const Eigen::Vector3d& landedOutward,
                       const PartPlacement& placement, double vRef, Accumulator& acc, HookContactState& state) const;
+    Eigen::Vector3d landedDirection(const HookFrame& hook, const Eigen::Vector3d& landedOutward, double overNormal,
+                                    double overSide, double dt, double& over) const;
+    void evaluateLandedHook(const HookFrame& hook, const Eigen::Vector3d& outward, double over, double z, double vRef,
+                            Accumulator& acc, HookContactState& state) const;
+    LatchTouch latchOverlap(double dn, double z) const;
+    double applyLatchForce(const HookFrame& hook, const LatchTouch& touch, double slide, double vRef, Accumulator& acc,
+                           HookContactState& state) const;
+    double applyNotchForce(const HookFrame& hook, double dt, double z, double slide, double vRef, Accumulator& acc,
+                           double& axial, double& over) const;
+    static HookPhase hookPhase(bool snapped, const LatchTouch& touch, double over, HookPhase unchanged);
     void evaluatePlugPoint(const Eigen::Vector3d& x_female, const Eigen::Vector3d& x_part, double vRef,
                            Accumulator& acc) const;
     double hookProfile(double zeta, double* angle, int* facing, double* slope) const;
