@@ -10,6 +10,9 @@ add_library(snapid_method STATIC
   Sha256.cpp
   AtomicFile.cpp
   JsonFields.cpp
+  SettingSpec.cpp
+  DatasetFolder.cpp
+  DatasetRead.cpp
   Dataset.cpp
   Profile.cpp
   BSplineBasis.cpp
@@ -20,7 +23,10 @@ add_library(snapid_method STATIC
   Model.cpp
   Tree.cpp
   TrainingSettings.cpp
-  ModelFormat.cpp
+  TrainingSettingSpecs.cpp
+  JsonField.cpp
+  ModelFormatWrite.cpp
+  ModelFormatRead.cpp
   Parallel.cpp
   AllocatorTuning.cpp
   SplitAccuracy.cpp
