@@ -38,7 +38,7 @@ add_subdirectory(cell)
 add_subdirectory(project)
 add_subdirectory(installer)
 add_subdirectory(fuzz)
-foreach(dir ur3 ft300 cells widgets/trialbrowser widgets/partviewer widgets/ftplot
+foreach(dir ur3 ft300 cells widgets/common widgets/trialbrowser widgets/partviewer widgets/ftplot
             widgets/scorescatter widgets/treeeditor widgets/camera studio translations)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

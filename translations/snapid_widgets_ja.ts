@@ -345,6 +345,33 @@
     </message>
 </context>
 <context>
+    <name>snapid::widgets::MotionPlanText</name>
+    <message>
+        <source>continue the insertion %1 mm in +z</source>
+        <translation>+z 方向に挿入を %1 mm 続ける</translation>
+    </message>
+    <message>
+        <source>back off %1 mm in -z to the start height</source>
+        <translation>-z 方向に %1 mm 退避して開始高さに戻る</translation>
+    </message>
+    <message>
+        <source>%1 mm in x</source>
+        <translation>x 方向 %1 mm</translation>
+    </message>
+    <message>
+        <source>%1 deg about z</source>
+        <translation>z 軸回り %1°</translation>
+    </message>
+    <message>
+        <source>correct the offset: %1</source>
+        <translation>ずれを補正: %1</translation>
+    </message>
+    <message>
+        <source>insert again %1 mm in +z</source>
+        <translation>+z 方向に %1 mm 再挿入</translation>
+    </message>
+</context>
+<context>
     <name>snapid::widgets::PhaseText</name>
     <message>
         <source>assembly</source>
@@ -360,6 +387,81 @@
         <source>probe_nx</source>
         <extracomment>The probing move in -x after an uncertain assembly (its phase key in files).</extracomment>
         <translation>−x 探り動作</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::widgets::SafetyLimitText</name>
+    <message>
+        <source>Workspace: x from the start pose</source>
+        <translation>作業範囲: 開始姿勢からの x</translation>
+    </message>
+    <message>
+        <source>Workspace: y from the start pose</source>
+        <translation>作業範囲: 開始姿勢からの y</translation>
+    </message>
+    <message>
+        <source>Workspace: tool rotation</source>
+        <translation>作業範囲: ツールの回転</translation>
+    </message>
+    <message>
+        <source>Workspace: height above the start pose</source>
+        <translation>作業範囲: 開始姿勢より上の高さ</translation>
+    </message>
+    <message>
+        <source>Workspace: depth below the start pose</source>
+        <translation>作業範囲: 開始姿勢より下の深さ</translation>
+    </message>
+    <message>
+        <source>Speed of free moves</source>
+        <translation>自由移動の速度</translation>
+    </message>
+    <message>
+        <source>Speed of contact moves</source>
+        <translation>接触移動の速度</translation>
+    </message>
+    <message>
+        <source>Linear acceleration</source>
+        <translation>並進加速度</translation>
+    </message>
+    <message>
+        <source>Angular speed</source>
+        <translation>角速度</translation>
+    </message>
+    <message>
+        <source>Angular acceleration</source>
+        <translation>角加速度</translation>
+    </message>
+    <message>
+        <source>Abort force |F|</source>
+        <translation>中断する力 |F|</translation>
+    </message>
+    <message>
+        <source>Abort torque |T|</source>
+        <translation>中断するトルク |T|</translation>
+    </message>
+    <message>
+        <source>Back-off after an abort</source>
+        <translation>中断後の退避距離</translation>
+    </message>
+    <message>
+        <source>Back-off speed after an abort</source>
+        <translation>中断後の退避速度</translation>
+    </message>
+    <message>
+        <source>Largest recovery shift in x</source>
+        <translation>リカバリの x 方向最大移動量</translation>
+    </message>
+    <message>
+        <source>Largest recovery turn about z</source>
+        <translation>リカバリの z 軸回り最大回転量</translation>
+    </message>
+    <message>
+        <source>Corrections of one assembly</source>
+        <translation>1 回の組立での補正回数</translation>
+    </message>
+    <message>
+        <source>Sensor watchdog</source>
+        <translation>センサのウォッチドッグ</translation>
     </message>
 </context>
 <context>
@@ -522,6 +624,10 @@
         <source>%1: cannot write the file</source>
         <translation>%1: ファイルに書き込めません</translation>
     </message>
+    <message>
+        <source>%1 · node %2 · %3: %4 vs %5</source>
+        <translation>%1 · ノード %2 · %3: %4 対 %5</translation>
+    </message>
 </context>
 <context>
     <name>snapid::widgets::StateText</name>
@@ -664,10 +770,6 @@
         <translation>部分木を再学習</translation>
     </message>
     <message>
-        <source>Grow the selected node&apos;s subtree again (Ctrl+R); locked nodes keep their split</source>
-        <translation>選択したノードの部分木を成長させ直します（Ctrl+R）。ロックしたノードは分岐を保ちます</translation>
-    </message>
-    <message>
         <source>Lock</source>
         <translation>ロック</translation>
     </message>
@@ -718,22 +820,6 @@
     <message>
         <source>Cancel</source>
         <translation>キャンセル</translation>
-    </message>
-    <message>
-        <source>Undo: %1 (Ctrl+Z)</source>
-        <translation>元に戻す: %1（Ctrl+Z）</translation>
-    </message>
-    <message>
-        <source>Nothing to undo (Ctrl+Z)</source>
-        <translation>元に戻す操作はありません（Ctrl+Z）</translation>
-    </message>
-    <message>
-        <source>Redo: %1 (Ctrl+Shift+Z)</source>
-        <translation>やり直す: %1（Ctrl+Shift+Z）</translation>
-    </message>
-    <message>
-        <source>Nothing to redo (Ctrl+Shift+Z)</source>
-        <translation>やり直す操作はありません（Ctrl+Shift+Z）</translation>
     </message>
     <message>
         <source>no training data were given with the model</source>
@@ -884,6 +970,30 @@
     <message>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
+    </message>
+    <message>
+        <source>Grow the selected node&apos;s subtree again (Ctrl+T); locked nodes keep their split</source>
+        <translation>選択したノードの部分木を成長させ直します（Ctrl+T）。ロックしたノードは分岐を保ちます</translation>
+    </message>
+    <message>
+        <source>Undo: %1 (Edit &gt; Undo while the tree editor has the focus)</source>
+        <translation>元に戻す: %1（ツリーエディタにフォーカスがあるとき 編集 &gt; 元に戻す）</translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation>元に戻す操作はありません</translation>
+    </message>
+    <message>
+        <source>Redo: %1 (Edit &gt; Redo while the tree editor has the focus)</source>
+        <translation>やり直す: %1（ツリーエディタにフォーカスがあるとき 編集 &gt; やり直す）</translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation>やり直す操作はありません</translation>
+    </message>
+    <message>
+        <source>Trial %1: %2</source>
+        <translation>試行 %1: %2</translation>
     </message>
 </context>
 <context>

@@ -30,12 +30,14 @@ IdentifySettings effectiveSettings(const PhasePath& assembly, const IdentifySett
     return requested.useModelChoice && assembly.modelChoice ? *assembly.modelChoice : requested;
 }
 
+bool NodeVisit::underThresholds(const IdentifySettings& s) const {
+    return std::abs(score) <= s.scoreThreshold || accuracy <= s.accuracyThreshold;
+}
+
 bool PhasePath::uncertain(const IdentifySettings& requested) const {
     const IdentifySettings s = effectiveSettings(*this, requested);
     if (s.probabilityThreshold) return leafProbability() < *s.probabilityThreshold;
-    return std::any_of(visits.begin(), visits.end(), [&](const NodeVisit& v) {
-        return std::abs(v.score) <= s.scoreThreshold || v.accuracy <= s.accuracyThreshold;
-    });
+    return std::any_of(visits.begin(), visits.end(), [&](const NodeVisit& v) { return v.underThresholds(s); });
 }
 
 namespace {

@@ -25,6 +25,9 @@ struct NodeVisit {
     double accuracy = 0.0;     ///< the node's LOO eq. (1)
     bool positiveSide = false;
     Eigen::VectorXd features;  ///< the fPCA scores the node classified
+    /// The thresholds' rule at this node: |score| <= the score threshold or accuracy <= the
+    /// accuracy threshold (`settings` as given: PhasePath::uncertain applies the model's choice).
+    bool underThresholds(const IdentifySettings& settings) const;
 };
 
 /// The walk of one phase's tree from the root to a leaf.

@@ -21,6 +21,10 @@ QString phaseLabelText(Phase phase) {
     //: The probing move in -x after an uncertain assembly (its phase key in files).
     case Phase::ProbeNx: return PhaseText::tr("probe_nx");
     }
+    return phaseKeyText(phase);
+}
+
+QString phaseKeyText(Phase phase) {
     const std::string_view key = phaseKey(phase);
     return QString::fromLatin1(key.data(), static_cast<qsizetype>(key.size()));
 }

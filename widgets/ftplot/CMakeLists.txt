@@ -5,6 +5,9 @@ add_library(snapid_widget_ftplot STATIC
   SampleBuffer.cpp
   MinMaxDecimator.cpp
   FtPlotWidget.cpp
+  FtPlotPainting.cpp
+  FtPlotInteraction.cpp
+  FtPlotExport.cpp
 )
 target_include_directories(snapid_widget_ftplot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_widget_ftplot PUBLIC snapid_widget_common snapid_cell Qt6::Widgets)

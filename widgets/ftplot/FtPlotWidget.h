@@ -154,6 +154,8 @@ private:
         std::map<snapid::Phase, snapid::Profile> phases;
     };
 
+    /// The trial `id` when it has the overlay phase.
+    const TrialCurves* overlayTrial(const QString& id) const;
     QVector<QVector<int>> panels() const;
     QRectF legendRect(const QSize& size) const;
     std::pair<double, double> autoValueRange(const QVector<int>& channels, double t0, double t1) const;

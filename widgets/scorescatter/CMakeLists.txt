@@ -5,6 +5,8 @@ add_library(snapid_widget_scorescatter STATIC
   ContourLines.cpp
   ComponentScatter.cpp
   ScoreScatterWidget.cpp
+  ScoreScatterPainting.cpp
+  ScoreScatterInteraction.cpp
 )
 target_include_directories(snapid_widget_scorescatter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(snapid_widget_scorescatter PUBLIC snapid_widget_common snapid_core Qt6::Widgets

@@ -117,6 +117,12 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    static constexpr const char* kSettingsGroup = "views/scorescatter";
+    static constexpr double kPointRadius_px = 4.0;
+    static constexpr double kHitRadius_px = 7.0;
+    static constexpr double kLegendWidth_px = 190.0;
+    /// "{1, 2}"
+    static QString stateSetLabel(const std::vector<int>& states);
     struct Computed {
         int generation = 0;
         snapid::Phase phase = snapid::Phase::Assembly;
@@ -144,8 +150,14 @@ private:
     QRectF legendRect(const QSize& size) const;
     Hit hitTest(const QPointF& pos) const;
     int panelAt(const QPointF& pos) const;
-    QString nodeTitle() const;
+    /// The node in a line; `compact` leaves out the accuracy and the trial count (narrow docks).
+    QString nodeTitle(bool compact = false) const;
     void drawPanel(QPainter& painter, int index, const QSize& size) const;
+    void drawRegionImage(QPainter& painter, const PlotMapping& m, int component, const ComponentScatter& s) const;
+    void drawPanelTitle(QPainter& painter, const PlotMapping& m, int component, const ComponentScatter* s) const;
+    void drawBoundaries(QPainter& painter, const PlotMapping& m, const ComponentScatter& s) const;
+    void drawPoints(QPainter& painter, const PlotMapping& m, const ComponentScatter& s) const;
+    void drawCurrentPoint(QPainter& painter, const PlotMapping& m, int component) const;
     void drawLegend(QPainter& painter, const QRectF& rect) const;
     void loadSettings();
     void saveSettings() const;

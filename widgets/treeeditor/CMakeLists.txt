@@ -9,6 +9,9 @@ add_library(snapid_widget_treeeditor STATIC
   TreeDiff.cpp
   TreeEditCommands.cpp
   TreeEditorWidget.cpp
+  TreeEditorEdits.cpp
+  TreeEditorRefresh.cpp
+  TreeEditorExport.cpp
   TreeLayout.cpp
   TreeNodeInspector.cpp
 )

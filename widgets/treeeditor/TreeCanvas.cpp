@@ -4,6 +4,7 @@
 #include "treeeditor/AccuracyScale.h"
 #include "treeeditor/TreeDiff.h"
 
+#include "common/ChannelText.h"
 #include "common/StateColors.h"
 #include "common/StateText.h"
 
@@ -40,10 +41,6 @@ QColor tint(const QColor& c, double towardsWhite) {
                             static_cast<float>(c.blueF() + (1 - c.blueF()) * towardsWhite));
 }
 
-QString channelLabel(int component) {
-    const auto label = channelInfo(component).label;
-    return QString::fromUtf8(label.data(), static_cast<qsizetype>(label.size()));
-}
 
 // A small padlock: the node's split survives retraining.
 void drawPadlock(QPainter& p, const QPointF& topRight) {
@@ -112,15 +109,20 @@ void TreeCanvas::setPath(const std::optional<PhasePath>& path, const IdentifySet
     _visits.clear();
     _pathNodes.clear();
     if (path && !_tree.nodes.empty()) {
+        // The core's rule decides whether the path probes; the badges show where: the nodes under
+        // the thresholds, or the last node when the leaf's probability is what falls short.
+        const bool uncertain = path->uncertain(settings);
+        const IdentifySettings effective = effectiveSettings(*path, settings);
         int at = 0;
         _pathNodes.insert(0);
-        for (const auto& v : path->visits) {
+        for (size_t i = 0; i < path->visits.size(); ++i) {
+            const NodeVisit& v = path->visits[i];
             Visit visit;
             visit.score = v.score;
             visit.probability = v.probability;
             visit.positiveSide = v.positiveSide;
-            visit.underThreshold = std::abs(v.score) <= settings.scoreThreshold ||
-                                   v.accuracy <= settings.accuracyThreshold;
+            visit.underThreshold = uncertain && (effective.probabilityThreshold ? i + 1 == path->visits.size()
+                                                                                : v.underThresholds(effective));
             _visits[v.nodeId] = visit;
             at = v.nodeId;
             if (at < 0 || at >= static_cast<int>(_tree.nodes.size()) || _tree.node(at).isLeaf()) break;
@@ -355,7 +357,7 @@ void TreeCanvas::_drawNode(QPainter& p, const TreeNode& n, const TreeLayoutNode&
                    QFontMetricsF(bold).elidedText(label, Qt::ElideRight, inner.width()));
     } else {
         p.drawText(QRectF(inner.left(), inner.top(), inner.width(), line), Qt::AlignLeft | Qt::AlignVCenter,
-                   QStringLiteral("#%1  %2").arg(n.id).arg(channelLabel(n.component)));
+                   QStringLiteral("#%1  %2").arg(n.id).arg(channelLabelText(n.component)));
         if (n.locked) drawPadlock(p, QPointF(inner.right() + 2, inner.top() - 2));
         p.setFont(normal);
         const QString sets = stateSetText(n.positiveStates) + QStringLiteral(" | ") + stateSetText(n.negativeStates);

@@ -7,7 +7,7 @@
 #include "treeeditor/TreeEditCommands.h"
 #include "treeeditor/TreeNodeInspector.h"
 
-#include "common/ViewExport.h"
+#include "common/TrialSelection.h"
 #include "common/PhaseText.h"
 #include "common/StateText.h"
 
@@ -39,31 +39,31 @@
 
 namespace snapid::widgets {
 
-namespace {
-
-const QString kSettingsGroup = QStringLiteral("views/treeeditor");
-
-QString phaseText(Phase p) { return QString::fromLatin1(phaseKey(p).data(), static_cast<qsizetype>(phaseKey(p).size())); }
-
-const PhasePath* pathOf(const Decision& d, Phase p) {
-    switch (p) {
-    case Phase::Assembly: return &d.assembly;
-    case Phase::ProbePx: return d.probePx ? &*d.probePx : nullptr;
-    case Phase::ProbeNx: return d.probeNx ? &*d.probeNx : nullptr;
-    }
-    return nullptr;
-}
-
-} // namespace
-
 TreeEditorWidget::TreeEditorWidget(QWidget* parent) : QWidget(parent) {
     _undo = new QUndoStack(this);
     _retrainer = new SubtreeRetrainer(this);
 
+    _createActions();
+    _createLayout();
+    _connectSignals();
+
+    QSettings settings;
+    settings.beginGroup(kSettingsGroup);
+    if (settings.contains(QStringLiteral("splitter"))) _restoreSplitter(settings.value(QStringLiteral("splitter")).toByteArray());
+    _fitAction->setChecked(settings.value(QStringLiteral("fit"), true).toBool());
+    if (const auto p = phaseFromKey(settings.value(QStringLiteral("phase")).toString().toStdString())) _phase = *p;
+    settings.endGroup();
+
+    retranslateUi();
+    clearModel();
+}
+
+void TreeEditorWidget::_createActions() {
     _toolbar = new QToolBar(this);
     _toolbar->setToolButtonStyle(Qt::ToolButtonTextOnly);
     _phaseLabel = new QLabel(this);
     _phaseBox = new QComboBox(this);
+    _phaseBox->setSizeAdjustPolicy(QComboBox::AdjustToContents); // "assembly", "probe_px" whole
     _toolbar->addWidget(_phaseLabel);
     _toolbar->addWidget(_phaseBox);
     _toolbar->addSeparator();
@@ -79,10 +79,10 @@ TreeEditorWidget::TreeEditorWidget(QWidget* parent) : QWidget(parent) {
     connect(_undo, &QUndoStack::canRedoChanged, _redoAction, &QAction::setEnabled);
     connect(_undo, &QUndoStack::undoTextChanged, this, &TreeEditorWidget::_updateUndoTips);
     connect(_undo, &QUndoStack::redoTextChanged, this, &TreeEditorWidget::_updateUndoTips);
-    _undoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Z)});
-    _redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    // No Ctrl+Z / Ctrl+Shift+Z of their own: they would overlap the window's Edit > Undo, which
+    // reaches this stack through a FocusUndoGroup while the editor has the focus.
     _retrainAction = new QAction(this);
-    _retrainAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    _retrainAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T)); // Ctrl+R is the window's Run One Trial
     _lockAction = new QAction(this);
     _lockAction->setCheckable(true);
     _lockAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
@@ -99,8 +99,8 @@ TreeEditorWidget::TreeEditorWidget(QWidget* parent) : QWidget(parent) {
     _zoomOutAction->setShortcuts(QKeySequence::ZoomOut);
     _exportAction = new QAction(this);
     _exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
-    for (QAction* a : {_undoAction, _redoAction, _retrainAction, _lockAction, _collapseAction, _fitAction,
-                       _zoomInAction, _zoomOutAction, _exportAction}) {
+    for (QAction* a : {_retrainAction, _lockAction, _collapseAction, _fitAction, _zoomInAction, _zoomOutAction,
+                       _exportAction}) {
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
         addAction(a);
     }
@@ -114,7 +114,9 @@ TreeEditorWidget::TreeEditorWidget(QWidget* parent) : QWidget(parent) {
     _toolbar->addWidget(spacer);
     _dirtyLabel = new QLabel(this);
     _toolbar->addWidget(_dirtyLabel);
+}
 
+void TreeEditorWidget::_createLayout() {
     _canvas = new TreeCanvas(this);
     _scroll = new QScrollArea(this);
     _scroll->setWidgetResizable(true);
@@ -154,7 +156,9 @@ TreeEditorWidget::TreeEditorWidget(QWidget* parent) : QWidget(parent) {
     layout->addWidget(_toolbar);
     layout->addWidget(_splitter, 1);
     layout->addLayout(bottom);
+}
 
+void TreeEditorWidget::_connectSignals() {
     connect(_phaseBox, &QComboBox::activated, this, [this](int index) {
         if (index >= 0) setCurrentPhase(static_cast<Phase>(_phaseBox->itemData(index).toInt()));
     });
@@ -195,17 +199,6 @@ TreeEditorWidget::TreeEditorWidget(QWidget* parent) : QWidget(parent) {
             });
     connect(_retrainer, &SubtreeRetrainer::finished, this, &TreeEditorWidget::_retrainDone);
     connect(_splitter, &QSplitter::splitterMoved, this, [this] { _saveSettings(); });
-
-    QSettings settings;
-    settings.beginGroup(kSettingsGroup);
-    if (settings.contains(QStringLiteral("splitter")))
-        _splitter->restoreState(settings.value(QStringLiteral("splitter")).toByteArray());
-    _fitAction->setChecked(settings.value(QStringLiteral("fit"), true).toBool());
-    if (const auto p = phaseFromKey(settings.value(QStringLiteral("phase")).toString().toStdString())) _phase = *p;
-    settings.endGroup();
-
-    retranslateUi();
-    clearModel();
 }
 
 TreeEditorWidget::~TreeEditorWidget() {
@@ -221,7 +214,7 @@ void TreeEditorWidget::retranslateUi() {
     _redoAction->setText(tr("Redo"));
     _updateUndoTips();
     _retrainAction->setText(tr("Retrain subtree"));
-    _retrainAction->setToolTip(tr("Grow the selected node's subtree again (Ctrl+R); locked nodes keep their split"));
+    _retrainAction->setToolTip(tr("Grow the selected node's subtree again (Ctrl+T); locked nodes keep their split"));
     _lockAction->setText(tr("Lock"));
     _lockAction->setToolTip(tr("Lock the selected node so that retraining keeps its split (Ctrl+L)"));
     _collapseAction->setText(tr("Collapse"));
@@ -244,10 +237,26 @@ void TreeEditorWidget::retranslateUi() {
 }
 
 void TreeEditorWidget::_updateUndoTips() {
-    _undoAction->setToolTip(_undo->canUndo() ? tr("Undo: %1 (Ctrl+Z)").arg(_undo->undoText())
-                                             : tr("Nothing to undo (Ctrl+Z)"));
-    _redoAction->setToolTip(_undo->canRedo() ? tr("Redo: %1 (Ctrl+Shift+Z)").arg(_undo->redoText())
-                                             : tr("Nothing to redo (Ctrl+Shift+Z)"));
+    _undoAction->setToolTip(_undo->canUndo() ? tr("Undo: %1 (Edit > Undo while the tree editor has the focus)").arg(_undo->undoText())
+                                             : tr("Nothing to undo"));
+    _redoAction->setToolTip(_undo->canRedo() ? tr("Redo: %1 (Edit > Redo while the tree editor has the focus)").arg(_undo->redoText())
+                                             : tr("Nothing to redo"));
+}
+
+void TreeEditorWidget::_restoreSplitter(const QByteArray& state) {
+    _splitter->restoreState(state);
+    // A state saved by an older version also restores "collapsible" and may hold a folded pane.
+    _splitter->setChildrenCollapsible(false);
+    const QList<int> sizes = _splitter->sizes();
+    if (sizes.size() != 2 || sizes.contains(0)) resetLayout();
+}
+
+void TreeEditorWidget::resetLayout() {
+    const int width = std::max(_splitter->width(), sizeHint().width());
+    _splitter->setSizes({width * 3 / 4, width - width * 3 / 4});
+    QSettings settings;
+    settings.beginGroup(kSettingsGroup);
+    settings.remove(QStringLiteral("splitter"));
 }
 
 void TreeEditorWidget::changeEvent(QEvent* event) {
@@ -270,6 +279,7 @@ void TreeEditorWidget::setModel(const Model& model, const Dataset* training, con
     _hasModel = true;
     _settings = settings;
     _setTrainingData(training);
+    _trials = training ? std::make_shared<const Dataset>(*training) : nullptr;
     if (same) {
         _refreshInspector();
         _updateActions();
@@ -287,6 +297,7 @@ void TreeEditorWidget::setModel(const Model& model, const Dataset* training, con
     _refreshDiff();
     _updateDirty();
     _refreshStatus();
+    _followCurrentTrial();
 }
 
 void TreeEditorWidget::_setTrainingData(const Dataset* training) {
@@ -319,6 +330,8 @@ void TreeEditorWidget::clearModel() {
     cancelRetraining();
     _model = {};
     _hasModel = false;
+    _trials.reset();
+    _decisionTrial.clear();
     _training.clear();
     _trainingProblem.clear();
     _undo->clear();
@@ -363,7 +376,33 @@ void TreeEditorWidget::markClean() {
     _updateDirty();
 }
 
+void TreeEditorWidget::setSelection(TrialSelection* selection) {
+    if (_selection) disconnect(_selection, nullptr, this, nullptr);
+    _selection = selection;
+    if (!_selection) return;
+    connect(_selection, &TrialSelection::currentChanged, this, &TreeEditorWidget::_followCurrentTrial);
+    _followCurrentTrial();
+}
+
+void TreeEditorWidget::_followCurrentTrial() {
+    const QString id = _selection ? _selection->current() : QString();
+    const Trial* trial = _hasModel && _trials && !id.isEmpty() ? _trials->findTrial(id.toStdString()) : nullptr;
+    if (!trial) {
+        if (!_decisionTrial.isEmpty()) clearDecision(); // a run's decision stays
+        return;
+    }
+    try {
+        const IdentifySettings settings = _identifySettings;
+        setDecision(identifyTrial(_model, trial->phases, settings, trial->id), settings);
+        _decisionTrial = id;
+    } catch (const std::exception& e) {
+        clearDecision();
+        _status->setText(tr("Trial %1: %2").arg(id, QString::fromStdString(e.what())));
+    }
+}
+
 void TreeEditorWidget::setDecision(const Decision& decision, const IdentifySettings& settings) {
+    _decisionTrial.clear();
     _decision = decision;
     _identifySettings = settings;
     _refreshTree();
@@ -371,6 +410,7 @@ void TreeEditorWidget::setDecision(const Decision& decision, const IdentifySetti
 }
 
 void TreeEditorWidget::clearDecision() {
+    _decisionTrial.clear();
     _decision.reset();
     _refreshTree();
     _refreshStatus();
@@ -423,329 +463,12 @@ const TreeNode* TreeEditorWidget::_node(Phase phase, int nodeId) const {
     return &pm->tree.node(nodeId);
 }
 
-// ---- edits ----------------------------------------------------------------------------------
-
-bool TreeEditorWidget::chooseCandidate(Phase phase, int nodeId, int candidateIndex) {
-    const TreeNode* n = _node(phase, nodeId);
-    if (!n || n->isLeaf() || candidateIndex < 0 || candidateIndex >= static_cast<int>(n->candidates.size()))
-        return false;
-    const SplitCandidate& c = n->candidates[static_cast<size_t>(candidateIndex)];
-    ForcedSplit forced;
-    forced.component = c.component;
-    forced.positiveStates = c.positiveStates;
-    std::vector<int> rest;
-    std::set_difference(n->states.begin(), n->states.end(), c.positiveStates.begin(), c.positiveStates.end(),
-                        std::back_inserter(rest));
-    return _startRetrain(phase, nodeId, forced,
-                         tr("Split #%1 on %2").arg(nodeId).arg(splitText(c.component, c.positiveStates, rest)));
-}
-
-bool TreeEditorWidget::moveStateToOtherSide(Phase phase, int nodeId, int state) {
-    const TreeNode* n = _node(phase, nodeId);
-    if (!n || n->isLeaf()) return false;
-    std::vector<int> positive = n->positiveStates;
-    std::vector<int> negative = n->negativeStates;
-    auto take = [state](std::vector<int>& from, std::vector<int>& to) {
-        const auto it = std::find(from.begin(), from.end(), state);
-        if (it == from.end()) return false;
-        from.erase(it);
-        to.insert(std::upper_bound(to.begin(), to.end(), state), state);
-        return true;
-    };
-    if (!take(positive, negative) && !take(negative, positive)) return false;
-    if (positive.empty() || negative.empty()) return false;
-    ForcedSplit forced;
-    forced.component = n->component;
-    forced.positiveStates = positive;
-    return _startRetrain(phase, nodeId, forced,
-                         tr("Move state %1 at #%2 (%3)").arg(state).arg(nodeId)
-                             .arg(splitText(n->component, positive, negative)));
-}
-
-bool TreeEditorWidget::retrainSubtree(Phase phase, int nodeId) {
-    const TreeNode* n = _node(phase, nodeId);
-    if (!n || n->isLeaf()) return false;
-    return _startRetrain(phase, nodeId, {}, tr("Retrain subtree #%1 %2").arg(nodeId).arg(stateSetText(n->states)));
-}
-
-bool TreeEditorWidget::_startRetrain(Phase phase, int nodeId, const ForcedSplit& forced, const QString& text) {
-    if (isRetraining()) return false;
-    const auto data = _training.find(phase);
-    if (data == _training.end()) {
-        _status->setText(tr("Cannot retrain: %1.").arg(_trainingProblem.count(phase) ? _trainingProblem.at(phase)
-                                                                                     : tr("no training data")));
-        return false;
-    }
-    RetrainJob job;
-    job.before = _model;
-    job.data = data->second;
-    job.settings = _settings;
-    job.phase = phase;
-    job.nodeId = nodeId;
-    job.forced = forced;
-    _jobRevision = _revision;
-    _jobText = text;
-    _jobPhase = phase;
-    _jobFocus = _node(phase, nodeId)->states;
-    if (!_retrainer->start(std::move(job))) return false;
-    _progress->setRange(0, 0);
-    _progress->setFormat(tr("starting\u2026"));
-    _progress->setVisible(true);
-    _cancel->setVisible(true);
-    _status->setText(tr("Retraining: %1").arg(text));
-    _refreshInspector();
-    _updateActions();
-    emit retrainingStarted(text);
-    return true;
-}
-
-void TreeEditorWidget::_retrainDone(const RetrainResult& result) {
-    _progress->setVisible(false);
-    _cancel->setVisible(false);
-    bool applied = false;
-    QString message;
-    if (!result.after) {
-        message = result.cancelled ? tr("%1: cancelled").arg(_jobText) : tr("%1 failed: %2").arg(_jobText, result.error);
-    } else if (_jobRevision != _revision || !_hasModel) {
-        message = tr("%1: discarded, the model changed while it ran").arg(_jobText);
-    } else {
-        const quint64 after = ++_lastRevision;
-        _undo->push(new ModelEditCommand(this, _jobText, _model, _revision, *result.after, after, _jobPhase, _jobFocus));
-        applied = true;
-        message = tr("%1: done").arg(_jobText);
-    }
-    _status->setText(message);
-    _refreshInspector();
-    _updateActions();
-    emit retrainingFinished(applied, message);
-}
-
-bool TreeEditorWidget::setNodeLocked(Phase phase, int nodeId, bool locked) {
-    const TreeNode* n = _node(phase, nodeId);
-    if (!n || n->isLeaf() || n->locked == locked || isRetraining()) {
-        _refreshInspector();
-        _updateActions();
-        return false;
-    }
-    Model after = _model;
-    after.phase(phase)->tree.nodes[static_cast<size_t>(nodeId)].locked = locked;
-    const QString text = locked ? tr("Lock #%1").arg(nodeId) : tr("Unlock #%1").arg(nodeId);
-    _undo->push(new ModelEditCommand(this, text, _model, _revision, std::move(after), ++_lastRevision, phase, n->states));
-    return true;
-}
-
-bool TreeEditorWidget::setSubtreeCollapsed(Phase phase, int nodeId, bool collapsed) {
-    const TreeNode* n = _node(phase, nodeId);
-    if (!n || n->isLeaf() || isSubtreeCollapsed(phase, nodeId) == collapsed) {
-        _refreshInspector();
-        _updateActions();
-        return false;
-    }
-    const QString text = collapsed ? tr("Collapse #%1").arg(nodeId) : tr("Expand #%1").arg(nodeId);
-    _undo->push(new FoldCommand(this, text, phase, n->states, collapsed));
-    return true;
-}
-
-bool TreeEditorWidget::isSubtreeCollapsed(Phase phase, int nodeId) const {
-    const TreeNode* n = _node(phase, nodeId);
-    const auto it = _folded.find(phase);
-    return n && it != _folded.end() && it->second.count(n->states) != 0;
-}
-
-bool TreeEditorWidget::isRetraining() const { return _retrainer->isRunning(); }
-
-void TreeEditorWidget::cancelRetraining() {
-    if (isRetraining()) _retrainer->cancel();
-}
-
-void TreeEditorWidget::_restoreModel(const Model& model, quint64 revision, Phase phase,
-                                     const std::vector<int>& focusStates) {
-    cancelRetraining(); // its result would be based on another model
-    _model = model;
-    _revision = revision;
-    _phase = _model.phase(phase) ? phase : (_model.phases.empty() ? Phase::Assembly : _model.phases.front().phase);
-    _refreshPhaseBox();
-    _refreshTree();
-    int focus = 0;
-    if (const PhaseModel* pm = _model.phase(_phase))
-        for (const auto& n : pm->tree.nodes)
-            if (n.states == focusStates) focus = n.id;
-    _selected = -1;
-    _select(focus, true);
-    _refreshDiff();
-    _updateDirty();
-    _refreshStatus();
-    emit modelEdited(_model);
-}
-
-void TreeEditorWidget::_setFolded(Phase phase, const std::vector<int>& nodeStates, bool folded) {
-    if (folded) _folded[phase].insert(nodeStates);
-    else _folded[phase].erase(nodeStates);
-    if (phase != _phase && _model.phase(phase)) {
-        _phase = phase;
-        _refreshPhaseBox();
-    }
-    _refreshTree();
-    if (const PhaseModel* pm = _model.phase(_phase))
-        for (const auto& n : pm->tree.nodes)
-            if (n.states == nodeStates) _select(n.id, true);
-    _refreshInspector();
-    _updateActions();
-}
-
-// ---- views ----------------------------------------------------------------------------------
-
-void TreeEditorWidget::_refreshPhaseBox() {
-    const QSignalBlocker block(_phaseBox);
-    _phaseBox->clear();
-    if (!_hasModel) return;
-    for (const auto& pm : _model.phases) _phaseBox->addItem(phaseLabelText(pm.phase), static_cast<int>(pm.phase));
-    _phaseBox->setCurrentIndex(_phaseBox->findData(static_cast<int>(_phase)));
-}
-
-void TreeEditorWidget::_refreshTree() {
-    const PhaseModel* pm = _hasModel ? _model.phase(_phase) : nullptr;
-    if (!pm) {
-        _canvas->clearTree(_hasModel ? tr("This model has no %1 tree.").arg(phaseLabelText(_phase))
-                                     : tr("No model loaded. Train or open a model to see its trees."));
-        return;
-    }
-    std::set<int> folded;
-    if (const auto it = _folded.find(_phase); it != _folded.end())
-        for (const auto& n : pm->tree.nodes)
-            if (!n.isLeaf() && it->second.count(n.states)) folded.insert(n.id);
-    _canvas->setFoldedNodes(folded);
-    _canvas->setTree(pm->tree, tr("%1 tree \u00b7 t_span %2 s \u00b7 %3 nodes, %4 splits")
-                                   .arg(phaseLabelText(_phase))
-                                   .arg(pm->tSpanSeconds, 0, 'f', 2)
-                                   .arg(pm->tree.nodes.size())
-                                   .arg(pm->tree.internalNodeCount()));
-    _canvas->setSelectedNode(_selected);
-    std::optional<PhasePath> path;
-    if (_decision)
-        if (const PhasePath* p = pathOf(*_decision, _phase)) path = *p;
-    _canvas->setPath(path, _identifySettings);
-}
-
-void TreeEditorWidget::_refreshInspector() {
-    const TreeNode* n = _node(_phase, _selected);
-    if (!n) {
-        _inspector->clear();
-        return;
-    }
-    _inspector->showNode(_phase, *n, isSubtreeCollapsed(_phase, _selected), _training.count(_phase) != 0,
-                         isRetraining());
-}
-
-void TreeEditorWidget::_refreshDiff() {
-    if (!_hasModel) {
-        _diffView->setPlainText(tr("No model."));
-        return;
-    }
-    if (!_deployed) {
-        _diffView->setPlainText(tr("No deployed model to compare with."));
-        return;
-    }
-    const QStringList lines = deployedDiff();
-    _diffView->setPlainText(lines.isEmpty() ? tr("The trees are the same as the deployed model's.")
-                                            : tr("%n change(s) against the deployed model:", nullptr,
-                                                 static_cast<int>(lines.size())) +
-                                                  QLatin1Char('\n') + lines.join(QLatin1Char('\n')));
-}
-
-void TreeEditorWidget::_refreshStatus() {
-    if (isRetraining()) return;
-    QStringList parts;
-    if (!_hasModel) {
-        _status->clear();
-        return;
-    }
-    if (_decision) {
-        QString d = tr("Trial: %1").arg(stateLabelText(_decision->state));
-        if (_decision->uncertain)
-            d += _decision->probed ? tr(" (assembly uncertain: probed %1, assembly said %2)")
-                                         .arg(_decision->chosenProbe ? phaseLabelText(*_decision->chosenProbe) : QString())
-                                         .arg(_decision->assemblyState)
-                                   : tr(" (assembly uncertain, no probing)");
-        parts << d;
-    }
-    const QString reason = retrainUnavailableReason();
-    if (!reason.isEmpty()) parts << tr("Retraining off: %1.").arg(reason);
-    _status->setText(parts.join(QStringLiteral("   ")));
-}
-
-void TreeEditorWidget::_updateDirty() {
-    const bool dirty = isDirty();
-    if (dirty) {
-        _dirtyLabel->setText(tr("\u25cf edited"));
-        _dirtyLabel->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold; padding: 0 6px"));
-        _dirtyLabel->setToolTip(tr("The trees were edited since the model was opened or deployed"));
-    } else {
-        _dirtyLabel->setText(_hasModel ? tr("unchanged") : QString());
-        _dirtyLabel->setStyleSheet(QStringLiteral("color: #555555; padding: 0 6px"));
-        _dirtyLabel->setToolTip(QString());
-    }
-    if (dirty != _wasDirty) {
-        _wasDirty = dirty;
-        emit dirtyChanged(dirty);
-    }
-}
-
-void TreeEditorWidget::_updateActions() {
-    const TreeNode* n = _node(_phase, _selected);
-    const bool internal = n && !n->isLeaf();
-    const bool busy = isRetraining();
-    _retrainAction->setEnabled(internal && !busy && _training.count(_phase));
-    _lockAction->setEnabled(internal && !busy);
-    _lockAction->setChecked(internal && n->locked);
-    _collapseAction->setEnabled(internal);
-    _collapseAction->setChecked(internal && isSubtreeCollapsed(_phase, _selected));
-    _exportAction->setEnabled(_hasModel);
-}
-
-// ---- export ---------------------------------------------------------------------------------
-
-bool TreeEditorWidget::exportDot(const QString& path, QString* error) {
-    if (!_hasModel) {
-        if (error) *error = tr("%1: no model to export").arg(path);
-        return false;
-    }
-    const std::string dot = modelToDot(_model);
-    QString reason;
-    const bool written = writeFileAtomically(
-        path, [&](QIODevice& file, QString&) { return file.write(dot.data(), qint64(dot.size())) == qint64(dot.size()); },
-        &reason);
-    if (!written && error) *error = QStringLiteral("%1: %2").arg(path, reason);
-    return written;
-}
-
-bool TreeEditorWidget::exportImage(const QString& path, QString* error) {
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == QLatin1String("dot") || suffix == QLatin1String("gv")) return exportDot(path, error);
-    return exportPicture(
-        path, _canvas->contentSize(), [this](QPainter& p, const QSize&) { _canvas->paintContent(p); },
-        tr("SnapID %1 tree").arg(phaseLabelText(_phase)), error);
-}
-
-void TreeEditorWidget::_exportWithDialog() {
-    QSettings settings;
-    settings.beginGroup(kSettingsGroup);
-    const QString last = settings.value(QStringLiteral("exportPath"), QStringLiteral("tree-%1.png").arg(phaseText(_phase)))
-                             .toString();
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export tree"), last, tr("PNG image (*.png);;SVG drawing (*.svg);;Graphviz DOT, all trees (*.dot)"));
-    if (path.isEmpty()) return;
-    settings.setValue(QStringLiteral("exportPath"), path);
-    QString error;
-    _status->setText(exportImage(path, &error) ? tr("Exported %1").arg(path) : error);
-}
-
 void TreeEditorWidget::_saveSettings() const {
     QSettings settings;
     settings.beginGroup(kSettingsGroup);
     settings.setValue(QStringLiteral("splitter"), _splitter->saveState());
     settings.setValue(QStringLiteral("fit"), _fitAction->isChecked());
-    settings.setValue(QStringLiteral("phase"), phaseText(_phase));
+    settings.setValue(QStringLiteral("phase"), phaseKeyText(_phase));
     settings.endGroup();
 }
 

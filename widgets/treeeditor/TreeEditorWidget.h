@@ -9,6 +9,7 @@
 #include "method/Model.h"
 #include "method/TreeBuilder.h"
 
+#include <QPointer>
 #include <QStringList>
 #include <QWidget>
 
@@ -35,6 +36,7 @@ namespace snapid::widgets {
 class SubtreeRetrainer;
 class TreeCanvas;
 class TreeNodeInspector;
+class TrialSelection;
 struct RetrainResult;
 
 class TreeEditorWidget : public QWidget {
@@ -67,7 +69,10 @@ public:
     bool isDirty() const;
     void markClean();
 
-    /// The decision for the selected trial: its path is highlighted in each phase's tree.
+    /// Follows the shared selection: its current trial (one of the dataset given to setModel) is
+    /// identified with the model and its path drawn, as setDecision() would.
+    void setSelection(TrialSelection* selection);
+    /// The decision for the selected trial or a run: its path is highlighted in each phase's tree.
     void setDecision(const Decision& decision, const IdentifySettings& settings = {});
     void clearDecision();
 
@@ -77,6 +82,8 @@ public:
     /// Selects a node (switching phase when needed) and emits nodeSelected.
     void selectNode(Phase phase, int nodeId);
 
+    /// The tree edits' stack. The editor binds no Ctrl+Z of its own: a window adds this stack to
+    /// its FocusUndoGroup, whose Edit > Undo reaches it while the editor has the focus.
     QUndoStack* undoStack() const { return _undo; }
     QAction* undoAction() const { return _undoAction; }
     QAction* redoAction() const { return _redoAction; }
@@ -108,6 +115,9 @@ public:
     TreeNodeInspector* inspector() const { return _inspector; }
 
     void retranslateUi();
+    /// The canvas and the inspector side by side at 3:1 again (View > Reset Layout); forgets the
+    /// saved splitter.
+    void resetLayout();
     QSize sizeHint() const override;
 
 signals:
@@ -121,12 +131,16 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    static constexpr const char* kSettingsGroup = "views/treeeditor";
     friend class ModelEditCommand;
     friend class FoldCommand;
 
     void _restoreModel(const Model& model, quint64 revision, Phase phase, const std::vector<int>& focusStates);
     void _setFolded(Phase phase, const std::vector<int>& nodeStates, bool folded);
 
+    void _createActions();
+    void _createLayout();
+    void _connectSignals();
     const TreeNode* _node(Phase phase, int nodeId) const;
     bool _startRetrain(Phase phase, int nodeId, const ForcedSplit& forced, const QString& text);
     void _retrainDone(const RetrainResult& result);
@@ -142,6 +156,8 @@ private:
     void _saveSettings() const;
     void _setTrainingData(const Dataset* training);
     void _updateUndoTips();
+    void _restoreSplitter(const QByteArray& state);
+    void _followCurrentTrial();
 
     Model _model;
     bool _hasModel = false;
@@ -158,6 +174,9 @@ private:
     int _selected = -1;
     std::optional<Decision> _decision;
     IdentifySettings _identifySettings;
+    QString _decisionTrial; ///< the selected trial the decision is of (empty: a run's, or none)
+    std::shared_ptr<const Dataset> _trials; ///< the trials the selection may name
+    QPointer<TrialSelection> _selection;
 
     // The retraining in flight.
     quint64 _jobRevision = 0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "treeeditor/TreeNodeInspector.h"
 
+#include "common/ChannelText.h"
 #include "common/PhaseText.h"
 #include "common/StateText.h"
 
@@ -28,10 +29,6 @@ namespace {
 
 enum Column { RankColumn, ComponentColumn, PositiveColumn, RestColumn, Eq1Column, BalancedColumn, ColumnCount };
 
-QString channelLabel(int component) {
-    const auto label = channelInfo(component).label;
-    return QString::fromUtf8(label.data(), static_cast<qsizetype>(label.size()));
-}
 
 std::vector<int> complementOf(const std::vector<int>& all, const std::vector<int>& part) {
     std::vector<int> rest;
@@ -174,7 +171,7 @@ void TreeNodeInspector::_refresh() {
                               .arg(stateLabelText(n.leafState()).toHtmlEscaped())
                               .arg(n.sampleCount()));
     } else {
-        _header->setText(tr("Node #%1 (%2): %3").arg(n.id).arg(phase, channelLabel(n.component)));
+        _header->setText(tr("Node #%1 (%2): %3").arg(n.id).arg(phase, channelLabelText(n.component)));
         const QColor c = accuracyColor(n.looAccuracy);
         _details->setText(
             tr("Split %1<br>LOO eq. (1) <b style=\"color:%2\">%3 %</b>, LOO balanced %4 %, selection eq. (1) %5 %<br>"
@@ -194,7 +191,7 @@ void TreeNodeInspector::_refresh() {
             if (current && _currentRow < 0) _currentRow = row;
             const QString cells[ColumnCount] = {
                 current ? tr("%1 (current)").arg(i + 1) : QString::number(i + 1),
-                channelLabel(cand.component),
+                channelLabelText(cand.component),
                 stateSetText(cand.positiveStates),
                 stateSetText(rest),
                 QString::number(cand.eq1, 'f', 4),

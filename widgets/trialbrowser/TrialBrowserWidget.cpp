@@ -63,6 +63,7 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     _table->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + em / 2);
     _table->setContextMenuPolicy(Qt::ActionsContextMenu);
     _table->setAlternatingRowColors(false);
+    _table->setTextElideMode(Qt::ElideMiddle); // ids differ at their end ("run_r0003_a2")
 
     _exclude = new QAction(this);
     _exclude->setShortcut(QKeySequence::Delete);
@@ -168,6 +169,9 @@ void TrialBrowserWidget::setDataset(const snapid::Dataset* dataset) {
         _table->resizeColumnsToContents();
         _userColumnLayout = true;
     }
+    // Longer ids (a run's trials added later) widen the id column, whatever its saved width.
+    const int idWidth = static_cast<const QAbstractItemView*>(_table)->sizeHintForColumn(TrialTableModel::IdColumn);
+    if (_table->columnWidth(TrialTableModel::IdColumn) < idWidth) _table->setColumnWidth(TrialTableModel::IdColumn, idWidth);
     mirrorSelection(); // the rows are new: select what the shared selection holds
     updateCount();
     _preview->reload(); // a reloaded dataset may have new snapshots

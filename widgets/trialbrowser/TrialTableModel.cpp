@@ -108,7 +108,8 @@ QVariant TrialTableModel::data(const QModelIndex& index, int role) const {
         }
         return {};
     case Qt::ToolTipRole:
-        return excluded ? tr("Trial %1 is excluded from training").arg(row.id) : QVariant();
+        if (excluded) return tr("Trial %1 is excluded from training").arg(row.id);
+        return index.column() == IdColumn ? QVariant(row.id) : QVariant(); // the whole id when the column cuts it
     case TrialIdRole: return row.id;
     case StateRole: return row.state ? QVariant(*row.state) : QVariant();
     case ExcludedRole: return excluded;

@@ -3,6 +3,8 @@
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 add_executable(tst_widget_ftplot tst_widget_ftplot.cpp)
 target_link_libraries(tst_widget_ftplot PRIVATE snapid_widget_ftplot snapid_test_support Qt6::Test)
+# ExportChecks.h: the export checks both view suites share.
+target_include_directories(tst_widget_ftplot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 snapid_gui_test(tst_widget_ftplot)
 
 if(SNAPID_BUILD_BENCHMARKS)

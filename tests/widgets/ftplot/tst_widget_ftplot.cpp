@@ -10,6 +10,7 @@
 
 #include "cell/CellTrial.h"
 #include "cell/VirtualCell.h"
+#include "ExportChecks.h"
 #include "SyntheticData.h"
 
 #include <QFile>
@@ -326,20 +327,11 @@ private slots:
         QVERIFY(!plot.exportImage(dir.filePath(QStringLiteral("plot.nope"))));
         QVERIFY(!plot.exportCsv(dir.filePath(QStringLiteral("no/such/dir/x.csv"))));
 
-        // Exports replace a file whole (QSaveFile): a reader that opened the old file before the
-        // export still reads all of it, never a truncated or half-written one.
         for (const QString& path : {csv, png, svg}) {
-            QFile old(path);
-            QVERIFY(old.open(QIODevice::WriteOnly | QIODevice::Truncate));
-            old.write("the previous export\n");
-            old.close();
-            QFile reader(path);
-            QVERIFY(reader.open(QIODevice::ReadOnly));
-            QVERIFY(path.endsWith(QLatin1String(".csv")) ? plot.exportCsv(path) : plot.exportImage(path));
-            QCOMPARE(reader.readAll(), QByteArray("the previous export\n"));
-            QFile now(path);
-            QVERIFY(now.open(QIODevice::ReadOnly));
-            QVERIFY(now.size() > 100);
+            const QString problem = testing::checkExportReplacesWhole(path, [&plot](const QString& p) {
+                return p.endsWith(QLatin1String(".csv")) ? plot.exportCsv(p) : plot.exportImage(p);
+            });
+            QVERIFY2(problem.isEmpty(), qPrintable(problem));
         }
     }
 

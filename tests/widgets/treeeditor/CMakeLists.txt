@@ -3,6 +3,8 @@
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 add_executable(tst_widget_treeeditor tst_widget_treeeditor.cpp)
 target_link_libraries(tst_widget_treeeditor PRIVATE snapid_widget_treeeditor snapid_test_support Qt6::Test)
+# ExportChecks.h: the export checks both view suites share.
+target_include_directories(tst_widget_treeeditor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 snapid_gui_test(tst_widget_treeeditor)
 
 # docs/images/studio-treeeditor.png from a model trained on the virtual cell; run by hand, not a test:

@@ -2,8 +2,11 @@
 // The tree editor as a user drives it: a tidy layout, clicking a node, the ranked candidates,
 // undoable edits that restore the exact model, locks that survive retraining, the dirty marker
 // and diff, the decision path, and export. Models are trained on synthetic data (SyntheticData).
+#include "ExportChecks.h"
 #include "SyntheticData.h"
 
+#include "common/FocusUndoGroup.h"
+#include "common/TrialSelection.h"
 #include "treeeditor/TreeCanvas.h"
 #include "treeeditor/TreeDiff.h"
 #include "treeeditor/TreeEditorWidget.h"
@@ -21,6 +24,10 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QScopeGuard>
+#include <QSplitter>
+#include <QUndoCommand>
+#include <QVBoxLayout>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -248,10 +255,34 @@ private slots:
         QVERIFY(edited.count() > 0);
         QVERIFY(!w.isSubtreeCollapsed(Phase::Assembly, 0));
 
-        // The usual shortcuts drive the same stack.
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
+        // The window's Edit > Undo / Redo (a FocusUndoGroup's actions) drive this stack while the
+        // editor has the focus, and the window's own stack elsewhere.
+        QWidget window;
+        auto* box = new QVBoxLayout(&window);
+        auto* elsewhere = new QWidget(&window); // not a line edit: it would take Ctrl+Z for its own text
+        elsewhere->setFocusPolicy(Qt::StrongFocus);
+        elsewhere->setMinimumSize(100, 20);
+        box->addWidget(elsewhere);
+        w.setParent(&window);
+        const auto unparent = qScopeGuard([&w] { w.setParent(nullptr); }); // before the window deletes it
+        box->addWidget(&w);
+        QUndoStack windowStack;
+        FocusUndoGroup group;
+        group.setDefaultStack(&windowStack);
+        group.addScopedStack(w.undoStack(), &w);
+        QAction* undo = group.createUndoAction(&window);
+        undo->setShortcut(QKeySequence::Undo);
+        QAction* redo = group.createRedoAction(&window);
+        redo->setShortcut(QKeySequence::Redo);
+        window.addAction(undo);
+        window.addAction(redo);
+        auto* windowEdit = new QUndoCommand(QStringLiteral("window edit"));
+        windowStack.push(windowEdit);
+        window.show();
+        window.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
         w.canvas()->setFocus();
+        QTRY_COMPARE(group.activeStack(), w.undoStack());
         QTest::keyClick(w.canvas(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
         QVERIFY(w.undoStack()->index() == 1);
         const std::string chosen = jsonOf(w.model());
@@ -262,6 +293,84 @@ private slots:
         QCOMPARE(w.model().phase(Phase::Assembly)->tree.root().candidates.size(), root.candidates.size());
         QTest::keyClick(w.canvas(), Qt::Key_Z, Qt::ControlModifier);
         QVERIFY(jsonOf(w.model()) == jsonOf(_model));
+        QCOMPARE(windowStack.index(), 1);
+        elsewhere->setFocus();
+        QTRY_COMPARE(group.activeStack(), &windowStack);
+        QTest::keyClick(elsewhere, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(windowStack.index(), 0);
+        QCOMPARE(w.undoStack()->index(), 0);
+    }
+
+    void theEditorsShortcutsAreItsOwnAndUnambiguous() {
+        // The window's keys (Undo, Redo, Run One Trial, Retrain & Deploy, Reset Layout...) are not
+        // bound in the editor: a key bound twice in one focus chain does nothing (Qt's ambiguity).
+        const QList<QKeySequence> window{QKeySequence(QKeySequence::Undo), QKeySequence(QKeySequence::Redo),
+                                         QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::Key_R),
+                                         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R),
+                                         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_0)};
+        TreeEditorWidget w;
+        QSet<QString> seen;
+        for (const QAction* a : w.actions())
+            for (const QKeySequence& key : a->shortcuts()) {
+                QVERIFY2(!window.contains(key), qPrintable(key.toString()));
+                QVERIFY2(!seen.contains(key.toString()), qPrintable(key.toString()));
+                seen.insert(key.toString());
+                QCOMPARE(a->shortcutContext(), Qt::WidgetWithChildrenShortcut);
+            }
+        QVERIFY(seen.contains(QKeySequence(Qt::CTRL | Qt::Key_T).toString())); // Retrain subtree
+    }
+
+    void selectingATrialDrawsItsPath() {
+        TreeEditorWidget w;
+        TrialSelection selection;
+        w.setSelection(&selection);
+        QVERIFY(showWithModel(w));
+        const TreeCanvas* canvas = w.canvas();
+        QVERIFY(!canvas->isOnPath(0));
+        const Trial& trial = _data.trials.back();
+        selection.selectOne(QString::fromStdString(trial.id));
+        const Decision d = identifyTrial(_model, trial.phases, IdentifySettings{}, trial.id);
+        int at = 0;
+        for (const NodeVisit& v : d.assembly.visits) {
+            QVERIFY(canvas->isOnPath(at));
+            at = v.positiveSide ? _model.phase(Phase::Assembly)->tree.node(at).positiveChild
+                                : _model.phase(Phase::Assembly)->tree.node(at).negativeChild;
+        }
+        QVERIFY(canvas->isOnPath(at));
+        QCOMPARE(_model.phase(Phase::Assembly)->tree.node(at).leafState(), d.assembly.state);
+        // A run's decision replaces it and stays when the selection is cleared; a trial's goes.
+        selection.clear();
+        QVERIFY(!canvas->isOnPath(0));
+        w.setDecision(d, IdentifySettings{});
+        selection.clear();
+        QVERIFY(canvas->isOnPath(0));
+        // An unknown trial (not in the model's dataset) draws nothing and keeps what was there.
+        selection.selectOne(QStringLiteral("no-such-trial"));
+        QVERIFY(canvas->isOnPath(0));
+    }
+
+    void aFoldedInspectorComesBack() {
+        // A splitter state saved with the inspector folded away (an older version let it fold and
+        // saved "collapsible" with it) is not restored as folded; resetLayout() gives 3:1.
+        {
+            QSplitter old(Qt::Horizontal);
+            old.addWidget(new QWidget);
+            old.addWidget(new QWidget);
+            old.setChildrenCollapsible(true);
+            old.resize(1000, 400);
+            old.setSizes({1000, 0});
+            QSettings().setValue(QStringLiteral("views/treeeditor/splitter"), old.saveState());
+        }
+        TreeEditorWidget w;
+        QVERIFY(showWithModel(w));
+        auto* splitter = w.findChild<QSplitter*>();
+        QVERIFY(splitter);
+        QVERIFY(!splitter->childrenCollapsible());
+        QVERIFY2(w.inspector()->width() > 50, qPrintable(QString::number(w.inspector()->width())));
+        splitter->setSizes({splitter->width() - 60, 60});
+        w.resetLayout();
+        QTRY_VERIFY(w.inspector()->width() > splitter->width() / 6);
+        QVERIFY(!QSettings().contains(QStringLiteral("views/treeeditor/splitter")));
     }
 
     void theInspectorsControlsDriveTheEdits() {
@@ -417,15 +526,23 @@ private slots:
         w.setDecision(d, settings);
         const TreeCanvas* canvas = w.canvas();
         const Tree& tree = _model.phase(Phase::Assembly)->tree;
+        // The badges follow the core's rule (the model's choice applied): some node is marked
+        // exactly when the path is uncertain, and the marked ones are those under the thresholds.
+        const IdentifySettings effective = effectiveSettings(d.assembly, settings);
+        const bool uncertain = d.assembly.uncertain(settings);
+        bool anyMarked = false;
         int at = 0;
         for (const NodeVisit& v : d.assembly.visits) {
             QCOMPARE(v.nodeId, at);
             QVERIFY(canvas->isOnPath(at));
-            const bool under = std::abs(v.score) <= settings.scoreThreshold || v.accuracy <= settings.accuracyThreshold;
+            const bool under = uncertain && (effective.probabilityThreshold ? v.nodeId == d.assembly.visits.back().nodeId
+                                                                            : v.underThresholds(effective));
             QCOMPARE(canvas->isUnderThreshold(at), under);
+            anyMarked = anyMarked || canvas->isUnderThreshold(at);
             QVERIFY2(canvas->pathBadge(at).contains(QString::number(v.probability, 'f', 2)), qPrintable(canvas->pathBadge(at)));
             at = v.positiveSide ? tree.node(at).positiveChild : tree.node(at).negativeChild;
         }
+        QCOMPARE(anyMarked, uncertain);
         QVERIFY(canvas->isOnPath(at));
         QCOMPARE(tree.node(at).leafState(), d.assembly.state);
         // Nodes off the path are not highlighted.
@@ -482,17 +599,10 @@ private slots:
         QVERIFY(error.contains(QStringLiteral("tree.xyz")));
         QVERIFY(!w.exportImage(QStringLiteral("/nonexistent-dir/tree.dot"), &error));
 
-        // Each export replaces the file whole (QSaveFile): a reader of the old file keeps all of it.
         for (const QString& path : {dot, svg, png}) {
-            QFile old(path);
-            QVERIFY(old.open(QIODevice::WriteOnly | QIODevice::Truncate));
-            old.write("the previous export\n");
-            old.close();
-            QFile reader(path);
-            QVERIFY(reader.open(QIODevice::ReadOnly));
-            QVERIFY2(w.exportImage(path, &error), qPrintable(error));
-            QCOMPARE(reader.readAll(), QByteArray("the previous export\n"));
-            QVERIFY(QFileInfo(path).size() > 100);
+            const QString problem = testing::checkExportReplacesWhole(
+                path, [&w, &error](const QString& p) { return w.exportImage(p, &error); });
+            QVERIFY2(problem.isEmpty(), qPrintable(problem + QLatin1Char(' ') + error));
         }
     }
 };
