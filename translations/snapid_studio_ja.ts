@@ -58,6 +58,41 @@
     </message>
 </context>
 <context>
+    <name>snapid::studio::CalibrationReport</name>
+    <message>
+        <source>predicted probability of the decided state</source>
+        <translation>決定した状態の予測確率</translation>
+    </message>
+    <message>
+        <source>observed right</source>
+        <translation>実際の正解率</translation>
+    </message>
+    <message>
+        <source>Brier %1 → %2</source>
+        <translation>Brier %1 → %2</translation>
+    </message>
+    <message>
+        <source>dashed: raw</source>
+        <translation>破線: 較正前</translation>
+    </message>
+    <message>
+        <source>Self-calibration (out-of-fold, inside the training set)</source>
+        <translation>自己較正（学習データ内のアウトオブフォールド）</translation>
+    </message>
+    <message>
+        <source>Not self-calibrated: the paper&apos;s fixed rule applies.</source>
+        <translation>自己較正なし: 論文の固定ルールを使用します。</translation>
+    </message>
+    <message>
+        <source>Chosen rule:</source>
+        <translation>選択されたルール:</translation>
+    </message>
+    <message>
+        <source>Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); the paper&apos;s rule: final %7.</source>
+        <translation>アウトオブフォールド（%1 分割）: 組付けのみ %2、最終 %3（探索 %4、改善 %5、悪化 %6）; 論文のルール: 最終 %7。</translation>
+    </message>
+</context>
+<context>
     <name>snapid::studio::CameraDock</name>
     <message>
         <source>Camera</source>
@@ -729,41 +764,6 @@
     <message>
         <source>The retrain workflow is not installed</source>
         <translation>再学習ワークフローがインストールされていません</translation>
-    </message>
-</context>
-<context>
-    <name>snapid::studio::CalibrationReport</name>
-    <message>
-        <source>predicted probability of the decided state</source>
-        <translation>決定した状態の予測確率</translation>
-    </message>
-    <message>
-        <source>observed right</source>
-        <translation>実際の正解率</translation>
-    </message>
-    <message>
-        <source>Brier %1 → %2</source>
-        <translation>Brier %1 → %2</translation>
-    </message>
-    <message>
-        <source>dashed: raw</source>
-        <translation>破線: 較正前</translation>
-    </message>
-    <message>
-        <source>Self-calibration (out-of-fold, inside the training set)</source>
-        <translation>自己較正（学習データ内のアウトオブフォールド）</translation>
-    </message>
-    <message>
-        <source>Not self-calibrated: the paper&apos;s fixed rule applies.</source>
-        <translation>自己較正なし: 論文の固定ルールを使用します。</translation>
-    </message>
-    <message>
-        <source>Chosen rule:</source>
-        <translation>選択されたルール:</translation>
-    </message>
-    <message>
-        <source>Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); the paper&apos;s rule: final %7.</source>
-        <translation>アウトオブフォールド（%1 分割）: 組付けのみ %2、最終 %3（探索 %4、改善 %5、悪化 %6）; 論文のルール: 最終 %7。</translation>
     </message>
 </context>
 <context>
@@ -1833,6 +1833,10 @@ Snap-fit assembly error identification and recovery.</source>
         <source>Safety limits in force:</source>
         <translation>有効な安全制限：</translation>
     </message>
+    <message>
+        <source>%1: %2 %3 — %4 (%5)</source>
+        <translation>%1: %2 %3 — %4（%5）</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::TrainingSettingsPanel</name>
@@ -2167,6 +2171,46 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
     <message>
         <source>the Studio ended during this run; its log has no outcome</source>
         <translation>この実行中に Studio が終了しました。ログに結果はありません</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>実行中</translation>
+    </message>
+    <message>
+        <source>identified</source>
+        <translation>識別済み</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>シミュレーション済み</translation>
+    </message>
+    <message>
+        <source>executed</source>
+        <translation>実行済み</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失敗</translation>
+    </message>
+    <message>
+        <source>discarded</source>
+        <translation>破棄</translation>
+    </message>
+    <message>
+        <source>seated</source>
+        <translation>はめ込み完了</translation>
+    </message>
+    <message>
+        <source>not seated</source>
+        <translation>はまっていない</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3 (%4)</source>
+        <translation>%1: %2 %3（%4）</translation>
     </message>
 </context>
 <context>

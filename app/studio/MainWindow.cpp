@@ -153,9 +153,10 @@ void MainWindow::createActions() {
     _quit->setMenuRole(QAction::QuitRole);
     connect(_quit, &QAction::triggered, this, &QWidget::close);
 
-    _undo = _undoStack.createUndoAction(this);
+    _undoGroup.setDefaultStack(&_undoStack);
+    _undo = _undoGroup.createUndoAction(this);
     _undo->setShortcut(QKeySequence::Undo);
-    _redo = _undoStack.createRedoAction(this);
+    _redo = _undoGroup.createRedoAction(this);
     _redo->setShortcut(QKeySequence::Redo);
 
     _runTrial = new QAction(this);
@@ -198,6 +199,7 @@ void MainWindow::createDocks() {
     ViewContext context;
     context.selection = &_selection;
     context.undoStack = &_undoStack;
+    context.undoGroup = &_undoGroup;
     context.urdfPath = _options.urdfFile;
     _docks = {createTrialBrowserDock(context, this), createPartViewerDock(context, this),
               createFtPlotDock(context, this),       createScoreScatterDock(context, this),
@@ -398,6 +400,7 @@ void MainWindow::resetLayout() {
     arrangeDefaultLayout();
     restoreState(_defaultState, kLayoutVersion);
     applyDefaultSizes();
+    for (ViewDock* dock : findChildren<ViewDock*>()) dock->resetViewLayout();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -9,6 +9,7 @@
 #include "project/Project.h"
 #include "StudioCommandLine.h"
 
+#include "common/FocusUndoGroup.h"
 #include "common/TrialSelection.h"
 #include "method/Dataset.h"
 #include "method/Model.h"
@@ -174,6 +175,7 @@ private:
 
     snapid::widgets::TrialSelection _selection;
     QUndoStack _undoStack;
+    snapid::widgets::FocusUndoGroup _undoGroup; ///< Edit > Undo: this stack or the focused view's
     ExcludedTrials _excluded;
     CellSession* _cell = nullptr;
     GuiStallMonitor _stallMonitor;

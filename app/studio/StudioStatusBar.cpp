@@ -4,6 +4,8 @@
 #include "CellSession.h"
 #include "SafetyStopBar.h"
 
+#include "common/SafetyLimitText.h"
+
 #include <QFrame>
 
 #include <cmath>
@@ -83,10 +85,11 @@ void StudioStatusBar::setSafetyLimits(const snapid::cell::SafetyLimits& limits) 
                          .arg(limits.maxSpeed_mm_s, 0, 'g', 4));
     QStringList lines{tr("Safety limits in force:")};
     for (const auto& info : snapid::cell::safetyLimitsTable(limits))
-        lines << QStringLiteral("%1 = %2 %3 — %4")
-                     .arg(QString::fromStdString(info.key))
+        lines << tr("%1: %2 %3 — %4 (%5)")
+                     .arg(snapid::widgets::safetyLimitName(QString::fromStdString(info.key)))
                      .arg(info.value, 0, 'g', 6)
-                     .arg(QString::fromStdString(info.unit), QString::fromStdString(info.protects));
+                     .arg(QString::fromStdString(info.unit), QString::fromStdString(info.protects),
+                          QString::fromStdString(info.key));
     _limits->setToolTip(lines.join(QLatin1Char('\n')));
 }
 

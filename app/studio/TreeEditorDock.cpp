@@ -3,6 +3,7 @@
 #include "ViewDocks.h"
 
 #ifdef SNAPID_HAVE_TREEEDITOR
+#include "common/FocusUndoGroup.h"
 #include "treeeditor/TreeEditorWidget.h"
 #endif
 
@@ -18,13 +19,15 @@ class TreeEditorDock final : public ViewDock {
 
 public:
     TreeEditorDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("treeEditor"), parent) {
-        (void)context;
 #ifdef SNAPID_HAVE_TREEEDITOR
         _editor = new snapid::widgets::TreeEditorWidget(this);
+        _editor->setSelection(context.selection); // the selected trial's path in the trees
+        if (context.undoGroup) context.undoGroup->addScopedStack(_editor->undoStack(), _editor);
         connect(_editor, &snapid::widgets::TreeEditorWidget::nodeSelected, this, &ViewDock::nodeSelected);
         connect(_editor, &snapid::widgets::TreeEditorWidget::modelEdited, this, &ViewDock::modelEdited);
         setView(_editor, true);
 #else
+        (void)context;
         setView(notBuiltLabel(tr("tree editor"), this), false);
 #endif
         retranslateUi();
@@ -40,6 +43,7 @@ public:
         _editor->setDeployedModel(*model); // the active model is the deployed one
     }
     bool exportImage(const QString& path) override { return _editor->exportImage(path); }
+    void resetViewLayout() override { _editor->resetLayout(); }
 #endif
     void retranslateUi() override { setWindowTitle(tr("Decision trees")); }
 

@@ -25,6 +25,8 @@ QImage ViewDock::renderImage() {
     return widget() ? widget()->grab().toImage() : QImage();
 }
 
+void ViewDock::resetViewLayout() {}
+
 void ViewDock::setView(QWidget* view, bool built) {
     _built = built;
     setWidget(view);

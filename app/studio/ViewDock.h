@@ -18,6 +18,7 @@ class QLabel;
 class QUndoStack;
 
 namespace snapid::widgets {
+class FocusUndoGroup;
 class TrialSelection;
 }
 
@@ -29,6 +30,7 @@ struct CellSnapshot;
 struct ViewContext {
     snapid::widgets::TrialSelection* selection = nullptr; ///< the one shared selection
     QUndoStack* undoStack = nullptr;                      ///< the window's undo stack
+    snapid::widgets::FocusUndoGroup* undoGroup = nullptr; ///< where views add their own stacks
     QString urdfPath;                                     ///< --urdf: another robot for the viewer
 };
 
@@ -55,6 +57,8 @@ public:
     /// The view as an image (the 3-D viewer's render; the widget grabbed otherwise); null when
     /// the view cannot draw (no GL context).
     virtual QImage renderImage();
+    /// The view's inner layout (splitters) back to its default (View > Reset Layout).
+    virtual void resetViewLayout();
     /// The dock's title and texts in the current language.
     virtual void retranslateUi() = 0;
 

@@ -30,6 +30,15 @@ int main(int argc, char** argv) {
         if (early.contains(QStringLiteral("--help")) || early.contains(QStringLiteral("-h")) ||
             early.contains(QStringLiteral("--version"))) {
             QCoreApplication core(argc, argv);
+            // The help in the language the window would use: --language CODE, else the stored choice.
+            QCoreApplication::setOrganizationName(QStringLiteral("SnapID"));
+            QCoreApplication::setApplicationName(QStringLiteral("SnapID Studio"));
+            const qsizetype at = early.indexOf(QStringLiteral("--language"));
+            QString language = at >= 0 && at + 1 < early.size() ? early[at + 1] : snapid::studio::storedLanguage();
+            for (const QString& a : early)
+                if (a.startsWith(QLatin1String("--language="))) language = a.mid(11);
+            snapid::studio::StudioTranslations translations;
+            translations.install(snapid::studio::localeForLanguage(language));
             const auto command = snapid::studio::parseStudioCommandLine(core.arguments());
             std::fputs(command.output.toLocal8Bit().constData(), command.exitCode == 0 ? stdout : stderr);
             return command.exitCode;

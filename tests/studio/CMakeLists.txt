@@ -25,6 +25,11 @@ add_executable(tst_studio_guidance tst_studio_guidance.cpp)
 target_link_libraries(tst_studio_guidance PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_guidance)
 
+# Every shortcut per context; none is bound twice in one focus chain.
+add_executable(tst_studio_shortcuts tst_studio_shortcuts.cpp)
+target_link_libraries(tst_studio_shortcuts PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_shortcuts)
+
 add_executable(tst_studio_cli tst_studio_cli.cpp)
 target_link_libraries(tst_studio_cli PRIVATE snapid_studio_test_base)
 target_compile_definitions(tst_studio_cli PRIVATE SNAPID_STUDIO="$<TARGET_FILE:snapid-studio>")

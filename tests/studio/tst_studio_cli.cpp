@@ -64,6 +64,13 @@ private slots:
         QVERIFY(!run.out.contains(QStringLiteral("--exit-when-ready"))); // internal, for the benchmark
     }
 
+    void helpInTheChosenLanguage() {
+        const Run run = studio({QStringLiteral("--help"), QStringLiteral("--language"), QStringLiteral("ja")}, WithoutDisplay);
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(run.out.contains(QStringLiteral("--project")), qPrintable(run.out));
+        QVERIFY2(run.out.contains(QStringLiteral("プロジェクトフォルダ DIR を開きます")), qPrintable(run.out));
+    }
+
     void versionNamesTheProgram() {
         const Run run = studio({QStringLiteral("--version")}, WithoutDisplay);
         QCOMPARE(run.exitCode, 0);

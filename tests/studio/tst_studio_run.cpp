@@ -215,7 +215,11 @@ private slots:
         QCOMPARE(dialogs().seen().size(), 1);
         QCOMPARE(dialogs().seen().front().title, QStringLiteral("Execute the recovery plan"));
         QVERIFY(dialogs().seen().front().text.contains(QStringLiteral("back off")));
-        QVERIFY(dialogs().seen().front().text.contains(QStringLiteral("abortForce_N = 200 N")));
+        // The limits the plan's steps keep, by name; the abort's back-off is not the plan's.
+        QVERIFY(dialogs().seen().front().text.contains(QStringLiteral("Abort force |F|: 200 N (abortForce_N)")));
+        QVERIFY(dialogs().seen().front().text.contains(QStringLiteral("Back-off after an abort: 2 mm")));
+        QVERIFY(!dialogs().seen().front().text.contains(QStringLiteral("backOff_mm =")));
+        QVERIFY(!dialogs().seen().front().text.contains(QStringLiteral("Sensor watchdog")));
         QVERIFY(!window.cellSession().isBusy());
         QVERIFY((tcpOf(window) - before).norm() < 1e-9);
 

@@ -2,7 +2,8 @@
 // The Studio in Japanese: with `ui/language` = ja (and with the system locale Japanese, which
 // ctest sets for this suite) the main menus and the collection wizard's pages and buttons show
 // the shipped Japanese; with `en` they stay English; View ▸ Language stores the choice for the
-// next start; --language overrides it for one run.
+// next start; --language overrides it for one run; a plan's steps, the limit names and --help
+// come in Japanese too.
 #include "GuiTestBase.h"
 
 #include "LanguageSetting.h"
@@ -10,6 +11,10 @@
 #include "StudioCommandLine.h"
 #include "StudioTranslations.h"
 #include "workflows/collection/CollectionWizard.h"
+
+#include "common/MotionPlanText.h"
+#include "common/SafetyLimitText.h"
+#include "method/RecoveryPlanner.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -180,6 +185,23 @@ private slots:
 
         window->findChild<QAction*>(QStringLiteral("language_system"))->trigger();
         QCOMPARE(snapid::studio::storedLanguage(), QStringLiteral("system"));
+    }
+
+    void runTextsLimitNamesAndHelpAreJapanese() {
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        // A recovery plan's steps (core writes them in English for the logs).
+        const QStringList steps = snapid::widgets::motionPlanText(snapid::planRecovery(2, 4.85, snapid::RecoverySettings{}));
+        QCOMPARE(steps.size(), 3);
+        for (const QString& step : steps) QVERIFY2(containsJapanese(step), qPrintable(step));
+        QCOMPARE(steps.front(), QStringLiteral("-z 方向に 4.85 mm 退避して開始高さに戻る"));
+        // The safety limits by name, not by key.
+        QCOMPARE(snapid::widgets::safetyLimitName(QStringLiteral("abortForce_N")), QStringLiteral("中断する力 |F|"));
+        QCOMPARE(snapid::widgets::safetyLimitName(QStringLiteral("backOff_mm")), QStringLiteral("中断後の退避距離"));
+        // --help.
+        const auto help = snapid::studio::parseStudioCommandLine({QStringLiteral("snapid-studio"), QStringLiteral("--help")});
+        QVERIFY(help.exitNow);
+        QVERIFY2(help.output.contains(QStringLiteral("プロジェクトフォルダ DIR を開きます")), qPrintable(help.output));
     }
 
     void commandLineLanguageOverridesForOneRun() {

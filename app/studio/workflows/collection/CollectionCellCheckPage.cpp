@@ -10,6 +10,7 @@
 
 #include "cell/SafeRobotArm.h"
 #include "cell/SafetyLimits.h"
+#include "common/SafetyLimitText.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -150,8 +151,9 @@ void CollectionCellCheckPage::initializePage() {
     _limits->setRowCount(static_cast<int>(table.size()));
     for (int row = 0; row < static_cast<int>(table.size()); ++row) {
         const auto& info = table[static_cast<size_t>(row)];
-        auto* name = new QTableWidgetItem(QString::fromStdString(info.key));
-        name->setToolTip(QString::fromStdString(info.protects));
+        const QString key = QString::fromStdString(info.key);
+        auto* name = new QTableWidgetItem(snapid::widgets::safetyLimitName(key));
+        name->setToolTip(QStringLiteral("%1: %2").arg(key, QString::fromStdString(info.protects)));
         _limits->setItem(row, 0, name);
         _limits->setItem(row, 1, new QTableWidgetItem(QStringLiteral("%1 %2").arg(info.value).arg(QString::fromStdString(info.unit))));
     }

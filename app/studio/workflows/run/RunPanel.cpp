@@ -6,6 +6,8 @@
 #include "workflows/collection/TaughtStartArm.h"
 
 #include "cell/SafetyLimits.h"
+#include "common/MotionPlanText.h"
+#include "common/SafetyLimitText.h"
 #include "method/State.h"
 
 #include <QDateTime>
@@ -26,6 +28,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <utility>
 
 namespace snapid::studio::run {
 
@@ -33,6 +36,24 @@ namespace {
 
 /// An earlier session's run status for the list: a run logged as running was interrupted.
 QString loggedStatusText(const LoggedRun& run) { return run.interrupted() ? RunPanel::tr("interrupted") : run.status; }
+
+/// A run's status or outcome (the run log's key words, runStatusKey()) in the UI's language.
+QString runWordText(const QString& key) {
+    static const std::pair<const char*, const char*> kWords[] = {
+        {"running", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "running")},
+        {"identified", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "identified")},
+        {"simulated", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "simulated")},
+        {"executed", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "executed")},
+        {"stopped", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "stopped")},
+        {"failed", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "failed")},
+        {"discarded", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "discarded")},
+        {"seated", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "seated")},
+        {"not seated", QT_TRANSLATE_NOOP("snapid::studio::run::RunPanel", "not seated")},
+    };
+    for (const auto& [k, words] : kWords)
+        if (key == QLatin1String(k)) return RunPanel::tr(words);
+    return key; // "interrupted" comes translated
+}
 
 QString stateWords(int state) { return QString::fromStdString(snapid::stateDescription(state)); }
 
@@ -56,11 +77,7 @@ QStringList numbered(const QStringList& lines) {
     return out;
 }
 
-QStringList planDescriptions(const snapid::MotionPlan& plan) {
-    QStringList lines;
-    for (const auto& s : plan.steps) lines << QString::fromStdString(s.description);
-    return lines;
-}
+QStringList planDescriptions(const snapid::MotionPlan& plan) { return snapid::widgets::motionPlanText(plan); }
 
 /// The list item's data: which run a row is.
 constexpr int kRunIdRole = Qt::UserRole;
@@ -340,10 +357,16 @@ void RunPanel::clearViews() {
     _views.showToolPath({});
 }
 
-QString RunPanel::limitsText() const {
+QString RunPanel::limitsText(const snapid::MotionPlan& plan) const {
+    // The limits the plan's steps must keep, by name (the key for the cell description after it).
+    const QStringList keys = snapid::widgets::motionPlanLimitKeys(plan);
     QStringList lines;
-    for (const auto& l : snapid::cell::safetyLimitsTable(_context.cellSession().safetyLimits()))
-        lines << QStringLiteral("%1 = %2 %3").arg(QString::fromStdString(l.key)).arg(l.value).arg(QString::fromStdString(l.unit));
+    for (const auto& l : snapid::cell::safetyLimitsTable(_context.cellSession().safetyLimits())) {
+        const QString key = QString::fromStdString(l.key);
+        if (keys.contains(key))
+            lines << tr("%1: %2 %3 (%4)").arg(snapid::widgets::safetyLimitName(key)).arg(l.value)
+                         .arg(QString::fromStdString(l.unit), key);
+    }
     return lines.join(QLatin1Char('\n'));
 }
 
@@ -358,7 +381,7 @@ bool RunPanel::execute() {
     confirm.setObjectName(QStringLiteral("executeConfirmation"));
     confirm.setInformativeText(tr("Plan:\n%1\n\nLimits in force (the safety envelope refuses any move outside them; "
                                   "Stop or Esc halts the arm at any time):\n%2")
-                                   .arg(numbered(planDescriptions(*run->plan)).join(QLatin1Char('\n')), limitsText()));
+                                   .arg(numbered(planDescriptions(*run->plan)).join(QLatin1Char('\n')), limitsText(*run->plan)));
     confirm.setDefaultButton(QMessageBox::Cancel);
     confirm.setEscapeButton(QMessageBox::Cancel);
     if (confirm.exec() != QMessageBox::Yes) {
@@ -393,8 +416,8 @@ void RunPanel::refreshRunsList() {
                            .arg(offset.dx_mm, 0, 'f', 2)
                            .arg(offset.dtheta_z_deg, 0, 'f', 2);
         if (state) line += tr("  state %1").arg(*state);
-        line += QStringLiteral("  %1").arg(status);
-        if (!outcome.isEmpty()) line += QStringLiteral(" (%1)").arg(outcome);
+        line += QStringLiteral("  %1").arg(runWordText(status));
+        if (!outcome.isEmpty()) line += QStringLiteral(" (%1)").arg(runWordText(outcome));
         return line;
     };
     for (auto it = runs().rbegin(); it != runs().rend(); ++it) {
@@ -437,7 +460,7 @@ void RunPanel::onRunSelected() {
         clearViews();
         if (run->insertion) showDecision(*run);
         showPlan(*run);
-        if (!run->outcome().isEmpty()) _outcome->setText(tr("Run %1: %2").arg(run->id, run->outcome()));
+        if (!run->outcome().isEmpty()) _outcome->setText(tr("Run %1: %2").arg(run->id, runWordText(run->outcome())));
     }
     updateUi();
 }

@@ -84,7 +84,7 @@ private:
     bool viewingOtherRun() const;
     /// Selects no row: the views show the current (live) run.
     void followCurrentRun();
-    QString limitsText() const;
+    QString limitsText(const snapid::MotionPlan& plan) const;
 
     WorkflowContext& _context;
     WorkflowViews& _views;
