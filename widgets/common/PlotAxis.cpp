@@ -99,11 +99,13 @@ void drawAxes(QPainter& painter, const PlotMapping& m, const AxisStyle& style) {
         painter.drawText(QPointF(r.center().x() - w / 2, r.bottom() + 6 + fm.height() + fm.ascent()), style.xLabel);
     }
     if (!style.yLabel.isEmpty()) {
-        const double w = fm.horizontalAdvance(style.yLabel);
+        // Never longer than the plot is high: stacked plots' titles would run into each other.
+        const QString label = fm.elidedText(style.yLabel, Qt::ElideRight, r.height());
+        const double w = fm.horizontalAdvance(label);
         const double labelX = r.left() - fm.horizontalAdvance(QStringLiteral("-0000.0")) - 10;
         painter.translate(labelX, r.center().y() + w / 2);
         painter.rotate(-90);
-        painter.drawText(QPointF(0, 0), style.yLabel);
+        painter.drawText(QPointF(0, 0), label);
     }
     painter.restore();
 }

@@ -44,6 +44,9 @@ void FtPlotWidget::render(QPainter& painter, const QSize& size) const {
         AxisStyle style;
         style.xLabel = tr("t [s]");
         style.yLabel = panelTitle(all[p]);
+        // A short strip takes the title without its unit (the legend and the export keep it).
+        if (QFontMetricsF(painter.font()).horizontalAdvance(style.yLabel) > m.pixels().height() && all[p].size() == 1)
+            style.yLabel = channelLabelText(all[p].front());
         style.xTickLabels = p == all.size() - 1;
         style.maxYTicks = all.size() > 3 ? 3 : 5;
         drawAxes(painter, m, style);
