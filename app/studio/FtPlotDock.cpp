@@ -10,6 +10,7 @@
 
 #include <QCoreApplication>
 #include <QLabel>
+#include <QTimer>
 
 namespace snapid::studio {
 
@@ -42,6 +43,11 @@ public:
     void liveTrialStarted() override {
         _plot->setMode(snapid::widgets::FtPlotWidget::Mode::Live);
         _plot->clearSamples();
+    }
+    void liveTrialRecorded(const snapid::cell::RecordedTrial& trial) override {
+        // After the next snapshot has brought the trial's last samples (with t_span after the
+        // assembly marker).
+        QTimer::singleShot(250, _plot, [plot = _plot, phases = trial.trial.phases] { plot->markRecordedPhases(phases); });
     }
     bool exportImage(const QString& path) override { return _plot->exportImage(path); }
 #endif

@@ -819,6 +819,7 @@ void MainWindow::onTrialFinished(const TrialRunResult& result) {
     switch (result.end) {
     case TrialRunResult::End::Completed: {
         const auto& trial = result.trial->trial;
+        for (ViewDock* d : _docks) d->liveTrialRecorded(*result.trial);
         qCInfo(lcWindow, "Trial %s: %s, state %s", qPrintable(result.id), trial.outcome ? trial.outcome->c_str() : "?",
                trial.state ? qPrintable(QString::number(*trial.state)) : "unlabelled");
         break;

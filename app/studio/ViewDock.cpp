@@ -17,6 +17,8 @@ void ViewDock::setNode(snapid::Phase, int) {}
 void ViewDock::showSnapshot(const CellSnapshot&) {}
 void ViewDock::liveTrialStarted() {}
 
+void ViewDock::liveTrialRecorded(const snapid::cell::RecordedTrial&) {}
+
 bool ViewDock::exportImage(const QString& path) {
     return widget() && widget()->grab().save(path);
 }

@@ -22,6 +22,10 @@ class FocusUndoGroup;
 class TrialSelection;
 }
 
+namespace snapid::cell {
+struct RecordedTrial;
+}
+
 namespace snapid::studio {
 
 struct CellSnapshot;
@@ -52,6 +56,8 @@ public:
     virtual void showSnapshot(const CellSnapshot& snapshot);
     /// A live trial starts on the cell (e.g. the plot clears its buffer).
     virtual void liveTrialStarted();
+    /// A live trial ended with its recording (e.g. the plot marks where its phases started).
+    virtual void liveTrialRecorded(const snapid::cell::RecordedTrial& trial);
     /// Writes the view to an image (PNG, or SVG where the view supports it).
     virtual bool exportImage(const QString& path);
     /// The view as an image (the 3-D viewer's render; the widget grabbed otherwise); null when

@@ -94,6 +94,11 @@ private slots:
         QVERIFY2(result.end == TrialRunResult::End::Completed, qPrintable(result.message));
         QVERIFY(result.trial);
         QTRY_VERIFY(logContains(log, QStringLiteral("Trial %1: ").arg(result.id)));
+#ifdef SNAPID_TEST_FTPLOT
+        // The live plot marks where the trial's phases started (found in its buffer).
+        QTRY_COMPARE_WITH_TIMEOUT(int(plot->phaseMarkers().size()), int(result.trial->trial.phases.size()), 3000);
+        QCOMPARE(plot->phaseMarkers().front().phase, snapid::Phase::Assembly);
+#endif
 
         // Stop during the next trial ends it as stopped, and the cell stays usable.
         QTRY_VERIFY(window.runTrialAction()->isEnabled());

@@ -72,6 +72,10 @@ public:
     /// Marks the start of `phase` at the newest sample's time (call when the phase starts).
     void addPhaseMarker(snapid::Phase phase);
     const QVector<PhaseMarker>& phaseMarkers() const { return _markers; }
+    /// Marks where each recorded phase of a trial that has just streamed into the buffer started:
+    /// its first sample found in the buffer (the newest match), its own start time before that.
+    /// Returns how many phases were found.
+    int markRecordedPhases(const std::map<snapid::Phase, snapid::Profile>& phases);
     /// The assembly cut-off: drawn t_span after each assembly marker (live) or at t_span (overlay);
     /// 0 hides it.
     void setTSpan(double tSpanSeconds);

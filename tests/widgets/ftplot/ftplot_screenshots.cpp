@@ -21,17 +21,6 @@ using namespace snapid::widgets;
 
 namespace {
 
-/// The stream time of a profile's first sample: the received sample with the same wrench.
-std::optional<double> phaseStart(const std::vector<cell::SensorSample>& stream, const Profile& profile) {
-    if (profile.empty()) return std::nullopt;
-    for (const cell::SensorSample& s : stream) {
-        bool same = true;
-        for (int c = 0; c < 6 && same; ++c) same = s.wrench[static_cast<size_t>(c)] == profile.channels[static_cast<size_t>(c)][0];
-        if (same) return s.t_s - profile.t[0];
-    }
-    return std::nullopt;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -59,11 +48,7 @@ int main(int argc, char** argv) {
     const cell::RecordedTrial trial = cell::runTrial(virtualCell.devices(), "live", offset, 21);
     virtualCell.sensor().unsubscribe(subscription);
     live.appendSamples(stream);
-    QVector<PhaseMarker> markers;
-    for (Phase p : kAllPhases)
-        if (trial.trial.hasPhase(p))
-            if (const auto start = phaseStart(stream, trial.trial.phase(p))) markers.push_back({live.buffer().plotTime_s(*start), p});
-    live.setPhaseMarkers(markers);
+    live.markRecordedPhases(trial.trial.phases);
     live.show();
     app.processEvents();
     live.grab().save(out.filePath(QStringLiteral("studio-ftplot-live.png")));

@@ -131,10 +131,11 @@ private slots:
         const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { received.push_back(s); });
         cell::PoseOffset offset;
         offset.dx_mm = 1.0;
-        cell::runTrial(virtualCell.devices(), "live1", offset, 11);
+        std::vector<cell::RecordedTrial> trials;
+        trials.push_back(cell::runTrial(virtualCell.devices(), "live1", offset, 11));
         offset.dx_mm = -0.5;
         offset.dtheta_z_deg = 1.0;
-        cell::runTrial(virtualCell.devices(), "live2", offset, 12);
+        trials.push_back(cell::runTrial(virtualCell.devices(), "live2", offset, 12));
         virtualCell.sensor().unsubscribe(subscription);
         QVERIFY(received.size() > 500);
 
@@ -149,6 +150,21 @@ private slots:
             QCoreApplication::processEvents();
         }
         QCOMPARE(plot.buffer().size(), received.size());
+        // The second trial's phases are marked where they started in the stream: assembly first,
+        // the probing moves after it, each at its own first sample.
+        const cell::RecordedTrial& second = trials.back();
+        const int phases = static_cast<int>(second.trial.phases.size());
+        QVERIFY(phases >= 1);
+        QCOMPARE(plot.markRecordedPhases(second.trial.phases), phases);
+        QCOMPARE(int(plot.phaseMarkers().size()), phases);
+        QCOMPARE(plot.phaseMarkers().front().phase, Phase::Assembly);
+        for (const PhaseMarker& marker : plot.phaseMarkers()) {
+            const Profile& profile = second.trial.phases.at(marker.phase);
+            const auto& e = plot.buffer().at(plot.buffer().lowerBound(marker.t_s + profile.t[0] - 1e-9));
+            QCOMPARE(e.wrench[2], static_cast<float>(profile.channels[2][0]));
+            QVERIFY(marker.t_s > plot.buffer().firstTime_s()); // in the second trial, after the first
+        }
+        plot.setTSpan(2.0);
         const auto [t0, t1] = plot.visibleTimeRange();
         QCOMPARE(t1, plot.buffer().lastTime_s());
         QCOMPARE(t1 - t0, 5.0);
