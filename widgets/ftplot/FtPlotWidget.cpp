@@ -20,7 +20,9 @@ namespace snapid::widgets {
 namespace {
 
 constexpr int kFrameIntervalMs = 33; // ~30 Hz: the repaint cap while streaming
-constexpr double kPanelGap_px = 8.0;
+/// The gap between stacked panels: a text line, so that the lowest tick label of one and the
+/// highest of the next never run together.
+double panelGap(const QFontMetricsF& fm) { return std::max(8.0, fm.height()); }
 const char* const kSettingsGroup = "views/ftplot";
 
 } // namespace
@@ -344,9 +346,10 @@ PlotMapping FtPlotWidget::panelMapping(int panel, QSize size) const {
     const double top = legend.bottom() + 2;
     const double bottomMargin = inner.bottom();
     const int n = static_cast<int>(all.size());
-    const double available = size.height() - top - bottomMargin - kPanelGap_px * (n - 1) - inner.top();
+    const double gap = panelGap(fm);
+    const double available = size.height() - top - bottomMargin - gap * (n - 1) - inner.top();
     const double h = std::max(10.0, available / n);
-    const double y = top + inner.top() + panel * (h + kPanelGap_px);
+    const double y = top + inner.top() + panel * (h + gap);
     const QRectF rect(inner.left(), y, std::max(10.0, size.width() - inner.left() - inner.right()), h);
     const auto [t0, t1] = visibleTimeRange();
     const auto [v0, v1] = visibleValueRange(panel);
@@ -356,7 +359,8 @@ PlotMapping FtPlotWidget::panelMapping(int panel, QSize size) const {
 int FtPlotWidget::panelAt(const QPointF& pos) const {
     for (int p = 0; p < panelCount(); ++p) {
         const QRectF r = panelMapping(p).pixels();
-        if (pos.y() >= r.top() - kPanelGap_px / 2 && pos.y() <= r.bottom() + kPanelGap_px / 2) return p;
+        const double gap = panelGap(QFontMetricsF(font()));
+        if (pos.y() >= r.top() - gap / 2 && pos.y() <= r.bottom() + gap / 2) return p;
     }
     return -1;
 }
