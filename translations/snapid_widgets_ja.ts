@@ -995,6 +995,10 @@
         <source>Trial %1: %2</source>
         <translation>試行 %1: %2</translation>
     </message>
+    <message>
+        <source>both directions</source>
+        <translation>両方向</translation>
+    </message>
 </context>
 <context>
     <name>snapid::widgets::TreeNodeInspector</name>

@@ -99,7 +99,8 @@ void TreeEditorWidget::_refreshStatus() {
         QString d = tr("Trial: %1").arg(stateLabelText(_decision->state));
         if (_decision->uncertain)
             d += _decision->probed ? tr(" (assembly uncertain: probed %1, assembly said %2)")
-                                         .arg(_decision->chosenProbe ? phaseLabelText(*_decision->chosenProbe) : QString())
+                                         .arg(_decision->chosenProbe ? phaseLabelText(*_decision->chosenProbe)
+                                                                    : tr("both directions")) // the fused policy
                                          .arg(_decision->assemblyState)
                                    : tr(" (assembly uncertain, no probing)");
         parts << d;
