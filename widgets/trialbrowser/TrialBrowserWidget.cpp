@@ -65,24 +65,7 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     _table->setAlternatingRowColors(false);
     _table->setTextElideMode(Qt::ElideMiddle); // ids differ at their end ("run_r0003_a2")
 
-    _exclude = new QAction(this);
-    _exclude->setShortcut(QKeySequence::Delete);
-    _exclude->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    _include = new QAction(this);
-    _include->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_Delete));
-    _include->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    _table->addAction(_exclude);
-    _table->addAction(_include);
-    addAction(_exclude);
-    addAction(_include);
-    connect(_exclude, &QAction::triggered, this, [this] {
-        const QStringList ids = selectedTrialIds();
-        if (!ids.isEmpty()) emit excludeRequested(ids);
-    });
-    connect(_include, &QAction::triggered, this, [this] {
-        const QStringList ids = selectedTrialIds();
-        if (!ids.isEmpty()) emit includeRequested(ids);
-    });
+    createActions();
 
     auto* stateRow = new QHBoxLayout;
     stateRow->addWidget(_stateBox, 1);
@@ -122,6 +105,28 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     _userColumnLayout = _table->horizontalHeader()->restoreState(settings.value(QStringLiteral("header")).toByteArray());
     updateCount();
     updateActions();
+}
+
+// Exclude (Delete) and include (Shift+Delete), on the table and in its context menu.
+void TrialBrowserWidget::createActions() {
+    _exclude = new QAction(this);
+    _exclude->setShortcut(QKeySequence::Delete);
+    _exclude->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    _include = new QAction(this);
+    _include->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_Delete));
+    _include->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    _table->addAction(_exclude);
+    _table->addAction(_include);
+    addAction(_exclude);
+    addAction(_include);
+    connect(_exclude, &QAction::triggered, this, [this] {
+        const QStringList ids = selectedTrialIds();
+        if (!ids.isEmpty()) emit excludeRequested(ids);
+    });
+    connect(_include, &QAction::triggered, this, [this] {
+        const QStringList ids = selectedTrialIds();
+        if (!ids.isEmpty()) emit includeRequested(ids);
+    });
 }
 
 TrialBrowserWidget::~TrialBrowserWidget() {

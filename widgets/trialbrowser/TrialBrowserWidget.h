@@ -72,6 +72,7 @@ private:
     void retranslateUi();
     void mirrorSelection();
     void onViewSelectionChanged();
+    void createActions();
     void updateCount();
     void updateActions();
     void updateSnapshotPreview();
