@@ -41,7 +41,7 @@ add_subdirectory(architecture)
 add_subdirectory(project)
 add_subdirectory(installer)
 add_subdirectory(fuzz)
-foreach(dir ur3 ft300 cellconfig widgets/trialbrowser widgets/partviewer widgets/ftplot
+foreach(dir ur3 ft300 cellconfig widgets/common widgets/trialbrowser widgets/partviewer widgets/ftplot
             widgets/scorescatter widgets/treeeditor widgets/camera studio translations)
   add_subdirectory(${dir})
 endforeach()

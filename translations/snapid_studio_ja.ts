@@ -1885,6 +1885,10 @@ Snap-fit assembly error identification and recovery.</source>
         <source>Safety limits in force:</source>
         <translation>有効な安全制限：</translation>
     </message>
+    <message>
+        <source>%1: %2 %3 — %4 (%5)</source>
+        <translation>%1: %2 %3 — %4（%5）</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::TrainingSettingsPanel</name>
@@ -2196,6 +2200,46 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
     <message>
         <source>the Studio ended during this run; its log has no outcome</source>
         <translation>この実行中に Studio が終了しました。ログに結果はありません</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>実行中</translation>
+    </message>
+    <message>
+        <source>identified</source>
+        <translation>識別済み</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>シミュレーション済み</translation>
+    </message>
+    <message>
+        <source>executed</source>
+        <translation>実行済み</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失敗</translation>
+    </message>
+    <message>
+        <source>discarded</source>
+        <translation>破棄</translation>
+    </message>
+    <message>
+        <source>seated</source>
+        <translation>はめ込み完了</translation>
+    </message>
+    <message>
+        <source>not seated</source>
+        <translation>はまっていない</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3 (%4)</source>
+        <translation>%1: %2 %3（%4）</translation>
     </message>
 </context>
 <context>

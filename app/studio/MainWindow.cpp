@@ -170,9 +170,10 @@ void MainWindow::createActions() {
     _quit->setMenuRole(QAction::QuitRole);
     connect(_quit, &QAction::triggered, this, &QWidget::close);
 
-    _undo = _undoStack.createUndoAction(this);
+    _undoGroup.setDefaultStack(&_undoStack);
+    _undo = _undoGroup.createUndoAction(this);
     _undo->setShortcut(QKeySequence::Undo);
-    _redo = _undoStack.createRedoAction(this);
+    _redo = _undoGroup.createRedoAction(this);
     _redo->setShortcut(QKeySequence::Redo);
 
     _runTrial = new QAction(this);
@@ -215,6 +216,7 @@ void MainWindow::createDocks() {
     ViewContext context;
     context.selection = &_selection;
     context.undoStack = &_undoStack;
+    context.undoGroup = &_undoGroup;
     context.urdfPath = _options.urdfFile;
     _docks = {createTrialBrowserDock(context, this), createPartViewerDock(context, this),
               createFtPlotDock(context, this),       createScoreScatterDock(context, this),
@@ -415,6 +417,7 @@ void MainWindow::resetLayout() {
     arrangeDefaultLayout();
     restoreState(_defaultState, kLayoutVersion);
     applyDefaultSizes();
+    for (ViewDock* dock : findChildren<ViewDock*>()) dock->resetViewLayout();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -864,6 +867,7 @@ void MainWindow::onTrialFinished(const TrialRunResult& result) {
     switch (result.end) {
     case TrialRunResult::End::Completed: {
         const auto& trial = result.trial->trial;
+        for (ViewDock* d : _docks) d->liveTrialRecorded(*result.trial);
         qCInfo(lcWindow, "Trial %s: %s, state %s", qPrintable(result.id), trial.outcome ? trial.outcome->c_str() : "?",
                trial.state ? qPrintable(QString::number(*trial.state)) : "unlabelled");
         break;

@@ -2,6 +2,7 @@
 // The tree editor's dock (widgets/treeeditor).
 #include "ViewDocks.h"
 
+#include "common/FocusUndoGroup.h"
 #include "treeeditor/TreeEditorWidget.h"
 
 #include <QCoreApplication>
@@ -16,8 +17,9 @@ class TreeEditorDock final : public ViewDock {
 
 public:
     TreeEditorDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("treeEditor"), parent) {
-        (void)context;
         _editor = new snapid::widgets::TreeEditorWidget(this);
+        _editor->setSelection(context.selection); // the selected trial's path in the trees
+        if (context.undoGroup) context.undoGroup->addScopedStack(_editor->undoStack(), _editor);
         connect(_editor, &snapid::widgets::TreeEditorWidget::nodeSelected, this, &ViewDock::nodeSelected);
         connect(_editor, &snapid::widgets::TreeEditorWidget::modelEdited, this, &ViewDock::modelEdited);
         setView(_editor);
@@ -33,6 +35,7 @@ public:
         _editor->setDeployedModel(*model); // the active model is the deployed one
     }
     bool exportImage(const QString& path) override { return _editor->exportImage(path); }
+    void resetViewLayout() override { _editor->resetLayout(); }
     void retranslateUi() override { setWindowTitle(tr("Decision trees")); }
 
 private:

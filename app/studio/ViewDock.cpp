@@ -16,6 +16,8 @@ void ViewDock::setNode(snapid::Phase, int) {}
 void ViewDock::showSnapshot(const CellSnapshot&) {}
 void ViewDock::liveTrialStarted() {}
 
+void ViewDock::liveTrialRecorded(const snapid::cell::RecordedTrial&) {}
+
 bool ViewDock::exportImage(const QString& path) {
     return widget() && widget()->grab().save(path);
 }
@@ -23,6 +25,8 @@ bool ViewDock::exportImage(const QString& path) {
 QImage ViewDock::renderImage() {
     return widget() ? widget()->grab().toImage() : QImage();
 }
+
+void ViewDock::resetViewLayout() {}
 
 void ViewDock::setView(QWidget* view) { setWidget(view); }
 

@@ -17,7 +17,12 @@
 class QUndoStack;
 
 namespace snapid::widgets {
+class FocusUndoGroup;
 class TrialSelection;
+}
+
+namespace snapid::cell {
+struct RecordedTrial;
 }
 
 namespace snapid::studio {
@@ -28,6 +33,7 @@ struct CellSnapshot;
 struct ViewContext {
     snapid::widgets::TrialSelection* selection = nullptr; ///< the one shared selection
     QUndoStack* undoStack = nullptr;                      ///< the window's undo stack
+    snapid::widgets::FocusUndoGroup* undoGroup = nullptr; ///< where views add their own stacks
     QString urdfPath;                                     ///< --urdf: another robot for the viewer
 };
 
@@ -46,11 +52,15 @@ public:
     virtual void showSnapshot(const CellSnapshot& snapshot);
     /// A live trial starts on the cell (e.g. the plot clears its buffer).
     virtual void liveTrialStarted();
+    /// A live trial ended with its recording (e.g. the plot marks where its phases started).
+    virtual void liveTrialRecorded(const snapid::cell::RecordedTrial& trial);
     /// Writes the view to an image (PNG, or SVG where the view supports it).
     virtual bool exportImage(const QString& path);
     /// The view as an image (the 3-D viewer's render; the widget grabbed otherwise); null when
     /// the view cannot draw (no GL context).
     virtual QImage renderImage();
+    /// The view's inner layout (splitters) back to its default (View > Reset Layout).
+    virtual void resetViewLayout();
     /// The dock's title and texts in the current language.
     virtual void retranslateUi() = 0;
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The dataset folder's layout (formats.md, "Dataset folder") as reading (DatasetRead.cpp) and
 // writing (Dataset.cpp) share it: names, the CSV columns, the state range and text helpers.
-// Internal to snapid_core.
+// Internal to snapid_method.
 #pragma once
 
 #include "method/Channel.h"

@@ -63,25 +63,9 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     _table->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + em / 2);
     _table->setContextMenuPolicy(Qt::ActionsContextMenu);
     _table->setAlternatingRowColors(false);
+    _table->setTextElideMode(Qt::ElideMiddle); // ids differ at their end ("run_r0003_a2")
 
-    _exclude = new QAction(this);
-    _exclude->setShortcut(QKeySequence::Delete);
-    _exclude->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    _include = new QAction(this);
-    _include->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_Delete));
-    _include->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    _table->addAction(_exclude);
-    _table->addAction(_include);
-    addAction(_exclude);
-    addAction(_include);
-    connect(_exclude, &QAction::triggered, this, [this] {
-        const QStringList ids = selectedTrialIds();
-        if (!ids.isEmpty()) emit excludeRequested(ids);
-    });
-    connect(_include, &QAction::triggered, this, [this] {
-        const QStringList ids = selectedTrialIds();
-        if (!ids.isEmpty()) emit includeRequested(ids);
-    });
+    createActions();
 
     auto* stateRow = new QHBoxLayout;
     stateRow->addWidget(_stateBox, 1);
@@ -121,6 +105,28 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     _userColumnLayout = _table->horizontalHeader()->restoreState(settings.value(QStringLiteral("header")).toByteArray());
     updateCount();
     updateActions();
+}
+
+// Exclude (Delete) and include (Shift+Delete), on the table and in its context menu.
+void TrialBrowserWidget::createActions() {
+    _exclude = new QAction(this);
+    _exclude->setShortcut(QKeySequence::Delete);
+    _exclude->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    _include = new QAction(this);
+    _include->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_Delete));
+    _include->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    _table->addAction(_exclude);
+    _table->addAction(_include);
+    addAction(_exclude);
+    addAction(_include);
+    connect(_exclude, &QAction::triggered, this, [this] {
+        const QStringList ids = selectedTrialIds();
+        if (!ids.isEmpty()) emit excludeRequested(ids);
+    });
+    connect(_include, &QAction::triggered, this, [this] {
+        const QStringList ids = selectedTrialIds();
+        if (!ids.isEmpty()) emit includeRequested(ids);
+    });
 }
 
 TrialBrowserWidget::~TrialBrowserWidget() {
@@ -168,6 +174,9 @@ void TrialBrowserWidget::setDataset(const snapid::Dataset* dataset) {
         _table->resizeColumnsToContents();
         _userColumnLayout = true;
     }
+    // Longer ids (a run's trials added later) widen the id column, whatever its saved width.
+    const int idWidth = static_cast<const QAbstractItemView*>(_table)->sizeHintForColumn(TrialTableModel::IdColumn);
+    if (_table->columnWidth(TrialTableModel::IdColumn) < idWidth) _table->setColumnWidth(TrialTableModel::IdColumn, idWidth);
     mirrorSelection(); // the rows are new: select what the shared selection holds
     updateCount();
     _preview->reload(); // a reloaded dataset may have new snapshots
