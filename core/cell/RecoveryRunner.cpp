@@ -27,25 +27,29 @@ snapid::MotionPlan attemptPlan(snapid::MotionPlan plan, bool lastAttempt) {
     return plan;
 }
 
-} // namespace
-
-RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, const PoseOffset& offset,
-                        std::uint64_t seed, const RecoveryRunSettings& settings,
-                        const std::function<void(const RecoveryStep&)>& onStep, const std::atomic<bool>* cancel) {
-    // Before any motion: a run allowed more corrections than the safety envelope is refused.
+// Before any motion: a run allowed more corrections than the safety envelope is refused.
+void refuseRetriesBeyondEnvelope(const CellDevices& devices, const RecoveryRunSettings& settings) {
     if (const SafetyEnvelope* envelope = safetyEnvelopeOf(devices.arm)) {
         const SafetyVerdict v = envelope->checkRetries(settings.recovery.maxRetries);
         if (!v.allowed) throw ArmError(v.reason + " (recovery refused)");
     }
+}
+
+} // namespace
+
+RecoveryRun recoverFrom(const CellDevices& devices, const snapid::Model& model, const IdentifiedInsertion& first,
+                        const RecoveryRunSettings& settings, const std::function<void(const RecoveryStep&)>& onStep,
+                        const std::atomic<bool>* cancel) {
+    refuseRetriesBeyondEnvelope(devices, settings);
     RecoveryRun result;
-    result.offset = offset;
-    result.finalOffset = offset;
+    result.offset = first.offset;
+    result.finalOffset = first.offset;
     const auto collect = [&](const RecoveryStep& step) {
         result.steps.push_back(step);
         if (onStep) onStep(step);
     };
     const int attempts = 1 + std::max(0, settings.recovery.maxRetries);
-    IdentifiedInsertion insertion = identifyInsertion(devices, model, offset, seed, settings, collect, cancel);
+    IdentifiedInsertion insertion = first;
     for (int attempt = 1;; ++attempt) {
         result.decisions.push_back(insertion.decision);
         const bool last = attempt == attempts;
@@ -54,11 +58,14 @@ RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, 
                                  settings.recovery),
             last);
         const PlanExecution done = executeRecoveryPlan(devices, plan, insertion.origin, settings, collect, cancel);
-        if (done.end == PlanExecution::End::Stopped) throw snapid::Cancelled();
         result.finalOffset.dx_mm += done.correction.dx_mm;
         result.finalOffset.dtheta_z_deg += done.correction.dtheta_z_deg;
+        result.attempts = attempt;
+        if (done.end == PlanExecution::End::Stopped) {
+            result.end = PlanExecution::End::Stopped;
+            return result;
+        }
         if (plan.state == snapid::kSuccessState || last) {
-            result.attempts = attempt;
             if (plan.state == snapid::kSuccessState) {
                 result.seated = done.seated;
             } else {
@@ -70,6 +77,23 @@ RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, 
         }
         insertion = identifyInsertionAgain(devices, model, insertion, done.correction, settings, collect, cancel);
     }
+}
+
+RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, const PoseOffset& offset,
+                        std::uint64_t seed, const RecoveryRunSettings& settings,
+                        const std::function<void(const RecoveryStep&)>& onStep, const std::atomic<bool>* cancel) {
+    refuseRetriesBeyondEnvelope(devices, settings);
+    std::vector<RecoveryStep> steps;
+    const auto collect = [&](const RecoveryStep& step) {
+        steps.push_back(step);
+        if (onStep) onStep(step);
+    };
+    const IdentifiedInsertion first = identifyInsertion(devices, model, offset, seed, settings, collect, cancel);
+    RecoveryRun result = recoverFrom(devices, model, first, settings, collect, cancel);
+    if (result.end == PlanExecution::End::Stopped) throw snapid::Cancelled();
+    result.offset = offset;
+    result.steps = std::move(steps);
+    return result;
 }
 
 nlohmann::json recoveryRunJson(const RecoveryRun& run) {

@@ -21,6 +21,8 @@ struct RecoveryRun {
     PoseOffset finalOffset;                    ///< offset of the last insertion (with corrections)
     std::vector<snapid::Decision> decisions;   ///< one per attempt
     std::vector<RecoveryStep> steps;
+    /// Stopped: a plan's motion was ended by Stop (recoverFrom(); runRecovery throws instead).
+    PlanExecution::End end = PlanExecution::End::Completed;
 };
 
 /// Runs one assembly at `offset` (seed for the virtual cell's part) with `model`: per attempt the
@@ -34,6 +36,17 @@ struct RecoveryRun {
 /// RecoveryExecution.h, the same calls as the Studio's Run workflow.
 RecoveryRun runRecovery(const CellDevices& devices, const snapid::Model& model, const PoseOffset& offset,
                         std::uint64_t seed, const RecoveryRunSettings& settings = {},
+                        const std::function<void(const RecoveryStep&)>& onStep = {},
+                        const std::atomic<bool>* cancel = nullptr);
+
+/// The recovery loop of runRecovery after its first identification: from `first` (the arm where
+/// its decision was taken) the plan of each attempt, the next attempt identified again after an
+/// error's retreat and shift, up to recovery.maxRetries retries. The Studio's Run workflow carries
+/// out a run's plan with it after the user has looked at the decision. The result's steps and
+/// decisions start with the plan of `first` (its decision first); a plan ended by Stop ends the
+/// run as End::Stopped. Throws as runRecovery does (snapid::Cancelled during an identification).
+RecoveryRun recoverFrom(const CellDevices& devices, const snapid::Model& model, const IdentifiedInsertion& first,
+                        const RecoveryRunSettings& settings = {},
                         const std::function<void(const RecoveryStep&)>& onStep = {},
                         const std::atomic<bool>* cancel = nullptr);
 

@@ -277,7 +277,7 @@ private slots:
         insertion.decision.probability = 0.9 * 0.8; // what decide() gives for an uncalibrated tree
         simulated.insertion = insertion;
         simulated.plan = snapid::planRecovery(7, 3.0, snapid::cell::RecoveryRunSettings{}.recovery);
-        snapid::cell::PlanExecution done;
+        snapid::cell::RecoveryRun done;
         done.seated = true;
         simulated.simulation = done;
         snapid::studio::run::writeRunLog(projectFolder, simulated);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The Run workflow's session without any widget (QCoreApplication only): on the virtual cell with
 // a model trained here, an insertion at (1.5 mm, -1.5 deg) is identified as state 7 and planned;
-// Simulate seats the part; every change is logged in the project; another motion on the cell
+// Simulate seats the part; Simulate runs `snapid run`'s recovery loop (the same insertions,
+// decisions and final offset as runRecovery, up to the settings' maxRetries); every change is logged in the project; another motion on the cell
 // discards a pending plan, saying why; the run is added to the active dataset as a trial labelled
 // 7; the logs are read back as the project's earlier runs; the replica's start offset follows the
 // core's state rule.
@@ -11,6 +12,7 @@
 #include "workflows/run/RunSession.h"
 
 #include "cell/BatchSimulation.h"
+#include "cell/RecoveryRunner.h"
 #include "cell/PaperCampaigns.h"
 #include "cell/StateRule.h"
 #include "cell/VirtualCell.h"
@@ -86,11 +88,34 @@ class TestRunSession : public QObject {
     QTemporaryDir _folder;
     std::filesystem::path _project;
 
-    bool identify(RunSession& session, const snapid::cell::PoseOffset& at) {
+    bool identify(RunSession& session, const snapid::cell::PoseOffset& at, std::uint64_t seed = 2) {
         QSignalSpy identified(&session, &RunSession::runIdentified);
         if (!QTest::qWaitFor([&] { return session.runBlocker().isEmpty(); }, 5000)) return false;
-        if (!session.startInsertion(at, 2).isEmpty()) return false;
+        if (!session.startInsertion(at, seed).isEmpty()) return false;
         return identified.wait(20000);
+    }
+
+    /// `snapid run`'s loop (runRecovery) on a virtual cell of its own with the project's model.
+    snapid::cell::RecoveryRun recoverAsTheCliDoes(const snapid::cell::PoseOffset& at, std::uint64_t seed, int maxRetries) {
+        const auto project = snapid::project::Project::open(_project);
+        const snapid::Model model = snapid::loadModel(project.modelFile(project.activeModel()));
+        snapid::cell::VirtualCell cell;
+        snapid::cell::RecoveryRunSettings settings;
+        settings.recovery.maxRetries = maxRetries;
+        return snapid::cell::runRecovery(cell.devices(), model, at, seed, settings);
+    }
+
+    /// Identify and Simulate at `at` on the session's virtual cell; the simulation, or nothing.
+    std::optional<snapid::cell::RecoveryRun> simulateInTheStudio(const snapid::cell::PoseOffset& at, std::uint64_t seed,
+                                                                 int maxRetries) {
+        TestContext context(_project);
+        RunSession session(context);
+        session.settings().recovery.maxRetries = maxRetries;
+        if (!identify(session, at, seed)) return std::nullopt;
+        QSignalSpy ended(&session, &RunSession::runEnded);
+        if (!QTest::qWaitFor([&] { return !session.isBusy() && !context.cellSession().isBusy(); }, 5000)) return std::nullopt;
+        if (!session.simulate() || !ended.wait(60000)) return std::nullopt;
+        return session.currentRun()->simulation;
     }
 
 private slots:
@@ -198,6 +223,43 @@ private slots:
         QCOMPARE(session.earlierRuns()[1].status, QStringLiteral("simulated"));
         QCOMPARE(session.earlierRuns()[1].decision->state, 7);
         QVERIFY(!session.earlierRuns()[1].datasetTrial.isEmpty());
+    }
+
+    void simulateRetriesAsSnapidRunDoes() {
+        // At (2.0 mm, 0 deg), seed 2, `snapid run`'s loop seats the part at its third insertion.
+        const auto at = offset(2.0, 0.0);
+        const auto cli = recoverAsTheCliDoes(at, 2, 3);
+        QCOMPARE(cli.attempts, 3);
+        QVERIFY(cli.seated);
+        // The Studio's Simulate with the cell's default 3 retries: the same insertions, decisions
+        // and corrections, seated at the same offset.
+        QCOMPARE(snapid::cell::RecoveryRunSettings{}.recovery.maxRetries, 3);
+        const auto studio = simulateInTheStudio(at, 2, 3);
+        QVERIFY(studio);
+        QCOMPARE(studio->end, snapid::cell::PlanExecution::End::Completed);
+        QCOMPARE(studio->attempts, cli.attempts);
+        QCOMPARE(studio->seated, cli.seated);
+        QCOMPARE(studio->finalOffset.dx_mm, cli.finalOffset.dx_mm);
+        QCOMPARE(studio->finalOffset.dtheta_z_deg, cli.finalOffset.dtheta_z_deg);
+        QCOMPARE(studio->decisions.size(), cli.decisions.size());
+        for (std::size_t i = 0; i < cli.decisions.size(); ++i)
+            QCOMPARE(studio->decisions[i].state, cli.decisions[i].state);
+        // Every insertion after the first was identified again (its steps carry its attempt).
+        QCOMPARE(studio->steps.back().attempt, 3);
+    }
+
+    void simulateStopsAtTheRetryLimit() {
+        // One retry allowed: both stop after the second insertion, not seated, and say so.
+        const auto at = offset(2.0, 0.0);
+        const auto cli = recoverAsTheCliDoes(at, 2, 1);
+        QCOMPARE(cli.attempts, 2);
+        QVERIFY(!cli.seated);
+        const auto studio = simulateInTheStudio(at, 2, 1);
+        QVERIFY(studio);
+        QCOMPARE(studio->attempts, 2);
+        QVERIFY(!studio->seated);
+        QCOMPARE(studio->steps.back().kind, snapid::cell::RecoveryStepKind::Outcome);
+        QCOMPARE(studio->steps.back().description, std::string("not seated: no retries left"));
     }
 
     void theReplicaStartsInThePlansState() {

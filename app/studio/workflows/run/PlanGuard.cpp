@@ -2,11 +2,13 @@
 #include "workflows/run/PlanGuard.h"
 
 #include "cell/SafeRobotArm.h"
+#include "method/Error.h"
 
 #include <QCoreApplication>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace snapid::studio::run {
@@ -26,37 +28,55 @@ QString planPoseRefusal(const QString& runId, const snapid::cell::TaskPose& deci
         .arg(kPlanPoseTolerance_deg);
 }
 
-snapid::cell::PlanExecution executeUntilStopped(const snapid::cell::CellDevices& devices, const snapid::MotionPlan& plan,
-                                                const snapid::cell::RecoveryOrigin& origin,
-                                                const snapid::cell::RecoveryRunSettings& settings,
-                                                const std::function<void(const snapid::cell::RecoveryStep&)>& onStep,
-                                                const std::atomic<bool>& cancel) {
+namespace {
+
+/// The run as far as `reported` went (the interrupted step last), ended by Stop.
+snapid::cell::RecoveryRun stoppedRun(const snapid::cell::IdentifiedInsertion& insertion,
+                                     std::vector<snapid::cell::RecoveryStep> reported) {
+    snapid::cell::RecoveryRun stopped;
+    stopped.end = snapid::cell::PlanExecution::End::Stopped;
+    stopped.offset = insertion.offset;
+    stopped.finalOffset = insertion.offset;
+    stopped.decisions.push_back(insertion.decision);
+    stopped.attempts = 1;
+    for (const auto& step : reported) {
+        stopped.attempts = std::max(stopped.attempts, step.attempt);
+        if (step.motion && step.motion->kind == snapid::MotionKind::Shift) {
+            stopped.finalOffset.dx_mm += step.motion->dx_mm;
+            stopped.finalOffset.dtheta_z_deg += step.motion->dthetaZ_deg;
+        }
+    }
+    stopped.steps = std::move(reported);
+    return stopped;
+}
+
+} // namespace
+
+snapid::cell::RecoveryRun recoverUntilStopped(const snapid::cell::CellDevices& devices, const snapid::Model& model,
+                                              const snapid::cell::IdentifiedInsertion& insertion,
+                                              const snapid::cell::RecoveryRunSettings& settings,
+                                              const std::function<void(const snapid::cell::RecoveryStep&)>& onStep,
+                                              const std::atomic<bool>& cancel) {
     std::vector<snapid::cell::RecoveryStep> reported;
     const auto record = [&](const snapid::cell::RecoveryStep& step) {
         reported.push_back(step);
         if (onStep) onStep(step);
     };
+    std::string why;
     try {
-        return snapid::cell::executeRecoveryPlan(devices, plan, origin, settings, record, &cancel);
+        return snapid::cell::recoverFrom(devices, model, insertion, settings, record, &cancel);
     } catch (const snapid::cell::SafetyStop& stop) {
         if (!cancel) throw; // a fault, not the user's Stop
-        snapid::cell::PlanExecution stopped;
-        stopped.end = snapid::cell::PlanExecution::End::Stopped;
-        stopped.steps = reported;
-        for (const auto& step : reported)
-            if (step.motion && step.motion->kind == snapid::MotionKind::Shift) {
-                stopped.correction.dx_mm += step.motion->dx_mm;
-                stopped.correction.dtheta_z_deg += step.motion->dthetaZ_deg;
-            }
-        const std::size_t next = reported.size(); // one Motion step per plan step carried out
-        auto interrupted = snapid::cell::recoveryStepNow(devices, origin, snapid::cell::RecoveryStepKind::Motion,
-                                                         next < plan.steps.size() ? plan.steps[next].description : stop.what());
-        if (next < plan.steps.size()) interrupted.motion = plan.steps[next];
-        interrupted.moveEnd = snapid::cell::MoveEnd::Stopped;
-        stopped.steps.push_back(interrupted);
-        record(interrupted);
-        return stopped;
+        why = stop.what();
+    } catch (const snapid::Cancelled& stop) {
+        why = stop.what();
     }
+    snapid::cell::RecoveryOrigin origin = insertion.origin;
+    if (!reported.empty()) origin.attempt = reported.back().attempt;
+    auto interrupted = snapid::cell::recoveryStepNow(devices, origin, snapid::cell::RecoveryStepKind::Motion, why);
+    interrupted.moveEnd = snapid::cell::MoveEnd::Stopped;
+    record(interrupted);
+    return stoppedRun(insertion, std::move(reported));
 }
 
 } // namespace snapid::studio::run

@@ -15,9 +15,9 @@ snapid::cell::PoseOffset replicaStartOffset(const snapid::cell::PoseOffset& fixt
     return offset;
 }
 
-ReplicaResult simulateOnReplica(const snapid::MotionPlan& plan, const snapid::cell::PoseOffset& offset, std::uint64_t seed,
-                                double depth_mm, const snapid::cell::RecoveryRunSettings& settings,
-                                const std::atomic<bool>& cancel) {
+ReplicaResult simulateOnReplica(const snapid::Model& model, const snapid::cell::IdentifiedInsertion& insertion,
+                                const snapid::cell::PoseOffset& offset, std::uint64_t seed,
+                                const snapid::cell::RecoveryRunSettings& settings, const std::atomic<bool>& cancel) {
     snapid::cell::VirtualCell replica;
     ReplicaResult result;
     int count = 0;
@@ -33,12 +33,16 @@ ReplicaResult simulateOnReplica(const snapid::MotionPlan& plan, const snapid::ce
         result.frames.push_back(f);
     });
     try {
-        const auto origin = snapid::cell::reachInsertionDepth(replica.devices(), offset, seed, depth_mm, settings, &cancel);
+        const double depth_mm = snapid::cell::plannedInsertedDepth_mm(insertion, settings.recovery);
+        snapid::cell::IdentifiedInsertion reached = insertion;
+        reached.offset = offset;
+        reached.origin = snapid::cell::reachInsertionDepth(replica.devices(), offset, seed, depth_mm, settings, &cancel);
         result.frames.clear();
-        result.done = snapid::cell::executeRecoveryPlan(replica.devices(), plan, origin, settings, {}, &cancel);
+        result.done = snapid::cell::recoverFrom(replica.devices(), model, reached, settings, {}, &cancel);
     } catch (const std::exception& e) {
         result.error = QString::fromStdString(e.what());
         result.done.end = snapid::cell::PlanExecution::End::Stopped;
+        result.done.offset = result.done.finalOffset = offset;
     }
     replica.sensor().unsubscribe(subscription);
     return result;

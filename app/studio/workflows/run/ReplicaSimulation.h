@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Simulating a real cell's plan on a replica: a fast virtual cell of its own brought to the run's
-// decision depth, the plan carried out there, and the arm's path kept as frames to replay.
+// decision depth, the recovery loop carried out there (the plan, then the insertions identified
+// again with the run's model), and the arm's path kept as frames to replay.
 #pragma once
 
-#include "cell/RecoveryExecution.h"
+#include "cell/RecoveryRunner.h"
 #include "cell/TaskFrame.h"
 #include "method/RecoveryPlanner.h"
 
@@ -24,7 +25,7 @@ struct ReplayFrame {
 };
 
 struct ReplicaResult {
-    snapid::cell::PlanExecution done;
+    snapid::cell::RecoveryRun done;
     std::vector<ReplayFrame> frames; ///< the plan's motion (every third sample)
     QString error;                   ///< why the replica failed (done ends as Stopped then)
 };
@@ -34,9 +35,10 @@ struct ReplicaResult {
 /// replica in another state.
 snapid::cell::PoseOffset replicaStartOffset(const snapid::cell::PoseOffset& fixtured, int state);
 
-/// Runs `plan` on a new virtual cell from `offset` (seeded), at `depth_mm`. Blocking; `cancel` ends it.
-ReplicaResult simulateOnReplica(const snapid::MotionPlan& plan, const snapid::cell::PoseOffset& offset, std::uint64_t seed,
-                                double depth_mm, const snapid::cell::RecoveryRunSettings& settings,
-                                const std::atomic<bool>& cancel);
+/// Brings a new virtual cell from `offset` (seeded) to `insertion`'s planned depth and runs the
+/// recovery loop from `insertion`'s decision there with `model`. Blocking; `cancel` ends it.
+ReplicaResult simulateOnReplica(const snapid::Model& model, const snapid::cell::IdentifiedInsertion& insertion,
+                                const snapid::cell::PoseOffset& offset, std::uint64_t seed,
+                                const snapid::cell::RecoveryRunSettings& settings, const std::atomic<bool>& cancel);
 
 } // namespace snapid::studio::run

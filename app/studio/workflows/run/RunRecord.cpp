@@ -31,7 +31,7 @@ QString runStatusKey(RunStatus status) {
 
 namespace {
 
-QString executionOutcome(const snapid::cell::PlanExecution& e) {
+QString executionOutcome(const snapid::cell::RecoveryRun& e) {
     if (e.end == snapid::cell::PlanExecution::End::Stopped) return QStringLiteral("stopped");
     return e.seated ? QStringLiteral("seated") : QStringLiteral("not seated");
 }
@@ -46,10 +46,16 @@ nlohmann::json stepsJson(const std::vector<snapid::cell::RecoveryStep>& steps) {
     return out;
 }
 
-nlohmann::json executionJson(const snapid::cell::PlanExecution& e) {
+nlohmann::json executionJson(const snapid::cell::RecoveryRun& e) {
+    nlohmann::json decisions = nlohmann::json::array();
+    for (const auto& d : e.decisions) decisions.push_back(snapid::cell::decisionJson(d));
+    const snapid::cell::PoseOffset correction{.dx_mm = e.finalOffset.dx_mm - e.offset.dx_mm,
+                                              .dtheta_z_deg = e.finalOffset.dtheta_z_deg - e.offset.dtheta_z_deg};
     return {{"outcome", executionOutcome(e).toStdString()},
             {"seated", e.seated},
-            {"correction", offsetJson(e.correction)},
+            {"attempts", e.attempts},
+            {"correction", offsetJson(correction)},
+            {"decisions", decisions},
             {"steps", stepsJson(e.steps)}};
 }
 
@@ -246,7 +252,7 @@ LoggedRuns readRunLogs(const std::filesystem::path& projectFolder) {
 
 std::optional<snapid::Trial> runAsTrial(const RunRecord& run, const std::string& trialId) {
     if (!run.insertion || !run.plan) return std::nullopt;
-    const snapid::cell::PlanExecution* done = run.execution ? &*run.execution : run.simulation ? &*run.simulation : nullptr;
+    const snapid::cell::RecoveryRun* done = run.execution ? &*run.execution : run.simulation ? &*run.simulation : nullptr;
     if (!done || done->end != snapid::cell::PlanExecution::End::Completed) return std::nullopt;
     const bool success = run.plan->state == snapid::kSuccessState && done->seated;
     const snapid::Offset offset{run.offset.dx_mm, run.offset.dtheta_z_deg};

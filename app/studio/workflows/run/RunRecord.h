@@ -5,7 +5,7 @@
 
 #include "workflows/collection/StartPoseShift.h"
 
-#include "cell/RecoveryExecution.h"
+#include "cell/RecoveryRunner.h"
 #include "cell/TaskFrame.h"
 #include "method/Dataset.h"
 #include "method/RecoveryPlanner.h"
@@ -39,9 +39,10 @@ struct RunRecord {
     snapid::cell::TaskPose decisionPose; ///< the TCP where the decision was taken
     std::vector<snapid::cell::RecoveryStep> progress; ///< every step reported while the run's jobs ran
     std::optional<snapid::MotionPlan> plan;
-    std::optional<snapid::cell::PlanExecution> simulation; ///< on the virtual cell
-    bool simulatedOnSessionCell = false;                    ///< the session's virtual cell, not a replica
-    std::optional<snapid::cell::PlanExecution> execution;  ///< on the session's cell
+    /// The plan carried out by the recovery loop of `snapid run` (recoverFrom: retries identified again).
+    std::optional<snapid::cell::RecoveryRun> simulation; ///< on the virtual cell
+    bool simulatedOnSessionCell = false;                  ///< the session's virtual cell, not a replica
+    std::optional<snapid::cell::RecoveryRun> execution;  ///< on the session's cell
     QString addedAsTrial;               ///< the dataset trial made of it, once added
 
     /// "seated", "not seated", "stopped", "failed" or "" (nothing carried out yet).
@@ -51,7 +52,7 @@ struct RunRecord {
 /// runs/<started, compact>-<id>.json under the project folder.
 std::filesystem::path runLogFile(const std::filesystem::path& projectFolder, const RunRecord& run);
 /// The log document: offset, seed, decision (with its paths), identification steps, plan,
-/// simulation and execution (steps with move ends), outcome, the recorded phases.
+/// simulation and execution (attempts, decisions, steps with move ends), outcome, the recorded phases.
 nlohmann::json runLogJson(const RunRecord& run);
 /// Writes the log atomically. Throws std::runtime_error naming the file.
 void writeRunLog(const std::filesystem::path& projectFolder, const RunRecord& run);

@@ -262,15 +262,15 @@ std::function<void(const snapid::cell::RecoveryStep&)> RunSession::stepReporter(
 }
 
 bool RunSession::startPlanJob(const QString& jobName, const RunRecord& run, bool simulation) {
-    const auto plan = *run.plan;
-    const auto origin = run.insertion->origin;
+    const auto model = _runModel;
+    const auto insertion = *run.insertion;
     const auto settings = _settings;
     const auto shift = run.startPoseShift;
     const auto decisionPose = run.decisionPose;
     const QString id = run.id;
     QPointer<RunSession> self(this);
     const auto onStep = stepReporter(id);
-    const bool started = _context.cellSession().runJob(jobName, [self, id, plan, origin, settings, simulation, shift,
+    const bool started = _context.cellSession().runJob(jobName, [self, id, model, insertion, settings, simulation, shift,
                                                                  decisionPose, onStep](const snapid::cell::CellDevices& devices,
                                                                                        const std::atomic<bool>& cancel) {
         // Where the arm is now, on the thread that moves it: nothing else can move it before the plan.
@@ -282,7 +282,7 @@ bool RunSession::startPlanJob(const QString& jobName, const RunRecord& run, bool
         }
         TaughtStartArm arm(devices.arm, shift);
         const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture};
-        const auto done = executeUntilStopped(taught, plan, origin, settings, onStep, cancel);
+        const auto done = recoverUntilStopped(taught, *model, insertion, settings, onStep, cancel);
         if (self)
             QMetaObject::invokeMethod(self, [self, id, simulation, done] { if (self) self->onPlanDone(id, true, simulation, done); },
                                       Qt::QueuedConnection);
@@ -299,15 +299,15 @@ bool RunSession::startReplica(const RunRecord& run) {
         qCInfo(lcRun, "Run %s: the offset as fixtured (dx %.2f mm, dtheta_z %.2f deg) is not in state %d's direction; "
                       "the replica starts at dx %.2f mm, dtheta_z %.2f deg",
                qPrintable(run.id), run.offset.dx_mm, run.offset.dtheta_z_deg, state, offset.dx_mm, offset.dtheta_z_deg);
-    const auto plan = *run.plan;
-    const double depth = snapid::cell::plannedInsertedDepth_mm(*run.insertion, _settings.recovery);
+    const auto model = _runModel;
+    const auto insertion = *run.insertion;
     const auto settings = _settings;
     const QString id = run.id;
     const std::uint64_t seed = run.seed;
     _replicaCancel = false;
     QPointer<RunSession> self(this);
-    _replica = QThread::create([self, this, id, plan, depth, settings, offset, seed] {
-        ReplicaResult result = simulateOnReplica(plan, offset, seed, depth, settings, _replicaCancel);
+    _replica = QThread::create([self, this, id, model, insertion, settings, offset, seed] {
+        ReplicaResult result = simulateOnReplica(*model, insertion, offset, seed, settings, _replicaCancel);
         if (self)
             QMetaObject::invokeMethod(self, [self, id, result = std::move(result)]() mutable {
                 if (!self) return;
@@ -328,7 +328,7 @@ bool RunSession::startReplica(const RunRecord& run) {
     return true;
 }
 
-void RunSession::onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::PlanExecution& done) {
+void RunSession::onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::RecoveryRun& done) {
     RunRecord* run = mutableRun(runId);
     if (!onSession) _busy = false;
     if (!run) return;

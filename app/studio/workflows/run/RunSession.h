@@ -2,7 +2,8 @@
 // The Run workflow without its widgets: the runs of this session and their state (running,
 // identified, simulated, executed, stopped, failed, discarded) and their jobs on the session's cell:
 // identify (an insertion at an offset, stopped at t_span), plan, simulate (on the session's virtual
-// cell, or on a replica of a real cell's plan, then replayed), execute, every run logged in the
+// cell, or on a replica of a real cell's plan, then replayed), execute (both with the recovery loop
+// of `snapid run`: recoverFrom, retried up to the settings' maxRetries), every run logged in the
 // project (runs/*.json, written off the GUI thread, in order), the project's earlier runs read from
 // those logs, and a run added to the active dataset as a labelled trial. RunPanel shows it.
 #pragma once
@@ -10,7 +11,7 @@
 #include "workflows/run/PlanReplay.h"
 #include "workflows/run/RunRecord.h"
 
-#include "cell/RecoveryExecution.h"
+#include "cell/RecoveryRunner.h"
 #include "method/Model.h"
 
 #include <QFutureWatcher>
@@ -110,7 +111,7 @@ private:
     void onPlanRefused(const QString& runId, const QString& reason);
     /// Why a run was stopped: the latched stop's reason, else "stopped by the user".
     QString stopMessage() const;
-    void onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::PlanExecution& done);
+    void onPlanDone(const QString& runId, bool onSession, bool simulation, const snapid::cell::RecoveryRun& done);
     /// Queues the run's plan on the session's cell (Simulate on the virtual cell, or Execute).
     bool startPlanJob(const QString& jobName, const RunRecord& run, bool simulation);
     /// Reports a job's identification and plan steps to onStep() on the GUI thread.
