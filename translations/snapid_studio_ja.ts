@@ -2,6 +2,17 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ja" sourcelanguage="en">
 <context>
+    <name>snapid::studio::CheckedSpinBox</name>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation>%1〜%2%3</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number from %2.</source>
+        <translation>「%1」は %2 の範囲の数値ではありません。</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>dx %1 mm, dθz %2°</source>

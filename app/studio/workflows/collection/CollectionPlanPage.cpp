@@ -38,14 +38,22 @@ namespace {
 
 constexpr const char* kSettingsGroup = "workflows/collection";
 
-QDoubleSpinBox* spin(const QString& name, double min, double max, double step, double value, const QString& suffix) {
-    auto* box = new QDoubleSpinBox;
+CheckedDoubleSpinBox* spin(const QString& name, double min, double max, double step, double value, const QString& suffix) {
+    auto* box = new CheckedDoubleSpinBox;
     box->setObjectName(name);
     box->setRange(min, max);
     box->setSingleStep(step);
     box->setDecimals(2);
     box->setValue(value);
     box->setSuffix(suffix);
+    return box;
+}
+
+CheckedIntSpinBox* intSpin(const QString& name, int min, int max, int value) {
+    auto* box = new CheckedIntSpinBox;
+    box->setObjectName(name);
+    box->setRange(min, max);
+    box->setValue(value);
     return box;
 }
 
@@ -81,98 +89,108 @@ CollectionPlanPage::CollectionPlanPage(CollectionWizard& wizard) : _wizard(wizar
     _name = new QLineEdit;
     _name->setObjectName(QStringLiteral("collectionDatasetName"));
     _name->setToolTip(tr("The dataset folder in the project (datasets/NAME) the campaign writes"));
-
     _source = new QComboBox;
     _source->setObjectName(QStringLiteral("collectionPlanSource"));
     _source->addItem(tr("Grid"), Grid);
     _source->addItem(tr("Random offsets"), Random);
     _source->addItem(tr("CSV file of offsets"), Csv);
     _source->addItem(tr("Suggest more (from the model)"), Suggest);
+    _sourcePages = new QStackedWidget;
+    _sourcePages->addWidget(buildGridFields());
+    _sourcePages->addWidget(buildRandomFields());
+    _sourcePages->addWidget(buildCsvFields());
+    _sourcePages->addWidget(buildSuggestFields());
 
+    auto* left = new QVBoxLayout;
+    left->addLayout(buildCampaignForm());
+    left->addStretch(1); // the fields stay together at the top
+    auto* layout = new QHBoxLayout(this);
+    layout->addLayout(left, 0);
+    layout->addLayout(buildPreview(), 1);
+
+    restoreSettings();
+    connectFields();
+}
+
+QWidget* CollectionPlanPage::buildGridFields() {
     // The paper's grid by default: +-2 mm / +-2 deg at 0.5 (81 patterns).
     auto* grid = new QWidget;
-    auto* gridForm = new QFormLayout(grid);
+    auto* form = new QFormLayout(grid);
     _gridRangeX = spin(QStringLiteral("gridRangeX"), 0.0, 10.0, 0.5, 2.0, tr(" mm"));
     _gridStepX = spin(QStringLiteral("gridStepX"), 0.05, 10.0, 0.25, 0.5, tr(" mm"));
     _gridRangeTheta = spin(QStringLiteral("gridRangeTheta"), 0.0, 10.0, 0.5, 2.0, tr(" °"));
     _gridStepTheta = spin(QStringLiteral("gridStepTheta"), 0.05, 10.0, 0.25, 0.5, tr(" °"));
-    gridForm->addRow(tr("dx range ±"), _gridRangeX);
-    gridForm->addRow(tr("dx step"), _gridStepX);
-    gridForm->addRow(tr("dθz range ±"), _gridRangeTheta);
-    gridForm->addRow(tr("dθz step"), _gridStepTheta);
+    addCheckedRow(form, tr("dx range ±"), _gridRangeX);
+    addCheckedRow(form, tr("dx step"), _gridStepX);
+    addCheckedRow(form, tr("dθz range ±"), _gridRangeTheta);
+    addCheckedRow(form, tr("dθz step"), _gridStepTheta);
+    return grid;
+}
 
+QWidget* CollectionPlanPage::buildRandomFields() {
     auto* random = new QWidget;
-    auto* randomForm = new QFormLayout(random);
-    _randomCount = new QSpinBox;
-    _randomCount->setObjectName(QStringLiteral("randomCount"));
-    _randomCount->setRange(1, 10000);
-    _randomCount->setValue(50);
+    auto* form = new QFormLayout(random);
+    _randomCount = intSpin(QStringLiteral("randomCount"), 1, 10000, 50);
     _randomRangeX = spin(QStringLiteral("randomRangeX"), 0.0, 10.0, 0.5, 2.0, tr(" mm"));
     _randomRangeTheta = spin(QStringLiteral("randomRangeTheta"), 0.0, 10.0, 0.5, 2.0, tr(" °"));
-    _randomSeed = new QSpinBox;
-    _randomSeed->setObjectName(QStringLiteral("randomSeed"));
-    _randomSeed->setRange(0, 1000000);
-    _randomSeed->setValue(1);
-    randomForm->addRow(tr("Offsets"), _randomCount);
-    randomForm->addRow(tr("dx range ±"), _randomRangeX);
-    randomForm->addRow(tr("dθz range ±"), _randomRangeTheta);
-    randomForm->addRow(tr("Seed"), _randomSeed);
+    _randomSeed = intSpin(QStringLiteral("randomSeed"), 0, 1000000, 1);
+    addCheckedRow(form, tr("Offsets"), _randomCount);
+    addCheckedRow(form, tr("dx range ±"), _randomRangeX);
+    addCheckedRow(form, tr("dθz range ±"), _randomRangeTheta);
+    addCheckedRow(form, tr("Seed"), _randomSeed);
+    return random;
+}
 
+QWidget* CollectionPlanPage::buildCsvFields() {
     auto* csv = new QWidget;
-    auto* csvRow = new QHBoxLayout(csv);
+    auto* row = new QHBoxLayout(csv);
     _csvPath = new QLineEdit;
     _csvPath->setObjectName(QStringLiteral("csvPath"));
     _csvPath->setPlaceholderText(tr("offsets.csv (columns dx_mm, dtheta_z_deg)"));
-    auto* browse = new QPushButton(tr("Browse…"));
-    browse->setObjectName(QStringLiteral("csvBrowse"));
-    csvRow->addWidget(_csvPath, 1);
-    csvRow->addWidget(browse);
+    _csvBrowse = new QPushButton(tr("Browse…"));
+    _csvBrowse->setObjectName(QStringLiteral("csvBrowse"));
+    row->addWidget(_csvPath, 1);
+    row->addWidget(_csvBrowse);
+    return csv;
+}
 
+QWidget* CollectionPlanPage::buildSuggestFields() {
     auto* suggest = new QWidget;
-    auto* suggestForm = new QFormLayout(suggest);
-    _suggestCount = new QSpinBox;
-    _suggestCount->setObjectName(QStringLiteral("suggestCount"));
-    _suggestCount->setRange(1, 200);
-    _suggestCount->setValue(12);
+    auto* form = new QFormLayout(suggest);
+    _suggestCount = intSpin(QStringLiteral("suggestCount"), 1, 200, 12);
     _suggestButton = new QPushButton(tr("Suggest"));
     _suggestButton->setObjectName(QStringLiteral("suggestButton"));
     _suggestStatus = new QLabel;
     _suggestStatus->setObjectName(QStringLiteral("suggestStatus"));
     _suggestStatus->setWordWrap(true);
-    suggestForm->addRow(tr("Offsets"), _suggestCount);
-    suggestForm->addRow(QString(), _suggestButton);
-    suggestForm->addRow(_suggestStatus);
+    addCheckedRow(form, tr("Offsets"), _suggestCount);
+    form->addRow(QString(), _suggestButton);
+    form->addRow(_suggestStatus);
+    return suggest;
+}
 
-    _sourcePages = new QStackedWidget;
-    _sourcePages->addWidget(grid);
-    _sourcePages->addWidget(random);
-    _sourcePages->addWidget(csv);
-    _sourcePages->addWidget(suggest);
-
-    _repeats = new QSpinBox;
-    _repeats->setObjectName(QStringLiteral("collectionRepeats"));
-    _repeats->setRange(1, 100);
+QFormLayout* CollectionPlanPage::buildCampaignForm() {
+    _repeats = intSpin(QStringLiteral("collectionRepeats"), 1, 100, 1);
     _shuffle = new QCheckBox(tr("Shuffle the order"));
     _shuffle->setObjectName(QStringLiteral("collectionShuffle"));
     _shuffle->setChecked(true);
-    _seed = new QSpinBox;
-    _seed->setObjectName(QStringLiteral("collectionSeed"));
-    _seed->setRange(0, 1000000);
-    _seed->setValue(1);
+    _seed = intSpin(QStringLiteral("collectionSeed"), 0, 1000000, 1);
     _seed->setToolTip(tr("Seeds the order and every trial's own randomness"));
     _probing = new QCheckBox(tr("Probing (±x moves after the assembly stop)"));
     _probing->setObjectName(QStringLiteral("collectionProbing"));
     _probing->setChecked(true);
-
     auto* form = new QFormLayout;
     form->addRow(tr("Dataset"), _name);
     form->addRow(tr("Offsets from"), _source);
     form->addRow(_sourcePages);
-    form->addRow(tr("Repeats"), _repeats);
-    form->addRow(tr("Order seed"), _seed);
+    addCheckedRow(form, tr("Repeats"), _repeats);
+    addCheckedRow(form, tr("Order seed"), _seed);
     form->addRow(_shuffle);
     form->addRow(_probing);
+    return form;
+}
 
+QVBoxLayout* CollectionPlanPage::buildPreview() {
     _preview = new OffsetPlaneWidget;
     _preview->setObjectName(QStringLiteral("planPreview"));
     _summary = new QLabel;
@@ -187,14 +205,18 @@ CollectionPlanPage::CollectionPlanPage(CollectionWizard& wizard) : _wizard(wizar
     right->addWidget(_preview, 1);
     right->addWidget(_summary);
     right->addWidget(_sizeWarning);
+    return right;
+}
 
-    auto* left = new QVBoxLayout;
-    left->addLayout(form);
-    left->addStretch(1); // the fields stay together at the top
-    auto* layout = new QHBoxLayout(this);
-    layout->addLayout(left, 0);
-    layout->addLayout(right, 1);
+template <class Box>
+void CollectionPlanPage::addCheckedRow(QFormLayout* form, const QString& label, CheckedSpinBox<Box>* box) {
+    form->addRow(label, withRangeLabel(box));
+    _checked.push_back({label, box, box->entry(), [box] { return box->entryProblem(); }});
+    // A value set by the program (or stepped) rewrites the entry without its textChanged.
+    connect(box, &Box::valueChanged, this, &CollectionPlanPage::updatePlan);
+}
 
+void CollectionPlanPage::restoreSettings() {
     QSettings settings;
     settings.beginGroup(QLatin1String(kSettingsGroup));
     _source->setCurrentIndex(std::clamp(settings.value(QStringLiteral("source"), 0).toInt(), 0, 2));
@@ -204,20 +226,21 @@ CollectionPlanPage::CollectionPlanPage(CollectionWizard& wizard) : _wizard(wizar
     _csvPath->setText(settings.value(QStringLiteral("csv")).toString());
     settings.endGroup();
     _sourcePages->setCurrentIndex(_source->currentIndex());
+}
 
+void CollectionPlanPage::connectFields() {
+    // Every keystroke: a refused entry shows at once as the plan's error (and blocks Next).
+    for (const CheckedField& field : _checked)
+        connect(field.entry, &QLineEdit::textChanged, this, &CollectionPlanPage::updatePlan);
     connect(_source, &QComboBox::currentIndexChanged, this, [this](int index) {
         _sourcePages->setCurrentIndex(index);
         updatePlan();
     });
-    for (QDoubleSpinBox* box : {_gridRangeX, _gridStepX, _gridRangeTheta, _gridStepTheta, _randomRangeX, _randomRangeTheta})
-        connect(box, &QDoubleSpinBox::valueChanged, this, &CollectionPlanPage::updatePlan);
-    for (QSpinBox* box : {_randomCount, _randomSeed, _repeats, _seed})
-        connect(box, &QSpinBox::valueChanged, this, &CollectionPlanPage::updatePlan);
     connect(_probing, &QCheckBox::toggled, this, &CollectionPlanPage::updatePlan);
     connect(_shuffle, &QCheckBox::toggled, this, &CollectionPlanPage::updatePlan);
     connect(_csvPath, &QLineEdit::editingFinished, this, &CollectionPlanPage::updatePlan);
     connect(_name, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
-    connect(browse, &QPushButton::clicked, this, &CollectionPlanPage::chooseCsv);
+    connect(_csvBrowse, &QPushButton::clicked, this, &CollectionPlanPage::chooseCsv);
     connect(_suggestButton, &QPushButton::clicked, this, &CollectionPlanPage::computeSuggestions);
     connect(&_suggestWatcher, &QFutureWatcher<OffsetSuggestionResult>::finished, this, [this] {
         const OffsetSuggestionResult result = _suggestWatcher.result();
@@ -228,6 +251,16 @@ CollectionPlanPage::CollectionPlanPage(CollectionWizard& wizard) : _wizard(wizar
                                                       : result.error);
         updatePlan();
     });
+}
+
+QString CollectionPlanPage::entryProblem() const {
+    // Only the fields on view: the other sources' fields do not make this plan.
+    for (const CheckedField& field : _checked) {
+        if (!field.box->isVisibleTo(this)) continue;
+        if (const QString problem = field.problem(); !problem.isEmpty())
+            return QStringLiteral("%1 %2").arg(field.label.trimmed(), problem);
+    }
+    return {};
 }
 
 void CollectionPlanPage::initializePage() {
@@ -250,9 +283,9 @@ snapid::cell::TrialProcedureSettings CollectionPlanPage::procedure() const {
 int CollectionPlanPage::trialCount() const { return static_cast<int>(_patterns.size()) * _repeats->value(); }
 
 void CollectionPlanPage::updatePlan() {
-    _error.clear();
+    _error = entryProblem();
     _patterns.clear();
-    try {
+    if (_error.isEmpty()) try {
         switch (_source->currentData().toInt()) {
         case Grid:
             _patterns = snapid::cell::gridOffsets({_gridRangeX->value(), _gridRangeTheta->value(), _gridStepX->value(),

@@ -5,21 +5,25 @@
 
 #include "cell/TaskFrame.h"
 #include "cell/TrialProcedure.h"
+#include "workflows/CheckedSpinBox.h"
 
 #include <QFutureWatcher>
 #include <QString>
 #include <QWizardPage>
 
+#include <functional>
 #include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
 class QStackedWidget;
+class QVBoxLayout;
 
 namespace snapid::studio {
 
@@ -53,6 +57,19 @@ public:
     bool validatePage() override;
 
 private:
+    QWidget* buildGridFields();
+    QWidget* buildRandomFields();
+    QWidget* buildCsvFields();
+    QWidget* buildSuggestFields();
+    QFormLayout* buildCampaignForm();
+    QVBoxLayout* buildPreview();
+    /// A form row of `box` with its range, its entry checked by entryProblem().
+    template <class Box>
+    void addCheckedRow(QFormLayout* form, const QString& label, CheckedSpinBox<Box>* box);
+    void restoreSettings();
+    void connectFields();
+    /// The first refused entry among the fields on view ("dx range ± “abc99” is not …"), or empty.
+    QString entryProblem() const;
     void updatePlan();
     void updateSizeWarning();
     void chooseCsv();
@@ -64,25 +81,34 @@ private:
     QLineEdit* _name = nullptr;
     QComboBox* _source = nullptr;
     QStackedWidget* _sourcePages = nullptr;
-    QDoubleSpinBox* _gridRangeX = nullptr;
-    QDoubleSpinBox* _gridRangeTheta = nullptr;
-    QDoubleSpinBox* _gridStepX = nullptr;
-    QDoubleSpinBox* _gridStepTheta = nullptr;
-    QSpinBox* _randomCount = nullptr;
-    QDoubleSpinBox* _randomRangeX = nullptr;
-    QDoubleSpinBox* _randomRangeTheta = nullptr;
-    QSpinBox* _randomSeed = nullptr;
+    CheckedDoubleSpinBox* _gridRangeX = nullptr;
+    CheckedDoubleSpinBox* _gridRangeTheta = nullptr;
+    CheckedDoubleSpinBox* _gridStepX = nullptr;
+    CheckedDoubleSpinBox* _gridStepTheta = nullptr;
+    CheckedIntSpinBox* _randomCount = nullptr;
+    CheckedDoubleSpinBox* _randomRangeX = nullptr;
+    CheckedDoubleSpinBox* _randomRangeTheta = nullptr;
+    CheckedIntSpinBox* _randomSeed = nullptr;
     QLineEdit* _csvPath = nullptr;
-    QSpinBox* _suggestCount = nullptr;
+    QPushButton* _csvBrowse = nullptr;
+    CheckedIntSpinBox* _suggestCount = nullptr;
     QPushButton* _suggestButton = nullptr;
     QLabel* _suggestStatus = nullptr;
-    QSpinBox* _repeats = nullptr;
+    CheckedIntSpinBox* _repeats = nullptr;
     QCheckBox* _shuffle = nullptr;
-    QSpinBox* _seed = nullptr;
+    CheckedIntSpinBox* _seed = nullptr;
     QCheckBox* _probing = nullptr;
     OffsetPlaneWidget* _preview = nullptr;
     QLabel* _summary = nullptr;
     QLabel* _sizeWarning = nullptr;
+
+    struct CheckedField {
+        QString label;
+        QWidget* box;
+        QLineEdit* entry;
+        std::function<QString()> problem;
+    };
+    std::vector<CheckedField> _checked;
 
     std::vector<snapid::cell::PoseOffset> _patterns;
     std::vector<snapid::cell::PoseOffset> _suggested;

@@ -116,24 +116,26 @@ QWidget* RunPanel::buildOffsetGroup() {
     _cellLabel->setObjectName(QStringLiteral("runCellLabel"));
     _cellLabel->setWordWrap(true);
     form->addRow(_cellLabel);
-    _dx = new QDoubleSpinBox(offsetBox);
+    _dx = new CheckedDoubleSpinBox(offsetBox);
     _dx->setObjectName(QStringLiteral("runDxSpin"));
     _dx->setRange(-4.0, 4.0);
     _dx->setSingleStep(0.25);
     _dx->setDecimals(2);
     _dx->setSuffix(QStringLiteral(" mm"));
-    _dtheta = new QDoubleSpinBox(offsetBox);
+    _dtheta = new CheckedDoubleSpinBox(offsetBox);
     _dtheta->setObjectName(QStringLiteral("runDthetaSpin"));
     _dtheta->setRange(-4.0, 4.0);
     _dtheta->setSingleStep(0.25);
     _dtheta->setDecimals(2);
     _dtheta->setSuffix(QStringLiteral(" °"));
-    _seed = new QSpinBox(offsetBox);
+    _seed = new CheckedIntSpinBox(offsetBox);
     _seed->setObjectName(QStringLiteral("runSeedSpin"));
     _seed->setRange(1, 1000000);
-    form->addRow(QStringLiteral("dx"), _dx);
-    form->addRow(QStringLiteral("dθz"), _dtheta);
-    form->addRow(tr("seed"), _seed);
+    form->addRow(QStringLiteral("dx"), withRangeLabel(_dx));
+    form->addRow(QStringLiteral("dθz"), withRangeLabel(_dtheta));
+    form->addRow(tr("seed"), withRangeLabel(_seed));
+    for (auto* entry : {_dx->entry(), _dtheta->entry(), _seed->entry()})
+        connect(entry, &QLineEdit::textChanged, this, &RunPanel::updateUi);
     return offsetBox;
 }
 
@@ -217,7 +219,7 @@ void RunPanel::connectSession() {
 }
 
 void RunPanel::retranslateUi() {
-    static_cast<QGroupBox*>(_dx->parentWidget())->setTitle(tr("Offset"));
+    findChild<QGroupBox*>(QStringLiteral("runOffsetGroup"))->setTitle(tr("Offset"));
     _run->setText(tr("Run insertion"));
     _simulate->setText(tr("Simulate"));
     _execute->setText(tr("Execute…"));
@@ -241,7 +243,7 @@ void RunPanel::updateUi() {
                         (shift.isNominal() ? QString() : QLatin1Char(' ') + tr("Start pose taught in the collection wizard: %1.")
                                                                              .arg(startPoseShiftText(shift))));
     _seed->setEnabled(virtualCell);
-    const QString blocker = _session->runBlocker();
+    const QString blocker = entryProblem().isEmpty() ? _session->runBlocker() : entryProblem();
     _run->setEnabled(blocker.isEmpty());
     _run->setToolTip(blocker.isEmpty() ? tr("Insert at the offset, stop at t_span and identify (Ctrl+Shift+I)") : blocker);
     _hint->setText(blocker);
@@ -258,8 +260,17 @@ void RunPanel::updateUi() {
     _add->setEnabled(idle && live && _session->canAddToDataset());
 }
 
+QString RunPanel::entryProblem() const {
+    // The offset typed, not the last valid one: a refused entry blocks the run, saying why.
+    if (!_dx->hasAcceptableInput()) return QStringLiteral("dx: ") + _dx->entryProblem();
+    if (!_dtheta->hasAcceptableInput()) return QStringLiteral("dθz: ") + _dtheta->entryProblem();
+    if (!_seed->hasAcceptableInput()) return tr("seed") + QStringLiteral(": ") + _seed->entryProblem();
+    return {};
+}
+
 bool RunPanel::runInsertion() {
-    if (const QString blocker = _session->runBlocker(); !blocker.isEmpty()) {
+    const QString problem = entryProblem();
+    if (const QString blocker = problem.isEmpty() ? _session->runBlocker() : problem; !blocker.isEmpty()) {
         _hint->setText(blocker);
         _hint->setVisible(true);
         return false;

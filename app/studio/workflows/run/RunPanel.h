@@ -6,6 +6,7 @@
 // Add to dataset.
 #pragma once
 
+#include "workflows/CheckedSpinBox.h"
 #include "workflows/run/RunSession.h"
 
 #include <QTimer>
@@ -47,6 +48,8 @@ public:
 public slots:
     /// Starts an insertion at the offset fields (false, with the reason shown, when it cannot).
     bool runInsertion();
+    /// Why the offset fields cannot be used (an entry that is not a number in range), or empty.
+    QString entryProblem() const;
     /// Runs the current plan on the virtual cell (the session's when virtual, else a replica).
     bool simulate();
     /// Asks for confirmation, then runs the current plan on the session's cell.
@@ -91,9 +94,9 @@ private:
     RunSession* _session = nullptr;
 
     QLabel* _cellLabel = nullptr;
-    QDoubleSpinBox* _dx = nullptr;
-    QDoubleSpinBox* _dtheta = nullptr;
-    QSpinBox* _seed = nullptr;
+    CheckedDoubleSpinBox* _dx = nullptr;
+    CheckedDoubleSpinBox* _dtheta = nullptr;
+    CheckedIntSpinBox* _seed = nullptr;
     QPushButton* _run = nullptr;
     QLabel* _hint = nullptr;
     QLabel* _banner = nullptr;
