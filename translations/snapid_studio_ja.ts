@@ -787,6 +787,30 @@
         <source>no plan or no project</source>
         <translation>計画またはプロジェクトがありません</translation>
     </message>
+    <message>
+        <source>Stop collecting?</source>
+        <translation>収集を中止しますか?</translation>
+    </message>
+    <message>
+        <source>The campaign &apos;%1&apos; has %2 of %3 trials recorded (%4 to run).</source>
+        <translation>キャンペーン「%1」は %3 試行中 %2 試行を記録済みです(残り %4)。</translation>
+    </message>
+    <message>
+        <source>Every recorded trial is kept. Cell ▸ Collect Data… offers to resume the campaign.</source>
+        <translation>記録済みの試行はすべて保持されます。セル ▸ データ収集… でキャンペーンを再開できます。</translation>
+    </message>
+    <message>
+        <source>Stop and resume later</source>
+        <translation>中止して後で再開</translation>
+    </message>
+    <message>
+        <source>Go on collecting</source>
+        <translation>収集を続ける</translation>
+    </message>
+    <message>
+        <source>Collection: campaign &apos;%1&apos; stopped by the user with %2 of %3 trials recorded; Cell ▸ Collect Data… offers to resume it.</source>
+        <translation>収集: キャンペーン「%1」はユーザーにより中止されました(%3 試行中 %2 試行を記録済み)。セル ▸ データ収集… で再開できます。</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CollectionWorkflow</name>

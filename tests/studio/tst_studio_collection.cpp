@@ -10,6 +10,7 @@
 
 #include "CellSession.h"
 #include "MainWindow.h"
+#include "MessageLog.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
@@ -37,7 +38,9 @@
 #include <QtTest>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <QPointer>
 #include <memory>
 #include <set>
 
@@ -263,6 +266,55 @@ private slots:
         window = openWindow(folder);
         QTest::qWait(500); // the scan is off the GUI thread; nothing must come of it
         QVERIFY(dialogs().seen().isEmpty());
+    }
+
+    void cancelMidCampaignAsksLogsAndOffersTheResume() {
+        const QString folder = makeProject("cancel");
+        const fs::path dataset = fs::path(folder.toStdString()) / "datasets" / "halfway";
+        auto window = openWindow(folder);
+        CollectionWizard* wizard = openWizard(*window);
+        QVERIFY(wizard);
+        CollectionRunPage* run = startThreeTrialCampaign(*window, *wizard, "halfway", false);
+        QVERIFY(run);
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
+        click(child<QPushButton>(wizard, "collectionConfirm"));
+        QTRY_VERIFY_WITH_TIMEOUT(snapid::loadDataset(dataset).trials.size() == 1, 10000);
+
+        // Cancel asks first; "Go on collecting" (No) keeps the wizard and the campaign going.
+        dialogs().clear();
+        dialogs().setAnswer(QMessageBox::No);
+        click(wizard->button(QWizard::CancelButton));
+        QVERIFY(dialogs().waitForDialog());
+        QCOMPARE(dialogs().seen().front().title, QStringLiteral("Stop collecting?"));
+        QVERIFY2(dialogs().seen().front().text.contains(QStringLiteral("1 of 3")), qPrintable(dialogs().seen().front().text));
+        QTest::qWait(100);
+        QVERIFY(wizard->isVisible());
+
+        // Yes stops: the wizard closes, the log says so, the recorded trial stays.
+        QPointer<CollectionWizard> closing(wizard);
+        dialogs().clear();
+        dialogs().setAnswer(QMessageBox::Yes);
+        click(wizard->button(QWizard::CancelButton));
+        QVERIFY(dialogs().waitForDialog());
+        QTRY_VERIFY_WITH_TIMEOUT(!closing || !closing->isVisible(), 10000);
+        QTRY_VERIFY(std::any_of(window->messageLog().entries().begin(), window->messageLog().entries().end(),
+                                [](const auto& e) { return e.text.contains(QStringLiteral("stopped by the user with")); }));
+        QVERIFY(snapid::loadDataset(dataset).trials.size() >= 1);
+
+        // Collect Data… offers the stopped campaign; Yes resumes it at the Run page.
+        dialogs().clear();
+        dialogs().setAnswer(QMessageBox::Yes);
+        QTRY_VERIFY(!snapid::test::findCollectionWizard(*window, 0));
+        window->findChild<QAction*>(QStringLiteral("collectDataAction"))->trigger();
+        QVERIFY(dialogs().waitForDialog(10000));
+        QCOMPARE(dialogs().seen().front().title, QStringLiteral("Resume the campaign?"));
+        CollectionWizard* resumed = snapid::test::findCollectionWizard(*window);
+        QVERIFY(resumed);
+        QCOMPARE(resumed->currentId(), int(CollectionWizard::RunPageId));
+        QPointer<CollectionWizard> again(resumed);
+        dialogs().setAnswer(QMessageBox::Yes);
+        resumed->reject(); // asks again (the campaign still has trials to run), Yes closes it
+        QTRY_VERIFY_WITH_TIMEOUT(!again || !again->isVisible(), 10000);
     }
 
     void virtualPartResetPromptWaitsForTheOperator() {

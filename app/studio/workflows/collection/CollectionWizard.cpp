@@ -11,6 +11,10 @@
 #include "MainWindow.h"
 
 #include <QCheckBox>
+#include <QMessageBox>
+#include <QPushButton>
+
+#include <optional>
 
 Q_LOGGING_CATEGORY(lcCollection, "snapid.studio.collection")
 
@@ -82,6 +86,40 @@ void CollectionWizard::activateDataset() {
         _window.saveProject();
     }
     _window.reloadDataset();
+}
+
+void CollectionWizard::reject() {
+    const auto status = _campaign ? std::optional(_campaign->status()) : std::nullopt;
+    if (_stopConfirmed || !status || status->remaining() == 0 || !isVisible()) {
+        QWizard::reject();
+        return;
+    }
+    auto* box = new QMessageBox(QMessageBox::Question, tr("Stop collecting?"),
+                                tr("The campaign '%1' has %2 of %3 trials recorded (%4 to run).")
+                                    .arg(_datasetName)
+                                    .arg(status->committed)
+                                    .arg(status->total)
+                                    .arg(status->remaining()),
+                                QMessageBox::Yes | QMessageBox::No, this);
+    box->setObjectName(QStringLiteral("stopCollectingQuestion"));
+    box->setInformativeText(tr("Every recorded trial is kept. Cell ▸ Collect Data… offers to resume the campaign."));
+    box->button(QMessageBox::Yes)->setText(tr("Stop and resume later"));
+    box->button(QMessageBox::No)->setText(tr("Go on collecting"));
+    box->setDefaultButton(QMessageBox::No);
+    box->setEscapeButton(QMessageBox::No);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(box, &QMessageBox::finished, this, [this, box] {
+        if (box->clickedButton() != box->button(QMessageBox::Yes)) return;
+        const auto status = _campaign->status(); // a trial may have been recorded meanwhile
+        qCInfo(lcCollection).noquote() << tr("Collection: campaign '%1' stopped by the user with %2 of %3 trials recorded; "
+                                             "Cell ▸ Collect Data… offers to resume it.")
+                                              .arg(_datasetName)
+                                              .arg(status.committed)
+                                              .arg(status.total);
+        _stopConfirmed = true;
+        reject();
+    });
+    box->open(); // window-modal, no nested event loop
 }
 
 void CollectionWizard::done(int result) {

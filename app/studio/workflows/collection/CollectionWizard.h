@@ -58,6 +58,11 @@ public:
     /// Makes the campaign's dataset the project's active dataset and reloads it in the window.
     void activateDataset();
 
+public slots:
+    /// Cancel, Esc or closing the window: while the campaign has trials to run, asks first
+    /// (window-modal, no nested loop); stopping is logged and Cell ▸ Collect Data… offers to resume.
+    void reject() override;
+
 protected:
     void done(int result) override;
 
@@ -68,6 +73,7 @@ private:
     QString _datasetName;
     std::shared_ptr<snapid::cell::GuidedCampaign> _campaign;
     StartPoseShift _startPoseShift;
+    bool _stopConfirmed = false;
 };
 
 } // namespace snapid::studio

@@ -19,6 +19,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <memory>
+#include <utility>
 
 namespace snapid::studio {
 
@@ -40,7 +41,12 @@ public:
         _action = new QAction(tr("Collect &Data…"), &window);
         _action->setObjectName(QStringLiteral("collectDataAction"));
         _action->setStatusTip(tr("Run a guided offset-pattern data-collection campaign on the cell"));
-        connect(_action, &QAction::triggered, this, [this] { openWizard(nullptr, {}); });
+        // An unfinished campaign (one stopped with Cancel too) is offered first, then a new one.
+        connect(_action, &QAction::triggered, this, [this] {
+            if (_wizard || !_window.project()) return openWizard(nullptr, {});
+            _openNewUnlessResumed = true;
+            lookForUnfinishedCampaign();
+        });
         window.cellMenu()->addAction(_action);
 
         // A real cell asks the operator for each new part (and, outside the wizard, whether it
@@ -104,7 +110,11 @@ private:
     void offerResume() {
         UnfinishedCampaign found = _scan.result();
         const Project* project = _window.project();
-        if (!found.campaign || _wizard || !project || QString::fromStdString(project->folder().string()) != found.project) return;
+        const bool openNew = std::exchange(_openNewUnlessResumed, false);
+        if (!found.campaign || _wizard || !project || QString::fromStdString(project->folder().string()) != found.project) {
+            if (openNew) openWizard(nullptr, {});
+            return;
+        }
         const auto status = found.campaign->status();
         auto* box = new QMessageBox(QMessageBox::Question, tr("Resume the campaign?"),
                                     tr("The campaign '%1' stopped with %2 of %3 trials recorded (%4 to run).")
@@ -120,9 +130,11 @@ private:
         box->setAttribute(Qt::WA_DeleteOnClose);
         auto campaign = found.campaign;
         const QString dataset = found.dataset;
-        connect(box, &QMessageBox::finished, this, [this, box, campaign, dataset](int) {
+        connect(box, &QMessageBox::finished, this, [this, box, campaign, dataset, openNew](int) {
             if (box->clickedButton() == box->button(QMessageBox::Yes) || box->result() == QMessageBox::Yes)
                 openWizard(campaign, dataset);
+            else if (openNew)
+                openWizard(nullptr, {});
         });
         box->open(); // window-modal, no nested event loop
     }
@@ -155,6 +167,7 @@ private:
     QPointer<CollectionWizard> _wizard;
     QPointer<QMessageBox> _prompt;
     QFutureWatcher<UnfinishedCampaign> _scan;
+    bool _openNewUnlessResumed = false; // Collect Data… asked: a new wizard when nothing is resumed
 };
 
 } // namespace
