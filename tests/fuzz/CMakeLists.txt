@@ -5,7 +5,9 @@
 # builds the fuzz preset in its own binary dir, then one short run per target on the committed
 # corpus and the regression inputs (fuzz.py, docs/robustness.md).
 set(SNAPID_FUZZ_TARGETS phase_csv dataset_json model_json part_json cell_json project_files
-    offset_csv ft300_stream urcap_stream modbus rtde dashboard urscript)
+    offset_csv ft300_stream urcap_stream modbus rtde dashboard urscript urscript_interpreter dashboard_server)
+# The targets that run the UR3 emulator's own code (its interpreter and servers, Qt Core, no sockets).
+set(SNAPID_FUZZ_EMULATOR_TARGETS urscript_interpreter dashboard_server)
 
 if(SNAPID_FUZZ)
   foreach(target ${SNAPID_FUZZ_TARGETS})
@@ -14,7 +16,10 @@ if(SNAPID_FUZZ)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     list(APPEND fuzz_executables fuzz_${target})
   endforeach()
-  # The cell description reader without the drivers behind snapid_cells (no Qt in the fuzz build).
+  foreach(target ${SNAPID_FUZZ_EMULATOR_TARGETS})
+    target_link_libraries(fuzz_${target} PRIVATE snapid_ur3_emulator)
+  endforeach()
+  # The cell description reader without the Qt drivers behind snapid_cells.
   target_sources(fuzz_cell_json PRIVATE ${PROJECT_SOURCE_DIR}/core/cells/CellDescription.cpp)
   target_include_directories(fuzz_cell_json PRIVATE ${PROJECT_SOURCE_DIR}/core)
   # Writes the seed corpora with the project's encoders (not a fuzz target).

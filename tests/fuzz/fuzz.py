@@ -23,7 +23,8 @@ from pathlib import Path
 
 JSON_TARGETS = {"dataset_json", "model_json", "part_json", "cell_json", "project_files"}
 DICTIONARIES = {**{t: "json.dict" for t in JSON_TARGETS}, "phase_csv": "csv.dict", "offset_csv": "csv.dict",
-                "urscript": "urscript.dict", "dashboard": "dashboard.dict", "urcap_stream": "urcap.dict"}
+                "urscript": "urscript.dict", "urscript_interpreter": "urscript.dict", "dashboard": "dashboard.dict",
+                "dashboard_server": "dashboard.dict", "urcap_stream": "urcap.dict"}
 
 
 def build(source: Path) -> int:
@@ -37,10 +38,16 @@ def build(source: Path) -> int:
     return 0
 
 
+# Targets that also run another target's regression inputs (the same text, read by more code).
+RELATED_REGRESSIONS = {"urscript_interpreter": "urscript", "dashboard_server": "dashboard"}
+
+
 def regression_inputs(here: Path, target: str):
     folders = [here / "regressions" / target]
     if target in JSON_TARGETS:
         folders.append(here / "regressions" / "json")
+    if target in RELATED_REGRESSIONS:
+        folders.append(here / "regressions" / RELATED_REGRESSIONS[target])
     return sorted(f for folder in folders if folder.is_dir() for f in folder.iterdir() if f.is_file())
 
 

@@ -177,6 +177,28 @@ void robot() {
     UrStreamingProgramSettings targets;
     targets.mode = UrStreamingMode::Targets;
     seed("urscript", "targets.script", makeStreamingProgram(targets));
+
+    // Programs the interpreter runs on the emulated cell: the streaming loops, a move from home,
+    // and moves of the flange (tool down, 0.2 m above the virtual cell's start TCP) up and back.
+    seed("urscript_interpreter", "stream.script", makeStreamingProgram());
+    seed("urscript_interpreter", "targets.script", makeStreamingProgram(targets));
+    seed("urscript_interpreter", "movej.script", makeJointMoveProgram("home", "seed", {{0, -1.57, 1.57, -1.57, -1.57, 0}}));
+    const std::string upAndBack =
+        makeLinearMoveProgram("up_and_back", "seed", {{0.30, -0.10, 0.32, 3.14159, 0, 0}, {0.30, -0.10, 0.30, 3.14159, 0, 0}});
+    seed("urscript_interpreter", "movel.script", upAndBack);
+
+    // A dashboard session on the emulator: every request, the emulator's part commands, a program
+    // (as the secondary server receives it) to play and stop, then quit.
+    std::string session;
+    for (int c = 0; c <= static_cast<int>(DashboardCommand::GetRobotModel); ++c)
+        session += dashboardRequestLine(static_cast<DashboardCommand>(c));
+    // Each line runs 10 controller cycles; power-on and brake release take 25: ask the mode meanwhile.
+    const std::string wait = dashboardRequestLine(DashboardCommand::RobotMode) + dashboardRequestLine(DashboardCommand::RobotMode) +
+                             dashboardRequestLine(DashboardCommand::RobotMode);
+    session += "running\nsnapid reset-part 7\nsnapid part-seated\n" + dashboardRequestLine(DashboardCommand::PowerOn) + wait +
+               dashboardRequestLine(DashboardCommand::BrakeRelease) + wait + upAndBack +
+               dashboardRequestLine(DashboardCommand::Play) + dashboardRequestLine(DashboardCommand::Stop) + "quit\n";
+    seed("dashboard_server", "session.txt", session);
 }
 
 } // namespace

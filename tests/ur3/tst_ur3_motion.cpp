@@ -11,7 +11,9 @@
 #include "ur3/Ur3RobotState.h"
 #include "ur3/UrScriptSender.h"
 
+#include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTcpSocket>
 #include <QTest>
@@ -132,7 +134,8 @@ private slots:
         const double stale_s = reg.outputIntChanged_s(24) - reg.inputIntChanged_s(24);
         QVERIFY2(stale_s >= program.watchdog_s - program.cycle_s && stale_s <= program.watchdog_s + 3 * program.cycle_s,
                  qPrintable(QString::number(stale_s)));
-        QVERIFY(emulator.controller().snapshot().actualTcpSpeed[2] == 0.0);
+        // The snapshot's speed is the pose change over the last cycle: zero one cycle after the stop.
+        QTRY_VERIFY(emulator.controller().snapshot().actualTcpSpeed[2] == 0.0);
     }
 
     void syntaxErrorsAreReported() {
@@ -182,6 +185,35 @@ private slots:
         next.write("def fine():\n  sleep(0.01)\nend\n");
         QTRY_COMPARE(received.count(), 1);
         QCOMPARE(received.first().at(1).toString(), QString());
+    }
+
+    // Regression inputs of fuzz_urscript_interpreter (tests/fuzz/regressions/urscript_interpreter):
+    // programs that parse but fail when run (a register index or an integer out of range was
+    // undefined behaviour, a refused move named no line). Each ends with an error naming its line.
+    void runtimeErrorsOfFuzzInputsNameTheLine() {
+        emulators::Ur3Emulator emulator(runningRobot());
+        emulator.start();
+        QSignalSpy received(&emulator.secondaryServer(), &emulators::SecondaryServer::programReceived);
+        QSignalSpy errors(&emulator.controller().interpreter(), &emulators::UrScriptInterpreter::runtimeError);
+        QTcpSocket socket;
+        socket.connectToHost("127.0.0.1", emulator.secondaryPort());
+        QVERIFY(socket.waitForConnected(3000));
+        const QDir folder(QStringLiteral(SNAPID_FUZZ_REGRESSIONS "/urscript_interpreter"));
+        const QStringList names = folder.entryList({QStringLiteral("*.script")}, QDir::Files);
+        QVERIFY(names.size() >= 3);
+        for (const QString& name : names) {
+            received.clear();
+            errors.clear();
+            QFile file(folder.filePath(name));
+            QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(name));
+            socket.write(file.readAll());
+            QTRY_COMPARE(received.count(), 1);
+            QCOMPARE(received.first().at(1).toString(), QString()); // it parses and starts
+            QTRY_COMPARE(errors.count(), 1);
+            const QString message = errors.first().at(0).toString();
+            QVERIFY2(message.contains(QRegularExpression(QStringLiteral(", line [1-9][0-9]*: "))), qPrintable(name + ": " + message));
+            QTRY_VERIFY(!emulator.controller().interpreter().isRunning());
+        }
     }
 };
 

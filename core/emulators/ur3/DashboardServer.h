@@ -33,9 +33,12 @@ public:
     quint16 port() const { return _server.serverPort(); }
     void dropAllConnections();
 
+    /// The reply line (without its newline) to one request line; `close` is set for `quit`.
+    /// Public for the fuzz target (tests/fuzz/fuzz_dashboard_server.cpp), which calls it without a socket.
+    std::string reply(const std::string& line, bool& close);
+
 private:
     void onNewConnection();
-    std::string reply(const std::string& line, bool& close);
     std::string emulatorCommand(const std::string& command);
 
     EmulatedUrController& _controller;

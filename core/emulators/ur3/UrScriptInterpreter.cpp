@@ -145,8 +145,11 @@ void UrScriptInterpreter::cycle(double t_s) {
     try {
         run(t_s);
     } catch (const std::exception& e) {
+        // Errors of a motion started later (the arm at rest) name the statement that asked for it.
+        std::string what = e.what();
+        if (what.rfind("line ", 0) != 0) what = "line " + std::to_string(_line) + ": " + what;
         const QString message = QStringLiteral("URScript runtime error in %1, %2")
-                                    .arg(QString::fromStdString(programName()), QString::fromUtf8(e.what()));
+                                    .arg(QString::fromStdString(programName()), QString::fromStdString(what));
         emit runtimeError(message);
         finish(message);
     }
@@ -194,6 +197,7 @@ bool UrScriptInterpreter::execute(const UrScriptStatement& s, double t_s) {
         if (v.type != Value::Type::Bool) fail(s.line, std::string("the ") + what + " condition is not a boolean");
         return v.boolean;
     };
+    _line = s.line;
     switch (s.kind) {
     case UrScriptStatement::Kind::Assignment:
         _variables[s.target] = std::make_shared<Value>(evaluate(s.expression, t_s));
@@ -307,7 +311,7 @@ UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e
     };
     auto registerIndex = [&](bool bit) {
         const double r = number(0, "n", std::nullopt);
-        const int i = static_cast<int>(r);
+        const int i = r >= 0.0 && r < 1e6 ? static_cast<int>(r) : -1; // a cast out of range is UB (found by fuzzing)
         if (i != r || !(bit ? UrRegisterBank::validBit(i) : UrRegisterBank::validRegister(i)))
             fail(e.line, "'" + f + "': register " + std::to_string(r) + " does not exist");
         return i;
@@ -328,8 +332,14 @@ UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e
             _registers.setOutputBit(r, v.boolean);
         } else {
             if (v.type != Value::Type::Number) fail(e.line, "'" + f + "' writes a number");
-            if (f == "write_output_integer_register") _registers.setOutputInt(r, static_cast<std::int32_t>(v.number), t_s);
-            else _registers.setOutputDouble(r, v.number);
+            if (f == "write_output_integer_register") {
+                if (!(v.number > -2147483649.0 && v.number < 2147483648.0))
+                    fail(e.line, "'" + f + "' writes a 32-bit integer, not " + std::to_string(v.number));
+                _registers.setOutputInt(r, static_cast<std::int32_t>(v.number), t_s);
+            }
+            else {
+                _registers.setOutputDouble(r, v.number);
+            }
         }
         return {};
     }

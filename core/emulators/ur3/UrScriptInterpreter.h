@@ -80,6 +80,7 @@ private:
     Wait _wait = Wait::None;
     double _waitUntil_s = 0.0;
     std::optional<double> _streamingSince_s;
+    int _line = 0; // of the statement executed last (named by errors raised outside evaluate)
 
     // motion
     struct PendingMove { Eigen::Isometry3d flangeTarget; double accel_m_s2, speed_m_s, time_s; };
