@@ -36,9 +36,16 @@ struct ScriptRuntimeError : std::runtime_error {
     throw ScriptRuntimeError("line " + std::to_string(line) + ": " + what);
 }
 
-// Statements run in one cycle before the program is deemed stuck in a loop without a
-// time-consuming statement (the real controller raises a runtime error then, too).
-constexpr int kStatementBudgetPerCycle = 20000;
+// Steps (statements and evaluated expression terms) run in one cycle before the program is deemed
+// stuck in a loop without a time-consuming statement (the real controller raises a runtime error
+// then, too). Counting terms bounds the cycle's work: a loop assigning a 2000-element list ran 20000
+// statements of 2000 terms each (seconds of a blocked emulator; found by fuzzing).
+constexpr int kStepBudgetPerCycle = 200000;
+
+[[noreturn]] void failBudget(int line) {
+    fail(line, "the program ran " + std::to_string(kStepBudgetPerCycle) +
+                   " steps in one cycle without a motion or sleep (a loop without a time-consuming statement)");
+}
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
@@ -164,12 +171,9 @@ void UrScriptInterpreter::run(double t_s) {
     if (_wait == Wait::MotionDone && (_pendingMove || _pendingTwist || moving)) return;
     _wait = Wait::None;
 
-    int budget = kStatementBudgetPerCycle;
+    _stepsLeft = kStepBudgetPerCycle;
     while (_program) {
-        if (--budget <= 0)
-            fail(_stack.empty() ? 0 : _stack.back().loop ? _stack.back().loop->line : 0,
-                 "the program ran " + std::to_string(kStatementBudgetPerCycle) +
-                     " statements in one cycle without a motion or sleep (a loop without a time-consuming statement)");
+        if (--_stepsLeft <= 0) failBudget(_stack.empty() ? 0 : _stack.back().loop ? _stack.back().loop->line : 0);
         if (_stack.empty()) {
             finish(QString());
             return;
@@ -221,6 +225,7 @@ bool UrScriptInterpreter::execute(const UrScriptStatement& s, double t_s) {
 }
 
 UrScriptInterpreter::Value UrScriptInterpreter::evaluate(const UrScriptExpression& e, double t_s) {
+    if (--_stepsLeft <= 0) failBudget(e.line);
     switch (e.kind) {
     case Kind::Number: return Value::ofNumber(e.number);
     case Kind::Boolean: return Value::ofBool(e.boolean);

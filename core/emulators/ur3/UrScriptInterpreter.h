@@ -81,6 +81,7 @@ private:
     double _waitUntil_s = 0.0;
     std::optional<double> _streamingSince_s;
     int _line = 0; // of the statement executed last (named by errors raised outside evaluate)
+    int _stepsLeft = 0; // of this cycle's budget (statements and expression terms)
 
     // motion
     struct PendingMove { Eigen::Isometry3d flangeTarget; double accel_m_s2, speed_m_s, time_s; };
