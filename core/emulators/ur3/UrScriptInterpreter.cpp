@@ -10,6 +10,7 @@
 #include "emulators/ur3/UrRegisterBank.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -31,6 +32,13 @@ namespace {
 struct ScriptRuntimeError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+// A number as a message shows it: shortest round-trip form, locale-independent (1e+300, not 300 digits).
+std::string shortNumber(double v) {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
 
 [[noreturn]] void fail(int line, const std::string& what) {
     throw ScriptRuntimeError("line " + std::to_string(line) + ": " + what);
@@ -316,9 +324,9 @@ UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e
     };
     auto registerIndex = [&](bool bit) {
         const double r = number(0, "n", std::nullopt);
-        const int i = r >= 0.0 && r < 1e6 ? static_cast<int>(r) : -1; // a cast out of range is UB (found by fuzzing)
+        const int i = r >= 0.0 && r < 1e6 ? static_cast<int>(r) : -1; // a cast out of range is UB (seen writing the fuzz target)
         if (i != r || !(bit ? UrRegisterBank::validBit(i) : UrRegisterBank::validRegister(i)))
-            fail(e.line, "'" + f + "': register " + std::to_string(r) + " does not exist");
+            fail(e.line, "'" + f + "': register " + shortNumber(r) + " does not exist");
         return i;
     };
     const bool motion = f == "movel" || f == "movej" || f == "speedl" || f == "stopl" || f == "sleep" ||
@@ -339,7 +347,7 @@ UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e
             if (v.type != Value::Type::Number) fail(e.line, "'" + f + "' writes a number");
             if (f == "write_output_integer_register") {
                 if (!(v.number > -2147483649.0 && v.number < 2147483648.0))
-                    fail(e.line, "'" + f + "' writes a 32-bit integer, not " + std::to_string(v.number));
+                    fail(e.line, "'" + f + "' writes a 32-bit integer, not " + shortNumber(v.number));
                 _registers.setOutputInt(r, static_cast<std::int32_t>(v.number), t_s);
             }
             else {
