@@ -236,14 +236,6 @@ private:
 
 } // namespace
 
-CellLayout cellLayoutFor(const CellDescription& cell) {
-    CellLayout layout;
-    layout.startTcpInBase_m = cell.geometry.startTcpInBase_mm / 1000.0;
-    layout.toolOffset_m = cell.geometry.toolOffset_mm / 1000.0;
-    layout.retreatHeight_mm = cell.geometry.retreatHeight_mm;
-    return layout;
-}
-
 std::unique_ptr<CellConnection> connectCell(const CellDescription& cell, const CellConnectOptions& options) {
     if (cell.kind == CellKind::Virtual) return std::make_unique<VirtualConnection>(cell);
     return std::make_unique<Ur3Connection>(cell, options);

@@ -57,7 +57,4 @@ protected:
 /// and what failed (host unreachable, port busy, not a UR controller, no FT300 reply, ...).
 std::unique_ptr<CellConnection> connectCell(const CellDescription& cell, const CellConnectOptions& options = {});
 
-/// The virtual cell's layout for a description (start pose and tool offset from its geometry).
-CellLayout cellLayoutFor(const CellDescription& cell);
-
 } // namespace snapid::cell

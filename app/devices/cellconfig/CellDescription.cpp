@@ -172,4 +172,12 @@ CellDescription cellDescriptionFromArgument(const std::string& argument) {
     return loadCellDescription(argument);
 }
 
+CellLayout cellLayoutFor(const CellDescription& cell) {
+    CellLayout layout;
+    layout.startTcpInBase_m = cell.geometry.startTcpInBase_mm / 1000.0;
+    layout.toolOffset_m = cell.geometry.toolOffset_mm / 1000.0;
+    layout.retreatHeight_mm = cell.geometry.retreatHeight_mm;
+    return layout;
+}
+
 } // namespace snapid::cell

@@ -6,6 +6,7 @@
 #include "cell/PartDescription.h"
 #include "cell/SafetyLimits.h"
 #include "cell/TrialProcedure.h"
+#include "cell/VirtualCellWorld.h"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -85,5 +86,8 @@ nlohmann::json cellDescriptionJson(const CellDescription& cell);
 
 /// `--cell` argument: "virtual" or a file.
 CellDescription cellDescriptionFromArgument(const std::string& argument);
+
+/// The virtual cell's layout for a description (start pose and tool offset from its geometry).
+CellLayout cellLayoutFor(const CellDescription& cell);
 
 } // namespace snapid::cell

@@ -2,7 +2,6 @@
 #include "cellconfig/WorkspaceReach.h"
 
 #include "cell/Ur3Kinematics.h"
-#include "cellconfig/CellConnection.h"
 #include "method/Error.h"
 #include "method/NumberText.h"
 #include "drivers/ur3/Ur3CellGeometry.h"

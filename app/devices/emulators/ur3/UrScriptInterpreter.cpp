@@ -10,6 +10,7 @@
 #include "emulators/ur3/UrRegisterBank.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -32,13 +33,27 @@ struct ScriptRuntimeError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// A number as a message shows it: shortest round-trip form, locale-independent (1e+300, not 300 digits).
+std::string shortNumber(double v) {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
+
 [[noreturn]] void fail(int line, const std::string& what) {
     throw ScriptRuntimeError("line " + std::to_string(line) + ": " + what);
 }
 
-// Statements run in one cycle before the program is deemed stuck in a loop without a
-// time-consuming statement (the real controller raises a runtime error then, too).
-constexpr int kStatementBudgetPerCycle = 20000;
+// Steps (statements and evaluated expression terms) run in one cycle before the program is deemed
+// stuck in a loop without a time-consuming statement (the real controller raises a runtime error
+// then, too). Counting terms bounds the cycle's work: a loop assigning a 2000-element list ran 20000
+// statements of 2000 terms each (seconds of a blocked emulator; found by fuzzing).
+constexpr int kStepBudgetPerCycle = 200000;
+
+[[noreturn]] void failBudget(int line) {
+    fail(line, "the program ran " + std::to_string(kStepBudgetPerCycle) +
+                   " steps in one cycle without a motion or sleep (a loop without a time-consuming statement)");
+}
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
@@ -145,8 +160,11 @@ void UrScriptInterpreter::cycle(double t_s) {
     try {
         run(t_s);
     } catch (const std::exception& e) {
+        // Errors of a motion started later (the arm at rest) name the statement that asked for it.
+        std::string what = e.what();
+        if (what.rfind("line ", 0) != 0) what = "line " + std::to_string(_line) + ": " + what;
         const QString message = QStringLiteral("URScript runtime error in %1, %2")
-                                    .arg(QString::fromStdString(programName()), QString::fromUtf8(e.what()));
+                                    .arg(QString::fromStdString(programName()), QString::fromStdString(what));
         emit runtimeError(message);
         finish(message);
     }
@@ -161,12 +179,9 @@ void UrScriptInterpreter::run(double t_s) {
     if (_wait == Wait::MotionDone && (_pendingMove || _pendingTwist || moving)) return;
     _wait = Wait::None;
 
-    int budget = kStatementBudgetPerCycle;
+    _stepsLeft = kStepBudgetPerCycle;
     while (_program) {
-        if (--budget <= 0)
-            fail(_stack.empty() ? 0 : _stack.back().loop ? _stack.back().loop->line : 0,
-                 "the program ran " + std::to_string(kStatementBudgetPerCycle) +
-                     " statements in one cycle without a motion or sleep (a loop without a time-consuming statement)");
+        if (--_stepsLeft <= 0) failBudget(_stack.empty() ? 0 : _stack.back().loop ? _stack.back().loop->line : 0);
         if (_stack.empty()) {
             finish(QString());
             return;
@@ -194,6 +209,7 @@ bool UrScriptInterpreter::execute(const UrScriptStatement& s, double t_s) {
         if (v.type != Value::Type::Bool) fail(s.line, std::string("the ") + what + " condition is not a boolean");
         return v.boolean;
     };
+    _line = s.line;
     switch (s.kind) {
     case UrScriptStatement::Kind::Assignment:
         _variables[s.target] = std::make_shared<Value>(evaluate(s.expression, t_s));
@@ -217,6 +233,7 @@ bool UrScriptInterpreter::execute(const UrScriptStatement& s, double t_s) {
 }
 
 UrScriptInterpreter::Value UrScriptInterpreter::evaluate(const UrScriptExpression& e, double t_s) {
+    if (--_stepsLeft <= 0) failBudget(e.line);
     switch (e.kind) {
     case Kind::Number: return Value::ofNumber(e.number);
     case Kind::Boolean: return Value::ofBool(e.boolean);
@@ -307,9 +324,9 @@ UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e
     };
     auto registerIndex = [&](bool bit) {
         const double r = number(0, "n", std::nullopt);
-        const int i = static_cast<int>(r);
+        const int i = r >= 0.0 && r < 1e6 ? static_cast<int>(r) : -1; // a cast out of range is UB (seen writing the fuzz target)
         if (i != r || !(bit ? UrRegisterBank::validBit(i) : UrRegisterBank::validRegister(i)))
-            fail(e.line, "'" + f + "': register " + std::to_string(r) + " does not exist");
+            fail(e.line, "'" + f + "': register " + shortNumber(r) + " does not exist");
         return i;
     };
     const bool motion = f == "movel" || f == "movej" || f == "speedl" || f == "stopl" || f == "sleep" ||
@@ -328,8 +345,14 @@ UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e
             _registers.setOutputBit(r, v.boolean);
         } else {
             if (v.type != Value::Type::Number) fail(e.line, "'" + f + "' writes a number");
-            if (f == "write_output_integer_register") _registers.setOutputInt(r, static_cast<std::int32_t>(v.number), t_s);
-            else _registers.setOutputDouble(r, v.number);
+            if (f == "write_output_integer_register") {
+                if (!(v.number > -2147483649.0 && v.number < 2147483648.0))
+                    fail(e.line, "'" + f + "' writes a 32-bit integer, not " + shortNumber(v.number));
+                _registers.setOutputInt(r, static_cast<std::int32_t>(v.number), t_s);
+            }
+            else {
+                _registers.setOutputDouble(r, v.number);
+            }
         }
         return {};
     }
