@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "method/Evaluation.h"
 
+#include "method/Error.h"
+#include "method/Folds.h"
 #include "method/Parallel.h"
 #include "method/SelfCalibration.h"
 #include "method/Trainer.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace snapid {
@@ -145,9 +148,12 @@ std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
 std::vector<SweepPoint> sweepAssemblyTSpan(const Dataset& train, const Dataset& valid,
                                            const std::vector<double>& tSpans,
                                            const TrainingSettings& settings,
-                                           const TrainingControl& control) {
+                                           const TrainingControl& control,
+                                           const std::function<void(size_t index)>& beforeEach) {
     std::vector<SweepPoint> sweep;
-    for (double tSpan : tSpans) {
+    for (size_t i = 0; i < tSpans.size(); ++i) {
+        if (beforeEach) beforeEach(i);
+        const double tSpan = tSpans[i];
         SweepPoint point;
         point.tSpanSeconds = tSpan;
         point.model.settings = settings;
@@ -158,6 +164,31 @@ std::vector<SweepPoint> sweepAssemblyTSpan(const Dataset& train, const Dataset& 
         sweep.push_back(std::move(point));
     }
     return sweep;
+}
+
+std::vector<double> recommendationTSpanGrid(const Dataset& train) {
+    constexpr double kFirst_s = 0.5, kStep_s = 0.25, kLast_s = 4.0;
+    const double longest_s = std::min(kLast_s, shortestPhaseSeconds(train, Phase::Assembly));
+    std::vector<double> tSpans;
+    for (double t = kFirst_s; t <= longest_s + 1e-9; t += kStep_s) tSpans.push_back(t);
+    if (tSpans.empty()) throw DataError("the assembly profiles of '" + train.name + "' are shorter than 0.5 s");
+    return tSpans;
+}
+
+HalfSplit splitLabelledInHalves(const Dataset& data, uint64_t seed) {
+    std::vector<const Trial*> labelled;
+    std::vector<int> states;
+    for (const Trial& t : data.trials)
+        if (t.state) {
+            labelled.push_back(&t);
+            states.push_back(*t.state);
+        }
+    const std::vector<int> half = stratifiedFolds(states, 2, seed);
+    HalfSplit split;
+    split.train.name = data.name + " (half)";
+    split.valid.name = data.name + " (held-out half)";
+    for (size_t i = 0; i < labelled.size(); ++i) (half[i] == 0 ? split.train : split.valid).trials.push_back(*labelled[i]);
+    return split;
 }
 
 std::optional<double> recommendTSpan(const std::vector<SweepPoint>& sweep, double target) {

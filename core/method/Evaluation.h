@@ -9,6 +9,8 @@
 
 #include <array>
 #include <atomic>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -104,11 +106,26 @@ std::vector<SweepPoint> sweepTSpan(const Dataset& train, const Dataset& valid,
 
 /// The assembly tree alone at every t_span (no probing trees, no self-calibration): what a t_span
 /// recommendation by the assembly-only success needs, at a fraction of sweepTSpan's cost. The
-/// reports' final decisions are the assembly's.
+/// reports' final decisions are the assembly's. `beforeEach(i)` (if set) is called before t_span i
+/// is trained (progress).
 std::vector<SweepPoint> sweepAssemblyTSpan(const Dataset& train, const Dataset& valid,
                                            const std::vector<double>& tSpans,
                                            const TrainingSettings& settings,
-                                           const TrainingControl& control = {});
+                                           const TrainingControl& control = {},
+                                           const std::function<void(size_t index)>& beforeEach = {});
+
+/// The grid a t_span recommendation sweeps: quarter seconds from 0.5 s up to the shortest labelled
+/// assembly profile of `train` (at most 4 s). Throws DataError when those profiles are shorter
+/// than 0.5 s.
+std::vector<double> recommendationTSpanGrid(const Dataset& train);
+
+/// A dataset's labelled trials in two halves, stratified by state (stratifiedFolds with k = 2 and
+/// `seed`): one to train on, the other to validate on, when there is no validation dataset.
+struct HalfSplit {
+    Dataset train; ///< named "<name> (half)"
+    Dataset valid; ///< named "<name> (held-out half)"
+};
+HalfSplit splitLabelledInHalves(const Dataset& data, uint64_t seed);
 
 /// The earliest t_span whose assembly-only success rate reaches `target` (0..1), if any.
 std::optional<double> recommendTSpan(const std::vector<SweepPoint>& sweep, double target);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The paper's rates from decisions: assembly only, probing only, probing after an uncertain
-// assembly (with improved/deteriorated), confusion matrices, per-offset rows, t_span advice.
+// assembly (with improved/deteriorated), confusion matrices, per-offset rows, t_span advice (its
+// grid and the half split when there is no validation dataset).
 #include "SyntheticData.h"
 
 #include "method/Error.h"
@@ -9,6 +10,9 @@
 #include "method/Trainer.h"
 
 #include <QTest>
+
+#include <map>
+#include <set>
 
 using namespace snapid;
 
@@ -126,12 +130,71 @@ private slots:
         QVERIFY(sweep[0].model.phase(Phase::Assembly)->tSpanSeconds != sweep[1].model.phase(Phase::Assembly)->tSpanSeconds);
 
         // The assembly-only sweep: one tree per t_span, the same assembly trees, final = assembly.
-        const auto quick = sweepAssemblyTSpan(train, valid, {1.2, 2.0}, TrainingSettings{});
+        std::vector<size_t> steps;
+        const auto quick = sweepAssemblyTSpan(train, valid, {1.2, 2.0}, TrainingSettings{}, {},
+                                              [&](size_t i) { steps.push_back(i); });
+        QCOMPARE(steps, (std::vector<size_t>{0, 1}));
         for (size_t i = 0; i < quick.size(); ++i) {
             QCOMPARE(quick[i].model.phases.size(), size_t(1));
             QCOMPARE(quick[i].report.rates.assemblyCorrect, sweep[i].report.rates.assemblyCorrect);
             QCOMPARE(quick[i].report.rates.combinedCorrect, quick[i].report.rates.assemblyCorrect);
         }
+    }
+
+    void recommendationGridIsQuarterSecondsUpToTheShortestAssembly() {
+        snapid::testing::SyntheticSpec spec;
+        spec.trialsPerState = 2;
+        spec.states = {1, 2};
+        spec.probing = false;
+        const Dataset d = snapid::testing::syntheticDataset(spec);
+        const double shortest = shortestPhaseSeconds(d, Phase::Assembly);
+        const std::vector<double> grid = recommendationTSpanGrid(d);
+        QCOMPARE(grid.front(), 0.5);
+        for (size_t i = 1; i < grid.size(); ++i) QCOMPARE(grid[i] - grid[i - 1], 0.25);
+        QVERIFY(grid.back() <= shortest + 1e-9);
+        QVERIFY(grid.back() + 0.25 > shortest);
+        QCOMPARE(grid.back(), 2.0); // profiles of about 2.2 s
+
+        spec.durationSeconds = 6.0; // capped at 4 s
+        QCOMPARE(recommendationTSpanGrid(snapid::testing::syntheticDataset(spec)).back(), 4.0);
+        spec.durationSeconds = 0.4; // too short for the first t_span
+        QVERIFY_THROWS_EXCEPTION(DataError, recommendationTSpanGrid(snapid::testing::syntheticDataset(spec)));
+    }
+
+    void halvesSplitTheLabelledTrialsByState() {
+        snapid::testing::SyntheticSpec spec;
+        spec.trialsPerState = 6;
+        spec.states = {1, 2, 3};
+        Dataset d = snapid::testing::syntheticDataset(spec);
+        d.name = "campaign";
+        Trial unlabelled = d.trials.front();
+        unlabelled.id = "unlabelled";
+        unlabelled.state.reset();
+        d.trials.push_back(unlabelled);
+
+        const HalfSplit split = splitLabelledInHalves(d, 5);
+        QCOMPARE(split.train.name, std::string("campaign (half)"));
+        QCOMPARE(split.valid.name, std::string("campaign (held-out half)"));
+        QCOMPARE(split.train.trials.size() + split.valid.trials.size(), size_t(18));
+        std::map<int, int> trainPerState, validPerState;
+        std::set<std::string> ids;
+        for (const Trial& t : split.train.trials) {
+            QVERIFY(t.state.has_value());
+            ++trainPerState[*t.state];
+            ids.insert(t.id);
+        }
+        for (const Trial& t : split.valid.trials) {
+            QVERIFY(t.state.has_value());
+            ++validPerState[*t.state];
+            QVERIFY2(!ids.count(t.id), t.id.c_str()); // no trial in both halves
+        }
+        for (int state : spec.states) {
+            QCOMPARE(trainPerState[state], 3);
+            QCOMPARE(validPerState[state], 3);
+        }
+        // The seed decides the split; the same seed gives the same one.
+        const HalfSplit again = splitLabelledInHalves(d, 5);
+        for (size_t i = 0; i < split.train.trials.size(); ++i) QCOMPARE(again.train.trials[i].id, split.train.trials[i].id);
     }
 
     void reliabilityBinsCountEveryTrialOnce() {

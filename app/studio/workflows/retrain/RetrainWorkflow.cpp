@@ -15,7 +15,6 @@
 #include "method/Dataset.h"
 #include "method/Error.h"
 #include "method/Evaluation.h"
-#include "method/Folds.h"
 #include "method/Phase.h"
 #include "method/Trainer.h"
 
@@ -32,9 +31,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QScrollArea>
-
-#include <algorithm>
-#include <cmath>
 
 Q_LOGGING_CATEGORY(lcRetrain, "snapid.studio.retrain")
 
@@ -554,43 +550,25 @@ bool RetrainWorkflow::recommendTSpan() {
                                .arg(QString::fromStdString(valid.name));
         } else {
             // No validation dataset: half of the labelled trials, stratified by state, is held out.
-            std::vector<const snapid::Trial*> labelled;
-            std::vector<int> states;
-            for (const snapid::Trial& t : training->trials)
-                if (t.state) {
-                    labelled.push_back(&t);
-                    states.push_back(*t.state);
-                }
-            const std::vector<int> half = snapid::stratifiedFolds(states, 2, settings.training.seed);
-            train.name = training->name + " (half)";
-            valid.name = training->name + " (held-out half)";
-            for (size_t i = 0; i < labelled.size(); ++i) (half[i] == 0 ? train : valid).trials.push_back(*labelled[i]);
+            snapid::HalfSplit halves = snapid::splitLabelledInHalves(*training, settings.training.seed);
+            train = std::move(halves.train);
+            valid = std::move(halves.valid);
             sweep->where = QCoreApplication::translate("snapid::studio::RetrainWorkflow",
                                                        "trained on half of the data, validated on the other half");
         }
-        // The grid: quarter seconds from 0.5 s up to the shortest assembly profile (at most 4 s).
-        constexpr double kFirst_s = 0.5, kStep_s = 0.25, kLast_s = 4.0;
-        const double longest_s = std::min(kLast_s, snapid::shortestPhaseSeconds(train, snapid::Phase::Assembly));
-        std::vector<double> tSpans;
-        for (double t = kFirst_s; t <= longest_s + 1e-9; t += kStep_s) tSpans.push_back(t);
-        if (tSpans.empty())
-            throw snapid::DataError("the assembly profiles of '" + train.name + "' are shorter than 0.5 s");
-        std::vector<snapid::SweepPoint> points;
+        const std::vector<double> tSpans = snapid::recommendationTSpanGrid(train);
         snapid::TrainingControl control;
         control.cancel = &context.cancel();
-        for (size_t i = 0; i < tSpans.size(); ++i) {
+        const auto reportStep = [&](size_t i) {
             context.report(QCoreApplication::translate("snapid::studio::RetrainWorkflow", "t_span %1 s (%2 of %3)")
                                .arg(tSpans[i], 0, 'f', 2)
                                .arg(i + 1)
                                .arg(tSpans.size()),
                            static_cast<int>(i), static_cast<int>(tSpans.size()));
-            std::vector<snapid::SweepPoint> one = snapid::sweepAssemblyTSpan(train, valid, {tSpans[i]}, settings.training, control);
-            for (auto& p : one) {
-                sweep->points.emplace_back(p.tSpanSeconds, p.report.rates.assemblyRate());
-                p.model = {}; // only the report is needed
-                points.push_back(std::move(p));
-            }
-        }
+        };
+        const std::vector<snapid::SweepPoint> points =
+            snapid::sweepAssemblyTSpan(train, valid, tSpans, settings.training, control, reportStep);
+        for (const snapid::SweepPoint& p : points) sweep->points.emplace_back(p.tSpanSeconds, p.report.rates.assemblyRate());
         sweep->recommended = snapid::recommendTSpan(points, settings.recommendTarget);
     });
     if (!started) return false;
