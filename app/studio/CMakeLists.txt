@@ -30,6 +30,12 @@ add_library(snapid_studio_lib STATIC
   DockTitleAction.cpp
   WheelFocusGuard.cpp
   MainWindow.cpp
+  MainWindowMenus.cpp
+  MainWindowLayout.cpp
+  MainWindowProject.cpp
+  MainWindowCell.cpp
+  MainWindowClose.cpp
+  MainWindowLog.h
   MainWindowContext.cpp
   workflows/WorkflowContext.h
   workflows/Workflows.cpp

@@ -154,11 +154,16 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    // The implementation is split by concept: MainWindow.cpp (construction, docks, events),
+    // MainWindowMenus.cpp, MainWindowLayout.cpp, MainWindowProject.cpp, MainWindowCell.cpp and
+    // MainWindowClose.cpp.
     void createDocks();
     void createActions();
     void createMenus();
     void createToolBar();
     void arrangeDefaultLayout();
+    /// Keeps the arranged layout as the one Reset Layout returns to.
+    void keepDefaultLayout();
     void applyDefaultSizes();
     void retranslateUi();
     void reportError(const QString& title, const QString& message);
@@ -171,6 +176,9 @@ private:
     void fillRecentCellsMenu();
     void chooseCellDescription();
     void updateCellSelector();
+    void onCellSelectorActivated(int row);
+    /// The cell session's signals to the status bar, the actions and the views.
+    void connectCellSession();
     void onCellOpened();
     void chooseNewProject();
     void chooseOpenProject();

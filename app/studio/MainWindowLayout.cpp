@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: Apache-2.0
+// Where the docks go: the default arrangement and sizes, and the layout kept in QSettings.
+#include "MainWindow.h"
+
+#include "ViewDock.h"
+
+#include <QDockWidget>
+#include <QScreen>
+#include <QSettings>
+
+namespace snapid::studio {
+
+namespace {
+constexpr int kLayoutVersion = 1;
+const char* kGeometryKey = "window/geometry";
+const char* kStateKey = "window/state";
+} // namespace
+
+void MainWindow::arrangeDefaultLayout() {
+    ViewDock* browser = dock(QStringLiteral("trialBrowser"));
+    ViewDock* viewer = dock(QStringLiteral("partViewer"));
+    ViewDock* plot = dock(QStringLiteral("ftPlot"));
+    ViewDock* scatter = dock(QStringLiteral("scoreScatter"));
+    ViewDock* tree = dock(QStringLiteral("treeEditor"));
+    ViewDock* log = dock(QStringLiteral("messageLog"));
+    for (ViewDock* d : _docks) {
+        d->setFloating(false);
+        d->show();
+    }
+    addDockWidget(Qt::LeftDockWidgetArea, browser);
+    addDockWidget(Qt::RightDockWidgetArea, viewer);
+    splitDockWidget(viewer, plot, Qt::Horizontal);
+    splitDockWidget(viewer, tree, Qt::Vertical);
+    splitDockWidget(plot, scatter, Qt::Vertical);
+    addDockWidget(Qt::BottomDockWidgetArea, log);
+    // The workflows' docks open as tabs beside a view, never as another row: a row of its own would
+    // need more height than the screen has once several are open.
+    for (QDockWidget* workflowDock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
+        if (_docks.contains(static_cast<ViewDock*>(workflowDock))) continue;
+        workflowDock->setFloating(false);
+        const Qt::DockWidgetArea area = dockWidgetArea(workflowDock);
+        tabifyDockWidget(area == Qt::BottomDockWidgetArea ? log : area == Qt::LeftDockWidgetArea ? browser : scatter,
+                         workflowDock);
+    }
+    _defaultSizesPending = true;
+}
+
+void MainWindow::keepDefaultLayout() { _defaultState = saveState(kLayoutVersion); }
+
+void MainWindow::applyDefaultSizes() {
+    // Shares of the window's size (it follows the font and the screen), applied once it has one.
+    const int w = width(), h = height();
+    const int line = fontMetrics().height();
+    resizeDocks({dock(QStringLiteral("trialBrowser")), dock(QStringLiteral("partViewer")), dock(QStringLiteral("ftPlot"))},
+                {w * 24 / 100, w * 42 / 100, w * 34 / 100}, Qt::Horizontal);
+    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 45 / 100, h * 35 / 100},
+                Qt::Vertical);
+    resizeDocks({dock(QStringLiteral("ftPlot")), dock(QStringLiteral("scoreScatter"))}, {h * 40 / 100, h * 40 / 100},
+                Qt::Vertical);
+    resizeDocks({dock(QStringLiteral("messageLog"))}, {line * 6}, Qt::Vertical);
+    _defaultSizesPending = false;
+}
+
+void MainWindow::saveLayout() const {
+    QSettings settings;
+    settings.setValue(kGeometryKey, saveGeometry());
+    settings.setValue(kStateKey, saveState(kLayoutVersion));
+}
+
+void MainWindow::restoreLayout() {
+    QSettings settings;
+    const QByteArray geometry = settings.value(kGeometryKey).toByteArray();
+    if (geometry.isEmpty() || !restoreGeometry(geometry)) {
+        // A first start: a size from the font, at most nine tenths of the screen.
+        const int em = fontMetrics().horizontalAdvance(QLatin1Char('M'));
+        QSize size(em * 150, fontMetrics().height() * 56);
+        if (const QScreen* screen = this->screen()) size = size.boundedTo(screen->availableSize() * 0.9);
+        resize(size);
+    }
+    const QByteArray state = settings.value(kStateKey).toByteArray();
+    if (!state.isEmpty() && restoreState(state, kLayoutVersion)) _defaultSizesPending = false;
+}
+
+void MainWindow::resetLayout() {
+    arrangeDefaultLayout();
+    restoreState(_defaultState, kLayoutVersion);
+    applyDefaultSizes();
+    for (ViewDock* dock : findChildren<ViewDock*>()) dock->resetViewLayout();
+}
+
+} // namespace snapid::studio
