@@ -28,7 +28,9 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -36,11 +38,49 @@
 
 #include <algorithm>
 #include <fstream>
+#include <mutex>
+#include <optional>
 
 using snapid::studio::CellSession;
 using snapid::studio::MainWindow;
 using snapid::studio::run::RunPanel;
 using snapid::studio::run::RunStatus;
+
+namespace {
+// The emulators' log lines with a monotonic stamp ("injected fault: ...", "stopl"), collected
+// from their thread while the previous handler still prints everything.
+std::mutex g_stampedMutex;
+QStringList g_stamped;
+QtMessageHandler g_previousHandler = nullptr;
+
+void collectStamped(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+    if (message.contains(QStringLiteral("(monotonic "))) {
+        const std::lock_guard<std::mutex> lock(g_stampedMutex);
+        g_stamped.append(message);
+    }
+    if (g_previousHandler) g_previousHandler(type, context, message);
+}
+
+std::optional<double> stampOf(const QString& line) {
+    static const QRegularExpression stamp(QStringLiteral("\\(monotonic ([0-9.]+) s\\)"));
+    const auto m = stamp.match(line);
+    if (!m.hasMatch()) return std::nullopt;
+    return QLocale::c().toDouble(m.captured(1));
+}
+
+// Milliseconds from the first line containing `onset` to the first later `stopl`.
+std::optional<double> onsetToStopl_ms(const QString& onset) {
+    const std::lock_guard<std::mutex> lock(g_stampedMutex);
+    std::optional<double> start;
+    for (const QString& line : g_stamped) {
+        if (!start && line.contains(onset)) start = stampOf(line);
+        else if (start && line.startsWith(QStringLiteral("stopl"))) {
+            if (const auto stop = stampOf(line)) return (*stop - *start) * 1000.0;
+        }
+    }
+    return std::nullopt;
+}
+} // namespace
 
 class TestStudioEmulatedRun : public snapid::test::GuiTestBase {
     Q_OBJECT
@@ -179,6 +219,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!steps->findItems(QStringLiteral("start pose"), Qt::MatchContains).isEmpty(), 20000);
         const double startZ_mm = cell.takeSnapshot().tcp.position_mm.z();
         QTRY_VERIFY_WITH_TIMEOUT(cell.takeSnapshot().tcp.position_mm.z() > startZ_mm + 0.3, 10000);
+        g_previousHandler = qInstallMessageHandler(collectStamped);
         emulator.setSensorStalled(true);
 
         // The arm stops and the run ends with the latched stop; the line names the sensor.
@@ -193,6 +234,14 @@ private slots:
                  qPrintable(line));
         QVERIFY2(line.contains(QStringLiteral("sensor")), qPrintable(line));
         QCOMPARE(panel->currentRun()->status, RunStatus::Failed);
+
+        // Onset to the controller's stopl on the emulator's clock: the description's watchdog
+        // (250 ms) + one CB3 cycle to the stop command + one to run it, + 50 ms for a loaded machine.
+        std::optional<double> latency_ms;
+        QTRY_VERIFY_WITH_TIMEOUT((latency_ms = onsetToStopl_ms(QStringLiteral("URCap stream stalled"))).has_value(), 2000);
+        qInstallMessageHandler(g_previousHandler);
+        qInfo("sensor stall onset -> stopl: %.1f ms", *latency_ms);
+        QVERIFY2(*latency_ms >= 0.0 && *latency_ms <= 250.0 + 2 * 8.0 + 50.0, qPrintable(QString::number(*latency_ms)));
 
         // The sensor back (the arm's pose comes with its samples): the arm is at rest, and the
         // user acknowledges with the button.
