@@ -610,6 +610,29 @@ bool MainWindow::reloadDataset() {
     return _dataset != nullptr;
 }
 
+void MainWindow::showDataset(const std::string& name, snapid::Dataset dataset) {
+    if (!_project) return;
+    const bool another = _project->activeDataset() != name || !_dataset;
+    if (_project->activeDataset() != name) {
+        _project->setActiveDataset(name);
+        saveProject();
+    }
+    // The views take the new dataset before the old one goes (some keep a pointer until then).
+    const std::unique_ptr<snapid::Dataset> previous = std::exchange(_dataset, std::make_unique<snapid::Dataset>(std::move(dataset)));
+    pushDocuments();
+    if (another) { // another dataset: its own excluded trials, and no undo of the last one's edits
+        QSet<QString> excluded;
+        for (const std::string& id : _project->excludedTrials(name)) excluded.insert(QString::fromStdString(id));
+        {
+            const QSignalBlocker block(&_excluded);
+            _excluded.setIds(excluded);
+        }
+        _undoStack.clear();
+        for (ViewDock* d : _docks) d->setExcludedTrials(excluded);
+    }
+    emit datasetChanged();
+}
+
 void MainWindow::loadDocuments() {
     _dataset.reset();
     _model.reset();

@@ -61,6 +61,10 @@ public:
     void openStartupProject();
     /// Reads the active dataset again (after a workflow wrote to it).
     bool reloadDataset();
+    /// Makes `name` the project's active dataset with `dataset` as its content, already read (a
+    /// running campaign's trials so far): the views show it at once, without reading the disk or
+    /// the model again.
+    void showDataset(const std::string& name, snapid::Dataset dataset);
 
     const Project* project() const { return _project ? &*_project : nullptr; }
     /// For workflows that change the project (active dataset or model): call saveProject() after.

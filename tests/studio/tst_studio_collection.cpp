@@ -11,6 +11,7 @@
 #include "CellSession.h"
 #include "MainWindow.h"
 #include "MessageLog.h"
+#include "ViewDock.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
@@ -22,6 +23,8 @@
 #include "cell/VirtualCellWorld.h"
 #include "method/Dataset.h"
 #include "project/Project.h"
+#include "trialbrowser/TrialBrowserWidget.h"
+#include "trialbrowser/TrialTableModel.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -217,6 +220,49 @@ private slots:
         QCOMPARE(readAll(dataset / "trials" / "t0001_assembly.csv"), first);
         QCOMPARE(snapid::cell::loadSkippedTrials(dataset), std::set<std::string>{"t0002"});
         wizard->close();
+    }
+
+    void eachTrialIsInTheBrowserAsSoonAsItIsRecorded() {
+        const QString folder = makeProject("live");
+        auto window = openWindow(folder);
+        CollectionWizard* wizard = openWizard(*window);
+        QVERIFY(wizard);
+        CollectionRunPage* run = startThreeTrialCampaign(*window, *wizard, "live", false);
+        QVERIFY(run);
+        auto* browser = window->dock(QStringLiteral("trialBrowser"))->findChild<snapid::widgets::TrialBrowserWidget*>();
+        QVERIFY(browser);
+        QCOMPARE(browser->tableModel()->rowCount(), 0);
+        for (int k = 1; k <= 2; ++k) {
+            QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
+            if (k == 2) click(child<QPushButton>(wizard, "collectionPause")); // after this trial
+            click(child<QPushButton>(wizard, "collectionConfirm"));
+            // Listed as soon as it is written, while the campaign goes on (before Finish).
+            QTRY_COMPARE_WITH_TIMEOUT(browser->tableModel()->rowCount(), k, 5000);
+            QCOMPARE(window->dataset()->trials.back().id, std::string(k == 1 ? "t0001" : "t0002"));
+            QVERIFY(run->state() != State::Finished);
+        }
+        QCOMPARE(window->project()->activeDataset(), std::string("live"));
+        // Redo last takes t0002 out of the browser too.
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::Paused, 5000);
+        click(child<QPushButton>(wizard, "collectionRedo"));
+        QTRY_COMPARE_WITH_TIMEOUT(browser->tableModel()->rowCount(), 1, 5000);
+        QCOMPARE(window->dataset()->trials.size(), size_t(1));
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::Paused, 5000);
+        click(child<QPushButton>(wizard, "collectionPause")); // Resume: t0002 and t0003
+        for (int k = 2; k <= 3; ++k) {
+            QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
+            click(child<QPushButton>(wizard, "collectionConfirm"));
+            QTRY_COMPARE_WITH_TIMEOUT(browser->tableModel()->rowCount(), k, 5000);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::Finished, 10000);
+        // Finish with the box unticked: the dataset active before the campaign (none) is back.
+        click(wizard->button(QWizard::NextButton));
+        click(child<QCheckBox>(wizard, "collectionMakeActive"));
+        click(wizard->button(QWizard::FinishButton));
+        QCOMPARE(window->project()->activeDataset(), std::string());
+        QVERIFY(!window->dataset());
+        QCOMPARE(browser->tableModel()->rowCount(), 0);
+        QCOMPARE(snapid::loadDataset(fs::path(folder.toStdString()) / "datasets" / "live").trials.size(), size_t(3));
     }
 
     void interruptedCampaignIsOfferedForResumeAndCompletes() {

@@ -31,6 +31,7 @@
 #include <QLoggingCategory>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <memory>
 #include <set>
 
 
@@ -486,12 +487,15 @@ void CollectionRunPage::commitOutcome(const QString& closing, std::function<void
     setState(State::Busy, tr("Writing trial %1…").arg(QString::fromStdString(recorded.trial.id)));
     // The commit waits for the encoding on the pool (never on the GUI thread); the page goes on
     // only once trials/<id>.jpg and dataset.json are written.
-    runFileWork([campaign, recorded, seated, note, jpeg, suggested] {
+    auto trials = std::make_shared<snapid::Dataset>(); // the trials so far, copied on the pool for the browser
+    runFileWork([campaign, recorded, seated, note, jpeg, suggested, trials] {
                     campaign->commit(recorded, seated, note, jpeg.isValid() ? jpeg.result() : std::string(), suggested);
+                    *trials = campaign->dataset();
                 },
-                [this, id = recorded.trial.id, seated, then = std::move(then)] {
+                [this, id = recorded.trial.id, seated, trials, then = std::move(then)] {
                     ++_trialsThisRun;
                     _recorded.reset();
+                    _wizard.showRecordedTrials(std::move(*trials));
                     qCInfo(lcCollection).noquote() << (
                         tr("Collection: trial %1 recorded (%2)").arg(QString::fromStdString(id), seated ? tr("success") : tr("failure")));
                     setState(State::Idle);
@@ -548,7 +552,12 @@ void CollectionRunPage::redoLast() {
     if (_state == State::Running || _state == State::Busy || _state == State::WaitingForOutcome) return;
     const QString id = QString::fromStdString(*campaign->lastCommittedId());
     setState(State::Busy, tr("Removing trial %1 to run it again…").arg(id));
-    runFileWork([campaign] { campaign->redoLast(); }, [this, id] {
+    auto trials = std::make_shared<snapid::Dataset>();
+    runFileWork([campaign, trials] {
+        campaign->redoLast();
+        *trials = campaign->dataset();
+    }, [this, id, trials] {
+        _wizard.showRecordedTrials(std::move(*trials)); // the browser drops the removed trial
         qCInfo(lcCollection).noquote() << (tr("Collection: trial %1 removed, to be run again").arg(id));
         setState(State::Idle);
         advance();

@@ -15,6 +15,7 @@
 #include <QPushButton>
 
 #include <optional>
+#include <utility>
 
 Q_LOGGING_CATEGORY(lcCollection, "snapid.studio.collection")
 
@@ -78,13 +79,35 @@ void CollectionWizard::setStartPoseShift(const StartPoseShift& shift) {
     }
 }
 
+void CollectionWizard::showRecordedTrials(snapid::Dataset dataset) {
+    const Project* project = _window.project();
+    if (!project || _datasetName.isEmpty()) return;
+    const std::string name = _datasetName.toStdString();
+    if (!_previousDataset && project->activeDataset() != name) _previousDataset = project->activeDataset();
+    _window.showDataset(name, std::move(dataset));
+}
+
 void CollectionWizard::activateDataset() {
     Project* project = _window.project();
-    if (!project || _datasetName.isEmpty() || !_campaign || _campaign->status().committed == 0) return;
+    if (!project || _datasetName.isEmpty() || !_campaign) return;
+    const int committed = _campaign->status().committed;
+    if (committed == 0) return;
+    const bool shown = project->activeDataset() == _datasetName.toStdString() && _window.dataset()
+                       && _window.dataset()->trials.size() == std::size_t(committed);
+    _previousDataset.reset();
+    if (shown) return; // every trial is in the window already: no reload (it reads the model too)
     if (project->activeDataset() != _datasetName.toStdString()) {
         project->setActiveDataset(_datasetName.toStdString());
         _window.saveProject();
     }
+    _window.reloadDataset();
+}
+
+void CollectionWizard::restorePreviousDataset() {
+    Project* project = _window.project();
+    if (!project || !_previousDataset) return;
+    project->setActiveDataset(*std::exchange(_previousDataset, std::nullopt));
+    _window.saveProject();
     _window.reloadDataset();
 }
 
@@ -131,7 +154,10 @@ void CollectionWizard::done(int result) {
     }
     if (result == QDialog::Accepted) {
         auto* makeActive = findChild<QCheckBox*>(QStringLiteral("collectionMakeActive"));
-        if (makeActive && makeActive->isChecked()) activateDataset();
+        if (makeActive && makeActive->isChecked())
+            activateDataset();
+        else
+            restorePreviousDataset();
     }
     QWizard::done(result);
 }

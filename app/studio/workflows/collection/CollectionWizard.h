@@ -55,8 +55,16 @@ public:
     /// and, once the campaign starts, as the campaign's.
     void setStartPoseShift(const StartPoseShift& shift);
 
-    /// Makes the campaign's dataset the project's active dataset and reloads it in the window.
+    /// Shows the campaign's trials recorded so far (read off the GUI thread) in the window: from
+    /// its first trial the campaign's dataset is the project's active dataset, each trial listed in
+    /// the trial browser as soon as it is written.
+    void showRecordedTrials(snapid::Dataset dataset);
+    /// Makes the campaign's dataset the project's active dataset (read again only when the window
+    /// does not show all of its trials yet).
     void activateDataset();
+    /// Finish with "Make it the project's active dataset" unticked: the dataset active before the
+    /// campaign showed its trials is active again.
+    void restorePreviousDataset();
 
 public slots:
     /// Cancel, Esc or closing the window: while the campaign has trials to run, asks first
@@ -73,6 +81,7 @@ private:
     QString _datasetName;
     std::shared_ptr<snapid::cell::GuidedCampaign> _campaign;
     StartPoseShift _startPoseShift;
+    std::optional<std::string> _previousDataset; ///< active before showRecordedTrials() replaced it
     bool _stopConfirmed = false;
 };
 
