@@ -6,6 +6,7 @@
 #include "OperatorPrompts.h"
 
 #include "cell/Campaign.h"
+#include "cell/CampaignAppend.h"
 #include "cell/ExpectedPlanStates.h"
 #include "cell/OffsetPlan.h"
 #include "cell/VirtualCell.h"
@@ -119,6 +120,16 @@ void warnIfTooSmallToTrain(const CampaignPlan& plan, const char* name) {
                      "tree node: %s\n", name, size.folds, size.components, verdict.reason.c_str());
 }
 
+/// --append: the plan the options make, added to the campaign stored in `folder` (campaign.json
+/// rewritten atomically; the ids continue after its trials), with the campaign's part unless --part.
+CampaignPlan appendedPlan(const CommandLine& cl, const fs::path& folder, const TrialProcedureSettings& procedure) {
+    if (!fs::exists(campaignPlanFile(folder))) throw snapid::DataError(folder.string() + ": holds no campaign.json to append to");
+    const CampaignPlan stored = loadCampaignPlan(folder);
+    const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part"))
+                                                : partDescriptionFromJson(stored.part, campaignPlanFile(folder).string());
+    return appendToCampaign(folder, planFrom(cl, part, procedure));
+}
+
 } // namespace
 
 // simulate (the virtual cell, fast) and collect (a described cell: real, emulated or virtual) share
@@ -138,12 +149,13 @@ int campaignCommand(int argc, char** argv, bool collect) {
          {"in-order", "", "run the trials in plan order instead of a seeded shuffle"},
          {"seed", "S", "seed of the random plan, the order, the repeats and every trial (default 1)"},
          {"name", "NAME", "dataset name (default \"virtual campaign\")"},
-         {"resume", "", "continue the campaign stored in DIR (its plan; plan options must match it)"}};
+         {"resume", "", "continue the campaign stored in DIR (its plan; plan options must match it)"},
+         {"append", "", "add this plan's trials to the campaign stored in DIR (ids continue after its trials, nothing recorded changes; same procedure and part), then run them"}};
     if (collect) {
         options.insert(options.begin() + 1, {"cell", "FILE", "the cell description (required; virtual for the virtual cell)"});
         options.push_back({"power-on", "", "power the arm on and release its brakes first (an explicit user action)"});
     } else {
-        options.insert(options.end() - 2, {"part", "FILE", "part description JSON (default: the four-hook box)"});
+        options.insert(options.end() - 3, {"part", "FILE", "part description JSON (default: the four-hook box)"});
     }
     CommandLine cl(
         name, collect ? "--cell FILE -o DIR [options]" : "-o DIR [options]",
@@ -176,12 +188,16 @@ int campaignCommand(int argc, char** argv, bool collect) {
     const CellDescription description = collect ? cellDescriptionFromArgument(cl.value("cell")) : virtualCellDescription();
     const fs::path folder = cl.value("output");
     const bool resume = cl.has("resume");
+    const bool append = cl.has("append");
+    if (append && resume) throw UsageError("--append and --resume exclude each other (--append runs the campaign's remaining trials too)");
     bool planOptions = false;
     for (const char* o : kPlanOptions) planOptions |= cl.has(o);
 
     CampaignPlan plan;
     const bool stored = fs::exists(campaignPlanFile(folder));
-    if (resume && stored) {
+    if (append) {
+        plan = appendedPlan(cl, folder, description.procedure);
+    } else if (resume && stored) {
         plan = loadCampaignPlan(folder);
         if (planOptions) {
             const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part"))

@@ -26,6 +26,7 @@ add_library(snapid_cell STATIC
   OffsetPlan.cpp
   SettingsJson.cpp
   Campaign.cpp
+  CampaignAppend.cpp
   CampaignState.cpp
   InsertionOutcome.cpp
   GuidedCampaign.cpp

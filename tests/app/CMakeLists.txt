@@ -18,6 +18,12 @@ target_link_libraries(tst_cli_plan_size PRIVATE snapid_method snapid_test_cli Qt
 add_dependencies(tst_cli_plan_size snapid)
 add_test(NAME tst_cli_plan_size COMMAND tst_cli_plan_size)
 
+# snapid simulate --append: a dataset continued with a new plan.
+add_executable(tst_cli_append tst_cli_append.cpp)
+target_link_libraries(tst_cli_append PRIVATE snapid_method snapid_test_cli Qt6::Test)
+add_dependencies(tst_cli_append snapid)
+add_test(NAME tst_cli_append COMMAND tst_cli_append)
+
 # Labelled data of another shape (2-9 states, short profiles, no offsets or probes) through the binary.
 add_executable(tst_cli_labelled_data tst_cli_labelled_data.cpp)
 target_link_libraries(tst_cli_labelled_data PRIVATE snapid_method snapid_test_support snapid_test_cli Qt6::Test)
