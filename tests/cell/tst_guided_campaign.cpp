@@ -3,6 +3,7 @@
 // note and snapshot; skip; redo the last trial; resume (also by runCampaign) with nothing lost or
 // doubled; and the real cell's outcome suggestion from the force profile.
 #include "cell/CampaignState.h"
+#include "cell/CampaignAppend.h"
 #include "cell/GuidedCampaign.h"
 #include "cell/InsertionOutcome.h"
 #include "cell/OffsetPlan.h"
@@ -205,6 +206,39 @@ private slots:
         CampaignPlan other = gridPlan();
         other.seed = 99;
         QVERIFY_THROWS_EXCEPTION(snapid::DataError, GuidedCampaign(folder, other));
+    }
+
+    // A dataset continued with another plan (snapid simulate --append): the guided campaign (the
+    // Studio's wizard) resumes it, runs the new trials under the continuing ids, keeps the old ones.
+    void resumesACampaignExtendedWithAnotherPlan() {
+        QTemporaryDir dir;
+        const fs::path folder = fs::path(dir.path().toStdString()) / "extended";
+        FastCell cell;
+        runCampaign(cell.devices(), folder, gridPlan(), {});
+        QVERIFY(!GuidedCampaign::hasTrialsToRun(folder));
+        const std::string first = readAll(folder / "trials" / "t0001_assembly.csv");
+
+        CampaignSettings more;
+        more.patterns = {PoseOffset{.dx_mm = 0.5, .dtheta_z_deg = 0.5}, PoseOffset{.dx_mm = -0.5, .dtheta_z_deg = -0.5}};
+        more.shuffle = false;
+        more.procedure.probing = false;
+        const CampaignPlan joined = appendToCampaign(folder, makeCampaignPlan(more, PartDescription::fourHookBox()));
+        QCOMPARE(joined.trials.size(), size_t(11));
+        QVERIFY(GuidedCampaign::hasTrialsToRun(folder));
+        auto campaign = GuidedCampaign::resume(folder);
+        QCOMPARE(campaign->status().committed, 9);
+        QCOMPARE(campaign->nextTrial()->id, std::string("t0010"));
+        while (const auto next = campaign->nextTrial()) campaign->commit(campaign->run(cell.devices(), *next), true);
+        const snapid::Dataset d = snapid::loadDataset(folder);
+        QCOMPARE(d.trials.size(), size_t(11));
+        QCOMPARE(d.trials[9].offset->dx_mm, 0.5);
+        QCOMPARE(d.trials[10].id, std::string("t0011"));
+        QCOMPARE(readAll(folder / "trials" / "t0001_assembly.csv"), first);
+
+        more.procedure.probing = true; // trials that would not train with the others
+        QVERIFY_THROWS_EXCEPTION(snapid::DataError,
+                                 appendToCampaign(folder, makeCampaignPlan(more, PartDescription::fourHookBox())));
+        QCOMPARE(loadCampaignPlan(folder).trials.size(), size_t(11));
     }
 
     void classifiesASnapThroughAndAJam() {
