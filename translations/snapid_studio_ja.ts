@@ -534,9 +534,15 @@
             <numerusform>この計画で得られる状態は %n 個です：モデルには少なくとも 2 つの状態の試行が必要です。</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Small for the default settings (%1 folds, %2 fPCA scores): states %3 and %4 get only %5 trials together, and a fold of the split selection leaves %6 of them, too few to fit %2 scores. The tree&apos;s node for them uses %n score(s) instead and separates them less reliably. Plan more offsets or repeats for those states.</source>
+        <translation>
+            <numerusform>既定の設定（%1 分割、fPCA スコア %2 個）には小さい計画です：状態 %3 と %4 の試行は合わせて %5 件しかなく、分割選択の 1 分割を除くと %6 件しか残らず、%2 個のスコアを求めるには足りません。この 2 状態を分ける木のノードは代わりに %n 個のスコアを使い、分離の信頼性が下がります。これらの状態のオフセットか繰り返しを増やしてください。</numerusform>
+        </translation>
+    </message>
     <message>
-        <source>Too small to train with the default settings (%1 folds, %2 fPCA scores): states %3 and %4 get only %5 trials together, and a fold of the split selection leaves %6 of them, too few to fit %2 scores. Plan more offsets or repeats for those states.</source>
-        <translation>既定の設定（%1 分割、fPCA スコア %2 個）で学習するには小さすぎます：状態 %3 と %4 の試行は合わせて %5 件しかなく、分割選択の 1 分割を除くと %6 件しか残らず、%2 個のスコアを求めるには足りません。これらの状態のオフセットか繰り返しを増やしてください。</translation>
+        <source>Small for the default settings: states %1 and %2 get only %3 trials together, too few to cross-validate a split. The tree&apos;s node for them becomes a leaf, and the tree cannot identify state %4. Plan more offsets or repeats for those states.</source>
+        <translation>既定の設定には小さい計画です：状態 %1 と %2 の試行は合わせて %3 件しかなく、分割を交差検証するには足りません。この 2 状態のノードは葉になり、木は状態 %4 を識別できません。これらの状態のオフセットか繰り返しを増やしてください。</translation>
     </message>
 </context>
 <context>

@@ -65,6 +65,9 @@ void Ft300PtyEmulator::setSource(Ft300ReadingSource source) {
 }
 
 void Ft300PtyEmulator::setStalled(bool stalled) {
+    // The onset on the monotonic clock, as for a timed stall: tests measure onset to stop.
+    if (stalled && !_manualStall)
+        qWarning().noquote() << "injected fault: FT300 serial stream stalled" << monotonicStamp();
     _manualStall = stalled;
     _sensor.encoder().setStalled(stalled);
 }

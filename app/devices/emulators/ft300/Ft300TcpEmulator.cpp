@@ -211,4 +211,11 @@ void Ft300TcpEmulator::_tick() {
     }
 }
 
+void Ft300TcpEmulator::setStalled(bool stalled) {
+    // The onset on the monotonic clock, as for a timed stall: tests measure onset to stop.
+    if (stalled && !_manualStall)
+        qWarning().noquote() << "injected fault: FT300 URCap stream stalled" << monotonicStamp();
+    _manualStall = stalled;
+}
+
 } // namespace snapid::emulators

@@ -55,7 +55,7 @@ public:
     void setSource(Ft300ReadingSource source);
 
     // Faults at run time, on top of the settings.
-    void setStalled(bool stalled) { _manualStall = stalled; }
+    void setStalled(bool stalled);
     void setSaturated(bool saturated) { _saturated = saturated; }
     /// Closes every client connection now (the server keeps listening).
     void dropClients();
