@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The main window as the workflows' context: its documents, cell session and selection, and the
-// view actions on its docks (found by objectName; each does nothing while its view is not built).
+// view actions on its docks (found by objectName).
 // The only place a workflow's request reaches a view's widget.
 #pragma once
 

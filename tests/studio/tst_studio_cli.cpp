@@ -15,10 +15,7 @@
 #include "trialbrowser/TrialBrowserWidget.h"
 #include "trialbrowser/TrialTableModel.h"
 
-#if __has_include("partviewer/PartViewerWidget.h")
 #include "partviewer/PartViewerWidget.h"
-#define SNAPID_TEST_PARTVIEWER 1
-#endif
 
 #include <QImage>
 #include <QProcess>
@@ -131,9 +128,6 @@ private slots:
     }
 
     void selectionInTheBrowserMovesTheViewersPart() {
-#ifndef SNAPID_TEST_PARTVIEWER
-        QSKIP("the part viewer is not built");
-#else
         snapid::studio::MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -166,7 +160,6 @@ private slots:
         QVERIFY(viewer->scene().partPose().position_mm.isApprox(expected.position_mm, 1e-9));
         QVERIFY(viewer->scene().partPose().rotation.isApprox(expected.rotation, 1e-9));
         QCOMPARE(viewer->selectedTrialId(), id);
-#endif
     }
 
     void screenshotOfAnUnknownViewFails() {

@@ -22,10 +22,7 @@
 #include "method/AllocatorTuning.h"
 #include "method/ModelFormat.h"
 
-#if __has_include("treeeditor/TreeEditorWidget.h")
 #include "treeeditor/TreeEditorWidget.h"
-#define SNAPID_TEST_TREEEDITOR 1
-#endif
 
 #include <QAction>
 #include <QDoubleSpinBox>
@@ -182,11 +179,9 @@ private slots:
                 for (int x = 0; x < plot.width(); ++x) coloured += plot.pixelColor(x, y).saturation() > 120;
             QVERIFY2(coloured > 200, qPrintable(QString::number(coloured)));
         }
-#ifdef SNAPID_TEST_TREEEDITOR
         auto* editor = window->dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
         QVERIFY(editor && editor->hasModel());
         QVERIFY(snapid::modelToJson(editor->model()) == snapid::modelToJson(registry.load(1)));
-#endif
 
         // A second run with other settings: version 2, and the report holds the diff against 1.
         window->findChild<QDoubleSpinBox*>(QStringLiteral("tSpanSpin"))->setValue(1.5);
@@ -303,11 +298,7 @@ private slots:
         QVERIFY(dialogs().seen().isEmpty());
     }
 
-    // moc does not see __has_include, so the slot always exists and skips without the editor.
     void editedModelGoesThroughTheSamePath() {
-#ifndef SNAPID_TEST_TREEEDITOR
-        QSKIP("the tree editor is not built");
-#else
         const QString folder = makeProject(QStringLiteral("edited"));
         auto window = openWindow(folder);
         QCOMPARE(retrain(*window), QStringLiteral("deployed"));
@@ -331,7 +322,6 @@ private slots:
         QVERIFY(sameModel(window->model(), edited));
         QVERIFY(workflow->reportPanel()->reportText().contains(QStringLiteral("lock"), Qt::CaseInsensitive));
         QVERIFY(!deployEdited->isEnabled()); // deployed: nothing left to deploy
-#endif
     }
 
     void deployDuringARunningTrialWaitsForTheCell() {

@@ -44,7 +44,7 @@ signals:
     void projectChanged();
 };
 
-/// What the workflows show in the other views (each call does nothing while that view is not built).
+/// What the workflows show in the other views.
 class WorkflowViews {
 public:
     virtual ~WorkflowViews() = default;
