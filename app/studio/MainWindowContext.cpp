@@ -7,13 +7,14 @@
 #include "partviewer/PartViewerWidget.h"
 #include "treeeditor/TreeEditorWidget.h"
 #include "scorescatter/ScoreScatterWidget.h"
+#include "trialbrowser/TrialBrowserWidget.h"
 
 namespace snapid::studio {
 
 namespace {
 
 template <class W>
-[[maybe_unused]] W* viewOf(MainWindow& window, const char* dockName) {
+W* viewOf(MainWindow& window, const char* dockName) {
     ViewDock* dock = window.dock(QString::fromLatin1(dockName));
     return dock ? dock->findChild<W*>() : nullptr;
 }
@@ -22,6 +23,10 @@ template <class W>
 
 MainWindowContext::MainWindowContext(MainWindow& window) : WorkflowContext(&window), _window(window) {
     connect(&_window, &MainWindow::projectChanged, this, &WorkflowContext::projectChanged);
+    connect(&_window, &MainWindow::datasetChanged, this, &WorkflowContext::datasetChanged);
+    connect(&_window, &MainWindow::modelChanged, this, &WorkflowContext::modelChanged);
+    if (ViewDock* tree = _window.dock(QStringLiteral("treeEditor")))
+        connect(tree, &ViewDock::modelEdited, this, &WorkflowContext::modelEdited);
 }
 
 snapid::project::Project* MainWindowContext::project() { return _window.project(); }
@@ -29,6 +34,10 @@ const snapid::Model* MainWindowContext::model() const { return _window.model(); 
 CellSession& MainWindowContext::cellSession() { return _window.cellSession(); }
 snapid::widgets::TrialSelection& MainWindowContext::selection() { return _window.selection(); }
 bool MainWindowContext::reloadDataset() { return _window.reloadDataset(); }
+const snapid::Dataset* MainWindowContext::dataset() const { return _window.dataset(); }
+const QSet<QString>& MainWindowContext::excludedTrials() const { return _window.excludedTrials().ids(); }
+bool MainWindowContext::saveProject() { return _window.saveProject(); }
+bool MainWindowContext::reloadModel() { return _window.reloadModel(); }
 
 void MainWindowContext::liveTrialStarted() {
     for (ViewDock* d : _window.docks()) d->liveTrialStarted();
@@ -62,5 +71,21 @@ void MainWindowContext::showReplayPose(const std::array<double, 6>& jointAngles,
 void MainWindowContext::endReplay() {
     if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer")) viewer->setLiveTrialRunning(false);
 }
+
+void MainWindowContext::setTrialSnapshotSource(std::function<QImage()> source) {
+    _window.setTrialSnapshotSource(std::move(source));
+}
+
+void MainWindowContext::trialImageStored(const QString& path) {
+    auto* trials = viewOf<snapid::widgets::TrialBrowserWidget>(_window, "trialBrowser");
+    if (trials && !trials->datasetFolder().isEmpty() && path.startsWith(trials->datasetFolder()))
+        trials->setDatasetFolder(trials->datasetFolder()); // re-reads the snapshot files
+}
+
+QWidget* MainWindowContext::window() { return &_window; }
+void MainWindowContext::addDock(QDockWidget* dock, Qt::DockWidgetArea area) { _window.addWorkflowDock(dock, area); }
+QMenu* MainWindowContext::cellMenu() { return _window.cellMenu(); }
+QMenu* MainWindowContext::modelMenu() { return _window.modelMenu(); }
+QToolBar* MainWindowContext::toolBar() { return _window.mainToolBar(); }
 
 } // namespace snapid::studio

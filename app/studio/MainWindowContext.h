@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The main window as the workflows' context: its documents, cell session and selection, and the
-// view actions on its docks (found by objectName).
+// The main window as the workflows' context: its documents, cell session and selection, the
+// view actions on its docks (found by objectName), and its menus and dock areas as their host.
 // The only place a workflow's request reaches a view's widget.
 #pragma once
 
@@ -10,10 +10,11 @@ namespace snapid::studio {
 
 class MainWindow;
 
-class MainWindowContext : public WorkflowContext, public WorkflowViews {
+class MainWindowContext : public WorkflowContext, public WorkflowViews, public WorkflowHost {
     Q_OBJECT
 public:
-    /// A child of `window`, following its projectChanged().
+    /// A child of `window`, following its projectChanged(), datasetChanged(), modelChanged() and
+    /// the tree editor's modelEdited().
     explicit MainWindowContext(MainWindow& window);
 
     snapid::project::Project* project() override;
@@ -21,6 +22,10 @@ public:
     CellSession& cellSession() override;
     snapid::widgets::TrialSelection& selection() override;
     bool reloadDataset() override;
+    const snapid::Dataset* dataset() const override;
+    const QSet<QString>& excludedTrials() const override;
+    bool saveProject() override;
+    bool reloadModel() override;
 
     void liveTrialStarted() override;
     void showDecision(const snapid::Decision& decision, const snapid::IdentifySettings& settings) override;
@@ -29,6 +34,14 @@ public:
     void showToolPath(const std::vector<snapid::cell::TaskPose>& path) override;
     void showReplayPose(const std::array<double, 6>& jointAngles, const snapid::cell::TaskPose& tcp) override;
     void endReplay() override;
+    void setTrialSnapshotSource(std::function<QImage()> source) override;
+    void trialImageStored(const QString& path) override;
+
+    QWidget* window() override;
+    void addDock(QDockWidget* dock, Qt::DockWidgetArea area) override;
+    QMenu* cellMenu() override;
+    QMenu* modelMenu() override;
+    QToolBar* toolBar() override;
 
 private:
     MainWindow& _window;

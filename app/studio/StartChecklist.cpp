@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "StartChecklist.h"
 
-#include "MainWindow.h"
 #include "RecentProjects.h"
+#include "workflows/WorkflowContext.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -20,7 +20,7 @@ namespace {
 class StartChecklist final : public QWidget {
     Q_OBJECT
 public:
-    explicit StartChecklist(MainWindow& window) : QWidget(&window), _window(window) {
+    StartChecklist(QWidget& window, WorkflowContext& context) : QWidget(&window), _context(context) {
         setObjectName(QStringLiteral("startChecklistPage"));
         auto* grid = new QGridLayout(this);
         _intro = new QLabel;
@@ -52,16 +52,16 @@ public:
         grid->setColumnStretch(1, 1);
         grid->setRowStretch(1 + 2 * kSteps, 1);
         retranslateUi();
-        connect(&window, &MainWindow::projectChanged, this, &StartChecklist::update);
-        connect(&window, &MainWindow::datasetChanged, this, &StartChecklist::update);
-        connect(&window, &MainWindow::modelChanged, this, &StartChecklist::update);
+        connect(&context, &WorkflowContext::projectChanged, this, &StartChecklist::update);
+        connect(&context, &WorkflowContext::datasetChanged, this, &StartChecklist::update);
+        connect(&context, &WorkflowContext::modelChanged, this, &StartChecklist::update);
         update();
     }
 
     /// Which steps are done: a project, a dataset with trials, a model.
     void update() {
-        const bool done[kSteps] = {_window.project() != nullptr,
-                                   _window.dataset() && !_window.dataset()->trials.empty(), _window.model() != nullptr,
+        const bool done[kSteps] = {_context.project() != nullptr,
+                                   _context.dataset() && !_context.dataset()->trials.empty(), _context.model() != nullptr,
                                    false};
         for (int step = 0; step < kSteps; ++step) _ticks[step]->setText(done[step] ? QStringLiteral("✔") : QStringLiteral("○"));
     }
@@ -87,7 +87,7 @@ private:
         if (auto* dock = qobject_cast<QDockWidget*>(parentWidget())) dock->setWindowTitle(tr("Getting started"));
     }
 
-    MainWindow& _window;
+    WorkflowContext& _context;
     QLabel* _intro = nullptr;
     QLabel* _ticks[kSteps] = {};
     QLabel* _texts[kSteps] = {};
@@ -95,18 +95,19 @@ private:
 
 } // namespace
 
-QDockWidget* installStartChecklist(MainWindow& window) {
+QDockWidget* installStartChecklist(WorkflowHost& host, WorkflowContext& context) {
+    QWidget& window = *host.window();
     auto* dock = new QDockWidget(&window);
     dock->setObjectName(QStringLiteral("startChecklist"));
-    auto* page = new StartChecklist(window);
+    auto* page = new StartChecklist(window, context);
     dock->setWidget(page);
     dock->setWindowTitle(StartChecklist::tr("Getting started"));
-    window.addWorkflowDock(dock, Qt::LeftDockWidgetArea);
+    host.addDock(dock, Qt::LeftDockWidgetArea);
     dock->hide();
     // A first start (no project ever opened): shown in front, once the layout is restored.
     if (RecentProjects::list().isEmpty())
-        QTimer::singleShot(0, dock, [dock, &window] {
-            if (window.project()) return;
+        QTimer::singleShot(0, dock, [dock, &context] {
+            if (context.project()) return;
             dock->show();
             dock->raise();
         });

@@ -8,9 +8,11 @@ class QDockWidget;
 
 namespace snapid::studio {
 
-class MainWindow;
+class WorkflowContext;
+class WorkflowHost;
 
-/// Adds the dock (objectName "startChecklist") to the window; call after the workflows installed.
-QDockWidget* installStartChecklist(MainWindow& window);
+/// Adds the dock (objectName "startChecklist") to `host`'s window, its steps' buttons the
+/// window's actions; call after the workflows installed.
+QDockWidget* installStartChecklist(WorkflowHost& host, WorkflowContext& context);
 
 } // namespace snapid::studio

@@ -29,6 +29,21 @@ RULES = [
 # core/protocol is the standard library only: an angle include there has no '/' and no '.h'.
 STANDARD_ONLY = ("core/protocol",)
 
+# The Studio's workflows see the window only through workflows/WorkflowContext.h (docs/architecture.md,
+# "The Studio's workflows"): no file under WORKFLOWS includes the window's header.
+WORKFLOWS = "app/studio/workflows"
+WINDOW_HEADER = "MainWindow.h"
+# Still on the window in this branch: the collection workflow moves to the context on the
+# studio-collect branch. The lead removes these entries when both branches are merged.
+WINDOW_ALLOWED = frozenset({
+    "app/studio/workflows/collection/CollectionCellCheckPage.cpp",
+    "app/studio/workflows/collection/CollectionPlanPage.cpp",
+    "app/studio/workflows/collection/CollectionRunPage.cpp",
+    "app/studio/workflows/collection/CollectionSummaryPage.cpp",
+    "app/studio/workflows/collection/CollectionWizard.cpp",
+    "app/studio/workflows/collection/CollectionWorkflow.cpp",
+})
+
 INCLUDE = re.compile(r'\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 
@@ -63,6 +78,17 @@ def check_source(root, rel, problems):
                 problems.append(f"{where}: {folder} includes \"{name}\" ({top}/ is not below it)")
 
 
+def check_workflow_source(root, rel, problems, window_allowed):
+    if not rel.startswith(WORKFLOWS + "/") or rel in window_allowed:
+        return
+    with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
+        for number, line in enumerate(f, 1):
+            m = INCLUDE.match(line)
+            if m and m.group(2).rsplit("/", 1)[-1] == WINDOW_HEADER:
+                problems.append(f"{rel}:{number}: a workflow includes \"{m.group(2)}\" "
+                                f"(workflows see the window through workflows/WorkflowContext.h)")
+
+
 def check_cmake(root, rel, problems):
     if not rel.startswith("core/"):
         return
@@ -73,14 +99,15 @@ def check_cmake(root, rel, problems):
                 problems.append(f"{rel}:{number}: Qt in a core/ CMake file")
 
 
-def check(root):
+def check(root, window_allowed=WINDOW_ALLOWED):
     problems = []
-    for top in ("core", "app/devices", "widgets"):
+    for top in ("core", "app/devices", "widgets", WORKFLOWS):
         for folder, _, files in os.walk(os.path.join(root, top)):
             for name in sorted(files):
                 rel = os.path.relpath(os.path.join(folder, name), root).replace(os.sep, "/")
                 if name.endswith((".h", ".cpp")):
                     check_source(root, rel, problems)
+                    check_workflow_source(root, rel, problems, window_allowed)
                 elif name == "CMakeLists.txt" or name.endswith(".cmake"):
                     check_cmake(root, rel, problems)
     return problems
@@ -97,17 +124,22 @@ def selftest():
         "app/devices/drivers/ft300/G.cpp": '#include "emulators/ft300/Ft300PtyEmulator.h"\n',
         "widgets/ftplot/H.cpp": '#include "cellconfig/CellConnection.h"\n',
         "core/cell/CMakeLists.txt": 'find_package(Qt6 REQUIRED COMPONENTS Core)\n',
+        "app/studio/workflows/retrain/I.cpp": '#include "MainWindow.h"\n',
+        "app/studio/workflows/J.h": '#include "../MainWindow.h"\n',
     }
     fine = {
         "core/cell/Ok.cpp": '#include "protocol/SensorSample.h"\n#include <Eigen/Core>\n',
         "app/devices/drivers/ur3/Ok.cpp": '#include <QTcpSocket>\n#include "protocol/ur/RtdeProtocol.h"\n',
+        "app/studio/workflows/run/Ok.cpp": '#include "workflows/WorkflowContext.h"\n#include "MainWindowContext.h"\n',
+        "app/studio/workflows/legacy/Allowed.cpp": '#include "MainWindow.h"\n',
+        "app/studio/MainWindowOk.cpp": '#include "MainWindow.h"\n',
     }
     with tempfile.TemporaryDirectory() as root:
         for rel, text in {**breaks, **fine}.items():
             os.makedirs(os.path.dirname(os.path.join(root, rel)), exist_ok=True)
             with open(os.path.join(root, rel), "w", encoding="utf-8") as f:
                 f.write(text)
-        problems = check(root)
+        problems = check(root, window_allowed={"app/studio/workflows/legacy/Allowed.cpp"})
     found = {p.split(":", 1)[0] for p in problems}
     missed = sorted(set(breaks) - found)
     wrong = sorted(found - set(breaks))

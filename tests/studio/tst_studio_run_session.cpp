@@ -53,6 +53,19 @@ public:
         ++reloads;
         return true;
     }
+    const snapid::Dataset* dataset() const override { return nullptr; } // the session never reads it
+    const QSet<QString>& excludedTrials() const override { return _excluded; }
+    bool saveProject() override {
+        if (!_project) return false;
+        _project->save();
+        return true;
+    }
+    bool reloadModel() override {
+        if (!_project) return false;
+        _model = snapid::loadModel(_project->modelFile(_project->activeModel()));
+        emit modelChanged();
+        return true;
+    }
     void reopenProject(const std::filesystem::path& folder) {
         _project = snapid::project::Project::open(folder);
         emit projectChanged();
@@ -67,6 +80,7 @@ private:
     bool _withModel = true;
     snapid::studio::CellSession _cell;
     snapid::widgets::TrialSelection _selection;
+    QSet<QString> _excluded;
 };
 
 nlohmann::json readJson(const QString& file) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // What a workflow needs of the Studio, without the main window: the open project and model, the
-// cell session, the shared selection, and the few view actions the workflows drive. The window
-// implements it (MainWindowContext); a test may implement the documents part with real objects.
+// cell session, the shared selection, the few view actions the workflows drive, and where a
+// workflow puts its docks and actions. The window implements all three (MainWindowContext); a
+// test may implement the documents part with real objects.
 #pragma once
 
 #include "project/Project.h"
@@ -11,10 +12,19 @@
 #include "method/Model.h"
 #include "method/Identifier.h"
 
+#include <QImage>
 #include <QObject>
+#include <QSet>
+#include <QString>
 
 #include <array>
+#include <functional>
 #include <vector>
+
+class QDockWidget;
+class QMenu;
+class QToolBar;
+class QWidget;
 
 namespace snapid::widgets {
 class TrialSelection;
@@ -38,10 +48,25 @@ public:
     virtual snapid::widgets::TrialSelection& selection() = 0;
     /// Reads the active dataset again after the workflow wrote to it.
     virtual bool reloadDataset() = 0;
+    /// The active dataset as read, or nullptr.
+    virtual const snapid::Dataset* dataset() const = 0;
+    /// The ids of the active dataset's excluded trials (training leaves them out).
+    virtual const QSet<QString>& excludedTrials() const = 0;
+    /// Writes project.json after the workflow changed the project; errors reach the user. False
+    /// on failure.
+    virtual bool saveProject() = 0;
+    /// Reads the project's active model again (after a deploy or a rollback) for every view.
+    virtual bool reloadModel() = 0;
 
 signals:
     /// Another project was opened (or the project closed).
     void projectChanged();
+    /// The active dataset was read (again): a project opened or a workflow wrote to it.
+    void datasetChanged();
+    /// The active model was read (again): a project opened, a deploy or a rollback.
+    void modelChanged();
+    /// The user edited the model in the tree editor (not deployed).
+    void modelEdited(const snapid::Model& model);
 };
 
 /// What the workflows show in the other views.
@@ -63,6 +88,26 @@ public:
     /// endReplay() gives the view back to the cell.
     virtual void showReplayPose(const std::array<double, 6>& jointAngles, const snapid::cell::TaskPose& tcp) = 0;
     virtual void endReplay() = 0;
+    /// The image stored with each new trial comes from `source` (empty: the 3-D viewer's render).
+    virtual void setTrialSnapshotSource(std::function<QImage()> source) = 0;
+    /// An image was stored at `path`: the trial browser reads its images again when `path` is in
+    /// the dataset it shows.
+    virtual void trialImageStored(const QString& path) = 0;
+};
+
+/// Where a workflow puts its docks and actions: the window, without its type.
+class WorkflowHost {
+public:
+    virtual ~WorkflowHost() = default;
+
+    /// The window: the parent of the workflows' docks, actions and dialogs.
+    virtual QWidget* window() = 0;
+    /// Adds a dock (objectName set) to the window and its View menu; only while the workflows
+    /// install (before the saved layout is restored).
+    virtual void addDock(QDockWidget* dock, Qt::DockWidgetArea area) = 0;
+    virtual QMenu* cellMenu() = 0;
+    virtual QMenu* modelMenu() = 0;
+    virtual QToolBar* toolBar() = 0;
 };
 
 } // namespace snapid::studio

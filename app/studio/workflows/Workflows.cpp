@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/Workflows.h"
 
-#include "MainWindow.h"
 #include "MainWindowContext.h"
 #include "StartChecklist.h"
 #include "workflows/camera/CameraWorkflow.h"
@@ -15,21 +14,21 @@
 namespace snapid::studio {
 
 void installWorkflows(MainWindow& window) {
-    (void)window; // each workflow adds its install call here
-    installCameraWorkflow(window);
-    installRetrainWorkflow(window);
-    installCollectionWorkflow(window);
-    // The workflows' narrow view of the window (the run workflow so far; the others still take it).
+    // The workflows' narrow view of the window: documents, cell, view actions and where their
+    // docks and actions go (the collection workflow still takes the window itself).
     auto* context = new MainWindowContext(window);
-    installRunWorkflow(window, *context);
+    installCameraWorkflow(*context, *context, *context);
+    installRetrainWorkflow(*context, *context);
+    installCollectionWorkflow(window);
+    installRunWorkflow(*context, *context, *context);
 
     // The path a new user follows, on the toolbar in its order: Collect -> Train -> Run.
-    if (QToolBar* bar = window.mainToolBar()) {
+    if (QToolBar* bar = context->toolBar()) {
         bar->addSeparator();
         for (const char* name : {"collectDataAction", "retrainDeployAction", "runInsertionAction"})
-            if (auto* action = window.findChild<QAction*>(QLatin1String(name))) bar->addAction(action);
+            if (auto* action = context->window()->findChild<QAction*>(QLatin1String(name))) bar->addAction(action);
     }
-    installStartChecklist(window);
+    installStartChecklist(*context, *context);
 }
 
 } // namespace snapid::studio

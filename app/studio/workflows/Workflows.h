@@ -8,7 +8,8 @@ namespace snapid::studio {
 class MainWindow;
 
 /// Called once by the window's constructor, after its docks, menus and tool bar exist and
-/// before the saved layout is restored.
+/// before the saved layout is restored. The workflows get the window's narrow context
+/// (MainWindowContext), not the window.
 void installWorkflows(MainWindow& window);
 
 } // namespace snapid::studio

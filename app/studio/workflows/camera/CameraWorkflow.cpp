@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/camera/CameraWorkflow.h"
 
-#include "MainWindow.h"
-#include "ViewDock.h"
+#include "workflows/WorkflowContext.h"
 
 #include "camera/CameraSource.h"
 #include "camera/CameraView.h"
-#include "trialbrowser/TrialBrowserWidget.h"
 
 #include <QCoreApplication>
 #include <QDockWidget>
@@ -49,53 +47,43 @@ private:
 };
 
 /// The open dataset's folder, empty when none is open.
-QString activeDatasetFolder(const MainWindow& window) {
-    const Project* project = window.project();
-    if (!project || project->activeDataset().empty() || !window.dataset()) return {};
+QString activeDatasetFolder(WorkflowContext& context) {
+    const snapid::project::Project* project = context.project();
+    if (!project || project->activeDataset().empty() || !context.dataset()) return {};
     return QString::fromStdString(project->datasetFolder(project->activeDataset()).string());
 }
 
 } // namespace
 
-void installCameraWorkflow(MainWindow& window) {
-    auto* dock = new CameraDock(&window);
-    window.addWorkflowDock(dock, Qt::RightDockWidgetArea);
+void installCameraWorkflow(WorkflowHost& host, WorkflowContext& context, WorkflowViews& views) {
+    auto* dock = new CameraDock(host.window());
+    host.addDock(dock, Qt::RightDockWidgetArea);
     dock->hide(); // a virtual cell has no camera: shown on demand
-    if (QMenu* cell = window.cellMenu()) {
+    if (QMenu* cell = host.cellMenu()) {
         cell->addSeparator();
         cell->addAction(dock->toggleViewAction());
     }
 
     CameraView* view = dock->view();
-    view->setSelection(&window.selection());
+    view->setSelection(&context.selection());
 
     // While frames arrive, a trial's snapshot is the camera's; otherwise the window falls back
-    // to the 3-D viewer's render (the virtual cell's picture of the trial).
+    // to the 3-D viewer's render (the virtual cell's picture of the trial). The connections end
+    // with the context (the window's, which `views` is too).
     QPointer<CameraSource> source = view->source();
-    QObject::connect(source, &CameraSource::stateChanged, &window, [&window, source](CameraSource::State state) {
+    QObject::connect(source, &CameraSource::stateChanged, &context, [&views, source](CameraSource::State state) {
         if (state == CameraSource::State::Playing)
-            window.setTrialSnapshotSource([source] { return source && source->isOpen() ? source->latestFrame() : QImage(); });
+            views.setTrialSnapshotSource([source] { return source && source->isOpen() ? source->latestFrame() : QImage(); });
         else
-            window.setTrialSnapshotSource({});
+            views.setTrialSnapshotSource({});
     });
 
-    // Snapshots go into the open dataset. The trial browser shows them: it is told the folder
-    // here until its dock does so itself, and re-reads after a snapshot was stored.
-    auto browser = [&window]() -> snapid::widgets::TrialBrowserWidget* {
-        ViewDock* trials = window.dock(QStringLiteral("trialBrowser"));
-        return trials ? trials->findChild<snapid::widgets::TrialBrowserWidget*>() : nullptr;
-    };
-    auto followProject = [&window, view, browser] {
-        const QString folder = activeDatasetFolder(window);
-        view->setDatasetFolder(folder);
-        if (auto* trials = browser()) trials->setDatasetFolder(folder);
-    };
-    QObject::connect(&window, &MainWindow::projectChanged, view, followProject);
-    QObject::connect(view, &CameraView::snapshotStored, view, [browser](const QString&, const QString& path) {
-        if (auto* trials = browser(); trials && !trials->datasetFolder().isEmpty() &&
-                                       path.startsWith(trials->datasetFolder()))
-            trials->setDatasetFolder(trials->datasetFolder()); // re-reads the snapshot files
-    });
+    // Snapshots go into the open dataset; the trial browser (which follows the dataset itself)
+    // re-reads after one was stored there.
+    auto followProject = [&context, view] { view->setDatasetFolder(activeDatasetFolder(context)); };
+    QObject::connect(&context, &WorkflowContext::projectChanged, view, followProject);
+    QObject::connect(view, &CameraView::snapshotStored, &context,
+                     [&views](const QString&, const QString& path) { views.trialImageStored(path); });
     followProject();
 }
 

@@ -5,10 +5,12 @@
 
 namespace snapid::studio {
 
-class MainWindow;
+class WorkflowContext;
+class WorkflowHost;
+class WorkflowViews;
 
-/// Adds the Camera dock (objectName "camera", hidden until shown from the View or Cell menu) and
-/// makes the open camera the window's trial snapshot source.
-void installCameraWorkflow(MainWindow& window);
+/// Adds the Camera dock (objectName "camera", hidden until shown from the View or Cell menu) to
+/// `host` and makes the open camera the trial snapshot source of `views`.
+void installCameraWorkflow(WorkflowHost& host, WorkflowContext& context, WorkflowViews& views);
 
 } // namespace snapid::studio

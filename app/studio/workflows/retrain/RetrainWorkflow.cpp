@@ -8,9 +8,9 @@
 #include "workflows/retrain/RetrainReportPanel.h"
 #include "workflows/retrain/TrainingSettingsPanel.h"
 
+#include "workflows/WorkflowContext.h"
+
 #include "CellSession.h"
-#include "MainWindow.h"
-#include "ViewDock.h"
 
 #include "method/Dataset.h"
 #include "method/Error.h"
@@ -19,7 +19,6 @@
 #include "method/Trainer.h"
 
 #include "treeeditor/TreeDiff.h"
-#include "treeeditor/TreeEditorWidget.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -75,11 +74,12 @@ struct RetrainWorkflow::Sweep {
     QString where;
 };
 
-void installRetrainWorkflow(MainWindow& window) {
-    new RetrainWorkflow(window);
+void installRetrainWorkflow(WorkflowHost& host, WorkflowContext& context) {
+    new RetrainWorkflow(host, context);
 }
 
-RetrainWorkflow::RetrainWorkflow(MainWindow& window) : QObject(&window), _window(window) {
+RetrainWorkflow::RetrainWorkflow(WorkflowHost& host, WorkflowContext& context)
+    : QObject(host.window()), _host(host), _context(context) {
     setObjectName(QStringLiteral("retrainWorkflow"));
     _job = new BackgroundJob(this);
     connect(_job, &BackgroundJob::finished, this, &RetrainWorkflow::_onJobFinished);
@@ -87,47 +87,50 @@ RetrainWorkflow::RetrainWorkflow(MainWindow& window) : QObject(&window), _window
         if (_job->name() == kSweepJob) _settingsPanel->setSweepProgress(text, done, total);
         else _reportPanel->setProgress(text, done, total);
     });
-    _createUi();
-    connect(&_window, &MainWindow::projectChanged, this, &RetrainWorkflow::_onProjectChanged);
+    _createDocks();
+    _createActions();
+    _connectPanels();
+    connect(&_context, &WorkflowContext::projectChanged, this, &RetrainWorkflow::_onProjectChanged);
     // A campaign that finished (or any new dataset) makes Retrain & Deploy possible at once.
-    connect(&_window, &MainWindow::datasetChanged, this, &RetrainWorkflow::_updateActions);
+    connect(&_context, &WorkflowContext::datasetChanged, this, &RetrainWorkflow::_updateActions);
     // A deployed model never replaces the one a running trial uses: it waits for the cell.
-    connect(&_window.cellSession(), &CellSession::busyChanged, this, [this](bool busy) {
+    connect(&_context.cellSession(), &CellSession::busyChanged, this, [this](bool busy) {
         if (!busy && _reloadPending) _reloadWhenIdle();
     });
-    if (ViewDock* tree = _window.dock(QStringLiteral("treeEditor")))
-        connect(tree, &ViewDock::modelEdited, this, &RetrainWorkflow::_setEditedModel);
+    connect(&_context, &WorkflowContext::modelEdited, this, &RetrainWorkflow::_setEditedModel);
     _retranslateUi();
     _onProjectChanged();
 }
 
 RetrainWorkflow::~RetrainWorkflow() = default;
 
-void RetrainWorkflow::_createUi() {
+void RetrainWorkflow::_createDocks() {
     _settingsPanel = new TrainingSettingsPanel;
     auto* scroll = new QScrollArea;
     scroll->setWidget(_settingsPanel);
     scroll->setWidgetResizable(true);
-    _settingsDock = new QDockWidget(&_window);
+    _settingsDock = new QDockWidget(_host.window());
     _settingsDock->setObjectName(QStringLiteral("trainingSettings"));
     _settingsDock->setWidget(scroll);
-    _window.addWorkflowDock(_settingsDock, Qt::RightDockWidgetArea);
+    _host.addDock(_settingsDock, Qt::RightDockWidgetArea);
     _settingsDock->hide();
 
     _reportPanel = new RetrainReportPanel;
-    _reportDock = new QDockWidget(&_window);
+    _reportDock = new QDockWidget(_host.window());
     _reportDock->setObjectName(QStringLiteral("retrainReport"));
     _reportDock->setWidget(_reportPanel);
-    _window.addWorkflowDock(_reportDock, Qt::RightDockWidgetArea);
+    _host.addDock(_reportDock, Qt::RightDockWidgetArea);
     _reportDock->hide();
 
     _registryPanel = new ModelRegistryPanel;
-    _registryDock = new QDockWidget(&_window);
+    _registryDock = new QDockWidget(_host.window());
     _registryDock->setObjectName(QStringLiteral("modelRegistry"));
     _registryDock->setWidget(_registryPanel);
-    _window.addWorkflowDock(_registryDock, Qt::BottomDockWidgetArea);
+    _host.addDock(_registryDock, Qt::BottomDockWidgetArea);
     _registryDock->hide();
+}
 
+void RetrainWorkflow::_createActions() {
     _retrainAction = new QAction(this);
     _retrainAction->setObjectName(QStringLiteral("retrainDeployAction"));
     _retrainAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
@@ -153,7 +156,7 @@ void RetrainWorkflow::_createUi() {
         _settingsDock->raise();
     });
 
-    if (QMenu* menu = _window.modelMenu()) {
+    if (QMenu* menu = _host.modelMenu()) {
         menu->addAction(_retrainAction);
         menu->addAction(_deployEditedAction);
         menu->addAction(_cancelAction);
@@ -162,7 +165,9 @@ void RetrainWorkflow::_createUi() {
         menu->addAction(_registryAction);
     }
     // The toolbar button is placed by installWorkflows(), with the other workflows' in their order.
+}
 
+void RetrainWorkflow::_connectPanels() {
     connect(_settingsPanel, &TrainingSettingsPanel::settingsEdited, this, &RetrainWorkflow::_onSettingsEdited);
     connect(_settingsPanel, &TrainingSettingsPanel::recommendRequested, this, &RetrainWorkflow::recommendTSpan);
     connect(_settingsPanel, &TrainingSettingsPanel::recommendCancelRequested, this, &RetrainWorkflow::cancel);
@@ -175,7 +180,7 @@ void RetrainWorkflow::_createUi() {
         for (const RegistryVersion& v : _registryPanel->versions())
             if (v.version == version) current = QString::fromStdString(v.note);
         bool ok = false;
-        const QString note = QInputDialog::getText(&_window, tr("Note of version %1").arg(version), tr("Note:"),
+        const QString note = QInputDialog::getText(_host.window(), tr("Note of version %1").arg(version), tr("Note:"),
                                                    QLineEdit::Normal, current, &ok);
         if (ok) setNote(version, note);
     });
@@ -209,7 +214,7 @@ snapid::project::ProjectSettings RetrainWorkflow::settings() const {
 void RetrainWorkflow::_onProjectChanged() {
     _editedModel.reset();
     _lastCheck.reset();
-    const snapid::project::Project* project = _window.project();
+    const snapid::project::Project* project = _context.project();
     _loadingSettings = true;
     if (project) {
         std::vector<std::string> problems;
@@ -230,14 +235,14 @@ void RetrainWorkflow::_onProjectChanged() {
 }
 
 void RetrainWorkflow::_onSettingsEdited() {
-    snapid::project::Project* project = _window.project();
+    snapid::project::Project* project = _context.project();
     if (_loadingSettings || !project) return;
     snapid::project::storeProjectSettings(project->settings(), _settingsPanel->settings());
-    _window.saveProject();
+    _context.saveProject();
 }
 
 void RetrainWorkflow::refreshRegistry() {
-    const snapid::project::Project* project = _window.project();
+    const snapid::project::Project* project = _context.project();
     if (!project) {
         _registryPanel->setVersions({}, tr("No project is open."));
         return;
@@ -252,12 +257,12 @@ void RetrainWorkflow::refreshRegistry() {
 
 void RetrainWorkflow::_updateActions() {
     const bool idle = !_job->isRunning();
-    const bool hasData = _window.project() && _window.dataset();
+    const bool hasData = _context.project() && _context.dataset();
     _retrainAction->setEnabled(idle && hasData);
-    _deployEditedAction->setEnabled(idle && _window.project() && _editedModel.has_value());
+    _deployEditedAction->setEnabled(idle && _context.project() && _editedModel.has_value());
     _cancelAction->setEnabled(!idle);
     _registryPanel->setBusy(!idle);
-    _registryPanel->setEditedModelAvailable(_editedModel.has_value() && _window.project());
+    _registryPanel->setEditedModelAvailable(_editedModel.has_value() && _context.project());
     _settingsPanel->setSweepRunning(!idle && _job->name() == kSweepJob);
 }
 
@@ -267,8 +272,8 @@ void RetrainWorkflow::_setEditedModel(const snapid::Model& model) {
 }
 
 std::optional<snapid::Dataset> RetrainWorkflow::_trainingData(QString* why) const {
-    const snapid::Dataset* dataset = _window.dataset();
-    if (!_window.project() || !dataset) {
+    const snapid::Dataset* dataset = _context.dataset();
+    if (!_context.project() || !dataset) {
         *why = tr("Open a project with an active dataset first.");
         return std::nullopt;
     }
@@ -279,7 +284,7 @@ std::optional<snapid::Dataset> RetrainWorkflow::_trainingData(QString* why) cons
     copy.sampleRateHz = dataset->sampleRateHz;
     copy.frame = dataset->frame;
     copy.raw = dataset->raw;
-    const QSet<QString>& excluded = _window.excludedTrials().ids();
+    const QSet<QString>& excluded = _context.excludedTrials();
     for (const snapid::Trial& trial : dataset->trials)
         if (!excluded.contains(QString::fromStdString(trial.id))) copy.trials.push_back(trial);
     return copy;
@@ -300,13 +305,13 @@ bool RetrainWorkflow::retrainAndDeploy() {
     auto run = std::make_shared<Run>();
     run->settings = _settingsPanel->settings();
     run->title = tr("Trained on '%1' (%n trial(s))", nullptr, static_cast<int>(data->trials.size()))
-                     .arg(QString::fromStdString(_window.project()->activeDataset()));
+                     .arg(QString::fromStdString(_context.project()->activeDataset()));
     run->training = std::make_shared<const snapid::Dataset>(std::move(*data));
     if (!run->settings.validationDataset.empty())
-        run->validationFolder = _window.project()->datasetFolder(run->settings.validationDataset).string();
+        run->validationFolder = _context.project()->datasetFolder(run->settings.validationDataset).string();
     // The settings the run uses are the project's from now on.
-    snapid::project::storeProjectSettings(_window.project()->settings(), run->settings);
-    _window.saveProject();
+    snapid::project::storeProjectSettings(_context.project()->settings(), run->settings);
+    _context.saveProject();
     return _startCheck(run);
 }
 
@@ -326,7 +331,7 @@ bool RetrainWorkflow::deployEditedModel() {
     run->model = std::make_shared<snapid::Model>(*_editedModel);
     run->training = std::make_shared<const snapid::Dataset>(std::move(*data));
     if (!run->settings.validationDataset.empty())
-        run->validationFolder = _window.project()->datasetFolder(run->settings.validationDataset).string();
+        run->validationFolder = _context.project()->datasetFolder(run->settings.validationDataset).string();
     return _startCheck(run);
 }
 
@@ -410,7 +415,7 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
     _lastCheck = run->check;
 
     QStringList diff;
-    const snapid::Model* deployed = _window.model();
+    const snapid::Model* deployed = _context.model();
     if (deployed) diff = snapid::widgets::diffText(snapid::widgets::diffModels(*deployed, *run->model));
     _reportPanel->setReportHtml(candidateReportHtml(run->check, {run->title, gateSummary(run->settings.gate)}, diff,
                                                     deployed != nullptr) +
@@ -426,11 +431,11 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
                         tr("The new model does not pass the acceptance gate (%1): validation success %2 (%3).")
                             .arg(gateSummary(run->settings.gate), percentText(run->check.successRate),
                                  QString::fromStdString(run->check.method)),
-                        QMessageBox::Yes | QMessageBox::No, &_window);
+                        QMessageBox::Yes | QMessageBox::No, _host.window());
         box.setObjectName(QStringLiteral("gateQuestion"));
         box.setInformativeText(reasons.join(QLatin1Char('\n')));
         box.button(QMessageBox::Yes)->setText(tr("Deploy anyway"));
-        box.button(QMessageBox::No)->setText(_window.model() ? tr("Keep the current model") : tr("Do not deploy"));
+        box.button(QMessageBox::No)->setText(_context.model() ? tr("Keep the current model") : tr("Do not deploy"));
         box.setDefaultButton(QMessageBox::No);
         box.setEscapeButton(QMessageBox::No);
         deploy = box.exec() == QMessageBox::Yes;
@@ -445,7 +450,7 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
 }
 
 bool RetrainWorkflow::_deploy(const Run& run) {
-    snapid::project::Project* project = _window.project();
+    snapid::project::Project* project = _context.project();
     if (!project) return false;
     DeployInfo info;
     info.source = run.source.toStdString();
@@ -476,23 +481,23 @@ bool RetrainWorkflow::_deploy(const Run& run) {
 }
 
 void RetrainWorkflow::_reloadWhenIdle() {
-    if (_window.cellSession().isBusy()) {
+    if (_context.cellSession().isBusy()) {
         if (!_reloadPending)
             qCInfo(lcRetrain, "A trial is running: the new model takes over when it has finished");
         _reloadPending = true;
         return;
     }
     _reloadPending = false;
-    _window.reloadModel();
+    _context.reloadModel();
 }
 
 // ---------------------------------------------------------------------------------------------
 // the registry
 
 bool RetrainWorkflow::rollback(int version) {
-    snapid::project::Project* project = _window.project();
+    snapid::project::Project* project = _context.project();
     if (!project || _job->isRunning()) return false;
-    const auto answer = QMessageBox::question(&_window, tr("Rollback"),
+    const auto answer = QMessageBox::question(_host.window(), tr("Rollback"),
                                               tr("Make model version %1 the active model again?").arg(version),
                                               QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
     if (answer != QMessageBox::Yes) return false;
@@ -511,7 +516,7 @@ bool RetrainWorkflow::rollback(int version) {
 }
 
 bool RetrainWorkflow::setNote(int version, const QString& note) {
-    snapid::project::Project* project = _window.project();
+    snapid::project::Project* project = _context.project();
     if (!project) return false;
     try {
         registry::setNote(*project, version, note.toStdString());
@@ -539,7 +544,7 @@ bool RetrainWorkflow::recommendTSpan() {
     auto training = std::make_shared<const snapid::Dataset>(std::move(*data));
     std::string validationFolder;
     if (!settings.validationDataset.empty())
-        validationFolder = _window.project()->datasetFolder(settings.validationDataset).string();
+        validationFolder = _context.project()->datasetFolder(settings.validationDataset).string();
     auto sweep = std::make_shared<Sweep>();
     const bool started = _job->start(kSweepJob, [training, validationFolder, settings, sweep](BackgroundJob::Context& context) {
         snapid::Dataset train, valid;

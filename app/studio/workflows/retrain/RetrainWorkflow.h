@@ -21,19 +21,20 @@ class QDockWidget;
 namespace snapid::studio {
 
 class BackgroundJob;
-class MainWindow;
 class ModelRegistryPanel;
 class RetrainReportPanel;
 class TrainingSettingsPanel;
+class WorkflowContext;
+class WorkflowHost;
 
-/// Adds the workflow's actions to the Model menu and tool bar and its docks to the window.
-void installRetrainWorkflow(MainWindow& window);
+/// Adds the workflow's actions to the Model menu and its docks to the window.
+void installRetrainWorkflow(WorkflowHost& host, WorkflowContext& context);
 
-/// The workflow's controller (objectName "retrainWorkflow", a child of the window).
+/// The workflow's controller (objectName "retrainWorkflow", a child of the host's window).
 class RetrainWorkflow : public QObject {
     Q_OBJECT
 public:
-    explicit RetrainWorkflow(MainWindow& window);
+    RetrainWorkflow(WorkflowHost& host, WorkflowContext& context);
     ~RetrainWorkflow() override;
 
     bool isRunning() const;
@@ -75,7 +76,9 @@ signals:
 
 private:
     struct Run;
-    void _createUi();
+    void _createDocks();
+    void _createActions();
+    void _connectPanels();
     void _onProjectChanged();
     void _onSettingsEdited();
     void _onJobFinished(const QString& name, bool cancelled, const QString& error);
@@ -89,7 +92,8 @@ private:
     std::optional<snapid::Dataset> _trainingData(QString* why) const;
     void _retranslateUi();
 
-    MainWindow& _window;
+    WorkflowHost& _host;
+    WorkflowContext& _context;
     BackgroundJob* _job = nullptr;
     std::shared_ptr<Run> _run;
     struct Sweep;

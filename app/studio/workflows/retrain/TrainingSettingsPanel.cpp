@@ -97,7 +97,19 @@ TrainingSettingsPanel::TrainingSettingsPanel(QWidget* parent) : QWidget(parent) 
 
 void TrainingSettingsPanel::_buildUi() {
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(_buildTrainingGroup());
+    layout->addWidget(_buildValidationGroup());
+    layout->addWidget(_buildGateGroup());
+    layout->addWidget(_buildRecommendGroup());
+    _defaults = new QPushButton(this);
+    _defaults->setObjectName(QStringLiteral("restoreTrainingDefaults"));
+    layout->addWidget(_defaults);
+    layout->addStretch(1);
+    _connectFields();
+}
 
+// The core's TrainingSettings, one row each.
+QGroupBox* TrainingSettingsPanel::_buildTrainingGroup() {
     _trainingGroup = new QGroupBox(this);
     auto* training = new QFormLayout(_trainingGroup);
     _tSpan = settingSpin(this, "tSpanSpin", trainingInfo("t_span_s"), 0.05, 2, QStringLiteral(" s"));
@@ -138,8 +150,10 @@ void TrainingSettingsPanel::_buildUi() {
     training->addRow(_cLabel, _c);
     training->addRow(_gammaLabel, _gamma);
     training->addRow(QString(), _gridSearch);
-    layout->addWidget(_trainingGroup);
+    return _trainingGroup;
+}
 
+QGroupBox* TrainingSettingsPanel::_buildValidationGroup() {
     _validationGroup = new QGroupBox(this);
     auto* validation = new QFormLayout(_validationGroup);
     _validation = new QComboBox(this);
@@ -147,8 +161,10 @@ void TrainingSettingsPanel::_buildUi() {
     _validation->addItem(QString(), QString()); // cross-validation
     _validationLabel = new QLabel(this);
     validation->addRow(_validationLabel, _validation);
-    layout->addWidget(_validationGroup);
+    return _validationGroup;
+}
 
+QGroupBox* TrainingSettingsPanel::_buildGateGroup() {
     _gateGroup = new QGroupBox(this);
     auto* gate = new QFormLayout(_gateGroup);
     _minSuccess = settingSpin(this, "gateMinSuccessSpin", projectInfo("acceptance_gate.min_validation_success"), 1.0, 1,
@@ -159,8 +175,11 @@ void TrainingSettingsPanel::_buildUi() {
     _nodeFloorLabel = new QLabel(this);
     gate->addRow(_minSuccessLabel, _minSuccess);
     gate->addRow(_nodeFloorLabel, _nodeFloor);
-    layout->addWidget(_gateGroup);
+    return _gateGroup;
+}
 
+// "Recommend t_span": its target, the button, the sweep's progress, table and result.
+QGroupBox* TrainingSettingsPanel::_buildRecommendGroup() {
     _recommendGroup = new QGroupBox(this);
     auto* recommend = new QVBoxLayout(_recommendGroup);
     auto* targetForm = new QFormLayout;
@@ -193,13 +212,11 @@ void TrainingSettingsPanel::_buildUi() {
     _applyRecommended->setObjectName(QStringLiteral("applyRecommendedTSpan"));
     _applyRecommended->setEnabled(false);
     recommend->addWidget(_applyRecommended);
-    layout->addWidget(_recommendGroup);
+    return _recommendGroup;
+}
 
-    _defaults = new QPushButton(this);
-    _defaults->setObjectName(QStringLiteral("restoreTrainingDefaults"));
-    layout->addWidget(_defaults);
-    layout->addStretch(1);
-
+// Every field's edit emits settingsEdited(); the buttons.
+void TrainingSettingsPanel::_connectFields() {
     for (auto* spin : {_tSpan, _probeTSpan, _c, _gamma, _minSuccess, _nodeFloor, _target})
         connect(spin, &QDoubleSpinBox::valueChanged, this, &TrainingSettingsPanel::_emitEdited);
     for (auto* spin : {_components, _basisSize, _folds})

@@ -59,6 +59,11 @@ protected:
 
 private:
     void _buildUi();
+    QGroupBox* _buildTrainingGroup();
+    QGroupBox* _buildValidationGroup();
+    QGroupBox* _buildGateGroup();
+    QGroupBox* _buildRecommendGroup();
+    void _connectFields();
     void _setToolTips();
     void _emitEdited();
     void _updateEnabled();

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/run/RunWorkflow.h"
 
-#include "MainWindow.h"
-#include "MainWindowContext.h"
+#include "workflows/WorkflowContext.h"
 #include "workflows/run/RunPanel.h"
 
 #include <QAction>
@@ -11,16 +10,16 @@
 
 namespace snapid::studio {
 
-void installRunWorkflow(MainWindow& window, MainWindowContext& context) {
-    auto* dock = new QDockWidget(&window);
+void installRunWorkflow(WorkflowHost& host, WorkflowContext& context, WorkflowViews& views) {
+    auto* dock = new QDockWidget(host.window());
     dock->setObjectName(QStringLiteral("runPanel"));
     dock->setWindowTitle(QObject::tr("Run"));
-    auto* panel = new run::RunPanel(context, context, dock);
+    auto* panel = new run::RunPanel(context, views, dock);
     dock->setWidget(panel);
-    window.addWorkflowDock(dock, Qt::RightDockWidgetArea);
+    host.addDock(dock, Qt::RightDockWidgetArea);
     dock->hide(); // shown on demand; a saved layout may show it
 
-    auto* action = new QAction(QObject::tr("Run Insertion…"), &window);
+    auto* action = new QAction(QObject::tr("Run Insertion…"), host.window());
     action->setObjectName(QStringLiteral("runInsertionAction"));
     action->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
     action->setToolTip(QObject::tr("Show the Run dock: insert at an offset, see the decision and the recovery plan"));
@@ -29,7 +28,7 @@ void installRunWorkflow(MainWindow& window, MainWindowContext& context) {
         dock->raise();
         panel->setFocus();
     });
-    if (window.cellMenu()) window.cellMenu()->addAction(action);
+    if (QMenu* cell = host.cellMenu()) cell->addAction(action);
 }
 
 } // namespace snapid::studio

@@ -4,11 +4,12 @@
 
 namespace snapid::studio {
 
-class MainWindow;
-class MainWindowContext;
+class WorkflowContext;
+class WorkflowHost;
+class WorkflowViews;
 
-/// Adds the "runPanel" dock and the "runInsertionAction" (Cell menu, Ctrl+Shift+I) to `window`;
-/// the panel works on `context` only.
-void installRunWorkflow(MainWindow& window, MainWindowContext& context);
+/// Adds the "runPanel" dock and the "runInsertionAction" (Cell menu, Ctrl+Shift+I) to `host`;
+/// the panel works on `context` and `views` only.
+void installRunWorkflow(WorkflowHost& host, WorkflowContext& context, WorkflowViews& views);
 
 } // namespace snapid::studio
