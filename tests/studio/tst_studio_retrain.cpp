@@ -132,6 +132,22 @@ private slots:
                  problems.front().c_str());
     }
 
+    // The window's excluded trials (through the workflow's context) never reach training.
+    void excludedTrialsAreLeftOutOfTraining() {
+        const QString folder = makeProject(QStringLiteral("excluded"));
+        auto window = openWindow(folder);
+        QStringList excluded;
+        for (size_t i = 0; i < gridDataset().trials.size(); i += 9)
+            excluded << QString::fromStdString(gridDataset().trials[i].id);
+        window->excludeTrials(excluded);
+        QCOMPARE(window->excludedTrials().ids().size(), excluded.size());
+
+        QCOMPARE(retrain(*window), QStringLiteral("deployed"));
+        QVERIFY(window->model());
+        QCOMPARE(window->model()->metadata.trialCount, int(gridDataset().trials.size()) - int(excluded.size()));
+        QVERIFY(window->model()->metadata.datasetDigest != snapid::datasetDigest(gridDataset()));
+    }
+
     void retrainDeploysVersionsAndRollbackRestores() {
         const QString folder = makeProject(QStringLiteral("versions"));
         auto window = openWindow(folder);
