@@ -75,6 +75,12 @@ signals:
     void modelActivated(int version);
 
 private:
+    // The background jobs' names (BackgroundJob::name()).
+    static inline const QString kRetrainJob = QStringLiteral("retrain");
+    static inline const QString kSweepJob = QStringLiteral("sweep");
+
+    // RetrainWorkflow.cpp: the docks, the project, Retrain & Deploy, the registry;
+    // RetrainSweep.cpp: Recommend t_span.
     struct Run;
     void _createDocks();
     void _createActions();

@@ -11,5 +11,6 @@ list(APPEND SNAPID_WORKFLOW_SOURCES
   workflows/retrain/ModelRegistryPanel.cpp
   workflows/retrain/RegistryAdapter.cpp
   workflows/retrain/RetrainWorkflow.cpp
+  workflows/retrain/RetrainSweep.cpp
 )
 target_link_libraries(snapid_studio_lib PUBLIC Qt6::Concurrent)
