@@ -35,8 +35,8 @@ CellSession& MainWindowContext::cellSession() { return _window.cellSession(); }
 snapid::widgets::TrialSelection& MainWindowContext::selection() { return _window.selection(); }
 bool MainWindowContext::reloadDataset() { return _window.reloadDataset(); }
 const snapid::Dataset* MainWindowContext::dataset() const { return _window.dataset(); }
-const QSet<QString>& MainWindowContext::excludedTrials() const { return _window.excludedTrials().ids(); }
 bool MainWindowContext::saveProject() { return _window.saveProject(); }
+const QSet<QString>& MainWindowContext::excludedTrials() const { return _window.excludedTrials().ids(); }
 bool MainWindowContext::reloadModel() { return _window.reloadModel(); }
 
 void MainWindowContext::liveTrialStarted() {

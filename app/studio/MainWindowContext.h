@@ -23,8 +23,8 @@ public:
     snapid::widgets::TrialSelection& selection() override;
     bool reloadDataset() override;
     const snapid::Dataset* dataset() const override;
-    const QSet<QString>& excludedTrials() const override;
     bool saveProject() override;
+    const QSet<QString>& excludedTrials() const override;
     bool reloadModel() override;
 
     void liveTrialStarted() override;

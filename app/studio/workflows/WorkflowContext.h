@@ -48,13 +48,12 @@ public:
     virtual snapid::widgets::TrialSelection& selection() = 0;
     /// Reads the active dataset again after the workflow wrote to it.
     virtual bool reloadDataset() = 0;
-    /// The active dataset as read, or nullptr.
+    /// The active dataset as the views show it, or nullptr.
     virtual const snapid::Dataset* dataset() const = 0;
+    /// Writes project.json after the workflow changed the project; false (reported) on failure.
+    virtual bool saveProject() = 0;
     /// The ids of the active dataset's excluded trials (training leaves them out).
     virtual const QSet<QString>& excludedTrials() const = 0;
-    /// Writes project.json after the workflow changed the project; errors reach the user. False
-    /// on failure.
-    virtual bool saveProject() = 0;
     /// Reads the project's active model again (after a deploy or a rollback) for every view.
     virtual bool reloadModel() = 0;
 
