@@ -544,6 +544,40 @@
         <source>Small for the default settings: states %1 and %2 get only %3 trials together, too few to cross-validate a split. The tree&apos;s node for them becomes a leaf, and the tree cannot identify state %4. Plan more offsets or repeats for those states.</source>
         <translation>既定の設定には小さい計画です：状態 %1 と %2 の試行は合わせて %3 件しかなく、分割を交差検証するには足りません。この 2 状態のノードは葉になり、木は状態 %4 を識別できません。これらの状態のオフセットか繰り返しを増やしてください。</translation>
     </message>
+    <message>
+        <source>Trials go to</source>
+        <translation>試行の保存先</translation>
+    </message>
+    <message>
+        <source>A new dataset</source>
+        <translation>新しいデータセット</translation>
+    </message>
+    <message>
+        <source>The active dataset (continue its campaign)</source>
+        <translation>アクティブなデータセット（キャンペーンを続ける）</translation>
+    </message>
+    <message>
+        <source>The plan&apos;s trials are added to the active dataset&apos;s campaign, their ids after its own; nothing recorded changes. The part and the trial procedure must be the campaign&apos;s.</source>
+        <translation>計画の試行はアクティブなデータセットのキャンペーンに追加され、ID はその試行の後に続きます。記録済みのものは変わりません。部品と試行手順はキャンペーンと同じでなければなりません。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The plan&apos;s trials are added to the campaign of &apos;%1&apos; after its %n trial(s), their ids continuing; nothing recorded changes.</source>
+        <translation>
+            <numerusform>計画の試行は「%1」のキャンペーンの %n 件の試行の後に追加され、ID はその続きになります。記録済みのものは変わりません。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; cannot be continued: %2</source>
+        <translation>「%1」は続けられません: %2</translation>
+    </message>
+    <message>
+        <source>Cannot continue the dataset &apos;%1&apos;: %2</source>
+        <translation>データセット「%1」を続けられません: %2</translation>
+    </message>
+    <message>
+        <source>Collection: dataset &apos;%1&apos; not continued: %2</source>
+        <translation>収集: データセット「%1」は続けられませんでした: %2</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CollectionRunPage</name>
@@ -856,6 +890,12 @@
     <message>
         <source>Collection: campaign &apos;%1&apos; stopped by the user with %2 of %3 trials recorded; Cell ▸ Collect Data… offers to resume it.</source>
         <translation>収集: キャンペーン「%1」はユーザーにより中止されました(%3 試行中 %2 試行を記録済み)。セル ▸ データ収集… で再開できます。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Collection: campaign &apos;%1&apos; continued: %n trial(s) planned in all</source>
+        <translation>
+            <numerusform>収集: キャンペーン「%1」を続けます: 計画は全部で %n 件の試行</numerusform>
+        </translation>
     </message>
 </context>
 <context>

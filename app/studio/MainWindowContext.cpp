@@ -8,6 +8,10 @@
 #include "treeeditor/TreeEditorWidget.h"
 #include "scorescatter/ScoreScatterWidget.h"
 
+#include <QAction>
+
+#include <utility>
+
 namespace snapid::studio {
 
 namespace {
@@ -29,6 +33,9 @@ const snapid::Model* MainWindowContext::model() const { return _window.model(); 
 CellSession& MainWindowContext::cellSession() { return _window.cellSession(); }
 snapid::widgets::TrialSelection& MainWindowContext::selection() { return _window.selection(); }
 bool MainWindowContext::reloadDataset() { return _window.reloadDataset(); }
+const snapid::Dataset* MainWindowContext::dataset() const { return _window.dataset(); }
+bool MainWindowContext::saveProject() { return _window.saveProject(); }
+void MainWindowContext::showDataset(const std::string& name, snapid::Dataset dataset) { _window.showDataset(name, std::move(dataset)); }
 
 void MainWindowContext::liveTrialStarted() {
     for (ViewDock* d : _window.docks()) d->liveTrialStarted();
@@ -61,6 +68,23 @@ void MainWindowContext::showReplayPose(const std::array<double, 6>& jointAngles,
 
 void MainWindowContext::endReplay() {
     if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer")) viewer->setLiveTrialRunning(false);
+}
+
+QWidget* MainWindowContext::dialogParent() { return &_window; }
+
+QAction* MainWindowContext::workflowAction(const QString& objectName) { return _window.findChild<QAction*>(objectName); }
+
+void MainWindowContext::showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) {
+    if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer")) {
+        viewer->setTargetOffset(offset);
+        if (offset) viewer->setPartOffset(*offset);
+    }
+}
+
+QFuture<std::string> MainWindowContext::trialSnapshotJpeg() { return _window.trialSnapshotJpeg(); }
+
+void MainWindowContext::addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) {
+    _window.addUnsavedWork(owner, {std::move(work.what), std::move(work.save)});
 }
 
 } // namespace snapid::studio

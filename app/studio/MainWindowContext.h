@@ -21,6 +21,9 @@ public:
     CellSession& cellSession() override;
     snapid::widgets::TrialSelection& selection() override;
     bool reloadDataset() override;
+    const snapid::Dataset* dataset() const override;
+    bool saveProject() override;
+    void showDataset(const std::string& name, snapid::Dataset dataset) override;
 
     void liveTrialStarted() override;
     void showDecision(const snapid::Decision& decision, const snapid::IdentifySettings& settings) override;
@@ -29,6 +32,11 @@ public:
     void showToolPath(const std::vector<snapid::cell::TaskPose>& path) override;
     void showReplayPose(const std::array<double, 6>& jointAngles, const snapid::cell::TaskPose& tcp) override;
     void endReplay() override;
+    QWidget* dialogParent() override;
+    QAction* workflowAction(const QString& objectName) override;
+    void showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) override;
+    QFuture<std::string> trialSnapshotJpeg() override;
+    void addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) override;
 
 private:
     MainWindow& _window;

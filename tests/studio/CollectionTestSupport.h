@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the collection wizard's GUI suites share (tst_studio_collection, tst_studio_start_pose,
-// tst_studio_crash_resume): a window on a project with a fast virtual cell, the wizard opened from
-// its menu action, a three-trial plan, and small finders.
+// tst_studio_crash_resume, tst_studio_collection_append): a window on a project with a fast virtual
+// cell, the wizard opened from its menu action, a three-trial plan, the cell check passed, and small finders.
 #pragma once
 
 #include "CellSession.h"
 #include "MainWindow.h"
+#include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
 
 #include "cell/VirtualCell.h"
@@ -16,6 +17,8 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
 #include <QLineEdit>
 #include <QTemporaryDir>
 #include <QTest>
@@ -86,6 +89,20 @@ inline void setLinePlan(snapid::studio::CollectionWizard& wizard, const char* da
     child<QCheckBox>(&wizard, "collectionShuffle")->setChecked(false);
     child<QCheckBox>(&wizard, "collectionProbing")->setChecked(false);
     child<QCheckBox>(&wizard, "collectionAutoReset")->setChecked(!manualReset);
+}
+
+/// From the Plan page: Next, the cell check (zero, the pose confirmed), Start campaign: the Run
+/// page, or null where a step did not come.
+inline snapid::studio::CollectionRunPage* passCellCheck(snapid::studio::CollectionWizard& wizard) {
+    wizard.next();
+    if (wizard.currentId() != snapid::studio::CollectionWizard::CellCheckPageId) return nullptr;
+    QTest::mouseClick(child<QPushButton>(&wizard, "zeroSensorButton"), Qt::LeftButton);
+    if (!QTest::qWaitFor([&] { return child<QLabel>(&wizard, "checkZero")->text().contains(QStringLiteral("zeroed")); }))
+        return nullptr;
+    child<QCheckBox>(&wizard, "startPoseConfirmed")->setChecked(true);
+    if (!QTest::qWaitFor([&] { return wizard.button(QWizard::CommitButton)->isEnabled(); })) return nullptr;
+    wizard.next();
+    return child<snapid::studio::CollectionRunPage>(&wizard, "collectionRunPage");
 }
 
 /// A new project folder `name` in `dir` (for a window to open).

@@ -18,3 +18,8 @@ snapid_gui_test(tst_studio_start_pose)
 add_executable(tst_studio_plan_size tst_studio_plan_size.cpp)
 target_link_libraries(tst_studio_plan_size PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_plan_size)
+
+# Continuing the active dataset's campaign (the CLI's --append) through the wizard.
+add_executable(tst_studio_collection_append tst_studio_collection_append.cpp)
+target_link_libraries(tst_studio_collection_append PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_collection_append)

@@ -486,15 +486,7 @@ private:
                                                       bool manualReset) {
         (void)window;
         snapid::test::setLinePlan(wizard, dataset, 1.0, manualReset);
-        wizard.next();
-        if (wizard.currentId() != CollectionWizard::CellCheckPageId) return nullptr;
-        QTest::mouseClick(child<QPushButton>(&wizard, "zeroSensorButton"), Qt::LeftButton);
-        if (!QTest::qWaitFor([&] { return child<QLabel>(&wizard, "checkZero")->text().contains(QStringLiteral("zeroed")); }))
-            return nullptr;
-        child<QCheckBox>(&wizard, "startPoseConfirmed")->setChecked(true);
-        if (!QTest::qWaitFor([&] { return wizard.button(QWizard::CommitButton)->isEnabled(); })) return nullptr;
-        wizard.next();
-        return child<CollectionRunPage>(&wizard, "collectionRunPage");
+        return snapid::test::passCellCheck(wizard);
     }
 
     QTemporaryDir _dir;

@@ -53,6 +53,13 @@ public:
         ++reloads;
         return true;
     }
+    // A run session reads no dataset and shows none; it saves the project through it.
+    const snapid::Dataset* dataset() const override { return nullptr; }
+    bool saveProject() override {
+        _project->save();
+        return true;
+    }
+    void showDataset(const std::string& name, snapid::Dataset) override { _project->setActiveDataset(name); }
     void reopenProject(const std::filesystem::path& folder) {
         _project = snapid::project::Project::open(folder);
         emit projectChanged();

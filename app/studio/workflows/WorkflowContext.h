@@ -11,10 +11,17 @@
 #include "method/Model.h"
 #include "method/Identifier.h"
 
+#include <QFuture>
 #include <QObject>
 
 #include <array>
+#include <functional>
+#include <optional>
+#include <string>
 #include <vector>
+
+class QAction;
+class QWidget;
 
 namespace snapid::widgets {
 class TrialSelection;
@@ -38,10 +45,25 @@ public:
     virtual snapid::widgets::TrialSelection& selection() = 0;
     /// Reads the active dataset again after the workflow wrote to it.
     virtual bool reloadDataset() = 0;
+    /// The active dataset as the views show it, or nullptr.
+    virtual const snapid::Dataset* dataset() const = 0;
+    /// Writes project.json after the workflow changed the project; false (reported) on failure.
+    virtual bool saveProject() = 0;
+    /// Makes `name` the project's active dataset with `dataset` (already read: a running
+    /// campaign's trials so far) as its content, without reading the disk or the model again.
+    virtual void showDataset(const std::string& name, snapid::Dataset dataset) = 0;
 
 signals:
     /// Another project was opened (or the project closed).
     void projectChanged();
+};
+
+/// Work a workflow holds that closing the window must not lose (a collection trial awaiting its
+/// outcome): `what` says what it is now (empty: nothing), `save(reason, done)` writes it and then
+/// calls `done` on the GUI thread.
+struct WorkflowUnsavedWork {
+    std::function<QString()> what;
+    std::function<void(const QString& reason, std::function<void()> done)> save;
 };
 
 /// What the workflows show in the other views.
@@ -63,6 +85,17 @@ public:
     /// endReplay() gives the view back to the cell.
     virtual void showReplayPose(const std::array<double, 6>& jointAngles, const snapid::cell::TaskPose& tcp) = 0;
     virtual void endReplay() = 0;
+    /// The window the workflow's dialogs and wizards belong to.
+    virtual QWidget* dialogParent() = 0;
+    /// An action another workflow installed, by objectName ("retrainDeployAction"), or nullptr.
+    virtual QAction* workflowAction(const QString& objectName) = 0;
+    /// The 3-D viewer marks the next trial's target offset and places the part there (nullopt: no mark).
+    virtual void showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) = 0;
+    /// The image stored with a trial (the camera's frame or the 3-D view), taken now and encoded
+    /// as JPEG on the thread pool; empty when there is none.
+    virtual QFuture<std::string> trialSnapshotJpeg() = 0;
+    /// A close asks before it loses `work` (and SIGTERM saves it); dropped with `owner`.
+    virtual void addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) = 0;
 };
 
 } // namespace snapid::studio

@@ -16,11 +16,12 @@ namespace snapid::studio {
 
 void installWorkflows(MainWindow& window) {
     (void)window; // each workflow adds its install call here
+    // The workflows' narrow view of the window (the collection and run workflows so far; the
+    // others still take it).
+    auto* context = new MainWindowContext(window);
     installCameraWorkflow(window);
     installRetrainWorkflow(window);
-    installCollectionWorkflow(window);
-    // The workflows' narrow view of the window (the run workflow so far; the others still take it).
-    auto* context = new MainWindowContext(window);
+    installCollectionWorkflow(*context, *context, *window.cellMenu(), *window.stopAction());
     installRunWorkflow(window, *context);
 
     // The path a new user follows, on the toolbar in its order: Collect -> Train -> Run.

@@ -6,7 +6,7 @@
 #include "workflows/collection/TaughtStartArm.h"
 
 #include "CellSession.h"
-#include "MainWindow.h"
+#include "workflows/WorkflowContext.h"
 
 #include "cell/SafeRobotArm.h"
 #include "cell/SafetyLimits.h"
@@ -42,21 +42,57 @@ CollectionCellCheckPage::CollectionCellCheckPage(CollectionWizard& wizard) : _wi
     setCommitPage(true);
     setButtonText(QWizard::CommitButton, tr("Start campaign"));
 
+    QGridLayout* status = buildStatusRows();
+    QGridLayout* zeroRow = buildZeroRow(); // below the start pose, where the trials start
+    QGroupBox* jogBox = buildStartPoseBox();
+    buildLimitsTable();
+    auto* left = new QVBoxLayout;
+    left->addLayout(status);
+    left->addWidget(jogBox);
+    left->addLayout(zeroRow);
+    left->addStretch(1);
+    auto* layout = new QHBoxLayout(this);
+    layout->addLayout(left, 1);
+    layout->addWidget(_limits, 1);
+
+    connect(_zero, &QPushButton::clicked, this, &CollectionCellCheckPage::zeroSensor);
+    connect(_poseConfirmed, &QCheckBox::toggled, this, &QWizardPage::completeChanged);
+    CellSession& session = _wizard.context().cellSession();
+    connect(&session, &CellSession::jobFinished, this, &CollectionCellCheckPage::onJobFinished);
+    connect(&session, &CellSession::busyChanged, this, &CollectionCellCheckPage::refresh);
+    connect(&session, &CellSession::cellOpened, this, &CollectionCellCheckPage::refresh);
+    connect(&session, &CellSession::cellFailed, this, &CollectionCellCheckPage::refresh);
+}
+
+QGridLayout* CollectionCellCheckPage::buildStatusRows() {
     _robot = new QLabel;
     _robot->setObjectName(QStringLiteral("checkRobot"));
     _sensor = new QLabel;
     _sensor->setObjectName(QStringLiteral("checkSensor"));
-    _zero = new QPushButton(tr("Zero the sensor"));
-    _zero->setObjectName(QStringLiteral("zeroSensorButton"));
-    _zeroState = new QLabel(tr("not zeroed"));
-    _zeroState->setObjectName(QStringLiteral("checkZero"));
-
     auto* status = new QGridLayout;
     status->addWidget(new QLabel(tr("Robot")), 0, 0);
     status->addWidget(_robot, 0, 1, 1, 2);
     status->addWidget(new QLabel(tr("Sensor")), 1, 0);
     status->addWidget(_sensor, 1, 1, 1, 2);
+    return status;
+}
 
+QGridLayout* CollectionCellCheckPage::buildZeroRow() {
+    _zero = new QPushButton(tr("Zero the sensor"));
+    _zero->setObjectName(QStringLiteral("zeroSensorButton"));
+    _zeroState = new QLabel(tr("not zeroed"));
+    _zeroState->setObjectName(QStringLiteral("checkZero"));
+    // Zero after the start pose: the sensor is zeroed where the trials start, the part free of contact.
+    _zero->setToolTip(tr("Zeroes the sensor where the arm is: go to the start pose first, the part free of contact"));
+    auto* zeroRow = new QGridLayout;
+    zeroRow->addWidget(new QLabel(tr("Zero")), 0, 0);
+    zeroRow->addWidget(_zeroState, 0, 1);
+    zeroRow->addWidget(_zero, 0, 2);
+    zeroRow->addWidget(new QLabel(tr("Zero at the start pose: press <i>Go to the start pose</i> first.")), 1, 0, 1, 3);
+    return zeroRow;
+}
+
+QGroupBox* CollectionCellCheckPage::buildStartPoseBox() {
     auto* jogBox = new QGroupBox(tr("Start pose"));
     auto* jogGrid = new QGridLayout(jogBox);
     _step = new QComboBox;
@@ -64,6 +100,31 @@ CollectionCellCheckPage::CollectionCellCheckPage(CollectionWizard& wizard) : _wi
     for (double step : {0.1, 0.5, 1.0}) _step->addItem(tr("%1 mm").arg(step), step);
     jogGrid->addWidget(new QLabel(tr("Step")), 0, 0);
     jogGrid->addWidget(_step, 0, 1);
+    addJogButtons(jogGrid);
+    _jogState = new QLabel;
+    _jogState->setObjectName(QStringLiteral("jogState"));
+    _jogState->setWordWrap(true);
+    jogGrid->addWidget(_jogState, 4, 0, 1, 4);
+    _poseConfirmed = new QCheckBox(tr("The part in the gripper is at the nominal start pose above the fixture"));
+    _poseConfirmed->setObjectName(QStringLiteral("startPoseConfirmed"));
+    jogGrid->addWidget(_poseConfirmed, 5, 0, 1, 4);
+    _startPose = new QLabel;
+    _startPose->setObjectName(QStringLiteral("taughtStartPose"));
+    _startPose->setWordWrap(true);
+    jogGrid->addWidget(_startPose, 6, 0, 1, 4);
+    _teach = new QPushButton(tr("Teach start pose"));
+    _teach->setObjectName(QStringLiteral("teachStartPose")); // its tool tip follows the state (refresh)
+    _resetPose = new QPushButton(tr("Reset to nominal"));
+    _resetPose->setObjectName(QStringLiteral("resetStartPose"));
+    _resetPose->setToolTip(tr("The trials start from the nominal start pose again"));
+    jogGrid->addWidget(_teach, 7, 0, 1, 2);
+    jogGrid->addWidget(_resetPose, 7, 2, 1, 2);
+    connect(_teach, &QPushButton::clicked, this, &CollectionCellCheckPage::teachStartPose);
+    connect(_resetPose, &QPushButton::clicked, this, &CollectionCellCheckPage::resetStartPose);
+    return jogBox;
+}
+
+void CollectionCellCheckPage::addJogButtons(QGridLayout* jogGrid) {
     struct JogButton {
         const char* name;
         QString text;
@@ -90,63 +151,21 @@ CollectionCellCheckPage::CollectionCellCheckPage(CollectionWizard& wizard) : _wi
     jogGrid->addWidget(home, 2, 1);
     _jogButtons.append(home);
     connect(home, &QPushButton::clicked, this, &CollectionCellCheckPage::goToStart);
-    _jogState = new QLabel;
-    _jogState->setObjectName(QStringLiteral("jogState"));
-    _jogState->setWordWrap(true);
-    jogGrid->addWidget(_jogState, 4, 0, 1, 4);
-    _poseConfirmed = new QCheckBox(tr("The part in the gripper is at the nominal start pose above the fixture"));
-    _poseConfirmed->setObjectName(QStringLiteral("startPoseConfirmed"));
-    jogGrid->addWidget(_poseConfirmed, 5, 0, 1, 4);
-    _startPose = new QLabel;
-    _startPose->setObjectName(QStringLiteral("taughtStartPose"));
-    _startPose->setWordWrap(true);
-    jogGrid->addWidget(_startPose, 6, 0, 1, 4);
-    _teach = new QPushButton(tr("Teach start pose"));
-    _teach->setObjectName(QStringLiteral("teachStartPose")); // its tool tip follows the state (refresh)
-    _resetPose = new QPushButton(tr("Reset to nominal"));
-    _resetPose->setObjectName(QStringLiteral("resetStartPose"));
-    _resetPose->setToolTip(tr("The trials start from the nominal start pose again"));
-    jogGrid->addWidget(_teach, 7, 0, 1, 2);
-    jogGrid->addWidget(_resetPose, 7, 2, 1, 2);
-    connect(_teach, &QPushButton::clicked, this, &CollectionCellCheckPage::teachStartPose);
-    connect(_resetPose, &QPushButton::clicked, this, &CollectionCellCheckPage::resetStartPose);
+}
 
+void CollectionCellCheckPage::buildLimitsTable() {
     _limits = new QTableWidget(0, 2);
     _limits->setObjectName(QStringLiteral("limitsTable"));
     _limits->setHorizontalHeaderLabels({tr("Limit in force"), tr("Value")});
     _limits->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     _limits->verticalHeader()->hide();
     _limits->setEditTriggers(QAbstractItemView::NoEditTriggers);
-
-    // Zero after the start pose: the sensor is zeroed where the trials start, the part free of contact.
-    _zero->setToolTip(tr("Zeroes the sensor where the arm is: go to the start pose first, the part free of contact"));
-    auto* zeroRow = new QGridLayout;
-    zeroRow->addWidget(new QLabel(tr("Zero")), 0, 0);
-    zeroRow->addWidget(_zeroState, 0, 1);
-    zeroRow->addWidget(_zero, 0, 2);
-    zeroRow->addWidget(new QLabel(tr("Zero at the start pose: press <i>Go to the start pose</i> first.")), 1, 0, 1, 3);
-    auto* left = new QVBoxLayout;
-    left->addLayout(status);
-    left->addWidget(jogBox);
-    left->addLayout(zeroRow);
-    left->addStretch(1);
-    auto* layout = new QHBoxLayout(this);
-    layout->addLayout(left, 1);
-    layout->addWidget(_limits, 1);
-
-    connect(_zero, &QPushButton::clicked, this, &CollectionCellCheckPage::zeroSensor);
-    connect(_poseConfirmed, &QCheckBox::toggled, this, &QWizardPage::completeChanged);
-    CellSession& session = _wizard.mainWindow().cellSession();
-    connect(&session, &CellSession::jobFinished, this, &CollectionCellCheckPage::onJobFinished);
-    connect(&session, &CellSession::busyChanged, this, &CollectionCellCheckPage::refresh);
-    connect(&session, &CellSession::cellOpened, this, &CollectionCellCheckPage::refresh);
-    connect(&session, &CellSession::cellFailed, this, &CollectionCellCheckPage::refresh);
 }
 
 double CollectionCellCheckPage::jogStep_mm() const { return _step->currentData().toDouble(); }
 
 void CollectionCellCheckPage::initializePage() {
-    const CellSession& session = _wizard.mainWindow().cellSession();
+    const CellSession& session = _wizard.context().cellSession();
     const auto table = snapid::cell::safetyLimitsTable(session.safetyLimits());
     _limits->setRowCount(static_cast<int>(table.size()));
     for (int row = 0; row < static_cast<int>(table.size()); ++row) {
@@ -161,7 +180,7 @@ void CollectionCellCheckPage::initializePage() {
 }
 
 void CollectionCellCheckPage::refresh() {
-    const CellSession& session = _wizard.mainWindow().cellSession();
+    const CellSession& session = _wizard.context().cellSession();
     const bool robot = session.robotConnected();
     const bool sensor = session.sensorConnected();
     _robot->setText(robot ? tr("✔ %1 connected").arg(session.robotName()) : tr("✘ not connected"));
@@ -185,14 +204,14 @@ void CollectionCellCheckPage::refresh() {
 }
 
 void CollectionCellCheckPage::zeroSensor() {
-    CellSession& session = _wizard.mainWindow().cellSession();
+    CellSession& session = _wizard.context().cellSession();
     if (session.runJob(kZeroJob, [](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) { devices.sensor.zero(); },
                        false))
         _zeroState->setText(tr("zeroing…"));
 }
 
 void CollectionCellCheckPage::jog(double dx_mm, double dy_mm, double dz_mm) {
-    CellSession& session = _wizard.mainWindow().cellSession();
+    CellSession& session = _wizard.context().cellSession();
     const bool queued = session.runJob(kJogJob, [dx_mm, dy_mm, dz_mm](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) {
         snapid::cell::RelativeMove move;
         move.dx_mm = dx_mm;
@@ -213,7 +232,7 @@ void CollectionCellCheckPage::jog(double dx_mm, double dy_mm, double dz_mm) {
 }
 
 void CollectionCellCheckPage::goToStart() {
-    CellSession& session = _wizard.mainWindow().cellSession();
+    CellSession& session = _wizard.context().cellSession();
     const StartPoseShift shift = _wizard.startPoseShift(); // the taught start pose, when one is
     const bool queued = session.runJob(kHomeJob, [shift](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) {
         snapid::cell::MotionSpeed speed;
@@ -228,7 +247,7 @@ void CollectionCellCheckPage::goToStart() {
 
 void CollectionCellCheckPage::teachStartPose() {
     QPointer<CollectionCellCheckPage> self(this);
-    const bool queued = _wizard.mainWindow().cellSession().runJob(
+    const bool queued = _wizard.context().cellSession().runJob(
         kTeachJob, [self](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) {
             const snapid::cell::TaskPose tcp = devices.arm.tcpPose(); // the measured pose, not the commanded jogs
             std::optional<snapid::cell::TaskPose> nominal;
@@ -256,7 +275,7 @@ void CollectionCellCheckPage::onPoseRead(const snapid::cell::TaskPose& tcp, cons
     std::vector<snapid::cell::PoseOffset> offsets;
     if (_wizard.plan())
         for (const auto& trial : _wizard.plan()->trials) offsets.push_back(trial.offset);
-    const snapid::cell::SafetyVerdict verdict = startPoseShiftVerdict(_wizard.mainWindow().cellSession().safetyLimits(), *shift, offsets);
+    const snapid::cell::SafetyVerdict verdict = startPoseShiftVerdict(_wizard.context().cellSession().safetyLimits(), *shift, offsets);
     if (!verdict.allowed) {
         _teachError = tr("a trial's start pose would leave the safety envelope: %1").arg(QString::fromStdString(verdict.reason));
         qCWarning(lcCollection).noquote() << tr("Collection: start pose not taught: %1").arg(_teachError);
@@ -291,7 +310,7 @@ void CollectionCellCheckPage::onJobFinished(const QString& name, bool stopped, c
 }
 
 bool CollectionCellCheckPage::isComplete() const {
-    const CellSession& session = _wizard.mainWindow().cellSession();
+    const CellSession& session = _wizard.context().cellSession();
     return session.robotConnected() && session.sensorConnected() && _zeroed && _poseConfirmed->isChecked() && !session.isBusy();
 }
 

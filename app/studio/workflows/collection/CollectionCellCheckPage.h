@@ -13,6 +13,8 @@
 
 class QCheckBox;
 class QComboBox;
+class QGridLayout;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -30,6 +32,14 @@ public:
     bool isComplete() const override;
 
 private:
+    // The page's sections, built once by the constructor.
+    QGridLayout* buildStatusRows();
+    QGridLayout* buildZeroRow();
+    QGroupBox* buildStartPoseBox();
+    /// The jog buttons (±x, ±y, up, down) and "Go to the start pose" in the start pose box.
+    void addJogButtons(QGridLayout* jogGrid);
+    void buildLimitsTable();
+
     void refresh();
     void zeroSensor();
     /// A small relative move on the worker (the session's safe arm); dz > 0 is down.

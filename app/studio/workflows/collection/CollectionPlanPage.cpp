@@ -5,10 +5,12 @@
 #include "workflows/collection/OffsetPlaneWidget.h"
 
 #include "CellSession.h"
-#include "MainWindow.h"
+#include "workflows/WorkflowContext.h"
 
+#include "cell/CampaignAppend.h"
 #include "cell/ExpectedPlanStates.h"
 #include "cell/OffsetPlan.h"
+#include "method/Error.h"
 #include "method/PlanSizeCheck.h"
 #include "method/TrainingSettings.h"
 #include "method/OffsetSuggestion.h"
@@ -24,6 +26,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStackedWidget>
@@ -31,12 +34,11 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
+#include <filesystem>
 
 namespace snapid::studio {
 
 namespace {
-
-constexpr const char* kSettingsGroup = "workflows/collection";
 
 CheckedDoubleSpinBox* spin(const QString& name, double min, double max, double step, double value, const QString& suffix) {
     auto* box = new CheckedDoubleSpinBox;
@@ -180,7 +182,9 @@ QFormLayout* CollectionPlanPage::buildCampaignForm() {
     _probing->setObjectName(QStringLiteral("collectionProbing"));
     _probing->setChecked(true);
     auto* form = new QFormLayout;
+    form->addRow(tr("Trials go to"), buildDatasetChoice());
     form->addRow(tr("Dataset"), _name);
+    form->addRow(_continueNote);
     form->addRow(tr("Offsets from"), _source);
     form->addRow(_sourcePages);
     addCheckedRow(form, tr("Repeats"), _repeats);
@@ -188,6 +192,63 @@ QFormLayout* CollectionPlanPage::buildCampaignForm() {
     form->addRow(_shuffle);
     form->addRow(_probing);
     return form;
+}
+
+QWidget* CollectionPlanPage::buildDatasetChoice() {
+    _newDataset = new QRadioButton(tr("A new dataset"));
+    _newDataset->setObjectName(QStringLiteral("collectionNewDataset"));
+    _newDataset->setChecked(true);
+    _continueDataset = new QRadioButton(tr("The active dataset (continue its campaign)"));
+    _continueDataset->setObjectName(QStringLiteral("collectionContinueDataset"));
+    _continueDataset->setToolTip(tr("The plan's trials are added to the active dataset's campaign, their ids after its "
+                                    "own; nothing recorded changes. The part and the trial procedure must be the campaign's."));
+    _continueNote = new QLabel;
+    _continueNote->setObjectName(QStringLiteral("collectionContinueNote"));
+    _continueNote->setWordWrap(true);
+    _continueNote->hide();
+    auto* choice = new QWidget;
+    auto* column = new QVBoxLayout(choice);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->addWidget(_newDataset);
+    column->addWidget(_continueDataset);
+    return choice;
+}
+
+bool CollectionPlanPage::continuing() const { return _continueDataset->isChecked(); }
+
+void CollectionPlanPage::updateDatasetChoice() {
+    const snapid::project::Project* project = _wizard.context().project();
+    const QString active = project ? QString::fromStdString(project->activeDataset()) : QString();
+    _continueDataset->setEnabled(!active.isEmpty());
+    if (active.isEmpty() && continuing()) {
+        _newDataset->setChecked(true); // re-enters through toggled
+        return;
+    }
+    _continuedOffsets.clear();
+    _continueProblem.clear();
+    if (continuing()) {
+        if (_name->isEnabled()) _newName = _name->text();
+        _name->setText(active);
+        _name->setEnabled(false);
+        const std::filesystem::path folder = project->datasetFolder(active.toStdString());
+        try {
+            if (!std::filesystem::exists(snapid::cell::campaignPlanFile(folder)))
+                throw snapid::DataError(folder.string() + ": holds no campaign.json to append to");
+            for (const auto& trial : snapid::cell::loadCampaignPlan(folder).trials) _continuedOffsets.push_back(trial.offset);
+            _continueNote->setText(tr("The plan's trials are added to the campaign of '%1' after its %n trial(s), their "
+                                      "ids continuing; nothing recorded changes.", nullptr,
+                                      static_cast<int>(_continuedOffsets.size()))
+                                       .arg(active));
+        } catch (const std::exception& e) {
+            _continueProblem = tr("'%1' cannot be continued: %2").arg(active, QString::fromStdString(e.what()));
+            _continueNote->setText(_continueProblem);
+        }
+    } else if (!_name->isEnabled()) {
+        _name->setText(_newName);
+        _name->setEnabled(true);
+    }
+    _continueNote->setVisible(continuing());
+    updatePlan();
 }
 
 QVBoxLayout* CollectionPlanPage::buildPreview() {
@@ -218,7 +279,7 @@ void CollectionPlanPage::addCheckedRow(QFormLayout* form, const QString& label, 
 
 void CollectionPlanPage::restoreSettings() {
     QSettings settings;
-    settings.beginGroup(QLatin1String(kSettingsGroup));
+    settings.beginGroup(QLatin1String(kCollectionSettingsGroup));
     _source->setCurrentIndex(std::clamp(settings.value(QStringLiteral("source"), 0).toInt(), 0, 2));
     _repeats->setValue(settings.value(QStringLiteral("repeats"), 1).toInt());
     _probing->setChecked(settings.value(QStringLiteral("probing"), true).toBool());
@@ -240,6 +301,7 @@ void CollectionPlanPage::connectFields() {
     connect(_shuffle, &QCheckBox::toggled, this, &CollectionPlanPage::updatePlan);
     connect(_csvPath, &QLineEdit::editingFinished, this, &CollectionPlanPage::updatePlan);
     connect(_name, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
+    connect(_continueDataset, &QRadioButton::toggled, this, &CollectionPlanPage::updateDatasetChoice);
     connect(_csvBrowse, &QPushButton::clicked, this, &CollectionPlanPage::chooseCsv);
     connect(_suggestButton, &QPushButton::clicked, this, &CollectionPlanPage::computeSuggestions);
     connect(&_suggestWatcher, &QFutureWatcher<OffsetSuggestionResult>::finished, this, [this] {
@@ -266,16 +328,16 @@ QString CollectionPlanPage::entryProblem() const {
 void CollectionPlanPage::initializePage() {
     if (_name->text().isEmpty())
         _name->setText(QStringLiteral("campaign-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmm")));
-    MainWindow& window = _wizard.mainWindow();
+    WorkflowContext& window = _wizard.context();
     const bool canSuggest = window.model() && window.dataset();
     _suggestButton->setEnabled(canSuggest);
     _suggestStatus->setText(canSuggest ? tr("Offsets where the active model is least sure of the active dataset.")
                                        : tr("Needs a model and a dataset in the project."));
-    updatePlan();
+    updateDatasetChoice(); // the active dataset may have changed since the page was shown
 }
 
 snapid::cell::TrialProcedureSettings CollectionPlanPage::procedure() const {
-    snapid::cell::TrialProcedureSettings p = _wizard.mainWindow().cellSession().description().procedure;
+    snapid::cell::TrialProcedureSettings p = _wizard.context().cellSession().description().procedure;
     p.probing = _probing->isChecked();
     return p;
 }
@@ -332,6 +394,9 @@ void CollectionPlanPage::updateSizeWarning() {
     const snapid::TrainingSettings defaults;
     snapid::PlanSize size;
     size.trialsPerState = snapid::cell::expectedStateCounts(_patterns, _repeats->value(), procedure().deadZone);
+    // Continuing a campaign: the dataset it trains on holds the campaign's trials too.
+    for (const auto& [state, count] : snapid::cell::expectedStateCounts(_continuedOffsets, 1, procedure().deadZone))
+        size.trialsPerState[state] += count;
     size.folds = defaults.folds;
     size.components = defaults.fpca.components;
     const snapid::PlanSizeVerdict verdict = snapid::checkPlanSize(size);
@@ -373,7 +438,7 @@ void CollectionPlanPage::chooseCsv() {
 }
 
 void CollectionPlanPage::computeSuggestions() {
-    MainWindow& window = _wizard.mainWindow();
+    WorkflowContext& window = _wizard.context();
     if (!window.model() || !window.dataset()) return;
     _suggestButton->setEnabled(false);
     _suggestStatus->setText(tr("Computing…"));
@@ -398,12 +463,13 @@ void CollectionPlanPage::computeSuggestions() {
 
 bool CollectionPlanPage::isComplete() const {
     const QString name = _name->text().trimmed();
+    if (continuing() && !_continueProblem.isEmpty()) return false;
     return !_patterns.empty() && snapid::isValidTrialId(name.toStdString());
 }
 
 void CollectionPlanPage::saveSettings() const {
     QSettings settings;
-    settings.beginGroup(QLatin1String(kSettingsGroup));
+    settings.beginGroup(QLatin1String(kCollectionSettingsGroup));
     settings.setValue(QStringLiteral("source"), std::min(_source->currentIndex(), 2));
     settings.setValue(QStringLiteral("repeats"), _repeats->value());
     settings.setValue(QStringLiteral("probing"), _probing->isChecked());
@@ -413,14 +479,14 @@ void CollectionPlanPage::saveSettings() const {
 }
 
 bool CollectionPlanPage::validatePage() {
-    MainWindow& window = _wizard.mainWindow();
+    WorkflowContext& window = _wizard.context();
     if (!window.project()) {
         _summary->setText(tr("Open or create a project first: the campaign is written into its datasets folder."));
         return false;
     }
     const QString name = _name->text().trimmed();
     const auto folder = window.project()->datasetFolder(name.toStdString());
-    if (QDir(QString::fromStdString(folder.string())).exists()) {
+    if (!continuing() && QDir(QString::fromStdString(folder.string())).exists()) {
         _summary->setText(tr("The project already has a dataset '%1': choose another name.").arg(name));
         return false;
     }
@@ -434,9 +500,19 @@ bool CollectionPlanPage::validatePage() {
     s.seed = static_cast<std::uint64_t>(_seed->value());
     s.procedure = procedure();
     try {
-        _wizard.setPlan(snapid::cell::makeCampaignPlan(s, window.cellSession().description().part), name);
+        snapid::cell::CampaignPlan plan = snapid::cell::makeCampaignPlan(s, window.cellSession().description().part);
+        if (continuing()) {
+            // The CLI's --append: the same part and procedure, checked here before the cell check.
+            const auto file = snapid::cell::campaignPlanFile(folder);
+            snapid::cell::CampaignPlan joined = snapid::cell::appendedCampaignPlan(snapid::cell::loadCampaignPlan(folder), plan, file.string());
+            _wizard.setAppendedPlan(std::move(plan), std::move(joined), name);
+        } else {
+            _wizard.setPlan(std::move(plan), name);
+        }
     } catch (const std::exception& e) {
-        _summary->setText(QString::fromStdString(e.what()));
+        const QString why = QString::fromStdString(e.what());
+        _summary->setText(continuing() ? tr("Cannot continue the dataset '%1': %2").arg(name, why) : why);
+        if (continuing()) qCWarning(lcCollection).noquote() << tr("Collection: dataset '%1' not continued: %2").arg(name, why);
         return false;
     }
     saveSettings();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Wizard page 1: the offset plan (grid, random, a CSV list, or "suggest more" from the model),
-// repeats, order, probing; a preview on the dx–dθz plane, the trial count and the time it takes.
+// repeats, order, probing; a preview on the dx–dθz plane, the trial count and the time it takes;
+// a new dataset, or the plan's trials added to the active dataset's campaign (as `--append`).
 #pragma once
 
 #include "cell/TaskFrame.h"
@@ -21,6 +22,7 @@ class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
+class QRadioButton;
 class QSpinBox;
 class QStackedWidget;
 class QVBoxLayout;
@@ -52,6 +54,9 @@ public:
     QString planError() const { return _error; }
     int trialCount() const;
 
+    /// "Continue the active dataset" is chosen: the plan's trials join its campaign.
+    bool continuing() const;
+
     void initializePage() override;
     bool isComplete() const override;
     bool validatePage() override;
@@ -62,6 +67,11 @@ private:
     QWidget* buildCsvFields();
     QWidget* buildSuggestFields();
     QFormLayout* buildCampaignForm();
+    /// New dataset or continue the active one, and the note on the dataset to continue.
+    QWidget* buildDatasetChoice();
+    /// Follows the choice: the name field, the campaign to continue read (its offsets and why it
+    /// cannot be continued), then the plan.
+    void updateDatasetChoice();
     QVBoxLayout* buildPreview();
     /// A form row of `box` with its range, its entry checked by entryProblem().
     template <class Box>
@@ -79,6 +89,10 @@ private:
 
     CollectionWizard& _wizard;
     QLineEdit* _name = nullptr;
+    QRadioButton* _newDataset = nullptr;
+    QRadioButton* _continueDataset = nullptr;
+    QLabel* _continueNote = nullptr;
+    QString _newName; ///< the typed name while the active dataset's is shown
     QComboBox* _source = nullptr;
     QStackedWidget* _sourcePages = nullptr;
     CheckedDoubleSpinBox* _gridRangeX = nullptr;
@@ -113,6 +127,8 @@ private:
     std::vector<snapid::cell::PoseOffset> _patterns;
     std::vector<snapid::cell::PoseOffset> _suggested;
     QString _error;
+    std::vector<snapid::cell::PoseOffset> _continuedOffsets; ///< the continued campaign's trials
+    QString _continueProblem; ///< why the active dataset cannot be continued (empty: it can)
     QFutureWatcher<OffsetSuggestionResult> _suggestWatcher;
 };
 

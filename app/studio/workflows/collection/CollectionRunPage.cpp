@@ -7,12 +7,9 @@
 #include "workflows/collection/TaughtStartArm.h"
 
 #include "CellSession.h"
-#include "MainWindow.h"
-#include "ViewDock.h"
+#include "workflows/WorkflowContext.h"
 
 #include "cell/CellFixture.h"
-
-#include "partviewer/PartViewerWidget.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>
@@ -34,14 +31,11 @@
 #include <memory>
 #include <set>
 
-
-
 namespace snapid::studio {
 
 namespace {
 
 const QString kTrialJob = QStringLiteral("collection: trial");
-constexpr const char* kSettingsGroup = "workflows/collection";
 
 /// A real cell's fixture during a wizard trial: the part supply as it is (the operator's prompt),
 /// but "is it seated?" is left to the Run page, where the operator confirms the outcome with the
@@ -70,128 +64,39 @@ QString durationText(double seconds) {
 
 CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard) {
     setObjectName(QStringLiteral("collectionRunPage"));
+    registerUnsavedWork();
+    setTitle(tr("Run"));
+    setSubTitle(tr("Each trial: the move to its offset start pose, the insertion, the automatic stop, "
+                   "then your confirmation of the outcome."));
+
+    auto* left = new QVBoxLayout;
+    buildProgressLabels(left);
+    left->addLayout(buildInsertOptions());
+    left->addWidget(buildOperatorPrompt());
+    left->addWidget(buildOutcomeBox());
+    left->addLayout(buildControls());
+    left->addStretch(1);
+    _plane = new OffsetPlaneWidget;
+    _plane->setObjectName(QStringLiteral("runPlane"));
+    auto* layout = new QHBoxLayout(this);
+    layout->addLayout(left, 3);
+    layout->addWidget(_plane, 2);
+
+    connectControls();
+    connectFileWork();
+}
+
+void CollectionRunPage::registerUnsavedWork() {
     // Closing the window while a trial awaits its outcome asks first and keeps the trial.
-    _wizard.mainWindow().addUnsavedWork(
+    _wizard.views().addUnsavedWork(
         this, {[this] {
                    if (_state != State::WaitingForOutcome || !_recorded || !*_recorded) return QString();
                    return tr("Trial %1 awaits the confirmation of its outcome").arg(QString::fromStdString((*_recorded)->trial.id));
                },
                [this](const QString& reason, std::function<void()> done) { recordBeforeClose(reason, std::move(done)); }});
-    setTitle(tr("Run"));
-    setSubTitle(tr("Each trial: the move to its offset start pose, the insertion, the automatic stop, "
-                   "then your confirmation of the outcome."));
+}
 
-    _progressText = new QLabel;
-    _progressText->setObjectName(QStringLiteral("collectionProgressText"));
-    _progress = new QProgressBar;
-    _progress->setObjectName(QStringLiteral("collectionProgress"));
-    _eta = new QLabel;
-    _eta->setObjectName(QStringLiteral("collectionEta"));
-    _target = new QLabel;
-    _target->setObjectName(QStringLiteral("collectionTarget"));
-    QFont big = _target->font();
-    big.setPointSizeF(big.pointSizeF() * 1.3);
-    big.setBold(true);
-    _target->setFont(big);
-    _startPose = new QLabel;
-    _startPose->setObjectName(QStringLiteral("collectionStartPose"));
-    _statusLabel = new QLabel;
-    _statusLabel->setObjectName(QStringLiteral("collectionStatus"));
-    _statusLabel->setWordWrap(true);
-
-    QSettings settings;
-    settings.beginGroup(QLatin1String(kSettingsGroup));
-    _autoInsert = new QCheckBox(tr("Start each insertion automatically"));
-    _autoInsert->setObjectName(QStringLiteral("collectionAutoInsert"));
-    _autoInsert->setChecked(settings.value(QStringLiteral("autoInsert"), true).toBool());
-    _autoReset = new QCheckBox(tr("Reset the part automatically (virtual cell)"));
-    _autoReset->setObjectName(QStringLiteral("collectionAutoReset"));
-    _autoReset->setChecked(settings.value(QStringLiteral("autoReset"), true).toBool());
-    settings.endGroup();
-    _start = new QPushButton(tr("Insert"));
-    _start->setObjectName(QStringLiteral("collectionStartTrial"));
-
-    _prompt = new QGroupBox(tr("Operator"));
-    _prompt->setObjectName(QStringLiteral("collectionPrompt"));
-    _promptText = new QLabel;
-    _promptText->setObjectName(QStringLiteral("collectionPromptText"));
-    _promptText->setWordWrap(true);
-    _promptYes = new QPushButton(tr("Done"));
-    _promptYes->setObjectName(QStringLiteral("collectionPromptYes"));
-    _promptNo = new QPushButton(tr("No"));
-    _promptNo->setObjectName(QStringLiteral("collectionPromptNo"));
-    auto* promptLayout = new QHBoxLayout(_prompt);
-    promptLayout->addWidget(_promptText, 1);
-    promptLayout->addWidget(_promptYes);
-    promptLayout->addWidget(_promptNo);
-    _prompt->hide();
-
-    _outcome = new QGroupBox(tr("Outcome"));
-    _outcome->setObjectName(QStringLiteral("collectionOutcome"));
-    _suggestion = new QLabel;
-    _suggestion->setObjectName(QStringLiteral("collectionSuggestion"));
-    _suggestion->setWordWrap(true);
-    _success = new QRadioButton(tr("Success: seated"));
-    _success->setObjectName(QStringLiteral("collectionOutcomeSuccess"));
-    _failure = new QRadioButton(tr("Failure: not seated"));
-    _failure->setObjectName(QStringLiteral("collectionOutcomeFailure"));
-    auto* outcomes = new QButtonGroup(this);
-    outcomes->addButton(_success);
-    outcomes->addButton(_failure);
-    _note = new QLineEdit;
-    _note->setObjectName(QStringLiteral("collectionNote"));
-    _note->setPlaceholderText(tr("Note (optional), stored with the trial"));
-    _confirm = new QPushButton(tr("Confirm && next"));
-    _confirm->setObjectName(QStringLiteral("collectionConfirm"));
-    _confirm->setDefault(true);
-    auto* outcomeLayout = new QGridLayout(_outcome);
-    outcomeLayout->addWidget(_suggestion, 0, 0, 1, 3);
-    outcomeLayout->addWidget(_success, 1, 0);
-    outcomeLayout->addWidget(_failure, 1, 1);
-    outcomeLayout->addWidget(_note, 2, 0, 1, 2);
-    outcomeLayout->addWidget(_confirm, 2, 2);
-    _outcome->setEnabled(false);
-
-    _pause = new QPushButton(tr("Pause"));
-    _pause->setObjectName(QStringLiteral("collectionPause"));
-    _pause->setCheckable(true);
-    _skip = new QPushButton(tr("Skip"));
-    _skip->setObjectName(QStringLiteral("collectionSkip"));
-    _skip->setToolTip(tr("Leave this trial out (a resume does not offer it again)"));
-    _redo = new QPushButton(tr("Redo last"));
-    _redo->setObjectName(QStringLiteral("collectionRedo"));
-    _redo->setToolTip(tr("Remove the last recorded trial and run it again under its id"));
-    _abort = new QPushButton(tr("Abort"));
-    _abort->setObjectName(QStringLiteral("collectionAbort"));
-    _abort->setToolTip(tr("Stop the campaign; what is recorded is kept and it can be resumed"));
-    auto* controls = new QHBoxLayout;
-    for (QPushButton* b : {_pause, _skip, _redo, _abort}) controls->addWidget(b);
-    controls->addStretch(1);
-
-    _plane = new OffsetPlaneWidget;
-    _plane->setObjectName(QStringLiteral("runPlane"));
-
-    auto* left = new QVBoxLayout;
-    left->addWidget(_progressText);
-    left->addWidget(_progress);
-    left->addWidget(_eta);
-    left->addWidget(_target);
-    left->addWidget(_startPose);
-    left->addWidget(_statusLabel);
-    auto* options = new QHBoxLayout;
-    options->addWidget(_autoInsert);
-    options->addWidget(_autoReset);
-    options->addStretch(1);
-    options->addWidget(_start);
-    left->addLayout(options);
-    left->addWidget(_prompt);
-    left->addWidget(_outcome);
-    left->addLayout(controls);
-    left->addStretch(1);
-    auto* layout = new QHBoxLayout(this);
-    layout->addLayout(left, 3);
-    layout->addWidget(_plane, 2);
-
+void CollectionRunPage::connectControls() {
     connect(_start, &QPushButton::clicked, this, &CollectionRunPage::startInsertion);
     connect(_confirm, &QPushButton::clicked, this, &CollectionRunPage::confirmOutcome);
     connect(_pause, &QPushButton::toggled, this, &CollectionRunPage::setPaused);
@@ -200,7 +105,7 @@ CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard)
     connect(_abort, &QPushButton::clicked, this, &CollectionRunPage::abort);
     auto remember = [this] {
         QSettings s;
-        s.beginGroup(QLatin1String(kSettingsGroup));
+        s.beginGroup(QLatin1String(kCollectionSettingsGroup));
         s.setValue(QStringLiteral("autoInsert"), _autoInsert->isChecked());
         s.setValue(QStringLiteral("autoReset"), _autoReset->isChecked());
         s.endGroup();
@@ -216,6 +121,9 @@ CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard)
         else _wizard.partSupply().answer(true);
     });
     connect(_promptNo, &QPushButton::clicked, this, [this] { _wizard.partSupply().answer(false); });
+}
+
+void CollectionRunPage::connectFileWork() {
     connect(&_fileWork, &QFutureWatcher<QString>::finished, this, [this] {
         const QString error = _fileWork.result();
         auto then = std::move(_afterFileWork);
@@ -232,18 +140,18 @@ CollectionRunPage::CollectionRunPage(CollectionWizard& wizard) : _wizard(wizard)
 }
 
 bool CollectionRunPage::isVirtualCell() const {
-    return _wizard.mainWindow().cellSession().kind() == CellSession::Kind::Virtual;
+    return _wizard.context().cellSession().kind() == CellSession::Kind::Virtual;
 }
 
 void CollectionRunPage::initializePage() {
     if (!_connected) {
         _connected = true;
-        CellSession& session = _wizard.mainWindow().cellSession();
+        CellSession& session = _wizard.context().cellSession();
         connect(&session, &CellSession::jobFinished, this, &CollectionRunPage::onJobFinished);
         OperatorPartSupply& supply = _wizard.partSupply();
         connect(&supply, &OperatorPartSupply::questionAsked, this, &CollectionRunPage::onQuestion);
         connect(&supply, &OperatorPartSupply::questionClosed, this, &CollectionRunPage::onQuestionClosed);
-        connect(_wizard.mainWindow().stopAction(), &QAction::triggered, this, [this] {
+        connect(&_wizard, &CollectionWizard::stopPressed, this, [this] {
             // The window's Stop (Esc) stopped the cell: the campaign pauses.
             if (_state == State::Running) {
                 _paused = true;
@@ -340,11 +248,7 @@ void CollectionRunPage::showTarget(const std::optional<snapid::cell::PlannedTria
                                    {trial->offset.dx_mm, trial->offset.dtheta_z_deg, OffsetPlaneWidget::Point::Kind::Planned, {}})
                              : std::nullopt);
     _target->setText(trial ? tr("Trial %1: %2").arg(QString::fromStdString(trial->id), offsetText(trial->offset)) : QString());
-    if (ViewDock* dock = _wizard.mainWindow().dock(QStringLiteral("partViewer")))
-        if (auto* viewer = dock->findChild<snapid::widgets::partviewer::PartViewerWidget*>()) {
-            viewer->setTargetOffset(trial ? std::optional<snapid::cell::PoseOffset>(trial->offset) : std::nullopt);
-            if (trial) viewer->setPartOffset(trial->offset);
-        }
+    _wizard.views().showTargetOffset(trial ? std::optional<snapid::cell::PoseOffset>(trial->offset) : std::nullopt);
 }
 
 void CollectionRunPage::advance() {
@@ -386,7 +290,7 @@ void CollectionRunPage::startInsertion() {
 }
 
 void CollectionRunPage::runTrial(const snapid::cell::PlannedTrial& trial) {
-    CellSession& session = _wizard.mainWindow().cellSession();
+    CellSession& session = _wizard.context().cellSession();
     auto campaign = _wizard.campaign();
     auto holder = std::make_shared<std::optional<snapid::cell::RecordedTrial>>();
     OperatorPartSupply* supply = &_wizard.partSupply();
@@ -443,7 +347,7 @@ void CollectionRunPage::onJobFinished(const QString& name, bool stopped, const Q
     }
     // The snapshot at the end of the insertion, while the part is still where the trial left it:
     // grabbed now, encoded on the pool while the operator looks at the outcome.
-    _snapshotJpeg = _wizard.mainWindow().trialSnapshotJpeg();
+    _snapshotJpeg = _wizard.views().trialSnapshotJpeg();
     showOutcome();
 }
 
@@ -532,7 +436,7 @@ void CollectionRunPage::skip() {
     if (!campaign || !_current) return;
     if (_state == State::Running) {
         _skipAfterStop = true;
-        _wizard.mainWindow().cellSession().endJob();
+        _wizard.context().cellSession().endJob();
         return;
     }
     if (_state == State::Busy || _state == State::Finished || _state == State::Aborted) return;
@@ -568,7 +472,7 @@ void CollectionRunPage::abort() {
     if (_state == State::Finished || _state == State::Aborted) return;
     if (_state == State::Running) {
         _abortAfterStop = true;
-        _wizard.mainWindow().cellSession().endJob();
+        _wizard.context().cellSession().endJob();
         _wizard.partSupply().cancel();
         return;
     }

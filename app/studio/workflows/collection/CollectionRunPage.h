@@ -23,11 +23,13 @@
 
 class QCheckBox;
 class QGroupBox;
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QRadioButton;
+class QVBoxLayout;
 
 namespace snapid::studio {
 
@@ -71,6 +73,17 @@ signals:
     void stateChanged(snapid::studio::CollectionRunPage::State state);
 
 private:
+    // The page's sections, built once by the constructor.
+    void registerUnsavedWork();
+    /// Progress, ETA, the target trial, the start pose and the status, one under the other.
+    void buildProgressLabels(QVBoxLayout* column);
+    QHBoxLayout* buildInsertOptions();
+    QGroupBox* buildOperatorPrompt();
+    QGroupBox* buildOutcomeBox();
+    QHBoxLayout* buildControls();
+    void connectControls();
+    void connectFileWork();
+
     void setState(State state, const QString& status = {});
     void advance();
     void runTrial(const snapid::cell::PlannedTrial& trial);

@@ -4,7 +4,7 @@
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
 
-#include "MainWindow.h"
+#include "workflows/WorkflowContext.h"
 
 #include "common/StateColors.h"
 
@@ -83,7 +83,7 @@ void CollectionSummaryPage::initializePage() {
     html += QStringLiteral("</table>");
     _counts->setText(html);
 
-    QAction* retrain = _wizard.mainWindow().findChild<QAction*>(QStringLiteral("retrainDeployAction"));
+    QAction* retrain = _wizard.views().workflowAction(QStringLiteral("retrainDeployAction"));
     _train->setEnabled(retrain != nullptr && status.committed > 0);
     _train->setToolTip(retrain ? tr("Retrain & deploy on the project's dataset") : tr("The retrain workflow is not installed"));
 }
@@ -91,7 +91,7 @@ void CollectionSummaryPage::initializePage() {
 QString CollectionSummaryPage::countsText() const { return _counts->text(); }
 
 void CollectionSummaryPage::train() {
-    QAction* retrain = _wizard.mainWindow().findChild<QAction*>(QStringLiteral("retrainDeployAction"));
+    QAction* retrain = _wizard.views().workflowAction(QStringLiteral("retrainDeployAction"));
     if (!retrain) return;
     if (_makeActive->isChecked()) _wizard.activateDataset();
     retrain->trigger();

@@ -8,7 +8,9 @@
 #include "workflows/collection/OperatorPartSupply.h"
 
 #include "CellSession.h"
-#include "MainWindow.h"
+
+#include "cell/CampaignAppend.h"
+#include "workflows/WorkflowContext.h"
 
 #include <QCheckBox>
 #include <QMessageBox>
@@ -21,8 +23,8 @@ Q_LOGGING_CATEGORY(lcCollection, "snapid.studio.collection")
 
 namespace snapid::studio {
 
-CollectionWizard::CollectionWizard(MainWindow& window, OperatorPartSupply& supply, QWidget* parent)
-    : QWizard(parent), _window(window), _supply(supply) {
+CollectionWizard::CollectionWizard(WorkflowContext& context, WorkflowViews& views, OperatorPartSupply& supply, QWidget* parent)
+    : QWizard(parent), _context(context), _views(views), _supply(supply) {
     setObjectName(QStringLiteral("collectionWizard"));
     setWindowTitle(tr("Collect Data"));
     setWizardStyle(QWizard::ClassicStyle);
@@ -33,7 +35,7 @@ CollectionWizard::CollectionWizard(MainWindow& window, OperatorPartSupply& suppl
     setPage(RunPageId, new CollectionRunPage(*this));
     setPage(SummaryPageId, new CollectionSummaryPage(*this));
     setStartId(PlanPageId);
-    if (const Project* project = window.project()) _startPoseShift = taughtStartPoseShift(*project);
+    if (const snapid::project::Project* project = context.project()) _startPoseShift = taughtStartPoseShift(*project);
     resize(960, 620);
 }
 
@@ -42,7 +44,7 @@ void CollectionWizard::resumeCampaign(std::shared_ptr<snapid::cell::GuidedCampai
     _plan = _campaign->plan();
     _datasetName = datasetName;
     // The campaign goes on from the start pose it started with (nominal when none was recorded).
-    const Project* project = _window.project();
+    const snapid::project::Project* project = _context.project();
     _startPoseShift = project ? campaignStartPoseShift(*project, datasetName.toStdString()).value_or(StartPoseShift{})
                               : StartPoseShift{};
     setStartId(RunPageId);
@@ -51,64 +53,79 @@ void CollectionWizard::resumeCampaign(std::shared_ptr<snapid::cell::GuidedCampai
 void CollectionWizard::setPlan(snapid::cell::CampaignPlan plan, const QString& datasetName) {
     _plan = std::move(plan);
     _datasetName = datasetName;
+    _appended.reset();
     _campaign.reset();
 }
 
+void CollectionWizard::setAppendedPlan(snapid::cell::CampaignPlan more, snapid::cell::CampaignPlan joined, const QString& datasetName) {
+    setPlan(std::move(joined), datasetName);
+    _appended = std::move(more);
+}
+
 bool CollectionWizard::startCampaign(QString* error) {
-    if (!_plan || !_window.project()) {
+    if (!_plan || !_context.project()) {
         if (error) *error = tr("no plan or no project");
         return false;
     }
     try {
-        _campaign = std::make_shared<snapid::cell::GuidedCampaign>(_window.project()->datasetFolder(_datasetName.toStdString()), *_plan);
+        const auto folder = _context.project()->datasetFolder(_datasetName.toStdString());
+        if (_appended) {
+            // Written once: the campaign's plan is the joined one from now on (a resume runs it).
+            _plan = snapid::cell::appendToCampaign(folder, *_appended);
+            _appended.reset();
+            qCInfo(lcCollection).noquote() << tr("Collection: campaign '%1' continued: %n trial(s) planned in all", nullptr,
+                                                 static_cast<int>(_plan->trials.size()))
+                                                  .arg(_datasetName);
+        }
+        _campaign = std::make_shared<snapid::cell::GuidedCampaign>(folder, *_plan);
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
         return false;
     }
     // A resume (from the Plan page or on reopening) runs the trials from the same start pose.
-    setCampaignStartPoseShift(*_window.project(), _datasetName.toStdString(), _startPoseShift);
-    _window.saveProject();
+    setCampaignStartPoseShift(*_context.project(), _datasetName.toStdString(), _startPoseShift);
+    _context.saveProject();
     return true;
 }
 
 void CollectionWizard::setStartPoseShift(const StartPoseShift& shift) {
     _startPoseShift = shift;
-    if (Project* project = _window.project()) {
+    if (snapid::project::Project* project = _context.project()) {
         setTaughtStartPoseShift(*project, shift);
-        _window.saveProject();
+        _context.saveProject();
     }
 }
 
 void CollectionWizard::showRecordedTrials(snapid::Dataset dataset) {
-    const Project* project = _window.project();
+    const snapid::project::Project* project = _context.project();
     if (!project || _datasetName.isEmpty()) return;
     const std::string name = _datasetName.toStdString();
     if (!_previousDataset && project->activeDataset() != name) _previousDataset = project->activeDataset();
-    _window.showDataset(name, std::move(dataset));
+    _context.showDataset(name, std::move(dataset));
 }
 
 void CollectionWizard::activateDataset() {
-    Project* project = _window.project();
+    snapid::project::Project* project = _context.project();
     if (!project || _datasetName.isEmpty() || !_campaign) return;
     const int committed = _campaign->status().committed;
     if (committed == 0) return;
-    const bool shown = project->activeDataset() == _datasetName.toStdString() && _window.dataset()
-                       && _window.dataset()->trials.size() == std::size_t(committed);
+    const bool shown = project->activeDataset() == _datasetName.toStdString() && _context.dataset()
+                       && _context.dataset()->trials.size() == std::size_t(committed);
     _previousDataset.reset();
     if (shown) return; // every trial is in the window already: no reload (it reads the model too)
     if (project->activeDataset() != _datasetName.toStdString()) {
         project->setActiveDataset(_datasetName.toStdString());
-        _window.saveProject();
+        _context.saveProject();
     }
-    _window.reloadDataset();
+    _context.reloadDataset();
 }
 
 void CollectionWizard::restorePreviousDataset() {
-    Project* project = _window.project();
+    snapid::project::Project* project = _context.project();
     if (!project || !_previousDataset) return;
     project->setActiveDataset(*std::exchange(_previousDataset, std::nullopt));
-    _window.saveProject();
-    _window.reloadDataset();
+    _context.saveProject();
+    _context.reloadDataset();
 }
 
 void CollectionWizard::reject() {
@@ -149,7 +166,7 @@ void CollectionWizard::done(int result) {
     // Closing while a trial runs stops the cell: what is recorded stays, the campaign resumes later.
     auto* run = qobject_cast<CollectionRunPage*>(page(RunPageId));
     if (run && run->state() == CollectionRunPage::State::Running) {
-        _window.cellSession().endJob();
+        _context.cellSession().endJob();
         _supply.cancel();
     }
     if (result == QDialog::Accepted) {

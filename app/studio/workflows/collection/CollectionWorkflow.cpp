@@ -6,7 +6,7 @@
 #include "workflows/collection/OperatorPartSupply.h"
 
 #include "CellSession.h"
-#include "MainWindow.h"
+#include "workflows/WorkflowContext.h"
 
 #include "cell/GuidedCampaign.h"
 
@@ -36,31 +36,33 @@ struct UnfinishedCampaign {
 class CollectionWorkflow : public QObject {
     Q_OBJECT
 public:
-    explicit CollectionWorkflow(MainWindow& window) : QObject(&window), _window(window), _supply(std::make_shared<OperatorPartSupply>()) {
+    CollectionWorkflow(WorkflowContext& context, WorkflowViews& views, QMenu& cellMenu, QAction& stopAction)
+        : QObject(&context), _context(context), _views(views), _supply(std::make_shared<OperatorPartSupply>()) {
         setObjectName(QStringLiteral("collectionWorkflow"));
-        _action = new QAction(tr("Collect &Data…"), &window);
+        _action = new QAction(tr("Collect &Data…"), views.dialogParent());
         _action->setObjectName(QStringLiteral("collectDataAction"));
         _action->setStatusTip(tr("Run a guided offset-pattern data-collection campaign on the cell"));
         // An unfinished campaign (one stopped with Cancel too) is offered first, then a new one.
         connect(_action, &QAction::triggered, this, [this] {
-            if (_wizard || !_window.project()) return openWizard(nullptr, {});
+            if (_wizard || !_context.project()) return openWizard(nullptr, {});
             _openNewUnlessResumed = true;
             lookForUnfinishedCampaign();
         });
-        window.cellMenu()->addAction(_action);
+        cellMenu.addAction(_action);
 
         // A real cell asks the operator for each new part (and, outside the wizard, whether it
         // seated). The session calls these on its worker; the supply outlives the session's copy.
         std::shared_ptr<OperatorPartSupply> supply = _supply;
-        window.cellSession().setOperatorPartSupply([supply](std::uint64_t seed) { supply->askForNewPart(seed); },
+        context.cellSession().setOperatorPartSupply([supply](std::uint64_t seed) { supply->askForNewPart(seed); },
                                                    [supply] { return supply->askPartSeated(); });
-        connect(window.stopAction(), &QAction::triggered, _supply.get(), &OperatorPartSupply::cancel);
+        connect(&stopAction, &QAction::triggered, _supply.get(), &OperatorPartSupply::cancel);
+        _stopAction = &stopAction;
         connect(_supply.get(), &OperatorPartSupply::questionAsked, this, &CollectionWorkflow::onQuestion);
         connect(_supply.get(), &OperatorPartSupply::questionClosed, this, [this] {
             if (_prompt) _prompt->close();
         });
 
-        connect(&window, &MainWindow::projectChanged, this, &CollectionWorkflow::lookForUnfinishedCampaign);
+        connect(&context, &WorkflowContext::projectChanged, this, &CollectionWorkflow::lookForUnfinishedCampaign);
         connect(&_scan, &QFutureWatcher<UnfinishedCampaign>::finished, this, &CollectionWorkflow::offerResume);
     }
 
@@ -73,14 +75,15 @@ private:
             _wizard->activateWindow();
             return;
         }
-        _wizard = new CollectionWizard(_window, *_supply, &_window);
+        _wizard = new CollectionWizard(_context, _views, *_supply, _views.dialogParent());
         _wizard->setAttribute(Qt::WA_DeleteOnClose);
+        connect(_stopAction, &QAction::triggered, _wizard, &CollectionWizard::stopPressed);
         if (campaign) _wizard->resumeCampaign(std::move(campaign), dataset);
         _wizard->show();
     }
 
     void lookForUnfinishedCampaign() {
-        const Project* project = _window.project();
+        const snapid::project::Project* project = _context.project();
         if (!project || _scan.isRunning()) return;
         const QString folder = QString::fromStdString(project->folder().string());
         std::vector<std::pair<QString, std::filesystem::path>> datasets;
@@ -109,7 +112,7 @@ private:
 
     void offerResume() {
         UnfinishedCampaign found = _scan.result();
-        const Project* project = _window.project();
+        const snapid::project::Project* project = _context.project();
         const bool openNew = std::exchange(_openNewUnlessResumed, false);
         if (!found.campaign || _wizard || !project || QString::fromStdString(project->folder().string()) != found.project) {
             if (openNew) openWizard(nullptr, {});
@@ -122,7 +125,7 @@ private:
                                         .arg(status.committed)
                                         .arg(status.total)
                                         .arg(status.remaining()),
-                                    QMessageBox::Yes | QMessageBox::No, &_window);
+                                    QMessageBox::Yes | QMessageBox::No, _views.dialogParent());
         box->setObjectName(QStringLiteral("resumeCampaignQuestion"));
         box->setInformativeText(found.others > 0 ? tr("Resume it now? (%n more unfinished campaign(s) in this project.)", nullptr, found.others)
                                                  : tr("Resume it now? Nothing recorded is lost either way."));
@@ -143,7 +146,7 @@ private:
         // The wizard's Run page shows the question itself; otherwise a small non-modal box.
         if (_wizard && _wizard->isVisible() && _wizard->currentId() == CollectionWizard::RunPageId) return;
         if (_prompt) _prompt->close();
-        auto* box = new QMessageBox(QMessageBox::Information, tr("Part supply"), text, QMessageBox::NoButton, &_window);
+        auto* box = new QMessageBox(QMessageBox::Information, tr("Part supply"), text, QMessageBox::NoButton, _views.dialogParent());
         box->setObjectName(QStringLiteral("partSupplyPrompt"));
         box->setWindowModality(Qt::NonModal);
         box->setAttribute(Qt::WA_DeleteOnClose);
@@ -161,7 +164,9 @@ private:
         box->show();
     }
 
-    MainWindow& _window;
+    WorkflowContext& _context;
+    WorkflowViews& _views;
+    QAction* _stopAction = nullptr;
     std::shared_ptr<OperatorPartSupply> _supply;
     QAction* _action = nullptr;
     QPointer<CollectionWizard> _wizard;
@@ -172,10 +177,12 @@ private:
 
 } // namespace
 
-void installCollectionWorkflow(MainWindow& window) { new CollectionWorkflow(window); }
+void installCollectionWorkflow(WorkflowContext& context, WorkflowViews& views, QMenu& cellMenu, QAction& stopAction) {
+    new CollectionWorkflow(context, views, cellMenu, stopAction);
+}
 
-OperatorPartSupply* collectionPartSupply(MainWindow& window) {
-    auto* workflow = dynamic_cast<CollectionWorkflow*>(window.findChild<QObject*>(QStringLiteral("collectionWorkflow")));
+OperatorPartSupply* collectionPartSupply(QObject& root) {
+    auto* workflow = dynamic_cast<CollectionWorkflow*>(root.findChild<QObject*>(QStringLiteral("collectionWorkflow")));
     return workflow ? workflow->supply() : nullptr;
 }
 

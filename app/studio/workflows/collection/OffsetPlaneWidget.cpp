@@ -56,43 +56,51 @@ void OffsetPlaneWidget::drawLegend(QPainter& p, const QRectF& area) const {
     }
 }
 
+QPointF OffsetPlaneWidget::Frame::toScreen(double dx, double dt) const {
+    return QPointF(plot.left() + (dx + rangeX) / (2 * rangeX) * plot.width(),
+                   plot.bottom() - (dt + rangeT) / (2 * rangeT) * plot.height());
+}
+
+OffsetPlaneWidget::Frame OffsetPlaneWidget::frame() const {
+    // The paper's +-2 mm / +-2 deg at least, whole units, symmetric about 0.
+    Frame f;
+    for (const Point& q : _points) {
+        f.rangeX = std::max(f.rangeX, std::abs(q.dx_mm));
+        f.rangeT = std::max(f.rangeT, std::abs(q.dtheta_z_deg));
+    }
+    f.rangeX = std::ceil(f.rangeX * 1.15);
+    f.rangeT = std::ceil(f.rangeT * 1.15);
+    const QFontMetrics fm(font());
+    f.left = fm.horizontalAdvance(QStringLiteral("-10")) + fm.height() + 8;
+    const int bottom = 2 * fm.height() + 6;
+    const int top = fm.height() + 10; // the legend's row
+    f.plot = QRectF(f.left, top, std::max(10, width() - f.left - 10), std::max(10, height() - bottom - top));
+    return f;
+}
+
 void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().base());
+    const Frame f = frame();
+    drawLegend(p, QRectF(0, 2, width(), QFontMetrics(font()).height() + 4));
+    drawAxes(p, f);
+    drawMarkers(p, f);
+}
 
-    // The paper's +-2 mm / +-2 deg at least, whole units, symmetric about 0.
-    double rangeX = 2.0;
-    double rangeT = 2.0;
-    for (const Point& q : _points) {
-        rangeX = std::max(rangeX, std::abs(q.dx_mm));
-        rangeT = std::max(rangeT, std::abs(q.dtheta_z_deg));
-    }
-    rangeX = std::ceil(rangeX * 1.15);
-    rangeT = std::ceil(rangeT * 1.15);
-
+void OffsetPlaneWidget::drawAxes(QPainter& p, const Frame& f) const {
     const QFontMetrics fm(font());
-    const int left = fm.horizontalAdvance(QStringLiteral("-10")) + fm.height() + 8;
-    const int bottom = 2 * fm.height() + 6;
-    const int top = fm.height() + 10; // the legend's row
-    drawLegend(p, QRectF(0, 2, width(), fm.height() + 4));
-    const QRectF plot(left, top, std::max(10, width() - left - 10), std::max(10, height() - bottom - top));
-    auto toScreen = [&](double dx, double dt) {
-        return QPointF(plot.left() + (dx + rangeX) / (2 * rangeX) * plot.width(),
-                       plot.bottom() - (dt + rangeT) / (2 * rangeT) * plot.height());
-    };
-
-    // Grid and ticks at whole units.
+    const QRectF& plot = f.plot;
     p.setPen(QPen(palette().mid().color(), 0.5));
-    for (int k = -static_cast<int>(rangeX); k <= static_cast<int>(rangeX); ++k) {
-        const QPointF a = toScreen(k, -rangeT);
-        p.drawLine(a, toScreen(k, rangeT));
+    for (int k = -static_cast<int>(f.rangeX); k <= static_cast<int>(f.rangeX); ++k) {
+        const QPointF a = f.toScreen(k, -f.rangeT);
+        p.drawLine(a, f.toScreen(k, f.rangeT));
         p.drawText(QRectF(a.x() - 20, plot.bottom() + 2, 40, fm.height()), Qt::AlignCenter, QString::number(k));
     }
-    for (int k = -static_cast<int>(rangeT); k <= static_cast<int>(rangeT); ++k) {
-        const QPointF a = toScreen(-rangeX, k);
-        p.drawLine(a, toScreen(rangeX, k));
-        p.drawText(QRectF(plot.left() - left + fm.height(), a.y() - fm.height() / 2.0, left - fm.height() - 4, fm.height()),
+    for (int k = -static_cast<int>(f.rangeT); k <= static_cast<int>(f.rangeT); ++k) {
+        const QPointF a = f.toScreen(-f.rangeX, k);
+        p.drawLine(a, f.toScreen(f.rangeX, k));
+        p.drawText(QRectF(plot.left() - f.left + fm.height(), a.y() - fm.height() / 2.0, f.left - fm.height() - 4, fm.height()),
                    Qt::AlignRight | Qt::AlignVCenter, QString::number(k));
     }
     p.setPen(QPen(palette().text().color(), 1.0));
@@ -105,8 +113,9 @@ void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
     p.drawText(QRectF(-plot.height() / 2, -fm.height() / 2.0, plot.height(), fm.height()), Qt::AlignCenter,
                tr("dθz (°)"));
     p.restore();
+}
 
-    // Repeats of one offset: one marker, bigger, with the count of recorded trials inside.
+void OffsetPlaneWidget::drawMarkers(QPainter& p, const Frame& f) const {
     struct Cell {
         int planned = 0, recorded = 0, skipped = 0;
         std::optional<int> state;
@@ -122,9 +131,9 @@ void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
             c.state = q.state;
         }
     }
-    const double r = std::clamp(std::min(plot.width() / (8.0 * rangeX), plot.height() / (8.0 * rangeT)), 3.0, 9.0);
+    const double r = std::clamp(std::min(f.plot.width() / (8.0 * f.rangeX), f.plot.height() / (8.0 * f.rangeT)), 3.0, 9.0);
     for (const auto& [k, c] : cells) {
-        const QPointF at = toScreen(k.first / 1000.0, k.second / 1000.0);
+        const QPointF at = f.toScreen(k.first / 1000.0, k.second / 1000.0);
         if (c.recorded > 0) {
             p.setPen(QPen(palette().text().color(), 0.8));
             p.setBrush(snapid::widgets::stateColor(c.state));
@@ -145,7 +154,7 @@ void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
         }
     }
     if (_current) {
-        const QPointF at = toScreen(_current->dx_mm, _current->dtheta_z_deg);
+        const QPointF at = f.toScreen(_current->dx_mm, _current->dtheta_z_deg);
         p.setPen(QPen(palette().highlight().color(), 2.5));
         p.setBrush(Qt::NoBrush);
         p.drawEllipse(at, r + 4, r + 4);

@@ -4,6 +4,7 @@
 // page's preview and the Summary page's coverage.
 #pragma once
 
+#include <QRectF>
 #include <QStringList>
 #include <QWidget>
 
@@ -40,8 +41,20 @@ protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
+    /// Where the plane is drawn: the plot rectangle and its symmetric ranges (whole units).
+    struct Frame {
+        QRectF plot;
+        double rangeX = 2.0, rangeT = 2.0;
+        int left = 0; ///< the width left of the plot for the tick labels and the axis title
+        QPointF toScreen(double dx, double dt) const;
+    };
+    Frame frame() const;
     /// One row of markers with their meaning at the top of `area`.
     void drawLegend(QPainter& p, const QRectF& area) const;
+    /// Grid lines and ticks at whole units, the frame and the axis titles.
+    void drawAxes(QPainter& p, const Frame& f) const;
+    /// One marker per offset (repeats: one, bigger, with the recorded count), then the running one.
+    void drawMarkers(QPainter& p, const Frame& f) const;
 
     std::vector<Point> _points;
     std::optional<Point> _current;

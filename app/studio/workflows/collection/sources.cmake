@@ -9,6 +9,7 @@ list(APPEND SNAPID_WORKFLOW_SOURCES
   workflows/collection/CollectionPlanPage.cpp
   workflows/collection/CollectionCellCheckPage.cpp
   workflows/collection/CollectionRunPage.cpp
+  workflows/collection/CollectionRunPageSections.cpp
   workflows/collection/CollectionSummaryPage.cpp
   workflows/collection/CollectionWizard.cpp
   workflows/collection/CollectionWorkflow.cpp
