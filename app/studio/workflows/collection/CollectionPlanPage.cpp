@@ -463,7 +463,8 @@ void CollectionPlanPage::computeSuggestions() {
 
 bool CollectionPlanPage::isComplete() const {
     const QString name = _name->text().trimmed();
-    if (continuing() && !_continueProblem.isEmpty()) return false;
+    // Continuing: the name is the existing folder's, whatever it is.
+    if (continuing()) return !_patterns.empty() && _continueProblem.isEmpty();
     return !_patterns.empty() && snapid::isValidTrialId(name.toStdString());
 }
 
