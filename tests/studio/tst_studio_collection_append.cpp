@@ -4,10 +4,12 @@
 // gains 25 trials through the wizard on the virtual cell, their ids t0051..t0075 after its own,
 // nothing recorded changes, the plan-size warning counts the campaign's trials, the trial browser
 // lists all 75 and Retrain trains on them; a plan with another procedure or a dataset without a
-// campaign is refused with the reason; an appended campaign stopped early resumes its new trials.
+// campaign is refused with the reason; "Suggest more" chooses to continue; an appended campaign
+// stopped early resumes its new trials.
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
 
+#include "workflows/collection/CollectionPlanPage.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/retrain/RetrainReportPanel.h"
@@ -22,6 +24,7 @@
 #include "trialbrowser/TrialBrowserWidget.h"
 #include "trialbrowser/TrialTableModel.h"
 
+#include <QComboBox>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
@@ -194,6 +197,24 @@ private slots:
         child<QRadioButton>(wizard, "collectionNewDataset")->click(); // a new dataset is still possible
         QVERIFY(child<QLineEdit>(wizard, "collectionDatasetName")->isEnabled());
         QVERIFY(wizard->button(QWizard::NextButton)->isEnabled());
+    }
+
+    void suggestMoreChoosesToContinueTheActiveDataset() {
+        const QString folder = snapid::test::makeCollectionProject(_dir, QStringLiteral("suggest"));
+        storeCampaign(folder);
+        auto window = snapid::test::openCollectionWindow(folder);
+        QVERIFY(window);
+        CollectionWizard* wizard = snapid::test::openCollectionWizard(*window);
+        QVERIFY(wizard);
+        QVERIFY(child<QRadioButton>(wizard, "collectionNewDataset")->isChecked());
+        auto* source = child<QComboBox>(wizard, "collectionPlanSource");
+        source->setCurrentIndex(source->findData(snapid::studio::CollectionPlanPage::Suggest));
+        QVERIFY(child<QRadioButton>(wizard, "collectionContinueDataset")->isChecked());
+        QCOMPARE(child<QLineEdit>(wizard, "collectionDatasetName")->text(), QStringLiteral("stored"));
+        // The user may still choose a new dataset for the suggestions.
+        child<QRadioButton>(wizard, "collectionNewDataset")->click();
+        QVERIFY(child<QLineEdit>(wizard, "collectionDatasetName")->isEnabled());
+        QVERIFY(child<QLineEdit>(wizard, "collectionDatasetName")->text() != QStringLiteral("stored"));
     }
 
     void anAppendedCampaignStoppedEarlyResumesItsNewTrials() {

@@ -295,6 +295,8 @@ void CollectionPlanPage::connectFields() {
         connect(field.entry, &QLineEdit::textChanged, this, &CollectionPlanPage::updatePlan);
     connect(_source, &QComboBox::currentIndexChanged, this, [this](int index) {
         _sourcePages->setCurrentIndex(index);
+        // "Suggest more" fills the gaps of the active dataset: continuing it is the natural choice.
+        if (_source->itemData(index).toInt() == Suggest && _continueDataset->isEnabled()) _continueDataset->setChecked(true);
         updatePlan();
     });
     connect(_probing, &QCheckBox::toggled, this, &CollectionPlanPage::updatePlan);
