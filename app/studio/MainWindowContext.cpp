@@ -9,6 +9,10 @@
 #include "scorescatter/ScoreScatterWidget.h"
 #include "trialbrowser/TrialBrowserWidget.h"
 
+#include <QAction>
+
+#include <utility>
+
 namespace snapid::studio {
 
 namespace {
@@ -38,6 +42,7 @@ const snapid::Dataset* MainWindowContext::dataset() const { return _window.datas
 bool MainWindowContext::saveProject() { return _window.saveProject(); }
 const QSet<QString>& MainWindowContext::excludedTrials() const { return _window.excludedTrials().ids(); }
 bool MainWindowContext::reloadModel() { return _window.reloadModel(); }
+void MainWindowContext::showDataset(const std::string& name, snapid::Dataset dataset) { _window.showDataset(name, std::move(dataset)); }
 
 void MainWindowContext::liveTrialStarted() {
     for (ViewDock* d : _window.docks()) d->liveTrialStarted();
@@ -87,5 +92,22 @@ void MainWindowContext::addDock(QDockWidget* dock, Qt::DockWidgetArea area) { _w
 QMenu* MainWindowContext::cellMenu() { return _window.cellMenu(); }
 QMenu* MainWindowContext::modelMenu() { return _window.modelMenu(); }
 QToolBar* MainWindowContext::toolBar() { return _window.mainToolBar(); }
+QAction* MainWindowContext::stopAction() { return _window.stopAction(); }
+QWidget* MainWindowContext::dialogParent() { return &_window; }
+
+QAction* MainWindowContext::workflowAction(const QString& objectName) { return _window.findChild<QAction*>(objectName); }
+
+void MainWindowContext::showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) {
+    if (auto* viewer = viewOf<snapid::widgets::partviewer::PartViewerWidget>(_window, "partViewer")) {
+        viewer->setTargetOffset(offset);
+        if (offset) viewer->setPartOffset(*offset);
+    }
+}
+
+QFuture<std::string> MainWindowContext::trialSnapshotJpeg() { return _window.trialSnapshotJpeg(); }
+
+void MainWindowContext::addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) {
+    _window.addUnsavedWork(owner, {std::move(work.what), std::move(work.save)});
+}
 
 } // namespace snapid::studio

@@ -26,6 +26,7 @@ public:
     bool saveProject() override;
     const QSet<QString>& excludedTrials() const override;
     bool reloadModel() override;
+    void showDataset(const std::string& name, snapid::Dataset dataset) override;
 
     void liveTrialStarted() override;
     void showDecision(const snapid::Decision& decision, const snapid::IdentifySettings& settings) override;
@@ -42,6 +43,13 @@ public:
     QMenu* cellMenu() override;
     QMenu* modelMenu() override;
     QToolBar* toolBar() override;
+    QAction* stopAction() override;
+
+    QWidget* dialogParent() override;
+    QAction* workflowAction(const QString& objectName) override;
+    void showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) override;
+    QFuture<std::string> trialSnapshotJpeg() override;
+    void addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) override;
 
 private:
     MainWindow& _window;

@@ -33,16 +33,8 @@ STANDARD_ONLY = ("core/protocol",)
 # "The Studio's workflows"): no file under WORKFLOWS includes the window's header.
 WORKFLOWS = "app/studio/workflows"
 WINDOW_HEADER = "MainWindow.h"
-# Still on the window in this branch: the collection workflow moves to the context on the
-# studio-collect branch. The lead removes these entries when both branches are merged.
-WINDOW_ALLOWED = frozenset({
-    "app/studio/workflows/collection/CollectionCellCheckPage.cpp",
-    "app/studio/workflows/collection/CollectionPlanPage.cpp",
-    "app/studio/workflows/collection/CollectionRunPage.cpp",
-    "app/studio/workflows/collection/CollectionSummaryPage.cpp",
-    "app/studio/workflows/collection/CollectionWizard.cpp",
-    "app/studio/workflows/collection/CollectionWorkflow.cpp",
-})
+# Files allowed to include it anyway (none: every workflow is on the context).
+WINDOW_ALLOWED = frozenset()
 
 INCLUDE = re.compile(r'\s*#\s*include\s*([<"])([^>"]+)[>"]')
 

@@ -66,6 +66,7 @@ public:
         emit modelChanged();
         return true;
     }
+    void showDataset(const std::string& name, snapid::Dataset) override { _project->setActiveDataset(name); }
     void reopenProject(const std::filesystem::path& folder) {
         _project = snapid::project::Project::open(folder);
         emit projectChanged();

@@ -12,6 +12,7 @@
 #include "method/Model.h"
 #include "method/Identifier.h"
 
+#include <QFuture>
 #include <QImage>
 #include <QObject>
 #include <QSet>
@@ -19,8 +20,11 @@
 
 #include <array>
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
+class QAction;
 class QDockWidget;
 class QMenu;
 class QToolBar;
@@ -56,6 +60,9 @@ public:
     virtual const QSet<QString>& excludedTrials() const = 0;
     /// Reads the project's active model again (after a deploy or a rollback) for every view.
     virtual bool reloadModel() = 0;
+    /// Makes `name` the project's active dataset with `dataset` (already read: a running
+    /// campaign's trials so far) as its content, without reading the disk or the model again.
+    virtual void showDataset(const std::string& name, snapid::Dataset dataset) = 0;
 
 signals:
     /// Another project was opened (or the project closed).
@@ -66,6 +73,14 @@ signals:
     void modelChanged();
     /// The user edited the model in the tree editor (not deployed).
     void modelEdited(const snapid::Model& model);
+};
+
+/// Work a workflow holds that closing the window must not lose (a collection trial awaiting its
+/// outcome): `what` says what it is now (empty: nothing), `save(reason, done)` writes it and then
+/// calls `done` on the GUI thread.
+struct WorkflowUnsavedWork {
+    std::function<QString()> what;
+    std::function<void(const QString& reason, std::function<void()> done)> save;
 };
 
 /// What the workflows show in the other views.
@@ -92,6 +107,17 @@ public:
     /// An image was stored at `path`: the trial browser reads its images again when `path` is in
     /// the dataset it shows.
     virtual void trialImageStored(const QString& path) = 0;
+    /// The window the workflow's dialogs and wizards belong to.
+    virtual QWidget* dialogParent() = 0;
+    /// An action another workflow installed, by objectName ("retrainDeployAction"), or nullptr.
+    virtual QAction* workflowAction(const QString& objectName) = 0;
+    /// The 3-D viewer marks the next trial's target offset and places the part there (nullopt: no mark).
+    virtual void showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) = 0;
+    /// The image stored with a trial (the camera's frame or the 3-D view), taken now and encoded
+    /// as JPEG on the thread pool; empty when there is none.
+    virtual QFuture<std::string> trialSnapshotJpeg() = 0;
+    /// A close asks before it loses `work` (and SIGTERM saves it); dropped with `owner`.
+    virtual void addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) = 0;
 };
 
 /// Where a workflow puts its docks and actions: the window, without its type.
@@ -107,6 +133,8 @@ public:
     virtual QMenu* cellMenu() = 0;
     virtual QMenu* modelMenu() = 0;
     virtual QToolBar* toolBar() = 0;
+    /// The window's Stop action (the collection's Run page stops its campaign on it too).
+    virtual QAction* stopAction() = 0;
 };
 
 } // namespace snapid::studio

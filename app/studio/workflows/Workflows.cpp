@@ -15,11 +15,11 @@ namespace snapid::studio {
 
 void installWorkflows(MainWindow& window) {
     // The workflows' narrow view of the window: documents, cell, view actions and where their
-    // docks and actions go (the collection workflow still takes the window itself).
+    // docks and actions go.
     auto* context = new MainWindowContext(window);
     installCameraWorkflow(*context, *context, *context);
     installRetrainWorkflow(*context, *context);
-    installCollectionWorkflow(window);
+    installCollectionWorkflow(*context, *context, *context->cellMenu(), *context->stopAction());
     installRunWorkflow(*context, *context, *context);
 
     // The path a new user follows, on the toolbar in its order: Collect -> Train -> Run.
