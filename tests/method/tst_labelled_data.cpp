@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 using namespace snapid;
@@ -151,6 +152,42 @@ private slots:
               100 * bayesMeasured, 100 * bayes);
         QVERIFY2(rate <= ceiling, qPrintable(QString::number(rate)));
         QVERIFY2(rate >= 0.823, qPrintable(QString::number(rate)));
+    }
+
+    // The 5-state ladder of method.md 14.4 (states 1/2/4/6/9, 15 samples, neighbours 3 standard
+    // deviations apart, Bayes-optimal 89.3 %), on three fresh draws (train seeds 101, 201, 301,
+    // held out seed + 1; never the documented seed 31): the defaults (the search) are at least
+    // the paper's fixed settings over the three draws together, and each draw stays above its
+    // measured figure less 2 points (88.0, 90.4, 91.2 %) and at most 3 standard errors above the
+    // Bayes rule on it.
+    void fiveStateLadderSearchAtLeastFixedSettings() {
+        const double separation = 3.0;
+        int searched = 0, fixed = 0, total = 0;
+        const std::map<uint64_t, double> floors{{101, 0.860}, {201, 0.884}, {301, 0.892}};
+        for (const auto& [seed, floor] : floors) {
+            const LabelledSetShape shape{{1, 2, 4, 6, 9}, 30, 15, 50.0, seed};
+            LabelledSetShape heldOutShape = shape;
+            heldOutShape.trialsPerState = 100;
+            heldOutShape.seed = seed + 1;
+            const Dataset train = ladderSet(shape, separation), heldOut = ladderSet(heldOutShape, separation);
+            int bayesCorrect = 0;
+            for (const Trial& t : heldOut.trials)
+                bayesCorrect += ladderBayesState(heldOutShape, separation, t.phase(Phase::Assembly)) == *t.state;
+            TrainingSettings paper = settingsForShape(shape);
+            paper.search = false;
+            const int withSearch =
+                evaluateModel(trainModel(train, settingsForShape(shape), twoThreads()), heldOut, {}, 2).rates.combinedCorrect;
+            const int withFixed = evaluateModel(trainModel(train, paper, twoThreads()), heldOut, {}, 2).rates.combinedCorrect;
+            const double n = double(heldOut.trials.size()), bayes = bayesCorrect / n;
+            qInfo("5-state ladder, seed %llu: defaults %.1f %%, fixed settings %.1f %%, the Bayes rule %.1f %%",
+                  static_cast<unsigned long long>(seed), 100 * withSearch / n, 100 * withFixed / n, 100 * bayes);
+            QVERIFY2(withSearch / n >= floor, qPrintable(QString::number(withSearch / n)));
+            QVERIFY2(withSearch / n <= bayes + 3.0 * std::sqrt(bayes * (1 - bayes) / n), qPrintable(QString::number(withSearch)));
+            searched += withSearch;
+            fixed += withFixed;
+            total += int(n);
+        }
+        QVERIFY2(searched >= fixed, qPrintable(QString("%1 < %2 of %3").arg(searched).arg(fixed).arg(total)));
     }
 
     // Truly invalid data: every refusal names the file, the field or the trial and phase.

@@ -20,6 +20,13 @@ allows, with SnapID's default settings:
 A random forest on the raw resampled assembly samples is the baseline.
 
 usage: sklearn_reference.py TRAIN VALID [--t-span S] [--rate HZ] [--components P] [--folds K]
+                              [--nodes] [--compare IDENTIFY_JSON]
+
+--nodes prints each tree node by node (its states, component and positive side, its k-fold and
+leave-one-out eq. (1), and on VALID the trials that reached it and the share it sent to the side
+of their true state); --compare does the same for SnapID's walk from `snapid identify MODEL VALID
+--json` and counts the trials both decide alike, so the two implementations can be compared node
+by node on the same data.
 """
 import argparse
 import itertools
@@ -38,8 +45,8 @@ from sklearn.svm import SVC
 PHASES = ("assembly", "probe_px", "probe_nx")
 
 
-def load(folder):
-    """[(state, {phase: (t, samples n x 6)})] of the labelled trials."""
+def load(folder, names=None):
+    """[(state, {phase: (t, samples n x 6)})] of the labelled trials; their ids into names."""
     with open(os.path.join(folder, "dataset.json"), encoding="utf-8") as f:
         doc = json.load(f)
     trials = []
@@ -51,6 +58,8 @@ def load(folder):
             data = np.loadtxt(os.path.join(folder, path), delimiter=",", comments="#", skiprows=1, ndmin=2)
             phases[phase] = (data[:, 0], data[:, 1:7])
         trials.append((trial["state"], phases))
+        if names is not None:
+            names.append(trial["id"])
     return trials
 
 
@@ -128,7 +137,7 @@ class Tree:
                     eq1 = platt_eq1(self.held_out_decisions(curves, labels, splits), labels)
                     if best is None or eq1 > best[0]:
                         best = (eq1, j, list(c))
-        _, node.component, positive = best
+        node.selection, node.component, positive = best
         curves = self.X[rows, node.component, :]
         labels = np.where(np.isin(self.y[rows], positive), 1, -1)
         all_rows = np.arange(len(rows))
@@ -139,17 +148,30 @@ class Tree:
             curves, labels, [(tr, te, *self.features(curves, tr, te)[:2]) for tr, te in loo]), labels)
         node.positive = self.grow(positive)
         node.negative = self.grow([s for s in states if s not in positive])
+        node.positive.parent_states = node.negative.parent_states = states
         return node
 
-    def walk(self, x):
-        """(leaf state, [(|decision|, accuracy) of each visited node])."""
+    def walk(self, x, routes=None):
+        """(leaf state, [(|decision|, accuracy) of each visited node]); routes: the sides taken."""
         node, visits = self.root, []
         while len(node.states) > 1:
             pca, scaler = node.transform
             score = node.svm.decision_function(scaler.transform(pca.transform(x[node.component][None, :])))[0]
             visits.append((abs(score), node.accuracy))
             node = node.positive if score > 0 else node.negative
+            if routes is not None:
+                routes.append((node.parent_states, node.states))
         return node.states[0], visits
+
+    def nodes(self):
+        """The internal nodes, breadth-first, positive child first (SnapID's numbering)."""
+        out, queue = [], [self.root]
+        while queue:
+            node = queue.pop(0)
+            if len(node.states) > 1:
+                out.append(node)
+                queue += [node.positive, node.negative]
+        return out
 
 
 def identify(trees, trial, args):
@@ -166,6 +188,56 @@ def identify(trees, trial, args):
     return assembly, probing, probing if uncertain else assembly
 
 
+COMPONENTS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
+
+
+def routing_table(rows, routes, truth):
+    """Per node (its state set): VALID trials that reached it and the share sent towards their state."""
+    reached, right = {}, {}
+    for path, state in zip(routes, truth):
+        for parent, side in path:
+            key = tuple(parent)
+            reached[key] = reached.get(key, 0) + 1
+            right[key] = right.get(key, 0) + (state in side)
+    for key, text in rows:
+        n = reached.get(key, 0)
+        print(f"  {text}  valid {n:4d}  right side {100.0 * right.get(key, 0) / n if n else float('nan'):5.1f} %")
+
+
+def print_nodes(tree, routes, truth):
+    rows = []
+    for node in tree.nodes():
+        negative = [s for s in node.states if s not in node.positive.states]
+        rows.append((tuple(node.states), f"{str(node.states):18s} {COMPONENTS[node.component]} "
+                     f"{str(node.positive.states):>12s} | {str(negative):12s} k-fold eq1 {100 * node.selection:5.1f} "
+                     f"LOO eq1 {100 * node.accuracy:5.1f}"))
+    routing_table(rows, routes, truth)
+
+
+def compare_snapid(model_path, identify_path, names, results, truth):
+    """The routing table of SnapID's assembly tree on VALID, and the decisions both make alike."""
+    with open(model_path, encoding="utf-8") as f:
+        model = json.load(f)
+    with open(identify_path, encoding="utf-8") as f:
+        by_id = {t["id"]: t for t in json.load(f)["trials"]}
+    nodes = {n["id"]: n for n in next(p for p in model["phases"] if p["phase"] == "assembly")["tree"]["nodes"]}
+    routes, agree = [], 0
+    for name, result in zip(names, results):
+        trial = by_id[name]["assembly"]
+        agree += trial["state"] == result[0]
+        routes.append([(nodes[v["node"]]["states"], nodes[v["node"]][v["side"] + "_states"]) for v in trial["visits"]])
+    rows = []
+    for node in sorted(nodes.values(), key=lambda n: n["id"]):
+        if "component" not in node or len(node["states"]) < 2:
+            continue
+        rows.append((tuple(node["states"]), f"{str(node['states']):18s} {COMPONENTS[node['component']]} "
+                     f"{str(node['positive_states']):>12s} | {str(node['negative_states']):12s} k-fold eq1 "
+                     f"{100 * node['selection_accuracy']:5.1f} LOO eq1 {100 * node['loo_accuracy']:5.1f}"))
+    print(f"SnapID ({model_path}), phase assembly:")
+    routing_table(rows, routes, truth)
+    print(f"  same assembly decision as scikit-learn on {agree} of {len(names)} trials")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("train")
@@ -177,9 +249,12 @@ def main():
     parser.add_argument("--C", type=float, default=1.0)
     parser.add_argument("--gamma", type=float, default=0.5)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--nodes", action="store_true")
+    parser.add_argument("--compare", nargs=2, metavar=("MODEL", "IDENTIFY_JSON"))
     args, _ = parser.parse_known_args()  # SnapID's other options (--basis-size) do not apply
 
-    train, valid = load(args.train), load(args.valid)
+    valid_names = []
+    train, valid = load(args.train), load(args.valid, valid_names)
     phases = ["assembly"]
     if all("probe_px" in p and "probe_nx" in p for _, p in train):
         phases = list(PHASES)
@@ -193,6 +268,16 @@ def main():
     truth = [s for s, _ in valid]
     valid_curves = {phase: curves(valid, phase) for phase in phases}
     results = [identify(trees, {ph: valid_curves[ph][i] for ph in phases}, args) for i in range(len(valid))]
+    if args.nodes:
+        for phase in phases:
+            routes = []
+            for i in range(len(valid)):
+                routes.append([])
+                trees[phase].walk(valid_curves[phase][i], routes[-1])
+            print(f"scikit-learn, phase {phase}:")
+            print_nodes(trees[phase], routes, truth)
+    if args.compare:
+        compare_snapid(*args.compare, valid_names, results, truth)
     rate = lambda k: 100.0 * np.mean([r[k] == t for r, t in zip(results, truth)])
     forest = RandomForestClassifier(n_estimators=500, random_state=0)
     flat = lambda trials: curves(trials, "assembly").reshape(len(trials), -1)
