@@ -20,13 +20,13 @@ allows, with SnapID's default settings:
 A random forest on the raw resampled assembly samples is the baseline.
 
 usage: sklearn_reference.py TRAIN VALID [--t-span S] [--rate HZ] [--components P] [--folds K]
-                              [--nodes] [--compare IDENTIFY_JSON]
+                              [--nodes] [--compare MODEL IDENTIFY_JSON]
 
 --nodes prints each tree node by node (its states, component and positive side, its k-fold and
 leave-one-out eq. (1), and on VALID the trials that reached it and the share it sent to the side
-of their true state); --compare does the same for SnapID's walk from `snapid identify MODEL VALID
---json` and counts the trials both decide alike, so the two implementations can be compared node
-by node on the same data.
+of their true state); --compare does the same for SnapID's assembly tree (MODEL, and its walks
+in `snapid identify MODEL VALID --json` saved as IDENTIFY_JSON) and counts the trials both decide
+alike, so the two implementations can be compared node by node on the same data.
 """
 import argparse
 import itertools
