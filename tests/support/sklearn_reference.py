@@ -208,8 +208,8 @@ def print_nodes(tree, routes, truth):
     rows = []
     for node in tree.nodes():
         negative = [s for s in node.states if s not in node.positive.states]
-        rows.append((tuple(node.states), f"{str(node.states):18s} {COMPONENTS[node.component]} "
-                     f"{str(node.positive.states):>12s} | {str(negative):12s} k-fold eq1 {100 * node.selection:5.1f} "
+        rows.append((tuple(node.states), f"{str(node.states):27s} {COMPONENTS[node.component]} "
+                     f"{str(node.positive.states):>24s} | {str(negative):24s} k-fold eq1 {100 * node.selection:5.1f} "
                      f"LOO eq1 {100 * node.accuracy:5.1f}"))
     routing_table(rows, routes, truth)
 
@@ -230,8 +230,8 @@ def compare_snapid(model_path, identify_path, names, results, truth):
     for node in sorted(nodes.values(), key=lambda n: n["id"]):
         if "component" not in node or len(node["states"]) < 2:
             continue
-        rows.append((tuple(node["states"]), f"{str(node['states']):18s} {COMPONENTS[node['component']]} "
-                     f"{str(node['positive_states']):>12s} | {str(node['negative_states']):12s} k-fold eq1 "
+        rows.append((tuple(node["states"]), f"{str(node['states']):27s} {COMPONENTS[node['component']]} "
+                     f"{str(node['positive_states']):>24s} | {str(node['negative_states']):24s} k-fold eq1 "
                      f"{100 * node['selection_accuracy']:5.1f} LOO eq1 {100 * node['loo_accuracy']:5.1f}"))
     print(f"SnapID ({model_path}), phase assembly:")
     routing_table(rows, routes, truth)
