@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cell/SafetyEnvelope.h"
+#include "method/MessageCatalogue.h"
 #include "method/NumberText.h"
 
 #include <Eigen/Geometry>
@@ -30,12 +31,12 @@ Eigen::Matrix3d rotationZyx(double x_deg, double y_deg, double z_deg) {
 std::string number(double v) { return snapid::fixedNumberText(v, 3); }
 
 SafetyVerdict refuse(const std::string& limit, const std::string& what) {
-    return {false, "safety envelope: " + limit + ": " + what};
+    return {false, snapid::formatMessage("envelope.refused", {limit, what})};
 }
 
 // "the <quantity> is V unit, the limit is L unit"
 std::string over(const char* quantity, double value, double limit, const char* unit) {
-    return std::string(quantity) + " is " + number(value) + " " + unit + ", the limit is " + number(limit) + " " + unit;
+    return snapid::formatMessage("envelope.over", {quantity, number(value), unit, number(limit), unit});
 }
 
 void requirePositive(double v, const char* field) {

@@ -7,6 +7,7 @@ add_library(snapid_method STATIC
   State.cpp
   StatePalette.cpp
   NumberText.cpp
+  MessageCatalogue.cpp
   Sha256.cpp
   AtomicFile.cpp
   JsonFields.cpp
