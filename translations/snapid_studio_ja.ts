@@ -2,14 +2,262 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ja" sourcelanguage="en">
 <context>
-    <name>snapid::studio::CheckedSpinBox</name>
+    <name>CoreMessage</name>
     <message>
-        <source>%1 to %2%3</source>
-        <translation>%1〜%2%3</translation>
+        <source>safety envelope: %1: %2</source>
+        <translation>安全エンベロープ: %1: %2</translation>
     </message>
     <message>
-        <source>“%1” is not a number from %2.</source>
-        <translation>「%1」は %2 の範囲の数値ではありません。</translation>
+        <source>%1 is %2 %3, the limit is %4 %5</source>
+        <translation>%1 は %2 %3 で、制限値は %4 %5 です</translation>
+    </message>
+    <message>
+        <source>target x from the nominal start pose</source>
+        <translation>公称開始姿勢からの目標 x</translation>
+    </message>
+    <message>
+        <source>target y from the nominal start pose</source>
+        <translation>公称開始姿勢からの目標 y</translation>
+    </message>
+    <message>
+        <source>target height above the start pose</source>
+        <translation>開始姿勢より上の目標高さ</translation>
+    </message>
+    <message>
+        <source>target depth below the start pose</source>
+        <translation>開始姿勢より下の目標深さ</translation>
+    </message>
+    <message>
+        <source>target rotation from the nominal orientation</source>
+        <translation>公称姿勢からの目標回転</translation>
+    </message>
+    <message>
+        <source>linear speed of a move below the start height</source>
+        <translation>開始高さより下での移動の直線速度</translation>
+    </message>
+    <message>
+        <source>linear speed</source>
+        <translation>直線速度</translation>
+    </message>
+    <message>
+        <source>linear acceleration</source>
+        <translation>直線加速度</translation>
+    </message>
+    <message>
+        <source>angular speed</source>
+        <translation>角速度</translation>
+    </message>
+    <message>
+        <source>angular acceleration</source>
+        <translation>角加速度</translation>
+    </message>
+    <message>
+        <source>the move&apos;s pose is not finite</source>
+        <translation>移動先の姿勢が有限の値ではありません</translation>
+    </message>
+    <message>
+        <source>the recovery step &apos;%1&apos;: %2</source>
+        <translation>回復動作のステップ「%1」: %2</translation>
+    </message>
+    <message>
+        <source>the recovery asks for %1 retries, the limit is %2</source>
+        <translation>回復動作が %1 回の再試行を求めていますが、上限は %2 回です</translation>
+    </message>
+    <message>
+        <source>%1 (recovery refused)</source>
+        <translation>%1（回復動作を拒否）</translation>
+    </message>
+    <message>
+        <source>%1 (recovery step refused)</source>
+        <translation>%1（回復動作のステップを拒否）</translation>
+    </message>
+    <message>
+        <source>safety stop: %1</source>
+        <translation>安全停止: %1</translation>
+    </message>
+    <message>
+        <source>%1 (stopped: needs the user to acknowledge before the arm moves again)</source>
+        <translation>%1（停止中: アームを再び動かす前にユーザーの確認が必要です）</translation>
+    </message>
+    <message>
+        <source>abortForce_N: |F| reached %1 N, the limit is %2 N during %3</source>
+        <translation>中断する力 |F|: %3 中に |F| が %1 N に達しました（制限値 %2 N）</translation>
+    </message>
+    <message>
+        <source>abortTorque_Nm: |T| reached %1 N m, the limit is %2 N m during %3</source>
+        <translation>中断するトルク |T|: %3 中に |T| が %1 N m に達しました（制限値 %2 N m）</translation>
+    </message>
+    <message>
+        <source>%1: a channel reads its full range (the sensor is overloaded) during %2</source>
+        <translation>%1: %2 中にチャンネルが測定範囲の上限に達しました（センサの過負荷）</translation>
+    </message>
+    <message>
+        <source>watchdogTimeout_ms: %1: the newest sample is %2 ms old, the limit is %3 ms (%4 %5)</source>
+        <translation>センサのウォッチドッグ: %1: 最新のサンプルは %2 ms 前のもので、制限値は %3 ms です（%5 %4）</translation>
+    </message>
+    <message>
+        <source>%1; backed off %2 mm</source>
+        <translation>%1。%2 mm 退避しました</translation>
+    </message>
+    <message>
+        <source>%1; no back-off: %2</source>
+        <translation>%1。退避しません: %2</translation>
+    </message>
+    <message>
+        <source>%1; the back-off move failed: %2</source>
+        <translation>%1。退避の移動に失敗しました: %2</translation>
+    </message>
+    <message>
+        <source>new part in the gripper</source>
+        <translation>グリッパに新しい部品</translation>
+    </message>
+    <message>
+        <source>start pose with offset dx %1 mm, dtheta_z %2 deg</source>
+        <translation>オフセット dx %1 mm、dθz %2° の開始姿勢</translation>
+    </message>
+    <message>
+        <source>assembly motion stopped at t_span %1 s, %2 mm in</source>
+        <translation>嵌合動作を t_span %1 秒で停止、挿入深さ %2 mm</translation>
+    </message>
+    <message>
+        <source>insert again, stopped at t_span %1 s, %2 mm in</source>
+        <translation>再挿入し t_span %1 秒で停止、挿入深さ %2 mm</translation>
+    </message>
+    <message>
+        <source>assembly tree: state %1 (certain)</source>
+        <translation>嵌合の決定木: 状態 %1（確か）</translation>
+    </message>
+    <message>
+        <source>assembly tree: state %1 (uncertain)</source>
+        <translation>嵌合の決定木: 状態 %1（不確か）</translation>
+    </message>
+    <message>
+        <source>probing: +x tree state %1, -x tree state %2</source>
+        <translation>探り動作: +x の決定木は状態 %1、-x の決定木は状態 %2</translation>
+    </message>
+    <message>
+        <source>identified state %1</source>
+        <translation>同定した状態 %1</translation>
+    </message>
+    <message>
+        <source>identified state %1 after probing</source>
+        <translation>探り動作の後に同定した状態 %1</translation>
+    </message>
+    <message>
+        <source>identified state %1 (uncertain, no probing model)</source>
+        <translation>同定した状態 %1（不確か、探り動作のモデルなし）</translation>
+    </message>
+    <message>
+        <source>with the earlier attempts: state %1</source>
+        <translation>これまでの試みと合わせて: 状態 %1</translation>
+    </message>
+    <message>
+        <source>seated</source>
+        <translation>はめ込み完了</translation>
+    </message>
+    <message>
+        <source>not seated</source>
+        <translation>はまっていない</translation>
+    </message>
+    <message>
+        <source>not seated after continuing the insertion</source>
+        <translation>挿入を続けてもはまっていない</translation>
+    </message>
+    <message>
+        <source>not seated: no retries left</source>
+        <translation>はまっていない: 再試行の残りなし</translation>
+    </message>
+    <message>
+        <source>phase %1, node %2</source>
+        <translation>フェーズ %1、ノード %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 trials: leave-one-out instead of %3 folds</source>
+        <translation>%1: %2 試行: %3 分割の代わりに一つ抜き交差検証</translation>
+    </message>
+    <message>
+        <source>%1: %2 trials: %3 folds instead of %4</source>
+        <translation>%1: %2 試行: %4 分割の代わりに %3 分割</translation>
+    </message>
+    <message>
+        <source>%1: %2 trials: %3 fPCA score instead of %4</source>
+        <translation>%1: %2 試行: fPCA スコア %4 個の代わりに %3 個</translation>
+    </message>
+    <message>
+        <source>%1: %2 trials: %3 fPCA scores instead of %4</source>
+        <translation>%1: %2 試行: fPCA スコア %4 個の代わりに %3 個</translation>
+    </message>
+    <message>
+        <source>%1: %2 trial(s) are too few to cross-validate a split: a leaf of state %3; state(s) %4 cannot be identified by this tree</source>
+        <translation>%1: %2 試行では分岐を交差検証するには少なすぎます: 状態 %3 の葉にします。状態 %4 はこの決定木では同定できません</translation>
+    </message>
+    <message>
+        <source>%1: %2 trial(s) are too few to cross-validate a split</source>
+        <translation>%1: %2 試行では分岐を交差検証するには少なすぎます</translation>
+    </message>
+    <message>
+        <source>%1: only %2 trials left to fit %3 fPCA components; collect more trials of its states</source>
+        <translation>%1: %3 個の fPCA 成分の当てはめに残る試行が %2 件しかありません。これらの状態の試行をさらに収集してください</translation>
+    </message>
+    <message>
+        <source>phase %1: edited after the self-calibration: its calibration and the chosen rule&apos;s out-of-fold figures describe the tree before the edit (kept, not refitted); retrain to self-calibrate again</source>
+        <translation>フェーズ %1: 自己較正の後に編集されました。その較正と選ばれたルールのアウトオブフォールドの数値は編集前の決定木のものです（保持し、再推定していません）。再学習すると再び自己較正します</translation>
+    </message>
+    <message>
+        <source>phase %1: no held-out estimate (the out-of-fold trees could not be trained)</source>
+        <translation>フェーズ %1: ホールドアウト推定なし（アウトオブフォールドの決定木を学習できませんでした）</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>キャンセルされました</translation>
+    </message>
+    <message>
+        <source>no labelled trial was validated (%1)</source>
+        <translation>ラベル付きの試行が 1 件も検証されませんでした（%1）</translation>
+    </message>
+    <message>
+        <source>validation success %1 (%2) is below the minimum %3</source>
+        <translation>検証成功率 %1（%2）が最低値 %3 を下回っています</translation>
+    </message>
+    <message>
+        <source>%1: eq. (1) accuracy %2 is below the node floor %3</source>
+        <translation>%1: 式 (1) の精度 %2 がノードの下限 %3 を下回っています</translation>
+    </message>
+    <message>
+        <source>%1:%2: %3</source>
+        <translation>%1:%2: %3</translation>
+    </message>
+    <message>
+        <source>the file is UTF-16; save it as UTF-8</source>
+        <translation>ファイルが UTF-16 です。UTF-8 で保存してください</translation>
+    </message>
+    <message>
+        <source>blank line followed by more data on line %1 (only trailing blank lines are allowed)</source>
+        <translation>空行の後の %1 行目にさらにデータがあります（空行はファイルの末尾にのみ置けます）</translation>
+    </message>
+    <message>
+        <source>expected the header line &quot;%1&quot;, got %2</source>
+        <translation>ヘッダ行 &quot;%1&quot; が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>no header line &quot;%1&quot; (the file has no data)</source>
+        <translation>ヘッダ行 &quot;%1&quot; がありません（ファイルにデータがありません）</translation>
+    </message>
+    <message>
+        <source>expected %1 columns, got %2</source>
+        <translation>%1 列が必要ですが、%2 列でした</translation>
+    </message>
+    <message>
+        <source>t = %1 is not greater than t = %2 on line %3 (t must be strictly increasing)</source>
+        <translation>t = %1 が %3 行目の t = %2 より大きくありません（t は狭義単調増加である必要があります）</translation>
+    </message>
+    <message>
+        <source>no samples after the header line</source>
+        <translation>ヘッダ行の後にサンプルがありません</translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1: 開けません: %2</translation>
     </message>
 </context>
 <context>
@@ -191,6 +439,17 @@
     <message>
         <source>FT300 (serial %1)</source>
         <translation>FT300（シリアル %1）</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::CheckedSpinBox</name>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation>%1〜%2%3</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number from %2.</source>
+        <translation>「%1」は %2 の範囲の数値ではありません。</translation>
     </message>
 </context>
 <context>
@@ -1205,6 +1464,62 @@ Snap-fit assembly error identification and recovery.</source>
         <source>Record the Trial and Quit</source>
         <translation>試行を記録して終了</translation>
     </message>
+    <message>
+        <source>SnapID Studio %1 started</source>
+        <translation>SnapID Studio %1 を起動しました</translation>
+    </message>
+    <message>
+        <source>Cell: the virtual cell</source>
+        <translation>セル: 仮想セル</translation>
+    </message>
+    <message>
+        <source>Stop: the arm was told to stop</source>
+        <translation>停止: アームに停止を指示しました</translation>
+    </message>
+    <message>
+        <source>A trial is already running</source>
+        <translation>試行はすでに実行中です</translation>
+    </message>
+    <message>
+        <source>Trial %1 started at dx %2 mm, dθz %3°</source>
+        <translation>試行 %1 を dx %2 mm、dθz %3° で開始しました</translation>
+    </message>
+    <message>
+        <source>Safety stop acknowledged by the user: %1</source>
+        <translation>ユーザーが安全停止を解除しました: %1</translation>
+    </message>
+    <message>
+        <source>Trial %1 stopped: %2</source>
+        <translation>試行 %1 が停止しました: %2</translation>
+    </message>
+    <message>
+        <source>Cell: opening &apos;%1&apos; (%2)</source>
+        <translation>セル: 「%1」を開いています（%2）</translation>
+    </message>
+    <message>
+        <source>Trial %1: %2, state %3</source>
+        <translation>試行 %1: %2、状態 %3</translation>
+    </message>
+    <message>
+        <source>unlabelled</source>
+        <translation>ラベルなし</translation>
+    </message>
+    <message>
+        <source>Closing: %1; the arm is stopped first</source>
+        <translation>終了: %1。先にアームを停止します</translation>
+    </message>
+    <message>
+        <source>Closing: %1 - written first (%2)</source>
+        <translation>終了: %1 を先に書き込みます（%2）</translation>
+    </message>
+    <message>
+        <source>Opened project &apos;%1&apos; (%2)</source>
+        <translation>プロジェクト「%1」を開きました（%2）</translation>
+    </message>
+    <message>
+        <source>Dataset &apos;%1&apos;: %2 trials</source>
+        <translation>データセット「%1」: %2 試行</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::MessageLog</name>
@@ -1647,6 +1962,62 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>The sweep failed: %1</source>
         <translation>掃引に失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>Retrain &amp; Deploy started</source>
+        <translation>再学習してデプロイを開始しました</translation>
+    </message>
+    <message>
+        <source>Deploy edited model started</source>
+        <translation>編集したモデルのデプロイを開始しました</translation>
+    </message>
+    <message>
+        <source>Retrain &amp; Deploy cancelled: nothing was deployed</source>
+        <translation>再学習してデプロイをキャンセルしました: 何もデプロイされていません</translation>
+    </message>
+    <message>
+        <source>Retrain &amp; Deploy failed: %1</source>
+        <translation>再学習してデプロイに失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>The new model fails the acceptance gate and was not deployed</source>
+        <translation>新しいモデルは受け入れ基準に不合格のため、デプロイされませんでした</translation>
+    </message>
+    <message>
+        <source>A trial is running: the new model takes over when it has finished</source>
+        <translation>試行の実行中です: 終了後に新しいモデルに切り替わります</translation>
+    </message>
+    <message>
+        <source>Rolled back: model version %1 is active</source>
+        <translation>ロールバックしました: モデルのバージョン %1 が有効です</translation>
+    </message>
+    <message>
+        <source>Recommended t_span: %1 s</source>
+        <translation>推奨 t_span: %1 秒</translation>
+    </message>
+    <message>
+        <source>Retrain &amp; Deploy: %1</source>
+        <translation>再学習してデプロイ: %1</translation>
+    </message>
+    <message>
+        <source>Cancelling %1</source>
+        <translation>%1 をキャンセル中</translation>
+    </message>
+    <message>
+        <source>Deployed model version %1 (%2, validation success %3 % by %4)</source>
+        <translation>モデルのバージョン %1 をデプロイしました（%2、検証成功率 %3 %、%4）</translation>
+    </message>
+    <message>
+        <source>Rollback to version %1 failed: %2</source>
+        <translation>バージョン %1 へのロールバックに失敗しました: %2</translation>
+    </message>
+    <message>
+        <source>Setting the note of version %1 failed: %2</source>
+        <translation>バージョン %1 のメモを設定できませんでした: %2</translation>
+    </message>
+    <message>
+        <source>t_span sweep failed: %1</source>
+        <translation>t_span の掃引に失敗しました: %1</translation>
     </message>
 </context>
 <context>
@@ -2388,6 +2759,34 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
     <message>
         <source>Added to dataset &apos;%1&apos; as trial %2.</source>
         <translation>データセット「%1」に試行 %2 として追加しました。</translation>
+    </message>
+    <message>
+        <source>Run %1: %2</source>
+        <translation>実行 %1: %2</translation>
+    </message>
+    <message>
+        <source>Run %1: cannot add to the dataset: %2</source>
+        <translation>実行 %1: データセットに追加できません: %2</translation>
+    </message>
+    <message>
+        <source>Run log skipped: %1</source>
+        <translation>実行ログをスキップしました: %1</translation>
+    </message>
+    <message>
+        <source>Run %1: insertion at dx %2 mm, dtheta_z %3 deg (model %4)</source>
+        <translation>実行 %1: dx %2 mm、dθz %3° で挿入（モデル %4）</translation>
+    </message>
+    <message>
+        <source>Run %1: the offset as fixtured (dx %2 mm, dtheta_z %3 deg) is not in state %4&apos;s direction; the replica starts at dx %5 mm, dtheta_z %6 deg</source>
+        <translation>実行 %1: 治具上のオフセット（dx %2 mm、dθz %3°）は状態 %4 の方向にありません。レプリカは dx %5 mm、dθz %6° から始めます</translation>
+    </message>
+    <message>
+        <source>Run %1: simulation failed: %2</source>
+        <translation>実行 %1: シミュレーションに失敗しました: %2</translation>
+    </message>
+    <message>
+        <source>Run %1: cannot write its log: %2</source>
+        <translation>実行 %1: ログを書き込めません: %2</translation>
     </message>
 </context>
 </TS>

@@ -13,6 +13,7 @@ add_library(snapid_studio_lib STATIC
   CellSession.cpp
   GuiStallMonitor.cpp
   MessageLog.cpp
+  CoreMessageText.cpp
   ExcludedTrials.cpp
   StudioStatusBar.cpp
   SafetyStopBar.cpp

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "CellSession.h"
+#include "CoreMessageText.h"
 
 #include "cell/VirtualCell.h"
 #include "method/Error.h"
@@ -120,7 +121,7 @@ bool CellSession::openCell(const snapid::cell::CellDescription& description) {
             options.askPartSeated = _askPartSeated;
             connection = snapid::cell::connectCell(description, options);
         } catch (const std::exception& e) {
-            error = QString::fromStdString(e.what());
+            error = coreMessageText(e);
         }
         {
             std::lock_guard<std::mutex> lock(_mutex);
@@ -243,7 +244,7 @@ bool CellSession::needsUser() const { return hasArm() && safeArm().needsUser(); 
 QString CellSession::safetyMode() const {
     if (!hasArm()) return tr("not connected");
     QString mode = tr("normal");
-    if (const auto stop = safeArm().safetyStop()) mode = tr("stopped: %1").arg(QString::fromStdString(stop->reason));
+    if (const auto stop = safeArm().safetyStop()) mode = tr("stopped: %1").arg(coreMessageText(stop->reason));
     if (_kind == Kind::Ur3) {
         const auto s = ur3Status();
         if (!s.safetyMode.empty()) mode += QStringLiteral(" (%1)").arg(QString::fromStdString(s.safetyMode));
@@ -316,7 +317,7 @@ bool CellSession::runTrial(const QString& id, const snapid::cell::PoseOffset& of
         } catch (const std::exception& e) {
             // After a Stop the next motion is refused by the latch: still the user's stop.
             result.end = _cancel ? TrialRunResult::End::Stopped : TrialRunResult::End::Failed;
-            result.message = QString::fromStdString(e.what());
+            result.message = coreMessageText(e);
         }
         QMetaObject::invokeMethod(this, [this, result] { finish(result); }, Qt::QueuedConnection);
     }, Qt::QueuedConnection);
@@ -340,7 +341,7 @@ bool CellSession::runJob(const QString& name, CellJob job, bool movesArm) {
         } catch (const snapid::Cancelled&) {
             stopped = true;
         } catch (const std::exception& e) {
-            error = QString::fromStdString(e.what());
+            error = coreMessageText(e);
         }
         if (!stopped && _cancel) stopped = true; // stopped between the job's motions
         QMetaObject::invokeMethod(this, [this, name, stopped, error] {

@@ -68,9 +68,9 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
     // Measured from the first frame on: building the window is start-up, not a blocked GUI.
     connect(this, &MainWindow::firstFrameShown, &_stallMonitor, &GuiStallMonitor::start);
 
-    qCInfo(lcWindow, "SnapID Studio %s started", SNAPID_VERSION);
+    qCInfo(lcWindow).noquote() << tr("SnapID Studio %1 started").arg(QStringLiteral(SNAPID_VERSION));
     if (_options.cell != QLatin1String("virtual")) openCellDescription(_options.cell);
-    else qCInfo(lcWindow, "Cell: the virtual cell");
+    else qCInfo(lcWindow).noquote() << tr("Cell: the virtual cell");
 }
 
 MainWindow::~MainWindow() {

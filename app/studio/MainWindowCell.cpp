@@ -2,6 +2,7 @@
 // The cell: opening a cell description (recent cells, the toolbar's selector), the cell session's
 // signals, one live trial, Stop and the safety stop's acknowledgement, the live views' snapshots.
 #include "MainWindow.h"
+#include "CoreMessageText.h"
 
 #include "MainWindowLog.h"
 #include "StudioStatusBar.h"
@@ -57,7 +58,7 @@ void MainWindow::connectCellSession() {
 
 void MainWindow::stopCell() {
     _cell->stop();
-    qCWarning(lcWindow, "Stop: the arm was told to stop");
+    qCWarning(lcWindow).noquote() << tr("Stop: the arm was told to stop");
 }
 
 bool MainWindow::runOneTrial() {
@@ -69,11 +70,11 @@ bool MainWindow::runOneTrial() {
     const auto& offset = grid[QRandomGenerator::global()->bounded(static_cast<int>(grid.size()))];
     const QString id = QStringLiteral("live-%1").arg(++_liveTrialCount);
     if (!_cell->runTrial(id, offset, QRandomGenerator::global()->generate64())) {
-        qCWarning(lcWindow, "A trial is already running");
+        qCWarning(lcWindow).noquote() << tr("A trial is already running");
         return false;
     }
     for (ViewDock* d : _docks) d->liveTrialStarted();
-    qCInfo(lcWindow, "Trial %s started at dx %.2f mm, dθz %.2f°", qPrintable(id), offset.dx_mm, offset.dtheta_z_deg);
+    qCInfo(lcWindow).noquote() << tr("Trial %1 started at dx %2 mm, dθz %3°").arg(id).arg(offset.dx_mm, 0, 'f', 2).arg(offset.dtheta_z_deg, 0, 'f', 2);
     return true;
 }
 
@@ -86,11 +87,11 @@ bool MainWindow::openCellDescription(const QString& fileOrVirtual) {
     try {
         description = snapid::cell::cellDescriptionFromArgument(fileOrVirtual.toStdString());
     } catch (const std::exception& e) {
-        reportError(tr("Cannot open the cell description"), QString::fromStdString(e.what()));
+        reportError(tr("Cannot open the cell description"), coreMessageText(e));
         return false;
     }
     if (fileOrVirtual != QLatin1String("virtual")) addRecentCell(QFileInfo(fileOrVirtual).absoluteFilePath());
-    qCInfo(lcWindow, "Cell: opening '%s' (%s)", description.name.c_str(), qPrintable(fileOrVirtual));
+    qCInfo(lcWindow).noquote() << tr("Cell: opening '%1' (%2)").arg(QString::fromStdString(description.name), fileOrVirtual);
     _cellFile = fileOrVirtual;
     const bool ok = _cell->openCell(description);
     _statusBar->setSafetyLimits(_cell->safetyLimits());
@@ -147,7 +148,7 @@ void MainWindow::onCellOpened() {
     _runTrial->setEnabled(!_cell->isBusy());
     _liveViewsNeedUpdate = true;
     if (_cell->kind() == CellSession::Kind::Virtual) {
-        qCInfo(lcWindow, "Cell: the virtual cell");
+        qCInfo(lcWindow).noquote() << tr("Cell: the virtual cell");
     } else {
         const QString line = tr("Cell '%1' connected: %2")
                                  .arg(QString::fromStdString(_cell->description().name), _cell->robotName());
@@ -164,7 +165,7 @@ bool MainWindow::acknowledgeSafetyStop() {
         _statusBar->showMessage(tr("The stopped job is still ending: acknowledge once the arm is at rest"), 5000);
         return false;
     }
-    qCInfo(lcWindow, "Safety stop acknowledged by the user: %s", stop->reason.c_str());
+    qCInfo(lcWindow).noquote() << tr("Safety stop acknowledged by the user: %1").arg(coreMessageText(stop->reason));
     _statusBar->showCell(*_cell);
     return true;
 }
@@ -186,12 +187,13 @@ void MainWindow::onTrialFinished(const TrialRunResult& result) {
     case TrialRunResult::End::Completed: {
         const auto& trial = result.trial->trial;
         for (ViewDock* d : _docks) d->liveTrialRecorded(*result.trial);
-        qCInfo(lcWindow, "Trial %s: %s, state %s", qPrintable(result.id), trial.outcome ? trial.outcome->c_str() : "?",
-               trial.state ? qPrintable(QString::number(*trial.state)) : "unlabelled");
+        qCInfo(lcWindow).noquote() << tr("Trial %1: %2, state %3")
+                                          .arg(result.id, trial.outcome ? QString::fromStdString(*trial.outcome) : QStringLiteral("?"),
+                                               trial.state ? QString::number(*trial.state) : tr("unlabelled"));
         break;
     }
     case TrialRunResult::End::Stopped:
-        qCWarning(lcWindow, "Trial %s stopped: %s", qPrintable(result.id), qPrintable(result.message));
+        qCWarning(lcWindow).noquote() << tr("Trial %1 stopped: %2").arg(result.id, result.message);
         break;
     case TrialRunResult::End::Failed:
         reportError(tr("The trial failed"), tr("Trial %1: %2").arg(result.id, result.message));

@@ -72,7 +72,7 @@ bool MainWindow::confirmCloseDuringMotion() {
 void MainWindow::stopThenClose(const std::string& reason) {
     if (_closeWhenStopped) return;
     _closeWhenStopped = true;
-    qCWarning(lcWindow, "Closing: %s; the arm is stopped first", reason.c_str());
+    qCWarning(lcWindow).noquote() << tr("Closing: %1; the arm is stopped first").arg(QString::fromStdString(reason));
     _cell->stopFor(reason);
     auto closeOnce = [this] { QTimer::singleShot(0, this, &QWidget::close); };
     connect(_cell, &CellSession::busyChanged, this, [closeOnce](bool busy) { if (!busy) closeOnce(); }, Qt::SingleShotConnection);
@@ -105,7 +105,7 @@ bool MainWindow::confirmCloseWithUnsavedWork(const QString& what) {
 void MainWindow::saveThenClose(const UnsavedWork& work, const QString& reason) {
     if (_closeWhenSaved) return;
     _closeWhenSaved = true;
-    qCWarning(lcWindow).noquote() << "Closing:" << work.what() << "- written first (" + reason + ")";
+    qCWarning(lcWindow).noquote() << tr("Closing: %1 - written first (%2)").arg(work.what(), reason);
     work.save(reason, [this] { QTimer::singleShot(0, this, &QWidget::close); });
     // A write that does not end does not keep the window open for ever.
     QTimer::singleShot(kStopBeforeClose_ms, this, &QWidget::close);

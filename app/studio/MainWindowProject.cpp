@@ -39,7 +39,7 @@ bool MainWindow::openProject(const QString& folder) {
                                  .absoluteFilePath(QString::fromStdString(_project->cell()));
         if (_options.cell == QLatin1String("virtual")) openCellDescription(cell);
     }
-    qCInfo(lcWindow, "Opened project '%s' (%s)", _project->name().c_str(), _project->folder().string().c_str());
+    qCInfo(lcWindow).noquote() << tr("Opened project '%1' (%2)").arg(QString::fromStdString(_project->name()), QString::fromStdString(_project->folder().string()));
     loadDocuments();
     retranslateUi();
     emit projectChanged();
@@ -147,7 +147,7 @@ void MainWindow::loadDocuments() {
     for (ViewDock* d : _docks) d->setExcludedTrials(excluded);
     _statusBar->setModelVersion(_model ? QString::fromStdString(_project->activeModel()) : QString());
     if (_dataset)
-        qCInfo(lcWindow, "Dataset '%s': %zu trials", _project->activeDataset().c_str(), _dataset->trials.size());
+        qCInfo(lcWindow).noquote() << tr("Dataset '%1': %2 trials").arg(QString::fromStdString(_project->activeDataset())).arg(_dataset->trials.size());
     emit datasetChanged();
     emit modelChanged();
 }

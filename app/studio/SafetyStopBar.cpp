@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "SafetyStopBar.h"
+#include "CoreMessageText.h"
 
 #include "CellSession.h"
 
@@ -17,7 +18,7 @@ constexpr int kMaxLineWidth_em = 90; // the line's width in the bar, in average 
 QString withoutPrefix(const std::string& reason) {
     std::string_view r = reason;
     if (r.substr(0, kSafetyStopPrefix.size()) == kSafetyStopPrefix) r.remove_prefix(kSafetyStopPrefix.size());
-    return QString::fromUtf8(r.data(), static_cast<qsizetype>(r.size()));
+    return coreMessageText(r);
 }
 } // namespace
 

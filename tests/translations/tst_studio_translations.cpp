@@ -2,18 +2,24 @@
 // The Studio in Japanese: with `ui/language` = ja (and with the system locale Japanese, which
 // ctest sets for this suite) the main menus and the collection wizard's pages and buttons show
 // the shipped Japanese; with `en` they stay English; View ▸ Language stores the choice for the
-// next start; --language overrides it for one run; a plan's steps, the limit names and --help
-// come in Japanese too.
+// next start; --language overrides it for one run; a plan's steps, the limit names, --help, the
+// core's messages (CoreMessageText) and the log lines come in Japanese too.
 #include "GuiTestBase.h"
 
+#include "CoreMessageText.h"
 #include "LanguageSetting.h"
 #include "MainWindow.h"
+#include "MessageLog.h"
 #include "StudioCommandLine.h"
 #include "StudioTranslations.h"
 #include "workflows/collection/CollectionWizard.h"
 
 #include "common/MotionPlanText.h"
 #include "common/SafetyLimitText.h"
+#include "cell/SafetyEnvelope.h"
+#include "method/Dataset.h"
+#include "method/Error.h"
+#include "method/MessageCatalogue.h"
 #include "method/RecoveryPlanner.h"
 
 #include <QAbstractButton>
@@ -23,6 +29,8 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QtTest>
+
+#include <fstream>
 
 #include <memory>
 
@@ -202,6 +210,69 @@ private slots:
         const auto help = snapid::studio::parseStudioCommandLine({QStringLiteral("snapid-studio"), QStringLiteral("--help")});
         QVERIFY(help.exitNow);
         QVERIFY2(help.output.contains(QStringLiteral("プロジェクトフォルダ DIR を開きます")), qPrintable(help.output));
+    }
+
+    void everyCoreMessageHasItsStudioText() {
+        // A message added to the core's catalogue without its entry in CoreMessageText.cpp fails here.
+        const QStringList problems = snapid::studio::coreMessageMapProblems();
+        QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+    }
+
+    void coreMessagesComeInJapanese() {
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        using snapid::studio::coreMessageText;
+        // A safety envelope refusal, nested: the limit by its name, the quantity in words.
+        const snapid::cell::SafetyEnvelope envelope;
+        snapid::cell::MoveRequest far;
+        far.from = far.to = envelope.nominalStart();
+        far.to.position_mm.x() += envelope.limits().workspaceX_mm + 5.0;
+        const std::string refusal = envelope.check(far).reason;
+        QCOMPARE(coreMessageText(refusal + " (recovery refused)"),
+                 QStringLiteral("安全エンベロープ: %1: 公称開始姿勢からの目標 x は 15.000 mm で、制限値は 10.000 mm です（回復動作を拒否）")
+                     .arg(snapid::widgets::safetyLimitName(QStringLiteral("workspaceX_mm"))));
+        // A training warning as the model file keeps it.
+        const QString warning = coreMessageText("phase assembly, node 0: 3 trials: 3 folds instead of 5");
+        QVERIFY2(warning.contains(QStringLiteral("5 分割の代わりに 3 分割")), qPrintable(warning));
+        // A dataset read error: the file and line kept, the problem in Japanese.
+        QTemporaryDir dir;
+        const std::string file = dir.filePath(QStringLiteral("assembly.csv")).toStdString();
+        std::ofstream(file) << "t,fx,fy,fz,tx,ty,tz\n0,1,2,3,4,5,6\n0.01,1,2\n";
+        try {
+            snapid::readPhaseCsv(file);
+            QFAIL("read a row of three columns");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(coreMessageText(e), QString::fromStdString(file) + QStringLiteral(":3: 7 列が必要ですが、3 列でした"));
+        }
+        // A run step, and a text the core never wrote: English as it came.
+        snapid::cell::RecoveryStep step;
+        step.description = "assembly tree: state 2 (uncertain)";
+        step.kind = snapid::cell::RecoveryStepKind::Identify;
+        QCOMPARE(snapid::studio::recoveryStepText(step), QStringLiteral("嵌合の決定木: 状態 2（不確か）"));
+        QCOMPARE(coreMessageText("something else: 3 trials"), QStringLiteral("something else: 3 trials"));
+        // Every catalogue message has its Japanese (lupdate and translations_complete see the rest).
+        for (const snapid::MessageFormat& m : snapid::messageCatalogue()) {
+            std::vector<std::string> args(size_t(snapid::messageArgumentCount(m.english)), "7");
+            const QString text = coreMessageText(snapid::formatMessage(m.id, args));
+            if (m.id != "data.fileLine") QVERIFY2(containsJapanese(text), qPrintable(text));
+        }
+    }
+
+    void studioLogLinesComeInJapanese() {
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        auto window = openWindow();
+        QVERIFY(window);
+        const auto logged = [&](const QString& text) {
+            for (const auto& entry : window->messageLog().entries())
+                if (entry.text.contains(text)) return true;
+            return false;
+        };
+        QVERIFY2(QTest::qWaitFor([&] { return logged(QStringLiteral("仮想セル")); }), "no Japanese cell line in the log");
+        QVERIFY(QTest::qWaitFor([&] { return logged(QStringLiteral("を起動しました")); }));
+        for (const auto& entry : window->messageLog().entries())
+            QVERIFY2(!entry.text.startsWith(QLatin1String("Cell: ")) && !entry.text.contains(QLatin1String(" started")),
+                     qPrintable(entry.text));
     }
 
     void commandLineLanguageOverridesForOneRun() {

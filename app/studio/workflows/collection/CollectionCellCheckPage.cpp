@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/collection/CollectionCellCheckPage.h"
+#include "CoreMessageText.h"
 
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/StartPoseShift.h"
@@ -258,7 +259,7 @@ void CollectionCellCheckPage::onPoseRead(const snapid::cell::TaskPose& tcp, cons
         for (const auto& trial : _wizard.plan()->trials) offsets.push_back(trial.offset);
     const snapid::cell::SafetyVerdict verdict = startPoseShiftVerdict(_wizard.mainWindow().cellSession().safetyLimits(), *shift, offsets);
     if (!verdict.allowed) {
-        _teachError = tr("a trial's start pose would leave the safety envelope: %1").arg(QString::fromStdString(verdict.reason));
+        _teachError = tr("a trial's start pose would leave the safety envelope: %1").arg(coreMessageText(verdict.reason));
         qCWarning(lcCollection).noquote() << tr("Collection: start pose not taught: %1").arg(_teachError);
         return;
     }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/collection/CollectionPlanPage.h"
+#include "CoreMessageText.h"
 
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
@@ -305,7 +306,7 @@ void CollectionPlanPage::updatePlan() {
             break;
         }
     } catch (const std::exception& e) {
-        _error = QString::fromStdString(e.what());
+        _error = coreMessageText(e);
     }
 
     std::vector<OffsetPlaneWidget::Point> points;
@@ -390,7 +391,7 @@ void CollectionPlanPage::computeSuggestions() {
                 result.offsets.push_back(o);
             }
         } catch (const std::exception& e) {
-            result.error = QString::fromStdString(e.what());
+            result.error = coreMessageText(e);
         }
         return result;
     }));
@@ -436,7 +437,7 @@ bool CollectionPlanPage::validatePage() {
     try {
         _wizard.setPlan(snapid::cell::makeCampaignPlan(s, window.cellSession().description().part), name);
     } catch (const std::exception& e) {
-        _summary->setText(QString::fromStdString(e.what()));
+        _summary->setText(coreMessageText(e));
         return false;
     }
     saveSettings();

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/collection/CollectionRunPage.h"
+#include "CoreMessageText.h"
 
 #include "workflows/collection/CollectionPlanPage.h"
 #include "workflows/collection/CollectionWizard.h"
@@ -510,7 +511,7 @@ void CollectionRunPage::runFileWork(std::function<void()> work, std::function<vo
             work();
             return {};
         } catch (const std::exception& e) {
-            return QString::fromStdString(e.what());
+            return coreMessageText(e);
         }
     }));
 }

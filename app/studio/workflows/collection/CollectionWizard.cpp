@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/collection/CollectionWizard.h"
+#include "CoreMessageText.h"
 
 #include "workflows/collection/CollectionCellCheckPage.h"
 #include "workflows/collection/CollectionPlanPage.h"
@@ -62,7 +63,7 @@ bool CollectionWizard::startCampaign(QString* error) {
     try {
         _campaign = std::make_shared<snapid::cell::GuidedCampaign>(_window.project()->datasetFolder(_datasetName.toStdString()), *_plan);
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error) *error = coreMessageText(e);
         return false;
     }
     // A resume (from the Plan page or on reopening) runs the trials from the same start pose.

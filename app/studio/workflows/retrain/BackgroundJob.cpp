@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/retrain/BackgroundJob.h"
+#include "CoreMessageText.h"
 
 #include "method/Error.h"
 
@@ -47,7 +48,7 @@ bool BackgroundJob::start(const QString& name, Work work) {
         } catch (const snapid::Cancelled&) {
             outcome.cancelled = true;
         } catch (const std::exception& e) {
-            outcome.error = QString::fromStdString(e.what());
+            outcome.error = coreMessageText(e);
             if (outcome.error.isEmpty()) outcome.error = QStringLiteral("unknown error");
         }
         return outcome;

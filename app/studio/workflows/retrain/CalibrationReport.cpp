@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/retrain/CalibrationReport.h"
+#include "CoreMessageText.h"
 
 #include "workflows/retrain/RetrainReport.h"
 
@@ -122,7 +123,7 @@ QString searchHtml(const snapid::Model& model) {
                                 .arg(s.foldSuccess.size()));
         }
         for (const std::string& w : pm.trainingWarnings)
-            parts << CalibrationText::tr("warning: %1").arg(QString::fromStdString(w));
+            parts << CalibrationText::tr("warning: %1").arg(coreMessageText(w));
         if (parts.isEmpty()) continue;
         rows += QStringLiteral("<li><b>%1</b>: %2</li>")
                     .arg(QString::fromUtf8(snapid::phaseKey(pm.phase).data(), qsizetype(snapid::phaseKey(pm.phase).size())), parts.join(QStringLiteral("; ")).toHtmlEscaped());

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/retrain/RetrainReport.h"
+#include "CoreMessageText.h"
 
 #include "common/StateColors.h"
 
@@ -74,7 +75,7 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
     else {
         html += QStringLiteral("<p style='color:#b01010'><b>%1</b> (%2)</p><ul>")
                     .arg(ReportText::tr("Fails the acceptance gate"), heading.gateSummary.toHtmlEscaped());
-        for (const std::string& reason : check.reasons) html += QStringLiteral("<li>%1</li>").arg(escaped(reason));
+        for (const std::string& reason : check.reasons) html += QStringLiteral("<li>%1</li>").arg(coreMessageText(reason).toHtmlEscaped());
         html += QStringLiteral("</ul>");
     }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/retrain/RetrainWorkflow.h"
+#include "CoreMessageText.h"
 
 #include "workflows/retrain/BackgroundJob.h"
 #include "workflows/retrain/ModelRegistryPanel.h"
@@ -246,7 +247,7 @@ void RetrainWorkflow::refreshRegistry() {
         _registryPanel->setVersions(registry::versions(*project));
     } catch (const std::exception& e) {
         _registryPanel->setVersions({}, QString::fromStdString(e.what()));
-        qCWarning(lcRetrain, "%s", e.what());
+        qCWarning(lcRetrain).noquote() << coreMessageText(e);
     }
 }
 
@@ -294,7 +295,7 @@ bool RetrainWorkflow::retrainAndDeploy() {
     std::optional<snapid::Dataset> data = _trainingData(&why);
     if (!data) {
         _reportPanel->setStatus(why);
-        qCWarning(lcRetrain, "Retrain & Deploy: %s", qPrintable(why));
+        qCWarning(lcRetrain).noquote() << tr("Retrain & Deploy: %1").arg(why);
         return false;
     }
     auto run = std::make_shared<Run>();
@@ -373,7 +374,7 @@ bool RetrainWorkflow::_startCheck(std::shared_ptr<Run> run) {
     _reportPanel->setProgress(train ? tr("Training…") : tr("Validating the edited model…"), 0, 0);
     _reportDock->show();
     _reportDock->raise();
-    qCInfo(lcRetrain, "%s started", train ? "Retrain & Deploy" : "Deploy edited model");
+    qCInfo(lcRetrain).noquote() << (train ? tr("Retrain & Deploy started") : tr("Deploy edited model started"));
     _updateActions();
     return true;
 }
@@ -381,7 +382,7 @@ bool RetrainWorkflow::_startCheck(std::shared_ptr<Run> run) {
 void RetrainWorkflow::cancel() {
     if (_job->isRunning()) {
         _job->cancel();
-        qCInfo(lcRetrain, "Cancelling %s", qPrintable(_job->name()));
+        qCInfo(lcRetrain).noquote() << tr("Cancelling %1").arg(_job->name());
     }
 }
 
@@ -396,14 +397,14 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
     _reportPanel->setRunning(false);
     if (cancelled) {
         _reportPanel->setStatus(tr("Cancelled: nothing was deployed."));
-        qCInfo(lcRetrain, "Retrain & Deploy cancelled: nothing was deployed");
+        qCInfo(lcRetrain).noquote() << tr("Retrain & Deploy cancelled: nothing was deployed");
         emit runFinished(QStringLiteral("cancelled"), 0);
         return;
     }
     if (!error.isEmpty() || !run || !run->model) {
         const QString text = error.isEmpty() ? tr("no model came out") : error;
         _reportPanel->setStatus(tr("Failed: %1").arg(text));
-        qCWarning(lcRetrain, "Retrain & Deploy failed: %s", qPrintable(text));
+        qCWarning(lcRetrain).noquote() << tr("Retrain & Deploy failed: %1").arg(text);
         emit runFinished(QStringLiteral("failed"), 0);
         return;
     }
@@ -420,7 +421,7 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
     bool deploy = run->check.passed;
     if (!deploy) {
         QStringList reasons;
-        for (const std::string& r : run->check.reasons) reasons << QString::fromStdString(r);
+        for (const std::string& r : run->check.reasons) reasons << coreMessageText(r);
         _reportPanel->setStatus(tr("The model fails the acceptance gate."));
         QMessageBox box(QMessageBox::Warning, tr("Model below the acceptance gate"),
                         tr("The new model does not pass the acceptance gate (%1): validation success %2 (%3).")
@@ -436,7 +437,7 @@ void RetrainWorkflow::_finishRun(bool cancelled, const QString& error) {
         deploy = box.exec() == QMessageBox::Yes;
         if (!deploy) {
             _reportPanel->setStatus(tr("Not deployed: the current model stays active."));
-            qCInfo(lcRetrain, "The new model fails the acceptance gate and was not deployed");
+            qCInfo(lcRetrain).noquote() << tr("The new model fails the acceptance gate and was not deployed");
             emit runFinished(QStringLiteral("kept"), 0);
             return;
         }
@@ -458,16 +459,19 @@ bool RetrainWorkflow::_deploy(const Run& run) {
     try {
         version = registry::deploy(*project, *run.model, info);
     } catch (const std::exception& e) {
-        _reportPanel->setStatus(tr("Deploying failed: %1").arg(QString::fromStdString(e.what())));
-        qCWarning(lcRetrain, "Deploying failed: %s", e.what());
+        _reportPanel->setStatus(tr("Deploying failed: %1").arg(coreMessageText(e)));
+        qCWarning(lcRetrain).noquote() << tr("Deploying failed: %1").arg(coreMessageText(e));
         return false;
     }
     if (run.source == QLatin1String("edited")) _editedModel.reset();
     _reportPanel->setStatus(tr("Deployed as version %1 (validation success %2).")
                                 .arg(version)
                                 .arg(percentText(run.check.successRate)));
-    qCInfo(lcRetrain, "Deployed model version %d (%s, validation success %.1f %% by %s)", version,
-           qPrintable(run.source), 100.0 * run.check.successRate, run.check.method.c_str());
+    qCInfo(lcRetrain).noquote() << tr("Deployed model version %1 (%2, validation success %3 % by %4)")
+                                       .arg(version)
+                                       .arg(run.source)
+                                       .arg(100.0 * run.check.successRate, 0, 'f', 1)
+                                       .arg(QString::fromStdString(run.check.method));
     refreshRegistry();
     _reloadWhenIdle();
     emit modelDeployed(version);
@@ -478,7 +482,7 @@ bool RetrainWorkflow::_deploy(const Run& run) {
 void RetrainWorkflow::_reloadWhenIdle() {
     if (_window.cellSession().isBusy()) {
         if (!_reloadPending)
-            qCInfo(lcRetrain, "A trial is running: the new model takes over when it has finished");
+            qCInfo(lcRetrain).noquote() << tr("A trial is running: the new model takes over when it has finished");
         _reloadPending = true;
         return;
     }
@@ -499,11 +503,11 @@ bool RetrainWorkflow::rollback(int version) {
     try {
         registry::activate(*project, version);
     } catch (const std::exception& e) {
-        qCWarning(lcRetrain, "Rollback to version %d failed: %s", version, e.what());
+        qCWarning(lcRetrain).noquote() << tr("Rollback to version %1 failed: %2").arg(version).arg(coreMessageText(e));
         _registryPanel->setVersions(_registryPanel->versions(), QString::fromStdString(e.what()));
         return false;
     }
-    qCInfo(lcRetrain, "Rolled back: model version %d is active", version);
+    qCInfo(lcRetrain).noquote() << tr("Rolled back: model version %1 is active").arg(version);
     refreshRegistry();
     _reloadWhenIdle();
     emit modelActivated(version);
@@ -516,7 +520,7 @@ bool RetrainWorkflow::setNote(int version, const QString& note) {
     try {
         registry::setNote(*project, version, note.toStdString());
     } catch (const std::exception& e) {
-        qCWarning(lcRetrain, "Setting the note of version %d failed: %s", version, e.what());
+        qCWarning(lcRetrain).noquote() << tr("Setting the note of version %1 failed: %2").arg(version).arg(coreMessageText(e));
         refreshRegistry();
         return false;
     }
@@ -588,12 +592,12 @@ void RetrainWorkflow::_finishSweep(bool cancelled, const QString& error) {
     }
     if (!error.isEmpty() || !sweep) {
         _settingsPanel->showSweepMessage(tr("The sweep failed: %1").arg(error));
-        qCWarning(lcRetrain, "t_span sweep failed: %s", qPrintable(error));
+        qCWarning(lcRetrain).noquote() << tr("t_span sweep failed: %1").arg(error);
         emit sweepFinished(false, 0.0);
         return;
     }
     _settingsPanel->showSweep(sweep->points, sweep->recommended, sweep->where);
-    if (sweep->recommended) qCInfo(lcRetrain, "Recommended t_span: %.2f s", *sweep->recommended);
+    if (sweep->recommended) qCInfo(lcRetrain).noquote() << tr("Recommended t_span: %1 s").arg(*sweep->recommended, 0, 'f', 2);
     emit sweepFinished(sweep->recommended.has_value(), sweep->recommended.value_or(0.0));
 }
 

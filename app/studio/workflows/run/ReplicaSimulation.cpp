@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/run/ReplicaSimulation.h"
+#include "CoreMessageText.h"
 
 #include "cell/StateRule.h"
 #include "cell/VirtualCell.h"
@@ -40,7 +41,7 @@ ReplicaResult simulateOnReplica(const snapid::Model& model, const snapid::cell::
         result.frames.clear();
         result.done = snapid::cell::recoverFrom(replica.devices(), model, reached, settings, {}, &cancel);
     } catch (const std::exception& e) {
-        result.error = QString::fromStdString(e.what());
+        result.error = coreMessageText(e);
         result.done.end = snapid::cell::PlanExecution::End::Stopped;
         result.done.offset = result.done.finalOffset = offset;
     }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/run/RunPanel.h"
+#include "CoreMessageText.h"
 
 #include "CellSession.h"
 #include "workflows/WorkflowContext.h"
@@ -313,7 +314,7 @@ void RunPanel::onRunStarted(const QString& runId) {
 void RunPanel::onStep(const QString& runId, const snapid::cell::RecoveryStep& step) {
     const RunRecord* run = _session->findRun(runId);
     if (!run || run != currentRun() || viewingOtherRun()) return;
-    _steps->addItem(QStringLiteral("%1  %2").arg(step.time_s, 6, 'f', 2).arg(QString::fromStdString(step.description)));
+    _steps->addItem(QStringLiteral("%1  %2").arg(step.time_s, 6, 'f', 2).arg(recoveryStepText(step)));
     _steps->scrollToBottom();
     if (step.kind == snapid::cell::RecoveryStepKind::Identify && step.state && step.uncertain && _session->probesWhenUncertain())
         _banner->setText(tr("State %1? The assembly tree is uncertain — probing …").arg(*step.state));

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/run/RunSession.h"
+#include "CoreMessageText.h"
 
 #include "workflows/run/PlanGuard.h"
 #include "workflows/run/ReplicaSimulation.h"
@@ -49,7 +50,7 @@ RunSession::RunSession(WorkflowContext& context, QObject* parent) : QObject(pare
     connect(&_earlierScan, &QFutureWatcher<LoggedRuns>::finished, this, [this] {
         LoggedRuns found = _earlierScan.result();
         if (!_context.project() || found.projectFolder != _context.project()->folder()) return; // another project's
-        for (const QString& error : found.errors) qCWarning(lcRun, "Run log skipped: %s", qPrintable(error));
+        for (const QString& error : found.errors) qCWarning(lcRun).noquote() << tr("Run log skipped: %1").arg(error);
         _earlier = std::move(found.runs);
         emit earlierRunsLoaded();
     });
@@ -165,8 +166,11 @@ QString RunSession::startInsertion(const snapid::cell::PoseOffset& requested, st
     cell.setDisplayedOffset(offset);
     log(*run);
     emit runStarted(id);
-    qCInfo(lcRun, "Run %s: insertion at dx %.2f mm, dtheta_z %.2f deg (model %s)", qPrintable(id), run->offset.dx_mm,
-           run->offset.dtheta_z_deg, qPrintable(run->modelVersion));
+    qCInfo(lcRun).noquote() << tr("Run %1: insertion at dx %2 mm, dtheta_z %3 deg (model %4)")
+                                   .arg(id)
+                                   .arg(run->offset.dx_mm, 0, 'f', 2)
+                                   .arg(run->offset.dtheta_z_deg, 0, 'f', 2)
+                                   .arg(run->modelVersion);
     return {};
 }
 
@@ -188,7 +192,7 @@ void RunSession::onIdentified(const QString& runId, const snapid::cell::Identifi
                                          _settings.recovery);
     } catch (const std::exception& e) {
         run->status = RunStatus::Failed;
-        run->message = QString::fromStdString(e.what());
+        run->message = coreMessageText(e);
     }
     log(*run);
     emit runIdentified(runId);
@@ -197,7 +201,7 @@ void RunSession::onIdentified(const QString& runId, const snapid::cell::Identifi
 QString RunSession::stopMessage() const {
     // The Studio's Stop latches with its reason ("Stop pressed", "closed during a motion", SIGTERM).
     const auto stop = _context.cellSession().safetyStop();
-    return stop ? QString::fromStdString(stop->reason) : tr("stopped by the user");
+    return stop ? coreMessageText(stop->reason) : tr("stopped by the user");
 }
 
 void RunSession::discardPendingPlans(const QString& why) {
@@ -206,7 +210,7 @@ void RunSession::discardPendingPlans(const QString& why) {
         run.status = RunStatus::Discarded;
         run.message = tr("Run %1's plan was discarded: %2 after the decision, so the plan would not start where it was "
                          "made. Run a new insertion.").arg(run.id, why);
-        qCInfo(lcRun, "%s", qPrintable(run.message));
+        qCInfo(lcRun).noquote() << run.message;
         if (&run == currentRun()) emit message(run.message);
         log(run);
     }
@@ -218,7 +222,7 @@ void RunSession::onPlanRefused(const QString& runId, const QString& reason) {
     if (!run) return;
     run->status = RunStatus::Discarded;
     run->message = reason;
-    qCWarning(lcRun, "Run %s: %s", qPrintable(runId), qPrintable(reason));
+    qCWarning(lcRun).noquote() << tr("Run %1: %2").arg(runId, reason);
     emit message(reason);
     log(*run);
     emit runsChanged();
@@ -296,9 +300,14 @@ bool RunSession::startReplica(const RunRecord& run) {
     const int state = run.plan->state;
     const snapid::cell::PoseOffset offset = replicaStartOffset(run.offset, state);
     if (offset.dx_mm != run.offset.dx_mm || offset.dtheta_z_deg != run.offset.dtheta_z_deg)
-        qCInfo(lcRun, "Run %s: the offset as fixtured (dx %.2f mm, dtheta_z %.2f deg) is not in state %d's direction; "
-                      "the replica starts at dx %.2f mm, dtheta_z %.2f deg",
-               qPrintable(run.id), run.offset.dx_mm, run.offset.dtheta_z_deg, state, offset.dx_mm, offset.dtheta_z_deg);
+        qCInfo(lcRun).noquote() << tr("Run %1: the offset as fixtured (dx %2 mm, dtheta_z %3 deg) is not in state %4's "
+                                      "direction; the replica starts at dx %5 mm, dtheta_z %6 deg")
+                                       .arg(run.id)
+                                       .arg(run.offset.dx_mm, 0, 'f', 2)
+                                       .arg(run.offset.dtheta_z_deg, 0, 'f', 2)
+                                       .arg(state)
+                                       .arg(offset.dx_mm, 0, 'f', 2)
+                                       .arg(offset.dtheta_z_deg, 0, 'f', 2);
     const auto model = _runModel;
     const auto insertion = *run.insertion;
     const auto settings = _settings;
@@ -312,7 +321,7 @@ bool RunSession::startReplica(const RunRecord& run) {
             QMetaObject::invokeMethod(self, [self, id, result = std::move(result)]() mutable {
                 if (!self) return;
                 if (!result.error.isEmpty())
-                    qCWarning(lcRun, "Run %s: simulation failed: %s", qPrintable(id), qPrintable(result.error));
+                    qCWarning(lcRun).noquote() << tr("Run %1: simulation failed: %2").arg(id, result.error);
                 self->_replay.start(std::move(result.frames));
                 self->onPlanDone(id, false, true, result.done);
             }, Qt::QueuedConnection);
@@ -369,7 +378,7 @@ void RunSession::onJobFinished(const QString& name, bool stopped, const QString&
             run->status = stopped ? RunStatus::Stopped : RunStatus::Failed;
             run->message = stopped && error.isEmpty() ? stopMessage() : error;
             emit runHalted(run->id, stopped, error, name != kInsertionJob);
-            if (!error.isEmpty()) qCWarning(lcRun, "Run %s: %s", qPrintable(run->id), qPrintable(error));
+            if (!error.isEmpty()) qCWarning(lcRun).noquote() << tr("Run %1: %2").arg(run->id, error);
             log(*run);
             emit runsChanged();
             emit runEnded(run->id);
@@ -393,7 +402,7 @@ bool RunSession::addToDataset() {
         appender.append(*trial);
         run->addedAsTrial = QString::fromStdString(trialId);
     } catch (const std::exception& e) {
-        qCWarning(lcRun, "Run %s: cannot add to the dataset: %s", qPrintable(run->id), e.what());
+        qCWarning(lcRun).noquote() << tr("Run %1: cannot add to the dataset: %2").arg(run->id, coreMessageText(e));
         return false;
     }
     log(*run);
@@ -418,7 +427,7 @@ void RunSession::log(const RunRecord& run) {
         const QString file = QString::fromStdString(runLogFile(folder, run).string());
         // `this` outlives the writer (the destructor waits for it); the call is dropped if it goes.
         QMetaObject::invokeMethod(this, [this, id = run.id, file, error] {
-            if (!error.isEmpty()) qCWarning(lcRun, "Run %s: cannot write its log: %s", qPrintable(id), qPrintable(error));
+            if (!error.isEmpty()) qCWarning(lcRun).noquote() << tr("Run %1: cannot write its log: %2").arg(id, error);
             else emit runLogged(file);
         }, Qt::QueuedConnection);
     });
