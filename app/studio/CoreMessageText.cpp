@@ -126,10 +126,17 @@ QString substituted(const QString& text, const QStringList& args) {
     return out;
 }
 
+// Without a translation of the core's messages (English) the core's own text is shown as it is,
+// the same line as in the logs and the CLI (limit keys stay keys).
+bool coreMessagesTranslated() {
+    const char* probe = kEntries[0].text;
+    return QCoreApplication::translate("CoreMessage", probe) != QLatin1String(probe);
+}
+
 } // namespace
 
 QString coreMessageText(std::string_view english) {
-    const auto message = parseMessage(english);
+    const auto message = coreMessagesTranslated() ? parseMessage(english) : std::nullopt;
     const CoreMessageEntry* entry = message ? entryOf(message->id) : nullptr;
     if (!entry) return QString::fromUtf8(english.data(), qsizetype(english.size()));
     QStringList args;

@@ -15,7 +15,8 @@
 
 namespace snapid::studio {
 
-/// The translated text of a core message; `english` itself for a text not in the catalogue.
+/// The translated text of a core message; `english` itself for a text not in the catalogue, and
+/// for every text while no translation is installed (English: the line the logs and the CLI show).
 QString coreMessageText(std::string_view english);
 /// The same for an exception's what().
 QString coreMessageText(const std::exception& error);

@@ -156,6 +156,10 @@ private slots:
         QCOMPARE(wizard->page(CollectionWizard::PlanPageId)->title(), QStringLiteral("Plan"));
         QCOMPARE(wizard->button(QWizard::CancelButton)->text(), QStringLiteral("Cancel"));
         wizard->reject();
+        // In English a core message is the core's own line, limit key and all (as the CLI prints it).
+        const std::string refusal = snapid::cell::SafetyEnvelope().checkRetries(99).reason;
+        QCOMPARE(snapid::studio::coreMessageText(refusal), QString::fromStdString(refusal));
+        QVERIFY(snapid::studio::coreMessageText(refusal).contains(QLatin1String("maxRetries")));
     }
 
     void systemChoiceFollowsTheSystemLocale() {
