@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The window itself: construction, the views' docks, first-frame and language events, trial images.
 #include "MainWindow.h"
+#include "CoreMessageText.h"
 
 #include "DockTitleAction.h"
 #include "MainWindowLog.h"
@@ -128,8 +129,10 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {
-    qCWarning(lcWindow, "%s: %s", qPrintable(title), qPrintable(message));
-    if (_interactive) QMessageBox::critical(this, title, message);
+    // Callers pass a core exception's what() as it came: its translation is made here, once.
+    const QString text = coreMessageText(message.toStdString());
+    qCWarning(lcWindow).noquote() << QStringLiteral("%1: %2").arg(title, text);
+    if (_interactive) QMessageBox::critical(this, title, text);
 }
 
 void MainWindow::addWorkflowDock(QDockWidget* dock, Qt::DockWidgetArea area) {

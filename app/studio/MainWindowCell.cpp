@@ -87,7 +87,7 @@ bool MainWindow::openCellDescription(const QString& fileOrVirtual) {
     try {
         description = snapid::cell::cellDescriptionFromArgument(fileOrVirtual.toStdString());
     } catch (const std::exception& e) {
-        reportError(tr("Cannot open the cell description"), coreMessageText(e));
+        reportError(tr("Cannot open the cell description"), QString::fromStdString(e.what()));
         return false;
     }
     if (fileOrVirtual != QLatin1String("virtual")) addRecentCell(QFileInfo(fileOrVirtual).absoluteFilePath());

@@ -24,6 +24,7 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QDirIterator>
 #include <QLibraryInfo>
 #include <QMenu>
 #include <QMenuBar>
@@ -277,6 +278,30 @@ private slots:
         for (const auto& entry : window->messageLog().entries())
             QVERIFY2(!entry.text.startsWith(QLatin1String("Cell: ")) && !entry.text.contains(QLatin1String(" started")),
                      qPrintable(entry.text));
+    }
+
+    void aDatasetReadErrorIsReportedInJapanese() {
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        QTemporaryDir dir;
+        writeProjectWithDataset(dir.path(), QStringLiteral("broken"));
+        QDirIterator csv(dir.path(), {QStringLiteral("*_assembly.csv")}, QDir::Files, QDirIterator::Subdirectories);
+        QVERIFY(csv.hasNext());
+        QFile file(csv.next()); // one trial's phase CSV gets a row of three columns
+        QVERIFY2(file.open(QIODevice::Append), qPrintable(file.fileName()));
+        file.write("0.5,1,2\n");
+        file.close();
+        snapid::studio::StudioOptions options;
+        MainWindow window(options);
+        window.setInteractive(false);
+        window.openProject(dir.path());
+        const auto reported = [&] {
+            for (const auto& entry : window.messageLog().entries())
+                if (entry.text.contains(QStringLiteral("7 列が必要ですが、3 列でした"))) return true;
+            return false;
+        };
+        QVERIFY2(QTest::qWaitFor(reported), qPrintable(window.messageLog().entries().isEmpty()
+                                                            ? QString() : window.messageLog().entries().back().text));
     }
 
     void commandLineLanguageOverridesForOneRun() {
