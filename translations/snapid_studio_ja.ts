@@ -259,6 +259,30 @@
         <source>%1: cannot open: %2</source>
         <translation>%1: 開けません: %2</translation>
     </message>
+    <message>
+        <source>%1-fold cross-validation</source>
+        <translation>%1 分割交差検証</translation>
+    </message>
+    <message>
+        <source>validation dataset &apos;%1&apos;</source>
+        <translation>検証データセット「%1」</translation>
+    </message>
+    <message>
+        <source>never probe (assembly only)</source>
+        <translation>探り動作をしない（嵌合のみ）</translation>
+    </message>
+    <message>
+        <source>probe when P(assembly leaf) &lt; %1, policy %2</source>
+        <translation>P(嵌合の葉) &lt; %1 のとき探り動作、方針 %2</translation>
+    </message>
+    <message>
+        <source>probe when |score| &lt;= %1 or accuracy &lt;= %2, policy %3</source>
+        <translation>|スコア| &lt;= %1 または精度 &lt;= %2 のとき探り動作、方針 %3</translation>
+    </message>
+    <message>
+        <source>not self-calibrated (the paper&apos;s fixed rule applies): %1</source>
+        <translation>自己較正なし（論文の固定ルールを使用）: %1</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -74,6 +74,14 @@ constexpr std::array kCatalogue{
     MessageFormat{"training.noHeldOutEstimate",
                   "phase [1]: no held-out estimate (the out-of-fold trees could not be trained)"},
     MessageFormat{"cancelled", "cancelled"},
+    // How a model was validated (core/project/ModelValidation.cpp), its identification rule
+    // (core/method/IdentifySettings.cpp) and a self-calibration that did not apply (SelfCalibration.cpp).
+    MessageFormat{"validation.folds", "[1]-fold cross-validation"},
+    MessageFormat{"validation.dataset", "validation dataset '{1}'"},
+    MessageFormat{"rule.never", "never probe (assembly only)"},
+    MessageFormat{"rule.probability", "probe when P(assembly leaf) < [1], policy [2]"},
+    MessageFormat{"rule.scores", "probe when |score| <= [1] or accuracy <= [2], policy [3]"},
+    MessageFormat{"calibration.skipped", "not self-calibrated (the paper's fixed rule applies): {1}"},
     // The acceptance gate (core/project/AcceptanceGate.cpp).
     MessageFormat{"gate.nothingValidated", "no labelled trial was validated ({1})"},
     MessageFormat{"gate.belowMinimum", "validation success {1} ({2}) is below the minimum {3}"},

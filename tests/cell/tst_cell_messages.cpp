@@ -10,6 +10,7 @@
 #include "cell/VirtualCell.h"
 #include "method/Dataset.h"
 #include "method/Error.h"
+#include "method/IdentifySettings.h"
 #include "method/MessageCatalogue.h"
 #include "method/Trainer.h"
 
@@ -137,6 +138,15 @@ private slots:
                     QVERIFY2(idOf(m->args[0]) == "training.where", (w + " / " + m->args[0]).c_str());
             }
         QVERIFY(warnings > 0);
+    }
+
+    void identificationRulesAreInTheCatalogue() {
+        snapid::IdentifySettings s;
+        QCOMPARE(idOf(snapid::identifySettingsText(s)), std::string("rule.scores"));
+        s.probabilityThreshold = 0.6;
+        QCOMPARE(idOf(snapid::identifySettingsText(s)), std::string("rule.probability"));
+        s.probabilityThreshold = 0.0;
+        QCOMPARE(idOf(snapid::identifySettingsText(s)), std::string("rule.never"));
     }
 
     void aDatasetReadErrorParsesToTheFileLineAndWhat() {

@@ -141,9 +141,9 @@ QString calibrationReportHtml(const snapid::Model& model) {
     if (!assembly || !assembly->identification)
         return html + QStringLiteral("<p>%1</p>").arg(CalibrationText::tr("Not self-calibrated: the paper's fixed rule applies."));
     const snapid::IdentificationChoice& c = *assembly->identification;
-    if (!c.applies()) return html + QStringLiteral("<p>%1</p>").arg(QString::fromStdString(c.note).toHtmlEscaped());
+    if (!c.applies()) return html + QStringLiteral("<p>%1</p>").arg(coreMessageText(c.note).toHtmlEscaped());
     html += QStringLiteral("<p>%1 <b>%2</b></p>")
-                .arg(CalibrationText::tr("Chosen rule:"), QString::fromStdString(snapid::identifySettingsText(c.settings)).toHtmlEscaped());
+                .arg(CalibrationText::tr("Chosen rule:"), coreMessageText(snapid::identifySettingsText(c.settings)).toHtmlEscaped());
     html += QStringLiteral("<p>%1</p>")
                 .arg(CalibrationText::tr("Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); "
                                          "the paper's rule: final %7.")

@@ -3,6 +3,7 @@
 #include "CoreMessageText.h"
 
 #include "common/StateColors.h"
+#include "common/StateText.h"
 
 #include "method/State.h"
 
@@ -68,7 +69,7 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
                             bool hasDeployed) {
     const snapid::SuccessRates& r = check.report.rates;
     QString html = QStringLiteral("<h2>%1</h2>").arg(heading.title.toHtmlEscaped());
-    html += QStringLiteral("<p>%1 <b>%2</b></p>").arg(ReportText::tr("Validated by"), escaped(check.method));
+    html += QStringLiteral("<p>%1 <b>%2</b></p>").arg(ReportText::tr("Validated by"), coreMessageText(check.method).toHtmlEscaped());
     if (check.passed)
         html += QStringLiteral("<p style='color:#1a7f1a'><b>%1</b> (%2)</p>")
                     .arg(ReportText::tr("Passes the acceptance gate"), heading.gateSummary.toHtmlEscaped());
@@ -115,7 +116,7 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
         for (const snapid::OffsetRow& row : check.report.perOffset)
             html += QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td><td align='right'>%4</td>"
                                    "<td align='right'>%5</td><td align='right'>%6</td></tr>")
-                        .arg(escaped(snapid::stateLabel(row.state)))
+                        .arg(snapid::widgets::stateLabelText(row.state).toHtmlEscaped())
                         .arg(row.offset ? QString::number(row.offset->dx_mm, 'f', 2) : QStringLiteral("-"))
                         .arg(row.offset ? QString::number(row.offset->dtheta_z_deg, 'f', 2) : QStringLiteral("-"))
                         .arg(row.trials)
