@@ -490,7 +490,7 @@ void RunPanel::showLoggedRun(const LoggedRun& run) {
     QString text = tr("Earlier run %1 (%2, model %3): %4")
                        .arg(run.id, run.started, run.modelVersion.isEmpty() ? tr("none") : run.modelVersion,
                             run.outcome.isEmpty() ? loggedStatusText(run) : run.outcome);
-    if (!run.message.isEmpty()) text += QStringLiteral(" — %1").arg(run.message);
+    if (!run.message.isEmpty()) text += QStringLiteral(" — %1").arg(coreMessageText(run.message.toStdString())); // a log may hold the core's English
     if (run.interrupted()) text += QStringLiteral(" — %1").arg(tr("the Studio ended during this run; its log has no outcome"));
     _outcome->setText(text);
 }
