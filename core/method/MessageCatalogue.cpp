@@ -57,6 +57,15 @@ constexpr std::array kCatalogue{
     MessageFormat{"run.notSeated", "not seated"},
     MessageFormat{"run.notSeatedContinued", "not seated after continuing the insertion"},
     MessageFormat{"run.notSeatedNoRetries", "not seated: no retries left"},
+    // A recovery plan's steps as they are logged (core/method/RecoveryPlanner.cpp; the Studio
+    // words a live plan from its numbers, these are for run logs and refusals).
+    MessageFormat{"plan.continue", "continue the insertion [1] mm in +z"},
+    MessageFormat{"plan.backOff", "back off [1] mm in -z to the start height"},
+    MessageFormat{"plan.correct", "correct the offset: {1}"},
+    MessageFormat{"plan.dx", "[1] mm in x"},
+    MessageFormat{"plan.dtheta", "[1] deg about z"},
+    MessageFormat{"plan.dxDtheta", "[1] mm in x, [2] deg about z"},
+    MessageFormat{"plan.insertAgain", "insert again [1] mm in +z"},
     // Training (core/method TreeBuilder.cpp, NodeFolds.cpp, SelfCalibration.cpp, HeldOutEstimate.cpp).
     MessageFormat{"training.where", "phase [1], node [2]"},
     MessageFormat{"training.loo", "{1}: [2] trials: leave-one-out instead of [3] folds"},

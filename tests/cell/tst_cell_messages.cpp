@@ -12,6 +12,7 @@
 #include "method/Error.h"
 #include "method/IdentifySettings.h"
 #include "method/MessageCatalogue.h"
+#include "method/RecoveryPlanner.h"
 #include "method/Trainer.h"
 
 #include <QTemporaryDir>
@@ -138,6 +139,16 @@ private slots:
                     QVERIFY2(idOf(m->args[0]) == "training.where", (w + " / " + m->args[0]).c_str());
             }
         QVERIFY(warnings > 0);
+    }
+
+    void everyPlanStepIsInTheCatalogue() {
+        for (int state = 1; state <= 5; ++state)
+            for (const snapid::MotionStep& step : snapid::planRecovery(state, 4.85, snapid::RecoverySettings{}).steps) {
+                const std::string id = idOf(step.description);
+                QVERIFY2(id.starts_with("plan."), step.description.c_str());
+                if (id == "plan.correct") QVERIFY2(idOf(snapid::parseMessage(step.description)->args[0]).starts_with("plan.d"),
+                                                   step.description.c_str());
+            }
     }
 
     void identificationRulesAreInTheCatalogue() {

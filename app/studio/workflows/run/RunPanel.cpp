@@ -486,7 +486,9 @@ void RunPanel::showLoggedRun(const LoggedRun& run) {
     } else {
         _banner->setText(tr("Run %1: no decision (%2)").arg(run.id, loggedStatusText(run)));
     }
-    _plan->addItems(numbered(run.planSteps));
+    QStringList steps; // logged in the core's English
+    for (const QString& step : run.planSteps) steps << coreMessageText(step.toStdString());
+    _plan->addItems(numbered(steps));
     QString text = tr("Earlier run %1 (%2, model %3): %4")
                        .arg(run.id, run.started, run.modelVersion.isEmpty() ? tr("none") : run.modelVersion,
                             run.outcome.isEmpty() ? loggedStatusText(run) : run.outcome);
