@@ -284,32 +284,8 @@
         <translation>自己較正なし（論文の固定ルールを使用）: %1</translation>
     </message>
     <message>
-        <source>continue the insertion %1 mm in +z</source>
-        <translation>+z 方向に挿入を %1 mm 続ける</translation>
-    </message>
-    <message>
-        <source>back off %1 mm in -z to the start height</source>
-        <translation>-z 方向に %1 mm 退避して開始高さに戻る</translation>
-    </message>
-    <message>
-        <source>correct the offset: %1</source>
-        <translation>ずれを補正: %1</translation>
-    </message>
-    <message>
-        <source>%1 mm in x</source>
-        <translation>x 方向 %1 mm</translation>
-    </message>
-    <message>
-        <source>%1 deg about z</source>
-        <translation>z 軸回り %1°</translation>
-    </message>
-    <message>
         <source>%1 mm in x, %2 deg about z</source>
         <translation>x 方向 %1 mm、z 軸回り %2°</translation>
-    </message>
-    <message>
-        <source>insert again %1 mm in +z</source>
-        <translation>+z 方向に %1 mm 再挿入</translation>
     </message>
 </context>
 <context>

@@ -22,9 +22,12 @@ struct CoreMessageEntry {
     const char* id;
     const char* arguments;
     const char* text;
+    const char* context = "CoreMessage"; ///< another: a text a view already translates (not listed twice)
 };
 
-// lupdate reads these (context "CoreMessage"); tst_studio_core_messages checks that every id of
+constexpr const char* kMotionPlanText = "snapid::widgets::MotionPlanText"; // widgets/common/MotionPlanText
+
+// lupdate reads these (context "CoreMessage"); tst_studio_translations checks that every id of
 // the core's catalogue is here with its English.
 constexpr CoreMessageEntry kEntries[] = {
     {"envelope.refused", "LT", QT_TRANSLATE_NOOP("CoreMessage", "safety envelope: %1: %2")},
@@ -68,13 +71,13 @@ constexpr CoreMessageEntry kEntries[] = {
     {"run.notSeated", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated")},
     {"run.notSeatedContinued", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated after continuing the insertion")},
     {"run.notSeatedNoRetries", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated: no retries left")},
-    {"plan.continue", "V", QT_TRANSLATE_NOOP("CoreMessage", "continue the insertion %1 mm in +z")},
-    {"plan.backOff", "V", QT_TRANSLATE_NOOP("CoreMessage", "back off %1 mm in -z to the start height")},
-    {"plan.correct", "T", QT_TRANSLATE_NOOP("CoreMessage", "correct the offset: %1")},
-    {"plan.dx", "V", QT_TRANSLATE_NOOP("CoreMessage", "%1 mm in x")},
-    {"plan.dtheta", "V", QT_TRANSLATE_NOOP("CoreMessage", "%1 deg about z")},
+    {"plan.continue", "V", "continue the insertion %1 mm in +z", kMotionPlanText},
+    {"plan.backOff", "V", "back off %1 mm in -z to the start height", kMotionPlanText},
+    {"plan.correct", "T", "correct the offset: %1", kMotionPlanText},
+    {"plan.dx", "V", "%1 mm in x", kMotionPlanText},
+    {"plan.dtheta", "V", "%1 deg about z", kMotionPlanText},
     {"plan.dxDtheta", "VV", QT_TRANSLATE_NOOP("CoreMessage", "%1 mm in x, %2 deg about z")},
-    {"plan.insertAgain", "V", QT_TRANSLATE_NOOP("CoreMessage", "insert again %1 mm in +z")},
+    {"plan.insertAgain", "V", "insert again %1 mm in +z", kMotionPlanText},
     {"training.where", "PV", QT_TRANSLATE_NOOP("CoreMessage", "phase %1, node %2")},
     {"training.loo", "TVV", QT_TRANSLATE_NOOP("CoreMessage", "%1: %2 trials: leave-one-out instead of %3 folds")},
     {"training.fewerFolds", "TVVV", QT_TRANSLATE_NOOP("CoreMessage", "%1: %2 trials: %3 folds instead of %4")},
@@ -155,7 +158,7 @@ QString coreMessageText(std::string_view english) {
     QStringList args;
     for (size_t i = 0; i < message->args.size(); ++i)
         args << argumentText(i < std::strlen(entry->arguments) ? entry->arguments[i] : 'V', message->args[i]);
-    return substituted(QCoreApplication::translate("CoreMessage", entry->text), args);
+    return substituted(QCoreApplication::translate(entry->context, entry->text), args);
 }
 
 QString coreMessageText(const std::exception& error) { return coreMessageText(std::string_view(error.what())); }
