@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/collection/CollectionPlanPage.h"
+#include "CoreMessageText.h"
 
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
@@ -369,7 +370,7 @@ void CollectionPlanPage::updatePlan() {
             break;
         }
     } catch (const std::exception& e) {
-        _error = QString::fromStdString(e.what());
+        _error = coreMessageText(e);
     }
 
     std::vector<OffsetPlaneWidget::Point> points;
@@ -457,7 +458,7 @@ void CollectionPlanPage::computeSuggestions() {
                 result.offsets.push_back(o);
             }
         } catch (const std::exception& e) {
-            result.error = QString::fromStdString(e.what());
+            result.error = coreMessageText(e);
         }
         return result;
     }));
@@ -513,7 +514,7 @@ bool CollectionPlanPage::validatePage() {
             _wizard.setPlan(std::move(plan), name);
         }
     } catch (const std::exception& e) {
-        const QString why = QString::fromStdString(e.what());
+        const QString why = coreMessageText(e);
         _summary->setText(continuing() ? tr("Cannot continue the dataset '%1': %2").arg(name, why) : why);
         if (continuing()) qCWarning(lcCollection).noquote() << tr("Collection: dataset '%1' not continued: %2").arg(name, why);
         return false;

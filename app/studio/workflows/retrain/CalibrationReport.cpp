@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/retrain/CalibrationReport.h"
+#include "CoreMessageText.h"
 
 #include "workflows/retrain/RetrainReport.h"
 
@@ -122,7 +123,7 @@ QString searchHtml(const snapid::Model& model) {
                                 .arg(s.foldSuccess.size()));
         }
         for (const std::string& w : pm.trainingWarnings)
-            parts << CalibrationText::tr("warning: %1").arg(QString::fromStdString(w));
+            parts << CalibrationText::tr("warning: %1").arg(coreMessageText(w));
         if (parts.isEmpty()) continue;
         rows += QStringLiteral("<li><b>%1</b>: %2</li>")
                     .arg(QString::fromUtf8(snapid::phaseKey(pm.phase).data(), qsizetype(snapid::phaseKey(pm.phase).size())), parts.join(QStringLiteral("; ")).toHtmlEscaped());
@@ -140,9 +141,9 @@ QString calibrationReportHtml(const snapid::Model& model) {
     if (!assembly || !assembly->identification)
         return html + QStringLiteral("<p>%1</p>").arg(CalibrationText::tr("Not self-calibrated: the paper's fixed rule applies."));
     const snapid::IdentificationChoice& c = *assembly->identification;
-    if (!c.applies()) return html + QStringLiteral("<p>%1</p>").arg(QString::fromStdString(c.note).toHtmlEscaped());
+    if (!c.applies()) return html + QStringLiteral("<p>%1</p>").arg(coreMessageText(c.note).toHtmlEscaped());
     html += QStringLiteral("<p>%1 <b>%2</b></p>")
-                .arg(CalibrationText::tr("Chosen rule:"), QString::fromStdString(snapid::identifySettingsText(c.settings)).toHtmlEscaped());
+                .arg(CalibrationText::tr("Chosen rule:"), coreMessageText(snapid::identifySettingsText(c.settings)).toHtmlEscaped());
     html += QStringLiteral("<p>%1</p>")
                 .arg(CalibrationText::tr("Out of fold (%1 folds): assembly only %2, final %3 (probed %4, improved %5, deteriorated %6); "
                                          "the paper's rule: final %7.")

@@ -84,12 +84,12 @@ void RetrainWorkflow::_finishSweep(bool cancelled, const QString& error) {
     }
     if (!error.isEmpty() || !sweep) {
         _settingsPanel->showSweepMessage(tr("The sweep failed: %1").arg(error));
-        qCWarning(lcRetrain, "t_span sweep failed: %s", qPrintable(error));
+        qCWarning(lcRetrain).noquote() << tr("t_span sweep failed: %1").arg(error);
         emit sweepFinished(false, 0.0);
         return;
     }
     _settingsPanel->showSweep(sweep->points, sweep->recommended, sweep->where);
-    if (sweep->recommended) qCInfo(lcRetrain, "Recommended t_span: %.2f s", *sweep->recommended);
+    if (sweep->recommended) qCInfo(lcRetrain).noquote() << tr("Recommended t_span: %1 s").arg(*sweep->recommended, 0, 'f', 2);
     emit sweepFinished(sweep->recommended.has_value(), sweep->recommended.value_or(0.0));
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/run/RunPanel.h"
+#include "CoreMessageText.h"
 
 #include "CellSession.h"
 #include "workflows/WorkflowContext.h"
@@ -313,7 +314,7 @@ void RunPanel::onRunStarted(const QString& runId) {
 void RunPanel::onStep(const QString& runId, const snapid::cell::RecoveryStep& step) {
     const RunRecord* run = _session->findRun(runId);
     if (!run || run != currentRun() || viewingOtherRun()) return;
-    _steps->addItem(QStringLiteral("%1  %2").arg(step.time_s, 6, 'f', 2).arg(QString::fromStdString(step.description)));
+    _steps->addItem(QStringLiteral("%1  %2").arg(step.time_s, 6, 'f', 2).arg(recoveryStepText(step)));
     _steps->scrollToBottom();
     if (step.kind == snapid::cell::RecoveryStepKind::Identify && step.state && step.uncertain && _session->probesWhenUncertain())
         _banner->setText(tr("State %1? The assembly tree is uncertain — probing …").arg(*step.state));
@@ -485,11 +486,13 @@ void RunPanel::showLoggedRun(const LoggedRun& run) {
     } else {
         _banner->setText(tr("Run %1: no decision (%2)").arg(run.id, loggedStatusText(run)));
     }
-    _plan->addItems(numbered(run.planSteps));
+    QStringList steps; // logged in the core's English
+    for (const QString& step : run.planSteps) steps << coreMessageText(step.toStdString());
+    _plan->addItems(numbered(steps));
     QString text = tr("Earlier run %1 (%2, model %3): %4")
                        .arg(run.id, run.started, run.modelVersion.isEmpty() ? tr("none") : run.modelVersion,
                             run.outcome.isEmpty() ? loggedStatusText(run) : run.outcome);
-    if (!run.message.isEmpty()) text += QStringLiteral(" — %1").arg(run.message);
+    if (!run.message.isEmpty()) text += QStringLiteral(" — %1").arg(coreMessageText(run.message.toStdString())); // a log may hold the core's English
     if (run.interrupted()) text += QStringLiteral(" — %1").arg(tr("the Studio ended during this run; its log has no outcome"));
     _outcome->setText(text);
 }
