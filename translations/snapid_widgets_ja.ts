@@ -234,10 +234,6 @@
         <translation>重ねて表示する試行を試行ブラウザで選択してください</translation>
     </message>
     <message>
-        <source>t_span</source>
-        <translation>t_span</translation>
-    </message>
-    <message>
         <source>t_span %1 s</source>
         <translation>t_span %1 s</translation>
     </message>

@@ -60,6 +60,7 @@ void CellSession::openVirtualCell(const snapid::cell::CellDescription& descripti
         std::lock_guard<std::mutex> lock(_mutex);
         _latest = captureState(_cell->world());
         _pending.clear();
+        _pendingPhases.clear();
     }
     _sensor = &_cell->sensor();
     _subscription = _sensor->subscribe([this](const snapid::cell::SensorSample& sample) {
@@ -106,6 +107,7 @@ bool CellSession::openCell(const snapid::cell::CellDescription& description) {
         std::lock_guard<std::mutex> lock(_mutex);
         _latest = CellSnapshot{};
         _pending.clear();
+        _pendingPhases.clear();
     }
     _connecting = true;
     emit connectingChanged(true);
@@ -206,7 +208,13 @@ snapid::cell::CellConnectionStatus CellSession::ur3Status() const {
 }
 
 snapid::cell::CellDevices CellSession::devices() {
-    return _kind == Kind::Virtual ? _cell->devices() : _connection->devices();
+    snapid::cell::CellDevices d = _kind == Kind::Virtual ? _cell->devices() : _connection->devices();
+    // The live plot marks each phase as it begins: the start goes out with the next snapshot.
+    d.phaseStarted = [this](snapid::Phase phase, double start_s) {
+        std::lock_guard<std::mutex> lock(_mutex);
+        _pendingPhases.push_back({phase, start_s});
+    };
+    return d;
 }
 
 snapid::cell::SafeRobotArm& CellSession::safeArm() const {
@@ -274,6 +282,7 @@ CellSnapshot CellSession::takeSnapshot() {
         snapshot.hookStates = _latest.hookStates;
         snapshot.offset = _latest.offset;
         snapshot.samples.swap(_pending);
+        snapshot.phaseStarts.swap(_pendingPhases);
     }
     snapshot.busy = _busy;
 

@@ -33,6 +33,12 @@ class VirtualCellWorld;
 
 namespace snapid::studio {
 
+/// A recorded phase of the running trial began (CellDevices::phaseStarted).
+struct LivePhaseStart {
+    snapid::Phase phase = snapid::Phase::Assembly;
+    double sensorTime_s = 0.0; ///< on the sensor's clock, as the samples' t_s
+};
+
 /// What the views show of the cell at one instant (taken on the GUI thread, ~30 Hz).
 struct CellSnapshot {
     std::array<double, 6> jointAngles_rad{};
@@ -40,6 +46,7 @@ struct CellSnapshot {
     snapid::cell::PoseOffset offset;                  ///< the offset of the running (or last) trial
     std::array<double, 6> wrench{};                   ///< the last sample: Fx Fy Fz (N) Tx Ty Tz (N m)
     std::vector<snapid::cell::SensorSample> samples;  ///< every sample since the previous snapshot
+    std::vector<LivePhaseStart> phaseStarts;          ///< the phases begun since the previous snapshot
     std::vector<snapid::cell::HookContactState> hookStates; ///< the virtual cell's contact per hook
     bool busy = false;                                ///< a trial is running
 };
@@ -200,8 +207,9 @@ private:
     void refreshUr3Status() const;
     snapid::cell::CellConnectionStatus ur3Status() const;
 
-    mutable std::mutex _mutex; // guards _pending, _latest and the UR3 status copy
+    mutable std::mutex _mutex; // guards _pending, _pendingPhases, _latest and the UR3 status copy
     std::vector<snapid::cell::SensorSample> _pending;
+    std::vector<LivePhaseStart> _pendingPhases;
     CellSnapshot _latest;      // arm, contact and offset as last captured (no samples)
     mutable snapid::cell::CellConnectionStatus _ur3Status; // a UR3's status as last captured
     mutable qint64 _ur3StatusAt_ms = 0;

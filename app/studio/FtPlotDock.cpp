@@ -7,8 +7,6 @@
 #include "ftplot/FtPlotWidget.h"
 
 #include <QCoreApplication>
-#include <QLabel>
-#include <QTimer>
 
 namespace snapid::studio {
 
@@ -26,20 +24,22 @@ public:
     }
     void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model) override {
         _plot->setDataset(dataset);
-        if (model && !model->phases.empty()) _plot->setTSpan(model->phases.front().tSpanSeconds);
+        // The active model's assembly cut-off, drawn t_span after each assembly start.
+        const snapid::PhaseModel* assembly = model ? model->phase(snapid::Phase::Assembly) : nullptr;
+        _plot->setTSpan(assembly ? assembly->tSpanSeconds : 0.0);
+    }
+    void appendTrials(const snapid::Dataset& dataset, std::size_t first, const snapid::Model*) override {
+        _plot->appendTrials(dataset, first);
     }
     void setExcludedTrials(const QSet<QString>& ids) override { _plot->setExcludedTrials(ids); }
     void showSnapshot(const CellSnapshot& snapshot) override {
         if (!snapshot.samples.empty()) _plot->appendSamples(snapshot.samples);
+        // After the samples, so that a restarted sensor clock is already joined on the plot's axis.
+        for (const LivePhaseStart& start : snapshot.phaseStarts) _plot->markPhaseStart(start.phase, start.sensorTime_s);
     }
     void liveTrialStarted() override {
         _plot->setMode(snapid::widgets::FtPlotWidget::Mode::Live);
         _plot->clearSamples();
-    }
-    void liveTrialRecorded(const snapid::cell::RecordedTrial& trial) override {
-        // After the next snapshot has brought the trial's last samples (with t_span after the
-        // assembly marker).
-        QTimer::singleShot(250, _plot, [plot = _plot, phases = trial.trial.phases] { plot->markRecordedPhases(phases); });
     }
     bool exportImage(const QString& path) override { return _plot->exportImage(path); }
     void retranslateUi() override { setWindowTitle(tr("F/T plot")); }

@@ -63,7 +63,8 @@ public:
     bool reloadDataset();
     /// Makes `name` the project's active dataset with `dataset` as its content, already read (a
     /// running campaign's trials so far): the views show it at once, without reading the disk or
-    /// the model again.
+    /// the model again. When it continues the dataset shown (the same trials, then new ones) the
+    /// views only add the new trials (ViewDock::appendTrials).
     void showDataset(const std::string& name, snapid::Dataset dataset);
 
     const Project* project() const { return _project ? &*_project : nullptr; }
@@ -173,6 +174,8 @@ private:
     void reportError(const QString& title, const QString& message);
     void loadDocuments();
     void pushDocuments();
+    /// True when `dataset` holds the trials shown, in order, and more after them.
+    bool continuesShownDataset(const snapid::Dataset& dataset) const;
     void onExcludedChanged(const QSet<QString>& ids);
     void onSnapshotTimer();
     void onTrialFinished(const TrialRunResult& result);

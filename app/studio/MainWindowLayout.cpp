@@ -27,11 +27,14 @@ void MainWindow::arrangeDefaultLayout() {
         d->setFloating(false);
         d->show();
     }
+    // Two rows on the right: the 3-D view and the F/T plot above, the tree editor and the scores
+    // below, each row split on its own, so the tree editor (canvas and inspector side by side)
+    // gets the width it needs whatever the 3-D view's.
     addDockWidget(Qt::LeftDockWidgetArea, browser);
     addDockWidget(Qt::RightDockWidgetArea, viewer);
-    splitDockWidget(viewer, plot, Qt::Horizontal);
     splitDockWidget(viewer, tree, Qt::Vertical);
-    splitDockWidget(plot, scatter, Qt::Vertical);
+    splitDockWidget(viewer, plot, Qt::Horizontal);
+    splitDockWidget(tree, scatter, Qt::Horizontal);
     addDockWidget(Qt::BottomDockWidgetArea, log);
     // The workflows' docks open as tabs beside a view, never as another row: a row of its own would
     // need more height than the screen has once several are open.
@@ -51,11 +54,12 @@ void MainWindow::applyDefaultSizes() {
     // Shares of the window's size (it follows the font and the screen), applied once it has one.
     const int w = width(), h = height();
     const int line = fontMetrics().height();
+    const int browser = w * 24 / 100, right = w - browser;
     resizeDocks({dock(QStringLiteral("trialBrowser")), dock(QStringLiteral("partViewer")), dock(QStringLiteral("ftPlot"))},
-                {w * 24 / 100, w * 42 / 100, w * 34 / 100}, Qt::Horizontal);
-    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 45 / 100, h * 35 / 100},
-                Qt::Vertical);
-    resizeDocks({dock(QStringLiteral("ftPlot")), dock(QStringLiteral("scoreScatter"))}, {h * 40 / 100, h * 40 / 100},
+                {browser, right * 52 / 100, right * 48 / 100}, Qt::Horizontal);
+    resizeDocks({dock(QStringLiteral("treeEditor")), dock(QStringLiteral("scoreScatter"))}, {right * 66 / 100, right * 34 / 100},
+                Qt::Horizontal);
+    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 42 / 100, h * 40 / 100},
                 Qt::Vertical);
     resizeDocks({dock(QStringLiteral("messageLog"))}, {line * 6}, Qt::Vertical);
     _defaultSizesPending = false;

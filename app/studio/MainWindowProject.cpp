@@ -101,6 +101,15 @@ void MainWindow::showDataset(const std::string& name, snapid::Dataset dataset) {
         _project->setActiveDataset(name);
         saveProject();
     }
+    if (!another && continuesShownDataset(dataset)) {
+        // A running campaign's next trial: the views add it, O(1) per trial, instead of taking
+        // the whole dataset again (the dataset object stays, so pointers the views keep stay valid).
+        const std::size_t first = _dataset->trials.size();
+        *_dataset = std::move(dataset);
+        for (ViewDock* d : _docks) d->appendTrials(*_dataset, first, _model.get());
+        emit datasetChanged();
+        return;
+    }
     // The views take the new dataset before the old one goes (some keep a pointer until then).
     const std::unique_ptr<snapid::Dataset> previous = std::exchange(_dataset, std::make_unique<snapid::Dataset>(std::move(dataset)));
     pushDocuments();
@@ -115,6 +124,13 @@ void MainWindow::showDataset(const std::string& name, snapid::Dataset dataset) {
         for (ViewDock* d : _docks) d->setExcludedTrials(excluded);
     }
     emit datasetChanged();
+}
+
+bool MainWindow::continuesShownDataset(const snapid::Dataset& dataset) const {
+    if (!_dataset || dataset.trials.size() <= _dataset->trials.size()) return false;
+    for (std::size_t i = 0; i < _dataset->trials.size(); ++i)
+        if (dataset.trials[i].id != _dataset->trials[i].id) return false;
+    return true;
 }
 
 void MainWindow::loadDocuments() {

@@ -37,12 +37,15 @@ public:
         setView(_viewer);
         retranslateUi();
     }
-    void setDocuments(const snapid::Dataset* dataset, const snapid::Model*) override {
+    void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model) override {
         // Copied: the dataset may be replaced while the selection still names one of its trials.
         _offsets.clear();
-        if (dataset)
-            for (const auto& trial : dataset->trials)
-                _offsets.insert(QString::fromStdString(trial.id), trial.offset);
+        if (dataset) appendTrials(*dataset, 0, model);
+        else showCurrentTrial();
+    }
+    void appendTrials(const snapid::Dataset& dataset, std::size_t first, const snapid::Model*) override {
+        for (std::size_t i = first; i < dataset.trials.size(); ++i)
+            _offsets.insert(QString::fromStdString(dataset.trials[i].id), dataset.trials[i].offset);
         showCurrentTrial();
     }
     void showSnapshot(const CellSnapshot& snapshot) override {

@@ -25,6 +25,9 @@ public:
     void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model) override {
         _scatter->setModel(model, dataset);
     }
+    void appendTrials(const snapid::Dataset& dataset, std::size_t first, const snapid::Model*) override {
+        _scatter->appendTrials(dataset, first); // the model is the one it has
+    }
     void setExcludedTrials(const QSet<QString>& ids) override { _scatter->setExcludedTrials(ids); }
     void setNode(snapid::Phase phase, int node) override { _scatter->setNode(phase, node); }
     bool exportImage(const QString& path) override { return _scatter->exportImage(path); }

@@ -34,6 +34,11 @@ public:
         _editor->setModel(*model, dataset, model->settings);
         _editor->setDeployedModel(*model); // the active model is the deployed one
     }
+    void appendTrials(const snapid::Dataset& dataset, std::size_t first, const snapid::Model* model) override {
+        // Without a model there is nothing to draw; with one its training data are checked again
+        // against the grown dataset (the tree was trained on other trials: retraining then says so).
+        if (model) ViewDock::appendTrials(dataset, first, model);
+    }
     bool exportImage(const QString& path) override { return _editor->exportImage(path); }
     void resetViewLayout() override { _editor->resetLayout(); }
     void retranslateUi() override { setWindowTitle(tr("Decision trees")); }

@@ -54,6 +54,9 @@ public:
                                        ? QString::fromStdString(project->datasetFolder(project->activeDataset()).string())
                                        : QString());
     }
+    void appendTrials(const snapid::Dataset& dataset, std::size_t first, const snapid::Model*) override {
+        _browser->appendTrials(dataset, first); // the same dataset: its folder stays
+    }
     void setExcludedTrials(const QSet<QString>& ids) override { _browser->setExcludedTrials(ids); }
     void retranslateUi() override { setWindowTitle(tr("Trials")); }
 

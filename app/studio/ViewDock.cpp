@@ -11,6 +11,9 @@ ViewDock::ViewDock(const QString& objectName, QWidget* parent) : QDockWidget(par
 }
 
 void ViewDock::setDocuments(const snapid::Dataset*, const snapid::Model*) {}
+void ViewDock::appendTrials(const snapid::Dataset& dataset, std::size_t, const snapid::Model* model) {
+    setDocuments(&dataset, model);
+}
 void ViewDock::setExcludedTrials(const QSet<QString>&) {}
 void ViewDock::setNode(snapid::Phase, int) {}
 void ViewDock::showSnapshot(const CellSnapshot&) {}

@@ -45,6 +45,9 @@ public:
 
     /// The open dataset and the active model (either may be null); views copy what they need.
     virtual void setDocuments(const snapid::Dataset* dataset, const snapid::Model* model);
+    /// The open dataset grew by its trials from `first` on (a running campaign's new trial): the
+    /// view adds them without rebuilding what it shows. The default hands it the documents again.
+    virtual void appendTrials(const snapid::Dataset& dataset, std::size_t first, const snapid::Model* model);
     virtual void setExcludedTrials(const QSet<QString>& ids);
     /// The tree node the user selected (from the tree editor).
     virtual void setNode(snapid::Phase phase, int node);

@@ -46,13 +46,14 @@ RecordedTrial runTrial(const CellDevices& devices, const std::string& id, const 
         assemblyMinimum_s = s.assemblyStop_s;
     }
     RecordedMove assembly = recordMove(motions, devices.sensor, recorder, moveAlongXz(0.0, assemblyTravel_mm),
-                                       insertion, assemblyStop, assemblyMinimum_s, s);
+                                       insertion, assemblyStop, assemblyMinimum_s, s,
+                                       announcing(devices.phaseStarted, snapid::Phase::Assembly));
     result.assemblyStart_s = assembly.start_s;
     result.assemblyPeakFz_N = maxFz(assembly.profile);
     result.trial.phases[snapid::Phase::Assembly] = std::move(assembly.profile);
 
     if (s.probing) {
-        ProbingPhases probes = runProbing(motions, devices.sensor, recorder, s);
+        ProbingPhases probes = runProbing(motions, devices.sensor, recorder, s, devices.phaseStarted);
         result.trial.phases[snapid::Phase::ProbePx] = std::move(probes.px);
         result.trial.phases[snapid::Phase::ProbeNx] = std::move(probes.nx);
 

@@ -16,11 +16,12 @@
 
 namespace snapid::cell {
 
-/// The three device faces of one cell.
+/// The three device faces of one cell, and who hears the recorded phases begin (optional).
 struct CellDevices {
     RobotArm& arm;
     ForceSensor& sensor;
     CellFixture& fixture;
+    PhaseStarted phaseStarted = {};
 };
 
 struct RecordedTrial {

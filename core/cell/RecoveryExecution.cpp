@@ -84,7 +84,8 @@ void insertAndIdentify(const CellDevices& d, const snapid::Model& model, const R
     StopCondition stop = forceLimitStop(p);
     stop.maxDuration_s = tSpan;
     RecordedMove assembly = recordMove(steps.motions, d.sensor, recorder,
-                                       moveAlongXz(0.0, s.recovery.insertionDepth_mm), insertion, stop, tSpan, p);
+                                       moveAlongXz(0.0, s.recovery.insertionDepth_mm), insertion, stop, tSpan, p,
+                                       announcing(d.phaseStarted, snapid::Phase::Assembly));
     const MoveEnd end = assembly.end;
     result.phases[snapid::Phase::Assembly] = std::move(assembly.profile);
     {
@@ -108,7 +109,7 @@ void insertAndIdentify(const CellDevices& d, const snapid::Model& model, const R
 
     std::optional<snapid::PhasePath> px, nx;
     if (uncertain && s.probeWhenUncertain && model.hasProbing()) {
-        ProbingPhases probes = runProbing(steps.motions, d.sensor, recorder, p);
+        ProbingPhases probes = runProbing(steps.motions, d.sensor, recorder, p, d.phaseStarted);
         result.phases[snapid::Phase::ProbePx] = std::move(probes.px);
         result.phases[snapid::Phase::ProbeNx] = std::move(probes.nx);
         px = snapid::identifyPhase(*model.phase(snapid::Phase::ProbePx), result.phases.at(snapid::Phase::ProbePx),

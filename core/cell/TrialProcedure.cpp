@@ -78,10 +78,12 @@ void TrialMotions::check() const {
 
 RecordedMove recordMove(TrialMotions& motions, ForceSensor& sensor, TrialRecorder& recorder,
                         const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop,
-                        double minimum_s, const TrialProcedureSettings& s) {
+                        double minimum_s, const TrialProcedureSettings& s,
+                        const std::function<void(double start_s)>& started) {
     RecordedMove r;
     r.start_s = sensor.now_s();
     recorder.start(r.start_s);
+    if (started) started(r.start_s);
     r.end = motions.relative(delta, speed, stop).end;
     const double remaining =
         r.end == MoveEnd::TimeLimit ? 0.0 : std::max(0.0, minimum_s - (sensor.now_s() - r.start_s));
@@ -90,19 +92,25 @@ RecordedMove recordMove(TrialMotions& motions, ForceSensor& sensor, TrialRecorde
     return r;
 }
 
+std::function<void(double start_s)> announcing(const PhaseStarted& started, snapid::Phase phase) {
+    if (!started) return {};
+    return [&started, phase](double start_s) { started(phase, start_s); };
+}
+
 ProbingPhases runProbing(TrialMotions& motions, ForceSensor& sensor, TrialRecorder& recorder,
-                         const TrialProcedureSettings& s) {
+                         const TrialProcedureSettings& s, const PhaseStarted& started) {
     const MotionSpeed probe = probeSpeed(s);
     const StopCondition forceLimit = forceLimitStop(s);
-    const auto probeMove = [&](double dx_mm) {
-        return recordMove(motions, sensor, recorder, moveAlongXz(dx_mm, 0.0), probe, forceLimit, s.probeRecord_s, s)
+    const auto probeMove = [&](double dx_mm, snapid::Phase phase) {
+        return recordMove(motions, sensor, recorder, moveAlongXz(dx_mm, 0.0), probe, forceLimit, s.probeRecord_s, s,
+                          announcing(started, phase))
             .profile;
     };
     ProbingPhases phases;
     motions.relative(moveAlongXz(0.0, -probeBackoffTravel_mm(s, sensor.lastSample())), probe, forceLimit);
-    phases.px = probeMove(s.probeTravel_mm);
+    phases.px = probeMove(s.probeTravel_mm, snapid::Phase::ProbePx);
     motions.relative(moveAlongXz(-s.probeTravel_mm, 0.0), probe, forceLimit);
-    phases.nx = probeMove(-s.probeTravel_mm);
+    phases.nx = probeMove(-s.probeTravel_mm, snapid::Phase::ProbeNx);
     motions.relative(moveAlongXz(s.probeTravel_mm, 0.0), probe, forceLimit);
     return phases;
 }

@@ -8,9 +8,11 @@
 #include "cell/ForceSensor.h"
 #include "cell/RobotArm.h"
 #include "cell/StateRule.h"
+#include "method/Phase.h"
 #include "method/Profile.h"
 
 #include <atomic>
+#include <functional>
 
 namespace snapid::cell {
 
@@ -85,6 +87,10 @@ private:
     const std::atomic<bool>* _cancel;
 };
 
+/// Told on the procedure's thread when a recorded phase starts, with its start on the sensor's
+/// clock (ForceSensor::now_s()): live views mark each phase as it begins (CellDevices).
+using PhaseStarted = std::function<void(snapid::Phase phase, double start_s)>;
+
 /// A recorded motion: the profile, when it started and how the move ended.
 struct RecordedMove {
     snapid::Profile profile;
@@ -95,10 +101,15 @@ struct RecordedMove {
 /// Records `delta` as one phase lasting at least `minimum_s` from its start (a move that `stop`'s
 /// force limit ends earlier is held until then; one that its time limit ends is not held), plus
 /// recordMargin_s of samples after the tool came to rest. The assembly motion stopped at
-/// assemblyStop_s or at a model's t_span, each probing phase, the completing insertion.
+/// assemblyStop_s or at a model's t_span, each probing phase, the completing insertion. `started`
+/// (when set) hears the phase's start as the recording begins.
 RecordedMove recordMove(TrialMotions& motions, ForceSensor& sensor, TrialRecorder& recorder,
                         const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop,
-                        double minimum_s, const TrialProcedureSettings& settings);
+                        double minimum_s, const TrialProcedureSettings& settings,
+                        const std::function<void(double start_s)>& started = {});
+
+/// `started` told of `phase` (empty when `started` is): recordMove's announcement of a phase.
+std::function<void(double start_s)> announcing(const PhaseStarted& started, snapid::Phase phase);
 
 /// The two probing phases (docs/virtual-cell.md, "Probing").
 struct ProbingPhases {
@@ -108,8 +119,8 @@ struct ProbingPhases {
 
 /// The probing from the assembly stop: back off (probeBackoffTravel_mm), +x recorded, back, -x
 /// recorded, back; each recorded phase covers at least probeRecord_s plus recordMargin_s. The
-/// arm ends backed off at the probing's centre.
+/// arm ends backed off at the probing's centre. `started` hears each probing phase begin.
 ProbingPhases runProbing(TrialMotions& motions, ForceSensor& sensor, TrialRecorder& recorder,
-                         const TrialProcedureSettings& settings);
+                         const TrialProcedureSettings& settings, const PhaseStarted& started = {});
 
 } // namespace snapid::cell

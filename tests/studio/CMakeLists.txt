@@ -57,3 +57,9 @@ snapid_gui_test(tst_studio_cell)
 foreach(workflow collection retrain run camera)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${workflow}.cmake)
 endforeach()
+
+if(SNAPID_BUILD_BENCHMARKS)
+  # Not a test: one live trial appended to the views against the whole dataset pushed again.
+  add_executable(bench_live_trials ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_live_trials.cpp)
+  target_link_libraries(bench_live_trials PRIVATE snapid_studio_test_base)
+endif()

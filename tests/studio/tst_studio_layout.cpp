@@ -86,12 +86,20 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         settle();
         QVERIFY2(layoutProblems(window).isEmpty(), qPrintable(layoutProblems(window)));
-        // The tree editor's canvas has room beside its inspector, and neither can be folded away.
-        if (auto* splitter = window.dock(QStringLiteral("treeEditor"))->findChild<QSplitter*>()) {
-            QVERIFY(!splitter->childrenCollapsible());
-            const int em = splitter->fontMetrics().horizontalAdvance(QLatin1Char('M'));
-            QVERIFY2(splitter->widget(0)->width() >= 14 * em, qPrintable(QString::number(splitter->widget(0)->width())));
-        }
+        // The tree editor's canvas has room beside its inspector (at least 300 px on a 1600 px
+        // screen, 240 px on a 1280 px one), the inspector shows whole, and neither can be folded away.
+        auto* splitter = window.dock(QStringLiteral("treeEditor"))->findChild<QSplitter*>();
+        QVERIFY(splitter);
+        QVERIFY(!splitter->childrenCollapsible());
+        const int canvasFloor = window.screen()->availableGeometry().width() >= 1600 ? 300 : 240;
+        const QString widths = QStringLiteral("canvas %1 px, inspector %2 px (its minimum %3)")
+                                   .arg(splitter->widget(0)->width())
+                                   .arg(splitter->widget(1)->width())
+                                   .arg(splitter->widget(1)->minimumSizeHint().width());
+        QVERIFY2(splitter->widget(0)->width() >= canvasFloor, qPrintable(widths));
+        QVERIFY2(splitter->widget(1)->isVisible() &&
+                     splitter->widget(1)->width() >= splitter->widget(1)->minimumSizeHint().width(),
+                 qPrintable(widths));
         // One dock after the other, as a user opens them from the View menu, then all at once.
         const QList<QDockWidget*> docks = window.findChildren<QDockWidget*>();
         QVERIFY(docks.size() >= 9);

@@ -142,6 +142,65 @@ private slots:
         QCOMPARE(browser->visibleTrialCount(), 1);
     }
 
+    void liveTrialsAreAppendedToTheViewsAsAFullPushShowsThem() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(_projectFolder));
+        const snapid::Dataset full = *window.dataset();
+        const std::string name = window.project()->activeDataset();
+        QVERIFY(full.trials.size() >= 8);
+        // A campaign's first trials (fewer than shown: a full push), then one more trial at a time.
+        snapid::Dataset growing = full;
+        growing.trials.resize(3);
+        window.showDataset(name, growing);
+        const QString early = QString::fromStdString(full.trials[1].id);
+        const QString later = QString::fromStdString(full.trials[6].id);
+        window.selection().select({early, later}, later); // `later` is not recorded yet
+        TrialBrowserWidget* browser = browserOf(window);
+        QSignalSpy resets(browser->tableModel(), &QAbstractItemModel::modelReset);
+        QSignalSpy inserted(browser->tableModel(), &QAbstractItemModel::rowsInserted);
+        const snapid::Dataset* shown = window.dataset();
+        for (std::size_t n = 4; n <= full.trials.size(); ++n) {
+            growing.trials.push_back(full.trials[n - 1]);
+            window.showDataset(name, growing);
+        }
+        QCOMPARE(resets.count(), 0);
+        QCOMPARE(inserted.count(), int(full.trials.size()) - 3);
+        QCOMPARE(window.dataset(), shown); // the same object, grown
+        QCOMPARE(window.dataset()->trials.size(), full.trials.size());
+        QCOMPARE(browser->selectedTrialIds(), (QStringList{early, later}));
+#ifdef SNAPID_TEST_FTPLOT
+        auto* plot = window.dock(QStringLiteral("ftPlot"))->findChild<snapid::widgets::FtPlotWidget*>();
+        plot->setMode(snapid::widgets::FtPlotWidget::Mode::Overlay);
+        QCOMPARE(plot->overlayTrials(), (QStringList{early, later}));
+        QTemporaryDir dir;
+        QVERIFY(plot->exportCsv(dir.filePath(QStringLiteral("appended.csv"))));
+#endif
+        QStringList appendedRows;
+        for (int row = 0; row < browser->tableModel()->rowCount(); ++row)
+            for (int column = 0; column < TrialTableModel::ColumnCount; ++column)
+                appendedRows << browser->tableModel()->index(row, column).data().toString();
+
+        // The same dataset pushed whole (read again from the project) shows the same.
+        QVERIFY(window.reloadDataset());
+        QCOMPARE(resets.count(), 1);
+        QStringList pushedRows;
+        for (int row = 0; row < browser->tableModel()->rowCount(); ++row)
+            for (int column = 0; column < TrialTableModel::ColumnCount; ++column)
+                pushedRows << browser->tableModel()->index(row, column).data().toString();
+        QCOMPARE(appendedRows, pushedRows);
+        QCOMPARE(browser->selectedTrialIds(), (QStringList{early, later}));
+#ifdef SNAPID_TEST_FTPLOT
+        QVERIFY(plot->exportCsv(dir.filePath(QStringLiteral("pushed.csv"))));
+        QFile a(dir.filePath(QStringLiteral("appended.csv"))), b(dir.filePath(QStringLiteral("pushed.csv")));
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        const QByteArray appendedCsv = a.readAll();
+        QVERIFY(appendedCsv.count('\n') > 100); // both trials' samples
+        QCOMPARE(appendedCsv, b.readAll());
+#endif
+    }
+
     void excludeWithUndoAndRedoIsSavedInTheProject() {
         MainWindow window;
         QVERIFY(showAndActivate(window));
@@ -265,6 +324,45 @@ private slots:
         QTest::keyClick(&window, Qt::Key_Escape);
         QTRY_VERIFY(!window.cellSession().isBusy());
         QVERIFY(dialogs().seen().isEmpty());
+    }
+
+    void livePlotMarksThePhasesWhileTheTrialRuns() {
+        MainWindow window;
+        QVERIFY(showAndActivate(window));
+        auto* dock = window.dock(QStringLiteral("ftPlot"));
+        auto* plot = dock->findChild<snapid::widgets::FtPlotWidget*>();
+        QVERIFY(plot);
+        // The active model's assembly t_span (the dock reads it from the model the window hands it).
+        snapid::Model model;
+        model.phases.emplace_back();
+        model.phases.back().tSpanSeconds = 1.5;
+        dock->setDocuments(nullptr, &model);
+        QSignalSpy finished(&window.cellSession(), &snapid::studio::CellSession::trialFinished);
+        QVERIFY(window.runOneTrial());
+
+        // The assembly line and its cut-off appear while the trial still streams.
+        QTRY_VERIFY_WITH_TIMEOUT(!plot->markerLines().isEmpty(), 15000);
+        QVERIFY(finished.isEmpty());
+        QVERIFY(window.cellSession().isBusy());
+        QVector<snapid::widgets::MarkerLine> lines = plot->markerLines();
+        QCOMPARE(int(lines.size()), 2);
+        QCOMPARE(lines[0].label, QStringLiteral("assembly"));
+        QCOMPARE(lines[1].label, QStringLiteral("t_span 1.5 s"));
+        QCOMPARE(lines[1].t_s, lines[0].t_s + 1.5);
+        // The probing phases are marked as they begin, still before the end.
+        QTRY_VERIFY_WITH_TIMEOUT(plot->markerLines().size() == 4 || !finished.isEmpty(), 15000);
+        QVERIFY(finished.isEmpty());
+        lines = plot->markerLines();
+        QCOMPARE(lines[2].label, QStringLiteral("probe_px"));
+        QCOMPARE(lines[3].label, QStringLiteral("probe_nx"));
+
+        // At the end the lines sit where the recorded phases started, once each.
+        QVERIFY(finished.wait(20000));
+        const auto result = finished.front().front().value<TrialRunResult>();
+        QVERIFY2(result.end == TrialRunResult::End::Completed, qPrintable(result.message));
+        QTest::qWait(300);
+        QCOMPARE(int(plot->phaseMarkers().size()), 3);
+        QCOMPARE(plot->phaseMarkers().front().t_s, plot->buffer().plotTime_s(result.trial->assemblyStart_s));
     }
 
     void badProjectJsonShowsAClearError() {

@@ -116,18 +116,14 @@ void FtPlotWidget::drawLive(QPainter& painter, const PlotMapping& m, const QVect
         painter.setRenderHint(QPainter::Antialiasing, !dense);
         painter.drawPolyline(line);
     }
-    for (const PhaseMarker& marker : _markers) {
-        const auto drawMarker = [&](double t, const QString& label, const QColor& color) {
-            if (t < m.xMin() || t > m.xMax()) return;
-            const double x = m.toPixelX(t);
-            painter.setPen(QPen(color, 1.0, Qt::DashLine));
-            painter.drawLine(QPointF(x, m.pixels().top()), QPointF(x, m.pixels().bottom()));
-            painter.setPen(color);
-            drawMarkerLabel(painter, m, x, label);
-        };
-        drawMarker(marker.t_s, phaseLabelText(marker.phase), QColor(90, 90, 90));
-        if (marker.phase == Phase::Assembly && _tSpan_s > 0)
-            drawMarker(marker.t_s + _tSpan_s, tr("t_span"), QColor(190, 60, 60));
+    for (const MarkerLine& line : markerLines()) {
+        if (line.t_s < m.xMin() || line.t_s > m.xMax()) continue;
+        const QColor color = line.tSpan ? QColor(190, 60, 60) : QColor(90, 90, 90);
+        const double x = m.toPixelX(line.t_s);
+        painter.setPen(QPen(color, 1.0, Qt::DashLine));
+        painter.drawLine(QPointF(x, m.pixels().top()), QPointF(x, m.pixels().bottom()));
+        painter.setPen(color);
+        drawMarkerLabel(painter, m, x, line.label);
     }
 }
 

@@ -84,6 +84,23 @@ void FtPlotWidget::addPhaseMarker(Phase phase) {
     if (!_frameTimer.isActive()) _frameTimer.start();
 }
 
+void FtPlotWidget::markPhaseStart(Phase phase, double sensorTime_s) {
+    _markers.push_back({_buffer.plotTime_s(sensorTime_s), phase});
+    _dirty = true;
+    if (!_frameTimer.isActive()) _frameTimer.start();
+}
+
+QVector<MarkerLine> FtPlotWidget::markerLines() const {
+    QVector<MarkerLine> lines;
+    for (const PhaseMarker& marker : _markers) {
+        lines.push_back({marker.t_s, phaseLabelText(marker.phase), false});
+        if (marker.phase == Phase::Assembly && _tSpan_s > 0)
+            lines.push_back({marker.t_s + _tSpan_s, tr("t_span %1 s").arg(_tSpan_s, 0, 'g', 3), true});
+    }
+    std::stable_sort(lines.begin(), lines.end(), [](const MarkerLine& a, const MarkerLine& b) { return a.t_s < b.t_s; });
+    return lines;
+}
+
 int FtPlotWidget::markRecordedPhases(const std::map<Phase, Profile>& phases) {
     int found = 0;
     for (const auto& [phase, profile] : phases) {
@@ -121,15 +138,20 @@ void FtPlotWidget::onFrameTimer() {
 
 void FtPlotWidget::setDataset(const Dataset* dataset) {
     _trials.clear();
-    if (dataset) {
-        for (const Trial& t : dataset->trials) {
-            TrialCurves curves;
-            curves.state = t.state;
-            curves.phases = t.phases;
-            _trials.insert(QString::fromStdString(t.id), std::move(curves));
-        }
-    }
+    if (dataset) appendTrials(*dataset, 0);
     update();
+}
+
+void FtPlotWidget::appendTrials(const Dataset& dataset, std::size_t first) {
+    for (std::size_t i = first; i < dataset.trials.size(); ++i) {
+        const Trial& t = dataset.trials[i];
+        TrialCurves curves;
+        curves.state = t.state;
+        curves.phases = t.phases;
+        _trials.insert(QString::fromStdString(t.id), std::move(curves));
+    }
+    // Only an overlay can show them (a selected trial that was not in the dataset before).
+    if (_mode == Mode::Overlay) update();
 }
 
 void FtPlotWidget::setOverlayTrials(const QStringList& trialIds) {

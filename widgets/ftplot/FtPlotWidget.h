@@ -40,6 +40,13 @@ struct PhaseMarker {
     snapid::Phase phase = snapid::Phase::Assembly;
 };
 
+/// A line the live plot draws over its curves: a phase's start or the assembly's t_span cut-off.
+struct MarkerLine {
+    double t_s = 0.0;   ///< plot time
+    QString label;      ///< "assembly", "probe_px", ..., or "t_span 2 s"
+    bool tSpan = false; ///< the cut-off (red), else a phase start (grey)
+};
+
 /// QPainter plot of the six F/T channels (Fx Fy Fz in N, Tx Ty Tz in N m).
 ///
 /// Live mode: appendSamples() feeds a ring buffer sized in seconds; a timer repaints at most
@@ -71,7 +78,13 @@ public:
     void setPhaseMarkers(const QVector<PhaseMarker>& markers);
     /// Marks the start of `phase` at the newest sample's time (call when the phase starts).
     void addPhaseMarker(snapid::Phase phase);
+    /// Marks the start of `phase` at `sensorTime_s` on the sensor's clock (as the samples' t_s),
+    /// as the phase begins: the line (and t_span after an assembly start) shows while it streams.
+    void markPhaseStart(snapid::Phase phase, double sensorTime_s);
     const QVector<PhaseMarker>& phaseMarkers() const { return _markers; }
+    /// The lines the live view draws for the markers (phase starts, t_span after each assembly
+    /// start), with their labels, in time order.
+    QVector<MarkerLine> markerLines() const;
     /// Marks where each recorded phase of a trial that has just streamed into the buffer started:
     /// its first sample found in the buffer (the newest match), its own start time before that.
     /// Returns how many phases were found.
@@ -84,6 +97,8 @@ public:
     // --- overlay of recorded trials -----------------------------------------------------------
     /// Copies the trials of `dataset` (nullptr clears) as the source of overlays.
     void setDataset(const snapid::Dataset* dataset);
+    /// Copies the trials of `dataset` from `first` on as well (the dataset grew by them).
+    void appendTrials(const snapid::Dataset& dataset, std::size_t first);
     void setOverlayTrials(const QStringList& trialIds);
     void setOverlayTrials(const snapid::Dataset* dataset, const QStringList& trialIds);
     const QStringList& overlayTrials() const { return _overlayIds; }

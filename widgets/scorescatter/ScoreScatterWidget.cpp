@@ -55,18 +55,39 @@ ScoreScatterWidget::~ScoreScatterWidget() {
 
 void ScoreScatterWidget::setModel(const Model* model, const Dataset* training) {
     _model = model ? std::make_shared<const Model>(*model) : nullptr;
-    _training = training && model ? std::make_shared<const Dataset>(*training) : nullptr;
+    _training = training && model ? std::make_shared<Dataset>(*training) : nullptr;
     _trialInfo.clear();
     if (_training)
         for (const Trial& t : _training->trials) _trialInfo.insert(QString::fromStdString(t.id), {t.offset, t.state});
+    const PhaseModel* pm = _model ? _model->phase(_phase) : nullptr;
+    if (!pm || _nodeId < 0 || _nodeId >= static_cast<int>(pm->tree.nodes.size())) _nodeId = 0;
+    recompute();
+}
+
+void ScoreScatterWidget::appendTrials(const Dataset& training, std::size_t first) {
+    if (!_model) return; // nothing is drawn without a model
+    if (!_training || first != _training->trials.size() || first > training.trials.size()) {
+        setModel(_model.get(), &training);
+        return;
+    }
+    if (first == training.trials.size()) return;
+    // A worker computing the previous scatter reads its own copy.
+    if (_training.use_count() > 1) _training = std::make_shared<Dataset>(*_training);
+    for (std::size_t i = first; i < training.trials.size(); ++i) {
+        const Trial& t = training.trials[i];
+        _training->trials.push_back(t);
+        _trialInfo.insert(QString::fromStdString(t.id), {t.offset, t.state});
+    }
+    recompute();
+}
+
+void ScoreScatterWidget::recompute() {
     _dataByPhase.clear();
     _scatters.clear();
     _regionImages.clear();
     _currentPoints.clear();
     _error.clear();
     ++_generation;
-    const PhaseModel* pm = _model ? _model->phase(_phase) : nullptr;
-    if (!pm || _nodeId < 0 || _nodeId >= static_cast<int>(pm->tree.nodes.size())) _nodeId = 0;
     scheduleCompute();
 }
 

@@ -46,6 +46,10 @@ public:
 
     /// Copies `model` and `training` (the data it was trained on; nullptr clears both).
     void setModel(const snapid::Model* model, const snapid::Dataset* training);
+    /// The training dataset grew by its trials from `first` on: they are copied (the model is
+    /// kept) and the scatter is computed again with them, as setModel() with the whole dataset
+    /// would.
+    void appendTrials(const snapid::Dataset& training, std::size_t first);
     void setNode(snapid::Phase phase, int nodeId);
     snapid::Phase phase() const { return _phase; }
     int nodeId() const { return _nodeId; }
@@ -141,6 +145,8 @@ private:
     };
 
     const snapid::TreeNode* currentNode() const;
+    /// Drops every result of the previous documents and computes the current node's again.
+    void recompute();
     void scheduleCompute();
     void startCompute();
     void onComputed();
@@ -164,7 +170,7 @@ private:
     void exportWithDialog(const QString& suffix);
 
     std::shared_ptr<const snapid::Model> _model;
-    std::shared_ptr<const snapid::Dataset> _training;
+    std::shared_ptr<snapid::Dataset> _training; ///< grown in place unless a worker still reads it
     QHash<QString, TrialInfo> _trialInfo;
     std::map<snapid::Phase, std::shared_ptr<const snapid::PhaseTrainingData>> _dataByPhase;
     snapid::Phase _phase = snapid::Phase::Assembly;

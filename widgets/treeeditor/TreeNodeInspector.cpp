@@ -46,6 +46,8 @@ TreeNodeInspector::TreeNodeInspector(QWidget* parent) : QWidget(parent) {
     bold.setBold(true);
     bold.setPointSizeF(bold.pointSizeF() * 1.1);
     _header->setFont(bold);
+    // Long titles wrap instead of widening the inspector: the tree's canvas beside it keeps room.
+    _header->setWordWrap(true);
     _details = new QLabel(this);
     _details->setWordWrap(true);
     _details->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -70,6 +72,7 @@ TreeNodeInspector::TreeNodeInspector(QWidget* parent) : QWidget(parent) {
     layout->addLayout(moveRow);
 
     _candidatesTitle = new QLabel(this);
+    _candidatesTitle->setWordWrap(true);
     layout->addWidget(_candidatesTitle);
     _table = new QTableWidget(0, ColumnCount, this);
     _table->setSelectionBehavior(QAbstractItemView::SelectRows);

@@ -174,13 +174,33 @@ void TrialBrowserWidget::setDataset(const snapid::Dataset* dataset) {
         _table->resizeColumnsToContents();
         _userColumnLayout = true;
     }
-    // Longer ids (a run's trials added later) widen the id column, whatever its saved width.
-    const int idWidth = static_cast<const QAbstractItemView*>(_table)->sizeHintForColumn(TrialTableModel::IdColumn);
-    if (_table->columnWidth(TrialTableModel::IdColumn) < idWidth) _table->setColumnWidth(TrialTableModel::IdColumn, idWidth);
+    widenIdColumn();
     mirrorSelection(); // the rows are new: select what the shared selection holds
     updateCount();
     _preview->reload(); // a reloaded dataset may have new snapshots
     updateSnapshotPreview();
+}
+
+void TrialBrowserWidget::appendTrials(const snapid::Dataset& dataset, std::size_t first) {
+    if (!_userColumnLayout || !_model->appendTrials(dataset, first)) {
+        setDataset(&dataset); // the columns never fitted yet, or not a continuation of the rows shown
+        return;
+    }
+    widenIdColumn();
+    // The rows shown keep their selection; a new one may be named by the shared selection.
+    bool named = false;
+    for (std::size_t i = first; i < dataset.trials.size() && _selection && !named; ++i) {
+        const QString id = QString::fromStdString(dataset.trials[i].id);
+        named = _selection->isSelected(id) || _selection->current() == id;
+    }
+    if (named) mirrorSelection();
+    updateCount();
+}
+
+void TrialBrowserWidget::widenIdColumn() {
+    // Longer ids (a run's trials added later) widen the id column, whatever its saved width.
+    const int idWidth = static_cast<const QAbstractItemView*>(_table)->sizeHintForColumn(TrialTableModel::IdColumn);
+    if (_table->columnWidth(TrialTableModel::IdColumn) < idWidth) _table->setColumnWidth(TrialTableModel::IdColumn, idWidth);
 }
 
 void TrialBrowserWidget::setDatasetFolder(const QString& folder) {

@@ -32,6 +32,9 @@ public:
     ~TrialBrowserWidget() override;
 
     void setDataset(const snapid::Dataset* dataset);
+    /// The dataset grew by its trials from `first` on (a running campaign's): they are added as
+    /// rows (TrialTableModel::appendTrials), the rest of the table is kept as it is.
+    void appendTrials(const snapid::Dataset& dataset, std::size_t first);
     /// The open dataset's folder: the current trial's camera snapshot (trials/<id>.jpg) shows
     /// under the table. Empty (the default) hides the preview. Setting it again re-reads the files.
     void setDatasetFolder(const QString& folder);
@@ -74,6 +77,7 @@ private:
     void onViewSelectionChanged();
     void createActions();
     void updateCount();
+    void widenIdColumn();
     void updateActions();
     void updateSnapshotPreview();
 

@@ -13,24 +13,42 @@ namespace snapid::widgets {
 
 TrialTableModel::TrialTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
+TrialTableModel::Row TrialTableModel::rowFor(const snapid::Trial& trial) {
+    Row row;
+    row.id = QString::fromStdString(trial.id);
+    if (trial.offset) {
+        row.dx_mm = trial.offset->dx_mm;
+        row.dthetaZ_deg = trial.offset->dtheta_z_deg;
+    }
+    row.state = trial.state;
+    if (trial.outcome) row.outcome = QString::fromStdString(*trial.outcome);
+    return row;
+}
+
 void TrialTableModel::setDataset(const snapid::Dataset* dataset) {
     beginResetModel();
     _rows.clear();
+    _rowOfId.clear();
     if (dataset) {
         _rows.reserve(dataset->trials.size());
         for (const snapid::Trial& trial : dataset->trials) {
-            Row row;
-            row.id = QString::fromStdString(trial.id);
-            if (trial.offset) {
-                row.dx_mm = trial.offset->dx_mm;
-                row.dthetaZ_deg = trial.offset->dtheta_z_deg;
-            }
-            row.state = trial.state;
-            if (trial.outcome) row.outcome = QString::fromStdString(*trial.outcome);
-            _rows.push_back(std::move(row));
+            _rowOfId.insert(QString::fromStdString(trial.id), static_cast<int>(_rows.size()));
+            _rows.push_back(rowFor(trial));
         }
     }
     endResetModel();
+}
+
+bool TrialTableModel::appendTrials(const snapid::Dataset& dataset, std::size_t first) {
+    if (first != _rows.size() || first > dataset.trials.size()) return false;
+    if (first == dataset.trials.size()) return true;
+    beginInsertRows({}, static_cast<int>(first), static_cast<int>(dataset.trials.size()) - 1);
+    for (std::size_t i = first; i < dataset.trials.size(); ++i) {
+        _rowOfId.insert(QString::fromStdString(dataset.trials[i].id), static_cast<int>(_rows.size()));
+        _rows.push_back(rowFor(dataset.trials[i]));
+    }
+    endInsertRows();
+    return true;
 }
 
 void TrialTableModel::setExcludedTrials(const QSet<QString>& ids) {
@@ -40,11 +58,7 @@ void TrialTableModel::setExcludedTrials(const QSet<QString>& ids) {
         emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
 }
 
-int TrialTableModel::rowOf(const QString& trialId) const {
-    for (std::size_t i = 0; i < _rows.size(); ++i)
-        if (_rows[i].id == trialId) return static_cast<int>(i);
-    return -1;
-}
+int TrialTableModel::rowOf(const QString& trialId) const { return _rowOfId.value(trialId, -1); }
 
 QString TrialTableModel::trialIdAt(int row) const {
     return row >= 0 && row < rowCount() ? _rows[static_cast<std::size_t>(row)].id : QString();

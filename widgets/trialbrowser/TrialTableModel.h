@@ -5,6 +5,7 @@
 #include "method/Dataset.h"
 
 #include <QAbstractTableModel>
+#include <QHash>
 #include <QSet>
 #include <QString>
 
@@ -29,6 +30,9 @@ public:
 
     /// Replaces the rows with the trials of `dataset` (nullptr: no rows).
     void setDataset(const snapid::Dataset* dataset);
+    /// Adds the trials of `dataset` from `first` on as new rows (rowsInserted, no reset): the
+    /// dataset grew by them. False (nothing changed) when the model does not hold `first` rows.
+    bool appendTrials(const snapid::Dataset& dataset, std::size_t first);
     void setExcludedTrials(const QSet<QString>& ids);
     const QSet<QString>& excludedTrials() const { return _excluded; }
 
@@ -49,7 +53,10 @@ private:
         std::optional<int> state;
         QString outcome;
     };
+    static Row rowFor(const snapid::Trial& trial);
+
     std::vector<Row> _rows;
+    QHash<QString, int> _rowOfId;
     QSet<QString> _excluded;
 };
 

@@ -187,6 +187,62 @@ private slots:
             QVERIFY(!colorNear(image, QPointF(m.pixels().left() + 20, m.toPixelY(m.yMax()) + 2), FtPlotWidget::channelColor(2), 1, 20));
     }
 
+    void marksEachPhaseAndTSpanAsTheTrialStreams() {
+        // A trial on the virtual cell; each phase start is heard where it falls in the stream.
+        cell::VirtualCell virtualCell;
+        std::vector<cell::SensorSample> received;
+        struct Heard {
+            Phase phase;
+            double start_s;
+            size_t at; ///< samples received before it
+        };
+        std::vector<Heard> heard;
+        const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { received.push_back(s); });
+        cell::CellDevices devices = virtualCell.devices();
+        devices.phaseStarted = [&](Phase phase, double start_s) { heard.push_back({phase, start_s, received.size()}); };
+        cell::PoseOffset offset;
+        offset.dx_mm = 1.0;
+        const cell::RecordedTrial trial = cell::runTrial(devices, "live", offset, 11);
+        virtualCell.sensor().unsubscribe(subscription);
+        QCOMPARE(int(heard.size()), 3);
+        QCOMPARE(heard[0].phase, Phase::Assembly);
+        QCOMPARE(heard[0].start_s, trial.assemblyStart_s);
+
+        // Fed sample by sample as the snapshots would, each start after the samples before it.
+        FtPlotWidget plot;
+        plot.setBufferSeconds(600);
+        plot.setTSpan(2.0);
+        showAndWait(plot);
+        size_t next = 0;
+        for (size_t i = 0; i < received.size(); ++i) {
+            for (; next < heard.size() && heard[next].at == i; ++next)
+                plot.markPhaseStart(heard[next].phase, heard[next].start_s);
+            plot.appendSamples({received[i]});
+            if (i != heard[0].at + 1) continue;
+            // Mid-trial, just after the assembly began: its line and the cut-off 2 s on, no probes yet.
+            const QVector<MarkerLine> lines = plot.markerLines();
+            QCOMPARE(int(lines.size()), 2);
+            QCOMPARE(lines[0].label, QStringLiteral("assembly"));
+            QVERIFY(!lines[0].tSpan);
+            QCOMPARE(lines[0].t_s, plot.buffer().plotTime_s(trial.assemblyStart_s));
+            QCOMPARE(lines[1].label, QStringLiteral("t_span 2 s"));
+            QVERIFY(lines[1].tSpan);
+            QCOMPARE(lines[1].t_s, lines[0].t_s + 2.0);
+            QVERIFY(lines[1].t_s > plot.buffer().lastTime_s()); // drawn ahead of the stream
+        }
+        QCOMPARE(next, heard.size());
+        // Every phase's line sits at its recorded profile's first sample.
+        const QVector<MarkerLine> lines = plot.markerLines();
+        QCOMPARE(int(lines.size()), 4);
+        QCOMPARE(lines[2].label, QStringLiteral("probe_px"));
+        QCOMPARE(lines[3].label, QStringLiteral("probe_nx"));
+        for (const PhaseMarker& marker : plot.phaseMarkers()) {
+            const Profile& profile = trial.trial.phases.at(marker.phase);
+            const auto& e = plot.buffer().at(plot.buffer().lowerBound(marker.t_s + profile.t[0] - 1e-9));
+            QCOMPARE(e.wrench[2], static_cast<float>(profile.channels[2][0]));
+        }
+    }
+
     void repaintsAreCappedWhileStreaming() {
         FtPlotWidget plot;
         showAndWait(plot);

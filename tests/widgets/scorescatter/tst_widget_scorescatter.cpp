@@ -132,6 +132,32 @@ private slots:
                  qPrintable(QStringLiteral("%1 of %2").arg(agree).arg(positive + negative)));
     }
 
+    void appendedTrialsGiveTheScatterOfTheWholeDataset() {
+        ScoreScatterWidget pushed, appended;
+        pushed.setModel(&_model, &_training);
+        Dataset growing = _training;
+        growing.trials.resize(30);
+        appended.setModel(&_model, &growing);
+        // One trial at a time, as a campaign records them, while the previous scatter computes.
+        for (std::size_t n = 31; n <= _training.trials.size(); ++n) {
+            growing.trials.push_back(_training.trials[n - 1]);
+            appended.appendTrials(growing, n - 1);
+        }
+        waitReady(pushed);
+        waitReady(appended);
+        const int c = pushed.shownComponents().front();
+        QCOMPARE(appended.shownComponents(), pushed.shownComponents());
+        const ComponentScatter* a = appended.scatter(c);
+        const ComponentScatter* p = pushed.scatter(c);
+        QCOMPARE(a->pointCount(), 40);
+        QCOMPARE(a->trialIds, p->trialIds);
+        QCOMPARE(a->states, p->states);
+        QCOMPARE(a->labels, p->labels);
+        QVERIFY(a->scores.isApprox(p->scores, 1e-12));
+        QCOMPARE(a->x0, p->x0);
+        QCOMPARE(a->y1, p->y1);
+    }
+
     void clickSelectsAndRubberBandAsksToExclude() {
         TrialSelection selection;
         ScoreScatterWidget view;

@@ -82,6 +82,39 @@ private slots:
         QCOMPARE(browser.visibleTrialCount(), 0);
     }
 
+    void appendedTrialsAreInsertedRowsAsAFullPushShowsThem() {
+        const snapid::Dataset full = smallDataset();
+        TrialSelection selection;
+        TrialBrowserWidget appended, pushed;
+        appended.setSelection(&selection);
+        pushed.setSelection(&selection);
+        snapid::Dataset growing = full;
+        growing.trials.resize(2);
+        appended.setDataset(&growing);
+        selection.select({QStringLiteral("t02"), QStringLiteral("t04")}, QStringLiteral("t02")); // t04 not shown yet
+        QSignalSpy resets(appended.tableModel(), &QAbstractItemModel::modelReset);
+        QSignalSpy inserted(appended.tableModel(), &QAbstractItemModel::rowsInserted);
+        for (std::size_t n = 3; n <= full.trials.size(); ++n) { // one trial at a time, as a campaign records them
+            growing.trials.push_back(full.trials[n - 1]);
+            appended.appendTrials(growing, n - 1);
+        }
+        QCOMPARE(resets.count(), 0);
+        QCOMPARE(inserted.count(), int(full.trials.size()) - 2);
+        QCOMPARE(inserted.last().at(1).toInt(), int(full.trials.size()) - 1); // the new row at the end
+        pushed.setDataset(&full);
+        for (int column = 0; column < TrialTableModel::ColumnCount; ++column)
+            QCOMPARE(columnTexts(appended.tableView(), column), columnTexts(pushed.tableView(), column));
+        QCOMPARE(appended.visibleTrialCount(), pushed.visibleTrialCount());
+        // The selection of the rows shown stays, and a trial it named before it came is selected too.
+        QCOMPARE(appended.selectedTrialIds(), pushed.selectedTrialIds());
+        QCOMPARE(appended.selectedTrialIds(), (QStringList{QStringLiteral("t02"), QStringLiteral("t04")}));
+        QCOMPARE(appended.tableModel()->rowOf(QStringLiteral("x11")), int(full.trials.size()) - 1);
+        // Rows that are not a continuation of those shown are a reset, not an append.
+        appended.appendTrials(smallDataset(), 3);
+        QCOMPARE(resets.count(), 1);
+        QCOMPARE(appended.tableModel()->rowCount(), int(full.trials.size()));
+    }
+
     void sortsNumbersAsNumbers() {
         const snapid::Dataset dataset = smallDataset();
         TrialBrowserWidget browser;
