@@ -66,6 +66,10 @@ public:
     /// the model again. When it continues the dataset shown (the same trials, then new ones) the
     /// views only add the new trials (ViewDock::appendTrials).
     void showDataset(const std::string& name, snapid::Dataset dataset);
+    /// Adds one recorded trial to the shown dataset `name` and to the views, without copying the
+    /// dataset (what showDataset costs per trial: O(trials)). False, and nothing changes, when
+    /// `name` is not the dataset shown or it holds a trial of that id already.
+    bool appendTrial(const std::string& name, snapid::Trial trial);
 
     const Project* project() const { return _project ? &*_project : nullptr; }
     /// For workflows that change the project (active dataset or model): call saveProject() after.

@@ -126,6 +126,15 @@ void MainWindow::showDataset(const std::string& name, snapid::Dataset dataset) {
     emit datasetChanged();
 }
 
+bool MainWindow::appendTrial(const std::string& name, snapid::Trial trial) {
+    if (!_project || !_dataset || _project->activeDataset() != name || _dataset->findTrial(trial.id)) return false;
+    const std::size_t first = _dataset->trials.size();
+    _dataset->trials.push_back(std::move(trial));
+    for (ViewDock* d : _docks) d->appendTrials(*_dataset, first, _model.get());
+    emit datasetChanged();
+    return true;
+}
+
 bool MainWindow::continuesShownDataset(const snapid::Dataset& dataset) const {
     if (!_dataset || dataset.trials.size() <= _dataset->trials.size()) return false;
     for (std::size_t i = 0; i < _dataset->trials.size(); ++i)

@@ -41,13 +41,16 @@ class BenchLiveTrials : public snapid::test::GuiTestBase {
     Q_OBJECT
     QTemporaryDir _projects;
 
-    /// Median ms of showDataset for each of `steps` new trials after `shown` trials; `append`
-    /// false: each call gets a dataset whose first trial differs, so every view takes it whole.
-    double perTrial_ms(std::size_t shown, int steps, bool append) {
+    enum class Path { WholeDataset, ContinuedDataset, OneTrial };
+
+    /// Median ms per new trial after `shown` trials, for each of `steps`: WholeDataset, showDataset
+    /// with a dataset whose first trial differs (every view takes it whole); ContinuedDataset,
+    /// showDataset with the grown dataset (the views append); OneTrial, appendTrial.
+    double perTrial_ms(std::size_t shown, int steps, Path path) {
         MainWindow window;
         window.show();
         if (!QTest::qWaitForWindowExposed(&window)) return -1;
-        const QString folder = _projects.filePath(QStringLiteral("p%1%2").arg(shown).arg(append));
+        const QString folder = _projects.filePath(QStringLiteral("p%1-%2").arg(shown).arg(int(path)));
         writeProjectWithDataset(folder, QStringLiteral("bench"));
         if (!window.openProject(folder)) return -1;
         const std::string name = window.project()->activeDataset();
@@ -58,12 +61,18 @@ class BenchLiveTrials : public snapid::test::GuiTestBase {
         QCoreApplication::processEvents();
         std::vector<double> ms;
         for (int k = 0; k < steps; ++k) {
-            growing.trials.push_back(all.trials[shown + std::size_t(k)]);
+            const snapid::Trial& trial = all.trials[shown + std::size_t(k)];
+            growing.trials.push_back(trial);
             snapid::Dataset next = growing; // the caller's copy, not timed
-            if (!append) next.trials.front().id = k % 2 ? "t0" : "t0'";
+            if (path == Path::WholeDataset) next.trials.front().id = k % 2 ? "t0" : "t0'";
+            snapid::Trial one = trial;
             QElapsedTimer clock;
             clock.start();
-            window.showDataset(name, std::move(next));
+            if (path == Path::OneTrial) {
+                if (!window.appendTrial(name, std::move(one))) return -1;
+            } else {
+                window.showDataset(name, std::move(next));
+            }
             ms.push_back(double(clock.nsecsElapsed()) / 1e6);
             QCoreApplication::processEvents(); // the repaints and queued work between trials
         }
@@ -79,11 +88,12 @@ private slots:
     }
     void showDatasetPerNewTrial() {
         QFETCH(int, shown);
-        const double full = perTrial_ms(std::size_t(shown), 20, false);
-        const double append = perTrial_ms(std::size_t(shown), 20, true);
-        QVERIFY(full >= 0 && append >= 0);
-        qInfo("%d trials shown, one more: whole dataset pushed %.2f ms, appended %.3f ms (median of 20)", shown, full,
-              append);
+        const double whole = perTrial_ms(std::size_t(shown), 20, Path::WholeDataset);
+        const double continued = perTrial_ms(std::size_t(shown), 20, Path::ContinuedDataset);
+        const double one = perTrial_ms(std::size_t(shown), 20, Path::OneTrial);
+        QVERIFY(whole >= 0 && continued >= 0 && one >= 0);
+        qInfo("%d trials shown, one more (median of 20): whole dataset to every view %.2f ms; showDataset "
+              "appending %.3f ms; appendTrial %.3f ms", shown, whole, continued, one);
     }
 };
 

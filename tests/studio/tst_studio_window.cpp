@@ -199,6 +199,17 @@ private slots:
         QVERIFY(appendedCsv.count('\n') > 100); // both trials' samples
         QCOMPARE(appendedCsv, b.readAll());
 #endif
+        // One trial handed alone (no copy of the dataset) is appended the same way; a second
+        // trial of the same id, or one for another dataset, is refused.
+        snapid::Trial extra = full.trials.back();
+        extra.id = "extra";
+        QVERIFY(!window.appendTrial("another", extra));
+        QVERIFY(window.appendTrial(name, extra));
+        QVERIFY(!window.appendTrial(name, extra));
+        QCOMPARE(resets.count(), 1);
+        QCOMPARE(inserted.count(), int(full.trials.size()) - 3 + 1);
+        QCOMPARE(browser->tableModel()->trialIdAt(int(full.trials.size())), QStringLiteral("extra"));
+        QCOMPARE(window.dataset()->trials.back().id, std::string("extra"));
     }
 
     void excludeWithUndoAndRedoIsSavedInTheProject() {

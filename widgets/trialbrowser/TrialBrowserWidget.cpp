@@ -21,6 +21,8 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace snapid::widgets {
 
 namespace {
@@ -186,7 +188,12 @@ void TrialBrowserWidget::appendTrials(const snapid::Dataset& dataset, std::size_
         setDataset(&dataset); // the columns never fitted yet, or not a continuation of the rows shown
         return;
     }
-    widenIdColumn();
+    // Only the new ids can widen the id column (measuring the column reads up to 1000 rows).
+    int idWidth = 0;
+    for (std::size_t i = first; i < dataset.trials.size(); ++i)
+        idWidth = std::max(idWidth, _table->sizeHintForIndex(_proxy->mapFromSource(
+                                        _model->index(static_cast<int>(i), TrialTableModel::IdColumn))).width());
+    if (_table->columnWidth(TrialTableModel::IdColumn) < idWidth) _table->setColumnWidth(TrialTableModel::IdColumn, idWidth);
     // The rows shown keep their selection; a new one may be named by the shared selection.
     bool named = false;
     for (std::size_t i = first; i < dataset.trials.size() && _selection && !named; ++i) {
