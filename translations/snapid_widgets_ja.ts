@@ -1110,6 +1110,10 @@
         <source>A retraining is running; edits wait until it ends.</source>
         <translation>再学習を実行中です。編集は終了するまで待機します。</translation>
     </message>
+    <message>
+        <source>Ranked candidate splits</source>
+        <translation>分岐候補の順位</translation>
+    </message>
 </context>
 <context>
     <name>snapid::widgets::TrialBrowserWidget</name>

@@ -59,7 +59,7 @@ void MainWindow::applyDefaultSizes() {
                 {browser, right * 52 / 100, right * 48 / 100}, Qt::Horizontal);
     resizeDocks({dock(QStringLiteral("treeEditor")), dock(QStringLiteral("scoreScatter"))}, {right * 66 / 100, right * 34 / 100},
                 Qt::Horizontal);
-    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 42 / 100, h * 40 / 100},
+    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 46 / 100, h * 36 / 100},
                 Qt::Vertical);
     resizeDocks({dock(QStringLiteral("messageLog"))}, {line * 6}, Qt::Vertical);
     _defaultSizesPending = false;

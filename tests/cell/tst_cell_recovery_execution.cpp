@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <thread>
+#include <vector>
 
 using namespace snapid::cell;
 
@@ -46,8 +47,15 @@ private slots:
 
     void theDecisionsPlanExecutedLaterSeatsThePart() {
         VirtualCell cell;
-        const IdentifiedInsertion insertion = identifyInsertion(cell.devices(), _model, offset(1.5, -1.5), kSeed, _settings);
+        // Each recorded phase is announced as it begins (the live plot's markers), in order.
+        std::vector<snapid::Phase> heard;
+        CellDevices devices = cell.devices();
+        devices.phaseStarted = [&](snapid::Phase phase, double) { heard.push_back(phase); };
+        const IdentifiedInsertion insertion = identifyInsertion(devices, _model, offset(1.5, -1.5), kSeed, _settings);
         QCOMPARE(insertion.decision.state, 7);
+        QCOMPARE(int(heard.size()), int(insertion.phases.size()));
+        QCOMPARE(heard.front(), snapid::Phase::Assembly);
+        if (insertion.decision.probed) QCOMPARE(heard.back(), snapid::Phase::ProbeNx);
         QVERIFY(insertion.phases.count(snapid::Phase::Assembly));
         QCOMPARE(insertion.phases.count(snapid::Phase::ProbePx) != 0, insertion.decision.probed);
         QCOMPARE(insertion.steps.back().kind, RecoveryStepKind::Decide);

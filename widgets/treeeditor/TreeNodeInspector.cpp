@@ -122,7 +122,9 @@ void TreeNodeInspector::retranslateUi() {
     _lock->setToolTip(tr("Retraining keeps this node's split"));
     _collapse->setText(tr("Collapse"));
     _collapse->setToolTip(tr("Hide the subtree under this node in the drawing (the model does not change)"));
-    _candidatesTitle->setText(tr("Ranked candidate splits (component \u00d7 bipartition, eq. (1) of the selection scheme)"));
+    // Short, so that it takes one line beside the canvas; what is ranked, in its tooltip.
+    _candidatesTitle->setText(tr("Ranked candidate splits"));
+    _candidatesTitle->setToolTip(tr("Ranked candidate splits (component \u00d7 bipartition, eq. (1) of the selection scheme)"));
     _refresh();
 }
 
