@@ -16,6 +16,7 @@
 #include <QPainter>
 
 #include <algorithm>
+#include <vector>
 
 namespace snapid::widgets {
 
@@ -85,14 +86,23 @@ QPolygonF curvePolyline(const PlotMapping& m, size_t first, size_t last, TimeOf 
 }
 
 /// A marker's label at the top of the panel, right of its line, or left of it near the edge, on a
-/// white box: the curves pass under it, never through its text.
-void drawMarkerLabel(QPainter& painter, const PlotMapping& m, double x, const QString& label) {
+/// white box: the curves pass under it, never through its text. `rowsRight` holds the right end of
+/// the labels drawn so far on each text row: a label that would cover one goes a row lower.
+void drawMarkerLabel(QPainter& painter, const PlotMapping& m, double x, const QString& label,
+                     std::vector<double>* rowsRight = nullptr) {
     const QFontMetricsF fm(painter.font());
     const double w = fm.horizontalAdvance(label);
     const double left = x + 3 + w > m.pixels().right() - 2 ? x - 3 - w : x + 3;
-    const QRectF box(left - 2, m.pixels().top() + 1, w + 4, fm.height());
+    std::size_t row = 0;
+    if (rowsRight) {
+        while (row < rowsRight->size() && (*rowsRight)[row] > left - 4) ++row;
+        if (row == rowsRight->size()) rowsRight->push_back(0.0);
+        (*rowsRight)[row] = left + w + 2;
+    }
+    const double top = m.pixels().top() + 1 + double(row) * fm.height();
+    const QRectF box(left - 2, top, w + 4, fm.height());
     painter.fillRect(box, QColor(255, 255, 255, 225));
-    painter.drawText(QPointF(left, m.pixels().top() + fm.ascent() + 1), label);
+    painter.drawText(QPointF(left, top + fm.ascent()), label);
 }
 
 } // namespace
@@ -116,6 +126,7 @@ void FtPlotWidget::drawLive(QPainter& painter, const PlotMapping& m, const QVect
         painter.setRenderHint(QPainter::Antialiasing, !dense);
         painter.drawPolyline(line);
     }
+    std::vector<double> rowsRight;
     for (const MarkerLine& line : markerLines()) {
         if (line.t_s < m.xMin() || line.t_s > m.xMax()) continue;
         const QColor color = line.tSpan ? QColor(190, 60, 60) : QColor(90, 90, 90);
@@ -123,7 +134,7 @@ void FtPlotWidget::drawLive(QPainter& painter, const PlotMapping& m, const QVect
         painter.setPen(QPen(color, 1.0, Qt::DashLine));
         painter.drawLine(QPointF(x, m.pixels().top()), QPointF(x, m.pixels().bottom()));
         painter.setPen(color);
-        drawMarkerLabel(painter, m, x, line.label);
+        drawMarkerLabel(painter, m, x, line.label, &rowsRight);
     }
 }
 

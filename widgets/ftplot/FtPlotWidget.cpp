@@ -101,25 +101,6 @@ QVector<MarkerLine> FtPlotWidget::markerLines() const {
     return lines;
 }
 
-int FtPlotWidget::markRecordedPhases(const std::map<Phase, Profile>& phases) {
-    int found = 0;
-    for (const auto& [phase, profile] : phases) {
-        if (profile.empty()) continue;
-        for (size_t i = _buffer.size(); i-- > 0;) {
-            const SampleBuffer::Entry& e = _buffer.at(i);
-            bool same = true;
-            for (size_t c = 0; c < 6 && same; ++c) same = e.wrench[c] == static_cast<float>(profile.channels[c][0]);
-            if (!same) continue;
-            _markers.push_back({e.t_s - profile.t[0], phase});
-            ++found;
-            break;
-        }
-    }
-    std::sort(_markers.begin(), _markers.end(), [](const PhaseMarker& a, const PhaseMarker& b) { return a.t_s < b.t_s; });
-    update();
-    return found;
-}
-
 void FtPlotWidget::setTSpan(double tSpanSeconds) {
     _tSpan_s = std::max(0.0, tSpanSeconds);
     update();

@@ -85,10 +85,6 @@ public:
     /// The lines the live view draws for the markers (phase starts, t_span after each assembly
     /// start), with their labels, in time order.
     QVector<MarkerLine> markerLines() const;
-    /// Marks where each recorded phase of a trial that has just streamed into the buffer started:
-    /// its first sample found in the buffer (the newest match), its own start time before that.
-    /// Returns how many phases were found.
-    int markRecordedPhases(const std::map<snapid::Phase, snapid::Profile>& phases);
     /// The assembly cut-off: drawn t_span after each assembly marker (live) or at t_span (overlay);
     /// 0 hides it.
     void setTSpan(double tSpanSeconds);

@@ -15,6 +15,8 @@
 #include <QStandardPaths>
 
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 using namespace snapid;
 using namespace snapid::widgets;
@@ -45,10 +47,14 @@ int main(int argc, char** argv) {
     cell::PoseOffset offset;
     offset.dx_mm = 1.5;
     offset.dtheta_z_deg = -1.0;
-    const cell::RecordedTrial trial = cell::runTrial(virtualCell.devices(), "live", offset, 21);
+    // The phase starts as the cell announces them (what the Studio's plot marks while streaming).
+    std::vector<std::pair<snapid::Phase, double>> starts;
+    cell::CellDevices devices = virtualCell.devices();
+    devices.phaseStarted = [&](snapid::Phase phase, double t) { starts.push_back({phase, t}); };
+    cell::runTrial(devices, "live", offset, 21);
     virtualCell.sensor().unsubscribe(subscription);
     live.appendSamples(stream);
-    live.markRecordedPhases(trial.trial.phases);
+    for (const auto& [phase, t] : starts) live.markPhaseStart(phase, t);
     live.show();
     app.processEvents();
     live.grab().save(out.filePath(QStringLiteral("studio-ftplot-live.png")));

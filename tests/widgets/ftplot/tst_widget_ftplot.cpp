@@ -131,11 +131,15 @@ private slots:
         const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { received.push_back(s); });
         cell::PoseOffset offset;
         offset.dx_mm = 1.0;
+        // Each phase start as the cell announces it, with the samples received before it.
+        std::vector<std::pair<size_t, std::pair<Phase, double>>> starts;
+        cell::CellDevices devices = virtualCell.devices();
+        devices.phaseStarted = [&](Phase phase, double t) { starts.push_back({received.size(), {phase, t}}); };
         std::vector<cell::RecordedTrial> trials;
-        trials.push_back(cell::runTrial(virtualCell.devices(), "live1", offset, 11));
+        trials.push_back(cell::runTrial(devices, "live1", offset, 11));
         offset.dx_mm = -0.5;
         offset.dtheta_z_deg = 1.0;
-        trials.push_back(cell::runTrial(virtualCell.devices(), "live2", offset, 12));
+        trials.push_back(cell::runTrial(devices, "live2", offset, 12));
         virtualCell.sensor().unsubscribe(subscription);
         QVERIFY(received.size() > 500);
 
@@ -144,25 +148,27 @@ private slots:
         plot.setTimeWindowSeconds(5.0);
         for (int c = 0; c < 6; ++c) plot.setChannelVisible(c, c == 2); // Fz alone, so curves cannot hide it
         showAndWait(plot);
+        // In chunks, as the snapshots bring them: the samples, then the starts they carried.
+        size_t next = 0;
         for (size_t i = 0; i < received.size(); i += 25) {
             const size_t end = std::min(received.size(), i + 25);
             plot.appendSamples(std::vector<cell::SensorSample>(received.begin() + long(i), received.begin() + long(end)));
+            for (; next < starts.size() && starts[next].first < end; ++next)
+                plot.markPhaseStart(starts[next].second.first, starts[next].second.second);
             QCoreApplication::processEvents();
         }
         QCOMPARE(plot.buffer().size(), received.size());
-        // The second trial's phases are marked where they started in the stream: assembly first,
-        // the probing moves after it, each at its own first sample.
-        const cell::RecordedTrial& second = trials.back();
-        const int phases = static_cast<int>(second.trial.phases.size());
-        QVERIFY(phases >= 1);
-        QCOMPARE(plot.markRecordedPhases(second.trial.phases), phases);
-        QCOMPARE(int(plot.phaseMarkers().size()), phases);
-        QCOMPARE(plot.phaseMarkers().front().phase, Phase::Assembly);
-        for (const PhaseMarker& marker : plot.phaseMarkers()) {
-            const Profile& profile = second.trial.phases.at(marker.phase);
+        // Both trials' phases are marked where they started in the stream, across the sensor
+        // clock's restart between them: each at its own first sample, the second trial's after
+        // the first's.
+        QCOMPARE(int(plot.phaseMarkers().size()), int(trials[0].trial.phases.size() + trials[1].trial.phases.size()));
+        for (int m = 0; m < plot.phaseMarkers().size(); ++m) {
+            const PhaseMarker& marker = plot.phaseMarkers()[m];
+            const cell::RecordedTrial& trial = trials[m < int(trials[0].trial.phases.size()) ? 0 : 1];
+            const Profile& profile = trial.trial.phases.at(marker.phase);
             const auto& e = plot.buffer().at(plot.buffer().lowerBound(marker.t_s + profile.t[0] - 1e-9));
             QCOMPARE(e.wrench[2], static_cast<float>(profile.channels[2][0]));
-            QVERIFY(marker.t_s > plot.buffer().firstTime_s()); // in the second trial, after the first
+            if (m > 0) QVERIFY(marker.t_s > plot.phaseMarkers()[m - 1].t_s);
         }
         plot.setTSpan(2.0);
         const auto [t0, t1] = plot.visibleTimeRange();
