@@ -234,10 +234,6 @@
         <translation>重ねて表示する試行を試行ブラウザで選択してください</translation>
     </message>
     <message>
-        <source>t_span</source>
-        <translation>t_span</translation>
-    </message>
-    <message>
         <source>t_span %1 s</source>
         <translation>t_span %1 s</translation>
     </message>
@@ -1113,6 +1109,10 @@
     <message>
         <source>A retraining is running; edits wait until it ends.</source>
         <translation>再学習を実行中です。編集は終了するまで待機します。</translation>
+    </message>
+    <message>
+        <source>Ranked candidate splits</source>
+        <translation>分岐候補の順位</translation>
     </message>
 </context>
 <context>

@@ -63,8 +63,13 @@ public:
     bool reloadDataset();
     /// Makes `name` the project's active dataset with `dataset` as its content, already read (a
     /// running campaign's trials so far): the views show it at once, without reading the disk or
-    /// the model again.
+    /// the model again. When it continues the dataset shown (the same trials, then new ones) the
+    /// views only add the new trials (ViewDock::appendTrials).
     void showDataset(const std::string& name, snapid::Dataset dataset);
+    /// Adds one recorded trial to the shown dataset `name` and to the views, without copying the
+    /// dataset (what showDataset costs per trial: O(trials)). False, and nothing changes, when
+    /// `name` is not the dataset shown or it holds a trial of that id already.
+    bool appendTrial(const std::string& name, snapid::Trial trial);
 
     const Project* project() const { return _project ? &*_project : nullptr; }
     /// For workflows that change the project (active dataset or model): call saveProject() after.
@@ -173,6 +178,8 @@ private:
     void reportError(const QString& title, const QString& message);
     void loadDocuments();
     void pushDocuments();
+    /// True when `dataset` holds the trials shown, in order, and more after them.
+    bool continuesShownDataset(const snapid::Dataset& dataset) const;
     void onExcludedChanged(const QSet<QString>& ids);
     void onSnapshotTimer();
     void onTrialFinished(const TrialRunResult& result);

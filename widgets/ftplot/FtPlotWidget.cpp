@@ -84,23 +84,21 @@ void FtPlotWidget::addPhaseMarker(Phase phase) {
     if (!_frameTimer.isActive()) _frameTimer.start();
 }
 
-int FtPlotWidget::markRecordedPhases(const std::map<Phase, Profile>& phases) {
-    int found = 0;
-    for (const auto& [phase, profile] : phases) {
-        if (profile.empty()) continue;
-        for (size_t i = _buffer.size(); i-- > 0;) {
-            const SampleBuffer::Entry& e = _buffer.at(i);
-            bool same = true;
-            for (size_t c = 0; c < 6 && same; ++c) same = e.wrench[c] == static_cast<float>(profile.channels[c][0]);
-            if (!same) continue;
-            _markers.push_back({e.t_s - profile.t[0], phase});
-            ++found;
-            break;
-        }
+void FtPlotWidget::markPhaseStart(Phase phase, double sensorTime_s) {
+    _markers.push_back({_buffer.plotTime_s(sensorTime_s), phase});
+    _dirty = true;
+    if (!_frameTimer.isActive()) _frameTimer.start();
+}
+
+QVector<MarkerLine> FtPlotWidget::markerLines() const {
+    QVector<MarkerLine> lines;
+    for (const PhaseMarker& marker : _markers) {
+        lines.push_back({marker.t_s, phaseLabelText(marker.phase), false});
+        if (marker.phase == Phase::Assembly && _tSpan_s > 0)
+            lines.push_back({marker.t_s + _tSpan_s, tr("t_span %1 s").arg(_tSpan_s, 0, 'g', 3), true});
     }
-    std::sort(_markers.begin(), _markers.end(), [](const PhaseMarker& a, const PhaseMarker& b) { return a.t_s < b.t_s; });
-    update();
-    return found;
+    std::stable_sort(lines.begin(), lines.end(), [](const MarkerLine& a, const MarkerLine& b) { return a.t_s < b.t_s; });
+    return lines;
 }
 
 void FtPlotWidget::setTSpan(double tSpanSeconds) {
@@ -121,15 +119,20 @@ void FtPlotWidget::onFrameTimer() {
 
 void FtPlotWidget::setDataset(const Dataset* dataset) {
     _trials.clear();
-    if (dataset) {
-        for (const Trial& t : dataset->trials) {
-            TrialCurves curves;
-            curves.state = t.state;
-            curves.phases = t.phases;
-            _trials.insert(QString::fromStdString(t.id), std::move(curves));
-        }
-    }
+    if (dataset) appendTrials(*dataset, 0);
     update();
+}
+
+void FtPlotWidget::appendTrials(const Dataset& dataset, std::size_t first) {
+    for (std::size_t i = first; i < dataset.trials.size(); ++i) {
+        const Trial& t = dataset.trials[i];
+        TrialCurves curves;
+        curves.state = t.state;
+        curves.phases = t.phases;
+        _trials.insert(QString::fromStdString(t.id), std::move(curves));
+    }
+    // Only an overlay can show them (a selected trial that was not in the dataset before).
+    if (_mode == Mode::Overlay) update();
 }
 
 void FtPlotWidget::setOverlayTrials(const QStringList& trialIds) {

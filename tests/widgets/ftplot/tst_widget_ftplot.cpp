@@ -131,11 +131,15 @@ private slots:
         const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { received.push_back(s); });
         cell::PoseOffset offset;
         offset.dx_mm = 1.0;
+        // Each phase start as the cell announces it, with the samples received before it.
+        std::vector<std::pair<size_t, std::pair<Phase, double>>> starts;
+        cell::CellDevices devices = virtualCell.devices();
+        devices.phaseStarted = [&](Phase phase, double t) { starts.push_back({received.size(), {phase, t}}); };
         std::vector<cell::RecordedTrial> trials;
-        trials.push_back(cell::runTrial(virtualCell.devices(), "live1", offset, 11));
+        trials.push_back(cell::runTrial(devices, "live1", offset, 11));
         offset.dx_mm = -0.5;
         offset.dtheta_z_deg = 1.0;
-        trials.push_back(cell::runTrial(virtualCell.devices(), "live2", offset, 12));
+        trials.push_back(cell::runTrial(devices, "live2", offset, 12));
         virtualCell.sensor().unsubscribe(subscription);
         QVERIFY(received.size() > 500);
 
@@ -144,25 +148,27 @@ private slots:
         plot.setTimeWindowSeconds(5.0);
         for (int c = 0; c < 6; ++c) plot.setChannelVisible(c, c == 2); // Fz alone, so curves cannot hide it
         showAndWait(plot);
+        // In chunks, as the snapshots bring them: the samples, then the starts they carried.
+        size_t next = 0;
         for (size_t i = 0; i < received.size(); i += 25) {
             const size_t end = std::min(received.size(), i + 25);
             plot.appendSamples(std::vector<cell::SensorSample>(received.begin() + long(i), received.begin() + long(end)));
+            for (; next < starts.size() && starts[next].first < end; ++next)
+                plot.markPhaseStart(starts[next].second.first, starts[next].second.second);
             QCoreApplication::processEvents();
         }
         QCOMPARE(plot.buffer().size(), received.size());
-        // The second trial's phases are marked where they started in the stream: assembly first,
-        // the probing moves after it, each at its own first sample.
-        const cell::RecordedTrial& second = trials.back();
-        const int phases = static_cast<int>(second.trial.phases.size());
-        QVERIFY(phases >= 1);
-        QCOMPARE(plot.markRecordedPhases(second.trial.phases), phases);
-        QCOMPARE(int(plot.phaseMarkers().size()), phases);
-        QCOMPARE(plot.phaseMarkers().front().phase, Phase::Assembly);
-        for (const PhaseMarker& marker : plot.phaseMarkers()) {
-            const Profile& profile = second.trial.phases.at(marker.phase);
+        // Both trials' phases are marked where they started in the stream, across the sensor
+        // clock's restart between them: each at its own first sample, the second trial's after
+        // the first's.
+        QCOMPARE(int(plot.phaseMarkers().size()), int(trials[0].trial.phases.size() + trials[1].trial.phases.size()));
+        for (int m = 0; m < plot.phaseMarkers().size(); ++m) {
+            const PhaseMarker& marker = plot.phaseMarkers()[m];
+            const cell::RecordedTrial& trial = trials[m < int(trials[0].trial.phases.size()) ? 0 : 1];
+            const Profile& profile = trial.trial.phases.at(marker.phase);
             const auto& e = plot.buffer().at(plot.buffer().lowerBound(marker.t_s + profile.t[0] - 1e-9));
             QCOMPARE(e.wrench[2], static_cast<float>(profile.channels[2][0]));
-            QVERIFY(marker.t_s > plot.buffer().firstTime_s()); // in the second trial, after the first
+            if (m > 0) QVERIFY(marker.t_s > plot.phaseMarkers()[m - 1].t_s);
         }
         plot.setTSpan(2.0);
         const auto [t0, t1] = plot.visibleTimeRange();
@@ -185,6 +191,62 @@ private slots:
         for (size_t i = plot.buffer().lowerBound(t0); i < plot.buffer().size(); ++i) fzMax = std::max<double>(fzMax, plot.buffer().at(i).wrench[2]);
         if (fzMax < m.yMax() - 0.02 * (m.yMax() - m.yMin()))
             QVERIFY(!colorNear(image, QPointF(m.pixels().left() + 20, m.toPixelY(m.yMax()) + 2), FtPlotWidget::channelColor(2), 1, 20));
+    }
+
+    void marksEachPhaseAndTSpanAsTheTrialStreams() {
+        // A trial on the virtual cell; each phase start is heard where it falls in the stream.
+        cell::VirtualCell virtualCell;
+        std::vector<cell::SensorSample> received;
+        struct Heard {
+            Phase phase;
+            double start_s;
+            size_t at; ///< samples received before it
+        };
+        std::vector<Heard> heard;
+        const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { received.push_back(s); });
+        cell::CellDevices devices = virtualCell.devices();
+        devices.phaseStarted = [&](Phase phase, double start_s) { heard.push_back({phase, start_s, received.size()}); };
+        cell::PoseOffset offset;
+        offset.dx_mm = 1.0;
+        const cell::RecordedTrial trial = cell::runTrial(devices, "live", offset, 11);
+        virtualCell.sensor().unsubscribe(subscription);
+        QCOMPARE(int(heard.size()), 3);
+        QCOMPARE(heard[0].phase, Phase::Assembly);
+        QCOMPARE(heard[0].start_s, trial.assemblyStart_s);
+
+        // Fed sample by sample as the snapshots would, each start after the samples before it.
+        FtPlotWidget plot;
+        plot.setBufferSeconds(600);
+        plot.setTSpan(2.0);
+        showAndWait(plot);
+        size_t next = 0;
+        for (size_t i = 0; i < received.size(); ++i) {
+            for (; next < heard.size() && heard[next].at == i; ++next)
+                plot.markPhaseStart(heard[next].phase, heard[next].start_s);
+            plot.appendSamples({received[i]});
+            if (i != heard[0].at + 1) continue;
+            // Mid-trial, just after the assembly began: its line and the cut-off 2 s on, no probes yet.
+            const QVector<MarkerLine> lines = plot.markerLines();
+            QCOMPARE(int(lines.size()), 2);
+            QCOMPARE(lines[0].label, QStringLiteral("assembly"));
+            QVERIFY(!lines[0].tSpan);
+            QCOMPARE(lines[0].t_s, plot.buffer().plotTime_s(trial.assemblyStart_s));
+            QCOMPARE(lines[1].label, QStringLiteral("t_span 2 s"));
+            QVERIFY(lines[1].tSpan);
+            QCOMPARE(lines[1].t_s, lines[0].t_s + 2.0);
+            QVERIFY(lines[1].t_s > plot.buffer().lastTime_s()); // drawn ahead of the stream
+        }
+        QCOMPARE(next, heard.size());
+        // Every phase's line sits at its recorded profile's first sample.
+        const QVector<MarkerLine> lines = plot.markerLines();
+        QCOMPARE(int(lines.size()), 4);
+        QCOMPARE(lines[2].label, QStringLiteral("probe_px"));
+        QCOMPARE(lines[3].label, QStringLiteral("probe_nx"));
+        for (const PhaseMarker& marker : plot.phaseMarkers()) {
+            const Profile& profile = trial.trial.phases.at(marker.phase);
+            const auto& e = plot.buffer().at(plot.buffer().lowerBound(marker.t_s + profile.t[0] - 1e-9));
+            QCOMPARE(e.wrench[2], static_cast<float>(profile.channels[2][0]));
+        }
     }
 
     void repaintsAreCappedWhileStreaming() {
