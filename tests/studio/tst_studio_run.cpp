@@ -10,6 +10,8 @@
 #include "CellSession.h"
 #include "MainWindow.h"
 #include "MessageLog.h"
+#include "ViewDock.h"
+#include "ftplot/FtPlotWidget.h"
 #include "workflows/run/RunPanel.h"
 #include "workflows/collection/StartPoseShift.h"
 #include "workflows/run/RunRecord.h"
@@ -148,6 +150,12 @@ private slots:
         QVERIFY(panel);
         QVERIFY(runAndIdentify(panel));
         screenshot(window, "studio-run-decision.png");
+
+        // The Run dock's insertion reports its phases to the live plot as the Cell menu's trial does.
+        auto* plot = window.dock(QStringLiteral("ftPlot"))->findChild<snapid::widgets::FtPlotWidget*>();
+        QVERIFY(plot);
+        QTRY_VERIFY(!plot->phaseMarkers().isEmpty());
+        QCOMPARE(plot->phaseMarkers().front().phase, snapid::Phase::Assembly);
 
         // The decision: banner, plan steps, and the run's log.
         const QString banner = panel->findChild<QLabel*>(QStringLiteral("decisionBanner"))->text();

@@ -310,7 +310,7 @@ void CollectionRunPage::runTrial(const snapid::cell::PlannedTrial& trial) {
         snapid::cell::RobotArm& arm = shift.isNominal() ? devices.arm : taughtArm;
         OutcomeConfirmedLater confirmedLater(devices.fixture);
         snapid::cell::CellFixture& fixture = virtualCell ? devices.fixture : confirmedLater;
-        *holder = campaign->run({arm, devices.sensor, fixture}, trial, &cancel);
+        *holder = campaign->run({arm, devices.sensor, fixture, devices.phaseStarted}, trial, &cancel);
     });
     if (!queued) {
         _paused = true;

@@ -150,7 +150,7 @@ QString RunSession::startInsertion(const snapid::cell::PoseOffset& requested, st
                                                         const snapid::cell::CellDevices& devices,
                                                         const std::atomic<bool>& cancel) {
         TaughtStartArm arm(devices.arm, shift);
-        const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture};
+        const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture, devices.phaseStarted};
         const auto insertion = snapid::cell::identifyInsertion(taught, *model, offset, seed, settings, onStep, &cancel);
         const auto tcp = devices.arm.tcpPose();
         if (self)
@@ -285,7 +285,7 @@ bool RunSession::startPlanJob(const QString& jobName, const RunRecord& run, bool
             return;
         }
         TaughtStartArm arm(devices.arm, shift);
-        const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture};
+        const snapid::cell::CellDevices taught{arm, devices.sensor, devices.fixture, devices.phaseStarted};
         const auto done = recoverUntilStopped(taught, *model, insertion, settings, onStep, cancel);
         if (self)
             QMetaObject::invokeMethod(self, [self, id, simulation, done] { if (self) self->onPlanDone(id, true, simulation, done); },
