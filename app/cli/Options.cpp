@@ -37,14 +37,22 @@ void readSettingOptions(const CommandLine& cl, bool readTSpan, TrainingSettings&
     }
 }
 
+/// The option of a choice setting: its argument lists the choices, its help line from the description.
+OptionSpec choiceOption(const char* key) {
+    const ChoiceSettingInfo& info = trainingChoiceSpec(key);
+    return {info.option, choicesText(info, "|"), choiceHelp(info)};
+}
+
+/// The value of a choice setting's option, `fallback` when absent; UsageError
+/// "option --fpca: expected one of bspline, discrete, got "wavelet"" for another value.
 template <typename Key>
-Key keyOption(const CommandLine& cl, const char* name, Key fallback, std::optional<Key> (*fromKey)(std::string_view),
-              const char* choices) {
-    const auto v = cl.optionalValue(name);
+Key choiceOptionValue(const CommandLine& cl, const char* key, Key fallback, std::optional<Key> (*fromKey)(std::string_view)) {
+    const ChoiceSettingInfo& info = trainingChoiceSpec(key);
+    const auto v = cl.optionalValue(info.option);
     if (!v) return fallback;
-    const auto key = fromKey(*v);
-    if (!key) throw UsageError("option --" + std::string(name) + ": '" + *v + "' is not " + choices);
-    return *key;
+    const std::string problem = choiceProblem(info, *v);
+    if (!problem.empty()) throw UsageError("option --" + std::string(info.option) + ": " + problem);
+    return fromKey(*v).value(); // the description lists the enum's own keys
 }
 
 } // namespace
@@ -54,15 +62,15 @@ std::vector<OptionSpec> trainingOptions() {
         settingOption("t_span_s", "S"),
         settingOption("probe_t_span_s", "S"),
         settingOption("fpca.components", "P"),
-        {"fpca", "bspline|discrete", "fPCA form (default bspline)"},
-        {"fpca-scope", "node|global", "fit fPCA per node or once per phase (default node)"},
-        {"selection", "kfold|loo", "split selection scheme (default kfold)"},
+        choiceOption("fpca.method"),
+        choiceOption("scope"),
+        choiceOption("selection"),
         settingOption("folds", "K"),
         settingOption("svm.C", "c"),
         settingOption("svm.gamma", "g"),
         {"grid-search", "", "with --no-search: choose C and gamma per classifier by libsvm's grid search (slow)"},
         {"no-search", "", "train with the fixed settings above (no self-calibration): today's models exactly"},
-        {"search-scope", "node|tree", "the search chooses p, C and gamma per node or once per tree (default tree)"},
+        choiceOption("search.scope"),
         settingOption("fpca.basis_size", "K"),
         settingOption("fpca.roughness_penalty", "L"),
         {"seed", "S", "seed of the folds and Platt's sigmoid, 0..2^64-1 (default 1)"},
@@ -73,13 +81,13 @@ std::vector<OptionSpec> trainingOptions() {
 TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan) {
     TrainingSettings s;
     readSettingOptions(cl, readTSpan, s);
-    s.fpca.method = keyOption(cl, "fpca", s.fpca.method, fpcaMethodFromKey, "bspline or discrete");
-    s.scope = keyOption(cl, "fpca-scope", s.scope, fpcaScopeFromKey, "node or global");
-    s.selection = keyOption(cl, "selection", s.selection, selectionFromKey, "kfold or loo");
+    s.fpca.method = choiceOptionValue(cl, "fpca.method", s.fpca.method, fpcaMethodFromKey);
+    s.scope = choiceOptionValue(cl, "scope", s.scope, fpcaScopeFromKey);
+    s.selection = choiceOptionValue(cl, "selection", s.selection, selectionFromKey);
     s.svm.gridSearch = cl.has("grid-search");
     s.seed = cl.unsignedInteger("seed", s.seed);
     s.search = !cl.has("no-search");
-    s.searchScope = keyOption(cl, "search-scope", s.searchScope, searchScopeFromKey, "node or tree");
+    s.searchScope = choiceOptionValue(cl, "search.scope", s.searchScope, searchScopeFromKey);
     return s;
 }
 

@@ -111,7 +111,7 @@ json campaignPlanJson(const CampaignPlan& plan) {
 }
 
 CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
-    snapid::JsonFields root(d, where);
+    snapid::JsonField root(d, where);
     root.requireFormat(kFormat, kVersion);
     CampaignPlan plan;
     plan.name = root.text("name");
@@ -119,12 +119,9 @@ CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
     plan.seed = root.unsignedInteger("seed");
     plan.patternCount = root.integer("pattern_count");
     plan.procedure = procedureSettingsFromJson(root.object("procedure"), TrialProcedureSettings{}, true);
-    plan.part = root.value("part");
-    const json& trials = root.value("trials");
-    if (!trials.is_array()) root.fail("trials", "expected an array");
+    plan.part = root.member("part").value();
     std::unordered_set<std::string> ids;
-    for (size_t i = 0; i < trials.size(); ++i) {
-        snapid::JsonFields t(trials[i], where, "trials[" + std::to_string(i) + "]");
+    for (const snapid::JsonField& t : root.member("trials").elements()) {
         PlannedTrial p;
         p.id = t.text("id");
         if (!snapid::isValidTrialId(p.id)) t.fail("id", "expected a trial id ([A-Za-z0-9_.-]+)");

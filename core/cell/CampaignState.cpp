@@ -3,7 +3,7 @@
 
 #include "method/AtomicFile.h"
 #include "method/Dataset.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 
 #include <nlohmann/json.hpp>
 
@@ -25,14 +25,12 @@ std::set<std::string> loadSkippedTrials(const fs::path& folder) {
     std::set<std::string> skipped;
     if (!fs::exists(file)) return skipped;
     const json document = snapid::readJsonFile(file, "the campaign state");
-    snapid::JsonFields root(document, file.string());
+    snapid::JsonField root(document, file.string());
     root.requireFormat(kFormat, kVersion);
-    const json& list = root.value("skipped");
-    if (!list.is_array()) root.fail("skipped", "expected an array of trial ids");
-    for (size_t i = 0; i < list.size(); ++i) {
-        if (!list[i].is_string() || !snapid::isValidTrialId(list[i].get<std::string>()))
-            root.fail("skipped", "entry " + std::to_string(i) + " is not a trial id");
-        skipped.insert(list[i].get<std::string>());
+    for (const snapid::JsonField& entry : root.member("skipped").elements()) {
+        const std::string id = entry.text();
+        if (!snapid::isValidTrialId(id)) entry.fail("expected a trial id ([A-Za-z0-9_.-]+), got \"" + id + "\"");
+        skipped.insert(id);
     }
     return skipped;
 }

@@ -3,7 +3,7 @@
 
 #include "cell/CantileverSnapFit.h"
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 
 #include <cmath>
 #include <fstream>
@@ -19,39 +19,13 @@ constexpr const char* kFormat = "snapid-part";
 constexpr int kVersion = 1;
 
 [[noreturn]] void fail(const std::string& where, const std::string& field, const std::string& what) {
-    throw snapid::DataError(where + ": field " + field + ": " + what);
+    throw snapid::DataError(where + ": " + field + ": " + what);
 }
 
 std::string shortNumber(double v) {
     std::ostringstream s;
     s << v;
     return s.str();
-}
-
-const nlohmann::json& member(const nlohmann::json& object, const std::string& key,
-                             const std::string& where, const std::string& path) {
-    if (!object.is_object()) fail(where, path, "must be an object");
-    const auto it = object.find(key);
-    if (it == object.end()) fail(where, path.empty() ? key : path + "." + key, "is missing");
-    return *it;
-}
-
-double number(const nlohmann::json& object, const std::string& key, const std::string& where,
-              const std::string& path) {
-    const std::string field = path.empty() ? key : path + "." + key;
-    const auto& v = member(object, key, where, path);
-    if (!v.is_number()) fail(where, field, "must be a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(where, field, "must be finite");
-    return d;
-}
-
-std::string text(const nlohmann::json& object, const std::string& key, const std::string& where,
-                 const std::string& path) {
-    const std::string field = path.empty() ? key : path + "." + key;
-    const auto& v = member(object, key, where, path);
-    if (!v.is_string()) fail(where, field, "must be a string");
-    return v.get<std::string>();
 }
 
 void requirePositive(double v, const std::string& where, const std::string& field) {
@@ -175,68 +149,61 @@ void validatePartDescription(const PartDescription& p, const std::string& where)
 }
 
 PartDescription partDescriptionFromJson(const nlohmann::json& doc, const std::string& where) {
-    if (!doc.is_object()) throw snapid::DataError(where + ": the document must be a JSON object");
-    if (text(doc, "format", where, "") != kFormat)
-        fail(where, "format", std::string("must be \"") + kFormat + "\"");
-    const auto& version = member(doc, "version", where, "");
-    if (!version.is_number_integer() || version.get<int>() != kVersion)
-        fail(where, "version", "must be " + std::to_string(kVersion));
+    const snapid::JsonField root(doc, where);
+    root.requireFormat(kFormat, kVersion);
 
     PartDescription p;
-    p.name = text(doc, "name", where, "");
+    p.name = root.text("name");
 
-    const auto& body = member(doc, "body", where, "");
-    p.body.length_x_mm = number(body, "length_x_mm", where, "body");
-    p.body.width_y_mm = number(body, "width_y_mm", where, "body");
-    p.body.plugHeight_mm = number(body, "plugHeight_mm", where, "body");
-    p.body.seatDepth_mm = number(body, "seatDepth_mm", where, "body");
+    const snapid::JsonField body = root.object("body");
+    p.body.length_x_mm = body.number("length_x_mm");
+    p.body.width_y_mm = body.number("width_y_mm");
+    p.body.plugHeight_mm = body.number("plugHeight_mm");
+    p.body.seatDepth_mm = body.number("seatDepth_mm");
 
-    const auto& mat = member(doc, "material", where, "");
-    p.material.name = text(mat, "name", where, "material");
-    p.material.modulus_GPa = number(mat, "modulus_GPa", where, "material");
-    p.material.friction = number(mat, "friction", where, "material");
-    p.material.permissibleStrain = number(mat, "permissibleStrain", where, "material");
+    const snapid::JsonField mat = root.object("material");
+    p.material.name = mat.text("name");
+    p.material.modulus_GPa = mat.number("modulus_GPa");
+    p.material.friction = mat.number("friction");
+    p.material.permissibleStrain = mat.number("permissibleStrain");
 
-    const auto& hook = member(doc, "hook", where, "");
-    p.hook.beamLength_mm = number(hook, "beamLength_mm", where, "hook");
-    p.hook.thickness_mm = number(hook, "thickness_mm", where, "hook");
-    p.hook.width_mm = number(hook, "width_mm", where, "hook");
-    p.hook.undercut_mm = number(hook, "undercut_mm", where, "hook");
-    p.hook.leadInset_mm = number(hook, "leadInset_mm", where, "hook");
-    p.hook.entranceAngle_deg = number(hook, "entranceAngle_deg", where, "hook");
-    p.hook.returnAngle_deg = number(hook, "returnAngle_deg", where, "hook");
-    p.hook.crestLength_mm = number(hook, "crestLength_mm", where, "hook");
-    p.hook.tipBelowBody_mm = number(hook, "tipBelowBody_mm", where, "hook");
-    p.hook.maxDeflection_mm = number(hook, "maxDeflection_mm", where, "hook");
+    const snapid::JsonField hook = root.object("hook");
+    p.hook.beamLength_mm = hook.number("beamLength_mm");
+    p.hook.thickness_mm = hook.number("thickness_mm");
+    p.hook.width_mm = hook.number("width_mm");
+    p.hook.undercut_mm = hook.number("undercut_mm");
+    p.hook.leadInset_mm = hook.number("leadInset_mm");
+    p.hook.entranceAngle_deg = hook.number("entranceAngle_deg");
+    p.hook.returnAngle_deg = hook.number("returnAngle_deg");
+    p.hook.crestLength_mm = hook.number("crestLength_mm");
+    p.hook.tipBelowBody_mm = hook.number("tipBelowBody_mm");
+    p.hook.maxDeflection_mm = hook.number("maxDeflection_mm");
 
-    const auto& hooks = member(doc, "hooks", where, "");
-    if (!hooks.is_array()) fail(where, "hooks", "must be an array");
-    for (size_t i = 0; i < hooks.size(); ++i) {
-        const std::string path = "hooks[" + std::to_string(i) + "]";
+    for (const snapid::JsonField& placement : root.member("hooks").elements()) {
         HookPlacement h;
-        h.name = text(hooks[i], "name", where, path);
-        h.x_mm = number(hooks[i], "x_mm", where, path);
-        h.y_mm = number(hooks[i], "y_mm", where, path);
-        h.normal_deg = number(hooks[i], "normal_deg", where, path);
+        h.name = placement.text("name");
+        h.x_mm = placement.number("x_mm");
+        h.y_mm = placement.number("y_mm");
+        h.normal_deg = placement.number("normal_deg");
         p.hooks.push_back(h);
     }
 
-    const auto& fem = member(doc, "female", where, "");
-    p.female.bodyClearance_mm = number(fem, "bodyClearance_mm", where, "female");
-    p.female.bodyChamfer_mm = number(fem, "bodyChamfer_mm", where, "female");
-    p.female.latchChamfer_mm = number(fem, "latchChamfer_mm", where, "female");
-    p.female.chamferAngle_deg = number(fem, "chamferAngle_deg", where, "female");
-    p.female.latchWallHeight_mm = number(fem, "latchWallHeight_mm", where, "female");
-    p.female.notchClearance_mm = number(fem, "notchClearance_mm", where, "female");
-    p.female.notchChamfer_mm = number(fem, "notchChamfer_mm", where, "female");
-    p.female.ridgeSlope_deg = number(fem, "ridgeSlope_deg", where, "female");
-    p.female.ridgeHeight_mm = number(fem, "ridgeHeight_mm", where, "female");
-    p.female.rimStiffness_N_per_mm = number(fem, "rimStiffness_N_per_mm", where, "female");
-    p.female.wallStiffness_N_per_mm = number(fem, "wallStiffness_N_per_mm", where, "female");
-    p.female.seatStiffness_N_per_mm = number(fem, "seatStiffness_N_per_mm", where, "female");
+    const snapid::JsonField fem = root.object("female");
+    p.female.bodyClearance_mm = fem.number("bodyClearance_mm");
+    p.female.bodyChamfer_mm = fem.number("bodyChamfer_mm");
+    p.female.latchChamfer_mm = fem.number("latchChamfer_mm");
+    p.female.chamferAngle_deg = fem.number("chamferAngle_deg");
+    p.female.latchWallHeight_mm = fem.number("latchWallHeight_mm");
+    p.female.notchClearance_mm = fem.number("notchClearance_mm");
+    p.female.notchChamfer_mm = fem.number("notchChamfer_mm");
+    p.female.ridgeSlope_deg = fem.number("ridgeSlope_deg");
+    p.female.ridgeHeight_mm = fem.number("ridgeHeight_mm");
+    p.female.rimStiffness_N_per_mm = fem.number("rimStiffness_N_per_mm");
+    p.female.wallStiffness_N_per_mm = fem.number("wallStiffness_N_per_mm");
+    p.female.seatStiffness_N_per_mm = fem.number("seatStiffness_N_per_mm");
 
-    const auto& sensor = member(doc, "sensor", where, "");
-    p.sensorAbovePart_mm = number(sensor, "originAbovePart_mm", where, "sensor");
+    const snapid::JsonField sensor = root.object("sensor");
+    p.sensorAbovePart_mm = sensor.number("originAbovePart_mm");
 
     validatePartDescription(p, where);
     return p;

@@ -97,7 +97,7 @@ PartDescription partDescriptionFromJson(const nlohmann::json& document, const st
 /// The JSON document of a part description (the format the loader reads).
 nlohmann::json partDescriptionJson(const PartDescription& part);
 
-/// Checks ranges and consistency; throws snapid::DataError "WHERE: field F: what".
+/// Checks ranges and consistency; throws snapid::DataError "WHERE: F: what".
 void validatePartDescription(const PartDescription& part, const std::string& where);
 
 } // namespace snapid::cell

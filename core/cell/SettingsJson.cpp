@@ -13,7 +13,7 @@ using nlohmann::json;
     X(probeTravel_mm) X(probeSpeed_mm_s) X(probeAccel_mm_s2) X(probeRecord_s) X(recordMargin_s)  \
     X(completionTravel_mm) X(forceLimit_N)
 
-double readNumber(JsonFields& f, const char* key, double fallback, bool requireAll) {
+double readNumber(const JsonField& f, const char* key, double fallback, bool requireAll) {
     return requireAll ? f.number(key) : f.number(key, fallback);
 }
 
@@ -33,7 +33,7 @@ json procedureSettingsJson(const TrialProcedureSettings& s) {
     return j;
 }
 
-TrialProcedureSettings procedureSettingsFromJson(JsonFields f, const TrialProcedureSettings& defaults,
+TrialProcedureSettings procedureSettingsFromJson(JsonField f, const TrialProcedureSettings& defaults,
                                                  bool requireAll) {
     TrialProcedureSettings s = defaults;
     s.probing = requireAll ? f.boolean("probing") : f.boolean("probing", defaults.probing);
@@ -67,7 +67,7 @@ json safetyLimitsJson(const SafetyLimits& s) {
 }
 
 // Each limit as safetyLimitSpecs() describes it: its key, and a value inside its range.
-SafetyLimits safetyLimitsFromJson(JsonFields f, const SafetyLimits& defaults, bool requireAll) {
+SafetyLimits safetyLimitsFromJson(JsonField f, const SafetyLimits& defaults, bool requireAll) {
     SafetyLimits s = defaults;
     for (const SafetyLimitSpec& spec : safetyLimitSpecs()) {
         const double fallback = safetyLimitValue(defaults, spec);

@@ -6,7 +6,7 @@
 
 #include "cell/SafetyLimits.h"
 #include "cell/TrialProcedure.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,11 +15,11 @@ namespace snapid::cell {
 nlohmann::json procedureSettingsJson(const TrialProcedureSettings& settings);
 /// Reads the fields of `fields`; absent ones take the value in `defaults`, or, with `requireAll`,
 /// throw. Unknown keys throw (a misspelt setting must not be ignored).
-TrialProcedureSettings procedureSettingsFromJson(snapid::JsonFields fields, const TrialProcedureSettings& defaults,
+TrialProcedureSettings procedureSettingsFromJson(snapid::JsonField fields, const TrialProcedureSettings& defaults,
                                                  bool requireAll);
 
 nlohmann::json safetyLimitsJson(const SafetyLimits& limits);
 /// As procedureSettingsFromJson; also checks every limit is positive (maxRetries >= 0).
-SafetyLimits safetyLimitsFromJson(snapid::JsonFields fields, const SafetyLimits& defaults, bool requireAll);
+SafetyLimits safetyLimitsFromJson(snapid::JsonField fields, const SafetyLimits& defaults, bool requireAll);
 
 } // namespace snapid::cell

@@ -9,8 +9,8 @@ add_library(snapid_method STATIC
   NumberText.cpp
   Sha256.cpp
   AtomicFile.cpp
-  JsonFields.cpp
   SettingSpec.cpp
+  ChoiceSetting.cpp
   DatasetFolder.cpp
   DatasetRead.cpp
   Dataset.cpp
@@ -27,6 +27,7 @@ add_library(snapid_method STATIC
   JsonField.cpp
   ModelFormatWrite.cpp
   ModelFormatRead.cpp
+  ModelFormatTSpan.cpp
   Parallel.cpp
   AllocatorTuning.cpp
   SplitAccuracy.cpp

@@ -8,7 +8,7 @@
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 #include "method/Sha256.h"
 
 #include <algorithm>

@@ -6,7 +6,6 @@
 #include "method/DatasetFolder.h"
 #include "method/Error.h"
 #include "method/JsonField.h"
-#include "method/JsonFields.h"
 
 #include <charconv>
 #include <cmath>
@@ -152,7 +151,7 @@ Trial trialFromJson(const JsonField& f) {
     trial.raw = f.value();
 
     const JsonField id = f.member("id", "a trial id");
-    trial.id = id.string();
+    trial.id = id.text();
     if (!isValidTrialId(trial.id))
         id.fail(inQuotes(trial.id) + " is not a valid trial id (one or more of A-Z a-z 0-9 _ . -)");
 
@@ -178,7 +177,7 @@ Trial trialFromJson(const JsonField& f) {
         const JsonField phaseField = phases.member(item.key());
         const auto phase = phaseFromKey(item.key());
         if (!phase) phaseField.fail("unknown phase (expected assembly, probe_px or probe_nx)");
-        const std::string path = phaseField.string();
+        const std::string path = phaseField.text();
         if (const std::string problem = relativePathProblem(path); !problem.empty()) phaseField.fail(problem);
         trial.phaseFiles[*phase] = path;
     }
@@ -199,8 +198,8 @@ void readDatasetHeader(const JsonField& root, Dataset& dataset) {
     if (version->value() != kFormatVersion)
         version->fail("unsupported dataset version " + version->value().dump() + "; this SnapID reads version 1 only");
 
-    if (const auto name = root.find("name")) dataset.name = name->string();
-    if (const auto created = root.find("created")) dataset.created = created->string();
+    if (const auto name = root.find("name")) dataset.name = name->text();
+    if (const auto created = root.find("created")) dataset.created = created->text();
     if (const auto rate = root.find("sample_rate_hz")) {
         dataset.sampleRateHz = rate->number();
         if (!(dataset.sampleRateHz > 0)) rate->fail("expected a positive number, got " + rate->describe());
@@ -229,8 +228,8 @@ Dataset loadDataset(const fs::path& folder) {
     const std::string file = jsonPath.string();
     const json root = parseJsonText(readFileText(jsonPath), file);
     if (!root.is_object())
-        throw DataError(file + ": expected a JSON object at the top level, got " + JsonField(root, "", file).describe());
-    const JsonField fields(root, "", file);
+        throw DataError(file + ": expected a JSON object at the top level, got " + JsonField(root, file).describe());
+    const JsonField fields(root, file);
 
     Dataset dataset;
     dataset.raw = root;

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "method/JsonField.h"
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
 namespace snapid {
 
 std::string jsonNumberText(double d) {
@@ -8,6 +12,183 @@ std::string jsonNumberText(double d) {
     if (std::isinf(d)) return d > 0 ? "inf" : "-inf";
     if (d == std::trunc(d) && std::abs(d) < 1e15) return std::to_string(static_cast<long long>(d));
     return nlohmann::json(d).dump();
+}
+
+namespace {
+
+/// "LINE:COLUMN" of a 0-based byte offset.
+std::string lineAndColumn(const std::string& text, size_t offset) {
+    offset = std::min(offset, text.size());
+    const auto lineStart = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
+    const size_t line = 1 + static_cast<size_t>(std::count(text.begin(),
+                                                           text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+    const size_t column = lineStart == std::string::npos ? offset + 1 : offset - lineStart;
+    return std::to_string(line) + ":" + std::to_string(column);
+}
+
+/// Byte offset of the bracket that opens level kMaxJsonDepth + 1, or npos. Strings are skipped
+/// (a bracket inside one is text); syntax errors are left to the parser.
+size_t tooDeepAt(const std::string& text) {
+    int depth = 0;
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) return i;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::string::npos;
+}
+
+} // namespace
+
+nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
+    if (const size_t at = tooDeepAt(text); at != std::string::npos)
+        throw DataError(file + ":" + lineAndColumn(text, at) + ": JSON nesting deeper than " +
+                        std::to_string(kMaxJsonDepth) + " levels");
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        // nlohmann's byte is the 1-based position of the last character read.
+        const std::string what = e.what();
+        const auto detail = what.find("syntax error");
+        throw DataError(file + ":" + lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) + ": JSON " +
+                        (detail == std::string::npos ? what : what.substr(detail)));
+    } catch (const nlohmann::json::exception& e) {
+        // Number overflow (1e999) and the like: no position in the exception, so find the token.
+        const std::string what = e.what();
+        std::string position;
+        const auto open = what.find('\'');
+        const auto close = what.rfind('\'');
+        if (open != std::string::npos && close > open + 1) {
+            const auto at = text.find(what.substr(open + 1, close - open - 1));
+            if (at != std::string::npos) position = ":" + lineAndColumn(text, at);
+        }
+        throw DataError(file + position + ": invalid JSON: " + what);
+    }
+}
+
+nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw DataError(file.string() + ": cannot open " + what);
+    std::error_code ec;
+    if (const auto size = std::filesystem::file_size(file, ec); !ec && size > kMaxJsonFileBytes)
+        throw DataError(file.string() + ": " + what + " is " + std::to_string(size >> 20) +
+                        " MiB, more than the " + std::to_string(kMaxJsonFileBytes >> 20) + " MiB a SnapID JSON file may have");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw DataError(file.string() + ": cannot read " + what);
+    return parseJsonText(text, file.string());
+}
+
+void JsonField::requireFormat(const std::string& format, int version) const {
+    const JsonField f = member("format");
+    if (f.text() != format) f.fail("expected \"" + format + "\", got " + f.describe());
+    const JsonField v = member("version");
+    if (!v.value().is_number_integer() || v.integer() != version)
+        v.fail("only version " + std::to_string(version) + " is known, got " + v.describe());
+}
+
+void JsonField::rejectUnknownKeys() const {
+    requireObject();
+    for (auto it = _value->begin(); it != _value->end(); ++it)
+        if (std::find(_read.begin(), _read.end(), &*it) == _read.end())
+            fail(it.key(), "not a known field (misspelt?)");
+}
+
+double JsonField::numberAbove(double low) const {
+    const double d = number();
+    if (!(d > low)) fail("expected a number > " + jsonNumberText(low) + ", got " + jsonNumberText(d));
+    return d;
+}
+
+double JsonField::numberAtLeast(double low) const {
+    const double d = number();
+    if (!(d >= low)) fail("expected a number >= " + jsonNumberText(low) + ", got " + jsonNumberText(d));
+    return d;
+}
+
+double JsonField::fraction() const {
+    const double d = number();
+    if (!(d >= 0.0 && d <= 1.0)) fail("expected a number in [0, 1], got " + jsonNumberText(d));
+    return d;
+}
+
+int JsonField::integer() const {
+    if (!_value->is_number_integer()) fail("expected an integer, got " + describe());
+    if (_value->is_number_unsigned()) {
+        const auto u = _value->get<std::uint64_t>();
+        if (u > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+            fail("integer " + _value->dump() + " is out of range");
+        return static_cast<int>(u);
+    }
+    const auto i = _value->get<std::int64_t>();
+    if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max())
+        fail("integer " + _value->dump() + " is out of range");
+    return static_cast<int>(i);
+}
+
+int JsonField::integerIn(int low, int high) const {
+    const std::string range = std::to_string(low) + ".." + std::to_string(high);
+    if (!_value->is_number_integer() ||
+        (_value->is_number_unsigned() ? _value->get<std::uint64_t>() > std::uint64_t(high)
+                                      : _value->get<std::int64_t>() > high || _value->get<std::int64_t>() < low))
+        fail("expected an integer in " + range + ", got " + describe());
+    const int i = integer();
+    if (i < low || i > high) fail("expected an integer in " + range + ", got " + std::to_string(i));
+    return i;
+}
+
+int JsonField::integerAtLeast(int low) const {
+    const int i = integer();
+    if (i < low) fail("expected an integer >= " + std::to_string(low) + ", got " + std::to_string(i));
+    return i;
+}
+
+std::uint64_t JsonField::unsignedInteger() const {
+    if (!_value->is_number_unsigned())
+        fail("expected an integer in 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got " +
+             describe());
+    return _value->get<std::uint64_t>();
+}
+
+bool JsonField::boolean() const {
+    if (!_value->is_boolean()) fail("expected true or false, got " + describe());
+    return _value->get<bool>();
+}
+
+Eigen::VectorXd JsonField::numbers(std::optional<size_t> expected, std::string_view why) const {
+    if (expected) requireSize(*expected, "numbers", why);
+    arraySize();
+    const auto& items = _value->get_ref<const nlohmann::json::array_t&>();
+    Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
+    for (size_t i = 0; i < items.size(); ++i) {
+        const nlohmann::json& item = items[i];
+        // Fast path: element paths are only built for a failing element.
+        if (item.is_number_float()) {
+            const double d = item.get<double>();
+            if (std::isfinite(d)) {
+                v[static_cast<Eigen::Index>(i)] = d;
+                continue;
+            }
+        }
+        v[static_cast<Eigen::Index>(i)] = element(i).number();
+    }
+    return v;
+}
+
+Eigen::MatrixXd JsonField::rowsOf(size_t rows, std::string_view rowsWhy, size_t cols, std::string_view colsWhy) const {
+    requireSize(rows, "arrays", rowsWhy);
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+    for (size_t r = 0; r < rows; ++r)
+        m.row(static_cast<Eigen::Index>(r)) = element(r).numbers(cols, colsWhy).transpose();
+    return m;
 }
 
 } // namespace snapid

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// Reading one JSON value at a known path, with messages that name the file and the field.
+// The one reader of JSON in SnapID: a value at a known path of a file, with typed accessors whose
+// errors name the file and the field ("model.json: phases[0].tree.nodes[3].fpca: expected an
+// object, got null"), fallbacks for optional keys and detection of misspelt keys.
 #pragma once
 
 #include "method/Error.h"
@@ -9,77 +11,113 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace snapid {
+
+/// The deepest nesting of arrays and objects any SnapID JSON file may have (the formats use at
+/// most 6 levels; user extras may add some). Deeper documents are refused before a value is built,
+/// because copying and comparing nlohmann values recurse once per level.
+constexpr int kMaxJsonDepth = 64;
+/// The largest JSON file readJsonFile reads (a dataset.json of 10^5 trials is about 20 MB).
+constexpr std::uintmax_t kMaxJsonFileBytes = std::uintmax_t(256) << 20;
+
+/// Parses a JSON document; a syntax error throws DataError "FILE:LINE:COLUMN: JSON syntax error ...",
+/// like a compiler's (the format every SnapID file error uses), and so does nesting deeper than
+/// kMaxJsonDepth ("FILE:LINE:COLUMN: JSON nesting deeper than 64 levels").
+nlohmann::json parseJsonText(const std::string& text, const std::string& file);
+/// Reads and parses a whole file; `what` names it in the open error ("the model file"). A file
+/// larger than kMaxJsonFileBytes is refused before it is read.
+nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what);
 
 /// A number for a message: integral values without ".0", others in shortest round-trip form.
 std::string jsonNumberText(double d);
 
-/// A JSON value and its path in the document ("phases[0].tree.nodes[3].fpca"), with typed
-/// accessors that throw DataError "<where>: <path>: <what>" (`where` is usually the file). The
-/// one reader of JSON values: the model file, dataset.json and the project's settings use it
-/// (JsonFields adds the object-level checks of the description files on top).
+/// A JSON value and its path in the document, read by the model file, dataset.json, the project
+/// and registry files, the part, cell and campaign descriptions and the run log. Every error is a
+/// DataError "<where>: <path>: <what>" (`where` is usually the file; the path is "document" at the
+/// top). The keyed getters (number(key), text(key, fallback), ...) read a member of an object;
+/// those with a fallback return it when the key is absent but still reject a mistyped value.
+/// rejectUnknownKeys() fails for the first member no getter read, so a misspelt setting fails
+/// loudly instead of being ignored.
 class JsonField {
 public:
-    JsonField(const nlohmann::json& value, std::string path, const std::string& where)
-        : _value(value), _path(std::move(path)), _where(where) {}
+    JsonField(const nlohmann::json& value, std::string where, std::string path = {})
+        : _value(&value), _path(std::move(path)), _where(std::make_shared<const std::string>(std::move(where))) {}
 
-    const nlohmann::json& value() const { return _value; }
+    const nlohmann::json& value() const { return *_value; }
     const std::string& path() const { return _path; }
-    bool isNull() const { return _value.is_null(); }
-    const std::string& where() const { return _where; }
+    bool isNull() const { return _value->is_null(); }
+    const std::string& where() const { return *_where; }
     /// The value for a message: "an object", "an array", "null", "\"text\"", "2.0".
     std::string describe() const {
-        if (_value.is_object() || _value.is_array()) return std::string("an ") + _value.type_name();
-        return _value.dump(); // 2.0 stays 2.0: the reason an integer was refused
+        if (_value->is_object() || _value->is_array()) return std::string("an ") + _value->type_name();
+        return _value->dump(); // 2.0 stays 2.0: the reason an integer was refused
     }
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw DataError(_where + ": " + (_path.empty() ? std::string("document") : _path) + ": " +
-                        what);
+        throw DataError(*_where + ": " + (_path.empty() ? std::string("document") : _path) + ": " + what);
     }
-    [[noreturn]] void failAt(size_t index, const std::string& what) const {
-        element(index).fail(what);
+    /// Fails for the member `key` (present or not): "<where>: <path>.<key>: <what>".
+    [[noreturn]] void fail(std::string_view key, const std::string& what) const { child(key).fail(what); }
+    [[noreturn]] void failAt(size_t index, const std::string& what) const { element(index).fail(what); }
+    /// "PATH.KEY" (or "KEY" at the top level).
+    std::string fieldName(std::string_view key) const {
+        return _path.empty() ? std::string(key) : _path + "." + std::string(key);
     }
 
     void requireObject() const {
-        if (!_value.is_object()) fail("expected an object, got " + typeName());
+        if (!_value->is_object()) fail("expected an object, got " + typeName());
     }
-    bool has(std::string_view key) const {
-        return _value.is_object() && _value.find(key) != _value.end();
-    }
+    bool has(std::string_view key) const { return _value->is_object() && _value->find(key) != _value->end(); }
+    /// The member `key` of an object, marked as read; a missing key fails "missing".
     JsonField member(std::string_view key) const {
         requireObject();
-        const auto it = _value.find(key);
-        const std::string path = _path.empty() ? std::string(key) : _path + "." + std::string(key);
-        if (it == _value.end()) JsonField(_value, path, _where).fail("missing");
-        return JsonField(*it, path, _where);
+        const auto it = _value->find(key);
+        if (it == _value->end()) fail(key, "missing");
+        _read.push_back(&*it);
+        return JsonField(*it, _where, fieldName(key));
     }
     /// As member(key); a missing key fails "missing (expected WHAT)".
     JsonField member(std::string_view key, std::string_view expected) const {
-        if (!has(key)) child(key).fail("missing (expected " + std::string(expected) + ")");
+        if (!has(key)) fail(key, "missing (expected " + std::string(expected) + ")");
         return member(key);
     }
-    /// The member `key` of an object when present.
+    /// The member `key` of an object when present (the value must be an object).
     std::optional<JsonField> find(std::string_view key) const {
+        requireObject();
         if (!has(key)) return std::nullopt;
         return member(key);
     }
-    /// A field at `key` below this one, whether or not it exists (for messages about it).
-    JsonField child(std::string_view key) const {
-        return JsonField(_value, _path.empty() ? std::string(key) : _path + "." + std::string(key), _where);
+    /// As member(key), which must be an object.
+    JsonField object(std::string_view key) const {
+        JsonField f = member(key);
+        f.requireObject();
+        return f;
     }
+    /// A field at `key` below this one, whether or not it exists (for messages about it).
+    JsonField child(std::string_view key) const { return JsonField(*_value, _where, fieldName(key)); }
+    /// The element `index` of an array (call arraySize() first).
     JsonField element(size_t index) const {
-        return JsonField(_value[index], _path + "[" + std::to_string(index) + "]", _where);
+        return JsonField((*_value)[index], _where, _path + "[" + std::to_string(index) + "]");
     }
 
+    /// Each element of an array, as a field ("trials[3]"); anything else fails "expected an array".
+    std::vector<JsonField> elements() const {
+        std::vector<JsonField> out;
+        out.reserve(arraySize());
+        for (size_t i = 0; i < _value->size(); ++i) out.push_back(element(i));
+        return out;
+    }
     size_t arraySize() const {
-        if (!_value.is_array()) fail("expected an array, got " + typeName());
-        return _value.size();
+        if (!_value->is_array()) fail("expected an array, got " + typeName());
+        return _value->size();
     }
     void requireSize(size_t expected, std::string_view items, std::string_view why) const {
         const size_t n = arraySize();
@@ -87,119 +125,66 @@ public:
             fail("expected " + std::to_string(expected) + " " + std::string(items) +
                  (why.empty() ? "" : " (" + std::string(why) + ")") + ", got " + std::to_string(n));
     }
+    /// Fails "FORMAT: expected "F", got ..." or "version: only version V is known" unless the
+    /// object's "format" is `format` and its "version" exactly `version`.
+    void requireFormat(const std::string& format, int version) const;
+    /// Fails "<key>: not a known field (misspelt?)" for the first member no getter read.
+    void rejectUnknownKeys() const;
 
-    double number() const { return numberOf(_value, *this); }
-    double numberAbove(double low) const {
-        const double d = number();
-        if (!(d > low)) fail("expected a number > " + jsonNumberText(low) + ", got " + jsonNumberText(d));
+    double number() const {
+        if (!_value->is_number()) fail("expected a number, got " + describe());
+        const double d = _value->get<double>();
+        if (!std::isfinite(d)) fail("expected a finite number, got " + jsonNumberText(d));
         return d;
     }
-    double numberAtLeast(double low) const {
-        const double d = number();
-        if (!(d >= low)) fail("expected a number >= " + jsonNumberText(low) + ", got " + jsonNumberText(d));
-        return d;
-    }
-    double fraction() const {
-        const double d = number();
-        if (!(d >= 0.0 && d <= 1.0)) fail("expected a number in [0, 1], got " + jsonNumberText(d));
-        return d;
-    }
-
-    int integer() const {
-        if (!_value.is_number_integer()) fail("expected an integer, got " + describe());
-        if (_value.is_number_unsigned()) {
-            const auto u = _value.get<std::uint64_t>();
-            if (u > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
-                fail("integer " + _value.dump() + " is out of range");
-            return static_cast<int>(u);
-        }
-        const auto i = _value.get<std::int64_t>();
-        if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max())
-            fail("integer " + _value.dump() + " is out of range");
-        return static_cast<int>(i);
-    }
+    double numberAbove(double low) const;
+    double numberAtLeast(double low) const;
+    double fraction() const;
+    int integer() const;
     /// Any other value, an integer literal out of range or not (2.0, "1"), fails
     /// "expected an integer in LOW..HIGH, got VALUE".
-    int integerIn(int low, int high) const {
-        if (!_value.is_number_integer() ||
-            (_value.is_number_unsigned() ? _value.get<std::uint64_t>() > std::uint64_t(high)
-                                         : _value.get<std::int64_t>() > high || _value.get<std::int64_t>() < low))
-            fail("expected an integer in " + std::to_string(low) + ".." + std::to_string(high) + ", got " + describe());
-        const int i = integer();
-        if (i < low || i > high)
-            fail("expected an integer in " + std::to_string(low) + ".." + std::to_string(high) +
-                 ", got " + std::to_string(i));
-        return i;
+    int integerIn(int low, int high) const;
+    int integerAtLeast(int low) const;
+    /// An integer in 0..2^64-1 (seeds).
+    std::uint64_t unsignedInteger() const;
+    bool boolean() const;
+    std::string text() const {
+        if (!_value->is_string()) fail("expected a string, got " + describe());
+        return _value->get<std::string>();
     }
-    int integerAtLeast(int low) const {
-        const int i = integer();
-        if (i < low)
-            fail("expected an integer >= " + std::to_string(low) + ", got " + std::to_string(i));
-        return i;
-    }
-    std::uint64_t unsignedInteger() const {
-        if (!_value.is_number_unsigned())
-            fail("expected an integer in 0.." +
-                 std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got " + describe());
-        return _value.get<std::uint64_t>();
-    }
-    bool boolean() const {
-        if (!_value.is_boolean()) fail("expected true or false, got " + describe());
-        return _value.get<bool>();
-    }
-    std::string string() const {
-        if (!_value.is_string()) fail("expected a string, got " + describe());
-        return _value.get<std::string>();
+
+    // The member `key` of an object; with a fallback, the fallback when the key is absent.
+    double number(std::string_view key) const { return member(key).number(); }
+    double number(std::string_view key, double fallback) const { return present(key) ? number(key) : fallback; }
+    int integer(std::string_view key) const { return member(key).integer(); }
+    int integer(std::string_view key, int fallback) const { return present(key) ? integer(key) : fallback; }
+    std::uint64_t unsignedInteger(std::string_view key) const { return member(key).unsignedInteger(); }
+    bool boolean(std::string_view key) const { return member(key).boolean(); }
+    bool boolean(std::string_view key, bool fallback) const { return present(key) ? boolean(key) : fallback; }
+    std::string text(std::string_view key) const { return member(key).text(); }
+    std::string text(std::string_view key, const std::string& fallback) const {
+        return present(key) ? text(key) : fallback;
     }
 
     /// An array of finite numbers, optionally of a given length.
-    Eigen::VectorXd numbers(std::optional<size_t> expected = std::nullopt,
-                            std::string_view why = {}) const {
-        if (expected)
-            requireSize(*expected, "numbers", why);
-        const auto& items = arrayItems();
-        Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
-        for (size_t i = 0; i < items.size(); ++i) {
-            const nlohmann::json& item = items[i];
-            // Fast path: element paths are only built for a failing element.
-            if (item.is_number_float()) {
-                const double d = item.get<double>();
-                if (std::isfinite(d)) {
-                    v[static_cast<Eigen::Index>(i)] = d;
-                    continue;
-                }
-            }
-            v[static_cast<Eigen::Index>(i)] = element(i).number();
-        }
-        return v;
-    }
-
+    Eigen::VectorXd numbers(std::optional<size_t> expected = std::nullopt, std::string_view why = {}) const;
     /// `rows` arrays of `cols` numbers each, as a rows x cols matrix.
-    Eigen::MatrixXd rowsOf(size_t rows, std::string_view rowsWhy, size_t cols,
-                           std::string_view colsWhy) const {
-        requireSize(rows, "arrays", rowsWhy);
-        Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-        for (size_t r = 0; r < rows; ++r)
-            m.row(static_cast<Eigen::Index>(r)) = element(r).numbers(cols, colsWhy).transpose();
-        return m;
-    }
+    Eigen::MatrixXd rowsOf(size_t rows, std::string_view rowsWhy, size_t cols, std::string_view colsWhy) const;
 
 private:
-    const nlohmann::json::array_t& arrayItems() const {
-        arraySize();
-        return _value.get_ref<const nlohmann::json::array_t&>();
-    }
-    std::string typeName() const { return _value.type_name(); }
-    static double numberOf(const nlohmann::json& value, const JsonField& field) {
-        if (!value.is_number()) field.fail("expected a number, got " + field.describe());
-        const double d = value.get<double>();
-        if (!std::isfinite(d)) field.fail("expected a finite number, got " + jsonNumberText(d));
-        return d;
+    JsonField(const nlohmann::json& value, std::shared_ptr<const std::string> where, std::string path)
+        : _value(&value), _path(std::move(path)), _where(std::move(where)) {}
+    std::string typeName() const { return _value->type_name(); }
+    /// has(key) for an object; anything else fails "expected an object".
+    bool present(std::string_view key) const {
+        requireObject();
+        return has(key);
     }
 
-    const nlohmann::json& _value;
+    const nlohmann::json* _value;
     std::string _path;
-    const std::string& _where;
+    std::shared_ptr<const std::string> _where; // shared: a field makes many children
+    mutable std::vector<const nlohmann::json*> _read; // the members read, for rejectUnknownKeys
 };
 
 } // namespace snapid

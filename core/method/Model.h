@@ -16,7 +16,8 @@
 
 namespace snapid {
 
-constexpr int kModelSchemaVersion = 1;
+/// 2: t_span is stored once, in the settings (schema 1 files also held it in every phase).
+constexpr int kModelSchemaVersion = 2;
 
 /// What the self-calibrating search chose for a phase's tree, and its nested held-out estimate
 /// (method.md, "Self-calibrating training"). The per-node choices live in the nodes themselves
@@ -32,6 +33,9 @@ struct PhaseSearch {
 /// The tree of one phase and how its features are extracted.
 struct PhaseModel {
     Phase phase = Phase::Assembly;
+    /// The span of the phase's grid. A model file stores it once, in the settings: the assembly
+    /// phase's as settings.t_span_s, the probing phases' as settings.probe_t_span_s (saveModel
+    /// refuses a phase whose value differs from its settings').
     double tSpanSeconds = 2.0;
     double rateHz = 100.0;
     /// Scope global: one fPCA per component (all six present); scope node: empty, each

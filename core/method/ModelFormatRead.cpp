@@ -6,7 +6,7 @@
 #include "method/Channel.h"
 #include "method/Error.h"
 #include "method/JsonField.h"
-#include "method/JsonFields.h"
+#include "method/ModelFormatTSpan.h"
 #include "method/Phase.h"
 #include "method/State.h"
 #include "method/TrainingSettingSpecs.h"
@@ -53,6 +53,14 @@ void readSetting(const JsonField& field, const TrainingSettingSpec& spec, Traini
 
 void readSetting(const JsonField& settings, std::string_view key, TrainingSettings& s) {
     readSetting(settingField(settings, key), trainingSettingSpec(key), s);
+}
+
+/// A choice setting (TrainingSettingSpecs' trainingChoiceSpec(key)): one of its keys.
+template <typename Key>
+Key readChoice(const JsonField& field, std::string_view key, std::optional<Key> (*fromKey)(std::string_view)) {
+    const std::string value = field.text();
+    if (const std::string problem = choiceProblem(trainingChoiceSpec(key), value); !problem.empty()) field.fail(problem);
+    return fromKey(value).value();
 }
 
 /// A list of states: integers 1..9, ascending, no repeats, at least one.
@@ -180,7 +188,7 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     std::unordered_set<std::string> seenTrials;
     for (size_t i = 0; i < trialCount; ++i) {
         const JsonField t = trials.element(i);
-        std::string trialId = t.string();
+        std::string trialId = t.text();
         if (trialId.empty()) t.fail("expected a trial id, got an empty string");
         if (!seenTrials.insert(trialId).second) t.fail("trial \"" + trialId + "\" appears twice");
         node.trialIds.push_back(std::move(trialId));
@@ -196,9 +204,9 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     node.component = f.member("component").integerIn(0, kChannelCount - 1);
     const JsonField label = f.member("component_label");
     const std::string expectedLabel(channelInfo(node.component).label);
-    if (label.string() != expectedLabel)
+    if (label.text() != expectedLabel)
         label.fail("expected \"" + expectedLabel + "\" for component " +
-                   std::to_string(node.component) + ", got \"" + label.string() + "\"");
+                   std::to_string(node.component) + ", got \"" + label.text() + "\"");
 
     // positive_states (C) and negative_states partition the node's states, both non-empty.
     const JsonField positive = f.member("positive_states");
@@ -306,10 +314,7 @@ void readSearch(const JsonField& f, PhaseModel& pm) {
     if (f.has("search")) {
         const JsonField s = f.member("search");
         PhaseSearch search;
-        const JsonField scope = s.member("scope");
-        const auto sc = searchScopeFromKey(scope.string());
-        if (!sc) scope.fail("unknown search scope \"" + scope.string() + "\" (expected node or tree)");
-        search.scope = *sc;
+        search.scope = readChoice(s.member("scope"), "search.scope", searchScopeFromKey);
         const JsonField tree = s.member("tree_setting");
         if (!tree.isNull())
             search.treeSetting = ClassifierSetting{tree.member("components").integerAtLeast(1),
@@ -326,7 +331,7 @@ void readSearch(const JsonField& f, PhaseModel& pm) {
     if (f.has("training_warnings")) {
         const JsonField w = f.member("training_warnings");
         const size_t n = w.arraySize();
-        for (size_t i = 0; i < n; ++i) pm.trainingWarnings.push_back(w.element(i).string());
+        for (size_t i = 0; i < n; ++i) pm.trainingWarnings.push_back(w.element(i).text());
     }
 }
 
@@ -388,9 +393,9 @@ IdentificationChoice readIdentification(const JsonField& f) {
     IdentifySettings& s = c.settings;
     s.useModelChoice = false;
     const JsonField policy = f.member("policy");
-    const auto p = probePolicyFromKey(policy.string());
+    const auto p = probePolicyFromKey(policy.text());
     if (!p)
-        policy.fail("unknown policy \"" + policy.string() +
+        policy.fail("unknown policy \"" + policy.text() +
                     "\" (expected weakest-node-accuracy, weakest-node-score or fused)");
     s.policy = *p;
     s.scoreThreshold = f.member("score_threshold").numberAtLeast(0.0);
@@ -408,22 +413,21 @@ IdentificationChoice readIdentification(const JsonField& f) {
             rates.failAt(static_cast<size_t>(i), "expected a number in [0, 1], got " + jsonNumberText(r[i]));
         c.foldFinalRates.push_back(r[i]);
     }
-    c.note = f.member("note").string();
+    c.note = f.member("note").text();
     return c;
 }
 
-PhaseModel readPhase(const JsonField& f) {
+PhaseModel readPhase(const JsonField& f, int schema, TrainingSettings& settings) {
     f.requireObject();
     PhaseModel pm;
     const JsonField key = f.member("phase");
-    const std::string keyText = key.string();
+    const std::string keyText = key.text();
     const auto phase = phaseFromKey(keyText);
     if (!phase) key.fail("unknown phase \"" + keyText + "\" (expected assembly, probe_px or probe_nx)");
     pm.phase = *phase;
+    pm.tSpanSeconds = readPhaseTSpan(f, pm.phase, schema, settings);
     // The phase's grid follows the settings' descriptions of t_span and the rate.
     TrainingSettings phaseSettings;
-    readSetting(f, "t_span_s", phaseSettings);
-    pm.tSpanSeconds = phaseSettings.tSpanSeconds;
     const JsonField rate = f.member("rate_hz");
     readSetting(f, "rate_hz", phaseSettings);
     pm.rateHz = phaseSettings.rateHz;
@@ -477,10 +481,7 @@ void readSearchSettings(const JsonField& f, TrainingSettings& s) {
         return;
     }
     s.search = true;
-    const JsonField scope = search.member("scope");
-    const auto sc = searchScopeFromKey(scope.string());
-    if (!sc) scope.fail("unknown search scope \"" + scope.string() + "\" (expected node or tree)");
-    s.searchScope = *sc;
+    s.searchScope = readChoice(search.member("scope"), "search.scope", searchScopeFromKey);
     const JsonField components = search.member("components");
     const size_t n = components.arraySize();
     if (n == 0) components.fail("expected at least one value");
@@ -497,20 +498,11 @@ TrainingSettings readSettings(const JsonField& f) {
     readSetting(f, "rate_hz", s);
 
     const JsonField fpca = f.member("fpca");
-    const JsonField method = fpca.member("method");
-    const auto m = fpcaMethodFromKey(method.string());
-    if (!m) method.fail("unknown fPCA method \"" + method.string() + "\" (expected bspline or discrete)");
-    s.fpca.method = *m;
+    s.fpca.method = readChoice(fpca.member("method"), "fpca.method", fpcaMethodFromKey);
     for (const char* key : {"fpca.components", "fpca.basis_size", "fpca.roughness_penalty"}) readSetting(f, key, s);
 
-    const JsonField scope = f.member("scope");
-    const auto sc = fpcaScopeFromKey(scope.string());
-    if (!sc) scope.fail("unknown fPCA scope \"" + scope.string() + "\" (expected node or global)");
-    s.scope = *sc;
-    const JsonField selection = f.member("selection");
-    const auto sel = selectionFromKey(selection.string());
-    if (!sel) selection.fail("unknown selection \"" + selection.string() + "\" (expected kfold or loo)");
-    s.selection = *sel;
+    s.scope = readChoice(f.member("scope"), "scope", fpcaScopeFromKey);
+    s.selection = readChoice(f.member("selection"), "selection", selectionFromKey);
     readSetting(f, "folds", s);
     s.seed = f.member("seed").unsignedInteger();
 
@@ -537,9 +529,9 @@ TrainingSettings readSettings(const JsonField& f) {
 ModelMetadata readMetadata(const JsonField& f) {
     f.requireObject();
     ModelMetadata m;
-    m.datasetName = f.member("dataset_name").string();
+    m.datasetName = f.member("dataset_name").text();
     const JsonField digest = f.member("dataset_digest");
-    m.datasetDigest = digest.string();
+    m.datasetDigest = digest.text();
     const bool hex = std::all_of(m.datasetDigest.begin(), m.datasetDigest.end(), [](char c) {
         return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
     });
@@ -547,10 +539,10 @@ ModelMetadata readMetadata(const JsonField& f) {
         digest.fail("expected a SHA-256 digest (64 lower-case hex digits) or \"\", got \"" +
                     m.datasetDigest + "\"");
     m.trialCount = f.member("trial_count").integerAtLeast(0);
-    m.createdUtc = f.member("created_utc").string();
-    m.snapidVersion = f.member("snapid_version").string();
+    m.createdUtc = f.member("created_utc").text();
+    m.snapidVersion = f.member("snapid_version").text();
     m.trainingSeconds = f.member("training_s").numberAtLeast(0.0);
-    m.note = f.member("note").string();
+    m.note = f.member("note").text();
     return m;
 }
 
@@ -565,22 +557,22 @@ std::string readFile(const std::filesystem::path& file) {
 } // namespace
 
 TrainingSettings trainingSettingsFromJson(const json& settings, const std::string& where, const std::string& path) {
-    return readSettings(JsonField(settings, path, where));
+    return readSettings(JsonField(settings, where, path));
 }
 
 Model modelFromJson(const json& document, const std::string& where) {
-    const JsonField root(document, "", where);
+    const JsonField root(document, where);
     root.requireObject();
     const JsonField format = root.member("format");
-    if (format.string() != kModelFormatName)
-        format.fail("expected \"" + std::string(kModelFormatName) + "\", got \"" + format.string() + "\"");
+    if (format.text() != kModelFormatName)
+        format.fail("expected \"" + std::string(kModelFormatName) + "\", got \"" + format.text() + "\"");
     const JsonField version = root.member("schema_version");
     const int schema = version.integer();
     if (schema > kModelSchemaVersion)
         version.fail("schema " + std::to_string(schema) + " is newer than schema " +
                      std::to_string(kModelSchemaVersion) +
                      ", the newest this SnapID reads: update SnapID to load this model");
-    if (schema < 1) version.fail("expected 1, got " + std::to_string(schema));
+    if (schema < 1) version.fail("expected an integer in 1.." + std::to_string(kModelSchemaVersion) + ", got " + std::to_string(schema));
 
     Model model;
     model.schemaVersion = schema;
@@ -593,7 +585,7 @@ Model modelFromJson(const json& document, const std::string& where) {
     model.phases.reserve(count);
     for (size_t i = 0; i < count; ++i) {
         const JsonField f = phases.element(i);
-        PhaseModel pm = readPhase(f);
+        PhaseModel pm = readPhase(f, schema, model.settings);
         if (i == 0 && pm.phase != Phase::Assembly)
             f.member("phase").fail("the first phase must be assembly, got " +
                                    std::string(phaseKey(pm.phase)));

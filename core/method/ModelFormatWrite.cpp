@@ -5,6 +5,7 @@
 #include "method/AtomicFile.h"
 #include "method/Channel.h"
 #include "method/Error.h"
+#include "method/ModelFormatTSpan.h"
 #include "method/Phase.h"
 
 #include <algorithm>
@@ -159,7 +160,6 @@ json phaseJson(const PhaseModel& pm) {
     json nodes = json::array();
     for (const auto& node : pm.tree.nodes) nodes.push_back(nodeJson(node));
     json j = {{"phase", std::string(phaseKey(pm.phase))},
-              {"t_span_s", pm.tSpanSeconds},
               {"rate_hz", pm.rateHz},
               {"global_fpca", std::move(global)},
               {"tree", {{"nodes", std::move(nodes)}}}};
@@ -278,7 +278,7 @@ json trainingSettingsJson(const TrainingSettings& s) {
 json modelToJson(const Model& model) {
     json phases = json::array();
     for (const auto& pm : model.phases) phases.push_back(phaseJson(pm));
-    json settings = trainingSettingsJson(model.settings);
+    json settings = trainingSettingsJson(settingsToStore(model)); // the phases' t_span are stored here
     if (!model.settings.search) settings.erase("search"); // as model files were before the search
     return {{"format", std::string(kModelFormatName)},
             {"schema_version", kModelSchemaVersion},

@@ -46,7 +46,29 @@ const std::vector<TrainingSettingSpec> kSpecs = {
      [](const T& s) { return value(s.searchCandidates); }, [](T& s, double v) { s.searchCandidates = int(v); }},
 };
 
+const TrainingSettings kDefaults;
+
+// The keys come from the enums' own key functions, so a new enum value needs its entry here.
+const std::vector<ChoiceSettingInfo> kChoices = {
+    {"fpca.method", "fpca", {fpcaMethodKey(FpcaMethod::BSpline), fpcaMethodKey(FpcaMethod::Discrete)},
+     fpcaMethodKey(kDefaults.fpca.method), "fPCA form"},
+    {"scope", "fpca-scope", {fpcaScopeKey(FpcaScope::Node), fpcaScopeKey(FpcaScope::Global)},
+     fpcaScopeKey(kDefaults.scope), "fit fPCA per node or once per phase"},
+    {"selection", "selection", {selectionKey(Selection::KFold), selectionKey(Selection::LeaveOneOut)},
+     selectionKey(kDefaults.selection), "split selection scheme"},
+    {"search.scope", "search-scope", {searchScopeKey(SearchScope::Node), searchScopeKey(SearchScope::Tree)},
+     searchScopeKey(kDefaults.searchScope), "the search chooses p, C and gamma per node or once per tree"},
+};
+
 } // namespace
+
+const std::vector<ChoiceSettingInfo>& trainingChoiceSpecs() { return kChoices; }
+
+const ChoiceSettingInfo& trainingChoiceSpec(std::string_view key) {
+    for (const ChoiceSettingInfo& info : kChoices)
+        if (key == info.key) return info;
+    throw std::out_of_range("no training choice setting " + std::string(key));
+}
 
 const std::vector<TrainingSettingSpec>& trainingSettingSpecs() { return kSpecs; }
 

@@ -5,6 +5,7 @@
 // TrainingSettings initializer.
 #pragma once
 
+#include "method/ChoiceSetting.h"
 #include "method/SettingSpec.h"
 #include "method/TrainingSettings.h"
 
@@ -19,5 +20,10 @@ using TrainingSettingSpec = SettingSpec<TrainingSettings>;
 const std::vector<TrainingSettingSpec>& trainingSettingSpecs();
 /// The spec of `key` ("t_span_s"); throws std::out_of_range for an unknown key.
 const TrainingSettingSpec& trainingSettingSpec(std::string_view key);
+
+/// Every training setting that is one of a few keys: fpca.method, scope, selection, search.scope.
+const std::vector<ChoiceSettingInfo>& trainingChoiceSpecs();
+/// The choice setting of `key` ("fpca.method"); throws std::out_of_range for an unknown key.
+const ChoiceSettingInfo& trainingChoiceSpec(std::string_view key);
 
 } // namespace snapid

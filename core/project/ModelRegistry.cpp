@@ -6,7 +6,7 @@
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 #include "method/ModelFormat.h"
 #include "method/Trainer.h"
 
@@ -80,7 +80,7 @@ std::string entryText(const RegistryEntry& entry) {
         return registryEntryJson(entry).dump(2) + "\n";
     } catch (const json::exception&) {
         // nlohmann refuses strings that are not UTF-8; the note is the only free text.
-        throw snapid::DataError("model registry entry: field note: is not valid UTF-8 text");
+        throw snapid::DataError("model registry entry: note: not valid UTF-8 text");
     }
 }
 
@@ -126,7 +126,7 @@ RegistryEntry ModelRegistry::entry(int version) const {
     const fs::path file = folder / "entry.json";
     RegistryEntry e = readRegistryEntry(file);
     if (e.version != version)
-        throw snapid::DataError(file.string() + ": field version: " + std::to_string(e.version) +
+        throw snapid::DataError(file.string() + ": version: " + std::to_string(e.version) +
                                 " does not match its folder " + versionName(version));
     return e;
 }
@@ -142,7 +142,7 @@ ModelRegistry::State ModelRegistry::readState() const {
     const fs::path file = registryFile();
     if (!fs::exists(file)) return state;
     const json document = snapid::readJsonFile(file, "the model registry");
-    snapid::JsonFields fields(document, file.string());
+    snapid::JsonField fields(document, file.string());
     if (fields.text("format") != kFormat) fields.fail("format", std::string("expected \"") + kFormat + "\"");
     const int formatVersion = fields.integer("format_version");
     if (formatVersion != kFormatVersion)
@@ -150,16 +150,13 @@ ModelRegistry::State ModelRegistry::readState() const {
                                           " is not supported (this SnapID reads version " +
                                           std::to_string(kFormatVersion) + ")");
     if (!fields.has("active_version")) fields.fail("active_version", "missing");
-    if (!fields.value("active_version").is_null()) {
+    if (!fields.member("active_version").isNull()) {
         const int active = fields.integer("active_version");
         if (active < 1) fields.fail("active_version", "must be a version number (1 or more) or null");
         state.active = active;
     }
     if (fields.has("history")) {
-        const json& history = fields.value("history");
-        if (!history.is_array()) fields.fail("history", "must be an array");
-        for (size_t i = 0; i < history.size(); ++i) {
-            snapid::JsonFields event(history[i], file.string(), "history[" + std::to_string(i) + "]");
+        for (const snapid::JsonField& event : fields.member("history").elements()) {
             RegistryEvent e;
             e.version = event.integer("version");
             e.at = event.text("at");
@@ -187,7 +184,7 @@ void ModelRegistry::writeState(const State& state) const {
 std::optional<int> ModelRegistry::activeVersion() const {
     const State state = readState();
     if (state.active && !fs::is_directory(versionFolder(*state.active)))
-        throw snapid::DataError(registryFile().string() + ": field active_version: version " +
+        throw snapid::DataError(registryFile().string() + ": active_version: version " +
                                 std::to_string(*state.active) + " has no folder " +
                                 versionFolder(*state.active).string());
     return state.active;
@@ -211,13 +208,13 @@ int ModelRegistry::deploy(const snapid::Model& model, const RegistryEntry& info)
     RegistryEntry entry = info;
     if (entry.source.empty()) entry.source = "trained";
     if (!isKnownModelSource(entry.source))
-        throw snapid::DataError("model registry entry: field source: \"" + entry.source +
+        throw snapid::DataError("model registry entry: source: \"" + entry.source +
                                 "\" is not trained, edited or imported");
     if (entry.settings.is_null() || entry.settings.empty()) entry.settings = modelDocument.at("settings");
-    if (!entry.settings.is_object()) throw snapid::DataError("model registry entry: field settings: must be an object");
+    if (!entry.settings.is_object()) throw snapid::DataError("model registry entry: settings: expected an object");
     if (entry.datasetDigest.empty()) entry.datasetDigest = model.metadata.datasetDigest;
     if (!entry.report.is_null() && !entry.report.is_object())
-        throw snapid::DataError("model registry entry: field report: must be an object or null");
+        throw snapid::DataError("model registry entry: report: expected an object or null");
     entry.deployedAt = snapid::utcNowIso8601();
     entry.version = 1;
     registryEntryFromJson(json::parse(entryText(entry)), "model registry entry"); // same rules as a read

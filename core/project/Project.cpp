@@ -5,7 +5,7 @@
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 
 #include <algorithm>
 #include <fstream>
@@ -17,24 +17,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-[[noreturn]] void fieldError(const fs::path& file, const std::string& field, const std::string& what) {
-    throw snapid::DataError(file.string() + ": field '" + field + "': " + what);
-}
-
-const char* typeName(const json& value) { return value.type_name(); }
-
-std::string requireString(const json& doc, const fs::path& file, const std::string& key, bool required,
-                          const std::string& fallback = {}) {
-    const auto it = doc.find(key);
-    if (it == doc.end()) {
-        if (required) fieldError(file, key, "missing");
-        return fallback;
-    }
-    if (!it->is_string())
-        fieldError(file, key, std::string("expected a string, found ") + typeName(*it));
-    return it->get<std::string>();
-}
 
 // A name that stays inside its folder: no separators, not "." or "..".
 bool isPlainName(const std::string& name) {
@@ -69,54 +51,43 @@ Project Project::open(const fs::path& folder) {
 }
 
 Project Project::fromJson(const json& doc, const fs::path& folder) {
-    const fs::path file = folder / kFileName;
-    if (!doc.is_object()) throw snapid::DataError(file.string() + ": expected a JSON object at the top");
-
-    if (requireString(doc, file, "format", true) != kFormat)
-        fieldError(file, "format", std::string("expected \"") + kFormat + "\"");
-    const auto version = doc.find("version");
-    if (version == doc.end()) fieldError(file, "version", "missing");
-    if (!version->is_number_integer())
-        fieldError(file, "version", std::string("expected an integer, found ") + typeName(*version));
-    if (version->get<int>() != kFormatVersion)
-        fieldError(file, "version", "version " + std::to_string(version->get<int>()) +
-                                        " is not supported (this Studio reads version " +
-                                        std::to_string(kFormatVersion) + ")");
+    const snapid::JsonField f(doc, (folder / kFileName).string());
+    if (f.text("format") != kFormat) f.fail("format", std::string("expected \"") + kFormat + "\"");
+    if (const int version = f.integer("version"); version != kFormatVersion)
+        f.fail("version", "version " + std::to_string(version) + " is not supported (this Studio reads version " +
+                              std::to_string(kFormatVersion) + ")");
 
     Project p;
     p._folder = folder;
     p._raw = doc;
-    p._name = requireString(doc, file, "name", true);
-    if (p._name.empty()) fieldError(file, "name", "must not be empty");
-    p._cell = requireString(doc, file, "cell", false, "virtual");
-    if (p._cell.empty()) fieldError(file, "cell", "must be \"virtual\" or a cell description path");
-    p._activeDataset = requireString(doc, file, "active_dataset", false);
+    p._name = f.text("name");
+    if (p._name.empty()) f.fail("name", "must not be empty");
+    p._cell = f.text("cell", "virtual");
+    if (p._cell.empty()) f.fail("cell", "must be \"virtual\" or a cell description path");
+    p._activeDataset = f.text("active_dataset", "");
     if (!p._activeDataset.empty() && !isPlainName(p._activeDataset))
-        fieldError(file, "active_dataset", "must be a folder name under datasets/, not a path");
-    p._modelsFolder = requireString(doc, file, "models", false, "models");
-    if (!isPlainName(p._modelsFolder)) fieldError(file, "models", "must be a folder name inside the project");
-    p._activeModel = requireString(doc, file, "active_model", false);
+        f.fail("active_dataset", "must be a folder name under datasets/, not a path");
+    p._modelsFolder = f.text("models", "models");
+    if (!isPlainName(p._modelsFolder)) f.fail("models", "must be a folder name inside the project");
+    p._activeModel = f.text("active_model", "");
     if (!p._activeModel.empty() && !isPlainName(p._activeModel))
-        fieldError(file, "active_model", "must be a model version (a file name under models/ without .json)");
+        f.fail("active_model", "must be a model version (a file name under models/ without .json)");
 
-    if (const auto ex = doc.find("excluded_trials"); ex != doc.end()) {
-        if (!ex->is_object())
-            fieldError(file, "excluded_trials", std::string("expected an object, found ") + typeName(*ex));
-        for (const auto& [dataset, ids] : ex->items()) {
-            const std::string field = "excluded_trials." + dataset;
-            if (!ids.is_array()) fieldError(file, field, std::string("expected an array, found ") + typeName(ids));
+    if (const auto excluded = f.find("excluded_trials")) {
+        excluded->requireObject();
+        for (const auto& [dataset, unused] : excluded->value().items()) {
             std::set<std::string> set;
-            for (const auto& id : ids) {
-                if (!id.is_string() || !snapid::isValidTrialId(id.get<std::string>()))
-                    fieldError(file, field, "expected trial ids ([A-Za-z0-9_.-]+)");
-                set.insert(id.get<std::string>());
+            for (const snapid::JsonField& entry : excluded->member(dataset).elements()) {
+                const std::string id = entry.text();
+                if (!snapid::isValidTrialId(id)) entry.fail("expected a trial id ([A-Za-z0-9_.-]+)");
+                set.insert(id);
             }
             p._excluded[dataset] = std::move(set);
         }
     }
-    if (const auto s = doc.find("settings"); s != doc.end()) {
-        if (!s->is_object()) fieldError(file, "settings", std::string("expected an object, found ") + typeName(*s));
-        p._settings = *s;
+    if (const auto settings = f.find("settings")) {
+        settings->requireObject();
+        p._settings = settings->value();
     }
     return p;
 }
@@ -153,7 +124,7 @@ std::vector<std::string> Project::datasetNames() const {
 }
 
 snapid::Dataset Project::loadActiveDataset() const {
-    if (_activeDataset.empty()) throw snapid::DataError(file().string() + ": field 'active_dataset': none set");
+    if (_activeDataset.empty()) throw snapid::DataError(file().string() + ": active_dataset: none set");
     return snapid::loadDataset(datasetFolder(_activeDataset));
 }
 

@@ -19,7 +19,7 @@ namespace snapid::project {
 /// name, cell ("virtual" or a cell description path, relative to the folder), active dataset,
 /// models folder, active model version (a copy: the model registry's registry.json is the truth),
 /// excluded trials per dataset and free-form settings.
-/// Loading checks every field; a bad one throws snapid::DataError "FILE: field 'KEY': what".
+/// Loading checks every field; a bad one throws snapid::DataError "FILE: KEY: what".
 /// Saving writes project.json atomically.
 class Project {
 public:

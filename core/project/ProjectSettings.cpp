@@ -2,7 +2,7 @@
 #include "project/ProjectSettings.h"
 
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 #include "method/ModelFormat.h"
 
 #include <stdexcept>
@@ -47,7 +47,7 @@ void readSetting(const json& projectSettings, const ProjectSettingSpec& spec, Pr
     const size_t dot = key.find('.');
     const std::string group = key.substr(0, dot), member = key.substr(dot + 1);
     if (!projectSettings.contains(group)) return;
-    JsonFields fields = JsonFields(projectSettings, kWhere, "settings").object(group);
+    JsonField fields = JsonField(projectSettings, kWhere, "settings").object(group);
     if (!fields.has(member)) return;
     const double value = fields.number(member);
     const std::string problem = settingProblem(spec.info, value);
@@ -126,7 +126,7 @@ ProjectSettings loadProjectSettings(const json& projectSettings, std::vector<std
     leniently(problems, [&] {
         const auto it = projectSettings.find("validation_dataset");
         if (it != projectSettings.end() && !it->is_null())
-            settings.validationDataset = JsonFields(projectSettings, kWhere, "settings").text("validation_dataset");
+            settings.validationDataset = JsonField(projectSettings, kWhere, "settings").text("validation_dataset");
     });
     return settings;
 }

@@ -2,7 +2,7 @@
 #include "project/RegistryEntry.h"
 
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 
 #include <algorithm>
 
@@ -28,7 +28,7 @@ json registryEntryJson(const RegistryEntry& entry) {
 }
 
 RegistryEntry registryEntryFromJson(const json& document, const std::string& file) {
-    snapid::JsonFields fields(document, file);
+    snapid::JsonField fields(document, file);
     if (fields.text("format") != kRegistryEntryFormat)
         fields.fail("format", std::string("expected \"") + kRegistryEntryFormat + "\"");
     const int formatVersion = fields.integer("format_version");
@@ -51,11 +51,11 @@ RegistryEntry registryEntryFromJson(const json& document, const std::string& fil
         fields.fail("dataset_digest", "expected a SHA-256 digest (64 lower-case hex digits) or \"\"");
     if (fields.has("model_file") && fields.text("model_file") != "model.json")
         fields.fail("model_file", "expected \"model.json\"");
-    entry.settings = fields.has("settings") ? fields.value("settings") : json::object();
-    if (!entry.settings.is_object()) fields.fail("settings", "must be an object");
-    entry.report = fields.has("report") ? fields.value("report") : json();
+    entry.settings = fields.has("settings") ? fields.member("settings").value() : json::object();
+    if (!entry.settings.is_object()) fields.child("settings").requireObject();
+    entry.report = fields.has("report") ? fields.member("report").value() : json();
     if (!entry.report.is_null() && !entry.report.is_object())
-        fields.fail("report", "must be an object or null");
+        fields.fail("report", "expected an object or null, got " + fields.child("report").describe());
     return entry;
 }
 

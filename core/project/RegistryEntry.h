@@ -29,7 +29,7 @@ bool isKnownModelSource(const std::string& source);
 /// The entry.json document.
 nlohmann::json registryEntryJson(const RegistryEntry& entry);
 
-/// Reads an entry document; `file` names it in errors ("FILE: field source: ...").
+/// Reads an entry document; `file` names it in errors ("FILE: source: ...").
 RegistryEntry registryEntryFromJson(const nlohmann::json& document, const std::string& file);
 
 /// Reads and checks models/vNNNN/entry.json. Throws snapid::DataError naming the file and field.

@@ -46,3 +46,9 @@ target_link_libraries(tst_cli_project PRIVATE snapid_project snapid_test_support
 target_compile_definitions(tst_cli_project PRIVATE SNAPID_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(tst_cli_project snapid)
 add_test(NAME tst_cli_project COMMAND tst_cli_project)
+
+# The training options' --help lines, accepted values and messages from the settings' descriptions.
+add_executable(tst_cli_options tst_cli_options.cpp)
+target_link_libraries(tst_cli_options PRIVATE snapid_method snapid_test_cli Qt6::Test)
+add_dependencies(tst_cli_options snapid)
+add_test(NAME tst_cli_options COMMAND tst_cli_options)

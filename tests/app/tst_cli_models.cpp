@@ -230,7 +230,7 @@ private slots:
         std::ofstream(registry) << doc.dump();
         r = models({"active"});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains("registry.json") && r.err.contains("field active_version"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("registry.json") && r.err.contains("registry.json: active_version:"), qPrintable(r.err));
     }
 };
 

@@ -143,7 +143,7 @@ private slots:
             campaignPlanFromJson(broken, "campaign.json");
             QFAIL("accepted a trial without a seed");
         } catch (const snapid::DataError& e) {
-            QCOMPARE(QString(e.what()), QStringLiteral("campaign.json: field trials[3].seed: is missing"));
+            QCOMPARE(QString(e.what()), QStringLiteral("campaign.json: trials[3].seed: missing"));
         }
     }
 

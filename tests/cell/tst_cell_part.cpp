@@ -67,7 +67,7 @@ private slots:
         nlohmann::json doc = defaultDocument();
         doc["hook"].erase("undercut_mm");
         const QString message = loadError(doc, "snapid_part_missing.json");
-        QVERIFY2(message.contains("hook.undercut_mm") && message.contains("is missing") &&
+        QVERIFY2(message.contains("hook.undercut_mm") && message.contains("hook.undercut_mm: missing") &&
                      message.contains("snapid_part_missing.json"),
                  qPrintable(message));
     }
@@ -80,13 +80,13 @@ private slots:
         QVERIFY(loadError(doc, "snapid_part_angle.json").contains("hook.entranceAngle_deg"));
         doc = defaultDocument();
         doc["hooks"][2]["x_mm"] = "far";
-        QVERIFY(loadError(doc, "snapid_part_type.json").contains("hooks[2].x_mm: must be a number"));
+        QVERIFY(loadError(doc, "snapid_part_type.json").contains("hooks[2].x_mm: expected a number, got \"far\""));
         doc = defaultDocument();
         doc["hooks"][1]["name"] = doc["hooks"][0]["name"];
         QVERIFY(loadError(doc, "snapid_part_dup.json").contains("hooks[1].name: duplicate"));
         doc = defaultDocument();
         doc["version"] = 2;
-        QVERIFY(loadError(doc, "snapid_part_version.json").contains("field version"));
+        QVERIFY(loadError(doc, "snapid_part_version.json").contains("snapid_part_version.json: version: only version 1 is known, got 2"));
     }
     void inconsistentGeometryIsRefused() {
         nlohmann::json doc = defaultDocument();

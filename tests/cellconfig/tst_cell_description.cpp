@@ -97,42 +97,42 @@ private slots:
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected");
         QTest::newRow("format") << R"({"format": "x", "version": 1, "kind": "virtual"})"
-                                << "cell.json: field format: must be \"snapid-cell\"";
+                                << "cell.json: format: must be \"snapid-cell\"";
         QTest::newRow("kind") << QString::fromStdString(kHead + R"("kind": "ur5"})")
-                              << "cell.json: field kind: must be \"virtual\" or \"ur3\" (got \"ur5\")";
+                              << "cell.json: kind: must be \"virtual\" or \"ur3\" (got \"ur5\")";
         QTest::newRow("typo") << QString::fromStdString(kHead + R"("kind": "virtual", "saftey": {}})")
-                              << "cell.json: field saftey: is not a known field (misspelt?)";
+                              << "cell.json: saftey: not a known field (misspelt?)";
         QTest::newRow("port") << QString::fromStdString(kHead + R"("kind": "ur3", "robot": {"rtdePort": 70000},
                                  "sensor": {"link": "urcap"}})")
-                              << "cell.json: field robot.rtdePort: must be in 1..65535 (got 70000)";
+                              << "cell.json: robot.rtdePort: must be in 1..65535 (got 70000)";
         QTest::newRow("no sensor") << QString::fromStdString(kHead + R"("kind": "ur3", "robot": {}})")
-                                   << "cell.json: field sensor: is missing";
+                                   << "cell.json: sensor: missing";
         QTest::newRow("link") << QString::fromStdString(kHead + R"("kind": "ur3", "robot": {}, "sensor": {"link": "usb"}})")
-                              << "cell.json: field sensor.link: must be \"serial\" or \"urcap\" (got \"usb\")";
+                              << "cell.json: sensor.link: must be \"serial\" or \"urcap\" (got \"usb\")";
         QTest::newRow("virtual robot") << QString::fromStdString(kHead + R"("kind": "virtual", "robot": {}})")
-                                       << "cell.json: field robot: a virtual cell has no robot connection (kind \"ur3\"?)";
+                                       << "cell.json: robot: a virtual cell has no robot connection (kind \"ur3\"?)";
         QTest::newRow("limit off") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"abortForce_N": 0}})")
-                                   << "cell.json: field safety.abortForce_N: must be in (0, 300) N (below the FT300's range";
+                                   << "cell.json: safety.abortForce_N: must be in (0, 300) N (below the FT300's range";
         // Each limit's range is tied to the hardware: an abort the sensor can never read, a
         // watchdog of hours, a workspace of metres, a speed the UR3 cannot reach are refused.
         QTest::newRow("abort above the FT300") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"abortForce_N": 400}})")
-                                               << "cell.json: field safety.abortForce_N: must be in (0, 300) N (below the FT300's range, 300 N: a saturated reading cannot reach it), got 400";
+                                               << "cell.json: safety.abortForce_N: must be in (0, 300) N (below the FT300's range, 300 N: a saturated reading cannot reach it), got 400";
         QTest::newRow("torque abort above the FT300") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"abortTorque_Nm": 30}})")
-                                                      << "cell.json: field safety.abortTorque_Nm: must be in (0, 30) N m";
+                                                      << "cell.json: safety.abortTorque_Nm: must be in (0, 30) N m";
         QTest::newRow("watchdog of hours") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"watchdogTimeout_ms": 3600000}})")
-                                           << "cell.json: field safety.watchdogTimeout_ms: must be in [20, 1000] ms";
+                                           << "cell.json: safety.watchdogTimeout_ms: must be in [20, 1000] ms";
         QTest::newRow("watchdog below two frames") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"watchdogTimeout_ms": 10}})")
-                                                   << "cell.json: field safety.watchdogTimeout_ms: must be in [20, 1000] ms";
+                                                   << "cell.json: safety.watchdogTimeout_ms: must be in [20, 1000] ms";
         QTest::newRow("workspace of metres") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"workspaceX_mm": 2000}})")
-                                             << "cell.json: field safety.workspaceX_mm: must be in (0, 100] mm (a box well inside the UR3's 500 mm reach), got 2000";
+                                             << "cell.json: safety.workspaceX_mm: must be in (0, 100] mm (a box well inside the UR3's 500 mm reach), got 2000";
         QTest::newRow("speed above the UR3's") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"maxSpeed_mm_s": 1500}})")
-                                               << "cell.json: field safety.maxSpeed_mm_s: must be in (0, 1000] mm/s (the UR3's tool speed, 1 m/s)";
+                                               << "cell.json: safety.maxSpeed_mm_s: must be in (0, 1000] mm/s (the UR3's tool speed, 1 m/s)";
         QTest::newRow("retries") << QString::fromStdString(kHead + R"("kind": "virtual", "safety": {"maxRetries": 500}})")
-                                 << "cell.json: field safety.maxRetries: must be in [0, 20]";
+                                 << "cell.json: safety.maxRetries: must be in [0, 20]";
         QTest::newRow("procedure typo") << QString::fromStdString(kHead + R"("kind": "virtual", "procedure": {"probeSped_mm_s": 1}})")
-                                        << "cell.json: field procedure.probeSped_mm_s: is not a known field (misspelt?)";
+                                        << "cell.json: procedure.probeSped_mm_s: not a known field (misspelt?)";
         QTest::newRow("vector") << QString::fromStdString(kHead + R"("kind": "virtual", "geometry": {"toolOffset_mm": [0, 0]}})")
-                                << "cell.json: field geometry.toolOffset_mm: must be an array of three numbers [x, y, z]";
+                                << "cell.json: geometry.toolOffset_mm: must be an array of three numbers [x, y, z]";
         QTest::newRow("syntax") << QString::fromStdString("{\n  \"format\": \"snapid-cell\",\n  \"version\" 1\n}")
                                 << "cell.json:3:13: JSON syntax error";
     }
@@ -152,7 +152,7 @@ private slots:
         };
         const std::string nearTheEdge = "[400, -100, 100]";
         const QString error = loadError(cell(nearTheEdge, R"("workspaceX_mm": 100)"));
-        const auto m = QRegularExpression(R"(^cell\.json: field safety\.workspaceX_mm: must be in \(0, ([0-9.]+)\] mm for this start )"
+        const auto m = QRegularExpression(R"(^cell\.json: safety\.workspaceX_mm: must be in \(0, ([0-9.]+)\] mm for this start )"
                                           R"(pose \(the workspace box around it must stay inside the UR3's reach\), got 100\.0$)")
                            .match(error);
         QVERIFY2(m.hasMatch(), qPrintable(error));
@@ -163,12 +163,12 @@ private slots:
         QVERIFY(loadError(cell(nearTheEdge, R"("workspaceX_mm": )" + std::to_string(fits_mm + 1.0))).contains("safety.workspaceX_mm"));
         // Tilting is part of the box: a wide rotation there is refused as well.
         QVERIFY2(loadError(cell(nearTheEdge, R"("workspaceX_mm": 10, "workspaceRotation_deg": 45, "workspaceBelow_mm": 100)"))
-                     .contains("field safety.workspace"),
+                     .contains("cell.json: safety.workspace"),
                  "a tilted box beyond the reach");
         // The shipped defaults fit, and a start pose out of reach is named as such.
         QVERIFY(loadError(cell("[300, -100, 100]", R"("workspaceX_mm": 10)")).isEmpty());
         QCOMPARE(loadError(cell("[900, 0, 100]", R"("workspaceX_mm": 10)")),
-                 QString("cell.json: field geometry.startTcpInBase_mm: the start pose is outside the UR3's reach"));
+                 QString("cell.json: geometry.startTcpInBase_mm: the start pose is outside the UR3's reach"));
     }
 
     void missingFileIsNamed() {

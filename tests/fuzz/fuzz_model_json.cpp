@@ -8,7 +8,7 @@
 
 #include "method/Error.h"
 #include "method/Identifier.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 #include "method/ModelFormat.h"
 
 #include <cmath>

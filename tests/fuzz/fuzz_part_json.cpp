@@ -5,7 +5,7 @@
 
 #include "cell/PartDescription.h"
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 
 #include <cstdlib>
 

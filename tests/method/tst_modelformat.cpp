@@ -199,7 +199,7 @@ Model makeLargeModel() {
     std::mt19937_64 rng(7);
     Model model = makeSettingsAndMetadata();
     const std::vector<int> all{1, 2, 3, 4, 5, 6, 7, 8, 9};
-    model.phases.push_back(makePhase(Phase::Assembly, 2.0, all, false, rng));
+    model.phases.push_back(makePhase(Phase::Assembly, 1.9, all, false, rng)); // settings.t_span_s
     model.phases.push_back(makePhase(Phase::ProbePx, 1.1, all, false, rng));
     model.phases.push_back(makePhase(Phase::ProbeNx, 1.1, all, false, rng));
     return model;
@@ -318,6 +318,14 @@ std::string dataErrorOf(const std::function<void()>& f) {
         return e.what();
     }
     return {};
+}
+
+/// `d` (a schema 2 document) as schema 1 wrote it: each phase holds its t_span beside the settings.
+json& toSchema1(json& d) {
+    d["schema_version"] = 1;
+    for (json& phase : d["phases"])
+        phase["t_span_s"] = phase["phase"] == "assembly" ? d["settings"]["t_span_s"] : d["settings"]["probe_t_span_s"];
+    return d;
 }
 
 json& node(json& d, int phase, int id) { return d["phases"][phase]["tree"]["nodes"][id]; }
@@ -440,7 +448,7 @@ private slots:
         row("format missing", [](json& d) { d.erase("format"); }, "format", "missing");
         row("format wrong", [](json& d) { d["format"] = "snapid-dataset"; }, "format", "expected \"snapid-model\"");
         row("schema not integer", [](json& d) { d["schema_version"] = "1"; }, "schema_version", "expected an integer");
-        row("schema too old", [](json& d) { d["schema_version"] = 0; }, "schema_version", "expected 1, got 0");
+        row("schema too old", [](json& d) { d["schema_version"] = 0; }, "schema_version", "expected an integer in 1..2, got 0");
 
         // Settings.
         row("settings missing", [](json& d) { d.erase("settings"); }, "settings", "missing");
@@ -448,12 +456,12 @@ private slots:
         row("t_span text", [](json& d) { d["settings"]["t_span_s"] = "2"; }, "settings.t_span_s", "expected a number, got \"2\"");
         row("probe t_span negative", [](json& d) { d["settings"]["probe_t_span_s"] = -1.1; }, "settings.probe_t_span_s", "> 0");
         row("rate 0", [](json& d) { d["settings"]["rate_hz"] = 0; }, "settings.rate_hz", "> 0");
-        row("fpca method", [](json& d) { d["settings"]["fpca"]["method"] = "spline"; }, "settings.fpca.method", "unknown fPCA method \"spline\"");
+        row("fpca method", [](json& d) { d["settings"]["fpca"]["method"] = "spline"; }, "settings.fpca.method", "expected one of bspline, discrete, got \"spline\"");
         row("p 0", [](json& d) { d["settings"]["fpca"]["components"] = 0; }, "settings.fpca.components", ">= 1");
         row("basis 3", [](json& d) { d["settings"]["fpca"]["basis_size"] = 3; }, "settings.fpca.basis_size", ">= 4");
         row("penalty negative", [](json& d) { d["settings"]["fpca"]["roughness_penalty"] = -1e-6; }, "settings.fpca.roughness_penalty", ">= 0");
-        row("scope", [](json& d) { d["settings"]["scope"] = "tree"; }, "settings.scope", "unknown fPCA scope");
-        row("selection", [](json& d) { d["settings"]["selection"] = "bootstrap"; }, "settings.selection", "unknown selection");
+        row("scope", [](json& d) { d["settings"]["scope"] = "tree"; }, "settings.scope", "expected one of node, global, got \"tree\"");
+        row("selection", [](json& d) { d["settings"]["selection"] = "bootstrap"; }, "settings.selection", "expected one of kfold, loo, got \"bootstrap\"");
         row("folds 1", [](json& d) { d["settings"]["folds"] = 1; }, "settings.folds", ">= 2, got 1");
         row("folds fractional", [](json& d) { d["settings"]["folds"] = 2.5; }, "settings.folds", "expected an integer, got 2.5");
         row("seed negative", [](json& d) { d["settings"]["seed"] = -1; }, "settings.seed", "expected an integer in 0..");
@@ -478,7 +486,20 @@ private slots:
         row("phase unknown", [](json& d) { d["phases"][1]["phase"] = "probe_zz"; }, "phases[1].phase", "unknown phase \"probe_zz\"");
         row("assembly not first", [](json& d) { std::swap(d["phases"][0], d["phases"][1]); }, "phases[0].phase", "the first phase must be assembly");
         row("phase twice", [](json& d) { d["phases"][2]["phase"] = "probe_px"; }, "phases[2].phase", "probe_px appears twice");
-        row("phase t_span 0", [](json& d) { d["phases"][0]["t_span_s"] = 0.0; }, "phases[0].t_span_s", "> 0");
+        row("phase t_span in schema 2", [](json& d) { d["phases"][0]["t_span_s"] = 1.9; }, "phases[0].t_span_s",
+            "not a field of schema 2 (a phase's t_span is settings.t_span_s)");
+        row("probe t_span null with probing phases", [](json& d) { d["settings"]["probe_t_span_s"] = nullptr; },
+            "settings.probe_t_span_s", "null, but the model has a probe_px phase");
+        // Schema 1 files held t_span in every phase as well: the copies must agree.
+        row("schema 1 phase t_span 0", [](json& d) { toSchema1(d)["phases"][0]["t_span_s"] = 0.0; }, "phases[0].t_span_s", "> 0");
+        row("schema 1 assembly t_span differs", [](json& d) { toSchema1(d)["phases"][0]["t_span_s"] = 2.5; }, "phases[0].t_span_s",
+            "2.5 s disagrees with settings.t_span_s 1.9 s");
+        row("schema 1 probe t_span differs", [](json& d) { toSchema1(d)["phases"][2]["t_span_s"] = 1.0; }, "phases[2].t_span_s",
+            "1 s disagrees with settings.probe_t_span_s 1.1 s");
+        row("schema 1 probing phases differ", [](json& d) {
+                toSchema1(d)["settings"]["probe_t_span_s"] = nullptr;
+                d["phases"][2]["t_span_s"] = 1.2;
+            }, "phases[2].t_span_s", "1.2 s disagrees with settings.probe_t_span_s 1.1 s");
         row("phase rate negative", [](json& d) { d["phases"][0]["rate_hz"] = -100.0; }, "phases[0].rate_hz", "> 0");
         row("global fpca 5 entries", [](json& d) { d["phases"][1]["global_fpca"].erase(5); }, "phases[1].global_fpca", "expected 6 entries");
         row("global fpca entry text", [](json& d) { d["phases"][1]["global_fpca"][3] = "fit"; }, "phases[1].global_fpca[3]", "expected an object");
@@ -574,12 +595,54 @@ private slots:
         QVERIFY2(message.contains(what), qPrintable(message));
     }
 
+    void schema1FilesLoadAndAreSavedWithOneTSpan() {
+        // A model file an earlier SnapID wrote (schema 1; the fuzz corpus' seed): t_span in the
+        // settings and in every phase.
+        const std::string old = std::string(SNAPID_TEST_DATA) + "/model_schema1.json";
+        const json oldDocument = json::parse(readText(old));
+        QCOMPARE(oldDocument["schema_version"].get<int>(), 1);
+        const Model model = loadModel(old);
+        QCOMPARE(model.schemaVersion, 1);
+        QCOMPARE(model.phases.size(), size_t(3));
+        for (size_t i = 0; i < 3; ++i)
+            QCOMPARE(model.phases[i].tSpanSeconds, oldDocument["phases"][i]["t_span_s"].get<double>());
+        // Saved again, it is schema 2 with t_span once, in the settings, and reads back the same.
+        const json saved = modelToJson(model);
+        QCOMPARE(saved["schema_version"].get<int>(), 2);
+        QCOMPARE(saved["settings"]["t_span_s"].get<double>(), oldDocument["settings"]["t_span_s"].get<double>());
+        QCOMPARE(saved["settings"]["probe_t_span_s"].get<double>(), oldDocument["settings"]["probe_t_span_s"].get<double>());
+        for (const json& phase : saved["phases"]) QVERIFY(!phase.contains("t_span_s"));
+        const Model reread = modelFromJson(saved, "saved");
+        for (size_t i = 0; i < 3; ++i) QCOMPARE(reread.phases[i].tSpanSeconds, model.phases[i].tSpanSeconds);
+        QCOMPARE(modelToJson(reread).dump(), saved.dump());
+
+        // A schema 1 file that left probe_t_span_s to the data takes it from its probing phases.
+        json leftToData = oldDocument;
+        leftToData["settings"]["probe_t_span_s"] = nullptr;
+        const Model filled = modelFromJson(leftToData, "old.json");
+        QCOMPARE(filled.settings.probeTSpanSeconds, std::optional<double>(oldDocument["phases"][1]["t_span_s"].get<double>()));
+        QCOMPARE(modelToJson(filled).dump(), saved.dump());
+    }
+
+    void aPhaseWhoseTSpanDiffersFromItsSettingsIsNotSaved() {
+        Model model = makeModel();
+        model.phases[1].tSpanSeconds = 1.25;
+        const std::string message = dataErrorOf([&] { modelToJson(model); });
+        QCOMPARE(QString::fromStdString(message),
+                 QStringLiteral("model: phases[1] (probe_px): t_span 1.25 s differs from settings.probe_t_span_s "
+                                "1.1 s; a model stores t_span once, in its settings"));
+        // Left to the data, the probing t_span is the phases' own.
+        model = makeModel();
+        model.settings.probeTSpanSeconds.reset();
+        QCOMPARE(modelToJson(model)["settings"]["probe_t_span_s"].get<double>(), 1.1);
+    }
+
     void newerSchemaIsRefused() {
         json document = modelToJson(makeModel());
         document["schema_version"] = kModelSchemaVersion + 1;
         const std::string message = dataErrorOf([&] { modelFromJson(document, "model.json"); });
         QCOMPARE(QString::fromStdString(message),
-                 QStringLiteral("model.json: schema_version: schema 2 is newer than schema 1, the "
+                 QStringLiteral("model.json: schema_version: schema 3 is newer than schema 2, the "
                                 "newest this SnapID reads: update SnapID to load this model"));
     }
 

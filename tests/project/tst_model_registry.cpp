@@ -174,9 +174,9 @@ private slots:
         QString error = errorOf([&] { registry.deploy(broken, noted("broken")); });
         QVERIFY2(error.contains("phases"), qPrintable(error));
         error = errorOf([&] { registry.deploy(_model, noted("x", "downloaded")); });
-        QVERIFY2(error.contains("field source"), qPrintable(error));
+        QVERIFY2(error.contains("model registry entry: source: \"downloaded\" is not trained"), qPrintable(error));
         error = errorOf([&] { registry.deploy(_model, noted("bad \xff utf-8")); });
-        QVERIFY2(error.contains("field note"), qPrintable(error));
+        QVERIFY2(error.contains("model registry entry: note: not valid UTF-8"), qPrintable(error));
         QVERIFY(registry.versions().empty());
         QVERIFY(!fs::exists(registry.registryFile()));
     }
@@ -260,12 +260,12 @@ private slots:
         doc["source"] = 5;
         writeText(entry, doc.dump());
         QString error = errorOf([&] { registry.entries(); });
-        QVERIFY2(error.contains(QString::fromStdString(entry.string())) && error.contains("field source"), qPrintable(error));
+        QVERIFY2(error.contains(QString::fromStdString(entry.string())) && error.contains("entry.json: source: expected a string, got 5"), qPrintable(error));
         doc["source"] = "trained";
         doc["version"] = 4;
         writeText(entry, doc.dump());
         error = errorOf([&] { registry.entries(); });
-        QVERIFY2(error.contains("field version") && error.contains("v0001"), qPrintable(error));
+        QVERIFY2(error.contains("entry.json: version:") && error.contains("v0001"), qPrintable(error));
         writeText(entry, "{\"format\": ");
         error = errorOf([&] { registry.entry(1); });
         QVERIFY2(error.contains(QString::fromStdString(entry.string()) + ":1:"), qPrintable(error));
@@ -281,21 +281,21 @@ private slots:
         doc["active_version"] = "two";
         writeText(file, doc.dump());
         QString error = errorOf([&] { registry.activeVersion(); });
-        QVERIFY2(error.contains(QString::fromStdString(file.string())) && error.contains("field active_version"),
+        QVERIFY2(error.contains(QString::fromStdString(file.string())) && error.contains("registry.json: active_version:"),
                  qPrintable(error));
         // A writer reports it too, instead of overwriting the registry's history.
         error = errorOf([&] { registry.deploy(_model, noted("two")); });
-        QVERIFY2(error.contains("field active_version"), qPrintable(error));
+        QVERIFY2(error.contains("registry.json: active_version:"), qPrintable(error));
         QCOMPARE(registry.versions(), std::vector<int>{1});
         doc["active_version"] = 9;
         writeText(file, doc.dump());
         error = errorOf([&] { registry.activeVersion(); });
-        QVERIFY2(error.contains("field active_version") && error.contains("v0009"), qPrintable(error));
+        QVERIFY2(error.contains("registry.json: active_version:") && error.contains("v0009"), qPrintable(error));
         doc["active_version"] = 1;
         doc["history"] = {{{"version", 1}, {"at", "x"}, {"action", "dance"}}};
         writeText(file, doc.dump());
         error = errorOf([&] { registry.history(); });
-        QVERIFY2(error.contains("field history[0].action"), qPrintable(error));
+        QVERIFY2(error.contains("registry.json: history[0].action:"), qPrintable(error));
         // The project never throws for it: the Studio still opens.
         QCOMPARE(project.activeModel(), std::string());
         // The fuzz regression input nesting past the JSON depth limit: refused naming the position.

@@ -96,25 +96,25 @@ private slots:
         QTest::addColumn<QString>("content");
         QTest::addColumn<QString>("expected");
         QTest::newRow("not json") << "{ name: " << "JSON syntax error";
-        QTest::newRow("not an object") << "[1, 2]" << "expected a JSON object";
-        QTest::newRow("no format") << R"({"version": 1, "name": "x"})" << "field 'format': missing";
-        QTest::newRow("wrong format") << R"({"format": "other", "version": 1, "name": "x"})" << "field 'format'";
+        QTest::newRow("not an object") << "[1, 2]" << "project.json: document: expected an object, got array";
+        QTest::newRow("no format") << R"({"version": 1, "name": "x"})" << "project.json: format: missing";
+        QTest::newRow("wrong format") << R"({"format": "other", "version": 1, "name": "x"})" << "project.json: format: expected \"snapid-project\"";
         QTest::newRow("version type") << R"({"format": "snapid-project", "version": "1", "name": "x"})"
-                                      << "field 'version': expected an integer";
+                                      << "project.json: version: expected an integer, got \"1\"";
         QTest::newRow("future version") << R"({"format": "snapid-project", "version": 7, "name": "x"})"
-                                        << "field 'version': version 7 is not supported";
-        QTest::newRow("no name") << R"({"format": "snapid-project", "version": 1})" << "field 'name': missing";
+                                        << "project.json: version: version 7 is not supported";
+        QTest::newRow("no name") << R"({"format": "snapid-project", "version": 1})" << "project.json: name: missing";
         QTest::newRow("name type") << R"({"format": "snapid-project", "version": 1, "name": 3})"
-                                   << "field 'name': expected a string, found number";
+                                   << "project.json: name: expected a string, got 3";
         QTest::newRow("dataset path") << R"({"format": "snapid-project", "version": 1, "name": "x",
                                              "active_dataset": "../other"})"
-                                      << "field 'active_dataset'";
+                                      << "project.json: active_dataset: must be a folder name";
         QTest::newRow("excluded type") << R"({"format": "snapid-project", "version": 1, "name": "x",
                                               "excluded_trials": {"train": "p1"}})"
-                                       << "field 'excluded_trials.train': expected an array";
+                                       << "project.json: excluded_trials.train: expected an array, got string";
         QTest::newRow("settings type") << R"({"format": "snapid-project", "version": 1, "name": "x",
                                               "settings": 5})"
-                                       << "field 'settings'";
+                                       << "project.json: settings: expected an object, got number";
         // Deep nesting is refused before a value is built (nlohmann copies recurse per level).
         QTest::newRow("too deep") << R"({"format": "snapid-project", "version": 1, "name": "x", "x": )" +
                                          QString(100000, '[') + QString(100000, ']') + "}"

@@ -281,7 +281,7 @@ private slots:
         const auto& seen = dialogs().seen().front();
         QCOMPARE(seen.className, QStringLiteral("QMessageBox"));
         QVERIFY2(seen.text.contains(QStringLiteral("project.json")), qPrintable(seen.text));
-        QVERIFY2(seen.text.contains(QStringLiteral("field 'version'")), qPrintable(seen.text));
+        QVERIFY2(seen.text.contains(QStringLiteral("project.json: version:")), qPrintable(seen.text));
         QVERIFY(!window.project());
     }
 

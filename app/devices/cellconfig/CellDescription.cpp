@@ -4,33 +4,33 @@
 
 #include "cell/SettingsJson.h"
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 
 namespace snapid::cell {
 
 namespace {
 
 using nlohmann::json;
-using snapid::JsonFields;
+using snapid::JsonField;
 
 constexpr const char* kFormat = "snapid-cell";
 constexpr int kVersion = 1;
 
-int port(JsonFields& f, const std::string& key, int fallback) {
+int port(const JsonField& f, const std::string& key, int fallback) {
     const int p = f.integer(key, fallback);
     if (p < 1 || p > 65535) f.fail(key, "must be in 1..65535 (got " + std::to_string(p) + ")");
     return p;
 }
 
-double positive(JsonFields& f, const std::string& key, double fallback) {
+double positive(const JsonField& f, const std::string& key, double fallback) {
     const double v = f.number(key, fallback);
     if (!(v > 0.0)) f.fail(key, "must be > 0");
     return v;
 }
 
-Eigen::Vector3d vector3(JsonFields& f, const std::string& key, const Eigen::Vector3d& fallback) {
+Eigen::Vector3d vector3(const JsonField& f, const std::string& key, const Eigen::Vector3d& fallback) {
     if (!f.has(key)) return fallback;
-    const json& v = f.value(key);
+    const json& v = f.member(key).value();
     if (!v.is_array() || v.size() != 3) f.fail(key, "must be an array of three numbers [x, y, z]");
     Eigen::Vector3d out;
     for (int i = 0; i < 3; ++i) {
@@ -40,13 +40,13 @@ Eigen::Vector3d vector3(JsonFields& f, const std::string& key, const Eigen::Vect
     return out;
 }
 
-std::string nonEmptyText(JsonFields& f, const std::string& key, const std::string& fallback) {
+std::string nonEmptyText(const JsonField& f, const std::string& key, const std::string& fallback) {
     const std::string s = f.text(key, fallback);
     if (s.empty()) f.fail(key, "must not be empty");
     return s;
 }
 
-RobotConnection robotFromJson(JsonFields f) {
+RobotConnection robotFromJson(JsonField f) {
     RobotConnection r;
     r.host = nonEmptyText(f, "host", r.host);
     r.rtdePort = port(f, "rtdePort", r.rtdePort);
@@ -60,7 +60,7 @@ RobotConnection robotFromJson(JsonFields f) {
     return r;
 }
 
-SensorConnection sensorFromJson(JsonFields f) {
+SensorConnection sensorFromJson(JsonField f) {
     SensorConnection s;
     const std::string link = f.text("link");
     if (link == "serial") {
@@ -81,7 +81,7 @@ SensorConnection sensorFromJson(JsonFields f) {
     return s;
 }
 
-CellGeometry geometryFromJson(JsonFields f) {
+CellGeometry geometryFromJson(JsonField f) {
     CellGeometry g;
     g.startTcpInBase_mm = vector3(f, "startTcpInBase_mm", g.startTcpInBase_mm);
     g.toolOffset_mm = vector3(f, "toolOffset_mm", g.toolOffset_mm);
@@ -102,7 +102,7 @@ CellDescription virtualCellDescription() { return CellDescription{}; }
 
 CellDescription cellDescriptionFromJson(const json& document, const std::string& where,
                                         const std::filesystem::path& baseFolder) {
-    JsonFields root(document, where);
+    JsonField root(document, where);
     if (root.text("format") != kFormat) root.fail("format", std::string("must be \"") + kFormat + "\"");
     if (root.integer("version") != kVersion) root.fail("version", "must be " + std::to_string(kVersion));
 

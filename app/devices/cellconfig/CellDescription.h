@@ -75,7 +75,7 @@ CellDescription virtualCellDescription();
 /// Reads a cell description. Every field but format, version and kind may be left out (defaults
 /// above; the safety limits default to the real-cell values for a UR3 cell); unknown fields,
 /// mistyped values and impossible settings throw snapid::DataError naming the file and field
-/// ("cell.json: field robot.rtdePort: must be in 1..65535"); JSON syntax errors say FILE:LINE:COL.
+/// ("cell.json: robot.rtdePort: must be in 1..65535"); JSON syntax errors say FILE:LINE:COL.
 /// A relative part file is taken against the description's folder.
 CellDescription loadCellDescription(const std::filesystem::path& file);
 /// `where` names the source in errors; `baseFolder` resolves a relative part path.

@@ -61,7 +61,7 @@ void checkWorkspaceReach(const CellDescription& cell, const std::string& where) 
     const Box box{s.workspaceX_mm, s.workspaceY_mm, s.workspaceAbove_mm, s.workspaceBelow_mm, s.workspaceRotation_deg};
     if (reachable(box, geometry, kinematics)) return;
     if (!reachable(Box{0, 0, 0, 0, 0}, geometry, kinematics))
-        throw snapid::DataError(where + ": field geometry.startTcpInBase_mm: the start pose is outside the UR3's reach");
+        throw snapid::DataError(where + ": geometry.startTcpInBase_mm: the start pose is outside the UR3's reach");
     // Name the first field whose shrinking alone brings the box inside, with its largest value.
     for (const Field& f : kFields) {
         Box smaller = box;
@@ -73,11 +73,11 @@ void checkWorkspaceReach(const CellDescription& cell, const std::string& where) 
             (reachable(smaller, geometry, kinematics) ? inside : outside) = smaller.*f.value;
         }
         const double limit = std::floor(inside * 10.0) / 10.0; // one decimal, on the safe side
-        throw snapid::DataError(where + ": field safety." + f.key + ": must be in (0, " + snapid::fixedNumberText(limit, 1) +
+        throw snapid::DataError(where + ": safety." + f.key + ": must be in (0, " + snapid::fixedNumberText(limit, 1) +
                                 "] " + f.unit + " for this start pose (the workspace box around it must stay inside the "
                                 "UR3's reach), got " + snapid::fixedNumberText(box.*f.value, 1));
     }
-    throw snapid::DataError(where + ": field safety.workspaceX_mm: the workspace box around the start pose leaves the UR3's "
+    throw snapid::DataError(where + ": safety.workspaceX_mm: the workspace box around the start pose leaves the UR3's "
                             "reach; shrink the workspace fields (workspaceX_mm, workspaceY_mm, workspaceAbove_mm, "
                             "workspaceBelow_mm, workspaceRotation_deg)");
 }

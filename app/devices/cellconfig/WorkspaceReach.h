@@ -10,7 +10,7 @@
 namespace snapid::cell {
 
 /// Throws snapid::DataError naming `where` and the workspace field to shrink, with the range that
-/// stays inside the reach for this start pose ("cell.json: field safety.workspaceX_mm: must be in
+/// stays inside the reach for this start pose ("cell.json: safety.workspaceX_mm: must be in
 /// (0, 42.1] mm here ..."), or naming geometry.startTcpInBase_mm when the start pose itself is out
 /// of reach.
 void checkWorkspaceReach(const CellDescription& cell, const std::string& where);

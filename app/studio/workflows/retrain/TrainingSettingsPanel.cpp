@@ -74,10 +74,12 @@ QString settingToolTip(const SettingInfo& info) {
            QString::fromStdString(rangeText(info.range, info.unit)) + QLatin1Char(')');
 }
 
-QComboBox* combo(QWidget* parent, const char* name, const QStringList& keys) {
+/// A combo of the choices of the described setting `key` (trainingChoiceSpec), as item data.
+QComboBox* combo(QWidget* parent, const char* name, const char* key) {
     auto* box = new QComboBox(parent);
     box->setObjectName(QLatin1String(name));
-    for (const QString& key : keys) box->addItem(QString(), key); // texts in retranslateUi()
+    for (std::string_view choice : trainingChoiceSpec(key).choices) // texts in retranslateUi()
+        box->addItem(QString(), QString::fromUtf8(choice.data(), static_cast<qsizetype>(choice.size())));
     return box;
 }
 
@@ -108,10 +110,10 @@ void TrainingSettingsPanel::_buildUi() {
     probeRow->addWidget(_probeTSpan, 1);
     probeRow->addWidget(_probeAuto);
     _components = settingIntSpin(this, "componentsSpin", trainingInfo("fpca.components"));
-    _method = combo(this, "fpcaMethodCombo", {QStringLiteral("bspline"), QStringLiteral("discrete")});
+    _method = combo(this, "fpcaMethodCombo", "fpca.method");
     _basisSize = settingIntSpin(this, "basisSizeSpin", trainingInfo("fpca.basis_size"));
-    _scope = combo(this, "fpcaScopeCombo", {QStringLiteral("node"), QStringLiteral("global")});
-    _selection = combo(this, "selectionCombo", {QStringLiteral("kfold"), QStringLiteral("loo")});
+    _scope = combo(this, "fpcaScopeCombo", "scope");
+    _selection = combo(this, "selectionCombo", "selection");
     _folds = settingIntSpin(this, "foldsSpin", trainingInfo("folds"));
     _c = settingSpin(this, "svmCSpin", trainingInfo("svm.C"), 0.1, 3);
     _gamma = settingSpin(this, "svmGammaSpin", trainingInfo("svm.gamma"), 0.05, 4);

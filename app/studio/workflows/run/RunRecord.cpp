@@ -5,7 +5,7 @@
 #include "method/AtomicFile.h"
 #include "method/Channel.h"
 #include "method/Error.h"
-#include "method/JsonFields.h"
+#include "method/JsonField.h"
 #include "method/State.h"
 
 #include <QDateTime>
@@ -161,34 +161,27 @@ namespace {
 
 /// The product of the visits' probabilities of the path `key` of a logged decision (as
 /// decisionProbability does for a Decision).
-double loggedPathProbability(snapid::JsonFields& decision, const std::string& key) {
-    snapid::JsonFields path = decision.object(key);
-    const nlohmann::json& visits = path.value("visits");
-    if (!visits.is_array()) path.fail("visits", "must be an array");
+double loggedPathProbability(const snapid::JsonField& decision, const std::string& key) {
     double p = 1.0;
-    for (std::size_t i = 0; i < visits.size(); ++i) {
-        snapid::JsonFields visit(visits[i], decision.where(), path.fieldName("visits") + "[" + std::to_string(i) + "]");
-        p *= visit.number("probability");
-    }
+    for (const snapid::JsonField& visit : decision.object(key).member("visits").elements()) p *= visit.number("probability");
     return p;
 }
 
-QString text(snapid::JsonFields& fields, const std::string& key) { return QString::fromStdString(fields.text(key)); }
+QString text(const snapid::JsonField& fields, const std::string& key) { return QString::fromStdString(fields.text(key)); }
 
 } // namespace
 
 LoggedRun readRunLog(const std::filesystem::path& file) {
     const nlohmann::json document = snapid::readJsonFile(file, "the run log");
-    snapid::JsonFields f(document, file.string());
-    if (f.text("format") != "snapid-run") f.fail("format", "must be \"snapid-run\"");
-    if (f.integer("version") != 1) f.fail("version", "must be 1");
+    const snapid::JsonField f(document, file.string());
+    f.requireFormat("snapid-run", 1);
     LoggedRun run;
     run.file = file;
     run.id = text(f, "id");
     run.started = text(f, "started");
     run.cell = QString::fromStdString(f.text("cell", ""));
     run.modelVersion = QString::fromStdString(f.text("model", ""));
-    snapid::JsonFields offset = f.object("offset");
+    snapid::JsonField offset = f.object("offset");
     run.offset.dx_mm = offset.number("dx_mm");
     run.offset.dtheta_z_deg = offset.number("dtheta_z_deg");
     run.status = text(f, "status");
@@ -196,7 +189,7 @@ LoggedRun readRunLog(const std::filesystem::path& file) {
     run.message = QString::fromStdString(f.text("message", ""));
     run.datasetTrial = QString::fromStdString(f.text("dataset_trial", ""));
     if (f.has("decision")) {
-        snapid::JsonFields d = f.object("decision");
+        snapid::JsonField d = f.object("decision");
         LoggedRun::Decided decided;
         decided.state = d.integer("state");
         decided.assemblyState = d.integer("assembly_state");
@@ -209,14 +202,10 @@ LoggedRun readRunLog(const std::filesystem::path& file) {
         run.decision = decided;
     }
     if (f.has("plan")) {
-        snapid::JsonFields plan = f.object("plan");
+        snapid::JsonField plan = f.object("plan");
         run.planState = plan.integer("state");
-        const nlohmann::json& steps = plan.value("steps");
-        if (!steps.is_array()) plan.fail("steps", "must be an array");
-        for (std::size_t i = 0; i < steps.size(); ++i) {
-            snapid::JsonFields step(steps[i], file.string(), plan.fieldName("steps") + "[" + std::to_string(i) + "]");
+        for (const snapid::JsonField& step : plan.member("steps").elements())
             run.planSteps << QString::fromStdString(step.text("description"));
-        }
     }
     return run;
 }
