@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "method/TrainingSettings.h"
 
+#include <initializer_list>
+
 namespace snapid {
 
 std::string_view fpcaMethodKey(FpcaMethod m) {
@@ -11,26 +13,29 @@ std::string_view selectionKey(Selection s) { return s == Selection::KFold ? "kfo
 
 std::string_view searchScopeKey(SearchScope s) { return s == SearchScope::Node ? "node" : "tree"; }
 
-std::optional<SearchScope> searchScopeFromKey(std::string_view key) {
-    if (key == "node") return SearchScope::Node;
-    if (key == "tree") return SearchScope::Tree;
+namespace {
+
+/// The value of `values` whose key is `key`: each key is spelt once, in its Key function.
+template <typename E>
+std::optional<E> fromKey(std::string_view key, std::initializer_list<E> values, std::string_view (*keyOf)(E)) {
+    for (E v : values)
+        if (keyOf(v) == key) return v;
     return std::nullopt;
 }
 
+} // namespace
+
+std::optional<SearchScope> searchScopeFromKey(std::string_view key) {
+    return fromKey(key, {SearchScope::Node, SearchScope::Tree}, searchScopeKey);
+}
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key) {
-    if (key == "bspline") return FpcaMethod::BSpline;
-    if (key == "discrete") return FpcaMethod::Discrete;
-    return std::nullopt;
+    return fromKey(key, {FpcaMethod::BSpline, FpcaMethod::Discrete}, fpcaMethodKey);
 }
 std::optional<FpcaScope> fpcaScopeFromKey(std::string_view key) {
-    if (key == "node") return FpcaScope::Node;
-    if (key == "global") return FpcaScope::Global;
-    return std::nullopt;
+    return fromKey(key, {FpcaScope::Node, FpcaScope::Global}, fpcaScopeKey);
 }
 std::optional<Selection> selectionFromKey(std::string_view key) {
-    if (key == "kfold") return Selection::KFold;
-    if (key == "loo") return Selection::LeaveOneOut;
-    return std::nullopt;
+    return fromKey(key, {Selection::KFold, Selection::LeaveOneOut}, selectionKey);
 }
 
 } // namespace snapid
