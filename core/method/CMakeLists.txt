@@ -10,8 +10,8 @@ add_library(snapid_method STATIC
   MessageCatalogue.cpp
   Sha256.cpp
   AtomicFile.cpp
-  JsonFields.cpp
   SettingSpec.cpp
+  ChoiceSetting.cpp
   DatasetFolder.cpp
   DatasetRead.cpp
   Dataset.cpp
@@ -28,6 +28,7 @@ add_library(snapid_method STATIC
   JsonField.cpp
   ModelFormatWrite.cpp
   ModelFormatRead.cpp
+  ModelFormatTSpan.cpp
   Parallel.cpp
   AllocatorTuning.cpp
   SplitAccuracy.cpp
