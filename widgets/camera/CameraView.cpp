@@ -31,7 +31,16 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("cameraView"));
     _source = new CameraSource(this);
     _source->setObjectName(QStringLiteral("cameraSource"));
+    createControls();
+    layOutControls();
+    restoreSettings();
+    connectControls();
+    connectSource();
+    retranslateUi();
+    updateButtons();
+}
 
+void CameraView::createControls() {
     _sourceEdit = new QLineEdit(this);
     _sourceEdit->setObjectName(QStringLiteral("cameraSourceEdit"));
     _sourceEdit->setClearButtonEnabled(true);
@@ -50,7 +59,9 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
     _status->setObjectName(QStringLiteral("cameraStatus"));
     _status->setWordWrap(true);
     _status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+}
 
+void CameraView::layOutControls() {
     auto* sourceRow = new QHBoxLayout;
     sourceRow->addWidget(_sourceEdit, 1);
     sourceRow->addWidget(_browse);
@@ -66,13 +77,17 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
     layout->addWidget(_display, 1);
     layout->addLayout(actionRow);
     layout->addWidget(_status);
+}
 
+void CameraView::restoreSettings() {
     QSettings settings;
     settings.beginGroup(kSettingsGroup);
     _sourceEdit->setText(settings.value(QStringLiteral("source")).toString());
     _loop->setChecked(settings.value(QStringLiteral("loopFiles"), true).toBool());
     _source->setEndOfFile(_loop->isChecked() ? CameraSource::EndOfFile::Loop : CameraSource::EndOfFile::Stop);
+}
 
+void CameraView::connectControls() {
     connect(_open, &QPushButton::clicked, this, [this] { openSourceText(_sourceEdit->text()); });
     connect(_sourceEdit, &QLineEdit::returnPressed, this, [this] { openSourceText(_sourceEdit->text()); });
     connect(_close, &QPushButton::clicked, this, [this] {
@@ -86,6 +101,9 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
         QSettings settings;
         settings.setValue(QStringLiteral("%1/loopFiles").arg(QLatin1String(kSettingsGroup)), loop);
     });
+}
+
+void CameraView::connectSource() {
     connect(_source, &CameraSource::frameArrived, _display, &CameraFrameDisplay::setFrame);
     connect(_source, &CameraSource::frameArrived, this, [this] {
         if (!_snapshot->isEnabled()) updateButtons(); // the first frame: there is something to store
@@ -105,9 +123,6 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
     connect(_source, &CameraSource::errorOccurred, this, [this] { _message.clear(); updateStatus(); });
     _statusTimer.setInterval(kStatusPeriod_ms);
     connect(&_statusTimer, &QTimer::timeout, this, &CameraView::updateStatus);
-
-    retranslateUi();
-    updateButtons();
 }
 
 CameraView::~CameraView() = default;

@@ -62,6 +62,11 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    void createControls();
+    void layOutControls();
+    void restoreSettings();
+    void connectControls();
+    void connectSource(); ///< the source's frames, state and errors to the display, status and buttons
     void retranslateUi();
     void chooseFile();
     void onSnapshotClicked();

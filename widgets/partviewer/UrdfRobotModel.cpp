@@ -7,7 +7,6 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <functional>
 #include <mutex>
 #include <sstream>
 
@@ -56,9 +55,7 @@ std::string number(double v) {
     return s.str();
 }
 
-} // namespace
-
-UrdfRobotModel UrdfRobotModel::load(const fs::path& urdfFile, const std::optional<std::string>& rosPackagePath) {
+urdf::ModelInterfaceSharedPtr parseUrdf(const fs::path& urdfFile) {
     std::error_code ec;
     if (!fs::is_regular_file(urdfFile, ec)) throw UrdfError(urdfFile.string() + ": no such URDF file");
 
@@ -74,121 +71,173 @@ UrdfRobotModel UrdfRobotModel::load(const fs::path& urdfFile, const std::optiona
         std::string why = output.messages.empty() ? "not a valid URDF" : output.messages.front();
         throw UrdfError(urdfFile.string() + ": cannot parse the URDF: " + why);
     }
+    return parsed;
+}
+
+/// Meshes a box, cylinder or sphere into `out`; false for any other geometry.
+bool setPrimitive(UrdfVisual& out, const urdf::Geometry& geometry) {
+    switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(geometry);
+        out.mesh =
+            std::make_shared<TriangleMesh>(makeBox(Eigen::Vector3f(float(box.dim.x), float(box.dim.y), float(box.dim.z))));
+        out.description = "box " + number(box.dim.x) + " x " + number(box.dim.y) + " x " + number(box.dim.z);
+        return true;
+    }
+    case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+        out.mesh = std::make_shared<TriangleMesh>(makeCylinder(float(cylinder.radius), float(cylinder.length)));
+        out.description = "cylinder r " + number(cylinder.radius) + " l " + number(cylinder.length);
+        return true;
+    }
+    case urdf::Geometry::SPHERE: {
+        const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
+        out.mesh = std::make_shared<TriangleMesh>(makeSphere(float(sphere.radius)));
+        out.description = "sphere r " + number(sphere.radius);
+        return true;
+    }
+    default: return false;
+    }
+}
+
+/// Builds the visuals of a URDF's links, reading a mesh file named by several visuals once.
+class VisualBuilder {
+public:
+    VisualBuilder(const urdf::ModelInterface& parsed, const fs::path& urdfFile,
+                  const std::optional<std::string>& rosPackagePath)
+        : _parsed(parsed), _urdfFile(urdfFile), _resolver(urdfFile.parent_path(), rosPackagePath) {}
+
+    /// The visual, or nothing when it has no drawable geometry; a mesh that cannot be used is
+    /// named in `warnings`.
+    std::optional<UrdfVisual> build(const urdf::Link& link, const urdf::Visual& visual,
+                                    std::vector<std::string>& warnings) {
+        UrdfVisual out;
+        out.link = link.name;
+        out.origin = toEigen(visual.origin);
+        urdf::MaterialConstSharedPtr material = visual.material;
+        if (!material && !visual.material_name.empty()) material = _parsed.getMaterial(visual.material_name);
+        if (material) out.rgba = Eigen::Vector4f(material->color.r, material->color.g, material->color.b, material->color.a);
+        const auto& geometry = visual.geometry;
+        if (!geometry) return std::nullopt;
+        if (setPrimitive(out, *geometry)) return out;
+        if (geometry->type != urdf::Geometry::MESH) return std::nullopt;
+        if (auto error = setMesh(out, static_cast<const urdf::Mesh&>(*geometry))) {
+            warnings.push_back(_urdfFile.string() + ": link '" + link.name + "': " + *error);
+            return std::nullopt;
+        }
+        return out;
+    }
+
+private:
+    /// Resolves, loads (once per file) and scales the mesh into `out`; the error when it cannot.
+    std::optional<std::string> setMesh(UrdfVisual& out, const urdf::Mesh& meshRef) {
+        const ResolvedMeshPath where = _resolver.resolve(meshRef.filename);
+        if (!where.file) return where.error;
+        auto cached = _meshCache.find(*where.file);
+        if (cached == _meshCache.end()) cached = _meshCache.emplace(*where.file, MeshLoader::load(*where.file)).first;
+        if (!cached->second.mesh) return cached->second.error;
+        const Eigen::Vector3f scale(float(meshRef.scale.x), float(meshRef.scale.y), float(meshRef.scale.z));
+        if (scale.isApprox(Eigen::Vector3f::Ones())) {
+            out.mesh = cached->second.mesh;
+        } else {
+            auto scaled = std::make_shared<TriangleMesh>();
+            scaled->append(*cached->second.mesh, Eigen::Affine3f(Eigen::Scaling(scale)));
+            out.mesh = std::move(scaled);
+        }
+        out.description = "mesh " + where.file->string();
+        return std::nullopt;
+    }
+
+    const urdf::ModelInterface& _parsed;
+    const fs::path& _urdfFile;
+    const MeshPathResolver _resolver;
+    std::map<fs::path, MeshLoadResult> _meshCache;
+};
+
+UrdfJoint toJoint(const urdf::Joint& joint) {
+    UrdfJoint j;
+    j.name = joint.name;
+    j.type = toType(joint.type);
+    j.parentLink = joint.parent_link_name;
+    j.childLink = joint.child_link_name;
+    j.origin = toEigen(joint.parent_to_joint_origin_transform);
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    j.axis = axis.norm() > 0.0 ? axis.normalized() : Eigen::Vector3d::UnitX();
+    return j;
+}
+
+/// The URDF's tree read depth first from one link.
+struct LinkTree {
+    std::vector<std::string> links;
+    std::vector<UrdfJoint> joints;
+    std::vector<UrdfVisual> visuals;
+    std::vector<std::string> warnings;
+};
+
+void walk(const urdf::ModelInterface& parsed, const urdf::Link& link, VisualBuilder& visuals, LinkTree& tree) {
+    tree.links.push_back(link.name);
+    auto addVisual = [&](const urdf::Visual& visual) {
+        if (auto out = visuals.build(link, visual, tree.warnings)) tree.visuals.push_back(std::move(*out));
+    };
+    for (const auto& visual : link.visual_array)
+        if (visual) addVisual(*visual);
+    if (link.visual_array.empty() && link.visual) addVisual(*link.visual);
+    for (const auto& joint : link.child_joints) {
+        tree.joints.push_back(toJoint(*joint));
+        if (const auto child = parsed.getLink(joint->child_link_name)) walk(parsed, *child, visuals, tree);
+    }
+}
+
+/// The arm joints: UR names (any prefix) when all six are there, else the first six movable ones.
+std::vector<std::string> findArmJoints(const std::vector<UrdfJoint>& joints) {
+    static const std::array<std::string, 6> urNames{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                                    "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+    std::vector<std::string> arm;
+    for (const auto& suffix : urNames)
+        for (const auto& j : joints)
+            if (j.movable() && j.name.ends_with(suffix)) {
+                arm.push_back(j.name);
+                break;
+            }
+    if (arm.size() != urNames.size()) {
+        arm.clear();
+        for (const auto& j : joints)
+            if (j.movable() && arm.size() < 6) arm.push_back(j.name);
+    }
+    return arm;
+}
+
+std::string findToolLink(const urdf::ModelInterface& parsed, const std::vector<UrdfJoint>& joints,
+                         const std::vector<std::string>& armJoints, const std::string& root) {
+    for (const char* name : {"tool0", "flange"})
+        if (parsed.getLink(name)) return name;
+    std::string tool;
+    for (const auto& j : joints)
+        if (!armJoints.empty() && j.name == armJoints.back()) tool = j.childLink;
+    return tool.empty() ? root : tool;
+}
+
+} // namespace
+
+UrdfRobotModel UrdfRobotModel::load(const fs::path& urdfFile, const std::optional<std::string>& rosPackagePath) {
+    const urdf::ModelInterfaceSharedPtr parsed = parseUrdf(urdfFile);
+    VisualBuilder visuals(*parsed, urdfFile, rosPackagePath);
+    LinkTree tree;
+    walk(*parsed, *parsed->getRoot(), visuals, tree);
 
     UrdfRobotModel model;
     model._file = urdfFile;
     model._name = parsed->getName();
     model._root = parsed->getRoot()->name;
-    const MeshPathResolver resolver(urdfFile.parent_path(), rosPackagePath);
-    std::map<fs::path, MeshLoadResult> meshCache; // a file named by several visuals is read once
-
-    auto addVisual = [&](const urdf::Link& link, const urdf::Visual& visual) {
-        UrdfVisual out;
-        out.link = link.name;
-        out.origin = toEigen(visual.origin);
-        urdf::MaterialConstSharedPtr material = visual.material;
-        if (!material && !visual.material_name.empty()) material = parsed->getMaterial(visual.material_name);
-        if (material)
-            out.rgba = Eigen::Vector4f(material->color.r, material->color.g, material->color.b, material->color.a);
-        const auto& geometry = visual.geometry;
-        if (!geometry) return;
-        switch (geometry->type) {
-        case urdf::Geometry::BOX: {
-            const auto& box = static_cast<const urdf::Box&>(*geometry);
-            out.mesh = std::make_shared<TriangleMesh>(
-                makeBox(Eigen::Vector3f(float(box.dim.x), float(box.dim.y), float(box.dim.z))));
-            out.description = "box " + number(box.dim.x) + " x " + number(box.dim.y) + " x " + number(box.dim.z);
-            break;
-        }
-        case urdf::Geometry::CYLINDER: {
-            const auto& cylinder = static_cast<const urdf::Cylinder&>(*geometry);
-            out.mesh = std::make_shared<TriangleMesh>(makeCylinder(float(cylinder.radius), float(cylinder.length)));
-            out.description = "cylinder r " + number(cylinder.radius) + " l " + number(cylinder.length);
-            break;
-        }
-        case urdf::Geometry::SPHERE: {
-            const auto& sphere = static_cast<const urdf::Sphere&>(*geometry);
-            out.mesh = std::make_shared<TriangleMesh>(makeSphere(float(sphere.radius)));
-            out.description = "sphere r " + number(sphere.radius);
-            break;
-        }
-        case urdf::Geometry::MESH: {
-            const auto& meshRef = static_cast<const urdf::Mesh&>(*geometry);
-            const ResolvedMeshPath where = resolver.resolve(meshRef.filename);
-            if (!where.file) {
-                model._warnings.push_back(urdfFile.string() + ": link '" + link.name + "': " + where.error);
-                return;
-            }
-            auto cached = meshCache.find(*where.file);
-            if (cached == meshCache.end()) cached = meshCache.emplace(*where.file, MeshLoader::load(*where.file)).first;
-            if (!cached->second.mesh) {
-                model._warnings.push_back(urdfFile.string() + ": link '" + link.name + "': " + cached->second.error);
-                return;
-            }
-            const Eigen::Vector3f scale(float(meshRef.scale.x), float(meshRef.scale.y), float(meshRef.scale.z));
-            if (scale.isApprox(Eigen::Vector3f::Ones())) {
-                out.mesh = cached->second.mesh;
-            } else {
-                auto scaled = std::make_shared<TriangleMesh>();
-                scaled->append(*cached->second.mesh, Eigen::Affine3f(Eigen::Scaling(scale)));
-                out.mesh = std::move(scaled);
-            }
-            out.description = "mesh " + where.file->string();
-            break;
-        }
-        default: return;
-        }
-        model._visuals.push_back(std::move(out));
-    };
-
-    std::function<void(const urdf::Link&)> walk = [&](const urdf::Link& link) {
-        model._links.push_back(link.name);
-        for (const auto& visual : link.visual_array)
-            if (visual) addVisual(link, *visual);
-        if (link.visual_array.empty() && link.visual) addVisual(link, *link.visual);
-        for (const auto& joint : link.child_joints) {
-            UrdfJoint j;
-            j.name = joint->name;
-            j.type = toType(joint->type);
-            j.parentLink = joint->parent_link_name;
-            j.childLink = joint->child_link_name;
-            j.origin = toEigen(joint->parent_to_joint_origin_transform);
-            const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
-            j.axis = axis.norm() > 0.0 ? axis.normalized() : Eigen::Vector3d::UnitX();
-            model._joints.push_back(j);
-            if (const auto child = parsed->getLink(joint->child_link_name)) walk(*child);
-        }
-    };
-    walk(*parsed->getRoot());
-
-    // The arm joints: UR names (any prefix) when all six are there, else the first six movable ones.
-    static const std::array<std::string, 6> urNames{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                                                    "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
-    for (const auto& suffix : urNames)
-        for (const auto& j : model._joints)
-            if (j.movable() && j.name.ends_with(suffix)) {
-                model._armJoints.push_back(j.name);
-                break;
-            }
-    if (model._armJoints.size() != urNames.size()) {
-        model._armJoints.clear();
-        for (const auto& j : model._joints)
-            if (j.movable() && model._armJoints.size() < 6) model._armJoints.push_back(j.name);
-    }
+    model._links = std::move(tree.links);
+    model._joints = std::move(tree.joints);
+    model._visuals = std::move(tree.visuals);
+    model._warnings = std::move(tree.warnings);
+    model._armJoints = findArmJoints(model._joints);
     if (model._armJoints.size() < 6)
         model._warnings.push_back(urdfFile.string() + ": only " + std::to_string(model._armJoints.size()) +
                                   " movable joints; the arm angles beyond them are ignored");
-
-    for (const char* name : {"tool0", "flange"})
-        if (parsed->getLink(name)) {
-            model._toolLink = name;
-            break;
-        }
-    if (model._toolLink.empty()) {
-        for (const auto& j : model._joints)
-            if (!model._armJoints.empty() && j.name == model._armJoints.back()) model._toolLink = j.childLink;
-        if (model._toolLink.empty()) model._toolLink = model._root;
-    }
+    model._toolLink = findToolLink(*parsed, model._joints, model._armJoints, model._root);
     return model;
 }
 
