@@ -18,32 +18,76 @@
 
 #include <cstdio>
 
+namespace {
+
+QStringList rawArguments(int argc, char** argv) {
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+    return arguments;
+}
+
+bool asksForHelpOrVersion(const QStringList& arguments) {
+    return arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h")) ||
+           arguments.contains(QStringLiteral("--version"));
+}
+
+/// The language the window would use: --language CODE, else the stored choice.
+QString languageForHelp(const QStringList& arguments) {
+    const qsizetype at = arguments.indexOf(QStringLiteral("--language"));
+    QString language = at >= 0 && at + 1 < arguments.size() ? arguments[at + 1] : snapid::studio::storedLanguage();
+    for (const QString& a : arguments)
+        if (a.startsWith(QLatin1String("--language="))) language = a.mid(11);
+    return language;
+}
+
+int printOutput(const snapid::studio::ParsedCommandLine& command) {
+    std::fputs(command.output.toLocal8Bit().constData(), command.exitCode == 0 ? stdout : stderr);
+    return command.exitCode;
+}
+
+/// --help and --version answer without a display (no QApplication, no platform plugin).
+int answerWithoutDisplay(int& argc, char** argv, const QStringList& arguments) {
+    QCoreApplication core(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("SnapID"));
+    QCoreApplication::setApplicationName(QStringLiteral("SnapID Studio"));
+    snapid::studio::StudioTranslations translations;
+    translations.install(snapid::studio::localeForLanguage(languageForHelp(arguments)));
+    return printOutput(snapid::studio::parseStudioCommandLine(core.arguments()));
+}
+
+/// --exit-when-ready and --screenshot: once the window is drawn, print the start-up time or write
+/// the screenshot, then quit; `exitCode` becomes 1 when the screenshot fails.
+void finishScriptedRun(QApplication& app, snapid::studio::MainWindow& window,
+                       const snapid::studio::StudioOptions& options, const QElapsedTimer& sinceStart, int& exitCode) {
+    QObject::connect(&window, &snapid::studio::MainWindow::firstFrameShown, &app, [&] {
+        if (options.exitWhenReady) {
+            std::printf("ready after %lld ms (process start to first frame, event loop idle)\n",
+                        static_cast<long long>(sinceStart.elapsed()));
+            std::fflush(stdout);
+            QTimer::singleShot(0, &app, [] { QApplication::exit(0); });
+            return;
+        }
+        if (options.screenshotFile.isEmpty()) return;
+        QTimer::singleShot(options.screenshotAfter_ms, &app, [&] {
+            const QString error = snapid::studio::writeScreenshot(window, options.screenshotView, options.screenshotFile);
+            if (!error.isEmpty()) {
+                std::fprintf(stderr, "snapid-studio: %s\n", qPrintable(error));
+                exitCode = 1;
+            }
+            QApplication::exit(exitCode);
+        });
+    });
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     QElapsedTimer sinceStart;
     sinceStart.start();
     snapid::tuneAllocatorForTraining(); // the Studio trains models in-process
 
-    // --help and --version answer without a display (no QApplication, no platform plugin).
-    {
-        QStringList early;
-        for (int i = 0; i < argc; ++i) early << QString::fromLocal8Bit(argv[i]);
-        if (early.contains(QStringLiteral("--help")) || early.contains(QStringLiteral("-h")) ||
-            early.contains(QStringLiteral("--version"))) {
-            QCoreApplication core(argc, argv);
-            // The help in the language the window would use: --language CODE, else the stored choice.
-            QCoreApplication::setOrganizationName(QStringLiteral("SnapID"));
-            QCoreApplication::setApplicationName(QStringLiteral("SnapID Studio"));
-            const qsizetype at = early.indexOf(QStringLiteral("--language"));
-            QString language = at >= 0 && at + 1 < early.size() ? early[at + 1] : snapid::studio::storedLanguage();
-            for (const QString& a : early)
-                if (a.startsWith(QLatin1String("--language="))) language = a.mid(11);
-            snapid::studio::StudioTranslations translations;
-            translations.install(snapid::studio::localeForLanguage(language));
-            const auto command = snapid::studio::parseStudioCommandLine(core.arguments());
-            std::fputs(command.output.toLocal8Bit().constData(), command.exitCode == 0 ? stdout : stderr);
-            return command.exitCode;
-        }
-    }
+    const QStringList arguments = rawArguments(argc, argv);
+    if (asksForHelpOrVersion(arguments)) return answerWithoutDisplay(argc, argv, arguments);
 
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("SnapID"));
@@ -53,10 +97,7 @@ int main(int argc, char** argv) {
 
     // After QApplication has taken its own arguments (-platform, -style, ...) out.
     const snapid::studio::ParsedCommandLine command = snapid::studio::parseStudioCommandLine(app.arguments());
-    if (command.exitNow) {
-        std::fputs(command.output.toLocal8Bit().constData(), command.exitCode == 0 ? stdout : stderr);
-        return command.exitCode;
-    }
+    if (command.exitNow) return printOutput(command);
     const snapid::studio::StudioOptions& options = command.options;
     // Before the window is built: its texts are set once, in the language of this run.
     snapid::studio::StudioTranslations translations;
@@ -79,24 +120,7 @@ int main(int argc, char** argv) {
     }
 
     int exitCode = 0;
-    QObject::connect(&window, &snapid::studio::MainWindow::firstFrameShown, &app, [&] {
-        if (options.exitWhenReady) {
-            std::printf("ready after %lld ms (process start to first frame, event loop idle)\n",
-                        static_cast<long long>(sinceStart.elapsed()));
-            std::fflush(stdout);
-            QTimer::singleShot(0, &app, [] { QApplication::exit(0); });
-            return;
-        }
-        if (options.screenshotFile.isEmpty()) return;
-        QTimer::singleShot(options.screenshotAfter_ms, &app, [&] {
-            const QString error = snapid::studio::writeScreenshot(window, options.screenshotView, options.screenshotFile);
-            if (!error.isEmpty()) {
-                std::fprintf(stderr, "snapid-studio: %s\n", qPrintable(error));
-                exitCode = 1;
-            }
-            QApplication::exit(exitCode);
-        });
-    });
+    finishScriptedRun(app, window, options, sinceStart, exitCode);
     window.show();
     const int loopCode = app.exec();
     return exitCode != 0 ? exitCode : loopCode;
