@@ -53,6 +53,123 @@ double seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+snapid::Dataset campaignHeader(const CampaignPlan& plan) {
+    snapid::Dataset header;
+    header.name = plan.name;
+    header.created = snapid::utcNowIso8601();
+    header.sampleRateHz = 100.0;
+    header.frame = "sensor";
+    header.raw = {{"generator", "snapid campaign runner"}, {"campaign", kPlanFile}};
+    return header;
+}
+
+/// A trial already in the dataset that the plan does not name means the folder is not this campaign's.
+void requireRecordedTrialsPlanned(const snapid::Dataset& dataset, const CampaignPlan& plan, const fs::path& folder) {
+    std::unordered_set<std::string> planned;
+    for (const auto& t : plan.trials) planned.insert(t.id);
+    for (const auto& t : dataset.trials)
+        if (!planned.count(t.id))
+            throw snapid::DataError((folder / "dataset.json").string() + ": trial '" + t.id + "' is not in " +
+                                    (folder / kPlanFile).string());
+}
+
+/// What the trial's record keeps of its plan: the seed, and the pose offset when it has more than dx and dθz.
+json campaignRecord(const PlannedTrial& planned) {
+    json campaign = {{"seed", planned.seed}};
+    const PoseOffset& o = planned.offset;
+    if (o.dy_mm != 0.0 || o.dtheta_x_deg != 0.0 || o.dtheta_y_deg != 0.0)
+        campaign["pose_offset"] = {{"dx_mm", o.dx_mm}, {"dy_mm", o.dy_mm}, {"dtheta_x_deg", o.dtheta_x_deg},
+                                   {"dtheta_y_deg", o.dtheta_y_deg}, {"dtheta_z_deg", o.dtheta_z_deg}};
+    return campaign;
+}
+
+// Committing a trial waits on the disk (two flushes); simulating the next one needs the CPU.
+// A writer thread overlaps them. At most kQueued trials are in flight: a crash loses only
+// those, and a resume runs them again from their seeds.
+class TrialWriter {
+public:
+    TrialWriter(snapid::DatasetAppender& appender, const CampaignControl& control, CampaignResult& result,
+                CampaignProgress& progress, std::chrono::steady_clock::time_point started)
+        : _appender(appender), _control(control), _result(result), _progress(progress), _started(started),
+          _thread([this] { run(); }) {}
+    ~TrialWriter() {
+        if (_thread.joinable()) stop();
+    }
+
+    /// Queues the trial, waiting while kQueued are in flight; false once a write has failed.
+    bool push(RecordedTrial recorded) {
+        std::unique_lock<std::mutex> lock(_mutex);
+        _changed.wait(lock, [&] { return _queue.size() < kQueued || _writeError; });
+        if (_writeError) return false;
+        _queue.push_back(std::move(recorded));
+        _changed.notify_all();
+        return true;
+    }
+
+    /// Writes what is queued, ends the thread and rethrows the error of a failed write.
+    void finish() {
+        stop();
+        if (_writeError) std::rethrow_exception(_writeError);
+    }
+
+private:
+    static constexpr size_t kQueued = 2;
+
+    void stop() {
+        {
+            std::lock_guard<std::mutex> lock(_mutex);
+            _finished = true;
+        }
+        _changed.notify_all();
+        _thread.join();
+    }
+
+    void run() {
+        for (;;) {
+            std::unique_lock<std::mutex> lock(_mutex);
+            _changed.wait(lock, [&] { return !_queue.empty() || _finished; });
+            if (_queue.empty()) return;
+            RecordedTrial recorded = std::move(_queue.front());
+            lock.unlock();
+            try {
+                _appender.append(recorded.trial);
+            } catch (...) {
+                lock.lock();
+                _writeError = std::current_exception();
+                _queue.clear();
+                _changed.notify_all();
+                return;
+            }
+            if (_control.onTrial) _control.onTrial(recorded);
+            lock.lock();
+            _queue.pop_front();
+            reportWritten(recorded.trial.id);
+            _changed.notify_all();
+        }
+    }
+
+    void reportWritten(const std::string& trialId) {
+        ++_result.written;
+        _progress.done = _result.resumed + _result.written;
+        _progress.elapsed_s = seconds(_started);
+        _progress.eta_s = _progress.elapsed_s / _result.written * (_result.total - _progress.done);
+        _progress.lastTrialId = trialId;
+        if (_control.onProgress) _control.onProgress(_progress);
+    }
+
+    snapid::DatasetAppender& _appender;
+    const CampaignControl& _control;
+    CampaignResult& _result;
+    CampaignProgress& _progress;
+    const std::chrono::steady_clock::time_point _started;
+    std::mutex _mutex;
+    std::condition_variable _changed;
+    std::deque<RecordedTrial> _queue;
+    bool _finished = false;
+    std::exception_ptr _writeError;
+    std::thread _thread; // last: starts once the members above exist
+};
+
 } // namespace
 
 CampaignPlan makeCampaignPlan(const CampaignSettings& s, const PartDescription& part) {
@@ -169,20 +286,8 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
                            const CampaignControl& control) {
     const auto started = std::chrono::steady_clock::now();
     placeCampaignPlan(folder, plan);
-
-    snapid::Dataset header;
-    header.name = plan.name;
-    header.created = snapid::utcNowIso8601();
-    header.sampleRateHz = 100.0;
-    header.frame = "sensor";
-    header.raw = {{"generator", "snapid campaign runner"}, {"campaign", kPlanFile}};
-    snapid::DatasetAppender appender(folder, header);
-
-    std::unordered_set<std::string> planned;
-    for (const auto& t : plan.trials) planned.insert(t.id);
-    for (const auto& t : appender.dataset().trials)
-        if (!planned.count(t.id))
-            throw snapid::DataError((folder / "dataset.json").string() + ": trial '" + t.id + "' is not in " + campaignPlanFile(folder).string());
+    snapid::DatasetAppender appender(folder, campaignHeader(plan));
+    requireRecordedTrialsPlanned(appender.dataset(), plan, folder);
 
     CampaignResult result;
     result.total = static_cast<int>(plan.trials.size());
@@ -194,44 +299,7 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
     if (control.onProgress) control.onProgress(progress);
 
     const std::set<std::string> skipped = loadSkippedTrials(folder); // the operator's skips (CampaignState.h)
-
-    // Committing a trial waits on the disk (two flushes); simulating the next one needs the CPU.
-    // A writer thread overlaps them. At most kQueued trials are in flight: a crash loses only
-    // those, and a resume runs them again from their seeds.
-    constexpr size_t kQueued = 2;
-    std::mutex mutex;
-    std::condition_variable changed;
-    std::deque<RecordedTrial> queue;
-    bool finished = false;
-    std::exception_ptr writeError;
-    std::thread writer([&] {
-        for (;;) {
-            std::unique_lock<std::mutex> lock(mutex);
-            changed.wait(lock, [&] { return !queue.empty() || finished; });
-            if (queue.empty()) return;
-            RecordedTrial recorded = std::move(queue.front());
-            lock.unlock();
-            try {
-                appender.append(recorded.trial);
-            } catch (...) {
-                lock.lock();
-                writeError = std::current_exception();
-                queue.clear();
-                changed.notify_all();
-                return;
-            }
-            if (control.onTrial) control.onTrial(recorded);
-            lock.lock();
-            queue.pop_front();
-            ++result.written;
-            progress.done = result.resumed + result.written;
-            progress.elapsed_s = seconds(started);
-            progress.eta_s = progress.elapsed_s / result.written * (result.total - progress.done);
-            progress.lastTrialId = recorded.trial.id;
-            if (control.onProgress) control.onProgress(progress);
-            changed.notify_all();
-        }
-    });
+    TrialWriter writer(appender, control, result, progress, started);
     std::exception_ptr runError;
     for (const auto& planned : plan.trials) {
         if (appender.contains(planned.id) || skipped.count(planned.id)) continue;
@@ -249,25 +317,10 @@ CampaignResult runCampaign(const CellDevices& devices, const fs::path& folder, c
             runError = std::current_exception();
             break;
         }
-        json campaign = {{"seed", planned.seed}};
-        const PoseOffset& o = planned.offset;
-        if (o.dy_mm != 0.0 || o.dtheta_x_deg != 0.0 || o.dtheta_y_deg != 0.0)
-            campaign["pose_offset"] = {{"dx_mm", o.dx_mm}, {"dy_mm", o.dy_mm}, {"dtheta_x_deg", o.dtheta_x_deg},
-                                       {"dtheta_y_deg", o.dtheta_y_deg}, {"dtheta_z_deg", o.dtheta_z_deg}};
-        recorded.trial.raw = {{"campaign", campaign}};
-        std::unique_lock<std::mutex> lock(mutex);
-        changed.wait(lock, [&] { return queue.size() < kQueued || writeError; });
-        if (writeError) break;
-        queue.push_back(std::move(recorded));
-        changed.notify_all();
+        recorded.trial.raw = {{"campaign", campaignRecord(planned)}};
+        if (!writer.push(std::move(recorded))) break;
     }
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        finished = true;
-    }
-    changed.notify_all();
-    writer.join();
-    if (writeError) std::rethrow_exception(writeError);
+    writer.finish();
     if (runError) std::rethrow_exception(runError);
     result.seconds = seconds(started);
     return result;

@@ -285,20 +285,21 @@ json datasetJson(const Dataset& dataset) {
     return root;
 }
 
-void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
+namespace {
+
+/// The folder a save replaces: absolute, without a trailing slash, a symbolic link's target.
+fs::path saveTarget(const fs::path& requestedFolder) {
     fs::path folder = fs::absolute(requestedFolder).lexically_normal();
     if (folder.filename().empty()) folder = folder.parent_path(); // "out/" -> "out"
     if (fs::is_symlink(folder)) folder = fs::canonical(folder);   // replace the target, keep the link
-    const std::string where = "cannot save the dataset to " + folder.string();
+    return folder;
+}
 
-    // Everything that can be wrong with the data is found before the disk is touched.
-    const auto files = planFolder(dataset, where);
-    const std::string jsonText = datasetJsonText(dataset, where);
-
-    std::error_code error;
-    // A save interrupted between the two renames of the fallback below left the previous
-    // version beside the folder: put it back before anything else.
-    const fs::path previous = previousVersionPath(folder);
+/// Puts back a version an interrupted save left beside `folder` and refuses a target that is not
+/// a dataset; true when there is a folder to replace.
+bool prepareSaveTarget(const fs::path& folder, const fs::path& previous, const std::string& where) {
+    // A save interrupted between the two renames of the fallback in swapIntoPlace left the
+    // previous version beside the folder: put it back before anything else.
     if (!fs::exists(fs::symlink_status(folder)) && fs::is_directory(previous)) fs::rename(previous, folder);
     const bool targetExists = fs::exists(fs::symlink_status(folder));
     if (targetExists) {
@@ -308,70 +309,98 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
             throw std::runtime_error(where + ": the folder exists, is not empty and has no dataset.json; "
                                              "refusing to replace it");
     }
+    return targetExists;
+}
+
+void writePhaseFiles(const fs::path& temporary, const std::vector<std::pair<std::string, const Profile*>>& files) {
+    std::set<fs::path> directories{temporary}; // created so far
+    const auto ensureDirectory = [&](const fs::path& directory) {
+        if (directories.insert(directory).second) fs::create_directories(directory);
+    };
+    ensureDirectory(temporary / kTrialsFolder);
+    for (const auto& [relative, profile] : files) {
+        const fs::path path = temporary / relative;
+        ensureDirectory(path.parent_path());
+        writeFileUnsynced(path, phaseCsvText(*profile));
+    }
+}
+
+/// Carries the camera snapshots over, and the other files of the folder's top level (a
+/// campaign's plan, run logs): a hard link costs nothing; copy across devices.
+void carryOverFiles(const Dataset& dataset, const fs::path& folder, const fs::path& temporary) {
+    const auto carryOver = [](const fs::path& from, const fs::path& to) {
+        std::error_code linkError;
+        fs::create_hard_link(from, to, linkError);
+        if (linkError) fs::copy_file(from, to);
+    };
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        if (!entry.is_regular_file() || entry.path().filename() == kDatasetFile) continue;
+        const fs::path to = temporary / entry.path().filename();
+        if (!fs::exists(to)) carryOver(entry.path(), to);
+    }
+    for (const Trial& trial : dataset.trials) {
+        const fs::path from = folder / trialSnapshotFile(trial.id);
+        const fs::path to = temporary / trialSnapshotFile(trial.id);
+        if (!fs::is_regular_file(from) || fs::exists(to)) continue;
+        carryOver(from, to);
+    }
+}
+
+/// Makes the written `temporary` folder the dataset at `folder` and removes the old version.
+void swapIntoPlace(const fs::path& temporary, const fs::path& folder, const fs::path& previous, bool targetExists) {
+    const fs::path parent = folder.parent_path();
+    std::error_code error;
+    if (!targetExists) {
+        fs::rename(temporary, folder);
+        syncDirectory(parent);
+        reportSaveStep("swapped");
+    } else if (exchangePaths(temporary, folder)) {
+        // `temporary` now holds the old folder.
+        syncDirectory(parent);
+        reportSaveStep("swapped");
+        fs::remove_all(temporary, error); // best effort; a leftover is removed by the next save
+    } else {
+        // No RENAME_EXCHANGE on this file system: two renames, with a short window in which
+        // the folder is missing. The old copy waits under a name that stale-temporary cleanup
+        // never touches, and the next save (or the error of a load) points back to it.
+        fs::rename(folder, previous);
+        syncDirectory(parent);
+        fs::rename(temporary, folder);
+        syncDirectory(parent);
+        reportSaveStep("swapped");
+        fs::remove_all(previous, error);
+    }
+}
+
+} // namespace
+
+void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
+    const fs::path folder = saveTarget(requestedFolder);
+    const std::string where = "cannot save the dataset to " + folder.string();
+
+    // Everything that can be wrong with the data is found before the disk is touched.
+    const auto files = planFolder(dataset, where);
+    const std::string jsonText = datasetJsonText(dataset, where);
+
+    const fs::path previous = previousVersionPath(folder);
+    const bool targetExists = prepareSaveTarget(folder, previous, where);
     const fs::path parent = folder.parent_path();
     fs::create_directories(parent);
     removeStaleTemporaries(parent);
 
+    std::error_code error;
     const fs::path temporary = temporarySiblingPath(folder);
     if (!fs::create_directory(temporary, error) || error)
         throw std::runtime_error(where + ": cannot create " + temporary.string() + ": " + error.message());
     try {
-        std::set<fs::path> directories{temporary}; // created so far
-        const auto ensureDirectory = [&](const fs::path& directory) {
-            if (directories.insert(directory).second) fs::create_directories(directory);
-        };
-        ensureDirectory(temporary / kTrialsFolder);
-        for (const auto& [relative, profile] : files) {
-            const fs::path path = temporary / relative;
-            ensureDirectory(path.parent_path());
-            writeFileUnsynced(path, phaseCsvText(*profile));
-        }
-        // Carry the camera snapshots over, and the other files of the folder's top level (a
-        // campaign's plan, run logs): a hard link costs nothing; copy across devices.
-        const auto carryOver = [](const fs::path& from, const fs::path& to) {
-            std::error_code linkError;
-            fs::create_hard_link(from, to, linkError);
-            if (linkError) fs::copy_file(from, to);
-        };
-        if (targetExists) {
-            for (const auto& entry : fs::directory_iterator(folder)) {
-                if (!entry.is_regular_file() || entry.path().filename() == kDatasetFile) continue;
-                const fs::path to = temporary / entry.path().filename();
-                if (!fs::exists(to)) carryOver(entry.path(), to);
-            }
-            for (const Trial& trial : dataset.trials) {
-                const fs::path from = folder / trialSnapshotFile(trial.id);
-                const fs::path to = temporary / trialSnapshotFile(trial.id);
-                if (!fs::is_regular_file(from) || fs::exists(to)) continue;
-                carryOver(from, to);
-            }
-        }
+        writePhaseFiles(temporary, files);
+        if (targetExists) carryOverFiles(dataset, folder, temporary);
         writeFileUnsynced(temporary / kDatasetFile, jsonText);
         // One syncfs flushes every file and directory entry written above (a campaign has ~1000
         // files; fsync-ing each costs a journal commit apiece, seconds in all).
         syncFileSystemOf(temporary);
         reportSaveStep("written");
-
-        if (!targetExists) {
-            fs::rename(temporary, folder);
-            syncDirectory(parent);
-            reportSaveStep("swapped");
-        } else if (exchangePaths(temporary, folder)) {
-            // `temporary` now holds the old folder.
-            syncDirectory(parent);
-            reportSaveStep("swapped");
-            fs::remove_all(temporary, error); // best effort; a leftover is removed by the next save
-        } else {
-            // No RENAME_EXCHANGE on this file system: two renames, with a short window in which
-            // the folder is missing. The old copy waits under a name that stale-temporary cleanup
-            // never touches, and the next save (or the error of a load) points back to it.
-            fs::rename(folder, previous);
-            syncDirectory(parent);
-            fs::rename(temporary, folder);
-            syncDirectory(parent);
-            reportSaveStep("swapped");
-            fs::remove_all(previous, error);
-        }
+        swapIntoPlace(temporary, folder, previous, targetExists);
         reportSaveStep("cleaned");
     } catch (const fs::filesystem_error& failure) {
         fs::remove_all(temporary, error);

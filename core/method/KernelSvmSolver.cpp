@@ -61,131 +61,109 @@ inline int lastIndexOf(const double* x, int n, double value) {
     while (x[t - 1] != value) --t;
     return t - 1;
 }
-} // namespace
 
-__attribute__((target_clones("avx2", "default")))
-KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, const std::vector<int>& y,
-                                 double C, KernelSvmWorkspace& work, double eps,
-                                 const std::vector<double>* initialAlpha) {
-    const int n = static_cast<int>(y.size());
-    if (K.rows() != n || K.cols() != n) throw std::invalid_argument("solveKernelSvm: kernel and labels differ in size");
-    KernelSvmSolution s;
-    if (initialAlpha) {
-        if (static_cast<int>(initialAlpha->size()) != n) throw std::invalid_argument("solveKernelSvm: initial alpha size");
-        s.alpha = *initialAlpha;
-    } else {
-        s.alpha.assign(static_cast<size_t>(n), 0.0);
-    }
-    double* a = s.alpha.data();
-    auto& buf = work.gradient;
-    buf.resize(static_cast<size_t>(7 * n));
-    double* __restrict v = buf.data();          // -y_t G_t
-    double* __restrict diag = v + n;            // K_tt
-    double* __restrict upOff = v + 2 * n;       // 0 in I_up, -kBig outside
-    double* __restrict lowOff = v + 3 * n;      // 0 in I_low, -kBig outside
-    double* __restrict lowMask = v + 4 * n;     // 1 in I_low, 0 outside
-    double* __restrict score = v + 5 * n;       // second-order gain of each j candidate
-    double* __restrict upValue = v + 6 * n;     // v_t in I_up, about -kBig outside
-    auto membership = [&](int t) {
-        const bool atUpper = a[t] >= C, atLower = a[t] <= 0;
-        const bool up = y[static_cast<size_t>(t)] > 0 ? !atUpper : !atLower;
-        const bool low = y[static_cast<size_t>(t)] > 0 ? !atLower : !atUpper;
-        upOff[t] = up ? 0.0 : -kBig;
-        lowOff[t] = low ? 0.0 : -kBig;
-        lowMask[t] = low ? 1.0 : 0.0;
-    };
+// The helpers below are always inlined so that each clone of solveKernelSvm compiles them for its
+// own instruction set (a separate function would run the baseline code in the AVX2 clone too).
+
+// The set memberships of variable t as the offsets and the mask the branch-free scans add.
+[[gnu::always_inline]] inline void setMembership(int t, double at, int yt, double C, double* __restrict upOff,
+                                                 double* __restrict lowOff, double* __restrict lowMask) {
+    const bool atUpper = at >= C, atLower = at <= 0;
+    const bool up = yt > 0 ? !atUpper : !atLower;
+    const bool low = yt > 0 ? !atLower : !atUpper;
+    upOff[t] = up ? 0.0 : -kBig;
+    lowOff[t] = low ? 0.0 : -kBig;
+    lowMask[t] = low ? 1.0 : 0.0;
+}
+
+// v_t = y_t - sum_u y_u a_u K_tu for a warm start (v was set to y, the gradient at alpha = 0).
+[[gnu::always_inline]] inline void subtractWarmStart(const Eigen::Ref<const Eigen::MatrixXd>& K,
+                                                     const std::vector<int>& y, const double* a, int n,
+                                                     double* __restrict v) {
+    for (int u = 0; u < n; ++u)
+        if (a[u] != 0) {
+            const double c = y[static_cast<size_t>(u)] * a[u];
+            const double* Ku = K.col(u).data();
+            for (int t = 0; t < n; ++t) v[t] -= c * Ku[t];
+        }
+}
+
+// j of the working set: the I_low variable with the largest second-order gain against i, or -1
+// when the maximal violation gmax + gmax2 is below eps (the solution is optimal).
+[[gnu::always_inline]] inline int selectSecond(const double* __restrict Ki, double Kii, double gmax, double eps, int n,
+                                               const double* __restrict v, const double* __restrict diag,
+                                               const double* __restrict lowOff, const double* __restrict lowMask,
+                                               double* __restrict score) {
+    double gmax2 = -kBig, best = 0.0;
     for (int t = 0; t < n; ++t) {
-        v[t] = y[static_cast<size_t>(t)]; // G = -e at alpha = 0
-        diag[t] = K(t, t);
-        membership(t);
+        gmax2 = std::max(gmax2, lowOff[t] - v[t]);
+        const double diff = std::max(gmax - v[t], 0.0);
+        double quad = Kii + diag[t] - 2.0 * Ki[t];
+        quad = quad > 0 ? quad : kTau;
+        score[t] = lowMask[t] * (diff * diff) / quad;
+        best = std::max(best, score[t]);
     }
-    if (initialAlpha) // v_t = y_t - sum_u y_u a_u K_tu
-        for (int u = 0; u < n; ++u)
-            if (a[u] != 0) {
-                const double c = y[static_cast<size_t>(u)] * a[u];
-                const double* Ku = K.col(u).data();
-                for (int t = 0; t < n; ++t) v[t] -= c * Ku[t];
-            }
-    const int maxIterations = std::max(10000000, 100 * n);
+    if (gmax + gmax2 < eps || best <= 0) return -1;
+    return lastIndexOf(score, n, best);
+}
 
-    // The scan for i of the next iteration runs fused with each gradient update (the same sums).
+// The two-variable subproblem in (a_i, a_j), solved analytically and clipped to [0, C].
+[[gnu::always_inline]] inline void solvePair(double& ai, double& aj, double yi, double yj, double Gi, double Gj,
+                                             double Kii, double Kjj, double Qij, double C) {
+    if (yi != yj) {
+        double quad = Kii + Kjj + 2.0 * Qij;
+        if (quad <= 0) quad = kTau;
+        const double delta = (-Gi - Gj) / quad;
+        const double diff = ai - aj;
+        ai += delta;
+        aj += delta;
+        if (diff > 0) {
+            if (aj < 0) { aj = 0; ai = diff; }
+        } else {
+            if (ai < 0) { ai = 0; aj = -diff; }
+        }
+        if (diff > 0) {
+            if (ai > C) { ai = C; aj = C - diff; }
+        } else {
+            if (aj > C) { aj = C; ai = C + diff; }
+        }
+    } else {
+        double quad = Kii + Kjj - 2.0 * Qij;
+        if (quad <= 0) quad = kTau;
+        const double delta = (Gi - Gj) / quad;
+        const double sum = ai + aj;
+        ai -= delta;
+        aj += delta;
+        if (sum > C) {
+            if (ai > C) { ai = C; aj = sum - C; }
+        } else {
+            if (aj < 0) { aj = 0; ai = sum; }
+        }
+        if (sum > C) {
+            if (aj > C) { aj = C; ai = sum - C; }
+        } else {
+            if (ai < 0) { ai = 0; aj = sum; }
+        }
+    }
+}
+
+// v_t -= ci K_ti + cj K_tj, fused with the scan for the next i; returns max v_t over I_up.
+[[gnu::always_inline]] inline double updateGradient(const double* __restrict Ki, const double* __restrict Kj,
+                                                    double ci, double cj, int n, double* __restrict v,
+                                                    const double* __restrict upOff, double* __restrict upValue) {
     double gmax = -kBig;
     for (int t = 0; t < n; ++t) {
+        v[t] -= ci * Ki[t] + cj * Kj[t];
         upValue[t] = v[t] + upOff[t];
         gmax = std::max(gmax, upValue[t]);
     }
-    for (; s.iterations < maxIterations; ++s.iterations) {
-        if (gmax <= -0.5 * kBig) break; // I_up is empty
-        const int i = lastIndexOf(upValue, n, gmax);
-        const double* __restrict Ki = K.col(i).data();
-        const double Kii = diag[i];
-        double gmax2 = -kBig, best = 0.0;
-        for (int t = 0; t < n; ++t) {
-            gmax2 = std::max(gmax2, lowOff[t] - v[t]);
-            const double diff = std::max(gmax - v[t], 0.0);
-            double quad = Kii + diag[t] - 2.0 * Ki[t];
-            quad = quad > 0 ? quad : kTau;
-            score[t] = lowMask[t] * (diff * diff) / quad;
-            best = std::max(best, score[t]);
-        }
-        if (gmax + gmax2 < eps || best <= 0) break;
-        const int j = lastIndexOf(score, n, best);
+    return gmax;
+}
 
-        const double yi = y[static_cast<size_t>(i)], yj = y[static_cast<size_t>(j)];
-        const double* __restrict Kj = K.col(j).data();
-        const double Qij = yi * yj * Ki[j];
-        const double oldAi = a[i], oldAj = a[j];
-        const double Gi = -yi * v[i], Gj = -yj * v[j];
-        if (yi != yj) {
-            double quad = Kii + diag[j] + 2.0 * Qij;
-            if (quad <= 0) quad = kTau;
-            const double delta = (-Gi - Gj) / quad;
-            const double diff = a[i] - a[j];
-            a[i] += delta;
-            a[j] += delta;
-            if (diff > 0) {
-                if (a[j] < 0) { a[j] = 0; a[i] = diff; }
-            } else {
-                if (a[i] < 0) { a[i] = 0; a[j] = -diff; }
-            }
-            if (diff > 0) {
-                if (a[i] > C) { a[i] = C; a[j] = C - diff; }
-            } else {
-                if (a[j] > C) { a[j] = C; a[i] = C + diff; }
-            }
-        } else {
-            double quad = Kii + diag[j] - 2.0 * Qij;
-            if (quad <= 0) quad = kTau;
-            const double delta = (Gi - Gj) / quad;
-            const double sum = a[i] + a[j];
-            a[i] -= delta;
-            a[j] += delta;
-            if (sum > C) {
-                if (a[i] > C) { a[i] = C; a[j] = sum - C; }
-            } else {
-                if (a[j] < 0) { a[j] = 0; a[i] = sum; }
-            }
-            if (sum > C) {
-                if (a[j] > C) { a[j] = C; a[i] = sum - C; }
-            } else {
-                if (a[i] < 0) { a[i] = 0; a[j] = sum; }
-            }
-        }
-        // G_t += y_t (y_i dA_i K_ti + y_j dA_j K_tj), so v_t = -y_t G_t loses the bracket.
-        const double ci = yi * (a[i] - oldAi);
-        const double cj = yj * (a[j] - oldAj);
-        membership(i);
-        membership(j);
-        gmax = -kBig;
-        for (int t = 0; t < n; ++t) {
-            v[t] -= ci * Ki[t] + cj * Kj[t];
-            upValue[t] = v[t] + upOff[t];
-            gmax = std::max(gmax, upValue[t]);
-        }
-    }
-
-    // rho as libsvm computes it: the mean of y_i G_i over free variables, else the midpoint of
-    // the feasible interval (y_t G_t = -v_t).
+// rho as libsvm computes it: the mean of y_i G_i over free variables, else the midpoint of
+// the feasible interval (y_t G_t = -v_t).
+[[gnu::always_inline]] inline double libsvmRho(const double* v, const double* a, const std::vector<int>& y, double C,
+                                               int n) {
     double ub = kBig, lb = -kBig, sumFree = 0.0;
     int free = 0;
     for (int t = 0; t < n; ++t) {
@@ -201,7 +179,68 @@ KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, con
             sumFree += yG;
         }
     }
-    s.rho = free > 0 ? sumFree / free : (ub + lb) / 2;
+    return free > 0 ? sumFree / free : (ub + lb) / 2;
+}
+
+std::vector<double> startingAlpha(int n, const std::vector<double>* initialAlpha) {
+    if (!initialAlpha) return std::vector<double>(static_cast<size_t>(n), 0.0);
+    if (static_cast<int>(initialAlpha->size()) != n) throw std::invalid_argument("solveKernelSvm: initial alpha size");
+    return *initialAlpha;
+}
+} // namespace
+
+__attribute__((target_clones("avx2", "default")))
+KernelSvmSolution solveKernelSvm(const Eigen::Ref<const Eigen::MatrixXd>& K, const std::vector<int>& y,
+                                 double C, KernelSvmWorkspace& work, double eps,
+                                 const std::vector<double>* initialAlpha) {
+    const int n = static_cast<int>(y.size());
+    if (K.rows() != n || K.cols() != n) throw std::invalid_argument("solveKernelSvm: kernel and labels differ in size");
+    KernelSvmSolution s;
+    s.alpha = startingAlpha(n, initialAlpha);
+    double* a = s.alpha.data();
+    auto& buf = work.gradient;
+    buf.resize(static_cast<size_t>(7 * n));
+    double* __restrict v = buf.data();          // -y_t G_t
+    double* __restrict diag = v + n;            // K_tt
+    double* __restrict upOff = v + 2 * n;       // 0 in I_up, -kBig outside
+    double* __restrict lowOff = v + 3 * n;      // 0 in I_low, -kBig outside
+    double* __restrict lowMask = v + 4 * n;     // 1 in I_low, 0 outside
+    double* __restrict score = v + 5 * n;       // second-order gain of each j candidate
+    double* __restrict upValue = v + 6 * n;     // v_t in I_up, about -kBig outside
+    auto membership = [&](int t) { setMembership(t, a[t], y[static_cast<size_t>(t)], C, upOff, lowOff, lowMask); };
+    for (int t = 0; t < n; ++t) {
+        v[t] = y[static_cast<size_t>(t)]; // G = -e at alpha = 0
+        diag[t] = K(t, t);
+        membership(t);
+    }
+    if (initialAlpha) subtractWarmStart(K, y, a, n, v);
+    const int maxIterations = std::max(10000000, 100 * n);
+
+    // The scan for i of the next iteration runs fused with each gradient update (the same sums).
+    double gmax = -kBig;
+    for (int t = 0; t < n; ++t) {
+        upValue[t] = v[t] + upOff[t];
+        gmax = std::max(gmax, upValue[t]);
+    }
+    for (; s.iterations < maxIterations; ++s.iterations) {
+        if (gmax <= -0.5 * kBig) break; // I_up is empty
+        const int i = lastIndexOf(upValue, n, gmax);
+        const double* __restrict Ki = K.col(i).data();
+        const double Kii = diag[i];
+        const int j = selectSecond(Ki, Kii, gmax, eps, n, v, diag, lowOff, lowMask, score);
+        if (j < 0) break;
+
+        const double yi = y[static_cast<size_t>(i)], yj = y[static_cast<size_t>(j)];
+        const double oldAi = a[i], oldAj = a[j];
+        solvePair(a[i], a[j], yi, yj, -yi * v[i], -yj * v[j], Kii, diag[j], yi * yj * Ki[j], C);
+        // G_t += y_t (y_i dA_i K_ti + y_j dA_j K_tj), so v_t = -y_t G_t loses the bracket.
+        const double ci = yi * (a[i] - oldAi);
+        const double cj = yj * (a[j] - oldAj);
+        membership(i);
+        membership(j);
+        gmax = updateGradient(Ki, K.col(j).data(), ci, cj, n, v, upOff, upValue);
+    }
+    s.rho = libsvmRho(v, a, y, C, n);
     return s;
 }
 

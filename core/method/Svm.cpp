@@ -307,8 +307,10 @@ double SvmModel::decisionValue(const Eigen::Ref<const Eigen::VectorXd>& x) const
     return sum - rho;
 }
 
-SvmModel trainSvm(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<int>& labels,
-                  double C, double gamma)
+namespace {
+
+void checkTrainingInput(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<int>& labels, double C,
+                        double gamma)
 {
     checkBinaryLabels(labels, X.rows(), "trainSvm");
     if (X.rows() == 0)
@@ -316,43 +318,41 @@ SvmModel trainSvm(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<
     if (!(C > 0.0) || !(gamma > 0.0))
         throw std::invalid_argument("trainSvm: C = " + std::to_string(C) + " and gamma = " +
                                     std::to_string(gamma) + " must both be > 0");
+}
 
-    const Eigen::Index n = X.rows();
-    const Eigen::Index d = X.cols();
-    SvmModel model;
-    model.C = C;
-    model.gamma = gamma;
-
-    // One class: libsvm would return a model that always predicts it; we make that explicit as
-    // decision = 0 - rho = label, with no support vectors (as in libsvm's CV for such folds).
-    const bool oneClass = std::all_of(labels.begin(), labels.end(),
-                                      [&](int label) { return label == labels.front(); });
-    if (oneClass) {
-        model.supportVectors.resize(0, d);
-        model.coefficients.resize(0);
-        model.rho = -double(labels.front());
-        return model;
+// libsvm's sparse rows; every feature is stored (zeros too) so the rows are exactly X's.
+// `problem` points into the vectors, so this stays where it was built.
+struct LibsvmProblem {
+    LibsvmProblem(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<int>& labels)
+        : nodes(static_cast<std::size_t>(X.rows() * (X.cols() + 1))),
+          rows(static_cast<std::size_t>(X.rows())),
+          targets(static_cast<std::size_t>(X.rows()))
+    {
+        const Eigen::Index n = X.rows();
+        const Eigen::Index d = X.cols();
+        for (Eigen::Index i = 0; i < n; ++i) {
+            svm_node* row = &nodes[static_cast<std::size_t>(i * (d + 1))];
+            for (Eigen::Index j = 0; j < d; ++j)
+                row[j] = svm_node{static_cast<int>(j + 1), X(i, j)};
+            row[d] = svm_node{-1, 0.0};
+            rows[static_cast<std::size_t>(i)] = row;
+            targets[static_cast<std::size_t>(i)] = double(labels[static_cast<std::size_t>(i)]);
+        }
+        problem.l = static_cast<int>(n);
+        problem.y = targets.data();
+        problem.x = rows.data();
     }
+    LibsvmProblem(const LibsvmProblem&) = delete;
+    LibsvmProblem& operator=(const LibsvmProblem&) = delete;
 
-    silenceLibsvmOnce();
-
-    // libsvm's sparse rows; every feature is stored (zeros too) so the rows are exactly X's.
-    std::vector<svm_node> nodes(static_cast<std::size_t>(n * (d + 1)));
-    std::vector<svm_node*> rows(static_cast<std::size_t>(n));
-    std::vector<double> targets(static_cast<std::size_t>(n));
-    for (Eigen::Index i = 0; i < n; ++i) {
-        svm_node* row = &nodes[static_cast<std::size_t>(i * (d + 1))];
-        for (Eigen::Index j = 0; j < d; ++j)
-            row[j] = svm_node{static_cast<int>(j + 1), X(i, j)};
-        row[d] = svm_node{-1, 0.0};
-        rows[static_cast<std::size_t>(i)] = row;
-        targets[static_cast<std::size_t>(i)] = double(labels[static_cast<std::size_t>(i)]);
-    }
+    std::vector<svm_node> nodes;
+    std::vector<svm_node*> rows;
+    std::vector<double> targets;
     svm_problem problem{};
-    problem.l = static_cast<int>(n);
-    problem.y = targets.data();
-    problem.x = rows.data();
+};
 
+svm_parameter rbfClassifierParameters(double C, double gamma)
+{
     svm_parameter parameter{};
     parameter.svm_type = C_SVC;
     parameter.kernel_type = RBF;
@@ -369,32 +369,63 @@ SvmModel trainSvm(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<
     parameter.p = 0.1;
     parameter.shrinking = 1;
     parameter.probability = 0;
+    return parameter;
+}
 
-    if (const char* problemWithParameters = svm_check_parameter(&problem, &parameter))
-        throw std::invalid_argument(std::string("trainSvm: libsvm rejects the parameters: ") +
-                                    problemWithParameters);
-
-    // The model's SV pointers alias `nodes` (free_sv = 0), so it must die before them; the
-    // unique_ptr declared after `nodes` guarantees that, also when a copy below throws.
-    const std::unique_ptr<svm_model, LibsvmModelDeleter> trained(svm_train(&problem, &parameter));
-    if (!trained || trained->nr_class != 2)
-        throw std::runtime_error("trainSvm: libsvm returned no two-class model");
-
+/// Copies libsvm's support vectors (rows of X), coefficients and rho into `model`.
+void copySolution(const svm_model& trained, const Eigen::Ref<const Eigen::MatrixXd>& X, SvmModel& model)
+{
     // libsvm's binary decision is "> 0 means label[0]". Labels are ordered by first occurrence,
     // and since 3.17 a -1/+1 pair is swapped so that label[0] = +1 (reference 5.2); we still
     // check, so that "> 0 means +1" holds with any libsvm.
-    const double orientation = trained->label[0] == 1 ? 1.0 : -1.0;
-    const int supportCount = trained->l;
-    model.supportVectors.resize(supportCount, d);
+    const double orientation = trained.label[0] == 1 ? 1.0 : -1.0;
+    const int supportCount = trained.l;
+    model.supportVectors.resize(supportCount, X.cols());
     model.coefficients.resize(supportCount);
     model.supportIndices.resize(static_cast<std::size_t>(supportCount));
     for (int s = 0; s < supportCount; ++s) {
-        const int trainingRow = trained->sv_indices[s] - 1; // libsvm counts from 1
+        const int trainingRow = trained.sv_indices[s] - 1; // libsvm counts from 1
         model.supportIndices[static_cast<std::size_t>(s)] = trainingRow;
         model.supportVectors.row(s) = X.row(trainingRow);
-        model.coefficients[s] = orientation * trained->sv_coef[0][s];
+        model.coefficients[s] = orientation * trained.sv_coef[0][s];
     }
-    model.rho = orientation * trained->rho[0];
+    model.rho = orientation * trained.rho[0];
+}
+
+} // namespace
+
+SvmModel trainSvm(const Eigen::Ref<const Eigen::MatrixXd>& X, const std::vector<int>& labels,
+                  double C, double gamma)
+{
+    checkTrainingInput(X, labels, C, gamma);
+    SvmModel model;
+    model.C = C;
+    model.gamma = gamma;
+
+    // One class: libsvm would return a model that always predicts it; we make that explicit as
+    // decision = 0 - rho = label, with no support vectors (as in libsvm's CV for such folds).
+    const bool oneClass = std::all_of(labels.begin(), labels.end(),
+                                      [&](int label) { return label == labels.front(); });
+    if (oneClass) {
+        model.supportVectors.resize(0, X.cols());
+        model.coefficients.resize(0);
+        model.rho = -double(labels.front());
+        return model;
+    }
+
+    silenceLibsvmOnce();
+    LibsvmProblem libsvm(X, labels);
+    svm_parameter parameter = rbfClassifierParameters(C, gamma);
+    if (const char* problemWithParameters = svm_check_parameter(&libsvm.problem, &parameter))
+        throw std::invalid_argument(std::string("trainSvm: libsvm rejects the parameters: ") +
+                                    problemWithParameters);
+
+    // The model's SV pointers alias `libsvm.nodes` (free_sv = 0), so it must die before them; the
+    // unique_ptr declared after `libsvm` guarantees that, also when a copy below throws.
+    const std::unique_ptr<svm_model, LibsvmModelDeleter> trained(svm_train(&libsvm.problem, &parameter));
+    if (!trained || trained->nr_class != 2)
+        throw std::runtime_error("trainSvm: libsvm returned no two-class model");
+    copySolution(*trained, X, model);
     return model;
 }
 
