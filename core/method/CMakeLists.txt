@@ -43,6 +43,7 @@ add_library(snapid_method STATIC
   OutOfFold.cpp
   IdentificationSelection.cpp
   SelfCalibration.cpp
+  EditRecalibration.cpp
   RecoveryPlanner.cpp
   Evaluation.cpp
   ReportJson.cpp

@@ -34,9 +34,12 @@ struct OutOfFoldPaths {
 /// Assigns the labelled trials of `dataset` to `settings.folds` folds stratified by state, trains
 /// each phase of `phases` on the other folds as `model` has it (t_span, rate; trainPhase with
 /// `settings`: TreeBuilder as is, deterministic for any thread count) and walks the held-out
-/// trials. The paths carry the raw (uncalibrated) distributions. Throws DataError when a fold
-/// cannot be trained (too few trials or states); Cancelled through `control`.
+/// trials. The paths carry the raw (uncalibrated) distributions. The phases in `imposed` train
+/// their fold trees with the splits of the tree given there (an edited tree: its structure kept,
+/// its classifiers fitted on each fold; TreeBuilder::buildWithSplitsOf). Throws DataError when a
+/// fold cannot be trained (too few trials or states); Cancelled through `control`.
 OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const TrainingSettings& settings,
-                              const std::vector<Phase>& phases, const TrainingControl& control = {});
+                              const std::vector<Phase>& phases, const TrainingControl& control = {},
+                              const std::map<Phase, Tree>& imposed = {});
 
 } // namespace snapid

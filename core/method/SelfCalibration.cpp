@@ -4,8 +4,6 @@
 #include "method/Error.h"
 #include "method/IdentificationSelection.h"
 
-#include <algorithm>
-
 namespace snapid {
 
 namespace {
@@ -28,17 +26,6 @@ void fillCache(OutOfFoldPaths& cache, const Model& model, const Dataset& dataset
 }
 
 } // namespace
-
-void markCalibrationStale(Model& model, Phase phase) {
-    PhaseModel* pm = model.phase(phase);
-    if (!pm || !pm->calibration) return;
-    const std::string line = "phase " + std::string(phaseKey(phase)) +
-                             ": edited after the self-calibration: its calibration and the chosen rule's out-of-fold "
-                             "figures describe the tree before the edit (kept, not refitted); retrain to "
-                             "self-calibrate again";
-    auto& warnings = pm->trainingWarnings;
-    if (std::find(warnings.begin(), warnings.end(), line) == warnings.end()) warnings.push_back(line);
-}
 
 OutOfFoldPaths calibratedPaths(const OutOfFoldPaths& paths, const Model& model) {
     OutOfFoldPaths out = paths;

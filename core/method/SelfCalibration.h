@@ -21,13 +21,6 @@ namespace snapid {
 void selfCalibrate(Model& model, const Dataset& dataset, const TrainingControl& control = {},
                    OutOfFoldPaths* cache = nullptr);
 
-/// Marks the self-calibration of `model`'s `phase` tree stale after an edit by hand (the tree
-/// editor): its calibration and the chosen rule's out-of-fold figures were fitted on the tree
-/// before the edit, and refitting them would need the edit repeated in every fold. They are kept
-/// as they were and one line in the phase's trainingWarnings says so (once); a tree without
-/// calibration is left alone. Retraining self-calibrates again.
-void markCalibrationStale(Model& model, Phase phase);
-
 /// `paths` with each phase's distributions calibrated as `model`'s trees are.
 OutOfFoldPaths calibratedPaths(const OutOfFoldPaths& paths, const Model& model);
 

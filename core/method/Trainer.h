@@ -28,9 +28,11 @@ Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
 
 /// Trains one phase of a model: the tree and its feature extraction, searched as the settings say
 /// (TreeBuilder); the small-data fallbacks taken are in trainingWarnings. nodeAccuracy false skips
-/// the nodes' leave-one-out accuracy (a tree that is only walked).
+/// the nodes' leave-one-out accuracy (a tree that is only walked). With `splitsOf`, its splits are
+/// imposed (TreeBuilder::buildWithSplitsOf).
 PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
-                      const TrainingControl& control = {}, bool nodeAccuracy = true);
+                      const TrainingControl& control = {}, bool nodeAccuracy = true,
+                      const Tree* splitsOf = nullptr);
 
 /// Current UTC time as ISO 8601 ("2026-12-14T10:00:00Z").
 std::string utcNowIso8601();

@@ -431,7 +431,21 @@ void TreeBuilder::growFrom(Tree& tree, size_t first, int forcedNode, const Force
     for (size_t i = first; i < tree.nodes.size(); ++i) process(i);
 }
 
-Tree TreeBuilder::build() {
+Tree TreeBuilder::build() { return grow({}); }
+
+Tree TreeBuilder::buildWithSplitsOf(const Tree& structure) {
+    LockedSplits locked;
+    for (const TreeNode& n : structure.nodes)
+        if (!n.isLeaf()) {
+            SplitCandidate c;
+            c.component = n.component;
+            c.positiveStates = n.positiveStates;
+            locked[n.states] = c;
+        }
+    return grow(locked);
+}
+
+Tree TreeBuilder::grow(const LockedSplits& locked) {
     Tree tree;
     std::vector<int> all(static_cast<size_t>(_data.trialCount()));
     std::iota(all.begin(), all.end(), 0);
@@ -442,7 +456,7 @@ Tree TreeBuilder::build() {
     _treeSetting.reset();
     _grown.clear();
     _deferClassifiers = _settings.search && _settings.searchScope == SearchScope::Tree;
-    growFrom(tree, 0, -1, {}, {});
+    growFrom(tree, 0, -1, {}, locked);
     if (_deferClassifiers) {
         _deferClassifiers = false;
         _treeSetting = bestTreeSetting();

@@ -62,6 +62,12 @@ public:
     /// Algorithm 1 from the root holding every state present.
     Tree build();
 
+    /// build() with the splits of `structure` imposed: each node whose state set is that of an
+    /// internal node of `structure` gets its component and positive side; the classifiers (and,
+    /// with the search, their settings) are chosen on these trials as build() chooses them. The
+    /// out-of-fold trees of an edited tree (EditRecalibration.h).
+    Tree buildWithSplitsOf(const Tree& structure);
+
     /// Retrains the subtree under `nodeId` (the node itself with `forced` applied, when given);
     /// locked descendants keep their split. Returns the whole tree, renumbered breadth-first.
     Tree rebuildSubtree(const Tree& tree, int nodeId, const ForcedSplit& forced = {});
@@ -96,6 +102,7 @@ private:
         int folds = 0;
         int maxComponents = 0;  ///< the largest p every fold's fPCA (and the final one) allows
     };
+    Tree grow(const LockedSplits& locked);
     NodePlan planNode(const std::vector<int>& rows) const;
     TrainingSettings plannedSettings(const NodePlan& plan) const;
     std::vector<int> foldAssignment(const std::vector<int>& rows, const NodePlan& plan, uint64_t seed) const;

@@ -34,3 +34,4 @@ snapid_method_test(tst_fusion)
 # Trains on virtual-cell campaigns simulated in memory (snapid_cell's batch simulation).
 snapid_method_test(tst_self_calibration)
 target_link_libraries(tst_self_calibration PRIVATE snapid_cell)
+snapid_method_test(tst_edit_recalibration)

@@ -8,6 +8,7 @@
 #include "cell/Campaign.h"
 #include "cell/OffsetPlan.h"
 
+#include "method/EditRecalibration.h"
 #include "method/Error.h"
 #include "method/Evaluation.h"
 #include "method/IdentificationSelection.h"

@@ -4,7 +4,6 @@
 #include "common/PhaseText.h"
 
 #include "method/Error.h"
-#include "method/SelfCalibration.h"
 
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -52,6 +51,9 @@ void SubtreeRetrainer::cancel() {
 bool SubtreeRetrainer::start(RetrainJob job) {
     if (isRunning()) return false;
     _busy = true;
+    _recalibrationAnnounced = false;
+    const PhaseModel* edited = job.before.phase(job.phase);
+    _folds = edited && edited->calibration ? edited->calibration->folds : job.before.settings.folds;
     _shared = std::make_shared<Shared>();
     std::shared_ptr<Shared> shared = _shared;
     _watcher.setFuture(QtConcurrent::run([job = std::move(job), shared]() {
@@ -64,13 +66,14 @@ bool SubtreeRetrainer::start(RetrainJob job) {
             shared->nodeId = p.nodeId;
             shared->nodesDone = p.nodesDone;
         };
-        return run(job, control);
+        return run(job, control, [shared] { shared->recalibrating = true; });
     }));
     _pollTimer.start();
     return true;
 }
 
-RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl& control) {
+RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl& control,
+                                    const std::function<void()>& onRecalibrating) {
     RetrainResult result;
     try {
         if (!job.data) throw DataError(tr("no training data for this phase").toStdString());
@@ -82,7 +85,8 @@ RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl
         Tree tree = builder.rebuildSubtree(pm->tree, job.nodeId, job.forced);
         keepLockedAlternatives(pm->tree, tree);
         pm->tree = std::move(tree);
-        markCalibrationStale(after, job.phase);
+        if (onRecalibrating && pm->calibration) onRecalibrating();
+        result.calibration = recalibrateAfterEdit(after, job.training.get(), job.phase, control);
         result.after = std::move(after);
     } catch (const Cancelled&) {
         result.cancelled = true;
@@ -95,7 +99,12 @@ RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl
 
 void SubtreeRetrainer::_poll() {
     if (!_shared) return;
-    emit progressChanged(_shared->candidatesDone, _shared->candidatesTotal, _shared->nodeId, _shared->nodesDone);
+    if (!_shared->recalibrating) {
+        emit progressChanged(_shared->candidatesDone, _shared->candidatesTotal, _shared->nodeId, _shared->nodesDone);
+    } else if (!_recalibrationAnnounced) {
+        _recalibrationAnnounced = true;
+        emit recalibrationStarted(_folds);
+    }
 }
 
 void SubtreeRetrainer::_done() {

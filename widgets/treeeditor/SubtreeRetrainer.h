@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Regrows one subtree of a model off the GUI thread (TreeBuilder::rebuildSubtree on a worker),
-// with progress polled from the worker and cancel, for the tree editor's edits.
+// then fits its self-calibration again (recalibrateAfterEdit), with progress polled from the
+// worker and cancel, for the tree editor's edits.
 #pragma once
 
+#include "method/EditRecalibration.h"
 #include "method/Model.h"
 #include "method/TreeBuilder.h"
 
@@ -12,16 +14,19 @@
 #include <QTimer>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 
 namespace snapid::widgets {
 
 /// What to rebuild: the subtree under `nodeId` of `phase` in `before`, with `forced` imposed on
-/// the node, grown from `data` (the phase's training curves) under `settings`.
+/// the node, grown from `data` (the phase's training curves) under `settings`; `training` (the
+/// model's training trials) recalibrates the edited model, which without it is marked stale.
 struct RetrainJob {
     Model before;
     std::shared_ptr<const PhaseTrainingData> data;
+    std::shared_ptr<const Dataset> training;
     TrainingSettings settings;
     Phase phase = Phase::Assembly;
     int nodeId = 0;
@@ -33,6 +38,7 @@ struct RetrainResult {
     std::optional<Model> after; ///< the edited model, when it worked
     QString error;              ///< what went wrong otherwise
     bool cancelled = false;
+    EditRecalibration calibration; ///< what recalibrateAfterEdit did with `after`
 };
 
 class SubtreeRetrainer : public QObject {
@@ -51,11 +57,17 @@ public:
     /// happened to complete in the meantime: a cancel always wins).
     void cancel();
 
-    /// The work itself, on the calling thread.
-    static RetrainResult run(const RetrainJob& job, const TrainingControl& control);
+    /// The work itself, on the calling thread; `onRecalibrating` is called when the subtree has
+    /// grown and the recalibration starts.
+    static RetrainResult run(const RetrainJob& job, const TrainingControl& control,
+                             const std::function<void()>& onRecalibrating = {});
 
 signals:
+    /// While the subtree grows.
     void progressChanged(int candidatesDone, int candidatesTotal, int nodeId, int nodesDone);
+    /// Once, when the recalibration on `folds` folds starts (its fold trees train side by side:
+    /// no candidate count to show).
+    void recalibrationStarted(int folds);
     void finished(const snapid::widgets::RetrainResult& result);
 
 private:
@@ -65,12 +77,15 @@ private:
         std::atomic<int> candidatesTotal{0};
         std::atomic<int> nodeId{0};
         std::atomic<int> nodesDone{0};
+        std::atomic<bool> recalibrating{false};
     };
     void _poll();
     void _done();
 
     std::shared_ptr<Shared> _shared;
     bool _busy = false;
+    bool _recalibrationAnnounced = false;
+    int _folds = 0; ///< of the running job's model
     QFutureWatcher<RetrainResult> _watcher;
     QTimer _pollTimer;
 };

@@ -74,6 +74,7 @@ bool TreeEditorWidget::_startRetrain(Phase phase, int nodeId, const ForcedSplit&
     RetrainJob job;
     job.before = _model;
     job.data = data->second;
+    job.training = _trials; // the whole training set: the edited model is recalibrated on it
     job.settings = _settings;
     job.phase = phase;
     job.nodeId = nodeId;
@@ -108,6 +109,13 @@ void TreeEditorWidget::_retrainDone(const RetrainResult& result) {
         _undo->push(new ModelEditCommand(this, _jobText, _model, _revision, *result.after, after, _jobPhase, _jobFocus));
         applied = true;
         message = tr("%1: done").arg(_jobText);
+        const EditRecalibration& c = result.calibration;
+        const PhaseModel* edited = result.after->phase(_jobPhase);
+        if (c.recalibrated && edited && edited->calibration)
+            message = tr("%1: done, the trees recalibrated on %2 folds").arg(_jobText).arg(edited->calibration->folds);
+        else if (!c.line.empty())
+            message = tr("%1: done; the calibration describes the tree before the edit (%2)")
+                          .arg(_jobText, QString::fromStdString(c.why));
     }
     _status->setText(message);
     _refreshInspector();

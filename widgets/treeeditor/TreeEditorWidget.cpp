@@ -197,6 +197,10 @@ void TreeEditorWidget::_connectSignals() {
                 _progress->setValue(std::min(done, std::max(1, total)));
                 _progress->setFormat(tr("node %1: %v / %m candidates (%2 nodes done)").arg(nodeId).arg(nodesDone));
             });
+    connect(_retrainer, &SubtreeRetrainer::recalibrationStarted, this, [this](int folds) {
+        _progress->setRange(0, 0);
+        _progress->setFormat(tr("recalibrating on %1 folds\u2026").arg(folds));
+    });
     connect(_retrainer, &SubtreeRetrainer::finished, this, &TreeEditorWidget::_retrainDone);
     connect(_splitter, &QSplitter::splitterMoved, this, [this] { _saveSettings(); });
 }

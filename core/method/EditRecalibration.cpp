@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "method/EditRecalibration.h"
+
+#include "method/Error.h"
+#include "method/HeldOutEstimate.h"
+#include "method/OutOfFold.h"
+#include "method/SelfCalibration.h"
+
+#include <algorithm>
+#include <map>
+
+namespace snapid {
+
+namespace {
+
+std::string editPrefix(Phase phase) {
+    return "phase " + std::string(phaseKey(phase)) + ": edited after the self-calibration: ";
+}
+
+// `line` in place of the phase's earlier edit line, if any (one per phase).
+void setEditLine(PhaseModel& pm, const std::string& line) {
+    const std::string prefix = editPrefix(pm.phase);
+    auto& warnings = pm.trainingWarnings;
+    warnings.erase(std::remove_if(warnings.begin(), warnings.end(),
+                                  [&](const std::string& w) { return w.rfind(prefix, 0) == 0; }),
+                   warnings.end());
+    warnings.push_back(line);
+}
+
+std::string recalibratedLine(const PhaseModel& pm) {
+    return editPrefix(pm.phase) + "recalibrated on " + std::to_string(pm.calibration ? pm.calibration->folds : 0) +
+           " out-of-fold trees of the edited tree (its splits kept, its classifiers fitted on the other folds), "
+           "the identification rule chosen again";
+}
+
+// Why `dataset` is not what `model`'s trees were trained on (empty when it is): every tree's
+// trials must be the dataset's labelled trials of its phase, in order, as the folds deal them.
+std::string trainingDataMismatch(const Model& model, const Dataset& dataset) {
+    for (const PhaseModel& pm : model.phases) {
+        std::vector<std::string> ids;
+        for (const Trial& t : dataset.trials)
+            if (t.state && t.hasPhase(pm.phase)) ids.push_back(t.id);
+        const size_t trained = pm.tree.nodes.empty() ? 0 : pm.tree.root().trialIds.size();
+        if (pm.tree.nodes.empty() || ids != pm.tree.root().trialIds)
+            return "dataset '" + dataset.name + "' (" + std::to_string(ids.size()) + " labelled " +
+                   std::string(phaseKey(pm.phase)) + " trials) is not the " + std::to_string(trained) +
+                   " trials the " + std::string(phaseKey(pm.phase)) + " tree was trained on";
+    }
+    return {};
+}
+
+// The self-calibration of `model` fitted again on out-of-fold paths in which the trees of
+// `imposed` keep their splits; throws DataError when a fold cannot be trained or calibrated.
+void refit(Model& model, const Dataset& dataset, const std::map<Phase, Tree>& imposed, const TrainingControl& control) {
+    std::vector<Phase> phases;
+    for (const PhaseModel& pm : model.phases) phases.push_back(pm.phase);
+    OutOfFoldPaths paths = outOfFoldPaths(model, dataset, model.settings, phases, control, imposed);
+    selfCalibrate(model, dataset, control, &paths); // every phase in `paths`: nothing retrained here
+    const PhaseModel* assembly = model.phase(Phase::Assembly);
+    if (assembly && assembly->identification && !assembly->identification->applies())
+        throw DataError(assembly->identification->note);
+    addHeldOutEstimates(model, paths);
+}
+
+} // namespace
+
+bool editedAfterCalibration(const PhaseModel& pm) {
+    const std::string prefix = editPrefix(pm.phase);
+    return std::any_of(pm.trainingWarnings.begin(), pm.trainingWarnings.end(),
+                       [&](const std::string& w) { return w.rfind(prefix, 0) == 0; });
+}
+
+void markCalibrationStale(Model& model, Phase phase, const std::string& reason) {
+    PhaseModel* pm = model.phase(phase);
+    if (!pm || !pm->calibration) return;
+    setEditLine(*pm, editPrefix(phase) +
+                         "its calibration and the chosen rule's out-of-fold figures describe the tree before the "
+                         "edit (kept, not refitted" + (reason.empty() ? "" : ": " + reason) +
+                         "); retrain to self-calibrate again");
+}
+
+EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Phase phase,
+                                       const TrainingControl& control) {
+    const PhaseModel* edited = model.phase(phase);
+    if (!edited || !edited->calibration) return {};
+    std::string why = dataset ? trainingDataMismatch(model, *dataset) : "the model's training data are not loaded";
+    if (why.empty()) {
+        Model refitted = model; // `model` stays as it was if this fails or is cancelled
+        std::map<Phase, Tree> imposed;
+        for (const PhaseModel& pm : refitted.phases)
+            if (pm.phase == phase || editedAfterCalibration(pm)) imposed[pm.phase] = pm.tree;
+        try {
+            refit(refitted, *dataset, imposed, control);
+            for (PhaseModel& pm : refitted.phases)
+                if (imposed.count(pm.phase)) setEditLine(pm, recalibratedLine(pm));
+            model = std::move(refitted);
+            return {true, model.phase(phase)->trainingWarnings.back(), {}};
+        } catch (const DataError& e) {
+            why = e.what();
+        }
+    }
+    markCalibrationStale(model, phase, why);
+    return {false, model.phase(phase)->trainingWarnings.back(), why};
+}
+
+} // namespace snapid
