@@ -999,6 +999,18 @@
         <source>both directions</source>
         <translation>両方向</translation>
     </message>
+    <message>
+        <source>%1: done, the trees recalibrated on %2 folds</source>
+        <translation>%1: 完了、木を %2 分割で再較正しました</translation>
+    </message>
+    <message>
+        <source>%1: done; the calibration describes the tree before the edit (%2)</source>
+        <translation>%1: 完了。較正は編集前の木のものです (%2)</translation>
+    </message>
+    <message>
+        <source>recalibrating on %1 folds…</source>
+        <translation>%1 分割で再較正中…</translation>
+    </message>
 </context>
 <context>
     <name>snapid::widgets::TreeNodeInspector</name>

@@ -14,12 +14,14 @@
 #include "treeeditor/TreeNodeInspector.h"
 
 #include "method/AllocatorTuning.h"
+#include "method/EditRecalibration.h"
 #include "method/Identifier.h"
 #include "method/ModelFormat.h"
 #include "method/Trainer.h"
 
 #include <QAction>
 #include <QCheckBox>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QFile>
 #include <QFileInfo>
@@ -432,6 +434,54 @@ private slots:
         QVERIFY(retrainingEdit(w, finished, w.retrainSubtree(Phase::Assembly, 0)));
         QCOMPARE(find(w.model())->component, node->component);
         QCOMPARE(find(w.model())->positiveStates, node->positiveStates);
+    }
+
+    void anEditRecalibratesTheModel() {
+        TreeEditorWidget w;
+        QVERIFY(showWithModel(w));
+        QSignalSpy finished(&w, &TreeEditorWidget::retrainingFinished);
+        auto* progress = w.findChild<QProgressBar*>();
+        QVERIFY(progress);
+        const Tree& tree = _model.phase(Phase::ProbePx)->tree;
+        const int last = static_cast<int>(tree.root().candidates.size()) - 1;
+        QVERIFY(last > 0);
+        QVERIFY(w.chooseCandidate(Phase::ProbePx, 0, last));
+        // After the subtree, the recalibration runs on the worker and says so.
+        bool shown = false;
+        while (w.isRetraining()) {
+            shown = shown || progress->format().contains(QStringLiteral("recalibrating on 5 folds"));
+            QTest::qWait(10);
+        }
+        QVERIFY(shown);
+        QVERIFY(finished.count() == 1 && finished.last().at(0).toBool());
+        QVERIFY2(finished.last().at(1).toString().contains(QStringLiteral("recalibrated on 5 folds")),
+                 qPrintable(finished.last().at(1).toString()));
+        // The edited model is the core's recalibration of the edited tree, line included.
+        const Model& edited = w.model();
+        Model expected = _model;
+        expected.phase(Phase::ProbePx)->tree = edited.phase(Phase::ProbePx)->tree;
+        QVERIFY(recalibrateAfterEdit(expected, &_data, Phase::ProbePx).recalibrated);
+        QVERIFY(jsonOf(edited) == jsonOf(expected));
+        QVERIFY(jsonOf(edited) != jsonOf(_model));
+        const auto& warnings = edited.phase(Phase::ProbePx)->trainingWarnings;
+        QVERIFY(std::any_of(warnings.begin(), warnings.end(), [](const std::string& line) {
+            return line.find("recalibrated on 5 out-of-fold trees") != std::string::npos;
+        }));
+        QVERIFY(std::none_of(warnings.begin(), warnings.end(), [](const std::string& line) {
+            return line.find("not refitted") != std::string::npos;
+        }));
+        // Undo gives back the calibration the model had.
+        w.undoStack()->undo();
+        QVERIFY(jsonOf(w.model()) == jsonOf(_model));
+
+        // A cancel during the recalibration leaves the model as it was.
+        QVERIFY(w.chooseCandidate(Phase::ProbePx, 0, last));
+        while (w.isRetraining() && !progress->format().contains(QStringLiteral("recalibrating"))) QTest::qWait(5);
+        QVERIFY(w.isRetraining());
+        w.cancelRetraining();
+        QVERIFY(finished.wait(kRetrainTimeoutMs));
+        QCOMPARE(finished.last().at(0).toBool(), false);
+        QVERIFY(jsonOf(w.model()) == jsonOf(_model));
     }
 
     void retrainingCanBeCancelled() {
