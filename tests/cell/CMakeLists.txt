@@ -22,6 +22,7 @@ snapid_cell_test(tst_cell_recovery_execution)
 snapid_cell_test(tst_cell_safety)
 snapid_cell_test(tst_cell_accuracy)
 snapid_cell_test(tst_cell_recovery_belief)
+snapid_cell_test(tst_cell_recovery_offsets)
 
 # Not a test: prints the per-state table of the paper's grid and the campaign timing.
 add_executable(cell_grid_report cell_grid_report.cpp)
