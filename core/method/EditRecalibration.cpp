@@ -29,8 +29,8 @@ void setEditLine(PhaseModel& pm, const std::string& line) {
 
 std::string recalibratedLine(const PhaseModel& pm) {
     return editPrefix(pm.phase) + "recalibrated on " + std::to_string(pm.calibration ? pm.calibration->folds : 0) +
-           " out-of-fold trees of the edited tree (its splits kept, its classifiers fitted on the other folds), "
-           "the identification rule chosen again";
+           " out-of-fold trees of the edited tree (the splits chosen by hand kept, the rest grown on the other "
+           "folds), the identification rule chosen again";
 }
 
 // Why `dataset` is not what `model`'s trees were trained on (empty when it is): every tree's
@@ -49,9 +49,10 @@ std::string trainingDataMismatch(const Model& model, const Dataset& dataset) {
     return {};
 }
 
-// The self-calibration of `model` fitted again on out-of-fold paths in which the trees of
-// `imposed` keep their splits; throws DataError when a fold cannot be trained or calibrated.
-void refit(Model& model, const Dataset& dataset, const std::map<Phase, Tree>& imposed, const TrainingControl& control) {
+// The self-calibration of `model` fitted again on out-of-fold paths in which the phases of
+// `imposed` keep those splits; throws DataError when a fold cannot be trained or calibrated.
+void refit(Model& model, const Dataset& dataset, const std::map<Phase, std::vector<TreeNode>>& imposed,
+           const TrainingControl& control) {
     std::vector<Phase> phases;
     for (const PhaseModel& pm : model.phases) phases.push_back(pm.phase);
     OutOfFoldPaths paths = outOfFoldPaths(model, dataset, model.settings, phases, control, imposed);
@@ -63,6 +64,29 @@ void refit(Model& model, const Dataset& dataset, const std::map<Phase, Tree>& im
 }
 
 } // namespace
+
+std::vector<TreeNode> splitsDecidedByHand(const Tree& tree, const TreeEdit* edit, bool editedBefore) {
+    const auto edited = !edit ? tree.nodes.end()
+                              : std::find_if(tree.nodes.begin(), tree.nodes.end(),
+                                             [&](const TreeNode& n) { return n.states == edit->nodeStates; });
+    const bool known = edited != tree.nodes.end();
+    // Under the edited node (itself excluded): grown by the algorithm just now.
+    const auto grownNow = [&](const TreeNode& n) {
+        for (int p = n.parent; known && p >= 0; p = tree.node(p).parent)
+            if (p == edited->id) return true;
+        return false;
+    };
+    std::vector<TreeNode> splits;
+    for (const TreeNode& n : tree.nodes) {
+        if (n.isLeaf()) continue;
+        const bool ancestor = known && n.id != edited->id && !grownNow(n) &&
+                              std::includes(n.states.begin(), n.states.end(), edited->states.begin(), edited->states.end());
+        const bool chosen = known && n.id == edited->id && edit->splitChosen;
+        const bool before = editedBefore && (!known || (n.id != edited->id && !grownNow(n)));
+        if (!known || n.locked || ancestor || chosen || before) splits.push_back(n);
+    }
+    return splits;
+}
 
 bool editedAfterCalibration(const PhaseModel& pm) {
     const std::string prefix = editPrefix(pm.phase);
@@ -79,16 +103,17 @@ void markCalibrationStale(Model& model, Phase phase, const std::string& reason) 
                          "); retrain to self-calibrate again");
 }
 
-EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Phase phase,
+EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Phase phase, const TreeEdit* edit,
                                        const TrainingControl& control) {
     const PhaseModel* edited = model.phase(phase);
     if (!edited || !edited->calibration) return {};
     std::string why = dataset ? trainingDataMismatch(model, *dataset) : "the model's training data are not loaded";
     if (why.empty()) {
         Model refitted = model; // `model` stays as it was if this fails or is cancelled
-        std::map<Phase, Tree> imposed;
+        std::map<Phase, std::vector<TreeNode>> imposed;
         for (const PhaseModel& pm : refitted.phases)
-            if (pm.phase == phase || editedAfterCalibration(pm)) imposed[pm.phase] = pm.tree;
+            if (pm.phase == phase) imposed[pm.phase] = splitsDecidedByHand(pm.tree, edit, editedAfterCalibration(pm));
+            else if (editedAfterCalibration(pm)) imposed[pm.phase] = splitsDecidedByHand(pm.tree, nullptr, true);
         try {
             refit(refitted, *dataset, imposed, control);
             for (PhaseModel& pm : refitted.phases)

@@ -9,6 +9,7 @@
 #include "method/TreeBuilder.h"
 
 #include <string>
+#include <vector>
 
 namespace snapid {
 
@@ -19,19 +20,32 @@ struct EditRecalibration {
     std::string why;           ///< not recalibrated: the reason (also in `line`)
 };
 
-/// After `phase`'s tree of `model` was edited by hand: fits again what was fitted on out-of-fold
-/// trees. On the same k stratified folds as training, the edited tree's fold trees keep its splits
-/// (component and sides of every node) and fit their classifiers, with the search, on each fold's
-/// other trials (TreeBuilder::buildWithSplitsOf); the other trees' fold trees are trained as at
-/// training (the same paths, so their calibration comes out as it was), except trees edited
-/// before (editedAfterCalibration), which keep their splits too. Then every tree's calibration,
-/// the identification rule and the held-out estimates are fitted on those paths as selfCalibrate()
-/// and addHeldOutEstimates() fit them. One line in the phase's trainingWarnings says what was done.
-/// Without `dataset`, with data that are not the trees' training trials, or when a fold cannot be
-/// trained, the model only gets markCalibrationStale() with the reason. A model without
-/// calibration (`--no-search`) is left alone. Throws Cancelled through `control` (`model` is then
-/// unchanged).
-EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Phase phase,
+/// An edit by hand of a tree: the node edited (by its state set, which the edit keeps) and
+/// whether its split was chosen (a candidate used, a state moved) rather than grown again.
+struct TreeEdit {
+    std::vector<int> nodeStates;
+    bool splitChosen = false;
+};
+
+/// The splits of `tree` (the tree after `edit`) that its fold trees keep: the edited node's
+/// ancestors' (they make its state set), its own when chosen, every locked node's and, when the
+/// tree was `editedBefore` (those edits are not known), every split but those grown by `edit`.
+/// Without `edit`, or when its node is not in `tree`, every internal node's.
+std::vector<TreeNode> splitsDecidedByHand(const Tree& tree, const TreeEdit* edit, bool editedBefore);
+
+/// After `phase`'s tree of `model` was edited by hand (`edit`; null: not known): fits again what
+/// was fitted on out-of-fold trees, by training's held-out procedure. On the same k stratified
+/// folds, each fold's tree of the edited phase is trained as at training but with the splits
+/// decided by hand imposed (splitsDecidedByHand; TreeBuilder::buildWithSplits), the rest of it
+/// grown, the search included, on the fold's other trials; other trees edited before
+/// (editedAfterCalibration) keep all their splits; the rest are trained as at training (the same
+/// paths). Then every tree's calibration, the identification rule and the held-out
+/// estimates are fitted on those paths as selfCalibrate() and addHeldOutEstimates() fit them, and
+/// one line in the phase's trainingWarnings says so. Without `dataset`, with data that are not
+/// the trees' training trials, or when a fold cannot be trained, the model only gets
+/// markCalibrationStale() with the reason. A model without calibration (`--no-search`) is left
+/// alone. Throws Cancelled through `control` (`model` is then unchanged).
+EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Phase phase, const TreeEdit* edit,
                                        const TrainingControl& control = {});
 
 /// Marks the self-calibration of `model`'s `phase` tree stale after an edit by hand: its

@@ -47,7 +47,7 @@ struct PhaseRows {
     double tSpanSeconds, rateHz;
     PhaseTrainingData data;
     std::vector<int> foldOfRow;
-    const Tree* splitsOf = nullptr; ///< the structure imposed on the fold trees, if any
+    const std::vector<TreeNode>* splits = nullptr; ///< the splits imposed on the fold trees, if any
 };
 
 // The tree of `pr.phase` trained without fold `fold`, walked by that fold's trials:
@@ -61,7 +61,7 @@ std::vector<std::pair<size_t, PhasePath>> heldOutPaths(const PhaseRows& pr, int 
     if (std::set<int>(train.states.begin(), train.states.end()).size() < 2)
         throw DataError("phase " + std::string(phaseKey(pr.phase)) + ", fold " + std::to_string(fold + 1) +
                         ": fewer than two states left to train on");
-    const PhaseModel foldModel = trainPhase(train, pr.tSpanSeconds, settings, control, false, pr.splitsOf);
+    const PhaseModel foldModel = trainPhase(train, pr.tSpanSeconds, settings, control, false, pr.splits);
     for (int r = 0; r < pr.data.trialCount(); ++r)
         if (pr.foldOfRow[static_cast<size_t>(r)] == fold)
             paths.emplace_back(indexOf.at(pr.data.trialIds[static_cast<size_t>(r)]),
@@ -78,7 +78,7 @@ void OutOfFoldPaths::drop(Phase phase) {
 
 OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const TrainingSettings& settings,
                               const std::vector<Phase>& phases, const TrainingControl& control,
-                              const std::map<Phase, Tree>& imposed) {
+                              const std::map<Phase, std::vector<TreeNode>>& imposed) {
     OutOfFoldPaths out;
     std::unordered_map<std::string, size_t> indexOf;
     std::vector<int> states;
@@ -108,7 +108,7 @@ OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const 
         PhaseRows pr{phase, pm->tSpanSeconds, pm->rateHz, phaseTrainingData(dataset, phase, pm->tSpanSeconds, pm->rateHz), {}};
         for (int r = 0; r < pr.data.trialCount(); ++r)
             pr.foldOfRow.push_back(out.trials[indexOf.at(pr.data.trialIds[static_cast<size_t>(r)])].fold);
-        if (auto it = imposed.find(phase); it != imposed.end()) pr.splitsOf = &it->second;
+        if (auto it = imposed.find(phase); it != imposed.end()) pr.splits = &it->second;
         phaseRows.push_back(std::move(pr));
     }
     struct TaskResult {

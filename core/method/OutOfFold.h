@@ -35,11 +35,11 @@ struct OutOfFoldPaths {
 /// each phase of `phases` on the other folds as `model` has it (t_span, rate; trainPhase with
 /// `settings`: TreeBuilder as is, deterministic for any thread count) and walks the held-out
 /// trials. The paths carry the raw (uncalibrated) distributions. The phases in `imposed` train
-/// their fold trees with the splits of the tree given there (an edited tree: its structure kept,
-/// its classifiers fitted on each fold; TreeBuilder::buildWithSplitsOf). Throws DataError when a
-/// fold cannot be trained (too few trials or states); Cancelled through `control`.
+/// their fold trees with the splits given there imposed (an edited tree's decisions by hand;
+/// TreeBuilder::buildWithSplits). Throws DataError when a fold cannot be trained (too few trials
+/// or states); Cancelled through `control`.
 OutOfFoldPaths outOfFoldPaths(const Model& model, const Dataset& dataset, const TrainingSettings& settings,
                               const std::vector<Phase>& phases, const TrainingControl& control = {},
-                              const std::map<Phase, Tree>& imposed = {});
+                              const std::map<Phase, std::vector<TreeNode>>& imposed = {});
 
 } // namespace snapid

@@ -67,7 +67,8 @@ double phaseTSpanSeconds(const Dataset& dataset, Phase phase, const TrainingSett
 }
 
 PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
-                      const TrainingControl& control, bool nodeAccuracy, const Tree* splitsOf) {
+                      const TrainingControl& control, bool nodeAccuracy,
+                      const std::vector<TreeNode>* splits) {
     std::set<int> states(data.states.begin(), data.states.end());
     if (states.size() < 2)
         throw DataError("phase " + std::string(phaseKey(data.phase)) +
@@ -80,7 +81,7 @@ PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const 
     TreeBuilder builder(data, settings, control);
     builder.setNodeAccuracy(nodeAccuracy);
     pm.globalFpca = builder.globalFpca();
-    pm.tree = splitsOf ? builder.buildWithSplitsOf(*splitsOf) : builder.build();
+    pm.tree = splits ? builder.buildWithSplits(*splits) : builder.build();
     pm.trainingWarnings = builder.warnings();
     if (settings.search) pm.search = PhaseSearch{settings.searchScope, builder.treeSetting(), {}, 0.0, 0.0};
     return pm;

@@ -28,11 +28,11 @@ Model trainModel(const Dataset& dataset, const TrainingSettings& settings,
 
 /// Trains one phase of a model: the tree and its feature extraction, searched as the settings say
 /// (TreeBuilder); the small-data fallbacks taken are in trainingWarnings. nodeAccuracy false skips
-/// the nodes' leave-one-out accuracy (a tree that is only walked). With `splitsOf`, its splits are
-/// imposed (TreeBuilder::buildWithSplitsOf).
+/// the nodes' leave-one-out accuracy (a tree that is only walked). With `splits`, those are imposed
+/// (TreeBuilder::buildWithSplits).
 PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const TrainingSettings& settings,
                       const TrainingControl& control = {}, bool nodeAccuracy = true,
-                      const Tree* splitsOf = nullptr);
+                      const std::vector<TreeNode>* splits = nullptr);
 
 /// Current UTC time as ISO 8601 ("2026-12-14T10:00:00Z").
 std::string utcNowIso8601();

@@ -433,9 +433,9 @@ void TreeBuilder::growFrom(Tree& tree, size_t first, int forcedNode, const Force
 
 Tree TreeBuilder::build() { return grow({}); }
 
-Tree TreeBuilder::buildWithSplitsOf(const Tree& structure) {
+Tree TreeBuilder::buildWithSplits(const std::vector<TreeNode>& splits) {
     LockedSplits locked;
-    for (const TreeNode& n : structure.nodes)
+    for (const TreeNode& n : splits)
         if (!n.isLeaf()) {
             SplitCandidate c;
             c.component = n.component;

@@ -62,11 +62,11 @@ public:
     /// Algorithm 1 from the root holding every state present.
     Tree build();
 
-    /// build() with the splits of `structure` imposed: each node whose state set is that of an
-    /// internal node of `structure` gets its component and positive side; the classifiers (and,
-    /// with the search, their settings) are chosen on these trials as build() chooses them. The
-    /// out-of-fold trees of an edited tree (EditRecalibration.h).
-    Tree buildWithSplitsOf(const Tree& structure);
+    /// build() with the splits of `splits` imposed: a node whose state set is that of one of
+    /// `splits` (internal nodes) gets its component and positive side, the others grow as in
+    /// build(); the classifiers (and, with the search, their settings) are chosen on these trials
+    /// as build() chooses them. The out-of-fold trees of an edited tree (EditRecalibration.h).
+    Tree buildWithSplits(const std::vector<TreeNode>& splits);
 
     /// Retrains the subtree under `nodeId` (the node itself with `forced` applied, when given);
     /// locked descendants keep their split. Returns the whole tree, renumbered breadth-first.

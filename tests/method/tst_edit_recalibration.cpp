@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// A tree edited by hand is recalibrated (recalibrateAfterEdit, method.md section 15 item 6): a
-// tree whose every fold grows as training grows it recalibrates to exactly the training's
-// calibration; an edited tree gets the calibration of its own structure's out-of-fold trees,
-// which identification then uses, the other trees keep theirs; without the training data the
-// calibration is marked stale with the reason.
+// A tree edited by hand is recalibrated (recalibrateAfterEdit, method.md section 15 item 6): with
+// nothing decided by hand, or with every split kept where each fold grows those anyway, it comes
+// out exactly as training calibrated it; an edited tree gets the calibration of out-of-fold trees
+// that keep its splits chosen by hand, which identification then uses, the other trees keep
+// theirs; without the training data the calibration is marked stale with the reason.
 #include "SyntheticData.h"
 
 #include "method/EditRecalibration.h"
@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <map>
+#include <set>
 
 using namespace snapid;
 using namespace snapid::testing;
@@ -62,11 +63,19 @@ int editLines(const PhaseModel& pm) {
 }
 
 // The tree editor's edit: the subtree under `nodeId` regrown with `forced` (SubtreeRetrainer).
-void edit(Model& model, const Dataset& data, Phase phase, int nodeId, const ForcedSplit& forced) {
+TreeEdit edit(Model& model, const Dataset& data, Phase phase, int nodeId, const ForcedSplit& forced = {}) {
     PhaseModel& pm = *model.phase(phase);
     const PhaseTrainingData d = phaseTrainingData(data, phase, pm.tSpanSeconds, pm.rateHz);
     TreeBuilder builder(d, model.settings, twoThreads());
+    TreeEdit e{pm.tree.node(nodeId).states, forced.component || forced.positiveStates};
     pm.tree = builder.rebuildSubtree(pm.tree, nodeId, forced);
+    return e;
+}
+
+std::set<std::vector<int>> statesOf(const std::vector<TreeNode>& nodes) {
+    std::set<std::vector<int>> out;
+    for (const TreeNode& n : nodes) out.insert(n.states);
+    return out;
 }
 
 // The root's split moved to its last-ranked candidate (a worse split).
@@ -98,10 +107,31 @@ private slots:
         QVERIFY(_model.phase(Phase::ProbePx)->tree.root().candidates.size() > 1);
     }
 
-    void aTreeGrownAsTrainingGrowsItRecalibratesToTheTrainingCalibration() {
+    void aSubtreeGrownAgainRecalibratesToTheTrainingCalibration() {
+        // Retrain subtree at the root, nothing locked: the tree grows again as training grew it,
+        // nothing is decided by hand, so the folds grow as training's did and every fit (the
+        // calibrations, the rule with its out-of-fold counts, the held-out estimates) comes out
+        // as training's, on data whose folds' trees differ from the full tree.
+        for (Phase phase : {Phase::Assembly, Phase::ProbePx}) {
+            Model edited = _model;
+            const TreeEdit e = edit(edited, _data, phase, 0);
+            QVERIFY(splitsOf(edited.phase(phase)->tree) == splitsOf(_model.phase(phase)->tree));
+            QVERIFY(splitsDecidedByHand(edited.phase(phase)->tree, &e, false).empty());
+            const EditRecalibration r = recalibrateAfterEdit(edited, &_data, phase, &e, twoThreads());
+            QVERIFY2(r.recalibrated, r.why.c_str());
+            QCOMPARE(editLines(*edited.phase(phase)), 1);
+            QVERIFY(withoutWarnings(edited) == withoutWarnings(_model));
+            // Keeping every split (an edit not known) is another procedure: here it differs.
+            Model allKept = _model;
+            QVERIFY(recalibrateAfterEdit(allKept, &_data, phase, nullptr, twoThreads()).recalibrated);
+            QVERIFY(withoutWarnings(allKept) != withoutWarnings(_model));
+        }
+    }
+
+    void everySplitKeptRecalibratesToTheTrainingCalibrationWhereFoldsGrowThemAnyway() {
         // Two states told apart by Fz alone (the other channels carry noise only): every fold's
-        // tree of every phase splits on Fz as the full tree does, so the out-of-fold trees of the
-        // tree's structure are the training's own out-of-fold trees, and so are all the fits.
+        // tree of every phase splits on Fz as the full tree does, so the out-of-fold trees that
+        // keep the tree's splits are the training's own out-of-fold trees, and so are all the fits.
         SyntheticSpec spec;
         spec.states = {2, 5};
         spec.trialsPerState = 16;
@@ -117,7 +147,7 @@ private slots:
         }
         for (Phase phase : {Phase::Assembly, Phase::ProbePx}) {
             Model edited = trained;
-            const EditRecalibration r = recalibrateAfterEdit(edited, &data, phase, twoThreads());
+            const EditRecalibration r = recalibrateAfterEdit(edited, &data, phase, nullptr, twoThreads());
             QVERIFY2(r.recalibrated, r.why.c_str());
             QVERIFY(r.line.find("recalibrated on 5 out-of-fold trees") != std::string::npos);
             QCOMPARE(editLines(*edited.phase(phase)), 1);
@@ -135,15 +165,62 @@ private slots:
         QVERIFY(splitsOf(pm.tree) != splitsOf(_model.phase(Phase::ProbePx)->tree));
         const PhaseTrainingData d = phaseTrainingData(_data, Phase::ProbePx, pm.tSpanSeconds, pm.rateHz);
         TreeBuilder builder(d, edited.settings, twoThreads());
-        QVERIFY(splitsOf(builder.buildWithSplitsOf(pm.tree)) == splitsOf(pm.tree));
-        QVERIFY(splitsOf(builder.build()) == splitsOf(_model.phase(Phase::ProbePx)->tree));
+        std::vector<TreeNode> all;
+        for (const TreeNode& n : pm.tree.nodes)
+            if (!n.isLeaf()) all.push_back(n);
+        QVERIFY(splitsOf(builder.buildWithSplits(all)) == splitsOf(pm.tree));
+        QVERIFY(splitsOf(builder.buildWithSplits({})) == splitsOf(_model.phase(Phase::ProbePx)->tree));
+        // The root's alone: the rest grows as rebuildSubtree grew it below the forced root.
+        QVERIFY(splitsOf(builder.buildWithSplits({pm.tree.root()})) == splitsOf(pm.tree));
+    }
+
+    void theSplitsDecidedByHandAreTheEditsAndTheLocks() {
+        Model m = _model;
+        const Tree& trained = _model.phase(Phase::Assembly)->tree;
+        const TreeNode* child = nullptr;
+        for (const TreeNode* n : trained.internalNodes())
+            if (n->id != 0 && n->candidates.size() > 1) child = n;
+        QVERIFY(child);
+        ForcedSplit forced;
+        forced.component = child->candidates[1].component;
+        forced.positiveStates = child->candidates[1].positiveStates;
+        const TreeEdit e = edit(m, _data, Phase::Assembly, child->id, forced);
+        Tree& tree = m.phase(Phase::Assembly)->tree;
+        std::set<std::vector<int>> ancestors;
+        for (const TreeNode& n : tree.nodes)
+            if (n.states == child->states)
+                for (int p = n.parent; p >= 0; p = tree.node(p).parent) ancestors.insert(tree.node(p).states);
+        QVERIFY(ancestors.count(tree.root().states));
+        // The ancestors (they make the node's states) and the node's chosen split.
+        std::set<std::vector<int>> expected = ancestors;
+        expected.insert(child->states);
+        QVERIFY(statesOf(splitsDecidedByHand(tree, &e, false)) == expected);
+        // Grown, not chosen: the ancestors only; a locked node counts wherever it is.
+        const TreeEdit grown{child->states, false};
+        QVERIFY(statesOf(splitsDecidedByHand(tree, &grown, false)) == ancestors);
+        const TreeNode* other = nullptr;
+        for (const TreeNode& n : tree.nodes)
+            if (!n.isLeaf() && n.id != 0 && n.states != child->states) other = &n;
+        QVERIFY(other);
+        tree.nodes[static_cast<size_t>(other->id)].locked = true;
+        QVERIFY(statesOf(splitsDecidedByHand(tree, &grown, false)).count(other->states));
+        // Edited before (those edits unknown): every split but those the edit grew.
+        tree.nodes[static_cast<size_t>(other->id)].locked = false;
+        std::set<std::vector<int>> outside;
+        for (const TreeNode& n : tree.nodes) {
+            bool below = false;
+            for (int p = n.parent; p >= 0; p = tree.node(p).parent) below = below || tree.node(p).states == child->states;
+            if (!n.isLeaf() && !below && n.states != child->states) outside.insert(n.states);
+        }
+        QVERIFY(statesOf(splitsDecidedByHand(tree, &grown, true)) == outside);
+        QCOMPARE(splitsDecidedByHand(tree, nullptr, false).size(), size_t(tree.internalNodeCount()));
     }
 
     void anEditedTreeGetsItsOwnStructuresCalibration() {
         Model stale = _model;
-        edit(stale, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
+        const TreeEdit e = edit(stale, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
         Model edited = stale;
-        const EditRecalibration r = recalibrateAfterEdit(edited, &_data, Phase::ProbePx, twoThreads());
+        const EditRecalibration r = recalibrateAfterEdit(edited, &_data, Phase::ProbePx, &e, twoThreads());
         QVERIFY2(r.recalibrated, r.why.c_str());
         const PhaseModel& px = *edited.phase(Phase::ProbePx);
         QCOMPARE(editLines(px), 1);
@@ -151,9 +228,9 @@ private slots:
         // The trees not edited keep their calibration exactly (the same out-of-fold trees).
         for (Phase other : {Phase::Assembly, Phase::ProbeNx})
             QVERIFY(calibrationOf(edited, other) == calibrationOf(_model, other));
-        // The edited tree's is fitted on out-of-fold trees with its splits: the same folds, each
-        // fold's tree grown with the edited tree's structure imposed.
-        std::map<Phase, Tree> imposed{{Phase::ProbePx, px.tree}};
+        // The edited tree's is fitted on out-of-fold trees with its root's split chosen by hand:
+        // the same folds, each fold's tree grown with that split imposed.
+        std::map<Phase, std::vector<TreeNode>> imposed{{Phase::ProbePx, {px.tree.root()}}};
         const OutOfFoldPaths paths =
             outOfFoldPaths(stale, _data, stale.settings, {Phase::ProbePx}, twoThreads(), imposed);
         std::vector<StateDistribution> raw;
@@ -181,9 +258,9 @@ private slots:
 
     void identificationUsesTheRecalibratedTree() {
         Model stale = _model;
-        edit(stale, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
+        const TreeEdit e = edit(stale, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
         Model edited = stale;
-        QVERIFY(recalibrateAfterEdit(edited, &_data, Phase::ProbePx, twoThreads()).recalibrated);
+        QVERIFY(recalibrateAfterEdit(edited, &_data, Phase::ProbePx, &e, twoThreads()).recalibrated);
         const TreeCalibration& cal = edited.phase(Phase::ProbePx)->calibration->parameters;
         Model raw = edited;
         raw.phase(Phase::ProbePx)->calibration.reset();
@@ -212,16 +289,20 @@ private slots:
     }
 
     void aTreeEditedBeforeKeepsItsSplitsInTheFolds() {
+        // probe_px edited (its root chosen), then probe_nx: probe_px's earlier edit is not known
+        // any more, so its folds keep all its splits, as recalibrating it without the edit does.
         Model once = _model;
-        edit(once, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
-        QVERIFY(recalibrateAfterEdit(once, &_data, Phase::ProbePx, twoThreads()).recalibrated);
+        const TreeEdit first = edit(once, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
+        QVERIFY(recalibrateAfterEdit(once, &_data, Phase::ProbePx, &first, twoThreads()).recalibrated);
+        Model allKept = once;
+        QVERIFY(recalibrateAfterEdit(allKept, &_data, Phase::ProbePx, nullptr, twoThreads()).recalibrated);
         Model twice = once;
-        edit(twice, _data, Phase::ProbeNx, 0, lastCandidate(_model.phase(Phase::ProbeNx)->tree));
-        QVERIFY(recalibrateAfterEdit(twice, &_data, Phase::ProbeNx, twoThreads()).recalibrated);
+        const TreeEdit second = edit(twice, _data, Phase::ProbeNx, 0, lastCandidate(_model.phase(Phase::ProbeNx)->tree));
+        QVERIFY(recalibrateAfterEdit(twice, &_data, Phase::ProbeNx, &second, twoThreads()).recalibrated);
         QVERIFY(editedAfterCalibration(*twice.phase(Phase::ProbePx)));
         QVERIFY(editedAfterCalibration(*twice.phase(Phase::ProbeNx)));
         QVERIFY(!editedAfterCalibration(*twice.phase(Phase::Assembly)));
-        QVERIFY(calibrationOf(twice, Phase::ProbePx) == calibrationOf(once, Phase::ProbePx));
+        QVERIFY(calibrationOf(twice, Phase::ProbePx) == calibrationOf(allKept, Phase::ProbePx));
         QVERIFY(calibrationOf(twice, Phase::Assembly) == calibrationOf(_model, Phase::Assembly));
         QVERIFY(calibrationOf(twice, Phase::ProbeNx) != calibrationOf(_model, Phase::ProbeNx));
         QCOMPARE(editLines(*twice.phase(Phase::ProbePx)), 1);
@@ -231,7 +312,8 @@ private slots:
         Model edited = _model;
         edit(edited, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
         const nlohmann::json before = calibrationOf(edited, Phase::ProbePx);
-        EditRecalibration r = recalibrateAfterEdit(edited, nullptr, Phase::ProbePx);
+        const TreeEdit e{edited.phase(Phase::ProbePx)->tree.root().states, true};
+        EditRecalibration r = recalibrateAfterEdit(edited, nullptr, Phase::ProbePx, &e);
         QVERIFY(!r.recalibrated);
         QVERIFY(r.line.find("kept, not refitted: the model's training data are not loaded") != std::string::npos);
         QVERIFY(calibrationOf(edited, Phase::ProbePx) == before);
@@ -240,13 +322,13 @@ private slots:
         other.states = {1, 2, 3, 4};
         other.trialsPerState = 6;
         const Dataset wrong = syntheticDataset(other);
-        r = recalibrateAfterEdit(edited, &wrong, Phase::ProbePx);
+        r = recalibrateAfterEdit(edited, &wrong, Phase::ProbePx, &e);
         QVERIFY(!r.recalibrated);
         QVERIFY2(r.why.find("is not the 40 trials the assembly tree was trained on") != std::string::npos, r.why.c_str());
         QCOMPARE(editLines(*edited.phase(Phase::ProbePx)), 1);
         QVERIFY(editedAfterCalibration(*edited.phase(Phase::ProbePx)));
         // With the data the stale line gives way to the recalibration's.
-        QVERIFY(recalibrateAfterEdit(edited, &_data, Phase::ProbePx, twoThreads()).recalibrated);
+        QVERIFY(recalibrateAfterEdit(edited, &_data, Phase::ProbePx, &e, twoThreads()).recalibrated);
         QCOMPARE(editLines(*edited.phase(Phase::ProbePx)), 1);
         QVERIFY(calibrationOf(edited, Phase::ProbePx) != before);
         // A model that was not self-calibrated (--no-search) is left alone.
@@ -254,7 +336,7 @@ private slots:
         fixed.search = false;
         Model uncalibrated = trainModel(_data, fixed, twoThreads());
         const std::string json = modelToJson(uncalibrated).dump();
-        r = recalibrateAfterEdit(uncalibrated, &_data, Phase::ProbePx);
+        r = recalibrateAfterEdit(uncalibrated, &_data, Phase::ProbePx, &e);
         QVERIFY(!r.recalibrated && r.line.empty());
         QCOMPARE(modelToJson(uncalibrated).dump(), json);
     }
@@ -266,18 +348,18 @@ private slots:
         std::atomic<bool> cancel{true};
         TrainingControl control;
         control.cancel = &cancel;
-        QVERIFY_THROWS_EXCEPTION(Cancelled, recalibrateAfterEdit(edited, &_data, Phase::ProbePx, control));
+        QVERIFY_THROWS_EXCEPTION(Cancelled, recalibrateAfterEdit(edited, &_data, Phase::ProbePx, nullptr, control));
         QCOMPARE(modelToJson(edited).dump(), json);
     }
 
     void oneAndTwoThreadsRecalibrateAlike() {
-        Model a = _model, b = _model;
-        edit(a, _data, Phase::Assembly, 0, lastCandidate(_model.phase(Phase::Assembly)->tree));
-        b = a;
+        Model a = _model;
+        const TreeEdit e = edit(a, _data, Phase::Assembly, 0, lastCandidate(_model.phase(Phase::Assembly)->tree));
+        Model b = a;
         TrainingControl one;
         one.threads = 1;
-        QVERIFY(recalibrateAfterEdit(a, &_data, Phase::Assembly, one).recalibrated);
-        QVERIFY(recalibrateAfterEdit(b, &_data, Phase::Assembly, twoThreads()).recalibrated);
+        QVERIFY(recalibrateAfterEdit(a, &_data, Phase::Assembly, &e, one).recalibrated);
+        QVERIFY(recalibrateAfterEdit(b, &_data, Phase::Assembly, &e, twoThreads()).recalibrated);
         QCOMPARE(modelToJson(a).dump(), modelToJson(b).dump());
     }
 };

@@ -86,7 +86,10 @@ RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl
         keepLockedAlternatives(pm->tree, tree);
         pm->tree = std::move(tree);
         if (onRecalibrating && pm->calibration) onRecalibrating();
-        result.calibration = recalibrateAfterEdit(after, job.training.get(), job.phase, control);
+        TreeEdit edit;
+        edit.nodeStates = job.before.phase(job.phase)->tree.node(job.nodeId).states;
+        edit.splitChosen = job.forced.component || job.forced.positiveStates;
+        result.calibration = recalibrateAfterEdit(after, job.training.get(), job.phase, &edit, control);
         result.after = std::move(after);
     } catch (const Cancelled&) {
         result.cancelled = true;

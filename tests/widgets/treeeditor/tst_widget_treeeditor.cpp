@@ -460,7 +460,8 @@ private slots:
         const Model& edited = w.model();
         Model expected = _model;
         expected.phase(Phase::ProbePx)->tree = edited.phase(Phase::ProbePx)->tree;
-        QVERIFY(recalibrateAfterEdit(expected, &_data, Phase::ProbePx).recalibrated);
+        const TreeEdit chosen{tree.root().states, true};
+        QVERIFY(recalibrateAfterEdit(expected, &_data, Phase::ProbePx, &chosen).recalibrated);
         QVERIFY(jsonOf(edited) == jsonOf(expected));
         QVERIFY(jsonOf(edited) != jsonOf(_model));
         const auto& warnings = edited.phase(Phase::ProbePx)->trainingWarnings;
