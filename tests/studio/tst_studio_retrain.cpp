@@ -32,6 +32,7 @@
 #include <QTableWidget>
 #include <QtTest>
 
+#include <algorithm>
 #include <memory>
 
 using snapid::project::ModelRegistry;
@@ -322,6 +323,40 @@ private slots:
         QVERIFY(sameModel(window->model(), edited));
         QVERIFY(workflow->reportPanel()->reportText().contains(QStringLiteral("lock"), Qt::CaseInsensitive));
         QVERIFY(!deployEdited->isEnabled()); // deployed: nothing left to deploy
+    }
+
+    void aTreeEditIsRecalibratedAndTheReportSaysSo() {
+        // An edit in the Studio's tree editor (the project's training data given with the model)
+        // recalibrates the model; Deploy Edited Model's report shows it (method.md 15, item 6).
+        const QString folder = makeProject(QStringLiteral("recalibrated"));
+        auto window = openWindow(folder);
+        QCOMPARE(retrain(*window), QStringLiteral("deployed"));
+        RetrainWorkflow* workflow = workflowOf(*window);
+        auto* deployEdited = window->findChild<QPushButton*>(QStringLiteral("deployEditedButton"));
+        auto* editor = window->dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
+        QVERIFY(deployEdited && editor);
+        const snapid::Model trained = *window->model();
+        QVERIFY(trained.phase(snapid::Phase::Assembly)->calibration.has_value());
+        QVERIFY(trained.phase(snapid::Phase::Assembly)->tree.root().candidates.size() > 1);
+        QSignalSpy edited(editor, &snapid::widgets::TreeEditorWidget::retrainingFinished);
+        QVERIFY(editor->chooseCandidate(snapid::Phase::Assembly, 0, 1));
+        QVERIFY(edited.wait(kTrainingTimeout_ms));
+        QVERIFY2(edited.front().at(0).toBool() && edited.front().at(1).toString().contains(QStringLiteral("recalibrated on")),
+                 qPrintable(edited.front().at(1).toString()));
+        const snapid::Model recalibrated = editor->model();
+        const auto& warnings = recalibrated.phase(snapid::Phase::Assembly)->trainingWarnings;
+        QVERIFY(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+            return w.find("recalibrated on 5 out-of-fold trees") != std::string::npos;
+        }));
+        QTRY_VERIFY_WITH_TIMEOUT(deployEdited->isEnabled(), 5000);
+        QSignalSpy finished(workflow, &RetrainWorkflow::runFinished);
+        QTest::mouseClick(deployEdited, Qt::LeftButton);
+        QVERIFY(finished.wait(kTrainingTimeout_ms));
+        QVERIFY(sameModel(window->model(), recalibrated));
+        const QString report = workflow->reportPanel()->reportText();
+        QVERIFY2(report.contains(QStringLiteral("recalibrated on 5 out-of-fold trees of the edited tree")),
+                 qPrintable(report.left(2000)));
+        QVERIFY(!report.contains(QStringLiteral("not refitted")));
     }
 
     void deployDuringARunningTrialWaitsForTheCell() {
