@@ -287,6 +287,22 @@
         <source>%1 mm in x, %2 deg about z</source>
         <translation>x 方向 %1 mm、z 軸回り %2°</translation>
     </message>
+    <message>
+        <source>phase %1: edited after the self-calibration: its calibration and the chosen rule&apos;s out-of-fold figures describe the tree before the edit (kept, not refitted: %2); retrain to self-calibrate again</source>
+        <translation>フェーズ %1: 自己較正の後に編集されました。その較正と選ばれたルールのアウトオブフォールドの数値は編集前の決定木のものです（保持し、再推定していません: %2）。再学習すると再び自己較正します</translation>
+    </message>
+    <message>
+        <source>phase %1: edited after the self-calibration: recalibrated on %2 out-of-fold trees of the edited tree (the splits chosen by hand kept, the rest grown on the other folds), the identification rule chosen again</source>
+        <translation>フェーズ %1: 自己較正の後に編集されました。編集した決定木の %2 個のアウトオブフォールド木で再較正しました（手で選んだ分割は保持し、残りは他のフォールドで成長）。識別ルールを選び直しました</translation>
+    </message>
+    <message>
+        <source>the model&apos;s training data are not loaded</source>
+        <translation>モデルの学習データが読み込まれていません</translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; (%2 labelled %3 trials) is not the %4 trials the %5 tree was trained on</source>
+        <translation>データセット「%1」（ラベル付きの %3 試行 %2 件）は、%5 の決定木を学習した %4 試行ではありません</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -3,6 +3,7 @@
 
 #include "method/Error.h"
 #include "method/HeldOutEstimate.h"
+#include "method/MessageCatalogue.h"
 #include "method/OutOfFold.h"
 #include "method/SelfCalibration.h"
 
@@ -28,9 +29,8 @@ void setEditLine(PhaseModel& pm, const std::string& line) {
 }
 
 std::string recalibratedLine(const PhaseModel& pm) {
-    return editPrefix(pm.phase) + "recalibrated on " + std::to_string(pm.calibration ? pm.calibration->folds : 0) +
-           " out-of-fold trees of the edited tree (the splits chosen by hand kept, the rest grown on the other "
-           "folds), the identification rule chosen again";
+    return formatMessage("training.recalibrated",
+                         {std::string(phaseKey(pm.phase)), std::to_string(pm.calibration ? pm.calibration->folds : 0)});
 }
 
 // Why `dataset` is not what `model`'s trees were trained on (empty when it is): every tree's
@@ -42,9 +42,9 @@ std::string trainingDataMismatch(const Model& model, const Dataset& dataset) {
             if (t.state && t.hasPhase(pm.phase)) ids.push_back(t.id);
         const size_t trained = pm.tree.nodes.empty() ? 0 : pm.tree.root().trialIds.size();
         if (pm.tree.nodes.empty() || ids != pm.tree.root().trialIds)
-            return "dataset '" + dataset.name + "' (" + std::to_string(ids.size()) + " labelled " +
-                   std::string(phaseKey(pm.phase)) + " trials) is not the " + std::to_string(trained) +
-                   " trials the " + std::string(phaseKey(pm.phase)) + " tree was trained on";
+            return formatMessage("recalibration.otherData", {dataset.name, std::to_string(ids.size()),
+                                                              std::string(phaseKey(pm.phase)), std::to_string(trained),
+                                                              std::string(phaseKey(pm.phase))});
     }
     return {};
 }
@@ -97,17 +97,16 @@ bool editedAfterCalibration(const PhaseModel& pm) {
 void markCalibrationStale(Model& model, Phase phase, const std::string& reason) {
     PhaseModel* pm = model.phase(phase);
     if (!pm || !pm->calibration) return;
-    setEditLine(*pm, editPrefix(phase) +
-                         "its calibration and the chosen rule's out-of-fold figures describe the tree before the "
-                         "edit (kept, not refitted" + (reason.empty() ? "" : ": " + reason) +
-                         "); retrain to self-calibrate again");
+    const std::string key(phaseKey(phase));
+    setEditLine(*pm, reason.empty() ? formatMessage("training.calibrationStale", {key})
+                                    : formatMessage("training.calibrationStaleBecause", {key, reason}));
 }
 
 EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Phase phase, const TreeEdit* edit,
                                        const TrainingControl& control) {
     const PhaseModel* edited = model.phase(phase);
     if (!edited || !edited->calibration) return {};
-    std::string why = dataset ? trainingDataMismatch(model, *dataset) : "the model's training data are not loaded";
+    std::string why = dataset ? trainingDataMismatch(model, *dataset) : formatMessage("recalibration.noTrainingData");
     if (why.empty()) {
         Model refitted = model; // `model` stays as it was if this fails or is cancelled
         std::map<Phase, std::vector<TreeNode>> imposed;

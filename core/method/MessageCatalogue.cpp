@@ -80,6 +80,18 @@ constexpr std::array kCatalogue{
     MessageFormat{"training.calibrationStale",
                   "phase [1]: edited after the self-calibration: its calibration and the chosen rule's out-of-fold "
                   "figures describe the tree before the edit (kept, not refitted); retrain to self-calibrate again"},
+    MessageFormat{"training.calibrationStaleBecause",
+                  "phase [1]: edited after the self-calibration: its calibration and the chosen rule's out-of-fold "
+                  "figures describe the tree before the edit (kept, not refitted: {2}); retrain to self-calibrate "
+                  "again"},
+    // An edited tree recalibrated (core/method/EditRecalibration.cpp), or why not.
+    MessageFormat{"training.recalibrated",
+                  "phase [1]: edited after the self-calibration: recalibrated on [2] out-of-fold trees of the edited "
+                  "tree (the splits chosen by hand kept, the rest grown on the other folds), the identification "
+                  "rule chosen again"},
+    MessageFormat{"recalibration.noTrainingData", "the model's training data are not loaded"},
+    MessageFormat{"recalibration.otherData",
+                  "dataset '{1}' ([2] labelled [3] trials) is not the [4] trials the [5] tree was trained on"},
     MessageFormat{"training.noHeldOutEstimate",
                   "phase [1]: no held-out estimate (the out-of-fold trees could not be trained)"},
     MessageFormat{"cancelled", "cancelled"},
