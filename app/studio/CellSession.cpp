@@ -62,7 +62,7 @@ void CellSession::openVirtualCell(const snapid::cell::CellDescription& descripti
         _pending.clear();
     }
     _sensor = &_cell->sensor();
-    _subscription = _sensor->subscribe([this](const snapid::cell::SensorSample& sample) {
+    _subscription = _sensor->subscribe([this](const snapid::protocol::SensorSample& sample) {
         const bool capture = ++_samplesSinceCapture >= kSamplesPerCapture;
         CellSnapshot state;
         if (capture) {
@@ -148,7 +148,7 @@ void CellSession::connected(const QString& error) {
     // waits for their locks: takeSnapshot() and the status getters read these copies.
     refreshUr3Status();
     _sensor = &_connection->devices().sensor;
-    _subscription = _sensor->subscribe([this](const snapid::cell::SensorSample& sample) {
+    _subscription = _sensor->subscribe([this](const snapid::protocol::SensorSample& sample) {
         const bool capture = ++_samplesSinceCapture >= kSamplesPerCapture;
         std::optional<Ur3Capture> arm;
         if (capture) {

@@ -39,7 +39,7 @@ struct CellSnapshot {
     snapid::cell::TaskPose tcp;
     snapid::cell::PoseOffset offset;                  ///< the offset of the running (or last) trial
     std::array<double, 6> wrench{};                   ///< the last sample: Fx Fy Fz (N) Tx Ty Tz (N m)
-    std::vector<snapid::cell::SensorSample> samples;  ///< every sample since the previous snapshot
+    std::vector<snapid::protocol::SensorSample> samples;  ///< every sample since the previous snapshot
     std::vector<snapid::cell::HookContactState> hookStates; ///< the virtual cell's contact per hook
     bool busy = false;                                ///< a trial is running
 };
@@ -201,7 +201,7 @@ private:
     snapid::cell::CellConnectionStatus ur3Status() const;
 
     mutable std::mutex _mutex; // guards _pending, _latest and the UR3 status copy
-    std::vector<snapid::cell::SensorSample> _pending;
+    std::vector<snapid::protocol::SensorSample> _pending;
     CellSnapshot _latest;      // arm, contact and offset as last captured (no samples)
     mutable snapid::cell::CellConnectionStatus _ur3Status; // a UR3's status as last captured
     mutable qint64 _ur3StatusAt_ms = 0;

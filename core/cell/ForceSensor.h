@@ -15,7 +15,7 @@ namespace snapid::cell {
 /// arm's blocking calls); a callback must not subscribe or unsubscribe.
 class ForceSensor {
 public:
-    using SampleCallback = std::function<void(const SensorSample&)>;
+    using SampleCallback = std::function<void(const protocol::SensorSample&)>;
     using Subscription = int;
 
     virtual ~ForceSensor() = default;
@@ -28,7 +28,7 @@ public:
     /// The current time on the clock of SensorSample::t_s (s).
     virtual double now_s() const = 0;
     /// The last sample received.
-    virtual SensorSample lastSample() const = 0;
+    virtual protocol::SensorSample lastSample() const = 0;
     /// How old the last sample is now (s), read consistently: the sample first, then the clock
     /// (a sensor whose clock can restart, as the virtual cell's at a new part, reads both at once).
     virtual double sampleAge_s() const {

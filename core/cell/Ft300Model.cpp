@@ -22,8 +22,8 @@ void Ft300Model::newTrial(std::uint64_t seed, double t0_s) {
 
 double Ft300Model::rawOffset(int c, double t_s) const { return _bias[c] + _drift[c] * (t_s - _t0); }
 
-SensorSample Ft300Model::read(const std::array<double, 6>& trueWrench, double t_s) {
-    SensorSample s;
+protocol::SensorSample Ft300Model::read(const std::array<double, 6>& trueWrench, double t_s) {
+    protocol::SensorSample s;
     for (int c = 0; c < 6; ++c) {
         const bool force = c < 3;
         const double sigma = force ? _settings.forceNoise_N

@@ -41,7 +41,7 @@ public:
     void newTrial(std::uint64_t seed, double t0_s);
 
     /// Reading of `trueWrench` (N, N m) sampled at `t_s` (the sensor clock, exact).
-    SensorSample read(const std::array<double, 6>& trueWrench, double t_s);
+    protocol::SensorSample read(const std::array<double, 6>& trueWrench, double t_s);
 
     /// Software zero (as the drivers' SET ZRO): later readings subtract the last raw reading.
     void zero() { _offset = _lastRaw; }

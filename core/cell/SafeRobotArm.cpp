@@ -56,7 +56,7 @@ std::string_view safetyStopCauseKey(SafetyStopCause cause) {
 
 SafeRobotArm::SafeRobotArm(RobotArm& arm, ForceSensor& sensor, const SafetyEnvelope& envelope)
     : _arm(arm), _sensor(sensor), _envelope(envelope) {
-    _subscription = _sensor.subscribe([this](const SensorSample& s) { onSample(s); });
+    _subscription = _sensor.subscribe([this](const protocol::SensorSample& s) { onSample(s); });
 }
 
 SafeRobotArm::~SafeRobotArm() {
@@ -139,7 +139,7 @@ void SafeRobotArm::watchdogLoop() {
 
 // Runs on the sensor's delivery thread (the virtual cell: the motion thread). RobotArm::stop() is
 // thread-safe, so the arm is stopped from here at once, also in a move without a force stop.
-void SafeRobotArm::onSample(const SensorSample& s) {
+void SafeRobotArm::onSample(const protocol::SensorSample& s) {
     if (!_inMotion.load()) return;
     const SafetyLimits& l = _envelope.limits();
     const double force_N = norm3(s.wrench, 0);

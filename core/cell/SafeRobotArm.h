@@ -82,7 +82,7 @@ private:
     void throwIfLatched() const;
     bool latch(SafetyStopCause cause, const std::string& reason);
     std::string latchedReason() const;
-    void onSample(const SensorSample& sample);
+    void onSample(const protocol::SensorSample& sample);
     std::optional<std::string> staleSensor(const char* when) const;
     void watchdogLoop();
     void startWatchdog();

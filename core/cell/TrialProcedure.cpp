@@ -35,7 +35,7 @@ StopCondition forceLimitStop(const TrialProcedureSettings& s) {
     return stop;
 }
 
-double probeBackoffTravel_mm(const TrialProcedureSettings& s, const SensorSample& atStop) {
+double probeBackoffTravel_mm(const TrialProcedureSettings& s, const protocol::SensorSample& atStop) {
     // The paper moves the male part 1 mm up. Through this cell's soft axial chain (40 N/mm) a 1 mm
     // tool move leaves a jam stopped at 60 N pressed on its ridges (+20 N) and a good part's hooks
     // in their latches (-10 N): the probe reads that residual contact, a clean success/failure

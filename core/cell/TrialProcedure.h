@@ -63,7 +63,7 @@ StopCondition forceLimitStop(const TrialProcedureSettings& s);
 /// The tool's -z travel before probing: probeBackoff_mm (the paper's 1 mm) plus, when
 /// backoffAxialStiffness_N_per_mm > 0, the axial compression of the wrist compliance at the
 /// assembly stop (the zeroed Fz of `atStop` over that stiffness, at most maxBackoffCompensation_mm).
-double probeBackoffTravel_mm(const TrialProcedureSettings& settings, const SensorSample& atStop);
+double probeBackoffTravel_mm(const TrialProcedureSettings& settings, const protocol::SensorSample& atStop);
 
 /// A move of dx_mm in x and dz_mm in z (task frame), nothing else.
 RelativeMove moveAlongXz(double dx_mm, double dz_mm);

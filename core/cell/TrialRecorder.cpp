@@ -6,7 +6,7 @@
 namespace snapid::cell {
 
 TrialRecorder::TrialRecorder(ForceSensor& sensor) : _sensor(sensor) {
-    _subscription = _sensor.subscribe([this](const SensorSample& s) { take(s); });
+    _subscription = _sensor.subscribe([this](const protocol::SensorSample& s) { take(s); });
 }
 
 TrialRecorder::~TrialRecorder() { _sensor.unsubscribe(_subscription); }
@@ -39,7 +39,7 @@ void TrialRecorder::resetPeak() {
     _peakFz = 0.0;
 }
 
-void TrialRecorder::take(const SensorSample& s) {
+void TrialRecorder::take(const protocol::SensorSample& s) {
     std::lock_guard<std::mutex> lock(_mutex);
     _peakFz = std::max(_peakFz, s.wrench[2]);
     if (!_active || s.t_s < _t0) return;

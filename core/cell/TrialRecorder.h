@@ -32,7 +32,7 @@ public:
     void resetPeak();
 
 private:
-    void take(const SensorSample& s);
+    void take(const protocol::SensorSample& s);
 
     mutable std::mutex _mutex;
     ForceSensor& _sensor;

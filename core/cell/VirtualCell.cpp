@@ -70,7 +70,7 @@ VirtualCell::VirtualCell(const PartDescription& part, const VirtualCellSettings&
 }
 
 void VirtualCell::attachCallback() {
-    _world.setSampleCallback([this](const SensorSample& s) { onSample(s); });
+    _world.setSampleCallback([this](const protocol::SensorSample& s) { onSample(s); });
 }
 
 void VirtualCell::setPacing(Pacing pacing, double timeScale) {
@@ -93,7 +93,7 @@ bool VirtualCell::partSeated() const {
     return _world.seated();
 }
 
-void VirtualCell::onSample(const SensorSample& sample) {
+void VirtualCell::onSample(const protocol::SensorSample& sample) {
     for (const auto& entry : _subscribers) entry.second(sample);
     // The same rule as the world's own force stop (VirtualCellWorld::stepOnce): every sample at
     // or over the limit while the tool moves (re)starts the deceleration.
@@ -243,7 +243,7 @@ double VirtualForceSensor::sampleAge_s() const {
     return _cell._world.time_s() - _cell._world.lastSample().t_s;
 }
 
-SensorSample VirtualForceSensor::lastSample() const {
+protocol::SensorSample VirtualForceSensor::lastSample() const {
     std::lock_guard<std::recursive_mutex> lock(_cell._mutex);
     return _cell._world.lastSample();
 }

@@ -57,7 +57,7 @@ public:
     Subscription subscribe(SampleCallback callback) override;
     void unsubscribe(Subscription subscription) override;
     double now_s() const override;
-    SensorSample lastSample() const override;
+    protocol::SensorSample lastSample() const override;
     double sampleAge_s() const override;
     std::string name() const override { return "virtual FT300"; }
 
@@ -107,7 +107,7 @@ private:
 
     MoveReport runMotion(const TaskPose& target, const MotionSpeed& speed, const StopCondition& stop);
     void runSteps(std::int64_t steps);
-    void onSample(const SensorSample& sample);
+    void onSample(const protocol::SensorSample& sample);
     void attachCallback();
 
     mutable std::recursive_mutex _mutex;

@@ -94,7 +94,7 @@ void VirtualCellWorld::resetPart(std::uint64_t trialSeed) {
     _stoppedOnForce = false;
     _tcp = retreatPose();
     _sensor.newTrial(mixSeed(trialSeed, 2), time_s());
-    _lastSample = SensorSample{};
+    _lastSample = protocol::SensorSample{};
     _lastSample.t_s = time_s();
     _jammedSinceReset = false;
     _firstContactTime.reset();

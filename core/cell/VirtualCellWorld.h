@@ -101,7 +101,7 @@ using Wrench = std::array<double, 6>;
 
 class VirtualCellWorld {
 public:
-    using SampleCallback = std::function<void(const SensorSample&)>;
+    using SampleCallback = std::function<void(const protocol::SensorSample&)>;
 
     explicit VirtualCellWorld(const PartDescription& part, const VirtualCellSettings& settings = {});
 
@@ -157,7 +157,7 @@ public:
     /// Noise-free wrench at the sensor (see Wrench).
     Wrench trueWrench() const;
     /// Last sensor sample.
-    const SensorSample& lastSample() const { return _lastSample; }
+    const protocol::SensorSample& lastSample() const { return _lastSample; }
     const WristCompliance& compliance() const { return _compliance; }
     const SnapFitContact& contact() const { return _contact; }
 
@@ -206,7 +206,7 @@ private:
     std::optional<double> _firstContactTime;
     std::optional<double> _snapTime;
 
-    SensorSample _lastSample;
+    protocol::SensorSample _lastSample;
     mutable ContactResult _lastContact;
     mutable bool _contactFresh = false;
     mutable JointAngles _joints{};

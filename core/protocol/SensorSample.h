@@ -4,7 +4,7 @@
 
 #include <array>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// One reading: host timestamp (s), Fx Fy Fz (N) Tx Ty Tz (N m) after the software zero.
 struct SensorSample {
@@ -13,4 +13,4 @@ struct SensorSample {
     bool saturated = false;  ///< a raw channel hit the range limit
 };
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

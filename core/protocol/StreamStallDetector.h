@@ -4,7 +4,7 @@
 
 #include <optional>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// Tells whether a stream has gone quiet. Times are on the caller's clock (s). Before start()
 /// the detector is disarmed and never reports a stall.
@@ -36,4 +36,4 @@ private:
     std::optional<double> _lastFrame_s;
 };
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -83,7 +83,7 @@ private slots:
         const QByteArray text = emulators::Ft300TcpEmulator::tupleText({1.83, 5.41, -12.5, 0.125, -0.031, 0.002}, {});
         QCOMPARE(text, QByteArray("( 1.830000 , 5.410000 , -12.500000 , 0.125000 , -0.031000 , 0.002000 )"));
         // And the driver's parser reads it back under the same locale.
-        const auto read = cell::UrcapStreamParser::parseTupleBody(std::string_view(text.constData() + 1, text.size() - 2));
+        const auto read = protocol::UrcapStreamParser::parseTupleBody(std::string_view(text.constData() + 1, text.size() - 2));
         QVERIFY(read);
         QCOMPARE((*read)[0], 1.83);
         QCOMPARE((*read)[2], -12.5);

@@ -31,6 +31,12 @@ STANDARD_ONLY = ("core/protocol",)
 
 INCLUDE = re.compile(r'\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
+# core/protocol declares only snapid::protocol (and namespaces inside it, or anonymous ones), so a
+# qualifier says the layer as the include path does: protocol::RtdePackage, cell::VirtualCell.
+PROTOCOL_FOLDER = "core/protocol"
+PROTOCOL_NAMESPACE = "snapid::protocol"
+NAMESPACE = re.compile(r"^\s*(?:inline\s+)?namespace\s+([A-Za-z_][\w:]*)?\s*\{")
+
 
 def rule_for(rel):
     for folder, allowed, qt in RULES:
@@ -63,6 +69,28 @@ def check_source(root, rel, problems):
                 problems.append(f"{where}: {folder} includes \"{name}\" ({top}/ is not below it)")
 
 
+def check_protocol_namespace(root, rel, problems):
+    """A file under core/protocol opens no namespace but snapid::protocol and those inside it."""
+    if not rel.startswith(PROTOCOL_FOLDER + "/"):
+        return
+    outer = []  # the named namespaces open at each depth, to resolve a nested `namespace ft300 {`
+    depth = 0
+    with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as f:
+        for number, line in enumerate(f, 1):
+            code = line.split("//", 1)[0]
+            m = NAMESPACE.match(code)
+            if m and m.group(1):
+                name = m.group(1)
+                full = name if name.startswith("snapid") or not outer else outer[-1][1] + "::" + name
+                if full != PROTOCOL_NAMESPACE and not full.startswith(PROTOCOL_NAMESPACE + "::"):
+                    problems.append(f"{rel}:{number}: namespace {full} in {PROTOCOL_FOLDER} "
+                                    f"(only {PROTOCOL_NAMESPACE})")
+                outer.append((depth, full))
+            depth += code.count("{") - code.count("}")
+            while outer and depth <= outer[-1][0]:
+                outer.pop()
+
+
 def check_cmake(root, rel, problems):
     if not rel.startswith("core/"):
         return
@@ -81,6 +109,7 @@ def check(root):
                 rel = os.path.relpath(os.path.join(folder, name), root).replace(os.sep, "/")
                 if name.endswith((".h", ".cpp")):
                     check_source(root, rel, problems)
+                    check_protocol_namespace(root, rel, problems)
                 elif name == "CMakeLists.txt" or name.endswith(".cmake"):
                     check_cmake(root, rel, problems)
     return problems
@@ -97,9 +126,12 @@ def selftest():
         "app/devices/drivers/ft300/G.cpp": '#include "emulators/ft300/Ft300PtyEmulator.h"\n',
         "widgets/ftplot/H.cpp": '#include "cellconfig/CellConnection.h"\n',
         "core/cell/CMakeLists.txt": 'find_package(Qt6 REQUIRED COMPONENTS Core)\n',
+        "core/protocol/ur/I.h": 'namespace snapid::cell {\nstruct RtdePackage {};\n}\n',
+        "core/protocol/ft300/J.h": 'namespace snapid {\nnamespace cell {\n}\n}\n',
     }
     fine = {
         "core/cell/Ok.cpp": '#include "protocol/SensorSample.h"\n#include <Eigen/Core>\n',
+        "core/protocol/ft300/Ok.h": 'namespace snapid::protocol {\nnamespace ft300 {\n}\nnamespace {\n}\n}\n',
         "app/devices/drivers/ur3/Ok.cpp": '#include <QTcpSocket>\n#include "protocol/ur/RtdeProtocol.h"\n',
     }
     with tempfile.TemporaryDirectory() as root:

@@ -16,8 +16,8 @@ using snapid::widgets::FtPlotWidget;
 
 namespace {
 
-std::vector<snapid::cell::SensorSample> samplesAt1kHz(int count, double t0) {
-    std::vector<snapid::cell::SensorSample> out(static_cast<size_t>(count));
+std::vector<snapid::protocol::SensorSample> samplesAt1kHz(int count, double t0) {
+    std::vector<snapid::protocol::SensorSample> out(static_cast<size_t>(count));
     for (int i = 0; i < count; ++i) {
         auto& s = out[static_cast<size_t>(i)];
         s.t_s = t0 + i * 0.001;

@@ -12,6 +12,7 @@
 #include <thread>
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 using snapid::Phase;
 
 namespace {

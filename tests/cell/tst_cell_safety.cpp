@@ -25,6 +25,7 @@
 #include <optional>
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 namespace fs = std::filesystem;
 
 namespace {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 using snapid::Phase;
 
 namespace {

@@ -17,6 +17,7 @@
 #include <vector>
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 using namespace snapid::emulators;
 
 namespace {

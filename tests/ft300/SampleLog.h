@@ -11,7 +11,7 @@
 class SampleLog {
 public:
     explicit SampleLog(snapid::cell::ForceSensor& sensor) : _sensor(sensor) {
-        _subscription = sensor.subscribe([this](const snapid::cell::SensorSample& sample) {
+        _subscription = sensor.subscribe([this](const snapid::protocol::SensorSample& sample) {
             std::lock_guard lock(_mutex);
             _samples.push_back(sample);
         });
@@ -24,18 +24,18 @@ public:
         std::lock_guard lock(_mutex);
         return _samples.size();
     }
-    std::vector<snapid::cell::SensorSample> samples() const {
+    std::vector<snapid::protocol::SensorSample> samples() const {
         std::lock_guard lock(_mutex);
         return _samples;
     }
-    snapid::cell::SensorSample last() const {
+    snapid::protocol::SensorSample last() const {
         std::lock_guard lock(_mutex);
-        return _samples.empty() ? snapid::cell::SensorSample{} : _samples.back();
+        return _samples.empty() ? snapid::protocol::SensorSample{} : _samples.back();
     }
 
 private:
     snapid::cell::ForceSensor& _sensor;
     snapid::cell::ForceSensor::Subscription _subscription = 0;
     mutable std::mutex _mutex;
-    std::vector<snapid::cell::SensorSample> _samples;
+    std::vector<snapid::protocol::SensorSample> _samples;
 };

@@ -97,7 +97,7 @@ private slots:
         line.write(hex("09 03 02 02 00 01 25 3A")); // production year
         const Bytes year = line.read(7);
         QCOMPARE(year.left(5), hex("09 03 02 07 E8")); // 2024
-        QVERIFY(snapid::cell::hasValidCrc16Modbus(
+        QVERIFY(snapid::protocol::hasValidCrc16Modbus(
             std::span(reinterpret_cast<const std::uint8_t*>(year.constData()), 7)));
         line.write(hex("09 03 00 B4 00 01 C5 64") + hex("07 03 00 B4 00 01 C4 4A"));
         QCOMPARE(line.read(7).left(3), hex("09 03 02")); // slave 7's request is not answered

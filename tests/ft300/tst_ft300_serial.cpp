@@ -19,7 +19,7 @@
 
 using namespace snapid::ft300;
 using namespace snapid::emulators;
-using snapid::cell::SensorSample;
+using snapid::protocol::SensorSample;
 
 namespace {
 constexpr int kConnectTimeout_ms = 5000;
@@ -283,7 +283,7 @@ private slots:
             QSerialPort port(emu.slavePath());
             QVERIFY(port.open(QIODevice::ReadWrite));
             const auto start =
-                snapid::cell::encodeModbusRequest(snapid::cell::ft300StartStreamRequest());
+                snapid::protocol::encodeModbusRequest(snapid::protocol::ft300StartStreamRequest());
             port.write(reinterpret_cast<const char*>(start.data()), qint64(start.size()));
             QVERIFY(port.waitForBytesWritten(500));
             QTRY_VERIFY(emu.isStreaming());

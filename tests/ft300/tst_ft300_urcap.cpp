@@ -14,7 +14,7 @@
 
 using namespace snapid::ft300;
 using namespace snapid::emulators;
-using snapid::cell::SensorSample;
+using snapid::protocol::SensorSample;
 
 namespace {
 constexpr int kConnectTimeout_ms = 5000;

@@ -8,7 +8,7 @@
 #include <cstdlib>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    using namespace snapid::cell;
+    using namespace snapid::protocol;
     std::string_view rest = snapid::fuzz::text(data, size);
     while (!rest.empty()) {
         const auto end = rest.find('\n');

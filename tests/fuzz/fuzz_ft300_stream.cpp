@@ -10,7 +10,7 @@
 #include <cstdlib>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    using namespace snapid::cell;
+    using namespace snapid::protocol;
     if (size == 0) return 0;
     const std::size_t chunk = 1 + data[0] % 23;
     const auto stream = snapid::fuzz::bytes(data + 1, size - 1);

@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    using namespace snapid::cell;
+    using namespace snapid::protocol;
     const auto frame = snapid::fuzz::bytes(data, size);
 
     const ModbusRequestFrame request = parseModbusRequest(frame);

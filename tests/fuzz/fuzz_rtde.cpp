@@ -13,7 +13,7 @@
 
 namespace {
 
-using namespace snapid::cell;
+using namespace snapid::protocol;
 
 // A recipe with every type, as a setup reply would give it.
 const RtdeRecipe& everyTypeRecipe() {

@@ -9,7 +9,7 @@
 #include <cstdlib>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    using namespace snapid::cell;
+    using namespace snapid::protocol;
     if (size == 0) return 0;
     const std::size_t chunk = 1 + data[0] % 29;
     const std::string_view stream = snapid::fuzz::text(data + 1, size - 1);

@@ -9,7 +9,7 @@
 #include <cstdlib>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    using namespace snapid::cell;
+    using namespace snapid::protocol;
     const std::string_view text = snapid::fuzz::text(data, size);
     try {
         (void)parseUrScriptSubset(text);

@@ -27,6 +27,7 @@
 namespace fs = std::filesystem;
 using namespace snapid;
 using namespace snapid::cell;
+using namespace snapid::protocol;
 
 namespace {
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-using namespace snapid::cell;
+using namespace snapid::protocol;
 
 namespace {
 using Bytes = std::vector<std::uint8_t>;

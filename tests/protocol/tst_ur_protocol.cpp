@@ -11,7 +11,7 @@
 #include <iterator>
 #include <string>
 
-using namespace snapid::cell;
+using namespace snapid::protocol;
 
 namespace {
 RtdeBytes bytes(std::initializer_list<int> list) {

@@ -16,7 +16,7 @@ class EmulatedWorldForceSensor final : public snapid::cell::ForceSensor {
 public:
     explicit EmulatedWorldForceSensor(snapid::emulators::EmulatedWorld& world) : _world(world) {
         _connection = QObject::connect(&world, &snapid::emulators::EmulatedWorld::sampleReady, &world,
-                                       [this](const snapid::cell::SensorSample& raw) { onRaw(raw); }, Qt::DirectConnection);
+                                       [this](const snapid::protocol::SensorSample& raw) { onRaw(raw); }, Qt::DirectConnection);
         _last = world.latestRawSample();
     }
     ~EmulatedWorldForceSensor() override { QObject::disconnect(_connection); }
@@ -35,13 +35,13 @@ public:
         std::erase_if(_subscribers, [s](const auto& p) { return p.first == s; });
     }
     double now_s() const override { return _world.time_s(); }
-    snapid::cell::SensorSample lastSample() const override {
+    snapid::protocol::SensorSample lastSample() const override {
         std::lock_guard<std::mutex> lock(_mutex);
         return _last;
     }
 
 private:
-    void onRaw(const snapid::cell::SensorSample& raw) {
+    void onRaw(const snapid::protocol::SensorSample& raw) {
         std::lock_guard<std::mutex> lock(_mutex);
         _lastRaw = raw;
         _last = raw;
@@ -53,7 +53,7 @@ private:
     QMetaObject::Connection _connection;
     mutable std::mutex _mutex;
     std::array<double, 6> _offset{};
-    snapid::cell::SensorSample _lastRaw, _last;
+    snapid::protocol::SensorSample _lastRaw, _last;
     std::vector<std::pair<Subscription, SampleCallback>> _subscribers;
     Subscription _next = 1;
 };

@@ -47,7 +47,7 @@ private slots:
         QCOMPARE(s.controllerVersion, QString("3.15.7.106331"));
         QCOMPARE(s.rtdeProtocolVersion, 2);
         QCOMPARE(s.rtdeFrequency_Hz, 125.0);
-        QCOMPARE(s.robotMode, cell::UrRobotMode::Running);
+        QCOMPARE(s.robotMode, protocol::UrRobotMode::Running);
         // The arm's pose is the world's, through the geometry and the tool offset.
         QVERIFY(distance_mm(cell.arm->tcpPose(), cell.worldPose()) < 1e-6);
     }
@@ -58,7 +58,7 @@ private slots:
         const QString refusal = errorOf([&] { cell.arm->moveToStartPose({}, {}); });
         QVERIFY2(refusal.contains("POWER_OFF"), qPrintable(refusal));
         cell.arm->powerOnAndReleaseBrakes();
-        QCOMPARE(cell.arm->status().robotMode, cell::UrRobotMode::Running);
+        QCOMPARE(cell.arm->status().robotMode, protocol::UrRobotMode::Running);
         cell::MotionSpeed fast;
         fast.speed_mm_s = 20.0;
         cell::PoseOffset offset;

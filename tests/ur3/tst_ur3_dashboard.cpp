@@ -11,7 +11,7 @@
 #include <QTest>
 
 using namespace snapid;
-using cell::DashboardCommand;
+using protocol::DashboardCommand;
 using ur3::DashboardClient;
 
 namespace {
@@ -43,41 +43,41 @@ private slots:
         QVERIFY(connected.wait(3000));
         QVERIFY(client.isConnected());
 
-        QCOMPARE(cell::parseRobotModelReply(ask(client, DashboardCommand::GetRobotModel).toStdString()), std::string("UR3"));
-        QCOMPARE(cell::parsePolyscopeVersionReply(ask(client, DashboardCommand::PolyscopeVersion).toStdString()),
+        QCOMPARE(protocol::parseRobotModelReply(ask(client, DashboardCommand::GetRobotModel).toStdString()), std::string("UR3"));
+        QCOMPARE(protocol::parsePolyscopeVersionReply(ask(client, DashboardCommand::PolyscopeVersion).toStdString()),
                  std::string("3.15.7.106331"));
-        QCOMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::PowerOff);
-        QCOMPARE(cell::parseSafetyStatusReply(ask(client, DashboardCommand::SafetyStatus).toStdString()), cell::UrSafetyMode::Normal);
-        QCOMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
-                 cell::DashboardProgramRunState::Stopped);
+        QCOMPARE(protocol::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), protocol::UrRobotMode::PowerOff);
+        QCOMPARE(protocol::parseSafetyStatusReply(ask(client, DashboardCommand::SafetyStatus).toStdString()), protocol::UrSafetyMode::Normal);
+        QCOMPARE(protocol::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
+                 protocol::DashboardProgramRunState::Stopped);
 
         // Brakes cannot be released before power on.
-        QVERIFY(!cell::parseDashboardActionReply(DashboardCommand::BrakeRelease, ask(client, DashboardCommand::BrakeRelease).toStdString()).succeeded);
-        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::PowerOn, ask(client, DashboardCommand::PowerOn).toStdString()).succeeded);
-        QTRY_COMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::Idle);
-        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::BrakeRelease, ask(client, DashboardCommand::BrakeRelease).toStdString()).succeeded);
-        QTRY_COMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::Running);
+        QVERIFY(!protocol::parseDashboardActionReply(DashboardCommand::BrakeRelease, ask(client, DashboardCommand::BrakeRelease).toStdString()).succeeded);
+        QVERIFY(protocol::parseDashboardActionReply(DashboardCommand::PowerOn, ask(client, DashboardCommand::PowerOn).toStdString()).succeeded);
+        QTRY_COMPARE(protocol::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), protocol::UrRobotMode::Idle);
+        QVERIFY(protocol::parseDashboardActionReply(DashboardCommand::BrakeRelease, ask(client, DashboardCommand::BrakeRelease).toStdString()).succeeded);
+        QTRY_COMPARE(protocol::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), protocol::UrRobotMode::Running);
 
         // A running program shows as PLAYING; stop ends it.
         QCOMPARE(emulator.controller().startProgram("def waiting():\n  sleep(30.0)\nend\n"), std::string());
-        QTRY_COMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
-                     cell::DashboardProgramRunState::Playing);
-        QCOMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).programName, std::string("waiting"));
-        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::Stop, ask(client, DashboardCommand::Stop).toStdString()).succeeded);
-        QTRY_COMPARE(cell::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
-                     cell::DashboardProgramRunState::Stopped);
+        QTRY_COMPARE(protocol::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
+                     protocol::DashboardProgramRunState::Playing);
+        QCOMPARE(protocol::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).programName, std::string("waiting"));
+        QVERIFY(protocol::parseDashboardActionReply(DashboardCommand::Stop, ask(client, DashboardCommand::Stop).toStdString()).succeeded);
+        QTRY_COMPARE(protocol::parseProgramStateReply(ask(client, DashboardCommand::ProgramState).toStdString()).state,
+                     protocol::DashboardProgramRunState::Stopped);
 
         // A protective stop stays until the explicit unlock.
         emulator.controller().triggerProtectiveStop("test");
-        QTRY_COMPARE(cell::parseSafetyModeReply(ask(client, DashboardCommand::SafetyMode).toStdString()), cell::UrSafetyMode::ProtectiveStop);
+        QTRY_COMPARE(protocol::parseSafetyModeReply(ask(client, DashboardCommand::SafetyMode).toStdString()), protocol::UrSafetyMode::ProtectiveStop);
         QVERIFY(!emulator.controller().startProgram("def p():\n  sleep(0.1)\nend\n").empty());
-        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::CloseSafetyPopup, ask(client, DashboardCommand::CloseSafetyPopup).toStdString()).succeeded);
-        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::UnlockProtectiveStop,
+        QVERIFY(protocol::parseDashboardActionReply(DashboardCommand::CloseSafetyPopup, ask(client, DashboardCommand::CloseSafetyPopup).toStdString()).succeeded);
+        QVERIFY(protocol::parseDashboardActionReply(DashboardCommand::UnlockProtectiveStop,
                                                 ask(client, DashboardCommand::UnlockProtectiveStop).toStdString()).succeeded);
-        QTRY_COMPARE(cell::parseSafetyModeReply(ask(client, DashboardCommand::SafetyMode).toStdString()), cell::UrSafetyMode::Normal);
+        QTRY_COMPARE(protocol::parseSafetyModeReply(ask(client, DashboardCommand::SafetyMode).toStdString()), protocol::UrSafetyMode::Normal);
 
-        QVERIFY(cell::parseDashboardActionReply(DashboardCommand::PowerOff, ask(client, DashboardCommand::PowerOff).toStdString()).succeeded);
-        QTRY_COMPARE(cell::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), cell::UrRobotMode::PowerOff);
+        QVERIFY(protocol::parseDashboardActionReply(DashboardCommand::PowerOff, ask(client, DashboardCommand::PowerOff).toStdString()).succeeded);
+        QTRY_COMPARE(protocol::parseRobotModeReply(ask(client, DashboardCommand::RobotMode).toStdString()), protocol::UrRobotMode::PowerOff);
     }
 
     void notADashboardServerIsAClearError() {

@@ -60,7 +60,7 @@ private slots:
         // Nobody beats the heartbeat any more: the program's watchdog stops the arm.
         QTRY_VERIFY_WITH_TIMEOUT(!cell.worldMoving(), 2000);
         QTRY_VERIFY(!cell.emu().controller().interpreter().isRunning());
-        QCOMPARE(cell.emu().controller().registers().outputInt(24), static_cast<int>(cell::UrStreamingStatus::WatchdogStopped));
+        QCOMPARE(cell.emu().controller().registers().outputInt(24), static_cast<int>(protocol::UrStreamingStatus::WatchdogStopped));
         // Later moves say why they cannot run; a reconnect brings the arm back.
         QVERIFY(errorOf([&] { cell.arm->moveRelative(sideways(1.0), {}); }).contains("reconnect"));
         cell.arm->connectToRobot();
@@ -92,7 +92,7 @@ private slots:
         // Nothing unlocks it by itself: the next move is refused ...
         const QString refused = errorOf([&] { cell.arm->moveRelative(sideways(-1.0), {}); });
         QVERIFY2(refused.contains("protective stop"), qPrintable(refused));
-        QCOMPARE(cell.emu().controller().snapshot().safetyMode, cell::UrSafetyMode::ProtectiveStop);
+        QCOMPARE(cell.emu().controller().snapshot().safetyMode, protocol::UrSafetyMode::ProtectiveStop);
         // ... until the user unlocks it.
         cell.arm->unlockProtectiveStop();
         QCOMPARE(cell.arm->moveRelative(sideways(-1.0), {}).end, MoveEnd::Completed);

@@ -57,10 +57,10 @@ private slots:
         Eigen::Isometry3d target = flangeOf(emulator);
         target.translation() += Eigen::Vector3d(0.010, -0.020, 0.015);
         const auto p = ur3::urPoseFromIsometry(target);
-        cell::UrLinearMotion motion;
+        protocol::UrLinearMotion motion;
         motion.speed_m_s = 0.1;
         QVERIFY(sender.sendProgram(QString::fromStdString(
-            cell::makeLinearMoveProgram("to_target", "test", {{p[0], p[1], p[2], p[3], p[4], p[5]}}, motion))));
+            protocol::makeLinearMoveProgram("to_target", "test", {{p[0], p[1], p[2], p[3], p[4], p[5]}}, motion))));
         QTRY_VERIFY(emulator.controller().interpreter().isRunning());
         QTRY_VERIFY_WITH_TIMEOUT(!emulator.controller().interpreter().isRunning(), 5000);
 
@@ -88,7 +88,7 @@ private slots:
         q[0] += 0.05;
         q[2] -= 0.04;
         q[5] += 0.1;
-        QVERIFY(sender.sendProgram(QString::fromStdString(cell::makeJointMoveProgram("to_joints", "test", {q}))));
+        QVERIFY(sender.sendProgram(QString::fromStdString(protocol::makeJointMoveProgram("to_joints", "test", {q}))));
         QTRY_VERIFY(emulator.controller().interpreter().isRunning());
         QTRY_VERIFY_WITH_TIMEOUT(!emulator.controller().interpreter().isRunning(), 5000);
         const auto reached = emulator.controller().snapshot().actualQ_rad;
@@ -98,11 +98,11 @@ private slots:
     void watchdogStopsTheArmWhenHeartbeatsStop() {
         emulators::Ur3Emulator emulator(runningRobot());
         emulator.start();
-        cell::UrStreamingProgramSettings program; // watchdog 0.1 s, registers 24.., CB3 cycle
+        protocol::UrStreamingProgramSettings program; // watchdog 0.1 s, registers 24.., CB3 cycle
         ur3::RtdeClient rtde;
         ur3::RtdeClientSettings rs;
         rs.outputs = ur3::ur3OutputRecipeNames({program.statusOutputIntRegister});
-        rs.inputs = cell::streamingInputRecipeNames(program);
+        rs.inputs = protocol::streamingInputRecipeNames(program);
         QSignalSpy ready(&rtde, &ur3::RtdeClient::ready);
         rtde.connectToRobot("127.0.0.1", emulator.rtdePort(), rs);
         QVERIFY(ready.wait(3000));
@@ -115,18 +115,18 @@ private slots:
         std::int32_t heartbeat = 0;
         bool beating = true;
         int statusSeen = 0;
-        connect(&rtde, &ur3::RtdeClient::dataReceived, this, [&](const std::vector<cell::RtdeValue>& v) {
+        connect(&rtde, &ur3::RtdeClient::dataReceived, this, [&](const std::vector<protocol::RtdeValue>& v) {
             statusSeen = ur3::decodeUr3RobotState(rtde.outputRecipe(), v).outputInt[24];
             if (beating) rtde.sendInputs({++heartbeat, std::int32_t{0}, 0.0, 0.0, -0.01, 0.0, 0.0, 0.0});
         });
-        QVERIFY(sender.sendProgram(QString::fromStdString(cell::makeStreamingProgram(program))));
-        QTRY_COMPARE(statusSeen, static_cast<int>(cell::UrStreamingStatus::Running));
+        QVERIFY(sender.sendProgram(QString::fromStdString(protocol::makeStreamingProgram(program))));
+        QTRY_COMPARE(statusSeen, static_cast<int>(protocol::UrStreamingStatus::Running));
         QTRY_VERIFY(moving(emulator));
         const double z0 = flangeOf(emulator).translation().z();
         QTRY_VERIFY(flangeOf(emulator).translation().z() < z0 - 0.001); // it streams downwards
 
         beating = false;
-        QTRY_COMPARE_WITH_TIMEOUT(statusSeen, static_cast<int>(cell::UrStreamingStatus::WatchdogStopped), 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(statusSeen, static_cast<int>(protocol::UrStreamingStatus::WatchdogStopped), 3000);
         QTRY_VERIFY(!moving(emulator));
         QVERIFY(!emulator.controller().interpreter().isRunning());
         // On the controller clock: stopped within the watchdog bound after the last heartbeat.

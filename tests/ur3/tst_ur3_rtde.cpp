@@ -28,7 +28,7 @@ RtdeClientSettings clientSettings(double frequency_Hz = 0.0) {
     RtdeClientSettings c;
     c.frequency_Hz = frequency_Hz;
     c.outputs = ur3::ur3OutputRecipeNames({24});
-    c.inputs = cell::streamingInputRecipeNames();
+    c.inputs = protocol::streamingInputRecipeNames();
     return c;
 }
 
@@ -51,9 +51,9 @@ private slots:
         QCOMPARE(client.outputRecipe().names.size(), clientSettings().outputs.size());
         QVERIFY(client.outputRecipe().indexOf("actual_TCP_pose").has_value());
         QVERIFY(data.wait(2000));
-        const auto state = ur3::decodeUr3RobotState(client.outputRecipe(), data.last().at(0).value<std::vector<cell::RtdeValue>>());
-        QCOMPARE(state.robotMode, static_cast<std::int32_t>(cell::UrRobotMode::PowerOff));
-        QCOMPARE(state.safetyMode, static_cast<std::int32_t>(cell::UrSafetyMode::Normal));
+        const auto state = ur3::decodeUr3RobotState(client.outputRecipe(), data.last().at(0).value<std::vector<protocol::RtdeValue>>());
+        QCOMPARE(state.robotMode, static_cast<std::int32_t>(protocol::UrRobotMode::PowerOff));
+        QCOMPARE(state.safetyMode, static_cast<std::int32_t>(protocol::UrSafetyMode::Normal));
         // The pose is the emulated flange: about 20 cm above the TCP, which sits above the fixture.
         QVERIFY(state.actualTcpPose[2] > 0.2);
     }
@@ -134,7 +134,7 @@ private slots:
         RtdeClient client;
         QSignalSpy ready(&client, &RtdeClient::ready);
         std::vector<double> stamps;
-        connect(&client, &RtdeClient::dataReceived, this, [&](const std::vector<cell::RtdeValue>& v) {
+        connect(&client, &RtdeClient::dataReceived, this, [&](const std::vector<protocol::RtdeValue>& v) {
             stamps.push_back(ur3::decodeUr3RobotState(client.outputRecipe(), v).timestamp_s);
         });
         client.connectToRobot("127.0.0.1", emulator.rtdePort(), clientSettings(requested_Hz));

@@ -42,9 +42,9 @@ FtPlotWidget::~FtPlotWidget() = default;
 
 // --- live data ---------------------------------------------------------------------------------
 
-void FtPlotWidget::appendSamples(const std::vector<cell::SensorSample>& samples) {
+void FtPlotWidget::appendSamples(const std::vector<protocol::SensorSample>& samples) {
     if (samples.empty()) return;
-    for (const cell::SensorSample& s : samples) _buffer.append(s);
+    for (const protocol::SensorSample& s : samples) _buffer.append(s);
     // Markers that fell out of the buffer go too.
     const double oldest = _buffer.firstTime_s();
     while (!_markers.isEmpty() && _markers.front().t_s + _tSpan_s < oldest) _markers.removeFirst();

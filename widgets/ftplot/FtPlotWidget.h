@@ -60,7 +60,7 @@ public:
 
     // --- live data -------------------------------------------------------------------------
     /// Appends samples (GUI thread). Only marks the view dirty: the frame timer repaints.
-    void appendSamples(const std::vector<snapid::cell::SensorSample>& samples);
+    void appendSamples(const std::vector<snapid::protocol::SensorSample>& samples);
     void clearSamples();
     const SampleBuffer& buffer() const { return _buffer; }
     void setBufferSeconds(double seconds);

@@ -13,7 +13,7 @@ void SampleBuffer::setCapacitySeconds(double seconds) {
     trim();
 }
 
-void SampleBuffer::append(const cell::SensorSample& sample) {
+void SampleBuffer::append(const protocol::SensorSample& sample) {
     if (!_entries.empty()) {
         const double interval = sample.t_s - _lastSensor_s;
         if (interval > 0.0) {

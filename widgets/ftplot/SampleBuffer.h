@@ -26,7 +26,7 @@ public:
     void setCapacitySeconds(double seconds);
     double capacitySeconds() const { return _capacity_s; }
 
-    void append(const cell::SensorSample& sample);
+    void append(const protocol::SensorSample& sample);
     void clear();
 
     bool empty() const { return _entries.empty(); }

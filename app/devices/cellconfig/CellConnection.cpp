@@ -19,7 +19,7 @@ namespace snapid::cell {
 
 namespace {
 
-std::string formatWrench(const SensorSample& s) {
+std::string formatWrench(const protocol::SensorSample& s) {
     char line[160];
     std::snprintf(line, sizeof line, "Fx %+.2f Fy %+.2f Fz %+.2f N, Tx %+.3f Ty %+.3f Tz %+.3f N m", s.wrench[0],
                   s.wrench[1], s.wrench[2], s.wrench[3], s.wrench[4], s.wrench[5]);
@@ -200,8 +200,8 @@ public:
         c.connected = s.connected;
         c.robot = (s.robotModel.isEmpty() ? std::string("UR") : s.robotModel.toStdString()) + " at " +
                   _description.robot.host + (_emulated ? " (SnapID emulator)" : "");
-        c.robotMode = urRobotModeName(s.robotMode);
-        c.safetyMode = urSafetyModeName(static_cast<UrSafetyMode>(s.safetyMode));
+        c.robotMode = protocol::urRobotModeName(s.robotMode);
+        c.safetyMode = protocol::urSafetyModeName(static_cast<protocol::UrSafetyMode>(s.safetyMode));
         return c;
     }
 
@@ -213,9 +213,9 @@ public:
         lines.push_back("software: " + s.softwareVersion.toStdString() + ", controller " + s.controllerVersion.toStdString() +
                         ", RTDE v" + std::to_string(s.rtdeProtocolVersion) + " at " +
                         std::to_string(static_cast<int>(std::lround(s.rtdeFrequency_Hz))) + " Hz");
-        lines.push_back("modes: robot " + std::string(urRobotModeName(s.robotMode)) + ", safety " +
-                        std::string(urSafetyModeName(static_cast<UrSafetyMode>(s.safetyMode))) + ", program " +
-                        std::string(urRuntimeStateName(s.runtimeState)));
+        lines.push_back("modes: robot " + std::string(protocol::urRobotModeName(s.robotMode)) + ", safety " +
+                        std::string(protocol::urSafetyModeName(static_cast<protocol::UrSafetyMode>(s.safetyMode))) + ", program " +
+                        std::string(protocol::urRuntimeStateName(s.runtimeState)));
         lines.push_back(_sensorLine);
         _sensor->zero();
         std::this_thread::sleep_for(std::chrono::milliseconds(50)); // a few samples after the tare

@@ -4,7 +4,7 @@
 // version would buy nothing measurable.
 #include "protocol/ft300/Crc16Modbus.h"
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 namespace {
 constexpr std::uint16_t kInitialValue = 0xFFFF;
@@ -42,4 +42,4 @@ bool hasValidCrc16Modbus(std::span<const std::uint8_t> frameWithCrc) {
            storedCrc16Modbus(frameWithCrc);
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

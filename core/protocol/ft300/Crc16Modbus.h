@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// CRC-16/Modbus of `bytes`: initial value 0xFFFF, reflected polynomial 0xA001, no final xor
 /// (check value of "123456789" is 0x4B37).
@@ -22,4 +22,4 @@ bool hasValidCrc16Modbus(std::span<const std::uint8_t> frameWithCrc);
 /// The CRC carried in the last two bytes of `frameWithCrc` (low byte first); 0 when shorter than 2.
 std::uint16_t storedCrc16Modbus(std::span<const std::uint8_t> frameWithCrc);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

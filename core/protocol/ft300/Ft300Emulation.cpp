@@ -13,7 +13,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 namespace {
 constexpr std::uint16_t kMaxReadRegisters = 125;
@@ -225,4 +225,4 @@ std::vector<std::uint8_t> Ft300EmulatedSensor::tick(const std::array<double, 6>&
     return _encoder.nextFrame(wrench_N_Nm);
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// What the emulated sensor reports about itself (registers 500..514).
 struct Ft300Identity {
@@ -137,4 +137,4 @@ private:
     bool _streaming = false;
 };
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 namespace {
 constexpr std::uint8_t kExceptionFlag = 0x80;
@@ -351,4 +351,4 @@ std::string decodeFt300SerialNumber(std::span<const std::uint16_t> registers) {
     return text;
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

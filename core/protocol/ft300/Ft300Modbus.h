@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// FT300 serial defaults and register map (protocols.md §6.1, §6.2).
 namespace ft300 {
@@ -141,4 +141,4 @@ bool looksLikeFt300Firmware(std::span<const std::uint16_t> registers);
 /// "UNKNOWN" when the number is 0.
 std::string decodeFt300SerialNumber(std::span<const std::uint16_t> registers);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

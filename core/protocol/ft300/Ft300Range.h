@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// Rated range of the FT300 (protocols.md §6.7: +-300 N, +-30 N m), the same limits Ft300Model
 /// clips at. A reading at or beyond the range on any channel is flagged saturated.
@@ -25,4 +25,4 @@ struct Ft300Range {
     }
 };
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -13,7 +13,7 @@
 
 #include <algorithm>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 namespace {
 std::int16_t littleEndianInt16(std::uint8_t low, std::uint8_t high) {
@@ -84,4 +84,4 @@ void Ft300StreamParser::reset() {
     _discarding = false;
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

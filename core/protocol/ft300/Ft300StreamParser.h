@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// Stream frame layout (protocols.md §6.4): header 0x20 0x4E, Fx Fy Fz Mx My Mz as int16
 /// little-endian, CRC-16/Modbus of the first 14 bytes, low byte first.
@@ -61,4 +61,4 @@ private:
     bool _discarding = false;
 };
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -9,7 +9,7 @@
 #include <charconv>
 #include <cmath>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 namespace {
 std::string_view trimmed(std::string_view text) {
@@ -113,4 +113,4 @@ void UrcapStreamParser::reset() {
     _lastError.clear();
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// Port of the URCap's stream server on the robot (protocols.md §6.9).
 inline constexpr std::uint16_t kUrcapStreamPort = 63351;
@@ -59,4 +59,4 @@ private:
     std::string _lastError;
 };
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -5,7 +5,7 @@
 #include <array>
 #include <cctype>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 namespace {
 
 struct CommandInfo {
@@ -181,4 +181,4 @@ std::string formatProgramStateReply(const DashboardProgramState& state) {
     return state.programName.empty() ? word : word + ' ' + state.programName;
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// A dashboard reply that is neither the documented success nor the documented failure; the
 /// message names the command, quotes the reply and says what was expected.
@@ -91,4 +91,4 @@ std::string formatSafetyModeReply(UrSafetyMode mode);
 std::string formatSafetyStatusReply(UrSafetyMode mode);
 std::string formatProgramStateReply(const DashboardProgramState& state);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

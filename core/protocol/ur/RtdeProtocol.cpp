@@ -6,7 +6,7 @@
 
 #include <bit>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 namespace {
 
 constexpr std::size_t kMaxNameListBytes = 2048;  // §1.1
@@ -608,4 +608,4 @@ void RtdeFrameReader::reset() {
     _error.clear();
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 using RtdeBytes = std::vector<std::uint8_t>;
 
@@ -239,4 +239,4 @@ private:
     std::string _error;
 };
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

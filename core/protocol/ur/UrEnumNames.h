@@ -8,7 +8,7 @@
 #include <string_view>
 #include <utility>
 
-namespace snapid::cell::ur_names {
+namespace snapid::protocol::ur_names {
 
 template <typename Enum, std::size_t N>
 using Table = std::array<std::pair<Enum, std::string_view>, N>;
@@ -34,4 +34,4 @@ std::optional<Enum> fromValue(const Table<Enum, N>& table, Value value) {
     return std::nullopt;
 }
 
-} // namespace snapid::cell::ur_names
+} // namespace snapid::protocol::ur_names

@@ -4,7 +4,7 @@
 
 #include "protocol/ur/UrEnumNames.h"
 
-namespace snapid::cell {
+namespace snapid::protocol {
 namespace {
 
 constexpr ur_names::Table<UrRobotMode, 10> kRobotModeNames{{
@@ -32,4 +32,4 @@ std::optional<UrRobotMode> urRobotModeFromValue(std::int32_t value) {
     return ur_names::fromValue(kRobotModeNames, value);
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// RTDE `robot_mode` (INT32) and dashboard `Robotmode:` values (protocols.md §1.9, §3).
 enum class UrRobotMode : std::int32_t {
@@ -29,4 +29,4 @@ std::optional<UrRobotMode> urRobotModeFromName(std::string_view name);
 /// Numeric value as sent over RTDE to the enum; nullopt when out of the named range.
 std::optional<UrRobotMode> urRobotModeFromValue(std::int32_t value);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -4,7 +4,7 @@
 
 #include "protocol/ur/UrEnumNames.h"
 
-namespace snapid::cell {
+namespace snapid::protocol {
 namespace {
 
 constexpr ur_names::Table<UrRuntimeState, 6> kRuntimeStateNames{{
@@ -28,4 +28,4 @@ std::optional<UrRuntimeState> urRuntimeStateFromValue(std::uint32_t value) {
     return ur_names::fromValue(kRuntimeStateNames, value);
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

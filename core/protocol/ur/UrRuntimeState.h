@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// RTDE `runtime_state` (UINT32); PAUSED is also reported during a protective stop (§1.9).
 enum class UrRuntimeState : std::uint32_t {
@@ -25,4 +25,4 @@ std::optional<UrRuntimeState> urRuntimeStateFromName(std::string_view name);
 /// Numeric value as sent over RTDE to the enum; nullopt when out of the named range.
 std::optional<UrRuntimeState> urRuntimeStateFromValue(std::uint32_t value);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -4,7 +4,7 @@
 
 #include "protocol/ur/UrEnumNames.h"
 
-namespace snapid::cell {
+namespace snapid::protocol {
 namespace {
 
 constexpr ur_names::Table<UrSafetyMode, 13> kSafetyModeNames{{
@@ -35,4 +35,4 @@ std::optional<UrSafetyMode> urSafetyModeFromValue(std::int32_t value) {
     return ur_names::fromValue(kSafetyModeNames, value);
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

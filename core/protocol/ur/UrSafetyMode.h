@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// RTDE `safety_mode` / `safety_status` (INT32) and dashboard `Safetymode:` / `Safetystatus:`
 /// values (protocols.md §1.9). Values 14+ (newer e-Series) are not named here.
@@ -33,4 +33,4 @@ std::optional<UrSafetyMode> urSafetyModeFromName(std::string_view name);
 /// Numeric value as sent over RTDE to the enum; nullopt when out of the named range.
 std::optional<UrSafetyMode> urSafetyModeFromValue(std::int32_t value);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

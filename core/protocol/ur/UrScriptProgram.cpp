@@ -6,7 +6,7 @@
 #include <charconv>
 #include <stdexcept>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 namespace {
 
 void requireProgramName(std::string_view name) {
@@ -170,4 +170,4 @@ std::string streamingStatusOutputName(const UrStreamingProgramSettings& st) {
     return "output_int_register_" + std::to_string(st.statusOutputIntRegister);
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// A tool pose in the robot base frame as URScript writes it: p[x, y, z, rx, ry rz] (m, axis-angle rad).
 struct UrScriptPose {
@@ -79,4 +79,4 @@ std::string streamingStatusOutputName(const UrStreamingProgramSettings& settings
 /// URScript literal of a number: shortest round-trip decimal, always with a '.' or exponent.
 std::string urScriptNumber(double value);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

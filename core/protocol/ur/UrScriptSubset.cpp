@@ -14,7 +14,7 @@
 #include <cctype>
 #include <charconv>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 namespace {
 
 struct FunctionSignature {
@@ -444,4 +444,4 @@ UrScriptParsedProgram parseUrScriptSubset(std::string_view text) {
     return Parser(tokenize(text)).program();
 }
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace snapid::cell {
+namespace snapid::protocol {
 
 /// A syntax or subset error; what() reads "line N: ..." and line() gives N (1-based).
 class UrScriptSyntaxError : public std::runtime_error {
@@ -75,4 +75,4 @@ UrScriptParsedProgram parseUrScriptSubset(std::string_view text);
 /// True if `name` is a function of the subset.
 bool isUrScriptSubsetFunction(std::string_view name);
 
-} // namespace snapid::cell
+} // namespace snapid::protocol

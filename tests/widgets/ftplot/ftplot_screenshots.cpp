@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
 
     // Live: two trials streamed from the virtual cell, with their phase markers.
     cell::VirtualCell virtualCell;
-    std::vector<cell::SensorSample> stream;
-    const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { stream.push_back(s); });
+    std::vector<protocol::SensorSample> stream;
+    const auto subscription = virtualCell.sensor().subscribe([&](const protocol::SensorSample& s) { stream.push_back(s); });
     FtPlotWidget live;
     live.resize(1000, 560);
     live.setBufferSeconds(120);

@@ -43,10 +43,10 @@ bool colorNear(const QImage& image, QPointF at, const QColor& color, int radius 
     return false;
 }
 
-std::vector<cell::SensorSample> ramp(int count, double t0 = 0.0, double dt = 0.01) {
-    std::vector<cell::SensorSample> out;
+std::vector<protocol::SensorSample> ramp(int count, double t0 = 0.0, double dt = 0.01) {
+    std::vector<protocol::SensorSample> out;
     for (int i = 0; i < count; ++i) {
-        cell::SensorSample s;
+        protocol::SensorSample s;
         s.t_s = t0 + i * dt;
         for (int c = 0; c < 6; ++c) s.wrench[static_cast<size_t>(c)] = (c + 1) * std::sin(0.5 * s.t_s + c);
         out.push_back(s);
@@ -127,8 +127,8 @@ private slots:
     void showsLiveVirtualCellDataWhereTheValuesMap() {
         // A few trials on the virtual cell as fast as it goes; the sensor's samples arrive here.
         cell::VirtualCell virtualCell;
-        std::vector<cell::SensorSample> received;
-        const auto subscription = virtualCell.sensor().subscribe([&](const cell::SensorSample& s) { received.push_back(s); });
+        std::vector<protocol::SensorSample> received;
+        const auto subscription = virtualCell.sensor().subscribe([&](const protocol::SensorSample& s) { received.push_back(s); });
         cell::PoseOffset offset;
         offset.dx_mm = 1.0;
         std::vector<cell::RecordedTrial> trials;
@@ -146,7 +146,7 @@ private slots:
         showAndWait(plot);
         for (size_t i = 0; i < received.size(); i += 25) {
             const size_t end = std::min(received.size(), i + 25);
-            plot.appendSamples(std::vector<cell::SensorSample>(received.begin() + long(i), received.begin() + long(end)));
+            plot.appendSamples(std::vector<protocol::SensorSample>(received.begin() + long(i), received.begin() + long(end)));
             QCoreApplication::processEvents();
         }
         QCOMPARE(plot.buffer().size(), received.size());

@@ -36,14 +36,12 @@
 
 namespace snapid::ft300 {
 
-namespace cell = snapid::cell;
-
 namespace {
 constexpr double kFramePeriod_s = 0.01; // 100 Hz
 constexpr double kMinStampStep_s = 1e-6;
 
-QModbusRequest toQModbusRequest(const cell::ModbusRequest& request) {
-    const std::vector<std::uint8_t> frame = cell::encodeModbusRequest(request);
+QModbusRequest toQModbusRequest(const protocol::ModbusRequest& request) {
+    const std::vector<std::uint8_t> frame = protocol::encodeModbusRequest(request);
     // The RTU frame is slave, function, data, CRC; QModbusRequest holds function and data.
     return QModbusRequest(static_cast<QModbusPdu::FunctionCode>(frame[1]),
                           QByteArray(reinterpret_cast<const char*>(frame.data() + 2),
@@ -57,7 +55,7 @@ std::vector<std::uint8_t> wireFrame(int serverAddress, const QModbusResponse& re
         static_cast<std::uint8_t>(response.functionCode() | (response.isException() ? 0x80 : 0))};
     const QByteArray data = response.data();
     frame.insert(frame.end(), data.begin(), data.end());
-    cell::appendCrc16Modbus(frame);
+    protocol::appendCrc16Modbus(frame);
     return frame;
 }
 
@@ -129,7 +127,7 @@ Ft300DeviceInfo Ft300SerialLink::deviceInfo() const {
     return _info;
 }
 
-cell::Ft300StreamCounters Ft300SerialLink::counters() const {
+protocol::Ft300StreamCounters Ft300SerialLink::counters() const {
     std::lock_guard lock(_statusMutex);
     return _counters;
 }
@@ -207,7 +205,7 @@ void Ft300SerialLink::stop() {
 
 void Ft300SerialLink::shutdown() {
     if (_port->isOpen() && (_step == Step::Streaming || _step == Step::Jamming)) {
-        const auto jam = cell::ft300StreamStopJam();
+        const auto jam = protocol::ft300StreamStopJam();
         _port->write(reinterpret_cast<const char*>(jam.data()), static_cast<qint64>(jam.size()));
         _port->waitForBytesWritten(100);
     }
@@ -257,7 +255,7 @@ void Ft300SerialLink::_jam(std::function<void()> whenQuiet) {
     _step = Step::Jamming;
     _afterJam = std::move(whenQuiet);
     _jamsSent = 0;
-    const auto jam = cell::ft300StreamStopJam();
+    const auto jam = protocol::ft300StreamStopJam();
     _port->write(reinterpret_cast<const char*>(jam.data()), static_cast<qint64>(jam.size()));
     _jamsSent = 1;
     _lastJam_s = steadyClockNow_s();
@@ -274,10 +272,10 @@ void Ft300SerialLink::_onJamBytes() {
         _fail(tr("the stream did not stop after %1 jam sequences of %2 x 0xFF (another device "
                  "talking on the line?)")
                   .arg(_jamsSent)
-                  .arg(cell::ft300::kJamSignalLength_bytes));
+                  .arg(protocol::ft300::kJamSignalLength_bytes));
         return;
     }
-    const auto jam = cell::ft300StreamStopJam();
+    const auto jam = protocol::ft300StreamStopJam();
     _port->write(reinterpret_cast<const char*>(jam.data()), static_cast<qint64>(jam.size()));
     ++_jamsSent;
     _lastJam_s = now;
@@ -299,33 +297,33 @@ void Ft300SerialLink::_beginModbus() {
         return;
     }
     _pendingInfo = {};
-    const auto request = cell::ft300ReadFirmwareRequest(_settings.slaveId);
-    _modbusRequest(request, [this](const cell::ModbusReply& reply) {
-        if (!cell::looksLikeFt300Firmware(reply.registers)) {
+    const auto request = protocol::ft300ReadFirmwareRequest(_settings.slaveId);
+    _modbusRequest(request, [this](const protocol::ModbusReply& reply) {
+        if (!protocol::looksLikeFt300Firmware(reply.registers)) {
             QString hex;
             for (const std::uint16_t value : reply.registers)
                 hex += QStringLiteral(" 0x%1").arg(value, 4, 16, QChar('0'));
             _fail(tr("not an FT300: firmware register reads '%1' (%2), expected 'F...'")
-                      .arg(printable(cell::decodeFt300Firmware(reply.registers)), hex.trimmed()));
+                      .arg(printable(protocol::decodeFt300Firmware(reply.registers)), hex.trimmed()));
             return;
         }
-        _pendingInfo.firmware = printable(cell::decodeFt300Firmware(reply.registers));
+        _pendingInfo.firmware = printable(protocol::decodeFt300Firmware(reply.registers));
         _readSerialNumber();
     });
 }
 
 void Ft300SerialLink::_readSerialNumber() {
-    _modbusRequest(cell::ft300ReadSerialNumberRequest(_settings.slaveId),
-                   [this](const cell::ModbusReply& reply) {
+    _modbusRequest(protocol::ft300ReadSerialNumberRequest(_settings.slaveId),
+                   [this](const protocol::ModbusReply& reply) {
                        _pendingInfo.serialNumber =
-                           printable(cell::decodeFt300SerialNumber(reply.registers));
+                           printable(protocol::decodeFt300SerialNumber(reply.registers));
                        _readProductionYear();
                    });
 }
 
 void Ft300SerialLink::_readProductionYear() {
-    _modbusRequest(cell::ft300ReadProductionYearRequest(_settings.slaveId),
-                   [this](const cell::ModbusReply& reply) {
+    _modbusRequest(protocol::ft300ReadProductionYearRequest(_settings.slaveId),
+                   [this](const protocol::ModbusReply& reply) {
                        _pendingInfo.productionYear = reply.registers.at(0);
                        {
                            std::lock_guard lock(_statusMutex);
@@ -341,8 +339,8 @@ void Ft300SerialLink::_readProductionYear() {
                    });
 }
 
-void Ft300SerialLink::_modbusRequest(const cell::ModbusRequest& request,
-                                     std::function<void(const cell::ModbusReply&)> onOk) {
+void Ft300SerialLink::_modbusRequest(const protocol::ModbusRequest& request,
+                                     std::function<void(const protocol::ModbusReply&)> onOk) {
     QModbusReply* reply = _modbus->sendRawRequest(toQModbusRequest(request), request.slave);
     if (!reply) {
         _fail(tr("Modbus request failed: %1").arg(_modbus->errorString()));
@@ -366,16 +364,16 @@ void Ft300SerialLink::_modbusRequest(const cell::ModbusRequest& request,
             return;
         }
         const auto frame = wireFrame(reply->serverAddress(), reply->rawResult());
-        const cell::ModbusReply parsed = cell::parseModbusReply(frame, request);
-        if (parsed.status == cell::ModbusDecodeStatus::Exception) {
+        const protocol::ModbusReply parsed = protocol::parseModbusReply(frame, request);
+        if (parsed.status == protocol::ModbusDecodeStatus::Exception) {
             _fail(
                 tr("slave %1 refused %2: %3 (not an FT300, or another device on slave %1?)")
                     .arg(request.slave)
                     .arg(QString::fromStdString(request.describe()),
-                         QString::fromStdString(cell::modbusExceptionName(parsed.exceptionCode))));
+                         QString::fromStdString(protocol::modbusExceptionName(parsed.exceptionCode))));
             return;
         }
-        if (parsed.status == cell::ModbusDecodeStatus::Incomplete) {
+        if (parsed.status == protocol::ModbusDecodeStatus::Incomplete) {
             // The decoder leaves `error` empty here (it waits for more bytes); the reply is final.
             _fail(tr("FT300 reply to %1: incomplete (%2 bytes, shorter than the function's reply; "
                      "check the baud rate and the wiring)")
@@ -383,7 +381,7 @@ void Ft300SerialLink::_modbusRequest(const cell::ModbusRequest& request,
                       .arg(frame.size()));
             return;
         }
-        if (parsed.status != cell::ModbusDecodeStatus::Ok) {
+        if (parsed.status != protocol::ModbusDecodeStatus::Ok) {
             _fail(QString::fromStdString(parsed.error));
             return;
         }
@@ -396,8 +394,8 @@ void Ft300SerialLink::_modbusRequest(const cell::ModbusRequest& request,
 }
 
 void Ft300SerialLink::_startStream() {
-    _modbusRequest(cell::ft300StartStreamRequest(_settings.slaveId),
-                   [this](const cell::ModbusReply&) {
+    _modbusRequest(protocol::ft300StartStreamRequest(_settings.slaveId),
+                   [this](const protocol::ModbusReply&) {
                        // The sensor streams now; hand the port from the Modbus client to ours.
                        _modbus->disconnect(this);
                        _modbus->disconnectDevice();

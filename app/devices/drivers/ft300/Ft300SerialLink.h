@@ -34,7 +34,7 @@ public:
     SensorLinkState state() const;
     QString lastError() const;
     Ft300DeviceInfo deviceInfo() const;
-    snapid::cell::Ft300StreamCounters counters() const;
+    snapid::protocol::Ft300StreamCounters counters() const;
 
 public slots:
     /// Connect, read the device, start and read the stream (`stream` false: stop after the
@@ -67,8 +67,8 @@ private:
     void _jam(std::function<void()> whenQuiet);
     void _onJamBytes();
     void _beginModbus();
-    void _modbusRequest(const snapid::cell::ModbusRequest& request,
-                        std::function<void(const snapid::cell::ModbusReply&)> onOk);
+    void _modbusRequest(const snapid::protocol::ModbusRequest& request,
+                        std::function<void(const snapid::protocol::ModbusReply&)> onOk);
     void _readSerialNumber();
     void _readProductionYear();
     void _startStream();
@@ -83,7 +83,7 @@ private:
     QModbusRtuSerialClient* _modbus = nullptr;
     QTimer* _phaseTimer; ///< listening window, jam quiet window
     StallWatch* _stall;
-    snapid::cell::Ft300StreamParser _parser;
+    snapid::protocol::Ft300StreamParser _parser;
     Step _step = Step::Idle;
     bool _streamWanted = true;
     bool _bytesWhileListening = false;
@@ -98,7 +98,7 @@ private:
     SensorLinkState _state = SensorLinkState::Disconnected;
     QString _lastError;
     Ft300DeviceInfo _info;
-    snapid::cell::Ft300StreamCounters _counters;
+    snapid::protocol::Ft300StreamCounters _counters;
 };
 
 } // namespace snapid::ft300

@@ -52,7 +52,7 @@ QString Ft300SerialSensor::lastError() const {
 Ft300DeviceInfo Ft300SerialSensor::deviceInfo() const {
     return _link->deviceInfo();
 }
-snapid::cell::Ft300StreamCounters Ft300SerialSensor::streamCounters() const {
+snapid::protocol::Ft300StreamCounters Ft300SerialSensor::streamCounters() const {
     return _link->counters();
 }
 double Ft300SerialSensor::now_s() const {

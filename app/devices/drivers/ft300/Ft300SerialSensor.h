@@ -48,7 +48,7 @@ public:
     /// Valid after deviceInfoRead.
     Ft300DeviceInfo deviceInfo() const;
     /// Frames, CRC errors, resyncs and garbage bytes of the current stream.
-    snapid::cell::Ft300StreamCounters streamCounters() const;
+    snapid::protocol::Ft300StreamCounters streamCounters() const;
 
     // ForceSensor
     void zero() override { _fanout.zero(); }
@@ -57,7 +57,7 @@ public:
     }
     void unsubscribe(Subscription subscription) override { _fanout.unsubscribe(subscription); }
     double now_s() const override;
-    snapid::cell::SensorSample lastSample() const override { return _fanout.lastSample(); }
+    snapid::protocol::SensorSample lastSample() const override { return _fanout.lastSample(); }
     std::string name() const override { return "FT300 on " + _settings.portName.toStdString(); }
 
     /// Hears a stalled stream, a lost port and too many CRC errors, on the I/O thread at once

@@ -40,8 +40,8 @@ void SampleFanout::clearZero() {
     _zeroPending = false;
 }
 
-void SampleFanout::publish(const snapid::cell::SensorSample& raw) {
-    snapid::cell::SensorSample tared = raw;
+void SampleFanout::publish(const snapid::protocol::SensorSample& raw) {
+    snapid::protocol::SensorSample tared = raw;
     {
         std::lock_guard lock(_stateMutex);
         if (_zeroPending) {
@@ -58,9 +58,9 @@ void SampleFanout::publish(const snapid::cell::SensorSample& raw) {
         callback(tared);
 }
 
-snapid::cell::SensorSample SampleFanout::lastSample() const {
+snapid::protocol::SensorSample SampleFanout::lastSample() const {
     std::lock_guard lock(_stateMutex);
-    snapid::cell::SensorSample tared = _lastRaw;
+    snapid::protocol::SensorSample tared = _lastRaw;
     if (_hasSample)
         for (int c = 0; c < 6; ++c)
             tared.wrench[c] = onGrid(_lastRaw.wrench[c] - _offset[c], c);

@@ -30,9 +30,9 @@ public:
     void clearZero();
 
     /// Tares `raw`, stores it as the last sample, hands it to every subscriber.
-    void publish(const snapid::cell::SensorSample& raw);
+    void publish(const snapid::protocol::SensorSample& raw);
     /// The last sample after the tare; t_s = 0 and a zero wrench before the first.
-    snapid::cell::SensorSample lastSample() const;
+    snapid::protocol::SensorSample lastSample() const;
     bool hasSample() const;
 
     /// Who hears the link's faults (stall, drop, bad frames); called on the I/O thread.
@@ -41,7 +41,7 @@ public:
 
 private:
     mutable std::mutex _stateMutex;
-    snapid::cell::SensorSample _lastRaw;
+    snapid::protocol::SensorSample _lastRaw;
     std::array<double, 6> _offset{};
     bool _hasSample = false;
     bool _zeroPending = false;

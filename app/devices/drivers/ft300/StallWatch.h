@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Reports a stalled stream on time: cell::StreamStallDetector driven by a precise timer.
+// Reports a stalled stream on time: protocol::StreamStallDetector driven by a precise timer.
 #pragma once
 
 #include "protocol/StreamStallDetector.h"
@@ -32,7 +32,7 @@ private:
     void _check();
     void _armFor(double remaining_s);
 
-    snapid::cell::StreamStallDetector _detector;
+    snapid::protocol::StreamStallDetector _detector;
     QTimer* _timer;
     bool _reported = false;
 };

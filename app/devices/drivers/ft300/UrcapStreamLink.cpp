@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The URCap stream (protocols.md §6.9): tuples with no line ends, framed by '(' ... ')' in
-// cell::UrcapStreamParser. The server writes faster than the sensor's 100 Hz and repeats values,
+// protocol::UrcapStreamParser. The server writes faster than the sensor's 100 Hz and repeats values,
 // so the stall rule (no tuple for 50 ms) means the same as on the serial line: the sensor, the
 // URCap or the network has stopped.
 #include "drivers/ft300/UrcapStreamLink.h"
@@ -49,7 +49,7 @@ QString UrcapStreamLink::lastError() const {
     return _lastError;
 }
 
-snapid::cell::UrcapStreamCounters UrcapStreamLink::counters() const {
+snapid::protocol::UrcapStreamCounters UrcapStreamLink::counters() const {
     std::lock_guard lock(_statusMutex);
     return _counters;
 }

@@ -28,7 +28,7 @@ public:
 
     SensorLinkState state() const;
     QString lastError() const;
-    snapid::cell::UrcapStreamCounters counters() const;
+    snapid::protocol::UrcapStreamCounters counters() const;
     int connectionsMade() const;
 
 public slots:
@@ -59,7 +59,7 @@ private:
     QTimer* _connectTimer;
     QTimer* _reconnectTimer;
     StallWatch* _stall;
-    snapid::cell::UrcapStreamParser _parser;
+    snapid::protocol::UrcapStreamParser _parser;
     bool _wanted = false;
     double _lastSample_s = 0.0;
     BadFrameRate _badFrames;
@@ -68,7 +68,7 @@ private:
     mutable std::mutex _statusMutex;
     SensorLinkState _state = SensorLinkState::Disconnected;
     QString _lastError;
-    snapid::cell::UrcapStreamCounters _counters;
+    snapid::protocol::UrcapStreamCounters _counters;
     int _connections = 0;
 };
 

@@ -41,7 +41,7 @@ SensorLinkState UrcapStreamSensor::state() const {
 QString UrcapStreamSensor::lastError() const {
     return _link->lastError();
 }
-snapid::cell::UrcapStreamCounters UrcapStreamSensor::streamCounters() const {
+snapid::protocol::UrcapStreamCounters UrcapStreamSensor::streamCounters() const {
     return _link->counters();
 }
 int UrcapStreamSensor::connectionsMade() const {

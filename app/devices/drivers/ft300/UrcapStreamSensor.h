@@ -35,7 +35,7 @@ public:
     SensorLinkState state() const;
     QString lastError() const;
     /// Tuples, malformed tuples and garbage bytes of the current connection.
-    snapid::cell::UrcapStreamCounters streamCounters() const;
+    snapid::protocol::UrcapStreamCounters streamCounters() const;
     /// Connections established since construction (reconnects included).
     int connectionsMade() const;
 
@@ -46,7 +46,7 @@ public:
     }
     void unsubscribe(Subscription subscription) override { _fanout.unsubscribe(subscription); }
     double now_s() const override;
-    snapid::cell::SensorSample lastSample() const override { return _fanout.lastSample(); }
+    snapid::protocol::SensorSample lastSample() const override { return _fanout.lastSample(); }
     std::string name() const override {
         return "FT300 via URCap at " + _settings.host.toStdString() + ":" + std::to_string(_settings.port);
     }

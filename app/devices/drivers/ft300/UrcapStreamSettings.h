@@ -13,12 +13,12 @@ namespace snapid::ft300 {
 /// readings as text on port 63351 (protocols.md §6.9).
 struct UrcapStreamSettings {
     QString host;                                  ///< the robot's IP address or name
-    quint16 port = snapid::cell::kUrcapStreamPort; ///< 63351
+    quint16 port = snapid::protocol::kUrcapStreamPort; ///< 63351
     int connectTimeout_ms = 2000;
     int stallTimeout_ms = 50;
     bool reconnect = true; ///< after a lost connection, try again (until stop())
     int reconnectDelay_ms = 500;
-    snapid::cell::Ft300Range range; ///< readings at the limit are flagged saturated
+    snapid::protocol::Ft300Range range; ///< readings at the limit are flagged saturated
 };
 
 } // namespace snapid::ft300

@@ -7,7 +7,7 @@ Q_LOGGING_CATEGORY(lcDashboardClient, "snapid.ur3.dashboard")
 
 namespace snapid::ur3 {
 
-using snapid::cell::DashboardCommand;
+using snapid::protocol::DashboardCommand;
 
 DashboardClient::DashboardClient(QObject* parent) : QObject(parent), _socket(this), _timer(this) {
     _timer.setSingleShot(true);
@@ -33,7 +33,7 @@ DashboardClient::DashboardClient(QObject* parent) : QObject(parent), _socket(thi
                      .arg(_host).arg(_port).arg(_connectTimeout_s));
         else if (!_pending.empty())
             fail(tr("dashboard: no reply to '%1' within %2 s")
-                     .arg(QString::fromUtf8(std::string(snapid::cell::dashboardCommandText(_pending.front().command)).c_str()))
+                     .arg(QString::fromUtf8(std::string(snapid::protocol::dashboardCommandText(_pending.front().command)).c_str()))
                      .arg(_replyTimeout_s));
     });
 }
@@ -67,7 +67,7 @@ int DashboardClient::send(DashboardCommand command) {
     if (!_greeted) return 0;
     const int id = _nextId++;
     _pending.push_back({id, command});
-    const std::string line = snapid::cell::dashboardRequestLine(command);
+    const std::string line = snapid::protocol::dashboardRequestLine(command);
     _socket.write(line.data(), static_cast<qint64>(line.size()));
     if (!_timer.isActive()) _timer.start(static_cast<int>(_replyTimeout_s * 1000.0));
     return id;
@@ -87,7 +87,7 @@ void DashboardClient::onReadyRead() {
         if (!raw.endsWith('\n')) return tooLong();
         const QString line = QString::fromUtf8(raw).trimmed();
         if (!_greeted) {
-            if (!snapid::cell::isDashboardGreeting(line.toStdString()))
+            if (!snapid::protocol::isDashboardGreeting(line.toStdString()))
                 return fail(tr("dashboard: %1:%2 is not a UR dashboard server (it greeted \"%3\")").arg(_host).arg(_port).arg(line));
             _greeted = true;
             _timer.stop();

@@ -26,31 +26,31 @@ public:
     bool isConnected() const { return _greeted; }
 
     /// Queues a command; returns its request id (0 when not connected).
-    int send(snapid::cell::DashboardCommand command);
+    int send(snapid::protocol::DashboardCommand command);
 
-    int powerOn() { return send(snapid::cell::DashboardCommand::PowerOn); }
-    int powerOff() { return send(snapid::cell::DashboardCommand::PowerOff); }
-    int releaseBrakes() { return send(snapid::cell::DashboardCommand::BrakeRelease); }
-    int play() { return send(snapid::cell::DashboardCommand::Play); }
-    int stop() { return send(snapid::cell::DashboardCommand::Stop); }
-    int requestRobotMode() { return send(snapid::cell::DashboardCommand::RobotMode); }
-    int requestSafetyStatus() { return send(snapid::cell::DashboardCommand::SafetyStatus); }
-    int requestProgramState() { return send(snapid::cell::DashboardCommand::ProgramState); }
-    int closePopups() { send(snapid::cell::DashboardCommand::ClosePopup); return send(snapid::cell::DashboardCommand::CloseSafetyPopup); }
-    int requestRobotModel() { return send(snapid::cell::DashboardCommand::GetRobotModel); }
-    int requestSoftwareVersion() { return send(snapid::cell::DashboardCommand::PolyscopeVersion); }
+    int powerOn() { return send(snapid::protocol::DashboardCommand::PowerOn); }
+    int powerOff() { return send(snapid::protocol::DashboardCommand::PowerOff); }
+    int releaseBrakes() { return send(snapid::protocol::DashboardCommand::BrakeRelease); }
+    int play() { return send(snapid::protocol::DashboardCommand::Play); }
+    int stop() { return send(snapid::protocol::DashboardCommand::Stop); }
+    int requestRobotMode() { return send(snapid::protocol::DashboardCommand::RobotMode); }
+    int requestSafetyStatus() { return send(snapid::protocol::DashboardCommand::SafetyStatus); }
+    int requestProgramState() { return send(snapid::protocol::DashboardCommand::ProgramState); }
+    int closePopups() { send(snapid::protocol::DashboardCommand::ClosePopup); return send(snapid::protocol::DashboardCommand::CloseSafetyPopup); }
+    int requestRobotModel() { return send(snapid::protocol::DashboardCommand::GetRobotModel); }
+    int requestSoftwareVersion() { return send(snapid::protocol::DashboardCommand::PolyscopeVersion); }
     /// Releases a protective stop. Call it only on an explicit user action (the cause must have been
     /// inspected); nothing in SnapID calls it automatically.
-    int unlockProtectiveStop() { return send(snapid::cell::DashboardCommand::UnlockProtectiveStop); }
+    int unlockProtectiveStop() { return send(snapid::protocol::DashboardCommand::UnlockProtectiveStop); }
 
 signals:
     void connected();
     void disconnected();
-    void replyReceived(int requestId, snapid::cell::DashboardCommand command, const QString& line);
+    void replyReceived(int requestId, snapid::protocol::DashboardCommand command, const QString& line);
     void errorOccurred(const QString& message);
 
 private:
-    struct Pending { int id; snapid::cell::DashboardCommand command; };
+    struct Pending { int id; snapid::protocol::DashboardCommand command; };
     void onReadyRead();
     void fail(const QString& message);
 

@@ -9,7 +9,7 @@ Q_LOGGING_CATEGORY(lcRtdeClient, "snapid.ur3.rtde")
 
 namespace snapid::ur3 {
 
-using namespace snapid::cell;
+using namespace snapid::protocol;
 
 namespace {
 QString packageName(RtdePackageType t) { return QString::fromStdString(rtdePackageTypeDescription(static_cast<std::uint8_t>(t))); }

@@ -43,21 +43,21 @@ public:
 
     State state() const { return _state; }
     std::uint16_t protocolVersion() const { return _protocol; }
-    const snapid::cell::UrControlVersion& controllerVersion() const { return _version; }
+    const snapid::protocol::UrControlVersion& controllerVersion() const { return _version; }
     /// The rate the robot was asked for (v1: the controller's maximum).
     double frequency_Hz() const { return _frequency_Hz; }
-    const snapid::cell::RtdeRecipe& outputRecipe() const { return _output; }
-    const snapid::cell::RtdeRecipe& inputRecipe() const { return _input; }
+    const snapid::protocol::RtdeRecipe& outputRecipe() const { return _output; }
+    const snapid::protocol::RtdeRecipe& inputRecipe() const { return _input; }
     /// Sends one input data package (values in the order of the input recipe). False when not
     /// streaming or without an input recipe.
-    bool sendInputs(const std::vector<snapid::cell::RtdeValue>& values);
+    bool sendInputs(const std::vector<snapid::protocol::RtdeValue>& values);
     long long packagesReceived() const { return _packagesReceived; }
 
 signals:
     void stateChanged(snapid::ur3::RtdeClient::State state);
     /// Handshake done, the robot streams state.
     void ready();
-    void dataReceived(const std::vector<snapid::cell::RtdeValue>& values);
+    void dataReceived(const std::vector<snapid::protocol::RtdeValue>& values);
     void textMessageReceived(const QString& message, const QString& source, int level);
     void errorOccurred(const QString& message);
     /// No data package for stallTimeout_s while streaming (once per stall).
@@ -68,11 +68,11 @@ private:
     enum class Awaiting { Nothing, Version, ControllerVersion, Outputs, Inputs, Start, Pause };
     void setState(State s);
     void fail(const QString& message);
-    void sendPackage(const snapid::cell::RtdeBytes& bytes, Awaiting awaiting);
+    void sendPackage(const snapid::protocol::RtdeBytes& bytes, Awaiting awaiting);
     void onConnected();
     void onReadyRead();
     void onSocketError(QAbstractSocket::SocketError error);
-    void handle(const snapid::cell::RtdePackage& p);
+    void handle(const snapid::protocol::RtdePackage& p);
     void requestOutputs();
 
     QTcpSocket _socket;
@@ -83,13 +83,13 @@ private:
     QString _host;
     quint16 _port = 0;
     RtdeClientSettings _settings;
-    snapid::cell::RtdeFrameReader _reader;
+    snapid::protocol::RtdeFrameReader _reader;
     State _state = State::Disconnected;
     Awaiting _awaiting = Awaiting::Nothing;
     std::uint16_t _protocol = 2;
-    snapid::cell::UrControlVersion _version;
+    snapid::protocol::UrControlVersion _version;
     double _frequency_Hz = 0.0;
-    snapid::cell::RtdeRecipe _output, _input;
+    snapid::protocol::RtdeRecipe _output, _input;
     long long _packagesReceived = 0;
     bool _closingOnPurpose = false;
 };

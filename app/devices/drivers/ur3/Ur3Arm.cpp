@@ -19,6 +19,7 @@ Q_LOGGING_CATEGORY(lcUr3Arm, "snapid.ur3.arm")
 namespace snapid::ur3 {
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 using Clock = std::chrono::steady_clock;
 
 namespace {

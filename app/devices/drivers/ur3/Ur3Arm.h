@@ -37,9 +37,9 @@ struct Ur3Status {
     QString controllerVersion; ///< RTDE controller version
     int rtdeProtocolVersion = 0;
     double rtdeFrequency_Hz = 0.0;
-    snapid::cell::UrRobotMode robotMode = snapid::cell::UrRobotMode::Disconnected;
+    snapid::protocol::UrRobotMode robotMode = snapid::protocol::UrRobotMode::Disconnected;
     std::int32_t safetyMode = 0; ///< UrSafetyMode value (newer controllers have more than are named)
-    snapid::cell::UrRuntimeState runtimeState = snapid::cell::UrRuntimeState::Stopped;
+    snapid::protocol::UrRuntimeState runtimeState = snapid::protocol::UrRuntimeState::Stopped;
     QString lastError;
     QString lastRobotMessage;
 };
@@ -78,7 +78,7 @@ public:
     /// and closes the safety popup. Nothing in SnapID calls this automatically.
     void unlockProtectiveStop();
     /// Sends one dashboard command and returns its reply line. Throws ArmError on no reply.
-    QString dashboard(snapid::cell::DashboardCommand command);
+    QString dashboard(snapid::protocol::DashboardCommand command);
     /// Called on the I/O thread for a fault seen between motions too: a lost or stalled connection,
     /// a protective or emergency stop in the robot's state stream (SafeRobotArm::reportFault).
     void setFaultHandler(snapid::cell::FaultHandler handler);
@@ -122,7 +122,7 @@ private:
     std::int32_t nextProgramSequence();
     std::string withSequenceMarkers(const std::string& program, std::int32_t sequence) const;
     double controllerCycle_s() const;
-    std::optional<snapid::cell::SensorSample> freshSample(const char* what) const;
+    std::optional<snapid::protocol::SensorSample> freshSample(const char* what) const;
     void notifyFault(snapid::cell::SafetyStopCause cause, const QString& message);
     void watchSafetyMode(std::int32_t previous, std::int32_t now);
 

@@ -8,6 +8,7 @@
 namespace snapid::ur3 {
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 
 namespace {
 

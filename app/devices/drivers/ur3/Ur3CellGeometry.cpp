@@ -53,7 +53,7 @@ Eigen::Isometry3d Ur3CellGeometry::controllerTcpInBase(const TaskPose& tcp) cons
     return taskInBase() * inTask * toolInControllerTcp().inverse();
 }
 
-snapid::cell::UrScriptPose Ur3CellGeometry::controllerPose(const TaskPose& tcp) const {
+snapid::protocol::UrScriptPose Ur3CellGeometry::controllerPose(const TaskPose& tcp) const {
     const auto p = urPoseFromIsometry(controllerTcpInBase(tcp));
     return {p[0], p[1], p[2], p[3], p[4], p[5]};
 }

@@ -31,7 +31,7 @@ struct Ur3CellGeometry {
     Eigen::Isometry3d toolInControllerTcp() const;
     /// The controller TCP pose (base frame) that puts SnapID's TCP at `tcpInTask`.
     Eigen::Isometry3d controllerTcpInBase(const snapid::cell::TaskPose& tcpInTask) const;
-    snapid::cell::UrScriptPose controllerPose(const snapid::cell::TaskPose& tcpInTask) const;
+    snapid::protocol::UrScriptPose controllerPose(const snapid::cell::TaskPose& tcpInTask) const;
     /// SnapID's TCP in the task frame from an RTDE actual_TCP_pose [x y z rx ry rz].
     snapid::cell::TaskPose taskPose(const std::array<double, 6>& controllerTcpPose) const;
 };

@@ -18,7 +18,7 @@ std::vector<std::string> ur3OutputRecipeNames(const std::vector<int>& registers,
     return names;
 }
 
-Ur3RobotState decodeUr3RobotState(const snapid::cell::RtdeRecipe& recipe, const std::vector<snapid::cell::RtdeValue>& values) {
+Ur3RobotState decodeUr3RobotState(const snapid::protocol::RtdeRecipe& recipe, const std::vector<snapid::protocol::RtdeValue>& values) {
     Ur3RobotState s;
     const std::string prefix = "output_int_register_";
     const std::string inputPrefix = "input_int_register_";

@@ -19,9 +19,9 @@ struct Ur3RobotState {
     std::array<double, 6> actualTcpPose{};     ///< controller TCP in base: m, axis-angle rad
     std::array<double, 6> actualTcpSpeed{};    ///< m/s, rad/s
     std::array<double, 6> actualQ_rad{};
-    std::int32_t robotMode = static_cast<std::int32_t>(snapid::cell::UrRobotMode::Disconnected);
-    std::int32_t safetyMode = static_cast<std::int32_t>(snapid::cell::UrSafetyMode::Normal);
-    std::uint32_t runtimeState = static_cast<std::uint32_t>(snapid::cell::UrRuntimeState::Stopped);
+    std::int32_t robotMode = static_cast<std::int32_t>(snapid::protocol::UrRobotMode::Disconnected);
+    std::int32_t safetyMode = static_cast<std::int32_t>(snapid::protocol::UrSafetyMode::Normal);
+    std::uint32_t runtimeState = static_cast<std::uint32_t>(snapid::protocol::UrRuntimeState::Stopped);
     std::array<std::int32_t, 48> outputInt{}; ///< only the registers in the recipe are filled
     std::array<std::int32_t, 48> inputInt{};  ///< echo of input int registers asked for as outputs
 
@@ -32,6 +32,6 @@ struct Ur3RobotState {
 std::vector<std::string> ur3OutputRecipeNames(const std::vector<int>& outputIntRegisters,
                                               const std::vector<int>& inputIntEchoRegisters = {});
 /// Reads the known fields of a data package (unknown ones are ignored).
-Ur3RobotState decodeUr3RobotState(const snapid::cell::RtdeRecipe& recipe, const std::vector<snapid::cell::RtdeValue>& values);
+Ur3RobotState decodeUr3RobotState(const snapid::protocol::RtdeRecipe& recipe, const std::vector<snapid::protocol::RtdeValue>& values);
 
 } // namespace snapid::ur3

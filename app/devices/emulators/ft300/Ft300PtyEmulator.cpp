@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The serial FT300 emulator. The protocol itself (register answers, frames, jam detection) is
-// cell::Ft300EmulatedSensor; this class adds the terminal, the clock, the source and the faults.
+// protocol::Ft300EmulatedSensor; this class adds the terminal, the clock, the source and the faults.
 #include "emulators/ft300/Ft300PtyEmulator.h"
 
 #include "emulators/FaultClock.h"
@@ -81,7 +81,7 @@ std::vector<std::uint8_t> Ft300PtyEmulator::_garbage(int bytes) {
     std::uniform_int_distribution<int> byte(0, 255);
     while (static_cast<int>(out.size()) < bytes) {
         const auto b = static_cast<std::uint8_t>(byte(_noise));
-        if (b != snapid::cell::kFt300FrameHeader0)
+        if (b != snapid::protocol::kFt300FrameHeader0)
             out.push_back(b);
     }
     return out;

@@ -21,8 +21,8 @@ class QSocketNotifier;
 namespace snapid::emulators {
 
 struct Ft300PtyEmulatorSettings {
-    snapid::cell::Ft300Identity identity; ///< what registers 500..514 report
-    std::uint8_t slave = snapid::cell::ft300::kSlaveId;
+    snapid::protocol::Ft300Identity identity; ///< what registers 500..514 report
+    std::uint8_t slave = snapid::protocol::ft300::kSlaveId;
     /// false: a device that never answers Modbus (rehearses "no reply": wrong wiring or baud).
     bool answerModbus = true;
     double rate_Hz = 100.0;
@@ -91,7 +91,7 @@ private:
 
     Ft300PtyEmulatorSettings _settings;
     Ft300ReadingSource _source;
-    snapid::cell::Ft300EmulatedSensor _sensor;
+    snapid::protocol::Ft300EmulatedSensor _sensor;
     PseudoTerminal _pty;
     QSocketNotifier* _readNotifier = nullptr;
     QTimer _timer;

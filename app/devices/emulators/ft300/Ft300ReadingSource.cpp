@@ -14,7 +14,7 @@ Ft300ReadingSource restingFt300Source(std::uint64_t seed,
 
 Ft300ReadingSource constantFt300Source(const std::array<double, 6>& wrench_N_Nm) {
     return [wrench_N_Nm](double t_s) {
-        snapid::cell::SensorSample sample;
+        snapid::protocol::SensorSample sample;
         sample.t_s = t_s;
         sample.wrench = wrench_N_Nm;
         return sample;

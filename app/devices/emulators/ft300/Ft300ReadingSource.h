@@ -14,7 +14,7 @@ namespace snapid::emulators {
 /// the emulator's clock (s since it started). Called on the emulator's thread at the frame rate;
 /// only `wrench` is used (the wire carries nothing else). The contact-model source of the
 /// emulated cell plugs in here.
-using Ft300ReadingSource = std::function<snapid::cell::SensorSample(double t_s)>;
+using Ft300ReadingSource = std::function<snapid::protocol::SensorSample(double t_s)>;
 
 /// A sensor at rest: no load, the virtual FT300's bias, drift, noise and quantisation
 /// (cell::Ft300Model) with the given seed.

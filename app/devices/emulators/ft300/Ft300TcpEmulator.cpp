@@ -106,7 +106,7 @@ void Ft300TcpEmulator::_accept() {
 }
 
 QByteArray Ft300TcpEmulator::tupleText(const std::array<double, 6>& wrench,
-                                       const snapid::cell::Ft300Range& range) {
+                                       const snapid::protocol::Ft300Range& range) {
     double v[6];
     for (int c = 0; c < 6; ++c) {
         const bool force = c < 3;

@@ -72,7 +72,7 @@ public:
     /// The tuple text of one reading: quantised as the sensor's frames (0.01 N, 0.001 N m) and
     /// clipped at the range.
     static QByteArray tupleText(const std::array<double, 6>& wrench_N_Nm,
-                                const snapid::cell::Ft300Range& range = {});
+                                const snapid::protocol::Ft300Range& range = {});
 
 signals:
     void clientConnected();
@@ -101,7 +101,7 @@ private:
     FramePacer _pacer;
     std::mt19937 _noise;
     QString _error;
-    snapid::cell::Ft300Range _range;
+    snapid::protocol::Ft300Range _range;
     bool _manualStall = false;
     bool _saturated = false;
     bool _periodicFaults = true;

@@ -18,6 +18,7 @@ Q_LOGGING_CATEGORY(lcDashboardServer, "snapid.emulator.ur3.dashboard")
 namespace snapid::emulators {
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 
 DashboardServer::DashboardServer(EmulatedUrController& controller, const DashboardServerSettings& settings, QObject* parent)
     : QObject(parent), _controller(controller), _settings(settings) {

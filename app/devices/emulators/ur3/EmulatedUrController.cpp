@@ -12,10 +12,10 @@ Q_LOGGING_CATEGORY(lcUrController, "snapid.emulator.ur3.controller")
 
 namespace snapid::emulators {
 
-using snapid::cell::RtdeMessageLevel;
-using snapid::cell::UrRobotMode;
-using snapid::cell::UrRuntimeState;
-using snapid::cell::UrSafetyMode;
+using snapid::protocol::RtdeMessageLevel;
+using snapid::protocol::UrRobotMode;
+using snapid::protocol::UrRuntimeState;
+using snapid::protocol::UrSafetyMode;
 using snapid::cell::VirtualCellWorld;
 
 namespace {
@@ -65,10 +65,10 @@ UrRuntimeState EmulatedUrController::runtimeState() const {
 std::string EmulatedUrController::startProgram(const std::string& text) {
     std::string refusal;
     if (_robotMode != UrRobotMode::Running)
-        refusal = "the robot is not ready (robot mode " + std::string(snapid::cell::urRobotModeName(_robotMode)) +
+        refusal = "the robot is not ready (robot mode " + std::string(snapid::protocol::urRobotModeName(_robotMode)) +
                   "): power it on and release the brakes";
     else if (_safetyMode != UrSafetyMode::Normal && _safetyMode != UrSafetyMode::Reduced)
-        refusal = "the robot is in " + std::string(snapid::cell::urSafetyModeName(_safetyMode)) +
+        refusal = "the robot is in " + std::string(snapid::protocol::urSafetyModeName(_safetyMode)) +
                   ": unlock it from the dashboard or the pendant first";
     else
         refusal = _interpreter.start(text);

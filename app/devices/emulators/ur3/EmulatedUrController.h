@@ -29,9 +29,9 @@ struct UrControllerSnapshot {
     std::array<double, 6> actualQ_rad{};
     std::array<double, 6> actualTcpPose{};  ///< flange in base: x y z (m), rotation vector (rad)
     std::array<double, 6> actualTcpSpeed{}; ///< m/s, rad/s
-    snapid::cell::UrRobotMode robotMode = snapid::cell::UrRobotMode::PowerOff;
-    snapid::cell::UrSafetyMode safetyMode = snapid::cell::UrSafetyMode::Normal;
-    snapid::cell::UrRuntimeState runtimeState = snapid::cell::UrRuntimeState::Stopped;
+    snapid::protocol::UrRobotMode robotMode = snapid::protocol::UrRobotMode::PowerOff;
+    snapid::protocol::UrSafetyMode safetyMode = snapid::protocol::UrSafetyMode::Normal;
+    snapid::protocol::UrRuntimeState runtimeState = snapid::protocol::UrRuntimeState::Stopped;
     std::string programName; ///< the running (or last) program
 };
 
@@ -75,7 +75,7 @@ signals:
 private:
     void onCycle(double t_s);
     void updateSnapshot(double t_s);
-    snapid::cell::UrRuntimeState runtimeState() const;
+    snapid::protocol::UrRuntimeState runtimeState() const;
 
     EmulatedWorld& _world;
     EmulatedUrControllerSettings _settings;
@@ -83,9 +83,9 @@ private:
     UrRegisterBank _registers;
     UrScriptInterpreter _interpreter;
 
-    snapid::cell::UrRobotMode _robotMode = snapid::cell::UrRobotMode::PowerOff;
-    snapid::cell::UrSafetyMode _safetyMode = snapid::cell::UrSafetyMode::Normal;
-    std::optional<std::pair<snapid::cell::UrRobotMode, double>> _transition; // mode and when
+    snapid::protocol::UrRobotMode _robotMode = snapid::protocol::UrRobotMode::PowerOff;
+    snapid::protocol::UrSafetyMode _safetyMode = snapid::protocol::UrSafetyMode::Normal;
+    std::optional<std::pair<snapid::protocol::UrRobotMode, double>> _transition; // mode and when
     std::string _lastProgram;
     std::string _lastProgramText;
     bool _streamingStopFired = false;

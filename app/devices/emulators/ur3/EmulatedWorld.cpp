@@ -6,7 +6,7 @@
 
 namespace snapid::emulators {
 
-using snapid::cell::SensorSample;
+using snapid::protocol::SensorSample;
 
 EmulatedWorld::EmulatedWorld(const EmulatedWorldSettings& settings, QObject* parent)
     : QObject(parent), _settings(settings), _world(settings.part, settings.cell) {

@@ -51,7 +51,7 @@ public:
     /// The world clock (s), the clock of SensorSample::t_s and of the RTDE timestamp.
     double time_s() const;
     /// The newest sensor sample before any software zero. Thread-safe.
-    snapid::cell::SensorSample latestRawSample() const;
+    snapid::protocol::SensorSample latestRawSample() const;
 
     /// Runs f(const VirtualCellWorld&) under the world's lock (any thread).
     template <class F>
@@ -71,7 +71,7 @@ public:
 
 signals:
     /// One raw 100 Hz sensor sample (emitted on the world's thread, outside the lock).
-    void sampleReady(const snapid::cell::SensorSample& raw);
+    void sampleReady(const snapid::protocol::SensorSample& raw);
     /// One controller cycle of physics has run; `t_s` is the world time after it.
     void cycle(double t_s);
 
@@ -81,7 +81,7 @@ private:
     EmulatedWorldSettings _settings;
     mutable std::recursive_mutex _mutex;
     snapid::cell::VirtualCellWorld _world;
-    std::vector<snapid::cell::SensorSample> _pendingSamples; // filled during advance (under lock)
+    std::vector<snapid::protocol::SensorSample> _pendingSamples; // filled during advance (under lock)
     QTimer _timer;
     QElapsedTimer _clock;
     std::int64_t _cyclesDue0 = 0;   // cycles already run when the clock started

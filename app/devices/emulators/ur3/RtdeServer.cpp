@@ -20,6 +20,7 @@ Q_LOGGING_CATEGORY(lcRtdeServer, "snapid.emulator.ur3.rtde")
 namespace snapid::emulators {
 
 using namespace snapid::cell;
+using namespace snapid::protocol;
 
 struct RtdeServer::Session {
     QTcpSocket* socket = nullptr;

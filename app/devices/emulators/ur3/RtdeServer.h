@@ -23,7 +23,7 @@ class EmulatedUrController;
 struct RtdeServerSettings {
     QHostAddress bindAddress = QHostAddress::LocalHost;
     quint16 port = 30004;                 ///< 0: any free port (see RtdeServer::port())
-    snapid::cell::UrControlVersion controllerVersion{3, 15, 7, 106331};
+    snapid::protocol::UrControlVersion controllerVersion{3, 15, 7, 106331};
     std::uint16_t maxProtocolVersion = 2; ///< 1 emulates an old controller (the client falls back)
     std::vector<std::string> inputsInUse; ///< inputs "owned by a fieldbus": setup answers IN_USE
 };
@@ -54,9 +54,9 @@ private:
     struct Session;
     void onNewConnection();
     void onBytes(QTcpSocket* socket, const QByteArray& bytes);
-    void handle(Session& s, const snapid::cell::RtdePackage& p);
+    void handle(Session& s, const snapid::protocol::RtdePackage& p);
     void onCycle(double t_s);
-    void send(Session& s, const snapid::cell::RtdeBytes& bytes);
+    void send(Session& s, const snapid::protocol::RtdeBytes& bytes);
     void sendText(Session& s, int level, const std::string& message, const std::string& source);
     Session* sessionOf(QTcpSocket* socket);
     void removeSession(QTcpSocket* socket);

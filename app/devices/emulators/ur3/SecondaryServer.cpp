@@ -42,7 +42,7 @@ void SecondaryServer::onNewConnection() {
         connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
         connect(socket, &QTcpSocket::readyRead, this, [this, socket] {
             while (socket->canReadLine()) onLine(socket, socket->readLine());
-            if (socket->bytesAvailable() > qint64(cell::kUrScriptMaxProgramBytes)) refuseOversized(socket);
+            if (socket->bytesAvailable() > qint64(protocol::kUrScriptMaxProgramBytes)) refuseOversized(socket);
         });
     }
 }
@@ -58,7 +58,7 @@ void SecondaryServer::onLine(QTcpSocket* socket, const QByteArray& line) {
         return;
     }
     program += line;
-    if (program.size() > qsizetype(cell::kUrScriptMaxProgramBytes)) return refuseOversized(socket);
+    if (program.size() > qsizetype(protocol::kUrScriptMaxProgramBytes)) return refuseOversized(socket);
     const bool closes = line.startsWith("end") && trimmedRight == "end";
     socket->setProperty(kBufferProperty, closes ? QByteArray() : program);
     if (!closes) return;
@@ -74,7 +74,7 @@ void SecondaryServer::refuseOversized(QTcpSocket* socket) {
     const QByteArray program = socket->property(kBufferProperty).toByteArray();
     const QByteArray header = program.left(program.indexOf('\n'));
     const QString error = QStringLiteral("program longer than %1 bytes without 'end' refused; connection closed")
-                              .arg(cell::kUrScriptMaxProgramBytes);
+                              .arg(protocol::kUrScriptMaxProgramBytes);
     qCWarning(lcSecondaryServer).noquote() << error;
     ++_programsReceived;
     socket->setProperty(kBufferProperty, QByteArray());

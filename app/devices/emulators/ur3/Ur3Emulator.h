@@ -27,7 +27,7 @@ struct Ur3EmulatorSettings {
     quint16 dashboardPort = 29999;
     quint16 secondaryPort = 30002;
     /// 3.x = CB3 (125 Hz controller), 5.x = e-Series (500 Hz); sets the controller period.
-    snapid::cell::UrControlVersion controllerVersion{3, 15, 7, 106331};
+    snapid::protocol::UrControlVersion controllerVersion{3, 15, 7, 106331};
     std::uint16_t maxRtdeProtocolVersion = 2;
     std::vector<std::string> rtdeInputsInUse; ///< answered IN_USE (a fieldbus owns them)
     std::string robotModel = "UR3";

@@ -20,8 +20,8 @@ namespace snapid::emulators {
 using snapid::cell::MotionError;
 using snapid::cell::MoveOptions;
 using snapid::cell::TaskPose;
-using snapid::cell::UrScriptExpression;
-using snapid::cell::UrScriptStatement;
+using snapid::protocol::UrScriptExpression;
+using snapid::protocol::UrScriptStatement;
 using snapid::cell::VirtualCellSettings;
 using snapid::cell::VirtualCellWorld;
 using Kind = UrScriptExpression::Kind;
@@ -115,14 +115,14 @@ Eigen::Isometry3d UrScriptInterpreter::flangeInBase() const {
 }
 
 std::string UrScriptInterpreter::start(const std::string& text) {
-    snapid::cell::UrScriptParsedProgram parsed;
+    snapid::protocol::UrScriptParsedProgram parsed;
     try {
-        parsed = snapid::cell::parseUrScriptSubset(text);
+        parsed = snapid::protocol::parseUrScriptSubset(text);
     } catch (const std::exception& e) {
         return e.what();
     }
     if (_program) finish(QStringLiteral("replaced by program %1").arg(QString::fromStdString(parsed.name)));
-    _program = std::make_unique<snapid::cell::UrScriptParsedProgram>(std::move(parsed));
+    _program = std::make_unique<snapid::protocol::UrScriptParsedProgram>(std::move(parsed));
     _stack.clear();
     _stack.push_back(Frame{&_program->body, 0, nullptr});
     _variables.clear();

@@ -63,9 +63,9 @@ private:
     struct Twist { Eigen::Vector3d v_m_s, w_rad_s; };
 
     void run(double t_s);
-    bool execute(const snapid::cell::UrScriptStatement& s, double t_s); // true: blocks
-    Value evaluate(const snapid::cell::UrScriptExpression& e, double t_s);
-    Value call(const snapid::cell::UrScriptExpression& e, double t_s, bool asStatement);
+    bool execute(const snapid::protocol::UrScriptStatement& s, double t_s); // true: blocks
+    Value evaluate(const snapid::protocol::UrScriptExpression& e, double t_s);
+    Value call(const snapid::protocol::UrScriptExpression& e, double t_s, bool asStatement);
     void finish(const QString& reason);
     void requestLinearMove(const Eigen::Isometry3d& flangeTarget, double accel_m_s2, double speed_m_s, double time_s);
     void requestSpeed(const Twist& twist, double accel_m_s2, double t_s, double duration_s);
@@ -74,7 +74,7 @@ private:
 
     EmulatedWorld& _world;
     UrRegisterBank& _registers;
-    std::unique_ptr<snapid::cell::UrScriptParsedProgram> _program;
+    std::unique_ptr<snapid::protocol::UrScriptParsedProgram> _program;
     std::vector<Frame> _stack;
     std::map<std::string, std::shared_ptr<Value>> _variables;
     Wait _wait = Wait::None;

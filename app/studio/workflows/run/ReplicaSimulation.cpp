@@ -21,7 +21,7 @@ ReplicaResult simulateOnReplica(const snapid::Model& model, const snapid::cell::
     snapid::cell::VirtualCell replica;
     ReplicaResult result;
     int count = 0;
-    const auto subscription = replica.sensor().subscribe([&](const snapid::cell::SensorSample& s) {
+    const auto subscription = replica.sensor().subscribe([&](const snapid::protocol::SensorSample& s) {
         if (count++ % 3 != 0) return;
         ReplayFrame f;
         f.t_s = s.t_s;
