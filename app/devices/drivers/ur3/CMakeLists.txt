@@ -9,6 +9,7 @@ add_library(snapid_ur3 STATIC
   DashboardClient.cpp
   UrScriptSender.cpp
   Ur3Arm.cpp
+  Ur3ArmStreaming.cpp
   Ur3ArmFaults.cpp
 )
 set_target_properties(snapid_ur3 PROPERTIES AUTOMOC ON)

@@ -159,24 +159,30 @@ void RtdeClient::handle(const RtdePackage& p) {
         return;
     }
     // A reply: it must be the one awaited.
-    const auto expected = [&]() -> std::optional<RtdePackageType> {
-        switch (_awaiting) {
-        case Awaiting::Version: return RtdePackageType::RequestProtocolVersion;
-        case Awaiting::ControllerVersion: return RtdePackageType::GetUrControlVersion;
-        case Awaiting::Outputs: return RtdePackageType::SetupOutputs;
-        case Awaiting::Inputs: return RtdePackageType::SetupInputs;
-        case Awaiting::Start: return RtdePackageType::Start;
-        case Awaiting::Pause: return RtdePackageType::Pause;
-        case Awaiting::Nothing: return std::nullopt;
-        }
-        return std::nullopt;
-    }();
+    const std::optional<RtdePackageType> expected = awaitedReply();
     if (!expected || *expected != p.type) {
         qCWarning(lcRtdeClient).noquote() << "RTDE: ignored an unexpected" << packageName(p.type);
         return;
     }
     _replyTimer.stop();
     _awaiting = Awaiting::Nothing;
+    handleReply(p);
+}
+
+std::optional<RtdePackageType> RtdeClient::awaitedReply() const {
+    switch (_awaiting) {
+    case Awaiting::Version: return RtdePackageType::RequestProtocolVersion;
+    case Awaiting::ControllerVersion: return RtdePackageType::GetUrControlVersion;
+    case Awaiting::Outputs: return RtdePackageType::SetupOutputs;
+    case Awaiting::Inputs: return RtdePackageType::SetupInputs;
+    case Awaiting::Start: return RtdePackageType::Start;
+    case Awaiting::Pause: return RtdePackageType::Pause;
+    case Awaiting::Nothing: return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+void RtdeClient::handleReply(const RtdePackage& p) {
     switch (p.type) {
     case RtdePackageType::RequestProtocolVersion:
         if (decodeAcceptedReply(p, p.type)) {

@@ -73,6 +73,8 @@ private:
     void onReadyRead();
     void onSocketError(QAbstractSocket::SocketError error);
     void handle(const snapid::protocol::RtdePackage& p);
+    std::optional<snapid::protocol::RtdePackageType> awaitedReply() const;
+    void handleReply(const snapid::protocol::RtdePackage& p);
     void requestOutputs();
 
     QTcpSocket _socket;

@@ -12,7 +12,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 Q_LOGGING_CATEGORY(lcUr3Arm, "snapid.ur3.arm")
 
@@ -24,7 +23,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kAtRest_m_s = 1e-4;
 
 Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
@@ -369,6 +367,11 @@ std::array<double, 6> Ur3Arm::jointAngles() const {
     return _state.actualQ_rad;
 }
 
+QString Ur3Arm::robotMessageSuffix() const {
+    const QString message = status().lastRobotMessage;
+    return message.isEmpty() ? QString() : ": " + message;
+}
+
 double Ur3Arm::controllerCycle_s() const {
     std::lock_guard<std::mutex> lock(_mutex);
     return 1.0 / _controllerMaxFrequency_Hz;
@@ -455,147 +458,9 @@ MoveReport Ur3Arm::moveToStartPose(const PoseOffset& offset, const MotionSpeed& 
             if (!started_s && Clock::now() > startDeadline)
                 throw ArmError(tr("the robot did not start the move program within %1 s%2")
                                    .arg(_settings.programStartTimeout_s)
-                                   .arg(status().lastRobotMessage.isEmpty() ? QString() : ": " + status().lastRobotMessage)
+                                   .arg(robotMessageSuffix())
                                    .toStdString());
             if (Clock::now() > endDeadline) throw ArmError("the move to the start pose did not end in time");
-        }
-    } catch (const ArmError&) {
-        if (isConnected()) sendStopProgram();
-        throw;
-    }
-}
-
-MoveReport Ur3Arm::moveRelative(const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop) {
-    const char* what = "the streamed move";
-    requireReady(what);
-    if (!(speed.speed_mm_s > 0.0) || !(speed.accel_mm_s2 > 0.0) || !(speed.angularSpeed_deg_s > 0.0))
-        throw ArmError("relative move: speeds and acceleration must be > 0");
-    if (!_sensor && (stop.force_N > 0.0 || stop.torque_Nm > 0.0))
-        throw ArmError("relative move: a force or torque stop needs a sensor, and this arm has none");
-    _stopRequested = false;
-    const TaskPose from = tcpPose();
-    const TaskPose target = SafetyEnvelope::relativeTarget(from, delta);
-
-    // One constant tool twist for the whole move (the robot holds a speed; changing it every cycle
-    // would make it jerk), ended by the host when the remaining path fits the stopping distance.
-    const Eigen::Vector3d d_mm = target.position_mm - from.position_mm;
-    const Eigen::AngleAxisd turn(target.rotation * from.rotation.transpose());
-    const double angle_deg = turn.angle() / kDegToRad;
-    const double duration_s = std::max(d_mm.norm() / speed.speed_mm_s, angle_deg / speed.angularSpeed_deg_s);
-    if (!(duration_s > 1e-6)) return {MoveEnd::Completed, 0.0};
-    const Eigen::Vector3d vTask_mm_s = d_mm / duration_s;
-    const Eigen::Vector3d wTask_rad_s = turn.axis() * turn.angle() / duration_s;
-    const Eigen::Matrix3d r = _geometry.taskInBase().linear();
-    const Eigen::Isometry3d flange = _geometry.controllerTcpInBase(from);
-    const Eigen::Isometry3d tcp = flange * _geometry.toolInControllerTcp();
-    const Eigen::Vector3d w = r * wTask_rad_s;
-    const Eigen::Vector3d vFlange = r * vTask_mm_s / 1000.0 + w.cross(flange.translation() - tcp.translation());
-    const std::array<double, 6> twist{vFlange.x(), vFlange.y(), vFlange.z(), w.x(), w.y(), w.z()};
-
-    UrStreamingProgramSettings ps;
-    ps.mode = UrStreamingMode::Speeds;
-    ps.heartbeatIntRegister = _settings.heartbeatInputRegister;
-    ps.commandIntRegister = _settings.commandInputRegister;
-    ps.firstDoubleRegister = _settings.firstDoubleInputRegister;
-    ps.statusOutputIntRegister = _settings.statusOutputRegister;
-    ps.watchdog_s = _settings.watchdog_s;
-    ps.cycle_s = controllerCycle_s();
-    ps.acceleration_m_s2 = speed.accel_mm_s2 / 1000.0;
-    ps.stopDeceleration_m_s2 = _settings.stopDeceleration_m_s2;
-    const std::int32_t sequence = nextProgramSequence();
-    const std::string program = withSequenceMarkers(makeStreamingProgram(ps), sequence);
-
-    // Arm the stream (command "run", zero twist) and see the robot hold "run" before the program
-    // starts: a "finish" left by the previous move would end this one at once.
-    {
-        std::lock_guard<std::mutex> lock(_mutex);
-        _stream.active = true;
-        _stream.command = kUrStreamingCommandRun;
-        _stream.twist = {};
-    }
-    struct StreamGuard { // the heartbeat stops with this call, whatever the exit
-        Ur3Arm& arm;
-        ~StreamGuard() {
-            std::lock_guard<std::mutex> lock(arm._mutex);
-            arm._stream.active = false;
-        }
-    } guard{*this};
-    std::uint64_t seq = currentSeq();
-    auto beat = [&](std::int32_t command, const std::array<double, 6>& t) {
-        {
-            std::lock_guard<std::mutex> lock(_mutex);
-            ++_stream.heartbeat;
-            _stream.command = command;
-            _stream.twist = t;
-        }
-        pushInputs();
-    };
-    const auto cmdReg = static_cast<std::size_t>(_settings.commandInputRegister);
-    const auto armDeadline = Clock::now() + seconds(_settings.replyTimeout_s);
-    for (;;) {
-        beat(kUrStreamingCommandRun, {});
-        const Ur3RobotState s = nextState(seq, what);
-        if (s.inputInt[cmdReg] == kUrStreamingCommandRun) break;
-        if (Clock::now() > armDeadline) throw ArmError("the robot did not take SnapID's RTDE inputs (input registers in use?)");
-    }
-    sendProgram(program);
-
-    const double hostPeriod_s = 1.0 / std::max(_frequency_Hz, 1.0);
-    const double twistSpeed_mm_s = vTask_mm_s.norm();
-    // Stop when the remaining time at speed is below the reaction (1.5 host cycles) plus the
-    // stopping time equivalent v / (2 a).
-    const double finishLead_s = 1.5 * hostPeriod_s + (twistSpeed_mm_s / 1000.0) / (2.0 * _settings.stopDeceleration_m_s2);
-    const auto startDeadline = Clock::now() + seconds(_settings.programStartTimeout_s);
-    std::optional<double> started_s;
-    std::optional<MoveEnd> ending;
-    const auto finishDeadline = Clock::now() + seconds(_settings.programStartTimeout_s + 3.0 * duration_s + 10.0);
-    try {
-        for (;;) {
-            const Ur3RobotState s = nextState(seq, what);
-            checkSafety(s, what);
-            const std::optional<SensorSample> sample = freshSample(what); // every RTDE cycle
-            const auto reg = [&](int r) { return s.outputInt[static_cast<std::size_t>(r)]; };
-            const bool running = reg(_settings.startedOutputRegister) == sequence &&
-                                 reg(_settings.statusOutputRegister) == static_cast<int>(UrStreamingStatus::Running);
-            const bool ended = reg(_settings.startedOutputRegister) == sequence && reg(_settings.endedOutputRegister) == sequence;
-            if (!started_s && (running || ended)) started_s = s.timestamp_s;
-            if (ended) {
-                const int programStatus = reg(_settings.statusOutputRegister);
-                if (programStatus == static_cast<int>(UrStreamingStatus::WatchdogStopped))
-                    throw ArmError(tr("the robot's watchdog stopped %1: SnapID's heartbeat was older than %2 ms (the host or the network stalled)")
-                                       .arg(what).arg(std::lround(_settings.watchdog_s * 1000.0)).toStdString());
-                if (!ending) throw ArmError(tr("the motion program ended unexpectedly during %1%2").arg(what)
-                                                .arg(status().lastRobotMessage.isEmpty() ? QString() : ": " + status().lastRobotMessage)
-                                                .toStdString());
-                if (s.linearSpeed_m_s() < kAtRest_m_s) return {*ending, s.timestamp_s - *started_s};
-                beat(kUrStreamingCommandFinish, {});
-                continue;
-            }
-            if (!started_s) {
-                if (Clock::now() > startDeadline)
-                    throw ArmError(tr("the robot did not start the streaming program within %1 s%2")
-                                       .arg(_settings.programStartTimeout_s)
-                                       .arg(status().lastRobotMessage.isEmpty() ? QString() : ": " + status().lastRobotMessage)
-                                       .toStdString());
-                beat(kUrStreamingCommandRun, {});
-                continue;
-            }
-            if (!ending) {
-                const TaskPose now = _geometry.taskPose(s.actualTcpPose);
-                double progress = 0.0;
-                if (d_mm.norm() > 1e-6) progress = (now.position_mm - from.position_mm).dot(d_mm) / d_mm.squaredNorm();
-                else progress = Eigen::AngleAxisd(now.rotation * from.rotation.transpose()).angle() / turn.angle();
-                const auto& f = sample ? sample->wrench : std::array<double, 6>{}; // no sensor: no stop asked
-                const double force_N = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-                const double torque_Nm = std::sqrt(f[3] * f[3] + f[4] * f[4] + f[5] * f[5]);
-                if (_stopRequested) ending = MoveEnd::Stopped;
-                else if (stop.force_N > 0.0 && force_N >= stop.force_N) ending = MoveEnd::ForceLimit;
-                else if (stop.torque_Nm > 0.0 && torque_Nm >= stop.torque_Nm) ending = MoveEnd::TorqueLimit;
-                else if (stop.maxDuration_s > 0.0 && s.timestamp_s - *started_s >= stop.maxDuration_s) ending = MoveEnd::TimeLimit;
-                else if ((1.0 - progress) * duration_s <= finishLead_s) ending = MoveEnd::Completed;
-            }
-            if (Clock::now() > finishDeadline) throw ArmError(tr("%1 did not end in time").arg(what).toStdString());
-            beat(ending ? kUrStreamingCommandFinish : kUrStreamingCommandRun, ending ? std::array<double, 6>{} : twist);
         }
     } catch (const ArmError&) {
         if (isConnected()) sendStopProgram();

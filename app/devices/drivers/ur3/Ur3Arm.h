@@ -5,6 +5,7 @@
 #pragma once
 
 #include "protocol/ur/DashboardProtocol.h"
+#include "protocol/ur/UrScriptProgram.h"
 #include "cell/ForceSensor.h"
 #include "cell/RobotArm.h"
 #include "cell/SafetyStopCause.h"
@@ -122,6 +123,11 @@ private:
     std::int32_t nextProgramSequence();
     std::string withSequenceMarkers(const std::string& program, std::int32_t sequence) const;
     double controllerCycle_s() const;
+    QString robotMessageSuffix() const; ///< ": <the robot's last message>", or empty
+    // The streamed move (Ur3ArmStreaming.cpp).
+    snapid::protocol::UrStreamingProgramSettings streamingProgramSettings(const snapid::cell::MotionSpeed& speed) const;
+    void beat(std::int32_t command, const std::array<double, 6>& twist);
+    void armStream(std::uint64_t& seq, const char* what);
     std::optional<snapid::protocol::SensorSample> freshSample(const char* what) const;
     void notifyFault(snapid::cell::SafetyStopCause cause, const QString& message);
     void watchSafetyMode(std::int32_t previous, std::int32_t now);

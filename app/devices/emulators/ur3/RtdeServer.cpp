@@ -188,59 +188,12 @@ void RtdeServer::handle(Session& s, const RtdePackage& p) {
     case RtdePackageType::GetUrControlVersion:
         send(s, encodeUrControlVersionReply(_settings.controllerVersion));
         return;
-    case RtdePackageType::SetupOutputs: {
-        const RtdeOutputSetupRequest request = decodeSetupOutputsRequest(p, s.protocol);
-        const double maxRate = _settings.controllerVersion.maxOutputFrequency_Hz();
-        double f = s.protocol >= 2 ? request.frequency_Hz : maxRate;
-        if (!(f > 0.0) || f > maxRate) {
-            sendText(s, static_cast<int>(RtdeMessageLevel::Warning),
-                     "output frequency " + std::to_string(f) + " Hz is outside (0, " + std::to_string(maxRate) + "]: using " +
-                         std::to_string(maxRate) + " Hz", "RTDE");
-            f = maxRate;
-        }
-        RtdeSetupReply reply;
-        RtdeRecipe recipe;
-        bool ok = true;
-        for (const std::string& n : request.names) {
-            const auto t = outputType(n);
-            reply.typeNames.emplace_back(t ? std::string(rtdeTypeName(*t)) : "NOT_FOUND");
-            ok = ok && t.has_value();
-            if (t) {
-                recipe.names.push_back(n);
-                recipe.types.push_back(*t);
-            }
-        }
-        if (ok) {
-            reply.recipeId = recipe.id = _nextRecipeId++;
-            s.output = recipe;
-            s.frequency_Hz = f;
-        }
-        send(s, encodeSetupReply(RtdePackageType::SetupOutputs, s.protocol, reply));
+    case RtdePackageType::SetupOutputs:
+        setupOutputs(s, p);
         return;
-    }
-    case RtdePackageType::SetupInputs: {
-        const std::vector<std::string> names = decodeSetupInputsRequest(p);
-        RtdeSetupReply reply;
-        RtdeRecipe recipe;
-        bool ok = true;
-        for (const std::string& n : names) {
-            const auto t = inputType(n);
-            std::string typeName = t ? std::string(rtdeTypeName(*t)) : "NOT_FOUND";
-            if (t && inputOwnedElsewhere(s, n)) typeName = "IN_USE";
-            ok = ok && typeName != "NOT_FOUND" && typeName != "IN_USE";
-            reply.typeNames.push_back(typeName);
-            if (t) {
-                recipe.names.push_back(n);
-                recipe.types.push_back(*t);
-            }
-        }
-        if (ok) {
-            reply.recipeId = recipe.id = _nextRecipeId++;
-            s.inputs[recipe.id] = recipe;
-        }
-        send(s, encodeSetupReply(RtdePackageType::SetupInputs, s.protocol, reply));
+    case RtdePackageType::SetupInputs:
+        setupInputs(s, p);
         return;
-    }
     case RtdePackageType::Start: {
         const bool ok = s.output.has_value();
         if (ok && !s.started) {
@@ -256,29 +209,86 @@ void RtdeServer::handle(Session& s, const RtdePackage& p) {
         s.started = false;
         send(s, encodeAcceptedReply(RtdePackageType::Pause, true));
         return;
-    case RtdePackageType::DataPackage: {
-        const std::uint8_t id = rtdeDataPackageRecipeId(p);
-        const auto it = s.inputs.find(id);
-        if (it == s.inputs.end()) {
-            sendText(s, static_cast<int>(RtdeMessageLevel::Error),
-                     "data package for unknown input recipe " + std::to_string(id), "RTDE");
-            return;
-        }
-        const RtdeDataPackage data = decodeDataPackage(p, s.protocol, RtdeDataDirection::ClientToRobot, it->second);
-        UrRegisterBank& reg = _controller.registers();
-        for (std::size_t i = 0; i < data.values.size(); ++i) {
-            const std::string& n = it->second.names[i];
-            if (auto r = indexAfter(n, "input_int_register_", 0, 47)) reg.setInputInt(*r, std::get<std::int32_t>(data.values[i]), now);
-            else if (auto r2 = indexAfter(n, "input_double_register_", 0, 47)) reg.setInputDouble(*r2, std::get<double>(data.values[i]));
-            else if (auto r3 = indexAfter(n, "input_bit_register_", 64, 127)) reg.setInputBit(*r3, std::get<bool>(data.values[i]));
-        }
+    case RtdePackageType::DataPackage:
+        receiveInputs(s, p, now);
         return;
-    }
     case RtdePackageType::TextMessage: {
         const RtdeTextMessage m = decodeTextMessage(p, s.protocol);
         qCInfo(lcRtdeServer).noquote() << "RTDE client message:" << QString::fromStdString(m.message);
         return;
     }
+    }
+}
+
+void RtdeServer::setupOutputs(Session& s, const RtdePackage& p) {
+    const RtdeOutputSetupRequest request = decodeSetupOutputsRequest(p, s.protocol);
+    const double maxRate = _settings.controllerVersion.maxOutputFrequency_Hz();
+    double f = s.protocol >= 2 ? request.frequency_Hz : maxRate;
+    if (!(f > 0.0) || f > maxRate) {
+        sendText(s, static_cast<int>(RtdeMessageLevel::Warning),
+                 "output frequency " + std::to_string(f) + " Hz is outside (0, " + std::to_string(maxRate) + "]: using " +
+                     std::to_string(maxRate) + " Hz", "RTDE");
+        f = maxRate;
+    }
+    RtdeSetupReply reply;
+    RtdeRecipe recipe;
+    bool ok = true;
+    for (const std::string& n : request.names) {
+        const auto t = outputType(n);
+        reply.typeNames.emplace_back(t ? std::string(rtdeTypeName(*t)) : "NOT_FOUND");
+        ok = ok && t.has_value();
+        if (t) {
+            recipe.names.push_back(n);
+            recipe.types.push_back(*t);
+        }
+    }
+    if (ok) {
+        reply.recipeId = recipe.id = _nextRecipeId++;
+        s.output = recipe;
+        s.frequency_Hz = f;
+    }
+    send(s, encodeSetupReply(RtdePackageType::SetupOutputs, s.protocol, reply));
+}
+
+void RtdeServer::setupInputs(Session& s, const RtdePackage& p) {
+    const std::vector<std::string> names = decodeSetupInputsRequest(p);
+    RtdeSetupReply reply;
+    RtdeRecipe recipe;
+    bool ok = true;
+    for (const std::string& n : names) {
+        const auto t = inputType(n);
+        std::string typeName = t ? std::string(rtdeTypeName(*t)) : "NOT_FOUND";
+        if (t && inputOwnedElsewhere(s, n)) typeName = "IN_USE";
+        ok = ok && typeName != "NOT_FOUND" && typeName != "IN_USE";
+        reply.typeNames.push_back(typeName);
+        if (t) {
+            recipe.names.push_back(n);
+            recipe.types.push_back(*t);
+        }
+    }
+    if (ok) {
+        reply.recipeId = recipe.id = _nextRecipeId++;
+        s.inputs[recipe.id] = recipe;
+    }
+    send(s, encodeSetupReply(RtdePackageType::SetupInputs, s.protocol, reply));
+}
+
+// Input registers written by the client, into the controller's register bank.
+void RtdeServer::receiveInputs(Session& s, const RtdePackage& p, double now) {
+    const std::uint8_t id = rtdeDataPackageRecipeId(p);
+    const auto it = s.inputs.find(id);
+    if (it == s.inputs.end()) {
+        sendText(s, static_cast<int>(RtdeMessageLevel::Error),
+                 "data package for unknown input recipe " + std::to_string(id), "RTDE");
+        return;
+    }
+    const RtdeDataPackage data = decodeDataPackage(p, s.protocol, RtdeDataDirection::ClientToRobot, it->second);
+    UrRegisterBank& reg = _controller.registers();
+    for (std::size_t i = 0; i < data.values.size(); ++i) {
+        const std::string& n = it->second.names[i];
+        if (auto r = indexAfter(n, "input_int_register_", 0, 47)) reg.setInputInt(*r, std::get<std::int32_t>(data.values[i]), now);
+        else if (auto r2 = indexAfter(n, "input_double_register_", 0, 47)) reg.setInputDouble(*r2, std::get<double>(data.values[i]));
+        else if (auto r3 = indexAfter(n, "input_bit_register_", 64, 127)) reg.setInputBit(*r3, std::get<bool>(data.values[i]));
     }
 }
 

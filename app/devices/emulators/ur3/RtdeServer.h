@@ -55,6 +55,9 @@ private:
     void onNewConnection();
     void onBytes(QTcpSocket* socket, const QByteArray& bytes);
     void handle(Session& s, const snapid::protocol::RtdePackage& p);
+    void setupOutputs(Session& s, const snapid::protocol::RtdePackage& p);
+    void setupInputs(Session& s, const snapid::protocol::RtdePackage& p);
+    void receiveInputs(Session& s, const snapid::protocol::RtdePackage& p, double now_s);
     void onCycle(double t_s);
     void send(Session& s, const snapid::protocol::RtdeBytes& bytes);
     void sendText(Session& s, int level, const std::string& message, const std::string& source);

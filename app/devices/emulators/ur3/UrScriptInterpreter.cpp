@@ -303,125 +303,149 @@ UrScriptInterpreter::Value UrScriptInterpreter::evaluate(const UrScriptExpressio
     fail(e.line, "unknown expression");
 }
 
-UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e, double t_s, bool asStatement) {
-    const std::string& f = e.name;
-    // Arguments by position or keyword (movel(p, a=1.2, v=0.25, t=0, r=0) and the like).
-    auto argument = [&](std::size_t position, const char* keyword) -> const UrScriptExpression* {
+// A call's arguments, by position or keyword (movel(p, a=1.2, v=0.25, t=0, r=0) and the like).
+struct UrScriptInterpreter::Arguments {
+    UrScriptInterpreter& interpreter;
+    const UrScriptExpression& e;
+    double t_s;
+
+    const std::string& function() const { return e.name; }
+    const UrScriptExpression* find(std::size_t position, const char* keyword) const {
         for (std::size_t i = 0; i < e.operands.size(); ++i)
             if (e.argumentNames[i] == keyword) return &e.operands[i];
         if (position < e.operands.size() && e.argumentNames[position].empty()) return &e.operands[position];
         return nullptr;
-    };
-    auto number = [&](std::size_t position, const char* keyword, std::optional<double> fallback) {
-        const UrScriptExpression* a = argument(position, keyword);
+    }
+    Value value(const UrScriptExpression& a) const { return interpreter.evaluate(a, t_s); }
+    double number(std::size_t position, const char* keyword, std::optional<double> fallback) const {
+        const UrScriptExpression* a = find(position, keyword);
         if (!a) {
-            if (!fallback) fail(e.line, "'" + f + "' needs argument '" + keyword + "'");
+            if (!fallback) fail(e.line, "'" + function() + "' needs argument '" + keyword + "'");
             return *fallback;
         }
-        const Value v = evaluate(*a, t_s);
-        if (v.type != Value::Type::Number) fail(e.line, "argument '" + std::string(keyword) + "' of '" + f + "' must be a number");
+        const Value v = value(*a);
+        if (v.type != Value::Type::Number)
+            fail(e.line, "argument '" + std::string(keyword) + "' of '" + function() + "' must be a number");
         return v.number;
-    };
-    auto registerIndex = [&](bool bit) {
+    }
+    int registerIndex(bool bit) const {
         const double r = number(0, "n", std::nullopt);
         const int i = r >= 0.0 && r < 1e6 ? static_cast<int>(r) : -1; // a cast out of range is UB (seen writing the fuzz target)
         if (i != r || !(bit ? UrRegisterBank::validBit(i) : UrRegisterBank::validRegister(i)))
-            fail(e.line, "'" + f + "': register " + shortNumber(r) + " does not exist");
+            fail(e.line, "'" + function() + "': register " + shortNumber(r) + " does not exist");
         return i;
-    };
+    }
+};
+
+UrScriptInterpreter::Value UrScriptInterpreter::call(const UrScriptExpression& e, double t_s, bool asStatement) {
+    const std::string& f = e.name;
+    const Arguments args{*this, e, t_s};
     const bool motion = f == "movel" || f == "movej" || f == "speedl" || f == "stopl" || f == "sleep" ||
                         f.rfind("write_", 0) == 0;
     if (motion && !asStatement) fail(e.line, "'" + f + "' has no value");
 
-    if (f == "read_input_integer_register") return Value::ofNumber(_registers.inputInt(registerIndex(false)));
-    if (f == "read_input_float_register") return Value::ofNumber(_registers.inputDouble(registerIndex(false)));
-    if (f == "read_input_boolean_register") return Value::ofBool(_registers.inputBit(registerIndex(true)));
+    if (f == "read_input_integer_register") return Value::ofNumber(_registers.inputInt(args.registerIndex(false)));
+    if (f == "read_input_float_register") return Value::ofNumber(_registers.inputDouble(args.registerIndex(false)));
+    if (f == "read_input_boolean_register") return Value::ofBool(_registers.inputBit(args.registerIndex(true)));
     if (f == "write_output_integer_register" || f == "write_output_float_register" ||
         f == "write_output_boolean_register") {
-        const int r = registerIndex(f == "write_output_boolean_register");
-        const Value v = evaluate(e.operands.at(1), t_s);
-        if (f == "write_output_boolean_register") {
-            if (v.type != Value::Type::Bool) fail(e.line, "'" + f + "' writes a boolean");
-            _registers.setOutputBit(r, v.boolean);
-        } else {
-            if (v.type != Value::Type::Number) fail(e.line, "'" + f + "' writes a number");
-            if (f == "write_output_integer_register") {
-                if (!(v.number > -2147483649.0 && v.number < 2147483648.0))
-                    fail(e.line, "'" + f + "' writes a 32-bit integer, not " + shortNumber(v.number));
-                _registers.setOutputInt(r, static_cast<std::int32_t>(v.number), t_s);
-            }
-            else {
-                _registers.setOutputDouble(r, v.number);
-            }
-        }
+        writeRegister(args);
         return {};
     }
     if (f == "sleep") {
-        const double d = number(0, "t", std::nullopt);
+        const double d = args.number(0, "t", std::nullopt);
         if (d < 0) fail(e.line, "sleep needs t >= 0");
         _wait = Wait::Until;
         _waitUntil_s = t_s + d;
         return {};
     }
     if (f == "stopl") {
-        number(0, "a", std::nullopt);
+        args.number(0, "a", std::nullopt);
         qInfo().noquote() << "stopl" << monotonicStamp();
         stopWorldMotion();
         _wait = Wait::MotionDone;
         return {};
     }
     if (f == "movel" || f == "movej") {
-        const UrScriptExpression* targetExpr = argument(0, "pose");
-        if (!targetExpr) targetExpr = argument(0, "q");
-        if (!targetExpr) fail(e.line, "'" + f + "' needs a target");
-        const Value target = evaluate(*targetExpr, t_s);
-        if ((target.type != Value::Type::List && target.type != Value::Type::Pose) || target.list.size() != 6)
-            fail(e.line, "'" + f + "' needs a pose p[...] or 6 joint angles");
-        const VirtualCellSettings& cs = _world.settings().cell;
-        const snapid::cell::Ur3Kinematics kinematics(cs.dh, cs.jointLimits);
-        Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
-        if (target.type == Value::Type::Pose) {
-            flange = poseFromVector(target.list);
-        } else {
-            snapid::cell::JointAngles q{};
-            std::copy(target.list.begin(), target.list.end(), q.begin());
-            flange = kinematics.forward(q);
-        }
-        const double time = number(3, "t", 0.0);
-        if (f == "movel") {
-            requestLinearMove(flange, number(1, "a", 1.2), number(2, "v", 0.25), time);
-        } else {
-            // movej: the leading joint's travel at v sets the duration; the tool path is linear.
-            const double v = number(2, "v", 1.05);
-            double duration = time;
-            if (!(duration > 0.0) && target.type == Value::Type::List) {
-                const auto q0 = _world.inspect([](const VirtualCellWorld& w) { return w.jointAngles(); });
-                double travel = 0.0;
-                for (std::size_t i = 0; i < 6; ++i) travel = std::max(travel, std::abs(target.list[i] - q0[i]));
-                duration = travel / std::max(v, 1e-6);
-            }
-            requestLinearMove(flange, 1.2, 0.25, duration);
-        }
-        _wait = Wait::MotionDone;
+        move(args);
         return {};
     }
     if (f == "speedl") {
-        const UrScriptExpression* xdExpr = argument(0, "xd");
-        if (!xdExpr) fail(e.line, "'speedl' needs xd");
-        const Value xd = evaluate(*xdExpr, t_s);
-        if (xd.type != Value::Type::List || xd.list.size() != 6) fail(e.line, "'speedl' needs a list of 6 speeds");
-        const double a = number(1, "a", std::nullopt);
-        const double duration = number(2, "t", _world.controllerPeriod_s());
-        if (!(a > 0.0)) fail(e.line, "'speedl' needs a > 0");
-        if (!_streamingSince_s) _streamingSince_s = t_s;
-        requestSpeed(Twist{Eigen::Vector3d(xd.list[0], xd.list[1], xd.list[2]),
-                           Eigen::Vector3d(xd.list[3], xd.list[4], xd.list[5])},
-                     a, t_s, duration);
-        _wait = Wait::Until;
-        _waitUntil_s = t_s + duration;
+        streamSpeed(args);
         return {};
     }
     fail(e.line, "'" + f + "' is not supported by the emulator");
+}
+
+void UrScriptInterpreter::writeRegister(const Arguments& args) {
+    const std::string& f = args.function();
+    const int line = args.e.line;
+    const int r = args.registerIndex(f == "write_output_boolean_register");
+    const Value v = args.value(args.e.operands.at(1));
+    if (f == "write_output_boolean_register") {
+        if (v.type != Value::Type::Bool) fail(line, "'" + f + "' writes a boolean");
+        _registers.setOutputBit(r, v.boolean);
+        return;
+    }
+    if (v.type != Value::Type::Number) fail(line, "'" + f + "' writes a number");
+    if (f == "write_output_integer_register") {
+        if (!(v.number > -2147483649.0 && v.number < 2147483648.0))
+            fail(line, "'" + f + "' writes a 32-bit integer, not " + shortNumber(v.number));
+        _registers.setOutputInt(r, static_cast<std::int32_t>(v.number), args.t_s);
+    } else {
+        _registers.setOutputDouble(r, v.number);
+    }
+}
+
+void UrScriptInterpreter::move(const Arguments& args) {
+    const std::string& f = args.function();
+    const UrScriptExpression* targetExpr = args.find(0, "pose");
+    if (!targetExpr) targetExpr = args.find(0, "q");
+    if (!targetExpr) fail(args.e.line, "'" + f + "' needs a target");
+    const Value target = args.value(*targetExpr);
+    if ((target.type != Value::Type::List && target.type != Value::Type::Pose) || target.list.size() != 6)
+        fail(args.e.line, "'" + f + "' needs a pose p[...] or 6 joint angles");
+    const VirtualCellSettings& cs = _world.settings().cell;
+    const snapid::cell::Ur3Kinematics kinematics(cs.dh, cs.jointLimits);
+    Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
+    if (target.type == Value::Type::Pose) {
+        flange = poseFromVector(target.list);
+    } else {
+        snapid::cell::JointAngles q{};
+        std::copy(target.list.begin(), target.list.end(), q.begin());
+        flange = kinematics.forward(q);
+    }
+    const double time = args.number(3, "t", 0.0);
+    if (f == "movel") {
+        requestLinearMove(flange, args.number(1, "a", 1.2), args.number(2, "v", 0.25), time);
+    } else {
+        // movej: the leading joint's travel at v sets the duration; the tool path is linear.
+        const double v = args.number(2, "v", 1.05);
+        double duration = time;
+        if (!(duration > 0.0) && target.type == Value::Type::List) {
+            const auto q0 = _world.inspect([](const VirtualCellWorld& w) { return w.jointAngles(); });
+            double travel = 0.0;
+            for (std::size_t i = 0; i < 6; ++i) travel = std::max(travel, std::abs(target.list[i] - q0[i]));
+            duration = travel / std::max(v, 1e-6);
+        }
+        requestLinearMove(flange, 1.2, 0.25, duration);
+    }
+    _wait = Wait::MotionDone;
+}
+
+void UrScriptInterpreter::streamSpeed(const Arguments& args) {
+    const UrScriptExpression* xdExpr = args.find(0, "xd");
+    if (!xdExpr) fail(args.e.line, "'speedl' needs xd");
+    const Value xd = args.value(*xdExpr);
+    if (xd.type != Value::Type::List || xd.list.size() != 6) fail(args.e.line, "'speedl' needs a list of 6 speeds");
+    const double a = args.number(1, "a", std::nullopt);
+    const double duration = args.number(2, "t", _world.controllerPeriod_s());
+    if (!(a > 0.0)) fail(args.e.line, "'speedl' needs a > 0");
+    if (!_streamingSince_s) _streamingSince_s = args.t_s;
+    requestSpeed(Twist{Eigen::Vector3d(xd.list[0], xd.list[1], xd.list[2]), Eigen::Vector3d(xd.list[3], xd.list[4], xd.list[5])},
+                 a, args.t_s, duration);
+    _wait = Wait::Until;
+    _waitUntil_s = args.t_s + duration;
 }
 
 void UrScriptInterpreter::requestLinearMove(const Eigen::Isometry3d& flangeTarget, double accel_m_s2,

@@ -66,6 +66,10 @@ private:
     bool execute(const snapid::protocol::UrScriptStatement& s, double t_s); // true: blocks
     Value evaluate(const snapid::protocol::UrScriptExpression& e, double t_s);
     Value call(const snapid::protocol::UrScriptExpression& e, double t_s, bool asStatement);
+    struct Arguments;
+    void writeRegister(const Arguments& args);
+    void move(const Arguments& args);
+    void streamSpeed(const Arguments& args);
     void finish(const QString& reason);
     void requestLinearMove(const Eigen::Isometry3d& flangeTarget, double accel_m_s2, double speed_m_s, double time_s);
     void requestSpeed(const Twist& twist, double accel_m_s2, double t_s, double duration_s);
