@@ -30,12 +30,12 @@ using project::ModelRegistry;
 using project::Project;
 using project::RegistryEntry;
 
-std::string successText(const RegistryEntry& entry) {
-    if (!entry.report.is_object() || !entry.report.contains("success_rate") ||
-        !entry.report["success_rate"].is_number())
-        return "-";
+std::string successText(const ModelRegistry& registry, const RegistryEntry& entry) {
+    const auto rate =
+        project::reportSummary(entry.report, (registry.versionFolder(entry.version) / "entry.json").string()).successRate;
+    if (!rate) return "-";
     char text[32];
-    std::snprintf(text, sizeof text, "%.1f %%", 100.0 * entry.report["success_rate"].get<double>());
+    std::snprintf(text, sizeof text, "%.1f %%", 100.0 * *rate);
     return text;
 }
 
@@ -73,7 +73,7 @@ int listVersions(const Project& project, bool json) {
         const bool isActive = active && *active == e.version;
         std::snprintf(line, sizeof line, "%c %-8s %-21s %-9s %-8s %-8s  %s\n", isActive ? '*' : ' ',
                       ModelRegistry::versionName(e.version).c_str(), e.deployedAt.c_str(), e.source.c_str(),
-                      successText(e).c_str(), e.datasetDigest.empty() ? "-" : e.datasetDigest.substr(0, 8).c_str(),
+                      successText(registry, e).c_str(), e.datasetDigest.empty() ? "-" : e.datasetDigest.substr(0, 8).c_str(),
                       e.note.c_str());
         std::cout << line;
     }

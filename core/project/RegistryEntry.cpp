@@ -27,6 +27,15 @@ json registryEntryJson(const RegistryEntry& entry) {
             {"report", entry.report}};
 }
 
+ReportSummary reportSummary(const json& report, const std::string& file) {
+    ReportSummary summary;
+    if (report.is_null()) return summary;
+    const snapid::JsonField fields(report, file, "report");
+    if (const auto rate = fields.find("success_rate")) summary.successRate = rate->number();
+    if (const auto method = fields.find("method")) summary.method = method->text();
+    return summary;
+}
+
 RegistryEntry registryEntryFromJson(const json& document, const std::string& file) {
     snapid::JsonField fields(document, file);
     if (fields.text("format") != kRegistryEntryFormat)
@@ -56,6 +65,7 @@ RegistryEntry registryEntryFromJson(const json& document, const std::string& fil
     entry.report = fields.has("report") ? fields.member("report").value() : json();
     if (!entry.report.is_null() && !entry.report.is_object())
         fields.fail("report", "expected an object or null, got " + fields.child("report").describe());
+    reportSummary(entry.report, file); // a mistyped success rate or method fails here, naming the file
     return entry;
 }
 

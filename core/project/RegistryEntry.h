@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace snapid::project {
@@ -18,6 +19,16 @@ struct RegistryEntry {
     nlohmann::json settings;    ///< the TrainingSettings JSON (as in the model file)
     nlohmann::json report;      ///< validation summary (validationReportJson), or null
 };
+
+/// What an entry's validation report records at a glance, each when present.
+struct ReportSummary {
+    std::optional<double> successRate; ///< report.success_rate (0..1)
+    std::optional<std::string> method; ///< report.method
+};
+
+/// Reads a report (validationReportJson's object, or null); `file` names it in errors
+/// ("FILE: report.success_rate: expected a number, got \"high\"").
+ReportSummary reportSummary(const nlohmann::json& report, const std::string& file);
 
 /// entry.json's format name and version.
 inline constexpr const char* kRegistryEntryFormat = "snapid-model-entry";

@@ -266,6 +266,17 @@ private slots:
         writeText(entry, doc.dump());
         error = errorOf([&] { registry.entries(); });
         QVERIFY2(error.contains("entry.json: version:") && error.contains("v0001"), qPrintable(error));
+        doc["version"] = 1;
+        doc["report"] = {{"success_rate", "high"}};
+        writeText(entry, doc.dump());
+        error = errorOf([&] { registry.entries(); }); // the CLI's list and the Studio's both read it so
+        QVERIFY2(error.contains(QString::fromStdString(entry.string()) + ": report.success_rate: expected a number, got \"high\""),
+                 qPrintable(error));
+        doc["report"] = {{"success_rate", 0.9}, {"method", "by hand"}};
+        writeText(entry, doc.dump());
+        const auto summary = snapid::project::reportSummary(registry.entry(1).report, entry.string());
+        QCOMPARE(summary.successRate.value_or(-1.0), 0.9);
+        QCOMPARE(summary.method.value_or(""), std::string("by hand"));
         writeText(entry, "{\"format\": ");
         error = errorOf([&] { registry.entry(1); });
         QVERIFY2(error.contains(QString::fromStdString(entry.string()) + ":1:"), qPrintable(error));

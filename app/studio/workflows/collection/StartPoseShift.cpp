@@ -3,7 +3,11 @@
 
 #include "project/Project.h"
 
+#include "method/Error.h"
+#include "method/JsonField.h"
+
 #include <QObject>
+#include <QtGlobal>
 
 #include <Eigen/Geometry>
 
@@ -23,17 +27,22 @@ double rounded(double value_mm) { return std::round(value_mm * 100.0) / 100.0; }
 
 nlohmann::json shiftJson(const StartPoseShift& s) { return {{"dx_mm", s.dx_mm}, {"dy_mm", s.dy_mm}, {"dz_mm", s.dz_mm}}; }
 
-/// A stored shift; anything unreadable counts as none (settings are free-form and hand-editable).
-std::optional<StartPoseShift> shiftFromJson(const nlohmann::json& j) {
-    if (!j.is_object()) return std::nullopt;
-    StartPoseShift s;
-    for (auto [key, field] : {std::pair{"dx_mm", &s.dx_mm}, std::pair{"dy_mm", &s.dy_mm}, std::pair{"dz_mm", &s.dz_mm}}) {
-        const auto found = j.find(key);
-        if (found == j.end()) continue;
-        if (!found->is_number() || !std::isfinite(found->get<double>())) return std::nullopt;
-        *field = found->get<double>();
+/// A stored shift (`path` in project.json's settings). Settings are free-form and hand-editable,
+/// so an unreadable one counts as none; the log names the file and field
+/// ("PROJECT/project.json: collection.start_pose_shift.dx_mm: expected a number, got \"1\"").
+std::optional<StartPoseShift> shiftFromJson(const snapid::project::Project& project, const nlohmann::json& j,
+                                            const std::string& path) {
+    try {
+        const snapid::JsonField field(j, project.file().string(), path);
+        StartPoseShift s;
+        s.dx_mm = field.number("dx_mm", 0.0);
+        s.dy_mm = field.number("dy_mm", 0.0);
+        s.dz_mm = field.number("dz_mm", 0.0);
+        return s;
+    } catch (const snapid::DataError& e) {
+        qWarning("%s", e.what());
+        return std::nullopt;
     }
-    return s;
 }
 
 const nlohmann::json* collectionSettings(const snapid::project::Project& project) {
@@ -87,7 +96,7 @@ snapid::cell::SafetyVerdict startPoseShiftVerdict(const snapid::cell::SafetyLimi
 StartPoseShift taughtStartPoseShift(const snapid::project::Project& project) {
     const nlohmann::json* group = collectionSettings(project);
     if (!group || !group->contains(kTaughtKey)) return {};
-    return shiftFromJson(group->at(kTaughtKey)).value_or(StartPoseShift{});
+    return shiftFromJson(project, group->at(kTaughtKey), std::string(kGroup) + "." + kTaughtKey).value_or(StartPoseShift{});
 }
 
 void setTaughtStartPoseShift(snapid::project::Project& project, const StartPoseShift& shift) {
@@ -99,7 +108,7 @@ std::optional<StartPoseShift> campaignStartPoseShift(const snapid::project::Proj
     if (!group) return std::nullopt;
     const auto campaigns = group->find(kCampaignsKey);
     if (campaigns == group->end() || !campaigns->is_object() || !campaigns->contains(dataset)) return std::nullopt;
-    return shiftFromJson(campaigns->at(dataset));
+    return shiftFromJson(project, campaigns->at(dataset), std::string(kGroup) + "." + kCampaignsKey + "." + dataset);
 }
 
 void setCampaignStartPoseShift(snapid::project::Project& project, const std::string& dataset, const StartPoseShift& shift) {

@@ -58,12 +58,10 @@ std::vector<RegistryVersion> versions(const snapid::project::Project& project) {
         v.source = e.source;
         v.note = e.note;
         v.active = active && *active == e.version;
-        if (e.report.is_object()) {
-            if (const auto it = e.report.find("success_rate"); it != e.report.end() && it->is_number())
-                v.validationSuccess = it->get<double>();
-            if (const auto it = e.report.find("method"); it != e.report.end() && it->is_string())
-                v.validationMethod = it->get<std::string>();
-        }
+        const snapid::project::ReportSummary report =
+            snapid::project::reportSummary(e.report, (registry.versionFolder(e.version) / "entry.json").string());
+        v.validationSuccess = report.successRate;
+        v.validationMethod = report.method.value_or("");
         list.push_back(std::move(v));
     }
     return list;
