@@ -170,6 +170,44 @@ ProbabilisticSvm readClassifier(const JsonField& f, size_t featureCount) {
     return c;
 }
 
+/// A node's trial ids: non-empty, each once.
+std::vector<std::string> readTrialIds(const JsonField& trials) {
+    const size_t trialCount = trials.arraySize();
+    std::vector<std::string> ids;
+    ids.reserve(trialCount);
+    std::unordered_set<std::string> seenTrials;
+    for (size_t i = 0; i < trialCount; ++i) {
+        const JsonField t = trials.element(i);
+        std::string trialId = t.text();
+        if (trialId.empty()) t.fail("expected a trial id, got an empty string");
+        if (!seenTrials.insert(trialId).second) t.fail("trial \"" + trialId + "\" appears twice");
+        ids.push_back(std::move(trialId));
+    }
+    return ids;
+}
+
+/// A node's ranked split candidates; each splits `nodeStates` into two non-empty sides.
+std::vector<SplitCandidate> readCandidates(const JsonField& candidates, const std::vector<int>& nodeStates) {
+    const size_t candidateCount = candidates.arraySize();
+    std::vector<SplitCandidate> out;
+    out.reserve(candidateCount);
+    for (size_t i = 0; i < candidateCount; ++i) {
+        const JsonField c = candidates.element(i);
+        c.requireObject();
+        SplitCandidate candidate;
+        candidate.component = c.member("component").integerIn(0, kChannelCount - 1);
+        const JsonField states = c.member("positive_states");
+        candidate.positiveStates = readStates(states);
+        requireSubset(states, candidate.positiveStates, nodeStates, "the node's states");
+        if (candidate.positiveStates.size() == nodeStates.size())
+            states.fail("a split needs states on both sides, got all of " + statesText(nodeStates));
+        candidate.eq1 = c.member("eq1").fraction();
+        candidate.balanced = c.member("balanced").fraction();
+        out.push_back(std::move(candidate));
+    }
+    return out;
+}
+
 /// Reads one node on its own; links between nodes are checked by checkTreeLinks.
 TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, const Grid& grid) {
     f.requireObject();
@@ -182,17 +220,7 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     node.parent = f.member("parent").integer();
     node.states = readStates(f.member("states"));
 
-    const JsonField trials = f.member("trial_ids");
-    const size_t trialCount = trials.arraySize();
-    node.trialIds.reserve(trialCount);
-    std::unordered_set<std::string> seenTrials;
-    for (size_t i = 0; i < trialCount; ++i) {
-        const JsonField t = trials.element(i);
-        std::string trialId = t.text();
-        if (trialId.empty()) t.fail("expected a trial id, got an empty string");
-        if (!seenTrials.insert(trialId).second) t.fail("trial \"" + trialId + "\" appears twice");
-        node.trialIds.push_back(std::move(trialId));
-    }
+    node.trialIds = readTrialIds(f.member("trial_ids"));
 
     if (node.isLeaf()) {
         for (const auto key : kInternalNodeKeys)
@@ -246,23 +274,7 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     node.looBalancedAccuracy = f.member("loo_balanced_accuracy").fraction();
     node.selectionAccuracy = f.member("selection_accuracy").fraction();
 
-    const JsonField candidates = f.member("candidates");
-    const size_t candidateCount = candidates.arraySize();
-    node.candidates.reserve(candidateCount);
-    for (size_t i = 0; i < candidateCount; ++i) {
-        const JsonField c = candidates.element(i);
-        c.requireObject();
-        SplitCandidate candidate;
-        candidate.component = c.member("component").integerIn(0, kChannelCount - 1);
-        const JsonField states = c.member("positive_states");
-        candidate.positiveStates = readStates(states);
-        requireSubset(states, candidate.positiveStates, node.states, "the node's states");
-        if (candidate.positiveStates.size() == node.states.size())
-            states.fail("a split needs states on both sides, got all of " + statesText(node.states));
-        candidate.eq1 = c.member("eq1").fraction();
-        candidate.balanced = c.member("balanced").fraction();
-        node.candidates.push_back(std::move(candidate));
-    }
+    node.candidates = readCandidates(f.member("candidates"), node.states);
     node.locked = f.member("locked").boolean();
     return node;
 }

@@ -30,6 +30,46 @@ QString nodeSplit(const TreeNode& n) {
                       : splitText(n.component, n.positiveStates, n.negativeStates);
 }
 
+/// The changes of node `n` (edited) against `o`, the deployed node with the same states.
+void appendNodeChanges(std::vector<TreeNodeChange>& out, Phase phase, const QString& key, const TreeNode& o,
+                       const TreeNode& n) {
+    using Kind = TreeNodeChange::Kind;
+    const QString name =
+        nodeName(n) + (o.id != n.id ? TreeDiffText::tr(" (was #%1)").arg(o.id) : QString());
+    if (n.isLeaf()) {
+        if (o.sampleCount() != n.sampleCount())
+            out.push_back({Kind::SamplesChanged, phase, n.id,
+                           TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
+                               .arg(key, name)
+                               .arg(o.sampleCount())
+                               .arg(n.sampleCount())});
+        return;
+    }
+    if (o.component != n.component || o.positiveStates != n.positiveStates)
+        out.push_back({Kind::SplitChanged, phase, n.id,
+                       TreeDiffText::tr("%1 %2: split %3 \u2192 %4")
+                           .arg(key, name, nodeSplit(o), nodeSplit(n))});
+    if (std::abs(o.looAccuracy - n.looAccuracy) > 1e-9) {
+        // Enough decimals that the two numbers differ on screen.
+        int decimals = 1;
+        while (decimals < 6 && percent(o.looAccuracy, decimals) == percent(n.looAccuracy, decimals)) ++decimals;
+        out.push_back({Kind::AccuracyChanged, phase, n.id,
+                       TreeDiffText::tr("%1 %2: LOO eq. (1) %3 \u2192 %4")
+                           .arg(key, name, percent(o.looAccuracy, decimals),
+                                percent(n.looAccuracy, decimals))});
+    }
+    if (o.sampleCount() != n.sampleCount())
+        out.push_back({Kind::SamplesChanged, phase, n.id,
+                       TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
+                           .arg(key, name)
+                           .arg(o.sampleCount())
+                           .arg(n.sampleCount())});
+    if (o.locked != n.locked)
+        out.push_back({Kind::LockChanged, phase, n.id,
+                       n.locked ? TreeDiffText::tr("%1 %2: locked").arg(key, name)
+                                : TreeDiffText::tr("%1 %2: unlocked").arg(key, name)});
+}
+
 } // namespace
 
 QString stateSetText(const std::vector<int>& states) {
@@ -82,41 +122,7 @@ std::vector<TreeNodeChange> diffModels(const Model& deployed, const Model& edite
                      TreeDiffText::tr("%1: added %2 (%3)").arg(key, nodeName(n), nodeSplit(n))});
                 continue;
             }
-            const TreeNode& o = *it->second;
-            const QString name =
-                nodeName(n) + (o.id != n.id ? TreeDiffText::tr(" (was #%1)").arg(o.id) : QString());
-            if (n.isLeaf()) {
-                if (o.sampleCount() != n.sampleCount())
-                    out.push_back({Kind::SamplesChanged, phase, n.id,
-                                   TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
-                                       .arg(key, name)
-                                       .arg(o.sampleCount())
-                                       .arg(n.sampleCount())});
-                continue;
-            }
-            if (o.component != n.component || o.positiveStates != n.positiveStates)
-                out.push_back({Kind::SplitChanged, phase, n.id,
-                               TreeDiffText::tr("%1 %2: split %3 \u2192 %4")
-                                   .arg(key, name, nodeSplit(o), nodeSplit(n))});
-            if (std::abs(o.looAccuracy - n.looAccuracy) > 1e-9) {
-                // Enough decimals that the two numbers differ on screen.
-                int decimals = 1;
-                while (decimals < 6 && percent(o.looAccuracy, decimals) == percent(n.looAccuracy, decimals)) ++decimals;
-                out.push_back({Kind::AccuracyChanged, phase, n.id,
-                               TreeDiffText::tr("%1 %2: LOO eq. (1) %3 \u2192 %4")
-                                   .arg(key, name, percent(o.looAccuracy, decimals),
-                                        percent(n.looAccuracy, decimals))});
-            }
-            if (o.sampleCount() != n.sampleCount())
-                out.push_back({Kind::SamplesChanged, phase, n.id,
-                               TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
-                                   .arg(key, name)
-                                   .arg(o.sampleCount())
-                                   .arg(n.sampleCount())});
-            if (o.locked != n.locked)
-                out.push_back({Kind::LockChanged, phase, n.id,
-                               n.locked ? TreeDiffText::tr("%1 %2: locked").arg(key, name)
-                                        : TreeDiffText::tr("%1 %2: unlocked").arg(key, name)});
+            appendNodeChanges(out, phase, key, *it->second, n);
         }
         for (const auto& o : a->tree.nodes)
             if (!after.count(o.states))

@@ -186,36 +186,7 @@ void TreeNodeInspector::_refresh() {
                 .arg(100.0 * n.looBalancedAccuracy, 0, 'f', 1)
                 .arg(100.0 * n.selectionAccuracy, 0, 'f', 1)
                 .arg(n.sampleCount()));
-        _table->setRowCount(static_cast<int>(n.candidates.size()));
-        for (size_t i = 0; i < n.candidates.size(); ++i) {
-            const SplitCandidate& cand = n.candidates[i];
-            const auto rest = complementOf(n.states, cand.positiveStates);
-            const bool current = cand.component == n.component &&
-                                 (cand.positiveStates == n.positiveStates || cand.positiveStates == n.negativeStates);
-            const int row = static_cast<int>(i);
-            if (current && _currentRow < 0) _currentRow = row;
-            const QString cells[ColumnCount] = {
-                current ? tr("%1 (current)").arg(i + 1) : QString::number(i + 1),
-                channelLabelText(cand.component),
-                stateSetText(cand.positiveStates),
-                stateSetText(rest),
-                QString::number(cand.eq1, 'f', 4),
-                QString::number(cand.balanced, 'f', 4),
-            };
-            for (int col = 0; col < ColumnCount; ++col) {
-                auto* item = new QTableWidgetItem(cells[col]);
-                if (col == Eq1Column) {
-                    item->setData(Qt::UserRole, cand.eq1);
-                    item->setBackground(accuracyColor(cand.eq1).lighter(150));
-                }
-                if (current) {
-                    QFont f = item->font();
-                    f.setBold(true);
-                    item->setFont(f);
-                }
-                _table->setItem(row, col, item);
-            }
-        }
+        _fillCandidates(n);
         for (int s : n.states) {
             const bool positive = std::binary_search(n.positiveStates.begin(), n.positiveStates.end(), s);
             // Moving the only state of a side would leave that side empty.
@@ -232,6 +203,40 @@ void TreeNodeInspector::_refresh() {
     else
         _hint->clear();
     _updateButtons();
+}
+
+/// One table row per split candidate, the current split's in bold; _currentRow becomes its row.
+void TreeNodeInspector::_fillCandidates(const TreeNode& n) {
+    _table->setRowCount(static_cast<int>(n.candidates.size()));
+    for (size_t i = 0; i < n.candidates.size(); ++i) {
+        const SplitCandidate& cand = n.candidates[i];
+        const auto rest = complementOf(n.states, cand.positiveStates);
+        const bool current = cand.component == n.component &&
+                             (cand.positiveStates == n.positiveStates || cand.positiveStates == n.negativeStates);
+        const int row = static_cast<int>(i);
+        if (current && _currentRow < 0) _currentRow = row;
+        const QString cells[ColumnCount] = {
+            current ? tr("%1 (current)").arg(i + 1) : QString::number(i + 1),
+            channelLabelText(cand.component),
+            stateSetText(cand.positiveStates),
+            stateSetText(rest),
+            QString::number(cand.eq1, 'f', 4),
+            QString::number(cand.balanced, 'f', 4),
+        };
+        for (int col = 0; col < ColumnCount; ++col) {
+            auto* item = new QTableWidgetItem(cells[col]);
+            if (col == Eq1Column) {
+                item->setData(Qt::UserRole, cand.eq1);
+                item->setBackground(accuracyColor(cand.eq1).lighter(150));
+            }
+            if (current) {
+                QFont f = item->font();
+                f.setBold(true);
+                item->setFont(f);
+            }
+            _table->setItem(row, col, item);
+        }
+    }
 }
 
 void TreeNodeInspector::_updateButtons() {

@@ -49,6 +49,7 @@ signals:
 
 private:
     void _refresh();
+    void _fillCandidates(const TreeNode& n);
     void _updateButtons();
 
     std::optional<TreeNode> _node; ///< what is shown (without its classifier)
