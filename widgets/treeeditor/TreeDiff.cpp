@@ -30,21 +30,10 @@ QString nodeSplit(const TreeNode& n) {
                       : splitText(n.component, n.positiveStates, n.negativeStates);
 }
 
-/// The changes of node `n` (edited) against `o`, the deployed node with the same states.
-void appendNodeChanges(std::vector<TreeNodeChange>& out, Phase phase, const QString& key, const TreeNode& o,
-                       const TreeNode& n) {
+/// The split and accuracy changes of split node `n` against `o` (named `name`).
+void appendSplitChanges(std::vector<TreeNodeChange>& out, Phase phase, const QString& key, const QString& name,
+                        const TreeNode& o, const TreeNode& n) {
     using Kind = TreeNodeChange::Kind;
-    const QString name =
-        nodeName(n) + (o.id != n.id ? TreeDiffText::tr(" (was #%1)").arg(o.id) : QString());
-    if (n.isLeaf()) {
-        if (o.sampleCount() != n.sampleCount())
-            out.push_back({Kind::SamplesChanged, phase, n.id,
-                           TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
-                               .arg(key, name)
-                               .arg(o.sampleCount())
-                               .arg(n.sampleCount())});
-        return;
-    }
     if (o.component != n.component || o.positiveStates != n.positiveStates)
         out.push_back({Kind::SplitChanged, phase, n.id,
                        TreeDiffText::tr("%1 %2: split %3 \u2192 %4")
@@ -58,13 +47,23 @@ void appendNodeChanges(std::vector<TreeNodeChange>& out, Phase phase, const QStr
                            .arg(key, name, percent(o.looAccuracy, decimals),
                                 percent(n.looAccuracy, decimals))});
     }
+}
+
+/// The changes of node `n` (edited) against `o`, the deployed node with the same states.
+void appendNodeChanges(std::vector<TreeNodeChange>& out, Phase phase, const QString& key, const TreeNode& o,
+                       const TreeNode& n) {
+    using Kind = TreeNodeChange::Kind;
+    const QString name =
+        nodeName(n) + (o.id != n.id ? TreeDiffText::tr(" (was #%1)").arg(o.id) : QString());
+    // A leaf has only its trials to change; a split node's split and accuracy come first.
+    if (!n.isLeaf()) appendSplitChanges(out, phase, key, name, o, n);
     if (o.sampleCount() != n.sampleCount())
         out.push_back({Kind::SamplesChanged, phase, n.id,
                        TreeDiffText::tr("%1 %2: n %3 \u2192 %4")
                            .arg(key, name)
                            .arg(o.sampleCount())
                            .arg(n.sampleCount())});
-    if (o.locked != n.locked)
+    if (!n.isLeaf() && o.locked != n.locked)
         out.push_back({Kind::LockChanged, phase, n.id,
                        n.locked ? TreeDiffText::tr("%1 %2: locked").arg(key, name)
                                 : TreeDiffText::tr("%1 %2: unlocked").arg(key, name)});
