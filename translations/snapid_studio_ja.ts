@@ -303,6 +303,70 @@
         <source>dataset &apos;%1&apos; (%2 labelled %3 trials) is not the %4 trials the %5 tree was trained on</source>
         <translation>データセット「%1」（ラベル付きの %3 試行 %2 件）は、%5 の決定木を学習した %4 試行ではありません</translation>
     </message>
+    <message>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>ありません</translation>
+    </message>
+    <message>
+        <source>missing (expected %1)</source>
+        <translation>ありません（%1 が必要です）</translation>
+    </message>
+    <message>
+        <source>not a known field (misspelt?)</source>
+        <translation>不明なフィールドです（綴りの誤り？）</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>オブジェクトが必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected an array, got %1</source>
+        <translation>配列が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1</source>
+        <translation>数値が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected a finite number, got %1</source>
+        <translation>有限の数値が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected a string, got %1</source>
+        <translation>文字列が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected an integer, got %1</source>
+        <translation>整数が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected an integer in %1, got %2</source>
+        <translation>%1 の整数が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>expected an integer &gt;= %1, got %2</source>
+        <translation>%1 以上の整数が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>true または false が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected a number &gt; %1, got %2</source>
+        <translation>%1 より大きい数値が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>expected a number &gt;= %1, got %2</source>
+        <translation>%1 以上の数値が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>expected a number in [0, 1], got %1</source>
+        <translation>[0, 1] の数値が必要ですが、%1 でした</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

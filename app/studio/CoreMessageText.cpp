@@ -111,6 +111,22 @@ constexpr CoreMessageEntry kEntries[] = {
     {"data.timeOrder", "VVV", QT_TRANSLATE_NOOP("CoreMessage", "t = %1 is not greater than t = %2 on line %3 (t must be strictly increasing)")},
     {"data.noSamples", "", QT_TRANSLATE_NOOP("CoreMessage", "no samples after the header line")},
     {"data.cannotOpen", "VV", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot open: %2")},
+    {"json.field", "VVT", QT_TRANSLATE_NOOP("CoreMessage", "%1: %2: %3")},
+    {"json.missing", "", QT_TRANSLATE_NOOP("CoreMessage", "missing")},
+    {"json.missingExpected", "V", QT_TRANSLATE_NOOP("CoreMessage", "missing (expected %1)")},
+    {"json.notKnown", "", QT_TRANSLATE_NOOP("CoreMessage", "not a known field (misspelt?)")},
+    {"json.expectedObject", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected an object, got %1")},
+    {"json.expectedArray", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected an array, got %1")},
+    {"json.expectedNumber", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected a number, got %1")},
+    {"json.expectedFinite", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected a finite number, got %1")},
+    {"json.expectedString", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected a string, got %1")},
+    {"json.expectedInteger", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected an integer, got %1")},
+    {"json.expectedIntegerIn", "VV", QT_TRANSLATE_NOOP("CoreMessage", "expected an integer in %1, got %2")},
+    {"json.integerAtLeast", "VV", QT_TRANSLATE_NOOP("CoreMessage", "expected an integer >= %1, got %2")},
+    {"json.expectedBoolean", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected true or false, got %1")},
+    {"json.above", "VV", QT_TRANSLATE_NOOP("CoreMessage", "expected a number > %1, got %2")},
+    {"json.atLeast", "VV", QT_TRANSLATE_NOOP("CoreMessage", "expected a number >= %1, got %2")},
+    {"json.fraction", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected a number in [0, 1], got %1")},
 };
 
 const CoreMessageEntry* entryOf(std::string_view id) {

@@ -99,29 +99,29 @@ void JsonField::rejectUnknownKeys() const {
     requireObject();
     for (auto it = _value->begin(); it != _value->end(); ++it)
         if (std::find(_read.begin(), _read.end(), &*it) == _read.end())
-            fail(it.key(), "not a known field (misspelt?)");
+            fail(it.key(), formatMessage("json.notKnown"));
 }
 
 double JsonField::numberAbove(double low) const {
     const double d = number();
-    if (!(d > low)) fail("expected a number > " + jsonNumberText(low) + ", got " + jsonNumberText(d));
+    if (!(d > low)) fail(formatMessage("json.above", {jsonNumberText(low), jsonNumberText(d)}));
     return d;
 }
 
 double JsonField::numberAtLeast(double low) const {
     const double d = number();
-    if (!(d >= low)) fail("expected a number >= " + jsonNumberText(low) + ", got " + jsonNumberText(d));
+    if (!(d >= low)) fail(formatMessage("json.atLeast", {jsonNumberText(low), jsonNumberText(d)}));
     return d;
 }
 
 double JsonField::fraction() const {
     const double d = number();
-    if (!(d >= 0.0 && d <= 1.0)) fail("expected a number in [0, 1], got " + jsonNumberText(d));
+    if (!(d >= 0.0 && d <= 1.0)) fail(formatMessage("json.fraction", {jsonNumberText(d)}));
     return d;
 }
 
 int JsonField::integer() const {
-    if (!_value->is_number_integer()) fail("expected an integer, got " + describe());
+    if (!_value->is_number_integer()) fail(formatMessage("json.expectedInteger", {describe()}));
     if (_value->is_number_unsigned()) {
         const auto u = _value->get<std::uint64_t>();
         if (u > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
@@ -139,15 +139,15 @@ int JsonField::integerIn(int low, int high) const {
     if (!_value->is_number_integer() ||
         (_value->is_number_unsigned() ? _value->get<std::uint64_t>() > std::uint64_t(high)
                                       : _value->get<std::int64_t>() > high || _value->get<std::int64_t>() < low))
-        fail("expected an integer in " + range + ", got " + describe());
+        fail(formatMessage("json.expectedIntegerIn", {range, describe()}));
     const int i = integer();
-    if (i < low || i > high) fail("expected an integer in " + range + ", got " + std::to_string(i));
+    if (i < low || i > high) fail(formatMessage("json.expectedIntegerIn", {range, std::to_string(i)}));
     return i;
 }
 
 int JsonField::integerAtLeast(int low) const {
     const int i = integer();
-    if (i < low) fail("expected an integer >= " + std::to_string(low) + ", got " + std::to_string(i));
+    if (i < low) fail(formatMessage("json.integerAtLeast", {std::to_string(low), std::to_string(i)}));
     return i;
 }
 
@@ -159,7 +159,7 @@ std::uint64_t JsonField::unsignedInteger() const {
 }
 
 bool JsonField::boolean() const {
-    if (!_value->is_boolean()) fail("expected true or false, got " + describe());
+    if (!_value->is_boolean()) fail(formatMessage("json.expectedBoolean", {describe()}));
     return _value->get<bool>();
 }
 

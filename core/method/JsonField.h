@@ -5,6 +5,7 @@
 #pragma once
 
 #include "method/Error.h"
+#include "method/MessageCatalogue.h"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -62,7 +63,7 @@ public:
     }
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw DataError(*_where + ": " + (_path.empty() ? std::string("document") : _path) + ": " + what);
+        throw DataError(formatMessage("json.field", {*_where, _path.empty() ? std::string("document") : _path, what}));
     }
     /// Fails for the member `key` (present or not): "<where>: <path>.<key>: <what>".
     [[noreturn]] void fail(std::string_view key, const std::string& what) const { child(key).fail(what); }
@@ -73,20 +74,20 @@ public:
     }
 
     void requireObject() const {
-        if (!_value->is_object()) fail("expected an object, got " + typeName());
+        if (!_value->is_object()) fail(formatMessage("json.expectedObject", {typeName()}));
     }
     bool has(std::string_view key) const { return _value->is_object() && _value->find(key) != _value->end(); }
     /// The member `key` of an object, marked as read; a missing key fails "missing".
     JsonField member(std::string_view key) const {
         requireObject();
         const auto it = _value->find(key);
-        if (it == _value->end()) fail(key, "missing");
+        if (it == _value->end()) fail(key, formatMessage("json.missing"));
         _read.push_back(&*it);
         return JsonField(*it, _where, fieldName(key));
     }
     /// As member(key); a missing key fails "missing (expected WHAT)".
     JsonField member(std::string_view key, std::string_view expected) const {
-        if (!has(key)) fail(key, "missing (expected " + std::string(expected) + ")");
+        if (!has(key)) fail(key, formatMessage("json.missingExpected", {std::string(expected)}));
         return member(key);
     }
     /// The member `key` of an object when present (the value must be an object).
@@ -116,7 +117,7 @@ public:
         return out;
     }
     size_t arraySize() const {
-        if (!_value->is_array()) fail("expected an array, got " + typeName());
+        if (!_value->is_array()) fail(formatMessage("json.expectedArray", {typeName()}));
         return _value->size();
     }
     void requireSize(size_t expected, std::string_view items, std::string_view why) const {
@@ -132,9 +133,9 @@ public:
     void rejectUnknownKeys() const;
 
     double number() const {
-        if (!_value->is_number()) fail("expected a number, got " + describe());
+        if (!_value->is_number()) fail(formatMessage("json.expectedNumber", {describe()}));
         const double d = _value->get<double>();
-        if (!std::isfinite(d)) fail("expected a finite number, got " + jsonNumberText(d));
+        if (!std::isfinite(d)) fail(formatMessage("json.expectedFinite", {jsonNumberText(d)}));
         return d;
     }
     double numberAbove(double low) const;
@@ -149,7 +150,7 @@ public:
     std::uint64_t unsignedInteger() const;
     bool boolean() const;
     std::string text() const {
-        if (!_value->is_string()) fail("expected a string, got " + describe());
+        if (!_value->is_string()) fail(formatMessage("json.expectedString", {describe()}));
         return _value->get<std::string>();
     }
 

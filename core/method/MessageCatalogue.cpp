@@ -117,6 +117,23 @@ constexpr std::array kCatalogue{
     MessageFormat{"data.timeOrder", "t = [1] is not greater than t = [2] on line [3] (t must be strictly increasing)"},
     MessageFormat{"data.noSamples", "no samples after the header line"},
     MessageFormat{"data.cannotOpen", "{1}: cannot open: {2}"},
+    // A JSON file's field errors (core/method/JsonField): FILE: PATH: WHAT.
+    MessageFormat{"json.field", "{1}: [2]: {3}"},
+    MessageFormat{"json.missing", "missing"},
+    MessageFormat{"json.missingExpected", "missing (expected {1})"},
+    MessageFormat{"json.notKnown", "not a known field (misspelt?)"},
+    MessageFormat{"json.expectedObject", "expected an object, got [1]"},
+    MessageFormat{"json.expectedArray", "expected an array, got [1]"},
+    MessageFormat{"json.expectedNumber", "expected a number, got {1}"},
+    MessageFormat{"json.expectedFinite", "expected a finite number, got [1]"},
+    MessageFormat{"json.expectedString", "expected a string, got {1}"},
+    MessageFormat{"json.expectedInteger", "expected an integer, got {1}"},
+    MessageFormat{"json.expectedIntegerIn", "expected an integer in [1], got {2}"},
+    MessageFormat{"json.integerAtLeast", "expected an integer >= [1], got [2]"},
+    MessageFormat{"json.expectedBoolean", "expected true or false, got {1}"},
+    MessageFormat{"json.above", "expected a number > [1], got [2]"},
+    MessageFormat{"json.atLeast", "expected a number >= [1], got [2]"},
+    MessageFormat{"json.fraction", "expected a number in [0, 1], got [1]"},
 };
 
 const MessageFormat* find(std::string_view id) {

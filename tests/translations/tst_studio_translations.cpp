@@ -17,8 +17,11 @@
 #include "common/MotionPlanText.h"
 #include "common/SafetyLimitText.h"
 #include "cell/SafetyEnvelope.h"
+#include "cell/SettingsJson.h"
+#include "project/Project.h"
 #include "method/Dataset.h"
 #include "method/Error.h"
+#include "method/JsonField.h"
 #include "method/MessageCatalogue.h"
 #include "method/RecoveryPlanner.h"
 
@@ -249,6 +252,30 @@ private slots:
         } catch (const snapid::DataError& e) {
             QCOMPARE(coreMessageText(e), QString::fromStdString(file) + QStringLiteral(":3: 7 列が必要ですが、3 列でした"));
         }
+        // A bad project.json and a misspelt safety limit of a cell file: the file and field kept,
+        // the problem in Japanese.
+        const snapid::project::Project project = snapid::project::Project::create(dir.filePath(QStringLiteral("p")).toStdString(), "p");
+        nlohmann::json doc = nlohmann::json::parse(std::ifstream(project.file()));
+        doc["name"] = 5;
+        std::ofstream(project.file()) << doc.dump();
+        try {
+            snapid::project::Project::open(project.folder());
+            QFAIL("opened a project named 5");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), project.file().string() + ": name: expected a string, got 5");
+            QCOMPARE(coreMessageText(e), QString::fromStdString(project.file().string()) +
+                                             QStringLiteral(": name: 文字列が必要ですが、5 でした"));
+        }
+        try {
+            const nlohmann::json limits = {{"workspaceX_mn", 10.0}};
+            snapid::cell::safetyLimitsFromJson(snapid::JsonField(limits, "cell.json", "safety"), {}, false);
+            QFAIL("read a misspelt safety limit");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(coreMessageText(e), QStringLiteral("cell.json: safety.workspaceX_mn: 不明なフィールドです（綴りの誤り？）"));
+            const auto parsed = snapid::parseMessage(e.what()); // the round trip: id and arguments back
+            QVERIFY(parsed && parsed->id == "json.field");
+            QCOMPARE(snapid::formatMessage(parsed->id, parsed->args), std::string(e.what()));
+        }
         // A run step, and a text the core never wrote: English as it came.
         snapid::cell::RecoveryStep step;
         step.description = "assembly tree: state 2 (uncertain)";
@@ -259,7 +286,7 @@ private slots:
         for (const snapid::MessageFormat& m : snapid::messageCatalogue()) {
             std::vector<std::string> args(size_t(snapid::messageArgumentCount(m.english)), "7");
             const QString text = coreMessageText(snapid::formatMessage(m.id, args));
-            if (m.id != "data.fileLine") QVERIFY2(containsJapanese(text), qPrintable(text));
+            if (m.id != "data.fileLine" && m.id != "json.field") QVERIFY2(containsJapanese(text), qPrintable(text));
         }
     }
 
