@@ -367,6 +367,18 @@
         <source>expected a number in [0, 1], got %1</source>
         <translation>[0, 1] の数値が必要ですが、%1 でした</translation>
     </message>
+    <message>
+        <source>integer %1 is out of range</source>
+        <translation>整数 %1 は範囲外です</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot;, got %2</source>
+        <translation>「%1」が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>only version %1 is known, got %2</source>
+        <translation>既知の版は %1 だけですが、%2 でした</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -127,6 +127,9 @@ constexpr CoreMessageEntry kEntries[] = {
     {"json.above", "VV", QT_TRANSLATE_NOOP("CoreMessage", "expected a number > %1, got %2")},
     {"json.atLeast", "VV", QT_TRANSLATE_NOOP("CoreMessage", "expected a number >= %1, got %2")},
     {"json.fraction", "V", QT_TRANSLATE_NOOP("CoreMessage", "expected a number in [0, 1], got %1")},
+    {"json.outOfRange", "V", QT_TRANSLATE_NOOP("CoreMessage", "integer %1 is out of range")},
+    {"json.format", "VV", QT_TRANSLATE_NOOP("CoreMessage", "expected \"%1\", got %2")},
+    {"json.version", "VV", QT_TRANSLATE_NOOP("CoreMessage", "only version %1 is known, got %2")},
 };
 
 const CoreMessageEntry* entryOf(std::string_view id) {

@@ -89,10 +89,10 @@ nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string
 
 void JsonField::requireFormat(const std::string& format, int version) const {
     const JsonField f = member("format");
-    if (f.text() != format) f.fail("expected \"" + format + "\", got " + f.describe());
+    if (f.text() != format) f.fail(formatMessage("json.format", {format, f.describe()}));
     const JsonField v = member("version");
     if (!v.value().is_number_integer() || v.integer() != version)
-        v.fail("only version " + std::to_string(version) + " is known, got " + v.describe());
+        v.fail(formatMessage("json.version", {std::to_string(version), v.describe()}));
 }
 
 void JsonField::rejectUnknownKeys() const {
@@ -125,12 +125,12 @@ int JsonField::integer() const {
     if (_value->is_number_unsigned()) {
         const auto u = _value->get<std::uint64_t>();
         if (u > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
-            fail("integer " + _value->dump() + " is out of range");
+            fail(formatMessage("json.outOfRange", {_value->dump()}));
         return static_cast<int>(u);
     }
     const auto i = _value->get<std::int64_t>();
     if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max())
-        fail("integer " + _value->dump() + " is out of range");
+        fail(formatMessage("json.outOfRange", {_value->dump()}));
     return static_cast<int>(i);
 }
 
@@ -153,8 +153,8 @@ int JsonField::integerAtLeast(int low) const {
 
 std::uint64_t JsonField::unsignedInteger() const {
     if (!_value->is_number_unsigned())
-        fail("expected an integer in 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got " +
-             describe());
+        fail(formatMessage("json.expectedIntegerIn",
+                           {"0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()), describe()}));
     return _value->get<std::uint64_t>();
 }
 

@@ -134,6 +134,9 @@ constexpr std::array kCatalogue{
     MessageFormat{"json.above", "expected a number > [1], got [2]"},
     MessageFormat{"json.atLeast", "expected a number >= [1], got [2]"},
     MessageFormat{"json.fraction", "expected a number in [0, 1], got [1]"},
+    MessageFormat{"json.outOfRange", "integer [1] is out of range"},
+    MessageFormat{"json.format", "expected \"[1]\", got {2}"},
+    MessageFormat{"json.version", "only version [1] is known, got {2}"},
 };
 
 const MessageFormat* find(std::string_view id) {
