@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace snapid::cli {
@@ -112,6 +113,29 @@ void printTables(std::ostream& out, const std::vector<SweepPoint>& sweep) {
     printConfusion(out, last.combinedConfusion, "confusion matrix, final decision");
 }
 
+/// `evaluate --json`: every t_span's nodes, rates, per-offset table and confusion matrix, the
+/// recommendation, the trees' reliability and the self-calibration.
+nlohmann::json evaluationDocument(const CommandLine& cl, const std::vector<SweepPoint>& sweep, double target,
+                                  const std::optional<double>& recommended,
+                                  const std::vector<TreeReliability>& reliability) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& p : sweep) {
+        nlohmann::json nodes = nlohmann::json::array();
+        for (const auto& n : p.model.phase(Phase::Assembly)->tree.nodes)
+            if (!n.isLeaf())
+                nodes.push_back({{"id", n.id}, {"component", std::string(channelInfo(n.component).label)},
+                                 {"positive_states", n.positiveStates}, {"loo_accuracy", n.looAccuracy}});
+        nlohmann::json r = evaluationJson(p.report);
+        points.push_back({{"t_span_s", p.tSpanSeconds}, {"nodes", nodes}, {"rates", r["rates"]},
+                          {"per_offset", r["per_offset"]}, {"confusion_final", r["confusion_final"]}});
+    }
+    nlohmann::json out = {{"train", cl.positional(0)}, {"valid", cl.positional(1)}, {"t_spans", points},
+                          {"target", target}, {"reliability", treeReliabilityJson(reliability)},
+                          {"self_calibration", selfCalibrationJson(sweep.back().model)}};
+    out["recommended_t_span_s"] = recommended ? nlohmann::json(*recommended) : nlohmann::json(nullptr);
+    return out;
+}
+
 } // namespace
 
 int evaluateCommand(int argc, char** argv) {
@@ -156,22 +180,7 @@ int evaluateCommand(int argc, char** argv) {
     const std::vector<TreeReliability> reliability = treeReliability(sweep.back().model, valid, control.threads);
 
     if (cl.has("json")) {
-        nlohmann::json points = nlohmann::json::array();
-        for (const auto& p : sweep) {
-            nlohmann::json nodes = nlohmann::json::array();
-            for (const auto& n : p.model.phase(Phase::Assembly)->tree.nodes)
-                if (!n.isLeaf())
-                    nodes.push_back({{"id", n.id}, {"component", std::string(channelInfo(n.component).label)},
-                                     {"positive_states", n.positiveStates}, {"loo_accuracy", n.looAccuracy}});
-            nlohmann::json r = evaluationJson(p.report);
-            points.push_back({{"t_span_s", p.tSpanSeconds}, {"nodes", nodes}, {"rates", r["rates"]},
-                              {"per_offset", r["per_offset"]}, {"confusion_final", r["confusion_final"]}});
-        }
-        nlohmann::json out = {{"train", cl.positional(0)}, {"valid", cl.positional(1)}, {"t_spans", points},
-                              {"target", target}, {"reliability", treeReliabilityJson(reliability)},
-                              {"self_calibration", selfCalibrationJson(sweep.back().model)}};
-        out["recommended_t_span_s"] = recommended ? nlohmann::json(*recommended) : nlohmann::json(nullptr);
-        std::cout << out.dump(2) << "\n";
+        std::cout << evaluationDocument(cl, sweep, target, recommended, reliability).dump(2) << "\n";
         return kExitOk;
     }
     printTables(std::cout, sweep);

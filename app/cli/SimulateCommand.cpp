@@ -130,12 +130,7 @@ CampaignPlan appendedPlan(const CommandLine& cl, const fs::path& folder, const T
     return appendToCampaign(folder, planFrom(cl, part, procedure));
 }
 
-} // namespace
-
-// simulate (the virtual cell, fast) and collect (a described cell: real, emulated or virtual) share
-// one campaign command: same plan options, same dataset, same resume.
-int campaignCommand(int argc, char** argv, bool collect) {
-    const char* name = collect ? "collect" : "simulate";
+std::vector<OptionSpec> campaignOptions(bool collect) {
     std::vector<OptionSpec> options = {
          {"output", "DIR", "the dataset folder to write (required; refused if it holds anything, unless --resume)"},
          {"plan", "grid|random|FILE", "offset plan: the grid, seeded random offsets, or a CSV file with the header dx_mm,dtheta_z_deg (default grid)"},
@@ -157,22 +152,80 @@ int campaignCommand(int argc, char** argv, bool collect) {
     } else {
         options.insert(options.end() - 3, {"part", "FILE", "part description JSON (default: the four-hook box)"});
     }
-    CommandLine cl(
-        name, collect ? "--cell FILE -o DIR [options]" : "-o DIR [options]",
-        collect ? "Runs the data-collection campaign of `snapid simulate` on the described cell (a UR3 with\n"
-                  "an FT300, real or emulated by `snapid emulate ur3`, or virtual) and writes it as a dataset\n"
-                  "folder, trial by trial and atomically, with its plan in DIR/campaign.json. The procedure\n"
-                  "and the safety limits are the cell description's. A safety stop, a protective stop or a\n"
-                  "lost device pauses the campaign with what was collected kept: fix the cause and continue\n"
-                  "with --resume. On a real cell the operator places each part and confirms the outcome.\n"
-                  "Progress goes to stderr."
-                : "Runs a data-collection campaign on the virtual cell (fast mode) and writes it as a dataset\n"
-                  "folder, trial by trial and atomically, with its plan in DIR/campaign.json. An interrupted\n"
-                  "campaign (crash, kill, power loss) continues with --resume: no trial lost or duplicated,\n"
-                  "and the data is the same as an uninterrupted run's. Progress and ETA go to stderr.\n"
-                  "--count: for the random plan the number of offsets (default 81); for a grid or CSV plan the\n"
-                  "total number of trials (every offset once, the rest seeded repeats; the paper: 131).",
-        {}, options);
+    return options;
+}
+
+const char* campaignSummary(bool collect) {
+    return collect ? "Runs the data-collection campaign of `snapid simulate` on the described cell (a UR3 with\n"
+                     "an FT300, real or emulated by `snapid emulate ur3`, or virtual) and writes it as a dataset\n"
+                     "folder, trial by trial and atomically, with its plan in DIR/campaign.json. The procedure\n"
+                     "and the safety limits are the cell description's. A safety stop, a protective stop or a\n"
+                     "lost device pauses the campaign with what was collected kept: fix the cause and continue\n"
+                     "with --resume. On a real cell the operator places each part and confirms the outcome.\n"
+                     "Progress goes to stderr."
+                   : "Runs a data-collection campaign on the virtual cell (fast mode) and writes it as a dataset\n"
+                     "folder, trial by trial and atomically, with its plan in DIR/campaign.json. An interrupted\n"
+                     "campaign (crash, kill, power loss) continues with --resume: no trial lost or duplicated,\n"
+                     "and the data is the same as an uninterrupted run's. Progress and ETA go to stderr.\n"
+                     "--count: for the random plan the number of offsets (default 81); for a grid or CSV plan the\n"
+                     "total number of trials (every offset once, the rest seeded repeats; the paper: 131).";
+}
+
+/// The plan this run works on: appended to the stored campaign (--append), the stored one
+/// (--resume; plan options must match it), or a new one in an empty folder.
+CampaignPlan campaignPlanToRun(const CommandLine& cl, const fs::path& folder, const CellDescription& description) {
+    const bool resume = cl.has("resume");
+    if (cl.has("append")) {
+        if (resume) throw UsageError("--append and --resume exclude each other (--append runs the campaign's remaining trials too)");
+        return appendedPlan(cl, folder, description.procedure);
+    }
+    if (resume && fs::exists(campaignPlanFile(folder))) {
+        CampaignPlan plan = loadCampaignPlan(folder);
+        bool planOptions = false;
+        for (const char* o : kPlanOptions) planOptions |= cl.has(o);
+        if (planOptions) {
+            const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part"))
+                                                        : partDescriptionFromJson(plan.part, campaignPlanFile(folder).string());
+            if (campaignPlanJson(planFrom(cl, part, plan.procedure)) != campaignPlanJson(plan))
+                throw UsageError("the plan options differ from the campaign stored in " + campaignPlanFile(folder).string() +
+                                 " (resume with the same options, or none)");
+        }
+        return plan;
+    }
+    // A start killed before its first commit leaves only a temporary: not the user's data.
+    if (fs::is_directory(folder)) removeStaleTemporaries(folder);
+    if (holdsSomething(folder))
+        throw snapid::DataError(folder.string() + (resume ? ": holds no campaign.json to resume"
+                                                          : ": already exists and is not empty (use --resume to continue a campaign, or choose another folder)"));
+    const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part")) : description.part;
+    return planFrom(cl, part, description.procedure);
+}
+
+/// Progress on stderr: one line rewritten on a terminal, else at most a line a second.
+std::function<void(const CampaignProgress&)> progressPrinter(const char* name, bool tty) {
+    return [name, tty, lastPrinted = -1.0](const CampaignProgress& p) mutable {
+        const bool finished = p.done == p.total;
+        if (!tty && !finished && p.done != p.resumed && p.elapsed_s - lastPrinted < 1.0) return;
+        lastPrinted = p.elapsed_s;
+        char line[200];
+        if (p.eta_s)
+            std::snprintf(line, sizeof line, "%s: %d/%d trials (%d%%), %.1f s elapsed, ETA %.1f s", name, p.done, p.total,
+                          p.total ? 100 * p.done / p.total : 100, p.elapsed_s, *p.eta_s);
+        else
+            std::snprintf(line, sizeof line, "%s: %d/%d trials%s", name, p.done, p.total,
+                          p.resumed ? " (resuming)" : "");
+        std::fprintf(stderr, tty ? "\r%s\033[K%s" : "%s%s\n", line, tty && finished ? "\n" : "");
+    };
+}
+
+} // namespace
+
+// simulate (the virtual cell, fast) and collect (a described cell: real, emulated or virtual) share
+// one campaign command: same plan options, same dataset, same resume.
+int campaignCommand(int argc, char** argv, bool collect) {
+    const char* name = collect ? "collect" : "simulate";
+    CommandLine cl(name, collect ? "--cell FILE -o DIR [options]" : "-o DIR [options]", campaignSummary(collect), {},
+                   campaignOptions(collect));
     if (!cl.parse(argc, argv, 2)) {
         std::cout << cl.help();
         return kExitOk;
@@ -187,34 +240,7 @@ int campaignCommand(int argc, char** argv, bool collect) {
     }
     const CellDescription description = collect ? cellDescriptionFromArgument(cl.value("cell")) : virtualCellDescription();
     const fs::path folder = cl.value("output");
-    const bool resume = cl.has("resume");
-    const bool append = cl.has("append");
-    if (append && resume) throw UsageError("--append and --resume exclude each other (--append runs the campaign's remaining trials too)");
-    bool planOptions = false;
-    for (const char* o : kPlanOptions) planOptions |= cl.has(o);
-
-    CampaignPlan plan;
-    const bool stored = fs::exists(campaignPlanFile(folder));
-    if (append) {
-        plan = appendedPlan(cl, folder, description.procedure);
-    } else if (resume && stored) {
-        plan = loadCampaignPlan(folder);
-        if (planOptions) {
-            const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part"))
-                                                        : partDescriptionFromJson(plan.part, campaignPlanFile(folder).string());
-            if (campaignPlanJson(planFrom(cl, part, plan.procedure)) != campaignPlanJson(plan))
-                throw UsageError("the plan options differ from the campaign stored in " + campaignPlanFile(folder).string() +
-                                 " (resume with the same options, or none)");
-        }
-    } else {
-        // A start killed before its first commit leaves only a temporary: not the user's data.
-        if (fs::is_directory(folder)) removeStaleTemporaries(folder);
-        if (holdsSomething(folder))
-            throw snapid::DataError(folder.string() + (resume ? ": holds no campaign.json to resume"
-                                                              : ": already exists and is not empty (use --resume to continue a campaign, or choose another folder)"));
-        const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part")) : description.part;
-        plan = planFrom(cl, part, description.procedure);
-    }
+    const CampaignPlan plan = campaignPlanToRun(cl, folder, description);
 
     warnIfTooSmallToTrain(plan, name);
     std::optional<VirtualCell> virtualCell;
@@ -229,21 +255,8 @@ int campaignCommand(int argc, char** argv, bool collect) {
     }
     const CellDevices devices = collect ? connection->devices() : virtualCell->devices();
     const bool tty = isatty(STDERR_FILENO) != 0;
-    double lastPrinted = -1.0;
     CampaignControl control;
-    control.onProgress = [&](const CampaignProgress& p) {
-        const bool finished = p.done == p.total;
-        if (!tty && !finished && p.done != p.resumed && p.elapsed_s - lastPrinted < 1.0) return;
-        lastPrinted = p.elapsed_s;
-        char line[200];
-        if (p.eta_s)
-            std::snprintf(line, sizeof line, "%s: %d/%d trials (%d%%), %.1f s elapsed, ETA %.1f s", name, p.done, p.total,
-                          p.total ? 100 * p.done / p.total : 100, p.elapsed_s, *p.eta_s);
-        else
-            std::snprintf(line, sizeof line, "%s: %d/%d trials%s", name, p.done, p.total,
-                          p.resumed ? " (resuming)" : "");
-        std::fprintf(stderr, tty ? "\r%s\033[K%s" : "%s%s\n", line, tty && finished ? "\n" : "");
-    };
+    control.onProgress = progressPrinter(name, tty);
     const CampaignResult r = runCampaign(devices, folder, plan, control);
     if (tty && r.resumed + r.written < r.total) std::fputc('\n', stderr);
     std::printf("wrote %d trials to %s in %.2f s (%d already there, %d in the plan; %s, %s)\n", r.written,
