@@ -101,7 +101,9 @@ class TestSearch : public QObject {
 private slots:
     // The reference digest was taken from the fixed-settings training before the search existed
     // (commit 4756a65): its `snapid train` on this fixture, the provenance lines dropped, then
-    // sha256sum. To redo it: SNAPID_SEARCH_FIXTURE=DIR ./tst_search noSearchIsTheFixedSettingsTraining
+    // sha256sum (32e8f5d6...). Model schema 2 stores t_span once: the file of schema 1 with its
+    // three per-phase "t_span_s" lines dropped and "schema_version" 2 gives the digest below
+    // (checked against the schema-1 binary's file line by line when the schema changed). To redo it: SNAPID_SEARCH_FIXTURE=DIR ./tst_search noSearchIsTheFixedSettingsTraining
     // writes the fixture to DIR; train it with that snapid and hash withoutProvenance's lines.
     void noSearchIsTheFixedSettingsTraining() {
         QTemporaryDir dir;
@@ -119,7 +121,7 @@ private slots:
         const std::string text = withoutProvenance(file);
         QVERIFY(text.find("\"search\"") == std::string::npos);
         QCOMPARE(QString::fromStdString(sha256Hex(text)),
-                 QStringLiteral("32e8f5d603b720c73bbf388dd036f742971909f22b5d0ea295fe3ff3df99b23b"));
+                 QStringLiteral("1387fd0832aa07c012b08c903b3e7a725283acee10bd254b763be3269baee18e"));
     }
 
     void searchIsIdenticalForAnyThreadCount() {

@@ -7,6 +7,7 @@
 
 #include "common/FocusUndoGroup.h"
 #include "common/TrialSelection.h"
+#include "treeeditor/SubtreeRetrainer.h"
 #include "treeeditor/TreeCanvas.h"
 #include "treeeditor/TreeDiff.h"
 #include "treeeditor/TreeEditorWidget.h"
@@ -445,14 +446,16 @@ private slots:
         const Tree& tree = _model.phase(Phase::ProbePx)->tree;
         const int last = static_cast<int>(tree.root().candidates.size()) - 1;
         QVERIFY(last > 0);
+        // After the subtree, the recalibration runs on the worker and says so: the progress text
+        // is read when the retrainer announces it (polling could miss it between two queued signals).
+        auto* retrainer = w.findChild<snapid::widgets::SubtreeRetrainer*>();
+        QVERIFY(retrainer);
+        QString shown;
+        connect(retrainer, &snapid::widgets::SubtreeRetrainer::recalibrationStarted, &w,
+                [&] { shown = progress->format(); });
         QVERIFY(w.chooseCandidate(Phase::ProbePx, 0, last));
-        // After the subtree, the recalibration runs on the worker and says so.
-        bool shown = false;
-        while (w.isRetraining()) {
-            shown = shown || progress->format().contains(QStringLiteral("recalibrating on 5 folds"));
-            QTest::qWait(10);
-        }
-        QVERIFY(shown);
+        QTRY_VERIFY_WITH_TIMEOUT(!w.isRetraining(), 60000);
+        QVERIFY2(shown.contains(QStringLiteral("recalibrating on 5 folds")), qPrintable(shown));
         QVERIFY(finished.count() == 1 && finished.last().at(0).toBool());
         QVERIFY2(finished.last().at(1).toString().contains(QStringLiteral("recalibrated on 5 folds")),
                  qPrintable(finished.last().at(1).toString()));
