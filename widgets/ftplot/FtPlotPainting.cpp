@@ -44,10 +44,7 @@ void FtPlotWidget::render(QPainter& painter, const QSize& size) const {
         const PlotMapping m = panelMapping(p, size);
         AxisStyle style;
         style.xLabel = tr("t [s]");
-        style.yLabel = panelTitle(all[p]);
-        // A short strip takes the title without its unit (the legend and the export keep it).
-        if (QFontMetricsF(painter.font()).horizontalAdvance(style.yLabel) > m.pixels().height() && all[p].size() == 1)
-            style.yLabel = channelLabelText(all[p].front());
+        style.yLabel = panelAxisTitle(p, size);
         style.xTickLabels = p == all.size() - 1;
         style.maxYTicks = all.size() > 3 ? 3 : 5;
         drawAxes(painter, m, style);
@@ -64,6 +61,17 @@ void FtPlotWidget::render(QPainter& painter, const QSize& size) const {
         painter.drawText(QRect(QPoint(0, 0), size), Qt::AlignCenter, tr("Select trials in the trial browser to overlay them"));
     }
     painter.restore();
+}
+
+QString FtPlotWidget::panelAxisTitle(int panel, QSize size) const {
+    const QVector<int> channels = panels().value(panel);
+    if (channels.isEmpty()) return {};
+    const QString title = panelTitle(channels);
+    // A short strip takes the title without its unit (the legend and the export keep it).
+    if (QFontMetricsF(font()).horizontalAdvance(title) <= panelMapping(panel, size).pixels().height()) return title;
+    if (channels.size() == 1) return channelLabelText(channels.front());
+    const qsizetype unit = title.indexOf(QLatin1String(" ["));
+    return unit > 0 ? title.left(unit) : title;
 }
 
 namespace {

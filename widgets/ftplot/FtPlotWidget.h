@@ -129,6 +129,9 @@ public:
     QVector<int> panelChannels(int panel) const { return panels().value(panel); }
     /// Where `panel` maps data to pixels in a widget of `size` (default: the widget's own).
     PlotMapping panelMapping(int panel, QSize size = {}) const;
+    /// The y-axis title `panel` shows in a widget of `size`: without its unit when the strip is
+    /// too short for the whole title (one channel: the channel's label).
+    QString panelAxisTitle(int panel, QSize size = {}) const;
     static QColor channelColor(int channel);
     int repaintIntervalMs() const { return _frameTimer.interval(); }
 

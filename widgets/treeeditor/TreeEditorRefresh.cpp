@@ -36,6 +36,9 @@ void TreeEditorWidget::_refreshPhaseBox() {
     if (!_hasModel) return;
     for (const auto& pm : _model.phases) _phaseBox->addItem(phaseLabelText(pm.phase), static_cast<int>(pm.phase));
     _phaseBox->setCurrentIndex(_phaseBox->findData(static_cast<int>(_phase)));
+    // The tool bar keeps a widget's first size: without this the combo stays as wide as when it
+    // was empty and shows "assembl" in a narrow dock.
+    _phaseBox->setMinimumWidth(_phaseBox->sizeHint().width());
 }
 
 void TreeEditorWidget::_refreshTree() {

@@ -74,6 +74,17 @@ void showAndWait(QWidget& w) {
 class TestFtPlot : public QObject {
     Q_OBJECT
 private slots:
+    void aShortStripShowsItsTitleWithoutTheUnitNotCut() {
+        FtPlotWidget plot;
+        plot.setPanelLayout(FtPlotWidget::PanelLayout::ForcesAndTorques);
+        for (int c = 0; c < 6; ++c) plot.setChannelVisible(c, true);
+        QCOMPARE(plot.panelCount(), 2);
+        QCOMPARE(plot.panelAxisTitle(1, QSize(600, 900)), QStringLiteral("Torque [N m]"));
+        // The 1600x1000 default layout's strip: too short for the whole title, so no "Torque [..." cut.
+        QCOMPARE(plot.panelAxisTitle(1, QSize(500, 200)), QStringLiteral("Torque"));
+        QCOMPARE(plot.panelAxisTitle(0, QSize(500, 200)), QStringLiteral("Force [N]")); // short enough to fit
+    }
+
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true); // settings go to a test location
         QCoreApplication::setOrganizationName(QStringLiteral("SnapID-tests"));
