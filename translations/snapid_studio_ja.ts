@@ -152,14 +152,6 @@
         <translation>これまでの試みと合わせて: 状態 %1</translation>
     </message>
     <message>
-        <source>seated</source>
-        <translation>はめ込み完了</translation>
-    </message>
-    <message>
-        <source>not seated</source>
-        <translation>はまっていない</translation>
-    </message>
-    <message>
         <source>not seated after continuing the insertion</source>
         <translation>挿入を続けてもはまっていない</translation>
     </message>

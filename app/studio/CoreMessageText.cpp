@@ -26,6 +26,7 @@ struct CoreMessageEntry {
 };
 
 constexpr const char* kMotionPlanText = "snapid::widgets::MotionPlanText"; // widgets/common/MotionPlanText
+constexpr const char* kRunPanelText = "snapid::studio::run::RunPanel";     // the Run dock's run words
 
 // lupdate reads these (context "CoreMessage"); tst_studio_translations checks that every id of
 // the core's catalogue is here with its English.
@@ -67,8 +68,8 @@ constexpr CoreMessageEntry kEntries[] = {
     {"run.identifiedProbed", "V", QT_TRANSLATE_NOOP("CoreMessage", "identified state %1 after probing")},
     {"run.identifiedNoProbing", "V", QT_TRANSLATE_NOOP("CoreMessage", "identified state %1 (uncertain, no probing model)")},
     {"run.belief", "V", QT_TRANSLATE_NOOP("CoreMessage", "with the earlier attempts: state %1")},
-    {"run.seated", "", QT_TRANSLATE_NOOP("CoreMessage", "seated")},
-    {"run.notSeated", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated")},
+    {"run.seated", "", "seated", kRunPanelText},
+    {"run.notSeated", "", "not seated", kRunPanelText},
     {"run.notSeatedContinued", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated after continuing the insertion")},
     {"run.notSeatedNoRetries", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated: no retries left")},
     {"plan.continue", "V", "continue the insertion %1 mm in +z", kMotionPlanText},
