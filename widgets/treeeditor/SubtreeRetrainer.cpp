@@ -52,11 +52,12 @@ bool SubtreeRetrainer::start(RetrainJob job) {
     if (isRunning()) return false;
     _busy = true;
     _recalibrationAnnounced = false;
+    const quint64 jobId = ++_jobId;
     const PhaseModel* edited = job.before.phase(job.phase);
     _folds = edited && edited->calibration ? edited->calibration->folds : job.before.settings.folds;
     _shared = std::make_shared<Shared>();
     std::shared_ptr<Shared> shared = _shared;
-    _watcher.setFuture(QtConcurrent::run([job = std::move(job), shared]() {
+    _watcher.setFuture(QtConcurrent::run([this, job = std::move(job), shared, jobId]() {
         TrainingControl control;
         control.cancel = &shared->cancel;
         control.threads = job.threads;
@@ -66,7 +67,12 @@ bool SubtreeRetrainer::start(RetrainJob job) {
             shared->nodeId = p.nodeId;
             shared->nodesDone = p.nodesDone;
         };
-        return run(job, control, [shared] { shared->recalibrating = true; });
+        return run(job, control, [this, shared, jobId] {
+            shared->recalibrating = true;
+            // Queued to the GUI thread: posted before the future's finished event, so it is
+            // delivered before `finished`, however long the event loop is starved.
+            QMetaObject::invokeMethod(this, [this, jobId] { _announceRecalibration(jobId); }, Qt::QueuedConnection);
+        });
     }));
     _pollTimer.start();
     return true;
@@ -101,13 +107,14 @@ RetrainResult SubtreeRetrainer::run(const RetrainJob& job, const TrainingControl
 }
 
 void SubtreeRetrainer::_poll() {
-    if (!_shared) return;
-    if (!_shared->recalibrating) {
+    if (_shared && !_shared->recalibrating)
         emit progressChanged(_shared->candidatesDone, _shared->candidatesTotal, _shared->nodeId, _shared->nodesDone);
-    } else if (!_recalibrationAnnounced) {
-        _recalibrationAnnounced = true;
-        emit recalibrationStarted(_folds);
-    }
+}
+
+void SubtreeRetrainer::_announceRecalibration(quint64 jobId) {
+    if (jobId != _jobId || !_busy || _recalibrationAnnounced) return;
+    _recalibrationAnnounced = true;
+    emit recalibrationStarted(_folds);
 }
 
 void SubtreeRetrainer::_done() {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Regrows one subtree of a model off the GUI thread (TreeBuilder::rebuildSubtree on a worker),
-// then fits its self-calibration again (recalibrateAfterEdit), with progress polled from the
-// worker and cancel, for the tree editor's edits.
+// then fits its self-calibration again (recalibrateAfterEdit), with the subtree's progress polled
+// from the worker, the recalibration's start announced by it, and cancel, for the tree editor's edits.
 #pragma once
 
 #include "method/EditRecalibration.h"
@@ -65,8 +65,8 @@ public:
 signals:
     /// While the subtree grows.
     void progressChanged(int candidatesDone, int candidatesTotal, int nodeId, int nodesDone);
-    /// Once, when the recalibration on `folds` folds starts (its fold trees train side by side:
-    /// no candidate count to show).
+    /// Once per job that recalibrates, when the recalibration on `folds` folds starts (its fold
+    /// trees train side by side: no candidate count to show); always before that job's `finished`.
     void recalibrationStarted(int folds);
     void finished(const snapid::widgets::RetrainResult& result);
 
@@ -80,11 +80,13 @@ private:
         std::atomic<bool> recalibrating{false};
     };
     void _poll();
+    void _announceRecalibration(quint64 jobId);
     void _done();
 
     std::shared_ptr<Shared> _shared;
     bool _busy = false;
     bool _recalibrationAnnounced = false;
+    quint64 _jobId = 0; ///< of the running job: an announcement of another is dropped
     int _folds = 0; ///< of the running job's model
     QFutureWatcher<RetrainResult> _watcher;
     QTimer _pollTimer;

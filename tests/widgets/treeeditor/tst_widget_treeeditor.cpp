@@ -37,6 +37,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThreadPool>
 #include <QUndoStack>
 
 #include <random>
@@ -478,14 +479,51 @@ private slots:
         w.undoStack()->undo();
         QVERIFY(jsonOf(w.model()) == jsonOf(_model));
 
-        // A cancel during the recalibration leaves the model as it was.
+        // A cancel during the recalibration (from its announcement, which always comes while the
+        // job runs) leaves the model as it was.
+        QObject::disconnect(retrainer, &snapid::widgets::SubtreeRetrainer::recalibrationStarted, &w, nullptr);
+        bool runningWhenAnnounced = false;
+        connect(retrainer, &snapid::widgets::SubtreeRetrainer::recalibrationStarted, &w, [&] {
+            runningWhenAnnounced = w.isRetraining();
+            w.cancelRetraining();
+        });
         QVERIFY(w.chooseCandidate(Phase::ProbePx, 0, last));
-        while (w.isRetraining() && !progress->format().contains(QStringLiteral("recalibrating"))) QTest::qWait(5);
-        QVERIFY(w.isRetraining());
-        w.cancelRetraining();
         QVERIFY(finished.wait(kRetrainTimeoutMs));
+        QVERIFY(runningWhenAnnounced);
         QCOMPARE(finished.last().at(0).toBool(), false);
         QVERIFY(jsonOf(w.model()) == jsonOf(_model));
+    }
+
+    void theRecalibrationIsAnnouncedOnceBeforeFinishedWhenTheEventLoopStarves() {
+        // The GUI thread blocked for the whole job (a loaded machine at its worst): no poll runs,
+        // the announcement and the result are both waiting when events are processed again, and
+        // the announcement still comes, once, before the result.
+        SubtreeRetrainer retrainer;
+        QStringList order;
+        connect(&retrainer, &SubtreeRetrainer::recalibrationStarted, this,
+                [&](int folds) { order << QStringLiteral("recalibrating on %1").arg(folds); });
+        connect(&retrainer, &SubtreeRetrainer::finished, this, [&](const RetrainResult& r) {
+            order << (r.after && r.calibration.recalibrated ? QStringLiteral("finished") : r.error);
+        });
+        const PhaseModel& px = *_model.phase(Phase::ProbePx);
+        RetrainJob job;
+        job.before = _model;
+        job.data = std::make_shared<const PhaseTrainingData>(
+            phaseTrainingData(_data, Phase::ProbePx, px.tSpanSeconds, px.rateHz));
+        job.training = std::make_shared<const Dataset>(_data);
+        job.settings = _model.settings;
+        job.phase = Phase::ProbePx;
+        job.forced.component = px.tree.root().candidates.back().component;
+        job.forced.positiveStates = px.tree.root().candidates.back().positiveStates;
+        for (int round = 0; round < 2; ++round) { // a second job is announced too
+            order.clear();
+            QVERIFY(retrainer.start(job));
+            QThreadPool::globalInstance()->waitForDone(); // the worker's pool; no event is processed
+            QVERIFY(order.isEmpty());
+            QTRY_VERIFY_WITH_TIMEOUT(!retrainer.isRunning(), kRetrainTimeoutMs);
+            QCoreApplication::processEvents(); // nothing comes after the result
+            QCOMPARE(order, QStringList({QStringLiteral("recalibrating on 5"), QStringLiteral("finished")}));
+        }
     }
 
     void retrainingCanBeCancelled() {
