@@ -284,10 +284,6 @@
         <translation>フェーズ %1: 自己較正の後に編集されました。その較正と選ばれたルールのアウトオブフォールドの数値は編集前の決定木のものです（保持し、再推定していません: %2）。再学習すると再び自己較正します</translation>
     </message>
     <message>
-        <source>phase %1: edited after the self-calibration: recalibrated on %2 out-of-fold trees of the edited tree (the splits chosen by hand kept, the rest grown on the other folds), the identification rule chosen again</source>
-        <translation>フェーズ %1: 自己較正の後に編集されました。編集した決定木の %2 個のアウトオブフォールド木で再較正しました（手で選んだ分割は保持し、残りは他のフォールドで成長）。識別ルールを選び直しました</translation>
-    </message>
-    <message>
         <source>the model&apos;s training data are not loaded</source>
         <translation>モデルの学習データが読み込まれていません</translation>
     </message>
@@ -370,6 +366,14 @@
     <message>
         <source>only version %1 is known, got %2</source>
         <translation>既知の版は %1 だけですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>phase %1: edited after the self-calibration: recalibrated on %2 out-of-fold trees of the edited tree (the splits chosen by hand kept, the rest grown on the other folds), the identification rule kept (not worse than the assembly alone on them)</source>
+        <translation>フェーズ %1: 自己較正の後に編集されました。編集した決定木の %2 個のアウトオブフォールド木で再較正しました（手で選んだ分割は保持し、残りは他のフォールドで成長）。識別ルールは保持しました（それらの上で組立のみより悪くありません）</translation>
+    </message>
+    <message>
+        <source>phase %1: edited after the self-calibration: recalibrated on %2 out-of-fold trees of the edited tree (the splits chosen by hand kept, the rest grown on the other folds), the identification rule chosen again on them</source>
+        <translation>フェーズ %1: 自己較正の後に編集されました。編集した決定木の %2 個のアウトオブフォールド木で再較正しました（手で選んだ分割は保持し、残りは他のフォールドで成長）。それらの上で識別ルールを選び直しました</translation>
     </message>
 </context>
 <context>

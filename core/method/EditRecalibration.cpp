@@ -3,6 +3,7 @@
 
 #include "method/Error.h"
 #include "method/HeldOutEstimate.h"
+#include "method/IdentificationSelection.h"
 #include "method/MessageCatalogue.h"
 #include "method/OutOfFold.h"
 #include "method/SelfCalibration.h"
@@ -28,9 +29,14 @@ void setEditLine(PhaseModel& pm, const std::string& line) {
     warnings.push_back(line);
 }
 
-std::string recalibratedLine(const PhaseModel& pm) {
-    return formatMessage("training.recalibrated",
+std::string recalibratedLine(const PhaseModel& pm, bool ruleKept) {
+    return formatMessage(ruleKept ? "training.recalibrated" : "training.recalibratedRuleChosenAgain",
                          {std::string(phaseKey(pm.phase)), std::to_string(pm.calibration ? pm.calibration->folds : 0)});
+}
+
+bool sameRule(const IdentifySettings& a, const IdentifySettings& b) {
+    return a.probabilityThreshold == b.probabilityThreshold && a.scoreThreshold == b.scoreThreshold &&
+           a.accuracyThreshold == b.accuracyThreshold && a.policy == b.policy && a.useModelChoice == b.useModelChoice;
 }
 
 // Why `dataset` is not what `model`'s trees were trained on (empty when it is): every tree's
@@ -49,18 +55,52 @@ std::string trainingDataMismatch(const Model& model, const Dataset& dataset) {
     return {};
 }
 
+// Whether each trial of `paths` is decided right under `settings` (1 or 0).
+std::vector<int> rightByTrial(const OutOfFoldPaths& paths, const IdentifySettings& settings) {
+    OutOfFoldPaths one = paths;
+    one.trials.resize(1);
+    std::vector<int> right;
+    for (const OutOfFoldTrial& t : paths.trials) {
+        one.trials.front() = t;
+        right.push_back(heldOutCounts(one, settings).finalCorrect);
+    }
+    return right;
+}
+
+// Whether `challenger` decides more trials of `paths` right than `incumbent` by more than the
+// standard error of that difference, the trials paired (both rules decide the same trials). With
+// w trials only the challenger gets right and l only the incumbent, the difference w - l against
+// its standard error sqrt(n s^2) (s^2 the sample variance of the per-trial differences) reduces
+// to (w - l)^2 > w + l, counted exactly.
+bool clearlyBetter(const OutOfFoldPaths& paths, const IdentifySettings& challenger, const IdentifySettings& incumbent) {
+    const std::vector<int> a = rightByTrial(paths, challenger), b = rightByTrial(paths, incumbent);
+    long wins = 0, losses = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        wins += a[i] > b[i];
+        losses += a[i] < b[i];
+    }
+    return wins > losses && (wins - losses) * (wins - losses) > wins + losses;
+}
+
 // The self-calibration of `model` fitted again on out-of-fold paths in which the phases of
-// `imposed` keep those splits; throws DataError when a fold cannot be trained or calibrated.
-void refit(Model& model, const Dataset& dataset, const std::map<Phase, std::vector<TreeNode>>& imposed,
-           const TrainingControl& control) {
+// `imposed` keep those splits, the rule set by `rule`; whether the rule is the one the model had.
+// Throws DataError when a fold cannot be trained or calibrated.
+bool refit(Model& model, const Dataset& dataset, const std::map<Phase, std::vector<TreeNode>>& imposed,
+           const TrainingControl& control, RuleAfterEdit rule) {
     std::vector<Phase> phases;
     for (const PhaseModel& pm : model.phases) phases.push_back(pm.phase);
+    const PhaseModel* assembly = model.phase(Phase::Assembly);
+    const std::optional<IdentificationChoice> before = assembly ? assembly->identification : std::nullopt;
     OutOfFoldPaths paths = outOfFoldPaths(model, dataset, model.settings, phases, control, imposed);
     selfCalibrate(model, dataset, control, &paths); // every phase in `paths`: nothing retrained here
-    const PhaseModel* assembly = model.phase(Phase::Assembly);
-    if (assembly && assembly->identification && !assembly->identification->applies())
-        throw DataError(assembly->identification->note);
+    PhaseModel* refitted = model.phase(Phase::Assembly);
+    if (refitted && refitted->identification && !refitted->identification->applies())
+        throw DataError(refitted->identification->note);
+    if (refitted && refitted->identification && before && before->applies())
+        refitted->identification = ruleAfterEdit(*before, *refitted->identification, calibratedPaths(paths, model), rule);
     addHeldOutEstimates(model, paths);
+    return before && refitted && refitted->identification &&
+           sameRule(before->settings, refitted->identification->settings);
 }
 
 } // namespace
@@ -88,6 +128,18 @@ std::vector<TreeNode> splitsDecidedByHand(const Tree& tree, const TreeEdit* edit
     return splits;
 }
 
+IdentificationChoice ruleAfterEdit(const IdentificationChoice& before, const IdentificationChoice& reselected,
+                                   const OutOfFoldPaths& paths, RuleAfterEdit rule) {
+    if (rule == RuleAfterEdit::Reselect) return reselected;
+    IdentificationChoice kept = reselected; // its folds, candidates and the paper's counts on `paths`
+    kept.settings = before.settings;
+    kept.chosen = heldOutCounts(paths, kept.settings, &kept.foldFinalRates);
+    const HeldOutCounts never = heldOutCounts(paths, identificationCandidates().front());
+    if (kept.chosen.finalCorrect < never.finalCorrect) return reselected; // item 5's guarantee
+    if (rule == RuleAfterEdit::Keep) return kept;
+    return clearlyBetter(paths, reselected.settings, kept.settings) ? reselected : kept;
+}
+
 bool editedAfterCalibration(const PhaseModel& pm) {
     const std::string prefix = editPrefix(pm.phase);
     return std::any_of(pm.trainingWarnings.begin(), pm.trainingWarnings.end(),
@@ -103,7 +155,7 @@ void markCalibrationStale(Model& model, Phase phase, const std::string& reason) 
 }
 
 EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Phase phase, const TreeEdit* edit,
-                                       const TrainingControl& control) {
+                                       const TrainingControl& control, RuleAfterEdit rule) {
     const PhaseModel* edited = model.phase(phase);
     if (!edited || !edited->calibration) return {};
     std::string why = dataset ? trainingDataMismatch(model, *dataset) : formatMessage("recalibration.noTrainingData");
@@ -114,9 +166,9 @@ EditRecalibration recalibrateAfterEdit(Model& model, const Dataset* dataset, Pha
             if (pm.phase == phase) imposed[pm.phase] = splitsDecidedByHand(pm.tree, edit, editedAfterCalibration(pm));
             else if (editedAfterCalibration(pm)) imposed[pm.phase] = splitsDecidedByHand(pm.tree, nullptr, true);
         try {
-            refit(refitted, *dataset, imposed, control);
+            const bool ruleKept = refit(refitted, *dataset, imposed, control, rule);
             for (PhaseModel& pm : refitted.phases)
-                if (imposed.count(pm.phase)) setEditLine(pm, recalibratedLine(pm));
+                if (imposed.count(pm.phase)) setEditLine(pm, recalibratedLine(pm, ruleKept));
             model = std::move(refitted);
             return {true, model.phase(phase)->trainingWarnings.back(), {}};
         } catch (const DataError& e) {

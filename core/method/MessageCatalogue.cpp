@@ -88,7 +88,11 @@ constexpr std::array kCatalogue{
     MessageFormat{"training.recalibrated",
                   "phase [1]: edited after the self-calibration: recalibrated on [2] out-of-fold trees of the edited "
                   "tree (the splits chosen by hand kept, the rest grown on the other folds), the identification "
-                  "rule chosen again"},
+                  "rule kept (not worse than the assembly alone on them)"},
+    MessageFormat{"training.recalibratedRuleChosenAgain",
+                  "phase [1]: edited after the self-calibration: recalibrated on [2] out-of-fold trees of the edited "
+                  "tree (the splits chosen by hand kept, the rest grown on the other folds), the identification "
+                  "rule chosen again on them"},
     MessageFormat{"recalibration.noTrainingData", "the model's training data are not loaded"},
     MessageFormat{"recalibration.otherData",
                   "dataset '{1}' ([2] labelled [3] trials) is not the [4] trials the [5] tree was trained on"},

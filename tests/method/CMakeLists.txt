@@ -41,3 +41,6 @@ snapid_method_test(tst_fusion)
 snapid_method_test(tst_self_calibration)
 target_link_libraries(tst_self_calibration PRIVATE snapid_cell)
 snapid_method_test(tst_edit_recalibration)
+# Not a test (no add_test): the measurement of method.md section 15's edits, run by hand.
+add_executable(tst_edit_recalibration_measure tst_edit_recalibration_measure.cpp)
+target_link_libraries(tst_edit_recalibration_measure PRIVATE snapid_method)

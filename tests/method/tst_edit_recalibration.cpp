@@ -3,14 +3,17 @@
 // nothing decided by hand, or with every split kept where each fold grows those anyway, it comes
 // out exactly as training calibrated it; an edited tree gets the calibration of out-of-fold trees
 // that keep its splits chosen by hand, which identification then uses, the other trees keep
-// theirs; without the training data the calibration is marked stale with the reason.
+// theirs; the identification rule is kept unless it is worse than the assembly alone out of fold;
+// without the training data the calibration is marked stale with the reason.
 #include "SyntheticData.h"
 
 #include "method/EditRecalibration.h"
 #include "method/Error.h"
+#include "method/IdentificationSelection.h"
 #include "method/Identifier.h"
 #include "method/ModelFormat.h"
 #include "method/OutOfFold.h"
+#include "method/SelfCalibration.h"
 #include "method/Trainer.h"
 #include "method/TreeCalibration.h"
 
@@ -93,6 +96,22 @@ class TestEditRecalibration : public QObject {
     Q_OBJECT
     Dataset _data;
     Model _model;
+
+    // probe_px's root moved to its last candidate (`stale`: the tree edited, nothing refitted)
+    // and the edit recalibrated (`edited`, `result`).
+    struct ProbePxEdit {
+        Model stale, edited;
+        TreeEdit edit;
+        EditRecalibration result;
+    };
+    ProbePxEdit editProbePxRoot() {
+        ProbePxEdit out;
+        out.stale = _model;
+        out.edit = edit(out.stale, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
+        out.edited = out.stale;
+        out.result = recalibrateAfterEdit(out.edited, &_data, Phase::ProbePx, &out.edit, twoThreads());
+        return out;
+    }
 
 private slots:
     void initTestCase() {
@@ -217,10 +236,7 @@ private slots:
     }
 
     void anEditedTreeGetsItsOwnStructuresCalibration() {
-        Model stale = _model;
-        const TreeEdit e = edit(stale, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
-        Model edited = stale;
-        const EditRecalibration r = recalibrateAfterEdit(edited, &_data, Phase::ProbePx, &e, twoThreads());
+        const auto [stale, edited, e, r] = editProbePxRoot();
         QVERIFY2(r.recalibrated, r.why.c_str());
         const PhaseModel& px = *edited.phase(Phase::ProbePx);
         QCOMPARE(editLines(px), 1);
@@ -257,10 +273,8 @@ private slots:
     }
 
     void identificationUsesTheRecalibratedTree() {
-        Model stale = _model;
-        const TreeEdit e = edit(stale, _data, Phase::ProbePx, 0, lastCandidate(_model.phase(Phase::ProbePx)->tree));
-        Model edited = stale;
-        QVERIFY(recalibrateAfterEdit(edited, &_data, Phase::ProbePx, &e, twoThreads()).recalibrated);
+        const auto [stale, edited, e, r] = editProbePxRoot();
+        QVERIFY(r.recalibrated);
         const TreeCalibration& cal = edited.phase(Phase::ProbePx)->calibration->parameters;
         Model raw = edited;
         raw.phase(Phase::ProbePx)->calibration.reset();
@@ -280,12 +294,66 @@ private slots:
             differ += d.probePx->probabilities != s.probePx->probabilities;
         }
         QVERIFY(differ > 0);
-        // The rule the model decides with is the one chosen again.
+        // The rule the model decides with is the one the recalibration set.
         const Decision d = identifyTrial(edited, _data.trials.front().phases, IdentifySettings{}, "t");
         QVERIFY(d.assembly.modelChoice.has_value());
         const IdentifySettings& chosen = edited.phase(Phase::Assembly)->identification->settings;
         QVERIFY(d.assembly.modelChoice->probabilityThreshold == chosen.probabilityThreshold);
         QCOMPARE(int(d.assembly.modelChoice->policy), int(chosen.policy));
+    }
+
+    void theRuleIsKeptUnlessWorseThanTheAssemblyAloneOutOfFold() {
+        // method.md section 15, item 6: after an edit the rule the model had is kept (measured
+        // best on edits of models it was not tuned on), with its counts on the new out-of-fold
+        // decisions, as long as it is not worse there than the assembly alone.
+        const auto [stale, edited, e, r] = editProbePxRoot();
+        QVERIFY2(r.recalibrated, r.why.c_str());
+        QVERIFY2(r.line.find("the identification rule kept (not worse than the assembly alone") != std::string::npos,
+                 r.line.c_str());
+        const IdentificationChoice& before = *_model.phase(Phase::Assembly)->identification;
+        const IdentificationChoice& after = *edited.phase(Phase::Assembly)->identification;
+        QCOMPARE(identifySettingsText(after.settings), identifySettingsText(before.settings));
+        QCOMPARE(int(after.settings.policy), int(before.settings.policy));
+        // Its counts are the rule's on the edited model's calibrated out-of-fold paths.
+        std::map<Phase, std::vector<TreeNode>> imposed{{Phase::ProbePx, {edited.phase(Phase::ProbePx)->tree.root()}}};
+        const OutOfFoldPaths paths = calibratedPaths(
+            outOfFoldPaths(stale, _data, stale.settings, {Phase::Assembly, Phase::ProbePx, Phase::ProbeNx}, twoThreads(),
+                           imposed),
+            edited);
+        const HeldOutCounts kept = heldOutCounts(paths, before.settings);
+        QCOMPARE(after.chosen.finalCorrect, kept.finalCorrect);
+        QCOMPARE(after.chosen.probed, kept.probed);
+        QVERIFY(after.chosen.finalCorrect >= after.chosen.assemblyCorrect); // the guarantee
+        // A rule worse than the assembly alone there is not kept, by either keeping variant.
+        const IdentificationChoice reselected = selectIdentification(paths);
+        IdentificationChoice worse = before;
+        int worseFound = 0, behindByOne = 0;
+        for (const IdentifySettings& c : identificationCandidates()) {
+            const HeldOutCounts counts = heldOutCounts(paths, c);
+            worse.settings = c;
+            if (counts.finalCorrect < counts.assemblyCorrect) {
+                ++worseFound;
+                for (RuleAfterEdit rule : {RuleAfterEdit::Keep, RuleAfterEdit::KeepUnlessClearlyBetter})
+                    QCOMPARE(identifySettingsText(ruleAfterEdit(worse, reselected, paths, rule).settings),
+                             identifySettingsText(reselected.settings));
+            } else if (counts.finalCorrect == reselected.chosen.finalCorrect - 1) {
+                // One trial behind is within a standard error: kept unless clearly better, too.
+                ++behindByOne;
+                const IdentificationChoice k = ruleAfterEdit(worse, reselected, paths, RuleAfterEdit::KeepUnlessClearlyBetter);
+                QCOMPARE(identifySettingsText(k.settings), identifySettingsText(c));
+                QCOMPARE(k.chosen.finalCorrect, counts.finalCorrect);
+            }
+        }
+        QVERIFY(worseFound > 0 && behindByOne > 0);
+        QCOMPARE(identifySettingsText(ruleAfterEdit(before, reselected, paths, RuleAfterEdit::Reselect).settings),
+                 identifySettingsText(reselected.settings));
+        // Chosen again, the line says so.
+        Model again = stale;
+        const EditRecalibration c = recalibrateAfterEdit(again, &_data, Phase::ProbePx, &e, twoThreads(), RuleAfterEdit::Reselect);
+        QCOMPARE(identifySettingsText(again.phase(Phase::Assembly)->identification->settings),
+                 identifySettingsText(reselected.settings));
+        if (identifySettingsText(reselected.settings) != identifySettingsText(before.settings))
+            QVERIFY2(c.line.find("the identification rule chosen again on them") != std::string::npos, c.line.c_str());
     }
 
     void aTreeEditedBeforeKeepsItsSplitsInTheFolds() {
