@@ -35,9 +35,11 @@ public:
         _editor->setDeployedModel(*model); // the active model is the deployed one
     }
     void appendTrials(const snapid::Dataset& dataset, std::size_t first, const snapid::Model* model) override {
-        // Without a model there is nothing to draw; with one its training data are checked again
-        // against the grown dataset (the tree was trained on other trials: retraining then says so).
-        if (model) ViewDock::appendTrials(dataset, first, model);
+        // Without a model there is nothing to draw; with one only the new trials are read (its
+        // training data checked against them, the selected trial's path), its edits kept.
+        if (!model) return;
+        if (_editor->hasModel()) _editor->appendTrials(dataset, first);
+        else setDocuments(&dataset, model);
     }
     bool exportImage(const QString& path) override { return _editor->exportImage(path); }
     void resetViewLayout() override { _editor->resetLayout(); }

@@ -8,6 +8,7 @@ add_library(snapid_widget_treeeditor STATIC
   TreeCanvas.cpp
   TreeDiff.cpp
   TreeEditCommands.cpp
+  TreeEditorData.cpp
   TreeEditorWidget.cpp
   TreeEditorEdits.cpp
   TreeEditorRefresh.cpp

@@ -283,7 +283,7 @@ void TreeEditorWidget::setModel(const Model& model, const Dataset* training, con
     _hasModel = true;
     _settings = settings;
     _setTrainingData(training);
-    _trials = training ? std::make_shared<const Dataset>(*training) : nullptr;
+    _trials = training ? std::make_shared<Dataset>(*training) : nullptr;
     if (same) {
         _refreshInspector();
         _updateActions();
@@ -304,32 +304,6 @@ void TreeEditorWidget::setModel(const Model& model, const Dataset* training, con
     _followCurrentTrial();
 }
 
-void TreeEditorWidget::_setTrainingData(const Dataset* training) {
-    _training.clear();
-    _trainingProblem.clear();
-    for (const auto& pm : _model.phases) {
-        if (!training) {
-            _trainingProblem[pm.phase] = tr("no training data were given with the model");
-            continue;
-        }
-        try {
-            auto data = std::make_shared<PhaseTrainingData>(
-                phaseTrainingData(*training, pm.phase, pm.tSpanSeconds, pm.rateHz));
-            // Regrown nodes must see exactly the trials the tree was trained on.
-            if (pm.tree.nodes.empty() || data->trialIds != pm.tree.root().trialIds) {
-                _trainingProblem[pm.phase] =
-                    tr("the training data (%1 labelled trials) are not the %2 trials this tree was trained on")
-                        .arg(data->trialCount())
-                        .arg(pm.tree.nodes.empty() ? 0 : pm.tree.root().sampleCount());
-                continue;
-            }
-            _training[pm.phase] = std::move(data);
-        } catch (const std::exception& e) {
-            _trainingProblem[pm.phase] = QString::fromStdString(e.what());
-        }
-    }
-}
-
 void TreeEditorWidget::clearModel() {
     cancelRetraining();
     _model = {};
@@ -338,6 +312,7 @@ void TreeEditorWidget::clearModel() {
     _decisionTrial.clear();
     _training.clear();
     _trainingProblem.clear();
+    _labelledIds.clear();
     _undo->clear();
     _folded.clear();
     _selected = -1;

@@ -54,6 +54,11 @@ public:
     void setModel(const Model& model, const Dataset* training = nullptr);
     void setModel(const Model& model, const Dataset* training, const TrainingSettings& settings);
     void clearModel();
+    /// The trials of `dataset` from `first` on are new: `dataset` is the one given to setModel()
+    /// grown (a live collection). Only those trials are read; the editor then stands as setModel()
+    /// with the whole grown dataset would leave it, and keeps the model being edited, its undo
+    /// history and a retraining in flight. Another dataset is taken whole.
+    void appendTrials(const Dataset& dataset, std::size_t first);
     bool hasModel() const { return _hasModel; }
     const Model& model() const { return _model; }
     /// Why retraining is off for the current phase (empty when it is available).
@@ -155,6 +160,8 @@ private:
     void _exportWithDialog();
     void _saveSettings() const;
     void _setTrainingData(const Dataset* training);
+    void _readTrainingData(const PhaseModel& pm, const Dataset& training);
+    void _appendTrainingData(const PhaseModel& pm, const Dataset& added);
     void _updateUndoTips();
     void _restoreSplitter(const QByteArray& state);
     void _followCurrentTrial();
@@ -165,6 +172,8 @@ private:
     TrainingSettings _settings;
     std::map<Phase, std::shared_ptr<const PhaseTrainingData>> _training;
     std::map<Phase, QString> _trainingProblem;
+    /// Per phase whose trials could all be read: the labelled trial ids of the data, in order.
+    std::map<Phase, std::vector<std::string>> _labelledIds;
     quint64 _revision = 0;
     quint64 _cleanRevision = 0;
     quint64 _lastRevision = 0;
@@ -175,7 +184,8 @@ private:
     std::optional<Decision> _decision;
     IdentifySettings _identifySettings;
     QString _decisionTrial; ///< the selected trial the decision is of (empty: a run's, or none)
-    std::shared_ptr<const Dataset> _trials; ///< the trials the selection may name
+    /// The trials the selection may name (a copy; a retraining in flight shares it, read-only).
+    std::shared_ptr<Dataset> _trials;
     QPointer<TrialSelection> _selection;
 
     // The retraining in flight.

@@ -526,6 +526,88 @@ private slots:
         }
     }
 
+    // What the editor derives from its data: per phase, whether it can retrain (and why not) and
+    // the nodes on the selected trial's path with their badges.
+    QStringList derivedFromData(TreeEditorWidget& w) {
+        QStringList out;
+        const Phase shown = w.currentPhase();
+        for (const PhaseModel& pm : w.model().phases) {
+            w.setCurrentPhase(pm.phase);
+            QStringList path;
+            for (const TreeNode& n : pm.tree.nodes)
+                if (w.canvas()->isOnPath(n.id)) path << QStringLiteral("%1 %2").arg(n.id).arg(w.canvas()->pathBadge(n.id));
+            out << QStringLiteral("%1: '%2' path %3")
+                       .arg(QString::fromUtf8(phaseKey(pm.phase).data()), w.retrainUnavailableReason(), path.join(u','));
+        }
+        w.setCurrentPhase(shown);
+        return out;
+    }
+
+    void appendingTrialsEqualsTakingTheGrownDataset() {
+        // A live collection shown in the editor, one trial at a time: after each the editor stands
+        // as one given the whole grown dataset does. The dataset starts without the last two
+        // training trials (retraining refused), grows back to them (allowed), then gets an
+        // unlabelled trial (the selected one, not yet arrived: its path comes with it), a new
+        // labelled one (refused again), one too short to read (its error) and a good one after it.
+        std::vector<Trial> arriving(_data.trials.end() - 2, _data.trials.end());
+        Trial unlabelled = _data.trials.front();
+        unlabelled.id = "live-unlabelled";
+        unlabelled.state.reset();
+        Trial labelled = _data.trials[1];
+        labelled.id = "live-labelled";
+        Trial tooShort = _data.trials[2];
+        tooShort.id = "live-short";
+        Profile& a = tooShort.phases.at(Phase::Assembly);
+        a.t.resize(10);
+        for (auto& c : a.channels) c.resize(10);
+        Trial after = _data.trials[3];
+        after.id = "live-after";
+        arriving.insert(arriving.end(), {unlabelled, labelled, tooShort, after});
+        Dataset growing = _data;
+        growing.trials.resize(_data.trials.size() - 2);
+
+        TrialSelection selection;
+        selection.selectOne(QString::fromStdString(unlabelled.id));
+        TreeEditorWidget live;
+        live.setSelection(&selection);
+        live.resize(1200, 700);
+        live.setModel(_model, &growing, _model.settings);
+        QVERIFY(live.setNodeLocked(Phase::Assembly, 0, true)); // an edit: kept through the appends
+        Model locked = _model;
+        locked.phase(Phase::Assembly)->tree.nodes[0].locked = true;
+        QVERIFY(!live.retrainUnavailableReason().isEmpty());
+        QSignalSpy finished(&live, &TreeEditorWidget::retrainingFinished);
+        QStringList seen;
+        for (const Trial& t : arriving) {
+            growing.trials.push_back(t);
+            live.appendTrials(growing, growing.trials.size() - 1);
+            TreeEditorWidget whole;
+            whole.setSelection(&selection);
+            whole.resize(1200, 700);
+            whole.setModel(locked, &growing, _model.settings);
+            const QStringList expected = derivedFromData(whole);
+            QCOMPARE(derivedFromData(live), expected);
+            seen << expected.front();
+            QCOMPARE(live.undoStack()->count(), 1);
+            QVERIFY(jsonOf(live.model()) == jsonOf(locked));
+            // Back at the tree's own trials: a retraining starts, and the next trial does not stop it.
+            if (t.id == _data.trials.back().id) QVERIFY(live.retrainSubtree(Phase::ProbePx, 0));
+        }
+        QVERIFY(seen[0].contains(QStringLiteral("(31 labelled trials) are not the 32 trials")));
+        QCOMPARE(seen[1], QStringLiteral("assembly: '' path "));          // retraining allowed, no path yet
+        QVERIFY2(seen[2].startsWith(QStringLiteral("assembly: '' path 0 ")), qPrintable(seen[2])); // the selected trial's
+        QVERIFY(seen[3].contains(QStringLiteral("(33 labelled trials)")));
+        QVERIFY(seen[4].contains(QStringLiteral("trial live-short, phase assembly")));
+        QCOMPARE(seen[5], seen[4]);
+        QVERIFY(finished.count() == 1 || finished.wait(kRetrainTimeoutMs));
+        QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
+        QCOMPARE(live.undoStack()->count(), 2);
+        // Another dataset (not the one shown, grown) is taken whole.
+        live.appendTrials(_data, 0);
+        live.setCurrentPhase(Phase::Assembly);
+        QVERIFY(live.retrainUnavailableReason().isEmpty());
+    }
+
     void retrainingCanBeCancelled() {
         TreeEditorWidget w;
         w.setModel(_model, &_data, _model.settings);
