@@ -93,7 +93,6 @@ QMenu* MainWindowContext::cellMenu() { return _window.cellMenu(); }
 QMenu* MainWindowContext::modelMenu() { return _window.modelMenu(); }
 QToolBar* MainWindowContext::toolBar() { return _window.mainToolBar(); }
 QAction* MainWindowContext::stopAction() { return _window.stopAction(); }
-QWidget* MainWindowContext::dialogParent() { return &_window; }
 
 QAction* MainWindowContext::workflowAction(const QString& objectName) { return _window.findChild<QAction*>(objectName); }
 

@@ -45,7 +45,6 @@ public:
     QToolBar* toolBar() override;
     QAction* stopAction() override;
 
-    QWidget* dialogParent() override;
     QAction* workflowAction(const QString& objectName) override;
     void showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) override;
     QFuture<std::string> trialSnapshotJpeg() override;

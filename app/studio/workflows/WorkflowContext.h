@@ -107,8 +107,6 @@ public:
     /// An image was stored at `path`: the trial browser reads its images again when `path` is in
     /// the dataset it shows.
     virtual void trialImageStored(const QString& path) = 0;
-    /// The window the workflow's dialogs and wizards belong to.
-    virtual QWidget* dialogParent() = 0;
     /// An action another workflow installed, by objectName ("retrainDeployAction"), or nullptr.
     virtual QAction* workflowAction(const QString& objectName) = 0;
     /// The 3-D viewer marks the next trial's target offset and places the part there (nullopt: no mark).

@@ -19,7 +19,7 @@ void installWorkflows(MainWindow& window) {
     auto* context = new MainWindowContext(window);
     installCameraWorkflow(*context, *context, *context);
     installRetrainWorkflow(*context, *context);
-    installCollectionWorkflow(*context, *context, *context->cellMenu(), *context->stopAction());
+    installCollectionWorkflow(*context, *context, *context);
     installRunWorkflow(*context, *context, *context);
 
     // The path a new user follows, on the toolbar in its order: Collect -> Train -> Run.

@@ -36,10 +36,11 @@ struct UnfinishedCampaign {
 class CollectionWorkflow : public QObject {
     Q_OBJECT
 public:
-    CollectionWorkflow(WorkflowContext& context, WorkflowViews& views, QMenu& cellMenu, QAction& stopAction)
-        : QObject(&context), _context(context), _views(views), _supply(std::make_shared<OperatorPartSupply>()) {
+    CollectionWorkflow(WorkflowHost& host, WorkflowContext& context, WorkflowViews& views)
+        : QObject(&context), _host(host), _context(context), _views(views),
+          _supply(std::make_shared<OperatorPartSupply>()) {
         setObjectName(QStringLiteral("collectionWorkflow"));
-        _action = new QAction(tr("Collect &Data…"), views.dialogParent());
+        _action = new QAction(tr("Collect &Data…"), host.window());
         _action->setObjectName(QStringLiteral("collectDataAction"));
         _action->setStatusTip(tr("Run a guided offset-pattern data-collection campaign on the cell"));
         // An unfinished campaign (one stopped with Cancel too) is offered first, then a new one.
@@ -48,15 +49,15 @@ public:
             _openNewUnlessResumed = true;
             lookForUnfinishedCampaign();
         });
-        cellMenu.addAction(_action);
+        if (QMenu* cellMenu = host.cellMenu()) cellMenu->addAction(_action);
 
         // A real cell asks the operator for each new part (and, outside the wizard, whether it
         // seated). The session calls these on its worker; the supply outlives the session's copy.
         std::shared_ptr<OperatorPartSupply> supply = _supply;
         context.cellSession().setOperatorPartSupply([supply](std::uint64_t seed) { supply->askForNewPart(seed); },
                                                    [supply] { return supply->askPartSeated(); });
-        connect(&stopAction, &QAction::triggered, _supply.get(), &OperatorPartSupply::cancel);
-        _stopAction = &stopAction;
+        _stopAction = host.stopAction();
+        if (_stopAction) connect(_stopAction, &QAction::triggered, _supply.get(), &OperatorPartSupply::cancel);
         connect(_supply.get(), &OperatorPartSupply::questionAsked, this, &CollectionWorkflow::onQuestion);
         connect(_supply.get(), &OperatorPartSupply::questionClosed, this, [this] {
             if (_prompt) _prompt->close();
@@ -75,9 +76,9 @@ private:
             _wizard->activateWindow();
             return;
         }
-        _wizard = new CollectionWizard(_context, _views, *_supply, _views.dialogParent());
+        _wizard = new CollectionWizard(_context, _views, *_supply, _host.window());
         _wizard->setAttribute(Qt::WA_DeleteOnClose);
-        connect(_stopAction, &QAction::triggered, _wizard, &CollectionWizard::stopPressed);
+        if (_stopAction) connect(_stopAction, &QAction::triggered, _wizard, &CollectionWizard::stopPressed);
         if (campaign) _wizard->resumeCampaign(std::move(campaign), dataset);
         _wizard->show();
     }
@@ -125,7 +126,7 @@ private:
                                         .arg(status.committed)
                                         .arg(status.total)
                                         .arg(status.remaining()),
-                                    QMessageBox::Yes | QMessageBox::No, _views.dialogParent());
+                                    QMessageBox::Yes | QMessageBox::No, _host.window());
         box->setObjectName(QStringLiteral("resumeCampaignQuestion"));
         box->setInformativeText(found.others > 0 ? tr("Resume it now? (%n more unfinished campaign(s) in this project.)", nullptr, found.others)
                                                  : tr("Resume it now? Nothing recorded is lost either way."));
@@ -146,7 +147,7 @@ private:
         // The wizard's Run page shows the question itself; otherwise a small non-modal box.
         if (_wizard && _wizard->isVisible() && _wizard->currentId() == CollectionWizard::RunPageId) return;
         if (_prompt) _prompt->close();
-        auto* box = new QMessageBox(QMessageBox::Information, tr("Part supply"), text, QMessageBox::NoButton, _views.dialogParent());
+        auto* box = new QMessageBox(QMessageBox::Information, tr("Part supply"), text, QMessageBox::NoButton, _host.window());
         box->setObjectName(QStringLiteral("partSupplyPrompt"));
         box->setWindowModality(Qt::NonModal);
         box->setAttribute(Qt::WA_DeleteOnClose);
@@ -164,9 +165,10 @@ private:
         box->show();
     }
 
+    WorkflowHost& _host;
     WorkflowContext& _context;
     WorkflowViews& _views;
-    QAction* _stopAction = nullptr;
+    QAction* _stopAction = nullptr; ///< the window's Stop: cancels the part supply and the wizard's campaign
     std::shared_ptr<OperatorPartSupply> _supply;
     QAction* _action = nullptr;
     QPointer<CollectionWizard> _wizard;
@@ -177,8 +179,8 @@ private:
 
 } // namespace
 
-void installCollectionWorkflow(WorkflowContext& context, WorkflowViews& views, QMenu& cellMenu, QAction& stopAction) {
-    new CollectionWorkflow(context, views, cellMenu, stopAction);
+void installCollectionWorkflow(WorkflowHost& host, WorkflowContext& context, WorkflowViews& views) {
+    new CollectionWorkflow(host, context, views);
 }
 
 OperatorPartSupply* collectionPartSupply(QObject& root) {
