@@ -59,8 +59,8 @@ void drawAxes(QPainter& painter, const PlotMapping& m, const AxisStyle& style) {
     painter.setRenderHint(QPainter::Antialiasing, false); // axis-parallel lines: sharp and fast
     const QRectF r = m.pixels();
     const QFontMetricsF fm(painter.font());
-    const AxisTicks xt = niceTicks(m.xMin(), m.xMax(), style.maxXTicks);
-    const AxisTicks yt = niceTicks(m.yMin(), m.yMax(), style.maxYTicks);
+    const AxisTicks xt = style.xTicks ? *style.xTicks : niceTicks(m.xMin(), m.xMax(), style.maxXTicks);
+    const AxisTicks yt = style.yTicks ? *style.yTicks : niceTicks(m.yMin(), m.yMax(), style.maxYTicks);
     if (style.grid) {
         painter.setPen(QPen(QColor(228, 228, 228), 0));
         for (double x : xt.values) painter.drawLine(QPointF(m.toPixelX(x), r.top()), QPointF(m.toPixelX(x), r.bottom()));

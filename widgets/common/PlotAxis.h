@@ -7,6 +7,7 @@
 #include <QRectF>
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 class QFontMetricsF;
@@ -62,6 +63,10 @@ struct AxisStyle {
     bool grid = true;
     int maxXTicks = 8;
     int maxYTicks = 5;
+    /// Ticks chosen by the caller (the score scatter fits them to its labels' widths) instead
+    /// of niceTicks() with maxXTicks / maxYTicks.
+    std::optional<AxisTicks> xTicks;
+    std::optional<AxisTicks> yTicks;
 };
 
 /// Space around a plot rectangle that drawAxes() needs for its tick labels and axis titles.

@@ -4,6 +4,7 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets Concurrent)
 add_library(snapid_widget_scorescatter STATIC
   ContourLines.cpp
   ComponentScatter.cpp
+  FittedAxisTicks.cpp
   ScoreScatterWidget.cpp
   ScoreScatterPainting.cpp
   ScoreScatterInteraction.cpp

@@ -64,8 +64,8 @@ void ScoreScatterWidget::drawPanel(QPainter& painter, int index, const QSize& si
     style.xLabel = axisLabel(component, 0);
     style.yLabel = axisLabel(component, 1);
     style.grid = !regions;
-    style.maxXTicks = _smallMultiples ? 4 : 7;
-    style.maxYTicks = _smallMultiples ? 4 : 6;
+    style.xTicks = panelTicks(index, Qt::Horizontal, size);
+    style.yTicks = panelTicks(index, Qt::Vertical, size);
     drawAxes(painter, m, style);
     if (_smallMultiples) drawPanelTitle(painter, m, component, s);
     if (!s) return;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "scorescatter/ScoreScatterWidget.h"
 
+#include "scorescatter/FittedAxisTicks.h"
+
 #include "common/ChannelText.h"
 #include "common/StateColors.h"
 #include "common/TrialSelection.h"
@@ -348,6 +350,21 @@ PlotMapping ScoreScatterWidget::panelMapping(int index, QSize size) const {
     const ComponentScatter* s = scatter(comps[index]);
     if (!s) return PlotMapping(r, 0, 1, 0, 1);
     return PlotMapping(r, s->x0, s->x1, s->y0, s->y1);
+}
+
+AxisTicks ScoreScatterWidget::panelTicks(int index, Qt::Orientation axis, QSize size) const {
+    const PlotMapping m = panelMapping(index, size);
+    if (!m.isValid()) return {};
+    const QFontMetricsF fm(font());
+    const bool x = axis == Qt::Horizontal;
+    const int maxTicks = x ? (_smallMultiples ? 4 : 7) : (_smallMultiples ? 4 : 6);
+    return fittedTicks(x ? m.xMin() : m.yMin(), x ? m.xMax() : m.yMax(), x ? m.pixels().width() : m.pixels().height(),
+                       fm, x, maxTicks, tickLabelGap(fm));
+}
+
+std::vector<QRectF> ScoreScatterWidget::tickLabelRects(int index, Qt::Orientation axis, QSize size) const {
+    return snapid::widgets::tickLabelRects(panelMapping(index, size), panelTicks(index, axis, size), QFontMetricsF(font()),
+                                           axis);
 }
 
 std::optional<QPointF> ScoreScatterWidget::pointPosition(const QString& trialId, int index) const {

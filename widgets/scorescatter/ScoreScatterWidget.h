@@ -78,6 +78,11 @@ public:
     QVector<int> shownComponents() const;
     /// Where panel `index` (see shownComponents()) maps scores to pixels at `size` (default: own).
     PlotMapping panelMapping(int index, QSize size = {}) const;
+    /// The ticks of panel `index`'s x (Qt::Horizontal) or y axis at `size`: as dense as their
+    /// labels allow without touching (FittedAxisTicks.h).
+    AxisTicks panelTicks(int index, Qt::Orientation axis, QSize size = {}) const;
+    /// Where those ticks' labels are drawn.
+    std::vector<QRectF> tickLabelRects(int index, Qt::Orientation axis, QSize size = {}) const;
     /// Pixel position of a training trial in panel `index`.
     std::optional<QPointF> pointPosition(const QString& trialId, int index = 0) const;
     /// "PC1 (62 %)" for `component`'s axis `axis` (0 or 1).

@@ -2,6 +2,7 @@
 // The score scatter on a model trained on synthetic data: decision regions on the classifier's
 // sides, selection by click, exclusion by rubber band, the current trial's score, the exports.
 #include "scorescatter/ContourLines.h"
+#include "scorescatter/FittedAxisTicks.h"
 #include "scorescatter/ScoreScatterWidget.h"
 
 #include "common/StateColors.h"
@@ -12,7 +13,9 @@
 #include "method/Trainer.h"
 #include "SyntheticData.h"
 
+#include <QApplication>
 #include <QFile>
+#include <QFontMetricsF>
 #include <QHelpEvent>
 #include <QToolTip>
 #include <QImage>
@@ -48,6 +51,20 @@ testing::SyntheticSpec spec(uint64_t seed) {
     s.amplitudeSpread = 0.05;
     s.amplitudeJitter = {1.2, 0.3, 5.0, 0.01, 0.01, 0.06}; // wide in Fz: the regions get room
     return s;
+}
+
+/// Empty when the label rectangles (in axis order) keep `gap` pixels between neighbours, else
+/// the first pair that comes closer.
+QString touchingLabels(const std::vector<QRectF>& rects, Qt::Orientation axis, double gap) {
+    for (std::size_t i = 1; i < rects.size(); ++i) {
+        const QRectF& a = rects[i - 1];
+        const QRectF& b = rects[i];
+        // x labels go left to right; y labels bottom to top (the larger value higher up).
+        const double room = axis == Qt::Horizontal ? b.left() - a.right() : a.top() - b.bottom();
+        if (room < gap - 1e-9)
+            return QStringLiteral("labels %1 and %2 are %3 px apart").arg(i - 1).arg(i).arg(room, 0, 'f', 1);
+    }
+    return {};
 }
 
 void waitReady(ScoreScatterWidget& w) {
@@ -130,6 +147,61 @@ private slots:
         QVERIFY2(positive > 20 && negative > 20, qPrintable(QStringLiteral("%1 %2").arg(positive).arg(negative)));
         QVERIFY2(agree >= 0.98 * (positive + negative),
                  qPrintable(QStringLiteral("%1 of %2").arg(agree).arg(positive + negative)));
+    }
+
+    // The PC1 axis of a narrow scatter showed "-15-10-5": the tick step comes from the labels'
+    // widths (heights on y), so neighbours never touch on an axis of any length.
+    void tickLabelsKeepTheirGapOnAnyAxisLength() {
+        const QFontMetricsF fm(QApplication::font());
+        const double gap = tickLabelGap(fm);
+        QVERIFY(gap > 0);
+        const std::pair<double, double> ranges[] = {{-17.3, 16.8}, {-1234.5, 9876.5}, {0.00123, 0.00561}, {-0.8, 250.0}};
+        for (double length : {150.0, 300.0, 600.0}) {
+            for (const auto& [lo, hi] : ranges) {
+                for (Qt::Orientation axis : {Qt::Horizontal, Qt::Vertical}) {
+                    const bool x = axis == Qt::Horizontal;
+                    const PlotMapping m(QRectF(80, 10, x ? length : 200, x ? 200 : length), x ? lo : 0, x ? hi : 1,
+                                        x ? 0 : lo, x ? 1 : hi);
+                    const AxisTicks ticks = fittedTicks(lo, hi, length, fm, x, 7, gap);
+                    const QString where = QStringLiteral("[%1, %2] on %3 px (%4)").arg(lo).arg(hi).arg(length).arg(x ? QLatin1String("x") : QLatin1String("y"));
+                    QVERIFY2(ticks.values.size() > 1, qPrintable(where));
+                    const QString problem = touchingLabels(tickLabelRects(m, ticks, fm, axis), axis, gap);
+                    QVERIFY2(problem.isEmpty(), qPrintable(where + QStringLiteral(": ") + problem));
+                }
+            }
+        }
+        // Counting ticks alone (niceTicks) runs the scatter's labels together at 150 px.
+        const PlotMapping narrow(QRectF(80, 10, 150, 200), -17.3, 16.8, 0, 1);
+        QVERIFY(!touchingLabels(tickLabelRects(narrow, niceTicks(-17.3, 16.8, 7), fm, Qt::Horizontal), Qt::Horizontal, gap)
+                     .isEmpty());
+
+        // The widget's own panels, its plot 150, 300 and 600 px wide (and as high), single and
+        // small multiples.
+        ScoreScatterWidget view;
+        view.setModel(&_model, &_training);
+        view.setNode(Phase::Assembly, 0);
+        waitReady(view);
+        const QSize probe(900, 700);
+        const QSizeF plot = view.panelMapping(0, probe).pixels().size();
+        const QSizeF around = QSizeF(probe) - plot; // legend, title and axis margins
+        for (int length : {150, 300, 600}) {
+            const QSize size = (around + QSizeF(length, length)).toSize();
+            QVERIFY(std::abs(view.panelMapping(0, size).pixels().width() - length) <= 1.0);
+            for (Qt::Orientation axis : {Qt::Horizontal, Qt::Vertical}) {
+                const std::vector<QRectF> rects = view.tickLabelRects(0, axis, size);
+                QVERIFY2(rects.size() > 1, qPrintable(QString::number(length)));
+                const QString problem = touchingLabels(rects, axis, gap);
+                QVERIFY2(problem.isEmpty(), qPrintable(QStringLiteral("%1 px: %2").arg(length).arg(problem)));
+            }
+        }
+        view.setSmallMultiples(true);
+        waitReady(view);
+        for (int panel = 0; panel < 6; ++panel)
+            for (Qt::Orientation axis : {Qt::Horizontal, Qt::Vertical}) {
+                const std::vector<QRectF> rects = view.tickLabelRects(panel, axis, QSize(760, 560));
+                QVERIFY(!rects.empty());
+                QVERIFY2(touchingLabels(rects, axis, gap).isEmpty(), qPrintable(touchingLabels(rects, axis, gap)));
+            }
     }
 
     void appendedTrialsGiveTheScatterOfTheWholeDataset() {
