@@ -1043,10 +1043,6 @@
         <translation>選択した分岐候補で、このノードの部分木を作り直します</translation>
     </message>
     <message>
-        <source>Move to the other side</source>
-        <translation>反対側へ移す</translation>
-    </message>
-    <message>
         <source>Keep the component, move the chosen state to the other child, rebuild below</source>
         <translation>成分はそのままに、選んだ状態をもう一方の子へ移し、その下を作り直します</translation>
     </message>
@@ -1107,14 +1103,6 @@
         <translation>%1（現在）</translation>
     </message>
     <message>
-        <source>state %1 (now in C, +)</source>
-        <translation>状態 %1（現在は C 側、+）</translation>
-    </message>
-    <message>
-        <source>state %1 (now in the rest, −)</source>
-        <translation>状態 %1（現在は残りの側、−）</translation>
-    </message>
-    <message>
         <source>No training data were given with this model: only lock and collapse are available.</source>
         <translation>このモデルには学習データが渡されていません: ロックと折りたたみだけが使えます。</translation>
     </message>
@@ -1125,6 +1113,22 @@
     <message>
         <source>Ranked candidate splits</source>
         <translation>分岐候補の順位</translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation>移す</translation>
+    </message>
+    <message>
+        <source>The state to move to the other side of the split: C (+) or the rest (−)</source>
+        <translation>分岐の反対側（C (+) または残り (−)）へ移す状態</translation>
+    </message>
+    <message>
+        <source>state %1 → rest (−)</source>
+        <translation>状態 %1 → 残り (−)</translation>
+    </message>
+    <message>
+        <source>state %1 → C (+)</source>
+        <translation>状態 %1 → C (+)</translation>
     </message>
 </context>
 <context>

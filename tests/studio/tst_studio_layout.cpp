@@ -1,18 +1,38 @@
 // SPDX-License-Identifier: Apache-2.0
 // The window's layout on the screen it gets (run at 1600x1000 and 1280x800, see CMakeLists.txt):
 // every dock open at once, a restored geometry larger than the screen, and Reset Layout. The
-// window must stay within the screen and no visible dock may overlap another.
+// window must stay within the screen and no visible dock may overlap another. With a trained
+// model, in English and Japanese, the views' combos, the trial table's headers and the F/T plot's
+// titles show their texts whole.
 #include "GuiTestBase.h"
 
 #include "MainWindow.h"
+#include "StudioTranslations.h"
 #include "ViewDock.h"
+#include "ftplot/FtPlotWidget.h"
+#include "treeeditor/TreeEditorWidget.h"
+#include "treeeditor/TreeNodeInspector.h"
+#include "trialbrowser/TrialBrowserWidget.h"
 
+#include "cell/BatchSimulation.h"
+#include "cell/PaperCampaigns.h"
+#include "method/AllocatorTuning.h"
+#include "method/ModelFormat.h"
+#include "method/Trainer.h"
+#include "project/Project.h"
+
+#include <QComboBox>
 #include <QDockWidget>
+#include <QHeaderView>
 #include <QMainWindow>
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyleOptionComboBox>
+#include <QStyleOptionHeader>
+#include <QTableView>
+#include <QToolBar>
 #include <QtTest>
 
 using snapid::studio::MainWindow;
@@ -68,6 +88,72 @@ QString layoutProblems(const MainWindow& window) {
     return problems.join(QStringLiteral("; "));
 }
 
+/// Empty when every item of `box` fits the box's text field as the style paints it; else the cut
+/// items.
+QString cutComboItems(const QComboBox& box) {
+    QStyleOptionComboBox option;
+    option.initFrom(&box);
+    option.editable = box.isEditable();
+    option.frame = box.hasFrame();
+    // The label is drawn in the edit field less a pixel each side (QCommonStyle, CE_ComboBoxLabel).
+    const QRect field = box.style()->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, &box);
+    const QFontMetrics metrics(box.font());
+    QStringList cut;
+    for (int i = 0; i < box.count(); ++i) {
+        const int icon = box.itemIcon(i).isNull() ? 0 : box.iconSize().width() + 4;
+        const int needed = metrics.horizontalAdvance(box.itemText(i)) + icon;
+        if (needed > field.width() - 2)
+            cut << QStringLiteral("'%1' needs %2 px of %3").arg(box.itemText(i)).arg(needed).arg(field.width() - 2);
+    }
+    if (box.count() == 0) cut << QStringLiteral("no items");
+    return cut.join(QStringLiteral("; "));
+}
+
+/// Empty when every column header of `table` shows its text whole and inside the view (no
+/// horizontal scrolling); else the cut ones.
+QString cutHeaders(const QTableView& table) {
+    const QHeaderView* header = table.horizontalHeader();
+    QStringList cut;
+    for (int i = 0; i < header->count(); ++i) {
+        if (header->isSectionHidden(i)) continue;
+        QStyleOptionHeader option;
+        option.initFrom(header);
+        option.rect = QRect(0, 0, header->sectionSize(i), header->height());
+        option.section = i;
+        option.orientation = Qt::Horizontal;
+        option.text = table.model()->headerData(i, Qt::Horizontal).toString();
+        if (header->isSortIndicatorShown() && header->sortIndicatorSection() == i)
+            option.sortIndicator = header->sortIndicatorOrder() == Qt::AscendingOrder ? QStyleOptionHeader::SortDown
+                                                                                      : QStyleOptionHeader::SortUp;
+        // QHeaderView::paintSection elides the text to the label's rectangle less 4 px.
+        const QRect label = header->style()->subElementRect(QStyle::SE_HeaderLabel, &option, header);
+        const int needed = QFontMetrics(header->font()).horizontalAdvance(option.text);
+        const int left = header->sectionViewportPosition(i);
+        if (needed > label.width() - 4)
+            cut << QStringLiteral("'%1' needs %2 px of %3").arg(option.text).arg(needed).arg(label.width() - 4);
+        if (left < 0 || left + header->sectionSize(i) > header->viewport()->width())
+            cut << QStringLiteral("'%1' (%2..%3 px) leaves the view (%4 px)")
+                       .arg(option.text)
+                       .arg(left)
+                       .arg(left + header->sectionSize(i))
+                       .arg(header->viewport()->width());
+    }
+    return cut.join(QStringLiteral("; "));
+}
+
+/// Empty when each strip's y title of `plot` is drawn whole (drawAxes cuts it to the strip's height).
+QString cutPlotTitles(const snapid::widgets::FtPlotWidget& plot) {
+    QStringList cut;
+    const QFontMetricsF metrics(plot.font());
+    for (int p = 0; p < plot.panelCount(); ++p) {
+        const QString title = plot.panelAxisTitle(p);
+        const double room = plot.panelMapping(p).pixels().height();
+        if (title.isEmpty() || metrics.horizontalAdvance(title) > room)
+            cut << QStringLiteral("'%1' needs %2 px of %3").arg(title).arg(metrics.horizontalAdvance(title)).arg(room);
+    }
+    return cut.join(QStringLiteral("; "));
+}
+
 void settle() {
     QTest::qWait(300); // the layout and the geometry clamp run from queued events
 }
@@ -76,8 +162,23 @@ void settle() {
 
 class TestStudioLayout : public snapid::test::GuiTestBase {
     Q_OBJECT
+    QTemporaryDir _folder;
+    QString _project; ///< the paper's 9 x 9 grid once and a model trained on it
+
 private slots:
-    void initTestCase() { setUpIsolatedSettings(QStringLiteral("tst_studio_layout")); }
+    void initTestCase() {
+        setUpIsolatedSettings(QStringLiteral("tst_studio_layout"));
+        snapid::tuneAllocatorForTraining();
+        QVERIFY(_folder.isValid());
+        _project = _folder.filePath(QStringLiteral("project"));
+        const snapid::Dataset dataset = snapid::cell::simulatePlan(snapid::cell::paperTrainingPlan(0, 3), "grid");
+        auto project = snapid::project::Project::create(_project.toStdString(), "layout test");
+        project.saveDataset(dataset, "train");
+        project.setActiveDataset("train");
+        snapid::saveModel(snapid::trainModel(dataset, snapid::TrainingSettings{}), project.modelFile("v1"));
+        project.setActiveModel("v1");
+        project.save();
+    }
     void init() { QSettings().clear(); }
 
     void everyDockOpenFitsTheScreen() {
@@ -111,6 +212,54 @@ private slots:
                      qPrintable(dock->objectName() + QStringLiteral(" opened: ") + layoutProblems(window)));
         }
         for (QDockWidget* dock : docks) QVERIFY2(dock->isVisible() || !dock->isFloating(), qPrintable(dock->objectName()));
+    }
+
+    void textsOfTheViewsAreWholeWithAModel_data() {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("ja") << QStringLiteral("ja");
+    }
+
+    // The default layout with a trained model: the tree editor's Phase combo ("assembl" once its
+    // items arrived), the node inspector's state combo ("state 2 (no…"), the trial table's headers
+    // ("Outco…") and the F/T plot's strip titles.
+    void textsOfTheViewsAreWholeWithAModel() {
+        QFETCH(QString, language);
+        snapid::studio::StudioTranslations translations;
+        if (language != QLatin1String("en")) QVERIFY(!translations.install(QLocale(language)).isEmpty());
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(_project));
+        QVERIFY(window.model());
+        settle();
+        QVERIFY2(layoutProblems(window).isEmpty(), qPrintable(layoutProblems(window)));
+
+        auto* editor = window.dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
+        QVERIFY(editor);
+        auto* phaseBox = editor->findChild<QToolBar*>() ? editor->findChild<QToolBar*>()->findChild<QComboBox*>() : nullptr;
+        QVERIFY(phaseBox);
+        QVERIFY(phaseBox->count() >= 1);
+        QVERIFY2(cutComboItems(*phaseBox).isEmpty(), qPrintable(QStringLiteral("phase: ") + cutComboItems(*phaseBox)));
+
+        editor->selectNode(snapid::Phase::Assembly, 0); // the root: states to move on its larger side
+        settle();
+        auto* moveState = editor->findChild<snapid::widgets::TreeNodeInspector*>()->findChild<QComboBox*>(
+            QStringLiteral("moveStateBox"));
+        QVERIFY(moveState);
+        QVERIFY(moveState->isVisible());
+        QVERIFY(moveState->count() >= 1);
+        QVERIFY2(cutComboItems(*moveState).isEmpty(), qPrintable(QStringLiteral("inspector: ") + cutComboItems(*moveState)));
+
+        auto* table = window.dock(QStringLiteral("trialBrowser"))->findChild<QTableView*>(QStringLiteral("trialTable"));
+        QVERIFY(table);
+        QVERIFY(table->model()->rowCount() > 0);
+        QVERIFY2(cutHeaders(*table).isEmpty(), qPrintable(QStringLiteral("trial table: ") + cutHeaders(*table)));
+
+        auto* plot = window.dock(QStringLiteral("ftPlot"))->findChild<snapid::widgets::FtPlotWidget*>();
+        QVERIFY(plot);
+        QVERIFY(plot->panelCount() >= 1);
+        QVERIFY2(cutPlotTitles(*plot).isEmpty(), qPrintable(QStringLiteral("F/T plot: ") + cutPlotTitles(*plot)));
     }
 
     void aRestoredGeometryLargerThanTheScreenIsFitted() {

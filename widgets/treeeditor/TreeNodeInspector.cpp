@@ -66,6 +66,9 @@ TreeNodeInspector::TreeNodeInspector(QWidget* parent) : QWidget(parent) {
 
     auto* moveRow = new QHBoxLayout;
     _moveState = new QComboBox(this);
+    _moveState->setObjectName(QStringLiteral("moveStateBox"));
+    // As wide as its longest item: the inspector's minimum width keeps the state's text whole.
+    _moveState->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     _move = new QPushButton(this);
     moveRow->addWidget(_moveState, 1);
     moveRow->addWidget(_move);
@@ -114,8 +117,10 @@ void TreeNodeInspector::retranslateUi() {
                                        tr("Balanced")});
     _useSplit->setText(tr("Use this split"));
     _useSplit->setToolTip(tr("Rebuild this node's subtree with the selected candidate split"));
-    _move->setText(tr("Move to the other side"));
+    // Short, beside the combo whose items say where the state goes ("state 3 → rest (−)").
+    _move->setText(tr("Move"));
     _move->setToolTip(tr("Keep the component, move the chosen state to the other child, rebuild below"));
+    _moveState->setToolTip(tr("The state to move to the other side of the split: C (+) or the rest (\u2212)"));
     _retrain->setText(tr("Retrain subtree"));
     _retrain->setToolTip(tr("Grow this node's subtree again from the training data; locked nodes keep their split"));
     _lock->setText(tr("Lock"));
@@ -191,7 +196,7 @@ void TreeNodeInspector::_refresh() {
             const bool positive = std::binary_search(n.positiveStates.begin(), n.positiveStates.end(), s);
             // Moving the only state of a side would leave that side empty.
             if ((positive ? n.positiveStates : n.negativeStates).size() < 2) continue;
-            _moveState->addItem(positive ? tr("state %1 (now in C, +)").arg(s) : tr("state %1 (now in the rest, \u2212)").arg(s), s);
+            _moveState->addItem(positive ? tr("state %1 \u2192 rest (\u2212)").arg(s) : tr("state %1 \u2192 C (+)").arg(s), s);
         }
     }
     _lock->setChecked(n.locked);

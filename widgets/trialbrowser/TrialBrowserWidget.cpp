@@ -18,6 +18,8 @@
 #include <QPixmap>
 #include <QSettings>
 #include <QSplitter>
+#include <QStyle>
+#include <QStyleOptionHeader>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -27,6 +29,20 @@ namespace snapid::widgets {
 
 namespace {
 const char* kSettingsGroup = "views/trialbrowser";
+
+/// The width a section of `header` needs to show `text` whole, with the sort indicator on (any
+/// column may become the sorted one); QHeaderView's own hint reserves the indicator's room
+/// beside the text even in styles that draw it above, which pushed "Outcome" out of the view.
+int headerWidthFor(const QHeaderView& header, const QString& text) {
+    QStyleOptionHeader option;
+    option.initFrom(&header);
+    option.orientation = Qt::Horizontal;
+    option.sortIndicator = QStyleOptionHeader::SortDown;
+    option.rect = QRect(0, 0, 1000, header.height());
+    const QRect label = header.style()->subElementRect(QStyle::SE_HeaderLabel, &option, &header);
+    // QHeaderView::paintSection elides the text to the label's width less 4 px.
+    return header.fontMetrics().horizontalAdvance(text) + 4 + (option.rect.width() - label.width());
+}
 
 QIcon swatch(const QColor& color) {
     QPixmap pixmap(16, 16);
@@ -173,7 +189,11 @@ void TrialBrowserWidget::setDataset(const snapid::Dataset* dataset) {
     _model->setDataset(dataset);
     // Until the user sizes the columns, they fit the first rows' texts (and their headers).
     if (!_userColumnLayout && _model->rowCount() > 0) {
-        _table->resizeColumnsToContents();
+        const auto* view = static_cast<const QAbstractItemView*>(_table);
+        for (int column = 0; column < TrialTableModel::ColumnCount; ++column)
+            _table->setColumnWidth(column, std::max(view->sizeHintForColumn(column),
+                                                    headerWidthFor(*_table->horizontalHeader(),
+                                                                   _model->headerData(column, Qt::Horizontal).toString())));
         _userColumnLayout = true;
     }
     widenIdColumn();
