@@ -36,7 +36,7 @@ void ScoreScatterWidget::render(QPainter& painter, const QSize& size) const {
     if (node && !node->isLeaf()) {
         const int n = static_cast<int>(shownComponents().size());
         for (int i = 0; i < n; ++i) drawPanel(painter, i, size);
-        drawLegend(painter, legendRect(size));
+        if (const QRectF legend = legendRect(size); !legend.isEmpty()) drawLegend(painter, legend);
     }
     QString message;
     if (!_model) message = tr("Train or open a model to see its node scores");
@@ -190,12 +190,13 @@ void ScoreScatterWidget::drawLegend(QPainter& painter, const QRectF& rect) const
         painter.drawText(QPointF(x + 18, y + fm.ascent() / 2 - 1), fm.elidedText(t, Qt::ElideRight, rect.width() - 30));
         y += line;
     };
+    const bool compact = rect.width() < kLegendWidth_px;
     for (int state : node->states) {
         const QColor c = stateColor(state);
         painter.setPen(QPen(c.darker(160), 0.8));
         painter.setBrush(c);
         painter.drawEllipse(QPointF(x + 6, y), kPointRadius_px, kPointRadius_px);
-        text(stateLabelText(state));
+        text(compact ? QString::number(state) : stateLabelText(state));
     }
     y += line / 2;
     const auto swatch = [&](const QColor& c, const QString& t) {
@@ -204,14 +205,21 @@ void ScoreScatterWidget::drawLegend(QPainter& painter, const QRectF& rect) const
         painter.drawRect(QRectF(x, y - 6, 12, 12));
         text(t);
     };
-    swatch(positiveSideColor(), tr("side %1").arg(stateSetLabel(node->positiveStates)));
-    swatch(negativeSideColor(), tr("side %1").arg(stateSetLabel(node->negativeStates)));
+    const auto side = [&](const std::vector<int>& states) {
+        return compact ? stateSetLabel(states, true) : tr("side %1").arg(stateSetLabel(states));
+    };
+    swatch(positiveSideColor(), side(node->positiveStates));
+    swatch(negativeSideColor(), side(node->negativeStates));
     painter.setPen(QPen(QColor(25, 25, 25), 1.8));
     painter.drawLine(QPointF(x, y), QPointF(x + 12, y));
-    text(tr("boundary f = 0"));
+    text(compact ? QStringLiteral("f = 0") : tr("boundary f = 0"));
     painter.setPen(QPen(QColor(70, 70, 70), 1.0, Qt::DashLine));
     painter.drawLine(QPointF(x, y), QPointF(x + 12, y));
-    text(tr("margins f = ±1"));
+    text(compact ? QStringLiteral("f = \u00b11") : tr("margins f = ±1"));
+    if (compact) { // the point symbols need their words: the full legend (a wider dock) has them
+        painter.restore();
+        return;
+    }
     painter.setBrush(Qt::NoBrush);
     painter.setPen(QPen(QColor(20, 20, 20), 1.0));
     painter.drawEllipse(QPointF(x + 6, y), kPointRadius_px + 2.5, kPointRadius_px + 2.5);

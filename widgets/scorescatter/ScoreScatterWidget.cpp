@@ -34,9 +34,18 @@
 
 namespace snapid::widgets {
 
-QString ScoreScatterWidget::stateSetLabel(const std::vector<int>& states) {
+QString ScoreScatterWidget::stateSetLabel(const std::vector<int>& states, bool ranges) {
     QStringList parts;
-    for (int s : states) parts << QString::number(s);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+        std::size_t last = i; // three or more consecutive states as one range: {2–9}
+        while (ranges && last + 1 < states.size() && states[last + 1] == states[last] + 1) ++last;
+        if (last >= i + 2) {
+            parts << QStringLiteral("%1\u2013%2").arg(states[i]).arg(states[last]);
+            i = last;
+        } else {
+            parts << QString::number(states[i]);
+        }
+    }
     return QStringLiteral("{%1}").arg(parts.join(QStringLiteral(", ")));
 }
 
@@ -320,16 +329,37 @@ QImage ScoreScatterWidget::regionImage(const ComponentScatter& s) const {
 
 // --- geometry ------------------------------------------------------------------------------
 
+double ScoreScatterWidget::legendWidth(const QSize& size) const {
+    AxisStyle style;
+    style.xLabel = QStringLiteral("PC1");
+    style.yLabel = QStringLiteral("PC2");
+    const QFontMetricsF fm(font());
+    const QMarginsF m = axisMargins(fm, style);
+    const double columns = _smallMultiples ? 3.0 : 1.0;
+    const auto plotWidthBeside = [&](double legend) { return (size.width() - legend) / columns - m.left() - m.right(); };
+    if (plotWidthBeside(kLegendWidth_px) >= kMinPlotWidthBesideLegend_px) return kLegendWidth_px;
+    // The compact legend: state numbers and the sides' sets, as wide as its longest text.
+    const TreeNode* node = currentNode();
+    double text = fm.horizontalAdvance(QStringLiteral("f = \u00b10"));
+    if (node)
+        for (const auto* side : {&node->positiveStates, &node->negativeStates})
+            text = std::max(text, fm.horizontalAdvance(stateSetLabel(*side, true)));
+    const double compact = std::ceil(text) + 32;
+    return plotWidthBeside(compact) >= kMinPlotWidthBesideLegend_px ? compact : 0.0;
+}
+
 QRectF ScoreScatterWidget::legendRect(const QSize& size) const {
+    const double width = legendWidth(size);
+    if (width <= 0) return {};
     const QFontMetricsF fm(font());
     const double top = fm.height() + 10;
-    return QRectF(size.width() - kLegendWidth_px, top, kLegendWidth_px, size.height() - top);
+    return QRectF(size.width() - width, top, width, size.height() - top);
 }
 
 QRectF ScoreScatterWidget::panelRect(int index, const QSize& size) const {
     const QFontMetricsF fm(font());
     const double top = fm.height() + 10;
-    const QRectF area(0, top, std::max(50.0, size.width() - kLegendWidth_px), std::max(50.0, size.height() - top));
+    const QRectF area(0, top, std::max(50.0, size.width() - legendWidth(size)), std::max(50.0, size.height() - top));
     if (!_smallMultiples) return area;
     const double w = area.width() / 3, h = area.height() / 2;
     return QRectF(area.left() + (index % 3) * w, area.top() + (index / 3) * h, w, h);
@@ -419,7 +449,7 @@ QString ScoreScatterWidget::nodeTitle(bool compact) const {
     if (compact)
         return tr("%1 · node %2 · %3: %4 vs %5")
             .arg(phaseLabelText(_phase)).arg(node->id).arg(channelLabelText(node->component))
-            .arg(stateSetLabel(node->positiveStates), stateSetLabel(node->negativeStates));
+            .arg(stateSetLabel(node->positiveStates, true), stateSetLabel(node->negativeStates, true));
     return tr("%1 · node %2 · split on %3: %4 vs %5 · LOO eq. (1) %6 · %n trial(s)", nullptr, node->sampleCount())
         .arg(phaseLabelText(_phase)).arg(node->id).arg(channelLabelText(node->component))
         .arg(stateSetLabel(node->positiveStates), stateSetLabel(node->negativeStates))

@@ -130,8 +130,12 @@ private:
     static constexpr double kPointRadius_px = 4.0;
     static constexpr double kHitRadius_px = 7.0;
     static constexpr double kLegendWidth_px = 190.0;
-    /// "{1, 2}"
-    static QString stateSetLabel(const std::vector<int>& states);
+    /// A plot narrower than this beside the legend takes the compact legend (state numbers, the
+    /// sides' sets, the boundary and margins), and without any when even that leaves it narrower:
+    /// a plot of a few pixels shows nothing (the hover still names each trial's state).
+    static constexpr double kMinPlotWidthBesideLegend_px = 120.0;
+    /// "{1, 2}"; `ranges`: three or more consecutive states as one, "{2–9}"
+    static QString stateSetLabel(const std::vector<int>& states, bool ranges = false);
     struct Computed {
         int generation = 0;
         snapid::Phase phase = snapid::Phase::Assembly;
@@ -158,7 +162,9 @@ private:
     void rescoreCurrent();
     QImage regionImage(const ComponentScatter& s) const;
     QRectF panelRect(int index, const QSize& size) const;
-    QRectF legendRect(const QSize& size) const;
+    /// kLegendWidth_px, the compact legend's width (< kLegendWidth_px), or 0 (no legend) at `size`.
+    double legendWidth(const QSize& size) const;
+    QRectF legendRect(const QSize& size) const; ///< empty without a legend
     Hit hitTest(const QPointF& pos) const;
     int panelAt(const QPointF& pos) const;
     /// The node in a line; `compact` leaves out the accuracy and the trial count (narrow docks).
@@ -169,6 +175,7 @@ private:
     void drawBoundaries(QPainter& painter, const PlotMapping& m, const ComponentScatter& s) const;
     void drawPoints(QPainter& painter, const PlotMapping& m, const ComponentScatter& s) const;
     void drawCurrentPoint(QPainter& painter, const PlotMapping& m, int component) const;
+    /// The legend in `rect`: the compact one when `rect` is narrower than kLegendWidth_px.
     void drawLegend(QPainter& painter, const QRectF& rect) const;
     void loadSettings();
     void saveSettings() const;

@@ -194,6 +194,15 @@ private slots:
                 QVERIFY2(problem.isEmpty(), qPrintable(QStringLiteral("%1 px: %2").arg(length).arg(problem)));
             }
         }
+        // Docks too narrow for the full legend and a plot beside it (1280x800's and 1600x1000's
+        // default layouts): the compact legend, or none, leaves the plot 120 px or more.
+        for (const QSize narrowDock : {QSize(370, 360), QSize(300, 360), QSize(230, 360)}) {
+            const double width = view.panelMapping(0, narrowDock).pixels().width();
+            QVERIFY2(width >= 120, qPrintable(QStringLiteral("%1 px wide: a plot of %2").arg(narrowDock.width()).arg(width)));
+            const std::vector<QRectF> rects = view.tickLabelRects(0, Qt::Horizontal, narrowDock);
+            QVERIFY(rects.size() > 1);
+            QVERIFY(touchingLabels(rects, Qt::Horizontal, gap).isEmpty());
+        }
         view.setSmallMultiples(true);
         waitReady(view);
         for (int panel = 0; panel < 6; ++panel)
