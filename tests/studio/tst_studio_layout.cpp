@@ -2,14 +2,15 @@
 // The window's layout on the screen it gets (run at 1600x1000 and 1280x800, see CMakeLists.txt):
 // every dock open at once, a restored geometry larger than the screen, and Reset Layout. The
 // window must stay within the screen and no visible dock may overlap another. With a trained
-// model, in English and Japanese, the views' combos, the trial table's headers and the F/T plot's
-// titles show their texts whole.
+// model, in English and Japanese, the views' combos, the trial table's headers, the F/T plot's
+// strip titles and the scores' title line show their texts whole.
 #include "GuiTestBase.h"
 
 #include "MainWindow.h"
 #include "StudioTranslations.h"
 #include "ViewDock.h"
 #include "ftplot/FtPlotWidget.h"
+#include "scorescatter/ScoreScatterWidget.h"
 #include "treeeditor/TreeEditorWidget.h"
 #include "treeeditor/TreeNodeInspector.h"
 #include "trialbrowser/TrialBrowserWidget.h"
@@ -260,6 +261,12 @@ private slots:
         QVERIFY(plot);
         QVERIFY(plot->panelCount() >= 1);
         QVERIFY2(cutPlotTitles(*plot).isEmpty(), qPrintable(QStringLiteral("F/T plot: ") + cutPlotTitles(*plot)));
+
+        // The scores' title line: the root's compact title at least ("Fz: {1} vs {2, 3, 4, 5, 6,…" once).
+        auto* scatter = window.dock(QStringLiteral("scoreScatter"))->findChild<snapid::widgets::ScoreScatterWidget*>();
+        QVERIFY(scatter);
+        QTRY_VERIFY_WITH_TIMEOUT(!scatter->isComputing(), 15000);
+        QVERIFY2(!scatter->shownTitle().contains(QChar(0x2026)), qPrintable(scatter->shownTitle()));
     }
 
     void aRestoredGeometryLargerThanTheScreenIsFitted() {

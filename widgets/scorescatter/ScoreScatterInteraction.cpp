@@ -22,8 +22,7 @@ bool ScoreScatterWidget::event(QEvent* event) {
     if (event->type() == QEvent::ToolTip) {
         auto* help = static_cast<QHelpEvent*>(event);
         const Hit hit = hitTest(help->pos());
-        const QFontMetricsF fm(font());
-        if (hit.point < 0 && help->pos().y() < fm.height() + 10) {
+        if (hit.point < 0 && help->pos().y() < titleHeight(size())) {
             QToolTip::showText(help->globalPos(), nodeTitle(), this); // the title row: the whole title
             return true;
         }

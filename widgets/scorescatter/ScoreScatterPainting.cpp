@@ -26,12 +26,8 @@ void ScoreScatterWidget::render(QPainter& painter, const QSize& size) const {
     painter.setFont(font());
     painter.fillRect(QRect(QPoint(0, 0), size), Qt::white);
     painter.setRenderHint(QPainter::Antialiasing, true);
-    const QFontMetricsF fm(painter.font());
     painter.setPen(QColor(30, 30, 30));
-    // The whole title when it fits, else without the figures (also in the tooltip), cut only then.
-    QString title = nodeTitle();
-    if (fm.horizontalAdvance(title) > size.width() - 20) title = nodeTitle(true);
-    painter.drawText(QPointF(10, 5 + fm.ascent()), fm.elidedText(title, Qt::ElideRight, size.width() - 20));
+    painter.drawText(QRectF(10, 5, size.width() - 20, titleHeight(size)), Qt::AlignLeft | Qt::AlignTop, shownTitle(size));
     const TreeNode* node = currentNode();
     if (node && !node->isLeaf()) {
         const int n = static_cast<int>(shownComponents().size());

@@ -26,6 +26,7 @@
 #include <QPainter>
 #include <QRubberBand>
 #include <QSettings>
+#include <QTextLayout>
 #include <QToolTip>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -351,14 +352,12 @@ double ScoreScatterWidget::legendWidth(const QSize& size) const {
 QRectF ScoreScatterWidget::legendRect(const QSize& size) const {
     const double width = legendWidth(size);
     if (width <= 0) return {};
-    const QFontMetricsF fm(font());
-    const double top = fm.height() + 10;
+    const double top = titleHeight(size);
     return QRectF(size.width() - width, top, width, size.height() - top);
 }
 
 QRectF ScoreScatterWidget::panelRect(int index, const QSize& size) const {
-    const QFontMetricsF fm(font());
-    const double top = fm.height() + 10;
+    const double top = titleHeight(size);
     const QRectF area(0, top, std::max(50.0, size.width() - legendWidth(size)), std::max(50.0, size.height() - top));
     if (!_smallMultiples) return area;
     const double w = area.width() / 3, h = area.height() / 2;
@@ -438,6 +437,31 @@ QString ScoreScatterWidget::axisLabel(int component, int axis) const {
     const QString pc = QStringLiteral("PC%1").arg(axis + 1);
     if (!s || axis >= s->explainedRatio.size()) return pc;
     return tr("%1 (%2 %)").arg(pc).arg(100.0 * s->explainedRatio[axis], 0, 'f', 0);
+}
+
+QString ScoreScatterWidget::shownTitle(QSize size) const {
+    if (!size.isValid()) size = this->size();
+    const QFontMetricsF fm(font());
+    const double width = size.width() - 20;
+    // The whole title when it fits, else without the figures (also in the tooltip), else that on
+    // two lines, cut only when even they do not hold it.
+    QString title = nodeTitle();
+    if (fm.horizontalAdvance(title) <= width) return title;
+    title = nodeTitle(true);
+    if (fm.horizontalAdvance(title) <= width) return title;
+    QTextLayout layout(title, font());
+    layout.beginLayout();
+    QTextLine first = layout.createLine();
+    first.setLineWidth(width); // breaks where the text may break: spaces, anywhere in Japanese
+    layout.endLayout();
+    if (!first.isValid() || first.textLength() >= title.size()) return fm.elidedText(title, Qt::ElideRight, width);
+    return title.left(first.textLength()).trimmed() + QLatin1Char('\n') +
+           fm.elidedText(title.mid(first.textLength()).trimmed(), Qt::ElideRight, width);
+}
+
+double ScoreScatterWidget::titleHeight(QSize size) const {
+    const QFontMetricsF fm(font());
+    return fm.height() + shownTitle(size).count(QLatin1Char('\n')) * fm.lineSpacing() + 10;
 }
 
 QString ScoreScatterWidget::nodeTitle(bool compact) const {

@@ -85,6 +85,9 @@ public:
     std::vector<QRectF> tickLabelRects(int index, Qt::Orientation axis, QSize size = {}) const;
     /// Pixel position of a training trial in panel `index`.
     std::optional<QPointF> pointPosition(const QString& trialId, int index = 0) const;
+    /// The title as drawn at `size` (default: own): the node's whole title, the compact one, that
+    /// on two lines ("\n"), its second line cut with "…" only when even two do not hold it.
+    QString shownTitle(QSize size = {}) const;
     /// "PC1 (62 %)" for `component`'s axis `axis` (0 or 1).
     QString axisLabel(int component, int axis) const;
 
@@ -162,6 +165,8 @@ private:
     void rescoreCurrent();
     QImage regionImage(const ComponentScatter& s) const;
     QRectF panelRect(int index, const QSize& size) const;
+    /// The title's lines and the space under them: where the legend and the panels start.
+    double titleHeight(QSize size) const;
     /// kLegendWidth_px, the compact legend's width (< kLegendWidth_px), or 0 (no legend) at `size`.
     double legendWidth(const QSize& size) const;
     QRectF legendRect(const QSize& size) const; ///< empty without a legend

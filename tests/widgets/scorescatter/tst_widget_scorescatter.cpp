@@ -203,6 +203,11 @@ private slots:
             QVERIFY(rects.size() > 1);
             QVERIFY(touchingLabels(rects, Qt::Horizontal, gap).isEmpty());
         }
+        // The title: whole when it fits, the compact one, then that on two lines, never cut here.
+        QVERIFY(!view.shownTitle(QSize(1200, 600)).contains(QLatin1Char('\n')));
+        const QString twoLines = view.shownTitle(QSize(200, 400));
+        QVERIFY2(twoLines.count(QLatin1Char('\n')) == 1 && !twoLines.contains(QChar(0x2026)), qPrintable(twoLines));
+        QVERIFY(view.panelMapping(0, QSize(200, 400)).pixels().top() > view.panelMapping(0, QSize(1200, 400)).pixels().top());
         view.setSmallMultiples(true);
         waitReady(view);
         for (int panel = 0; panel < 6; ++panel)
