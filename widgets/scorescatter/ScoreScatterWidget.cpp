@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "scorescatter/ScoreScatterWidget.h"
 
+#include "scorescatter/FittedAxisTicks.h"
+
 #include "common/ChannelText.h"
 #include "common/StateColors.h"
 #include "common/TrialSelection.h"
@@ -24,6 +26,7 @@
 #include <QPainter>
 #include <QRubberBand>
 #include <QSettings>
+#include <QTextLayout>
 #include <QToolTip>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -32,9 +35,18 @@
 
 namespace snapid::widgets {
 
-QString ScoreScatterWidget::stateSetLabel(const std::vector<int>& states) {
+QString ScoreScatterWidget::stateSetLabel(const std::vector<int>& states, bool ranges) {
     QStringList parts;
-    for (int s : states) parts << QString::number(s);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+        std::size_t last = i; // three or more consecutive states as one range: {2–9}
+        while (ranges && last + 1 < states.size() && states[last + 1] == states[last] + 1) ++last;
+        if (last >= i + 2) {
+            parts << QStringLiteral("%1\u2013%2").arg(states[i]).arg(states[last]);
+            i = last;
+        } else {
+            parts << QString::number(states[i]);
+        }
+    }
     return QStringLiteral("{%1}").arg(parts.join(QStringLiteral(", ")));
 }
 
@@ -318,16 +330,35 @@ QImage ScoreScatterWidget::regionImage(const ComponentScatter& s) const {
 
 // --- geometry ------------------------------------------------------------------------------
 
-QRectF ScoreScatterWidget::legendRect(const QSize& size) const {
+double ScoreScatterWidget::legendWidth(const QSize& size) const {
+    AxisStyle style;
+    style.xLabel = QStringLiteral("PC1");
+    style.yLabel = QStringLiteral("PC2");
     const QFontMetricsF fm(font());
-    const double top = fm.height() + 10;
-    return QRectF(size.width() - kLegendWidth_px, top, kLegendWidth_px, size.height() - top);
+    const QMarginsF m = axisMargins(fm, style);
+    const double columns = _smallMultiples ? 3.0 : 1.0;
+    const auto plotWidthBeside = [&](double legend) { return (size.width() - legend) / columns - m.left() - m.right(); };
+    if (plotWidthBeside(kLegendWidth_px) >= kMinPlotWidthBesideLegend_px) return kLegendWidth_px;
+    // The compact legend: state numbers and the sides' sets, as wide as its longest text.
+    const TreeNode* node = currentNode();
+    double text = fm.horizontalAdvance(QStringLiteral("f = \u00b10"));
+    if (node)
+        for (const auto* side : {&node->positiveStates, &node->negativeStates})
+            text = std::max(text, fm.horizontalAdvance(stateSetLabel(*side, true)));
+    const double compact = std::ceil(text) + 32;
+    return plotWidthBeside(compact) >= kMinPlotWidthBesideLegend_px ? compact : 0.0;
+}
+
+QRectF ScoreScatterWidget::legendRect(const QSize& size) const {
+    const double width = legendWidth(size);
+    if (width <= 0) return {};
+    const double top = titleHeight(size);
+    return QRectF(size.width() - width, top, width, size.height() - top);
 }
 
 QRectF ScoreScatterWidget::panelRect(int index, const QSize& size) const {
-    const QFontMetricsF fm(font());
-    const double top = fm.height() + 10;
-    const QRectF area(0, top, std::max(50.0, size.width() - kLegendWidth_px), std::max(50.0, size.height() - top));
+    const double top = titleHeight(size);
+    const QRectF area(0, top, std::max(50.0, size.width() - legendWidth(size)), std::max(50.0, size.height() - top));
     if (!_smallMultiples) return area;
     const double w = area.width() / 3, h = area.height() / 2;
     return QRectF(area.left() + (index % 3) * w, area.top() + (index / 3) * h, w, h);
@@ -348,6 +379,21 @@ PlotMapping ScoreScatterWidget::panelMapping(int index, QSize size) const {
     const ComponentScatter* s = scatter(comps[index]);
     if (!s) return PlotMapping(r, 0, 1, 0, 1);
     return PlotMapping(r, s->x0, s->x1, s->y0, s->y1);
+}
+
+AxisTicks ScoreScatterWidget::panelTicks(int index, Qt::Orientation axis, QSize size) const {
+    const PlotMapping m = panelMapping(index, size);
+    if (!m.isValid()) return {};
+    const QFontMetricsF fm(font());
+    const bool x = axis == Qt::Horizontal;
+    const int maxTicks = x ? (_smallMultiples ? 4 : 7) : (_smallMultiples ? 4 : 6);
+    return fittedTicks(x ? m.xMin() : m.yMin(), x ? m.xMax() : m.yMax(), x ? m.pixels().width() : m.pixels().height(),
+                       fm, x, maxTicks, tickLabelGap(fm));
+}
+
+std::vector<QRectF> ScoreScatterWidget::tickLabelRects(int index, Qt::Orientation axis, QSize size) const {
+    return snapid::widgets::tickLabelRects(panelMapping(index, size), panelTicks(index, axis, size), QFontMetricsF(font()),
+                                           axis);
 }
 
 std::optional<QPointF> ScoreScatterWidget::pointPosition(const QString& trialId, int index) const {
@@ -393,6 +439,31 @@ QString ScoreScatterWidget::axisLabel(int component, int axis) const {
     return tr("%1 (%2 %)").arg(pc).arg(100.0 * s->explainedRatio[axis], 0, 'f', 0);
 }
 
+QString ScoreScatterWidget::shownTitle(QSize size) const {
+    if (!size.isValid()) size = this->size();
+    const QFontMetricsF fm(font());
+    const double width = size.width() - 20;
+    // The whole title when it fits, else without the figures (also in the tooltip), else that on
+    // two lines, cut only when even they do not hold it.
+    QString title = nodeTitle();
+    if (fm.horizontalAdvance(title) <= width) return title;
+    title = nodeTitle(true);
+    if (fm.horizontalAdvance(title) <= width) return title;
+    QTextLayout layout(title, font());
+    layout.beginLayout();
+    QTextLine first = layout.createLine();
+    first.setLineWidth(width); // breaks where the text may break: spaces, anywhere in Japanese
+    layout.endLayout();
+    if (!first.isValid() || first.textLength() >= title.size()) return fm.elidedText(title, Qt::ElideRight, width);
+    return title.left(first.textLength()).trimmed() + QLatin1Char('\n') +
+           fm.elidedText(title.mid(first.textLength()).trimmed(), Qt::ElideRight, width);
+}
+
+double ScoreScatterWidget::titleHeight(QSize size) const {
+    const QFontMetricsF fm(font());
+    return fm.height() + shownTitle(size).count(QLatin1Char('\n')) * fm.lineSpacing() + 10;
+}
+
 QString ScoreScatterWidget::nodeTitle(bool compact) const {
     const TreeNode* node = currentNode();
     if (!node) return _model ? tr("No node selected") : tr("No model");
@@ -402,7 +473,7 @@ QString ScoreScatterWidget::nodeTitle(bool compact) const {
     if (compact)
         return tr("%1 · node %2 · %3: %4 vs %5")
             .arg(phaseLabelText(_phase)).arg(node->id).arg(channelLabelText(node->component))
-            .arg(stateSetLabel(node->positiveStates), stateSetLabel(node->negativeStates));
+            .arg(stateSetLabel(node->positiveStates, true), stateSetLabel(node->negativeStates, true));
     return tr("%1 · node %2 · split on %3: %4 vs %5 · LOO eq. (1) %6 · %n trial(s)", nullptr, node->sampleCount())
         .arg(phaseLabelText(_phase)).arg(node->id).arg(channelLabelText(node->component))
         .arg(stateSetLabel(node->positiveStates), stateSetLabel(node->negativeStates))
