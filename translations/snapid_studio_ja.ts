@@ -1672,6 +1672,18 @@ Snap-fit assembly error identification and recovery.</source>
         <source>Dataset &apos;%1&apos;: %2 trials</source>
         <translation>データセット「%1」: %2 試行</translation>
     </message>
+    <message>
+        <source>Folders (*)</source>
+        <translation>フォルダ (*)</translation>
+    </message>
+    <message>
+        <source>New folder:</source>
+        <translation>新しいフォルダ：</translation>
+    </message>
+    <message>
+        <source>Create Project</source>
+        <translation>プロジェクトを作成</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::MessageLog</name>
@@ -1922,6 +1934,18 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>The trees are the same as the deployed model&apos;s.</source>
         <translation>決定木はデプロイ済みモデルと同じです。</translation>
+    </message>
+    <message>
+        <source>trained</source>
+        <translation>学習</translation>
+    </message>
+    <message>
+        <source>edited</source>
+        <translation>編集</translation>
+    </message>
+    <message>
+        <source>imported</source>
+        <translation>インポート</translation>
     </message>
 </context>
 <context>
@@ -2893,12 +2917,12 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
         <translation>シミュレーション：この計画では仮想セル上の部品は嵌合しません。</translation>
     </message>
     <message>
-        <source>Simulation: seated — the plan recovers the part on the virtual cell.</source>
-        <translation>シミュレーション：嵌合 — この計画で仮想セル上の部品は回復します。</translation>
+        <source>Simulation: seated — the plan recovers the part on the virtual cell, where it has now been carried out (run a new insertion to try again).</source>
+        <translation>シミュレーション：嵌合 — この計画で仮想セル上の部品は回復します。計画は仮想セル上で実行済みです（もう一度試すには新しく挿入を実行してください）。</translation>
     </message>
     <message>
-        <source>Simulation: not seated — the plan does not recover the part here.</source>
-        <translation>シミュレーション：未嵌合 — この計画ではここで部品は回復しません。</translation>
+        <source>Simulation: not seated — the plan does not recover the part here; it has been carried out (run a new insertion to try again).</source>
+        <translation>シミュレーション：未嵌合 — この計画ではここで部品は回復しません。計画は実行済みです（もう一度試すには新しく挿入を実行してください）。</translation>
     </message>
     <message>
         <source>Executed: seated.</source>
@@ -2925,11 +2949,11 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
         <translation>実行ログをスキップしました: %1</translation>
     </message>
     <message>
-        <source>Run %1: insertion at dx %2 mm, dtheta_z %3 deg (model %4)</source>
+        <source>Run %1: insertion at dx %2 mm, dθz %3° (model %4)</source>
         <translation>実行 %1: dx %2 mm、dθz %3° で挿入（モデル %4）</translation>
     </message>
     <message>
-        <source>Run %1: the offset as fixtured (dx %2 mm, dtheta_z %3 deg) is not in state %4&apos;s direction; the replica starts at dx %5 mm, dtheta_z %6 deg</source>
+        <source>Run %1: the offset as fixtured (dx %2 mm, dθz %3°) is not in state %4&apos;s direction; the replica starts at dx %5 mm, dθz %6°</source>
         <translation>実行 %1: 治具上のオフセット（dx %2 mm、dθz %3°）は状態 %4 の方向にありません。レプリカは dx %5 mm、dθz %6° から始めます</translation>
     </message>
     <message>

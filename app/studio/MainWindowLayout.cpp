@@ -30,7 +30,14 @@ void MainWindow::arrangeDefaultLayout() {
     // Two rows on the right: the 3-D view and the F/T plot above, the tree editor and the scores
     // below, each row split on its own, so the tree editor (canvas and inspector side by side)
     // gets the width it needs whatever the 3-D view's.
-    addDockWidget(Qt::LeftDockWidgetArea, browser);
+    // The Getting started checklist (when shown) above the trial browser, not a tab in front of it:
+    // the trials a campaign records show up while the next step stays in view.
+    QDockWidget* checklist = findChild<QDockWidget*>(QStringLiteral("startChecklist"), Qt::FindDirectChildrenOnly);
+    if (checklist) {
+        checklist->setFloating(false);
+        addDockWidget(Qt::LeftDockWidgetArea, checklist, Qt::Vertical);
+    }
+    addDockWidget(Qt::LeftDockWidgetArea, browser, Qt::Vertical);
     addDockWidget(Qt::RightDockWidgetArea, viewer);
     splitDockWidget(viewer, tree, Qt::Vertical);
     splitDockWidget(viewer, plot, Qt::Horizontal);
@@ -39,7 +46,7 @@ void MainWindow::arrangeDefaultLayout() {
     // The workflows' docks open as tabs beside a view, never as another row: a row of its own would
     // need more height than the screen has once several are open.
     for (QDockWidget* workflowDock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
-        if (_docks.contains(static_cast<ViewDock*>(workflowDock))) continue;
+        if (_docks.contains(static_cast<ViewDock*>(workflowDock)) || workflowDock == checklist) continue;
         workflowDock->setFloating(false);
         const Qt::DockWidgetArea area = dockWidgetArea(workflowDock);
         tabifyDockWidget(area == Qt::BottomDockWidgetArea ? log : area == Qt::LeftDockWidgetArea ? browser : scatter,

@@ -232,9 +232,17 @@ void MainWindow::onExcludedChanged(const QSet<QString>& ids) {
 }
 
 void MainWindow::chooseNewProject() {
-    // A save dialog: a folder that does not exist yet may be typed (it is created).
-    const QString folder = QFileDialog::getSaveFileName(this, tr("New project: an empty or a new folder"), QString(),
-                                                        QString(), nullptr, QFileDialog::ShowDirsOnly);
+    // A save dialog: a folder that does not exist yet may be typed (it is created). Its labels say
+    // so: "File name", "Save" and "All Files (*)" made a new user look for a file to save.
+    QFileDialog dialog(this, tr("New project: an empty or a new folder"));
+    dialog.setObjectName(QStringLiteral("newProjectDialog"));
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    dialog.setOption(QFileDialog::ShowDirsOnly);
+    dialog.setNameFilter(tr("Folders (*)"));
+    dialog.setLabelText(QFileDialog::FileName, tr("New folder:"));
+    dialog.setLabelText(QFileDialog::Accept, tr("Create Project"));
+    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return;
+    const QString folder = dialog.selectedFiles().front();
     if (folder.isEmpty()) return;
     newProject(folder, QFileInfo(folder).fileName());
 }

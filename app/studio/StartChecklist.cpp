@@ -3,6 +3,7 @@
 
 #include "RecentProjects.h"
 #include "workflows/WorkflowContext.h"
+#include "workflows/run/RunPanel.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -10,8 +11,11 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMainWindow>
 #include <QTimer>
 #include <QToolButton>
+
+#include <algorithm>
 
 namespace snapid::studio {
 
@@ -55,14 +59,19 @@ public:
         connect(&context, &WorkflowContext::projectChanged, this, &StartChecklist::update);
         connect(&context, &WorkflowContext::datasetChanged, this, &StartChecklist::update);
         connect(&context, &WorkflowContext::modelChanged, this, &StartChecklist::update);
+        _runs = window.findChild<run::RunPanel*>();
+        if (_runs) {
+            connect(_runs, &run::RunPanel::runEnded, this, &StartChecklist::update);
+            connect(_runs, &run::RunPanel::earlierRunsLoaded, this, &StartChecklist::update);
+        }
         update();
     }
 
-    /// Which steps are done: a project, a dataset with trials, a model.
+    /// Which steps are done: a project, a dataset with trials, a model, a run of the project seated.
     void update() {
         const bool done[kSteps] = {_context.project() != nullptr,
                                    _context.dataset() && !_context.dataset()->trials.empty(), _context.model() != nullptr,
-                                   false};
+                                   _context.project() && aRunSeated()};
         for (int step = 0; step < kSteps; ++step) _ticks[step]->setText(done[step] ? QStringLiteral("✔") : QStringLiteral("○"));
     }
 
@@ -74,6 +83,17 @@ protected:
 
 private:
     static constexpr int kSteps = 4;
+
+    /// This session's runs or the project's earlier ones (the Run dock lists both).
+    bool aRunSeated() const {
+        if (!_runs) return false;
+        const QString seated = QStringLiteral("seated");
+        for (const auto& run : _runs->runs())
+            if (run.outcome() == seated) return true;
+        for (const auto& run : _runs->earlierRuns())
+            if (run.outcome == seated) return true;
+        return false;
+    }
 
     void retranslateUi() {
         _intro->setText(tr("<b>From a first start to a recovery</b>, on the virtual cell or a UR3 cell:"));
@@ -88,6 +108,7 @@ private:
     }
 
     WorkflowContext& _context;
+    run::RunPanel* _runs = nullptr;
     QLabel* _intro = nullptr;
     QLabel* _ticks[kSteps] = {};
     QLabel* _texts[kSteps] = {};
@@ -106,10 +127,20 @@ QDockWidget* installStartChecklist(WorkflowHost& host, WorkflowContext& context)
     dock->hide();
     // A first start (no project ever opened): shown in front, once the layout is restored.
     if (RecentProjects::list().isEmpty())
-        QTimer::singleShot(0, dock, [dock, &context] {
+        QTimer::singleShot(0, dock, [dock, page, &context] {
             if (context.project()) return;
             dock->show();
             dock->raise();
+            // As tall as its steps (above the trial browser), so that none of them scrolls away;
+            // once the layout has placed it (the next turn of the event loop).
+            QTimer::singleShot(0, dock, [dock, page] {
+                auto* window = qobject_cast<QMainWindow*>(dock->parentWidget());
+                auto* browser = window ? window->findChild<QDockWidget*>(QStringLiteral("trialBrowser")) : nullptr;
+                if (!browser || window->dockWidgetArea(browser) != window->dockWidgetArea(dock)) return;
+                const int title = 2 * dock->fontMetrics().height(), both = dock->height() + browser->height();
+                const int steps = (page->hasHeightForWidth() ? page->heightForWidth(dock->width()) : page->sizeHint().height()) + title;
+                window->resizeDocks({dock, browser}, {steps, std::max(both - steps, browser->minimumSizeHint().height())}, Qt::Vertical);
+            });
         });
     return dock;
 }

@@ -63,3 +63,9 @@ if(SNAPID_BUILD_BENCHMARKS)
   add_executable(bench_live_trials ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_live_trials.cpp)
   target_link_libraries(bench_live_trials PRIVATE snapid_studio_test_base)
 endif()
+
+# A new user's first hour through what the window shows: first start, new project, a campaign in
+# the wizard, Retrain & Deploy, a run at an offset simulated and executed until seated.
+add_executable(tst_studio_first_hour tst_studio_first_hour.cpp)
+target_link_libraries(tst_studio_first_hour PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_first_hour)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the collection wizard's GUI suites share (tst_studio_collection, tst_studio_start_pose,
-// tst_studio_crash_resume, tst_studio_collection_append): a window on a project with a fast virtual
+// tst_studio_crash_resume, tst_studio_collection_append, tst_studio_first_hour): a window on a project with a fast virtual
 // cell, the wizard opened from its menu action, a three-trial plan, the cell check passed, and small finders.
 #pragma once
 
@@ -43,6 +43,14 @@ inline void click(QAbstractButton* button) {
     QVERIFY2(button, "button not found");
     QVERIFY2(button->isEnabled(), qPrintable(button->objectName() + QStringLiteral(" is disabled")));
     QTest::mouseClick(button, Qt::LeftButton);
+}
+
+/// Types `value` into a spin box as a user does: select all, type, Tab.
+inline void typeInto(QAbstractSpinBox* box, const QString& value) {
+    box->setFocus();
+    QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(box, value);
+    QTest::keyClick(box, Qt::Key_Tab);
 }
 
 inline std::string readAll(const std::filesystem::path& file) {

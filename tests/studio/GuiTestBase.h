@@ -33,6 +33,8 @@ public:
     void setAnswer(QMessageBox::StandardButton answer) { _answer = answer; }
     const QList<SeenDialog>& seen() const { return _seen; }
     void clear() { _seen.clear(); }
+    /// Off: dialogs are left to the test (a file dialog it fills in as a user would); on again after.
+    void setActive(bool active) { active ? _timer.start() : _timer.stop(); }
     /// True once a dialog has been seen (within `timeout_ms`).
     bool waitForDialog(int timeout_ms = 5000);
 

@@ -60,14 +60,7 @@ namespace {
 using snapid::test::child;
 using snapid::test::click;
 using snapid::test::readAll;
-
-/// Types `value` into a spin box as a user does: select all, type, Tab.
-void typeInto(QAbstractSpinBox* box, const QString& value) {
-    box->setFocus();
-    QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
-    QTest::keyClicks(box, value);
-    QTest::keyClick(box, Qt::Key_Tab);
-}
+using snapid::test::typeInto;
 
 /// With SNAPID_SCREENSHOT_DIR set, the wizard's pages are saved there for the user guide.
 void screenshot(QWidget* widget, const char* name) {
@@ -179,6 +172,22 @@ private slots:
         QCOMPARE(window->project()->activeDataset(), std::string("grid3"));
         // The new dataset can be trained at once: Retrain & Deploy is enabled without reopening.
         QVERIFY(window->findChild<QAction*>(QStringLiteral("retrainDeployAction"))->isEnabled());
+    }
+
+    void thePlaneLegendWrapsInsteadOfBeingCut() {
+        snapid::studio::OffsetPlaneWidget plane;
+        const auto rows = [&](int width) {
+            plane.resize(width, 300);
+            std::set<double> tops;
+            for (const QRectF& item : plane.legendLayout()) {
+                if (item.right() > width) return -1; // cut ("runni" on the Run page)
+                tops.insert(item.top());
+            }
+            return int(tops.size());
+        };
+        QCOMPARE(rows(900), 1);
+        QVERIFY(rows(360) > 1);
+        QVERIFY(rows(200) > rows(360));
     }
 
     void skipRedoAndPauseBehave() {

@@ -32,13 +32,31 @@ QStringList OffsetPlaneWidget::legendTexts() const {
     return {tr("planned"), tr("recorded (colour: state)"), tr("skipped"), tr("running")};
 }
 
-void OffsetPlaneWidget::drawLegend(QPainter& p, const QRectF& area) const {
+std::vector<QRectF> OffsetPlaneWidget::legendLayout(double* height) const {
+    const QFontMetricsF fm(font());
+    const double r = 4.0, row = fm.height() + 4, left = 8;
+    std::vector<QRectF> at;
+    double x = left, y = 2 + row / 2;
+    for (const QString& text : legendTexts()) {
+        const double w = 2 * r + 4 + fm.horizontalAdvance(text);
+        if (x > left && x + w > width() - 4) { // the next row
+            x = left;
+            y += row;
+        }
+        at.emplace_back(x, y - row / 2, w, row);
+        x += w + 12;
+    }
+    if (height) *height = y + row / 2;
+    return at;
+}
+
+void OffsetPlaneWidget::drawLegend(QPainter& p) const {
     const QFontMetricsF fm(font());
     const QStringList texts = legendTexts();
-    const double r = 4.0, y = area.center().y();
-    double x = area.left() + 8;
+    const std::vector<QRectF> items = legendLayout();
+    const double r = 4.0;
     for (int i = 0; i < texts.size(); ++i) {
-        const QPointF at(x + r, y);
+        const QPointF at(items[i].x() + r, items[i].center().y());
         p.setBrush(Qt::NoBrush);
         p.setPen(QPen(palette().text().color(), 1.0));
         if (i == 1) p.setBrush(snapid::widgets::stateColor(1));
@@ -51,8 +69,7 @@ void OffsetPlaneWidget::drawLegend(QPainter& p, const QRectF& area) const {
             p.drawEllipse(at, r, r);
         }
         p.setPen(palette().text().color());
-        p.drawText(QPointF(x + 2 * r + 4, y + fm.ascent() / 2 - 1), texts[i]);
-        x += 2 * r + 4 + fm.horizontalAdvance(texts[i]) + 12;
+        p.drawText(QPointF(items[i].x() + 2 * r + 4, at.y() + fm.ascent() / 2 - 1), texts[i]);
     }
 }
 
@@ -73,7 +90,9 @@ OffsetPlaneWidget::Frame OffsetPlaneWidget::frame() const {
     const QFontMetrics fm(font());
     f.left = fm.horizontalAdvance(QStringLiteral("-10")) + fm.height() + 8;
     const int bottom = 2 * fm.height() + 6;
-    const int top = fm.height() + 10; // the legend's row
+    double legend = 0;
+    (void)legendLayout(&legend);
+    const int top = int(std::ceil(legend)) + 6; // under the legend's rows
     f.plot = QRectF(f.left, top, std::max(10, width() - f.left - 10), std::max(10, height() - bottom - top));
     return f;
 }
@@ -83,7 +102,7 @@ void OffsetPlaneWidget::paintEvent(QPaintEvent*) {
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().base());
     const Frame f = frame();
-    drawLegend(p, QRectF(0, 2, width(), QFontMetrics(font()).height() + 4));
+    drawLegend(p);
     drawAxes(p, f);
     drawMarkers(p, f);
 }

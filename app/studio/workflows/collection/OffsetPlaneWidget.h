@@ -33,6 +33,9 @@ public:
 
     /// The legend's entries above the plane, in the current language: planned, recorded, skipped, current.
     QStringList legendTexts() const;
+    /// Where each legend item (marker and meaning) is drawn, wrapped into as many rows as the width
+    /// needs (a translation, a narrow page); `height` (if given) gets the rows' height.
+    std::vector<QRectF> legendLayout(double* height = nullptr) const;
 
     QSize sizeHint() const override { return {300, 260}; }
     QSize minimumSizeHint() const override { return {160, 140}; }
@@ -49,8 +52,8 @@ private:
         QPointF toScreen(double dx, double dt) const;
     };
     Frame frame() const;
-    /// One row of markers with their meaning at the top of `area`.
-    void drawLegend(QPainter& p, const QRectF& area) const;
+    /// The markers with their meaning at the top of the widget (legendLayout()).
+    void drawLegend(QPainter& p) const;
     /// Grid lines and ticks at whole units, the frame and the axis titles.
     void drawAxes(QPainter& p, const Frame& f) const;
     /// One marker per offset (repeats: one, bigger, with the recorded count), then the running one.

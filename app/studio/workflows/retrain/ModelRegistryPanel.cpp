@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/retrain/ModelRegistryPanel.h"
 
+#include "CoreMessageText.h"
 #include "workflows/retrain/RetrainReport.h"
 
 #include <QEvent>
@@ -76,10 +77,10 @@ void ModelRegistryPanel::setVersions(const std::vector<RegistryVersion>& version
         const QString version = v.active ? tr("● v%1 (active)").arg(v.version) : tr("v%1").arg(v.version);
         _table->setItem(row, VersionColumn, item(version));
         _table->setItem(row, DeployedColumn, item(QString::fromStdString(v.deployedAt)));
-        _table->setItem(row, SourceColumn, item(QString::fromStdString(v.source)));
+        _table->setItem(row, SourceColumn, item(modelSourceText(v.source)));
         QString validation = v.validationSuccess ? percentText(*v.validationSuccess) : tr("not validated");
         if (v.validationSuccess && !v.validationMethod.empty())
-            validation += QStringLiteral(" (%1)").arg(QString::fromStdString(v.validationMethod));
+            validation += QStringLiteral(" (%1)").arg(coreMessageText(v.validationMethod));
         _table->setItem(row, ValidationColumn, item(validation));
         _table->setItem(row, NoteColumn, item(QString::fromStdString(v.note), true));
     }

@@ -65,6 +65,13 @@ QString percentText(double rate) {
     return QStringLiteral("%1 %").arg(100.0 * rate, 0, 'f', 1);
 }
 
+QString modelSourceText(const std::string& source) {
+    if (source == "trained") return ReportText::tr("trained");
+    if (source == "edited") return ReportText::tr("edited");
+    if (source == "imported") return ReportText::tr("imported");
+    return QString::fromStdString(source); // another tool's word: shown as written
+}
+
 QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& heading, const QStringList& diff,
                             bool hasDeployed) {
     const snapid::SuccessRates& r = check.report.rates;

@@ -25,4 +25,7 @@ QString candidateReportHtml(const CandidateCheck& check, const ReportHeading& he
 QString percentText(int numerator, int denominator);
 QString percentText(double rate);
 
+/// A registry entry's source ("trained", "edited", "imported") in the user's language.
+QString modelSourceText(const std::string& source);
+
 } // namespace snapid::studio

@@ -465,9 +465,9 @@ bool RetrainWorkflow::_deploy(const Run& run) {
                                 .arg(percentText(run.check.successRate)));
     qCInfo(lcRetrain).noquote() << tr("Deployed model version %1 (%2, validation success %3 % by %4)")
                                        .arg(version)
-                                       .arg(run.source)
+                                       .arg(modelSourceText(run.source.toStdString()))
                                        .arg(100.0 * run.check.successRate, 0, 'f', 1)
-                                       .arg(QString::fromStdString(run.check.method));
+                                       .arg(coreMessageText(run.check.method));
     refreshRegistry();
     _reloadWhenIdle();
     emit modelDeployed(version);

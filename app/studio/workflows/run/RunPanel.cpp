@@ -20,6 +20,7 @@
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSet>
 #include <QSettings>
 #include <QSignalBlocker>
@@ -176,11 +177,6 @@ void RunPanel::buildUi() {
     _banner->setAlignment(Qt::AlignCenter);
     layout->addWidget(_banner);
 
-    _steps = new QListWidget(this);
-    _steps->setObjectName(QStringLiteral("runStepsList"));
-    _steps->setMaximumHeight(120);
-    layout->addWidget(_steps);
-
     _plan = new QListWidget(this);
     _plan->setObjectName(QStringLiteral("planList"));
     _plan->setMaximumHeight(90);
@@ -201,6 +197,12 @@ void RunPanel::buildUi() {
     _outcome->setWordWrap(true);
     layout->addWidget(_outcome);
 
+    // The decision's steps come after the plan's buttons: banner, plan and buttons fit a short dock.
+    _steps = new QListWidget(this);
+    _steps->setObjectName(QStringLiteral("runStepsList"));
+    _steps->setMaximumHeight(120);
+    layout->addWidget(_steps);
+
     _runsList = new QListWidget(this);
     _runsList->setObjectName(QStringLiteral("runsList"));
     connect(_runsList, &QListWidget::currentRowChanged, this, &RunPanel::onRunSelected);
@@ -216,7 +218,10 @@ void RunPanel::connectSession() {
     connect(_session, &RunSession::stepReported, this, &RunPanel::onStep);
     connect(_session, &RunSession::runIdentified, this, &RunPanel::onIdentified);
     connect(_session, &RunSession::runHalted, this, &RunPanel::onHalted);
-    connect(_session, &RunSession::runEnded, this, &RunPanel::runEnded);
+    connect(_session, &RunSession::runEnded, this, [this](const QString& runId) {
+        revealNextStep(_banner, _outcome); // the outcome of Simulate or Execute
+        emit runEnded(runId);
+    });
     connect(_session, &RunSession::runLogged, this, &RunPanel::runLogged);
     connect(_session, &RunSession::message, _outcome, &QLabel::setText);
     connect(_session, &RunSession::stateChanged, this, &RunPanel::updateUi);
@@ -327,7 +332,18 @@ void RunPanel::onIdentified(const QString& runId) {
     showDecision(*run);
     showPlan(*run);
     refreshRunsList();
+    revealNextStep(_banner, _outcome);
     emit runIdentified(runId);
+}
+
+void RunPanel::revealNextStep(QWidget* from, QWidget* to) {
+    // The dock scrolls when the panel is taller than it (ScreenFit): show what to read and press next.
+    for (QWidget* w = parentWidget(); w; w = w->parentWidget())
+        if (auto* scroll = qobject_cast<QScrollArea*>(w)) {
+            scroll->ensureWidgetVisible(from, 0, 0);
+            scroll->ensureWidgetVisible(to, 0, 0);
+            return;
+        }
 }
 
 void RunPanel::onHalted(const QString& runId, bool stopped, const QString& error, bool planJob) {

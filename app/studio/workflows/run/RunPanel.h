@@ -73,6 +73,8 @@ private:
     void connectSession();
     void updateUi();
     void onRunStarted(const QString& runId);
+    /// Scrolls the dock (when it scrolls) so that `from` to `to` are in view, `to` at least.
+    void revealNextStep(QWidget* from, QWidget* to);
     void onStep(const QString& runId, const snapid::cell::RecoveryStep& step);
     void onIdentified(const QString& runId);
     void onHalted(const QString& runId, bool stopped, const QString& error, bool planJob);

@@ -166,7 +166,7 @@ QString RunSession::startInsertion(const snapid::cell::PoseOffset& requested, st
     cell.setDisplayedOffset(offset);
     log(*run);
     emit runStarted(id);
-    qCInfo(lcRun).noquote() << tr("Run %1: insertion at dx %2 mm, dtheta_z %3 deg (model %4)")
+    qCInfo(lcRun).noquote() << tr("Run %1: insertion at dx %2 mm, dθz %3° (model %4)")
                                    .arg(id)
                                    .arg(run->offset.dx_mm, 0, 'f', 2)
                                    .arg(run->offset.dtheta_z_deg, 0, 'f', 2)
@@ -300,8 +300,8 @@ bool RunSession::startReplica(const RunRecord& run) {
     const int state = run.plan->state;
     const snapid::cell::PoseOffset offset = replicaStartOffset(run.offset, state);
     if (offset.dx_mm != run.offset.dx_mm || offset.dtheta_z_deg != run.offset.dtheta_z_deg)
-        qCInfo(lcRun).noquote() << tr("Run %1: the offset as fixtured (dx %2 mm, dtheta_z %3 deg) is not in state %4's "
-                                      "direction; the replica starts at dx %5 mm, dtheta_z %6 deg")
+        qCInfo(lcRun).noquote() << tr("Run %1: the offset as fixtured (dx %2 mm, dθz %3°) is not in state %4's "
+                                      "direction; the replica starts at dx %5 mm, dθz %6°")
                                        .arg(run.id)
                                        .arg(run.offset.dx_mm, 0, 'f', 2)
                                        .arg(run.offset.dtheta_z_deg, 0, 'f', 2)
@@ -358,8 +358,10 @@ void RunSession::onPlanDone(const QString& runId, bool onSession, bool simulatio
                                  : tr("Simulation: the plan would NOT seat the part on the virtual cell."));
     } else {
         run->status = simulation ? RunStatus::Simulated : RunStatus::Executed;
-        emit message(simulation ? (done.seated ? tr("Simulation: seated — the plan recovers the part on the virtual cell.")
-                                               : tr("Simulation: not seated — the plan does not recover the part here."))
+        emit message(simulation ? (done.seated ? tr("Simulation: seated — the plan recovers the part on the virtual cell, where it "
+                                                    "has now been carried out (run a new insertion to try again).")
+                                               : tr("Simulation: not seated — the plan does not recover the part here; it has "
+                                                    "been carried out (run a new insertion to try again)."))
                                 : (done.seated ? tr("Executed: seated.") : tr("Executed: not seated.")));
     }
     log(*run);
