@@ -286,14 +286,17 @@ private:
         runId = insertAt(window, *panel, QStringLiteral("-1"), QStringLiteral("1"));
         QVERIFY(!runId.isEmpty());
         shoot(&window, "14-run2-identified");
+        const QString decision = child<QLabel>(panel, "decisionBanner")->text();
         dialogs().clear();
         dialogs().setAnswer(QMessageBox::Yes);
         click(child<QPushButton>(panel, "executeButton")); // the confirmation, answered Yes
         QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty() && ended.back().at(0).toString() == runId, kTrialTimeout_ms);
         QCOMPARE(dialogs().seen().size(), 1);
         QCOMPARE(dialogs().seen().front().title, RunPanel::tr("Execute the recovery plan"));
+        qInfo().noquote() << "The Execute confirmation:" << dialogs().seen().front().text; // for the walk's reader
         QCOMPARE(panel->currentRun()->outcome(), QStringLiteral("seated"));
         QCOMPARE(child<QLabel>(panel, "runOutcomeLabel")->text(), RunSession::tr("Executed: seated."));
+        QCOMPARE(child<QLabel>(panel, "decisionBanner")->text(), decision); // not a retry's "probing …"
         QCOMPARE(tick(window.findChild<QDockWidget*>(QStringLiteral("startChecklist")), 4), QStringLiteral("✔"));
         shoot(&window, "15-executed-seated");
     }

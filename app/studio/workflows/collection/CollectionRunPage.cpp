@@ -361,9 +361,10 @@ void CollectionRunPage::showOutcome() {
     (seated ? _success : _failure)->setChecked(true);
     _note->clear();
     setState(State::WaitingForOutcome, tr("Trial %1 stopped. Confirm the outcome.").arg(QString::fromStdString(recorded.trial.id)));
-    _suggestion->setText(suggestion.seated ? tr("Suggested: <b>%1</b> (%2)").arg(seated ? tr("success") : tr("failure"),
-                                                                                  QString::fromStdString(suggestion.reason))
-                                           : tr("No suggestion: %1").arg(QString::fromStdString(suggestion.reason)));
+    // The core's reason in the user's language where the catalogue has it (CoreMessageText).
+    const QString reason = coreMessageText(suggestion.reason).toHtmlEscaped();
+    _suggestion->setText(suggestion.seated ? tr("Suggested: <b>%1</b> (%2)").arg(seated ? tr("success") : tr("failure"), reason)
+                                           : tr("No suggestion: %1").arg(reason));
     _confirm->setFocus();
 }
 

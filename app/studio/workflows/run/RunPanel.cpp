@@ -321,7 +321,10 @@ void RunPanel::onStep(const QString& runId, const snapid::cell::RecoveryStep& st
     if (!run || run != currentRun() || viewingOtherRun()) return;
     _steps->addItem(QStringLiteral("%1  %2").arg(step.time_s, 6, 'f', 2).arg(recoveryStepText(step)));
     _steps->scrollToBottom();
-    if (step.kind == snapid::cell::RecoveryStepKind::Identify && step.state && step.uncertain && _session->probesWhenUncertain())
+    // The banner shows the run's decision: the plan's re-identifications (after a retry's insertion)
+    // go to the steps only, so that "probing …" does not stay there once the plan has ended.
+    if (!run->plan && step.kind == snapid::cell::RecoveryStepKind::Identify && step.state && step.uncertain &&
+        _session->probesWhenUncertain())
         _banner->setText(tr("State %1? The assembly tree is uncertain — probing …").arg(*step.state));
 }
 
