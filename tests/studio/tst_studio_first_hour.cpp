@@ -294,6 +294,7 @@ private:
         QCOMPARE(dialogs().seen().size(), 1);
         QCOMPARE(dialogs().seen().front().title, RunPanel::tr("Execute the recovery plan"));
         qInfo().noquote() << "The Execute confirmation:" << dialogs().seen().front().text; // for the walk's reader
+        QVERIFY(!dialogs().seen().front().text.contains(QStringLiteral("  ("))); // a count without a unit: one space
         QCOMPARE(panel->currentRun()->outcome(), QStringLiteral("seated"));
         QCOMPARE(child<QLabel>(panel, "runOutcomeLabel")->text(), RunSession::tr("Executed: seated."));
         QCOMPARE(child<QLabel>(panel, "decisionBanner")->text(), decision); // not a retry's "probing …"

@@ -396,7 +396,7 @@ QString RunPanel::limitsText(const snapid::MotionPlan& plan) const {
         const QString key = QString::fromStdString(l.key);
         if (keys.contains(key))
             lines << tr("%1: %2 %3 (%4)").arg(snapid::widgets::safetyLimitName(key)).arg(l.value)
-                         .arg(QString::fromStdString(l.unit), key);
+                         .arg(QString::fromStdString(l.unit), key).replace(QStringLiteral("  ("), QStringLiteral(" (")); // no unit
     }
     return lines.join(QLatin1Char('\n'));
 }
