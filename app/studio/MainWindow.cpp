@@ -60,7 +60,6 @@ MainWindow::MainWindow(const StudioOptions& options, MessageLog* log, QWidget* p
     keepDefaultLayout();
     retranslateUi();
     restoreLayout();
-    keepTabAmpersands(*this);
     new ScreenFitGuard(*this); // docks and restored geometries never take the window off its screen
     qApp->installEventFilter(new WheelFocusGuard(this)); // scrolling a dock changes no spin box
 

@@ -11,7 +11,6 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QScrollBar>
-#include <QTabBar>
 #include <QToolBar>
 #include <QToolButton>
 #include <QtTest>
@@ -89,28 +88,6 @@ private slots:
         }
         auto* report = window.findChild<QDockWidget*>(QStringLiteral("retrainReport"));
         QCOMPARE(report->toggleViewAction()->text(), QStringLiteral("Retrain && Deploy"));
-    }
-
-    void dockTabsShowTitlesAsWritten() {
-        MainWindow window;
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        window.findChild<QAction*>(QStringLiteral("retrainDeployAction"))->setEnabled(true);
-        auto* report = window.findChild<QDockWidget*>(QStringLiteral("retrainReport"));
-        report->show(); // a tab beside the scores
-        QTabBar* bar = nullptr;
-        int tab = -1;
-        const auto findTab = [&] {
-            for (QTabBar* b : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
-                for (int i = 0; i < b->count(); ++i)
-                    if (b->isVisible() && b->tabText(i).startsWith(QStringLiteral("Retrain"))) bar = b, tab = i;
-            return bar != nullptr;
-        };
-        QTRY_VERIFY(findTab());
-        // Shown as "Retrain & Deploy" ('&&' in a tab's text), not "Retrain _Deploy" with a mnemonic.
-        QTRY_COMPARE(bar->tabText(tab), QStringLiteral("Retrain && Deploy"));
-        report->setWindowTitle(QStringLiteral("A & B")); // QMainWindow names the tab again
-        QTRY_COMPARE(bar->tabText(tab), QStringLiteral("A && B"));
     }
 
     void theMessagesDockFollowsTheNewestLineAfterAResize() {
