@@ -232,9 +232,23 @@ MoveReport SafeRobotArm::afterMotion(const char* what, const MoveReport& report)
 
 MoveReport SafeRobotArm::moveToStartPose(const PoseOffset& offset, const MotionSpeed& speed) {
     throwIfLatched();
-    const SafetyVerdict v = _envelope.check({_arm.tcpPose(), _envelope.startPoseTarget(offset), speed});
+    const TaskPose target = _envelope.startPoseTarget(offset);
+    // From inside the fixture (a probing that ended a few hundredths of a millimetre off its
+    // centre, an arm stopped mid-insertion) the part leaves straight up first, a free move, and
+    // moves sideways at the start height: the path, and so the judged speed, never depends on how
+    // far off the arm stopped.
+    MoveReport retreat{MoveEnd::Completed, 0.0};
+    if (const TaskPose from = _arm.tcpPose(); _envelope.movesSidewaysBelowTheStartHeight(from, target)) {
+        RelativeMove up;
+        up.dz_mm = target.position_mm.z() - from.position_mm.z();
+        retreat = moveRelative(up, speed);
+        if (retreat.end != MoveEnd::Completed) return retreat;
+    }
+    const SafetyVerdict v = _envelope.check({_arm.tcpPose(), target, speed});
     if (!v.allowed) throw ArmError(v.reason + " (move to the start pose refused)");
-    return guarded("the move to the start pose", [&] { return _arm.moveToStartPose(offset, speed); });
+    MoveReport report = guarded("the move to the start pose", [&] { return _arm.moveToStartPose(offset, speed); });
+    report.duration_s += retreat.duration_s;
+    return report;
 }
 
 MoveReport SafeRobotArm::moveRelative(const RelativeMove& delta, const MotionSpeed& speed, const StopCondition& stop) {

@@ -41,6 +41,8 @@ public:
 /// (reportFault: a driver's thread or the user interface) or thrown by the wrapped arm latches
 /// through the same path. After a force, torque or saturation stop the arm backs off backOff_mm
 /// up (-z) if the envelope allows it. Latched calls throw SafetyStop until acknowledge().
+/// moveToStartPose from below the start height, when it is more than a straight -z retreat, first
+/// retreats straight up to the start height (a checked relative move), then moves sideways there.
 /// stop() ends the running motion (MoveEnd::Stopped, not latched); a stop() that arrives while no
 /// motion runs is kept and ends the next motion at once, so no stop is lost between two moves.
 /// Thread-safety as RobotArm.

@@ -106,15 +106,8 @@ SafetyVerdict SafetyEnvelope::check(const MoveRequest& m) const {
                                    number(s.accel_mm_s2) + " mm/s^2, " + number(s.angularSpeed_deg_s) + " deg/s, " +
                                    number(s.angularAccel_deg_s2) + " deg/s^2)");
     // A contact move ends below the start height, or starts below it and does more than retreat
-    // straight up (a sideways or turning move while the part may still be in the fixture). A pure
-    // -z retreat out of the fixture (the return to the start pose after probing) is a free move.
-    const double start_z = _nominalStart.position_mm.z();
-    const bool endsBelow = m.to.position_mm.z() - start_z > kStartHeightTolerance_mm;
-    const bool startsBelow = m.from.position_mm.z() - start_z > kStartHeightTolerance_mm;
-    const Eigen::Vector3d step = m.to.position_mm - m.from.position_mm;
-    const bool straightUp = std::hypot(step.x(), step.y()) <= kStartHeightTolerance_mm && step.z() <= 0.0 &&
-                            Eigen::AngleAxisd(m.from.rotation.transpose() * m.to.rotation).angle() <= rad(0.01);
-    const bool contact = endsBelow || (startsBelow && !straightUp);
+    // straight up. A pure -z retreat out of the fixture is a free move.
+    const bool contact = belowStartHeight(m.to) || movesSidewaysBelowTheStartHeight(m.from, m.to);
     if (contact && s.speed_mm_s > l.maxInsertionSpeed_mm_s)
         return refuse("maxInsertionSpeed_mm_s",
                       over("linear speed of a move below the start height", s.speed_mm_s, l.maxInsertionSpeed_mm_s, "mm/s"));
@@ -128,6 +121,17 @@ SafetyVerdict SafetyEnvelope::check(const MoveRequest& m) const {
         return refuse("maxAngularAccel_deg_s2",
                       over("angular acceleration", s.angularAccel_deg_s2, l.maxAngularAccel_deg_s2, "deg/s^2"));
     return {};
+}
+
+bool SafetyEnvelope::belowStartHeight(const TaskPose& p) const {
+    return p.position_mm.z() - _nominalStart.position_mm.z() > kStartHeightTolerance_mm;
+}
+
+bool SafetyEnvelope::movesSidewaysBelowTheStartHeight(const TaskPose& from, const TaskPose& to) const {
+    const Eigen::Vector3d step = to.position_mm - from.position_mm;
+    const bool straightUp = std::hypot(step.x(), step.y()) <= kStartHeightTolerance_mm && step.z() <= 0.0 &&
+                            Eigen::AngleAxisd(from.rotation.transpose() * to.rotation).angle() <= rad(0.01);
+    return belowStartHeight(from) && !straightUp;
 }
 
 SafetyVerdict SafetyEnvelope::checkRecoveryStep(const snapid::MotionStep& step) const {

@@ -43,6 +43,11 @@ public:
     /// or a start below it with more than a straight -z retreat), else within maxSpeed_mm_s;
     /// accelerations and angular speeds within theirs; all positive.
     SafetyVerdict check(const MoveRequest& move) const;
+    /// True when `pose` is more than 0.05 mm (the tolerance of a TCP read back) below the start height.
+    bool belowStartHeight(const TaskPose& pose) const;
+    /// True when `from` is below the start height and the move to `to` is more than a straight -z
+    /// retreat: a sideways or turning move while the part may still be in the fixture.
+    bool movesSidewaysBelowTheStartHeight(const TaskPose& from, const TaskPose& to) const;
     /// One recovery step: |dx| <= maxRecoveryStepX_mm and |dtheta_z| <= maxRecoveryStepTheta_deg
     /// (the step's speed and pose are judged by check() when it is executed).
     SafetyVerdict checkRecoveryStep(const snapid::MotionStep& step) const;
