@@ -6,7 +6,11 @@
 //
 // The Studio that crashes is this test binary run again in a child QProcess, with
 // SNAPID_CRASH_CHILD_PROJECT naming the project: it opens the project, starts the campaign through
-// the wizard and confirms every outcome until it is killed (runCampaignUntilKilled below).
+// the wizard, confirms the first kTrialsBeforeKill outcomes and no more, and runs the next trial
+// paced to a quarter of the wall clock (16 s) after saying so on its stdout; the parent ends it
+// there (runCampaignUntilKilled below). However loaded the machine, the child cannot finish the
+// campaign first, and the end comes inside a trial's motion with exactly kTrialsBeforeKill trials
+// recorded.
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
 
@@ -34,9 +38,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 
 using snapid::studio::CollectionRunPage;
@@ -52,6 +58,8 @@ constexpr const char* kChildSettingsVariable = "SNAPID_CRASH_CHILD_SETTINGS";
 constexpr const char* kDatasetName = "crash";
 constexpr int kPlannedTrials = 5;   // dx -2, -1, 0, 1, 2 mm
 constexpr int kTrialsBeforeKill = 2;
+constexpr double kKilledTrialTimeScale = 0.25; // the trial that is ended: ~4 s of motion in ~16 s
+constexpr const char* kKilledTrialStarted = "crash child: the trial to end has started";
 
 using snapid::test::child;
 using snapid::test::readAll;
@@ -67,10 +75,17 @@ std::vector<std::string> committedIds(const fs::path& dataset) {
     return ids;
 }
 
-/// Confirms every suggested outcome as soon as it is asked for.
-void confirmEveryOutcome(CollectionWizard& wizard, CollectionRunPage& run) {
-    QObject::connect(&run, &CollectionRunPage::stateChanged, &wizard, [&wizard](State state) {
-        if (state != State::WaitingForOutcome) return;
+/// Confirms the first kTrialsBeforeKill suggested outcomes as soon as they are asked for; then
+/// paces the cell slowly and says on stdout when the next trial starts (the parent ends it there).
+void confirmUntilTheTrialToEnd(CollectionWizard& wizard, CollectionRunPage& run, snapid::cell::VirtualCell& cell) {
+    auto confirmed = std::make_shared<int>(0);
+    QObject::connect(&run, &CollectionRunPage::stateChanged, &wizard, [&wizard, &cell, confirmed](State state) {
+        if (state == State::Running && *confirmed == kTrialsBeforeKill) {
+            std::printf("%s\n", kKilledTrialStarted);
+            std::fflush(stdout);
+        }
+        if (state != State::WaitingForOutcome || *confirmed == kTrialsBeforeKill) return;
+        if (++*confirmed == kTrialsBeforeKill) cell.setPacing(snapid::cell::Pacing::RealTime, kKilledTrialTimeScale);
         QTimer::singleShot(0, &wizard, [&wizard] {
             if (auto* confirm = child<QPushButton>(&wizard, "collectionConfirm"); confirm && confirm->isEnabled()) confirm->click();
         });
@@ -109,9 +124,9 @@ int runCampaignUntilKilled(int argc, char** argv) {
         return 2;
     }
     auto* run = child<CollectionRunPage>(wizard, "collectionRunPage");
-    confirmEveryOutcome(*wizard, *run);
+    confirmUntilTheTrialToEnd(*wizard, *run, window->cellSession().virtualCell());
     wizard->next();
-    return app.exec(); // until SIGKILL; a campaign that ends first leaves nothing to resume (the parent fails)
+    return app.exec(); // until SIGKILL or SIGTERM
 }
 
 } // namespace
@@ -129,8 +144,8 @@ private slots:
     void terminatedStudioProcessQuitsInOrderAndResumes() { endMidCampaignThenResume("terminated", true); }
 
 private:
-    /// A Studio child runs the campaign; once k trials are committed it gets SIGTERM (`terminate`)
-    /// or SIGKILL; then another Studio resumes the campaign to its end.
+    /// A Studio child runs the campaign; once k trials are committed and the next one has started
+    /// it gets SIGTERM (`terminate`) or SIGKILL; then another Studio resumes the campaign to its end.
     void endMidCampaignThenResume(const char* name, bool terminate) {
         const QString folder = _dir.filePath(QLatin1String(name));
         snapid::project::Project::create(folder.toStdString(), "crash");
@@ -141,14 +156,16 @@ private:
         environment.insert(QLatin1String(kChildProjectVariable), folder);
         environment.insert(QLatin1String(kChildSettingsVariable), _dir.filePath(QStringLiteral("child-settings-") + QLatin1String(name)));
         studio.setProcessEnvironment(environment);
-        studio.setProcessChannelMode(QProcess::ForwardedChannels);
+        studio.setProcessChannelMode(QProcess::ForwardedErrorChannel); // stdout: the child's announcement
         studio.start(QCoreApplication::applicationFilePath(), {});
         QVERIFY2(studio.waitForStarted(10000), qPrintable(studio.errorString()));
 
-        // Killed as soon as k trials are committed: mid-campaign, most likely inside a trial.
-        QTRY_VERIFY_WITH_TIMEOUT(committedIds(dataset).size() >= std::size_t(kTrialsBeforeKill) ||
-                                     studio.state() == QProcess::NotRunning, 15000);
+        // Ended inside trial k+1's motion: the child has said the trial started, and it runs 16 s.
+        QByteArray said;
+        QTRY_VERIFY_WITH_TIMEOUT((said += studio.readAllStandardOutput()).contains(kKilledTrialStarted) ||
+                                     studio.state() == QProcess::NotRunning, 60000);
         QCOMPARE(studio.state(), QProcess::Running);
+        QTRY_COMPARE_WITH_TIMEOUT(committedIds(dataset).size(), std::size_t(kTrialsBeforeKill), 10000);
         if (terminate) {
             studio.terminate(); // SIGTERM: the trial under way is stopped, the Studio quits in order
             QVERIFY(studio.waitForFinished(20000));
@@ -163,8 +180,7 @@ private:
         // What the ended Studio left: every committed trial, byte for byte.
         const snapid::Dataset before = snapid::loadDataset(dataset);
         const std::size_t recorded = before.trials.size();
-        QVERIFY(recorded >= std::size_t(kTrialsBeforeKill));
-        QVERIFY(recorded < std::size_t(kPlannedTrials));
+        QCOMPARE(recorded, std::size_t(kTrialsBeforeKill)); // the trial in motion is not written
         std::map<std::string, std::string> assemblyCsv;
         for (const auto& t : before.trials) assemblyCsv[t.id] = readAll(dataset / "trials" / (t.id + "_assembly.csv"));
 
