@@ -239,8 +239,10 @@ MoveReport SafeRobotArm::moveToStartPose(const PoseOffset& offset, const MotionS
     // far off the arm stopped.
     MoveReport retreat{MoveEnd::Completed, 0.0};
     if (const TaskPose from = _arm.tcpPose(); _envelope.movesSidewaysBelowTheStartHeight(from, target)) {
+        // 1 mm past the start height: a streamed retreat that stops a little short is out still.
+        constexpr double kClearance_mm = 1.0;
         RelativeMove up;
-        up.dz_mm = target.position_mm.z() - from.position_mm.z();
+        up.dz_mm = target.position_mm.z() - from.position_mm.z() - kClearance_mm;
         retreat = moveRelative(up, speed);
         if (retreat.end != MoveEnd::Completed) return retreat;
     }

@@ -42,7 +42,7 @@ public:
 /// through the same path. After a force, torque or saturation stop the arm backs off backOff_mm
 /// up (-z) if the envelope allows it. Latched calls throw SafetyStop until acknowledge().
 /// moveToStartPose from below the start height, when it is more than a straight -z retreat, first
-/// retreats straight up to the start height (a checked relative move), then moves sideways there.
+/// retreats straight up to 1 mm above the start height (a checked relative move), then moves there.
 /// stop() ends the running motion (MoveEnd::Stopped, not latched); a stop() that arrives while no
 /// motion runs is kept and ends the next motion at once, so no stop is lost between two moves.
 /// Thread-safety as RobotArm.

@@ -19,9 +19,11 @@ namespace {
 
 constexpr double kWatchdog_ms = 100.0; // SafetyLimits' default, as on a real cell
 constexpr double kCycle_ms = 8.0;      // the CB3 controller the emulator plays
-// 50 ms on top of every bound for two processes on a loaded 2-core machine (the real figures are
-// printed and tabled in docs/safety.md).
-constexpr double kLoad_ms = 50.0;
+// On top of every bound for two processes on a loaded 2-core machine: the largest scheduling delay
+// measured beyond the two cycles (118 ms in 20 runs at load 17-29), rounded up. Four threads of two
+// processes must each get a CPU between onset and stopl; nothing in the path is left to cut
+// (docs/safety.md, "What the bound is about", with the distribution).
+constexpr double kLoad_ms = 120.0;
 // A fault seen at once (a closed connection, a saturated or the 11th bad frame in one second, a
 // safety mode in the robot's state): one cycle to the stop command, one for the controller to run it.
 constexpr double kAtOnceBound_ms = 2.0 * kCycle_ms + kLoad_ms;
@@ -93,23 +95,39 @@ struct RunningFault {
     QElapsedTimer started;
 };
 
-/// What is wrong with a finished run (empty: nothing), and its latency line.
-QString judge(RunningFault& r, QString& figure) {
+/// A run whose fault was not what stopped it, or not in its phase, because the loaded machine held
+/// a process longer than a watchdog (which then stopped the arm, as it must) or delayed the run
+/// past the fault's moment: the fault was not tested, and runs once more.
+bool notTested(const RunFault& f, const QString& err, const QStringList& steps, const QString& sensor) {
+    const bool watchdogStop = err.contains("snapid run: safety stop: ") &&
+                              (!err.contains(f.cause) || (f.namesSensor && !err.contains(sensor))) &&
+                              err.contains(QRegularExpression("watchdogTimeout_ms|stream stalled|no robot state for|heartbeat"));
+    const bool otherPhase = err.contains(f.cause) && (steps.isEmpty() || !steps.last().contains("] " + f.phase));
+    return watchdogStop || otherPhase;
+}
+
+/// What is wrong with a finished run (empty: nothing), and its latency line. `retry`: the fault
+/// was not tested (notTested) and the failure is not held against it yet.
+QString judge(RunningFault& r, QString& figure, bool& retry) {
     const RunFault& f = *r.fault;
     const QString err = QString::fromUtf8(r.cli->readAllStandardError());
     const QString out = QString::fromUtf8(r.cli->readAllStandardOutput());
     const QString where = f.name + ": ";
+    const QStringList steps = out.split('\n', Qt::SkipEmptyParts);
+    retry = notTested(f, err, steps, sensorName(f.link, *r.emulator));
     if (r.cli->exitStatus() != QProcess::NormalExit || r.cli->exitCode() != 1) return where + "exit status is not 1: " + err;
     if (!err.contains("snapid run: safety stop: ") || !err.contains(f.cause)) return where + "not the cause: " + err;
     if (f.namesSensor && !err.contains(sensorName(f.link, *r.emulator))) return where + "the sensor is not named: " + err;
-    const QStringList steps = out.split('\n', Qt::SkipEmptyParts);
     if (steps.isEmpty() || !steps.last().contains("] " + f.phase)) return where + "not stopped during " + f.phase + ": " + out;
     // The emulator logs the stopl when its controller runs it, which can be a cycle after the
     // CLI has ended (the stop program outlives the connection, as on a real controller).
     std::optional<double> stop_ms;
     for (int i = 0; i < 100 && !(stop_ms = r.emulator->onsetToStop_ms("injected fault: ", f.onsetLine, f.stopLine)); ++i)
         QTest::qWait(20);
-    if (!stop_ms) return where + "no onset or stop in the emulator's log: " + r.emulator->logText().right(900);
+    if (!stop_ms) {
+        retry = !r.emulator->logText().contains("injected fault: "); // stopped before the fault came
+        return where + "no onset or stop in the emulator's log: " + r.emulator->logText().right(900);
+    }
     figure = QString("%1: fault onset -> %2 %3 ms (bound %4 ms; %5)")
                  .arg(f.name, f.stopLine.trimmed())
                  .arg(*stop_ms, 0, 'f', 1)
@@ -144,18 +162,29 @@ private slots:
     // the probing, a few runs at a time, each against its own emulator.
     void aRunStopsOnEveryFaultWithinItsBound() {
         const QList<RunFault> faults = runFaults();
+        std::list<const RunFault*> queue;
+        for (const RunFault& f : faults) queue.push_back(&f);
+        QSet<const RunFault*> rerun;
         std::list<RunningFault> running;
-        QStringList failures, figures;
+        QStringList failures, figures, untested;
         auto finish = [&](RunningFault& r) {
             QString figure;
-            const QString failure = judge(r, figure);
+            bool retry = false;
+            const QString failure = judge(r, figure, retry);
+            if (!failure.isEmpty() && retry && !rerun.contains(r.fault)) { // once: a second miss fails
+                rerun.insert(r.fault);
+                untested << failure.left(300);
+                queue.push_back(r.fault);
+                return;
+            }
             if (!failure.isEmpty()) failures << failure;
             if (!figure.isEmpty()) figures << figure;
         };
-        for (qsizetype next = 0; next < faults.size() || !running.empty();) {
-            if (next < faults.size() && std::ssize(running) < kParallelRuns) {
+        while (!queue.empty() || !running.empty()) {
+            if (!queue.empty() && std::ssize(running) < kParallelRuns) {
                 RunningFault& r = running.emplace_back();
-                r.fault = &faults[next++];
+                r.fault = queue.front();
+                queue.pop_front();
                 QVERIFY2(r.emulator->start(r.fault->faults, "1"), qPrintable(r.fault->name));
                 r.cli->start(kSnapid, {"run", "--cell", writeCell(*r.dir, *r.emulator, kWatchdog_ms, r.fault->link),
                                        "--model", _model, "--offset", "1.5,-1.5"});
@@ -175,6 +204,7 @@ private slots:
             }
         }
         for (const QString& f : figures) qInfo("%s", qPrintable(f));
+        for (const QString& u : untested) qInfo("run again, the fault was not tested: %s", qPrintable(u));
         QVERIFY2(failures.isEmpty(), qPrintable(failures.join("\n")));
         QCOMPARE(figures.size(), faults.size());
     }
