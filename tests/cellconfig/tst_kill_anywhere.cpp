@@ -142,8 +142,7 @@ class TestKillAnywhere : public QObject {
     void killAndResume(const QStringList& start, const QStringList& resume, const fs::path& folder, int kills,
                        std::uint64_t seed, const snapid::Dataset& reference, bool sameData,
                        const std::map<QString, long>& counts, int duration_ms,
-                       const std::function<void()>& afterKill = {},
-                       const std::function<bool(const QString&)>& handledRefusal = {}) {
+                       const std::function<void()>& afterKill = {}) {
         const auto expected = trialsById(reference);
         std::mt19937_64 random(seed);
         auto checkComplete = [&] {
@@ -166,7 +165,6 @@ class TestKillAnywhere : public QObject {
                 if (QTest::currentTestFailed()) return;
                 continue;
             }
-            if (o.exitCode == 1 && handledRefusal && handledRefusal(o.err)) continue;
             QVERIFY2(o.exitCode == 0, qPrintable(QString("%1 (%2): exit %3: %4")
                                                       .arg(resuming ? "resume" : "start", moment.text())
                                                       .arg(o.exitCode)
@@ -175,11 +173,7 @@ class TestKillAnywhere : public QObject {
             if (QTest::currentTestFailed()) return;
             fs::remove_all(folder); // the moment came after the end: the next kills go into a new campaign
         }
-        Outcome o;
-        for (int attempt = 0; attempt < 3; ++attempt) {
-            o = runUntil(fs::exists(folder / "campaign.json") ? resume : start, {});
-            if (!(o.exitCode == 1 && handledRefusal && handledRefusal(o.err))) break;
-        }
+        const Outcome o = runUntil(fs::exists(folder / "campaign.json") ? resume : start, {});
         QVERIFY2(o.exitCode == 0, qPrintable(o.err));
         checkComplete();
     }
@@ -207,36 +201,20 @@ private slots:
     void collectOnTheEmulatedCellKilledAnywhereLosesNothing() {
         auto emulator = std::make_unique<Emulator>();
         QVERIFY(emulator->start());
+        // A kill inside the fixture leaves the arm below the start height; the next run's part
+        // supply lifts it (the emulator's reset pose), and a probing ended off its centre leaves
+        // the fixture straight up first (docs/safety.md): no run may be refused.
         QTemporaryDir dir;
         const QString cell = writeCell(dir, *emulator, kWatchdog_ms);
         const QString virtualCell = dir.filePath("virtual");
         QCOMPARE(run(QStringList{"simulate", "-o", virtualCell} + kCollectPlan).exitCode, 0);
 
-        int refusals = 0;
-        // Not yet handled by SnapID (docs/robustness.md): a process killed with the tool in the
-        // fixture leaves the arm below the start height, and the envelope refuses the next run's
-        // sideways move to its start pose until the operator frees the arm; on this loaded machine
-        // a freshly started emulated cell sometimes gives the same refusal. The operator's part
-        // here: a fresh emulated cell. Any other failure fails the test.
-        const auto refusedBelowTheStartHeight = [&](const QString& error) {
-            if (!error.contains("linear speed of a move below the start height")) return false;
-            ++refusals;
-            emulator = std::make_unique<Emulator>();
-            return emulator->start() && !writeCell(dir, *emulator, kWatchdog_ms).isEmpty();
-        };
-
         const QString reference = dir.filePath("reference");
         const QString counts = dir.filePath("counts.txt");
-        Outcome r;
-        int duration_ms = 0;
-        for (int attempt = 0; attempt < 3; ++attempt) {
-            QDir(reference).removeRecursively();
-            QElapsedTimer clock;
-            clock.start();
-            r = runUntil(QStringList{"collect", "--cell", cell, "-o", reference} + kCollectPlan, {}, counts);
-            duration_ms = static_cast<int>(clock.elapsed());
-            if (!(r.exitCode == 1 && refusedBelowTheStartHeight(r.err))) break;
-        }
+        QElapsedTimer clock;
+        clock.start();
+        const Outcome r = runUntil(QStringList{"collect", "--cell", cell, "-o", reference} + kCollectPlan, {}, counts);
+        const int duration_ms = static_cast<int>(clock.elapsed());
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QCOMPARE(trialsOf(reference), trialsOf(virtualCell)); // the emulated cell decides as the virtual one
 
@@ -248,9 +226,7 @@ private slots:
                       [&] {
                           // Nobody sends heartbeats: the watchdog ends the streamed motion first.
                           QTRY_COMPARE_WITH_TIMEOUT(emulator->dashboard("running"), QString("Program running: false"), 5000);
-                      },
-                      refusedBelowTheStartHeight);
-        qInfo("runs refused below the start height (a fresh emulated cell each): %d", refusals);
+                      });
         if (QTest::currentTestFailed()) return;
         QCOMPARE(trialsOf(out), trialsOf(virtualCell));
     }
