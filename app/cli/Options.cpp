@@ -71,6 +71,8 @@ std::vector<OptionSpec> trainingOptions() {
         {"grid-search", "", "with --no-search: choose C and gamma per classifier by libsvm's grid search (slow)"},
         {"no-search", "", "train with the fixed settings above (no self-calibration): today's models exactly"},
         choiceOption("search.scope"),
+        choiceOption("search.guard"),
+        settingOption("search.fold_repeats", "R"),
         settingOption("fpca.basis_size", "K"),
         settingOption("fpca.roughness_penalty", "L"),
         {"seed", "S", "seed of the folds and Platt's sigmoid, 0..2^64-1 (default 1)"},
@@ -88,6 +90,7 @@ TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan) {
     s.seed = cl.unsignedInteger("seed", s.seed);
     s.search = !cl.has("no-search");
     s.searchScope = choiceOptionValue(cl, "search.scope", s.searchScope, searchScopeFromKey);
+    s.searchGuard = choiceOptionValue(cl, "search.guard", s.searchGuard, searchGuardFromKey);
     return s;
 }
 

@@ -33,7 +33,11 @@ void printSearch(std::ostream& out, const Model& model) {
                 out << line;
             }
             if (s.treeSetting) {
-                out << "  tree: " << settingText(s.treeSetting->components, s.treeSetting->C, s.treeSetting->gamma) << "\n";
+                out << "  tree: " << settingText(s.treeSetting->components, s.treeSetting->C, s.treeSetting->gamma);
+                if (s.guard != SearchGuard::None && s.bestSetting)
+                    out << " (guard " << searchGuardKey(s.guard) << "; best score at "
+                        << settingText(s.bestSetting->components, s.bestSetting->C, s.bestSetting->gamma) << ")";
+                out << "\n";
             } else {
                 for (const TreeNode& n : pm.tree.nodes) {
                     if (n.isLeaf()) continue;
@@ -55,6 +59,7 @@ nlohmann::json searchSummaryJson(const Model& model) {
             j["held_out_success"] = pm.search->success;
             j["held_out_spread"] = pm.search->spread;
             j["fold_success"] = pm.search->foldSuccess;
+            j["guard"] = std::string(searchGuardKey(pm.search->guard));
             nlohmann::json nodes = nlohmann::json::array();
             for (const TreeNode& n : pm.tree.nodes)
                 if (!n.isLeaf())

@@ -35,6 +35,7 @@ add_library(snapid_method STATIC
   KernelSvmSolver.cpp
   NodeFolds.cpp
   NodeSearch.cpp
+  SearchGuard.cpp
   TreeBuilder.cpp
   Trainer.cpp
   BuildInfo.cpp

@@ -25,6 +25,10 @@ constexpr int kModelSchemaVersion = 2;
 struct PhaseSearch {
     SearchScope scope = SearchScope::Node;
     std::optional<ClassifierSetting> treeSetting; ///< scope tree: the tree's one p, C, gamma
+    SearchGuard guard = SearchGuard::None;        ///< how treeSetting was chosen
+    /// Scope tree: the point of the best per-tree score (treeSetting unless the guard stepped
+    /// back to a simpler one); empty in models written before the guard existed.
+    std::optional<ClassifierSetting> bestSetting;
     std::vector<double> foldSuccess;  ///< per outer fold: share of held-out trials identified right
     double success = 0.0;             ///< mean of foldSuccess
     double spread = 0.0;              ///< standard deviation of foldSuccess (n - 1)

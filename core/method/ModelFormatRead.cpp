@@ -327,11 +327,15 @@ void readSearch(const JsonField& f, PhaseModel& pm) {
         const JsonField s = f.member("search");
         PhaseSearch search;
         search.scope = readChoice(s.member("scope"), "search.scope", searchScopeFromKey);
-        const JsonField tree = s.member("tree_setting");
-        if (!tree.isNull())
-            search.treeSetting = ClassifierSetting{tree.member("components").integerAtLeast(1),
-                                                   tree.member("C").numberAbove(0.0),
-                                                   tree.member("gamma").numberAbove(0.0)};
+        const auto setting = [](const JsonField& c) {
+            return ClassifierSetting{c.member("components").integerAtLeast(1), c.member("C").numberAbove(0.0),
+                                     c.member("gamma").numberAbove(0.0)};
+        };
+        if (const JsonField tree = s.member("tree_setting"); !tree.isNull()) search.treeSetting = setting(tree);
+        // Models written before the guard existed have neither key: the best point, unguarded.
+        if (s.has("guard")) search.guard = readChoice(s.member("guard"), "search.guard", searchGuardFromKey);
+        if (s.has("best_setting"))
+            if (const JsonField best = s.member("best_setting"); !best.isNull()) search.bestSetting = setting(best);
         const JsonField heldOut = s.member("held_out");
         const JsonField folds = heldOut.member("fold_success");
         const size_t n = folds.arraySize();
@@ -482,7 +486,7 @@ PhaseModel readPhase(const JsonField& f, int schema, TrainingSettings& settings)
     return pm;
 }
 
-// "search": false or {"scope", "components", "candidates"}; a model file
+// "search": false or {"scope", "components", "candidates"[, "guard", "fold_repeats"]}; a model file
 // without the key was trained with fixed settings (before the search, or with --no-search).
 void readSearchSettings(const JsonField& f, TrainingSettings& s) {
     s.search = false;
@@ -500,6 +504,11 @@ void readSearchSettings(const JsonField& f, TrainingSettings& s) {
     s.searchComponents.clear();
     for (size_t i = 0; i < n; ++i) s.searchComponents.push_back(components.element(i).integerAtLeast(1));
     readSetting(f, "search.candidates", s);
+    // Models written before the guard existed chose the best point on one fold split.
+    if (search.has("guard")) s.searchGuard = readChoice(search.member("guard"), "search.guard", searchGuardFromKey);
+    else s.searchGuard = SearchGuard::None;
+    if (search.has("fold_repeats")) readSetting(f, "search.fold_repeats", s);
+    else s.searchFoldRepeats = 1;
 }
 
 TrainingSettings readSettings(const JsonField& f) {

@@ -120,6 +120,9 @@ void addSearchJson(const PhaseModel& pm, json& j) {
         json s = {{"scope", std::string(searchScopeKey(pm.search->scope))},
                   {"tree_setting", pm.search->treeSetting ? classifierSettingJson(*pm.search->treeSetting)
                                                           : json(nullptr)},
+                  {"guard", std::string(searchGuardKey(pm.search->guard))},
+                  {"best_setting", pm.search->bestSetting ? classifierSettingJson(*pm.search->bestSetting)
+                                                          : json(nullptr)},
                   {"held_out",
                    {{"fold_success", pm.search->foldSuccess},
                     {"success", pm.search->success},
@@ -271,7 +274,9 @@ json trainingSettingsJson(const TrainingSettings& s) {
             {"kept_candidates", s.keptCandidates},
             {"search", s.search ? json{{"scope", std::string(searchScopeKey(s.searchScope))},
                                        {"components", s.searchComponents},
-                                       {"candidates", s.searchCandidates}}
+                                       {"candidates", s.searchCandidates},
+                                       {"guard", std::string(searchGuardKey(s.searchGuard))},
+                                       {"fold_repeats", s.searchFoldRepeats}}
                                 : json(false)}};
 }
 

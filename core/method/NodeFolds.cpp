@@ -188,7 +188,8 @@ void heldOutDecisions(const NodeContext& ctx, const std::vector<FoldFeatures>& f
 
 // eq. (1) and the balanced accuracy of held-out decision values, through Platt's sigmoid fitted
 // on them (as libsvm calibrates on cross-validated decision values).
-SplitCandidate scoreDecisions(int j, const std::vector<int>& labels, const std::vector<double>& decisions) {
+SplitCandidate scoreDecisions(int j, const std::vector<int>& labels, const std::vector<double>& decisions,
+                              std::vector<double>* probabilities) {
     const int n = static_cast<int>(labels.size());
     const Sigmoid sigmoid = increasingSigmoid(fitSigmoid(decisions, labels), labels);
     std::vector<double> prob(static_cast<size_t>(n));
@@ -198,6 +199,7 @@ SplitCandidate scoreDecisions(int j, const std::vector<int>& labels, const std::
     c.component = j;
     c.eq1 = acc.eq1;
     c.balanced = acc.balanced;
+    if (probabilities) *probabilities = std::move(prob);
     return c;
 }
 

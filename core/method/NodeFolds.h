@@ -64,8 +64,10 @@ void heldOutDecisions(const NodeContext& ctx, const std::vector<FoldFeatures>& f
                       const std::vector<int>& labels, uint64_t seed, std::vector<double>& decisions,
                       int threads = 1, const std::vector<double>* fullAlpha = nullptr);
 
-/// eq. (1) and the balanced accuracy of held-out decision values, through Platt's sigmoid.
-SplitCandidate scoreDecisions(int j, const std::vector<int>& labels, const std::vector<double>& decisions);
+/// eq. (1) and the balanced accuracy of held-out decision values, through Platt's sigmoid;
+/// `probabilities`, when given, receives each sample's P(C|x).
+SplitCandidate scoreDecisions(int j, const std::vector<int>& labels, const std::vector<double>& decisions,
+                              std::vector<double>* probabilities = nullptr);
 
 /// heldOutDecisions then scoreDecisions.
 SplitCandidate evaluate(const NodeContext& ctx, const std::vector<FoldFeatures>& folds, int j,

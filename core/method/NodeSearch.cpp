@@ -3,6 +3,7 @@
 
 #include "method/KernelSvmSolver.h"
 #include "method/Parallel.h"
+#include "method/SearchGuard.h"
 
 #include <algorithm>
 #include <set>
@@ -43,7 +44,7 @@ SearchGrid searchGrid(const TrainingSettings& settings, int maxComponents) {
 std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const std::vector<int>& foldOf,
                                                    int foldCount,
                                                    const std::vector<SplitCandidate>& candidates,
-                                                   const SearchGrid& grid) {
+                                                   const SearchGrid& grid, GridShares* shares) {
     std::vector<int> components;
     {
         std::set<int> s;
@@ -60,6 +61,7 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
     std::vector<std::vector<int>> labels;
     for (const auto& c : candidates) labels.push_back(labelsFor(ctx.data, ctx.rows, c.positiveStates));
     std::vector<std::vector<SplitCandidate>> out(candidates.size(), std::vector<SplitCandidate>(grid.size()));
+    if (shares) shares->assign(candidates.size(), std::vector<std::vector<double>>(grid.size()));
 
     // One job per (component, p, gamma): its fold kernels serve every candidate and C.
     const size_t perComponent = grid.components.size() * grid.gamma.size();
@@ -101,8 +103,11 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
                         decisions[static_cast<size_t>(f.testPos[t])] = values[t];
                     previous[k] = sol.alpha;
                 }
-                SplitCandidate scored = scoreDecisions(j, labels[c], decisions);
+                std::vector<double> probabilities;
+                SplitCandidate scored = scoreDecisions(j, labels[c], decisions, shares ? &probabilities : nullptr);
                 scored.positiveStates = candidates[c].positiveStates;
+                // Every (candidate, point) slot belongs to one job: no two jobs write the same.
+                if (shares) (*shares)[c][grid.index(pi, ci, gi)] = eq1Shares(labels[c], probabilities);
                 out[c][grid.index(pi, ci, gi)] = std::move(scored);
             }
         }

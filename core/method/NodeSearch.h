@@ -32,10 +32,13 @@ SearchGrid searchGrid(const TrainingSettings& settings, int maxComponents);
 /// grid's largest p and its scores truncated for smaller p; each fold's kernel is built once per
 /// (component, p, gamma) and shared by every candidate and C; the solutions along ascending C
 /// seed each other (a solution for a smaller C is feasible for a larger one).
+/// `shares`, when given, receives each held-out trial's share of eq. (1) (eq1Shares, SearchGuard.h):
+/// [candidate][grid index][position in ctx.rows].
+using GridShares = std::vector<std::vector<std::vector<double>>>;
 std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const std::vector<int>& foldOf,
                                                    int foldCount,
                                                    const std::vector<SplitCandidate>& candidates,
-                                                   const SearchGrid& grid);
+                                                   const SearchGrid& grid, GridShares* shares = nullptr);
 
 /// The best (candidate, grid point) of a scoreGrid result: highest eq. (1), then balanced
 /// accuracy; ties keep the better-ranked candidate, then the earlier grid point.

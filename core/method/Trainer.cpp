@@ -83,7 +83,16 @@ PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const 
     pm.globalFpca = builder.globalFpca();
     pm.tree = splits ? builder.buildWithSplits(*splits) : builder.build();
     pm.trainingWarnings = builder.warnings();
-    if (settings.search) pm.search = PhaseSearch{settings.searchScope, builder.treeSetting(), {}, 0.0, 0.0};
+    if (settings.search) {
+        PhaseSearch search;
+        search.scope = settings.searchScope;
+        search.treeSetting = builder.treeSetting();
+        if (search.treeSetting) {
+            search.guard = settings.searchGuard;
+            search.bestSetting = builder.bestTreeSetting();
+        }
+        pm.search = std::move(search);
+    }
     return pm;
 }
 

@@ -44,6 +44,9 @@ const std::vector<TrainingSettingSpec> kSpecs = {
      [](const T& s) { return value(s.keptCandidates); }, [](T& s, double v) { s.keptCandidates = int(v); }},
     {{"search.candidates", nullptr, "", atLeast(1), true, 20.0, "best-ranked splits a node searches over"},
      [](const T& s) { return value(s.searchCandidates); }, [](T& s, double v) { s.searchCandidates = int(v); }},
+    {{"search.fold_repeats", "search-fold-repeats", "", atLeast(1), true, 10.0,
+     "fold splits (derived seeds) the search's scores average over"},
+     [](const T& s) { return value(s.searchFoldRepeats); }, [](T& s, double v) { s.searchFoldRepeats = int(v); }},
 };
 
 const TrainingSettings kDefaults;
@@ -58,6 +61,12 @@ const std::vector<ChoiceSettingInfo> kChoices = {
      selectionKey(kDefaults.selection), "split selection scheme"},
     {"search.scope", "search-scope", {searchScopeKey(SearchScope::Node), searchScopeKey(SearchScope::Tree)},
      searchScopeKey(kDefaults.searchScope), "the search chooses p, C and gamma per node or once per tree"},
+    {"search.guard", "search-guard",
+     {searchGuardKey(SearchGuard::None), searchGuardKey(SearchGuard::OneSe), searchGuardKey(SearchGuard::OneSeScores),
+      searchGuardKey(SearchGuard::Separating)},
+     searchGuardKey(kDefaults.searchGuard),
+     "per tree: the best point, the simplest within one standard error of it, the fewest scores within it, "
+     "or the best whose decisions separate every node they can"},
 };
 
 } // namespace

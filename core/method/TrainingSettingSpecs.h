@@ -21,7 +21,8 @@ const std::vector<TrainingSettingSpec>& trainingSettingSpecs();
 /// The spec of `key` ("t_span_s"); throws std::out_of_range for an unknown key.
 const TrainingSettingSpec& trainingSettingSpec(std::string_view key);
 
-/// Every training setting that is one of a few keys: fpca.method, scope, selection, search.scope.
+/// Every training setting that is one of a few keys: fpca.method, scope, selection, search.scope,
+/// search.guard.
 const std::vector<ChoiceSettingInfo>& trainingChoiceSpecs();
 /// The choice setting of `key` ("fpca.method"); throws std::out_of_range for an unknown key.
 const ChoiceSettingInfo& trainingChoiceSpec(std::string_view key);

@@ -12,6 +12,15 @@ std::string_view fpcaScopeKey(FpcaScope s) { return s == FpcaScope::Node ? "node
 std::string_view selectionKey(Selection s) { return s == Selection::KFold ? "kfold" : "loo"; }
 
 std::string_view searchScopeKey(SearchScope s) { return s == SearchScope::Node ? "node" : "tree"; }
+std::string_view searchGuardKey(SearchGuard g) {
+    switch (g) {
+    case SearchGuard::None: return "none";
+    case SearchGuard::OneSe: return "one-se";
+    case SearchGuard::OneSeScores: return "one-se-scores";
+    case SearchGuard::Separating: break;
+    }
+    return "separating";
+}
 
 namespace {
 
@@ -27,6 +36,10 @@ std::optional<E> fromKey(std::string_view key, std::initializer_list<E> values, 
 
 std::optional<SearchScope> searchScopeFromKey(std::string_view key) {
     return fromKey(key, {SearchScope::Node, SearchScope::Tree}, searchScopeKey);
+}
+std::optional<SearchGuard> searchGuardFromKey(std::string_view key) {
+    return fromKey(key, {SearchGuard::None, SearchGuard::OneSe, SearchGuard::OneSeScores, SearchGuard::Separating},
+                   searchGuardKey);
 }
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key) {
     return fromKey(key, {FpcaMethod::BSpline, FpcaMethod::Discrete}, fpcaMethodKey);

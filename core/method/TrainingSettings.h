@@ -27,6 +27,15 @@ enum class SearchScope {
     Tree, ///< one p, C and gamma for the whole tree of a phase
 };
 
+/// How the per-tree search guards against its own selection noise (method.md, "Self-calibrating
+/// training"): the best of 48 points on one fold split can win by fold noise alone.
+enum class SearchGuard {
+    None,        ///< the point with the best per-tree score
+    OneSe,       ///< the simplest point within one standard error of the best (Breiman's rule)
+    OneSeScores, ///< the fewest scores p whose best point is within one standard error of the best
+    Separating,  ///< the best point among those whose held-out decisions separate at most nodes
+};
+
 /// The settings of one node classifier that the search chooses.
 struct ClassifierSetting {
     int components = 2; ///< p: fPCA scores
@@ -53,6 +62,8 @@ struct TrainingSettings {
     /// The search's grid of p (fPCA scores); C and gamma come from svm.gridC and svm.gridGamma.
     std::vector<int> searchComponents{1, 2, 3};
     int searchCandidates = 3;                     ///< best-ranked splits a node searches over
+    SearchGuard searchGuard = SearchGuard::None;  ///< per tree: how the tree's point is chosen
+    int searchFoldRepeats = 1;                    ///< fold splits the search's scores average over
 };
 
 std::string_view fpcaMethodKey(FpcaMethod m);   ///< "bspline" | "discrete"
@@ -60,6 +71,8 @@ std::string_view fpcaScopeKey(FpcaScope s);     ///< "node" | "global"
 std::string_view selectionKey(Selection s);     ///< "kfold" | "loo"
 std::string_view searchScopeKey(SearchScope s); ///< "node" | "tree"
 std::optional<SearchScope> searchScopeFromKey(std::string_view key);
+std::string_view searchGuardKey(SearchGuard g); ///< "none" | "one-se" | "one-se-scores" | "separating"
+std::optional<SearchGuard> searchGuardFromKey(std::string_view key);
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key);
 std::optional<FpcaScope> fpcaScopeFromKey(std::string_view key);
 std::optional<Selection> selectionFromKey(std::string_view key);

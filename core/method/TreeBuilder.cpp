@@ -7,6 +7,7 @@
 #include "method/KernelSvmSolver.h"
 #include "method/NodeFolds.h"
 #include "method/NodeSearch.h"
+#include "method/SearchGuard.h"
 #include "method/Parallel.h"
 #include "method/SplitAccuracy.h"
 #include "method/Svm.h"
@@ -176,7 +177,9 @@ void TreeBuilder::collapseToLeaf(Tree& tree, size_t idx, const std::vector<int>&
 
 // The search at a node: the pool's splits at every grid point on the node's selection folds; the
 // best one becomes `best` and the returned settings carry its p, C and gamma. With recordTable,
-// the node's best eq. (1) per point of the full grid is kept for the per-tree choice.
+// the node's best eq. (1) per point of the full grid (and its trials' shares) is kept for the
+// per-tree choice. With search.fold_repeats > 1 the scores are averaged over that many fold
+// splits, the first the split ranking's, the others of seeds derived from it.
 TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const NodePlan& plan, int nodeId,
                                          const std::vector<SplitCandidate>& pool, bool recordTable,
                                          SplitCandidate& best) {
@@ -188,7 +191,35 @@ TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const Nod
     const uint64_t seed = _settings.seed ^ (stateMask(states) * 0x9E3779B97F4A7C15ull);
     const NodeContext ctx{_data, settings, _control, rows, nodeId};
     const SearchGrid grid = searchGrid(_settings, plan.maxComponents);
-    const auto scores = scoreGrid(ctx, foldAssignment(rows, plan, seed), plan.folds, pool, grid);
+    const int repeats = plan.loo ? 1 : std::max(1, _settings.searchFoldRepeats); // leave-one-out is one split
+    std::vector<std::vector<SplitCandidate>> scores;
+    GridShares shares;
+    for (int r = 0; r < repeats; ++r) {
+        GridShares repeatShares;
+        const uint64_t repeatSeed = r == 0 ? seed : seed + 0xD1B54A32D192ED03ull * static_cast<uint64_t>(r);
+        auto repeatScores = scoreGrid(ctx, foldAssignment(rows, plan, repeatSeed), plan.folds, pool, grid,
+                                      recordTable ? &repeatShares : nullptr);
+        if (r == 0) {
+            scores = std::move(repeatScores);
+            shares = std::move(repeatShares);
+            continue;
+        }
+        for (size_t c = 0; c < scores.size(); ++c)
+            for (size_t i = 0; i < scores[c].size(); ++i) {
+                scores[c][i].eq1 += repeatScores[c][i].eq1;
+                scores[c][i].balanced += repeatScores[c][i].balanced;
+                if (recordTable)
+                    for (size_t k = 0; k < shares[c][i].size(); ++k) shares[c][i][k] += repeatShares[c][i][k];
+            }
+    }
+    if (repeats > 1)
+        for (size_t c = 0; c < scores.size(); ++c)
+            for (size_t i = 0; i < scores[c].size(); ++i) {
+                scores[c][i].eq1 /= repeats;
+                scores[c][i].balanced /= repeats;
+                if (recordTable)
+                    for (double& v : shares[c][i]) v /= repeats;
+            }
     const SearchChoice choice = bestOfGrid(scores);
     best = scores[choice.candidate][choice.point];
     const ClassifierSetting chosen = grid.at(choice.point);
@@ -201,29 +232,33 @@ TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const Nod
         // best over the pool, for the per-tree choice.
         const SearchGrid full = searchGrid(_settings, std::numeric_limits<int>::max());
         const size_t perP = full.C.size() * full.gamma.size();
-        std::vector<SplitCandidate> table(full.size());
+        detail::NodeGridTable table{rows, std::vector<SplitCandidate>(full.size()),
+                                    std::vector<std::vector<double>>(full.size())};
         for (size_t i = 0; i < full.size(); ++i) {
             const int p = std::min(full.at(i).components, grid.components.back());
             const size_t pi = static_cast<size_t>(std::find(grid.components.begin(), grid.components.end(), p) -
                                                   grid.components.begin());
-            for (const auto& candidate : scores)
-                if (betterCandidate(candidate[pi * perP + i % perP], table[i])) table[i] = candidate[pi * perP + i % perP];
+            for (size_t c = 0; c < scores.size(); ++c)
+                if (betterCandidate(scores[c][pi * perP + i % perP], table.scores[i])) {
+                    table.scores[i] = scores[c][pi * perP + i % perP];
+                    table.shares[i] = shares[c][pi * perP + i % perP];
+                }
         }
-        _gridTables[nodeId] = {static_cast<double>(rows.size()), std::move(table)};
+        _gridTables[nodeId] = std::move(table);
     }
     return settings;
 }
 
+detail::TreePointChoice TreeBuilder::treePointChoice() const {
+    std::vector<detail::NodeGridTable> tables;
+    for (const auto& [id, table] : _gridTables) tables.push_back(table);
+    return chooseTreePoint(tables, searchGrid(_settings, std::numeric_limits<int>::max()), _settings.searchGuard,
+                           static_cast<size_t>(_data.trialCount()));
+}
+
 std::optional<ClassifierSetting> TreeBuilder::bestTreeSetting() const {
     if (_gridTables.empty()) return std::nullopt;
-    const SearchGrid full = searchGrid(_settings, std::numeric_limits<int>::max());
-    std::vector<double> total(full.size(), 0.0);
-    for (const auto& [id, weighted] : _gridTables)
-        for (size_t i = 0; i < weighted.second.size(); ++i) total[i] += weighted.first * weighted.second[i].eq1;
-    size_t best = 0;
-    for (size_t i = 1; i < total.size(); ++i)
-        if (total[i] > total[best] * (1 + 1e-12)) best = i;
-    return full.at(best);
+    return searchGrid(_settings, std::numeric_limits<int>::max()).at(treePointChoice().best);
 }
 
 std::vector<SplitCandidate> TreeBuilder::rankCandidates(const std::vector<int>& rows,
@@ -459,8 +494,10 @@ Tree TreeBuilder::grow(const LockedSplits& locked) {
     growFrom(tree, 0, -1, {}, locked);
     if (_deferClassifiers) {
         _deferClassifiers = false;
-        _treeSetting = bestTreeSetting();
-        if (_treeSetting) fitTreeSetting(tree);
+        if (!_gridTables.empty()) {
+            _treeSetting = searchGrid(_settings, std::numeric_limits<int>::max()).at(treePointChoice().chosen);
+            fitTreeSetting(tree);
+        }
     }
     return tree;
 }
@@ -485,8 +522,8 @@ void TreeBuilder::fitTreeSetting(Tree& tree) {
         ns.svm.gamma = _treeSetting->gamma;
         ns.svm.gridSearch = false;
         SplitCandidate best;
-        if (auto it = _gridTables.find(node.id); it != _gridTables.end() && chosen < it->second.second.size())
-            best = it->second.second[chosen];
+        if (auto it = _gridTables.find(node.id); it != _gridTables.end() && chosen < it->second.scores.size())
+            best = it->second.scores[chosen];
         node.selectionAccuracy = best.eq1;
         fitClassifier(node, grown.rows, grown.positive, plan, ns, best);
     }

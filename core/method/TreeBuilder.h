@@ -3,6 +3,7 @@
 #pragma once
 
 #include "method/Phase.h"
+#include "method/SearchGuard.h"
 #include "method/Tree.h"
 #include "method/TrainingSettings.h"
 
@@ -87,7 +88,8 @@ public:
     void setNodeAccuracy(bool on) { _nodeAccuracy = on; }
 
     /// With settings.search: the one (p, C, gamma) that maximises the held-out eq. (1) of the
-    /// last build's searched nodes, weighted by their trial counts (the per-tree search).
+    /// last build's searched nodes, weighted by their trial counts (the per-tree search's best
+    /// point; the tree's setting unless search.guard stepped back to a simpler one).
     std::optional<ClassifierSetting> bestTreeSetting() const;
 
     /// The setting the last build() chose for the whole tree (search per tree), else empty.
@@ -127,9 +129,10 @@ private:
     int _nodesDone = 0;
     bool _nodeAccuracy = true;
     std::vector<std::string> _warnings;
-    /// Per searched node (by id): its trial count and its best split's scores at each point of
-    /// the full grid.
-    std::map<int, std::pair<double, std::vector<SplitCandidate>>> _gridTables;
+    /// Per searched node (by id): its trials and its best split's scores (and the trials' shares
+    /// of them) at each point of the full grid.
+    std::map<int, detail::NodeGridTable> _gridTables;
+    detail::TreePointChoice treePointChoice() const;
     bool _deferClassifiers = false; ///< per-tree build: classifiers wait for the tree's setting
     std::optional<ClassifierSetting> _treeSetting;
     struct GrownSplit {

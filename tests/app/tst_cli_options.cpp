@@ -16,8 +16,13 @@ QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cas
 
 /// The --help line of option `name`, whitespace folded (the table pads its columns).
 QString helpLine(const QString& help, const QString& name) {
-    for (const QString& line : help.split('\n'))
-        if (line.trimmed().startsWith("--" + name + " ")) return line.simplified();
+    const QStringList lines = help.split('\n');
+    for (qsizetype i = 0; i < lines.size(); ++i) {
+        if (!lines[i].trimmed().startsWith("--" + name + " ")) continue;
+        // An option too long for its column has its help on the next, indented line.
+        const bool wrapped = i + 1 < lines.size() && lines[i + 1].startsWith("          ");
+        return (wrapped ? lines[i] + " " + lines[i + 1] : lines[i]).simplified();
+    }
     return {};
 }
 
@@ -36,7 +41,7 @@ private slots:
     }
 
     void choiceHelpLinesComeFromTheDescription() {
-        QCOMPARE(int(snapid::trainingChoiceSpecs().size()), 4);
+        QCOMPARE(int(snapid::trainingChoiceSpecs().size()), 5);
         for (const snapid::ChoiceSettingInfo& info : snapid::trainingChoiceSpecs()) {
             const QString line = helpLine(_help, info.option);
             QVERIFY2(!line.isEmpty(), info.option);

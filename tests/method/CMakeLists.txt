@@ -35,6 +35,7 @@ snapid_method_test(tst_labelled_data)
 snapid_method_test(tst_plan_size)
 # The search's tests also train on a small virtual-cell plan.
 snapid_method_test(tst_search)
+snapid_method_test(tst_search_guard)
 target_link_libraries(tst_search PRIVATE snapid_cell)
 snapid_method_test(tst_fusion)
 # Trains on virtual-cell campaigns simulated in memory (snapid_cell's batch simulation).
