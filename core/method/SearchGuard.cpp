@@ -73,7 +73,7 @@ TreePointChoice chooseTreePoint(const std::vector<NodeGridTable>& tables, const 
     const auto perTrial = [&](size_t point) {
         std::vector<double> sum(trialCount, 0.0);
         for (const NodeGridTable& t : tables)
-            if (point < t.shares.size())
+            if (point < t.shares.size() && t.shares[point].size() == t.rows.size())
                 for (size_t k = 0; k < t.rows.size(); ++k) sum[static_cast<size_t>(t.rows[k])] += t.shares[point][k];
         return sum;
     };

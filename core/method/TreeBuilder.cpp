@@ -192,13 +192,16 @@ TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const Nod
     const NodeContext ctx{_data, settings, _control, rows, nodeId};
     const SearchGrid grid = searchGrid(_settings, plan.maxComponents);
     const int repeats = plan.loo ? 1 : std::max(1, _settings.searchFoldRepeats); // leave-one-out is one split
+    // Only the one-standard-error guards read the trials' shares.
+    const bool wantShares = recordTable && (_settings.searchGuard == SearchGuard::OneSe ||
+                                            _settings.searchGuard == SearchGuard::OneSeScores);
     std::vector<std::vector<SplitCandidate>> scores;
     GridShares shares;
     for (int r = 0; r < repeats; ++r) {
         GridShares repeatShares;
         const uint64_t repeatSeed = r == 0 ? seed : seed + 0xD1B54A32D192ED03ull * static_cast<uint64_t>(r);
         auto repeatScores = scoreGrid(ctx, foldAssignment(rows, plan, repeatSeed), plan.folds, pool, grid,
-                                      recordTable ? &repeatShares : nullptr);
+                                      wantShares ? &repeatShares : nullptr);
         if (r == 0) {
             scores = std::move(repeatScores);
             shares = std::move(repeatShares);
@@ -208,7 +211,7 @@ TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const Nod
             for (size_t i = 0; i < scores[c].size(); ++i) {
                 scores[c][i].eq1 += repeatScores[c][i].eq1;
                 scores[c][i].balanced += repeatScores[c][i].balanced;
-                if (recordTable)
+                if (wantShares)
                     for (size_t k = 0; k < shares[c][i].size(); ++k) shares[c][i][k] += repeatShares[c][i][k];
             }
     }
@@ -217,7 +220,7 @@ TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const Nod
             for (size_t i = 0; i < scores[c].size(); ++i) {
                 scores[c][i].eq1 /= repeats;
                 scores[c][i].balanced /= repeats;
-                if (recordTable)
+                if (wantShares)
                     for (double& v : shares[c][i]) v /= repeats;
             }
     const SearchChoice choice = bestOfGrid(scores);
@@ -241,7 +244,7 @@ TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const Nod
             for (size_t c = 0; c < scores.size(); ++c)
                 if (betterCandidate(scores[c][pi * perP + i % perP], table.scores[i])) {
                     table.scores[i] = scores[c][pi * perP + i % perP];
-                    table.shares[i] = shares[c][pi * perP + i % perP];
+                    if (wantShares) table.shares[i] = shares[c][pi * perP + i % perP];
                 }
         }
         _gridTables[nodeId] = std::move(table);
