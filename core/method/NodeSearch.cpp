@@ -115,6 +115,34 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
     return out;
 }
 
+std::vector<std::vector<SplitCandidate>> scoreGridRepeated(const NodeContext& ctx,
+                                                           const std::function<std::vector<int>(int)>& foldsOf,
+                                                           int repeats, int foldCount,
+                                                           const std::vector<SplitCandidate>& candidates,
+                                                           const SearchGrid& grid, GridShares* shares) {
+    auto scores = scoreGrid(ctx, foldsOf(0), foldCount, candidates, grid, shares);
+    for (int r = 1; r < repeats; ++r) {
+        GridShares more;
+        const auto next = scoreGrid(ctx, foldsOf(r), foldCount, candidates, grid, shares ? &more : nullptr);
+        for (size_t c = 0; c < scores.size(); ++c)
+            for (size_t i = 0; i < scores[c].size(); ++i) {
+                scores[c][i].eq1 += next[c][i].eq1;
+                scores[c][i].balanced += next[c][i].balanced;
+                if (shares)
+                    for (size_t k = 0; k < (*shares)[c][i].size(); ++k) (*shares)[c][i][k] += more[c][i][k];
+            }
+    }
+    if (repeats > 1)
+        for (size_t c = 0; c < scores.size(); ++c)
+            for (size_t i = 0; i < scores[c].size(); ++i) {
+                scores[c][i].eq1 /= repeats;
+                scores[c][i].balanced /= repeats;
+                if (shares)
+                    for (double& v : (*shares)[c][i]) v /= repeats;
+            }
+    return scores;
+}
+
 SearchChoice bestOfGrid(const std::vector<std::vector<SplitCandidate>>& scores) {
     constexpr double kTie = 1e-12;
     SearchChoice best;

@@ -5,6 +5,7 @@
 
 #include "method/NodeFolds.h"
 
+#include <functional>
 #include <vector>
 
 namespace snapid::detail {
@@ -39,6 +40,14 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
                                                    int foldCount,
                                                    const std::vector<SplitCandidate>& candidates,
                                                    const SearchGrid& grid, GridShares* shares = nullptr);
+
+/// scoreGrid averaged over `repeats` fold splits (search.fold_repeats), foldsOf(r) giving split
+/// r's fold of each row: eq. (1), the balanced accuracy and the shares are the means over them.
+std::vector<std::vector<SplitCandidate>> scoreGridRepeated(const NodeContext& ctx,
+                                                           const std::function<std::vector<int>(int)>& foldsOf,
+                                                           int repeats, int foldCount,
+                                                           const std::vector<SplitCandidate>& candidates,
+                                                           const SearchGrid& grid, GridShares* shares = nullptr);
 
 /// The best (candidate, grid point) of a scoreGrid result: highest eq. (1), then balanced
 /// accuracy; ties keep the better-ranked candidate, then the earlier grid point.

@@ -195,34 +195,13 @@ TrainingSettings TreeBuilder::searchNode(const std::vector<int>& rows, const Nod
     // Only the one-standard-error guards read the trials' shares.
     const bool wantShares = recordTable && (_settings.searchGuard == SearchGuard::OneSe ||
                                             _settings.searchGuard == SearchGuard::OneSeScores);
-    std::vector<std::vector<SplitCandidate>> scores;
     GridShares shares;
-    for (int r = 0; r < repeats; ++r) {
-        GridShares repeatShares;
-        const uint64_t repeatSeed = r == 0 ? seed : seed + 0xD1B54A32D192ED03ull * static_cast<uint64_t>(r);
-        auto repeatScores = scoreGrid(ctx, foldAssignment(rows, plan, repeatSeed), plan.folds, pool, grid,
-                                      wantShares ? &repeatShares : nullptr);
-        if (r == 0) {
-            scores = std::move(repeatScores);
-            shares = std::move(repeatShares);
-            continue;
-        }
-        for (size_t c = 0; c < scores.size(); ++c)
-            for (size_t i = 0; i < scores[c].size(); ++i) {
-                scores[c][i].eq1 += repeatScores[c][i].eq1;
-                scores[c][i].balanced += repeatScores[c][i].balanced;
-                if (wantShares)
-                    for (size_t k = 0; k < shares[c][i].size(); ++k) shares[c][i][k] += repeatShares[c][i][k];
-            }
-    }
-    if (repeats > 1)
-        for (size_t c = 0; c < scores.size(); ++c)
-            for (size_t i = 0; i < scores[c].size(); ++i) {
-                scores[c][i].eq1 /= repeats;
-                scores[c][i].balanced /= repeats;
-                if (wantShares)
-                    for (double& v : shares[c][i]) v /= repeats;
-            }
+    const auto scores = scoreGridRepeated(
+        ctx,
+        [&](int r) { // the split ranking's folds first, then seeds derived from its seed
+            return foldAssignment(rows, plan, r == 0 ? seed : seed + 0xD1B54A32D192ED03ull * static_cast<uint64_t>(r));
+        },
+        repeats, plan.folds, pool, grid, wantShares ? &shares : nullptr);
     const SearchChoice choice = bestOfGrid(scores);
     best = scores[choice.candidate][choice.point];
     const ClassifierSetting chosen = grid.at(choice.point);
