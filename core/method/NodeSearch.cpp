@@ -3,6 +3,7 @@
 
 #include "method/KernelSvmSolver.h"
 #include "method/Parallel.h"
+#include "method/SearchGuard.h"
 
 #include <algorithm>
 #include <set>
@@ -43,7 +44,7 @@ SearchGrid searchGrid(const TrainingSettings& settings, int maxComponents) {
 std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const std::vector<int>& foldOf,
                                                    int foldCount,
                                                    const std::vector<SplitCandidate>& candidates,
-                                                   const SearchGrid& grid) {
+                                                   const SearchGrid& grid, GridShares* shares) {
     std::vector<int> components;
     {
         std::set<int> s;
@@ -60,6 +61,7 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
     std::vector<std::vector<int>> labels;
     for (const auto& c : candidates) labels.push_back(labelsFor(ctx.data, ctx.rows, c.positiveStates));
     std::vector<std::vector<SplitCandidate>> out(candidates.size(), std::vector<SplitCandidate>(grid.size()));
+    if (shares) shares->assign(candidates.size(), std::vector<std::vector<double>>(grid.size()));
 
     // One job per (component, p, gamma): its fold kernels serve every candidate and C.
     const size_t perComponent = grid.components.size() * grid.gamma.size();
@@ -101,13 +103,44 @@ std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const
                         decisions[static_cast<size_t>(f.testPos[t])] = values[t];
                     previous[k] = sol.alpha;
                 }
-                SplitCandidate scored = scoreDecisions(j, labels[c], decisions);
+                std::vector<double> probabilities;
+                SplitCandidate scored = scoreDecisions(j, labels[c], decisions, shares ? &probabilities : nullptr);
                 scored.positiveStates = candidates[c].positiveStates;
+                // Every (candidate, point) slot belongs to one job: no two jobs write the same.
+                if (shares) (*shares)[c][grid.index(pi, ci, gi)] = eq1Shares(labels[c], probabilities);
                 out[c][grid.index(pi, ci, gi)] = std::move(scored);
             }
         }
     }, ctx.control.cancel);
     return out;
+}
+
+std::vector<std::vector<SplitCandidate>> scoreGridRepeated(const NodeContext& ctx,
+                                                           const std::function<std::vector<int>(int)>& foldsOf,
+                                                           int repeats, int foldCount,
+                                                           const std::vector<SplitCandidate>& candidates,
+                                                           const SearchGrid& grid, GridShares* shares) {
+    auto scores = scoreGrid(ctx, foldsOf(0), foldCount, candidates, grid, shares);
+    for (int r = 1; r < repeats; ++r) {
+        GridShares more;
+        const auto next = scoreGrid(ctx, foldsOf(r), foldCount, candidates, grid, shares ? &more : nullptr);
+        for (size_t c = 0; c < scores.size(); ++c)
+            for (size_t i = 0; i < scores[c].size(); ++i) {
+                scores[c][i].eq1 += next[c][i].eq1;
+                scores[c][i].balanced += next[c][i].balanced;
+                if (shares)
+                    for (size_t k = 0; k < (*shares)[c][i].size(); ++k) (*shares)[c][i][k] += more[c][i][k];
+            }
+    }
+    if (repeats > 1)
+        for (size_t c = 0; c < scores.size(); ++c)
+            for (size_t i = 0; i < scores[c].size(); ++i) {
+                scores[c][i].eq1 /= repeats;
+                scores[c][i].balanced /= repeats;
+                if (shares)
+                    for (double& v : (*shares)[c][i]) v /= repeats;
+            }
+    return scores;
 }
 
 SearchChoice bestOfGrid(const std::vector<std::vector<SplitCandidate>>& scores) {

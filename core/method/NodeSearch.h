@@ -5,6 +5,7 @@
 
 #include "method/NodeFolds.h"
 
+#include <functional>
 #include <vector>
 
 namespace snapid::detail {
@@ -32,10 +33,21 @@ SearchGrid searchGrid(const TrainingSettings& settings, int maxComponents);
 /// grid's largest p and its scores truncated for smaller p; each fold's kernel is built once per
 /// (component, p, gamma) and shared by every candidate and C; the solutions along ascending C
 /// seed each other (a solution for a smaller C is feasible for a larger one).
+/// `shares`, when given, receives each held-out trial's share of eq. (1) (eq1Shares, SearchGuard.h):
+/// [candidate][grid index][position in ctx.rows].
+using GridShares = std::vector<std::vector<std::vector<double>>>;
 std::vector<std::vector<SplitCandidate>> scoreGrid(const NodeContext& ctx, const std::vector<int>& foldOf,
                                                    int foldCount,
                                                    const std::vector<SplitCandidate>& candidates,
-                                                   const SearchGrid& grid);
+                                                   const SearchGrid& grid, GridShares* shares = nullptr);
+
+/// scoreGrid averaged over `repeats` fold splits (search.fold_repeats), foldsOf(r) giving split
+/// r's fold of each row: eq. (1), the balanced accuracy and the shares are the means over them.
+std::vector<std::vector<SplitCandidate>> scoreGridRepeated(const NodeContext& ctx,
+                                                           const std::function<std::vector<int>(int)>& foldsOf,
+                                                           int repeats, int foldCount,
+                                                           const std::vector<SplitCandidate>& candidates,
+                                                           const SearchGrid& grid, GridShares* shares = nullptr);
 
 /// The best (candidate, grid point) of a scoreGrid result: highest eq. (1), then balanced
 /// accuracy; ties keep the better-ranked candidate, then the earlier grid point.
