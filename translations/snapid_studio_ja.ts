@@ -371,6 +371,638 @@
         <source>only version %1 is known, got %2</source>
         <translation>既知の版は %1 だけですが、%2 でした</translation>
     </message>
+    <message>
+        <source>expected %1 %2, got %3</source>
+        <translation>%2 が %1 個必要ですが、%3 個でした</translation>
+    </message>
+    <message>
+        <source>expected %1 %2 (%3), got %4</source>
+        <translation>%2 が %1 個必要ですが（%3）、%4 個でした</translation>
+    </message>
+    <message>
+        <source>numbers</source>
+        <translation>数値</translation>
+    </message>
+    <message>
+        <source>arrays</source>
+        <translation>配列</translation>
+    </message>
+    <message>
+        <source>integers</source>
+        <translation>整数</translation>
+    </message>
+    <message>
+        <source>entries</source>
+        <translation>要素</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>数値</translation>
+    </message>
+    <message>
+        <source>an integer</source>
+        <translation>整数</translation>
+    </message>
+    <message>
+        <source>a trial id</source>
+        <translation>試行 ID</translation>
+    </message>
+    <message>
+        <source>an object of phase files</source>
+        <translation>フェーズファイルのオブジェクト</translation>
+    </message>
+    <message>
+        <source>an array of trials</source>
+        <translation>試行の配列</translation>
+    </message>
+    <message>
+        <source>a number in %1</source>
+        <translation>%1 の範囲の数値</translation>
+    </message>
+    <message>
+        <source>an integer in %1</source>
+        <translation>%1 の範囲の整数</translation>
+    </message>
+    <message>
+        <source>an integer in %1..%2</source>
+        <translation>%1..%2 の整数</translation>
+    </message>
+    <message>
+        <source>a number %1</source>
+        <translation>%1 の数値</translation>
+    </message>
+    <message>
+        <source>an integer %1</source>
+        <translation>%1 の整数</translation>
+    </message>
+    <message>
+        <source>expected %1, got %2</source>
+        <translation>%1 が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>expected one of %1, got &quot;%2&quot;</source>
+        <translation>%1 のいずれかが必要ですが、&quot;%2&quot; でした</translation>
+    </message>
+    <message>
+        <source>must be in %1 (%2), got %3</source>
+        <translation>%1 の範囲でなければなりません（%2）。値は %3 です</translation>
+    </message>
+    <message>
+        <source>must not be empty</source>
+        <translation>空にはできません</translation>
+    </message>
+    <message>
+        <source>must be &gt; 0</source>
+        <translation>0 より大きくなければなりません</translation>
+    </message>
+    <message>
+        <source>must be &gt;= 0</source>
+        <translation>0 以上でなければなりません</translation>
+    </message>
+    <message>
+        <source>must be &gt; 0 (got %1)</source>
+        <translation>0 より大きくなければなりません（値は %1）</translation>
+    </message>
+    <message>
+        <source>must be &gt;= 0 (got %1)</source>
+        <translation>0 以上でなければなりません（値は %1）</translation>
+    </message>
+    <message>
+        <source>must be in (%1, %2) (got %3)</source>
+        <translation>(%1, %2) の範囲でなければなりません（値は %3）</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot;</source>
+        <translation>&quot;%1&quot; が必要です</translation>
+    </message>
+    <message>
+        <source>must be &quot;%1&quot;</source>
+        <translation>&quot;%1&quot; でなければなりません</translation>
+    </message>
+    <message>
+        <source>must be %1</source>
+        <translation>%1 でなければなりません</translation>
+    </message>
+    <message>
+        <source>version %1 is not supported (this SnapID reads version %2)</source>
+        <translation>バージョン %1 には対応していません（この SnapID が読めるのはバージョン %2 です）</translation>
+    </message>
+    <message>
+        <source>expected a trial id ([A-Za-z0-9_.-]+)</source>
+        <translation>試行 ID（[A-Za-z0-9_.-]+）が必要です</translation>
+    </message>
+    <message>
+        <source>expected a trial id ([A-Za-z0-9_.-]+), got &quot;%1&quot;</source>
+        <translation>試行 ID（[A-Za-z0-9_.-]+）が必要ですが、&quot;%1&quot; でした</translation>
+    </message>
+    <message>
+        <source>expected at least one value</source>
+        <translation>値が 1 つ以上必要です</translation>
+    </message>
+    <message>
+        <source>not a field of schema %1 (a phase&apos;s t_span is settings.%2)</source>
+        <translation>スキーマ %1 のフィールドではありません（フェーズの t_span は settings.%2 にあります）</translation>
+    </message>
+    <message>
+        <source>%1 disagrees with settings.%2 %3 (the copies of t_span in a model must agree)</source>
+        <translation>%1 は settings.%2 の %3 と一致しません（モデル内の t_span の写しは一致しなければなりません）</translation>
+    </message>
+    <message>
+        <source>expected at least one state</source>
+        <translation>状態が 1 つ以上必要です</translation>
+    </message>
+    <message>
+        <source>%1 is not a state (1..%2)</source>
+        <translation>%1 は状態ではありません（1..%2）</translation>
+    </message>
+    <message>
+        <source>states must be ascending without repeats, got %1 after %2</source>
+        <translation>状態は重複なしの昇順でなければなりませんが、%2 の後に %1 がありました</translation>
+    </message>
+    <message>
+        <source>state %1 is not one of the node&apos;s states %2</source>
+        <translation>状態 %1 はノードの状態 %2 に含まれません</translation>
+    </message>
+    <message>
+        <source>expected the phase&apos;s grid spacing 1 / rate_hz = %1, got %2</source>
+        <translation>フェーズのグリッド間隔 1 / rate_hz = %1 が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>the phase grid has %1 points</source>
+        <translation>フェーズのグリッドは %1 点です</translation>
+    </message>
+    <message>
+        <source>p = %1 eigenvalues</source>
+        <translation>固有値は p = %1 個</translation>
+    </message>
+    <message>
+        <source>the node&apos;s fPCA keeps p = %1 scores</source>
+        <translation>ノードの fPCA は p = %1 個のスコアを保持します</translation>
+    </message>
+    <message>
+        <source>%1 support vectors</source>
+        <translation>サポートベクトル %1 個</translation>
+    </message>
+    <message>
+        <source>one per component Fx Fy Fz Tx Ty Tz, each an fPCA or null</source>
+        <translation>成分 Fx Fy Fz Tx Ty Tz ごとに 1 つ、それぞれ fPCA または null</translation>
+    </message>
+    <message>
+        <source>expected at least one eigenvalue (p &gt;= 1)</source>
+        <translation>固有値が 1 つ以上必要です（p &gt;= 1）</translation>
+    </message>
+    <message>
+        <source>an eigenvalue (a variance) must be &gt;= 0, got %1</source>
+        <translation>固有値（分散）は 0 以上でなければなりませんが、%1 でした</translation>
+    </message>
+    <message>
+        <source>a scale must be &gt; 0, got %1</source>
+        <translation>スケールは 0 より大きくなければなりませんが、%1 でした</translation>
+    </message>
+    <message>
+        <source>training row %1 appears twice</source>
+        <translation>学習行 %1 が 2 回現れます</translation>
+    </message>
+    <message>
+        <source>expected a trial id, got an empty string</source>
+        <translation>試行 ID が必要ですが、空文字列でした</translation>
+    </message>
+    <message>
+        <source>trial &quot;%1&quot; appears twice</source>
+        <translation>試行 &quot;%1&quot; が 2 回現れます</translation>
+    </message>
+    <message>
+        <source>a split needs states on both sides, got all of %1</source>
+        <translation>分岐には両側に状態が必要ですが、%1 がすべて片側にあります</translation>
+    </message>
+    <message>
+        <source>expected %1 (ids equal the node&apos;s index), got %2</source>
+        <translation>%1 が必要ですが（ID はノードの番号と等しい）、%2 でした</translation>
+    </message>
+    <message>
+        <source>a leaf (one state) has no %1</source>
+        <translation>葉（状態が 1 つ）には %1 はありません</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot; for component %2, got &quot;%3&quot;</source>
+        <translation>成分 %2 には &quot;%1&quot; が必要ですが、&quot;%3&quot; でした</translation>
+    </message>
+    <message>
+        <source>state %1 is also in positive_states</source>
+        <translation>状態 %1 は positive_states にも含まれています</translation>
+    </message>
+    <message>
+        <source>positive_states %1 and negative_states %2 do not cover the node&apos;s states %3</source>
+        <translation>positive_states %1 と negative_states %2 はノードの状態 %3 を覆っていません</translation>
+    </message>
+    <message>
+        <source>null, but the phase has no global fPCA for component %1 (%2)</source>
+        <translation>null ですが、このフェーズには成分 %1（%2）の全体 fPCA がありません</translation>
+    </message>
+    <message>
+        <source>expected -1 for the root (node 0), got %1</source>
+        <translation>根（ノード 0）には -1 が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected an earlier node id (0..%1), got %2</source>
+        <translation>前のノード ID（0..%1）が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>node %1 does not have this node (%2) as a child</source>
+        <translation>ノード %1 はこのノード（%2）を子に持っていません</translation>
+    </message>
+    <message>
+        <source>expected a later node id (%1..%2), got %3</source>
+        <translation>後のノード ID（%1..%2）が必要ですが、%3 でした</translation>
+    </message>
+    <message>
+        <source>node %1 holds states %2, not %3 %4</source>
+        <translation>ノード %1 の状態は %2 で、%3 %4 ではありません</translation>
+    </message>
+    <message>
+        <source>node %1 names parent %2, not this node (%3)</source>
+        <translation>ノード %1 の親は %2 で、このノード（%3）ではありません</translation>
+    </message>
+    <message>
+        <source>expected a number in [0, 1), got 1</source>
+        <translation>[0, 1) の範囲の数値が必要ですが、1 でした</translation>
+    </message>
+    <message>
+        <source>expected at most trials = %1, got %2</source>
+        <translation>最大で trials = %1 ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>unknown policy &quot;%1&quot; (expected weakest-node-accuracy, weakest-node-score or fused)</source>
+        <translation>不明な方針 &quot;%1&quot;（weakest-node-accuracy、weakest-node-score、fused のいずれか）</translation>
+    </message>
+    <message>
+        <source>unknown phase &quot;%1&quot; (expected assembly, probe_px or probe_nx)</source>
+        <translation>不明なフェーズ &quot;%1&quot;（assembly、probe_px、probe_nx のいずれか）</translation>
+    </message>
+    <message>
+        <source>t_span_s * rate_hz = %1 grid intervals is implausibly many</source>
+        <translation>t_span_s * rate_hz = %1 のグリッド区間は多すぎます</translation>
+    </message>
+    <message>
+        <source>expected at least one node (the root)</source>
+        <translation>ノードが 1 つ以上必要です（根）</translation>
+    </message>
+    <message>
+        <source>only the assembly phase carries the identification rules</source>
+        <translation>識別規則を持つのは嵌合フェーズだけです</translation>
+    </message>
+    <message>
+        <source>expected false or an object</source>
+        <translation>false またはオブジェクトが必要です</translation>
+    </message>
+    <message>
+        <source>expected a SHA-256 digest (64 lower-case hex digits) or &quot;&quot;, got &quot;%1&quot;</source>
+        <translation>SHA-256 ダイジェスト（小文字の 16 進数 64 桁）または &quot;&quot; が必要ですが、&quot;%1&quot; でした</translation>
+    </message>
+    <message>
+        <source>schema %1 is newer than schema %2, the newest this SnapID reads: update SnapID to load this model</source>
+        <translation>スキーマ %1 は、この SnapID が読める最新のスキーマ %2 より新しいです。このモデルを読み込むには SnapID を更新してください</translation>
+    </message>
+    <message>
+        <source>expected at least the assembly phase</source>
+        <translation>少なくとも嵌合フェーズが必要です</translation>
+    </message>
+    <message>
+        <source>the first phase must be assembly, got %1</source>
+        <translation>最初のフェーズは嵌合でなければなりませんが、%1 でした</translation>
+    </message>
+    <message>
+        <source>%1 appears twice</source>
+        <translation>%1 が 2 回現れます</translation>
+    </message>
+    <message>
+        <source>expected a trial object, got %1</source>
+        <translation>試行のオブジェクトが必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>%1 is not a valid trial id (one or more of A-Z a-z 0-9 _ . -)</source>
+        <translation>%1 は有効な試行 ID ではありません（A-Z a-z 0-9 _ . - の 1 文字以上）</translation>
+    </message>
+    <message>
+        <source>expected an object {dx_mm, dtheta_z_deg}, got %1</source>
+        <translation>オブジェクト {dx_mm, dtheta_z_deg} が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected &quot;success&quot; or &quot;failure&quot;, got %1</source>
+        <translation>&quot;success&quot; または &quot;failure&quot; が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected an object of phase files, got %1</source>
+        <translation>フェーズファイルのオブジェクトが必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>unknown phase (expected assembly, probe_px or probe_nx)</source>
+        <translation>不明なフェーズです（assembly、probe_px、probe_nx のいずれか）</translation>
+    </message>
+    <message>
+        <source>missing (every trial needs its assembly phase file)</source>
+        <translation>ありません（どの試行にも嵌合フェーズのファイルが必要です）</translation>
+    </message>
+    <message>
+        <source>missing; this is not a SnapID dataset (expected &quot;snapid-dataset&quot;)</source>
+        <translation>ありません。これは SnapID のデータセットではありません（&quot;snapid-dataset&quot; が必要です）</translation>
+    </message>
+    <message>
+        <source>expected &quot;snapid-dataset&quot;, got %1; this is not a SnapID dataset</source>
+        <translation>&quot;snapid-dataset&quot; が必要ですが、%1 でした。これは SnapID のデータセットではありません</translation>
+    </message>
+    <message>
+        <source>expected the integer 1, got %1</source>
+        <translation>整数 1 が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>unsupported dataset version %1; this SnapID reads version 1 only</source>
+        <translation>対応していないデータセットのバージョン %1 です。この SnapID が読めるのはバージョン 1 だけです</translation>
+    </message>
+    <message>
+        <source>expected a positive number, got %1</source>
+        <translation>正の数が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected &quot;sensor&quot; or &quot;tool&quot;, got %1</source>
+        <translation>&quot;sensor&quot; または &quot;tool&quot; が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected an array of trials, got %1</source>
+        <translation>試行の配列が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>duplicate id %1 (also trials[%2])</source>
+        <translation>ID %1 が重複しています（trials[%2] にもあります）</translation>
+    </message>
+    <message>
+        <source>empty path</source>
+        <translation>パスが空です</translation>
+    </message>
+    <message>
+        <source>the path contains a NUL character</source>
+        <translation>パスに NUL 文字が含まれています</translation>
+    </message>
+    <message>
+        <source>absolute path %1 (paths are relative to the dataset folder)</source>
+        <translation>絶対パス %1 です（パスはデータセットフォルダからの相対パスです）</translation>
+    </message>
+    <message>
+        <source>path %1 leaves the dataset folder</source>
+        <translation>パス %1 はデータセットフォルダの外を指しています</translation>
+    </message>
+    <message>
+        <source>path %1 does not name a file</source>
+        <translation>パス %1 はファイルを指していません</translation>
+    </message>
+    <message>
+        <source>path %1 is the dataset.json file itself</source>
+        <translation>パス %1 は dataset.json そのものです</translation>
+    </message>
+    <message>
+        <source>version %1 is not supported (this Studio reads version %2)</source>
+        <translation>バージョン %1 には対応していません（この Studio が読めるのはバージョン %2 です）</translation>
+    </message>
+    <message>
+        <source>must be &quot;virtual&quot; or a cell description path</source>
+        <translation>&quot;virtual&quot; またはセル記述ファイルのパスでなければなりません</translation>
+    </message>
+    <message>
+        <source>must be a folder name under datasets/, not a path</source>
+        <translation>datasets/ の下のフォルダ名でなければならず、パスは使えません</translation>
+    </message>
+    <message>
+        <source>must be a folder name inside the project</source>
+        <translation>プロジェクト内のフォルダ名でなければなりません</translation>
+    </message>
+    <message>
+        <source>must be a model version (a file name under models/ without .json)</source>
+        <translation>モデルのバージョン（models/ の下の .json を除いたファイル名）でなければなりません</translation>
+    </message>
+    <message>
+        <source>must be a version number (1 or more) or null</source>
+        <translation>バージョン番号（1 以上）または null でなければなりません</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not deploy or activate</source>
+        <translation>&quot;%1&quot; は deploy でも activate でもありません</translation>
+    </message>
+    <message>
+        <source>must be 1 or more</source>
+        <translation>1 以上でなければなりません</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not trained, edited or imported</source>
+        <translation>&quot;%1&quot; は trained、edited、imported のいずれでもありません</translation>
+    </message>
+    <message>
+        <source>expected a SHA-256 digest (64 lower-case hex digits) or &quot;&quot;</source>
+        <translation>SHA-256 ダイジェスト（小文字の 16 進数 64 桁）または &quot;&quot; が必要です</translation>
+    </message>
+    <message>
+        <source>expected an object or null, got %1</source>
+        <translation>オブジェクトまたは null が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; appears twice</source>
+        <translation>&apos;%1&apos; が 2 回現れます</translation>
+    </message>
+    <message>
+        <source>the plan has no trials</source>
+        <translation>計画に試行がありません</translation>
+    </message>
+    <message>
+        <source>must be &quot;start-pose&quot; or &quot;probe-pose&quot; (got &quot;%1&quot;)</source>
+        <translation>&quot;start-pose&quot; または &quot;probe-pose&quot; でなければなりません（値は &quot;%1&quot;）</translation>
+    </message>
+    <message>
+        <source>must be &gt;= 0 (0: off)</source>
+        <translation>0 以上でなければなりません（0: 無効）</translation>
+    </message>
+    <message>
+        <source>must be in 1..65535 (got %1)</source>
+        <translation>1..65535 の範囲でなければなりません（値は %1）</translation>
+    </message>
+    <message>
+        <source>must be an array of three numbers [x, y, z]</source>
+        <translation>3 つの数値の配列 [x, y, z] でなければなりません</translation>
+    </message>
+    <message>
+        <source>must be in 0..500 Hz (0: the controller&apos;s rate)</source>
+        <translation>0..500 Hz の範囲でなければなりません（0: コントローラの周期）</translation>
+    </message>
+    <message>
+        <source>must be a Modbus address in 1..247</source>
+        <translation>1..247 の Modbus アドレスでなければなりません</translation>
+    </message>
+    <message>
+        <source>must be &quot;serial&quot; or &quot;urcap&quot; (got &quot;%1&quot;)</source>
+        <translation>&quot;serial&quot; または &quot;urcap&quot; でなければなりません（値は &quot;%1&quot;）</translation>
+    </message>
+    <message>
+        <source>must be &quot;virtual&quot; or &quot;ur3&quot; (got &quot;%1&quot;)</source>
+        <translation>&quot;virtual&quot; または &quot;ur3&quot; でなければなりません（値は &quot;%1&quot;）</translation>
+    </message>
+    <message>
+        <source>a virtual cell has no robot connection (kind &quot;ur3&quot;?)</source>
+        <translation>仮想セルにはロボットの接続はありません（kind &quot;ur3&quot; では？）</translation>
+    </message>
+    <message>
+        <source>a virtual cell has no sensor connection (kind &quot;ur3&quot;?)</source>
+        <translation>仮想セルにはセンサの接続はありません（kind &quot;ur3&quot; では？）</translation>
+    </message>
+    <message>
+        <source>must be below body.plugHeight_mm</source>
+        <translation>body.plugHeight_mm より小さくなければなりません</translation>
+    </message>
+    <message>
+        <source>must be in [0, 1.5) (got %1)</source>
+        <translation>[0, 1.5) の範囲でなければなりません（値は %1）</translation>
+    </message>
+    <message>
+        <source>must exceed hook.undercut_mm</source>
+        <translation>hook.undercut_mm より大きくなければなりません</translation>
+    </message>
+    <message>
+        <source>self-locks with material.friction (mu tan a &gt;= 1)</source>
+        <translation>material.friction で自己ロックします（mu tan a &gt;= 1）</translation>
+    </message>
+    <message>
+        <source>is shorter than the catch (%1 mm)</source>
+        <translation>かかり（%1 mm）より短いです</translation>
+    </message>
+    <message>
+        <source>must list at least one hook</source>
+        <translation>フックを 1 つ以上挙げなければなりません</translation>
+    </message>
+    <message>
+        <source>duplicate hook name &apos;%1&apos;</source>
+        <translation>フック名 &apos;%1&apos; が重複しています</translation>
+    </message>
+    <message>
+        <source>position and normal must be finite</source>
+        <translation>位置と法線は有限でなければなりません</translation>
+    </message>
+    <message>
+        <source>the part seats before the hooks clear the latch lip (tips must reach %1 mm below the rim)</source>
+        <translation>フックがラッチの縁を越える前に部品が着座します（先端は縁の %1 mm 下まで届かなければなりません）</translation>
+    </message>
+    <message>
+        <source>No such file or directory</source>
+        <translation>そのようなファイルやディレクトリはありません</translation>
+    </message>
+    <message>
+        <source>Permission denied</source>
+        <translation>アクセス権がありません</translation>
+    </message>
+    <message>
+        <source>Operation not permitted</source>
+        <translation>操作が許可されていません</translation>
+    </message>
+    <message>
+        <source>No space left on device</source>
+        <translation>デバイスに空き領域がありません</translation>
+    </message>
+    <message>
+        <source>Disk quota exceeded</source>
+        <translation>ディスク クォータを超えました</translation>
+    </message>
+    <message>
+        <source>File exists</source>
+        <translation>ファイルが既に存在します</translation>
+    </message>
+    <message>
+        <source>Not a directory</source>
+        <translation>ディレクトリではありません</translation>
+    </message>
+    <message>
+        <source>Is a directory</source>
+        <translation>ディレクトリです</translation>
+    </message>
+    <message>
+        <source>Read-only file system</source>
+        <translation>読み取り専用のファイルシステムです</translation>
+    </message>
+    <message>
+        <source>Directory not empty</source>
+        <translation>ディレクトリが空ではありません</translation>
+    </message>
+    <message>
+        <source>File name too long</source>
+        <translation>ファイル名が長すぎます</translation>
+    </message>
+    <message>
+        <source>Input/output error</source>
+        <translation>入出力エラーです</translation>
+    </message>
+    <message>
+        <source>Device or resource busy</source>
+        <translation>デバイスまたはリソースが使用中です</translation>
+    </message>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1: 読み込めません: %2</translation>
+    </message>
+    <message>
+        <source>cannot create %1: %2</source>
+        <translation>%1 を作成できません: %2</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 に書き込めません: %2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>%1 を開けません: %2</translation>
+    </message>
+    <message>
+        <source>cannot open directory %1: %2</source>
+        <translation>ディレクトリ %1 を開けません: %2</translation>
+    </message>
+    <message>
+        <source>cannot flush directory %1: %2</source>
+        <translation>ディレクトリ %1 をディスクに書き出せません: %2</translation>
+    </message>
+    <message>
+        <source>cannot flush the file system of %1: %2</source>
+        <translation>%1 のファイルシステムをディスクに書き出せません: %2</translation>
+    </message>
+    <message>
+        <source>cannot exchange %1 and %2: %3</source>
+        <translation>%1 と %2 を入れ替えられません: %3</translation>
+    </message>
+    <message>
+        <source>cannot rename %1 to %2: %3</source>
+        <translation>%1 の名前を %2 に変更できません: %3</translation>
+    </message>
+    <message>
+        <source>%1: cannot create: %2</source>
+        <translation>%1: 作成できません: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the project folder: %2</source>
+        <translation>%1: プロジェクトフォルダを作成できません: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the models folder: %2</source>
+        <translation>%1: モデルフォルダを作成できません: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot open the registry lock: %2</source>
+        <translation>%1: レジストリのロックファイルを開けません: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot lock the registry: %2</source>
+        <translation>%1: レジストリをロックできません: %2</translation>
+    </message>
+    <message>
+        <source>model: phases[%1] (%2): t_span %3 differs from settings.%4 %5; a model stores t_span once, in its settings</source>
+        <translation>model: phases[%1]（%2）: t_span %3 が settings.%4 の %5 と異なります。モデルは t_span を settings に 1 回だけ保持します</translation>
+    </message>
+    <message>
+        <source>null, but the model has a %1 phase, whose t_span it holds</source>
+        <translation>null ですが、モデルには t_span を必要とする%1フェーズがあります</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -2452,6 +3084,21 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>%1: %2 %3 — %4 (%5)</source>
         <translation>%1: %2 %3 — %4（%5）</translation>
+    </message>
+</context>
+<context>
+    <name>snapid::studio::StudioTranslations</name>
+    <message>
+        <source>Language %1: English, the source language</source>
+        <translation>言語 %1: 英語（元の言語）</translation>
+    </message>
+    <message>
+        <source>Language %1: no translation, English</source>
+        <translation>言語 %1: 翻訳がないため英語</translation>
+    </message>
+    <message>
+        <source>Language %1: %2</source>
+        <translation>言語 %1: %2</translation>
     </message>
 </context>
 <context>

@@ -47,7 +47,7 @@ QStringList StudioTranslations::install(const QLocale& locale) {
     remove();
     QStringList loaded;
     if (locale.language() == QLocale::English || locale.language() == QLocale::C) {
-        qCInfo(lcTranslations, "Language %s: English, the source language", qPrintable(locale.name()));
+        qCInfo(lcTranslations).noquote() << tr("Language %1: English, the source language").arg(locale.name());
         return loaded; // (Qt ships a qtbase_en.qm; loading it would only cost time)
     }
     const auto load = [&](const QString& catalogue, const QStringList& folders) {
@@ -66,10 +66,11 @@ QStringList StudioTranslations::install(const QLocale& locale) {
     load(QStringLiteral("qtbase"), {QLibraryInfo::path(QLibraryInfo::TranslationsPath)});
     const QStringList folders = searchFolders();
     for (const char* catalogue : kCatalogues) load(QString::fromLatin1(catalogue), folders);
+    // Logged once the translators are in: a Japanese start logs this line in Japanese.
     if (loaded.isEmpty())
-        qCInfo(lcTranslations, "Language %s: no translation, English", qPrintable(locale.name()));
+        qCInfo(lcTranslations).noquote() << tr("Language %1: no translation, English").arg(locale.name());
     else
-        qCInfo(lcTranslations, "Language %s: %s", qPrintable(locale.name()), qPrintable(loaded.join(QStringLiteral(", "))));
+        qCInfo(lcTranslations).noquote() << tr("Language %1: %2").arg(locale.name(), loaded.join(QStringLiteral(", ")));
     return loaded;
 }
 

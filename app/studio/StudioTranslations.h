@@ -4,6 +4,7 @@
 // application before the window is built. English is the source language and needs none.
 #pragma once
 
+#include <QCoreApplication>
 #include <QLocale>
 #include <QString>
 #include <QStringList>
@@ -16,6 +17,8 @@ class QTranslator;
 namespace snapid::studio {
 
 class StudioTranslations {
+    Q_DECLARE_TR_FUNCTIONS(snapid::studio::StudioTranslations)
+
 public:
     StudioTranslations();
     ~StudioTranslations(); ///< removes the translators it installed
@@ -24,7 +27,8 @@ public:
 
     /// Removes what an earlier call installed, then installs every catalogue found for `locale`
     /// (its uiLanguages(), e.g. ja_JP then ja). Returns the files loaded; empty for English or a
-    /// language SnapID has no translation for (the UI then stays English).
+    /// language SnapID has no translation for (the UI then stays English). Logs the outcome
+    /// ("Language ja: ...") after installing, so in the language just installed.
     QStringList install(const QLocale& locale);
     /// Removes the installed translators (the UI goes back to English on the next retranslate).
     void remove();

@@ -99,13 +99,14 @@ int main(int argc, char** argv) {
     const snapid::studio::ParsedCommandLine command = snapid::studio::parseStudioCommandLine(app.arguments());
     if (command.exitNow) return printOutput(command);
     const snapid::studio::StudioOptions& options = command.options;
-    // Before the window is built: its texts are set once, in the language of this run.
+    // The log first, so that it keeps the "Language ..." line; then the translators, before the
+    // window is built: its texts are set once, in the language of this run.
+    snapid::studio::MessageLog log;
     snapid::studio::StudioTranslations translations;
     translations.install(snapid::studio::localeForLanguage(
         options.language.isEmpty() ? snapid::studio::storedLanguage() : options.language));
     const bool scripted = !options.screenshotFile.isEmpty() || options.exitWhenReady;
 
-    snapid::studio::MessageLog log;
     snapid::studio::MainWindow window(options, &log);
     window.setInteractive(!scripted);
     // SIGTERM (a session logging out, systemd, kill): the arm stops and the Studio quits in order.

@@ -241,8 +241,8 @@ CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
     for (const snapid::JsonField& t : root.member("trials").elements()) {
         PlannedTrial p;
         p.id = t.text("id");
-        if (!snapid::isValidTrialId(p.id)) t.fail("id", "expected a trial id ([A-Za-z0-9_.-]+)");
-        if (!ids.insert(p.id).second) t.fail("id", "'" + p.id + "' appears twice");
+        if (!snapid::isValidTrialId(p.id)) t.fail("id", snapid::formatMessage("json.expectedTrialId"));
+        if (!ids.insert(p.id).second) t.fail("id", snapid::formatMessage("campaign.idTwice", {p.id}));
         p.offset.dx_mm = t.number("dx_mm");
         p.offset.dtheta_z_deg = t.number("dtheta_z_deg");
         p.offset.dy_mm = t.number("dy_mm", 0.0);
@@ -251,7 +251,7 @@ CampaignPlan campaignPlanFromJson(const json& d, const std::string& where) {
         p.seed = t.unsignedInteger("seed");
         plan.trials.push_back(std::move(p));
     }
-    if (plan.trials.empty()) root.fail("trials", "the plan has no trials");
+    if (plan.trials.empty()) root.fail("trials", snapid::formatMessage("campaign.noTrials"));
     return plan;
 }
 

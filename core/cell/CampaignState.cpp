@@ -29,7 +29,7 @@ std::set<std::string> loadSkippedTrials(const fs::path& folder) {
     root.requireFormat(kFormat, kVersion);
     for (const snapid::JsonField& entry : root.member("skipped").elements()) {
         const std::string id = entry.text();
-        if (!snapid::isValidTrialId(id)) entry.fail("expected a trial id ([A-Za-z0-9_.-]+), got \"" + id + "\"");
+        if (!snapid::isValidTrialId(id)) entry.fail(snapid::formatMessage("json.expectedTrialIdGot", {id}));
         skipped.insert(id);
     }
     return skipped;

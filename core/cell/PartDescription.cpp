@@ -19,7 +19,7 @@ constexpr const char* kFormat = "snapid-part";
 constexpr int kVersion = 1;
 
 [[noreturn]] void fail(const std::string& where, const std::string& field, const std::string& what) {
-    throw snapid::DataError(where + ": " + field + ": " + what);
+    throw snapid::DataError(snapid::formatMessage("json.field", {where, field, what}));
 }
 
 std::string shortNumber(double v) {
@@ -29,18 +29,17 @@ std::string shortNumber(double v) {
 }
 
 void requirePositive(double v, const std::string& where, const std::string& field) {
-    if (!(v > 0.0)) fail(where, field, "must be > 0 (got " + shortNumber(v) + ")");
+    if (!(v > 0.0)) fail(where, field, snapid::formatMessage("json.positiveGot", {shortNumber(v)}));
 }
 
 void requireNonNegative(double v, const std::string& where, const std::string& field) {
-    if (!(v >= 0.0)) fail(where, field, "must be >= 0 (got " + shortNumber(v) + ")");
+    if (!(v >= 0.0)) fail(where, field, snapid::formatMessage("json.nonNegativeGot", {shortNumber(v)}));
 }
 
 void requireOpenRange(double v, double lo, double hi, const std::string& where,
                       const std::string& field) {
     if (!(v > lo && v < hi))
-        fail(where, field, "must be in (" + shortNumber(lo) + ", " + shortNumber(hi) + ") (got " +
-                               shortNumber(v) + ")");
+        fail(where, field, snapid::formatMessage("json.openRangeGot", {shortNumber(lo), shortNumber(hi), shortNumber(v)}));
 }
 
 double rad(double deg) { return deg * std::numbers::pi / 180.0; }
@@ -80,11 +79,11 @@ void validatePartDescription(const PartDescription& p, const std::string& where)
     requirePositive(p.body.plugHeight_mm, where, "body.plugHeight_mm");
     requirePositive(p.body.seatDepth_mm, where, "body.seatDepth_mm");
     if (p.body.seatDepth_mm >= p.body.plugHeight_mm)
-        fail(where, "body.seatDepth_mm", "must be below body.plugHeight_mm");
+        fail(where, "body.seatDepth_mm", snapid::formatMessage("part.seatBelowPlug"));
 
     requirePositive(p.material.modulus_GPa, where, "material.modulus_GPa");
     if (!(p.material.friction >= 0.0 && p.material.friction < 1.5))
-        fail(where, "material.friction", "must be in [0, 1.5) (got " + shortNumber(p.material.friction) + ")");
+        fail(where, "material.friction", snapid::formatMessage("part.friction", {shortNumber(p.material.friction)}));
     requireOpenRange(p.material.permissibleStrain, 0.0, 1.0, where, "material.permissibleStrain");
 
     const HookGeometry& h = p.hook;
@@ -99,25 +98,25 @@ void validatePartDescription(const PartDescription& p, const std::string& where)
     requireNonNegative(h.tipBelowBody_mm, where, "hook.tipBelowBody_mm");
     requirePositive(h.maxDeflection_mm, where, "hook.maxDeflection_mm");
     if (h.maxDeflection_mm <= h.undercut_mm)
-        fail(where, "hook.maxDeflection_mm", "must exceed hook.undercut_mm");
+        fail(where, "hook.maxDeflection_mm", snapid::formatMessage("part.deflection"));
     if (p.material.friction * std::tan(rad(h.entranceAngle_deg)) >= 1.0)
-        fail(where, "hook.entranceAngle_deg", "self-locks with material.friction (mu tan a >= 1)");
+        fail(where, "hook.entranceAngle_deg", snapid::formatMessage("part.selfLocks"));
     const double catchHeight_mm = (h.leadInset_mm + h.undercut_mm) / std::tan(rad(h.entranceAngle_deg)) +
                                   h.crestLength_mm +
                                   (h.leadInset_mm + h.undercut_mm) / std::tan(rad(h.returnAngle_deg));
     if (catchHeight_mm >= h.beamLength_mm)
-        fail(where, "hook.beamLength_mm", "is shorter than the catch (" + shortNumber(catchHeight_mm) + " mm)");
+        fail(where, "hook.beamLength_mm", snapid::formatMessage("part.catch", {shortNumber(catchHeight_mm)}));
 
-    if (p.hooks.empty()) fail(where, "hooks", "must list at least one hook");
+    if (p.hooks.empty()) fail(where, "hooks", snapid::formatMessage("part.noHooks"));
     std::set<std::string> names;
     for (size_t i = 0; i < p.hooks.size(); ++i) {
         const std::string field = "hooks[" + std::to_string(i) + "]";
-        if (p.hooks[i].name.empty()) fail(where, field + ".name", "must not be empty");
+        if (p.hooks[i].name.empty()) fail(where, field + ".name", snapid::formatMessage("json.notEmpty"));
         if (!names.insert(p.hooks[i].name).second)
-            fail(where, field + ".name", "duplicate hook name '" + p.hooks[i].name + "'");
+            fail(where, field + ".name", snapid::formatMessage("part.duplicateHook", {p.hooks[i].name}));
         if (!std::isfinite(p.hooks[i].x_mm) || !std::isfinite(p.hooks[i].y_mm) ||
             !std::isfinite(p.hooks[i].normal_deg))
-            fail(where, field, "position and normal must be finite");
+            fail(where, field, snapid::formatMessage("part.hookFinite"));
     }
 
     const FemaleFixture& f = p.female;
@@ -126,7 +125,7 @@ void validatePartDescription(const PartDescription& p, const std::string& where)
     requireNonNegative(f.latchChamfer_mm, where, "female.latchChamfer_mm");
     requireOpenRange(f.chamferAngle_deg, 0.0, 90.0, where, "female.chamferAngle_deg");
     if (p.material.friction * std::tan(rad(f.chamferAngle_deg)) >= 1.0)
-        fail(where, "female.chamferAngle_deg", "self-locks with material.friction (mu tan a >= 1)");
+        fail(where, "female.chamferAngle_deg", snapid::formatMessage("part.selfLocks"));
     requirePositive(f.latchWallHeight_mm, where, "female.latchWallHeight_mm");
     requireNonNegative(f.notchClearance_mm, where, "female.notchClearance_mm");
     requireNonNegative(f.notchChamfer_mm, where, "female.notchChamfer_mm");
@@ -142,8 +141,7 @@ void validatePartDescription(const PartDescription& p, const std::string& where)
     const double releasedTipDepth_mm = lipDepth_mm + catchHeight_mm;
     if (p.body.seatDepth_mm + h.tipBelowBody_mm <= releasedTipDepth_mm)
         fail(where, "body.seatDepth_mm",
-             "the part seats before the hooks clear the latch lip (tips must reach " +
-                 shortNumber(releasedTipDepth_mm) + " mm below the rim)");
+             snapid::formatMessage("part.seatsEarly", {shortNumber(releasedTipDepth_mm)}));
 
     requirePositive(p.sensorAbovePart_mm, where, "sensor.originAbovePart_mm");
 }

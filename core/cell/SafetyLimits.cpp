@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cell/SafetyLimits.h"
 
+#include "method/MessageCatalogue.h"
 #include "method/SettingSpec.h"
 
 #include <stdexcept>
@@ -83,7 +84,7 @@ std::string safetyLimitRange(const SafetyLimitSpec& spec) { return rangeText(ran
 
 std::string safetyLimitProblem(const SafetyLimitSpec& spec, double value) {
     if (rangeOf(spec).contains(value)) return {};
-    return "must be in " + safetyLimitRange(spec) + " (" + spec.rangeReason + "), got " + shortNumberText(value);
+    return formatMessage("json.limitRange", {safetyLimitRange(spec), spec.rangeReason, shortNumberText(value)});
 }
 
 void checkSafetyLimits(const SafetyLimits& limits) {

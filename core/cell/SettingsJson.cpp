@@ -44,15 +44,15 @@ TrialProcedureSettings procedureSettingsFromJson(JsonField f, const TrialProcedu
         const std::string start = f.text("completionStart");
         if (start == "start-pose") s.completionStart = CompletionStart::StartPose;
         else if (start == "probe-pose") s.completionStart = CompletionStart::ProbePose;
-        else f.fail("completionStart", "must be \"start-pose\" or \"probe-pose\" (got \"" + start + "\")");
+        else f.fail("completionStart", formatMessage("procedure.completionStart", {start}));
     }
     s.deadZone.dx_mm = readNumber(f, "deadZone_dx_mm", defaults.deadZone.dx_mm, requireAll);
     s.deadZone.dtheta_z_deg = readNumber(f, "deadZone_dtheta_z_deg", defaults.deadZone.dtheta_z_deg, requireAll);
     // Added after the first campaigns were written: optional even there (absent = off, as then).
     s.backoffAxialStiffness_N_per_mm = f.number("backoffAxialStiffness_N_per_mm", defaults.backoffAxialStiffness_N_per_mm);
     s.maxBackoffCompensation_mm = f.number("maxBackoffCompensation_mm", defaults.maxBackoffCompensation_mm);
-    if (s.backoffAxialStiffness_N_per_mm < 0.0) f.fail("backoffAxialStiffness_N_per_mm", "must be >= 0 (0: off)");
-    if (s.maxBackoffCompensation_mm < 0.0) f.fail("maxBackoffCompensation_mm", "must be >= 0");
+    if (s.backoffAxialStiffness_N_per_mm < 0.0) f.fail("backoffAxialStiffness_N_per_mm", formatMessage("procedure.nonNegativeOff"));
+    if (s.maxBackoffCompensation_mm < 0.0) f.fail("maxBackoffCompensation_mm", formatMessage("json.nonNegative"));
     f.rejectUnknownKeys();
     return s;
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "method/AtomicFile.h"
 
+#include "method/MessageCatalogue.h"
+
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -33,10 +35,9 @@ namespace {
 
 constexpr std::string_view kTemporaryTag = ".snapid-tmp-";
 
-std::string errnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
-
-[[noreturn]] void failWithErrno(const std::string& what, const fs::path& path, int error) {
-    throw std::runtime_error(what + " " + path.string() + ": " + errnoText(error));
+/// `id`: one of the catalogue's "file.*" messages about a path and the system's error.
+[[noreturn]] void failWithErrno(std::string_view id, const fs::path& path, int error) {
+    throw std::runtime_error(formatMessage(id, {path.string(), systemErrorText(error)}));
 }
 
 /// Closes a POSIX file descriptor on scope exit.
@@ -128,33 +129,33 @@ int removeStaleTemporaries(const fs::path& directory) {
 
 void syncDirectory(const fs::path& directory) {
     FileDescriptor fd(::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-    if (fd.get() < 0) failWithErrno("cannot open directory", directory, errno);
-    if (::fsync(fd.get()) != 0) failWithErrno("cannot flush directory", directory, errno);
+    if (fd.get() < 0) failWithErrno("file.cannotOpenDirectory", directory, errno);
+    if (::fsync(fd.get()) != 0) failWithErrno("file.cannotFlushDirectory", directory, errno);
 }
 
 void writeFileAndSync(const fs::path& file, std::string_view content) {
     FileDescriptor fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
-    if (fd.get() < 0) failWithErrno("cannot create", file, errno);
-    if (const int error = writeAndClose(fd, content, true)) failWithErrno("cannot write", file, error);
+    if (fd.get() < 0) failWithErrno("file.cannotCreate", file, errno);
+    if (const int error = writeAndClose(fd, content, true)) failWithErrno("file.cannotWrite", file, error);
 }
 
 void writeFileUnsynced(const fs::path& file, std::string_view content) {
     FileDescriptor fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
-    if (fd.get() < 0) failWithErrno("cannot create", file, errno);
-    if (const int error = writeAndClose(fd, content, false)) failWithErrno("cannot write", file, error);
+    if (fd.get() < 0) failWithErrno("file.cannotCreate", file, errno);
+    if (const int error = writeAndClose(fd, content, false)) failWithErrno("file.cannotWrite", file, error);
 }
 
 void syncFileSystemOf(const fs::path& path) {
     // Since Linux 5.8 syncfs() also reports write-back errors of the files it flushes.
     FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (fd.get() < 0) failWithErrno("cannot open", path, errno);
-    if (::syncfs(fd.get()) != 0) failWithErrno("cannot flush the file system of", path, errno);
+    if (fd.get() < 0) failWithErrno("file.cannotOpen", path, errno);
+    if (::syncfs(fd.get()) != 0) failWithErrno("file.cannotFlushFileSystem", path, errno);
 }
 
 void writeFileAtomically(const fs::path& file, std::string_view content) {
     const fs::path temporary = temporarySiblingPath(file);
     FileDescriptor fd(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666));
-    if (fd.get() < 0) failWithErrno("cannot write", file, errno);
+    if (fd.get() < 0) failWithErrno("file.cannotWrite", file, errno);
 
     // Keep the permissions of the file being replaced (a rename would otherwise reset them).
     struct stat existing {};
@@ -165,7 +166,7 @@ void writeFileAtomically(const fs::path& file, std::string_view content) {
     if (error == 0 && ::rename(temporary.c_str(), file.c_str()) != 0) error = errno;
     if (error != 0) {
         ::unlink(temporary.c_str());
-        failWithErrno("cannot write", file, error);
+        failWithErrno("file.cannotWrite", file, error);
     }
     syncDirectory(directoryOf(file));
 }
@@ -176,8 +177,7 @@ bool exchangePaths(const fs::path& a, const fs::path& b) {
         return true;
     const int error = errno;
     if (error == EINVAL || error == ENOSYS || error == ENOTSUP) return false;
-    throw std::runtime_error("cannot exchange " + a.string() + " and " + b.string() + ": " +
-                             errnoText(error));
+    throw std::runtime_error(formatMessage("file.cannotExchange", {a.string(), b.string(), systemErrorText(error)}));
 }
 
 } // namespace snapid

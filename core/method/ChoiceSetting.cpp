@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "method/ChoiceSetting.h"
 
+#include "method/MessageCatalogue.h"
+
 #include <algorithm>
 
 namespace snapid {
@@ -24,7 +26,7 @@ std::string choiceHelp(const ChoiceSettingInfo& info) {
 
 std::string choiceProblem(const ChoiceSettingInfo& info, std::string_view value) {
     if (info.accepts(value)) return {};
-    return "expected one of " + choicesText(info, ", ") + ", got \"" + std::string(value) + "\"";
+    return formatMessage("json.expectedOneOf", {choicesText(info, ", "), std::string(value)});
 }
 
 } // namespace snapid

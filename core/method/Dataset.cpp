@@ -391,7 +391,7 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
     std::error_code error;
     const fs::path temporary = temporarySiblingPath(folder);
     if (!fs::create_directory(temporary, error) || error)
-        throw std::runtime_error(where + ": cannot create " + temporary.string() + ": " + error.message());
+        throw std::runtime_error(where + ": " + formatMessage("file.cannotCreate", {temporary.string(), systemErrorText(error)}));
     try {
         writePhaseFiles(temporary, files);
         if (targetExists) carryOverFiles(dataset, folder, temporary);

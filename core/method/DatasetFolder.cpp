@@ -2,7 +2,9 @@
 #include "method/DatasetFolder.h"
 
 #include "method/Error.h"
+#include "method/MessageCatalogue.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <system_error>
@@ -35,11 +37,12 @@ std::string numberText(double value) {
     return std::string(buffer, result.ptr);
 }
 
-std::string errnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
-
 std::string readFileText(const fs::path& file) {
     const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw DataError(file.string() + ": cannot open: " + errnoText(errno));
+    if (fd < 0) {
+        const std::string error = systemErrorText(errno); // before anything else can change errno
+        throw DataError(formatMessage("data.cannotOpen", {file.string(), error}));
+    }
     std::string text;
     struct stat info {};
     if (::fstat(fd, &info) == 0 && info.st_size > 0) text.reserve(size_t(info.st_size));
@@ -50,7 +53,7 @@ std::string readFileText(const fs::path& file) {
         if (got < 0) {
             const int error = errno;
             ::close(fd);
-            throw DataError(file.string() + ": cannot read: " + errnoText(error));
+            throw DataError(formatMessage("data.cannotRead", {file.string(), systemErrorText(error)}));
         }
         if (got == 0) break;
         text.append(chunk, size_t(got));
@@ -60,17 +63,17 @@ std::string readFileText(const fs::path& file) {
 }
 
 std::string relativePathProblem(const std::string& path) {
-    if (path.empty()) return "empty path";
-    if (path.find('\0') != std::string::npos) return "the path contains a NUL character";
+    if (path.empty()) return formatMessage("path.empty");
+    if (path.find('\0') != std::string::npos) return formatMessage("path.nul");
     const fs::path p(path);
     if (p.has_root_directory() || p.has_root_name())
-        return "absolute path " + inQuotes(path) + " (paths are relative to the dataset folder)";
+        return formatMessage("path.absolute", {inQuotes(path)});
     const fs::path normal = p.lexically_normal();
     if (!normal.empty() && *normal.begin() == "..")
-        return "path " + inQuotes(path) + " leaves the dataset folder";
+        return formatMessage("path.leaves", {inQuotes(path)});
     if (!normal.has_filename() || normal == "." || normal.filename() == "..")
-        return "path " + inQuotes(path) + " does not name a file";
-    if (normal == kDatasetFile) return "path " + inQuotes(path) + " is the dataset.json file itself";
+        return formatMessage("path.notAFile", {inQuotes(path)});
+    if (normal == kDatasetFile) return formatMessage("path.datasetJson", {inQuotes(path)});
     return {};
 }
 

@@ -146,68 +146,68 @@ Profile parsePhaseCsv(std::string_view text, const std::string& file) {
 
 /// Reads one trial object of dataset.json; the phase profiles are read later.
 Trial trialFromJson(const JsonField& f) {
-    if (!f.value().is_object()) f.fail("expected a trial object, got " + f.describe());
+    if (!f.value().is_object()) f.fail(formatMessage("dataset.trialObject", {f.describe()}));
     Trial trial;
     trial.raw = f.value();
 
-    const JsonField id = f.member("id", "a trial id");
+    const JsonField id = f.member("id", formatMessage("json.aTrialId"));
     trial.id = id.text();
     if (!isValidTrialId(trial.id))
-        id.fail(inQuotes(trial.id) + " is not a valid trial id (one or more of A-Z a-z 0-9 _ . -)");
+        id.fail(formatMessage("dataset.badTrialId", {inQuotes(trial.id)}));
 
     if (const auto offset = f.find("offset")) {
         if (!offset->value().is_object())
-            offset->fail("expected an object {dx_mm, dtheta_z_deg}, got " + offset->describe());
+            offset->fail(formatMessage("dataset.offsetObject", {offset->describe()}));
         Offset value;
-        value.dx_mm = offset->member("dx_mm", "a number").number();
-        value.dtheta_z_deg = offset->member("dtheta_z_deg", "a number").number();
+        value.dx_mm = offset->member("dx_mm", formatMessage("json.aNumber")).number();
+        value.dtheta_z_deg = offset->member("dtheta_z_deg", formatMessage("json.aNumber")).number();
         trial.offset = value;
     }
     if (const auto state = f.find("state")) trial.state = state->integerIn(kMinState, kMaxState);
     if (const auto outcome = f.find("outcome")) {
         const json& v = outcome->value();
         if (!v.is_string() || (v != "success" && v != "failure"))
-            outcome->fail("expected \"success\" or \"failure\", got " + outcome->describe());
+            outcome->fail(formatMessage("dataset.outcome", {outcome->describe()}));
         trial.outcome = v.get<std::string>();
     }
 
-    const JsonField phases = f.member("phases", "an object of phase files");
-    if (!phases.value().is_object()) phases.fail("expected an object of phase files, got " + phases.describe());
+    const JsonField phases = f.member("phases", formatMessage("json.phaseFiles"));
+    if (!phases.value().is_object()) phases.fail(formatMessage("dataset.phasesObject", {phases.describe()}));
     for (const auto& item : phases.value().items()) {
         const JsonField phaseField = phases.member(item.key());
         const auto phase = phaseFromKey(item.key());
-        if (!phase) phaseField.fail("unknown phase (expected assembly, probe_px or probe_nx)");
+        if (!phase) phaseField.fail(formatMessage("dataset.unknownPhase"));
         const std::string path = phaseField.text();
         if (const std::string problem = relativePathProblem(path); !problem.empty()) phaseField.fail(problem);
         trial.phaseFiles[*phase] = path;
     }
     if (!trial.phaseFiles.count(Phase::Assembly))
-        phases.child("assembly").fail("missing (every trial needs its assembly phase file)");
+        phases.child("assembly").fail(formatMessage("dataset.noAssembly"));
     return trial;
 }
 
 /// The header fields of dataset.json (format, version, name, created, rate, frame).
 void readDatasetHeader(const JsonField& root, Dataset& dataset) {
     const auto format = root.find("format");
-    if (!format) root.child("format").fail("missing; this is not a SnapID dataset (expected \"snapid-dataset\")");
+    if (!format) root.child("format").fail(formatMessage("dataset.noFormat"));
     if (format->value() != kFormatName)
-        format->fail("expected \"snapid-dataset\", got " + format->describe() + "; this is not a SnapID dataset");
+        format->fail(formatMessage("dataset.format", {format->describe()}));
     const auto version = root.find("version");
-    if (!version) root.child("version").fail("missing (expected 1)");
-    if (!version->value().is_number_integer()) version->fail("expected the integer 1, got " + version->describe());
+    if (!version) root.child("version").fail(formatMessage("json.missingExpected", {"1"}));
+    if (!version->value().is_number_integer()) version->fail(formatMessage("dataset.versionInteger", {version->describe()}));
     if (version->value() != kFormatVersion)
-        version->fail("unsupported dataset version " + version->value().dump() + "; this SnapID reads version 1 only");
+        version->fail(formatMessage("dataset.version", {version->value().dump()}));
 
     if (const auto name = root.find("name")) dataset.name = name->text();
     if (const auto created = root.find("created")) dataset.created = created->text();
     if (const auto rate = root.find("sample_rate_hz")) {
         dataset.sampleRateHz = rate->number();
-        if (!(dataset.sampleRateHz > 0)) rate->fail("expected a positive number, got " + rate->describe());
+        if (!(dataset.sampleRateHz > 0)) rate->fail(formatMessage("dataset.rate", {rate->describe()}));
     }
     if (const auto frame = root.find("frame")) {
         const json& v = frame->value();
         if (!v.is_string() || (v != "sensor" && v != "tool"))
-            frame->fail("expected \"sensor\" or \"tool\", got " + frame->describe());
+            frame->fail(formatMessage("dataset.frame", {frame->describe()}));
         dataset.frame = v.get<std::string>();
     }
 }
@@ -235,8 +235,8 @@ Dataset loadDataset(const fs::path& folder) {
     dataset.raw = root;
     readDatasetHeader(fields, dataset);
 
-    const JsonField trials = fields.member("trials", "an array of trials");
-    if (!trials.value().is_array()) trials.fail("expected an array of trials, got " + trials.describe());
+    const JsonField trials = fields.member("trials", formatMessage("json.trialsArray"));
+    if (!trials.value().is_array()) trials.fail(formatMessage("dataset.trialsArray", {trials.describe()}));
     std::map<std::string, size_t> indexOfId;
     dataset.trials.reserve(trials.value().size());
     for (size_t i = 0; i < trials.value().size(); ++i) {
@@ -244,8 +244,7 @@ Dataset loadDataset(const fs::path& folder) {
         Trial trial = trialFromJson(trialField);
         const auto [it, inserted] = indexOfId.emplace(trial.id, i);
         if (!inserted)
-            trialField.member("id").fail("duplicate id " + inQuotes(trial.id) + " (also trials[" +
-                                         std::to_string(it->second) + "])");
+            trialField.member("id").fail(formatMessage("dataset.duplicateId", {inQuotes(trial.id), std::to_string(it->second)}));
         dataset.trials.push_back(std::move(trial));
     }
 

@@ -163,8 +163,16 @@ bool JsonField::boolean() const {
     return _value->get<bool>();
 }
 
+void JsonField::requireSize(size_t expected, std::string_view itemsId, std::string_view why) const {
+    const size_t n = arraySize();
+    if (n == expected) return;
+    const std::string items = formatMessage(itemsId);
+    if (why.empty()) fail(formatMessage("json.size", {std::to_string(expected), items, std::to_string(n)}));
+    fail(formatMessage("json.sizeWhy", {std::to_string(expected), items, std::string(why), std::to_string(n)}));
+}
+
 Eigen::VectorXd JsonField::numbers(std::optional<size_t> expected, std::string_view why) const {
-    if (expected) requireSize(*expected, "numbers", why);
+    if (expected) requireSize(*expected, "json.numbers", why);
     arraySize();
     const auto& items = _value->get_ref<const nlohmann::json::array_t&>();
     Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
@@ -184,7 +192,7 @@ Eigen::VectorXd JsonField::numbers(std::optional<size_t> expected, std::string_v
 }
 
 Eigen::MatrixXd JsonField::rowsOf(size_t rows, std::string_view rowsWhy, size_t cols, std::string_view colsWhy) const {
-    requireSize(rows, "arrays", rowsWhy);
+    requireSize(rows, "json.arrays", rowsWhy);
     Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     for (size_t r = 0; r < rows; ++r)
         m.row(static_cast<Eigen::Index>(r)) = element(r).numbers(cols, colsWhy).transpose();

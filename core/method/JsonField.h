@@ -120,12 +120,9 @@ public:
         if (!_value->is_array()) fail(formatMessage("json.expectedArray", {typeName()}));
         return _value->size();
     }
-    void requireSize(size_t expected, std::string_view items, std::string_view why) const {
-        const size_t n = arraySize();
-        if (n != expected)
-            fail("expected " + std::to_string(expected) + " " + std::string(items) +
-                 (why.empty() ? "" : " (" + std::string(why) + ")") + ", got " + std::to_string(n));
-    }
+    /// Fails "expected N ITEMS (WHY), got M" unless the array has `expected` elements; `itemsId`
+    /// is the catalogue id of what they are ("json.numbers"), `why` a catalogue text or empty.
+    void requireSize(size_t expected, std::string_view itemsId, std::string_view why) const;
     /// Fails "FORMAT: expected "F", got ..." or "version: only version V is known" unless the
     /// object's "format" is `format` and its "version" exactly `version`.
     void requireFormat(const std::string& format, int version) const;

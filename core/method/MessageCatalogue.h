@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace snapid {
@@ -41,5 +42,14 @@ struct Message {
 /// then the most literal text (so a nested text yields its outermost format; its arguments parse
 /// in turn). nullopt for any other text.
 std::optional<Message> parseMessage(std::string_view text);
+
+/// The system's text for the errno value `error`: the catalogue's message "errno.NAME" for the
+/// errors users meet (missing files, permissions, a full disk: the same English as the C
+/// library's, so the CLI prints what it always did; the Studio translates them), the C library's
+/// own text for any other.
+std::string systemErrorText(int error);
+/// The same for an error code of the system (std::filesystem's, <system_error>'s); another
+/// category's own message.
+std::string systemErrorText(const std::error_code& error);
 
 } // namespace snapid

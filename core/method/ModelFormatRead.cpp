@@ -66,28 +66,25 @@ Key readChoice(const JsonField& field, std::string_view key, std::optional<Key> 
 /// A list of states: integers 1..9, ascending, no repeats, at least one.
 std::vector<int> readStates(const JsonField& f) {
     const size_t n = f.arraySize();
-    if (n == 0) f.fail("expected at least one state");
+    if (n == 0) f.fail(formatMessage("model.noState"));
     std::vector<int> states;
     states.reserve(n);
     for (size_t i = 0; i < n; ++i) {
         const int s = f.element(i).integer();
         if (!isValidState(s))
-            f.failAt(i, std::to_string(s) + " is not a state (1.." + std::to_string(kStateCount) + ")");
+            f.failAt(i, formatMessage("model.notAState", {std::to_string(s), std::to_string(kStateCount)}));
         if (!states.empty() && s <= states.back())
-            f.failAt(i, "states must be ascending without repeats, got " + std::to_string(s) +
-                            " after " + std::to_string(states.back()));
+            f.failAt(i, formatMessage("model.statesOrder", {std::to_string(s), std::to_string(states.back())}));
         states.push_back(s);
     }
     return states;
 }
 
-/// Checks that `subset` (read from f) holds only states of `of`.
-void requireSubset(const JsonField& f, const std::vector<int>& subset, const std::vector<int>& of,
-                   std::string_view ofName) {
+/// Checks that `subset` (read from f) holds only states of the node's states `of`.
+void requireSubset(const JsonField& f, const std::vector<int>& subset, const std::vector<int>& of) {
     for (size_t i = 0; i < subset.size(); ++i)
         if (!std::binary_search(of.begin(), of.end(), subset[i]))
-            f.failAt(i, "state " + std::to_string(subset[i]) + " is not one of " +
-                            std::string(ofName) + " " + statesText(of));
+            f.failAt(i, formatMessage("model.notNodeState", {std::to_string(subset[i]), statesText(of)}));
 }
 
 /// The resampling grid of a phase: gridPointCount(tSpan, rate) = round(tSpan * rate) + 1 points
@@ -104,19 +101,18 @@ FpcaFit readFpca(const JsonField& f, const Grid& grid) {
     fit.dtSeconds = dt.numberAbove(0.0);
     // The builder may compute dt as 1 / rate or tSpan / (n - 1): allow a few ulps of difference.
     if (std::abs(fit.dtSeconds - grid.dtSeconds) > 1e-9 * grid.dtSeconds)
-        dt.fail("expected the phase's grid spacing 1 / rate_hz = " + jsonNumberText(grid.dtSeconds) +
-                ", got " + jsonNumberText(fit.dtSeconds));
-    const std::string gridWhy = "the phase grid has " + std::to_string(grid.points) + " points";
+        dt.fail(formatMessage("model.gridSpacing", {jsonNumberText(grid.dtSeconds), jsonNumberText(fit.dtSeconds)}));
+    const std::string gridWhy = formatMessage("model.gridPoints", {std::to_string(grid.points)});
     fit.mean = f.member("mean").numbers(grid.points, gridWhy);
     const JsonField eigenvalues = f.member("eigenvalues");
     fit.eigenvalues = eigenvalues.numbers();
     const size_t p = static_cast<size_t>(fit.eigenvalues.size());
-    if (p == 0) eigenvalues.fail("expected at least one eigenvalue (p >= 1)");
+    if (p == 0) eigenvalues.fail(formatMessage("model.noEigenvalue"));
     for (size_t k = 0; k < p; ++k)
         if (fit.eigenvalues[static_cast<Eigen::Index>(k)] < 0.0)
-            eigenvalues.failAt(k, "an eigenvalue (a variance) must be >= 0, got " +
-                                      jsonNumberText(fit.eigenvalues[static_cast<Eigen::Index>(k)]));
-    const std::string pWhy = "p = " + std::to_string(p) + " eigenvalues";
+            eigenvalues.failAt(k, formatMessage("model.negativeEigenvalue",
+                                                   {jsonNumberText(fit.eigenvalues[static_cast<Eigen::Index>(k)])}));
+    const std::string pWhy = formatMessage("model.eigenvalueCount", {std::to_string(p)});
     // Stored as p columns of n grid values; Eigen's n x p is the transpose of that list.
     fit.eigenfunctions = f.member("eigenfunctions").rowsOf(p, pWhy, grid.points, gridWhy).transpose();
     const JsonField explained = f.member("explained_ratio");
@@ -124,7 +120,7 @@ FpcaFit readFpca(const JsonField& f, const Grid& grid) {
     for (size_t k = 0; k < p; ++k) {
         const double r = fit.explainedRatio[static_cast<Eigen::Index>(k)];
         if (!(r >= 0.0 && r <= 1.0))
-            explained.failAt(k, "expected a number in [0, 1], got " + jsonNumberText(r));
+            explained.failAt(k, formatMessage("json.fraction", {jsonNumberText(r)}));
     }
     fit.projection = f.member("projection").rowsOf(p, pWhy, grid.points, gridWhy);
     return fit;
@@ -133,15 +129,14 @@ FpcaFit readFpca(const JsonField& f, const Grid& grid) {
 ProbabilisticSvm readClassifier(const JsonField& f, size_t featureCount) {
     f.requireObject();
     ProbabilisticSvm c;
-    const std::string dWhy = "the node's fPCA keeps p = " + std::to_string(featureCount) + " scores";
+    const std::string dWhy = formatMessage("model.scoreCount", {std::to_string(featureCount)});
     const JsonField standardiser = f.member("standardiser");
     c.standardiser.mean = standardiser.member("mean").numbers(featureCount, dWhy);
     const JsonField scale = standardiser.member("scale");
     c.standardiser.scale = scale.numbers(featureCount, dWhy);
     for (size_t k = 0; k < featureCount; ++k)
         if (!(c.standardiser.scale[static_cast<Eigen::Index>(k)] > 0.0))
-            scale.failAt(k, "a scale must be > 0, got " +
-                                jsonNumberText(c.standardiser.scale[static_cast<Eigen::Index>(k)]));
+            scale.failAt(k, formatMessage("model.scale", {jsonNumberText(c.standardiser.scale[static_cast<Eigen::Index>(k)])}));
 
     const JsonField svm = f.member("svm");
     c.svm.gamma = svm.member("gamma").numberAbove(0.0);
@@ -149,18 +144,18 @@ ProbabilisticSvm readClassifier(const JsonField& f, size_t featureCount) {
     c.svm.rho = svm.member("rho").number();
     const JsonField vectors = svm.member("support_vectors");
     const size_t m = vectors.arraySize();
-    const std::string mWhy = std::to_string(m) + " support vectors";
+    const std::string mWhy = formatMessage("model.supportVectors", {std::to_string(m)});
     // A one-class training set gives a constant model with no support vectors: keep its width.
     c.svm.supportVectors = vectors.rowsOf(m, mWhy, featureCount, dWhy);
     c.svm.coefficients = svm.member("coefficients").numbers(m, mWhy);
     const JsonField indices = svm.member("support_indices");
-    indices.requireSize(m, "integers", mWhy);
+    indices.requireSize(m, "json.integers", mWhy);
     std::unordered_set<int> seen;
     c.svm.supportIndices.reserve(m);
     for (size_t i = 0; i < m; ++i) {
         const int index = indices.element(i).integerAtLeast(0);
         if (!seen.insert(index).second)
-            indices.failAt(i, "training row " + std::to_string(index) + " appears twice");
+            indices.failAt(i, formatMessage("model.rowTwice", {std::to_string(index)}));
         c.svm.supportIndices.push_back(index);
     }
 
@@ -179,8 +174,8 @@ std::vector<std::string> readTrialIds(const JsonField& trials) {
     for (size_t i = 0; i < trialCount; ++i) {
         const JsonField t = trials.element(i);
         std::string trialId = t.text();
-        if (trialId.empty()) t.fail("expected a trial id, got an empty string");
-        if (!seenTrials.insert(trialId).second) t.fail("trial \"" + trialId + "\" appears twice");
+        if (trialId.empty()) t.fail(formatMessage("model.emptyTrialId"));
+        if (!seenTrials.insert(trialId).second) t.fail(formatMessage("model.trialTwice", {trialId}));
         ids.push_back(std::move(trialId));
     }
     return ids;
@@ -198,9 +193,9 @@ std::vector<SplitCandidate> readCandidates(const JsonField& candidates, const st
         candidate.component = c.member("component").integerIn(0, kChannelCount - 1);
         const JsonField states = c.member("positive_states");
         candidate.positiveStates = readStates(states);
-        requireSubset(states, candidate.positiveStates, nodeStates, "the node's states");
+        requireSubset(states, candidate.positiveStates, nodeStates);
         if (candidate.positiveStates.size() == nodeStates.size())
-            states.fail("a split needs states on both sides, got all of " + statesText(nodeStates));
+            states.fail(formatMessage("model.splitSides", {statesText(nodeStates)}));
         candidate.eq1 = c.member("eq1").fraction();
         candidate.balanced = c.member("balanced").fraction();
         out.push_back(std::move(candidate));
@@ -215,8 +210,7 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     const JsonField id = f.member("id");
     node.id = id.integer();
     if (node.id != static_cast<int>(index))
-        id.fail("expected " + std::to_string(index) + " (ids equal the node's index), got " +
-                std::to_string(node.id));
+        id.fail(formatMessage("model.nodeId", {std::to_string(index), std::to_string(node.id)}));
     node.parent = f.member("parent").integer();
     node.states = readStates(f.member("states"));
 
@@ -225,7 +219,7 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     if (node.isLeaf()) {
         for (const auto key : kInternalNodeKeys)
             if (f.has(key))
-                f.member(key).fail("a leaf (one state) has no " + std::string(key));
+                f.member(key).fail(formatMessage("model.leafHas", {std::string(key)}));
         return node;
     }
 
@@ -233,25 +227,22 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     const JsonField label = f.member("component_label");
     const std::string expectedLabel(channelInfo(node.component).label);
     if (label.text() != expectedLabel)
-        label.fail("expected \"" + expectedLabel + "\" for component " +
-                   std::to_string(node.component) + ", got \"" + label.text() + "\"");
+        label.fail(formatMessage("model.componentLabel", {expectedLabel, std::to_string(node.component), label.text()}));
 
     // positive_states (C) and negative_states partition the node's states, both non-empty.
     const JsonField positive = f.member("positive_states");
     const JsonField negative = f.member("negative_states");
     node.positiveStates = readStates(positive);
     node.negativeStates = readStates(negative);
-    requireSubset(positive, node.positiveStates, node.states, "the node's states");
-    requireSubset(negative, node.negativeStates, node.states, "the node's states");
+    requireSubset(positive, node.positiveStates, node.states);
+    requireSubset(negative, node.negativeStates, node.states);
     for (size_t i = 0; i < node.negativeStates.size(); ++i)
         if (std::binary_search(node.positiveStates.begin(), node.positiveStates.end(),
                                node.negativeStates[i]))
-            negative.failAt(i, "state " + std::to_string(node.negativeStates[i]) +
-                                   " is also in positive_states");
+            negative.failAt(i, formatMessage("model.alsoPositive", {std::to_string(node.negativeStates[i])}));
     if (node.positiveStates.size() + node.negativeStates.size() != node.states.size())
-        negative.fail("positive_states " + statesText(node.positiveStates) + " and negative_states " +
-                      statesText(node.negativeStates) + " do not cover the node's states " +
-                      statesText(node.states));
+        negative.fail(formatMessage("model.notCovered", {statesText(node.positiveStates),
+                                                           statesText(node.negativeStates), statesText(node.states)}));
 
     node.positiveChild = f.member("positive_child").integer();
     node.negativeChild = f.member("negative_child").integer();
@@ -264,8 +255,7 @@ TreeNode readNode(const JsonField& f, size_t index, const PhaseModel& phase, con
     } else {
         const auto& global = phase.globalFpca[static_cast<size_t>(node.component)];
         if (!global)
-            fpca.fail("null, but the phase has no global fPCA for component " +
-                      std::to_string(node.component) + " (" + expectedLabel + ")");
+            fpca.fail(formatMessage("model.noGlobalFpca", {std::to_string(node.component), expectedLabel}));
         fit = &*global;
     }
     node.classifier =
@@ -289,32 +279,29 @@ void checkTreeLinks(const std::vector<JsonField>& fields, const std::vector<Tree
         const JsonField& f = fields[static_cast<size_t>(i)];
         if (i == 0) {
             if (node.parent != -1)
-                f.member("parent").fail("expected -1 for the root (node 0), got " +
-                                        std::to_string(node.parent));
+                f.member("parent").fail(formatMessage("model.rootParent", {std::to_string(node.parent)}));
         } else {
             if (node.parent < 0 || node.parent >= i)
-                f.member("parent").fail("expected an earlier node id (0.." + std::to_string(i - 1) +
-                                        "), got " + std::to_string(node.parent));
+                f.member("parent").fail(
+                    formatMessage("model.earlierParent", {std::to_string(i - 1), std::to_string(node.parent)}));
             const TreeNode& parent = nodes[static_cast<size_t>(node.parent)];
             if (parent.isLeaf() || (parent.positiveChild != i && parent.negativeChild != i))
-                f.member("parent").fail("node " + std::to_string(node.parent) +
-                                        " does not have this node (" + std::to_string(i) +
-                                        ") as a child");
+                f.member("parent").fail(formatMessage("model.notAChild", {std::to_string(node.parent), std::to_string(i)}));
         }
         if (node.isLeaf()) continue;
         const auto checkChild = [&](std::string_view key, int child,
                                     const std::vector<int>& states, std::string_view side) {
             const JsonField c = f.member(key);
             if (child <= i || child >= count)
-                c.fail("expected a later node id (" + std::to_string(i + 1) + ".." +
-                       std::to_string(count - 1) + "), got " + std::to_string(child));
+                c.fail(formatMessage("model.laterChild",
+                                     {std::to_string(i + 1), std::to_string(count - 1), std::to_string(child)}));
             const TreeNode& target = nodes[static_cast<size_t>(child)];
             if (target.states != states)
-                c.fail("node " + std::to_string(child) + " holds states " + statesText(target.states) +
-                       ", not " + std::string(side) + " " + statesText(states));
+                c.fail(formatMessage("model.childStates",
+                                     {std::to_string(child), statesText(target.states), std::string(side), statesText(states)}));
             if (target.parent != i)
-                c.fail("node " + std::to_string(child) + " names parent " +
-                       std::to_string(target.parent) + ", not this node (" + std::to_string(i) + ")");
+                c.fail(formatMessage("model.childParent",
+                                     {std::to_string(child), std::to_string(target.parent), std::to_string(i)}));
         };
         checkChild("positive_child", node.positiveChild, node.positiveStates, "positive_states");
         checkChild("negative_child", node.negativeChild, node.negativeStates, "negative_states");
@@ -374,7 +361,7 @@ TreeCalibrationRecord readCalibration(const JsonField& f) {
     c.parameters.temperature = f.member("temperature").numberAbove(0.0);
     const JsonField floor = f.member("floor");
     c.parameters.floor = floor.fraction();
-    if (c.parameters.floor >= 1.0) floor.fail("expected a number in [0, 1), got 1");
+    if (c.parameters.floor >= 1.0) floor.fail(formatMessage("model.floorBelowOne"));
     c.folds = f.member("folds").integerAtLeast(2);
     c.before = readReliability(f.member("before"));
     c.after = readReliability(f.member("after"));
@@ -388,7 +375,7 @@ HeldOutCounts readCounts(const JsonField& f) {
     const auto count = [&](std::string_view key) {
         const JsonField k = f.member(key);
         const int v = k.integerAtLeast(0);
-        if (v > c.trials) k.fail("expected at most trials = " + std::to_string(c.trials) + ", got " + std::to_string(v));
+        if (v > c.trials) k.fail(formatMessage("model.atMostTrials", {std::to_string(c.trials), std::to_string(v)}));
         return v;
     };
     c.assemblyCorrect = count("assembly_correct");
@@ -407,8 +394,7 @@ IdentificationChoice readIdentification(const JsonField& f) {
     const JsonField policy = f.member("policy");
     const auto p = probePolicyFromKey(policy.text());
     if (!p)
-        policy.fail("unknown policy \"" + policy.text() +
-                    "\" (expected weakest-node-accuracy, weakest-node-score or fused)");
+        policy.fail(formatMessage("model.unknownPolicy", {policy.text()}));
     s.policy = *p;
     s.scoreThreshold = f.member("score_threshold").numberAtLeast(0.0);
     s.accuracyThreshold = f.member("accuracy_threshold").fraction();
@@ -422,7 +408,7 @@ IdentificationChoice readIdentification(const JsonField& f) {
     const Eigen::VectorXd r = rates.numbers();
     for (Eigen::Index i = 0; i < r.size(); ++i) {
         if (!(r[i] >= 0.0 && r[i] <= 1.0))
-            rates.failAt(static_cast<size_t>(i), "expected a number in [0, 1], got " + jsonNumberText(r[i]));
+            rates.failAt(static_cast<size_t>(i), formatMessage("json.fraction", {jsonNumberText(r[i])}));
         c.foldFinalRates.push_back(r[i]);
     }
     c.note = f.member("note").text();
@@ -435,7 +421,7 @@ PhaseModel readPhase(const JsonField& f, int schema, TrainingSettings& settings)
     const JsonField key = f.member("phase");
     const std::string keyText = key.text();
     const auto phase = phaseFromKey(keyText);
-    if (!phase) key.fail("unknown phase \"" + keyText + "\" (expected assembly, probe_px or probe_nx)");
+    if (!phase) key.fail(formatMessage("model.unknownPhase", {keyText}));
     pm.phase = *phase;
     pm.tSpanSeconds = readPhaseTSpan(f, pm.phase, schema, settings);
     // The phase's grid follows the settings' descriptions of t_span and the rate.
@@ -445,15 +431,13 @@ PhaseModel readPhase(const JsonField& f, int schema, TrainingSettings& settings)
     pm.rateHz = phaseSettings.rateHz;
     constexpr double kMaxGridPoints = 1e7;
     if (pm.tSpanSeconds * pm.rateHz > kMaxGridPoints)
-        rate.fail("t_span_s * rate_hz = " + jsonNumberText(pm.tSpanSeconds * pm.rateHz) +
-                  " grid intervals is implausibly many");
+        rate.fail(formatMessage("model.gridTooLarge", {jsonNumberText(pm.tSpanSeconds * pm.rateHz)}));
     const Grid grid{static_cast<size_t>(std::llround(pm.tSpanSeconds * pm.rateHz)) + 1,
                     1.0 / pm.rateHz};
 
     const JsonField global = f.member("global_fpca");
     if (!global.isNull()) {
-        global.requireSize(static_cast<size_t>(kChannelCount), "entries",
-                           "one per component Fx Fy Fz Tx Ty Tz, each an fPCA or null");
+        global.requireSize(static_cast<size_t>(kChannelCount), "json.entries", formatMessage("model.globalFpcaEntries"));
         for (size_t j = 0; j < static_cast<size_t>(kChannelCount); ++j) {
             const JsonField entry = global.element(j);
             if (!entry.isNull()) pm.globalFpca[j] = readFpca(entry, grid);
@@ -462,7 +446,7 @@ PhaseModel readPhase(const JsonField& f, int schema, TrainingSettings& settings)
 
     const JsonField nodes = f.member("tree").member("nodes");
     const size_t count = nodes.arraySize();
-    if (count == 0) nodes.fail("expected at least one node (the root)");
+    if (count == 0) nodes.fail(formatMessage("model.noNode"));
     std::vector<JsonField> fields;
     fields.reserve(count);
     pm.tree.nodes.reserve(count);
@@ -476,7 +460,7 @@ PhaseModel readPhase(const JsonField& f, int schema, TrainingSettings& settings)
         pm.calibration = readCalibration(f.member("calibration"));
     if (f.has("identification") && !f.member("identification").isNull()) {
         const JsonField identification = f.member("identification");
-        if (pm.phase != Phase::Assembly) identification.fail("only the assembly phase carries the identification rules");
+        if (pm.phase != Phase::Assembly) identification.fail(formatMessage("model.identificationPhase"));
         pm.identification = readIdentification(identification);
     }
     return pm;
@@ -489,14 +473,14 @@ void readSearchSettings(const JsonField& f, TrainingSettings& s) {
     if (!f.has("search")) return;
     const JsonField search = f.member("search");
     if (search.value().is_boolean()) {
-        if (search.boolean()) search.fail("expected false or an object");
+        if (search.boolean()) search.fail(formatMessage("model.searchFalse"));
         return;
     }
     s.search = true;
     s.searchScope = readChoice(search.member("scope"), "search.scope", searchScopeFromKey);
     const JsonField components = search.member("components");
     const size_t n = components.arraySize();
-    if (n == 0) components.fail("expected at least one value");
+    if (n == 0) components.fail(formatMessage("json.atLeastOneValue"));
     s.searchComponents.clear();
     for (size_t i = 0; i < n; ++i) s.searchComponents.push_back(components.element(i).integerAtLeast(1));
     readSetting(f, "search.candidates", s);
@@ -524,10 +508,10 @@ TrainingSettings readSettings(const JsonField& f) {
     s.svm.gridSearch = svm.member("grid_search").boolean();
     const auto readGrid = [](const JsonField& g) {
         const Eigen::VectorXd v = g.numbers();
-        if (v.size() == 0) g.fail("expected at least one value");
+        if (v.size() == 0) g.fail(formatMessage("json.atLeastOneValue"));
         for (Eigen::Index i = 0; i < v.size(); ++i)
             if (!(v[i] > 0.0))
-                g.failAt(static_cast<size_t>(i), "expected a number > 0, got " + jsonNumberText(v[i]));
+                g.failAt(static_cast<size_t>(i), formatMessage("json.above", {"0", jsonNumberText(v[i])}));
         return std::vector<double>(v.data(), v.data() + v.size());
     };
     s.svm.gridC = readGrid(svm.member("grid_C"));
@@ -548,8 +532,7 @@ ModelMetadata readMetadata(const JsonField& f) {
         return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
     });
     if (!m.datasetDigest.empty() && (m.datasetDigest.size() != 64 || !hex))
-        digest.fail("expected a SHA-256 digest (64 lower-case hex digits) or \"\", got \"" +
-                    m.datasetDigest + "\"");
+        digest.fail(formatMessage("model.digest", {m.datasetDigest}));
     m.trialCount = f.member("trial_count").integerAtLeast(0);
     m.createdUtc = f.member("created_utc").text();
     m.snapidVersion = f.member("snapid_version").text();
@@ -577,14 +560,14 @@ Model modelFromJson(const json& document, const std::string& where) {
     root.requireObject();
     const JsonField format = root.member("format");
     if (format.text() != kModelFormatName)
-        format.fail("expected \"" + std::string(kModelFormatName) + "\", got \"" + format.text() + "\"");
+        format.fail(formatMessage("json.format", {std::string(kModelFormatName), "\"" + format.text() + "\""}));
     const JsonField version = root.member("schema_version");
     const int schema = version.integer();
     if (schema > kModelSchemaVersion)
-        version.fail("schema " + std::to_string(schema) + " is newer than schema " +
-                     std::to_string(kModelSchemaVersion) +
-                     ", the newest this SnapID reads: update SnapID to load this model");
-    if (schema < 1) version.fail("expected an integer in 1.." + std::to_string(kModelSchemaVersion) + ", got " + std::to_string(schema));
+        version.fail(formatMessage("model.schemaNewer", {std::to_string(schema), std::to_string(kModelSchemaVersion)}));
+    if (schema < 1)
+        version.fail(formatMessage("json.expectedIntegerIn",
+                                   {"1.." + std::to_string(kModelSchemaVersion), std::to_string(schema)}));
 
     Model model;
     model.schemaVersion = schema;
@@ -593,16 +576,15 @@ Model modelFromJson(const json& document, const std::string& where) {
 
     const JsonField phases = root.member("phases");
     const size_t count = phases.arraySize();
-    if (count == 0) phases.fail("expected at least the assembly phase");
+    if (count == 0) phases.fail(formatMessage("model.noPhase"));
     model.phases.reserve(count);
     for (size_t i = 0; i < count; ++i) {
         const JsonField f = phases.element(i);
         PhaseModel pm = readPhase(f, schema, model.settings);
         if (i == 0 && pm.phase != Phase::Assembly)
-            f.member("phase").fail("the first phase must be assembly, got " +
-                                   std::string(phaseKey(pm.phase)));
+            f.member("phase").fail(formatMessage("model.firstPhase", {std::string(phaseKey(pm.phase))}));
         if (model.phase(pm.phase))
-            f.member("phase").fail(std::string(phaseKey(pm.phase)) + " appears twice");
+            f.member("phase").fail(formatMessage("model.phaseTwice", {std::string(phaseKey(pm.phase))}));
         model.phases.push_back(std::move(pm));
     }
     return model;

@@ -27,9 +27,9 @@ TrainingSettings settingsToStore(const Model& model) {
         if (pm.phase != Phase::Assembly && !s.probeTSpanSeconds) s.probeTSpanSeconds = pm.tSpanSeconds;
         const double stored = *settingsTSpan(s, pm.phase);
         if (pm.tSpanSeconds != stored)
-            throw DataError("model: phases[" + std::to_string(i) + "] (" + std::string(phaseKey(pm.phase)) + "): t_span " +
-                            seconds(pm.tSpanSeconds) + " differs from settings." + tSpanSettingKey(pm.phase) + " " +
-                            seconds(stored) + "; a model stores t_span once, in its settings");
+            throw DataError(formatMessage("model.tSpanDiffers", {std::to_string(i), std::string(phaseKey(pm.phase)),
+                                                                 seconds(pm.tSpanSeconds), tSpanSettingKey(pm.phase),
+                                                                 seconds(stored)}));
     }
     return s;
 }
@@ -38,11 +38,10 @@ double readPhaseTSpan(const JsonField& phaseField, Phase phase, int schema, Trai
     const std::string key = tSpanSettingKey(phase);
     if (schema >= 2) {
         if (phaseField.has("t_span_s"))
-            phaseField.fail("t_span_s", "not a field of schema " + std::to_string(schema) +
-                                            " (a phase's t_span is settings." + key + ")");
+            phaseField.fail("t_span_s", formatMessage("model.tSpanNotField", {std::to_string(schema), key}));
         if (const auto stored = settingsTSpan(settings, phase)) return *stored;
-        throw DataError(phaseField.where() + ": settings." + key + ": null, but the model has a " +
-                        std::string(phaseKey(phase)) + " phase, whose t_span it holds");
+        throw DataError(formatMessage("json.field", {phaseField.where(), "settings." + key,
+                                                     formatMessage("model.tSpanNull", {std::string(phaseKey(phase))})}));
     }
     // Schema 1: the phase's copy, checked against the settings' one.
     const JsonField copy = phaseField.member("t_span_s");
@@ -55,8 +54,7 @@ double readPhaseTSpan(const JsonField& phaseField, Phase phase, int schema, Trai
     }
     const double stored = *settingsTSpan(settings, phase);
     if (value != stored)
-        copy.fail(seconds(value) + " disagrees with settings." + key + " " + seconds(stored) +
-                  " (the copies of t_span in a model must agree)");
+        copy.fail(formatMessage("model.tSpanDisagrees", {seconds(value), key, seconds(stored)}));
     return value;
 }
 

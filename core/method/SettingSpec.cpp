@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "method/SettingSpec.h"
 
+#include "method/MessageCatalogue.h"
+
 #include <charconv>
 #include <cmath>
 
@@ -42,22 +44,22 @@ std::string rangeText(const NumberRange& r, std::string_view unit) {
 }
 
 std::string rangeRequirement(const NumberRange& r, bool integer) {
-    const std::string kind = integer ? "an integer" : "a number";
     const bool hasMin = std::isfinite(r.min);
     const bool hasMax = std::isfinite(r.max);
     if (hasMin && hasMax) {
         if (integer && !r.minOpen && !r.maxOpen)
-            return kind + " in " + shortNumberText(r.min) + ".." + shortNumberText(r.max);
-        return kind + " in " + rangeText(r);
+            return formatMessage("json.integerFromTo", {shortNumberText(r.min), shortNumberText(r.max)});
+        return formatMessage(integer ? "json.integerIn" : "json.numberIn", {rangeText(r)});
     }
-    if (hasMin) return kind + " " + lowerBound(r);
-    if (hasMax) return kind + " " + upperBound(r);
-    return kind;
+    const char* bounded = integer ? "json.integerBound" : "json.numberBound";
+    if (hasMin) return formatMessage(bounded, {lowerBound(r)});
+    if (hasMax) return formatMessage(bounded, {upperBound(r)});
+    return formatMessage(integer ? "json.anInteger" : "json.aNumber");
 }
 
 std::string settingProblem(const SettingInfo& info, double value) {
     if (info.range.contains(value) && (!info.integer || value == std::trunc(value))) return {};
-    return "expected " + rangeRequirement(info.range, info.integer) + ", got " + shortNumberText(value);
+    return formatMessage("json.expected", {rangeRequirement(info.range, info.integer), shortNumberText(value)});
 }
 
 std::string settingHelp(const SettingInfo& info, std::optional<double> fallback) {

@@ -65,9 +65,10 @@ RenameResult renameWithoutReplacing(const fs::path& from, const fs::path& to) {
     if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0)
         return RenameResult::Done;
     if (errno == EEXIST) return RenameResult::TargetExists;
-    if (errno != EINVAL && errno != ENOSYS)
-        throw std::runtime_error("cannot rename " + from.string() + " to " + to.string() + ": " +
-                                 std::error_code(errno, std::generic_category()).message());
+    if (errno != EINVAL && errno != ENOSYS) {
+        const std::string error = snapid::systemErrorText(errno);
+        throw std::runtime_error(snapid::formatMessage("file.cannotRename", {from.string(), to.string(), error}));
+    }
 #endif
     // No RENAME_NOREPLACE here: the registry lock already keeps writers apart.
     if (fs::exists(to)) return RenameResult::TargetExists;
@@ -143,16 +144,15 @@ ModelRegistry::State ModelRegistry::readState() const {
     if (!fs::exists(file)) return state;
     const json document = snapid::readJsonFile(file, "the model registry");
     snapid::JsonField fields(document, file.string());
-    if (fields.text("format") != kFormat) fields.fail("format", std::string("expected \"") + kFormat + "\"");
+    if (fields.text("format") != kFormat) fields.fail("format", snapid::formatMessage("json.expectedQuoted", {kFormat}));
     const int formatVersion = fields.integer("format_version");
     if (formatVersion != kFormatVersion)
-        fields.fail("format_version", "version " + std::to_string(formatVersion) +
-                                          " is not supported (this SnapID reads version " +
-                                          std::to_string(kFormatVersion) + ")");
-    if (!fields.has("active_version")) fields.fail("active_version", "missing");
+        fields.fail("format_version", snapid::formatMessage("json.versionNotSupported",
+                                                           {std::to_string(formatVersion), std::to_string(kFormatVersion)}));
+    if (!fields.has("active_version")) fields.fail("active_version", snapid::formatMessage("json.missing"));
     if (!fields.member("active_version").isNull()) {
         const int active = fields.integer("active_version");
-        if (active < 1) fields.fail("active_version", "must be a version number (1 or more) or null");
+        if (active < 1) fields.fail("active_version", snapid::formatMessage("registry.activeVersion"));
         state.active = active;
     }
     if (fields.has("history")) {
@@ -162,7 +162,7 @@ ModelRegistry::State ModelRegistry::readState() const {
             e.at = event.text("at");
             e.action = event.text("action");
             if (e.action != "deploy" && e.action != "activate")
-                event.fail("action", "\"" + e.action + "\" is not deploy or activate");
+                event.fail("action", snapid::formatMessage("registry.action", {e.action}));
             state.history.push_back(std::move(e));
         }
     }
@@ -221,7 +221,7 @@ int ModelRegistry::deploy(const snapid::Model& model, const RegistryEntry& info)
 
     std::error_code ec;
     fs::create_directories(_folder, ec);
-    if (ec) throw snapid::DataError(_folder.string() + ": cannot create the models folder: " + ec.message());
+    if (ec) throw snapid::DataError(snapid::formatMessage("registry.cannotCreateFolder", {_folder.string(), snapid::systemErrorText(ec)}));
     const RegistryLock lock(_folder / kLockFile);
     snapid::removeStaleTemporaries(_folder); // of deploys that crashed
     State state = readState();               // a bad registry.json is reported, not overwritten
@@ -233,7 +233,7 @@ int ModelRegistry::deploy(const snapid::Model& model, const RegistryEntry& info)
     for (const RegistryEvent& event : state.history) version = std::max(version, event.version + 1);
     TemporaryFolder temporary(snapid::temporarySiblingPath(versionFolder(version)));
     fs::create_directory(temporary.path(), ec);
-    if (ec) throw snapid::DataError(temporary.path().string() + ": cannot create: " + ec.message());
+    if (ec) throw snapid::DataError(snapid::formatMessage("file.cannotCreateIn", {temporary.path().string(), snapid::systemErrorText(ec)}));
     snapid::saveModel(model, temporary.path() / "model.json");
     // The model as it will be read back: validated from the disk before it becomes a version.
     snapid::loadModel(temporary.path() / "model.json");

@@ -33,7 +33,7 @@ Project Project::create(const fs::path& folder, const std::string& name) {
     std::error_code ec;
     fs::create_directories(folder / "datasets", ec);
     if (!ec) fs::create_directories(folder / "models", ec);
-    if (ec) throw snapid::DataError(folder.string() + ": cannot create the project folder: " + ec.message());
+    if (ec) throw snapid::DataError(snapid::formatMessage("project.cannotCreateFolder", {folder.string(), snapid::systemErrorText(ec)}));
     Project project;
     project._folder = folder;
     project._name = name;
@@ -52,26 +52,26 @@ Project Project::open(const fs::path& folder) {
 
 Project Project::fromJson(const json& doc, const fs::path& folder) {
     const snapid::JsonField f(doc, (folder / kFileName).string());
-    if (f.text("format") != kFormat) f.fail("format", std::string("expected \"") + kFormat + "\"");
+    if (f.text("format") != kFormat) f.fail("format", snapid::formatMessage("json.expectedQuoted", {kFormat}));
     if (const int version = f.integer("version"); version != kFormatVersion)
-        f.fail("version", "version " + std::to_string(version) + " is not supported (this Studio reads version " +
-                              std::to_string(kFormatVersion) + ")");
+        f.fail("version", snapid::formatMessage("project.versionNotSupported",
+                                                {std::to_string(version), std::to_string(kFormatVersion)}));
 
     Project p;
     p._folder = folder;
     p._raw = doc;
     p._name = f.text("name");
-    if (p._name.empty()) f.fail("name", "must not be empty");
+    if (p._name.empty()) f.fail("name", snapid::formatMessage("json.notEmpty"));
     p._cell = f.text("cell", "virtual");
-    if (p._cell.empty()) f.fail("cell", "must be \"virtual\" or a cell description path");
+    if (p._cell.empty()) f.fail("cell", snapid::formatMessage("project.cell"));
     p._activeDataset = f.text("active_dataset", "");
     if (!p._activeDataset.empty() && !isPlainName(p._activeDataset))
-        f.fail("active_dataset", "must be a folder name under datasets/, not a path");
+        f.fail("active_dataset", snapid::formatMessage("project.activeDataset"));
     p._modelsFolder = f.text("models", "models");
-    if (!isPlainName(p._modelsFolder)) f.fail("models", "must be a folder name inside the project");
+    if (!isPlainName(p._modelsFolder)) f.fail("models", snapid::formatMessage("project.models"));
     p._activeModel = f.text("active_model", "");
     if (!p._activeModel.empty() && !isPlainName(p._activeModel))
-        f.fail("active_model", "must be a model version (a file name under models/ without .json)");
+        f.fail("active_model", snapid::formatMessage("project.activeModel"));
 
     if (const auto excluded = f.find("excluded_trials")) {
         excluded->requireObject();
@@ -79,7 +79,7 @@ Project Project::fromJson(const json& doc, const fs::path& folder) {
             std::set<std::string> set;
             for (const snapid::JsonField& entry : excluded->member(dataset).elements()) {
                 const std::string id = entry.text();
-                if (!snapid::isValidTrialId(id)) entry.fail("expected a trial id ([A-Za-z0-9_.-]+)");
+                if (!snapid::isValidTrialId(id)) entry.fail(snapid::formatMessage("json.expectedTrialId"));
                 set.insert(id);
             }
             p._excluded[dataset] = std::move(set);

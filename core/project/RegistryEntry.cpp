@@ -39,32 +39,32 @@ ReportSummary reportSummary(const json& report, const std::string& file) {
 RegistryEntry registryEntryFromJson(const json& document, const std::string& file) {
     snapid::JsonField fields(document, file);
     if (fields.text("format") != kRegistryEntryFormat)
-        fields.fail("format", std::string("expected \"") + kRegistryEntryFormat + "\"");
+        fields.fail("format", snapid::formatMessage("json.expectedQuoted", {kRegistryEntryFormat}));
     const int formatVersion = fields.integer("format_version");
     if (formatVersion != kRegistryEntryFormatVersion)
-        fields.fail("format_version", "version " + std::to_string(formatVersion) +
-                                          " is not supported (this SnapID reads version " +
-                                          std::to_string(kRegistryEntryFormatVersion) + ")");
+        fields.fail("format_version",
+                    snapid::formatMessage("json.versionNotSupported",
+                                          {std::to_string(formatVersion), std::to_string(kRegistryEntryFormatVersion)}));
     RegistryEntry entry;
     entry.version = fields.integer("version");
-    if (entry.version < 1) fields.fail("version", "must be 1 or more");
+    if (entry.version < 1) fields.fail("version", snapid::formatMessage("registry.version"));
     entry.deployedAt = fields.text("deployed_at");
     entry.source = fields.text("source");
     if (!isKnownModelSource(entry.source))
-        fields.fail("source", "\"" + entry.source + "\" is not trained, edited or imported");
+        fields.fail("source", snapid::formatMessage("registry.source", {entry.source}));
     entry.note = fields.text("note", "");
     entry.datasetDigest = fields.text("dataset_digest", "");
     const bool hex = std::all_of(entry.datasetDigest.begin(), entry.datasetDigest.end(),
                                  [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
     if (!entry.datasetDigest.empty() && (entry.datasetDigest.size() != 64 || !hex))
-        fields.fail("dataset_digest", "expected a SHA-256 digest (64 lower-case hex digits) or \"\"");
+        fields.fail("dataset_digest", snapid::formatMessage("registry.digest"));
     if (fields.has("model_file") && fields.text("model_file") != "model.json")
-        fields.fail("model_file", "expected \"model.json\"");
+        fields.fail("model_file", snapid::formatMessage("json.expectedQuoted", {"model.json"}));
     entry.settings = fields.has("settings") ? fields.member("settings").value() : json::object();
     if (!entry.settings.is_object()) fields.child("settings").requireObject();
     entry.report = fields.has("report") ? fields.member("report").value() : json();
     if (!entry.report.is_null() && !entry.report.is_object())
-        fields.fail("report", "expected an object or null, got " + fields.child("report").describe());
+        fields.fail("report", snapid::formatMessage("registry.report", {fields.child("report").describe()}));
     reportSummary(entry.report, file); // a mistyped success rate or method fails here, naming the file
     return entry;
 }

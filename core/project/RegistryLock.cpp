@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "project/RegistryLock.h"
 
+#include "method/MessageCatalogue.h"
+
 #include <cerrno>
 #include <stdexcept>
 #include <string>
@@ -17,9 +19,10 @@ namespace snapid::project {
 // the holder dies, so a crashed deploy never leaves the registry locked.
 RegistryLock::RegistryLock(const std::filesystem::path& lockFile) {
     _fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (_fd < 0)
-        throw std::runtime_error(lockFile.string() + ": cannot open the registry lock: " +
-                                 std::error_code(errno, std::generic_category()).message());
+    if (_fd < 0) {
+        const std::string error = snapid::systemErrorText(errno);
+        throw std::runtime_error(snapid::formatMessage("registry.cannotOpenLock", {lockFile.string(), error}));
+    }
     int result;
     do {
         result = ::flock(_fd, LOCK_EX);
@@ -27,8 +30,8 @@ RegistryLock::RegistryLock(const std::filesystem::path& lockFile) {
     if (result != 0) {
         const int error = errno;
         ::close(_fd);
-        throw std::runtime_error(lockFile.string() + ": cannot lock the registry: " +
-                                 std::error_code(error, std::generic_category()).message());
+        throw std::runtime_error(
+            snapid::formatMessage("registry.cannotLock", {lockFile.string(), snapid::systemErrorText(error)}));
     }
 }
 

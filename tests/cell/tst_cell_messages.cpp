@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The core's message catalogue (method/MessageCatalogue): every format parses back to its id and
 // arguments, and the texts the core really writes where a Studio user reads them (a safety
-// envelope refusal, a run's steps, training warnings, a dataset read error) are found
-// in it with their arguments, so the Studio can translate them (app/studio/CoreMessageText).
+// envelope refusal, a run's steps, training warnings, a dataset read error, the reasons of a
+// field error, the system's text of a missing file) are found in it with their arguments, so
+// the Studio can translate them (app/studio/CoreMessageText).
 #include "cell/BatchSimulation.h"
 #include "cell/PaperCampaigns.h"
 #include "cell/RecoveryRunner.h"
@@ -11,15 +12,22 @@
 #include "method/Dataset.h"
 #include "method/Error.h"
 #include "method/IdentifySettings.h"
+#include "method/JsonField.h"
 #include "method/MessageCatalogue.h"
+#include "method/SettingSpec.h"
+#include "cell/PartDescription.h"
+#include "cell/SettingsJson.h"
 #include "method/RecoveryPlanner.h"
 #include "method/Trainer.h"
 
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cerrno>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 using namespace snapid::cell;
@@ -61,6 +69,16 @@ private slots:
             QVERIFY2(parsed, text.c_str());
             QCOMPARE(std::string(parsed->id), std::string(m.id));
             QCOMPARE(parsed->args, args);
+            // A text argument ({n}) may hold spaces ("a number in [0, 1)"): still this format.
+            const auto spaced = [&](int i) {
+                const std::string marker = "{" + std::to_string(i) + "}";
+                return m.english.find(marker) != std::string_view::npos ? "arg " + std::to_string(i) + " x" : args[size_t(i - 1)];
+            };
+            std::vector<std::string> words;
+            for (int i = 1; i <= snapid::messageArgumentCount(m.english); ++i) words.push_back(spaced(i));
+            const auto parsedSpaced = snapid::parseMessage(snapid::formatMessage(m.id, words));
+            QVERIFY2(parsedSpaced && parsedSpaced->id == m.id, snapid::formatMessage(m.id, words).c_str());
+            QCOMPARE(parsedSpaced->args, words);
         }
         QVERIFY(!snapid::parseMessage("an English line the core never writes"));
         QVERIFY_THROWS_EXCEPTION(std::logic_error, snapid::formatMessage("no.such.id"));
@@ -173,6 +191,85 @@ private slots:
             QCOMPARE(m->args[0], file.string());
             QCOMPARE(m->args[1], std::string("3"));
             QCOMPARE(idOf(m->args[2]), std::string("data.columns"));
+        }
+    }
+
+    void theReasonsOfFieldErrorsAreInTheCatalogue() {
+        // What a reader says is wrong with a field: its own id with its arguments, inside json.field.
+        const auto reasonOf = [](const std::function<void()>& read) -> std::optional<snapid::Message> {
+            try {
+                read();
+            } catch (const snapid::DataError& e) {
+                const auto field = snapid::parseMessage(e.what());
+                if (!field || field->id != "json.field") return std::nullopt;
+                return snapid::parseMessage(field->args[2]);
+            }
+            return std::nullopt;
+        };
+        // A fixed-size array: the count, what the items are and why, all catalogue texts.
+        const nlohmann::json two = nlohmann::json::array({1.0, 2.0});
+        const auto size = reasonOf([&] {
+            snapid::JsonField(two, "model.json", "mean").numbers(3, snapid::formatMessage("model.gridPoints", {"3"}));
+        });
+        QVERIFY(size && size->id == "json.sizeWhy");
+        QCOMPARE(size->args[0], std::string("3"));
+        QCOMPARE(idOf(size->args[1]), std::string("json.numbers"));
+        QCOMPARE(idOf(size->args[2]), std::string("model.gridPoints"));
+        QCOMPARE(size->args[3], std::string("2"));
+        try {
+            snapid::JsonField(two, "model.json", "mean").numbers(3);
+            QFAIL("read 2 numbers for 3");
+        } catch (const snapid::DataError& e) { // the CLI's English, as before the catalogue
+            QCOMPARE(std::string(e.what()), std::string("model.json: mean: expected 3 numbers, got 2"));
+        }
+        // A procedure's choice and a part's number: the readers' own reasons.
+        nlohmann::json procedure = snapid::cell::procedureSettingsJson(snapid::cell::TrialProcedureSettings{});
+        procedure["completionStart"] = "elsewhere";
+        const auto choice = reasonOf([&] {
+            snapid::cell::procedureSettingsFromJson(snapid::JsonField(procedure, "campaign.json", "procedure"), {}, true);
+        });
+        QVERIFY(choice && choice->id == "procedure.completionStart");
+        QCOMPARE(choice->args[0], std::string("elsewhere"));
+        snapid::cell::PartDescription part = snapid::cell::PartDescription::fourHookBox();
+        part.hook.undercut_mm = -1.0;
+        const auto positive = reasonOf([&] { snapid::cell::validatePartDescription(part, "part.json"); });
+        QVERIFY(positive && positive->id == "json.positiveGot");
+        QCOMPARE(positive->args[0], std::string("-1"));
+        // A described setting out of its range: the requirement is a catalogue text in turn.
+        const snapid::SettingInfo share{"share", "", "", {0, 1, false, true}, false, 1, ""};
+        const auto range = snapid::parseMessage(snapid::settingProblem(share, 2));
+        QVERIFY(range && range->id == "json.expected");
+        QCOMPARE(idOf(range->args[0]), std::string("json.numberIn"));
+        QCOMPARE(snapid::settingProblem(share, 2), std::string("expected a number in [0, 1), got 2"));
+        const snapid::SettingInfo folds{"folds", "", "", {2, 20}, true, 20, ""};
+        QCOMPARE(snapid::settingProblem(folds, 30), std::string("expected an integer in 2..20, got 30"));
+        QCOMPARE(idOf(snapid::settingProblem(folds, 30)), std::string("json.expectedIntegerIn")); // the same text
+    }
+
+    void systemErrorsKeepTheCLibraryText() {
+        // The catalogue's texts for the common errors are the C library's: the CLI prints the same.
+        for (int error : {ENOENT, EACCES, EPERM, ENOSPC, EDQUOT, EEXIST, ENOTDIR, EISDIR, EROFS, ENOTEMPTY,
+                          ENAMETOOLONG, EIO, EBUSY}) {
+            const std::string text = snapid::systemErrorText(error);
+            QCOMPARE(text, std::error_code(error, std::generic_category()).message());
+            QVERIFY2(idOf(text).starts_with("errno."), text.c_str());
+        }
+        QCOMPARE(snapid::systemErrorText(std::make_error_code(std::errc::no_such_file_or_directory)),
+                 std::string("No such file or directory"));
+        // Any other error keeps the system's text, which the catalogue does not know.
+        QCOMPARE(snapid::systemErrorText(EXDEV), std::error_code(EXDEV, std::generic_category()).message());
+        QCOMPARE(idOf(snapid::systemErrorText(EXDEV)), std::string());
+        // A missing phase file: the file, then the system's text as a catalogue message.
+        QTemporaryDir dir;
+        const std::string file = dir.filePath("missing.csv").toStdString();
+        try {
+            snapid::readPhaseCsv(file);
+            QFAIL("read a missing file");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), file + ": cannot open: No such file or directory");
+            const auto m = snapid::parseMessage(e.what());
+            QVERIFY2(m && m->id == "data.cannotOpen", e.what());
+            QCOMPARE(idOf(m->args[1]), std::string("errno.ENOENT"));
         }
     }
 };

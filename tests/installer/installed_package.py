@@ -28,7 +28,7 @@ def check(condition, what):
 
 def run(cmd, env=None, timeout=120):
     started = subprocess.run(cmd, env=env, timeout=timeout, stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True)
+                             stderr=subprocess.PIPE, text=True, encoding="utf-8", errors="replace")
     return started.returncode, started.stdout, started.stderr
 
 
@@ -147,7 +147,7 @@ def check_package(build_dir, version, scratch):
     code, out, err = run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", studio, "--language", "ja",
                           "--screenshot", os.path.join(scratch, "studio-ja.png")], env)
     installed_qm = os.path.realpath(os.path.join(share, "snapid", "translations", "snapid_studio_ja.qm"))
-    loaded = re.search(r"Language ja\S*: (.+)", err)
+    loaded = re.search(r"(?:Language|言語) ja\S*: (.+)", err)  # logged in the language it installed
     files = [os.path.realpath(f.strip()) for f in loaded.group(1).split(",")] if loaded else []
     check(code == 0 and installed_qm in files,
           f"installed snapid-studio --language ja loads {installed_qm} ({loaded.group(1) if loaded else 'not logged'})")

@@ -3,7 +3,8 @@
 // ctest sets for this suite) the main menus and the collection wizard's pages and buttons show
 // the shipped Japanese; with `en` they stay English; View ▸ Language stores the choice for the
 // next start; --language overrides it for one run; a plan's steps, the limit names, --help, the
-// core's messages (CoreMessageText) and the log lines come in Japanese too.
+// core's messages (CoreMessageText: a field's reason, a size error, a missing file) and the log
+// lines (the "Language ..." line too) come in Japanese too.
 #include "GuiTestBase.h"
 
 #include "CoreMessageText.h"
@@ -34,6 +35,7 @@
 #include <QSettings>
 #include <QtTest>
 
+#include <cerrno>
 #include <fstream>
 
 #include <memory>
@@ -288,6 +290,64 @@ private slots:
             const QString text = coreMessageText(snapid::formatMessage(m.id, args));
             if (m.id != "data.fileLine" && m.id != "json.field") QVERIFY2(containsJapanese(text), qPrintable(text));
         }
+    }
+
+    void fieldReasonsAndSystemErrorsComeInJapanese() {
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        using snapid::studio::coreMessageText;
+        QTemporaryDir dir;
+        // A bad project.json: the reason project.json's reader gives, in Japanese; the CLI's English kept.
+        const snapid::project::Project project = snapid::project::Project::create(dir.filePath(QStringLiteral("p")).toStdString(), "p");
+        nlohmann::json doc = nlohmann::json::parse(std::ifstream(project.file()));
+        doc["name"] = "";
+        std::ofstream(project.file()) << doc.dump();
+        try {
+            snapid::project::Project::open(project.folder());
+            QFAIL("opened a project without a name");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), project.file().string() + ": name: must not be empty");
+            QCOMPARE(coreMessageText(e), QString::fromStdString(project.file().string()) + QStringLiteral(": name: 空にはできません"));
+        }
+        // An array of the wrong size (JsonField::requireSize): the items and the why translated too.
+        const nlohmann::json two = nlohmann::json::array({1.0, 2.0});
+        try {
+            snapid::JsonField(two, "model.json", "mean").numbers(3, snapid::formatMessage("model.gridPoints", {"3"}));
+            QFAIL("read 2 numbers for 3");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), std::string("model.json: mean: expected 3 numbers (the phase grid has 3 points), got 2"));
+            QCOMPARE(coreMessageText(e), QStringLiteral("model.json: mean: 数値 が 3 個必要ですが（フェーズのグリッドは 3 点です）、2 個でした"));
+        }
+        // A missing file: the system's text in Japanese; an error the catalogue does not know keeps it.
+        const std::string missing = dir.filePath(QStringLiteral("missing.csv")).toStdString();
+        try {
+            snapid::readPhaseCsv(missing);
+            QFAIL("read a missing file");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(coreMessageText(e), QString::fromStdString(missing) +
+                                             QStringLiteral(": 開けません: そのようなファイルやディレクトリはありません"));
+        }
+        const std::string crossDevice = snapid::formatMessage("data.cannotOpen", {"f.csv", snapid::systemErrorText(EXDEV)});
+        QCOMPARE(coreMessageText(crossDevice),
+                 QStringLiteral("f.csv: 開けません: ") + QString::fromStdString(snapid::systemErrorText(EXDEV)));
+    }
+
+    void theLanguageLineIsLoggedInTheLanguageInstalled() {
+        snapid::studio::MessageLog log;
+        StudioTranslations translations;
+        const auto languageLines = [&] {
+            QStringList lines;
+            for (const auto& entry : log.entries())
+                if (entry.category == QLatin1String("snapid.studio.translations")) lines << entry.text;
+            return lines;
+        };
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        QVERIFY(QTest::qWaitFor([&] { return languageLines().size() == 1; }));
+        QVERIFY2(languageLines().front().startsWith(QStringLiteral("言語 ja")), qPrintable(languageLines().front()));
+        QVERIFY(languageLines().front().contains(QLatin1String("snapid_studio_ja.qm")));
+        translations.install(QLocale(QStringLiteral("en")));
+        QVERIFY(QTest::qWaitFor([&] { return languageLines().size() == 2; }));
+        QVERIFY2(languageLines().back().startsWith(QStringLiteral("Language en")), qPrintable(languageLines().back()));
     }
 
     void studioLogLinesComeInJapanese() {

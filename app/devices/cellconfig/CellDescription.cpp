@@ -18,23 +18,23 @@ constexpr int kVersion = 1;
 
 int port(const JsonField& f, const std::string& key, int fallback) {
     const int p = f.integer(key, fallback);
-    if (p < 1 || p > 65535) f.fail(key, "must be in 1..65535 (got " + std::to_string(p) + ")");
+    if (p < 1 || p > 65535) f.fail(key, formatMessage("cell.port", {std::to_string(p)}));
     return p;
 }
 
 double positive(const JsonField& f, const std::string& key, double fallback) {
     const double v = f.number(key, fallback);
-    if (!(v > 0.0)) f.fail(key, "must be > 0");
+    if (!(v > 0.0)) f.fail(key, formatMessage("json.positive"));
     return v;
 }
 
 Eigen::Vector3d vector3(const JsonField& f, const std::string& key, const Eigen::Vector3d& fallback) {
     if (!f.has(key)) return fallback;
     const json& v = f.member(key).value();
-    if (!v.is_array() || v.size() != 3) f.fail(key, "must be an array of three numbers [x, y, z]");
+    if (!v.is_array() || v.size() != 3) f.fail(key, formatMessage("cell.vector3"));
     Eigen::Vector3d out;
     for (int i = 0; i < 3; ++i) {
-        if (!v[static_cast<size_t>(i)].is_number()) f.fail(key, "must be an array of three numbers [x, y, z]");
+        if (!v[static_cast<size_t>(i)].is_number()) f.fail(key, formatMessage("cell.vector3"));
         out[i] = v[static_cast<size_t>(i)].get<double>();
     }
     return out;
@@ -42,7 +42,7 @@ Eigen::Vector3d vector3(const JsonField& f, const std::string& key, const Eigen:
 
 std::string nonEmptyText(const JsonField& f, const std::string& key, const std::string& fallback) {
     const std::string s = f.text(key, fallback);
-    if (s.empty()) f.fail(key, "must not be empty");
+    if (s.empty()) f.fail(key, formatMessage("json.notEmpty"));
     return s;
 }
 
@@ -54,7 +54,7 @@ RobotConnection robotFromJson(JsonField f) {
     r.dashboardPort = port(f, "dashboardPort", r.dashboardPort);
     r.rtdeFrequency_Hz = f.number("rtdeFrequency_Hz", r.rtdeFrequency_Hz);
     if (r.rtdeFrequency_Hz < 0.0 || r.rtdeFrequency_Hz > 500.0)
-        f.fail("rtdeFrequency_Hz", "must be in 0..500 Hz (0: the controller's rate)");
+        f.fail("rtdeFrequency_Hz", formatMessage("cell.rtdeFrequency"));
     r.connectTimeout_ms = positive(f, "connectTimeout_ms", r.connectTimeout_ms);
     f.rejectUnknownKeys();
     return r;
@@ -67,15 +67,15 @@ SensorConnection sensorFromJson(JsonField f) {
         s.link = SensorLink::Serial;
         s.serialPort = nonEmptyText(f, "serialPort", s.serialPort);
         s.slaveId = f.integer("slaveId", s.slaveId);
-        if (s.slaveId < 1 || s.slaveId > 247) f.fail("slaveId", "must be a Modbus address in 1..247");
+        if (s.slaveId < 1 || s.slaveId > 247) f.fail("slaveId", formatMessage("cell.slaveId"));
         s.baudRate = f.integer("baudRate", s.baudRate);
-        if (s.baudRate <= 0) f.fail("baudRate", "must be > 0");
+        if (s.baudRate <= 0) f.fail("baudRate", formatMessage("json.positive"));
     } else if (link == "urcap") {
         s.link = SensorLink::Urcap;
         s.host = f.text("host", s.host);
         s.port = port(f, "port", s.port);
     } else {
-        f.fail("link", "must be \"serial\" or \"urcap\" (got \"" + link + "\")");
+        f.fail("link", formatMessage("cell.link", {link}));
     }
     f.rejectUnknownKeys();
     return s;
@@ -103,14 +103,14 @@ CellDescription virtualCellDescription() { return CellDescription{}; }
 CellDescription cellDescriptionFromJson(const json& document, const std::string& where,
                                         const std::filesystem::path& baseFolder) {
     JsonField root(document, where);
-    if (root.text("format") != kFormat) root.fail("format", std::string("must be \"") + kFormat + "\"");
-    if (root.integer("version") != kVersion) root.fail("version", "must be " + std::to_string(kVersion));
+    if (root.text("format") != kFormat) root.fail("format", formatMessage("json.mustBeQuoted", {kFormat}));
+    if (root.integer("version") != kVersion) root.fail("version", formatMessage("json.mustBe", {std::to_string(kVersion)}));
 
     CellDescription cell;
     const std::string kind = root.text("kind");
     if (kind == "virtual") cell.kind = CellKind::Virtual;
     else if (kind == "ur3") cell.kind = CellKind::Ur3;
-    else root.fail("kind", "must be \"virtual\" or \"ur3\" (got \"" + kind + "\")");
+    else root.fail("kind", formatMessage("cell.kind", {kind}));
     cell.name = root.text("name", kind);
 
     if (root.has("part")) {
@@ -123,8 +123,8 @@ CellDescription cellDescriptionFromJson(const json& document, const std::string&
         cell.sensor = sensorFromJson(root.object("sensor"));
         cell.safety = SafetyLimits{};
     } else {
-        if (root.has("robot")) root.fail("robot", "a virtual cell has no robot connection (kind \"ur3\"?)");
-        if (root.has("sensor")) root.fail("sensor", "a virtual cell has no sensor connection (kind \"ur3\"?)");
+        if (root.has("robot")) root.fail("robot", formatMessage("cell.virtualRobot"));
+        if (root.has("sensor")) root.fail("sensor", formatMessage("cell.virtualSensor"));
     }
     if (root.has("geometry")) cell.geometry = geometryFromJson(root.object("geometry"));
     if (root.has("procedure"))
