@@ -1003,6 +1003,58 @@
         <source>null, but the model has a %1 phase, whose t_span it holds</source>
         <translation>null ですが、モデルには t_span を必要とする%1フェーズがあります</translation>
     </message>
+    <message>
+        <source>%1: cannot open %2</source>
+        <translation>%1: %2を開けません</translation>
+    </message>
+    <message>
+        <source>%1: cannot read %2</source>
+        <translation>%1: %2を読み込めません</translation>
+    </message>
+    <message>
+        <source>%1: %2 is %3 MiB, more than the %4 MiB a SnapID JSON file may have</source>
+        <translation>%1: %2は %3 MiB で、SnapID の JSON ファイルの上限 %4 MiB を超えています</translation>
+    </message>
+    <message>
+        <source>the model registry</source>
+        <translation>モデルレジストリ</translation>
+    </message>
+    <message>
+        <source>the registry entry</source>
+        <translation>レジストリの項目</translation>
+    </message>
+    <message>
+        <source>the campaign state</source>
+        <translation>キャンペーンの状態</translation>
+    </message>
+    <message>
+        <source>the part description</source>
+        <translation>部品記述</translation>
+    </message>
+    <message>
+        <source>the campaign plan</source>
+        <translation>キャンペーン計画</translation>
+    </message>
+    <message>
+        <source>the cell description</source>
+        <translation>セル記述</translation>
+    </message>
+    <message>
+        <source>the run log</source>
+        <translation>実行ログ</translation>
+    </message>
+    <message>
+        <source>the model file</source>
+        <translation>モデルファイル</translation>
+    </message>
+    <message>
+        <source>the offset list</source>
+        <translation>オフセットの一覧</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (not a SnapID project folder?)</source>
+        <translation>%1: 読み込めません（SnapID のプロジェクトフォルダではない？）</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

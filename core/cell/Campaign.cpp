@@ -259,7 +259,7 @@ fs::path campaignPlanFile(const fs::path& datasetFolder) { return datasetFolder 
 
 CampaignPlan loadCampaignPlan(const fs::path& folder) {
     const fs::path file = campaignPlanFile(folder);
-    return campaignPlanFromJson(snapid::readJsonFile(file, "the campaign plan"), file.string());
+    return campaignPlanFromJson(snapid::readJsonFile(file, snapid::formatMessage("file.campaignPlan")), file.string());
 }
 
 void placeCampaignPlan(const fs::path& folder, const CampaignPlan& plan) {

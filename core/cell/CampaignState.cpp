@@ -24,7 +24,7 @@ std::set<std::string> loadSkippedTrials(const fs::path& folder) {
     const fs::path file = campaignStateFile(folder);
     std::set<std::string> skipped;
     if (!fs::exists(file)) return skipped;
-    const json document = snapid::readJsonFile(file, "the campaign state");
+    const json document = snapid::readJsonFile(file, snapid::formatMessage("file.campaignState"));
     snapid::JsonField root(document, file.string());
     root.requireFormat(kFormat, kVersion);
     for (const snapid::JsonField& entry : root.member("skipped").elements()) {

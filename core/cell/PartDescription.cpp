@@ -208,7 +208,7 @@ PartDescription partDescriptionFromJson(const nlohmann::json& doc, const std::st
 }
 
 PartDescription loadPartDescription(const std::filesystem::path& file) {
-    return partDescriptionFromJson(snapid::readJsonFile(file, "the part description"), file.string());
+    return partDescriptionFromJson(snapid::readJsonFile(file, snapid::formatMessage("file.partDescription")), file.string());
 }
 
 nlohmann::json partDescriptionJson(const PartDescription& p) {

@@ -77,13 +77,13 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
 
 nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw DataError(file.string() + ": cannot open " + what);
+    if (!in) throw DataError(formatMessage("json.cannotOpen", {file.string(), what}));
     std::error_code ec;
     if (const auto size = std::filesystem::file_size(file, ec); !ec && size > kMaxJsonFileBytes)
-        throw DataError(file.string() + ": " + what + " is " + std::to_string(size >> 20) +
-                        " MiB, more than the " + std::to_string(kMaxJsonFileBytes >> 20) + " MiB a SnapID JSON file may have");
+        throw DataError(formatMessage("json.tooLarge", {file.string(), what, std::to_string(size >> 20),
+                                                        std::to_string(kMaxJsonFileBytes >> 20)}));
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw DataError(file.string() + ": cannot read " + what);
+    if (in.bad()) throw DataError(formatMessage("json.cannotRead", {file.string(), what}));
     return parseJsonText(text, file.string());
 }
 

@@ -543,9 +543,9 @@ ModelMetadata readMetadata(const JsonField& f) {
 
 std::string readFile(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw DataError(file.string() + ": cannot open the model file");
+    if (!in) throw DataError(formatMessage("json.cannotOpen", {file.string(), formatMessage("file.modelFile")}));
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw DataError(file.string() + ": cannot read the model file");
+    if (in.bad()) throw DataError(formatMessage("json.cannotRead", {file.string(), formatMessage("file.modelFile")}));
     return text;
 }
 

@@ -142,7 +142,7 @@ ModelRegistry::State ModelRegistry::readState() const {
     State state;
     const fs::path file = registryFile();
     if (!fs::exists(file)) return state;
-    const json document = snapid::readJsonFile(file, "the model registry");
+    const json document = snapid::readJsonFile(file, snapid::formatMessage("file.modelRegistry"));
     snapid::JsonField fields(document, file.string());
     if (fields.text("format") != kFormat) fields.fail("format", snapid::formatMessage("json.expectedQuoted", {kFormat}));
     const int formatVersion = fields.integer("format_version");

@@ -44,7 +44,7 @@ Project Project::create(const fs::path& folder, const std::string& name) {
 Project Project::open(const fs::path& folder) {
     const fs::path file = folder / kFileName;
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw snapid::DataError(file.string() + ": cannot be read (not a SnapID project folder?)");
+    if (!in) throw snapid::DataError(snapid::formatMessage("project.cannotRead", {file.string()}));
     std::stringstream text;
     text << in.rdbuf();
     return fromJson(snapid::parseJsonText(text.str(), file.string()), folder); // syntax and depth checked

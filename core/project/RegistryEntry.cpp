@@ -70,7 +70,7 @@ RegistryEntry registryEntryFromJson(const json& document, const std::string& fil
 }
 
 RegistryEntry readRegistryEntry(const std::filesystem::path& file) {
-    return registryEntryFromJson(snapid::readJsonFile(file, "the registry entry"), file.string());
+    return registryEntryFromJson(snapid::readJsonFile(file, snapid::formatMessage("file.registryEntry")), file.string());
 }
 
 } // namespace snapid::project

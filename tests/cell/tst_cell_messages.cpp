@@ -14,6 +14,7 @@
 #include "method/IdentifySettings.h"
 #include "method/JsonField.h"
 #include "method/MessageCatalogue.h"
+#include "method/ModelFormat.h"
 #include "method/SettingSpec.h"
 #include "cell/PartDescription.h"
 #include "cell/SettingsJson.h"
@@ -270,6 +271,15 @@ private slots:
             const auto m = snapid::parseMessage(e.what());
             QVERIFY2(m && m->id == "data.cannotOpen", e.what());
             QCOMPARE(idOf(m->args[1]), std::string("errno.ENOENT"));
+        }
+        // A missing model file: what the file is, a catalogue text too.
+        try {
+            snapid::loadModel(dir.filePath("model.json").toStdString());
+            QFAIL("loaded a missing model file");
+        } catch (const snapid::DataError& e) {
+            const auto m = snapid::parseMessage(e.what());
+            QVERIFY2(m && m->id == "json.cannotOpen", e.what());
+            QCOMPARE(idOf(m->args[1]), std::string("file.modelFile"));
         }
     }
 };

@@ -24,6 +24,7 @@
 #include "method/Error.h"
 #include "method/JsonField.h"
 #include "method/MessageCatalogue.h"
+#include "method/ModelFormat.h"
 #include "method/RecoveryPlanner.h"
 
 #include <QAbstractButton>
@@ -326,6 +327,20 @@ private slots:
         } catch (const snapid::DataError& e) {
             QCOMPARE(coreMessageText(e), QString::fromStdString(missing) +
                                              QStringLiteral(": 開けません: そのようなファイルやディレクトリはありません"));
+        }
+        const std::string noProject = dir.filePath(QStringLiteral("none")).toStdString();
+        try {
+            snapid::project::Project::open(noProject);
+            QFAIL("opened a folder without project.json");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(coreMessageText(e), QString::fromStdString(noProject) +
+                                             QStringLiteral("/project.json: 読み込めません（SnapID のプロジェクトフォルダではない？）"));
+        }
+        try {
+            snapid::loadModel(dir.filePath(QStringLiteral("model.json")).toStdString());
+            QFAIL("loaded a missing model file");
+        } catch (const snapid::DataError& e) {
+            QVERIFY2(coreMessageText(e).endsWith(QStringLiteral(": モデルファイルを開けません")), e.what());
         }
         const std::string crossDevice = snapid::formatMessage("data.cannotOpen", {"f.csv", snapid::systemErrorText(EXDEV)});
         QCOMPARE(coreMessageText(crossDevice),

@@ -136,7 +136,7 @@ CellDescription cellDescriptionFromJson(const json& document, const std::string&
 }
 
 CellDescription loadCellDescription(const std::filesystem::path& file) {
-    const json document = snapid::readJsonFile(file, "the cell description");
+    const json document = snapid::readJsonFile(file, formatMessage("file.cellDescription"));
     CellDescription cell = cellDescriptionFromJson(document, file.string(), file.parent_path());
     cell.file = file;
     return cell;
