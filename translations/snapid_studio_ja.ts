@@ -1055,6 +1055,82 @@
         <source>%1: cannot be read (not a SnapID project folder?)</source>
         <translation>%1: 読み込めません（SnapID のプロジェクトフォルダではない？）</translation>
     </message>
+    <message>
+        <source>an object</source>
+        <translation>オブジェクト</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>配列</translation>
+    </message>
+    <message>
+        <source>object</source>
+        <translation>オブジェクト</translation>
+    </message>
+    <message>
+        <source>array</source>
+        <translation>配列</translation>
+    </message>
+    <message>
+        <source>string</source>
+        <translation>文字列</translation>
+    </message>
+    <message>
+        <source>number</source>
+        <translation>数値</translation>
+    </message>
+    <message>
+        <source>boolean</source>
+        <translation>真偽値</translation>
+    </message>
+    <message>
+        <source>a box well inside the UR3&apos;s 500 mm reach</source>
+        <translation>UR3 の到達範囲 500 mm に十分収まる箱</translation>
+    </message>
+    <message>
+        <source>a tool turn that keeps the part in the gripper&apos;s hold</source>
+        <translation>部品をグリッパに保持したままにできるツールの回転</translation>
+    </message>
+    <message>
+        <source>the UR3&apos;s tool speed, 1 m/s</source>
+        <translation>UR3 のツール速度 1 m/s</translation>
+    </message>
+    <message>
+        <source>SnapID&apos;s bound for a tool holding a part</source>
+        <translation>部品を持つツールに対する SnapID の上限</translation>
+    </message>
+    <message>
+        <source>the UR3&apos;s slowest joints, 180 deg/s</source>
+        <translation>UR3 の最も遅い関節 180 deg/s</translation>
+    </message>
+    <message>
+        <source>below the FT300&apos;s range, 300 N: a saturated reading cannot reach it</source>
+        <translation>FT300 の測定範囲 300 N 未満: 飽和した読みでは届かない値</translation>
+    </message>
+    <message>
+        <source>below the FT300&apos;s range, 30 N m: a saturated reading cannot reach it</source>
+        <translation>FT300 の測定範囲 30 N m 未満: 飽和した読みでは届かない値</translation>
+    </message>
+    <message>
+        <source>a short move inside the workspace box</source>
+        <translation>作業領域の箱の中の短い移動</translation>
+    </message>
+    <message>
+        <source>a shift inside the workspace box</source>
+        <translation>作業領域の箱の中のずれ</translation>
+    </message>
+    <message>
+        <source>a turn inside the workspace rotation</source>
+        <translation>作業領域の回転の範囲内の回転</translation>
+    </message>
+    <message>
+        <source>a bounded number of presses on one part</source>
+        <translation>1 つの部品を押す回数の上限</translation>
+    </message>
+    <message>
+        <source>two FT300 frames (10 ms each) at least, one second at most</source>
+        <translation>少なくとも FT300 の 2 フレーム（各 10 ms）、最大 1 秒</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

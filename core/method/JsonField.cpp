@@ -87,6 +87,19 @@ nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string
     return parseJsonText(text, file.string());
 }
 
+std::string JsonField::typeName() const {
+    switch (_value->type()) {
+    case nlohmann::json::value_t::object: return formatMessage("json.typeObject");
+    case nlohmann::json::value_t::array: return formatMessage("json.typeArray");
+    case nlohmann::json::value_t::string: return formatMessage("json.typeString");
+    case nlohmann::json::value_t::boolean: return formatMessage("json.typeBoolean");
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float: return formatMessage("json.typeNumber");
+    default: return _value->type_name(); // null (a value, not a word), binary, discarded
+    }
+}
+
 void JsonField::requireFormat(const std::string& format, int version) const {
     const JsonField f = member("format");
     if (f.text() != format) f.fail(formatMessage("json.format", {format, f.describe()}));

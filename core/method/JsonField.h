@@ -58,7 +58,8 @@ public:
     const std::string& where() const { return *_where; }
     /// The value for a message: "an object", "an array", "null", "\"text\"", "2.0".
     std::string describe() const {
-        if (_value->is_object() || _value->is_array()) return std::string("an ") + _value->type_name();
+        if (_value->is_object()) return formatMessage("json.anObject");
+        if (_value->is_array()) return formatMessage("json.anArray");
         return _value->dump(); // 2.0 stays 2.0: the reason an integer was refused
     }
 
@@ -172,7 +173,8 @@ public:
 private:
     JsonField(const nlohmann::json& value, std::shared_ptr<const std::string> where, std::string path)
         : _value(&value), _path(std::move(path)), _where(std::move(where)) {}
-    std::string typeName() const { return _value->type_name(); }
+    /// "object", "array", "string", "number", "boolean" (catalogue texts), "null".
+    std::string typeName() const;
     /// has(key) for an object; anything else fails "expected an object".
     bool present(std::string_view key) const {
         requireObject();

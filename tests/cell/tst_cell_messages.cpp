@@ -17,6 +17,7 @@
 #include "method/ModelFormat.h"
 #include "method/SettingSpec.h"
 #include "cell/PartDescription.h"
+#include "cell/SafetyLimits.h"
 #include "cell/SettingsJson.h"
 #include "method/RecoveryPlanner.h"
 #include "method/Trainer.h"
@@ -245,6 +246,30 @@ private slots:
         const snapid::SettingInfo folds{"folds", "", "", {2, 20}, true, 20, ""};
         QCOMPARE(snapid::settingProblem(folds, 30), std::string("expected an integer in 2..20, got 30"));
         QCOMPARE(idOf(snapid::settingProblem(folds, 30)), std::string("json.expectedIntegerIn")); // the same text
+    }
+
+    void everySafetyLimitsRangeReasonIsInTheCatalogue() {
+        for (const snapid::cell::SafetyLimitSpec& spec : snapid::cell::safetyLimitSpecs()) {
+            QVERIFY2(idOf(spec.rangeReason).starts_with("limit."), spec.rangeReason);
+            const auto m = snapid::parseMessage(snapid::cell::safetyLimitProblem(spec, spec.max + 1.0));
+            QVERIFY2(m && m->id == "json.limitRange", spec.key);
+            QCOMPARE(m->args[1], std::string(spec.rangeReason));
+        }
+        // A value's kind in a field error ("got an object", "got array") is a catalogue text too.
+        const nlohmann::json object = nlohmann::json::object();
+        try {
+            snapid::JsonField(object, "p.json", "name").text();
+            QFAIL("read an object as text");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), std::string("p.json: name: expected a string, got an object"));
+            QCOMPARE(idOf(snapid::parseMessage(snapid::parseMessage(e.what())->args[2])->args[0]), std::string("json.anObject"));
+        }
+        try {
+            snapid::JsonField(object, "p.json", "trials").arraySize();
+            QFAIL("read an object as an array");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), std::string("p.json: trials: expected an array, got object"));
+        }
     }
 
     void systemErrorsKeepTheCLibraryText() {

@@ -310,6 +310,15 @@ private slots:
             QCOMPARE(std::string(e.what()), project.file().string() + ": name: must not be empty");
             QCOMPARE(coreMessageText(e), QString::fromStdString(project.file().string()) + QStringLiteral(": name: 空にはできません"));
         }
+        doc["name"] = nlohmann::json::object();
+        std::ofstream(project.file()) << doc.dump();
+        try {
+            snapid::project::Project::open(project.folder());
+            QFAIL("opened a project named {}");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(coreMessageText(e), QString::fromStdString(project.file().string()) +
+                                             QStringLiteral(": name: 文字列が必要ですが、オブジェクト でした"));
+        }
         // An array of the wrong size (JsonField::requireSize): the items and the why translated too.
         const nlohmann::json two = nlohmann::json::array({1.0, 2.0});
         try {
