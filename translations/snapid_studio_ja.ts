@@ -1131,6 +1131,18 @@
         <source>two FT300 frames (10 ms each) at least, one second at most</source>
         <translation>少なくとも FT300 の 2 フレーム（各 10 ms）、最大 1 秒</translation>
     </message>
+    <message>
+        <source>%1:%2: JSON nesting deeper than %3 levels</source>
+        <translation>%1:%2: JSON の入れ子が %3 段より深くなっています</translation>
+    </message>
+    <message>
+        <source>%1: expected a JSON object at the top level, got %2</source>
+        <translation>%1: 最上位に JSON オブジェクトが必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>%1: missing, but an interrupted save left the previous version at %2; saving again restores it, or rename it back</source>
+        <translation>%1: ありませんが、中断された保存が以前の版を %2 に残しています。もう一度保存すると元に戻ります（または名前を戻してください）</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -222,13 +222,12 @@ Dataset loadDataset(const fs::path& folder) {
         const fs::path normal = fs::absolute(folder).lexically_normal();
         const fs::path previous = previousVersionPath(normal.filename().empty() ? normal.parent_path() : normal);
         if (!fs::exists(normal) && fs::is_directory(previous))
-            throw DataError(folder.string() + ": missing, but an interrupted save left the previous version at " +
-                            previous.string() + "; saving again restores it, or rename it back");
+            throw DataError(formatMessage("dataset.interrupted", {folder.string(), previous.string()}));
     }
     const std::string file = jsonPath.string();
     const json root = parseJsonText(readFileText(jsonPath), file);
     if (!root.is_object())
-        throw DataError(file + ": expected a JSON object at the top level, got " + JsonField(root, file).describe());
+        throw DataError(formatMessage("dataset.topLevel", {file, JsonField(root, file).describe()}));
     const JsonField fields(root, file);
 
     Dataset dataset;

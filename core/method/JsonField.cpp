@@ -51,8 +51,7 @@ size_t tooDeepAt(const std::string& text) {
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
     if (const size_t at = tooDeepAt(text); at != std::string::npos)
-        throw DataError(file + ":" + lineAndColumn(text, at) + ": JSON nesting deeper than " +
-                        std::to_string(kMaxJsonDepth) + " levels");
+        throw DataError(formatMessage("json.tooDeep", {file, lineAndColumn(text, at), std::to_string(kMaxJsonDepth)}));
     try {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {

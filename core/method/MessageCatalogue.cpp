@@ -179,6 +179,7 @@ constexpr std::array kCatalogue{
     MessageFormat{"json.expectedTrialIdGot", "expected a trial id ([A-Za-z0-9_.-]+), got \"{1}\""},
     MessageFormat{"json.atLeastOneValue", "expected at least one value"},
     // Opening a JSON file (readJsonFile; the model file, project.json) and what the file is.
+    MessageFormat{"json.tooDeep", "{1}:[2]: JSON nesting deeper than [3] levels"},
     MessageFormat{"json.cannotOpen", "{1}: cannot open {2}"},
     MessageFormat{"json.cannotRead", "{1}: cannot read {2}"},
     MessageFormat{"json.tooLarge", "{1}: {2} is [3] MiB, more than the [4] MiB a SnapID JSON file may have"},
@@ -241,6 +242,8 @@ constexpr std::array kCatalogue{
     MessageFormat{"model.firstPhase", "the first phase must be assembly, got [1]"},
     MessageFormat{"model.phaseTwice", "[1] appears twice"},
     // dataset.json's reasons (core/method/DatasetRead.cpp, DatasetFolder.cpp).
+    MessageFormat{"dataset.topLevel", "{1}: expected a JSON object at the top level, got {2}"},
+    MessageFormat{"dataset.interrupted", "{1}: missing, but an interrupted save left the previous version at {2}; saving again restores it, or rename it back"},
     MessageFormat{"dataset.trialObject", "expected a trial object, got {1}"},
     MessageFormat{"dataset.badTrialId", "{1} is not a valid trial id (one or more of A-Z a-z 0-9 _ . -)"},
     MessageFormat{"dataset.offsetObject", "expected an object {dx_mm, dtheta_z_deg}, got {1}"},
