@@ -1143,6 +1143,42 @@
         <source>%1: missing, but an interrupted save left the previous version at %2; saving again restores it, or rename it back</source>
         <translation>%1: ありませんが、中断された保存が以前の版を %2 に残しています。もう一度保存すると元に戻ります（または名前を戻してください）</translation>
     </message>
+    <message>
+        <source>cannot create the dataset %1: %2</source>
+        <translation>データセット %1 を作成できません: %2</translation>
+    </message>
+    <message>
+        <source>cannot save the dataset to %1: %2</source>
+        <translation>データセットを %1 に保存できません: %2</translation>
+    </message>
+    <message>
+        <source>cannot append to %1: %2</source>
+        <translation>%1 に追加できません: %2</translation>
+    </message>
+    <message>
+        <source>it is a file, not a folder</source>
+        <translation>フォルダではなくファイルです</translation>
+    </message>
+    <message>
+        <source>it exists and is not a folder</source>
+        <translation>既に存在し、フォルダではありません</translation>
+    </message>
+    <message>
+        <source>the folder exists, is not empty and has no dataset.json; refusing to replace it</source>
+        <translation>フォルダが既に存在し、空ではなく、dataset.json もありません。置き換えを拒否します</translation>
+    </message>
+    <message>
+        <source>the folder is not empty and is not a dataset (no dataset.json; it holds %1): choose a new or empty folder, or an existing dataset</source>
+        <translation>フォルダが空ではなく、データセットでもありません（dataset.json がなく、%1 があります）。新しいフォルダか空のフォルダ、または既存のデータセットを選んでください</translation>
+    </message>
+    <message>
+        <source>trial %1 is already in the dataset</source>
+        <translation>試行 %1 は既にデータセットにあります</translation>
+    </message>
+    <message>
+        <source>trial %1: file %2 is already used by another phase file</source>
+        <translation>試行 %1: ファイル %2 は既に別のフェーズファイルが使っています</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -303,11 +303,10 @@ bool prepareSaveTarget(const fs::path& folder, const fs::path& previous, const s
     if (!fs::exists(fs::symlink_status(folder)) && fs::is_directory(previous)) fs::rename(previous, folder);
     const bool targetExists = fs::exists(fs::symlink_status(folder));
     if (targetExists) {
-        if (!fs::is_directory(folder)) throw std::runtime_error(where + ": it exists and is not a folder");
+        if (!fs::is_directory(folder)) throw std::runtime_error(where + ": " + formatMessage("dataset.notAFolder"));
         // Never swap away (and then delete) a folder that is not a dataset, e.g. a home folder.
         if (!fs::is_empty(folder) && !fs::exists(folder / kDatasetFile))
-            throw std::runtime_error(where + ": the folder exists, is not empty and has no dataset.json; "
-                                             "refusing to replace it");
+            throw std::runtime_error(where + ": " + formatMessage("dataset.refuseReplace"));
     }
     return targetExists;
 }
@@ -376,6 +375,7 @@ void swapIntoPlace(const fs::path& temporary, const fs::path& folder, const fs::
 
 void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
     const fs::path folder = saveTarget(requestedFolder);
+    // "cannot save the dataset to F: WHY" (the catalogue's dataset.cannotSave), WHY added below.
     const std::string where = "cannot save the dataset to " + folder.string();
 
     // Everything that can be wrong with the data is found before the disk is touched.
@@ -458,10 +458,10 @@ std::string datasetDigest(const Dataset& dataset) {
 // trial, and the operator's skips beside it), an empty trials/ left by a crash just before the
 // first dataset.json, and our own stale temporaries (removed first).
 void requireFolderForNewDataset(const fs::path& folder) {
-    const std::string where = "cannot create the dataset " + folder.string();
+    const std::string where = "cannot create the dataset " + folder.string(); // dataset.cannotCreate
     std::error_code error;
     if (!fs::is_directory(folder, error)) {
-        if (fs::exists(folder, error)) throw DataError(where + ": it is a file, not a folder");
+        if (fs::exists(folder, error)) throw DataError(where + ": " + formatMessage("dataset.isAFile"));
         return;
     }
     removeStaleTemporaries(folder);
@@ -469,8 +469,7 @@ void requireFolderForNewDataset(const fs::path& folder) {
         const std::string name = entry.path().filename().string();
         if (name == "campaign.json" || name == "campaign-state.json") continue;
         if (name == kTrialsFolder && entry.is_directory() && fs::is_empty(entry.path())) continue;
-        throw DataError(where + ": the folder is not empty and is not a dataset (no " + std::string(kDatasetFile) +
-                        "; it holds " + inQuotes(name) + "): choose a new or empty folder, or an existing dataset");
+        throw DataError(where + ": " + formatMessage("dataset.notEmpty", {inQuotes(name)}));
     }
 }
 
@@ -504,16 +503,15 @@ DatasetAppender::DatasetAppender(fs::path folder, const Dataset& header) : _fold
 bool DatasetAppender::contains(const std::string& trialId) const { return _trialIds.count(trialId) != 0; }
 
 void DatasetAppender::append(const Trial& trial) {
-    const std::string where = "cannot append to " + (_folder / kDatasetFile).string();
+    const std::string where = "cannot append to " + (_folder / kDatasetFile).string(); // dataset.cannotAppend
     if (!isValidTrialId(trial.id))
-        throw DataError(where + ": " + inQuotes(trial.id) + " is not a valid trial id (one or more of A-Z a-z 0-9 _ . -)");
+        throw DataError(where + ": " + formatMessage("dataset.badTrialId", {inQuotes(trial.id)}));
     if (contains(trial.id))
-        throw DataError(where + ": trial " + inQuotes(trial.id) + " is already in the dataset");
+        throw DataError(where + ": " + formatMessage("dataset.alreadyIn", {inQuotes(trial.id)}));
     const std::vector<std::string> files = checkTrialForWriting(trial, _dataset.trials.size(), where);
     for (size_t k = 0; k < files.size(); ++k)
         if (_usedFiles.count(files[k]) || std::count(files.begin(), files.end(), files[k]) > 1)
-            throw DataError(where + ": trial " + inQuotes(trial.id) + ": file " + inQuotes(files[k]) +
-                            " is already used by another phase file");
+            throw DataError(where + ": " + formatMessage("dataset.fileUsed", {inQuotes(trial.id), inQuotes(files[k])}));
 
     // The phase files of a trial that is not listed yet are invisible to readers, so they are
     // written in place (an interrupted append leaves files that the next attempt overwrites);

@@ -22,6 +22,7 @@
 #include "method/RecoveryPlanner.h"
 #include "method/Trainer.h"
 
+#include <QDir>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -296,6 +297,17 @@ private slots:
             const auto m = snapid::parseMessage(e.what());
             QVERIFY2(m && m->id == "data.cannotOpen", e.what());
             QCOMPARE(idOf(m->args[1]), std::string("errno.ENOENT"));
+        }
+        // A campaign into a folder that holds other files: the dataset, then why not.
+        QVERIFY(QDir(dir.path()).mkpath("busy"));
+        std::ofstream(dir.filePath("busy/notes.txt").toStdString()) << "mine\n";
+        try {
+            snapid::DatasetAppender(dir.filePath("busy").toStdString(), snapid::Dataset{});
+            QFAIL("made a dataset in a folder of other files");
+        } catch (const snapid::DataError& e) {
+            const auto m = snapid::parseMessage(e.what());
+            QVERIFY2(m && m->id == "dataset.cannotCreate", e.what());
+            QCOMPARE(idOf(m->args[1]), std::string("dataset.notEmpty"));
         }
         // A missing model file: what the file is, a catalogue text too.
         try {

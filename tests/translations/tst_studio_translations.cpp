@@ -351,6 +351,16 @@ private slots:
         } catch (const snapid::DataError& e) {
             QVERIFY2(coreMessageText(e).endsWith(QStringLiteral(": モデルファイルを開けません")), e.what());
         }
+        QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("busy")));
+        std::ofstream(dir.filePath(QStringLiteral("busy/notes.txt")).toStdString()) << "mine\n";
+        try {
+            snapid::DatasetAppender(dir.filePath(QStringLiteral("busy")).toStdString(), snapid::Dataset{});
+            QFAIL("made a dataset in a folder of other files");
+        } catch (const snapid::DataError& e) {
+            QVERIFY2(coreMessageText(e).startsWith(QStringLiteral("データセット ")) &&
+                         coreMessageText(e).contains(QStringLiteral("フォルダが空ではなく、データセットでもありません（dataset.json がなく、\"notes.txt\" があります）")),
+                     qPrintable(coreMessageText(e)));
+        }
         const std::string crossDevice = snapid::formatMessage("data.cannotOpen", {"f.csv", snapid::systemErrorText(EXDEV)});
         QCOMPARE(coreMessageText(crossDevice),
                  QStringLiteral("f.csv: 開けません: ") + QString::fromStdString(snapid::systemErrorText(EXDEV)));
