@@ -51,8 +51,7 @@ size_t tooDeepAt(const std::string& text) {
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
     if (const size_t at = tooDeepAt(text); at != std::string::npos)
-        throw DataError(file + ":" + lineAndColumn(text, at) + ": JSON nesting deeper than " +
-                        std::to_string(kMaxJsonDepth) + " levels");
+        throw DataError(formatMessage("json.tooDeep", {file, lineAndColumn(text, at), std::to_string(kMaxJsonDepth)}));
     try {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
@@ -77,14 +76,27 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
 
 nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw DataError(file.string() + ": cannot open " + what);
+    if (!in) throw DataError(formatMessage("json.cannotOpen", {file.string(), what}));
     std::error_code ec;
     if (const auto size = std::filesystem::file_size(file, ec); !ec && size > kMaxJsonFileBytes)
-        throw DataError(file.string() + ": " + what + " is " + std::to_string(size >> 20) +
-                        " MiB, more than the " + std::to_string(kMaxJsonFileBytes >> 20) + " MiB a SnapID JSON file may have");
+        throw DataError(formatMessage("json.tooLarge", {file.string(), what, std::to_string(size >> 20),
+                                                        std::to_string(kMaxJsonFileBytes >> 20)}));
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw DataError(file.string() + ": cannot read " + what);
+    if (in.bad()) throw DataError(formatMessage("json.cannotRead", {file.string(), what}));
     return parseJsonText(text, file.string());
+}
+
+std::string JsonField::typeName() const {
+    switch (_value->type()) {
+    case nlohmann::json::value_t::object: return formatMessage("json.typeObject");
+    case nlohmann::json::value_t::array: return formatMessage("json.typeArray");
+    case nlohmann::json::value_t::string: return formatMessage("json.typeString");
+    case nlohmann::json::value_t::boolean: return formatMessage("json.typeBoolean");
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float: return formatMessage("json.typeNumber");
+    default: return _value->type_name(); // null (a value, not a word), binary, discarded
+    }
 }
 
 void JsonField::requireFormat(const std::string& format, int version) const {
@@ -163,8 +175,16 @@ bool JsonField::boolean() const {
     return _value->get<bool>();
 }
 
+void JsonField::requireSize(size_t expected, std::string_view itemsId, std::string_view why) const {
+    const size_t n = arraySize();
+    if (n == expected) return;
+    const std::string items = formatMessage(itemsId);
+    if (why.empty()) fail(formatMessage("json.size", {std::to_string(expected), items, std::to_string(n)}));
+    fail(formatMessage("json.sizeWhy", {std::to_string(expected), items, std::string(why), std::to_string(n)}));
+}
+
 Eigen::VectorXd JsonField::numbers(std::optional<size_t> expected, std::string_view why) const {
-    if (expected) requireSize(*expected, "numbers", why);
+    if (expected) requireSize(*expected, "json.numbers", why);
     arraySize();
     const auto& items = _value->get_ref<const nlohmann::json::array_t&>();
     Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
@@ -184,7 +204,7 @@ Eigen::VectorXd JsonField::numbers(std::optional<size_t> expected, std::string_v
 }
 
 Eigen::MatrixXd JsonField::rowsOf(size_t rows, std::string_view rowsWhy, size_t cols, std::string_view colsWhy) const {
-    requireSize(rows, "arrays", rowsWhy);
+    requireSize(rows, "json.arrays", rowsWhy);
     Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     for (size_t r = 0; r < rows; ++r)
         m.row(static_cast<Eigen::Index>(r)) = element(r).numbers(cols, colsWhy).transpose();

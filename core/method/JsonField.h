@@ -58,7 +58,8 @@ public:
     const std::string& where() const { return *_where; }
     /// The value for a message: "an object", "an array", "null", "\"text\"", "2.0".
     std::string describe() const {
-        if (_value->is_object() || _value->is_array()) return std::string("an ") + _value->type_name();
+        if (_value->is_object()) return formatMessage("json.anObject");
+        if (_value->is_array()) return formatMessage("json.anArray");
         return _value->dump(); // 2.0 stays 2.0: the reason an integer was refused
     }
 
@@ -120,12 +121,9 @@ public:
         if (!_value->is_array()) fail(formatMessage("json.expectedArray", {typeName()}));
         return _value->size();
     }
-    void requireSize(size_t expected, std::string_view items, std::string_view why) const {
-        const size_t n = arraySize();
-        if (n != expected)
-            fail("expected " + std::to_string(expected) + " " + std::string(items) +
-                 (why.empty() ? "" : " (" + std::string(why) + ")") + ", got " + std::to_string(n));
-    }
+    /// Fails "expected N ITEMS (WHY), got M" unless the array has `expected` elements; `itemsId`
+    /// is the catalogue id of what they are ("json.numbers"), `why` a catalogue text or empty.
+    void requireSize(size_t expected, std::string_view itemsId, std::string_view why) const;
     /// Fails "FORMAT: expected "F", got ..." or "version: only version V is known" unless the
     /// object's "format" is `format` and its "version" exactly `version`.
     void requireFormat(const std::string& format, int version) const;
@@ -175,7 +173,8 @@ public:
 private:
     JsonField(const nlohmann::json& value, std::shared_ptr<const std::string> where, std::string path)
         : _value(&value), _path(std::move(path)), _where(std::move(where)) {}
-    std::string typeName() const { return _value->type_name(); }
+    /// "object", "array", "string", "number", "boolean" (catalogue texts), "null".
+    std::string typeName() const;
     /// has(key) for an object; anything else fails "expected an object".
     bool present(std::string_view key) const {
         requireObject();
