@@ -2794,10 +2794,6 @@ Snap-fit assembly error identification and recovery.</source>
         <translation>学習設定</translation>
     </message>
     <message>
-        <source>Retrain &amp; Deploy</source>
-        <translation>再学習してデプロイ</translation>
-    </message>
-    <message>
         <source>Model registry</source>
         <translation>モデルレジストリ</translation>
     </message>
@@ -3006,6 +3002,10 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>t_span sweep failed: %1</source>
         <translation>t_span の掃引に失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>Retrain and Deploy</source>
+        <translation>再学習してデプロイ</translation>
     </message>
 </context>
 <context>

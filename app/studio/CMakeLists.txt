@@ -28,7 +28,6 @@ add_library(snapid_studio_lib STATIC
   Screenshot.cpp
   ScreenFit.cpp
   StartChecklist.cpp
-  DockTitleAction.cpp
   WheelFocusGuard.cpp
   MainWindow.cpp
   MainWindowMenus.cpp

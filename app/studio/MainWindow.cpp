@@ -3,7 +3,6 @@
 #include "MainWindow.h"
 #include "CoreMessageText.h"
 
-#include "DockTitleAction.h"
 #include "MainWindowLog.h"
 #include "MessageLog.h"
 #include "ScreenFit.h"
@@ -137,7 +136,6 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 
 void MainWindow::addWorkflowDock(QDockWidget* dock, Qt::DockWidgetArea area) {
     makeDockScrollable(*dock); // a tall panel scrolls rather than growing the window
-    keepTitleAmpersands(*dock);
     addDockWidget(area, dock);
     if (_viewMenu) _viewMenu->insertAction(_viewMenu->actions().value(_docks.size()), dock->toggleViewAction());
 }

@@ -7,7 +7,6 @@
 #include "RecentProjects.h"
 #include "SafetyStopBar.h"
 #include "StudioStatusBar.h"
-#include "DockTitleAction.h"
 #include "ViewDock.h"
 
 #include "method/BuildInfo.h"
@@ -95,7 +94,6 @@ void MainWindow::createMenus() {
     _viewMenu = menuBar()->addMenu(QString());
     int key = Qt::Key_1;
     for (ViewDock* dock : _docks) {
-        keepTitleAmpersands(*dock);
         QAction* toggle = dock->toggleViewAction();
         toggle->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(key++)));
         _viewMenu->addAction(toggle);

@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QScrollBar>
+#include <QTabBar>
 #include <QToolBar>
 #include <QToolButton>
 #include <QtTest>
@@ -79,15 +80,23 @@ private slots:
         }
     }
 
-    void theViewMenuShowsDockTitlesAsWritten() {
+    void theViewMenuAndTheTabsShowDockTitlesAsWritten() {
+        // A '&' in a dock title is taken as a mnemonic by the View menu's action and by the tab of a
+        // tabified dock ("Retrain _De…"), while the title bar draws it: no dock title has one.
         MainWindow window;
         for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
-            QString shown = dock->toggleViewAction()->text();
-            shown.replace(QStringLiteral("&&"), QStringLiteral("&"));
-            QCOMPARE(shown, dock->windowTitle());
+            QVERIFY2(!dock->windowTitle().contains(QLatin1Char('&')), qPrintable(dock->windowTitle()));
+            QCOMPARE(dock->toggleViewAction()->text(), dock->windowTitle());
         }
         auto* report = window.findChild<QDockWidget*>(QStringLiteral("retrainReport"));
-        QCOMPARE(report->toggleViewAction()->text(), QStringLiteral("Retrain && Deploy"));
+        QCOMPARE(report->windowTitle(), QStringLiteral("Retrain and Deploy"));
+        window.tabifyDockWidget(window.findChild<QDockWidget*>(QStringLiteral("trainingSettings")), report);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QStringList tabs;
+        for (const QTabBar* bar : window.findChildren<QTabBar*>())
+            for (int i = 0; i < bar->count(); ++i) tabs << bar->tabText(i);
+        QVERIFY2(tabs.contains(QStringLiteral("Retrain and Deploy")), qPrintable(tabs.join(QLatin1Char('|'))));
     }
 
     void theMessagesDockFollowsTheNewestLineAfterAResize() {

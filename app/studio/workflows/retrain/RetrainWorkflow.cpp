@@ -180,7 +180,8 @@ void RetrainWorkflow::_connectPanels() {
 
 void RetrainWorkflow::_retranslateUi() {
     _settingsDock->setWindowTitle(tr("Training settings"));
-    _reportDock->setWindowTitle(tr("Retrain & Deploy"));
+    // No '&' in a dock title: a tabified dock's tab reads it as a mnemonic ("Retrain _De…").
+    _reportDock->setWindowTitle(tr("Retrain and Deploy"));
     _registryDock->setWindowTitle(tr("Model registry"));
     _retrainAction->setText(tr("Retrain && &Deploy"));
     _retrainAction->setToolTip(tr("Train on the active dataset, validate, and deploy when the model passes the "
