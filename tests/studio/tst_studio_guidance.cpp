@@ -90,7 +90,10 @@ private slots:
         }
         auto* report = window.findChild<QDockWidget*>(QStringLiteral("retrainReport"));
         QCOMPARE(report->windowTitle(), QStringLiteral("Retrain and Deploy"));
-        window.tabifyDockWidget(window.findChild<QDockWidget*>(QStringLiteral("trainingSettings")), report);
+        auto* settings = window.findChild<QDockWidget*>(QStringLiteral("trainingSettings"));
+        window.tabifyDockWidget(settings, report);
+        settings->show();
+        report->show();
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QStringList tabs;
