@@ -2,7 +2,6 @@
 #include "method/MessageCatalogue.h"
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <stdexcept>
 
@@ -12,7 +11,8 @@ namespace {
 
 // The texts the core writes where a Studio user reads them. The emitters build the same text
 // (tests/method/tst_message_catalogue and tests/cell check each against its emitter's output).
-constexpr std::array kCatalogue{
+// A plain array: std::array's deduction guide folds over every element, beyond clang's nesting limit of 256.
+constexpr MessageFormat kCatalogue[] = {
     // The safety envelope's refusals (core/cell/SafetyEnvelope.cpp formats them from here).
     MessageFormat{"envelope.refused", "safety envelope: [1]: {2}"},
     MessageFormat{"envelope.over", "{1} is [2] [3], the limit is [4] [5]"},

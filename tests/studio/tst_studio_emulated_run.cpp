@@ -7,6 +7,7 @@
 // status bar shows a line naming the sensor and the Acknowledge button (issue 14).
 #include "EmulatedCellThread.h"
 #include "GuiTestBase.h"
+#include "TrainedGridProject.h"
 
 #include "CellSession.h"
 #include "MainWindow.h"
@@ -18,8 +19,6 @@
 #include "cell/BatchSimulation.h"
 #include "cell/PaperCampaigns.h"
 #include "method/AllocatorTuning.h"
-#include "method/ModelFormat.h"
-#include "method/Trainer.h"
 #include "project/Project.h"
 
 #include <QAction>
@@ -93,13 +92,7 @@ private slots:
         snapid::tuneAllocatorForTraining();
         QVERIFY(_folder.isValid());
         _project = _folder.filePath(QStringLiteral("project"));
-        const snapid::Dataset dataset = snapid::cell::simulatePlan(snapid::cell::paperTrainingPlan(0, 3), "grid");
-        auto project = snapid::project::Project::create(_project.toStdString(), "emulated run test");
-        project.saveDataset(dataset, "train");
-        project.setActiveDataset("train");
-        snapid::saveModel(snapid::trainModel(dataset, snapid::TrainingSettings{}), project.modelFile("v1"));
-        project.setActiveModel("v1");
-        project.save();
+        snapid::test::createTrainedGridProject(_project.toStdString(), "emulated run test");
     }
 
     void runAndSimulateOnTheEmulatedCell() {

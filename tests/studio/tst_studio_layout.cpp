@@ -5,6 +5,7 @@
 // model, in English and Japanese, the views' combos, the trial table's headers, the F/T plot's
 // strip titles and the scores' title line show their texts whole.
 #include "GuiTestBase.h"
+#include "TrainedGridProject.h"
 
 #include "MainWindow.h"
 #include "StudioTranslations.h"
@@ -15,12 +16,7 @@
 #include "treeeditor/TreeNodeInspector.h"
 #include "trialbrowser/TrialBrowserWidget.h"
 
-#include "cell/BatchSimulation.h"
-#include "cell/PaperCampaigns.h"
 #include "method/AllocatorTuning.h"
-#include "method/ModelFormat.h"
-#include "method/Trainer.h"
-#include "project/Project.h"
 
 #include <QComboBox>
 #include <QDockWidget>
@@ -172,13 +168,7 @@ private slots:
         snapid::tuneAllocatorForTraining();
         QVERIFY(_folder.isValid());
         _project = _folder.filePath(QStringLiteral("project"));
-        const snapid::Dataset dataset = snapid::cell::simulatePlan(snapid::cell::paperTrainingPlan(0, 3), "grid");
-        auto project = snapid::project::Project::create(_project.toStdString(), "layout test");
-        project.saveDataset(dataset, "train");
-        project.setActiveDataset("train");
-        snapid::saveModel(snapid::trainModel(dataset, snapid::TrainingSettings{}), project.modelFile("v1"));
-        project.setActiveModel("v1");
-        project.save();
+        snapid::test::createTrainedGridProject(_project.toStdString(), "layout test");
     }
     void init() { QSettings().clear(); }
 

@@ -6,6 +6,7 @@
 // earlier runs are listed from their logs (newest first, a broken log named in the message log) and
 // selecting one shows its decision and plan again.
 #include "GuiTestBase.h"
+#include "TrainedGridProject.h"
 
 #include "CellSession.h"
 #include "MainWindow.h"
@@ -20,8 +21,6 @@
 #include "cell/PaperCampaigns.h"
 #include "cell/VirtualCell.h"
 #include "method/AllocatorTuning.h"
-#include "method/ModelFormat.h"
-#include "method/Trainer.h"
 #include "project/Project.h"
 
 #include <QAction>
@@ -117,14 +116,7 @@ private slots:
         snapid::tuneAllocatorForTraining();
         QVERIFY(_folder.isValid());
         _project = _folder.filePath(QStringLiteral("project"));
-        // The paper's 9 x 9 grid once: every state's neighbourhood, trained in a few seconds.
-        const snapid::Dataset dataset = snapid::cell::simulatePlan(snapid::cell::paperTrainingPlan(0, 3), "grid");
-        auto project = snapid::project::Project::create(_project.toStdString(), "run test");
-        project.saveDataset(dataset, "train");
-        project.setActiveDataset("train");
-        snapid::saveModel(snapid::trainModel(dataset, snapid::TrainingSettings{}), project.modelFile("v1"));
-        project.setActiveModel("v1");
-        project.save();
+        snapid::test::createTrainedGridProject(_project.toStdString(), "run test");
     }
 
     void withoutAModelTheRunButtonSaysWhy() {

@@ -12,6 +12,7 @@
 // The Studio processes are this test binary run again (SNAPID_SAFETY_CHILD_PROJECT set).
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
+#include "TrainedGridProject.h"
 
 #include "CellSession.h"
 #include "MainWindow.h"
@@ -29,8 +30,6 @@
 #include "cell/VirtualCell.h"
 #include "method/AllocatorTuning.h"
 #include "method/Dataset.h"
-#include "method/ModelFormat.h"
-#include "method/Trainer.h"
 #include "project/Project.h"
 
 #include <QAction>
@@ -216,13 +215,7 @@ private slots:
         snapid::tuneAllocatorForTraining();
         QVERIFY(_folder.isValid());
         _project = _folder.filePath(QStringLiteral("project"));
-        const snapid::Dataset dataset = snapid::cell::simulatePlan(snapid::cell::paperTrainingPlan(0, 3), "grid");
-        auto project = snapid::project::Project::create(_project.toStdString(), "safety test");
-        project.saveDataset(dataset, "train");
-        project.setActiveDataset("train");
-        snapid::saveModel(snapid::trainModel(dataset, snapid::TrainingSettings{}), project.modelFile("v1"));
-        project.setActiveModel("v1");
-        project.save();
+        snapid::test::createTrainedGridProject(_project.toStdString(), "safety test");
     }
 
     void init() {
