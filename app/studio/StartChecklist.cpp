@@ -71,7 +71,7 @@ public:
     void update() {
         const bool done[kSteps] = {_context.project() != nullptr,
                                    _context.dataset() && !_context.dataset()->trials.empty(), _context.model() != nullptr,
-                                   _context.project() && aRunSeated()};
+                                   _context.project() && _runs && _runs->anyRunSeated()};
         for (int step = 0; step < kSteps; ++step) _ticks[step]->setText(done[step] ? QStringLiteral("✔") : QStringLiteral("○"));
     }
 
@@ -84,16 +84,6 @@ protected:
 private:
     static constexpr int kSteps = 4;
 
-    /// This session's runs or the project's earlier ones (the Run dock lists both).
-    bool aRunSeated() const {
-        if (!_runs) return false;
-        const QString seated = QStringLiteral("seated");
-        for (const auto& run : _runs->runs())
-            if (run.outcome() == seated) return true;
-        for (const auto& run : _runs->earlierRuns())
-            if (run.outcome == seated) return true;
-        return false;
-    }
 
     void retranslateUi() {
         _intro->setText(tr("<b>From a first start to a recovery</b>, on the virtual cell or a UR3 cell:"));

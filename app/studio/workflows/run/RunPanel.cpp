@@ -29,6 +29,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -255,6 +256,12 @@ void RunPanel::retranslateUi() {
 }
 
 QString RunPanel::bannerText() const { return _banner->text(); }
+
+bool RunPanel::anyRunSeated() const {
+    const QString seated = QStringLiteral("seated"); // RunRecord::outcome()'s word, as the run log stores it
+    return std::any_of(runs().begin(), runs().end(), [&](const RunRecord& r) { return r.outcome() == seated; }) ||
+           std::any_of(earlierRuns().begin(), earlierRuns().end(), [&](const LoggedRun& r) { return r.outcome == seated; });
+}
 
 void RunPanel::updateUi() {
     CellSession& cell = _context.cellSession();

@@ -35,6 +35,8 @@ public:
     const std::vector<RunRecord>& runs() const { return _session->runs(); }
     /// The project's runs of earlier sessions, newest first (listed after this session's runs).
     const std::vector<LoggedRun>& earlierRuns() const { return _session->earlierRuns(); }
+    /// Whether a run of this session or an earlier one of the project seated the part.
+    bool anyRunSeated() const;
     const RunRecord* currentRun() const { return _session->currentRun(); }
     /// The decision banner's text ("State 7: dx > 0, dθz < 0 — p 0.93").
     QString bannerText() const;
