@@ -12,7 +12,7 @@
 namespace snapid::cell {
 
 /// Defaults from physics-and-method.md §3.1 (noise [recall], quantisation [src]) and
-/// protocols.md §6 (range, rate).
+/// docs/protocols.md §6.7 (range, rate).
 struct Ft300Settings {
     double rate_Hz = 100.0;
     double forceResolution_N = 0.01;     ///< stream frames carry N x 100

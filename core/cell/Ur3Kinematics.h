@@ -12,7 +12,7 @@ namespace snapid::cell {
 
 using JointAngles = std::array<double, 6>; ///< rad, base .. wrist 3
 
-/// Standard DH table (UR convention, theta offsets 0); protocols.md §5.1, UR3 CB3 column.
+/// Standard DH table (UR convention, theta offsets 0); docs/protocols.md §5.1, UR3 CB3 column.
 struct Ur3DhParameters {
     std::array<double, 6> a_m{0.0, -0.24365, -0.21325, 0.0, 0.0, 0.0};
     std::array<double, 6> d_m{0.1519, 0.0, 0.0, 0.11235, 0.08535, 0.0819};
@@ -20,8 +20,8 @@ struct Ur3DhParameters {
                                     -1.5707963267948966, 0.0};
 };
 
-/// Joint position limits (rad). protocols.md §5.2: +-360 deg on every joint; the elbow is limited
-/// to +-180 deg as the ROS models do, because the arm cannot pass the shoulder.
+/// Joint position limits (rad). docs/protocols.md §5.2: +-360 deg on every joint; the elbow is
+/// limited to +-180 deg as the ROS models do, because the arm cannot pass the shoulder.
 struct JointLimits {
     JointAngles lower{-2 * 3.141592653589793, -2 * 3.141592653589793, -3.141592653589793,
                       -2 * 3.141592653589793, -2 * 3.141592653589793, -2 * 3.141592653589793};

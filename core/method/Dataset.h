@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The SnapID dataset folder (shared/spec/dataset-format.md, version 1): import, export, digest.
+// The SnapID dataset folder (docs/formats.md, "Dataset folder", version 1): import, export, digest.
 #pragma once
 
 #include "method/Phase.h"

@@ -21,7 +21,7 @@ class TestCellRobot : public QObject {
     Q_OBJECT
 private slots:
     // At q = 0 the UR arm lies stretched along -x: x = a2 + a3, y = -(d4 + d6), z = d1 - d5, and the
-    // flange z axis points along -y (from the DH table in protocols.md §5.1).
+    // flange z axis points along -y (from the DH table in docs/protocols.md §5.1).
     void forwardKinematicsAtZeroFollowsTheDhTable() {
         const Ur3Kinematics ur3;
         const Eigen::Isometry3d t = ur3.forward({0, 0, 0, 0, 0, 0});

@@ -14,6 +14,11 @@ add_test(NAME docs_man_pages
 add_test(NAME docs_links
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/links_in_docs.py ${PROJECT_SOURCE_DIR})
 
+# What the sources and docs cite is in the repository: nothing points at the unpublished notes
+# beside the checkout, and every `docs/protocols.md §N.M` names a heading of that page.
+add_test(NAME docs_citations
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/citations_in_repo.py ${PROJECT_SOURCE_DIR})
+
 # The program of cli.md's worked example (docs/examples/make_example.cpp), built as the reader
 # builds it, so that the example's commands run on the data it writes.
 add_executable(docs_make_example ${PROJECT_SOURCE_DIR}/docs/examples/make_example.cpp)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The FT300 emulators on their own, at the byte level and without the driver: the exact frames
-// of protocols.md §6.3/6.4/6.9 (an independent check on what driver and emulator both rely on),
-// and the frame pacing.
+// of docs/protocols.md §6.3/6.4/6.9 (an independent check on what driver and emulator both rely
+// on), and the frame pacing.
 #include "protocol/ft300/Crc16Modbus.h"
 #include "protocol/ft300/Ft300StreamParser.h"
 #include "emulators/ft300/FramePacer.h"
@@ -108,7 +108,7 @@ private slots:
         QCOMPARE(line.read(8).toHex(' '), hex("09 10 01 9A 00 01 21 52").toHex(' '));
         QCOMPARE(started.count(), 1);
         emu.setSource(constantFt300Source({1.0, -2.5, 10.0, 0.1, -0.05, 0.0}));
-        // The protocols.md example frame, somewhere in the next few frames.
+        // The docs/protocols.md §6.4 example frame, somewhere in the next few frames.
         const Bytes stream = line.read(16 * 6);
         QVERIFY2(stream.contains(hex("20 4E 64 00 06 FF E8 03 64 00 CE FF 00 00 8C 19")),
                  stream.toHex(' ').constData());

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The dashboard protocol (protocols.md §3): each input line parsed as the emulator parses a
+// The dashboard protocol (docs/protocols.md §3): each input line parsed as the emulator parses a
 // request and as the client parses each command's reply. Refusals are DashboardReplyError.
 #include "FuzzSupport.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The UR3 emulator's dashboard server side (protocols.md §3): each input line is a request the
+// The UR3 emulator's dashboard server side (docs/protocols.md §3): each input line is a request the
 // server answers (DashboardServer::reply, the emulator-only `snapid ...` commands included) on the
 // emulated controller, which then runs 10 controller cycles (power-on and brake-release take 25).
 // Lines from `def ...` to `end` are a program, started as the secondary server starts it, so

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The FT300's binary stream (protocols.md §6.4): the parser must give the same samples and counters
-// whether the bytes come whole or cut into chunks (sizes taken from the input's first byte), and
-// every sample is finite.
+// The FT300's binary stream (docs/protocols.md §6.4): the parser must give the same samples and
+// counters whether the bytes come whole or cut into chunks (sizes taken from the input's first
+// byte), and every sample is finite.
 #include "FuzzSupport.h"
 
 #include "protocol/ft300/Ft300StreamParser.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// Modbus RTU (protocols.md §6.3): the emulator's request decoder and the driver's reply decoder,
-// on the same bytes. A request that decodes gets an answer from the emulated register map that the
-// driver decodes (a reply or an exception, e.g. IllegalDataValue for 59483 registers), and
+// Modbus RTU (docs/protocols.md §6.3): the emulator's request decoder and the driver's reply
+// decoder, on the same bytes. A request that decodes gets an answer from the emulated register map
+// that the driver decodes (a reply or an exception, e.g. IllegalDataValue for 59483 registers), and
 // re-encodes to the same frame when the encoder accepts it; the bytes are also decoded as a reply
 // to each request of the FT300's connection sequence. Lengths never pass the buffer.
 #include "FuzzSupport.h"

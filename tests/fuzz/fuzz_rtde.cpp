@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// RTDE (protocols.md §1): a byte stream cut into packages by RtdeFrameReader (whole and in chunks:
-// the same packages), each decoded as the client decodes what the robot sends and as the
+// RTDE (docs/protocols.md §1): a byte stream cut into packages by RtdeFrameReader (whole and in
+// chunks: the same packages), each decoded as the client decodes what the robot sends and as the
 // emulator's server decodes what a client sends. The first input byte picks the protocol version
 // (bit 0) and the chunk size; refusals are RtdeProtocolError, anything else is a finding.
 #include "FuzzSupport.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The URCap's text stream (protocols.md §6.9): "( Fx , Fy , Fz , Mx , My , Mz )" tuples cut anywhere.
-// Whole and chunked (sizes from the first byte) must give the same samples and counters.
+// The URCap's text stream (docs/protocols.md §6.9): "( Fx , Fy , Fz , Mx , My , Mz )" tuples cut
+// anywhere. Whole and chunked (sizes from the first byte) must give the same samples and counters.
 #include "FuzzSupport.h"
 
 #include "protocol/ft300/UrcapStreamParser.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The URScript subset (protocols.md §2.2/§4): the parser the emulator runs on every program it
+// The URScript subset (docs/protocols.md §2.2/§4): the parser the emulator runs on every program it
 // receives. Refusals are UrScriptSyntaxError naming a line inside the text.
 #include "FuzzSupport.h"
 

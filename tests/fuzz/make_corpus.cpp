@@ -114,7 +114,8 @@ void streams() {
     frames.insert(frames.begin() + 9, {0x20, 0x4E, 0x00}); // a resync
     seed("ft300_stream", "resync.bin", frames);
 
-    // The URCap's format ("( Fx , Fy , Fz , Mx , My , Mz )", protocols.md §6.9), as its emulator writes it.
+    // The URCap's format ("( Fx , Fy , Fz , Mx , My , Mz )", docs/protocols.md §6.9), as its
+    // emulator writes it.
     seed("urcap_stream", "tuples.txt", "\x07( 1.25 , -2.00 , 30.10 , 0.012 , -0.020 , 0.003 )"
                                        "( 0.00 , 0.00 , 0.00 , 0.000 , 0.000 , 0.000 )");
 

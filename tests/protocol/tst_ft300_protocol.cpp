@@ -73,7 +73,7 @@ bool sameCounters(const Ft300StreamCounters& a, const Ft300StreamCounters& b) {
            a.garbageBytes == b.garbageBytes;
 }
 
-// The reference's example frames (protocols.md §6.3, §6.4), CRCs checked there by hand/tool.
+// The example frames of docs/protocols.md §6.3, §6.4 (CRCs computed by hand from the rules).
 const char* kReadFx = "09 03 00 B4 00 01 C5 64";
 const char* kReadSixChannels = "09 03 00 B4 00 06 84 A6";
 const char* kStartStream = "09 10 01 9A 00 01 02 02 00 CD CA";

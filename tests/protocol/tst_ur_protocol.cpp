@@ -46,7 +46,8 @@ int countCalls(const std::vector<UrScriptStatement>& body, std::string_view func
 class TestUrProtocol : public QObject {
     Q_OBJECT
 private slots:
-    // Hand-computed from protocols.md §1.1-1.3: size (incl. header) big-endian, type letter, payload.
+    // Hand-computed from docs/protocols.md §1.1-1.3: size (incl. header) big-endian, type letter,
+    // payload.
     void rtdeRequestsAreByteExact() {
         QCOMPARE(encodeRequestProtocolVersion(2), bytes({0x00, 0x05, 'V', 0x00, 0x02}));
         QCOMPARE(encodeGetUrControlVersionRequest(), bytes({0x00, 0x03, 'v'}));

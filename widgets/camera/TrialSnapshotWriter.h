@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// A trial's camera snapshot in a dataset folder: trials/<id>.jpg (shared/spec/dataset-format.md).
+// A trial's camera snapshot in a dataset folder: trials/<id>.jpg (docs/formats.md).
 #pragma once
 
 #include <QImage>

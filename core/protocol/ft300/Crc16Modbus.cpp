@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// CRC-16/Modbus, bitwise. Rules from protocols.md §6.3: init 0xFFFF, reflected polynomial 0xA001,
-// appended low byte first. The frames are at most a few hundred bytes at 100 Hz, so a table-driven
-// version would buy nothing measurable.
+// CRC-16/Modbus, bitwise. Rules from docs/protocols.md §6.3: init 0xFFFF, reflected polynomial
+// 0xA001, appended low byte first. The frames are at most a few hundred bytes at 100 Hz, so a
+// table-driven version would buy nothing measurable.
 #include "protocol/ft300/Crc16Modbus.h"
 
 namespace snapid::protocol {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// FT300 emulation (protocols.md §6.2-6.4). Choices the sources leave open, made here:
+// FT300 emulation (docs/protocols.md §6.2-6.4). Choices the sources leave open, made here:
 // - unmapped registers answer IllegalDataAddress (a real unit's behaviour there is not documented);
 // - the stream stops after a run of 50 consecutive 0xFF, the length the Robotiq driver sends, so a
 //   driver that jams too briefly fails against the emulator;

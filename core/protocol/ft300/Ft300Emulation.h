@@ -32,7 +32,7 @@ struct Ft300Identity {
 std::array<std::uint8_t, kFt300FrameSize_bytes>
 encodeFt300Frame(const std::array<double, 6>& wrench_N_Nm);
 
-/// The holding registers of the FT300 (protocols.md §6.2) and the slave that answers them.
+/// The holding registers of the FT300 (docs/protocols.md §6.2) and the slave that answers them.
 /// Unmapped addresses answer IllegalDataAddress; only register 410 is writable.
 class Ft300RegisterMap {
 public:

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// Modbus RTU framing for the FT300 (protocols.md §6.3). The RTU rules: slave id, function code,
-// payload, CRC-16/Modbus low byte first; 16-bit register values travel high byte first.
-// The Robotiq driver does not check the reply's slave id; we do, because a reply from another id
-// means the wrong device (or settings) and the user should be told so.
+// Modbus RTU framing for the FT300 (docs/protocols.md §6.3). The RTU rules: slave id, function
+// code, payload, CRC-16/Modbus low byte first; 16-bit register values travel high byte first. The
+// Robotiq driver does not check the reply's slave id; we do, because a reply from another id means
+// the wrong device (or settings) and the user should be told so.
 #include "protocol/ft300/Ft300Modbus.h"
 
 #include "protocol/ft300/Crc16Modbus.h"
@@ -113,7 +113,8 @@ ModbusRequest ft300ReadProductionYearRequest(std::uint8_t slave) {
 }
 
 ModbusRequest ft300StartStreamRequest(std::uint8_t slave) {
-    // FC16 rather than FC06: the Robotiq driver starts the stream with FC16 (protocols.md §6.3).
+    // FC16 rather than FC06: the Robotiq driver starts the stream with FC16 (docs/protocols.md
+    // §6.3).
     return writeMultipleRegistersRequest(ft300::kRegisterOutputSelect, {ft300::kOutputSelectStream},
                                          slave);
 }

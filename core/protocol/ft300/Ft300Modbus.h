@@ -12,7 +12,7 @@
 
 namespace snapid::protocol {
 
-/// FT300 serial defaults and register map (protocols.md §6.1, §6.2).
+/// FT300 serial defaults and register map (docs/protocols.md §6.1, §6.2).
 namespace ft300 {
 inline constexpr std::uint8_t kSlaveId = 9;
 inline constexpr int kBaudRate = 19200; ///< 8N1
@@ -72,7 +72,7 @@ ModbusRequest writeMultipleRegistersRequest(std::uint16_t address,
                                             std::vector<std::uint16_t> values,
                                             std::uint8_t slave = ft300::kSlaveId);
 
-/// The FT300 requests of the connection sequence (protocols.md §6.3).
+/// The FT300 requests of the connection sequence (docs/protocols.md §6.3).
 ModbusRequest
 ft300ReadFirmwareRequest(std::uint8_t slave = ft300::kSlaveId); ///< 09 03 01 F4 00 03 ..
 ModbusRequest
@@ -133,7 +133,8 @@ std::vector<std::uint8_t> encodeWriteEchoReply(const ModbusRequest& request);
 std::vector<std::uint8_t> encodeExceptionReply(std::uint8_t slave, std::uint8_t function,
                                                ModbusException code);
 
-/// Firmware registers 500..502 -> "FTS-1.2.3" (3 ASCII chars, then 3 numbers; protocols.md §6.2).
+/// Firmware registers 500..502 -> "FTS-1.2.3" (3 ASCII chars, then 3 numbers; docs/protocols.md
+/// §6.2).
 std::string decodeFt300Firmware(std::span<const std::uint16_t> registers);
 /// The driver's device probe: the high byte of register 500 is 'F'.
 bool looksLikeFt300Firmware(std::span<const std::uint16_t> registers);

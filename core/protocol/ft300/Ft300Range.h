@@ -7,7 +7,7 @@
 
 namespace snapid::protocol {
 
-/// Rated range of the FT300 (protocols.md §6.7: +-300 N, +-30 N m), the same limits Ft300Model
+/// Rated range of the FT300 (docs/protocols.md §6.7: +-300 N, +-30 N m), the same limits Ft300Model
 /// clips at. A reading at or beyond the range on any channel is flagged saturated.
 struct Ft300Range {
     double force_N = 300.0;

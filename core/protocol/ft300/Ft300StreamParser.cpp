@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// FT300 stream decoding (protocols.md §6.4).
+// FT300 stream decoding (docs/protocols.md §6.4).
 //
 // Resynchronisation: the stream has no gaps we can see through a serial port, so the only framing
 // cue is the 0x20 0x4E header plus the CRC. The parser keeps the buffer aligned on a header: bytes

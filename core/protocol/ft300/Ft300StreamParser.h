@@ -13,7 +13,7 @@
 
 namespace snapid::protocol {
 
-/// Stream frame layout (protocols.md §6.4): header 0x20 0x4E, Fx Fy Fz Mx My Mz as int16
+/// Stream frame layout (docs/protocols.md §6.4): header 0x20 0x4E, Fx Fy Fz Mx My Mz as int16
 /// little-endian, CRC-16/Modbus of the first 14 bytes, low byte first.
 inline constexpr std::size_t kFt300FrameSize_bytes = 16;
 inline constexpr std::uint8_t kFt300FrameHeader0 = 0x20;

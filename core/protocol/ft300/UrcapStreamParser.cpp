@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// URCap text stream decoding (protocols.md §6.9). The server printf's each value with "%f" and
+// URCap text stream decoding (docs/protocols.md §6.9). The server printf's each value with "%f" and
 // writes tuples back to back with no newline, so framing is by '(' ... ')' only. A '(' inside an
 // open tuple means the previous one was cut (a dropped chunk or a reconnect mid-tuple): it is
 // counted malformed and the new '(' starts over, so one bad span costs at most one sample.

@@ -16,7 +16,7 @@
 
 namespace snapid::protocol {
 
-/// Port of the URCap's stream server on the robot (protocols.md §6.9).
+/// Port of the URCap's stream server on the robot (docs/protocols.md §6.9).
 inline constexpr std::uint16_t kUrcapStreamPort = 63351;
 
 /// What the parser has seen since construction or reset().

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// UR dashboard server protocol: one ASCII line per command and per reply (protocols.md §3).
+// UR dashboard server protocol: one ASCII line per command and per reply (docs/protocols.md §3).
 #include "protocol/ur/DashboardProtocol.h"
 
 #include <array>
@@ -107,8 +107,8 @@ DashboardActionReply parseDashboardActionReply(DashboardCommand command, std::st
                                   "' is a query, not an action command");
     const std::string_view reply = trimmed(line);
     if (equalsIgnoringCase(reply, info.successReply)) return {true, std::string(reply)};
-    // "Failed to execute: play" is the documented refusal (§3); other commands may answer the
-    // same way on newer controllers, so it is accepted for all of them.
+    // "Failed to execute: play" is the documented refusal (docs/protocols.md §3); other commands
+    // may answer the same way on newer controllers, so it is accepted for all of them.
     if (startsWithIgnoringCase(reply, "Failed to execute")) return {false, std::string(reply)};
     unexpected(info.text, reply, "\"" + std::string(info.successReply) + "\" or \"Failed to execute: " +
                                      std::string(info.text) + "\"");
@@ -142,7 +142,7 @@ DashboardProgramState parseProgramStateReply(std::string_view line) {
 }
 
 std::string parsePolyscopeVersionReply(std::string_view line) {
-    // URCL takes the text between the first space and " (" (§3, inferred format).
+    // URCL takes the text between the first space and " (" (docs/protocols.md §3, inferred format).
     const std::string_view reply = trimmed(line);
     const std::size_t space = reply.find(' ');
     if (!startsWithIgnoringCase(reply, "URSoftware") || space == std::string_view::npos)

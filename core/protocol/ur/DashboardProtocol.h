@@ -20,7 +20,7 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// The dashboard commands SnapID sends (protocols.md §3).
+/// The dashboard commands SnapID sends (docs/protocols.md §3).
 enum class DashboardCommand {
     PowerOn,
     PowerOff,

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// UR RTDE wire protocol. Layouts follow protocols.md §1.1-1.4: every package is a big-endian
+// UR RTDE wire protocol. Layouts follow docs/protocols.md §1.1-1.4: every package is a big-endian
 // uint16 size (counting the 3 header bytes), a type letter and a payload; values are packed back
 // to back without padding.
 #include "protocol/ur/RtdeProtocol.h"
@@ -9,7 +9,7 @@
 namespace snapid::protocol {
 namespace {
 
-constexpr std::size_t kMaxNameListBytes = 2048;  // §1.1
+constexpr std::size_t kMaxNameListBytes = 2048;  // docs/protocols.md §1.1
 
 void appendU16(RtdeBytes& out, std::uint16_t v) {
     out.push_back(static_cast<std::uint8_t>(v >> 8));

@@ -23,7 +23,7 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// Package type byte = ASCII letter (protocols.md §1.2).
+/// Package type byte = ASCII letter (docs/protocols.md §1.2).
 enum class RtdePackageType : std::uint8_t {
     RequestProtocolVersion = 'V',
     GetUrControlVersion = 'v',
@@ -41,7 +41,7 @@ inline constexpr std::uint16_t kRtdeNewestProtocolVersion = 2;
 inline constexpr double kRtdeCb3MaxFrequency_Hz = 125.0;
 inline constexpr double kRtdeESeriesMaxFrequency_Hz = 500.0;
 
-/// True for the eight type letters of §1.2.
+/// True for the eight type letters of docs/protocols.md §1.2.
 bool isKnownRtdePackageType(std::uint8_t typeByte);
 /// "RTDE_DATA_PACKAGE ('U')" and the like, for messages.
 std::string rtdePackageTypeDescription(std::uint8_t typeByte);
@@ -62,7 +62,7 @@ RtdePackage decodeRtdePackage(std::span<const std::uint8_t> bytes);
 
 // ---- typed values -----------------------------------------------------------------------------
 
-/// RTDE data types (§1.4), in the order of the alternatives of RtdeValue.
+/// RTDE data types (docs/protocols.md §1.4), in the order of the alternatives of RtdeValue.
 enum class RtdeType {
     Bool, Uint8, Uint32, Uint64, Int32, Double, Vector3d, Vector6d, Vector6Int32, Vector6Uint32,
 };
@@ -91,7 +91,7 @@ RtdeBytes encodeRequestProtocolVersion(std::uint16_t protocolVersion);
 /// Server side: the version the client asks for.
 std::uint16_t decodeRequestProtocolVersion(const RtdePackage& package);
 /// The protocol version to try after `rejectedVersion` was refused (v2 -> v1), nullopt when
-/// there is nothing older to try (§1.3: URCL tries 2 then 1).
+/// there is nothing older to try (docs/protocols.md §1.3: URCL tries 2 then 1).
 std::optional<std::uint16_t> rtdeFallbackProtocolVersion(std::uint16_t rejectedVersion);
 
 RtdeBytes encodeStartRequest();
@@ -111,7 +111,7 @@ struct UrControlVersion {
     bool operator==(const UrControlVersion&) const = default;
     /// "3.15.7.106331"
     std::string text() const;
-    /// CB3 (major < 5): 125 Hz; e-Series: 500 Hz (§1.5).
+    /// CB3 (major < 5): 125 Hz; e-Series: 500 Hz (docs/protocols.md §1.5).
     double maxOutputFrequency_Hz() const;
 };
 
@@ -139,7 +139,7 @@ struct RtdeOutputSetupRequest {
 };
 
 /// v2: double frequency + "a,b,c"; v1: names only. Throws on an empty or over-long name list
-/// (> 2048 bytes, §1.1) or a name containing a comma.
+/// (> 2048 bytes, docs/protocols.md §1.1) or a name containing a comma.
 RtdeBytes encodeSetupOutputsRequest(std::uint16_t protocolVersion, double frequency_Hz,
                                     const std::vector<std::string>& names);
 RtdeOutputSetupRequest decodeSetupOutputsRequest(const RtdePackage& package,
@@ -156,7 +156,8 @@ struct RtdeSetupReply {
     bool operator==(const RtdeSetupReply&) const = default;
 };
 
-/// `type` is SetupOutputs or SetupInputs; v1 outputs carry no recipe id byte (§1.3).
+/// `type` is SetupOutputs or SetupInputs; v1 outputs carry no recipe id byte (docs/protocols.md
+/// §1.3).
 RtdeBytes encodeSetupReply(RtdePackageType type, std::uint16_t protocolVersion,
                            const RtdeSetupReply& reply);
 RtdeSetupReply decodeSetupReply(const RtdePackage& package, RtdePackageType expectedType,
@@ -199,8 +200,9 @@ RtdeTextMessage decodeTextMessage(const RtdePackage& package, std::uint16_t prot
 
 // ---- data package ('U') -----------------------------------------------------------------------
 
-/// Who sends the data package: in v1 the robot's output packages carry no recipe id (§1.3); input
-/// packages always do (inferred from the clients, which always prepend the input recipe id).
+/// Who sends the data package: in v1 the robot's output packages carry no recipe id
+/// (docs/protocols.md §1.3); input packages always do (inferred from the clients, which always
+/// prepend the input recipe id).
 enum class RtdeDataDirection { RobotToClient, ClientToRobot };
 
 struct RtdeDataPackage {

@@ -8,7 +8,7 @@
 
 namespace snapid::protocol {
 
-/// RTDE `robot_mode` (INT32) and dashboard `Robotmode:` values (protocols.md §1.9, §3).
+/// RTDE `robot_mode` (INT32) and dashboard `Robotmode:` values (docs/protocols.md §1.9, §3).
 enum class UrRobotMode : std::int32_t {
     NoController = -1,
     Disconnected = 0,

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Names of the UR controller's program (runtime) states as the dashboard server spells them (protocols.md §1.9).
+// Names of the UR controller's program (runtime) states as the dashboard server spells them
+// (docs/protocols.md §1.9).
 #include "protocol/ur/UrRuntimeState.h"
 
 #include "protocol/ur/UrEnumNames.h"

@@ -8,7 +8,8 @@
 
 namespace snapid::protocol {
 
-/// RTDE `runtime_state` (UINT32); PAUSED is also reported during a protective stop (§1.9).
+/// RTDE `runtime_state` (UINT32); PAUSED is also reported during a protective stop
+/// (docs/protocols.md §1.9).
 enum class UrRuntimeState : std::uint32_t {
     Stopping = 0,
     Stopped = 1,

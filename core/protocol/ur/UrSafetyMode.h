@@ -9,7 +9,7 @@
 namespace snapid::protocol {
 
 /// RTDE `safety_mode` / `safety_status` (INT32) and dashboard `Safetymode:` / `Safetystatus:`
-/// values (protocols.md §1.9). Values 14+ (newer e-Series) are not named here.
+/// values (docs/protocols.md §1.9). Values 14+ (newer e-Series) are not named here.
 enum class UrSafetyMode : std::int32_t {
     Normal = 1,
     Reduced = 2,

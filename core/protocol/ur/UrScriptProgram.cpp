@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// URScript generation (protocols.md §2.2, §4): programs start with `def name():` in column 1,
+// URScript generation (docs/protocols.md §2.2, §4): programs start with `def name():` in column 1,
 // indent every body line and close with `end`; units are m, rad, s.
 #include "protocol/ur/UrScriptProgram.h"
 

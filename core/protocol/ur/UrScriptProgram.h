@@ -48,7 +48,8 @@ enum class UrStreamingMode {
 /// Status the program writes to its output int register (read back over RTDE).
 enum class UrStreamingStatus : int { NotStarted = 0, Running = 1, WatchdogStopped = 2, Finished = 3 };
 
-/// The insertion/probing program. Registers 24..47 are those meant for external RTDE clients (§1.8).
+/// The insertion/probing program. Registers 24..47 are those meant for external RTDE clients
+/// (docs/protocols.md §1.8).
 struct UrStreamingProgramSettings {
     std::string programName = "snapid_stream";
     std::string purpose = "SnapID insertion/probing: streams tool commands from RTDE input registers";

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// A recursive-descent parser for the URScript subset of protocols.md §2.2/§4 and issue 4. Grammar:
+// A recursive-descent parser for the URScript subset of docs/protocols.md §2.2/§4 and issue 4.
+// Grammar:
 //   program   := 'def' NAME '(' ')' ':' NL block 'end'
 //   block     := { statement NL }
 //   statement := NAME '=' expr | call | 'while' expr ':' block 'end'

@@ -69,7 +69,8 @@ constexpr std::size_t kUrScriptMaxProgramBytes = std::size_t(1) << 20;
 /// write_output_{integer,float,boolean}_register), while/if/elif/else blocks closed by `end`,
 /// expressions with numbers, True/False, variables, lists, p[...] poses, unary -, not, * /, + -,
 /// comparisons, and/or; `#` comments, nested at most kUrScriptMaxNesting levels. Indentation is not significant (blocks end with `end`), but
-/// `def` and the final `end` must start in column 1 (§2.2). Throws UrScriptSyntaxError naming the line.
+/// `def` and the final `end` must start in column 1 (docs/protocols.md §2.2). Throws
+/// UrScriptSyntaxError naming the line.
 UrScriptParsedProgram parseUrScriptSubset(std::string_view text);
 
 /// True if `name` is a function of the subset.

@@ -1,9 +1,9 @@
 <?xml version="1.0"?>
 <!-- UR3 (CB3) for the SnapID viewer. Every joint frame is the standard DH frame of
-     core/cell/Ur3Kinematics.h (protocols.md §5.1): joint i+1 sits at Tz(d_i) Tx(a_i) Rx(alpha_i) in
-     the frame of link i and turns about its z axis, so tool0 (the flange) is exactly the DH flange
-     pose. Geometry is simple (cylinders) and only suggests the real arm; base.stl is a lathe profile
-     of the base housing (it exercises the mesh loader). Units: metres, radians. -->
+     core/cell/Ur3Kinematics.h (docs/protocols.md §5.1): joint i+1 sits at Tz(d_i) Tx(a_i)
+     Rx(alpha_i) in the frame of link i and turns about its z axis, so tool0 (the flange) is exactly
+     the DH flange pose. Geometry is simple (cylinders) and only suggests the real arm; base.stl is
+     a lathe profile of the base housing (it exercises the mesh loader). Units: metres, radians. -->
 <robot name="ur3">
   <material name="ur_grey"><color rgba="0.80 0.81 0.83 1.0"/></material>
   <material name="ur_blue"><color rgba="0.36 0.58 0.78 1.0"/></material>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The FT300 serial session (protocols.md §6.1-6.4). The connection sequence:
+// The FT300 serial session (docs/protocols.md §6.1-6.4). The connection sequence:
 //
 //  1. Listen.   Open the port raw with QSerialPort and listen `listenBeforeConnect_ms`: a sensor
 //               left streaming by an earlier session answers no Modbus. If bytes arrive, jam
@@ -20,7 +20,7 @@
 //               `jamAttempts` times. Then the port is closed and Modbus works again.
 //
 // Requests and replies are built and checked with core/cell's Ft300Modbus (the exact frames of
-// protocols.md §6.3); QModbusRtuSerialClient adds the RTU timing, CRC and retries.
+// docs/protocols.md §6.3); QModbusRtuSerialClient adds the RTU timing, CRC and retries.
 #include "drivers/ft300/Ft300SerialLink.h"
 
 #include "protocol/ft300/Crc16Modbus.h"

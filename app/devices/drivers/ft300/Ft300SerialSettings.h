@@ -11,7 +11,7 @@
 
 namespace snapid::ft300 {
 
-/// Defaults are the documented ones (protocols.md §6.1): 19200 baud 8N1, slave 9.
+/// Defaults are the documented ones (docs/protocols.md §6.1): 19200 baud 8N1, slave 9.
 struct Ft300SerialSettings {
     QString portName = QStringLiteral("/dev/ttyUSB0");
     qint32 baudRate = snapid::protocol::ft300::kBaudRate; ///< 8 data bits, no parity, 1 stop bit

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The URCap stream (protocols.md §6.9): tuples with no line ends, framed by '(' ... ')' in
+// The URCap stream (docs/protocols.md §6.9): tuples with no line ends, framed by '(' ... ')' in
 // protocol::UrcapStreamParser. The server writes faster than the sensor's 100 Hz and repeats values,
 // so the stall rule (no tuple for 50 ms) means the same as on the serial line: the sensor, the
 // URCap or the network has stopped.

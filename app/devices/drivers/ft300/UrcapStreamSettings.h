@@ -10,7 +10,7 @@
 namespace snapid::ft300 {
 
 /// The FT300 is wired to the UR tool flange; the URCap on the controller republishes its
-/// readings as text on port 63351 (protocols.md §6.9).
+/// readings as text on port 63351 (docs/protocols.md §6.9).
 struct UrcapStreamSettings {
     QString host;                                  ///< the robot's IP address or name
     quint16 port = snapid::protocol::kUrcapStreamPort; ///< 63351

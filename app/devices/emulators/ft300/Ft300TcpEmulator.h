@@ -32,8 +32,8 @@ struct Ft300TcpEmulatorSettings {
 };
 
 /// Plays the URCap's stream server: every connected client gets one tuple per frame, printf
-/// "%f", no line ends (protocols.md §6.9). Runs on the thread that owns it; the source is called
-/// there at the frame rate.
+/// "%f", no line ends (docs/protocols.md §6.9). Runs on the thread that owns it; the source is
+/// called there at the frame rate.
 class Ft300TcpEmulator : public QObject {
     Q_OBJECT
 public:

@@ -18,10 +18,10 @@ struct SecondaryServerSettings {
     quint16 port = 30002; ///< 0: any free port
 };
 
-/// A program is complete at a line `end` in column 1 after a `def name():` line (protocols.md
-/// §2.2); it then replaces the running program. A program text over kUrScriptMaxProgramBytes is
-/// refused and its connection closed. The real interface also publishes robot state
-/// messages at 10 Hz; the emulator sends none (SnapID reads state over RTDE).
+/// A program is complete at a line `end` in column 1 after a `def name():` line
+/// (docs/protocols.md §2.2); it then replaces the running program. A program text over
+/// kUrScriptMaxProgramBytes is refused and its connection closed. The real interface also
+/// publishes robot state messages at 10 Hz; the emulator sends none (SnapID reads state over RTDE).
 class SecondaryServer : public QObject {
     Q_OBJECT
 public:
