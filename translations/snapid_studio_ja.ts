@@ -2235,10 +2235,6 @@
         <translation>試行を 1 回実行(&amp;R)</translation>
     </message>
     <message>
-        <source>Runs one insertion on the virtual cell at a random offset of the paper&apos;s grid (%1)</source>
-        <translation>論文の格子からランダムに選んだオフセットで、仮想セル上で挿入を 1 回実行します（%1）</translation>
-    </message>
-    <message>
         <source>&amp;Stop</source>
         <translation>停止(&amp;S)</translation>
     </message>
@@ -2496,6 +2492,10 @@ Snap-fit assembly error identification and recovery.</source>
         <source>Create Project</source>
         <translation>プロジェクトを作成</translation>
     </message>
+    <message>
+        <source>Runs one insertion on the open cell at a random offset of the paper&apos;s grid, to watch the cell; the trial is not recorded (Collect Data records trials) (%1)</source>
+        <translation>論文の格子からランダムに選んだオフセットで、開いているセル上で挿入を 1 回実行します。セルの様子を見るためのもので、試行は記録されません（試行の記録はデータ収集で行います）（%1）</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::MessageLog</name>
@@ -2635,6 +2635,10 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>3-D view</source>
         <translation>3D ビュー</translation>
+    </message>
+    <message>
+        <source>3-D view: robot from %1</source>
+        <translation>3D ビュー: ロボットを %1 から読み込みました</translation>
     </message>
 </context>
 <context>
@@ -3006,6 +3010,22 @@ Snap-fit assembly error identification and recovery.</source>
     <message>
         <source>Retrain and Deploy</source>
         <translation>再学習してデプロイ</translation>
+    </message>
+    <message>
+        <source>open or create a project first (File menu)</source>
+        <translation>先にプロジェクトを開くか作成してください（ファイル メニュー）</translation>
+    </message>
+    <message>
+        <source>the project&apos;s dataset has no trials yet: collect some first (Collect Data)</source>
+        <translation>プロジェクトのデータセットにまだ試行がありません。先に試行を収集してください（データ収集）</translation>
+    </message>
+    <message>
+        <source>a training is running: wait for it or cancel it</source>
+        <translation>学習を実行中です。終了を待つか、キャンセルしてください</translation>
+    </message>
+    <message>
+        <source>Not available now: %1</source>
+        <translation>現在は使用できません: %1</translation>
     </message>
 </context>
 <context>

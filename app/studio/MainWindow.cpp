@@ -19,6 +19,7 @@
 #include <QImage>
 #include <QMenu>
 #include <QMessageBox>
+#include <QTabBar>
 #include <QWindow>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -109,6 +110,17 @@ ViewDock* MainWindow::dock(const QString& objectName) const {
 void MainWindow::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) retranslateUi();
     QMainWindow::changeEvent(event);
+}
+
+void MainWindow::childEvent(QChildEvent* event) {
+    // The tabs of tabified docks: the layout makes their bars eliding ("S…", "Retrain …" with the
+    // workflow docks open); whole titles with scroll buttons read better than initials.
+    if (event->type() == QEvent::ChildPolished)
+        if (auto* bar = qobject_cast<QTabBar*>(event->child())) {
+            bar->setElideMode(Qt::ElideNone);
+            bar->setUsesScrollButtons(true);
+        }
+    QMainWindow::childEvent(event);
 }
 
 void MainWindow::showEvent(QShowEvent* event) {

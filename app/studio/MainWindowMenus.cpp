@@ -160,7 +160,8 @@ void MainWindow::retranslateUi() {
     _undo->setText(tr("&Undo"));
     _redo->setText(tr("&Redo"));
     _runTrial->setText(tr("&Run One Trial"));
-    _runTrial->setToolTip(tr("Runs one insertion on the virtual cell at a random offset of the paper's grid (%1)")
+    _runTrial->setToolTip(tr("Runs one insertion on the open cell at a random offset of the paper's grid, to watch "
+                             "the cell; the trial is not recorded (Collect Data records trials) (%1)")
                               .arg(_runTrial->shortcut().toString(QKeySequence::NativeText)));
     _stop->setText(tr("&Stop"));
     _stop->setToolTip(tr("Stops the robot now (Esc)"));

@@ -9,6 +9,7 @@
 #include "common/TrialSelection.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QHash>
 #include <QLabel>
 #include <QLoggingCategory>
@@ -30,7 +31,7 @@ public:
     PartViewerDock(const ViewContext& context, QWidget* parent) : ViewDock(QStringLiteral("partViewer"), parent) {
         _viewer = new snapid::widgets::partviewer::PartViewerWidget(this);
         if (!context.urdfPath.isEmpty()) _viewer->loadRobot(context.urdfPath);
-        qCInfo(lcPartViewerDock, "3-D view: robot from %s", qPrintable(_viewer->robotPath()));
+        qCInfo(lcPartViewerDock).noquote() << tr("3-D view: robot from %1").arg(QDir::toNativeSeparators(_viewer->robotPath()));
         _selection = context.selection;
         if (_selection)
             connect(_selection, &snapid::widgets::TrialSelection::currentChanged, this, [this] { showCurrentTrial(); });

@@ -13,6 +13,7 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QLoggingCategory>
 #include <QTextStream>
 #include <QTimer>
 
@@ -50,6 +51,8 @@ int answerWithoutDisplay(int& argc, char** argv, const QStringList& arguments) {
     QCoreApplication core(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("SnapID"));
     QCoreApplication::setApplicationName(QStringLiteral("SnapID Studio"));
+    // The answer alone on the terminal: the log's info lines (the language loaded) stay out.
+    QLoggingCategory::setFilterRules(QStringLiteral("snapid.*.info=false"));
     snapid::studio::StudioTranslations translations;
     translations.install(snapid::studio::localeForLanguage(languageForHelp(arguments)));
     return printOutput(snapid::studio::parseStudioCommandLine(core.arguments()));

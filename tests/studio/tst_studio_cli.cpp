@@ -66,12 +66,14 @@ private slots:
         QCOMPARE(run.exitCode, 0);
         QVERIFY2(run.out.contains(QStringLiteral("--project")), qPrintable(run.out));
         QVERIFY2(run.out.contains(QStringLiteral("プロジェクトフォルダ DIR を開きます")), qPrintable(run.out));
+        QVERIFY2(run.err.isEmpty(), qPrintable(run.err)); // no "Language ja: ..." log line beside the answer
     }
 
     void versionNamesTheProgram() {
         const Run run = studio({QStringLiteral("--version")}, WithoutDisplay);
         QCOMPARE(run.exitCode, 0);
         QVERIFY2(run.out.startsWith(QStringLiteral("snapid-studio " SNAPID_VERSION)), qPrintable(run.out));
+        QVERIFY2(run.err.isEmpty(), qPrintable(run.err));
     }
 
     void badArgumentsExitNonZeroWithAMessage() {

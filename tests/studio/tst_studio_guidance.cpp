@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // What guides a new user: the getting-started checklist at a first start, the workflows on the
-// toolbar in their order, dock names shown as written, the Messages dock following the newest line.
+// toolbar in their order, dock names shown as written, the Messages dock following the newest line,
+// Retrain & Deploy saying why it is disabled, GUI stalls kept out of the Messages dock.
 #include "GuiTestBase.h"
 
+#include "GuiStallMonitor.h"
 #include "MainWindow.h"
 #include "ViewDock.h"
 
@@ -12,6 +14,7 @@
 #include <QPlainTextEdit>
 #include <QScrollBar>
 #include <QTabBar>
+#include <QThread>
 #include <QToolBar>
 #include <QToolButton>
 #include <QtTest>
@@ -70,14 +73,18 @@ private slots:
         QStringList names;
         for (QAction* action : window.mainToolBar()->actions())
             if (!action->objectName().isEmpty()) names << action->objectName();
-        const QStringList path{QStringLiteral("collectDataAction"), QStringLiteral("retrainDeployAction"),
-                               QStringLiteral("runInsertionAction")};
+        // Stop first, then the path, then Run One Trial (a trial recorded nowhere) after it.
+        const QStringList path{QStringLiteral("stopAction"), QStringLiteral("collectDataAction"),
+                               QStringLiteral("retrainDeployAction"), QStringLiteral("runInsertionAction"),
+                               QStringLiteral("runTrialAction")};
         int last = -1;
         for (const QString& name : path) {
             const int at = names.indexOf(name);
             QVERIFY2(at > last, qPrintable(name + QStringLiteral(" in ") + names.join(QLatin1Char(' '))));
             last = at;
         }
+        auto* runTrial = window.findChild<QAction*>(QStringLiteral("runTrialAction"));
+        QVERIFY2(runTrial->toolTip().contains(QStringLiteral("not recorded")), qPrintable(runTrial->toolTip()));
     }
 
     void theViewMenuAndTheTabsShowDockTitlesAsWritten() {
@@ -124,6 +131,50 @@ private slots:
         qInfo("one more");
         QTRY_VERIFY(text->toPlainText().contains(QStringLiteral("one more")));
         QCOMPARE(bar->value(), up);
+    }
+
+    void theDockTabsShowWholeTitles() {
+        // Every dock open, so that the right-hand areas hold many tabs, at the smaller screen.
+        MainWindow window;
+        window.resize(1280, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        for (QDockWidget* dock : window.findChildren<QDockWidget*>()) dock->show();
+        QTest::qWait(200);
+        int tabs = 0;
+        for (const QTabBar* bar : window.findChildren<QTabBar*>()) {
+            if (bar->parent() != &window || !bar->isVisible()) continue; // the docks' own tab bars
+            for (int i = 0; i < bar->count(); ++i, ++tabs) {
+                const int text = bar->fontMetrics().horizontalAdvance(bar->tabText(i));
+                QVERIFY2(bar->tabRect(i).width() > text,
+                         qPrintable(QStringLiteral("%1: %2 px for %3 px").arg(bar->tabText(i)).arg(bar->tabRect(i).width()).arg(text)));
+            }
+        }
+        QVERIFY(tabs >= 4);
+    }
+
+    void retrainSaysWhyItIsDisabled() {
+        MainWindow window;
+        auto* action = window.findChild<QAction*>(QStringLiteral("retrainDeployAction"));
+        QVERIFY(!action->isEnabled());
+        QVERIFY2(action->toolTip().contains(QStringLiteral("open or create a project")), qPrintable(action->toolTip()));
+        QVERIFY(window.openProject(_project));
+        QVERIFY(action->isEnabled());
+        QVERIFY2(action->toolTip().contains(QStringLiteral("acceptance gate")), qPrintable(action->toolTip()));
+    }
+
+    void aStalledGuiThreadIsNotReportedInTheMessagesDock() {
+        // "GUI thread blocked for 57 ms" is a developer's diagnostic: counted, not shown to the user.
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QTRY_VERIFY(window.stallMonitor().tickCount() > 2); // monitoring since the first frame
+        const int before = window.stallMonitor().stallCount();
+        QThread::msleep(static_cast<unsigned long>(3 * snapid::studio::GuiStallMonitor::kStallThreshold_ms));
+        QTRY_VERIFY(window.stallMonitor().stallCount() > before);
+        auto* text = window.dock(QStringLiteral("messageLog"))->findChild<QPlainTextEdit*>();
+        QTest::qWait(50);
+        QVERIFY2(!text->toPlainText().contains(QStringLiteral("blocked")), qPrintable(text->toPlainText().right(300)));
     }
 
 private:

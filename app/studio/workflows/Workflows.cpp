@@ -22,11 +22,14 @@ void installWorkflows(MainWindow& window) {
     installCollectionWorkflow(*context, *context, *context);
     installRunWorkflow(*context, *context, *context);
 
-    // The path a new user follows, on the toolbar in its order: Collect -> Train -> Run.
+    // The path a new user follows, on the toolbar in its order right after Stop: Collect -> Train
+    // -> Run. Run One Trial (a trial recorded nowhere, for watching the cell) comes after them.
     if (QToolBar* bar = context->toolBar()) {
-        bar->addSeparator();
+        QAction* before = context->window()->findChild<QAction*>(QStringLiteral("runTrialAction"));
+        if (!bar->actions().contains(before)) before = nullptr; // appended then
         for (const char* name : {"collectDataAction", "retrainDeployAction", "runInsertionAction"})
-            if (auto* action = context->window()->findChild<QAction*>(QLatin1String(name))) bar->addAction(action);
+            if (auto* action = context->window()->findChild<QAction*>(QLatin1String(name))) bar->insertAction(before, action);
+        bar->insertSeparator(before);
     }
     installStartChecklist(*context, *context);
 }

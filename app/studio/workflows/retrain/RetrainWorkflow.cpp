@@ -184,13 +184,19 @@ void RetrainWorkflow::_retranslateUi() {
     _reportDock->setWindowTitle(tr("Retrain and Deploy"));
     _registryDock->setWindowTitle(tr("Model registry"));
     _retrainAction->setText(tr("Retrain && &Deploy"));
-    _retrainAction->setToolTip(tr("Train on the active dataset, validate, and deploy when the model passes the "
-                                  "acceptance gate (%1)")
-                                   .arg(_retrainAction->shortcut().toString(QKeySequence::NativeText)));
     _deployEditedAction->setText(tr("Deploy &Edited Model"));
     _cancelAction->setText(tr("Cancel Training"));
     _registryAction->setText(tr("&Models…"));
     _settingsAction->setText(tr("Training &Settings…"));
+    _updateActions(); // the tooltips, which say why an action is disabled
+}
+
+QString RetrainWorkflow::_retrainUnavailableReason() const {
+    if (!_context.project()) return tr("open or create a project first (File menu)");
+    const snapid::Dataset* dataset = _context.dataset();
+    if (!dataset || dataset->trials.empty()) return tr("the project's dataset has no trials yet: collect some first (Collect Data)");
+    if (_job->isRunning()) return tr("a training is running: wait for it or cancel it");
+    return {};
 }
 
 bool RetrainWorkflow::isRunning() const {
@@ -250,8 +256,12 @@ void RetrainWorkflow::refreshRegistry() {
 
 void RetrainWorkflow::_updateActions() {
     const bool idle = !_job->isRunning();
-    const bool hasData = _context.project() && _context.dataset();
-    _retrainAction->setEnabled(idle && hasData);
+    const QString unavailable = _retrainUnavailableReason();
+    _retrainAction->setEnabled(unavailable.isEmpty());
+    const QString what = tr("Train on the active dataset, validate, and deploy when the model passes the "
+                            "acceptance gate (%1)")
+                             .arg(_retrainAction->shortcut().toString(QKeySequence::NativeText));
+    _retrainAction->setToolTip(unavailable.isEmpty() ? what : tr("Not available now: %1").arg(unavailable));
     _deployEditedAction->setEnabled(idle && _context.project() && _editedModel.has_value());
     _cancelAction->setEnabled(!idle);
     _registryPanel->setBusy(!idle);

@@ -94,6 +94,8 @@ private:
     bool _deploy(const Run& run);
     void _reloadWhenIdle();
     void _updateActions();
+    /// Why Retrain & Deploy cannot start now (shown in its tooltip), or empty when it can.
+    QString _retrainUnavailableReason() const;
     void _setEditedModel(const snapid::Model& model);
     std::optional<snapid::Dataset> _trainingData(QString* why) const;
     void _retranslateUi();
