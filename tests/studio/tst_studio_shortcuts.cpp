@@ -1,12 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
 // Every keyboard shortcut of the window, listed per context, and none ambiguous: Qt fires neither
 // of two actions that share a key within one focus chain (the tree editor's Ctrl+Z and Ctrl+R did
-// so against the window's Undo and Run One Trial).
+// so against the window's Undo and Run One Trial). Edit > Undo (Ctrl+Z) reaches the tree edits
+// while the tree editor has the focus, and the window's own edits elsewhere.
 #include "GuiTestBase.h"
+#include "TrainedGridProject.h"
 
 #include "MainWindow.h"
+#include "ViewDock.h"
+#include "treeeditor/TreeCanvas.h"
+#include "treeeditor/TreeEditorWidget.h"
+#include "trialbrowser/TrialBrowserWidget.h"
 
 #include <QAction>
+#include <QTemporaryDir>
+#include <QUndoStack>
 #include <QWidget>
 #include <QtTest>
 
@@ -37,6 +45,48 @@ class TestStudioShortcuts : public snapid::test::GuiTestBase {
     Q_OBJECT
 private slots:
     void initTestCase() { setUpIsolatedSettings(QStringLiteral("tst_studio_shortcuts")); }
+
+    void ctrlZUndoesTheEditOfTheViewThatHasTheFocus() {
+        QTemporaryDir dir;
+        const QString project = dir.filePath(QStringLiteral("grid"));
+        snapid::test::createTrainedGridProject(project.toStdString(), "undo test");
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(project));
+        window.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        window.dock(QStringLiteral("treeEditor"))->raise(); // in front of its tab neighbours
+        window.dock(QStringLiteral("trialBrowser"))->raise();
+        auto* editor = window.dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
+        QVERIFY(editor && editor->hasModel());
+        const auto rootLocked = [&] { return editor->model().phase(snapid::Phase::Assembly)->tree.root().locked; };
+
+        // A tree edit, then a window edit (a trial excluded): one on each stack.
+        QVERIFY(editor->setNodeLocked(snapid::Phase::Assembly, 0, true));
+        QVERIFY(rootLocked());
+        const QString trial = QString::fromStdString(window.dataset()->trials.front().id);
+        window.excludeTrials({trial});
+        QCOMPARE(window.undoStack().count(), 1);
+
+        // Ctrl+Z in the tree canvas: the tree edit goes, the exclusion stays.
+        editor->canvas()->setFocus();
+        QTRY_VERIFY(editor->canvas()->hasFocus());
+        QTest::keyClick(editor->canvas(), Qt::Key_Z, Qt::ControlModifier);
+        QTRY_VERIFY(!rootLocked());
+        QCOMPARE(window.undoStack().index(), 1);
+
+        // Ctrl+Z in the trial browser: the window's exclusion goes; the tree's redo is still there.
+        auto* browser = window.dock(QStringLiteral("trialBrowser"))->findChild<snapid::widgets::TrialBrowserWidget*>();
+        QVERIFY(browser);
+        browser->setFocus();
+        QWidget* focused = QApplication::focusWidget();
+        QVERIFY(focused && (focused == browser || browser->isAncestorOf(focused)));
+        QTest::keyClick(focused, Qt::Key_Z, Qt::ControlModifier);
+        QTRY_COMPARE(window.undoStack().index(), 0);
+        QVERIFY(!rootLocked());
+        QVERIFY(editor->undoStack()->canRedo());
+    }
 
     void noShortcutIsAmbiguous() {
         MainWindow window;
