@@ -7,7 +7,7 @@
 
 namespace snapid::cell {
 
-// physics-and-method.md §1.3: P = E b (h/L)^3 y / 4, so the arm is a spring of k = E b h^3/(4 L^3).
+// Bayer's design guide (Snap-Fit Joints for Plastics), deflection force: P = E b (h/L)^3 y / 4, so the arm is a spring of k = E b h^3/(4 L^3).
 double cantileverStiffness_N_per_mm(double modulus_MPa, double width_mm, double thickness_mm,
                                     double length_mm) {
     return modulus_MPa * width_mm * thickness_mm * thickness_mm * thickness_mm /

@@ -11,7 +11,8 @@
 
 namespace snapid::cell {
 
-/// Defaults from physics-and-method.md §3.1 (noise [recall], quantisation [src]) and
+/// Defaults: noise an estimate (docs/virtual-cell.md, FT300 model), quantisation the stream's int16
+/// scaling (docs/protocols.md §6.4), and
 /// docs/protocols.md §6.7 (range, rate).
 struct Ft300Settings {
     double rate_Hz = 100.0;

@@ -234,7 +234,7 @@ void SnapFitContact::evaluateHook(const HookFrame& hook, HookMode mode, const Ei
     // along the normal), or the hook's side is beyond the crest of the notch chamfer (too far along
     // the wall). Nothing then steers the hook in: it lands on the ridge's outer slope, slides
     // outward and down it to the floor, and the force climbs against the rim's stiffness -- the jam
-    // of physics-and-method.md §2.2. While it slides, the slope pushes the part further away from
+    // of docs/virtual-cell.md (Contact). While it slides, the slope pushes the part further away from
     // alignment, which is why a jam shows the offset's sign in the lateral forces and torques.
     const double overNormal = dn - _leadInset - _latchChamfer;
     const double overSide = std::abs(dt) - _notchClearance - _notchChamfer;

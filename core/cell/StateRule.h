@@ -17,7 +17,7 @@ struct StateDeadZone {
     double dtheta_z_deg = 0.75;
 };
 
-/// The state of a trial (dataset-format.md table):
+/// The state of a trial (the paper's Table 1; docs/virtual-cell.md, State labels):
 /// - success -> 1;
 /// - failure -> stateFromSigns(sign(dx), sign(dtheta_z)), a component inside its dead zone giving 0;
 /// - failure with both components inside their dead zones -> the dead zone is dropped and the plain

@@ -129,7 +129,7 @@ void setExplainedRatio(FpcaFit& fit, double totalVariance, double roundingVarian
     }
 }
 
-// Discretised form (R&S 8.4.1, 8.4.3; physics-and-method.md 4.1). With trapezoid weights W the
+// Discretised form (Ramsay & Silverman, Functional Data Analysis, 2nd ed., 8.4.1, 8.4.3). With trapezoid weights W the
 // functional eigenproblem int v(s,t) xi(t) dt = rho xi(s) becomes N^-1 W^1/2 X'X W^1/2 u = rho u,
 // xi = W^-1/2 u (so that xi'W xi = 1, unit L2 norm), scores = X_c W xi.
 void fitDiscrete(Eigen::MatrixXd& centred, int p, double roundingVariance, FpcaFit& fit) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The nine success/error states of the paper (dataset-format.md) and their words.
+// The nine success/error states of the paper (Table 1; docs/formats.md) and their words.
 #pragma once
 
 #include <string>

@@ -2,7 +2,7 @@
 // Binary C-SVC with an RBF kernel on top of libsvm, with deterministic Platt probabilities.
 //
 // Why our own Platt step: libsvm's -b 1 draws its 5-fold split with C rand(), which is neither
-// seedable per call nor thread-safe (reference physics-and-method.md section 5.1). We keep
+// seedable per call nor thread-safe (libsvm's svm.cpp, svm_binary_svc_probability). We keep
 // libsvm for the SMO solve only (probability = 0, which never touches rand()) and do the
 // cross-validated decision values and sigmoid_train ourselves with a seeded split
 // (core/method/Folds.h), following the recipe of section 6 ("fit Platt on out-of-fold values").

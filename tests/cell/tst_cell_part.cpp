@@ -36,7 +36,7 @@ nlohmann::json defaultDocument() { return partDescriptionJson(PartDescription::f
 class TestCellPart : public QObject {
     Q_OBJECT
 private slots:
-    // physics-and-method.md §1.7: ABS 2 GPa, b 5, h 1.5, L 10 mm -> k = 8.4 N/mm, eps 1.8 % at y 0.8.
+    // docs/virtual-cell.md, Cantilever equations: ABS 2 GPa, b 5, h 1.5, L 10 mm -> k = 8.4 N/mm, eps 1.8 % at y 0.8.
     void cantileverStiffnessAndStrainMatchTheReference() {
         QCOMPARE(cantileverStiffness_N_per_mm(2000.0, 5.0, 1.5, 10.0), 2000.0 * 5.0 * 3.375 / 4000.0);
         QVERIFY(std::abs(cantileverStiffness_N_per_mm(2000.0, 5.0, 1.5, 10.0) - 8.4375) < 1e-12);
@@ -59,7 +59,7 @@ private slots:
         QCOMPARE(QString::fromStdString(partDescriptionJson(loaded).dump()),
                  QString::fromStdString(defaultDocument().dump()));
         QCOMPARE(int(loaded.hooks.size()), 4);
-        // four hooks x 6.75 N x 1.51: the reference's "about 41 N" for the whole part
+        // four hooks x 6.75 N x 1.51 = 40.9 N for the whole part (docs/virtual-cell.md)
         QVERIFY(std::abs(loaded.nominalPeakMatingForce_N() - 40.9) < 0.2);
         QVERIFY(loaded.hookRootStrainAtUndercut() < loaded.material.permissibleStrain);
     }

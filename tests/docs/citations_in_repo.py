@@ -5,8 +5,8 @@
 Usage: citations_in_repo.py REPO
 
 Fails when a file of the repository (tracked or new, outside build/):
-  (a) points at the team's unpublished notes beside the checkout (a user who clones the
-      repository has nothing there), or
+  (a) points at the team's unpublished notes beside the checkout, by path or by their file
+      names (a user who clones the repository has nothing there), or
   (b) cites `protocols.md §N.M` for a section that docs/protocols.md does not have as a heading,
       or cites it other than as `docs/protocols.md` (so a reader of a source file knows where it
       is); docs/protocols.md's own `§N.M` cross-references must name its headings too.
@@ -19,6 +19,8 @@ import sys
 
 # Built from parts, so that this file does not match itself.
 FORBIDDEN = ["../" + "shared"] + ["shared/" + d for d in ("reference", "spec", "design", "paper")]
+# The unpublished notes by file name alone (a citation without its path).
+FORBIDDEN += [name + ".md" for name in ("physics-and-" + "method", "dataset-" + "format")]
 PROTOCOLS = "docs/protocols.md"
 NUMBER = r"\d+(?:\.\d+)*"
 # "docs/protocols.md §1.1-1.3", "§6.3/6.4/6.9", "§2.2/§4", "§6.3, §6.4", "§1.9, §3"; the citation may
