@@ -1099,10 +1099,6 @@
         <translation>分岐 %1&lt;br&gt;LOO 式 (1) &lt;b style=&quot;color:%2&quot;&gt;%3 %&lt;/b&gt;、LOO バランス精度 %4 %、選択時の式 (1) %5 %&lt;br&gt;学習試行 %6 件</translation>
     </message>
     <message>
-        <source>%1 (current)</source>
-        <translation>%1（現在）</translation>
-    </message>
-    <message>
         <source>No training data were given with this model: only lock and collapse are available.</source>
         <translation>このモデルには学習データが渡されていません: ロックと折りたたみだけが使えます。</translation>
     </message>
@@ -1129,6 +1125,20 @@
     <message>
         <source>state %1 → C (+)</source>
         <translation>状態 %1 → C (+)</translation>
+    </message>
+    <message>
+        <source>%1 ✓</source>
+        <translation>%1 ✓</translation>
+    </message>
+    <message>
+        <source>Rank %1: %2, C (+) %3 | rest (−) %4
+eq. (1) %5 · balanced %6</source>
+        <translation>順位 %1: %2、C (+) %3 | 残り (−) %4
+式 (1) %5 · バランス精度 %6</translation>
+    </message>
+    <message>
+        <source>The node&apos;s current split.</source>
+        <translation>このノードの現在の分岐です。</translation>
     </message>
 </context>
 <context>

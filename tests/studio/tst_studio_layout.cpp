@@ -3,7 +3,8 @@
 // every dock open at once, a restored geometry larger than the screen, and Reset Layout. The
 // window must stay within the screen and no visible dock may overlap another. With a trained
 // model, in English and Japanese, the views' combos, the trial table's headers, the F/T plot's
-// strip titles and the scores' title line show their texts whole.
+// strip titles and the scores' title line show their texts whole; the tree editor's drawing at
+// Fit is legible and every node can be reached, and its candidate table fits the inspector.
 #include "GuiTestBase.h"
 #include "TrainedGridProject.h"
 
@@ -12,6 +13,7 @@
 #include "ViewDock.h"
 #include "ftplot/FtPlotWidget.h"
 #include "scorescatter/ScoreScatterWidget.h"
+#include "treeeditor/TreeCanvas.h"
 #include "treeeditor/TreeEditorWidget.h"
 #include "treeeditor/TreeNodeInspector.h"
 #include "trialbrowser/TrialBrowserWidget.h"
@@ -20,17 +22,23 @@
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFontInfo>
 #include <QHeaderView>
 #include <QMainWindow>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyleOptionComboBox>
 #include <QStyleOptionHeader>
 #include <QTableView>
+#include <QTableWidget>
 #include <QToolBar>
 #include <QtTest>
+
+#include <memory>
 
 using snapid::studio::MainWindow;
 
@@ -162,6 +170,17 @@ class TestStudioLayout : public snapid::test::GuiTestBase {
     QTemporaryDir _folder;
     QString _project; ///< the paper's 9 x 9 grid once and a model trained on it
 
+    /// The window built in `language` (installed into `translations`, which must outlive it) and
+    /// shown with the trained project open; null when any of it fails.
+    std::unique_ptr<MainWindow> windowWithTrainedProject(snapid::studio::StudioTranslations& translations,
+                                                         const QString& language) {
+        if (language != QLatin1String("en") && translations.install(QLocale(language)).isEmpty()) return nullptr;
+        auto window = std::make_unique<MainWindow>();
+        window->show();
+        if (!QTest::qWaitForWindowExposed(window.get()) || !window->openProject(_project) || !window->model()) return nullptr;
+        return window;
+    }
+
 private slots:
     void initTestCase() {
         setUpIsolatedSettings(QStringLiteral("tst_studio_layout"));
@@ -217,12 +236,9 @@ private slots:
     void textsOfTheViewsAreWholeWithAModel() {
         QFETCH(QString, language);
         snapid::studio::StudioTranslations translations;
-        if (language != QLatin1String("en")) QVERIFY(!translations.install(QLocale(language)).isEmpty());
-        MainWindow window;
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        QVERIFY(window.openProject(_project));
-        QVERIFY(window.model());
+        const std::unique_ptr<MainWindow> shown = windowWithTrainedProject(translations, language);
+        QVERIFY(shown);
+        MainWindow& window = *shown;
         settle();
         QVERIFY2(layoutProblems(window).isEmpty(), qPrintable(layoutProblems(window)));
 
@@ -257,6 +273,65 @@ private slots:
         QVERIFY(scatter);
         QTRY_VERIFY_WITH_TIMEOUT(!scatter->isComputing(), 15000);
         QVERIFY2(!scatter->shownTitle().contains(QChar(0x2026)), qPrintable(scatter->shownTitle()));
+    }
+
+    void treeEditorAtFitIsLegibleAndWhole_data() { textsOfTheViewsAreWholeWithAModel_data(); }
+
+    // The default layout with the trained 9-state grid model and Fit on: the node text is drawn at
+    // 8 px or more (Fit scrolls rather than shrinking the tree further), every node's box lies on
+    // the canvas that the scroll bars reach, and the inspector's candidate table needs no
+    // sideways scrolling, its headers whole and every cut cell's text in its tooltip.
+    void treeEditorAtFitIsLegibleAndWhole() {
+        QFETCH(QString, language);
+        snapid::studio::StudioTranslations translations;
+        const std::unique_ptr<MainWindow> shown = windowWithTrainedProject(translations, language);
+        QVERIFY(shown);
+        MainWindow& window = *shown;
+        auto* dock = window.dock(QStringLiteral("treeEditor"));
+        auto* editor = dock->findChild<snapid::widgets::TreeEditorWidget*>();
+        QVERIFY(editor);
+        editor->selectNode(snapid::Phase::Assembly, 0);
+        settle();
+        const QSize screen = window.screen()->availableGeometry().size();
+        if (const QString dir = qEnvironmentVariable("SNAPID_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            const QString stem = QStringLiteral("%1/treeeditor-%2x%3-%4").arg(dir).arg(screen.width()).arg(screen.height()).arg(language);
+            window.grab().save(stem + QStringLiteral("-window.png"));
+            dock->grab().save(stem + QStringLiteral("-dock.png"));
+        }
+
+        snapid::widgets::TreeCanvas* canvas = editor->canvas();
+        QVERIFY(canvas->fitToView());
+        QVERIFY(canvas->layout().nodes.size() >= 17); // 9 leaves, 8 splits
+        const double textPx = canvas->scale() * QFontInfo(canvas->font()).pixelSize();
+        QVERIFY2(textPx >= 8.0, qPrintable(QStringLiteral("node text %1 px at scale %2").arg(textPx).arg(canvas->scale())));
+        auto* scroll = editor->findChild<QScrollArea*>();
+        QVERIFY(scroll && scroll->widget() == canvas);
+        // The scroll bars reach the whole canvas: its size less the viewport's.
+        QCOMPARE(scroll->horizontalScrollBar()->maximum(), std::max(0, canvas->width() - scroll->viewport()->width()));
+        QCOMPARE(scroll->verticalScrollBar()->maximum(), std::max(0, canvas->height() - scroll->viewport()->height()));
+        for (const auto& n : canvas->layout().nodes)
+            QVERIFY2(canvas->rect().contains(canvas->nodeRect(n.id)),
+                     qPrintable(QStringLiteral("node #%1 at %2,%3 %4x%5 leaves the canvas %6x%7")
+                                    .arg(n.id).arg(canvas->nodeRect(n.id).x()).arg(canvas->nodeRect(n.id).y())
+                                    .arg(canvas->nodeRect(n.id).width()).arg(canvas->nodeRect(n.id).height())
+                                    .arg(canvas->width()).arg(canvas->height())));
+
+        auto* table = editor->findChild<snapid::widgets::TreeNodeInspector*>()->findChild<QTableWidget*>();
+        QVERIFY(table && table->isVisible());
+        QVERIFY(table->rowCount() >= 1);
+        QVERIFY2(table->horizontalScrollBar()->maximum() == 0,
+                 qPrintable(QStringLiteral("the candidate table scrolls %1 px sideways in %2 px")
+                                .arg(table->horizontalScrollBar()->maximum()).arg(table->viewport()->width())));
+        QVERIFY2(cutHeaders(*table).isEmpty(), qPrintable(QStringLiteral("candidates: ") + cutHeaders(*table)));
+        for (int row = 0; row < table->rowCount(); ++row)
+            for (int col = 0; col < table->columnCount(); ++col) {
+                const QTableWidgetItem* item = table->item(row, col);
+                QFont font = item->font();
+                const int needed = QFontMetrics(font).horizontalAdvance(item->text()) + 8; // the cell's margins
+                if (needed > table->columnWidth(col))
+                    QVERIFY2(item->toolTip().contains(item->text()),
+                             qPrintable(QStringLiteral("row %1 column %2 '%3' is cut without a tooltip").arg(row).arg(col).arg(item->text())));
+            }
     }
 
     void aRestoredGeometryLargerThanTheScreenIsFitted() {

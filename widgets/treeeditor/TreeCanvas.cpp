@@ -11,6 +11,7 @@
 #include "method/Channel.h"
 #include "method/State.h"
 
+#include <QFontInfo>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -30,7 +31,8 @@ constexpr double kLevelGap = 62.0;   // room for the path badge and the edge lab
 constexpr double kSiblingGap = 14.0;
 constexpr double kMargin = 16.0;
 constexpr double kHeader = 50.0;     // title and legend rows
-constexpr double kMinScale = 0.3;
+constexpr double kMinScale = 0.3;   // the smallest zoom: an overview of a large tree
+constexpr double kLegiblePx = 8.0;  // Fit shrinks the node text no smaller; it scrolls instead
 const QColor kPathColor(0x1f, 0x4e, 0x9e);
 const QColor kSelectionColor(0x3d, 0x8e, 0xe6, 120);
 const QColor kWarnColor(0xc0, 0x1c, 0x1c);
@@ -150,7 +152,11 @@ double TreeCanvas::scale() const {
     if (!_fit) return _zoom;
     const QSize c = contentSize();
     const double s = std::min({1.0, width() / double(c.width()), height() / double(c.height())});
-    return std::max(kMinScale, s);
+    return std::max(legibleScale(), s);
+}
+
+double TreeCanvas::legibleScale() const {
+    return std::min(1.0, kLegiblePx / std::max(1, QFontInfo(font()).pixelSize()));
 }
 
 QTransform TreeCanvas::_toWidget() const {
@@ -220,17 +226,22 @@ void TreeCanvas::_relayout() {
 }
 
 void TreeCanvas::_updateMinimumSize() {
-    if (_fit) {
-        setMinimumSize(minimumSizeHint());
-    } else {
-        const QSize c = contentSize();
-        setMinimumSize(static_cast<int>(c.width() * _zoom), static_cast<int>(c.height() * _zoom));
-    }
+    // At Fit the drawing is never smaller than legible: a larger tree makes the scroll area scroll.
+    if (_fit && _tree.nodes.empty()) return setMinimumSize(minimumSizeHint()); // the message wraps
+    const QSize c = contentSize();
+    const double s = _fit ? legibleScale() : _zoom;
+    setMinimumSize(QSize(static_cast<int>(std::ceil(c.width() * s)), static_cast<int>(std::ceil(c.height() * s)))
+                       .expandedTo(_fit ? minimumSizeHint() : QSize()));
 }
 
 void TreeCanvas::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
     update();
+}
+
+void TreeCanvas::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::FontChange) _updateMinimumSize();
+    QWidget::changeEvent(event);
 }
 
 void TreeCanvas::paintEvent(QPaintEvent*) {

@@ -31,11 +31,15 @@ public:
     /// The path of the current trial in this tree (or none) and the thresholds it was judged by.
     void setPath(const std::optional<PhasePath>& path, const IdentifySettings& settings);
 
-    /// Fit: the drawing scales down (never up) to the widget. Otherwise it is drawn at `zoom`.
+    /// Fit: the drawing scales down (never up) to the widget, but not below legibleScale(): a
+    /// larger tree keeps that scale and the widget asks for the room (the scroll area scrolls).
+    /// Otherwise it is drawn at `zoom`.
     void setFitToView(bool fit);
     bool fitToView() const { return _fit; }
     void zoomBy(double factor);
     double scale() const;
+    /// The scale at which the node text is 8 px high.
+    double legibleScale() const;
 
     /// The box of node `id` in this widget's coordinates (empty when the node is not drawn).
     QRect nodeRect(int id) const;
@@ -66,6 +70,7 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
     struct Visit {

@@ -12,11 +12,13 @@
 #include "method/State.h"
 
 #include <QCheckBox>
+#include <QEvent>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QStyle>
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -28,6 +30,10 @@ namespace snapid::widgets {
 namespace {
 
 enum Column { RankColumn, ComponentColumn, PositiveColumn, RestColumn, Eq1Column, BalancedColumn, ColumnCount };
+constexpr int kCellMargins = 8; // a cell's text margins, both sides
+
+// The columns that give way, in this order, when the inspector is too narrow for all of them.
+constexpr Column kOptionalColumns[] = {BalancedColumn, RestColumn};
 
 
 std::vector<int> complementOf(const std::vector<int>& all, const std::vector<int>& part) {
@@ -82,8 +88,11 @@ TreeNodeInspector::TreeNodeInspector(QWidget* parent) : QWidget(parent) {
     _table->setSelectionMode(QAbstractItemView::SingleSelection);
     _table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     _table->verticalHeader()->setVisible(false);
-    _table->horizontalHeader()->setStretchLastSection(true);
-    _table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // The state sets share the room the numbers leave; what a narrow column cuts is in the tooltip.
+    _table->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed); // sized by _fitColumns
+    _table->horizontalHeader()->setSectionResizeMode(PositiveColumn, QHeaderView::Stretch);
+    _table->horizontalHeader()->setSectionResizeMode(RestColumn, QHeaderView::Stretch);
+    _table->viewport()->installEventFilter(this);
     layout->addWidget(_table, 1);
     _useSplit = new QPushButton(this);
     layout->addWidget(_useSplit, 0, Qt::AlignRight);
@@ -111,6 +120,45 @@ TreeNodeInspector::TreeNodeInspector(QWidget* parent) : QWidget(parent) {
 }
 
 QSize TreeNodeInspector::sizeHint() const { return QSize(420, 520); }
+
+bool TreeNodeInspector::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == _table->viewport() && event->type() == QEvent::Resize) _fitColumns();
+    return QWidget::eventFilter(watched, event);
+}
+
+int TreeNodeInspector::_columnWidth(int column) const {
+    // The header's text as QHeaderView paints it: inside the style's margins, less 4 px it elides by
+    // (sectionSizeHint measures some CJK fallback glyphs narrower than they are drawn).
+    const QHeaderView* header = _table->horizontalHeader();
+    const QString title = _table->horizontalHeaderItem(column) ? _table->horizontalHeaderItem(column)->text() : QString();
+    const int margin = header->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header);
+    int width = std::max(header->sectionSizeHint(column),
+                         QFontMetrics(header->font()).horizontalAdvance(title) + 2 * margin + 6);
+    for (int row = 0; row < _table->rowCount(); ++row)
+        if (const QTableWidgetItem* item = _table->item(row, column))
+            width = std::max(width, QFontMetrics(item->font()).horizontalAdvance(item->text()) + kCellMargins);
+    return width;
+}
+
+int TreeNodeInspector::_naturalWidth() const {
+    int total = 0;
+    for (int col = 0; col < ColumnCount; ++col)
+        if (!_table->isColumnHidden(col)) total += _columnWidth(col);
+    return total;
+}
+
+/// All columns when they fit the table's width, else without the optional ones (their values stay
+/// in each row's tooltip): the table never scrolls sideways at the dock's default width.
+void TreeNodeInspector::_fitColumns() {
+    const int room = _table->viewport()->width();
+    for (Column col : kOptionalColumns) _table->setColumnHidden(col, false);
+    for (Column col : kOptionalColumns) {
+        if (_naturalWidth() <= room) break;
+        _table->setColumnHidden(col, true);
+    }
+    for (int col : {RankColumn, ComponentColumn, Eq1Column, BalancedColumn})
+        if (!_table->isColumnHidden(col)) _table->horizontalHeader()->resizeSection(col, _columnWidth(col));
+}
 
 void TreeNodeInspector::retranslateUi() {
     _table->setHorizontalHeaderLabels({tr("Rank"), tr("Comp."), tr("C (+)"), tr("Rest (\u2212)"), tr("eq. (1)"),
@@ -221,15 +269,22 @@ void TreeNodeInspector::_fillCandidates(const TreeNode& n) {
         const int row = static_cast<int>(i);
         if (current && _currentRow < 0) _currentRow = row;
         const QString cells[ColumnCount] = {
-            current ? tr("%1 (current)").arg(i + 1) : QString::number(i + 1),
+            current ? tr("%1 \u2713").arg(i + 1) : QString::number(i + 1),
             channelLabelText(cand.component),
             stateSetText(cand.positiveStates),
             stateSetText(rest),
             QString::number(cand.eq1, 'f', 4),
             QString::number(cand.balanced, 'f', 4),
         };
+        // The whole candidate in every cell's tooltip: a cut or hidden column's text stays readable.
+        QString tip = tr("Rank %1: %2, C (+) %3 | rest (\u2212) %4\neq. (1) %5 \u00b7 balanced %6")
+                          .arg(i + 1)
+                          .arg(cells[ComponentColumn], cells[PositiveColumn], cells[RestColumn], cells[Eq1Column],
+                               cells[BalancedColumn]);
+        if (current) tip += QLatin1Char('\n') + tr("The node's current split.");
         for (int col = 0; col < ColumnCount; ++col) {
             auto* item = new QTableWidgetItem(cells[col]);
+            item->setToolTip(tip);
             if (col == Eq1Column) {
                 item->setData(Qt::UserRole, cand.eq1);
                 item->setBackground(accuracyColor(cand.eq1).lighter(150));
@@ -242,6 +297,7 @@ void TreeNodeInspector::_fillCandidates(const TreeNode& n) {
             _table->setItem(row, col, item);
         }
     }
+    _fitColumns();
 }
 
 void TreeNodeInspector::_updateButtons() {

@@ -40,6 +40,9 @@ public:
     void retranslateUi();
     QSize sizeHint() const override;
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 signals:
     void candidateChosen(int candidateIndex);
     void moveStateRequested(int state);
@@ -50,6 +53,9 @@ signals:
 private:
     void _refresh();
     void _fillCandidates(const TreeNode& n);
+    int _columnWidth(int column) const; ///< its header and cells whole
+    int _naturalWidth() const; ///< of the shown columns, their headers and cells whole
+    void _fitColumns();
     void _updateButtons();
 
     std::optional<TreeNode> _node; ///< what is shown (without its classifier)

@@ -202,7 +202,7 @@ private slots:
         for (int row = 1; row < inspector->candidateCount(); ++row)
             QVERIFY(inspector->candidateScore(row - 1) >= inspector->candidateScore(row));
         QCOMPARE(inspector->currentSplitRow(), 0); // the chosen split is the best candidate
-        QVERIFY(inspector->candidateTable()->item(0, 0)->text().contains(QStringLiteral("current")));
+        QVERIFY(inspector->candidateTable()->item(0, 0)->toolTip().contains(QStringLiteral("current split")));
         // A click on empty space selects nothing new; a leaf can be selected too.
         QTest::mouseClick(w.canvas(), Qt::LeftButton, {}, QPoint(2, w.canvas()->height() - 2));
         QCOMPARE(selected.count(), 1);
