@@ -408,7 +408,26 @@ void TreeCanvas::mousePressEvent(QMouseEvent* event) {
     setFocus(Qt::MouseFocusReason);
     if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
     const int id = nodeAt(event->position().toPoint());
-    if (id >= 0) emit nodeClicked(id);
+    if (id >= 0) {
+        emit nodeClicked(id);
+        return;
+    }
+    _panFrom = event->globalPosition().toPoint(); // screen coordinates: the canvas moves as it scrolls
+    setCursor(Qt::ClosedHandCursor);
+}
+
+void TreeCanvas::mouseMoveEvent(QMouseEvent* event) {
+    if (!_panFrom) return QWidget::mouseMoveEvent(event);
+    const QPoint at = event->globalPosition().toPoint();
+    const QPoint delta = *_panFrom - at;
+    _panFrom = at;
+    emit panRequested(delta);
+}
+
+void TreeCanvas::mouseReleaseEvent(QMouseEvent* event) {
+    if (!_panFrom) return QWidget::mouseReleaseEvent(event);
+    _panFrom.reset();
+    unsetCursor();
 }
 
 void TreeCanvas::wheelEvent(QWheelEvent* event) {

@@ -63,10 +63,14 @@ signals:
     void nodeClicked(int id);
     /// Keyboard navigation asks for another node (parent, child).
     void nodeRequested(int id);
+    /// A drag on empty space asks the view to scroll by `delta` pixels (as a map is dragged).
+    void panRequested(const QPoint& delta);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
@@ -98,6 +102,7 @@ private:
     std::set<int> _pathNodes;
     bool _fit = true;
     double _zoom = 1.0;
+    std::optional<QPoint> _panFrom; ///< the screen position of a drag on empty space
 };
 
 } // namespace snapid::widgets

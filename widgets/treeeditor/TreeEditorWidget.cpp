@@ -28,6 +28,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSplitter>
 #include <QTabWidget>
@@ -164,6 +165,10 @@ void TreeEditorWidget::_connectSignals() {
     });
     connect(_canvas, &TreeCanvas::nodeClicked, this, [this](int id) { _select(id, true); });
     connect(_canvas, &TreeCanvas::nodeRequested, this, [this](int id) { _select(id, true); });
+    connect(_canvas, &TreeCanvas::panRequested, this, [this](const QPoint& delta) {
+        _scroll->horizontalScrollBar()->setValue(_scroll->horizontalScrollBar()->value() + delta.x());
+        _scroll->verticalScrollBar()->setValue(_scroll->verticalScrollBar()->value() + delta.y());
+    });
     connect(_inspector, &TreeNodeInspector::candidateChosen, this,
             [this](int index) { chooseCandidate(_phase, _selected, index); });
     connect(_inspector, &TreeNodeInspector::moveStateRequested, this,

@@ -24,8 +24,11 @@
 #include <QCheckBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QFile>
 #include <QFileInfo>
+#include <QFontInfo>
 #include <QImage>
 #include <QScopeGuard>
 #include <QSplitter>
@@ -180,6 +183,48 @@ private slots:
         QCOMPARE(int(folded.nodes.size()), 1);
         QVERIFY(folded.nodes.front().folded);
         QCOMPARE(folded.nodes.front().hiddenCount, int(t.nodes.size()) - 1);
+    }
+
+    // Fit fits a tree that can be read at the view's size (no scroll bars) and, in a view too small
+    // for that, keeps the node text at 8 px with every node on the canvas the scroll bars reach; a
+    // drag on empty space scrolls it.
+    void fitKeepsTheTextLegibleAndScrolls() {
+        TreeEditorWidget w;
+        QVERIFY(showWithModel(w));
+        TreeCanvas* canvas = w.canvas();
+        auto* scroll = w.findChild<QScrollArea*>();
+        QVERIFY(scroll && canvas->fitToView());
+        QVERIFY(QFontInfo(canvas->font()).pixelSize() * canvas->legibleScale() >= 8.0 - 1e-9);
+        w.resize(1400, 900);
+        QTRY_COMPARE(canvas->size(), scroll->viewport()->size()); // the tree fits: nothing to scroll
+        QVERIFY(canvas->scale() >= canvas->legibleScale());
+        QCOMPARE(scroll->horizontalScrollBar()->maximum(), 0);
+
+        w.resize(560, 260);
+        QTRY_VERIFY(scroll->horizontalScrollBar()->maximum() > 0 || scroll->verticalScrollBar()->maximum() > 0);
+        QVERIFY2(std::abs(canvas->scale() - canvas->legibleScale()) < 0.005, // the canvas's size is rounded up
+                 qPrintable(QStringLiteral("scale %1, legible %2, canvas %3x%4, content %5x%6, viewport %7x%8")
+                                .arg(canvas->scale()).arg(canvas->legibleScale()).arg(canvas->width()).arg(canvas->height())
+                                .arg(canvas->contentSize().width()).arg(canvas->contentSize().height())
+                                .arg(scroll->viewport()->width()).arg(scroll->viewport()->height())));
+        for (const auto& n : canvas->layout().nodes)
+            QVERIFY2(canvas->rect().contains(canvas->nodeRect(n.id)), qPrintable(QString::number(n.id)));
+        QCOMPARE(scroll->horizontalScrollBar()->maximum(), canvas->width() - scroll->viewport()->width());
+
+        // A drag from an empty corner of the view to the left and up scrolls right and down.
+        scroll->horizontalScrollBar()->setValue(0);
+        scroll->verticalScrollBar()->setValue(0);
+        QCOMPARE(canvas->nodeAt(QPoint(4, 4)), -1);
+        QTest::mousePress(canvas, Qt::LeftButton, {}, QPoint(4, 4));
+        QMouseEvent move(QEvent::MouseMove, QPointF(4 - 30, 4 - 20), canvas->mapToGlobal(QPointF(4 - 30, 4 - 20)),
+                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(canvas, &move);
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, QPoint(4 - 30, 4 - 20));
+        const int expectedX = std::min(30, scroll->horizontalScrollBar()->maximum());
+        const int expectedY = std::min(20, scroll->verticalScrollBar()->maximum());
+        QCOMPARE(scroll->horizontalScrollBar()->value(), expectedX);
+        QCOMPARE(scroll->verticalScrollBar()->value(), expectedY);
+        QVERIFY(expectedX + expectedY > 0);
     }
 
     void clickingANodeSelectsItAndListsRankedCandidates() {
