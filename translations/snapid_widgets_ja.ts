@@ -786,10 +786,6 @@
         <translation>全体表示</translation>
     </message>
     <message>
-        <source>Scale the tree to the view (Ctrl+0); Ctrl+wheel zooms</source>
-        <translation>決定木をビューに合わせて拡大縮小します（Ctrl+0）。Ctrl+ホイールでズーム</translation>
-    </message>
-    <message>
         <source>Zoom in</source>
         <translation>拡大</translation>
     </message>
@@ -1006,6 +1002,10 @@
     <message>
         <source>recalibrating on %1 folds…</source>
         <translation>%1 分割で再較正中…</translation>
+    </message>
+    <message>
+        <source>Scale the tree to the view, never below legible text: a larger tree scrolls (Ctrl+0). Ctrl+wheel zooms; drag empty space to move the tree</source>
+        <translation>決定木をビューに合わせて拡大縮小します。文字が読めなくなるほどは縮小せず、大きな木はスクロールします（Ctrl+0）。Ctrl+ホイールでズーム、空いた所をドラッグすると木が動きます</translation>
     </message>
 </context>
 <context>

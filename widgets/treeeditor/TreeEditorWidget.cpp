@@ -229,7 +229,7 @@ void TreeEditorWidget::retranslateUi() {
     _collapseAction->setText(tr("Collapse"));
     _collapseAction->setToolTip(tr("Hide or show the subtree under the selected node (Ctrl+K)"));
     _fitAction->setText(tr("Fit"));
-    _fitAction->setToolTip(tr("Scale the tree to the view (Ctrl+0); Ctrl+wheel zooms"));
+    _fitAction->setToolTip(tr("Scale the tree to the view, never below legible text: a larger tree scrolls (Ctrl+0). Ctrl+wheel zooms; drag empty space to move the tree"));
     _zoomInAction->setText(tr("Zoom in"));
     _zoomOutAction->setText(tr("Zoom out"));
     _exportAction->setText(tr("Export\u2026"));
