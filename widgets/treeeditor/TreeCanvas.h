@@ -31,11 +31,15 @@ public:
     /// The path of the current trial in this tree (or none) and the thresholds it was judged by.
     void setPath(const std::optional<PhasePath>& path, const IdentifySettings& settings);
 
-    /// Fit: the drawing scales down (never up) to the widget. Otherwise it is drawn at `zoom`.
+    /// Fit: the drawing scales down (never up) to the widget, but not below legibleScale(): a
+    /// larger tree keeps that scale and the widget asks for the room (the scroll area scrolls).
+    /// Otherwise it is drawn at `zoom`.
     void setFitToView(bool fit);
     bool fitToView() const { return _fit; }
     void zoomBy(double factor);
     double scale() const;
+    /// The scale at which the node text is 8 px high.
+    double legibleScale() const;
 
     /// The box of node `id` in this widget's coordinates (empty when the node is not drawn).
     QRect nodeRect(int id) const;
@@ -59,13 +63,18 @@ signals:
     void nodeClicked(int id);
     /// Keyboard navigation asks for another node (parent, child).
     void nodeRequested(int id);
+    /// A drag on empty space asks the view to scroll by `delta` pixels (as a map is dragged).
+    void panRequested(const QPoint& delta);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
     struct Visit {
@@ -93,6 +102,7 @@ private:
     std::set<int> _pathNodes;
     bool _fit = true;
     double _zoom = 1.0;
+    std::optional<QPoint> _panFrom; ///< the screen position of a drag on empty space
 };
 
 } // namespace snapid::widgets

@@ -28,6 +28,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSplitter>
 #include <QTabWidget>
@@ -164,6 +165,10 @@ void TreeEditorWidget::_connectSignals() {
     });
     connect(_canvas, &TreeCanvas::nodeClicked, this, [this](int id) { _select(id, true); });
     connect(_canvas, &TreeCanvas::nodeRequested, this, [this](int id) { _select(id, true); });
+    connect(_canvas, &TreeCanvas::panRequested, this, [this](const QPoint& delta) {
+        _scroll->horizontalScrollBar()->setValue(_scroll->horizontalScrollBar()->value() + delta.x());
+        _scroll->verticalScrollBar()->setValue(_scroll->verticalScrollBar()->value() + delta.y());
+    });
     connect(_inspector, &TreeNodeInspector::candidateChosen, this,
             [this](int index) { chooseCandidate(_phase, _selected, index); });
     connect(_inspector, &TreeNodeInspector::moveStateRequested, this,
@@ -224,7 +229,7 @@ void TreeEditorWidget::retranslateUi() {
     _collapseAction->setText(tr("Collapse"));
     _collapseAction->setToolTip(tr("Hide or show the subtree under the selected node (Ctrl+K)"));
     _fitAction->setText(tr("Fit"));
-    _fitAction->setToolTip(tr("Scale the tree to the view (Ctrl+0); Ctrl+wheel zooms"));
+    _fitAction->setToolTip(tr("Scale the tree to the view, never below legible text: a larger tree scrolls (Ctrl+0). Ctrl+wheel zooms; drag empty space to move the tree"));
     _zoomInAction->setText(tr("Zoom in"));
     _zoomOutAction->setText(tr("Zoom out"));
     _exportAction->setText(tr("Export\u2026"));
