@@ -5,6 +5,7 @@ add_library(snapid_widget_scorescatter STATIC
   ContourLines.cpp
   ComponentScatter.cpp
   FittedAxisTicks.cpp
+  GrowingTrainingData.cpp
   ScoreScatterWidget.cpp
   ScoreScatterPainting.cpp
   ScoreScatterInteraction.cpp

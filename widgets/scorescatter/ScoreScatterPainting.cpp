@@ -36,7 +36,7 @@ void ScoreScatterWidget::render(QPainter& painter, const QSize& size) const {
     }
     QString message;
     if (!_model) message = tr("Train or open a model to see its node scores");
-    else if (!_training) message = tr("The training dataset is needed to show its scores");
+    else if (!_given) message = tr("The training dataset is needed to show its scores");
     else if (node && node->isLeaf()) message = tr("Select an internal node in the tree editor");
     else if (!_error.isEmpty()) message = tr("Cannot compute the scatter: %1").arg(_error);
     if (isComputing()) {

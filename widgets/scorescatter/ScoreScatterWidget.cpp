@@ -67,10 +67,11 @@ ScoreScatterWidget::~ScoreScatterWidget() {
 
 void ScoreScatterWidget::setModel(const Model* model, const Dataset* training) {
     _model = model ? std::make_shared<const Model>(*model) : nullptr;
-    _training = training && model ? std::make_shared<Dataset>(*training) : nullptr;
+    _given = training && model ? std::make_shared<const Dataset>(*training) : nullptr;
+    _appended.clear();
     _trialInfo.clear();
-    if (_training)
-        for (const Trial& t : _training->trials) _trialInfo.insert(QString::fromStdString(t.id), {t.offset, t.state});
+    if (_given)
+        for (const Trial& t : _given->trials) addTrialInfo(t);
     const PhaseModel* pm = _model ? _model->phase(_phase) : nullptr;
     if (!pm || _nodeId < 0 || _nodeId >= static_cast<int>(pm->tree.nodes.size())) _nodeId = 0;
     recompute();
@@ -78,24 +79,31 @@ void ScoreScatterWidget::setModel(const Model* model, const Dataset* training) {
 
 void ScoreScatterWidget::appendTrials(const Dataset& training, std::size_t first) {
     if (!_model) return; // nothing is drawn without a model
-    if (!_training || first != _training->trials.size() || first > training.trials.size()) {
-        setModel(_model.get(), &training);
+    if (!_given || first != trialCount() || first > training.trials.size()) {
+        const std::shared_ptr<const Model> model = _model; // setModel() replaces it
+        setModel(model.get(), &training);
         return;
     }
     if (first == training.trials.size()) return;
-    // A worker computing the previous scatter reads its own copy.
-    if (_training.use_count() > 1) _training = std::make_shared<Dataset>(*_training);
+    // Copies of the new trials only: a worker reads the earlier ones, which never change.
     for (std::size_t i = first; i < training.trials.size(); ++i) {
-        const Trial& t = training.trials[i];
-        _training->trials.push_back(t);
-        _trialInfo.insert(QString::fromStdString(t.id), {t.offset, t.state});
+        _appended.push_back(std::make_shared<const Trial>(training.trials[i]));
+        addTrialInfo(*_appended.back());
     }
-    recompute();
+    // The scatters shown stay until those with the new trials replace them (no blank view per trial).
+    _error.clear();
+    scheduleCompute();
+}
+
+void ScoreScatterWidget::addTrialInfo(const Trial& t) {
+    const QString id = QString::fromStdString(t.id);
+    if (!_trialInfo.contains(id)) _trialInfo.insert(id, {t.offset, t.state, &t}); // the first, as findTrial()
 }
 
 void ScoreScatterWidget::recompute() {
     _dataByPhase.clear();
     _scatters.clear();
+    _scatterTrials.clear();
     _regionImages.clear();
     _currentPoints.clear();
     _error.clear();
@@ -109,6 +117,7 @@ void ScoreScatterWidget::setNode(Phase phase, int nodeId) {
     _nodeId = nodeId;
     _component = -1; // a newly selected node opens on its own split component
     _scatters.clear();
+    _scatterTrials.clear();
     _regionImages.clear();
     _currentPoints.clear();
     _error.clear();
@@ -156,9 +165,9 @@ void ScoreScatterWidget::setCurrentTrial(const Trial& trial) {
 }
 
 void ScoreScatterWidget::setCurrentTrial(const QString& trialId) {
-    const Trial* t = _training && !trialId.isEmpty() ? _training->findTrial(trialId.toStdString()) : nullptr;
-    if (t)
-        setCurrentTrial(*t);
+    const auto it = trialId.isEmpty() ? _trialInfo.cend() : _trialInfo.constFind(trialId);
+    if (it != _trialInfo.cend())
+        setCurrentTrial(*it->trial);
     else
         clearCurrentTrial();
 }
@@ -190,13 +199,22 @@ const ComponentScatter* ScoreScatterWidget::scatter(int component) const {
     return it == _scatters.end() ? nullptr : it->second.get();
 }
 
+bool ScoreScatterWidget::isCurrent(int component) const {
+    const auto it = _scatterTrials.find(component);
+    return _scatters.count(component) && it != _scatterTrials.end() && it->second == trialCount();
+}
+
+bool ScoreScatterWidget::lacksScatter() const {
+    const TreeNode* node = currentNode();
+    if (!node || node->isLeaf() || !_given) return false;
+    for (int c : shownComponents())
+        if (!isCurrent(c)) return true;
+    return false;
+}
+
 void ScoreScatterWidget::scheduleCompute() {
     update();
-    const TreeNode* node = currentNode();
-    bool missing = false;
-    if (node && !node->isLeaf() && _training)
-        for (int c : shownComponents()) missing = missing || !_scatters.count(c);
-    if (!missing) {
+    if (!lacksScatter()) {
         // Nothing to compute: announce it after the caller returns, as a computation would.
         QMetaObject::invokeMethod(this, [this] { if (!isComputing()) emit scatterReady(); }, Qt::QueuedConnection);
         return;
@@ -210,16 +228,20 @@ void ScoreScatterWidget::scheduleCompute() {
 
 void ScoreScatterWidget::startCompute() {
     _pendingCompute = false;
-    const TreeNode* node = currentNode();
-    if (!node || node->isLeaf() || !_training) return;
+    if (!lacksScatter()) return;
     std::vector<int> components;
     for (int c : shownComponents())
-        if (!_scatters.count(c)) components.push_back(c);
-    if (components.empty()) return;
+        if (!isCurrent(c)) components.push_back(c);
     const auto dataIt = _dataByPhase.find(_phase);
-    std::shared_ptr<const PhaseTrainingData> data = dataIt == _dataByPhase.end() ? nullptr : dataIt->second;
+    const PhaseCurves read = dataIt == _dataByPhase.end() ? PhaseCurves{} : dataIt->second;
+    // The worker gets the trials it has not read yet: pointers to the copies appendTrials() made.
+    ScatterTrials trials;
+    trials.given = _given;
+    trials.firstAppended = std::max(read.trialsRead, _given->trials.size());
+    trials.appended.assign(_appended.begin() + std::ptrdiff_t(trials.firstAppended - _given->trials.size()),
+                           _appended.end());
+    const std::size_t total = trialCount();
     const std::shared_ptr<const Model> model = _model;
-    const std::shared_ptr<const Dataset> training = _training;
     const Phase phase = _phase;
     const int nodeId = _nodeId;
     const int generation = _generation;
@@ -231,12 +253,10 @@ void ScoreScatterWidget::startCompute() {
         out.nodeId = nodeId;
         try {
             const PhaseModel& pm = *model->phase(phase);
-            if (!data) data = std::make_shared<const PhaseTrainingData>(
-                           phaseTrainingData(*training, phase, pm.tSpanSeconds, pm.rateHz));
-            out.data = data;
+            out.data = grownPhaseCurves(read, trials, total, phase, pm.tSpanSeconds, pm.rateHz);
             for (int c : components)
                 out.scatters[c] = std::make_shared<const ComponentScatter>(
-                    computeComponentScatter(pm, pm.tree.node(nodeId), *data, c, model->settings));
+                    computeComponentScatter(pm, pm.tree.node(nodeId), *out.data.data, c, model->settings));
         } catch (const std::exception& e) {
             out.error = QString::fromStdString(e.what());
         }
@@ -249,23 +269,22 @@ void ScoreScatterWidget::onComputed() {
     const Computed result = _watcher.result();
     _computing = false;
     if (result.generation == _generation) {
-        if (result.data) _dataByPhase[result.phase] = result.data;
+        PhaseCurves& kept = _dataByPhase[result.phase];
+        if (result.data.data && result.data.trialsRead >= kept.trialsRead) kept = result.data;
         if (result.phase == _phase && result.nodeId == _nodeId) {
             for (const auto& [c, s] : result.scatters) {
                 _scatters[c] = s;
+                _scatterTrials[c] = result.data.trialsRead;
                 _regionImages[c] = regionImage(*s);
             }
             _error = result.error;
             rescoreCurrent();
         }
     }
-    // The node or component may have changed meanwhile: compute what the view still lacks.
-    bool missing = false;
-    const TreeNode* node = currentNode();
-    if (node && !node->isLeaf() && _training && _error.isEmpty())
-        for (int c : shownComponents()) missing = missing || !_scatters.count(c);
+    // The node or component may have changed meanwhile, or more trials arrived: compute what the
+    // view still lacks (all the trials appended during the computation at once).
     _pendingCompute = false;
-    if (missing) {
+    if (_error.isEmpty() && lacksScatter()) {
         startCompute();
         return;
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "scorescatter/ComponentScatter.h"
+#include "scorescatter/GrowingTrainingData.h"
 
 #include "common/PlotAxis.h"
 
@@ -30,8 +31,9 @@ class TrialSelection;
 
 /// QPainter view of nodeScatter() (core/method/NodeScatter.h).
 ///
-/// setModel() copies the model and the training dataset; setNode() (the tree editor's selection)
-/// and setComponent() choose what is shown. The scatters are computed on a worker thread
+/// setModel() copies the model and the training dataset; appendTrials() copies only the trials a
+/// live collection added; setNode() (the tree editor's selection) and setComponent() choose what
+/// is shown. The scatters are computed on a worker thread
 /// (QtConcurrent) with a "computing…" overlay, cached per node and component, and the shaded
 /// regions are an image made once per result. Hover shows a trial's id, offset and state; a
 /// click selects it in the shared TrialSelection; a rubber band asks to exclude the trials inside
@@ -46,9 +48,10 @@ public:
 
     /// Copies `model` and `training` (the data it was trained on; nullptr clears both).
     void setModel(const snapid::Model* model, const snapid::Dataset* training);
-    /// The training dataset grew by its trials from `first` on: they are copied (the model is
-    /// kept) and the scatter is computed again with them, as setModel() with the whole dataset
-    /// would.
+    /// The training dataset grew by its trials from `first` on: only they are copied (the model is
+    /// kept), and the shown scatter is computed again from the curves read before and those of the
+    /// new trials (GrowingTrainingData.h), equal to what setModel() with the whole dataset gives.
+    /// Another dataset (not the one given, grown) is taken whole, as setModel() does.
     void appendTrials(const snapid::Dataset& training, std::size_t first);
     void setNode(snapid::Phase phase, int nodeId);
     snapid::Phase phase() const { return _phase; }
@@ -143,13 +146,14 @@ private:
         int generation = 0;
         snapid::Phase phase = snapid::Phase::Assembly;
         int nodeId = 0;
-        std::shared_ptr<const snapid::PhaseTrainingData> data;
+        PhaseCurves data;
         std::map<int, std::shared_ptr<const ComponentScatter>> scatters;
         QString error;
     };
     struct TrialInfo {
         std::optional<snapid::Offset> offset;
         std::optional<int> state;
+        const snapid::Trial* trial = nullptr; ///< in _given or _appended
     };
     struct Hit {
         int panel = -1;
@@ -157,6 +161,12 @@ private:
     };
 
     const snapid::TreeNode* currentNode() const;
+    std::size_t trialCount() const { return _given ? _given->trials.size() + _appended.size() : 0; }
+    /// The scatter of `component` is shown and of every trial given and appended.
+    bool isCurrent(int component) const;
+    /// A shown component's scatter is not current (and the node has one).
+    bool lacksScatter() const;
+    void addTrialInfo(const snapid::Trial& trial);
     /// Drops every result of the previous documents and computes the current node's again.
     void recompute();
     void scheduleCompute();
@@ -187,9 +197,10 @@ private:
     void exportWithDialog(const QString& suffix);
 
     std::shared_ptr<const snapid::Model> _model;
-    std::shared_ptr<snapid::Dataset> _training; ///< grown in place unless a worker still reads it
+    std::shared_ptr<const snapid::Dataset> _given; ///< setModel()'s copy; null: no training data
+    std::vector<std::shared_ptr<const snapid::Trial>> _appended; ///< appendTrials()' copies, in order
     QHash<QString, TrialInfo> _trialInfo;
-    std::map<snapid::Phase, std::shared_ptr<const snapid::PhaseTrainingData>> _dataByPhase;
+    std::map<snapid::Phase, PhaseCurves> _dataByPhase;
     snapid::Phase _phase = snapid::Phase::Assembly;
     int _nodeId = 0;
     int _component = -1; ///< -1: the node's split component
@@ -198,6 +209,7 @@ private:
 
     // Results for the current node, per component, and their region images.
     std::map<int, std::shared_ptr<const ComponentScatter>> _scatters;
+    std::map<int, std::size_t> _scatterTrials; ///< the trials each of _scatters was computed on
     std::map<int, QImage> _regionImages;
     QString _error;
     int _generation = 0;

@@ -67,6 +67,22 @@ QString touchingLabels(const std::vector<QRectF>& rects, Qt::Orientation axis, d
     return {};
 }
 
+/// Empty when `a` and `b` hold the same points, fit, classifier regions and level lines (exactly:
+/// appending must give what the whole dataset gives), else the first field that differs.
+QString firstDifference(const ComponentScatter& a, const ComponentScatter& b) {
+    if (a.trialIds != b.trialIds) return QStringLiteral("trial ids");
+    if (a.states != b.states || a.labels != b.labels) return QStringLiteral("states or sides");
+    if (a.scores != b.scores) return QStringLiteral("scores");
+    if (a.explainedRatio != b.explainedRatio || a.fpca.mean != b.fpca.mean || a.fpca.projection != b.fpca.projection)
+        return QStringLiteral("fPCA");
+    if (a.isSplitComponent != b.isSplitComponent || a.isSupportVector != b.isSupportVector)
+        return QStringLiteral("split component or support vectors");
+    if (a.x0 != b.x0 || a.x1 != b.x1 || a.y0 != b.y0 || a.y1 != b.y1) return QStringLiteral("view range");
+    if (a.decisionGrid != b.decisionGrid) return QStringLiteral("decision grid");
+    if (a.boundary != b.boundary || a.margins != b.margins) return QStringLiteral("level lines");
+    return {};
+}
+
 void waitReady(ScoreScatterWidget& w) {
     QTRY_VERIFY_WITH_TIMEOUT(!w.isComputing(), 15000);
     QVERIFY(w.scatter(w.shownComponents().front()) != nullptr);
@@ -219,29 +235,67 @@ private slots:
     }
 
     void appendedTrialsGiveTheScatterOfTheWholeDataset() {
-        ScoreScatterWidget pushed, appended;
-        pushed.setModel(&_model, &_training);
-        Dataset growing = _training;
-        growing.trials.resize(30);
-        appended.setModel(&_model, &growing);
-        // One trial at a time, as a campaign records them, while the previous scatter computes.
-        for (std::size_t n = 31; n <= _training.trials.size(); ++n) {
-            growing.trials.push_back(_training.trials[n - 1]);
-            appended.appendTrials(growing, n - 1);
+        // The training trials, then a second campaign of the part (new ids, one unlabelled): the
+        // model is trained on the first 40 of the 80 trials a live collection shows.
+        Dataset whole = _training;
+        for (Trial t : testing::syntheticDataset(spec(77), knownAmplitudes).trials) {
+            t.id = "more-" + t.id;
+            whole.trials.push_back(std::move(t));
         }
-        waitReady(pushed);
-        waitReady(appended);
-        const int c = pushed.shownComponents().front();
-        QCOMPARE(appended.shownComponents(), pushed.shownComponents());
-        const ComponentScatter* a = appended.scatter(c);
-        const ComponentScatter* p = pushed.scatter(c);
-        QCOMPARE(a->pointCount(), 40);
-        QCOMPARE(a->trialIds, p->trialIds);
-        QCOMPARE(a->states, p->states);
-        QCOMPARE(a->labels, p->labels);
-        QVERIFY(a->scores.isApprox(p->scores, 1e-12));
-        QCOMPARE(a->x0, p->x0);
-        QCOMPARE(a->y1, p->y1);
+        whole.trials[45].state.reset();
+        for (bool smallMultiples : {false, true}) { // the split component; and the five fPCAs fitted on the trials
+            ScoreScatterWidget pushed, appended;
+            pushed.setSmallMultiples(smallMultiples);
+            appended.setSmallMultiples(smallMultiples);
+            Dataset growing = whole;
+            growing.trials.resize(30);
+            appended.setModel(&_model, &growing);
+            appended.setNode(Phase::Assembly, 0);
+            waitReady(appended);
+            // One trial at a time, as a campaign records them, while the previous scatter computes:
+            // the one shown stays until the new one replaces it.
+            for (std::size_t n = 31; n <= 60; ++n) {
+                growing.trials.push_back(whole.trials[n - 1]);
+                appended.appendTrials(growing, n - 1);
+                QVERIFY(appended.isComputing());
+                QVERIFY(appended.scatter(appended.shownComponents().front()));
+            }
+            waitReady(appended);
+            // Ten at once after it finished, then the rest.
+            for (std::size_t first : {std::size_t(60), std::size_t(70)}) {
+                growing.trials.insert(growing.trials.end(), whole.trials.begin() + std::ptrdiff_t(first),
+                                      whole.trials.begin() + std::ptrdiff_t(first + 10));
+                appended.appendTrials(growing, first);
+                waitReady(appended);
+            }
+            pushed.setModel(&_model, &whole);
+            // Every internal node of the tree, from the curves read while appending.
+            for (const TreeNode& node : _model.phase(Phase::Assembly)->tree.nodes) {
+                if (node.isLeaf()) continue;
+                pushed.setNode(Phase::Assembly, node.id);
+                appended.setNode(Phase::Assembly, node.id);
+                waitReady(pushed);
+                waitReady(appended);
+                QCOMPARE(appended.shownComponents(), pushed.shownComponents());
+                for (int c : pushed.shownComponents()) {
+                    const QString difference = firstDifference(*appended.scatter(c), *pushed.scatter(c));
+                    QVERIFY2(difference.isEmpty(), qPrintable(QStringLiteral("node %1, component %2: %3")
+                                                                  .arg(node.id).arg(c).arg(difference)));
+                }
+            }
+            pushed.setNode(Phase::Assembly, 0);
+            appended.setNode(Phase::Assembly, 0);
+            waitReady(pushed);
+            waitReady(appended);
+            const int c = pushed.shownComponents().front();
+            QCOMPARE(appended.scatter(c)->pointCount(), 79); // all 80 but the unlabelled one
+            // An appended trial is found by its id, and scored as the whole dataset's view scores it.
+            appended.setCurrentTrial(QString::fromStdString(whole.trials[70].id));
+            pushed.setCurrentTrial(QString::fromStdString(whole.trials[70].id));
+            QVERIFY(appended.currentPoint(c).has_value());
+            QCOMPARE(appended.currentPoint(c)->trialId, pushed.currentPoint(c)->trialId);
+            QVERIFY(appended.currentPoint(c)->scores == pushed.currentPoint(c)->scores);
+        }
     }
 
     void clickSelectsAndRubberBandAsksToExclude() {
