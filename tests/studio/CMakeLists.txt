@@ -69,3 +69,8 @@ endif()
 add_executable(tst_studio_first_hour tst_studio_first_hour.cpp)
 target_link_libraries(tst_studio_first_hour PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_first_hour)
+
+# The live F/T plot's markers: each phase of a live trial marked once (issue 16).
+add_executable(tst_studio_live_markers tst_studio_live_markers.cpp)
+target_link_libraries(tst_studio_live_markers PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_live_markers)

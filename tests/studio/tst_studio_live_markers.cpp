@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: Apache-2.0
+// The live F/T plot's phase and t_span markers (issue 16: once seen drawn 2-4 times over each
+// other): after consecutive live trials, a campaign's trials, a project reopened, a model deployed
+// during a trial and a language change during one, each phase a trial began is marked exactly once.
+#include "CollectionTestSupport.h"
+#include "GuiTestBase.h"
+#include "TrainedGridProject.h"
+
+#include "ViewDock.h"
+#include "ftplot/FtPlotWidget.h"
+
+
+#include <QApplication>
+#include <QEvent>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+using snapid::studio::MainWindow;
+using snapid::widgets::FtPlotWidget;
+using State = snapid::studio::CollectionRunPage::State;
+
+namespace {
+
+FtPlotWidget* ftPlot(const MainWindow& window) {
+    snapid::studio::ViewDock* dock = window.dock(QStringLiteral("ftPlot"));
+    return dock ? dock->findChild<FtPlotWidget*>() : nullptr;
+}
+
+/// Empty when the plot marks each phase of `expected` `trials` times, no two of one phase closer
+/// than a trial's length (drawn over each other), and one t_span line per assembly start.
+QString markerProblem(const FtPlotWidget& plot, const std::map<snapid::Phase, int>& expected) {
+    std::map<snapid::Phase, std::vector<double>> starts;
+    for (const auto& m : plot.phaseMarkers()) starts[m.phase].push_back(m.t_s);
+    for (const auto& [phase, times] : starts) {
+        const auto want = expected.find(phase);
+        if (want == expected.end() || int(times.size()) != want->second)
+            return QStringLiteral("%1 markers of phase %2, expected %3")
+                .arg(times.size()).arg(int(phase)).arg(want == expected.end() ? 0 : want->second);
+        for (std::size_t i = 1; i < times.size(); ++i)
+            if (std::abs(times[i] - times[i - 1]) < 1.0)
+                return QStringLiteral("phase %1 marked twice %2 s apart (at %3 s)")
+                    .arg(int(phase)).arg(times[i] - times[i - 1]).arg(times[i]);
+    }
+    if (starts.size() != expected.size()) return QStringLiteral("%1 phases marked, expected %2").arg(starts.size()).arg(expected.size());
+    int tSpans = 0;
+    for (const auto& line : plot.markerLines()) tSpans += line.tSpan ? 1 : 0;
+    const int assemblies = expected.count(snapid::Phase::Assembly) ? expected.at(snapid::Phase::Assembly) : 0;
+    if (plot.tSpan() > 0 && tSpans != assemblies) return QStringLiteral("%1 t_span lines for %2 assembly starts").arg(tSpans).arg(assemblies);
+    return {};
+}
+
+/// Runs the window's one live trial (Cell ▸ Run One Trial) to its end, `during` called while it runs.
+bool runLiveTrial(MainWindow& window, const std::function<void()>& during = {}) {
+    if (!window.runOneTrial()) return false;
+    // The assembly has begun (it is marked) before `during` runs: the trial is under way.
+    if (!QTest::qWaitFor([&] { return !ftPlot(window)->phaseMarkers().isEmpty(); }, 15000)) return false;
+    if (during) during();
+    if (!QTest::qWaitFor([&] { return !window.cellSession().isBusy(); }, 30000)) return false;
+    QTest::qWait(300); // the snapshot after the trial
+    return true;
+}
+
+} // namespace
+
+class TestStudioLiveMarkers : public snapid::test::GuiTestBase {
+    Q_OBJECT
+    QTemporaryDir _dir;
+
+private slots:
+    void initTestCase() {
+        setUpIsolatedSettings(QStringLiteral("tst_studio_live_markers"));
+        QVERIFY(_dir.isValid());
+    }
+
+    void liveTrialsReopenDeployAndLanguageChangeMarkEachPhaseOnce() {
+        const QString folder = _dir.filePath(QStringLiteral("trained"));
+        snapid::test::createTrainedGridProject(folder.toStdString(), "trained");
+        MainWindow window; // the virtual cell paced to the wall clock, as a user sees it
+        window.setInteractive(false);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(folder));
+        FtPlotWidget* plot = ftPlot(window);
+        QVERIFY(plot);
+        QVERIFY(plot->tSpan() > 0);
+        // One trial: the phases it recorded are the set every later trial must show once.
+        QVERIFY(runLiveTrial(window));
+        std::map<snapid::Phase, int> once;
+        for (const auto& m : plot->phaseMarkers()) once[m.phase] = 1;
+        QVERIFY(once.count(snapid::Phase::Assembly));
+        QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(markerProblem(*plot, once)));
+        // Consecutive trials.
+        for (int k = 0; k < 2; ++k) {
+            QVERIFY(runLiveTrial(window));
+            QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(QStringLiteral("trial %1: ").arg(k + 2) + markerProblem(*plot, once)));
+        }
+        // The project reopened (its documents pushed to every view again), then a trial.
+        QVERIFY(window.openProject(folder));
+        QVERIFY(runLiveTrial(window));
+        QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(QStringLiteral("after a reopen: ") + markerProblem(*plot, once)));
+        // A model deployed during a trial (Retrain & Deploy ends with reloadModel).
+        QVERIFY(runLiveTrial(window, [&] { QVERIFY(window.reloadModel()); }));
+        QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(QStringLiteral("a deploy during a trial: ") + markerProblem(*plot, once)));
+        // A language change during a trial: every widget retranslates.
+        QVERIFY(runLiveTrial(window, [] {
+            for (QWidget* w : QApplication::allWidgets()) {
+                QEvent change(QEvent::LanguageChange);
+                QCoreApplication::sendEvent(w, &change);
+            }
+        }));
+        QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(QStringLiteral("a language change: ") + markerProblem(*plot, once)));
+    }
+
+    /// A campaign's trials follow each other without the plot being cleared: each is marked once,
+    /// at its own time (the virtual cell's clock restarts at every part).
+    void campaignTrialsAreEachMarkedOnceAtTheirOwnTime() {
+        const QString folder = snapid::test::makeCollectionProject(_dir, QStringLiteral("campaign"));
+        auto window = snapid::test::openCollectionWindow(folder);
+        QVERIFY(window);
+        FtPlotWidget* plot = ftPlot(*window);
+        QVERIFY(plot);
+        auto* wizard = snapid::test::openCollectionWizard(*window);
+        QVERIFY(wizard);
+        snapid::test::setLinePlan(*wizard, "line", 1.0); // three trials, no probing
+        auto* run = snapid::test::passCellCheck(*wizard);
+        QVERIFY(run);
+        for (int k = 1; k <= 3; ++k) {
+            QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
+            QTest::qWait(300); // the snapshot with the trial's last samples
+            const std::map<snapid::Phase, int> expected{{snapid::Phase::Assembly, k}};
+            QVERIFY2(markerProblem(*plot, expected).isEmpty(),
+                     qPrintable(QStringLiteral("trial %1: ").arg(k) + markerProblem(*plot, expected)));
+            snapid::test::click(snapid::test::child<QPushButton>(wizard, "collectionConfirm"));
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::Finished, 10000);
+    }
+};
+
+QTEST_MAIN(TestStudioLiveMarkers)
+#include "tst_studio_live_markers.moc"
