@@ -1,21 +1,27 @@
 // SPDX-License-Identifier: Apache-2.0
 // The live F/T plot's phase and t_span markers (issue 16: once seen drawn 2-4 times over each
 // other): after consecutive live trials, a campaign's trials, a project reopened, a model deployed
-// during a trial and a language change during one, each phase a trial began is marked exactly once.
+// during a trial or a Run dock insertion, a language change during a trial, and Simulate after an
+// insertion, each phase a trial began is marked exactly once.
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
 #include "TrainedGridProject.h"
 
 #include "ViewDock.h"
 #include "ftplot/FtPlotWidget.h"
+#include "workflows/run/RunPanel.h"
 
 
+#include <QAction>
 #include <QApplication>
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
 #include <QEvent>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -31,27 +37,38 @@ FtPlotWidget* ftPlot(const MainWindow& window) {
     return dock ? dock->findChild<FtPlotWidget*>() : nullptr;
 }
 
-/// Empty when the plot marks each phase of `expected` `trials` times, no two of one phase closer
-/// than a trial's length (drawn over each other), and one t_span line per assembly start.
-QString markerProblem(const FtPlotWidget& plot, const std::map<snapid::Phase, int>& expected) {
+/// Empty when no two markers of one phase are closer than a trial's phase takes (drawn over each
+/// other) and there is one t_span line per assembly start, else what is wrong.
+QString stackedMarkers(const FtPlotWidget& plot) {
     std::map<snapid::Phase, std::vector<double>> starts;
     for (const auto& m : plot.phaseMarkers()) starts[m.phase].push_back(m.t_s);
-    for (const auto& [phase, times] : starts) {
-        const auto want = expected.find(phase);
-        if (want == expected.end() || int(times.size()) != want->second)
-            return QStringLiteral("%1 markers of phase %2, expected %3")
-                .arg(times.size()).arg(int(phase)).arg(want == expected.end() ? 0 : want->second);
+    for (auto& [phase, times] : starts) {
+        std::sort(times.begin(), times.end());
         for (std::size_t i = 1; i < times.size(); ++i)
-            if (std::abs(times[i] - times[i - 1]) < 1.0)
+            if (times[i] - times[i - 1] < 1.0)
                 return QStringLiteral("phase %1 marked twice %2 s apart (at %3 s)")
                     .arg(int(phase)).arg(times[i] - times[i - 1]).arg(times[i]);
     }
-    if (starts.size() != expected.size()) return QStringLiteral("%1 phases marked, expected %2").arg(starts.size()).arg(expected.size());
     int tSpans = 0;
     for (const auto& line : plot.markerLines()) tSpans += line.tSpan ? 1 : 0;
-    const int assemblies = expected.count(snapid::Phase::Assembly) ? expected.at(snapid::Phase::Assembly) : 0;
+    const int assemblies = starts.count(snapid::Phase::Assembly) ? int(starts.at(snapid::Phase::Assembly).size()) : 0;
     if (plot.tSpan() > 0 && tSpans != assemblies) return QStringLiteral("%1 t_span lines for %2 assembly starts").arg(tSpans).arg(assemblies);
     return {};
+}
+
+/// Empty when the plot marks each phase of `expected` as many times as it says, none stacked.
+QString markerProblem(const FtPlotWidget& plot, const std::map<snapid::Phase, int>& expected) {
+    std::map<snapid::Phase, int> count;
+    for (const auto& m : plot.phaseMarkers()) ++count[m.phase];
+    if (count != expected) {
+        const auto text = [](const std::map<snapid::Phase, int>& counts) {
+            QStringList parts;
+            for (const auto& [phase, n] : counts) parts << QStringLiteral("%1 x %2").arg(n).arg(int(phase));
+            return parts.join(QStringLiteral(", "));
+        };
+        return QStringLiteral("markers of phases %1, expected %2").arg(text(count), text(expected));
+    }
+    return stackedMarkers(plot);
 }
 
 /// Runs the window's one live trial (Cell ▸ Run One Trial) to its end, `during` called while it runs.
@@ -114,6 +131,44 @@ private slots:
             }
         }));
         QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(QStringLiteral("a language change: ") + markerProblem(*plot, once)));
+    }
+
+    /// The Run dock: an insertion with a model deployed while it runs, then Simulate (its attempts
+    /// follow the insertion on the plot without a clear): each phase start marked once.
+    void runInsertionWithADeployDuringItMarksEachPhaseOnce() {
+        const QString folder = _dir.filePath(QStringLiteral("run"));
+        snapid::test::createTrainedGridProject(folder.toStdString(), "run");
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(folder));
+        window.cellSession().virtualCell().setPacing(snapid::cell::Pacing::RealTime, 4.0);
+        FtPlotWidget* plot = ftPlot(window);
+        QVERIFY(plot);
+        auto* action = window.findChild<QAction*>(QStringLiteral("runInsertionAction"));
+        QVERIFY(action);
+        action->trigger();
+        auto* panel = window.findChild<snapid::studio::run::RunPanel*>();
+        QVERIFY(panel);
+        panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDxSpin"))->setValue(1.5);
+        panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDthetaSpin"))->setValue(-1.5);
+        QSignalSpy identified(panel, &snapid::studio::run::RunPanel::runIdentified);
+        auto* run = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
+        QTRY_VERIFY(run->isEnabled());
+        QTest::mouseClick(run, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!plot->phaseMarkers().isEmpty(), 15000);
+        QVERIFY(window.reloadModel()); // deployed while the insertion runs
+        QVERIFY(identified.wait(20000));
+        QTest::qWait(300);
+        std::map<snapid::Phase, int> once;
+        for (const auto& m : plot->phaseMarkers()) once[m.phase] = 1;
+        QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(QStringLiteral("the insertion: ") + markerProblem(*plot, once)));
+        QSignalSpy ended(panel, &snapid::studio::run::RunPanel::runEnded);
+        QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("simulateButton")), Qt::LeftButton);
+        QVERIFY(ended.wait(30000));
+        QTest::qWait(300);
+        QVERIFY(plot->phaseMarkers().size() > int(once.size())); // the attempts were marked too
+        QVERIFY2(stackedMarkers(*plot).isEmpty(), qPrintable(QStringLiteral("Simulate: ") + stackedMarkers(*plot)));
     }
 
     /// A campaign's trials follow each other without the plot being cleared: each is marked once,
