@@ -112,10 +112,6 @@
         <translation>グリッパに新しい部品</translation>
     </message>
     <message>
-        <source>start pose with offset dx %1 mm, dtheta_z %2 deg</source>
-        <translation>オフセット dx %1 mm、dθz %2° の開始姿勢</translation>
-    </message>
-    <message>
         <source>assembly motion stopped at t_span %1 s, %2 mm in</source>
         <translation>嵌合動作を t_span %1 秒で停止、挿入深さ %2 mm</translation>
     </message>
@@ -274,10 +270,6 @@
     <message>
         <source>not self-calibrated (the paper&apos;s fixed rule applies): %1</source>
         <translation>自己較正なし（論文の固定ルールを使用）: %1</translation>
-    </message>
-    <message>
-        <source>%1 mm in x, %2 deg about z</source>
-        <translation>x 方向 %1 mm、z 軸回り %2°</translation>
     </message>
     <message>
         <source>phase %1: edited after the self-calibration: its calibration and the chosen rule&apos;s out-of-fold figures describe the tree before the edit (kept, not refitted: %2); retrain to self-calibrate again</source>
@@ -1182,6 +1174,150 @@
     <message>
         <source>phase %1: edited after the self-calibration: recalibrated on %2 out-of-fold trees of the edited tree (the splits chosen by hand kept, the rest grown on the other folds), the identification rule chosen again on them</source>
         <translation>フェーズ %1: 自己較正の後に編集されました。編集した決定木の %2 個のアウトオブフォールド木で再較正しました（手で選んだ分割は保持し、残りは他のフォールドで成長）。それらの上で識別ルールを選び直しました</translation>
+    </message>
+    <message>
+        <source>start pose with offset dx %1 mm, dθz %2°</source>
+        <translation>オフセット dx %1 mm、dθz %2° の開始姿勢</translation>
+    </message>
+    <message>
+        <source>the virtual cell: the part is seated</source>
+        <translation>仮想セル: 部品ははまっています</translation>
+    </message>
+    <message>
+        <source>the virtual cell: the part is not seated</source>
+        <translation>仮想セル: 部品ははまっていません</translation>
+    </message>
+    <message>
+        <source>no insertion recorded</source>
+        <translation>挿入が記録されていません</translation>
+    </message>
+    <message>
+        <source>snap-through: Fz fell by %1 N from a peak of %2 N</source>
+        <translation>スナップ: Fz がピーク %2 N から %1 N 低下しました</translation>
+    </message>
+    <message>
+        <source>jam: the force reached %1 N (limit %2 N) with no snap before</source>
+        <translation>ジャム: スナップなしに力が %1 N（制限 %2 N）に達しました</translation>
+    </message>
+    <message>
+        <source>unclear: hardly any contact (peak Fz %1 N, below %2 N)</source>
+        <translation>不明: ほとんど接触していません（Fz のピーク %1 N、%2 N 未満）</translation>
+    </message>
+    <message>
+        <source>unclear: no snap and no jam (peak Fz %1 N, largest fall %2 N)</source>
+        <translation>不明: スナップもジャムもありません（Fz のピーク %1 N、最大の低下 %2 N）</translation>
+    </message>
+    <message>
+        <source>%1 mm in x, %2° about z</source>
+        <translation>x 方向 %1 mm、z 軸回り %2°</translation>
+    </message>
+    <message>
+        <source>%1:%2: JSON syntax error %3</source>
+        <translation>%1:%2: JSON の構文エラーです（%3）</translation>
+    </message>
+    <message>
+        <source>%1:%2: JSON %3</source>
+        <translation>%1:%2: JSON を読み込めません（%3）</translation>
+    </message>
+    <message>
+        <source>%1: invalid JSON: %2</source>
+        <translation>%1: JSON として無効です（%2）</translation>
+    </message>
+    <message>
+        <source>trials[%1] (%2): %3</source>
+        <translation>試行 trials[%1]（%2）: %3</translation>
+    </message>
+    <message>
+        <source>the id is not valid (one or more of A-Z a-z 0-9 _ . -)</source>
+        <translation>ID が無効です（A-Z a-z 0-9 _ . - の 1 文字以上）</translation>
+    </message>
+    <message>
+        <source>the offset is not finite</source>
+        <translation>オフセットが有限の値ではありません</translation>
+    </message>
+    <message>
+        <source>state %1 is outside 1..9</source>
+        <translation>状態 %1 は 1..9 の範囲外です</translation>
+    </message>
+    <message>
+        <source>outcome %1 is neither &quot;success&quot; nor &quot;failure&quot;</source>
+        <translation>結果 %1 は &quot;success&quot; でも &quot;failure&quot; でもありません</translation>
+    </message>
+    <message>
+        <source>no assembly phase</source>
+        <translation>嵌合フェーズがありません</translation>
+    </message>
+    <message>
+        <source>phase %1: no samples</source>
+        <translation>フェーズ %1: サンプルがありません</translation>
+    </message>
+    <message>
+        <source>phase %1: channel %2 has %3 samples but t has %4</source>
+        <translation>フェーズ %1: チャンネル %2 のサンプルは %3 個ですが、t は %4 個です</translation>
+    </message>
+    <message>
+        <source>phase %1: sample %2: t is not finite</source>
+        <translation>フェーズ %1: サンプル %2: t が有限の値ではありません</translation>
+    </message>
+    <message>
+        <source>phase %1: sample %2: t = %3 is not greater than the previous t = %4</source>
+        <translation>フェーズ %1: サンプル %2: t = %3 が直前の t = %4 より大きくありません</translation>
+    </message>
+    <message>
+        <source>phase %1: sample %2: %3 is NaN or infinite</source>
+        <translation>フェーズ %1: サンプル %2: %3 が NaN または無限大です</translation>
+    </message>
+    <message>
+        <source>phase %1: %2</source>
+        <translation>フェーズ %1: %2</translation>
+    </message>
+    <message>
+        <source>duplicate id (also trials[%1])</source>
+        <translation>ID が重複しています（trials[%1] にもあります）</translation>
+    </message>
+    <message>
+        <source>phase %1: file %2 is also used by %3</source>
+        <translation>フェーズ %1: ファイル %2 は %3 でも使われています</translation>
+    </message>
+    <message>
+        <source>sample_rate_hz must be a positive number, got %1</source>
+        <translation>sample_rate_hz は正の数でなければなりませんが、%1 でした</translation>
+    </message>
+    <message>
+        <source>frame must be &quot;sensor&quot; or &quot;tool&quot;, got %1</source>
+        <translation>frame は &quot;sensor&quot; または &quot;tool&quot; でなければなりませんが、%1 でした</translation>
+    </message>
+    <message>
+        <source>cannot write dataset.json: %1</source>
+        <translation>dataset.json を書き込めません（%1）</translation>
+    </message>
+    <message>
+        <source>file system error: %1</source>
+        <translation>ファイルシステムのエラー: %1</translation>
+    </message>
+    <message>
+        <source>file system error on %1: %2</source>
+        <translation>%1 でファイルシステムのエラー: %2</translation>
+    </message>
+    <message>
+        <source>file system error on %1 and %2: %3</source>
+        <translation>%1 と %2 でファイルシステムのエラー: %3</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the runs folder: %2</source>
+        <translation>%1: 実行ログのフォルダを作成できません: %2</translation>
+    </message>
+    <message>
+        <source>start pose with offset dx %1 mm, dtheta_z %2 deg</source>
+        <translation>オフセット dx %1 mm、dθz %2° の開始姿勢</translation>
+    </message>
+    <message>
+        <source>%1 deg about z</source>
+        <translation>z 軸回り %1°</translation>
+    </message>
+    <message>
+        <source>%1 mm in x, %2 deg about z</source>
+        <translation>x 方向 %1 mm、z 軸回り %2°</translation>
     </message>
 </context>
 <context>

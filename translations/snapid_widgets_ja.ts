@@ -355,16 +355,16 @@
         <translation>x 方向 %1 mm</translation>
     </message>
     <message>
-        <source>%1 deg about z</source>
-        <translation>z 軸回り %1°</translation>
-    </message>
-    <message>
         <source>correct the offset: %1</source>
         <translation>ずれを補正: %1</translation>
     </message>
     <message>
         <source>insert again %1 mm in +z</source>
         <translation>+z 方向に %1 mm 再挿入</translation>
+    </message>
+    <message>
+        <source>%1° about z</source>
+        <translation>z 軸回り %1°</translation>
     </message>
 </context>
 <context>

@@ -92,7 +92,7 @@ int runCommand(int argc, char** argv) {
         out["cell"] = cellKind;
         std::cout << out.dump(2) << "\n";
     } else {
-        std::printf("outcome: %s after %d insertion%s (final offset dx %+.2f mm, dtheta_z %+.2f deg)\n",
+        std::printf("outcome: %s after %d insertion%s (final offset dx %+.2f mm, dθz %+.2f°)\n",
                     run.seated ? "seated" : "NOT seated", run.attempts, run.attempts == 1 ? "" : "s",
                     run.finalOffset.dx_mm, run.finalOffset.dtheta_z_deg);
     }

@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 
 #include <cstring>
+#include <filesystem>
 
 namespace snapid::studio {
 
@@ -58,7 +59,7 @@ constexpr CoreMessageEntry kEntries[] = {
     {"stop.noBackOff", "TT", QT_TRANSLATE_NOOP("CoreMessage", "%1; no back-off: %2")},
     {"stop.backOffFailed", "TV", QT_TRANSLATE_NOOP("CoreMessage", "%1; the back-off move failed: %2")},
     {"run.reset", "", QT_TRANSLATE_NOOP("CoreMessage", "new part in the gripper")},
-    {"run.approach", "VV", QT_TRANSLATE_NOOP("CoreMessage", "start pose with offset dx %1 mm, dtheta_z %2 deg")},
+    {"run.approach", "VV", QT_TRANSLATE_NOOP("CoreMessage", "start pose with offset dx %1 mm, dθz %2°")},
     {"run.assembly", "VV", QT_TRANSLATE_NOOP("CoreMessage", "assembly motion stopped at t_span %1 s, %2 mm in")},
     {"run.insertAgain", "VV", QT_TRANSLATE_NOOP("CoreMessage", "insert again, stopped at t_span %1 s, %2 mm in")},
     {"run.assemblyCertain", "V", QT_TRANSLATE_NOOP("CoreMessage", "assembly tree: state %1 (certain)")},
@@ -72,13 +73,23 @@ constexpr CoreMessageEntry kEntries[] = {
     {"run.notSeated", "", "not seated", kRunPanelText},
     {"run.notSeatedContinued", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated after continuing the insertion")},
     {"run.notSeatedNoRetries", "", QT_TRANSLATE_NOOP("CoreMessage", "not seated: no retries left")},
+    {"outcome.virtualSeated", "", QT_TRANSLATE_NOOP("CoreMessage", "the virtual cell: the part is seated")},
+    {"outcome.virtualNotSeated", "", QT_TRANSLATE_NOOP("CoreMessage", "the virtual cell: the part is not seated")},
+    {"outcome.noInsertion", "", QT_TRANSLATE_NOOP("CoreMessage", "no insertion recorded")},
+    {"outcome.snapThrough", "VV", QT_TRANSLATE_NOOP("CoreMessage", "snap-through: Fz fell by %1 N from a peak of %2 N")},
+    {"outcome.jam", "VV", QT_TRANSLATE_NOOP("CoreMessage", "jam: the force reached %1 N (limit %2 N) with no snap before")},
+    {"outcome.noContact", "VV", QT_TRANSLATE_NOOP("CoreMessage", "unclear: hardly any contact (peak Fz %1 N, below %2 N)")},
+    {"outcome.unclear", "VV", QT_TRANSLATE_NOOP("CoreMessage", "unclear: no snap and no jam (peak Fz %1 N, largest fall %2 N)")},
     {"plan.continue", "V", "continue the insertion %1 mm in +z", kMotionPlanText},
     {"plan.backOff", "V", "back off %1 mm in -z to the start height", kMotionPlanText},
     {"plan.correct", "T", "correct the offset: %1", kMotionPlanText},
     {"plan.dx", "V", "%1 mm in x", kMotionPlanText},
-    {"plan.dtheta", "V", "%1 deg about z", kMotionPlanText},
-    {"plan.dxDtheta", "VV", QT_TRANSLATE_NOOP("CoreMessage", "%1 mm in x, %2 deg about z")},
+    {"plan.dtheta", "V", "%1° about z", kMotionPlanText},
+    {"plan.dxDtheta", "VV", QT_TRANSLATE_NOOP("CoreMessage", "%1 mm in x, %2° about z")},
     {"plan.insertAgain", "V", "insert again %1 mm in +z", kMotionPlanText},
+    {"run.approachDeg", "VV", QT_TRANSLATE_NOOP("CoreMessage", "start pose with offset dx %1 mm, dtheta_z %2 deg")},
+    {"plan.dthetaDeg", "V", QT_TRANSLATE_NOOP("CoreMessage", "%1 deg about z")},
+    {"plan.dxDthetaDeg", "VV", QT_TRANSLATE_NOOP("CoreMessage", "%1 mm in x, %2 deg about z")},
     {"training.where", "PV", QT_TRANSLATE_NOOP("CoreMessage", "phase %1, node %2")},
     {"training.loo", "TVV", QT_TRANSLATE_NOOP("CoreMessage", "%1: %2 trials: leave-one-out instead of %3 folds")},
     {"training.fewerFolds", "TVVV", QT_TRANSLATE_NOOP("CoreMessage", "%1: %2 trials: %3 folds instead of %4")},
@@ -188,6 +199,9 @@ constexpr CoreMessageEntry kEntries[] = {
     {"json.tooDeep", "VVV", QT_TRANSLATE_NOOP("CoreMessage", "%1:%2: JSON nesting deeper than %3 levels")},
     {"dataset.topLevel", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: expected a JSON object at the top level, got %2")},
     {"dataset.interrupted", "VV", QT_TRANSLATE_NOOP("CoreMessage", "%1: missing, but an interrupted save left the previous version at %2; saving again restores it, or rename it back")},
+    {"json.syntaxError", "VVV", QT_TRANSLATE_NOOP("CoreMessage", "%1:%2: JSON syntax error %3")},
+    {"json.parseError", "VVV", QT_TRANSLATE_NOOP("CoreMessage", "%1:%2: JSON %3")},
+    {"json.invalid", "VV", QT_TRANSLATE_NOOP("CoreMessage", "%1: invalid JSON: %2")},
     {"json.cannotOpen", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot open %2")},
     {"json.cannotRead", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot read %2")},
     {"json.tooLarge", "VTVV", QT_TRANSLATE_NOOP("CoreMessage", "%1: %2 is %3 MiB, more than the %4 MiB a SnapID JSON file may have")},
@@ -260,6 +274,23 @@ constexpr CoreMessageEntry kEntries[] = {
     {"dataset.frame", "T", QT_TRANSLATE_NOOP("CoreMessage", "expected \"sensor\" or \"tool\", got %1")},
     {"dataset.trialsArray", "T", QT_TRANSLATE_NOOP("CoreMessage", "expected an array of trials, got %1")},
     {"dataset.duplicateId", "VV", QT_TRANSLATE_NOOP("CoreMessage", "duplicate id %1 (also trials[%2])")},
+    {"dataset.trialAt", "VVT", QT_TRANSLATE_NOOP("CoreMessage", "trials[%1] (%2): %3")},
+    {"dataset.writeBadId", "", QT_TRANSLATE_NOOP("CoreMessage", "the id is not valid (one or more of A-Z a-z 0-9 _ . -)")},
+    {"dataset.writeOffset", "", QT_TRANSLATE_NOOP("CoreMessage", "the offset is not finite")},
+    {"dataset.writeState", "V", QT_TRANSLATE_NOOP("CoreMessage", "state %1 is outside 1..9")},
+    {"dataset.writeOutcome", "V", QT_TRANSLATE_NOOP("CoreMessage", "outcome %1 is neither \"success\" nor \"failure\"")},
+    {"dataset.writeNoAssembly", "", QT_TRANSLATE_NOOP("CoreMessage", "no assembly phase")},
+    {"dataset.writeNoSamples", "P", QT_TRANSLATE_NOOP("CoreMessage", "phase %1: no samples")},
+    {"dataset.writeChannelSize", "PVVV", QT_TRANSLATE_NOOP("CoreMessage", "phase %1: channel %2 has %3 samples but t has %4")},
+    {"dataset.writeTimeNotFinite", "PV", QT_TRANSLATE_NOOP("CoreMessage", "phase %1: sample %2: t is not finite")},
+    {"dataset.writeTimeOrder", "PVVV", QT_TRANSLATE_NOOP("CoreMessage", "phase %1: sample %2: t = %3 is not greater than the previous t = %4")},
+    {"dataset.writeNotFinite", "PVV", QT_TRANSLATE_NOOP("CoreMessage", "phase %1: sample %2: %3 is NaN or infinite")},
+    {"dataset.writePath", "PT", QT_TRANSLATE_NOOP("CoreMessage", "phase %1: %2")},
+    {"dataset.writeDuplicateId", "V", QT_TRANSLATE_NOOP("CoreMessage", "duplicate id (also trials[%1])")},
+    {"dataset.writeFileShared", "PVV", QT_TRANSLATE_NOOP("CoreMessage", "phase %1: file %2 is also used by %3")},
+    {"dataset.writeRate", "V", QT_TRANSLATE_NOOP("CoreMessage", "sample_rate_hz must be a positive number, got %1")},
+    {"dataset.writeFrame", "V", QT_TRANSLATE_NOOP("CoreMessage", "frame must be \"sensor\" or \"tool\", got %1")},
+    {"dataset.writeJson", "V", QT_TRANSLATE_NOOP("CoreMessage", "cannot write dataset.json: %1")},
     {"dataset.cannotCreate", "VT", QT_TRANSLATE_NOOP("CoreMessage", "cannot create the dataset %1: %2")},
     {"dataset.cannotSave", "VT", QT_TRANSLATE_NOOP("CoreMessage", "cannot save the dataset to %1: %2")},
     {"dataset.cannotAppend", "VT", QT_TRANSLATE_NOOP("CoreMessage", "cannot append to %1: %2")},
@@ -320,6 +351,9 @@ constexpr CoreMessageEntry kEntries[] = {
     {"errno.ENAMETOOLONG", "", QT_TRANSLATE_NOOP("CoreMessage", "File name too long")},
     {"errno.EIO", "", QT_TRANSLATE_NOOP("CoreMessage", "Input/output error")},
     {"errno.EBUSY", "", QT_TRANSLATE_NOOP("CoreMessage", "Device or resource busy")},
+    {"file.systemError", "T", QT_TRANSLATE_NOOP("CoreMessage", "file system error: %1")},
+    {"file.systemErrorOn", "VT", QT_TRANSLATE_NOOP("CoreMessage", "file system error on %1: %2")},
+    {"file.systemErrorOnBoth", "VVT", QT_TRANSLATE_NOOP("CoreMessage", "file system error on %1 and %2: %3")},
     {"data.cannotRead", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot read: %2")},
     {"file.cannotCreate", "VT", QT_TRANSLATE_NOOP("CoreMessage", "cannot create %1: %2")},
     {"file.cannotWrite", "VT", QT_TRANSLATE_NOOP("CoreMessage", "cannot write %1: %2")},
@@ -331,6 +365,7 @@ constexpr CoreMessageEntry kEntries[] = {
     {"file.cannotRename", "VVT", QT_TRANSLATE_NOOP("CoreMessage", "cannot rename %1 to %2: %3")},
     {"file.cannotCreateIn", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot create: %2")},
     {"project.cannotCreateFolder", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot create the project folder: %2")},
+    {"run.cannotCreateFolder", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot create the runs folder: %2")},
     {"registry.cannotCreateFolder", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot create the models folder: %2")},
     {"registry.cannotOpenLock", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot open the registry lock: %2")},
     {"registry.cannotLock", "VT", QT_TRANSLATE_NOOP("CoreMessage", "%1: cannot lock the registry: %2")},
@@ -388,7 +423,12 @@ QString coreMessageText(std::string_view english) {
     return substituted(QCoreApplication::translate(entry->context, entry->text), args);
 }
 
-QString coreMessageText(const std::exception& error) { return coreMessageText(std::string_view(error.what())); }
+QString coreMessageText(const std::exception& error) {
+    // A file system error's what() is the library's English: its path and code instead.
+    if (const auto* failure = dynamic_cast<const std::filesystem::filesystem_error*>(&error))
+        return coreMessageText(filesystemErrorText(*failure));
+    return coreMessageText(std::string_view(error.what()));
+}
 
 QString recoveryStepText(const cell::RecoveryStep& step) {
     if (step.kind == cell::RecoveryStepKind::Motion && step.motion) return widgets::motionStepText(*step.motion);
@@ -405,7 +445,8 @@ QStringList coreMessageMapProblems() {
                 .replace(QStringLiteral("[%1]").arg(n), QStringLiteral("%%1").arg(n));
         const QString id = QString::fromUtf8(m.id.data(), qsizetype(m.id.size()));
         if (!e) problems << QStringLiteral("%1: not in the Studio's map").arg(id);
-        else if (english != QLatin1String(e->text)) problems << QStringLiteral("%1: the map has '%2', the core '%3'").arg(id, QLatin1String(e->text), english);
+        else if (english != QString::fromUtf8(e->text))
+            problems << QStringLiteral("%1: the map has '%2', the core '%3'").arg(id, QString::fromUtf8(e->text), english);
         else if (int(std::strlen(e->arguments)) != messageArgumentCount(m.english))
             problems << QStringLiteral("%1: %2 argument kinds for %3 arguments").arg(id).arg(std::strlen(e->arguments)).arg(messageArgumentCount(m.english));
     }

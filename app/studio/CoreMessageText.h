@@ -18,7 +18,8 @@ namespace snapid::studio {
 /// The translated text of a core message; `english` itself for a text not in the catalogue, and
 /// for every text while no translation is installed (English: the line the logs and the CLI show).
 QString coreMessageText(std::string_view english);
-/// The same for an exception's what().
+/// The same for an exception's what(); a std::filesystem error as its path(s) and the system's text of its
+/// code (filesystemErrorText), not the library's English.
 QString coreMessageText(const std::exception& error);
 /// A run step as the Run dock lists it: a motion worded from its numbers, the others translated.
 QString recoveryStepText(const cell::RecoveryStep& step);

@@ -5,6 +5,7 @@
 #include "cell/StateRule.h"
 #include "method/AtomicFile.h"
 #include "method/Error.h"
+#include "method/MessageCatalogue.h"
 #include "method/Trainer.h"
 
 #include <algorithm>
@@ -120,7 +121,7 @@ InsertionOutcome GuidedCampaign::suggestOutcome(const RecordedTrial& recorded, b
         InsertionOutcome truth;
         truth.seated = recorded.seated;
         truth.peakFz_N = recorded.peakFz_N;
-        truth.reason = recorded.seated ? "the virtual cell: the part is seated" : "the virtual cell: the part is not seated";
+        truth.reason = snapid::formatMessage(recorded.seated ? "outcome.virtualSeated" : "outcome.virtualNotSeated");
         return truth;
     }
     InsertionOutcomeSettings settings;

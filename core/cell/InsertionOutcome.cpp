@@ -1,18 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cell/InsertionOutcome.h"
+#include "method/MessageCatalogue.h"
 #include "method/NumberText.h"
 
 #include "method/Channel.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace snapid::cell {
 
 namespace {
 
-// Outcome texts are shown, logged and stored: '.' whatever the locale.
-std::string format(const char* pattern, double a, double b) { return snapid::formatNumbers(pattern, a, b); }
+// Outcome texts are shown, logged and stored: '.' whatever the locale; catalogue messages, so
+// the collection wizard shows them in the user's language.
+std::string reason(const char* id, double a, int decimalsA, double b) {
+    return snapid::formatMessage(id, {snapid::fixedNumberText(a, decimalsA), snapid::fixedNumberText(b, 0)});
+}
 
 } // namespace
 
@@ -20,7 +23,7 @@ InsertionOutcome classifyInsertion(const snapid::Profile& insertion, const Inser
     InsertionOutcome result;
     const size_t n = insertion.size();
     if (n < 2) {
-        result.reason = "no insertion recorded";
+        result.reason = snapid::formatMessage("outcome.noInsertion");
         return result;
     }
     const auto& fx = insertion.channels[0];
@@ -61,14 +64,14 @@ InsertionOutcome classifyInsertion(const snapid::Profile& insertion, const Inser
 
     if (bestPeak_N > 0.0 && bestDrop_N >= s.dropFraction * bestPeak_N) {
         result.seated = true;
-        result.reason = format("snap-through: Fz fell by %.0f N from a peak of %.0f N", bestDrop_N, bestPeak_N);
+        result.reason = reason("outcome.snapThrough", bestDrop_N, 0, bestPeak_N);
     } else if (limitAt < n) {
         result.seated = false;
-        result.reason = format("jam: the force reached %.0f N (limit %.0f N) with no snap before", jam_N, s.forceLimit_N);
+        result.reason = reason("outcome.jam", jam_N, 0, s.forceLimit_N);
     } else if (peak_N < s.minPeak_N) {
-        result.reason = format("unclear: hardly any contact (peak Fz %.1f N, below %.0f N)", peak_N, s.minPeak_N);
+        result.reason = reason("outcome.noContact", peak_N, 1, s.minPeak_N);
     } else {
-        result.reason = format("unclear: no snap and no jam (peak Fz %.0f N, largest fall %.0f N)", peak_N, bestDrop_N);
+        result.reason = reason("outcome.unclear", peak_N, 0, bestDrop_N);
     }
     return result;
 }

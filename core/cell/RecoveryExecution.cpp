@@ -164,7 +164,7 @@ IdentifiedInsertion identifyInsertion(const CellDevices& d, const snapid::Model&
     d.arm.moveToStartPose(offset, approachSpeed(p));
     steps.origin.startZ_mm = d.arm.tcpPose().position_mm.z();
     steps.publish(steps.report(result.steps, RecoveryStepKind::Approach,
-                               format("start pose with offset dx %+.2f mm, dtheta_z %+.2f deg", offset.dx_mm,
+                               format("start pose with offset dx %+.2f mm, dθz %+.2f°", offset.dx_mm,
                                       offset.dtheta_z_deg)));
     insertAndIdentify(d, model, s, assemblySpeed(p), "assembly motion stopped at t_span %.2f s, %.2f mm in", steps,
                       result);

@@ -47,49 +47,49 @@ void reportSaveStep(const char* step) {
 // ---------------------------------------------------------------------------------------------
 // Checks before writing: the same rules as reading, phrased for data in memory.
 
+// Each reason is a catalogue message (dataset.write*), so the Studio shows it translated.
 [[noreturn]] void failTrial(const std::string& where, const Trial& trial, size_t index,
                             const std::string& what) {
-    throw DataError(where + ": trials[" + std::to_string(index) + "] (" + inQuotes(trial.id) + "): " + what);
+    throw DataError(where + ": " + formatMessage("dataset.trialAt", {std::to_string(index), inQuotes(trial.id), what}));
 }
 
-void checkProfileForWriting(const Profile& profile, const std::string& what,
+void checkProfileForWriting(const Profile& profile, const std::string& phase,
                             const std::function<void(const std::string&)>& fail) {
-    if (profile.empty()) fail(what + ": no samples");
+    if (profile.empty()) fail(formatMessage("dataset.writeNoSamples", {phase}));
     for (int c = 0; c < kChannelCount; ++c)
         if (profile.channels[size_t(c)].size() != profile.t.size())
-            fail(what + ": channel " + std::string(kCsvColumns[size_t(c) + 1]) + " has " +
-                 std::to_string(profile.channels[size_t(c)].size()) + " samples but t has " +
-                 std::to_string(profile.t.size()));
+            fail(formatMessage("dataset.writeChannelSize", {phase, std::string(kCsvColumns[size_t(c) + 1]),
+                                                            std::to_string(profile.channels[size_t(c)].size()),
+                                                            std::to_string(profile.t.size())}));
     for (size_t i = 0; i < profile.size(); ++i) {
-        if (!std::isfinite(profile.t[i])) fail(what + ": sample " + std::to_string(i) + ": t is not finite");
+        const std::string sample = std::to_string(i);
+        if (!std::isfinite(profile.t[i])) fail(formatMessage("dataset.writeTimeNotFinite", {phase, sample}));
         if (i > 0 && !(profile.t[i] > profile.t[i - 1]))
-            fail(what + ": sample " + std::to_string(i) + ": t = " + numberText(profile.t[i]) +
-                 " is not greater than the previous t = " + numberText(profile.t[i - 1]));
+            fail(formatMessage("dataset.writeTimeOrder", {phase, sample, numberText(profile.t[i]), numberText(profile.t[i - 1])}));
         for (int c = 0; c < kChannelCount; ++c)
             if (!std::isfinite(profile.channels[size_t(c)][i]))
-                fail(what + ": sample " + std::to_string(i) + ": " +
-                     std::string(kCsvColumns[size_t(c) + 1]) + " is NaN or infinite");
+                fail(formatMessage("dataset.writeNotFinite", {phase, sample, std::string(kCsvColumns[size_t(c) + 1])}));
     }
 }
 
 /// Checks one trial against the format; returns the normalised relative paths of its phase files.
 std::vector<std::string> checkTrialForWriting(const Trial& trial, size_t index, const std::string& where) {
     const auto fail = [&](const std::string& what) { failTrial(where, trial, index, what); };
-    if (!isValidTrialId(trial.id)) fail("the id is not valid (one or more of A-Z a-z 0-9 _ . -)");
+    if (!isValidTrialId(trial.id)) fail(formatMessage("dataset.writeBadId"));
     if (trial.offset && (!std::isfinite(trial.offset->dx_mm) || !std::isfinite(trial.offset->dtheta_z_deg)))
-        fail("the offset is not finite");
+        fail(formatMessage("dataset.writeOffset"));
     if (trial.state && (*trial.state < kMinState || *trial.state > kMaxState))
-        fail("state " + std::to_string(*trial.state) + " is outside 1..9");
+        fail(formatMessage("dataset.writeState", {std::to_string(*trial.state)}));
     if (trial.outcome && *trial.outcome != "success" && *trial.outcome != "failure")
-        fail("outcome " + inQuotes(*trial.outcome) + " is neither \"success\" nor \"failure\"");
-    if (!trial.hasPhase(Phase::Assembly)) fail("no assembly phase");
+        fail(formatMessage("dataset.writeOutcome", {inQuotes(*trial.outcome)}));
+    if (!trial.hasPhase(Phase::Assembly)) fail(formatMessage("dataset.writeNoAssembly"));
     std::vector<std::string> files;
     for (const auto& [phase, profile] : trial.phases) {
-        const std::string phaseName = "phase " + std::string(phaseKey(phase));
-        checkProfileForWriting(profile, phaseName, fail);
+        const std::string key(phaseKey(phase));
+        checkProfileForWriting(profile, key, fail);
         const std::string file = trialPhaseFile(trial, phase);
         if (const std::string problem = relativePathProblem(file); !problem.empty())
-            fail(phaseName + ": " + problem);
+            fail(formatMessage("dataset.writePath", {key, problem}));
         files.push_back(normalisedRelativePath(file));
     }
     return files;
@@ -97,10 +97,9 @@ std::vector<std::string> checkTrialForWriting(const Trial& trial, size_t index, 
 
 void checkHeaderForWriting(const Dataset& dataset, const std::string& where) {
     if (!std::isfinite(dataset.sampleRateHz) || dataset.sampleRateHz <= 0)
-        throw DataError(where + ": sample_rate_hz must be a positive number, got " +
-                        numberText(dataset.sampleRateHz));
+        throw DataError(where + ": " + formatMessage("dataset.writeRate", {numberText(dataset.sampleRateHz)}));
     if (dataset.frame != "sensor" && dataset.frame != "tool")
-        throw DataError(where + ": frame must be \"sensor\" or \"tool\", got " + inQuotes(dataset.frame));
+        throw DataError(where + ": " + formatMessage("dataset.writeFrame", {inQuotes(dataset.frame)}));
 }
 
 /// Checks a whole dataset; returns every phase file (relative path, profile) to write.
@@ -114,15 +113,15 @@ std::vector<std::pair<std::string, const Profile*>> planFolder(const Dataset& da
         const Trial& trial = dataset.trials[i];
         const auto [it, inserted] = firstIndexOfId.emplace(trial.id, i);
         if (!inserted)
-            failTrial(where, trial, i, "duplicate id (also trials[" + std::to_string(it->second) + "])");
+            failTrial(where, trial, i, formatMessage("dataset.writeDuplicateId", {std::to_string(it->second)}));
         const std::vector<std::string> trialFiles = checkTrialForWriting(trial, i, where);
         size_t k = 0;
         for (const auto& [phase, profile] : trial.phases) {
             const std::string owner = trial.id + " " + std::string(phaseKey(phase));
             const auto [fileIt, fresh] = ownerOfFile.emplace(trialFiles[k], owner);
             if (!fresh)
-                failTrial(where, trial, i, "phase " + std::string(phaseKey(phase)) + ": file " +
-                                               inQuotes(trialFiles[k]) + " is also used by " + fileIt->second);
+                failTrial(where, trial, i, formatMessage("dataset.writeFileShared", {std::string(phaseKey(phase)),
+                                                                                   inQuotes(trialFiles[k]), fileIt->second}));
             files.emplace_back(trialFiles[k], &profile);
             ++k;
         }
@@ -134,7 +133,7 @@ std::string datasetJsonText(const Dataset& dataset, const std::string& where) {
     try {
         return datasetJson(dataset).dump(2) + "\n";
     } catch (const json::type_error& error) { // e.g. a name that is not valid UTF-8
-        throw DataError(where + ": cannot write dataset.json: " + error.what());
+        throw DataError(where + ": " + formatMessage("dataset.writeJson", {error.what()}));
     }
 }
 
@@ -371,6 +370,14 @@ void swapIntoPlace(const fs::path& temporary, const fs::path& folder, const fs::
     }
 }
 
+/// fs::create_directories, its failure as "WHERE: cannot create DIR: WHY" (catalogue messages).
+void createDirectories(const fs::path& directory, const std::string& where) {
+    std::error_code error;
+    fs::create_directories(directory, error);
+    if (error)
+        throw std::runtime_error(where + ": " + formatMessage("file.cannotCreate", {directory.string(), systemErrorText(error)}));
+}
+
 } // namespace
 
 void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
@@ -385,7 +392,7 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
     const fs::path previous = previousVersionPath(folder);
     const bool targetExists = prepareSaveTarget(folder, previous, where);
     const fs::path parent = folder.parent_path();
-    fs::create_directories(parent);
+    createDirectories(parent, where);
     removeStaleTemporaries(parent);
 
     std::error_code error;
@@ -404,7 +411,7 @@ void saveDataset(const Dataset& dataset, const fs::path& requestedFolder) {
         reportSaveStep("cleaned");
     } catch (const fs::filesystem_error& failure) {
         fs::remove_all(temporary, error);
-        throw std::runtime_error(where + ": " + failure.what());
+        throw std::runtime_error(where + ": " + filesystemErrorText(failure));
     } catch (...) {
         fs::remove_all(temporary, error);
         throw;
@@ -488,11 +495,11 @@ DatasetAppender::DatasetAppender(fs::path folder, const Dataset& header) : _fold
         _dataset.raw = header.raw.is_object() ? header.raw : json::object();
         _dataset.raw.erase("trials");
         const bool folderExisted = fs::exists(_folder);
-        fs::create_directories(_folder / kTrialsFolder);
+        createDirectories(_folder / kTrialsFolder, where);
         writeFileAtomically(jsonPath, datasetJsonText(_dataset, where));
         if (!folderExisted) syncDirectory(fs::absolute(_folder).parent_path());
     }
-    fs::create_directories(_folder / kTrialsFolder);
+    createDirectories(_folder / kTrialsFolder, "cannot append to " + (_folder / kDatasetFile).string()); // dataset.cannotAppend
     removeStaleTemporaries(_folder);
     for (const Trial& trial : _dataset.trials) {
         _trialIds.insert(trial.id);

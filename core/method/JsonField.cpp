@@ -56,10 +56,12 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         // nlohmann's byte is the 1-based position of the last character read.
-        const std::string what = e.what();
-        const auto detail = what.find("syntax error");
-        throw DataError(file + ":" + lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) + ": JSON " +
-                        (detail == std::string::npos ? what : what.substr(detail)));
+        // Catalogue messages with the library's detail as their technical tail.
+        const std::string what = e.what(), where = lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1);
+        constexpr std::string_view kSyntax = "syntax error ";
+        const auto detail = what.find(kSyntax);
+        if (detail == std::string::npos) throw DataError(formatMessage("json.parseError", {file, where, what}));
+        throw DataError(formatMessage("json.syntaxError", {file, where, what.substr(detail + kSyntax.size())}));
     } catch (const nlohmann::json::exception& e) {
         // Number overflow (1e999) and the like: no position in the exception, so find the token.
         const std::string what = e.what();
@@ -70,7 +72,7 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
             const auto at = text.find(what.substr(open + 1, close - open - 1));
             if (at != std::string::npos) position = ":" + lineAndColumn(text, at);
         }
-        throw DataError(file + position + ": invalid JSON: " + what);
+        throw DataError(formatMessage("json.invalid", {file + position, what}));
     }
 }
 

@@ -44,7 +44,7 @@ constexpr MessageFormat kCatalogue[] = {
     // A run's steps (core/cell/RecoveryExecution.cpp, RecoveryRunner.cpp; a plan's motion steps
     // are worded from their numbers, widgets/common/MotionPlanText).
     MessageFormat{"run.reset", "new part in the gripper"},
-    MessageFormat{"run.approach", "start pose with offset dx [1] mm, dtheta_z [2] deg"},
+    MessageFormat{"run.approach", "start pose with offset dx [1] mm, dθz [2]°"},
     MessageFormat{"run.assembly", "assembly motion stopped at t_span [1] s, [2] mm in"},
     MessageFormat{"run.insertAgain", "insert again, stopped at t_span [1] s, [2] mm in"},
     MessageFormat{"run.assemblyCertain", "assembly tree: state [1] (certain)"},
@@ -58,15 +58,29 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"run.notSeated", "not seated"},
     MessageFormat{"run.notSeatedContinued", "not seated after continuing the insertion"},
     MessageFormat{"run.notSeatedNoRetries", "not seated: no retries left"},
+    // The collection wizard's suggested outcome of a trial (core/cell/GuidedCampaign.cpp on the
+    // virtual cell, core/cell/InsertionOutcome.cpp from the insertion's force on a real one).
+    MessageFormat{"outcome.virtualSeated", "the virtual cell: the part is seated"},
+    MessageFormat{"outcome.virtualNotSeated", "the virtual cell: the part is not seated"},
+    MessageFormat{"outcome.noInsertion", "no insertion recorded"},
+    MessageFormat{"outcome.snapThrough", "snap-through: Fz fell by [1] N from a peak of [2] N"},
+    MessageFormat{"outcome.jam", "jam: the force reached [1] N (limit [2] N) with no snap before"},
+    MessageFormat{"outcome.noContact", "unclear: hardly any contact (peak Fz [1] N, below [2] N)"},
+    MessageFormat{"outcome.unclear", "unclear: no snap and no jam (peak Fz [1] N, largest fall [2] N)"},
     // A recovery plan's steps as they are logged (core/method/RecoveryPlanner.cpp; the Studio
     // words a live plan from its numbers, these are for run logs and refusals).
     MessageFormat{"plan.continue", "continue the insertion [1] mm in +z"},
     MessageFormat{"plan.backOff", "back off [1] mm in -z to the start height"},
     MessageFormat{"plan.correct", "correct the offset: {1}"},
     MessageFormat{"plan.dx", "[1] mm in x"},
-    MessageFormat{"plan.dtheta", "[1] deg about z"},
-    MessageFormat{"plan.dxDtheta", "[1] mm in x, [2] deg about z"},
+    MessageFormat{"plan.dtheta", "[1]° about z"},
+    MessageFormat{"plan.dxDtheta", "[1] mm in x, [2]° about z"},
     MessageFormat{"plan.insertAgain", "insert again [1] mm in +z"},
+    // The same steps as run logs written before 0.2 keep them ("dtheta_z", "deg"), so an earlier
+    // run's plan still shows translated.
+    MessageFormat{"run.approachDeg", "start pose with offset dx [1] mm, dtheta_z [2] deg"},
+    MessageFormat{"plan.dthetaDeg", "[1] deg about z"},
+    MessageFormat{"plan.dxDthetaDeg", "[1] mm in x, [2] deg about z"},
     // Training (core/method TreeBuilder.cpp, NodeFolds.cpp, SelfCalibration.cpp, HeldOutEstimate.cpp).
     MessageFormat{"training.where", "phase [1], node [2]"},
     MessageFormat{"training.loo", "{1}: [2] trials: leave-one-out instead of [3] folds"},
@@ -184,6 +198,9 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"json.atLeastOneValue", "expected at least one value"},
     // Opening a JSON file (readJsonFile; the model file, project.json) and what the file is.
     MessageFormat{"json.tooDeep", "{1}:[2]: JSON nesting deeper than [3] levels"},
+    MessageFormat{"json.syntaxError", "{1}:[2]: JSON syntax error {3}"},
+    MessageFormat{"json.parseError", "{1}:[2]: JSON {3}"},
+    MessageFormat{"json.invalid", "{1}: invalid JSON: {2}"},
     MessageFormat{"json.cannotOpen", "{1}: cannot open {2}"},
     MessageFormat{"json.cannotRead", "{1}: cannot read {2}"},
     MessageFormat{"json.tooLarge", "{1}: {2} is [3] MiB, more than the [4] MiB a SnapID JSON file may have"},
@@ -263,6 +280,24 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"dataset.frame", "expected \"sensor\" or \"tool\", got {1}"},
     MessageFormat{"dataset.trialsArray", "expected an array of trials, got {1}"},
     MessageFormat{"dataset.duplicateId", "duplicate id {1} (also trials[[2]])"},
+    // The checks of a dataset before it is written (core/method/Dataset.cpp): "WHERE: trials[N] (ID): WHY".
+    MessageFormat{"dataset.trialAt", "trials[[1]] ({2}): {3}"},
+    MessageFormat{"dataset.writeBadId", "the id is not valid (one or more of A-Z a-z 0-9 _ . -)"},
+    MessageFormat{"dataset.writeOffset", "the offset is not finite"},
+    MessageFormat{"dataset.writeState", "state [1] is outside 1..9"},
+    MessageFormat{"dataset.writeOutcome", "outcome {1} is neither \"success\" nor \"failure\""},
+    MessageFormat{"dataset.writeNoAssembly", "no assembly phase"},
+    MessageFormat{"dataset.writeNoSamples", "phase [1]: no samples"},
+    MessageFormat{"dataset.writeChannelSize", "phase [1]: channel [2] has [3] samples but t has [4]"},
+    MessageFormat{"dataset.writeTimeNotFinite", "phase [1]: sample [2]: t is not finite"},
+    MessageFormat{"dataset.writeTimeOrder", "phase [1]: sample [2]: t = [3] is not greater than the previous t = [4]"},
+    MessageFormat{"dataset.writeNotFinite", "phase [1]: sample [2]: [3] is NaN or infinite"},
+    MessageFormat{"dataset.writePath", "phase [1]: {2}"},
+    MessageFormat{"dataset.writeDuplicateId", "duplicate id (also trials[[1]])"},
+    MessageFormat{"dataset.writeFileShared", "phase [1]: file {2} is also used by {3}"},
+    MessageFormat{"dataset.writeRate", "sample_rate_hz must be a positive number, got [1]"},
+    MessageFormat{"dataset.writeFrame", "frame must be \"sensor\" or \"tool\", got {1}"},
+    MessageFormat{"dataset.writeJson", "cannot write dataset.json: {1}"},
     // Saving and appending to a dataset (core/method/Dataset.cpp: the first three prefix each reason).
     MessageFormat{"dataset.cannotCreate", "cannot create the dataset {1}: {2}"},
     MessageFormat{"dataset.cannotSave", "cannot save the dataset to {1}: {2}"},
@@ -342,6 +377,9 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"errno.ENAMETOOLONG", "File name too long"},
     MessageFormat{"errno.EIO", "Input/output error"},
     MessageFormat{"errno.EBUSY", "Device or resource busy"},
+    MessageFormat{"file.systemError", "file system error: {1}"},
+    MessageFormat{"file.systemErrorOn", "file system error on {1}: {2}"},
+    MessageFormat{"file.systemErrorOnBoth", "file system error on {1} and {2}: {3}"},
     MessageFormat{"data.cannotRead", "{1}: cannot read: {2}"},
     MessageFormat{"file.cannotCreate", "cannot create {1}: {2}"},
     MessageFormat{"file.cannotWrite", "cannot write {1}: {2}"},
@@ -353,6 +391,8 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"file.cannotRename", "cannot rename {1} to {2}: {3}"},
     MessageFormat{"file.cannotCreateIn", "{1}: cannot create: {2}"},
     MessageFormat{"project.cannotCreateFolder", "{1}: cannot create the project folder: {2}"},
+    // The Studio's run logs (app/studio/workflows/run/RunRecord.cpp).
+    MessageFormat{"run.cannotCreateFolder", "{1}: cannot create the runs folder: {2}"},
     MessageFormat{"registry.cannotCreateFolder", "{1}: cannot create the models folder: {2}"},
     MessageFormat{"registry.cannotOpenLock", "{1}: cannot open the registry lock: {2}"},
     MessageFormat{"registry.cannotLock", "{1}: cannot lock the registry: {2}"},
@@ -426,6 +466,13 @@ std::string systemErrorText(const std::error_code& error) {
     if (error.category() == std::generic_category() || error.category() == std::system_category())
         return systemErrorText(error.value());
     return error.message();
+}
+
+std::string filesystemErrorText(const std::filesystem::filesystem_error& error) {
+    const std::string why = systemErrorText(error.code());
+    if (error.path1().empty()) return formatMessage("file.systemError", {why});
+    if (error.path2().empty()) return formatMessage("file.systemErrorOn", {error.path1().string(), why});
+    return formatMessage("file.systemErrorOnBoth", {error.path1().string(), error.path2().string(), why});
 }
 
 int messageArgumentCount(std::string_view english) {

@@ -5,6 +5,7 @@
 // the model file, run steps in run logs); parseMessage() recovers its id and arguments from it.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
@@ -51,5 +52,8 @@ std::string systemErrorText(int error);
 /// The same for an error code of the system (std::filesystem's, <system_error>'s); another
 /// category's own message.
 std::string systemErrorText(const std::error_code& error);
+/// A std::filesystem error as a catalogue message: its path(s) and systemErrorText() of its code
+/// (what() is the library's English, "filesystem error: cannot ...: Permission denied [PATH]").
+std::string filesystemErrorText(const std::filesystem::filesystem_error& error);
 
 } // namespace snapid

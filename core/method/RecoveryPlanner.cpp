@@ -55,7 +55,7 @@ MotionPlan planRecovery(int state, double insertedDepth_mm, const RecoverySettin
     const double dth = -stateDthetaSign(state) * s.stepThetaZ_deg;
     std::string what;
     if (dx != 0) what += format("%+.2f mm in x", dx);
-    if (dth != 0) what += (what.empty() ? "" : ", ") + format("%+.2f deg about z", dth);
+    if (dth != 0) what += (what.empty() ? "" : ", ") + format("%+.2f° about z", dth);
     plan.steps.push_back({MotionKind::Shift, dx, 0, 0, dth, s.approachSpeed_mm_s, "correct the offset: " + what});
     plan.steps.push_back({MotionKind::Insert, 0, 0, s.insertionDepth_mm, 0, s.insertionSpeed_mm_s,
                           format("insert again %.2f mm in +z", s.insertionDepth_mm)});

@@ -5,6 +5,9 @@
 // field error, the system's text of a missing file) are found in it with their arguments, so
 // the Studio can translate them (app/studio/CoreMessageText).
 #include "cell/BatchSimulation.h"
+#include "cell/GuidedCampaign.h"
+#include "cell/InsertionOutcome.h"
+#include "cell/OffsetPlan.h"
 #include "cell/PaperCampaigns.h"
 #include "cell/RecoveryRunner.h"
 #include "cell/SafetyEnvelope.h"
@@ -41,6 +44,34 @@ namespace {
 std::string idOf(const std::string& text) {
     const auto m = snapid::parseMessage(text);
     return m ? std::string(m->id) : std::string();
+}
+
+/// A profile of |Fz| samples at 100 Hz.
+snapid::Profile fzProfile(const std::vector<double>& fz) {
+    snapid::Profile p;
+    for (size_t i = 0; i < fz.size(); ++i) p.append(0.01 * static_cast<double>(i), {0.0, 0.0, fz[i], 0.0, 0.0, 0.0});
+    return p;
+}
+
+/// The message saving `dataset` to a new folder under `dir` fails with ("" when it saves).
+std::string saveError(const snapid::Dataset& dataset, const QTemporaryDir& dir) {
+    try {
+        snapid::saveDataset(dataset, dir.filePath("out").toStdString());
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return {};
+}
+
+/// The id of the reason nested as the last argument of `text`, `depth` levels down.
+std::string nestedId(const std::string& text, int depth) {
+    std::string inner = text;
+    for (int level = 0; level < depth; ++level) {
+        const auto m = snapid::parseMessage(inner);
+        if (!m || m->args.empty()) return {};
+        inner = m->args.back();
+    }
+    return idOf(inner);
 }
 
 /// The dataset with at most `keep[state]` trials of each state.
@@ -145,6 +176,139 @@ private slots:
         }
         for (const char* id : {"run.reset", "run.approach", "run.assembly", "run.identified", "run.seated"})
             QVERIFY2(seen.count(id), id);
+    }
+
+    void theRunAndPlanStepsReadAsTheUserReadsThem() {
+        // "dθz" and "°" as the Studio and the docs write an offset, not the key dtheta_z and "deg".
+        const snapid::Model model = snapid::trainModel(_campaign, snapid::TrainingSettings{});
+        VirtualCell cell;
+        PoseOffset o;
+        o.dx_mm = 1.5;
+        o.dtheta_z_deg = -1.5;
+        const RecoveryRun run = runRecovery({cell.arm(), cell.sensor(), cell.fixture()}, model, o, 7, {});
+        QVERIFY(!run.steps.empty());
+        std::string approach, shift;
+        for (const RecoveryStep& step : run.steps) {
+            if (idOf(step.description) == "run.approach") approach = step.description;
+            if (step.motion && step.motion->kind == snapid::MotionKind::Shift) shift = step.description;
+        }
+        QCOMPARE(approach, std::string("start pose with offset dx +1.50 mm, dθz -1.50°"));
+        QVERIFY2(shift.find("° about z") != std::string::npos && shift.find("deg") == std::string::npos, shift.c_str());
+        for (int state = 2; state <= 9; ++state)
+            for (const snapid::MotionStep& step : snapid::planRecovery(state, 4.85, snapid::RecoverySettings{}).steps)
+                QVERIFY2(step.description.find("deg") == std::string::npos, step.description.c_str());
+    }
+
+    void theSuggestedOutcomesAreInTheCatalogue() {
+        // The collection wizard's suggestion: the virtual cell's truth ...
+        QTemporaryDir dir;
+        CampaignSettings settings;
+        settings.name = "outcome";
+        settings.patterns = {PoseOffset{}};
+        settings.procedure.probing = false;
+        GuidedCampaign campaign(dir.filePath("campaign").toStdString(), makeCampaignPlan(settings, PartDescription::fourHookBox()));
+        VirtualCellOptions fast;
+        fast.pacing = Pacing::Fast;
+        VirtualCell cell(PartDescription::fourHookBox(), {}, fast);
+        const RecordedTrial recorded = campaign.run({cell.arm(), cell.sensor(), cell.fixture()}, *campaign.nextTrial());
+        QCOMPARE(idOf(campaign.suggestOutcome(recorded, true).reason),
+                 std::string(recorded.seated ? "outcome.virtualSeated" : "outcome.virtualNotSeated"));
+        QVERIFY(idOf(campaign.suggestOutcome(recorded, false).reason).starts_with("outcome."));
+        // ... and the force profile's reading on a real cell, each case (tst_guided_campaign's profiles).
+        const InsertionOutcomeSettings s;
+        std::vector<double> snap, jam;
+        for (int i = 0; i <= 40; ++i) snap.push_back(i * 1.0);
+        for (int i = 0; i < 5; ++i) snap.push_back(40.0 - 7.0 * (i + 1));
+        for (int i = 0; i <= 80; ++i) jam.push_back(i * 2.0);
+        const std::string snapReason = classifyInsertion(fzProfile(snap), s).reason;
+        QCOMPARE(snapReason, std::string("snap-through: Fz fell by 35 N from a peak of 40 N"));
+        QCOMPARE(idOf(snapReason), std::string("outcome.snapThrough"));
+        QCOMPARE(idOf(classifyInsertion(fzProfile(jam), s).reason), std::string("outcome.jam"));
+        QCOMPARE(idOf(classifyInsertion(fzProfile({0.1, 0.2, 0.1, 0.3}), s).reason), std::string("outcome.noContact"));
+        QCOMPARE(idOf(classifyInsertion(fzProfile({1, 10, 20, 30, 35, 30, 32}), s).reason), std::string("outcome.unclear"));
+        QCOMPARE(idOf(classifyInsertion(snapid::Profile{}, s).reason), std::string("outcome.noInsertion"));
+    }
+
+    void jsonSyntaxErrorsAreInTheCatalogue() {
+        try {
+            snapid::parseJsonText("{\n  \"a\": x\n}", "f.json");
+            QFAIL("parsed x");
+        } catch (const snapid::DataError& e) {
+            const auto m = snapid::parseMessage(e.what());
+            QVERIFY2(m && m->id == "json.syntaxError", e.what());
+            QCOMPARE(m->args[0], std::string("f.json"));
+            QCOMPARE(m->args[1], std::string("2:8"));
+            QVERIFY2(std::string(e.what()).starts_with("f.json:2:8: JSON syntax error while parsing value"), e.what());
+        }
+        for (const auto& [text, id] : {std::pair{"", "json.syntaxError"}, {"[1e999]", "json.invalid"}}) {
+            try {
+                snapid::parseJsonText(text, "f.json");
+                QFAIL(text);
+            } catch (const snapid::DataError& e) {
+                QVERIFY2(idOf(e.what()) == id, e.what());
+            }
+        }
+    }
+
+    void fileSystemErrorsAreInTheCatalogue() {
+        QTemporaryDir dir;
+        std::ofstream(dir.filePath("plain").toStdString()) << "a file\n";
+        const std::filesystem::path under = dir.filePath("plain/sub/data").toStdString();
+        try {
+            std::filesystem::create_directories(under);
+            QFAIL("made a folder under a file");
+        } catch (const std::filesystem::filesystem_error& e) {
+            const std::string text = snapid::filesystemErrorText(e);
+            const auto m = snapid::parseMessage(text);
+            QVERIFY2(m && m->id == "file.systemErrorOn", text.c_str());
+            QCOMPARE(m->args[0], under.string());
+            QCOMPARE(idOf(m->args[1]), std::string("errno.ENOTDIR"));
+        }
+        // Saving a dataset there: the dataset, the folder it could not make and why.
+        snapid::Dataset dataset;
+        try {
+            snapid::saveDataset(dataset, under);
+            QFAIL("saved a dataset under a file");
+        } catch (const std::exception& e) {
+            QVERIFY2(idOf(e.what()) == "dataset.cannotSave", e.what());
+            QCOMPARE(nestedId(e.what(), 1), std::string("file.cannotCreate"));
+            QCOMPARE(nestedId(e.what(), 2), std::string("errno.ENOTDIR"));
+        }
+    }
+
+    void theChecksBeforeWritingADatasetAreInTheCatalogue() {
+        QTemporaryDir dir;
+        snapid::Dataset dataset = fewTrials(_campaign, {{1, 2}});
+        QCOMPARE(dataset.trials.size(), size_t(2));
+        const auto reasonOf = [&](const snapid::Dataset& d) {
+            const std::string text = saveError(d, dir);
+            if (idOf(text) != "dataset.cannotSave" || nestedId(text, 1) != "dataset.trialAt") return "not a trial's: " + text;
+            return nestedId(text, 2);
+        };
+        snapid::Dataset bad = dataset;
+        bad.trials[1].offset->dx_mm = std::nan("");
+        QCOMPARE(reasonOf(bad), std::string("dataset.writeOffset"));
+        bad = dataset;
+        bad.trials[1].state = 12;
+        QCOMPARE(reasonOf(bad), std::string("dataset.writeState"));
+        bad = dataset;
+        bad.trials[1].id = dataset.trials[0].id;
+        QCOMPARE(reasonOf(bad), std::string("dataset.writeDuplicateId"));
+        bad = dataset;
+        bad.trials[1].phases.at(snapid::Phase::Assembly).channels[2][3] = std::nan("");
+        QCOMPARE(reasonOf(bad), std::string("dataset.writeNotFinite"));
+        bad = dataset;
+        bad.trials[1].phases.erase(snapid::Phase::Assembly);
+        QCOMPARE(reasonOf(bad), std::string("dataset.writeNoAssembly"));
+        const std::string text = [&] {
+            snapid::Dataset d = dataset;
+            d.trials[1].state = 12;
+            return saveError(d, dir);
+        }();
+        QVERIFY2(text.ends_with(": trials[1] (\"" + dataset.trials[1].id + "\"): state 12 is outside 1..9"), text.c_str());
+        bad = dataset;
+        bad.sampleRateHz = -1;
+        QCOMPARE(nestedId(saveError(bad, dir), 1), std::string("dataset.writeRate"));
     }
 
     void trainingWarningsAreInTheCatalogue() {

@@ -158,7 +158,7 @@ private slots:
         auto* plan = panel->findChild<QListWidget*>(QStringLiteral("planList"));
         QCOMPARE(plan->count(), 3);
         QVERIFY(plan->item(0)->text().contains(QStringLiteral("back off")));
-        QVERIFY(plan->item(1)->text().contains(QStringLiteral("-1.00 mm in x, +1.00 deg about z")));
+        QVERIFY(plan->item(1)->text().contains(QStringLiteral("-1.00 mm in x, +1.00° about z")));
         QVERIFY(plan->item(2)->text().contains(QStringLiteral("insert again")));
         QString file;
         QTRY_VERIFY(!(file = onlyRunLog(_project, run->id)).isEmpty());

@@ -13,10 +13,16 @@
 #include "MessageLog.h"
 #include "StudioCommandLine.h"
 #include "StudioTranslations.h"
+#include "TrainedGridProject.h"
 #include "workflows/collection/CollectionWizard.h"
+#include "workflows/run/RunPanel.h"
+#include "workflows/run/RunRecord.h"
 
 #include "common/MotionPlanText.h"
 #include "common/SafetyLimitText.h"
+#include "CellSession.h"
+#include "cell/InsertionOutcome.h"
+#include "cell/VirtualCell.h"
 #include "cell/SafetyEnvelope.h"
 #include "cell/SettingsJson.h"
 #include "project/Project.h"
@@ -29,6 +35,12 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
 #include <QDirIterator>
 #include <QLibraryInfo>
 #include <QMenu>
@@ -423,6 +435,104 @@ private slots:
         };
         QVERIFY2(QTest::qWaitFor(reported), qPrintable(window.messageLog().entries().isEmpty()
                                                             ? QString() : window.messageLog().entries().back().text));
+    }
+
+    void runStepsNameTheOffsetAsTheUserReadsIt() {
+        // English (no translation installed): the core's line, dθz and degrees as the docs write them.
+        snapid::cell::RecoveryStep approach;
+        approach.kind = snapid::cell::RecoveryStepKind::Approach;
+        approach.description = snapid::formatMessage("run.approach", {"+1.50", "-1.50"});
+        QCOMPARE(snapid::studio::recoveryStepText(approach), QStringLiteral("start pose with offset dx +1.50 mm, dθz -1.50°"));
+        const QStringList steps = snapid::widgets::motionPlanText(snapid::planRecovery(7, 4.85, snapid::RecoverySettings{}));
+        QCOMPARE(steps.at(1), QStringLiteral("correct the offset: -1.00 mm in x, +1.00° about z"));
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        QCOMPARE(snapid::studio::recoveryStepText(approach), QStringLiteral("オフセット dx +1.50 mm、dθz -1.50° の開始姿勢"));
+    }
+
+    void suggestedOutcomesAndFileErrorsComeInJapanese() {
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        using snapid::studio::coreMessageText;
+        // The collection wizard's suggested outcome (CollectionRunPage shows it through coreMessageText).
+        QCOMPARE(coreMessageText(snapid::formatMessage("outcome.virtualSeated")), QStringLiteral("仮想セル: 部品ははまっています"));
+        QCOMPARE(coreMessageText(snapid::formatMessage("outcome.virtualNotSeated")), QStringLiteral("仮想セル: 部品ははまっていません"));
+        snapid::Profile jam;
+        for (int i = 0; i <= 80; ++i) jam.append(0.01 * i, {0.0, 0.0, 2.0 * i, 0.0, 0.0, 0.0});
+        const QString jamText = coreMessageText(snapid::cell::classifyInsertion(jam, {}).reason);
+        QVERIFY2(containsJapanese(jamText) && jamText.contains(QLatin1String("142")), qPrintable(jamText));
+        // A JSON syntax error: the file, line and column kept, the library's detail as a tail.
+        try {
+            snapid::parseJsonText("{\n  \"a\": x\n}", "f.json");
+            QFAIL("parsed x");
+        } catch (const snapid::DataError& e) {
+            const QString text = coreMessageText(e);
+            QVERIFY2(text.startsWith(QStringLiteral("f.json:2:8: JSON の構文エラーです（while parsing value")), qPrintable(text));
+        }
+        // A std::filesystem error: the path and the system's text, not the library's English.
+        QTemporaryDir dir;
+        std::ofstream(dir.filePath(QStringLiteral("plain")).toStdString()) << "a file\n";
+        const std::string under = dir.filePath(QStringLiteral("plain/sub")).toStdString();
+        try {
+            std::filesystem::create_directories(under);
+            QFAIL("made a folder under a file");
+        } catch (const std::filesystem::filesystem_error& e) {
+            QCOMPARE(coreMessageText(e), QString::fromStdString(under) + QStringLiteral(" でファイルシステムのエラー: ディレクトリではありません"));
+        }
+        // A dataset's check before writing, and the run log's folder.
+        snapid::Dataset dataset;
+        dataset.trials.resize(1);
+        dataset.trials[0].id = "t1";
+        dataset.trials[0].state = 12;
+        try {
+            snapid::saveDataset(dataset, dir.filePath(QStringLiteral("out")).toStdString());
+            QFAIL("saved state 12");
+        } catch (const std::exception& e) {
+            QVERIFY2(coreMessageText(e).endsWith(QStringLiteral(": 試行 trials[0]（\"t1\"）: 状態 12 は 1..9 の範囲外です")), qPrintable(coreMessageText(e)));
+        }
+        std::ofstream(dir.filePath(QStringLiteral("runs")).toStdString()) << "a file\n";
+        snapid::studio::run::RunRecord run;
+        run.id = QStringLiteral("r0001");
+        run.started = QStringLiteral("2026-03-01T10:00:00Z");
+        try {
+            snapid::studio::run::writeRunLog(dir.path().toStdString(), run);
+            QFAIL("wrote a run log into a file");
+        } catch (const std::exception& e) {
+            QCOMPARE(coreMessageText(e), QString::fromStdString(dir.filePath(QStringLiteral("runs")).toStdString()) +
+                                             QStringLiteral(": 実行ログのフォルダを作成できません: ディレクトリではありません"));
+        }
+    }
+
+    void theRunDockNamesTheRunStatusInJapanese() {
+        QTemporaryDir dir;
+        const QString project = dir.filePath(QStringLiteral("project"));
+        snapid::test::createTrainedGridProject(project.toStdString(), "run ja");
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        MainWindow window;
+        window.setInteractive(false);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openProject(project));
+        window.cellSession().virtualCell().setPacing(snapid::cell::Pacing::Fast);
+        window.findChild<QAction*>(QStringLiteral("runInsertionAction"))->trigger();
+        auto* panel = window.findChild<QDockWidget*>(QStringLiteral("runPanel"))->findChild<snapid::studio::run::RunPanel*>();
+        QVERIFY(panel);
+        panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDxSpin"))->setValue(1.5);
+        panel->findChild<QDoubleSpinBox*>(QStringLiteral("runDthetaSpin"))->setValue(-1.5);
+        QSignalSpy identified(panel, &snapid::studio::run::RunPanel::runIdentified);
+        auto* runButton = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
+        QVERIFY(QTest::qWaitFor([runButton] { return runButton->isEnabled(); }, 5000));
+        QTest::mouseClick(runButton, Qt::LeftButton);
+        QVERIFY(identified.wait(20000));
+        const auto* plan = panel->findChild<QListWidget*>(QStringLiteral("planList"));
+        for (int row = 0; row < plan->count(); ++row) QVERIFY2(containsJapanese(plan->item(row)->text()), qPrintable(plan->item(row)->text()));
+        QSignalSpy ended(panel, &snapid::studio::run::RunPanel::runEnded);
+        QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("simulateButton")), Qt::LeftButton);
+        QVERIFY(ended.wait(20000));
+        // Execute says why it is off in Japanese, the status word included (the run log keeps "simulated").
+        const QString why = panel->findChild<QPushButton*>(QStringLiteral("executeButton"))->toolTip();
+        QVERIFY2(why.contains(QStringLiteral("（シミュレーション済み）")) && !why.contains(QLatin1String("simulated")), qPrintable(why));
     }
 
     void commandLineLanguageOverridesForOneRun() {

@@ -25,7 +25,7 @@ QString motionStepText(const MotionStep& s) {
     case MotionKind::Shift: {
         QStringList parts;
         if (s.dx_mm != 0) parts << MotionPlanText::tr("%1 mm in x").arg(signedNumber(s.dx_mm));
-        if (s.dthetaZ_deg != 0) parts << MotionPlanText::tr("%1 deg about z").arg(signedNumber(s.dthetaZ_deg));
+        if (s.dthetaZ_deg != 0) parts << MotionPlanText::tr("%1° about z").arg(signedNumber(s.dthetaZ_deg));
         return MotionPlanText::tr("correct the offset: %1").arg(parts.join(QStringLiteral(", ")));
     }
     case MotionKind::Insert:

@@ -37,9 +37,6 @@ namespace snapid::studio::run {
 
 namespace {
 
-/// An earlier session's run status for the list: a run logged as running was interrupted.
-QString loggedStatusText(const LoggedRun& run) { return run.interrupted() ? RunPanel::tr("interrupted") : run.status; }
-
 /// A run's status or outcome (the run log's key words, runStatusKey()) in the UI's language.
 QString runWordText(const QString& key) {
     static const std::pair<const char*, const char*> kWords[] = {
@@ -57,6 +54,9 @@ QString runWordText(const QString& key) {
         if (key == QLatin1String(k)) return RunPanel::tr(words);
     return key; // "interrupted" comes translated
 }
+
+/// An earlier session's run status for the list: a run logged as running was interrupted.
+QString loggedStatusText(const LoggedRun& run) { return run.interrupted() ? RunPanel::tr("interrupted") : runWordText(run.status); }
 
 QString stateWords(int state) { return QString::fromStdString(snapid::stateDescription(state)); }
 
@@ -517,7 +517,7 @@ void RunPanel::showLoggedRun(const LoggedRun& run) {
     _plan->addItems(numbered(steps));
     QString text = tr("Earlier run %1 (%2, model %3): %4")
                        .arg(run.id, run.started, run.modelVersion.isEmpty() ? tr("none") : run.modelVersion,
-                            run.outcome.isEmpty() ? loggedStatusText(run) : run.outcome);
+                            run.outcome.isEmpty() ? loggedStatusText(run) : runWordText(run.outcome));
     if (!run.message.isEmpty()) text += QStringLiteral(" — %1").arg(coreMessageText(run.message.toStdString())); // a log may hold the core's English
     if (run.interrupted()) text += QStringLiteral(" — %1").arg(tr("the Studio ended during this run; its log has no outcome"));
     _outcome->setText(text);

@@ -6,6 +6,7 @@
 #include "method/Channel.h"
 #include "method/Error.h"
 #include "method/JsonField.h"
+#include "method/MessageCatalogue.h"
 #include "method/State.h"
 
 #include <QDateTime>
@@ -129,7 +130,8 @@ void writeRunLog(const std::filesystem::path& projectFolder, const RunRecord& ru
     const auto file = runLogFile(projectFolder, run);
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) throw std::runtime_error(file.parent_path().string() + ": " + ec.message());
+    if (ec)
+        throw std::runtime_error(snapid::formatMessage("run.cannotCreateFolder", {file.parent_path().string(), snapid::systemErrorText(ec)}));
     snapid::writeFileAtomically(file, runLogJson(run).dump(2) + "\n");
 }
 

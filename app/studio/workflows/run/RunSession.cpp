@@ -9,6 +9,7 @@
 #include "workflows/WorkflowContext.h"
 #include "workflows/collection/TaughtStartArm.h"
 
+#include <QCoreApplication>
 #include <QDateTime>
 #include <utility>
 #include <QLoggingCategory>
@@ -99,7 +100,10 @@ QString RunSession::planBlocker() const {
     const RunRecord* run = currentRun();
     if (!run || !run->plan) return tr("No plan: run an insertion first.");
     if (run->status == RunStatus::Discarded) return run->message;
-    if (run->status != RunStatus::Identified) return tr("Run %1's plan has been carried out (%2).").arg(run->id, runStatusKey(run->status));
+    // The status word in the UI's language: the Run dock's translation of the run log's key word.
+    if (run->status != RunStatus::Identified)
+        return tr("Run %1's plan has been carried out (%2).")
+            .arg(run->id, QCoreApplication::translate("snapid::studio::run::RunPanel", runStatusKey(run->status).toUtf8().constData()));
     return {};
 }
 
@@ -424,7 +428,7 @@ void RunSession::log(const RunRecord& run) {
         try {
             writeRunLog(folder, run);
         } catch (const std::exception& e) {
-            error = QString::fromStdString(e.what());
+            error = coreMessageText(e); // in the UI's language (translate() is thread-safe)
         }
         const QString file = QString::fromStdString(runLogFile(folder, run).string());
         // `this` outlives the writer (the destructor waits for it); the call is dropped if it goes.
