@@ -10,6 +10,7 @@
 
 #include <QFile>
 #include <QImage>
+#include <QRegularExpression>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -190,6 +191,13 @@ private slots:
         QCOMPARE(int(valid.trials.size()), 17);
         const Model m = loadModel((out + "/model-tspan-2.0.json").toStdString());
         QVERIFY(m.hasProbing());
+        // `snapid run` on it: the offsets as the Studio and the docs write them (dθz, °).
+        const Run run = runSnapid({"run", "--model", out + "/model-tspan-2.0.json", "--offset", "1.5,-1.5", "--seed", "3"});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        QVERIFY2(run.out.contains(QStringLiteral("start pose with offset dx +1.50 mm, dθz -1.50°")), qPrintable(run.out));
+        QVERIFY2(QRegularExpression(QStringLiteral("\\noutcome: .* \\(final offset dx [-+]\\d\\.\\d\\d mm, dθz [-+]\\d\\.\\d\\d°\\)\\n"))
+                     .match(run.out).hasMatch(), qPrintable(run.out));
+        QVERIFY2(!run.out.contains(QLatin1String("dtheta_z")) && !run.out.contains(QLatin1String(" deg")), qPrintable(run.out));
     }
 
     void plotWritesFiguresWithDecisionRegions() {

@@ -448,6 +448,11 @@ private slots:
         StudioTranslations translations;
         translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
         QCOMPARE(snapid::studio::recoveryStepText(approach), QStringLiteral("オフセット dx +1.50 mm、dθz -1.50° の開始姿勢"));
+        // A run log written before the wording changed still reads in Japanese (an earlier run's plan).
+        const QString logged = snapid::studio::coreMessageText("correct the offset: -1.00 mm in x, +1.00 deg about z");
+        QVERIFY2(logged.endsWith(QStringLiteral("x 方向 -1.00 mm、z 軸回り +1.00°")), qPrintable(logged));
+        QCOMPARE(snapid::studio::coreMessageText("start pose with offset dx +1.50 mm, dtheta_z -1.50 deg"),
+                 QStringLiteral("オフセット dx +1.50 mm、dθz -1.50° の開始姿勢"));
     }
 
     void suggestedOutcomesAndFileErrorsComeInJapanese() {
