@@ -506,6 +506,13 @@ private slots:
             QCOMPARE(coreMessageText(e), QString::fromStdString(dir.filePath(QStringLiteral("runs")).toStdString()) +
                                              QStringLiteral(": 実行ログのフォルダを作成できません: ディレクトリではありません"));
         }
+        // A broken run log among the project's runs: skipped, saying why in Japanese.
+        QTemporaryDir project;
+        QVERIFY(QDir(project.path()).mkpath(QStringLiteral("runs")));
+        std::ofstream(project.filePath(QStringLiteral("runs/20260301T100000Z-r0001.json")).toStdString()) << "{\"id\": }\n";
+        const auto logs = snapid::studio::run::readRunLogs(project.path().toStdString());
+        QCOMPARE(logs.errors.size(), 1);
+        QVERIFY2(logs.errors.front().contains(QStringLiteral("JSON の構文エラーです")), qPrintable(logs.errors.front()));
     }
 
     void theRunDockNamesTheRunStatusInJapanese() {

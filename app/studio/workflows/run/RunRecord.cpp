@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/run/RunRecord.h"
+#include "CoreMessageText.h"
 
 #include "cell/StateRule.h"
 #include "method/AtomicFile.h"
@@ -221,13 +222,13 @@ LoggedRuns readRunLogs(const std::filesystem::path& projectFolder) {
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
         if (entry.path().extension() == ".json" && entry.is_regular_file(ec)) files.push_back(entry.path());
-    if (ec) out.errors << QStringLiteral("%1: %2").arg(QString::fromStdString(folder.string()), QString::fromStdString(ec.message()));
+    if (ec) out.errors << coreMessageText(snapid::formatMessage("file.cannotOpenDirectory", {folder.string(), snapid::systemErrorText(ec)}));
     for (const auto& file : files) {
         try {
             out.runs.push_back(readRunLog(file));
         } catch (const std::exception& e) {
             // DataError names the file already; a file system error may not.
-            const QString what = QString::fromStdString(e.what());
+            const QString what = coreMessageText(e); // in the UI's language
             const QString name = QString::fromStdString(file.string());
             out.errors << (what.contains(name) ? what : QStringLiteral("%1: %2").arg(name, what));
         }
