@@ -1319,6 +1319,10 @@
         <source>%1 mm in x, %2 deg about z</source>
         <translation>x 方向 %1 mm、z 軸回り %2°</translation>
     </message>
+    <message>
+        <source>offset suggestion: the dataset has no labelled trial with an offset</source>
+        <translation>オフセットの提案: データセットにオフセット付きのラベル済み試行がありません</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

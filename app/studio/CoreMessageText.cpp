@@ -80,6 +80,7 @@ constexpr CoreMessageEntry kEntries[] = {
     {"outcome.jam", "VV", QT_TRANSLATE_NOOP("CoreMessage", "jam: the force reached %1 N (limit %2 N) with no snap before")},
     {"outcome.noContact", "VV", QT_TRANSLATE_NOOP("CoreMessage", "unclear: hardly any contact (peak Fz %1 N, below %2 N)")},
     {"outcome.unclear", "VV", QT_TRANSLATE_NOOP("CoreMessage", "unclear: no snap and no jam (peak Fz %1 N, largest fall %2 N)")},
+    {"suggest.noLabelledOffset", "", QT_TRANSLATE_NOOP("CoreMessage", "offset suggestion: the dataset has no labelled trial with an offset")},
     {"plan.continue", "V", "continue the insertion %1 mm in +z", kMotionPlanText},
     {"plan.backOff", "V", "back off %1 mm in -z to the start height", kMotionPlanText},
     {"plan.correct", "T", "correct the offset: %1", kMotionPlanText},

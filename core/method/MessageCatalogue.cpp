@@ -67,6 +67,8 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"outcome.jam", "jam: the force reached [1] N (limit [2] N) with no snap before"},
     MessageFormat{"outcome.noContact", "unclear: hardly any contact (peak Fz [1] N, below [2] N)"},
     MessageFormat{"outcome.unclear", "unclear: no snap and no jam (peak Fz [1] N, largest fall [2] N)"},
+    // "Suggest more" in the collection wizard's plan page (core/method/OffsetSuggestion.cpp).
+    MessageFormat{"suggest.noLabelledOffset", "offset suggestion: the dataset has no labelled trial with an offset"},
     // A recovery plan's steps as they are logged (core/method/RecoveryPlanner.cpp; the Studio
     // words a live plan from its numbers, these are for run logs and refusals).
     MessageFormat{"plan.continue", "continue the insertion [1] mm in +z"},

@@ -2,6 +2,7 @@
 #include "method/OffsetSuggestion.h"
 
 #include "method/Error.h"
+#include "method/MessageCatalogue.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +91,7 @@ std::vector<SuggestedOffset> rankOffsets(const std::vector<TrialUncertainty>& tr
                                          const std::vector<std::pair<Offset, int>>& labelledOffsets,
                                          const OffsetSuggestionSettings& s) {
     checkSuggestionSettings(s);
-    if (labelledOffsets.empty()) throw DataError("offset suggestion: the dataset has no labelled trial with an offset");
+    if (labelledOffsets.empty()) throw DataError(formatMessage("suggest.noLabelledOffset"));
 
     std::vector<SuggestedOffset> candidates;
     for (double dx : gridAxis(s.rangeX_mm, s.candidateStepX_mm)) {

@@ -31,6 +31,7 @@
 #include "method/JsonField.h"
 #include "method/MessageCatalogue.h"
 #include "method/ModelFormat.h"
+#include "method/OffsetSuggestion.h"
 #include "method/RecoveryPlanner.h"
 
 #include <QAbstractButton>
@@ -462,6 +463,13 @@ private slots:
         // The collection wizard's suggested outcome (CollectionRunPage shows it through coreMessageText).
         QCOMPARE(coreMessageText(snapid::formatMessage("outcome.virtualSeated")), QStringLiteral("仮想セル: 部品ははまっています"));
         QCOMPARE(coreMessageText(snapid::formatMessage("outcome.virtualNotSeated")), QStringLiteral("仮想セル: 部品ははまっていません"));
+        // Suggest more on a dataset without offsets (the plan page shows the error).
+        try {
+            snapid::rankOffsets({}, {}, snapid::OffsetSuggestionSettings{});
+            QFAIL("suggested offsets without any");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(coreMessageText(e), QStringLiteral("オフセットの提案: データセットにオフセット付きのラベル済み試行がありません"));
+        }
         snapid::Profile jam;
         for (int i = 0; i <= 80; ++i) jam.append(0.01 * i, {0.0, 0.0, 2.0 * i, 0.0, 0.0, 0.0});
         const QString jamText = coreMessageText(snapid::cell::classifyInsertion(jam, {}).reason);
