@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "workflows/run/RunRecord.h"
+#include "CoreMessageText.h"
 
 #include "cell/StateRule.h"
 #include "method/AtomicFile.h"
 #include "method/Channel.h"
 #include "method/Error.h"
 #include "method/JsonField.h"
+#include "method/MessageCatalogue.h"
 #include "method/State.h"
 
 #include <QDateTime>
@@ -129,7 +131,8 @@ void writeRunLog(const std::filesystem::path& projectFolder, const RunRecord& ru
     const auto file = runLogFile(projectFolder, run);
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) throw std::runtime_error(file.parent_path().string() + ": " + ec.message());
+    if (ec)
+        throw std::runtime_error(snapid::formatMessage("run.cannotCreateFolder", {file.parent_path().string(), snapid::systemErrorText(ec)}));
     snapid::writeFileAtomically(file, runLogJson(run).dump(2) + "\n");
 }
 
@@ -219,13 +222,13 @@ LoggedRuns readRunLogs(const std::filesystem::path& projectFolder) {
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
         if (entry.path().extension() == ".json" && entry.is_regular_file(ec)) files.push_back(entry.path());
-    if (ec) out.errors << QStringLiteral("%1: %2").arg(QString::fromStdString(folder.string()), QString::fromStdString(ec.message()));
+    if (ec) out.errors << coreMessageText(snapid::formatMessage("file.cannotOpenDirectory", {folder.string(), snapid::systemErrorText(ec)}));
     for (const auto& file : files) {
         try {
             out.runs.push_back(readRunLog(file));
         } catch (const std::exception& e) {
             // DataError names the file already; a file system error may not.
-            const QString what = QString::fromStdString(e.what());
+            const QString what = coreMessageText(e); // in the UI's language
             const QString name = QString::fromStdString(file.string());
             out.errors << (what.contains(name) ? what : QStringLiteral("%1: %2").arg(name, what));
         }
