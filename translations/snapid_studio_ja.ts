@@ -1222,6 +1222,10 @@
         <source>x %1 mm, y %2 mm, z %3 mm from the nominal</source>
         <translation>公称位置から x %1 mm、y %2 mm、z %3 mm</translation>
     </message>
+    <message>
+        <source>under 0.1 s</source>
+        <translation>0.1 秒未満</translation>
+    </message>
 </context>
 <context>
     <name>SetTrialsExcludedCommand</name>

@@ -26,6 +26,7 @@ add_library(snapid_studio_lib STATIC
   TreeEditorDock.cpp
   MessageLogDock.cpp
   Screenshot.cpp
+  FlowLayout.cpp
   ScreenFit.cpp
   StartChecklist.cpp
   WheelFocusGuard.cpp

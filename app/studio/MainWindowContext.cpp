@@ -10,6 +10,7 @@
 #include "trialbrowser/TrialBrowserWidget.h"
 
 #include <QAction>
+#include <QLayout>
 
 #include <utility>
 
@@ -107,6 +108,27 @@ QFuture<std::string> MainWindowContext::trialSnapshotJpeg() { return _window.tri
 
 void MainWindowContext::addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) {
     _window.addUnsavedWork(owner, {std::move(work.what), std::move(work.save)});
+}
+
+QRect MainWindowContext::liveViewsGeometry() const {
+    QRect live;
+    for (const char* name : {"partViewer", "ftPlot"}) {
+        const ViewDock* view = _window.dock(QString::fromLatin1(name));
+        // A dock behind another's tab shows nothing (its region is empty).
+        if (view && view->isVisible() && !view->visibleRegion().isEmpty())
+            live |= QRect(view->mapToGlobal(QPoint(0, 0)), view->size());
+    }
+    return live;
+}
+
+bool MainWindowContext::changeLiveViewsHeight(int delta_px) {
+    ViewDock* viewer = _window.dock(QStringLiteral("partViewer"));
+    ViewDock* below = _window.dock(QStringLiteral("treeEditor")); // the row under the live views
+    if (!viewer || !below || !viewer->isVisible() || !below->isVisible() || _window.dockWidgetArea(viewer) != _window.dockWidgetArea(below))
+        return false;
+    _window.resizeDocks({viewer, below}, {viewer->height() + delta_px, below->height() - delta_px}, Qt::Vertical);
+    if (QLayout* layout = _window.layout()) layout->activate(); // the docks' new geometry, now
+    return true;
 }
 
 } // namespace snapid::studio

@@ -49,6 +49,8 @@ public:
     void showTargetOffset(const std::optional<snapid::cell::PoseOffset>& offset) override;
     QFuture<std::string> trialSnapshotJpeg() override;
     void addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) override;
+    QRect liveViewsGeometry() const override;
+    bool changeLiveViewsHeight(int delta_px) override;
 
 private:
     MainWindow& _window;

@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "StartChecklist.h"
 
+#include "FlowLayout.h"
 #include "RecentProjects.h"
 #include "workflows/WorkflowContext.h"
-#include "workflows/run/RunPanel.h"
 
 #include <QAction>
 #include <QDockWidget>
 #include <QEvent>
 #include <QGridLayout>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QMainWindow>
 #include <QTimer>
@@ -39,7 +38,7 @@ public:
             _ticks[step]->setObjectName(QStringLiteral("startStepTick%1").arg(step + 1));
             _texts[step] = new QLabel;
             _texts[step]->setWordWrap(true);
-            auto* buttons = new QHBoxLayout;
+            auto* buttons = new FlowLayout; // wraps where the dock is narrow (Japanese texts)
             for (const char* name : actions[step]) {
                 if (!name) continue;
                 if (auto* action = window.findChild<QAction*>(QLatin1String(name))) {
@@ -48,7 +47,6 @@ public:
                     buttons->addWidget(button);
                 }
             }
-            buttons->addStretch();
             grid->addWidget(_ticks[step], 1 + 2 * step, 0, Qt::AlignTop);
             grid->addWidget(_texts[step], 1 + 2 * step, 1);
             grid->addLayout(buttons, 2 + 2 * step, 1);
@@ -59,11 +57,7 @@ public:
         connect(&context, &WorkflowContext::projectChanged, this, &StartChecklist::update);
         connect(&context, &WorkflowContext::datasetChanged, this, &StartChecklist::update);
         connect(&context, &WorkflowContext::modelChanged, this, &StartChecklist::update);
-        _runs = window.findChild<run::RunPanel*>();
-        if (_runs) {
-            connect(_runs, &run::RunPanel::runEnded, this, &StartChecklist::update);
-            connect(_runs, &run::RunPanel::earlierRunsLoaded, this, &StartChecklist::update);
-        }
+        connect(&context, &WorkflowContext::anyRunSeatedChanged, this, &StartChecklist::update);
         update();
     }
 
@@ -71,7 +65,7 @@ public:
     void update() {
         const bool done[kSteps] = {_context.project() != nullptr,
                                    _context.dataset() && !_context.dataset()->trials.empty(), _context.model() != nullptr,
-                                   _context.project() && _runs && _runs->anyRunSeated()};
+                                   _context.project() && _context.anyRunSeated()};
         for (int step = 0; step < kSteps; ++step) _ticks[step]->setText(done[step] ? QStringLiteral("✔") : QStringLiteral("○"));
     }
 
@@ -83,7 +77,6 @@ protected:
 
 private:
     static constexpr int kSteps = 4;
-
 
     void retranslateUi() {
         _intro->setText(tr("<b>From a first start to a recovery</b>, on the virtual cell or a UR3 cell:"));
@@ -98,7 +91,6 @@ private:
     }
 
     WorkflowContext& _context;
-    run::RunPanel* _runs = nullptr;
     QLabel* _intro = nullptr;
     QLabel* _ticks[kSteps] = {};
     QLabel* _texts[kSteps] = {};

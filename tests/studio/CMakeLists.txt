@@ -24,6 +24,7 @@ snapid_gui_test(tst_studio_input)
 add_executable(tst_studio_guidance tst_studio_guidance.cpp)
 target_link_libraries(tst_studio_guidance PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_guidance)
+snapid_gui_test(tst_studio_guidance SCREEN 1280x800 TEST_NAME tst_studio_guidance_1280x800)
 
 # Every shortcut per context; none is bound twice in one focus chain.
 add_executable(tst_studio_shortcuts tst_studio_shortcuts.cpp)

@@ -23,3 +23,9 @@ snapid_gui_test(tst_studio_plan_size)
 add_executable(tst_studio_collection_append tst_studio_collection_append.cpp)
 target_link_libraries(tst_studio_collection_append PRIVATE snapid_studio_test_base)
 snapid_gui_test(tst_studio_collection_append)
+
+# Where the wizard opens: beside the live views, at two screen sizes.
+add_executable(tst_studio_collection_placement tst_studio_collection_placement.cpp)
+target_link_libraries(tst_studio_collection_placement PRIVATE snapid_studio_test_base)
+snapid_gui_test(tst_studio_collection_placement SCREEN 1600x1000 TEST_NAME tst_studio_collection_placement_1600x1000)
+snapid_gui_test(tst_studio_collection_placement SCREEN 1280x800 TEST_NAME tst_studio_collection_placement_1280x800)

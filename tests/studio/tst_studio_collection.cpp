@@ -11,8 +11,10 @@
 #include "CellSession.h"
 #include "MainWindow.h"
 #include "MessageLog.h"
+#include "StudioTranslations.h"
 #include "ViewDock.h"
 #include "workflows/collection/CollectionRunPage.h"
+#include "workflows/collection/DurationText.h"
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
 #include "workflows/collection/CollectionWorkflow.h"
@@ -136,6 +138,10 @@ private slots:
         for (int k = 0; k < 9; ++k) {
             QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
             if (k == 4) {
+                // The virtual cell without pacing: well under a second per trial, not "0 s".
+                const QString eta = child<QLabel>(wizard, "collectionEta")->text();
+                QVERIFY2(eta.contains(QStringLiteral("per trial so far")) && !eta.contains(QStringLiteral("(0 s ")),
+                         qPrintable(eta));
                 QTest::keyClicks(child<QLineEdit>(wizard, "collectionNote"), QStringLiteral("checked by hand"));
                 screenshot(wizard, "studio-collection-run.png");
                 screenshot(window.get(), "studio-collection-window.png");
@@ -172,6 +178,26 @@ private slots:
         QCOMPARE(window->project()->activeDataset(), std::string("grid3"));
         // The new dataset can be trained at once: Retrain & Deploy is enabled without reopening.
         QVERIFY(window->findChild<QAction*>(QStringLiteral("retrainDeployAction"))->isEnabled());
+    }
+
+    // Sub-second durations (the virtual cell without pacing) keep a digit; the numbers are the
+    // C locale's whatever the user's; Japanese words its units.
+    void durationsUnderASecondAreShown() {
+        using snapid::studio::durationText;
+        QCOMPARE(durationText(0.3), QStringLiteral("0.3 s"));
+        QCOMPARE(durationText(0.02), QStringLiteral("under 0.1 s"));
+        QCOMPARE(durationText(4.4), QStringLiteral("4.4 s"));
+        QCOMPARE(durationText(45.0), QStringLiteral("45 s"));
+        QCOMPARE(durationText(600.0), QStringLiteral("10 min"));
+        QCOMPARE(durationText(9000.0), QStringLiteral("2.5 h"));
+        const QLocale before;
+        QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+        QCOMPARE(durationText(0.3), QStringLiteral("0.3 s"));
+        QLocale::setDefault(before);
+        snapid::studio::StudioTranslations translations;
+        QVERIFY(!translations.install(QLocale(QStringLiteral("ja"))).isEmpty());
+        QCOMPARE(durationText(0.3), QStringLiteral("0.3 秒"));
+        QCOMPARE(durationText(0.02), QStringLiteral("0.1 秒未満"));
     }
 
     void thePlaneLegendWrapsInsteadOfBeingCut() {

@@ -4,13 +4,17 @@
 #include "GuiTestBase.h"
 
 #include "MainWindow.h"
+#include "StudioTranslations.h"
 #include "ViewDock.h"
+#include "workflows/WorkflowContext.h"
 
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QScrollArea>
 #include <QScrollBar>
+#include <QSignalSpy>
 #include <QTabBar>
 #include <QToolBar>
 #include <QToolButton>
@@ -51,6 +55,56 @@ private slots:
         QCOMPARE(tick(1), QStringLiteral("✔"));
         QCOMPARE(tick(2), QStringLiteral("✔"));
         QCOMPARE(tick(3), QStringLiteral("○"));
+    }
+
+    // The last step's tick is the context's answer (the Run workflow gives it), not a look into
+    // the Run dock: set, it ticks; another project without a seated run clears it.
+    void theRunStepFollowsTheContextsAnswer() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* context = window.findChild<snapid::studio::WorkflowContext*>();
+        QVERIFY(context);
+        auto* dock = window.findChild<QDockWidget*>(QStringLiteral("startChecklist"));
+        const auto tick = [&] { return dock->findChild<QLabel*>(QStringLiteral("startStepTick4"))->text(); };
+        QVERIFY(window.openProject(_project));
+        QCOMPARE(tick(), QStringLiteral("○"));
+        QSignalSpy changed(context, &snapid::studio::WorkflowContext::anyRunSeatedChanged);
+        context->setAnyRunSeated(true);
+        QCOMPARE(changed.count(), 1);
+        QCOMPARE(tick(), QStringLiteral("✔"));
+        const QString other = _dir.filePath(QStringLiteral("other"));
+        writeProjectWithDataset(other, QStringLiteral("Other"));
+        QVERIFY(window.openProject(other));
+        QTRY_VERIFY(!context->anyRunSeated());
+        QCOMPARE(tick(), QStringLiteral("○"));
+    }
+
+    // In Japanese (longer button texts) the steps' buttons wrap within the dock: no horizontal
+    // scrolling, none cut (the 1280x800 run of this suite is the narrow case).
+    void theChecklistsButtonsFitTheDockInJapanese() {
+        snapid::studio::StudioTranslations translations;
+        QVERIFY(!translations.install(QLocale(QStringLiteral("ja"))).isEmpty());
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* dock = window.findChild<QDockWidget*>(QStringLiteral("startChecklist"));
+        QTRY_VERIFY(dock->isVisible() && !dock->visibleRegion().isEmpty());
+        QTest::qWait(100); // the checklist is sized to its steps a turn after it is shown
+        auto* scroll = dock->findChild<QScrollArea*>();
+        QVERIFY(scroll);
+        QVERIFY2(scroll->horizontalScrollBar()->maximum() == 0,
+                 qPrintable(QStringLiteral("the checklist scrolls %1 px in a %2 px dock")
+                                .arg(scroll->horizontalScrollBar()->maximum())
+                                .arg(scroll->viewport()->width())));
+        const QList<QToolButton*> buttons = dock->findChildren<QToolButton*>();
+        QVERIFY(buttons.size() >= 5);
+        for (const QToolButton* button : buttons) {
+            const QRect shown(button->mapTo(scroll->viewport(), QPoint(0, 0)), button->size());
+            QVERIFY2(shown.left() >= 0 && shown.right() < scroll->viewport()->width(),
+                     qPrintable(button->text() + QStringLiteral(" leaves the dock")));
+            QVERIFY2(button->width() >= button->sizeHint().width(), qPrintable(button->text() + QStringLiteral(" is cut")));
+        }
     }
 
     void aLaterStartDoesNotShowTheChecklist() {

@@ -120,7 +120,13 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
 
     QSettings settings;
     settings.beginGroup(kSettingsGroup);
-    _userColumnLayout = _table->horizontalHeader()->restoreState(settings.value(QStringLiteral("header")).toByteArray());
+    QHeaderView* header = _table->horizontalHeader();
+    _userColumnLayout = header->restoreState(settings.value(QStringLiteral("header")).toByteArray());
+    // A saved width never cuts a header ("Outco…"): a narrower one (another font or language) widens.
+    for (int column = 0; _userColumnLayout && column < TrialTableModel::ColumnCount; ++column) {
+        const int needed = headerWidthFor(*header, _model->headerData(column, Qt::Horizontal).toString());
+        if (!header->isSectionHidden(column) && header->sectionSize(column) < needed) header->resizeSection(column, needed);
+    }
     updateCount();
     updateActions();
 }

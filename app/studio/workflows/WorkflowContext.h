@@ -15,6 +15,7 @@
 #include <QFuture>
 #include <QImage>
 #include <QObject>
+#include <QRect>
 #include <QSet>
 #include <QString>
 
@@ -64,6 +65,16 @@ public:
     /// campaign's trials so far) as its content, without reading the disk or the model again.
     virtual void showDataset(const std::string& name, snapid::Dataset dataset) = 0;
 
+    /// Whether a run of the open project (this session's or an earlier one) seated the part, as
+    /// the Run workflow last said (setAnyRunSeated); false before it has read the project's runs.
+    bool anyRunSeated() const { return _anyRunSeated; }
+    /// The Run workflow's answer; anyRunSeatedChanged() when it differs from the last.
+    void setAnyRunSeated(bool seated) {
+        if (seated == _anyRunSeated) return;
+        _anyRunSeated = seated;
+        emit anyRunSeatedChanged(seated);
+    }
+
 signals:
     /// Another project was opened (or the project closed).
     void projectChanged();
@@ -73,6 +84,11 @@ signals:
     void modelChanged();
     /// The user edited the model in the tree editor (not deployed).
     void modelEdited(const snapid::Model& model);
+    /// anyRunSeated() changed: a run seated, or another project (with or without one) opened.
+    void anyRunSeatedChanged(bool seated);
+
+private:
+    bool _anyRunSeated = false;
 };
 
 /// Work a workflow holds that closing the window must not lose (a collection trial awaiting its
@@ -116,6 +132,12 @@ public:
     virtual QFuture<std::string> trialSnapshotJpeg() = 0;
     /// A close asks before it loses `work` (and SIGTERM saves it); dropped with `owner`.
     virtual void addUnsavedWork(QObject* owner, WorkflowUnsavedWork work) = 0;
+    /// Where the live views (the 3-D viewer and the F/T plot) are on the screen, in global
+    /// coordinates; empty when neither is shown. A workflow's window opens beside them.
+    virtual QRect liveViewsGeometry() const = 0;
+    /// Makes the live views' row `delta_px` taller (negative: shorter), the views below it giving or
+    /// taking the height; false when the window's layout has no such row.
+    virtual bool changeLiveViewsHeight(int delta_px) = 0;
 };
 
 /// Where a workflow puts its docks and actions: the window, without its type.

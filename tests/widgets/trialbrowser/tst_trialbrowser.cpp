@@ -10,11 +10,14 @@
 #include "trialbrowser/TrialTableModel.h"
 
 #include <QComboBox>
+#include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLineEdit>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QStyle>
+#include <QStyleOptionHeader>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -243,6 +246,36 @@ private slots:
         TrialBrowserWidget browser;
         browser.setDataset(&dataset);
         QCOMPARE(browser.tableView()->columnWidth(TrialTableModel::DxColumn), 123);
+    }
+
+    // Saved widths narrower than a header's text (another font, another language, a user's drag)
+    // are restored wide enough to show it whole: no "Outco…".
+    void restoredWidthsNeverCutAHeader() {
+        const snapid::Dataset dataset = smallDataset();
+        {
+            TrialBrowserWidget browser;
+            browser.setDataset(&dataset);
+            for (int column = 0; column < TrialTableModel::ColumnCount; ++column) browser.tableView()->setColumnWidth(column, 1);
+        }
+        TrialBrowserWidget browser;
+        browser.setDataset(&dataset);
+        browser.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&browser));
+        const QHeaderView* header = browser.tableView()->horizontalHeader();
+        for (int column = 0; column < TrialTableModel::ColumnCount; ++column) {
+            // Any column may be the sorted one: its indicator's room counts.
+            QStyleOptionHeader option;
+            option.initFrom(header);
+            option.rect = QRect(0, 0, header->sectionSize(column), header->height());
+            option.orientation = Qt::Horizontal;
+            option.sortIndicator = QStyleOptionHeader::SortDown;
+            option.text = browser.tableView()->model()->headerData(column, Qt::Horizontal).toString();
+            const QRect label = header->style()->subElementRect(QStyle::SE_HeaderLabel, &option, header);
+            const int needed = header->fontMetrics().horizontalAdvance(option.text);
+            // QHeaderView::paintSection elides the text to the label's width less 4 px.
+            QVERIFY2(needed <= label.width() - 4,
+                     qPrintable(QStringLiteral("'%1' needs %2 px of %3").arg(option.text).arg(needed).arg(label.width() - 4)));
+        }
     }
 
 private:

@@ -4,6 +4,7 @@
 
 #include "workflows/collection/CollectionPlanPage.h"
 #include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/DurationText.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
 #include "workflows/collection/TaughtStartArm.h"
 
@@ -53,12 +54,6 @@ private:
 
 QString offsetText(const snapid::cell::PoseOffset& o) {
     return QObject::tr("dx %1 mm, dθz %2°").arg(o.dx_mm, 0, 'f', 2).arg(o.dtheta_z_deg, 0, 'f', 2);
-}
-
-QString durationText(double seconds) {
-    if (seconds < 90) return QObject::tr("%1 s").arg(seconds, 0, 'f', 0);
-    if (seconds < 5400) return QObject::tr("%1 min").arg(seconds / 60.0, 0, 'f', 0);
-    return QObject::tr("%1 h").arg(seconds / 3600.0, 0, 'f', 1);
 }
 
 } // namespace

@@ -4,6 +4,7 @@
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OperatorPartSupply.h"
+#include "workflows/collection/WizardPlacement.h"
 
 #include "CellSession.h"
 #include "workflows/WorkflowContext.h"
@@ -80,6 +81,9 @@ private:
         _wizard->setAttribute(Qt::WA_DeleteOnClose);
         if (_stopAction) connect(_stopAction, &QAction::triggered, _wizard, &CollectionWizard::stopPressed);
         if (campaign) _wizard->resumeCampaign(std::move(campaign), dataset);
+        // Beside the 3-D viewer and the F/T plot: the user watches each trial being collected.
+        if (const int given = placeBesideLiveViews(*_wizard, _views, *_host.window()))
+            connect(_wizard, &QObject::destroyed, this, [this, given] { _views.changeLiveViewsHeight(given); });
         _wizard->show();
     }
 

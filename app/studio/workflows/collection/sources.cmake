@@ -8,10 +8,12 @@ list(APPEND SNAPID_WORKFLOW_SOURCES
   workflows/collection/TaughtStartArm.cpp
   workflows/collection/CollectionPlanPage.cpp
   workflows/collection/CollectionCellCheckPage.cpp
+  workflows/collection/DurationText.cpp
   workflows/collection/CollectionRunPage.cpp
   workflows/collection/CollectionRunPageSections.cpp
   workflows/collection/CollectionSummaryPage.cpp
   workflows/collection/CollectionWizard.cpp
+  workflows/collection/WizardPlacement.cpp
   workflows/collection/CollectionWorkflow.cpp
 )
 target_link_libraries(snapid_studio_lib PUBLIC Qt6::Concurrent)

@@ -18,6 +18,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QStyledItemDelegate>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
@@ -98,6 +99,19 @@ std::vector<snapid::cell::TaskPose> planPath(const snapid::cell::TaskPose& start
     }
     return path;
 }
+
+/// A list row as tall as its text wrapped at the list's viewport (the style measures at the whole
+/// widget's width otherwise, so a line that wraps once more when painted was cut).
+class WrappedRowDelegate final : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+    QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+        QStyleOptionViewItem fitted(option);
+        if (const auto* view = qobject_cast<const QAbstractItemView*>(option.widget))
+            fitted.rect = QRect(0, 0, view->viewport()->width(), option.rect.height());
+        return QStyledItemDelegate::sizeHint(fitted, index);
+    }
+};
 
 } // namespace
 
@@ -206,6 +220,12 @@ void RunPanel::buildUi() {
 
     _runsList = new QListWidget(this);
     _runsList->setObjectName(QStringLiteral("runsList"));
+    // Each run's line whole at any dock width: wrapped at the list's width, never elided.
+    _runsList->setWordWrap(true);
+    _runsList->setTextElideMode(Qt::ElideNone);
+    _runsList->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    _runsList->setResizeMode(QListView::Adjust);
+    _runsList->setItemDelegate(new WrappedRowDelegate(_runsList));
     connect(_runsList, &QListWidget::currentRowChanged, this, &RunPanel::onRunSelected);
     layout->addWidget(_runsList, 1);
     _add = new QPushButton(this);
@@ -221,6 +241,7 @@ void RunPanel::connectSession() {
     connect(_session, &RunSession::runHalted, this, &RunPanel::onHalted);
     connect(_session, &RunSession::runEnded, this, [this](const QString& runId) {
         revealNextStep(_banner, _outcome); // the outcome of Simulate or Execute
+        _context.setAnyRunSeated(anyRunSeated());
         emit runEnded(runId);
     });
     connect(_session, &RunSession::runLogged, this, &RunPanel::runLogged);
@@ -443,13 +464,15 @@ void RunPanel::refreshRunsList() {
         auto* item = new QListWidgetItem(line, _runsList);
         item->setData(kRunIdRole, id);
         item->setData(kEarlierRole, earlier);
+        item->setToolTip(line);
         if (earlier) item->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
         listed.insert(id);
     };
     auto describe = [](const QString& id, const QString& started, const snapid::cell::PoseOffset& offset,
                        std::optional<int> state, const QString& status, const QString& outcome) {
         const QDateTime time = QDateTime::fromString(started, Qt::ISODate).toLocalTime();
-        QString line = QStringLiteral("%1  %2  dx %3, dθz %4")
+        // Two lines (which and when; where and how it ended), each wrapped where the dock is narrow.
+        QString line = QStringLiteral("%1  %2\ndx %3, dθz %4")
                            .arg(id, time.isValid() ? time.toString(QStringLiteral("yyyy-MM-dd HH:mm")) : started)
                            .arg(offset.dx_mm, 0, 'f', 2)
                            .arg(offset.dtheta_z_deg, 0, 'f', 2);
@@ -474,6 +497,7 @@ void RunPanel::refreshRunsList() {
     }
     for (int row = 0; row < _runsList->count(); ++row)
         if (!selectedId.isEmpty() && _runsList->item(row)->data(kRunIdRole).toString() == selectedId) _runsList->setCurrentRow(row);
+    _context.setAnyRunSeated(anyRunSeated()); // the Getting started checklist's last step
 }
 
 void RunPanel::followCurrentRun() {

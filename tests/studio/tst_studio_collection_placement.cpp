@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: Apache-2.0
+// Where the collection wizard opens (run at 1600x1000 and 1280x800, see collection.cmake): beside
+// the live views (the 3-D viewer and the F/T plot), never over them, within the screen and no
+// smaller than its contents need, on the Plan page and on the Run page while a trial is collected,
+// in English and Japanese. SNAPID_SCREENSHOT_DIR set: the screen with the wizard is saved there.
+#include "CollectionTestSupport.h"
+#include "GuiTestBase.h"
+
+#include "MainWindow.h"
+#include "StudioTranslations.h"
+#include "ViewDock.h"
+#include "workflows/collection/CollectionRunPage.h"
+#include "workflows/collection/CollectionWizard.h"
+#include "workflows/collection/WizardPlacement.h"
+
+#include <QCheckBox>
+#include <QGuiApplication>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QScreen>
+#include <QtTest>
+
+#include <cstdlib>
+
+using snapid::studio::CollectionRunPage;
+using snapid::studio::CollectionWizard;
+using snapid::studio::MainWindow;
+
+namespace {
+
+QString rectText(const QRect& r) {
+    return QStringLiteral("%1,%2 %3x%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
+}
+
+/// Empty when the wizard's frame meets neither live view, is within the screen and has the size
+/// its contents need; else what is wrong.
+QString placementProblems(MainWindow& window, CollectionWizard& wizard) {
+    QStringList problems;
+    const QRect frame = wizard.frameGeometry();
+    for (const char* name : {"partViewer", "ftPlot"}) {
+        const snapid::studio::ViewDock* view = window.dock(QLatin1String(name));
+        if (!view || !view->isVisible() || view->visibleRegion().isEmpty()) {
+            problems << QLatin1String(name) + QStringLiteral(" is not shown");
+            continue;
+        }
+        const QRect live(view->mapToGlobal(QPoint(0, 0)), view->size());
+        if (frame.intersects(live))
+            problems << QStringLiteral("the wizard (%1) covers %2 (%3)").arg(rectText(frame), QLatin1String(name), rectText(live));
+    }
+    const QRect screen = window.screen()->availableGeometry();
+    if (!screen.contains(frame)) problems << QStringLiteral("the wizard (%1) leaves the screen (%2)").arg(rectText(frame), rectText(screen));
+    const QSize needed = wizard.minimumSizeHint();
+    if (wizard.width() < needed.width() || wizard.height() < needed.height())
+        problems << QStringLiteral("the wizard (%1) is smaller than its contents' minimum %2x%3")
+                        .arg(rectText(frame))
+                        .arg(needed.width())
+                        .arg(needed.height());
+    return problems.join(QStringLiteral("; "));
+}
+
+void screenshotOfTheScreen(const QString& name) {
+    const QString folder = qEnvironmentVariable("SNAPID_SCREENSHOT_DIR");
+    if (folder.isEmpty()) return;
+    QTest::qWait(300); // the views repaint
+    QGuiApplication::primaryScreen()->grabWindow(0).save(folder + QLatin1Char('/') + name);
+}
+
+} // namespace
+
+class TestStudioCollectionPlacement : public snapid::test::GuiTestBase {
+    Q_OBJECT
+    QTemporaryDir _dir;
+
+private slots:
+    void initTestCase() {
+        setUpIsolatedSettings(QStringLiteral("tst_studio_collection_placement"));
+        QVERIFY(_dir.isValid());
+    }
+
+    void init() {
+        QSettings().clear();
+        dialogs().clear();
+        dialogs().setAnswer(QMessageBox::No);
+    }
+
+    // The geometry alone: the largest free region wins, never one that meets the live views.
+    void placementBesideAvoidsTheLiveRegion() {
+        const QRect screen(0, 0, 1600, 1000), window(80, 50, 1440, 900), live(430, 110, 1090, 420);
+        const auto below = snapid::studio::placementBeside(live, window, screen, {700, 400}, {960, 620});
+        QVERIFY(below);
+        QVERIFY(!below->intersects(live));
+        QVERIFY(screen.contains(*below));
+        QCOMPARE(below->size(), QSize(960, 466)); // as tall as the region below (534..999) allows
+        QVERIFY(std::abs(below->center().x() - live.center().x()) <= 1); // centred under them
+        // Too tall for below and too wide for beside: no place.
+        QVERIFY(!snapid::studio::placementBeside(live, window, screen, {700, 600}, {960, 620}));
+        // Narrow and tall fits left of the live views.
+        const auto left = snapid::studio::placementBeside(live, window, screen, {380, 600}, {400, 900});
+        QVERIFY(left && left->right() < live.left() && screen.contains(*left));
+    }
+
+    void theWizardLeavesTheLiveViewsInSight_data() {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("ja") << QStringLiteral("ja");
+    }
+
+    void theWizardLeavesTheLiveViewsInSight() {
+        QFETCH(QString, language);
+        snapid::studio::StudioTranslations translations;
+        if (language != QLatin1String("en")) QVERIFY(!translations.install(QLocale(language)).isEmpty());
+        auto window = snapid::test::openCollectionWindow(snapid::test::makeCollectionProject(_dir, language));
+        QVERIFY(window);
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+        QTest::qWait(200); // the default layout's sizes
+        CollectionWizard* wizard = snapid::test::openCollectionWizard(*window);
+        QVERIFY(wizard);
+        QVERIFY(QTest::qWaitForWindowExposed(wizard));
+        QVERIFY2(placementProblems(*window, *wizard).isEmpty(), qPrintable(QStringLiteral("plan page: ") + placementProblems(*window, *wizard)));
+
+        snapid::test::setLinePlan(*wizard, "line", 1.0);
+        // The cell check as passCellCheck() does it, without reading its (translated) texts.
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(CollectionWizard::CellCheckPageId));
+        QTest::mouseClick(snapid::test::child<QPushButton>(wizard, "zeroSensorButton"), Qt::LeftButton);
+        snapid::test::child<QCheckBox>(wizard, "startPoseConfirmed")->setChecked(true);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard->button(QWizard::CommitButton)->isEnabled(), 10000);
+        wizard->next();
+        auto* run = snapid::test::child<CollectionRunPage>(wizard, "collectionRunPage");
+        QCOMPARE(wizard->currentId(), int(CollectionWizard::RunPageId));
+        QTRY_VERIFY_WITH_TIMEOUT(run->state() == CollectionRunPage::State::WaitingForOutcome, 15000);
+        QVERIFY2(placementProblems(*window, *wizard).isEmpty(), qPrintable(QStringLiteral("run page: ") + placementProblems(*window, *wizard)));
+        const QSize screen = window->screen()->size();
+        screenshotOfTheScreen(QStringLiteral("studio-collection-screen-%1x%2-%3.png").arg(screen.width()).arg(screen.height()).arg(language));
+    }
+};
+
+QTEST_MAIN(TestStudioCollectionPlacement)
+#include "tst_studio_collection_placement.moc"
