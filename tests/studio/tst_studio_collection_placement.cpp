@@ -11,15 +11,18 @@
 #include "ViewDock.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
+#include "workflows/WorkflowContext.h"
 #include "workflows/collection/WizardPlacement.h"
 
 #include <QCheckBox>
 #include <QGuiApplication>
 #include <QMessageBox>
+#include <QPointer>
 #include <QPushButton>
 #include <QScreen>
 #include <QtTest>
 
+#include <algorithm>
 #include <cstdlib>
 
 using snapid::studio::CollectionRunPage;
@@ -99,6 +102,31 @@ private slots:
         QVERIFY(left && left->right() < live.left() && screen.contains(*left));
     }
 
+    // Where no region beside them has room, the live views' row gives up height (the views under
+    // them take it) and gets it back.
+    void theLiveViewsGiveUpHeightAndGetItBack() {
+        auto window = snapid::test::openCollectionWindow(snapid::test::makeCollectionProject(_dir, QStringLiteral("height")));
+        QVERIFY(window);
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+        QTest::qWait(200);
+        auto* views = dynamic_cast<snapid::studio::WorkflowViews*>(window->findChild<snapid::studio::WorkflowContext*>());
+        QVERIFY(views);
+        const QRect before = views->liveViewsGeometry();
+        QVERIFY(before.isValid());
+        // As far as the views' minimum heights allow (at 1280x800 they are there already).
+        int floor = 0;
+        for (const char* name : {"partViewer", "ftPlot"})
+            floor = std::max(floor, window->dock(QLatin1String(name))->minimumSizeHint().height());
+        const int expected = std::max(before.height() - 60, floor);
+        QVERIFY(views->changeLiveViewsHeight(-60));
+        QTRY_VERIFY2(std::abs(views->liveViewsGeometry().height() - expected) <= 2,
+                     qPrintable(rectText(views->liveViewsGeometry()) + QStringLiteral(" from ") + rectText(before) +
+                                QStringLiteral(", expected %1 px tall").arg(expected)));
+        QCOMPARE(views->liveViewsGeometry().top(), before.top());
+        QVERIFY(views->changeLiveViewsHeight(before.height() - expected));
+        QTRY_VERIFY(std::abs(views->liveViewsGeometry().height() - before.height()) <= 2);
+    }
+
     void theWizardLeavesTheLiveViewsInSight_data() {
         QTest::addColumn<QString>("language");
         QTest::newRow("en") << QStringLiteral("en");
@@ -113,6 +141,8 @@ private slots:
         QVERIFY(window);
         QVERIFY(QTest::qWaitForWindowExposed(window.get()));
         QTest::qWait(200); // the default layout's sizes
+        snapid::studio::ViewDock* viewer = window->dock(QStringLiteral("partViewer"));
+        const int viewerHeight = viewer->height();
         CollectionWizard* wizard = snapid::test::openCollectionWizard(*window);
         QVERIFY(wizard);
         QVERIFY(QTest::qWaitForWindowExposed(wizard));
@@ -131,7 +161,18 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(run->state() == CollectionRunPage::State::WaitingForOutcome, 15000);
         QVERIFY2(placementProblems(*window, *wizard).isEmpty(), qPrintable(QStringLiteral("run page: ") + placementProblems(*window, *wizard)));
         const QSize screen = window->screen()->size();
-        screenshotOfTheScreen(QStringLiteral("studio-collection-screen-%1x%2-%3.png").arg(screen.width()).arg(screen.height()).arg(language));
+        screenshotOfTheScreen(QStringLiteral("studio-collection-screen-%1x%2-%3%4.png")
+                                  .arg(screen.width())
+                                  .arg(screen.height())
+                                  .arg(language, QString()));
+
+        // Closed (stopped, to resume later): the live views get back any height they gave up.
+        dialogs().setAnswer(QMessageBox::Yes);
+        QPointer<CollectionWizard> closing(wizard);
+        wizard->reject();
+        QTRY_VERIFY_WITH_TIMEOUT(!closing, 10000);
+        QTRY_VERIFY2(std::abs(viewer->height() - viewerHeight) <= 2,
+                     qPrintable(QStringLiteral("%1 px, was %2").arg(viewer->height()).arg(viewerHeight)));
     }
 };
 

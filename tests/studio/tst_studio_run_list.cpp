@@ -166,6 +166,8 @@ private slots:
         // The newest first; the seated run says it is in the dataset.
         QVERIFY(runs->item(0)->text().startsWith(QStringLiteral("r0004")));
         QVERIFY(runs->item(3)->text().startsWith(QStringLiteral("r0001")));
+        // A stopped or failed run says so once ("stopped", not "stopped (stopped)").
+        for (int row : {0, 1}) QCOMPARE(runs->item(row)->text().count(QLatin1Char('(')), 0);
     }
 };
 

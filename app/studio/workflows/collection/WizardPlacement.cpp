@@ -53,16 +53,18 @@ int placeBesideLiveViews(QWidget& wizard, WorkflowViews& views, const QWidget& m
     const QSize minimum = wizard.minimumSizeHint().expandedTo(wizard.minimumSize()) + extra;
     const QSize preferred = wizard.size().expandedTo(wizard.sizeHint()) + extra;
     const QRect available = screen->availableGeometry();
-    QRect live = views.liveViewsGeometry();
+    const QRect live = views.liveViewsGeometry();
     std::optional<QRect> placed = placementBeside(live, frame, available, minimum, preferred);
     int given = 0;
     if (!placed && live.isValid()) {
         // Shorter live views, still in sight, with the wizard under them.
         const int missing = minimum.height() - (available.bottom() - live.bottom() - kGap);
         if (missing > 0 && missing <= live.height() / 2 && views.changeLiveViewsHeight(-missing)) {
-            given = missing;
-            live = views.liveViewsGeometry();
-            placed = placementBeside(live, frame, available, minimum, preferred);
+            const QRect shorter = views.liveViewsGeometry(); // their minimum heights may hold them
+            given = live.height() - shorter.height();
+            placed = placementBeside(shorter, frame, available, minimum, preferred);
+            if (!placed && given > 0) views.changeLiveViewsHeight(given); // of no use: given back now
+            if (!placed) given = 0;
         }
     }
     if (placed) wizard.setGeometry(placed->marginsRemoved(decorations));

@@ -113,6 +113,15 @@ public:
     }
 };
 
+/// Each row whole at any dock width: wrapped at the list's width, never elided.
+void wrapRows(QListWidget& list) {
+    list.setWordWrap(true);
+    list.setTextElideMode(Qt::ElideNone);
+    list.setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    list.setResizeMode(QListView::Adjust);
+    list.setItemDelegate(new WrappedRowDelegate(&list));
+}
+
 } // namespace
 
 RunPanel::RunPanel(WorkflowContext& context, WorkflowViews& views, QWidget* parent)
@@ -195,6 +204,7 @@ void RunPanel::buildUi() {
     _plan = new QListWidget(this);
     _plan->setObjectName(QStringLiteral("planList"));
     _plan->setMaximumHeight(90);
+    wrapRows(*_plan);
     layout->addWidget(_plan);
 
     auto* buttons = new QHBoxLayout;
@@ -216,16 +226,12 @@ void RunPanel::buildUi() {
     _steps = new QListWidget(this);
     _steps->setObjectName(QStringLiteral("runStepsList"));
     _steps->setMaximumHeight(120);
+    wrapRows(*_steps);
     layout->addWidget(_steps);
 
     _runsList = new QListWidget(this);
     _runsList->setObjectName(QStringLiteral("runsList"));
-    // Each run's line whole at any dock width: wrapped at the list's width, never elided.
-    _runsList->setWordWrap(true);
-    _runsList->setTextElideMode(Qt::ElideNone);
-    _runsList->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    _runsList->setResizeMode(QListView::Adjust);
-    _runsList->setItemDelegate(new WrappedRowDelegate(_runsList));
+    wrapRows(*_runsList);
     connect(_runsList, &QListWidget::currentRowChanged, this, &RunPanel::onRunSelected);
     layout->addWidget(_runsList, 1);
     _add = new QPushButton(this);
@@ -478,7 +484,8 @@ void RunPanel::refreshRunsList() {
                            .arg(offset.dtheta_z_deg, 0, 'f', 2);
         if (state) line += tr("  state %1").arg(*state);
         line += QStringLiteral("  %1").arg(runWordText(status));
-        if (!outcome.isEmpty()) line += QStringLiteral(" (%1)").arg(runWordText(outcome));
+        // "stopped (stopped)" says it twice: the outcome only where it adds to the status.
+        if (!outcome.isEmpty() && runWordText(outcome) != runWordText(status)) line += QStringLiteral(" (%1)").arg(runWordText(outcome));
         return line;
     };
     for (auto it = runs().rbegin(); it != runs().rend(); ++it) {
