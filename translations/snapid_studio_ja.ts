@@ -3740,30 +3740,6 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
         <translation>実行を停止しました：アームは停止しています。</translation>
     </message>
     <message>
-        <source>Simulation: the plan would seat the part on the virtual cell.</source>
-        <translation>シミュレーション：この計画で仮想セル上の部品は嵌合します。</translation>
-    </message>
-    <message>
-        <source>Simulation: the plan would NOT seat the part on the virtual cell.</source>
-        <translation>シミュレーション：この計画では仮想セル上の部品は嵌合しません。</translation>
-    </message>
-    <message>
-        <source>Simulation: seated — the plan recovers the part on the virtual cell, where it has now been carried out (run a new insertion to try again).</source>
-        <translation>シミュレーション：嵌合 — この計画で仮想セル上の部品は回復します。計画は仮想セル上で実行済みです（もう一度試すには新しく挿入を実行してください）。</translation>
-    </message>
-    <message>
-        <source>Simulation: not seated — the plan does not recover the part here; it has been carried out (run a new insertion to try again).</source>
-        <translation>シミュレーション：未嵌合 — この計画ではここで部品は回復しません。計画は実行済みです（もう一度試すには新しく挿入を実行してください）。</translation>
-    </message>
-    <message>
-        <source>Executed: seated.</source>
-        <translation>実行結果：嵌合。</translation>
-    </message>
-    <message>
-        <source>Executed: not seated.</source>
-        <translation>実行結果：未嵌合。</translation>
-    </message>
-    <message>
         <source>Added to dataset &apos;%1&apos; as trial %2.</source>
         <translation>データセット「%1」に試行 %2 として追加しました。</translation>
     </message>
@@ -3794,6 +3770,42 @@ Limits in force (the safety envelope refuses any move outside them; Stop or Esc 
     <message>
         <source>Run %1: cannot write its log: %2</source>
         <translation>実行 %1: ログを書き込めません: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Simulation: the plan would seat the part on the virtual cell, after %n insertion(s).</source>
+        <translation>
+            <numerusform>シミュレーション：この計画で仮想セル上の部品は %n 回の挿入で嵌合します。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Simulation: the plan would NOT seat the part on the virtual cell (%n insertion(s)).</source>
+        <translation>
+            <numerusform>シミュレーション：この計画では仮想セル上の部品は嵌合しません（挿入 %n 回）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Simulation: seated after %n insertion(s) — the plan recovers the part on the virtual cell, where it has now been carried out (run a new insertion to try again).</source>
+        <translation>
+            <numerusform>シミュレーション：%n 回の挿入で嵌合 — この計画で仮想セル上の部品は回復します。計画は仮想セル上で実行済みです（もう一度試すには新しく挿入を実行してください）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Simulation: not seated after %n insertion(s) — the plan does not recover the part here; it has been carried out (run a new insertion to try again).</source>
+        <translation>
+            <numerusform>シミュレーション：%n 回の挿入で未嵌合 — この計画ではここで部品は回復しません。計画は実行済みです（もう一度試すには新しく挿入を実行してください）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Executed: seated after %n insertion(s).</source>
+        <translation>
+            <numerusform>実行結果：%n 回の挿入で嵌合。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Executed: not seated after %n insertion(s).</source>
+        <translation>
+            <numerusform>実行結果：%n 回の挿入で未嵌合。</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

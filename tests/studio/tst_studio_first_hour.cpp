@@ -277,9 +277,15 @@ private:
         click(child<QPushButton>(panel, "simulateButton"));
         QVERIFY(ended.wait(kTrialTimeout_ms));
         QCOMPARE(panel->currentRun()->outcome(), QStringLiteral("seated"));
+        // The insertions counted as `snapid run` counts them: the identified one and the retries.
+        const int simulated = panel->currentRun()->simulation->attempts;
+        QVERIFY(simulated >= 1);
         QCOMPARE(child<QLabel>(panel, "runOutcomeLabel")->text(),
-                 RunSession::tr("Simulation: seated — the plan recovers the part on the virtual cell, where it "
-                                "has now been carried out (run a new insertion to try again)."));
+                 RunSession::tr("Simulation: seated after %n insertion(s) — the plan recovers the part on the "
+                                "virtual cell, where it has now been carried out (run a new insertion to try "
+                                "again).", nullptr, simulated));
+        QVERIFY2(child<QLabel>(panel, "runOutcomeLabel")->text().contains(QStringLiteral("after %1 insertion").arg(simulated)),
+                 qPrintable(child<QLabel>(panel, "runOutcomeLabel")->text()));
         QVERIFY(!child<QWidget>(panel, "runOutcomeLabel")->visibleRegion().isEmpty());
         shoot(&window, "13-simulated-seated");
 
@@ -296,7 +302,8 @@ private:
         qInfo().noquote() << "The Execute confirmation:" << dialogs().seen().front().text; // for the walk's reader
         QVERIFY(!dialogs().seen().front().text.contains(QStringLiteral("  ("))); // a count without a unit: one space
         QCOMPARE(panel->currentRun()->outcome(), QStringLiteral("seated"));
-        QCOMPARE(child<QLabel>(panel, "runOutcomeLabel")->text(), RunSession::tr("Executed: seated."));
+        QCOMPARE(child<QLabel>(panel, "runOutcomeLabel")->text(),
+                 RunSession::tr("Executed: seated after %n insertion(s).", nullptr, panel->currentRun()->execution->attempts));
         QCOMPARE(child<QLabel>(panel, "decisionBanner")->text(), decision); // not a retry's "probing …"
         QCOMPARE(tick(window.findChild<QDockWidget*>(QStringLiteral("startChecklist")), 4), QStringLiteral("✔"));
         shoot(&window, "15-executed-seated");

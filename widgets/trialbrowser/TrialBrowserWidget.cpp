@@ -122,11 +122,7 @@ TrialBrowserWidget::TrialBrowserWidget(QWidget* parent) : QWidget(parent) {
     settings.beginGroup(kSettingsGroup);
     QHeaderView* header = _table->horizontalHeader();
     _userColumnLayout = header->restoreState(settings.value(QStringLiteral("header")).toByteArray());
-    // A saved width never cuts a header ("Outco…"): a narrower one (another font or language) widens.
-    for (int column = 0; _userColumnLayout && column < TrialTableModel::ColumnCount; ++column) {
-        const int needed = headerWidthFor(*header, _model->headerData(column, Qt::Horizontal).toString());
-        if (!header->isSectionHidden(column) && header->sectionSize(column) < needed) header->resizeSection(column, needed);
-    }
+    widenColumnsToHeaders();
     updateCount();
     updateActions();
 }
@@ -178,6 +174,7 @@ void TrialBrowserWidget::retranslateUi() {
     _exclude->setToolTip(tr("Excludes the selected trials from training (undoable)"));
     _include->setText(tr("&Include in training"));
     _include->setToolTip(tr("Includes the selected excluded trials again (undoable)"));
+    widenColumnsToHeaders(); // the headers' new words
     updateCount();
 }
 
@@ -228,6 +225,16 @@ void TrialBrowserWidget::appendTrials(const snapid::Dataset& dataset, std::size_
     }
     if (named) mirrorSelection();
     updateCount();
+}
+
+void TrialBrowserWidget::widenColumnsToHeaders() {
+    // No width cuts a header ("Outco…"): not a saved one (another font or language), not the
+    // defaults before the first rows size the columns, not after a language change.
+    QHeaderView* header = _table->horizontalHeader();
+    for (int column = 0; column < TrialTableModel::ColumnCount; ++column) {
+        const int needed = headerWidthFor(*header, _model->headerData(column, Qt::Horizontal).toString());
+        if (!header->isSectionHidden(column) && header->sectionSize(column) < needed) header->resizeSection(column, needed);
+    }
 }
 
 void TrialBrowserWidget::widenIdColumn() {

@@ -78,6 +78,7 @@ private:
     void createActions();
     void updateCount();
     void widenIdColumn();
+    void widenColumnsToHeaders();
     void updateActions();
     void updateSnapshotPreview();
 

@@ -261,6 +261,26 @@ private slots:
         browser.setDataset(&dataset);
         browser.show();
         QVERIFY(QTest::qWaitForWindowExposed(&browser));
+        const QStringList cut = cutHeaders(browser);
+        QVERIFY2(cut.isEmpty(), qPrintable(cut.join(QStringLiteral("; "))));
+    }
+
+    void anEmptyBrowserShowsWholeHeaders() {
+        // A first start: no saved widths, no rows to size the columns by (they were "dx (mm" and
+        // "Outco" at 1280x800).
+        TrialBrowserWidget browser;
+        const snapid::Dataset empty;
+        browser.setDataset(&empty);
+        browser.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&browser));
+        const QStringList cut = cutHeaders(browser);
+        QVERIFY2(cut.isEmpty(), qPrintable(cut.join(QStringLiteral("; "))));
+    }
+
+private:
+    /// The headers drawn shorter than their text, as "'Outcome' needs 52 px of 40".
+    static QStringList cutHeaders(TrialBrowserWidget& browser) {
+        QStringList cut;
         const QHeaderView* header = browser.tableView()->horizontalHeader();
         for (int column = 0; column < TrialTableModel::ColumnCount; ++column) {
             // Any column may be the sorted one: its indicator's room counts.
@@ -273,12 +293,12 @@ private slots:
             const QRect label = header->style()->subElementRect(QStyle::SE_HeaderLabel, &option, header);
             const int needed = header->fontMetrics().horizontalAdvance(option.text);
             // QHeaderView::paintSection elides the text to the label's width less 4 px.
-            QVERIFY2(needed <= label.width() - 4,
-                     qPrintable(QStringLiteral("'%1' needs %2 px of %3").arg(option.text).arg(needed).arg(label.width() - 4)));
+            if (needed > label.width() - 4)
+                cut << QStringLiteral("'%1' needs %2 px of %3").arg(option.text).arg(needed).arg(label.width() - 4);
         }
+        return cut;
     }
 
-private:
     QTemporaryDir _settingsDir;
 };
 

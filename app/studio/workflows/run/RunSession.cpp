@@ -354,15 +354,21 @@ void RunSession::onPlanDone(const QString& runId, bool onSession, bool simulatio
         emit message(simulation ? tr("Simulation stopped: the arm halted.") : tr("Execution stopped: the arm halted."));
     } else if (simulation && !onSession) {
         // The real cell has not moved: the plan can still be executed there.
-        emit message(done.seated ? tr("Simulation: the plan would seat the part on the virtual cell.")
-                                 : tr("Simulation: the plan would NOT seat the part on the virtual cell."));
+        // The count includes the run's identified insertion, as `snapid run` counts it.
+        const int n = done.attempts;
+        emit message(done.seated ? tr("Simulation: the plan would seat the part on the virtual cell, after %n insertion(s).", nullptr, n)
+                                 : tr("Simulation: the plan would NOT seat the part on the virtual cell (%n insertion(s)).", nullptr, n));
     } else {
         run->status = simulation ? RunStatus::Simulated : RunStatus::Executed;
-        emit message(simulation ? (done.seated ? tr("Simulation: seated — the plan recovers the part on the virtual cell, where it "
-                                                    "has now been carried out (run a new insertion to try again).")
-                                               : tr("Simulation: not seated — the plan does not recover the part here; it has "
-                                                    "been carried out (run a new insertion to try again)."))
-                                : (done.seated ? tr("Executed: seated.") : tr("Executed: not seated.")));
+        const int n = done.attempts;
+        emit message(simulation ? (done.seated ? tr("Simulation: seated after %n insertion(s) — the plan recovers the part on the "
+                                                    "virtual cell, where it has now been carried out (run a new insertion to try "
+                                                    "again).", nullptr, n)
+                                               : tr("Simulation: not seated after %n insertion(s) — the plan does not recover the "
+                                                    "part here; it has been carried out (run a new insertion to try again).",
+                                                    nullptr, n))
+                                : (done.seated ? tr("Executed: seated after %n insertion(s).", nullptr, n)
+                                               : tr("Executed: not seated after %n insertion(s).", nullptr, n)));
     }
     log(*run);
     emit runsChanged();
