@@ -72,6 +72,7 @@ std::vector<OptionSpec> trainingOptions() {
         {"no-search", "", "train with the fixed settings above (no self-calibration): today's models exactly"},
         choiceOption("search.scope"),
         choiceOption("search.guard"),
+        choiceOption("search.walk"),
         settingOption("search.fold_repeats", "R"),
         settingOption("fpca.basis_size", "K"),
         settingOption("fpca.roughness_penalty", "L"),
@@ -91,6 +92,7 @@ TrainingSettings trainingSettingsFrom(const CommandLine& cl, bool readTSpan) {
     s.search = !cl.has("no-search");
     s.searchScope = choiceOptionValue(cl, "search.scope", s.searchScope, searchScopeFromKey);
     s.searchGuard = choiceOptionValue(cl, "search.guard", s.searchGuard, searchGuardFromKey);
+    s.walk = choiceOptionValue(cl, "search.walk", s.walk, nodeWalkFromKey);
     return s;
 }
 

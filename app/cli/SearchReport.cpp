@@ -45,6 +45,7 @@ void printSearch(std::ostream& out, const Model& model) {
                         << settingText(pm.fpcaOf(n).componentCount(), n.classifier.svm.C, n.classifier.svm.gamma) << "\n";
                 }
             }
+            if (s.walk == NodeWalk::Probability) out << "  walk: by probability (each node's side of P = 0.5)\n";
         }
         for (const std::string& w : pm.trainingWarnings) out << "warning: " << w << "\n";
     }
@@ -60,6 +61,7 @@ nlohmann::json searchSummaryJson(const Model& model) {
             j["held_out_spread"] = pm.search->spread;
             j["fold_success"] = pm.search->foldSuccess;
             j["guard"] = std::string(searchGuardKey(pm.search->guard));
+            j["walk"] = std::string(nodeWalkKey(pm.search->walk));
             nlohmann::json nodes = nlohmann::json::array();
             for (const TreeNode& n : pm.tree.nodes)
                 if (!n.isLeaf())

@@ -42,6 +42,18 @@ bool PhasePath::uncertain(const IdentifySettings& requested) const {
 
 namespace {
 
+NodeWalk walkOf(const PhaseModel& pm) { return pm.search ? pm.search->walk : NodeWalk::Sign; }
+
+// The decision value measured from the walk's boundary, so that > 0 is the positive side either
+// way and |score| is the distance the paper's score threshold tests. By probability the boundary
+// is P = 1/2, A f + B = 0: f + B / A. A sigmoid without slope (the increasing-sigmoid guard's
+// constant prior, method.md 5) says nothing about a trial's side: there the sign decides.
+double walkScore(const ProbabilisticSvm& classifier, double decision, NodeWalk walk) {
+    const Sigmoid& s = classifier.sigmoid;
+    if (walk == NodeWalk::Sign || !(s.A < 0.0)) return decision;
+    return decision + s.B / s.A;
+}
+
 NodeVisit visitNode(const PhaseModel& pm, const TreeNode& node, const Eigen::Ref<const Eigen::MatrixXd>& curves) {
     const FpcaFit& fit = pm.fpcaOf(node);
     if (curves.rows() != fit.gridSize())
@@ -52,7 +64,7 @@ NodeVisit visitNode(const PhaseModel& pm, const TreeNode& node, const Eigen::Ref
     v.nodeId = node.id;
     v.component = node.component;
     v.features = fit.scores(curves.col(node.component));
-    v.score = node.classifier.decisionValue(v.features);
+    v.score = walkScore(node.classifier, node.classifier.decisionValue(v.features), walkOf(pm));
     const double pPositive = node.classifier.probability(v.features);
     v.positiveSide = v.score > 0;
     v.probability = v.positiveSide ? pPositive : 1.0 - pPositive;

@@ -20,7 +20,9 @@ namespace snapid {
 struct NodeVisit {
     int nodeId = 0;
     int component = 0;
-    double score = 0.0;        ///< signed SVM decision value; > 0 goes to the positive child
+    /// Signed SVM decision value, > 0 goes to the positive child; walked by probability
+    /// (NodeWalk), measured from the node's P = 1/2 boundary (decision value + B / A).
+    double score = 0.0;
     double probability = 0.0;  ///< Platt P(the side taken | x)
     double accuracy = 0.0;     ///< the node's LOO eq. (1)
     bool positiveSide = false;

@@ -29,6 +29,8 @@ struct PhaseSearch {
     /// Scope tree: the point of the best per-tree score (treeSetting unless the guard stepped
     /// back to a simpler one); empty in models written before the guard existed.
     std::optional<ClassifierSetting> bestSetting;
+    /// How the tree is walked (Identifier.cpp); models written before the key: by the sign.
+    NodeWalk walk = NodeWalk::Sign;
     std::vector<double> foldSuccess;  ///< per outer fold: share of held-out trials identified right
     double success = 0.0;             ///< mean of foldSuccess
     double spread = 0.0;              ///< standard deviation of foldSuccess (n - 1)

@@ -321,6 +321,8 @@ void readSearch(const JsonField& f, PhaseModel& pm) {
         if (const JsonField tree = s.member("tree_setting"); !tree.isNull()) search.treeSetting = setting(tree);
         // Models written before the guard existed have neither key: the best point, unguarded.
         if (s.has("guard")) search.guard = readChoice(s.member("guard"), "search.guard", searchGuardFromKey);
+        // Models written before the walk was a setting walk by the decision value's sign.
+        if (s.has("walk")) search.walk = readChoice(s.member("walk"), "search.walk", nodeWalkFromKey);
         if (s.has("best_setting"))
             if (const JsonField best = s.member("best_setting"); !best.isNull()) search.bestSetting = setting(best);
         const JsonField heldOut = s.member("held_out");
@@ -470,7 +472,7 @@ PhaseModel readPhase(const JsonField& f, int schema, TrainingSettings& settings)
     return pm;
 }
 
-// "search": false or {"scope", "components", "candidates"[, "guard", "fold_repeats"]}; a model file
+// "search": false or {"scope", "components", "candidates"[, "guard", "fold_repeats", "walk"]}; a model file
 // without the key was trained with fixed settings (before the search, or with --no-search).
 void readSearchSettings(const JsonField& f, TrainingSettings& s) {
     s.search = false;
@@ -493,6 +495,8 @@ void readSearchSettings(const JsonField& f, TrainingSettings& s) {
     else s.searchGuard = SearchGuard::None;
     if (search.has("fold_repeats")) readSetting(f, "search.fold_repeats", s);
     else s.searchFoldRepeats = 1;
+    if (search.has("walk")) s.walk = readChoice(search.member("walk"), "search.walk", nodeWalkFromKey);
+    else s.walk = NodeWalk::Sign;
 }
 
 TrainingSettings readSettings(const JsonField& f) {

@@ -121,6 +121,7 @@ void addSearchJson(const PhaseModel& pm, json& j) {
                   {"tree_setting", pm.search->treeSetting ? classifierSettingJson(*pm.search->treeSetting)
                                                           : json(nullptr)},
                   {"guard", std::string(searchGuardKey(pm.search->guard))},
+                  {"walk", std::string(nodeWalkKey(pm.search->walk))},
                   {"best_setting", pm.search->bestSetting ? classifierSettingJson(*pm.search->bestSetting)
                                                           : json(nullptr)},
                   {"held_out",
@@ -276,7 +277,8 @@ json trainingSettingsJson(const TrainingSettings& s) {
                                        {"components", s.searchComponents},
                                        {"candidates", s.searchCandidates},
                                        {"guard", std::string(searchGuardKey(s.searchGuard))},
-                                       {"fold_repeats", s.searchFoldRepeats}}
+                                       {"fold_repeats", s.searchFoldRepeats},
+                                       {"walk", std::string(nodeWalkKey(s.walk))}}
                                 : json(false)}};
 }
 

@@ -86,6 +86,7 @@ PhaseModel trainPhase(const PhaseTrainingData& data, double tSpanSeconds, const 
     if (settings.search) {
         PhaseSearch search;
         search.scope = settings.searchScope;
+        search.walk = settings.walk;
         search.treeSetting = builder.treeSetting();
         if (search.treeSetting) {
             search.guard = settings.searchGuard;

@@ -22,6 +22,8 @@ std::string_view searchGuardKey(SearchGuard g) {
     return "separating";
 }
 
+std::string_view nodeWalkKey(NodeWalk w) { return w == NodeWalk::Sign ? "sign" : "probability"; }
+
 namespace {
 
 /// The value of `values` whose key is `key`: each key is spelt once, in its Key function.
@@ -40,6 +42,9 @@ std::optional<SearchScope> searchScopeFromKey(std::string_view key) {
 std::optional<SearchGuard> searchGuardFromKey(std::string_view key) {
     return fromKey(key, {SearchGuard::None, SearchGuard::OneSe, SearchGuard::OneSeScores, SearchGuard::Separating},
                    searchGuardKey);
+}
+std::optional<NodeWalk> nodeWalkFromKey(std::string_view key) {
+    return fromKey(key, {NodeWalk::Sign, NodeWalk::Probability}, nodeWalkKey);
 }
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key) {
     return fromKey(key, {FpcaMethod::BSpline, FpcaMethod::Discrete}, fpcaMethodKey);

@@ -36,6 +36,14 @@ enum class SearchGuard {
     Separating,  ///< the best point among those whose held-out decisions separate at most nodes
 };
 
+/// Which child a walk takes at a node (method.md, "Online identification"). The search scores a
+/// split by its Platt probabilities (eq. (1)); a sigmoid fitted to held-out decisions of one sign
+/// can still rank the trials well, and a walk by that sign then sends every trial to one side.
+enum class NodeWalk {
+    Sign,        ///< decision value > 0: the positive child (the paper's; every --no-search model)
+    Probability, ///< P(positive) > 0.5 through the node's Platt sigmoid (libsvm's svm_predict with -b 1)
+};
+
 /// The settings of one node classifier that the search chooses.
 struct ClassifierSetting {
     int components = 2; ///< p: fPCA scores
@@ -64,6 +72,7 @@ struct TrainingSettings {
     int searchCandidates = 3;                     ///< best-ranked splits a node searches over
     SearchGuard searchGuard = SearchGuard::None;  ///< per tree: how the tree's point is chosen
     int searchFoldRepeats = 1;                    ///< fold splits the search's scores average over
+    NodeWalk walk = NodeWalk::Sign;               ///< with the search: how its trees are walked
 };
 
 std::string_view fpcaMethodKey(FpcaMethod m);   ///< "bspline" | "discrete"
@@ -73,6 +82,8 @@ std::string_view searchScopeKey(SearchScope s); ///< "node" | "tree"
 std::optional<SearchScope> searchScopeFromKey(std::string_view key);
 std::string_view searchGuardKey(SearchGuard g); ///< "none" | "one-se" | "one-se-scores" | "separating"
 std::optional<SearchGuard> searchGuardFromKey(std::string_view key);
+std::string_view nodeWalkKey(NodeWalk w);       ///< "sign" | "probability"
+std::optional<NodeWalk> nodeWalkFromKey(std::string_view key);
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key);
 std::optional<FpcaScope> fpcaScopeFromKey(std::string_view key);
 std::optional<Selection> selectionFromKey(std::string_view key);

@@ -41,7 +41,7 @@ private slots:
     }
 
     void choiceHelpLinesComeFromTheDescription() {
-        QCOMPARE(int(snapid::trainingChoiceSpecs().size()), 5);
+        QCOMPARE(int(snapid::trainingChoiceSpecs().size()), 6);
         for (const snapid::ChoiceSettingInfo& info : snapid::trainingChoiceSpecs()) {
             const QString line = helpLine(_help, info.option);
             QVERIFY2(!line.isEmpty(), info.option);

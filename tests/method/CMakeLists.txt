@@ -36,6 +36,7 @@ snapid_method_test(tst_plan_size)
 # The search's tests also train on a small virtual-cell plan.
 snapid_method_test(tst_search)
 snapid_method_test(tst_search_guard)
+snapid_method_test(tst_node_walk)
 target_link_libraries(tst_search PRIVATE snapid_cell)
 snapid_method_test(tst_fusion)
 # Trains on virtual-cell campaigns simulated in memory (snapid_cell's batch simulation).
