@@ -46,6 +46,8 @@ void printSearch(std::ostream& out, const Model& model) {
                 }
             }
             if (s.walk == NodeWalk::Probability) out << "  walk: by probability (each node's side of P = 0.5)\n";
+            if (s.walk == NodeWalk::SignElseProbability)
+                out << "  walk: by sign where a node's held-out decisions separate it, else by probability\n";
         }
         for (const std::string& w : pm.trainingWarnings) out << "warning: " << w << "\n";
     }

@@ -48,9 +48,12 @@ NodeWalk walkOf(const PhaseModel& pm) { return pm.search ? pm.search->walk : Nod
 // way and |score| is the distance the paper's score threshold tests. By probability the boundary
 // is P = 1/2, A f + B = 0: f + B / A. A sigmoid without slope (the increasing-sigmoid guard's
 // constant prior, method.md 5) says nothing about a trial's side: there the sign decides.
-double walkScore(const ProbabilisticSvm& classifier, double decision, NodeWalk walk) {
-    const Sigmoid& s = classifier.sigmoid;
-    if (walk == NodeWalk::Sign || !(s.A < 0.0)) return decision;
+// sign-else-probability keeps the sign where the node's held-out decisions separate its trials.
+double walkScore(const TreeNode& node, double decision, NodeWalk walk) {
+    const Sigmoid& s = node.classifier.sigmoid;
+    const bool signSeparates = node.looBalancedAccuracy > 0.5;
+    if (walk == NodeWalk::Sign || (walk == NodeWalk::SignElseProbability && signSeparates) || !(s.A < 0.0))
+        return decision;
     return decision + s.B / s.A;
 }
 
@@ -64,7 +67,7 @@ NodeVisit visitNode(const PhaseModel& pm, const TreeNode& node, const Eigen::Ref
     v.nodeId = node.id;
     v.component = node.component;
     v.features = fit.scores(curves.col(node.component));
-    v.score = walkScore(node.classifier, node.classifier.decisionValue(v.features), walkOf(pm));
+    v.score = walkScore(node, node.classifier.decisionValue(v.features), walkOf(pm));
     const double pPositive = node.classifier.probability(v.features);
     v.positiveSide = v.score > 0;
     v.probability = v.positiveSide ? pPositive : 1.0 - pPositive;

@@ -67,9 +67,11 @@ const std::vector<ChoiceSettingInfo> kChoices = {
      searchGuardKey(kDefaults.searchGuard),
      "per tree: the best point, the simplest within one standard error of it, the fewest scores within it, "
      "or the best whose decisions separate every node they can"},
-    {"search.walk", "walk", {nodeWalkKey(NodeWalk::Sign), nodeWalkKey(NodeWalk::Probability)},
+    {"search.walk", "walk",
+     {nodeWalkKey(NodeWalk::Sign), nodeWalkKey(NodeWalk::Probability), nodeWalkKey(NodeWalk::SignElseProbability)},
      nodeWalkKey(kDefaults.walk),
-     "with the search: walk each node by the sign of its decision value or by its calibrated probability"},
+     "with the search: walk each node by the sign of its decision value, by its calibrated probability, "
+     "or by the sign where its held-out decisions separate the node and else the probability"},
 };
 
 } // namespace

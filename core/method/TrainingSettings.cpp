@@ -22,7 +22,14 @@ std::string_view searchGuardKey(SearchGuard g) {
     return "separating";
 }
 
-std::string_view nodeWalkKey(NodeWalk w) { return w == NodeWalk::Sign ? "sign" : "probability"; }
+std::string_view nodeWalkKey(NodeWalk w) {
+    switch (w) {
+    case NodeWalk::Sign: return "sign";
+    case NodeWalk::Probability: return "probability";
+    case NodeWalk::SignElseProbability: break;
+    }
+    return "sign-else-probability";
+}
 
 namespace {
 
@@ -44,7 +51,7 @@ std::optional<SearchGuard> searchGuardFromKey(std::string_view key) {
                    searchGuardKey);
 }
 std::optional<NodeWalk> nodeWalkFromKey(std::string_view key) {
-    return fromKey(key, {NodeWalk::Sign, NodeWalk::Probability}, nodeWalkKey);
+    return fromKey(key, {NodeWalk::Sign, NodeWalk::Probability, NodeWalk::SignElseProbability}, nodeWalkKey);
 }
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key) {
     return fromKey(key, {FpcaMethod::BSpline, FpcaMethod::Discrete}, fpcaMethodKey);

@@ -42,6 +42,9 @@ enum class SearchGuard {
 enum class NodeWalk {
     Sign,        ///< decision value > 0: the positive child (the paper's; every --no-search model)
     Probability, ///< P(positive) > 0.5 through the node's Platt sigmoid (libsvm's svm_predict with -b 1)
+    /// The sign where the node's leave-one-out decisions separate its trials (hard balanced
+    /// accuracy above 1/2), the probability where they do not.
+    SignElseProbability,
 };
 
 /// The settings of one node classifier that the search chooses.
@@ -72,7 +75,7 @@ struct TrainingSettings {
     int searchCandidates = 3;                     ///< best-ranked splits a node searches over
     SearchGuard searchGuard = SearchGuard::None;  ///< per tree: how the tree's point is chosen
     int searchFoldRepeats = 1;                    ///< fold splits the search's scores average over
-    NodeWalk walk = NodeWalk::Sign;               ///< with the search: how its trees are walked
+    NodeWalk walk = NodeWalk::SignElseProbability; ///< with the search: how its trees are walked (measured: method.md 14.4)
 };
 
 std::string_view fpcaMethodKey(FpcaMethod m);   ///< "bspline" | "discrete"
@@ -82,7 +85,7 @@ std::string_view searchScopeKey(SearchScope s); ///< "node" | "tree"
 std::optional<SearchScope> searchScopeFromKey(std::string_view key);
 std::string_view searchGuardKey(SearchGuard g); ///< "none" | "one-se" | "one-se-scores" | "separating"
 std::optional<SearchGuard> searchGuardFromKey(std::string_view key);
-std::string_view nodeWalkKey(NodeWalk w);       ///< "sign" | "probability"
+std::string_view nodeWalkKey(NodeWalk w);       ///< "sign" | "probability" | "sign-else-probability"
 std::optional<NodeWalk> nodeWalkFromKey(std::string_view key);
 std::optional<FpcaMethod> fpcaMethodFromKey(std::string_view key);
 std::optional<FpcaScope> fpcaScopeFromKey(std::string_view key);

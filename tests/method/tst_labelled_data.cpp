@@ -124,7 +124,7 @@ private slots:
 
     // A harder set with a known optimum: 3 states on an Fz amplitude ladder, neighbours 2.5
     // standard deviations apart, so no classifier can expect more than 85.9 % (Bayes; the Bayes
-    // rule itself gets 86.0 % of these 600 held-out trials). SnapID measured 84.3 % (train seed
+    // rule itself gets 86.0 % of these 600 held-out trials). SnapID measured 85.3 % (train seed
     // 21, held-out seed 22); the floor is that less 2 points, the ceiling the Bayes rate plus 3
     // binomial standard errors.
     void ladderNearBayesRate() {
@@ -151,7 +151,7 @@ private slots:
         qInfo("ladder: SnapID %.1f %% held out, the Bayes rule %.1f %%, Bayes-optimal %.1f %%", 100 * rate,
               100 * bayesMeasured, 100 * bayes);
         QVERIFY2(rate <= ceiling, qPrintable(QString::number(rate)));
-        QVERIFY2(rate >= 0.823, qPrintable(QString::number(rate)));
+        QVERIFY2(rate >= 0.833, qPrintable(QString::number(rate)));
     }
 
     // The 5-state ladder of method.md 14.4 (states 1/2/4/6/9, 15 samples, neighbours 3 standard

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // How a tree trained with the search is walked (method.md 10, search.walk): by the sign of each
-// node's decision value (the paper's) or by the side of P = 1/2 of its Platt sigmoid, the
-// probability eq. (1) scored the split with. The known answer: a 3-state ladder draw whose chosen
-// point sends every held-out trial to one side of the root by sign, while its sigmoid still splits
-// them; the record in the model; --no-search and thread counts unaffected.
+// node's decision value (the paper's), by the side of P = 1/2 of its Platt sigmoid, the
+// probability eq. (1) scored the split with, or (the default) by the sign where the node's
+// held-out decisions separate its trials and else by the probability. The known answer: a 3-state
+// ladder draw whose chosen point sends nearly every held-out trial to one side of the root by
+// sign, while its sigmoid still splits them; the record in the model; --no-search and thread
+// counts unaffected.
 #include "LabelledSets.h"
 
 #include "method/Error.h"
@@ -108,6 +110,28 @@ private slots:
               100 * probabilityRate);
         QVERIFY(signRate < 0.70);
         QVERIFY(probabilityRate >= 0.80);
+    }
+
+    // sign-else-probability: the root of draw 27, whose leave-one-out decisions do not separate
+    // its trials (hard balanced accuracy 1/2), is walked by probability; a draw whose nodes all
+    // separate is walked, and decided, exactly as by sign.
+    void theSignIsKeptWhereItSeparates() {
+        const Dataset valid = ladderValid(27);
+        const Model hybrid = trainModel(ladderTrain(27), ladderSettings(NodeWalk::SignElseProbability), threads(2));
+        QVERIFY(hybrid.phases[0].tree.root().looBalancedAccuracy <= 0.5);
+        const int n = int(valid.trials.size());
+        const int positive = positiveAtRoot(hybrid, valid);
+        QVERIFY2(positive > n / 5 && positive < n - n / 5, qPrintable(QString::number(positive)));
+        const double rate = finalSuccess(hybrid, valid);
+        qInfo("replica 27, final decision: sign where it separates, else by probability %.1f %%", 100 * rate);
+        QVERIFY(rate >= 0.80);
+
+        const Model sign = trainModel(ladderTrain(3), ladderSettings(NodeWalk::Sign), threads(2));
+        const Model kept = trainModel(ladderTrain(3), ladderSettings(NodeWalk::SignElseProbability), threads(2));
+        for (const TreeNode* node : sign.phases[0].tree.internalNodes()) QVERIFY(node->looBalancedAccuracy > 0.5);
+        const auto a = evaluateModel(sign, ladderValid(3), IdentifySettings{}, 2);
+        const auto b = evaluateModel(kept, ladderValid(3), IdentifySettings{}, 2);
+        for (size_t i = 0; i < a.trials.size(); ++i) QCOMPARE(b.trials[i].decision.state, a.trials[i].decision.state);
     }
 
     // Walked by probability, the side taken is the more probable one at every node, and the
