@@ -124,6 +124,8 @@ private slots:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY(r.out.contains("54 labelled trials, sha256"));
         QVERIFY(r.out.contains("phase probe_nx"));
+        // The model's walk (settings.search.walk, method.md 10) read back.
+        QVERIFY(r.out.contains("walk: by sign where a node's held-out decisions separate it, else by probability"));
         const Run d = runSnapid({"inspect", _model, "--dot"});
         QCOMPARE(d.exitCode, 0);
         QVERIFY(d.out.startsWith("digraph snapid_model {"));
