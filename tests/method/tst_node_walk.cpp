@@ -185,9 +185,16 @@ private slots:
         QCOMPARE(modelText(b), modelText(a));
     }
 
+    // The default (sign-else-probability) walks draw 27's root by probability, the rest by sign.
     void theWalkIsIdenticalForAnyThreadCount() {
-        const TrainingSettings s = ladderSettings(NodeWalk::Probability);
-        QCOMPARE(modelText(trainModel(ladderTrain(27), s, threads(1))), modelText(trainModel(ladderTrain(27), s, threads(2))));
+        TrainingSettings s = ladderSettings(NodeWalk::Sign);
+        s.walk = TrainingSettings{}.walk;
+        QCOMPARE(s.walk, NodeWalk::SignElseProbability);
+        for (NodeWalk walk : {NodeWalk::SignElseProbability, NodeWalk::Probability}) {
+            s.walk = walk;
+            QCOMPARE(modelText(trainModel(ladderTrain(27), s, threads(1))),
+                     modelText(trainModel(ladderTrain(27), s, threads(2))));
+        }
     }
 };
 
