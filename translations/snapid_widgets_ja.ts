@@ -624,6 +624,10 @@
         <source>%1 · node %2 · %3: %4 vs %5</source>
         <translation>%1 · ノード %2 · %3: %4 対 %5</translation>
     </message>
+    <message>
+        <source>boundary P = 0.5</source>
+        <translation>決定境界 P = 0.5</translation>
+    </message>
 </context>
 <context>
     <name>snapid::widgets::StateText</name>

@@ -40,22 +40,25 @@ bool PhasePath::uncertain(const IdentifySettings& requested) const {
     return std::any_of(visits.begin(), visits.end(), [&](const NodeVisit& v) { return v.underThresholds(s); });
 }
 
-namespace {
+NodeWalk treeWalk(const PhaseModel& pm) { return pm.search ? pm.search->walk : NodeWalk::Sign; }
 
-NodeWalk walkOf(const PhaseModel& pm) { return pm.search ? pm.search->walk : NodeWalk::Sign; }
+// A sigmoid without slope (the increasing-sigmoid guard's constant prior, method.md 5) says
+// nothing about a trial's side: there the sign decides. sign-else-probability keeps the sign
+// where the node's held-out decisions separate its trials.
+bool walksByProbability(const TreeNode& node, NodeWalk walk) {
+    const bool signSeparates = node.looBalancedAccuracy > 0.5;
+    if (walk == NodeWalk::Sign || (walk == NodeWalk::SignElseProbability && signSeparates)) return false;
+    return node.classifier.sigmoid.A < 0.0;
+}
 
-// The decision value measured from the walk's boundary, so that > 0 is the positive side either
-// way and |score| is the distance the paper's score threshold tests. By probability the boundary
-// is P = 1/2, A f + B = 0: f + B / A. A sigmoid without slope (the increasing-sigmoid guard's
-// constant prior, method.md 5) says nothing about a trial's side: there the sign decides.
-// sign-else-probability keeps the sign where the node's held-out decisions separate its trials.
+// By probability the boundary is P = 1/2, A f + B = 0: the score is f + B / A, so that > 0 is the
+// positive side either way and |score| is the distance the paper's score threshold tests.
 double walkScore(const TreeNode& node, double decision, NodeWalk walk) {
     const Sigmoid& s = node.classifier.sigmoid;
-    const bool signSeparates = node.looBalancedAccuracy > 0.5;
-    if (walk == NodeWalk::Sign || (walk == NodeWalk::SignElseProbability && signSeparates) || !(s.A < 0.0))
-        return decision;
-    return decision + s.B / s.A;
+    return walksByProbability(node, walk) ? decision + s.B / s.A : decision;
 }
+
+namespace {
 
 NodeVisit visitNode(const PhaseModel& pm, const TreeNode& node, const Eigen::Ref<const Eigen::MatrixXd>& curves) {
     const FpcaFit& fit = pm.fpcaOf(node);
@@ -67,7 +70,7 @@ NodeVisit visitNode(const PhaseModel& pm, const TreeNode& node, const Eigen::Ref
     v.nodeId = node.id;
     v.component = node.component;
     v.features = fit.scores(curves.col(node.component));
-    v.score = walkScore(node, node.classifier.decisionValue(v.features), walkOf(pm));
+    v.score = walkScore(node, node.classifier.decisionValue(v.features), treeWalk(pm));
     const double pPositive = node.classifier.probability(v.features);
     v.positiveSide = v.score > 0;
     v.probability = v.positiveSide ? pPositive : 1.0 - pPositive;

@@ -75,6 +75,16 @@ struct Decision {
     std::optional<PhasePath> probeNx;
 };
 
+/// How the tree of `phaseModel` is walked: its search's walk, the sign without a search.
+NodeWalk treeWalk(const PhaseModel& phaseModel);
+/// Whether `walk` sends a trial at `node` by the side of P = 1/2 of its Platt sigmoid (else by
+/// the sign of its decision value): by probability everywhere, or where the node's held-out
+/// decisions do not separate its trials (sign-else-probability); never on a sigmoid without slope.
+bool walksByProbability(const TreeNode& node, NodeWalk walk);
+/// The decision value `decision` measured from the walk's boundary at `node`: > 0 sends the trial
+/// to the positive child (NodeVisit::score).
+double walkScore(const TreeNode& node, double decision, NodeWalk walk);
+
 /// Walks the tree of `phaseModel` with `curves` (grid points x 6, on the phase's grid).
 PhasePath walkTree(const PhaseModel& phaseModel, const Eigen::Ref<const Eigen::MatrixXd>& curves);
 

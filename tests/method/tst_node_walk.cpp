@@ -22,23 +22,15 @@ using namespace snapid;
 
 namespace {
 
-// tst_search_guard's draw: replica R of write_labelled_sets' ladder-3 (states 1/3/8, 40 trials
-// each, 20 samples at 50 Hz, seed 21 + 1000 R), held out: its 200 trials per state (seed + 1).
-testing::LabelledSetShape ladderShape(uint64_t replica) { return {{1, 3, 8}, 40, 20, 50.0, 21 + 1000 * replica}; }
-
-Dataset ladderTrain(uint64_t replica) { return testing::ladderSet(ladderShape(replica), 2.5); }
-
-Dataset ladderValid(uint64_t replica) {
-    testing::LabelledSetShape shape = ladderShape(replica);
-    shape.trialsPerState = 200;
-    shape.seed += 1;
-    return testing::ladderSet(shape, 2.5);
-}
+// tst_search_guard's draws: replica R of write_labelled_sets' ladder-3, held out: its 200 trials
+// per state (testing::ladderReplicaTrain / ladderReplicaValid).
+using testing::ladderReplicaTrain;
+using testing::ladderReplicaValid;
 
 // As `snapid train --t-span 0.38` (the replicas script's settings.txt).
 TrainingSettings ladderSettings(NodeWalk walk) {
     TrainingSettings s;
-    s.tSpanSeconds = testing::shapeDurationSeconds(ladderShape(0));
+    s.tSpanSeconds = testing::shapeDurationSeconds(testing::ladderReplicaShape(0));
     s.walk = walk;
     return s;
 }
@@ -82,8 +74,8 @@ private slots:
     // other draws do. Training is the same either way: only the walk (and what is fitted on the
     // out-of-fold walks: the calibration and the chosen rule) differs.
     void aOneSidedRootIsSplitByTheProbabilityWalk() {
-        const Dataset train = ladderTrain(27);
-        const Dataset valid = ladderValid(27);
+        const Dataset train = ladderReplicaTrain(27);
+        const Dataset valid = ladderReplicaValid(27);
         const Model bySign = trainModel(train, ladderSettings(NodeWalk::Sign), threads(2));
         const Model byProbability = trainModel(train, ladderSettings(NodeWalk::Probability), threads(2));
         const TreeNode& root = bySign.phases[0].tree.root();
@@ -116,8 +108,8 @@ private slots:
     // its trials (hard balanced accuracy 1/2), is walked by probability; a draw whose nodes all
     // separate is walked, and decided, exactly as by sign.
     void theSignIsKeptWhereItSeparates() {
-        const Dataset valid = ladderValid(27);
-        const Model hybrid = trainModel(ladderTrain(27), ladderSettings(NodeWalk::SignElseProbability), threads(2));
+        const Dataset valid = ladderReplicaValid(27);
+        const Model hybrid = trainModel(ladderReplicaTrain(27), ladderSettings(NodeWalk::SignElseProbability), threads(2));
         QVERIFY(hybrid.phases[0].tree.root().looBalancedAccuracy <= 0.5);
         const int n = int(valid.trials.size());
         const int positive = positiveAtRoot(hybrid, valid);
@@ -126,19 +118,19 @@ private slots:
         qInfo("replica 27, final decision: sign where it separates, else by probability %.1f %%", 100 * rate);
         QVERIFY(rate >= 0.80);
 
-        const Model sign = trainModel(ladderTrain(3), ladderSettings(NodeWalk::Sign), threads(2));
-        const Model kept = trainModel(ladderTrain(3), ladderSettings(NodeWalk::SignElseProbability), threads(2));
+        const Model sign = trainModel(ladderReplicaTrain(3), ladderSettings(NodeWalk::Sign), threads(2));
+        const Model kept = trainModel(ladderReplicaTrain(3), ladderSettings(NodeWalk::SignElseProbability), threads(2));
         for (const TreeNode* node : sign.phases[0].tree.internalNodes()) QVERIFY(node->looBalancedAccuracy > 0.5);
-        const auto a = evaluateModel(sign, ladderValid(3), IdentifySettings{}, 2);
-        const auto b = evaluateModel(kept, ladderValid(3), IdentifySettings{}, 2);
+        const auto a = evaluateModel(sign, ladderReplicaValid(3), IdentifySettings{}, 2);
+        const auto b = evaluateModel(kept, ladderReplicaValid(3), IdentifySettings{}, 2);
         for (size_t i = 0; i < a.trials.size(); ++i) QCOMPARE(b.trials[i].decision.state, a.trials[i].decision.state);
     }
 
     // Walked by probability, the side taken is the more probable one at every node, and the
     // visit's score (the decision value less the sigmoid's boundary) is positive exactly there.
     void theSideTakenIsTheMoreProbable() {
-        const Model m = trainModel(ladderTrain(27), ladderSettings(NodeWalk::Probability), threads(2));
-        const Dataset valid = ladderValid(27);
+        const Model m = trainModel(ladderReplicaTrain(27), ladderSettings(NodeWalk::Probability), threads(2));
+        const Dataset valid = ladderReplicaValid(27);
         for (const Trial& t : valid.trials) {
             const PhasePath path = identifyPhase(*m.phase(Phase::Assembly), t.phase(Phase::Assembly), t.id);
             for (const NodeVisit& v : path.visits) {
@@ -151,7 +143,7 @@ private slots:
     // The settings and each phase's search block keep the walk; files written before it (no key)
     // walk by the sign; an unknown walk is refused naming the field.
     void theModelRecordsTheWalk() {
-        const Model m = trainModel(ladderTrain(3), ladderSettings(NodeWalk::Probability), threads(2));
+        const Model m = trainModel(ladderReplicaTrain(3), ladderSettings(NodeWalk::Probability), threads(2));
         const nlohmann::json j = modelToJson(m);
         QCOMPARE(j["settings"]["search"]["walk"].get<std::string>(), std::string("probability"));
         QCOMPARE(j["phases"][0]["search"]["walk"].get<std::string>(), std::string("probability"));
@@ -179,8 +171,8 @@ private slots:
     void withoutTheSearchTheWalkIsTheSign() {
         TrainingSettings sign = ladderSettings(NodeWalk::Sign), probability = ladderSettings(NodeWalk::Probability);
         sign.search = probability.search = false;
-        const Model a = trainModel(ladderTrain(27), sign, threads(2));
-        const Model b = trainModel(ladderTrain(27), probability, threads(2));
+        const Model a = trainModel(ladderReplicaTrain(27), sign, threads(2));
+        const Model b = trainModel(ladderReplicaTrain(27), probability, threads(2));
         QVERIFY(!b.phases[0].search.has_value());
         QCOMPARE(modelText(b), modelText(a));
     }
@@ -192,8 +184,8 @@ private slots:
         QCOMPARE(s.walk, NodeWalk::SignElseProbability);
         for (NodeWalk walk : {NodeWalk::SignElseProbability, NodeWalk::Probability}) {
             s.walk = walk;
-            QCOMPARE(modelText(trainModel(ladderTrain(27), s, threads(1))),
-                     modelText(trainModel(ladderTrain(27), s, threads(2))));
+            QCOMPARE(modelText(trainModel(ladderReplicaTrain(27), s, threads(1))),
+                     modelText(trainModel(ladderReplicaTrain(27), s, threads(2))));
         }
     }
 };

@@ -152,4 +152,15 @@ double ladderBayesRate(int classCount, double separation) {
     return 1.0 - 2.0 * (classCount - 1) / classCount * normalTail(separation / 2.0);
 }
 
+LabelledSetShape ladderReplicaShape(uint64_t replica) { return {{1, 3, 8}, 40, 20, 50.0, 21 + 1000 * replica}; }
+
+Dataset ladderReplicaTrain(uint64_t replica) { return ladderSet(ladderReplicaShape(replica), kLadderReplicaSeparation); }
+
+Dataset ladderReplicaValid(uint64_t replica) {
+    LabelledSetShape shape = ladderReplicaShape(replica);
+    shape.trialsPerState = 200;
+    shape.seed += 1;
+    return ladderSet(shape, kLadderReplicaSeparation);
+}
+
 } // namespace snapid::testing

@@ -47,4 +47,12 @@ int ladderBayesState(const LabelledSetShape& shape, double separation, const Pro
 /// standard deviations apart: 1 - 2 (K - 1) / K * Q(separation / 2), Q the normal tail.
 double ladderBayesRate(int classCount, double separation);
 
+/// Replica R of write_labelled_sets' ladder-3 (and ladder_replicas.py's): states 1/3/8, 40 trials
+/// each, 20 samples at 50 Hz, seed 21 + 1000 R, separation 2.5 (method.md 14.4's draws).
+LabelledSetShape ladderReplicaShape(uint64_t replica);
+inline constexpr double kLadderReplicaSeparation = 2.5;
+Dataset ladderReplicaTrain(uint64_t replica);
+/// The replica's held-out trials: 200 per state, seed + 1.
+Dataset ladderReplicaValid(uint64_t replica);
+
 } // namespace snapid::testing

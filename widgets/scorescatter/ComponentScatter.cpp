@@ -5,6 +5,7 @@
 
 #include "common/PlotAxis.h"
 
+#include "method/Identifier.h"
 #include "method/NodeScatter.h"
 
 #include <algorithm>
@@ -54,7 +55,11 @@ ComponentScatter computeComponentScatter(const PhaseModel& phaseModel, const Tre
         }
         if (c.featureCount() >= 2) {
             out.decisionGrid = c.decisionGrid({out.x0, out.y0}, {out.x1, out.y1}, gridColumns, gridRows);
-            out.boundary = contourSegments(out.decisionGrid, out.x0, out.x1, out.y0, out.y1, 0.0);
+            // The regions and the boundary are the walk's: the side a trial is sent to.
+            const NodeWalk walk = treeWalk(phaseModel);
+            out.walkedByProbability = walksByProbability(node, walk);
+            out.walkGrid = out.decisionGrid.unaryExpr([&](double f) { return walkScore(node, f, walk); });
+            out.boundary = contourSegments(out.walkGrid, out.x0, out.x1, out.y0, out.y1, 0.0);
             out.margins = contourSegments(out.decisionGrid, out.x0, out.x1, out.y0, out.y1, 1.0);
             const auto lower = contourSegments(out.decisionGrid, out.x0, out.x1, out.y0, out.y1, -1.0);
             out.margins.insert(out.margins.end(), lower.begin(), lower.end());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the score scatter draws for one component of a node, computed off the GUI thread: the
-// training trials' scores, the view range and, on the node's own component, the SVM's regions.
+// training trials' scores, the view range and, on the node's own component, the SVM's regions
+// as the model's walk sends trials (by the decision value's sign or the Platt probability).
 #pragma once
 
 #include "method/Fpca.h"
@@ -32,7 +33,10 @@ struct ComponentScatter {
     std::vector<bool> isSupportVector;    ///< per trial
     double x0 = 0, x1 = 1, y0 = 0, y1 = 1; ///< view range (PC1, PC2), padded around the points
     Eigen::MatrixXd decisionGrid;         ///< rows = PC2 from y0 to y1, columns = PC1 from x0 to x1
-    std::vector<QLineF> boundary;         ///< decision value 0, data coordinates
+    /// decisionGrid measured from the walk's boundary (walkScore): > 0 the positive child's side
+    Eigen::MatrixXd walkGrid;
+    bool walkedByProbability = false;     ///< the node sends trials by P = 1/2 (walksByProbability)
+    std::vector<QLineF> boundary;         ///< walk score 0 (f = 0 or P = 1/2), data coordinates
     std::vector<QLineF> margins;          ///< decision values -1 and +1
 
     double pc1(int i) const { return scores(i, 0); }
@@ -43,7 +47,8 @@ struct ComponentScatter {
 /// Computes the scatter of `component` at `node` with the core's nodeScatter() (which fits the
 /// fPCA for a component the node does not split on: slow, so call it from a worker thread) and,
 /// on the split component, the classifier's decision values on a gridColumns x gridRows grid
-/// over the view range (ProbabilisticSvm::decisionGrid) with its 0 and +-1 level lines.
+/// over the view range (ProbabilisticSvm::decisionGrid), its +-1 level lines (the margins), and
+/// where the model's walk (core walkScore) changes sides.
 ComponentScatter computeComponentScatter(const PhaseModel& phaseModel, const TreeNode& node,
                                          const PhaseTrainingData& data, int component,
                                          const TrainingSettings& settings, int gridColumns = 160,

@@ -206,9 +206,13 @@ void ScoreScatterWidget::drawLegend(QPainter& painter, const QRectF& rect) const
     };
     swatch(positiveSideColor(), side(node->positiveStates));
     swatch(negativeSideColor(), side(node->negativeStates));
+    // The boundary where the model's walk changes sides at this node (ComponentScatter::boundary).
+    const ComponentScatter* split = scatter(node->component);
+    const bool byProbability = split && split->walkedByProbability;
     painter.setPen(QPen(QColor(25, 25, 25), 1.8));
     painter.drawLine(QPointF(x, y), QPointF(x + 12, y));
-    text(compact ? QStringLiteral("f = 0") : tr("boundary f = 0"));
+    if (byProbability) text(compact ? QStringLiteral("P = 0.5") : tr("boundary P = 0.5"));
+    else text(compact ? QStringLiteral("f = 0") : tr("boundary f = 0"));
     painter.setPen(QPen(QColor(70, 70, 70), 1.0, Qt::DashLine));
     painter.drawLine(QPointF(x, y), QPointF(x + 12, y));
     text(compact ? QStringLiteral("f = \u00b11") : tr("margins f = ±1"));

@@ -316,11 +316,10 @@ QImage ScoreScatterWidget::regionImage(const ComponentScatter& s) const {
     for (int r = 0; r < ny; ++r) {
         QRgb* line = reinterpret_cast<QRgb*>(image.scanLine(ny - 1 - r)); // row 0 is the lowest PC2
         for (int c = 0; c < nx; ++c) {
-            const double f = s.decisionGrid(r, c);
-            const double p = s.classifier->sigmoid.probability(f);
-            // Side from the decision value's sign; strength from how sure Platt's sigmoid is.
+            const double p = s.classifier->sigmoid.probability(s.decisionGrid(r, c));
+            // Side from the model's walk; strength from how sure Platt's sigmoid is.
             const double a = 0.16 + 0.42 * std::min(1.0, std::abs(2.0 * p - 1.0));
-            const QColor& side = f > 0 ? pos : neg;
+            const QColor& side = s.walkGrid(r, c) > 0 ? pos : neg;
             line[c] = qRgb(int(255 + a * (side.red() - 255)), int(255 + a * (side.green() - 255)),
                            int(255 + a * (side.blue() - 255)));
         }
@@ -341,7 +340,7 @@ double ScoreScatterWidget::legendWidth(const QSize& size) const {
     if (plotWidthBeside(kLegendWidth_px) >= kMinPlotWidthBesideLegend_px) return kLegendWidth_px;
     // The compact legend: state numbers and the sides' sets, as wide as its longest text.
     const TreeNode* node = currentNode();
-    double text = fm.horizontalAdvance(QStringLiteral("f = \u00b10"));
+    double text = std::max(fm.horizontalAdvance(QStringLiteral("f = \u00b10")), fm.horizontalAdvance(QStringLiteral("P = 0.5")));
     if (node)
         for (const auto* side : {&node->positiveStates, &node->negativeStates})
             text = std::max(text, fm.horizontalAdvance(stateSetLabel(*side, true)));

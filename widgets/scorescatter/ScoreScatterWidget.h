@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The score scatter: a tree node's training trials in fPCA scores (PC1 vs PC2) of one component,
-// coloured by state, over the node SVM's decision regions; or all six components side by side.
+// coloured by state, over the node SVM's decision regions (the sides the model's walk sends trials
+// to); or all six components side by side.
 #pragma once
 
 #include "scorescatter/ComponentScatter.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The score scatter on a model trained on synthetic data: decision regions on the classifier's
-// sides, selection by click, exclusion by rubber band, the current trial's score, the exports.
+// The score scatter on a model trained on synthetic data: decision regions on the sides the
+// model's walk sends trials to (the sign, or the probability where tst_node_walk's draw needs it), selection by click, exclusion by rubber band, the current trial's score, the exports.
 #include "scorescatter/ContourLines.h"
 #include "scorescatter/FittedAxisTicks.h"
 #include "scorescatter/ScoreScatterWidget.h"
@@ -11,6 +11,8 @@
 #include "method/AllocatorTuning.h"
 #include "method/State.h"
 #include "method/Trainer.h"
+#include "method/Identifier.h"
+#include "LabelledSets.h"
 #include "SyntheticData.h"
 
 #include <QApplication>
@@ -72,6 +74,30 @@ void waitReady(ScoreScatterWidget& w) {
     QVERIFY(w.scatter(w.shownComponents().front()) != nullptr);
 }
 
+// A shaded pixel of panel 0's regions, sampled every 9 px away from the training points (14 px).
+struct RegionPixel {
+    QPointF pixel;
+    bool looksPositive = false; ///< blue (the positive side) rather than orange
+};
+
+std::vector<RegionPixel> regionPixels(ScoreScatterWidget& view, const ComponentScatter& s) {
+    const QImage image = view.grab().toImage();
+    const PlotMapping m = view.panelMapping(0);
+    std::vector<RegionPixel> out;
+    for (double py = m.pixels().top() + 6; py < m.pixels().bottom() - 6; py += 9) {
+        for (double px = m.pixels().left() + 6; px < m.pixels().right() - 6; px += 9) {
+            bool nearPoint = false;
+            for (int i = 0; i < s.pointCount() && !nearPoint; ++i)
+                nearPoint = QLineF(m.toPixel(s.pc1(i), s.pc2(i)), QPointF(px, py)).length() < 14;
+            if (nearPoint) continue;
+            const QColor c = image.pixelColor(QPointF(px, py).toPoint());
+            const bool looksPositive = c.blue() > c.red() + 20;
+            if (looksPositive || c.red() > c.blue() + 20) out.push_back({QPointF(px, py), looksPositive});
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 class TestScoreScatter : public QObject {
@@ -123,30 +149,82 @@ private slots:
         QVERIFY(view.axisLabel(root.component, 0).contains(QRegularExpression(QStringLiteral("^PC1 \\(\\d+ %\\)$"))));
         QVERIFY(std::count(s->isSupportVector.begin(), s->isSupportVector.end(), true) > 0);
 
-        const QImage image = view.grab().toImage();
         const PlotMapping m = view.panelMapping(0);
         int positive = 0, negative = 0, agree = 0;
-        for (double py = m.pixels().top() + 6; py < m.pixels().bottom() - 6; py += 9) {
-            for (double px = m.pixels().left() + 6; px < m.pixels().right() - 6; px += 9) {
-                bool nearPoint = false;
-                for (int i = 0; i < s->pointCount() && !nearPoint; ++i)
-                    nearPoint = QLineF(m.toPixel(s->pc1(i), s->pc2(i)), QPointF(px, py)).length() < 14;
-                if (nearPoint) continue;
-                Eigen::VectorXd x(2);
-                x << m.toDataX(px), m.toDataY(py);
-                const double f = root.classifier.decisionValue(x); // the model's own classifier
-                if (std::abs(f) < 0.25 || std::abs(std::abs(f) - 1.0) < 0.25) continue; // boundary and margin lines
-                const QColor c = image.pixelColor(QPointF(px, py).toPoint());
-                const bool looksPositive = c.blue() > c.red() + 20;
-                const bool looksNegative = c.red() > c.blue() + 20;
-                if (!looksPositive && !looksNegative) continue;
-                (f > 0 ? positive : negative)++;
-                agree += (f > 0) == looksPositive;
-            }
+        for (const RegionPixel& p : regionPixels(view, *s)) {
+            Eigen::VectorXd x(2);
+            x << m.toDataX(p.pixel.x()), m.toDataY(p.pixel.y());
+            const double f = root.classifier.decisionValue(x); // the model's own classifier
+            if (std::abs(f) < 0.25 || std::abs(std::abs(f) - 1.0) < 0.25) continue; // boundary and margin lines
+            (f > 0 ? positive : negative)++;
+            agree += (f > 0) == p.looksPositive;
         }
         QVERIFY2(positive > 20 && negative > 20, qPrintable(QStringLiteral("%1 %2").arg(positive).arg(negative)));
         QVERIFY2(agree >= 0.98 * (positive + negative),
                  qPrintable(QStringLiteral("%1 of %2").arg(agree).arg(positive + negative)));
+    }
+
+    // tst_node_walk's 3-state ladder draw 27 (method.md 14.4): its root's held-out decisions do
+    // not separate its trials, so the default walk (sign-else-probability) sends them by the root
+    // sigmoid's side of P = 1/2, not by the decision value's sign. The regions, the boundary and
+    // the legend follow the walk (core walkScore), and the walk and the sign disagree on part of
+    // the view: the test fails on regions drawn by the sign.
+    void regionsFollowTheWalkWhereTheNodeIsWalkedByProbability() {
+        const Dataset training = testing::ladderReplicaTrain(27);
+        TrainingSettings settings; // as tst_node_walk: `snapid train --t-span 0.38`, the default walk
+        settings.tSpanSeconds = testing::shapeDurationSeconds(testing::ladderReplicaShape(27));
+        QCOMPARE(settings.walk, NodeWalk::SignElseProbability);
+        TrainingControl control;
+        control.threads = 2;
+        const Model model = trainModel(training, settings, control);
+        const PhaseModel& pm = *model.phase(Phase::Assembly);
+        const TreeNode& root = pm.tree.root();
+        QVERIFY(walksByProbability(root, treeWalk(pm)));
+
+        ScoreScatterWidget view;
+        view.resize(800, 600);
+        view.setModel(&model, &training);
+        view.setNode(Phase::Assembly, 0);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        waitReady(view);
+        const ComponentScatter* s = view.scatter(root.component);
+        QVERIFY(s->isSplitComponent && s->walkedByProbability);
+        QCOMPARE(s->classifier->featureCount(), 2);
+        const auto walkAt = [&](double x, double y) {
+            Eigen::VectorXd v(2);
+            v << x, y;
+            const double f = root.classifier.decisionValue(v);
+            return std::pair{f, walkScore(root, f, treeWalk(pm))};
+        };
+        // The boundary drawn is the walk's (P = 1/2), not f = 0.
+        QVERIFY(!s->boundary.empty());
+        for (const QLineF& l : s->boundary) {
+            const auto [f, w] = walkAt(l.x1(), l.y1());
+            const double p = root.classifier.sigmoid.probability(f);
+            QVERIFY2(std::abs(w) < 0.02 * (1.0 + std::abs(f)) && std::abs(p - 0.5) < 0.01,
+                     qPrintable(QStringLiteral("f %1, walk %2, P %3").arg(f).arg(w).arg(p)));
+        }
+
+        const PlotMapping m = view.panelMapping(0);
+        int counted = 0, agree = 0, signDisagrees = 0;
+        for (const RegionPixel& p : regionPixels(view, *s)) {
+            const auto [f, w] = walkAt(m.toDataX(p.pixel.x()), m.toDataY(p.pixel.y()));
+            // Away from the lines: the same side of the boundary and the margins 5 px around.
+            bool nearLine = false;
+            for (const QPointF d : {QPointF(5, 0), QPointF(-5, 0), QPointF(0, 5), QPointF(0, -5)}) {
+                const auto [fn, wn] = walkAt(m.toDataX(p.pixel.x() + d.x()), m.toDataY(p.pixel.y() + d.y()));
+                nearLine = nearLine || (wn > 0) != (w > 0) || (std::abs(fn) > 1) != (std::abs(f) > 1);
+            }
+            if (nearLine) continue;
+            ++counted;
+            agree += (w > 0) == p.looksPositive;
+            signDisagrees += (f > 0) != (w > 0);
+        }
+        const QString counts = QStringLiteral("%1 agree of %2, sign disagrees with the walk at %3").arg(agree).arg(counted).arg(signDisagrees);
+        qInfo("%s", qPrintable(counts));
+        QVERIFY2(signDisagrees > 0.05 * counted, qPrintable(counts));
+        QVERIFY2(agree >= 0.98 * counted, qPrintable(counts));
     }
 
     // The PC1 axis of a narrow scatter showed "-15-10-5": the tick step comes from the labels'
