@@ -1306,6 +1306,14 @@
         <source>Search (nested cross-validation inside the training set):</source>
         <translation>探索 (学習セット内の入れ子交差検証):</translation>
     </message>
+    <message>
+        <source>walk: by probability (each node&apos;s side of P = 0.5)</source>
+        <translation>木の辿り方: 確率による (各ノードで P = 0.5 のどちら側か)</translation>
+    </message>
+    <message>
+        <source>walk: by sign where a node&apos;s held-out decisions separate it, else by probability</source>
+        <translation>木の辿り方: ノードのホールドアウト判定が試行を分けるところは符号、それ以外は確率による</translation>
+    </message>
 </context>
 <context>
     <name>snapid::studio::CameraDock</name>

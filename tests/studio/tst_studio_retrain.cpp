@@ -187,6 +187,20 @@ private slots:
             QVERIFY2(report.contains(line), qPrintable(line));
         }
         QVERIFY(searched > 0);
+        // The walk, as `snapid train` and `inspect` print it: the default, then the others.
+        const QString hybridWalk = QStringLiteral("walk: by sign where a node's held-out decisions separate it, else by probability");
+        QCOMPARE(window->model()->settings.walk, snapid::NodeWalk::SignElseProbability);
+        QVERIFY2(report.contains(QStringLiteral("nested folds; ") + hybridWalk), qPrintable(hybridWalk));
+        snapid::Model walked = *window->model();
+        for (snapid::NodeWalk walk : {snapid::NodeWalk::Probability, snapid::NodeWalk::Sign}) {
+            for (snapid::PhaseModel& pm : walked.phases)
+                if (pm.search) pm.search->walk = walk;
+            const QString html = snapid::studio::calibrationReportHtml(walked);
+            QCOMPARE(html.contains(QStringLiteral("walk: by probability (each node's side of P = 0.5)")),
+                     walk == snapid::NodeWalk::Probability);
+            QVERIFY(!html.contains(hybridWalk));
+            QCOMPARE(html.contains(QStringLiteral("walk:")), walk != snapid::NodeWalk::Sign); // the paper's goes unsaid
+        }
         if (choice && choice->applies()) {
             QVERIFY(report.contains(QStringLiteral("Chosen rule:")));
             const QImage plot = snapid::studio::reliabilityPlot(*window->model());

@@ -99,7 +99,7 @@ QString settingText(int p, double C, double gamma) {
     return CalibrationText::tr("p %1, C %2, gamma %3").arg(p).arg(C).arg(gamma);
 }
 
-// One line per tree: the searched settings and the nested held-out estimate, and its warnings.
+// One line per tree: the searched settings, the nested held-out estimate, the walk, and its warnings.
 QString searchHtml(const snapid::Model& model) {
     QString rows;
     for (const snapid::PhaseModel& pm : model.phases) {
@@ -121,6 +121,11 @@ QString searchHtml(const snapid::Model& model) {
                                 .arg(percentText(s.success))
                                 .arg(100 * s.spread, 0, 'f', 1)
                                 .arg(s.foldSuccess.size()));
+            // As `snapid train` / `inspect` print it: the paper's walk by sign goes unsaid.
+            if (s.walk == snapid::NodeWalk::Probability)
+                parts << CalibrationText::tr("walk: by probability (each node's side of P = 0.5)");
+            if (s.walk == snapid::NodeWalk::SignElseProbability)
+                parts << CalibrationText::tr("walk: by sign where a node's held-out decisions separate it, else by probability");
         }
         for (const std::string& w : pm.trainingWarnings)
             parts << CalibrationText::tr("warning: %1").arg(coreMessageText(w));
