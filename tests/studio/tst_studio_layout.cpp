@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // The window's layout on the screen it gets (run at 1600x1000 and 1280x800, see CMakeLists.txt):
 // every dock open at once, a restored geometry larger than the screen, and Reset Layout. The
-// window must stay within the screen and no visible dock may overlap another. With a trained
+// window must stay within the screen and no visible dock may overlap another, also with the Run dock
+// open, a run identified and simulated. With a trained
 // model, in English and Japanese, the views' combos, the trial table's headers, the F/T plot's
 // strip titles and the scores' title line show their texts whole; the tree editor's drawing at
 // Fit is legible and every node can be reached, and its candidate table fits the inspector.
 #include "GuiTestBase.h"
 #include "TrainedGridProject.h"
 
+#include "CellSession.h"
 #include "MainWindow.h"
 #include "StudioTranslations.h"
 #include "ViewDock.h"
@@ -17,18 +19,22 @@
 #include "treeeditor/TreeEditorWidget.h"
 #include "treeeditor/TreeNodeInspector.h"
 #include "trialbrowser/TrialBrowserWidget.h"
+#include "workflows/run/RunPanel.h"
 
 #include "method/AllocatorTuning.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFontInfo>
 #include <QHeaderView>
 #include <QMainWindow>
+#include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyleOptionComboBox>
@@ -332,6 +338,34 @@ private slots:
                     QVERIFY2(item->toolTip().contains(item->text()),
                              qPrintable(QStringLiteral("row %1 column %2 '%3' is cut without a tooltip").arg(row).arg(col).arg(item->text())));
             }
+    }
+
+    void theRunDockWithARunAndASimulationFitsTheScreen() {
+        // The case: the Run dock opened with a model, a run identified and simulated grew
+        // the window past the screen and drew the run list over the 3-D view and the F/T plot.
+        snapid::studio::StudioTranslations translations;
+        const std::unique_ptr<MainWindow> window = windowWithTrainedProject(translations, QStringLiteral("en"));
+        QVERIFY(window);
+        settle();
+        const QSize before = window->frameGeometry().size();
+        window->findChild<QAction*>(QStringLiteral("runInsertionAction"))->trigger();
+        settle();
+        auto* panel = window->findChild<snapid::studio::run::RunPanel*>();
+        QVERIFY(panel && panel->isVisible());
+        QVERIFY2(layoutProblems(*window).isEmpty(), qPrintable(QStringLiteral("opened: ") + layoutProblems(*window)));
+        auto* run = panel->findChild<QPushButton*>(QStringLiteral("runInsertionButton"));
+        QTRY_VERIFY_WITH_TIMEOUT(run->isEnabled() && !window->cellSession().isBusy(), 10000);
+        QSignalSpy identified(panel, &snapid::studio::run::RunPanel::runIdentified);
+        run->click();
+        QVERIFY(identified.wait(60000));
+        settle();
+        QVERIFY2(layoutProblems(*window).isEmpty(), qPrintable(QStringLiteral("identified: ") + layoutProblems(*window)));
+        QSignalSpy ended(panel, &snapid::studio::run::RunPanel::runEnded);
+        panel->findChild<QPushButton*>(QStringLiteral("simulateButton"))->click();
+        QVERIFY(ended.wait(60000));
+        settle();
+        QVERIFY2(layoutProblems(*window).isEmpty(), qPrintable(QStringLiteral("simulated: ") + layoutProblems(*window)));
+        QCOMPARE(window->frameGeometry().size(), before); // no dock grew the window
     }
 
     void aRestoredGeometryLargerThanTheScreenIsFitted() {

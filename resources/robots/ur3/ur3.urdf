@@ -1,4 +1,5 @@
 <?xml version="1.0"?>
+<!-- SPDX-License-Identifier: Apache-2.0 -->
 <!-- UR3 (CB3) for the SnapID viewer. Every joint frame is the standard DH frame of
      core/cell/Ur3Kinematics.h (docs/protocols.md §5.1): joint i+1 sits at Tz(d_i) Tx(a_i)
      Rx(alpha_i) in the frame of link i and turns about its z axis, so tool0 (the flange) is exactly
