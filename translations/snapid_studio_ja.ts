@@ -1323,6 +1323,70 @@
         <source>offset suggestion: the dataset has no labelled trial with an offset</source>
         <translation>オフセットの提案: データセットにオフセット付きのラベル済み試行がありません</translation>
     </message>
+    <message>
+        <source>sparse coverage</source>
+        <translation>試行がまばらな範囲</translation>
+    </message>
+    <message>
+        <source>success boundary, nearest trial %1 steps away</source>
+        <translation>成功の境界、最も近い試行まで %1 ステップ</translation>
+    </message>
+    <message>
+        <source>unsure near %1</source>
+        <translation>%1 の近くで判定が不確か</translation>
+    </message>
+    <message>
+        <source>unsure near %1; success boundary, nearest trial %2 steps away</source>
+        <translation>%1 の近くで判定が不確か。成功の境界、最も近い試行まで %2 ステップ</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2)</source>
+        <translation>%1（マージン %2）</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2, wrong)</source>
+        <translation>%1（マージン %2、誤判定）</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2, phases disagree)</source>
+        <translation>%1（マージン %2、フェーズ間で判定が不一致）</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2, wrong, phases disagree)</source>
+        <translation>%1（マージン %2、誤判定、フェーズ間で判定が不一致）</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2), %3</source>
+        <translation>%1（マージン %2）、%3</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2, wrong), %3</source>
+        <translation>%1（マージン %2、誤判定）、%3</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2, phases disagree), %3</source>
+        <translation>%1（マージン %2、フェーズ間で判定が不一致）、%3</translation>
+    </message>
+    <message>
+        <source>%1 (margin %2, wrong, phases disagree), %3</source>
+        <translation>%1（マージン %2、誤判定、フェーズ間で判定が不一致）、%3</translation>
+    </message>
+    <message>
+        <source>%1: not saved</source>
+        <translation>%1: 保存されませんでした</translation>
+    </message>
+    <message>
+        <source>%1: not saved: [json.exception.type_error.316] %2</source>
+        <translation>%1: 保存されませんでした: 有効な UTF-8 ではないテキストがあります（%2）</translation>
+    </message>
+    <message>
+        <source>model registry entry</source>
+        <translation>モデルレジストリの項目</translation>
+    </message>
+    <message>
+        <source>not valid UTF-8 text</source>
+        <translation>有効な UTF-8 のテキストではありません</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

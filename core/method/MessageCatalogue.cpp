@@ -69,6 +69,20 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"outcome.unclear", "unclear: no snap and no jam (peak Fz [1] N, largest fall [2] N)"},
     // "Suggest more" in the collection wizard's plan page (core/method/OffsetSuggestion.cpp).
     MessageFormat{"suggest.noLabelledOffset", "offset suggestion: the dataset has no labelled trial with an offset"},
+    // Why an offset is suggested: the trials it is unsure near (ids and margins hold no space, so
+    // a list of two parses apart), the success boundary, or sparse coverage.
+    MessageFormat{"suggest.sparse", "sparse coverage"},
+    MessageFormat{"suggest.boundary", "success boundary, nearest trial [1] steps away"},
+    MessageFormat{"suggest.unsureNear", "unsure near {1}"},
+    MessageFormat{"suggest.unsureNearBoundary", "unsure near {1}; success boundary, nearest trial [2] steps away"},
+    MessageFormat{"suggest.trial", "[1] (margin [2])"},
+    MessageFormat{"suggest.trialWrong", "[1] (margin [2], wrong)"},
+    MessageFormat{"suggest.trialDisagree", "[1] (margin [2], phases disagree)"},
+    MessageFormat{"suggest.trialWrongDisagree", "[1] (margin [2], wrong, phases disagree)"},
+    MessageFormat{"suggest.trialAnd", "[1] (margin [2]), {3}"},
+    MessageFormat{"suggest.trialWrongAnd", "[1] (margin [2], wrong), {3}"},
+    MessageFormat{"suggest.trialDisagreeAnd", "[1] (margin [2], phases disagree), {3}"},
+    MessageFormat{"suggest.trialWrongDisagreeAnd", "[1] (margin [2], wrong, phases disagree), {3}"},
     // A recovery plan's steps as they are logged (core/method/RecoveryPlanner.cpp; the Studio
     // words a live plan from its numbers, these are for run logs and refusals).
     MessageFormat{"plan.continue", "continue the insertion [1] mm in +z"},
@@ -264,6 +278,10 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"model.noPhase", "expected at least the assembly phase"},
     MessageFormat{"model.firstPhase", "the first phase must be assembly, got [1]"},
     MessageFormat{"model.phaseTwice", "[1] appears twice"},
+    // saveModel's refusals: the checks loadModel makes ("FILE: not saved" is their json.field's
+    // where) and a text nlohmann cannot write (its own English kept after the file).
+    MessageFormat{"model.notSaved", "{1}: not saved"},
+    MessageFormat{"model.notSavedNotUtf8", "{1}: not saved: [json.exception.type_error.316] {2}"},
     // dataset.json's reasons (core/method/DatasetRead.cpp, DatasetFolder.cpp).
     MessageFormat{"dataset.topLevel", "{1}: expected a JSON object at the top level, got {2}"},
     MessageFormat{"dataset.interrupted", "{1}: missing, but an interrupted save left the previous version at {2}; saving again restores it, or rename it back"},
@@ -328,6 +346,8 @@ constexpr MessageFormat kCatalogue[] = {
     MessageFormat{"registry.source", "\"{1}\" is not trained, edited or imported"},
     MessageFormat{"registry.digest", "expected a SHA-256 digest (64 lower-case hex digits) or \"\""},
     MessageFormat{"registry.report", "expected an object or null, got {1}"},
+    MessageFormat{"registry.entryWhere", "model registry entry"},
+    MessageFormat{"registry.notUtf8", "not valid UTF-8 text"},
     // Campaigns, procedures, cells and parts (core/cell, app/devices/cellconfig).
     MessageFormat{"campaign.idTwice", "'{1}' appears twice"},
     MessageFormat{"campaign.noTrials", "the plan has no trials"},

@@ -5,6 +5,7 @@
 #include "method/AtomicFile.h"
 #include "method/Channel.h"
 #include "method/Error.h"
+#include "method/MessageCatalogue.h"
 #include "method/ModelFormatTSpan.h"
 #include "method/Phase.h"
 
@@ -294,15 +295,28 @@ json modelToJson(const Model& model) {
             {"phases", std::move(phases)}};
 }
 
+namespace {
+
+/// "FILE: not saved: " and nlohmann's English; its invalid UTF-8 (the one text it refuses to
+/// write) as a catalogue message, its detail (which byte) kept as a technical tail.
+std::string notSavedText(const std::filesystem::path& file, std::string_view what) {
+    constexpr std::string_view kNotUtf8 = "[json.exception.type_error.316] ";
+    if (what.starts_with(kNotUtf8) && what.size() > kNotUtf8.size())
+        return formatMessage("model.notSavedNotUtf8", {file.string(), std::string(what.substr(kNotUtf8.size()))});
+    return file.string() + ": not saved: " + std::string(what);
+}
+
+} // namespace
+
 void saveModel(const Model& model, const std::filesystem::path& file) {
     const json document = modelToJson(model);
     // Never write a file that loadModel would refuse (NaN would even be written as null).
-    modelFromJson(document, file.string() + ": not saved");
+    modelFromJson(document, formatMessage("model.notSaved", {file.string()}));
     std::string text;
     try {
         appendPretty(document, 0, text);
     } catch (const json::exception& e) {
-        throw DataError(file.string() + ": not saved: " + e.what()); // e.g. a note that is not UTF-8
+        throw DataError(notSavedText(file, e.what())); // e.g. a note that is not UTF-8
     }
     text += '\n';
     writeFileAtomically(file, text);

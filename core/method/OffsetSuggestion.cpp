@@ -5,8 +5,8 @@
 #include "method/MessageCatalogue.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <tuple>
 
@@ -35,23 +35,37 @@ std::vector<double> gridAxis(double range, double step) {
     return values;
 }
 
+std::string decimal(double value, int digits) { // locale-independent: the Studio sets the user's
+    char buffer[64];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, digits).ptr;
+    return std::string(buffer, end);
+}
+
+/// "ID (margin M[, wrong][, phases disagree])", followed by ", " and `rest` when there is one.
+std::string trialReason(const TrialUncertainty& t, const std::string& rest) {
+    static constexpr const char* kIds[2][4] = {
+        {"suggest.trial", "suggest.trialWrong", "suggest.trialDisagree", "suggest.trialWrongDisagree"},
+        {"suggest.trialAnd", "suggest.trialWrongAnd", "suggest.trialDisagreeAnd", "suggest.trialWrongDisagreeAnd"}};
+    const char* id = kIds[rest.empty() ? 0 : 1][(t.wrong ? 1 : 0) + (t.disagree ? 2 : 0)];
+    std::vector<std::string> args{t.id, decimal(t.margin, 2)};
+    if (!rest.empty()) args.push_back(rest);
+    return formatMessage(id, args);
+}
+
 std::string formatReason(const std::vector<std::pair<double, const TrialUncertainty*>>& contributors,
                          double boundary, double nearest_units) {
-    std::string reason;
-    char buffer[160];
+    std::vector<const TrialUncertainty*> unsure;
     for (std::size_t i = 0; i < contributors.size() && i < 2; ++i) {
-        const TrialUncertainty& t = *contributors[i].second;
-        if (t.value() <= 0.05) break;
-        std::snprintf(buffer, sizeof buffer, "%s%s (margin %.2f%s%s)", reason.empty() ? "unsure near " : ", ",
-                      t.id.c_str(), t.margin, t.wrong ? ", wrong" : "", t.disagree ? ", phases disagree" : "");
-        reason += buffer;
+        if (contributors[i].second->value() <= 0.05) break;
+        unsure.push_back(contributors[i].second);
     }
-    if (boundary > 0.0) {
-        std::snprintf(buffer, sizeof buffer, "%ssuccess boundary, nearest trial %.1f steps away",
-                      reason.empty() ? "" : "; ", nearest_units);
-        reason += buffer;
-    }
-    return reason.empty() ? std::string("sparse coverage") : reason;
+    std::string trials;
+    for (auto t = unsure.rbegin(); t != unsure.rend(); ++t) trials = trialReason(**t, trials);
+    const std::string steps = decimal(nearest_units, 1);
+    if (boundary > 0.0)
+        return trials.empty() ? formatMessage("suggest.boundary", {steps})
+                              : formatMessage("suggest.unsureNearBoundary", {trials, steps});
+    return trials.empty() ? formatMessage("suggest.sparse") : formatMessage("suggest.unsureNear", {trials});
 }
 
 } // namespace

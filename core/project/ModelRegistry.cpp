@@ -81,7 +81,8 @@ std::string entryText(const RegistryEntry& entry) {
         return registryEntryJson(entry).dump(2) + "\n";
     } catch (const json::exception&) {
         // nlohmann refuses strings that are not UTF-8; the note is the only free text.
-        throw snapid::DataError("model registry entry: note: not valid UTF-8 text");
+        throw snapid::DataError(snapid::formatMessage(
+            "json.field", {snapid::formatMessage("registry.entryWhere"), "note", snapid::formatMessage("registry.notUtf8")}));
     }
 }
 

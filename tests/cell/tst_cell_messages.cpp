@@ -276,6 +276,32 @@ private slots:
         }
     }
 
+    void aModelNotSavedIsInTheCatalogue() {
+        QTemporaryDir dir;
+        const std::string file = dir.filePath("model.json").toStdString();
+        const auto saveError = [&](const snapid::Model& model) {
+            try {
+                snapid::saveModel(model, file);
+            } catch (const snapid::DataError& e) {
+                return std::string(e.what());
+            }
+            return std::string("saved");
+        };
+        // A check loadModel makes: its field error, under "FILE: not saved" (the CLI's English as before).
+        const std::string refused = saveError(snapid::Model{});
+        QVERIFY2(refused.starts_with(file + ": not saved: phases: "), refused.c_str());
+        const auto field = snapid::parseMessage(refused);
+        QVERIFY2(field && field->id == "json.field", refused.c_str());
+        QCOMPARE(idOf(field->args[0]), std::string("model.notSaved"));
+        // A note nlohmann cannot write: the file and the library's detail.
+        snapid::Model model = snapid::trainModel(fewTrials(_campaign, {{1, 2}, {2, 1}}), {});
+        model.metadata.note = "caf\xe9";
+        const std::string notUtf8 = saveError(model);
+        QCOMPARE(notUtf8, file + ": not saved: [json.exception.type_error.316] incomplete UTF-8 string; last byte: 0xE9");
+        QCOMPARE(idOf(notUtf8), std::string("model.notSavedNotUtf8"));
+        QVERIFY(!std::filesystem::exists(file));
+    }
+
     void theChecksBeforeWritingADatasetAreInTheCatalogue() {
         QTemporaryDir dir;
         snapid::Dataset dataset = fewTrials(_campaign, {{1, 2}});

@@ -4,12 +4,16 @@
 #include "SyntheticData.h"
 
 #include "method/Error.h"
+#include "method/MessageCatalogue.h"
 #include "method/OffsetSuggestion.h"
 #include "method/State.h"
 #include "method/Trainer.h"
 
 #include <QtTest>
 
+#include <QRegularExpression>
+
+#include <algorithm>
 #include <cmath>
 
 using namespace snapid;
@@ -84,6 +88,56 @@ private slots:
         // Away from every trial: where the plane is still empty.
         for (const SuggestedOffset& s : suggestions)
             for (const auto& [o, state] : labelled) QVERIFY(distance(s.offset, o) > 0.9);
+    }
+
+    void theReasonsAreCatalogueMessages() {
+        // Two unsure trials side by side: one decided wrongly, one whose phases disagree.
+        std::vector<std::pair<Offset, int>> labelled;
+        std::vector<TrialUncertainty> trials = sureGrid(labelled);
+        for (TrialUncertainty& t : trials) {
+            if (t.offset.dx_mm == 1.5 && t.offset.dtheta_z_deg == -1.0) t = trial(t.id, 1.5, -1.0, 1.0, true);
+            if (t.offset.dx_mm == 1.5 && t.offset.dtheta_z_deg == -0.5) {
+                t.margin = 0.9;
+                t.disagree = true;
+            }
+        }
+        OffsetSuggestionSettings settings;
+        settings.boundaryWeight = 0.0;
+        const auto ranked = rankOffsets(trials, labelled, settings);
+        QVERIFY(!ranked.empty());
+        const SuggestedOffset& first = ranked.front();
+        // "unsure near ID (margin M, wrong), ID (margin M, phases disagree)": the CLI's English.
+        QVERIFY2(QRegularExpression(QStringLiteral(R"(^unsure near g\d+ \(margin \d\.\d\d(, wrong)?(, phases disagree)?\), )"
+                                                   R"(g\d+ \(margin \d\.\d\d(, wrong)?(, phases disagree)?\)$)"))
+                     .match(QString::fromStdString(first.reason)).hasMatch(), first.reason.c_str());
+        const auto outer = parseMessage(first.reason);
+        QVERIFY2(outer && outer->id == "suggest.unsureNear", first.reason.c_str());
+        // The list parses trial by trial, each flag in its id.
+        std::vector<std::string> ids;
+        for (auto piece = parseMessage(outer->args[0]); piece; piece = piece->args.size() == 3 ? parseMessage(piece->args[2]) : std::nullopt) {
+            QVERIFY2(std::string(piece->id).starts_with("suggest.trial"), outer->args[0].c_str());
+            const auto t = std::find_if(trials.begin(), trials.end(), [&](const TrialUncertainty& u) { return u.id == piece->args[0]; });
+            QVERIFY2(t != trials.end(), piece->args[0].c_str());
+            QCOMPARE(piece->args[1], std::string(t->wrong ? "1.00" : "0.90"));
+            QCOMPARE(piece->id.find("Wrong") != std::string_view::npos, t->wrong);
+            QCOMPARE(piece->id.find("Disagree") != std::string_view::npos, t->disagree);
+            ids.push_back(piece->args[0]);
+        }
+        QCOMPARE(ids.size(), std::size_t(2));
+        // Every trial nearly sure and no boundary weight: sparse coverage; the boundary alone: its steps.
+        for (TrialUncertainty& t : trials) t = trial(t.id, t.offset.dx_mm, t.offset.dtheta_z_deg, 0.04); // below the 0.05 worth naming
+        const auto sparse = rankOffsets(trials, labelled, settings);
+        QVERIFY(!sparse.empty());
+        QCOMPARE(sparse.front().reason, std::string("sparse coverage"));
+        QCOMPARE(parseMessage("sparse coverage").value_or(Message{}).id, std::string_view("suggest.sparse"));
+        std::vector<std::pair<Offset, int>> line{{{0.0, 0.0}, 1}, {{1.0, 0.0}, 2}};
+        const auto boundaries = rankOffsets({trial("a", 0, 0, 0), trial("b", 1, 0, 0)}, line, {});
+        QVERIFY(!boundaries.empty());
+        const std::string boundary = boundaries.front().reason;
+        const auto b = parseMessage(boundary);
+        QVERIFY2(b && b->id == "suggest.boundary", boundary.c_str());
+        QVERIFY2(boundary == "success boundary, nearest trial " + b->args[0] + " steps away" && b->args[0].find('.') == b->args[0].size() - 2,
+                 boundary.c_str());
     }
 
     void proposalsSpreadAndStayInRange() {

@@ -25,6 +25,7 @@
 #include "cell/VirtualCell.h"
 #include "cell/SafetyEnvelope.h"
 #include "cell/SettingsJson.h"
+#include "project/ModelRegistry.h"
 #include "project/Project.h"
 #include "method/Dataset.h"
 #include "method/Error.h"
@@ -521,6 +522,61 @@ private slots:
         const auto logs = snapid::studio::run::readRunLogs(project.path().toStdString());
         QCOMPARE(logs.errors.size(), 1);
         QVERIFY2(logs.errors.front().contains(QStringLiteral("JSON の構文エラーです")), qPrintable(logs.errors.front()));
+    }
+
+    void offsetReasonsAndSavingErrorsComeInJapanese() {
+        StudioTranslations translations;
+        translations.install(snapid::studio::localeForLanguage(QStringLiteral("ja")));
+        using snapid::studio::coreMessageText;
+        const auto english = [](const QString& text) {
+            for (const char* word : {"unsure", "margin", "wrong", "disagree", "boundary", "sparse", "not saved",
+                                     "registry entry", "not valid"})
+                if (text.contains(QLatin1String(word))) return true;
+            return false;
+        };
+        // Why "Suggest more" proposes an offset: two unsure trials, the boundary alone, sparse coverage.
+        snapid::TrialUncertainty wrong, torn, sure;
+        wrong.id = "t1", wrong.offset = {1.0, 0.0}, wrong.margin = 1.0, wrong.wrong = true;
+        torn.id = "t2", torn.offset = {1.0, 0.5}, torn.margin = 0.9, torn.disagree = true;
+        sure.id = "t3", sure.offset = {-1.0, 0.0};
+        const std::vector<std::pair<snapid::Offset, int>> labelled{{wrong.offset, 1}, {torn.offset, 1}, {sure.offset, 2}};
+        QStringList reasons;
+        for (const auto& s : snapid::rankOffsets({wrong, torn, sure}, labelled, snapid::OffsetSuggestionSettings{}))
+            reasons << coreMessageText(s.reason);
+        snapid::OffsetSuggestionSettings noBoundary;
+        noBoundary.boundaryWeight = 0.0;
+        sure.offset = {0.0, 0.0};
+        sure.margin = 0.04; // too little to name the trial
+        for (const auto& s : snapid::rankOffsets({sure}, {{sure.offset, 1}}, noBoundary)) reasons << coreMessageText(s.reason);
+        QVERIFY2(reasons.filter(QStringLiteral("t1")).size() > 0 && reasons.filter(QStringLiteral("まばら")).size() > 0, qPrintable(reasons.join('\n')));
+        for (const QString& reason : reasons) QVERIFY2(containsJapanese(reason) && !english(reason), qPrintable(reason));
+        // A model that loadModel would refuse, and a note nlohmann cannot write.
+        QTemporaryDir dir;
+        const std::string file = dir.filePath(QStringLiteral("model.json")).toStdString();
+        const auto savingError = [&](const snapid::Model& model) {
+            try {
+                snapid::saveModel(model, file);
+            } catch (const snapid::DataError& e) {
+                return coreMessageText(e);
+            }
+            return QStringLiteral("saved");
+        };
+        const QString refused = savingError(snapid::Model{});
+        QVERIFY2(refused.startsWith(QString::fromStdString(file) + QStringLiteral(": 保存されませんでした: phases: ")) && !english(refused), qPrintable(refused));
+        snapid::test::createTrainedGridProject(dir.filePath(QStringLiteral("p")).toStdString(), "ja3");
+        snapid::Model model = snapid::loadModel(snapid::project::Project::open(dir.filePath(QStringLiteral("p")).toStdString()).modelFile("v1"));
+        model.metadata.note = "caf\xe9";
+        QCOMPARE(savingError(model), QString::fromStdString(file) + QStringLiteral(": 保存されませんでした: 有効な UTF-8 ではないテキストがあります（incomplete UTF-8 string; last byte: 0xE9）"));
+        // The registry entry's note.
+        snapid::project::RegistryEntry entry;
+        entry.note = "bad \xff";
+        entry.source = "trained";
+        try {
+            snapid::project::ModelRegistry(std::filesystem::path(dir.filePath(QStringLiteral("models")).toStdString())).deploy(model, entry);
+            QFAIL("deployed a note that is not UTF-8");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(coreMessageText(e), QStringLiteral("モデルレジストリの項目: note: 有効な UTF-8 のテキストではありません"));
+        }
     }
 
     void theRunDockNamesTheRunStatusInJapanese() {
