@@ -138,6 +138,19 @@ private slots:
         QVERIFY2(b && b->id == "suggest.boundary", boundary.c_str());
         QVERIFY2(boundary == "success boundary, nearest trial " + b->args[0] + " steps away" && b->args[0].find('.') == b->args[0].size() - 2,
                  boundary.c_str());
+        // An unsure trial by the boundary: both, the trial's text nested whole.
+        OffsetSuggestionSettings several;
+        several.count = 8;
+        int unsureByTheBoundary = 0;
+        for (const SuggestedOffset& s : rankOffsets({trial("a", 0, 0, 0.2), trial("b", 1, 0, 0)}, line, several)) {
+            if (s.reason.find("; success boundary") == std::string::npos) continue;
+            const auto u = parseMessage(s.reason);
+            QVERIFY2(u && u->id == "suggest.unsureNearBoundary", s.reason.c_str());
+            QCOMPARE(u->args[0], std::string("a (margin 0.20)"));
+            QCOMPARE(parseMessage(u->args[0]).value_or(Message{}).id, std::string_view("suggest.trial"));
+            ++unsureByTheBoundary;
+        }
+        QVERIFY(unsureByTheBoundary > 0);
     }
 
     void proposalsSpreadAndStayInRange() {
