@@ -32,6 +32,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QTabWidget>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -123,6 +124,10 @@ void TreeEditorWidget::_createLayout() {
     _scroll->setWidgetResizable(true);
     _scroll->setWidget(_canvas);
     _scroll->setBackgroundRole(QPalette::Base);
+    // A new size of the view or the canvas (first show, dock resize, Fit, zoom) keeps the
+    // selected node in view.
+    _scroll->viewport()->installEventFilter(this);
+    _canvas->installEventFilter(this);
     _inspector = new TreeNodeInspector(this);
     _diffView = new QPlainTextEdit(this);
     _diffView->setReadOnly(true);
@@ -166,9 +171,12 @@ void TreeEditorWidget::_connectSignals() {
     connect(_canvas, &TreeCanvas::nodeClicked, this, [this](int id) { _select(id, true); });
     connect(_canvas, &TreeCanvas::nodeRequested, this, [this](int id) { _select(id, true); });
     connect(_canvas, &TreeCanvas::panRequested, this, [this](const QPoint& delta) {
+        _freshTree = false;
         _scroll->horizontalScrollBar()->setValue(_scroll->horizontalScrollBar()->value() + delta.x());
         _scroll->verticalScrollBar()->setValue(_scroll->verticalScrollBar()->value() + delta.y());
     });
+    for (QScrollBar* bar : {_scroll->horizontalScrollBar(), _scroll->verticalScrollBar()})
+        connect(bar, &QScrollBar::actionTriggered, this, [this] { _freshTree = false; }); // the user scrolls
     connect(_inspector, &TreeNodeInspector::candidateChosen, this,
             [this](int index) { chooseCandidate(_phase, _selected, index); });
     connect(_inspector, &TreeNodeInspector::moveStateRequested, this,
@@ -273,6 +281,13 @@ void TreeEditorWidget::changeEvent(QEvent* event) {
     QWidget::changeEvent(event);
 }
 
+bool TreeEditorWidget::eventFilter(QObject* watched, QEvent* event) {
+    if ((watched == _canvas || watched == _scroll->viewport())
+        && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
+        _revealSelectedLater();
+    return QWidget::eventFilter(watched, event);
+}
+
 // ---- model and data -------------------------------------------------------------------------
 
 void TreeEditorWidget::setModel(const Model& model, const Dataset* training) {
@@ -302,6 +317,7 @@ void TreeEditorWidget::setModel(const Model& model, const Dataset* training, con
     if (!_model.phase(_phase) && !_model.phases.empty()) _phase = _model.phases.front().phase;
     _refreshPhaseBox();
     _refreshTree();
+    _freshTree = true;
     _select(0, true); // the root: views that follow the selection show it
     _refreshDiff();
     _updateDirty();
@@ -408,6 +424,7 @@ void TreeEditorWidget::setCurrentPhase(Phase phase) {
     if (changed) {
         _selected = -1;
         _refreshTree();
+        _freshTree = true;
         _select(0, true);
         _refreshStatus();
         _saveSettings();
@@ -429,15 +446,34 @@ void TreeEditorWidget::_select(int nodeId, bool announce) {
     const TreeNode* n = _node(_phase, nodeId);
     if (!n) nodeId = -1;
     const bool changed = nodeId != _selected;
+    if (changed && _selected >= 0) _freshTree = false; // the user went elsewhere in the tree
     _selected = nodeId;
     _canvas->setSelectedNode(nodeId);
-    if (nodeId >= 0) {
-        const QRect r = _canvas->nodeRect(nodeId);
-        if (!r.isEmpty()) _scroll->ensureVisible(r.center().x(), r.center().y(), r.width(), r.height());
-    }
+    _revealSelected();
     _refreshInspector();
     _updateActions();
     if (announce && changed && nodeId >= 0) emit nodeSelected(_phase, nodeId);
+}
+
+void TreeEditorWidget::_revealSelected() {
+    if (!_scroll->viewport()->isVisible()) return; // the next show reveals it
+    const QRect box = _canvas->nodeRect(_selected);
+    if (box.isEmpty()) return;
+    if (_freshTree) {
+        _scroll->verticalScrollBar()->setValue(0);
+        _scroll->horizontalScrollBar()->setValue(box.center().x() - _scroll->viewport()->width() / 2);
+    }
+    constexpr int margin = 8;
+    _scroll->ensureVisible(box.center().x(), box.center().y(), box.width() / 2 + margin, box.height() / 2 + margin);
+}
+
+void TreeEditorWidget::_revealSelectedLater() {
+    if (_revealPending) return;
+    _revealPending = true;
+    QTimer::singleShot(0, this, [this] {
+        _revealPending = false;
+        _revealSelected();
+    });
 }
 
 const TreeNode* TreeEditorWidget::_node(Phase phase, int nodeId) const {

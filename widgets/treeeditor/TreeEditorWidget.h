@@ -134,6 +134,7 @@ signals:
 
 protected:
     void changeEvent(QEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     static constexpr const char* kSettingsGroup = "views/treeeditor";
@@ -150,6 +151,10 @@ private:
     bool _startRetrain(Phase phase, int nodeId, const ForcedSplit& forced, const QString& text);
     void _retrainDone(const RetrainResult& result);
     void _select(int nodeId, bool announce);
+    /// Scrolls the selected node wholly into the view, with a margin; a fresh tree shows its top
+    /// with the selected root centred. Does nothing while the view is hidden.
+    void _revealSelected();
+    void _revealSelectedLater(); ///< once the scroll area has laid out the new sizes
     void _refreshPhaseBox();
     void _refreshTree();
     void _refreshInspector();
@@ -181,6 +186,10 @@ private:
     std::map<Phase, std::set<std::vector<int>>> _folded; ///< by state set: stable across renumbering
     Phase _phase = Phase::Assembly;
     int _selected = -1;
+    /// A tree just opened (model or phase) and not yet scrolled or left by the user: its view
+    /// starts at the top.
+    bool _freshTree = false;
+    bool _revealPending = false;
     std::optional<Decision> _decision;
     IdentifySettings _identifySettings;
     QString _decisionTrial; ///< the selected trial the decision is of (empty: a run's, or none)

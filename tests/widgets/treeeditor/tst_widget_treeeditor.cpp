@@ -227,6 +227,52 @@ private slots:
         QVERIFY(expectedX + expectedY > 0);
     }
 
+    // Issue 16: at a dock's size, where Fit scrolls, the selected node is wholly in the view (with
+    // a margin) after the model is set and the editor shown, and again after each resize; a new
+    // tree opens at its top.
+    void theSelectedNodeStaysWhollyInView() {
+        TreeEditorWidget w;
+        w.resize(560, 260);
+        w.setModel(_model, &_data, _model.settings);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        TreeCanvas* canvas = w.canvas();
+        auto* scroll = w.findChild<QScrollArea*>();
+        QVERIFY(scroll && canvas->fitToView());
+        const auto inView = [&](int id) {
+            const QRect box = canvas->nodeRect(id).translated(canvas->pos()).adjusted(-4, -4, 4, 4);
+            return !box.isEmpty() && scroll->viewport()->rect().contains(box);
+        };
+        const auto where = [&](int id) {
+            const QRect box = canvas->nodeRect(id).translated(canvas->pos());
+            return QStringLiteral("node #%1 at %2,%3 %4x%5 in a viewport %6x%7 (canvas %8x%9)")
+                                  .arg(id).arg(box.x()).arg(box.y()).arg(box.width()).arg(box.height())
+                                  .arg(scroll->viewport()->width()).arg(scroll->viewport()->height())
+                                  .arg(canvas->width()).arg(canvas->height());
+        };
+        QTRY_VERIFY(scroll->horizontalScrollBar()->maximum() > 0 || scroll->verticalScrollBar()->maximum() > 0);
+        QCOMPARE(canvas->selectedNode(), 0);
+        QTRY_VERIFY2(inView(0), qPrintable(where(0)));
+        QCOMPARE(scroll->verticalScrollBar()->value(), 0); // the root at the top of the view
+
+        // The deepest node on the right, selected, then the editor made smaller and larger.
+        const TreeLayoutNode* deep = canvas->layout().find(0);
+        for (const auto& n : canvas->layout().nodes)
+            if (std::pair(n.depth, n.x) > std::pair(deep->depth, deep->x)) deep = &n;
+        const int deepId = deep->id;
+        QVERIFY(deepId != 0);
+        w.selectNode(Phase::Assembly, deepId);
+        QTRY_VERIFY2(inView(deepId), qPrintable(where(deepId)));
+        for (const QSize size : {QSize(480, 230), QSize(900, 320), QSize(520, 250)}) {
+            w.resize(size);
+            QTRY_VERIFY2(inView(deepId), qPrintable(where(deepId)));
+        }
+        // Another phase's tree opens at its top with its root selected and in view.
+        w.setCurrentPhase(Phase::ProbePx);
+        QTRY_VERIFY2(inView(0), qPrintable(where(0)));
+        QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+    }
+
     void clickingANodeSelectsItAndListsRankedCandidates() {
         TreeEditorWidget w;
         QVERIFY(showWithModel(w));
