@@ -286,8 +286,7 @@ private slots:
     // The default layout with the trained 9-state grid model and Fit on: the node text is drawn at
     // 8 px or more (Fit scrolls rather than shrinking the tree further), every node's box lies on
     // the canvas that the scroll bars reach, and the inspector's candidate table needs no
-    // sideways scrolling, its headers whole and every cut cell's text in its tooltip. The selected
-    // root is wholly in the view, the tree shown from its top.
+    // sideways scrolling, its headers whole and every cut cell's text in its tooltip.
     void treeEditorAtFitIsLegibleAndWhole() {
         QFETCH(QString, language);
         snapid::studio::StudioTranslations translations;
@@ -316,12 +315,6 @@ private slots:
         // The scroll bars reach the whole canvas: its size less the viewport's.
         QCOMPARE(scroll->horizontalScrollBar()->maximum(), std::max(0, canvas->width() - scroll->viewport()->width()));
         QCOMPARE(scroll->verticalScrollBar()->maximum(), std::max(0, canvas->height() - scroll->viewport()->height()));
-        // Issue 16: the selected root is wholly in the view, the tree shown from its top.
-        const QRect root = canvas->nodeRect(0).translated(canvas->pos());
-        QVERIFY2(scroll->viewport()->rect().contains(root.adjusted(-4, -4, 4, 4)),
-                 qPrintable(QStringLiteral("root at %1,%2 %3x%4 in a viewport %5x%6").arg(root.x()).arg(root.y())
-                                .arg(root.width()).arg(root.height()).arg(scroll->viewport()->width()).arg(scroll->viewport()->height())));
-        QCOMPARE(scroll->verticalScrollBar()->value(), 0);
         for (const auto& n : canvas->layout().nodes)
             QVERIFY2(canvas->rect().contains(canvas->nodeRect(n.id)),
                      qPrintable(QStringLiteral("node #%1 at %2,%3 %4x%5 leaves the canvas %6x%7")
@@ -345,6 +338,27 @@ private slots:
                     QVERIFY2(item->toolTip().contains(item->text()),
                              qPrintable(QStringLiteral("row %1 column %2 '%3' is cut without a tooltip").arg(row).arg(col).arg(item->text())));
             }
+    }
+
+    // Issue 16: the project opened before the window shows (as `snapid-studio --project` does),
+    // the tree editor opens at the top of the tree with the selected root wholly in view; before
+    // the fix only the root's bottom line showed.
+    void treeEditorOpensWithTheSelectedRootInView() {
+        MainWindow window;
+        QVERIFY(window.openProject(_project) && window.model());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        settle();
+        auto* editor = window.dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
+        QVERIFY(editor);
+        snapid::widgets::TreeCanvas* canvas = editor->canvas();
+        auto* scroll = editor->findChild<QScrollArea*>();
+        QVERIFY(scroll && canvas->selectedNode() == 0);
+        const QRect root = canvas->nodeRect(0).translated(canvas->pos());
+        QVERIFY2(scroll->viewport()->rect().contains(root.adjusted(-4, -4, 4, 4)),
+                 qPrintable(QStringLiteral("root at %1,%2 %3x%4 in a viewport %5x%6").arg(root.x()).arg(root.y())
+                                .arg(root.width()).arg(root.height()).arg(scroll->viewport()->width()).arg(scroll->viewport()->height())));
+        QCOMPARE(scroll->verticalScrollBar()->value(), 0);
     }
 
     void theRunDockWithARunAndASimulationFitsTheScreen() {
