@@ -340,6 +340,27 @@ private slots:
             }
     }
 
+    // Issue 16: the project opened before the window shows (as `snapid-studio --project` does),
+    // the tree editor opens at the top of the tree with the selected root wholly in view; before
+    // the fix only the root's bottom line showed.
+    void treeEditorOpensWithTheSelectedRootInView() {
+        MainWindow window;
+        QVERIFY(window.openProject(_project) && window.model());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        settle();
+        auto* editor = window.dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
+        QVERIFY(editor);
+        snapid::widgets::TreeCanvas* canvas = editor->canvas();
+        auto* scroll = editor->findChild<QScrollArea*>();
+        QVERIFY(scroll && canvas->selectedNode() == 0);
+        const QRect root = canvas->nodeRect(0).translated(canvas->pos());
+        QVERIFY2(scroll->viewport()->rect().contains(root.adjusted(-4, -4, 4, 4)),
+                 qPrintable(QStringLiteral("root at %1,%2 %3x%4 in a viewport %5x%6").arg(root.x()).arg(root.y())
+                                .arg(root.width()).arg(root.height()).arg(scroll->viewport()->width()).arg(scroll->viewport()->height())));
+        QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+    }
+
     void theRunDockWithARunAndASimulationFitsTheScreen() {
         // The issue's case: the Run dock opened with a model, a run identified and simulated grew
         // the window past the screen and drew the run list over the 3-D view and the F/T plot.
