@@ -17,6 +17,7 @@ add_executable(snapid
   DemoCommand.cpp
   PlotCommand.cpp
   PngPlot.cpp
+  ScoreRegions.cpp
   EmulateCommand.cpp
   DevicesCommand.cpp
   OperatorPrompts.cpp

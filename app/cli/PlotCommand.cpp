@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "PngPlot.h"
+#include "ScoreRegions.h"
 
 #include "method/Channel.h"
 #include "method/Dataset.h"
@@ -114,8 +115,10 @@ int plotScores(const CommandLine& cl) {
         const QString label = QString::fromUtf8(ci.label.data(), int(ci.label.size()));
         const double ev1 = s.explainedRatio.size() > 0 ? 100 * s.explainedRatio[0] : 0;
         const double ev2 = s.explainedRatio.size() > 1 ? 100 * s.explainedRatio[1] : 0;
-        PngPlot plot(image, QRectF((c % 3) * w, (c / 3) * h, w, h),
-                     QString("node %1, %2%3").arg(nodeId).arg(label).arg(s.isSplitComponent ? " (split)" : ""),
+        const bool regions = s.classifier && s.scores.cols() >= 2;
+        const QString split = regions ? QString(" (split, %1)").arg(boundaryLabel(*pm, node))
+                                      : s.isSplitComponent ? QString(" (split)") : QString();
+        PngPlot plot(image, QRectF((c % 3) * w, (c / 3) * h, w, h), QString("node %1, %2%3").arg(nodeId).arg(label).arg(split),
                      QString("PC1 (%1 %)").arg(ev1, 0, 'f', 1), QString("PC2 (%1 %)").arg(ev2, 0, 'f', 1));
         std::vector<double> xs, ys;
         for (Eigen::Index i = 0; i < s.scores.rows(); ++i) {
@@ -123,16 +126,13 @@ int plotScores(const CommandLine& cl) {
             ys.push_back(s.scores.cols() > 1 ? s.scores(i, 1) : 0.0);
         }
         plot.fitRange(xs, ys);
-        if (s.classifier && s.scores.cols() >= 2) {
-            // Decision regions from the core's evaluation on a grid.
+        if (regions) {
+            // The regions from the core's evaluation on a grid: the sides the model's walk takes.
             const double x0 = *std::min_element(xs.begin(), xs.end()), x1 = *std::max_element(xs.begin(), xs.end());
             const double y0 = *std::min_element(ys.begin(), ys.end()), y1 = *std::max_element(ys.begin(), ys.end());
             const double mx = 0.05 * (x1 - x0 + 1e-12), my = 0.05 * (y1 - y0 + 1e-12);
-            const Eigen::MatrixXd g = s.classifier->decisionGrid({x0 - mx, y0 - my}, {x1 + mx, y1 + my}, 120, 100);
-            std::vector<std::vector<double>> values(static_cast<size_t>(g.rows()), std::vector<double>(static_cast<size_t>(g.cols())));
-            for (Eigen::Index r = 0; r < g.rows(); ++r)
-                for (Eigen::Index k = 0; k < g.cols(); ++k) values[static_cast<size_t>(r)][static_cast<size_t>(k)] = g(r, k);
-            plot.drawRegions(values, QColor(70, 130, 220), QColor(230, 150, 60));
+            const ScoreRegions r = scoreRegions(*pm, node, {x0 - mx, y0 - my}, {x1 + mx, y1 + my}, 120, 100);
+            plot.drawRegions(r.walk, r.decision, QColor(70, 130, 220), QColor(230, 150, 60));
         }
         plot.drawAxes();
         std::set<int> support;
@@ -155,8 +155,10 @@ int plotCommand(int argc, char** argv) {
                    "PNG figures. 'profiles': every trial's profile of the chosen channels, coloured by\n"
                    "state (the paper's figures of Fz, Fx, Tz). 'scores': the fPCA scores (PC1, PC2) of\n"
                    "all six components at a tree node, coloured by state; on the node's own component\n"
-                   "the SVM's decision regions are shaded (positive side blue, margins |f| <= 1\n"
-                   "stronger, the boundary darkest) and support vectors are ringed.",
+                   "the sides the model's walk sends a trial to are shaded (positive side blue,\n"
+                   "stronger inside the SVM's margins |f| <= 1) with the boundary dotted: f = 0 where\n"
+                   "the node is walked by the sign, P = 0.5 where by probability (train --walk; the\n"
+                   "panel's title says which); support vectors are ringed.",
                    {"WHAT", "FILE", "[FILE]"},
                    {{"output", "FILE.png", "the PNG file to write (required)"},
                     {"phase", "PHASE", "assembly (default), probe_px or probe_nx"},

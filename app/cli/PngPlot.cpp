@@ -118,31 +118,34 @@ void PngPlot::drawPoint(double x, double y, QColor color, double radius, bool ri
     p.drawEllipse(c, radius, radius);
 }
 
-void PngPlot::drawRegions(const std::vector<std::vector<double>>& values, QColor pos, QColor neg) {
-    if (values.empty() || values.front().empty()) return;
-    const int ny = static_cast<int>(values.size()), nx = static_cast<int>(values.front().size());
+void PngPlot::drawRegions(const std::vector<std::vector<double>>& side, const std::vector<std::vector<double>>& margin,
+                          QColor pos, QColor neg) {
+    if (side.empty() || side.front().empty()) return;
+    const int ny = static_cast<int>(side.size()), nx = static_cast<int>(side.front().size());
+    const auto at = [](const std::vector<std::vector<double>>& g, int r, int c) {
+        return g[static_cast<size_t>(r)][static_cast<size_t>(c)];
+    };
     // One pixel per grid cell, scaled onto the plot: no seams between cells.
     QImage cells(nx, ny, QImage::Format_ARGB32);
     for (int r = 0; r < ny; ++r)
         for (int c = 0; c < nx; ++c) {
-            const double v = values[static_cast<size_t>(r)][static_cast<size_t>(c)];
-            QColor col = v > 0 ? pos : neg;
+            QColor col = at(side, r, c) > 0 ? pos : neg;
             // Inside the margins |f| <= 1 stronger than beyond them.
-            col.setAlpha(std::abs(v) <= 1.0 ? 110 : 50);
+            col.setAlpha(std::abs(at(margin, r, c)) <= 1.0 ? 110 : 50);
             cells.setPixelColor(c, ny - 1 - r, col);
         }
     QPainter p(&_canvas);
     p.setClipRect(_plot);
     p.drawImage(_plot, cells);
-    // The boundary f = 0: cells whose sign differs from a neighbour's.
+    // The boundary: cells whose side differs from a neighbour's.
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(40, 40, 40, 200));
     const double cw = _plot.width() / nx, ch = _plot.height() / ny;
     for (int r = 0; r < ny; ++r)
         for (int c = 0; c < nx; ++c) {
-            const bool here = values[static_cast<size_t>(r)][static_cast<size_t>(c)] > 0;
-            const bool right = c + 1 < nx && (values[static_cast<size_t>(r)][static_cast<size_t>(c + 1)] > 0) != here;
-            const bool up = r + 1 < ny && (values[static_cast<size_t>(r + 1)][static_cast<size_t>(c)] > 0) != here;
+            const bool here = at(side, r, c) > 0;
+            const bool right = c + 1 < nx && (at(side, r, c + 1) > 0) != here;
+            const bool up = r + 1 < ny && (at(side, r + 1, c) > 0) != here;
             if (right || up)
                 p.drawEllipse(QPointF(_plot.left() + (c + 1) * cw, _plot.bottom() - (r + 1) * ch), 0.9, 0.9);
         }

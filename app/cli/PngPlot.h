@@ -26,9 +26,10 @@ public:
     void drawAxes();
     void drawCurve(const std::vector<double>& xs, const std::vector<double>& ys, QColor color, double width = 1.0);
     void drawPoint(double x, double y, QColor color, double radius = 3.0, bool ring = false);
-    /// Shade a grid of values (rows = y, cols = x) over the current range: positive in `pos`,
-    /// negative in `neg`, and draw the zero contour's cells darker.
-    void drawRegions(const std::vector<std::vector<double>>& values, QColor pos, QColor neg);
+    /// Shade grids (rows = y, cols = x) over the current range: where `side` is positive in `pos`,
+    /// else in `neg`, stronger where |margin| <= 1, and draw the cells of side's zero contour darker.
+    void drawRegions(const std::vector<std::vector<double>>& side, const std::vector<std::vector<double>>& margin,
+                     QColor pos, QColor neg);
     void drawVerticalMarker(double x, QColor color, const QString& label);
 
 private:

@@ -52,3 +52,9 @@ add_executable(tst_cli_options tst_cli_options.cpp)
 target_link_libraries(tst_cli_options PRIVATE snapid_method snapid_test_cli Qt6::Test)
 add_dependencies(tst_cli_options snapid)
 add_test(NAME tst_cli_options COMMAND tst_cli_options)
+
+# snapid plot scores: the regions follow the model's walk (sign or P = 1/2) as the identifier does.
+add_executable(tst_cli_plot tst_cli_plot.cpp)
+target_link_libraries(tst_cli_plot PRIVATE snapid_method snapid_test_support snapid_test_cli Qt6::Test Qt6::Gui)
+add_dependencies(tst_cli_plot snapid)
+add_test(NAME tst_cli_plot COMMAND tst_cli_plot)
