@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
 // The move to the start pose from inside the fixture: the safe arm retreats straight up to the
 // start height first (a free move) and moves sideways there, so neither how far off a probing
-// stopped (a streamed move finished a cycle late on a loaded host) nor where a stopped campaign
-// left the arm changes the path or makes the envelope refuse the approach speed. Before, both were
+// stopped (a streamed move finished a cycle late on a loaded host) nor where a stopped campaign or
+// recovery run (`snapid run`, the Studio's Run) left the arm changes the path or makes the
+// envelope refuse the approach speed. Before, both were
 // refused: "maxInsertionSpeed_mm_s: linear speed of a move below the start height is 20.000 mm/s".
+#include "cell/BatchSimulation.h"
 #include "cell/Campaign.h"
+#include "cell/PaperCampaigns.h"
+#include "cell/RecoveryRunner.h"
 #include "cell/SafeRobotArm.h"
 #include "cell/SafetyEnvelope.h"
 #include "cell/TrialProcedure.h"
 #include "cell/VirtualCell.h"
 #include "method/Dataset.h"
+#include "method/Trainer.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -35,7 +40,7 @@ CampaignPlan smallPlan() {
 /// The virtual arm, with every +x move (the probing's +x phase and its return from -x) overshooting
 /// by `overshoot_mm`, as a streamed move finished late does: the probing ends 2 x overshoot_mm off
 /// its centre, and the return to the start pose starts below the start height, off the vertical.
-/// Records each move the safe arm passes on.
+/// Records each move the safe arm passes on (all it does with an overshoot of 0).
 class OvershootingArm final : public RobotArm {
 public:
     OvershootingArm(RobotArm& arm, double overshoot_mm) : _arm(arm), _overshoot_mm(overshoot_mm) {}
@@ -175,6 +180,47 @@ private slots:
         QVERIFY(envelope.belowStartHeight(fixture.below));
         QVERIFY(envelope.movesSidewaysBelowTheStartHeight(fixture.below, envelope.startPoseTarget(plan.trials[kept].offset)));
         compareStatesAndOutcomes(snapid::loadDataset(folder), snapid::loadDataset(root() / "reference"));
+    }
+
+    // A recovery run (runRecovery: `snapid run` and the Studio's Run) started with the arm left
+    // inside the fixture, as after a run stopped there: its approach leaves the fixture straight
+    // up first, then the run identifies, corrects and ends as the same run from the reset pose.
+    void aRecoveryRunFromBelowTheStartHeightRetreatsFirst() {
+        snapid::TrainingSettings quick;
+        quick.search = false; // any model: the motions are under test
+        const snapid::Model model = snapid::trainModel(simulatePlan(paperTrainingPlan(0, 3), "train"), quick);
+        const PoseOffset offset{.dx_mm = 1.5};
+        const std::uint64_t seed = 101;
+        auto plain = std::make_unique<VirtualCell>();
+        const RecoveryRun reference = runRecovery(plain->devices(), model, offset, seed);
+
+        auto cell = std::make_unique<VirtualCell>();
+        OvershootingArm recorder(cell->arm(), 0.0);
+        SafeRobotArm arm(recorder, cell->sensor(), cell->safeArm().envelope());
+        ArmLeftInTheFixture fixture(*cell, arm);
+        fixture.leaveArmBelow = true;
+        const RecoveryRun run = runRecovery({arm, cell->sensor(), fixture}, model, offset, seed);
+        QVERIFY(!fixture.leaveArmBelow); // the run started below the start height
+        const SafetyEnvelope& envelope = arm.envelope();
+        QVERIFY(envelope.belowStartHeight(fixture.below));
+        QVERIFY(envelope.movesSidewaysBelowTheStartHeight(fixture.below, envelope.startPoseTarget(offset)));
+        QVERIFY(!arm.needsUser());
+
+        // The fixture's move in, then straight up out of the fixture, then the start pose.
+        QVERIFY2(recorder.moves.size() >= 3, std::to_string(recorder.moves.size()).c_str());
+        QCOMPARE(recorder.moves[0], std::string("relative"));
+        QVERIFY2(recorder.moves[1].rfind("up ", 0) == 0, recorder.moves[1].c_str());
+        QVERIFY2(recorder.moves[2].rfind("start pose", 0) == 0, recorder.moves[2].c_str());
+
+        qInfo("from below: %d insertion(s), %s; from the reset pose: %d, %s", run.attempts,
+              run.seated ? "seated" : "not seated", reference.attempts, reference.seated ? "seated" : "not seated");
+        QCOMPARE(run.attempts, reference.attempts);
+        QCOMPARE(run.seated, reference.seated);
+        QCOMPARE(run.decisions.size(), reference.decisions.size());
+        for (std::size_t i = 0; i < run.decisions.size(); ++i)
+            QCOMPARE(run.decisions[i].state, reference.decisions[i].state);
+        QCOMPARE(run.finalOffset.dx_mm, reference.finalOffset.dx_mm);
+        QCOMPARE(run.finalOffset.dtheta_z_deg, reference.finalOffset.dtheta_z_deg);
     }
 };
 
