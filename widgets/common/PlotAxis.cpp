@@ -4,6 +4,7 @@
 #include <QFontMetricsF>
 #include <QPainter>
 
+#include <algorithm>
 #include <cmath>
 
 namespace snapid::widgets {
@@ -53,14 +54,83 @@ QMarginsF axisMargins(const QFontMetricsF& metrics, const AxisStyle& style) {
     return {left, 6, 10, bottom};
 }
 
+namespace {
+
+/// Fewer ticks than `maxTicks` when their labels would run together: `room(ticks)` is the space a
+/// label needs between two ticks (pixels), `pixelsPerUnit` the axis' scale.
+template <class Room>
+AxisTicks spacedTicks(double lo, double hi, int maxTicks, double pixelsPerUnit, Room room) {
+    AxisTicks ticks = niceTicks(lo, hi, maxTicks);
+    for (int n = maxTicks - 1; n >= 1 && ticks.values.size() > 1 && ticks.step * pixelsPerUnit < room(ticks); --n)
+        ticks = niceTicks(lo, hi, n);
+    return ticks;
+}
+
+AxisTicks xTicksOf(const QFontMetricsF& fm, const PlotMapping& m, const AxisStyle& style) {
+    if (style.xTicks) return *style.xTicks;
+    const auto widest = [&fm](const AxisTicks& t) {
+        double w = 0;
+        for (double v : t.values) w = std::max(w, fm.horizontalAdvance(formatTick(v, t.decimals)));
+        return w + fm.height() / 2;
+    };
+    return spacedTicks(m.xMin(), m.xMax(), style.maxXTicks, m.pixels().width() / (m.xMax() - m.xMin()), widest);
+}
+AxisTicks yTicksOf(const QFontMetricsF& fm, const PlotMapping& m, const AxisStyle& style) {
+    if (style.yTicks) return *style.yTicks;
+    return spacedTicks(m.yMin(), m.yMax(), style.maxYTicks, m.pixels().height() / (m.yMax() - m.yMin()),
+                       [&fm](const AxisTicks&) { return fm.height(); });
+}
+
+/// The rectangle of `text` written with its baseline starting at `baseline`.
+QRectF textRect(const QFontMetricsF& fm, QPointF baseline, const QString& text) {
+    return QRectF(baseline.x(), baseline.y() - fm.ascent(), fm.horizontalAdvance(text), fm.height());
+}
+
+} // namespace
+
+std::vector<AxisLabel> axisLabels(const QFontMetricsF& fm, const PlotMapping& m, const AxisStyle& style) {
+    std::vector<AxisLabel> labels;
+    if (!m.isValid()) return labels;
+    const QRectF r = m.pixels();
+    if (style.xTickLabels) {
+        const AxisTicks xt = xTicksOf(fm, m, style);
+        for (double x : xt.values) {
+            const QString text = formatTick(x, xt.decimals);
+            const double w = fm.horizontalAdvance(text);
+            labels.push_back({textRect(fm, QPointF(m.toPixelX(x) - w / 2, r.bottom() + 4 + fm.ascent()), text), text});
+        }
+    }
+    const AxisTicks yt = yTicksOf(fm, m, style);
+    for (double y : yt.values) {
+        const QString text = formatTick(y, yt.decimals);
+        const QPointF baseline(r.left() - 6 - fm.horizontalAdvance(text), m.toPixelY(y) + fm.ascent() / 2 - 1);
+        labels.push_back({textRect(fm, baseline, text), text});
+    }
+    if (style.xTickLabels && !style.xLabel.isEmpty()) {
+        const double w = fm.horizontalAdvance(style.xLabel);
+        labels.push_back(
+            {textRect(fm, QPointF(r.center().x() - w / 2, r.bottom() + 6 + fm.height() + fm.ascent()), style.xLabel),
+             style.xLabel});
+    }
+    if (!style.yLabel.isEmpty()) {
+        // Never longer than the plot is high: stacked plots' titles would run into each other.
+        const QString label = fm.elidedText(style.yLabel, Qt::ElideRight, r.height());
+        const double w = fm.horizontalAdvance(label);
+        const double baselineX = r.left() - fm.horizontalAdvance(QStringLiteral("-0000.0")) - 10;
+        // Turned a quarter to the left: the ascent lies left of the baseline, the text runs upwards.
+        labels.push_back({QRectF(baselineX - fm.ascent(), r.center().y() - w / 2, fm.height(), w), label, true});
+    }
+    return labels;
+}
+
 void drawAxes(QPainter& painter, const PlotMapping& m, const AxisStyle& style) {
     if (!m.isValid()) return;
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, false); // axis-parallel lines: sharp and fast
     const QRectF r = m.pixels();
     const QFontMetricsF fm(painter.font());
-    const AxisTicks xt = style.xTicks ? *style.xTicks : niceTicks(m.xMin(), m.xMax(), style.maxXTicks);
-    const AxisTicks yt = style.yTicks ? *style.yTicks : niceTicks(m.yMin(), m.yMax(), style.maxYTicks);
+    const AxisTicks xt = xTicksOf(fm, m, style);
+    const AxisTicks yt = yTicksOf(fm, m, style);
     if (style.grid) {
         painter.setPen(QPen(QColor(228, 228, 228), 0));
         for (double x : xt.values) painter.drawLine(QPointF(m.toPixelX(x), r.top()), QPointF(m.toPixelX(x), r.bottom()));
@@ -73,39 +143,19 @@ void drawAxes(QPainter& painter, const PlotMapping& m, const AxisStyle& style) {
     painter.setPen(QPen(QColor(90, 90, 90), 0));
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(r);
-    const QColor textColor(50, 50, 50);
-    for (double x : xt.values) {
-        const double px = m.toPixelX(x);
-        painter.setPen(QPen(QColor(90, 90, 90), 0));
-        painter.drawLine(QPointF(px, r.bottom()), QPointF(px, r.bottom() + 4));
-        if (style.xTickLabels) {
-            painter.setPen(textColor);
-            const QString text = formatTick(x, xt.decimals);
-            const double w = fm.horizontalAdvance(text);
-            painter.drawText(QPointF(px - w / 2, r.bottom() + 4 + fm.ascent()), text);
+    for (double x : xt.values) painter.drawLine(QPointF(m.toPixelX(x), r.bottom()), QPointF(m.toPixelX(x), r.bottom() + 4));
+    for (double y : yt.values) painter.drawLine(QPointF(r.left() - 4, m.toPixelY(y)), QPointF(r.left(), m.toPixelY(y)));
+    painter.setPen(QColor(50, 50, 50));
+    for (const AxisLabel& label : axisLabels(fm, m, style)) {
+        if (!label.vertical) {
+            painter.drawText(QPointF(label.rect.left(), label.rect.top() + fm.ascent()), label.text);
+            continue;
         }
-    }
-    for (double y : yt.values) {
-        const double py = m.toPixelY(y);
-        painter.setPen(QPen(QColor(90, 90, 90), 0));
-        painter.drawLine(QPointF(r.left() - 4, py), QPointF(r.left(), py));
-        painter.setPen(textColor);
-        const QString text = formatTick(y, yt.decimals);
-        painter.drawText(QPointF(r.left() - 6 - fm.horizontalAdvance(text), py + fm.ascent() / 2 - 1), text);
-    }
-    painter.setPen(textColor);
-    if (style.xTickLabels && !style.xLabel.isEmpty()) {
-        const double w = fm.horizontalAdvance(style.xLabel);
-        painter.drawText(QPointF(r.center().x() - w / 2, r.bottom() + 6 + fm.height() + fm.ascent()), style.xLabel);
-    }
-    if (!style.yLabel.isEmpty()) {
-        // Never longer than the plot is high: stacked plots' titles would run into each other.
-        const QString label = fm.elidedText(style.yLabel, Qt::ElideRight, r.height());
-        const double w = fm.horizontalAdvance(label);
-        const double labelX = r.left() - fm.horizontalAdvance(QStringLiteral("-0000.0")) - 10;
-        painter.translate(labelX, r.center().y() + w / 2);
+        painter.save();
+        painter.translate(label.rect.left() + fm.ascent(), label.rect.bottom());
         painter.rotate(-90);
-        painter.drawText(QPointF(0, 0), label);
+        painter.drawText(QPointF(0, 0), label.text);
+        painter.restore();
     }
     painter.restore();
 }

@@ -61,6 +61,7 @@ struct AxisStyle {
     QString yLabel;
     bool xTickLabels = true; ///< false for the upper panels of a stack sharing one time axis
     bool grid = true;
+    /// At most about so many ticks; fewer when their values would run together (a short strip).
     int maxXTicks = 8;
     int maxYTicks = 5;
     /// Ticks chosen by the caller (the score scatter fits them to its labels' widths) instead
@@ -68,6 +69,18 @@ struct AxisStyle {
     std::optional<AxisTicks> xTicks;
     std::optional<AxisTicks> yTicks;
 };
+
+/// A text drawAxes() writes and the rectangle it takes (the line's full height, ascent and
+/// descent); `vertical`: the y title, read bottom to top.
+struct AxisLabel {
+    QRectF rect;
+    QString text;
+    bool vertical = false;
+};
+
+/// The tick values and axis titles drawAxes() writes for `mapping` and where: the painter draws
+/// them from here, and the tests check that no two of them (or another panel's) touch.
+std::vector<AxisLabel> axisLabels(const QFontMetricsF& metrics, const PlotMapping& mapping, const AxisStyle& style);
 
 /// Space around a plot rectangle that drawAxes() needs for its tick labels and axis titles.
 QMarginsF axisMargins(const QFontMetricsF& metrics, const AxisStyle& style);
