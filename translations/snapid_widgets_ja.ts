@@ -339,6 +339,12 @@
         <source>%1: cannot write the file</source>
         <translation>%1: ファイルに書き込めません</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 · %n trial(s)</source>
+        <translation>
+            <numerusform>%1 · %n 試行</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>snapid::widgets::MotionPlanText</name>

@@ -6,6 +6,7 @@ add_library(snapid_widget_ftplot STATIC
   MinMaxDecimator.cpp
   FtPlotWidget.cpp
   FtPlotPainting.cpp
+  FtPlotLabels.cpp
   FtPlotInteraction.cpp
   FtPlotExport.cpp
 )

@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// The F/T plot's drawing: panels, live curves with their phase and t_span markers, overlays, legend.
+// The F/T plot's drawing: panels, live curves and overlays (the markers and the legend: FtPlotLabels.cpp).
 #include "ftplot/FtPlotWidget.h"
 
 #include "ftplot/MinMaxDecimator.h"
 
 #include "common/ChannelText.h"
-#include "common/PhaseText.h"
 #include "common/StateColors.h"
-#include "common/StateText.h"
 #include "common/TrialSelection.h"
 
 #include "method/Channel.h"
@@ -32,7 +30,7 @@ void FtPlotWidget::render(QPainter& painter, const QSize& size) const {
     painter.setFont(font());
     painter.fillRect(QRect(QPoint(0, 0), size), Qt::white);
     painter.setRenderHint(QPainter::Antialiasing, true);
-    drawLegend(painter, legendRect(size));
+    drawLegend(painter, size);
     const QVector<QVector<int>> all = panels();
     if (all.isEmpty()) {
         painter.setPen(QColor(110, 110, 110));
@@ -42,18 +40,14 @@ void FtPlotWidget::render(QPainter& painter, const QSize& size) const {
     }
     for (int p = 0; p < all.size(); ++p) {
         const PlotMapping m = panelMapping(p, size);
-        AxisStyle style;
-        style.xLabel = tr("t [s]");
-        style.yLabel = panelAxisTitle(p, size);
-        style.xTickLabels = p == all.size() - 1;
-        style.maxYTicks = all.size() > 3 ? 3 : 5;
-        drawAxes(painter, m, style);
+        drawAxes(painter, m, panelAxisStyle(p, size));
         painter.save();
         painter.setClipRect(m.pixels().toAlignedRect().adjusted(1, 1, -1, -1)); // integer: the fast clip path
         if (_mode == Mode::Live)
             drawLive(painter, m, all[p]);
         else
             drawOverlay(painter, m, all[p].front());
+        drawMarkers(painter, m, markerLabels(p, size));
         painter.restore();
     }
     if (_mode == Mode::Overlay && _overlayIds.isEmpty()) {
@@ -68,7 +62,8 @@ QString FtPlotWidget::panelAxisTitle(int panel, QSize size) const {
     if (channels.isEmpty()) return {};
     const QString title = panelTitle(channels);
     // A short strip takes the title without its unit (the legend and the export keep it).
-    if (QFontMetricsF(font()).horizontalAdvance(title) <= panelMapping(panel, size).pixels().height()) return title;
+    if (!size.isValid()) size = this->size();
+    if (QFontMetricsF(font()).horizontalAdvance(title) <= panelRect(panel, size).height()) return title;
     if (channels.size() == 1) return channelLabelText(channels.front());
     const qsizetype unit = title.indexOf(QLatin1String(" ["));
     return unit > 0 ? title.left(unit) : title;
@@ -93,26 +88,6 @@ QPolygonF curvePolyline(const PlotMapping& m, size_t first, size_t last, TimeOf 
     return line;
 }
 
-/// A marker's label at the top of the panel, right of its line, or left of it near the edge, on a
-/// white box: the curves pass under it, never through its text. `rowsRight` holds the right end of
-/// the labels drawn so far on each text row: a label that would cover one goes a row lower.
-void drawMarkerLabel(QPainter& painter, const PlotMapping& m, double x, const QString& label,
-                     std::vector<double>* rowsRight = nullptr) {
-    const QFontMetricsF fm(painter.font());
-    const double w = fm.horizontalAdvance(label);
-    const double left = x + 3 + w > m.pixels().right() - 2 ? x - 3 - w : x + 3;
-    std::size_t row = 0;
-    if (rowsRight) {
-        while (row < rowsRight->size() && (*rowsRight)[row] > left - 4) ++row;
-        if (row == rowsRight->size()) rowsRight->push_back(0.0);
-        (*rowsRight)[row] = left + w + 2;
-    }
-    const double top = m.pixels().top() + 1 + double(row) * fm.height();
-    const QRectF box(left - 2, top, w + 4, fm.height());
-    painter.fillRect(box, QColor(255, 255, 255, 225));
-    painter.drawText(QPointF(left, top + fm.ascent()), label);
-}
-
 } // namespace
 
 void FtPlotWidget::drawLive(QPainter& painter, const PlotMapping& m, const QVector<int>& channels) const {
@@ -133,16 +108,6 @@ void FtPlotWidget::drawLive(QPainter& painter, const PlotMapping& m, const QVect
         painter.setPen(pen);
         painter.setRenderHint(QPainter::Antialiasing, !dense);
         painter.drawPolyline(line);
-    }
-    std::vector<double> rowsRight;
-    for (const MarkerLine& line : markerLines()) {
-        if (line.t_s < m.xMin() || line.t_s > m.xMax()) continue;
-        const QColor color = line.tSpan ? QColor(190, 60, 60) : QColor(90, 90, 90);
-        const double x = m.toPixelX(line.t_s);
-        painter.setPen(QPen(color, 1.0, Qt::DashLine));
-        painter.drawLine(QPointF(x, m.pixels().top()), QPointF(x, m.pixels().bottom()));
-        painter.setPen(color);
-        drawMarkerLabel(painter, m, x, line.label, &rowsRight);
     }
 }
 
@@ -167,58 +132,6 @@ void FtPlotWidget::drawOverlay(QPainter& painter, const PlotMapping& m, int chan
         painter.drawPolyline(curvePolyline(
             m, 0, prof.size(), [&prof](size_t i) { return prof.t[i]; }, [&values](size_t i) { return values[i]; }));
     }
-    if (_tSpan_s > 0 && _tSpan_s >= m.xMin() && _tSpan_s <= m.xMax()) {
-        const double x = m.toPixelX(_tSpan_s);
-        painter.setPen(QPen(QColor(190, 60, 60), 1.0, Qt::DashLine));
-        painter.drawLine(QPointF(x, m.pixels().top()), QPointF(x, m.pixels().bottom()));
-        drawMarkerLabel(painter, m, x, tr("t_span %1 s").arg(_tSpan_s, 0, 'g', 3));
-    }
-}
-
-void FtPlotWidget::drawLegend(QPainter& painter, const QRectF& rect) const {
-    const QFontMetricsF fm(painter.font());
-    double x = rect.left() + 10;
-    const double y = rect.center().y();
-    const auto entry = [&](const QColor& color, const QString& text) {
-        painter.setPen(QPen(color, 2.5));
-        painter.drawLine(QPointF(x, y), QPointF(x + 16, y));
-        painter.setPen(QColor(40, 40, 40));
-        painter.drawText(QPointF(x + 20, y + fm.ascent() / 2 - 1), text);
-        x += 20 + fm.horizontalAdvance(text) + 14;
-    };
-    QString status;
-    if (_mode == Mode::Live) {
-        status = _paused ? tr("paused · %1 s buffered").arg(_buffer.lastTime_s() - _buffer.firstTime_s(), 0, 'f', 1)
-                         : tr("live · %1 s window").arg(_window_s, 0, 'g', 3);
-        // The units are on the axes too: they are left out when the entries and the status would not fit.
-        const auto label = [&](int c, bool unit) {
-            return unit ? tr("%1 [%2]").arg(channelLabelText(c), channelUnitText(c)) : channelLabelText(c);
-        };
-        double needed = 10 + fm.horizontalAdvance(status) + 10;
-        for (int c = 0; c < kChannelCount; ++c)
-            if (_visible[static_cast<size_t>(c)]) needed += 20 + fm.horizontalAdvance(label(c, true)) + 14;
-        const bool units = needed <= rect.width();
-        for (int c = 0; c < kChannelCount; ++c)
-            if (_visible[static_cast<size_t>(c)]) entry(channelColor(c), label(c, units));
-    } else {
-        QVector<int> states;
-        bool unlabelled = false;
-        int shown = 0;
-        for (const QString& id : _overlayIds) {
-            const TrialCurves* it = overlayTrial(id);
-            if (!it) continue;
-            ++shown;
-            if (!it->state) unlabelled = true;
-            else if (!states.contains(*it->state)) states.push_back(*it->state);
-        }
-        std::sort(states.begin(), states.end());
-        for (int s : states) entry(stateColor(s), stateLabelText(s));
-        if (unlabelled) entry(stateColor(std::nullopt), tr("unlabelled"));
-        status = tr("%1 · %n trial(s), aligned at phase start", nullptr, shown).arg(phaseLabelText(_overlayPhase));
-    }
-    painter.setPen(_paused && _mode == Mode::Live ? QColor(190, 60, 60) : QColor(90, 90, 90));
-    const double w = fm.horizontalAdvance(status);
-    painter.drawText(QPointF(std::max(x, rect.right() - w - 10), y + fm.ascent() / 2 - 1), status);
 }
 
 } // namespace snapid::widgets

@@ -95,7 +95,7 @@ QVector<MarkerLine> FtPlotWidget::markerLines() const {
     for (const PhaseMarker& marker : _markers) {
         lines.push_back({marker.t_s, phaseLabelText(marker.phase), false});
         if (marker.phase == Phase::Assembly && _tSpan_s > 0)
-            lines.push_back({marker.t_s + _tSpan_s, tr("t_span %1 s").arg(_tSpan_s, 0, 'g', 3), true});
+            lines.push_back({marker.t_s + _tSpan_s, tSpanText(), true});
     }
     std::stable_sort(lines.begin(), lines.end(), [](const MarkerLine& a, const MarkerLine& b) { return a.t_s < b.t_s; });
     return lines;
@@ -325,19 +325,27 @@ QColor FtPlotWidget::channelColor(int channel) {
     return colors[static_cast<size_t>(std::clamp(channel, 0, 5))];
 }
 
-QRectF FtPlotWidget::legendRect(const QSize& size) const {
-    const QFontMetricsF fm(font());
-    return QRectF(0, 0, size.width(), fm.height() + 10);
-}
-
 QString FtPlotWidget::panelTitle(const QVector<int>& channels) const {
     if (channels.size() == 1) return tr("%1 [%2]").arg(channelLabelText(channels.front()), channelUnitText(channels.front()));
     if (!channels.isEmpty() && channels.front() < 3) return tr("Force [N]");
     return tr("Torque [N m]");
 }
 
-PlotMapping FtPlotWidget::panelMapping(int panel, QSize size) const {
-    if (!size.isValid()) size = this->size();
+AxisStyle FtPlotWidget::panelAxisStyle(int panel, const QSize& size) const {
+    const int n = panelCount();
+    AxisStyle style;
+    style.xLabel = tr("t [s]");
+    style.yLabel = panelAxisTitle(panel, size);
+    style.xTickLabels = panel == n - 1;
+    style.maxYTicks = n > 3 ? 3 : 5;
+    return style;
+}
+
+QRectF FtPlotWidget::panelRect(int panel, const QSize& size) const {
+    return panelRect(panel, size, legendRect(size).height());
+}
+
+QRectF FtPlotWidget::panelRect(int panel, const QSize& size, double legendHeight) const {
     const QVector<QVector<int>> all = panels();
     if (panel < 0 || panel >= all.size()) return {};
     const QFontMetricsF fm(font());
@@ -345,18 +353,43 @@ PlotMapping FtPlotWidget::panelMapping(int panel, QSize size) const {
     style.xLabel = tr("t [s]");
     style.yLabel = panelTitle(all[panel]);
     const QMarginsF inner = axisMargins(fm, style);
-    const QRectF legend = legendRect(size);
-    const double top = legend.bottom() + 2;
-    const double bottomMargin = inner.bottom();
+    const double top = legendHeight + 2;
     const int n = static_cast<int>(all.size());
     const double gap = panelGap(fm);
-    const double available = size.height() - top - bottomMargin - gap * (n - 1) - inner.top();
+    const double available = size.height() - top - inner.bottom() - gap * (n - 1) - inner.top();
     const double h = std::max(10.0, available / n);
     const double y = top + inner.top() + panel * (h + gap);
-    const QRectF rect(inner.left(), y, std::max(10.0, size.width() - inner.left() - inner.right()), h);
+    return QRectF(inner.left(), y, std::max(10.0, size.width() - inner.left() - inner.right()), h);
+}
+
+PlotMapping FtPlotWidget::panelMapping(int panel, QSize size) const {
+    if (!size.isValid()) size = this->size();
+    const QRectF rect = panelRect(panel, size);
+    if (rect.isNull()) return {};
     const auto [t0, t1] = visibleTimeRange();
-    const auto [v0, v1] = visibleValueRange(panel);
+    auto [v0, v1] = visibleValueRange(panel);
+    // The marker labels' rows at the top are kept free of curves: the values map below them.
+    int rows = 0;
+    layoutMarkerLabels(rect, t0, t1, &rows);
+    if (rows > 0) {
+        const double band = rows * QFontMetricsF(font()).height() + 2;
+        v1 += (v1 - v0) * band / (rect.height() - band);
+    }
     return PlotMapping(rect, t0, t1, v0, v1);
+}
+
+std::vector<AxisLabel> FtPlotWidget::panelAxisLabels(int panel, QSize size) const {
+    if (!size.isValid()) size = this->size();
+    if (panel < 0 || panel >= panelCount()) return {};
+    return axisLabels(QFontMetricsF(font()), panelMapping(panel, size), panelAxisStyle(panel, size));
+}
+
+QVector<PlotLabel> FtPlotWidget::markerLabels(int panel, QSize size) const {
+    if (!size.isValid()) size = this->size();
+    const QRectF rect = panelRect(panel, size);
+    if (rect.isNull()) return {};
+    const auto [t0, t1] = visibleTimeRange();
+    return layoutMarkerLabels(rect, t0, t1);
 }
 
 int FtPlotWidget::panelAt(const QPointF& pos) const {

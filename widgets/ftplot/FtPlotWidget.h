@@ -10,6 +10,7 @@
 #include "method/Phase.h"
 #include "method/Profile.h"
 
+#include <QColor>
 #include <QHash>
 #include <QPointer>
 #include <QSet>
@@ -45,6 +46,14 @@ struct MarkerLine {
     double t_s = 0.0;   ///< plot time
     QString label;      ///< "assembly", "probe_px", ..., or "t_span 2 s"
     bool tSpan = false; ///< the cut-off (red), else a phase start (grey)
+};
+
+/// A text the plot writes in or above its panels and where: the painter draws from these, and the
+/// tests check that none is cut, covers another or lies on a curve.
+struct PlotLabel {
+    QRectF rect;  ///< the text's box (a marker's: its white background, 2 px wider on each side)
+    QString text;
+    QColor color; ///< a marker's text colour; a legend entry's line colour (the status: invalid)
 };
 
 /// QPainter plot of the six F/T channels (Fx Fy Fz in N, Tx Ty Tz in N m).
@@ -132,6 +141,15 @@ public:
     /// The y-axis title `panel` shows in a widget of `size`: without its unit when the strip is
     /// too short for the whole title (one channel: the channel's label).
     QString panelAxisTitle(int panel, QSize size = {}) const;
+    /// The marker labels of `panel` in a widget of `size`, where they are drawn: at the top of the
+    /// panel, one row lower when they would cover another's, in a band its curves are kept out of
+    /// (panelMapping() maps the values below it).
+    QVector<PlotLabel> markerLabels(int panel, QSize size = {}) const;
+    /// The tick values and titles of `panel`'s axes in a widget of `size`, where they are drawn.
+    std::vector<AxisLabel> panelAxisLabels(int panel, QSize size = {}) const;
+    /// The legend's texts in a widget of `size`: an entry per channel (live) or state (overlay),
+    /// then the status; on more rows when one is too narrow, the status shortened, never cut.
+    QVector<PlotLabel> legendLabels(QSize size = {}) const;
     static QColor channelColor(int channel);
     int repaintIntervalMs() const { return _frameTimer.interval(); }
 
@@ -175,7 +193,25 @@ private:
     /// The trial `id` when it has the overlay phase.
     const TrialCurves* overlayTrial(const QString& id) const;
     QVector<QVector<int>> panels() const;
+    /// The legend's band along the top: as many rows as its entries need at `size`'s width.
     QRectF legendRect(const QSize& size) const;
+    /// The legend's texts in a widget `width` wide, with an entry for the t_span line when
+    /// `tSpanEntry`; `rows` gets the rows they take.
+    QVector<PlotLabel> layoutLegend(int width, bool tSpanEntry, int* rows = nullptr) const;
+    /// True when the overlay's t_span line shows but its strips are too short for its label: the
+    /// legend names it instead.
+    bool legendNamesTSpan(const QSize& size) const;
+    /// The panel rectangle of `panel` in a widget of `size` (before any value mapping), below a
+    /// legend `legendHeight` high (default: legendRect()'s).
+    QRectF panelRect(int panel, const QSize& size) const;
+    QRectF panelRect(int panel, const QSize& size, double legendHeight) const;
+    AxisStyle panelAxisStyle(int panel, const QSize& size) const;
+    QString tSpanText() const;
+    /// The lines drawn over the curves in this mode: live, markerLines(); overlay, t_span.
+    QVector<MarkerLine> shownMarkerLines() const;
+    /// The labels of shownMarkerLines() in `rect` over times [t0, t1]; `rows` gets the text rows used.
+    QVector<PlotLabel> layoutMarkerLabels(const QRectF& rect, double t0, double t1, int* rows = nullptr) const;
+    void drawMarkers(QPainter& painter, const PlotMapping& mapping, const QVector<PlotLabel>& labels) const;
     std::pair<double, double> autoValueRange(const QVector<int>& channels, double t0, double t1) const;
     int panelAt(const QPointF& pos) const;
     void onFrameTimer();
@@ -186,7 +222,7 @@ private:
     void exportWithDialog(const QString& suffix);
     void drawLive(QPainter& painter, const PlotMapping& mapping, const QVector<int>& channels) const;
     void drawOverlay(QPainter& painter, const PlotMapping& mapping, int channel) const;
-    void drawLegend(QPainter& painter, const QRectF& rect) const;
+    void drawLegend(QPainter& painter, const QSize& size) const;
     QString panelTitle(const QVector<int>& channels) const;
 
     SampleBuffer _buffer;

@@ -7,6 +7,11 @@ target_link_libraries(tst_widget_ftplot PRIVATE snapid_widget_ftplot snapid_test
 target_include_directories(tst_widget_ftplot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 snapid_gui_test(tst_widget_ftplot)
 
+# The marker labels, axis texts and legend at the Studio's sizes, on virtual-cell data.
+add_executable(tst_widget_ftplot_labels tst_widget_ftplot_labels.cpp)
+target_link_libraries(tst_widget_ftplot_labels PRIVATE snapid_widget_ftplot Qt6::Test)
+snapid_gui_test(tst_widget_ftplot_labels)
+
 if(SNAPID_BUILD_BENCHMARKS)
   # Paint time per frame of the live plot (6 channels at 1 kHz); run by hand, not a test.
   add_executable(bench_ftplot ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_ftplot.cpp)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Not a test: renders the F/T plot's screenshots for the user guide from virtual-cell data.
-//   ftplot_screenshots OUTPUT_DIR   writes studio-ftplot-live.png and studio-ftplot-overlay.png
+//   ftplot_screenshots OUTPUT_DIR [WxH]   writes studio-ftplot-live.png and studio-ftplot-overlay.png
+//   (with WxH, both at that size, named studio-ftplot-{live,overlay}-WxH.png: to look at the plot
+//   at the size a dock gives it)
 #include "ftplot/FtPlotWidget.h"
 
 #include "common/TrialSelection.h"
@@ -21,26 +23,34 @@
 using namespace snapid;
 using namespace snapid::widgets;
 
-namespace {
-
-} // namespace
-
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QStandardPaths::setTestModeEnabled(true); // leave the user's settings alone
     QSettings().clear();                      // and start from the defaults
     if (argc < 2) {
-        std::fprintf(stderr, "usage: ftplot_screenshots OUTPUT_DIR\n");
+        std::fprintf(stderr, "usage: ftplot_screenshots OUTPUT_DIR [WxH]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
+    QSize liveSize(1000, 560), overlaySize(1000, 620);
+    QString suffix;
+    if (argc > 2) {
+        const QStringList wh = QString::fromLocal8Bit(argv[2]).split(QLatin1Char('x'));
+        const QSize size = wh.size() == 2 ? QSize(wh[0].toInt(), wh[1].toInt()) : QSize();
+        if (size.isEmpty()) {
+            std::fprintf(stderr, "ftplot_screenshots: %s is not WxH\n", argv[2]);
+            return 2;
+        }
+        liveSize = overlaySize = size;
+        suffix = QLatin1Char('-') + QString::fromLocal8Bit(argv[2]);
+    }
 
     // Live: two trials streamed from the virtual cell, with their phase markers.
     cell::VirtualCell virtualCell;
     std::vector<protocol::SensorSample> stream;
     const auto subscription = virtualCell.sensor().subscribe([&](const protocol::SensorSample& s) { stream.push_back(s); });
     FtPlotWidget live;
-    live.resize(1000, 560);
+    live.resize(liveSize);
     live.setBufferSeconds(120);
     live.setTimeWindowSeconds(12);
     live.setTSpan(2.0);
@@ -57,7 +67,7 @@ int main(int argc, char** argv) {
     for (const auto& [phase, t] : starts) live.markPhaseStart(phase, t);
     live.show();
     app.processEvents();
-    live.grab().save(out.filePath(QStringLiteral("studio-ftplot-live.png")));
+    live.grab().save(out.filePath(QStringLiteral("studio-ftplot-live%1.png").arg(suffix)));
 
     // Overlay: a reduced paper grid (every third pattern), trials of four states, Fz Fx Tx.
     std::vector<cell::PlannedTrial> plan;
@@ -69,7 +79,7 @@ int main(int argc, char** argv) {
         if (t.state && (*t.state == 1 || *t.state == 2 || *t.state == 3 || *t.state == 6)) ids << QString::fromStdString(t.id);
     TrialSelection selection;
     FtPlotWidget overlay;
-    overlay.resize(1000, 620);
+    overlay.resize(overlaySize);
     overlay.setDataset(&dataset);
     overlay.setSelection(&selection);
     overlay.setMode(FtPlotWidget::Mode::Overlay);
@@ -78,7 +88,8 @@ int main(int argc, char** argv) {
     selection.select(ids);
     overlay.show();
     app.processEvents();
-    overlay.grab().save(out.filePath(QStringLiteral("studio-ftplot-overlay.png")));
-    std::printf("wrote %s/studio-ftplot-{live,overlay}.png (%lld overlaid trials)\n", argv[1], static_cast<long long>(ids.size()));
+    overlay.grab().save(out.filePath(QStringLiteral("studio-ftplot-overlay%1.png").arg(suffix)));
+    std::printf("wrote %s/studio-ftplot-{live,overlay}%s.png (%lld overlaid trials)\n", argv[1], qPrintable(suffix),
+                static_cast<long long>(ids.size()));
     return 0;
 }
