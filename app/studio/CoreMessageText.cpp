@@ -29,8 +29,8 @@ struct CoreMessageEntry {
 constexpr const char* kMotionPlanText = "snapid::widgets::MotionPlanText"; // widgets/common/MotionPlanText
 constexpr const char* kRunPanelText = "snapid::studio::run::RunPanel";     // the Run dock's run words
 
-// lupdate reads these (context "CoreMessage"); tst_studio_translations checks that every id of
-// the core's catalogue is here with its English.
+// lupdate reads these (context "CoreMessage"); tst_studio_translations_messages checks that every
+// id of the core's catalogue is here with its English.
 constexpr CoreMessageEntry kEntries[] = {
     {"envelope.refused", "LT", QT_TRANSLATE_NOOP("CoreMessage", "safety envelope: %1: %2")},
     {"envelope.over", "TVVVV", QT_TRANSLATE_NOOP("CoreMessage", "%1 is %2 %3, the limit is %4 %5")},

@@ -11,11 +11,15 @@ add_test(NAME translations_complete
                  ${PROJECT_SOURCE_DIR}/translations/snapid_studio_ja.ts ${PROJECT_SOURCE_DIR}/app/studio
                  ${PROJECT_SOURCE_DIR}/translations/snapid_widgets_ja.ts ${PROJECT_SOURCE_DIR}/widgets)
 
+# The Studio in Japanese, one suite a concept; TranslationFixtures.h is what they share.
 if(TARGET snapid_studio_test_base)
-  add_executable(tst_studio_translations tst_studio_translations.cpp)
-  target_link_libraries(tst_studio_translations PRIVATE snapid_studio_test_base)
-  snapid_gui_test(tst_studio_translations)
-  # A Japanese desktop: "system" must follow it (the settings choose otherwise in some tests).
-  set_tests_properties(tst_studio_translations PROPERTIES
-    ENVIRONMENT_MODIFICATION "LANG=set:ja_JP.UTF-8;LC_ALL=unset:;LC_MESSAGES=unset:;LANGUAGE=set:ja")
+  foreach(suite language messages run)
+    set(name tst_studio_translations_${suite})
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE snapid_studio_test_base)
+    snapid_gui_test(${name})
+    # A Japanese desktop: "system" must follow it (the settings choose otherwise in some tests).
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT_MODIFICATION "LANG=set:ja_JP.UTF-8;LC_ALL=unset:;LC_MESSAGES=unset:;LANGUAGE=set:ja")
+  endforeach()
 endif()
