@@ -10,4 +10,8 @@ function(snapid_protocol_test name)
 endfunction()
 
 snapid_protocol_test(tst_ur_protocol)
-snapid_protocol_test(tst_ft300_protocol)
+# The FT300 protocol, one suite a concept; Ft300Frames.h is what they share (hex bytes, the reference frames).
+snapid_protocol_test(tst_ft300_protocol_stream)
+snapid_protocol_test(tst_ft300_protocol_modbus)
+snapid_protocol_test(tst_ft300_protocol_emulator)
+snapid_protocol_test(tst_ft300_protocol_urcap)
