@@ -16,8 +16,8 @@ namespace {
 
 // The emulator and the collector are two processes sharing a loaded CI machine with other
 // suites: the sensor watchdog gets 250 ms here (its 100 ms default is tested in
-// tst_emulated_faults, tst_cell_safety and the driver suites), so a scheduling gap does not end a
-// campaign this test is not about.
+// tst_emulated_faults, tst_cell_safety_faults and the driver suites), so a scheduling gap does not
+// end a campaign this test is not about.
 QString writeCell(const QTemporaryDir& dir, const Emulator& e) { return snapid::tests::writeCell(dir, e, 250); }
 
 const QStringList kPlan = {"--plan", "random", "--count", "3", "--seed", "5"};

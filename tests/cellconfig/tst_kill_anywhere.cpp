@@ -31,7 +31,7 @@ namespace {
 constexpr int kKillsOfSimulate = 20;
 constexpr int kKillsOfCollect = 6;
 // The sensor and heartbeat watchdogs get 1 s: three processes share a loaded machine here, and
-// the watchdogs are tested elsewhere (tst_cell_safety, the driver suites, tst_emulated_cell).
+// the watchdogs are tested elsewhere (tst_cell_safety_faults, the driver suites, tst_emulated_cell).
 constexpr int kWatchdog_ms = 1000;
 const QStringList kSimulatePlan = {"--plan", "random", "--count", "12", "--seed", "9"};
 const QStringList kCollectPlan = {"--plan", "random", "--count", "3", "--seed", "5"};
