@@ -48,16 +48,13 @@ std::vector<NodeGridTable> twoPointTable(int n, double gain, double noise) {
 
 SearchGrid twoPointGrid() { return SearchGrid{{1, 2}, {1.0}, {0.5}}; }
 
-// A 3-state ladder of tst_labelled_data's shape (states 1/3/8, 40 trials each, 20 samples):
-// replica R of write_labelled_sets (seed 21 + 1000 R), trained as `snapid train --t-span 0.38`.
-Dataset ladderDraw(uint64_t replica) {
-    testing::LabelledSetShape shape{{1, 3, 8}, 40, 20, 50.0, 21 + 1000 * replica};
-    return testing::ladderSet(shape, 2.5);
-}
+// The 3-state ladder draws (states 1/3/8, 40 trials each, 20 samples): replica R of
+// write_labelled_sets (testing::ladderReplicaTrain), trained as `snapid train --t-span 0.38`.
+using testing::ladderReplicaTrain;
 
 TrainingSettings ladderSettings(SearchGuard guard) {
     TrainingSettings s;
-    s.tSpanSeconds = testing::shapeDurationSeconds({{1, 3, 8}, 40, 20, 50.0, 1});
+    s.tSpanSeconds = testing::shapeDurationSeconds(testing::ladderReplicaShape(0));
     s.searchGuard = guard;
     return s;
 }
@@ -159,7 +156,7 @@ private slots:
     // The ladder's information is one amplitude (method.md 14.4). On replica 3 the best per-tree
     // score is at p 2 (fold noise); one-se-scores takes one score and records the best point.
     void onALadderTheGuardTakesOneScore() {
-        const Dataset d = ladderDraw(3);
+        const Dataset d = ladderReplicaTrain(3);
         const Model plain = trainModel(d, ladderSettings(SearchGuard::None), twoThreads());
         const Model guarded = trainModel(d, ladderSettings(SearchGuard::OneSeScores), twoThreads());
         const PhaseSearch& p = *plain.phases[0].search;
@@ -180,7 +177,7 @@ private slots:
     // to one side (its leave-one-out hard balanced accuracy is 1/2; 57.2 % of the held-out trials
     // right, method.md 14.4); separating takes a point whose decisions split the root.
     void onALadderSeparatingAvoidsAOneSidedRoot() {
-        const Dataset d = ladderDraw(27);
+        const Dataset d = ladderReplicaTrain(27);
         const Model plain = trainModel(d, ladderSettings(SearchGuard::None), twoThreads());
         const Model guarded = trainModel(d, ladderSettings(SearchGuard::Separating), twoThreads());
         QVERIFY(plain.phases[0].tree.root().looBalancedAccuracy <= 0.5 + 1e-9);
@@ -192,7 +189,7 @@ private slots:
     }
 
     void guardAndRepeatsAreIdenticalForAnyThreadCount() {
-        const Dataset d = ladderDraw(3);
+        const Dataset d = ladderReplicaTrain(3);
         TrainingSettings s = ladderSettings(SearchGuard::OneSeScores);
         s.searchFoldRepeats = 2;
         TrainingControl one, two;
@@ -206,7 +203,7 @@ private slots:
     void theModelRecordsTheGuard() {
         TrainingSettings s = ladderSettings(SearchGuard::OneSe);
         s.searchFoldRepeats = 2;
-        const Model m = trainModel(ladderDraw(3), s);
+        const Model m = trainModel(ladderReplicaTrain(3), s);
         const nlohmann::json j = modelToJson(m);
         QCOMPARE(j["settings"]["search"]["guard"].get<std::string>(), std::string("one-se"));
         QCOMPARE(j["settings"]["search"]["fold_repeats"].get<int>(), 2);
