@@ -3,6 +3,8 @@
 // helpers, bit-exact profile comparison and made-up trials and datasets.
 #pragma once
 
+#include "FileText.h"
+
 #include "method/Dataset.h"
 #include "method/Error.h"
 
@@ -14,9 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,17 +35,8 @@ inline const fs::path kGoodFixture = fs::path(SNAPID_TEST_DATA) / "dataset_good"
 // Pinned: model metadata stores digests, so this value must never change.
 inline const char* const kGoodFixtureDigest = "1a4c76d8ea1c350e6af25b220199ebf9c0e2ad66a5ffedf3f3b14a2bc2075b87";
 
-inline std::string readAll(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-inline void writeText(const fs::path& file, const std::string& text) {
-    fs::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
-}
+using testing::readAll;
+using testing::writeText;
 
 inline fs::path copyOfFixture(const QTemporaryDir& dir, const std::string& name = "ds") {
     const fs::path copy = fs::path(dir.path().toStdString()) / name;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the model file suites (tst_modelformat_*) share: a realistic model built by hand (every
 // field set, values whose shortest text is tricky), a field-by-field bit-exact comparison, file
-// helpers and the message of a DataError.
+// helpers (FileText.h) and the message of a DataError.
 #pragma once
+
+#include "FileText.h"
 
 #include "method/Channel.h"
 #include "method/Error.h"
@@ -12,12 +14,10 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <numbers>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -294,16 +294,8 @@ inline std::string difference(const Model& a, const Model& b) {
     return {};
 }
 
-inline std::string readText(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-inline void writeText(const std::string& file, const std::string& text) {
-    std::ofstream(file, std::ios::binary) << text;
-}
+using testing::readAll;
+using testing::writeText;
 
 /// The message of the DataError that `f` throws, or "" when it throws nothing (any other
 /// exception type fails the test by escaping).

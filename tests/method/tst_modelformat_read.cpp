@@ -19,7 +19,7 @@ private slots:
         QTemporaryDir dir;
         const std::string file = dir.filePath("broken.json").toStdString();
         saveModel(makeModel(), file);
-        std::string text = readText(file);
+        std::string text = readAll(file);
         // Line 3 (1-based) becomes ` "metadata": {,`: a stray comma after the brace.
         const size_t line3 = text.find('\n', text.find('\n') + 1) + 1;
         QVERIFY(text.compare(line3, 13, " \"metadata\": ") == 0);

@@ -19,7 +19,7 @@ private slots:
         // A model file an earlier SnapID wrote (schema 1; the fuzz corpus' seed): t_span in the
         // settings and in every phase.
         const std::string old = std::string(SNAPID_TEST_DATA) + "/model_schema1.json";
-        const json oldDocument = json::parse(readText(old));
+        const json oldDocument = json::parse(readAll(old));
         QCOMPARE(oldDocument["schema_version"].get<int>(), 1);
         const Model model = loadModel(old);
         QCOMPARE(model.schemaVersion, 1);

@@ -25,7 +25,7 @@ private slots:
         const std::string diff = difference(model, loaded);
         QVERIFY2(diff.empty(), diff.c_str());
         saveModel(loaded, second);
-        QCOMPARE(readText(second), readText(first));
+        QCOMPARE(readAll(second), readAll(first));
         QVERIFY(modelToJson(loaded) == modelToJson(model));
     }
 
@@ -45,7 +45,7 @@ private slots:
         QCOMPARE(px.tree.nodes[2].classifier.svm.supportVectors.rows(), Eigen::Index(0));
         QCOMPARE(px.tree.nodes[2].classifier.svm.supportVectors.cols(), Eigen::Index(3));
         // The file carries the component label for readers and is laid out one key per line.
-        const std::string text = readText(file);
+        const std::string text = readAll(file);
         QVERIFY(text.starts_with("{\n \"format\": \"snapid-model\",\n"));
         QVERIFY(text.find("\"component_label\": \"Fz\"") != std::string::npos);
     }
