@@ -3542,6 +3542,25 @@ Snap-fit assembly error identification and recovery.</source>
     </message>
 </context>
 <context>
+    <name>snapid::studio::SuggestedOffsetTable</name>
+    <message>
+        <source>dx (mm)</source>
+        <translation>dx (mm)</translation>
+    </message>
+    <message>
+        <source>dθz (°)</source>
+        <translation>dθz (°)</translation>
+    </message>
+    <message>
+        <source>Why suggested</source>
+        <translation>提案の理由</translation>
+    </message>
+    <message>
+        <source>Why each offset is worth collecting, best first: trials near it the model decided with a small margin (wrongly, or with its phases disagreeing), or a sparsely covered stretch of the success boundary</source>
+        <translation>各オフセットを収集する価値がある理由（価値の高い順）: その近くでモデルが小さなマージンで判定した試行（誤判定や、フェーズ間で判定が不一致のものを含む）、または試行がまばらな成功の境界</translation>
+    </message>
+</context>
+<context>
     <name>snapid::studio::TrainingSettingsPanel</name>
     <message>
         <source>Recommended t_span: %1 s, the earliest reaching %2 % (assembly only, %3).</source>

@@ -6,6 +6,7 @@
 
 #include "CellSession.h"
 #include "MainWindow.h"
+#include "ViewDock.h"
 #include "workflows/collection/CollectionRunPage.h"
 #include "workflows/collection/CollectionWizard.h"
 
@@ -20,6 +21,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QLineEdit>
+#include <QScreen>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -118,6 +120,36 @@ inline QString makeCollectionProject(const QTemporaryDir& dir, const QString& na
     const QString folder = dir.filePath(name);
     snapid::project::Project::create(folder.toStdString(), name.toStdString());
     return folder;
+}
+
+inline QString rectText(const QRect& r) {
+    return QStringLiteral("%1,%2 %3x%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
+}
+
+/// Empty when the wizard's frame meets neither live view, is within the screen and has the size
+/// its contents need; else what is wrong.
+inline QString placementProblems(snapid::studio::MainWindow& window, snapid::studio::CollectionWizard& wizard) {
+    QStringList problems;
+    const QRect frame = wizard.frameGeometry();
+    for (const char* name : {"partViewer", "ftPlot"}) {
+        const snapid::studio::ViewDock* view = window.dock(QLatin1String(name));
+        if (!view || !view->isVisible() || view->visibleRegion().isEmpty()) {
+            problems << QLatin1String(name) + QStringLiteral(" is not shown");
+            continue;
+        }
+        const QRect live(view->mapToGlobal(QPoint(0, 0)), view->size());
+        if (frame.intersects(live))
+            problems << QStringLiteral("the wizard (%1) covers %2 (%3)").arg(rectText(frame), QLatin1String(name), rectText(live));
+    }
+    const QRect screen = window.screen()->availableGeometry();
+    if (!screen.contains(frame)) problems << QStringLiteral("the wizard (%1) leaves the screen (%2)").arg(rectText(frame), rectText(screen));
+    const QSize needed = wizard.minimumSizeHint();
+    if (wizard.width() < needed.width() || wizard.height() < needed.height())
+        problems << QStringLiteral("the wizard (%1) is smaller than its contents' minimum %2x%3")
+                        .arg(rectText(frame))
+                        .arg(needed.width())
+                        .arg(needed.height());
+    return problems.join(QStringLiteral("; "));
 }
 
 /// The virtual cell's TCP (task frame, mm).

@@ -28,38 +28,10 @@
 using snapid::studio::CollectionRunPage;
 using snapid::studio::CollectionWizard;
 using snapid::studio::MainWindow;
+using snapid::test::placementProblems;
+using snapid::test::rectText;
 
 namespace {
-
-QString rectText(const QRect& r) {
-    return QStringLiteral("%1,%2 %3x%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
-}
-
-/// Empty when the wizard's frame meets neither live view, is within the screen and has the size
-/// its contents need; else what is wrong.
-QString placementProblems(MainWindow& window, CollectionWizard& wizard) {
-    QStringList problems;
-    const QRect frame = wizard.frameGeometry();
-    for (const char* name : {"partViewer", "ftPlot"}) {
-        const snapid::studio::ViewDock* view = window.dock(QLatin1String(name));
-        if (!view || !view->isVisible() || view->visibleRegion().isEmpty()) {
-            problems << QLatin1String(name) + QStringLiteral(" is not shown");
-            continue;
-        }
-        const QRect live(view->mapToGlobal(QPoint(0, 0)), view->size());
-        if (frame.intersects(live))
-            problems << QStringLiteral("the wizard (%1) covers %2 (%3)").arg(rectText(frame), QLatin1String(name), rectText(live));
-    }
-    const QRect screen = window.screen()->availableGeometry();
-    if (!screen.contains(frame)) problems << QStringLiteral("the wizard (%1) leaves the screen (%2)").arg(rectText(frame), rectText(screen));
-    const QSize needed = wizard.minimumSizeHint();
-    if (wizard.width() < needed.width() || wizard.height() < needed.height())
-        problems << QStringLiteral("the wizard (%1) is smaller than its contents' minimum %2x%3")
-                        .arg(rectText(frame))
-                        .arg(needed.width())
-                        .arg(needed.height());
-    return problems.join(QStringLiteral("; "));
-}
 
 void screenshotOfTheScreen(const QString& name) {
     const QString folder = qEnvironmentVariable("SNAPID_SCREENSHOT_DIR");

@@ -4,6 +4,7 @@
 
 #include "workflows/collection/CollectionWizard.h"
 #include "workflows/collection/OffsetPlaneWidget.h"
+#include "workflows/collection/SuggestedOffsetTable.h"
 
 #include "CellSession.h"
 #include "workflows/WorkflowContext.h"
@@ -263,8 +264,11 @@ QVBoxLayout* CollectionPlanPage::buildPreview() {
     _sizeWarning->setWordWrap(true);
     _sizeWarning->setStyleSheet(QStringLiteral("color: #b35c00;"));
     _sizeWarning->hide();
+    _suggestedTable = new SuggestedOffsetTable;
+    _suggestedTable->hide();
     auto* right = new QVBoxLayout;
     right->addWidget(_preview, 1);
+    right->addWidget(_suggestedTable, 1);
     right->addWidget(_summary);
     right->addWidget(_sizeWarning);
     return right;
@@ -310,7 +314,14 @@ void CollectionPlanPage::connectFields() {
     connect(&_suggestWatcher, &QFutureWatcher<OffsetSuggestionResult>::finished, this, [this] {
         const OffsetSuggestionResult result = _suggestWatcher.result();
         _suggestButton->setEnabled(true);
-        _suggested = result.offsets;
+        _suggested.clear();
+        for (const snapid::SuggestedOffset& s : result.suggestions) {
+            snapid::cell::PoseOffset o;
+            o.dx_mm = s.offset.dx_mm;
+            o.dtheta_z_deg = s.offset.dtheta_z_deg;
+            _suggested.push_back(o);
+        }
+        _suggestedTable->setSuggestions(result.suggestions);
         _suggestStatus->setText(result.error.isEmpty() ? tr("%n offset(s) where the model is least sure.", nullptr,
                                                             static_cast<int>(_suggested.size()))
                                                       : result.error);
@@ -376,6 +387,7 @@ void CollectionPlanPage::updatePlan() {
     std::vector<OffsetPlaneWidget::Point> points;
     for (const auto& o : _patterns) points.push_back({o.dx_mm, o.dtheta_z_deg, OffsetPlaneWidget::Point::Kind::Planned, {}});
     _preview->setPoints(std::move(points));
+    _suggestedTable->setVisible(_source->currentData().toInt() == Suggest && !_suggested.empty());
     if (!_error.isEmpty()) {
         _summary->setText(_error);
     } else {
@@ -451,12 +463,7 @@ void CollectionPlanPage::computeSuggestions() {
     _suggestWatcher.setFuture(QtConcurrent::run([model = *window.model(), dataset = *window.dataset(), settings] {
         OffsetSuggestionResult result;
         try {
-            for (const auto& s : snapid::suggestOffsets(model, dataset, settings)) {
-                snapid::cell::PoseOffset o;
-                o.dx_mm = s.offset.dx_mm;
-                o.dtheta_z_deg = s.offset.dtheta_z_deg;
-                result.offsets.push_back(o);
-            }
+            result.suggestions = snapid::suggestOffsets(model, dataset, settings);
         } catch (const std::exception& e) {
             result.error = coreMessageText(e);
         }

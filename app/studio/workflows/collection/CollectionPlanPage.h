@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// Wizard page 1: the offset plan (grid, random, a CSV list, or "suggest more" from the model),
-// repeats, order, probing; a preview on the dx–dθz plane, the trial count and the time it takes;
+// Wizard page 1: the offset plan (grid, random, a CSV list, or "suggest more" from the model,
+// each suggestion listed with why), repeats, order, probing; a preview on the dx–dθz plane, the
+// trial count and the time it takes;
 // a new dataset, or the plan's trials added to the active dataset's campaign (as `--append`).
 #pragma once
 
 #include "cell/TaskFrame.h"
 #include "cell/TrialProcedure.h"
+#include "method/OffsetSuggestion.h"
 #include "workflows/CheckedSpinBox.h"
 
 #include <QFutureWatcher>
@@ -31,13 +33,15 @@ namespace snapid::studio {
 
 class CollectionWizard;
 class OffsetPlaneWidget;
+class SuggestedOffsetTable;
 
 /// Seconds one trial of `procedure` takes on the cell (its motions at their speeds, no operator).
 double estimatedTrialSeconds(const snapid::cell::TrialProcedureSettings& procedure);
 
-/// What "Suggest more" computed off the GUI thread.
+/// What "Suggest more" computed off the GUI thread: the offsets, best first, with the core's
+/// (English) reasons, translated where they are shown.
 struct OffsetSuggestionResult {
-    std::vector<snapid::cell::PoseOffset> offsets;
+    std::vector<snapid::SuggestedOffset> suggestions;
     QString error;
 };
 
@@ -113,6 +117,7 @@ private:
     CheckedIntSpinBox* _seed = nullptr;
     QCheckBox* _probing = nullptr;
     OffsetPlaneWidget* _preview = nullptr;
+    SuggestedOffsetTable* _suggestedTable = nullptr; ///< on view with the suggestions as the plan
     QLabel* _summary = nullptr;
     QLabel* _sizeWarning = nullptr;
 

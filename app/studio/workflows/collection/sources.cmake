@@ -4,6 +4,7 @@ find_package(Qt6 REQUIRED COMPONENTS Concurrent)
 list(APPEND SNAPID_WORKFLOW_SOURCES
   workflows/collection/OperatorPartSupply.cpp
   workflows/collection/OffsetPlaneWidget.cpp
+  workflows/collection/SuggestedOffsetTable.cpp
   workflows/collection/StartPoseShift.cpp
   workflows/collection/TaughtStartArm.cpp
   workflows/collection/CollectionPlanPage.cpp
