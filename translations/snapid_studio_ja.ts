@@ -1387,6 +1387,10 @@
         <source>not valid UTF-8 text</source>
         <translation>有効な UTF-8 のテキストではありません</translation>
     </message>
+    <message>
+        <source>%1: holds no campaign.json to append to</source>
+        <translation>%1: 追加先となる campaign.json がありません</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -123,8 +123,7 @@ void warnIfTooSmallToTrain(const CampaignPlan& plan, const char* name) {
 /// --append: the plan the options make, added to the campaign stored in `folder` (campaign.json
 /// rewritten atomically; the ids continue after its trials), with the campaign's part unless --part.
 CampaignPlan appendedPlan(const CommandLine& cl, const fs::path& folder, const TrialProcedureSettings& procedure) {
-    if (!fs::exists(campaignPlanFile(folder))) throw snapid::DataError(folder.string() + ": holds no campaign.json to append to");
-    const CampaignPlan stored = loadCampaignPlan(folder);
+    const CampaignPlan stored = loadCampaignToAppend(folder);
     const PartDescription part = cl.has("part") ? loadPartDescription(cl.value("part"))
                                                 : partDescriptionFromJson(stored.part, campaignPlanFile(folder).string());
     return appendToCampaign(folder, planFrom(cl, part, procedure));

@@ -337,6 +337,7 @@ constexpr CoreMessageEntry kEntries[] = {
     {"registry.notUtf8", "", QT_TRANSLATE_NOOP("CoreMessage", "not valid UTF-8 text")},
     {"campaign.idTwice", "V", QT_TRANSLATE_NOOP("CoreMessage", "'%1' appears twice")},
     {"campaign.noTrials", "", QT_TRANSLATE_NOOP("CoreMessage", "the plan has no trials")},
+    {"campaign.noPlanToAppend", "V", QT_TRANSLATE_NOOP("CoreMessage", "%1: holds no campaign.json to append to")},
     {"procedure.completionStart", "V", QT_TRANSLATE_NOOP("CoreMessage", "must be \"start-pose\" or \"probe-pose\" (got \"%1\")")},
     {"procedure.nonNegativeOff", "", QT_TRANSLATE_NOOP("CoreMessage", "must be >= 0 (0: off)")},
     {"cell.port", "V", QT_TRANSLATE_NOOP("CoreMessage", "must be in 1..65535 (got %1)")},

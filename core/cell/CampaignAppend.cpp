@@ -3,6 +3,7 @@
 
 #include "method/AtomicFile.h"
 #include "method/Error.h"
+#include "method/MessageCatalogue.h"
 
 #include <cstdio>
 #include <set>
@@ -35,10 +36,15 @@ CampaignPlan appendedCampaignPlan(const CampaignPlan& stored, const CampaignPlan
     return joined;
 }
 
+CampaignPlan loadCampaignToAppend(const fs::path& folder) {
+    if (!fs::exists(campaignPlanFile(folder)))
+        throw snapid::DataError(snapid::formatMessage("campaign.noPlanToAppend", {folder.string()}));
+    return loadCampaignPlan(folder);
+}
+
 CampaignPlan appendToCampaign(const fs::path& folder, const CampaignPlan& more) {
     const fs::path file = campaignPlanFile(folder);
-    if (!fs::exists(file)) throw snapid::DataError(folder.string() + ": holds no campaign.json to append to");
-    const CampaignPlan joined = appendedCampaignPlan(loadCampaignPlan(folder), more, file.string());
+    const CampaignPlan joined = appendedCampaignPlan(loadCampaignToAppend(folder), more, file.string());
     snapid::writeFileAtomically(file, campaignPlanJson(joined).dump(2) + "\n");
     return joined;
 }

@@ -16,6 +16,11 @@ namespace snapid::cell {
 /// Throws snapid::DataError naming `where` when the procedure or the part differ.
 CampaignPlan appendedCampaignPlan(const CampaignPlan& stored, const CampaignPlan& more, const std::string& where);
 
+/// The campaign stored in FOLDER (its campaign.json), to append to. Throws snapid::DataError
+/// (catalogue "campaign.noPlanToAppend") when the folder holds none, e.g. a dataset that
+/// `snapid simulate` wrote without a campaign or one imported; or the file's own error.
+CampaignPlan loadCampaignToAppend(const std::filesystem::path& folder);
+
 /// Replaces FOLDER/campaign.json (atomically) by the stored plan with `more` appended; returns the
 /// extended plan, which runCampaign() or GuidedCampaign then resumes. Throws snapid::DataError when
 /// the folder holds no campaign.json or the plans cannot be joined.

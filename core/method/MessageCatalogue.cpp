@@ -351,6 +351,7 @@ constexpr MessageFormat kCatalogue[] = {
     // Campaigns, procedures, cells and parts (core/cell, app/devices/cellconfig).
     MessageFormat{"campaign.idTwice", "'{1}' appears twice"},
     MessageFormat{"campaign.noTrials", "the plan has no trials"},
+    MessageFormat{"campaign.noPlanToAppend", "{1}: holds no campaign.json to append to"},
     MessageFormat{"procedure.completionStart", "must be \"start-pose\" or \"probe-pose\" (got \"{1}\")"},
     MessageFormat{"procedure.nonNegativeOff", "must be >= 0 (0: off)"},
     MessageFormat{"cell.port", "must be in 1..65535 (got [1])"},

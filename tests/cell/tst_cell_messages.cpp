@@ -5,6 +5,7 @@
 // field error, the system's text of a missing file) are found in it with their arguments, so
 // the Studio can translate them (app/studio/CoreMessageText).
 #include "cell/BatchSimulation.h"
+#include "cell/CampaignAppend.h"
 #include "cell/GuidedCampaign.h"
 #include "cell/InsertionOutcome.h"
 #include "cell/OffsetPlan.h"
@@ -507,6 +508,22 @@ private slots:
             const auto m = snapid::parseMessage(e.what());
             QVERIFY2(m && m->id == "json.cannotOpen", e.what());
             QCOMPARE(idOf(m->args[1]), std::string("file.modelFile"));
+        }
+    }
+
+    void aDatasetWithoutCampaignToAppendToIsInTheCatalogue() {
+        // A dataset written without a campaign (`snapid simulate`, an import): no campaign.json.
+        QTemporaryDir dir;
+        const std::string folder = dir.filePath("plain").toStdString();
+        snapid::saveDataset(fewTrials(_campaign, {{1, 2}}), folder);
+        try {
+            (void)loadCampaignToAppend(folder);
+            QFAIL("appended to a dataset without a campaign");
+        } catch (const snapid::DataError& e) {
+            QCOMPARE(std::string(e.what()), folder + ": holds no campaign.json to append to");
+            const auto m = snapid::parseMessage(e.what());
+            QVERIFY2(m && m->id == "campaign.noPlanToAppend", e.what());
+            QCOMPARE(m->args, std::vector<std::string>{folder});
         }
     }
 };
