@@ -4,10 +4,15 @@
 // gains 25 trials through the wizard on the virtual cell, their ids t0051..t0075 after its own,
 // nothing recorded changes, the plan-size warning counts the campaign's trials, the trial browser
 // lists all 75 and Retrain trains on them; a plan with another procedure or a dataset without a
-// campaign is refused with the reason; "Suggest more" chooses to continue; an appended campaign
-// stopped early resumes its new trials.
+// campaign is refused with the reason; "Suggest more" chooses to continue a campaign's dataset
+// (in English and Japanese) and, when the active dataset becomes one without a campaign while the
+// wizard is open, goes back to a new dataset with the reason shown; an appended campaign stopped
+// early resumes its new trials.
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
+
+#include "CoreMessageText.h"
+#include "StudioTranslations.h"
 
 #include "workflows/collection/CollectionPlanPage.h"
 #include "workflows/collection/CollectionRunPage.h"
@@ -189,32 +194,79 @@ private slots:
         wizard = snapid::test::openCollectionWizard(*window);
         QVERIFY(wizard);
         setGridPlan(*wizard);
-        child<QRadioButton>(wizard, "collectionContinueDataset")->click();
-        const QString note = child<QLabel>(wizard, "collectionContinueNote")->text();
-        QVERIFY2(note.contains(QStringLiteral("'plain' cannot be continued")) && note.contains(QStringLiteral("campaign.json")),
-                 qPrintable(note));
-        QVERIFY(!wizard->button(QWizard::NextButton)->isEnabled());
-        child<QRadioButton>(wizard, "collectionNewDataset")->click(); // a new dataset is still possible
+        auto* continueDataset = child<QRadioButton>(wizard, "collectionContinueDataset");
+        QVERIFY(!continueDataset->isEnabled());
+        continueDataset->click(); // disabled: nothing happens
+        QVERIFY(child<QRadioButton>(wizard, "collectionNewDataset")->isChecked());
+        const auto* note = child<QLabel>(wizard, "collectionContinueNote");
+        QVERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QStringLiteral("'plain' cannot be continued")) &&
+                     note->text().contains(QStringLiteral("holds no campaign.json to append to")),
+                 qPrintable(note->text()));
+        QCOMPARE(continueDataset->toolTip(), note->text());
+        // A new dataset is still possible.
         QVERIFY(child<QLineEdit>(wizard, "collectionDatasetName")->isEnabled());
         QVERIFY(wizard->button(QWizard::NextButton)->isEnabled());
     }
 
+    void suggestMoreChoosesToContinueTheActiveDataset_data() {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("ja") << QStringLiteral("ja");
+    }
+
+    /// A campaign's dataset: Suggest more continues it. The active dataset becoming one without a
+    /// campaign while the wizard is open: the choice goes back to a new dataset, with why.
     void suggestMoreChoosesToContinueTheActiveDataset() {
-        const QString folder = snapid::test::makeCollectionProject(_dir, QStringLiteral("suggest"));
-        storeCampaign(folder);
+        QFETCH(QString, language);
+        snapid::studio::StudioTranslations translations;
+        if (language != QLatin1String("en")) QVERIFY(!translations.install(QLocale(language)).isEmpty());
+        const QString folder = snapid::test::makeCollectionProject(_dir, QStringLiteral("suggest-") + language);
+        const fs::path stored = storeCampaign(folder);
         auto window = snapid::test::openCollectionWindow(folder);
         QVERIFY(window);
         CollectionWizard* wizard = snapid::test::openCollectionWizard(*window);
         QVERIFY(wizard);
-        QVERIFY(child<QRadioButton>(wizard, "collectionNewDataset")->isChecked());
+        auto* newDataset = child<QRadioButton>(wizard, "collectionNewDataset");
+        auto* continueDataset = child<QRadioButton>(wizard, "collectionContinueDataset");
+        auto* name = child<QLineEdit>(wizard, "collectionDatasetName");
+        auto* note = child<QLabel>(wizard, "collectionContinueNote");
+        QVERIFY(newDataset->isChecked());
+        QVERIFY(continueDataset->isEnabled());
         auto* source = child<QComboBox>(wizard, "collectionPlanSource");
         source->setCurrentIndex(source->findData(snapid::studio::CollectionPlanPage::Suggest));
-        QVERIFY(child<QRadioButton>(wizard, "collectionContinueDataset")->isChecked());
-        QCOMPARE(child<QLineEdit>(wizard, "collectionDatasetName")->text(), QStringLiteral("stored"));
+        QVERIFY(continueDataset->isChecked());
+        QCOMPARE(name->text(), QStringLiteral("stored"));
+        QVERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QStringLiteral("stored")) && note->text().contains(QString::number(kStoredTrials)),
+                 qPrintable(note->text()));
         // The user may still choose a new dataset for the suggestions.
-        child<QRadioButton>(wizard, "collectionNewDataset")->click();
-        QVERIFY(child<QLineEdit>(wizard, "collectionDatasetName")->isEnabled());
-        QVERIFY(child<QLineEdit>(wizard, "collectionDatasetName")->text() != QStringLiteral("stored"));
+        newDataset->click();
+        QVERIFY(name->isEnabled());
+        QVERIFY(name->text() != QStringLiteral("stored"));
+        continueDataset->click();
+        QVERIFY(continueDataset->isChecked());
+
+        // The window's active dataset becomes one no campaign wrote: not offered to continue.
+        window->project()->saveDataset(snapid::loadDataset(stored), "plain");
+        window->project()->setActiveDataset("plain");
+        QVERIFY(window->saveProject() && window->reloadDataset());
+        QVERIFY(newDataset->isChecked());
+        QVERIFY(!continueDataset->isEnabled());
+        QVERIFY(name->isEnabled());
+        QVERIFY(name->text() != QStringLiteral("plain"));
+        const QString reason = snapid::studio::coreMessageText(
+            window->project()->datasetFolder("plain").string() + ": holds no campaign.json to append to");
+        QVERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QStringLiteral("plain")) && note->text().contains(reason), qPrintable(note->text()));
+        QVERIFY2(continueDataset->toolTip().contains(reason), qPrintable(continueDataset->toolTip()));
+        if (language != QLatin1String("en")) QVERIFY2(!reason.contains(QLatin1String("holds no")), qPrintable(reason));
+
+        // And back to the campaign's dataset: offered again (the user chooses).
+        window->project()->setActiveDataset("stored");
+        QVERIFY(window->saveProject() && window->reloadDataset());
+        QVERIFY(continueDataset->isEnabled());
+        QVERIFY(newDataset->isChecked());
     }
 
     void anAppendedCampaignStoppedEarlyResumesItsNewTrials() {

@@ -4,8 +4,10 @@
 // list holds the offsets the core ranks, best first, with the core's reasons, in English the words
 // `snapid suggest` prints, in Japanese their catalogue translation, the wrong trial named; the
 // wizard stays beside the live views, within the screen, the list and the preview apart and every
-// reason whole (run at 1600x1000 and 1280x800, see collection.cmake). SNAPID_SCREENSHOT_DIR set:
-// the wizard is saved there (studio-collection-suggest-WxH-LANG.png).
+// reason whole (run at 1600x1000 and 1280x800, see collection.cmake). The grid project's dataset
+// holds no campaign.json: Suggest more keeps "A new dataset", the continue choice disabled with
+// the reason beside it, and the wizard goes on. SNAPID_SCREENSHOT_DIR set: the wizard is saved
+// there (studio-collection-suggest-WxH-LANG.png).
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
 #include "TrainedGridProject.h"
@@ -24,6 +26,7 @@
 #include <QComboBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
@@ -98,8 +101,6 @@ QString cutReasons(const QTableWidget& table) {
 void screenshot(snapid::studio::MainWindow& window, CollectionWizard& wizard, const QString& language) {
     const QString shots = qEnvironmentVariable("SNAPID_SCREENSHOT_DIR");
     if (shots.isEmpty()) return;
-    // A new dataset for the picture: the grid project's dataset has no campaign to continue.
-    child<QRadioButton>(&wizard, "collectionNewDataset")->click();
     QTest::qWait(300); // the views repaint
     const QSize screen = window.screen()->size();
     wizard.grab().save(QStringLiteral("%1/studio-collection-suggest-%2x%3-%4.png")
@@ -202,6 +203,55 @@ private slots:
         QVERIFY2(cutReasons(*table).isEmpty(), qPrintable(cutReasons(*table)));
 
         screenshot(*window, *wizard, language);
+    }
+
+    void aDatasetWithoutCampaignIsNotOfferedToContinue_data() { eachSuggestedOffsetIsListedWithWhy_data(); }
+
+    /// The trained grid project's dataset holds no campaign.json (no campaign wrote it): "Suggest
+    /// more" keeps "A new dataset", the continue choice is disabled with the reason beside it (the
+    /// core's, in the UI language), and the wizard goes on to the cell check.
+    void aDatasetWithoutCampaignIsNotOfferedToContinue() {
+        QFETCH(QString, language);
+        snapid::studio::StudioTranslations translations;
+        if (language != QLatin1String("en")) QVERIFY(!translations.install(QLocale(language)).isEmpty());
+        const QString folder = _dir.filePath(QStringLiteral("plain-") + language);
+        snapid::test::createTrainedGridProject(folder.toStdString(), "suggest");
+        auto window = snapid::test::openCollectionWindow(folder);
+        QVERIFY(window);
+        CollectionWizard* wizard = snapid::test::openCollectionWizard(*window);
+        QVERIFY(wizard);
+        QVERIFY(QTest::qWaitForWindowExposed(wizard));
+
+        auto* source = child<QComboBox>(wizard, "collectionPlanSource");
+        source->setCurrentIndex(source->findData(CollectionPlanPage::Suggest));
+        auto* newDataset = child<QRadioButton>(wizard, "collectionNewDataset");
+        auto* continueDataset = child<QRadioButton>(wizard, "collectionContinueDataset");
+        QVERIFY(newDataset->isChecked());
+        QVERIFY(!continueDataset->isChecked());
+        QVERIFY(!continueDataset->isEnabled());
+        QVERIFY(child<QLineEdit>(wizard, "collectionDatasetName")->isEnabled());
+
+        // Why, beside the choice and in its tooltip: the core's reason in the UI language.
+        const std::string active = window->project()->activeDataset();
+        const std::string english = window->project()->datasetFolder(active).string() + ": holds no campaign.json to append to";
+        const QString reason = snapid::studio::coreMessageText(english);
+        const auto* note = child<QLabel>(wizard, "collectionContinueNote");
+        QVERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QString::fromStdString(active)) && note->text().contains(reason), qPrintable(note->text()));
+        QVERIFY2(continueDataset->toolTip().contains(reason), qPrintable(continueDataset->toolTip()));
+        if (language == QLatin1String("en")) {
+            QCOMPARE(reason, QString::fromStdString(english));
+        } else {
+            QVERIFY2(containsJapanese(reason) && !reason.contains(QLatin1String("holds no")), qPrintable(reason));
+            QVERIFY2(containsJapanese(note->text()), qPrintable(note->text()));
+        }
+
+        // The wizard goes on: the suggestions into a new dataset, then the cell check.
+        snapid::test::click(child<QPushButton>(wizard, "suggestButton"));
+        QTRY_VERIFY_WITH_TIMEOUT(!child<CollectionPlanPage>(wizard, "collectionPlanPage")->patterns().empty(), 30000);
+        QVERIFY(wizard->button(QWizard::NextButton)->isEnabled());
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(CollectionWizard::CellCheckPageId));
     }
 };
 

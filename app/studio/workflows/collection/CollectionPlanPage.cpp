@@ -29,6 +29,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSignalBlocker>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStackedWidget>
@@ -186,7 +187,6 @@ QFormLayout* CollectionPlanPage::buildCampaignForm() {
     auto* form = new QFormLayout;
     form->addRow(tr("Trials go to"), buildDatasetChoice());
     form->addRow(tr("Dataset"), _name);
-    form->addRow(_continueNote);
     form->addRow(tr("Offsets from"), _source);
     form->addRow(_sourcePages);
     addCheckedRow(form, tr("Repeats"), _repeats);
@@ -202,8 +202,7 @@ QWidget* CollectionPlanPage::buildDatasetChoice() {
     _newDataset->setChecked(true);
     _continueDataset = new QRadioButton(tr("The active dataset (continue its campaign)"));
     _continueDataset->setObjectName(QStringLiteral("collectionContinueDataset"));
-    _continueDataset->setToolTip(tr("The plan's trials are added to the active dataset's campaign, their ids after its "
-                                    "own; nothing recorded changes. The part and the trial procedure must be the campaign's."));
+    _continueDataset->setToolTip(continueToolTip());
     _continueNote = new QLabel;
     _continueNote->setObjectName(QStringLiteral("collectionContinueNote"));
     _continueNote->setWordWrap(true);
@@ -213,43 +212,55 @@ QWidget* CollectionPlanPage::buildDatasetChoice() {
     column->setContentsMargins(0, 0, 0, 0);
     column->addWidget(_newDataset);
     column->addWidget(_continueDataset);
+    column->addWidget(_continueNote); // beside the choice: what continuing does, or why it cannot
     return choice;
+}
+
+QString CollectionPlanPage::continueToolTip() {
+    return tr("The plan's trials are added to the active dataset's campaign, their ids after its own; nothing recorded "
+              "changes. The part and the trial procedure must be the campaign's.");
 }
 
 bool CollectionPlanPage::continuing() const { return _continueDataset->isChecked(); }
 
-void CollectionPlanPage::updateDatasetChoice() {
+void CollectionPlanPage::readActiveCampaign() {
     const snapid::project::Project* project = _wizard.context().project();
-    const QString active = project ? QString::fromStdString(project->activeDataset()) : QString();
-    _continueDataset->setEnabled(!active.isEmpty());
-    if (active.isEmpty() && continuing()) {
-        _newDataset->setChecked(true); // re-enters through toggled
-        return;
-    }
-    _continuedOffsets.clear();
+    _activeDataset = project ? QString::fromStdString(project->activeDataset()) : QString();
+    _activeOffsets.clear();
     _continueProblem.clear();
+    if (!_activeDataset.isEmpty()) try {
+        for (const auto& trial : snapid::cell::loadCampaignToAppend(project->datasetFolder(_activeDataset.toStdString())).trials)
+            _activeOffsets.push_back(trial.offset);
+    } catch (const std::exception& e) {
+        _continueProblem = tr("'%1' cannot be continued: %2").arg(_activeDataset, coreMessageText(e));
+    }
+    // Offered only when it can be continued; otherwise why, beside it and in its tooltip.
+    _continueDataset->setEnabled(!_activeDataset.isEmpty() && _continueProblem.isEmpty());
+    _continueDataset->setToolTip(_continueProblem.isEmpty() ? continueToolTip() : _continueProblem);
+    if (!_continueDataset->isEnabled() && continuing()) {
+        const QSignalBlocker block(_continueDataset); // one update below, not one per toggle
+        _newDataset->setChecked(true);
+    }
+    updateDatasetChoice();
+}
+
+void CollectionPlanPage::updateDatasetChoice() {
     if (continuing()) {
         if (_name->isEnabled()) _newName = _name->text();
-        _name->setText(active);
+        _name->setText(_activeDataset);
         _name->setEnabled(false);
-        const std::filesystem::path folder = project->datasetFolder(active.toStdString());
-        try {
-            if (!std::filesystem::exists(snapid::cell::campaignPlanFile(folder)))
-                throw snapid::DataError(folder.string() + ": holds no campaign.json to append to");
-            for (const auto& trial : snapid::cell::loadCampaignPlan(folder).trials) _continuedOffsets.push_back(trial.offset);
-            _continueNote->setText(tr("The plan's trials are added to the campaign of '%1' after its %n trial(s), their "
-                                      "ids continuing; nothing recorded changes.", nullptr,
-                                      static_cast<int>(_continuedOffsets.size()))
-                                       .arg(active));
-        } catch (const std::exception& e) {
-            _continueProblem = tr("'%1' cannot be continued: %2").arg(active, QString::fromStdString(e.what()));
-            _continueNote->setText(_continueProblem);
+        _continueNote->setText(tr("The plan's trials are added to the campaign of '%1' after its %n trial(s), their "
+                                  "ids continuing; nothing recorded changes.", nullptr,
+                                  static_cast<int>(_activeOffsets.size()))
+                                   .arg(_activeDataset));
+    } else {
+        if (!_name->isEnabled()) {
+            _name->setText(_newName);
+            _name->setEnabled(true);
         }
-    } else if (!_name->isEnabled()) {
-        _name->setText(_newName);
-        _name->setEnabled(true);
+        _continueNote->setText(_continueProblem);
     }
-    _continueNote->setVisible(continuing());
+    _continueNote->setVisible(!_continueNote->text().isEmpty());
     updatePlan();
 }
 
@@ -300,7 +311,8 @@ void CollectionPlanPage::connectFields() {
         connect(field.entry, &QLineEdit::textChanged, this, &CollectionPlanPage::updatePlan);
     connect(_source, &QComboBox::currentIndexChanged, this, [this](int index) {
         _sourcePages->setCurrentIndex(index);
-        // "Suggest more" fills the gaps of the active dataset: continuing it is the natural choice.
+        // "Suggest more" fills the gaps of the active dataset: continuing it is the natural choice
+        // (offered only when its campaign can be continued).
         if (_source->itemData(index).toInt() == Suggest && _continueDataset->isEnabled()) _continueDataset->setChecked(true);
         updatePlan();
     });
@@ -309,6 +321,14 @@ void CollectionPlanPage::connectFields() {
     connect(_csvPath, &QLineEdit::editingFinished, this, &CollectionPlanPage::updatePlan);
     connect(_name, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
     connect(_continueDataset, &QRadioButton::toggled, this, &CollectionPlanPage::updateDatasetChoice);
+    // The wizard is not modal: another project or active dataset may come while the page is
+    // shown (initializePage reads it again when the page comes back; a running campaign's trials
+    // change the dataset often).
+    const auto recheck = [this] {
+        if (_wizard.currentPage() == this) readActiveCampaign();
+    };
+    connect(&_wizard.context(), &WorkflowContext::projectChanged, this, recheck);
+    connect(&_wizard.context(), &WorkflowContext::datasetChanged, this, recheck);
     connect(_csvBrowse, &QPushButton::clicked, this, &CollectionPlanPage::chooseCsv);
     connect(_suggestButton, &QPushButton::clicked, this, &CollectionPlanPage::computeSuggestions);
     connect(&_suggestWatcher, &QFutureWatcher<OffsetSuggestionResult>::finished, this, [this] {
@@ -347,7 +367,7 @@ void CollectionPlanPage::initializePage() {
     _suggestButton->setEnabled(canSuggest);
     _suggestStatus->setText(canSuggest ? tr("Offsets where the active model is least sure of the active dataset.")
                                        : tr("Needs a model and a dataset in the project."));
-    updateDatasetChoice(); // the active dataset may have changed since the page was shown
+    readActiveCampaign(); // the active dataset may have changed since the page was shown
 }
 
 snapid::cell::TrialProcedureSettings CollectionPlanPage::procedure() const {
@@ -410,8 +430,9 @@ void CollectionPlanPage::updateSizeWarning() {
     snapid::PlanSize size;
     size.trialsPerState = snapid::cell::expectedStateCounts(_patterns, _repeats->value(), procedure().deadZone);
     // Continuing a campaign: the dataset it trains on holds the campaign's trials too.
-    for (const auto& [state, count] : snapid::cell::expectedStateCounts(_continuedOffsets, 1, procedure().deadZone))
-        size.trialsPerState[state] += count;
+    if (continuing())
+        for (const auto& [state, count] : snapid::cell::expectedStateCounts(_activeOffsets, 1, procedure().deadZone))
+            size.trialsPerState[state] += count;
     size.folds = defaults.folds;
     size.components = defaults.fpca.components;
     const snapid::PlanSizeVerdict verdict = snapid::checkPlanSize(size);
@@ -474,7 +495,7 @@ void CollectionPlanPage::computeSuggestions() {
 bool CollectionPlanPage::isComplete() const {
     const QString name = _name->text().trimmed();
     // Continuing: the name is the existing folder's, whatever it is.
-    if (continuing()) return !_patterns.empty() && _continueProblem.isEmpty();
+    if (continuing()) return !_patterns.empty(); // offered only when it can be continued
     return !_patterns.empty() && snapid::isValidTrialId(name.toStdString());
 }
 
@@ -515,7 +536,7 @@ bool CollectionPlanPage::validatePage() {
         if (continuing()) {
             // The CLI's --append: the same part and procedure, checked here before the cell check.
             const auto file = snapid::cell::campaignPlanFile(folder);
-            snapid::cell::CampaignPlan joined = snapid::cell::appendedCampaignPlan(snapid::cell::loadCampaignPlan(folder), plan, file.string());
+            snapid::cell::CampaignPlan joined = snapid::cell::appendedCampaignPlan(snapid::cell::loadCampaignToAppend(folder), plan, file.string());
             _wizard.setAppendedPlan(std::move(plan), std::move(joined), name);
         } else {
             _wizard.setPlan(std::move(plan), name);

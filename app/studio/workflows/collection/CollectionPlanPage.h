@@ -73,9 +73,12 @@ private:
     QFormLayout* buildCampaignForm();
     /// New dataset or continue the active one, and the note on the dataset to continue.
     QWidget* buildDatasetChoice();
-    /// Follows the choice: the name field, the campaign to continue read (its offsets and why it
-    /// cannot be continued), then the plan.
+    /// Reads the active dataset's campaign (its offsets, or why it cannot be continued) and offers
+    /// to continue it only when it can; then updateDatasetChoice().
+    void readActiveCampaign();
+    /// Follows the choice: the name field, the note beside the choice, then the plan.
     void updateDatasetChoice();
+    static QString continueToolTip();
     QVBoxLayout* buildPreview();
     /// A form row of `box` with its range, its entry checked by entryProblem().
     template <class Box>
@@ -132,8 +135,9 @@ private:
     std::vector<snapid::cell::PoseOffset> _patterns;
     std::vector<snapid::cell::PoseOffset> _suggested;
     QString _error;
-    std::vector<snapid::cell::PoseOffset> _continuedOffsets; ///< the continued campaign's trials
-    QString _continueProblem; ///< why the active dataset cannot be continued (empty: it can)
+    QString _activeDataset; ///< the project's active dataset as last read (empty: none)
+    std::vector<snapid::cell::PoseOffset> _activeOffsets; ///< its campaign's trials
+    QString _continueProblem; ///< why it cannot be continued (empty: it can, or there is none)
     QFutureWatcher<OffsetSuggestionResult> _suggestWatcher;
 };
 
