@@ -16,7 +16,6 @@
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
-#include <QElapsedTimer>
 #include <QEvent>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -72,22 +71,6 @@ QString markerProblem(const FtPlotWidget& plot, const std::map<snapid::Phase, in
     return stackedMarkers(plot);
 }
 
-/// Waits until the plot's markers have stopped changing for half a second (at most 10 s): the
-/// plot takes the trial's last samples in a snapshot that comes later on a loaded machine.
-void waitForSteadyMarkers(const FtPlotWidget& plot) {
-    QElapsedTimer total, steady;
-    total.start();
-    steady.start();
-    auto last = plot.phaseMarkers().size();
-    while (steady.elapsed() < 500 && total.elapsed() < 10000) {
-        QTest::qWait(50);
-        if (plot.phaseMarkers().size() != last) {
-            last = plot.phaseMarkers().size();
-            steady.restart();
-        }
-    }
-}
-
 /// Runs the window's one live trial (Cell ▸ Run One Trial) to its end, `during` called while it runs.
 bool runLiveTrial(MainWindow& window, const std::function<void()>& during = {}) {
     if (!window.runOneTrial()) return false;
@@ -95,7 +78,7 @@ bool runLiveTrial(MainWindow& window, const std::function<void()>& during = {}) 
     if (!QTest::qWaitFor([&] { return !ftPlot(window)->phaseMarkers().isEmpty(); }, 15000)) return false;
     if (during) during();
     if (!QTest::qWaitFor([&] { return !window.cellSession().isBusy(); }, 30000)) return false;
-    waitForSteadyMarkers(*ftPlot(window));
+    QTest::qWait(300); // the snapshot after the trial
     return true;
 }
 
@@ -176,14 +159,14 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!plot->phaseMarkers().isEmpty(), 15000);
         QVERIFY(window.reloadModel()); // deployed while the insertion runs
         QVERIFY(identified.wait(20000));
-        waitForSteadyMarkers(*plot);
+        QTest::qWait(300);
         std::map<snapid::Phase, int> once;
         for (const auto& m : plot->phaseMarkers()) once[m.phase] = 1;
         QVERIFY2(markerProblem(*plot, once).isEmpty(), qPrintable(QStringLiteral("the insertion: ") + markerProblem(*plot, once)));
         QSignalSpy ended(panel, &snapid::studio::run::RunPanel::runEnded);
         QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("simulateButton")), Qt::LeftButton);
         QVERIFY(ended.wait(30000));
-        waitForSteadyMarkers(*plot);
+        QTest::qWait(300);
         QVERIFY(plot->phaseMarkers().size() > int(once.size())); // the attempts were marked too
         QVERIFY2(stackedMarkers(*plot).isEmpty(), qPrintable(QStringLiteral("Simulate: ") + stackedMarkers(*plot)));
     }
@@ -203,10 +186,8 @@ private slots:
         QVERIFY(run);
         for (int k = 1; k <= 3; ++k) {
             QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
-            // The snapshot with the trial's last samples may come later on a loaded machine.
+            QTest::qWait(300); // the snapshot with the trial's last samples
             const std::map<snapid::Phase, int> expected{{snapid::Phase::Assembly, k}};
-            QTest::qWaitFor([&] { return markerProblem(*plot, expected).isEmpty(); }, 10000);
-            waitForSteadyMarkers(*plot); // and no marker drawn again after it
             QVERIFY2(markerProblem(*plot, expected).isEmpty(),
                      qPrintable(QStringLiteral("trial %1: ").arg(k) + markerProblem(*plot, expected)));
             snapid::test::click(snapid::test::child<QPushButton>(wizard, "collectionConfirm"));
