@@ -3,6 +3,7 @@
 #include "MainWindow.h"
 
 #include "ViewDock.h"
+#include "workflows/WorkflowContext.h"
 
 #include <QDockWidget>
 #include <QScreen>
@@ -27,9 +28,9 @@ void MainWindow::arrangeDefaultLayout() {
         d->setFloating(false);
         d->show();
     }
-    // Two rows on the right: the 3-D view and the F/T plot above, the tree editor and the scores
-    // below, each row split on its own, so the tree editor (canvas and inspector side by side)
-    // gets the width it needs whatever the 3-D view's.
+    // Two rows on the right: the 3-D view, the F/T plot and the scores above, the tree editor alone
+    // below, across the whole width: a tree's root and its children are far apart (the subtrees
+    // under them are wide), and beside the inspector only the whole width shows them legibly.
     // The Getting started checklist (when shown) above the trial browser, not a tab in front of it:
     // the trials a campaign records show up while the next step stays in view.
     QDockWidget* checklist = findChild<QDockWidget*>(QStringLiteral("startChecklist"), Qt::FindDirectChildrenOnly);
@@ -41,15 +42,21 @@ void MainWindow::arrangeDefaultLayout() {
     addDockWidget(Qt::RightDockWidgetArea, viewer);
     splitDockWidget(viewer, tree, Qt::Vertical);
     splitDockWidget(viewer, plot, Qt::Horizontal);
-    splitDockWidget(tree, scatter, Qt::Horizontal);
+    splitDockWidget(plot, scatter, Qt::Horizontal);
     addDockWidget(Qt::BottomDockWidgetArea, log);
     // The workflows' docks open as tabs beside a view, never as another row: a row of its own would
-    // need more height than the screen has once several are open.
+    // need more height than the screen has once several are open. A dock may name the view it goes
+    // with (the property kTabbedWithProperty, a view's object name): the Run dock goes with the wide
+    // tree editor's row, where its list of runs stands beside the run's controls.
     for (QDockWidget* workflowDock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
         if (_docks.contains(static_cast<ViewDock*>(workflowDock)) || workflowDock == checklist) continue;
         workflowDock->setFloating(false);
         const Qt::DockWidgetArea area = dockWidgetArea(workflowDock);
-        tabifyDockWidget(area == Qt::BottomDockWidgetArea ? log : area == Qt::LeftDockWidgetArea ? browser : scatter,
+        ViewDock* named = dock(workflowDock->property(kTabbedWithProperty).toString());
+        tabifyDockWidget(named                                ? named
+                         : area == Qt::BottomDockWidgetArea ? log
+                         : area == Qt::LeftDockWidgetArea   ? browser
+                                                            : scatter,
                          workflowDock);
     }
     _defaultSizesPending = true;
@@ -62,11 +69,11 @@ void MainWindow::applyDefaultSizes() {
     const int w = width(), h = height();
     const int line = fontMetrics().height();
     const int browser = w * 24 / 100, right = w - browser;
-    resizeDocks({dock(QStringLiteral("trialBrowser")), dock(QStringLiteral("partViewer")), dock(QStringLiteral("ftPlot"))},
-                {browser, right * 52 / 100, right * 48 / 100}, Qt::Horizontal);
-    resizeDocks({dock(QStringLiteral("treeEditor")), dock(QStringLiteral("scoreScatter"))}, {right * 66 / 100, right * 34 / 100},
-                Qt::Horizontal);
-    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 46 / 100, h * 36 / 100},
+    // The F/T plot the widest of the upper row: its legend's entries and status are one line.
+    resizeDocks({dock(QStringLiteral("trialBrowser")), dock(QStringLiteral("partViewer")), dock(QStringLiteral("ftPlot")),
+                 dock(QStringLiteral("scoreScatter"))},
+                {browser, right * 29 / 100, right * 43 / 100, right * 28 / 100}, Qt::Horizontal);
+    resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 42 / 100, h * 40 / 100},
                 Qt::Vertical);
     resizeDocks({dock(QStringLiteral("messageLog"))}, {line * 6}, Qt::Vertical);
     _defaultSizesPending = false;

@@ -28,6 +28,8 @@
 #include <QDockWidget>
 #include <QFontInfo>
 #include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
 #include <QMainWindow>
 #include <QPushButton>
 #include <QScreen>
@@ -310,7 +312,7 @@ private slots:
         QVERIFY(canvas->layout().nodes.size() >= 17); // 9 leaves, 8 splits
         const double textPx = canvas->scale() * QFontInfo(canvas->font()).pixelSize();
         QVERIFY2(textPx >= 8.0, qPrintable(QStringLiteral("node text %1 px at scale %2").arg(textPx).arg(canvas->scale())));
-        auto* scroll = editor->findChild<QScrollArea*>();
+        auto* scroll = editor->findChild<QScrollArea*>(QStringLiteral("treeScroll"));
         QVERIFY(scroll && scroll->widget() == canvas);
         // The scroll bars reach the whole canvas: its size less the viewport's.
         QCOMPARE(scroll->horizontalScrollBar()->maximum(), std::max(0, canvas->width() - scroll->viewport()->width()));
@@ -352,13 +354,62 @@ private slots:
         auto* editor = window.dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
         QVERIFY(editor);
         snapid::widgets::TreeCanvas* canvas = editor->canvas();
-        auto* scroll = editor->findChild<QScrollArea*>();
+        auto* scroll = editor->findChild<QScrollArea*>(QStringLiteral("treeScroll"));
         QVERIFY(scroll && canvas->selectedNode() == 0);
         const QRect root = canvas->nodeRect(0).translated(canvas->pos());
         QVERIFY2(scroll->viewport()->rect().contains(root.adjusted(-4, -4, 4, 4)),
                  qPrintable(QStringLiteral("root at %1,%2 %3x%4 in a viewport %5x%6").arg(root.x()).arg(root.y())
                                 .arg(root.width()).arg(root.height()).arg(scroll->viewport()->width()).arg(scroll->viewport()->height())));
         QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+    }
+
+    // Issue 16 at 1280x800: the tree editor showed about two nodes, the root's children cut at the
+    // canvas's edges, and the tree's title, drawn on the canvas, lost its left end when the canvas
+    // scrolled to the root. Now the root and both its children are wholly in the view at legible
+    // text, beside the whole inspector, the 3-D view, the F/T plot and the scores still shown; the
+    // title above the view shows whole (wrapped when narrow).
+    void treeEditorShowsTheRootAndItsChildrenBesideTheViews() {
+        snapid::studio::StudioTranslations translations;
+        const std::unique_ptr<MainWindow> shown = windowWithTrainedProject(translations, QStringLiteral("en"));
+        QVERIFY(shown);
+        MainWindow& window = *shown;
+        settle();
+        QVERIFY2(layoutProblems(window).isEmpty(), qPrintable(layoutProblems(window)));
+        auto* editor = window.dock(QStringLiteral("treeEditor"))->findChild<snapid::widgets::TreeEditorWidget*>();
+        QVERIFY(editor);
+        snapid::widgets::TreeCanvas* canvas = editor->canvas();
+        auto* scroll = editor->findChild<QScrollArea*>(QStringLiteral("treeScroll"));
+        QVERIFY(scroll && canvas->selectedNode() == 0 && canvas->fitToView());
+        const double textPx = canvas->scale() * QFontInfo(canvas->font()).pixelSize();
+        QVERIFY2(textPx >= 8.0, qPrintable(QStringLiteral("node text %1 px").arg(textPx)));
+        const snapid::Tree& tree = window.model()->phase(snapid::Phase::Assembly)->tree;
+        QVERIFY(!tree.node(0).isLeaf());
+        for (const int id : {0, tree.node(0).positiveChild, tree.node(0).negativeChild}) {
+            const QRect box = canvas->nodeRect(id).translated(canvas->pos());
+            QVERIFY2(scroll->viewport()->rect().contains(box),
+                     qPrintable(QStringLiteral("node #%1 at %2,%3 %4x%5 in a view %6x%7").arg(id).arg(box.x()).arg(box.y())
+                                    .arg(box.width()).arg(box.height()).arg(scroll->viewport()->width())
+                                    .arg(scroll->viewport()->height())));
+        }
+        auto* inspector = editor->findChild<snapid::widgets::TreeNodeInspector*>();
+        QVERIFY(inspector && inspector->isVisible());
+        QVERIFY2(inspector->width() >= inspector->minimumSizeHint().width(), qPrintable(QString::number(inspector->width())));
+        // The views the tree editor must not push away, each of a usable size.
+        for (const char* name : {"partViewer", "ftPlot", "scoreScatter"}) {
+            const QDockWidget* view = window.dock(QLatin1String(name));
+            QVERIFY2(view && view->isVisible() && !view->visibleRegion().isEmpty() && view->width() >= 200 &&
+                         view->height() >= 180,
+                     qPrintable(QStringLiteral("%1: %2x%3").arg(QLatin1String(name)).arg(view->width()).arg(view->height())));
+        }
+        // The title: above the view, whole, never scrolled.
+        auto* title = editor->findChild<QLabel*>(QStringLiteral("treeTitleLabel"));
+        QVERIFY2(title, "no title above the tree's view");
+        QVERIFY(title->isVisible() && title->text() == canvas->title() && title->text().contains(QStringLiteral("17 nodes")));
+        QVERIFY(!scroll->isAncestorOf(title));
+        QVERIFY2(title->wordWrap() ? title->heightForWidth(title->contentsRect().width()) <= title->contentsRect().height()
+                                   : title->fontMetrics().horizontalAdvance(title->text()) <= title->contentsRect().width(),
+                 qPrintable(QStringLiteral("title cut in %1x%2").arg(title->width()).arg(title->height())));
+        QVERIFY(title->visibleRegion().boundingRect() == title->rect());
     }
 
     void theRunDockWithARunAndASimulationFitsTheScreen() {
@@ -387,6 +438,23 @@ private slots:
         settle();
         QVERIFY2(layoutProblems(*window).isEmpty(), qPrintable(QStringLiteral("simulated: ") + layoutProblems(*window)));
         QCOMPARE(window->frameGeometry().size(), before); // no dock grew the window
+        // Issue 16 at 1600x1000: the Runs list was below the fold of the Run dock (it scrolled).
+        // Now it shows whole, without scrolling the dock, with room for a few runs, and the live
+        // views stay in sight.
+        auto* runs = panel->findChild<QListWidget*>(QStringLiteral("runsList"));
+        QVERIFY(runs && runs->count() >= 1);
+        if (const QString dir = qEnvironmentVariable("SNAPID_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            const QSize screen = window->screen()->availableGeometry().size();
+            window->grab().save(QStringLiteral("%1/run-dock-%2x%3.png").arg(dir).arg(screen.width()).arg(screen.height()));
+        }
+        const QRect shownPart = runs->visibleRegion().boundingRect();
+        QVERIFY2(runs->isVisible() && shownPart == runs->rect() && runs->height() >= 3 * runs->fontMetrics().height(),
+                 qPrintable(QStringLiteral("the runs list (%1 px high) shows %2 px")
+                                .arg(runs->height()).arg(shownPart.height())));
+        const auto* steps = panel->findChild<QListWidget*>(QStringLiteral("runStepsList"));
+        QVERIFY(steps && !steps->geometry().intersects(runs->geometry()));
+        for (const char* name : {"partViewer", "ftPlot"})
+            QVERIFY2(!window->dock(QLatin1String(name))->visibleRegion().isEmpty(), name);
     }
 
     void aRestoredGeometryLargerThanTheScreenIsFitted() {

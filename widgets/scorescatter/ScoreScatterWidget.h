@@ -110,7 +110,7 @@ public:
     bool exportImage(const QString& path);
     void render(QPainter& painter, const QSize& size) const;
     QSize sizeHint() const override { return {760, 560}; }
-    QSize minimumSizeHint() const override { return {300, 240}; }
+    QSize minimumSizeHint() const override { return {300, 200}; } // as low as the F/T plot beside it
 
 signals:
     void excludeRequested(const QStringList& trialIds);

@@ -30,7 +30,8 @@ constexpr double kBoxHeight = 62.0;
 constexpr double kLevelGap = 62.0;   // room for the path badge and the edge labels
 constexpr double kSiblingGap = 14.0;
 constexpr double kMargin = 16.0;
-constexpr double kHeader = 50.0;     // title and legend rows
+constexpr double kHeader = 26.0;     // the legend row
+constexpr double kTitleHeight = 28.0; // the title row of the exported picture
 constexpr double kMinScale = 0.3;   // the smallest zoom: an overview of a large tree
 constexpr double kLegiblePx = 8.0;  // Fit shrinks the node text no smaller; it scrolls instead
 const QColor kPathColor(0x1f, 0x4e, 0x9e);
@@ -253,8 +254,17 @@ void TreeCanvas::paintEvent(QPaintEvent*) {
     paintContent(p);
 }
 
-void TreeCanvas::paintContent(QPainter& p) const {
-    const QSize size = contentSize();
+QSize TreeCanvas::pictureSize() const {
+    const QSize content = contentSize();
+    QFont titleFont = font();
+    titleFont.setBold(true);
+    titleFont.setPointSizeF(font().pointSizeF() * 1.1);
+    const int titleWidth = QFontMetrics(titleFont).horizontalAdvance(_title) + static_cast<int>(2 * kMargin);
+    return QSize(std::max(content.width(), titleWidth), content.height() + static_cast<int>(kTitleHeight));
+}
+
+void TreeCanvas::paintPicture(QPainter& p) const {
+    const QSize size = pictureSize();
     p.save();
     p.fillRect(QRectF(0, 0, size.width(), size.height()), Qt::white);
     QFont titleFont = font();
@@ -262,13 +272,28 @@ void TreeCanvas::paintContent(QPainter& p) const {
     titleFont.setPointSizeF(font().pointSizeF() * 1.1);
     p.setFont(titleFont);
     p.setPen(Qt::black);
+    p.drawText(QRectF(kMargin, kMargin, size.width() - 2 * kMargin, kTitleHeight - 4), Qt::AlignLeft | Qt::AlignVCenter,
+               _title);
+    p.translate(0, kTitleHeight);
+    paintContent(p);
+    p.restore();
+}
+
+void TreeCanvas::paintContent(QPainter& p) const {
+    const QSize size = contentSize();
+    p.save();
+    p.fillRect(QRectF(0, 0, size.width(), size.height()), Qt::white);
+    p.setPen(Qt::black);
     if (_tree.nodes.empty()) {
+        QFont messageFont = font();
+        messageFont.setBold(true);
+        messageFont.setPointSizeF(font().pointSizeF() * 1.1);
+        p.setFont(messageFont);
         p.drawText(QRectF(0, 0, size.width(), size.height()), Qt::AlignCenter | Qt::TextWordWrap,
                    _message.isEmpty() ? tr("No tree") : _message);
         p.restore();
         return;
     }
-    p.drawText(QRectF(kMargin, kMargin, size.width() - 2 * kMargin, 20), Qt::AlignLeft | Qt::AlignVCenter, _title);
     p.setFont(font());
     _drawLegend(p, size.width());
 
@@ -304,7 +329,7 @@ void TreeCanvas::paintContent(QPainter& p) const {
 void TreeCanvas::_drawLegend(QPainter& p, double width) const {
     const QFontMetricsF fm(p.font());
     double x = kMargin;
-    const double y = kMargin + 26;
+    const double y = kMargin;
     p.setPen(QColor(0x44, 0x44, 0x44));
     const QString head = tr("LOO eq. (1):");
     p.drawText(QPointF(x, y + 11), head);

@@ -21,8 +21,10 @@ class TreeCanvas : public QWidget {
 public:
     explicit TreeCanvas(QWidget* parent = nullptr);
 
-    /// Copies what the drawing needs from `tree`; `title` heads the picture.
+    /// Copies what the drawing needs from `tree`; `title` heads the exported picture (on screen the
+    /// editor shows it above the scroll area, where scrolling never cuts it).
     void setTree(const Tree& tree, const QString& title);
+    const QString& title() const { return _title; }
     /// No tree: `message` is drawn instead.
     void clearTree(const QString& message);
     void setFoldedNodes(const std::set<int>& ids);
@@ -52,9 +54,12 @@ public:
     QString pathBadge(int id) const;
     const TreeLayout& layout() const { return _layout; }
 
-    /// The whole drawing at scale 1 (for export): its size and painter.
+    /// The drawing at scale 1 as on screen (legend and tree): its size and painter.
     QSize contentSize() const;
     void paintContent(QPainter& painter) const;
+    /// The exported picture: the title above the drawing.
+    QSize pictureSize() const;
+    void paintPicture(QPainter& painter) const;
 
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;

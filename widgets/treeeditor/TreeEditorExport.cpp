@@ -37,7 +37,7 @@ bool TreeEditorWidget::exportImage(const QString& path, QString* error) {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix == QLatin1String("dot") || suffix == QLatin1String("gv")) return exportDot(path, error);
     return exportPicture(
-        path, _canvas->contentSize(), [this](QPainter& p, const QSize&) { _canvas->paintContent(p); },
+        path, _canvas->pictureSize(), [this](QPainter& p, const QSize&) { _canvas->paintPicture(p); },
         tr("SnapID %1 tree").arg(phaseLabelText(_phase)), error);
 }
 

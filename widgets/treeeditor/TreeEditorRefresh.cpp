@@ -46,6 +46,8 @@ void TreeEditorWidget::_refreshTree() {
     if (!pm) {
         _canvas->clearTree(_hasModel ? tr("This model has no %1 tree.").arg(phaseLabelText(_phase))
                                      : tr("No model loaded. Train or open a model to see its trees."));
+        _treeTitle->clear();
+        _treeTitle->hide();
         return;
     }
     std::set<int> folded;
@@ -58,6 +60,8 @@ void TreeEditorWidget::_refreshTree() {
                                    .arg(pm->tSpanSeconds, 0, 'f', 2)
                                    .arg(pm->tree.nodes.size())
                                    .arg(pm->tree.internalNodeCount()));
+    _treeTitle->setText(_canvas->title());
+    _treeTitle->show();
     _canvas->setSelectedNode(_selected);
     std::optional<PhasePath> path;
     if (_decision)

@@ -121,6 +121,7 @@ void TreeEditorWidget::_createActions() {
 void TreeEditorWidget::_createLayout() {
     _canvas = new TreeCanvas(this);
     _scroll = new QScrollArea(this);
+    _scroll->setObjectName(QStringLiteral("treeScroll"));
     _scroll->setWidgetResizable(true);
     _scroll->setWidget(_canvas);
     _scroll->setBackgroundRole(QPalette::Base);
@@ -133,10 +134,32 @@ void TreeEditorWidget::_createLayout() {
     _diffView->setReadOnly(true);
     _diffView->setLineWrapMode(QPlainTextEdit::NoWrap);
     _sideTabs = new QTabWidget(this);
-    _sideTabs->addTab(_inspector, QString());
+    // The inspector scrolls in a short tree editor (1280x800), instead of asking the window for
+    // its height: the views above the tree keep theirs.
+    _inspectorScroll = new QScrollArea(this);
+    _inspectorScroll->setObjectName(QStringLiteral("inspectorScroll"));
+    _inspectorScroll->setFrameShape(QFrame::NoFrame);
+    _inspectorScroll->setWidgetResizable(true);
+    _inspectorScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    _inspectorScroll->setWidget(_inspector);
+    _inspector->installEventFilter(this);
+    _sideTabs->addTab(_inspectorScroll, QString());
     _sideTabs->addTab(_diffView, QString());
+    _treeTitle = new QLabel(this);
+    _treeTitle->setObjectName(QStringLiteral("treeTitleLabel"));
+    _treeTitle->setWordWrap(true); // a narrow canvas wraps the title rather than cutting it
+    QFont titleFont = _treeTitle->font();
+    titleFont.setBold(true);
+    _treeTitle->setFont(titleFont);
+    _treeTitle->setContentsMargins(4, 0, 4, 0);
+    auto* treePane = new QWidget(this);
+    auto* treeLayout = new QVBoxLayout(treePane);
+    treeLayout->setContentsMargins(0, 0, 0, 0);
+    treeLayout->setSpacing(2);
+    treeLayout->addWidget(_treeTitle);
+    treeLayout->addWidget(_scroll, 1);
     _splitter = new QSplitter(Qt::Horizontal, this);
-    _splitter->addWidget(_scroll);
+    _splitter->addWidget(treePane);
     _splitter->addWidget(_sideTabs);
     _splitter->setStretchFactor(0, 3);
     _splitter->setStretchFactor(1, 1);
@@ -282,6 +305,8 @@ void TreeEditorWidget::changeEvent(QEvent* event) {
 }
 
 bool TreeEditorWidget::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == _inspector && (event->type() == QEvent::LayoutRequest || event->type() == QEvent::Show))
+        _keepInspectorWhole();
     if ((watched == _canvas || watched == _scroll->viewport())
         && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
         _revealSelectedLater();
@@ -465,6 +490,11 @@ void TreeEditorWidget::_revealSelected() {
     }
     constexpr int margin = 8;
     _scroll->ensureVisible(box.center().x(), box.center().y(), box.width() / 2 + margin, box.height() / 2 + margin);
+}
+
+void TreeEditorWidget::_keepInspectorWhole() {
+    const int width = _inspector->minimumSizeHint().width() + _inspectorScroll->verticalScrollBar()->sizeHint().width();
+    if (_inspectorScroll->minimumWidth() != width) _inspectorScroll->setMinimumWidth(width);
 }
 
 void TreeEditorWidget::_revealSelectedLater() {

@@ -154,6 +154,8 @@ private:
     /// Scrolls the selected node wholly into the view, with a margin; a fresh tree shows its top
     /// with the selected root centred. Does nothing while the view is hidden.
     void _revealSelected();
+    /// The inspector's scroll area keeps the inspector's whole width (it scrolls up and down only).
+    void _keepInspectorWhole();
     void _revealSelectedLater(); ///< once the scroll area has laid out the new sizes
     void _refreshPhaseBox();
     void _refreshTree();
@@ -220,6 +222,8 @@ private:
     QAction* _exportAction = nullptr;
     QSplitter* _splitter = nullptr;
     QScrollArea* _scroll = nullptr;
+    QLabel* _treeTitle = nullptr; ///< above the scroll area: scrolling the tree never cuts it
+    QScrollArea* _inspectorScroll = nullptr; ///< a short row scrolls the inspector, never the window
     TreeCanvas* _canvas = nullptr;
     QTabWidget* _sideTabs = nullptr;
     TreeNodeInspector* _inspector = nullptr;

@@ -140,6 +140,10 @@ public:
     virtual bool changeLiveViewsHeight(int delta_px) = 0;
 };
 
+/// A workflow dock's property naming the view (its object name, "treeEditor") that the default
+/// layout tabs the dock with; without it, a view of the dock's area.
+inline constexpr char kTabbedWithProperty[] = "snapidTabbedWith";
+
 /// Where a workflow puts its docks and actions: the window, without its type.
 class WorkflowHost {
 public:

@@ -192,7 +192,7 @@ private slots:
         TreeEditorWidget w;
         QVERIFY(showWithModel(w));
         TreeCanvas* canvas = w.canvas();
-        auto* scroll = w.findChild<QScrollArea*>();
+        auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("treeScroll"));
         QVERIFY(scroll && canvas->fitToView());
         QVERIFY(QFontInfo(canvas->font()).pixelSize() * canvas->legibleScale() >= 8.0 - 1e-9);
         w.resize(1400, 900);
@@ -237,7 +237,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         TreeCanvas* canvas = w.canvas();
-        auto* scroll = w.findChild<QScrollArea*>();
+        auto* scroll = w.findChild<QScrollArea*>(QStringLiteral("treeScroll"));
         QVERIFY(scroll && canvas->fitToView());
         const auto inView = [&](int id) {
             const QRect box = canvas->nodeRect(id).translated(canvas->pos()).adjusted(-4, -4, 4, 4);
@@ -854,7 +854,7 @@ private slots:
         QVERIFY(svgText.contains("<svg"));
         QVERIFY(svgText.contains("assembly tree"));
         const QImage image(png);
-        QCOMPARE(image.size(), w.canvas()->contentSize());
+        QCOMPARE(image.size(), w.canvas()->pictureSize()); // the title above the drawing
         int coloured = 0;
         for (int y = 0; y < image.height(); y += 4)
             for (int x = 0; x < image.width(); x += 4)

@@ -82,9 +82,13 @@ private:
         if (_stopAction) connect(_stopAction, &QAction::triggered, _wizard, &CollectionWizard::stopPressed);
         if (campaign) _wizard->resumeCampaign(std::move(campaign), dataset);
         // Beside the 3-D viewer and the F/T plot: the user watches each trial being collected.
-        if (const int given = placeBesideLiveViews(*_wizard, _views, *_host.window()))
-            connect(_wizard, &QObject::destroyed, this, [this, given] { _views.changeLiveViewsHeight(given); });
+        // Placed before it shows (no jump from where Qt would put it), then again once shown, by
+        // its measured frame and the minimum size of its laid-out pages.
+        int given = placeBesideLiveViews(*_wizard, _views, *_host.window());
         _wizard->show();
+        given += placeBesideLiveViews(*_wizard, _views, *_host.window());
+        if (given)
+            connect(_wizard, &QObject::destroyed, this, [this, given] { _views.changeLiveViewsHeight(given); });
     }
 
     void lookForUnfinishedCampaign() {

@@ -45,10 +45,12 @@ int placeBesideLiveViews(QWidget& wizard, WorkflowViews& views, const QWidget& m
     const QScreen* screen = mainWindow.screen();
     if (!screen) return 0;
     wizard.ensurePolished(); // its style's sizes, before it is shown
-    // The wizard's decorations are not known before it is shown: the main window's stand for them.
-    const QRect frame = mainWindow.frameGeometry(), inner = mainWindow.geometry();
-    const QMargins decorations(inner.left() - frame.left(), inner.top() - frame.top(), frame.right() - inner.right(),
-                               frame.bottom() - inner.bottom());
+    // Shown, the wizard's own frame is measured; before, the main window's decorations stand for its.
+    const QWidget& framed = wizard.isVisible() ? wizard : mainWindow;
+    const QRect outer = framed.frameGeometry(), inner = framed.geometry();
+    const QMargins decorations(inner.left() - outer.left(), inner.top() - outer.top(), outer.right() - inner.right(),
+                               outer.bottom() - inner.bottom());
+    const QRect frame = mainWindow.frameGeometry();
     const QSize extra(decorations.left() + decorations.right(), decorations.top() + decorations.bottom());
     const QSize minimum = wizard.minimumSizeHint().expandedTo(wizard.minimumSize()) + extra;
     const QSize preferred = wizard.size().expandedTo(wizard.sizeHint()) + extra;

@@ -22,8 +22,9 @@ class WorkflowViews;
 std::optional<QRect> placementBeside(const QRect& live, const QRect& window, const QRect& screen, QSize minimum,
                                      QSize preferred);
 
-/// Moves and sizes `wizard` (a top-level window, not shown yet) beside the live views of
-/// `mainWindow`. When no region beside them has room, the live views' row gives up the height the
+/// Moves and sizes `wizard` (a top-level window) beside the live views of `mainWindow`. Before it
+/// is shown its frame and minimum size are estimates (the main window's decorations, its pages not
+/// laid out yet); called again once it is shown, it places it by its measured frame and minimum. When no region beside them has room, the live views' row gives up the height the
 /// wizard needs below it (at most half of theirs); returns that height (0: none), for the caller to
 /// give back when the wizard closes. Without room even so, Qt places the wizard.
 int placeBesideLiveViews(QWidget& wizard, WorkflowViews& views, const QWidget& mainWindow);

@@ -21,6 +21,7 @@
 #include <QStyledItemDelegate>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QSet>
 #include <QSettings>
@@ -114,6 +115,14 @@ public:
 };
 
 /// Each row whole at any dock width: wrapped at the list's width, never elided.
+/// A list that asks for its minimum height (a few lines) and takes more only from its column's
+/// stretch: the 192 px every list asks for would make a wide dock's panel scroll.
+class ShortList : public QListWidget {
+public:
+    ShortList(int lines, QWidget* parent) : QListWidget(parent) { setMinimumHeight(fontMetrics().height() * lines); }
+    QSize sizeHint() const override { return {QListWidget::sizeHint().width(), minimumHeight()}; }
+};
+
 void wrapRows(QListWidget& list) {
     list.setWordWrap(true);
     list.setTextElideMode(Qt::ElideNone);
@@ -183,7 +192,17 @@ QWidget* RunPanel::buildOffsetGroup() {
 }
 
 void RunPanel::buildUi() {
-    auto* layout = new QVBoxLayout(this);
+    // Three columns, one below the other, or side by side in a wide dock (the tree editor's row):
+    // the offset and Run; the decision, its plan and its outcome; the steps and the runs.
+    _columns = new QBoxLayout(QBoxLayout::TopToBottom, this);
+    const auto newColumn = [this](int stretch) {
+        auto* column = new QVBoxLayout;
+        column->setContentsMargins(0, 0, 0, 0);
+        _columns->addLayout(column, stretch);
+        return column;
+    };
+    QVBoxLayout* layout = newColumn(0);
+    QVBoxLayout* first = layout;
     layout->addWidget(buildOffsetGroup());
     _run = new QPushButton(this);
     _run->setObjectName(QStringLiteral("runInsertionButton"));
@@ -194,6 +213,9 @@ void RunPanel::buildUi() {
     _hint->setWordWrap(true);
     layout->addWidget(_hint);
 
+    first->addStretch(1); // beside the others, the column stays at the top
+    layout = newColumn(0);
+    QVBoxLayout* second = layout;
     _banner = new QLabel(this);
     _banner->setObjectName(QStringLiteral("decisionBanner"));
     _banner->setWordWrap(true);
@@ -223,13 +245,16 @@ void RunPanel::buildUi() {
     layout->addWidget(_outcome);
 
     // The decision's steps come after the plan's buttons: banner, plan and buttons fit a short dock.
-    _steps = new QListWidget(this);
+    second->addStretch(1);
+    layout = newColumn(1);
+    _steps = new ShortList(4, this);
     _steps->setObjectName(QStringLiteral("runStepsList"));
     _steps->setMaximumHeight(120);
     wrapRows(*_steps);
+
     layout->addWidget(_steps);
 
-    _runsList = new QListWidget(this);
+    _runsList = new ShortList(5, this);
     _runsList->setObjectName(QStringLiteral("runsList"));
     wrapRows(*_runsList);
     connect(_runsList, &QListWidget::currentRowChanged, this, &RunPanel::onRunSelected);
@@ -238,6 +263,20 @@ void RunPanel::buildUi() {
     _add->setObjectName(QStringLiteral("addToDatasetButton"));
     connect(_add, &QPushButton::clicked, this, &RunPanel::addToDataset);
     layout->addWidget(_add);
+}
+
+void RunPanel::resizeEvent(QResizeEvent* event) {
+    // Side by side, each column needs about the width of a narrow dock.
+    const int sideBySide = 3 * fontMetrics().horizontalAdvance(QLatin1Char('M')) * 22;
+    const auto direction = width() >= sideBySide ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;
+    if (_columns->direction() != direction) {
+        _columns->setDirection(direction);
+        // Side by side, equal widths (the wrapped texts take fewer lines); below each other, the
+        // runs take the height left.
+        const bool wide = direction == QBoxLayout::LeftToRight;
+        for (int i = 0; i < _columns->count(); ++i) _columns->setStretch(i, wide || i == _columns->count() - 1 ? 1 : 0);
+    }
+    QWidget::resizeEvent(event);
 }
 
 void RunPanel::connectSession() {

@@ -18,6 +18,8 @@ class QListWidget;
 class QPushButton;
 class QSpinBox;
 
+class QBoxLayout;
+
 namespace snapid::studio {
 class WorkflowViews;
 }
@@ -59,6 +61,10 @@ public slots:
     /// Appends the current run's insertion to the active dataset as a labelled trial.
     bool addToDataset();
     void retranslateUi();
+
+protected:
+    /// A wide panel (the Run dock in the tree editor's row) sets its columns side by side.
+    void resizeEvent(QResizeEvent* event) override;
 
 signals:
     void runIdentified(const QString& runId);
@@ -111,6 +117,7 @@ private:
     QLabel* _outcome = nullptr;
     QListWidget* _runsList = nullptr;
     QPushButton* _add = nullptr;
+    QBoxLayout* _columns = nullptr; ///< three columns: one below the other or side by side
     QTimer _refresh;
 };
 

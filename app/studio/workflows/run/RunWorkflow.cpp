@@ -16,6 +16,8 @@ void installRunWorkflow(WorkflowHost& host, WorkflowContext& context, WorkflowVi
     dock->setWindowTitle(QObject::tr("Run"));
     auto* panel = new run::RunPanel(context, views, dock);
     dock->setWidget(panel);
+    // With the tree editor's row, the widest: the panel sets its runs beside its controls there.
+    dock->setProperty(kTabbedWithProperty, QStringLiteral("treeEditor"));
     host.addDock(dock, Qt::RightDockWidgetArea);
     dock->hide(); // shown on demand; a saved layout may show it
 
