@@ -72,7 +72,7 @@ void MainWindow::applyDefaultSizes() {
     // The F/T plot the widest of the upper row: its legend's entries and status are one line.
     resizeDocks({dock(QStringLiteral("trialBrowser")), dock(QStringLiteral("partViewer")), dock(QStringLiteral("ftPlot")),
                  dock(QStringLiteral("scoreScatter"))},
-                {browser, right * 29 / 100, right * 43 / 100, right * 28 / 100}, Qt::Horizontal);
+                {browser, right * 26 / 100, right * 46 / 100, right * 28 / 100}, Qt::Horizontal);
     resizeDocks({dock(QStringLiteral("partViewer")), dock(QStringLiteral("treeEditor"))}, {h * 42 / 100, h * 40 / 100},
                 Qt::Vertical);
     resizeDocks({dock(QStringLiteral("messageLog"))}, {line * 6}, Qt::Vertical);
@@ -89,10 +89,15 @@ void MainWindow::restoreLayout() {
     QSettings settings;
     const QByteArray geometry = settings.value(kGeometryKey).toByteArray();
     if (geometry.isEmpty() || !restoreGeometry(geometry)) {
-        // A first start: a size from the font, at most nine tenths of the screen.
+        // A first start: a size from the font, at most nine tenths of the screen; a screen narrower
+        // than that (1280 px) gives its whole width, which the three views above the tree need.
         const int em = fontMetrics().horizontalAdvance(QLatin1Char('M'));
         QSize size(em * 150, fontMetrics().height() * 56);
-        if (const QScreen* screen = this->screen()) size = size.boundedTo(screen->availableSize() * 0.9);
+        if (const QScreen* screen = this->screen()) {
+            const QSize available = screen->availableSize();
+            size = size.boundedTo(QSize(size.width() > available.width() ? available.width() : available.width() * 9 / 10,
+                                        available.height() * 9 / 10));
+        }
         resize(size);
     }
     const QByteArray state = settings.value(kStateKey).toByteArray();
