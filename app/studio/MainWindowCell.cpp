@@ -41,6 +41,12 @@ void addRecentCell(const QString& file) {
 
 void MainWindow::connectCellSession() {
     connect(_cell, &CellSession::trialFinished, this, &MainWindow::onTrialFinished);
+    // Every trial or job that ends (a campaign's trial is a job, not runTrial) gets one more
+    // snapshot with its last samples and phase starts: all of them when it began and ended
+    // between two ticks of the snapshot timer, which never saw it busy.
+    connect(_cell, &CellSession::busyChanged, this, [this](bool busy) {
+        if (!busy) _liveViewsNeedUpdate = true;
+    });
     connect(_cell, &CellSession::cellOpened, this, &MainWindow::onCellOpened);
     connect(_cell, &CellSession::cellFailed, this, [this](const QString& error) {
         reportError(tr("Cannot connect the cell"), error);
@@ -182,7 +188,6 @@ void MainWindow::onSnapshotTimer() {
 }
 
 void MainWindow::onTrialFinished(const TrialRunResult& result) {
-    _liveViewsNeedUpdate = true;
     switch (result.end) {
     case TrialRunResult::End::Completed: {
         const auto& trial = result.trial->trial;

@@ -2,7 +2,8 @@
 // The live F/T plot's phase and t_span markers (issue 16: once seen drawn 2-4 times over each
 // other): after consecutive live trials, a campaign's trials, a project reopened, a model deployed
 // during a trial or a Run dock insertion, a language change during a trial, and Simulate after an
-// insertion, each phase a trial began is marked exactly once.
+// insertion, each phase a trial began is marked exactly once; they stay while an operator looks
+// (a few seconds), also for a job that began and ended between two of the window's snapshots.
 #include "CollectionTestSupport.h"
 #include "GuiTestBase.h"
 #include "TrainedGridProject.h"
@@ -15,13 +16,16 @@
 #include <QAction>
 #include <QApplication>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QEvent>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -72,6 +76,9 @@ QString markerProblem(const FtPlotWidget& plot, const std::map<snapid::Phase, in
 }
 
 /// Runs the window's one live trial (Cell ▸ Run One Trial) to its end, `during` called while it runs.
+/// How long an operator looks at the plot after a trial before going on.
+constexpr int kOperatorLook_ms = 3000;
+
 bool runLiveTrial(MainWindow& window, const std::function<void()>& during = {}) {
     if (!window.runOneTrial()) return false;
     // The assembly has begun (it is marked) before `during` runs: the trial is under way.
@@ -186,13 +193,49 @@ private slots:
         QVERIFY(run);
         for (int k = 1; k <= 3; ++k) {
             QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::WaitingForOutcome, 15000);
-            QTest::qWait(300); // the snapshot with the trial's last samples
+            // An operator looks at the plot for a few seconds before confirming: every trial's
+            // marker is there all that time (the fast virtual cell's trial may have begun and
+            // ended between two snapshots).
+            QTest::qWait(kOperatorLook_ms);
             const std::map<snapid::Phase, int> expected{{snapid::Phase::Assembly, k}};
             QVERIFY2(markerProblem(*plot, expected).isEmpty(),
                      qPrintable(QStringLiteral("trial %1: ").arg(k) + markerProblem(*plot, expected)));
             snapid::test::click(snapid::test::child<QPushButton>(wizard, "collectionConfirm"));
         }
         QTRY_VERIFY_WITH_TIMEOUT(run->state() == State::Finished, 10000);
+    }
+
+    /// A job (as a campaign's trial) that begins and ends between two ticks of the window's
+    /// snapshot timer, here while the GUI thread is busy: its samples and phase start still reach
+    /// the plot, and stay there.
+    void aJobBetweenTwoSnapshotsStillReachesThePlot() {
+        const QString folder = snapid::test::makeCollectionProject(_dir, QStringLiteral("short-job"));
+        auto window = snapid::test::openCollectionWindow(folder);
+        QVERIFY(window);
+        FtPlotWidget* plot = ftPlot(*window);
+        QVERIFY(plot);
+        QTest::qWait(300); // the snapshots after opening the cell have gone out
+        const std::size_t before = plot->buffer().size();
+        snapid::studio::CellSession& cell = window->cellSession();
+        QSignalSpy finished(&cell, &snapid::studio::CellSession::jobFinished);
+        QVERIFY(cell.runJob(QStringLiteral("short"), [](const snapid::cell::CellDevices& devices, const std::atomic<bool>&) {
+            devices.arm.hold(0.2);
+            devices.phaseStarted(snapid::Phase::Assembly, devices.sensor.lastSample().t_s);
+            devices.arm.hold(0.2);
+        }));
+        // The GUI thread handles no timer until the job has ended: no tick sees the cell busy.
+        QElapsedTimer waited;
+        waited.start();
+        while (finished.isEmpty() && waited.elapsed() < 10000) {
+            QCoreApplication::sendPostedEvents(); // the job's end, never a timer
+            QThread::msleep(1);
+        }
+        QCOMPARE(finished.size(), 1);
+        QVERIFY(!cell.isBusy());
+        QTest::qWait(kOperatorLook_ms);
+        QVERIFY2(plot->buffer().size() > before, "the job's samples never reached the plot");
+        const std::map<snapid::Phase, int> expected{{snapid::Phase::Assembly, 1}};
+        QVERIFY2(markerProblem(*plot, expected).isEmpty(), qPrintable(markerProblem(*plot, expected)));
     }
 };
 
