@@ -240,7 +240,8 @@ private slots:
         QCOMPARE(sensor.state(), SensorLinkState::Stalled);
         const double silence_s = stalled.at(0).at(0).toDouble();
         QVERIFY2(silence_s >= 0.05 && silence_s < 0.3, qPrintable(QString::number(silence_s)));
-        QVERIFY(!errors.isEmpty());
+        // The error is a second queued signal from the link's thread: it may come a moment later.
+        QTRY_VERIFY_WITH_TIMEOUT(!errors.isEmpty(), 1000);
         QVERIFY2(errors.last().at(0).toString().contains(QStringLiteral("stream stalled")),
                  qPrintable(errors.last().at(0).toString()));
         QVERIFY(resumed.wait(3000));
