@@ -6,6 +6,7 @@
 // ladder draw whose chosen point sends nearly every held-out trial to one side of the root by
 // sign, while its sigmoid still splits them; the record in the model; --no-search and thread
 // counts unaffected.
+#include "ModelText.h"
 #include "LabelledSets.h"
 
 #include "method/Error.h"
@@ -39,13 +40,6 @@ TrainingControl threads(int n) {
     TrainingControl control;
     control.threads = n;
     return control;
-}
-
-std::string modelText(const Model& m) {
-    Model copy = m;
-    copy.metadata.trainingSeconds = 0;
-    copy.metadata.createdUtc.clear();
-    return modelToJson(copy).dump();
 }
 
 // The held-out trials the root sends to its positive child.
@@ -174,7 +168,7 @@ private slots:
         const Model a = trainModel(ladderReplicaTrain(27), sign, threads(2));
         const Model b = trainModel(ladderReplicaTrain(27), probability, threads(2));
         QVERIFY(!b.phases[0].search.has_value());
-        QCOMPARE(modelText(b), modelText(a));
+        QCOMPARE(testing::modelTextWithoutTimes(b), testing::modelTextWithoutTimes(a));
     }
 
     // The default (sign-else-probability) walks draw 27's root by probability, the rest by sign.
@@ -184,8 +178,8 @@ private slots:
         QCOMPARE(s.walk, NodeWalk::SignElseProbability);
         for (NodeWalk walk : {NodeWalk::SignElseProbability, NodeWalk::Probability}) {
             s.walk = walk;
-            QCOMPARE(modelText(trainModel(ladderReplicaTrain(27), s, threads(1))),
-                     modelText(trainModel(ladderReplicaTrain(27), s, threads(2))));
+            QCOMPARE(testing::modelTextWithoutTimes(trainModel(ladderReplicaTrain(27), s, threads(1))),
+                     testing::modelTextWithoutTimes(trainModel(ladderReplicaTrain(27), s, threads(2))));
         }
     }
 };

@@ -2,6 +2,7 @@
 // Self-calibrating training (method.md): the search's choice and nested estimate in the model,
 // --no-search identical to the fixed-settings training of before, determinism for any thread
 // count, and the small-data fallbacks (fewer scores, fewer folds, leave-one-out, a leaf).
+#include "ModelText.h"
 #include "cell/BatchSimulation.h"
 #include "cell/Campaign.h"
 #include "cell/OffsetPlan.h"
@@ -79,13 +80,6 @@ std::string withoutProvenance(const std::filesystem::path& file) {
     return out;
 }
 
-std::string modelText(const Model& m) {
-    Model copy = m;
-    copy.metadata.trainingSeconds = 0;
-    copy.metadata.createdUtc.clear();
-    return modelToJson(copy).dump();
-}
-
 bool anyWarningContains(const Model& m, const std::string& text) {
     for (const auto& pm : m.phases)
         for (const auto& w : pm.trainingWarnings)
@@ -132,7 +126,7 @@ private slots:
             TrainingControl one, two;
             one.threads = 1;
             two.threads = 2;
-            QCOMPARE(modelText(trainModel(d, s, one)), modelText(trainModel(d, s, two)));
+            QCOMPARE(testing::modelTextWithoutTimes(trainModel(d, s, one)), testing::modelTextWithoutTimes(trainModel(d, s, two)));
         }
     }
 

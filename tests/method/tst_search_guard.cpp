@@ -5,6 +5,7 @@
 // the guards on 3-state ladder draws where the unguarded choice is poor (more scores than the one
 // the data carry; decisions that send every trial to one side), determinism for any thread count,
 // and the model's record of the guard.
+#include "ModelText.h"
 #include "LabelledSets.h"
 
 #include "method/Error.h"
@@ -22,13 +23,6 @@ using namespace snapid;
 using namespace snapid::detail;
 
 namespace {
-
-std::string modelText(const Model& m) {
-    Model copy = m;
-    copy.metadata.trainingSeconds = 0;
-    copy.metadata.createdUtc.clear();
-    return modelToJson(copy).dump();
-}
 
 // Two points, p 1 and p 2 (C and gamma fixed), scored by one node of `n` trials: p 1's shares
 // are 0.8 each, p 2's are 0.8 + gain + noise x (alternately +1, -1).
@@ -195,7 +189,7 @@ private slots:
         TrainingControl one, two;
         one.threads = 1;
         two.threads = 2;
-        QCOMPARE(modelText(trainModel(d, s, one)), modelText(trainModel(d, s, two)));
+        QCOMPARE(testing::modelTextWithoutTimes(trainModel(d, s, one)), testing::modelTextWithoutTimes(trainModel(d, s, two)));
     }
 
     // The settings and each phase's search block keep the guard and the best point; files written

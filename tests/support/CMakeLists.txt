@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Test support shared by the suites and the benchmarks (links only snapid_method).
-add_library(snapid_test_support STATIC SyntheticData.cpp TrialFixtures.cpp LabelledSets.cpp)
+add_library(snapid_test_support STATIC SyntheticData.cpp TrialFixtures.cpp LabelledSets.cpp ModelText.cpp)
 target_include_directories(snapid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(snapid_test_support PUBLIC snapid_method)
 
